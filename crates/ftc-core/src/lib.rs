@@ -1,0 +1,51 @@
+//! # ftc-core
+//!
+//! Adaptive fault-tolerant attitude control of a quadrotor against inertia uncertainty,
+//! actuator faults, saturation and state constraints — Yang, Zou, Li, Shi, Fu, *Drones*
+//! 2023, 7, 107. Equations are cited by their number in the paper; `docs/paper-map.md`
+//! maps every one to code.
+//!
+//! - [`plant`]: eqs. (1)–(9), the rigid-body attitude plant with J* + ΔJ.
+//! - [`ftc`]: eqs. (17)–(43), the controller ([`Ftc`]).
+//! - [`smc_ndo`]: the Case 2 baseline ([`SmcNdo`]).
+//! - [`reference`]: γc(t).
+//! - `scenario`, `sim`, `metrics` (feature `std`): scenario files, the closed loop and its figures.
+//!
+//! The crate is `no_std` without the default `std` feature; every per-step path is
+//! allocation-free and built on nalgebra's fixed-size types.
+#![cfg_attr(not(feature = "std"), no_std)]
+#![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
+
+#[cfg(feature = "alloc")]
+extern crate alloc;
+
+pub mod actuator;
+pub mod controller;
+pub mod disturbance;
+pub mod error;
+pub mod ftc;
+pub mod inertia;
+pub mod kinematics;
+pub mod math;
+pub mod nussbaum;
+pub mod plant;
+pub mod rbf;
+pub mod reference;
+pub mod smc_ndo;
+pub mod types;
+
+#[cfg(feature = "std")]
+pub mod metrics;
+#[cfg(feature = "std")]
+pub mod scenario;
+#[cfg(feature = "std")]
+pub mod sim;
+
+pub use controller::{Controller, ControllerParams};
+pub use error::{ParamError, Range, UpdateError};
+pub use ftc::{Ftc, FtcParams, FtcStatus, PenaltyMode};
+pub use inertia::EccentricModel;
+pub use plant::{Plant, PlantOutput, PlantParams};
+pub use reference::{ReferenceProfile, Signal};
+pub use smc_ndo::{SmcNdo, SmcNdoParams, SmcNdoStatus};
+pub use types::{Measurement, Moments, Reference, Vec3};

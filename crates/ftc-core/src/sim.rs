@@ -1,0 +1,183 @@
+//! The closed loop: controller sampled every `step`, plant integrated over the step with the
+//! command held. Order per step k (t_k = k·h): read plant output and γc(t_k), update the
+//! controller, log, integrate the plant over [t_k, t_k + h]. An FMU master that steps the
+//! controller before the plant (Gauss–Seidel) reproduces this exactly.
+
+use crate::controller::Controller;
+use crate::error::ParamError;
+use crate::ftc::{constraint_boundary, FtcParams};
+use crate::plant::Plant;
+use crate::scenario::Scenario;
+use crate::types::{Measurement, Vec3};
+use crate::ControllerParams;
+use serde::Serialize;
+
+/// Logged channels, in CSV column order.
+pub const CHANNELS: [&str; 38] = [
+    "time", "roll", "pitch", "yaw", "roll_ref", "pitch_ref", "yaw_ref", "p", "q", "r", //
+    "Mx_cmd", "My_cmd", "Mz_cmd", "Mx", "My", "Mz", //
+    "chi_x", "chi_y", "chi_z", "N_x", "N_y", "N_z", "h_hat", "gamma_hat_x", "gamma_hat_y", "gamma_hat_z", //
+    "constraint_measure", "dist_est_x", "dist_est_y", "dist_est_z", "sliding_x", "sliding_y", "sliding_z", //
+    "sat_x", "sat_y", "sat_z", "kappa_hat_sum", "penalty_norm",
+];
+
+/// Index of a channel by name.
+pub fn channel(name: &str) -> Option<usize> {
+    CHANNELS.iter().position(|c| *c == name)
+}
+
+/// A logged run: one `Vec<f64>` per channel (struct of arrays, so the wasm shell can hand
+/// out typed-array views without copying).
+#[derive(Debug, Clone, Serialize)]
+pub struct Run {
+    pub name: String,
+    pub controller: String,
+    /// The constraint boundary k_b √c_κ per axis used for the metrics (rad).
+    pub boundary: [f64; 3],
+    pub data: Vec<Vec<f64>>,
+    /// Set when the loop stopped early (non-finite state or controller error).
+    pub stopped_early: Option<String>,
+}
+
+impl Run {
+    pub fn len(&self) -> usize {
+        self.data[0].len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+    pub fn col(&self, name: &str) -> &[f64] {
+        match channel(name) {
+            Some(i) => &self.data[i],
+            None => &[],
+        }
+    }
+
+    /// CSV text with a header row; floats in shortest round-trip form.
+    pub fn to_csv(&self) -> String {
+        let mut s = String::with_capacity(self.len() * CHANNELS.len() * 12);
+        s.push_str(&CHANNELS.join(","));
+        s.push('\n');
+        for k in 0..self.len() {
+            for (i, col) in self.data.iter().enumerate() {
+                if i > 0 {
+                    s.push(',');
+                }
+                s.push_str(&format!("{}", col[k]));
+            }
+            s.push('\n');
+        }
+        s
+    }
+}
+
+/// The boundary used for "time outside the constraint set": the FTC's own k_b√c_κ, or the
+/// default FTC boundary for the baseline (so both are judged against the same set).
+pub fn boundary_for(c: &ControllerParams) -> [f64; 3] {
+    match c {
+        ControllerParams::Ftc { params } => constraint_boundary(params),
+        ControllerParams::SmcNdo { .. } => constraint_boundary(&FtcParams::default()),
+    }
+}
+
+/// A stepping closed loop, for callers that advance it piecewise (the wasm demo).
+pub struct ClosedLoop {
+    pub scenario: Scenario,
+    pub plant: Plant,
+    pub controller: Controller,
+    pub k: usize,
+    pub run: Run,
+}
+
+impl ClosedLoop {
+    pub fn new(scenario: &Scenario) -> Result<Self, ParamError> {
+        scenario.validate()?;
+        let plant = Plant::new(scenario.plant)?;
+        let controller = Controller::new(&scenario.controller)?;
+        let n = scenario.steps();
+        let data = (0..CHANNELS.len()).map(|_| Vec::with_capacity(n)).collect();
+        Ok(ClosedLoop {
+            plant,
+            controller,
+            k: 0,
+            run: Run { name: scenario.name.clone(), controller: scenario.controller.name().to_string(), boundary: boundary_for(&scenario.controller), data, stopped_early: None },
+            scenario: scenario.clone(),
+        })
+    }
+
+    pub fn finished(&self) -> bool {
+        self.k >= self.scenario.steps() || self.run.stopped_early.is_some()
+    }
+
+    /// Advance up to `n` steps; returns how many were taken.
+    pub fn advance(&mut self, n: usize) -> usize {
+        let mut taken = 0;
+        while taken < n && !self.finished() {
+            if let Err(msg) = self.one_step() {
+                self.run.stopped_early = Some(msg);
+                break;
+            }
+            taken += 1;
+        }
+        taken
+    }
+
+    fn one_step(&mut self) -> Result<(), String> {
+        let h = self.scenario.step;
+        let t = self.k as f64 * h;
+        self.plant.set_time(t);
+        let out = *self.plant.output();
+        let meas = Measurement { attitude: out.attitude.into(), rates: out.rates.into() };
+        let reference = self.scenario.reference.at(t);
+        let tau = self.controller.update(&meas, &reference, h).map_err(|e| format!("t = {t}: controller: {e}"))?;
+        let tau_v = tau.to_vec();
+        let after = *self.plant.step(h, &tau_v);
+        let d = &mut self.run.data;
+        let mut row = [0.0f64; CHANNELS.len()];
+        row[0] = t;
+        row[1..4].copy_from_slice(&meas.attitude);
+        row[4..7].copy_from_slice(&reference.attitude);
+        row[7..10].copy_from_slice(&meas.rates);
+        row[10..13].copy_from_slice(&tau.to_array());
+        row[13..16].copy_from_slice(after.applied.as_slice());
+        match &self.controller {
+            Controller::Ftc(c) => {
+                let s = c.status();
+                row[16..19].copy_from_slice(&s.nussbaum_state);
+                row[19..22].copy_from_slice(&s.nussbaum_gain);
+                row[22] = s.bound_estimate;
+                row[23..26].copy_from_slice(&s.gamma_hat);
+                row[26] = s.constraint_measure;
+                row[36] = s.kappa_hat.iter().sum();
+                row[37] = Vec3::from(s.penalty).norm();
+            }
+            Controller::SmcNdo(c) => {
+                let s = c.status();
+                row[27..30].copy_from_slice(&s.disturbance_estimate);
+                row[30..33].copy_from_slice(&s.sliding_variable);
+            }
+        }
+        if let Controller::SmcNdo(_) = self.controller {
+            let kb = FtcParams::default().kb;
+            row[26] = (0..3).map(|i| (meas.attitude[i] / kb[i]).powi(2)).sum();
+        }
+        for i in 0..3 {
+            row[33 + i] = if after.saturated[i] { 1.0 } else { 0.0 };
+        }
+        for (col, v) in d.iter_mut().zip(row.iter()) {
+            col.push(*v);
+        }
+        self.k += 1;
+        if !(after.attitude.iter().chain(after.rates.iter()).all(|v| v.is_finite())) {
+            return Err(format!("t = {}: plant state is not finite", t + h));
+        }
+        Ok(())
+    }
+}
+
+/// Run a scenario to the end.
+pub fn simulate(scenario: &Scenario) -> Result<Run, ParamError> {
+    let mut cl = ClosedLoop::new(scenario)?;
+    cl.advance(usize::MAX);
+    Ok(cl.run)
+}

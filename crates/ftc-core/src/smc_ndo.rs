@@ -1,0 +1,225 @@
+//! The paper's Case 2 baseline: sliding-mode attitude control on the nominal inertia J*
+//! with a nonlinear disturbance observer (Chen-type, acceleration level).
+//!
+//! Model the controller believes: ω̇ = −J*⁻¹(ω^× J* ω) + J*⁻¹ τ + δ, with δ the lumped
+//! disturbance (faults, ΔJ, eccentric moment, d, all in rad/s²).
+//! - Surface: s = ω − ω_r, with ω_r = ℜ(γ)⁻¹(γ̇c − c_s z₂) and z₂ = γ − γc.
+//! - Observer: δ̂ = ξ + L ω, ξ̇ = −L ξ − L(f₀(ω) + J*⁻¹τ + L ω), so δ̂̇ = L(δ − δ̂).
+//! - Law: τ = J*(−f₀(ω) + ω̇_r − K s − k_sw tanh(s/φ) − δ̂) (boundary-layer switching term).
+
+use crate::error::{check, check3, ParamError, Range, UpdateError};
+use crate::kinematics::{euler_rate_matrix_inverse, skew};
+use crate::math::{exp, tanh};
+use crate::types::{first_non_finite, Mat3, Measurement, Moments, Reference, Vec3};
+use serde::{Deserialize, Serialize};
+
+/// Baseline gains and the nominal inertia it relies on.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SmcNdoParams {
+    /// c_s, sliding-surface slope on the attitude error (1/s).
+    pub surface_slope: [f64; 3],
+    /// K, linear reaching gain on s (1/s).
+    pub reaching_gain: [f64; 3],
+    /// k_sw, switching gain (rad/s²).
+    pub switching_gain: [f64; 3],
+    /// φ, boundary-layer width of tanh(s/φ) (rad/s).
+    pub boundary_layer: f64,
+    /// L, observer gain = observer bandwidth (rad/s).
+    pub observer_gain: f64,
+    /// Diagonal of J* (kg·m²), the nominal inertia the law and the observer use.
+    pub inertia: [f64; 3],
+    /// Off-diagonal entries of J*: [J₁₂, J₁₃, J₂₃] (kg·m²).
+    pub inertia_products: [f64; 3],
+    /// Time constant (s) of the command filter that gives ω̇_r (same filter as the FTC).
+    pub filter_time_constant: f64,
+}
+
+impl Default for SmcNdoParams {
+    fn default() -> Self {
+        SmcNdoParams {
+            surface_slope: [1.23; 3],
+            reaching_gain: [1.23; 3],
+            switching_gain: [0.5; 3],
+            boundary_layer: 0.05,
+            observer_gain: 20.0,
+            inertia: [0.0820, 0.0845, 0.1377],
+            inertia_products: [0.0; 3],
+            filter_time_constant: 0.02,
+        }
+    }
+}
+
+impl SmcNdoParams {
+    /// Gains tuned with the same care as `FtcParams::tuned` (same outer bandwidth).
+    pub fn tuned() -> Self {
+        SmcNdoParams { surface_slope: [4.0; 3], reaching_gain: [6.0; 3], ..SmcNdoParams::default() }
+    }
+
+    pub fn nominal_inertia(&self) -> Mat3 {
+        let [a, b, c] = self.inertia;
+        let [xy, xz, yz] = self.inertia_products;
+        Mat3::new(a, xy, xz, xy, b, yz, xz, yz, c)
+    }
+
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let gain = Range::left_open(0.0, 1e6);
+        check3(["surface_slope[0]", "surface_slope[1]", "surface_slope[2]"], &self.surface_slope, gain)?;
+        check3(["reaching_gain[0]", "reaching_gain[1]", "reaching_gain[2]"], &self.reaching_gain, gain)?;
+        check3(["switching_gain[0]", "switching_gain[1]", "switching_gain[2]"], &self.switching_gain, Range::closed(0.0, 1e6))?;
+        check("boundary_layer", self.boundary_layer, Range::left_open(0.0, 1e3))?;
+        check("observer_gain", self.observer_gain, Range::closed(0.0, 1e5))?;
+        check3(["inertia[0]", "inertia[1]", "inertia[2]"], &self.inertia, Range::left_open(0.0, 1e3))?;
+        check3(["inertia_products[0]", "inertia_products[1]", "inertia_products[2]"], &self.inertia_products, Range::closed(-1e3, 1e3))?;
+        check("filter_time_constant", self.filter_time_constant, Range::left_open(0.0, 10.0))?;
+        if self.nominal_inertia().cholesky().is_none() {
+            return Err(ParamError { name: "inertia", value: self.nominal_inertia().determinant(), allowed: Range::POSITIVE, reason: "J* must be symmetric positive definite (value shown: det J*)" });
+        }
+        Ok(())
+    }
+}
+
+/// Baseline diagnostics.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct SmcNdoStatus {
+    /// J* δ̂, the observer's disturbance estimate as a moment (N·m).
+    pub disturbance_estimate: [f64; 3],
+    /// s, sliding variable (rad/s).
+    pub sliding_variable: [f64; 3],
+    /// z₂ = γ − γc.
+    pub z2: [f64; 3],
+    /// Updates refused because an input was not finite (cumulative).
+    pub rejected_inputs: u32,
+    /// State updates refused because a new value was not finite (cumulative).
+    pub rejected_updates: u32,
+}
+
+/// SMC + NDO baseline controller.
+#[derive(Debug, Clone)]
+pub struct SmcNdo {
+    params: SmcNdoParams,
+    j: Mat3,
+    j_inv: Mat3,
+    observer_state: Vec3,
+    filtered_omega_r: Vec3,
+    started: bool,
+    last_output: Vec3,
+    status: SmcNdoStatus,
+}
+
+/// Every state of [`SmcNdo`] (FMU get/set/serialize).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SmcNdoState {
+    pub observer_state: Vec3,
+    pub filtered_omega_r: Vec3,
+    pub started: bool,
+    pub last_output: Vec3,
+    pub status: SmcNdoStatus,
+}
+
+impl SmcNdo {
+    pub fn new(params: SmcNdoParams) -> Result<Self, ParamError> {
+        params.validate()?;
+        let j = params.nominal_inertia();
+        let Some(j_inv) = j.try_inverse() else {
+            return Err(ParamError { name: "inertia", value: j.determinant(), allowed: Range::POSITIVE, reason: "J* must be invertible" });
+        };
+        Ok(SmcNdo { params, j, j_inv, observer_state: Vec3::zeros(), filtered_omega_r: Vec3::zeros(), started: false, last_output: Vec3::zeros(), status: SmcNdoStatus::default() })
+    }
+
+    pub fn reset(&mut self) {
+        self.observer_state = Vec3::zeros();
+        self.filtered_omega_r = Vec3::zeros();
+        self.started = false;
+        self.last_output = Vec3::zeros();
+        self.status = SmcNdoStatus::default();
+    }
+
+    pub fn params(&self) -> &SmcNdoParams {
+        &self.params
+    }
+
+    /// Replace the gains live; observer and filter states are kept.
+    pub fn set_params(&mut self, params: SmcNdoParams) -> Result<(), ParamError> {
+        let fresh = SmcNdo::new(params)?;
+        self.params = params;
+        self.j = fresh.j;
+        self.j_inv = fresh.j_inv;
+        Ok(())
+    }
+
+    pub fn status(&self) -> &SmcNdoStatus {
+        &self.status
+    }
+
+    pub fn state(&self) -> SmcNdoState {
+        SmcNdoState { observer_state: self.observer_state, filtered_omega_r: self.filtered_omega_r, started: self.started, last_output: self.last_output, status: self.status }
+    }
+
+    pub fn set_state(&mut self, s: &SmcNdoState) {
+        self.observer_state = s.observer_state;
+        self.filtered_omega_r = s.filtered_omega_r;
+        self.started = s.started;
+        self.last_output = s.last_output;
+        self.status = s.status;
+    }
+
+    /// One update, same contract as `Ftc::update`.
+    pub fn update(&mut self, meas: &Measurement, reference: &Reference, dt: f64) -> Result<Moments, UpdateError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(UpdateError::InvalidStep { dt });
+        }
+        const NAMES: [&str; 12] = ["roll", "pitch", "yaw", "p", "q", "r", "roll_ref", "pitch_ref", "yaw_ref", "roll_ref_rate", "pitch_ref_rate", "yaw_ref_rate"];
+        let [a, b, c] = meas.attitude;
+        let [p, q, r] = meas.rates;
+        let [ra, rb, rc] = reference.attitude;
+        let [da, db, dc] = reference.rate;
+        if let Some((field, value)) = first_non_finite(&NAMES, &[a, b, c, p, q, r, ra, rb, rc, da, db, dc]) {
+            self.status.rejected_inputs = self.status.rejected_inputs.saturating_add(1);
+            return Err(UpdateError::NonFiniteInput { field, value });
+        }
+        let pr = self.params;
+        let gamma = Vec3::new(a, b, c);
+        let omega = Vec3::new(p, q, r);
+        let z2 = gamma - Vec3::new(ra, rb, rc);
+        let omega_r = euler_rate_matrix_inverse(&gamma) * (Vec3::new(da, db, dc) - Vec3::from(pr.surface_slope).component_mul(&z2));
+        if !self.started {
+            self.filtered_omega_r = omega_r;
+            // Start the observer at δ̂ = 0.
+            self.observer_state = -omega * pr.observer_gain;
+        }
+        let omega_r_dot = (omega_r - self.filtered_omega_r) / pr.filter_time_constant;
+        let new_filtered = self.filtered_omega_r + (omega_r - self.filtered_omega_r) * (1.0 - exp(-dt / pr.filter_time_constant));
+        let s = omega - omega_r;
+        let f0 = -(self.j_inv * (skew(&omega) * (self.j * omega)));
+        let l = pr.observer_gain;
+        let delta_hat = self.observer_state + omega * l;
+        let switching = Vec3::from_fn(|i, _| pr.switching_gain[i] * tanh(s[i] / pr.boundary_layer));
+        let accel = -f0 + omega_r_dot - Vec3::from(pr.reaching_gain).component_mul(&s) - switching - delta_hat;
+        let tau = self.j * accel;
+        // Observer: ξ̇ = −L ξ − L(f₀ + J*⁻¹τ + L ω).
+        let xi_dot = -self.observer_state * l - (f0 + self.j_inv * tau + omega * l) * l;
+        let new_xi = self.observer_state + xi_dot * dt;
+
+        let mut rejected = 0u32;
+        if new_xi.iter().all(|v| v.is_finite()) && new_filtered.iter().all(|v| v.is_finite()) {
+            self.observer_state = new_xi;
+            self.filtered_omega_r = new_filtered;
+        } else {
+            rejected += 1;
+        }
+        let out = if tau.iter().all(|v| v.is_finite()) {
+            tau
+        } else {
+            rejected += 1;
+            self.last_output
+        };
+        self.last_output = out;
+        self.started = true;
+        self.status.disturbance_estimate = (self.j * delta_hat).into();
+        self.status.sliding_variable = s.into();
+        self.status.z2 = z2.into();
+        self.status.rejected_updates = self.status.rejected_updates.saturating_add(rejected);
+        Ok(Moments::from_vec(&out))
+    }
+}
