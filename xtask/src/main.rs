@@ -1,1 +1,28 @@
-fn main() { eprintln!("xtask: no tasks yet"); std::process::exit(2); }
+//! Build tasks: `cargo xtask fmu` (FMUs into target/fmu/) and `cargo xtask web` (demo site into target/web/).
+
+mod fmu;
+mod web;
+
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("fmu") => fmu::run(&args[1..]),
+        Some("web") => web::run(&args[1..]),
+        _ => Err("usage: cargo xtask <fmu|web> [options]".to_string()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Workspace root (the parent of xtask/).
+pub fn workspace_root() -> std::path::PathBuf {
+    let here = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    here.parent().map(|p| p.to_path_buf()).unwrap_or(here)
+}

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs everything the main job and the tests need, idempotently, on a fresh machine
+# (Rust toolchain, Python 3, Node and apt as root are assumed). Safe to re-run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+ROOT=$PWD
+
+apt_install() {
+  local missing=()
+  for p in "$@"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
+  if [ ${#missing[@]} -gt 0 ]; then
+    echo "setup: apt-get install ${missing[*]}"
+    if [ ! -f /tmp/.quadftc-apt-updated ]; then apt-get update -qq && touch /tmp/.quadftc-apt-updated; fi
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
+  fi
+}
+
+# --- system packages ---
+apt_install libclang-dev
+
+# --- Python venv with pinned requirements ---
+if [ ! -x .venv/bin/python ]; then python3 -m venv .venv; fi
+if ! cmp -s requirements.txt .venv/.requirements.installed 2>/dev/null; then
+  .venv/bin/pip install -q --upgrade pip
+  .venv/bin/pip install -q -r requirements.txt
+  cp requirements.txt .venv/.requirements.installed
+fi
+
+# --- web toolchain (wasm target, wasm-bindgen-cli, binaryen, chromium, npm packages) ---
+# (added by the web section below)

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Every test: Rust workspace, no_std build, Python (fmpy, libcosim), Node and Chromium.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+echo "== cargo test --workspace"
+cargo test --workspace --quiet
+echo "== no_std build (thumbv7em-none-eabihf)"
+rustup target add thumbv7em-none-eabihf >/dev/null 2>&1 || true
+cargo build -p ftc-core --no-default-features --target thumbv7em-none-eabihf --quiet
