@@ -26,5 +26,8 @@ if ! cmp -s requirements.txt .venv/.requirements.installed 2>/dev/null; then
   cp requirements.txt .venv/.requirements.installed
 fi
 
-# --- web toolchain (wasm target, wasm-bindgen-cli, binaryen, chromium, npm packages) ---
-# (added by the web section below)
+# --- fmu toolchain (owned by the FMU work) ---
+
+# --- web toolchain (owned by the web work: wasm target, wasm-bindgen-cli, binaryen, chromium, npm packages) ---
+
+# --- bench toolchain (owned by the benchmark work) ---

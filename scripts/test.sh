@@ -8,3 +8,9 @@ cargo test --workspace --quiet
 echo "== no_std build (thumbv7em-none-eabihf)"
 rustup target add thumbv7em-none-eabihf >/dev/null 2>&1 || true
 cargo build -p ftc-core --no-default-features --target thumbv7em-none-eabihf --quiet
+
+# --- fmu tests (owned by the FMU work: cargo xtask fmu, pytest through fmpy and libcosim) ---
+
+# --- web tests (owned by the web work: cargo xtask web, node --test, Chromium) ---
+
+echo "== all tests passed"
