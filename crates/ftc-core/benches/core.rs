@@ -1,1 +1,260 @@
-fn main() {}
+//! Criterion benchmarks of the core (issue 6 part 1, issue 2 "Performance").
+//!
+//! Run: `cargo bench -p ftc-core` (add `-- --quick` for a fast, noisier pass).
+//! After criterion's own report, a summary table prints the *median* of every benchmark and
+//! the ratio to its target (issue 2/6): controller update ≤ 1 µs, plant RK4 step of 1 ms
+//! ≤ 0.5 µs, 30 s closed loop at 1 kHz ≥ 1000× real time.
+//!
+//! Inputs are realistic, not synthetic: each controller is fed the measurement/reference
+//! sequence recorded from its own closed loop (paper-case1-dx-m4cm and its SMC+NDO twin),
+//! from t = 0 in order, so every benchmarked update does exactly the work it does in the
+//! real run (the adaptive states evolve as in the run). The plant is fed the recorded
+//! commands the same way. At the end of the 30 s record both are reset (reset is O(1)).
+
+use criterion::{criterion_group, BenchmarkId, Criterion, Throughput};
+use ftc_core::inertia::{regressor, regressor_inf_norm};
+use ftc_core::kinematics::{euler_rate_matrix, euler_rate_matrix_inverse};
+use ftc_core::nussbaum::nussbaum;
+use ftc_core::rbf::RbfEval;
+use ftc_core::scenario::{resolve_preset, Scenario};
+use ftc_core::sim::simulate;
+use ftc_core::{ControllerParams, Ftc, FtcParams, Measurement, Plant, Reference, SmcNdo, Vec3};
+use std::hint::black_box;
+use std::path::PathBuf;
+use std::time::Duration;
+
+const FTC_PRESET: &str = "paper-case1-dx-m4cm";
+const SMC_PRESET: &str = "paper-case1-smc-ndo-dx-m4cm";
+
+fn scenario(name: &str) -> Scenario {
+    match resolve_preset(name) {
+        Ok(mut v) if !v.is_empty() => v.remove(0),
+        _ => unreachable!("built-in preset {name} exists"),
+    }
+}
+
+/// (measurement, reference, commanded moment) of every step of the scenario's closed loop.
+struct Record {
+    inputs: Vec<(Measurement, Reference)>,
+    commands: Vec<Vec3>,
+}
+
+fn record(s: &Scenario) -> Record {
+    let run = simulate(s).unwrap_or_else(|e| unreachable!("preset runs: {e}"));
+    let (t, a, b, c) = (run.col("time"), run.col("roll"), run.col("pitch"), run.col("yaw"));
+    let (p, q, r) = (run.col("p"), run.col("q"), run.col("r"));
+    let (mx, my, mz) = (run.col("Mx_cmd"), run.col("My_cmd"), run.col("Mz_cmd"));
+    let inputs = (0..run.len())
+        .map(|k| (Measurement { attitude: [a[k], b[k], c[k]], rates: [p[k], q[k], r[k]] }, s.reference.at(t[k])))
+        .collect();
+    let commands = (0..run.len()).map(|k| Vec3::new(mx[k], my[k], mz[k])).collect();
+    Record { inputs, commands }
+}
+
+fn bench_controllers(c: &mut Criterion) {
+    let ftc_s = scenario(FTC_PRESET);
+    let smc_s = scenario(SMC_PRESET);
+    let ftc_rec = record(&ftc_s);
+    let smc_rec = record(&smc_s);
+    let h = ftc_s.step;
+    let mut g = c.benchmark_group("controller");
+    g.throughput(Throughput::Elements(1));
+
+    for (label, params) in [("ftc_update", FtcParams::default()), ("ftc_update_unconstrained", FtcParams { constraint_enabled: false, ..FtcParams::default() })] {
+        let mut ctl = Box::new(Ftc::new(params).unwrap_or_else(|e| unreachable!("{e}")));
+        let mut k = 0usize;
+        g.bench_function(label, |b| {
+            b.iter(|| {
+                if k == ftc_rec.inputs.len() {
+                    k = 0;
+                    ctl.reset();
+                }
+                let (m, r) = &ftc_rec.inputs[k];
+                k += 1;
+                black_box(ctl.update(black_box(m), black_box(r), h))
+            })
+        });
+    }
+
+    let ControllerParams::SmcNdo { params } = smc_s.controller else { unreachable!("SMC preset") };
+    let mut smc = SmcNdo::new(params).unwrap_or_else(|e| unreachable!("{e}"));
+    let mut k = 0usize;
+    g.bench_function("smc_ndo_update", |b| {
+        b.iter(|| {
+            if k == smc_rec.inputs.len() {
+                k = 0;
+                smc.reset();
+            }
+            let (m, r) = &smc_rec.inputs[k];
+            k += 1;
+            black_box(smc.update(black_box(m), black_box(r), h))
+        })
+    });
+    g.finish();
+
+    let mut g = c.benchmark_group("plant");
+    g.throughput(Throughput::Elements(1));
+    let mut plant = Plant::new(ftc_s.plant).unwrap_or_else(|e| unreachable!("{e}"));
+    let mut k = 0usize;
+    g.bench_function("rk4_step_1ms", |b| {
+        b.iter(|| {
+            if k == ftc_rec.commands.len() {
+                k = 0;
+                plant.reset();
+            }
+            let tau = &ftc_rec.commands[k];
+            plant.set_time(k as f64 * h);
+            k += 1;
+            black_box(plant.step(h, black_box(tau)).attitude[0])
+        })
+    });
+    g.finish();
+}
+
+/// The paper's sub-blocks, to show where the time of one FTC update goes.
+fn bench_blocks(c: &mut Criterion) {
+    let rec = record(&scenario(FTC_PRESET));
+    let p = FtcParams::default();
+    let critic = RbfEval::new(&p.critic_rbf);
+    let actor = RbfEval::new(&p.actor_rbf);
+    // Inputs sampled from the run: z₁ = γ/k_b for the critic, ω (as a stand-in of z₃ of the
+    // same magnitude) for the actor, ω and a rate-of-ω for the regressor.
+    let n = rec.inputs.len();
+    let z1: Vec<Vec3> = rec.inputs.iter().map(|(m, _)| Vec3::from(m.attitude).component_div(&Vec3::from(p.kb))).collect();
+    let w: Vec<Vec3> = rec.inputs.iter().map(|(m, _)| Vec3::from(m.rates)).collect();
+    let wd: Vec<Vec3> = (0..n).map(|k| (w[(k + 1) % n] - w[k]) * 1000.0).collect();
+    let att: Vec<Vec3> = rec.inputs.iter().map(|(m, _)| Vec3::from(m.attitude)).collect();
+    let chi: Vec<Vec3> = (0..n).map(|k| Vec3::repeat(-2.0 + 4.0 * k as f64 / n as f64)).collect();
+
+    let mut g = c.benchmark_group("blocks");
+    let mut k = 0usize;
+    let mut next = move || {
+        k = if k + 1 == n { 0 } else { k + 1 };
+        k
+    };
+    g.bench_function("critic_features_Hc", |b| b.iter(|| black_box(critic.features(black_box(&z1[next()])))));
+    g.bench_function("actor_features_phi_a", |b| b.iter(|| black_box(actor.features(black_box(&w[next()])))));
+    g.bench_function("nussbaum_x3", |b| {
+        b.iter(|| {
+            let x = black_box(&chi[next()]);
+            black_box([nussbaum(x[0]), nussbaum(x[1]), nussbaum(x[2])])
+        })
+    });
+    g.bench_function("regressor_S_psi_inf", |b| {
+        b.iter(|| {
+            let i = next();
+            let s = regressor(black_box(&w[i]), black_box(&wd[i]));
+            black_box((s.norm(), regressor_inf_norm(&s)))
+        })
+    });
+    g.bench_function("euler_R_and_Rinv", |b| {
+        b.iter(|| {
+            let a = black_box(&att[next()]);
+            black_box((euler_rate_matrix(a), euler_rate_matrix_inverse(a)))
+        })
+    });
+    g.finish();
+}
+
+/// The whole 30 s closed loop at 1 kHz: `sim::simulate` (what the CLI runs: full 38-channel
+/// log) and a bare loop (plant + controller + reference, no log: what a Monte Carlo or HIL
+/// user runs).
+fn bench_closed_loop(c: &mut Criterion) {
+    let s = scenario(FTC_PRESET);
+    let mut g = c.benchmark_group("closed_loop_30s");
+    g.sample_size(10).measurement_time(Duration::from_secs(8)).warm_up_time(Duration::from_secs(2));
+    g.bench_function(BenchmarkId::new("simulate_logged", FTC_PRESET), |b| b.iter(|| black_box(simulate(black_box(&s)).map(|r| r.len()))));
+    g.bench_function(BenchmarkId::new("bare_loop", FTC_PRESET), |b| b.iter(|| black_box(bare_loop(black_box(&s)))));
+    g.finish();
+}
+
+/// plant output → reference(t_k) → controller.update(h) → plant.step(h, τ), as `sim` does.
+fn bare_loop(s: &Scenario) -> f64 {
+    let ControllerParams::Ftc { params } = s.controller else { unreachable!("FTC preset") };
+    let mut ctl = Box::new(Ftc::new(params).unwrap_or_else(|e| unreachable!("{e}")));
+    let mut plant = Plant::new(s.plant).unwrap_or_else(|e| unreachable!("{e}"));
+    let h = s.step;
+    for k in 0..s.steps() {
+        let t = k as f64 * h;
+        plant.set_time(t);
+        let m = plant.measurement();
+        let r = s.reference.at(t);
+        let tau = ctl.update(&m, &r, h).map(|m| m.to_vec()).unwrap_or_else(|_| Vec3::zeros());
+        plant.step(h, &tau);
+    }
+    plant.output().attitude[0]
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().warm_up_time(Duration::from_secs(1)).measurement_time(Duration::from_secs(3));
+    targets = bench_controllers, bench_blocks, bench_closed_loop
+}
+
+fn criterion_dir() -> PathBuf {
+    std::env::var_os("CRITERION_HOME").map(PathBuf::from).unwrap_or_else(|| {
+        std::env::var_os("CARGO_TARGET_DIR")
+            .map(PathBuf::from)
+            .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../target"))
+            .join("criterion")
+    })
+}
+
+/// Median (ns per iteration) of a finished benchmark, from criterion's estimates.json.
+fn median_ns(id: &str) -> Option<f64> {
+    let text = std::fs::read_to_string(criterion_dir().join(id).join("new/estimates.json")).ok()?;
+    let v: serde_json::Value = serde_json::from_str(&text).ok()?;
+    v["median"]["point_estimate"].as_f64()
+}
+
+fn summary() {
+    let closed = format!("closed_loop_30s/simulate_logged/{FTC_PRESET}");
+    let bare = format!("closed_loop_30s/bare_loop/{FTC_PRESET}");
+    // (criterion id, label, target in ns, or for the loops the real-time factor target)
+    let rows: [(&str, &str, Option<f64>); 11] = [
+        ("controller/ftc_update", "FTC update (paper gains, constraint on)", Some(1000.0)),
+        ("controller/ftc_update_unconstrained", "FTC update (constraint off)", Some(1000.0)),
+        ("controller/smc_ndo_update", "SMC+NDO update", Some(1000.0)),
+        ("plant/rk4_step_1ms", "plant RK4 step, h = 1 ms", Some(500.0)),
+        ("blocks/critic_features_Hc", "  block: critic features H_c (7 exp)", None),
+        ("blocks/actor_features_phi_a", "  block: actor features phi_a (7 exp)", None),
+        ("blocks/nussbaum_x3", "  block: Nussbaum N(chi) x3", None),
+        ("blocks/regressor_S_psi_inf", "  block: regressor S + ||S||_F + ||S||_inf", None),
+        ("blocks/euler_R_and_Rinv", "  block: R(gamma) and R(gamma)^-1", None),
+        (&closed, "30 s loop at 1 kHz, sim::simulate (logged)", None),
+        (&bare, "30 s loop at 1 kHz, bare (no log)", None),
+    ];
+    println!();
+    println!("== ftc-core benchmark summary (criterion medians) ==");
+    println!("{:<46} {:>14} {:>12} {:>8}", "benchmark", "median", "target", "met");
+    for (id, label, target) in rows {
+        let Some(ns) = median_ns(id) else {
+            println!("{label:<46} {:>14}", "(not run)");
+            continue;
+        };
+        if id.starts_with("closed_loop") {
+            let rt = 30.0e9 / ns;
+            println!("{label:<46} {:>11.2} ms {:>9}x RT {:>8}", ns / 1e6, format!(">=1000 ({rt:.0}"), if rt >= 1000.0 { "yes)" } else { "NO)" });
+        } else {
+            match target {
+                Some(t) => println!("{label:<46} {:>11.1} ns {:>9.0} ns {:>8}", ns, t, if ns <= t { "yes" } else { "NO" }),
+                None => println!("{label:<46} {:>11.1} ns", ns),
+            }
+        }
+    }
+    if let (Some(u), Some(s)) = (median_ns("controller/ftc_update"), median_ns("controller/smc_ndo_update")) {
+        println!("ratio FTC / SMC+NDO update (same run): {:.2}", u / s);
+    }
+    if let (Some(l), Some(u), Some(p)) = (median_ns(&bare), median_ns("controller/ftc_update"), median_ns("plant/rk4_step_1ms")) {
+        println!("bare loop per step: {:.1} ns = {:.2} x (update + plant step)", l / 30000.0, l / 30000.0 / (u + p));
+    }
+}
+
+fn main() {
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+    // `cargo test --benches` runs this binary in test mode: no estimates, nothing to print.
+    if !std::env::args().any(|a| a == "--test" || a == "--list") {
+        summary();
+    }
+}
