@@ -120,18 +120,10 @@ impl Default for FtcParams {
 }
 
 impl FtcParams {
-    /// Our tuned preset: the paper's structure with gains that track several times tighter
-    /// and a critic that visibly acts (narrower features, faster learning). See docs/results.md.
+    /// Our tuned gains: the winner of the grid search in `examples/tune.rs` (k₁, k_a, k_N
+    /// over the same-sized grid the baseline gets), every other value the paper's.
     pub fn tuned() -> Self {
-        FtcParams {
-            k1: [4.0; 3],
-            ka: 6.0,
-            critic_rate: 50.0,
-            critic_rbf: RbfLayer { widths: [0.5; 7], ..RbfLayer::default() },
-            penalty: PenaltyMode::Signed,
-            ell_gamma: 1.0,
-            ..FtcParams::default()
-        }
+        FtcParams { k1: [4.0; 3], ka: 12.0, kn: 0.8, ..FtcParams::default() }
     }
 
     /// Number of controller samples in one interval T.
@@ -641,4 +633,158 @@ pub fn full_interval_cost(interval: f64, discount: f64) -> f64 {
 /// The constraint boundary on |γᵢ|: k_bᵢ √c_κᵢ (rad).
 pub fn constraint_boundary(p: &FtcParams) -> [f64; 3] {
     [p.kb[0] * sqrt(p.c_kappa[0]), p.kb[1] * sqrt(p.c_kappa[1]), p.kb[2] * sqrt(p.c_kappa[2])]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rbf::RbfLayer;
+
+    fn meas(att: [f64; 3]) -> Measurement {
+        Measurement { attitude: att, rates: [0.0; 3] }
+    }
+
+    #[test]
+    fn td_error_hand_computed() {
+        // Widths 1e6 make every feature 1 to 1e-11, so Ŵcᵀ H = Σⱼ W_j = 0.7 per axis.
+        let p = FtcParams { critic_rbf: RbfLayer { widths: [1e6; 7], ..RbfLayer::default() }, ..FtcParams::default() };
+        let mut c = Ftc::new(p).unwrap();
+        c.critic_weights = Weights::from_element(0.1);
+        c.kappa_hat = Vec3::new(0.2, 0.0, 0.0);
+        c.update(&meas([0.01, 0.0, 0.0]), &Reference::default(), 0.001).unwrap();
+        // First sample: H(t−T) = H(t), so e = κ̂c + (λ − 1) Ŵcᵀ H = 0.2 − 0.03·0.7.
+        let td = c.status().td_error;
+        assert!((td[0] - 0.179).abs() < 1e-9, "{td:?}");
+        assert!((td[1] + 0.021).abs() < 1e-9);
+        assert!((c.status().gamma_hat[2] - 0.7).abs() < 1e-9);
+    }
+
+    #[test]
+    fn interval_cost_matches_eq20_for_a_full_violation() {
+        let p = FtcParams::default();
+        let mut c = Ftc::new(p).unwrap();
+        // roll = 0.2 rad: z₁ = 0.8, z₁² = 0.64 > c_κ = 0.23 → κ = 1 on roll only.
+        for _ in 0..(3 * p.delay_samples()) {
+            c.update(&meas([0.2, 0.0, 0.0]), &Reference { attitude: [0.2, 0.0, 0.0], rate: [0.0; 3] }, p.sample_time).unwrap();
+        }
+        let want = full_interval_cost(p.interval, p.discount); // T(λ−1)/ln λ = 0.098492…
+        assert!((want - 0.0984921).abs() < 1e-6);
+        let got = c.status().interval_cost;
+        // The discrete sum differs from the integral by about h/(2T) = 0.5 %.
+        assert!((got[0] - want).abs() / want < 0.01, "{got:?} vs {want}");
+        assert_eq!(got[1], 0.0);
+        assert!(c.status().violation[0] && !c.status().violation[1]);
+    }
+
+    /// Γ̂ rises while z₁ᵢ² > c_κ and decays after the state returns inside (paper-notes).
+    fn rise_and_decay(p: FtcParams, outside_s: f64, inside_s: f64) -> (f64, f64, f64) {
+        let mut c = Ftc::new(p).unwrap();
+        let h = p.sample_time;
+        let r = Reference::default();
+        let n_out = (outside_s / h) as usize;
+        let mut early = 0.0;
+        for k in 0..n_out {
+            c.update(&meas([0.2, 0.0, 0.0]), &r, h).unwrap();
+            if k == n_out / 10 {
+                early = c.status().gamma_hat[0];
+            }
+        }
+        let peak = c.status().gamma_hat[0];
+        for _ in 0..((inside_s / h) as usize) {
+            c.update(&meas([0.0, 0.0, 0.0]), &r, h).unwrap();
+        }
+        (early, peak, c.status().gamma_hat[0])
+    }
+
+    #[test]
+    fn gamma_hat_rises_outside_and_decays_inside_paper_values() {
+        // With the paper's values the mechanism is slow (flat features, ΔH ≈ (λ−1)H):
+        // Γ̂ grows by ~1e-2 per second of violation and decays on a ~100 s scale.
+        let (early, peak, after) = rise_and_decay(FtcParams::default(), 5.0, 300.0);
+        assert!(early > 0.0 && peak > 2.0 * early, "early {early}, peak {peak}");
+        assert!(after < 0.5 * peak, "peak {peak}, after {after}");
+    }
+
+    #[test]
+    fn gamma_hat_rises_outside_and_decays_inside_active_critic() {
+        let p = FtcParams { critic_rate: 50.0, critic_rbf: RbfLayer { widths: [0.5; 7], ..RbfLayer::default() }, kappa_leakage: 20.0, ..FtcParams::default() };
+        let (early, peak, after) = rise_and_decay(p, 2.0, 10.0);
+        assert!(early > 0.0 && peak > 2.0 * early, "early {early}, peak {peak}");
+        assert!(after < 0.2 * peak, "peak {peak}, after {after}");
+    }
+
+    #[test]
+    fn penalty_direction_as_printed_and_signed() {
+        // Violation on the negative side: the printed penalty pushes ω_c the same way
+        // (negative roll rate, i.e. further out); the signed one pushes back inside.
+        for (mode, sign) in [(PenaltyMode::AsPrinted, -1.0), (PenaltyMode::Signed, 1.0)] {
+            let p = FtcParams { penalty: mode, critic_rate: 50.0, critic_rbf: RbfLayer { widths: [0.5; 7], ..RbfLayer::default() }, ..FtcParams::default() };
+            let mut c = Ftc::new(p).unwrap();
+            let r = Reference { attitude: [-0.2, 0.0, 0.0], rate: [0.0; 3] };
+            for _ in 0..2000 {
+                c.update(&meas([-0.2, 0.0, 0.0]), &r, 0.001).unwrap();
+            }
+            // z₂ = 0, so ω_c = −ℜ⁻¹ penalty; its roll component has the penalty's opposite sign.
+            let wc = c.status().omega_c[0];
+            assert!(wc * sign > 0.0, "{mode:?}: ω_c,x = {wc}");
+        }
+    }
+
+    #[test]
+    fn zero_error_gives_zero_moment_and_first_command_is_zero() {
+        let mut c = Ftc::new(FtcParams::default()).unwrap();
+        let m = c.update(&meas([0.0; 3]), &Reference::default(), 0.001).unwrap();
+        assert_eq!(m, Moments::default());
+        // χ(0) = 0 → N = 0 → the first command is zero whatever the error.
+        let mut c = Ftc::new(FtcParams::default()).unwrap();
+        let m = c.update(&meas([0.1, -0.2, 0.3]), &Reference::default(), 0.001).unwrap();
+        assert_eq!(m, Moments::default());
+    }
+
+    #[test]
+    fn non_finite_input_is_refused_and_state_kept() {
+        let mut c = Ftc::new(FtcParams::default()).unwrap();
+        for _ in 0..10 {
+            c.update(&meas([0.1, 0.0, 0.0]), &Reference::default(), 0.001).unwrap();
+        }
+        let before = c.state();
+        let e = c.update(&Measurement { attitude: [0.1, f64::NAN, 0.0], rates: [0.0; 3] }, &Reference::default(), 0.001).unwrap_err();
+        assert!(matches!(e, UpdateError::NonFiniteInput { field: "pitch", value } if value.is_nan()));
+        assert!(e.to_string().contains("pitch"));
+        assert_eq!(c.update(&meas([0.0; 3]), &Reference::default(), 0.0).unwrap_err(), UpdateError::InvalidStep { dt: 0.0 });
+        let after = c.state();
+        assert_eq!(before.chi, after.chi);
+        assert_eq!(before.critic_weights, after.critic_weights);
+        assert_eq!(c.status().rejected_inputs, 1);
+    }
+
+    #[test]
+    fn validate_names_parameter_and_range() {
+        for (p, name) in [
+            (FtcParams { discount: 1.0, ..FtcParams::default() }, "discount"),
+            (FtcParams { interval: 0.0, ..FtcParams::default() }, "interval"),
+            (FtcParams { ka: -1.0, ..FtcParams::default() }, "ka"),
+            (FtcParams { kb: [0.25, 0.0, 0.25], ..FtcParams::default() }, "kb[1]"),
+            (FtcParams { c_kappa: [0.23, 0.23, -0.1], ..FtcParams::default() }, "c_kappa[2]"),
+            (FtcParams { interval: 5.0, ..FtcParams::default() }, "interval"),
+            (FtcParams { chi_max: 40.0, ..FtcParams::default() }, "chi_max"),
+        ] {
+            let e = Ftc::new(p).unwrap_err();
+            assert_eq!(e.name, name);
+            let m = e.to_string();
+            assert!(m.contains(name) && m.contains("allowed range"), "{m}");
+        }
+    }
+
+    #[test]
+    fn chi_stays_inside_its_bound_under_persistent_error() {
+        let p = FtcParams { chi_max: 4.0, kn: 100.0, ..FtcParams::default() };
+        let mut c = Ftc::new(p).unwrap();
+        for _ in 0..20000 {
+            let m = c.update(&Measurement { attitude: [1.0, -1.0, 2.0], rates: [5.0, -5.0, 5.0] }, &Reference::default(), 0.001).unwrap();
+            assert!(m.to_array().iter().all(|v| v.is_finite()));
+        }
+        assert!(c.status().nussbaum_state.iter().all(|x| x.abs() <= 4.0));
+        assert!(c.status().chi_clamped);
+    }
 }

@@ -17,15 +17,16 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct SmcNdoParams {
-    /// c_s, sliding-surface slope on the attitude error (1/s).
+    /// c_s, sliding-surface slope on the attitude error (1/s). Default = the paper's k₁ for the FTC.
     pub surface_slope: [f64; 3],
-    /// K, linear reaching gain on s (1/s).
+    /// K, linear reaching gain on s (1/s). Default = the paper's k_a for the FTC.
     pub reaching_gain: [f64; 3],
     /// k_sw, switching gain (rad/s²).
     pub switching_gain: [f64; 3],
     /// φ, boundary-layer width of tanh(s/φ) (rad/s).
     pub boundary_layer: f64,
-    /// L, observer gain = observer bandwidth (rad/s).
+    /// L, observer gain = observer bandwidth (rad/s). Default 100: 25× the fastest
+    /// disturbance frequency (4 rad/s), the usual rule for Chen's NDO, not tuned.
     pub observer_gain: f64,
     /// Diagonal of J* (kg·m²), the nominal inertia the law and the observer use.
     pub inertia: [f64; 3],
@@ -42,7 +43,7 @@ impl Default for SmcNdoParams {
             reaching_gain: [1.23; 3],
             switching_gain: [0.5; 3],
             boundary_layer: 0.05,
-            observer_gain: 20.0,
+            observer_gain: 100.0,
             inertia: [0.0820, 0.0845, 0.1377],
             inertia_products: [0.0; 3],
             filter_time_constant: 0.02,
@@ -51,9 +52,10 @@ impl Default for SmcNdoParams {
 }
 
 impl SmcNdoParams {
-    /// Gains tuned with the same care as `FtcParams::tuned` (same outer bandwidth).
+    /// Tuned gains: the winner of the same grid search as `FtcParams::tuned`
+    /// (`examples/tune.rs`: c_s, K, L).
     pub fn tuned() -> Self {
-        SmcNdoParams { surface_slope: [4.0; 3], reaching_gain: [6.0; 3], ..SmcNdoParams::default() }
+        SmcNdoParams { surface_slope: [8.0; 3], reaching_gain: [24.0; 3], observer_gain: 200.0, ..SmcNdoParams::default() }
     }
 
     pub fn nominal_inertia(&self) -> Mat3 {
