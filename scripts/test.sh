@@ -12,5 +12,9 @@ cargo build -p ftc-core --no-default-features --target thumbv7em-none-eabihf --q
 # --- fmu tests (owned by the FMU work: cargo xtask fmu, pytest through fmpy and libcosim) ---
 
 # --- web tests (owned by the web work: cargo xtask web, node --test, Chromium) ---
+echo "== web: cargo xtask web, node --test (wasm = native to 1e-9; page in Chromium)"
+cargo xtask web
+cargo build --release -p ftc-cli --quiet
+(cd web && node --test --test-concurrency=1 tests/*.test.mjs)
 
 echo "== all tests passed"
