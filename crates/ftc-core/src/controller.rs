@@ -4,18 +4,19 @@ use crate::error::{ParamError, UpdateError};
 use crate::ftc::{Ftc, FtcParams};
 use crate::smc_ndo::{SmcNdo, SmcNdoParams};
 use crate::types::{Measurement, Moments, Reference};
+#[cfg(feature = "alloc")]
 use serde::{Deserialize, Serialize};
 
 /// Which controller and its parameters (the scenario file's `controller`).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "alloc", derive(Serialize, Deserialize), serde(tag = "type", rename_all = "snake_case", deny_unknown_fields))]
 pub enum ControllerParams {
     Ftc {
-        #[serde(default)]
+        #[cfg_attr(feature = "alloc", serde(default))]
         params: FtcParams,
     },
     SmcNdo {
-        #[serde(default)]
+        #[cfg_attr(feature = "alloc", serde(default))]
         params: SmcNdoParams,
     },
 }

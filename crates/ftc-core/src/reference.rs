@@ -70,8 +70,8 @@ impl<'de> Deserialize<'de> for StepList {
 }
 
 /// One axis of the reference.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "alloc", derive(Serialize, Deserialize), serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields))]
 pub enum Signal {
     /// γc = value.
     Constant { value: f64 },
@@ -145,8 +145,8 @@ impl Signal {
 }
 
 /// γc for roll, pitch and yaw.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "alloc", derive(Serialize, Deserialize), serde(deny_unknown_fields))]
 pub struct ReferenceProfile {
     pub roll: Signal,
     pub pitch: Signal,
