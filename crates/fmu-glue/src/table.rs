@@ -1,0 +1,233 @@
+//! The variable table: one entry per FMI variable, the single source of truth for the
+//! binary's get/set and for the generated modelDescription.xml.
+
+use ftc_core::{ParamError, Range};
+
+/// FMI 2.0 causality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+}
+
+/// FMI 2.0 variability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// FMI 2.0 `initial`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+impl Causality {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+        }
+    }
+}
+impl Variability {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Variability::Constant => "constant",
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+impl Initial {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Initial::Exact => "exact",
+            Initial::Approx => "approx",
+            Initial::Calculated => "calculated",
+        }
+    }
+}
+
+/// An FMI enumeration type; item values are 1, 2, … in list order.
+#[derive(Debug)]
+pub struct EnumType {
+    pub name: &'static str,
+    pub description: &'static str,
+    /// (name, description)
+    pub items: &'static [(&'static str, &'static str)],
+}
+
+impl EnumType {
+    pub fn contains(&self, v: i32) -> bool {
+        v >= 1 && (v as usize) <= self.items.len()
+    }
+}
+
+pub type Getter<M, T> = Box<dyn Fn(&M) -> T + Send + Sync>;
+pub type Setter<M, T> = Box<dyn Fn(&mut M, T) + Send + Sync>;
+
+/// Type, accessors and constraints of one variable.
+pub enum Kind<M> {
+    Real { get: Getter<M, f64>, set: Option<Setter<M, f64>>, unit: &'static str, range: Option<Range> },
+    Integer { get: Getter<M, i32>, set: Option<Setter<M, i32>>, min: i32, max: i32 },
+    Boolean { get: Getter<M, bool>, set: Option<Setter<M, bool>> },
+    Enumeration { get: Getter<M, i32>, set: Option<Setter<M, i32>>, ty: &'static EnumType },
+}
+
+/// One FMI variable. Its value reference is its index in the table.
+pub struct Var<M> {
+    pub name: String,
+    pub description: String,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    pub kind: Kind<M>,
+    /// The name the core's `ParamError` uses for this value (e.g. `k1[0]`), for messages.
+    pub core_name: Option<String>,
+    /// For outputs: the parameters (by FMU name) their initial value depends on
+    /// (ModelStructure/InitialUnknowns). Outputs never depend directly on inputs: every
+    /// output changes only in fmi2DoStep.
+    pub initial_dependencies: Vec<String>,
+}
+
+impl<M> Var<M> {
+    fn base(name: &str, description: &str, causality: Causality, variability: Variability, initial: Option<Initial>, kind: Kind<M>) -> Self {
+        Var { name: name.to_string(), description: description.to_string(), causality, variability, initial, kind, core_name: None, initial_dependencies: Vec::new() }
+    }
+
+    /// A fixed Real parameter (initial = exact, start = the model's default).
+    pub fn param(name: &str, unit: &'static str, description: &str, acc: (Getter<M, f64>, Setter<M, f64>)) -> Self {
+        let (get, set) = acc;
+        Self::base(name, description, Causality::Parameter, Variability::Fixed, Some(Initial::Exact), Kind::Real { get, set: Some(set), unit, range: None })
+    }
+    /// A fixed Integer parameter with its inclusive range.
+    pub fn param_int(name: &str, description: &str, min: i32, max: i32, acc: (Getter<M, i32>, Setter<M, i32>)) -> Self {
+        let (get, set) = acc;
+        Self::base(name, description, Causality::Parameter, Variability::Fixed, Some(Initial::Exact), Kind::Integer { get, set: Some(set), min, max })
+    }
+    /// A fixed Boolean parameter.
+    pub fn param_bool(name: &str, description: &str, acc: (Getter<M, bool>, Setter<M, bool>)) -> Self {
+        let (get, set) = acc;
+        Self::base(name, description, Causality::Parameter, Variability::Fixed, Some(Initial::Exact), Kind::Boolean { get, set: Some(set) })
+    }
+    /// A fixed Enumeration parameter.
+    pub fn param_enum(name: &str, description: &str, ty: &'static EnumType, acc: (Getter<M, i32>, Setter<M, i32>)) -> Self {
+        let (get, set) = acc;
+        Self::base(name, description, Causality::Parameter, Variability::Fixed, Some(Initial::Exact), Kind::Enumeration { get, set: Some(set), ty })
+    }
+    /// A continuous Real input (start required, no `initial`).
+    pub fn input(name: &str, unit: &'static str, description: &str, acc: (Getter<M, f64>, Setter<M, f64>)) -> Self {
+        let (get, set) = acc;
+        Self::base(name, description, Causality::Input, Variability::Continuous, None, Kind::Real { get, set: Some(set), unit, range: None })
+    }
+    /// A continuous Real output (initial = calculated).
+    pub fn output(name: &str, unit: &'static str, description: &str, get: Getter<M, f64>) -> Self {
+        Self::base(name, description, Causality::Output, Variability::Continuous, Some(Initial::Calculated), Kind::Real { get, set: None, unit, range: None })
+    }
+    /// A discrete Boolean output (initial = calculated).
+    pub fn output_bool(name: &str, description: &str, get: Getter<M, bool>) -> Self {
+        Self::base(name, description, Causality::Output, Variability::Discrete, Some(Initial::Calculated), Kind::Boolean { get, set: None })
+    }
+    /// A discrete Integer output (initial = calculated).
+    pub fn output_int(name: &str, description: &str, get: Getter<M, i32>) -> Self {
+        Self::base(name, description, Causality::Output, Variability::Discrete, Some(Initial::Calculated), Kind::Integer { get, set: None, min: i32::MIN, max: i32::MAX })
+    }
+
+    /// Attach the allowed range (Real only) and the core's name for this value.
+    pub fn range(mut self, range: Option<Range>, core_name: &str) -> Self {
+        if let Kind::Real { range: r, .. } = &mut self.kind {
+            *r = range;
+        }
+        self.core_name = Some(core_name.to_string());
+        self
+    }
+
+    /// The core's name for this value, without a range.
+    pub fn core(mut self, core_name: &str) -> Self {
+        self.core_name = Some(core_name.to_string());
+        self
+    }
+
+    /// Parameters the initial value of this output depends on.
+    pub fn depends_on<S: AsRef<str>>(mut self, names: &[S]) -> Self {
+        self.initial_dependencies = names.iter().map(|s| s.as_ref().to_string()).collect();
+        self
+    }
+
+    pub fn type_name(&self) -> &'static str {
+        match self.kind {
+            Kind::Real { .. } => "Real",
+            Kind::Integer { .. } => "Integer",
+            Kind::Boolean { .. } => "Boolean",
+            Kind::Enumeration { .. } => "Enumeration",
+        }
+    }
+
+    /// Whether the value can be written at all (parameters and inputs).
+    pub fn settable(&self) -> bool {
+        matches!(self.causality, Causality::Parameter | Causality::Input)
+    }
+
+    /// The current value as text (start values and documentation).
+    pub fn value_text(&self, m: &M) -> String {
+        match &self.kind {
+            Kind::Real { get, .. } => format_real(get(m)),
+            Kind::Integer { get, .. } | Kind::Enumeration { get, .. } => get(m).to_string(),
+            Kind::Boolean { get, .. } => (if get(m) { "true" } else { "false" }).to_string(),
+        }
+    }
+}
+
+/// Shortest round-trip text of a float that XML (xs:double) and Python both parse.
+pub fn format_real(v: f64) -> String {
+    if v.is_nan() {
+        return "NaN".into();
+    }
+    if v.is_infinite() {
+        return if v > 0.0 { "INF".into() } else { "-INF".into() };
+    }
+    format!("{v:?}")
+}
+
+/// The core's allowed range for one parameter: set the field to NaN in a default parameter
+/// set and read the range out of the `ParamError` that `validate` returns. Returns `None`
+/// when the error names another parameter (a unit test checks every probe matches).
+pub fn probe_range<P: Default>(core_name: &str, poison: impl FnOnce(&mut P), validate: impl FnOnce(&P) -> Result<(), ParamError>) -> Option<Range> {
+    let mut p = P::default();
+    poison(&mut p);
+    match validate(&p) {
+        Err(e) if e.name == core_name => Some(e.allowed),
+        _ => None,
+    }
+}
+
+/// `r.contains(v)` as a sentence for messages.
+pub fn range_text(r: &Range) -> String {
+    r.to_string()
+}
+
+/// Build a getter/setter pair for a field path of the model: `rw!(Model, params.ka)`.
+#[macro_export]
+macro_rules! rw {
+    ($m:ty, $($f:tt)+) => {
+        (
+            Box::new(|m: &$m| m.$($f)+) as $crate::table::Getter<$m, _>,
+            Box::new(|m: &mut $m, v| { m.$($f)+ = v; }) as $crate::table::Setter<$m, _>,
+        )
+    };
+}
