@@ -1,0 +1,37 @@
+// Helpers shared by the tests: paths, the native CLI's run of a preset, CSV parsing.
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, dirname } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+export const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
+export const SITE = join(ROOT, 'target', 'web');
+export const WASM = join(SITE, 'pkg', 'ftc_wasm_bg.wasm');
+const CLI = join(ROOT, 'target', 'release', 'ftc');
+
+/** Fails with a clear message when the site has not been built. */
+export function requireSite() {
+  if (!existsSync(WASM)) throw new Error(`${WASM} is missing: run \`cargo xtask web\` first`);
+}
+
+/** Run a preset with the native CLI; returns { columns: Map(name -> Float64Array), summary }. */
+export function nativeRun(preset) {
+  if (!existsSync(CLI)) execFileSync('cargo', ['build', '--release', '-p', 'ftc-cli', '--quiet'], { cwd: ROOT, stdio: 'inherit' });
+  const dir = mkdtempSync(join(tmpdir(), 'ftc-native-'));
+  const csv = join(dir, 'run.csv');
+  const sum = join(dir, 'summary.json');
+  execFileSync(CLI, ['simulate', preset, '--out', csv, '--summary', sum], { stdio: ['ignore', 'ignore', 'pipe'] });
+  return { columns: parseCsv(readFileSync(csv, 'utf8')), summary: JSON.parse(readFileSync(sum, 'utf8')) };
+}
+
+export function parseCsv(text) {
+  const lines = text.trimEnd().split('\n');
+  const names = lines[0].split(',');
+  const cols = names.map(() => new Float64Array(lines.length - 1));
+  for (let k = 1; k < lines.length; k++) {
+    const cells = lines[k].split(',');
+    for (let i = 0; i < names.length; i++) cols[i][k - 1] = Number(cells[i]);
+  }
+  return new Map(names.map((n, i) => [n, cols[i]]));
+}
