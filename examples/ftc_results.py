@@ -1,0 +1,262 @@
+"""Shared helpers of the paper-reproduction scripts (paper_case1.py, paper_case2.py, report.py).
+
+- Scenarios are the core's scenario files: `ftc show <preset>` prints them, we edit the JSON.
+- `simulate(scenario)` runs one closed loop through a backend:
+    * "fmu":    FtcController/SmcNdoController.fmu against QuadrotorPlant.fmu through fmpy
+                (examples/cosim.py, the FMU work's master);
+    * "native": the `ftc` CLI (crates/ftc-cli), same core, used for the robustness sweep.
+  Both give one array per channel of `ftc_core::sim::CHANNELS`.
+- `metrics(run, scenario)` computes the figures of merit with the definitions of
+  `crates/ftc-core/src/metrics.rs` (tests/python/test_report.py checks that it agrees with
+  the CLI's own summary).
+"""
+from __future__ import annotations
+
+import copy
+import json
+import os
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+FTC_BIN = ROOT / "target" / "release" / "ftc"
+FMU_DIR = ROOT / "target" / "fmu"
+
+# ftc_core::sim::CHANNELS, in CSV column order.
+CHANNELS = [
+    "time", "roll", "pitch", "yaw", "roll_ref", "pitch_ref", "yaw_ref", "p", "q", "r",
+    "Mx_cmd", "My_cmd", "Mz_cmd", "Mx", "My", "Mz",
+    "chi_x", "chi_y", "chi_z", "N_x", "N_y", "N_z", "h_hat", "gamma_hat_x", "gamma_hat_y", "gamma_hat_z",
+    "constraint_measure", "dist_est_x", "dist_est_y", "dist_est_z", "sliding_x", "sliding_y", "sliding_z",
+    "sat_x", "sat_y", "sat_z", "kappa_hat_sum", "penalty_norm",
+]
+AXES = ["roll", "pitch", "yaw"]
+RATES = ["p", "q", "r"]
+MOMENTS = ["Mx", "My", "Mz"]
+
+# ftc_core::metrics constants.
+BOUNDED_ANGLE = 1.0
+BOUNDED_RATE = 50.0
+FAULT_WINDOW = 3.0
+
+
+# ----------------------------------------------------------------------------- CLI / presets
+
+def ensure_cli() -> Path:
+    """Build the native CLI if it is missing (it prints the presets and runs the sweep)."""
+    if not FTC_BIN.exists():
+        subprocess.run(["cargo", "build", "--release", "-p", "ftc-cli", "--quiet"], cwd=ROOT, check=True)
+    return FTC_BIN
+
+
+def preset(name: str) -> dict:
+    """The scenario file of a built-in preset (`ftc show <name>`)."""
+    out = subprocess.run([str(ensure_cli()), "show", name], cwd=ROOT, check=True, capture_output=True, text=True).stdout
+    return json.loads(out)
+
+
+def variant(scenario: dict, name: str, description: str | None = None, **changes) -> dict:
+    """A copy of `scenario` with dotted-path changes, e.g. plant__effectiveness=[0.2, 0.17, 0.2]
+    or controller__params__penalty="signed"."""
+    s = copy.deepcopy(scenario)
+    s["name"] = name
+    if description is not None:
+        s["description"] = description
+    for key, value in changes.items():
+        path = key.split("__")
+        node = s
+        for p in path[:-1]:
+            node = node[p]
+        if path[-1] not in node:
+            raise KeyError(f"{key}: no such field in the scenario file")
+        node[path[-1]] = value
+    return s
+
+
+def controller_kind(scenario: dict) -> str:
+    return scenario["controller"]["type"]
+
+
+def boundary(scenario: dict) -> np.ndarray:
+    """k_b √c_κ per axis: the FTC's own, or the default FTC's for the baseline
+    (ftc_core::sim::boundary_for)."""
+    if controller_kind(scenario) == "ftc":
+        p = scenario["controller"]["params"]
+    else:
+        p = default_ftc_params()
+    return np.array(p["kb"]) * np.sqrt(np.array(p["c_kappa"]))
+
+
+_DEFAULT_FTC = None
+
+
+def default_ftc_params() -> dict:
+    global _DEFAULT_FTC
+    if _DEFAULT_FTC is None:
+        _DEFAULT_FTC = preset("paper-case1-dx-m4cm")["controller"]["params"]
+    return _DEFAULT_FTC
+
+
+# ----------------------------------------------------------------------------- backends
+
+def fmu_available() -> bool:
+    try:
+        sys.path.insert(0, str(Path(__file__).resolve().parent))
+        import cosim  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def default_backend() -> str:
+    b = os.environ.get("FTC_BACKEND")
+    if b:
+        return b
+    return "fmu" if fmu_available() else "native"
+
+
+def ensure_fmus() -> None:
+    names = ["FtcController", "SmcNdoController", "QuadrotorPlant"]
+    if not all((FMU_DIR / f"{n}.fmu").exists() for n in names):
+        subprocess.run(["cargo", "xtask", "fmu"], cwd=ROOT, check=True)
+
+
+def simulate_native(scenario: dict, csv_path: Path | None = None) -> dict:
+    """Run one scenario with the `ftc` CLI; returns {channel: array} plus "_summary"."""
+    ensure_cli()
+    with tempfile.TemporaryDirectory() as tmp:
+        spec = Path(tmp) / "scenario.json"
+        spec.write_text(json.dumps(scenario))
+        csv = Path(csv_path) if csv_path is not None else Path(tmp) / "run.csv"
+        summ = Path(tmp) / "summary.json"
+        subprocess.run([str(FTC_BIN), "simulate", str(spec), "--out", str(csv), "--summary", str(summ)],
+                       cwd=ROOT, check=True, capture_output=True, text=True)
+        data = np.loadtxt(csv, delimiter=",", skiprows=1, ndmin=2)
+        summary = json.loads(summ.read_text())
+    run = {c: data[:, i] for i, c in enumerate(CHANNELS)}
+    run["_summary"] = summary
+    run["_backend"] = "native"
+    return run
+
+
+def summary_native(scenario: dict) -> dict:
+    """Only the CLI's metrics (CSV discarded): the fast path of the robustness sweep."""
+    ensure_cli()
+    with tempfile.TemporaryDirectory() as tmp:
+        spec = Path(tmp) / "scenario.json"
+        spec.write_text(json.dumps(scenario))
+        summ = Path(tmp) / "summary.json"
+        subprocess.run([str(FTC_BIN), "simulate", str(spec), "--out", os.devnull, "--summary", str(summ)],
+                       cwd=ROOT, check=True, capture_output=True, text=True)
+        return json.loads(summ.read_text())
+
+
+def simulate_fmu(scenario: dict, csv_path: Path | None = None) -> dict:
+    """Co-simulate the scenario through fmpy with examples/cosim.py."""
+    ensure_fmus()
+    import cosim_bridge  # local adapter from scenario files to cosim.py (examples/cosim_bridge.py)
+    run = cosim_bridge.run_scenario(scenario)
+    run["_backend"] = "fmu"
+    if csv_path is not None:
+        write_csv(run, csv_path)
+    return run
+
+
+def simulate(scenario: dict, csv_path: Path | None = None, backend: str | None = None) -> dict:
+    backend = backend or default_backend()
+    if backend == "fmu":
+        return simulate_fmu(scenario, csv_path)
+    if backend == "native":
+        return simulate_native(scenario, csv_path)
+    raise ValueError(f"unknown backend {backend!r} (fmu | native)")
+
+
+def write_csv(run: dict, path: Path) -> None:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    data = np.column_stack([run[c] for c in CHANNELS])
+    np.savetxt(path, data, delimiter=",", header=",".join(CHANNELS), comments="", fmt="%.17g")
+
+
+# ----------------------------------------------------------------------------- metrics
+
+def metrics(run: dict, scenario: dict) -> dict:
+    """The figures of merit of crates/ftc-core/src/metrics.rs, from the logged channels."""
+    h = float(scenario["step"])
+    t = run["time"]
+    n = len(t)
+    steps = int(round(float(scenario["duration"]) / h))
+    ang = np.column_stack([run[a] for a in AXES])
+    ref = np.column_stack([run[a + "_ref"] for a in AXES])
+    rates = np.column_stack([run[r] for r in RATES])
+    cmd = np.column_stack([run[m + "_cmd"] for m in MOMENTS])
+    sat = np.column_stack([run[f"sat_{x}"] for x in "xyz"])
+    err = np.abs(ang - ref)
+    after = t >= float(scenario["transient"])
+    bnd = boundary(scenario)
+    bounded = bool(n == steps and not run.get("_stopped_early") and np.all(err < BOUNDED_ANGLE) and np.all(np.abs(rates) < BOUNDED_RATE))
+    p = scenario["plant"]
+    events = [("effectiveness", p["fault_time"]), ("com_offset", p["com_offset_time"])]
+    if any(v != 0.0 for v in p["stuck_moment"]):
+        events.append(("stuck", p["stuck_time"]))
+    peaks = []
+    for ev, ft in events:
+        w = (t >= ft) & (t <= ft + FAULT_WINDOW)
+        peaks.append({"event": ev, "time": ft, "max_error": (err[w].max(axis=0) if w.any() else np.zeros(3)).tolist()})
+    outside = (np.abs(ang) - bnd).max(axis=1)
+    out_mask = outside > 0.0
+    return {
+        "name": scenario["name"],
+        "controller": controller_kind(scenario),
+        "rms_error": (np.sqrt((err[after] ** 2).sum(axis=0) / after.sum()) if after.any() else np.zeros(3)).tolist(),
+        "iae": (err[after].sum(axis=0) * h).tolist(),
+        "max_error": (err[after].max(axis=0) if after.any() else np.zeros(3)).tolist(),
+        "max_error_overall": err.max(axis=0).tolist(),
+        "fault_peaks": peaks,
+        "control_effort": ((cmd ** 2).sum(axis=0) * h).tolist(),
+        "time_outside_constraint": float(out_mask.sum() * h),
+        "largest_excursion": float(outside[out_mask].max()) if out_mask.any() else 0.0,
+        "saturated_fraction": float((sat > 0.5).any(axis=1).mean()) if n else 0.0,
+        "bounded": bounded,
+        "duration": n * h,
+        "steps": n,
+    }
+
+
+def last_window_max_error(run: dict, window: float) -> list:
+    t = run["time"]
+    w = t >= t[-1] - window + 1e-12
+    err = np.abs(np.column_stack([run[a] - run[a + "_ref"] for a in AXES]))
+    return err[w].max(axis=0).tolist()
+
+
+# ----------------------------------------------------------------------------- formatting
+
+def fmt(x: float, digits: int = 3) -> str:
+    """Deterministic rounding for the report: `digits` significant figures."""
+    if x is None or not np.isfinite(x):
+        return "—"
+    if x == 0:
+        return "0"
+    return f"{x:.{digits}g}" if abs(x) >= 1e-3 else f"{x:.{digits - 1}e}"
+
+
+def savefig(fig, path: Path) -> None:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=90, metadata={"Software": None})
+    import matplotlib.pyplot as plt
+    plt.close(fig)
+
+
+def duration_override(scenario: dict, duration: float | None) -> dict:
+    if duration is None:
+        return scenario
+    s = copy.deepcopy(scenario)
+    s["duration"] = float(duration)
+    s["transient"] = min(float(s["transient"]), float(duration) / 2)
+    return s

@@ -1,0 +1,84 @@
+"""Case 1 of Yang et al. (Drones 2023, 7, 107), Figures 3–8.
+
+CoM offset Δx = −4, −1, 3, 4.5 cm at 10 s on top of the loss-of-effectiveness fault at 5 s and
+the sinusoidal disturbances; FtcController.fmu and SmcNdoController.fmu each against
+QuadrotorPlant.fmu through fmpy, with the paper's gains and with our tuned gains.
+
+    python examples/paper_case1.py [--out out] [--duration S] [--backend fmu|native]
+
+Writes out/<run>.csv (one per run), out/fig/case1_*.png and the "case1" entry of
+out/summary.json.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import ftc_plots  # noqa: E402
+from ftc_results import ROOT, default_backend, duration_override, metrics, preset, simulate  # noqa: E402
+
+OFFSETS = [("dx-m4cm", "Δx = −4 cm"), ("dx-m1cm", "Δx = −1 cm"), ("dx-p3cm", "Δx = 3 cm"), ("dx-p4.5cm", "Δx = 4.5 cm")]
+GAINS = ["paper", "tuned"]
+
+
+def scenarios(duration=None):
+    """(gains, controller, offset label, scenario) of every Case 1 run."""
+    out = []
+    for g in GAINS:
+        for ctrl, infix in [("ftc", "case1"), ("smc_ndo", "case1-smc-ndo")]:
+            for suffix, label in OFFSETS:
+                out.append((g, ctrl, label, duration_override(preset(f"{g}-{infix}-{suffix}"), duration)))
+    return out
+
+
+def run(out_dir: Path, fig_dir: Path, duration=None, backend=None, log=print):
+    backend = backend or default_backend()
+    runs, table = {}, []
+    for g, ctrl, label, sc in scenarios(duration):
+        r = simulate(sc, csv_path=out_dir / f"{sc['name']}.csv", backend=backend)
+        m = metrics(r, sc)
+        log(f"  [{backend}] {sc['name']:34s} rms {['%.4f' % v for v in m['rms_error']]} bounded {m['bounded']}")
+        runs.setdefault((g, ctrl), []).append((label, r))
+        table.append({"case": "Case 1", "gains": g, "offset": label, "scenario": sc, "metrics": m})
+    figs = {}
+    for k, a in enumerate(["roll", "pitch", "yaw"]):
+        p = fig_dir / f"case1_{a}.png"
+        ftc_plots.case1_grid(runs, a, p, f"{ftc_plots.AXIS_WORDS[a]} (rad)",
+                             f"Case 1, {ftc_plots.AXIS_WORDS[a]} vs reference (paper Fig. {[3, 5, 4][k]}); CoM shift at 10 s, fault at 5 s", reference=a + "_ref")
+        figs[f"case1_{a}"] = p
+    for m_, fig_no in [("Mx", 7), ("My", 6), ("Mz", 8)]:
+        p = fig_dir / f"case1_{m_}.png"
+        ftc_plots.case1_grid(runs, m_, p, "N·m", f"Case 1, applied {ftc_plots.MOMENT_WORDS[m_]} (paper Fig. {fig_no})")
+        figs[f"case1_{m_}"] = p
+    p = fig_dir / "case1_adaptive.png"
+    sel = [runs[("paper", "ftc")][0], runs[("paper", "ftc")][3]]
+    ftc_plots.adaptive_states(sel, p, "Case 1, FTC (paper gains): Nussbaum state χ, N(χ), critic Γ̂ and ĥ")
+    figs["case1_adaptive"] = p
+    return {"runs": runs, "table": table, "figures": figs, "backend": backend}
+
+
+def write_summary(out_dir: Path, key: str, table: list, backend: str):
+    path = out_dir / "summary.json"
+    data = json.loads(path.read_text()) if path.exists() else {}
+    data[key] = {"backend": backend, "runs": [{k: v for k, v in row.items() if k != "scenario"} for row in table]}
+    path.write_text(json.dumps(data, indent=2) + "\n")
+    return path
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", type=Path, default=ROOT / "out")
+    ap.add_argument("--duration", type=float, default=None, help="shorter horizon (s) for a quick run")
+    ap.add_argument("--backend", choices=["fmu", "native"], default=None)
+    a = ap.parse_args(argv)
+    res = run(a.out, a.out / "fig", a.duration, a.backend)
+    s = write_summary(a.out, "case1", res["table"], res["backend"])
+    print(f"case 1: {len(res['table'])} runs ({res['backend']}), CSVs in {a.out}, figures in {a.out / 'fig'}, summary {s}")
+
+
+if __name__ == "__main__":
+    main()
