@@ -126,6 +126,7 @@ function setStatus(kind, text) {
     return;
   }
   const t = r ? r.length * r.scenario.step : 0;
+  st.dataset.time = String(t);
   const speed = state.speed === 'max' ? 'as fast as possible' : `×${state.speed}`;
   const what = { running: `running ${speed}`, paused: 'paused', finished: 'finished' }[kind] ?? kind;
   st.textContent = `t = ${t.toFixed(2)} s of ${r ? r.scenario.duration : 0} s — ${what}`;
