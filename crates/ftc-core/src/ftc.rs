@@ -6,7 +6,7 @@
 
 use crate::error::{check, check3, ParamError, Range, UpdateError};
 use crate::inertia::{regressor, regressor_inf_norm};
-use crate::kinematics::{euler_rate_matrix, euler_rate_matrix_inverse};
+use crate::kinematics::euler_rate_matrices;
 use crate::math::{exp, ln, pow, round, sqrt, tanh};
 use crate::nussbaum::{clamp_chi, nussbaum, CHI_MAX_LIMIT};
 use crate::rbf::{RbfEval, RbfLayer};
@@ -237,6 +237,9 @@ pub struct Ftc {
     delay: usize,
     cost_weights: [f64; CRITIC_DELAY_CAPACITY],
     cost_shift: f64,
+    /// Cache of the command filter's 1 − e^{−dt/τ_f} for the last (dt, τ_f): a pure function
+    /// of its key, not state (the sample time rarely changes between updates).
+    filter_gain_cache: (f64, f64, f64),
     // --- state ---
     critic_weights: Weights,
     actor_weights: Weights,
@@ -269,6 +272,7 @@ impl Ftc {
             delay,
             cost_weights,
             cost_shift: pow(params.discount, -1.0 / delay as f64),
+            filter_gain_cache: (f64::NAN, f64::NAN, f64::NAN),
             critic_weights: Weights::zeros(),
             actor_weights: Weights::zeros(),
             kappa_hat: Vec3::zeros(),
@@ -369,8 +373,7 @@ impl Ftc {
         // Coordinates: z₁ = γ/k_b, z₂ = γ − γc.
         let z1 = gamma.component_div(&Vec3::from(pr.kb));
         let z2 = gamma - gamma_c;
-        let (rm, guard) = euler_rate_matrix(&gamma);
-        let rm_inv = euler_rate_matrix_inverse(&gamma);
+        let (rm, guard, rm_inv) = euler_rate_matrices(&gamma);
 
         // ---- Critic, eqs. (18)–(25) ----
         let reward = Vec3::from_fn(|i, _| if z1[i] * z1[i] > pr.c_kappa[i] { 1.0 } else { 0.0 });
@@ -427,7 +430,15 @@ impl Ftc {
             self.filtered_omega_c = omega_c;
         }
         let omega_c_dot = (omega_c - self.filtered_omega_c) / pr.filter_time_constant;
-        let new_filtered = self.filtered_omega_c + (omega_c - self.filtered_omega_c) * (1.0 - exp(-dt / pr.filter_time_constant));
+        let (cached_dt, cached_tf, cached_gain) = self.filter_gain_cache;
+        let filter_gain = if cached_dt == dt && cached_tf == pr.filter_time_constant {
+            cached_gain
+        } else {
+            let g = 1.0 - exp(-dt / pr.filter_time_constant);
+            self.filter_gain_cache = (dt, pr.filter_time_constant, g);
+            g
+        };
+        let new_filtered = self.filtered_omega_c + (omega_c - self.filtered_omega_c) * filter_gain;
 
         // ---- Rate loop (34)–(41) ----
         let z3 = omega - omega_c;
@@ -476,7 +487,8 @@ impl Ftc {
         };
         self.last_output = out;
         if pr.constraint_enabled {
-            self.head = (self.head + 1) % self.delay;
+            // head < delay always (set_state reduces it), so a compare replaces the division.
+            self.head = if self.head + 1 >= self.delay { 0 } else { self.head + 1 };
             self.samples += 1;
             if self.samples % self.delay as u64 == 0 {
                 self.resum_cost();

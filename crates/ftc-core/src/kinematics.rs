@@ -12,6 +12,11 @@ pub const COS_PITCH_GUARD: f64 = 1e-3;
 pub fn euler_rate_matrix(attitude: &Vec3) -> (Mat3, bool) {
     let (sf, cf) = (sin(attitude[0]), cos(attitude[0]));
     let (st, ct_raw) = (sin(attitude[1]), cos(attitude[1]));
+    rate_matrix_from_trig(sf, cf, st, ct_raw)
+}
+
+#[inline]
+fn rate_matrix_from_trig(sf: f64, cf: f64, st: f64, ct_raw: f64) -> (Mat3, bool) {
     let guarded = abs(ct_raw) < COS_PITCH_GUARD;
     let ct = if guarded {
         if ct_raw < 0.0 { -COS_PITCH_GUARD } else { COS_PITCH_GUARD }
@@ -28,16 +33,31 @@ pub fn euler_rate_matrix(attitude: &Vec3) -> (Mat3, bool) {
     (m, guarded)
 }
 
-/// ℜ(γ)⁻¹ in closed form (body rates from Euler rates). It is defined for every
-/// attitude, so (28) never inverts a matrix numerically.
-pub fn euler_rate_matrix_inverse(attitude: &Vec3) -> Mat3 {
-    let (sf, cf) = (sin(attitude[0]), cos(attitude[0]));
-    let (st, ct) = (sin(attitude[1]), cos(attitude[1]));
+#[inline]
+fn rate_matrix_inverse_from_trig(sf: f64, cf: f64, st: f64, ct: f64) -> Mat3 {
     Mat3::new(
         1.0, 0.0, -st, //
         0.0, cf, sf * ct, //
         0.0, -sf, cf * ct,
     )
+}
+
+/// ℜ(γ)⁻¹ in closed form (body rates from Euler rates). It is defined for every
+/// attitude, so (28) never inverts a matrix numerically.
+pub fn euler_rate_matrix_inverse(attitude: &Vec3) -> Mat3 {
+    let (sf, cf) = (sin(attitude[0]), cos(attitude[0]));
+    let (st, ct) = (sin(attitude[1]), cos(attitude[1]));
+    rate_matrix_inverse_from_trig(sf, cf, st, ct)
+}
+
+/// ℜ(γ), the guard flag and ℜ(γ)⁻¹ from one evaluation of sin/cos of φ and θ: the same
+/// values, bit for bit, as [`euler_rate_matrix`] and [`euler_rate_matrix_inverse`], at half
+/// the trigonometric calls (the controller needs both every update).
+pub fn euler_rate_matrices(attitude: &Vec3) -> (Mat3, bool, Mat3) {
+    let (sf, cf) = (sin(attitude[0]), cos(attitude[0]));
+    let (st, ct) = (sin(attitude[1]), cos(attitude[1]));
+    let (m, guarded) = rate_matrix_from_trig(sf, cf, st, ct);
+    (m, guarded, rate_matrix_inverse_from_trig(sf, cf, st, ct))
 }
 
 /// ω^× of eq. (4): the skew-symmetric cross-product matrix.
@@ -85,6 +105,15 @@ mod tests {
         assert!(g);
         assert!(m.iter().all(|v| v.is_finite()));
         assert!(m[(0, 2)].abs() <= 1.0 / COS_PITCH_GUARD + 1.0);
+    }
+
+    #[test]
+    fn shared_trig_matches_separate_calls_bit_for_bit() {
+        for a in [Vec3::new(0.5, 0.3, 0.1), Vec3::new(-2.0, core::f64::consts::FRAC_PI_2, 1.0), Vec3::new(3.0, -1.5, 0.0)] {
+            let (m, g, mi) = euler_rate_matrices(&a);
+            assert_eq!((m, g), euler_rate_matrix(&a));
+            assert_eq!(mi, euler_rate_matrix_inverse(&a));
+        }
     }
 
     #[test]

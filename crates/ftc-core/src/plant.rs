@@ -138,7 +138,19 @@ pub struct Plant {
     inertia_after: Mat3,
     inertia_after_inv: Mat3,
     last: PlantOutput,
+    /// Caches of pure functions, keyed by the exact bits of their argument, so that a value
+    /// computed at the end of one step is not recomputed at the start of the next:
+    /// d(t) (cleared when the parameters change) and ℜ(γ) of (2).
+    dist_cache: (u64, Vec3),
+    rate_cache: ([u64; 3], Mat3),
 }
+
+fn bits3(v: &Vec3) -> [u64; 3] {
+    [v[0].to_bits(), v[1].to_bits(), v[2].to_bits()]
+}
+
+/// A time whose bits no step produces (a NaN payload): marks the d(t) cache empty.
+const NO_TIME: u64 = 0x7ff8_dead_beef_0001;
 
 /// The regime (which faults are on) over one integration segment.
 #[derive(Clone, Copy)]
@@ -176,6 +188,8 @@ impl Plant {
                 saturated: [false; 3],
                 kinematics_guard: false,
             },
+            dist_cache: (NO_TIME, Vec3::zeros()),
+            rate_cache: ([NO_TIME; 3], Mat3::zeros()),
         };
         p.reset();
         Ok(p)
@@ -192,9 +206,12 @@ impl Plant {
         self.last.applied = self.stuck(r);
         self.last.eccentric = Vec3::zeros();
         self.last.disturbance = self.params.disturbance.at(0.0);
+        self.dist_cache = (0.0f64.to_bits(), self.last.disturbance);
         self.last.inertia = if r.offset_on { self.inertia_after } else { self.inertia_before };
         self.last.saturated = [false; 3];
-        self.last.kinematics_guard = euler_rate_matrix(&self.attitude).1;
+        let (rm, guard) = euler_rate_matrix(&self.attitude);
+        self.rate_cache = (bits3(&self.attitude), rm);
+        self.last.kinematics_guard = guard;
     }
 
     /// Replace the parameters mid-run (live fault injection). The state and clock are kept;
@@ -206,6 +223,7 @@ impl Plant {
         self.inertia_before_inv = fresh.inertia_before_inv;
         self.inertia_after = fresh.inertia_after;
         self.inertia_after_inv = fresh.inertia_after_inv;
+        self.dist_cache.0 = NO_TIME;
         Ok(())
     }
 
@@ -275,11 +293,19 @@ impl Plant {
         let r = self.regime_at(t1);
         self.last.attitude = self.attitude;
         self.last.rates = self.rates;
-        self.last.disturbance = self.params.disturbance.at(t1);
+        self.last.disturbance = if self.dist_cache.0 == t1.to_bits() {
+            self.dist_cache.1
+        } else {
+            let d = self.params.disturbance.at(t1);
+            self.dist_cache = (t1.to_bits(), d);
+            d
+        };
         self.last.inertia = if r.offset_on { self.inertia_after } else { self.inertia_before };
         let lim = Vec3::from(self.params.moment_limit);
         self.last.saturated = [command[0].abs() > lim[0], command[1].abs() > lim[1], command[2].abs() > lim[2]];
-        self.last.kinematics_guard = euler_rate_matrix(&self.attitude).1;
+        let (rm, guard) = euler_rate_matrix(&self.attitude);
+        self.rate_cache = (bits3(&self.attitude), rm);
+        self.last.kinematics_guard = guard;
         &self.last
     }
 
@@ -294,10 +320,29 @@ impl Plant {
         let (j, jinv) = if r.offset_on { (self.inertia_after, self.inertia_after_inv) } else { (self.inertia_before, self.inertia_before_inv) };
         let forcing = lam + v;
         let dist = p.disturbance;
-        let deriv = |t: f64, g: &Vec3, w: &Vec3| -> (Vec3, Vec3) {
-            let (rm, _) = euler_rate_matrix(g);
+        // d(t) through the cache (hit: the previous step ended at this very t).
+        let dist_cache = &mut self.dist_cache;
+        let mut dist_at = |t: f64| -> Vec3 {
+            if dist_cache.0 == t.to_bits() {
+                dist_cache.1
+            } else {
+                let d = dist.at(t);
+                *dist_cache = (t.to_bits(), d);
+                d
+            }
+        };
+        let rate_cache = &self.rate_cache;
+        let rate_matrix = |g: &Vec3| -> Mat3 {
+            if rate_cache.0 == bits3(g) {
+                rate_cache.1
+            } else {
+                euler_rate_matrix(g).0
+            }
+        };
+        let deriv = |d: Vec3, g: &Vec3, w: &Vec3| -> (Vec3, Vec3) {
+            let rm = rate_matrix(g);
             // (1): γ̇ = ℜ(γ)ω.  (3): J ω̇ = −ω^× J ω + Λ + v + d.
-            let wd = jinv * (-(skew(w) * (j * w)) + forcing + dist.at(t));
+            let wd = jinv * (-(skew(w) * (j * w)) + forcing + d);
             (rm * w, wd)
         };
         let n = p.substeps.max(1);
@@ -305,10 +350,12 @@ impl Plant {
         let (mut g, mut w) = (self.attitude, self.rates);
         for k in 0..n {
             let t = a + h * k as f64;
-            let (k1g, k1w) = deriv(t, &g, &w);
-            let (k2g, k2w) = deriv(t + 0.5 * h, &(g + k1g * (0.5 * h)), &(w + k1w * (0.5 * h)));
-            let (k3g, k3w) = deriv(t + 0.5 * h, &(g + k2g * (0.5 * h)), &(w + k2w * (0.5 * h)));
-            let (k4g, k4w) = deriv(t + h, &(g + k3g * h), &(w + k3w * h));
+            let (k1g, k1w) = deriv(dist_at(t), &g, &w);
+            // k2 and k3 share the time t + h/2, so d is evaluated once for both.
+            let d_mid = dist_at(t + 0.5 * h);
+            let (k2g, k2w) = deriv(d_mid, &(g + k1g * (0.5 * h)), &(w + k1w * (0.5 * h)));
+            let (k3g, k3w) = deriv(d_mid, &(g + k2g * (0.5 * h)), &(w + k2w * (0.5 * h)));
+            let (k4g, k4w) = deriv(dist_at(t + h), &(g + k3g * h), &(w + k3w * h));
             g += (k1g + k2g * 2.0 + k3g * 2.0 + k4g) * (h / 6.0);
             w += (k1w + k2w * 2.0 + k3w * 2.0 + k4w) * (h / 6.0);
         }
