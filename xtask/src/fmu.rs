@@ -1,5 +1,251 @@
-//! `cargo xtask fmu` (not yet implemented).
+//! `cargo xtask fmu [--bless] [--host-only]`: build the four FMI 2.0 Co-Simulation FMUs
+//! into `target/fmu/`.
+//!
+//! Per FMU: build the cdylib (release; only `fmi2*` exported, stripped — see
+//! `crates/fmu-glue/build_cdylib.rs`), generate modelDescription.xml and
+//! documentation/index.html with the shell's `<Model>-describe` binary (the same variable
+//! table the library uses), compare the XML with `modelDescription/<Model>.xml` (drift is an
+//! error; `--bless` rewrites the checked-in files), check the library's exported symbols and
+//! its `ldd` dependencies, write a reference CSV from the native simulator under `extra/`,
+//! and zip it all with the `zip` crate.
+//!
+//! Platforms: the list of [`Platform`]s to build. Today that is the host (linux64);
+//! `--host-only` restricts the list to the host, which is the natural switch once
+//! cross targets (darwin64, win64) are added to [`platforms`].
 
-pub fn run(_args: &[String]) -> Result<(), String> {
-    Err("`cargo xtask fmu` is not implemented yet".to_string())
+use crate::workspace_root;
+use ftc_core::scenario::resolve_preset;
+use ftc_core::sim::{channel, simulate, Run};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// One FMU: model identifier, cargo package, reference scenario and CSV columns.
+struct Fmu {
+    name: &'static str,
+    package: &'static str,
+    preset: &'static str,
+    columns: &'static [&'static str],
+}
+
+const FMUS: [Fmu; 4] = [
+    Fmu {
+        name: "FtcController",
+        package: "fmu-ftc-controller",
+        preset: "paper-case1-dx-m4cm",
+        columns: &["time", "roll", "pitch", "yaw", "p", "q", "r", "roll_ref", "pitch_ref", "yaw_ref", "Mx_cmd", "My_cmd", "Mz_cmd", "chi_x", "chi_y", "chi_z", "N_x", "N_y", "N_z", "h_hat", "gamma_hat_x", "gamma_hat_y", "gamma_hat_z", "constraint_measure"],
+    },
+    Fmu {
+        name: "SmcNdoController",
+        package: "fmu-smc-ndo-controller",
+        preset: "paper-case1-smc-ndo-dx-m4cm",
+        columns: &["time", "roll", "pitch", "yaw", "p", "q", "r", "roll_ref", "pitch_ref", "yaw_ref", "Mx_cmd", "My_cmd", "Mz_cmd", "dist_est_x", "dist_est_y", "dist_est_z", "sliding_x", "sliding_y", "sliding_z"],
+    },
+    Fmu {
+        name: "QuadrotorPlant",
+        package: "fmu-quadrotor-plant",
+        preset: "paper-case1-dx-m4cm",
+        columns: &["time", "Mx_cmd", "My_cmd", "Mz_cmd", "roll", "pitch", "yaw", "p", "q", "r", "Mx", "My", "Mz"],
+    },
+    Fmu { name: "AttitudeReference", package: "fmu-attitude-reference", preset: "paper-case1-dx-m4cm", columns: &["time", "roll_ref", "pitch_ref", "yaw_ref"] },
+];
+
+/// Every this many native samples (1 ms) go into the reference CSV (20 ms; keeps the FMU small).
+const CSV_DECIMATION: usize = 20;
+
+/// Where a platform's binary goes in the FMU and how cargo builds it.
+pub struct Platform {
+    /// FMI 2.0 platform folder under binaries/.
+    pub folder: &'static str,
+    /// `--target` triple; None = the host.
+    pub triple: Option<&'static str>,
+    /// Library file name for crate `c` (lib<c>.so, <c>.dll, lib<c>.dylib).
+    pub lib_file: fn(&str) -> String,
+    pub lib_ext: &'static str,
+}
+
+fn host_platform() -> Result<Platform, String> {
+    match (std::env::consts::OS, std::env::consts::ARCH) {
+        ("linux", "x86_64") => Ok(Platform { folder: "linux64", triple: None, lib_file: |c| format!("lib{c}.so"), lib_ext: "so" }),
+        (os, arch) => Err(format!("host {os}/{arch} is not supported yet (linux x86_64 is)")),
+    }
+}
+
+/// The platforms to build. Cross targets join this list; `--host-only` keeps the host.
+fn platforms(_host_only: bool) -> Result<Vec<Platform>, String> {
+    Ok(vec![host_platform()?])
+}
+
+struct Options {
+    bless: bool,
+    host_only: bool,
+}
+
+pub fn run(args: &[String]) -> Result<(), String> {
+    let mut opt = Options { bless: false, host_only: false };
+    for a in args {
+        match a.as_str() {
+            "--bless" => opt.bless = true,
+            "--host-only" => opt.host_only = true,
+            "-h" | "--help" => {
+                println!("usage: cargo xtask fmu [--bless] [--host-only]\n  --bless      rewrite modelDescription/*.xml from the code instead of failing on drift\n  --host-only  build only the host platform's binary");
+                return Ok(());
+            }
+            other => return Err(format!("fmu: unknown option `{other}` (try --help)")),
+        }
+    }
+    let root = workspace_root();
+    let target_dir = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root.join("target"));
+    let plats = platforms(opt.host_only)?;
+    for p in &plats {
+        build(&root, p)?;
+    }
+    let out_dir = target_dir.join("fmu");
+    std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    let md_dir = root.join("modelDescription");
+    let mut drifted = Vec::new();
+    for f in &FMUS {
+        let release = |p: &Platform| match p.triple {
+            Some(t) => target_dir.join(t).join("release"),
+            None => target_dir.join("release"),
+        };
+        let host_release = release(&plats[0]);
+        let xml = describe(&host_release, f.name, "xml")?;
+        let html = describe(&host_release, f.name, "html")?;
+        let md_path = md_dir.join(format!("{}.xml", f.name));
+        let checked_in = std::fs::read_to_string(&md_path).ok();
+        if checked_in.as_deref() != Some(xml.as_str()) {
+            if opt.bless {
+                std::fs::create_dir_all(&md_dir).map_err(|e| format!("{}: {e}", md_dir.display()))?;
+                std::fs::write(&md_path, &xml).map_err(|e| format!("{}: {e}", md_path.display()))?;
+                println!("fmu: wrote {}", md_path.display());
+            } else {
+                drifted.push(md_path.display().to_string());
+            }
+        }
+        let mut binaries = Vec::new();
+        for p in &plats {
+            let so = release(p).join((p.lib_file)(&f.package.replace('-', "_")));
+            check_exports(&so)?;
+            if p.triple.is_none() {
+                check_ldd(&so)?;
+            }
+            let bytes = std::fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
+            binaries.push((format!("binaries/{}/{}.{}", p.folder, f.name, p.lib_ext), bytes));
+        }
+        let (csv_name, csv) = reference_csv(f)?;
+        let fmu_path = out_dir.join(format!("{}.fmu", f.name));
+        write_zip(&fmu_path, &xml, &html, &binaries, &csv_name, &csv)?;
+        let size = std::fs::metadata(&fmu_path).map(|m| m.len()).unwrap_or(0);
+        println!("fmu: {} ({} bytes)", fmu_path.display(), size);
+    }
+    if !drifted.is_empty() {
+        return Err(format!("modelDescription drift: {} differ from the code; run `cargo xtask fmu --bless` and commit", drifted.join(", ")));
+    }
+    Ok(())
+}
+
+fn build(root: &Path, p: &Platform) -> Result<(), String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let mut cmd = Command::new(cargo);
+    cmd.current_dir(root).args(["build", "--release", "--quiet"]);
+    for f in &FMUS {
+        cmd.args(["-p", f.package]);
+    }
+    if let Some(t) = p.triple {
+        cmd.args(["--target", t]);
+    }
+    let st = cmd.status().map_err(|e| format!("cargo build: {e}"))?;
+    if st.success() {
+        Ok(())
+    } else {
+        Err(format!("cargo build of the FMU crates for {} failed", p.folder))
+    }
+}
+
+fn describe(release: &Path, name: &str, what: &str) -> Result<String, String> {
+    let exe = release.join(format!("{name}-describe"));
+    let out = Command::new(&exe).arg(what).output().map_err(|e| format!("{}: {e}", exe.display()))?;
+    if !out.status.success() {
+        return Err(format!("{} {what}: {}", exe.display(), String::from_utf8_lossy(&out.stderr)));
+    }
+    String::from_utf8(out.stdout).map_err(|e| format!("{} {what}: {e}", exe.display()))
+}
+
+/// Every dynamic symbol the library defines must be an `fmi2*` function.
+fn check_exports(so: &Path) -> Result<(), String> {
+    let out = match Command::new("nm").args(["-D", "--defined-only"]).arg(so).output() {
+        Ok(o) if o.status.success() => o,
+        _ => {
+            eprintln!("fmu: warning: `nm` not available; exported symbols of {} not checked", so.display());
+            return Ok(());
+        }
+    };
+    let text = String::from_utf8_lossy(&out.stdout);
+    let bad: Vec<&str> = text.lines().filter_map(|l| l.split_whitespace().nth(2)).filter(|s| !s.starts_with("fmi2")).collect();
+    if bad.is_empty() {
+        Ok(())
+    } else {
+        Err(format!("{} exports non-FMI symbols: {}", so.display(), bad.join(", ")))
+    }
+}
+
+/// The shared library may depend only on the C runtime (libc, libm, libgcc_s for unwinding,
+/// the loader and the vDSO).
+fn check_ldd(so: &Path) -> Result<(), String> {
+    let out = match Command::new("ldd").arg(so).output() {
+        Ok(o) if o.status.success() => o,
+        _ => {
+            eprintln!("fmu: warning: `ldd` not available; dependencies of {} not checked", so.display());
+            return Ok(());
+        }
+    };
+    let allowed = ["linux-vdso.so", "libc.so", "libm.so", "libgcc_s.so", "ld-linux", "libdl.so", "libpthread.so"];
+    let text = String::from_utf8_lossy(&out.stdout);
+    let bad: Vec<&str> = text.lines().map(str::trim).filter(|l| !l.is_empty()).filter(|l| !allowed.iter().any(|a| l.contains(a))).collect();
+    if bad.is_empty() {
+        Ok(())
+    } else {
+        Err(format!("{} depends on more than the C runtime:\n  {}", so.display(), bad.join("\n  ")))
+    }
+}
+
+/// The native simulator's run of the FMU's reference scenario, decimated to 20 ms, 7 significant digits.
+fn reference_csv(f: &Fmu) -> Result<(String, String), String> {
+    let sc = resolve_preset(f.preset).map_err(|e| e.to_string())?;
+    let sc = sc.first().ok_or_else(|| format!("preset {} is empty", f.preset))?;
+    let run: Run = simulate(sc).map_err(|e| e.to_string())?;
+    let idx: Vec<usize> = f.columns.iter().map(|c| channel(c).ok_or_else(|| format!("no channel `{c}`"))).collect::<Result<_, _>>()?;
+    let mut s = f.columns.join(",");
+    s.push('\n');
+    for k in (0..run.len()).step_by(CSV_DECIMATION) {
+        let row: Vec<String> = idx.iter().map(|&i| format!("{:.6e}", run.data[i][k])).collect();
+        s.push_str(&row.join(","));
+        s.push('\n');
+    }
+    Ok((format!("extra/reference_{}_20ms.csv", f.preset), s))
+}
+
+fn write_zip(path: &Path, xml: &str, html: &str, binaries: &[(String, Vec<u8>)], csv_name: &str, csv: &str) -> Result<(), String> {
+    use zip::write::SimpleFileOptions;
+    let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut z = zip::ZipWriter::new(file);
+    let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).last_modified_time(zip::DateTime::DEFAULT).unix_permissions(0o644);
+    let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+    let mut entries: Vec<(&str, &[u8])> = vec![("modelDescription.xml", xml.as_bytes()), ("documentation/index.html", html.as_bytes())];
+    for (n, b) in binaries {
+        entries.push((n.as_str(), b.as_slice()));
+    }
+    entries.push((csv_name, csv.as_bytes()));
+    for (name, data) in entries {
+        // Entry names: forward slashes, no leading "./" (checked, not assumed).
+        if name.starts_with("./") || name.starts_with('/') || name.contains('\\') {
+            return Err(format!("illegal zip entry name `{name}`"));
+        }
+        let o = if name.starts_with("binaries/") { opts.unix_permissions(0o755) } else { opts };
+        z.start_file(name, o).map_err(|e| err(&e))?;
+        z.write_all(data).map_err(|e| err(&e))?;
+    }
+    z.finish().map_err(|e| err(&e))?;
+    Ok(())
 }

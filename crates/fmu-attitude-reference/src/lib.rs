@@ -197,4 +197,11 @@ mod tests {
         assert_eq!(m.profile, ReferenceProfile::paper());
         fmu_glue::xml::check_table::<AttitudeReference>().unwrap();
     }
+
+    #[test]
+    fn checked_in_model_description_has_not_drifted() {
+        if let Err(e) = fmu_glue::xml::check_no_drift::<AttitudeReference>(env!("CARGO_MANIFEST_DIR")) {
+            panic!("{e}");
+        }
+    }
 }

@@ -278,4 +278,11 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn checked_in_model_description_has_not_drifted() {
+        if let Err(e) = fmu_glue::xml::check_no_drift::<FtcController>(env!("CARGO_MANIFEST_DIR")) {
+            panic!("{e}");
+        }
+    }
 }

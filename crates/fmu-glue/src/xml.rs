@@ -283,3 +283,44 @@ pub fn documentation<M: Model>() -> Result<String, String> {
     o.push_str("</ul>\n</body></html>\n");
     Ok(o)
 }
+
+/// Entry point of each shell's `<Model>-describe` binary: `xml` prints
+/// modelDescription.xml, `html` prints documentation/index.html (used by `cargo xtask fmu`).
+pub fn describe_main<M: Model>() -> std::process::ExitCode {
+    let what = std::env::args().nth(1).unwrap_or_default();
+    let text = match what.as_str() {
+        "xml" => check_table::<M>().and_then(|_| model_description::<M>()),
+        "html" => documentation::<M>(),
+        "guid" => guid::<M>(),
+        _ => Err(format!("usage: {}-describe <xml|html|guid>", M::MODEL_NAME)),
+    };
+    match text {
+        Ok(t) => {
+            print!("{t}");
+            std::process::ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("{}-describe: {e}", M::MODEL_NAME);
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
+
+/// The drift check behind each shell's unit test: the checked-in
+/// `modelDescription/<Model>.xml` must equal what the code generates.
+pub fn check_no_drift<M: Model>(manifest_dir: &str) -> Result<(), String> {
+    let path = std::path::Path::new(manifest_dir).join("../../modelDescription").join(format!("{}.xml", M::MODEL_NAME));
+    let want = model_description::<M>()?;
+    let have = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}; run `cargo xtask fmu --bless` to write it", path.display()))?;
+    if have == want {
+        return Ok(());
+    }
+    let line = have.lines().zip(want.lines()).position(|(a, b)| a != b).unwrap_or_else(|| have.lines().count().min(want.lines().count()));
+    Err(format!(
+        "{} has drifted from the variable table (first difference at line {}):\n  checked in: {}\n  generated:  {}\nrun `cargo xtask fmu --bless` and commit the result",
+        path.display(),
+        line + 1,
+        have.lines().nth(line).unwrap_or("<end of file>"),
+        want.lines().nth(line).unwrap_or("<end of file>")
+    ))
+}

@@ -210,4 +210,11 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn checked_in_model_description_has_not_drifted() {
+        if let Err(e) = fmu_glue::xml::check_no_drift::<QuadrotorPlant>(env!("CARGO_MANIFEST_DIR")) {
+            panic!("{e}");
+        }
+    }
 }

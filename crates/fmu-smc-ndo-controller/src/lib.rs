@@ -165,4 +165,11 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn checked_in_model_description_has_not_drifted() {
+        if let Err(e) = fmu_glue::xml::check_no_drift::<SmcNdoController>(env!("CARGO_MANIFEST_DIR")) {
+            panic!("{e}");
+        }
+    }
 }

@@ -1,0 +1,4 @@
+//! `FtcController-describe <xml|html|guid>`: the generated modelDescription.xml and documentation.
+fn main() -> std::process::ExitCode {
+    fmu_glue::xml::describe_main::<fmu_ftc_controller::FtcController>()
+}

@@ -1,0 +1,482 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{8936f464-dbb8-2ae6-f5cf-0ad9c938e159}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="FtcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Angle">
+      <Real quantity="Angle" unit="rad"/>
+    </SimpleType>
+    <SimpleType name="AngularVelocity">
+      <Real quantity="AngularVelocity" unit="rad/s"/>
+    </SimpleType>
+    <SimpleType name="Torque">
+      <Real quantity="Torque" unit="N.m"/>
+    </SimpleType>
+    <SimpleType name="Time">
+      <Real quantity="Time" unit="s"/>
+    </SimpleType>
+    <SimpleType name="Rate">
+      <Real quantity="Frequency" unit="1/s"/>
+    </SimpleType>
+    <SimpleType name="PenaltyMode" description="Direction of the penalty term of eq. (28)">
+      <Enumeration>
+        <Item name="as_printed" value="1" description="As printed: -lΓ Γ̂ (pᵀκ̂c) on every axis"/>
+        <Item name="signed" value="2" description="Ours: -lΓ sign(z1i) Γ̂i (pᵀκ̂c), back toward the inside"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Instance life cycle: initialization, termination, reset, FMU state"/>
+    <Category name="logCalls" description="Every call with its arguments (verbose)"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Calls that return fmi2Discard"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error, with the reason"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
+    <Category name="logAll" description="Every message of every category"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="30" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="roll" valueReference="0" description="Measured Euler angle γ1 (roll), eq. (1)" causality="input" variability="continuous">
+      <Real declaredType="Angle" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="pitch" valueReference="1" description="Measured Euler angle γ2 (pitch), eq. (1)" causality="input" variability="continuous">
+      <Real declaredType="Angle" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="yaw" valueReference="2" description="Measured Euler angle γ3 (yaw), eq. (1)" causality="input" variability="continuous">
+      <Real declaredType="Angle" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="p" valueReference="3" description="Measured body rate ω1 (p), eq. (1)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="q" valueReference="4" description="Measured body rate ω2 (q), eq. (1)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="r" valueReference="5" description="Measured body rate ω3 (r), eq. (1)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="roll_ref" valueReference="6" description="Commanded roll γc1" causality="input" variability="continuous">
+      <Real declaredType="Angle" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="pitch_ref" valueReference="7" description="Commanded pitch γc2" causality="input" variability="continuous">
+      <Real declaredType="Angle" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="yaw_ref" valueReference="8" description="Commanded yaw γc3" causality="input" variability="continuous">
+      <Real declaredType="Angle" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="roll_ref_rate" valueReference="9" description="Time derivative of the commanded roll, γ̇c1 (0 for steps)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="pitch_ref_rate" valueReference="10" description="Time derivative of the commanded pitch, γ̇c2 (0 for steps)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="yaw_ref_rate" valueReference="11" description="Time derivative of the commanded yaw, γ̇c3 (0 for steps)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="Mx" valueReference="12" description="Commanded body moment τ1, eq. (41)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="My" valueReference="13" description="Commanded body moment τ2, eq. (41)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="Mz" valueReference="14" description="Commanded body moment τ3, eq. (41)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="chi_x" valueReference="15" description="Nussbaum state χ1, eq. (41)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="chi_y" valueReference="16" description="Nussbaum state χ2, eq. (41)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="chi_z" valueReference="17" description="Nussbaum state χ3, eq. (41)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="N_x" valueReference="18" description="Nussbaum gain N(χ1), eq. (15)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="N_y" valueReference="19" description="Nussbaum gain N(χ2), eq. (15)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="N_z" valueReference="20" description="Nussbaum gain N(χ3), eq. (15)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="h_hat" valueReference="21" description="Adaptive bound ĥ, eq. (41)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="gamma_hat_x" valueReference="22" description="Critic output Γ̂1 = Ŵcᵀ Hc, eq. (22)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="gamma_hat_y" valueReference="23" description="Critic output Γ̂2 = Ŵcᵀ Hc, eq. (22)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="gamma_hat_z" valueReference="24" description="Critic output Γ̂3 = Ŵcᵀ Hc, eq. (22)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="kappa_hat_x" valueReference="25" description="κ̂c1, estimated interval cost, eq. (25)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="kappa_hat_y" valueReference="26" description="κ̂c2, estimated interval cost, eq. (25)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="kappa_hat_z" valueReference="27" description="κ̂c3, estimated interval cost, eq. (25)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="constraint_measure" valueReference="28" description="z1ᵀz1 with z1 = γ/kb; the constraint set is z1i² ≤ c_κi, eq. (18)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="violation_x" valueReference="29" description="κ(z11) of eq. (18): true while z11² &gt; c_κ1 (state constraint violated)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="violation_y" valueReference="30" description="κ(z12) of eq. (18): true while z12² &gt; c_κ2 (state constraint violated)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="violation_z" valueReference="31" description="κ(z13) of eq. (18): true while z13² &gt; c_κ3 (state constraint violated)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="penalty_norm" valueReference="32" description="‖lΓ Γ̂ (pᵀκ̂c)‖, the penalty term of eq. (28)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="rejected_updates" valueReference="33" description="Adaptive-state updates refused because a new value was not finite (cumulative)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="k1_x" valueReference="34" description="k1 (diagonal entry 1), attitude gain of the virtual control, eq. (28). Paper: 1.23. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="1.23" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="k1_y" valueReference="35" description="k1 (diagonal entry 2), attitude gain of the virtual control, eq. (28). Paper: 1.23. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="1.23" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="k1_z" valueReference="36" description="k1 (diagonal entry 3), attitude gain of the virtual control, eq. (28). Paper: 1.23. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="1.23" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="ka" valueReference="37" description="k_a, rate-error gain in ω_a, eq. (41). Paper: 1.23. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="1.23" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="kn" valueReference="38" description="k_N, Nussbaum adaptation gain, eq. (41). Paper: 0.8. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.8" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="eta" valueReference="39" description="η, adaptation rate of ĥ, eq. (41). Paper: 0.5. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.5" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="h_leakage" valueReference="40" description="l_ĥ, leakage of ĥ, eq. (41). Paper silent; ours. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.01" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="k_vartheta" valueReference="41" description="k_ϑ in ϑ = k_ϑ/(1 + ‖𝔖‖∞), eq. (41). Paper silent; ours. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.05" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="ell_gamma" valueReference="42" description="lΓ, penalty gain, eq. (28). Paper: 0.15. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.15" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="c_kappa_x" valueReference="43" description="c_κ1, reward threshold on z11², eq. (18). Paper: 0.23. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.23" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="c_kappa_y" valueReference="44" description="c_κ2, reward threshold on z12², eq. (18). Paper: 0.23. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.23" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="c_kappa_z" valueReference="45" description="c_κ3, reward threshold on z13², eq. (18). Paper: 0.23. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.23" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="kb_x" valueReference="46" description="k_b1 in z11 = γ1/k_b1; the boundary is |γ1| &lt; k_b1·√c_κ1. Paper silent; ours. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Angle" start="0.25" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="kb_y" valueReference="47" description="k_b2 in z12 = γ2/k_b2; the boundary is |γ2| &lt; k_b2·√c_κ2. Paper silent; ours. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Angle" start="0.25" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="kb_z" valueReference="48" description="k_b3 in z13 = γ3/k_b3; the boundary is |γ3| &lt; k_b3·√c_κ3. Paper silent; ours. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Angle" start="0.25" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="discount" valueReference="49" description="λ, discount factor, eq. (17). Paper: 0.97. Allowed: (0, 1)." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.97" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="interval" valueReference="50" description="T, integral reinforcement interval, eq. (17); T/sample_time must lie in [1, 1024]. Paper silent; ours. Allowed: (0, 100]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" start="0.1" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="critic_rate" valueReference="51" description="Λc, critic learning rate, eq. (25). Paper: 0.75. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.75" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="critic_leakage" valueReference="52" description="lc, critic leakage, eq. (25). Paper silent; ours. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.01" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="eta_kappa" valueReference="53" description="η_κ, rate of κ̂c, eq. (25). Paper: 0.75. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.75" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="kappa_leakage" valueReference="54" description="l_κ, rate at which κ̂c tracks the measured interval cost, eq. (25). Paper silent; ours. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="actor_rate" valueReference="55" description="Λa, actor learning rate, eq. (43). Paper: 0.82. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.82" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="actor_leakage" valueReference="56" description="Actor leakage, written k_a in eq. (43). Paper: 1.23. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.23" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="critic_rbf_centre_1" valueReference="57" description="Centre c1 of node 1 of Hc, eq. (21) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="-1.5" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="critic_rbf_width_1" valueReference="58" description="Width b1 of node 1 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="10.0" min="1e-6" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="critic_rbf_centre_2" valueReference="59" description="Centre c2 of node 2 of Hc, eq. (21) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="-1.0" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="critic_rbf_width_2" valueReference="60" description="Width b2 of node 2 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="10.0" min="1e-6" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="critic_rbf_centre_3" valueReference="61" description="Centre c3 of node 3 of Hc, eq. (21) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="-0.5" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="critic_rbf_width_3" valueReference="62" description="Width b3 of node 3 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="10.0" min="1e-6" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="critic_rbf_centre_4" valueReference="63" description="Centre c4 of node 4 of Hc, eq. (21) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="critic_rbf_width_4" valueReference="64" description="Width b4 of node 4 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="10.0" min="1e-6" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="critic_rbf_centre_5" valueReference="65" description="Centre c5 of node 5 of Hc, eq. (21) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.5" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="critic_rbf_width_5" valueReference="66" description="Width b5 of node 5 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="10.0" min="1e-6" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="critic_rbf_centre_6" valueReference="67" description="Centre c6 of node 6 of Hc, eq. (21) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="critic_rbf_width_6" valueReference="68" description="Width b6 of node 6 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="10.0" min="1e-6" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="critic_rbf_centre_7" valueReference="69" description="Centre c7 of node 7 of Hc, eq. (21) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.5" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="critic_rbf_width_7" valueReference="70" description="Width b7 of node 7 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="10.0" min="1e-6" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="actor_rbf_centre_1" valueReference="71" description="Centre c1 of node 1 of φa, eq. (38) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="-1.5" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="actor_rbf_width_1" valueReference="72" description="Width b1 of node 1 of φa, exp(-‖x - c‖²/b²), eq. (38). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="10.0" min="1e-6" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="actor_rbf_centre_2" valueReference="73" description="Centre c2 of node 2 of φa, eq. (38) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="-1.0" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="actor_rbf_width_2" valueReference="74" description="Width b2 of node 2 of φa, exp(-‖x - c‖²/b²), eq. (38). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="10.0" min="1e-6" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="actor_rbf_centre_3" valueReference="75" description="Centre c3 of node 3 of φa, eq. (38) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="-0.5" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="actor_rbf_width_3" valueReference="76" description="Width b3 of node 3 of φa, exp(-‖x - c‖²/b²), eq. (38). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="10.0" min="1e-6" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="actor_rbf_centre_4" valueReference="77" description="Centre c4 of node 4 of φa, eq. (38) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="actor_rbf_width_4" valueReference="78" description="Width b4 of node 4 of φa, exp(-‖x - c‖²/b²), eq. (38). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="10.0" min="1e-6" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="actor_rbf_centre_5" valueReference="79" description="Centre c5 of node 5 of φa, eq. (38) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.5" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="actor_rbf_width_5" valueReference="80" description="Width b5 of node 5 of φa, exp(-‖x - c‖²/b²), eq. (38). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="10.0" min="1e-6" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="actor_rbf_centre_6" valueReference="81" description="Centre c6 of node 6 of φa, eq. (38) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="actor_rbf_width_6" valueReference="82" description="Width b6 of node 6 of φa, exp(-‖x - c‖²/b²), eq. (38). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="10.0" min="1e-6" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="actor_rbf_centre_7" valueReference="83" description="Centre c7 of node 7 of φa, eq. (38) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.5" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="actor_rbf_width_7" valueReference="84" description="Width b7 of node 7 of φa, exp(-‖x - c‖²/b²), eq. (38). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="10.0" min="1e-6" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="filter_time_constant" valueReference="85" description="τf, time constant of the command filter that gives ω̇c. Ours. Allowed: (0, 10]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" start="0.02" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="chi_max" valueReference="86" description="χ_max, projection bound that keeps χ and N(χ) finite. Ours. Allowed: (0, 30]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="7.853981633974483" min="0.0" max="30.0"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="chi_initial_x" valueReference="87" description="χ1(0); Lemma 1 requires 0. Must lie in [-chi_max, chi_max]. Allowed: [-7.853981633974483, 7.853981633974483]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0" min="-7.853981633974483" max="7.853981633974483"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="chi_initial_y" valueReference="88" description="χ2(0); Lemma 1 requires 0. Must lie in [-chi_max, chi_max]. Allowed: [-7.853981633974483, 7.853981633974483]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0" min="-7.853981633974483" max="7.853981633974483"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="chi_initial_z" valueReference="89" description="χ3(0); Lemma 1 requires 0. Must lie in [-chi_max, chi_max]. Allowed: [-7.853981633974483, 7.853981633974483]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0" min="-7.853981633974483" max="7.853981633974483"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="h_initial" valueReference="90" description="ĥ(0). Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="sample_time" valueReference="91" description="Controller sample time h; sets the critic delay T/h. A communication step is split into ceil(step/sample_time) updates. Allowed: (0, 1]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" start="0.001" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="constraint_enabled" valueReference="92" description="State-constraint mechanism (critic and penalty) on. false = Case 2&apos;s unconstrained control group." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="penalty" valueReference="93" description="Direction of the penalty term of eq. (28): 1 = as printed, 2 = signed (ours)." causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="PenaltyMode" start="1"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies="88"/>
+      <Unknown index="17" dependencies="89"/>
+      <Unknown index="18" dependencies="90"/>
+      <Unknown index="19" dependencies="88"/>
+      <Unknown index="20" dependencies="89"/>
+      <Unknown index="21" dependencies="90"/>
+      <Unknown index="22" dependencies="91"/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,397 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorPlant" guid="{69860467-c773-2da4-7e21-647c67de29a1}" description="Quadrotor attitude dynamics with CoM-offset inertia uncertainty, eccentric moment, actuator faults, saturation and disturbances, Yang et al., Drones 2023, 7, 107, eqs. (1)-(9)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="QuadrotorPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Angle">
+      <Real quantity="Angle" unit="rad"/>
+    </SimpleType>
+    <SimpleType name="AngularVelocity">
+      <Real quantity="AngularVelocity" unit="rad/s"/>
+    </SimpleType>
+    <SimpleType name="Torque">
+      <Real quantity="Torque" unit="N.m"/>
+    </SimpleType>
+    <SimpleType name="MomentOfInertia">
+      <Real quantity="MomentOfInertia" unit="kg.m2"/>
+    </SimpleType>
+    <SimpleType name="Mass">
+      <Real quantity="Mass" unit="kg"/>
+    </SimpleType>
+    <SimpleType name="Length">
+      <Real quantity="Length" unit="m"/>
+    </SimpleType>
+    <SimpleType name="Time">
+      <Real quantity="Time" unit="s"/>
+    </SimpleType>
+    <SimpleType name="EccentricModel" description="Model of the eccentric moment Λ of eq. (7)">
+      <Enumeration>
+        <Item name="as_printed" value="1" description="Eq. (7) as printed: Λ = v^× ρ̄ (applied moment × CoM offset)"/>
+        <Item name="thrust" value="2" description="Physical reading: hover thrust m·g acting at the geometric centre, Λ = ρ̄ × [0, 0, m g]"/>
+        <Item name="none" value="3" description="No eccentric moment (ablation)"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Instance life cycle: initialization, termination, reset, FMU state"/>
+    <Category name="logCalls" description="Every call with its arguments (verbose)"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Calls that return fmi2Discard"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error, with the reason"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
+    <Category name="logAll" description="Every message of every category"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="30" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="Mx" valueReference="0" description="Commanded body moment τ1 (held over the step), eq. (8)" causality="input" variability="continuous">
+      <Real declaredType="Torque" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="My" valueReference="1" description="Commanded body moment τ2 (held over the step), eq. (8)" causality="input" variability="continuous">
+      <Real declaredType="Torque" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="Mz" valueReference="2" description="Commanded body moment τ3 (held over the step), eq. (8)" causality="input" variability="continuous">
+      <Real declaredType="Torque" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="roll" valueReference="3" description="Euler angle γ1 (roll), eq. (1)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="pitch" valueReference="4" description="Euler angle γ2 (pitch), eq. (1)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="yaw" valueReference="5" description="Euler angle γ3 (yaw), eq. (1)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="p" valueReference="6" description="Body rate ω1 (p), eq. (3)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="q" valueReference="7" description="Body rate ω2 (q), eq. (3)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="r" valueReference="8" description="Body rate ω3 (r), eq. (3)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="Mx_applied" valueReference="9" description="Applied moment v1 = l1·sat(τ1) + ū1 during the last step, eq. (8)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="My_applied" valueReference="10" description="Applied moment v2 = l2·sat(τ2) + ū2 during the last step, eq. (8)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="Mz_applied" valueReference="11" description="Applied moment v3 = l3·sat(τ3) + ū3 during the last step, eq. (8)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="eccentric_x" valueReference="12" description="Eccentric moment Λ1 during the last step, eq. (7)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="eccentric_y" valueReference="13" description="Eccentric moment Λ2 during the last step, eq. (7)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="eccentric_z" valueReference="14" description="Eccentric moment Λ3 during the last step, eq. (7)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="disturbance_x" valueReference="15" description="External disturbance d1 at the end of the step, eq. (3)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="disturbance_y" valueReference="16" description="External disturbance d2 at the end of the step, eq. (3)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="disturbance_z" valueReference="17" description="External disturbance d3 at the end of the step, eq. (3)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="J_xx" valueReference="18" description="Effective inertia (J* + ΔJ)[1,1] in force, eqs. (3), (5)-(6)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="MomentOfInertia"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="J_yy" valueReference="19" description="Effective inertia (J* + ΔJ)[2,2] in force, eqs. (3), (5)-(6)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="MomentOfInertia"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="J_zz" valueReference="20" description="Effective inertia (J* + ΔJ)[3,3] in force, eqs. (3), (5)-(6)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="MomentOfInertia"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="J_xy" valueReference="21" description="Effective inertia (J* + ΔJ)[1,2] in force, eqs. (3), (5)-(6)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="MomentOfInertia"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="J_xz" valueReference="22" description="Effective inertia (J* + ΔJ)[1,3] in force, eqs. (3), (5)-(6)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="MomentOfInertia"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="J_yz" valueReference="23" description="Effective inertia (J* + ΔJ)[2,3] in force, eqs. (3), (5)-(6)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="MomentOfInertia"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="saturated_x" valueReference="24" description="|τ1| exceeded its limit u_max,1 in the last step, eq. (9)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="saturated_y" valueReference="25" description="|τ2| exceeded its limit u_max,2 in the last step, eq. (9)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="saturated_z" valueReference="26" description="|τ3| exceeded its limit u_max,3 in the last step, eq. (9)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="kinematics_guard" valueReference="27" description="The θ = ±90° guard of eq. (2) is active" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="inertia_xx" valueReference="28" description="Nominal inertia J*, diagonal entry 1 (eq. 3). Default: Lee et al. multirotor. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" start="0.082" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="inertia_yy" valueReference="29" description="Nominal inertia J*, diagonal entry 2 (eq. 3). Default: Lee et al. multirotor. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" start="0.0845" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="inertia_zz" valueReference="30" description="Nominal inertia J*, diagonal entry 3 (eq. 3). Default: Lee et al. multirotor. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" start="0.1377" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="inertia_xy" valueReference="31" description="Nominal inertia J*, product of inertia 1 (matrix entries J12, J13, J23). J* must be positive definite. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" start="0.0" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="inertia_xz" valueReference="32" description="Nominal inertia J*, product of inertia 2 (matrix entries J12, J13, J23). J* must be positive definite. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" start="0.0" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="inertia_yz" valueReference="33" description="Nominal inertia J*, product of inertia 3 (matrix entries J12, J13, J23). J* must be positive definite. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" start="0.0" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="mass" valueReference="34" description="m, vehicle mass, used by ΔJ of eq. (6) and the thrust reading of eq. (7). Paper: 4.34. Allowed: (0, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Mass" start="4.34" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="com_offset_x" valueReference="35" description="CoM offset ρ̄ component 1 (Δx, Δy, Δz), eqs. (5)-(7). Paper Case 1: Δx = -0.04. Allowed: [-1, 1]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" start="-0.04" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="com_offset_y" valueReference="36" description="CoM offset ρ̄ component 2 (Δx, Δy, Δz), eqs. (5)-(7). Paper Case 1: Δx = -0.04. Allowed: [-1, 1]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" start="0.0" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="com_offset_z" valueReference="37" description="CoM offset ρ̄ component 3 (Δx, Δy, Δz), eqs. (5)-(7). Paper Case 1: Δx = -0.04. Allowed: [-1, 1]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" start="0.0" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="com_offset_time" valueReference="38" description="When the CoM offset appears. Paper: 10 s. Allowed: [0, 1000000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" start="10.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="effectiveness_x" valueReference="39" description="Remaining effectiveness l1 ∈ [0, 1] after fault_time (F of eq. 8). Paper: 0.8, 0.83, 0.8. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.8" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="effectiveness_y" valueReference="40" description="Remaining effectiveness l2 ∈ [0, 1] after fault_time (F of eq. 8). Paper: 0.8, 0.83, 0.8. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.83" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="effectiveness_z" valueReference="41" description="Remaining effectiveness l3 ∈ [0, 1] after fault_time (F of eq. 8). Paper: 0.8, 0.83, 0.8. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.8" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="fault_time" valueReference="42" description="Onset of the loss-of-effectiveness fault. Paper: 5 s. Allowed: [0, 1000000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" start="5.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="stuck_moment_x" valueReference="43" description="Stuck/bias moment ū1 of eq. (8), active from stuck_time. Allowed: [-10000, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Torque" start="0.0" min="-10000.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="stuck_moment_y" valueReference="44" description="Stuck/bias moment ū2 of eq. (8), active from stuck_time. Allowed: [-10000, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Torque" start="0.0" min="-10000.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="stuck_moment_z" valueReference="45" description="Stuck/bias moment ū3 of eq. (8), active from stuck_time. Allowed: [-10000, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Torque" start="0.0" min="-10000.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="stuck_time" valueReference="46" description="Onset of the stuck fault. Allowed: [0, 1000000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" start="0.0" min="0.0" max="1000000000.0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="moment_limit_x" valueReference="47" description="Saturation limit u_max,1 of eq. (9). Allowed: (0, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Torque" start="10.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="moment_limit_y" valueReference="48" description="Saturation limit u_max,2 of eq. (9). Allowed: (0, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Torque" start="10.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="moment_limit_z" valueReference="49" description="Saturation limit u_max,3 of eq. (9). Allowed: (0, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Torque" start="10.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="disturbance_amplitude_x" valueReference="50" description="Disturbance amplitude A1 of d1 = s·A·sin(ω t + φ), eq. (3). Paper: 2.5, 5.5, 5.5. Allowed: [0, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Torque" start="2.5" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="disturbance_amplitude_y" valueReference="51" description="Disturbance amplitude A2 of d2 = s·A·sin(ω t + φ), eq. (3). Paper: 2.5, 5.5, 5.5. Allowed: [0, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Torque" start="5.5" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="disturbance_amplitude_z" valueReference="52" description="Disturbance amplitude A3 of d3 = s·A·sin(ω t + φ), eq. (3). Paper: 2.5, 5.5, 5.5. Allowed: [0, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Torque" start="5.5" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="disturbance_frequency_x" valueReference="53" description="Disturbance angular frequency ω1. Paper: 3, 4, 4. Allowed: [0, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity" start="3.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="disturbance_frequency_y" valueReference="54" description="Disturbance angular frequency ω2. Paper: 3, 4, 4. Allowed: [0, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity" start="4.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="disturbance_frequency_z" valueReference="55" description="Disturbance angular frequency ω3. Paper: 3, 4, 4. Allowed: [0, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity" start="4.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="disturbance_phase_x" valueReference="56" description="Disturbance phase φ1. Paper: 0.2, -0.2, 0.2. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Angle" start="0.2" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="disturbance_phase_y" valueReference="57" description="Disturbance phase φ2. Paper: 0.2, -0.2, 0.2. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Angle" start="-0.2" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="disturbance_phase_z" valueReference="58" description="Disturbance phase φ3. Paper: 0.2, -0.2, 0.2. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Angle" start="0.2" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="disturbance_scale" valueReference="59" description="s, one scale factor on all three disturbance amplitudes (1 = the paper&apos;s). Allowed: [0, 100]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="eccentric_model" valueReference="60" description="Model of the eccentric moment Λ, eq. (7): 1 = as printed, 2 = thrust, 3 = none." causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="EccentricModel" start="1"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="initial_roll" valueReference="61" description="Initial Euler angle γ1(0). Paper: 0.017, 0.026, 0.017. Allowed: [-3.2, 3.2]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Angle" start="0.017" min="-3.2" max="3.2"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="initial_pitch" valueReference="62" description="Initial Euler angle γ2(0). Paper: 0.017, 0.026, 0.017. Allowed: [-3.2, 3.2]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Angle" start="0.026" min="-3.2" max="3.2"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="initial_yaw" valueReference="63" description="Initial Euler angle γ3(0). Paper: 0.017, 0.026, 0.017. Allowed: [-3.2, 3.2]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Angle" start="0.017" min="-3.2" max="3.2"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="initial_p" valueReference="64" description="Initial body rate ω1(0). Allowed: [-100, 100]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity" start="0.0" min="-100.0" max="100.0"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="initial_q" valueReference="65" description="Initial body rate ω2(0). Allowed: [-100, 100]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity" start="0.0" min="-100.0" max="100.0"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="initial_r" valueReference="66" description="Initial body rate ω3(0). Allowed: [-100, 100]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity" start="0.0" min="-100.0" max="100.0"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="substeps" valueReference="67" description="RK4 substeps per communication step." causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="1000"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="4" dependencies="62"/>
+      <Unknown index="5" dependencies="63"/>
+      <Unknown index="6" dependencies="64"/>
+      <Unknown index="7" dependencies="65"/>
+      <Unknown index="8" dependencies="66"/>
+      <Unknown index="9" dependencies="67"/>
+      <Unknown index="10" dependencies="44 47"/>
+      <Unknown index="11" dependencies="45 47"/>
+      <Unknown index="12" dependencies="46 47"/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies="51 54 57 60"/>
+      <Unknown index="17" dependencies="52 55 58 60"/>
+      <Unknown index="18" dependencies="53 56 59 60"/>
+      <Unknown index="19" dependencies="29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="20" dependencies="29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="21" dependencies="29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="22" dependencies="29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="23" dependencies="29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="24" dependencies="29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies="62 63 64"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

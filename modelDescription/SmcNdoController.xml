@@ -1,0 +1,252 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="SmcNdoController" guid="{ed47d059-073e-32ee-a590-546aef5206ef}" description="Sliding-mode attitude controller with a nonlinear disturbance observer on the nominal inertia: the Case 2 baseline of Yang et al., Drones 2023, 7, 107" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="SmcNdoController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Angle">
+      <Real quantity="Angle" unit="rad"/>
+    </SimpleType>
+    <SimpleType name="AngularVelocity">
+      <Real quantity="AngularVelocity" unit="rad/s"/>
+    </SimpleType>
+    <SimpleType name="AngularAcceleration">
+      <Real quantity="AngularAcceleration" unit="rad/s2"/>
+    </SimpleType>
+    <SimpleType name="Torque">
+      <Real quantity="Torque" unit="N.m"/>
+    </SimpleType>
+    <SimpleType name="MomentOfInertia">
+      <Real quantity="MomentOfInertia" unit="kg.m2"/>
+    </SimpleType>
+    <SimpleType name="Time">
+      <Real quantity="Time" unit="s"/>
+    </SimpleType>
+    <SimpleType name="Rate">
+      <Real quantity="Frequency" unit="1/s"/>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Instance life cycle: initialization, termination, reset, FMU state"/>
+    <Category name="logCalls" description="Every call with its arguments (verbose)"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Calls that return fmi2Discard"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error, with the reason"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
+    <Category name="logAll" description="Every message of every category"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="30" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="roll" valueReference="0" description="Measured Euler angle γ1 (roll)" causality="input" variability="continuous">
+      <Real declaredType="Angle" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="pitch" valueReference="1" description="Measured Euler angle γ2 (pitch)" causality="input" variability="continuous">
+      <Real declaredType="Angle" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="yaw" valueReference="2" description="Measured Euler angle γ3 (yaw)" causality="input" variability="continuous">
+      <Real declaredType="Angle" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="p" valueReference="3" description="Measured body rate ω1 (p)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="q" valueReference="4" description="Measured body rate ω2 (q)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="r" valueReference="5" description="Measured body rate ω3 (r)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="roll_ref" valueReference="6" description="Commanded roll γc1" causality="input" variability="continuous">
+      <Real declaredType="Angle" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="pitch_ref" valueReference="7" description="Commanded pitch γc2" causality="input" variability="continuous">
+      <Real declaredType="Angle" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="yaw_ref" valueReference="8" description="Commanded yaw γc3" causality="input" variability="continuous">
+      <Real declaredType="Angle" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="roll_ref_rate" valueReference="9" description="Time derivative γ̇c1 of the commanded roll (0 for steps)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="pitch_ref_rate" valueReference="10" description="Time derivative γ̇c2 of the commanded pitch (0 for steps)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="yaw_ref_rate" valueReference="11" description="Time derivative γ̇c3 of the commanded yaw (0 for steps)" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="Mx" valueReference="12" description="Commanded body moment τ1 = J*(-f0 + ω̇r - K s - k_sw tanh(s/φ) - δ̂)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="My" valueReference="13" description="Commanded body moment τ2 = J*(-f0 + ω̇r - K s - k_sw tanh(s/φ) - δ̂)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="Mz" valueReference="14" description="Commanded body moment τ3 = J*(-f0 + ω̇r - K s - k_sw tanh(s/φ) - δ̂)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="dist_est_x" valueReference="15" description="Observer disturbance estimate J*δ̂ component 1" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="dist_est_y" valueReference="16" description="Observer disturbance estimate J*δ̂ component 2" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="dist_est_z" valueReference="17" description="Observer disturbance estimate J*δ̂ component 3" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="sliding_x" valueReference="18" description="Sliding variable s1 = ω1 - ωr1" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="sliding_y" valueReference="19" description="Sliding variable s2 = ω2 - ωr2" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="sliding_z" valueReference="20" description="Sliding variable s3 = ω3 - ωr3" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="rejected_updates" valueReference="21" description="State updates refused because a new value was not finite (cumulative)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="surface_slope_x" valueReference="22" description="c_s1, sliding-surface slope on the attitude error. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="1.23" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="surface_slope_y" valueReference="23" description="c_s2, sliding-surface slope on the attitude error. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="1.23" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="surface_slope_z" valueReference="24" description="c_s3, sliding-surface slope on the attitude error. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="1.23" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="reaching_gain_x" valueReference="25" description="K1, linear reaching gain on s. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="1.23" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="reaching_gain_y" valueReference="26" description="K2, linear reaching gain on s. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="1.23" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="reaching_gain_z" valueReference="27" description="K3, linear reaching gain on s. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="1.23" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="switching_gain_x" valueReference="28" description="k_sw1, switching gain of the boundary-layer term. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularAcceleration" start="0.5" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="switching_gain_y" valueReference="29" description="k_sw2, switching gain of the boundary-layer term. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularAcceleration" start="0.5" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="switching_gain_z" valueReference="30" description="k_sw3, switching gain of the boundary-layer term. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularAcceleration" start="0.5" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="boundary_layer" valueReference="31" description="φ, boundary-layer width of tanh(s/φ). Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity" start="0.05" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="observer_gain" valueReference="32" description="L, observer gain (bandwidth) of the disturbance observer. Allowed: [0, 100000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="100.0" min="0.0" max="100000.0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="inertia_xx" valueReference="33" description="Nominal inertia J* the law and observer use, diagonal entry 1. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" start="0.082" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="inertia_yy" valueReference="34" description="Nominal inertia J* the law and observer use, diagonal entry 2. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" start="0.0845" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="inertia_zz" valueReference="35" description="Nominal inertia J* the law and observer use, diagonal entry 3. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" start="0.1377" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="inertia_xy" valueReference="36" description="Nominal inertia J*, product of inertia 1 (J12, J13, J23). Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" start="0.0" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="inertia_xz" valueReference="37" description="Nominal inertia J*, product of inertia 2 (J12, J13, J23). Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" start="0.0" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="inertia_yz" valueReference="38" description="Nominal inertia J*, product of inertia 3 (J12, J13, J23). Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" start="0.0" min="-1000.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="filter_time_constant" valueReference="39" description="Time constant of the command filter that gives ω̇r (same filter as the FTC). Allowed: (0, 10]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" start="0.02" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="sample_time" valueReference="40" description="Controller sample time: a communication step is split into ceil(step/sample_time) updates. Allowed: (0, 1]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" start="0.001" min="0.0" max="1.0"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
