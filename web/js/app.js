@@ -17,6 +17,9 @@ let simTime = 0; // target simulated time for ×1 / ×10
 let lastFrame = null;
 let lastMetrics = 0;
 const sliders = new Map();
+// Per-frame work, read by web/bench/bench.mjs (frame rate and cost at ×10).
+const stats = { frames: 0, workMs: [] };
+window.ftcDemoStats = stats;
 
 function showError(msg) {
   const el = $('error');
@@ -149,6 +152,7 @@ function frame(ts) {
   const dt = lastFrame === null ? 0 : Math.min(0.1, (ts - lastFrame) / 1000);
   lastFrame = ts;
   if (state.paused || allFinished()) return;
+  const w0 = performance.now();
   const first = rs[0];
   const h = first.scenario.step;
   if (state.speed === 'max') {
@@ -168,6 +172,11 @@ function frame(ts) {
     lastMetrics = ts;
   }
   setStatus(done ? 'finished' : 'running');
+  stats.frames++;
+  // uPlot draws in a microtask queued by setData; this one runs after it, so drawing counts.
+  queueMicrotask(() => {
+    if (stats.workMs.length < 100000) stats.workMs.push(performance.now() - w0);
+  });
   if (done) {
     const why = rs.map((r) => r.stoppedEarly()).filter(Boolean);
     if (why.length) showError(`The run stopped early: ${why.join('; ')}`);

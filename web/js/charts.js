@@ -14,7 +14,7 @@ const FTC_COLOR = '#1f4e9e';
 const SMC_COLOR = '#d35400';
 const REF_COLOR = '#444';
 const BOUND_COLOR = '#9b59b6';
-const BUCKETS = 1000;
+const BUCKETS = 600; // ≥ the plot width in px on most screens; 1200 points per series
 
 /** The chart list for a comparison mode. A series is `{ run, channel }` (a logged channel of
  * the FTC or SMC+NDO run) or `{ boundary: axis, sign }` (±k_b√c_κ). */
@@ -65,14 +65,30 @@ export class Charts {
   constructor(container) {
     this.container = container;
     this.plots = [];
+    this.runs = null;
     this.resize = new ResizeObserver(() => this.fit());
     this.resize.observe(container);
+    // Charts scrolled out of view are not redrawn; one that comes into view catches up.
+    this.seen = new IntersectionObserver((entries) => {
+      let catchUp = false;
+      for (const e of entries) {
+        const p = this.plots.find((x) => x.fig === e.target);
+        if (!p) continue;
+        p.visible = e.isIntersecting;
+        catchUp ||= e.isIntersecting;
+      }
+      if (catchUp && this.runs) this.update(this.runs);
+    });
   }
 
   /** Drop the old charts and make the ones for `mode` over a horizon of `duration` s with
    * `total` samples. */
   rebuild(mode, duration, total) {
-    for (const p of this.plots) p.plot.destroy();
+    for (const p of this.plots) {
+      this.seen.unobserve(p.fig);
+      p.plot.destroy();
+    }
+    this.runs = null;
     this.container.replaceChildren();
     this.plots = [];
     for (const spec of chartSpecs(mode)) {
@@ -103,7 +119,8 @@ export class Charts {
       };
       const empty = [[], ...spec.series.map(() => [])];
       const plot = new uPlot(opts, empty, host);
-      this.plots.push({ spec, plot, host, dec: new Decimator(total, BUCKETS, spec.series.length) });
+      this.plots.push({ spec, plot, host, fig, visible: true, dec: new Decimator(total, BUCKETS, spec.series.length) });
+      this.seen.observe(fig);
     }
   }
 
@@ -116,6 +133,7 @@ export class Charts {
 
   /** Redraw from the runs (`{ ftc, smc }`, either may be null). */
   update(runs) {
+    this.runs = runs;
     const longest = [runs.ftc, runs.smc].filter(Boolean).sort((a, b) => b.length - a.length)[0];
     if (!longest) return;
     const t = longest.view('time');
@@ -129,6 +147,7 @@ export class Charts {
     };
     const bounds = (runs.ftc ?? runs.smc).boundary();
     for (const p of this.plots) {
+      if (!p.visible) continue;
       // Boundary series are constants: left out of the decimation and filled to the x length.
       const series = p.spec.series.map((s) => (s.boundary !== undefined ? null : view(s.run, s.channel)));
       const data = p.dec.update(t, series);

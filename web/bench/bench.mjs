@@ -1,0 +1,190 @@
+// WebAssembly benchmark (prints figures; asserts nothing). Run after `cargo xtask web`:
+//
+//   node web/bench/bench.mjs [--rounds N] [--fps-seconds S] [--json out.json]
+//
+// 1. The 30 s closed loop (paper-case1-dx-m4cm, 30 000 samples) in wasm under Node against
+//    the same shell code natively (`cargo run --release -p ftc-wasm --example native_loop`).
+//    Rounds alternate native and wasm so both see the same machine load; min and median.
+// 2. The page's frame rate at ×10 in headless Chromium (free mode, 120 s horizon, so ×10
+//    lasts 12 s): delivered frames per second and the main-thread work per frame.
+// 3. Transfer size: .wasm + JS, gzipped (level 9), and the whole page.
+import { execFileSync, spawn } from 'node:child_process';
+import { readFileSync, readdirSync, writeFileSync, mkdtempSync, rmSync, existsSync } from 'node:fs';
+import { gzipSync } from 'node:zlib';
+import { createServer } from 'node:net';
+import { cpus, tmpdir, loadavg } from 'node:os';
+import { join, dirname } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+
+const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
+const SITE = join(ROOT, 'target', 'web');
+const WASM = join(SITE, 'pkg', 'ftc_wasm_bg.wasm');
+const PRESET = 'paper-case1-dx-m4cm';
+
+const args = process.argv.slice(2);
+const opt = (name, dflt) => {
+  const i = args.indexOf(name);
+  return i < 0 ? dflt : args[i + 1];
+};
+const rounds = Number(opt('--rounds', 7));
+const fpsSeconds = Number(opt('--fps-seconds', 6));
+const jsonOut = opt('--json', null);
+if (!(rounds > 0) || !(fpsSeconds > 0)) {
+  console.error('bench: --rounds and --fps-seconds must be positive numbers');
+  process.exit(2);
+}
+if (!existsSync(WASM)) {
+  console.error(`bench: ${WASM} is missing; run \`cargo xtask web\` first`);
+  process.exit(2);
+}
+
+const median = (v) => {
+  const s = [...v].sort((a, b) => a - b);
+  return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
+};
+const pct = (v, p) => [...v].sort((a, b) => a - b)[Math.min(v.length - 1, Math.floor((p / 100) * v.length))];
+
+// ---- 1. closed loop: wasm (Node) vs native ------------------------------------------------
+execFileSync('cargo', ['build', '--release', '--quiet', '-p', 'ftc-wasm', '--example', 'native_loop'], { cwd: ROOT, stdio: 'inherit' });
+const nativeBin = join(ROOT, 'target', 'release', 'examples', 'native_loop');
+const sim = await import(pathToFileURL(join(SITE, 'js', 'sim.js')).href);
+sim.loadWasmSync(readFileSync(WASM));
+
+function wasmOnce() {
+  const t0 = performance.now();
+  const r = new sim.Run(PRESET);
+  while (!r.finished) r.step(1000);
+  const ms = performance.now() - t0;
+  if (r.length !== 30000) throw new Error(`wasm run has ${r.length} samples`);
+  r.free();
+  return ms;
+}
+wasmOnce(); // warm-up (tier-up of the wasm code)
+const wasmMs = [];
+const nativeMs = [];
+for (let i = 0; i < rounds; i++) {
+  const out = JSON.parse(execFileSync(nativeBin, [PRESET, '3'], { encoding: 'utf8' }));
+  nativeMs.push(out.min_ms);
+  const w = [wasmOnce(), wasmOnce(), wasmOnce()];
+  wasmMs.push(Math.min(...w));
+}
+
+// ---- 2. frame rate at ×10 in Chromium -----------------------------------------------------
+const { chromium } = await import('playwright-core');
+const port = await new Promise((resolve, reject) => {
+  const s = createServer();
+  s.once('error', reject);
+  s.listen(0, '127.0.0.1', () => {
+    const p = s.address().port;
+    s.close(() => resolve(p));
+  });
+});
+const server = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '-d', SITE], { stdio: 'ignore' });
+const userDir = mkdtempSync(join(tmpdir(), 'ftc-bench-chromium-'));
+const fps = {};
+try {
+  for (let k = 0; k < 50; k++) {
+    try {
+      if ((await fetch(`http://127.0.0.1:${port}/`)).ok) break;
+    } catch {
+      await new Promise((r) => setTimeout(r, 100));
+    }
+  }
+  const ctx = await chromium.launchPersistentContext(userDir, {
+    executablePath: '/usr/bin/chromium',
+    headless: true,
+    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+    viewport: { width: 1400, height: 1000 },
+  });
+  for (const mode of ['ftc', 'both']) {
+    const page = await ctx.newPage();
+    await page.goto(`http://127.0.0.1:${port}/#preset=free&mode=${mode}&speed=10`);
+    await page.waitForSelector('#status[data-state="running"]');
+    await page.waitForTimeout(1500);
+    const r = await page.evaluate(async (seconds) => {
+      const st = window.ftcDemoStats;
+      const w0 = st.workMs.length;
+      const t0 = Number(document.getElementById('status').dataset.time);
+      const gaps = [];
+      await new Promise((resolve) => {
+        let last = null;
+        const start = performance.now();
+        const f = (ts) => {
+          if (last !== null) gaps.push(ts - last);
+          last = ts;
+          if (performance.now() - start < seconds * 1000) requestAnimationFrame(f);
+          else resolve();
+        };
+        requestAnimationFrame(f);
+      });
+      const t1 = Number(document.getElementById('status').dataset.time);
+      return { gaps, work: st.workMs.slice(w0), simSeconds: t1 - t0 };
+    }, fpsSeconds);
+    const total = r.gaps.reduce((a, b) => a + b, 0);
+    fps[mode] = {
+      fps: r.gaps.length / (total / 1000),
+      gap_p95_ms: pct(r.gaps, 95),
+      gap_max_ms: Math.max(...r.gaps),
+      work_median_ms: median(r.work),
+      work_p95_ms: pct(r.work, 95),
+      sim_speed: r.simSeconds / fpsSeconds,
+    };
+    await page.close();
+  }
+  await ctx.close();
+} finally {
+  server.kill();
+  rmSync(userDir, { recursive: true, force: true });
+}
+
+// ---- 3. sizes -----------------------------------------------------------------------------
+const gz = (path) => gzipSync(readFileSync(path), { level: 9 }).length;
+const files = (dir) => readdirSync(join(SITE, dir)).map((f) => join(SITE, dir, f));
+const wasmGz = gz(WASM);
+const glueGz = gz(join(SITE, 'pkg', 'ftc_wasm.js'));
+const pageJs = files('js');
+const pageJsGz = pageJs.reduce((a, f) => a + gz(f), 0);
+const uplotGz = gz(join(SITE, 'vendor', 'uPlot.esm.js'));
+const allGz = [join(SITE, 'index.html'), ...files('css'), ...files('vendor'), ...files('pkg'), ...pageJs].filter((f) => !f.endsWith('LICENSE')).reduce((a, f) => a + gz(f), 0);
+
+const result = {
+  machine: { cpus: cpus().length, model: cpus()[0]?.model, loadavg_1min: loadavg()[0], node: process.version },
+  loop: {
+    preset: PRESET,
+    samples: 30000,
+    rounds,
+    native_min_ms: Math.min(...nativeMs),
+    native_median_ms: median(nativeMs),
+    wasm_min_ms: Math.min(...wasmMs),
+    wasm_median_ms: median(wasmMs),
+    ratio_min: Math.min(...wasmMs) / Math.min(...nativeMs),
+    ratio_median: median(wasmMs) / median(nativeMs),
+  },
+  fps_x10: fps,
+  size_bytes: {
+    wasm_raw: readFileSync(WASM).length,
+    wasm_gz: wasmGz,
+    bindgen_js_gz: glueGz,
+    page_js_gz: pageJsGz,
+    wasm_plus_js_gz: wasmGz + glueGz + pageJsGz,
+    uplot_gz: uplotGz,
+    whole_page_gz: allGz,
+  },
+};
+
+const f1 = (v) => v.toFixed(1);
+const kb = (b) => `${(b / 1024).toFixed(1)} KB`;
+console.log(`WebAssembly benchmark (${result.machine.cpus} cores, load ${result.machine.loadavg_1min.toFixed(2)}, Node ${process.version})`);
+console.log('');
+console.log('| figure | value | target |');
+console.log('|---|---|---|');
+console.log(`| 30 s closed loop, native (min / median of ${rounds}) | ${f1(result.loop.native_min_ms)} / ${f1(result.loop.native_median_ms)} ms | |`);
+console.log(`| 30 s closed loop, wasm in Node (min / median of ${rounds}) | ${f1(result.loop.wasm_min_ms)} / ${f1(result.loop.wasm_median_ms)} ms | |`);
+console.log(`| wasm / native (min / median) | ${result.loop.ratio_min.toFixed(2)}× / ${result.loop.ratio_median.toFixed(2)}× | ≤ 1.5× |`);
+for (const [mode, v] of Object.entries(fps)) {
+  console.log(`| page at ×10, ${mode === 'ftc' ? 'FTC' : 'both overlaid'}: frame rate | ${f1(v.fps)} fps (p95 gap ${f1(v.gap_p95_ms)} ms, max ${f1(v.gap_max_ms)} ms) | steady 60 fps |`);
+  console.log(`| page at ×10, ${mode === 'ftc' ? 'FTC' : 'both overlaid'}: work per frame (median / p95) | ${v.work_median_ms.toFixed(2)} / ${v.work_p95_ms.toFixed(2)} ms, sim at ×${f1(v.sim_speed)} | < 16.7 ms |`);
+}
+console.log(`| .wasm + JS gzipped (wasm ${kb(wasmGz)}, bindgen JS ${kb(glueGz)}, page JS ${kb(pageJsGz)}) | ${kb(result.size_bytes.wasm_plus_js_gz)} | < 300 KB |`);
+console.log(`| whole page gzipped (with uPlot ${kb(uplotGz)}, HTML, CSS) | ${kb(allGz)} | |`);
+if (jsonOut) writeFileSync(jsonOut, JSON.stringify(result, null, 2) + '\n');
