@@ -31,12 +31,15 @@ fi
 # --- web toolchain (owned by the web work: wasm target, wasm-bindgen-cli, binaryen, chromium, npm packages) ---
 # wasm-bindgen-cli must be exactly the version crates/ftc-wasm pins (no --locked: it fails here).
 WASM_BINDGEN_VERSION=$(sed -n 's/^wasm-bindgen = "=\([0-9.]*\)".*/\1/p' crates/ftc-wasm/Cargo.toml)
+[ -n "$WASM_BINDGEN_VERSION" ] || { echo "setup: no exact wasm-bindgen pin in crates/ftc-wasm/Cargo.toml" >&2; exit 1; }
 rustup target list --installed 2>/dev/null | grep -qx wasm32-unknown-unknown || rustup target add wasm32-unknown-unknown
 apt_install binaryen
 [ -x /usr/bin/chromium ] || apt_install chromium
 if [ "$(.tools/bin/wasm-bindgen --version 2>/dev/null)" != "wasm-bindgen $WASM_BINDGEN_VERSION" ]; then
   echo "setup: cargo install wasm-bindgen-cli $WASM_BINDGEN_VERSION into .tools/ (a few minutes)"
-  cargo install wasm-bindgen-cli --version "=$WASM_BINDGEN_VERSION" --root .tools --quiet
+  # A build directory outside the clone lets a fresh clone on the same machine reuse the build.
+  CARGO_TARGET_DIR="${XDG_CACHE_HOME:-$HOME/.cache}/quad-ftc/wasm-bindgen-cli-build" \
+    cargo install wasm-bindgen-cli --version "=$WASM_BINDGEN_VERSION" --root .tools --quiet
 fi
 if ! cmp -s web/package-lock.json web/node_modules/.package-lock.installed 2>/dev/null; then
   (cd web && npm ci --no-audit --no-fund --loglevel=error)

@@ -45,7 +45,7 @@ export function chartSpecs(mode) {
     specs.push({ id: 'chart-nussbaum', title: 'Nussbaum states χ (left) and gains N(χ) (right), eq. (15), (41)', series: chi, right: 'N(χ)' });
     const h = [{ run: 'ftc', channel: 'h_hat', label: 'ĥ', stroke: '#000', width: 1.8 }];
     AXIS.forEach((a, i) => h.push({ run: 'ftc', channel: `gamma_hat_${a.sub}`, label: `Γ̂${a.sub}`, stroke: AXIS_COLOR[i], width: 1.2, scale: 'right' }));
-    specs.push({ id: 'chart-adaptive', title: 'Adaptive bound ĥ (left, eq. 41) and critic output Γ̂ (right, eq. 22)', series: h, right: 'Γ̂' });
+    specs.push({ id: 'chart-adaptive', title: 'Adaptive bound ĥ (left, eq. 41) and critic output Γ̂ (right, eq. 22)', series: h, right: 'critic Γ̂' });
   } else {
     const d = [];
     AXIS.forEach((a, i) => d.push({ run: 'smc', channel: `dist_est_${a.sub}`, label: `J*δ̂${a.sub}`, stroke: AXIS_COLOR[i], width: 1.4 }));
