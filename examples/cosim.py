@@ -1,0 +1,231 @@
+"""A small, reusable fmpy co-simulation master for the project's four FMUs.
+
+    from cosim import CoSim
+    with CoSim(controller="FtcController") as sim:
+        sim.set("QuadrotorPlant", com_offset_x=0.03)
+        sim.set("FtcController", ka=2.0)
+        out = sim.run(stop=30.0, step=1e-3)      # dict of numpy arrays
+    out["roll"], out["Mx_cmd"], ...
+
+The FMUs (target/fmu/*.fmu, built by `cargo xtask fmu`) are loaded with fmpy's
+FMU2Slave and connected by name: every input takes the output of the same name of
+another FMU. Each communication step k (t_k = k*h, the same time grid as the native
+simulator) is Gauss-Seidel: the controller is stepped first (it samples the plant and
+reference outputs at t_k), then the plant (it takes the controller's new moments), then the
+reference, a source whose outputs at t_k were read before it advances. This is exactly the
+native loop of `ftc simulate`, so the trajectories agree to rounding.
+
+Recorded channels use the native CSV names: row k holds the plant state and reference at
+t_k, the controller outputs computed from them (Mx_cmd.. and diagnostics), and the moments
+the plant applied over [t_k, t_k + h] (Mx..).
+"""
+
+import ctypes
+import os
+import shutil
+import tempfile
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2OK
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+FMU_DIR = os.path.join(ROOT, "target", "fmu")
+CONTROLLERS = ("FtcController", "SmcNdoController")
+
+# Recorded name -> (FMU role, variable name, when): "pre" = before the step of t_k, "post" = after.
+RECORD = {
+    "roll": ("plant", "roll", "pre"), "pitch": ("plant", "pitch", "pre"), "yaw": ("plant", "yaw", "pre"),
+    "p": ("plant", "p", "pre"), "q": ("plant", "q", "pre"), "r": ("plant", "r", "pre"),
+    "roll_ref": ("reference", "roll_ref", "pre"), "pitch_ref": ("reference", "pitch_ref", "pre"), "yaw_ref": ("reference", "yaw_ref", "pre"),
+    "Mx_cmd": ("controller", "Mx", "post"), "My_cmd": ("controller", "My", "post"), "Mz_cmd": ("controller", "Mz", "post"),
+    "Mx": ("plant", "Mx_applied", "post"), "My": ("plant", "My_applied", "post"), "Mz": ("plant", "Mz_applied", "post"),
+}
+FTC_DIAGNOSTICS = ["chi_x", "chi_y", "chi_z", "N_x", "N_y", "N_z", "h_hat", "gamma_hat_x", "gamma_hat_y", "gamma_hat_z", "constraint_measure"]
+SMC_DIAGNOSTICS = ["dist_est_x", "dist_est_y", "dist_est_z", "sliding_x", "sliding_y", "sliding_z"]
+
+
+class FmuError(RuntimeError):
+    """An FMI call returned a status other than fmi2OK; `messages` holds the FMU's log."""
+
+    def __init__(self, what, status, messages):
+        super().__init__(f"{what} returned status {status}; log: {messages[-3:]}")
+        self.status = status
+        self.messages = messages
+
+
+def make_callbacks(sink):
+    """fmi2CallbackFunctions whose logger appends (instance, status, category, message) to sink."""
+
+    def log(env, name, status, category, message):
+        sink.append((name.decode() if name else "", status, category.decode() if category else "", message.decode() if message else ""))
+
+    cb = fmi2CallbackFunctions()
+    cb.logger = fmi2CallbackLoggerTYPE(log)
+    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(lambda n, s: ctypes.cast(ctypes.create_string_buffer(n * s), ctypes.c_void_p).value or 0)
+    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(lambda p: None)
+    cb._keep = log  # keep the Python function alive
+    return cb
+
+
+class Unit:
+    """One loaded FMU instance: variables by name and preallocated transfer buffers."""
+
+    def __init__(self, name, fmu_dir, instance_name=None, unzip_root=None):
+        path = os.path.join(fmu_dir, name + ".fmu")
+        if not os.path.exists(path):
+            raise FileNotFoundError(f"{path} not found; run `cargo xtask fmu`")
+        self.name = name
+        self.md = read_model_description(path)
+        self.unzipdir = extract(path, unzipdir=tempfile.mkdtemp(prefix=name + "-", dir=unzip_root))
+        self.vars = {v.name: v for v in self.md.modelVariables}
+        self.messages = []
+        self.callbacks = make_callbacks(self.messages)
+        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipdir, modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance_name or name)
+        self.fmu.instantiate(callbacks=self.callbacks)
+        self.outputs = [v.name for v in self.md.modelVariables if v.causality == "output" and v.type == "Real"]
+        self.inputs = [v.name for v in self.md.modelVariables if v.causality == "input"]
+        self._out_vr = (ctypes.c_uint * len(self.outputs))(*[self.vars[n].valueReference for n in self.outputs])
+        self._out_buf = (ctypes.c_double * len(self.outputs))()
+        self.out = np.frombuffer(self._out_buf, dtype=np.float64)
+        self.out_index = {n: i for i, n in enumerate(self.outputs)}
+        self._in_vr = (ctypes.c_uint * len(self.inputs))(*[self.vars[n].valueReference for n in self.inputs])
+        self._in_buf = (ctypes.c_double * len(self.inputs))()
+        self.inp = np.frombuffer(self._in_buf, dtype=np.float64)
+
+    def check(self, status, what):
+        if status != fmi2OK:
+            raise FmuError(f"{self.name}.{what}", status, self.messages)
+
+    def set(self, **params):
+        """Set parameters (or inputs) by name; Real, Integer/Enumeration and Boolean."""
+        for k, value in params.items():
+            if k not in self.vars:
+                raise KeyError(f"{self.name} has no variable `{k}`")
+            v = self.vars[k]
+            vr = [v.valueReference]
+            if v.type == "Real":
+                self.check(self.fmu.fmi2SetReal(self.fmu.component, (ctypes.c_uint * 1)(*vr), 1, (ctypes.c_double * 1)(float(value))), f"setReal({k})")
+            elif v.type in ("Integer", "Enumeration"):
+                self.check(self.fmu.fmi2SetInteger(self.fmu.component, (ctypes.c_uint * 1)(*vr), 1, (ctypes.c_int * 1)(int(value))), f"setInteger({k})")
+            elif v.type == "Boolean":
+                self.check(self.fmu.fmi2SetBoolean(self.fmu.component, (ctypes.c_uint * 1)(*vr), 1, (ctypes.c_int * 1)(1 if value else 0)), f"setBoolean({k})")
+            else:
+                raise TypeError(f"{k}: type {v.type} not supported")
+
+    def read_outputs(self):
+        self.check(self.fmu.fmi2GetReal(self.fmu.component, self._out_vr, len(self.outputs), self._out_buf), "getReal(outputs)")
+
+    def write_inputs(self):
+        if self.inputs:
+            self.check(self.fmu.fmi2SetReal(self.fmu.component, self._in_vr, len(self.inputs), self._in_buf), "setReal(inputs)")
+
+    def do_step(self, t, h):
+        self.check(self.fmu.fmi2DoStep(self.fmu.component, t, h, 1), f"doStep(t={t})")
+
+    def free(self):
+        try:
+            self.fmu.terminate()
+        except Exception:
+            pass
+        self.fmu.freeInstance()
+        shutil.rmtree(self.unzipdir, ignore_errors=True)
+
+
+class CoSim:
+    """Reference -> controller -> plant, connected by name (see the module docstring)."""
+
+    def __init__(self, controller="FtcController", fmu_dir=FMU_DIR):
+        if controller not in CONTROLLERS:
+            raise ValueError(f"controller must be one of {CONTROLLERS}")
+        self.controller_name = controller
+        self.units = {
+            "controller": Unit(controller, fmu_dir),
+            "plant": Unit("QuadrotorPlant", fmu_dir),
+            "reference": Unit("AttitudeReference", fmu_dir),
+        }
+        self.by_name = {u.name: u for u in self.units.values()}
+        # Connections by name: for each input, the unit whose output has the same name.
+        self.links = {}
+        for role, u in self.units.items():
+            src = []
+            for i, n in enumerate(u.inputs):
+                owners = [o for o in self.units.values() if o is not u and n in o.out_index]
+                if len(owners) != 1:
+                    raise ValueError(f"input {u.name}.{n} has {len(owners)} sources")
+                src.append((i, owners[0], owners[0].out_index[n]))
+            self.links[role] = src
+        self.initialized = False
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def close(self):
+        for u in self.units.values():
+            u.free()
+
+    def set(self, fmu_name, **params):
+        """Set parameters of one FMU by name, before `run` (e.g. set("QuadrotorPlant", com_offset_x=0.03))."""
+        if self.initialized:
+            raise RuntimeError("parameters are fixed once the run has started")
+        self.by_name[fmu_name].set(**params)
+
+    def initialize(self, start=0.0, stop=30.0):
+        for u in self.units.values():
+            u.check(u.fmu.fmi2SetupExperiment(u.fmu.component, 0, 0.0, start, 1, stop), "setupExperiment")
+            u.check(u.fmu.fmi2EnterInitializationMode(u.fmu.component), "enterInitializationMode")
+            u.check(u.fmu.fmi2ExitInitializationMode(u.fmu.component), "exitInitializationMode")
+        self.initialized = True
+        for u in self.units.values():
+            u.read_outputs()
+
+    def _feed(self, role):
+        u = self.units[role]
+        for i, src, j in self.links[role]:
+            u.inp[i] = src.out[j]
+        u.write_inputs()
+
+    def step(self, t, h):
+        """One Gauss-Seidel communication step from t (controller, plant, reference)."""
+        for role in ("controller", "plant", "reference"):
+            self._feed(role)
+            self.units[role].do_step(t, h)
+            self.units[role].read_outputs()
+
+    def run(self, stop=30.0, step=1e-3, start=0.0):
+        """Initialize (if needed) and run to `stop`; returns a dict of numpy arrays."""
+        if not self.initialized:
+            self.initialize(start, stop)
+        n = int(round((stop - start) / step))
+        diag = FTC_DIAGNOSTICS if self.controller_name == "FtcController" else SMC_DIAGNOSTICS
+        rec = dict(RECORD)
+        for d in diag:
+            rec[d] = ("controller", d, "post")
+        pre = [(k, self.units[r], self.units[r].out_index[v]) for k, (r, v, w) in rec.items() if w == "pre"]
+        post = [(k, self.units[r], self.units[r].out_index[v]) for k, (r, v, w) in rec.items() if w == "post"]
+        data = {k: np.empty(n) for k in rec}
+        data["time"] = np.empty(n)
+        for k in range(n):
+            t = start + k * step
+            data["time"][k] = t
+            for name, u, j in pre:
+                data[name][k] = u.out[j]
+            self.step(t, step)
+            for name, u, j in post:
+                data[name][k] = u.out[j]
+        return data
+
+
+def run_case(controller="FtcController", plant=None, ctrl=None, reference=None, stop=30.0, step=1e-3, fmu_dir=FMU_DIR):
+    """Convenience: one run with parameter dicts for the plant, controller and reference."""
+    with CoSim(controller, fmu_dir) as sim:
+        if plant:
+            sim.set("QuadrotorPlant", **plant)
+        if ctrl:
+            sim.set(controller, **ctrl)
+        if reference:
+            sim.set("AttitudeReference", **reference)
+        return sim.run(stop=stop, step=step)
