@@ -61,6 +61,7 @@ function start() {
   }
   const first = active()[0];
   charts.rebuild(state.mode, first.scenario.duration, first.total);
+  charts.setMarkers(scheduledFaults(first.scenario));
   simTime = 0;
   lastFrame = null;
   $('events').replaceChildren();
@@ -70,6 +71,16 @@ function start() {
   updateMetrics();
   charts.update(runs);
   setStatus(state.paused ? 'paused' : 'running');
+}
+
+/** The scenario's own fault onsets inside the horizon, for the chart markers. */
+function scheduledFaults(sc) {
+  const p = sc.plant;
+  const m = [];
+  if (p.effectiveness.some((l) => l !== 1) && p.fault_time < sc.duration) m.push({ t: p.fault_time, label: 'loss' });
+  if (p.com_offset.some((d) => d !== 0) && p.com_offset_time < sc.duration) m.push({ t: p.com_offset_time, label: 'CoM' });
+  if (p.stuck_moment.some((u) => u !== 0) && p.stuck_time < sc.duration) m.push({ t: p.stuck_time, label: 'stuck' });
+  return m;
 }
 
 function syncSliders() {
@@ -245,7 +256,7 @@ function onSlider(g, input) {
   writeHash();
 }
 
-function inject(label, fn) {
+function inject(label, fn, tag) {
   const rs = active();
   if (rs.length === 0) return;
   const t = rs[0].now();
@@ -259,6 +270,7 @@ function inject(label, fn) {
   const li = document.createElement('li');
   li.textContent = `t = ${t.toFixed(3)} s: ${label}`;
   $('events').append(li);
+  charts.setMarkers([...charts.markers, { t, label: tag }]);
   updateMetrics();
 }
 
@@ -370,7 +382,7 @@ function buildControls() {
       'click',
       guarded('Loss of effectiveness', () => {
         const l = numberInput('loe-remaining', 0, 1);
-        inject(`${AXES[i]} actuator keeps ${Math.round(l * 100)} % (l${'xyz'[i]} = ${l})`, (r) => r.injectEffectiveness(i, l));
+        inject(`${AXES[i]} actuator keeps ${Math.round(l * 100)} % (l${'xyz'[i]} = ${l})`, (r) => r.injectEffectiveness(i, l), `loss ${'xyz'[i]}`);
       }),
     );
   }
@@ -379,14 +391,14 @@ function buildControls() {
     guarded('Stuck fault', () => {
       const axis = Number($('stuck-axis').value);
       const m = numberInput('stuck-moment', -10, 10);
-      inject(`${AXES[axis]} actuator stuck, ū${'xyz'[axis]} = ${m} N·m`, (r) => r.injectStuck(axis, m));
+      inject(`${AXES[axis]} actuator stuck, ū${'xyz'[axis]} = ${m} N·m`, (r) => r.injectStuck(axis, m), `stuck ${'xyz'[axis]}`);
     }),
   );
   $('fault-com').addEventListener(
     'click',
     guarded('CoM shift', () => {
       const d = ['com-dx', 'com-dy', 'com-dz'].map((id) => numberInput(id, -20, 20) / 100);
-      inject(`CoM moves to ρ̄ = [${d.map((v) => fmt(v * 100)).join(', ')}] cm`, (r) => r.injectComShift(d[0], d[1], d[2]));
+      inject(`CoM moves to ρ̄ = [${d.map((v) => fmt(v * 100)).join(', ')}] cm`, (r) => r.injectComShift(d[0], d[1], d[2]), 'CoM');
     }),
   );
   $('export-csv').addEventListener('click', exportCsv);

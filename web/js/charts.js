@@ -66,6 +66,7 @@ export class Charts {
     this.container = container;
     this.plots = [];
     this.runs = null;
+    this.markers = []; // [{ t, label }]: fault onsets drawn as vertical lines
     this.resize = new ResizeObserver(() => this.fit());
     this.resize.observe(container);
     // Charts scrolled out of view are not redrawn; one that comes into view catches up.
@@ -116,12 +117,39 @@ export class Charts {
         legend: { live: false },
         cursor: { drag: { x: false, y: false } },
         series: [{ label: 't' }, ...spec.series.map(seriesOpts)],
+        hooks: { draw: [(u) => this.drawMarkers(u)] },
       };
       const empty = [[], ...spec.series.map(() => [])];
       const plot = new uPlot(opts, empty, host);
       this.plots.push({ spec, plot, host, fig, visible: true, dec: new Decimator(total, BUCKETS, spec.series.length) });
       this.seen.observe(fig);
     }
+  }
+
+  /** Fault onsets to mark; redrawn at once. */
+  setMarkers(markers) {
+    this.markers = markers;
+    for (const p of this.plots) p.plot.redraw(false, false);
+  }
+
+  drawMarkers(u) {
+    const ctx = u.ctx;
+    const { top, height } = u.bbox;
+    ctx.save();
+    ctx.strokeStyle = 'rgba(120, 120, 120, 0.8)';
+    ctx.fillStyle = 'rgba(80, 80, 80, 0.95)';
+    ctx.lineWidth = 1;
+    ctx.setLineDash([3, 3]);
+    ctx.font = `${Math.round(10 * devicePixelRatio)}px system-ui, sans-serif`;
+    for (const m of this.markers) {
+      const x = Math.round(u.valToPos(m.t, 'x', true));
+      ctx.beginPath();
+      ctx.moveTo(x, top);
+      ctx.lineTo(x, top + height);
+      ctx.stroke();
+      ctx.fillText(m.label, x + 3, top + 11 * devicePixelRatio);
+    }
+    ctx.restore();
   }
 
   fit() {
