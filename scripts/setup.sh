@@ -27,6 +27,12 @@ if ! cmp -s requirements.txt .venv/.requirements.installed 2>/dev/null; then
 fi
 
 # --- fmu toolchain (owned by the FMU work) ---
+# fmi-sys runs bindgen (libclang-dev, installed above); ldd and nm check the FMU binaries.
+apt_install binutils
+if ! .venv/bin/python -c "import fmpy, libcosimpy, numpy, pytest" 2>/dev/null; then
+  echo "setup: the venv lacks fmpy/libcosimpy/numpy/pytest; reinstalling requirements.txt"
+  .venv/bin/pip install -q -r requirements.txt
+fi
 
 # --- web toolchain (owned by the web work: wasm target, wasm-bindgen-cli, binaryen, chromium, npm packages) ---
 # wasm-bindgen-cli must be exactly the version crates/ftc-wasm pins (no --locked: it fails here).

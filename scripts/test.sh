@@ -10,6 +10,10 @@ rustup target add thumbv7em-none-eabihf >/dev/null 2>&1 || true
 cargo build -p ftc-core --no-default-features --target thumbv7em-none-eabihf --quiet
 
 # --- fmu tests (owned by the FMU work: cargo xtask fmu, pytest through fmpy and libcosim) ---
+echo "== cargo xtask fmu (FMUs into target/fmu/, modelDescription drift check)"
+cargo xtask fmu
+echo "== pytest tests/python (fmpy and libcosim)"
+.venv/bin/python -m pytest -q tests/python
 
 # --- web tests (owned by the web work: cargo xtask web, node --test, Chromium) ---
 echo "== web: cargo xtask web, node --test (wasm = native to 1e-9; page in Chromium)"
