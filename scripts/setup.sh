@@ -53,3 +53,7 @@ if ! cmp -s web/package-lock.json web/node_modules/.package-lock.installed 2>/de
 fi
 
 # --- bench toolchain (owned by the benchmark work) ---
+# pythonfmu (pinned in requirements.txt) packages the NumPy peer controller as an FMU for
+# benches/peer_comparison.py; it is installed with the venv above. Criterion comes from
+# Cargo. Nothing else: the native, FMU and peer builds are done by the bench scripts.
+.venv/bin/python -c "import pythonfmu" 2>/dev/null || .venv/bin/pip install -q "$(grep -E '^pythonfmu==' requirements.txt)"

@@ -234,7 +234,7 @@ fn summary() {
         };
         if id.starts_with("closed_loop") {
             let rt = 30.0e9 / ns;
-            println!("{label:<46} {:>11.2} ms {:>9}x RT {:>8}", ns / 1e6, format!(">=1000 ({rt:.0}"), if rt >= 1000.0 { "yes)" } else { "NO)" });
+            println!("{label:<46} {:>11.2} ms {:>12} {:>8}   ({rt:.0}x real time)", ns / 1e6, ">=1000x RT", if rt >= 1000.0 { "yes" } else { "NO" });
         } else {
             match target {
                 Some(t) => println!("{label:<46} {:>11.1} ns {:>9.0} ns {:>8}", ns, t, if ns <= t { "yes" } else { "NO" }),
