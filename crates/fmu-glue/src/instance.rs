@@ -240,9 +240,10 @@ impl<M: Model> Instance<M> {
         self.log(OK, CAT_EVENTS, msg);
     }
 
-    pub fn trace(&self, msg: &str) {
+    /// Per-call trace; the message is only built when `logCalls` (or `logAll`) is on.
+    pub fn trace(&self, msg: impl FnOnce() -> String) {
         if self.enabled(CAT_CALLS) {
-            self.log(OK, CAT_CALLS, msg);
+            self.log(OK, CAT_CALLS, &msg());
         }
     }
 
@@ -304,7 +305,7 @@ impl<M: Model> Instance<M> {
         self.last_successful_time = start;
         self.stop_time = if stop_defined { Some(stop) } else { None };
         self.dirty = true;
-        self.trace(&format!("{CALL}(startTime = {start}, stopTime = {})", if stop_defined { stop.to_string() } else { "undefined".into() }));
+        self.trace(|| format!("{CALL}(startTime = {start}, stopTime = {})", if stop_defined { stop.to_string() } else { "undefined".into() }));
         OK
     }
 
@@ -574,7 +575,7 @@ impl<M: Model> Instance<M> {
                 return self.error(CALL, &format!("step to t = {} would pass stopTime = {stop}", t + h));
             }
         }
-        self.trace(&format!("{CALL}(t = {t}, h = {h})"));
+        self.trace(|| format!("{CALL}(t = {t}, h = {h})"));
         match self.model.do_step(t, h) {
             Ok(()) => {
                 self.time = t + h;
