@@ -61,7 +61,7 @@ def adaptive_states(runs, path, title):
     for ax, yl in zip(axs.flat, ["χ", "N(χ)", "Γ̂ (critic output)", "ĥ (adaptive bound)"]):
         ax.set_ylabel(yl)
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=6, ncol=2, loc="best")
+        ax.legend(fontsize=6, ncol=2, loc="upper right")
     for ax in axs[1]:
         ax.set_xlabel("time (s)")
     fig.suptitle(title)

@@ -53,10 +53,15 @@ def ensure_cli() -> Path:
     return FTC_BIN
 
 
+_PRESETS: dict = {}
+
+
 def preset(name: str) -> dict:
-    """The scenario file of a built-in preset (`ftc show <name>`)."""
-    out = subprocess.run([str(ensure_cli()), "show", name], cwd=ROOT, check=True, capture_output=True, text=True).stdout
-    return json.loads(out)
+    """The scenario file of a built-in preset (`ftc show <name>`), a fresh copy each call."""
+    if name not in _PRESETS:
+        out = subprocess.run([str(ensure_cli()), "show", name], cwd=ROOT, check=True, capture_output=True, text=True).stdout
+        _PRESETS[name] = json.loads(out)
+    return copy.deepcopy(_PRESETS[name])
 
 
 def variant(scenario: dict, name: str, description: str | None = None, **changes) -> dict:
@@ -113,10 +118,11 @@ def fmu_available() -> bool:
 
 
 def default_backend() -> str:
-    b = os.environ.get("FTC_BACKEND")
-    if b:
-        return b
-    return "fmu" if fmu_available() else "native"
+    """"fmu" (the point of the case scripts), unless FTC_BACKEND says otherwise."""
+    b = os.environ.get("FTC_BACKEND", "fmu")
+    if b == "fmu" and not fmu_available():
+        raise SystemExit("examples/cosim.py (the fmpy master) cannot be imported; use --backend native or FTC_BACKEND=native")
+    return b
 
 
 def ensure_fmus() -> None:

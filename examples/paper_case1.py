@@ -25,39 +25,51 @@ OFFSETS = [("dx-m4cm", "Δx = −4 cm"), ("dx-m1cm", "Δx = −1 cm"), ("dx-p3cm
 GAINS = ["paper", "tuned"]
 
 
-def scenarios(duration=None):
+def scenarios(duration=None, gains=GAINS, transform=None):
     """(gains, controller, offset label, scenario) of every Case 1 run."""
     out = []
-    for g in GAINS:
+    for g in gains:
         for ctrl, infix in [("ftc", "case1"), ("smc_ndo", "case1-smc-ndo")]:
             for suffix, label in OFFSETS:
-                out.append((g, ctrl, label, duration_override(preset(f"{g}-{infix}-{suffix}"), duration)))
+                sc = duration_override(preset(f"{g}-{infix}-{suffix}"), duration)
+                if transform is not None:
+                    sc = transform(sc)
+                out.append((g, ctrl, label, sc))
     return out
 
 
-def run(out_dir: Path, fig_dir: Path, duration=None, backend=None, log=print):
+def run(out_dir: Path, fig_dir: Path, duration=None, backend=None, log=print, gains=GAINS, transform=None, tag="case1",
+        title_extra="", axes=("roll", "pitch", "yaw"), moments=True, adaptive=True, on_run=None):
+    """`transform(scenario) -> scenario` reruns Case 1 under another reading (report.py);
+    `on_run(scenario, run, metrics)` sees each run before it is kept for the figures."""
     backend = backend or default_backend()
     runs, table = {}, []
-    for g, ctrl, label, sc in scenarios(duration):
+    for g, ctrl, label, sc in scenarios(duration, gains, transform):
         r = simulate(sc, csv_path=out_dir / f"{sc['name']}.csv", backend=backend)
         m = metrics(r, sc)
+        if on_run is not None:
+            on_run(sc, r, m)
         log(f"  [{backend}] {sc['name']:34s} rms {['%.4f' % v for v in m['rms_error']]} bounded {m['bounded']}")
         runs.setdefault((g, ctrl), []).append((label, r))
         table.append({"case": "Case 1", "gains": g, "offset": label, "scenario": sc, "metrics": m})
     figs = {}
-    for k, a in enumerate(["roll", "pitch", "yaw"]):
-        p = fig_dir / f"case1_{a}.png"
+    name = tag.replace("_", " ")
+    for a in axes:
+        fig_no = {"roll": 3, "pitch": 5, "yaw": 4}[a]
+        p = fig_dir / f"{tag}_{a}.png"
         ftc_plots.case1_grid(runs, a, p, f"{ftc_plots.AXIS_WORDS[a]} (rad)",
-                             f"Case 1, {ftc_plots.AXIS_WORDS[a]} vs reference (paper Fig. {[3, 5, 4][k]}); CoM shift at 10 s, fault at 5 s", reference=a + "_ref")
-        figs[f"case1_{a}"] = p
-    for m_, fig_no in [("Mx", 7), ("My", 6), ("Mz", 8)]:
-        p = fig_dir / f"case1_{m_}.png"
-        ftc_plots.case1_grid(runs, m_, p, "N·m", f"Case 1, applied {ftc_plots.MOMENT_WORDS[m_]} (paper Fig. {fig_no})")
-        figs[f"case1_{m_}"] = p
-    p = fig_dir / "case1_adaptive.png"
-    sel = [runs[("paper", "ftc")][0], runs[("paper", "ftc")][3]]
-    ftc_plots.adaptive_states(sel, p, "Case 1, FTC (paper gains): Nussbaum state χ, N(χ), critic Γ̂ and ĥ")
-    figs["case1_adaptive"] = p
+                             f"{name}, {ftc_plots.AXIS_WORDS[a]} vs reference (paper Fig. {fig_no}){title_extra}; fault at 5 s, CoM shift at 10 s", reference=a + "_ref")
+        figs[f"{tag}_{a}"] = p
+    if moments:
+        for m_, fig_no in [("Mx", 7), ("My", 6), ("Mz", 8)]:
+            p = fig_dir / f"{tag}_{m_}.png"
+            ftc_plots.case1_grid(runs, m_, p, "N·m", f"{name}, applied {ftc_plots.MOMENT_WORDS[m_]} (paper Fig. {fig_no}){title_extra}")
+            figs[f"{tag}_{m_}"] = p
+    if adaptive:
+        p = fig_dir / f"{tag}_adaptive.png"
+        sel = [runs[(gains[0], "ftc")][0], runs[(gains[0], "ftc")][-1]]
+        ftc_plots.adaptive_states(sel, p, f"{name}, FTC ({gains[0]} gains): Nussbaum state χ, N(χ), critic Γ̂ and ĥ{title_extra}")
+        figs[f"{tag}_adaptive"] = p
     return {"runs": runs, "table": table, "figures": figs, "backend": backend}
 
 

@@ -27,10 +27,12 @@ MEMBERS = [("constrained", "FTC, constrained", {"color": "tab:blue"}),
 GAINS = ["paper", "tuned"]
 
 
-def scenarios(duration=None, gains=GAINS, transform=None):
+def scenarios(duration=None, gains=GAINS, transform=None, members=None):
     out = []
     for g in gains:
         for suffix, label, style in MEMBERS:
+            if members is not None and suffix not in members:
+                continue
             sc = duration_override(preset(f"{g}-case2-{suffix}"), duration)
             if transform is not None:
                 sc = transform(sc)
@@ -38,13 +40,16 @@ def scenarios(duration=None, gains=GAINS, transform=None):
     return out
 
 
-def run(out_dir: Path, fig_dir: Path, duration=None, backend=None, log=print, gains=GAINS, transform=None, tag="case2", title_extra=""):
+def run(out_dir: Path, fig_dir: Path, duration=None, backend=None, log=print, gains=GAINS, transform=None, tag="case2", title_extra="", on_run=None,
+        moments=True, adaptive=True, members=None):
     """`transform(scenario) -> scenario` reruns Case 2 under another reading (report.py)."""
     backend = backend or default_backend()
     runs, table = {}, []
-    for g, suffix, label, style, sc in scenarios(duration, gains, transform):
+    for g, suffix, label, style, sc in scenarios(duration, gains, transform, members):
         r = simulate(sc, csv_path=out_dir / f"{sc['name']}.csv", backend=backend)
         m = metrics(r, sc)
+        if on_run is not None:
+            on_run(sc, r, m)
         log(f"  [{backend}] {sc['name']:44s} rms {['%.4f' % v for v in m['rms_error']]} outside {m['time_outside_constraint']:.2f}s bounded {m['bounded']}")
         runs.setdefault(g, []).append((label, r, style, sc))
         table.append({"case": "Case 2", "gains": g, "member": suffix, "scenario": sc, "metrics": m})
@@ -57,13 +62,15 @@ def run(out_dir: Path, fig_dir: Path, duration=None, backend=None, log=print, ga
         ftc_plots.constrained_vs_unconstrained([(lab, r, st) for lab, r, st, _ in members], constrained_sc, p,
                                                f"{tag.replace('_', ' ')}: constrained vs unconstrained FTC and SMC+NDO, {g} gains{title_extra} (paper Fig. {fig_no})")
         figs[f"{tag}_attitude_{g}"] = p
-        p = fig_dir / f"{tag}_moments_{g}.png"
-        ftc_plots.moments_panel([(lab, r, st) for lab, r, st, _ in members], p, f"{tag.replace('_', ' ')}: applied moments, {g} gains{title_extra}")
-        figs[f"{tag}_moments_{g}"] = p
-        p = fig_dir / f"{tag}_adaptive_{g}.png"
-        ftc_plots.adaptive_states([(lab, r) for lab, r, _, _ in members[:2]], p,
-                                  f"{tag.replace('_', ' ')}: χ, N(χ), Γ̂, ĥ of the FTC with and without the constraint, {g} gains{title_extra}")
-        figs[f"{tag}_adaptive_{g}"] = p
+        if moments:
+            p = fig_dir / f"{tag}_moments_{g}.png"
+            ftc_plots.moments_panel([(lab, r, st) for lab, r, st, _ in members], p, f"{tag.replace('_', ' ')}: applied moments, {g} gains{title_extra}")
+            figs[f"{tag}_moments_{g}"] = p
+        if adaptive:
+            p = fig_dir / f"{tag}_adaptive_{g}.png"
+            ftc_plots.adaptive_states([(lab, r) for lab, r, _, _ in members[:2]], p,
+                                      f"{tag.replace('_', ' ')}: χ, N(χ), Γ̂, ĥ of the FTC with and without the constraint, {g} gains{title_extra}")
+            figs[f"{tag}_adaptive_{g}"] = p
     return {"runs": runs, "table": table, "figures": figs, "backend": backend}
 
 

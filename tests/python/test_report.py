@@ -1,0 +1,97 @@
+"""Fast test of examples/report.py: a short horizon into a temporary directory must produce
+every figure the document links, a complete metrics table and every claim; and the Python
+metrics must agree with the core's (the CLI's summary) on the same run."""
+from __future__ import annotations
+
+import json
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "examples"))
+
+import ftc_results  # noqa: E402
+
+DURATION = 1.5
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("report")
+    docs = tmp / "docs" / "results.md"
+    subprocess.run([sys.executable, str(ROOT / "examples" / "report.py"), "--duration", str(DURATION), "--quick",
+                    "--docs", str(docs), "--out", str(tmp / "out")], cwd=ROOT, check=True, timeout=600)
+    return tmp, docs, docs.read_text()
+
+
+def test_every_linked_figure_exists_and_every_figure_is_linked(report):
+    tmp, docs, text = report
+    links = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", text)
+    assert links, "no figures in the document"
+    img_dir = docs.parent / "img" / "results"
+    for link in links:
+        p = (docs.parent / link).resolve()
+        assert p.exists() and p.stat().st_size > 10_000, link
+        assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", link
+    on_disk = {p.name for p in img_dir.glob("*.png")}
+    assert on_disk == {Path(x).name for x in links}
+    # the paper's Figures 3-10 equivalents and the sweep are among them
+    for name in ["case1_roll", "case1_pitch", "case1_yaw", "case1_Mx", "case1_My", "case1_Mz", "case1_adaptive",
+                 "case2_attitude_paper", "case2_attitude_tuned", "case2_adaptive_paper", "sweep"]:
+        assert f"{name}.png" in on_disk, name
+
+
+def test_table_is_complete(report):
+    tmp, docs, text = report
+    rows = [l for l in text.splitlines() if l.startswith("| `")]
+    names = {re.match(r"\| `([^`]+)`", l).group(1) for l in rows}
+    expected = set()
+    for g in ["paper", "tuned"]:
+        for s, _ in [("dx-m4cm", 0), ("dx-m1cm", 0), ("dx-p3cm", 0), ("dx-p4.5cm", 0)]:
+            expected |= {f"{g}-case1-{s}", f"{g}-case1-smc-ndo-{s}"}
+        expected |= {f"{g}-case2-constrained", f"{g}-case2-unconstrained", f"{g}-case2-smc-ndo"}
+    assert expected <= names, sorted(expected - names)
+    assert any("--remaining" in n for n in names) and any("--thrust" in n for n in names)
+    ncols = rows[0].count("|")
+    for l in rows:
+        assert l.count("|") == ncols, l
+        cells = [c.strip() for c in l.strip("|").split("|")]
+        assert all(cells), l
+        assert cells[13] in ("yes", "**no**"), l
+    # one CSV per run
+    csvs = {p.stem for p in (tmp / "out").glob("*.csv")}
+    assert names <= csvs
+
+
+def test_claims_and_sections(report):
+    _, _, text = report
+    claims = [l for l in text.splitlines() if re.match(r"\| [0-9]+ \| ", l)]
+    assert len(claims) == 7
+    for l in claims:
+        assert re.search(r"\*\*(reproduced|partly reproduced|not reproduced)\*\*", l), l
+    for sec in ["## Metrics", "## Parameters", "## How each controller was tuned", "## Robustness beyond the paper", "## Other readings"]:
+        assert sec in text
+    assert "**ours**" in text
+    assert "nan" not in text.lower().replace("nanoseconds", "")
+
+
+def test_python_metrics_match_the_core(tmp_path):
+    sc = ftc_results.duration_override(ftc_results.preset("paper-case2-smc-ndo"), 6.0)
+    sc["transient"] = 1.0
+    run = ftc_results.simulate_native(sc, tmp_path / "r.csv")
+    mine = ftc_results.metrics(run, sc)
+    core = run["_summary"]
+    for k in ["rms_error", "iae", "max_error", "control_effort"]:
+        np.testing.assert_allclose(mine[k], core[k], rtol=1e-9, atol=1e-15, err_msg=k)
+    for k in ["time_outside_constraint", "largest_excursion", "saturated_fraction"]:
+        assert mine[k] == pytest.approx(core[k], rel=1e-9, abs=1e-12), k
+    assert core["time_outside_constraint"] > 0, "the check would be vacuous"
+    assert mine["bounded"] == core["bounded"]
+    for a, b in zip(mine["fault_peaks"], core["fault_peaks"]):
+        assert a["event"] == b["event"]
+        np.testing.assert_allclose(a["max_error"], b["max_error"], rtol=1e-12)
