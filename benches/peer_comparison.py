@@ -142,7 +142,7 @@ def minimal_master(controller_fmu, controller_dir, duration, h=1e-3):
         pre = [plant.out_index[v] for v in ("roll", "pitch", "yaw", "p", "q", "r")]
         post = [ctl.out_index[v] for v in ("Mx", "My", "Mz")]
         order = [(units[r], links[r]) for r in ("controller", "plant", "reference")]
-        t0 = time.perf_counter()
+        c0, t0 = time.thread_time(), time.perf_counter()
         for k in range(n):
             t = k * h
             log[k, 0] = t
@@ -154,7 +154,7 @@ def minimal_master(controller_fmu, controller_dir, duration, h=1e-3):
                 u.do_step(t, h)
                 u.read_outputs()
             log[k, 7:10] = ctl.out[post]
-        return time.perf_counter() - t0, log
+        return time.perf_counter() - t0, time.thread_time() - c0, log
     finally:
         for u in units.values():
             u.free()
@@ -165,11 +165,11 @@ def cosim_master(duration, h=1e-3):
     from cosim import CoSim
 
     with CoSim(controller="FtcController", fmu_dir=FMU_DIR) as sim:
-        t0 = time.perf_counter()
+        c0, t0 = time.thread_time(), time.perf_counter()
         out = sim.run(stop=duration, step=h)
-        seconds = time.perf_counter() - t0
+        seconds, cpu = time.perf_counter() - t0, time.thread_time() - c0
     log = np.column_stack([out[c] for c in numpy_ftc.LOG_COLUMNS])
-    return seconds, log
+    return seconds, cpu, log
 
 
 # ---------------------------------------------------------------- main
@@ -184,12 +184,14 @@ def check(name, log, core, tol_att, tol_rel_moment):
 
 
 def timed(label, fn, repeats):
-    times, last = [], None
+    """Runs fn (-> wall s, thread CPU s, log) `repeats` times: medians, all walls, last log."""
+    times, cpus, last = [], [], None
     for i in range(repeats):
-        s, last = fn()
+        s, c, last = fn()
         times.append(s)
-        print(f"  {label}: run {i + 1}/{repeats}: {s:.3f} s", flush=True)
-    return statistics.median(times), times, last
+        cpus.append(c)
+        print(f"  {label}: run {i + 1}/{repeats}: {s:.3f} s wall, {c:.3f} s CPU", flush=True)
+    return statistics.median(times), statistics.median(cpus), times, last
 
 
 def main():
@@ -211,34 +213,36 @@ def main():
 
     print("(a) core, native", flush=True)
     nat = native(a.duration, a.native_repeats)
-    res["runs"]["a_native_simulate"] = {"median_s": nat["simulate_median_s"], "times_s": nat["simulate_s"]}
-    res["runs"]["a_native_bare"] = {"median_s": nat["bare_median_s"], "times_s": nat["bare_s"], "allocs_while_stepping": nat["bare_allocs_while_stepping"]}
-    print(f"  sim::simulate median {nat['simulate_median_s'] * 1e3:.2f} ms, bare loop median {nat['bare_median_s'] * 1e3:.2f} ms "
-          f"({a.native_repeats} repeats)", flush=True)
+    res["runs"]["a_native_simulate"] = {"median_s": nat["simulate_median_s"], "cpu_median_s": nat["simulate_cpu_median_s"], "times_s": nat["simulate_s"]}
+    res["runs"]["a_native_bare"] = {"median_s": nat["bare_median_s"], "cpu_median_s": nat["bare_cpu_median_s"], "times_s": nat["bare_s"],
+                                    "allocs_while_stepping": nat["bare_allocs_while_stepping"]}
+    print(f"  sim::simulate median {nat['simulate_median_s'] * 1e3:.2f} ms wall ({nat['simulate_cpu_median_s'] * 1e3:.2f} ms CPU), "
+          f"bare loop median {nat['bare_median_s'] * 1e3:.2f} ms wall ({nat['bare_cpu_median_s'] * 1e3:.2f} ms CPU), {a.native_repeats} repeats", flush=True)
 
     print("(b) our FMUs through fmpy", flush=True)
-    m, ts, log = timed("examples/cosim.py CoSim.run", lambda: cosim_master(a.duration), a.repeats)
-    res["runs"]["b_fmu_cosim"] = {"median_s": m, "times_s": ts, "check": check("FMUs (cosim.py)", log, core, TOL_ATTITUDE_FMU, 1e-9)}
-    m, ts, log = timed("minimal master", lambda: minimal_master("FtcController", FMU_DIR, a.duration), a.repeats)
-    res["runs"]["b_fmu_minimal"] = {"median_s": m, "times_s": ts, "check": check("FMUs (minimal master)", log, core, TOL_ATTITUDE_FMU, 1e-9)}
+    m, mc, ts, log = timed("examples/cosim.py CoSim.run", lambda: cosim_master(a.duration), a.repeats)
+    res["runs"]["b_fmu_cosim"] = {"median_s": m, "cpu_median_s": mc, "times_s": ts, "check": check("FMUs (cosim.py)", log, core, TOL_ATTITUDE_FMU, 1e-9)}
+    m, mc, ts, log = timed("minimal master", lambda: minimal_master("FtcController", FMU_DIR, a.duration), a.repeats)
+    res["runs"]["b_fmu_minimal"] = {"median_s": m, "cpu_median_s": mc, "times_s": ts, "check": check("FMUs (minimal master)", log, core, TOL_ATTITUDE_FMU, 1e-9)}
 
     print("(c) NumPy peer", flush=True)
 
     def numpy_run():
-        t0 = time.perf_counter()
+        c0, t0 = time.thread_time(), time.perf_counter()
         log = numpy_ftc.simulate(duration=a.duration)
-        return time.perf_counter() - t0, log
+        return time.perf_counter() - t0, time.thread_time() - c0, log
 
-    m, ts, log = timed("NumPy closed loop", numpy_run, a.repeats)
-    res["runs"]["c_numpy"] = {"median_s": m, "times_s": ts, "check": check("NumPy peer", log, core, TOL_ATTITUDE_PEER, TOL_MOMENT_REL_PEER)}
+    m, mc, ts, log = timed("NumPy closed loop", numpy_run, a.repeats)
+    res["runs"]["c_numpy"] = {"median_s": m, "cpu_median_s": mc, "times_s": ts, "check": check("NumPy peer", log, core, TOL_ATTITUDE_PEER, TOL_MOMENT_REL_PEER)}
 
     print("(d) PythonFMU controller + our plant FMU through fmpy", flush=True)
-    m, ts, log = timed("PythonFMU, minimal master", lambda: minimal_master("FtcPythonController", OUT, a.duration), a.repeats)
-    res["runs"]["d_pythonfmu"] = {"median_s": m, "times_s": ts, "check": check("PythonFMU peer", log, core, TOL_ATTITUDE_PEER, TOL_MOMENT_REL_PEER)}
+    m, mc, ts, log = timed("PythonFMU, minimal master", lambda: minimal_master("FtcPythonController", OUT, a.duration), a.repeats)
+    res["runs"]["d_pythonfmu"] = {"median_s": m, "cpu_median_s": mc, "times_s": ts, "check": check("PythonFMU peer", log, core, TOL_ATTITUDE_PEER, TOL_MOMENT_REL_PEER)}
     res["machine"]["loadavg_end"] = [round(x, 2) for x in os.getloadavg()]
 
     r = res["runs"]
     base = r["a_native_simulate"]["median_s"]
+    base_cpu = r["a_native_simulate"]["cpu_median_s"]
     rows = [
         ("(a) core native, sim::simulate (38-channel log)", "a_native_simulate"),
         ("(a) core native, bare loop (no log)", "a_native_bare"),
@@ -250,24 +254,30 @@ def main():
     print()
     print(f"== peer comparison: {PRESET}, {a.duration:g} s at 1 kHz, medians, one run on {info['cpu']} ({info['cores']} cores), "
           f"load {info['loadavg_start']} -> {res['machine']['loadavg_end']} ==")
-    print(f"{'run':<64} {'median':>11} {'x real time':>12} {'/ (a)':>9}")
+    print("ratios to (a) = sim::simulate; 'CPU' = the thread's CPU time, which leaves out waiting for a core")
+    print(f"{'run':<64} {'wall median':>12} {'x real time':>12} {'/ (a)':>8} {'CPU median':>12} {'CPU / (a)':>10}")
     for label, key in rows:
-        s = r[key]["median_s"]
+        s, c = r[key]["median_s"], r[key]["cpu_median_s"]
         r[key]["realtime_factor"] = a.duration / s
         r[key]["ratio_to_a"] = s / base
-        print(f"{label:<64} {s * 1e3:>8.1f} ms {a.duration / s:>12.1f} {s / base:>9.2f}")
+        r[key]["cpu_realtime_factor"] = a.duration / c
+        r[key]["cpu_ratio_to_a"] = c / base_cpu
+        print(f"{label:<64} {s * 1e3:>9.1f} ms {a.duration / s:>12.1f} {s / base:>8.2f} {c * 1e3:>9.1f} ms {c / base_cpu:>10.2f}")
+    def both(f):
+        return f("median_s"), f("cpu_median_s")
+
     targets = {
-        "native closed loop >= 1000x real time (bare)": (a.duration / r["a_native_bare"]["median_s"], 1000.0),
-        "native closed loop >= 1000x real time (sim::simulate)": (a.duration / base, 1000.0),
-        "NumPy peer / core (sim::simulate) >= 100": (r["c_numpy"]["median_s"] / base, 100.0),
-        "PythonFMU peer / our FMUs (same minimal master) >= 5": (r["d_pythonfmu"]["median_s"] / r["b_fmu_minimal"]["median_s"], 5.0),
+        "native closed loop >= 1000x real time (bare)": (both(lambda k: a.duration / r["a_native_bare"][k]), 1000.0),
+        "native closed loop >= 1000x real time (sim::simulate)": (both(lambda k: a.duration / r["a_native_simulate"][k]), 1000.0),
+        "NumPy peer / core (sim::simulate) >= 100": (both(lambda k: r["c_numpy"][k] / r["a_native_simulate"][k]), 100.0),
+        "PythonFMU peer / our FMUs (same minimal master) >= 5": (both(lambda k: r["d_pythonfmu"][k] / r["b_fmu_minimal"][k]), 5.0),
     }
     res["targets"] = {}
     print()
-    for name, (value, target) in targets.items():
-        met = value >= target
-        res["targets"][name] = {"value": value, "target": target, "met": met}
-        print(f"  {name}: {value:.1f} -> {'met' if met else 'MISSED'}")
+    for name, ((wall, cpu), target) in targets.items():
+        met = wall >= target
+        res["targets"][name] = {"value": wall, "cpu_value": cpu, "target": target, "met": met, "met_on_cpu_time": cpu >= target}
+        print(f"  {name}: wall {wall:.1f} -> {'met' if met else 'MISSED'}; CPU time {cpu:.1f} -> {'met' if cpu >= target else 'missed'}")
     checks_ok = all(v.get("check", {"ok": True})["ok"] for v in r.values())
     res["all_checks_same_work"] = checks_ok
     os.makedirs(os.path.dirname(a.json), exist_ok=True)

@@ -8,6 +8,9 @@
 //! - `simulate`: `ftc_core::sim::simulate`, what the CLI runs, with its 38-channel log;
 //! - `bare`: plant + controller + reference and nothing else (Monte Carlo / HIL use).
 //!
+//! Each loop is timed twice: wall clock, and the thread's CPU time (CLOCK_THREAD_CPUTIME_ID),
+//! which leaves out the time the thread waited for a core on a shared machine.
+//!
 //! A counting global allocator reports heap use: allocations made while the bare loop steps
 //! (after construction), and the peak live heap of each loop above what was live before it.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
@@ -61,8 +64,31 @@ fn start_peak() -> usize {
     live
 }
 
+#[repr(C)]
+struct Timespec {
+    sec: i64,
+    nsec: i64,
+}
+
+extern "C" {
+    fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
+}
+
+/// This thread's CPU time (s), Linux CLOCK_THREAD_CPUTIME_ID; NaN where unavailable.
+fn thread_cpu() -> f64 {
+    const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
+    let mut ts = Timespec { sec: 0, nsec: 0 };
+    // SAFETY: clock_gettime writes one timespec (two longs on x86_64/aarch64 Linux).
+    if cfg!(target_os = "linux") && unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) } == 0 {
+        ts.sec as f64 + ts.nsec as f64 * 1e-9
+    } else {
+        f64::NAN
+    }
+}
+
 struct BareResult {
     seconds: f64,
+    cpu_seconds: f64,
     allocs_while_stepping: u64,
     peak_growth_bytes: usize,
     final_roll: f64,
@@ -75,6 +101,7 @@ fn bare(s: &Scenario) -> BareResult {
     let n = s.steps();
     let base = start_peak();
     let a0 = ALLOCS.load(Relaxed);
+    let c0 = thread_cpu();
     let t0 = Instant::now();
     for k in 0..n {
         let t = k as f64 * h;
@@ -85,19 +112,22 @@ fn bare(s: &Scenario) -> BareResult {
         plant.step(h, &tau);
     }
     let seconds = t0.elapsed().as_secs_f64();
-    BareResult { seconds, allocs_while_stepping: ALLOCS.load(Relaxed) - a0, peak_growth_bytes: PEAK.load(Relaxed) - base, final_roll: black_box(plant.output().attitude[0]) }
+    let cpu_seconds = thread_cpu() - c0;
+    BareResult { seconds, cpu_seconds, allocs_while_stepping: ALLOCS.load(Relaxed) - a0, peak_growth_bytes: PEAK.load(Relaxed) - base, final_roll: black_box(plant.output().attitude[0]) }
 }
 
-/// (seconds, peak live heap growth in bytes, rows logged)
-fn logged(s: &Scenario) -> (f64, usize, usize) {
+/// (seconds, peak live heap growth in bytes, rows logged, CPU seconds)
+fn logged(s: &Scenario) -> (f64, usize, usize, f64) {
     let base = start_peak();
+    let c0 = thread_cpu();
     let t0 = Instant::now();
     let run = simulate(black_box(s)).unwrap();
     let seconds = t0.elapsed().as_secs_f64();
+    let cpu_seconds = thread_cpu() - c0;
     let peak = PEAK.load(Relaxed) - base;
     let rows = black_box(run.len());
     drop(run);
-    (seconds, peak, rows)
+    (seconds, peak, rows, cpu_seconds)
 }
 
 fn median(v: &mut [f64]) -> f64 {
@@ -138,18 +168,21 @@ fn main() {
             // One warm-up of each, untimed.
             bare(&s);
             logged(&s);
-            let mut tb = Vec::new();
-            let mut tl = Vec::new();
+            let (mut tb, mut tl, mut cb, mut cl) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
             let mut allocs = 0;
             for _ in 0..repeats {
                 let b = bare(&s);
                 allocs = allocs.max(b.allocs_while_stepping);
                 tb.push(b.seconds);
-                tl.push(logged(&s).0);
+                cb.push(b.cpu_seconds);
+                let l = logged(&s);
+                tl.push(l.0);
+                cl.push(l.3);
             }
             let (mb, ml) = (median(&mut tb.clone()), median(&mut tl.clone()));
+            let (mcb, mcl) = (median(&mut cb), median(&mut cl));
             println!(
-                "{{\"preset\": \"{preset}\", \"duration_s\": {}, \"steps\": {}, \"repeats\": {repeats}, \"bare_s\": {}, \"simulate_s\": {}, \"bare_median_s\": {mb:.6e}, \"simulate_median_s\": {ml:.6e}, \"bare_realtime_factor\": {:.1}, \"simulate_realtime_factor\": {:.1}, \"bare_allocs_while_stepping\": {allocs}}}",
+                "{{\"preset\": \"{preset}\", \"duration_s\": {}, \"steps\": {}, \"repeats\": {repeats}, \"bare_s\": {}, \"simulate_s\": {}, \"bare_median_s\": {mb:.6e}, \"simulate_median_s\": {ml:.6e}, \"bare_cpu_median_s\": {mcb:.6e}, \"simulate_cpu_median_s\": {mcl:.6e}, \"bare_realtime_factor\": {:.1}, \"simulate_realtime_factor\": {:.1}, \"bare_allocs_while_stepping\": {allocs}}}",
                 s.duration,
                 s.steps(),
                 fmt_list(&tb),
@@ -164,24 +197,27 @@ fn main() {
             for &d in &hs {
                 let s = scenario(&preset, Some(d));
                 bare(&s);
-                let mut tb = Vec::new();
-                let mut tl = Vec::new();
+                let (mut tb, mut tl, mut cb, mut cl) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
                 let (mut pb, mut pl, mut allocs) = (0usize, 0usize, 0u64);
                 for _ in 0..repeats {
                     let b = bare(&s);
                     tb.push(b.seconds);
+                    cb.push(b.cpu_seconds);
                     pb = pb.max(b.peak_growth_bytes);
                     allocs = allocs.max(b.allocs_while_stepping);
                     assert!(b.final_roll.is_finite());
-                    let (t, p, _) = logged(&s);
+                    let (t, p, _, c) = logged(&s);
                     tl.push(t);
+                    cl.push(c);
                     pl = pl.max(p);
                 }
                 rows.push(format!(
-                    "{{\"horizon_s\": {d}, \"steps\": {}, \"bare_median_s\": {:.6e}, \"simulate_median_s\": {:.6e}, \"bare_peak_heap_growth_bytes\": {pb}, \"bare_allocs_while_stepping\": {allocs}, \"simulate_peak_heap_growth_bytes\": {pl}}}",
+                    "{{\"horizon_s\": {d}, \"steps\": {}, \"bare_median_s\": {:.6e}, \"simulate_median_s\": {:.6e}, \"bare_cpu_median_s\": {:.6e}, \"simulate_cpu_median_s\": {:.6e}, \"bare_peak_heap_growth_bytes\": {pb}, \"bare_allocs_while_stepping\": {allocs}, \"simulate_peak_heap_growth_bytes\": {pl}}}",
                     s.steps(),
                     median(&mut tb),
-                    median(&mut tl)
+                    median(&mut tl),
+                    median(&mut cb),
+                    median(&mut cl)
                 ));
             }
             println!("{{\"preset\": \"{preset}\", \"repeats\": {repeats}, \"rows\": [\n  {}\n]}}", rows.join(",\n  "));
