@@ -6,6 +6,8 @@
 
 Figures come from crates/ftc-core/examples/bench_loop.rs (`horizon` mode): the bare loop
 (plant + controller + reference) and sim::simulate (which also keeps a 38-channel log).
+Each point is timed in wall clock and in the thread's CPU time (which leaves out waiting
+for a core on a shared machine); the linear fit uses CPU time.
 Memory is the peak live heap above what was live before the loop, from a counting global
 allocator: flat (zero) for the bare loop, linear for the log by design (38 x 8 bytes a step).
 """
@@ -39,25 +41,32 @@ def main():
     ts = np.array([r["simulate_median_s"] for r in rows])
     mb = np.array([r["bare_peak_heap_growth_bytes"] for r in rows], dtype=float)
     ms = np.array([r["simulate_peak_heap_growth_bytes"] for r in rows], dtype=float)
+    cb = np.array([r["bare_cpu_median_s"] for r in rows])
+    cs = np.array([r["simulate_cpu_median_s"] for r in rows])
     # Linear fits through the origin: cost per simulated second, and the worst deviation.
-    kb = float((h @ tb) / (h @ h))
-    ks = float((h @ ts) / (h @ h))
+    kb = float((h @ cb) / (h @ h))
+    ks = float((h @ cs) / (h @ h))
+    kbw = float((h @ tb) / (h @ h))
     d["fit"] = {
+        "on": "thread CPU time",
         "bare_s_per_sim_s": kb, "simulate_s_per_sim_s": ks,
-        "bare_max_rel_dev": float(np.max(np.abs(tb - kb * h) / (kb * h))),
-        "simulate_max_rel_dev": float(np.max(np.abs(ts - ks * h) / (ks * h))),
+        "bare_max_rel_dev": float(np.max(np.abs(cb - kb * h) / (kb * h))),
+        "simulate_max_rel_dev": float(np.max(np.abs(cs - ks * h) / (ks * h))),
         "bare_ns_per_step": kb * 1e6, "simulate_ns_per_step": ks * 1e6,
+        "bare_wall_ns_per_step": kbw * 1e6,
+        "bare_wall_max_rel_dev": float(np.max(np.abs(tb - kbw * h) / (kbw * h))),
     }
     os.makedirs(os.path.dirname(a.json), exist_ok=True)
     with open(a.json, "w") as f:
         json.dump(d, f, indent=1)
 
-    print(f"{'horizon':>8} {'steps':>7} {'bare':>10} {'simulate':>10} {'bare heap':>10} {'sim heap':>10} {'allocs':>7}")
+    print(f"{'horizon':>8} {'steps':>7} {'bare wall':>10} {'bare CPU':>10} {'sim wall':>10} {'sim CPU':>10} {'bare heap':>10} {'sim heap':>10} {'allocs':>7}")
     for r in rows:
-        print(f"{r['horizon_s']:>7g}s {r['steps']:>7} {r['bare_median_s'] * 1e3:>8.2f}ms {r['simulate_median_s'] * 1e3:>8.2f}ms "
+        print(f"{r['horizon_s']:>7g}s {r['steps']:>7} {r['bare_median_s'] * 1e3:>8.2f}ms {r['bare_cpu_median_s'] * 1e3:>8.2f}ms "
+              f"{r['simulate_median_s'] * 1e3:>8.2f}ms {r['simulate_cpu_median_s'] * 1e3:>8.2f}ms "
               f"{r['bare_peak_heap_growth_bytes']:>9}B {r['simulate_peak_heap_growth_bytes'] / 1e6:>8.2f}MB {r['bare_allocs_while_stepping']:>7}")
     f = d["fit"]
-    print(f"linear fit: bare {f['bare_ns_per_step']:.0f} ns/step (max deviation {f['bare_max_rel_dev'] * 100:.1f} %), "
+    print(f"linear fit on CPU time: bare {f['bare_ns_per_step']:.0f} ns/step (max deviation {f['bare_max_rel_dev'] * 100:.1f} %), "
           f"simulate {f['simulate_ns_per_step']:.0f} ns/step (max deviation {f['simulate_max_rel_dev'] * 100:.1f} %); load {d['loadavg']}")
 
     import matplotlib
@@ -65,12 +74,13 @@ def main():
     import matplotlib.pyplot as plt
 
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
-    ax1.loglog(h, tb * 1e3, "o-", label="bare loop (plant + FTC + reference)")
-    ax1.loglog(h, ts * 1e3, "s-", label="sim::simulate (+ 38-channel log)")
+    ax1.loglog(h, cb * 1e3, "o-", label="bare loop (plant + FTC + reference), CPU")
+    ax1.loglog(h, cs * 1e3, "s-", label="sim::simulate (+ 38-channel log), CPU")
+    ax1.loglog(h, tb * 1e3, "o", mfc="none", color="C0", alpha=0.6, label="bare loop, wall clock")
     ax1.loglog(h, kb * h * 1e3, "k:", lw=1, label=f"linear fit, {f['bare_ns_per_step']:.0f} ns/step")
     ax1.loglog(h, h * 1e3 / 1000.0, "r--", lw=1, label="1000x real time")
     ax1.set_xlabel("simulated horizon (s), 1 kHz")
-    ax1.set_ylabel("wall time (ms), median")
+    ax1.set_ylabel("time (ms), median")
     ax1.set_title("Cost scales linearly with horizon")
     ax1.legend(fontsize=8)
     ax1.grid(True, which="both", alpha=0.3)

@@ -14,4 +14,5 @@ cargo run --release -q -p ftc-core --example floor 2>&1 | tee "$OUT/floor.txt"
 "$PY" benches/peer_comparison.py 2>&1 | tee "$OUT/peers.txt"
 "$PY" benches/horizon.py 2>&1 | tee "$OUT/horizon.txt"
 uptime >> "$OUT/machine.txt"
-echo "results in $OUT (and target/peers/*.json, docs/img/bench_horizon.png)"
+"$PY" benches/report.py
+echo "results in $OUT (and target/peers/*.json, docs/img/bench_horizon.png); docs/benchmarks.md updated"

@@ -10,8 +10,13 @@
 //! from t = 0 in order, so every benchmarked update does exactly the work it does in the
 //! real run (the adaptive states evolve as in the run). The plant is fed the recorded
 //! commands the same way. At the end of the 30 s record both are reset (reset is O(1)).
+//!
+//! The headline benchmarks (updates, plant step, closed loop) run twice: with criterion's
+//! wall clock, and with the thread's CPU time (groups `*_cpu`, CLOCK_THREAD_CPUTIME_ID), which
+//! leaves out the time spent waiting for a core when the machine is shared with other work.
 
-use criterion::{criterion_group, BenchmarkId, Criterion, Throughput};
+use criterion::measurement::{Measurement as CMeasurement, ValueFormatter, WallTime};
+use criterion::{BenchmarkId, Criterion, Throughput};
 use ftc_core::inertia::{regressor, regressor_inf_norm};
 use ftc_core::kinematics::{euler_rate_matrix, euler_rate_matrix_inverse};
 use ftc_core::nussbaum::nussbaum;
@@ -51,13 +56,87 @@ fn record(s: &Scenario) -> Record {
     Record { inputs, commands }
 }
 
-fn bench_controllers(c: &mut Criterion) {
+/// Criterion measurement: this thread's CPU time in ns (Linux CLOCK_THREAD_CPUTIME_ID).
+struct ThreadCpu;
+
+#[repr(C)]
+struct Timespec {
+    sec: i64,
+    nsec: i64,
+}
+
+extern "C" {
+    fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
+}
+
+fn thread_cpu_ns() -> f64 {
+    const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
+    let mut ts = Timespec { sec: 0, nsec: 0 };
+    // SAFETY: clock_gettime writes one timespec (two longs on 64-bit Linux).
+    let rc = unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    if rc == 0 {
+        ts.sec as f64 * 1e9 + ts.nsec as f64
+    } else {
+        f64::NAN
+    }
+}
+
+struct NsFormatter;
+impl ValueFormatter for NsFormatter {
+    fn scale_values(&self, ns: f64, values: &mut [f64]) -> &'static str {
+        let (factor, unit) = if ns < 1e3 {
+            (1.0, "ns (CPU)")
+        } else if ns < 1e6 {
+            (1e-3, "µs (CPU)")
+        } else {
+            (1e-6, "ms (CPU)")
+        };
+        values.iter_mut().for_each(|v| *v *= factor);
+        unit
+    }
+    fn scale_throughputs(&self, _typical: f64, t: &Throughput, values: &mut [f64]) -> &'static str {
+        let n = match *t {
+            Throughput::Elements(n) => n as f64,
+            _ => 1.0,
+        };
+        values.iter_mut().for_each(|v| *v = n * 1e9 / *v);
+        "elem/s (CPU)"
+    }
+    fn scale_for_machines(&self, _values: &mut [f64]) -> &'static str {
+        "ns"
+    }
+}
+
+impl CMeasurement for ThreadCpu {
+    type Intermediate = f64;
+    type Value = f64;
+    fn start(&self) -> f64 {
+        thread_cpu_ns()
+    }
+    fn end(&self, i: f64) -> f64 {
+        thread_cpu_ns() - i
+    }
+    fn add(&self, a: &f64, b: &f64) -> f64 {
+        a + b
+    }
+    fn zero(&self) -> f64 {
+        0.0
+    }
+    fn to_f64(&self, v: &f64) -> f64 {
+        *v
+    }
+    fn formatter(&self) -> &dyn ValueFormatter {
+        &NsFormatter
+    }
+}
+
+fn bench_controllers<M: CMeasurement>(c: &mut Criterion<M>, suffix: &str) {
     let ftc_s = scenario(FTC_PRESET);
     let smc_s = scenario(SMC_PRESET);
     let ftc_rec = record(&ftc_s);
     let smc_rec = record(&smc_s);
     let h = ftc_s.step;
-    let mut g = c.benchmark_group("controller");
+    let mut g = c.benchmark_group(format!("controller{suffix}"));
     g.throughput(Throughput::Elements(1));
 
     for (label, params) in [("ftc_update", FtcParams::default()), ("ftc_update_unconstrained", FtcParams { constraint_enabled: false, ..FtcParams::default() })] {
@@ -92,7 +171,7 @@ fn bench_controllers(c: &mut Criterion) {
     });
     g.finish();
 
-    let mut g = c.benchmark_group("plant");
+    let mut g = c.benchmark_group(format!("plant{suffix}"));
     g.throughput(Throughput::Elements(1));
     let mut plant = Plant::new(ftc_s.plant).unwrap_or_else(|e| unreachable!("{e}"));
     let mut k = 0usize;
@@ -159,9 +238,9 @@ fn bench_blocks(c: &mut Criterion) {
 /// The whole 30 s closed loop at 1 kHz: `sim::simulate` (what the CLI runs: full 38-channel
 /// log) and a bare loop (plant + controller + reference, no log: what a Monte Carlo or HIL
 /// user runs).
-fn bench_closed_loop(c: &mut Criterion) {
+fn bench_closed_loop<M: CMeasurement>(c: &mut Criterion<M>, suffix: &str) {
     let s = scenario(FTC_PRESET);
-    let mut g = c.benchmark_group("closed_loop_30s");
+    let mut g = c.benchmark_group(format!("closed_loop_30s{suffix}"));
     g.sample_size(10).measurement_time(Duration::from_secs(8)).warm_up_time(Duration::from_secs(2));
     g.bench_function(BenchmarkId::new("simulate_logged", FTC_PRESET), |b| b.iter(|| black_box(simulate(black_box(&s)).map(|r| r.len()))));
     g.bench_function(BenchmarkId::new("bare_loop", FTC_PRESET), |b| b.iter(|| black_box(bare_loop(black_box(&s)))));
@@ -185,10 +264,8 @@ fn bare_loop(s: &Scenario) -> f64 {
     plant.output().attitude[0]
 }
 
-criterion_group! {
-    name = benches;
-    config = Criterion::default().warm_up_time(Duration::from_secs(1)).measurement_time(Duration::from_secs(3));
-    targets = bench_controllers, bench_blocks, bench_closed_loop
+fn config<M: CMeasurement>(m: M) -> Criterion<M> {
+    Criterion::default().with_measurement(m).warm_up_time(Duration::from_secs(1)).measurement_time(Duration::from_secs(3)).configure_from_args()
 }
 
 fn criterion_dir() -> PathBuf {
@@ -226,21 +303,30 @@ fn summary() {
     ];
     println!();
     println!("== ftc-core benchmark summary (criterion medians) ==");
-    println!("{:<46} {:>14} {:>12} {:>8}", "benchmark", "median", "target", "met");
+    println!("{:<46} {:>14} {:>12} {:>8} {:>16} {:>8}", "benchmark", "wall median", "target", "met", "CPU-time median", "met");
+    let yes = |ok: bool| if ok { "yes" } else { "NO" };
     for (id, label, target) in rows {
         let Some(ns) = median_ns(id) else {
             println!("{label:<46} {:>14}", "(not run)");
             continue;
         };
+        let (group, rest) = id.split_once('/').unwrap_or((id, ""));
+        let cpu = median_ns(&format!("{group}_cpu/{rest}"));
         if id.starts_with("closed_loop") {
             let rt = 30.0e9 / ns;
-            println!("{label:<46} {:>11.2} ms {:>12} {:>8}   ({rt:.0}x real time)", ns / 1e6, ">=1000x RT", if rt >= 1000.0 { "yes" } else { "NO" });
+            let cpu_txt = cpu.map(|c| format!("{:.2} ms", c / 1e6)).unwrap_or_default();
+            let cpu_ok = cpu.map(|c| yes(30.0e9 / c >= 1000.0)).unwrap_or("");
+            println!("{label:<46} {:>11.2} ms {:>12} {:>8} {cpu_txt:>16} {cpu_ok:>8}   ({rt:.0}x real time wall{})", ns / 1e6, ">=1000x RT", yes(rt >= 1000.0), cpu.map(|c| format!(", {:.0}x CPU", 30.0e9 / c)).unwrap_or_default());
         } else {
+            let cpu_txt = cpu.map(|c| format!("{c:.1} ns")).unwrap_or_default();
             match target {
-                Some(t) => println!("{label:<46} {:>11.1} ns {:>9.0} ns {:>8}", ns, t, if ns <= t { "yes" } else { "NO" }),
+                Some(t) => println!("{label:<46} {:>11.1} ns {:>9.0} ns {:>8} {cpu_txt:>16} {:>8}", ns, t, yes(ns <= t), cpu.map(|c| yes(c <= t)).unwrap_or("")),
                 None => println!("{label:<46} {:>11.1} ns", ns),
             }
         }
+    }
+    if let Ok(l) = std::fs::read_to_string("/proc/loadavg") {
+        println!("load average at the end: {}", l.trim());
     }
     if let (Some(u), Some(s)) = (median_ns("controller/ftc_update"), median_ns("controller/smc_ndo_update")) {
         println!("ratio FTC / SMC+NDO update (same run): {:.2}", u / s);
@@ -251,8 +337,15 @@ fn summary() {
 }
 
 fn main() {
-    benches();
-    Criterion::default().configure_from_args().final_summary();
+    let mut c = config(WallTime);
+    bench_controllers(&mut c, "");
+    bench_blocks(&mut c);
+    bench_closed_loop(&mut c, "");
+    c.final_summary();
+    let mut c = config(ThreadCpu);
+    bench_controllers(&mut c, "_cpu");
+    bench_closed_loop(&mut c, "_cpu");
+    c.final_summary();
     // `cargo test --benches` runs this binary in test mode: no estimates, nothing to print.
     if !std::env::args().any(|a| a == "--test" || a == "--list") {
         summary();
