@@ -326,6 +326,7 @@ pub fn repair_table_exports(before: &[u8], after: &[u8]) -> Result<(Vec<u8>, usi
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::expect_used, clippy::needless_range_loop)]
 mod tests {
     use super::*;
 

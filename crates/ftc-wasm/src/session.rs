@@ -232,6 +232,7 @@ pub fn boundary_for_json(text: &str) -> Result<[f64; 3], String> {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::expect_used, clippy::needless_range_loop)]
 mod tests {
     use super::*;
     use ftc_core::sim::simulate;
