@@ -65,8 +65,15 @@ struct Timespec {
     nsec: i64,
 }
 
+#[cfg(target_os = "linux")]
 extern "C" {
     fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
+}
+
+/// Elsewhere the CPU-time figures are NaN (wall clock only).
+#[cfg(not(target_os = "linux"))]
+unsafe fn clock_gettime(_clock: i32, _ts: *mut Timespec) -> i32 {
+    -1
 }
 
 fn thread_cpu_ns() -> f64 {

@@ -70,8 +70,15 @@ struct Timespec {
     nsec: i64,
 }
 
+#[cfg(target_os = "linux")]
 extern "C" {
     fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
+}
+
+/// Elsewhere the CPU-time figures are NaN (wall clock only).
+#[cfg(not(target_os = "linux"))]
+unsafe fn clock_gettime(_clock: i32, _ts: *mut Timespec) -> i32 {
+    -1
 }
 
 /// This thread's CPU time (s), Linux CLOCK_THREAD_CPUTIME_ID; NaN where unavailable.
@@ -79,7 +86,7 @@ fn thread_cpu() -> f64 {
     const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
     let mut ts = Timespec { sec: 0, nsec: 0 };
     // SAFETY: clock_gettime writes one timespec (two longs on x86_64/aarch64 Linux).
-    if cfg!(target_os = "linux") && unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) } == 0 {
+    if unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) } == 0 {
         ts.sec as f64 + ts.nsec as f64 * 1e-9
     } else {
         f64::NAN

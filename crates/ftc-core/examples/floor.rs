@@ -27,7 +27,8 @@ use std::time::Instant;
 /// Floating-point operations of one update, by block (add/sub/mul count 1; negation 0;
 /// divisions and square roots counted apart because their throughput is much lower).
 /// (block, add/sub/mul, div, sqrt, exp, sin, cos, tanh)
-const BLOCKS: [(&str, u32, u32, u32, u32, u32, u32, u32); 12] = [
+type Block = (&'static str, u32, u32, u32, u32, u32, u32, u32);
+const BLOCKS: [Block; 12] = [
     ("coordinates z1 = g/kb, z2 = g - gc, reward z1^2", 6, 3, 0, 0, 0, 0, 0),
     ("R(g), R(g)^-1 (shared sin/cos), eq. (2)", 6, 2, 0, 0, 1 + 1, 1 + 1, 0),
     ("critic features H_c, 7 nodes, eq. (21)", 63, 0, 0, 7, 0, 0, 0),
