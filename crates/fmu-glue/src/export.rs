@@ -52,6 +52,15 @@ pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
         // SAFETY: FMI contract: c came from fmi2Instantiate.
         if let Some(inst) = unsafe { instance::<M>(c) } {
             inst.event("freeing instance");
+            // The standard: fmi2FreeInstance frees all memory the FMU allocated, FMU states
+            // included.
+            for p in std::mem::take(&mut inst.snapshots) {
+                // SAFETY: every entry is a live Box<Snapshot> this instance allocated.
+                unsafe {
+                    (*p).invalidate();
+                    drop(Box::from_raw(p));
+                }
+            }
             inst.invalidate();
             // SAFETY: the pointer is our Box, reclaimed exactly once (magic cleared above).
             drop(unsafe { Box::from_raw(c as *mut Instance<M>) });
@@ -183,7 +192,9 @@ pub unsafe fn fmi2GetFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUsta
             if !old.is_null() && (*old).is_valid() {
                 (*old).bytes = bytes;
             } else {
-                *state = Box::into_raw(Snapshot::new(bytes)) as fmi2FMUstate;
+                let p = Box::into_raw(Snapshot::new(bytes));
+                i.snapshots.push(p);
+                *state = p as fmi2FMUstate;
             }
             i.event(&format!("FMU state saved at t = {}", i.time));
             OK
@@ -240,8 +251,13 @@ pub unsafe fn fmi2FreeFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUst
             let Some(snap) = snapshot(*state) else {
                 return i.error("fmi2FreeFMUstate", "FMUstate is not a state of this FMU");
             };
+            let p = *state as *mut Snapshot;
+            let Some(k) = i.snapshots.iter().position(|q| *q == p) else {
+                return i.error("fmi2FreeFMUstate", "FMUstate was created by another instance of this FMU; free it with that instance (fmi2FreeInstance of that instance also frees it)");
+            };
+            i.snapshots.swap_remove(k);
             snap.invalidate();
-            drop(Box::from_raw(*state as *mut Snapshot));
+            drop(Box::from_raw(p));
             *state = std::ptr::null_mut();
             OK
         })
@@ -304,7 +320,9 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(c: fmi2Component, data: *const f
             if !old.is_null() && (*old).is_valid() {
                 (*old).bytes = bytes.to_vec();
             } else {
-                *state = Box::into_raw(Snapshot::new(bytes.to_vec())) as fmi2FMUstate;
+                let p = Box::into_raw(Snapshot::new(bytes.to_vec()));
+                i.snapshots.push(p);
+                *state = p as fmi2FMUstate;
             }
             OK
         })

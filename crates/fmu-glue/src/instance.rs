@@ -103,6 +103,9 @@ pub struct Instance<M: Model> {
     pub terminated: bool,
     /// A parameter changed since the model was last initialised.
     dirty: bool,
+    /// FMU states allocated through this instance (fmi2GetFMUstate, fmi2DeSerializeFMUstate)
+    /// and not yet freed: fmi2FreeInstance frees them.
+    pub snapshots: Vec<*mut Snapshot>,
 }
 
 pub type Status = fmi2Status;
@@ -196,6 +199,7 @@ impl<M: Model> Instance<M> {
             last_successful_time: 0.0,
             terminated: false,
             dirty: true,
+            snapshots: Vec::new(),
         })
     }
 
@@ -576,7 +580,16 @@ impl<M: Model> Instance<M> {
             }
         }
         self.trace(|| format!("{CALL}(t = {t}, h = {h})"));
-        match self.model.do_step(t, h) {
+        // A step that leaves a Real output non-finite failed, whatever the model says: no
+        // NaN or Inf leaves the FMU with fmi2OK.
+        let result = self.model.do_step(t, h).and_then(|()| match self.vars.iter().find_map(|v| match &v.kind {
+            Kind::Real { get, .. } if v.causality == Causality::Output && !get(&self.model).is_finite() => Some((v.name.as_str(), get(&self.model))),
+            _ => None,
+        }) {
+            Some((name, x)) => Err(format!("output `{name}` = {x} is not finite")),
+            None => Ok(()),
+        });
+        match result {
             Ok(()) => {
                 self.time = t + h;
                 self.last_successful_time = self.time;
@@ -688,6 +701,9 @@ impl<M: Model> Instance<M> {
         }
         let model_bytes = r.bytes()?;
         r.finish()?;
+        if ![start_time, time, last].iter().all(|x| x.is_finite()) || (stop_defined && !stop.is_finite()) {
+            return Err(format!("FMU state corrupt: non-finite time (start {start_time}, time {time}, last successful {last}, stop {stop})"));
+        }
         // Build the restored model aside, so a failure leaves the instance untouched.
         let mut model = M::new()?;
         for (v, val) in self.vars.iter().zip(vals) {
@@ -703,6 +719,31 @@ impl<M: Model> Instance<M> {
             let mut mr = StateReader::new(model_bytes);
             model.load_state(&mut mr)?;
             mr.finish()?;
+        }
+        // A state must pass the checks fmi2Set* and fmi2DoStep apply: every parameter inside
+        // its range, every Real finite (except in a state saved after a failed step, the
+        // Error state, where only get, reset, state restore and free are accepted).
+        for v in &self.vars {
+            match &v.kind {
+                Kind::Real { get, range, .. } => {
+                    let x = get(&model);
+                    if !x.is_finite() && st != State::Error {
+                        return Err(format!("FMU state corrupt: `{}` = {x} is not finite", v.name));
+                    }
+                    if let (Some(r), Causality::Parameter) = (range, v.causality) {
+                        if !r.contains(x) {
+                            return Err(format!("FMU state corrupt: parameter `{}` = {x} is outside its allowed range {}", v.name, range_text(r)));
+                        }
+                    }
+                }
+                Kind::Integer { get, min, max, .. } if !(*min..=*max).contains(&get(&model)) => {
+                    return Err(format!("FMU state corrupt: `{}` = {} is outside [{min}, {max}]", v.name, get(&model)));
+                }
+                Kind::Enumeration { get, ty, .. } if !ty.contains(get(&model)) => {
+                    return Err(format!("FMU state corrupt: `{}` = {} is not an item of {}", v.name, get(&model), ty.name));
+                }
+                _ => {}
+            }
         }
         self.model = model;
         self.state = st;
