@@ -4,6 +4,8 @@
 //! Each axis is one [`Signal`]: `<axis>_kind` picks constant / steps / ramp / sine, and
 //! `<axis>_initial` is its constant value, initial value, ramp start value or sine offset.
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
+// Variable tables index per-axis name arrays and fields together; indices read best.
+#![allow(clippy::needless_range_loop, clippy::too_many_arguments, clippy::type_complexity)]
 
 use fmu_glue::{EnumType, Model, Range, StateReader, StateWriter, Var};
 use ftc_core::reference::StepList;
@@ -187,6 +189,7 @@ impl Model for AttitudeReference {
 fmu_glue::export_fmi2!(crate::AttitudeReference);
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::panic)]
 mod tests {
     use super::*;
 

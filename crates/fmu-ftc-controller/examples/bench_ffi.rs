@@ -5,7 +5,7 @@
 //!     cargo run --release -p fmu-ftc-controller --example bench_ffi
 //!
 //! (scripts/bench_fmu.sh runs it together with the fmpy wall time and the .fmu sizes.)
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use fmu_glue::sys::*;
 use ftc_core::{Ftc, FtcParams, Measurement, Reference};
@@ -116,8 +116,8 @@ fn main() {
     println!("  fmi2SetReal(12)+DoStep+GetReal(3)   {c:8.3} us/cycle (overhead {:+.3} us)", c - b);
 }
 
-/// The FMI logger is variadic; fmi-sys provides a C implementation that formats and drops
-/// the message into the `log` crate (no logger installed here).
+// The FMI logger is variadic; fmi-sys provides a C implementation that formats and drops
+// the message into the `log` crate (no logger installed here).
 unsafe extern "C" {
     #[link_name = "callback_logger_handler"]
     fn fmi_logger_c(env: fmi2ComponentEnvironment, name: fmi2String, status: fmi2Status, category: fmi2String, message: fmi2String, ...);

@@ -6,6 +6,8 @@
 //! native closed loop exactly). A step h is split into n = max(1, ceil(h / sample_time))
 //! updates of h/n with the inputs held ([`fmu_glue::substeps`]).
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
+// Variable tables index per-axis name arrays and fields together; indices read best.
+#![allow(clippy::needless_range_loop, clippy::too_many_arguments, clippy::type_complexity)]
 
 use fmu_glue::{probe_range, rw, EnumType, Model, StateReader, StateWriter, Var};
 use ftc_core::ftc::FtcState;
@@ -163,7 +165,7 @@ impl Model for FtcController {
     }
 
     fn initialize(&mut self, _start_time: f64) -> Result<(), String> {
-        self.ctrl = Box::new(Ftc::new(self.params).map_err(|e| e.to_string())?);
+        *self.ctrl = Ftc::new(self.params).map_err(|e| e.to_string())?;
         self.out = [0.0; 3];
         Ok(())
     }
@@ -265,6 +267,7 @@ impl Model for FtcController {
 fmu_glue::export_fmi2!(crate::FtcController);
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::panic)]
 mod tests {
     use super::*;
 

@@ -87,6 +87,7 @@ pub fn substeps(h: f64, sample_time: f64) -> Result<(usize, f64), String> {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::panic)]
 mod tests {
     use super::*;
 

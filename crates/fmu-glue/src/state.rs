@@ -182,6 +182,7 @@ pub fn open<'a>(guid: &str, data: &'a [u8]) -> Result<&'a [u8], String> {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::panic)]
 mod tests {
     use super::*;
 

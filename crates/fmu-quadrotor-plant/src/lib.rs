@@ -4,6 +4,8 @@
 //! over [t, t + h] with the commanded moments Mx My Mz held (zero-order hold), RK4 with
 //! `substeps` substeps; fault, offset and stuck onsets inside a step split it there.
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
+// Variable tables index per-axis name arrays and fields together; indices read best.
+#![allow(clippy::needless_range_loop, clippy::too_many_arguments, clippy::type_complexity)]
 
 use fmu_glue::{probe_range, rw, EnumType, Model, StateReader, StateWriter, Var};
 use ftc_core::plant::MAX_SUBSTEPS;
@@ -198,6 +200,7 @@ impl Model for QuadrotorPlant {
 fmu_glue::export_fmi2!(crate::QuadrotorPlant);
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::panic)]
 mod tests {
     use super::*;
 

@@ -4,6 +4,8 @@
 //! after the step computed from them; a step is split into n = max(1, ceil(h/sample_time))
 //! updates of h/n ([`fmu_glue::substeps`]).
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
+// Variable tables index per-axis name arrays and fields together; indices read best.
+#![allow(clippy::needless_range_loop, clippy::too_many_arguments, clippy::type_complexity)]
 
 use fmu_glue::{probe_range, rw, Model, Range, StateReader, StateWriter, Var};
 use ftc_core::{Measurement, Reference, SmcNdo, SmcNdoParams};
@@ -153,6 +155,7 @@ impl Model for SmcNdoController {
 fmu_glue::export_fmi2!(crate::SmcNdoController);
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::panic)]
 mod tests {
     use super::*;
 
