@@ -92,7 +92,7 @@ SOURCES = {
     "plant.eccentric": ("paper, as printed", "eq. (7) read literally; thrust form is the alternative"),
     "plant.initial_attitude": ("paper", "Section 6"),
     "plant.initial_rates": ("paper", "Section 6"),
-    "plant.substeps": ("ours", "RK4 substeps per 1 ms step"),
+    "plant.substeps": ("ours", "RK4 substeps per communication step"),
     "scenario.step": ("ours", "sample time never given"),
     "scenario.duration": ("paper", "horizon of Figures 3–10"),
     "scenario.transient": ("ours", "metrics ignore the initial transient"),
@@ -116,7 +116,7 @@ SOURCES = {
     "smc_ndo.reaching_gain": ("ours", "paper-equivalent = the FTC's k_a"),
     "smc_ndo.switching_gain": ("ours", "boundary-layer switching term"),
     "smc_ndo.boundary_layer": ("ours", "tanh boundary layer"),
-    "smc_ndo.observer_gain": ("ours", "25× the fastest disturbance frequency (Chen's NDO rule)"),
+    "smc_ndo.observer_gain": ("ours", "observer bandwidth well above the disturbance frequencies (Chen's NDO rule, smc_ndo.rs)"),
     "smc_ndo.inertia": ("ours", "the nominal J* (the baseline relies on it)"),
     "smc_ndo.inertia_products": ("ours", "nominal J* diagonal"),
     "smc_ndo.filter_time_constant": ("ours", "same command filter as the FTC"),
@@ -162,6 +162,7 @@ def window_stats(run, bnd=None, transient=2.0):
         "t_unbounded": (float(t[np.argmax((err >= 1.0).any(axis=1))]) if (err >= 1.0).any() else None),
         "outside_after_transient": float(((np.abs(np.column_stack([run[a] for a in AXES])) > bnd).any(axis=1) & (t >= transient)).sum() * (t[1] - t[0])) if bnd is not None else float("nan"),
         "chi_absmax": float(max(np.abs(run[f"chi_{x}"]).max() for x in "xyz")),
+        "chi_growth_last_third": float(max(abs(run[f"chi_{x}"][-1] - run[f"chi_{x}"][int(2 * len(t) / 3)]) for x in "xyz")),
         "gamma_hat_absmax": float(max(np.abs(run[f"gamma_hat_{x}"]).max() for x in "xyz")),
         "penalty_max": float(np.abs(run["penalty_norm"]).max()),
         "kappa_hat_max": float(np.abs(run["kappa_hat_sum"]).max()),
@@ -400,19 +401,32 @@ def claims(col, alt_rows, figs, rel):
                 f"Rows `*-case1-smc-ndo-*`; figures `case1_*` right-hand column. Readings that matter: effectiveness, eccentric model; {'; '.join(alt_div)}."))
 
     # C3 degradation with the offset.
+    dxs = [100 * g(f"paper-case1-{s}")["scenario"]["plant"]["com_offset"][0] for s in offs]
+    by_abs = sorted(range(len(offs)), key=lambda i: abs(dxs[i]))
+
+    def trend(a):
+        sp = (max(a) - min(a)) / min(a)
+        mono = all(a[i] < a[i + 1] for i in range(len(a) - 1))
+        mono_abs = all(a[by_abs[i]] < a[by_abs[i + 1]] for i in range(len(a) - 1))
+        return sp, mono, mono_abs
+
+    def trend_txt(a):
+        sp, mono, mono_abs = trend(a)
+        return (f"mean RMS {', '.join(fmt(x) for x in a)} rad, spread {fmt(100 * sp)} %, "
+                f"{'rising' if mono else 'not rising'} from (·)₃ to (·)₆, {'rising' if mono_abs else 'not rising'} with |Δx|")
+
     ms = [mean_rms(g(f"paper-case1-{s}")) for s in offs]
-    spread = (max(ms) - min(ms)) / min(ms)
-    mono = all(ms[i] <= ms[i + 1] for i in range(len(ms) - 1))
-    v = "**reproduced**" if mono and spread >= 0.05 else ("**partly reproduced**" if spread >= 0.05 else "**not reproduced**")
+    spread, mono, mono_abs = trend(ms)
+    v = "**reproduced**" if (mono or mono_abs) and spread >= 0.05 else ("**partly reproduced**" if spread >= 0.05 else "**not reproduced**")
     alt_sp = []
     for key in ("remaining", "thrust"):
         rs = [alt(f"paper-case1-{s}", key) for s in offs]
         if all(rs):
             a = [mean_rms(r) for r in rs]
-            alt_sp.append(f"under *{key}*: mean RMS {', '.join(fmt(x) for x in a)} rad (spread {fmt(100 * (max(a) - min(a)) / min(a))} %)")
+            alt_sp.append(f"under *{key}*: {trend_txt(a)}")
     out.append(("Tracking degrades, with larger oscillations, as the CoM moves further (from (·)₃ to (·)₆).", v,
-                f"FTC, paper gains, Δx = −4, −1, 3, 4.5 cm: mean RMS {', '.join(fmt(x) for x in ms)} rad — spread {fmt(100 * spread)} %, "
-                f"{'monotone' if mono else 'not monotone'} in Δx. Rows `paper-case1-*`. Readings that matter: eccentric model (as printed, Λ scales with the control moment), effectiveness; {'; '.join(alt_sp)}."))
+                f"FTC, paper gains, Δx = {', '.join(fmt(x) for x in dxs)} cm: {trend_txt(ms)}. A spread under 5 % counts as no effect. "
+                f"Rows `paper-case1-*`. Readings that matter: eccentric model (as printed, Λ scales with the applied moment, not with the thrust), effectiveness; {'; '.join(alt_sp)}."))
 
     # C4 unconstrained fails at 22 s.
     u = g("paper-case2-unconstrained")
@@ -471,7 +485,9 @@ def claims(col, alt_rows, figs, rel):
         b[1] += 1
     v = "**reproduced**" if nb == len(col.rows) else "**not reproduced**"
     out.append(("All closed-loop signals stay bounded (Theorem 1).", v,
-                f"Paper's reading: {nb} of {len(col.rows)} runs bounded (|γ − γc| < 1 rad, |ω| < 50 rad/s throughout); largest |χ| {fmt(chi)} (projection bound χ_max = {fmt(chi_max)}). "
+                f"Paper's reading: {nb} of {len(col.rows)} runs bounded (|γ − γc| < 1 rad, |ω| < 50 rad/s throughout); largest |χ| {fmt(chi)} (projection bound χ_max = {fmt(chi_max)}); "
+                f"χ still changes by up to {fmt(max(r['extra']['chi_growth_last_third'] for r in col.rows if r['metrics']['controller'] == 'ftc'))} over the last third of the horizon, "
+                f"so boundedness is shown over the horizon only, not convergence of the Nussbaum states. "
                 f"Other readings: " + "; ".join(f"*{k}* {b[0]} of {b[1]}" for k, b in by_reading.items()) + ". "
                 f"Figures `case1_adaptive`, `case2_adaptive_*`."))
     return out
@@ -551,7 +567,18 @@ def build_document(res, rel, backend_cases, args):
         L.append("*(tuning search skipped in this quick run)*\n")
     ref = res.get("refine")
     if ref:
-        L.append("The example's winners sit on the edge of its grid (the SMC+NDO winner on three edges, the FTC's k_N on one), so this report refines both alike: "
+        edge_txt = []
+        if tune:
+            for ctrl in ("ftc", "smc_ndo"):
+                rs = [r for r in tune[0] if r[0] == ctrl]
+                fin = [r for r in rs if math.isfinite(r[1])]
+                if not fin:
+                    continue
+                b = min(fin, key=lambda r: r[1])[2]
+                on = [k for k in b if b[k] in (min(r[2][k] for r in rs), max(r[2][k] for r in rs))]
+                edge_txt.append(f"{'FTC' if ctrl == 'ftc' else 'SMC+NDO'}: {', '.join(on) if on else 'none'}")
+        L.append(f"Gains of the example's winners that lie on the edge of its grid — {'; '.join(edge_txt) if edge_txt else '(not run)'}. "
+                 "A winner on an edge means the search stopped at its grid, not at an optimum, so this report refines both alike: "
                  "the 3 × 3 × 3 grid of ½, 1 and 2 times each tuned gain, same score.\n")
         L.append("| controller | tuned preset score | best refined gains | refined score |\n|---|---|---|---|")
         for ctrl in ("ftc", "smc_ndo"):
