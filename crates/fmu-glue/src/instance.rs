@@ -477,7 +477,11 @@ impl<M: Model> Instance<M> {
                 return s;
             }
             if !v.is_finite() {
-                return self.error(CALL, &format!("`{}` (value reference {r}) = {v} is not finite; value rejected, previous value kept", var.name));
+                let allowed = match &var.kind {
+                    Kind::Real { range: Some(range), .. } => format!(" (allowed range {})", range_text(range)),
+                    _ => String::new(),
+                };
+                return self.error(CALL, &format!("`{}` (value reference {r}) = {v} is not finite{allowed}; value rejected, previous value kept", var.name));
             }
             if let Kind::Real { range: Some(range), .. } = &var.kind {
                 if !range.contains(*v) {
