@@ -51,22 +51,28 @@ const sim = await import(pathToFileURL(join(SITE, 'js', 'sim.js')).href);
 sim.loadWasmSync(readFileSync(WASM));
 
 function wasmOnce() {
+  const c0 = process.cpuUsage();
   const t0 = performance.now();
   const r = new sim.Run(PRESET);
   while (!r.finished) r.step(1000);
   const ms = performance.now() - t0;
+  const c = process.cpuUsage(c0);
   if (r.length !== 30000) throw new Error(`wasm run has ${r.length} samples`);
   r.free();
-  return ms;
+  return { ms, cpu: (c.user + c.system) / 1000 };
 }
 wasmOnce(); // warm-up (tier-up of the wasm code)
 const wasmMs = [];
 const nativeMs = [];
+const wasmCpu = [];
+const nativeCpu = [];
 for (let i = 0; i < rounds; i++) {
   const out = JSON.parse(execFileSync(nativeBin, [PRESET, '3'], { encoding: 'utf8' }));
   nativeMs.push(out.min_ms);
+  if (out.cpu_min_ms !== null) nativeCpu.push(out.cpu_min_ms);
   const w = [wasmOnce(), wasmOnce(), wasmOnce()];
-  wasmMs.push(Math.min(...w));
+  wasmMs.push(Math.min(...w.map((x) => x.ms)));
+  wasmCpu.push(Math.min(...w.map((x) => x.cpu)));
 }
 
 // ---- 2. frame rate at ×10 in Chromium -----------------------------------------------------
@@ -159,6 +165,9 @@ const result = {
     wasm_median_ms: median(wasmMs),
     ratio_min: Math.min(...wasmMs) / Math.min(...nativeMs),
     ratio_median: median(wasmMs) / median(nativeMs),
+    native_cpu_min_ms: nativeCpu.length ? Math.min(...nativeCpu) : null,
+    wasm_cpu_min_ms: Math.min(...wasmCpu),
+    ratio_cpu_min: nativeCpu.length ? Math.min(...wasmCpu) / Math.min(...nativeCpu) : null,
   },
   fps_x10: fps,
   size_bytes: {
@@ -180,7 +189,11 @@ console.log('| figure | value | target |');
 console.log('|---|---|---|');
 console.log(`| 30 s closed loop, native (min / median of ${rounds}) | ${f1(result.loop.native_min_ms)} / ${f1(result.loop.native_median_ms)} ms | |`);
 console.log(`| 30 s closed loop, wasm in Node (min / median of ${rounds}) | ${f1(result.loop.wasm_min_ms)} / ${f1(result.loop.wasm_median_ms)} ms | |`);
-console.log(`| wasm / native (min / median) | ${result.loop.ratio_min.toFixed(2)}× / ${result.loop.ratio_median.toFixed(2)}× | ≤ 1.5× |`);
+console.log(`| wasm / native, wall time (min / median) | ${result.loop.ratio_min.toFixed(2)}× / ${result.loop.ratio_median.toFixed(2)}× | ≤ 1.5× |`);
+if (result.loop.ratio_cpu_min !== null) {
+  console.log(`| CPU time of the loop, native / wasm (min) | ${f1(result.loop.native_cpu_min_ms)} / ${f1(result.loop.wasm_cpu_min_ms)} ms | |`);
+  console.log(`| wasm / native, CPU time (min) | ${result.loop.ratio_cpu_min.toFixed(2)}× | ≤ 1.5× |`);
+}
 for (const [mode, v] of Object.entries(fps)) {
   console.log(`| page at ×10, ${mode === 'ftc' ? 'FTC' : 'both overlaid'}: frame rate | ${f1(v.fps)} fps (p95 gap ${f1(v.gap_p95_ms)} ms, max ${f1(v.gap_max_ms)} ms) | steady 60 fps |`);
   console.log(`| page at ×10, ${mode === 'ftc' ? 'FTC' : 'both overlaid'}: work per frame (median / p95) | ${v.work_median_ms.toFixed(2)} / ${v.work_p95_ms.toFixed(2)} ms, sim at ×${f1(v.sim_speed)} | < 16.7 ms |`);
