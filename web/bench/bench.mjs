@@ -4,7 +4,9 @@
 //
 // 1. The 30 s closed loop (paper-case1-dx-m4cm, 30 000 samples) in wasm under Node against
 //    the same shell code natively (`cargo run --release -p ftc-wasm --example native_loop`).
-//    Rounds alternate native and wasm so both see the same machine load; min and median.
+//    Rounds alternate native and wasm so both see the same machine load; min and median of
+//    wall time, and min of the loop's own CPU time (robust when the machine is shared). The
+//    same loop also runs inside the Chromium page (wall time only).
 // 2. The page's frame rate at ×10 in headless Chromium (free mode, 120 s horizon, so ×10
 //    lasts 12 s): delivered frames per second and the main-thread work per frame.
 // 3. Transfer size: .wasm + JS, gzipped (level 9), and the whole page.
@@ -88,6 +90,8 @@ const port = await new Promise((resolve, reject) => {
 const server = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '-d', SITE], { stdio: 'ignore' });
 const userDir = mkdtempSync(join(tmpdir(), 'ftc-bench-chromium-'));
 const fps = {};
+const chromiumMs = [];
+let chromiumCpuPerRun = null;
 try {
   for (let k = 0; k < 50; k++) {
     try {
@@ -102,6 +106,35 @@ try {
     args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
     viewport: { width: 1400, height: 1000 },
   });
+  {
+    // The same loop inside Chromium (its V8 is newer than Node's): wall time, min of 15.
+    const page = await ctx.newPage();
+    await page.goto(`http://127.0.0.1:${port}/#preset=${PRESET}&speed=1`);
+    await page.waitForSelector('#status[data-state="running"]');
+    await page.click('#run-toggle');
+    // Renderer CPU time around the loop (CDP SystemInfo, seconds per process).
+    const browserCdp = await ctx.browser().newBrowserCDPSession();
+    const rendererCpu = async () =>
+      (await browserCdp.send('SystemInfo.getProcessInfo')).processInfo.filter((p) => p.type === 'renderer').reduce((a, p) => a + p.cpuTime, 0);
+    const cpu0 = await rendererCpu();
+    chromiumMs.push(
+      ...(await page.evaluate(async (preset) => {
+        const m = await import('./js/sim.js');
+        await m.loadWasm();
+        const out = [];
+        for (let i = 0; i < 16; i++) {
+          const t0 = performance.now();
+          const r = new m.Run(preset);
+          while (!r.finished) r.step(1000);
+          out.push(performance.now() - t0);
+          r.free();
+        }
+        return out.slice(1); // the first run includes tier-up
+      }, PRESET)),
+    );
+    chromiumCpuPerRun = ((await rendererCpu()) - cpu0) * 1000 / 16;
+    await page.close();
+  }
   for (const mode of ['ftc', 'both']) {
     const page = await ctx.newPage();
     await page.goto(`http://127.0.0.1:${port}/#preset=free&mode=${mode}&speed=10`);
@@ -168,6 +201,11 @@ const result = {
     native_cpu_min_ms: nativeCpu.length ? Math.min(...nativeCpu) : null,
     wasm_cpu_min_ms: Math.min(...wasmCpu),
     ratio_cpu_min: nativeCpu.length ? Math.min(...wasmCpu) / Math.min(...nativeCpu) : null,
+    chromium_wall_min_ms: Math.min(...chromiumMs),
+    chromium_wall_median_ms: median(chromiumMs),
+    ratio_chromium_min: Math.min(...chromiumMs) / Math.min(...nativeMs),
+    chromium_cpu_mean_ms: chromiumCpuPerRun,
+    ratio_chromium_cpu: nativeCpu.length ? chromiumCpuPerRun / Math.min(...nativeCpu) : null,
   },
   fps_x10: fps,
   size_bytes: {
@@ -193,6 +231,12 @@ console.log(`| wasm / native, wall time (min / median) | ${result.loop.ratio_min
 if (result.loop.ratio_cpu_min !== null) {
   console.log(`| CPU time of the loop, native / wasm (min) | ${f1(result.loop.native_cpu_min_ms)} / ${f1(result.loop.wasm_cpu_min_ms)} ms | |`);
   console.log(`| wasm / native, CPU time (min) | ${result.loop.ratio_cpu_min.toFixed(2)}× | ≤ 1.5× |`);
+}
+console.log(`| 30 s closed loop, wasm in Chromium, wall (min / median of ${chromiumMs.length}) | ${f1(result.loop.chromium_wall_min_ms)} / ${f1(result.loop.chromium_wall_median_ms)} ms | |`);
+console.log(`| wasm in Chromium / native, wall time (min) | ${result.loop.ratio_chromium_min.toFixed(2)}× | ≤ 1.5× |`);
+if (result.loop.ratio_chromium_cpu !== null) {
+  console.log(`| renderer CPU time per loop in Chromium (mean of 16, incl. tier-up) | ${f1(chromiumCpuPerRun)} ms | |`);
+  console.log(`| wasm in Chromium / native, CPU time | ${result.loop.ratio_chromium_cpu.toFixed(2)}× | ≤ 1.5× |`);
 }
 for (const [mode, v] of Object.entries(fps)) {
   console.log(`| page at ×10, ${mode === 'ftc' ? 'FTC' : 'both overlaid'}: frame rate | ${f1(v.fps)} fps (p95 gap ${f1(v.gap_p95_ms)} ms, max ${f1(v.gap_max_ms)} ms) | steady 60 fps |`);
