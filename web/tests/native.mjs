@@ -1,6 +1,6 @@
 // Helpers shared by the tests: paths, the native CLI's run of a preset, CSV parsing.
 import { execFileSync } from 'node:child_process';
-import { existsSync, mkdtempSync, readFileSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -15,14 +15,24 @@ export function requireSite() {
   if (!existsSync(WASM)) throw new Error(`${WASM} is missing: run \`cargo xtask web\` first`);
 }
 
-/** Run a preset with the native CLI; returns { columns: Map(name -> Float64Array), summary }. */
+let cliBuilt = false;
+
+/** Run a preset with the native CLI (built first, so it is never older than the core);
+ * returns { columns: Map(name -> Float64Array), summary }. */
 export function nativeRun(preset) {
-  if (!existsSync(CLI)) execFileSync('cargo', ['build', '--release', '-p', 'ftc-cli', '--quiet'], { cwd: ROOT, stdio: 'inherit' });
+  if (!cliBuilt) {
+    execFileSync('cargo', ['build', '--release', '-p', 'ftc-cli', '--quiet'], { cwd: ROOT, stdio: 'inherit' });
+    cliBuilt = true;
+  }
   const dir = mkdtempSync(join(tmpdir(), 'ftc-native-'));
   const csv = join(dir, 'run.csv');
   const sum = join(dir, 'summary.json');
-  execFileSync(CLI, ['simulate', preset, '--out', csv, '--summary', sum], { stdio: ['ignore', 'ignore', 'pipe'] });
-  return { columns: parseCsv(readFileSync(csv, 'utf8')), summary: JSON.parse(readFileSync(sum, 'utf8')) };
+  try {
+    execFileSync(CLI, ['simulate', preset, '--out', csv, '--summary', sum], { stdio: ['ignore', 'ignore', 'pipe'] });
+    return { columns: parseCsv(readFileSync(csv, 'utf8')), summary: JSON.parse(readFileSync(sum, 'utf8')) };
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
 }
 
 export function parseCsv(text) {
