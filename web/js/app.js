@@ -361,7 +361,9 @@ function buildControls() {
     const id = `gain-${g.key}`;
     const label = document.createElement('label');
     label.htmlFor = id;
-    label.innerHTML = `<span class="sym">${g.symbol}</span> ${g.name} <span class="eq">eq. ${g.eq}</span>`;
+    // `k_N` is written k<sub>N</sub> on the page (the plain form stays in messages and the URL).
+    const sym = g.symbol.replace(/_(.+)$/, '<sub>$1</sub>');
+    label.innerHTML = `<span class="sym">${sym}</span> ${g.name.replace(/_b/g, '<sub>b</sub>')} <span class="eq">eq. ${g.eq}</span>`;
     const input = document.createElement('input');
     Object.assign(input, { type: 'range', id, min: g.min, max: g.max, step: g.step });
     input.dataset.gain = g.key;

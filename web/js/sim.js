@@ -48,7 +48,9 @@ export class Run {
     this.kind = this.sim.controllerKind();
   }
 
+  /** Advance up to `n` samples (a non-negative integer); returns how many were taken. */
   step(n) {
+    if (!Number.isInteger(n) || n < 0 || n > 0xffffffff) throw new Error(`step(n): n = ${n} must be an integer in [0, 4294967295]`);
     return this.sim.step(n);
   }
   get length() {

@@ -62,6 +62,9 @@ test('a scenario file and a preset name give the same run; bad input is a clear 
   assert.throws(() => a.injectEffectiveness(5, 0.5), /axis 5/);
   assert.throws(() => a.setControllerParams({ ...a.controllerParams(), ka: -1 }), /ka/);
   assert.throws(() => a.view('nope'), /unknown channel/);
+  assert.throws(() => a.step(-1), /must be an integer/);
+  assert.throws(() => a.step(1.5), /must be an integer/);
+  assert.equal(a.length, 2000);
   a.free();
   b.free();
 });
