@@ -29,12 +29,18 @@ def main():
     ap.add_argument("--horizons", default="1,2,5,10,20,30,60,120,300")
     ap.add_argument("--png", default=os.path.join(ROOT, "docs", "img", "bench_horizon.png"))
     ap.add_argument("--json", default=os.path.join(ROOT, "target", "peers", "horizon.json"))
+    ap.add_argument("--replot", action="store_true", help="redraw the PNG from --json without measuring")
     a = ap.parse_args()
-    subprocess.run(["cargo", "build", "--release", "-q", "-p", "ftc-core", "--example", "bench_loop"], cwd=ROOT, check=True)
-    exe = os.path.join(ROOT, "target", "release", "examples", "bench_loop")
-    out = subprocess.run([exe, "horizon", "--horizons", a.horizons, "--repeats", str(a.repeats)], capture_output=True, text=True, check=True).stdout
-    d = json.loads(out)
-    d["loadavg"] = [round(x, 2) for x in os.getloadavg()]
+    if a.replot:
+        with open(a.json) as f:
+            d = json.load(f)
+        a.repeats = d["repeats"]
+    else:
+        subprocess.run(["cargo", "build", "--release", "-q", "-p", "ftc-core", "--example", "bench_loop"], cwd=ROOT, check=True)
+        exe = os.path.join(ROOT, "target", "release", "examples", "bench_loop")
+        out = subprocess.run([exe, "horizon", "--horizons", a.horizons, "--repeats", str(a.repeats)], capture_output=True, text=True, check=True).stdout
+        d = json.loads(out)
+        d["loadavg"] = [round(x, 2) for x in os.getloadavg()]
     rows = d["rows"]
     h = np.array([r["horizon_s"] for r in rows], dtype=float)
     tb = np.array([r["bare_median_s"] for r in rows])
@@ -84,8 +90,8 @@ def main():
     ax1.set_title("Cost scales linearly with horizon")
     ax1.legend(fontsize=8)
     ax1.grid(True, which="both", alpha=0.3)
-    ax2.semilogx(h, mb / 1e6, "o-", label="bare loop: heap growth while stepping")
-    ax2.semilogx(h, ms / 1e6, "s-", label="sim::simulate: the log it returns")
+    ax2.plot(h, mb / 1e6, "o-", label="bare loop: heap growth while stepping (0 B, 0 allocations)")
+    ax2.plot(h, ms / 1e6, "s-", label="sim::simulate: the log it returns (38 x 8 B per step)")
     ax2.set_xlabel("simulated horizon (s), 1 kHz")
     ax2.set_ylabel("peak live heap above start (MB)")
     ax2.set_title("Memory: flat per step (the log is the output)")

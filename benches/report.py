@@ -52,20 +52,30 @@ def core_block():
         ("blocks/regressor_S_psi_inf", "block: regressor 𝔖, ‖𝔖‖_F, ‖𝔖‖∞", None),
         ("blocks/euler_R_and_Rinv", "block: ℜ(γ) and ℜ(γ)⁻¹ (separate calls)", None),
     ]
-    out = ["| benchmark (criterion median) | median | target | met |", "|---|---:|---:|:---:|"]
+    def cpu(bid):
+        group, rest = bid.split("/", 1)
+        return crit(f"{group}_cpu/{rest}")
+
+    def yes(ok):
+        return "yes" if ok else "**no**"
+
+    out = ["| benchmark (criterion median) | wall clock | target | met | thread CPU time | met |", "|---|---:|---:|:---:|---:|:---:|"]
     for bid, label, target in rows:
-        v = crit(bid)
-        met = "" if target is None or v is None else ("yes" if v <= target else "**no**")
-        out.append(f"| {label} | {ns(v)} | {'' if target is None else ns(target)} | {met} |")
+        v, c = crit(bid), cpu(bid)
+        met = "" if target is None or v is None else yes(v <= target)
+        cmet = "" if target is None or c is None else yes(c <= target)
+        out.append(f"| {label} | {ns(v)} | {'' if target is None else ns(target)} | {met} | {'' if c is None else ns(c)} | {cmet} |")
     u, s = crit("controller/ftc_update"), crit("controller/smc_ndo_update")
     if u and s:
-        out.append(f"| ratio FTC / SMC+NDO update, same run | {u / s:.2f} | | |")
+        out.append(f"| ratio FTC / SMC+NDO update, same run | {u / s:.2f} | | | | |")
     for bid, label in [("closed_loop_30s/bare_loop/paper-case1-dx-m4cm", "30 s closed loop at 1 kHz, bare (no log)"),
                        ("closed_loop_30s/simulate_logged/paper-case1-dx-m4cm", "30 s closed loop at 1 kHz, `sim::simulate` (38-channel log)")]:
-        v = crit(bid)
+        v, c = crit(bid), cpu(bid)
         if v:
             rt = 30e9 / v
-            out.append(f"| {label} | {v / 1e6:.1f} ms = {rt:.0f}× real time | ≥ 1000× | {'yes' if rt >= 1000 else '**no**'} |")
+            ctxt = "" if c is None else f"{c / 1e6:.1f} ms = {30e9 / c:.0f}×"
+            cmet = "" if c is None else yes(30e9 / c >= 1000)
+            out.append(f"| {label} | {v / 1e6:.1f} ms = {rt:.0f}× real time | ≥ 1000× | {yes(rt >= 1000)} | {ctxt} | {cmet} |")
     return "\n".join(out)
 
 

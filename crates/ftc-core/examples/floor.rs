@@ -11,6 +11,12 @@
 //! zeros included, since that is what runs). The transcendental calls are the ones a
 //! profile of the loop shows in libm (exp, sin, cos, tanh→expm1).
 //!
+//! Timing uses the thread's CPU time (CLOCK_THREAD_CPUTIME_ID on Linux, wall clock elsewhere),
+//! so waiting for a core on a shared machine is left out, and the kernels and the update are
+//! timed in alternating rounds so that both see the same conditions. The time of one
+//! operation is the *minimum* over rounds (the best the machine does: a bound must not be
+//! inflated by noise); the update's time is the *median* of its batches.
+//!
 //! Throughputs are measured on the *arguments the controller really sees*: the paper-case1
 //! closed loop is run once and the arguments of every exp/sin/cos/tanh of each update are
 //! rebuilt from its status (z₁, z₃, χ, ϑ, attitude). Each kind is timed on independent
@@ -53,19 +59,48 @@ fn totals() -> [u32; 7] {
     t
 }
 
-/// Median over `batches` of the time per element of `f` applied to every element of `xs`.
-fn per_call_ns(xs: &[f64], batches: usize, f: impl Fn(f64) -> f64) -> f64 {
-    let mut v = Vec::with_capacity(batches);
-    for _ in 0..batches {
-        let t0 = Instant::now();
-        let mut acc = 0.0;
-        for &x in xs {
-            acc += f(black_box(x));
-        }
-        black_box(acc);
-        v.push(t0.elapsed().as_nanos() as f64 / xs.len() as f64);
+#[repr(C)]
+struct Timespec {
+    sec: i64,
+    nsec: i64,
+}
+
+#[cfg(target_os = "linux")]
+extern "C" {
+    fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
+}
+
+#[cfg(not(target_os = "linux"))]
+unsafe fn clock_gettime(_clock: i32, _ts: *mut Timespec) -> i32 {
+    -1
+}
+
+/// Thread CPU time in ns (Linux), else wall-clock ns since the first call.
+fn now_ns() -> f64 {
+    const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
+    let mut ts = Timespec { sec: 0, nsec: 0 };
+    // SAFETY: clock_gettime writes one timespec (two longs on 64-bit Linux).
+    if unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) } == 0 {
+        ts.sec as f64 * 1e9 + ts.nsec as f64
+    } else {
+        static START: std::sync::OnceLock<Instant> = std::sync::OnceLock::new();
+        START.get_or_init(Instant::now).elapsed().as_nanos() as f64
     }
-    median(&mut v)
+}
+
+/// Time per element of `f` applied to every element of `xs`, one batch.
+fn per_call_ns(xs: &[f64], f: impl Fn(f64) -> f64) -> f64 {
+    let t0 = now_ns();
+    let mut acc = 0.0;
+    for &x in xs {
+        acc += f(black_box(x));
+    }
+    black_box(acc);
+    (now_ns() - t0) / xs.len() as f64
+}
+
+fn min(v: &[f64]) -> f64 {
+    v.iter().copied().fold(f64::INFINITY, f64::min)
 }
 
 fn median(v: &mut [f64]) -> f64 {
@@ -73,51 +108,43 @@ fn median(v: &mut [f64]) -> f64 {
     v[v.len() / 2]
 }
 
-/// Throughput of plain f64 add+mul: 8 independent chains x = x*m + a (2 flops each).
-fn flop_ns(batches: usize) -> f64 {
+/// Throughput of plain f64 add+mul: 8 independent chains x = x*m + a (2 flops each), one batch.
+fn flop_ns() -> f64 {
     let n = 1 << 16;
-    let mut v = Vec::with_capacity(batches);
-    for _ in 0..batches {
-        let mut x = [1.0f64, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7];
-        let (m, a) = (black_box(0.999_999_9), black_box(1e-9));
-        let t0 = Instant::now();
-        for _ in 0..n {
-            for xi in x.iter_mut() {
-                *xi = *xi * m + a;
-            }
+    let mut x = [1.0f64, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7];
+    let (m, a) = (black_box(0.999_999_9), black_box(1e-9));
+    let t0 = now_ns();
+    for _ in 0..n {
+        for xi in x.iter_mut() {
+            *xi = *xi * m + a;
         }
-        black_box(x);
-        v.push(t0.elapsed().as_nanos() as f64 / (n as f64 * 16.0));
     }
-    median(&mut v)
+    black_box(x);
+    (now_ns() - t0) / (n as f64 * 16.0)
 }
 
-/// Throughput of f64 division (and of sqrt): 8 independent chains.
-fn div_sqrt_ns(batches: usize) -> (f64, f64) {
+/// Throughput of f64 division and of sqrt: 8 independent chains each, one batch.
+fn div_sqrt_ns() -> (f64, f64) {
     let n = 1 << 15;
-    let (mut vd, mut vs) = (Vec::new(), Vec::new());
-    for _ in 0..batches {
-        let mut x = [1.0f64, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7];
-        let d = black_box(1.000_000_1);
-        let t0 = Instant::now();
-        for _ in 0..n {
-            for xi in x.iter_mut() {
-                *xi /= d;
-            }
+    let mut x = [1.0f64, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7];
+    let d = black_box(1.000_000_1);
+    let t0 = now_ns();
+    for _ in 0..n {
+        for xi in x.iter_mut() {
+            *xi /= d;
         }
-        black_box(x);
-        vd.push(t0.elapsed().as_nanos() as f64 / (n as f64 * 8.0));
-        let mut y = [1.0f64, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7];
-        let t0 = Instant::now();
-        for _ in 0..n {
-            for yi in y.iter_mut() {
-                *yi = math::sqrt(*yi) + 0.5;
-            }
-        }
-        black_box(y);
-        vs.push(t0.elapsed().as_nanos() as f64 / (n as f64 * 8.0));
     }
-    (median(&mut vd), median(&mut vs))
+    black_box(x);
+    let td = (now_ns() - t0) / (n as f64 * 8.0);
+    let mut y = [1.0f64, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7];
+    let t0 = now_ns();
+    for _ in 0..n {
+        for yi in y.iter_mut() {
+            *yi = math::sqrt(*yi) + 0.5;
+        }
+    }
+    black_box(y);
+    (td, (now_ns() - t0) / (n as f64 * 8.0))
 }
 
 fn main() {
@@ -164,27 +191,31 @@ fn main() {
         }
     }
 
-    let batches = 31;
-    let t_exp = per_call_ns(&a_exp, batches, math::exp);
-    let t_sin = per_call_ns(&a_sin, batches, math::sin);
-    let t_cos = per_call_ns(&a_cos, batches, math::cos);
-    let t_tanh = per_call_ns(&a_tanh, batches, math::tanh);
-    let t_loop = per_call_ns(&a_exp, batches, |x| x);
-    let t_flop = flop_ns(batches);
-    let (t_div, t_sqrt) = div_sqrt_ns(batches);
-
-    // The measured update, same process, same inputs: median of batches of 1000 in order.
+    // Alternating rounds: every kernel once, then one replay of the whole run in batches of
+    // 1000 updates, in order from reset.
+    let rounds = 21;
+    let mut k: [Vec<f64>; 8] = Default::default();
     let mut v = Vec::new();
-    for _ in 0..3 {
+    for _ in 0..rounds {
+        k[0].push(per_call_ns(&a_exp, math::exp));
+        k[1].push(per_call_ns(&a_sin, math::sin));
+        k[2].push(per_call_ns(&a_cos, math::cos));
+        k[3].push(per_call_ns(&a_tanh, math::tanh));
+        k[4].push(per_call_ns(&a_exp, |x| x));
+        k[5].push(flop_ns());
+        let (d, q) = div_sqrt_ns();
+        k[6].push(d);
+        k[7].push(q);
         ctl.reset();
         for chunk in inputs.chunks(1000) {
-            let t0 = Instant::now();
+            let t0 = now_ns();
             for (m, r) in chunk {
                 black_box(ctl.update(black_box(m), black_box(r), s.step).unwrap());
             }
-            v.push(t0.elapsed().as_nanos() as f64 / chunk.len() as f64);
+            v.push((now_ns() - t0) / chunk.len() as f64);
         }
     }
+    let [t_exp, t_sin, t_cos, t_tanh, t_loop, t_flop, t_div, t_sqrt] = [0, 1, 2, 3, 4, 5, 6, 7].map(|i| min(&k[i]));
     let update = median(&mut v);
 
     let [flops, divs, sqrts, exps, sins, coss, tanhs] = totals();
@@ -214,7 +245,10 @@ fn main() {
     println!("(loop overhead of the call-timing harness, included above: {t_loop:.3} ns per element)");
     println!();
     println!("lower bound: {bound:.1} ns (of which transcendentals {transc:.1} ns)");
-    println!("measured FTC update median (same run): {update:.1} ns = {:.2} x the bound", update / bound);
+    println!("measured FTC update median (same run, thread CPU time): {update:.1} ns = {:.2} x the bound", update / bound);
+    if let Ok(l) = std::fs::read_to_string("/proc/loadavg") {
+        println!("load average: {}", l.trim());
+    }
     println!(
         "{{\"bound_ns\": {bound:.2}, \"transcendental_ns\": {transc:.2}, \"update_median_ns\": {update:.2}, \"ratio\": {:.3}, \"counts\": {{\"flops\": {flops}, \"div\": {divs}, \"sqrt\": {sqrts}, \"exp\": {exps}, \"sin\": {sins}, \"cos\": {coss}, \"tanh\": {tanhs}}}, \"ns_per_op\": {{\"flop\": {t_flop:.4}, \"div\": {t_div:.4}, \"sqrt\": {t_sqrt:.4}, \"exp\": {t_exp:.4}, \"sin\": {t_sin:.4}, \"cos\": {t_cos:.4}, \"tanh\": {t_tanh:.4}}}}}",
         update / bound
