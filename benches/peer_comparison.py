@@ -52,6 +52,19 @@ TOL_ATTITUDE_PEER = 1e-7
 TOL_MOMENT_REL_PEER = 1e-6
 
 
+def ensure_pythonfmu():
+    """Installs the pinned pythonfmu (requirements.txt) into this interpreter's venv if absent."""
+    try:
+        import pythonfmu  # noqa: F401
+        return
+    except ImportError:
+        pass
+    with open(os.path.join(ROOT, "requirements.txt")) as f:
+        pin = next((line.strip() for line in f if line.startswith("pythonfmu==")), "pythonfmu")
+    print(f"+ {sys.executable} -m pip install {pin}", flush=True)
+    subprocess.run([sys.executable, "-m", "pip", "install", "-q", pin], check=True)
+
+
 def run(cmd, **kw):
     print("+", " ".join(cmd), flush=True)
     return subprocess.run(cmd, cwd=ROOT, check=True, **kw)
@@ -206,6 +219,7 @@ def main():
     if a.quick:
         a.duration, a.repeats, a.native_repeats = 5.0, 1, 5
 
+    ensure_pythonfmu()
     info = machine()
     build(a.skip_fmu_build)
     core = core_reference(a.duration)
