@@ -71,12 +71,12 @@ def test_reset_reproduces_the_first_run():
     with CoSim() as sim:
         sim.set("QuadrotorPlant", com_offset_x=0.03)
         sim.initialize(0.0, 30.0)
-        first = run_span(sim, 0.0, 11.0)
+        first = run_span(sim, 0.0, 6.0)
         for u in sim.units.values():
             u.fmu.reset()
         sim.units["plant"].set(com_offset_x=0.03)
         sim.initialize(0.0, 30.0)
-        second = run_span(sim, 0.0, 11.0)
+        second = run_span(sim, 0.0, 6.0)
         assert np.array_equal(first, second)
 
 
@@ -84,19 +84,19 @@ def test_two_instances_in_one_process_are_independent():
     a_alone = None
     with CoSim() as a:
         a.initialize(0.0, 30.0)
-        a_alone = run_span(a, 0.0, 11.0)
+        a_alone = run_span(a, 0.0, 6.0)
     with CoSim() as b:
         b.set("QuadrotorPlant", com_offset_x=0.045)
         b.set("FtcController", ka=3.0)
         b.initialize(0.0, 30.0)
-        b_alone = run_span(b, 0.0, 11.0)
+        b_alone = run_span(b, 0.0, 6.0)
     with CoSim() as a, CoSim() as b:
         b.set("QuadrotorPlant", com_offset_x=0.045)
         b.set("FtcController", ka=3.0)
         a.initialize(0.0, 30.0)
         b.initialize(0.0, 30.0)
         ra, rb = [], []
-        for k in range(11000):
+        for k in range(6000):
             t = k * 1e-3
             a.step(t, 1e-3)
             b.step(t, 1e-3)

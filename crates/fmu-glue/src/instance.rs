@@ -106,6 +106,9 @@ pub struct Instance<M: Model> {
     /// FMU states allocated through this instance (fmi2GetFMUstate, fmi2DeSerializeFMUstate)
     /// and not yet freed: fmi2FreeInstance frees them.
     pub snapshots: Vec<*mut Snapshot>,
+    /// Positions of the Real outputs in `vars` (checked for finiteness after every step
+    /// without scanning the whole table).
+    real_outputs: Vec<usize>,
 }
 
 pub type Status = fmi2Status;
@@ -182,10 +185,13 @@ impl<M: Model> Instance<M> {
         for (i, c) in categories.iter_mut().enumerate() {
             *c = logging_on || (2..=5).contains(&i);
         }
+        let vars = M::variables();
+        let real_outputs = vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output && matches!(v.kind, Kind::Real { .. })).map(|(i, _)| i).collect();
         Ok(Instance {
             magic: INSTANCE_MAGIC,
             model: M::new()?,
-            vars: M::variables(),
+            vars,
+            real_outputs,
             state: State::Instantiated,
             guid,
             instance_name: cstring(instance_name),
@@ -586,8 +592,8 @@ impl<M: Model> Instance<M> {
         self.trace(|| format!("{CALL}(t = {t}, h = {h})"));
         // A step that leaves a Real output non-finite failed, whatever the model says: no
         // NaN or Inf leaves the FMU with fmi2OK.
-        let result = self.model.do_step(t, h).and_then(|()| match self.vars.iter().find_map(|v| match &v.kind {
-            Kind::Real { get, .. } if v.causality == Causality::Output && !get(&self.model).is_finite() => Some((v.name.as_str(), get(&self.model))),
+        let result = self.model.do_step(t, h).and_then(|()| match self.real_outputs.iter().filter_map(|&i| self.vars.get(i)).find_map(|v| match &v.kind {
+            Kind::Real { get, .. } if !get(&self.model).is_finite() => Some((v.name.as_str(), get(&self.model))),
             _ => None,
         }) {
             Some((name, x)) => Err(format!("output `{name}` = {x} is not finite")),
