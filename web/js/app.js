@@ -1,6 +1,6 @@
 // The demo page: wires the controls to the wasm runs and the charts.
 import { loadWasm, presetList, presetObject, Run } from './sim.js';
-import { GAINS, MODES, SPEEDS, FREE, parseHash, formatHash, family, freeScenario, buildScenarios, stepsDue, readGain } from './state.js';
+import { GAINS, MODES, SPEEDS, FREE, parseHash, formatHash, family, freeScenario, buildScenarios, stepsDue, readGain, applyGains } from './state.js';
 import { Charts } from './charts.js';
 
 const $ = (id) => document.getElementById(id);
@@ -53,8 +53,11 @@ function start() {
     const ftcRef = presetObject(`${fam}-case2-constrained`).controller;
     const smcRef = presetObject(`${fam}-case2-smc-ndo`).controller;
     const sc = buildScenarios(scenario, state.mode, state.gains, ftcRef, smcRef);
-    runs = { ftc: sc.ftc ? new Run(sc.ftc) : null, smc: sc.smc ? new Run(sc.smc) : null };
+    runs.ftc = sc.ftc ? new Run(sc.ftc) : null;
+    runs.smc = sc.smc ? new Run(sc.smc) : null;
   } catch (e) {
+    for (const r of active()) r.free();
+    runs = { ftc: null, smc: null };
     showError(`Could not start: ${e.message}`);
     setStatus('error', 'Stopped: the scenario was refused.');
     return;
@@ -171,8 +174,10 @@ function frame(ts) {
     do advance(250);
     while (!allFinished() && performance.now() - t0 < MAX_BUDGET_MS);
   } else {
+    // Paced by the run that is furthest on (the other may have stopped early).
+    const furthest = Math.max(...rs.map((r) => r.length));
     simTime += dt * Number(state.speed);
-    const n = stepsDue(simTime, h, first.length, first.total);
+    const n = stepsDue(simTime, h, furthest, first.total);
     if (n > 0) advance(n);
     simTime = Math.min(simTime, first.total * h);
   }
@@ -236,16 +241,11 @@ function onSlider(g, input) {
   const v = Number(input.value);
   state.gains[g.key] = v;
   try {
+    const one = { [g.key]: v };
     if (g.target === 'plant') {
-      for (const r of active()) {
-        const p = r.plantParams();
-        p.disturbance.scale = v;
-        r.setPlantParams(p);
-      }
+      for (const r of active()) r.setPlantParams(applyGains(null, r.plantParams(), one).plant);
     } else if (runs.ftc) {
-      const p = runs.ftc.controllerParams();
-      p[g.field] = g.vector ? [v, v, v] : v;
-      runs.ftc.setControllerParams(p);
+      runs.ftc.setControllerParams(applyGains(runs.ftc.controllerParams(), runs.ftc.plantParams(), one).ftc);
     }
     showError('');
   } catch (e) {
