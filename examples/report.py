@@ -662,10 +662,12 @@ def generate(args, log):
     log(f"Case 1 ({backend})")
     r1 = paper_case1.run(out_dir, img_dir, args.duration, backend, log=log, on_run=col.hook())
     figs.update(r1["figures"])
+    paper_case1.write_summary(out_dir, "case1", r1["table"], r1["backend"])
     del r1
     log(f"Case 2 ({backend})")
     r2 = paper_case2.run(out_dir, img_dir, args.duration, backend, log=log, on_run=col.hook())
     figs.update(r2["figures"])
+    paper_case1.write_summary(out_dir, "case2", r2["table"], r2["backend"])
     del r2
     alt_backend = args.alt_backend or "native"
     alt_col = Collector(compare_native=(alt_backend == "fmu"))
