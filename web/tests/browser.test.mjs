@@ -171,18 +171,46 @@ test('moving a gain slider with the keyboard changes the running controller and 
   await page.close();
 });
 
-test('comparison mode overlays both controllers; the page fits a phone screen', async () => {
-  const page = await open(`#preset=paper-case2-constrained&mode=both&speed=max`, { width: 390, height: 844 });
+function assertMetrics(d, prefix, summary, what) {
+  const key = (k) => (prefix ? prefix + k[0].toUpperCase() + k.slice(1) : k);
+  ['Roll', 'Pitch', 'Yaw'].forEach((a, i) => {
+    assert.equal(Number(d[key(`rms${a}`)]), summary.rms_error[i], `${what}: RMS ${a}`);
+    assert.equal(Number(d[key(`max${a}`)]), summary.max_error[i], `${what}: max ${a}`);
+  });
+  assert.equal(Number(d[key('timeOutside')]), summary.time_outside_constraint, `${what}: time outside`);
+}
+
+test('comparison mode runs both controllers on the same plant and disturbances; the page fits a phone screen', async () => {
+  const smcNative = nativeRun('paper-case1-smc-ndo-dx-m4cm').summary;
+  const page = await open(`#preset=${PRESET}&mode=both&speed=max`, { width: 390, height: 844 });
   await finished(page);
   const d = await page.$eval('#metrics', (el) => ({ ...el.dataset }));
   assert.equal(d.controller, 'ftc');
   assert.equal(d.smcController, 'smc_ndo');
-  assert.ok(Number(d.smcSteps) === 30000 && Number(d.steps) === 30000);
+  // Each equals its own native preset: the overlay compares like with like.
+  assertMetrics(d, '', native.summary, 'FTC');
+  assertMetrics(d, 'smc', smcNative, 'SMC+NDO');
   const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
   assert.ok(overflow <= 0, `page is ${overflow}px wider than a 390px screen`);
   const legends = await page.$$eval('#chart-roll .u-legend .u-label', (els) => els.map((e) => e.textContent));
   assert.ok(legends.includes('φ FTC') && legends.includes('φ SMC+NDO'), legends.join(', '));
   await page.screenshot({ path: join(ARTIFACTS, 'phone-both.png'), fullPage: true });
+  await page.close();
+});
+
+test('the disturbance-scale slider acts on both runs', async () => {
+  const page = await open(`#preset=${PRESET}&mode=both&speed=10`);
+  await page.waitForFunction(() => Number(document.getElementById('status').dataset.time) >= 2, null, { timeout: 60000 });
+  await page.focus('#gain-ds');
+  await page.keyboard.press('Home'); // s_d = 0: no disturbance from now on
+  assert.match(page.url(), /ds=0(&|$)/);
+  await page.check('input[name=speed][value=max]');
+  await finished(page);
+  const d = await page.$eval('#metrics', (el) => ({ ...el.dataset }));
+  const smcNative = nativeRun('paper-case1-smc-ndo-dx-m4cm').summary;
+  // Without the disturbance both track better than their native runs with it.
+  assert.ok(Number(d.rmsRoll) < native.summary.rms_error[0], `FTC ${d.rmsRoll} vs ${native.summary.rms_error[0]}`);
+  assert.ok(Number(d.smcRmsPitch) < smcNative.rms_error[1], `SMC+NDO ${d.smcRmsPitch} vs ${smcNative.rms_error[1]}`);
   await page.close();
 });
 
