@@ -584,6 +584,9 @@ impl<M: Model> Instance<M> {
         if !t.is_finite() || (t - self.time).abs() > eps {
             return self.error(CALL, &format!("currentCommunicationPoint = {t} does not match the FMU's time {} (tolerance {eps:e}); call fmi2SetFMUstate to go back", self.time));
         }
+        if !(t + h).is_finite() {
+            return self.error(CALL, &format!("step from t = {t} by h = {h} would end at t = {}, which is not finite", t + h));
+        }
         if let Some(stop) = self.stop_time {
             if t + h > stop + eps {
                 return self.error(CALL, &format!("step to t = {} would pass stopTime = {stop}", t + h));
