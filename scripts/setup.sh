@@ -57,3 +57,13 @@ fi
 # benches/peer_comparison.py; it is installed with the venv above. Criterion comes from
 # Cargo. Nothing else: the native, FMU and peer builds are done by the bench scripts.
 .venv/bin/python -c "import pythonfmu" 2>/dev/null || .venv/bin/pip install -q "$(grep -E '^pythonfmu==' requirements.txt)"
+
+# --- portable toolchain (owned by the portable-FMU work, issue 8) ---
+# cargo xtask fmu also builds win64 (x86_64-pc-windows-gnu, mingw-w64) and aarch64-linux
+# (aarch64-unknown-linux-gnu) binaries into every FMU; .cargo/config.toml names the linkers.
+# tests/portable runs them under Wine (wine64) and qemu-user (qemu-user-static, with the
+# cross sysroot /usr/aarch64-linux-gnu from libc6-dev-arm64-cross).
+apt_install gcc-mingw-w64-x86-64 gcc-aarch64-linux-gnu libc6-dev-arm64-cross wine64 qemu-user-static
+for t in x86_64-pc-windows-gnu aarch64-unknown-linux-gnu; do
+  rustup target list --installed 2>/dev/null | grep -qx "$t" || rustup target add "$t"
+done

@@ -9,9 +9,8 @@
 //! its `ldd` dependencies, write a reference CSV from the native simulator under `extra/`,
 //! and zip it all with the `zip` crate.
 //!
-//! Platforms: the list of [`Platform`]s to build. Today that is the host (linux64);
-//! `--host-only` restricts the list to the host, which is the natural switch once
-//! cross targets (darwin64, win64) are added to [`platforms`].
+//! Platforms: the host (linux64) plus the cross targets of `crate::cross` (win64,
+//! aarch64-linux; built and checked there); `--host-only` keeps only the host.
 
 use crate::workspace_root;
 use ftc_core::scenario::resolve_preset;
@@ -72,8 +71,12 @@ fn host_platform() -> Result<Platform, String> {
 }
 
 /// The platforms to build. Cross targets join this list; `--host-only` keeps the host.
-fn platforms(_host_only: bool) -> Result<Vec<Platform>, String> {
-    Ok(vec![host_platform()?])
+fn platforms(host_only: bool) -> Result<Vec<Platform>, String> {
+    let mut v = vec![host_platform()?];
+    if !host_only {
+        v.extend(crate::cross::platforms());
+    }
+    Ok(v)
 }
 
 struct Options {
@@ -98,7 +101,10 @@ pub fn run(args: &[String]) -> Result<(), String> {
     let target_dir = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root.join("target"));
     let plats = platforms(opt.host_only)?;
     for p in &plats {
-        build(&root, p)?;
+        match p.triple {
+            None => build(&root, p)?,
+            Some(_) => crate::cross::build(&root, p, &FMUS.map(|f| f.package))?,
+        }
     }
     let out_dir = target_dir.join("fmu");
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
@@ -126,9 +132,11 @@ pub fn run(args: &[String]) -> Result<(), String> {
         let mut binaries = Vec::new();
         for p in &plats {
             let so = release(p).join((p.lib_file)(&f.package.replace('-', "_")));
-            check_exports(&so)?;
             if p.triple.is_none() {
+                check_exports(&so)?;
                 check_ldd(&so)?;
+            } else {
+                crate::cross::check(p, &so)?;
             }
             let bytes = std::fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
             binaries.push((format!("binaries/{}/{}.{}", p.folder, f.name, p.lib_ext), bytes));

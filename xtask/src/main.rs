@@ -1,5 +1,6 @@
 //! Build tasks: `cargo xtask fmu` (FMUs into target/fmu/) and `cargo xtask web` (demo site into target/web/).
 
+mod cross;
 mod fmu;
 mod web;
 

@@ -1,0 +1,2 @@
+#!/usr/bin/env bash
+exec "$(dirname "$0")/link.sh" aarch64-linux-gnu-gcc "$@"
