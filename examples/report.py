@@ -622,6 +622,10 @@ def build_document(res, rel, backend_cases, args):
         rows_b = [effs[i] for i in range(len(effs)) if np.all(~np.isnan(v[i]))]
         L.append(f"- {'FTC' if key[0] == 'ftc' else 'SMC+NDO'}, offset along {key[1]}: recovered at every offset for effectiveness ≥ "
                  f"{fmt(min(rows_rec)) if rows_rec else '— (none)'}; bounded at every offset for effectiveness ≥ {fmt(min(rows_b)) if rows_b else '— (none)'}.")
+    bp = preset("tuned-case1-dx-m4cm")["plant"]
+    l_star = max(bp["disturbance"]["amplitude"]) * bp["disturbance"]["scale"] / min(bp["moment_limit"])
+    L.append(f"- Authority: with u_max = {fmt(min(bp['moment_limit']))} N·m the remaining moment l·u_max falls below the largest disturbance amplitude "
+             f"({fmt(max(bp['disturbance']['amplitude']) * bp['disturbance']['scale'])} N·m) for l < {fmt(l_star)}; below that neither controller can reject the disturbance, whatever the CoM offset.")
     L.append("")
     L.append(img(figs, "sweep", rel, "Recovered region (green) of both controllers"))
 
