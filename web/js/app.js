@@ -13,6 +13,7 @@ let presets = [];
 let runs = { ftc: null, smc: null };
 let charts = null;
 let scenario = null; // the preset (or free) scenario the runs were built from
+let ftcDefaults = null; // the family's FTC gains, shown on the sliders when no FTC runs
 let simTime = 0; // target simulated time for ×1 / ×10
 let lastFrame = null;
 let lastMetrics = 0;
@@ -51,6 +52,7 @@ function start() {
     scenario = presetScenarioFor(state.preset);
     const fam = state.preset === FREE ? 'paper' : family(state.preset);
     const ftcRef = presetObject(`${fam}-case2-constrained`).controller;
+    ftcDefaults = ftcRef.params;
     const smcRef = presetObject(`${fam}-case2-smc-ndo`).controller;
     const sc = buildScenarios(scenario, state.mode, state.gains, ftcRef, smcRef);
     runs.ftc = sc.ftc ? new Run(sc.ftc) : null;
@@ -93,9 +95,9 @@ function syncSliders() {
     const s = sliders.get(g.key);
     const disabled = g.target === 'ftc' && !ftcParams;
     s.input.disabled = disabled;
-    const v = state.gains[g.key] ?? (disabled ? null : readGain(g, ftcParams, plant));
-    if (v !== null) s.input.value = String(v);
-    s.output.textContent = v === null ? 'FTC only' : `${fmt(v)} ${g.unit === '—' ? '' : g.unit}`;
+    const v = state.gains[g.key] ?? readGain(g, ftcParams ?? ftcDefaults, plant);
+    s.input.value = String(v);
+    s.output.textContent = disabled ? 'FTC only' : `${fmt(v)} ${g.unit === '—' ? '' : g.unit}`;
   }
   updateBoundaryNote();
 }

@@ -14,6 +14,7 @@ const FTC_COLOR = '#1f4e9e';
 const SMC_COLOR = '#d35400';
 const REF_COLOR = '#444';
 const BOUND_COLOR = '#9b59b6';
+const HEIGHT = 210;
 const BUCKETS = 600; // ≥ the plot width in px on most screens; 1200 points per series
 
 /** The chart list for a comparison mode. A series is `{ run, channel }` (a logged channel of
@@ -103,15 +104,15 @@ export class Charts {
       host.className = 'plot';
       fig.append(host);
       this.container.append(fig);
-      const axes = [{ label: 't (s)', size: 36 }, { size: 56 }];
+      const axes = [{ label: 't (s)', size: 36 }, { size: 56, space: 24 }];
       const scales = { x: { time: false, auto: false, range: [0, duration] } };
       if (spec.right) {
-        axes.push({ side: 1, scale: 'right', label: spec.right, size: 56, grid: { show: false } });
+        axes.push({ side: 1, scale: 'right', label: spec.right, size: 56, space: 24, grid: { show: false } });
         scales.right = { auto: true };
       }
       const opts = {
         width: Math.max(200, host.clientWidth || this.container.clientWidth || 600),
-        height: 190,
+        height: HEIGHT,
         scales,
         axes,
         legend: { live: false },
@@ -155,7 +156,7 @@ export class Charts {
   fit() {
     for (const p of this.plots) {
       const w = Math.max(200, p.host.clientWidth);
-      if (w !== p.plot.width) p.plot.setSize({ width: w, height: 190 });
+      if (w !== p.plot.width) p.plot.setSize({ width: w, height: HEIGHT });
     }
   }
 
