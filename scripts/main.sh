@@ -1,14 +1,13 @@
 #!/usr/bin/env bash
-# The main job: build the FMUs, co-simulate the controller FMU against the plant FMU on the
-# paper's scenario, write plots, CSVs and a summary into out/.
+# The main job: build the four FMUs, then co-simulate FtcController.fmu (and the SMC+NDO
+# baseline) against QuadrotorPlant.fmu through fmpy on the paper's Case 1 scenario.
+# Writes out/<run>.csv (one per run), out/fig/case1_*.png and out/summary.json.
+# Case 2 and the full report: `.venv/bin/python examples/paper_case2.py`, `.venv/bin/python examples/report.py`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-cargo build --release -p ftc-cli
-./target/release/ftc simulate paper-case1 --out out/native/run.csv --summary out/native/summary.json
-
-# --- paper reproduction (owned by the results work): Case 1 and Case 2 through fmpy ---
-# (FtcController/SmcNdoController.fmu against QuadrotorPlant.fmu via examples/cosim.py)
-echo "== paper's Case 1 and Case 2 through fmpy: CSV per run, Figures 3-10, out/summary.json"
-.venv/bin/python examples/paper_case1.py --out out
-.venv/bin/python examples/paper_case2.py --out out
+echo "== cargo xtask fmu"
+cargo xtask fmu
+echo "== Case 1 through fmpy (FMUs in target/fmu/)"
+.venv/bin/python examples/paper_case1.py --backend fmu --out out
+echo "== done: CSVs in out/, figures in out/fig/, summary in out/summary.json"
