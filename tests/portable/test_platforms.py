@@ -108,3 +108,16 @@ def test_platform_matches_linux64(folder, controller, extracted, harness, tmp_pa
     worst = np.unravel_index(np.argmax(diff), diff.shape)
     print(f"{folder} {controller}: max |diff| vs linux64 = {diff.max():.3e} ({header[worst[1]]} at row {worst[0]}); bit-identical: {np.array_equal(data, ref)}")
     assert diff.max() <= TOL, f"{folder} differs from linux64 by {diff.max():.3e} in {header[worst[1]]} at row {worst[0]}"
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_fmpy_validate_fmu_reports_nothing(name):
+    """Three platforms in one FMU: fmpy's validation still finds no problem."""
+    from fmpy import supported_platforms
+    from fmpy.validation import validate_fmu
+
+    path = os.path.join(FMU_DIR, name + ".fmu")
+    assert os.path.exists(path), f"{path} not found; run `cargo xtask fmu`"
+    assert validate_fmu(path) == []
+    # fmpy names only the x86 platforms it could load; aarch64-linux is the FMI 3.0 tuple (docs/fmu.md).
+    assert {"linux64", "win64"} <= set(supported_platforms(path))
