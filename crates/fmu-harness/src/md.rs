@@ -18,8 +18,11 @@ pub struct ModelDescription {
     pub variables: Vec<Variable>,
 }
 
+/// An element's attributes (name, unescaped value) in document order.
+type Attributes = Vec<(String, String)>;
+
 /// Attributes of the element starting at `s` (just after `<Name`), and the rest after `>`.
-fn attributes(s: &str) -> Result<(Vec<(String, String)>, &str), String> {
+fn attributes(s: &str) -> Result<(Attributes, &str), String> {
     let mut attrs = Vec::new();
     let mut rest = s;
     loop {
@@ -47,7 +50,7 @@ fn attr<'a>(a: &'a [(String, String)], k: &str) -> Option<&'a str> {
 }
 
 /// The attributes of the first `<tag ...>` element.
-fn element<'a>(xml: &'a str, tag: &str) -> Result<(Vec<(String, String)>, &'a str), String> {
+fn element<'a>(xml: &'a str, tag: &str) -> Result<(Attributes, &'a str), String> {
     let open = format!("<{tag}");
     let mut from = 0;
     while let Some(i) = xml[from..].find(&open) {
