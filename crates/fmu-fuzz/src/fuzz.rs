@@ -1,0 +1,1446 @@
+//! Call-sequence fuzzing through the C ABI.
+//!
+//! A seeded generator drives up to three live instances of one FMU with random `fmi2*`
+//! calls: legal and illegal sequences, NULL pointers, unknown and wrongly typed value
+//! references, NaN/±Inf/huge/denormal values, zero/negative/NaN/huge steps, wrong
+//! communication points, steps past the stop time, and FMU states that are saved,
+//! restored, serialized, truncated, bit-flipped, re-sealed with another version or GUID
+//! or a corrupt payload, deserialized into new or reused handles, freed, and freed again
+//! through a handle the FMU has set to NULL (the double free the standard allows).
+//!
+//! Next to the FMU runs a mirror of the FMI 2.0 Co-Simulation state machine (state, time,
+//! stop time, which parameters changed, whether inputs are moderate). Every call's status
+//! must be in the set the mirror allows; where the outcome is certain (a call in a state
+//! where the standard forbids it, a bad argument, a legal call with valid arguments) that
+//! set is one status. Further checks on every call: no fmi2Fatal (the glue only returns
+//! it for a caught panic), every fmi2Error comes with a logged message while error
+//! logging is on, every logged message is a safe printf format (`%` escaped), values
+//! read after a successful step are finite, fmi2LastSuccessfulTime equals the mirror's,
+//! fmi2FreeFMUstate sets the handle to NULL.
+
+use crate::ffi::{callbacks, status_name, Api, LogSink, ERROR, FATAL, OK};
+use crate::md::{ModelDescription, Ty, Variable};
+use crate::Rng;
+use fmi_sys::fmi2::*;
+use std::collections::BTreeMap;
+use std::ffi::CString;
+use std::os::raw::c_char;
+use std::ptr::null_mut;
+use std::sync::atomic::Ordering;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum St {
+    Instantiated,
+    Init,
+    StepComplete,
+    Terminated,
+    Error,
+}
+
+/// What the mirror knows about one instance (also what a saved FMU state holds).
+#[derive(Clone, Debug)]
+struct Snap {
+    st: St,
+    start: f64,
+    stop: Option<f64>,
+    time: f64,
+    last: f64,
+    /// A parameter was set since instantiation/reset: initialisation may be refused (the
+    /// combination is checked at fmi2ExitInitializationMode).
+    params_changed: bool,
+    /// Input values by position in the model's input list.
+    inputs: Vec<f64>,
+    /// Restored from a payload we corrupted: the state is unknown until reset.
+    tainted: bool,
+    /// Since initialisation every input stayed moderate and every step was short: the
+    /// model's state is tame, a short valid step must succeed.
+    calm: bool,
+}
+
+impl Snap {
+    fn fresh(n_inputs: usize, starts: &[f64]) -> Snap {
+        let mut inputs = vec![0.0; n_inputs];
+        inputs.copy_from_slice(&starts[..n_inputs]);
+        Snap { st: St::Instantiated, start: 0.0, stop: None, time: 0.0, last: 0.0, params_changed: false, inputs, tainted: false, calm: true }
+    }
+    fn inputs_moderate(&self) -> bool {
+        self.inputs.iter().all(|x| x.abs() <= 2.0)
+    }
+}
+
+struct Live {
+    c: fmi2Component,
+    sink: Box<LogSink>,
+    name: CString,
+    m: Snap,
+    cats: [bool; 7],
+    /// FMU states created through this instance (it owns them).
+    states: Vec<(fmi2FMUstate, Snap)>,
+}
+
+impl Live {
+    fn errors_logged(&self) -> bool {
+        self.cats[4] || self.cats[6]
+    }
+}
+
+const CATEGORIES: [&str; 7] = ["logEvents", "logCalls", "logStatusWarning", "logStatusDiscard", "logStatusError", "logStatusFatal", "logAll"];
+
+/// Results of one fuzzing run on one FMU.
+#[derive(Debug, Default)]
+pub struct Report {
+    pub model: String,
+    pub seed: u64,
+    pub calls: u64,
+    /// (function, status) → count.
+    pub statuses: BTreeMap<(String, String), u64>,
+    pub instances: u64,
+    pub states_saved: u64,
+    pub states_restored: u64,
+    pub corrupt_blobs_rejected: u64,
+    pub corrupt_payloads_accepted: u64,
+    pub tainted_restores: u64,
+    pub model_step_errors: u64,
+    /// Reads of a non-finite value from an instance restored from a corrupt payload (each
+    /// checked to be in the Error state, else a failure).
+    pub tainted_nonfinite_reads: u64,
+    pub log_messages: u64,
+    pub failures: Vec<String>,
+    pub failure_count: u64,
+}
+
+impl Report {
+    pub fn status_totals(&self) -> BTreeMap<String, u64> {
+        let mut t = BTreeMap::new();
+        for ((_, s), n) in &self.statuses {
+            *t.entry(s.clone()).or_insert(0) += n;
+        }
+        t
+    }
+    pub fn summary(&self) -> String {
+        let totals: Vec<String> = self.status_totals().iter().map(|(s, n)| format!("{s} {n}")).collect();
+        format!(
+            "{}: seed {}, {} calls, {} instances, {} distinct (call, status) pairs; statuses: {}; states saved {}, restored {}, corrupt blobs rejected {}, corrupt payloads accepted by the envelope {} (restored {}, non-finite reads from them {}, all in the Error state), model step errors {}, log messages {}; failures {}",
+            self.model,
+            self.seed,
+            self.calls,
+            self.instances,
+            self.statuses.len(),
+            totals.join(", "),
+            self.states_saved,
+            self.states_restored,
+            self.corrupt_blobs_rejected,
+            self.corrupt_payloads_accepted,
+            self.tainted_restores,
+            self.tainted_nonfinite_reads,
+            self.model_step_errors,
+            self.log_messages,
+            self.failure_count
+        )
+    }
+}
+
+pub struct Fuzzer<'a> {
+    api: &'a Api,
+    md: &'a ModelDescription,
+    rng: Rng,
+    live: Vec<Live>,
+    blobs: Vec<(Vec<u8>, Snap)>,
+    inputs: Vec<Variable>,
+    input_starts: Vec<f64>,
+    pub report: Report,
+    budget: u64,
+    next_name: u64,
+}
+
+const MAX_LIVE: usize = 3;
+const MAX_STATES: usize = 6;
+const MAX_BLOBS: usize = 8;
+const MAX_FAILURES: usize = 20;
+
+/// Run `calls` fuzzed calls against `api` (the library of the FMU described by `md`).
+pub fn run(api: &Api, md: &ModelDescription, seed: u64, calls: u64) -> Report {
+    let inputs: Vec<Variable> = md.vars.iter().filter(|v| v.is_input()).cloned().collect();
+    let input_starts = inputs.iter().map(|v| v.start_f64().unwrap_or(0.0)).collect();
+    let mut f = Fuzzer {
+        api,
+        md,
+        rng: Rng::new(seed),
+        live: Vec::new(),
+        blobs: Vec::new(),
+        inputs,
+        input_starts,
+        report: Report { model: md.model.clone(), seed, ..Default::default() },
+        budget: calls,
+        next_name: 0,
+    };
+    while f.report.calls < f.budget {
+        f.action();
+    }
+    f.teardown();
+    f.report
+}
+
+/// FNV-1a 64 (the state envelope's checksum; re-sealing lets us build blobs with a valid
+/// checksum but a wrong version, GUID or payload).
+fn fnv1a64(data: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in data {
+        h ^= *b as u64;
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    h
+}
+
+fn reseal(body: &mut Vec<u8>) {
+    let sum = fnv1a64(body);
+    body.extend_from_slice(&sum.to_le_bytes());
+}
+
+impl<'a> Fuzzer<'a> {
+    fn fail(&mut self, msg: String) {
+        self.report.failure_count += 1;
+        if self.report.failures.len() < MAX_FAILURES {
+            self.report.failures.push(format!("call #{} (seed {}): {msg}", self.report.calls, self.report.seed));
+        }
+    }
+
+    /// Make one call and check its status against `allowed`. `inst` = index of the live
+    /// instance the call goes to (None: NULL component or no instance).
+    fn call(&mut self, name: &'static str, inst: Option<usize>, allowed: &[fmi2Status], f: impl FnOnce() -> fmi2Status) -> fmi2Status {
+        if let Some(i) = inst {
+            self.live[i].sink.clear();
+        }
+        let s = f();
+        self.report.calls += 1;
+        *self.report.statuses.entry((name.to_string(), status_name(s).to_string())).or_insert(0) += 1;
+        let tainted = inst.is_some_and(|i| self.live[i].m.tainted);
+        let ok = if tainted { s == OK || s == ERROR } else { allowed.contains(&s) };
+        let logs = inst.map(|i| self.live[i].sink.take()).unwrap_or_default();
+        if !ok || s == FATAL {
+            let want: Vec<&str> = allowed.iter().map(|s| status_name(*s)).collect();
+            let st = inst.map(|i| format!("{:?}", self.live[i].m)).unwrap_or_else(|| "no instance".into());
+            let msgs: Vec<String> = logs.iter().map(|e| e.message.clone()).collect();
+            self.fail(format!("{name} returned {}, allowed {want:?}; mirror {st}; log: {msgs:?}", status_name(s)));
+        } else if s == ERROR {
+            if let Some(i) = inst {
+                if self.live[i].errors_logged() && !logs.iter().any(|e| e.status == ERROR && e.category == "logStatusError") {
+                    self.fail(format!("{name} returned fmi2Error without an error message (log: {logs:?})"));
+                }
+            }
+        }
+        if let Some(i) = inst {
+            for e in &logs {
+                if e.instance != self.live[i].name.to_string_lossy() {
+                    let who = self.live[i].name.to_string_lossy().into_owned();
+                    self.fail(format!("{name}: logged with instance name `{}`, not `{who}`", e.instance));
+                }
+            }
+        }
+        s
+    }
+
+    fn pick_instance(&mut self) -> Option<usize> {
+        if self.live.is_empty() {
+            None
+        } else {
+            Some(self.rng.below(self.live.len()))
+        }
+    }
+
+    /// A component pointer: a live instance, or NULL 4 % of the time.
+    fn target(&mut self) -> (fmi2Component, Option<usize>) {
+        match self.pick_instance() {
+            Some(i) if !self.rng.chance(0.04) => (self.live[i].c, Some(i)),
+            _ => (null_mut(), None),
+        }
+    }
+
+    fn wild_real(&mut self) -> f64 {
+        let specials = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e300, -1e300, f64::MAX, f64::MIN, f64::MIN_POSITIVE, 5e-324, -0.0, 0.0, 1e-300, 1e12, -1e12];
+        match self.rng.below(10) {
+            0..=5 => self.rng.uniform(-2.0, 2.0),
+            6 => self.rng.uniform(-100.0, 100.0),
+            _ => *self.rng.pick(&specials),
+        }
+    }
+
+    /// A value for a Real parameter: mostly inside its range, else at, just beyond or far
+    /// beyond an edge, or special.
+    fn param_value(&mut self, v: &Variable) -> f64 {
+        let (lo, hi) = (v.min.unwrap_or(-1e300), v.max.unwrap_or(1e300));
+        match self.rng.below(8) {
+            0..=2 => v.start_f64().unwrap_or(0.0),
+            3 => {
+                let x = self.rng.uniform(lo.max(-1e6), hi.min(1e6));
+                if x.is_finite() {
+                    x
+                } else {
+                    0.0
+                }
+            }
+            4 => *self.rng.pick(&[lo, hi]),
+            5 => *self.rng.pick(&[lo.next_down(), hi.next_up(), lo - 1.0, hi * 2.0 + 1.0]),
+            _ => self.wild_real(),
+        }
+    }
+
+    // ------------------------------------------------------------------ actions
+
+    fn action(&mut self) {
+        // While an instance holds a state restored from a corrupt payload, exercise it and
+        // reset it soon.
+        if let Some(i) = self.live.iter().position(|l| l.m.tainted) {
+            match self.rng.below(6) {
+                0 => self.reset(Some(i)),
+                1 => self.get_values(Some(i)),
+                2 => self.get_fmu_state(Some(i)),
+                _ => self.do_step(Some(i), true),
+            }
+            return;
+        }
+        let w = self.rng.below(100);
+        let inst = self.pick_instance();
+        match w {
+            0..=4 => self.instantiate(),
+            5..=6 => self.free_instance(),
+            7..=9 => self.set_debug_logging(),
+            10..=21 => self.progress(inst),
+            22..=24 => self.setup_experiment(inst),
+            25..=26 => self.simple(inst, "fmi2EnterInitializationMode"),
+            27..=28 => self.simple(inst, "fmi2ExitInitializationMode"),
+            29 => self.simple(inst, "fmi2Terminate"),
+            30..=31 => self.reset(inst),
+            32..=39 => self.get_values(inst),
+            40..=47 => self.set_inputs(inst),
+            48..=52 => self.set_params(inst),
+            53..=54 => self.set_int_bool_string(inst),
+            55..=72 => self.do_step(inst, false),
+            73..=75 => self.status_calls(inst),
+            76..=79 => self.get_fmu_state(inst),
+            80..=82 => self.set_fmu_state(inst),
+            83..=85 => self.free_fmu_state(inst),
+            86..=88 => self.serialize(inst),
+            89..=93 => self.deserialize(inst),
+            94..=97 => self.unsupported(),
+            _ => self.platform(),
+        }
+    }
+
+    fn platform(&mut self) {
+        let api = self.api;
+        // SAFETY: no arguments; returns a static string.
+        let tp = unsafe { std::ffi::CStr::from_ptr((api.get_types_platform)()) }.to_string_lossy().into_owned();
+        // SAFETY: as above.
+        let ver = unsafe { std::ffi::CStr::from_ptr((api.get_version)()) }.to_string_lossy().into_owned();
+        self.report.calls += 2;
+        if tp != "default" || ver != "2.0" {
+            self.fail(format!("fmi2GetTypesPlatform/fmi2GetVersion gave `{tp}`/`{ver}`"));
+        }
+    }
+
+    fn instantiate(&mut self) {
+        let api = self.api;
+        let sink = LogSink::new(32);
+        let mut cb = callbacks(&sink);
+        self.next_name += 1;
+        let name = CString::new(format!("fuzz{}", self.next_name)).unwrap_or_default();
+        let guid = CString::new(self.md.guid.clone()).unwrap_or_default();
+        let bad_guid = c"{00000000-0000-0000-0000-000000000000}";
+        let empty = c"";
+        let junk_res = c"\x01\x7f not a URI %s %n";
+        let full = self.live.len() >= MAX_LIVE;
+        let variant = if full { 1 + self.rng.below(8) } else if self.rng.chance(0.7) { 0 } else { self.rng.below(9) };
+        let mut p_name: *const c_char = name.as_ptr();
+        let mut ty = fmi2Type_fmi2CoSimulation;
+        let mut p_guid: *const c_char = guid.as_ptr();
+        let mut p_cb: *const fmi2CallbackFunctions = &cb;
+        let mut expect_log = true;
+        match variant {
+            0 => expect_log = false,
+            1 => p_name = std::ptr::null(),
+            2 => p_name = empty.as_ptr(),
+            3 => ty = *self.rng.pick(&[fmi2Type_fmi2ModelExchange, 2, 255]),
+            4 => p_guid = std::ptr::null(),
+            5 => p_guid = bad_guid.as_ptr(),
+            6 => {
+                p_cb = std::ptr::null();
+                expect_log = false;
+            }
+            7 => {
+                cb.logger = None;
+                p_cb = &cb;
+                expect_log = false;
+            }
+            _ => p_guid = empty.as_ptr(),
+        }
+        let res: *const c_char = match self.rng.below(3) {
+            0 => std::ptr::null(),
+            1 => c"file:///tmp/resources/".as_ptr(),
+            _ => junk_res.as_ptr(),
+        };
+        let logging = self.rng.chance(0.15) as fmi2Boolean;
+        let visible = self.rng.below(3) as fmi2Boolean;
+        // SAFETY: every pointer is NULL or valid for the call.
+        let c = unsafe { (api.instantiate)(p_name, ty, p_guid, res, p_cb, visible, logging) };
+        self.report.calls += 1;
+        let status = if c.is_null() { "NULL" } else { "instance" };
+        *self.report.statuses.entry(("fmi2Instantiate".into(), status.into())).or_insert(0) += 1;
+        let logs = sink.take();
+        if variant == 0 {
+            if c.is_null() {
+                self.fail(format!("fmi2Instantiate with valid arguments returned NULL: {logs:?}"));
+                return;
+            }
+            self.report.instances += 1;
+            let mut cats = [false; 7];
+            for (i, x) in cats.iter_mut().enumerate() {
+                *x = logging != 0 || (2..=5).contains(&i);
+            }
+            let m = Snap::fresh(self.inputs.len(), &self.input_starts);
+            self.live.push(Live { c, sink, name, m, cats, states: Vec::new() });
+        } else {
+            if !c.is_null() {
+                self.fail(format!("fmi2Instantiate variant {variant} (invalid argument) returned an instance"));
+                // SAFETY: it is an instance; free it.
+                unsafe { (api.free_instance)(c) };
+                return;
+            }
+            if expect_log && !logs.iter().any(|e| e.status == ERROR) {
+                self.fail(format!("fmi2Instantiate variant {variant} refused without an error message"));
+            }
+        }
+    }
+
+    fn free_instance(&mut self) {
+        let api = self.api;
+        match self.pick_instance() {
+            Some(i) if !self.rng.chance(0.1) => {
+                let mut l = self.live.swap_remove(i);
+                // Sometimes free the FMU states first, sometimes leave them to
+                // fmi2FreeInstance (which frees everything the instance allocated).
+                if self.rng.chance(0.5) {
+                    for (mut s, _) in std::mem::take(&mut l.states) {
+                        // SAFETY: our live handle.
+                        let st = unsafe { (api.free_fmu_state)(l.c, &mut s) };
+                        self.report.calls += 1;
+                        if st != OK || !s.is_null() {
+                            self.fail(format!("fmi2FreeFMUstate of an own state gave {} (handle NULL: {})", status_name(st), s.is_null()));
+                        }
+                    }
+                }
+                // SAFETY: live instance, freed once.
+                unsafe { (api.free_instance)(l.c) };
+                self.report.calls += 1;
+                self.account_logs(&l);
+            }
+            _ => {
+                // The standard allows fmi2FreeInstance(NULL) as a no-op.
+                // SAFETY: NULL is handled by the FMU.
+                unsafe { (api.free_instance)(null_mut()) };
+                self.report.calls += 1;
+            }
+        }
+    }
+
+    fn set_debug_logging(&mut self) {
+        let api = self.api;
+        let (c, inst) = self.target();
+        let on = self.rng.chance(0.3);
+        let names: Vec<CString> = CATEGORIES.iter().map(|s| CString::new(*s).unwrap_or_default()).collect();
+        let mut ptrs: Vec<*const c_char> = Vec::new();
+        let mut chosen: Vec<usize> = Vec::new();
+        let variant = self.rng.below(6);
+        let bogus = c"logEverythingPlease";
+        let (n, p, valid) = match variant {
+            0 => (0, std::ptr::null(), true),
+            1 | 2 => {
+                for _ in 0..1 + self.rng.below(3) {
+                    let k = self.rng.below(7);
+                    chosen.push(k);
+                    ptrs.push(names[k].as_ptr());
+                }
+                (ptrs.len(), ptrs.as_ptr(), true)
+            }
+            3 => {
+                ptrs.push(names[4].as_ptr());
+                ptrs.push(bogus.as_ptr());
+                (2, ptrs.as_ptr(), false)
+            }
+            4 => (2, std::ptr::null(), false),
+            _ => {
+                ptrs.push(names[0].as_ptr());
+                ptrs.push(std::ptr::null());
+                (2, ptrs.as_ptr(), false)
+            }
+        };
+        let want = if inst.is_some() && valid { OK } else { ERROR };
+        // SAFETY: p is NULL or holds n entries (each NULL or a C string).
+        let s = self.call("fmi2SetDebugLogging", inst, &[want], || unsafe { (api.set_debug_logging)(c, on as fmi2Boolean, n, p) });
+        if let (Some(i), true) = (inst, s == OK) {
+            let l = &mut self.live[i];
+            if chosen.is_empty() {
+                l.cats = [on; 7];
+            } else {
+                for k in chosen {
+                    l.cats[k] = on;
+                    if k == 6 && !on {
+                        l.cats = [false; 7];
+                    }
+                }
+            }
+        }
+    }
+
+    /// Move an instance one legal step toward StepComplete (keeps the deep states reached).
+    fn progress(&mut self, inst: Option<usize>) {
+        let Some(i) = inst else {
+            self.instantiate();
+            return;
+        };
+        match self.live[i].m.st {
+            St::Instantiated => {
+                if self.rng.chance(0.5) {
+                    self.setup_experiment_with(i, false)
+                } else {
+                    self.simple(Some(i), "fmi2EnterInitializationMode")
+                }
+            }
+            St::Init => {
+                if self.rng.chance(0.2) {
+                    self.get_values(Some(i))
+                } else {
+                    self.simple(Some(i), "fmi2ExitInitializationMode")
+                }
+            }
+            St::StepComplete => {
+                self.set_inputs(Some(i));
+                self.do_step(Some(i), true)
+            }
+            St::Terminated | St::Error => self.reset(Some(i)),
+        }
+    }
+
+    fn setup_experiment(&mut self, inst: Option<usize>) {
+        match inst {
+            Some(i) if !self.rng.chance(0.05) => self.setup_experiment_with(i, true),
+            _ => {
+                let api = self.api;
+                // SAFETY: NULL component is refused by the FMU.
+                self.call("fmi2SetupExperiment", None, &[ERROR], || unsafe { (api.setup_experiment)(null_mut(), 0, 0.0, 0.0, 0, 0.0) });
+            }
+        }
+    }
+
+    fn setup_experiment_with(&mut self, i: usize, wild: bool) {
+        let api = self.api;
+        let c = self.live[i].c;
+        let (tol_def, tol, start, stop_def, stop) = if wild {
+            let start = match self.rng.below(6) {
+                0 | 1 => 0.0,
+                2 => self.rng.uniform(-10.0, 10.0),
+                _ => self.wild_real(),
+            };
+            let stop = match self.rng.below(4) {
+                0 => start + self.rng.uniform(0.0, 0.5),
+                1 => start - 1.0,
+                _ => self.wild_real(),
+            };
+            (self.rng.chance(0.5), self.wild_real(), start, self.rng.chance(0.5), stop)
+        } else {
+            let start = if self.rng.chance(0.7) { 0.0 } else { self.rng.uniform(-5.0, 5.0) };
+            (self.rng.chance(0.5), 1e-6, start, self.rng.chance(0.3), start + self.rng.uniform(0.01, 2.0))
+        };
+        let st = self.live[i].m.st;
+        let valid = st == St::Instantiated && start.is_finite() && !(stop_def && !(stop.is_finite() && stop >= start)) && !(tol_def && !(tol.is_finite() && tol > 0.0));
+        let want = if valid { OK } else { ERROR };
+        // SAFETY: live instance.
+        let s = self.call("fmi2SetupExperiment", Some(i), &[want], || unsafe { (api.setup_experiment)(c, tol_def as fmi2Boolean, tol, start, stop_def as fmi2Boolean, stop) });
+        if s == OK {
+            let m = &mut self.live[i].m;
+            m.start = start;
+            m.time = start;
+            m.last = start;
+            m.stop = if stop_def { Some(stop) } else { None };
+        }
+    }
+
+    fn simple(&mut self, inst: Option<usize>, name: &'static str) {
+        let api = self.api;
+        let (c, inst) = match inst {
+            Some(i) if !self.rng.chance(0.04) => (self.live[i].c, Some(i)),
+            _ => (null_mut(), None),
+        };
+        let f = match name {
+            "fmi2EnterInitializationMode" => api.enter_initialization_mode,
+            "fmi2ExitInitializationMode" => api.exit_initialization_mode,
+            _ => api.terminate,
+        };
+        let Some(i) = inst else {
+            // SAFETY: NULL is refused.
+            self.call(name, None, &[ERROR], || unsafe { f(c) });
+            return;
+        };
+        let m = self.live[i].m.clone();
+        let allowed: &[fmi2Status] = match (name, m.st) {
+            ("fmi2EnterInitializationMode", St::Instantiated) => &[OK],
+            ("fmi2ExitInitializationMode", St::Init) if m.params_changed || !m.start.is_finite() || m.start.abs() > 1e9 => &[OK, ERROR],
+            ("fmi2ExitInitializationMode", St::Init) => &[OK],
+            ("fmi2Terminate", St::StepComplete) => &[OK],
+            _ => &[ERROR],
+        };
+        // SAFETY: live instance.
+        let s = self.call(name, Some(i), allowed, || unsafe { f(c) });
+        if s == OK {
+            let m = &mut self.live[i].m;
+            match name {
+                "fmi2EnterInitializationMode" => m.st = St::Init,
+                "fmi2ExitInitializationMode" => {
+                    m.st = St::StepComplete;
+                    m.time = m.start;
+                    m.last = m.start;
+                    m.calm = m.inputs_moderate();
+                }
+                _ => m.st = St::Terminated,
+            }
+        }
+    }
+
+    fn reset(&mut self, inst: Option<usize>) {
+        let api = self.api;
+        let (c, inst) = match inst {
+            Some(i) if !self.rng.chance(0.04) => (self.live[i].c, Some(i)),
+            _ => (null_mut(), None),
+        };
+        let want = if inst.is_some() { OK } else { ERROR };
+        // SAFETY: live instance or NULL.
+        let s = self.call("fmi2Reset", inst, &[want], || unsafe { (api.reset)(c) });
+        if let (Some(i), OK) = (inst, s) {
+            self.live[i].m = Snap::fresh(self.inputs.len(), &self.input_starts);
+        }
+    }
+
+    /// Value references for a get/set: mostly of `ty`, sometimes of another type or unknown.
+    /// Returns the list and whether every entry is of `ty`.
+    fn vrs(&mut self, ty: Ty, pool: &[u32]) -> (Vec<u32>, bool) {
+        let n = self.rng.below(5);
+        let mut out = Vec::new();
+        let mut all_ok = true;
+        for _ in 0..n {
+            match self.rng.below(20) {
+                0 => {
+                    out.push(*self.rng.pick(&[self.md.vars.len() as u32, self.md.vars.len() as u32 + 7, u32::MAX, u32::MAX / 2]));
+                    all_ok = false;
+                }
+                1 => {
+                    let v = &self.md.vars[self.rng.below(self.md.vars.len())];
+                    let same = v.ty == ty || (ty == Ty::Integer && v.ty == Ty::Enumeration);
+                    all_ok &= same;
+                    out.push(v.vr);
+                }
+                _ if !pool.is_empty() => out.push(pool[self.rng.below(pool.len())]),
+                _ => {}
+            }
+        }
+        (out, all_ok)
+    }
+
+    fn get_values(&mut self, inst: Option<usize>) {
+        let api = self.api;
+        let (c, inst) = match inst {
+            Some(i) if !self.rng.chance(0.04) => (self.live[i].c, Some(i)),
+            _ => (null_mut(), None),
+        };
+        let ty = *self.rng.pick(&[Ty::Real, Ty::Real, Ty::Real, Ty::Integer, Ty::Boolean]);
+        let string = self.rng.chance(0.05);
+        let pool: Vec<u32> = self.md.of_type(ty).iter().map(|v| v.vr).collect();
+        let (vr, types_ok) = if string { (vec![0], false) } else { self.vrs(ty, &pool) };
+        let null_values = !vr.is_empty() && self.rng.chance(0.04);
+        let null_vr = !vr.is_empty() && self.rng.chance(0.04);
+        let (allowed, st): (Vec<fmi2Status>, Option<St>) = match inst {
+            None => (vec![ERROR], None),
+            Some(i) => {
+                let m = &self.live[i].m;
+                let state_ok = matches!(m.st, St::Init | St::StepComplete | St::Terminated | St::Error);
+                let a = if !state_ok || null_values || null_vr || !types_ok {
+                    vec![ERROR]
+                } else if m.st == St::Init && m.params_changed {
+                    vec![OK, ERROR]
+                } else {
+                    vec![OK]
+                };
+                (a, Some(m.st))
+            }
+        };
+        let n = vr.len();
+        let pvr = if null_vr { std::ptr::null() } else { vr.as_ptr() };
+        let name: &'static str;
+        let mut reals = vec![0.0f64; n];
+        let s = if string {
+            name = "fmi2GetString";
+            let mut out: Vec<fmi2String> = vec![std::ptr::null(); n];
+            let pv = if null_values { null_mut() } else { out.as_mut_ptr() };
+            // SAFETY: arrays of n or NULL.
+            self.call(name, inst, &allowed, || unsafe { (api.get_string)(c, pvr, n, pv) })
+        } else {
+            match ty {
+                Ty::Real => {
+                    name = "fmi2GetReal";
+                    let pv = if null_values { null_mut() } else { reals.as_mut_ptr() };
+                    // SAFETY: arrays of n or NULL.
+                    self.call(name, inst, &allowed, || unsafe { (api.get_real)(c, pvr, n, pv) })
+                }
+                Ty::Boolean => {
+                    name = "fmi2GetBoolean";
+                    let mut out = vec![0 as fmi2Boolean; n];
+                    let pv = if null_values { null_mut() } else { out.as_mut_ptr() };
+                    // SAFETY: arrays of n or NULL.
+                    self.call(name, inst, &allowed, || unsafe { (api.get_boolean)(c, pvr, n, pv) })
+                }
+                _ => {
+                    name = "fmi2GetInteger";
+                    let mut out = vec![0 as fmi2Integer; n];
+                    let pv = if null_values { null_mut() } else { out.as_mut_ptr() };
+                    // SAFETY: arrays of n or NULL.
+                    self.call(name, inst, &allowed, || unsafe { (api.get_integer)(c, pvr, n, pv) })
+                }
+            }
+        };
+        let tainted = inst.is_some_and(|i| self.live[i].m.tainted);
+        if s == OK && name == "fmi2GetReal" && tainted && reals.iter().any(|x| !x.is_finite()) {
+            self.tainted_nonfinite(inst);
+        } else if s == OK && name == "fmi2GetReal" && st != Some(St::Error) {
+            if let Some(k) = reals.iter().position(|x| !x.is_finite()) {
+                let vname = self.md.vars.get(vr[k] as usize).map(|v| v.name.clone()).unwrap_or_default();
+                self.fail(format!("fmi2GetReal gave `{vname}` = {} in state {st:?}", reals[k]));
+            }
+        }
+    }
+
+    /// Read every Real output after a successful step: all must be finite.
+    fn check_outputs(&mut self, i: usize) {
+        let api = self.api;
+        let c = self.live[i].c;
+        let vr: Vec<u32> = self.md.vars.iter().filter(|v| v.ty == Ty::Real && v.causality == "output").map(|v| v.vr).collect();
+        let mut out = vec![0.0; vr.len()];
+        // SAFETY: arrays of vr.len().
+        let s = self.call("fmi2GetReal", Some(i), &[OK], || unsafe { (api.get_real)(c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) });
+        if s == OK && self.live[i].m.tainted {
+            if out.iter().any(|x| !x.is_finite()) {
+                self.tainted_nonfinite(Some(i));
+            }
+        } else if s == OK {
+            if let Some(k) = out.iter().position(|x| !x.is_finite()) {
+                let name = self.md.vars[vr[k] as usize].name.clone();
+                let m = format!("{:?}", self.live[i].m);
+                self.fail(format!("after a successful fmi2DoStep `{name}` = {}; mirror {m}", out[k]));
+            }
+        }
+    }
+
+    fn set_reals(&mut self, inst: Option<usize>, params: bool) {
+        let api = self.api;
+        let (c, inst) = match inst {
+            Some(i) if !self.rng.chance(0.04) => (self.live[i].c, Some(i)),
+            _ => (null_mut(), None),
+        };
+        let pool: Vec<Variable> = self.md.vars.iter().filter(|v| v.ty == Ty::Real && if params { v.is_parameter() } else { v.is_input() }).cloned().collect();
+        let n = if pool.is_empty() { self.rng.below(2) } else { 1 + self.rng.below(3) };
+        let mut vr = Vec::new();
+        let mut vals = Vec::new();
+        // Outcome: Some(false) certain error, None uncertain, Some(true) certain OK.
+        let mut certain_error = false;
+        let mut uncertain = false;
+        let st = inst.map(|i| self.live[i].m.st);
+        if !matches!(st, Some(St::Instantiated | St::Init | St::StepComplete)) {
+            certain_error = true;
+        }
+        for _ in 0..n {
+            let pick_other = pool.is_empty() || self.rng.chance(0.08);
+            if pick_other {
+                if self.rng.chance(0.3) {
+                    vr.push(self.md.vars.len() as u32 + self.rng.below(100) as u32);
+                    vals.push(1.0);
+                    certain_error = true;
+                } else {
+                    let v = self.md.vars[self.rng.below(self.md.vars.len())].clone();
+                    let x = if v.is_parameter() { self.param_value(&v) } else { self.wild_real() };
+                    let verdict = set_verdict(&v, x, st);
+                    vr.push(v.vr);
+                    vals.push(x);
+                    match verdict {
+                        Some(false) => certain_error = true,
+                        None => uncertain = true,
+                        _ => {}
+                    }
+                }
+            } else {
+                let v = pool[self.rng.below(pool.len())].clone();
+                let x = if params {
+                    self.param_value(&v)
+                } else if self.rng.chance(0.85) {
+                    self.rng.uniform(-1.5, 1.5)
+                } else {
+                    self.wild_real()
+                };
+                match set_verdict(&v, x, st) {
+                    Some(false) => certain_error = true,
+                    None => uncertain = true,
+                    _ => {}
+                }
+                vr.push(v.vr);
+                vals.push(x);
+            }
+        }
+        let null = !vr.is_empty() && self.rng.chance(0.03);
+        if null {
+            certain_error = true;
+        }
+        let allowed: &[fmi2Status] = if inst.is_none() || certain_error {
+            &[ERROR]
+        } else if uncertain {
+            &[OK, ERROR]
+        } else {
+            &[OK]
+        };
+        let pv = if null { std::ptr::null() } else { vals.as_ptr() };
+        // SAFETY: arrays of vr.len() or NULL.
+        let s = self.call("fmi2SetReal", inst, allowed, || unsafe { (api.set_real)(c, vr.as_ptr(), vr.len(), pv) });
+        if let (Some(i), OK) = (inst, s) {
+            for (r, x) in vr.iter().zip(&vals) {
+                if let Some(k) = self.inputs.iter().position(|v| v.vr == *r) {
+                    self.live[i].m.inputs[k] = *x;
+                    if x.abs() > 2.0 {
+                        self.live[i].m.calm = false;
+                    }
+                }
+                if self.md.vars.get(*r as usize).is_some_and(|v| v.is_parameter()) {
+                    self.live[i].m.params_changed = true;
+                }
+            }
+        }
+    }
+
+    fn set_inputs(&mut self, inst: Option<usize>) {
+        self.set_reals(inst, false)
+    }
+    fn set_params(&mut self, inst: Option<usize>) {
+        self.set_reals(inst, true)
+    }
+
+    fn set_int_bool_string(&mut self, inst: Option<usize>) {
+        let api = self.api;
+        let (c, inst) = match inst {
+            Some(i) if !self.rng.chance(0.04) => (self.live[i].c, Some(i)),
+            _ => (null_mut(), None),
+        };
+        let st = inst.map(|i| self.live[i].m.st);
+        let state_ok = matches!(st, Some(St::Instantiated | St::Init | St::StepComplete));
+        match self.rng.below(3) {
+            0 => {
+                let pool: Vec<Variable> = self.md.vars.iter().filter(|v| matches!(v.ty, Ty::Integer | Ty::Enumeration)).cloned().collect();
+                let (vr, v, verdict) = if pool.is_empty() || self.rng.chance(0.1) {
+                    (vec![self.md.vars.len() as u32], vec![1], Some(false))
+                } else {
+                    let var = pool[self.rng.below(pool.len())].clone();
+                    let x: i32 = match self.rng.below(4) {
+                        0 => var.start_f64().unwrap_or(0.0) as i32,
+                        1 => *self.rng.pick(&[0, -1, i32::MIN, i32::MAX, 1000]),
+                        _ => self.rng.below(6) as i32,
+                    };
+                    let (lo, hi) = if var.ty == Ty::Enumeration { (1, var.items as i32) } else { (var.min.unwrap_or(i32::MIN as f64) as i32, var.max.unwrap_or(i32::MAX as f64) as i32) };
+                    let ok = var.settable() && (lo..=hi).contains(&x) && !(st == Some(St::StepComplete) && var.is_parameter() && var.variability != "tunable");
+                    (vec![var.vr], vec![x], Some(ok))
+                };
+                let allowed: &[fmi2Status] = if inst.is_some() && state_ok && verdict == Some(true) { &[OK] } else { &[ERROR] };
+                // SAFETY: arrays of equal length.
+                let s = self.call("fmi2SetInteger", inst, allowed, || unsafe { (api.set_integer)(c, vr.as_ptr(), vr.len(), v.as_ptr()) });
+                if let (Some(i), OK) = (inst, s) {
+                    if self.md.vars[vr[0] as usize].is_parameter() {
+                        self.live[i].m.params_changed = true;
+                    }
+                }
+            }
+            1 => {
+                let pool: Vec<Variable> = self.md.vars.iter().filter(|v| v.ty == Ty::Boolean).cloned().collect();
+                let (vr, ok) = if pool.is_empty() || self.rng.chance(0.1) {
+                    (vec![u32::MAX], false)
+                } else {
+                    let var = pool[self.rng.below(pool.len())].clone();
+                    let ok = var.settable() && !(st == Some(St::StepComplete) && var.is_parameter() && var.variability != "tunable");
+                    (vec![var.vr], ok)
+                };
+                let v = [*self.rng.pick(&[0, 1, 2, -1])];
+                let allowed: &[fmi2Status] = if inst.is_some() && state_ok && ok { &[OK] } else { &[ERROR] };
+                // SAFETY: arrays of length 1.
+                let s = self.call("fmi2SetBoolean", inst, allowed, || unsafe { (api.set_boolean)(c, vr.as_ptr(), 1, v.as_ptr()) });
+                if let (Some(i), OK) = (inst, s) {
+                    if self.md.vars[vr[0] as usize].is_parameter() {
+                        self.live[i].m.params_changed = true;
+                    }
+                }
+            }
+            _ => {
+                // No String variables: n = 0 is OK, any reference is unknown.
+                let n = self.rng.below(2);
+                let vr = [0u32];
+                let text = c"x";
+                let v = [text.as_ptr()];
+                let allowed: &[fmi2Status] = if inst.is_some() && state_ok && n == 0 { &[OK] } else { &[ERROR] };
+                // SAFETY: arrays of length 1 ≥ n.
+                self.call("fmi2SetString", inst, allowed, || unsafe { (api.set_string)(c, vr.as_ptr(), n, v.as_ptr()) });
+            }
+        }
+    }
+
+    fn do_step(&mut self, inst: Option<usize>, sane: bool) {
+        let api = self.api;
+        let (c, inst) = match inst {
+            Some(i) if sane || !self.rng.chance(0.04) => (self.live[i].c, Some(i)),
+            _ => (null_mut(), None),
+        };
+        let Some(i) = inst else {
+            // SAFETY: NULL is refused.
+            self.call("fmi2DoStep", None, &[ERROR], || unsafe { (api.do_step)(c, 0.0, 0.001, 1) });
+            return;
+        };
+        let m = self.live[i].m.clone();
+        let (t, h) = if sane || self.rng.chance(0.6) {
+            (m.time, *self.rng.pick(&[0.001, 0.001, 0.002, 0.0005, 0.01]))
+        } else {
+            let t = match self.rng.below(6) {
+                0..=2 => m.time,
+                3 => m.time + *self.rng.pick(&[1e-3, -1e-3, 1.0, 1e-12, -1e-12]),
+                4 => m.time * (1.0 + 1e-12),
+                _ => self.wild_real(),
+            };
+            let h = match self.rng.below(6) {
+                0 | 1 => self.rng.uniform(1e-6, 0.02),
+                2 => *self.rng.pick(&[0.0, -0.001, -1.0, -0.0]),
+                3 => *self.rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY]),
+                4 => *self.rng.pick(&[1e9, 1e300, 5e-324, 1.0, 100.0]),
+                _ => self.wild_real(),
+            };
+            (t, h)
+        };
+        let eps = 1e-9 * m.time.abs().max(1.0);
+        let arg_ok = m.st == St::StepComplete && h.is_finite() && h > 0.0 && t.is_finite() && (t - m.time).abs() <= eps && (t + h).is_finite() && m.stop.is_none_or(|stop| t + h <= stop + eps);
+        // Open loop the models drift (the plant reaches the Euler singularity at ±90° pitch,
+        // the adaptive laws integrate a constant error): only early, tame steps are certain.
+        let certain = arg_ok && !m.params_changed && m.calm && m.inputs_moderate() && h <= 0.05 && m.start.abs() <= 1e6 && m.time - m.start <= 0.2;
+        let allowed: &[fmi2Status] = if !arg_ok {
+            &[ERROR]
+        } else if certain {
+            &[OK]
+        } else {
+            &[OK, ERROR]
+        };
+        // SAFETY: live instance.
+        let s = self.call("fmi2DoStep", Some(i), allowed, || unsafe { (api.do_step)(c, t, h, 1) });
+        if self.live[i].m.tainted {
+            return;
+        }
+        if arg_ok {
+            if s == OK {
+                let m = &mut self.live[i].m;
+                m.time = t + h;
+                m.last = m.time;
+                m.calm &= h <= 0.05;
+                if self.rng.chance(0.5) {
+                    self.check_outputs(i);
+                }
+            } else if s == ERROR {
+                self.report.model_step_errors += 1;
+                self.live[i].m.st = St::Error;
+            }
+        }
+    }
+
+    fn status_calls(&mut self, inst: Option<usize>) {
+        let api = self.api;
+        let (c, inst) = match inst {
+            Some(i) if !self.rng.chance(0.04) => (self.live[i].c, Some(i)),
+            _ => (null_mut(), None),
+        };
+        let st = inst.map(|i| self.live[i].m.st);
+        let state_ok = matches!(st, Some(St::StepComplete | St::Terminated));
+        let null = self.rng.chance(0.05);
+        match self.rng.below(5) {
+            0 => {
+                let kind = if self.rng.chance(0.8) { fmi2StatusKind_fmi2LastSuccessfulTime } else { *self.rng.pick(&[0, 1, 3, 99]) };
+                let mut v = f64::NAN;
+                let pv: *mut f64 = if null { null_mut() } else { &mut v };
+                let good = inst.is_some() && state_ok && !null && kind == fmi2StatusKind_fmi2LastSuccessfulTime;
+                // SAFETY: pv NULL or valid.
+                let s = self.call("fmi2GetRealStatus", inst, &[if good { OK } else { ERROR }], || unsafe { (api.get_real_status)(c, kind, pv) });
+                if let (Some(i), OK) = (inst, s) {
+                    let last = self.live[i].m.last;
+                    if v.to_bits() != last.to_bits() && !self.live[i].m.tainted {
+                        self.fail(format!("fmi2LastSuccessfulTime = {v}, expected {last}"));
+                    }
+                }
+            }
+            1 => {
+                let kind = if self.rng.chance(0.8) { fmi2StatusKind_fmi2Terminated } else { *self.rng.pick(&[0, 1, 2, 77]) };
+                let mut v: fmi2Boolean = 7;
+                let pv: *mut fmi2Boolean = if null { null_mut() } else { &mut v };
+                let good = inst.is_some() && state_ok && !null && kind == fmi2StatusKind_fmi2Terminated;
+                // SAFETY: pv NULL or valid.
+                let s = self.call("fmi2GetBooleanStatus", inst, &[if good { OK } else { ERROR }], || unsafe { (api.get_boolean_status)(c, kind, pv) });
+                if s == OK && v != 0 && v != 1 {
+                    self.fail(format!("fmi2GetBooleanStatus(fmi2Terminated) wrote {v}"));
+                }
+            }
+            2 => {
+                let mut v: fmi2Status = 0;
+                // SAFETY: valid pointer; the call is refused.
+                self.call("fmi2GetStatus", inst, &[ERROR], || unsafe { (api.get_status)(c, 0, &mut v) });
+            }
+            3 => {
+                let mut v: fmi2Integer = 0;
+                // SAFETY: valid pointer; the call is refused.
+                self.call("fmi2GetIntegerStatus", inst, &[ERROR], || unsafe { (api.get_integer_status)(c, 0, &mut v) });
+            }
+            _ => {
+                let mut v: fmi2String = std::ptr::null();
+                // SAFETY: valid pointer; the call is refused.
+                self.call("fmi2GetStringStatus", inst, &[ERROR], || unsafe { (api.get_string_status)(c, 0, &mut v) });
+            }
+        }
+    }
+
+    fn unsupported(&mut self) {
+        let api = self.api;
+        let (c, inst) = self.target();
+        let mut buf = [0.0f64; 4];
+        let mut b = [0 as fmi2Boolean; 2];
+        let vr = [0u32, 1];
+        let order = [1 as fmi2Integer, 1];
+        let p = buf.as_mut_ptr();
+        // SAFETY: every pointer is valid for the sizes passed; the FMU refuses the call.
+        unsafe {
+            match self.rng.below(15) {
+                0 => self.call("fmi2GetDirectionalDerivative", inst, &[ERROR], || (api.get_directional_derivative)(c, vr.as_ptr(), 2, vr.as_ptr(), 2, p, p)),
+                1 => self.call("fmi2EnterEventMode", inst, &[ERROR], || (api.enter_event_mode)(c)),
+                2 => {
+                    let mut info: fmi2EventInfo = std::mem::zeroed();
+                    self.call("fmi2NewDiscreteStates", inst, &[ERROR], || (api.new_discrete_states)(c, &mut info))
+                }
+                3 => self.call("fmi2EnterContinuousTimeMode", inst, &[ERROR], || (api.enter_continuous_time_mode)(c)),
+                4 => self.call("fmi2CompletedIntegratorStep", inst, &[ERROR], || (api.completed_integrator_step)(c, 1, b.as_mut_ptr(), b.as_mut_ptr().add(1))),
+                5 => self.call("fmi2SetTime", inst, &[ERROR], || (api.set_time)(c, 1.0)),
+                6 => self.call("fmi2SetContinuousStates", inst, &[ERROR], || (api.set_continuous_states)(c, p, 4)),
+                7 => self.call("fmi2GetDerivatives", inst, &[ERROR], || (api.get_derivatives)(c, p, 4)),
+                8 => self.call("fmi2GetEventIndicators", inst, &[ERROR], || (api.get_event_indicators)(c, p, 4)),
+                9 => self.call("fmi2GetContinuousStates", inst, &[ERROR], || (api.get_continuous_states)(c, p, 4)),
+                10 => self.call("fmi2GetNominalsOfContinuousStates", inst, &[ERROR], || (api.get_nominals)(c, p, 4)),
+                11 => self.call("fmi2SetRealInputDerivatives", inst, &[ERROR], || (api.set_real_input_derivatives)(c, vr.as_ptr(), 2, order.as_ptr(), p)),
+                12 => self.call("fmi2GetRealOutputDerivatives", inst, &[ERROR], || (api.get_real_output_derivatives)(c, vr.as_ptr(), 2, order.as_ptr(), p)),
+                13 => self.call("fmi2CancelStep", inst, &[ERROR], || (api.cancel_step)(c)),
+                _ => self.call("fmi2GetDirectionalDerivative", inst, &[ERROR], || (api.get_directional_derivative)(c, std::ptr::null(), 3, std::ptr::null(), 3, std::ptr::null(), null_mut())),
+            };
+        }
+    }
+
+    // ------------------------------------------------------------------ FMU states
+
+    fn get_fmu_state(&mut self, inst: Option<usize>) {
+        let api = self.api;
+        let (c, inst) = match inst {
+            Some(i) if !self.rng.chance(0.04) => (self.live[i].c, Some(i)),
+            _ => (null_mut(), None),
+        };
+        let Some(i) = inst else {
+            let mut s: fmi2FMUstate = null_mut();
+            // SAFETY: NULL component is refused.
+            self.call("fmi2GetFMUstate", None, &[ERROR], || unsafe { (api.get_fmu_state)(c, &mut s) });
+            return;
+        };
+        if self.rng.chance(0.05) {
+            // SAFETY: NULL out-pointer is refused.
+            self.call("fmi2GetFMUstate", Some(i), &[ERROR], || unsafe { (api.get_fmu_state)(c, null_mut()) });
+            return;
+        }
+        let reuse = !self.live[i].states.is_empty() && (self.live[i].states.len() >= MAX_STATES || self.rng.chance(0.4));
+        if reuse {
+            let k = self.rng.below(self.live[i].states.len());
+            let mut s = self.live[i].states[k].0;
+            let before = s;
+            // SAFETY: our live handle: the FMU overwrites it in place.
+            let st = self.call("fmi2GetFMUstate", Some(i), &[OK], || unsafe { (api.get_fmu_state)(c, &mut s) });
+            if st == OK {
+                if s != before {
+                    self.fail("fmi2GetFMUstate on an existing handle allocated a new one".into());
+                }
+                self.live[i].states[k].1 = self.live[i].m.clone();
+                self.report.states_saved += 1;
+            }
+        } else {
+            let mut s: fmi2FMUstate = null_mut();
+            // SAFETY: new handle.
+            let st = self.call("fmi2GetFMUstate", Some(i), &[OK], || unsafe { (api.get_fmu_state)(c, &mut s) });
+            if st == OK {
+                if s.is_null() {
+                    self.fail("fmi2GetFMUstate returned OK and a NULL state".into());
+                } else {
+                    let m = self.live[i].m.clone();
+                    self.live[i].states.push((s, m));
+                    self.report.states_saved += 1;
+                }
+            }
+        }
+    }
+
+    /// A state handle to use: own (most often), another live instance's, or none.
+    fn any_state(&mut self, i: usize) -> Option<(usize, usize)> {
+        let own = !self.live[i].states.is_empty() && self.rng.chance(0.85);
+        if own {
+            return Some((i, self.rng.below(self.live[i].states.len())));
+        }
+        let j = self.rng.below(self.live.len());
+        if self.live[j].states.is_empty() {
+            None
+        } else {
+            Some((j, self.rng.below(self.live[j].states.len())))
+        }
+    }
+
+    fn set_fmu_state(&mut self, inst: Option<usize>) {
+        let api = self.api;
+        let Some(i) = inst else { return };
+        let c = self.live[i].c;
+        match self.any_state(i) {
+            Some((j, k)) => {
+                let (s, snap) = self.live[j].states[k].clone();
+                // A state restored from a corrupt payload may be refused.
+                let allowed: &[fmi2Status] = if snap.tainted { &[OK, ERROR] } else { &[OK] };
+                // SAFETY: a live handle of this FMU.
+                let r = self.call("fmi2SetFMUstate", Some(i), allowed, || unsafe { (api.set_fmu_state)(c, s) });
+                if r == OK {
+                    self.report.states_restored += 1;
+                    if snap.tainted {
+                        self.report.tainted_restores += 1;
+                    }
+                    self.live[i].m = snap;
+                }
+            }
+            None => {
+                // SAFETY: NULL state is refused.
+                self.call("fmi2SetFMUstate", Some(i), &[ERROR], || unsafe { (api.set_fmu_state)(c, null_mut()) });
+            }
+        }
+    }
+
+    fn free_fmu_state(&mut self, inst: Option<usize>) {
+        let api = self.api;
+        let Some(i) = inst else {
+            let mut s: fmi2FMUstate = null_mut();
+            // SAFETY: NULL component.
+            self.call("fmi2FreeFMUstate", None, &[ERROR], || unsafe { (api.free_fmu_state)(null_mut(), &mut s) });
+            return;
+        };
+        let c = self.live[i].c;
+        match self.rng.below(10) {
+            0 => {
+                // SAFETY: NULL out-pointer is refused.
+                self.call("fmi2FreeFMUstate", Some(i), &[ERROR], || unsafe { (api.free_fmu_state)(c, null_mut()) });
+            }
+            1 | 2 => {
+                // *state == NULL: nothing to free (what a second free through the same,
+                // now NULL, handle does).
+                let mut s: fmi2FMUstate = null_mut();
+                // SAFETY: pointer to a NULL handle.
+                self.call("fmi2FreeFMUstate", Some(i), &[OK], || unsafe { (api.free_fmu_state)(c, &mut s) });
+            }
+            3 => {
+                // Another instance's state: refused (it owns it and frees it).
+                let j = self.rng.below(self.live.len());
+                if j == i || self.live[j].states.is_empty() {
+                    return;
+                }
+                let k = self.rng.below(self.live[j].states.len());
+                let mut s = self.live[j].states[k].0;
+                // SAFETY: a live handle of this FMU.
+                let r = self.call("fmi2FreeFMUstate", Some(i), &[ERROR], || unsafe { (api.free_fmu_state)(c, &mut s) });
+                if r == OK {
+                    self.live[j].states.swap_remove(k);
+                }
+            }
+            _ => {
+                if self.live[i].states.is_empty() {
+                    return;
+                }
+                let k = self.rng.below(self.live[i].states.len());
+                let mut s = self.live[i].states[k].0;
+                // SAFETY: our live handle.
+                let r = self.call("fmi2FreeFMUstate", Some(i), &[OK], || unsafe { (api.free_fmu_state)(c, &mut s) });
+                if r == OK {
+                    self.live[i].states.swap_remove(k);
+                    if !s.is_null() {
+                        self.fail("fmi2FreeFMUstate did not set the handle to NULL".into());
+                    }
+                    // The standard's double free: the handle is now NULL; freeing it again is a no-op.
+                    if self.rng.chance(0.5) {
+                        // SAFETY: pointer to the (now NULL) handle.
+                        self.call("fmi2FreeFMUstate", Some(i), &[OK], || unsafe { (api.free_fmu_state)(c, &mut s) });
+                    }
+                }
+            }
+        }
+    }
+
+    fn serialize(&mut self, inst: Option<usize>) {
+        let api = self.api;
+        let Some(i) = inst else { return };
+        let c = self.live[i].c;
+        let Some((j, k)) = self.any_state(i) else {
+            let mut n = 0usize;
+            // SAFETY: NULL state is refused.
+            self.call("fmi2SerializedFMUstateSize", Some(i), &[ERROR], || unsafe { (api.serialized_fmu_state_size)(c, null_mut(), &mut n) });
+            return;
+        };
+        let (s, snap) = self.live[j].states[k].clone();
+        if self.rng.chance(0.05) {
+            // SAFETY: NULL size pointer is refused.
+            self.call("fmi2SerializedFMUstateSize", Some(i), &[ERROR], || unsafe { (api.serialized_fmu_state_size)(c, s, null_mut()) });
+            return;
+        }
+        let mut n = 0usize;
+        // SAFETY: live handle, valid out-pointer.
+        let r = self.call("fmi2SerializedFMUstateSize", Some(i), &[OK], || unsafe { (api.serialized_fmu_state_size)(c, s, &mut n) });
+        if r != OK {
+            return;
+        }
+        if n == 0 || n > 1 << 24 {
+            self.fail(format!("fmi2SerializedFMUstateSize = {n}"));
+            return;
+        }
+        let mut buf = vec![0u8; n + 16];
+        match self.rng.below(10) {
+            0 => {
+                let small = self.rng.below(n);
+                // SAFETY: buffer larger than `small`; the FMU must refuse a too-small size.
+                self.call("fmi2SerializeFMUstate", Some(i), &[ERROR], || unsafe { (api.serialize_fmu_state)(c, s, buf.as_mut_ptr() as *mut fmi2Byte, small) });
+            }
+            1 => {
+                // SAFETY: NULL buffer is refused.
+                self.call("fmi2SerializeFMUstate", Some(i), &[ERROR], || unsafe { (api.serialize_fmu_state)(c, s, null_mut(), n) });
+            }
+            _ => {
+                let size = if self.rng.chance(0.2) { n + 16 } else { n };
+                // SAFETY: buffer of n + 16 ≥ size bytes.
+                let r = self.call("fmi2SerializeFMUstate", Some(i), &[OK], || unsafe { (api.serialize_fmu_state)(c, s, buf.as_mut_ptr() as *mut fmi2Byte, size) });
+                if r == OK {
+                    if buf[n..].iter().any(|b| *b != 0) {
+                        self.fail("fmi2SerializeFMUstate wrote past the serialized size".into());
+                    }
+                    buf.truncate(n);
+                    if self.blobs.len() >= MAX_BLOBS {
+                        let drop = self.rng.below(self.blobs.len());
+                        self.blobs.swap_remove(drop);
+                    }
+                    self.blobs.push((buf, snap));
+                }
+            }
+        }
+    }
+
+    /// Blob variants: valid, or corrupt in one of several ways. Returns (bytes, outcome):
+    /// outcome Some(snap) = the FMU must accept it as that state; None = must refuse;
+    /// the payload-corrupt variant is accepted by the envelope check and gives a tainted state.
+    fn blob_variant(&mut self) -> (Vec<u8>, Option<Snap>, &'static str) {
+        if self.blobs.is_empty() || self.rng.chance(0.1) {
+            let n = *self.rng.pick(&[0usize, 1, 7, 31, 64, 300]);
+            let mut b: Vec<u8> = (0..n).map(|_| self.rng.next_u64() as u8).collect();
+            if n >= 8 && self.rng.chance(0.5) {
+                b[..8].copy_from_slice(b"QFTCFMU\0");
+            }
+            return (b, None, "garbage");
+        }
+        let (blob, snap) = self.blobs[self.rng.below(self.blobs.len())].clone();
+        let n = blob.len();
+        let body_len = n - 8;
+        let mut b = blob.clone();
+        match self.rng.below(9) {
+            0 | 1 => (b, Some(snap), "valid"),
+            2 => {
+                b.truncate(self.rng.below(n));
+                (b, None, "truncated")
+            }
+            3 => {
+                let k = self.rng.below(n);
+                b[k] ^= 1 << self.rng.below(8);
+                (b, None, "bit flip")
+            }
+            4 => {
+                b.truncate(body_len);
+                let v = *self.rng.pick(&[0u32, 2, 999, u32::MAX]);
+                b[8..12].copy_from_slice(&v.to_le_bytes());
+                reseal(&mut b);
+                (b, None, "wrong version (resealed)")
+            }
+            5 => {
+                b.truncate(body_len);
+                // The GUID text starts after magic(8) + version(4) + length(4); change one digit.
+                let k = 16 + 1 + self.rng.below(8);
+                b[k] = if b[k] == b'0' { b'1' } else { b'0' };
+                reseal(&mut b);
+                (b, None, "wrong GUID (resealed)")
+            }
+            6 => {
+                b.truncate(body_len);
+                b.extend_from_slice(&[0, 1, 2]);
+                reseal(&mut b);
+                (b, None, "trailing bytes (resealed)")
+            }
+            _ => {
+                // Corrupt the payload and reseal: the envelope is valid, the content is not.
+                b.truncate(body_len);
+                let guid_len = u32::from_le_bytes([b[12], b[13], b[14], b[15]]) as usize;
+                let payload_start = 16 + guid_len + 8;
+                if payload_start >= body_len {
+                    return (blob, Some(snap), "valid");
+                }
+                let span = body_len - payload_start;
+                for _ in 0..1 + self.rng.below(3) {
+                    let k = payload_start + self.rng.below(span);
+                    if self.rng.chance(0.5) && k + 8 <= body_len {
+                        let word = *self.rng.pick(&[u64::MAX, 0x7ff8_0000_0000_0000, 0x7ff0_0000_0000_0000, 1 << 40, 0]);
+                        b[k..k + 8].copy_from_slice(&word.to_le_bytes());
+                    } else {
+                        b[k] = self.rng.next_u64() as u8;
+                    }
+                }
+                reseal(&mut b);
+                let mut t = snap;
+                t.tainted = true;
+                (b, Some(t), "corrupt payload (resealed)")
+            }
+        }
+    }
+
+    fn deserialize(&mut self, inst: Option<usize>) {
+        let api = self.api;
+        let Some(i) = inst else { return };
+        let c = self.live[i].c;
+        let (bytes, outcome, _what) = self.blob_variant();
+        let accept = outcome.is_some();
+        let snap = outcome.unwrap_or_else(|| Snap::fresh(0, &[]));
+        if self.rng.chance(0.04) {
+            let mut s: fmi2FMUstate = null_mut();
+            // SAFETY: NULL data with size > 0 is refused.
+            self.call("fmi2DeSerializeFMUstate", Some(i), &[ERROR], || unsafe { (api.deserialize_fmu_state)(c, std::ptr::null(), 40, &mut s) });
+            return;
+        }
+        if self.rng.chance(0.03) {
+            // SAFETY: NULL out-pointer is refused.
+            self.call("fmi2DeSerializeFMUstate", Some(i), &[ERROR], || unsafe { (api.deserialize_fmu_state)(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), null_mut()) });
+            return;
+        }
+        let reuse = !self.live[i].states.is_empty() && (self.live[i].states.len() >= MAX_STATES || self.rng.chance(0.3));
+        let k = if reuse { Some(self.rng.below(self.live[i].states.len())) } else { None };
+        let mut s: fmi2FMUstate = k.map(|k| self.live[i].states[k].0).unwrap_or(null_mut());
+        let before = s;
+        let allowed: &[fmi2Status] = if accept { &[OK] } else { &[ERROR] };
+        // SAFETY: bytes of the given length; s NULL or our live handle.
+        let r = self.call("fmi2DeSerializeFMUstate", Some(i), allowed, || unsafe { (api.deserialize_fmu_state)(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s) });
+        match (r, accept) {
+            (OK, true) => {
+                if snap.tainted {
+                    self.report.corrupt_payloads_accepted += 1;
+                }
+                match k {
+                    Some(k) => {
+                        if s != before {
+                            self.fail("fmi2DeSerializeFMUstate into an existing handle allocated a new one".into());
+                        }
+                        self.live[i].states[k].1 = snap;
+                    }
+                    None => self.live[i].states.push((s, snap)),
+                }
+            }
+            (ERROR, false) => {
+                self.report.corrupt_blobs_rejected += 1;
+                if s != before {
+                    self.fail("a refused fmi2DeSerializeFMUstate changed the handle".into());
+                }
+            }
+            _ => {}
+        }
+    }
+
+    fn teardown(&mut self) {
+        let api = self.api;
+        for mut l in std::mem::take(&mut self.live) {
+            for (mut s, _) in std::mem::take(&mut l.states) {
+                // SAFETY: our live handle.
+                unsafe { (api.free_fmu_state)(l.c, &mut s) };
+            }
+            // SAFETY: live instance, freed once.
+            unsafe { (api.free_instance)(l.c) };
+            self.account_logs(&l);
+        }
+    }
+
+    /// A non-finite value read from an instance restored from a corrupt payload: allowed
+    /// only in the Error state (a state saved after a failed step). Ask the FMU which
+    /// state it is in: fmi2Terminate is refused with a message naming the state unless the
+    /// state is StepComplete (then it is accepted, which also ends the tainted run).
+    fn tainted_nonfinite(&mut self, inst: Option<usize>) {
+        self.report.tainted_nonfinite_reads += 1;
+        let Some(i) = inst else { return };
+        let api = self.api;
+        let c = self.live[i].c;
+        let cats = self.live[i].cats;
+        let on = [c"logStatusError".as_ptr()];
+        // SAFETY: live instance; one valid category name.
+        unsafe { (api.set_debug_logging)(c, 1, 1, on.as_ptr()) };
+        self.live[i].sink.clear();
+        // SAFETY: live instance.
+        let s = unsafe { (api.terminate)(c) };
+        self.report.calls += 2;
+        let logs = self.live[i].sink.take();
+        let in_error = s == ERROR && logs.iter().any(|e| e.message.contains("not allowed in state Error"));
+        if !in_error {
+            let msgs: Vec<String> = logs.into_iter().map(|e| e.message).collect();
+            self.fail(format!("a restored state gave a non-finite value outside the Error state (fmi2Terminate: {}, {msgs:?})", status_name(s)));
+        }
+        if !cats[4] && !cats[6] {
+            // SAFETY: as above.
+            unsafe { (api.set_debug_logging)(c, 0, 1, on.as_ptr()) };
+            self.report.calls += 1;
+        }
+        // The state is now unknown (fmi2Terminate may have been accepted): reset it.
+        self.reset(Some(i));
+    }
+
+    fn account_logs(&mut self, l: &Live) {
+        self.report.log_messages += l.sink.total.load(Ordering::Relaxed);
+        let bad = l.sink.unescaped_percent.load(Ordering::Relaxed);
+        if bad > 0 {
+            self.fail(format!("{bad} logged messages hold an unescaped `%`"));
+        }
+    }
+}
+
+/// Is setting Real variable `v` to `x` in state `st` certain to succeed (Some(true)), certain
+/// to be refused (Some(false)), or either (None: `x` sits on a bound whose openness the XML
+/// min/max cannot say)?
+fn set_verdict(v: &Variable, x: f64, st: Option<St>) -> Option<bool> {
+    if v.ty != Ty::Real || !v.settable() || !x.is_finite() {
+        return Some(false);
+    }
+    if st == Some(St::StepComplete) && v.is_parameter() && v.variability != "tunable" {
+        return Some(false);
+    }
+    if v.is_parameter() {
+        let (lo, hi) = (v.min.unwrap_or(f64::NEG_INFINITY), v.max.unwrap_or(f64::INFINITY));
+        if x < lo || x > hi {
+            return Some(false);
+        }
+        if x == lo || x == hi {
+            return None;
+        }
+    }
+    Some(true)
+}
