@@ -13,6 +13,10 @@ fn main() {
         if !cross {
             println!("cargo:rustc-cdylib-link-arg=-Wl,--version-script={}", map.display());
         }
-        println!("cargo:rustc-cdylib-link-arg=-Wl,--strip-all");
+        // FMU_NO_STRIP=1 keeps the symbol table (profiling); exports are hidden either way.
+        println!("cargo:rerun-if-env-changed=FMU_NO_STRIP");
+        if std::env::var_os("FMU_NO_STRIP").is_none() {
+            println!("cargo:rustc-cdylib-link-arg=-Wl,--strip-all");
+        }
     }
 }
