@@ -35,8 +35,8 @@ pub const FMUS: [(&str, &str); 4] = [
     ("AttitudeReference", "fmu_attitude_reference"),
 ];
 
-/// Where the shared library of `model` is: `$FMU_LIB_DIR/lib<crate>.so` (`.dll`, `.dylib`
-/// elsewhere) if that variable is
+/// Where the shared library of `model` is: `$FMU_LIB_DIR/lib<crate>.so` or
+/// `$FMU_LIB_DIR/<Model>.so` (`.dll`, `.dylib` elsewhere) if that variable is
 /// set, else next to the running executable (`target/<profile>/deps/`, where cargo puts the
 /// cdylibs of this crate's dependencies, then `target/<profile>/`).
 pub fn find_library(model: &str) -> Result<PathBuf, String> {
@@ -55,10 +55,14 @@ pub fn find_library(model: &str) -> Result<PathBuf, String> {
             }
         }
     }
+    // Inside an unpacked .fmu (binaries/<platform>/) the library is named after the model.
+    let fmi_name = format!("{model}{}", std::env::consts::DLL_SUFFIX);
     for d in &dirs {
-        let p = d.join(&file);
-        if p.is_file() {
-            return Ok(p);
+        for f in [&file, &fmi_name] {
+            let p = d.join(f);
+            if p.is_file() {
+                return Ok(p);
+            }
         }
     }
     Err(format!("{file} not found in {dirs:?}; build it with `cargo build -p fmu-fuzz` (or set FMU_LIB_DIR)"))
