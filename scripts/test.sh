@@ -15,6 +15,13 @@ cargo xtask fmu
 echo "== pytest tests/python (fmpy and libcosim)"
 .venv/bin/python -m pytest -q tests/python
 
+# --- portable tests (owned by the portable-FMU work, issue 8: tests/portable) ---
+# The FMUs above hold linux64, win64 and aarch64-linux binaries. The harness (crates/fmu-harness)
+# runs each platform's binaries (Wine with a fresh WINEPREFIX, qemu-aarch64-static) and must match
+# linux64 to 1e-12; the SSP and OSP system files run 30 s under fmpy and libcosim.
+echo "== portable: win64 (Wine) and aarch64-linux (qemu-user) = linux64; SSP (fmpy), OSP (libcosim)"
+.venv/bin/python -m pytest -q tests/portable
+
 # --- web tests (owned by the web work: cargo xtask web, node --test, Chromium) ---
 echo "== web: cargo xtask web, node --test (wasm = native to 1e-9; page in Chromium)"
 cargo xtask web
