@@ -1,0 +1,115 @@
+//! One test per fmu-glue fix the fuzzer found (issue 7), through the C ABI: each pins the
+//! behaviour the fix introduced (the fuzzer first showed the old behaviour, quoted per test).
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use fmu_fuzz::ffi::{status_name, ERROR, OK};
+use fmu_fuzz::sim::{Fmu, Instance};
+use std::ptr::null_mut;
+
+fn messages(i: &Instance) -> String {
+    i.sink.take().into_iter().map(|e| e.message).collect::<Vec<_>>().join(" | ")
+}
+
+/// A state belongs to the instance that made it: freeing it through another instance is
+/// refused (before: freed under its owner, which then held a dangling handle).
+#[test]
+fn fmu_state_of_another_instance_is_not_freed() {
+    let fmu = Fmu::load("AttitudeReference").unwrap();
+    let a = Instance::new(&fmu, "a").unwrap();
+    let b = Instance::new(&fmu, "b").unwrap();
+    let mut s = null_mut();
+    // SAFETY: live instance, valid out-pointer.
+    assert_eq!(unsafe { (fmu.api.get_fmu_state)(a.c, &mut s) }, OK);
+    let mut copy = s;
+    // SAFETY: a live handle of this FMU.
+    let st = unsafe { (fmu.api.free_fmu_state)(b.c, &mut copy) };
+    assert_eq!(st, ERROR, "{}", status_name(st));
+    assert!(messages(&b).contains("another instance"));
+    // The owner can still use and free it.
+    // SAFETY: as above.
+    assert_eq!(unsafe { (fmu.api.set_fmu_state)(a.c, s) }, OK);
+    // SAFETY: as above.
+    assert_eq!(unsafe { (fmu.api.free_fmu_state)(a.c, &mut s) }, OK);
+    assert!(s.is_null());
+}
+
+/// A step that leaves an output non-finite fails and names it (before: fmi2OK with
+/// sliding_x = NaN).
+#[test]
+fn step_with_non_finite_output_fails_and_names_it() {
+    let fmu = Fmu::load("SmcNdoController").unwrap();
+    let mut i = Instance::new(&fmu, "smc").unwrap();
+    i.initialize(0.0).unwrap();
+    let pitch = i.vr("pitch").unwrap();
+    i.set_real(&[pitch], &[-f64::MAX]).unwrap();
+    // SAFETY: live instance.
+    let st = unsafe { (fmu.api.do_step)(i.c, 0.0, 0.001, 1) };
+    assert_eq!(st, ERROR, "{}", status_name(st));
+    let m = messages(&i);
+    assert!(m.contains("is not finite") && m.contains("output `"), "{m}");
+}
+
+/// A step whose end time overflows is refused (before: accepted, time became inf).
+#[test]
+fn step_ending_past_f64_max_is_refused() {
+    let fmu = Fmu::load("AttitudeReference").unwrap();
+    let mut i = Instance::new(&fmu, "ref").unwrap();
+    i.initialize(0.0).unwrap();
+    let h = f64::MAX / 1.5;
+    // SAFETY: live instance.
+    assert_eq!(unsafe { (fmu.api.do_step)(i.c, 0.0, h, 1) }, OK);
+    // SAFETY: live instance.
+    let st = unsafe { (fmu.api.do_step)(i.c, h, h, 1) };
+    assert_eq!(st, ERROR, "{}", status_name(st));
+    assert!(messages(&i).contains("not finite"));
+    let mut t = 0.0;
+    // SAFETY: live instance, valid out-pointer.
+    assert_eq!(unsafe { (fmu.api.get_real_status)(i.c, fmi_sys::fmi2::fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) }, OK);
+    assert_eq!(t, h);
+}
+
+/// A serialized state re-sealed with a valid checksum but a NaN in its payload is refused
+/// by fmi2SetFMUstate (before: restored, NaN input accepted).
+#[test]
+fn restored_state_with_nan_value_is_refused() {
+    let fmu = Fmu::load("QuadrotorPlant").unwrap();
+    let mut i = Instance::new(&fmu, "plant").unwrap();
+    i.initialize(0.0).unwrap();
+    let mx = i.vr("Mx").unwrap();
+    let marker = 0.123_456_789_f64;
+    i.set_real(&[mx], &[marker]).unwrap();
+    let api = &fmu.api;
+    let mut s = null_mut();
+    let mut n = 0usize;
+    // SAFETY: live instance and handles, buffers of the reported size.
+    unsafe {
+        assert_eq!((api.get_fmu_state)(i.c, &mut s), OK);
+        assert_eq!((api.serialized_fmu_state_size)(i.c, s, &mut n), OK);
+    }
+    let mut blob = vec![0u8; n];
+    // SAFETY: buffer of n bytes.
+    assert_eq!(unsafe { (api.serialize_fmu_state)(i.c, s, blob.as_mut_ptr() as *mut _, n) }, OK);
+    // Replace the input's value by NaN and re-seal (FNV-1a 64 of everything before the sum).
+    let pos = blob.windows(8).position(|w| w == marker.to_le_bytes()).expect("input value in the payload");
+    blob[pos..pos + 8].copy_from_slice(&f64::NAN.to_le_bytes());
+    let body = blob.len() - 8;
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in &blob[..body] {
+        h ^= *b as u64;
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    blob[body..].copy_from_slice(&h.to_le_bytes());
+    let mut t = null_mut();
+    // SAFETY: bytes of the given length, new handle.
+    assert_eq!(unsafe { (api.deserialize_fmu_state)(i.c, blob.as_ptr() as *const _, blob.len(), &mut t) }, OK, "envelope is valid");
+    // SAFETY: a live handle of this FMU.
+    let st = unsafe { (api.set_fmu_state)(i.c, t) };
+    assert_eq!(st, ERROR, "{}", status_name(st));
+    let m = messages(&i);
+    assert!(m.contains("`Mx`") && m.contains("not finite"), "{m}");
+    // SAFETY: our handles.
+    unsafe {
+        assert_eq!((api.free_fmu_state)(i.c, &mut t), OK);
+        assert_eq!((api.free_fmu_state)(i.c, &mut s), OK);
+    }
+}
