@@ -15,6 +15,8 @@
 //! wall clock, and with the thread's CPU time (groups `*_cpu`, CLOCK_THREAD_CPUTIME_ID), which
 //! leaves out the time spent waiting for a core when the machine is shared with other work.
 
+#[path = "cpu_clock.rs"]
+mod cpu_clock;
 use criterion::measurement::{Measurement as CMeasurement, ValueFormatter, WallTime};
 use criterion::{BenchmarkId, Criterion, Throughput};
 use ftc_core::inertia::{regressor, regressor_inf_norm};
@@ -59,33 +61,8 @@ fn record(s: &Scenario) -> Record {
 /// Criterion measurement: this thread's CPU time in ns (Linux CLOCK_THREAD_CPUTIME_ID).
 struct ThreadCpu;
 
-#[repr(C)]
-struct Timespec {
-    sec: i64,
-    nsec: i64,
-}
-
-#[cfg(target_os = "linux")]
-extern "C" {
-    fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
-}
-
-/// Elsewhere the CPU-time figures are NaN (wall clock only).
-#[cfg(not(target_os = "linux"))]
-unsafe fn clock_gettime(_clock: i32, _ts: *mut Timespec) -> i32 {
-    -1
-}
-
 fn thread_cpu_ns() -> f64 {
-    const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
-    let mut ts = Timespec { sec: 0, nsec: 0 };
-    // SAFETY: clock_gettime writes one timespec (two longs on 64-bit Linux).
-    let rc = unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) };
-    if rc == 0 {
-        ts.sec as f64 * 1e9 + ts.nsec as f64
-    } else {
-        f64::NAN
-    }
+    cpu_clock::thread_cpu_ns().unwrap_or(f64::NAN)
 }
 
 struct NsFormatter;

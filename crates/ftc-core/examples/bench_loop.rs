@@ -15,6 +15,8 @@
 //! (after construction), and the peak live heap of each loop above what was live before it.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+#[path = "../benches/cpu_clock.rs"]
+mod cpu_clock;
 use ftc_core::scenario::{resolve_preset, Scenario};
 use ftc_core::sim::simulate;
 use ftc_core::{Controller, Plant, Vec3};
@@ -64,33 +66,9 @@ fn start_peak() -> usize {
     live
 }
 
-#[repr(C)]
-struct Timespec {
-    sec: i64,
-    nsec: i64,
-}
-
-#[cfg(target_os = "linux")]
-extern "C" {
-    fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
-}
-
-/// Elsewhere the CPU-time figures are NaN (wall clock only).
-#[cfg(not(target_os = "linux"))]
-unsafe fn clock_gettime(_clock: i32, _ts: *mut Timespec) -> i32 {
-    -1
-}
-
-/// This thread's CPU time (s), Linux CLOCK_THREAD_CPUTIME_ID; NaN where unavailable.
+/// This thread's CPU time (s); NaN where unavailable.
 fn thread_cpu() -> f64 {
-    const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
-    let mut ts = Timespec { sec: 0, nsec: 0 };
-    // SAFETY: clock_gettime writes one timespec (two longs on x86_64/aarch64 Linux).
-    if unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) } == 0 {
-        ts.sec as f64 + ts.nsec as f64 * 1e-9
-    } else {
-        f64::NAN
-    }
+    cpu_clock::thread_cpu_ns().map_or(f64::NAN, |ns| ns * 1e-9)
 }
 
 struct BareResult {
@@ -152,7 +130,7 @@ fn arg(args: &[String], name: &str) -> Option<String> {
 }
 
 fn scenario(preset: &str, duration: Option<f64>) -> Scenario {
-    let mut s = resolve_preset(preset).unwrap_or_else(|e| panic!("{e}")).remove(0);
+    let mut s = resolve_preset(preset).unwrap_or_else(|e| fail(&e.to_string())).remove(0);
     if let Some(d) = duration {
         s.duration = d;
     }
@@ -168,10 +146,10 @@ fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let mode = args.first().map(String::as_str).unwrap_or("loop");
     let preset = arg(&args, "--preset").unwrap_or_else(|| "paper-case1-dx-m4cm".into());
-    let repeats: usize = arg(&args, "--repeats").map(|v| v.parse().unwrap()).unwrap_or(11);
+    let repeats: usize = arg(&args, "--repeats").map(|v| number(&v, "--repeats")).unwrap_or(11);
     match mode {
         "loop" => {
-            let s = scenario(&preset, arg(&args, "--duration").map(|v| v.parse().unwrap()));
+            let s = scenario(&preset, arg(&args, "--duration").map(|v| number(&v, "--duration")));
             // One warm-up of each, untimed.
             bare(&s);
             logged(&s);
@@ -199,7 +177,7 @@ fn main() {
             );
         }
         "horizon" => {
-            let hs: Vec<f64> = arg(&args, "--horizons").unwrap_or_else(|| "1,2,5,10,20,30,60,120".into()).split(',').map(|v| v.parse().unwrap()).collect();
+            let hs: Vec<f64> = arg(&args, "--horizons").unwrap_or_else(|| "1,2,5,10,20,30,60,120".into()).split(',').map(|v| number(v, "--horizons")).collect();
             let mut rows = Vec::new();
             for &d in &hs {
                 let s = scenario(&preset, Some(d));
@@ -229,6 +207,20 @@ fn main() {
             }
             println!("{{\"preset\": \"{preset}\", \"repeats\": {repeats}, \"rows\": [\n  {}\n]}}", rows.join(",\n  "));
         }
-        other => panic!("unknown mode {other}: use loop or horizon"),
+        other => {
+            eprintln!("bench_loop: unknown mode `{other}`: use `loop` or `horizon`");
+            std::process::exit(2);
+        }
     }
+}
+
+/// Exit with a message naming the bad input (no panic for a user's typo).
+fn fail(msg: &str) -> ! {
+    eprintln!("bench_loop: {msg}");
+    std::process::exit(2);
+}
+
+/// Parse a command-line number, or exit naming the option and the value.
+fn number<T: std::str::FromStr>(v: &str, option: &str) -> T {
+    v.parse().unwrap_or_else(|_| fail(&format!("{option}: `{v}` is not a valid number")))
 }

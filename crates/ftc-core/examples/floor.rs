@@ -24,6 +24,8 @@
 //! for this code on this libm.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+#[path = "../benches/cpu_clock.rs"]
+mod cpu_clock;
 use ftc_core::scenario::resolve_preset;
 use ftc_core::sim::simulate;
 use ftc_core::{math, Ftc, FtcParams, Measurement, Reference};
@@ -59,33 +61,12 @@ fn totals() -> [u32; 7] {
     t
 }
 
-#[repr(C)]
-struct Timespec {
-    sec: i64,
-    nsec: i64,
-}
-
-#[cfg(target_os = "linux")]
-extern "C" {
-    fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
-}
-
-#[cfg(not(target_os = "linux"))]
-unsafe fn clock_gettime(_clock: i32, _ts: *mut Timespec) -> i32 {
-    -1
-}
-
 /// Thread CPU time in ns (Linux), else wall-clock ns since the first call.
 fn now_ns() -> f64 {
-    const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
-    let mut ts = Timespec { sec: 0, nsec: 0 };
-    // SAFETY: clock_gettime writes one timespec (two longs on 64-bit Linux).
-    if unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) } == 0 {
-        ts.sec as f64 * 1e9 + ts.nsec as f64
-    } else {
+    cpu_clock::thread_cpu_ns().unwrap_or_else(|| {
         static START: std::sync::OnceLock<Instant> = std::sync::OnceLock::new();
         START.get_or_init(Instant::now).elapsed().as_nanos() as f64
-    }
+    })
 }
 
 /// Time per element of `f` applied to every element of `xs`, one batch.
