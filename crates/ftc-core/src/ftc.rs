@@ -10,7 +10,7 @@ use crate::kinematics::euler_rate_matrices;
 use crate::math::{exp, ln, pow, round, sqrt, tanh};
 use crate::nussbaum::{clamp_chi, nussbaum, CHI_MAX_LIMIT};
 use crate::rbf::{RbfEval, RbfLayer};
-use crate::types::{first_non_finite, Features, Measurement, Moments, Reference, Vec3, Weights};
+use crate::types::{check_update_inputs, Features, Measurement, Moments, Reference, UpdateInputs, Vec3, Weights};
 use serde::{Deserialize, Serialize};
 
 /// Capacity of the critic's delay line: T / sample_time may not exceed it.
@@ -352,23 +352,12 @@ impl Ftc {
     /// since the last update (s). Returns the commanded moments τ of (41). A non-finite input
     /// is refused and leaves the state untouched.
     pub fn update(&mut self, meas: &Measurement, reference: &Reference, dt: f64) -> Result<Moments, UpdateError> {
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(UpdateError::InvalidStep { dt });
-        }
-        const NAMES: [&str; 12] = ["roll", "pitch", "yaw", "p", "q", "r", "roll_ref", "pitch_ref", "yaw_ref", "roll_ref_rate", "pitch_ref_rate", "yaw_ref_rate"];
-        let [a, b, c] = meas.attitude;
-        let [p, q, r] = meas.rates;
-        let [ra, rb, rc] = reference.attitude;
-        let [da, db, dc] = reference.rate;
-        if let Some((field, value)) = first_non_finite(&NAMES, &[a, b, c, p, q, r, ra, rb, rc, da, db, dc]) {
-            self.status.rejected_inputs = self.status.rejected_inputs.saturating_add(1);
-            return Err(UpdateError::NonFiniteInput { field, value });
-        }
+        let UpdateInputs { gamma, omega, gamma_c, gamma_c_dot } = check_update_inputs(meas, reference, dt).inspect_err(|e| {
+            if matches!(e, UpdateError::NonFiniteInput { .. }) {
+                self.status.rejected_inputs = self.status.rejected_inputs.saturating_add(1);
+            }
+        })?;
         let pr = self.params;
-        let gamma = Vec3::new(a, b, c);
-        let omega = Vec3::new(p, q, r);
-        let gamma_c = Vec3::new(ra, rb, rc);
-        let gamma_c_dot = Vec3::new(da, db, dc);
 
         // Coordinates: z₁ = γ/k_b, z₂ = γ − γc.
         let z1 = gamma.component_div(&Vec3::from(pr.kb));

@@ -10,7 +10,7 @@
 use crate::error::{check, check3, ParamError, Range, UpdateError};
 use crate::kinematics::{euler_rate_matrix_inverse, skew};
 use crate::math::{exp, tanh};
-use crate::types::{first_non_finite, Mat3, Measurement, Moments, Reference, Vec3};
+use crate::types::{check_update_inputs, Mat3, Measurement, Moments, Reference, UpdateInputs, Vec3};
 use serde::{Deserialize, Serialize};
 
 /// Baseline gains and the nominal inertia it relies on.
@@ -168,23 +168,14 @@ impl SmcNdo {
 
     /// One update, same contract as `Ftc::update`.
     pub fn update(&mut self, meas: &Measurement, reference: &Reference, dt: f64) -> Result<Moments, UpdateError> {
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(UpdateError::InvalidStep { dt });
-        }
-        const NAMES: [&str; 12] = ["roll", "pitch", "yaw", "p", "q", "r", "roll_ref", "pitch_ref", "yaw_ref", "roll_ref_rate", "pitch_ref_rate", "yaw_ref_rate"];
-        let [a, b, c] = meas.attitude;
-        let [p, q, r] = meas.rates;
-        let [ra, rb, rc] = reference.attitude;
-        let [da, db, dc] = reference.rate;
-        if let Some((field, value)) = first_non_finite(&NAMES, &[a, b, c, p, q, r, ra, rb, rc, da, db, dc]) {
-            self.status.rejected_inputs = self.status.rejected_inputs.saturating_add(1);
-            return Err(UpdateError::NonFiniteInput { field, value });
-        }
+        let UpdateInputs { gamma, omega, gamma_c, gamma_c_dot } = check_update_inputs(meas, reference, dt).inspect_err(|e| {
+            if matches!(e, UpdateError::NonFiniteInput { .. }) {
+                self.status.rejected_inputs = self.status.rejected_inputs.saturating_add(1);
+            }
+        })?;
         let pr = self.params;
-        let gamma = Vec3::new(a, b, c);
-        let omega = Vec3::new(p, q, r);
-        let z2 = gamma - Vec3::new(ra, rb, rc);
-        let omega_r = euler_rate_matrix_inverse(&gamma) * (Vec3::new(da, db, dc) - Vec3::from(pr.surface_slope).component_mul(&z2));
+        let z2 = gamma - gamma_c;
+        let omega_r = euler_rate_matrix_inverse(&gamma) * (gamma_c_dot - Vec3::from(pr.surface_slope).component_mul(&z2));
         if !self.started {
             self.filtered_omega_r = omega_r;
             // Start the observer at δ̂ = 0.

@@ -46,7 +46,29 @@ impl Moments {
     }
 }
 
-/// Every finite check of an input goes through here; returns the name of the first bad field.
-pub(crate) fn first_non_finite(names: &[&'static str], values: &[f64]) -> Option<(&'static str, f64)> {
-    names.iter().zip(values.iter()).find(|(_, v)| !v.is_finite()).map(|(n, v)| (*n, *v))
+/// The inputs of one controller update, checked: γ, ω, γc, γ̇c.
+pub(crate) struct UpdateInputs {
+    pub gamma: Vec3,
+    pub omega: Vec3,
+    pub gamma_c: Vec3,
+    pub gamma_c_dot: Vec3,
+}
+
+/// The one input check of every controller's `update`: dt finite and > 0, then every
+/// measurement and reference component finite (the error names the first bad field).
+pub(crate) fn check_update_inputs(meas: &Measurement, reference: &Reference, dt: f64) -> Result<UpdateInputs, crate::error::UpdateError> {
+    use crate::error::UpdateError;
+    if !(dt.is_finite() && dt > 0.0) {
+        return Err(UpdateError::InvalidStep { dt });
+    }
+    const NAMES: [&str; 12] = ["roll", "pitch", "yaw", "p", "q", "r", "roll_ref", "pitch_ref", "yaw_ref", "roll_ref_rate", "pitch_ref_rate", "yaw_ref_rate"];
+    let [a, b, c] = meas.attitude;
+    let [p, q, r] = meas.rates;
+    let [ra, rb, rc] = reference.attitude;
+    let [da, db, dc] = reference.rate;
+    let values = [a, b, c, p, q, r, ra, rb, rc, da, db, dc];
+    if let Some((field, value)) = NAMES.iter().zip(values.iter()).find(|(_, v)| !v.is_finite()).map(|(n, v)| (*n, *v)) {
+        return Err(UpdateError::NonFiniteInput { field, value });
+    }
+    Ok(UpdateInputs { gamma: Vec3::new(a, b, c), omega: Vec3::new(p, q, r), gamma_c: Vec3::new(ra, rb, rc), gamma_c_dot: Vec3::new(da, db, dc) })
 }
