@@ -20,8 +20,18 @@ use std::process::Command;
 
 pub fn platforms() -> Vec<Platform> {
     vec![
-        Platform { folder: "win64", triple: Some("x86_64-pc-windows-gnu"), lib_file: |c| format!("{c}.dll"), lib_ext: "dll" },
-        Platform { folder: "aarch64-linux", triple: Some("aarch64-unknown-linux-gnu"), lib_file: |c| format!("lib{c}.so"), lib_ext: "so" },
+        Platform {
+            folder: "win64",
+            triple: Some("x86_64-pc-windows-gnu"),
+            lib_file: |c| format!("{c}.dll"),
+            lib_ext: "dll",
+        },
+        Platform {
+            folder: "aarch64-linux",
+            triple: Some("aarch64-unknown-linux-gnu"),
+            lib_file: |c| format!("lib{c}.so"),
+            lib_ext: "so",
+        },
     ]
 }
 
@@ -37,7 +47,12 @@ pub fn build(root: &Path, p: &Platform, packages: &[&str]) -> Result<(), String>
         // <mm_malloc.h>); the cross gcc's compiler headers stand in, searched last.
         let var = format!("BINDGEN_EXTRA_CLANG_ARGS_{}", triple.replace('-', "_"));
         if std::env::var_os(&var).is_none() {
-            let inc = Command::new("x86_64-w64-mingw32-gcc").arg("-print-file-name=include").output().map_err(|e| format!("x86_64-w64-mingw32-gcc: {e} (run `bash scripts/setup.sh`)"))?;
+            let inc = Command::new("x86_64-w64-mingw32-gcc")
+                .arg("-print-file-name=include")
+                .output()
+                .map_err(|e| {
+                    format!("x86_64-w64-mingw32-gcc: {e} (run `bash scripts/setup.sh`)")
+                })?;
             let inc = String::from_utf8_lossy(&inc.stdout).trim().to_string();
             cmd.env(var, format!("-idirafter {inc}"));
         }
@@ -62,18 +77,41 @@ fn tool_output(candidates: &[&str], args: &[&str], file: &Path) -> Result<String
             if o.status.success() {
                 return Ok(String::from_utf8_lossy(&o.stdout).into_owned());
             }
-            return Err(format!("{tool} {} {}: {}", args.join(" "), file.display(), String::from_utf8_lossy(&o.stderr)));
+            return Err(format!(
+                "{tool} {} {}: {}",
+                args.join(" "),
+                file.display(),
+                String::from_utf8_lossy(&o.stderr)
+            ));
         }
     }
-    Err(format!("none of {} found (scripts/setup.sh installs binutils and the cross toolchains)", candidates.join(", ")))
+    Err(format!(
+        "none of {} found (scripts/setup.sh installs binutils and the cross toolchains)",
+        candidates.join(", ")
+    ))
 }
 
 /// Windows DLLs every Windows has (compared case-insensitively). api-ms-win-* are API sets.
-const SYSTEM_DLLS: [&str; 10] = ["kernel32.dll", "ntdll.dll", "msvcrt.dll", "ucrtbase.dll", "advapi32.dll", "user32.dll", "ws2_32.dll", "bcrypt.dll", "bcryptprimitives.dll", "userenv.dll"];
+const SYSTEM_DLLS: [&str; 10] = [
+    "kernel32.dll",
+    "ntdll.dll",
+    "msvcrt.dll",
+    "ucrtbase.dll",
+    "advapi32.dll",
+    "user32.dll",
+    "ws2_32.dll",
+    "bcrypt.dll",
+    "bcryptprimitives.dll",
+    "userenv.dll",
+];
 
 /// (imported DLL names, exported symbol names) from `objdump -p` of a PE file.
 fn pe_tables(text: &str) -> (Vec<String>, Vec<String>) {
-    let imports = text.lines().filter_map(|l| l.trim().strip_prefix("DLL Name:")).map(|s| s.trim().to_string()).collect();
+    let imports = text
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix("DLL Name:"))
+        .map(|s| s.trim().to_string())
+        .collect();
     // The export name table: "[Ordinal/Name Pointer] Table" followed by lines "[   n] name".
     let mut exports = Vec::new();
     let mut in_names = false;
@@ -105,22 +143,47 @@ pub fn check(p: &Platform, lib: &Path) -> Result<(), String> {
             if !bad.is_empty() {
                 return Err(format!("{} exports non-FMI symbols: {bad:?}", lib.display()));
             }
-            let foreign: Vec<&String> = imports.iter().filter(|d| !(SYSTEM_DLLS.contains(&d.to_ascii_lowercase().as_str()) || d.to_ascii_lowercase().starts_with("api-ms-win-"))).collect();
+            let foreign: Vec<&String> = imports
+                .iter()
+                .filter(|d| {
+                    !(SYSTEM_DLLS.contains(&d.to_ascii_lowercase().as_str())
+                        || d.to_ascii_lowercase().starts_with("api-ms-win-"))
+                })
+                .collect();
             if !foreign.is_empty() {
-                return Err(format!("{} imports DLLs that Windows lacks: {foreign:?} (imports: {imports:?})", lib.display()));
+                return Err(format!(
+                    "{} imports DLLs that Windows lacks: {foreign:?} (imports: {imports:?})",
+                    lib.display()
+                ));
             }
             Ok(())
         }
         _ => {
-            let syms = tool_output(&["aarch64-linux-gnu-nm", "nm"], &["-D", "--defined-only"], lib)?;
-            let bad: Vec<&str> = syms.lines().filter_map(|l| l.split_whitespace().nth(2)).filter(|s| !s.starts_with("fmi2")).collect();
+            let syms =
+                tool_output(&["aarch64-linux-gnu-nm", "nm"], &["-D", "--defined-only"], lib)?;
+            let bad: Vec<&str> = syms
+                .lines()
+                .filter_map(|l| l.split_whitespace().nth(2))
+                .filter(|s| !s.starts_with("fmi2"))
+                .collect();
             if !bad.is_empty() {
-                return Err(format!("{} exports non-FMI symbols: {}", lib.display(), bad.join(", ")));
+                return Err(format!(
+                    "{} exports non-FMI symbols: {}",
+                    lib.display(),
+                    bad.join(", ")
+                ));
             }
             let dynamic = tool_output(&["aarch64-linux-gnu-readelf", "readelf"], &["-d"], lib)?;
-            let allowed = ["libc.so", "libm.so", "libgcc_s.so", "ld-linux", "libdl.so", "libpthread.so"];
-            let needed: Vec<&str> = dynamic.lines().filter(|l| l.contains("(NEEDED)")).filter_map(|l| l.split('[').nth(1)).map(|s| s.trim_end_matches(']')).collect();
-            let bad: Vec<&&str> = needed.iter().filter(|n| !allowed.iter().any(|a| n.contains(a))).collect();
+            let allowed =
+                ["libc.so", "libm.so", "libgcc_s.so", "ld-linux", "libdl.so", "libpthread.so"];
+            let needed: Vec<&str> = dynamic
+                .lines()
+                .filter(|l| l.contains("(NEEDED)"))
+                .filter_map(|l| l.split('[').nth(1))
+                .map(|s| s.trim_end_matches(']'))
+                .collect();
+            let bad: Vec<&&str> =
+                needed.iter().filter(|n| !allowed.iter().any(|a| n.contains(a))).collect();
             if !bad.is_empty() {
                 return Err(format!("{} needs more than the C runtime: {bad:?}", lib.display()));
             }

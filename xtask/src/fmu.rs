@@ -32,21 +32,74 @@ const FMUS: [Fmu; 4] = [
         name: "FtcController",
         package: "fmu-ftc-controller",
         preset: "paper-case1-dx-m4cm",
-        columns: &["time", "roll", "pitch", "yaw", "p", "q", "r", "roll_ref", "pitch_ref", "yaw_ref", "Mx_cmd", "My_cmd", "Mz_cmd", "chi_x", "chi_y", "chi_z", "N_x", "N_y", "N_z", "h_hat", "gamma_hat_x", "gamma_hat_y", "gamma_hat_z", "constraint_measure"],
+        columns: &[
+            "time",
+            "roll",
+            "pitch",
+            "yaw",
+            "p",
+            "q",
+            "r",
+            "roll_ref",
+            "pitch_ref",
+            "yaw_ref",
+            "Mx_cmd",
+            "My_cmd",
+            "Mz_cmd",
+            "chi_x",
+            "chi_y",
+            "chi_z",
+            "N_x",
+            "N_y",
+            "N_z",
+            "h_hat",
+            "gamma_hat_x",
+            "gamma_hat_y",
+            "gamma_hat_z",
+            "constraint_measure",
+        ],
     },
     Fmu {
         name: "SmcNdoController",
         package: "fmu-smc-ndo-controller",
         preset: "paper-case1-smc-ndo-dx-m4cm",
-        columns: &["time", "roll", "pitch", "yaw", "p", "q", "r", "roll_ref", "pitch_ref", "yaw_ref", "Mx_cmd", "My_cmd", "Mz_cmd", "dist_est_x", "dist_est_y", "dist_est_z", "sliding_x", "sliding_y", "sliding_z"],
+        columns: &[
+            "time",
+            "roll",
+            "pitch",
+            "yaw",
+            "p",
+            "q",
+            "r",
+            "roll_ref",
+            "pitch_ref",
+            "yaw_ref",
+            "Mx_cmd",
+            "My_cmd",
+            "Mz_cmd",
+            "dist_est_x",
+            "dist_est_y",
+            "dist_est_z",
+            "sliding_x",
+            "sliding_y",
+            "sliding_z",
+        ],
     },
     Fmu {
         name: "QuadrotorPlant",
         package: "fmu-quadrotor-plant",
         preset: "paper-case1-dx-m4cm",
-        columns: &["time", "Mx_cmd", "My_cmd", "Mz_cmd", "roll", "pitch", "yaw", "p", "q", "r", "Mx", "My", "Mz"],
+        columns: &[
+            "time", "Mx_cmd", "My_cmd", "Mz_cmd", "roll", "pitch", "yaw", "p", "q", "r", "Mx",
+            "My", "Mz",
+        ],
     },
-    Fmu { name: "AttitudeReference", package: "fmu-attitude-reference", preset: "paper-case1-dx-m4cm", columns: &["time", "roll_ref", "pitch_ref", "yaw_ref"] },
+    Fmu {
+        name: "AttitudeReference",
+        package: "fmu-attitude-reference",
+        preset: "paper-case1-dx-m4cm",
+        columns: &["time", "roll_ref", "pitch_ref", "yaw_ref"],
+    },
 ];
 
 /// Every this many native samples (1 ms) go into the reference CSV (20 ms; keeps the FMU small).
@@ -65,7 +118,12 @@ pub struct Platform {
 
 fn host_platform() -> Result<Platform, String> {
     match (std::env::consts::OS, std::env::consts::ARCH) {
-        ("linux", "x86_64") => Ok(Platform { folder: "linux64", triple: None, lib_file: |c| format!("lib{c}.so"), lib_ext: "so" }),
+        ("linux", "x86_64") => Ok(Platform {
+            folder: "linux64",
+            triple: None,
+            lib_file: |c| format!("lib{c}.so"),
+            lib_ext: "so",
+        }),
         (os, arch) => Err(format!("host {os}/{arch} is not supported yet (linux x86_64 is)")),
     }
 }
@@ -98,7 +156,9 @@ pub fn run(args: &[String]) -> Result<(), String> {
         }
     }
     let root = workspace_root();
-    let target_dir = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root.join("target"));
+    let target_dir = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root.join("target"));
     let plats = platforms(opt.host_only)?;
     for p in &plats {
         match p.triple {
@@ -122,8 +182,10 @@ pub fn run(args: &[String]) -> Result<(), String> {
         let checked_in = std::fs::read_to_string(&md_path).ok();
         if checked_in.as_deref() != Some(xml.as_str()) {
             if opt.bless {
-                std::fs::create_dir_all(&md_dir).map_err(|e| format!("{}: {e}", md_dir.display()))?;
-                std::fs::write(&md_path, &xml).map_err(|e| format!("{}: {e}", md_path.display()))?;
+                std::fs::create_dir_all(&md_dir)
+                    .map_err(|e| format!("{}: {e}", md_dir.display()))?;
+                std::fs::write(&md_path, &xml)
+                    .map_err(|e| format!("{}: {e}", md_path.display()))?;
                 println!("fmu: wrote {}", md_path.display());
             } else {
                 drifted.push(md_path.display().to_string());
@@ -173,7 +235,8 @@ fn build(root: &Path, p: &Platform) -> Result<(), String> {
 
 fn describe(release: &Path, name: &str, what: &str) -> Result<String, String> {
     let exe = release.join(format!("{name}-describe"));
-    let out = Command::new(&exe).arg(what).output().map_err(|e| format!("{}: {e}", exe.display()))?;
+    let out =
+        Command::new(&exe).arg(what).output().map_err(|e| format!("{}: {e}", exe.display()))?;
     if !out.status.success() {
         return Err(format!("{} {what}: {}", exe.display(), String::from_utf8_lossy(&out.stderr)));
     }
@@ -185,12 +248,19 @@ fn check_exports(so: &Path) -> Result<(), String> {
     let out = match Command::new("nm").args(["-D", "--defined-only"]).arg(so).output() {
         Ok(o) if o.status.success() => o,
         _ => {
-            eprintln!("fmu: warning: `nm` not available; exported symbols of {} not checked", so.display());
+            eprintln!(
+                "fmu: warning: `nm` not available; exported symbols of {} not checked",
+                so.display()
+            );
             return Ok(());
         }
     };
     let text = String::from_utf8_lossy(&out.stdout);
-    let bad: Vec<&str> = text.lines().filter_map(|l| l.split_whitespace().nth(2)).filter(|s| !s.starts_with("fmi2")).collect();
+    let bad: Vec<&str> = text
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(2))
+        .filter(|s| !s.starts_with("fmi2"))
+        .collect();
     if bad.is_empty() {
         Ok(())
     } else {
@@ -204,13 +274,29 @@ fn check_ldd(so: &Path) -> Result<(), String> {
     let out = match Command::new("ldd").arg(so).output() {
         Ok(o) if o.status.success() => o,
         _ => {
-            eprintln!("fmu: warning: `ldd` not available; dependencies of {} not checked", so.display());
+            eprintln!(
+                "fmu: warning: `ldd` not available; dependencies of {} not checked",
+                so.display()
+            );
             return Ok(());
         }
     };
-    let allowed = ["linux-vdso.so", "libc.so", "libm.so", "libgcc_s.so", "ld-linux", "libdl.so", "libpthread.so"];
+    let allowed = [
+        "linux-vdso.so",
+        "libc.so",
+        "libm.so",
+        "libgcc_s.so",
+        "ld-linux",
+        "libdl.so",
+        "libpthread.so",
+    ];
     let text = String::from_utf8_lossy(&out.stdout);
-    let bad: Vec<&str> = text.lines().map(str::trim).filter(|l| !l.is_empty()).filter(|l| !allowed.iter().any(|a| l.contains(a))).collect();
+    let bad: Vec<&str> = text
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty())
+        .filter(|l| !allowed.iter().any(|a| l.contains(a)))
+        .collect();
     if bad.is_empty() {
         Ok(())
     } else {
@@ -223,7 +309,11 @@ fn reference_csv(f: &Fmu) -> Result<(String, String), String> {
     let sc = resolve_preset(f.preset).map_err(|e| e.to_string())?;
     let sc = sc.first().ok_or_else(|| format!("preset {} is empty", f.preset))?;
     let run: Run = simulate(sc).map_err(|e| e.to_string())?;
-    let idx: Vec<usize> = f.columns.iter().map(|c| channel(c).ok_or_else(|| format!("no channel `{c}`"))).collect::<Result<_, _>>()?;
+    let idx: Vec<usize> = f
+        .columns
+        .iter()
+        .map(|c| channel(c).ok_or_else(|| format!("no channel `{c}`")))
+        .collect::<Result<_, _>>()?;
     let mut s = f.columns.join(",");
     s.push('\n');
     for k in (0..run.len()).step_by(CSV_DECIMATION) {
@@ -234,13 +324,26 @@ fn reference_csv(f: &Fmu) -> Result<(String, String), String> {
     Ok((format!("extra/reference_{}_20ms.csv", f.preset), s))
 }
 
-fn write_zip(path: &Path, xml: &str, html: &str, binaries: &[(String, Vec<u8>)], csv_name: &str, csv: &str) -> Result<(), String> {
+fn write_zip(
+    path: &Path,
+    xml: &str,
+    html: &str,
+    binaries: &[(String, Vec<u8>)],
+    csv_name: &str,
+    csv: &str,
+) -> Result<(), String> {
     use zip::write::SimpleFileOptions;
     let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut z = zip::ZipWriter::new(file);
-    let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).last_modified_time(zip::DateTime::DEFAULT).unix_permissions(0o644);
+    let opts = SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .last_modified_time(zip::DateTime::DEFAULT)
+        .unix_permissions(0o644);
     let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
-    let mut entries: Vec<(&str, &[u8])> = vec![("modelDescription.xml", xml.as_bytes()), ("documentation/index.html", html.as_bytes())];
+    let mut entries: Vec<(&str, &[u8])> = vec![
+        ("modelDescription.xml", xml.as_bytes()),
+        ("documentation/index.html", html.as_bytes()),
+    ];
     for (n, b) in binaries {
         entries.push((n.as_str(), b.as_slice()));
     }

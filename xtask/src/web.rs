@@ -12,15 +12,25 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 /// Features rustc enables by default for wasm32-unknown-unknown; binaryen 108 must be told.
-const WASM_OPT_FEATURES: [&str; 6] =
-    ["--enable-bulk-memory", "--enable-nontrapping-float-to-int", "--enable-sign-ext", "--enable-mutable-globals", "--enable-multivalue", "--enable-reference-types"];
+const WASM_OPT_FEATURES: [&str; 6] = [
+    "--enable-bulk-memory",
+    "--enable-nontrapping-float-to-int",
+    "--enable-sign-ext",
+    "--enable-mutable-globals",
+    "--enable-multivalue",
+    "--enable-reference-types",
+];
 
 pub fn run(args: &[String]) -> Result<(), String> {
     let mut optimize = true;
     for a in args {
         match a.as_str() {
             "--no-opt" => optimize = false,
-            other => return Err(format!("web: unknown option `{other}`; usage: cargo xtask web [--no-opt]")),
+            other => {
+                return Err(format!(
+                    "web: unknown option `{other}`; usage: cargo xtask web [--no-opt]"
+                ))
+            }
         }
     }
     let root = crate::workspace_root();
@@ -32,12 +42,22 @@ pub fn run(args: &[String]) -> Result<(), String> {
     check_bindgen(&bindgen, &version)?;
     let uplot = root.join("web/node_modules/uplot/dist");
     if !uplot.join("uPlot.esm.js").is_file() {
-        return Err(format!("{} is missing: run `bash scripts/setup.sh` (it runs `npm ci` in web/)", uplot.join("uPlot.esm.js").display()));
+        return Err(format!(
+            "{} is missing: run `bash scripts/setup.sh` (it runs `npm ci` in web/)",
+            uplot.join("uPlot.esm.js").display()
+        ));
     }
 
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
     eprintln!("web: cargo build -p ftc-wasm --target wasm32-unknown-unknown --release");
-    run_cmd(Command::new(&cargo).current_dir(&root).args(["build", "-p", "ftc-wasm", "--target", "wasm32-unknown-unknown", "--release"]))?;
+    run_cmd(Command::new(&cargo).current_dir(&root).args([
+        "build",
+        "-p",
+        "ftc-wasm",
+        "--target",
+        "wasm32-unknown-unknown",
+        "--release",
+    ]))?;
     let wasm = root.join("target/wasm32-unknown-unknown/release/ftc_wasm.wasm");
 
     if out.exists() {
@@ -45,18 +65,30 @@ pub fn run(args: &[String]) -> Result<(), String> {
     }
     mkdir(&pkg)?;
     eprintln!("web: wasm-bindgen {version} --target web");
-    run_cmd(Command::new(&bindgen).arg("--target").arg("web").arg("--no-typescript").arg("--out-dir").arg(&pkg).arg(&wasm))?;
+    run_cmd(
+        Command::new(&bindgen)
+            .arg("--target")
+            .arg("web")
+            .arg("--no-typescript")
+            .arg("--out-dir")
+            .arg(&pkg)
+            .arg(&wasm),
+    )?;
 
     let bg = pkg.join("ftc_wasm_bg.wasm");
     if optimize {
         let wasm_opt = find_on_path("wasm-opt").ok_or("wasm-opt not found: install Debian's `binaryen` (bash scripts/setup.sh does), or pass --no-opt")?;
         eprintln!("web: wasm-opt -O3");
         let before = std::fs::read(&bg).map_err(|e| format!("{}: {e}", bg.display()))?;
-        run_cmd(Command::new(wasm_opt).arg("-O3").args(WASM_OPT_FEATURES).arg(&bg).arg("-o").arg(&bg))?;
+        run_cmd(
+            Command::new(wasm_opt).arg("-O3").args(WASM_OPT_FEATURES).arg(&bg).arg("-o").arg(&bg),
+        )?;
         let after = std::fs::read(&bg).map_err(|e| format!("{}: {e}", bg.display()))?;
         let (repaired, n) = repair_table_exports(&before, &after)?;
         if n > 0 {
-            eprintln!("web: re-pointed {n} table export(s) that wasm-opt mis-numbered (binaryen 108)");
+            eprintln!(
+                "web: re-pointed {n} table export(s) that wasm-opt mis-numbered (binaryen 108)"
+            );
             std::fs::write(&bg, repaired).map_err(|e| format!("{}: {e}", bg.display()))?;
         }
     }
@@ -90,10 +122,16 @@ fn pinned_wasm_bindgen(root: &Path) -> Result<String, String> {
 
 fn check_bindgen(bin: &Path, version: &str) -> Result<(), String> {
     let hint = format!("run `bash scripts/setup.sh` (it runs `cargo install wasm-bindgen-cli --version ={version} --root .tools`)");
-    let out = Command::new(bin).arg("--version").output().map_err(|e| format!("{}: {e}; {hint}", bin.display()))?;
+    let out = Command::new(bin)
+        .arg("--version")
+        .output()
+        .map_err(|e| format!("{}: {e}; {hint}", bin.display()))?;
     let got = String::from_utf8_lossy(&out.stdout).trim().to_string();
     if got != format!("wasm-bindgen {version}") {
-        return Err(format!("{} reports `{got}`, the crate pins wasm-bindgen {version}; {hint}", bin.display()));
+        return Err(format!(
+            "{} reports `{got}`, the crate pins wasm-bindgen {version}; {hint}",
+            bin.display()
+        ));
     }
     Ok(())
 }
@@ -118,7 +156,9 @@ fn mkdir(p: &Path) -> Result<(), String> {
 }
 
 fn copy_file(from: &Path, to: &Path) -> Result<(), String> {
-    std::fs::copy(from, to).map(|_| ()).map_err(|e| format!("copy {} -> {}: {e}", from.display(), to.display()))
+    std::fs::copy(from, to)
+        .map(|_| ())
+        .map_err(|e| format!("copy {} -> {}: {e}", from.display(), to.display()))
 }
 
 fn copy_dir(from: &Path, to: &Path) -> Result<(), String> {
@@ -285,13 +325,19 @@ pub fn repair_table_exports(before: &[u8], after: &[u8]) -> Result<(Vec<u8>, usi
     let mut exports = a.exports.clone();
     let mut fixed = 0;
     for e in exports.iter_mut().filter(|e| e.1 == 1) {
-        let Some(want) = b.exports.iter().find(|x| x.1 == 1 && x.0 == e.0).and_then(|x| b.tables.get(x.2 as usize).copied()) else {
+        let Some(want) = b
+            .exports
+            .iter()
+            .find(|x| x.1 == 1 && x.0 == e.0)
+            .and_then(|x| b.tables.get(x.2 as usize).copied())
+        else {
             continue;
         };
         if a.tables.get(e.2 as usize) == Some(&want) {
             continue;
         }
-        let candidates: Vec<usize> = a.tables.iter().enumerate().filter(|(_, t)| **t == want).map(|(k, _)| k).collect();
+        let candidates: Vec<usize> =
+            a.tables.iter().enumerate().filter(|(_, t)| **t == want).map(|(k, _)| k).collect();
         match candidates.as_slice() {
             [k] => {
                 e.2 = *k as u32;

@@ -33,7 +33,18 @@ pub struct Axis {
 impl Axis {
     /// The parameters that represent `s` (defaults come from the core's profile).
     fn from_signal(s: &Signal) -> Axis {
-        let mut a = Axis { kind: 1, initial: 0.0, step_count: 0, step_time: [0.0; STEPS], step_value: [0.0; STEPS], ramp_start: 0.0, ramp_slope: 0.0, sine_amplitude: 0.0, sine_frequency: 0.0, sine_phase: 0.0 };
+        let mut a = Axis {
+            kind: 1,
+            initial: 0.0,
+            step_count: 0,
+            step_time: [0.0; STEPS],
+            step_value: [0.0; STEPS],
+            ramp_start: 0.0,
+            ramp_slope: 0.0,
+            sine_amplitude: 0.0,
+            sine_frequency: 0.0,
+            sine_phase: 0.0,
+        };
         match *s {
             Signal::Constant { value } => a.initial = value,
             Signal::Steps { initial, ref steps } => {
@@ -66,14 +77,24 @@ impl Axis {
         match self.kind {
             2 => {
                 let n = (self.step_count.clamp(0, STEPS as i32)) as usize;
-                let pts: Vec<(f64, f64)> = (0..n).map(|k| (self.step_time[k], self.step_value[k])).collect();
+                let pts: Vec<(f64, f64)> =
+                    (0..n).map(|k| (self.step_time[k], self.step_value[k])).collect();
                 match StepList::from_slice(&pts) {
                     Some(steps) => Signal::Steps { initial: self.initial, steps },
                     None => Signal::Constant { value: self.initial },
                 }
             }
-            3 => Signal::Ramp { initial: self.initial, start: self.ramp_start, slope: self.ramp_slope },
-            4 => Signal::Sine { offset: self.initial, amplitude: self.sine_amplitude, frequency: self.sine_frequency, phase: self.sine_phase },
+            3 => Signal::Ramp {
+                initial: self.initial,
+                start: self.ramp_start,
+                slope: self.ramp_slope,
+            },
+            4 => Signal::Sine {
+                offset: self.initial,
+                amplitude: self.sine_amplitude,
+                frequency: self.sine_frequency,
+                phase: self.sine_phase,
+            },
             _ => Signal::Constant { value: self.initial },
         }
     }
@@ -102,9 +123,29 @@ const TIME: Range = Range::closed(0.0, 1e9);
 
 type M = AttitudeReference;
 
-fn real(v: &mut Vec<Var<M>>, axis: usize, field: &str, unit: &'static str, desc: &str, range: Range, get: fn(&Axis) -> f64, set: fn(&mut Axis, f64)) {
+fn real(
+    v: &mut Vec<Var<M>>,
+    axis: usize,
+    field: &str,
+    unit: &'static str,
+    desc: &str,
+    range: Range,
+    get: fn(&Axis) -> f64,
+    set: fn(&mut Axis, f64),
+) {
     let core = format!("reference.{}", ANG[axis]);
-    v.push(Var::param(&format!("{}_{field}", ANG[axis]), unit, desc, (Box::new(move |m: &M| get(&m.axes[axis])), Box::new(move |m: &mut M, x| set(&mut m.axes[axis], x)))).range(Some(range), &core));
+    v.push(
+        Var::param(
+            &format!("{}_{field}", ANG[axis]),
+            unit,
+            desc,
+            (
+                Box::new(move |m: &M| get(&m.axes[axis])),
+                Box::new(move |m: &mut M, x| set(&mut m.axes[axis], x)),
+            ),
+        )
+        .range(Some(range), &core),
+    );
 }
 
 impl Model for AttitudeReference {
@@ -113,50 +154,214 @@ impl Model for AttitudeReference {
 
     fn new() -> Result<Self, String> {
         let p = ReferenceProfile::paper();
-        Ok(AttitudeReference { axes: [Axis::from_signal(&p.roll), Axis::from_signal(&p.pitch), Axis::from_signal(&p.yaw)], profile: p, time: 0.0 })
+        Ok(AttitudeReference {
+            axes: [
+                Axis::from_signal(&p.roll),
+                Axis::from_signal(&p.pitch),
+                Axis::from_signal(&p.yaw),
+            ],
+            profile: p,
+            time: 0.0,
+        })
     }
 
     fn variables() -> Vec<Var<M>> {
         let mut v: Vec<Var<M>> = Vec::new();
         for i in 0..3 {
-            let mut fields: Vec<String> = ["kind", "initial", "step_count", "ramp_start", "ramp_slope", "sine_amplitude", "sine_frequency", "sine_phase"].iter().map(|f| f.to_string()).collect();
+            let mut fields: Vec<String> = [
+                "kind",
+                "initial",
+                "step_count",
+                "ramp_start",
+                "ramp_slope",
+                "sine_amplitude",
+                "sine_frequency",
+                "sine_phase",
+            ]
+            .iter()
+            .map(|f| f.to_string())
+            .collect();
             for k in 1..=STEPS {
                 fields.push(format!("step_time_{k}"));
                 fields.push(format!("step_value_{k}"));
             }
             let deps: Vec<String> = fields.iter().map(|f| format!("{}_{f}", ANG[i])).collect();
-            v.push(Var::output(&format!("{}_ref", ANG[i]), "rad", &format!("Commanded {} γc{}(t)", ANG[i], i + 1), Box::new(move |m: &M| m.profile.at(m.time).attitude[i])).depends_on(&deps));
+            v.push(
+                Var::output(
+                    &format!("{}_ref", ANG[i]),
+                    "rad",
+                    &format!("Commanded {} γc{}(t)", ANG[i], i + 1),
+                    Box::new(move |m: &M| m.profile.at(m.time).attitude[i]),
+                )
+                .depends_on(&deps),
+            );
         }
         for i in 0..3 {
-            let deps: Vec<String> = ["kind", "ramp_start", "ramp_slope", "sine_amplitude", "sine_frequency", "sine_phase"].iter().map(|f| format!("{}_{f}", ANG[i])).collect();
-            v.push(Var::output(&format!("{}_ref_rate", ANG[i]), "rad/s", &format!("γ̇c{}(t), rate of the commanded {} (0 for steps)", i + 1, ANG[i]), Box::new(move |m: &M| m.profile.at(m.time).rate[i])).depends_on(&deps));
+            let deps: Vec<String> = [
+                "kind",
+                "ramp_start",
+                "ramp_slope",
+                "sine_amplitude",
+                "sine_frequency",
+                "sine_phase",
+            ]
+            .iter()
+            .map(|f| format!("{}_{f}", ANG[i]))
+            .collect();
+            v.push(
+                Var::output(
+                    &format!("{}_ref_rate", ANG[i]),
+                    "rad/s",
+                    &format!("γ̇c{}(t), rate of the commanded {} (0 for steps)", i + 1, ANG[i]),
+                    Box::new(move |m: &M| m.profile.at(m.time).rate[i]),
+                )
+                .depends_on(&deps),
+            );
         }
         for i in 0..3 {
             let a = ANG[i];
-            v.push(Var::param_enum(&format!("{a}_kind"), &format!("Shape of the commanded {a}: 1 constant, 2 steps, 3 ramp, 4 sine."), &SIGNAL_KIND, (Box::new(move |m: &M| m.axes[i].kind), Box::new(move |m: &mut M, x| m.axes[i].kind = x))).core(&format!("reference.{a}")));
+            v.push(
+                Var::param_enum(
+                    &format!("{a}_kind"),
+                    &format!("Shape of the commanded {a}: 1 constant, 2 steps, 3 ramp, 4 sine."),
+                    &SIGNAL_KIND,
+                    (
+                        Box::new(move |m: &M| m.axes[i].kind),
+                        Box::new(move |m: &mut M, x| m.axes[i].kind = x),
+                    ),
+                )
+                .core(&format!("reference.{a}")),
+            );
             real(&mut v, i, "initial", "rad", &format!("Constant value, initial value (steps, ramp) or offset (sine) of the commanded {a}."), ANGLE, |x| x.initial, |x, y| x.initial = y);
-            v.push(Var::param_int(&format!("{a}_step_count"), &format!("Number of switch points used for the {a} steps (kind = steps)."), 0, STEPS as i32, (Box::new(move |m: &M| m.axes[i].step_count), Box::new(move |m: &mut M, x| m.axes[i].step_count = x))).core(&format!("reference.{a}")));
+            v.push(
+                Var::param_int(
+                    &format!("{a}_step_count"),
+                    &format!("Number of switch points used for the {a} steps (kind = steps)."),
+                    0,
+                    STEPS as i32,
+                    (
+                        Box::new(move |m: &M| m.axes[i].step_count),
+                        Box::new(move |m: &mut M, x| m.axes[i].step_count = x),
+                    ),
+                )
+                .core(&format!("reference.{a}")),
+            );
             for k in 0..STEPS {
-                let (get_t, set_t, get_v, set_v): (fn(&Axis) -> f64, fn(&mut Axis, f64), fn(&Axis) -> f64, fn(&mut Axis, f64)) = match k {
-                    0 => (|x| x.step_time[0], |x, y| x.step_time[0] = y, |x| x.step_value[0], |x, y| x.step_value[0] = y),
-                    1 => (|x| x.step_time[1], |x, y| x.step_time[1] = y, |x| x.step_value[1], |x, y| x.step_value[1] = y),
-                    2 => (|x| x.step_time[2], |x, y| x.step_time[2] = y, |x| x.step_value[2], |x, y| x.step_value[2] = y),
-                    _ => (|x| x.step_time[3], |x, y| x.step_time[3] = y, |x| x.step_value[3], |x, y| x.step_value[3] = y),
+                let (get_t, set_t, get_v, set_v): (
+                    fn(&Axis) -> f64,
+                    fn(&mut Axis, f64),
+                    fn(&Axis) -> f64,
+                    fn(&mut Axis, f64),
+                ) = match k {
+                    0 => (
+                        |x| x.step_time[0],
+                        |x, y| x.step_time[0] = y,
+                        |x| x.step_value[0],
+                        |x, y| x.step_value[0] = y,
+                    ),
+                    1 => (
+                        |x| x.step_time[1],
+                        |x, y| x.step_time[1] = y,
+                        |x| x.step_value[1],
+                        |x, y| x.step_value[1] = y,
+                    ),
+                    2 => (
+                        |x| x.step_time[2],
+                        |x, y| x.step_time[2] = y,
+                        |x| x.step_value[2],
+                        |x, y| x.step_value[2] = y,
+                    ),
+                    _ => (
+                        |x| x.step_time[3],
+                        |x, y| x.step_time[3] = y,
+                        |x| x.step_value[3],
+                        |x, y| x.step_value[3] = y,
+                    ),
                 };
-                real(&mut v, i, &format!("step_time_{}", k + 1), "s", &format!("Time of switch point {} of the {a} steps (times must increase).", k + 1), TIME, get_t, set_t);
-                real(&mut v, i, &format!("step_value_{}", k + 1), "rad", &format!("Commanded {a} from switch point {} on.", k + 1), ANGLE, get_v, set_v);
+                real(
+                    &mut v,
+                    i,
+                    &format!("step_time_{}", k + 1),
+                    "s",
+                    &format!(
+                        "Time of switch point {} of the {a} steps (times must increase).",
+                        k + 1
+                    ),
+                    TIME,
+                    get_t,
+                    set_t,
+                );
+                real(
+                    &mut v,
+                    i,
+                    &format!("step_value_{}", k + 1),
+                    "rad",
+                    &format!("Commanded {a} from switch point {} on.", k + 1),
+                    ANGLE,
+                    get_v,
+                    set_v,
+                );
             }
-            real(&mut v, i, "ramp_start", "s", &format!("Start time of the {a} ramp."), TIME, |x| x.ramp_start, |x, y| x.ramp_start = y);
-            real(&mut v, i, "ramp_slope", "rad/s", &format!("Slope of the {a} ramp."), Range::closed(-10.0, 10.0), |x| x.ramp_slope, |x, y| x.ramp_slope = y);
-            real(&mut v, i, "sine_amplitude", "rad", &format!("Amplitude of the {a} sine."), Range::closed(0.0, 3.2), |x| x.sine_amplitude, |x, y| x.sine_amplitude = y);
-            real(&mut v, i, "sine_frequency", "rad/s", &format!("Angular frequency of the {a} sine."), Range::closed(0.0, 1e3), |x| x.sine_frequency, |x, y| x.sine_frequency = y);
-            real(&mut v, i, "sine_phase", "rad", &format!("Phase of the {a} sine."), Range::closed(-1e3, 1e3), |x| x.sine_phase, |x, y| x.sine_phase = y);
+            real(
+                &mut v,
+                i,
+                "ramp_start",
+                "s",
+                &format!("Start time of the {a} ramp."),
+                TIME,
+                |x| x.ramp_start,
+                |x, y| x.ramp_start = y,
+            );
+            real(
+                &mut v,
+                i,
+                "ramp_slope",
+                "rad/s",
+                &format!("Slope of the {a} ramp."),
+                Range::closed(-10.0, 10.0),
+                |x| x.ramp_slope,
+                |x, y| x.ramp_slope = y,
+            );
+            real(
+                &mut v,
+                i,
+                "sine_amplitude",
+                "rad",
+                &format!("Amplitude of the {a} sine."),
+                Range::closed(0.0, 3.2),
+                |x| x.sine_amplitude,
+                |x, y| x.sine_amplitude = y,
+            );
+            real(
+                &mut v,
+                i,
+                "sine_frequency",
+                "rad/s",
+                &format!("Angular frequency of the {a} sine."),
+                Range::closed(0.0, 1e3),
+                |x| x.sine_frequency,
+                |x, y| x.sine_frequency = y,
+            );
+            real(
+                &mut v,
+                i,
+                "sine_phase",
+                "rad",
+                &format!("Phase of the {a} sine."),
+                Range::closed(-1e3, 1e3),
+                |x| x.sine_phase,
+                |x, y| x.sine_phase = y,
+            );
         }
         v
     }
 
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
-        let p = ReferenceProfile { roll: self.axes[0].to_signal(), pitch: self.axes[1].to_signal(), yaw: self.axes[2].to_signal() };
+        let p = ReferenceProfile {
+            roll: self.axes[0].to_signal(),
+            pitch: self.axes[1].to_signal(),
+            yaw: self.axes[2].to_signal(),
+        };
         p.validate().map_err(|e| e.to_string())?;
         self.profile = p;
         self.time = start_time;
@@ -203,7 +408,9 @@ mod tests {
 
     #[test]
     fn checked_in_model_description_has_not_drifted() {
-        if let Err(e) = fmu_glue::xml::check_no_drift::<AttitudeReference>(env!("CARGO_MANIFEST_DIR")) {
+        if let Err(e) =
+            fmu_glue::xml::check_no_drift::<AttitudeReference>(env!("CARGO_MANIFEST_DIR"))
+        {
             panic!("{e}");
         }
     }

@@ -18,15 +18,31 @@ const REPEATS: usize = 11;
 
 fn inputs(k: usize) -> [f64; 12] {
     let t = k as f64 * 1e-3;
-    [0.02 * (3.0 * t).sin(), 0.01 * (2.0 * t).cos(), 0.017, 0.1 * (3.0 * t).cos(), -0.05, 0.0, 0.087, 0.0, 0.035, 0.0, 0.0, 0.0]
+    [
+        0.02 * (3.0 * t).sin(),
+        0.01 * (2.0 * t).cos(),
+        0.017,
+        0.1 * (3.0 * t).cos(),
+        -0.05,
+        0.0,
+        0.087,
+        0.0,
+        0.035,
+        0.0,
+        0.0,
+        0.0,
+    ]
 }
 
 fn main() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    let target = std::env::var_os("CARGO_TARGET_DIR").map(std::path::PathBuf::from).unwrap_or_else(|| root.join("target"));
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| root.join("target"));
     let so = target.join("release/libfmu_ftc_controller.so");
 
-    let lib = unsafe { Fmi2Binding::new(&so) }.unwrap_or_else(|e| panic!("{}: {e}; build it with `cargo xtask fmu`", so.display()));
+    let lib = unsafe { Fmi2Binding::new(&so) }
+        .unwrap_or_else(|e| panic!("{}: {e}; build it with `cargo xtask fmu`", so.display()));
     let instantiate = *lib.fmi2Instantiate.as_ref().unwrap();
     let setup = *lib.fmi2SetupExperiment.as_ref().unwrap();
     let enter = *lib.fmi2EnterInitializationMode.as_ref().unwrap();
@@ -35,13 +51,28 @@ fn main() {
     let get_real = *lib.fmi2GetReal.as_ref().unwrap();
     let do_step = *lib.fmi2DoStep.as_ref().unwrap();
     let free = *lib.fmi2FreeInstance.as_ref().unwrap();
-    let guid = CString::new(fmu_glue::xml::guid::<fmu_ftc_controller::FtcController>().unwrap()).unwrap();
+    let guid =
+        CString::new(fmu_glue::xml::guid::<fmu_ftc_controller::FtcController>().unwrap()).unwrap();
     let name = CString::new("bench").unwrap();
-    let callbacks = fmi2CallbackFunctions { logger: Some(fmi_logger), allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: std::ptr::null_mut() };
+    let callbacks = fmi2CallbackFunctions {
+        logger: Some(fmi_logger),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
     let in_vr: Vec<u32> = (0..12).collect(); // roll..yaw_ref_rate are value references 0..11
     let out_vr: [u32; 3] = [12, 13, 14]; // Mx My Mz
     let new_instance = || unsafe {
-        let c = instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &callbacks, 0, 0);
+        let c = instantiate(
+            name.as_ptr(),
+            fmi2Type_fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &callbacks,
+            0,
+            0,
+        );
         assert!(!c.is_null());
         assert_eq!(setup(c, 0, 0.0, 0.0, 0, 0.0), 0);
         assert_eq!(enter(c), 0);
@@ -49,10 +80,16 @@ fn main() {
         c
     };
     let fixed = inputs(1234);
-    let meas = |u: &[f64; 12]| (Measurement { attitude: [u[0], u[1], u[2]], rates: [u[3], u[4], u[5]] }, Reference { attitude: [u[6], u[7], u[8]], rate: [u[9], u[10], u[11]] });
+    let meas = |u: &[f64; 12]| {
+        (
+            Measurement { attitude: [u[0], u[1], u[2]], rates: [u[3], u[4], u[5]] },
+            Reference { attitude: [u[6], u[7], u[8]], rate: [u[9], u[10], u[11]] },
+        )
+    };
     // Four loops of N calls each, repeated alternately; the minimum over repeats is kept
     // (least disturbed by other processes on the machine).
-    let (mut bare_c, mut shell_c, mut step_c, mut bare_v, mut cycle_v) = (f64::MAX, f64::MAX, f64::MAX, f64::MAX, f64::MAX);
+    let (mut bare_c, mut shell_c, mut step_c, mut bare_v, mut cycle_v) =
+        (f64::MAX, f64::MAX, f64::MAX, f64::MAX, f64::MAX);
     for _ in 0..REPEATS {
         // (1) bare update, constant inputs
         let mut c = Box::new(Ftc::new(FtcParams::default()).unwrap());
@@ -113,15 +150,30 @@ fn main() {
     println!("FtcController, {N} calls per loop, min over {REPEATS} alternating repeats:");
     println!("  bare Ftc::update (constant inputs)         {:7.3} us/call", bare_c * us);
     println!("  shell Model::do_step, no C ABI (same)      {:7.3} us/call", shell_c * us);
-    println!("  fmi2DoStep via the C ABI (same inputs)     {:7.3} us/call   FFI overhead {:+.3} us", step_c * us, (step_c - bare_c) * us);
+    println!(
+        "  fmi2DoStep via the C ABI (same inputs)     {:7.3} us/call   FFI overhead {:+.3} us",
+        step_c * us,
+        (step_c - bare_c) * us
+    );
     println!("  bare Ftc::update (inputs change each call) {:7.3} us/call", bare_v * us);
-    println!("  fmi2SetReal(12) + fmi2DoStep + fmi2GetReal(3) {:7.3} us/step  overhead {:+.3} us", cycle_v * us, (cycle_v - bare_v) * us);
+    println!(
+        "  fmi2SetReal(12) + fmi2DoStep + fmi2GetReal(3) {:7.3} us/step  overhead {:+.3} us",
+        cycle_v * us,
+        (cycle_v - bare_v) * us
+    );
 }
 
 // The FMI logger is variadic; fmi-sys provides a C implementation that formats and drops
 // the message into the `log` crate (no logger installed here).
 unsafe extern "C" {
     #[link_name = "callback_logger_handler"]
-    fn fmi_logger_c(env: fmi2ComponentEnvironment, name: fmi2String, status: fmi2Status, category: fmi2String, message: fmi2String, ...);
+    fn fmi_logger_c(
+        env: fmi2ComponentEnvironment,
+        name: fmi2String,
+        status: fmi2Status,
+        category: fmi2String,
+        message: fmi2String,
+        ...
+    );
 }
 use fmi_logger_c as fmi_logger;

@@ -26,7 +26,10 @@ pub struct FtcController {
 pub static PENALTY: EnumType = EnumType {
     name: "PenaltyMode",
     description: "Direction of the penalty term of eq. (28)",
-    items: &[("as_printed", "As printed: -lΓ Γ̂ (pᵀκ̂c) on every axis"), ("signed", "Ours: -lΓ sign(z1i) Γ̂i (pᵀκ̂c), back toward the inside")],
+    items: &[
+        ("as_printed", "As printed: -lΓ Γ̂ (pᵀκ̂c) on every axis"),
+        ("signed", "Ours: -lΓ sign(z1i) Γ̂i (pᵀκ̂c), back toward the inside"),
+    ],
 };
 
 const AX: [&str; 3] = ["x", "y", "z"];
@@ -52,44 +55,156 @@ impl Model for FtcController {
         let mut v: Vec<Var<M>> = Vec::new();
         // ---- inputs
         for i in 0..3 {
-            v.push(Var::input(ANG[i], "rad", &format!("Measured Euler angle γ{} ({}), eq. (1)", i + 1, ANG[i]), (Box::new(move |m: &M| m.meas[i]), Box::new(move |m: &mut M, x| m.meas[i] = x))));
+            v.push(Var::input(
+                ANG[i],
+                "rad",
+                &format!("Measured Euler angle γ{} ({}), eq. (1)", i + 1, ANG[i]),
+                (Box::new(move |m: &M| m.meas[i]), Box::new(move |m: &mut M, x| m.meas[i] = x)),
+            ));
         }
         for i in 0..3 {
-            v.push(Var::input(RATE[i], "rad/s", &format!("Measured body rate ω{} ({}), eq. (1)", i + 1, RATE[i]), (Box::new(move |m: &M| m.meas[3 + i]), Box::new(move |m: &mut M, x| m.meas[3 + i] = x))));
+            v.push(Var::input(
+                RATE[i],
+                "rad/s",
+                &format!("Measured body rate ω{} ({}), eq. (1)", i + 1, RATE[i]),
+                (
+                    Box::new(move |m: &M| m.meas[3 + i]),
+                    Box::new(move |m: &mut M, x| m.meas[3 + i] = x),
+                ),
+            ));
         }
         for i in 0..3 {
-            v.push(Var::input(&format!("{}_ref", ANG[i]), "rad", &format!("Commanded {} γc{}", ANG[i], i + 1), (Box::new(move |m: &M| m.reference[i]), Box::new(move |m: &mut M, x| m.reference[i] = x))));
+            v.push(Var::input(
+                &format!("{}_ref", ANG[i]),
+                "rad",
+                &format!("Commanded {} γc{}", ANG[i], i + 1),
+                (
+                    Box::new(move |m: &M| m.reference[i]),
+                    Box::new(move |m: &mut M, x| m.reference[i] = x),
+                ),
+            ));
         }
         for i in 0..3 {
-            v.push(Var::input(&format!("{}_ref_rate", ANG[i]), "rad/s", &format!("Time derivative of the commanded {}, γ̇c{} (0 for steps)", ANG[i], i + 1), (Box::new(move |m: &M| m.reference[3 + i]), Box::new(move |m: &mut M, x| m.reference[3 + i] = x))));
+            v.push(Var::input(
+                &format!("{}_ref_rate", ANG[i]),
+                "rad/s",
+                &format!("Time derivative of the commanded {}, γ̇c{} (0 for steps)", ANG[i], i + 1),
+                (
+                    Box::new(move |m: &M| m.reference[3 + i]),
+                    Box::new(move |m: &mut M, x| m.reference[3 + i] = x),
+                ),
+            ));
         }
         // ---- outputs
         let none: [&str; 0] = [];
         for i in 0..3 {
-            v.push(Var::output(&format!("M{}", AX[i]), "N.m", &format!("Commanded body moment τ{}, eq. (41)", i + 1), Box::new(move |m: &M| m.out[i])).depends_on(&none));
+            v.push(
+                Var::output(
+                    &format!("M{}", AX[i]),
+                    "N.m",
+                    &format!("Commanded body moment τ{}, eq. (41)", i + 1),
+                    Box::new(move |m: &M| m.out[i]),
+                )
+                .depends_on(&none),
+            );
         }
         for i in 0..3 {
-            v.push(Var::output(&format!("chi_{}", AX[i]), "", &format!("Nussbaum state χ{}, eq. (41)", i + 1), Box::new(move |m: &M| m.ctrl.status().nussbaum_state[i])).depends_on(&[format!("chi_initial_{}", AX[i])]));
+            v.push(
+                Var::output(
+                    &format!("chi_{}", AX[i]),
+                    "",
+                    &format!("Nussbaum state χ{}, eq. (41)", i + 1),
+                    Box::new(move |m: &M| m.ctrl.status().nussbaum_state[i]),
+                )
+                .depends_on(&[format!("chi_initial_{}", AX[i])]),
+            );
         }
         for i in 0..3 {
-            v.push(Var::output(&format!("N_{}", AX[i]), "", &format!("Nussbaum gain N(χ{}), eq. (15)", i + 1), Box::new(move |m: &M| m.ctrl.status().nussbaum_gain[i])).depends_on(&[format!("chi_initial_{}", AX[i])]));
+            v.push(
+                Var::output(
+                    &format!("N_{}", AX[i]),
+                    "",
+                    &format!("Nussbaum gain N(χ{}), eq. (15)", i + 1),
+                    Box::new(move |m: &M| m.ctrl.status().nussbaum_gain[i]),
+                )
+                .depends_on(&[format!("chi_initial_{}", AX[i])]),
+            );
         }
-        v.push(Var::output("h_hat", "", "Adaptive bound ĥ, eq. (41)", Box::new(|m: &M| m.ctrl.status().bound_estimate)).depends_on(&["h_initial"]));
+        v.push(
+            Var::output(
+                "h_hat",
+                "",
+                "Adaptive bound ĥ, eq. (41)",
+                Box::new(|m: &M| m.ctrl.status().bound_estimate),
+            )
+            .depends_on(&["h_initial"]),
+        );
         for i in 0..3 {
-            v.push(Var::output(&format!("gamma_hat_{}", AX[i]), "", &format!("Critic output Γ̂{} = Ŵcᵀ Hc, eq. (22)", i + 1), Box::new(move |m: &M| m.ctrl.status().gamma_hat[i])).depends_on(&none));
+            v.push(
+                Var::output(
+                    &format!("gamma_hat_{}", AX[i]),
+                    "",
+                    &format!("Critic output Γ̂{} = Ŵcᵀ Hc, eq. (22)", i + 1),
+                    Box::new(move |m: &M| m.ctrl.status().gamma_hat[i]),
+                )
+                .depends_on(&none),
+            );
         }
         for i in 0..3 {
-            v.push(Var::output(&format!("kappa_hat_{}", AX[i]), "", &format!("κ̂c{}, estimated interval cost, eq. (25)", i + 1), Box::new(move |m: &M| m.ctrl.status().kappa_hat[i])).depends_on(&none));
+            v.push(
+                Var::output(
+                    &format!("kappa_hat_{}", AX[i]),
+                    "",
+                    &format!("κ̂c{}, estimated interval cost, eq. (25)", i + 1),
+                    Box::new(move |m: &M| m.ctrl.status().kappa_hat[i]),
+                )
+                .depends_on(&none),
+            );
         }
-        v.push(Var::output("constraint_measure", "", "z1ᵀz1 with z1 = γ/kb; the constraint set is z1i² ≤ c_κi, eq. (18)", Box::new(|m: &M| m.ctrl.status().constraint_measure)).depends_on(&none));
+        v.push(
+            Var::output(
+                "constraint_measure",
+                "",
+                "z1ᵀz1 with z1 = γ/kb; the constraint set is z1i² ≤ c_κi, eq. (18)",
+                Box::new(|m: &M| m.ctrl.status().constraint_measure),
+            )
+            .depends_on(&none),
+        );
         for i in 0..3 {
-            v.push(Var::output_bool(&format!("violation_{}", AX[i]), &format!("κ(z1{}) of eq. (18): true while z1{}² > c_κ{} (state constraint violated)", i + 1, i + 1, i + 1), Box::new(move |m: &M| m.ctrl.status().violation[i])).depends_on(&none));
+            v.push(
+                Var::output_bool(
+                    &format!("violation_{}", AX[i]),
+                    &format!(
+                        "κ(z1{}) of eq. (18): true while z1{}² > c_κ{} (state constraint violated)",
+                        i + 1,
+                        i + 1,
+                        i + 1
+                    ),
+                    Box::new(move |m: &M| m.ctrl.status().violation[i]),
+                )
+                .depends_on(&none),
+            );
         }
-        v.push(Var::output("penalty_norm", "rad/s", "‖lΓ Γ̂ (pᵀκ̂c)‖, the penalty term of eq. (28)", Box::new(|m: &M| {
-            let p = m.ctrl.status().penalty;
-            (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt()
-        })).depends_on(&none));
-        v.push(Var::output_int("rejected_updates", "Adaptive-state updates refused because a new value was not finite (cumulative)", Box::new(|m: &M| m.ctrl.status().rejected_updates.min(i32::MAX as u32) as i32)).depends_on(&none));
+        v.push(
+            Var::output(
+                "penalty_norm",
+                "rad/s",
+                "‖lΓ Γ̂ (pᵀκ̂c)‖, the penalty term of eq. (28)",
+                Box::new(|m: &M| {
+                    let p = m.ctrl.status().penalty;
+                    (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt()
+                }),
+            )
+            .depends_on(&none),
+        );
+        v.push(
+            Var::output_int(
+                "rejected_updates",
+                "Adaptive-state updates refused because a new value was not finite (cumulative)",
+                Box::new(|m: &M| m.ctrl.status().rejected_updates.min(i32::MAX as u32) as i32),
+            )
+            .depends_on(&none),
+        );
         // ---- parameters
         for i in 0..3 {
             let core = ["k1[0]", "k1[1]", "k1[2]"][i];
@@ -104,11 +219,31 @@ impl Model for FtcController {
         scalar!("kn", "", "k_N, Nussbaum adaptation gain, eq. (41). Paper: 0.8.", kn);
         scalar!("eta", "", "η, adaptation rate of ĥ, eq. (41). Paper: 0.5.", eta);
         scalar!("h_leakage", "", "l_ĥ, leakage of ĥ, eq. (41). Paper silent; ours.", h_leakage);
-        scalar!("k_vartheta", "", "k_ϑ in ϑ = k_ϑ/(1 + ‖𝔖‖∞), eq. (41). Paper silent; ours.", k_vartheta);
+        scalar!(
+            "k_vartheta",
+            "",
+            "k_ϑ in ϑ = k_ϑ/(1 + ‖𝔖‖∞), eq. (41). Paper silent; ours.",
+            k_vartheta
+        );
         scalar!("ell_gamma", "", "lΓ, penalty gain, eq. (28). Paper: 0.15.", ell_gamma);
         for i in 0..3 {
             let core = ["c_kappa[0]", "c_kappa[1]", "c_kappa[2]"][i];
-            v.push(Var::param(&format!("c_kappa_{}", AX[i]), "", &format!("c_κ{}, reward threshold on z1{}², eq. (18). Paper: 0.23.", i + 1, i + 1), (Box::new(move |m: &M| m.params.c_kappa[i]), Box::new(move |m: &mut M, x| m.params.c_kappa[i] = x))).range(range(core, |p| p.c_kappa[i] = f64::NAN), core));
+            v.push(
+                Var::param(
+                    &format!("c_kappa_{}", AX[i]),
+                    "",
+                    &format!(
+                        "c_κ{}, reward threshold on z1{}², eq. (18). Paper: 0.23.",
+                        i + 1,
+                        i + 1
+                    ),
+                    (
+                        Box::new(move |m: &M| m.params.c_kappa[i]),
+                        Box::new(move |m: &mut M, x| m.params.c_kappa[i] = x),
+                    ),
+                )
+                .range(range(core, |p| p.c_kappa[i] = f64::NAN), core),
+            );
         }
         for i in 0..3 {
             let core = ["kb[0]", "kb[1]", "kb[2]"][i];
@@ -117,18 +252,40 @@ impl Model for FtcController {
         scalar!("discount", "", "λ, discount factor, eq. (17). Paper: 0.97.", discount);
         scalar!("interval", "s", "T, integral reinforcement interval, eq. (17); T/sample_time must lie in [1, 1024]. Paper silent; ours.", interval);
         scalar!("critic_rate", "", "Λc, critic learning rate, eq. (25). Paper: 0.75.", critic_rate);
-        scalar!("critic_leakage", "", "lc, critic leakage, eq. (25). Paper silent; ours.", critic_leakage);
+        scalar!(
+            "critic_leakage",
+            "",
+            "lc, critic leakage, eq. (25). Paper silent; ours.",
+            critic_leakage
+        );
         scalar!("eta_kappa", "", "η_κ, rate of κ̂c, eq. (25). Paper: 0.75.", eta_kappa);
         scalar!("kappa_leakage", "", "l_κ, rate at which κ̂c tracks the measured interval cost, eq. (25). Paper silent; ours.", kappa_leakage);
         scalar!("actor_rate", "", "Λa, actor learning rate, eq. (43). Paper: 0.82.", actor_rate);
-        scalar!("actor_leakage", "", "Actor leakage, written k_a in eq. (43). Paper: 1.23.", actor_leakage);
+        scalar!(
+            "actor_leakage",
+            "",
+            "Actor leakage, written k_a in eq. (43). Paper: 1.23.",
+            actor_leakage
+        );
         for (layer, sym, eq) in [("critic_rbf", "Hc", "(21)"), ("actor_rbf", "φa", "(38)")] {
             for j in 0..7 {
                 let cc = format!("{layer}.centres");
                 let cw = format!("{layer}.widths");
                 let critic = layer == "critic_rbf";
-                let rc = range(&cc, |p| if critic { p.critic_rbf.centres[j] = f64::NAN } else { p.actor_rbf.centres[j] = f64::NAN });
-                let rwd = range(&cw, |p| if critic { p.critic_rbf.widths[j] = f64::NAN } else { p.actor_rbf.widths[j] = f64::NAN });
+                let rc = range(&cc, |p| {
+                    if critic {
+                        p.critic_rbf.centres[j] = f64::NAN
+                    } else {
+                        p.actor_rbf.centres[j] = f64::NAN
+                    }
+                });
+                let rwd = range(&cw, |p| {
+                    if critic {
+                        p.critic_rbf.widths[j] = f64::NAN
+                    } else {
+                        p.actor_rbf.widths[j] = f64::NAN
+                    }
+                });
                 v.push(
                     Var::param(&format!("{layer}_centre_{}", j + 1), "", &format!("Centre c{} of node {} of {sym}, eq. {eq} (repeated on the 3 inputs). Paper: -1.5…1.5.", j + 1, j + 1), (
                         Box::new(move |m: &M| if critic { m.params.critic_rbf.centres[j] } else { m.params.actor_rbf.centres[j] }),
@@ -145,22 +302,54 @@ impl Model for FtcController {
                 );
             }
         }
-        scalar!("filter_time_constant", "s", "τf, time constant of the command filter that gives ω̇c. Ours.", filter_time_constant);
-        scalar!("chi_max", "", "χ_max, projection bound that keeps χ and N(χ) finite. Ours.", chi_max);
+        scalar!(
+            "filter_time_constant",
+            "s",
+            "τf, time constant of the command filter that gives ω̇c. Ours.",
+            filter_time_constant
+        );
+        scalar!(
+            "chi_max",
+            "",
+            "χ_max, projection bound that keeps χ and N(χ) finite. Ours.",
+            chi_max
+        );
         for i in 0..3 {
             let core = ["chi_initial[0]", "chi_initial[1]", "chi_initial[2]"][i];
-            v.push(Var::param(&format!("chi_initial_{}", AX[i]), "", &format!("χ{}(0); Lemma 1 requires 0. Must lie in [-chi_max, chi_max].", i + 1), (Box::new(move |m: &M| m.params.chi_initial[i]), Box::new(move |m: &mut M, x| m.params.chi_initial[i] = x))).range(range(core, |p| p.chi_initial[i] = f64::NAN), core));
+            v.push(
+                Var::param(
+                    &format!("chi_initial_{}", AX[i]),
+                    "",
+                    &format!("χ{}(0); Lemma 1 requires 0. Must lie in [-chi_max, chi_max].", i + 1),
+                    (
+                        Box::new(move |m: &M| m.params.chi_initial[i]),
+                        Box::new(move |m: &mut M, x| m.params.chi_initial[i] = x),
+                    ),
+                )
+                .range(range(core, |p| p.chi_initial[i] = f64::NAN), core),
+            );
         }
         scalar!("h_initial", "", "ĥ(0).", h_initial);
         scalar!("sample_time", "s", "Controller sample time h; sets the critic delay T/h. A communication step is split into ceil(step/sample_time) updates.", sample_time);
         v.push(Var::param_bool("constraint_enabled", "State-constraint mechanism (critic and penalty) on. false = Case 2's unconstrained control group.", rw!(M, params.constraint_enabled)).core("constraint_enabled"));
-        v.push(Var::param_enum("penalty", "Direction of the penalty term of eq. (28): 1 = as printed, 2 = signed (ours).", &PENALTY, (
-            Box::new(|m: &M| match m.params.penalty {
-                PenaltyMode::AsPrinted => 1,
-                PenaltyMode::Signed => 2,
-            }),
-            Box::new(|m: &mut M, x| m.params.penalty = if x == 2 { PenaltyMode::Signed } else { PenaltyMode::AsPrinted }),
-        )).core("penalty"));
+        v.push(
+            Var::param_enum(
+                "penalty",
+                "Direction of the penalty term of eq. (28): 1 = as printed, 2 = signed (ours).",
+                &PENALTY,
+                (
+                    Box::new(|m: &M| match m.params.penalty {
+                        PenaltyMode::AsPrinted => 1,
+                        PenaltyMode::Signed => 2,
+                    }),
+                    Box::new(|m: &mut M, x| {
+                        m.params.penalty =
+                            if x == 2 { PenaltyMode::Signed } else { PenaltyMode::AsPrinted }
+                    }),
+                ),
+            )
+            .core("penalty"),
+        );
         v
     }
 
@@ -172,8 +361,14 @@ impl Model for FtcController {
 
     fn do_step(&mut self, _t: f64, h: f64) -> Result<(), String> {
         let (n, dt) = fmu_glue::substeps(h, self.params.sample_time)?;
-        let meas = Measurement { attitude: [self.meas[0], self.meas[1], self.meas[2]], rates: [self.meas[3], self.meas[4], self.meas[5]] };
-        let r = Reference { attitude: [self.reference[0], self.reference[1], self.reference[2]], rate: [self.reference[3], self.reference[4], self.reference[5]] };
+        let meas = Measurement {
+            attitude: [self.meas[0], self.meas[1], self.meas[2]],
+            rates: [self.meas[3], self.meas[4], self.meas[5]],
+        };
+        let r = Reference {
+            attitude: [self.reference[0], self.reference[1], self.reference[2]],
+            rate: [self.reference[3], self.reference[4], self.reference[5]],
+        };
         for _ in 0..n {
             let tau = self.ctrl.update(&meas, &r, dt).map_err(|e| e.to_string())?;
             self.out = tau.to_array();
@@ -200,7 +395,21 @@ impl Model for FtcController {
         w.u64(s.samples);
         w.f64s(s.last_output.iter());
         let st = &s.status;
-        for a in [&st.nussbaum_state, &st.nussbaum_gain, &st.gamma_hat, &st.kappa_hat, &st.interval_cost, &st.td_error, &st.z2, &st.z3, &st.omega_c, &st.omega_c_dot, &st.penalty, &st.actor_output, &st.omega_a] {
+        for a in [
+            &st.nussbaum_state,
+            &st.nussbaum_gain,
+            &st.gamma_hat,
+            &st.kappa_hat,
+            &st.interval_cost,
+            &st.td_error,
+            &st.z2,
+            &st.z3,
+            &st.omega_c,
+            &st.omega_c_dot,
+            &st.penalty,
+            &st.actor_output,
+            &st.omega_a,
+        ] {
             w.f64s(a.iter());
         }
         w.f64(st.bound_estimate);
@@ -234,7 +443,21 @@ impl Model for FtcController {
         s.samples = r.u64()?;
         r.f64s(s.last_output.iter_mut())?;
         let st = &mut s.status;
-        for a in [&mut st.nussbaum_state, &mut st.nussbaum_gain, &mut st.gamma_hat, &mut st.kappa_hat, &mut st.interval_cost, &mut st.td_error, &mut st.z2, &mut st.z3, &mut st.omega_c, &mut st.omega_c_dot, &mut st.penalty, &mut st.actor_output, &mut st.omega_a] {
+        for a in [
+            &mut st.nussbaum_state,
+            &mut st.nussbaum_gain,
+            &mut st.gamma_hat,
+            &mut st.kappa_hat,
+            &mut st.interval_cost,
+            &mut st.td_error,
+            &mut st.z2,
+            &mut st.z3,
+            &mut st.omega_c,
+            &mut st.omega_c_dot,
+            &mut st.penalty,
+            &mut st.actor_output,
+            &mut st.omega_a,
+        ] {
             r.f64s(a.iter_mut())?;
         }
         st.bound_estimate = r.f64()?;
@@ -276,7 +499,9 @@ mod tests {
         assert!(Ftc::new(FtcParams::default()).is_ok());
         fmu_glue::xml::check_table::<FtcController>().unwrap();
         for v in FtcController::variables() {
-            if let (fmu_glue::Kind::Real { range, .. }, fmu_glue::Causality::Parameter) = (&v.kind, v.causality) {
+            if let (fmu_glue::Kind::Real { range, .. }, fmu_glue::Causality::Parameter) =
+                (&v.kind, v.causality)
+            {
                 assert!(range.is_some(), "no range probed for `{}`", v.name);
             }
         }

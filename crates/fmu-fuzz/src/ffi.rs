@@ -40,7 +40,11 @@ pub const FMUS: [(&str, &str); 4] = [
 /// set, else next to the running executable (`target/<profile>/deps/`, where cargo puts the
 /// cdylibs of this crate's dependencies, then `target/<profile>/`).
 pub fn find_library(model: &str) -> Result<PathBuf, String> {
-    let krate = FMUS.iter().find(|(m, _)| *m == model).map(|(_, c)| *c).ok_or_else(|| format!("unknown FMU `{model}`"))?;
+    let krate = FMUS
+        .iter()
+        .find(|(m, _)| *m == model)
+        .map(|(_, c)| *c)
+        .ok_or_else(|| format!("unknown FMU `{model}`"))?;
     let file = format!("{}{krate}{}", std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX);
     let mut dirs: Vec<PathBuf> = Vec::new();
     if let Some(d) = std::env::var_os("FMU_LIB_DIR") {
@@ -204,7 +208,13 @@ unsafe fn text(p: *const c_char) -> String {
 /// with `%` escaped as `%%` and no further arguments, so a non-variadic function with the
 /// five fixed parameters receives them correctly (x86-64 System V and AArch64 pass the fixed
 /// arguments of a variadic call exactly like a normal call).
-unsafe extern "C" fn logger(env: fmi2ComponentEnvironment, instance: fmi2String, status: fmi2Status, category: fmi2String, message: fmi2String) {
+unsafe extern "C" fn logger(
+    env: fmi2ComponentEnvironment,
+    instance: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    message: fmi2String,
+) {
     if env.is_null() {
         return;
     }
@@ -269,10 +279,28 @@ extern "C" {
 
 /// The callback struct an importer passes to fmi2Instantiate, logging into `sink`.
 pub fn callbacks(sink: &LogSink) -> fmi2CallbackFunctions {
-    type Fixed = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
+    type Fixed = unsafe extern "C" fn(
+        fmi2ComponentEnvironment,
+        fmi2String,
+        fmi2Status,
+        fmi2String,
+        fmi2String,
+    );
     let fixed: Fixed = logger;
     // SAFETY: see `logger`: same fixed parameters, no variadic arguments are ever read.
-    let variadic: fmi2CallbackLogger = Some(unsafe { std::mem::transmute::<Fixed, unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(fixed) });
+    let variadic: fmi2CallbackLogger = Some(unsafe {
+        std::mem::transmute::<
+            Fixed,
+            unsafe extern "C" fn(
+                fmi2ComponentEnvironment,
+                fmi2String,
+                fmi2Status,
+                fmi2String,
+                fmi2String,
+                ...
+            ),
+        >(fixed)
+    });
     fmi2CallbackFunctions {
         logger: variadic,
         allocateMemory: Some(allocate_memory),

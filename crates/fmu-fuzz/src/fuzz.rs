@@ -61,7 +61,17 @@ impl Snap {
     fn fresh(n_inputs: usize, starts: &[f64]) -> Snap {
         let mut inputs = vec![0.0; n_inputs];
         inputs.copy_from_slice(&starts[..n_inputs]);
-        Snap { st: St::Instantiated, start: 0.0, stop: None, time: 0.0, last: 0.0, params_changed: false, inputs, tainted: false, calm: true }
+        Snap {
+            st: St::Instantiated,
+            start: 0.0,
+            stop: None,
+            time: 0.0,
+            last: 0.0,
+            params_changed: false,
+            inputs,
+            tainted: false,
+            calm: true,
+        }
     }
     fn inputs_moderate(&self) -> bool {
         self.inputs.iter().all(|x| x.abs() <= 2.0)
@@ -84,7 +94,15 @@ impl Live {
     }
 }
 
-const CATEGORIES: [&str; 7] = ["logEvents", "logCalls", "logStatusWarning", "logStatusDiscard", "logStatusError", "logStatusFatal", "logAll"];
+const CATEGORIES: [&str; 7] = [
+    "logEvents",
+    "logCalls",
+    "logStatusWarning",
+    "logStatusDiscard",
+    "logStatusError",
+    "logStatusFatal",
+    "logAll",
+];
 
 /// Results of one fuzzing run on one FMU.
 #[derive(Debug, Default)]
@@ -118,7 +136,8 @@ impl Report {
         t
     }
     pub fn summary(&self) -> String {
-        let totals: Vec<String> = self.status_totals().iter().map(|(s, n)| format!("{s} {n}")).collect();
+        let totals: Vec<String> =
+            self.status_totals().iter().map(|(s, n)| format!("{s} {n}")).collect();
         format!(
             "{}: seed {}, {} calls, {} instances, {} distinct (call, status) pairs; statuses: {}; states saved {}, restored {}, corrupt blobs rejected {}, corrupt payloads accepted by the envelope {} (restored {}, non-finite reads from them {}, all in the Error state), model step errors {}, log messages {}; failures {}",
             self.model,
@@ -201,31 +220,49 @@ impl<'a> Fuzzer<'a> {
     fn fail(&mut self, msg: String) {
         self.report.failure_count += 1;
         if self.report.failures.len() < MAX_FAILURES {
-            self.report.failures.push(format!("call #{} (seed {}): {msg}", self.report.calls, self.report.seed));
+            self.report
+                .failures
+                .push(format!("call #{} (seed {}): {msg}", self.report.calls, self.report.seed));
         }
     }
 
     /// Make one call and check its status against `allowed`. `inst` = index of the live
     /// instance the call goes to (None: NULL component or no instance).
-    fn call(&mut self, name: &'static str, inst: Option<usize>, allowed: &[fmi2Status], f: impl FnOnce() -> fmi2Status) -> fmi2Status {
+    fn call(
+        &mut self,
+        name: &'static str,
+        inst: Option<usize>,
+        allowed: &[fmi2Status],
+        f: impl FnOnce() -> fmi2Status,
+    ) -> fmi2Status {
         if let Some(i) = inst {
             self.live[i].sink.clear();
         }
         let s = f();
         self.report.calls += 1;
-        *self.report.statuses.entry((name.to_string(), status_name(s).to_string())).or_insert(0) += 1;
+        *self.report.statuses.entry((name.to_string(), status_name(s).to_string())).or_insert(0) +=
+            1;
         let tainted = inst.is_some_and(|i| self.live[i].m.tainted);
         let ok = if tainted { s == OK || s == ERROR } else { allowed.contains(&s) };
         let logs = inst.map(|i| self.live[i].sink.take()).unwrap_or_default();
         if !ok || s == FATAL {
             let want: Vec<&str> = allowed.iter().map(|s| status_name(*s)).collect();
-            let st = inst.map(|i| format!("{:?}", self.live[i].m)).unwrap_or_else(|| "no instance".into());
+            let st = inst
+                .map(|i| format!("{:?}", self.live[i].m))
+                .unwrap_or_else(|| "no instance".into());
             let msgs: Vec<String> = logs.iter().map(|e| e.message.clone()).collect();
-            self.fail(format!("{name} returned {}, allowed {want:?}; mirror {st}; log: {msgs:?}", status_name(s)));
+            self.fail(format!(
+                "{name} returned {}, allowed {want:?}; mirror {st}; log: {msgs:?}",
+                status_name(s)
+            ));
         } else if s == ERROR {
             if let Some(i) = inst {
-                if self.live[i].errors_logged() && !logs.iter().any(|e| e.status == ERROR && e.category == "logStatusError") {
-                    self.fail(format!("{name} returned fmi2Error without an error message (log: {logs:?})"));
+                if self.live[i].errors_logged()
+                    && !logs.iter().any(|e| e.status == ERROR && e.category == "logStatusError")
+                {
+                    self.fail(format!(
+                        "{name} returned fmi2Error without an error message (log: {logs:?})"
+                    ));
                 }
             }
         }
@@ -233,7 +270,10 @@ impl<'a> Fuzzer<'a> {
             for e in &logs {
                 if e.instance != self.live[i].name.to_string_lossy() {
                     let who = self.live[i].name.to_string_lossy().into_owned();
-                    self.fail(format!("{name}: logged with instance name `{}`, not `{who}`", e.instance));
+                    self.fail(format!(
+                        "{name}: logged with instance name `{}`, not `{who}`",
+                        e.instance
+                    ));
                 }
             }
         }
@@ -257,7 +297,22 @@ impl<'a> Fuzzer<'a> {
     }
 
     fn wild_real(&mut self) -> f64 {
-        let specials = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e300, -1e300, f64::MAX, f64::MIN, f64::MIN_POSITIVE, 5e-324, -0.0, 0.0, 1e-300, 1e12, -1e12];
+        let specials = [
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            1e300,
+            -1e300,
+            f64::MAX,
+            f64::MIN,
+            f64::MIN_POSITIVE,
+            5e-324,
+            -0.0,
+            0.0,
+            1e-300,
+            1e12,
+            -1e12,
+        ];
         match self.rng.below(10) {
             0..=5 => self.rng.uniform(-2.0, 2.0),
             6 => self.rng.uniform(-100.0, 100.0),
@@ -330,9 +385,12 @@ impl<'a> Fuzzer<'a> {
     fn platform(&mut self) {
         let api = self.api;
         // SAFETY: no arguments; returns a static string.
-        let tp = unsafe { std::ffi::CStr::from_ptr((api.get_types_platform)()) }.to_string_lossy().into_owned();
+        let tp = unsafe { std::ffi::CStr::from_ptr((api.get_types_platform)()) }
+            .to_string_lossy()
+            .into_owned();
         // SAFETY: as above.
-        let ver = unsafe { std::ffi::CStr::from_ptr((api.get_version)()) }.to_string_lossy().into_owned();
+        let ver =
+            unsafe { std::ffi::CStr::from_ptr((api.get_version)()) }.to_string_lossy().into_owned();
         self.report.calls += 2;
         if tp != "default" || ver != "2.0" {
             self.fail(format!("fmi2GetTypesPlatform/fmi2GetVersion gave `{tp}`/`{ver}`"));
@@ -350,7 +408,13 @@ impl<'a> Fuzzer<'a> {
         let empty = c"";
         let junk_res = c"\x01\x7f not a URI %s %n";
         let full = self.live.len() >= MAX_LIVE;
-        let variant = if full { 1 + self.rng.below(8) } else if self.rng.chance(0.7) { 0 } else { self.rng.below(9) };
+        let variant = if full {
+            1 + self.rng.below(8)
+        } else if self.rng.chance(0.7) {
+            0
+        } else {
+            self.rng.below(9)
+        };
         let mut p_name: *const c_char = name.as_ptr();
         let mut ty = fmi2Type_fmi2CoSimulation;
         let mut p_guid: *const c_char = guid.as_ptr();
@@ -401,13 +465,17 @@ impl<'a> Fuzzer<'a> {
             self.live.push(Live { c, sink, name, m, cats, states: Vec::new() });
         } else {
             if !c.is_null() {
-                self.fail(format!("fmi2Instantiate variant {variant} (invalid argument) returned an instance"));
+                self.fail(format!(
+                    "fmi2Instantiate variant {variant} (invalid argument) returned an instance"
+                ));
                 // SAFETY: it is an instance; free it.
                 unsafe { (api.free_instance)(c) };
                 return;
             }
             if expect_log && !logs.iter().any(|e| e.status == ERROR) {
-                self.fail(format!("fmi2Instantiate variant {variant} refused without an error message"));
+                self.fail(format!(
+                    "fmi2Instantiate variant {variant} refused without an error message"
+                ));
             }
         }
     }
@@ -425,7 +493,11 @@ impl<'a> Fuzzer<'a> {
                         let st = unsafe { (api.free_fmu_state)(l.c, &mut s) };
                         self.report.calls += 1;
                         if st != OK || !s.is_null() {
-                            self.fail(format!("fmi2FreeFMUstate of an own state gave {} (handle NULL: {})", status_name(st), s.is_null()));
+                            self.fail(format!(
+                                "fmi2FreeFMUstate of an own state gave {} (handle NULL: {})",
+                                status_name(st),
+                                s.is_null()
+                            ));
                         }
                     }
                 }
@@ -447,7 +519,8 @@ impl<'a> Fuzzer<'a> {
         let api = self.api;
         let (c, inst) = self.target();
         let on = self.rng.chance(0.3);
-        let names: Vec<CString> = CATEGORIES.iter().map(|s| CString::new(*s).unwrap_or_default()).collect();
+        let names: Vec<CString> =
+            CATEGORIES.iter().map(|s| CString::new(*s).unwrap_or_default()).collect();
         let mut ptrs: Vec<*const c_char> = Vec::new();
         let mut chosen: Vec<usize> = Vec::new();
         let variant = self.rng.below(6);
@@ -476,7 +549,9 @@ impl<'a> Fuzzer<'a> {
         };
         let want = if inst.is_some() && valid { OK } else { ERROR };
         // SAFETY: p is NULL or holds n entries (each NULL or a C string).
-        let s = self.call("fmi2SetDebugLogging", inst, &[want], || unsafe { (api.set_debug_logging)(c, on as fmi2Boolean, n, p) });
+        let s = self.call("fmi2SetDebugLogging", inst, &[want], || unsafe {
+            (api.set_debug_logging)(c, on as fmi2Boolean, n, p)
+        });
         if let (Some(i), true) = (inst, s == OK) {
             let l = &mut self.live[i];
             if chosen.is_empty() {
@@ -527,7 +602,9 @@ impl<'a> Fuzzer<'a> {
             _ => {
                 let api = self.api;
                 // SAFETY: NULL component is refused by the FMU.
-                self.call("fmi2SetupExperiment", None, &[ERROR], || unsafe { (api.setup_experiment)(null_mut(), 0, 0.0, 0.0, 0, 0.0) });
+                self.call("fmi2SetupExperiment", None, &[ERROR], || unsafe {
+                    (api.setup_experiment)(null_mut(), 0, 0.0, 0.0, 0, 0.0)
+                });
             }
         }
     }
@@ -549,13 +626,31 @@ impl<'a> Fuzzer<'a> {
             (self.rng.chance(0.5), self.wild_real(), start, self.rng.chance(0.5), stop)
         } else {
             let start = if self.rng.chance(0.7) { 0.0 } else { self.rng.uniform(-5.0, 5.0) };
-            (self.rng.chance(0.5), 1e-6, start, self.rng.chance(0.3), start + self.rng.uniform(0.01, 2.0))
+            (
+                self.rng.chance(0.5),
+                1e-6,
+                start,
+                self.rng.chance(0.3),
+                start + self.rng.uniform(0.01, 2.0),
+            )
         };
         let st = self.live[i].m.st;
-        let valid = st == St::Instantiated && start.is_finite() && !(stop_def && !(stop.is_finite() && stop >= start)) && !(tol_def && !(tol.is_finite() && tol > 0.0));
+        let valid = st == St::Instantiated
+            && start.is_finite()
+            && !(stop_def && !(stop.is_finite() && stop >= start))
+            && !(tol_def && !(tol.is_finite() && tol > 0.0));
         let want = if valid { OK } else { ERROR };
         // SAFETY: live instance.
-        let s = self.call("fmi2SetupExperiment", Some(i), &[want], || unsafe { (api.setup_experiment)(c, tol_def as fmi2Boolean, tol, start, stop_def as fmi2Boolean, stop) });
+        let s = self.call("fmi2SetupExperiment", Some(i), &[want], || unsafe {
+            (api.setup_experiment)(
+                c,
+                tol_def as fmi2Boolean,
+                tol,
+                start,
+                stop_def as fmi2Boolean,
+                stop,
+            )
+        });
         if s == OK {
             let m = &mut self.live[i].m;
             m.start = start;
@@ -584,7 +679,11 @@ impl<'a> Fuzzer<'a> {
         let m = self.live[i].m.clone();
         let allowed: &[fmi2Status] = match (name, m.st) {
             ("fmi2EnterInitializationMode", St::Instantiated) => &[OK],
-            ("fmi2ExitInitializationMode", St::Init) if m.params_changed || !m.start.is_finite() || m.start.abs() > 1e9 => &[OK, ERROR],
+            ("fmi2ExitInitializationMode", St::Init)
+                if m.params_changed || !m.start.is_finite() || m.start.abs() > 1e9 =>
+            {
+                &[OK, ERROR]
+            }
             ("fmi2ExitInitializationMode", St::Init) => &[OK],
             ("fmi2Terminate", St::StepComplete) => &[OK],
             _ => &[ERROR],
@@ -629,7 +728,12 @@ impl<'a> Fuzzer<'a> {
         for _ in 0..n {
             match self.rng.below(20) {
                 0 => {
-                    out.push(*self.rng.pick(&[self.md.vars.len() as u32, self.md.vars.len() as u32 + 7, u32::MAX, u32::MAX / 2]));
+                    out.push(*self.rng.pick(&[
+                        self.md.vars.len() as u32,
+                        self.md.vars.len() as u32 + 7,
+                        u32::MAX,
+                        u32::MAX / 2,
+                    ]));
                     all_ok = false;
                 }
                 1 => {
@@ -661,7 +765,8 @@ impl<'a> Fuzzer<'a> {
             None => (vec![ERROR], None),
             Some(i) => {
                 let m = &self.live[i].m;
-                let state_ok = matches!(m.st, St::Init | St::StepComplete | St::Terminated | St::Error);
+                let state_ok =
+                    matches!(m.st, St::Init | St::StepComplete | St::Terminated | St::Error);
                 let a = if !state_ok || null_values || null_vr || !types_ok {
                     vec![ERROR]
                 } else if m.st == St::Init && m.params_changed {
@@ -711,7 +816,8 @@ impl<'a> Fuzzer<'a> {
             self.tainted_nonfinite(inst);
         } else if s == OK && name == "fmi2GetReal" && st != Some(St::Error) {
             if let Some(k) = reals.iter().position(|x| !x.is_finite()) {
-                let vname = self.md.vars.get(vr[k] as usize).map(|v| v.name.clone()).unwrap_or_default();
+                let vname =
+                    self.md.vars.get(vr[k] as usize).map(|v| v.name.clone()).unwrap_or_default();
                 self.fail(format!("fmi2GetReal gave `{vname}` = {} in state {st:?}", reals[k]));
             }
         }
@@ -721,10 +827,18 @@ impl<'a> Fuzzer<'a> {
     fn check_outputs(&mut self, i: usize) {
         let api = self.api;
         let c = self.live[i].c;
-        let vr: Vec<u32> = self.md.vars.iter().filter(|v| v.ty == Ty::Real && v.causality == "output").map(|v| v.vr).collect();
+        let vr: Vec<u32> = self
+            .md
+            .vars
+            .iter()
+            .filter(|v| v.ty == Ty::Real && v.causality == "output")
+            .map(|v| v.vr)
+            .collect();
         let mut out = vec![0.0; vr.len()];
         // SAFETY: arrays of vr.len().
-        let s = self.call("fmi2GetReal", Some(i), &[OK], || unsafe { (api.get_real)(c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) });
+        let s = self.call("fmi2GetReal", Some(i), &[OK], || unsafe {
+            (api.get_real)(c, vr.as_ptr(), vr.len(), out.as_mut_ptr())
+        });
         if s == OK && self.live[i].m.tainted {
             if out.iter().any(|x| !x.is_finite()) {
                 self.tainted_nonfinite(Some(i));
@@ -733,7 +847,10 @@ impl<'a> Fuzzer<'a> {
             if let Some(k) = out.iter().position(|x| !x.is_finite()) {
                 let name = self.md.vars[vr[k] as usize].name.clone();
                 let m = format!("{:?}", self.live[i].m);
-                self.fail(format!("after a successful fmi2DoStep `{name}` = {}; mirror {m}", out[k]));
+                self.fail(format!(
+                    "after a successful fmi2DoStep `{name}` = {}; mirror {m}",
+                    out[k]
+                ));
             }
         }
     }
@@ -744,7 +861,13 @@ impl<'a> Fuzzer<'a> {
             Some(i) if !self.rng.chance(0.04) => (self.live[i].c, Some(i)),
             _ => (null_mut(), None),
         };
-        let pool: Vec<Variable> = self.md.vars.iter().filter(|v| v.ty == Ty::Real && if params { v.is_parameter() } else { v.is_input() }).cloned().collect();
+        let pool: Vec<Variable> = self
+            .md
+            .vars
+            .iter()
+            .filter(|v| v.ty == Ty::Real && if params { v.is_parameter() } else { v.is_input() })
+            .cloned()
+            .collect();
         let n = if pool.is_empty() { self.rng.below(2) } else { 1 + self.rng.below(3) };
         let mut vr = Vec::new();
         let mut vals = Vec::new();
@@ -805,7 +928,9 @@ impl<'a> Fuzzer<'a> {
         };
         let pv = if null { std::ptr::null() } else { vals.as_ptr() };
         // SAFETY: arrays of vr.len() or NULL.
-        let s = self.call("fmi2SetReal", inst, allowed, || unsafe { (api.set_real)(c, vr.as_ptr(), vr.len(), pv) });
+        let s = self.call("fmi2SetReal", inst, allowed, || unsafe {
+            (api.set_real)(c, vr.as_ptr(), vr.len(), pv)
+        });
         if let (Some(i), OK) = (inst, s) {
             for (r, x) in vr.iter().zip(&vals) {
                 if let Some(k) = self.inputs.iter().position(|v| v.vr == *r) {
@@ -838,7 +963,13 @@ impl<'a> Fuzzer<'a> {
         let state_ok = matches!(st, Some(St::Instantiated | St::Init | St::StepComplete));
         match self.rng.below(3) {
             0 => {
-                let pool: Vec<Variable> = self.md.vars.iter().filter(|v| matches!(v.ty, Ty::Integer | Ty::Enumeration)).cloned().collect();
+                let pool: Vec<Variable> = self
+                    .md
+                    .vars
+                    .iter()
+                    .filter(|v| matches!(v.ty, Ty::Integer | Ty::Enumeration))
+                    .cloned()
+                    .collect();
                 let (vr, v, verdict) = if pool.is_empty() || self.rng.chance(0.1) {
                     (vec![self.md.vars.len() as u32], vec![1], Some(false))
                 } else {
@@ -848,13 +979,31 @@ impl<'a> Fuzzer<'a> {
                         1 => *self.rng.pick(&[0, -1, i32::MIN, i32::MAX, 1000]),
                         _ => self.rng.below(6) as i32,
                     };
-                    let (lo, hi) = if var.ty == Ty::Enumeration { (1, var.items as i32) } else { (var.min.unwrap_or(i32::MIN as f64) as i32, var.max.unwrap_or(i32::MAX as f64) as i32) };
-                    let ok = var.settable() && (lo..=hi).contains(&x) && !(st == Some(St::StepComplete) && var.is_parameter() && var.variability != "tunable");
+                    let (lo, hi) = if var.ty == Ty::Enumeration {
+                        (1, var.items as i32)
+                    } else {
+                        (
+                            var.min.unwrap_or(i32::MIN as f64) as i32,
+                            var.max.unwrap_or(i32::MAX as f64) as i32,
+                        )
+                    };
+                    let ok = var.settable()
+                        && (lo..=hi).contains(&x)
+                        && !(st == Some(St::StepComplete)
+                            && var.is_parameter()
+                            && var.variability != "tunable");
                     (vec![var.vr], vec![x], Some(ok))
                 };
-                let allowed: &[fmi2Status] = if inst.is_some() && state_ok && verdict == Some(true) { &[OK] } else { &[ERROR] };
+                let allowed: &[fmi2Status] = if inst.is_some() && state_ok && verdict == Some(true)
+                {
+                    &[OK]
+                } else {
+                    &[ERROR]
+                };
                 // SAFETY: arrays of equal length.
-                let s = self.call("fmi2SetInteger", inst, allowed, || unsafe { (api.set_integer)(c, vr.as_ptr(), vr.len(), v.as_ptr()) });
+                let s = self.call("fmi2SetInteger", inst, allowed, || unsafe {
+                    (api.set_integer)(c, vr.as_ptr(), vr.len(), v.as_ptr())
+                });
                 if let (Some(i), OK) = (inst, s) {
                     if self.md.vars[vr[0] as usize].is_parameter() {
                         self.live[i].m.params_changed = true;
@@ -862,18 +1011,25 @@ impl<'a> Fuzzer<'a> {
                 }
             }
             1 => {
-                let pool: Vec<Variable> = self.md.vars.iter().filter(|v| v.ty == Ty::Boolean).cloned().collect();
+                let pool: Vec<Variable> =
+                    self.md.vars.iter().filter(|v| v.ty == Ty::Boolean).cloned().collect();
                 let (vr, ok) = if pool.is_empty() || self.rng.chance(0.1) {
                     (vec![u32::MAX], false)
                 } else {
                     let var = pool[self.rng.below(pool.len())].clone();
-                    let ok = var.settable() && !(st == Some(St::StepComplete) && var.is_parameter() && var.variability != "tunable");
+                    let ok = var.settable()
+                        && !(st == Some(St::StepComplete)
+                            && var.is_parameter()
+                            && var.variability != "tunable");
                     (vec![var.vr], ok)
                 };
                 let v = [*self.rng.pick(&[0, 1, 2, -1])];
-                let allowed: &[fmi2Status] = if inst.is_some() && state_ok && ok { &[OK] } else { &[ERROR] };
+                let allowed: &[fmi2Status] =
+                    if inst.is_some() && state_ok && ok { &[OK] } else { &[ERROR] };
                 // SAFETY: arrays of length 1.
-                let s = self.call("fmi2SetBoolean", inst, allowed, || unsafe { (api.set_boolean)(c, vr.as_ptr(), 1, v.as_ptr()) });
+                let s = self.call("fmi2SetBoolean", inst, allowed, || unsafe {
+                    (api.set_boolean)(c, vr.as_ptr(), 1, v.as_ptr())
+                });
                 if let (Some(i), OK) = (inst, s) {
                     if self.md.vars[vr[0] as usize].is_parameter() {
                         self.live[i].m.params_changed = true;
@@ -886,9 +1042,12 @@ impl<'a> Fuzzer<'a> {
                 let vr = [0u32];
                 let text = c"x";
                 let v = [text.as_ptr()];
-                let allowed: &[fmi2Status] = if inst.is_some() && state_ok && n == 0 { &[OK] } else { &[ERROR] };
+                let allowed: &[fmi2Status] =
+                    if inst.is_some() && state_ok && n == 0 { &[OK] } else { &[ERROR] };
                 // SAFETY: arrays of length 1 ≥ n.
-                self.call("fmi2SetString", inst, allowed, || unsafe { (api.set_string)(c, vr.as_ptr(), n, v.as_ptr()) });
+                self.call("fmi2SetString", inst, allowed, || unsafe {
+                    (api.set_string)(c, vr.as_ptr(), n, v.as_ptr())
+                });
             }
         }
     }
@@ -924,10 +1083,22 @@ impl<'a> Fuzzer<'a> {
             (t, h)
         };
         let eps = 1e-9 * m.time.abs().max(1.0);
-        let arg_ok = m.st == St::StepComplete && h.is_finite() && h > 0.0 && t.is_finite() && (t - m.time).abs() <= eps && (t + h).is_finite() && m.stop.is_none_or(|stop| t + h <= stop + eps);
+        let arg_ok = m.st == St::StepComplete
+            && h.is_finite()
+            && h > 0.0
+            && t.is_finite()
+            && (t - m.time).abs() <= eps
+            && (t + h).is_finite()
+            && m.stop.is_none_or(|stop| t + h <= stop + eps);
         // Open loop the models drift (the plant reaches the Euler singularity at ±90° pitch,
         // the adaptive laws integrate a constant error): only early, tame steps are certain.
-        let certain = arg_ok && !m.params_changed && m.calm && m.inputs_moderate() && h <= 0.05 && m.start.abs() <= 1e6 && m.time - m.start <= 0.2;
+        let certain = arg_ok
+            && !m.params_changed
+            && m.calm
+            && m.inputs_moderate()
+            && h <= 0.05
+            && m.start.abs() <= 1e6
+            && m.time - m.start <= 0.2;
         let allowed: &[fmi2Status] = if !arg_ok {
             &[ERROR]
         } else if certain {
@@ -967,12 +1138,24 @@ impl<'a> Fuzzer<'a> {
         let null = self.rng.chance(0.05);
         match self.rng.below(5) {
             0 => {
-                let kind = if self.rng.chance(0.8) { fmi2StatusKind_fmi2LastSuccessfulTime } else { *self.rng.pick(&[0, 1, 3, 99]) };
+                let kind = if self.rng.chance(0.8) {
+                    fmi2StatusKind_fmi2LastSuccessfulTime
+                } else {
+                    *self.rng.pick(&[0, 1, 3, 99])
+                };
                 let mut v = f64::NAN;
                 let pv: *mut f64 = if null { null_mut() } else { &mut v };
-                let good = inst.is_some() && state_ok && !null && kind == fmi2StatusKind_fmi2LastSuccessfulTime;
+                let good = inst.is_some()
+                    && state_ok
+                    && !null
+                    && kind == fmi2StatusKind_fmi2LastSuccessfulTime;
                 // SAFETY: pv NULL or valid.
-                let s = self.call("fmi2GetRealStatus", inst, &[if good { OK } else { ERROR }], || unsafe { (api.get_real_status)(c, kind, pv) });
+                let s = self.call(
+                    "fmi2GetRealStatus",
+                    inst,
+                    &[if good { OK } else { ERROR }],
+                    || unsafe { (api.get_real_status)(c, kind, pv) },
+                );
                 if let (Some(i), OK) = (inst, s) {
                     let last = self.live[i].m.last;
                     if v.to_bits() != last.to_bits() && !self.live[i].m.tainted {
@@ -981,12 +1164,22 @@ impl<'a> Fuzzer<'a> {
                 }
             }
             1 => {
-                let kind = if self.rng.chance(0.8) { fmi2StatusKind_fmi2Terminated } else { *self.rng.pick(&[0, 1, 2, 77]) };
+                let kind = if self.rng.chance(0.8) {
+                    fmi2StatusKind_fmi2Terminated
+                } else {
+                    *self.rng.pick(&[0, 1, 2, 77])
+                };
                 let mut v: fmi2Boolean = 7;
                 let pv: *mut fmi2Boolean = if null { null_mut() } else { &mut v };
-                let good = inst.is_some() && state_ok && !null && kind == fmi2StatusKind_fmi2Terminated;
+                let good =
+                    inst.is_some() && state_ok && !null && kind == fmi2StatusKind_fmi2Terminated;
                 // SAFETY: pv NULL or valid.
-                let s = self.call("fmi2GetBooleanStatus", inst, &[if good { OK } else { ERROR }], || unsafe { (api.get_boolean_status)(c, kind, pv) });
+                let s = self.call(
+                    "fmi2GetBooleanStatus",
+                    inst,
+                    &[if good { OK } else { ERROR }],
+                    || unsafe { (api.get_boolean_status)(c, kind, pv) },
+                );
                 if s == OK && v != 0 && v != 1 {
                     self.fail(format!("fmi2GetBooleanStatus(fmi2Terminated) wrote {v}"));
                 }
@@ -994,17 +1187,23 @@ impl<'a> Fuzzer<'a> {
             2 => {
                 let mut v: fmi2Status = 0;
                 // SAFETY: valid pointer; the call is refused.
-                self.call("fmi2GetStatus", inst, &[ERROR], || unsafe { (api.get_status)(c, 0, &mut v) });
+                self.call("fmi2GetStatus", inst, &[ERROR], || unsafe {
+                    (api.get_status)(c, 0, &mut v)
+                });
             }
             3 => {
                 let mut v: fmi2Integer = 0;
                 // SAFETY: valid pointer; the call is refused.
-                self.call("fmi2GetIntegerStatus", inst, &[ERROR], || unsafe { (api.get_integer_status)(c, 0, &mut v) });
+                self.call("fmi2GetIntegerStatus", inst, &[ERROR], || unsafe {
+                    (api.get_integer_status)(c, 0, &mut v)
+                });
             }
             _ => {
                 let mut v: fmi2String = std::ptr::null();
                 // SAFETY: valid pointer; the call is refused.
-                self.call("fmi2GetStringStatus", inst, &[ERROR], || unsafe { (api.get_string_status)(c, 0, &mut v) });
+                self.call("fmi2GetStringStatus", inst, &[ERROR], || unsafe {
+                    (api.get_string_status)(c, 0, &mut v)
+                });
             }
         }
     }
@@ -1020,24 +1219,55 @@ impl<'a> Fuzzer<'a> {
         // SAFETY: every pointer is valid for the sizes passed; the FMU refuses the call.
         unsafe {
             match self.rng.below(15) {
-                0 => self.call("fmi2GetDirectionalDerivative", inst, &[ERROR], || (api.get_directional_derivative)(c, vr.as_ptr(), 2, vr.as_ptr(), 2, p, p)),
+                0 => self.call("fmi2GetDirectionalDerivative", inst, &[ERROR], || {
+                    (api.get_directional_derivative)(c, vr.as_ptr(), 2, vr.as_ptr(), 2, p, p)
+                }),
                 1 => self.call("fmi2EnterEventMode", inst, &[ERROR], || (api.enter_event_mode)(c)),
                 2 => {
                     let mut info: fmi2EventInfo = std::mem::zeroed();
-                    self.call("fmi2NewDiscreteStates", inst, &[ERROR], || (api.new_discrete_states)(c, &mut info))
+                    self.call("fmi2NewDiscreteStates", inst, &[ERROR], || {
+                        (api.new_discrete_states)(c, &mut info)
+                    })
                 }
-                3 => self.call("fmi2EnterContinuousTimeMode", inst, &[ERROR], || (api.enter_continuous_time_mode)(c)),
-                4 => self.call("fmi2CompletedIntegratorStep", inst, &[ERROR], || (api.completed_integrator_step)(c, 1, b.as_mut_ptr(), b.as_mut_ptr().add(1))),
+                3 => self.call("fmi2EnterContinuousTimeMode", inst, &[ERROR], || {
+                    (api.enter_continuous_time_mode)(c)
+                }),
+                4 => self.call("fmi2CompletedIntegratorStep", inst, &[ERROR], || {
+                    (api.completed_integrator_step)(c, 1, b.as_mut_ptr(), b.as_mut_ptr().add(1))
+                }),
                 5 => self.call("fmi2SetTime", inst, &[ERROR], || (api.set_time)(c, 1.0)),
-                6 => self.call("fmi2SetContinuousStates", inst, &[ERROR], || (api.set_continuous_states)(c, p, 4)),
-                7 => self.call("fmi2GetDerivatives", inst, &[ERROR], || (api.get_derivatives)(c, p, 4)),
-                8 => self.call("fmi2GetEventIndicators", inst, &[ERROR], || (api.get_event_indicators)(c, p, 4)),
-                9 => self.call("fmi2GetContinuousStates", inst, &[ERROR], || (api.get_continuous_states)(c, p, 4)),
-                10 => self.call("fmi2GetNominalsOfContinuousStates", inst, &[ERROR], || (api.get_nominals)(c, p, 4)),
-                11 => self.call("fmi2SetRealInputDerivatives", inst, &[ERROR], || (api.set_real_input_derivatives)(c, vr.as_ptr(), 2, order.as_ptr(), p)),
-                12 => self.call("fmi2GetRealOutputDerivatives", inst, &[ERROR], || (api.get_real_output_derivatives)(c, vr.as_ptr(), 2, order.as_ptr(), p)),
+                6 => self.call("fmi2SetContinuousStates", inst, &[ERROR], || {
+                    (api.set_continuous_states)(c, p, 4)
+                }),
+                7 => self
+                    .call("fmi2GetDerivatives", inst, &[ERROR], || (api.get_derivatives)(c, p, 4)),
+                8 => self.call("fmi2GetEventIndicators", inst, &[ERROR], || {
+                    (api.get_event_indicators)(c, p, 4)
+                }),
+                9 => self.call("fmi2GetContinuousStates", inst, &[ERROR], || {
+                    (api.get_continuous_states)(c, p, 4)
+                }),
+                10 => self.call("fmi2GetNominalsOfContinuousStates", inst, &[ERROR], || {
+                    (api.get_nominals)(c, p, 4)
+                }),
+                11 => self.call("fmi2SetRealInputDerivatives", inst, &[ERROR], || {
+                    (api.set_real_input_derivatives)(c, vr.as_ptr(), 2, order.as_ptr(), p)
+                }),
+                12 => self.call("fmi2GetRealOutputDerivatives", inst, &[ERROR], || {
+                    (api.get_real_output_derivatives)(c, vr.as_ptr(), 2, order.as_ptr(), p)
+                }),
                 13 => self.call("fmi2CancelStep", inst, &[ERROR], || (api.cancel_step)(c)),
-                _ => self.call("fmi2GetDirectionalDerivative", inst, &[ERROR], || (api.get_directional_derivative)(c, std::ptr::null(), 3, std::ptr::null(), 3, std::ptr::null(), null_mut())),
+                _ => self.call("fmi2GetDirectionalDerivative", inst, &[ERROR], || {
+                    (api.get_directional_derivative)(
+                        c,
+                        std::ptr::null(),
+                        3,
+                        std::ptr::null(),
+                        3,
+                        std::ptr::null(),
+                        null_mut(),
+                    )
+                }),
             };
         }
     }
@@ -1053,21 +1283,28 @@ impl<'a> Fuzzer<'a> {
         let Some(i) = inst else {
             let mut s: fmi2FMUstate = null_mut();
             // SAFETY: NULL component is refused.
-            self.call("fmi2GetFMUstate", None, &[ERROR], || unsafe { (api.get_fmu_state)(c, &mut s) });
+            self.call("fmi2GetFMUstate", None, &[ERROR], || unsafe {
+                (api.get_fmu_state)(c, &mut s)
+            });
             return;
         };
         if self.rng.chance(0.05) {
             // SAFETY: NULL out-pointer is refused.
-            self.call("fmi2GetFMUstate", Some(i), &[ERROR], || unsafe { (api.get_fmu_state)(c, null_mut()) });
+            self.call("fmi2GetFMUstate", Some(i), &[ERROR], || unsafe {
+                (api.get_fmu_state)(c, null_mut())
+            });
             return;
         }
-        let reuse = !self.live[i].states.is_empty() && (self.live[i].states.len() >= MAX_STATES || self.rng.chance(0.4));
+        let reuse = !self.live[i].states.is_empty()
+            && (self.live[i].states.len() >= MAX_STATES || self.rng.chance(0.4));
         if reuse {
             let k = self.rng.below(self.live[i].states.len());
             let mut s = self.live[i].states[k].0;
             let before = s;
             // SAFETY: our live handle: the FMU overwrites it in place.
-            let st = self.call("fmi2GetFMUstate", Some(i), &[OK], || unsafe { (api.get_fmu_state)(c, &mut s) });
+            let st = self.call("fmi2GetFMUstate", Some(i), &[OK], || unsafe {
+                (api.get_fmu_state)(c, &mut s)
+            });
             if st == OK {
                 if s != before {
                     self.fail("fmi2GetFMUstate on an existing handle allocated a new one".into());
@@ -1078,7 +1315,9 @@ impl<'a> Fuzzer<'a> {
         } else {
             let mut s: fmi2FMUstate = null_mut();
             // SAFETY: new handle.
-            let st = self.call("fmi2GetFMUstate", Some(i), &[OK], || unsafe { (api.get_fmu_state)(c, &mut s) });
+            let st = self.call("fmi2GetFMUstate", Some(i), &[OK], || unsafe {
+                (api.get_fmu_state)(c, &mut s)
+            });
             if st == OK {
                 if s.is_null() {
                     self.fail("fmi2GetFMUstate returned OK and a NULL state".into());
@@ -1115,7 +1354,9 @@ impl<'a> Fuzzer<'a> {
                 // A state restored from a corrupt payload may be refused.
                 let allowed: &[fmi2Status] = if snap.tainted { &[OK, ERROR] } else { &[OK] };
                 // SAFETY: a live handle of this FMU.
-                let r = self.call("fmi2SetFMUstate", Some(i), allowed, || unsafe { (api.set_fmu_state)(c, s) });
+                let r = self.call("fmi2SetFMUstate", Some(i), allowed, || unsafe {
+                    (api.set_fmu_state)(c, s)
+                });
                 if r == OK {
                     self.report.states_restored += 1;
                     if snap.tainted {
@@ -1126,7 +1367,9 @@ impl<'a> Fuzzer<'a> {
             }
             None => {
                 // SAFETY: NULL state is refused.
-                self.call("fmi2SetFMUstate", Some(i), &[ERROR], || unsafe { (api.set_fmu_state)(c, null_mut()) });
+                self.call("fmi2SetFMUstate", Some(i), &[ERROR], || unsafe {
+                    (api.set_fmu_state)(c, null_mut())
+                });
             }
         }
     }
@@ -1136,21 +1379,27 @@ impl<'a> Fuzzer<'a> {
         let Some(i) = inst else {
             let mut s: fmi2FMUstate = null_mut();
             // SAFETY: NULL component.
-            self.call("fmi2FreeFMUstate", None, &[ERROR], || unsafe { (api.free_fmu_state)(null_mut(), &mut s) });
+            self.call("fmi2FreeFMUstate", None, &[ERROR], || unsafe {
+                (api.free_fmu_state)(null_mut(), &mut s)
+            });
             return;
         };
         let c = self.live[i].c;
         match self.rng.below(10) {
             0 => {
                 // SAFETY: NULL out-pointer is refused.
-                self.call("fmi2FreeFMUstate", Some(i), &[ERROR], || unsafe { (api.free_fmu_state)(c, null_mut()) });
+                self.call("fmi2FreeFMUstate", Some(i), &[ERROR], || unsafe {
+                    (api.free_fmu_state)(c, null_mut())
+                });
             }
             1 | 2 => {
                 // *state == NULL: nothing to free (what a second free through the same,
                 // now NULL, handle does).
                 let mut s: fmi2FMUstate = null_mut();
                 // SAFETY: pointer to a NULL handle.
-                self.call("fmi2FreeFMUstate", Some(i), &[OK], || unsafe { (api.free_fmu_state)(c, &mut s) });
+                self.call("fmi2FreeFMUstate", Some(i), &[OK], || unsafe {
+                    (api.free_fmu_state)(c, &mut s)
+                });
             }
             3 => {
                 // Another instance's state: refused (it owns it and frees it).
@@ -1161,7 +1410,9 @@ impl<'a> Fuzzer<'a> {
                 let k = self.rng.below(self.live[j].states.len());
                 let mut s = self.live[j].states[k].0;
                 // SAFETY: a live handle of this FMU.
-                let r = self.call("fmi2FreeFMUstate", Some(i), &[ERROR], || unsafe { (api.free_fmu_state)(c, &mut s) });
+                let r = self.call("fmi2FreeFMUstate", Some(i), &[ERROR], || unsafe {
+                    (api.free_fmu_state)(c, &mut s)
+                });
                 if r == OK {
                     self.live[j].states.swap_remove(k);
                 }
@@ -1173,7 +1424,9 @@ impl<'a> Fuzzer<'a> {
                 let k = self.rng.below(self.live[i].states.len());
                 let mut s = self.live[i].states[k].0;
                 // SAFETY: our live handle.
-                let r = self.call("fmi2FreeFMUstate", Some(i), &[OK], || unsafe { (api.free_fmu_state)(c, &mut s) });
+                let r = self.call("fmi2FreeFMUstate", Some(i), &[OK], || unsafe {
+                    (api.free_fmu_state)(c, &mut s)
+                });
                 if r == OK {
                     self.live[i].states.swap_remove(k);
                     if !s.is_null() {
@@ -1182,7 +1435,9 @@ impl<'a> Fuzzer<'a> {
                     // The standard's double free: the handle is now NULL; freeing it again is a no-op.
                     if self.rng.chance(0.5) {
                         // SAFETY: pointer to the (now NULL) handle.
-                        self.call("fmi2FreeFMUstate", Some(i), &[OK], || unsafe { (api.free_fmu_state)(c, &mut s) });
+                        self.call("fmi2FreeFMUstate", Some(i), &[OK], || unsafe {
+                            (api.free_fmu_state)(c, &mut s)
+                        });
                     }
                 }
             }
@@ -1196,18 +1451,24 @@ impl<'a> Fuzzer<'a> {
         let Some((j, k)) = self.any_state(i) else {
             let mut n = 0usize;
             // SAFETY: NULL state is refused.
-            self.call("fmi2SerializedFMUstateSize", Some(i), &[ERROR], || unsafe { (api.serialized_fmu_state_size)(c, null_mut(), &mut n) });
+            self.call("fmi2SerializedFMUstateSize", Some(i), &[ERROR], || unsafe {
+                (api.serialized_fmu_state_size)(c, null_mut(), &mut n)
+            });
             return;
         };
         let (s, snap) = self.live[j].states[k].clone();
         if self.rng.chance(0.05) {
             // SAFETY: NULL size pointer is refused.
-            self.call("fmi2SerializedFMUstateSize", Some(i), &[ERROR], || unsafe { (api.serialized_fmu_state_size)(c, s, null_mut()) });
+            self.call("fmi2SerializedFMUstateSize", Some(i), &[ERROR], || unsafe {
+                (api.serialized_fmu_state_size)(c, s, null_mut())
+            });
             return;
         }
         let mut n = 0usize;
         // SAFETY: live handle, valid out-pointer.
-        let r = self.call("fmi2SerializedFMUstateSize", Some(i), &[OK], || unsafe { (api.serialized_fmu_state_size)(c, s, &mut n) });
+        let r = self.call("fmi2SerializedFMUstateSize", Some(i), &[OK], || unsafe {
+            (api.serialized_fmu_state_size)(c, s, &mut n)
+        });
         if r != OK {
             return;
         }
@@ -1220,16 +1481,22 @@ impl<'a> Fuzzer<'a> {
             0 => {
                 let small = self.rng.below(n);
                 // SAFETY: buffer larger than `small`; the FMU must refuse a too-small size.
-                self.call("fmi2SerializeFMUstate", Some(i), &[ERROR], || unsafe { (api.serialize_fmu_state)(c, s, buf.as_mut_ptr() as *mut fmi2Byte, small) });
+                self.call("fmi2SerializeFMUstate", Some(i), &[ERROR], || unsafe {
+                    (api.serialize_fmu_state)(c, s, buf.as_mut_ptr() as *mut fmi2Byte, small)
+                });
             }
             1 => {
                 // SAFETY: NULL buffer is refused.
-                self.call("fmi2SerializeFMUstate", Some(i), &[ERROR], || unsafe { (api.serialize_fmu_state)(c, s, null_mut(), n) });
+                self.call("fmi2SerializeFMUstate", Some(i), &[ERROR], || unsafe {
+                    (api.serialize_fmu_state)(c, s, null_mut(), n)
+                });
             }
             _ => {
                 let size = if self.rng.chance(0.2) { n + 16 } else { n };
                 // SAFETY: buffer of n + 16 ≥ size bytes.
-                let r = self.call("fmi2SerializeFMUstate", Some(i), &[OK], || unsafe { (api.serialize_fmu_state)(c, s, buf.as_mut_ptr() as *mut fmi2Byte, size) });
+                let r = self.call("fmi2SerializeFMUstate", Some(i), &[OK], || unsafe {
+                    (api.serialize_fmu_state)(c, s, buf.as_mut_ptr() as *mut fmi2Byte, size)
+                });
                 if r == OK {
                     if buf[n..].iter().any(|b| *b != 0) {
                         self.fail("fmi2SerializeFMUstate wrote past the serialized size".into());
@@ -1305,7 +1572,13 @@ impl<'a> Fuzzer<'a> {
                 for _ in 0..1 + self.rng.below(3) {
                     let k = payload_start + self.rng.below(span);
                     if self.rng.chance(0.5) && k + 8 <= body_len {
-                        let word = *self.rng.pick(&[u64::MAX, 0x7ff8_0000_0000_0000, 0x7ff0_0000_0000_0000, 1 << 40, 0]);
+                        let word = *self.rng.pick(&[
+                            u64::MAX,
+                            0x7ff8_0000_0000_0000,
+                            0x7ff0_0000_0000_0000,
+                            1 << 40,
+                            0,
+                        ]);
                         b[k..k + 8].copy_from_slice(&word.to_le_bytes());
                     } else {
                         b[k] = self.rng.next_u64() as u8;
@@ -1329,21 +1602,33 @@ impl<'a> Fuzzer<'a> {
         if self.rng.chance(0.04) {
             let mut s: fmi2FMUstate = null_mut();
             // SAFETY: NULL data with size > 0 is refused.
-            self.call("fmi2DeSerializeFMUstate", Some(i), &[ERROR], || unsafe { (api.deserialize_fmu_state)(c, std::ptr::null(), 40, &mut s) });
+            self.call("fmi2DeSerializeFMUstate", Some(i), &[ERROR], || unsafe {
+                (api.deserialize_fmu_state)(c, std::ptr::null(), 40, &mut s)
+            });
             return;
         }
         if self.rng.chance(0.03) {
             // SAFETY: NULL out-pointer is refused.
-            self.call("fmi2DeSerializeFMUstate", Some(i), &[ERROR], || unsafe { (api.deserialize_fmu_state)(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), null_mut()) });
+            self.call("fmi2DeSerializeFMUstate", Some(i), &[ERROR], || unsafe {
+                (api.deserialize_fmu_state)(
+                    c,
+                    bytes.as_ptr() as *const fmi2Byte,
+                    bytes.len(),
+                    null_mut(),
+                )
+            });
             return;
         }
-        let reuse = !self.live[i].states.is_empty() && (self.live[i].states.len() >= MAX_STATES || self.rng.chance(0.3));
+        let reuse = !self.live[i].states.is_empty()
+            && (self.live[i].states.len() >= MAX_STATES || self.rng.chance(0.3));
         let k = if reuse { Some(self.rng.below(self.live[i].states.len())) } else { None };
         let mut s: fmi2FMUstate = k.map(|k| self.live[i].states[k].0).unwrap_or(null_mut());
         let before = s;
         let allowed: &[fmi2Status] = if accept { &[OK] } else { &[ERROR] };
         // SAFETY: bytes of the given length; s NULL or our live handle.
-        let r = self.call("fmi2DeSerializeFMUstate", Some(i), allowed, || unsafe { (api.deserialize_fmu_state)(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s) });
+        let r = self.call("fmi2DeSerializeFMUstate", Some(i), allowed, || unsafe {
+            (api.deserialize_fmu_state)(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s)
+        });
         match (r, accept) {
             (OK, true) => {
                 if snap.tainted {
@@ -1400,7 +1685,8 @@ impl<'a> Fuzzer<'a> {
         let s = unsafe { (api.terminate)(c) };
         self.report.calls += 2;
         let logs = self.live[i].sink.take();
-        let in_error = s == ERROR && logs.iter().any(|e| e.message.contains("not allowed in state Error"));
+        let in_error =
+            s == ERROR && logs.iter().any(|e| e.message.contains("not allowed in state Error"));
         if !in_error {
             let msgs: Vec<String> = logs.into_iter().map(|e| e.message).collect();
             self.fail(format!("a restored state gave a non-finite value outside the Error state (fmi2Terminate: {}, {msgs:?})", status_name(s)));

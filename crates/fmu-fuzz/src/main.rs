@@ -7,7 +7,10 @@ use std::process::ExitCode;
 fn arg<T: std::str::FromStr>(args: &[String], name: &str, default: T) -> Result<T, String> {
     match args.iter().position(|a| a == name) {
         None => Ok(default),
-        Some(i) => args.get(i + 1).and_then(|v| v.parse().ok()).ok_or_else(|| format!("{name} needs a value")),
+        Some(i) => args
+            .get(i + 1)
+            .and_then(|v| v.parse().ok())
+            .ok_or_else(|| format!("{name} needs a value")),
     }
 }
 
@@ -38,7 +41,11 @@ fn fuzz(args: &[String]) -> Result<bool, String> {
         }
         ok &= r.failure_count == 0;
     }
-    println!("allocateMemory calls {}, freeMemory calls {}", fmu_fuzz::ffi::ALLOCATIONS.load(std::sync::atomic::Ordering::Relaxed), fmu_fuzz::ffi::FREES.load(std::sync::atomic::Ordering::Relaxed));
+    println!(
+        "allocateMemory calls {}, freeMemory calls {}",
+        fmu_fuzz::ffi::ALLOCATIONS.load(std::sync::atomic::Ordering::Relaxed),
+        fmu_fuzz::ffi::FREES.load(std::sync::atomic::Ordering::Relaxed)
+    );
     Ok(ok)
 }
 
@@ -55,7 +62,8 @@ fn params(args: &[String]) -> Result<bool, String> {
         }
         println!("{summary}");
     }
-    Ok(results.iter().all(|r| r.ok()) && combos.iter().all(|c| c.refused_at != "ACCEPTED" && c.message_ok))
+    Ok(results.iter().all(|r| r.ok())
+        && combos.iter().all(|c| c.refused_at != "ACCEPTED" && c.message_ok))
 }
 
 fn threads(args: &[String]) -> Result<bool, String> {
@@ -95,9 +103,26 @@ fn soak(args: &[String]) -> Result<bool, String> {
         let same = a.fingerprint == b.fingerprint;
         println!("soak {c}: second run reproduces the first bit for bit: {same}");
         if args.iter().any(|a| a == "--per-minute") {
-            let show = ["chi_x", "chi_y", "chi_z", "N_x", "N_y", "N_z", "h_hat", "dist_est_x", "dist_est_y", "dist_est_z"];
+            let show = [
+                "chi_x",
+                "chi_y",
+                "chi_z",
+                "N_x",
+                "N_y",
+                "N_z",
+                "h_hat",
+                "dist_est_x",
+                "dist_est_y",
+                "dist_est_z",
+            ];
             for (k, (ang, mom)) in a.per_minute.iter().enumerate() {
-                let outs: Vec<String> = a.output_names.iter().zip(&a.per_minute_outputs[k]).filter(|(n, _)| show.contains(&n.as_str())).map(|(n, v)| format!("{n} {v:.3e}")).collect();
+                let outs: Vec<String> = a
+                    .output_names
+                    .iter()
+                    .zip(&a.per_minute_outputs[k])
+                    .filter(|(n, _)| show.contains(&n.as_str()))
+                    .map(|(n, v)| format!("{n} {v:.3e}"))
+                    .collect();
                 println!("  minute {k:3}: max |angle| {ang:.4} rad, max |moment| {mom:.4e} N.m; at the end: {}", outs.join(", "));
             }
         }

@@ -70,10 +70,15 @@ impl ModelDescription {
         self.vars.iter().find(|v| v.name == name)
     }
     pub fn vr(&self, name: &str) -> Result<u32, String> {
-        self.by_name(name).map(|v| v.vr).ok_or_else(|| format!("{}: no variable `{name}`", self.model))
+        self.by_name(name)
+            .map(|v| v.vr)
+            .ok_or_else(|| format!("{}: no variable `{name}`", self.model))
     }
     pub fn of_type(&self, ty: Ty) -> Vec<&Variable> {
-        self.vars.iter().filter(|v| v.ty == ty || (ty == Ty::Integer && v.ty == Ty::Enumeration)).collect()
+        self.vars
+            .iter()
+            .filter(|v| v.ty == ty || (ty == Ty::Integer && v.ty == Ty::Enumeration))
+            .collect()
     }
 }
 
@@ -92,7 +97,11 @@ fn attrs(tag: &str) -> HashMap<String, String> {
 }
 
 fn unescape(s: &str) -> String {
-    s.replace("&lt;", "<").replace("&gt;", ">").replace("&quot;", "\"").replace("&apos;", "'").replace("&amp;", "&")
+    s.replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&quot;", "\"")
+        .replace("&apos;", "'")
+        .replace("&amp;", "&")
 }
 
 /// Tag texts (`<…>`) in document order, comments dropped.
@@ -151,15 +160,24 @@ pub fn parse(model: &str, xml: &str) -> Result<ModelDescription, String> {
                     _ => return Err(format!("{model}: String variables are not expected")),
                 };
                 let get = |k: &str| sv.get(k).cloned().unwrap_or_default();
-                let vr: u32 = get("valueReference").parse().map_err(|_| format!("{model}: bad valueReference of `{}`", get("name")))?;
+                let vr: u32 = get("valueReference")
+                    .parse()
+                    .map_err(|_| format!("{model}: bad valueReference of `{}`", get("name")))?;
                 let declared_type = a.get("declaredType").cloned();
-                let items = if ty == Ty::Enumeration { declared_type.as_ref().and_then(|d| enum_items.get(d)).copied().unwrap_or(0) } else { 0 };
+                let items = if ty == Ty::Enumeration {
+                    declared_type.as_ref().and_then(|d| enum_items.get(d)).copied().unwrap_or(0)
+                } else {
+                    0
+                };
                 vars.push(Variable {
                     name: get("name"),
                     vr,
                     description: get("description"),
                     causality: sv.get("causality").cloned().unwrap_or_else(|| "local".into()),
-                    variability: sv.get("variability").cloned().unwrap_or_else(|| "continuous".into()),
+                    variability: sv
+                        .get("variability")
+                        .cloned()
+                        .unwrap_or_else(|| "continuous".into()),
                     ty,
                     start: a.get("start").cloned(),
                     min: a.get("min").and_then(|s| s.parse().ok()),

@@ -49,34 +49,61 @@ fn short(x: f64) -> String {
 
 /// The allowed-range text of a glue or core message (after "allowed range " or "allowed ").
 fn range_in(msg: &str) -> Option<String> {
-    let i = msg.find("allowed range ").map(|i| i + "allowed range ".len()).or_else(|| msg.find("allowed ").map(|i| i + "allowed ".len()))?;
+    let i = msg
+        .find("allowed range ")
+        .map(|i| i + "allowed range ".len())
+        .or_else(|| msg.find("allowed ").map(|i| i + "allowed ".len()))?;
     let rest = &msg[i..];
     let end = rest.find([';', ':']).unwrap_or(rest.len());
     Some(rest[..end].trim().trim_end_matches(',').to_string())
 }
 
 /// Set one value on a fresh instance, then initialise; where was it refused?
-fn try_value(fmu: &Arc<Fmu>, v: &Variable, set: &dyn Fn(&mut Instance) -> Result<(), String>, value_text: &str, value_forms: &[String]) -> Result<Probe, String> {
+fn try_value(
+    fmu: &Arc<Fmu>,
+    v: &Variable,
+    set: &dyn Fn(&mut Instance) -> Result<(), String>,
+    value_text: &str,
+    value_forms: &[String],
+) -> Result<Probe, String> {
     let mut inst = Instance::new(fmu, "params")?;
     let (refused_at, message) = match set(&mut inst) {
         Err(m) => ("set", m),
         Ok(()) => {
             inst.enter_init(0.0)?;
             let s = inst.exit_init_status();
-            let msgs: Vec<String> = inst.sink.take().into_iter().filter(|e| e.status == ERROR).map(|e| e.message).collect();
+            let msgs: Vec<String> = inst
+                .sink
+                .take()
+                .into_iter()
+                .filter(|e| e.status == ERROR)
+                .map(|e| e.message)
+                .collect();
             if s == ERROR {
                 ("init", msgs.join(" | "))
             } else if s == OK {
                 ("ACCEPTED", String::new())
             } else {
-                return Err(format!("{}.{}: fmi2ExitInitializationMode returned {}", fmu.md.model, v.name, status_name(s)));
+                return Err(format!(
+                    "{}.{}: fmi2ExitInitializationMode returned {}",
+                    fmu.md.model,
+                    v.name,
+                    status_name(s)
+                ));
             }
         }
     };
-    let names_param = message.contains(&format!("`{}`", v.name)) || message.contains(&format!(" {}]", v.name)) || message.contains(&format!(" {},", v.name));
+    let names_param = message.contains(&format!("`{}`", v.name))
+        || message.contains(&format!(" {}]", v.name))
+        || message.contains(&format!(" {},", v.name));
     let names_value = value_forms.iter().any(|f| message.contains(f.as_str()));
     let names_range = range_in(&message).is_some() || message.contains("allowed");
-    Ok(Probe { value: value_text.to_string(), refused_at, message_ok: names_param && names_value && names_range, message })
+    Ok(Probe {
+        value: value_text.to_string(),
+        refused_at,
+        message_ok: names_param && names_value && names_range,
+        message,
+    })
 }
 
 /// Every parameter of one FMU.
@@ -91,8 +118,15 @@ pub fn check_fmu(fmu: &Arc<Fmu>) -> Result<Vec<ParamResult>, String> {
                 let (lo, hi) = (v.min.unwrap_or(f64::NEG_INFINITY), v.max.unwrap_or(f64::INFINITY));
                 let mut values = vec![lo.next_down(), hi.next_up(), f64::NAN];
                 // Learn the openness of the bounds from the message of the first refusal.
-                let first = try_value(fmu, v, &|i: &mut Instance| i.set_real(&[vr], &[values[0]]), &short(values[0]), &[format!("{}", values[0])])?;
-                allowed = range_in(&first.message).unwrap_or_else(|| format!("[{}, {}]", short(lo), short(hi)));
+                let first = try_value(
+                    fmu,
+                    v,
+                    &|i: &mut Instance| i.set_real(&[vr], &[values[0]]),
+                    &short(values[0]),
+                    &[format!("{}", values[0])],
+                )?;
+                allowed = range_in(&first.message)
+                    .unwrap_or_else(|| format!("[{}, {}]", short(lo), short(hi)));
                 if allowed.starts_with('(') {
                     values.push(lo);
                 }
@@ -101,24 +135,54 @@ pub fn check_fmu(fmu: &Arc<Fmu>) -> Result<Vec<ParamResult>, String> {
                 }
                 probes.push(first);
                 for x in values.into_iter().skip(1) {
-                    let forms = if x.is_nan() { vec!["NaN".to_string()] } else { vec![format!("{x}")] };
-                    probes.push(try_value(fmu, v, &|i: &mut Instance| i.set_real(&[vr], &[x]), &short(x), &forms)?);
+                    let forms =
+                        if x.is_nan() { vec!["NaN".to_string()] } else { vec![format!("{x}")] };
+                    probes.push(try_value(
+                        fmu,
+                        v,
+                        &|i: &mut Instance| i.set_real(&[vr], &[x]),
+                        &short(x),
+                        &forms,
+                    )?);
                 }
             }
             Ty::Integer | Ty::Enumeration => {
-                let (lo, hi) = if v.ty == Ty::Enumeration { (1, v.items as i64) } else { (v.min.unwrap_or(i32::MIN as f64) as i64, v.max.unwrap_or(i32::MAX as f64) as i64) };
-                allowed = if v.ty == Ty::Enumeration { format!("items 1..{hi}") } else { format!("[{lo}, {hi}]") };
+                let (lo, hi) = if v.ty == Ty::Enumeration {
+                    (1, v.items as i64)
+                } else {
+                    (
+                        v.min.unwrap_or(i32::MIN as f64) as i64,
+                        v.max.unwrap_or(i32::MAX as f64) as i64,
+                    )
+                };
+                allowed = if v.ty == Ty::Enumeration {
+                    format!("items 1..{hi}")
+                } else {
+                    format!("[{lo}, {hi}]")
+                };
                 for x in [lo - 1, hi + 1] {
                     if x < i32::MIN as i64 || x > i32::MAX as i64 {
                         continue;
                     }
                     let x = x as i32;
-                    probes.push(try_value(fmu, v, &|i: &mut Instance| i.set_integer(&[vr], &[x]), &x.to_string(), &[x.to_string()])?);
+                    probes.push(try_value(
+                        fmu,
+                        v,
+                        &|i: &mut Instance| i.set_integer(&[vr], &[x]),
+                        &x.to_string(),
+                        &[x.to_string()],
+                    )?);
                 }
             }
             Ty::Boolean => allowed = "true, false (no invalid value)".into(),
         }
-        out.push(ParamResult { model: fmu.md.model.clone(), name: v.name.clone(), ty: ty_name(v.ty), allowed, probes });
+        out.push(ParamResult {
+            model: fmu.md.model.clone(),
+            name: v.name.clone(),
+            ty: ty_name(v.ty),
+            allowed,
+            probes,
+        });
     }
     Ok(out)
 }
@@ -169,13 +233,25 @@ pub fn check_combinations(fmus: &[Arc<Fmu>]) -> Result<Vec<ComboResult>, String>
             None => {
                 inst.enter_init(0.0)?;
                 let s = inst.exit_init_status();
-                let msgs: Vec<String> = inst.sink.take().into_iter().filter(|e| e.status == ERROR).map(|e| e.message).collect();
+                let msgs: Vec<String> = inst
+                    .sink
+                    .take()
+                    .into_iter()
+                    .filter(|e| e.status == ERROR)
+                    .map(|e| e.message)
+                    .collect();
                 (if s == ERROR { "init" } else { "ACCEPTED" }, msgs.join(" | "))
             }
         };
         let text: Vec<String> = settings.iter().map(|(n, x)| format!("{n} = {x}")).collect();
         let message_ok = message.contains(needle) && message.contains("allowed");
-        out.push(ComboResult { model: model.to_string(), settings: text.join(", "), refused_at, message, message_ok });
+        out.push(ComboResult {
+            model: model.to_string(),
+            settings: text.join(", "),
+            refused_at,
+            message,
+            message_ok,
+        });
     }
     Ok(out)
 }
@@ -189,15 +265,31 @@ pub fn markdown(results: &[ParamResult], combos: &[ComboResult]) -> String {
         let vals: Vec<String> = r.probes.iter().map(|p| p.value.clone()).collect();
         let mut at: Vec<&str> = r.probes.iter().map(|p| p.refused_at).collect();
         at.dedup();
-        let msg = if r.probes.is_empty() { "—" } else if r.probes.iter().all(|p| p.message_ok) { "yes" } else { "NO" };
+        let msg = if r.probes.is_empty() {
+            "—"
+        } else if r.probes.iter().all(|p| p.message_ok) {
+            "yes"
+        } else {
+            "NO"
+        };
         let vals = if vals.is_empty() { "—".to_string() } else { vals.join(", ") };
         let at = if at.is_empty() { "—".to_string() } else { at.join(", ") };
-        s.push_str(&format!("| {} | `{}` | {} | {} | {} | {} | {} |\n", r.model, r.name, r.ty, r.allowed, vals, at, msg));
+        s.push_str(&format!(
+            "| {} | `{}` | {} | {} | {} | {} | {} |\n",
+            r.model, r.name, r.ty, r.allowed, vals, at, msg
+        ));
     }
     s.push_str("\nCombinations each in range but invalid together:\n\n| FMU | settings | refused at | message |\n|---|---|---|---|\n");
     for c in combos {
         let m: String = c.message.chars().take(160).collect();
-        s.push_str(&format!("| {} | {} | {} | {}{} |\n", c.model, c.settings, c.refused_at, m.replace('|', "\\|"), if c.message_ok { "" } else { " (NOT NAMED)" }));
+        s.push_str(&format!(
+            "| {} | {} | {} | {}{} |\n",
+            c.model,
+            c.settings,
+            c.refused_at,
+            m.replace('|', "\\|"),
+            if c.message_ok { "" } else { " (NOT NAMED)" }
+        ));
     }
     s
 }
@@ -216,7 +308,8 @@ pub fn run_all() -> Result<(Vec<ParamResult>, Vec<ComboResult>, String), String>
     let probes: usize = results.iter().map(|r| r.probes.len()).sum();
     let at_set = results.iter().flat_map(|r| &r.probes).filter(|p| p.refused_at == "set").count();
     let at_init = results.iter().flat_map(|r| &r.probes).filter(|p| p.refused_at == "init").count();
-    let bad = results.iter().filter(|r| !r.ok()).count() + combos.iter().filter(|c| c.refused_at == "ACCEPTED" || !c.message_ok).count();
+    let bad = results.iter().filter(|r| !r.ok()).count()
+        + combos.iter().filter(|c| c.refused_at == "ACCEPTED" || !c.message_ok).count();
     let summary = format!(
         "parameters: {} parameters in 4 FMUs, {} out-of-range values tried: {} refused at set time, {} at fmi2ExitInitializationMode, {} accepted; {} combinations refused at init: {}; parameters failing the check: {}",
         results.len(),

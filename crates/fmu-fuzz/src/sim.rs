@@ -40,9 +40,23 @@ impl Instance {
         let name = CString::new(name).map_err(|e| e.to_string())?;
         let guid = CString::new(fmu.md.guid.clone()).map_err(|e| e.to_string())?;
         // SAFETY: valid strings and callbacks; the sink outlives the instance (freed in Drop).
-        let c = unsafe { (fmu.api.instantiate)(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), c"file:///tmp".as_ptr(), &cb, 0, 0) };
+        let c = unsafe {
+            (fmu.api.instantiate)(
+                name.as_ptr(),
+                fmi2Type_fmi2CoSimulation,
+                guid.as_ptr(),
+                c"file:///tmp".as_ptr(),
+                &cb,
+                0,
+                0,
+            )
+        };
         if c.is_null() {
-            return Err(format!("{}: fmi2Instantiate returned NULL: {:?}", fmu.md.model, sink.take()));
+            return Err(format!(
+                "{}: fmi2Instantiate returned NULL: {:?}",
+                fmu.md.model,
+                sink.take()
+            ));
         }
         Ok(Instance { fmu: fmu.clone(), c, sink, time: 0.0, name })
     }
@@ -56,7 +70,12 @@ impl Instance {
             Ok(())
         } else {
             let msgs: Vec<String> = self.sink.take().into_iter().map(|e| e.message).collect();
-            Err(format!("{}: {call} returned {}: {}", self.fmu.md.model, status_name(s), msgs.join(" | ")))
+            Err(format!(
+                "{}: {call} returned {}: {}",
+                self.fmu.md.model,
+                status_name(s),
+                msgs.join(" | ")
+            ))
         }
     }
 

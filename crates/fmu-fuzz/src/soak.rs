@@ -99,7 +99,14 @@ pub fn run(controller: &str, seconds: u64, sine: bool) -> Result<SoakReport, Str
     run_with(&cfmu, &pfmu, &rfmu, seconds, sine, t0)
 }
 
-pub fn run_with(cfmu: &Arc<Fmu>, pfmu: &Arc<Fmu>, rfmu: &Arc<Fmu>, seconds: u64, sine: bool, t0: std::time::Instant) -> Result<SoakReport, String> {
+pub fn run_with(
+    cfmu: &Arc<Fmu>,
+    pfmu: &Arc<Fmu>,
+    rfmu: &Arc<Fmu>,
+    seconds: u64,
+    sine: bool,
+    t0: std::time::Instant,
+) -> Result<SoakReport, String> {
     let mut ctrl = Instance::new(cfmu, "controller")?;
     let mut plant = Instance::new(pfmu, "plant")?;
     let mut refr = Instance::new(rfmu, "reference")?;
@@ -115,12 +122,37 @@ pub fn run_with(cfmu: &Arc<Fmu>, pfmu: &Arc<Fmu>, rfmu: &Arc<Fmu>, seconds: u64,
     for i in [&mut ctrl, &mut plant, &mut refr] {
         i.initialize(0.0)?;
     }
-    let c_in = vrs(&ctrl, &["roll", "pitch", "yaw", "p", "q", "r", "roll_ref", "pitch_ref", "yaw_ref", "roll_ref_rate", "pitch_ref_rate", "yaw_ref_rate"])?;
+    let c_in = vrs(
+        &ctrl,
+        &[
+            "roll",
+            "pitch",
+            "yaw",
+            "p",
+            "q",
+            "r",
+            "roll_ref",
+            "pitch_ref",
+            "yaw_ref",
+            "roll_ref_rate",
+            "pitch_ref_rate",
+            "yaw_ref_rate",
+        ],
+    )?;
     let c_out = vrs(&ctrl, &["Mx", "My", "Mz"])?;
     let p_in = vrs(&plant, &["Mx", "My", "Mz"])?;
     let p_out = vrs(&plant, &["roll", "pitch", "yaw", "p", "q", "r"])?;
-    let r_out = vrs(&refr, &["roll_ref", "pitch_ref", "yaw_ref", "roll_ref_rate", "pitch_ref_rate", "yaw_ref_rate"])?;
-    let c_all: Vec<u32> = cfmu.md.vars.iter().filter(|v| v.causality == "output" && v.ty == Ty::Real).map(|v| v.vr).collect();
+    let r_out = vrs(
+        &refr,
+        &["roll_ref", "pitch_ref", "yaw_ref", "roll_ref_rate", "pitch_ref_rate", "yaw_ref_rate"],
+    )?;
+    let c_all: Vec<u32> = cfmu
+        .md
+        .vars
+        .iter()
+        .filter(|v| v.causality == "output" && v.ty == Ty::Real)
+        .map(|v| v.vr)
+        .collect();
     let mut c_all_v = vec![0.0; c_all.len()];
     let mut x = [0.0; 12];
     let mut m = [0.0; 3];

@@ -30,12 +30,22 @@ fn input(model: &str, run: usize, k: usize, t: f64) -> f64 {
 /// One run of `steps` steps of h = 1 ms through the C ABI.
 pub fn one_run(fmu: &Arc<Fmu>, run: usize, steps: usize) -> Result<RunResult, String> {
     let md = &fmu.md;
-    let inputs: Vec<u32> = md.vars.iter().filter(|v| v.is_input() && v.ty == Ty::Real).map(|v| v.vr).collect();
-    let outputs: Vec<u32> = md.vars.iter().filter(|v| v.causality == "output" && v.ty == Ty::Real).map(|v| v.vr).collect();
+    let inputs: Vec<u32> =
+        md.vars.iter().filter(|v| v.is_input() && v.ty == Ty::Real).map(|v| v.vr).collect();
+    let outputs: Vec<u32> = md
+        .vars
+        .iter()
+        .filter(|v| v.causality == "output" && v.ty == Ty::Real)
+        .map(|v| v.vr)
+        .collect();
     let mut inst = Instance::new(fmu, &format!("run{run}"))?;
     if inputs.is_empty() {
         // A source (AttitudeReference): make each run differ through a parameter.
-        if let (Ok(kind), Ok(amp), Ok(freq)) = (inst.vr("pitch_kind"), inst.vr("pitch_sine_amplitude"), inst.vr("pitch_sine_frequency")) {
+        if let (Ok(kind), Ok(amp), Ok(freq)) = (
+            inst.vr("pitch_kind"),
+            inst.vr("pitch_sine_amplitude"),
+            inst.vr("pitch_sine_frequency"),
+        ) {
             inst.set_integer(&[kind], &[4])?;
             inst.set_real(&[amp, freq], &[0.01 * (1 + run) as f64, 2.0])?;
         }
@@ -64,14 +74,21 @@ pub fn one_run(fmu: &Arc<Fmu>, run: usize, steps: usize) -> Result<RunResult, St
 }
 
 /// (sequential, parallel) results of `n` runs.
-pub fn compare(fmu: &Arc<Fmu>, n: usize, steps: usize) -> Result<(Vec<RunResult>, Vec<RunResult>), String> {
+pub fn compare(
+    fmu: &Arc<Fmu>,
+    n: usize,
+    steps: usize,
+) -> Result<(Vec<RunResult>, Vec<RunResult>), String> {
     let mut seq = Vec::new();
     for run in 0..n {
         seq.push(one_run(fmu, run, steps)?);
     }
     let par: Vec<Result<RunResult, String>> = std::thread::scope(|s| {
         let handles: Vec<_> = (0..n).map(|run| s.spawn(move || one_run(fmu, run, steps))).collect();
-        handles.into_iter().map(|h| h.join().unwrap_or_else(|_| Err("thread panicked".into()))).collect()
+        handles
+            .into_iter()
+            .map(|h| h.join().unwrap_or_else(|_| Err("thread panicked".into())))
+            .collect()
     });
     let par = par.into_iter().collect::<Result<Vec<_>, _>>()?;
     Ok((seq, par))

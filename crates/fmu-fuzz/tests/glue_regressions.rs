@@ -64,7 +64,16 @@ fn step_ending_past_f64_max_is_refused() {
     assert!(messages(&i).contains("not finite"));
     let mut t = 0.0;
     // SAFETY: live instance, valid out-pointer.
-    assert_eq!(unsafe { (fmu.api.get_real_status)(i.c, fmi_sys::fmi2::fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) }, OK);
+    assert_eq!(
+        unsafe {
+            (fmu.api.get_real_status)(
+                i.c,
+                fmi_sys::fmi2::fmi2StatusKind_fmi2LastSuccessfulTime,
+                &mut t,
+            )
+        },
+        OK
+    );
     assert_eq!(t, h);
 }
 
@@ -90,7 +99,10 @@ fn restored_state_with_nan_value_is_refused() {
     // SAFETY: buffer of n bytes.
     assert_eq!(unsafe { (api.serialize_fmu_state)(i.c, s, blob.as_mut_ptr() as *mut _, n) }, OK);
     // Replace the input's value by NaN and re-seal (FNV-1a 64 of everything before the sum).
-    let pos = blob.windows(8).position(|w| w == marker.to_le_bytes()).expect("input value in the payload");
+    let pos = blob
+        .windows(8)
+        .position(|w| w == marker.to_le_bytes())
+        .expect("input value in the payload");
     blob[pos..pos + 8].copy_from_slice(&f64::NAN.to_le_bytes());
     let body = blob.len() - 8;
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
@@ -101,7 +113,11 @@ fn restored_state_with_nan_value_is_refused() {
     blob[body..].copy_from_slice(&h.to_le_bytes());
     let mut t = null_mut();
     // SAFETY: bytes of the given length, new handle.
-    assert_eq!(unsafe { (api.deserialize_fmu_state)(i.c, blob.as_ptr() as *const _, blob.len(), &mut t) }, OK, "envelope is valid");
+    assert_eq!(
+        unsafe { (api.deserialize_fmu_state)(i.c, blob.as_ptr() as *const _, blob.len(), &mut t) },
+        OK,
+        "envelope is valid"
+    );
     // SAFETY: a live handle of this FMU.
     let st = unsafe { (api.set_fmu_state)(i.c, t) };
     assert_eq!(st, ERROR, "{}", status_name(st));

@@ -20,11 +20,24 @@ fn call_sequence_fuzz_short() {
             println!("{}", r.summary());
             assert_eq!(r.failure_count, 0, "{}: {:#?}", r.summary(), r.failures);
             // The run reached every part of the surface it is meant to reach.
-            let calls: std::collections::BTreeSet<&str> = r.statuses.keys().map(|(c, _)| c.as_str()).collect();
-            for c in ["fmi2DoStep", "fmi2SetFMUstate", "fmi2DeSerializeFMUstate", "fmi2FreeFMUstate", "fmi2ExitInitializationMode", "fmi2SetReal", "fmi2GetReal"] {
+            let calls: std::collections::BTreeSet<&str> =
+                r.statuses.keys().map(|(c, _)| c.as_str()).collect();
+            for c in [
+                "fmi2DoStep",
+                "fmi2SetFMUstate",
+                "fmi2DeSerializeFMUstate",
+                "fmi2FreeFMUstate",
+                "fmi2ExitInitializationMode",
+                "fmi2SetReal",
+                "fmi2GetReal",
+            ] {
                 assert!(calls.contains(c), "{model}: {c} never called");
             }
-            let ok_steps = r.statuses.get(&("fmi2DoStep".to_string(), "fmi2OK".to_string())).copied().unwrap_or(0);
+            let ok_steps = r
+                .statuses
+                .get(&("fmi2DoStep".to_string(), "fmi2OK".to_string()))
+                .copied()
+                .unwrap_or(0);
             assert!(ok_steps > 500, "{model}: only {ok_steps} successful steps");
             assert!(r.corrupt_blobs_rejected > 50 && r.states_restored > 50, "{}", r.summary());
             assert!(!r.statuses.keys().any(|(_, s)| s == "fmi2Fatal"), "{}", r.summary());
@@ -78,7 +91,9 @@ fn every_bad_parameter_is_refused_with_a_named_message() {
 fn parameter_table_in_docs_is_current() {
     let (results, combos, _) = fmu_fuzz::params::run_all().unwrap();
     let table = fmu_fuzz::params::markdown(&results, &combos);
-    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/reliability.md")).unwrap();
+    let doc =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/reliability.md"))
+            .unwrap();
     let (begin, end) = ("<!-- parameter table: begin -->\n", "<!-- parameter table: end -->");
     let i = doc.find(begin).expect("begin marker") + begin.len();
     let j = doc.find(end).expect("end marker");

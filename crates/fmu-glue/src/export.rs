@@ -3,7 +3,10 @@
 //! `catch_unwind` and turns a panic into `fmi2Fatal` with a logged message.
 #![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
 
-use crate::instance::{self, instance, slice, slice_mut, strings, Instance, Snapshot, Status, ERROR, FATAL, MASK_FMU_STATE, MASK_SET, OK};
+use crate::instance::{
+    self, instance, slice, slice_mut, strings, Instance, Snapshot, Status, ERROR, FATAL,
+    MASK_FMU_STATE, MASK_SET, OK,
+};
 use crate::sys::*;
 use crate::Model;
 use std::os::raw::c_char;
@@ -11,7 +14,11 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 /// Run `f` on the instance behind `c`; null or dead pointers give fmi2Error, panics
 /// fmi2Fatal (logged, instance moved to Error).
-pub unsafe fn with<M: Model>(c: fmi2Component, call: &'static str, f: impl FnOnce(&mut Instance<M>) -> Status) -> Status {
+pub unsafe fn with<M: Model>(
+    c: fmi2Component,
+    call: &'static str,
+    f: impl FnOnce(&mut Instance<M>) -> Status,
+) -> Status {
     // SAFETY: forwarded FMI contract on `c`.
     let Some(inst) = (unsafe { instance::<M>(c) }) else {
         return ERROR;
@@ -38,9 +45,19 @@ pub fn version() -> *const c_char {
     c"2.0".as_ptr()
 }
 
-pub unsafe fn fmi2Instantiate<M: Model>(name: fmi2String, ty: fmi2Type, guid: fmi2String, res: fmi2String, functions: *const fmi2CallbackFunctions, visible: fmi2Boolean, logging: fmi2Boolean) -> fmi2Component {
+pub unsafe fn fmi2Instantiate<M: Model>(
+    name: fmi2String,
+    ty: fmi2Type,
+    guid: fmi2String,
+    res: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    visible: fmi2Boolean,
+    logging: fmi2Boolean,
+) -> fmi2Component {
     // SAFETY: FMI contract on the arguments.
-    let r = catch_unwind(AssertUnwindSafe(|| unsafe { instance::instantiate::<M>(name, ty, guid, res, functions, visible, logging) }));
+    let r = catch_unwind(AssertUnwindSafe(|| unsafe {
+        instance::instantiate::<M>(name, ty, guid, res, functions, visible, logging)
+    }));
     match r {
         Ok(Some(b)) => Box::into_raw(b) as fmi2Component,
         _ => std::ptr::null_mut(),
@@ -68,19 +85,38 @@ pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
     }));
 }
 
-pub unsafe fn fmi2SetDebugLogging<M: Model>(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> Status {
+pub unsafe fn fmi2SetDebugLogging<M: Model>(
+    c: fmi2Component,
+    on: fmi2Boolean,
+    n: usize,
+    cats: *const fmi2String,
+) -> Status {
     // SAFETY: FMI contract.
     unsafe {
         with::<M>(c, "fmi2SetDebugLogging", |i| match strings(cats, n) {
             Some(v) => i.set_debug_logging(on != 0, &v),
-            None => i.error("fmi2SetDebugLogging", &format!("nCategories = {n} but categories is NULL or holds a NULL entry")),
+            None => i.error(
+                "fmi2SetDebugLogging",
+                &format!("nCategories = {n} but categories is NULL or holds a NULL entry"),
+            ),
         })
     }
 }
 
-pub unsafe fn fmi2SetupExperiment<M: Model>(c: fmi2Component, tol_def: fmi2Boolean, tol: f64, start: f64, stop_def: fmi2Boolean, stop: f64) -> Status {
+pub unsafe fn fmi2SetupExperiment<M: Model>(
+    c: fmi2Component,
+    tol_def: fmi2Boolean,
+    tol: f64,
+    start: f64,
+    stop_def: fmi2Boolean,
+    stop: f64,
+) -> Status {
     // SAFETY: FMI contract.
-    unsafe { with::<M>(c, "fmi2SetupExperiment", |i| i.setup_experiment(tol_def != 0, tol, start, stop_def != 0, stop)) }
+    unsafe {
+        with::<M>(c, "fmi2SetupExperiment", |i| {
+            i.setup_experiment(tol_def != 0, tol, start, stop_def != 0, stop)
+        })
+    }
 }
 pub unsafe fn fmi2EnterInitializationMode<M: Model>(c: fmi2Component) -> Status {
     // SAFETY: FMI contract.
@@ -101,7 +137,12 @@ pub unsafe fn fmi2Reset<M: Model>(c: fmi2Component) -> Status {
 
 macro_rules! getter {
     ($fname:ident, $call:literal, $t:ty, $method:ident) => {
-        pub unsafe fn $fname<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, values: *mut $t) -> Status {
+        pub unsafe fn $fname<M: Model>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            n: usize,
+            values: *mut $t,
+        ) -> Status {
             // SAFETY: FMI contract; array pointers are checked against NULL with n.
             unsafe {
                 with::<M>(c, $call, |i| {
@@ -121,7 +162,12 @@ getter!(fmi2GetReal, "fmi2GetReal", fmi2Real, get_real);
 getter!(fmi2GetInteger, "fmi2GetInteger", fmi2Integer, get_integer);
 getter!(fmi2GetBoolean, "fmi2GetBoolean", fmi2Boolean, get_boolean);
 
-pub unsafe fn fmi2GetString<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, values: *mut fmi2String) -> Status {
+pub unsafe fn fmi2GetString<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    values: *mut fmi2String,
+) -> Status {
     // SAFETY: FMI contract.
     unsafe {
         with::<M>(c, "fmi2GetString", |i| {
@@ -138,7 +184,12 @@ pub unsafe fn fmi2GetString<M: Model>(c: fmi2Component, vr: *const fmi2ValueRefe
 
 macro_rules! setter {
     ($fname:ident, $call:literal, $t:ty, $method:ident) => {
-        pub unsafe fn $fname<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, values: *const $t) -> Status {
+        pub unsafe fn $fname<M: Model>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            n: usize,
+            values: *const $t,
+        ) -> Status {
             // SAFETY: FMI contract; array pointers are checked against NULL with n.
             unsafe {
                 with::<M>(c, $call, |i| {
@@ -147,7 +198,10 @@ macro_rules! setter {
                     }
                     match (slice(vr, n), slice(values, n)) {
                         (Some(r), Some(v)) => i.$method(r, v),
-                        _ => i.error($call, &format!("nvr = {n} but the value or value-reference array is NULL")),
+                        _ => i.error(
+                            $call,
+                            &format!("nvr = {n} but the value or value-reference array is NULL"),
+                        ),
                     }
                 })
             }
@@ -158,7 +212,12 @@ setter!(fmi2SetReal, "fmi2SetReal", fmi2Real, set_real);
 setter!(fmi2SetInteger, "fmi2SetInteger", fmi2Integer, set_integer);
 setter!(fmi2SetBoolean, "fmi2SetBoolean", fmi2Boolean, set_boolean);
 
-pub unsafe fn fmi2SetString<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, values: *const fmi2String) -> Status {
+pub unsafe fn fmi2SetString<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    values: *const fmi2String,
+) -> Status {
     // SAFETY: FMI contract.
     unsafe {
         with::<M>(c, "fmi2SetString", |i| {
@@ -166,11 +225,17 @@ pub unsafe fn fmi2SetString<M: Model>(c: fmi2Component, vr: *const fmi2ValueRefe
                 return s;
             }
             if n > 0 && (vr.is_null() || values.is_null()) {
-                return i.error("fmi2SetString", &format!("nvr = {n} but the value or value-reference array is NULL"));
+                return i.error(
+                    "fmi2SetString",
+                    &format!("nvr = {n} but the value or value-reference array is NULL"),
+                );
             }
             match slice(vr, n) {
                 Some([]) => OK,
-                Some([r, ..]) => i.error("fmi2SetString", &format!("unknown value reference {r}: this FMU has no String variables")),
+                Some([r, ..]) => i.error(
+                    "fmi2SetString",
+                    &format!("unknown value reference {r}: this FMU has no String variables"),
+                ),
                 None => ERROR,
             }
         })
@@ -264,7 +329,11 @@ pub unsafe fn fmi2FreeFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUst
     }
 }
 
-pub unsafe fn fmi2SerializedFMUstateSize<M: Model>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> Status {
+pub unsafe fn fmi2SerializedFMUstateSize<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> Status {
     // SAFETY: FMI contract.
     unsafe {
         with::<M>(c, "fmi2SerializedFMUstateSize", |i| {
@@ -276,18 +345,27 @@ pub unsafe fn fmi2SerializedFMUstateSize<M: Model>(c: fmi2Component, state: fmi2
                     *size = s.bytes.len();
                     OK
                 }
-                None => i.error("fmi2SerializedFMUstateSize", "FMUstate is NULL or not a state of this FMU"),
+                None => i.error(
+                    "fmi2SerializedFMUstateSize",
+                    "FMUstate is NULL or not a state of this FMU",
+                ),
             }
         })
     }
 }
 
-pub unsafe fn fmi2SerializeFMUstate<M: Model>(c: fmi2Component, state: fmi2FMUstate, out: *mut fmi2Byte, size: usize) -> Status {
+pub unsafe fn fmi2SerializeFMUstate<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    out: *mut fmi2Byte,
+    size: usize,
+) -> Status {
     // SAFETY: FMI contract.
     unsafe {
         with::<M>(c, "fmi2SerializeFMUstate", |i| {
             let Some(s) = snapshot(state) else {
-                return i.error("fmi2SerializeFMUstate", "FMUstate is NULL or not a state of this FMU");
+                return i
+                    .error("fmi2SerializeFMUstate", "FMUstate is NULL or not a state of this FMU");
             };
             if size < s.bytes.len() {
                 return i.error("fmi2SerializeFMUstate", &format!("buffer of {size} bytes is smaller than the state ({} bytes, see fmi2SerializedFMUstateSize)", s.bytes.len()));
@@ -303,7 +381,12 @@ pub unsafe fn fmi2SerializeFMUstate<M: Model>(c: fmi2Component, state: fmi2FMUst
     }
 }
 
-pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(c: fmi2Component, data: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> Status {
+pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
+    c: fmi2Component,
+    data: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> Status {
     // SAFETY: FMI contract.
     unsafe {
         with::<M>(c, "fmi2DeSerializeFMUstate", |i| {
@@ -329,12 +412,21 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(c: fmi2Component, data: *const f
     }
 }
 
-pub unsafe fn fmi2DoStep<M: Model>(c: fmi2Component, t: f64, h: f64, _no_set_prior: fmi2Boolean) -> Status {
+pub unsafe fn fmi2DoStep<M: Model>(
+    c: fmi2Component,
+    t: f64,
+    h: f64,
+    _no_set_prior: fmi2Boolean,
+) -> Status {
     // SAFETY: FMI contract.
     unsafe { with::<M>(c, "fmi2DoStep", |i| i.do_step(t, h)) }
 }
 
-pub unsafe fn fmi2GetRealStatus<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut f64) -> Status {
+pub unsafe fn fmi2GetRealStatus<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut f64,
+) -> Status {
     // SAFETY: FMI contract.
     unsafe {
         with::<M>(c, "fmi2GetRealStatus", |i| match value.as_mut() {
@@ -344,7 +436,11 @@ pub unsafe fn fmi2GetRealStatus<M: Model>(c: fmi2Component, kind: fmi2StatusKind
     }
 }
 
-pub unsafe fn fmi2GetBooleanStatus<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> Status {
+pub unsafe fn fmi2GetBooleanStatus<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> Status {
     // SAFETY: FMI contract.
     unsafe {
         with::<M>(c, "fmi2GetBooleanStatus", |i| match value.as_mut() {
@@ -355,12 +451,17 @@ pub unsafe fn fmi2GetBooleanStatus<M: Model>(c: fmi2Component, kind: fmi2StatusK
 }
 
 /// A call this FMU does not support: fmi2Error with the reason logged.
-pub unsafe fn unsupported<M: Model>(c: fmi2Component, call: &'static str, why: &'static str) -> Status {
+pub unsafe fn unsupported<M: Model>(
+    c: fmi2Component,
+    call: &'static str,
+    why: &'static str,
+) -> Status {
     // SAFETY: FMI contract.
     unsafe { with::<M>(c, call, |i| i.error(call, &format!("not supported: {why}"))) }
 }
 
-pub const WHY_ME: &str = "this is a Co-Simulation-only FMU (the modelDescription has no ModelExchange element)";
+pub const WHY_ME: &str =
+    "this is a Co-Simulation-only FMU (the modelDescription has no ModelExchange element)";
 pub const WHY_DIR: &str = "providesDirectionalDerivative is false";
 pub const WHY_INTERP: &str = "canInterpolateInputs is false";
 pub const WHY_OUTDER: &str = "maxOutputDerivativeOrder is 0";
@@ -378,52 +479,340 @@ macro_rules! export_fmi2 {
             use $crate::sys::*;
             type M = $m;
 
-            #[no_mangle] pub extern "C" fn fmi2GetTypesPlatform() -> *const std::os::raw::c_char { e::types_platform() }
-            #[no_mangle] pub extern "C" fn fmi2GetVersion() -> *const std::os::raw::c_char { e::version() }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> fmi2Status { unsafe { e::fmi2SetDebugLogging::<M>(c, on, n, cats) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2Instantiate(name: fmi2String, ty: fmi2Type, guid: fmi2String, res: fmi2String, f: *const fmi2CallbackFunctions, vis: fmi2Boolean, log: fmi2Boolean) -> fmi2Component { unsafe { e::fmi2Instantiate::<M>(name, ty, guid, res, f, vis, log) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) { unsafe { e::fmi2FreeInstance::<M>(c) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SetupExperiment(c: fmi2Component, td: fmi2Boolean, tol: fmi2Real, start: fmi2Real, sd: fmi2Boolean, stop: fmi2Real) -> fmi2Status { unsafe { e::fmi2SetupExperiment::<M>(c, td, tol, start, sd, stop) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status { unsafe { e::fmi2EnterInitializationMode::<M>(c) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status { unsafe { e::fmi2ExitInitializationMode::<M>(c) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status { unsafe { e::fmi2Terminate::<M>(c) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status { unsafe { e::fmi2Reset::<M>(c) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real) -> fmi2Status { unsafe { e::fmi2GetReal::<M>(c, vr, n, v) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer) -> fmi2Status { unsafe { e::fmi2GetInteger::<M>(c, vr, n, v) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean) -> fmi2Status { unsafe { e::fmi2GetBoolean::<M>(c, vr, n, v) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2String) -> fmi2Status { unsafe { e::fmi2GetString::<M>(c, vr, n, v) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Real) -> fmi2Status { unsafe { e::fmi2SetReal::<M>(c, vr, n, v) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Integer) -> fmi2Status { unsafe { e::fmi2SetInteger::<M>(c, vr, n, v) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Boolean) -> fmi2Status { unsafe { e::fmi2SetBoolean::<M>(c, vr, n, v) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2String) -> fmi2Status { unsafe { e::fmi2SetString::<M>(c, vr, n, v) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status { unsafe { e::fmi2GetFMUstate::<M>(c, s) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status { unsafe { e::fmi2SetFMUstate::<M>(c, s) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status { unsafe { e::fmi2FreeFMUstate::<M>(c, s) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, s: fmi2FMUstate, size: *mut usize) -> fmi2Status { unsafe { e::fmi2SerializedFMUstateSize::<M>(c, s, size) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, s: fmi2FMUstate, b: *mut fmi2Byte, size: usize) -> fmi2Status { unsafe { e::fmi2SerializeFMUstate::<M>(c, s, b, size) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, b: *const fmi2Byte, size: usize, s: *mut fmi2FMUstate) -> fmi2Status { unsafe { e::fmi2DeSerializeFMUstate::<M>(c, b, size, s) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetDirectionalDerivative(c: fmi2Component, _u: *const fmi2ValueReference, _nu: usize, _z: *const fmi2ValueReference, _nz: usize, _dv: *const fmi2Real, _dz: *mut fmi2Real) -> fmi2Status { unsafe { e::unsupported::<M>(c, "fmi2GetDirectionalDerivative", e::WHY_DIR) } }
+            #[no_mangle]
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const std::os::raw::c_char {
+                e::types_platform()
+            }
+            #[no_mangle]
+            pub extern "C" fn fmi2GetVersion() -> *const std::os::raw::c_char {
+                e::version()
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: fmi2Component,
+                on: fmi2Boolean,
+                n: usize,
+                cats: *const fmi2String,
+            ) -> fmi2Status {
+                unsafe { e::fmi2SetDebugLogging::<M>(c, on, n, cats) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Instantiate(
+                name: fmi2String,
+                ty: fmi2Type,
+                guid: fmi2String,
+                res: fmi2String,
+                f: *const fmi2CallbackFunctions,
+                vis: fmi2Boolean,
+                log: fmi2Boolean,
+            ) -> fmi2Component {
+                unsafe { e::fmi2Instantiate::<M>(name, ty, guid, res, f, vis, log) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+                unsafe { e::fmi2FreeInstance::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: fmi2Component,
+                td: fmi2Boolean,
+                tol: fmi2Real,
+                start: fmi2Real,
+                sd: fmi2Boolean,
+                stop: fmi2Real,
+            ) -> fmi2Status {
+                unsafe { e::fmi2SetupExperiment::<M>(c, td, tol, start, sd, stop) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+                unsafe { e::fmi2EnterInitializationMode::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+                unsafe { e::fmi2ExitInitializationMode::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+                unsafe { e::fmi2Terminate::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+                unsafe { e::fmi2Reset::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe { e::fmi2GetReal::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Integer,
+            ) -> fmi2Status {
+                unsafe { e::fmi2GetInteger::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { e::fmi2GetBoolean::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2String,
+            ) -> fmi2Status {
+                unsafe { e::fmi2GetString::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Real,
+            ) -> fmi2Status {
+                unsafe { e::fmi2SetReal::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Integer,
+            ) -> fmi2Status {
+                unsafe { e::fmi2SetInteger::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { e::fmi2SetBoolean::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2String,
+            ) -> fmi2Status {
+                unsafe { e::fmi2SetString::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: fmi2Component,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                unsafe { e::fmi2GetFMUstate::<M>(c, s) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+            ) -> fmi2Status {
+                unsafe { e::fmi2SetFMUstate::<M>(c, s) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: fmi2Component,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                unsafe { e::fmi2FreeFMUstate::<M>(c, s) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                size: *mut usize,
+            ) -> fmi2Status {
+                unsafe { e::fmi2SerializedFMUstateSize::<M>(c, s, size) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                b: *mut fmi2Byte,
+                size: usize,
+            ) -> fmi2Status {
+                unsafe { e::fmi2SerializeFMUstate::<M>(c, s, b, size) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: fmi2Component,
+                b: *const fmi2Byte,
+                size: usize,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                unsafe { e::fmi2DeSerializeFMUstate::<M>(c, b, size, s) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                _u: *const fmi2ValueReference,
+                _nu: usize,
+                _z: *const fmi2ValueReference,
+                _nz: usize,
+                _dv: *const fmi2Real,
+                _dz: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe { e::unsupported::<M>(c, "fmi2GetDirectionalDerivative", e::WHY_DIR) }
+            }
             // Model Exchange: not provided.
-            #[no_mangle] pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status { unsafe { e::unsupported::<M>(c, "fmi2EnterEventMode", e::WHY_ME) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, _i: *mut fmi2EventInfo) -> fmi2Status { unsafe { e::unsupported::<M>(c, "fmi2NewDiscreteStates", e::WHY_ME) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status { unsafe { e::unsupported::<M>(c, "fmi2EnterContinuousTimeMode", e::WHY_ME) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2CompletedIntegratorStep(c: fmi2Component, _n: fmi2Boolean, _e: *mut fmi2Boolean, _t: *mut fmi2Boolean) -> fmi2Status { unsafe { e::unsupported::<M>(c, "fmi2CompletedIntegratorStep", e::WHY_ME) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, _t: fmi2Real) -> fmi2Status { unsafe { e::unsupported::<M>(c, "fmi2SetTime", e::WHY_ME) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, _x: *const fmi2Real, _n: usize) -> fmi2Status { unsafe { e::unsupported::<M>(c, "fmi2SetContinuousStates", e::WHY_ME) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, _x: *mut fmi2Real, _n: usize) -> fmi2Status { unsafe { e::unsupported::<M>(c, "fmi2GetDerivatives", e::WHY_ME) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, _x: *mut fmi2Real, _n: usize) -> fmi2Status { unsafe { e::unsupported::<M>(c, "fmi2GetEventIndicators", e::WHY_ME) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, _x: *mut fmi2Real, _n: usize) -> fmi2Status { unsafe { e::unsupported::<M>(c, "fmi2GetContinuousStates", e::WHY_ME) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, _x: *mut fmi2Real, _n: usize) -> fmi2Status { unsafe { e::unsupported::<M>(c, "fmi2GetNominalsOfContinuousStates", e::WHY_ME) } }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+                unsafe { e::unsupported::<M>(c, "fmi2EnterEventMode", e::WHY_ME) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(
+                c: fmi2Component,
+                _i: *mut fmi2EventInfo,
+            ) -> fmi2Status {
+                unsafe { e::unsupported::<M>(c, "fmi2NewDiscreteStates", e::WHY_ME) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+                unsafe { e::unsupported::<M>(c, "fmi2EnterContinuousTimeMode", e::WHY_ME) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: fmi2Component,
+                _n: fmi2Boolean,
+                _e: *mut fmi2Boolean,
+                _t: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { e::unsupported::<M>(c, "fmi2CompletedIntegratorStep", e::WHY_ME) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, _t: fmi2Real) -> fmi2Status {
+                unsafe { e::unsupported::<M>(c, "fmi2SetTime", e::WHY_ME) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetContinuousStates(
+                c: fmi2Component,
+                _x: *const fmi2Real,
+                _n: usize,
+            ) -> fmi2Status {
+                unsafe { e::unsupported::<M>(c, "fmi2SetContinuousStates", e::WHY_ME) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDerivatives(
+                c: fmi2Component,
+                _x: *mut fmi2Real,
+                _n: usize,
+            ) -> fmi2Status {
+                unsafe { e::unsupported::<M>(c, "fmi2GetDerivatives", e::WHY_ME) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetEventIndicators(
+                c: fmi2Component,
+                _x: *mut fmi2Real,
+                _n: usize,
+            ) -> fmi2Status {
+                unsafe { e::unsupported::<M>(c, "fmi2GetEventIndicators", e::WHY_ME) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetContinuousStates(
+                c: fmi2Component,
+                _x: *mut fmi2Real,
+                _n: usize,
+            ) -> fmi2Status {
+                unsafe { e::unsupported::<M>(c, "fmi2GetContinuousStates", e::WHY_ME) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+                c: fmi2Component,
+                _x: *mut fmi2Real,
+                _n: usize,
+            ) -> fmi2Status {
+                unsafe { e::unsupported::<M>(c, "fmi2GetNominalsOfContinuousStates", e::WHY_ME) }
+            }
             // Co-Simulation.
-            #[no_mangle] pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _o: *const fmi2Integer, _v: *const fmi2Real) -> fmi2Status { unsafe { e::unsupported::<M>(c, "fmi2SetRealInputDerivatives", e::WHY_INTERP) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _o: *const fmi2Integer, _v: *mut fmi2Real) -> fmi2Status { unsafe { e::unsupported::<M>(c, "fmi2GetRealOutputDerivatives", e::WHY_OUTDER) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, p: fmi2Boolean) -> fmi2Status { unsafe { e::fmi2DoStep::<M>(c, t, h, p) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status { unsafe { e::unsupported::<M>(c, "fmi2CancelStep", e::WHY_ASYNC) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, _k: fmi2StatusKind, _v: *mut fmi2Status) -> fmi2Status { unsafe { e::unsupported::<M>(c, "fmi2GetStatus", e::WHY_STATUS) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Real) -> fmi2Status { unsafe { e::fmi2GetRealStatus::<M>(c, k, v) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, _k: fmi2StatusKind, _v: *mut fmi2Integer) -> fmi2Status { unsafe { e::unsupported::<M>(c, "fmi2GetIntegerStatus", e::WHY_STATUS) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Boolean) -> fmi2Status { unsafe { e::fmi2GetBooleanStatus::<M>(c, k, v) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, _k: fmi2StatusKind, _v: *mut fmi2String) -> fmi2Status { unsafe { e::unsupported::<M>(c, "fmi2GetStringStatus", e::WHY_STATUS) } }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _o: *const fmi2Integer,
+                _v: *const fmi2Real,
+            ) -> fmi2Status {
+                unsafe { e::unsupported::<M>(c, "fmi2SetRealInputDerivatives", e::WHY_INTERP) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _o: *const fmi2Integer,
+                _v: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe { e::unsupported::<M>(c, "fmi2GetRealOutputDerivatives", e::WHY_OUTDER) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: fmi2Component,
+                t: fmi2Real,
+                h: fmi2Real,
+                p: fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { e::fmi2DoStep::<M>(c, t, h, p) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+                unsafe { e::unsupported::<M>(c, "fmi2CancelStep", e::WHY_ASYNC) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: fmi2Component,
+                _k: fmi2StatusKind,
+                _v: *mut fmi2Status,
+            ) -> fmi2Status {
+                unsafe { e::unsupported::<M>(c, "fmi2GetStatus", e::WHY_STATUS) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe { e::fmi2GetRealStatus::<M>(c, k, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: fmi2Component,
+                _k: fmi2StatusKind,
+                _v: *mut fmi2Integer,
+            ) -> fmi2Status {
+                unsafe { e::unsupported::<M>(c, "fmi2GetIntegerStatus", e::WHY_STATUS) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { e::fmi2GetBooleanStatus::<M>(c, k, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: fmi2Component,
+                _k: fmi2StatusKind,
+                _v: *mut fmi2String,
+            ) -> fmi2Status {
+                unsafe { e::unsupported::<M>(c, "fmi2GetStringStatus", e::WHY_STATUS) }
+            }
 
             // The signatures must match the standard's function types.
             const _: [fmi2DoStepTYPE; 1] = [Some(fmi2DoStep)];

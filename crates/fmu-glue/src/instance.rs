@@ -54,11 +54,17 @@ pub const MASK_SETUP_EXPERIMENT: u8 = State::Instantiated as u8;
 pub const MASK_ENTER_INIT: u8 = State::Instantiated as u8;
 pub const MASK_EXIT_INIT: u8 = State::InitializationMode as u8;
 pub const MASK_TERMINATE: u8 = State::StepComplete as u8 | State::StepFailed as u8;
-pub const MASK_GET: u8 = State::InitializationMode as u8 | State::StepComplete as u8 | State::StepFailed as u8 | State::Terminated as u8 | State::Error as u8;
-pub const MASK_SET: u8 = State::Instantiated as u8 | State::InitializationMode as u8 | State::StepComplete as u8;
+pub const MASK_GET: u8 = State::InitializationMode as u8
+    | State::StepComplete as u8
+    | State::StepFailed as u8
+    | State::Terminated as u8
+    | State::Error as u8;
+pub const MASK_SET: u8 =
+    State::Instantiated as u8 | State::InitializationMode as u8 | State::StepComplete as u8;
 pub const MASK_FMU_STATE: u8 = ANY;
 pub const MASK_DO_STEP: u8 = State::StepComplete as u8;
-pub const MASK_STATUS: u8 = State::StepComplete as u8 | State::StepFailed as u8 | State::Terminated as u8;
+pub const MASK_STATUS: u8 =
+    State::StepComplete as u8 | State::StepFailed as u8 | State::Terminated as u8;
 
 /// Log categories, in the order of `<LogCategories>`.
 pub const CATEGORIES: [(&str, &str); 7] = [
@@ -167,26 +173,53 @@ pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
 ///
 /// # Safety
 /// `functions` fields are valid FMI callbacks.
-pub unsafe fn log_raw(functions: &fmi2CallbackFunctions, instance_name: &str, status: Status, category: &str, msg: &str) {
+pub unsafe fn log_raw(
+    functions: &fmi2CallbackFunctions,
+    instance_name: &str,
+    status: Status,
+    category: &str,
+    msg: &str,
+) {
     if let Some(logger) = functions.logger {
         let name = cstring(instance_name);
         let cat = cstring(category);
         let text = cstring(&msg.replace('%', "%%"));
         // SAFETY: FMI logger callback; the message is passed pre-formatted with '%' escaped.
-        unsafe { logger(functions.componentEnvironment, name.as_ptr(), status, cat.as_ptr(), text.as_ptr()) };
+        unsafe {
+            logger(
+                functions.componentEnvironment,
+                name.as_ptr(),
+                status,
+                cat.as_ptr(),
+                text.as_ptr(),
+            )
+        };
     }
 }
 
 impl<M: Model> Instance<M> {
     /// fmi2Instantiate after its argument checks (done by the caller, which can log).
-    pub fn new(instance_name: &str, guid: String, resource_location: Option<String>, functions: &fmi2CallbackFunctions, logging_on: bool) -> Result<Self, String> {
+    pub fn new(
+        instance_name: &str,
+        guid: String,
+        resource_location: Option<String>,
+        functions: &fmi2CallbackFunctions,
+        logging_on: bool,
+    ) -> Result<Self, String> {
         let mut categories = [false; CATEGORIES.len()];
         // Warnings, errors and fatal messages are on by default; loggingOn turns on all.
         for (i, c) in categories.iter_mut().enumerate() {
             *c = logging_on || (2..=5).contains(&i);
         }
         let vars = M::variables();
-        let real_outputs = vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output && matches!(v.kind, Kind::Real { .. })).map(|(i, _)| i).collect();
+        let real_outputs = vars
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| {
+                v.causality == Causality::Output && matches!(v.kind, Kind::Real { .. })
+            })
+            .map(|(i, _)| i)
+            .collect();
         Ok(Instance {
             magic: INSTANCE_MAGIC,
             model: M::new()?,
@@ -230,7 +263,15 @@ impl<M: Model> Instance<M> {
             let c = cstring(CATEGORIES[cat].0);
             let text = cstring(&msg.replace('%', "%%"));
             // SAFETY: the logger the master gave at instantiation; strings outlive the call.
-            unsafe { logger(self.environment, self.instance_name.as_ptr(), status, c.as_ptr(), text.as_ptr()) };
+            unsafe {
+                logger(
+                    self.environment,
+                    self.instance_name.as_ptr(),
+                    status,
+                    c.as_ptr(),
+                    text.as_ptr(),
+                )
+            };
         }
     }
 
@@ -262,12 +303,26 @@ impl<M: Model> Instance<M> {
         if self.state as u8 & mask != 0 {
             Ok(())
         } else {
-            let allowed: Vec<&str> = [State::Instantiated, State::InitializationMode, State::StepComplete, State::StepFailed, State::Terminated, State::Error]
-                .iter()
-                .filter(|s| **s as u8 & mask != 0)
-                .map(|s| s.name())
-                .collect();
-            Err(self.error(call, &format!("illegal call sequence: not allowed in state {}; allowed in {}", self.state.name(), allowed.join(", "))))
+            let allowed: Vec<&str> = [
+                State::Instantiated,
+                State::InitializationMode,
+                State::StepComplete,
+                State::StepFailed,
+                State::Terminated,
+                State::Error,
+            ]
+            .iter()
+            .filter(|s| **s as u8 & mask != 0)
+            .map(|s| s.name())
+            .collect();
+            Err(self.error(
+                call,
+                &format!(
+                    "illegal call sequence: not allowed in state {}; allowed in {}",
+                    self.state.name(),
+                    allowed.join(", ")
+                ),
+            ))
         }
     }
 
@@ -282,7 +337,13 @@ impl<M: Model> Instance<M> {
         for name in categories {
             if !CATEGORIES.iter().any(|(c, _)| c == name) {
                 let known: Vec<&str> = CATEGORIES.iter().map(|c| c.0).collect();
-                return self.error("fmi2SetDebugLogging", &format!("unknown log category `{name}`; known categories: {}", known.join(", ")));
+                return self.error(
+                    "fmi2SetDebugLogging",
+                    &format!(
+                        "unknown log category `{name}`; known categories: {}",
+                        known.join(", ")
+                    ),
+                );
             }
         }
         for name in categories {
@@ -296,7 +357,14 @@ impl<M: Model> Instance<M> {
         OK
     }
 
-    pub fn setup_experiment(&mut self, tolerance_defined: bool, tolerance: f64, start: f64, stop_defined: bool, stop: f64) -> Status {
+    pub fn setup_experiment(
+        &mut self,
+        tolerance_defined: bool,
+        tolerance: f64,
+        start: f64,
+        stop_defined: bool,
+        stop: f64,
+    ) -> Status {
         const CALL: &str = "fmi2SetupExperiment";
         if let Err(s) = self.allowed(CALL, MASK_SETUP_EXPERIMENT) {
             return s;
@@ -305,17 +373,30 @@ impl<M: Model> Instance<M> {
             return self.error(CALL, &format!("startTime = {start} is not finite"));
         }
         if stop_defined && !(stop.is_finite() && stop >= start) {
-            return self.error(CALL, &format!("stopTime = {stop} is not allowed: allowed range [startTime = {start}, inf)"));
+            return self.error(
+                CALL,
+                &format!(
+                    "stopTime = {stop} is not allowed: allowed range [startTime = {start}, inf)"
+                ),
+            );
         }
         if tolerance_defined && !(tolerance.is_finite() && tolerance > 0.0) {
-            return self.error(CALL, &format!("tolerance = {tolerance} is not allowed: allowed range (0, inf)"));
+            return self.error(
+                CALL,
+                &format!("tolerance = {tolerance} is not allowed: allowed range (0, inf)"),
+            );
         }
         self.start_time = start;
         self.time = start;
         self.last_successful_time = start;
         self.stop_time = if stop_defined { Some(stop) } else { None };
         self.dirty = true;
-        self.trace(|| format!("{CALL}(startTime = {start}, stopTime = {})", if stop_defined { stop.to_string() } else { "undefined".into() }));
+        self.trace(|| {
+            format!(
+                "{CALL}(startTime = {start}, stopTime = {})",
+                if stop_defined { stop.to_string() } else { "undefined".into() }
+            )
+        });
         OK
     }
 
@@ -351,7 +432,11 @@ impl<M: Model> Instance<M> {
         if names.is_empty() {
             msg.to_string()
         } else {
-            format!("{msg} [FMU variable{} {}]", if names.len() > 1 { "s" } else { "" }, names.join(", "))
+            format!(
+                "{msg} [FMU variable{} {}]",
+                if names.len() > 1 { "s" } else { "" },
+                names.join(", ")
+            )
         }
     }
 
@@ -400,14 +485,23 @@ impl<M: Model> Instance<M> {
 
     fn var(&self, call: &str, vr: fmi2ValueReference, want: &str) -> Result<&Var<M>, Status> {
         match self.vars.get(vr as usize) {
-            None => Err(self.error(call, &format!("unknown value reference {vr} (this FMU has value references 0..{})", self.vars.len().saturating_sub(1)))),
+            None => Err(self.error(
+                call,
+                &format!(
+                    "unknown value reference {vr} (this FMU has value references 0..{})",
+                    self.vars.len().saturating_sub(1)
+                ),
+            )),
             Some(v) => {
                 let t = v.type_name();
                 let ok = t == want || (want == "Integer" && t == "Enumeration");
                 if ok {
                     Ok(v)
                 } else {
-                    Err(self.error(call, &format!("value reference {vr} (`{}`) is of type {t}, not {want}", v.name)))
+                    Err(self.error(
+                        call,
+                        &format!("value reference {vr} (`{}`) is of type {t}, not {want}", v.name),
+                    ))
                 }
             }
         }
@@ -416,18 +510,37 @@ impl<M: Model> Instance<M> {
     /// Check that variable `v` may be written now.
     fn check_settable(&self, call: &str, vr: u32, v: &Var<M>) -> Result<(), Status> {
         if !v.settable() {
-            return Err(self.error(call, &format!("value reference {vr} (`{}`) has causality {} and cannot be set", v.name, v.causality.as_str())));
+            return Err(self.error(
+                call,
+                &format!(
+                    "value reference {vr} (`{}`) has causality {} and cannot be set",
+                    v.name,
+                    v.causality.as_str()
+                ),
+            ));
         }
-        if self.state == State::StepComplete && v.causality == Causality::Parameter && v.variability != Variability::Tunable {
+        if self.state == State::StepComplete
+            && v.causality == Causality::Parameter
+            && v.variability != Variability::Tunable
+        {
             return Err(self.error(call, &format!("parameter `{}` (value reference {vr}) has variability {}; set it before fmi2ExitInitializationMode", v.name, v.variability.as_str())));
         }
         Ok(())
     }
 
-    pub fn before_get(&mut self, call: &str, n: usize, values_null: bool, vr_null: bool) -> Result<(), Status> {
+    pub fn before_get(
+        &mut self,
+        call: &str,
+        n: usize,
+        values_null: bool,
+        vr_null: bool,
+    ) -> Result<(), Status> {
         self.allowed(call, MASK_GET)?;
         if n > 0 && (values_null || vr_null) {
-            return Err(self.error(call, &format!("nvr = {n} but the value or value-reference array is NULL")));
+            return Err(self.error(
+                call,
+                &format!("nvr = {n} but the value or value-reference array is NULL"),
+            ));
         }
         if self.state == State::InitializationMode {
             self.ensure_initialized(call)?;
@@ -451,7 +564,9 @@ impl<M: Model> Instance<M> {
         const CALL: &str = "fmi2GetInteger";
         for (i, r) in vr.iter().enumerate() {
             match self.var(CALL, *r, "Integer") {
-                Ok(Var { kind: Kind::Integer { get, .. } | Kind::Enumeration { get, .. }, .. }) => out[i] = get(&self.model),
+                Ok(Var {
+                    kind: Kind::Integer { get, .. } | Kind::Enumeration { get, .. }, ..
+                }) => out[i] = get(&self.model),
                 Ok(_) => return ERROR,
                 Err(s) => return s,
             }
@@ -463,7 +578,9 @@ impl<M: Model> Instance<M> {
         const CALL: &str = "fmi2GetBoolean";
         for (i, r) in vr.iter().enumerate() {
             match self.var(CALL, *r, "Boolean") {
-                Ok(Var { kind: Kind::Boolean { get, .. }, .. }) => out[i] = get(&self.model) as fmi2Boolean,
+                Ok(Var { kind: Kind::Boolean { get, .. }, .. }) => {
+                    out[i] = get(&self.model) as fmi2Boolean
+                }
                 Ok(_) => return ERROR,
                 Err(s) => return s,
             }
@@ -484,7 +601,9 @@ impl<M: Model> Instance<M> {
             }
             if !v.is_finite() {
                 let allowed = match &var.kind {
-                    Kind::Real { range: Some(range), .. } => format!(" (allowed range {})", range_text(range)),
+                    Kind::Real { range: Some(range), .. } => {
+                        format!(" (allowed range {})", range_text(range))
+                    }
                     _ => String::new(),
                 };
                 return self.error(CALL, &format!("`{}` (value reference {r}) = {v} is not finite{allowed}; value rejected, previous value kept", var.name));
@@ -496,7 +615,9 @@ impl<M: Model> Instance<M> {
             }
         }
         for (r, v) in vr.iter().zip(values) {
-            if let Some(Var { kind: Kind::Real { set: Some(set), .. }, causality, .. }) = self.vars.get(*r as usize) {
+            if let Some(Var { kind: Kind::Real { set: Some(set), .. }, causality, .. }) =
+                self.vars.get(*r as usize)
+            {
                 set(&mut self.model, *v);
                 if *causality == Causality::Parameter {
                     self.dirty = true;
@@ -521,14 +642,25 @@ impl<M: Model> Instance<M> {
                     return self.error(CALL, &format!("parameter `{}` (value reference {r}) = {v} is not allowed: allowed range [{min}, {max}]; value rejected", var.name));
                 }
                 Kind::Enumeration { ty, .. } if !ty.contains(*v) => {
-                    let items: Vec<String> = ty.items.iter().enumerate().map(|(i, (n, _))| format!("{}={n}", i + 1)).collect();
+                    let items: Vec<String> = ty
+                        .items
+                        .iter()
+                        .enumerate()
+                        .map(|(i, (n, _))| format!("{}={n}", i + 1))
+                        .collect();
                     return self.error(CALL, &format!("parameter `{}` (value reference {r}) = {v} is not an item of {}: allowed {}; value rejected", var.name, ty.name, items.join(", ")));
                 }
                 _ => {}
             }
         }
         for (r, v) in vr.iter().zip(values) {
-            if let Some(Var { kind: Kind::Integer { set: Some(set), .. } | Kind::Enumeration { set: Some(set), .. }, causality, .. }) = self.vars.get(*r as usize) {
+            if let Some(Var {
+                kind:
+                    Kind::Integer { set: Some(set), .. } | Kind::Enumeration { set: Some(set), .. },
+                causality,
+                ..
+            }) = self.vars.get(*r as usize)
+            {
                 set(&mut self.model, *v);
                 if *causality == Causality::Parameter {
                     self.dirty = true;
@@ -550,7 +682,9 @@ impl<M: Model> Instance<M> {
             }
         }
         for (r, v) in vr.iter().zip(values) {
-            if let Some(Var { kind: Kind::Boolean { set: Some(set), .. }, causality, .. }) = self.vars.get(*r as usize) {
+            if let Some(Var { kind: Kind::Boolean { set: Some(set), .. }, causality, .. }) =
+                self.vars.get(*r as usize)
+            {
                 set(&mut self.model, *v != 0);
                 if *causality == Causality::Parameter {
                     self.dirty = true;
@@ -578,29 +712,45 @@ impl<M: Model> Instance<M> {
             return s;
         }
         if !(h.is_finite() && h > 0.0) {
-            return self.error(CALL, &format!("communicationStepSize = {h} is not allowed: allowed range (0, inf)"));
+            return self.error(
+                CALL,
+                &format!("communicationStepSize = {h} is not allowed: allowed range (0, inf)"),
+            );
         }
         let eps = 1e-9 * self.time.abs().max(1.0);
         if !t.is_finite() || (t - self.time).abs() > eps {
             return self.error(CALL, &format!("currentCommunicationPoint = {t} does not match the FMU's time {} (tolerance {eps:e}); call fmi2SetFMUstate to go back", self.time));
         }
         if !(t + h).is_finite() {
-            return self.error(CALL, &format!("step from t = {t} by h = {h} would end at t = {}, which is not finite", t + h));
+            return self.error(
+                CALL,
+                &format!(
+                    "step from t = {t} by h = {h} would end at t = {}, which is not finite",
+                    t + h
+                ),
+            );
         }
         if let Some(stop) = self.stop_time {
             if t + h > stop + eps {
-                return self.error(CALL, &format!("step to t = {} would pass stopTime = {stop}", t + h));
+                return self
+                    .error(CALL, &format!("step to t = {} would pass stopTime = {stop}", t + h));
             }
         }
         self.trace(|| format!("{CALL}(t = {t}, h = {h})"));
         // A step that leaves a Real output non-finite failed, whatever the model says: no
         // NaN or Inf leaves the FMU with fmi2OK.
-        let result = self.model.do_step(t, h).and_then(|()| match self.real_outputs.iter().filter_map(|&i| self.vars.get(i)).find_map(|v| match &v.kind {
-            Kind::Real { get, .. } if !get(&self.model).is_finite() => Some((v.name.as_str(), get(&self.model))),
-            _ => None,
-        }) {
-            Some((name, x)) => Err(format!("output `{name}` = {x} is not finite")),
-            None => Ok(()),
+        let result = self.model.do_step(t, h).and_then(|()| {
+            match self.real_outputs.iter().filter_map(|&i| self.vars.get(i)).find_map(|v| match &v
+                .kind
+            {
+                Kind::Real { get, .. } if !get(&self.model).is_finite() => {
+                    Some((v.name.as_str(), get(&self.model)))
+                }
+                _ => None,
+            }) {
+                Some((name, x)) => Err(format!("output `{name}` = {x} is not finite")),
+                None => Ok(()),
+            }
         });
         match result {
             Ok(()) => {
@@ -624,7 +774,10 @@ impl<M: Model> Instance<M> {
             *value = self.last_successful_time;
             OK
         } else {
-            self.error(CALL, &format!("status kind {kind} is not supported; only fmi2LastSuccessfulTime (2) is"))
+            self.error(
+                CALL,
+                &format!("status kind {kind} is not supported; only fmi2LastSuccessfulTime (2) is"),
+            )
         }
     }
 
@@ -637,7 +790,10 @@ impl<M: Model> Instance<M> {
             *value = self.terminated as fmi2Boolean;
             OK
         } else {
-            self.error(CALL, &format!("status kind {kind} is not supported; only fmi2Terminated (3) is"))
+            self.error(
+                CALL,
+                &format!("status kind {kind} is not supported; only fmi2Terminated (3) is"),
+            )
         }
     }
 
@@ -714,7 +870,9 @@ impl<M: Model> Instance<M> {
         }
         let model_bytes = r.bytes()?;
         r.finish()?;
-        if ![start_time, time, last].iter().all(|x| x.is_finite()) || (stop_defined && !stop.is_finite()) {
+        if ![start_time, time, last].iter().all(|x| x.is_finite())
+            || (stop_defined && !stop.is_finite())
+        {
             return Err(format!("FMU state corrupt: non-finite time (start {start_time}, time {time}, last successful {last}, stop {stop})"));
         }
         // Build the restored model aside, so a failure leaves the instance untouched.
@@ -722,7 +880,10 @@ impl<M: Model> Instance<M> {
         for (v, val) in self.vars.iter().zip(vals) {
             match (&v.kind, val) {
                 (Kind::Real { set: Some(set), .. }, Val::R(x)) => set(&mut model, x),
-                (Kind::Integer { set: Some(set), .. } | Kind::Enumeration { set: Some(set), .. }, Val::I(x)) => set(&mut model, x),
+                (
+                    Kind::Integer { set: Some(set), .. } | Kind::Enumeration { set: Some(set), .. },
+                    Val::I(x),
+                ) => set(&mut model, x),
                 (Kind::Boolean { set: Some(set), .. }, Val::B(x)) => set(&mut model, x),
                 _ => {}
             }
@@ -750,10 +911,19 @@ impl<M: Model> Instance<M> {
                     }
                 }
                 Kind::Integer { get, min, max, .. } if !(*min..=*max).contains(&get(&model)) => {
-                    return Err(format!("FMU state corrupt: `{}` = {} is outside [{min}, {max}]", v.name, get(&model)));
+                    return Err(format!(
+                        "FMU state corrupt: `{}` = {} is outside [{min}, {max}]",
+                        v.name,
+                        get(&model)
+                    ));
                 }
                 Kind::Enumeration { get, ty, .. } if !ty.contains(get(&model)) => {
-                    return Err(format!("FMU state corrupt: `{}` = {} is not an item of {}", v.name, get(&model), ty.name));
+                    return Err(format!(
+                        "FMU state corrupt: `{}` = {} is not an item of {}",
+                        v.name,
+                        get(&model),
+                        ty.name
+                    ));
                 }
                 _ => {}
             }
@@ -806,7 +976,15 @@ pub unsafe fn instantiate<M: Model>(
     let name = unsafe { c_str(instance_name) }.unwrap_or_default();
     let fail = |msg: &str| {
         // SAFETY: callbacks checked above.
-        unsafe { log_raw(&functions, if name.is_empty() { M::MODEL_NAME } else { &name }, ERROR, "logStatusError", &format!("fmi2Instantiate: {msg}")) };
+        unsafe {
+            log_raw(
+                &functions,
+                if name.is_empty() { M::MODEL_NAME } else { &name },
+                ERROR,
+                "logStatusError",
+                &format!("fmi2Instantiate: {msg}"),
+            )
+        };
         None
     };
     if name.is_empty() {
@@ -866,4 +1044,3 @@ pub unsafe fn strings(p: *const fmi2String, n: usize) -> Option<Vec<String>> {
     }
     Some(out)
 }
-

@@ -35,7 +35,8 @@ pub use table::{probe_range, Causality, EnumType, Initial, Kind, Var, Variabilit
 pub const GENERATION_TOOL: &str = concat!("quad-ftc fmu-glue ", env!("CARGO_PKG_VERSION"));
 
 /// The paper every FMU implements (cited in descriptions and documentation).
-pub const PAPER: &str = "Yang, Zou, Li, Shi, Fu: Adaptive Fault-Tolerant Attitude Control of a Quadrotor \
+pub const PAPER: &str =
+    "Yang, Zou, Li, Shi, Fu: Adaptive Fault-Tolerant Attitude Control of a Quadrotor \
 with Inertia Uncertainty, Actuator Faults, Saturation and State Constraints. Drones 2023, 7, 107";
 
 /// What the glue needs from one FMU model.

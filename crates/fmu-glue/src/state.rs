@@ -78,7 +78,13 @@ impl<'a> StateReader<'a> {
         StateReader { data, pos: 0 }
     }
     fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
-        let end = self.pos.checked_add(n).filter(|e| *e <= self.data.len()).ok_or_else(|| format!("FMU state truncated: need {n} bytes at offset {}, have {}", self.pos, self.data.len()))?;
+        let end = self.pos.checked_add(n).filter(|e| *e <= self.data.len()).ok_or_else(|| {
+            format!(
+                "FMU state truncated: need {n} bytes at offset {}, have {}",
+                self.pos,
+                self.data.len()
+            )
+        })?;
         let s = &self.data[self.pos..end];
         self.pos = end;
         Ok(s)
@@ -153,7 +159,10 @@ pub fn seal(guid: &str, payload: &[u8]) -> Vec<u8> {
 /// Check the envelope and return the payload.
 pub fn open<'a>(guid: &str, data: &'a [u8]) -> Result<&'a [u8], String> {
     if data.len() < MAGIC.len() + 4 + 4 + 8 + 8 {
-        return Err(format!("serialized FMU state of {} bytes is too short to be one of ours", data.len()));
+        return Err(format!(
+            "serialized FMU state of {} bytes is too short to be one of ours",
+            data.len()
+        ));
     }
     if &data[..8] != MAGIC {
         return Err("serialized FMU state does not start with the magic \"QFTCFMU\"; not a state of this FMU".into());
@@ -174,7 +183,10 @@ pub fn open<'a>(guid: &str, data: &'a [u8]) -> Result<&'a [u8], String> {
     let n = r.u32()? as usize;
     let g = r.take(n)?;
     if g != guid.as_bytes() {
-        return Err(format!("serialized FMU state belongs to GUID {}, this FMU is {guid}", String::from_utf8_lossy(g)));
+        return Err(format!(
+            "serialized FMU state belongs to GUID {}, this FMU is {guid}",
+            String::from_utf8_lossy(g)
+        ));
     }
     let payload = r.bytes()?;
     r.finish()?;

@@ -83,10 +83,27 @@ pub type Setter<M, T> = Box<dyn Fn(&mut M, T) + Send + Sync>;
 
 /// Type, accessors and constraints of one variable.
 pub enum Kind<M> {
-    Real { get: Getter<M, f64>, set: Option<Setter<M, f64>>, unit: &'static str, range: Option<Range> },
-    Integer { get: Getter<M, i32>, set: Option<Setter<M, i32>>, min: i32, max: i32 },
-    Boolean { get: Getter<M, bool>, set: Option<Setter<M, bool>> },
-    Enumeration { get: Getter<M, i32>, set: Option<Setter<M, i32>>, ty: &'static EnumType },
+    Real {
+        get: Getter<M, f64>,
+        set: Option<Setter<M, f64>>,
+        unit: &'static str,
+        range: Option<Range>,
+    },
+    Integer {
+        get: Getter<M, i32>,
+        set: Option<Setter<M, i32>>,
+        min: i32,
+        max: i32,
+    },
+    Boolean {
+        get: Getter<M, bool>,
+        set: Option<Setter<M, bool>>,
+    },
+    Enumeration {
+        get: Getter<M, i32>,
+        set: Option<Setter<M, i32>>,
+        ty: &'static EnumType,
+    },
 }
 
 /// One FMI variable. Its value reference is its index in the table.
@@ -106,46 +123,143 @@ pub struct Var<M> {
 }
 
 impl<M> Var<M> {
-    fn base(name: &str, description: &str, causality: Causality, variability: Variability, initial: Option<Initial>, kind: Kind<M>) -> Self {
-        Var { name: name.to_string(), description: description.to_string(), causality, variability, initial, kind, core_name: None, initial_dependencies: Vec::new() }
+    fn base(
+        name: &str,
+        description: &str,
+        causality: Causality,
+        variability: Variability,
+        initial: Option<Initial>,
+        kind: Kind<M>,
+    ) -> Self {
+        Var {
+            name: name.to_string(),
+            description: description.to_string(),
+            causality,
+            variability,
+            initial,
+            kind,
+            core_name: None,
+            initial_dependencies: Vec::new(),
+        }
     }
 
     /// A fixed Real parameter (initial = exact, start = the model's default).
-    pub fn param(name: &str, unit: &'static str, description: &str, acc: (Getter<M, f64>, Setter<M, f64>)) -> Self {
+    pub fn param(
+        name: &str,
+        unit: &'static str,
+        description: &str,
+        acc: (Getter<M, f64>, Setter<M, f64>),
+    ) -> Self {
         let (get, set) = acc;
-        Self::base(name, description, Causality::Parameter, Variability::Fixed, Some(Initial::Exact), Kind::Real { get, set: Some(set), unit, range: None })
+        Self::base(
+            name,
+            description,
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            Kind::Real { get, set: Some(set), unit, range: None },
+        )
     }
     /// A fixed Integer parameter with its inclusive range.
-    pub fn param_int(name: &str, description: &str, min: i32, max: i32, acc: (Getter<M, i32>, Setter<M, i32>)) -> Self {
+    pub fn param_int(
+        name: &str,
+        description: &str,
+        min: i32,
+        max: i32,
+        acc: (Getter<M, i32>, Setter<M, i32>),
+    ) -> Self {
         let (get, set) = acc;
-        Self::base(name, description, Causality::Parameter, Variability::Fixed, Some(Initial::Exact), Kind::Integer { get, set: Some(set), min, max })
+        Self::base(
+            name,
+            description,
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            Kind::Integer { get, set: Some(set), min, max },
+        )
     }
     /// A fixed Boolean parameter.
-    pub fn param_bool(name: &str, description: &str, acc: (Getter<M, bool>, Setter<M, bool>)) -> Self {
+    pub fn param_bool(
+        name: &str,
+        description: &str,
+        acc: (Getter<M, bool>, Setter<M, bool>),
+    ) -> Self {
         let (get, set) = acc;
-        Self::base(name, description, Causality::Parameter, Variability::Fixed, Some(Initial::Exact), Kind::Boolean { get, set: Some(set) })
+        Self::base(
+            name,
+            description,
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            Kind::Boolean { get, set: Some(set) },
+        )
     }
     /// A fixed Enumeration parameter.
-    pub fn param_enum(name: &str, description: &str, ty: &'static EnumType, acc: (Getter<M, i32>, Setter<M, i32>)) -> Self {
+    pub fn param_enum(
+        name: &str,
+        description: &str,
+        ty: &'static EnumType,
+        acc: (Getter<M, i32>, Setter<M, i32>),
+    ) -> Self {
         let (get, set) = acc;
-        Self::base(name, description, Causality::Parameter, Variability::Fixed, Some(Initial::Exact), Kind::Enumeration { get, set: Some(set), ty })
+        Self::base(
+            name,
+            description,
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            Kind::Enumeration { get, set: Some(set), ty },
+        )
     }
     /// A continuous Real input (start required, no `initial`).
-    pub fn input(name: &str, unit: &'static str, description: &str, acc: (Getter<M, f64>, Setter<M, f64>)) -> Self {
+    pub fn input(
+        name: &str,
+        unit: &'static str,
+        description: &str,
+        acc: (Getter<M, f64>, Setter<M, f64>),
+    ) -> Self {
         let (get, set) = acc;
-        Self::base(name, description, Causality::Input, Variability::Continuous, None, Kind::Real { get, set: Some(set), unit, range: None })
+        Self::base(
+            name,
+            description,
+            Causality::Input,
+            Variability::Continuous,
+            None,
+            Kind::Real { get, set: Some(set), unit, range: None },
+        )
     }
     /// A continuous Real output (initial = calculated).
     pub fn output(name: &str, unit: &'static str, description: &str, get: Getter<M, f64>) -> Self {
-        Self::base(name, description, Causality::Output, Variability::Continuous, Some(Initial::Calculated), Kind::Real { get, set: None, unit, range: None })
+        Self::base(
+            name,
+            description,
+            Causality::Output,
+            Variability::Continuous,
+            Some(Initial::Calculated),
+            Kind::Real { get, set: None, unit, range: None },
+        )
     }
     /// A discrete Boolean output (initial = calculated).
     pub fn output_bool(name: &str, description: &str, get: Getter<M, bool>) -> Self {
-        Self::base(name, description, Causality::Output, Variability::Discrete, Some(Initial::Calculated), Kind::Boolean { get, set: None })
+        Self::base(
+            name,
+            description,
+            Causality::Output,
+            Variability::Discrete,
+            Some(Initial::Calculated),
+            Kind::Boolean { get, set: None },
+        )
     }
     /// A discrete Integer output (initial = calculated).
     pub fn output_int(name: &str, description: &str, get: Getter<M, i32>) -> Self {
-        Self::base(name, description, Causality::Output, Variability::Discrete, Some(Initial::Calculated), Kind::Integer { get, set: None, min: i32::MIN, max: i32::MAX })
+        Self::base(
+            name,
+            description,
+            Causality::Output,
+            Variability::Discrete,
+            Some(Initial::Calculated),
+            Kind::Integer { get, set: None, min: i32::MIN, max: i32::MAX },
+        )
     }
 
     /// Attach the allowed range (Real only) and the core's name for this value.
@@ -207,7 +321,11 @@ pub fn format_real(v: f64) -> String {
 /// The core's allowed range for one parameter: set the field to NaN in a default parameter
 /// set and read the range out of the `ParamError` that `validate` returns. Returns `None`
 /// when the error names another parameter (a unit test checks every probe matches).
-pub fn probe_range<P: Default>(core_name: &str, poison: impl FnOnce(&mut P), validate: impl FnOnce(&P) -> Result<(), ParamError>) -> Option<Range> {
+pub fn probe_range<P: Default>(
+    core_name: &str,
+    poison: impl FnOnce(&mut P),
+    validate: impl FnOnce(&P) -> Result<(), ParamError>,
+) -> Option<Range> {
     let mut p = P::default();
     poison(&mut p);
     match validate(&p) {

@@ -43,7 +43,9 @@ fn unit_entry(u: &str) -> Option<&'static (&'static str, &'static str, &'static 
 }
 
 /// The units used by a table (in UNITS order).
-fn used_units<M>(vars: &[Var<M>]) -> Vec<&'static (&'static str, &'static str, &'static str, [i32; 4])> {
+fn used_units<M>(
+    vars: &[Var<M>],
+) -> Vec<&'static (&'static str, &'static str, &'static str, [i32; 4])> {
     UNITS
         .iter()
         .filter(|e| vars.iter().any(|v| matches!(&v.kind, Kind::Real { unit, .. } if *unit == e.0)))
@@ -79,15 +81,27 @@ pub fn check_table<M: Model>() -> Result<(), String> {
                 let s = get(&m);
                 if let Some(r) = range {
                     if !r.contains(s) {
-                        return Err(format!("{}: start {s} of `{}` is outside its range {}", M::MODEL_NAME, v.name, range_text(r)));
+                        return Err(format!(
+                            "{}: start {s} of `{}` is outside its range {}",
+                            M::MODEL_NAME,
+                            v.name,
+                            range_text(r)
+                        ));
                     }
                 }
             }
         }
         for d in &v.initial_dependencies {
             match vars.iter().find(|w| &w.name == d) {
-                Some(w) if w.causality == Causality::Parameter || w.causality == Causality::Input => {}
-                _ => return Err(format!("{}: `{}` depends on `{d}`, which is not a parameter or input", M::MODEL_NAME, v.name)),
+                Some(w)
+                    if w.causality == Causality::Parameter || w.causality == Causality::Input => {}
+                _ => {
+                    return Err(format!(
+                        "{}: `{}` depends on `{d}`, which is not a parameter or input",
+                        M::MODEL_NAME,
+                        v.name
+                    ))
+                }
             }
         }
     }
@@ -113,7 +127,9 @@ fn attr_range(o: &mut String, v: &Var<impl Sized>) {
 
 fn description<M>(v: &Var<M>) -> String {
     match &v.kind {
-        Kind::Real { range: Some(r), .. } if v.settable() => format!("{} Allowed: {}.", v.description, range_text(r)),
+        Kind::Real { range: Some(r), .. } if v.settable() => {
+            format!("{} Allowed: {}.", v.description, range_text(r))
+        }
         _ => v.description.clone(),
     }
 }
@@ -157,9 +173,19 @@ fn model_description_with<M: Model>(guid: &str) -> Result<String, String> {
             let _ = writeln!(o, "    <SimpleType name=\"{t}\">\n      <Real quantity=\"{q}\" unit=\"{u}\"/>\n    </SimpleType>");
         }
         for e in &enums {
-            let _ = writeln!(o, "    <SimpleType name=\"{}\" description=\"{}\">\n      <Enumeration>", e.name, escape(e.description));
+            let _ = writeln!(
+                o,
+                "    <SimpleType name=\"{}\" description=\"{}\">\n      <Enumeration>",
+                e.name,
+                escape(e.description)
+            );
             for (i, (n, d)) in e.items.iter().enumerate() {
-                let _ = writeln!(o, "        <Item name=\"{n}\" value=\"{}\" description=\"{}\"/>", i + 1, escape(d));
+                let _ = writeln!(
+                    o,
+                    "        <Item name=\"{n}\" value=\"{}\" description=\"{}\"/>",
+                    i + 1,
+                    escape(d)
+                );
             }
             o.push_str("      </Enumeration>\n    </SimpleType>\n");
         }
@@ -200,7 +226,8 @@ fn model_description_with<M: Model>(guid: &str) -> Result<String, String> {
     }
     o.push_str("  </ModelVariables>\n  <ModelStructure>\n");
     let index = |name: &str| vars.iter().position(|w| w.name == name).map(|p| p + 1);
-    let outputs: Vec<(usize, &Var<M>)> = vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).collect();
+    let outputs: Vec<(usize, &Var<M>)> =
+        vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).collect();
     if !outputs.is_empty() {
         o.push_str("    <Outputs>\n");
         for (i, _) in &outputs {
@@ -210,11 +237,17 @@ fn model_description_with<M: Model>(guid: &str) -> Result<String, String> {
         o.push_str("    </Outputs>\n");
         o.push_str("    <InitialUnknowns>\n");
         for (i, v) in &outputs {
-            let mut deps: Vec<usize> = v.initial_dependencies.iter().filter_map(|d| index(d)).collect();
+            let mut deps: Vec<usize> =
+                v.initial_dependencies.iter().filter_map(|d| index(d)).collect();
             deps.sort_unstable();
             deps.dedup();
             let d: Vec<String> = deps.iter().map(|x| x.to_string()).collect();
-            let _ = writeln!(o, "      <Unknown index=\"{}\" dependencies=\"{}\"/>", i + 1, d.join(" "));
+            let _ = writeln!(
+                o,
+                "      <Unknown index=\"{}\" dependencies=\"{}\"/>",
+                i + 1,
+                d.join(" ")
+            );
         }
         o.push_str("    </InitialUnknowns>\n");
     }
@@ -258,9 +291,21 @@ pub fn documentation<M: Model>() -> Result<String, String> {
     o.push_str("<h2>Variables</h2>\n<table><tr><th>vr</th><th>name</th><th>causality</th><th>type</th><th>unit</th><th>default (start)</th><th>allowed</th><th>description</th></tr>\n");
     for (i, v) in vars.iter().enumerate() {
         let (unit, allowed) = match &v.kind {
-            Kind::Real { unit, range, .. } => (unit.to_string(), range.map(|r| range_text(&r)).unwrap_or_default()),
-            Kind::Integer { min, max, .. } if v.settable() => (String::new(), format!("[{min}, {max}]")),
-            Kind::Enumeration { ty, .. } => (String::new(), ty.items.iter().enumerate().map(|(k, (n, _))| format!("{}={n}", k + 1)).collect::<Vec<_>>().join(", ")),
+            Kind::Real { unit, range, .. } => {
+                (unit.to_string(), range.map(|r| range_text(&r)).unwrap_or_default())
+            }
+            Kind::Integer { min, max, .. } if v.settable() => {
+                (String::new(), format!("[{min}, {max}]"))
+            }
+            Kind::Enumeration { ty, .. } => (
+                String::new(),
+                ty.items
+                    .iter()
+                    .enumerate()
+                    .map(|(k, (n, _))| format!("{}={n}", k + 1))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+            ),
             _ => (String::new(), String::new()),
         };
         let start = if v.settable() { v.value_text(&m) } else { "(calculated)".into() };
@@ -309,13 +354,21 @@ pub fn describe_main<M: Model>() -> std::process::ExitCode {
 /// The drift check behind each shell's unit test: the checked-in
 /// `modelDescription/<Model>.xml` must equal what the code generates.
 pub fn check_no_drift<M: Model>(manifest_dir: &str) -> Result<(), String> {
-    let path = std::path::Path::new(manifest_dir).join("../../modelDescription").join(format!("{}.xml", M::MODEL_NAME));
+    let path = std::path::Path::new(manifest_dir)
+        .join("../../modelDescription")
+        .join(format!("{}.xml", M::MODEL_NAME));
     let want = model_description::<M>()?;
-    let have = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}; run `cargo xtask fmu --bless` to write it", path.display()))?;
+    let have = std::fs::read_to_string(&path).map_err(|e| {
+        format!("{}: {e}; run `cargo xtask fmu --bless` to write it", path.display())
+    })?;
     if have == want {
         return Ok(());
     }
-    let line = have.lines().zip(want.lines()).position(|(a, b)| a != b).unwrap_or_else(|| have.lines().count().min(want.lines().count()));
+    let line = have
+        .lines()
+        .zip(want.lines())
+        .position(|(a, b)| a != b)
+        .unwrap_or_else(|| have.lines().count().min(want.lines().count()));
     Err(format!(
         "{} has drifted from the variable table (first difference at line {}):\n  checked in: {}\n  generated:  {}\nrun `cargo xtask fmu --bless` and commit the result",
         path.display(),

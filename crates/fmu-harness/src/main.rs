@@ -53,14 +53,34 @@ unsafe extern "C" fn free_cb(p: *mut c_void) {
 
 /// The FMI logger is variadic in C; the fixed arguments are passed the same way on every
 /// target this harness is built for, and the message is printed as it comes (no formatting).
-unsafe extern "C" fn logger_cb(_env: *mut c_void, name: *const c_char, status: i32, category: *const c_char, message: *const c_char) {
-    let s = |p: *const c_char| if p.is_null() { String::new() } else { unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned() };
+unsafe extern "C" fn logger_cb(
+    _env: *mut c_void,
+    name: *const c_char,
+    status: i32,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    let s = |p: *const c_char| {
+        if p.is_null() {
+            String::new()
+        } else {
+            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+        }
+    };
     if status != 0 {
         eprintln!("fmu-harness: [{}] status {status} {}: {}", s(name), s(category), s(message));
     }
 }
 
-type Instantiate = unsafe extern "C" fn(*const c_char, i32, *const c_char, *const c_char, *const Callbacks, i32, i32) -> Component;
+type Instantiate = unsafe extern "C" fn(
+    *const c_char,
+    i32,
+    *const c_char,
+    *const c_char,
+    *const Callbacks,
+    i32,
+    i32,
+) -> Component;
 type SetupExperiment = unsafe extern "C" fn(Component, i32, f64, f64, i32, f64) -> i32;
 type OneArg = unsafe extern "C" fn(Component) -> i32;
 type Free = unsafe extern "C" fn(Component);
@@ -117,12 +137,19 @@ impl Unit {
     fn load(root: &Path, name: &str, platform: &str, cb: &Callbacks) -> Result<Unit, String> {
         let dir = root.join(name);
         let xml_path = dir.join("modelDescription.xml");
-        let xml = std::fs::read_to_string(&xml_path).map_err(|e| format!("{}: {e}", xml_path.display()))?;
+        let xml = std::fs::read_to_string(&xml_path)
+            .map_err(|e| format!("{}: {e}", xml_path.display()))?;
         let md = md::parse(&xml).map_err(|e| format!("{}: {e}", xml_path.display()))?;
-        let ext = if platform.starts_with("win") || platform.ends_with("-windows") { "dll" } else { "so" };
-        let lib_path = dir.join("binaries").join(platform).join(format!("{}.{ext}", md.model_identifier));
+        let ext = if platform.starts_with("win") || platform.ends_with("-windows") {
+            "dll"
+        } else {
+            "so"
+        };
+        let lib_path =
+            dir.join("binaries").join(platform).join(format!("{}.{ext}", md.model_identifier));
         // SAFETY: loading an FMU binary runs its initialisers; that is what an importer does.
-        let lib = unsafe { Library::new(&lib_path) }.map_err(|e| format!("loading {}: {e}", lib_path.display()))?;
+        let lib = unsafe { Library::new(&lib_path) }
+            .map_err(|e| format!("loading {}: {e}", lib_path.display()))?;
         let api = Api {
             instantiate: sym(&lib, "fmi2Instantiate")?,
             setup: sym(&lib, "fmi2SetupExperiment")?,
@@ -137,7 +164,8 @@ impl Unit {
         let c = |s: &str| CString::new(s).map_err(|e| e.to_string());
         let (iname, guid, res) = (c(name)?, c(&md.guid)?, c(&file_uri(&dir.join("resources")))?);
         // SAFETY: valid C strings and callback struct, alive for the call (the FMU copies them).
-        let comp = unsafe { (api.instantiate)(iname.as_ptr(), 1, guid.as_ptr(), res.as_ptr(), cb, 0, 0) };
+        let comp =
+            unsafe { (api.instantiate)(iname.as_ptr(), 1, guid.as_ptr(), res.as_ptr(), cb, 0, 0) };
         if comp.is_null() {
             return Err(format!("{name}: fmi2Instantiate returned NULL"));
         }
@@ -147,7 +175,9 @@ impl Unit {
     fn get(&self, vr: u32) -> Result<f64, String> {
         let mut v = 0.0;
         // SAFETY: one value reference, one value.
-        check("fmi2GetReal", &self.name, unsafe { (self.api.get_real)(self.comp, &vr, 1, &mut v) })?;
+        check("fmi2GetReal", &self.name, unsafe {
+            (self.api.get_real)(self.comp, &vr, 1, &mut v)
+        })?;
         Ok(v)
     }
 
@@ -166,16 +196,27 @@ impl Drop for Unit {
 
 fn run(args: &[String]) -> Result<(), String> {
     let [root, platform, controller, rest @ ..] = args else {
-        return Err("usage: fmu-harness <extracted-dir> <platform-folder> <controller> [steps]".into());
+        return Err(
+            "usage: fmu-harness <extracted-dir> <platform-folder> <controller> [steps]".into()
+        );
     };
     let steps: usize = match rest.first() {
         Some(s) => s.parse().map_err(|e| format!("steps `{s}`: {e}"))?,
         None => 1000,
     };
     let root = std::fs::canonicalize(PathBuf::from(root)).map_err(|e| format!("{root}: {e}"))?;
-    let cb = Callbacks { logger: Some(logger_cb), allocate_memory: Some(alloc_cb), free_memory: Some(free_cb), step_finished: None, env: std::ptr::null_mut() };
+    let cb = Callbacks {
+        logger: Some(logger_cb),
+        allocate_memory: Some(alloc_cb),
+        free_memory: Some(free_cb),
+        step_finished: None,
+        env: std::ptr::null_mut(),
+    };
     // Step order: controller, plant, reference (see the module comment).
-    let units = [controller.as_str(), "QuadrotorPlant", "AttitudeReference"].iter().map(|n| Unit::load(&root, n, platform, &cb)).collect::<Result<Vec<_>, _>>()?;
+    let units = [controller.as_str(), "QuadrotorPlant", "AttitudeReference"]
+        .iter()
+        .map(|n| Unit::load(&root, n, platform, &cb))
+        .collect::<Result<Vec<_>, _>>()?;
     let h = 1e-3;
     let stop = h * steps as f64;
     for u in &units {
@@ -191,18 +232,38 @@ fn run(args: &[String]) -> Result<(), String> {
     for (i, u) in units.iter().enumerate() {
         let mut w = Vec::new();
         for inp in u.md.variables.iter().filter(|v| v.causality == "input") {
-            let src = units.iter().enumerate().filter(|(j, _)| *j != i).find_map(|(j, o)| o.md.variables.iter().find(|v| v.causality == "output" && v.name == inp.name && v.ty == "Real").map(|v| (j, v.vr)));
+            let src = units.iter().enumerate().filter(|(j, _)| *j != i).find_map(|(j, o)| {
+                o.md.variables
+                    .iter()
+                    .find(|v| v.causality == "output" && v.name == inp.name && v.ty == "Real")
+                    .map(|v| (j, v.vr))
+            });
             match src {
                 Some((j, vr)) if inp.ty == "Real" => w.push((inp.vr, j, vr)),
-                _ => return Err(format!("{}: input `{}` has no Real output of that name in the other FMUs", u.name, inp.name)),
+                _ => {
+                    return Err(format!(
+                        "{}: input `{}` has no Real output of that name in the other FMUs",
+                        u.name, inp.name
+                    ))
+                }
             }
         }
         wires.push(w);
     }
-    let outputs: Vec<(usize, &md::Variable)> = units.iter().enumerate().flat_map(|(i, u)| u.md.variables.iter().filter(|v| v.causality == "output" && v.ty == "Real").map(move |v| (i, v))).collect();
+    let outputs: Vec<(usize, &md::Variable)> = units
+        .iter()
+        .enumerate()
+        .flat_map(|(i, u)| {
+            u.md.variables
+                .iter()
+                .filter(|v| v.causality == "output" && v.ty == "Real")
+                .map(move |v| (i, v))
+        })
+        .collect();
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
-    let header: Vec<String> = outputs.iter().map(|(i, v)| format!("{}.{}", units[*i].name, v.name)).collect();
+    let header: Vec<String> =
+        outputs.iter().map(|(i, v)| format!("{}.{}", units[*i].name, v.name)).collect();
     writeln!(out, "time,{}", header.join(",")).map_err(|e| e.to_string())?;
     for k in 0..steps {
         let t = k as f64 * h;
@@ -213,7 +274,10 @@ fn run(args: &[String]) -> Result<(), String> {
             // SAFETY: live component.
             check("fmi2DoStep", &u.name, unsafe { (u.api.do_step)(u.comp, t, h, 1) })?;
         }
-        let row: Vec<String> = outputs.iter().map(|(i, v)| units[*i].get(v.vr).map(|x| format!("{x:e}"))).collect::<Result<_, _>>()?;
+        let row: Vec<String> = outputs
+            .iter()
+            .map(|(i, v)| units[*i].get(v.vr).map(|x| format!("{x:e}")))
+            .collect::<Result<_, _>>()?;
         writeln!(out, "{:e},{}", t + h, row.join(",")).map_err(|e| e.to_string())?;
     }
     out.flush().map_err(|e| e.to_string())?;

@@ -33,7 +33,11 @@ fn attributes(s: &str) -> Result<(Attributes, &str), String> {
         let eq = rest.find('=').ok_or("attribute without `=`")?;
         let key = rest[..eq].trim().to_string();
         let after = rest[eq + 1..].trim_start();
-        let quote = after.chars().next().filter(|c| *c == '"' || *c == '\'').ok_or("unquoted attribute value")?;
+        let quote = after
+            .chars()
+            .next()
+            .filter(|c| *c == '"' || *c == '\'')
+            .ok_or("unquoted attribute value")?;
         let body = &after[1..];
         let end = body.find(quote).ok_or("unterminated attribute value")?;
         attrs.push((key, unescape(&body[..end])));
@@ -42,7 +46,11 @@ fn attributes(s: &str) -> Result<(Attributes, &str), String> {
 }
 
 fn unescape(s: &str) -> String {
-    s.replace("&lt;", "<").replace("&gt;", ">").replace("&quot;", "\"").replace("&apos;", "'").replace("&amp;", "&")
+    s.replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&quot;", "\"")
+        .replace("&apos;", "'")
+        .replace("&amp;", "&")
 }
 
 fn attr<'a>(a: &'a [(String, String)], k: &str) -> Option<&'a str> {
@@ -69,7 +77,8 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
         return Err("not an FMI 2.0 model description".into());
     }
     let guid = attr(&root, "guid").ok_or("no guid")?.to_string();
-    let (cs, _) = element(xml, "CoSimulation").map_err(|_| "not a Co-Simulation FMU (no <CoSimulation>)".to_string())?;
+    let (cs, _) = element(xml, "CoSimulation")
+        .map_err(|_| "not a Co-Simulation FMU (no <CoSimulation>)".to_string())?;
     let model_identifier = attr(&cs, "modelIdentifier").ok_or("no modelIdentifier")?.to_string();
     let mut variables = Vec::new();
     let mut rest = xml;
@@ -78,7 +87,10 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
         let vr = attr(&a, "valueReference").ok_or("ScalarVariable without valueReference")?;
         let vr: u32 = vr.parse().map_err(|e| format!("valueReference `{vr}` of {name}: {e}"))?;
         let causality = attr(&a, "causality").unwrap_or("local").to_string();
-        let t = after.trim_start().strip_prefix('<').ok_or_else(|| format!("{name}: no type element"))?;
+        let t = after
+            .trim_start()
+            .strip_prefix('<')
+            .ok_or_else(|| format!("{name}: no type element"))?;
         let ty: String = t.chars().take_while(|c| c.is_ascii_alphanumeric()).collect();
         variables.push(Variable { name, vr, causality, ty });
         rest = after;
@@ -113,8 +125,19 @@ mod tests {
         assert_eq!(md.map(|m| m.model_identifier.as_str()), Ok("M_id"));
         let vars = md.map(|m| &m.variables[..]).unwrap_or(&[]);
         assert_eq!(vars.len(), 3);
-        assert_eq!(vars[0], Variable { name: "x".into(), vr: 3, causality: "output".into(), ty: "Real".into() });
-        assert_eq!(vars[1], Variable { name: "k".into(), vr: 7, causality: "parameter".into(), ty: "Integer".into() });
+        assert_eq!(
+            vars[0],
+            Variable { name: "x".into(), vr: 3, causality: "output".into(), ty: "Real".into() }
+        );
+        assert_eq!(
+            vars[1],
+            Variable {
+                name: "k".into(),
+                vr: 7,
+                causality: "parameter".into(),
+                ty: "Integer".into()
+            }
+        );
         assert_eq!(vars[2].causality, "local");
         assert_eq!(vars[2].ty, "Boolean");
     }

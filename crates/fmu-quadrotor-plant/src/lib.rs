@@ -62,79 +62,293 @@ impl Model for QuadrotorPlant {
 
     fn new() -> Result<Self, String> {
         let params = PlantParams::default();
-        Ok(QuadrotorPlant { params, command: [0.0; 3], plant: Plant::new(params).map_err(|e| e.to_string())? })
+        Ok(QuadrotorPlant {
+            params,
+            command: [0.0; 3],
+            plant: Plant::new(params).map_err(|e| e.to_string())?,
+        })
     }
 
     fn variables() -> Vec<Var<M>> {
         let mut v: Vec<Var<M>> = Vec::new();
         for i in 0..3 {
-            v.push(Var::input(&format!("M{}", AX[i]), "N.m", &format!("Commanded body moment τ{} (held over the step), eq. (8)", i + 1), (Box::new(move |m: &M| m.command[i]), Box::new(move |m: &mut M, x| m.command[i] = x))));
+            v.push(Var::input(
+                &format!("M{}", AX[i]),
+                "N.m",
+                &format!("Commanded body moment τ{} (held over the step), eq. (8)", i + 1),
+                (
+                    Box::new(move |m: &M| m.command[i]),
+                    Box::new(move |m: &mut M, x| m.command[i] = x),
+                ),
+            ));
         }
         let init_att = ["initial_roll", "initial_pitch", "initial_yaw"];
         let init_rate = ["initial_p", "initial_q", "initial_r"];
         for i in 0..3 {
-            v.push(Var::output(ANG[i], "rad", &format!("Euler angle γ{} ({}), eq. (1)", i + 1, ANG[i]), Box::new(move |m: &M| m.plant.output().attitude[i])).depends_on(&[init_att[i]]));
+            v.push(
+                Var::output(
+                    ANG[i],
+                    "rad",
+                    &format!("Euler angle γ{} ({}), eq. (1)", i + 1, ANG[i]),
+                    Box::new(move |m: &M| m.plant.output().attitude[i]),
+                )
+                .depends_on(&[init_att[i]]),
+            );
         }
         for i in 0..3 {
-            v.push(Var::output(RATE[i], "rad/s", &format!("Body rate ω{} ({}), eq. (3)", i + 1, RATE[i]), Box::new(move |m: &M| m.plant.output().rates[i])).depends_on(&[init_rate[i]]));
+            v.push(
+                Var::output(
+                    RATE[i],
+                    "rad/s",
+                    &format!("Body rate ω{} ({}), eq. (3)", i + 1, RATE[i]),
+                    Box::new(move |m: &M| m.plant.output().rates[i]),
+                )
+                .depends_on(&[init_rate[i]]),
+            );
         }
         for i in 0..3 {
-            v.push(Var::output(&format!("M{}_applied", AX[i]), "N.m", &format!("Applied moment v{} = l{}·sat(τ{}) + ū{} during the last step, eq. (8)", i + 1, i + 1, i + 1, i + 1), Box::new(move |m: &M| m.plant.output().applied[i])).depends_on(&[format!("stuck_moment_{}", AX[i]), "stuck_time".to_string()]));
+            v.push(
+                Var::output(
+                    &format!("M{}_applied", AX[i]),
+                    "N.m",
+                    &format!(
+                        "Applied moment v{} = l{}·sat(τ{}) + ū{} during the last step, eq. (8)",
+                        i + 1,
+                        i + 1,
+                        i + 1,
+                        i + 1
+                    ),
+                    Box::new(move |m: &M| m.plant.output().applied[i]),
+                )
+                .depends_on(&[format!("stuck_moment_{}", AX[i]), "stuck_time".to_string()]),
+            );
         }
         for i in 0..3 {
-            v.push(Var::output(&format!("eccentric_{}", AX[i]), "N.m", &format!("Eccentric moment Λ{} during the last step, eq. (7)", i + 1), Box::new(move |m: &M| m.plant.output().eccentric[i])).depends_on(&[] as &[&str]));
+            v.push(
+                Var::output(
+                    &format!("eccentric_{}", AX[i]),
+                    "N.m",
+                    &format!("Eccentric moment Λ{} during the last step, eq. (7)", i + 1),
+                    Box::new(move |m: &M| m.plant.output().eccentric[i]),
+                )
+                .depends_on(&[] as &[&str]),
+            );
         }
         for i in 0..3 {
-            v.push(Var::output(&format!("disturbance_{}", AX[i]), "N.m", &format!("External disturbance d{} at the end of the step, eq. (3)", i + 1), Box::new(move |m: &M| m.plant.output().disturbance[i])).depends_on(&[format!("disturbance_amplitude_{}", AX[i]), format!("disturbance_frequency_{}", AX[i]), format!("disturbance_phase_{}", AX[i]), "disturbance_scale".to_string()]));
+            v.push(
+                Var::output(
+                    &format!("disturbance_{}", AX[i]),
+                    "N.m",
+                    &format!("External disturbance d{} at the end of the step, eq. (3)", i + 1),
+                    Box::new(move |m: &M| m.plant.output().disturbance[i]),
+                )
+                .depends_on(&[
+                    format!("disturbance_amplitude_{}", AX[i]),
+                    format!("disturbance_frequency_{}", AX[i]),
+                    format!("disturbance_phase_{}", AX[i]),
+                    "disturbance_scale".to_string(),
+                ]),
+            );
         }
-        let inertia_deps = ["inertia_xx", "inertia_yy", "inertia_zz", "inertia_xy", "inertia_xz", "inertia_yz", "mass", "com_offset_x", "com_offset_y", "com_offset_z", "com_offset_time"];
-        for (name, (a, b)) in ["J_xx", "J_yy", "J_zz", "J_xy", "J_xz", "J_yz"].iter().zip([(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)]) {
-            v.push(Var::output(name, "kg.m2", &format!("Effective inertia (J* + ΔJ)[{},{}] in force, eqs. (3), (5)-(6)", a + 1, b + 1), Box::new(move |m: &M| m.plant.output().inertia[(a, b)])).depends_on(&inertia_deps));
+        let inertia_deps = [
+            "inertia_xx",
+            "inertia_yy",
+            "inertia_zz",
+            "inertia_xy",
+            "inertia_xz",
+            "inertia_yz",
+            "mass",
+            "com_offset_x",
+            "com_offset_y",
+            "com_offset_z",
+            "com_offset_time",
+        ];
+        for (name, (a, b)) in ["J_xx", "J_yy", "J_zz", "J_xy", "J_xz", "J_yz"].iter().zip([
+            (0, 0),
+            (1, 1),
+            (2, 2),
+            (0, 1),
+            (0, 2),
+            (1, 2),
+        ]) {
+            v.push(
+                Var::output(
+                    name,
+                    "kg.m2",
+                    &format!(
+                        "Effective inertia (J* + ΔJ)[{},{}] in force, eqs. (3), (5)-(6)",
+                        a + 1,
+                        b + 1
+                    ),
+                    Box::new(move |m: &M| m.plant.output().inertia[(a, b)]),
+                )
+                .depends_on(&inertia_deps),
+            );
         }
         for i in 0..3 {
-            v.push(Var::output_bool(&format!("saturated_{}", AX[i]), &format!("|τ{}| exceeded its limit u_max,{} in the last step, eq. (9)", i + 1, i + 1), Box::new(move |m: &M| m.plant.output().saturated[i])).depends_on(&[] as &[&str]));
+            v.push(
+                Var::output_bool(
+                    &format!("saturated_{}", AX[i]),
+                    &format!(
+                        "|τ{}| exceeded its limit u_max,{} in the last step, eq. (9)",
+                        i + 1,
+                        i + 1
+                    ),
+                    Box::new(move |m: &M| m.plant.output().saturated[i]),
+                )
+                .depends_on(&[] as &[&str]),
+            );
         }
-        v.push(Var::output_bool("kinematics_guard", "The θ = ±90° guard of eq. (2) is active", Box::new(|m: &M| m.plant.output().kinematics_guard)).depends_on(&init_att));
+        v.push(
+            Var::output_bool(
+                "kinematics_guard",
+                "The θ = ±90° guard of eq. (2) is active",
+                Box::new(|m: &M| m.plant.output().kinematics_guard),
+            )
+            .depends_on(&init_att),
+        );
         // ---- parameters
-        vec3!(v, "inertia", ["xx", "yy", "zz"], "kg.m2", "Nominal inertia J*, diagonal entry {} (eq. 3). Default: Lee et al. multirotor.", inertia);
+        vec3!(
+            v,
+            "inertia",
+            ["xx", "yy", "zz"],
+            "kg.m2",
+            "Nominal inertia J*, diagonal entry {} (eq. 3). Default: Lee et al. multirotor.",
+            inertia
+        );
         vec3!(v, "inertia", ["xy", "xz", "yz"], "kg.m2", "Nominal inertia J*, product of inertia {} (matrix entries J12, J13, J23). J* must be positive definite.", inertia_products);
         scalar!(v, "mass", "kg", "m, vehicle mass, used by ΔJ of eq. (6) and the thrust reading of eq. (7). Paper: 4.34.", mass);
-        vec3!(v, "com_offset", AX, "m", "CoM offset ρ̄ component {} (Δx, Δy, Δz), eqs. (5)-(7). Paper Case 1: Δx = -0.04.", com_offset);
-        scalar!(v, "com_offset_time", "s", "When the CoM offset appears. Paper: 10 s.", com_offset_time);
+        vec3!(
+            v,
+            "com_offset",
+            AX,
+            "m",
+            "CoM offset ρ̄ component {} (Δx, Δy, Δz), eqs. (5)-(7). Paper Case 1: Δx = -0.04.",
+            com_offset
+        );
+        scalar!(
+            v,
+            "com_offset_time",
+            "s",
+            "When the CoM offset appears. Paper: 10 s.",
+            com_offset_time
+        );
         vec3!(v, "effectiveness", AX, "", "Remaining effectiveness l{} ∈ [0, 1] after fault_time (F of eq. 8). Paper: 0.8, 0.83, 0.8.", effectiveness);
-        scalar!(v, "fault_time", "s", "Onset of the loss-of-effectiveness fault. Paper: 5 s.", fault_time);
-        vec3!(v, "stuck_moment", AX, "N.m", "Stuck/bias moment ū{} of eq. (8), active from stuck_time.", stuck_moment);
+        scalar!(
+            v,
+            "fault_time",
+            "s",
+            "Onset of the loss-of-effectiveness fault. Paper: 5 s.",
+            fault_time
+        );
+        vec3!(
+            v,
+            "stuck_moment",
+            AX,
+            "N.m",
+            "Stuck/bias moment ū{} of eq. (8), active from stuck_time.",
+            stuck_moment
+        );
         scalar!(v, "stuck_time", "s", "Onset of the stuck fault.", stuck_time);
         vec3!(v, "moment_limit", AX, "N.m", "Saturation limit u_max,{} of eq. (9).", moment_limit);
-        vec3!(v, "disturbance_amplitude", AX, "N.m", "Disturbance amplitude A{0} of d{0} = s·A·sin(ω t + φ), eq. (3). Paper: 2.5, 5.5, 5.5.", disturbance.amplitude);
-        vec3!(v, "disturbance_frequency", AX, "rad/s", "Disturbance angular frequency ω{}. Paper: 3, 4, 4.", disturbance.frequency);
-        vec3!(v, "disturbance_phase", AX, "rad", "Disturbance phase φ{}. Paper: 0.2, -0.2, 0.2.", disturbance.phase);
-        scalar!(v, "disturbance_scale", "", "s, one scale factor on all three disturbance amplitudes (1 = the paper's).", disturbance.scale);
-        v.push(Var::param_enum("eccentric_model", "Model of the eccentric moment Λ, eq. (7): 1 = as printed, 2 = thrust, 3 = none.", &ECCENTRIC, (
-            Box::new(|m: &M| match m.params.eccentric {
-                EccentricModel::AsPrinted => 1,
-                EccentricModel::Thrust => 2,
-                EccentricModel::None => 3,
-            }),
-            Box::new(|m: &mut M, x| {
-                m.params.eccentric = match x {
-                    2 => EccentricModel::Thrust,
-                    3 => EccentricModel::None,
-                    _ => EccentricModel::AsPrinted,
-                }
-            }),
-        )).core("eccentric"));
+        vec3!(
+            v,
+            "disturbance_amplitude",
+            AX,
+            "N.m",
+            "Disturbance amplitude A{0} of d{0} = s·A·sin(ω t + φ), eq. (3). Paper: 2.5, 5.5, 5.5.",
+            disturbance.amplitude
+        );
+        vec3!(
+            v,
+            "disturbance_frequency",
+            AX,
+            "rad/s",
+            "Disturbance angular frequency ω{}. Paper: 3, 4, 4.",
+            disturbance.frequency
+        );
+        vec3!(
+            v,
+            "disturbance_phase",
+            AX,
+            "rad",
+            "Disturbance phase φ{}. Paper: 0.2, -0.2, 0.2.",
+            disturbance.phase
+        );
+        scalar!(
+            v,
+            "disturbance_scale",
+            "",
+            "s, one scale factor on all three disturbance amplitudes (1 = the paper's).",
+            disturbance.scale
+        );
+        v.push(
+            Var::param_enum(
+                "eccentric_model",
+                "Model of the eccentric moment Λ, eq. (7): 1 = as printed, 2 = thrust, 3 = none.",
+                &ECCENTRIC,
+                (
+                    Box::new(|m: &M| match m.params.eccentric {
+                        EccentricModel::AsPrinted => 1,
+                        EccentricModel::Thrust => 2,
+                        EccentricModel::None => 3,
+                    }),
+                    Box::new(|m: &mut M, x| {
+                        m.params.eccentric = match x {
+                            2 => EccentricModel::Thrust,
+                            3 => EccentricModel::None,
+                            _ => EccentricModel::AsPrinted,
+                        }
+                    }),
+                ),
+            )
+            .core("eccentric"),
+        );
         for i in 0..3 {
             let core = format!("initial_attitude[{i}]");
             let r = range(&core, |p| p.initial_attitude[i] = f64::NAN);
-            v.push(Var::param(init_att[i], "rad", &format!("Initial Euler angle γ{}(0). Paper: 0.017, 0.026, 0.017.", i + 1), (Box::new(move |m: &M| m.params.initial_attitude[i]), Box::new(move |m: &mut M, x| m.params.initial_attitude[i] = x))).range(r, &core));
+            v.push(
+                Var::param(
+                    init_att[i],
+                    "rad",
+                    &format!("Initial Euler angle γ{}(0). Paper: 0.017, 0.026, 0.017.", i + 1),
+                    (
+                        Box::new(move |m: &M| m.params.initial_attitude[i]),
+                        Box::new(move |m: &mut M, x| m.params.initial_attitude[i] = x),
+                    ),
+                )
+                .range(r, &core),
+            );
         }
         for i in 0..3 {
             let core = format!("initial_rates[{i}]");
             let r = range(&core, |p| p.initial_rates[i] = f64::NAN);
-            v.push(Var::param(init_rate[i], "rad/s", &format!("Initial body rate ω{}(0).", i + 1), (Box::new(move |m: &M| m.params.initial_rates[i]), Box::new(move |m: &mut M, x| m.params.initial_rates[i] = x))).range(r, &core));
+            v.push(
+                Var::param(
+                    init_rate[i],
+                    "rad/s",
+                    &format!("Initial body rate ω{}(0).", i + 1),
+                    (
+                        Box::new(move |m: &M| m.params.initial_rates[i]),
+                        Box::new(move |m: &mut M, x| m.params.initial_rates[i] = x),
+                    ),
+                )
+                .range(r, &core),
+            );
         }
-        v.push(Var::param_int("substeps", "RK4 substeps per communication step.", 1, MAX_SUBSTEPS as i32, (Box::new(|m: &M| m.params.substeps as i32), Box::new(|m: &mut M, x| m.params.substeps = x.max(1) as u32))).core("substeps"));
+        v.push(
+            Var::param_int(
+                "substeps",
+                "RK4 substeps per communication step.",
+                1,
+                MAX_SUBSTEPS as i32,
+                (
+                    Box::new(|m: &M| m.params.substeps as i32),
+                    Box::new(|m: &mut M, x| m.params.substeps = x.max(1) as u32),
+                ),
+            )
+            .core("substeps"),
+        );
         v
     }
 
@@ -175,7 +389,9 @@ impl Model for QuadrotorPlant {
         r.f64s(att.iter_mut())?;
         r.f64s(rates.iter_mut())?;
         let mut o: PlantOutput = *self.plant.output();
-        for x in [&mut o.attitude, &mut o.rates, &mut o.applied, &mut o.eccentric, &mut o.disturbance] {
+        for x in
+            [&mut o.attitude, &mut o.rates, &mut o.applied, &mut o.eccentric, &mut o.disturbance]
+        {
             r.f64s(x.iter_mut())?;
         }
         r.f64s(o.inertia.iter_mut())?;
@@ -208,7 +424,9 @@ mod tests {
     fn table_consistent_and_every_range_probe_matches() {
         fmu_glue::xml::check_table::<QuadrotorPlant>().unwrap();
         for v in QuadrotorPlant::variables() {
-            if let (fmu_glue::Kind::Real { range, .. }, fmu_glue::Causality::Parameter) = (&v.kind, v.causality) {
+            if let (fmu_glue::Kind::Real { range, .. }, fmu_glue::Causality::Parameter) =
+                (&v.kind, v.causality)
+            {
                 assert!(range.is_some(), "no range probed for `{}`", v.name);
             }
         }
@@ -216,7 +434,8 @@ mod tests {
 
     #[test]
     fn checked_in_model_description_has_not_drifted() {
-        if let Err(e) = fmu_glue::xml::check_no_drift::<QuadrotorPlant>(env!("CARGO_MANIFEST_DIR")) {
+        if let Err(e) = fmu_glue::xml::check_no_drift::<QuadrotorPlant>(env!("CARGO_MANIFEST_DIR"))
+        {
             panic!("{e}");
         }
     }

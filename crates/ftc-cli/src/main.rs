@@ -68,7 +68,8 @@ fn simulate_cmd(args: &[String]) -> Result<(), String> {
             "--out" => out = PathBuf::from(val),
             "--summary" => summary = Some(PathBuf::from(val)),
             "--duration" => {
-                let d: f64 = val.parse().map_err(|_| format!("--duration: `{val}` is not a number"))?;
+                let d: f64 =
+                    val.parse().map_err(|_| format!("--duration: `{val}` is not a number"))?;
                 duration = Some(d);
             }
             o => return Err(format!("unknown option `{o}`\n{USAGE}")),
@@ -90,8 +91,14 @@ fn simulate_cmd(args: &[String]) -> Result<(), String> {
         all.push(m);
     }
     let summary_path = summary.unwrap_or_else(|| out.with_extension("summary.json"));
-    let json = if group { serde_json::to_string_pretty(&all) } else { serde_json::to_string_pretty(&all[0]) }.map_err(|e| e.to_string())?;
-    std::fs::write(&summary_path, json + "\n").map_err(|e| format!("{}: {e}", summary_path.display()))?;
+    let json = if group {
+        serde_json::to_string_pretty(&all)
+    } else {
+        serde_json::to_string_pretty(&all[0])
+    }
+    .map_err(|e| e.to_string())?;
+    std::fs::write(&summary_path, json + "\n")
+        .map_err(|e| format!("{}: {e}", summary_path.display()))?;
     eprintln!("summary: {}", summary_path.display());
     Ok(())
 }

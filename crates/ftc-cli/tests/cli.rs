@@ -20,14 +20,20 @@ fn presets_lists_the_paper_cases() {
 fn simulate_writes_csv_and_summary() {
     let dir = std::env::temp_dir().join(format!("ftc-cli-test-{}", std::process::id()));
     let csv = dir.join("run.csv");
-    let out = ftc().args(["simulate", "paper-case2", "--duration", "2", "--out"]).arg(&csv).output().unwrap();
+    let out = ftc()
+        .args(["simulate", "paper-case2", "--duration", "2", "--out"])
+        .arg(&csv)
+        .output()
+        .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     for member in ["paper-case2-constrained", "paper-case2-unconstrained", "paper-case2-smc-ndo"] {
         let text = std::fs::read_to_string(dir.join(format!("run.{member}.csv"))).unwrap();
         assert!(text.starts_with("time,roll,pitch,yaw"));
         assert_eq!(text.lines().count(), 2001, "{member}");
     }
-    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.join("run.summary.json")).unwrap()).unwrap();
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("run.summary.json")).unwrap())
+            .unwrap();
     assert_eq!(summary.as_array().unwrap().len(), 3);
     assert!(summary[0]["rms_error"].as_array().unwrap().len() == 3);
     let _ = std::fs::remove_dir_all(&dir);

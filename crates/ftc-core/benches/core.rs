@@ -52,7 +52,12 @@ fn record(s: &Scenario) -> Record {
     let (p, q, r) = (run.col("p"), run.col("q"), run.col("r"));
     let (mx, my, mz) = (run.col("Mx_cmd"), run.col("My_cmd"), run.col("Mz_cmd"));
     let inputs = (0..run.len())
-        .map(|k| (Measurement { attitude: [a[k], b[k], c[k]], rates: [p[k], q[k], r[k]] }, s.reference.at(t[k])))
+        .map(|k| {
+            (
+                Measurement { attitude: [a[k], b[k], c[k]], rates: [p[k], q[k], r[k]] },
+                s.reference.at(t[k]),
+            )
+        })
         .collect();
     let commands = (0..run.len()).map(|k| Vec3::new(mx[k], my[k], mz[k])).collect();
     Record { inputs, commands }
@@ -123,7 +128,13 @@ fn bench_controllers<M: CMeasurement>(c: &mut Criterion<M>, suffix: &str) {
     let mut g = c.benchmark_group(format!("controller{suffix}"));
     g.throughput(Throughput::Elements(1));
 
-    for (label, params) in [("ftc_update", FtcParams::default()), ("ftc_update_unconstrained", FtcParams { constraint_enabled: false, ..FtcParams::default() })] {
+    for (label, params) in [
+        ("ftc_update", FtcParams::default()),
+        (
+            "ftc_update_unconstrained",
+            FtcParams { constraint_enabled: false, ..FtcParams::default() },
+        ),
+    ] {
         let mut ctl = Box::new(Ftc::new(params).unwrap_or_else(|e| unreachable!("{e}")));
         let mut k = 0usize;
         g.bench_function(label, |b| {
@@ -183,7 +194,11 @@ fn bench_blocks(c: &mut Criterion) {
     // Inputs sampled from the run: z₁ = γ/k_b for the critic, ω (as a stand-in of z₃ of the
     // same magnitude) for the actor, ω and a rate-of-ω for the regressor.
     let n = rec.inputs.len();
-    let z1: Vec<Vec3> = rec.inputs.iter().map(|(m, _)| Vec3::from(m.attitude).component_div(&Vec3::from(p.kb))).collect();
+    let z1: Vec<Vec3> = rec
+        .inputs
+        .iter()
+        .map(|(m, _)| Vec3::from(m.attitude).component_div(&Vec3::from(p.kb)))
+        .collect();
     let w: Vec<Vec3> = rec.inputs.iter().map(|(m, _)| Vec3::from(m.rates)).collect();
     let wd: Vec<Vec3> = (0..n).map(|k| (w[(k + 1) % n] - w[k]) * 1000.0).collect();
     let att: Vec<Vec3> = rec.inputs.iter().map(|(m, _)| Vec3::from(m.attitude)).collect();
@@ -195,8 +210,12 @@ fn bench_blocks(c: &mut Criterion) {
         k = if k + 1 == n { 0 } else { k + 1 };
         k
     };
-    g.bench_function("critic_features_Hc", |b| b.iter(|| black_box(critic.features(black_box(&z1[next()])))));
-    g.bench_function("actor_features_phi_a", |b| b.iter(|| black_box(actor.features(black_box(&w[next()])))));
+    g.bench_function("critic_features_Hc", |b| {
+        b.iter(|| black_box(critic.features(black_box(&z1[next()]))))
+    });
+    g.bench_function("actor_features_phi_a", |b| {
+        b.iter(|| black_box(actor.features(black_box(&w[next()]))))
+    });
     g.bench_function("nussbaum_x3", |b| {
         b.iter(|| {
             let x = black_box(&chi[next()]);
@@ -226,8 +245,12 @@ fn bench_closed_loop<M: CMeasurement>(c: &mut Criterion<M>, suffix: &str) {
     let s = scenario(FTC_PRESET);
     let mut g = c.benchmark_group(format!("closed_loop_30s{suffix}"));
     g.sample_size(10).measurement_time(Duration::from_secs(8)).warm_up_time(Duration::from_secs(2));
-    g.bench_function(BenchmarkId::new("simulate_logged", FTC_PRESET), |b| b.iter(|| black_box(simulate(black_box(&s)).map(|r| r.len()))));
-    g.bench_function(BenchmarkId::new("bare_loop", FTC_PRESET), |b| b.iter(|| black_box(bare_loop(black_box(&s)))));
+    g.bench_function(BenchmarkId::new("simulate_logged", FTC_PRESET), |b| {
+        b.iter(|| black_box(simulate(black_box(&s)).map(|r| r.len())))
+    });
+    g.bench_function(BenchmarkId::new("bare_loop", FTC_PRESET), |b| {
+        b.iter(|| black_box(bare_loop(black_box(&s))))
+    });
     g.finish();
 }
 
@@ -249,7 +272,11 @@ fn bare_loop(s: &Scenario) -> f64 {
 }
 
 fn config<M: CMeasurement>(m: M) -> Criterion<M> {
-    Criterion::default().with_measurement(m).warm_up_time(Duration::from_secs(1)).measurement_time(Duration::from_secs(3)).configure_from_args()
+    Criterion::default()
+        .with_measurement(m)
+        .warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(3))
+        .configure_from_args()
 }
 
 fn criterion_dir() -> PathBuf {
@@ -287,7 +314,10 @@ fn summary() {
     ];
     println!();
     println!("== ftc-core benchmark summary (criterion medians) ==");
-    println!("{:<46} {:>14} {:>12} {:>8} {:>16} {:>8}", "benchmark", "wall median", "target", "met", "CPU-time median", "met");
+    println!(
+        "{:<46} {:>14} {:>12} {:>8} {:>16} {:>8}",
+        "benchmark", "wall median", "target", "met", "CPU-time median", "met"
+    );
     let yes = |ok: bool| if ok { "yes" } else { "NO" };
     for (id, label, target) in rows {
         let Some(ns) = median_ns(id) else {
@@ -304,7 +334,13 @@ fn summary() {
         } else {
             let cpu_txt = cpu.map(|c| format!("{c:.1} ns")).unwrap_or_default();
             match target {
-                Some(t) => println!("{label:<46} {:>11.1} ns {:>9.0} ns {:>8} {cpu_txt:>16} {:>8}", ns, t, yes(ns <= t), cpu.map(|c| yes(c <= t)).unwrap_or("")),
+                Some(t) => println!(
+                    "{label:<46} {:>11.1} ns {:>9.0} ns {:>8} {cpu_txt:>16} {:>8}",
+                    ns,
+                    t,
+                    yes(ns <= t),
+                    cpu.map(|c| yes(c <= t)).unwrap_or("")
+                ),
                 None => println!("{label:<46} {:>11.1} ns", ns),
             }
         }
@@ -312,11 +348,19 @@ fn summary() {
     if let Ok(l) = std::fs::read_to_string("/proc/loadavg") {
         println!("load average at the end: {}", l.trim());
     }
-    if let (Some(u), Some(s)) = (median_ns("controller/ftc_update"), median_ns("controller/smc_ndo_update")) {
+    if let (Some(u), Some(s)) =
+        (median_ns("controller/ftc_update"), median_ns("controller/smc_ndo_update"))
+    {
         println!("ratio FTC / SMC+NDO update (same run): {:.2}", u / s);
     }
-    if let (Some(l), Some(u), Some(p)) = (median_ns(&bare), median_ns("controller/ftc_update"), median_ns("plant/rk4_step_1ms")) {
-        println!("bare loop per step: {:.1} ns = {:.2} x (update + plant step)", l / 30000.0, l / 30000.0 / (u + p));
+    if let (Some(l), Some(u), Some(p)) =
+        (median_ns(&bare), median_ns("controller/ftc_update"), median_ns("plant/rk4_step_1ms"))
+    {
+        println!(
+            "bare loop per step: {:.1} ns = {:.2} x (update + plant step)",
+            l / 30000.0,
+            l / 30000.0 / (u + p)
+        );
     }
 }
 

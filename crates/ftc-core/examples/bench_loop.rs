@@ -98,7 +98,13 @@ fn bare(s: &Scenario) -> BareResult {
     }
     let seconds = t0.elapsed().as_secs_f64();
     let cpu_seconds = thread_cpu() - c0;
-    BareResult { seconds, cpu_seconds, allocs_while_stepping: ALLOCS.load(Relaxed) - a0, peak_growth_bytes: PEAK.load(Relaxed) - base, final_roll: black_box(plant.output().attitude[0]) }
+    BareResult {
+        seconds,
+        cpu_seconds,
+        allocs_while_stepping: ALLOCS.load(Relaxed) - a0,
+        peak_growth_bytes: PEAK.load(Relaxed) - base,
+        final_roll: black_box(plant.output().attitude[0]),
+    }
 }
 
 /// (seconds, peak live heap growth in bytes, rows logged, CPU seconds)
@@ -177,12 +183,17 @@ fn main() {
             );
         }
         "horizon" => {
-            let hs: Vec<f64> = arg(&args, "--horizons").unwrap_or_else(|| "1,2,5,10,20,30,60,120".into()).split(',').map(|v| number(v, "--horizons")).collect();
+            let hs: Vec<f64> = arg(&args, "--horizons")
+                .unwrap_or_else(|| "1,2,5,10,20,30,60,120".into())
+                .split(',')
+                .map(|v| number(v, "--horizons"))
+                .collect();
             let mut rows = Vec::new();
             for &d in &hs {
                 let s = scenario(&preset, Some(d));
                 bare(&s);
-                let (mut tb, mut tl, mut cb, mut cl) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+                let (mut tb, mut tl, mut cb, mut cl) =
+                    (Vec::new(), Vec::new(), Vec::new(), Vec::new());
                 let (mut pb, mut pl, mut allocs) = (0usize, 0usize, 0u64);
                 for _ in 0..repeats {
                     let b = bare(&s);
@@ -205,7 +216,10 @@ fn main() {
                     median(&mut cl)
                 ));
             }
-            println!("{{\"preset\": \"{preset}\", \"repeats\": {repeats}, \"rows\": [\n  {}\n]}}", rows.join(",\n  "));
+            println!(
+                "{{\"preset\": \"{preset}\", \"repeats\": {repeats}, \"rows\": [\n  {}\n]}}",
+                rows.join(",\n  ")
+            );
         }
         other => {
             eprintln!("bench_loop: unknown mode `{other}`: use `loop` or `horizon`");

@@ -41,14 +41,32 @@ const BLOCKS: [Block; 12] = [
     ("R(g), R(g)^-1 (shared sin/cos), eq. (2)", 6, 2, 0, 0, 1 + 1, 1 + 1, 0),
     ("critic features H_c, 7 nodes, eq. (21)", 63, 0, 0, 7, 0, 0, 0),
     ("interval cost c(t), eq. (19)-(20), + resum amortised", 21 + 9, 0, 0, 0, 0, 0, 0),
-    ("critic: dH, Gamma_hat, TD e, W_c law, eq. (22)-(25)", 14 + 39 + 42 + 85 + 42, 0, 0, 0, 0, 0, 0),
+    (
+        "critic: dH, Gamma_hat, TD e, W_c law, eq. (22)-(25)",
+        14 + 39 + 42 + 85 + 42,
+        0,
+        0,
+        0,
+        0,
+        0,
+        0,
+    ),
     ("kappa_hat law, penalty, eq. (25), (28)", 6 + 11 + 6 + 3 + 3, 0, 0, 0, 0, 0, 0),
     ("virtual control w_c, command filter, eq. (28)", 24 + 3 + 9, 3, 0, 0, 0, 0, 0),
     ("regressor S, ||S||_F, ||S||_inf, theta, eq. (36)-(37)", 3 + 108 + 35 + 19, 1, 1, 0, 0, 0, 0),
     ("robust term tanh(z3/theta), eq. (41)", 0, 3, 0, 0, 0, 0, 3),
     ("actor features phi_a and f_hat, eq. (38)-(39)", 63 + 39, 0, 0, 7, 0, 0, 0),
     ("w_a, Nussbaum N(chi) x3, tau, eq. (15), (41)", 31 + 15 + 3, 0, 0, 3, 3, 0, 0),
-    ("adaptive laws chi, h_hat, W_a, eq. (41), (43); |z1|^2", 6 + 6 + 12 + 3 + 127 + 5, 0, 0, 0, 0, 0, 0),
+    (
+        "adaptive laws chi, h_hat, W_a, eq. (41), (43); |z1|^2",
+        6 + 6 + 12 + 3 + 127 + 5,
+        0,
+        0,
+        0,
+        0,
+        0,
+        0,
+    ),
 ];
 
 fn totals() -> [u32; 7] {
@@ -136,14 +154,21 @@ fn main() {
     let inputs: Vec<(Measurement, Reference)> = (0..n)
         .map(|k| {
             let c = |name: &str| run.col(name)[k];
-            (Measurement { attitude: [c("roll"), c("pitch"), c("yaw")], rates: [c("p"), c("q"), c("r")] }, s.reference.at(c("time")))
+            (
+                Measurement {
+                    attitude: [c("roll"), c("pitch"), c("yaw")],
+                    rates: [c("p"), c("q"), c("r")],
+                },
+                s.reference.at(c("time")),
+            )
         })
         .collect();
 
     // Replay the controller on the recorded inputs (bit-identical to the run) and rebuild the
     // arguments of its transcendental calls from its status.
     let mut ctl = Box::new(Ftc::new(p).unwrap());
-    let (mut a_exp, mut a_sin, mut a_cos, mut a_tanh) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let (mut a_exp, mut a_sin, mut a_cos, mut a_tanh) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let inv_w2: Vec<f64> = p.critic_rbf.widths.iter().map(|b| 1.0 / (b * b)).collect();
     let inv_w2a: Vec<f64> = p.actor_rbf.widths.iter().map(|b| 1.0 / (b * b)).collect();
     for (m, r) in &inputs {
@@ -196,7 +221,8 @@ fn main() {
             v.push((now_ns() - t0) / chunk.len() as f64);
         }
     }
-    let [t_exp, t_sin, t_cos, t_tanh, t_loop, t_flop, t_div, t_sqrt] = [0, 1, 2, 3, 4, 5, 6, 7].map(|i| min(&k[i]));
+    let [t_exp, t_sin, t_cos, t_tanh, t_loop, t_flop, t_div, t_sqrt] =
+        [0, 1, 2, 3, 4, 5, 6, 7].map(|i| min(&k[i]));
     let update = median(&mut v);
 
     let [flops, divs, sqrts, exps, sins, coss, tanhs] = totals();
@@ -213,17 +239,28 @@ fn main() {
     let transc: f64 = parts[3..].iter().map(|(_, c, t)| *c as f64 * t).sum();
 
     println!("== floor of one FTC update (paper defaults, constraint on) ==");
-    println!("{:<58} {:>7} {:>4} {:>4} {:>4} {:>4} {:>4} {:>4}", "block", "+-*", "div", "sqrt", "exp", "sin", "cos", "tanh");
+    println!(
+        "{:<58} {:>7} {:>4} {:>4} {:>4} {:>4} {:>4} {:>4}",
+        "block", "+-*", "div", "sqrt", "exp", "sin", "cos", "tanh"
+    );
     for b in BLOCKS {
-        println!("{:<58} {:>7} {:>4} {:>4} {:>4} {:>4} {:>4} {:>4}", b.0, b.1, b.2, b.3, b.4, b.5, b.6, b.7);
+        println!(
+            "{:<58} {:>7} {:>4} {:>4} {:>4} {:>4} {:>4} {:>4}",
+            b.0, b.1, b.2, b.3, b.4, b.5, b.6, b.7
+        );
     }
-    println!("{:<58} {:>7} {:>4} {:>4} {:>4} {:>4} {:>4} {:>4}", "total", flops, divs, sqrts, exps, sins, coss, tanhs);
+    println!(
+        "{:<58} {:>7} {:>4} {:>4} {:>4} {:>4} {:>4} {:>4}",
+        "total", flops, divs, sqrts, exps, sins, coss, tanhs
+    );
     println!();
     println!("{:<14} {:>6} {:>14} {:>12}", "kind", "count", "ns per op", "ns");
     for (name, c, t) in parts {
         println!("{:<14} {:>6} {:>14.3} {:>12.1}", name, c, t, c as f64 * t);
     }
-    println!("(loop overhead of the call-timing harness, included above: {t_loop:.3} ns per element)");
+    println!(
+        "(loop overhead of the call-timing harness, included above: {t_loop:.3} ns per element)"
+    );
     println!();
     println!("lower bound: {bound:.1} ns (of which transcendentals {transc:.1} ns)");
     println!("measured FTC update median (same run, thread CPU time): {update:.1} ns = {:.2} x the bound", update / bound);

@@ -65,7 +65,12 @@ fn main() {
     for &cs in &outer {
         for &k in &inner {
             for &l in &smc_third {
-                let p = SmcNdoParams { surface_slope: [cs; 3], reaching_gain: [k; 3], observer_gain: l, ..SmcNdoParams::default() };
+                let p = SmcNdoParams {
+                    surface_slope: [cs; 3],
+                    reaching_gain: [k; 3],
+                    observer_gain: l,
+                    ..SmcNdoParams::default()
+                };
                 let s = score(&base, ControllerParams::SmcNdo { params: p });
                 let label = format!("c_s={cs} K={k} L={l}");
                 results.push(("smc_ndo".into(), s.unwrap_or(f64::NAN), label));
@@ -85,6 +90,9 @@ fn main() {
         println!("# best ftc: k1={} ka={} kN={} score={v:.6}", p.k1[0], p.ka, p.kn);
     }
     if let Some((v, p)) = best_smc {
-        println!("# best smc_ndo: c_s={} K={} L={} score={v:.6}", p.surface_slope[0], p.reaching_gain[0], p.observer_gain);
+        println!(
+            "# best smc_ndo: c_s={} K={} L={} score={v:.6}",
+            p.surface_slope[0], p.reaching_gain[0], p.observer_gain
+        );
     }
 }

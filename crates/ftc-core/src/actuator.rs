@@ -5,7 +5,11 @@ use crate::types::Vec3;
 
 /// sat(τᵢ) of eq. (9), symmetric limits u_max,i > 0.
 pub fn saturate(tau: &Vec3, limit: &Vec3) -> Vec3 {
-    Vec3::new(tau[0].clamp(-limit[0], limit[0]), tau[1].clamp(-limit[1], limit[1]), tau[2].clamp(-limit[2], limit[2]))
+    Vec3::new(
+        tau[0].clamp(-limit[0], limit[0]),
+        tau[1].clamp(-limit[1], limit[1]),
+        tau[2].clamp(-limit[2], limit[2]),
+    )
 }
 
 /// κᵢ(τᵢ) = u_max,i tanh(τᵢ/u_max,i), the smooth approximation (10)–(11) used in the analysis.
@@ -43,14 +47,20 @@ mod tests {
         let bound = 10.0 * (1.0 - 1f64.tanh());
         for i in 0..200 {
             let t = -40.0 + 0.4 * i as f64;
-            let e = saturate(&Vec3::new(t, 0.0, 0.0), &l)[0] - smooth_saturate(&Vec3::new(t, 0.0, 0.0), &l)[0];
+            let e = saturate(&Vec3::new(t, 0.0, 0.0), &l)[0]
+                - smooth_saturate(&Vec3::new(t, 0.0, 0.0), &l)[0];
             assert!(e.abs() <= bound + 1e-12, "τ = {t}: {e}");
         }
     }
 
     #[test]
     fn eq8_fault_and_stuck() {
-        let v = applied_moment(&Vec3::new(5.0, 20.0, -1.0), &Vec3::new(10.0, 10.0, 10.0), &Vec3::new(0.8, 0.83, 0.8), &Vec3::new(0.0, 0.5, 0.0));
+        let v = applied_moment(
+            &Vec3::new(5.0, 20.0, -1.0),
+            &Vec3::new(10.0, 10.0, 10.0),
+            &Vec3::new(0.8, 0.83, 0.8),
+            &Vec3::new(0.0, 0.5, 0.0),
+        );
         assert!((v - Vec3::new(4.0, 8.8, -0.8)).norm() < 1e-12);
     }
 }

@@ -9,7 +9,11 @@ use serde::{Deserialize, Serialize};
 
 /// Which controller and its parameters (the scenario file's `controller`).
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "alloc", derive(Serialize, Deserialize), serde(tag = "type", rename_all = "snake_case", deny_unknown_fields))]
+#[cfg_attr(
+    feature = "alloc",
+    derive(Serialize, Deserialize),
+    serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)
+)]
 pub enum ControllerParams {
     Ftc {
         #[cfg_attr(feature = "alloc", serde(default))]
@@ -59,7 +63,12 @@ impl Controller {
         })
     }
 
-    pub fn update(&mut self, m: &Measurement, r: &Reference, dt: f64) -> Result<Moments, UpdateError> {
+    pub fn update(
+        &mut self,
+        m: &Measurement,
+        r: &Reference,
+        dt: f64,
+    ) -> Result<Moments, UpdateError> {
         match self {
             Controller::Ftc(c) => c.update(m, r, dt),
             Controller::SmcNdo(c) => c.update(m, r, dt),

@@ -22,26 +22,50 @@ pub struct Disturbance {
 
 impl Default for Disturbance {
     fn default() -> Self {
-        Disturbance { amplitude: [2.5, 5.5, 5.5], frequency: [3.0, 4.0, 4.0], phase: [0.2, -0.2, 0.2], scale: 1.0 }
+        Disturbance {
+            amplitude: [2.5, 5.5, 5.5],
+            frequency: [3.0, 4.0, 4.0],
+            phase: [0.2, -0.2, 0.2],
+            scale: 1.0,
+        }
     }
 }
 
 impl Disturbance {
     pub fn validate(&self) -> Result<(), ParamError> {
-        check3(["disturbance.amplitude[0]", "disturbance.amplitude[1]", "disturbance.amplitude[2]"], &self.amplitude, Range::closed(0.0, 1e4))?;
-        check3(["disturbance.frequency[0]", "disturbance.frequency[1]", "disturbance.frequency[2]"], &self.frequency, Range::closed(0.0, 1e4))?;
-        check3(["disturbance.phase[0]", "disturbance.phase[1]", "disturbance.phase[2]"], &self.phase, Range::closed(-1e3, 1e3))?;
+        check3(
+            ["disturbance.amplitude[0]", "disturbance.amplitude[1]", "disturbance.amplitude[2]"],
+            &self.amplitude,
+            Range::closed(0.0, 1e4),
+        )?;
+        check3(
+            ["disturbance.frequency[0]", "disturbance.frequency[1]", "disturbance.frequency[2]"],
+            &self.frequency,
+            Range::closed(0.0, 1e4),
+        )?;
+        check3(
+            ["disturbance.phase[0]", "disturbance.phase[1]", "disturbance.phase[2]"],
+            &self.phase,
+            Range::closed(-1e3, 1e3),
+        )?;
         check("disturbance.scale", self.scale, Range::closed(0.0, 100.0))
     }
 
     /// d(t) (N·m).
     pub fn at(&self, t: f64) -> Vec3 {
-        Vec3::from_fn(|i, _| self.scale * self.amplitude[i] * sin(self.frequency[i] * t + self.phase[i]))
+        Vec3::from_fn(|i, _| {
+            self.scale * self.amplitude[i] * sin(self.frequency[i] * t + self.phase[i])
+        })
     }
 
     /// ḋ(t) (N·m/s), used by the browser demo to draw the disturbance.
     pub fn rate_at(&self, t: f64) -> Vec3 {
-        Vec3::from_fn(|i, _| self.scale * self.amplitude[i] * self.frequency[i] * cos(self.frequency[i] * t + self.phase[i]))
+        Vec3::from_fn(|i, _| {
+            self.scale
+                * self.amplitude[i]
+                * self.frequency[i]
+                * cos(self.frequency[i] * t + self.phase[i])
+        })
     }
 }
 

@@ -12,11 +12,19 @@ pub struct Range {
 }
 
 impl Range {
-    pub const POSITIVE: Range = Range { min: 0.0, min_inclusive: false, max: f64::INFINITY, max_inclusive: false };
-    pub const NON_NEGATIVE: Range = Range { min: 0.0, min_inclusive: true, max: f64::INFINITY, max_inclusive: false };
-    pub const OPEN_UNIT: Range = Range { min: 0.0, min_inclusive: false, max: 1.0, max_inclusive: false };
+    pub const POSITIVE: Range =
+        Range { min: 0.0, min_inclusive: false, max: f64::INFINITY, max_inclusive: false };
+    pub const NON_NEGATIVE: Range =
+        Range { min: 0.0, min_inclusive: true, max: f64::INFINITY, max_inclusive: false };
+    pub const OPEN_UNIT: Range =
+        Range { min: 0.0, min_inclusive: false, max: 1.0, max_inclusive: false };
     pub const UNIT: Range = Range { min: 0.0, min_inclusive: true, max: 1.0, max_inclusive: true };
-    pub const FINITE: Range = Range { min: f64::NEG_INFINITY, min_inclusive: false, max: f64::INFINITY, max_inclusive: false };
+    pub const FINITE: Range = Range {
+        min: f64::NEG_INFINITY,
+        min_inclusive: false,
+        max: f64::INFINITY,
+        max_inclusive: false,
+    };
 
     pub const fn closed(min: f64, max: f64) -> Range {
         Range { min, min_inclusive: true, max, max_inclusive: true }
@@ -66,7 +74,11 @@ pub struct ParamError {
 
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "parameter `{}` = {} is not allowed: allowed range {}", self.name, self.value, self.allowed)?;
+        write!(
+            f,
+            "parameter `{}` = {} is not allowed: allowed range {}",
+            self.name, self.value, self.allowed
+        )?;
         if !self.reason.is_empty() {
             write!(f, " ({})", self.reason)?;
         }
@@ -87,7 +99,11 @@ pub fn check(name: &'static str, value: f64, allowed: Range) -> Result<(), Param
 }
 
 /// Check each component of a 3-vector; the error names the component (`name[i]`).
-pub fn check3(names: [&'static str; 3], values: &[f64; 3], allowed: Range) -> Result<(), ParamError> {
+pub fn check3(
+    names: [&'static str; 3],
+    values: &[f64; 3],
+    allowed: Range,
+) -> Result<(), ParamError> {
     for i in 0..3 {
         check(names[i], values[i], allowed)?;
     }
@@ -109,7 +125,9 @@ impl fmt::Display for UpdateError {
             UpdateError::NonFiniteInput { field, value } => {
                 write!(f, "input `{field}` = {value} is not finite; update refused, state kept")
             }
-            UpdateError::InvalidStep { dt } => write!(f, "step dt = {dt} is not allowed: allowed range (0, inf)"),
+            UpdateError::InvalidStep { dt } => {
+                write!(f, "step dt = {dt} is not allowed: allowed range (0, inf)")
+            }
         }
     }
 }

@@ -10,7 +10,9 @@ use crate::kinematics::euler_rate_matrices;
 use crate::math::{exp, ln, pow, round, sqrt, tanh};
 use crate::nussbaum::{clamp_chi, nussbaum, CHI_MAX_LIMIT};
 use crate::rbf::{RbfEval, RbfLayer};
-use crate::types::{check_update_inputs, Features, Measurement, Moments, Reference, UpdateInputs, Vec3, Weights};
+use crate::types::{
+    check_update_inputs, Features, Measurement, Moments, Reference, UpdateInputs, Vec3, Weights,
+};
 use serde::{Deserialize, Serialize};
 
 /// Capacity of the critic's delay line: T / sample_time may not exceed it.
@@ -141,7 +143,11 @@ impl FtcParams {
         check("h_leakage", self.h_leakage, rate)?;
         check("k_vartheta", self.k_vartheta, Range::left_open(0.0, 1e3))?;
         check("ell_gamma", self.ell_gamma, rate)?;
-        check3(["c_kappa[0]", "c_kappa[1]", "c_kappa[2]"], &self.c_kappa, Range::left_open(0.0, 1e3))?;
+        check3(
+            ["c_kappa[0]", "c_kappa[1]", "c_kappa[2]"],
+            &self.c_kappa,
+            Range::left_open(0.0, 1e3),
+        )?;
         check3(["kb[0]", "kb[1]", "kb[2]"], &self.kb, Range::left_open(0.0, 1e3))?;
         check("discount", self.discount, Range::OPEN_UNIT)?;
         check("critic_rate", self.critic_rate, rate)?;
@@ -169,11 +175,21 @@ impl FtcParams {
         let n = self.interval / self.sample_time;
         let cap = CRITIC_DELAY_CAPACITY as f64;
         if !(0.5..=cap).contains(&n) {
-            return Err(ParamError { name: "interval", value: self.interval, allowed: Range::closed(self.sample_time, cap * self.sample_time), reason: "T / sample_time must lie in [1, 1024]" });
+            return Err(ParamError {
+                name: "interval",
+                value: self.interval,
+                allowed: Range::closed(self.sample_time, cap * self.sample_time),
+                reason: "T / sample_time must lie in [1, 1024]",
+            });
         }
         // Explicit Euler of the leakage terms must not overshoot zero.
         if self.sample_time * self.eta * self.h_leakage >= 1.0 {
-            return Err(ParamError { name: "h_leakage", value: self.h_leakage, allowed: Range::closed(0.0, 1.0 / (self.sample_time * self.eta.max(1e-300))), reason: "sample_time·η·l_ĥ must be < 1" });
+            return Err(ParamError {
+                name: "h_leakage",
+                value: self.h_leakage,
+                allowed: Range::closed(0.0, 1.0 / (self.sample_time * self.eta.max(1e-300))),
+                reason: "sample_time·η·l_ĥ must be < 1",
+            });
         }
         Ok(())
     }
@@ -303,7 +319,11 @@ impl Ftc {
         self.head = 0;
         self.samples = 0;
         self.last_output = Vec3::zeros();
-        self.status = FtcStatus { nussbaum_state: self.chi.into(), bound_estimate: self.h_hat, ..FtcStatus::default() };
+        self.status = FtcStatus {
+            nussbaum_state: self.chi.into(),
+            bound_estimate: self.h_hat,
+            ..FtcStatus::default()
+        };
         for i in 0..3 {
             self.status.nussbaum_gain[i] = nussbaum(self.chi[i]);
         }
@@ -317,7 +337,9 @@ impl Ftc {
     /// `interval`, `sample_time` or the RBF layers restarts the critic history.
     pub fn set_params(&mut self, params: FtcParams) -> Result<(), ParamError> {
         let fresh = Ftc::new(params)?;
-        let restart_history = fresh.delay != self.delay || params.critic_rbf != self.params.critic_rbf || params.discount != self.params.discount;
+        let restart_history = fresh.delay != self.delay
+            || params.critic_rbf != self.params.critic_rbf
+            || params.discount != self.params.discount;
         self.params = params;
         self.critic = fresh.critic;
         self.actor = fresh.actor;
@@ -351,12 +373,18 @@ impl Ftc {
     /// One control update: measurement and reference at the sample instant, `dt` the time
     /// since the last update (s). Returns the commanded moments τ of (41). A non-finite input
     /// is refused and leaves the state untouched.
-    pub fn update(&mut self, meas: &Measurement, reference: &Reference, dt: f64) -> Result<Moments, UpdateError> {
-        let UpdateInputs { gamma, omega, gamma_c, gamma_c_dot } = check_update_inputs(meas, reference, dt).inspect_err(|e| {
-            if matches!(e, UpdateError::NonFiniteInput { .. }) {
-                self.status.rejected_inputs = self.status.rejected_inputs.saturating_add(1);
-            }
-        })?;
+    pub fn update(
+        &mut self,
+        meas: &Measurement,
+        reference: &Reference,
+        dt: f64,
+    ) -> Result<Moments, UpdateError> {
+        let UpdateInputs { gamma, omega, gamma_c, gamma_c_dot } =
+            check_update_inputs(meas, reference, dt).inspect_err(|e| {
+                if matches!(e, UpdateError::NonFiniteInput { .. }) {
+                    self.status.rejected_inputs = self.status.rejected_inputs.saturating_add(1);
+                }
+            })?;
         let pr = self.params;
 
         // Coordinates: z₁ = γ/k_b, z₂ = γ − γc.
@@ -385,7 +413,8 @@ impl Ftc {
             let w_new = self.cost_weights[0];
             let w_old = self.cost_weights[self.delay - 1];
             for i in 0..3 {
-                new_cost[i] = hs * w_new * reward[i] + self.cost_shift * (self.interval_cost[i] - hs * w_old * r_old[i]);
+                new_cost[i] = hs * w_new * reward[i]
+                    + self.cost_shift * (self.interval_cost[i] - hs * w_old * r_old[i]);
                 if new_cost[i] < 0.0 {
                     new_cost[i] = 0.0; // the max{0, ·} of (19)
                 }
@@ -396,11 +425,13 @@ impl Ftc {
             // e = κ̂c + Ŵcᵀ ΔH, eq. (24) with κ̂c standing for c.
             td = self.kappa_hat + self.critic_weights.transpose() * dh;
             // Ŵc update, eq. (25) with Ŵc for W̃c.
-            let dw = -(dh * td.transpose()) * pr.critic_rate - self.critic_weights * (pr.critic_leakage * pr.critic_rate);
+            let dw = -(dh * td.transpose()) * pr.critic_rate
+                - self.critic_weights * (pr.critic_leakage * pr.critic_rate);
             new_critic = self.critic_weights + dw * dt;
             // κ̂c: adaptive low-pass of the measured cost, plus the coupling term of (25).
             let coupling = pr.ell_gamma * z2.dot(&gamma_hat);
-            let dk = (new_cost - self.kappa_hat) * (pr.eta_kappa * pr.kappa_leakage) - Vec3::repeat(pr.eta_kappa * coupling);
+            let dk = (new_cost - self.kappa_hat) * (pr.eta_kappa * pr.kappa_leakage)
+                - Vec3::repeat(pr.eta_kappa * coupling);
             new_kappa = self.kappa_hat + dk * dt;
             // Penalty of (28): ℓΓ Γ̂ (pᵀκ̂c).
             let scale = pr.ell_gamma * self.kappa_hat.sum();
@@ -450,10 +481,14 @@ impl Ftc {
             clamped |= c != raw;
             c
         });
-        let new_h = self.h_hat + (pr.eta * psi * z3.dot(&robust) - pr.eta * pr.h_leakage * self.h_hat) * dt;
+        let new_h =
+            self.h_hat + (pr.eta * psi * z3.dot(&robust) - pr.eta * pr.h_leakage * self.h_hat) * dt;
         // Ŵa' = Λa φa (z₃ + Γ̂)ᵀ − k_a Λa Ŵa, eq. (43) with the action error (42).
         let ea = z3 + gamma_hat;
-        let new_actor = self.actor_weights + ((phi * ea.transpose()) * pr.actor_rate - self.actor_weights * (pr.actor_leakage * pr.actor_rate)) * dt;
+        let new_actor = self.actor_weights
+            + ((phi * ea.transpose()) * pr.actor_rate
+                - self.actor_weights * (pr.actor_leakage * pr.actor_rate))
+                * dt;
 
         // ---- Commit only finite values (keep the last good one otherwise) ----
         let mut rejected = 0u32;
@@ -648,7 +683,10 @@ mod tests {
     #[test]
     fn td_error_hand_computed() {
         // Widths 1e6 make every feature 1 to 1e-11, so Ŵcᵀ H = Σⱼ W_j = 0.7 per axis.
-        let p = FtcParams { critic_rbf: RbfLayer { widths: [1e6; 7], ..RbfLayer::default() }, ..FtcParams::default() };
+        let p = FtcParams {
+            critic_rbf: RbfLayer { widths: [1e6; 7], ..RbfLayer::default() },
+            ..FtcParams::default()
+        };
         let mut c = Ftc::new(p).unwrap();
         c.critic_weights = Weights::from_element(0.1);
         c.kappa_hat = Vec3::new(0.2, 0.0, 0.0);
@@ -666,7 +704,12 @@ mod tests {
         let mut c = Ftc::new(p).unwrap();
         // roll = 0.2 rad: z₁ = 0.8, z₁² = 0.64 > c_κ = 0.23 → κ = 1 on roll only.
         for _ in 0..(3 * p.delay_samples()) {
-            c.update(&meas([0.2, 0.0, 0.0]), &Reference { attitude: [0.2, 0.0, 0.0], rate: [0.0; 3] }, p.sample_time).unwrap();
+            c.update(
+                &meas([0.2, 0.0, 0.0]),
+                &Reference { attitude: [0.2, 0.0, 0.0], rate: [0.0; 3] },
+                p.sample_time,
+            )
+            .unwrap();
         }
         let want = full_interval_cost(p.interval, p.discount); // T(λ−1)/ln λ = 0.098492…
         assert!((want - 0.0984921).abs() < 1e-6);
@@ -708,7 +751,12 @@ mod tests {
 
     #[test]
     fn gamma_hat_rises_outside_and_decays_inside_active_critic() {
-        let p = FtcParams { critic_rate: 50.0, critic_rbf: RbfLayer { widths: [0.5; 7], ..RbfLayer::default() }, kappa_leakage: 20.0, ..FtcParams::default() };
+        let p = FtcParams {
+            critic_rate: 50.0,
+            critic_rbf: RbfLayer { widths: [0.5; 7], ..RbfLayer::default() },
+            kappa_leakage: 20.0,
+            ..FtcParams::default()
+        };
         let (early, peak, after) = rise_and_decay(p, 2.0, 10.0);
         assert!(early > 0.0 && peak > 2.0 * early, "early {early}, peak {peak}");
         assert!(after < 0.2 * peak, "peak {peak}, after {after}");
@@ -719,7 +767,12 @@ mod tests {
         // Violation on the negative side: the printed penalty pushes ω_c the same way
         // (negative roll rate, i.e. further out); the signed one pushes back inside.
         for (mode, sign) in [(PenaltyMode::AsPrinted, -1.0), (PenaltyMode::Signed, 1.0)] {
-            let p = FtcParams { penalty: mode, critic_rate: 50.0, critic_rbf: RbfLayer { widths: [0.5; 7], ..RbfLayer::default() }, ..FtcParams::default() };
+            let p = FtcParams {
+                penalty: mode,
+                critic_rate: 50.0,
+                critic_rbf: RbfLayer { widths: [0.5; 7], ..RbfLayer::default() },
+                ..FtcParams::default()
+            };
             let mut c = Ftc::new(p).unwrap();
             let r = Reference { attitude: [-0.2, 0.0, 0.0], rate: [0.0; 3] };
             for _ in 0..2000 {
@@ -749,10 +802,21 @@ mod tests {
             c.update(&meas([0.1, 0.0, 0.0]), &Reference::default(), 0.001).unwrap();
         }
         let before = c.state();
-        let e = c.update(&Measurement { attitude: [0.1, f64::NAN, 0.0], rates: [0.0; 3] }, &Reference::default(), 0.001).unwrap_err();
-        assert!(matches!(e, UpdateError::NonFiniteInput { field: "pitch", value } if value.is_nan()));
+        let e = c
+            .update(
+                &Measurement { attitude: [0.1, f64::NAN, 0.0], rates: [0.0; 3] },
+                &Reference::default(),
+                0.001,
+            )
+            .unwrap_err();
+        assert!(
+            matches!(e, UpdateError::NonFiniteInput { field: "pitch", value } if value.is_nan())
+        );
         assert!(e.to_string().contains("pitch"));
-        assert_eq!(c.update(&meas([0.0; 3]), &Reference::default(), 0.0).unwrap_err(), UpdateError::InvalidStep { dt: 0.0 });
+        assert_eq!(
+            c.update(&meas([0.0; 3]), &Reference::default(), 0.0).unwrap_err(),
+            UpdateError::InvalidStep { dt: 0.0 }
+        );
         let after = c.state();
         assert_eq!(before.chi, after.chi);
         assert_eq!(before.critic_weights, after.critic_weights);
@@ -782,7 +846,13 @@ mod tests {
         let p = FtcParams { chi_max: 4.0, kn: 100.0, ..FtcParams::default() };
         let mut c = Ftc::new(p).unwrap();
         for _ in 0..20000 {
-            let m = c.update(&Measurement { attitude: [1.0, -1.0, 2.0], rates: [5.0, -5.0, 5.0] }, &Reference::default(), 0.001).unwrap();
+            let m = c
+                .update(
+                    &Measurement { attitude: [1.0, -1.0, 2.0], rates: [5.0, -5.0, 5.0] },
+                    &Reference::default(),
+                    0.001,
+                )
+                .unwrap();
             assert!(m.to_array().iter().all(|v| v.is_finite()));
         }
         assert!(c.status().nussbaum_state.iter().all(|x| x.abs() <= 4.0));

@@ -17,9 +17,15 @@ pub fn inertia_shift(mass: f64, offset: &Vec3) -> Mat3 {
     let jxz = mass * dx * dz;
     let jyz = mass * dy * dz;
     Mat3::new(
-        mass * (dy * dy + dz * dz), -jxy, -jxz, //
-        -jxy, mass * (dx * dx + dz * dz), -jyz, //
-        -jxz, -jyz, mass * (dx * dx + dy * dy),
+        mass * (dy * dy + dz * dz),
+        -jxy,
+        -jxz, //
+        -jxy,
+        mass * (dx * dx + dz * dz),
+        -jyz, //
+        -jxz,
+        -jyz,
+        mass * (dx * dx + dy * dy),
     )
 }
 
@@ -61,7 +67,14 @@ pub fn inertia_operator(x: &Vec3) -> Regressor {
 
 /// θ = [J11, J12, J13, J22, J23, J33] of a symmetric J.
 pub fn inertia_parameters(j: &Mat3) -> nalgebra::SVector<f64, 6> {
-    nalgebra::SVector::<f64, 6>::from([j[(0, 0)], j[(0, 1)], j[(0, 2)], j[(1, 1)], j[(1, 2)], j[(2, 2)]])
+    nalgebra::SVector::<f64, 6>::from([
+        j[(0, 0)],
+        j[(0, 1)],
+        j[(0, 2)],
+        j[(1, 1)],
+        j[(1, 2)],
+        j[(2, 2)],
+    ])
 }
 
 /// 𝔖 = −ω^× L(ω) − L(ω̇c), eq. (36), so that −ω^×Jω − Jω̇c = 𝔖 θ.
@@ -93,9 +106,15 @@ mod tests {
         // m = 2, ρ = (0.1, -0.2, 0.3): ‖ρ‖² = 0.14.
         let dj = inertia_shift(2.0, &Vec3::new(0.1, -0.2, 0.3));
         let want = Mat3::new(
-            2.0 * (0.04 + 0.09), 2.0 * 0.02, -2.0 * 0.03, //
-            2.0 * 0.02, 2.0 * (0.01 + 0.09), 2.0 * 0.06, //
-            -2.0 * 0.03, 2.0 * 0.06, 2.0 * (0.01 + 0.04),
+            2.0 * (0.04 + 0.09),
+            2.0 * 0.02,
+            -2.0 * 0.03, //
+            2.0 * 0.02,
+            2.0 * (0.01 + 0.09),
+            2.0 * 0.06, //
+            -2.0 * 0.03,
+            2.0 * 0.06,
+            2.0 * (0.01 + 0.04),
         );
         assert!((dj - want).norm() < 1e-15, "{dj}");
         // Paper case 1, Δx = -4 cm, m = 4.34 kg: ΔJyy = ΔJzz = 4.34·0.0016 = 0.006944.

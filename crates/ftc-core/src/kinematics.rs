@@ -19,16 +19,26 @@ pub fn euler_rate_matrix(attitude: &Vec3) -> (Mat3, bool) {
 fn rate_matrix_from_trig(sf: f64, cf: f64, st: f64, ct_raw: f64) -> (Mat3, bool) {
     let guarded = abs(ct_raw) < COS_PITCH_GUARD;
     let ct = if guarded {
-        if ct_raw < 0.0 { -COS_PITCH_GUARD } else { COS_PITCH_GUARD }
+        if ct_raw < 0.0 {
+            -COS_PITCH_GUARD
+        } else {
+            COS_PITCH_GUARD
+        }
     } else {
         ct_raw
     };
     let tt = st / ct;
     let sec = 1.0 / ct;
     let m = Mat3::new(
-        1.0, sf * tt, cf * tt, //
-        0.0, cf, -sf, //
-        0.0, sf * sec, cf * sec,
+        1.0,
+        sf * tt,
+        cf * tt, //
+        0.0,
+        cf,
+        -sf, //
+        0.0,
+        sf * sec,
+        cf * sec,
     );
     (m, guarded)
 }
@@ -36,9 +46,15 @@ fn rate_matrix_from_trig(sf: f64, cf: f64, st: f64, ct_raw: f64) -> (Mat3, bool)
 #[inline]
 fn rate_matrix_inverse_from_trig(sf: f64, cf: f64, st: f64, ct: f64) -> Mat3 {
     Mat3::new(
-        1.0, 0.0, -st, //
-        0.0, cf, sf * ct, //
-        0.0, -sf, cf * ct,
+        1.0,
+        0.0,
+        -st, //
+        0.0,
+        cf,
+        sf * ct, //
+        0.0,
+        -sf,
+        cf * ct,
     )
 }
 
@@ -86,7 +102,12 @@ mod tests {
         ];
         for i in 0..3 {
             for j in 0..3 {
-                assert!((m[(i, j)] - want[i][j]).abs() < 1e-8, "({i},{j}) {} vs {}", m[(i, j)], want[i][j]);
+                assert!(
+                    (m[(i, j)] - want[i][j]).abs() < 1e-8,
+                    "({i},{j}) {} vs {}",
+                    m[(i, j)],
+                    want[i][j]
+                );
             }
         }
     }
@@ -109,7 +130,11 @@ mod tests {
 
     #[test]
     fn shared_trig_matches_separate_calls_bit_for_bit() {
-        for a in [Vec3::new(0.5, 0.3, 0.1), Vec3::new(-2.0, core::f64::consts::FRAC_PI_2, 1.0), Vec3::new(3.0, -1.5, 0.0)] {
+        for a in [
+            Vec3::new(0.5, 0.3, 0.1),
+            Vec3::new(-2.0, core::f64::consts::FRAC_PI_2, 1.0),
+            Vec3::new(3.0, -1.5, 0.0),
+        ] {
             let (m, g, mi) = euler_rate_matrices(&a);
             assert_eq!((m, g), euler_rate_matrix(&a));
             assert_eq!(mi, euler_rate_matrix_inverse(&a));

@@ -73,7 +73,8 @@ pub fn compute(run: &Run, scenario: &Scenario) -> Metrics {
         steps: n,
     };
     let p = &scenario.plant;
-    let mut events: Vec<(String, f64)> = vec![("effectiveness".into(), p.fault_time), ("com_offset".into(), p.com_offset_time)];
+    let mut events: Vec<(String, f64)> =
+        vec![("effectiveness".into(), p.fault_time), ("com_offset".into(), p.com_offset_time)];
     if p.stuck_moment.iter().any(|v| *v != 0.0) {
         events.push(("stuck".into(), p.stuck_time));
     }

@@ -85,23 +85,60 @@ impl PlantParams {
     }
 
     pub fn validate(&self) -> Result<(), ParamError> {
-        check3(["inertia[0]", "inertia[1]", "inertia[2]"], &self.inertia, Range::left_open(0.0, 1e3))?;
-        check3(["inertia_products[0]", "inertia_products[1]", "inertia_products[2]"], &self.inertia_products, Range::closed(-1e3, 1e3))?;
+        check3(
+            ["inertia[0]", "inertia[1]", "inertia[2]"],
+            &self.inertia,
+            Range::left_open(0.0, 1e3),
+        )?;
+        check3(
+            ["inertia_products[0]", "inertia_products[1]", "inertia_products[2]"],
+            &self.inertia_products,
+            Range::closed(-1e3, 1e3),
+        )?;
         check("mass", self.mass, Range::left_open(0.0, 1e4))?;
-        check3(["com_offset[0]", "com_offset[1]", "com_offset[2]"], &self.com_offset, Range::closed(-1.0, 1.0))?;
+        check3(
+            ["com_offset[0]", "com_offset[1]", "com_offset[2]"],
+            &self.com_offset,
+            Range::closed(-1.0, 1.0),
+        )?;
         check("com_offset_time", self.com_offset_time, Range::closed(0.0, 1e9))?;
-        check3(["effectiveness[0]", "effectiveness[1]", "effectiveness[2]"], &self.effectiveness, Range::UNIT)?;
+        check3(
+            ["effectiveness[0]", "effectiveness[1]", "effectiveness[2]"],
+            &self.effectiveness,
+            Range::UNIT,
+        )?;
         check("fault_time", self.fault_time, Range::closed(0.0, 1e9))?;
-        check3(["stuck_moment[0]", "stuck_moment[1]", "stuck_moment[2]"], &self.stuck_moment, Range::closed(-1e4, 1e4))?;
+        check3(
+            ["stuck_moment[0]", "stuck_moment[1]", "stuck_moment[2]"],
+            &self.stuck_moment,
+            Range::closed(-1e4, 1e4),
+        )?;
         check("stuck_time", self.stuck_time, Range::closed(0.0, 1e9))?;
-        check3(["moment_limit[0]", "moment_limit[1]", "moment_limit[2]"], &self.moment_limit, Range::left_open(0.0, 1e4))?;
+        check3(
+            ["moment_limit[0]", "moment_limit[1]", "moment_limit[2]"],
+            &self.moment_limit,
+            Range::left_open(0.0, 1e4),
+        )?;
         self.disturbance.validate()?;
-        check3(["initial_attitude[0]", "initial_attitude[1]", "initial_attitude[2]"], &self.initial_attitude, Range::closed(-3.2, 3.2))?;
-        check3(["initial_rates[0]", "initial_rates[1]", "initial_rates[2]"], &self.initial_rates, Range::closed(-100.0, 100.0))?;
+        check3(
+            ["initial_attitude[0]", "initial_attitude[1]", "initial_attitude[2]"],
+            &self.initial_attitude,
+            Range::closed(-3.2, 3.2),
+        )?;
+        check3(
+            ["initial_rates[0]", "initial_rates[1]", "initial_rates[2]"],
+            &self.initial_rates,
+            Range::closed(-100.0, 100.0),
+        )?;
         check("substeps", self.substeps as f64, Range::closed(1.0, MAX_SUBSTEPS as f64))?;
         let j = self.nominal_inertia();
         if j.cholesky().is_none() {
-            return Err(ParamError { name: "inertia", value: j.determinant(), allowed: Range::POSITIVE, reason: "J* must be symmetric positive definite (value shown: det J*)" });
+            return Err(ParamError {
+                name: "inertia",
+                value: j.determinant(),
+                allowed: Range::POSITIVE,
+                reason: "J* must be symmetric positive definite (value shown: det J*)",
+            });
         }
         Ok(())
     }
@@ -167,7 +204,12 @@ impl Plant {
         let jb = params.nominal_inertia();
         let ja = params.shifted_inertia();
         let (Some(jbi), Some(jai)) = (jb.try_inverse(), ja.try_inverse()) else {
-            return Err(ParamError { name: "inertia", value: jb.determinant(), allowed: Range::POSITIVE, reason: "J* + ΔJ must be invertible (Assumption 2)" });
+            return Err(ParamError {
+                name: "inertia",
+                value: jb.determinant(),
+                allowed: Range::POSITIVE,
+                reason: "J* + ΔJ must be invertible (Assumption 2)",
+            });
         };
         let mut p = Plant {
             params,
@@ -257,7 +299,11 @@ impl Plant {
     }
 
     fn regime_at(&self, t: f64) -> Regime {
-        Regime { offset_on: t >= self.params.com_offset_time, fault_on: t >= self.params.fault_time, stuck_on: t >= self.params.stuck_time }
+        Regime {
+            offset_on: t >= self.params.com_offset_time,
+            fault_on: t >= self.params.fault_time,
+            stuck_on: t >= self.params.stuck_time,
+        }
     }
 
     fn stuck(&self, r: Regime) -> Vec3 {
@@ -276,7 +322,8 @@ impl Plant {
         let mut cuts = [t1; 3];
         let mut n = 0;
         for s in [self.params.com_offset_time, self.params.fault_time, self.params.stuck_time] {
-            if s > t0 && s < t1 && (s - t0) > 1e-12 * dt.max(1.0) && (t1 - s) > 1e-12 * dt.max(1.0) {
+            if s > t0 && s < t1 && (s - t0) > 1e-12 * dt.max(1.0) && (t1 - s) > 1e-12 * dt.max(1.0)
+            {
                 cuts[n] = s;
                 n += 1;
             }
@@ -302,7 +349,8 @@ impl Plant {
         };
         self.last.inertia = if r.offset_on { self.inertia_after } else { self.inertia_before };
         let lim = Vec3::from(self.params.moment_limit);
-        self.last.saturated = [command[0].abs() > lim[0], command[1].abs() > lim[1], command[2].abs() > lim[2]];
+        self.last.saturated =
+            [command[0].abs() > lim[0], command[1].abs() > lim[1], command[2].abs() > lim[2]];
         let (rm, guard) = euler_rate_matrix(&self.attitude);
         self.rate_cache = (bits3(&self.attitude), rm);
         self.last.kinematics_guard = guard;
@@ -317,7 +365,11 @@ impl Plant {
         let v = applied_moment(command, &Vec3::from(p.moment_limit), &eff, &self.stuck(r));
         let rho = if r.offset_on { Vec3::from(p.com_offset) } else { Vec3::zeros() };
         let lam = eccentric_moment(p.eccentric, &v, &rho, p.mass);
-        let (j, jinv) = if r.offset_on { (self.inertia_after, self.inertia_after_inv) } else { (self.inertia_before, self.inertia_before_inv) };
+        let (j, jinv) = if r.offset_on {
+            (self.inertia_after, self.inertia_after_inv)
+        } else {
+            (self.inertia_before, self.inertia_before_inv)
+        };
         let forcing = lam + v;
         let dist = p.disturbance;
         // d(t) through the cache (hit: the previous step ended at this very t).
@@ -376,13 +428,19 @@ mod tests {
     use super::*;
 
     fn quiet() -> PlantParams {
-        PlantParams { disturbance: Disturbance { scale: 0.0, ..Default::default() }, initial_attitude: [0.0; 3], ..Default::default() }
+        PlantParams {
+            disturbance: Disturbance { scale: 0.0, ..Default::default() },
+            initial_attitude: [0.0; 3],
+            ..Default::default()
+        }
     }
 
     #[test]
     fn rk4_matches_constant_moment_closed_form() {
         // Pure roll: J11 ω̇ = M, no coupling with q = r = 0: p(t) = M t / J11, φ = M t²/(2 J11).
-        let mut p = Plant::new(PlantParams { fault_time: 100.0, com_offset_time: 100.0, ..quiet() }).unwrap();
+        let mut p =
+            Plant::new(PlantParams { fault_time: 100.0, com_offset_time: 100.0, ..quiet() })
+                .unwrap();
         for _ in 0..100 {
             p.step(0.001, &Vec3::new(0.082, 0.0, 0.0));
         }
@@ -394,7 +452,12 @@ mod tests {
     #[test]
     fn step_is_split_at_fault_onset() {
         // Fault at 0.0105 s inside the step [0.01, 0.011]: half the step at effectiveness 1, half at 0.5.
-        let params = PlantParams { effectiveness: [0.5, 1.0, 1.0], fault_time: 0.0105, com_offset_time: 100.0, ..quiet() };
+        let params = PlantParams {
+            effectiveness: [0.5, 1.0, 1.0],
+            fault_time: 0.0105,
+            com_offset_time: 100.0,
+            ..quiet()
+        };
         let mut p = Plant::new(params).unwrap();
         p.set_time(0.01);
         p.step(0.001, &Vec3::new(1.0, 0.0, 0.0));
@@ -404,11 +467,14 @@ mod tests {
 
     #[test]
     fn rejects_bad_parameters() {
-        let e = Plant::new(PlantParams { effectiveness: [0.8, 1.2, 0.8], ..Default::default() }).unwrap_err();
+        let e = Plant::new(PlantParams { effectiveness: [0.8, 1.2, 0.8], ..Default::default() })
+            .unwrap_err();
         assert_eq!(e.name, "effectiveness[1]");
-        let e = Plant::new(PlantParams { inertia: [0.1, -0.1, 0.1], ..Default::default() }).unwrap_err();
+        let e = Plant::new(PlantParams { inertia: [0.1, -0.1, 0.1], ..Default::default() })
+            .unwrap_err();
         assert_eq!(e.name, "inertia[1]");
-        let e = Plant::new(PlantParams { inertia_products: [0.2, 0.0, 0.0], ..Default::default() }).unwrap_err();
+        let e = Plant::new(PlantParams { inertia_products: [0.2, 0.0, 0.0], ..Default::default() })
+            .unwrap_err();
         assert_eq!(e.name, "inertia");
         assert!(e.to_string().contains("positive definite"));
     }

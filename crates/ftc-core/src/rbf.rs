@@ -55,7 +55,10 @@ mod tests {
     use super::*;
     #[test]
     fn hand_computed_feature() {
-        let e = RbfEval::new(&RbfLayer { centres: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0], widths: [1.0, 2.0, 1.0, 1.0, 1.0, 1.0, 1.0] });
+        let e = RbfEval::new(&RbfLayer {
+            centres: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+            widths: [1.0, 2.0, 1.0, 1.0, 1.0, 1.0, 1.0],
+        });
         let h = e.features(&Vec3::new(1.0, 0.0, 0.0));
         assert!((h[0] - (-1.0f64).exp()).abs() < 1e-15);
         // node 1: ‖(1,0,0) − (1,1,1)‖² = 2, b² = 4 → e^{−0.5}

@@ -71,7 +71,11 @@ impl<'de> Deserialize<'de> for StepList {
 
 /// One axis of the reference.
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "alloc", derive(Serialize, Deserialize), serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields))]
+#[cfg_attr(
+    feature = "alloc",
+    derive(Serialize, Deserialize),
+    serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)
+)]
 pub enum Signal {
     /// γc = value.
     Constant { value: f64 },
@@ -104,9 +108,10 @@ impl Signal {
                     (initial, 0.0)
                 }
             }
-            Signal::Sine { offset, amplitude, frequency, phase } => {
-                (offset + amplitude * sin(frequency * t + phase), amplitude * frequency * cos(frequency * t + phase))
-            }
+            Signal::Sine { offset, amplitude, frequency, phase } => (
+                offset + amplitude * sin(frequency * t + phase),
+                amplitude * frequency * cos(frequency * t + phase),
+            ),
         }
     }
 
@@ -123,7 +128,12 @@ impl Signal {
                     check(name, v, angle)?;
                     check(name, t, Range::closed(0.0, 1e9))?;
                     if t < last {
-                        return Err(ParamError { name, value: t, allowed: Range::closed(last, 1e9), reason: "step times must increase" });
+                        return Err(ParamError {
+                            name,
+                            value: t,
+                            allowed: Range::closed(last, 1e9),
+                            reason: "step times must increase",
+                        });
                     }
                     last = t;
                 }
@@ -163,14 +173,21 @@ impl ReferenceProfile {
     /// Section 6: roll 0.087 rad on 1–8 s, 0.02 on 8–20 s, 0.05 after 20 s (0 before 1 s, which
     /// the paper does not state); pitch 0; yaw 0.035 rad.
     pub fn paper() -> Self {
-        let steps = StepList { len: 3, items: {
-            let mut a = [(0.0, 0.0); MAX_STEPS];
-            a[0] = (1.0, 0.087);
-            a[1] = (8.0, 0.02);
-            a[2] = (20.0, 0.05);
-            a
-        } };
-        ReferenceProfile { roll: Signal::Steps { initial: 0.0, steps }, pitch: Signal::Constant { value: 0.0 }, yaw: Signal::Constant { value: 0.035 } }
+        let steps = StepList {
+            len: 3,
+            items: {
+                let mut a = [(0.0, 0.0); MAX_STEPS];
+                a[0] = (1.0, 0.087);
+                a[1] = (8.0, 0.02);
+                a[2] = (20.0, 0.05);
+                a
+            },
+        };
+        ReferenceProfile {
+            roll: Signal::Steps { initial: 0.0, steps },
+            pitch: Signal::Constant { value: 0.0 },
+            yaw: Signal::Constant { value: 0.035 },
+        }
     }
 
     pub fn validate(&self) -> Result<(), ParamError> {
@@ -227,7 +244,10 @@ mod tests {
     #[test]
     fn validation_rejects_decreasing_steps() {
         let steps = StepList::from_slice(&[(2.0, 0.1), (1.0, 0.2)]).unwrap();
-        let p = ReferenceProfile { roll: Signal::Steps { initial: 0.0, steps }, ..ReferenceProfile::paper() };
+        let p = ReferenceProfile {
+            roll: Signal::Steps { initial: 0.0, steps },
+            ..ReferenceProfile::paper()
+        };
         assert_eq!(p.validate().unwrap_err().name, "reference.roll");
     }
 }

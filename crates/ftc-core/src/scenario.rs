@@ -47,18 +47,32 @@ fn default_transient() -> f64 {
 #[derive(Debug)]
 pub enum ScenarioError {
     /// Malformed JSON or unknown/mistyped field; `path` is the JSON path of the field.
-    Parse { source: String, path: String, message: String },
+    Parse {
+        source: String,
+        path: String,
+        message: String,
+    },
     /// A value outside its range.
-    Param { source: String, error: ParamError },
+    Param {
+        source: String,
+        error: ParamError,
+    },
     /// No such preset.
-    UnknownPreset { name: String },
-    Io { source: String, message: String },
+    UnknownPreset {
+        name: String,
+    },
+    Io {
+        source: String,
+        message: String,
+    },
 }
 
 impl fmt::Display for ScenarioError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            ScenarioError::Parse { source, path, message } => write!(f, "{source}: field `{path}`: {message}"),
+            ScenarioError::Parse { source, path, message } => {
+                write!(f, "{source}: field `{path}`: {message}")
+            }
             ScenarioError::Param { source, error } => write!(f, "{source}: {error}"),
             ScenarioError::UnknownPreset { name } => {
                 write!(f, "unknown preset `{name}`; known presets: {}", preset_names().join(", "))
@@ -76,7 +90,12 @@ impl Scenario {
         check("step", self.step, Range::left_open(0.0, 1.0))?;
         check("transient", self.transient, Range::closed(0.0, 1e7))?;
         if self.step > self.duration {
-            return Err(ParamError { name: "step", value: self.step, allowed: Range::left_open(0.0, self.duration), reason: "step must not exceed duration" });
+            return Err(ParamError {
+                name: "step",
+                value: self.step,
+                allowed: Range::left_open(0.0, self.duration),
+                reason: "step must not exceed duration",
+            });
         }
         self.plant.validate()?;
         self.controller.validate()?;
@@ -86,11 +105,12 @@ impl Scenario {
     /// Parse and validate a scenario; `source` names the file in messages.
     pub fn from_json(text: &str, source: &str) -> Result<Self, ScenarioError> {
         let de = &mut serde_json::Deserializer::from_str(text);
-        let s: Scenario = serde_path_to_error::deserialize(de).map_err(|e| ScenarioError::Parse {
-            source: source.to_string(),
-            path: e.path().to_string(),
-            message: e.inner().to_string(),
-        })?;
+        let s: Scenario =
+            serde_path_to_error::deserialize(de).map_err(|e| ScenarioError::Parse {
+                source: source.to_string(),
+                path: e.path().to_string(),
+                message: e.inner().to_string(),
+            })?;
         s.validate().map_err(|error| ScenarioError::Param { source: source.to_string(), error })?;
         Ok(s)
     }
@@ -106,7 +126,8 @@ impl Scenario {
 }
 
 /// The four Case 1 CoM offsets along x (m) and their preset suffixes.
-pub const CASE1_OFFSETS: [(f64, &str); 4] = [(-0.04, "dx-m4cm"), (-0.01, "dx-m1cm"), (0.03, "dx-p3cm"), (0.045, "dx-p4.5cm")];
+pub const CASE1_OFFSETS: [(f64, &str); 4] =
+    [(-0.04, "dx-m4cm"), (-0.01, "dx-m1cm"), (0.03, "dx-p3cm"), (0.045, "dx-p4.5cm")];
 
 /// Case 2's CoM offset (m): the largest of Case 1 (the paper only says "similar conditions").
 pub const CASE2_OFFSET: f64 = 0.045;
@@ -135,16 +156,45 @@ fn smc(p: SmcNdoParams) -> ControllerParams {
 pub fn presets() -> Vec<Scenario> {
     let mut v = Vec::new();
     for (gains, tag) in [("paper", "paper's gains"), ("tuned", "our tuned gains")] {
-        let (f, s) = if gains == "paper" { (FtcParams::default(), SmcNdoParams::default()) } else { (FtcParams::tuned(), SmcNdoParams::tuned()) };
+        let (f, s) = if gains == "paper" {
+            (FtcParams::default(), SmcNdoParams::default())
+        } else {
+            (FtcParams::tuned(), SmcNdoParams::tuned())
+        };
         for (dx, suffix) in CASE1_OFFSETS {
-            v.push(base(format!("{gains}-case1-{suffix}"), format!("Case 1, FTC ({tag}), CoM offset Δx = {} cm at 10 s", dx * 100.0), dx, ftc(f)));
+            v.push(base(
+                format!("{gains}-case1-{suffix}"),
+                format!("Case 1, FTC ({tag}), CoM offset Δx = {} cm at 10 s", dx * 100.0),
+                dx,
+                ftc(f),
+            ));
         }
         for (dx, suffix) in CASE1_OFFSETS {
-            v.push(base(format!("{gains}-case1-smc-ndo-{suffix}"), format!("Case 1, SMC+NDO ({tag}), CoM offset Δx = {} cm at 10 s", dx * 100.0), dx, smc(s)));
+            v.push(base(
+                format!("{gains}-case1-smc-ndo-{suffix}"),
+                format!("Case 1, SMC+NDO ({tag}), CoM offset Δx = {} cm at 10 s", dx * 100.0),
+                dx,
+                smc(s),
+            ));
         }
-        v.push(base(format!("{gains}-case2-constrained"), format!("Case 2, FTC with the state constraint ({tag}), Δx = 4.5 cm"), CASE2_OFFSET, ftc(f)));
-        v.push(base(format!("{gains}-case2-unconstrained"), format!("Case 2, FTC without the state constraint ({tag}), Δx = 4.5 cm"), CASE2_OFFSET, ftc(FtcParams { constraint_enabled: false, ..f })));
-        v.push(base(format!("{gains}-case2-smc-ndo"), format!("Case 2, SMC+NDO baseline ({tag}), Δx = 4.5 cm"), CASE2_OFFSET, smc(s)));
+        v.push(base(
+            format!("{gains}-case2-constrained"),
+            format!("Case 2, FTC with the state constraint ({tag}), Δx = 4.5 cm"),
+            CASE2_OFFSET,
+            ftc(f),
+        ));
+        v.push(base(
+            format!("{gains}-case2-unconstrained"),
+            format!("Case 2, FTC without the state constraint ({tag}), Δx = 4.5 cm"),
+            CASE2_OFFSET,
+            ftc(FtcParams { constraint_enabled: false, ..f }),
+        ));
+        v.push(base(
+            format!("{gains}-case2-smc-ndo"),
+            format!("Case 2, SMC+NDO baseline ({tag}), Δx = 4.5 cm"),
+            CASE2_OFFSET,
+            smc(s),
+        ));
     }
     v
 }
@@ -153,11 +203,20 @@ pub fn presets() -> Vec<Scenario> {
 pub fn preset_groups() -> Vec<(&'static str, Vec<String>)> {
     let mut g = Vec::new();
     for gains in ["paper", "tuned"] {
-        let case1: Vec<String> = CASE1_OFFSETS.iter().map(|(_, s)| format!("{gains}-case1-{s}")).collect();
-        let case1s: Vec<String> = CASE1_OFFSETS.iter().map(|(_, s)| format!("{gains}-case1-smc-ndo-{s}")).collect();
-        let case2 = vec![format!("{gains}-case2-constrained"), format!("{gains}-case2-unconstrained"), format!("{gains}-case2-smc-ndo")];
-        let (n1, n1s, n2): (&'static str, &'static str, &'static str) =
-            if gains == "paper" { ("paper-case1", "paper-case1-smc-ndo", "paper-case2") } else { ("tuned-case1", "tuned-case1-smc-ndo", "tuned-case2") };
+        let case1: Vec<String> =
+            CASE1_OFFSETS.iter().map(|(_, s)| format!("{gains}-case1-{s}")).collect();
+        let case1s: Vec<String> =
+            CASE1_OFFSETS.iter().map(|(_, s)| format!("{gains}-case1-smc-ndo-{s}")).collect();
+        let case2 = vec![
+            format!("{gains}-case2-constrained"),
+            format!("{gains}-case2-unconstrained"),
+            format!("{gains}-case2-smc-ndo"),
+        ];
+        let (n1, n1s, n2): (&'static str, &'static str, &'static str) = if gains == "paper" {
+            ("paper-case1", "paper-case1-smc-ndo", "paper-case2")
+        } else {
+            ("tuned-case1", "tuned-case1-smc-ndo", "tuned-case2")
+        };
         g.push((n1, case1));
         g.push((n1s, case1s));
         g.push((n2, case2));
@@ -176,16 +235,23 @@ pub fn preset_names() -> Vec<String> {
 pub fn resolve_preset(name: &str) -> Result<Vec<Scenario>, ScenarioError> {
     let all = presets();
     if let Some((_, members)) = preset_groups().into_iter().find(|(g, _)| *g == name) {
-        return Ok(members.iter().filter_map(|m| all.iter().find(|s| &s.name == m).cloned()).collect());
+        return Ok(members
+            .iter()
+            .filter_map(|m| all.iter().find(|s| &s.name == m).cloned())
+            .collect());
     }
-    all.into_iter().find(|s| s.name == name).map(|s| vec![s]).ok_or_else(|| ScenarioError::UnknownPreset { name: name.to_string() })
+    all.into_iter()
+        .find(|s| s.name == name)
+        .map(|s| vec![s])
+        .ok_or_else(|| ScenarioError::UnknownPreset { name: name.to_string() })
 }
 
 /// A preset name, or a path to a JSON scenario file.
 pub fn load(spec: &str) -> Result<Vec<Scenario>, ScenarioError> {
     let path = std::path::Path::new(spec);
     if spec.ends_with(".json") || path.exists() {
-        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::Io { source: spec.to_string(), message: e.to_string() })?;
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| ScenarioError::Io { source: spec.to_string(), message: e.to_string() })?;
         return Scenario::from_json(&text, spec).map(|s| vec![s]);
     }
     resolve_preset(spec)
@@ -208,14 +274,19 @@ mod tests {
 
     #[test]
     fn unknown_field_is_named_with_its_path() {
-        let e = Scenario::from_json(r#"{"name":"x","plant":{"mass":1.0,"masss":2.0}}"#, "bad.json").unwrap_err();
+        let e = Scenario::from_json(r#"{"name":"x","plant":{"mass":1.0,"masss":2.0}}"#, "bad.json")
+            .unwrap_err();
         let m = e.to_string();
         assert!(m.contains("bad.json") && m.contains("plant") && m.contains("masss"), "{m}");
     }
 
     #[test]
     fn out_of_range_value_is_named() {
-        let e = Scenario::from_json(r#"{"name":"x","controller":{"type":"ftc","params":{"discount":1.5}}}"#, "f.json").unwrap_err();
+        let e = Scenario::from_json(
+            r#"{"name":"x","controller":{"type":"ftc","params":{"discount":1.5}}}"#,
+            "f.json",
+        )
+        .unwrap_err();
         let m = e.to_string();
         assert!(m.contains("discount") && m.contains("1.5") && m.contains("(0, 1)"), "{m}");
     }

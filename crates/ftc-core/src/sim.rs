@@ -14,11 +14,44 @@ use serde::Serialize;
 
 /// Logged channels, in CSV column order.
 pub const CHANNELS: [&str; 38] = [
-    "time", "roll", "pitch", "yaw", "roll_ref", "pitch_ref", "yaw_ref", "p", "q", "r", //
-    "Mx_cmd", "My_cmd", "Mz_cmd", "Mx", "My", "Mz", //
-    "chi_x", "chi_y", "chi_z", "N_x", "N_y", "N_z", "h_hat", "gamma_hat_x", "gamma_hat_y", "gamma_hat_z", //
-    "constraint_measure", "dist_est_x", "dist_est_y", "dist_est_z", "sliding_x", "sliding_y", "sliding_z", //
-    "sat_x", "sat_y", "sat_z", "kappa_hat_sum", "penalty_norm",
+    "time",
+    "roll",
+    "pitch",
+    "yaw",
+    "roll_ref",
+    "pitch_ref",
+    "yaw_ref",
+    "p",
+    "q",
+    "r", //
+    "Mx_cmd",
+    "My_cmd",
+    "Mz_cmd",
+    "Mx",
+    "My",
+    "Mz", //
+    "chi_x",
+    "chi_y",
+    "chi_z",
+    "N_x",
+    "N_y",
+    "N_z",
+    "h_hat",
+    "gamma_hat_x",
+    "gamma_hat_y",
+    "gamma_hat_z", //
+    "constraint_measure",
+    "dist_est_x",
+    "dist_est_y",
+    "dist_est_z",
+    "sliding_x",
+    "sliding_y",
+    "sliding_z", //
+    "sat_x",
+    "sat_y",
+    "sat_z",
+    "kappa_hat_sum",
+    "penalty_norm",
 ];
 
 /// Index of a channel by name.
@@ -100,7 +133,13 @@ impl ClosedLoop {
             plant,
             controller,
             k: 0,
-            run: Run { name: scenario.name.clone(), controller: scenario.controller.name().to_string(), boundary: boundary_for(&scenario.controller), data, stopped_early: None },
+            run: Run {
+                name: scenario.name.clone(),
+                controller: scenario.controller.name().to_string(),
+                boundary: boundary_for(&scenario.controller),
+                data,
+                stopped_early: None,
+            },
             scenario: scenario.clone(),
         })
     }
@@ -129,7 +168,10 @@ impl ClosedLoop {
         let out = *self.plant.output();
         let meas = Measurement { attitude: out.attitude.into(), rates: out.rates.into() };
         let reference = self.scenario.reference.at(t);
-        let tau = self.controller.update(&meas, &reference, h).map_err(|e| format!("t = {t}: controller: {e}"))?;
+        let tau = self
+            .controller
+            .update(&meas, &reference, h)
+            .map_err(|e| format!("t = {t}: controller: {e}"))?;
         let tau_v = tau.to_vec();
         let after = *self.plant.step(h, &tau_v);
         let d = &mut self.run.data;

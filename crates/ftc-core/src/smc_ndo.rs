@@ -10,7 +10,9 @@
 use crate::error::{check, check3, ParamError, Range, UpdateError};
 use crate::kinematics::{euler_rate_matrix_inverse, skew};
 use crate::math::{exp, tanh};
-use crate::types::{check_update_inputs, Mat3, Measurement, Moments, Reference, UpdateInputs, Vec3};
+use crate::types::{
+    check_update_inputs, Mat3, Measurement, Moments, Reference, UpdateInputs, Vec3,
+};
 use serde::{Deserialize, Serialize};
 
 /// Baseline gains and the nominal inertia it relies on.
@@ -55,7 +57,12 @@ impl SmcNdoParams {
     /// Tuned gains: the winner of the same grid search as `FtcParams::tuned`
     /// (`examples/tune.rs`: c_s, K, L).
     pub fn tuned() -> Self {
-        SmcNdoParams { surface_slope: [8.0; 3], reaching_gain: [24.0; 3], observer_gain: 200.0, ..SmcNdoParams::default() }
+        SmcNdoParams {
+            surface_slope: [8.0; 3],
+            reaching_gain: [24.0; 3],
+            observer_gain: 200.0,
+            ..SmcNdoParams::default()
+        }
     }
 
     pub fn nominal_inertia(&self) -> Mat3 {
@@ -66,16 +73,41 @@ impl SmcNdoParams {
 
     pub fn validate(&self) -> Result<(), ParamError> {
         let gain = Range::left_open(0.0, 1e6);
-        check3(["surface_slope[0]", "surface_slope[1]", "surface_slope[2]"], &self.surface_slope, gain)?;
-        check3(["reaching_gain[0]", "reaching_gain[1]", "reaching_gain[2]"], &self.reaching_gain, gain)?;
-        check3(["switching_gain[0]", "switching_gain[1]", "switching_gain[2]"], &self.switching_gain, Range::closed(0.0, 1e6))?;
+        check3(
+            ["surface_slope[0]", "surface_slope[1]", "surface_slope[2]"],
+            &self.surface_slope,
+            gain,
+        )?;
+        check3(
+            ["reaching_gain[0]", "reaching_gain[1]", "reaching_gain[2]"],
+            &self.reaching_gain,
+            gain,
+        )?;
+        check3(
+            ["switching_gain[0]", "switching_gain[1]", "switching_gain[2]"],
+            &self.switching_gain,
+            Range::closed(0.0, 1e6),
+        )?;
         check("boundary_layer", self.boundary_layer, Range::left_open(0.0, 1e3))?;
         check("observer_gain", self.observer_gain, Range::closed(0.0, 1e5))?;
-        check3(["inertia[0]", "inertia[1]", "inertia[2]"], &self.inertia, Range::left_open(0.0, 1e3))?;
-        check3(["inertia_products[0]", "inertia_products[1]", "inertia_products[2]"], &self.inertia_products, Range::closed(-1e3, 1e3))?;
+        check3(
+            ["inertia[0]", "inertia[1]", "inertia[2]"],
+            &self.inertia,
+            Range::left_open(0.0, 1e3),
+        )?;
+        check3(
+            ["inertia_products[0]", "inertia_products[1]", "inertia_products[2]"],
+            &self.inertia_products,
+            Range::closed(-1e3, 1e3),
+        )?;
         check("filter_time_constant", self.filter_time_constant, Range::left_open(0.0, 10.0))?;
         if self.nominal_inertia().cholesky().is_none() {
-            return Err(ParamError { name: "inertia", value: self.nominal_inertia().determinant(), allowed: Range::POSITIVE, reason: "J* must be symmetric positive definite (value shown: det J*)" });
+            return Err(ParamError {
+                name: "inertia",
+                value: self.nominal_inertia().determinant(),
+                allowed: Range::POSITIVE,
+                reason: "J* must be symmetric positive definite (value shown: det J*)",
+            });
         }
         Ok(())
     }
@@ -124,9 +156,23 @@ impl SmcNdo {
         params.validate()?;
         let j = params.nominal_inertia();
         let Some(j_inv) = j.try_inverse() else {
-            return Err(ParamError { name: "inertia", value: j.determinant(), allowed: Range::POSITIVE, reason: "J* must be invertible" });
+            return Err(ParamError {
+                name: "inertia",
+                value: j.determinant(),
+                allowed: Range::POSITIVE,
+                reason: "J* must be invertible",
+            });
         };
-        Ok(SmcNdo { params, j, j_inv, observer_state: Vec3::zeros(), filtered_omega_r: Vec3::zeros(), started: false, last_output: Vec3::zeros(), status: SmcNdoStatus::default() })
+        Ok(SmcNdo {
+            params,
+            j,
+            j_inv,
+            observer_state: Vec3::zeros(),
+            filtered_omega_r: Vec3::zeros(),
+            started: false,
+            last_output: Vec3::zeros(),
+            status: SmcNdoStatus::default(),
+        })
     }
 
     pub fn reset(&mut self) {
@@ -155,7 +201,13 @@ impl SmcNdo {
     }
 
     pub fn state(&self) -> SmcNdoState {
-        SmcNdoState { observer_state: self.observer_state, filtered_omega_r: self.filtered_omega_r, started: self.started, last_output: self.last_output, status: self.status }
+        SmcNdoState {
+            observer_state: self.observer_state,
+            filtered_omega_r: self.filtered_omega_r,
+            started: self.started,
+            last_output: self.last_output,
+            status: self.status,
+        }
     }
 
     pub fn set_state(&mut self, s: &SmcNdoState) {
@@ -167,28 +219,39 @@ impl SmcNdo {
     }
 
     /// One update, same contract as `Ftc::update`.
-    pub fn update(&mut self, meas: &Measurement, reference: &Reference, dt: f64) -> Result<Moments, UpdateError> {
-        let UpdateInputs { gamma, omega, gamma_c, gamma_c_dot } = check_update_inputs(meas, reference, dt).inspect_err(|e| {
-            if matches!(e, UpdateError::NonFiniteInput { .. }) {
-                self.status.rejected_inputs = self.status.rejected_inputs.saturating_add(1);
-            }
-        })?;
+    pub fn update(
+        &mut self,
+        meas: &Measurement,
+        reference: &Reference,
+        dt: f64,
+    ) -> Result<Moments, UpdateError> {
+        let UpdateInputs { gamma, omega, gamma_c, gamma_c_dot } =
+            check_update_inputs(meas, reference, dt).inspect_err(|e| {
+                if matches!(e, UpdateError::NonFiniteInput { .. }) {
+                    self.status.rejected_inputs = self.status.rejected_inputs.saturating_add(1);
+                }
+            })?;
         let pr = self.params;
         let z2 = gamma - gamma_c;
-        let omega_r = euler_rate_matrix_inverse(&gamma) * (gamma_c_dot - Vec3::from(pr.surface_slope).component_mul(&z2));
+        let omega_r = euler_rate_matrix_inverse(&gamma)
+            * (gamma_c_dot - Vec3::from(pr.surface_slope).component_mul(&z2));
         if !self.started {
             self.filtered_omega_r = omega_r;
             // Start the observer at δ̂ = 0.
             self.observer_state = -omega * pr.observer_gain;
         }
         let omega_r_dot = (omega_r - self.filtered_omega_r) / pr.filter_time_constant;
-        let new_filtered = self.filtered_omega_r + (omega_r - self.filtered_omega_r) * (1.0 - exp(-dt / pr.filter_time_constant));
+        let new_filtered = self.filtered_omega_r
+            + (omega_r - self.filtered_omega_r) * (1.0 - exp(-dt / pr.filter_time_constant));
         let s = omega - omega_r;
         let f0 = -(self.j_inv * (skew(&omega) * (self.j * omega)));
         let l = pr.observer_gain;
         let delta_hat = self.observer_state + omega * l;
         let switching = Vec3::from_fn(|i, _| pr.switching_gain[i] * tanh(s[i] / pr.boundary_layer));
-        let accel = -f0 + omega_r_dot - Vec3::from(pr.reaching_gain).component_mul(&s) - switching - delta_hat;
+        let accel = -f0 + omega_r_dot
+            - Vec3::from(pr.reaching_gain).component_mul(&s)
+            - switching
+            - delta_hat;
         let tau = self.j * accel;
         // Observer: ξ̇ = −L ξ − L(f₀ + J*⁻¹τ + L ω).
         let xi_dot = -self.observer_state * l - (f0 + self.j_inv * tau + omega * l) * l;

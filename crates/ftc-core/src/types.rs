@@ -56,19 +56,43 @@ pub(crate) struct UpdateInputs {
 
 /// The one input check of every controller's `update`: dt finite and > 0, then every
 /// measurement and reference component finite (the error names the first bad field).
-pub(crate) fn check_update_inputs(meas: &Measurement, reference: &Reference, dt: f64) -> Result<UpdateInputs, crate::error::UpdateError> {
+pub(crate) fn check_update_inputs(
+    meas: &Measurement,
+    reference: &Reference,
+    dt: f64,
+) -> Result<UpdateInputs, crate::error::UpdateError> {
     use crate::error::UpdateError;
     if !(dt.is_finite() && dt > 0.0) {
         return Err(UpdateError::InvalidStep { dt });
     }
-    const NAMES: [&str; 12] = ["roll", "pitch", "yaw", "p", "q", "r", "roll_ref", "pitch_ref", "yaw_ref", "roll_ref_rate", "pitch_ref_rate", "yaw_ref_rate"];
+    const NAMES: [&str; 12] = [
+        "roll",
+        "pitch",
+        "yaw",
+        "p",
+        "q",
+        "r",
+        "roll_ref",
+        "pitch_ref",
+        "yaw_ref",
+        "roll_ref_rate",
+        "pitch_ref_rate",
+        "yaw_ref_rate",
+    ];
     let [a, b, c] = meas.attitude;
     let [p, q, r] = meas.rates;
     let [ra, rb, rc] = reference.attitude;
     let [da, db, dc] = reference.rate;
     let values = [a, b, c, p, q, r, ra, rb, rc, da, db, dc];
-    if let Some((field, value)) = NAMES.iter().zip(values.iter()).find(|(_, v)| !v.is_finite()).map(|(n, v)| (*n, *v)) {
+    if let Some((field, value)) =
+        NAMES.iter().zip(values.iter()).find(|(_, v)| !v.is_finite()).map(|(n, v)| (*n, *v))
+    {
         return Err(UpdateError::NonFiniteInput { field, value });
     }
-    Ok(UpdateInputs { gamma: Vec3::new(a, b, c), omega: Vec3::new(p, q, r), gamma_c: Vec3::new(ra, rb, rc), gamma_c_dot: Vec3::new(da, db, dc) })
+    Ok(UpdateInputs {
+        gamma: Vec3::new(a, b, c),
+        omega: Vec3::new(p, q, r),
+        gamma_c: Vec3::new(ra, rb, rc),
+        gamma_c_dot: Vec3::new(da, db, dc),
+    })
 }

@@ -37,9 +37,17 @@ fn every_preset_meets_its_bounds() {
             (false, true) => 0.015,
         };
         for i in 0..3 {
-            assert!(m.rms_error[i] <= rms_bound, "{name}: rms[{i}] = {} > {rms_bound}", m.rms_error[i]);
+            assert!(
+                m.rms_error[i] <= rms_bound,
+                "{name}: rms[{i}] = {} > {rms_bound}",
+                m.rms_error[i]
+            );
             if is_ftc || tuned {
-                assert!(m.max_error[i] < boundary, "{name}: max[{i}] = {} ≥ boundary {boundary}", m.max_error[i]);
+                assert!(
+                    m.max_error[i] < boundary,
+                    "{name}: max[{i}] = {} ≥ boundary {boundary}",
+                    m.max_error[i]
+                );
             }
         }
         for ch in ["p", "q", "r"] {
@@ -47,7 +55,10 @@ fn every_preset_meets_its_bounds() {
             assert!(mx < 5.0, "{name}: |{ch}| reached {mx}");
         }
         for ch in ["Mx", "My", "Mz"] {
-            assert!(run.col(ch).iter().all(|v| v.abs() <= 10.0 + 1e-12), "{name}: applied {ch} beyond the limit");
+            assert!(
+                run.col(ch).iter().all(|v| v.abs() <= 10.0 + 1e-12),
+                "{name}: applied {ch} beyond the limit"
+            );
         }
         for ch in ["Mx_cmd", "My_cmd", "Mz_cmd"] {
             assert!(run.col(ch).iter().all(|v| v.is_finite()), "{name}: {ch} not finite");

@@ -46,11 +46,21 @@ fn edge_params() -> Vec<(&'static str, FtcParams)> {
         ("discount near 1", FtcParams { discount: 1.0 - 1e-9, ..d }),
         ("critic rate max", FtcParams { critic_rate: 1e6, ..d }),
         ("actor rate max", FtcParams { actor_rate: 1e6, ..d }),
-        ("narrow features", FtcParams { critic_rbf: ftc_core::rbf::RbfLayer { widths: [1e-5; 7], ..Default::default() }, actor_rbf: ftc_core::rbf::RbfLayer { widths: [1e-5; 7], ..Default::default() }, ..d }),
+        (
+            "narrow features",
+            FtcParams {
+                critic_rbf: ftc_core::rbf::RbfLayer { widths: [1e-5; 7], ..Default::default() },
+                actor_rbf: ftc_core::rbf::RbfLayer { widths: [1e-5; 7], ..Default::default() },
+                ..d
+            },
+        ),
         ("filter fast", FtcParams { filter_time_constant: 1e-9, ..d }),
         ("chi_max limit", FtcParams { chi_max: ftc_core::nussbaum::CHI_MAX_LIMIT, kn: 1e3, ..d }),
         ("interval max", FtcParams { interval: 1.024, ..d }),
-        ("signed, unconstrained", FtcParams { penalty: ftc_core::PenaltyMode::Signed, constraint_enabled: false, ..d }),
+        (
+            "signed, unconstrained",
+            FtcParams { penalty: ftc_core::PenaltyMode::Signed, constraint_enabled: false, ..d },
+        ),
     ]
 }
 
@@ -66,11 +76,20 @@ fn controllers_stay_finite_over_the_envelope() {
     for (label, p) in edge_params() {
         let mut ftc = Ftc::new(p).unwrap_or_else(|e| panic!("{label}: {e}"));
         for _ in 0..cases {
-            let m = Measurement { attitude: [rng.sym(deg80), rng.sym(deg80), rng.sym(deg80)], rates: [rng.sym(20.0), rng.sym(20.0), rng.sym(20.0)] };
-            let r = Reference { attitude: [rng.sym(1.5), rng.sym(1.5), rng.sym(3.0)], rate: [rng.sym(1.0), rng.sym(1.0), rng.sym(1.0)] };
+            let m = Measurement {
+                attitude: [rng.sym(deg80), rng.sym(deg80), rng.sym(deg80)],
+                rates: [rng.sym(20.0), rng.sym(20.0), rng.sym(20.0)],
+            };
+            let r = Reference {
+                attitude: [rng.sym(1.5), rng.sym(1.5), rng.sym(3.0)],
+                rate: [rng.sym(1.0), rng.sym(1.0), rng.sym(1.0)],
+            };
             for _ in 0..updates {
                 let out = ftc.update(&m, &r, p.sample_time).unwrap();
-                assert!(out.to_array().iter().all(|v| v.is_finite()), "{label}: non-finite output for {m:?} {r:?}");
+                assert!(
+                    out.to_array().iter().all(|v| v.is_finite()),
+                    "{label}: non-finite output for {m:?} {r:?}"
+                );
                 total += 1;
             }
             let s = ftc.status();
@@ -79,12 +98,18 @@ fn controllers_stay_finite_over_the_envelope() {
                 chi_max_seen = chi_max_seen.max(s.nussbaum_state[i].abs());
                 n_max_seen = n_max_seen.max(s.nussbaum_gain[i].abs());
             }
-            assert!(s.bound_estimate.is_finite() && s.gamma_hat.iter().all(|v| v.is_finite()), "{label}");
+            assert!(
+                s.bound_estimate.is_finite() && s.gamma_hat.iter().all(|v| v.is_finite()),
+                "{label}"
+            );
         }
     }
     let mut smc = SmcNdo::new(SmcNdoParams::tuned()).unwrap();
     for _ in 0..cases * 10 {
-        let m = Measurement { attitude: [rng.sym(deg80), rng.sym(deg80), rng.sym(deg80)], rates: [rng.sym(20.0), rng.sym(20.0), rng.sym(20.0)] };
+        let m = Measurement {
+            attitude: [rng.sym(deg80), rng.sym(deg80), rng.sym(deg80)],
+            rates: [rng.sym(20.0), rng.sym(20.0), rng.sym(20.0)],
+        };
         let r = Reference { attitude: [rng.sym(1.5), rng.sym(1.5), rng.sym(3.0)], rate: [0.0; 3] };
         for _ in 0..updates {
             assert!(smc.update(&m, &r, 0.001).unwrap().to_array().iter().all(|v| v.is_finite()));

@@ -67,14 +67,22 @@ fn check_scenario(s: &Scenario) -> usize {
         let before = events();
         let tau = ctl.update(&m, &r, h);
         let during_update = events() - before;
-        assert_eq!(during_update, 0, "{}: controller update at t = {t} touched the heap {during_update} times", s.name);
+        assert_eq!(
+            during_update, 0,
+            "{}: controller update at t = {t} touched the heap {during_update} times",
+            s.name
+        );
         let tau = tau.expect("finite closed loop").to_vec();
 
         let before = events();
         let out = plant.step(h, &tau);
         let x = out.attitude[0];
         let during_step = events() - before;
-        assert_eq!(during_step, 0, "{}: plant step at t = {t} touched the heap {during_step} times", s.name);
+        assert_eq!(
+            during_step, 0,
+            "{}: plant step at t = {t} touched the heap {during_step} times",
+            s.name
+        );
         assert!(x.is_finite());
     }
     n

@@ -1,6 +1,8 @@
 //! Properties: finite outputs for random finite inputs and valid parameters.
 
-use ftc_core::{Ftc, FtcParams, Measurement, Plant, PlantParams, Reference, SmcNdo, SmcNdoParams, Vec3};
+use ftc_core::{
+    Ftc, FtcParams, Measurement, Plant, PlantParams, Reference, SmcNdo, SmcNdoParams, Vec3,
+};
 use proptest::prelude::*;
 
 fn arr3(r: f64) -> impl Strategy<Value = [f64; 3]> {

@@ -34,7 +34,10 @@ fn finite(name: &str, v: f64) -> Result<f64, String> {
 
 impl std::fmt::Debug for Session {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Session").field("scenario", &self.cl.scenario.name).field("k", &self.cl.k).finish()
+        f.debug_struct("Session")
+            .field("scenario", &self.cl.scenario.name)
+            .field("k", &self.cl.k)
+            .finish()
     }
 }
 
@@ -49,7 +52,10 @@ impl Session {
     pub fn from_preset(name: &str) -> Result<Self, String> {
         let mut v = resolve_preset(name).map_err(|e| e.to_string())?;
         if v.len() != 1 {
-            return Err(format!("`{name}` is a group of {} presets; pick one of its members", v.len()));
+            return Err(format!(
+                "`{name}` is a group of {} presets; pick one of its members",
+                v.len()
+            ));
         }
         let s = v.remove(0);
         Self::from_scenario(&s)
@@ -99,12 +105,18 @@ impl Session {
 
     /// Index of a channel in [`CHANNELS`], or an error naming the known ones.
     pub fn channel_index(name: &str) -> Result<usize, String> {
-        channel(name).ok_or_else(|| format!("unknown channel `{name}`; channels: {}", CHANNELS.join(", ")))
+        channel(name)
+            .ok_or_else(|| format!("unknown channel `{name}`; channels: {}", CHANNELS.join(", ")))
     }
 
     /// The logged samples of one channel (borrowed: the wasm shell hands out a view).
     pub fn channel(&self, index: usize) -> Result<&[f64], String> {
-        self.cl.run.data.get(index).map(Vec::as_slice).ok_or_else(|| format!("channel index {index} is out of range 0..{}", CHANNELS.len()))
+        self.cl
+            .run
+            .data
+            .get(index)
+            .map(Vec::as_slice)
+            .ok_or_else(|| format!("channel index {index} is out of range 0..{}", CHANNELS.len()))
     }
 
     /// The scenario as it now stands (live changes included), as a scenario file.
@@ -128,7 +140,8 @@ impl Session {
 
     /// Replace the plant parameters live (state and clock kept).
     pub fn set_plant_params_json(&mut self, text: &str) -> Result<(), String> {
-        let p: PlantParams = serde_json::from_str(text).map_err(|e| format!("plant parameters: {e}"))?;
+        let p: PlantParams =
+            serde_json::from_str(text).map_err(|e| format!("plant parameters: {e}"))?;
         self.set_plant_params(p)
     }
 
@@ -151,14 +164,16 @@ impl Session {
     pub fn set_controller_params_json(&mut self, text: &str) -> Result<(), String> {
         match &mut self.cl.controller {
             Controller::Ftc(c) => {
-                let p: FtcParams = serde_json::from_str(text).map_err(|e| format!("FTC parameters: {e}"))?;
+                let p: FtcParams =
+                    serde_json::from_str(text).map_err(|e| format!("FTC parameters: {e}"))?;
                 c.set_params(p).map_err(|e| e.to_string())?;
                 self.cl.scenario.controller = ControllerParams::Ftc { params: p };
                 // The set the metrics judge against follows k_b and c_κ.
                 self.cl.run.boundary = constraint_boundary(&p);
             }
             Controller::SmcNdo(c) => {
-                let p: SmcNdoParams = serde_json::from_str(text).map_err(|e| format!("SMC+NDO parameters: {e}"))?;
+                let p: SmcNdoParams =
+                    serde_json::from_str(text).map_err(|e| format!("SMC+NDO parameters: {e}"))?;
                 c.set_params(p).map_err(|e| e.to_string())?;
                 self.cl.scenario.controller = ControllerParams::SmcNdo { params: p };
             }
@@ -251,7 +266,12 @@ mod tests {
         assert!(sess.finished());
         assert_eq!(sess.step(5), 0);
         for i in 0..CHANNELS.len() {
-            assert_eq!(sess.channel(i).unwrap(), whole.data[i].as_slice(), "channel {}", CHANNELS[i]);
+            assert_eq!(
+                sess.channel(i).unwrap(),
+                whole.data[i].as_slice(),
+                "channel {}",
+                CHANNELS[i]
+            );
         }
     }
 
