@@ -4,6 +4,7 @@
 //! ftc presets
 //! ftc simulate <preset|file.json> [--out run.csv] [--summary summary.json] [--duration S]
 //! ftc show <preset>            # print a preset as a scenario file
+//! ftc registry                 # every parameter: name, symbol, unit, range (JSON)
 //! ```
 
 use ftc_core::metrics::compute;
@@ -15,6 +16,7 @@ use std::process::ExitCode;
 const USAGE: &str = "usage:
   ftc presets
   ftc show <preset>
+  ftc registry
   ftc simulate <preset|file.json> [--out run.csv] [--summary summary.json] [--duration S]";
 
 fn main() -> ExitCode {
@@ -45,6 +47,10 @@ fn run(args: &[String]) -> Result<(), String> {
             for sc in s {
                 println!("{}", sc.to_json());
             }
+            Ok(())
+        }
+        Some("registry") => {
+            println!("{}", ftc_core::registry::to_json());
             Ok(())
         }
         Some("simulate") => simulate_cmd(&args[1..]),

@@ -1,6 +1,6 @@
 //! External disturbance moments d of eq. (3), Section 6: dᵢ = s·Aᵢ sin(ωᵢ t + φᵢ).
 
-use crate::error::{check, check3, ParamError, Range};
+use crate::error::ParamError;
 use crate::math::{cos, sin};
 use crate::types::Vec3;
 use serde::{Deserialize, Serialize};
@@ -32,23 +32,14 @@ impl Default for Disturbance {
 }
 
 impl Disturbance {
+    /// The `disturbance.*` entries of [`crate::registry::PLANT`] (d is a plant parameter;
+    /// its entries live in the plant's table so the FMU keeps one variable order).
     pub fn validate(&self) -> Result<(), ParamError> {
-        check3(
-            ["disturbance.amplitude[0]", "disturbance.amplitude[1]", "disturbance.amplitude[2]"],
-            &self.amplitude,
-            Range::closed(0.0, 1e4),
-        )?;
-        check3(
-            ["disturbance.frequency[0]", "disturbance.frequency[1]", "disturbance.frequency[2]"],
-            &self.frequency,
-            Range::closed(0.0, 1e4),
-        )?;
-        check3(
-            ["disturbance.phase[0]", "disturbance.phase[1]", "disturbance.phase[2]"],
-            &self.phase,
-            Range::closed(-1e3, 1e3),
-        )?;
-        check("disturbance.scale", self.scale, Range::closed(0.0, 100.0))
+        let p = crate::plant::PlantParams { disturbance: *self, ..Default::default() };
+        crate::registry::PLANT
+            .iter()
+            .filter(|e| e.spec.name.starts_with("disturbance."))
+            .try_for_each(|e| e.check(&p))
     }
 
     /// d(t) (N·m).

@@ -4,11 +4,11 @@
 //! penalty (28). Inner loop: the rate law (41) with the adaptive bound ĥ, the tanh robust
 //! term, the actor network (42)–(43) and one Nussbaum gain per axis (15).
 
-use crate::error::{check, check3, ParamError, Range, UpdateError};
+use crate::error::{ParamError, Range, UpdateError};
 use crate::inertia::{regressor, regressor_inf_norm};
 use crate::kinematics::euler_rate_matrices;
 use crate::math::{exp, ln, pow, round, sqrt, tanh};
-use crate::nussbaum::{clamp_chi, nussbaum, CHI_MAX_LIMIT};
+use crate::nussbaum::{clamp_chi, nussbaum};
 use crate::rbf::{RbfEval, RbfLayer};
 use crate::types::{
     check_update_inputs, Features, Measurement, Moments, Reference, UpdateInputs, Vec3, Weights,
@@ -133,45 +133,19 @@ impl FtcParams {
         round(self.interval / self.sample_time) as usize
     }
 
+    /// Every entry of [`crate::registry::FTC`], then the checks that tie fields together.
     pub fn validate(&self) -> Result<(), ParamError> {
-        let gain = Range::left_open(0.0, 1e6);
-        let rate = Range::closed(0.0, 1e6);
-        check3(["k1[0]", "k1[1]", "k1[2]"], &self.k1, gain)?;
-        check("ka", self.ka, gain)?;
-        check("kn", self.kn, gain)?;
-        check("eta", self.eta, rate)?;
-        check("h_leakage", self.h_leakage, rate)?;
-        check("k_vartheta", self.k_vartheta, Range::left_open(0.0, 1e3))?;
-        check("ell_gamma", self.ell_gamma, rate)?;
-        check3(
-            ["c_kappa[0]", "c_kappa[1]", "c_kappa[2]"],
-            &self.c_kappa,
-            Range::left_open(0.0, 1e3),
-        )?;
-        check3(["kb[0]", "kb[1]", "kb[2]"], &self.kb, Range::left_open(0.0, 1e3))?;
-        check("discount", self.discount, Range::OPEN_UNIT)?;
-        check("critic_rate", self.critic_rate, rate)?;
-        check("critic_leakage", self.critic_leakage, rate)?;
-        check("eta_kappa", self.eta_kappa, rate)?;
-        check("kappa_leakage", self.kappa_leakage, rate)?;
-        check("actor_rate", self.actor_rate, rate)?;
-        check("actor_leakage", self.actor_leakage, rate)?;
-        for (layer, names) in [
-            (&self.critic_rbf, ["critic_rbf.centres", "critic_rbf.widths"]),
-            (&self.actor_rbf, ["actor_rbf.centres", "actor_rbf.widths"]),
-        ] {
-            for j in 0..7 {
-                check(names[0], layer.centres[j], Range::closed(-1e3, 1e3))?;
-                check(names[1], layer.widths[j], Range::left_open(1e-6, 1e6))?;
+        crate::registry::check_table(&crate::registry::FTC, self)?;
+        // |χᵢ(0)| ≤ χ_max: the registry holds the static bound ±CHI_MAX_LIMIT.
+        let chi = Range::closed(-self.chi_max, self.chi_max);
+        let names = crate::registry::find(&crate::registry::FTC, "chi_initial")
+            .map_or(&[][..], |e| e.spec.elements);
+        for (name, v) in names.iter().zip(self.chi_initial) {
+            if !chi.contains(v) {
+                let reason = "|χᵢ(0)| must not exceed chi_max";
+                return Err(ParamError { name, value: v, allowed: chi, reason });
             }
         }
-        check("filter_time_constant", self.filter_time_constant, Range::left_open(0.0, 10.0))?;
-        check("chi_max", self.chi_max, Range::left_open(0.0, CHI_MAX_LIMIT))?;
-        let chi = Range::closed(-self.chi_max, self.chi_max);
-        check3(["chi_initial[0]", "chi_initial[1]", "chi_initial[2]"], &self.chi_initial, chi)?;
-        check("h_initial", self.h_initial, Range::closed(0.0, 1e6))?;
-        check("sample_time", self.sample_time, Range::left_open(0.0, 1.0))?;
-        check("interval", self.interval, Range::left_open(0.0, 100.0))?;
         let n = self.interval / self.sample_time;
         let cap = CRITIC_DELAY_CAPACITY as f64;
         if !(0.5..=cap).contains(&n) {

@@ -31,7 +31,9 @@ pub mod nussbaum;
 pub mod plant;
 pub mod rbf;
 pub mod reference;
+pub mod registry;
 pub mod smc_ndo;
+pub mod state;
 pub mod types;
 
 #[cfg(feature = "std")]

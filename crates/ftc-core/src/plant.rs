@@ -3,7 +3,7 @@
 
 use crate::actuator::{applied_moment, saturate};
 use crate::disturbance::Disturbance;
-use crate::error::{check, check3, ParamError, Range};
+use crate::error::{ParamError, Range};
 use crate::inertia::{eccentric_moment, inertia_shift, EccentricModel};
 use crate::kinematics::{euler_rate_matrix, skew};
 use crate::types::{Mat3, Measurement, Vec3};
@@ -84,53 +84,9 @@ impl PlantParams {
         self.nominal_inertia() + inertia_shift(self.mass, &Vec3::from(self.com_offset))
     }
 
+    /// Every entry of [`crate::registry::PLANT`], then J* positive definite.
     pub fn validate(&self) -> Result<(), ParamError> {
-        check3(
-            ["inertia[0]", "inertia[1]", "inertia[2]"],
-            &self.inertia,
-            Range::left_open(0.0, 1e3),
-        )?;
-        check3(
-            ["inertia_products[0]", "inertia_products[1]", "inertia_products[2]"],
-            &self.inertia_products,
-            Range::closed(-1e3, 1e3),
-        )?;
-        check("mass", self.mass, Range::left_open(0.0, 1e4))?;
-        check3(
-            ["com_offset[0]", "com_offset[1]", "com_offset[2]"],
-            &self.com_offset,
-            Range::closed(-1.0, 1.0),
-        )?;
-        check("com_offset_time", self.com_offset_time, Range::closed(0.0, 1e9))?;
-        check3(
-            ["effectiveness[0]", "effectiveness[1]", "effectiveness[2]"],
-            &self.effectiveness,
-            Range::UNIT,
-        )?;
-        check("fault_time", self.fault_time, Range::closed(0.0, 1e9))?;
-        check3(
-            ["stuck_moment[0]", "stuck_moment[1]", "stuck_moment[2]"],
-            &self.stuck_moment,
-            Range::closed(-1e4, 1e4),
-        )?;
-        check("stuck_time", self.stuck_time, Range::closed(0.0, 1e9))?;
-        check3(
-            ["moment_limit[0]", "moment_limit[1]", "moment_limit[2]"],
-            &self.moment_limit,
-            Range::left_open(0.0, 1e4),
-        )?;
-        self.disturbance.validate()?;
-        check3(
-            ["initial_attitude[0]", "initial_attitude[1]", "initial_attitude[2]"],
-            &self.initial_attitude,
-            Range::closed(-3.2, 3.2),
-        )?;
-        check3(
-            ["initial_rates[0]", "initial_rates[1]", "initial_rates[2]"],
-            &self.initial_rates,
-            Range::closed(-100.0, 100.0),
-        )?;
-        check("substeps", self.substeps as f64, Range::closed(1.0, MAX_SUBSTEPS as f64))?;
+        crate::registry::check_table(&crate::registry::PLANT, self)?;
         let j = self.nominal_inertia();
         if j.cholesky().is_none() {
             return Err(ParamError {

@@ -1,7 +1,7 @@
 //! Attitude references γc(t) and γ̇c(t): the paper's profile (Section 6), plus steps,
 //! ramps and sines on any axis.
 
-use crate::error::{check, ParamError, Range};
+use crate::error::{ParamError, Range};
 use crate::math::{cos, sin};
 use crate::types::Reference;
 use serde::de::{SeqAccess, Visitor};
@@ -115,23 +115,23 @@ impl Signal {
         }
     }
 
+    /// Each field of the variant against its entry in [`crate::registry::signal`].
     fn validate(&self, axis: usize) -> Result<(), ParamError> {
-        const NAMES: [&str; 3] = ["reference.roll", "reference.pitch", "reference.yaw"];
-        let name = NAMES[axis.min(2)];
-        let angle = Range::closed(-3.2, 3.2);
+        use crate::registry::signal::{self as f, check};
+        let name = f::AXES[axis.min(2)];
         match *self {
-            Signal::Constant { value } => check(name, value, angle),
+            Signal::Constant { value } => check(name, &f::LEVEL, value),
             Signal::Steps { initial, ref steps } => {
-                check(name, initial, angle)?;
+                check(name, &f::LEVEL, initial)?;
                 let mut last = f64::NEG_INFINITY;
                 for &(t, v) in steps.as_slice() {
-                    check(name, v, angle)?;
-                    check(name, t, Range::closed(0.0, 1e9))?;
+                    check(name, &f::STEP_VALUE, v)?;
+                    check(name, &f::STEP_TIME, t)?;
                     if t < last {
                         return Err(ParamError {
                             name,
                             value: t,
-                            allowed: Range::closed(last, 1e9),
+                            allowed: Range { min: last, ..f::STEP_TIME.range },
                             reason: "step times must increase",
                         });
                     }
@@ -140,15 +140,15 @@ impl Signal {
                 Ok(())
             }
             Signal::Ramp { initial, start, slope } => {
-                check(name, initial, angle)?;
-                check(name, start, Range::closed(0.0, 1e9))?;
-                check(name, slope, Range::closed(-10.0, 10.0))
+                check(name, &f::LEVEL, initial)?;
+                check(name, &f::RAMP_START, start)?;
+                check(name, &f::RAMP_SLOPE, slope)
             }
             Signal::Sine { offset, amplitude, frequency, phase } => {
-                check(name, offset, angle)?;
-                check(name, amplitude, Range::closed(0.0, 3.2))?;
-                check(name, frequency, Range::closed(0.0, 1e3))?;
-                check(name, phase, Range::closed(-1e3, 1e3))
+                check(name, &f::LEVEL, offset)?;
+                check(name, &f::SINE_AMPLITUDE, amplitude)?;
+                check(name, &f::SINE_FREQUENCY, frequency)?;
+                check(name, &f::SINE_PHASE, phase)
             }
         }
     }

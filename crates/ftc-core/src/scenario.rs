@@ -1,7 +1,7 @@
 //! Scenario files (serde_json) and the built-in presets.
 
 use crate::controller::ControllerParams;
-use crate::error::{check, ParamError, Range};
+use crate::error::{ParamError, Range};
 use crate::ftc::FtcParams;
 use crate::plant::PlantParams;
 use crate::reference::ReferenceProfile;
@@ -52,9 +52,11 @@ pub enum ScenarioError {
         path: String,
         message: String,
     },
-    /// A value outside its range.
+    /// A value outside its registry range; `path` is its JSON path
+    /// (`controller.params.kb[1]`).
     Param {
         source: String,
+        path: String,
         error: ParamError,
     },
     /// No such preset.
@@ -73,7 +75,9 @@ impl fmt::Display for ScenarioError {
             ScenarioError::Parse { source, path, message } => {
                 write!(f, "{source}: field `{path}`: {message}")
             }
-            ScenarioError::Param { source, error } => write!(f, "{source}: {error}"),
+            ScenarioError::Param { source, path, error } => {
+                write!(f, "{source}: field `{path}`: {error}")
+            }
             ScenarioError::UnknownPreset { name } => {
                 write!(f, "unknown preset `{name}`; known presets: {}", preset_names().join(", "))
             }
@@ -86,9 +90,21 @@ impl std::error::Error for ScenarioError {}
 
 impl Scenario {
     pub fn validate(&self) -> Result<(), ParamError> {
-        check("duration", self.duration, Range::left_open(0.0, 1e7))?;
-        check("step", self.step, Range::left_open(0.0, 1.0))?;
-        check("transient", self.transient, Range::closed(0.0, 1e7))?;
+        self.validate_at().map_err(|(_, e)| e)
+    }
+
+    /// [`Scenario::validate`], with the JSON path of the parameter the error names.
+    pub fn validate_at(&self) -> Result<(), (String, ParamError)> {
+        let at = |prefix: &'static str| move |e: ParamError| (format!("{prefix}{}", e.name), e);
+        self.validate_top().map_err(at(""))?;
+        self.plant.validate().map_err(at("plant."))?;
+        self.controller.validate().map_err(at("controller.params."))?;
+        // Reference errors already name `reference.<axis>`.
+        self.reference.validate().map_err(at(""))
+    }
+
+    fn validate_top(&self) -> Result<(), ParamError> {
+        crate::registry::check_table(&crate::registry::SCENARIO, self)?;
         if self.step > self.duration {
             return Err(ParamError {
                 name: "step",
@@ -97,9 +113,7 @@ impl Scenario {
                 reason: "step must not exceed duration",
             });
         }
-        self.plant.validate()?;
-        self.controller.validate()?;
-        self.reference.validate()
+        Ok(())
     }
 
     /// Parse and validate a scenario; `source` names the file in messages.
@@ -111,7 +125,11 @@ impl Scenario {
                 path: e.path().to_string(),
                 message: e.inner().to_string(),
             })?;
-        s.validate().map_err(|error| ScenarioError::Param { source: source.to_string(), error })?;
+        s.validate_at().map_err(|(path, error)| ScenarioError::Param {
+            source: source.to_string(),
+            path,
+            error,
+        })?;
         Ok(s)
     }
 
@@ -258,6 +276,7 @@ pub fn load(spec: &str) -> Result<Vec<Scenario>, ScenarioError> {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 
@@ -289,6 +308,30 @@ mod tests {
         .unwrap_err();
         let m = e.to_string();
         assert!(m.contains("discount") && m.contains("1.5") && m.contains("(0, 1)"), "{m}");
+    }
+
+    #[test]
+    fn out_of_range_error_names_the_json_path_and_the_registry_range() {
+        let e = Scenario::from_json(
+            r#"{"name":"x","plant":{"disturbance":{"amplitude":[1,-2,1]}}}"#,
+            "d.json",
+        )
+        .unwrap_err();
+        let want = crate::registry::find(&crate::registry::PLANT, "disturbance.amplitude")
+            .unwrap()
+            .spec
+            .range;
+        let m = e.to_string();
+        assert!(m.starts_with("d.json: field `plant.disturbance.amplitude[1]`: "), "{m}");
+        assert!(m.contains(&format!("= -2 is not allowed: allowed range {want}")), "{m}");
+        let e = Scenario::from_json(
+            r#"{"name":"x","controller":{"type":"smc_ndo","params":{"surface_slope":[1,1,0]}}}"#,
+            "s.json",
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("field `controller.params.surface_slope[2]`"), "{e}");
+        let e = Scenario::from_json(r#"{"name":"x","transient":-1}"#, "t.json").unwrap_err();
+        assert!(e.to_string().contains("field `transient`"), "{e}");
     }
 
     #[test]

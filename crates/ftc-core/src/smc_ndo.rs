@@ -7,7 +7,7 @@
 //! - Observer: δ̂ = ξ + L ω, ξ̇ = −L ξ − L(f₀(ω) + J*⁻¹τ + L ω), so δ̂̇ = L(δ − δ̂).
 //! - Law: τ = J*(−f₀(ω) + ω̇_r − K s − k_sw tanh(s/φ) − δ̂) (boundary-layer switching term).
 
-use crate::error::{check, check3, ParamError, Range, UpdateError};
+use crate::error::{ParamError, Range, UpdateError};
 use crate::kinematics::{euler_rate_matrix_inverse, skew};
 use crate::math::{exp, tanh};
 use crate::types::{
@@ -71,36 +71,9 @@ impl SmcNdoParams {
         Mat3::new(a, xy, xz, xy, b, yz, xz, yz, c)
     }
 
+    /// Every entry of [`crate::registry::SMC_NDO`], then J* positive definite.
     pub fn validate(&self) -> Result<(), ParamError> {
-        let gain = Range::left_open(0.0, 1e6);
-        check3(
-            ["surface_slope[0]", "surface_slope[1]", "surface_slope[2]"],
-            &self.surface_slope,
-            gain,
-        )?;
-        check3(
-            ["reaching_gain[0]", "reaching_gain[1]", "reaching_gain[2]"],
-            &self.reaching_gain,
-            gain,
-        )?;
-        check3(
-            ["switching_gain[0]", "switching_gain[1]", "switching_gain[2]"],
-            &self.switching_gain,
-            Range::closed(0.0, 1e6),
-        )?;
-        check("boundary_layer", self.boundary_layer, Range::left_open(0.0, 1e3))?;
-        check("observer_gain", self.observer_gain, Range::closed(0.0, 1e5))?;
-        check3(
-            ["inertia[0]", "inertia[1]", "inertia[2]"],
-            &self.inertia,
-            Range::left_open(0.0, 1e3),
-        )?;
-        check3(
-            ["inertia_products[0]", "inertia_products[1]", "inertia_products[2]"],
-            &self.inertia_products,
-            Range::closed(-1e3, 1e3),
-        )?;
-        check("filter_time_constant", self.filter_time_constant, Range::left_open(0.0, 10.0))?;
+        crate::registry::check_table(&crate::registry::SMC_NDO, self)?;
         if self.nominal_inertia().cholesky().is_none() {
             return Err(ParamError {
                 name: "inertia",

@@ -1,0 +1,297 @@
+//! [`FtcParams`]: the controller of Section 4, eqs. (17)–(43), RBF layers included.
+
+use super::{choice, elements, flag, flat, registry_path, scalar, tuning_opt, vector};
+use super::{Choices, Param, Tuning};
+use crate::error::Range;
+use crate::ftc::{FtcParams, PenaltyMode};
+use crate::nussbaum::CHI_MAX_LIMIT;
+
+const GAIN: Range = Range::left_open(0.0, 1e6);
+const RATE: Range = Range::closed(0.0, 1e6);
+const CENTRE: Range = Range::closed(-1e3, 1e3);
+const WIDTH: Range = Range::left_open(1e-6, 1e6);
+
+/// Directions of the penalty term of (28).
+pub static PENALTY: Choices = Choices {
+    name: "PenaltyMode",
+    description: "Direction of the penalty term of eq. (28)",
+    items: &[
+        ("as_printed", "As printed: -lΓ Γ̂ (pᵀκ̂c) on every axis"),
+        ("signed", "Ours: -lΓ sign(z1i) Γ̂i (pᵀκ̂c), back toward the inside"),
+    ],
+};
+
+/// Every parameter of [`FtcParams`], in FMU order.
+pub static FTC: [Param<FtcParams>; 28] = [
+    vector!(
+        k1,
+        3,
+        flat!("k1", "x", "y", "z"),
+        "k₁",
+        "(28)",
+        "1/s",
+        GAIN,
+        "k1 (diagonal entry {n}), attitude gain of the virtual control, eq. (28). Paper: 1.23.",
+        Tuning { key: "k1", label: "attitude gain", min: 0.1, max: 10.0, step: 0.01 }
+    ),
+    scalar!(
+        ka,
+        flat!("ka"),
+        "k_a",
+        "(41)",
+        "1/s",
+        GAIN,
+        "k_a, rate-error gain in ω_a, eq. (41). Paper: 1.23.",
+        Tuning { key: "ka", label: "rate-error gain", min: 0.1, max: 20.0, step: 0.01 }
+    ),
+    scalar!(
+        kn,
+        flat!("kn"),
+        "k_N",
+        "(41)",
+        "",
+        GAIN,
+        "k_N, Nussbaum adaptation gain, eq. (41). Paper: 0.8.",
+        Tuning { key: "kN", label: "Nussbaum adaptation gain", min: 0.01, max: 5.0, step: 0.01 }
+    ),
+    scalar!(
+        eta,
+        flat!("eta"),
+        "η",
+        "(41)",
+        "",
+        RATE,
+        "η, adaptation rate of ĥ, eq. (41). Paper: 0.5."
+    ),
+    scalar!(
+        h_leakage,
+        flat!("h_leakage"),
+        "l_ĥ",
+        "(41)",
+        "",
+        RATE,
+        "l_ĥ, leakage of ĥ, eq. (41). Paper silent; ours."
+    ),
+    scalar!(
+        k_vartheta,
+        flat!("k_vartheta"),
+        "k_ϑ",
+        "(41)",
+        "",
+        Range::left_open(0.0, 1e3),
+        "k_ϑ in ϑ = k_ϑ/(1 + ‖𝔖‖∞), eq. (41). Paper silent; ours."
+    ),
+    scalar!(
+        ell_gamma,
+        flat!("ell_gamma"),
+        "ℓ_Γ",
+        "(28)",
+        "",
+        RATE,
+        "lΓ, penalty gain, eq. (28). Paper: 0.15.",
+        Tuning { key: "lG", label: "constraint penalty gain", min: 0.0, max: 5.0, step: 0.01 }
+    ),
+    vector!(
+        c_kappa,
+        3,
+        flat!("c_kappa", "x", "y", "z"),
+        "c_κ",
+        "(18)",
+        "",
+        Range::left_open(0.0, 1e3),
+        "c_κ{n}, reward threshold on z1{n}², eq. (18). Paper: 0.23.",
+        Tuning { key: "cK", label: "reward threshold on z₁²", min: 0.01, max: 1.0, step: 0.01 }
+    ),
+    vector!(
+        kb,
+        3,
+        flat!("kb", "x", "y", "z"),
+        "k_b",
+        "(18)",
+        "rad",
+        Range::left_open(0.0, 1e3),
+        "k_b{n} in z1{n} = γ{n}/k_b{n}; the boundary is |γ{n}| < k_b{n}·√c_κ{n}. \
+         Paper silent; ours.",
+        Tuning {
+            key: "kb",
+            label: "constraint scale (z₁ = γ/k_b)",
+            min: 0.05,
+            max: 1.0,
+            step: 0.01
+        }
+    ),
+    scalar!(
+        discount,
+        flat!("discount"),
+        "λ",
+        "(17)",
+        "",
+        Range::OPEN_UNIT,
+        "λ, discount factor, eq. (17). Paper: 0.97."
+    ),
+    scalar!(
+        interval,
+        flat!("interval"),
+        "T",
+        "(17)",
+        "s",
+        Range::left_open(0.0, 100.0),
+        "T, integral reinforcement interval, eq. (17); T/sample_time must lie in [1, 1024]. \
+         Paper silent; ours."
+    ),
+    scalar!(
+        critic_rate,
+        flat!("critic_rate"),
+        "Λ_c",
+        "(25)",
+        "",
+        RATE,
+        "Λc, critic learning rate, eq. (25). Paper: 0.75."
+    ),
+    scalar!(
+        critic_leakage,
+        flat!("critic_leakage"),
+        "ℓ_c",
+        "(25)",
+        "",
+        RATE,
+        "lc, critic leakage, eq. (25). Paper silent; ours."
+    ),
+    scalar!(
+        eta_kappa,
+        flat!("eta_kappa"),
+        "η_κ",
+        "(25)",
+        "",
+        RATE,
+        "η_κ, rate of κ̂c, eq. (25). Paper: 0.75."
+    ),
+    scalar!(
+        kappa_leakage,
+        flat!("kappa_leakage"),
+        "l_κ",
+        "(25)",
+        "",
+        RATE,
+        "l_κ, rate at which κ̂c tracks the measured interval cost, eq. (25). Paper silent; ours."
+    ),
+    scalar!(
+        actor_rate,
+        flat!("actor_rate"),
+        "Λ_a",
+        "(43)",
+        "",
+        RATE,
+        "Λa, actor learning rate, eq. (43). Paper: 0.82."
+    ),
+    scalar!(
+        actor_leakage,
+        flat!("actor_leakage"),
+        "k_a",
+        "(43)",
+        "",
+        RATE,
+        "Actor leakage, written k_a in eq. (43). Paper: 1.23."
+    ),
+    vector!(
+        critic_rbf.centres,
+        7,
+        flat!("critic_rbf_centre", "1", "2", "3", "4", "5", "6", "7"),
+        "c_j",
+        "(21)",
+        "",
+        CENTRE,
+        "Centre c{n} of node {n} of Hc, eq. (21) (repeated on the 3 inputs). Paper: -1.5…1.5."
+    ),
+    vector!(
+        critic_rbf.widths,
+        7,
+        flat!("critic_rbf_width", "1", "2", "3", "4", "5", "6", "7"),
+        "b_j",
+        "(21)",
+        "",
+        WIDTH,
+        "Width b{n} of node {n} of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10."
+    ),
+    vector!(
+        actor_rbf.centres,
+        7,
+        flat!("actor_rbf_centre", "1", "2", "3", "4", "5", "6", "7"),
+        "c_j",
+        "(38)",
+        "",
+        CENTRE,
+        "Centre c{n} of node {n} of φa, eq. (38) (repeated on the 3 inputs). Paper: -1.5…1.5."
+    ),
+    vector!(
+        actor_rbf.widths,
+        7,
+        flat!("actor_rbf_width", "1", "2", "3", "4", "5", "6", "7"),
+        "b_j",
+        "(38)",
+        "",
+        WIDTH,
+        "Width b{n} of node {n} of φa, exp(-‖x - c‖²/b²), eq. (38). Paper: 10."
+    ),
+    scalar!(
+        filter_time_constant,
+        flat!("filter_time_constant"),
+        "τ_f",
+        "",
+        "s",
+        Range::left_open(0.0, 10.0),
+        "τf, time constant of the command filter that gives ω̇c. Ours."
+    ),
+    scalar!(
+        chi_max,
+        flat!("chi_max"),
+        "χ_max",
+        "(41)",
+        "",
+        Range::left_open(0.0, CHI_MAX_LIMIT),
+        "χ_max, projection bound that keeps χ and N(χ) finite. Ours."
+    ),
+    // The tighter bound |χᵢ(0)| ≤ χ_max is the cross-field check in `FtcParams::validate`.
+    vector!(
+        chi_initial,
+        3,
+        flat!("chi_initial", "x", "y", "z"),
+        "χ(0)",
+        "(41)",
+        "",
+        Range::closed(-CHI_MAX_LIMIT, CHI_MAX_LIMIT),
+        "χ{n}(0); Lemma 1 requires 0. Must lie in [-chi_max, chi_max]."
+    ),
+    scalar!(h_initial, flat!("h_initial"), "ĥ(0)", "(41)", "", Range::closed(0.0, 1e6), "ĥ(0)."),
+    scalar!(
+        sample_time,
+        flat!("sample_time"),
+        "h",
+        "",
+        "s",
+        Range::left_open(0.0, 1.0),
+        "Controller sample time h; sets the critic delay T/h. A communication step is split \
+         into ceil(step/sample_time) updates."
+    ),
+    flag!(
+        constraint_enabled,
+        flat!("constraint_enabled"),
+        "",
+        "(28)",
+        "State-constraint mechanism (critic and penalty) on. false = Case 2's unconstrained \
+         control group."
+    ),
+    choice!(
+        penalty,
+        flat!("penalty"),
+        "",
+        "(28)",
+        "Direction of the penalty term of eq. (28): 1 = as printed, 2 = signed (ours).",
+        &PENALTY,
+        |p| match p.penalty {
+            PenaltyMode::AsPrinted => 0,
+            PenaltyMode::Signed => 1,
+        },
+        |p, i| p.penalty = if i == 1 { PenaltyMode::Signed } else { PenaltyMode::AsPrinted }
+    ),
+];

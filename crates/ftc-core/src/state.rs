@@ -1,0 +1,184 @@
+//! The core's state serialization: every value of a controller or plant state visited in
+//! one fixed order, by one function per state, for both saving and restoring.
+//!
+//! A shell supplies a [`Visitor`] (the FMUs: fmu-glue's little-endian writer and its
+//! bounds-checked reader inside a versioned, checksummed, GUID-sealed envelope); the order
+//! lives here only, so save and restore cannot disagree. Changing any visit order or adding
+//! a value bumps [`LAYOUT_VERSION`].
+
+use crate::ftc::{Ftc, FtcState};
+use crate::plant::{Plant, PlantOutput};
+use crate::smc_ndo::{SmcNdo, SmcNdoState};
+use crate::types::Vec3;
+
+/// Version of the value order of every `visit` below.
+pub const LAYOUT_VERSION: u32 = 1;
+
+/// Reads (save) or overwrites (restore) each value it is shown.
+pub trait Visitor {
+    type Error;
+    fn f64(&mut self, v: &mut f64) -> Result<(), Self::Error>;
+    fn u64(&mut self, v: &mut u64) -> Result<(), Self::Error>;
+    fn u32(&mut self, v: &mut u32) -> Result<(), Self::Error>;
+    fn bool(&mut self, v: &mut bool) -> Result<(), Self::Error>;
+
+    fn f64s<'a>(&mut self, vs: impl IntoIterator<Item = &'a mut f64>) -> Result<(), Self::Error> {
+        vs.into_iter().try_for_each(|v| self.f64(v))
+    }
+    fn bools(&mut self, vs: &mut [bool]) -> Result<(), Self::Error> {
+        vs.iter_mut().try_for_each(|v| self.bool(v))
+    }
+}
+
+/// A state whose values a [`Visitor`] walks in a fixed order.
+pub trait Visit {
+    fn visit<V: Visitor>(&mut self, v: &mut V) -> Result<(), V::Error>;
+}
+
+impl Visit for FtcState {
+    fn visit<V: Visitor>(&mut self, v: &mut V) -> Result<(), V::Error> {
+        v.f64s(self.critic_weights.iter_mut())?;
+        v.f64s(self.actor_weights.iter_mut())?;
+        v.f64s(self.kappa_hat.iter_mut())?;
+        v.f64s(self.chi.iter_mut())?;
+        v.f64(&mut self.h_hat)?;
+        v.f64s(self.filtered_omega_c.iter_mut())?;
+        v.f64s(self.interval_cost.iter_mut())?;
+        for f in self.history_features.iter_mut() {
+            v.f64s(f.iter_mut())?;
+        }
+        for r in self.history_reward.iter_mut() {
+            v.f64s(r.iter_mut())?;
+        }
+        let mut head = self.head as u64;
+        v.u64(&mut head)?;
+        // `Ftc::set_state` reduces the head modulo the delay; saturate rather than wrap here.
+        self.head = usize::try_from(head).unwrap_or(usize::MAX);
+        v.u64(&mut self.samples)?;
+        v.f64s(self.last_output.iter_mut())?;
+        let st = &mut self.status;
+        for a in [
+            &mut st.nussbaum_state,
+            &mut st.nussbaum_gain,
+            &mut st.gamma_hat,
+            &mut st.kappa_hat,
+            &mut st.interval_cost,
+            &mut st.td_error,
+            &mut st.z2,
+            &mut st.z3,
+            &mut st.omega_c,
+            &mut st.omega_c_dot,
+            &mut st.penalty,
+            &mut st.actor_output,
+            &mut st.omega_a,
+        ] {
+            v.f64s(a.iter_mut())?;
+        }
+        v.f64(&mut st.bound_estimate)?;
+        v.f64(&mut st.constraint_measure)?;
+        v.f64(&mut st.psi)?;
+        v.f64(&mut st.vartheta)?;
+        v.bools(&mut st.violation)?;
+        v.bool(&mut st.kinematics_guard)?;
+        v.bool(&mut st.chi_clamped)?;
+        v.u32(&mut st.rejected_updates)?;
+        v.u32(&mut st.rejected_inputs)
+    }
+}
+
+impl Visit for SmcNdoState {
+    fn visit<V: Visitor>(&mut self, v: &mut V) -> Result<(), V::Error> {
+        v.f64s(self.observer_state.iter_mut())?;
+        v.f64s(self.filtered_omega_r.iter_mut())?;
+        v.bool(&mut self.started)?;
+        v.f64s(self.last_output.iter_mut())?;
+        v.f64s(self.status.disturbance_estimate.iter_mut())?;
+        v.f64s(self.status.sliding_variable.iter_mut())?;
+        v.f64s(self.status.z2.iter_mut())?;
+        v.u32(&mut self.status.rejected_inputs)?;
+        v.u32(&mut self.status.rejected_updates)
+    }
+}
+
+/// The plant's dynamic state: clock, attitude, rates and the report of the last step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlantState {
+    pub time: f64,
+    pub attitude: Vec3,
+    pub rates: Vec3,
+    pub last: PlantOutput,
+}
+
+impl Visit for PlantState {
+    fn visit<V: Visitor>(&mut self, v: &mut V) -> Result<(), V::Error> {
+        v.f64(&mut self.time)?;
+        v.f64s(self.attitude.iter_mut())?;
+        v.f64s(self.rates.iter_mut())?;
+        let o = &mut self.last;
+        for x in
+            [&mut o.attitude, &mut o.rates, &mut o.applied, &mut o.eccentric, &mut o.disturbance]
+        {
+            v.f64s(x.iter_mut())?;
+        }
+        v.f64s(o.inertia.iter_mut())?;
+        v.bools(&mut o.saturated)?;
+        v.bool(&mut o.kinematics_guard)
+    }
+}
+
+impl Ftc {
+    /// Show every state value to `v` (save).
+    pub fn save_state<V: Visitor>(&self, v: &mut V) -> Result<(), V::Error> {
+        self.state().visit(v)
+    }
+    /// Overwrite the state with what `v` supplies (restore, after `new` with the same
+    /// parameters). On error the controller is unchanged.
+    pub fn load_state<V: Visitor>(&mut self, v: &mut V) -> Result<(), V::Error> {
+        let mut s = self.state();
+        s.visit(v)?;
+        self.set_state(&s);
+        Ok(())
+    }
+}
+
+impl SmcNdo {
+    /// Show every state value to `v` (save).
+    pub fn save_state<V: Visitor>(&self, v: &mut V) -> Result<(), V::Error> {
+        self.state().visit(v)
+    }
+    /// Overwrite the state with what `v` supplies; on error the controller is unchanged.
+    pub fn load_state<V: Visitor>(&mut self, v: &mut V) -> Result<(), V::Error> {
+        let mut s = self.state();
+        s.visit(v)?;
+        self.set_state(&s);
+        Ok(())
+    }
+}
+
+impl Plant {
+    /// The dynamic state (everything `new` does not rebuild from the parameters).
+    pub fn dynamic_state(&self) -> PlantState {
+        let m = self.measurement();
+        PlantState {
+            time: self.time(),
+            attitude: Vec3::from(m.attitude),
+            rates: Vec3::from(m.rates),
+            last: *self.output(),
+        }
+    }
+    /// Show every state value to `v` (save).
+    pub fn save_state<V: Visitor>(&self, v: &mut V) -> Result<(), V::Error> {
+        self.dynamic_state().visit(v)
+    }
+    /// Overwrite the state with what `v` supplies; on error the plant is unchanged.
+    pub fn load_state<V: Visitor>(&mut self, v: &mut V) -> Result<(), V::Error> {
+        let mut s = self.dynamic_state();
+        s.visit(v)?;
+        self.set_state(s.time, s.attitude, s.rates);
+        self.set_last_output(s.last);
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests;

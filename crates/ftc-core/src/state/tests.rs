@@ -1,0 +1,138 @@
+#![allow(clippy::unwrap_used, clippy::panic)]
+
+use super::*;
+use crate::{FtcParams, Measurement, PlantParams, Reference, SmcNdoParams};
+
+/// Values as bit patterns, in visit order.
+struct Save(Vec<u64>);
+/// Replays a [`Save`]; fails when it runs out.
+struct Load<'a>(&'a [u64]);
+
+impl Visitor for Save {
+    type Error = ();
+    fn f64(&mut self, v: &mut f64) -> Result<(), ()> {
+        self.0.push(v.to_bits());
+        Ok(())
+    }
+    fn u64(&mut self, v: &mut u64) -> Result<(), ()> {
+        self.0.push(*v);
+        Ok(())
+    }
+    fn u32(&mut self, v: &mut u32) -> Result<(), ()> {
+        self.0.push(*v as u64);
+        Ok(())
+    }
+    fn bool(&mut self, v: &mut bool) -> Result<(), ()> {
+        self.0.push(*v as u64);
+        Ok(())
+    }
+}
+
+impl Load<'_> {
+    fn next(&mut self) -> Result<u64, ()> {
+        let (x, rest) = self.0.split_first().ok_or(())?;
+        self.0 = rest;
+        Ok(*x)
+    }
+}
+
+impl Visitor for Load<'_> {
+    type Error = ();
+    fn f64(&mut self, v: &mut f64) -> Result<(), ()> {
+        *v = f64::from_bits(self.next()?);
+        Ok(())
+    }
+    fn u64(&mut self, v: &mut u64) -> Result<(), ()> {
+        *v = self.next()?;
+        Ok(())
+    }
+    fn u32(&mut self, v: &mut u32) -> Result<(), ()> {
+        *v = self.next()? as u32;
+        Ok(())
+    }
+    fn bool(&mut self, v: &mut bool) -> Result<(), ()> {
+        *v = self.next()? != 0;
+        Ok(())
+    }
+}
+
+fn meas(k: usize) -> Measurement {
+    let t = k as f64 * 1e-3;
+    Measurement { attitude: [0.2 * (3.0 * t).sin(), -0.1, 0.05], rates: [0.3, (t).cos(), -0.2] }
+}
+
+#[test]
+fn ftc_restored_state_continues_bit_identically() {
+    let p = FtcParams { critic_rate: 50.0, ..FtcParams::default() };
+    let mut a = Ftc::new(p).unwrap();
+    let r = Reference::default();
+    for k in 0..250 {
+        a.update(&meas(k), &r, 1e-3).unwrap();
+    }
+    let mut saved = Save(Vec::new());
+    a.save_state(&mut saved).unwrap();
+    // 21 + 21 + 4·3 + 1 weights/vectors, 1024·(7 + 3) history, head, samples, 3 outputs,
+    // 13·3 + 4 status reals, 5 flags, 2 counters.
+    assert_eq!(saved.0.len(), 21 + 21 + 12 + 1 + 10240 + 2 + 3 + 39 + 4 + 5 + 2);
+    let mut b = Ftc::new(p).unwrap();
+    b.load_state(&mut Load(&saved.0)).unwrap();
+    assert_eq!(a.status(), b.status());
+    for k in 250..900 {
+        let ya = a.update(&meas(k), &r, 1e-3).unwrap();
+        let yb = b.update(&meas(k), &r, 1e-3).unwrap();
+        assert_eq!(ya.to_array().map(f64::to_bits), yb.to_array().map(f64::to_bits), "k = {k}");
+    }
+    assert_eq!(a.state(), b.state());
+}
+
+#[test]
+fn truncated_state_is_refused_and_leaves_the_controller_unchanged() {
+    let mut a = Ftc::new(FtcParams::default()).unwrap();
+    for k in 0..50 {
+        a.update(&meas(k), &Reference::default(), 1e-3).unwrap();
+    }
+    let mut saved = Save(Vec::new());
+    a.save_state(&mut saved).unwrap();
+    let mut b = Ftc::new(FtcParams::default()).unwrap();
+    let fresh = b.state();
+    assert!(b.load_state(&mut Load(&saved.0[..saved.0.len() - 1])).is_err());
+    assert_eq!(b.state(), fresh);
+}
+
+#[test]
+fn smc_ndo_restored_state_continues_bit_identically() {
+    let mut a = SmcNdo::new(SmcNdoParams::default()).unwrap();
+    let r = Reference::default();
+    for k in 0..100 {
+        a.update(&meas(k), &r, 1e-3).unwrap();
+    }
+    let mut saved = Save(Vec::new());
+    a.save_state(&mut saved).unwrap();
+    assert_eq!(saved.0.len(), 3 + 3 + 1 + 3 + 9 + 2);
+    let mut b = SmcNdo::new(SmcNdoParams::default()).unwrap();
+    b.load_state(&mut Load(&saved.0)).unwrap();
+    for k in 100..400 {
+        let ya = a.update(&meas(k), &r, 1e-3).unwrap().to_array().map(f64::to_bits);
+        assert_eq!(ya, b.update(&meas(k), &r, 1e-3).unwrap().to_array().map(f64::to_bits));
+    }
+}
+
+#[test]
+fn plant_restored_state_continues_bit_identically() {
+    let p = PlantParams::default();
+    let mut a = Plant::new(p).unwrap();
+    let u = Vec3::new(0.5, -0.3, 0.1);
+    for _ in 0..6000 {
+        a.step(1e-3, &u);
+    }
+    let mut saved = Save(Vec::new());
+    a.save_state(&mut saved).unwrap();
+    assert_eq!(saved.0.len(), 1 + 6 + 15 + 9 + 4);
+    let mut b = Plant::new(p).unwrap();
+    b.load_state(&mut Load(&saved.0)).unwrap();
+    assert_eq!(a.output(), b.output());
+    for _ in 0..5000 {
+        let oa = a.step(1e-3, &u).attitude.map(f64::to_bits);
+        assert_eq!(oa, b.step(1e-3, &u).attitude.map(f64::to_bits));
+    }
+}
