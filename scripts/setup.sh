@@ -1,47 +1,75 @@
 #!/usr/bin/env bash
-# Installs everything the main job and the tests need, idempotently, on a fresh machine
-# (Rust toolchain, Python 3, Node and apt as root are assumed). Safe to re-run.
+# Installs what a job needs, idempotently, on a fresh machine (Rust toolchain, Python 3, Node
+# and apt as root are assumed). Safe to re-run.
+#
+#   bash scripts/setup.sh main   what scripts/main.sh needs: libclang-dev (bindgen in fmi-sys)
+#                                and a .venv with requirements-main.txt (fmpy, numpy,
+#                                matplotlib). Host FMUs are built by main.sh itself.
+#   bash scripts/setup.sh test   (the default) main, then everything scripts/test.sh needs:
+#                                requirements.txt (pytest, libcosimpy, pythonfmu, ruff, …),
+#                                the wasm toolchain and Chromium, the cross toolchains, Wine
+#                                and qemu for the portable FMUs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-ROOT=$PWD
+
+PROFILE=${1:-test}
+case "$PROFILE" in
+  main | test) ;;
+  *)
+    echo "setup: unknown profile \`$PROFILE\`; allowed: main, test" >&2
+    exit 2
+    ;;
+esac
 
 apt_install() {
   local missing=()
   for p in "$@"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
   if [ ${#missing[@]} -gt 0 ]; then
     echo "setup: apt-get install ${missing[*]}"
-    if [ ! -f /tmp/.quadftc-apt-updated ]; then apt-get update -qq && touch /tmp/.quadftc-apt-updated; fi
+    if [ ! -f /tmp/.quadftc-apt-updated ]; then
+      apt-get update -qq && touch /tmp/.quadftc-apt-updated
+    fi
     DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
   fi
 }
 
-# --- system packages ---
+# Install a pinned requirements file into .venv unless the same text was installed last
+# (requirements.txt includes requirements-main.txt, so the marker holds both).
+pip_install() {
+  local req=$1
+  local marker=".venv/.$req.installed"
+  [ -x .venv/bin/python ] || python3 -m venv .venv
+  if ! cat "$req" requirements-main.txt | cmp -s - "$marker" 2>/dev/null; then
+    echo "setup: pip install -r $req"
+    .venv/bin/pip install -q --disable-pip-version-check -r "$req"
+    cat "$req" requirements-main.txt >"$marker"
+  fi
+}
+
+# --- main: what scripts/main.sh needs ---
+# fmi-sys generates its FMI bindings with bindgen, which loads libclang.
 apt_install libclang-dev
+pip_install requirements-main.txt
+if [ "$PROFILE" = main ]; then exit 0; fi
 
-# --- Python venv with pinned requirements ---
-if [ ! -x .venv/bin/python ]; then python3 -m venv .venv; fi
-if ! cmp -s requirements.txt .venv/.requirements.installed 2>/dev/null; then
-  .venv/bin/pip install -q --upgrade pip
-  .venv/bin/pip install -q -r requirements.txt
-  cp requirements.txt .venv/.requirements.installed
-fi
-
-# --- fmu toolchain (owned by the FMU work) ---
-# fmi-sys runs bindgen (libclang-dev, installed above); ldd and nm check the FMU binaries.
+# --- test: the rest of the Python tools (pytest, libcosimpy, pythonfmu, ruff) ---
+pip_install requirements.txt
+# ldd and nm check the FMU binaries.
 apt_install binutils
-if ! .venv/bin/python -c "import fmpy, libcosimpy, numpy, pytest" 2>/dev/null; then
-  echo "setup: the venv lacks fmpy/libcosimpy/numpy/pytest; reinstalling requirements.txt"
-  .venv/bin/pip install -q -r requirements.txt
-fi
 
-# --- web toolchain (owned by the web work: wasm target, wasm-bindgen-cli, binaryen, chromium, npm packages) ---
+# --- web toolchain (wasm target, wasm-bindgen-cli, binaryen, chromium, npm packages) ---
 # wasm-bindgen-cli must be exactly the version crates/ftc-wasm pins (no --locked: it fails here).
 WASM_BINDGEN_VERSION=$(sed -n 's/^wasm-bindgen = "=\([0-9.]*\)".*/\1/p' crates/ftc-wasm/Cargo.toml)
-[ -n "$WASM_BINDGEN_VERSION" ] || { echo "setup: no exact wasm-bindgen pin in crates/ftc-wasm/Cargo.toml" >&2; exit 1; }
-rustup target list --installed 2>/dev/null | grep -qx wasm32-unknown-unknown || rustup target add wasm32-unknown-unknown
+if [ -z "$WASM_BINDGEN_VERSION" ]; then
+  echo "setup: no exact wasm-bindgen pin in crates/ftc-wasm/Cargo.toml" >&2
+  exit 1
+fi
+rustup target list --installed 2>/dev/null | grep -qx wasm32-unknown-unknown \
+  || rustup target add wasm32-unknown-unknown
 apt_install binaryen
 [ -x /usr/bin/chromium ] || apt_install chromium
-if [ "$(.tools/bin/wasm-bindgen --version 2>/dev/null)" != "wasm-bindgen $WASM_BINDGEN_VERSION" ]; then
+if [ "$(.tools/bin/wasm-bindgen --version 2>/dev/null)" != "wasm-bindgen $WASM_BINDGEN_VERSION" ]
+then
   echo "setup: cargo install wasm-bindgen-cli $WASM_BINDGEN_VERSION into .tools/ (a few minutes)"
   # A build directory outside the clone lets a fresh clone on the same machine reuse the build.
   CARGO_TARGET_DIR="${XDG_CACHE_HOME:-$HOME/.cache}/quad-ftc/wasm-bindgen-cli-build" \
@@ -52,18 +80,18 @@ if ! cmp -s web/package-lock.json web/node_modules/.package-lock.installed 2>/de
   cp web/package-lock.json web/node_modules/.package-lock.installed
 fi
 
-# --- bench toolchain (owned by the benchmark work) ---
+# --- bench toolchain ---
 # pythonfmu (pinned in requirements.txt) packages the NumPy peer controller as an FMU for
-# benches/peer_comparison.py; it is installed with the venv above. Criterion comes from
-# Cargo. Nothing else: the native, FMU and peer builds are done by the bench scripts.
-.venv/bin/python -c "import pythonfmu" 2>/dev/null || .venv/bin/pip install -q "$(grep -E '^pythonfmu==' requirements.txt)"
+# benches/peer_comparison.py. Criterion comes from Cargo. The native, FMU and peer builds
+# are done by the bench scripts.
 
-# --- portable toolchain (owned by the portable-FMU work, issue 8) ---
+# --- portable toolchain ---
 # cargo xtask fmu also builds win64 (x86_64-pc-windows-gnu, mingw-w64) and aarch64-linux
 # (aarch64-unknown-linux-gnu) binaries into every FMU; .cargo/config.toml names the linkers.
 # tests/portable runs them under Wine (wine64) and qemu-user (qemu-user-static, with the
 # cross sysroot /usr/aarch64-linux-gnu from libc6-dev-arm64-cross).
-apt_install gcc-mingw-w64-x86-64 gcc-aarch64-linux-gnu libc6-dev-arm64-cross wine64 qemu-user-static
+apt_install gcc-mingw-w64-x86-64 gcc-aarch64-linux-gnu libc6-dev-arm64-cross wine64 \
+  qemu-user-static
 for t in x86_64-pc-windows-gnu aarch64-unknown-linux-gnu; do
   rustup target list --installed 2>/dev/null | grep -qx "$t" || rustup target add "$t"
 done
