@@ -10,9 +10,18 @@
 # `.venv/bin/python examples/report.py`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh main
-echo "== cargo xtask fmu --host-only"
-cargo xtask fmu --host-only
-echo "== Case 1 through fmpy (FMUs in target/fmu/)"
-.venv/bin/python examples/paper_case1.py --backend fmu --out out
-echo "== done: CSVs in out/, figures in out/fig/, summary in out/summary.json"
+
+# Each phase prints its wall time, so docs/ci-time.md can be re-measured from this output.
+phase() {
+  local name=$1
+  shift
+  echo "== $name"
+  local t0=$SECONDS
+  "$@"
+  echo "== $name: $((SECONDS - t0)) s"
+}
+phase "setup (bash scripts/setup.sh main)" bash scripts/setup.sh main
+phase "cargo xtask fmu --host-only" cargo xtask fmu --host-only
+phase "Case 1 through fmpy (FMUs in target/fmu/)" \
+  .venv/bin/python examples/paper_case1.py --backend fmu --out out
+echo "== done in $SECONDS s: CSVs in out/, figures in out/fig/, summary in out/summary.json"
