@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Cost against horizon (issue 6): the native closed loop at 1 kHz for horizons of 1 s to
-300 s, timed (median of repeats) with its heap use, plotted to docs/img/bench_horizon.png.
+"""Cost against horizon (does the per-step cost stay flat?): the native closed loop at
+1 kHz for horizons of 1 s to 300 s, timed (median of repeats) with its heap use, plotted to docs/img/bench_horizon.png.
 
     .venv/bin/python benches/horizon.py [--repeats 7] [--horizons 1,2,5,10,20,30,60,120,300]
 
@@ -44,7 +44,6 @@ def main():
     rows = d["rows"]
     h = np.array([r["horizon_s"] for r in rows], dtype=float)
     tb = np.array([r["bare_median_s"] for r in rows])
-    ts = np.array([r["simulate_median_s"] for r in rows])
     mb = np.array([r["bare_peak_heap_growth_bytes"] for r in rows], dtype=float)
     ms = np.array([r["simulate_peak_heap_growth_bytes"] for r in rows], dtype=float)
     cb = np.array([r["bare_cpu_median_s"] for r in rows])

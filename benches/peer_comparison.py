@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Peer comparison (issue 6): the same 30 s closed loop at 1 kHz (preset paper-case1-dx-m4cm),
-on the same machine, in one run:
+"""Peer comparison (what the same law costs elsewhere): the same 30 s closed loop at
+1 kHz (preset paper-case1-dx-m4cm), on the same machine, in one run:
 
   (a)  the core natively (crates/ftc-core/examples/bench_loop.rs): sim::simulate with its
        38-channel log, and the bare loop (plant + controller + reference, no log);
@@ -29,7 +29,6 @@ import platform
 import statistics
 import subprocess
 import sys
-import tempfile
 import time
 
 import numpy as np

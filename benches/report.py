@@ -120,7 +120,7 @@ def peers_block():
         c = "(reference)" if chk is None else f"{'yes' if chk['ok'] else '**no**'} ({chk['attitude_rad']:.1e} rad)"
         out.append(f"| {label} | {x['median_s'] * 1e3:,.1f} ms | {x['realtime_factor']:,.1f} | {x['ratio_to_a']:,.2f} | "
                    f"{x['cpu_median_s'] * 1e3:,.1f} ms | {x['cpu_ratio_to_a']:,.2f} | {c} |")
-    out += ["", "| target (issue 6) | wall clock | CPU time | met |", "|---|---:|---:|:---:|"]
+    out += ["", "| target (docs/benchmarks.md, Targets) | wall clock | CPU time | met |", "|---|---:|---:|:---:|"]
     for name, t in d["targets"].items():
         met = "yes" if t["met"] else ("**no** (yes on CPU time)" if t["met_on_cpu_time"] else "**no**")
         out.append(f"| {name} | {t['value']:,.1f} | {t['cpu_value']:,.1f} | {met} |")
@@ -176,7 +176,7 @@ def main():
             print(f"marker bench:{name} not found in {DOC}", file=sys.stderr)
             continue
         body = fn()
-        doc = pat.sub(lambda m: m.group(1) + body + m.group(2), doc)
+        doc = pat.sub(lambda m, body=body: m.group(1) + body + m.group(2), doc)
     with open(DOC, "w") as f:
         f.write(doc)
     print(f"updated {DOC}")

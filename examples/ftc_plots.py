@@ -148,7 +148,7 @@ def tuning_maps(rows, path):
         xs = sorted({r[2][names[1]] for r in rs})
         ys = sorted({r[2][names[0]] for r in rs})
         grid = np.full((len(ys), len(xs)), np.nan)
-        for c, s, g in rs:
+        for _c, s, g in rs:
             if g[names[2]] == third:
                 grid[ys.index(g[names[0]]), xs.index(g[names[1]])] = s
         im = ax.imshow(grid, origin="lower", aspect="auto", cmap="viridis_r")

@@ -475,7 +475,6 @@ def claims(col, alt_rows, figs, rel):
 
     # C7 boundedness.
     nb = sum(r["metrics"]["bounded"] for r in col.rows)
-    na = sum(r["metrics"]["bounded"] for r in alt_rows)
     chi = max(r["extra"]["chi_absmax"] for r in col.rows if r["metrics"]["controller"] == "ftc")
     chi_max = col.rows[0]["scenario"]["controller"]["params"].get("chi_max", float("nan"))
     by_reading = {}
@@ -489,7 +488,7 @@ def claims(col, alt_rows, figs, rel):
                 f"χ still changes by up to {fmt(max(r['extra']['chi_growth_last_third'] for r in col.rows if r['metrics']['controller'] == 'ftc'))} over the last third of the horizon, "
                 f"so boundedness is shown over the horizon only, not convergence of the Nussbaum states. "
                 f"Other readings: " + "; ".join(f"*{k}* {b[0]} of {b[1]}" for k, b in by_reading.items()) + ". "
-                f"Figures `case1_adaptive`, `case2_adaptive_*`."))
+                "Figures `case1_adaptive`, `case2_adaptive_*`."))
     return out
 
 
@@ -559,7 +558,7 @@ def build_document(res, rel, backend_cases, args):
             nan = sum(1 for r in rows if r[0] == ctrl and not math.isfinite(r[1]))
             L.append(f"**{'FTC' if ctrl == 'ftc' else 'SMC+NDO'}** — {len(rs) + nan} candidates, {nan} discarded; best five:\n")
             L.append("| gains | worst mean RMS (rad) |\n|---|---|")
-            for c, s, gg in rs[:5]:
+            for _c, s, gg in rs[:5]:
                 L.append(f"| {', '.join(f'{k} = {v:g}' for k, v in gg.items())} | {fmt(s, 4)} |")
             L.append("")
         L.append(img(figs, "tuning", rel, "Tuning scores of the example's grid (best value of the third gain)"))

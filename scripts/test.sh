@@ -2,8 +2,17 @@
 # Every test: Rust workspace, no_std build, Python (fmpy, libcosim), Node and Chromium.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
-echo "== cargo test --workspace"
+bash scripts/setup.sh test
+
+# --- lint gates: formatting, clippy (unsafe blocks and unsafe fns documented), ruff ---
+echo "== cargo fmt --all --check"
+cargo fmt --all --check
+echo "== cargo clippy --workspace --all-targets -- -D warnings"
+cargo clippy --workspace --all-targets --quiet -- -D warnings
+echo "== ruff check (Python: examples, benches, tests)"
+.venv/bin/ruff check .
+
+echo "== cargo test --workspace (the README's core snippet is a doc test of ftc-core)"
 cargo test --workspace --quiet
 echo "== no_std build (thumbv7em-none-eabihf)"
 rustup target add thumbv7em-none-eabihf >/dev/null 2>&1 || true
@@ -15,7 +24,7 @@ cargo xtask fmu
 echo "== pytest tests/python (fmpy and libcosim)"
 .venv/bin/python -m pytest -q tests/python
 
-# --- portable tests (owned by the portable-FMU work, issue 8: tests/portable) ---
+# --- portable tests (owned by the portable-FMU work: tests/portable) ---
 # The FMUs above hold linux64, win64 and aarch64-linux binaries. The harness (crates/fmu-harness)
 # runs each platform's binaries (Wine with a fresh WINEPREFIX, qemu-aarch64-static) and must match
 # linux64 to 1e-12; the SSP and OSP system files run 30 s under fmpy and libcosim.

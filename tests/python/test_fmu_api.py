@@ -183,7 +183,7 @@ def test_nan_input_is_refused_and_the_value_kept(ctrl):
 
 def test_out_of_range_parameters_are_refused_with_the_range(ctrl):
     f = ctrl.fmu
-    t = expect_error(ctrl, lambda: f.setReal([vr(ctrl, "ka")], [-1.0]), "parameter `ka`", "-1", "allowed range (0, 1000000]")
+    expect_error(ctrl, lambda: f.setReal([vr(ctrl, "ka")], [-1.0]), "parameter `ka`", "-1", "allowed range (0, 1000000]")
     expect_error(ctrl, lambda: f.setReal([vr(ctrl, "discount")], [1.5]), "`discount`", "(0, 1)")
     expect_error(ctrl, lambda: f.setInteger([vr(ctrl, "penalty")], [7]), "`penalty`", "PenaltyMode", "1=as_printed")
     # A combination only the whole parameter set can check is refused at exit initialization.
@@ -246,7 +246,7 @@ def test_guid_mismatch_refuses_instantiation():
     try:
         sink = []
         bad = FMU2Slave(guid="{00000000-0000-0000-0000-000000000000}", unzipDirectory=u.unzipdir, modelIdentifier="AttitudeReference", instanceName="bad")
-        with pytest.raises(Exception):
+        with pytest.raises(Exception, match="instantiate"):
             bad.instantiate(callbacks=make_callbacks(sink))
         assert sink and "fmuGUID" in sink[-1][3] and "does not match" in sink[-1][3]
     finally:

@@ -3,7 +3,6 @@ every figure the document links, a complete metrics table and every claim; and t
 metrics must agree with the core's (the CLI's summary) on the same run."""
 from __future__ import annotations
 
-import json
 import re
 import subprocess
 import sys

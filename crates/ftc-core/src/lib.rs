@@ -49,3 +49,8 @@ pub use plant::{Plant, PlantOutput, PlantParams};
 pub use reference::{ReferenceProfile, Signal};
 pub use smc_ndo::{SmcNdo, SmcNdoParams, SmcNdoStatus};
 pub use types::{Measurement, Moments, Reference, Vec3};
+
+/// The README's Rust blocks ("The core in 20 lines"), compiled and run as doc tests.
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+pub struct ReadmeDoctests;
