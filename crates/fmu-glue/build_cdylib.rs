@@ -5,7 +5,7 @@ fn main() {
     let map = std::path::Path::new(&dir).join("../fmu-glue/fmi2.map");
     println!("cargo:rerun-if-changed={}", map.display());
     let os = std::env::var("CARGO_CFG_TARGET_OS").unwrap_or_default();
-    // Cross builds (issue 8) link with GNU ld, which refuses a second anonymous version
+    // Cross builds link with GNU ld, which refuses a second anonymous version
     // script next to the one rustc writes; scripts/cross/link.sh trims rustc's script to the
     // fmi2* names instead (cargo xtask fmu checks the exports of every binary).
     let cross = std::env::var("TARGET").ok() != std::env::var("HOST").ok();

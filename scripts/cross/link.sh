@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Linker wrapper for the cross-built FMU binaries (issue 8; .cargo/config.toml points the
+# Linker wrapper for the cross-built FMU binaries (.cargo/config.toml points the
 # win64 and aarch64-linux targets here through link-<target>.sh). rustc exports every
 # #[no_mangle] function of every crate from a cdylib; fmi-sys contributes `callback_log`.
 # FMUs must export only fmi2*, so before calling the real cross gcc ($1) this rewrites

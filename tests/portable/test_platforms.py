@@ -1,4 +1,4 @@
-"""Issue 8: every platform binary in the FMUs runs, and agrees with linux64.
+"""Portable FMUs: every platform binary in the FMUs runs, and agrees with linux64.
 
 The Rust harness (crates/fmu-harness) is built for linux64, win64 and aarch64-linux; each
 build loads that platform's binaries out of the extracted FMUs the way an importer does

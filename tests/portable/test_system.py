@@ -1,4 +1,4 @@
-"""Issue 8: the system files in examples/system/ run under real third-party masters.
+"""Portable FMUs: the system files in examples/system/ run under real third-party masters.
 
 * paper-case1.ssp under fmpy's SSP master (fmpy.ssp.simulation.simulate_ssp),
 * OspSystemStructure.xml under DNV's libcosim (libcosimpy, from_osp_config_file),

@@ -1,5 +1,5 @@
-//! Cross-built FMU binaries (issue 8): win64 (`x86_64-pc-windows-gnu`, Debian's mingw-w64)
-//! and aarch64-linux (`aarch64-unknown-linux-gnu`, Debian's aarch64 cross gcc).
+//! Cross-built FMU binaries, so the FMUs run on the platforms importers use: win64
+//! (`x86_64-pc-windows-gnu`, Debian's mingw-w64) and aarch64-linux (`aarch64-unknown-linux-gnu`, Debian's aarch64 cross gcc).
 //!
 //! Linkers, `CC_<target>` and the static-libgcc/winpthread flags live in
 //! `.cargo/config.toml`; scripts/setup.sh installs the toolchains. Each target is one cargo

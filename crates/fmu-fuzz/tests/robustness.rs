@@ -1,4 +1,4 @@
-//! Short forms of the FMU robustness checks (issue 7), through the real C ABI. The shared
+//! Short forms of the FMU robustness checks, through the real C ABI. The shared
 //! libraries are the cdylibs cargo builds for this crate's dependencies
 //! (`target/<profile>/deps/libfmu_*.so`), so these run on a fresh clone without
 //! `cargo xtask fmu`. Long forms: `cargo run --release -p fmu-fuzz -- <fuzz|params|threads|soak>`
