@@ -10,11 +10,10 @@
 // 2. The page's frame rate at ×10 in headless Chromium (free mode, 120 s horizon, so ×10
 //    lasts 12 s): delivered frames per second and the main-thread work per frame.
 // 3. Transfer size: .wasm + JS, gzipped (level 9), and the whole page.
-import { execFileSync, spawn } from 'node:child_process';
-import { readFileSync, readdirSync, writeFileSync, mkdtempSync, rmSync, existsSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
+import { readFileSync, readdirSync, writeFileSync, existsSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
-import { createServer } from 'node:net';
-import { cpus, tmpdir, loadavg } from 'node:os';
+import { cpus, loadavg } from 'node:os';
 import { join, dirname } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 
@@ -78,38 +77,17 @@ for (let i = 0; i < rounds; i++) {
 }
 
 // ---- 2. frame rate at ×10 in Chromium -----------------------------------------------------
-const { chromium } = await import('playwright-core');
-const port = await new Promise((resolve, reject) => {
-  const s = createServer();
-  s.once('error', reject);
-  s.listen(0, '127.0.0.1', () => {
-    const p = s.address().port;
-    s.close(() => resolve(p));
-  });
-});
-const server = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '-d', SITE], { stdio: 'ignore' });
-const userDir = mkdtempSync(join(tmpdir(), 'ftc-bench-chromium-'));
+const { openSite } = await import('./browser.mjs');
+const site = await openSite(SITE, { viewport: { width: 1400, height: 1000 }, profilePrefix: 'ftc-bench-chromium-' });
+const ctx = site.ctx;
 const fps = {};
 const chromiumMs = [];
 let chromiumCpuPerRun = null;
 try {
-  for (let k = 0; k < 50; k++) {
-    try {
-      if ((await fetch(`http://127.0.0.1:${port}/`)).ok) break;
-    } catch {
-      await new Promise((r) => setTimeout(r, 100));
-    }
-  }
-  const ctx = await chromium.launchPersistentContext(userDir, {
-    executablePath: '/usr/bin/chromium',
-    headless: true,
-    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-    viewport: { width: 1400, height: 1000 },
-  });
   {
     // The same loop inside Chromium (its V8 is newer than Node's): wall time, min of 15.
     const page = await ctx.newPage();
-    await page.goto(`http://127.0.0.1:${port}/#preset=${PRESET}&speed=1`);
+    await page.goto(site.url(`/#preset=${PRESET}&speed=1`));
     await page.waitForSelector('#status[data-state="running"]');
     await page.click('#run-toggle');
     // Renderer CPU time around the loop (CDP SystemInfo, seconds per process).
@@ -137,7 +115,7 @@ try {
   }
   for (const mode of ['ftc', 'both']) {
     const page = await ctx.newPage();
-    await page.goto(`http://127.0.0.1:${port}/#preset=free&mode=${mode}&speed=10`);
+    await page.goto(site.url(`/#preset=free&mode=${mode}&speed=10`));
     await page.waitForSelector('#status[data-state="running"]');
     await page.waitForTimeout(1500);
     const r = await page.evaluate(async (seconds) => {
@@ -170,10 +148,8 @@ try {
     };
     await page.close();
   }
-  await ctx.close();
 } finally {
-  server.kill();
-  rmSync(userDir, { recursive: true, force: true });
+  await site.close();
 }
 
 // ---- 3. sizes -----------------------------------------------------------------------------
