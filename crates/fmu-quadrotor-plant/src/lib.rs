@@ -360,7 +360,7 @@ impl Model for QuadrotorPlant {
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
         self.plant.set_time(t);
-        let out = self.plant.step(h, &Vec3::from(self.command));
+        let out = self.plant.step(h, &Vec3::from(self.command)).map_err(|e| e.to_string())?;
         if out.attitude.iter().chain(out.rates.iter()).all(|x| x.is_finite()) {
             Ok(())
         } else {

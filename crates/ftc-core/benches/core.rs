@@ -179,7 +179,7 @@ fn bench_controllers<M: CMeasurement>(c: &mut Criterion<M>, suffix: &str) {
             let tau = &ftc_rec.commands[k];
             plant.set_time(k as f64 * h);
             k += 1;
-            black_box(plant.step(h, black_box(tau)).attitude[0])
+            black_box(plant.step(h, black_box(tau)).map_or(0.0, |o| o.attitude[0]))
         })
     });
     g.finish();
@@ -266,7 +266,7 @@ fn bare_loop(s: &Scenario) -> f64 {
         let m = plant.measurement();
         let r = s.reference.at(t);
         let tau = ctl.update(&m, &r, h).map(|m| m.to_vec()).unwrap_or_else(|_| Vec3::zeros());
-        plant.step(h, &tau);
+        let _ = plant.step(h, &tau);
     }
     plant.output().attitude[0]
 }

@@ -94,7 +94,7 @@ fn bare(s: &Scenario) -> BareResult {
         let m = plant.measurement();
         let r = s.reference.at(t);
         let tau = ctl.update(&m, &r, h).map(|m| m.to_vec()).unwrap_or_else(|_| Vec3::zeros());
-        plant.step(h, &tau);
+        let _ = plant.step(h, &tau);
     }
     let seconds = t0.elapsed().as_secs_f64();
     let cpu_seconds = thread_cpu() - c0;

@@ -5,7 +5,8 @@
 //! 2023, 7, 107. Equations are cited by their number in the paper; `docs/paper-map.md`
 //! maps every one to code.
 //!
-//! - [`plant`]: eqs. (1)–(9), the rigid-body attitude plant with J* + ΔJ.
+//! - [`plant`]: eqs. (1)–(9), the rigid-body attitude plant with J* + ΔJ; optionally with
+//!   the rotor-level actuators of [`rotor`] and the published airframes of [`airframe`].
 //! - [`ftc`]: eqs. (17)–(43), the controller ([`Ftc`]).
 //! - [`smc_ndo`]: the Case 2 baseline ([`SmcNdo`]).
 //! - [`reference`]: γc(t).
@@ -20,6 +21,7 @@
 extern crate alloc;
 
 pub mod actuator;
+pub mod airframe;
 pub mod controller;
 pub mod disturbance;
 pub mod error;
@@ -31,6 +33,7 @@ pub mod nussbaum;
 pub mod plant;
 pub mod rbf;
 pub mod reference;
+pub mod rotor;
 pub mod smc_ndo;
 pub mod types;
 
@@ -41,11 +44,13 @@ pub mod scenario;
 #[cfg(feature = "std")]
 pub mod sim;
 
+pub use airframe::Airframe;
 pub use controller::{Controller, ControllerParams};
 pub use error::{ParamError, Range, UpdateError};
 pub use ftc::{Ftc, FtcParams, FtcStatus, PenaltyMode};
 pub use inertia::EccentricModel;
-pub use plant::{Plant, PlantOutput, PlantParams};
+pub use plant::{Plant, PlantOutput, PlantParams, StepError};
 pub use reference::{ReferenceProfile, Signal};
+pub use rotor::RotorParams;
 pub use smc_ndo::{SmcNdo, SmcNdoParams, SmcNdoStatus};
 pub use types::{Measurement, Moments, Reference, Vec3};

@@ -4,9 +4,11 @@
 use crate::actuator::{applied_moment, saturate};
 use crate::disturbance::Disturbance;
 use crate::error::{check, check3, ParamError, Range};
-use crate::inertia::{eccentric_moment, inertia_shift, EccentricModel};
+use crate::inertia::{eccentric_moment, inertia_shift, EccentricModel, GRAVITY};
 use crate::kinematics::{euler_rate_matrix, skew};
+use crate::rotor::{motor_lag, RotorParams};
 use crate::types::{Mat3, Measurement, Vec3};
+use core::fmt;
 use serde::{Deserialize, Serialize};
 
 /// Plant parameters. Defaults: the paper's Section 6 scenario (Case 1, Δx = −4 cm) on the
@@ -25,6 +27,8 @@ pub struct PlantParams {
     /// When the CoM offset appears (s).
     pub com_offset_time: f64,
     /// Remaining effectiveness lᵢ ∈ [0, 1] after `fault_time` (F of (8)); 1 before.
+    /// This and `fault_time`, `stuck_moment`, `stuck_time`, `moment_limit` are the per-axis
+    /// actuator of (8)–(9), unused when `rotor_level` is set.
     pub effectiveness: [f64; 3],
     /// Onset of the loss-of-effectiveness fault (s).
     pub fault_time: f64,
@@ -44,6 +48,10 @@ pub struct PlantParams {
     pub initial_rates: [f64; 3],
     /// RK4 substeps per `step`.
     pub substeps: u32,
+    /// Actuators: false = the paper's per-axis (8)–(9); true = the rotors of `rotors`.
+    pub rotor_level: bool,
+    /// Rotor-level actuators (`rotor.rs`), used when `rotor_level` is set.
+    pub rotors: RotorParams,
 }
 
 impl Default for PlantParams {
@@ -64,6 +72,8 @@ impl Default for PlantParams {
             initial_attitude: [0.017, 0.026, 0.017],
             initial_rates: [0.0; 3],
             substeps: 1,
+            rotor_level: false,
+            rotors: RotorParams::default(),
         }
     }
 }
@@ -131,6 +141,7 @@ impl PlantParams {
             Range::closed(-100.0, 100.0),
         )?;
         check("substeps", self.substeps as f64, Range::closed(1.0, MAX_SUBSTEPS as f64))?;
+        self.rotors.validate()?;
         let j = self.nominal_inertia();
         if j.cholesky().is_none() {
             return Err(ParamError {
@@ -161,7 +172,49 @@ pub struct PlantOutput {
     pub saturated: [bool; 3],
     /// Whether the θ = ±90° guard of (2) was active.
     pub kinematics_guard: bool,
+    /// Rotor-level mode: rotor speeds ϖᵢ at the end of the step (rad/s); zero otherwise.
+    pub rotor_speed: [f64; 4],
+    /// Rotor-level mode: rotor thrusts eᵢ k_f ϖᵢ² at the end of the step (N); zero otherwise.
+    pub rotor_thrust: [f64; 4],
+    /// Rotor-level mode: whether each commanded rotor speed was clipped to its limits.
+    pub rotor_clipped: [bool; 4],
+    /// Rotor-level mode: collective thrust ΣTᵢ at the end of the step (N); zero otherwise.
+    pub thrust: f64,
 }
+
+/// Why a plant step was refused. The plant state and clock are untouched.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StepError {
+    /// A command component (`Mx`, `My`, `Mz`) or the collective `thrust` is NaN or infinite.
+    NonFiniteInput { field: &'static str, value: f64 },
+    /// The collective thrust must be ≥ 0.
+    NegativeThrust { value: f64 },
+    /// `dt` must be finite and ≥ 0.
+    InvalidStep { dt: f64 },
+}
+
+impl fmt::Display for StepError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StepError::NonFiniteInput { field, value } => write!(
+                f,
+                "plant input `{field}` = {value} is not finite: allowed range (-inf, inf); \
+                 step refused, state kept"
+            ),
+            StepError::NegativeThrust { value } => write!(
+                f,
+                "plant input `thrust` = {value} N is not allowed: allowed range [0, inf); \
+                 state kept"
+            ),
+            StepError::InvalidStep { dt } => {
+                write!(f, "plant step dt = {dt} is not allowed: allowed range [0, inf); state kept")
+            }
+        }
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for StepError {}
 
 /// The rigid-body attitude plant.
 #[derive(Debug, Clone)]
@@ -180,6 +233,10 @@ pub struct Plant {
     /// d(t) (cleared when the parameters change) and ℜ(γ) of (2).
     dist_cache: (u64, Vec3),
     rate_cache: ([u64; 3], Mat3),
+    /// Rotor-level state: rotor speeds ϖᵢ (rad/s).
+    rotor_speed: [f64; 4],
+    /// Collective thrust input (N); `None` = hover m g.
+    thrust: Option<f64>,
 }
 
 fn bits3(v: &Vec3) -> [u64; 3] {
@@ -195,6 +252,9 @@ struct Regime {
     offset_on: bool,
     fault_on: bool,
     stuck_on: bool,
+    /// Rotor-level mode: per-rotor loss of effectiveness on, and the stuck rotor on.
+    rotor_fault_on: [bool; 4],
+    rotor_stuck_on: bool,
 }
 
 impl Plant {
@@ -229,9 +289,15 @@ impl Plant {
                 inertia: jb,
                 saturated: [false; 3],
                 kinematics_guard: false,
+                rotor_speed: [0.0; 4],
+                rotor_thrust: [0.0; 4],
+                rotor_clipped: [false; 4],
+                thrust: 0.0,
             },
             dist_cache: (NO_TIME, Vec3::zeros()),
             rate_cache: ([NO_TIME; 3], Mat3::zeros()),
+            rotor_speed: [0.0; 4],
+            thrust: None,
         };
         p.reset();
         Ok(p)
@@ -254,6 +320,75 @@ impl Plant {
         let (rm, guard) = euler_rate_matrix(&self.attitude);
         self.rate_cache = (bits3(&self.attitude), rm);
         self.last.kinematics_guard = guard;
+        if self.params.rotor_level {
+            // Start at trim: the speeds that give the collective thrust and zero moment.
+            let r = &self.params.rotors;
+            let (w, _) = r.speeds_for(&r.allocate(self.collective_thrust(), &Vec3::zeros()));
+            self.rotor_speed = w;
+            self.report_rotors(self.regime_at(0.0), [false; 4]);
+            self.last.applied = self.rotor_moment(&w, self.regime_at(0.0));
+        } else {
+            self.rotor_speed = [0.0; 4];
+        }
+    }
+
+    /// Collective thrust in force (N): the input, or hover m g when none was set.
+    pub fn collective_thrust(&self) -> f64 {
+        self.thrust.unwrap_or(self.params.mass * GRAVITY)
+    }
+
+    /// Set the collective thrust input T (N), held like the moment command; `None` = hover
+    /// m g. Used in rotor-level mode only. Refused (input kept) unless finite and ≥ 0.
+    pub fn set_thrust(&mut self, thrust: Option<f64>) -> Result<(), StepError> {
+        if let Some(t) = thrust {
+            if !t.is_finite() {
+                return Err(StepError::NonFiniteInput { field: "thrust", value: t });
+            }
+            if t < 0.0 {
+                return Err(StepError::NegativeThrust { value: t });
+            }
+        }
+        self.thrust = thrust;
+        Ok(())
+    }
+
+    /// The thrust input as set (`None` = hover m g).
+    pub fn thrust_input(&self) -> Option<f64> {
+        self.thrust
+    }
+
+    /// Rotor speeds ϖᵢ (rad/s), rotor-level state.
+    pub fn rotor_speeds(&self) -> [f64; 4] {
+        self.rotor_speed
+    }
+
+    /// Overwrite the rotor speeds (used by FMU state restore).
+    pub fn set_rotor_speeds(&mut self, w: [f64; 4]) {
+        self.rotor_speed = w;
+    }
+
+    /// Per-rotor effectiveness in a regime.
+    fn rotor_effectiveness(&self, r: Regime) -> [f64; 4] {
+        let e = &self.params.rotors.effectiveness;
+        core::array::from_fn(|i| if r.rotor_fault_on[i] { e[i] } else { 1.0 })
+    }
+
+    /// Body moments of the rotors at speeds w in regime r.
+    fn rotor_moment(&self, w: &[f64; 4], r: Regime) -> Vec3 {
+        let rp = &self.params.rotors;
+        rp.wrench(&rp.thrusts(w, &self.rotor_effectiveness(r))).1
+    }
+
+    /// Fill the rotor part of the report from the current rotor speeds.
+    fn report_rotors(&mut self, r: Regime, clipped: [bool; 4]) {
+        let rp = &self.params.rotors;
+        let t = rp.thrusts(&self.rotor_speed, &self.rotor_effectiveness(r));
+        self.last.rotor_speed = self.rotor_speed;
+        self.last.rotor_thrust = t;
+        self.last.rotor_clipped = clipped;
+        self.last.thrust = t.iter().sum();
+        let any = clipped.iter().any(|&c| c);
+        self.last.saturated = [any; 3];
     }
 
     /// Replace the parameters mid-run (live fault injection). The state and clock are kept;
@@ -299,10 +434,13 @@ impl Plant {
     }
 
     fn regime_at(&self, t: f64) -> Regime {
+        let rp = &self.params.rotors;
         Regime {
             offset_on: t >= self.params.com_offset_time,
             fault_on: t >= self.params.fault_time,
             stuck_on: t >= self.params.stuck_time,
+            rotor_fault_on: core::array::from_fn(|i| t >= rp.effectiveness_time[i]),
+            rotor_stuck_on: rp.stuck_rotor > 0 && t >= rp.stuck_time,
         }
     }
 
@@ -314,14 +452,36 @@ impl Plant {
         }
     }
 
-    /// Advance by `dt` (s) with the commanded moment τ held (zero-order hold). A fault,
-    /// offset or stuck onset inside the step splits it there. Returns the new report.
-    pub fn step(&mut self, dt: f64, command: &Vec3) -> &PlantOutput {
+    /// Advance by `dt` (s) with the commanded moment τ (and, rotor-level, the collective
+    /// thrust) held (zero-order hold). A fault, offset or stuck onset inside the step splits
+    /// it there. Returns the new report; a non-finite τ or a bad `dt` is refused with the
+    /// state and clock kept.
+    pub fn step(&mut self, dt: f64, command: &Vec3) -> Result<&PlantOutput, StepError> {
+        if !(dt.is_finite() && dt >= 0.0) {
+            return Err(StepError::InvalidStep { dt });
+        }
+        for (i, field) in ["Mx", "My", "Mz"].into_iter().enumerate() {
+            if !command[i].is_finite() {
+                return Err(StepError::NonFiniteInput { field, value: command[i] });
+            }
+        }
         let t0 = self.time;
         let t1 = t0 + dt;
-        let mut cuts = [t1; 3];
+        let p = &self.params;
+        let rp = &p.rotors;
+        let per_axis = [p.com_offset_time, p.fault_time, p.stuck_time];
+        let rotor_level = [
+            p.com_offset_time,
+            rp.effectiveness_time[0],
+            rp.effectiveness_time[1],
+            rp.effectiveness_time[2],
+            rp.effectiveness_time[3],
+            if rp.stuck_rotor > 0 { rp.stuck_time } else { t1 },
+        ];
+        let onsets: &[f64] = if p.rotor_level { &rotor_level } else { &per_axis };
+        let mut cuts = [t1; 6];
         let mut n = 0;
-        for s in [self.params.com_offset_time, self.params.fault_time, self.params.stuck_time] {
+        for &s in onsets {
             if s > t0 && s < t1 && (s - t0) > 1e-12 * dt.max(1.0) && (t1 - s) > 1e-12 * dt.max(1.0)
             {
                 cuts[n] = s;
@@ -332,7 +492,11 @@ impl Plant {
         let mut a = t0;
         for &b in cuts[..n].iter().chain(core::iter::once(&t1)) {
             if b > a {
-                self.integrate(a, b, command);
+                if self.params.rotor_level {
+                    self.integrate_rotors(a, b, command);
+                } else {
+                    self.integrate(a, b, command);
+                }
                 a = b;
             }
         }
@@ -348,13 +512,83 @@ impl Plant {
             d
         };
         self.last.inertia = if r.offset_on { self.inertia_after } else { self.inertia_before };
-        let lim = Vec3::from(self.params.moment_limit);
-        self.last.saturated =
-            [command[0].abs() > lim[0], command[1].abs() > lim[1], command[2].abs() > lim[2]];
+        if !self.params.rotor_level {
+            let lim = Vec3::from(self.params.moment_limit);
+            self.last.saturated =
+                [command[0].abs() > lim[0], command[1].abs() > lim[1], command[2].abs() > lim[2]];
+        }
         let (rm, guard) = euler_rate_matrix(&self.attitude);
         self.rate_cache = (bits3(&self.attitude), rm);
         self.last.kinematics_guard = guard;
-        &self.last
+        Ok(&self.last)
+    }
+
+    /// Rotor-level RK4 over [a, b] with one regime: the command is allocated to rotor speeds
+    /// once (zero-order hold); each rotor follows the exact first-order lag towards its
+    /// command (the stuck rotor keeps its speed), and every RK4 stage uses the moments of the
+    /// rotor speeds at its own time.
+    fn integrate_rotors(&mut self, a: f64, b: f64, command: &Vec3) {
+        let r = self.regime_at(0.5 * (a + b));
+        let p = &self.params;
+        let rp = p.rotors;
+        let (wc, clipped) = rp.speeds_for(&rp.allocate(self.collective_thrust(), command));
+        let w0 = self.rotor_speed;
+        let stuck = if r.rotor_stuck_on { rp.stuck_rotor as usize - 1 } else { 4 };
+        let eff = self.rotor_effectiveness(r);
+        let speeds_at = |s: f64| -> [f64; 4] {
+            core::array::from_fn(|i| {
+                if i == stuck {
+                    w0[i]
+                } else {
+                    motor_lag(w0[i], wc[i], s, rp.time_constant)
+                }
+            })
+        };
+        let moment_at = |s: f64| rp.wrench(&rp.thrusts(&speeds_at(s), &eff)).1;
+        let rho = if r.offset_on { Vec3::from(p.com_offset) } else { Vec3::zeros() };
+        let (j, jinv) = if r.offset_on {
+            (self.inertia_after, self.inertia_after_inv)
+        } else {
+            (self.inertia_before, self.inertia_before_inv)
+        };
+        let (model, mass, dist) = (p.eccentric, p.mass, p.disturbance);
+        let dist_cache = &mut self.dist_cache;
+        let mut dist_at = |t: f64| -> Vec3 {
+            if dist_cache.0 == t.to_bits() {
+                dist_cache.1
+            } else {
+                let d = dist.at(t);
+                *dist_cache = (t.to_bits(), d);
+                d
+            }
+        };
+        let deriv = |d: Vec3, v: &Vec3, g: &Vec3, w: &Vec3| -> (Vec3, Vec3) {
+            let lam = eccentric_moment(model, v, &rho, mass);
+            // (1): γ̇ = ℜ(γ)ω.  (3): J ω̇ = −ω^× J ω + Λ + v + d, v from the rotors.
+            let wd = jinv * (-(skew(w) * (j * w)) + lam + v + d);
+            (euler_rate_matrix(g).0 * w, wd)
+        };
+        let n = p.substeps.max(1);
+        let h = (b - a) / n as f64;
+        let (mut g, mut w) = (self.attitude, self.rates);
+        for k in 0..n {
+            let t = a + h * k as f64;
+            let (v1, v2, v4) = (moment_at(t - a), moment_at(t + 0.5 * h - a), moment_at(t + h - a));
+            let (k1g, k1w) = deriv(dist_at(t), &v1, &g, &w);
+            let d_mid = dist_at(t + 0.5 * h);
+            let (k2g, k2w) = deriv(d_mid, &v2, &(g + k1g * (0.5 * h)), &(w + k1w * (0.5 * h)));
+            let (k3g, k3w) = deriv(d_mid, &v2, &(g + k2g * (0.5 * h)), &(w + k2w * (0.5 * h)));
+            let (k4g, k4w) = deriv(dist_at(t + h), &v4, &(g + k3g * h), &(w + k3w * h));
+            g += (k1g + k2g * 2.0 + k3g * 2.0 + k4g) * (h / 6.0);
+            w += (k1w + k2w * 2.0 + k3w * 2.0 + k4w) * (h / 6.0);
+        }
+        self.attitude = g;
+        self.rates = w;
+        self.rotor_speed = speeds_at(b - a);
+        let v = moment_at(b - a);
+        self.last.applied = v;
+        self.last.eccentric = eccentric_moment(model, &v, &rho, mass);
+        self.report_rotors(r, clipped);
     }
 
     /// RK4 over [a, b] with one regime, `substeps` equal substeps.
@@ -424,6 +658,7 @@ impl Plant {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::panic)]
 mod tests {
     use super::*;
 
@@ -442,7 +677,7 @@ mod tests {
             Plant::new(PlantParams { fault_time: 100.0, com_offset_time: 100.0, ..quiet() })
                 .unwrap();
         for _ in 0..100 {
-            p.step(0.001, &Vec3::new(0.082, 0.0, 0.0));
+            p.step(0.001, &Vec3::new(0.082, 0.0, 0.0)).unwrap();
         }
         let o = p.output();
         assert!((o.rates[0] - 0.1).abs() < 1e-12, "{}", o.rates[0]);
@@ -460,7 +695,7 @@ mod tests {
         };
         let mut p = Plant::new(params).unwrap();
         p.set_time(0.01);
-        p.step(0.001, &Vec3::new(1.0, 0.0, 0.0));
+        p.step(0.001, &Vec3::new(1.0, 0.0, 0.0)).unwrap();
         let want = (0.0005 * 1.0 + 0.0005 * 0.5) / 0.0820;
         assert!((p.output().rates[0] - want).abs() < 1e-12);
     }
@@ -482,9 +717,143 @@ mod tests {
     #[test]
     fn com_shift_changes_inertia_at_onset() {
         let mut p = Plant::new(PlantParams { com_offset_time: 0.002, ..quiet() }).unwrap();
-        p.step(0.001, &Vec3::zeros());
+        p.step(0.001, &Vec3::zeros()).unwrap();
         assert_eq!(p.output().inertia[(1, 1)], 0.0845);
-        p.step(0.001, &Vec3::zeros());
+        p.step(0.001, &Vec3::zeros()).unwrap();
         assert!((p.output().inertia[(1, 1)] - (0.0845 + 4.34 * 0.0016)).abs() < 1e-15);
+    }
+
+    /// Rotor-level plant on the `small` airframe, quiet, with easy-to-check rotor data.
+    fn rotor_plant(rotors: RotorParams) -> Plant {
+        let base = crate::airframe::Airframe::Small.plant_params();
+        Plant::new(PlantParams { rotors, initial_attitude: [0.0; 3], ..base }).unwrap()
+    }
+
+    fn small_rotors() -> RotorParams {
+        crate::airframe::Airframe::Small.rotors()
+    }
+
+    #[test]
+    fn non_finite_command_is_refused_and_state_kept() {
+        for rotor_level in [false, true] {
+            let params = PlantParams { rotor_level, ..quiet() };
+            let mut p = Plant::new(params).unwrap();
+            p.step(0.001, &Vec3::new(0.1, 0.2, 0.3)).unwrap();
+            let (t, m, w, out) = (p.time(), p.measurement(), p.rotor_speeds(), *p.output());
+            let e = p.step(0.001, &Vec3::new(0.1, f64::NAN, 0.3)).unwrap_err();
+            assert!(
+                matches!(e, StepError::NonFiniteInput { field: "My", value } if value.is_nan()),
+                "{e:?}"
+            );
+            let msg = e.to_string();
+            assert!(msg.contains("`My`") && msg.contains("state kept"), "{msg}");
+            let e = p.step(0.001, &Vec3::new(f64::INFINITY, 0.0, 0.0)).unwrap_err();
+            assert!(matches!(e, StepError::NonFiniteInput { field: "Mx", .. }));
+            let e = p.step(f64::NAN, &Vec3::zeros()).unwrap_err();
+            assert!(matches!(e, StepError::InvalidStep { .. }));
+            let e = p.set_thrust(Some(f64::NAN)).unwrap_err();
+            assert!(e.to_string().contains("`thrust`"), "{e}");
+            assert!(matches!(p.set_thrust(Some(-1.0)), Err(StepError::NegativeThrust { .. })));
+            assert_eq!(p.thrust_input(), None);
+            assert_eq!((p.time(), p.measurement(), p.rotor_speeds()), (t, m, w));
+            assert_eq!(*p.output(), out);
+        }
+    }
+
+    #[test]
+    fn rotor_level_without_lag_applies_the_command_exactly() {
+        // No lag, no fault, command inside the authority: the rotors give τ back, so pure
+        // roll follows p(t) = M t / J11 as in the per-axis closed form.
+        let mut p = rotor_plant(RotorParams { time_constant: 0.0, ..small_rotors() });
+        let j11 = 2.32e-3;
+        let m = 0.05;
+        for _ in 0..100 {
+            p.step(0.001, &Vec3::new(m, 0.0, 0.0)).unwrap();
+        }
+        let o = p.output();
+        assert!((o.applied - Vec3::new(m, 0.0, 0.0)).norm() < 1e-12, "{}", o.applied);
+        assert!((o.rates[0] - m * 0.1 / j11).abs() < 1e-9, "{}", o.rates[0]);
+        assert!((o.thrust - 0.5 * GRAVITY).abs() < 1e-12);
+        assert_eq!(o.saturated, [false; 3]);
+    }
+
+    #[test]
+    fn motor_lag_after_one_step() {
+        // From hover, a thrust step to 1.2 m g: every rotor goes from ϖ_h towards ϖ_h √1.2,
+        // after h: ϖ_c + (ϖ_h − ϖ_c) e^{−h/τ}, τ = 0.05 s, h = 0.01 s.
+        let mut p = rotor_plant(small_rotors());
+        let r = small_rotors();
+        let w_h = (0.25 * 0.5 * GRAVITY / r.thrust_coefficient).sqrt();
+        assert!((p.rotor_speeds()[2] - w_h).abs() < 1e-9);
+        p.set_thrust(Some(1.2 * 0.5 * GRAVITY)).unwrap();
+        p.step(0.01, &Vec3::zeros()).unwrap();
+        let w_c = w_h * 1.2f64.sqrt();
+        let want = w_c + (w_h - w_c) * (-0.2f64).exp();
+        for w in p.output().rotor_speed {
+            assert!((w - want).abs() < 1e-9, "{w} vs {want}");
+        }
+    }
+
+    #[test]
+    fn rotor_loss_starts_at_its_onset_and_not_before() {
+        // Rotor 3 keeps 70 % from 0.0105 s, inside the step [0.01, 0.011]: its thrust is
+        // whole at 0.01 s and 0.7 of it at 0.011 s; the others are unchanged.
+        let mut rotors = small_rotors();
+        rotors.effectiveness[2] = 0.7;
+        rotors.effectiveness_time[2] = 0.0105;
+        rotors.time_constant = 0.0;
+        let mut p = rotor_plant(rotors);
+        for _ in 0..10 {
+            p.step(0.001, &Vec3::zeros()).unwrap();
+        }
+        let before = p.output().rotor_thrust;
+        assert!((before[2] - 0.125 * GRAVITY).abs() < 1e-12, "{before:?}");
+        p.step(0.001, &Vec3::zeros()).unwrap();
+        let after = p.output().rotor_thrust;
+        assert!((after[2] - 0.7 * before[2]).abs() < 1e-12, "{after:?}");
+        assert_eq!([after[0], after[1], after[3]], [before[0], before[1], before[3]]);
+        // Front-left rotor 3 (CW) loses 0.3 T₃: roll left and nose down, Mx = −0.3 ly T₃ and
+        // My = −0.3 lx T₃; its drag torque (−z) shrinks, so Mz = +0.3 c T₃.
+        let v = p.output().applied;
+        let dt3 = 0.3 * before[2];
+        let [lx, ly] = rotors.lever_arms();
+        let want = Vec3::new(-ly * dt3, -lx * dt3, rotors.torque_ratio() * dt3);
+        assert!((v - want).norm() < 1e-12, "{v} vs {want}");
+        // Zero moment before the onset, `want` for the last 0.5 ms: p = Mx · 0.0005 / J11.
+        let j11 = 2.32e-3;
+        let p_rate = p.output().rates[0];
+        assert!((p_rate - want[0] * 0.0005 / j11).abs() < 1e-7, "{p_rate}");
+    }
+
+    #[test]
+    fn stuck_rotor_holds_its_speed() {
+        // Rotor 1 sticks at 0.005 s; then a large roll command moves the others, not it.
+        let mut p =
+            rotor_plant(RotorParams { stuck_rotor: 1, stuck_time: 0.005, ..small_rotors() });
+        for _ in 0..5 {
+            p.step(0.001, &Vec3::zeros()).unwrap();
+        }
+        let held = p.rotor_speeds()[0];
+        for _ in 0..50 {
+            p.step(0.001, &Vec3::new(0.2, 0.0, 0.0)).unwrap();
+        }
+        let w = p.rotor_speeds();
+        assert_eq!(w[0], held);
+        assert!(w[1] > held * 1.05 && w[3] < held * 0.95, "{w:?}");
+    }
+
+    #[test]
+    fn rotor_speed_limits_clip_and_are_reported() {
+        // A roll command far past the authority: rotors 2, 3 at ϖ_max, 1, 4 at ϖ_min.
+        let r = RotorParams { time_constant: 0.0, ..small_rotors() };
+        let mut p = rotor_plant(r);
+        p.step(0.001, &Vec3::new(100.0, 0.0, 0.0)).unwrap();
+        let o = p.output();
+        assert_eq!(o.rotor_speed, [r.speed_min, r.speed_max, r.speed_max, r.speed_min]);
+        assert_eq!(o.rotor_clipped, [true; 4]);
+        assert_eq!(o.saturated, [true; 3]);
+        let tmax = r.thrust_coefficient * r.speed_max * r.speed_max;
+        let tmin = r.thrust_coefficient * r.speed_min * r.speed_min;
+        assert!((o.applied[0] - r.lever_arms()[1] * 2.0 * (tmax - tmin)).abs() < 1e-12);
     }
 }

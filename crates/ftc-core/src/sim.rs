@@ -173,7 +173,7 @@ impl ClosedLoop {
             .update(&meas, &reference, h)
             .map_err(|e| format!("t = {t}: controller: {e}"))?;
         let tau_v = tau.to_vec();
-        let after = *self.plant.step(h, &tau_v);
+        let after = *self.plant.step(h, &tau_v).map_err(|e| format!("t = {t}: plant: {e}"))?;
         let d = &mut self.run.data;
         let mut row = [0.0f64; CHANNELS.len()];
         row[0] = t;

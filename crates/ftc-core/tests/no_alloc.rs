@@ -75,7 +75,7 @@ fn check_scenario(s: &Scenario) -> usize {
         let tau = tau.expect("finite closed loop").to_vec();
 
         let before = events();
-        let out = plant.step(h, &tau);
+        let out = plant.step(h, &tau).expect("finite command");
         let x = out.attitude[0];
         let during_step = events() - before;
         assert_eq!(
@@ -120,7 +120,7 @@ fn zero_heap_with_substeps_and_a_split_step() {
     check_scenario(&s);
     let mut p = Plant::new(s.plant).expect("valid");
     let before = events();
-    p.step(0.001, &Vec3::new(1.0, 2.0, 3.0));
+    p.step(0.001, &Vec3::new(1.0, 2.0, 3.0)).expect("finite command");
     p.set_params(s.plant).expect("valid");
     assert_eq!(events() - before, 0, "set_params or a step allocated");
 }

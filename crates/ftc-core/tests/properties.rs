@@ -49,7 +49,7 @@ proptest! {
         let mut p = Plant::new(PlantParams { initial_attitude: att, initial_rates: w, com_offset: [dx, 0.0, 0.0], com_offset_time: 0.0,
             eccentric: if printed { ftc_core::EccentricModel::AsPrinted } else { ftc_core::EccentricModel::Thrust }, ..PlantParams::default() }).unwrap();
         for _ in 0..100 {
-            let o = p.step(0.001, &Vec3::from(cmd));
+            let o = p.step(0.001, &Vec3::from(cmd)).unwrap();
             prop_assert!(o.attitude.iter().chain(o.rates.iter()).all(|v| v.is_finite()));
             prop_assert!(o.applied.iter().zip([10.0, 10.0, 10.0]).all(|(v, l)| v.abs() <= l + 1e-9));
         }
