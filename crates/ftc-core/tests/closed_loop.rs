@@ -1,31 +1,61 @@
 //! Closed-loop runs of every preset, each against stated bounds.
 //!
 //! Why these bounds:
-//! - The constraint boundary k_b√c_κ = 0.25·√0.23 = 0.1199 rad is the safety envelope the
-//!   paper designs for; tracking errors after the 2 s transient must stay below it
-//!   (Q₁, "steady-state behavioural boundedness").
+//! - Every adaptive-state update and every input of a valid preset must be accepted: the
+//!   controller keeps its last good value when a new one is not finite, so a run could look
+//!   bounded with frozen states. `rejected_updates == 0` and `rejected_inputs == 0` rule that out.
+//! - The constraint boundary k_b√c_κ = 0.25·√0.23 = 0.1199 rad bounds |γᵢ| itself (z₁ = γ/k_b
+//!   and the set z₁ᵢ² ≤ c_κᵢ of (18)), not the tracking error. The tuned presets keep every
+//!   |γᵢ| inside it at every sample of the run, the initial transient included (the initial
+//!   attitude and the references lie inside). The paper's gains do not (they leave the set
+//!   during the first second and again later, see docs/results.md), so no such claim is held
+//!   for them.
 //! - The paper's gains fight 2.5–5.5 N·m sinusoids on a 0.08 kg·m² body with k₁ = k_a = 1.23;
-//!   an independent reading saw "oscillating errors of a few hundredths of a radian", so
-//!   RMS ≤ 0.03 rad per axis is the claim we hold the paper's gains to.
+//!   RMS ≤ 0.03 rad per axis is what we hold the paper's gains to.
 //! - The tuned presets are claimed to track "several-fold" tighter: RMS ≤ 0.015 rad.
 //! - No control-direction search is needed (effectiveness stays positive), so χ must stay in
-//!   (−π, π), where N keeps its initial sign; |N| is then at most max N on [0, π] ≈ 170.
+//!   (−π, π), where N keeps its initial sign; the projection bound χ_max = 2.5π is far above.
 //! - Rates stay below 5 rad/s: the references are steps of < 0.1 rad.
 //! - Moments: commanded values finite; applied values within the 10 N·m limits by (9).
 
 use ftc_core::metrics::compute;
-use ftc_core::scenario::presets;
-use ftc_core::sim::simulate;
+use ftc_core::scenario::{presets, resolve_preset, Scenario};
+use ftc_core::sim::{simulate, ClosedLoop, Run};
+use ftc_core::Controller;
+
+/// A finished run with the controller's cumulative refusal counters.
+struct Finished {
+    run: Run,
+    rejected_updates: u32,
+    rejected_inputs: u32,
+}
+
+fn run_to_end(s: &Scenario) -> Finished {
+    let mut cl = ClosedLoop::new(s).unwrap();
+    cl.advance(usize::MAX);
+    let (rejected_updates, rejected_inputs) = match &cl.controller {
+        Controller::Ftc(c) => (c.status().rejected_updates, c.status().rejected_inputs),
+        Controller::SmcNdo(c) => (c.status().rejected_updates, c.status().rejected_inputs),
+    };
+    Finished { run: cl.run, rejected_updates, rejected_inputs }
+}
+
+fn preset(name: &str) -> Scenario {
+    resolve_preset(name).unwrap().remove(0)
+}
 
 #[test]
 fn every_preset_meets_its_bounds() {
-    let boundary = 0.25 * 0.23f64.sqrt();
     for s in presets() {
-        let run = simulate(&s).unwrap();
-        let m = compute(&run, &s);
+        let f = run_to_end(&s);
+        let run = &f.run;
+        let m = compute(run, &s);
         let name = &s.name;
+        assert!(run.stopped_early.is_none(), "{name}: stopped early: {:?}", run.stopped_early);
         assert!(m.bounded, "{name}: not bounded");
         assert_eq!(m.steps, 30_000, "{name}");
+        assert_eq!(f.rejected_updates, 0, "{name}: adaptive-state updates refused");
+        assert_eq!(f.rejected_inputs, 0, "{name}: inputs refused");
         let is_ftc = run.controller == "ftc";
         let tuned = name.starts_with("tuned");
         let rms_bound = match (is_ftc, tuned) {
@@ -42,12 +72,18 @@ fn every_preset_meets_its_bounds() {
                 "{name}: rms[{i}] = {} > {rms_bound}",
                 m.rms_error[i]
             );
-            if is_ftc || tuned {
-                assert!(
-                    m.max_error[i] < boundary,
-                    "{name}: max[{i}] = {} ≥ boundary {boundary}",
-                    m.max_error[i]
-                );
+        }
+        if tuned {
+            for (i, ch) in ["roll", "pitch", "yaw"].iter().enumerate() {
+                let b = run.boundary[i];
+                let (k, g) = run.col(ch).iter().enumerate().fold((0, 0.0f64), |a, (k, v)| {
+                    if v.abs() > a.1 {
+                        (k, v.abs())
+                    } else {
+                        a
+                    }
+                });
+                assert!(g < b, "{name}: |{ch}| = {g} ≥ boundary {b} at t = {}", run.col("time")[k]);
             }
         }
         for ch in ["p", "q", "r"] {
@@ -72,20 +108,65 @@ fn every_preset_meets_its_bounds() {
     }
 }
 
+/// The critic of (18)–(25) starts from Ŵc = 0 and κ̂c = 0 and is driven only by the reward
+/// κ(z₁) of (18): Γ̂ and κ̂c stay exactly zero until the first sample with some z₁ᵢ² > c_κᵢ,
+/// and move after it.
 #[test]
-fn constraint_switch_changes_the_run() {
-    use ftc_core::scenario::resolve_preset;
-    let a = simulate(&resolve_preset("paper-case2-constrained").unwrap()[0]).unwrap();
-    let b = simulate(&resolve_preset("paper-case2-unconstrained").unwrap()[0]).unwrap();
-    assert!(a.col("gamma_hat_x").iter().any(|v| *v != 0.0));
-    assert!(b.col("gamma_hat_x").iter().all(|v| *v == 0.0));
-    assert_ne!(a.col("roll"), b.col("roll"));
+fn critic_is_driven_by_constraint_violations_only() {
+    let s = preset("paper-case2-constrained");
+    let f = run_to_end(&s);
+    let run = &f.run;
+    assert_eq!(f.rejected_updates, 0);
+    let ftc_core::ControllerParams::Ftc { params } = s.controller else { unreachable!() };
+    let att = [run.col("roll"), run.col("pitch"), run.col("yaw")];
+    let violated =
+        |k: usize| (0..3).any(|i| (att[i][k] / params.kb[i]).powi(2) > params.c_kappa[i]);
+    let k0 = (0..run.len()).find(|&k| violated(k)).expect("the state never leaves the set");
+    let gh = [run.col("gamma_hat_x"), run.col("gamma_hat_y"), run.col("gamma_hat_z")];
+    let kappa = run.col("kappa_hat_sum");
+    for k in 0..k0 {
+        assert_eq!(kappa[k], 0.0, "κ̂c moved at sample {k}, before the first violation {k0}");
+        assert!(gh.iter().all(|g| g[k] == 0.0), "Γ̂ moved at sample {k}, before {k0}");
+    }
+    assert!(kappa[k0] > 0.0, "κ̂c did not respond to the violation at sample {k0}");
+    assert!(
+        (k0..run.len()).any(|k| gh.iter().any(|g| g[k] != 0.0)),
+        "Γ̂ never left zero after the violation at sample {k0}"
+    );
 }
 
+/// Case 2's control group: the same plant and gains without the constraint spend time outside
+/// the set; with the constraint the time outside is strictly shorter (the paper's claim is
+/// that the constraint keeps the state in; docs/results.md says which mechanism does it).
 #[test]
-fn simulation_is_deterministic() {
-    let s = &presets()[0];
-    let a = simulate(s).unwrap();
-    let b = simulate(s).unwrap();
-    assert_eq!(a.data, b.data);
+fn constraint_shortens_the_time_outside_the_set() {
+    let on = preset("paper-case2-constrained");
+    let off = preset("paper-case2-unconstrained");
+    let fa = run_to_end(&on);
+    let fb = run_to_end(&off);
+    assert_eq!(fa.rejected_updates + fb.rejected_updates, 0);
+    let ma = compute(&fa.run, &on);
+    let mb = compute(&fb.run, &off);
+    assert!(mb.time_outside_constraint > 0.0, "the unconstrained run never leaves the set");
+    assert!(
+        ma.time_outside_constraint < mb.time_outside_constraint,
+        "constrained {} s outside, unconstrained {} s",
+        ma.time_outside_constraint,
+        mb.time_outside_constraint
+    );
+}
+
+/// The wasm demo advances the loop a few steps per frame: stepping piecewise must give the
+/// run of one call, bit for bit (no state may be re-initialised between calls).
+#[test]
+fn piecewise_advance_equals_one_run() {
+    let s = preset("paper-case2-constrained");
+    let whole = simulate(&s).unwrap();
+    let mut cl = ClosedLoop::new(&s).unwrap();
+    let mut n = 1;
+    while !cl.finished() {
+        cl.advance(n);
+        n = n % 997 + 13;
+    }
+    assert_eq!(cl.run.data, whole.data);
 }

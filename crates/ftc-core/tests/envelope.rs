@@ -1,6 +1,9 @@
 //! Numerical envelope of both controllers: extreme but finite inputs (angles to ±80°, rates to
 //! ±20 rad/s, references far off) and every FTC parameter at the edges of its documented range.
-//! Outputs must stay finite and χ inside ±χ_max; the largest χ and |N(χ)| are printed.
+//! Every update must be accepted: the controllers keep their last good value of any state or
+//! output that comes out non-finite (and clamp χ and ĥ), so a finite output proves nothing;
+//! `rejected_updates == 0` proves every value was finite before any guard. The largest χ,
+//! |N(χ)| and the number of updates where χ hit ±χ_max are printed.
 //!
 //! Short form (in the test suite): `cargo test -p ftc-core --test envelope`.
 //! Long form (figures for docs/reliability.md):
@@ -27,6 +30,13 @@ impl Lcg {
         }
     }
 }
+
+/// Parameter sets whose adaptive laws are unstable as discretised: explicit Euler of a gradient
+/// law ẇ = −Λ g gᵀ w diverges once Λ‖g‖²h > 2, and validation accepts rates up to 10⁶, so at
+/// h = 1 ms (Λh = 10³) these states blow up and only the finiteness guard keeps the controller
+/// usable. For them the test requires the guard to act (refusals counted, output finite);
+/// for every other set it requires no refusal at all.
+const EULER_UNSTABLE: [&str; 3] = ["ell_gamma max", "critic rate max", "actor rate max"];
 
 fn edge_params() -> Vec<(&'static str, FtcParams)> {
     let d = FtcParams::default();
@@ -65,7 +75,7 @@ fn edge_params() -> Vec<(&'static str, FtcParams)> {
 }
 
 #[test]
-fn controllers_stay_finite_over_the_envelope() {
+fn controllers_accept_every_update_over_the_envelope() {
     let full = std::env::var("FTC_ENVELOPE_FULL").is_ok();
     let (cases, updates) = if full { (400, 2000) } else { (12, 200) };
     let deg80 = 80f64.to_radians();
@@ -73,6 +83,9 @@ fn controllers_stay_finite_over_the_envelope() {
     let mut chi_max_seen = 0.0f64;
     let mut n_max_seen = 0.0f64;
     let mut total = 0u64;
+    let mut chi_clamps = 0u64;
+    let mut refused = Vec::new();
+    let mut guarded = Vec::new();
     for (label, p) in edge_params() {
         let mut ftc = Ftc::new(p).unwrap_or_else(|e| panic!("{label}: {e}"));
         for _ in 0..cases {
@@ -86,22 +99,23 @@ fn controllers_stay_finite_over_the_envelope() {
             };
             for _ in 0..updates {
                 let out = ftc.update(&m, &r, p.sample_time).unwrap();
-                assert!(
-                    out.to_array().iter().all(|v| v.is_finite()),
-                    "{label}: non-finite output for {m:?} {r:?}"
-                );
+                assert!(out.to_array().iter().all(|v| v.is_finite()), "{label}: output not finite");
+                chi_clamps += ftc.status().chi_clamped as u64;
                 total += 1;
             }
             let s = ftc.status();
             for i in 0..3 {
-                assert!(s.nussbaum_state[i].abs() <= p.chi_max, "{label}: χ outside ±χ_max");
                 chi_max_seen = chi_max_seen.max(s.nussbaum_state[i].abs());
                 n_max_seen = n_max_seen.max(s.nussbaum_gain[i].abs());
             }
-            assert!(
-                s.bound_estimate.is_finite() && s.gamma_hat.iter().all(|v| v.is_finite()),
-                "{label}"
-            );
+        }
+        let s = ftc.status();
+        assert_eq!(s.rejected_inputs, 0, "{label}: finite inputs refused");
+        if EULER_UNSTABLE.contains(&label) {
+            assert!(s.rejected_updates > 0, "{label}: expected the guard to act");
+            guarded.push(format!("{label}: {}", s.rejected_updates));
+        } else if s.rejected_updates != 0 {
+            refused.push(format!("{label}: {} updates", s.rejected_updates));
         }
     }
     let mut smc = SmcNdo::new(SmcNdoParams::tuned()).unwrap();
@@ -112,9 +126,18 @@ fn controllers_stay_finite_over_the_envelope() {
         };
         let r = Reference { attitude: [rng.sym(1.5), rng.sym(1.5), rng.sym(3.0)], rate: [0.0; 3] };
         for _ in 0..updates {
-            assert!(smc.update(&m, &r, 0.001).unwrap().to_array().iter().all(|v| v.is_finite()));
+            smc.update(&m, &r, 0.001).unwrap();
             total += 1;
         }
     }
-    println!("envelope: {} parameter sets, {total} updates, all outputs finite; largest |χ| = {chi_max_seen:.6}, largest |N(χ)| = {n_max_seen:.6e}", edge_params().len());
+    if smc.status().rejected_updates != 0 {
+        refused.push(format!("SMC+NDO: {} updates", smc.status().rejected_updates));
+    }
+    assert!(refused.is_empty(), "non-finite adaptive state or output refused: {refused:#?}");
+    println!(
+        "envelope: {} parameter sets, {total} updates, none refused outside the Euler-unstable sets \
+         (refused there: {guarded:?}); largest |χ| = {chi_max_seen:.6}, \
+         largest |N(χ)| = {n_max_seen:.6e}, χ projected in {chi_clamps} FTC updates",
+        edge_params().len()
+    );
 }
