@@ -165,3 +165,43 @@ def tuning_maps(rows, path):
         fig.colorbar(im, ax=ax)
     fig.tight_layout()
     savefig(fig, path)
+
+
+def effective_gains(ftc_runs, baselines, path, title):
+    """The FTC's rate gain k_a·N(χᵢ(t)) per axis beside the baseline's constant J*ᵢ(K + k_sw/φ).
+    `ftc_runs`: list of (label, run, k_a, style); `baselines`: list of (label, [g_x, g_y, g_z], style)."""
+    fig, axs = plt.subplots(3, 1, figsize=(11, 8), sharex=True)
+    for k, x in enumerate("xyz"):
+        ax = axs[k]
+        for label, run, ka, style in ftc_runs:
+            ax.plot(_thin(run["time"]), _thin(ka * run[f"N_{x}"]), lw=0.9, label=f"FTC k_a·N(χ), {label}", **style)
+        for label, g, style in baselines:
+            ax.axhline(g[k], lw=1.1, label=f"SMC+NDO J*(K + k_sw/φ), {label}", **style)
+        ax.set_ylabel(f"{AXIS_WORDS[AXES[k]]} rate gain (N·m·s/rad)", fontsize=8)
+        ax.set_yscale("symlog", linthresh=0.1)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=6, loc="lower right", ncol=2)
+    axs[-1].set_xlabel("time (s)")
+    fig.suptitle(title)
+    fig.tight_layout()
+    savefig(fig, path)
+
+
+def com_shift_sweep(rows, threshold, path, title):
+    """RMS error after the CoM shift over the same window without the shift, against the shift.
+    `rows`: list of (label, [shift cm], [ratio or NaN when unbounded], style)."""
+    fig, ax = plt.subplots(figsize=(9, 5))
+    for label, xs, ys, style in rows:
+        ax.plot(xs, ys, marker="o", lw=1.0, label=label, **style)
+        bad = [x for x, y in zip(xs, ys) if not np.isfinite(y)]
+        if bad:
+            ax.plot(bad, [threshold * 1.5] * len(bad), "x", ms=9, color=style.get("color", "k"))
+    ax.axhline(threshold, color="crimson", ls="-.", lw=1.0, label=f"degraded: ratio ≥ {threshold:g}")
+    ax.set_xlabel("CoM shift Δx at 10 s (cm)")
+    ax.set_ylabel("RMS error after the shift / without it")
+    ax.set_yscale("log")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    ax.set_title(title + " (× = unbounded)", fontsize=9)
+    fig.tight_layout()
+    savefig(fig, path)

@@ -128,7 +128,7 @@ def default_backend() -> str:
 def ensure_fmus() -> None:
     names = ["FtcController", "SmcNdoController", "QuadrotorPlant"]
     if not all((FMU_DIR / f"{n}.fmu").exists() for n in names):
-        subprocess.run(["cargo", "xtask", "fmu"], cwd=ROOT, check=True)
+        subprocess.run(["cargo", "xtask", "fmu", "--host-only"], cwd=ROOT, check=True)
 
 
 def simulate_native(scenario: dict, csv_path: Path | None = None) -> dict:

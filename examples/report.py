@@ -32,7 +32,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import ftc_plots  # noqa: E402
 import paper_case1  # noqa: E402
 import paper_case2  # noqa: E402
-from ftc_results import (AXES, CHANNELS, ROOT, boundary, default_backend, duration_override, fmt, preset,  # noqa: E402
+from ftc_results import (AXES, CHANNELS, ROOT, boundary, default_backend, duration_override, fmt, metrics, preset,  # noqa: E402
                          simulate_native, summary_native, variant)
 
 EQUAL_TOL = 1e-9
@@ -43,7 +43,7 @@ SWEEP_EFFS = [0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]
 QUICK_OFFSETS_CM = [-6, 0, 6]
 QUICK_EFFS = [0.2, 1.0]
 
-# The readings of shared/design/paper-notes.md that we rerun under the alternative.
+# The readings of docs/readings.md that we rerun under the alternative.
 READINGS = [
     {
         "key": "remaining",
@@ -83,7 +83,7 @@ SOURCES = {
     "plant.mass": ("ours", "Lee et al. multirotor model (paper gives no m)"),
     "plant.com_offset": ("paper", "Section 6, Case 1 (Case 2 uses the largest offset: 'similar conditions', ours)"),
     "plant.com_offset_time": ("paper", "Section 6: 'in the 10th second'"),
-    "plant.effectiveness": ("paper, reading ours", "λ = diag{0.2, 0.17, 0.2} read as the lost fraction (paper-notes)"),
+    "plant.effectiveness": ("paper, reading ours", "λ = diag{0.2, 0.17, 0.2} read as the lost fraction (docs/readings.md)"),
     "plant.fault_time": ("paper", "Section 6: 'as the 5th second'"),
     "plant.stuck_moment": ("ours", "no stuck fault in the paper's simulations"),
     "plant.stuck_time": ("ours", "unused (no stuck fault)"),
@@ -105,13 +105,18 @@ SOURCES = {
     "ftc.h_leakage": ("ours", "leakage l_ĥ not given"), "ftc.k_vartheta": ("ours", "k_ϑ not given"),
     "ftc.kb": ("ours", "k_b not given; puts the boundary above the references"),
     "ftc.interval": ("ours", "T not given"), "ftc.critic_leakage": ("ours", "ℓc not given"),
-    "ftc.kappa_leakage": ("ours", "l_κ not given (κ̂c reading of (25), paper-notes)"),
+    "ftc.kappa_leakage": ("ours", "l_κ not given (κ̂c reading of (25), docs/readings.md)"),
     "ftc.filter_time_constant": ("ours", "ω̇c is not available; first-order command filter"),
     "ftc.chi_max": ("ours", "projection bound keeping N(χ) finite"),
     "ftc.chi_initial": ("paper (Lemma 1)", "χ(0) = 0"), "ftc.h_initial": ("ours", "ĥ(0) not given"),
     "ftc.constraint_enabled": ("paper", "on; off is Case 2's control group"),
     "ftc.penalty": ("paper, as printed", "signed is the alternative"),
     "ftc.sample_time": ("ours", "sample time never given"),
+    "ftc.ablation": ("ours", "switches that remove one mechanism each, for the ablations; all off in every preset"),
+    "ftc.law": ("paper", "`paper` is the printed law; `hardened` (ours) adds repairs"),
+    "ftc.moment_limit": ("ours", "limit on the controller's output; above u_max, so inactive in the paper presets"),
+    "ftc.hardened": ("ours", "repairs of the hardened law, read only when law = hardened"),
+    "ftc.nominal_inertia": ("ours", "used only by the hardened law's gain scaling"),
     "smc_ndo.surface_slope": ("ours", "paper gives no SMC+NDO gains; paper-equivalent = the FTC's k1"),
     "smc_ndo.reaching_gain": ("ours", "paper-equivalent = the FTC's k_a"),
     "smc_ndo.switching_gain": ("ours", "boundary-layer switching term"),
@@ -141,6 +146,11 @@ def v2s(v):
 
 # ----------------------------------------------------------------------------- per-run extras
 
+def mean_rms_axes(t, err, lo, hi):
+    """RMS of |γᵢ − γcᵢ| per axis over [lo, hi) (NaN when the window is empty)."""
+    w = (t >= lo) & (t < hi)
+    return np.sqrt((err[w] ** 2).mean(axis=0)) if w.any() else np.full(3, np.nan)
+
 def window_stats(run, bnd=None, transient=2.0):
     t = run["time"]
     err = np.abs(np.column_stack([run[a] - run[a + "_ref"] for a in AXES]))
@@ -157,6 +167,8 @@ def window_stats(run, bnd=None, transient=2.0):
     lw = min(LAST_WINDOW, tend / 2)
     return {
         "rms_pre_shift": rms(2.0, 10.0), "rms_post_shift": rms(10.0, tend + 1),
+        "rms_after_fault": rms(5.0, tend + 1), "mean_rms_after_fault": float(np.mean(mean_rms_axes(t, err, 5.0, tend + 1))),
+        "mean_rms_post_shift": float(np.mean(mean_rms_axes(t, err, 10.0, tend + 1))),
         "max_before_22": mx(12.0, 22.0), "max_after_22": mx(22.0, tend + 1),
         "max_last": mx(tend - lw, tend + 1),
         "t_unbounded": (float(t[np.argmax((err >= 1.0).any(axis=1))]) if (err >= 1.0).any() else None),
@@ -209,6 +221,250 @@ def reading_transform(rd):
                 s = variant(s, s["name"], **{f"controller__params__{k}": v})
         return s
     return tr
+
+
+# ----------------------------------------------------------------------------- ablations
+
+# An ablation "shows the effect" of a mechanism when removing it worsens the claimed metric by at
+# least this fraction (mean RMS error, or the error after the event the claim is about).
+SHOWS_EFFECT = 0.10
+# For the constraint the effect is the shorter time outside the set: removing a mechanism shows
+# it when it gives back at least this share of the reduction (unconstrained − constrained).
+CONSTRAINT_SHARE = 0.5
+# "Degrades measurably": RMS error after the CoM shift at least this multiple of the RMS error
+# over the same window of the same run without the shift (or the run unbounded).
+DEGRADED = 1.10
+COM_SWEEP_CM = [0, 10, 20, 30, 40, 45, 50, 55, 60, 65, 70, 75, 80]
+QUICK_COM_SWEEP_CM = [0, 60]
+
+# The paper's mechanisms, each removed by a switch of the scenario file (FtcParams): key ->
+# (what is removed, FTC parameters to set, `ablation` switches to set).
+ABLATIONS = {
+    "no-constraint": ("the whole state constraint (`constraint_enabled = false`)", {"constraint_enabled": False}, {}),
+    "no-penalty": ("the penalty of (28) (`ell_gamma = 0`)", {"ell_gamma": 0.0}, {}),
+    "no-gamma-in-actor": ("Γ̂ in the actor's error term of (42)–(43) (`no_gamma_in_actor`)", {}, {"no_gamma_in_actor": True}),
+    "no-critic-paths": ("both paths of the critic: `ell_gamma = 0` and `no_gamma_in_actor`", {"ell_gamma": 0.0}, {"no_gamma_in_actor": True}),
+    "no-actor": ("the actor (`no_actor`: f̂ = 0, Ŵa frozen at 0)", {}, {"no_actor": True}),
+    "no-adaptive-bound": ("the adaptive bound (`no_adaptive_bound`: ĥ frozen at ĥ(0), tanh term removed)", {}, {"no_adaptive_bound": True}),
+    "fixed-gain": ("the Nussbaum adaptation (`fixed_gain`: N(χ) replaced by a constant, χ frozen)", {}, {"fixed_gain": None}),
+}
+CASE2_ABLATIONS = ["no-penalty", "no-gamma-in-actor", "no-critic-paths", "no-actor", "no-adaptive-bound", "fixed-gain"]
+DJ_ABLATIONS = ["no-adaptive-bound", "no-actor", "fixed-gain"]
+
+
+def fixed_gain_value(run, fault_time):
+    """The constant that replaces N(χ) in the `fixed-gain` ablation: the mean over the axes of the
+    N(χᵢ) the adaptive run has reached at the fault (or at its end, if shorter), so the ablated
+    controller starts the fault with the same gain but cannot raise it."""
+    t = run["time"]
+    k = int(np.searchsorted(t, fault_time)) if t[-1] >= fault_time else len(t) - 1
+    k = min(k, len(t) - 1)
+    return float(np.mean([run[f"N_{x}"][k] for x in "xyz"]))
+
+
+def ablated(sc, key, name=None, fixed_gain=None):
+    """A copy of the FTC scenario `sc` with the mechanism `key` of ABLATIONS removed."""
+    _, params, switches = ABLATIONS[key]
+    s = json.loads(json.dumps(sc))
+    s["name"] = name or f"{sc['name']}--{key}"
+    p = s["controller"]["params"]
+    for k, v in params.items():
+        if k not in p:
+            raise KeyError(f"controller.params.{k}: no such FTC parameter")
+        p[k] = v
+    if switches:
+        if "ablation" not in p:
+            raise KeyError("controller.params.ablation: this ftc CLI has no ablation switches (rebuild it from main)")
+        sw = dict(switches)
+        if "fixed_gain" in sw:
+            if not fixed_gain or fixed_gain <= 0:
+                raise ValueError(f"fixed_gain must be > 0, got {fixed_gain}")
+            sw["fixed_gain"] = fixed_gain
+        p["ablation"] = dict(p["ablation"], **sw)
+    return s
+
+
+def run_batch(scens, out_dir, hook, workers=2, keep=()):
+    """Native runs of `scens` (two at a time), CSV per run in `out_dir`, each handed to `hook`
+    in the order given; returns the runs named in `keep`."""
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    kept = {}
+
+    def one(sc):
+        return sc, simulate_native(sc, out_dir / f"{sc['name']}.csv")
+
+    with ThreadPoolExecutor(workers) as ex:
+        for sc, r in ex.map(one, scens):
+            hook(sc, r, metrics(r, sc))
+            if sc["name"] in keep:
+                kept[sc["name"]] = r
+    return kept
+
+
+def com_sweep(duration, quick, log, workers=2):
+    """Case 1 (Δx along x at 10 s), both controllers, both gain sets, the shift grown until the
+    nominal-inertia baseline degrades; returns {(gains, controller): [(cm, ratio, bounded)]} with
+    ratio = RMS error after the shift / the same window of the run without the shift."""
+    sizes = QUICK_COM_SWEEP_CM if quick else COM_SWEEP_CM
+    bases = [("paper", "ftc", "paper-case1-dx-p4.5cm"), ("paper", "smc_ndo", "paper-case1-smc-ndo-dx-p4.5cm"),
+             ("tuned", "ftc", "tuned-case1-dx-p4.5cm"), ("tuned", "smc_ndo", "tuned-case1-smc-ndo-dx-p4.5cm")]
+    jobs = []
+    for g, c, name in bases:
+        b = duration_override(preset(name), duration)
+        for cm in sizes:
+            jobs.append(((g, c), cm, variant(b, f"{name}--dx{cm:g}cm", plant__com_offset=[cm / 100.0, 0.0, 0.0])))
+    t0 = time.time()
+
+    def one(j):
+        r = simulate_native(j[2])
+        return float(np.mean(window_stats(r)["mean_rms_post_shift"])), bool(r["_summary"]["bounded"])
+
+    with ThreadPoolExecutor(workers) as ex:
+        res = list(ex.map(one, jobs))
+    out = {}
+    for (key, cm, _), (rms, bd) in zip(jobs, res):
+        out.setdefault(key, []).append([cm, rms, bd])
+    for key, rows in out.items():
+        ref = rows[0][1]
+        for r in rows:
+            r[1] = r[1] / ref if (r[2] and ref > 0) else float("nan")
+    log(f"  CoM-shift sweep: {len(jobs)} native runs in {time.time() - t0:.0f} s")
+    return {k: [tuple(r) for r in v] for k, v in out.items()}
+
+
+def degraded_at(rows):
+    """First shift (cm) at which the run is unbounded or its ratio reaches DEGRADED."""
+    for cm, ratio, bd in rows:
+        if cm > 0 and (not bd or (np.isfinite(ratio) and ratio >= DEGRADED)):
+            return cm
+    return None
+
+
+# ----------------------------------------------------------------------------- matched baseline
+
+def rate_gains_smc(p):
+    """The baseline's linearised rate-loop gain at hover, ∂τ/∂s at s = 0: J*ᵢ(Kᵢ + k_swᵢ/φ)
+    (tanh(s/φ) has slope 1/φ at 0); also J*ᵢKᵢ alone."""
+    j = np.array(p["inertia"])
+    k = np.array(p["reaching_gain"])
+    sw = np.array(p["switching_gain"]) / p["boundary_layer"]
+    return j * (k + sw), j * k
+
+
+def matched_smc(ftc_run, ftc_sc, smc_sc, transient):
+    """SMC+NDO with its linearised closed-loop bandwidths at hover matched to the FTC's.
+
+    Linearised about hover (γ = ω = 0, no disturbance) the FTC's rate loop is J ż₃ = −k_a N(χ) z₃:
+    𝔖 of (36) vanishes with ω and ω̇c, so the robust term ĥΨ tanh(·) does too, and the actor's
+    features are flat (b = 10), so f̂ has no slope. Its rate bandwidth is k_a N(χᵢ)/J*ᵢ, with
+    N(χᵢ) taken at its mean after the transient; its attitude bandwidth is k₁. The baseline's
+    are Kᵢ + k_swᵢ/φ and c_s. Matched: c_s = k₁ and Kᵢ = k_a N̄ᵢ/J*ᵢ − k_swᵢ/φ; every other
+    baseline parameter (observer, boundary layer, command filter) unchanged."""
+    fp = ftc_sc["controller"]["params"]
+    t = ftc_run["time"]
+    w = t >= transient
+    nbar = np.array([float(ftc_run[f"N_{x}"][w].mean()) for x in "xyz"])
+    s = json.loads(json.dumps(smc_sc))
+    s["name"] = f"{smc_sc['name']}--matched-bandwidth"
+    p = s["controller"]["params"]
+    j = np.array(ftc_sc["plant"]["inertia"])
+    k = fp["ka"] * nbar / j - np.array(p["switching_gain"]) / p["boundary_layer"]
+    if np.any(k <= 0):
+        raise ValueError(f"matched reaching gain not positive: {k}")
+    p["surface_slope"] = list(fp["k1"])
+    p["reaching_gain"] = [float(x) for x in k]
+    return s, nbar
+
+
+def reading_of(sc):
+    """The *reading* column of a verdict run, from its name."""
+    parts = sc["name"].split("--")[1:]
+    words = []
+    for p in parts:
+        if p in ABLATIONS:
+            words.append(f"ablation: {p}")
+        elif p == "matched-bandwidth":
+            words.append("matched bandwidth")
+        elif p.startswith("dx"):
+            words.append(f"Δx = {p[2:-2]} cm")
+        else:
+            words.append(p)
+    return ", ".join(words)
+
+
+def verdict_runs(args, out_dir, img_dir, figs, log):
+    """The runs behind the verdicts (native CLI): the ablation of each mechanism on Case 2,
+    the baseline at matched bandwidth, the CoM-shift sweep and the ablations at the shift it
+    finds. Returns the inputs of `claims` and of the sections *Ablations*, *Matched baseline*
+    and *Despite ΔJ*."""
+    abl = Collector(compare_native=False)
+    hook = lambda sc, r, m: abl.hook(reading_of(sc))(sc, r, m)  # noqa: E731
+    base, fixed = {}, {}
+    scens = []
+    for gs in ("paper", "tuned"):
+        b = duration_override(preset(f"{gs}-case2-constrained"), args.duration)
+        rb = simulate_native(b)
+        base[gs] = (b, rb)
+        fixed[gs] = fixed_gain_value(rb, float(b["plant"]["fault_time"]))
+        scens += [ablated(b, k, fixed_gain=fixed[gs]) for k in CASE2_ABLATIONS]
+    b, rb = base["paper"]
+    smc_p = duration_override(preset("paper-case2-smc-ndo"), args.duration)
+    matched, nbar = matched_smc(rb, b, smc_p, float(b["transient"]))
+    scens.append(matched)
+    log(f"  ablations and matched baseline: {len(scens)} native runs")
+    run_batch(scens, out_dir, hook)
+
+    sweep_rows = com_sweep(args.duration, args.quick, log)
+    dxp = degraded_at(sweep_rows[("paper", "smc_ndo")])
+    dxt = degraded_at(sweep_rows[("tuned", "smc_ndo")])
+    cm = dxp if dxp is not None else max(r[0] for r in sweep_rows[("paper", "smc_ndo")])
+    dj = []
+    for name in ("paper-case1-dx-p4.5cm", "paper-case1-smc-ndo-dx-p4.5cm"):
+        dj.append(variant(duration_override(preset(name), args.duration), f"{name}--dx{cm:g}cm", plant__com_offset=[cm / 100.0, 0.0, 0.0]))
+    dj += [ablated(dj[0], k, fixed_gain=fixed["paper"]) for k in DJ_ABLATIONS]
+    log(f"  ablations at Δx = {cm:g} cm: {len(dj)} native runs")
+    run_batch(dj, out_dir, hook)
+
+    # Effective rate gains: the FTC's k_a·N(χ(t)) against the baseline's J*(K + k_sw/φ).
+    bt, rt = base["tuned"]
+    g_pe, jk_pe = rate_gains_smc(smc_p["controller"]["params"])
+    g_m, jk_m = rate_gains_smc(matched["controller"]["params"])
+    smc_t = preset("tuned-case2-smc-ndo")["controller"]["params"]
+    g_t, jk_t = rate_gains_smc(smc_t)
+    ka_p, ka_t = b["controller"]["params"]["ka"], bt["controller"]["params"]["ka"]
+    w = rb["time"] >= float(b["transient"])
+    kn = np.column_stack([ka_p * rb[f"N_{x}"] for x in "xyz"])[w]
+    times = [t for t in (2.0, 5.0, 10.0, 20.0) if t <= rb["time"][-1]] + [float(rb["time"][-1])]
+
+    def at(run, ka, t):
+        k = min(int(np.searchsorted(run["time"], t)), len(run["time"]) - 1)
+        return [ka * run[f"N_{x}"][k] for x in "xyz"]
+
+    gains = {
+        "ftc_min": float(kn.min()) if kn.size else float("nan"), "ftc_max": float(kn.max()) if kn.size else float("nan"),
+        "smc_jk": jk_pe, "smc_bl": g_pe - jk_pe, "times": times,
+        "ftc_paper": [at(rb, ka_p, t) for t in times], "ftc_tuned": [at(rt, ka_t, t) for t in times],
+        "smc": [("paper-equivalent", smc_p["controller"]["params"], jk_pe, g_pe), ("matched bandwidth", matched["controller"]["params"], jk_m, g_m),
+                ("tuned", smc_t, jk_t, g_t)],
+        "nbar": nbar,
+    }
+    p = img_dir / "effective_gain.png"
+    ftc_plots.effective_gains([("paper gains", rb, ka_p, {"color": "tab:blue"}), ("tuned", rt, ka_t, {"color": "tab:purple"})],
+                              [("paper-equivalent", g_pe, {"color": "tab:green", "ls": ":"}), ("matched bandwidth", g_m, {"color": "tab:olive", "ls": "--"}),
+                               ("tuned", g_t, {"color": "tab:red", "ls": "-."})],
+                              p, "Case 2: the FTC's effective rate gain k_a·N(χ) and the baseline's J*(K + k_sw/φ)")
+    figs["effective_gain"] = p
+    p = img_dir / "com_sweep.png"
+    styles = {("paper", "ftc"): {"color": "tab:blue"}, ("paper", "smc_ndo"): {"color": "tab:green", "ls": ":"},
+              ("tuned", "ftc"): {"color": "tab:purple"}, ("tuned", "smc_ndo"): {"color": "tab:red", "ls": "-."}}
+    ftc_plots.com_shift_sweep([(f"{'FTC' if c == 'ftc' else 'SMC+NDO'}, {gs} gains", [r[0] for r in rows], [r[1] for r in rows], styles[(gs, c)])
+                               for (gs, c), rows in sorted(sweep_rows.items())], DEGRADED, p,
+                              "Case 1: CoM shift along x at 10 s, RMS error after it relative to no shift")
+    figs["com_sweep"] = p
+    return {"abl": abl, "sweep": sweep_rows, "dx_paper": dxp, "dx_tuned": dxt, "dj_cm": cm,
+            "dj_base": dj[0]["name"], "dj_smc": dj[1]["name"], "matched_name": matched["name"], "gains": gains, "fixed_gain": fixed,
+            "dj_mass": float(b["plant"]["mass"]), "dj_inertia": b["plant"]["inertia"]}
 
 
 # ----------------------------------------------------------------------------- tuning
@@ -332,7 +588,23 @@ def mean_rms(r):
     return sum(r["metrics"]["rms_error"]) / 3
 
 
-def claims(col, alt_rows, figs, rel):
+def rad_txt(x):
+    """A metric value for the claims: "unbounded" for a run that left the bounded set."""
+    return "unbounded" if x == float("inf") else (f"{fmt(x)} rad" if math.isfinite(x) else "—")
+
+
+def pct_txt(worse):
+    return "∞" if worse == float("inf") else (f"{'+' if worse >= 0 else ''}{fmt(100 * worse, 2)}" if math.isfinite(worse) else "—")
+
+
+def same_metrics(a, b):
+    """Two rows with the same figures of merit (names aside)."""
+    ka = {k: v for k, v in a["metrics"].items() if k != "name"}
+    kb = {k: v for k, v in b["metrics"].items() if k != "name"}
+    return ka == kb
+
+
+def claims(col, alt_rows, figs, rel, V):
     """The paper's claims one by one, each with its verdict computed from the rows."""
     out = []
     g = col.get
@@ -347,24 +619,68 @@ def claims(col, alt_rows, figs, rel):
     def bounded_all(names):
         return all(g(n)["metrics"]["bounded"] for n in names)
 
-    # C1 FTC tracks through the CoM shift.
+    # C1 FTC tracks through the CoM shift; "despite ΔJ" put to a test by a sweep of the shift.
     ftc_names = [f"paper-case1-{s}" for s in offs]
     worst = max(mean_rms(g(n)) for n in ftc_names)
     peak10 = max(max(p["max_error"]) for n in ftc_names for p in g(n)["metrics"]["fault_peaks"] if p["event"] == "com_offset")
-    ok = bounded_all(ftc_names) and worst < 0.05
     pre = max(g(n)["extra"]["rms_pre_shift"] for n in ftc_names)
     post = max(g(n)["extra"]["rms_post_shift"] for n in ftc_names)
-    v = "**reproduced**" if ok else "**not reproduced**"
+    sw = V["sweep"]
+    dxp, dxt = V["dx_paper"], V["dx_tuned"]
+    sizes = [r[0] for r in sw[("paper", "smc_ndo")]]
+
+    def ratio_at(key, cm):
+        return next((r[1] for r in sw[key] if r[0] == cm), float("nan"))
+
+    holds = bounded_all(ftc_names) and worst < 0.05
+    big = max(abs(100 * g(n)["scenario"]["plant"]["com_offset"][0]) for n in ftc_names)
+    txt = (f"Paper gains, the paper's four offsets: all bounded = {bounded_all(ftc_names)}, worst mean RMS after the transient {fmt(worst)} rad, "
+           f"RMS before / after the shift (worst offset) {fmt(pre)} / {fmt(post)} rad, largest error in the 3 s after the shift {fmt(peak10)} rad. ")
+    if dxp is None or dxp > big:
+        txt += (f"The paper's offsets (up to {fmt(big)} cm) are below the smallest shift that degrades the baseline, so they do not test \"despite ΔJ\"; "
+                "the sweep of section *Despite ΔJ* does. ")
+    cm = V["dj_cm"]
+    base = V["abl"].get(V["dj_base"])
+    b_rms = base["extra"]["mean_rms_post_shift"]
+    shows, parts = [], []
+    for key in DJ_ABLATIONS:
+        r = V["abl"].get(f"{V['dj_base']}--{key}")
+        a_rms = r["extra"]["mean_rms_post_shift"] if r["metrics"]["bounded"] else float("inf")
+        worse = (float("inf") if a_rms == float("inf") else a_rms / b_rms - 1) if b_rms > 0 else float("nan")
+        if worse >= SHOWS_EFFECT:
+            shows.append(key)
+        parts.append(f"without {key.replace('no-', '').replace('-', ' ')} {rad_txt(a_rms)} ({pct_txt(worse)} %, row `{V['dj_base']}--{key}`)")
+    abl_txt = (f"Ablations at {cm:g} cm, mean RMS after the shift (with every mechanism {rad_txt(b_rms)}, row `{V['dj_base']}`): {'; '.join(parts)}. ")
+    if dxp is None:
+        v = "**not reproduced**"
+        txt += (f"Sweep of the shift, {sizes[1]:g}…{sizes[-1]:g} cm: the paper-equivalent baseline never degrades by ×{DEGRADED:g}, "
+                "so the claim is not put to a test within the grid. " + abl_txt)
+    else:
+        fr = ratio_at(("paper", "ftc"), dxp)
+        sr = ratio_at(("paper", "smc_ndo"), dxp)
+        ftc_holds = holds and math.isfinite(fr) and fr < DEGRADED
+        txt += (f"Sweep of the shift: the paper-equivalent baseline first degrades at Δx = {dxp:g} cm (RMS after the shift "
+                f"{'×' + fmt(sr) if math.isfinite(sr) else 'unbounded'} of the same window without it), the tuned baseline at "
+                f"{fmt(dxt) + ' cm' if dxt is not None else '— (never within the grid)'}; the FTC at {dxp:g} cm: "
+                f"{'×' + fmt(fr) if math.isfinite(fr) else 'unbounded'}. " + abl_txt)
+        if ftc_holds and shows:
+            v = "**reproduced**"
+            txt += f"The FTC holds where the baseline degrades, and the effect needs {', '.join(shows)}. "
+        elif ftc_holds:
+            v = "**not reproduced**"
+            txt += ("The FTC does hold where the baseline degrades, but no adaptive mechanism of the paper is the cause: removing each changes the error "
+                    f"by less than {SHOWS_EFFECT:.0%}. What causes it is that the FTC law contains no model of J (no J*), so ΔJ enters only as a change "
+                    "of plant gain and an extra disturbance, while the baseline inverts the nominal J*. ")
+        else:
+            v = "**not reproduced**"
+            txt += "The FTC degrades as well. "
     alt_txt = []
     for key in ("remaining", "thrust"):
         rs = [alt(n, key) for n in ftc_names]
         if all(rs):
             alt_txt.append(f"under *{key}*: bounded {'in all four' if all(r['metrics']['bounded'] for r in rs) else '**not** in all four'}, worst mean RMS {fmt(max(mean_rms(r) for r in rs))} rad")
     out.append(("The FTC keeps good tracking despite the unknown ΔJ after the CoM shift (Figs. 3–8, (·)₃…(·)₆).", v,
-                f"Paper gains, four offsets: all bounded = {bounded_all(ftc_names)}, worst mean RMS after the transient {fmt(worst)} rad, "
-                f"RMS before / after the shift (worst offset) {fmt(pre)} / {fmt(post)} rad, largest error in the 3 s after the shift {fmt(peak10)} rad. "
-                f"Rows `paper-case1-*`; figures `case1_roll/pitch/yaw`. Readings that matter: effectiveness, eccentric model; {'; '.join(alt_txt)}."))
-
+                txt + f"Rows `paper-case1-*`; figures `case1_roll/pitch/yaw`, `com_sweep`. Readings that matter: effectiveness, eccentric model; {'; '.join(alt_txt)}."))
     # C2 SMC+NDO diverges after the CoM shift.
     smc_names = [f"paper-case1-smc-ndo-{s}" for s in offs] + [f"tuned-case1-smc-ndo-{s}" for s in offs]
     smc_b = bounded_all(smc_names)
@@ -398,7 +714,10 @@ def claims(col, alt_rows, figs, rel):
     out.append(("The SMC-based controller that relies on (J*)⁻¹ diverges after the CoM shift at 10 s (Figs. 3–5, α/β/μ_com).", v,
                 f"SMC+NDO, paper-equivalent and tuned gains, four offsets each: all bounded = {smc_b}; RMS error after the shift over RMS before it is at most ×{fmt(growth)} "
                 f"({'no divergence: ' if smc_b and growth < 1.5 else ''}the largest shift, {fmt(100 * dx)} cm, changes the diagonal of J by at most {fmt(100 * rel_dj)} %, which the observer absorbs as part of the lumped disturbance). "
-                f"Rows `*-case1-smc-ndo-*`; figures `case1_*` right-hand column. Readings that matter: effectiveness, eccentric model; {'; '.join(alt_div)}."))
+                f"Beyond the paper's offsets (section *Despite ΔJ*): the paper-equivalent baseline degrades from Δx = {fmt(dxp) + ' cm' if dxp is not None else '— (not within the grid)'}, "
+                f"the tuned one from {fmt(dxt) + ' cm' if dxt is not None else '— (not within the grid)'}"
+                f"{' (unbounded there)' if dxt is not None and not next(r[2] for r in sw[('tuned', 'smc_ndo')] if r[0] == dxt) else ''}. "
+                f"Rows `*-case1-smc-ndo-*`; figures `case1_*` right-hand column, `com_sweep`. Readings that matter: effectiveness, eccentric model; {'; '.join(alt_div)}."))
 
     # C3 degradation with the offset.
     dxs = [100 * g(f"paper-case1-{s}")["scenario"]["plant"]["com_offset"][0] for s in offs]
@@ -448,11 +767,40 @@ def claims(col, alt_rows, figs, rel):
                 f"{fmt(u['extra']['max_after_22'])} rad against {fmt(u['extra']['max_before_22'])} rad in 12–22 s (paper gains).{' Nothing happens at 22 s in our runs.' if not fails else ''} "
                 f"Row `paper-case2-unconstrained`; figure `case2_attitude_paper`. Readings that matter: every plant reading; {'; '.join(alt_u)}."))
 
-    # C5 constraint keeps / pulls back the state.
+    # C5 constraint keeps / pulls back the state; each path of the critic removed in turn.
     c, uu = g("paper-case2-constrained"), g("paper-case2-unconstrained")
     tc, tu = c["metrics"]["time_outside_constraint"], uu["metrics"]["time_outside_constraint"]
     ec, eu = c["metrics"]["largest_excursion"], uu["metrics"]["largest_excursion"]
-    v = "**reproduced**" if tc == 0 and tu > 0 else ("**partly reproduced**" if tc < tu else "**not reproduced**")
+    A = V["abl"].get
+    share = {}
+    for key in ("no-penalty", "no-gamma-in-actor", "no-critic-paths"):
+        tm = A(f"paper-case2-constrained--{key}")["metrics"]["time_outside_constraint"]
+        share[key] = ((tm - tc) / (tu - tc) if tu > tc else float("nan"), tm)
+    pen_shows = math.isfinite(share["no-penalty"][0]) and share["no-penalty"][0] >= CONSTRAINT_SHARE
+    act_shows = math.isfinite(share["no-gamma-in-actor"][0]) and share["no-gamma-in-actor"][0] >= CONSTRAINT_SHARE
+    same_as_off = same_metrics(A("paper-case2-constrained--no-critic-paths"), uu)
+    if tc == 0 and tu > 0 and pen_shows:
+        v = "**reproduced**"
+    elif tc < tu and ec < eu and pen_shows:
+        v = "**partly reproduced**"
+    else:
+        v = "**not reproduced**"
+    cause = ""
+    if tc < tu and not pen_shows:
+        cause = (f"The penalty is not the cause: without it (ℓΓ = 0) the time outside is {fmt(share['no-penalty'][1], 4)} s "
+                 f"({fmt(100 * share['no-penalty'][0], 2)} % of the reduction given back). "
+                 + (f"The cause is Γ̂ in the actor's error term of (42)–(43): removed from there, with the penalty kept, the time outside is "
+                    f"{fmt(share['no-gamma-in-actor'][1], 4)} s against {fmt(tu, 4)} s unconstrained ({fmt(100 * share['no-gamma-in-actor'][0], 3)} % given back). "
+                    if act_shows else "Neither critic path alone gives back half of the reduction. ")
+                 + ("The largest excursion is the same with and without the constraint. " if ec >= eu else ""))
+    ct, ut = g("tuned-case2-constrained"), g("tuned-case2-unconstrained")
+    tuned_same = same_metrics(ct, ut)
+    tuned_txt = ""
+    if tuned_same and ct["extra"]["gamma_hat_absmax"] == 0 and ct["extra"]["kappa_hat_max"] == 0:
+        tuned_txt = ("The tuned constrained and unconstrained rows are identical because the critic never activates with the tuned gains: the state never "
+                     f"leaves the set ({fmt(ct['metrics']['time_outside_constraint'])} s outside), so the reward κ(z₁) of (18) stays 0 and Γ̂ and κ̂c stay exactly 0. ")
+    elif tuned_same:
+        tuned_txt = "The tuned constrained and unconstrained rows are identical. "
     alt_c = []
     for key in ("signed", "active-critic", "remaining", "thrust"):
         r = alt("paper-case2-constrained", key)
@@ -461,17 +809,35 @@ def claims(col, alt_rows, figs, rel):
             ref_u = ru if ru else uu
             alt_c.append(f"under *{key}*: {fmt(r['metrics']['time_outside_constraint'])} s outside (unconstrained {fmt(ref_u['metrics']['time_outside_constraint'])} s), largest excursion {fmt(r['metrics']['largest_excursion'])} rad, peak penalty ‖·‖ {fmt(r['extra']['penalty_max'])} rad/s")
     out.append(("The critic-based state constraint keeps the attitude in the constraint set and pulls it back when it crosses the boundary (Case 2, Section 7).", v,
-                f"Paper gains, Δx = 4.5 cm, boundary k_b√c_κ = {fmt(float(np.sqrt(0.23) * 0.25), 4)} rad: time outside {fmt(tc)} s constrained vs {fmt(tu)} s unconstrained, largest excursion {fmt(ec)} vs {fmt(eu)} rad; "
+                f"Paper gains, Δx = 4.5 cm, boundary k_b√c_κ = {fmt(float(boundary(c['scenario'])[0]), 4)} rad: time outside {fmt(tc, 4)} s constrained vs {fmt(tu, 4)} s unconstrained, largest excursion {fmt(ec)} vs {fmt(eu)} rad; "
                 f"peak penalty ‖ℓΓΓ̂(pᵀκ̂c)‖ {fmt(c['extra']['penalty_max'])} rad/s, peak |Γ̂| {fmt(c['extra']['gamma_hat_absmax'])}. Time outside after the transient: {fmt(c['extra']['outside_after_transient'])} s constrained vs {fmt(uu['extra']['outside_after_transient'])} s unconstrained. "
+                f"Ablations: without the penalty {fmt(share['no-penalty'][1], 4)} s (row `paper-case2-constrained--no-penalty`), "
+                f"without Γ̂ in the actor {fmt(share['no-gamma-in-actor'][1], 4)} s (row `paper-case2-constrained--no-gamma-in-actor`), "
+                f"without both {fmt(share['no-critic-paths'][1], 4)} s (row `paper-case2-constrained--no-critic-paths`, {'identical to' if same_as_off else 'not identical to'} the unconstrained run). "
+                f"A mechanism shows the effect when removing it gives back at least {CONSTRAINT_SHARE:.0%} of the reduction. {cause}{tuned_txt}"
                 f"Rows `paper-case2-*`; figures `case2_attitude_paper`, `case2_adaptive_paper`. Readings that matter: penalty sign, critic widths/rate, κ̂c reading; {'; '.join(alt_c)}."))
 
-    # C6 FTC beats SMC+NDO.
+    # C6 FTC beats SMC+NDO: paper gains, matched bandwidth, both tuned.
     fp, sp = mean_rms(g("paper-case2-constrained")), mean_rms(g("paper-case2-smc-ndo"))
     ft, st = mean_rms(g("tuned-case2-constrained")), mean_rms(g("tuned-case2-smc-ndo"))
-    v = "**reproduced**" if fp < sp and ft < st else ("**partly reproduced**" if fp < sp or ft < st else "**not reproduced**")
+    m = V["abl"].get(V["matched_name"])
+    sm = mean_rms(m)
+    win_m, win_t = fp < sm, ft < st
+    if fp < sp and win_m and win_t:
+        v = "**reproduced**"
+    elif win_m or win_t:
+        v = "**partly reproduced**"
+    else:
+        v = "**not reproduced**"
+    eg = V["gains"]
+    gtxt = (f"Effective rate gain (section *Matched baseline*): the FTC's k_a·N(χ) ranges over {fmt(eg['ftc_min'])}…{fmt(eg['ftc_max'])} N·m·s/rad after the transient (paper gains), "
+            f"the paper-equivalent baseline's J*K is {per_axis(eg['smc_jk'])} plus {per_axis(eg['smc_bl'])} from the boundary layer (J*k_sw/φ). ")
     out.append(("The proposed scheme tracks better than SMC+NDO (Case 2 comparison).", v,
-                f"Mean RMS FTC / SMC+NDO: {fmt(fp)} / {fmt(sp)} rad with the paper's (and paper-equivalent) gains, {fmt(ft)} / {fmt(st)} rad when both are tuned by the same search. "
-                f"{'With fair tuning the baseline is better.' if st < ft else ''} Rows `*-case2-constrained`, `*-case2-smc-ndo`; figures `case2_attitude_paper`, `case2_attitude_tuned`. Readings that matter: effectiveness, eccentric model, the baseline's gains (the paper gives none)."))
+                f"Mean RMS FTC / SMC+NDO: {fmt(fp)} / {fmt(sp)} rad with the paper's (and paper-equivalent) gains; {fmt(fp)} / {fmt(sm)} rad with the baseline's linearised "
+                f"bandwidths at hover matched to the FTC's (row `{V['matched_name']}`); {fmt(ft)} / {fmt(st)} rad when both are tuned by the same search. " + gtxt
+                + ("The paper-gain win is a gain mismatch: at matched bandwidth the baseline is better. " if fp < sp and not win_m else "")
+                + ("With equal tuning the baseline is better. " if not win_t else "")
+                + "Rows `*-case2-constrained`, `*-case2-smc-ndo*`; figures `case2_attitude_paper`, `case2_attitude_tuned`, `effective_gain`. Readings that matter: effectiveness, eccentric model, the baseline's gains (the paper gives none)."))
 
     # C7 boundedness.
     nb = sum(r["metrics"]["bounded"] for r in col.rows)
@@ -490,7 +856,102 @@ def claims(col, alt_rows, figs, rel):
                 f"so boundedness is shown over the horizon only, not convergence of the Nussbaum states. "
                 f"Other readings: " + "; ".join(f"*{k}* {b[0]} of {b[1]}" for k, b in by_reading.items()) + ". "
                 f"Figures `case1_adaptive`, `case2_adaptive_*`."))
+
+    # C8–C10 the rate loop's adaptive mechanisms, each removed on Case 2 (Δx = 4.5 cm).
+    for key, claim, metric, mlabel in [
+            ("fixed-gain", "The Nussbaum gain compensates the unknown loss of effectiveness after the fault at 5 s ((14)–(15), (41)).",
+             "mean_rms_after_fault", "mean RMS from the fault at 5 s to the end"),
+            ("no-actor", "The actor network compensates the unknown dynamics f and improves tracking ((38)–(43)).", "mean_rms", "mean RMS after the transient"),
+            ("no-adaptive-bound", "The adaptive bound ĥ with its robust term covers the remaining uncertainty, ΔJ included ((36)–(37), (41)).",
+             "mean_rms", "mean RMS after the transient")]:
+        parts, n_show, n = [], 0, 0
+        for gs in ("paper", "tuned"):
+            b = g(f"{gs}-case2-constrained")
+            a = V["abl"].get(f"{gs}-case2-constrained--{key}")
+            val = (lambda r: mean_rms(r)) if metric == "mean_rms" else (lambda r: r["extra"][metric])
+            vb = val(b)
+            va = val(a) if a["metrics"]["bounded"] else float("inf")
+            worse = (float("inf") if va == float("inf") else va / vb - 1) if vb > 0 else float("nan")
+            n += 1
+            n_show += bool(worse >= SHOWS_EFFECT)
+            extra = ""
+            if key == "fixed-gain":
+                extra = f", N = {fmt(V['fixed_gain'][gs])}"
+            parts.append(f"{gs} gains: {rad_txt(vb)} with it, {rad_txt(va)} without ({pct_txt(worse)} %{extra}; row `{gs}-case2-constrained--{key}`)")
+        v = "**reproduced**" if n_show == n else ("**partly reproduced**" if n_show else "**not reproduced**")
+        what = ABLATIONS[key][0]
+        txt = (f"Removed: {what}. {mlabel[0].upper() + mlabel[1:]}, {'; '.join(parts)}. The mechanism shows the effect when removing it worsens this by at least {SHOWS_EFFECT:.0%}"
+               + (" (the constant is the mean N(χᵢ) the adaptive run has reached at the fault)" if key == "fixed-gain" else "") + ".")
+        if n_show == 0:
+            txt += (" Removing it changes the tracking by less than that, so the tracking does not come from this mechanism"
+                    + (": a constant gain of the size N(χ) had reached does as well, i.e. the size of the gain matters, not its adaptation." if key == "fixed-gain" else
+                       ": it comes from the fixed-gain part of the law (k₁, k_a) and N(χ)."))
+        out.append((claim, v, txt))
     return out
+
+
+def verdict_sections(V, figs, rel, col):
+    """Sections *Ablations*, *Matched baseline* and *Despite ΔJ* (the evidence the claims cite)."""
+    L = ["## Ablations\n"]
+    L.append("Each mechanism the paper credits, removed by a switch of the scenario file and rerun natively on Case 2 (Δx = 4.5 cm); the runs are the rows "
+             "`*-case2-constrained--<ablation>` of the table above (column *reading*). A claim about a mechanism is **reproduced** or **partly reproduced** only "
+             f"if its ablation shows the effect: removing the mechanism worsens the claimed metric by at least {SHOWS_EFFECT:.0%}, or, for the time outside "
+             f"the constraint set, gives back at least {CONSTRAINT_SHARE:.0%} of the reduction the constraint brings.\n")
+    L.append("| ablation | removed | paper gains: mean RMS (rad) | time outside (s) | largest excursion (rad) | tuned: mean RMS (rad) | time outside (s) |\n|---|---|---|---|---|---|---|")
+    A = V["abl"].get
+    for key in ["no-constraint"] + CASE2_ABLATIONS:
+        cells = []
+        for gs in ("paper", "tuned"):
+            r = col.get(f"{gs}-case2-unconstrained") if key == "no-constraint" else A(f"{gs}-case2-constrained--{key}")
+            m = r["metrics"]
+            cells += [fmt(mean_rms(r)), fmt(m["time_outside_constraint"], 4)] + ([fmt(m["largest_excursion"])] if gs == "paper" else [])
+        L.append(f"| {key} | {ABLATIONS[key][0]} | " + " | ".join(cells) + " |")
+    cells = []
+    for gs in ("paper", "tuned"):
+        m = col.get(f"{gs}-case2-constrained")
+        cells += [fmt(mean_rms(m)), fmt(m["metrics"]["time_outside_constraint"], 4)] + ([fmt(m["metrics"]["largest_excursion"])] if gs == "paper" else [])
+    L.append("| none | (the full law) | " + " | ".join(cells) + " |")
+    L.append(f"\nThe `no-constraint` row is the paper's own control group, `*-case2-unconstrained`. The `fixed-gain` constant is N = {fmt(V['fixed_gain']['paper'])} (paper gains) "
+             f"and {fmt(V['fixed_gain']['tuned'])} (tuned): the mean over the axes of the N(χᵢ) the adaptive run has reached at the fault.\n")
+
+    G = V["gains"]
+    L.append("## Matched baseline\n")
+    nb = G["nbar"]
+    mp = G["smc"][1][1]
+    L.append("The paper-equivalent SMC+NDO gains copy the FTC's numbers (c_s = k₁, K = k_a), but the two laws use them differently: the FTC's rate-loop gain is "
+             "k_a·N(χ), the baseline's J*(K + k_sw/φ). The comparison at matched closed-loop conditions matches the **linearised bandwidths at hover**. "
+             "About hover (γ = ω = 0, no disturbance) the FTC's rate loop is J ż₃ = −k_a N(χ) z₃ (the regressor 𝔖 of (36) vanishes with ω and ω̇c, so the robust "
+             "term ĥΨ tanh(·) does too; with b = 10 the actor's features are flat, so f̂ has no slope), a rate bandwidth k_a N(χᵢ)/J*ᵢ and an attitude bandwidth k₁. "
+             "The baseline's are Kᵢ + k_swᵢ/φ and c_s. Matched: c_s = k₁ and Kᵢ = k_a N̄ᵢ/J*ᵢ − k_swᵢ/φ, with N̄ᵢ the mean of N(χᵢ) after the transient of the "
+             f"paper-gain run (N̄ = {per_axis(nb)}); this gives K = {per_axis(mp['reaching_gain'])} and c_s = {per_axis(mp['surface_slope'])}. "
+             f"Observer, boundary layer and filter are unchanged. Run: row `{V['matched_name']}`. The tuned-both comparison (rows `tuned-case2-*`) stays.\n")
+    hdr = " | ".join(f"t = {fmt(t)} s" for t in G["times"])
+    L.append(f"| controller | rate gain (N·m·s/rad), x / y / z | {hdr} |\n|---|---|" + "---|" * len(G["times"]))
+    L.append("| FTC, paper gains | k_a·N(χ(t)) | " + " | ".join(per_axis(v) for v in G["ftc_paper"]) + " |")
+    L.append("| FTC, tuned | k_a·N(χ(t)) | " + " | ".join(per_axis(v) for v in G["ftc_tuned"]) + " |")
+    for label, _, jk, gg in G["smc"]:
+        L.append(f"| SMC+NDO, {label} | J*K (constant) | " + " | ".join(per_axis(jk) for _ in G["times"]) + " |")
+        L.append(f"| SMC+NDO, {label} | J*(K + k_sw/φ) (constant) | " + " | ".join(per_axis(gg) for _ in G["times"]) + " |")
+    L.append("")
+    L.append(img(figs, "effective_gain", rel, "The FTC's effective rate gain k_a·N(χ) over time beside the baseline's constant J*(K + k_sw/φ) (paper-equivalent, matched, tuned)"))
+
+    L.append("## Despite ΔJ\n")
+    sw = V["sweep"]
+    m, jst = V["dj_mass"], V["dj_inertia"]
+    L.append("Case 1 with the CoM shift along x at 10 s grown until the nominal-inertia baseline degrades measurably: RMS error from 10 s to the end at least "
+             f"×{DEGRADED:g} of the same window of the run without the shift, or the run unbounded. The shift Δx adds mΔx² to J_yy and J_zz (parallel axis, (5)–(6)). "
+             "Each cell: RMS after the shift / RMS without it (— = unbounded).\n")
+    keys = [("paper", "ftc"), ("paper", "smc_ndo"), ("tuned", "ftc"), ("tuned", "smc_ndo")]
+    L.append("| Δx | ΔJ_yy / J*_yy | " + " | ".join(f"{'FTC' if c == 'ftc' else 'SMC+NDO'}, {gs}" for gs, c in keys) + " |\n|---|---|" + "---|" * len(keys))
+    for i, (cm, _, _) in enumerate(sw[keys[0]]):
+        L.append(f"| {cm:g} cm | {fmt(m * (cm / 100) ** 2 / jst[1])} | " + " | ".join(fmt(sw[k][i][1]) if sw[k][i][2] else "—" for k in keys) + " |")
+    L.append("")
+    dxp, dxt = V["dx_paper"], V["dx_tuned"]
+    L.append(f"Found: the paper-equivalent baseline degrades from Δx = {fmt(dxp) if dxp is not None else '— (not within the grid)'} cm, the tuned baseline from "
+             f"{fmt(dxt) if dxt is not None else '— (not within the grid)'} cm. At {V['dj_cm']:g} cm the FTC (paper gains) and its ablations are rows "
+             f"`{V['dj_base']}*`, the baseline row `{V['dj_smc']}`.\n")
+    L.append(img(figs, "com_sweep", rel, "CoM-shift sweep: RMS error after the shift relative to no shift, both controllers, both gain sets"))
+    return L
 
 
 def build_document(res, rel, backend_cases, args):
@@ -509,10 +970,10 @@ def build_document(res, rel, backend_cases, args):
 
     L.append("## The paper's claims, one by one\n")
     L.append("| # | claim | verdict | evidence |\n|---|---|---|---|")
-    for i, (c, v, e) in enumerate(claims(col, alt_rows, figs, rel), 1):
+    for i, (c, v, e) in enumerate(claims(col, alt_rows, figs, rel, res["verdicts"]), 1):
         L.append(f"| {i} | {c} | {v} | {e} |")
     L.append("")
-    L.append("Reading choices are listed in `shared/design/paper-notes.md` and `docs/paper-map.md`; the reruns under each alternative are in the table below (column *reading*) and in the section *Other readings*.\n")
+    L.append("Reading choices (what the paper says, what we chose, why) are in `docs/readings.md`, the equation-to-code map in `docs/paper-map.md`; the reruns under each alternative are in the table below (column *reading*) and in the section *Other readings*.\n")
 
     L.append("## Metrics\n")
     L.append("One row per controller × case (and per alternative reading). Errors |γ − γc| per axis roll φ / pitch θ / yaw ψ. "
@@ -520,8 +981,9 @@ def build_document(res, rel, backend_cases, args):
              "∫τ² dt of the commanded moment. Time outside: time with some |γᵢ| above k_b√c_κ; the baseline is judged against the FTC's default boundary. "
              "Saturated: fraction of steps with some axis at its limit. Bounded: |γ − γc| < 1 rad and |ω| < 50 rad/s throughout. "
              "= native: the FMU run equals the native run to within the tolerance.\n")
-    L.extend(table_rows(col.rows + alt_rows, rel))
+    L.extend(table_rows(col.rows + alt_rows + res["verdicts"]["abl"].rows, rel))
     L.append("")
+    L.extend(verdict_sections(res["verdicts"], figs, rel, col))
 
     L.append("## Figures: Case 1 (paper Figs. 3–8)\n")
     L.append("The paper's α, β, μ are our roll φ, pitch θ, yaw ψ; its δa, δe, δr are Mx, My, Mz. "
@@ -691,7 +1153,9 @@ def generate(args, log):
             figs.update(r["figures"])
             del r
     col.max_native_diff = max(col.max_native_diff, alt_col.max_native_diff)
-    res = {"col": col, "alt_rows": alt_col.rows, "figs": figs, "alt_backend": alt_backend}
+    log("Ablations, matched baseline, CoM-shift sweep (native)")
+    verdicts = verdict_runs(args, out_dir, img_dir, figs, log)
+    res = {"col": col, "alt_rows": alt_col.rows, "figs": figs, "alt_backend": alt_backend, "verdicts": verdicts}
     sc0 = col.rows[0]["scenario"]
     res.update(duration=float(sc0["duration"]), step=float(sc0["step"]), transient=float(sc0["transient"]))
     if not args.quick:

@@ -42,7 +42,7 @@ def test_every_linked_figure_exists_and_every_figure_is_linked(report):
     assert on_disk == {Path(x).name for x in links}
     # the paper's Figures 3-10 equivalents and the sweep are among them
     for name in ["case1_roll", "case1_pitch", "case1_yaw", "case1_Mx", "case1_My", "case1_Mz", "case1_adaptive",
-                 "case2_attitude_paper", "case2_attitude_tuned", "case2_adaptive_paper", "sweep"]:
+                 "case2_attitude_paper", "case2_attitude_tuned", "case2_adaptive_paper", "sweep", "effective_gain", "com_sweep"]:
         assert f"{name}.png" in on_disk, name
 
 
@@ -71,11 +71,26 @@ def test_table_is_complete(report):
 def test_claims_and_sections(report):
     _, _, text = report
     claims = [l for l in text.splitlines() if re.match(r"\| [0-9]+ \| ", l)]
-    assert len(claims) == 7
+    assert len(claims) == 10
     for l in claims:
         assert re.search(r"\*\*(reproduced|partly reproduced|not reproduced)\*\*", l), l
-    for sec in ["## Metrics", "## Parameters", "## How each controller was tuned", "## Robustness beyond the paper", "## Other readings"]:
+    for sec in ["## Metrics", "## Parameters", "## How each controller was tuned", "## Robustness beyond the paper", "## Other readings",
+                "## Ablations", "## Matched baseline", "## Despite ΔJ"]:
         assert sec in text
+    assert "shared/" not in text
+
+
+def test_mechanism_claims_cite_their_ablation_rows(report):
+    """Claims 1, 5, 6 and 8-10 rest on a rerun with the mechanism removed (or the baseline
+    matched): each cites such a row, and the row is in the metrics table."""
+    _, _, text = report
+    rows = {re.match(r"\| `([^`]+)`", l).group(1) for l in text.splitlines() if l.startswith("| `")}
+    claims = {int(re.match(r"\| ([0-9]+) \|", l).group(1)): l for l in text.splitlines() if re.match(r"\| [0-9]+ \| ", l)}
+    for n in (1, 5, 6, 8, 9, 10):
+        cited = [c for c in re.findall(r"`([^`]+)`", claims[n]) if "--" in c and "*" not in c]
+        assert cited, f"claim {n} cites no ablation row"
+        for c in cited:
+            assert c in rows, f"claim {n} cites `{c}`, not in the table"
     assert "**ours**" in text
     assert "nan" not in text.lower().replace("nanoseconds", "")
 
