@@ -325,7 +325,7 @@ def com_sweep(duration, quick, log, workers=2):
     out = {}
     for (key, cm, _), (rms, bd) in zip(jobs, res):
         out.setdefault(key, []).append([cm, rms, bd])
-    for key, rows in out.items():
+    for rows in out.values():
         ref = rows[0][1]
         for r in rows:
             r[1] = r[1] / ref if (r[2] and ref > 0) else float("nan")
@@ -868,9 +868,8 @@ def claims(col, alt_rows, figs, rel, V):
         for gs in ("paper", "tuned"):
             b = g(f"{gs}-case2-constrained")
             a = V["abl"].get(f"{gs}-case2-constrained--{key}")
-            val = (lambda r: mean_rms(r)) if metric == "mean_rms" else (lambda r: r["extra"][metric])
-            vb = val(b)
-            va = val(a) if a["metrics"]["bounded"] else float("inf")
+            vb = mean_rms(b) if metric == "mean_rms" else b["extra"][metric]
+            va = (mean_rms(a) if metric == "mean_rms" else a["extra"][metric]) if a["metrics"]["bounded"] else float("inf")
             worse = (float("inf") if va == float("inf") else va / vb - 1) if vb > 0 else float("nan")
             n += 1
             n_show += bool(worse >= SHOWS_EFFECT)
