@@ -1,13 +1,34 @@
 #!/usr/bin/env bash
-# The main job: build the four FMUs, then co-simulate FtcController.fmu (and the SMC+NDO
-# baseline) against QuadrotorPlant.fmu through fmpy on the paper's Case 1 scenario.
+# The main job: build the four FMUs for this machine, then co-simulate FtcController.fmu
+# (and the SMC+NDO baseline) against QuadrotorPlant.fmu through fmpy on the paper's Case 1.
 # Writes out/<run>.csv (one per run), out/fig/case1_*.png and out/summary.json.
-# Case 2 and the full report: `.venv/bin/python examples/paper_case2.py`, `.venv/bin/python examples/report.py`.
+#
+# The FMUs built here hold the host's binary only (binaries/linux64 on Linux). The portable
+# FMUs (linux64, win64 and aarch64-linux in each) need the cross toolchains:
+#   bash scripts/setup.sh test && cargo xtask fmu
+# Case 2 and the full report: `.venv/bin/python examples/paper_case2.py`,
+# `.venv/bin/python examples/report.py`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
-echo "== cargo xtask fmu"
-cargo xtask fmu
-echo "== Case 1 through fmpy (FMUs in target/fmu/)"
-.venv/bin/python examples/paper_case1.py --backend fmu --out out
-echo "== done: CSVs in out/, figures in out/fig/, summary in out/summary.json"
+
+# Each phase prints its wall time and the CPU time (user + system) of the processes it ran,
+# so docs/ci-time.md can be re-measured from this output. CPU time tells a busy machine's
+# figures from a quiet one's: wall time grows with the load, CPU time much less.
+cpu_seconds() {
+  # Fields 16 and 17 of /proc/<pid>/stat: CPU time of this shell's waited-for children.
+  awk -v hz="$(getconf CLK_TCK)" '{ printf "%.0f", ($16 + $17) / hz }' "/proc/$$/stat"
+}
+phase() {
+  local name=$1
+  shift
+  echo "== $name"
+  local t0=$SECONDS c0
+  c0=$(cpu_seconds)
+  "$@"
+  echo "== $name: $((SECONDS - t0)) s wall, $(($(cpu_seconds) - c0)) s CPU"
+}
+phase "setup (bash scripts/setup.sh main)" bash scripts/setup.sh main
+phase "cargo xtask fmu --host-only" cargo xtask fmu --host-only
+phase "Case 1 through fmpy (FMUs in target/fmu/)" \
+  .venv/bin/python examples/paper_case1.py --backend fmu --out out
+echo "== done in $SECONDS s wall, $(cpu_seconds) s CPU: CSVs in out/, figures in out/fig/, summary in out/summary.json"
