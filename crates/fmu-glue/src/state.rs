@@ -9,7 +9,8 @@
 //! ```
 
 /// Bumped whenever the payload layout changes; older or newer blobs are refused.
-pub const FORMAT_VERSION: u32 = 1;
+/// 2: the plant's state holds the rotor speeds of the rotor-level actuators.
+pub const FORMAT_VERSION: u32 = 2;
 const MAGIC: &[u8; 8] = b"QFTCFMU\0";
 
 /// FNV-1a, 64 bit.
@@ -207,11 +208,11 @@ mod tests {
         bad[20] ^= 1;
         assert!(open("{abc}", &bad).unwrap_err().contains("checksum"));
         let mut v2 = blob.clone();
-        v2[8] = 2;
+        v2[8] = 3;
         let n = v2.len();
         let sum = fnv1a64(&v2[..n - 8], FNV_OFFSET);
         v2[n - 8..].copy_from_slice(&sum.to_le_bytes());
-        assert!(open("{abc}", &v2).unwrap_err().contains("version 2"));
+        assert!(open("{abc}", &v2).unwrap_err().contains("version 3"));
         assert!(open("{abc}", &blob[..10]).is_err());
     }
 

@@ -106,6 +106,8 @@ pub struct PlantState {
     pub time: f64,
     pub attitude: Vec3,
     pub rates: Vec3,
+    /// Rotor speeds ϖᵢ (rad/s) of the rotor-level actuators (zero in the per-axis model).
+    pub rotor_speed: [f64; 4],
     pub last: PlantOutput,
 }
 
@@ -114,6 +116,7 @@ impl Visit for PlantState {
         v.f64(&mut self.time)?;
         v.f64s(self.attitude.iter_mut())?;
         v.f64s(self.rates.iter_mut())?;
+        v.f64s(self.rotor_speed.iter_mut())?;
         let o = &mut self.last;
         for x in
             [&mut o.attitude, &mut o.rates, &mut o.applied, &mut o.eccentric, &mut o.disturbance]
@@ -121,6 +124,7 @@ impl Visit for PlantState {
             v.f64s(x.iter_mut())?;
         }
         v.f64s(o.inertia.iter_mut())?;
+        v.f64s(o.rotor_speed.iter_mut())?;
         v.bools(&mut o.saturated)?;
         v.bool(&mut o.kinematics_guard)
     }
@@ -163,6 +167,7 @@ impl Plant {
             time: self.time(),
             attitude: Vec3::from(m.attitude),
             rates: Vec3::from(m.rates),
+            rotor_speed: self.rotor_speeds(),
             last: *self.output(),
         }
     }
@@ -175,6 +180,7 @@ impl Plant {
         let mut s = self.dynamic_state();
         s.visit(v)?;
         self.set_state(s.time, s.attitude, s.rates);
+        self.set_rotor_speeds(s.rotor_speed);
         self.set_last_output(s.last);
         Ok(())
     }

@@ -123,16 +123,16 @@ fn plant_restored_state_continues_bit_identically() {
     let mut a = Plant::new(p).unwrap();
     let u = Vec3::new(0.5, -0.3, 0.1);
     for _ in 0..6000 {
-        a.step(1e-3, &u);
+        a.step(1e-3, &u).unwrap();
     }
     let mut saved = Save(Vec::new());
     a.save_state(&mut saved).unwrap();
-    assert_eq!(saved.0.len(), 1 + 6 + 15 + 9 + 4);
+    assert_eq!(saved.0.len(), 1 + 6 + 4 + 15 + 9 + 4 + 4);
     let mut b = Plant::new(p).unwrap();
     b.load_state(&mut Load(&saved.0)).unwrap();
     assert_eq!(a.output(), b.output());
     for _ in 0..5000 {
-        let oa = a.step(1e-3, &u).attitude.map(f64::to_bits);
-        assert_eq!(oa, b.step(1e-3, &u).attitude.map(f64::to_bits));
+        let oa = a.step(1e-3, &u).unwrap().attitude.map(f64::to_bits);
+        assert_eq!(oa, b.step(1e-3, &u).unwrap().attitude.map(f64::to_bits));
     }
 }
