@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{8936f464-dbb8-2ae6-f5cf-0ad9c938e159}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{4f51339e-69ae-ce69-524b-0ef5338bf3b8}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FtcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -417,7 +417,7 @@
       <Real start="0.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="sample_time" valueReference="91" description="Controller sample time h; sets the critic delay T/h. A communication step is split into ceil(step/sample_time) updates. Allowed: (0, 1]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sample_time" valueReference="91" description="Controller sample time h. A communication step is split into n = ceil(step/h) updates of step/n; the critic delay line holds T/(step/n) samples. Allowed: (0, 1]." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" start="0.001" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 93 -->

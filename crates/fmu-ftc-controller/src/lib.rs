@@ -330,7 +330,7 @@ impl Model for FtcController {
             );
         }
         scalar!("h_initial", "", "ĥ(0).", h_initial);
-        scalar!("sample_time", "s", "Controller sample time h; sets the critic delay T/h. A communication step is split into ceil(step/sample_time) updates.", sample_time);
+        scalar!("sample_time", "s", "Controller sample time h. A communication step is split into n = ceil(step/h) updates of step/n; the critic delay line holds T/(step/n) samples.", sample_time);
         v.push(Var::param_bool("constraint_enabled", "State-constraint mechanism (critic and penalty) on. false = Case 2's unconstrained control group.", rw!(M, params.constraint_enabled)).core("constraint_enabled"));
         v.push(
             Var::param_enum(
@@ -393,6 +393,8 @@ impl Model for FtcController {
         }
         w.u64(s.head as u64);
         w.u64(s.samples);
+        w.u64(s.delay as u64);
+        w.f64(s.critic_dt);
         w.f64s(s.last_output.iter());
         let st = &s.status;
         for a in [
@@ -413,6 +415,7 @@ impl Model for FtcController {
             w.f64s(a.iter());
         }
         w.f64(st.bound_estimate);
+        w.f64(st.critic_interval);
         w.f64(st.constraint_measure);
         w.f64(st.psi);
         w.f64(st.vartheta);
@@ -441,6 +444,8 @@ impl Model for FtcController {
         }
         s.head = r.u64()? as usize;
         s.samples = r.u64()?;
+        s.delay = r.u64()? as usize;
+        s.critic_dt = r.f64()?;
         r.f64s(s.last_output.iter_mut())?;
         let st = &mut s.status;
         for a in [
@@ -461,6 +466,7 @@ impl Model for FtcController {
             r.f64s(a.iter_mut())?;
         }
         st.bound_estimate = r.f64()?;
+        st.critic_interval = r.f64()?;
         st.constraint_measure = r.f64()?;
         st.psi = r.f64()?;
         st.vartheta = r.f64()?;
@@ -478,9 +484,10 @@ impl Model for FtcController {
         "<h2>Timing</h2><p>The controller samples its inputs at the start of each <code>fmi2DoStep(t, h)</code>; \
          after the step its outputs <code>Mx My Mz</code> are the moments computed from those samples (sample and hold). \
          A Gauss–Seidel master that steps the controller, then the plant, then the reference reproduces the native closed loop \
-         (<code>ftc simulate</code>) exactly. The internal sample time is the parameter <code>sample_time</code> (default 1 ms, \
-         which also sets the critic delay T/sample_time); a communication step h is split into n = max(1, ceil(h/sample_time)) \
-         controller updates of h/n with the inputs held, so variable communication steps are allowed.</p>\
+         (<code>ftc simulate</code>) exactly. The internal sample time is the parameter <code>sample_time</code> (default 1 ms); \
+         a communication step h is split into n = max(1, ceil(h/sample_time)) controller updates of h/n with the inputs held, \
+         so variable communication steps are allowed. The critic's interval T spans round(T n/h) updates of h/n; a step that \
+         changes that count restarts the critic's history.</p>\
          <p>Non-finite inputs are refused by fmi2SetReal (fmi2Error, value kept). Parameters are checked against their ranges \
          when set and as a whole at fmi2ExitInitializationMode, with a message naming the parameter and its allowed range.</p>"
             .to_string()

@@ -99,6 +99,17 @@ impl Scenario {
         }
         self.plant.validate()?;
         self.controller.validate()?;
+        if let ControllerParams::Ftc { params } = &self.controller {
+            // The critic's delay line and the metrics assume one update per step.
+            if params.sample_time != self.step {
+                return Err(ParamError {
+                    name: "controller.params.sample_time",
+                    value: params.sample_time,
+                    allowed: Range::closed(self.step, self.step),
+                    reason: "the controller's `sample_time` must equal the scenario's `step`",
+                });
+            }
+        }
         self.reference.validate()
     }
 
@@ -258,6 +269,7 @@ pub fn load(spec: &str) -> Result<Vec<Scenario>, ScenarioError> {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::panic)]
 mod tests {
     use super::*;
 
@@ -289,6 +301,33 @@ mod tests {
         .unwrap_err();
         let m = e.to_string();
         assert!(m.contains("discount") && m.contains("1.5") && m.contains("(0, 1)"), "{m}");
+    }
+
+    #[test]
+    fn sample_time_different_from_step_is_refused_naming_both() {
+        let text = r#"{"name":"x","step":0.002,"controller":{"type":"ftc","params":{}}}"#;
+        let m = Scenario::from_json(text, "st.json").unwrap_err().to_string();
+        assert!(m.contains("sample_time") && m.contains("`step`") && m.contains("0.002"), "{m}");
+        let text = r#"{"name":"x","step":0.002,"controller":{"type":"ftc",
+            "params":{"sample_time":0.002}}}"#;
+        assert!(Scenario::from_json(text, "st.json").is_ok());
+        // The baseline has no sample time of its own.
+        let text = r#"{"name":"x","step":0.002,"controller":{"type":"smc_ndo"}}"#;
+        assert!(Scenario::from_json(text, "st.json").is_ok());
+    }
+
+    #[test]
+    fn ablation_switches_parse_from_json() {
+        let text = r#"{"name":"x","controller":{"type":"ftc","params":{"ablation":
+            {"no_actor":true,"fixed_gain":2.5}}}}"#;
+        let s = Scenario::from_json(text, "a.json").unwrap();
+        let ControllerParams::Ftc { params } = s.controller else { panic!("not ftc") };
+        assert!(params.ablation.no_actor && !params.ablation.no_gamma_in_actor);
+        assert_eq!(params.ablation.fixed_gain, 2.5);
+        let text = r#"{"name":"x","controller":{"type":"ftc","params":{"ablation":
+            {"no_actorr":true}}}}"#;
+        let m = Scenario::from_json(text, "a.json").unwrap_err().to_string();
+        assert!(m.contains("no_actorr") && m.contains("no_gamma_in_actor"), "{m}");
     }
 
     #[test]

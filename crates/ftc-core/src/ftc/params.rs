@@ -1,0 +1,205 @@
+//! Gains, design constants and ablation switches of the controller.
+
+use super::CRITIC_DELAY_CAPACITY;
+use crate::error::{check, check3, ParamError, Range};
+use crate::math::round;
+use crate::nussbaum::CHI_MAX_LIMIT;
+use crate::rbf::RbfLayer;
+use serde::{Deserialize, Serialize};
+
+/// How the penalty of (28) acts on each axis.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PenaltyMode {
+    /// As printed: −ℓΓ Γ̂ (pᵀκ̂c), the same direction on every axis whatever side was crossed.
+    #[default]
+    AsPrinted,
+    /// Ours: −ℓΓ sign(z₁ᵢ) Γ̂ᵢ (pᵀκ̂c), pushing each axis back toward the inside.
+    Signed,
+}
+
+/// Every gain and design constant of the controller. Defaults: the paper's Section 6 values
+/// where given; the others are ours and documented in `docs/paper-map.md`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct FtcParams {
+    /// k₁ (diagonal), eq. (28). Paper: 1.23 I₃.
+    pub k1: [f64; 3],
+    /// k_a, rate-error gain in ω_a, eq. (41). Paper: 1.23.
+    pub ka: f64,
+    /// k_N, Nussbaum adaptation gain, eq. (41). Paper: 0.8.
+    pub kn: f64,
+    /// η, adaptation rate of ĥ, eq. (41). Paper: 0.5.
+    pub eta: f64,
+    /// l_ĥ, leakage of ĥ, eq. (41). Paper silent.
+    pub h_leakage: f64,
+    /// k_ϑ in ϑ = k_ϑ/(1 + ‖𝔖‖∞), eq. (41). Paper silent.
+    pub k_vartheta: f64,
+    /// ℓΓ, penalty gain, eq. (28). Paper: 0.15.
+    pub ell_gamma: f64,
+    /// c_κᵢ, reward threshold on z₁ᵢ², eq. (18). Paper: 0.23.
+    pub c_kappa: [f64; 3],
+    /// k_bᵢ in z₁ᵢ = γᵢ/k_bᵢ; the boundary is |γᵢ| < k_bᵢ √c_κᵢ. Paper silent.
+    pub kb: [f64; 3],
+    /// λ, discount factor, eq. (17). Paper: 0.97.
+    pub discount: f64,
+    /// T, integral reinforcement interval (s), eq. (17). Paper silent.
+    pub interval: f64,
+    /// Λ_c, critic learning rate, eq. (25). Paper: 0.75.
+    pub critic_rate: f64,
+    /// ℓ_c, critic leakage, eq. (25). Paper silent.
+    pub critic_leakage: f64,
+    /// η_κ, rate of κ̂c, eq. (25). Paper: 0.75.
+    pub eta_kappa: f64,
+    /// l_κ, rate at which κ̂c tracks the measured interval cost, eq. (25). Paper silent.
+    pub kappa_leakage: f64,
+    /// Λ_a, actor learning rate, eq. (43). Paper: 0.82.
+    pub actor_rate: f64,
+    /// Actor leakage, written k_a in (43) (the paper reuses the symbol). Paper: 1.23.
+    pub actor_leakage: f64,
+    /// Critic RBF layer H_c, input x_c = z₁. Paper: centres −1.5…1.5, b = 10.
+    pub critic_rbf: RbfLayer,
+    /// Actor RBF layer φ_a, input x_a = z₃. Paper: centres −1.5…1.5, b = 10.
+    pub actor_rbf: RbfLayer,
+    /// τ_f (s), time constant of the first-order command filter that gives ω̇c. Ours.
+    pub filter_time_constant: f64,
+    /// χ_max, the projection bound that keeps χ (and N(χ)) finite. Ours.
+    pub chi_max: f64,
+    /// χ(0). Lemma 1 requires 0.
+    pub chi_initial: [f64; 3],
+    /// ĥ(0).
+    pub h_initial: f64,
+    /// The state-constraint mechanism (critic and penalty). Off = Case 2's control group.
+    pub constraint_enabled: bool,
+    /// Direction of the penalty term in (28).
+    pub penalty: PenaltyMode,
+    /// Nominal controller sample time h (s). The critic's delay line holds T/dt samples of
+    /// the `dt` the controller is actually stepped with; a scenario requires dt = h.
+    pub sample_time: f64,
+    /// The paper's mechanisms removed one at a time (all off by default).
+    pub ablation: FtcAblation,
+}
+
+impl Default for FtcParams {
+    fn default() -> Self {
+        FtcParams {
+            k1: [1.23; 3],
+            ka: 1.23,
+            kn: 0.8,
+            eta: 0.5,
+            h_leakage: 0.01,
+            k_vartheta: 0.05,
+            ell_gamma: 0.15,
+            c_kappa: [0.23; 3],
+            kb: [0.25; 3],
+            discount: 0.97,
+            interval: 0.1,
+            critic_rate: 0.75,
+            critic_leakage: 0.01,
+            eta_kappa: 0.75,
+            kappa_leakage: 1.0,
+            actor_rate: 0.82,
+            actor_leakage: 1.23,
+            critic_rbf: RbfLayer::default(),
+            actor_rbf: RbfLayer::default(),
+            filter_time_constant: 0.02,
+            chi_max: 2.5 * core::f64::consts::PI,
+            chi_initial: [0.0; 3],
+            h_initial: 0.0,
+            constraint_enabled: true,
+            penalty: PenaltyMode::AsPrinted,
+            sample_time: 0.001,
+            ablation: FtcAblation::default(),
+        }
+    }
+}
+
+impl FtcParams {
+    /// Our tuned gains: the winner of the grid search in `examples/tune.rs` (k₁, k_a, k_N
+    /// over the same-sized grid the baseline gets), every other value the paper's.
+    pub fn tuned() -> Self {
+        FtcParams { k1: [4.0; 3], ka: 12.0, kn: 0.8, ..FtcParams::default() }
+    }
+
+    /// Number of controller samples in one interval T.
+    pub fn delay_samples(&self) -> usize {
+        round(self.interval / self.sample_time) as usize
+    }
+
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let gain = Range::left_open(0.0, 1e6);
+        let rate = Range::closed(0.0, 1e6);
+        check3(["k1[0]", "k1[1]", "k1[2]"], &self.k1, gain)?;
+        check("ka", self.ka, gain)?;
+        check("kn", self.kn, gain)?;
+        check("eta", self.eta, rate)?;
+        check("h_leakage", self.h_leakage, rate)?;
+        check("k_vartheta", self.k_vartheta, Range::left_open(0.0, 1e3))?;
+        check("ell_gamma", self.ell_gamma, rate)?;
+        check3(
+            ["c_kappa[0]", "c_kappa[1]", "c_kappa[2]"],
+            &self.c_kappa,
+            Range::left_open(0.0, 1e3),
+        )?;
+        check3(["kb[0]", "kb[1]", "kb[2]"], &self.kb, Range::left_open(0.0, 1e3))?;
+        check("discount", self.discount, Range::OPEN_UNIT)?;
+        check("critic_rate", self.critic_rate, rate)?;
+        check("critic_leakage", self.critic_leakage, rate)?;
+        check("eta_kappa", self.eta_kappa, rate)?;
+        check("kappa_leakage", self.kappa_leakage, rate)?;
+        check("actor_rate", self.actor_rate, rate)?;
+        check("actor_leakage", self.actor_leakage, rate)?;
+        for (layer, names) in [
+            (&self.critic_rbf, ["critic_rbf.centres", "critic_rbf.widths"]),
+            (&self.actor_rbf, ["actor_rbf.centres", "actor_rbf.widths"]),
+        ] {
+            for j in 0..7 {
+                check(names[0], layer.centres[j], Range::closed(-1e3, 1e3))?;
+                check(names[1], layer.widths[j], Range::left_open(1e-6, 1e6))?;
+            }
+        }
+        check("filter_time_constant", self.filter_time_constant, Range::left_open(0.0, 10.0))?;
+        check("chi_max", self.chi_max, Range::left_open(0.0, CHI_MAX_LIMIT))?;
+        let chi = Range::closed(-self.chi_max, self.chi_max);
+        check3(["chi_initial[0]", "chi_initial[1]", "chi_initial[2]"], &self.chi_initial, chi)?;
+        check("h_initial", self.h_initial, Range::closed(0.0, 1e6))?;
+        check("sample_time", self.sample_time, Range::left_open(0.0, 1.0))?;
+        check("ablation.fixed_gain", self.ablation.fixed_gain, Range::closed(0.0, 1e6))?;
+        check("interval", self.interval, Range::left_open(0.0, 100.0))?;
+        let n = self.interval / self.sample_time;
+        let cap = CRITIC_DELAY_CAPACITY as f64;
+        if !(0.5..=cap).contains(&n) {
+            return Err(ParamError {
+                name: "interval",
+                value: self.interval,
+                allowed: Range::closed(self.sample_time, cap * self.sample_time),
+                reason: "T / sample_time must lie in [1, 1024]",
+            });
+        }
+        // Explicit Euler of the leakage terms must not overshoot zero.
+        if self.sample_time * self.eta * self.h_leakage >= 1.0 {
+            return Err(ParamError {
+                name: "h_leakage",
+                value: self.h_leakage,
+                allowed: Range::closed(0.0, 1.0 / (self.sample_time * self.eta.max(1e-300))),
+                reason: "sample_time·η·l_ĥ must be < 1",
+            });
+        }
+        Ok(())
+    }
+}
+
+/// Mechanisms of the paper removed for the report's ablations. Every switch off by default
+/// (the paper's law).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct FtcAblation {
+    /// Γ̂ left out of the action error: e_a = z₃ instead of z₃ + Γ̂, eqs. (42)–(43).
+    pub no_gamma_in_actor: bool,
+    /// No actor: f̂ = 0 in ω_a of (41) and Ŵa held at 0, eq. (43).
+    pub no_actor: bool,
+    /// No adaptive bound: ĥ held at ĥ(0) and the tanh robust term removed from ω_a, eq. (41).
+    pub no_adaptive_bound: bool,
+    /// Fixed gain (> 0): N(χ) of (41) replaced by this constant and χ held; 0 = off.
+    pub fixed_gain: f64,
+}

@@ -1,0 +1,96 @@
+//! The rate loop: z₃ (34), the rate law τ = N(χ)ω_a of (41) with the actor (38)–(39), and
+//! the adaptive laws of χ, ĥ (41) and Ŵa (42)–(43).
+
+use super::outer::VirtualControl;
+use super::{Coordinates, Ftc};
+use crate::inertia::{regressor, regressor_inf_norm};
+use crate::math::tanh;
+use crate::nussbaum::clamp_chi;
+use crate::types::{Features, Vec3, Weights};
+
+/// The terms of (41) at this sample.
+pub(super) struct RateLaw {
+    /// z₃ = ω − ω_c, eq. (34).
+    pub z3: Vec3,
+    /// Ψ = ‖𝔖‖_F, eq. (37).
+    pub psi: f64,
+    /// ϑ = k_ϑ/(1 + ‖𝔖‖∞).
+    pub vartheta: f64,
+    /// tanh(z₃ᵢ/ϑ), the robust term's direction.
+    pub robust: Vec3,
+    /// φ_a(z₃), eq. (38).
+    pub phi: Features,
+    /// f̂ = Ŵaᵀφ_a, eq. (39).
+    pub f_hat: Vec3,
+    pub omega_a: Vec3,
+    pub n_gain: Vec3,
+    /// τ = N(χ) ω_a.
+    pub tau: Vec3,
+}
+
+/// The adaptive states after this sample, before the commit.
+pub(super) struct AdaptiveStep {
+    pub chi: Vec3,
+    pub chi_clamped: bool,
+    pub h: f64,
+    pub actor: Weights,
+}
+
+impl Ftc {
+    /// ω_a = −k_a z₃ − Ψ ĥ tanh(z₃/ϑ) − ℜᵀz₂ − f̂ and τ = N(χ) ω_a, eq. (41).
+    pub(super) fn rate_law(&self, co: &Coordinates, omega: &Vec3, vc: &VirtualControl) -> RateLaw {
+        let pr = &self.params;
+        let ab = &pr.ablation;
+        let z3 = omega - vc.omega_c;
+        let s = regressor(omega, &vc.omega_c_dot);
+        let psi = s.norm();
+        let vartheta = pr.k_vartheta / (1.0 + regressor_inf_norm(&s));
+        let robust = Vec3::from_fn(|i, _| tanh(z3[i] / vartheta));
+        let phi = self.actor.features(&z3);
+        let f_hat = if ab.no_actor { Vec3::zeros() } else { self.actor_weights.transpose() * phi };
+        let omega_a = if ab.no_adaptive_bound {
+            -z3 * pr.ka - co.rm.transpose() * co.z2 - f_hat
+        } else {
+            -z3 * pr.ka - robust * (psi * self.h_hat) - co.rm.transpose() * co.z2 - f_hat
+        };
+        let n_gain = Vec3::from_fn(|i, _| self.gain(i));
+        let tau = n_gain.component_mul(&omega_a);
+        RateLaw { z3, psi, vartheta, robust, phi, f_hat, omega_a, n_gain, tau }
+    }
+
+    /// χ̇ = −k_N z₃ ⊙ ω_a, ĥ̇ = η Ψ z₃ᵀtanh(z₃/ϑ) − η l_ĥ ĥ (41) and
+    /// Ŵa' = Λa φa e_aᵀ − k_a Λa Ŵa with e_a = z₃ + Γ̂ (42)–(43), explicit Euler over `dt`.
+    pub(super) fn adaptive_laws(&self, rl: &RateLaw, gamma_hat: &Vec3, dt: f64) -> AdaptiveStep {
+        let pr = &self.params;
+        let ab = &pr.ablation;
+        let z3 = rl.z3;
+        let mut chi_clamped = false;
+        let chi = if ab.fixed_gain > 0.0 {
+            self.chi
+        } else {
+            let chi_dot = -z3.component_mul(&rl.omega_a) * pr.kn;
+            Vec3::from_fn(|i, _| {
+                let raw = self.chi[i] + chi_dot[i] * dt;
+                let c = clamp_chi(raw, pr.chi_max);
+                chi_clamped |= c != raw;
+                c
+            })
+        };
+        let h = if ab.no_adaptive_bound {
+            self.h_hat
+        } else {
+            self.h_hat
+                + (pr.eta * rl.psi * z3.dot(&rl.robust) - pr.eta * pr.h_leakage * self.h_hat) * dt
+        };
+        let actor = if ab.no_actor {
+            Weights::zeros()
+        } else {
+            let ea = if ab.no_gamma_in_actor { z3 } else { z3 + gamma_hat };
+            self.actor_weights
+                + ((rl.phi * ea.transpose()) * pr.actor_rate
+                    - self.actor_weights * (pr.actor_leakage * pr.actor_rate))
+                    * dt
+        };
+        AdaptiveStep { chi, chi_clamped, h, actor }
+    }
+}

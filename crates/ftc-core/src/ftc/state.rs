@@ -1,0 +1,45 @@
+//! A snapshot of every adaptive and filter state, for FMU get/set/serialise.
+
+use super::status::FtcStatus;
+use super::CRITIC_DELAY_CAPACITY;
+use crate::types::{Features, Vec3, Weights};
+
+/// Snapshot of every adaptive and filter state of [`super::Ftc`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct FtcState {
+    pub critic_weights: Weights,
+    pub actor_weights: Weights,
+    pub kappa_hat: Vec3,
+    pub chi: Vec3,
+    pub h_hat: f64,
+    pub filtered_omega_c: Vec3,
+    pub interval_cost: Vec3,
+    pub history_features: [Features; CRITIC_DELAY_CAPACITY],
+    pub history_reward: [[f64; 3]; CRITIC_DELAY_CAPACITY],
+    pub head: usize,
+    pub samples: u64,
+    /// Samples in one interval T of the delay line.
+    pub delay: usize,
+    /// The step the delay line was built for (s).
+    pub critic_dt: f64,
+    pub last_output: Vec3,
+    pub status: FtcStatus,
+}
+
+impl FtcState {
+    /// Every f64 of the state in a fixed order (for serialisation); `head`, `samples` and
+    /// `delay` are integers and not included.
+    pub fn for_each_f64(&self, mut f: impl FnMut(f64)) {
+        self.critic_weights.iter().for_each(|v| f(*v));
+        self.actor_weights.iter().for_each(|v| f(*v));
+        self.kappa_hat.iter().for_each(|v| f(*v));
+        self.chi.iter().for_each(|v| f(*v));
+        f(self.h_hat);
+        self.filtered_omega_c.iter().for_each(|v| f(*v));
+        self.interval_cost.iter().for_each(|v| f(*v));
+        self.history_features.iter().for_each(|h| h.iter().for_each(|v| f(*v)));
+        self.history_reward.iter().for_each(|r| r.iter().for_each(|v| f(*v)));
+        self.last_output.iter().for_each(|v| f(*v));
+        f(self.critic_dt);
+    }
+}

@@ -1,0 +1,438 @@
+//! Unit tests of the controller: hand-computed values of each equation group.
+#![allow(clippy::unwrap_used, clippy::panic)]
+
+use super::*;
+use crate::inertia::{regressor, regressor_inf_norm};
+use crate::rbf::RbfLayer;
+
+fn meas(att: [f64; 3]) -> Measurement {
+    Measurement { attitude: att, rates: [0.0; 3] }
+}
+
+#[test]
+fn td_error_hand_computed() {
+    // Widths 1e6 make every feature 1 to 1e-11, so Ŵcᵀ H = Σⱼ W_j = 0.7 per axis.
+    let p = FtcParams {
+        critic_rbf: RbfLayer { widths: [1e6; 7], ..RbfLayer::default() },
+        ..FtcParams::default()
+    };
+    let mut c = Ftc::new(p).unwrap();
+    c.critic_weights = Weights::from_element(0.1);
+    c.kappa_hat = Vec3::new(0.2, 0.0, 0.0);
+    c.update(&meas([0.01, 0.0, 0.0]), &Reference::default(), 0.001).unwrap();
+    // First sample: H(t−T) = H(t), so e = κ̂c + (λ − 1) Ŵcᵀ H = 0.2 − 0.03·0.7.
+    let td = c.status().td_error;
+    assert!((td[0] - 0.179).abs() < 1e-9, "{td:?}");
+    assert!((td[1] + 0.021).abs() < 1e-9);
+    assert!((c.status().gamma_hat[2] - 0.7).abs() < 1e-9);
+}
+
+#[test]
+fn interval_cost_matches_eq20_for_a_full_violation() {
+    let p = FtcParams::default();
+    let mut c = Ftc::new(p).unwrap();
+    // roll = 0.2 rad: z₁ = 0.8, z₁² = 0.64 > c_κ = 0.23 → κ = 1 on roll only.
+    for _ in 0..(3 * p.delay_samples()) {
+        c.update(
+            &meas([0.2, 0.0, 0.0]),
+            &Reference { attitude: [0.2, 0.0, 0.0], rate: [0.0; 3] },
+            p.sample_time,
+        )
+        .unwrap();
+    }
+    let want = full_interval_cost(p.interval, p.discount); // T(λ−1)/ln λ = 0.098492…
+    assert!((want - 0.0984921).abs() < 1e-6);
+    let got = c.status().interval_cost;
+    // The discrete sum differs from the integral by about h/(2T) = 0.5 %.
+    assert!((got[0] - want).abs() / want < 0.01, "{got:?} vs {want}");
+    assert_eq!(got[1], 0.0);
+    assert!(c.status().violation[0] && !c.status().violation[1]);
+}
+
+/// Γ̂ rises while z₁ᵢ² > c_κ and decays after the state returns inside (paper-notes).
+fn rise_and_decay(p: FtcParams, outside_s: f64, inside_s: f64) -> (f64, f64, f64) {
+    let mut c = Ftc::new(p).unwrap();
+    let h = p.sample_time;
+    let r = Reference::default();
+    let n_out = (outside_s / h) as usize;
+    let mut early = 0.0;
+    for k in 0..n_out {
+        c.update(&meas([0.2, 0.0, 0.0]), &r, h).unwrap();
+        if k == n_out / 10 {
+            early = c.status().gamma_hat[0];
+        }
+    }
+    let peak = c.status().gamma_hat[0];
+    for _ in 0..((inside_s / h) as usize) {
+        c.update(&meas([0.0, 0.0, 0.0]), &r, h).unwrap();
+    }
+    (early, peak, c.status().gamma_hat[0])
+}
+
+#[test]
+fn gamma_hat_rises_outside_and_decays_inside_paper_values() {
+    // With the paper's values the mechanism is slow (flat features, ΔH ≈ (λ−1)H):
+    // Γ̂ grows by ~1e-2 per second of violation and decays on a ~100 s scale.
+    let (early, peak, after) = rise_and_decay(FtcParams::default(), 5.0, 300.0);
+    assert!(early > 0.0 && peak > 2.0 * early, "early {early}, peak {peak}");
+    assert!(after < 0.5 * peak, "peak {peak}, after {after}");
+}
+
+#[test]
+fn gamma_hat_rises_outside_and_decays_inside_active_critic() {
+    let p = FtcParams {
+        critic_rate: 50.0,
+        critic_rbf: RbfLayer { widths: [0.5; 7], ..RbfLayer::default() },
+        kappa_leakage: 20.0,
+        ..FtcParams::default()
+    };
+    let (early, peak, after) = rise_and_decay(p, 2.0, 10.0);
+    assert!(early > 0.0 && peak > 2.0 * early, "early {early}, peak {peak}");
+    assert!(after < 0.2 * peak, "peak {peak}, after {after}");
+}
+
+#[test]
+fn penalty_direction_as_printed_and_signed() {
+    // Violation on the negative side: the printed penalty pushes ω_c the same way
+    // (negative roll rate, i.e. further out); the signed one pushes back inside.
+    for (mode, sign) in [(PenaltyMode::AsPrinted, -1.0), (PenaltyMode::Signed, 1.0)] {
+        let p = FtcParams {
+            penalty: mode,
+            critic_rate: 50.0,
+            critic_rbf: RbfLayer { widths: [0.5; 7], ..RbfLayer::default() },
+            ..FtcParams::default()
+        };
+        let mut c = Ftc::new(p).unwrap();
+        let r = Reference { attitude: [-0.2, 0.0, 0.0], rate: [0.0; 3] };
+        for _ in 0..2000 {
+            c.update(&meas([-0.2, 0.0, 0.0]), &r, 0.001).unwrap();
+        }
+        // z₂ = 0, so ω_c = −ℜ⁻¹ penalty; its roll component has the penalty's opposite sign.
+        let wc = c.status().omega_c[0];
+        assert!(wc * sign > 0.0, "{mode:?}: ω_c,x = {wc}");
+    }
+}
+
+#[test]
+fn zero_error_gives_zero_moment_and_first_command_is_hand_computed() {
+    // χ(0) = 1, so N(χ(0)) = e^{1/2}·3·sin 1 = 4.16211 ≠ 0: a zero moment at zero error
+    // comes from ω_a = 0, not from the gain.
+    let p = FtcParams { chi_initial: [1.0; 3], ..FtcParams::default() };
+    let mut c = Ftc::new(p).unwrap();
+    let m = c.update(&meas([0.0; 3]), &Reference::default(), 0.001).unwrap();
+    assert_eq!(m, Moments::default());
+    // Roll error 0.1 alone: ℜ⁻¹ and ℜᵀ keep it on x, ω_c,x = −k₁·0.1, z₃,x = 0.123,
+    // ω_a,x = −k_a·0.123 − ℜᵀz₂ = −0.15129 − 0.1 (ĥ = 0, Ŵa = 0), τ_x = N(1)·ω_a,x.
+    let mut c = Ftc::new(p).unwrap();
+    let m = c.update(&meas([0.1, 0.0, 0.0]), &Reference::default(), 0.001).unwrap();
+    let n1 = 1.6487212707001282 * 3.0 * 0.8414709848078965;
+    assert!((m.x - n1 * (-1.23 * 0.123 - 0.1)).abs() < 1e-12, "{m:?}");
+    assert!(m.y.abs() < 1e-15 && m.z.abs() < 1e-15, "{m:?}");
+}
+
+#[test]
+fn paper_start_is_open_loop() {
+    // χ(0) = 0 (Lemma 1) → N = 0 → the first command is zero whatever the error.
+    let mut c = Ftc::new(FtcParams::default()).unwrap();
+    let m = c.update(&meas([0.1, -0.2, 0.3]), &Reference::default(), 0.001).unwrap();
+    assert_eq!(m, Moments::default());
+}
+
+/// Every f64 of a controller's state set to a non-trivial value: χ on the first lobe,
+/// ĥ > 0, non-zero Ŵa and Ŵc, κ̂c = 0 (so the penalty of (28) is 0 but Γ̂ ≠ 0).
+fn loaded(p: FtcParams) -> Ftc {
+    let mut c = Ftc::new(p).unwrap();
+    let mut s = c.state();
+    s.chi = Vec3::new(1.0, -0.7, 0.5);
+    s.h_hat = 0.3;
+    s.actor_weights = Weights::from_fn(|j, k| 0.01 * (j as f64 + 1.0) * (k as f64 - 1.2));
+    s.critic_weights = Weights::from_fn(|j, k| 0.05 + 0.01 * j as f64 + 0.02 * k as f64);
+    c.set_state(&s);
+    c
+}
+
+/// The point of the update tests: ℜ(γ) is far from symmetric there.
+const GAMMA: [f64; 3] = [0.3, -0.4, 0.2];
+const OMEGA: [f64; 3] = [0.5, -0.2, 0.1];
+const REF: Reference = Reference { attitude: [0.1, 0.05, -0.1], rate: [0.02, 0.0, 0.01] };
+
+fn params_for_update_tests() -> FtcParams {
+    FtcParams {
+        actor_rbf: RbfLayer { widths: [0.8; 7], ..RbfLayer::default() },
+        critic_rbf: RbfLayer { widths: [2.0; 7], ..RbfLayer::default() },
+        ..FtcParams::default()
+    }
+}
+
+/// ℜ(γ) of (2) written out, independent of `kinematics.rs`.
+fn rate_matrix(g: [f64; 3]) -> Mat3 {
+    let (sf, cf, tt, ct) = (g[0].sin(), g[0].cos(), g[1].tan(), g[1].cos());
+    Mat3::new(1.0, sf * tt, cf * tt, 0.0, cf, -sf, 0.0, sf / ct, cf / ct)
+}
+
+/// Gaussian features exp(−‖x − cⱼ[1,1,1]‖²/bⱼ²), written out.
+fn features(layer: &RbfLayer, x: &Vec3) -> Features {
+    Features::from_fn(|j, _| {
+        let d = x - Vec3::repeat(layer.centres[j]);
+        (-d.dot(&d) / (layer.widths[j] * layer.widths[j])).exp()
+    })
+}
+
+#[test]
+fn eq41_43_updates_hand_computed_at_a_non_symmetric_attitude() {
+    let p = params_for_update_tests();
+    let mut c = loaded(p);
+    let s0 = c.state();
+    let dt = 0.001;
+    let tau = c.update(&Measurement { attitude: GAMMA, rates: OMEGA }, &REF, dt).unwrap();
+    let st = *c.status();
+
+    let g = Vec3::from(GAMMA);
+    let w = Vec3::from(OMEGA);
+    let rm = rate_matrix(GAMMA);
+    assert!((rm - rm.transpose()).norm() > 0.5, "point must tell ℜ from ℜᵀ");
+    let z2 = g - Vec3::from(REF.attitude);
+    // (28) with Γ̂ (pᵀκ̂c) = 0: ω_c = ℜ⁻¹(−k₁z₂ + γ̇c).
+    let omega_c = rm.try_inverse().unwrap() * (-z2 * 1.23 + Vec3::from(REF.rate));
+    let z3 = w - omega_c;
+    // First sample: the command filter starts at ω_c, so ω̇c = 0 and 𝔖 = 𝔖(ω, 0).
+    let psi = st.psi;
+    let vartheta = p.k_vartheta / (1.0 + regressor_inf_norm(&regressor(&w, &Vec3::zeros())));
+    assert!((psi - regressor(&w, &Vec3::zeros()).norm()).abs() < 1e-15 && psi > 0.1);
+    let robust = z3.map(|v| (v / vartheta).tanh());
+    let phi = features(&p.actor_rbf, &z3);
+    let f_hat = s0.actor_weights.transpose() * phi;
+    // ω_a = −k_a z₃ − Ψ ĥ tanh(z₃/ϑ) − ℜᵀz₂ − f̂, eq. (41) with ℜᵀ.
+    let omega_a = -z3 * p.ka - robust * (psi * 0.3) - rm.transpose() * z2 - f_hat;
+    let n = s0.chi.map(|x| (0.5 * x * x).exp() * (x * x + 2.0) * x.sin());
+    let tau_want = n.component_mul(&omega_a);
+    // χ̇ = −k_N z₃ ⊙ ω_a; ĥ̇ = η Ψ z₃ᵀ tanh(z₃/ϑ) − η l_ĥ ĥ.
+    let chi_dot = -z3.component_mul(&omega_a) * p.kn;
+    let h_dot = p.eta * psi * z3.dot(&robust) - p.eta * p.h_leakage * 0.3;
+    // Ŵa' = Λa φa (z₃ + Γ̂)ᵀ − k_a Λa Ŵa with Γ̂ = Ŵcᵀ H_c(γ/k_b), eqs. (22), (42), (43).
+    let gamma_hat = s0.critic_weights.transpose() * features(&p.critic_rbf, &(g / 0.25));
+    assert!(gamma_hat.norm() > 0.01, "Γ̂ must enter e_a: {gamma_hat}");
+    let wa_dot = phi * (z3 + gamma_hat).transpose() * p.actor_rate
+        - s0.actor_weights * (p.actor_leakage * p.actor_rate);
+
+    let close = |a: f64, b: f64, what: &str| {
+        assert!((a - b).abs() <= 1e-9 * (1.0 + b.abs()), "{what}: got {a}, want {b}");
+    };
+    for i in 0..3 {
+        close(st.omega_a[i], omega_a[i], "ω_a");
+        close(tau.to_array()[i], tau_want[i], "τ");
+        close((c.chi[i] - s0.chi[i]) / dt, chi_dot[i], "χ̇");
+        close(st.gamma_hat[i], gamma_hat[i], "Γ̂");
+    }
+    close((c.h_hat - 0.3) / dt, h_dot, "ĥ̇");
+    for j in 0..7 {
+        for k in 0..3 {
+            let got = (c.actor_weights[(j, k)] - s0.actor_weights[(j, k)]) / dt;
+            close(got, wa_dot[(j, k)], "Ŵa'");
+        }
+    }
+}
+
+/// One update of `p` from the loaded state at the test point: (controller, output).
+fn one_update(p: FtcParams) -> (Ftc, Vec3) {
+    let mut c = loaded(p);
+    let m = c.update(&Measurement { attitude: GAMMA, rates: OMEGA }, &REF, 0.001).unwrap();
+    (c, m.to_vec())
+}
+
+#[test]
+fn ablation_no_gamma_in_actor_drops_gamma_hat_from_the_action_error() {
+    let p = params_for_update_tests();
+    let (on, _) = one_update(p);
+    let mut q = p;
+    q.ablation.no_gamma_in_actor = true;
+    let (off, _) = one_update(q);
+    // The difference of the two Ŵa steps is Λa φa Γ̂ᵀ dt.
+    let phi = features(&p.actor_rbf, &Vec3::from(on.status().z3));
+    let gh = Vec3::from(on.status().gamma_hat);
+    let want = phi * gh.transpose() * (p.actor_rate * 0.001);
+    let diff = on.actor_weights - off.actor_weights;
+    assert!((diff - want).norm() < 1e-12 && want.norm() > 1e-7, "{diff} vs {want}");
+}
+
+#[test]
+fn ablation_no_actor_zeroes_f_hat_and_holds_the_weights_at_zero() {
+    let mut p = params_for_update_tests();
+    let (on, _) = one_update(p);
+    assert!(Vec3::from(on.status().actor_output).norm() > 1e-3);
+    p.ablation.no_actor = true;
+    let (off, _) = one_update(p);
+    assert_eq!(off.status().actor_output, [0.0; 3]);
+    assert_eq!(off.actor_weights, Weights::zeros());
+    // ω_a differs by exactly f̂.
+    for i in 0..3 {
+        let d = off.status().omega_a[i] - on.status().omega_a[i];
+        assert!((d - on.status().actor_output[i]).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn ablation_no_adaptive_bound_holds_h_and_drops_the_robust_term() {
+    let mut p = params_for_update_tests();
+    let (on, _) = one_update(p);
+    p.ablation.no_adaptive_bound = true;
+    let (off, _) = one_update(p);
+    assert_ne!(on.h_hat, 0.3);
+    assert_eq!(off.h_hat, 0.3);
+    let st = on.status();
+    for i in 0..3 {
+        let robust = st.psi * 0.3 * (st.z3[i] / st.vartheta).tanh();
+        let d = off.status().omega_a[i] - st.omega_a[i];
+        assert!((d - robust).abs() < 1e-12 && robust.abs() > 1e-3, "{d} vs {robust}");
+    }
+}
+
+#[test]
+fn ablation_fixed_gain_replaces_n_and_freezes_chi() {
+    let mut p = params_for_update_tests();
+    p.ablation.fixed_gain = 2.5;
+    let mut c = loaded(p);
+    let chi0 = c.chi;
+    for _ in 0..50 {
+        let m = c.update(&Measurement { attitude: GAMMA, rates: OMEGA }, &REF, 0.001).unwrap();
+        let wa = Vec3::from(c.status().omega_a);
+        assert!((m.to_vec() - wa * 2.5).norm() < 1e-12);
+    }
+    assert_eq!(c.chi, chi0);
+    assert_eq!(c.status().nussbaum_gain, [2.5; 3]);
+    p.ablation.fixed_gain = -1.0;
+    assert_eq!(Ftc::new(p).unwrap_err().name, "ablation.fixed_gain");
+}
+
+#[test]
+fn kappa_hat_is_kept_non_negative() {
+    // Inside the set (c(t) = 0) with z₂ᵀΓ̂ > 0, the coupling term of (25) drives κ̂c down
+    // from 0: it must stop at 0.
+    let p = params_for_update_tests();
+    let mut c = loaded(p);
+    let mut s = c.state();
+    s.critic_weights = Weights::from_element(0.05);
+    c.set_state(&s);
+    let r = Reference { attitude: [0.0; 3], rate: [0.0; 3] };
+    for _ in 0..10 {
+        c.update(&meas([0.05, 0.05, 0.05]), &r, 0.001).unwrap();
+        let st = c.status();
+        assert!(Vec3::from(st.z2).dot(&Vec3::from(st.gamma_hat)) > 0.0);
+        assert!(st.kappa_hat.iter().all(|k| *k >= 0.0), "{:?}", st.kappa_hat);
+    }
+    assert_eq!(c.status().kappa_hat, [0.0; 3]);
+}
+
+#[test]
+fn critic_interval_and_cost_follow_the_actual_step() {
+    // Stepped at 2 ms with sample_time = 1 ms: the delay line holds T/dt = 50 samples and
+    // c(t) = dt Σᵢ λ^{1−i/50} κ(t − i dt) integrates with dt.
+    let p = FtcParams::default();
+    let mut c = Ftc::new(p).unwrap();
+    let out = Reference { attitude: [0.2, 0.0, 0.0], rate: [0.0; 3] };
+    let inside = Reference::default();
+    for _ in 0..310 {
+        c.update(&meas([0.2, 0.0, 0.0]), &out, 0.002).unwrap();
+    }
+    assert_eq!(c.delay, 50);
+    assert!((c.status().critic_interval - 0.1).abs() < 1e-12);
+    let want = full_interval_cost(p.interval, p.discount);
+    let got = c.status().interval_cost[0];
+    // A full violation: the discrete sum differs from T(λ−1)/ln λ by about dt/(2T) = 1 %.
+    assert!((got - want).abs() / want < 0.02, "{got} vs {want}");
+    // 30 samples back inside (no exact re-sum in between): ages 30..49 still count.
+    for _ in 0..30 {
+        c.update(&meas([0.0; 3]), &inside, 0.002).unwrap();
+    }
+    let want: f64 = (30..50).map(|i| 0.002 * p.discount.powf(1.0 - i as f64 / 50.0)).sum();
+    let got = c.status().interval_cost[0];
+    assert!((got - want).abs() < 1e-12, "{got} vs {want}");
+    // Back at the nominal step: 100 samples again.
+    for _ in 0..325 {
+        c.update(&meas([0.2, 0.0, 0.0]), &out, 0.001).unwrap();
+    }
+    assert_eq!(c.delay, 100);
+    let want = full_interval_cost(p.interval, p.discount);
+    let got = c.status().interval_cost[0];
+    assert!((got - want).abs() / want < 0.01, "{got} vs {want}");
+}
+
+#[test]
+fn non_finite_input_is_refused_and_state_kept() {
+    let mut c = Ftc::new(FtcParams::default()).unwrap();
+    for _ in 0..10 {
+        c.update(&meas([0.1, 0.0, 0.0]), &Reference::default(), 0.001).unwrap();
+    }
+    let before = c.state();
+    let e = c
+        .update(
+            &Measurement { attitude: [0.1, f64::NAN, 0.0], rates: [0.0; 3] },
+            &Reference::default(),
+            0.001,
+        )
+        .unwrap_err();
+    assert!(matches!(e, UpdateError::NonFiniteInput { field: "pitch", value } if value.is_nan()));
+    assert!(e.to_string().contains("pitch"));
+    assert_eq!(
+        c.update(&meas([0.0; 3]), &Reference::default(), 0.0).unwrap_err(),
+        UpdateError::InvalidStep { dt: 0.0 }
+    );
+    let after = c.state();
+    assert_eq!(before.chi, after.chi);
+    assert_eq!(before.critic_weights, after.critic_weights);
+    assert_eq!(c.status().rejected_inputs, 1);
+}
+
+#[test]
+fn validate_names_parameter_and_range() {
+    for (p, name) in [
+        (FtcParams { discount: 1.0, ..FtcParams::default() }, "discount"),
+        (FtcParams { interval: 0.0, ..FtcParams::default() }, "interval"),
+        (FtcParams { ka: -1.0, ..FtcParams::default() }, "ka"),
+        (FtcParams { kb: [0.25, 0.0, 0.25], ..FtcParams::default() }, "kb[1]"),
+        (FtcParams { c_kappa: [0.23, 0.23, -0.1], ..FtcParams::default() }, "c_kappa[2]"),
+        (FtcParams { interval: 5.0, ..FtcParams::default() }, "interval"),
+        (FtcParams { chi_max: 40.0, ..FtcParams::default() }, "chi_max"),
+    ] {
+        let e = Ftc::new(p).unwrap_err();
+        assert_eq!(e.name, name);
+        let m = e.to_string();
+        assert!(m.contains(name) && m.contains("allowed range"), "{m}");
+    }
+}
+
+#[test]
+fn chi_stays_inside_its_bound_under_persistent_error() {
+    let p = FtcParams { chi_max: 4.0, kn: 100.0, ..FtcParams::default() };
+    let mut c = Ftc::new(p).unwrap();
+    for _ in 0..20000 {
+        let m = c
+            .update(
+                &Measurement { attitude: [1.0, -1.0, 2.0], rates: [5.0, -5.0, 5.0] },
+                &Reference::default(),
+                0.001,
+            )
+            .unwrap();
+        assert!(m.to_array().iter().all(|v| v.is_finite()));
+    }
+    assert!(c.status().nussbaum_state.iter().all(|x| x.abs() <= 4.0));
+    assert!(c.status().chi_clamped);
+}
+
+#[test]
+fn state_restores_the_delay_line_of_the_step_it_was_taken_at() {
+    let mut a = Ftc::new(FtcParams::default()).unwrap();
+    let r = Reference { attitude: [0.2, 0.0, 0.0], rate: [0.0; 3] };
+    for _ in 0..77 {
+        a.update(&meas([0.2, 0.0, 0.0]), &r, 0.002).unwrap();
+    }
+    let mut b = Ftc::new(FtcParams::default()).unwrap();
+    b.set_state(&a.state());
+    assert_eq!(b.delay, 50);
+    for _ in 0..40 {
+        let ma = a.update(&meas([0.1, 0.0, 0.0]), &r, 0.002).unwrap();
+        let mb = b.update(&meas([0.1, 0.0, 0.0]), &r, 0.002).unwrap();
+        assert_eq!(ma, mb);
+    }
+    assert_eq!(a.status(), b.status());
+}
