@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{8936f464-dbb8-2ae6-f5cf-0ad9c938e159}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{d1fdfc7d-6134-282e-34ff-d2b7c7c38af9}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FtcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -401,16 +401,16 @@
       <Real start="7.853981633974483" min="0.0" max="30.0"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="chi_initial_x" valueReference="87" description="χ1(0); Lemma 1 requires 0. Must lie in [-chi_max, chi_max]. Allowed: [-7.853981633974483, 7.853981633974483]." causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.0" min="-7.853981633974483" max="7.853981633974483"/>
+    <ScalarVariable name="chi_initial_x" valueReference="87" description="χ1(0); Lemma 1 requires 0. Must lie in [-chi_max, chi_max]. Allowed: [-30, 30]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0" min="-30.0" max="30.0"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="chi_initial_y" valueReference="88" description="χ2(0); Lemma 1 requires 0. Must lie in [-chi_max, chi_max]. Allowed: [-7.853981633974483, 7.853981633974483]." causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.0" min="-7.853981633974483" max="7.853981633974483"/>
+    <ScalarVariable name="chi_initial_y" valueReference="88" description="χ2(0); Lemma 1 requires 0. Must lie in [-chi_max, chi_max]. Allowed: [-30, 30]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0" min="-30.0" max="30.0"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="chi_initial_z" valueReference="89" description="χ3(0); Lemma 1 requires 0. Must lie in [-chi_max, chi_max]. Allowed: [-7.853981633974483, 7.853981633974483]." causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.0" min="-7.853981633974483" max="7.853981633974483"/>
+    <ScalarVariable name="chi_initial_z" valueReference="89" description="χ3(0); Lemma 1 requires 0. Must lie in [-chi_max, chi_max]. Allowed: [-30, 30]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0" min="-30.0" max="30.0"/>
     </ScalarVariable>
     <!-- index 91 -->
     <ScalarVariable name="h_initial" valueReference="90" description="ĥ(0). Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact">

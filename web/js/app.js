@@ -1,6 +1,6 @@
 // The demo page: wires the controls to the wasm runs and the charts.
-import { loadWasm, presetList, presetObject, Run } from './sim.js';
-import { GAINS, MODES, SPEEDS, FREE, parseHash, formatHash, family, freeScenario, buildScenarios, stepsDue, readGain, applyGains } from './state.js';
+import { loadWasm, presetList, presetObject, registry, Run } from './sim.js';
+import { GAINS, useRegistry, MODES, SPEEDS, FREE, parseHash, formatHash, family, freeScenario, buildScenarios, stepsDue, readGain, applyGains } from './state.js';
 import { Charts } from './charts.js';
 
 const $ = (id) => document.getElementById(id);
@@ -446,6 +446,7 @@ function syncRadios() {
 async function main() {
   try {
     await loadWasm();
+    useRegistry(registry());
   } catch (e) {
     showError(`The WebAssembly core did not load: ${e.message}`);
     setStatus('error', 'Not running.');

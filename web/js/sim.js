@@ -1,6 +1,6 @@
 // The wasm core, wrapped: load it (browser: fetch; Node: bytes), list presets, and run a
 // scenario with typed-array views straight into wasm memory (no copies).
-import init, { initSync, Simulation, presets, presetScenario, channels } from '../pkg/ftc_wasm.js';
+import init, { initSync, Simulation, presets, presetScenario, channels, registry as registryJson } from '../pkg/ftc_wasm.js';
 
 let wasm = null;
 let channelNames = null;
@@ -28,6 +28,12 @@ export function loadWasmSync(bytes) {
 export function channelList() {
   if (!channelNames) throw new Error('the wasm module is not loaded yet');
   return channelNames.slice();
+}
+
+/** The core's parameter registry: `{ftc, smc_ndo, plant, scenario, signal}` (names, symbols,
+ * units, ranges, sliders). */
+export function registry() {
+  return JSON.parse(registryJson());
 }
 
 export function presetList() {

@@ -2,28 +2,48 @@
 // a comparison mode and gain overrides become the scenario(s) to run. Pure functions, so
 // `node --test` checks them directly.
 
-/** The sliders: paper symbol, unit, range, and where the value lives. `target` is the FTC
- * parameter object or the plant's; vector gains are set equal on the three axes. */
-export const GAINS = [
-  { key: 'k1', symbol: 'k₁', name: 'attitude gain', unit: '1/s', eq: '(28)', min: 0.1, max: 10, step: 0.01, target: 'ftc', field: 'k1', vector: true },
-  { key: 'ka', symbol: 'kₐ', name: 'rate-error gain', unit: '1/s', eq: '(41)', min: 0.1, max: 20, step: 0.01, target: 'ftc', field: 'ka', vector: false },
-  { key: 'kN', symbol: 'k_N', name: 'Nussbaum adaptation gain', unit: '—', eq: '(41)', min: 0.01, max: 5, step: 0.01, target: 'ftc', field: 'kn', vector: false },
-  { key: 'lG', symbol: 'ℓ_Γ', name: 'constraint penalty gain', unit: '—', eq: '(28)', min: 0, max: 5, step: 0.01, target: 'ftc', field: 'ell_gamma', vector: false },
-  { key: 'cK', symbol: 'c_κ', name: 'reward threshold on z₁²', unit: '—', eq: '(18)', min: 0.01, max: 1, step: 0.01, target: 'ftc', field: 'c_kappa', vector: true },
-  { key: 'kb', symbol: 'k_b', name: 'constraint scale (z₁ = γ/k_b)', unit: 'rad', eq: '(18)', min: 0.05, max: 1, step: 0.01, target: 'ftc', field: 'kb', vector: true },
-  { key: 'ds', symbol: 's_d', name: 'disturbance scale on d of (3)', unit: '×', eq: '(3)', min: 0, max: 3, step: 0.05, target: 'plant', field: 'scale', vector: false },
-];
+/** The sliders: every entry of the core's parameter registry that has a `tuning` (its URL
+ * key, label and span), with the registry's symbol, unit and equation. `target` is the FTC
+ * parameter object or the plant's, `field` the registry's path in it; vector gains are set
+ * equal on the three axes. Empty until `useRegistry` is given the registry (wasm
+ * `registry()` or `ftc registry`): the page keeps no copy of any range. */
+export let GAINS = [];
+let gainByKey = new Map();
+
+/** The slider definitions of a registry object. */
+export function gainsFrom(registry) {
+  const out = [];
+  for (const target of ['ftc', 'plant']) {
+    for (const e of registry[target]) {
+      if (!e.tuning) continue;
+      const t = e.tuning;
+      out.push({ key: t.key, symbol: e.symbol, name: t.label, unit: e.unit || '—', eq: e.equation, min: t.min, max: t.max, step: t.step, target, field: e.name, vector: e.elements.length > 1 });
+    }
+  }
+  return out;
+}
+
+/** Make `GAINS` the registry's sliders; returns them. */
+export function useRegistry(registry) {
+  GAINS = gainsFrom(registry);
+  gainByKey = new Map(GAINS.map((g) => [g.key, g]));
+  return GAINS;
+}
+
+const getPath = (obj, path) => path.split('.').reduce((o, k) => o[k], obj);
+function setPath(obj, path, value) {
+  const keys = path.split('.');
+  const last = keys.pop();
+  keys.reduce((o, k) => o[k], obj)[last] = value;
+}
 
 export const MODES = ['ftc', 'smc_ndo', 'both'];
 export const SPEEDS = ['1', '10', 'max'];
 export const FREE = 'free';
 
-const gainByKey = new Map(GAINS.map((g) => [g.key, g]));
-
 /** Read a gain's value from FTC params (`ftc`) or plant params (`plant`). */
 export function readGain(g, ftc, plant) {
-  if (g.target === 'plant') return plant.disturbance.scale;
-  const v = ftc[g.field];
+  const v = getPath(g.target === 'plant' ? plant : ftc, g.field);
   return g.vector ? v[0] : v;
 }
 
@@ -34,8 +54,8 @@ export function applyGains(ftc, plant, gains) {
   for (const [key, value] of Object.entries(gains)) {
     const g = gainByKey.get(key);
     if (!g) throw new Error(`unknown gain \`${key}\``);
-    if (g.target === 'plant') p.disturbance.scale = value;
-    else if (f) f[g.field] = g.vector ? [value, value, value] : value;
+    const obj = g.target === 'plant' ? p : f;
+    if (obj) setPath(obj, g.field, g.vector ? [value, value, value] : value);
   }
   return { ftc: f, plant: p };
 }

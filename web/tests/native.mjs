@@ -17,13 +17,23 @@ export function requireSite() {
 
 let cliBuilt = false;
 
-/** Run a preset with the native CLI (built first, so it is never older than the core);
- * returns { columns: Map(name -> Float64Array), summary }. */
-export function nativeRun(preset) {
+function buildCli() {
   if (!cliBuilt) {
     execFileSync('cargo', ['build', '--release', '-p', 'ftc-cli', '--quiet'], { cwd: ROOT, stdio: 'inherit' });
     cliBuilt = true;
   }
+}
+
+/** The core's parameter registry, from `ftc registry` (the JSON wasm's `registry()` returns). */
+export function nativeRegistry() {
+  buildCli();
+  return JSON.parse(execFileSync(CLI, ['registry'], { encoding: 'utf8' }));
+}
+
+/** Run a preset with the native CLI (built first, so it is never older than the core);
+ * returns { columns: Map(name -> Float64Array), summary }. */
+export function nativeRun(preset) {
+  buildCli();
   const dir = mkdtempSync(join(tmpdir(), 'ftc-native-'));
   const csv = join(dir, 'run.csv');
   const sum = join(dir, 'summary.json');

@@ -1,8 +1,32 @@
 // The page's pure logic: URL hash, gain overrides, scenario building, pacing, decimation.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { GAINS, parseHash, formatHash, applyGains, buildScenarios, freeScenario, family, stepsDue, readGain } from '../js/state.js';
+import { GAINS, useRegistry, parseHash, formatHash, applyGains, buildScenarios, freeScenario, family, stepsDue, readGain } from '../js/state.js';
 import { Decimator } from '../js/decimate.js';
+import { nativeRegistry } from './native.mjs';
+
+const REGISTRY = nativeRegistry();
+useRegistry(REGISTRY);
+
+/** `v` inside a registry range object ({min, max, *_inclusive}; null = unbounded). */
+function inside(r, v) {
+  const lo = r.min === null || (r.min_inclusive ? v >= r.min : v > r.min);
+  const hi = r.max === null || (r.max_inclusive ? v <= r.max : v < r.max);
+  return lo && hi;
+}
+
+test('the sliders are the registry entries with a tuning, inside their allowed ranges', () => {
+  const tuned = ['ftc', 'plant'].flatMap((t) => REGISTRY[t].filter((e) => e.tuning));
+  assert.deepEqual(GAINS.map((g) => g.key), tuned.map((e) => e.tuning.key));
+  assert.deepEqual(GAINS.map((g) => g.key), ['k1', 'ka', 'kN', 'lG', 'cK', 'kb', 'ds']);
+  for (const e of tuned) {
+    assert.ok(inside(e.range, e.tuning.min) && inside(e.range, e.tuning.max), `${e.name}: ${e.range.text}`);
+  }
+  const k1 = GAINS.find((g) => g.key === 'k1');
+  assert.equal(k1.symbol, REGISTRY.ftc.find((e) => e.name === 'k1').symbol);
+  assert.equal(k1.vector, true);
+  assert.equal(GAINS.find((g) => g.key === 'ds').field, 'disturbance.scale');
+});
 
 const PRESETS = ['paper-case1-dx-m4cm', 'paper-case2-smc-ndo'];
 

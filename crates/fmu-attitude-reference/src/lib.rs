@@ -7,8 +7,9 @@
 // Variable tables index per-axis name arrays and fields together; indices read best.
 #![allow(clippy::needless_range_loop, clippy::too_many_arguments, clippy::type_complexity)]
 
-use fmu_glue::{EnumType, Model, Range, StateReader, StateWriter, Var};
+use fmu_glue::{EnumType, Model, ModelError, StateReader, StateWriter, Var};
 use ftc_core::reference::StepList;
+use ftc_core::registry::{signal, Spec};
 use ftc_core::{ReferenceProfile, Signal};
 
 /// Switch points per axis exposed as parameters.
@@ -118,33 +119,30 @@ pub static SIGNAL_KIND: EnumType = EnumType {
 };
 
 const ANG: [&str; 3] = ["roll", "pitch", "yaw"];
-const ANGLE: Range = Range::closed(-3.2, 3.2);
-const TIME: Range = Range::closed(0.0, 1e9);
 
 type M = AttitudeReference;
 
+/// One Real parameter of an axis; unit and range from the registry's signal field `spec`.
 fn real(
     v: &mut Vec<Var<M>>,
     axis: usize,
     field: &str,
-    unit: &'static str,
     desc: &str,
-    range: Range,
+    spec: &Spec,
     get: fn(&Axis) -> f64,
     set: fn(&mut Axis, f64),
 ) {
-    let core = format!("reference.{}", ANG[axis]);
     v.push(
         Var::param(
             &format!("{}_{field}", ANG[axis]),
-            unit,
+            spec.unit,
             desc,
             (
                 Box::new(move |m: &M| get(&m.axes[axis])),
                 Box::new(move |m: &mut M, x| set(&mut m.axes[axis], x)),
             ),
         )
-        .range(Some(range), &core),
+        .range(Some(spec.range), signal::AXES[axis]),
     );
 }
 
@@ -230,9 +228,9 @@ impl Model for AttitudeReference {
                         Box::new(move |m: &mut M, x| m.axes[i].kind = x),
                     ),
                 )
-                .core(&format!("reference.{a}")),
+                .core(signal::AXES[i]),
             );
-            real(&mut v, i, "initial", "rad", &format!("Constant value, initial value (steps, ramp) or offset (sine) of the commanded {a}."), ANGLE, |x| x.initial, |x, y| x.initial = y);
+            real(&mut v, i, "initial", &format!("Constant value, initial value (steps, ramp) or offset (sine) of the commanded {a}."), &signal::LEVEL, |x| x.initial, |x, y| x.initial = y);
             v.push(
                 Var::param_int(
                     &format!("{a}_step_count"),
@@ -244,7 +242,7 @@ impl Model for AttitudeReference {
                         Box::new(move |m: &mut M, x| m.axes[i].step_count = x),
                     ),
                 )
-                .core(&format!("reference.{a}")),
+                .core(signal::AXES[i]),
             );
             for k in 0..STEPS {
                 let (get_t, set_t, get_v, set_v): (
@@ -282,12 +280,11 @@ impl Model for AttitudeReference {
                     &mut v,
                     i,
                     &format!("step_time_{}", k + 1),
-                    "s",
                     &format!(
                         "Time of switch point {} of the {a} steps (times must increase).",
                         k + 1
                     ),
-                    TIME,
+                    &signal::STEP_TIME,
                     get_t,
                     set_t,
                 );
@@ -295,9 +292,8 @@ impl Model for AttitudeReference {
                     &mut v,
                     i,
                     &format!("step_value_{}", k + 1),
-                    "rad",
                     &format!("Commanded {a} from switch point {} on.", k + 1),
-                    ANGLE,
+                    &signal::STEP_VALUE,
                     get_v,
                     set_v,
                 );
@@ -306,9 +302,8 @@ impl Model for AttitudeReference {
                 &mut v,
                 i,
                 "ramp_start",
-                "s",
                 &format!("Start time of the {a} ramp."),
-                TIME,
+                &signal::RAMP_START,
                 |x| x.ramp_start,
                 |x, y| x.ramp_start = y,
             );
@@ -316,9 +311,8 @@ impl Model for AttitudeReference {
                 &mut v,
                 i,
                 "ramp_slope",
-                "rad/s",
                 &format!("Slope of the {a} ramp."),
-                Range::closed(-10.0, 10.0),
+                &signal::RAMP_SLOPE,
                 |x| x.ramp_slope,
                 |x, y| x.ramp_slope = y,
             );
@@ -326,9 +320,8 @@ impl Model for AttitudeReference {
                 &mut v,
                 i,
                 "sine_amplitude",
-                "rad",
                 &format!("Amplitude of the {a} sine."),
-                Range::closed(0.0, 3.2),
+                &signal::SINE_AMPLITUDE,
                 |x| x.sine_amplitude,
                 |x, y| x.sine_amplitude = y,
             );
@@ -336,9 +329,8 @@ impl Model for AttitudeReference {
                 &mut v,
                 i,
                 "sine_frequency",
-                "rad/s",
                 &format!("Angular frequency of the {a} sine."),
-                Range::closed(0.0, 1e3),
+                &signal::SINE_FREQUENCY,
                 |x| x.sine_frequency,
                 |x, y| x.sine_frequency = y,
             );
@@ -346,9 +338,8 @@ impl Model for AttitudeReference {
                 &mut v,
                 i,
                 "sine_phase",
-                "rad",
                 &format!("Phase of the {a} sine."),
-                Range::closed(-1e3, 1e3),
+                &signal::SINE_PHASE,
                 |x| x.sine_phase,
                 |x, y| x.sine_phase = y,
             );
@@ -356,19 +347,19 @@ impl Model for AttitudeReference {
         v
     }
 
-    fn initialize(&mut self, start_time: f64) -> Result<(), String> {
+    fn initialize(&mut self, start_time: f64) -> Result<(), ModelError> {
         let p = ReferenceProfile {
             roll: self.axes[0].to_signal(),
             pitch: self.axes[1].to_signal(),
             yaw: self.axes[2].to_signal(),
         };
-        p.validate().map_err(|e| e.to_string())?;
+        p.validate()?;
         self.profile = p;
         self.time = start_time;
         Ok(())
     }
 
-    fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
         self.time = t + h;
         Ok(())
     }

@@ -9,9 +9,10 @@
 // Variable tables index per-axis name arrays and fields together; indices read best.
 #![allow(clippy::needless_range_loop, clippy::too_many_arguments, clippy::type_complexity)]
 
-use fmu_glue::{probe_range, rw, EnumType, Model, StateReader, StateWriter, Var};
-use ftc_core::ftc::FtcState;
-use ftc_core::{Ftc, FtcParams, Measurement, PenaltyMode, Reference};
+use fmu_glue::{params_from, Model, ModelError, StateReader, StateWriter, Var};
+use ftc_core::registry;
+use ftc_core::types::RBF_NODES;
+use ftc_core::{Ftc, FtcParams, Measurement, Reference};
 
 pub struct FtcController {
     pub params: FtcParams,
@@ -23,22 +24,9 @@ pub struct FtcController {
     pub out: [f64; 3],
 }
 
-pub static PENALTY: EnumType = EnumType {
-    name: "PenaltyMode",
-    description: "Direction of the penalty term of eq. (28)",
-    items: &[
-        ("as_printed", "As printed: -lΓ Γ̂ (pᵀκ̂c) on every axis"),
-        ("signed", "Ours: -lΓ sign(z1i) Γ̂i (pᵀκ̂c), back toward the inside"),
-    ],
-};
-
 const AX: [&str; 3] = ["x", "y", "z"];
 const ANG: [&str; 3] = ["roll", "pitch", "yaw"];
 const RATE: [&str; 3] = ["p", "q", "r"];
-
-fn range(core: &str, poison: impl FnOnce(&mut FtcParams)) -> Option<ftc_core::Range> {
-    probe_range(core, poison, FtcParams::validate)
-}
 
 impl Model for FtcController {
     const MODEL_NAME: &'static str = "FtcController";
@@ -205,161 +193,29 @@ impl Model for FtcController {
             )
             .depends_on(&none),
         );
-        // ---- parameters
-        for i in 0..3 {
-            let core = ["k1[0]", "k1[1]", "k1[2]"][i];
-            v.push(Var::param(&format!("k1_{}", AX[i]), "1/s", &format!("k1 (diagonal entry {}), attitude gain of the virtual control, eq. (28). Paper: 1.23.", i + 1), (Box::new(move |m: &M| m.params.k1[i]), Box::new(move |m: &mut M, x| m.params.k1[i] = x))).range(range(core, |p| p.k1[i] = f64::NAN), core));
-        }
-        macro_rules! scalar {
-            ($name:literal, $unit:literal, $desc:literal, $($f:tt)+) => {
-                v.push(Var::param($name, $unit, $desc, rw!(M, params.$($f)+)).range(range($name, |p| p.$($f)+ = f64::NAN), $name));
-            };
-        }
-        scalar!("ka", "1/s", "k_a, rate-error gain in ω_a, eq. (41). Paper: 1.23.", ka);
-        scalar!("kn", "", "k_N, Nussbaum adaptation gain, eq. (41). Paper: 0.8.", kn);
-        scalar!("eta", "", "η, adaptation rate of ĥ, eq. (41). Paper: 0.5.", eta);
-        scalar!("h_leakage", "", "l_ĥ, leakage of ĥ, eq. (41). Paper silent; ours.", h_leakage);
-        scalar!(
-            "k_vartheta",
-            "",
-            "k_ϑ in ϑ = k_ϑ/(1 + ‖𝔖‖∞), eq. (41). Paper silent; ours.",
-            k_vartheta
-        );
-        scalar!("ell_gamma", "", "lΓ, penalty gain, eq. (28). Paper: 0.15.", ell_gamma);
-        for i in 0..3 {
-            let core = ["c_kappa[0]", "c_kappa[1]", "c_kappa[2]"][i];
-            v.push(
-                Var::param(
-                    &format!("c_kappa_{}", AX[i]),
-                    "",
-                    &format!(
-                        "c_κ{}, reward threshold on z1{}², eq. (18). Paper: 0.23.",
-                        i + 1,
-                        i + 1
-                    ),
-                    (
-                        Box::new(move |m: &M| m.params.c_kappa[i]),
-                        Box::new(move |m: &mut M, x| m.params.c_kappa[i] = x),
-                    ),
-                )
-                .range(range(core, |p| p.c_kappa[i] = f64::NAN), core),
-            );
-        }
-        for i in 0..3 {
-            let core = ["kb[0]", "kb[1]", "kb[2]"][i];
-            v.push(Var::param(&format!("kb_{}", AX[i]), "rad", &format!("k_b{} in z1{} = γ{}/k_b{}; the boundary is |γ{}| < k_b{}·√c_κ{}. Paper silent; ours.", i + 1, i + 1, i + 1, i + 1, i + 1, i + 1, i + 1), (Box::new(move |m: &M| m.params.kb[i]), Box::new(move |m: &mut M, x| m.params.kb[i] = x))).range(range(core, |p| p.kb[i] = f64::NAN), core));
-        }
-        scalar!("discount", "", "λ, discount factor, eq. (17). Paper: 0.97.", discount);
-        scalar!("interval", "s", "T, integral reinforcement interval, eq. (17); T/sample_time must lie in [1, 1024]. Paper silent; ours.", interval);
-        scalar!("critic_rate", "", "Λc, critic learning rate, eq. (25). Paper: 0.75.", critic_rate);
-        scalar!(
-            "critic_leakage",
-            "",
-            "lc, critic leakage, eq. (25). Paper silent; ours.",
-            critic_leakage
-        );
-        scalar!("eta_kappa", "", "η_κ, rate of κ̂c, eq. (25). Paper: 0.75.", eta_kappa);
-        scalar!("kappa_leakage", "", "l_κ, rate at which κ̂c tracks the measured interval cost, eq. (25). Paper silent; ours.", kappa_leakage);
-        scalar!("actor_rate", "", "Λa, actor learning rate, eq. (43). Paper: 0.82.", actor_rate);
-        scalar!(
-            "actor_leakage",
-            "",
-            "Actor leakage, written k_a in eq. (43). Paper: 1.23.",
-            actor_leakage
-        );
-        for (layer, sym, eq) in [("critic_rbf", "Hc", "(21)"), ("actor_rbf", "φa", "(38)")] {
-            for j in 0..7 {
-                let cc = format!("{layer}.centres");
-                let cw = format!("{layer}.widths");
-                let critic = layer == "critic_rbf";
-                let rc = range(&cc, |p| {
-                    if critic {
-                        p.critic_rbf.centres[j] = f64::NAN
-                    } else {
-                        p.actor_rbf.centres[j] = f64::NAN
-                    }
-                });
-                let rwd = range(&cw, |p| {
-                    if critic {
-                        p.critic_rbf.widths[j] = f64::NAN
-                    } else {
-                        p.actor_rbf.widths[j] = f64::NAN
-                    }
-                });
-                v.push(
-                    Var::param(&format!("{layer}_centre_{}", j + 1), "", &format!("Centre c{} of node {} of {sym}, eq. {eq} (repeated on the 3 inputs). Paper: -1.5…1.5.", j + 1, j + 1), (
-                        Box::new(move |m: &M| if critic { m.params.critic_rbf.centres[j] } else { m.params.actor_rbf.centres[j] }),
-                        Box::new(move |m: &mut M, x| if critic { m.params.critic_rbf.centres[j] = x } else { m.params.actor_rbf.centres[j] = x }),
-                    ))
-                    .range(rc, &cc),
-                );
-                v.push(
-                    Var::param(&format!("{layer}_width_{}", j + 1), "", &format!("Width b{} of node {} of {sym}, exp(-‖x - c‖²/b²), eq. {eq}. Paper: 10.", j + 1, j + 1), (
-                        Box::new(move |m: &M| if critic { m.params.critic_rbf.widths[j] } else { m.params.actor_rbf.widths[j] }),
-                        Box::new(move |m: &mut M, x| if critic { m.params.critic_rbf.widths[j] = x } else { m.params.actor_rbf.widths[j] = x }),
-                    ))
-                    .range(rwd, &cw),
-                );
+        // ---- parameters: the registry, with each RBF layer node by node (centre_j,
+        // width_j), the order their value references were first published in.
+        let mut params = params_from(&registry::FTC, |m: &M| &m.params, |m: &mut M| &mut m.params);
+        for layer in ["critic_rbf_", "actor_rbf_"] {
+            if let Some(at) = params.iter().position(|p| p.name.starts_with(layer)) {
+                let tail = params.split_off(at + 2 * RBF_NODES);
+                let widths = params.split_off(at + RBF_NODES);
+                let centres = params.split_off(at);
+                params.extend(centres.into_iter().zip(widths).flat_map(|(c, w)| [c, w]));
+                params.extend(tail);
             }
         }
-        scalar!(
-            "filter_time_constant",
-            "s",
-            "τf, time constant of the command filter that gives ω̇c. Ours.",
-            filter_time_constant
-        );
-        scalar!(
-            "chi_max",
-            "",
-            "χ_max, projection bound that keeps χ and N(χ) finite. Ours.",
-            chi_max
-        );
-        for i in 0..3 {
-            let core = ["chi_initial[0]", "chi_initial[1]", "chi_initial[2]"][i];
-            v.push(
-                Var::param(
-                    &format!("chi_initial_{}", AX[i]),
-                    "",
-                    &format!("χ{}(0); Lemma 1 requires 0. Must lie in [-chi_max, chi_max].", i + 1),
-                    (
-                        Box::new(move |m: &M| m.params.chi_initial[i]),
-                        Box::new(move |m: &mut M, x| m.params.chi_initial[i] = x),
-                    ),
-                )
-                .range(range(core, |p| p.chi_initial[i] = f64::NAN), core),
-            );
-        }
-        scalar!("h_initial", "", "ĥ(0).", h_initial);
-        scalar!("sample_time", "s", "Controller sample time h; sets the critic delay T/h. A communication step is split into ceil(step/sample_time) updates.", sample_time);
-        v.push(Var::param_bool("constraint_enabled", "State-constraint mechanism (critic and penalty) on. false = Case 2's unconstrained control group.", rw!(M, params.constraint_enabled)).core("constraint_enabled"));
-        v.push(
-            Var::param_enum(
-                "penalty",
-                "Direction of the penalty term of eq. (28): 1 = as printed, 2 = signed (ours).",
-                &PENALTY,
-                (
-                    Box::new(|m: &M| match m.params.penalty {
-                        PenaltyMode::AsPrinted => 1,
-                        PenaltyMode::Signed => 2,
-                    }),
-                    Box::new(|m: &mut M, x| {
-                        m.params.penalty =
-                            if x == 2 { PenaltyMode::Signed } else { PenaltyMode::AsPrinted }
-                    }),
-                ),
-            )
-            .core("penalty"),
-        );
+        v.extend(params);
         v
     }
 
-    fn initialize(&mut self, _start_time: f64) -> Result<(), String> {
-        *self.ctrl = Ftc::new(self.params).map_err(|e| e.to_string())?;
+    fn initialize(&mut self, _start_time: f64) -> Result<(), ModelError> {
+        *self.ctrl = Ftc::new(self.params)?;
         self.out = [0.0; 3];
         Ok(())
     }
 
-    fn do_step(&mut self, _t: f64, h: f64) -> Result<(), String> {
+    fn do_step(&mut self, _t: f64, h: f64) -> Result<(), ModelError> {
         let (n, dt) = fmu_glue::substeps(h, self.params.sample_time)?;
         let meas = Measurement {
             attitude: [self.meas[0], self.meas[1], self.meas[2]],
@@ -370,108 +226,20 @@ impl Model for FtcController {
             rate: [self.reference[3], self.reference[4], self.reference[5]],
         };
         for _ in 0..n {
-            let tau = self.ctrl.update(&meas, &r, dt).map_err(|e| e.to_string())?;
+            let tau = self.ctrl.update(&meas, &r, dt)?;
             self.out = tau.to_array();
         }
         Ok(())
     }
 
     fn save_state(&self, w: &mut StateWriter) {
-        let s = self.ctrl.state();
-        w.f64s(s.critic_weights.iter());
-        w.f64s(s.actor_weights.iter());
-        w.f64s(s.kappa_hat.iter());
-        w.f64s(s.chi.iter());
-        w.f64(s.h_hat);
-        w.f64s(s.filtered_omega_c.iter());
-        w.f64s(s.interval_cost.iter());
-        for f in s.history_features.iter() {
-            w.f64s(f.iter());
-        }
-        for r in s.history_reward.iter() {
-            w.f64s(r.iter());
-        }
-        w.u64(s.head as u64);
-        w.u64(s.samples);
-        w.f64s(s.last_output.iter());
-        let st = &s.status;
-        for a in [
-            &st.nussbaum_state,
-            &st.nussbaum_gain,
-            &st.gamma_hat,
-            &st.kappa_hat,
-            &st.interval_cost,
-            &st.td_error,
-            &st.z2,
-            &st.z3,
-            &st.omega_c,
-            &st.omega_c_dot,
-            &st.penalty,
-            &st.actor_output,
-            &st.omega_a,
-        ] {
-            w.f64s(a.iter());
-        }
-        w.f64(st.bound_estimate);
-        w.f64(st.constraint_measure);
-        w.f64(st.psi);
-        w.f64(st.vartheta);
-        w.bools(&st.violation);
-        w.bool(st.kinematics_guard);
-        w.bool(st.chi_clamped);
-        w.u32(st.rejected_updates);
-        w.u32(st.rejected_inputs);
+        w.save(|w| self.ctrl.save_state(w));
         w.f64s(self.out.iter());
     }
 
     fn load_state(&mut self, r: &mut StateReader) -> Result<(), String> {
-        let mut s: FtcState = self.ctrl.state();
-        r.f64s(s.critic_weights.iter_mut())?;
-        r.f64s(s.actor_weights.iter_mut())?;
-        r.f64s(s.kappa_hat.iter_mut())?;
-        r.f64s(s.chi.iter_mut())?;
-        s.h_hat = r.f64()?;
-        r.f64s(s.filtered_omega_c.iter_mut())?;
-        r.f64s(s.interval_cost.iter_mut())?;
-        for f in s.history_features.iter_mut() {
-            r.f64s(f.iter_mut())?;
-        }
-        for x in s.history_reward.iter_mut() {
-            r.f64s(x.iter_mut())?;
-        }
-        s.head = r.u64()? as usize;
-        s.samples = r.u64()?;
-        r.f64s(s.last_output.iter_mut())?;
-        let st = &mut s.status;
-        for a in [
-            &mut st.nussbaum_state,
-            &mut st.nussbaum_gain,
-            &mut st.gamma_hat,
-            &mut st.kappa_hat,
-            &mut st.interval_cost,
-            &mut st.td_error,
-            &mut st.z2,
-            &mut st.z3,
-            &mut st.omega_c,
-            &mut st.omega_c_dot,
-            &mut st.penalty,
-            &mut st.actor_output,
-            &mut st.omega_a,
-        ] {
-            r.f64s(a.iter_mut())?;
-        }
-        st.bound_estimate = r.f64()?;
-        st.constraint_measure = r.f64()?;
-        st.psi = r.f64()?;
-        st.vartheta = r.f64()?;
-        r.bools(&mut st.violation)?;
-        st.kinematics_guard = r.bool()?;
-        st.chi_clamped = r.bool()?;
-        st.rejected_updates = r.u32()?;
-        st.rejected_inputs = r.u32()?;
-        r.f64s(self.out.iter_mut())?;
-        self.ctrl.set_state(&s);
-        Ok(())
+        self.ctrl.load_state(r)?;
+        r.f64s(self.out.iter_mut())
     }
 
     fn documentation() -> String {
@@ -495,14 +263,21 @@ mod tests {
     use super::*;
 
     #[test]
-    fn defaults_valid_and_every_range_probe_matches() {
+    fn defaults_valid_and_every_parameter_from_the_registry() {
         assert!(Ftc::new(FtcParams::default()).is_ok());
         fmu_glue::xml::check_table::<FtcController>().unwrap();
-        for v in FtcController::variables() {
-            if let (fmu_glue::Kind::Real { range, .. }, fmu_glue::Causality::Parameter) =
-                (&v.kind, v.causality)
-            {
-                assert!(range.is_some(), "no range probed for `{}`", v.name);
+        let vars = FtcController::variables();
+        let params: Vec<_> =
+            vars.iter().filter(|v| v.settable() && v.core_name.is_some()).collect();
+        let elements: usize = registry::FTC.iter().map(|e| e.len()).sum();
+        assert_eq!(params.len(), elements);
+        for e in &registry::FTC {
+            for (flat, core) in e.spec.flat.iter().zip(e.spec.elements) {
+                let v = params.iter().find(|v| v.name == *flat).unwrap();
+                assert_eq!(v.core_name.as_deref(), Some(*core));
+                if let fmu_glue::Kind::Real { range, unit, .. } = &v.kind {
+                    assert_eq!((*range, *unit), (Some(e.spec.range), e.spec.unit), "{flat}");
+                }
             }
         }
     }

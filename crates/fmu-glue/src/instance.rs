@@ -10,7 +10,7 @@
 use crate::state::{self, StateReader, StateWriter};
 use crate::sys::*;
 use crate::table::{range_text, Causality, Kind, Var, Variability};
-use crate::Model;
+use crate::{Model, ModelError};
 use std::ffi::{CStr, CString};
 
 /// Instance states (bit flags so that each call has an allowed-state mask).
@@ -413,27 +413,29 @@ impl<M: Model> Instance<M> {
     /// Rebuild the model from the parameters if they changed (initial outputs).
     fn ensure_initialized(&mut self, call: &str) -> Result<(), Status> {
         if self.dirty {
-            if let Err(msg) = self.model.initialize(self.start_time) {
-                return Err(self.error(call, &self.param_message(&msg)));
+            if let Err(e) = self.model.initialize(self.start_time) {
+                return Err(self.error(call, &self.param_message(&e)));
             }
             self.dirty = false;
         }
         Ok(())
     }
 
-    /// Add the FMU variable name(s) to a core parameter message that names the core field.
-    fn param_message(&self, msg: &str) -> String {
+    /// The model's error, with the FMU variable(s) whose registry element the core's
+    /// `ParamError` names.
+    fn param_message(&self, e: &ModelError) -> String {
+        let ModelError::Param(p) = e else { return e.to_string() };
         let names: Vec<&str> = self
             .vars
             .iter()
-            .filter(|v| v.core_name.as_deref().is_some_and(|c| msg.contains(&format!("`{c}`"))))
+            .filter(|v| v.core_name.as_deref() == Some(p.name))
             .map(|v| v.name.as_str())
             .collect();
         if names.is_empty() {
-            msg.to_string()
+            e.to_string()
         } else {
             format!(
-                "{msg} [FMU variable{} {}]",
+                "{e} [FMU variable{} {}]",
                 if names.len() > 1 { "s" } else { "" },
                 names.join(", ")
             )
@@ -739,18 +741,18 @@ impl<M: Model> Instance<M> {
         self.trace(|| format!("{CALL}(t = {t}, h = {h})"));
         // A step that leaves a Real output non-finite failed, whatever the model says: no
         // NaN or Inf leaves the FMU with fmi2OK.
-        let result = self.model.do_step(t, h).and_then(|()| {
-            match self.real_outputs.iter().filter_map(|&i| self.vars.get(i)).find_map(|v| match &v
-                .kind
-            {
+        let result = self.model.do_step(t, h).map_err(|e| e.to_string()).and_then(|()| match self
+            .real_outputs
+            .iter()
+            .filter_map(|&i| self.vars.get(i))
+            .find_map(|v| match &v.kind {
                 Kind::Real { get, .. } if !get(&self.model).is_finite() => {
                     Some((v.name.as_str(), get(&self.model)))
                 }
                 _ => None,
             }) {
-                Some((name, x)) => Err(format!("output `{name}` = {x} is not finite")),
-                None => Ok(()),
-            }
+            Some((name, x)) => Err(format!("output `{name}` = {x} is not finite")),
+            None => Ok(()),
         });
         match result {
             Ok(()) => {
@@ -889,7 +891,7 @@ impl<M: Model> Instance<M> {
             }
         }
         if !dirty {
-            model.initialize(start_time)?;
+            model.initialize(start_time).map_err(|e| e.to_string())?;
             let mut mr = StateReader::new(model_bytes);
             model.load_state(&mut mr)?;
             mr.finish()?;

@@ -20,16 +20,18 @@
 //! There is no global mutable state: every instance owns its model, table and settings.
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
 
+pub mod error;
 pub mod export;
 pub mod instance;
 pub mod state;
 pub mod table;
 pub mod xml;
 
+pub use error::ModelError;
 pub use fmi_sys::fmi2 as sys;
 pub use ftc_core::Range;
 pub use state::{StateReader, StateWriter};
-pub use table::{probe_range, Causality, EnumType, Initial, Kind, Var, Variability};
+pub use table::{params_from, Causality, EnumType, Initial, Kind, Var, Variability};
 
 /// Tool name written into `generationTool`.
 pub const GENERATION_TOOL: &str = concat!("quad-ftc fmu-glue ", env!("CARGO_PKG_VERSION"));
@@ -54,13 +56,16 @@ pub trait Model: Sized + 'static {
     /// The variable table. Value references are the positions in this list.
     fn variables() -> Vec<Var<Self>>;
     /// Validate the parameters and rebuild the core objects in their initial state at
-    /// `start_time`. Inputs are kept. The error text names the parameter and its range.
-    fn initialize(&mut self, start_time: f64) -> Result<(), String>;
+    /// `start_time`. Inputs are kept. A [`ModelError::Param`] names the core parameter; the
+    /// glue adds the FMU variable(s) whose `core_name` it is.
+    fn initialize(&mut self, start_time: f64) -> Result<(), ModelError>;
     /// Advance from `t` to `t + h` (h > 0, finite; `t` is the checked communication point).
-    fn do_step(&mut self, t: f64, h: f64) -> Result<(), String>;
-    /// Write the dynamic core state (everything not in the variable table).
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError>;
+    /// Write the dynamic core state (everything not in the variable table): the core's
+    /// `save_state` with a [`StateWriter`] as its visitor.
     fn save_state(&self, w: &mut StateWriter);
-    /// Read what [`Model::save_state`] wrote, after `initialize` with the same parameters.
+    /// Read what [`Model::save_state`] wrote, after `initialize` with the same parameters
+    /// (the core's `load_state` with a [`StateReader`]).
     fn load_state(&mut self, r: &mut StateReader) -> Result<(), String>;
     /// An HTML fragment for documentation/index.html (sample time, substepping, notes).
     fn documentation() -> String {

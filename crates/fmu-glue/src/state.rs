@@ -8,9 +8,18 @@
 //! check   u64      FNV-1a 64 of every byte before it
 //! ```
 
-/// Bumped whenever the payload layout changes; older or newer blobs are refused.
+/// Bumped whenever the payload layout changes; older or newer blobs are refused. The
+/// payload holds the core's states in `ftc_core::state` order, so a bump of its
+/// `LAYOUT_VERSION` bumps this too (checked at compile time below).
 pub const FORMAT_VERSION: u32 = 1;
+const _: () = assert!(
+    ftc_core::state::LAYOUT_VERSION == 1,
+    "the core's state layout changed: bump FORMAT_VERSION and this check"
+);
 const MAGIC: &[u8; 8] = b"QFTCFMU\0";
+
+use ftc_core::state::Visitor;
+use std::convert::Infallible;
 
 /// FNV-1a, 64 bit.
 pub fn fnv1a64(data: &[u8], seed: u64) -> u64 {
@@ -67,10 +76,61 @@ impl StateWriter {
     }
 }
 
+/// The writer as the core's state visitor: each value it is shown is appended.
+impl Visitor for StateWriter {
+    type Error = Infallible;
+    fn f64(&mut self, v: &mut f64) -> Result<(), Infallible> {
+        StateWriter::f64(self, *v);
+        Ok(())
+    }
+    fn u64(&mut self, v: &mut u64) -> Result<(), Infallible> {
+        StateWriter::u64(self, *v);
+        Ok(())
+    }
+    fn u32(&mut self, v: &mut u32) -> Result<(), Infallible> {
+        StateWriter::u32(self, *v);
+        Ok(())
+    }
+    fn bool(&mut self, v: &mut bool) -> Result<(), Infallible> {
+        StateWriter::bool(self, *v);
+        Ok(())
+    }
+}
+
+impl StateWriter {
+    /// Let a core state `save_state` write into this buffer: `w.save(|w| c.save_state(w))`.
+    pub fn save(&mut self, f: impl FnOnce(&mut Self) -> Result<(), Infallible>) {
+        match f(self) {
+            Ok(()) => {}
+            Err(never) => match never {},
+        }
+    }
+}
+
 /// Reads what [`StateWriter`] wrote; every read is bounds-checked.
 pub struct StateReader<'a> {
     data: &'a [u8],
     pos: usize,
+}
+
+impl Visitor for StateReader<'_> {
+    type Error = String;
+    fn f64(&mut self, v: &mut f64) -> Result<(), String> {
+        *v = StateReader::f64(self)?;
+        Ok(())
+    }
+    fn u64(&mut self, v: &mut u64) -> Result<(), String> {
+        *v = StateReader::u64(self)?;
+        Ok(())
+    }
+    fn u32(&mut self, v: &mut u32) -> Result<(), String> {
+        *v = StateReader::u32(self)?;
+        Ok(())
+    }
+    fn bool(&mut self, v: &mut bool) -> Result<(), String> {
+        *v = StateReader::bool(self)?;
+        Ok(())
+    }
 }
 
 impl<'a> StateReader<'a> {

@@ -1,7 +1,13 @@
 //! The variable table: one entry per FMI variable, the single source of truth for the
-//! binary's get/set and for the generated modelDescription.xml.
+//! binary's get/set and for the generated modelDescription.xml. Parameters come from the
+//! core's registry ([`params_from`]): name, unit, description and range are read there.
 
-use ftc_core::{ParamError, Range};
+use ftc_core::registry::{Access, Param};
+use ftc_core::Range;
+
+/// An FMI enumeration type: the core registry's [`ftc_core::registry::Choices`]; item values
+/// are 1, 2, … in list order.
+pub use ftc_core::registry::Choices as EnumType;
 
 /// FMI 2.0 causality.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -63,21 +69,6 @@ impl Initial {
     }
 }
 
-/// An FMI enumeration type; item values are 1, 2, … in list order.
-#[derive(Debug)]
-pub struct EnumType {
-    pub name: &'static str,
-    pub description: &'static str,
-    /// (name, description)
-    pub items: &'static [(&'static str, &'static str)],
-}
-
-impl EnumType {
-    pub fn contains(&self, v: i32) -> bool {
-        v >= 1 && (v as usize) <= self.items.len()
-    }
-}
-
 pub type Getter<M, T> = Box<dyn Fn(&M) -> T + Send + Sync>;
 pub type Setter<M, T> = Box<dyn Fn(&mut M, T) + Send + Sync>;
 
@@ -114,7 +105,8 @@ pub struct Var<M> {
     pub variability: Variability,
     pub initial: Option<Initial>,
     pub kind: Kind<M>,
-    /// The name the core's `ParamError` uses for this value (e.g. `k1[0]`), for messages.
+    /// The name the core's `ParamError` uses for this value (the registry's element name,
+    /// e.g. `k1[0]`): an error naming it names this variable.
     pub core_name: Option<String>,
     /// For outputs: the parameters (by FMU name) their initial value depends on
     /// (ModelStructure/InitialUnknowns). Outputs never depend directly on inputs: every
@@ -318,20 +310,67 @@ pub fn format_real(v: f64) -> String {
     format!("{v:?}")
 }
 
-/// The core's allowed range for one parameter: set the field to NaN in a default parameter
-/// set and read the range out of the `ParamError` that `validate` returns. Returns `None`
-/// when the error names another parameter (a unit test checks every probe matches).
-pub fn probe_range<P: Default>(
-    core_name: &str,
-    poison: impl FnOnce(&mut P),
-    validate: impl FnOnce(&P) -> Result<(), ParamError>,
-) -> Option<Range> {
-    let mut p = P::default();
-    poison(&mut p);
-    match validate(&p) {
-        Err(e) if e.name == core_name => Some(e.allowed),
-        _ => None,
+/// One FMU parameter per element of every entry of a core registry table, in table order.
+/// Name, unit, description (`{n}` → element number) and range come from the entry, the
+/// accessor goes through `params`/`params_mut` to the model's parameter struct. Counts
+/// become Integer parameters over the range's end points, flags Booleans, choices
+/// Enumerations of the entry's items.
+pub fn params_from<M: 'static, P: 'static>(
+    table: &'static [Param<P>],
+    params: fn(&M) -> &P,
+    params_mut: fn(&mut M) -> &mut P,
+) -> Vec<Var<M>> {
+    let mut v = Vec::new();
+    for e in table {
+        let s = &e.spec;
+        for (i, (flat, core)) in s.flat.iter().zip(s.elements).enumerate() {
+            let desc = s.description.replace("{n}", &(i + 1).to_string());
+            let var = match e.access {
+                Access::Real { get, set } => Var::param(
+                    flat,
+                    s.unit,
+                    &desc,
+                    (
+                        Box::new(move |m: &M| get(params(m), i)),
+                        Box::new(move |m: &mut M, x| set(params_mut(m), i, x)),
+                    ),
+                )
+                .range(Some(s.range), core),
+                Access::Count { get, set } => Var::param_int(
+                    flat,
+                    &desc,
+                    s.range.min as i32,
+                    s.range.max as i32,
+                    (
+                        Box::new(move |m: &M| get(params(m)).min(i32::MAX as u32) as i32),
+                        Box::new(move |m: &mut M, x| set(params_mut(m), x.max(0) as u32)),
+                    ),
+                )
+                .core(core),
+                Access::Flag { get, set } => Var::param_bool(
+                    flat,
+                    &desc,
+                    (
+                        Box::new(move |m: &M| get(params(m))),
+                        Box::new(move |m: &mut M, x| set(params_mut(m), x)),
+                    ),
+                )
+                .core(core),
+                Access::Choice { ty, get, set } => Var::param_enum(
+                    flat,
+                    &desc,
+                    ty,
+                    (
+                        Box::new(move |m: &M| get(params(m)) as i32 + 1),
+                        Box::new(move |m: &mut M, x| set(params_mut(m), (x.max(1) - 1) as usize)),
+                    ),
+                )
+                .core(core),
+            };
+            v.push(var);
+        }
     }
+    v
 }
 
 /// `r.contains(v)` as a sentence for messages.

@@ -7,9 +7,9 @@
 // Variable tables index per-axis name arrays and fields together; indices read best.
 #![allow(clippy::needless_range_loop, clippy::too_many_arguments, clippy::type_complexity)]
 
-use fmu_glue::{probe_range, rw, EnumType, Model, StateReader, StateWriter, Var};
-use ftc_core::plant::MAX_SUBSTEPS;
-use ftc_core::{EccentricModel, Plant, PlantOutput, PlantParams, Vec3};
+use fmu_glue::{params_from, Model, ModelError, StateReader, StateWriter, Var};
+use ftc_core::registry;
+use ftc_core::{Plant, PlantParams, Vec3};
 
 pub struct QuadrotorPlant {
     pub params: PlantParams,
@@ -18,41 +18,9 @@ pub struct QuadrotorPlant {
     pub plant: Plant,
 }
 
-pub static ECCENTRIC: EnumType = EnumType {
-    name: "EccentricModel",
-    description: "Model of the eccentric moment Λ of eq. (7)",
-    items: &[
-        ("as_printed", "Eq. (7) as printed: Λ = v^× ρ̄ (applied moment × CoM offset)"),
-        ("thrust", "Physical reading: hover thrust m·g acting at the geometric centre, Λ = ρ̄ × [0, 0, m g]"),
-        ("none", "No eccentric moment (ablation)"),
-    ],
-};
-
 const AX: [&str; 3] = ["x", "y", "z"];
 const ANG: [&str; 3] = ["roll", "pitch", "yaw"];
 const RATE: [&str; 3] = ["p", "q", "r"];
-
-fn range(core: &str, poison: impl FnOnce(&mut PlantParams)) -> Option<ftc_core::Range> {
-    probe_range(core, poison, PlantParams::validate)
-}
-
-/// A 3-vector parameter `field[i]` as three FMU parameters `<prefix>_<suffix[i]>`.
-macro_rules! vec3 {
-    ($v:ident, $prefix:literal, $suffix:expr, $unit:literal, $desc:literal, $($f:tt)+) => {
-        for i in 0..3 {
-            let core: String = format!("{}[{i}]", stringify!($($f)+).replace(' ', ""));
-            let name = format!("{}_{}", $prefix, $suffix[i]);
-            let r = range(&core, |p| p.$($f)+[i] = f64::NAN);
-            $v.push(Var::param(&name, $unit, &format!($desc, i + 1), (Box::new(move |m: &M| m.params.$($f)+[i]), Box::new(move |m: &mut M, x| m.params.$($f)+[i] = x))).range(r, &core));
-        }
-    };
-}
-macro_rules! scalar {
-    ($v:ident, $name:literal, $unit:literal, $desc:literal, $($f:tt)+) => {
-        let core: String = stringify!($($f)+).replace(' ', "");
-        $v.push(Var::param($name, $unit, $desc, rw!(M, params.$($f)+)).range(range(&core, |p| p.$($f)+ = f64::NAN), &core));
-    };
-}
 
 type M = QuadrotorPlant;
 
@@ -208,198 +176,32 @@ impl Model for QuadrotorPlant {
             .depends_on(&init_att),
         );
         // ---- parameters
-        vec3!(
-            v,
-            "inertia",
-            ["xx", "yy", "zz"],
-            "kg.m2",
-            "Nominal inertia J*, diagonal entry {} (eq. 3). Default: Lee et al. multirotor.",
-            inertia
-        );
-        vec3!(v, "inertia", ["xy", "xz", "yz"], "kg.m2", "Nominal inertia J*, product of inertia {} (matrix entries J12, J13, J23). J* must be positive definite.", inertia_products);
-        scalar!(v, "mass", "kg", "m, vehicle mass, used by ΔJ of eq. (6) and the thrust reading of eq. (7). Paper: 4.34.", mass);
-        vec3!(
-            v,
-            "com_offset",
-            AX,
-            "m",
-            "CoM offset ρ̄ component {} (Δx, Δy, Δz), eqs. (5)-(7). Paper Case 1: Δx = -0.04.",
-            com_offset
-        );
-        scalar!(
-            v,
-            "com_offset_time",
-            "s",
-            "When the CoM offset appears. Paper: 10 s.",
-            com_offset_time
-        );
-        vec3!(v, "effectiveness", AX, "", "Remaining effectiveness l{} ∈ [0, 1] after fault_time (F of eq. 8). Paper: 0.8, 0.83, 0.8.", effectiveness);
-        scalar!(
-            v,
-            "fault_time",
-            "s",
-            "Onset of the loss-of-effectiveness fault. Paper: 5 s.",
-            fault_time
-        );
-        vec3!(
-            v,
-            "stuck_moment",
-            AX,
-            "N.m",
-            "Stuck/bias moment ū{} of eq. (8), active from stuck_time.",
-            stuck_moment
-        );
-        scalar!(v, "stuck_time", "s", "Onset of the stuck fault.", stuck_time);
-        vec3!(v, "moment_limit", AX, "N.m", "Saturation limit u_max,{} of eq. (9).", moment_limit);
-        vec3!(
-            v,
-            "disturbance_amplitude",
-            AX,
-            "N.m",
-            "Disturbance amplitude A{0} of d{0} = s·A·sin(ω t + φ), eq. (3). Paper: 2.5, 5.5, 5.5.",
-            disturbance.amplitude
-        );
-        vec3!(
-            v,
-            "disturbance_frequency",
-            AX,
-            "rad/s",
-            "Disturbance angular frequency ω{}. Paper: 3, 4, 4.",
-            disturbance.frequency
-        );
-        vec3!(
-            v,
-            "disturbance_phase",
-            AX,
-            "rad",
-            "Disturbance phase φ{}. Paper: 0.2, -0.2, 0.2.",
-            disturbance.phase
-        );
-        scalar!(
-            v,
-            "disturbance_scale",
-            "",
-            "s, one scale factor on all three disturbance amplitudes (1 = the paper's).",
-            disturbance.scale
-        );
-        v.push(
-            Var::param_enum(
-                "eccentric_model",
-                "Model of the eccentric moment Λ, eq. (7): 1 = as printed, 2 = thrust, 3 = none.",
-                &ECCENTRIC,
-                (
-                    Box::new(|m: &M| match m.params.eccentric {
-                        EccentricModel::AsPrinted => 1,
-                        EccentricModel::Thrust => 2,
-                        EccentricModel::None => 3,
-                    }),
-                    Box::new(|m: &mut M, x| {
-                        m.params.eccentric = match x {
-                            2 => EccentricModel::Thrust,
-                            3 => EccentricModel::None,
-                            _ => EccentricModel::AsPrinted,
-                        }
-                    }),
-                ),
-            )
-            .core("eccentric"),
-        );
-        for i in 0..3 {
-            let core = format!("initial_attitude[{i}]");
-            let r = range(&core, |p| p.initial_attitude[i] = f64::NAN);
-            v.push(
-                Var::param(
-                    init_att[i],
-                    "rad",
-                    &format!("Initial Euler angle γ{}(0). Paper: 0.017, 0.026, 0.017.", i + 1),
-                    (
-                        Box::new(move |m: &M| m.params.initial_attitude[i]),
-                        Box::new(move |m: &mut M, x| m.params.initial_attitude[i] = x),
-                    ),
-                )
-                .range(r, &core),
-            );
-        }
-        for i in 0..3 {
-            let core = format!("initial_rates[{i}]");
-            let r = range(&core, |p| p.initial_rates[i] = f64::NAN);
-            v.push(
-                Var::param(
-                    init_rate[i],
-                    "rad/s",
-                    &format!("Initial body rate ω{}(0).", i + 1),
-                    (
-                        Box::new(move |m: &M| m.params.initial_rates[i]),
-                        Box::new(move |m: &mut M, x| m.params.initial_rates[i] = x),
-                    ),
-                )
-                .range(r, &core),
-            );
-        }
-        v.push(
-            Var::param_int(
-                "substeps",
-                "RK4 substeps per communication step.",
-                1,
-                MAX_SUBSTEPS as i32,
-                (
-                    Box::new(|m: &M| m.params.substeps as i32),
-                    Box::new(|m: &mut M, x| m.params.substeps = x.max(1) as u32),
-                ),
-            )
-            .core("substeps"),
-        );
+        v.extend(params_from(&registry::PLANT, |m: &M| &m.params, |m: &mut M| &mut m.params));
         v
     }
 
-    fn initialize(&mut self, start_time: f64) -> Result<(), String> {
-        self.plant = Plant::new(self.params).map_err(|e| e.to_string())?;
+    fn initialize(&mut self, start_time: f64) -> Result<(), ModelError> {
+        self.plant = Plant::new(self.params)?;
         self.plant.set_time(start_time);
         Ok(())
     }
 
-    fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
         self.plant.set_time(t);
         let out = self.plant.step(h, &Vec3::from(self.command));
         if out.attitude.iter().chain(out.rates.iter()).all(|x| x.is_finite()) {
             Ok(())
         } else {
-            Err(format!("plant state is not finite at t = {}", t + h))
+            Err(format!("plant state is not finite at t = {}", t + h).into())
         }
     }
 
     fn save_state(&self, w: &mut StateWriter) {
-        let o = self.plant.output();
-        w.f64(self.plant.time());
-        let meas = self.plant.measurement();
-        w.f64s(meas.attitude.iter());
-        w.f64s(meas.rates.iter());
-        for x in [&o.attitude, &o.rates, &o.applied, &o.eccentric, &o.disturbance] {
-            w.f64s(x.iter());
-        }
-        w.f64s(o.inertia.iter());
-        w.bools(&o.saturated);
-        w.bool(o.kinematics_guard);
+        w.save(|w| self.plant.save_state(w));
     }
 
     fn load_state(&mut self, r: &mut StateReader) -> Result<(), String> {
-        let time = r.f64()?;
-        let mut att = Vec3::zeros();
-        let mut rates = Vec3::zeros();
-        r.f64s(att.iter_mut())?;
-        r.f64s(rates.iter_mut())?;
-        let mut o: PlantOutput = *self.plant.output();
-        for x in
-            [&mut o.attitude, &mut o.rates, &mut o.applied, &mut o.eccentric, &mut o.disturbance]
-        {
-            r.f64s(x.iter_mut())?;
-        }
-        r.f64s(o.inertia.iter_mut())?;
-        r.bools(&mut o.saturated)?;
-        o.kinematics_guard = r.bool()?;
-        self.plant.set_state(time, att, rates);
-        self.plant.set_last_output(o);
-        Ok(())
+        self.plant.load_state(r)
     }
 
     fn documentation() -> String {
@@ -421,13 +223,16 @@ mod tests {
     use super::*;
 
     #[test]
-    fn table_consistent_and_every_range_probe_matches() {
+    fn table_consistent_and_every_parameter_from_the_registry() {
         fmu_glue::xml::check_table::<QuadrotorPlant>().unwrap();
-        for v in QuadrotorPlant::variables() {
-            if let (fmu_glue::Kind::Real { range, .. }, fmu_glue::Causality::Parameter) =
-                (&v.kind, v.causality)
-            {
-                assert!(range.is_some(), "no range probed for `{}`", v.name);
+        let vars = QuadrotorPlant::variables();
+        for e in &registry::PLANT {
+            for (flat, core) in e.spec.flat.iter().zip(e.spec.elements) {
+                let v = vars.iter().find(|v| v.name == *flat).unwrap();
+                assert_eq!(v.core_name.as_deref(), Some(*core));
+                if let fmu_glue::Kind::Real { range, unit, .. } = &v.kind {
+                    assert_eq!((*range, *unit), (Some(e.spec.range), e.spec.unit), "{flat}");
+                }
             }
         }
     }

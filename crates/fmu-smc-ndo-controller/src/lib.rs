@@ -7,7 +7,8 @@
 // Variable tables index per-axis name arrays and fields together; indices read best.
 #![allow(clippy::needless_range_loop, clippy::too_many_arguments, clippy::type_complexity)]
 
-use fmu_glue::{probe_range, rw, Model, Range, StateReader, StateWriter, Var};
+use fmu_glue::{params_from, rw, Model, ModelError, StateReader, StateWriter, Var};
+use ftc_core::registry;
 use ftc_core::{Measurement, Reference, SmcNdo, SmcNdoParams};
 
 pub struct SmcNdoController {
@@ -23,30 +24,7 @@ pub struct SmcNdoController {
 const AX: [&str; 3] = ["x", "y", "z"];
 const ANG: [&str; 3] = ["roll", "pitch", "yaw"];
 const RATE: [&str; 3] = ["p", "q", "r"];
-/// Allowed controller sample time (s).
-pub const SAMPLE_TIME_RANGE: Range = Range::left_open(0.0, 1.0);
-
-fn range(core: &str, poison: impl FnOnce(&mut SmcNdoParams)) -> Option<Range> {
-    probe_range(core, poison, SmcNdoParams::validate)
-}
-
 type M = SmcNdoController;
-
-macro_rules! vec3 {
-    ($v:ident, $prefix:literal, $suffix:expr, $unit:literal, $desc:literal, $($f:tt)+) => {
-        for i in 0..3 {
-            let core: String = format!("{}[{i}]", stringify!($($f)+).replace(' ', ""));
-            let r = range(&core, |p| p.$($f)+[i] = f64::NAN);
-            $v.push(Var::param(&format!("{}_{}", $prefix, $suffix[i]), $unit, &format!($desc, i + 1), (Box::new(move |m: &M| m.params.$($f)+[i]), Box::new(move |m: &mut M, x| m.params.$($f)+[i] = x))).range(r, &core));
-        }
-    };
-}
-macro_rules! scalar {
-    ($v:ident, $name:literal, $unit:literal, $desc:literal, $($f:tt)+) => {
-        let core: String = stringify!($($f)+).replace(' ', "");
-        $v.push(Var::param($name, $unit, $desc, rw!(M, params.$($f)+)).range(range(&core, |p| p.$($f)+ = f64::NAN), &core));
-    };
-}
 
 impl Model for SmcNdoController {
     const MODEL_NAME: &'static str = "SmcNdoController";
@@ -152,77 +130,24 @@ impl Model for SmcNdoController {
             )
             .depends_on(&none),
         );
-        vec3!(
-            v,
-            "surface_slope",
-            AX,
-            "1/s",
-            "c_s{}, sliding-surface slope on the attitude error.",
-            surface_slope
+        v.extend(params_from(&registry::SMC_NDO, |m: &M| &m.params, |m: &mut M| &mut m.params));
+        let st = &registry::SMC_SAMPLE_TIME;
+        v.push(
+            Var::param(st.flat[0], st.unit, st.description, rw!(M, sample_time))
+                .range(Some(st.range), st.elements[0]),
         );
-        vec3!(v, "reaching_gain", AX, "1/s", "K{}, linear reaching gain on s.", reaching_gain);
-        vec3!(
-            v,
-            "switching_gain",
-            AX,
-            "rad/s2",
-            "k_sw{}, switching gain of the boundary-layer term.",
-            switching_gain
-        );
-        scalar!(
-            v,
-            "boundary_layer",
-            "rad/s",
-            "φ, boundary-layer width of tanh(s/φ).",
-            boundary_layer
-        );
-        scalar!(
-            v,
-            "observer_gain",
-            "1/s",
-            "L, observer gain (bandwidth) of the disturbance observer.",
-            observer_gain
-        );
-        vec3!(
-            v,
-            "inertia",
-            ["xx", "yy", "zz"],
-            "kg.m2",
-            "Nominal inertia J* the law and observer use, diagonal entry {}.",
-            inertia
-        );
-        vec3!(
-            v,
-            "inertia",
-            ["xy", "xz", "yz"],
-            "kg.m2",
-            "Nominal inertia J*, product of inertia {} (J12, J13, J23).",
-            inertia_products
-        );
-        scalar!(
-            v,
-            "filter_time_constant",
-            "s",
-            "Time constant of the command filter that gives ω̇r (same filter as the FTC).",
-            filter_time_constant
-        );
-        v.push(Var::param("sample_time", "s", "Controller sample time: a communication step is split into ceil(step/sample_time) updates.", rw!(M, sample_time)).range(Some(SAMPLE_TIME_RANGE), "sample_time"));
         v
     }
 
-    fn initialize(&mut self, _start_time: f64) -> Result<(), String> {
-        if !SAMPLE_TIME_RANGE.contains(self.sample_time) {
-            return Err(format!(
-                "parameter `sample_time` = {} is not allowed: allowed range {SAMPLE_TIME_RANGE}",
-                self.sample_time
-            ));
-        }
-        self.ctrl = SmcNdo::new(self.params).map_err(|e| e.to_string())?;
+    fn initialize(&mut self, _start_time: f64) -> Result<(), ModelError> {
+        let st = &registry::SMC_SAMPLE_TIME;
+        st.check_value(st.elements[0], self.sample_time)?;
+        self.ctrl = SmcNdo::new(self.params)?;
         self.out = [0.0; 3];
         Ok(())
     }
 
-    fn do_step(&mut self, _t: f64, h: f64) -> Result<(), String> {
+    fn do_step(&mut self, _t: f64, h: f64) -> Result<(), ModelError> {
         let (n, dt) = fmu_glue::substeps(h, self.sample_time)?;
         let meas = Measurement {
             attitude: [self.meas[0], self.meas[1], self.meas[2]],
@@ -233,39 +158,19 @@ impl Model for SmcNdoController {
             rate: [self.reference[3], self.reference[4], self.reference[5]],
         };
         for _ in 0..n {
-            self.out = self.ctrl.update(&meas, &r, dt).map_err(|e| e.to_string())?.to_array();
+            self.out = self.ctrl.update(&meas, &r, dt)?.to_array();
         }
         Ok(())
     }
 
     fn save_state(&self, w: &mut StateWriter) {
-        let s = self.ctrl.state();
-        w.f64s(s.observer_state.iter());
-        w.f64s(s.filtered_omega_r.iter());
-        w.bool(s.started);
-        w.f64s(s.last_output.iter());
-        w.f64s(s.status.disturbance_estimate.iter());
-        w.f64s(s.status.sliding_variable.iter());
-        w.f64s(s.status.z2.iter());
-        w.u32(s.status.rejected_inputs);
-        w.u32(s.status.rejected_updates);
+        w.save(|w| self.ctrl.save_state(w));
         w.f64s(self.out.iter());
     }
 
     fn load_state(&mut self, r: &mut StateReader) -> Result<(), String> {
-        let mut s = self.ctrl.state();
-        r.f64s(s.observer_state.iter_mut())?;
-        r.f64s(s.filtered_omega_r.iter_mut())?;
-        s.started = r.bool()?;
-        r.f64s(s.last_output.iter_mut())?;
-        r.f64s(s.status.disturbance_estimate.iter_mut())?;
-        r.f64s(s.status.sliding_variable.iter_mut())?;
-        r.f64s(s.status.z2.iter_mut())?;
-        s.status.rejected_inputs = r.u32()?;
-        s.status.rejected_updates = r.u32()?;
-        r.f64s(self.out.iter_mut())?;
-        self.ctrl.set_state(&s);
-        Ok(())
+        self.ctrl.load_state(r)?;
+        r.f64s(self.out.iter_mut())
     }
 
     fn documentation() -> String {
@@ -285,13 +190,16 @@ mod tests {
     use super::*;
 
     #[test]
-    fn table_consistent_and_every_range_probe_matches() {
+    fn table_consistent_and_every_parameter_from_the_registry() {
         fmu_glue::xml::check_table::<SmcNdoController>().unwrap();
-        for v in SmcNdoController::variables() {
-            if let (fmu_glue::Kind::Real { range, .. }, fmu_glue::Causality::Parameter) =
-                (&v.kind, v.causality)
-            {
-                assert!(range.is_some(), "no range probed for `{}`", v.name);
+        let vars = SmcNdoController::variables();
+        for e in &registry::SMC_NDO {
+            for (flat, core) in e.spec.flat.iter().zip(e.spec.elements) {
+                let v = vars.iter().find(|v| v.name == *flat).unwrap();
+                assert_eq!(v.core_name.as_deref(), Some(*core));
+                if let fmu_glue::Kind::Real { range, unit, .. } = &v.kind {
+                    assert_eq!((*range, *unit), (Some(e.spec.range), e.spec.unit), "{flat}");
+                }
             }
         }
     }

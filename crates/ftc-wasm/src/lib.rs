@@ -178,3 +178,10 @@ pub fn channels() -> String {
 pub fn constraint_boundary(ftc_params_json: &str) -> Result<Vec<f64>, JsError> {
     session::boundary_for_json(ftc_params_json).map(|b| b.to_vec()).map_err(js)
 }
+
+/// The core's parameter registry as JSON (`ftc_core::registry::to_json`): the sliders'
+/// spans, every range, unit, symbol and equation.
+#[wasm_bindgen]
+pub fn registry() -> String {
+    ftc_core::registry::to_json()
+}
