@@ -12,7 +12,8 @@ use crate::smc_ndo::{SmcNdo, SmcNdoState};
 use crate::types::Vec3;
 
 /// Version of the value order of every `visit` below.
-pub const LAYOUT_VERSION: u32 = 1;
+/// 2: the plant's rotor speeds; the critic's delay length and step.
+pub const LAYOUT_VERSION: u32 = 2;
 
 /// Reads (save) or overwrites (restore) each value it is shown.
 pub trait Visitor {
@@ -55,6 +56,10 @@ impl Visit for FtcState {
         // `Ftc::set_state` reduces the head modulo the delay; saturate rather than wrap here.
         self.head = usize::try_from(head).unwrap_or(usize::MAX);
         v.u64(&mut self.samples)?;
+        let mut delay = self.delay as u64;
+        v.u64(&mut delay)?;
+        self.delay = usize::try_from(delay).unwrap_or(usize::MAX);
+        v.f64(&mut self.critic_dt)?;
         v.f64s(self.last_output.iter_mut())?;
         let st = &mut self.status;
         for a in [
@@ -75,6 +80,7 @@ impl Visit for FtcState {
             v.f64s(a.iter_mut())?;
         }
         v.f64(&mut st.bound_estimate)?;
+        v.f64(&mut st.critic_interval)?;
         v.f64(&mut st.constraint_measure)?;
         v.f64(&mut st.psi)?;
         v.f64(&mut st.vartheta)?;

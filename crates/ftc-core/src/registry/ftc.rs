@@ -270,8 +270,8 @@ pub static FTC: [Param<FtcParams>; 28] = [
         "",
         "s",
         Range::left_open(0.0, 1.0),
-        "Controller sample time h; sets the critic delay T/h. A communication step is split \
-         into ceil(step/sample_time) updates."
+        "Controller sample time h. A communication step is split into n = ceil(step/h) \
+         updates of step/n; the critic delay line holds T/(step/n) samples."
     ),
     flag!(
         constraint_enabled,
