@@ -8,24 +8,18 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Mutex;
 
-pub const OK: fmi2Status = fmi2Status_fmi2OK;
-pub const WARNING: fmi2Status = fmi2Status_fmi2Warning;
-pub const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
-pub const ERROR: fmi2Status = fmi2Status_fmi2Error;
-pub const FATAL: fmi2Status = fmi2Status_fmi2Fatal;
-pub const PENDING: fmi2Status = fmi2Status_fmi2Pending;
+pub use fmu_support::status::{status_name, DISCARD, ERROR, FATAL, OK, PENDING, WARNING};
 
-pub fn status_name(s: fmi2Status) -> &'static str {
-    match s {
-        OK => "fmi2OK",
-        WARNING => "fmi2Warning",
-        DISCARD => "fmi2Discard",
-        ERROR => "fmi2Error",
-        FATAL => "fmi2Fatal",
-        PENDING => "fmi2Pending",
-        _ => "out-of-range status",
-    }
-}
+// The shared status codes have fmi-sys's (the header's) type and values.
+const _: [fmi2Status; 6] = [OK, WARNING, DISCARD, ERROR, FATAL, PENDING];
+const _: () = assert!(
+    OK == fmi2Status_fmi2OK
+        && WARNING == fmi2Status_fmi2Warning
+        && DISCARD == fmi2Status_fmi2Discard
+        && ERROR == fmi2Status_fmi2Error
+        && FATAL == fmi2Status_fmi2Fatal
+        && PENDING == fmi2Status_fmi2Pending
+);
 
 /// The four FMUs: model identifier and cargo library name.
 pub const FMUS: [(&str, &str); 4] = [

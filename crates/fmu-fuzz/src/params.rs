@@ -175,6 +175,12 @@ pub fn check_fmu(fmu: &Arc<Fmu>) -> Result<Vec<ParamResult>, String> {
                 }
             }
             Ty::Boolean => allowed = "true, false (no invalid value)".into(),
+            Ty::String => {
+                return Err(format!(
+                    "{}: String parameter `{}` is not expected (the glue has no String variables)",
+                    fmu.md.model, v.name
+                ))
+            }
         }
         out.push(ParamResult {
             model: fmu.md.model.clone(),
@@ -193,6 +199,7 @@ fn ty_name(t: Ty) -> &'static str {
         Ty::Integer => "Integer",
         Ty::Boolean => "Boolean",
         Ty::Enumeration => "Enumeration",
+        Ty::String => "String",
     }
 }
 

@@ -1,4 +1,4 @@
-//! One test per fmu-glue fix the fuzzer found (issue 7), through the C ABI: each pins the
+//! One test per fmu-glue fix the fuzzer (or a review) found, through the C ABI: each pins the
 //! behaviour the fix introduced (the fuzzer first showed the old behaviour, quoted per test).
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
@@ -31,6 +31,56 @@ fn fmu_state_of_another_instance_is_not_freed() {
     // SAFETY: as above.
     assert_eq!(unsafe { (fmu.api.free_fmu_state)(a.c, &mut s) }, OK);
     assert!(s.is_null());
+}
+
+/// A state is only used by the instance that made it: setting or serializing another
+/// instance's state is refused without reading it (before: the handle was dereferenced and
+/// the foreign state restored). The standard's way across instances, serialize then
+/// deserialize, works.
+#[test]
+fn fmu_state_of_another_instance_is_not_read() {
+    let fmu = Fmu::load("AttitudeReference").unwrap();
+    let mut a = Instance::new(&fmu, "a").unwrap();
+    let mut b = Instance::new(&fmu, "b").unwrap();
+    a.initialize(0.0).unwrap();
+    b.initialize(0.0).unwrap();
+    a.do_step(0.001).unwrap();
+    let mut s = null_mut();
+    // SAFETY: live instance, valid out-pointer.
+    assert_eq!(unsafe { (fmu.api.get_fmu_state)(a.c, &mut s) }, OK);
+    // SAFETY: live instance; the handle is a's, which b must refuse.
+    let st = unsafe { (fmu.api.set_fmu_state)(b.c, s) };
+    assert_eq!(st, ERROR, "{}", status_name(st));
+    assert!(messages(&b).contains("another instance"));
+    let mut n = 0usize;
+    // SAFETY: as above, valid out-pointer.
+    let st = unsafe { (fmu.api.serialized_fmu_state_size)(b.c, s, &mut n) };
+    assert_eq!((st, n), (ERROR, 0), "{}", status_name(st));
+    // SAFETY: a's own handle, valid out-pointer.
+    assert_eq!(unsafe { (fmu.api.serialized_fmu_state_size)(a.c, s, &mut n) }, OK);
+    let mut buf = vec![0u8; n];
+    // SAFETY: buffer of n bytes.
+    assert_eq!(unsafe { (fmu.api.serialize_fmu_state)(a.c, s, buf.as_mut_ptr().cast(), n) }, OK);
+    let mut t = null_mut();
+    // SAFETY: n readable bytes, valid out-pointer.
+    assert_eq!(unsafe { (fmu.api.deserialize_fmu_state)(b.c, buf.as_ptr().cast(), n, &mut t) }, OK);
+    // SAFETY: b's own handle now.
+    assert_eq!(unsafe { (fmu.api.set_fmu_state)(b.c, t) }, OK);
+    let mut tb = 0.0;
+    // SAFETY: live instance, valid out-pointer.
+    let st = unsafe {
+        (fmu.api.get_real_status)(
+            b.c,
+            fmi_sys::fmi2::fmi2StatusKind_fmi2LastSuccessfulTime,
+            &mut tb,
+        )
+    };
+    assert_eq!((st, tb), (OK, 0.001));
+    // SAFETY: each instance frees its own state.
+    unsafe {
+        assert_eq!((fmu.api.free_fmu_state)(a.c, &mut s), OK);
+        assert_eq!((fmu.api.free_fmu_state)(b.c, &mut t), OK);
+    }
 }
 
 /// A step that leaves an output non-finite fails and names it (before: fmi2OK with

@@ -5,14 +5,17 @@
 //! [`Model`]: a variable table ([`Var`]), `initialize`, `do_step` and state (de)serialisation.
 //! The glue owns everything else:
 //!
-//! - the FMI 2.0 CS state machine with allowed-state masks ([`instance`]);
+//! - the FMI 2.0 CS state machine with allowed-state masks ([`instance`]), get/set
+//!   ([`variables`]) and the C argument conversions ([`pointers`]);
 //! - argument checks (null pointers, `nvr`, unknown or wrongly typed value references,
 //!   non-finite and out-of-range values, illegal call sequences), each refused with
 //!   `fmi2Error` and a logged message naming the call and the variable;
-//! - the logger (categories `logEvents`, `logCalls`, `logStatusWarning`, `logStatusError`,
+//! - the logger ([`logging`]; categories `logEvents`, `logCalls`, `logStatusWarning`,
+//!   `logStatusError`,
 //!   `logStatusFatal`, `logAll`) with `componentEnvironment` passed on every call;
 //! - FMU state get/set/free/serialize/deserialize in a versioned, checksummed format
-//!   ([`state`]);
+//!   ([`state`]); handles checked against the instance's own list, never dereferenced
+//!   ([`snapshot`]);
 //! - `catch_unwind` around every export ([`export_fmi2!`]): a panic never crosses the C ABI;
 //! - the `modelDescription.xml` and `documentation/index.html` text, generated from the same
 //!   table the binary uses ([`xml`]).
@@ -22,22 +25,27 @@
 
 pub mod export;
 pub mod instance;
+pub mod logging;
+pub mod pointers;
+pub mod snapshot;
 pub mod state;
 pub mod table;
+pub mod variables;
 pub mod xml;
 
 pub use fmi_sys::fmi2 as sys;
 pub use ftc_core::Range;
 pub use state::{StateReader, StateWriter};
 pub use table::{probe_range, Causality, EnumType, Initial, Kind, Var, Variability};
+pub use variables::VarType;
 
 /// Tool name written into `generationTool`.
 pub const GENERATION_TOOL: &str = concat!("quad-ftc fmu-glue ", env!("CARGO_PKG_VERSION"));
 
 /// The paper every FMU implements (cited in descriptions and documentation).
-pub const PAPER: &str =
-    "Yang, Zou, Li, Shi, Fu: Adaptive Fault-Tolerant Attitude Control of a Quadrotor \
-with Inertia Uncertainty, Actuator Faults, Saturation and State Constraints. Drones 2023, 7, 107";
+pub const PAPER: &str = "S. Yang, Z. Zou, Y. Li, H. Shi, Q. Fu: Adaptive Fault-Tolerant Tracking \
+Control of Quadrotor UAVs against Uncertainties of Inertial Matrices and State Constraints. \
+Drones 2023, 7, 107 (doi:10.3390/drones7020107)";
 
 /// What the glue needs from one FMU model.
 ///
@@ -81,7 +89,10 @@ pub fn substeps(h: f64, sample_time: f64) -> Result<(usize, f64), String> {
     let ratio = h / sample_time;
     let n = if ratio <= 1.0 { 1.0 } else { (ratio - 1e-9).ceil().max(1.0) };
     if n > 1e6 {
-        return Err(format!("communication step h = {h} needs {n} controller updates of sample_time = {sample_time}; at most 1e6 are allowed"));
+        return Err(format!(
+            "communication step h = {h} needs {n} controller updates of sample_time = \
+             {sample_time}; at most 1e6 are allowed"
+        ));
     }
     let n = n as usize;
     Ok((n, if n == 1 { h } else { h / n as f64 }))

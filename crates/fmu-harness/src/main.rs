@@ -22,17 +22,19 @@ use std::ffi::{c_char, c_void, CStr, CString};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-mod md;
+use fmu_support::md::{self, Ty};
+use fmu_support::status::{status_name, Status, OK};
 
 type Component = *mut c_void;
-type Logger = unsafe extern "C" fn(*mut c_void, *const c_char, i32, *const c_char, *const c_char);
+type Logger =
+    unsafe extern "C" fn(*mut c_void, *const c_char, Status, *const c_char, *const c_char);
 
 #[repr(C)]
 struct Callbacks {
     logger: Option<Logger>,
     allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
     free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
-    step_finished: Option<unsafe extern "C" fn(*mut c_void, i32)>,
+    step_finished: Option<unsafe extern "C" fn(*mut c_void, Status)>,
     env: *mut c_void,
 }
 
@@ -56,7 +58,7 @@ unsafe extern "C" fn free_cb(p: *mut c_void) {
 unsafe extern "C" fn logger_cb(
     _env: *mut c_void,
     name: *const c_char,
-    status: i32,
+    status: Status,
     category: *const c_char,
     message: *const c_char,
 ) {
@@ -64,11 +66,14 @@ unsafe extern "C" fn logger_cb(
         if p.is_null() {
             String::new()
         } else {
+            // SAFETY: the FMU passes NUL-terminated strings alive for the call (FMI 2.0
+            // logger contract), and `p` is non-null here; the text is copied at once.
             unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
         }
     };
-    if status != 0 {
-        eprintln!("fmu-harness: [{}] status {status} {}: {}", s(name), s(category), s(message));
+    if status != OK {
+        let st = status_name(status);
+        eprintln!("fmu-harness: [{}] {st} {}: {}", s(name), s(category), s(message));
     }
 }
 
@@ -81,12 +86,12 @@ type Instantiate = unsafe extern "C" fn(
     i32,
     i32,
 ) -> Component;
-type SetupExperiment = unsafe extern "C" fn(Component, i32, f64, f64, i32, f64) -> i32;
-type OneArg = unsafe extern "C" fn(Component) -> i32;
+type SetupExperiment = unsafe extern "C" fn(Component, i32, f64, f64, i32, f64) -> Status;
+type OneArg = unsafe extern "C" fn(Component) -> Status;
 type Free = unsafe extern "C" fn(Component);
-type GetReal = unsafe extern "C" fn(Component, *const u32, usize, *mut f64) -> i32;
-type SetReal = unsafe extern "C" fn(Component, *const u32, usize, *const f64) -> i32;
-type DoStep = unsafe extern "C" fn(Component, f64, f64, i32) -> i32;
+type GetReal = unsafe extern "C" fn(Component, *const u32, usize, *mut f64) -> Status;
+type SetReal = unsafe extern "C" fn(Component, *const u32, usize, *const f64) -> Status;
+type DoStep = unsafe extern "C" fn(Component, f64, f64, i32) -> Status;
 
 struct Api {
     instantiate: Instantiate,
@@ -125,11 +130,11 @@ fn file_uri(dir: &Path) -> String {
     }
 }
 
-fn check(what: &str, unit: &str, st: i32) -> Result<(), String> {
-    if st == 0 {
+fn check(what: &str, unit: &str, st: Status) -> Result<(), String> {
+    if st == OK {
         Ok(())
     } else {
-        Err(format!("{unit}: {what} returned status {st}"))
+        Err(format!("{unit}: {what} returned {} ({st})", status_name(st)))
     }
 }
 
@@ -231,15 +236,15 @@ fn run(args: &[String]) -> Result<(), String> {
     let mut wires: Vec<Vec<(u32, usize, u32)>> = Vec::new();
     for (i, u) in units.iter().enumerate() {
         let mut w = Vec::new();
-        for inp in u.md.variables.iter().filter(|v| v.causality == "input") {
+        for inp in u.md.vars.iter().filter(|v| v.causality == "input") {
             let src = units.iter().enumerate().filter(|(j, _)| *j != i).find_map(|(j, o)| {
-                o.md.variables
+                o.md.vars
                     .iter()
-                    .find(|v| v.causality == "output" && v.name == inp.name && v.ty == "Real")
+                    .find(|v| v.causality == "output" && v.name == inp.name && v.ty == Ty::Real)
                     .map(|v| (j, v.vr))
             });
             match src {
-                Some((j, vr)) if inp.ty == "Real" => w.push((inp.vr, j, vr)),
+                Some((j, vr)) if inp.ty == Ty::Real => w.push((inp.vr, j, vr)),
                 _ => {
                     return Err(format!(
                         "{}: input `{}` has no Real output of that name in the other FMUs",
@@ -254,9 +259,9 @@ fn run(args: &[String]) -> Result<(), String> {
         .iter()
         .enumerate()
         .flat_map(|(i, u)| {
-            u.md.variables
+            u.md.vars
                 .iter()
-                .filter(|v| v.causality == "output" && v.ty == "Real")
+                .filter(|v| v.causality == "output" && v.ty == Ty::Real)
                 .map(move |v| (i, v))
         })
         .collect();

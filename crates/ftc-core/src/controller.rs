@@ -14,6 +14,9 @@ use serde::{Deserialize, Serialize};
     derive(Serialize, Deserialize),
     serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)
 )]
+// FtcParams is much larger than SmcNdoParams; the value is built once per run, and a Box
+// would put an allocation into the no_std construction path.
+#[allow(clippy::large_enum_variant)]
 pub enum ControllerParams {
     Ftc {
         #[cfg_attr(feature = "alloc", serde(default))]

@@ -8,7 +8,7 @@
 //! - [`plant`]: eqs. (1)–(9), the rigid-body attitude plant with J* + ΔJ.
 //! - [`ftc`]: eqs. (17)–(43), the controller ([`Ftc`]).
 //! - [`smc_ndo`]: the Case 2 baseline ([`SmcNdo`]).
-//! - [`reference`]: γc(t).
+//! - the reference γc(t): [`reference`].
 //! - `scenario`, `sim`, `metrics` (feature `std`): scenario files, the closed loop and its figures.
 //!
 //! The crate is `no_std` without the default `std` feature; every per-step path is

@@ -89,7 +89,9 @@ pub fn compute(run: &Run, scenario: &Scenario) -> Metrics {
         let mut outside = 0.0f64;
         for i in 0..3 {
             let e = (ang[i][k] - rf[i][k]).abs();
-            if !(e < BOUNDED_ANGLE) || !(rates[i][k].abs() < BOUNDED_RATE) {
+            // A NaN counts as unbounded.
+            let rate = rates[i][k].abs();
+            if e.is_nan() || e >= BOUNDED_ANGLE || rate.is_nan() || rate >= BOUNDED_RATE {
                 m.bounded = false;
             }
             m.max_error_overall[i] = m.max_error_overall[i].max(e);

@@ -1,0 +1,13 @@
+//! # fmu-support
+//!
+//! What the two test importers of this repo share, so each FMI fact is written once:
+//! - [`status`]: the FMI 2.0 status codes and their names;
+//! - [`md`]: one reader for `modelDescription.xml` (GUID, model identifier, every
+//!   ScalarVariable with its type, start, range and enumeration size).
+//!
+//! `fmu-fuzz` drives the FMUs through fmi-sys's typed functions; `fmu-harness` is cross-built
+//! and declares the few functions it calls itself. Both read the model description here.
+#![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
+
+pub mod md;
+pub mod status;
