@@ -113,8 +113,8 @@ fn step_ending_past_f64_max_is_refused() {
     assert_eq!(st, ERROR, "{}", status_name(st));
     assert!(messages(&i).contains("not finite"));
     let mut t = 0.0;
-    // SAFETY: live instance, valid out-pointer.
     assert_eq!(
+        // SAFETY: live instance, valid out-pointer.
         unsafe {
             (fmu.api.get_real_status)(
                 i.c,
@@ -162,8 +162,8 @@ fn restored_state_with_nan_value_is_refused() {
     }
     blob[body..].copy_from_slice(&h.to_le_bytes());
     let mut t = null_mut();
-    // SAFETY: bytes of the given length, new handle.
     assert_eq!(
+        // SAFETY: bytes of the given length, new handle.
         unsafe { (api.deserialize_fmu_state)(i.c, blob.as_ptr() as *const _, blob.len(), &mut t) },
         OK,
         "envelope is valid"
