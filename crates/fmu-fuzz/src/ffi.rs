@@ -63,7 +63,10 @@ pub fn find_library(model: &str) -> Result<PathBuf, String> {
             }
         }
     }
-    Err(format!("{file} not found in {dirs:?}; build it with `cargo build -p fmu-fuzz` (or set FMU_LIB_DIR)"))
+    Err(format!(
+        "{file} not found in {dirs:?}; build it with `cargo build -p fmu-fuzz` (or set \
+        FMU_LIB_DIR)"
+    ))
 }
 
 macro_rules! api {

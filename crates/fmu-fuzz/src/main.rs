@@ -81,7 +81,11 @@ fn threads(args: &[String]) -> Result<bool, String> {
             f.dedup();
             f.len()
         };
-        println!("threads {m}: {n} instances x {steps} steps, parallel = sequential bit for bit in {same}/{n} runs ({distinct} distinct trajectories), {:.1} s", t0.elapsed().as_secs_f64());
+        println!(
+            "threads {m}: {n} instances x {steps} steps, parallel = sequential bit for bit in \
+            {same}/{n} runs ({distinct} distinct trajectories), {:.1} s",
+            t0.elapsed().as_secs_f64()
+        );
         ok &= same == n && distinct == n;
     }
     Ok(ok)
@@ -123,7 +127,11 @@ fn soak(args: &[String]) -> Result<bool, String> {
                     .filter(|(n, _)| show.contains(&n.as_str()))
                     .map(|(n, v)| format!("{n} {v:.3e}"))
                     .collect();
-                println!("  minute {k:3}: max |angle| {ang:.4} rad, max |moment| {mom:.4e} N.m; at the end: {}", outs.join(", "));
+                println!(
+                    "  minute {k:3}: max |angle| {ang:.4} rad, max |moment| {mom:.4e} N.m; at \
+                    the end: {}",
+                    outs.join(", ")
+                );
             }
         }
         ok &= same && a.nonfinite == 0 && a.out_of_bounds == 0;

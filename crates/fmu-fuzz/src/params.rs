@@ -266,7 +266,10 @@ pub fn check_combinations(fmus: &[Arc<Fmu>]) -> Result<Vec<ComboResult>, String>
 /// The markdown table for docs/reliability.md.
 pub fn markdown(results: &[ParamResult], combos: &[ComboResult]) -> String {
     let mut s = String::new();
-    s.push_str("| FMU | parameter | type | allowed (as the FMU states it) | values tried | refused at | message names parameter, value, range |\n");
+    s.push_str(
+        "| FMU | parameter | type | allowed (as the FMU states it) | values tried | refused \
+        at | message names parameter, value, range |\n",
+    );
     s.push_str("|---|---|---|---|---|---|---|\n");
     for r in results {
         let vals: Vec<String> = r.probes.iter().map(|p| p.value.clone()).collect();
@@ -286,7 +289,10 @@ pub fn markdown(results: &[ParamResult], combos: &[ComboResult]) -> String {
             r.model, r.name, r.ty, r.allowed, vals, at, msg
         ));
     }
-    s.push_str("\nCombinations each in range but invalid together:\n\n| FMU | settings | refused at | message |\n|---|---|---|---|\n");
+    s.push_str(
+        "\nCombinations each in range but invalid together:\n\n| FMU | settings | refused \
+        at | message |\n|---|---|---|---|\n",
+    );
     for c in combos {
         let m: String = c.message.chars().take(160).collect();
         s.push_str(&format!(
@@ -318,7 +324,8 @@ pub fn run_all() -> Result<(Vec<ParamResult>, Vec<ComboResult>, String), String>
     let bad = results.iter().filter(|r| !r.ok()).count()
         + combos.iter().filter(|c| c.refused_at == "ACCEPTED" || !c.message_ok).count();
     let summary = format!(
-        "parameters: {} parameters in 4 FMUs, {} out-of-range values tried: {} refused at set time, {} at fmi2ExitInitializationMode, {} accepted; {} combinations refused at init: {}; parameters failing the check: {}",
+        "parameters: {} parameters in 4 FMUs, {} out-of-range values tried: {} refused at set \
+            time, {} at fmi2ExitInitializationMode, {} accepted; {} combinations refused at init: {}; parameters failing the check: {}",
         results.len(),
         probes,
         at_set,

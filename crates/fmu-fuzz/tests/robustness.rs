@@ -97,7 +97,11 @@ fn parameter_table_in_docs_is_current() {
     let (begin, end) = ("<!-- parameter table: begin -->\n", "<!-- parameter table: end -->");
     let i = doc.find(begin).expect("begin marker") + begin.len();
     let j = doc.find(end).expect("end marker");
-    assert!(doc[i..j] == table, "docs/reliability.md parameter table is stale: regenerate with `cargo run --release -p fmu-fuzz -- params --markdown`");
+    assert!(
+        doc[i..j] == table,
+        "docs/reliability.md parameter table is stale: regenerate with \
+        `cargo run --release -p fmu-fuzz -- params --markdown`"
+    );
 }
 
 /// Soak, short form: 60 s at 1 kHz closed loop through the three FMUs, both controllers,

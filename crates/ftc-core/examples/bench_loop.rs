@@ -36,6 +36,8 @@ fn grow(n: usize) {
     ALLOCS.fetch_add(1, Relaxed);
 }
 
+// SAFETY: every method forwards to the System allocator with the same arguments (after
+// counting), so System's guarantees hold unchanged.
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, l: Layout) -> *mut u8 {
         grow(l.size());

@@ -54,7 +54,7 @@ fn main() {
                 let label = format!("k1={k1} ka={ka} kN={kn}");
                 results.push(("ftc".into(), s.unwrap_or(f64::NAN), label));
                 if let Some(v) = s {
-                    if best_ftc.map_or(true, |(b, _)| v < b) {
+                    if best_ftc.is_none() || best_ftc.is_some_and(|(b, _)| v < b) {
                         best_ftc = Some((v, p));
                     }
                 }
@@ -75,7 +75,7 @@ fn main() {
                 let label = format!("c_s={cs} K={k} L={l}");
                 results.push(("smc_ndo".into(), s.unwrap_or(f64::NAN), label));
                 if let Some(v) = s {
-                    if best_smc.map_or(true, |(b, _)| v < b) {
+                    if best_smc.is_none() || best_smc.is_some_and(|(b, _)| v < b) {
                         best_smc = Some((v, p));
                     }
                 }

@@ -12,6 +12,7 @@
 //!   (−π, π), where N keeps its initial sign; |N| is then at most max N on [0, π] ≈ 170.
 //! - Rates stay below 5 rad/s: the references are steps of < 0.1 rad.
 //! - Moments: commanded values finite; applied values within the 10 N·m limits by (9).
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use ftc_core::metrics::compute;
 use ftc_core::scenario::presets;

@@ -5,6 +5,7 @@
 //! Short form (in the test suite): `cargo test -p ftc-core --test envelope`.
 //! Long form (figures for docs/reliability.md):
 //! `FTC_ENVELOPE_FULL=1 cargo test --release -p ftc-core --test envelope -- --nocapture`.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use ftc_core::{Ftc, FtcParams, Measurement, Reference, SmcNdo, SmcNdoParams};
 

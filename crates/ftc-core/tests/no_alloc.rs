@@ -26,6 +26,8 @@ fn bump() {
     let _ = EVENTS.try_with(|c| c.set(c.get() + 1));
 }
 
+// SAFETY: every method forwards to the System allocator with the same arguments (after
+// counting), so System's guarantees hold unchanged.
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, l: Layout) -> *mut u8 {
         bump();

@@ -1,4 +1,5 @@
 //! Properties: finite outputs for random finite inputs and valid parameters.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use ftc_core::{
     Ftc, FtcParams, Measurement, Plant, PlantParams, Reference, SmcNdo, SmcNdoParams, Vec3,

@@ -394,7 +394,11 @@ impl Fuzzer<'_> {
                 match k {
                     Some(k) => {
                         if s != before {
-                            self.fail("fmi2DeSerializeFMUstate into an existing handle allocated a new one".into());
+                            self.fail(
+                                "fmi2DeSerializeFMUstate into an existing handle allocated a \
+                                new one"
+                                    .into(),
+                            );
                         }
                         self.live[i].states[k].1 = snap;
                     }
@@ -433,7 +437,11 @@ impl Fuzzer<'_> {
             s == ERROR && logs.iter().any(|e| e.message.contains("not allowed in state Error"));
         if !in_error {
             let msgs: Vec<String> = logs.into_iter().map(|e| e.message).collect();
-            self.fail(format!("a restored state gave a non-finite value outside the Error state (fmi2Terminate: {}, {msgs:?})", status_name(s)));
+            self.fail(format!(
+                "a restored state gave a non-finite value outside the Error state \
+                (fmi2Terminate: {}, {msgs:?})",
+                status_name(s)
+            ));
         }
         if !cats[4] && !cats[6] {
             // SAFETY: as above.
