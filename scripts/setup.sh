@@ -67,3 +67,22 @@ apt_install gcc-mingw-w64-x86-64 gcc-aarch64-linux-gnu libc6-dev-arm64-cross win
 for t in x86_64-pc-windows-gnu aarch64-unknown-linux-gnu; do
   rustup target list --installed 2>/dev/null | grep -qx "$t" || rustup target add "$t"
 done
+
+# --- campaign toolchain (owned by the campaign work: the quad_ftc Python package) ---
+# maturin, pyarrow and dask[distributed] come pinned from requirements.txt. The wheel is
+# rebuilt only when a source it is made of changed (a stamp of their hash in the venv).
+.venv/bin/python -c "import maturin, pyarrow, dask.distributed" 2>/dev/null \
+  || .venv/bin/pip install -q $(grep -E '^(maturin|pyarrow|dask\[distributed\])==' requirements.txt)
+QUAD_FTC_HASH=$(cat Cargo.lock $(find crates/quad-ftc-py crates/ftc-campaign crates/ftc-core \
+  -type f \( -name '*.rs' -o -name '*.toml' -o -name '*.py' -o -name '*.pyi' \) | sort) \
+  | sha256sum | cut -d' ' -f1)
+if [ "$(cat .venv/.quad_ftc.installed 2>/dev/null)" != "$QUAD_FTC_HASH" ] \
+   || ! .venv/bin/python -c "import quad_ftc" 2>/dev/null; then
+  echo "setup: building the quad_ftc wheel (maturin) and installing it into .venv"
+  WHEELS="${CARGO_TARGET_DIR:-$ROOT/target}/wheels"
+  rm -f "$WHEELS"/quad_ftc-*.whl
+  .venv/bin/maturin build --release --quiet -m crates/quad-ftc-py/Cargo.toml -o "$WHEELS" \
+    -i .venv/bin/python
+  .venv/bin/pip install -q --force-reinstall --no-deps "$WHEELS"/quad_ftc-*.whl
+  echo "$QUAD_FTC_HASH" > .venv/.quad_ftc.installed
+fi

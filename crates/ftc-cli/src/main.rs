@@ -4,7 +4,11 @@
 //! ftc presets
 //! ftc simulate <preset|file.json> [--out run.csv] [--summary summary.json] [--duration S]
 //! ftc show <preset>            # print a preset as a scenario file
+//! ftc campaign SPEC.json --out DIR [--threads N] [--shard I/N] [--resume] [--progress MODE]
+//! ftc campaign SPEC.json --show ID   # print run ID's scenario (replay it with `simulate`)
 //! ```
+//!
+//! `simulate` writes files only when asked (`--out`, `--summary`).
 
 use ftc_core::metrics::compute;
 use ftc_core::scenario::{load, preset_groups, presets, Scenario};
@@ -15,7 +19,9 @@ use std::process::ExitCode;
 const USAGE: &str = "usage:
   ftc presets
   ftc show <preset>
-  ftc simulate <preset|file.json> [--out run.csv] [--summary summary.json] [--duration S]";
+  ftc simulate <preset|file.json> [--out run.csv] [--summary summary.json] [--duration S]
+  ftc campaign SPEC.json --out DIR [--threads N] [--shard I/N] [--resume] [--progress auto|plain|off]
+  ftc campaign SPEC.json --show ID";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -48,6 +54,7 @@ fn run(args: &[String]) -> Result<(), String> {
             Ok(())
         }
         Some("simulate") => simulate_cmd(&args[1..]),
+        Some("campaign") => campaign_cmd(&args[1..]),
         Some("-h") | Some("--help") | None => {
             println!("{USAGE}");
             Ok(())
@@ -58,14 +65,14 @@ fn run(args: &[String]) -> Result<(), String> {
 
 fn simulate_cmd(args: &[String]) -> Result<(), String> {
     let spec = args.first().ok_or(USAGE)?;
-    let mut out = PathBuf::from("run.csv");
+    let mut out: Option<PathBuf> = None;
     let mut summary: Option<PathBuf> = None;
     let mut duration: Option<f64> = None;
     let mut i = 1;
     while i < args.len() {
         let val = args.get(i + 1).ok_or_else(|| format!("option `{}` needs a value", args[i]))?;
         match args[i].as_str() {
-            "--out" => out = PathBuf::from(val),
+            "--out" => out = Some(PathBuf::from(val)),
             "--summary" => summary = Some(PathBuf::from(val)),
             "--duration" => {
                 let d: f64 =
@@ -86,11 +93,14 @@ fn simulate_cmd(args: &[String]) -> Result<(), String> {
     let group = scenarios.len() > 1;
     let mut all = Vec::new();
     for s in &scenarios {
-        let path = if group { member_path(&out, &s.name) } else { out.clone() };
-        let m = run_one(s, &path)?;
+        let path = out.as_ref().map(|o| if group { member_path(o, &s.name) } else { o.clone() });
+        let m = run_one(s, path.as_deref())?;
         all.push(m);
     }
-    let summary_path = summary.unwrap_or_else(|| out.with_extension("summary.json"));
+    let Some(summary_path) = summary.or_else(|| out.map(|o| o.with_extension("summary.json")))
+    else {
+        return Ok(());
+    };
     let json = if group {
         serde_json::to_string_pretty(&all)
     } else {
@@ -108,19 +118,86 @@ fn member_path(out: &Path, name: &str) -> PathBuf {
     out.with_file_name(format!("{stem}.{name}.csv"))
 }
 
-fn run_one(s: &Scenario, path: &Path) -> Result<ftc_core::metrics::Metrics, String> {
+fn run_one(s: &Scenario, path: Option<&Path>) -> Result<ftc_core::metrics::Metrics, String> {
     let run = simulate(s).map_err(|e| format!("{}: {e}", s.name))?;
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    if let Some(path) = path {
+        ftc_campaign::csv::write(&run, path)?;
     }
-    std::fs::write(path, run.to_csv()).map_err(|e| format!("{}: {e}", path.display()))?;
     let m = compute(&run, s);
+    let dest =
+        path.map_or_else(|| "(no --out: nothing written)".into(), |p| p.display().to_string());
     eprintln!(
         "{:34} rms after {:.1}s [{:.4} {:.4} {:.4}] rad  max [{:.4} {:.4} {:.4}]  outside {:.2}s  bounded {}  -> {}",
-        s.name, s.transient, m.rms_error[0], m.rms_error[1], m.rms_error[2], m.max_error[0], m.max_error[1], m.max_error[2], m.time_outside_constraint, m.bounded, path.display()
+        s.name, s.transient, m.rms_error[0], m.rms_error[1], m.rms_error[2], m.max_error[0], m.max_error[1], m.max_error[2], m.time_outside_constraint, m.bounded, dest
     );
     if let Some(why) = &run.stopped_early {
         eprintln!("  stopped early: {why}");
     }
     Ok(m)
+}
+
+fn campaign_cmd(args: &[String]) -> Result<(), String> {
+    let spec = args.first().ok_or(USAGE)?;
+    let mut out: Option<PathBuf> = None;
+    let mut show: Option<u64> = None;
+    let mut o = ftc_campaign::Options::default();
+    let mut i = 1;
+    while i < args.len() {
+        let flag = args[i].as_str();
+        if flag == "--resume" {
+            o.resume = true;
+            i += 1;
+            continue;
+        }
+        let val = args.get(i + 1).ok_or_else(|| format!("option `{flag}` needs a value"))?;
+        match flag {
+            "--out" => out = Some(PathBuf::from(val)),
+            "--threads" => {
+                let n: usize = val.parse().ok().filter(|n| *n > 0).ok_or_else(|| {
+                    format!("--threads: `{val}` is not allowed: give an integer ≥ 1")
+                })?;
+                o.threads = Some(n);
+            }
+            "--shard" => o.shard = ftc_campaign::Shard::parse(val).map_err(|e| e.to_string())?,
+            "--progress" => {
+                o.progress = match val.as_str() {
+                    "auto" => ftc_campaign::Progress::Auto,
+                    "plain" => ftc_campaign::Progress::Plain,
+                    "off" => ftc_campaign::Progress::Off,
+                    _ => return Err(format!("--progress: `{val}`; allowed: auto, plain, off")),
+                }
+            }
+            "--show" => {
+                let id = val.parse().map_err(|_| format!("--show: `{val}` is not a run id"))?;
+                show = Some(id);
+            }
+            _ => return Err(format!("unknown option `{flag}`\n{USAGE}")),
+        }
+        i += 2;
+    }
+    let c = ftc_campaign::load_file(spec).map_err(|e| e.to_string())?;
+    if let Some(id) = show {
+        println!("{}", c.scenario(id)?.to_json());
+        return Ok(());
+    }
+    let dir = out.ok_or_else(|| format!("campaign: --out DIR is required\n{USAGE}"))?;
+    let s = ftc_campaign::run_to_dir(&c, &dir, &o)?;
+    let threads = o.threads.unwrap_or_else(rayon_threads);
+    eprintln!(
+        "campaign {}: {} runs ({} failed) in {:.2} s = {:.1} runs/s on {threads} threads; \
+         {} skipped as present; {} parts in {}",
+        c.spec.name,
+        s.ran,
+        s.failed,
+        s.seconds,
+        s.ran as f64 / s.seconds.max(1e-9),
+        s.skipped,
+        s.parts,
+        dir.display()
+    );
+    Ok(())
+}
+
+fn rayon_threads() -> usize {
+    std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)
 }

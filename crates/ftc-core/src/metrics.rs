@@ -2,7 +2,7 @@
 //! constraint violations and saturation.
 
 use crate::scenario::Scenario;
-use crate::sim::Run;
+use crate::sim::{channel, Run, CHANNELS};
 use serde::Serialize;
 
 /// Bound used for "the run stayed bounded": |γ − γc| < 1 rad and |ω| < 50 rad/s throughout.
@@ -45,84 +45,134 @@ pub struct Metrics {
     pub steps: usize,
 }
 
+/// The figures of a logged run.
 pub fn compute(run: &Run, scenario: &Scenario) -> Metrics {
-    let h = scenario.step;
-    let t = run.col("time");
-    let ang = [run.col("roll"), run.col("pitch"), run.col("yaw")];
-    let rf = [run.col("roll_ref"), run.col("pitch_ref"), run.col("yaw_ref")];
-    let rates = [run.col("p"), run.col("q"), run.col("r")];
-    let cmd = [run.col("Mx_cmd"), run.col("My_cmd"), run.col("Mz_cmd")];
-    let sat = [run.col("sat_x"), run.col("sat_y"), run.col("sat_z")];
-    let n = run.len();
-    let mut m = Metrics {
-        name: run.name.clone(),
-        controller: run.controller.clone(),
-        rms_error: [0.0; 3],
-        iae: [0.0; 3],
-        max_error: [0.0; 3],
-        max_error_overall: [0.0; 3],
-        rms_error_overall: [0.0; 3],
-        iae_overall: [0.0; 3],
-        fault_peaks: Vec::new(),
-        control_effort: [0.0; 3],
-        time_outside_constraint: 0.0,
-        largest_excursion: 0.0,
-        saturated_fraction: 0.0,
-        bounded: run.stopped_early.is_none() && n == scenario.steps(),
-        duration: n as f64 * h,
-        steps: n,
-    };
-    let p = &scenario.plant;
-    let mut events: Vec<(String, f64)> =
-        vec![("effectiveness".into(), p.fault_time), ("com_offset".into(), p.com_offset_time)];
-    if p.stuck_moment.iter().any(|v| *v != 0.0) {
-        events.push(("stuck".into(), p.stuck_time));
+    let mut acc = Accumulator::new(&run.name, &run.controller, run.boundary, scenario);
+    let mut row = [0.0; CHANNELS.len()];
+    for k in 0..run.len() {
+        for (v, col) in row.iter_mut().zip(run.data.iter()) {
+            *v = col[k];
+        }
+        acc.push(&row);
     }
-    for (ev, ft) in &events {
-        m.fault_peaks.push(FaultPeak { event: ev.clone(), time: *ft, max_error: [0.0; 3] });
+    acc.finish(run.stopped_early.is_some())
+}
+
+/// [`compute`] one row at a time (rows in `CHANNELS` order), so a loop that keeps no log
+/// gets the same figures, bit for bit.
+#[derive(Debug, Clone)]
+pub struct Accumulator {
+    m: Metrics,
+    h: f64,
+    transient: f64,
+    steps: usize,
+    boundary: [f64; 3],
+    idx: [usize; 6],
+    n: usize,
+    after: usize,
+    sq: [f64; 3],
+    sq_all: [f64; 3],
+    saturated: usize,
+}
+
+impl Accumulator {
+    pub fn new(name: &str, controller: &str, boundary: [f64; 3], scenario: &Scenario) -> Self {
+        let c = |n: &str| channel(n).unwrap_or(0);
+        let p = &scenario.plant;
+        let mut events: Vec<(String, f64)> =
+            vec![("effectiveness".into(), p.fault_time), ("com_offset".into(), p.com_offset_time)];
+        if p.stuck_moment.iter().any(|v| *v != 0.0) {
+            events.push(("stuck".into(), p.stuck_time));
+        }
+        let fault_peaks = events
+            .into_iter()
+            .map(|(event, time)| FaultPeak { event, time, max_error: [0.0; 3] })
+            .collect();
+        Accumulator {
+            m: Metrics {
+                name: name.to_string(),
+                controller: controller.to_string(),
+                rms_error: [0.0; 3],
+                iae: [0.0; 3],
+                max_error: [0.0; 3],
+                max_error_overall: [0.0; 3],
+                rms_error_overall: [0.0; 3],
+                iae_overall: [0.0; 3],
+                fault_peaks,
+                control_effort: [0.0; 3],
+                time_outside_constraint: 0.0,
+                largest_excursion: 0.0,
+                saturated_fraction: 0.0,
+                bounded: true,
+                duration: 0.0,
+                steps: 0,
+            },
+            h: scenario.step,
+            transient: scenario.transient,
+            steps: scenario.steps(),
+            boundary,
+            idx: [c("time"), c("roll"), c("roll_ref"), c("p"), c("Mx_cmd"), c("sat_x")],
+            n: 0,
+            after: 0,
+            sq: [0.0; 3],
+            sq_all: [0.0; 3],
+            saturated: 0,
+        }
     }
-    let mut after = 0usize;
-    let mut sq = [0.0; 3];
-    let mut sq_all = [0.0; 3];
-    let mut saturated = 0usize;
-    for k in 0..n {
+
+    /// Add the row of one step.
+    pub fn push(&mut self, row: &[f64]) {
+        let [it, ia, ir, iw, ic, is] = self.idx;
+        let (h, m) = (self.h, &mut self.m);
+        let t = row[it];
         let mut outside = 0.0f64;
         for i in 0..3 {
-            let e = (ang[i][k] - rf[i][k]).abs();
-            if !(e < BOUNDED_ANGLE) || !(rates[i][k].abs() < BOUNDED_RATE) {
+            let e = (row[ia + i] - row[ir + i]).abs();
+            if !(e < BOUNDED_ANGLE) || !(row[iw + i].abs() < BOUNDED_RATE) {
                 m.bounded = false;
             }
             m.max_error_overall[i] = m.max_error_overall[i].max(e);
-            sq_all[i] += e * e;
+            self.sq_all[i] += e * e;
             m.iae_overall[i] += e * h;
-            if t[k] >= scenario.transient {
+            if t >= self.transient {
                 m.max_error[i] = m.max_error[i].max(e);
-                sq[i] += e * e;
+                self.sq[i] += e * e;
                 m.iae[i] += e * h;
             }
             for fp in m.fault_peaks.iter_mut() {
-                if t[k] >= fp.time && t[k] <= fp.time + FAULT_WINDOW {
+                if t >= fp.time && t <= fp.time + FAULT_WINDOW {
                     fp.max_error[i] = fp.max_error[i].max(e);
                 }
             }
-            m.control_effort[i] += cmd[i][k] * cmd[i][k] * h;
-            outside = outside.max(ang[i][k].abs() - run.boundary[i]);
+            let cmd = row[ic + i];
+            m.control_effort[i] += cmd * cmd * h;
+            outside = outside.max(row[ia + i].abs() - self.boundary[i]);
         }
-        if t[k] >= scenario.transient {
-            after += 1;
+        if t >= self.transient {
+            self.after += 1;
         }
         if outside > 0.0 {
             m.time_outside_constraint += h;
             m.largest_excursion = m.largest_excursion.max(outside);
         }
-        if sat.iter().any(|s| s[k] > 0.5) {
-            saturated += 1;
+        if (0..3).any(|i| row[is + i] > 0.5) {
+            self.saturated += 1;
         }
+        self.n += 1;
     }
-    for i in 0..3 {
-        m.rms_error[i] = if after > 0 { (sq[i] / after as f64).sqrt() } else { 0.0 };
-        m.rms_error_overall[i] = if n > 0 { (sq_all[i] / n as f64).sqrt() } else { 0.0 };
+
+    /// The figures; `stopped_early` if the loop ended before its horizon.
+    pub fn finish(self, stopped_early: bool) -> Metrics {
+        let (n, after) = (self.n, self.after);
+        let mut m = self.m;
+        m.bounded = m.bounded && !stopped_early && n == self.steps;
+        m.duration = n as f64 * self.h;
+        m.steps = n;
+        for i in 0..3 {
+            m.rms_error[i] = if after > 0 { (self.sq[i] / after as f64).sqrt() } else { 0.0 };
+            m.rms_error_overall[i] = if n > 0 { (self.sq_all[i] / n as f64).sqrt() } else { 0.0 };
+        }
+        m.saturated_fraction = if n > 0 { self.saturated as f64 / n as f64 } else { 0.0 };
+        m
     }
-    m.saturated_fraction = if n > 0 { saturated as f64 / n as f64 } else { 0.0 };
-    m
 }

@@ -120,16 +120,25 @@ pub struct ClosedLoop {
     pub controller: Controller,
     pub k: usize,
     pub run: Run,
+    /// Append each step's row to `run.data` (false: `step` only returns it).
+    pub log: bool,
 }
 
 impl ClosedLoop {
     pub fn new(scenario: &Scenario) -> Result<Self, ParamError> {
+        Self::with_log(scenario, true)
+    }
+
+    /// A loop that logs (`new`) or only hands each row to the caller of `step` (campaigns,
+    /// which keep streaming metrics and not the 38-channel log).
+    pub fn with_log(scenario: &Scenario, log: bool) -> Result<Self, ParamError> {
         scenario.validate()?;
         let plant = Plant::new(scenario.plant)?;
         let controller = Controller::new(&scenario.controller)?;
-        let n = scenario.steps();
+        let n = if log { scenario.steps() } else { 0 };
         let data = (0..CHANNELS.len()).map(|_| Vec::with_capacity(n)).collect();
         Ok(ClosedLoop {
+            log,
             plant,
             controller,
             k: 0,
@@ -148,6 +157,20 @@ impl ClosedLoop {
         self.k >= self.scenario.steps() || self.run.stopped_early.is_some()
     }
 
+    /// Take one step and return its row (CHANNELS order); on error the loop is stopped.
+    pub fn step(&mut self) -> Option<[f64; CHANNELS.len()]> {
+        if self.finished() {
+            return None;
+        }
+        match self.one_step() {
+            Ok(row) => Some(row),
+            Err(msg) => {
+                self.run.stopped_early = Some(msg);
+                None
+            }
+        }
+    }
+
     /// Advance up to `n` steps; returns how many were taken.
     pub fn advance(&mut self, n: usize) -> usize {
         let mut taken = 0;
@@ -161,7 +184,7 @@ impl ClosedLoop {
         taken
     }
 
-    fn one_step(&mut self) -> Result<(), String> {
+    fn one_step(&mut self) -> Result<[f64; CHANNELS.len()], String> {
         let h = self.scenario.step;
         let t = self.k as f64 * h;
         self.plant.set_time(t);
@@ -174,7 +197,6 @@ impl ClosedLoop {
             .map_err(|e| format!("t = {t}: controller: {e}"))?;
         let tau_v = tau.to_vec();
         let after = *self.plant.step(h, &tau_v);
-        let d = &mut self.run.data;
         let mut row = [0.0f64; CHANNELS.len()];
         row[0] = t;
         row[1..4].copy_from_slice(&meas.attitude);
@@ -206,14 +228,16 @@ impl ClosedLoop {
         for i in 0..3 {
             row[33 + i] = if after.saturated[i] { 1.0 } else { 0.0 };
         }
-        for (col, v) in d.iter_mut().zip(row.iter()) {
-            col.push(*v);
+        if self.log {
+            for (col, v) in self.run.data.iter_mut().zip(row.iter()) {
+                col.push(*v);
+            }
         }
         self.k += 1;
         if !(after.attitude.iter().chain(after.rates.iter()).all(|v| v.is_finite())) {
             return Err(format!("t = {}: plant state is not finite", t + h));
         }
-        Ok(())
+        Ok(row)
     }
 }
 

@@ -1,0 +1,66 @@
+"""quad_ftc: the ftc-core quadrotor attitude controllers, plant and fault campaigns, natively.
+
+- ``simulate(scenario)`` runs a scenario (preset name, file, JSON text or dict) and returns a
+  dict of NumPy arrays, one per logged channel (the columns of ``ftc simulate --out``).
+- ``Ftc``, ``SmcNdo``, ``Plant`` and ``Reference`` are step objects for Python simulators.
+- ``campaign(spec, shard=(i, n))`` runs one shard of a campaign and returns a
+  ``pyarrow.Table``, one row per run, identical to the rows ``ftc campaign`` writes.
+
+Errors the core refuses raise ``QuadFtcError`` (a ``ValueError``) with the core's message.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+from typing import Any, Mapping
+
+from ._native import (  # noqa: F401  (re-exported)
+    CHANNELS,
+    Ftc,
+    Plant,
+    QuadFtcError,
+    Reference,
+    SmcNdo,
+    campaign_parquet,
+    campaign_size,
+    simulate,
+)
+
+__all__ = [
+    "CHANNELS",
+    "Ftc",
+    "Plant",
+    "QuadFtcError",
+    "Reference",
+    "SmcNdo",
+    "campaign",
+    "campaign_parquet",
+    "campaign_size",
+    "simulate",
+]
+
+
+def _spec_arg(spec: str | os.PathLike | Mapping[str, Any]) -> str:
+    if isinstance(spec, os.PathLike):
+        return os.fspath(spec)
+    if isinstance(spec, Mapping):
+        return json.dumps(spec)
+    return spec
+
+
+def campaign(spec: str | os.PathLike | Mapping[str, Any], shard: tuple[int, int] = (0, 1),
+             threads: int | None = None):
+    """Run shard ``shard = (i, n)`` of a campaign; return its rows as a ``pyarrow.Table``.
+
+    ``spec`` is a campaign file path, its JSON text, or a dict. Rows are sorted by run id and
+    depend only on the spec and the id, so any split into shards gives the same rows.
+    ``threads`` caps the native worker threads (None: one per core). The GIL is released
+    while the runs compute.
+    """
+    import pyarrow.parquet as pq
+
+    i, n = shard
+    data = campaign_parquet(_spec_arg(spec), int(i), int(n), threads)
+    return pq.read_table(io.BytesIO(data))

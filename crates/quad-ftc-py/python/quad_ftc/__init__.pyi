@@ -1,0 +1,14 @@
+"""Type stubs of quad_ftc."""
+
+import os
+from typing import Any, Mapping
+
+import pyarrow
+
+from ._native import (CHANNELS as CHANNELS, Ftc as Ftc, Plant as Plant,
+                      QuadFtcError as QuadFtcError, Reference as Reference, SmcNdo as SmcNdo,
+                      campaign_parquet as campaign_parquet, campaign_size as campaign_size,
+                      simulate as simulate)
+
+def campaign(spec: str | os.PathLike[str] | Mapping[str, Any], shard: tuple[int, int] = (0, 1),
+             threads: int | None = None) -> pyarrow.Table: ...
