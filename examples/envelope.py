@@ -48,7 +48,7 @@ def binned(x, y, failed, xr, yr, bins):
 
 def factor_range(spec: dict, name: str):
     for f in spec["factors"]:
-        if f.get("name", f["path"]) == name and "range" in f:
+        if (f.get("name") or f["path"]) == name and f.get("range"):
             return tuple(f["range"])
     raise SystemExit(f"envelope: the campaign has no range factor named `{name}`")
 
@@ -175,7 +175,7 @@ def main(argv=None) -> int:
     out += ["Worst runs (failed first, earliest failure; then the largest peak error). Replay one "
             "with `ftc campaign SPEC --show ID > run.json && ftc simulate run.json --out run.csv`:",
             ""]
-    factor_cols = [f.get("name", f["path"]) for f in spec["factors"] if "range" in f]
+    factor_cols = [f.get("name") or f["path"] for f in spec["factors"] if f.get("range")]
     out.append("| group | id | " + " | ".join(factor_cols)
                + " | failed | failure time (s) | max error (rad) | replay |")
     out.append("|" + "---|" * (len(factor_cols) + 6))

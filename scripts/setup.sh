@@ -81,7 +81,9 @@ if [ "$(cat .venv/.quad_ftc.installed 2>/dev/null)" != "$QUAD_FTC_HASH" ] \
   echo "setup: building the quad_ftc wheel (maturin) and installing it into .venv"
   WHEELS="${CARGO_TARGET_DIR:-$ROOT/target}/wheels"
   rm -f "$WHEELS"/quad_ftc-*.whl
-  .venv/bin/maturin build --release --quiet -m crates/quad-ftc-py/Cargo.toml -o "$WHEELS" \
+  # Without LTO: the wheel links parquet and PyO3 in a fraction of the time, same floats.
+  CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 \
+    .venv/bin/maturin build --release --quiet -m crates/quad-ftc-py/Cargo.toml -o "$WHEELS" \
     -i .venv/bin/python
   .venv/bin/pip install -q --force-reinstall --no-deps "$WHEELS"/quad_ftc-*.whl
   echo "$QUAD_FTC_HASH" > .venv/.quad_ftc.installed

@@ -55,6 +55,18 @@ def table_of_dir(d):
     return t.sort_by("id")
 
 
+def test_native_campaign_same_rows_for_1_and_2_threads_and_1_and_3_shards(tmp_path):
+    ftc("campaign", str(SMOKE), "--out", str(tmp_path / "t1"), "--threads", "1")
+    ftc("campaign", str(SMOKE), "--out", str(tmp_path / "t2"), "--threads", "2")
+    for i in range(3):
+        ftc("campaign", str(SMOKE), "--out", str(tmp_path / "s3"), "--shard", f"{i}/3", "--resume")
+    t1, t2, s3 = (pq.read_table(tmp_path / d) for d in ("t1", "t2", "s3"))
+    assert t1.num_rows == 200
+    assert t1.column("id").to_pylist() == list(range(200))  # parts in id order, no gaps
+    assert t1.equals(t2) and t1.equals(s3.sort_by("id"))
+    assert len(list((tmp_path / "s3").glob("part-*"))) > len(list((tmp_path / "t1").glob("part-*")))
+
+
 def test_campaign_equals_cli_rows_for_any_shard_split(tmp_path):
     ftc("campaign", str(SMOKE), "--out", str(tmp_path / "cli"), "--threads", "2")
     cli = table_of_dir(tmp_path / "cli")
