@@ -93,12 +93,12 @@ proptest! {
             com_offset_time: 0.0, ..PlantParams::default() };
         pp.disturbance.scale = 0.0;
         let mut p = Plant::new(pp).unwrap();
-        p.step(1e-9, &Vec3::zeros());
+        p.step(1e-9, &Vec3::zeros()).unwrap();
         let j = p.output().inertia;
         let w0 = p.output().rates;
         let (e0, l0) = ((w0.transpose() * j * w0)[0], (j * w0).norm());
         for _ in 0..100 {
-            p.step(0.001, &Vec3::zeros());
+            p.step(0.001, &Vec3::zeros()).unwrap();
         }
         let o = p.output();
         prop_assert_eq!(o.inertia, j);
