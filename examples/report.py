@@ -248,6 +248,7 @@ ABLATIONS = {
     "no-adaptive-bound": ("the adaptive bound (`no_adaptive_bound`: ĥ frozen at ĥ(0), tanh term removed)", {}, {"no_adaptive_bound": True}),
     "fixed-gain": ("the Nussbaum adaptation (`fixed_gain`: N(χ) replaced by a constant, χ frozen)", {}, {"fixed_gain": None}),
 }
+MECHANISM_WORDS = {"no-adaptive-bound": "the adaptive bound", "no-actor": "the actor", "fixed-gain": "the Nussbaum adaptation (N fixed)"}
 CASE2_ABLATIONS = ["no-penalty", "no-gamma-in-actor", "no-critic-paths", "no-actor", "no-adaptive-bound", "fixed-gain"]
 DJ_ABLATIONS = ["no-adaptive-bound", "no-actor", "fixed-gain"]
 
@@ -649,7 +650,7 @@ def claims(col, alt_rows, figs, rel, V):
         worse = (float("inf") if a_rms == float("inf") else a_rms / b_rms - 1) if b_rms > 0 else float("nan")
         if worse >= SHOWS_EFFECT:
             shows.append(key)
-        parts.append(f"without {key.replace('no-', '').replace('-', ' ')} {rad_txt(a_rms)} ({pct_txt(worse)} %, row `{V['dj_base']}--{key}`)")
+        parts.append(f"without {MECHANISM_WORDS[key]} {rad_txt(a_rms)} ({pct_txt(worse)} %, row `{V['dj_base']}--{key}`)")
     abl_txt = (f"Ablations at {cm:g} cm, mean RMS after the shift (with every mechanism {rad_txt(b_rms)}, row `{V['dj_base']}`): {'; '.join(parts)}. ")
     if dxp is None:
         v = "**not reproduced**"
