@@ -595,7 +595,7 @@ def rad_txt(x):
 
 
 def pct_txt(worse):
-    return "∞" if worse == float("inf") else (f"{'+' if worse >= 0 else ''}{fmt(100 * worse, 2)}" if math.isfinite(worse) else "—")
+    return "∞" if worse == float("inf") else (f"{'+' if worse >= 0 else ''}{fmt(100 * worse, 3)}" if math.isfinite(worse) else "—")
 
 
 def same_metrics(a, b):
@@ -970,7 +970,8 @@ def build_document(res, rel, backend_cases, args):
     L.append("## The paper's claims, one by one\n")
     L.append("| # | claim | verdict | evidence |\n|---|---|---|---|")
     for i, (c, v, e) in enumerate(claims(col, alt_rows, figs, rel, res["verdicts"]), 1):
-        L.append(f"| {i} | {c} | {v} | {e} |")
+        # A bare | (as in |γ|) would end the table cell.
+        L.append(f"| {i} | {c.replace('|', chr(92) + '|')} | {v} | {e.replace('|', chr(92) + '|')} |")
     L.append("")
     L.append("Reading choices (what the paper says, what we chose, why) are in `docs/readings.md`, the equation-to-code map in `docs/paper-map.md`; the reruns under each alternative are in the table below (column *reading*) and in the section *Other readings*.\n")
 
