@@ -113,6 +113,17 @@ impl Scenario {
                 reason: "step must not exceed duration",
             });
         }
+        if let ControllerParams::Ftc { params } = &self.controller {
+            // The critic's delay line and the metrics assume one update per step.
+            if params.sample_time != self.step {
+                return Err(ParamError {
+                    name: "controller.params.sample_time",
+                    value: params.sample_time,
+                    allowed: Range::closed(self.step, self.step),
+                    reason: "the controller's `sample_time` must equal the scenario's `step`",
+                });
+            }
+        }
         Ok(())
     }
 
@@ -276,7 +287,7 @@ pub fn load(spec: &str) -> Result<Vec<Scenario>, ScenarioError> {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
+#[allow(clippy::unwrap_used, clippy::panic)]
 mod tests {
     use super::*;
 
@@ -332,6 +343,33 @@ mod tests {
         assert!(e.to_string().contains("field `controller.params.surface_slope[2]`"), "{e}");
         let e = Scenario::from_json(r#"{"name":"x","transient":-1}"#, "t.json").unwrap_err();
         assert!(e.to_string().contains("field `transient`"), "{e}");
+    }
+
+    #[test]
+    fn sample_time_different_from_step_is_refused_naming_both() {
+        let text = r#"{"name":"x","step":0.002,"controller":{"type":"ftc","params":{}}}"#;
+        let m = Scenario::from_json(text, "st.json").unwrap_err().to_string();
+        assert!(m.contains("sample_time") && m.contains("`step`") && m.contains("0.002"), "{m}");
+        let text = r#"{"name":"x","step":0.002,"controller":{"type":"ftc",
+            "params":{"sample_time":0.002}}}"#;
+        assert!(Scenario::from_json(text, "st.json").is_ok());
+        // The baseline has no sample time of its own.
+        let text = r#"{"name":"x","step":0.002,"controller":{"type":"smc_ndo"}}"#;
+        assert!(Scenario::from_json(text, "st.json").is_ok());
+    }
+
+    #[test]
+    fn ablation_switches_parse_from_json() {
+        let text = r#"{"name":"x","controller":{"type":"ftc","params":{"ablation":
+            {"no_actor":true,"fixed_gain":2.5}}}}"#;
+        let s = Scenario::from_json(text, "a.json").unwrap();
+        let ControllerParams::Ftc { params } = s.controller else { panic!("not ftc") };
+        assert!(params.ablation.no_actor && !params.ablation.no_gamma_in_actor);
+        assert_eq!(params.ablation.fixed_gain, 2.5);
+        let text = r#"{"name":"x","controller":{"type":"ftc","params":{"ablation":
+            {"no_actorr":true}}}}"#;
+        let m = Scenario::from_json(text, "a.json").unwrap_err().to_string();
+        assert!(m.contains("no_actorr") && m.contains("no_gamma_in_actor"), "{m}");
     }
 
     #[test]

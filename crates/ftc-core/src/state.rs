@@ -12,7 +12,8 @@ use crate::smc_ndo::{SmcNdo, SmcNdoState};
 use crate::types::Vec3;
 
 /// Version of the value order of every `visit` below.
-pub const LAYOUT_VERSION: u32 = 1;
+/// 2: the plant's rotor speeds; the critic's delay length and step.
+pub const LAYOUT_VERSION: u32 = 2;
 
 /// Reads (save) or overwrites (restore) each value it is shown.
 pub trait Visitor {
@@ -55,6 +56,10 @@ impl Visit for FtcState {
         // `Ftc::set_state` reduces the head modulo the delay; saturate rather than wrap here.
         self.head = usize::try_from(head).unwrap_or(usize::MAX);
         v.u64(&mut self.samples)?;
+        let mut delay = self.delay as u64;
+        v.u64(&mut delay)?;
+        self.delay = usize::try_from(delay).unwrap_or(usize::MAX);
+        v.f64(&mut self.critic_dt)?;
         v.f64s(self.last_output.iter_mut())?;
         let st = &mut self.status;
         for a in [
@@ -75,6 +80,7 @@ impl Visit for FtcState {
             v.f64s(a.iter_mut())?;
         }
         v.f64(&mut st.bound_estimate)?;
+        v.f64(&mut st.critic_interval)?;
         v.f64(&mut st.constraint_measure)?;
         v.f64(&mut st.psi)?;
         v.f64(&mut st.vartheta)?;
@@ -106,6 +112,8 @@ pub struct PlantState {
     pub time: f64,
     pub attitude: Vec3,
     pub rates: Vec3,
+    /// Rotor speeds ϖᵢ (rad/s) of the rotor-level actuators (zero in the per-axis model).
+    pub rotor_speed: [f64; 4],
     pub last: PlantOutput,
 }
 
@@ -114,6 +122,7 @@ impl Visit for PlantState {
         v.f64(&mut self.time)?;
         v.f64s(self.attitude.iter_mut())?;
         v.f64s(self.rates.iter_mut())?;
+        v.f64s(self.rotor_speed.iter_mut())?;
         let o = &mut self.last;
         for x in
             [&mut o.attitude, &mut o.rates, &mut o.applied, &mut o.eccentric, &mut o.disturbance]
@@ -121,6 +130,7 @@ impl Visit for PlantState {
             v.f64s(x.iter_mut())?;
         }
         v.f64s(o.inertia.iter_mut())?;
+        v.f64s(o.rotor_speed.iter_mut())?;
         v.bools(&mut o.saturated)?;
         v.bool(&mut o.kinematics_guard)
     }
@@ -163,6 +173,7 @@ impl Plant {
             time: self.time(),
             attitude: Vec3::from(m.attitude),
             rates: Vec3::from(m.rates),
+            rotor_speed: self.rotor_speeds(),
             last: *self.output(),
         }
     }
@@ -175,6 +186,7 @@ impl Plant {
         let mut s = self.dynamic_state();
         s.visit(v)?;
         self.set_state(s.time, s.attitude, s.rates);
+        self.set_rotor_speeds(s.rotor_speed);
         self.set_last_output(s.last);
         Ok(())
     }
