@@ -170,3 +170,34 @@ fn piecewise_advance_equals_one_run() {
     }
     assert_eq!(cl.run.data, whole.data);
 }
+
+/// The critic reaches the loop through exactly two paths, the penalty of (28) and Γ̂ in the
+/// actor's error term of (42)–(43): with both removed (ℓΓ = 0, `no_gamma_in_actor`) the
+/// constrained run is the unconstrained one, sample for sample, in every plant signal and
+/// command; with either path kept it is not.
+#[test]
+fn critic_acts_only_through_the_penalty_and_the_actor() {
+    let with_params = |f: &dyn Fn(&mut ftc_core::FtcParams)| {
+        let mut s = preset("paper-case2-constrained");
+        if let ftc_core::ControllerParams::Ftc { params } = &mut s.controller {
+            f(params);
+        }
+        run_to_end(&s)
+    };
+    let off = run_to_end(&preset("paper-case2-unconstrained"));
+    let both = with_params(&|p| {
+        p.ell_gamma = 0.0;
+        p.ablation.no_gamma_in_actor = true;
+    });
+    let penalty_only = with_params(&|p| p.ablation.no_gamma_in_actor = true);
+    let actor_only = with_params(&|p| p.ell_gamma = 0.0);
+    let signals = ["roll", "pitch", "yaw", "p", "q", "r", "Mx_cmd", "My_cmd", "Mz_cmd"];
+    assert_eq!(both.rejected_updates + off.rejected_updates, 0);
+    assert!(both.run.col("gamma_hat_x").iter().any(|v| *v != 0.0), "the critic never moved");
+    for ch in signals {
+        assert_eq!(both.run.col(ch), off.run.col(ch), "{ch} differs with both paths removed");
+    }
+    for (label, f) in [("penalty kept", &penalty_only), ("actor path kept", &actor_only)] {
+        assert!(signals.iter().any(|ch| f.run.col(ch) != off.run.col(ch)), "{label}: no effect");
+    }
+}
