@@ -17,6 +17,7 @@
 //!   (−π, π), where N keeps its initial sign; the projection bound χ_max = 2.5π is far above.
 //! - Rates stay below 5 rad/s: the references are steps of < 0.1 rad.
 //! - Moments: commanded values finite; applied values within the 10 N·m limits by (9).
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use ftc_core::metrics::compute;
 use ftc_core::scenario::{presets, resolve_preset, Scenario};
