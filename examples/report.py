@@ -248,6 +248,7 @@ ABLATIONS = {
     "no-adaptive-bound": ("the adaptive bound (`no_adaptive_bound`: ĥ frozen at ĥ(0), tanh term removed)", {}, {"no_adaptive_bound": True}),
     "fixed-gain": ("the Nussbaum adaptation (`fixed_gain`: N(χ) replaced by a constant, χ frozen)", {}, {"fixed_gain": None}),
 }
+MECHANISM_WORDS = {"no-adaptive-bound": "the adaptive bound", "no-actor": "the actor", "fixed-gain": "the Nussbaum adaptation (N fixed)"}
 CASE2_ABLATIONS = ["no-penalty", "no-gamma-in-actor", "no-critic-paths", "no-actor", "no-adaptive-bound", "fixed-gain"]
 DJ_ABLATIONS = ["no-adaptive-bound", "no-actor", "fixed-gain"]
 
@@ -594,7 +595,7 @@ def rad_txt(x):
 
 
 def pct_txt(worse):
-    return "∞" if worse == float("inf") else (f"{'+' if worse >= 0 else ''}{fmt(100 * worse, 2)}" if math.isfinite(worse) else "—")
+    return "∞" if worse == float("inf") else (f"{'+' if worse >= 0 else ''}{fmt(100 * worse, 3)}" if math.isfinite(worse) else "—")
 
 
 def same_metrics(a, b):
@@ -649,7 +650,7 @@ def claims(col, alt_rows, figs, rel, V):
         worse = (float("inf") if a_rms == float("inf") else a_rms / b_rms - 1) if b_rms > 0 else float("nan")
         if worse >= SHOWS_EFFECT:
             shows.append(key)
-        parts.append(f"without {key.replace('no-', '').replace('-', ' ')} {rad_txt(a_rms)} ({pct_txt(worse)} %, row `{V['dj_base']}--{key}`)")
+        parts.append(f"without {MECHANISM_WORDS[key]} {rad_txt(a_rms)} ({pct_txt(worse)} %, row `{V['dj_base']}--{key}`)")
     abl_txt = (f"Ablations at {cm:g} cm, mean RMS after the shift (with every mechanism {rad_txt(b_rms)}, row `{V['dj_base']}`): {'; '.join(parts)}. ")
     if dxp is None:
         v = "**not reproduced**"
@@ -969,7 +970,8 @@ def build_document(res, rel, backend_cases, args):
     L.append("## The paper's claims, one by one\n")
     L.append("| # | claim | verdict | evidence |\n|---|---|---|---|")
     for i, (c, v, e) in enumerate(claims(col, alt_rows, figs, rel, res["verdicts"]), 1):
-        L.append(f"| {i} | {c} | {v} | {e} |")
+        # A bare | (as in |γ|) would end the table cell.
+        L.append(f"| {i} | {c.replace('|', chr(92) + '|')} | {v} | {e.replace('|', chr(92) + '|')} |")
     L.append("")
     L.append("Reading choices (what the paper says, what we chose, why) are in `docs/readings.md`, the equation-to-code map in `docs/paper-map.md`; the reruns under each alternative are in the table below (column *reading*) and in the section *Other readings*.\n")
 
