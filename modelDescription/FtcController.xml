@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{4f51339e-69ae-ce69-524b-0ef5338bf3b8}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{0b545738-a64a-9df4-b6fb-7ecbacd7be8b}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FtcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -10,6 +10,9 @@
     </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -28,6 +31,9 @@
     <SimpleType name="Torque">
       <Real quantity="Torque" unit="N.m"/>
     </SimpleType>
+    <SimpleType name="MomentOfInertia">
+      <Real quantity="MomentOfInertia" unit="kg.m2"/>
+    </SimpleType>
     <SimpleType name="Time">
       <Real quantity="Time" unit="s"/>
     </SimpleType>
@@ -38,6 +44,12 @@
       <Enumeration>
         <Item name="as_printed" value="1" description="As printed: -lΓ Γ̂ (pᵀκ̂c) on every axis"/>
         <Item name="signed" value="2" description="Ours: -lΓ sign(z1i) Γ̂i (pᵀκ̂c), back toward the inside"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="Law" description="Which control law">
+      <Enumeration>
+        <Item name="paper" value="1" description="The paper&apos;s law, eqs. (17)-(43), as printed"/>
+        <Item name="hardened" value="2" description="The paper&apos;s structure with the engineering repairs (docs/paper-map.md)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -427,6 +439,34 @@
     <!-- index 94 -->
     <ScalarVariable name="penalty" valueReference="93" description="Direction of the penalty term of eq. (28): 1 = as printed, 2 = signed (ours)." causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="PenaltyMode" start="1"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="moment_limit_x" valueReference="94" description="|Mx| never exceeds this, in both laws. Default 1e12 (no practical limit). Allowed: (0, 1000000000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Torque" start="1000000000000.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="moment_limit_y" valueReference="95" description="|My| never exceeds this, in both laws. Default 1e12 (no practical limit). Allowed: (0, 1000000000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Torque" start="1000000000000.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="moment_limit_z" valueReference="96" description="|Mz| never exceeds this, in both laws. Default 1e12 (no practical limit). Allowed: (0, 1000000000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Torque" start="1000000000000.0" min="0.0" max="1000000000000.0"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="nominal_inertia_x" valueReference="97" description="Nominal principal inertia J01 from which the hardened law&apos;s gains scale. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" start="0.082" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="nominal_inertia_y" valueReference="98" description="Nominal principal inertia J02 from which the hardened law&apos;s gains scale. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" start="0.0845" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="nominal_inertia_z" valueReference="99" description="Nominal principal inertia J03 from which the hardened law&apos;s gains scale. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" start="0.1377" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="law" valueReference="100" description="Control law: 1 = paper (default), 2 = hardened." causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Law" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -11,6 +11,7 @@
 
 use fmu_glue::{probe_range, rw, EnumType, Model, StateReader, StateWriter, Var};
 use ftc_core::ftc::FtcState;
+use ftc_core::ftc::Law;
 use ftc_core::{Ftc, FtcParams, Measurement, PenaltyMode, Reference};
 
 pub struct FtcController {
@@ -29,6 +30,15 @@ pub static PENALTY: EnumType = EnumType {
     items: &[
         ("as_printed", "As printed: -lΓ Γ̂ (pᵀκ̂c) on every axis"),
         ("signed", "Ours: -lΓ sign(z1i) Γ̂i (pᵀκ̂c), back toward the inside"),
+    ],
+};
+
+pub static LAW: EnumType = EnumType {
+    name: "Law",
+    description: "Which control law",
+    items: &[
+        ("paper", "The paper's law, eqs. (17)-(43), as printed"),
+        ("hardened", "The paper's structure with the engineering repairs (docs/paper-map.md)"),
     ],
 };
 
@@ -349,6 +359,56 @@ impl Model for FtcController {
                 ),
             )
             .core("penalty"),
+        );
+        for i in 0..3 {
+            let core = ["moment_limit[0]", "moment_limit[1]", "moment_limit[2]"][i];
+            v.push(
+                Var::param(
+                    &format!("moment_limit_{}", AX[i]),
+                    "N.m",
+                    &format!("|M{}| never exceeds this, in both laws. Default 1e12 (no practical limit).", AX[i]),
+                    (
+                        Box::new(move |m: &M| m.params.moment_limit[i]),
+                        Box::new(move |m: &mut M, x| m.params.moment_limit[i] = x),
+                    ),
+                )
+                .range(range(core, |p| p.moment_limit[i] = f64::NAN), core),
+            );
+        }
+        for i in 0..3 {
+            let core = ["nominal_inertia[0]", "nominal_inertia[1]", "nominal_inertia[2]"][i];
+            v.push(
+                Var::param(
+                    &format!("nominal_inertia_{}", AX[i]),
+                    "kg.m2",
+                    &format!(
+                        "Nominal principal inertia J0{} from which the hardened law's gains scale.",
+                        i + 1
+                    ),
+                    (
+                        Box::new(move |m: &M| m.params.nominal_inertia[i]),
+                        Box::new(move |m: &mut M, x| m.params.nominal_inertia[i] = x),
+                    ),
+                )
+                .range(range(core, |p| p.nominal_inertia[i] = f64::NAN), core),
+            );
+        }
+        v.push(
+            Var::param_enum(
+                "law",
+                "Control law: 1 = paper (default), 2 = hardened.",
+                &LAW,
+                (
+                    Box::new(|m: &M| match m.params.law {
+                        Law::Paper => 1,
+                        Law::Hardened => 2,
+                    }),
+                    Box::new(|m: &mut M, x| {
+                        m.params.law = if x == 2 { Law::Hardened } else { Law::Paper }
+                    }),
+                ),
+            )
+            .core("law"),
         );
         v
     }

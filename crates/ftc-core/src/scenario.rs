@@ -207,6 +207,28 @@ pub fn presets() -> Vec<Scenario> {
             smc(s),
         ));
     }
+    let plant = PlantParams::default();
+    let h = FtcParams::hardened(plant.inertia, plant.moment_limit);
+    for (dx, suffix) in CASE1_OFFSETS {
+        v.push(base(
+            format!("hardened-case1-{suffix}"),
+            format!("Case 1, hardened FTC, CoM offset Δx = {} cm at 10 s", dx * 100.0),
+            dx,
+            ftc(h),
+        ));
+    }
+    v.push(base(
+        "hardened-case2-constrained".into(),
+        "Case 2, hardened FTC with the state constraint, Δx = 4.5 cm".into(),
+        CASE2_OFFSET,
+        ftc(h),
+    ));
+    v.push(base(
+        "hardened-case2-unconstrained".into(),
+        "Case 2, hardened FTC without the state constraint, Δx = 4.5 cm".into(),
+        CASE2_OFFSET,
+        ftc(FtcParams { constraint_enabled: false, ..h }),
+    ));
     v
 }
 
@@ -232,6 +254,14 @@ pub fn preset_groups() -> Vec<(&'static str, Vec<String>)> {
         g.push((n1s, case1s));
         g.push((n2, case2));
     }
+    g.push((
+        "hardened-case1",
+        CASE1_OFFSETS.iter().map(|(_, s)| format!("hardened-case1-{s}")).collect(),
+    ));
+    g.push((
+        "hardened-case2",
+        vec!["hardened-case2-constrained".into(), "hardened-case2-unconstrained".into()],
+    ));
     g
 }
 

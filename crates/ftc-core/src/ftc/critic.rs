@@ -72,25 +72,51 @@ impl Ftc {
         }
         // ΔH = λ H(x_c(t)) − H(x_c(t−T)), eq. (24) with λ on the present term.
         let dh = h_now * pr.discount - h_old;
-        let gamma_hat = self.critic_weights.transpose() * h_now;
+        let mut gamma_hat = self.critic_weights.transpose() * h_now;
+        if self.hardened().is_some_and(|h| h.critic_projection) {
+            gamma_hat = gamma_hat.map(|g| if g < 0.0 { 0.0 } else { g });
+        }
         // e = κ̂c + Ŵcᵀ ΔH, eq. (24) with κ̂c standing for c.
         out.td = self.kappa_hat + self.critic_weights.transpose() * dh;
         // Ŵc update, eq. (25) with Ŵc for W̃c.
         let dw = -(dh * out.td.transpose()) * pr.critic_rate
             - self.critic_weights * (pr.critic_leakage * pr.critic_rate);
         out.critic = self.critic_weights + dw * dt;
+        let hr = self.hardened().copied();
+        if hr.is_some_and(|h| h.critic_projection) {
+            // Γ̂ estimates a non-negative return: project each column onto ŴᵀH_c ≥ 0.
+            let hh = h_now.dot(&h_now);
+            for i in 0..3 {
+                let g = out.critic.column(i).dot(&h_now);
+                if g < 0.0 && hh > 0.0 {
+                    let col = out.critic.column(i) - h_now * (g / hh);
+                    out.critic.set_column(i, &col);
+                }
+            }
+        }
         // κ̂c: adaptive low-pass of the measured cost, plus the coupling term of (25); it
         // estimates a max{0, ·}, so it is kept ≥ 0 (a NaN stays NaN for the commit check).
         let coupling = pr.ell_gamma * co.z2.dot(&gamma_hat);
         let dk = (out.cost - self.kappa_hat) * (pr.eta_kappa * pr.kappa_leakage)
             - Vec3::repeat(pr.eta_kappa * coupling);
         out.kappa = (self.kappa_hat + dk * dt).map(|k| if k < 0.0 { 0.0 } else { k });
-        // Penalty of (28): ℓΓ Γ̂ (pᵀκ̂c).
-        let scale = pr.ell_gamma * self.kappa_hat.sum();
-        out.penalty = match pr.penalty {
-            PenaltyMode::AsPrinted => gamma_hat * scale,
-            PenaltyMode::Signed => Vec3::from_fn(|i, _| signum(z1[i]) * gamma_hat[i] * scale),
-        };
+        if hr.is_some_and(|h| h.critic_scaling) {
+            // ℓΓ sign(z₁ᵢ) k₁ᵢ bᵢ Γ̂ᵢ/Γ_full: Γ̂ over the return of a permanent violation,
+            // c_full/(1 − λ), times the attitude loop's k₁ at the boundary bᵢ.
+            let full =
+                full_interval_cost(self.delay as f64 * dt, pr.discount) / (1.0 - pr.discount);
+            let b = constraint_boundary(&pr);
+            out.penalty = Vec3::from_fn(|i, _| {
+                pr.ell_gamma * signum(z1[i]) * pr.k1[i] * b[i] * gamma_hat[i] / full
+            });
+        } else {
+            // Penalty of (28): ℓΓ Γ̂ (pᵀκ̂c).
+            let scale = pr.ell_gamma * self.kappa_hat.sum();
+            out.penalty = match pr.penalty {
+                PenaltyMode::AsPrinted => gamma_hat * scale,
+                PenaltyMode::Signed => Vec3::from_fn(|i, _| signum(z1[i]) * gamma_hat[i] * scale),
+            };
+        }
         out.gamma_hat = gamma_hat;
         // Store the present sample at the slot that held the one T ago.
         self.history_features[self.head] = h_now;

@@ -19,7 +19,7 @@ mod status;
 mod tests;
 
 pub use critic::{constraint_boundary, full_interval_cost};
-pub use params::{FtcAblation, FtcParams, PenaltyMode};
+pub use params::{FtcAblation, FtcParams, HardenedRepairs, Law, PenaltyMode, NOMINAL_GAIN_MAX};
 pub use state::FtcState;
 pub use status::FtcStatus;
 
@@ -48,6 +48,10 @@ pub struct Ftc {
     critic_dt: f64,
     cost_weights: [f64; CRITIC_DELAY_CAPACITY],
     cost_shift: f64,
+    /// χ₀ and the χ interval [χ_lo, χ_hi] of the hardened law's lobe (unused by the paper's).
+    chi_start: f64,
+    chi_lo: f64,
+    chi_hi: f64,
     /// Cache of the command filter's 1 − e^{−dt/τ_f} for the last (dt, τ_f): a pure function
     /// of its key, not state (the sample time rarely changes between updates).
     filter_gain_cache: (f64, f64, f64),
@@ -87,6 +91,9 @@ impl Ftc {
             critic_dt: params.sample_time,
             cost_weights: [0.0; CRITIC_DELAY_CAPACITY],
             cost_shift: 1.0,
+            chi_start: 0.0,
+            chi_lo: 0.0,
+            chi_hi: 0.0,
             filter_gain_cache: (f64::NAN, f64::NAN, f64::NAN),
             critic_weights: Weights::zeros(),
             actor_weights: Weights::zeros(),
@@ -103,6 +110,7 @@ impl Ftc {
             status: FtcStatus::default(),
         };
         c.build_delay(params.delay_samples().max(1));
+        c.build_lobe();
         c.reset();
         Ok(c)
     }
@@ -112,7 +120,11 @@ impl Ftc {
         self.critic_weights = Weights::zeros();
         self.actor_weights = Weights::zeros();
         self.kappa_hat = Vec3::zeros();
-        self.chi = Vec3::from(self.params.chi_initial);
+        self.chi = if self.hardened().is_some_and(|h| h.nussbaum_start) {
+            Vec3::repeat(self.chi_start)
+        } else {
+            Vec3::from(self.params.chi_initial)
+        };
         self.h_hat = self.params.h_initial;
         self.filtered_omega_c = Vec3::zeros();
         self.interval_cost = Vec3::zeros();
@@ -146,6 +158,7 @@ impl Ftc {
         self.critic = RbfEval::new(&params.critic_rbf);
         self.actor = RbfEval::new(&params.actor_rbf);
         self.build_delay(delay);
+        self.build_lobe();
         if restart_history {
             self.restart_history();
         }
@@ -198,6 +211,19 @@ impl Ftc {
         let z2 = gamma - gamma_c;
         let (rm, guard, rm_inv) = euler_rate_matrices(gamma);
         Coordinates { z1, z2, rm, rm_inv, guard }
+    }
+
+    /// The repairs in force: `Some` only under the hardened law.
+    fn hardened(&self) -> Option<&HardenedRepairs> {
+        (self.params.law == Law::Hardened).then_some(&self.params.hardened)
+    }
+
+    /// χ₀ = N⁻¹(nominal gain) and χ_hi = N⁻¹(max gain) on the rising part of the first lobe.
+    fn build_lobe(&mut self) {
+        let h = self.params.hardened;
+        self.chi_start = crate::nussbaum::inverse_on_first_lobe(h.nominal_gain);
+        self.chi_hi = crate::nussbaum::inverse_on_first_lobe(h.max_gain);
+        self.chi_lo = if h.nussbaum_start { self.chi_start } else { 0.0 };
     }
 
     /// N(χᵢ) of (15), or the ablation's fixed gain.

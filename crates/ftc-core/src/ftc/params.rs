@@ -78,6 +78,14 @@ pub struct FtcParams {
     pub sample_time: f64,
     /// The paper's mechanisms removed one at a time (all off by default).
     pub ablation: FtcAblation,
+    /// Which law: the paper's as printed (default) or with the engineering repairs.
+    pub law: Law,
+    /// |τᵢ| never exceeds this (N·m), in both laws. Default 10¹² (no practical limit).
+    pub moment_limit: [f64; 3],
+    /// Nominal principal inertia J₀ (kg·m²) from which the hardened gains scale.
+    pub nominal_inertia: [f64; 3],
+    /// The hardened law's repairs, each switchable (read only when `law = hardened`).
+    pub hardened: HardenedRepairs,
 }
 
 impl Default for FtcParams {
@@ -110,6 +118,10 @@ impl Default for FtcParams {
             penalty: PenaltyMode::AsPrinted,
             sample_time: 0.001,
             ablation: FtcAblation::default(),
+            law: Law::Paper,
+            moment_limit: [MOMENT_LIMIT_MAX; 3],
+            nominal_inertia: [0.0820, 0.0845, 0.1377],
+            hardened: HardenedRepairs::default(),
         }
     }
 }
@@ -119,6 +131,21 @@ impl FtcParams {
     /// over the same-sized grid the baseline gets), every other value the paper's.
     pub fn tuned() -> Self {
         FtcParams { k1: [4.0; 3], ka: 12.0, kn: 0.8, ..FtcParams::default() }
+    }
+
+    /// The hardened law with its dimensionless gains for a vehicle of nominal inertia
+    /// `inertia` (kg·m²) and actuator limit `limit` (N·m): k₁ = 12/s, k_a = 50/s.
+    pub fn hardened(inertia: [f64; 3], limit: [f64; 3]) -> Self {
+        FtcParams {
+            law: Law::Hardened,
+            k1: [12.0; 3],
+            ka: 50.0,
+            kn: 20.0,
+            moment_limit: limit,
+            nominal_inertia: inertia,
+            penalty: PenaltyMode::Signed,
+            ..FtcParams::default()
+        }
     }
 
     /// Number of controller samples in one interval T.
@@ -165,6 +192,20 @@ impl FtcParams {
         check("h_initial", self.h_initial, Range::closed(0.0, 1e6))?;
         check("sample_time", self.sample_time, Range::left_open(0.0, 1.0))?;
         check("ablation.fixed_gain", self.ablation.fixed_gain, Range::closed(0.0, 1e6))?;
+        check3(
+            ["moment_limit[0]", "moment_limit[1]", "moment_limit[2]"],
+            &self.moment_limit,
+            Range::left_open(0.0, MOMENT_LIMIT_MAX),
+        )?;
+        check3(
+            ["nominal_inertia[0]", "nominal_inertia[1]", "nominal_inertia[2]"],
+            &self.nominal_inertia,
+            Range::left_open(0.0, 1e3),
+        )?;
+        let hr = &self.hardened;
+        check("hardened.nominal_gain", hr.nominal_gain, Range::left_open(0.0, NOMINAL_GAIN_MAX))?;
+        check("hardened.max_gain", hr.max_gain, Range::closed(hr.nominal_gain, NOMINAL_GAIN_MAX))?;
+        check("hardened.dead_zone", hr.dead_zone, Range::closed(0.0, 1e3))?;
         check("interval", self.interval, Range::left_open(0.0, 100.0))?;
         let n = self.interval / self.sample_time;
         let cap = CRITIC_DELAY_CAPACITY as f64;
@@ -202,4 +243,67 @@ pub struct FtcAblation {
     pub no_adaptive_bound: bool,
     /// Fixed gain (> 0): N(χ) of (41) replaced by this constant and χ held; 0 = off.
     pub fixed_gain: f64,
+}
+
+/// Largest and default `moment_limit` (N·m): far above any command of the paper presets
+/// (≤ 112 N·m), so their trajectories are unchanged.
+pub const MOMENT_LIMIT_MAX: f64 = 1e12;
+
+/// Largest N on the first lobe of (15) is about 167 (near χ = 2.9); gains stay below it.
+pub const NOMINAL_GAIN_MAX: f64 = 150.0;
+
+/// Which control law.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Law {
+    /// The paper's law, eqs. (17)–(43), as printed and read in `docs/paper-map.md`.
+    #[default]
+    Paper,
+    /// The paper's structure with the repairs of [`HardenedRepairs`].
+    Hardened,
+}
+
+/// The hardened law's repairs (each on by default, so each can be ablated) and their
+/// settings. `docs/paper-map.md` says what each restores.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct HardenedRepairs {
+    /// χ, Ŵa (per axis) and ĥ (any axis) are held while the command is at its limit.
+    pub anti_windup: bool,
+    /// χ(0) = χ₀ with N(χ₀) = `nominal_gain`, instead of N(χ(0)) = 0.
+    pub nussbaum_start: bool,
+    /// χ kept in [χ₀, χ_max] on the first lobe of (15), where N > 0 and rises with χ;
+    /// N(χ_max) = `max_gain`.
+    pub nussbaum_lobe: bool,
+    /// χ̇ᵢ = 0 while |z₃ᵢ| < `dead_zone`, and ĥ̇ = 0 while every |z₃ᵢ| < `dead_zone`.
+    pub chi_dead_zone: bool,
+    /// Γ̂ ≥ 0: each column of Ŵc projected onto ŴcᵀH_c ≥ 0 after its update.
+    pub critic_projection: bool,
+    /// Penalty signed and scaled to the boundary: ℓΓ sign(z₁ᵢ) k₁ᵢ bᵢ Γ̂ᵢ/Γ_full.
+    pub critic_scaling: bool,
+    /// τ = J₀ N(χ) ω_a (k₁, k_a are bandwidths in 1/s) and χ̇ scaled by J₀/u_max.
+    pub gain_scaling: bool,
+    /// N(χ₀), the gain at start.
+    pub nominal_gain: f64,
+    /// N at the top of the lobe.
+    pub max_gain: f64,
+    /// Dead zone on |z₃ᵢ| (rad/s).
+    pub dead_zone: f64,
+}
+
+impl Default for HardenedRepairs {
+    fn default() -> Self {
+        HardenedRepairs {
+            anti_windup: true,
+            nussbaum_start: true,
+            nussbaum_lobe: true,
+            chi_dead_zone: true,
+            critic_projection: true,
+            critic_scaling: true,
+            gain_scaling: true,
+            nominal_gain: 1.0,
+            max_gain: 10.0,
+            dead_zone: 0.15,
+        }
+    }
 }

@@ -24,8 +24,10 @@ pub(super) struct RateLaw {
     pub f_hat: Vec3,
     pub omega_a: Vec3,
     pub n_gain: Vec3,
-    /// τ = N(χ) ω_a.
+    /// τ = N(χ) ω_a (hardened with gain scaling: J₀ N(χ) ω_a), within ±moment_limit.
     pub tau: Vec3,
+    /// Whether axis i's command was cut to its limit.
+    pub saturated: [bool; 3],
 }
 
 /// The adaptive states after this sample, before the commit.
@@ -54,8 +56,23 @@ impl Ftc {
             -z3 * pr.ka - robust * (psi * self.h_hat) - co.rm.transpose() * co.z2 - f_hat
         };
         let n_gain = Vec3::from_fn(|i, _| self.gain(i));
-        let tau = n_gain.component_mul(&omega_a);
-        RateLaw { z3, psi, vartheta, robust, phi, f_hat, omega_a, n_gain, tau }
+        let raw = n_gain.component_mul(&omega_a);
+        let raw = match self.hardened() {
+            Some(h) if h.gain_scaling => raw.component_mul(&Vec3::from(pr.nominal_inertia)),
+            _ => raw,
+        };
+        // The limit; a non-finite τ passes through so that the commit refuses it.
+        let mut saturated = [false; 3];
+        let tau = Vec3::from_fn(|i, _| {
+            let l = pr.moment_limit[i];
+            saturated[i] = raw[i].abs() > l;
+            if raw[i].is_finite() {
+                raw[i].clamp(-l, l)
+            } else {
+                raw[i]
+            }
+        });
+        RateLaw { z3, psi, vartheta, robust, phi, f_hat, omega_a, n_gain, tau, saturated }
     }
 
     /// χ̇ = −k_N z₃ ⊙ ω_a, ĥ̇ = η Ψ z₃ᵀtanh(z₃/ϑ) − η l_ĥ ĥ (41) and
@@ -65,18 +82,39 @@ impl Ftc {
         let ab = &pr.ablation;
         let z3 = rl.z3;
         let mut chi_clamped = false;
+        let hr = self.hardened();
+        let windup = |i: usize| hr.is_some_and(|h| h.anti_windup) && rl.saturated[i];
+        let dead =
+            |i: usize| hr.is_some_and(|h| h.chi_dead_zone) && z3[i].abs() < pr.hardened.dead_zone;
         let chi = if ab.fixed_gain > 0.0 {
             self.chi
         } else {
-            let chi_dot = -z3.component_mul(&rl.omega_a) * pr.kn;
+            let mut chi_dot = -z3.component_mul(&rl.omega_a) * pr.kn;
+            if let Some(h) = hr {
+                for i in 0..3 {
+                    if h.gain_scaling {
+                        // Fraction of the authority: J₀/u_max turns ω_a into τ/u_max.
+                        chi_dot[i] *= pr.nominal_inertia[i] / pr.moment_limit[i];
+                    }
+                    if windup(i) || dead(i) {
+                        chi_dot[i] = 0.0;
+                    }
+                }
+            }
             Vec3::from_fn(|i, _| {
                 let raw = self.chi[i] + chi_dot[i] * dt;
-                let c = clamp_chi(raw, pr.chi_max);
+                let c = match hr {
+                    Some(h) if h.nussbaum_lobe => raw.clamp(self.chi_lo, self.chi_hi),
+                    _ => clamp_chi(raw, pr.chi_max),
+                };
                 chi_clamped |= c != raw;
                 c
             })
         };
-        let h = if ab.no_adaptive_bound {
+        let h_held = hr.is_some_and(|h| {
+            (h.anti_windup && rl.saturated.iter().any(|s| *s)) || (0..3).all(&dead)
+        });
+        let h = if ab.no_adaptive_bound || h_held {
             self.h_hat
         } else {
             self.h_hat
@@ -86,10 +124,16 @@ impl Ftc {
             Weights::zeros()
         } else {
             let ea = if ab.no_gamma_in_actor { z3 } else { z3 + gamma_hat };
-            self.actor_weights
+            let mut next = self.actor_weights
                 + ((rl.phi * ea.transpose()) * pr.actor_rate
                     - self.actor_weights * (pr.actor_leakage * pr.actor_rate))
-                    * dt
+                    * dt;
+            for i in 0..3 {
+                if windup(i) {
+                    next.set_column(i, &self.actor_weights.column(i));
+                }
+            }
+            next
         };
         AdaptiveStep { chi, chi_clamped, h, actor }
     }

@@ -436,3 +436,53 @@ fn state_restores_the_delay_line_of_the_step_it_was_taken_at() {
     }
     assert_eq!(a.status(), b.status());
 }
+
+fn hardened_params() -> FtcParams {
+    FtcParams {
+        critic_rbf: RbfLayer { widths: [1e6; 7], ..RbfLayer::default() },
+        ..FtcParams::hardened([0.082, 0.0845, 0.1377], [10.0; 3])
+    }
+}
+
+#[test]
+fn hardened_critic_projection_keeps_gamma_hat_non_negative() {
+    let run = |projection: bool| {
+        let mut p = hardened_params();
+        p.hardened.critic_projection = projection;
+        let mut c = Ftc::new(p).unwrap();
+        let mut s = c.state();
+        s.critic_weights = Weights::from_element(-0.05);
+        c.set_state(&s);
+        c.update(&meas([0.05, 0.0, 0.0]), &Reference::default(), 0.001).unwrap();
+        let h = c.critic.features(&Vec3::new(0.2, 0.0, 0.0));
+        (Vec3::from(c.status().gamma_hat), c.critic_weights.transpose() * h)
+    };
+    let (used, next) = run(true);
+    assert!(used.iter().all(|g| *g == 0.0), "{used}");
+    assert!(next.iter().all(|g| *g >= -1e-12), "{next}");
+    let (used, _) = run(false);
+    assert!(used.iter().all(|g| *g < -0.3), "{used}");
+}
+
+#[test]
+fn hardened_penalty_is_scaled_to_the_boundary() {
+    // Features ≈ 1 (widths 1e6), Ŵc = 0.1 → Γ̂ = 0.7 per axis. Γ_full = T(λ−1)/ln λ/(1−λ)
+    // = 0.0984921/0.03 = 3.283070; b = 0.25·√0.23 = 0.1198958; ℓΓ k₁ b Γ̂/Γ_full =
+    // 0.15·12·0.1198958·0.7/3.283070 = 0.0460146, signed with z₁.
+    let mut c = Ftc::new(hardened_params()).unwrap();
+    let mut s = c.state();
+    s.critic_weights = Weights::from_element(0.1);
+    c.set_state(&s);
+    c.update(&meas([0.02, -0.02, 0.01]), &Reference::default(), 0.001).unwrap();
+    let pen = c.status().penalty;
+    for (v, sign) in pen.iter().zip([1.0, -1.0, 1.0]) {
+        assert!((v - sign * 0.0460146).abs() < 1e-6, "{pen:?}");
+    }
+    let mut p = hardened_params();
+    p.hardened.critic_scaling = false;
+    let mut c = Ftc::new(p).unwrap();
+    c.set_state(&s);
+    c.update(&meas([0.02, -0.02, 0.01]), &Reference::default(), 0.001).unwrap();
+    // Unscaled, with κ̂c = 0 the printed penalty vanishes.
+    assert_eq!(c.status().penalty, [0.0; 3]);
+}

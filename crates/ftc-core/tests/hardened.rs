@@ -1,0 +1,189 @@
+//! Closed-loop checks of the hardened law. Each names the repair it guards and shows, with
+//! that repair switched off, that the same check fails.
+#![allow(clippy::unwrap_used, clippy::panic)]
+
+use ftc_core::ftc::{constraint_boundary, Law};
+use ftc_core::scenario::{resolve_preset, Scenario};
+use ftc_core::sim::{simulate, Run};
+use ftc_core::{ControllerParams, Ftc, FtcParams, Measurement, Reference};
+
+fn preset(name: &str) -> Scenario {
+    resolve_preset(name).unwrap().remove(0)
+}
+
+fn ftc_params(s: &mut Scenario) -> &mut FtcParams {
+    match &mut s.controller {
+        ControllerParams::Ftc { params } => params,
+        _ => panic!("not an FTC scenario"),
+    }
+}
+
+fn max_abs_over(run: &Run, col: &str, from: f64, to: f64) -> f64 {
+    let t = run.col("time");
+    run.col(col)
+        .iter()
+        .zip(t)
+        .filter(|(_, t)| **t >= from && **t <= to)
+        .fold(0.0, |m, (v, _)| m.max(v.abs()))
+}
+
+/// Largest change (max − min) of a channel over [from, end].
+fn spread(run: &Run, col: &str, from: f64) -> f64 {
+    let t = run.col("time");
+    let v: Vec<f64> =
+        run.col(col).iter().zip(t).filter(|(_, t)| **t >= from).map(|(v, _)| *v).collect();
+    v.iter().cloned().fold(f64::MIN, f64::max) - v.iter().cloned().fold(f64::MAX, f64::min)
+}
+
+fn rejected(run: &Run) -> bool {
+    run.stopped_early.is_some()
+}
+
+/// Guards `chi_dead_zone`: over a 300 s Case 2 run, χ and ĥ change by < 1e-3 over the last
+/// 100 s (the target of the hardened law); with the dead zone off ĥ keeps moving.
+#[test]
+fn long_run_chi_and_h_settle_chi_dead_zone() {
+    let settle = |dead_zone: bool| {
+        let mut s = preset("hardened-case2-constrained");
+        s.duration = 300.0;
+        ftc_params(&mut s).hardened.chi_dead_zone = dead_zone;
+        let run = simulate(&s).unwrap();
+        assert!(!rejected(&run));
+        ["chi_x", "chi_y", "chi_z", "h_hat"].map(|c| spread(&run, c, 200.0))
+    };
+    let on = settle(true);
+    assert!(on.iter().all(|d| *d < 1e-3), "{on:?}");
+    let off = settle(false);
+    assert!(off.iter().any(|d| *d >= 1e-3), "dead zone off should not settle: {off:?}");
+}
+
+/// Case 2 with the hardened law: no time outside the boundary after 2 s, start-up below the
+/// boundary, commands within the 10 N·m limit (`moment_limit`).
+#[test]
+fn case2_stays_inside_and_commands_within_limit() {
+    let s = preset("hardened-case2-constrained");
+    let run = simulate(&s).unwrap();
+    assert!(!rejected(&run));
+    let b = constraint_boundary(match &s.controller {
+        ControllerParams::Ftc { params } => params,
+        _ => unreachable!(),
+    });
+    for (i, c) in ["roll", "pitch", "yaw"].iter().enumerate() {
+        assert!(max_abs_over(&run, c, 0.0, s.duration) < b[i], "{c} left the set");
+    }
+    for c in ["Mx_cmd", "My_cmd", "Mz_cmd"] {
+        assert!(max_abs_over(&run, c, 0.0, s.duration) <= 10.0);
+    }
+}
+
+/// Guards `moment_limit` in the paper's law: with the limit equal to the plant's u_max the
+/// applied moments are unchanged, and the command never exceeds the limit.
+#[test]
+fn paper_law_with_the_plant_limit_applies_the_same_moments() {
+    let free = simulate(&preset("paper-case2-constrained")).unwrap();
+    let mut s = preset("paper-case2-constrained");
+    ftc_params(&mut s).moment_limit = s.plant.moment_limit;
+    let cut = simulate(&s).unwrap();
+    assert!(max_abs_over(&free, "Mx_cmd", 0.0, 30.0) > 10.0, "the test needs saturation");
+    for c in ["Mx_cmd", "My_cmd", "Mz_cmd"] {
+        assert!(max_abs_over(&cut, c, 0.0, 30.0) <= 10.0);
+    }
+    for c in ["Mx", "My", "Mz", "roll", "pitch", "yaw"] {
+        assert_eq!(free.col(c), cut.col(c), "{c}");
+    }
+}
+
+/// A controller held at a constant large error, so its command sits at the limit.
+fn held_at_limit(p: FtcParams, n: usize) -> Ftc {
+    let mut c = Ftc::new(p).unwrap();
+    let m = Measurement { attitude: [0.3, -0.3, 0.3], rates: [2.0, -2.0, 2.0] };
+    for _ in 0..n {
+        let tau = c.update(&m, &Reference::default(), 0.001).unwrap();
+        assert!(tau.to_array().iter().zip(p.moment_limit).all(|(t, l)| t.abs() <= l));
+    }
+    c
+}
+
+/// Guards `anti_windup`: while every axis is at its limit, χ and ĥ stay where they started.
+#[test]
+fn chi_and_h_do_not_wind_up_at_the_limit_anti_windup() {
+    let p = FtcParams::hardened([0.082, 0.0845, 0.1377], [0.5; 3]);
+    let c = held_at_limit(p, 2000);
+    let chi0 = ftc_core::nussbaum::inverse_on_first_lobe(1.0);
+    assert!(c.status().nussbaum_state.iter().all(|x| *x == chi0));
+    assert_eq!(c.status().bound_estimate, 0.0);
+    let mut q = p;
+    q.hardened.anti_windup = false;
+    let c = held_at_limit(q, 2000);
+    assert!(c.status().nussbaum_state.iter().all(|x| *x > chi0 + 0.1));
+    assert!(c.status().bound_estimate > 0.0);
+}
+
+/// Guards `nussbaum_lobe` and `nussbaum_start`: under persistent error (no saturation) N
+/// starts at the nominal gain and never leaves (0, max_gain]; without the lobe χ passes π
+/// and N changes sign.
+#[test]
+fn gain_stays_on_one_lobe_nussbaum_lobe_and_start() {
+    let mut p = FtcParams::hardened([0.082, 0.0845, 0.1377], [1e5; 3]);
+    p.hardened.chi_dead_zone = false;
+    let mut c = Ftc::new(p).unwrap();
+    assert_eq!(
+        c.status().nussbaum_gain,
+        [1.0, 1.0, 1.0].map(|g: f64| {
+            ftc_core::nussbaum::nussbaum(ftc_core::nussbaum::inverse_on_first_lobe(g))
+        })
+    );
+    let m = Measurement { attitude: [0.3, -0.3, 0.3], rates: [2.0, -2.0, 2.0] };
+    let mut min_n = f64::MAX;
+    let mut max_n = f64::MIN;
+    let run = |c: &mut Ftc, min_n: &mut f64, max_n: &mut f64| {
+        for _ in 0..20000 {
+            c.update(&m, &Reference::default(), 0.001).unwrap();
+            for n in c.status().nussbaum_gain {
+                *min_n = min_n.min(n);
+                *max_n = max_n.max(n);
+            }
+        }
+    };
+    run(&mut c, &mut min_n, &mut max_n);
+    assert!(min_n >= 1.0 - 1e-9 && max_n <= 10.0 + 1e-9, "[{min_n}, {max_n}]");
+    p.hardened.nussbaum_lobe = false;
+    let mut c = Ftc::new(p).unwrap();
+    let (mut lo, mut hi) = (f64::MAX, f64::MIN);
+    run(&mut c, &mut lo, &mut hi);
+    assert!(lo < 0.0 || hi > 10.0, "without the lobe N should leave (0, 10]: [{lo}, {hi}]");
+}
+
+/// Guards `gain_scaling`: a vehicle with inertia, limit and disturbances all scaled by 1/100
+/// flies the same attitude trajectory with the same dimensionless gains.
+#[test]
+fn one_set_of_gains_fits_a_scaled_vehicle_gain_scaling() {
+    let fly = |scale: f64, gain_scaling: bool| {
+        let mut s = preset("hardened-case2-constrained");
+        s.duration = 5.0;
+        s.plant.com_offset = [0.0; 3];
+        for i in 0..3 {
+            s.plant.inertia[i] *= scale;
+            s.plant.moment_limit[i] *= scale;
+            s.plant.disturbance.amplitude[i] *= scale;
+        }
+        let p = ftc_params(&mut s);
+        p.law = Law::Hardened;
+        p.hardened.gain_scaling = gain_scaling;
+        for i in 0..3 {
+            p.nominal_inertia[i] *= scale;
+            p.moment_limit[i] *= scale;
+        }
+        simulate(&s).unwrap()
+    };
+    let worst = |a: &Run, b: &Run| {
+        ["roll", "pitch", "yaw"]
+            .iter()
+            .flat_map(|c| a.col(c).iter().zip(b.col(c)).map(|(x, y)| (x - y).abs()))
+            .fold(0.0, f64::max)
+    };
+    let d_on = worst(&fly(1.0, true), &fly(0.01, true));
+    assert!(d_on < 1e-6, "scaled vehicle differs by {d_on} rad");
+    let d_off = worst(&fly(1.0, false), &fly(0.01, false));
+    assert!(d_off > 1e-3, "without gain scaling the trajectories should differ: {d_off}");
+}
