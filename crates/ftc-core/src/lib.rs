@@ -43,7 +43,7 @@ pub mod sim;
 
 pub use controller::{Controller, ControllerParams};
 pub use error::{ParamError, Range, UpdateError};
-pub use ftc::{Ftc, FtcAblation, FtcParams, FtcStatus, PenaltyMode};
+pub use ftc::{Ftc, FtcAblation, FtcParams, FtcStatus, HardenedRepairs, Law, PenaltyMode};
 pub use inertia::EccentricModel;
 pub use plant::{Plant, PlantOutput, PlantParams};
 pub use reference::{ReferenceProfile, Signal};
