@@ -3,7 +3,7 @@
 use super::{choice, elements, flag, flat, registry_path, scalar, tuning_opt, vector};
 use super::{Choices, Param, Tuning};
 use crate::error::Range;
-use crate::ftc::{FtcParams, PenaltyMode};
+use crate::ftc::{FtcParams, Law, PenaltyMode, MOMENT_LIMIT_MAX, NOMINAL_GAIN_MAX};
 use crate::nussbaum::CHI_MAX_LIMIT;
 
 const GAIN: Range = Range::left_open(0.0, 1e6);
@@ -21,8 +21,19 @@ pub static PENALTY: Choices = Choices {
     ],
 };
 
-/// Every parameter of [`FtcParams`], in FMU order.
-pub static FTC: [Param<FtcParams>; 28] = [
+/// The control laws.
+pub static LAW: Choices = Choices {
+    name: "Law",
+    description: "Which control law",
+    items: &[
+        ("paper", "The paper's law, eqs. (17)-(43), as printed"),
+        ("hardened", "The paper's structure with the engineering repairs (docs/paper-map.md)"),
+    ],
+};
+
+/// Every parameter of [`FtcParams`], in FMU order (later additions at the end, so value
+/// references stay).
+pub static FTC: [Param<FtcParams>; 45] = [
     vector!(
         k1,
         3,
@@ -293,5 +304,145 @@ pub static FTC: [Param<FtcParams>; 28] = [
             PenaltyMode::Signed => 1,
         },
         |p, i| p.penalty = if i == 1 { PenaltyMode::Signed } else { PenaltyMode::AsPrinted }
+    ),
+    choice!(
+        law,
+        flat!("law"),
+        "",
+        "",
+        "Control law: 1 = paper (eqs. (17)-(43) as printed), 2 = hardened (the paper's \
+         structure with the repairs of docs/paper-map.md).",
+        &LAW,
+        |p| match p.law {
+            Law::Paper => 0,
+            Law::Hardened => 1,
+        },
+        |p, i| p.law = if i == 1 { Law::Hardened } else { Law::Paper }
+    ),
+    vector!(
+        moment_limit,
+        3,
+        flat!("moment_limit", "x", "y", "z"),
+        "u_max",
+        "(9)",
+        "N.m",
+        Range::left_open(0.0, MOMENT_LIMIT_MAX),
+        "Limit on the commanded moment {n}: the output never exceeds it (both laws)."
+    ),
+    vector!(
+        nominal_inertia,
+        3,
+        flat!("nominal_inertia", "x", "y", "z"),
+        "J₀",
+        "(3)",
+        "kg.m2",
+        Range::left_open(0.0, 1e3),
+        "Nominal inertia J₀ entry {n}, from which the hardened law scales its gains."
+    ),
+    flag!(
+        hardened.anti_windup,
+        flat!("hardened_anti_windup"),
+        "",
+        "(41)",
+        "Hardened repair: χ, Ŵa and ĥ held while the command is at its limit."
+    ),
+    flag!(
+        hardened.nussbaum_start,
+        flat!("hardened_nussbaum_start"),
+        "",
+        "(15)",
+        "Hardened repair: χ(0) = χ₀ with N(χ₀) = hardened_nominal_gain."
+    ),
+    flag!(
+        hardened.nussbaum_lobe,
+        flat!("hardened_nussbaum_lobe"),
+        "",
+        "(15)",
+        "Hardened repair: χ kept on the first lobe of N, where N > 0 and rises with χ."
+    ),
+    flag!(
+        hardened.chi_dead_zone,
+        flat!("hardened_chi_dead_zone"),
+        "",
+        "(41)",
+        "Hardened repair: χ and ĥ frozen while |z₃| is inside the dead zone."
+    ),
+    flag!(
+        hardened.critic_projection,
+        flat!("hardened_critic_projection"),
+        "",
+        "(22)",
+        "Hardened repair: Γ̂ ≥ 0 by projection of the critic weights."
+    ),
+    flag!(
+        hardened.critic_scaling,
+        flat!("hardened_critic_scaling"),
+        "",
+        "(28)",
+        "Hardened repair: penalty signed and scaled to the constraint boundary."
+    ),
+    flag!(
+        hardened.gain_scaling,
+        flat!("hardened_gain_scaling"),
+        "",
+        "(41)",
+        "Hardened repair: τ = J₀ N(χ) ω_a, gains as bandwidths, χ̇ scaled by J₀/u_max."
+    ),
+    scalar!(
+        hardened.nominal_gain,
+        flat!("hardened_nominal_gain"),
+        "N(χ₀)",
+        "(15)",
+        "",
+        Range::left_open(0.0, NOMINAL_GAIN_MAX),
+        "Hardened law: the Nussbaum gain at start, N(χ₀)."
+    ),
+    scalar!(
+        hardened.max_gain,
+        flat!("hardened_max_gain"),
+        "N_max",
+        "(15)",
+        "",
+        Range::left_open(0.0, NOMINAL_GAIN_MAX),
+        "Hardened law: N at the top of the lobe; not below hardened_nominal_gain."
+    ),
+    scalar!(
+        hardened.dead_zone,
+        flat!("hardened_dead_zone"),
+        "",
+        "(41)",
+        "rad/s",
+        Range::closed(0.0, 1e3),
+        "Hardened law: dead zone on |z₃ᵢ| for the χ and ĥ laws."
+    ),
+    flag!(
+        ablation.no_gamma_in_actor,
+        flat!("ablation_no_gamma_in_actor"),
+        "",
+        "(43)",
+        "Ablation: Γ̂ left out of the actor's error term of (42)-(43)."
+    ),
+    flag!(
+        ablation.no_actor,
+        flat!("ablation_no_actor"),
+        "",
+        "(39)",
+        "Ablation: no actor (f̂ = 0, Ŵa held at 0)."
+    ),
+    flag!(
+        ablation.no_adaptive_bound,
+        flat!("ablation_no_adaptive_bound"),
+        "",
+        "(41)",
+        "Ablation: ĥ held at ĥ(0) and the tanh robust term removed."
+    ),
+    scalar!(
+        ablation.fixed_gain,
+        flat!("ablation_fixed_gain"),
+        "",
+        "(41)",
+        "",
+        Range::closed(0.0, 1e6),
+        "Ablation: N(χ) replaced by this constant gain when > 0 (χ held); 0 = off."
     ),
 ];
