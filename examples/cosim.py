@@ -9,7 +9,8 @@
 
 The FMUs (target/fmu/*.fmu, built by `cargo xtask fmu`) are loaded with fmpy's
 FMU2Slave and connected by name: every input takes the output of the same name of
-another FMU. Each communication step k (t_k = k*h, the same time grid as the native
+another FMU (an input no FMU provides, such as the plant's collective `thrust`, keeps the
+FMU's own value: hover m g). Each communication step k (t_k = k*h, the same time grid as the native
 simulator) is Gauss-Seidel: the controller is stepped first (it samples the plant and
 reference outputs at t_k), then the plant (it takes the controller's new moments), then the
 reference, a source whose outputs at t_k were read before it advances. This is exactly the
@@ -93,6 +94,14 @@ class Unit:
         self._in_buf = (ctypes.c_double * len(self.inputs))()
         self.inp = np.frombuffer(self._in_buf, dtype=np.float64)
 
+    def keep_inputs(self, names):
+        """Write only these inputs; the others keep the FMU's own value (e.g. the plant's
+        collective `thrust`, hover m g until set)."""
+        self.inputs = [n for n in self.inputs if n in names]
+        self._in_vr = (ctypes.c_uint * len(self.inputs))(*[self.vars[n].valueReference for n in self.inputs])
+        self._in_buf = (ctypes.c_double * len(self.inputs))()
+        self.inp = np.frombuffer(self._in_buf, dtype=np.float64)
+
     def check(self, status, what):
         if status != fmi2OK:
             raise FmuError(f"{self.name}.{what}", status, self.messages)
@@ -145,8 +154,11 @@ class CoSim:
             "reference": Unit("AttitudeReference", fmu_dir),
         }
         self.by_name = {u.name: u for u in self.units.values()}
-        # Connections by name: for each input, the unit whose output has the same name.
+        # Connections by name: for each input, the unit whose output has the same name; an
+        # input that no unit provides (the plant's `thrust`) keeps the FMU's own value.
         self.links = {}
+        for u in self.units.values():
+            u.keep_inputs([n for n in u.inputs if any(o is not u and n in o.out_index for o in self.units.values())])
         for role, u in self.units.items():
             src = []
             for i, n in enumerate(u.inputs):

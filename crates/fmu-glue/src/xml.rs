@@ -9,7 +9,7 @@ use crate::{Model, GENERATION_TOOL, PAPER};
 use std::fmt::Write;
 
 /// (unit, type name, quantity, base-unit exponents kg, m, s, rad)
-const UNITS: [(&str, &str, &str, [i32; 4]); 9] = [
+const UNITS: [(&str, &str, &str, [i32; 4]); 12] = [
     ("rad", "Angle", "Angle", [0, 0, 0, 1]),
     ("rad/s", "AngularVelocity", "AngularVelocity", [0, 0, -1, 1]),
     ("rad/s2", "AngularAcceleration", "AngularAcceleration", [0, 0, -2, 1]),
@@ -19,6 +19,9 @@ const UNITS: [(&str, &str, &str, [i32; 4]); 9] = [
     ("m", "Length", "Length", [0, 1, 0, 0]),
     ("s", "Time", "Time", [0, 0, 1, 0]),
     ("1/s", "Rate", "Frequency", [0, 0, -1, 0]),
+    ("N", "Force", "Force", [1, 1, -2, 0]),
+    ("N.s2/rad2", "ThrustCoefficient", "ThrustCoefficient", [1, 1, 0, -2]),
+    ("N.m.s2/rad2", "TorqueCoefficient", "TorqueCoefficient", [1, 2, 0, -2]),
 ];
 
 const GUID_PLACEHOLDER: &str = "@GUID@";

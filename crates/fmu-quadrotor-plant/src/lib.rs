@@ -3,11 +3,14 @@
 //! `fmi2DoStep(t, h)` sets the plant clock to the communication point t and integrates
 //! over [t, t + h] with the commanded moments Mx My Mz held (zero-order hold), RK4 with
 //! `substeps` substeps; fault, offset and stuck onsets inside a step split it there.
+//! With `rotor_level` the moments go through the rotors of `ftc_core::rotor` (allocation,
+//! speed limits, motor lag, per-rotor faults) with the collective `thrust` input.
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
 // Variable tables index per-axis name arrays and fields together; indices read best.
 #![allow(clippy::needless_range_loop, clippy::too_many_arguments, clippy::type_complexity)]
 
 use fmu_glue::{probe_range, rw, EnumType, Model, StateReader, StateWriter, Var};
+use ftc_core::inertia::GRAVITY;
 use ftc_core::plant::MAX_SUBSTEPS;
 use ftc_core::{EccentricModel, Plant, PlantOutput, PlantParams, Vec3};
 
@@ -15,8 +18,31 @@ pub struct QuadrotorPlant {
     pub params: PlantParams,
     /// Commanded moments Mx, My, Mz (N·m).
     pub command: [f64; 3],
+    /// Collective thrust input (N); `None` until set = hover m g of the current `mass`.
+    pub thrust: Option<f64>,
     pub plant: Plant,
 }
+
+/// Parameters the rotor-level outputs' initial values depend on.
+const ROTOR_DEPS: [&str; 17] = [
+    "rotor_level",
+    "mass",
+    "arm_length",
+    "arm_angle",
+    "thrust_coefficient",
+    "drag_coefficient",
+    "rotor_speed_min",
+    "rotor_speed_max",
+    "rotor_effectiveness_1",
+    "rotor_effectiveness_2",
+    "rotor_effectiveness_3",
+    "rotor_effectiveness_4",
+    "rotor_fault_time_1",
+    "rotor_fault_time_2",
+    "rotor_fault_time_3",
+    "rotor_fault_time_4",
+    "stuck_rotor",
+];
 
 pub static ECCENTRIC: EnumType = EnumType {
     name: "EccentricModel",
@@ -65,6 +91,7 @@ impl Model for QuadrotorPlant {
         Ok(QuadrotorPlant {
             params,
             command: [0.0; 3],
+            thrust: None,
             plant: Plant::new(params).map_err(|e| e.to_string())?,
         })
     }
@@ -82,6 +109,16 @@ impl Model for QuadrotorPlant {
                 ),
             ));
         }
+        v.push(Var::input(
+            "thrust",
+            "N",
+            "Collective thrust T (held over the step), rotor-level mode only. Until set: hover \
+             m·g of the current mass (the start value is m·g for the default mass).",
+            (
+                Box::new(|m: &M| m.thrust.unwrap_or(m.params.mass * GRAVITY)),
+                Box::new(|m: &mut M, x| m.thrust = Some(x)),
+            ),
+        ));
         let init_att = ["initial_roll", "initial_pitch", "initial_yaw"];
         let init_rate = ["initial_p", "initial_q", "initial_r"];
         for i in 0..3 {
@@ -120,7 +157,12 @@ impl Model for QuadrotorPlant {
                     ),
                     Box::new(move |m: &M| m.plant.output().applied[i]),
                 )
-                .depends_on(&[format!("stuck_moment_{}", AX[i]), "stuck_time".to_string()]),
+                .depends_on(
+                    &[format!("stuck_moment_{}", AX[i]), "stuck_time".to_string()]
+                        .into_iter()
+                        .chain(ROTOR_DEPS.iter().map(|s| s.to_string()))
+                        .collect::<Vec<_>>(),
+                ),
             );
         }
         for i in 0..3 {
@@ -199,6 +241,58 @@ impl Model for QuadrotorPlant {
                 .depends_on(&[] as &[&str]),
             );
         }
+        for i in 0..4 {
+            v.push(
+                Var::output(
+                    &format!("rotor_speed_{}", i + 1),
+                    "rad/s",
+                    &format!(
+                        "Rotor {} speed at the end of the step (rotor-level mode; 0 otherwise)",
+                        i + 1
+                    ),
+                    Box::new(move |m: &M| m.plant.output().rotor_speed[i]),
+                )
+                .depends_on(&ROTOR_DEPS),
+            );
+        }
+        for i in 0..4 {
+            v.push(
+                Var::output(
+                    &format!("rotor_thrust_{}", i + 1),
+                    "N",
+                    &format!(
+                        "Rotor {} thrust e·k_f·ϖ² at the end of the step (rotor-level mode; \
+                         0 otherwise)",
+                        i + 1
+                    ),
+                    Box::new(move |m: &M| m.plant.output().rotor_thrust[i]),
+                )
+                .depends_on(&ROTOR_DEPS),
+            );
+        }
+        for i in 0..4 {
+            v.push(
+                Var::output_bool(
+                    &format!("rotor_clipped_{}", i + 1),
+                    &format!(
+                        "Rotor {} speed command was clipped to its limits in the last step",
+                        i + 1
+                    ),
+                    Box::new(move |m: &M| m.plant.output().rotor_clipped[i]),
+                )
+                .depends_on(&[] as &[&str]),
+            );
+        }
+        v.push(
+            Var::output(
+                "thrust_applied",
+                "N",
+                "Collective thrust ΣTᵢ of the rotors at the end of the step (rotor-level mode; \
+                 0 otherwise)",
+                Box::new(|m: &M| m.plant.output().thrust),
+            )
+            .depends_on(&ROTOR_DEPS),
+        );
         v.push(
             Var::output_bool(
                 "kinematics_guard",
@@ -349,6 +443,123 @@ impl Model for QuadrotorPlant {
             )
             .core("substeps"),
         );
+        v.push(Var::param_bool(
+            "rotor_level",
+            "Actuators: false = the paper's per-axis loss of effectiveness and saturation, \
+             eqs. (8)-(9); true = an X quadrotor's four rotors (allocation, speed limits, motor \
+             lag, per-rotor faults), which ignores effectiveness_*, fault_time, stuck_moment_*, \
+             stuck_time and moment_limit_*.",
+            rw!(M, params.rotor_level),
+        ));
+        scalar!(
+            v,
+            "arm_length",
+            "m",
+            "Rotor-level: distance l from the body centre to each rotor axis. Default: the \
+             lee airframe (Lee et al. d = 0.315 m).",
+            rotors.arm_length
+        );
+        scalar!(
+            v,
+            "arm_angle",
+            "rad",
+            "Rotor-level: angle α of the front arms from the body x axis (π/4 = symmetric \
+             X); lever arms lx = l cos α, ly = l sin α.",
+            rotors.arm_angle
+        );
+        scalar!(
+            v,
+            "thrust_coefficient",
+            "N.s2/rad2",
+            "Rotor-level: k_f, rotor thrust T = k_f ϖ².",
+            rotors.thrust_coefficient
+        );
+        scalar!(
+            v,
+            "drag_coefficient",
+            "N.m.s2/rad2",
+            "Rotor-level: k_m, rotor drag torque Q = k_m ϖ².",
+            rotors.drag_coefficient
+        );
+        scalar!(
+            v,
+            "rotor_speed_min",
+            "rad/s",
+            "Rotor-level: lower limit of every rotor speed.",
+            rotors.speed_min
+        );
+        scalar!(
+            v,
+            "rotor_speed_max",
+            "rad/s",
+            "Rotor-level: upper limit of every rotor speed.",
+            rotors.speed_max
+        );
+        scalar!(
+            v,
+            "motor_time_constant",
+            "s",
+            "Rotor-level: τ_m of the first-order motor lag dϖ/dt = (ϖ_c − ϖ)/τ_m; 0 = no lag.",
+            rotors.time_constant
+        );
+        for i in 0..4 {
+            let core = format!("rotors.effectiveness[{i}]");
+            let r = range(&core, |p| p.rotors.effectiveness[i] = f64::NAN);
+            v.push(
+                Var::param(
+                    &format!("rotor_effectiveness_{}", i + 1),
+                    "",
+                    &format!(
+                        "Rotor-level: remaining effectiveness of rotor {} (thrust and torque) \
+                         from rotor_fault_time_{}. Rotors: 1 front-right CCW, 2 rear-left CCW, \
+                         3 front-left CW, 4 rear-right CW.",
+                        i + 1,
+                        i + 1
+                    ),
+                    (
+                        Box::new(move |m: &M| m.params.rotors.effectiveness[i]),
+                        Box::new(move |m: &mut M, x| m.params.rotors.effectiveness[i] = x),
+                    ),
+                )
+                .range(r, &core),
+            );
+        }
+        for i in 0..4 {
+            let core = format!("rotors.effectiveness_time[{i}]");
+            let r = range(&core, |p| p.rotors.effectiveness_time[i] = f64::NAN);
+            v.push(
+                Var::param(
+                    &format!("rotor_fault_time_{}", i + 1),
+                    "s",
+                    &format!("Rotor-level: onset of rotor {}'s loss of effectiveness.", i + 1),
+                    (
+                        Box::new(move |m: &M| m.params.rotors.effectiveness_time[i]),
+                        Box::new(move |m: &mut M, x| m.params.rotors.effectiveness_time[i] = x),
+                    ),
+                )
+                .range(r, &core),
+            );
+        }
+        v.push(
+            Var::param_int(
+                "stuck_rotor",
+                "Rotor-level: rotor (1-4) that keeps its speed from stuck_rotor_time; 0 = none.",
+                0,
+                4,
+                (
+                    Box::new(|m: &M| m.params.rotors.stuck_rotor as i32),
+                    Box::new(|m: &mut M, x| m.params.rotors.stuck_rotor = x.clamp(0, 4) as u32),
+                ),
+            )
+            .core("rotors.stuck_rotor"),
+        );
+        scalar!(
+            v,
+            "stuck_rotor_time",
+            "s",
+            "Rotor-level: onset of the stuck rotor.",
+            rotors.stuck_time
+        );
         v
     }
 
@@ -359,6 +570,7 @@ impl Model for QuadrotorPlant {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+        self.plant.set_thrust(self.thrust).map_err(|e| e.to_string())?;
         self.plant.set_time(t);
         let out = self.plant.step(h, &Vec3::from(self.command)).map_err(|e| e.to_string())?;
         if out.attitude.iter().chain(out.rates.iter()).all(|x| x.is_finite()) {
@@ -380,6 +592,11 @@ impl Model for QuadrotorPlant {
         w.f64s(o.inertia.iter());
         w.bools(&o.saturated);
         w.bool(o.kinematics_guard);
+        w.f64s(self.plant.rotor_speeds().iter());
+        w.f64s(o.rotor_speed.iter());
+        w.f64s(o.rotor_thrust.iter());
+        w.bools(&o.rotor_clipped);
+        w.f64(o.thrust);
     }
 
     fn load_state(&mut self, r: &mut StateReader) -> Result<(), String> {
@@ -397,7 +614,14 @@ impl Model for QuadrotorPlant {
         r.f64s(o.inertia.iter_mut())?;
         r.bools(&mut o.saturated)?;
         o.kinematics_guard = r.bool()?;
+        let mut speeds = [0.0; 4];
+        r.f64s(speeds.iter_mut())?;
+        r.f64s(o.rotor_speed.iter_mut())?;
+        r.f64s(o.rotor_thrust.iter_mut())?;
+        r.bools(&mut o.rotor_clipped)?;
+        o.thrust = r.f64()?;
         self.plant.set_state(time, att, rates);
+        self.plant.set_rotor_speeds(speeds);
         self.plant.set_last_output(o);
         Ok(())
     }
@@ -408,6 +632,18 @@ impl Model for QuadrotorPlant {
          CoM-offset or stuck onset inside the step splits it at the onset. Outputs after the step are the state at t + h, the \
          applied moment and eccentric moment during the step, the disturbance at t + h and the effective inertia in force. \
          Variable communication steps are allowed. A non-finite state ends the step with fmi2Error.</p>\
+         <h2>Rotor-level actuators</h2><p>With <code>rotor_level</code> = true the commanded \
+         moments and the collective <code>thrust</code> input are allocated to four rotor \
+         speeds of an X quadrotor (rotors 1 front-right CCW, 2 rear-left CCW, 3 front-left CW, \
+         4 rear-right CW; body x forward, y right, z down), clipped to [rotor_speed_min, \
+         rotor_speed_max]; each rotor follows an exact first-order lag (motor_time_constant) \
+         towards its command; rotor i keeps rotor_effectiveness_i of its thrust and torque from \
+         rotor_fault_time_i, and stuck_rotor keeps its speed from stuck_rotor_time. The applied \
+         moments are those of the actual rotor thrusts and drag torques, evaluated at every RK4 \
+         stage. The rotors start at the hover trim for m·g; until the master sets \
+         <code>thrust</code> it is m·g of the current mass. The per-axis effectiveness, stuck \
+         moment and moment limit are not used in this mode. Defaults: the paper's 4.34 kg \
+         vehicle (see docs/paper-map.md).</p>\
          <p>The defaults reproduce the paper's Section 6 scenario, Case 1 with Δx = -4 cm at 10 s; set <code>com_offset_x</code> for the other offsets.</p>"
             .to_string()
     }

@@ -686,7 +686,8 @@ mod tests {
 
     #[test]
     fn step_is_split_at_fault_onset() {
-        // Fault at 0.0105 s inside the step [0.01, 0.011]: half the step at effectiveness 1, half at 0.5.
+        // Fault at 0.0105 s inside the step [0.01, 0.011]: half the step at effectiveness 1,
+        // half at 0.5.
         let params = PlantParams {
             effectiveness: [0.5, 1.0, 1.0],
             fault_time: 0.0105,
