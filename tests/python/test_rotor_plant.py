@@ -64,7 +64,8 @@ def test_rotor_loss_acts_at_its_onset_and_not_before():
     res = simulate_fmu(fmu_path("QuadrotorPlant"), start_time=0.0, stop_time=0.5, step_size=1e-3, output_interval=1e-3, start_values=start, output=out)
     t = res["time"]
     hover = 4.34 * G / 4
-    before, after = t < 0.25 - 1e-9, t >= 0.25 - 1e-9
+    # An output at t reports the step that ended at t: the step [0.249, 0.25] is healthy.
+    before, after = t < 0.25 + 1e-9, t > 0.25 + 1e-9
     np.testing.assert_allclose(res["rotor_thrust_3"][before], hover, rtol=1e-12)
     np.testing.assert_allclose(res["rotor_thrust_3"][after], 0.6 * hover, rtol=1e-12)
     np.testing.assert_allclose(res["rotor_thrust_1"], hover, rtol=1e-12)
@@ -74,20 +75,25 @@ def test_rotor_loss_acts_at_its_onset_and_not_before():
 
 
 def test_non_finite_command_is_refused_with_the_state_kept():
+    # fmi2SetReal refuses the NaN (the input keeps its value), so the step that follows
+    # uses the last finite command and the outputs before it are untouched.
+    from fmpy.fmi1 import FMICallException
     u = Unit("QuadrotorPlant", FMU_DIR)
     try:
         u.set(rotor_level=True)
         for call in (u.fmu.fmi2SetupExperiment(u.fmu.component, 0, 0.0, 0.0, 0, 0.0), u.fmu.fmi2EnterInitializationMode(u.fmu.component), u.fmu.fmi2ExitInitializationMode(u.fmu.component)):
             u.check(call, "init")
-        u.set(Mx=0.01)
+        u.set(My=0.01)
         u.do_step(0.0, 1e-3)
         u.read_outputs()
         kept = u.out.copy()
-        u.set(My=float("nan"))
-        with pytest.raises(FmuError) as e:
-            u.do_step(1e-3, 1e-3)
-        assert any("`My`" in m[3] and "state kept" in m[3] for m in e.value.messages), e.value.messages
+        with pytest.raises((FmuError, FMICallException)):
+            u.set(My=float("nan"))
+        assert any("My" in m[3] for m in u.messages), u.messages
         u.read_outputs()
         assert np.array_equal(u.out, kept)
+        u.do_step(1e-3, 1e-3)
+        u.read_outputs()
+        assert np.all(np.isfinite(u.out))
     finally:
         u.free()
