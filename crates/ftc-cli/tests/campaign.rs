@@ -136,8 +136,12 @@ fn simulate_writes_nothing_without_out() {
 fn simulate_csv_values_are_the_core_run_bit_for_bit() {
     let d = tmp("bits");
     let csv = d.join("r.csv");
-    let out = ftc().args(["simulate", "paper-case2-smc-ndo", "--duration", "1", "--out"]).arg(&csv);
-    assert!(out.output().unwrap().status.success());
+    let out = ftc()
+        .args(["simulate", "paper-case2-smc-ndo", "--duration", "1", "--out"])
+        .arg(&csv)
+        .output()
+        .unwrap();
+    assert!(out.status.success());
     let mut s = ftc_core::scenario::resolve_preset("paper-case2-smc-ndo").unwrap().remove(0);
     s.duration = 1.0;
     let run = ftc_core::sim::simulate(&s).unwrap();

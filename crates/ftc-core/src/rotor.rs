@@ -10,7 +10,7 @@
 //! CW, with lx = l cos α, ly = l sin α. A CCW rotor's drag torque Qᵢ = c Tᵢ turns the body
 //! clockwise seen from above, +z.
 
-use crate::error::{check, ParamError, Range};
+use crate::error::{ParamError, Range};
 use crate::math::{cos, exp, sin, sqrt};
 use crate::types::Vec3;
 use serde::{Deserialize, Serialize};
@@ -122,22 +122,9 @@ impl RotorParams {
         Vec3::new(4.0 * ly * room, 4.0 * lx * room, 4.0 * self.torque_ratio() * room)
     }
 
+    /// The cross-field check; the ranges of every field are entries of
+    /// [`crate::registry::PLANT`] (checked by `PlantParams::validate`).
     pub fn validate(&self) -> Result<(), ParamError> {
-        check("rotors.arm_length", self.arm_length, Range::left_open(0.0, 10.0))?;
-        check(
-            "rotors.arm_angle",
-            self.arm_angle,
-            Range {
-                min: 0.0,
-                min_inclusive: false,
-                max: core::f64::consts::FRAC_PI_2,
-                max_inclusive: false,
-            },
-        )?;
-        check("rotors.thrust_coefficient", self.thrust_coefficient, Range::left_open(0.0, 1.0))?;
-        check("rotors.drag_coefficient", self.drag_coefficient, Range::left_open(0.0, 1.0))?;
-        check("rotors.speed_min", self.speed_min, Range::closed(0.0, MAX_SPEED))?;
-        check("rotors.speed_max", self.speed_max, Range::left_open(0.0, MAX_SPEED))?;
         if self.speed_max <= self.speed_min {
             return Err(ParamError {
                 name: "rotors.speed_max",
@@ -146,25 +133,6 @@ impl RotorParams {
                 reason: "must exceed rotors.speed_min",
             });
         }
-        check("rotors.time_constant", self.time_constant, Range::closed(0.0, 10.0))?;
-        const E: [&str; 4] = [
-            "rotors.effectiveness[0]",
-            "rotors.effectiveness[1]",
-            "rotors.effectiveness[2]",
-            "rotors.effectiveness[3]",
-        ];
-        const ET: [&str; 4] = [
-            "rotors.effectiveness_time[0]",
-            "rotors.effectiveness_time[1]",
-            "rotors.effectiveness_time[2]",
-            "rotors.effectiveness_time[3]",
-        ];
-        for i in 0..4 {
-            check(E[i], self.effectiveness[i], Range::UNIT)?;
-            check(ET[i], self.effectiveness_time[i], Range::closed(0.0, 1e9))?;
-        }
-        check("rotors.stuck_rotor", self.stuck_rotor as f64, Range::closed(0.0, 4.0))?;
-        check("rotors.stuck_time", self.stuck_time, Range::closed(0.0, 1e9))?;
         Ok(())
     }
 }
@@ -267,12 +235,14 @@ mod tests {
 
     #[test]
     fn rejects_bad_rotor_parameters() {
+        // Ranges come from the registry through PlantParams; the cross-field check is here.
         let e = RotorParams { speed_max: 50.0, ..easy() }.validate().unwrap_err();
         assert_eq!(e.name, "rotors.speed_max");
-        let e = RotorParams { stuck_rotor: 5, ..easy() }.validate().unwrap_err();
+        let plant = |rotors| crate::PlantParams { rotors, ..Default::default() }.validate();
+        let e = plant(RotorParams { stuck_rotor: 5, ..easy() }).unwrap_err();
         assert_eq!(e.name, "rotors.stuck_rotor");
         let mut p = easy();
         p.effectiveness[2] = f64::NAN;
-        assert_eq!(p.validate().unwrap_err().name, "rotors.effectiveness[2]");
+        assert_eq!(plant(p).unwrap_err().name, "rotors.effectiveness[2]");
     }
 }

@@ -131,6 +131,9 @@ impl Visit for PlantState {
         }
         v.f64s(o.inertia.iter_mut())?;
         v.f64s(o.rotor_speed.iter_mut())?;
+        v.f64s(o.rotor_thrust.iter_mut())?;
+        v.bools(&mut o.rotor_clipped)?;
+        v.f64(&mut o.thrust)?;
         v.bools(&mut o.saturated)?;
         v.bool(&mut o.kinematics_guard)
     }

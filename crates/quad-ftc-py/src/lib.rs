@@ -247,7 +247,7 @@ impl Plant {
             return Err(err(format!("dt = {dt} is not allowed: allowed (0, inf)")));
         }
         let c = vec3(&command, "command")?;
-        let out = self.inner.step(dt, &Vec3::from(c));
+        let out = self.inner.step(dt, &Vec3::from(c)).map_err(err)?;
         Ok((array3(py, out.attitude.into()), array3(py, out.rates.into())))
     }
 

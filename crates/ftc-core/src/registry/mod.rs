@@ -180,6 +180,14 @@ macro_rules! elements {
             concat!(registry_path!($($f).+), "[2]"),
         ]
     };
+    (($($f:ident).+), 4) => {
+        &[
+            concat!(registry_path!($($f).+), "[0]"),
+            concat!(registry_path!($($f).+), "[1]"),
+            concat!(registry_path!($($f).+), "[2]"),
+            concat!(registry_path!($($f).+), "[3]"),
+        ]
+    };
     (($($f:ident).+), 7) => {
         &[
             concat!(registry_path!($($f).+), "[0]"),

@@ -1,10 +1,11 @@
 //! [`PlantParams`]: the attitude plant of eqs. (1)–(9), disturbance d of (3) included.
 
-use super::{choice, count, elements, flat, registry_path, scalar, tuning_opt, vector};
+use super::{choice, count, elements, flag, flat, registry_path, scalar, tuning_opt, vector};
 use super::{Choices, Param, Tuning};
 use crate::error::Range;
 use crate::inertia::EccentricModel;
 use crate::plant::{PlantParams, MAX_SUBSTEPS};
+use crate::rotor::MAX_SPEED;
 
 const TIME: Range = Range::closed(0.0, 1e9);
 
@@ -24,7 +25,7 @@ pub static ECCENTRIC: Choices = Choices {
 };
 
 /// Every parameter of [`PlantParams`], in FMU order.
-pub static PLANT: [Param<PlantParams>; 18] =
+pub static PLANT: [Param<PlantParams>; 30] =
     [
         vector!(
             inertia,
@@ -200,5 +201,124 @@ pub static PLANT: [Param<PlantParams>; 18] =
             "",
             Range::closed(1.0, MAX_SUBSTEPS as f64),
             "RK4 substeps per communication step."
+        ),
+        flag!(
+            rotor_level,
+            flat!("rotor_level"),
+            "",
+            "(8)",
+            "Actuators: false = the paper's per-axis loss of effectiveness and saturation, \
+             eqs. (8)-(9); true = an X quadrotor's four rotors (allocation, speed limits, motor \
+             lag, per-rotor faults), which ignores effectiveness_*, fault_time, stuck_moment_*, \
+             stuck_time and moment_limit_*."
+        ),
+        scalar!(
+            rotors.arm_length,
+            flat!("arm_length"),
+            "l",
+            "",
+            "m",
+            Range::left_open(0.0, 10.0),
+            "Rotor-level: distance l from the body centre to each rotor axis. Default: the \
+             lee airframe (Lee et al. d = 0.315 m)."
+        ),
+        scalar!(
+            rotors.arm_angle,
+            flat!("arm_angle"),
+            "α",
+            "",
+            "rad",
+            Range {
+                min: 0.0,
+                min_inclusive: false,
+                max: core::f64::consts::FRAC_PI_2,
+                max_inclusive: false,
+            },
+            "Rotor-level: angle α of the front arms from the body x axis (π/4 = symmetric \
+             X); lever arms lx = l cos α, ly = l sin α."
+        ),
+        scalar!(
+            rotors.thrust_coefficient,
+            flat!("thrust_coefficient"),
+            "k_f",
+            "",
+            "N.s2/rad2",
+            Range::left_open(0.0, 1.0),
+            "Rotor-level: k_f, rotor thrust T = k_f ϖ²."
+        ),
+        scalar!(
+            rotors.drag_coefficient,
+            flat!("drag_coefficient"),
+            "k_m",
+            "",
+            "N.m.s2/rad2",
+            Range::left_open(0.0, 1.0),
+            "Rotor-level: k_m, rotor drag torque Q = k_m ϖ²."
+        ),
+        scalar!(
+            rotors.speed_min,
+            flat!("rotor_speed_min"),
+            "ϖ_min",
+            "",
+            "rad/s",
+            Range::closed(0.0, MAX_SPEED),
+            "Rotor-level: lower limit of every rotor speed."
+        ),
+        scalar!(
+            rotors.speed_max,
+            flat!("rotor_speed_max"),
+            "ϖ_max",
+            "",
+            "rad/s",
+            Range::left_open(0.0, MAX_SPEED),
+            "Rotor-level: upper limit of every rotor speed; above rotor_speed_min."
+        ),
+        scalar!(
+            rotors.time_constant,
+            flat!("motor_time_constant"),
+            "τ_m",
+            "",
+            "s",
+            Range::closed(0.0, 10.0),
+            "Rotor-level: τ_m of the first-order motor lag dϖ/dt = (ϖ_c − ϖ)/τ_m; 0 = no lag."
+        ),
+        vector!(
+            rotors.effectiveness,
+            4,
+            flat!("rotor_effectiveness", "1", "2", "3", "4"),
+            "e",
+            "",
+            "",
+            Range::UNIT,
+            "Rotor-level: remaining effectiveness of rotor {n} (thrust and torque) from its \
+             fault time. Rotors: 1 front-right CCW, 2 rear-left CCW, 3 front-left CW, 4 \
+             rear-right CW."
+        ),
+        vector!(
+            rotors.effectiveness_time,
+            4,
+            flat!("rotor_fault_time", "1", "2", "3", "4"),
+            "",
+            "",
+            "s",
+            TIME,
+            "Rotor-level: onset of rotor {n}'s loss of effectiveness."
+        ),
+        count!(
+            rotors.stuck_rotor,
+            flat!("stuck_rotor"),
+            "",
+            "",
+            Range::closed(0.0, 4.0),
+            "Rotor-level: rotor (1-4) that keeps its speed from stuck_rotor_time; 0 = none."
+        ),
+        scalar!(
+            rotors.stuck_time,
+            flat!("stuck_rotor_time"),
+            "",
+            "",
+            "s",
+            TIME,
+            "Rotor-level: onset of the stuck rotor."
         ),
     ];
