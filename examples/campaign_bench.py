@@ -54,10 +54,12 @@ def main(argv=None) -> int:
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--fmpy-runs", type=int, default=1)
     ap.add_argument("--doc", default=None)
+    ap.add_argument("--no-build", action="store_true", help="use the binaries already built")
     a = ap.parse_args(argv)
 
-    sh(["cargo", "build", "--release", "-q", "-p", "ftc-cli"])
-    sh(["cargo", "build", "--release", "-q", "-p", "ftc-core", "--example", "bench_loop"])
+    if not a.no_build:
+        sh(["cargo", "build", "--release", "-q", "-p", "ftc-cli"])
+        sh(["cargo", "build", "--release", "-q", "-p", "ftc-core", "--example", "bench_loop"])
     ftc = str(TARGET / "release" / "ftc")
     loop = json.loads(sh([str(TARGET / "release" / "examples" / "bench_loop"), "loop",
                           "--preset", PRESET, "--repeats", "11"]).stdout)
