@@ -11,6 +11,7 @@
 #                                and qemu for the portable FMUs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+ROOT=$PWD
 
 PROFILE=${1:-test}
 case "$PROFILE" in

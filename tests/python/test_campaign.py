@@ -1,6 +1,5 @@
 """quad_ftc against the ftc CLI: the same closed loop and campaign rows, bit for bit."""
 
-import io
 import json
 import subprocess
 from pathlib import Path
