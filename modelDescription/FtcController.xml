@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{d1fdfc7d-6134-282e-34ff-d2b7c7c38af9}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{b46cb574-c1c9-35e6-73a6-cac9a8502519}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FtcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -441,32 +441,88 @@
       <Enumeration declaredType="PenaltyMode" start="1"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="moment_limit_x" valueReference="94" description="|Mx| never exceeds this, in both laws. Default 1e12 (no practical limit). Allowed: (0, 1000000000000]." causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Torque" start="1000000000000.0" min="0.0" max="1000000000000.0"/>
+    <ScalarVariable name="law" valueReference="94" description="Control law: 1 = paper (eqs. (17)-(43) as printed), 2 = hardened (the paper&apos;s structure with the repairs of docs/paper-map.md)." causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Law" start="1"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="moment_limit_y" valueReference="95" description="|My| never exceeds this, in both laws. Default 1e12 (no practical limit). Allowed: (0, 1000000000000]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="moment_limit_x" valueReference="95" description="Limit on the commanded moment 1: the output never exceeds it (both laws). Allowed: (0, 1000000000000]." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" start="1000000000000.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="moment_limit_z" valueReference="96" description="|Mz| never exceeds this, in both laws. Default 1e12 (no practical limit). Allowed: (0, 1000000000000]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="moment_limit_y" valueReference="96" description="Limit on the commanded moment 2: the output never exceeds it (both laws). Allowed: (0, 1000000000000]." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" start="1000000000000.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="nominal_inertia_x" valueReference="97" description="Nominal principal inertia J01 from which the hardened law&apos;s gains scale. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="MomentOfInertia" start="0.082" min="0.0" max="1000.0"/>
+    <ScalarVariable name="moment_limit_z" valueReference="97" description="Limit on the commanded moment 3: the output never exceeds it (both laws). Allowed: (0, 1000000000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Torque" start="1000000000000.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="nominal_inertia_y" valueReference="98" description="Nominal principal inertia J02 from which the hardened law&apos;s gains scale. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="MomentOfInertia" start="0.0845" min="0.0" max="1000.0"/>
+    <ScalarVariable name="nominal_inertia_x" valueReference="98" description="Nominal inertia J₀ entry 1, from which the hardened law scales its gains. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" start="0.082" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="nominal_inertia_z" valueReference="99" description="Nominal principal inertia J03 from which the hardened law&apos;s gains scale. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="MomentOfInertia" start="0.1377" min="0.0" max="1000.0"/>
+    <ScalarVariable name="nominal_inertia_y" valueReference="99" description="Nominal inertia J₀ entry 2, from which the hardened law scales its gains. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" start="0.0845" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="law" valueReference="100" description="Control law: 1 = paper (default), 2 = hardened." causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Law" start="1"/>
+    <ScalarVariable name="nominal_inertia_z" valueReference="100" description="Nominal inertia J₀ entry 3, from which the hardened law scales its gains. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" start="0.1377" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="hardened_anti_windup" valueReference="101" description="Hardened repair: χ, Ŵa and ĥ held while the command is at its limit." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="hardened_nussbaum_start" valueReference="102" description="Hardened repair: χ(0) = χ₀ with N(χ₀) = hardened_nominal_gain." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="hardened_nussbaum_lobe" valueReference="103" description="Hardened repair: χ kept on the first lobe of N, where N &gt; 0 and rises with χ." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="hardened_chi_dead_zone" valueReference="104" description="Hardened repair: χ and ĥ frozen while |z₃| is inside the dead zone." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="hardened_critic_projection" valueReference="105" description="Hardened repair: Γ̂ ≥ 0 by projection of the critic weights." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="hardened_critic_scaling" valueReference="106" description="Hardened repair: penalty signed and scaled to the constraint boundary." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="hardened_gain_scaling" valueReference="107" description="Hardened repair: τ = J₀ N(χ) ω_a, gains as bandwidths, χ̇ scaled by J₀/u_max." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="hardened_nominal_gain" valueReference="108" description="Hardened law: the Nussbaum gain at start, N(χ₀). Allowed: (0, 150]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0" min="0.0" max="150.0"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="hardened_max_gain" valueReference="109" description="Hardened law: N at the top of the lobe; not below hardened_nominal_gain. Allowed: (0, 150]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="10.0" min="0.0" max="150.0"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="hardened_dead_zone" valueReference="110" description="Hardened law: dead zone on |z₃ᵢ| for the χ and ĥ laws. Allowed: [0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity" start="0.15" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="ablation_no_gamma_in_actor" valueReference="111" description="Ablation: Γ̂ left out of the actor&apos;s error term of (42)-(43)." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="ablation_no_actor" valueReference="112" description="Ablation: no actor (f̂ = 0, Ŵa held at 0)." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="ablation_no_adaptive_bound" valueReference="113" description="Ablation: ĥ held at ĥ(0) and the tanh robust term removed." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="ablation_fixed_gain" valueReference="114" description="Ablation: N(χ) replaced by this constant gain when &gt; 0 (χ held); 0 = off. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorPlant" guid="{4fb000cb-d0f9-062d-0b34-417a7381c7a0}" description="Quadrotor attitude dynamics with CoM-offset inertia uncertainty, eccentric moment, actuator faults, saturation and disturbances, Yang et al., Drones 2023, 7, 107, eqs. (1)-(9)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorPlant" guid="{742e1860-d757-c2c6-e40f-721be652df89}" description="Quadrotor attitude dynamics with CoM-offset inertia uncertainty, eccentric moment, actuator faults, saturation and disturbances, Yang et al., Drones 2023, 7, 107, eqs. (1)-(9)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="QuadrotorPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -436,7 +436,7 @@
       <Real declaredType="AngularVelocity" start="0.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="rotor_speed_max" valueReference="88" description="Rotor-level: upper limit of every rotor speed. Allowed: (0, 100000]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_speed_max" valueReference="88" description="Rotor-level: upper limit of every rotor speed; above rotor_speed_min. Allowed: (0, 100000]." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="AngularVelocity" start="1000.0" min="0.0" max="100000.0"/>
     </ScalarVariable>
     <!-- index 90 -->
@@ -444,19 +444,19 @@
       <Real declaredType="Time" start="0.05" min="0.0" max="10.0"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="rotor_effectiveness_1" valueReference="90" description="Rotor-level: remaining effectiveness of rotor 1 (thrust and torque) from rotor_fault_time_1. Rotors: 1 front-right CCW, 2 rear-left CCW, 3 front-left CW, 4 rear-right CW. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_effectiveness_1" valueReference="90" description="Rotor-level: remaining effectiveness of rotor 1 (thrust and torque) from its fault time. Rotors: 1 front-right CCW, 2 rear-left CCW, 3 front-left CW, 4 rear-right CW. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="rotor_effectiveness_2" valueReference="91" description="Rotor-level: remaining effectiveness of rotor 2 (thrust and torque) from rotor_fault_time_2. Rotors: 1 front-right CCW, 2 rear-left CCW, 3 front-left CW, 4 rear-right CW. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_effectiveness_2" valueReference="91" description="Rotor-level: remaining effectiveness of rotor 2 (thrust and torque) from its fault time. Rotors: 1 front-right CCW, 2 rear-left CCW, 3 front-left CW, 4 rear-right CW. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="rotor_effectiveness_3" valueReference="92" description="Rotor-level: remaining effectiveness of rotor 3 (thrust and torque) from rotor_fault_time_3. Rotors: 1 front-right CCW, 2 rear-left CCW, 3 front-left CW, 4 rear-right CW. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_effectiveness_3" valueReference="92" description="Rotor-level: remaining effectiveness of rotor 3 (thrust and torque) from its fault time. Rotors: 1 front-right CCW, 2 rear-left CCW, 3 front-left CW, 4 rear-right CW. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="rotor_effectiveness_4" valueReference="93" description="Rotor-level: remaining effectiveness of rotor 4 (thrust and torque) from rotor_fault_time_4. Rotors: 1 front-right CCW, 2 rear-left CCW, 3 front-left CW, 4 rear-right CW. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_effectiveness_4" valueReference="93" description="Rotor-level: remaining effectiveness of rotor 4 (thrust and torque) from its fault time. Rotors: 1 front-right CCW, 2 rear-left CCW, 3 front-left CW, 4 rear-right CW. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 95 -->
