@@ -41,6 +41,8 @@ fn main() {
         .unwrap_or_else(|| root.join("target"));
     let so = target.join("release/libfmu_ftc_controller.so");
 
+    // SAFETY: the library is this crate's own FMU binary, built from this workspace; loading
+    // it runs no initialisers beyond Rust's.
     let lib = unsafe { Fmi2Binding::new(&so) }
         .unwrap_or_else(|e| panic!("{}: {e}; build it with `cargo xtask fmu`", so.display()));
     let instantiate = *lib.fmi2Instantiate.as_ref().unwrap();
@@ -63,6 +65,7 @@ fn main() {
     };
     let in_vr: Vec<u32> = (0..12).collect(); // roll..yaw_ref_rate are value references 0..11
     let out_vr: [u32; 3] = [12, 13, 14]; // Mx My Mz
+                                         // SAFETY: the strings and callbacks outlive the instance; the GUID is this FMU's own.
     let new_instance = || unsafe {
         let c = instantiate(
             name.as_ptr(),
@@ -115,12 +118,15 @@ fn main() {
         }
         // (2) fmi2DoStep alone, the same constant inputs set once
         let inst = new_instance();
+        // SAFETY: `inst` is live; both arrays hold 12 elements.
         unsafe { set_real(inst, in_vr.as_ptr(), 12, fixed.as_ptr()) };
         let t0 = Instant::now();
         for k in 0..N {
+            // SAFETY: `inst` is a live, initialised instance.
             black_box(unsafe { do_step(inst, k as f64 * 1e-3, 1e-3, 1) });
         }
         step_c = step_c.min(t0.elapsed().as_secs_f64() / N as f64);
+        // SAFETY: `inst` is live and not used after this call.
         unsafe { free(inst) };
         // (3) bare update, inputs changing every call
         let mut c = Box::new(Ftc::new(FtcParams::default()).unwrap());
@@ -136,6 +142,7 @@ fn main() {
         let t0 = Instant::now();
         for k in 0..N {
             let u = black_box(inputs(k));
+            // SAFETY: `inst` is live; `u` holds 12 inputs and `out` 3 outputs, as the VR arrays.
             unsafe {
                 set_real(inst, in_vr.as_ptr(), 12, u.as_ptr());
                 do_step(inst, k as f64 * 1e-3, 1e-3, 1);
@@ -144,6 +151,7 @@ fn main() {
             black_box(out);
         }
         cycle_v = cycle_v.min(t0.elapsed().as_secs_f64() / N as f64);
+        // SAFETY: `inst` is live and not used after this call.
         unsafe { free(inst) };
     }
     let us = 1e6;

@@ -422,7 +422,7 @@ impl Campaign {
         }
         let stopped = cl.run.stopped_early.is_some();
         // The loop stopped (non-finite state) after step k - 1: it failed at t_k.
-        let stop_time = stopped.then(|| cl.k as f64 * scenario.step);
+        let stop_time = stopped.then_some(cl.k as f64 * scenario.step);
         let failure_time = first_outside.or(stop_time);
         let m = acc.finish(stopped);
         let row = RunRow {
@@ -460,8 +460,9 @@ const P: usize = 7;
 /// Whether a row (CHANNELS order) lies outside the envelope; NaN counts as outside.
 fn outside(row: &[f64; CHANNELS.len()], env: &Envelope) -> bool {
     (0..3).any(|i| {
-        !((row[ROLL + i] - row[ROLL_REF + i]).abs() < env.max_angle_error)
-            || !(row[P + i].abs() < env.max_rate)
+        let e = (row[ROLL + i] - row[ROLL_REF + i]).abs();
+        let w = row[P + i].abs();
+        e.is_nan() || e >= env.max_angle_error || w.is_nan() || w >= env.max_rate
     })
 }
 

@@ -32,6 +32,7 @@ pub fn write(run: &Run, path: &std::path::Path) -> Result<(), String> {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 mod tests {
     use super::*;
 

@@ -148,6 +148,7 @@ pub fn linspace(lo: f64, hi: f64, levels: u64, j: u64) -> f64 {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 mod tests {
     use super::*;
 

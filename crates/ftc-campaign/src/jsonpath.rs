@@ -89,6 +89,7 @@ pub fn set(root: &mut Value, path: &str, value: Value) -> Result<(), SpecError> 
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 mod tests {
     use super::*;
     use serde_json::json;

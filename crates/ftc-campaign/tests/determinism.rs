@@ -1,4 +1,5 @@
 //! A campaign's Parquet content depends only on the spec: not on threads, shards or resume.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use arrow_array::RecordBatch;
 use ftc_campaign::{load_str, output, run_to_dir, Campaign, Options, Progress, Shard};

@@ -1,5 +1,6 @@
 //! `ftc campaign` and `ftc simulate` as a user runs them: bad specs are refused with the
 //! JSON path and what is allowed, exit 2, and leave nothing behind.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use std::path::PathBuf;
 use std::process::Command;

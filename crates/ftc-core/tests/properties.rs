@@ -5,7 +5,7 @@
 //! fail. What is checked instead: no update was refused (every value was finite before any
 //! guard), and the adaptive laws (41) for χ and ĥ hold step by step, computed from the logged
 //! status of that step; the plant conserves the torque-free invariants of (3).
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, clippy::needless_range_loop)]
 
 use ftc_core::{
     Ftc, FtcParams, Measurement, Plant, PlantParams, Reference, SmcNdo, SmcNdoParams, Vec3,

@@ -22,6 +22,9 @@ pyo3::create_exception!(
     "A value refused by the core; the message names the parameter and its allowed range."
 );
 
+/// (attitude, rates) as NumPy arrays.
+type ArrayPair<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
+
 fn err(msg: impl ToString) -> PyErr {
     QuadFtcError::new_err(msg.to_string())
 }
@@ -242,7 +245,7 @@ impl Plant {
         py: Python<'py>,
         dt: f64,
         command: PyReadonlyArray1<'py, f64>,
-    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
+    ) -> PyResult<ArrayPair<'py>> {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(err(format!("dt = {dt} is not allowed: allowed (0, inf)")));
         }
