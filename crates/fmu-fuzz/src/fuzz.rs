@@ -172,6 +172,9 @@ pub struct Fuzzer<'a> {
     blobs: Vec<(Vec<u8>, Snap)>,
     inputs: Vec<Variable>,
     input_starts: Vec<f64>,
+    /// Per input: the lowest value the model's step accepts (the XML declares no min; the
+    /// step refuses a value below it with fmi2Error, after fmi2SetReal accepted it).
+    input_lows: Vec<f64>,
     pub report: Report,
     budget: u64,
     next_name: u64,
@@ -182,10 +185,20 @@ const MAX_STATES: usize = 6;
 const MAX_BLOBS: usize = 8;
 const MAX_FAILURES: usize = 20;
 
+/// The lowest value of input `name` the step of `model` accepts: the plant's collective
+/// `thrust` (N) must be >= 0 (a negative one fails fmi2DoStep); other inputs: any finite.
+fn step_input_low(model: &str, name: &str) -> f64 {
+    match (model, name) {
+        ("QuadrotorPlant", "thrust") => 0.0,
+        _ => f64::NEG_INFINITY,
+    }
+}
+
 /// Run `calls` fuzzed calls against `api` (the library of the FMU described by `md`).
 pub fn run(api: &Api, md: &ModelDescription, seed: u64, calls: u64) -> Report {
     let inputs: Vec<Variable> = md.vars.iter().filter(|v| v.is_input()).cloned().collect();
     let input_starts = inputs.iter().map(|v| v.start_f64().unwrap_or(0.0)).collect();
+    let input_lows = inputs.iter().map(|v| step_input_low(&md.model, &v.name)).collect();
     let mut f = Fuzzer {
         api,
         md,
@@ -194,6 +207,7 @@ pub fn run(api: &Api, md: &ModelDescription, seed: u64, calls: u64) -> Report {
         blobs: Vec::new(),
         inputs,
         input_starts,
+        input_lows,
         report: Report { model: md.model.clone(), seed, ..Default::default() },
         budget: calls,
         next_name: 0,
@@ -748,7 +762,9 @@ impl<'a> Fuzzer<'a> {
             && m.stop.is_none_or(|stop| t + h <= stop + eps);
         // Open loop the models drift (the plant reaches the Euler singularity at ±90° pitch,
         // the adaptive laws integrate a constant error): only early, tame steps are certain.
+        let inputs_in_range = m.inputs.iter().zip(&self.input_lows).all(|(x, lo)| *x >= *lo);
         let certain = arg_ok
+            && inputs_in_range
             && !m.params_changed
             && m.calm
             && m.inputs_moderate()

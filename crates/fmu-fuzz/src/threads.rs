@@ -27,11 +27,22 @@ fn input(model: &str, run: usize, k: usize, t: f64) -> f64 {
     }
 }
 
+/// Inputs a run leaves at their start value instead of driving them with `input`.
+fn is_held_input(model: &str, name: &str) -> bool {
+    model == "QuadrotorPlant" && name == "thrust"
+}
+
 /// One run of `steps` steps of h = 1 ms through the C ABI.
 pub fn one_run(fmu: &Arc<Fmu>, run: usize, steps: usize) -> Result<RunResult, String> {
     let md = &fmu.md;
-    let inputs: Vec<u32> =
-        md.vars.iter().filter(|v| v.is_input() && v.ty == Ty::Real).map(|v| v.vr).collect();
+    // The plant's collective `thrust` input (N, must be >= 0) is left at its start value
+    // (hover m·g): the signals below are small signed moments/angles, not thrusts.
+    let inputs: Vec<u32> = md
+        .vars
+        .iter()
+        .filter(|v| v.is_input() && v.ty == Ty::Real && !is_held_input(&md.model, &v.name))
+        .map(|v| v.vr)
+        .collect();
     let outputs: Vec<u32> = md
         .vars
         .iter()

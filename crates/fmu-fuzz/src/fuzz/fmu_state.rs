@@ -298,7 +298,18 @@ impl Fuzzer<'_> {
             }
             4 => {
                 b.truncate(body_len);
-                let v = *self.rng.pick(&[0u32, 2, 999, u32::MAX]);
+                // Any version but the one the blob carries (the FMU's own): a fixed list
+                // went stale when the format moved to version 2, and a "wrong" version equal
+                // to the current one is just the valid blob again.
+                let cur = u32::from_le_bytes([b[8], b[9], b[10], b[11]]);
+                let v = match *self.rng.pick(&[0u32, 1, 2, 3, 4]) {
+                    0 => 0,
+                    1 => cur.wrapping_sub(1),
+                    2 => cur.wrapping_add(1),
+                    3 => 999,
+                    _ => u32::MAX,
+                };
+                let v = if v == cur { cur ^ 0x8000_0000 } else { v };
                 b[8..12].copy_from_slice(&v.to_le_bytes());
                 reseal(&mut b);
                 (b, None, "wrong version (resealed)")
