@@ -65,7 +65,9 @@ def connections(vs):
             if v.causality != "input":
                 continue
             srcs = [s for s in ORDER if s != dst and n in vs[s] and vs[s][n].causality == "output"]
-            if len(srcs) != 1:
+            if not srcs:
+                continue  # no FMU provides it: the input keeps its start value (plant thrust: hover)
+            if len(srcs) > 1:
                 raise SystemExit(f"input {dst}.{n} has {len(srcs)} sources")
             out.append((srcs[0], n, dst, n))
     return out

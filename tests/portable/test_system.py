@@ -59,6 +59,9 @@ def jacobi_reference(zero_initial_inputs, accumulate_time, time_ns=False):
             u.check(u.fmu.fmi2EnterInitializationMode(u.fmu.component), "enter")
             u.check(u.fmu.fmi2ExitInitializationMode(u.fmu.component), "exit")
             u.read_outputs()
+        # Inputs no other FMU provides keep their own value (the plant's thrust: hover).
+        for n, u in units.items():
+            u.keep_inputs([i for i in u.inputs if any(s != n and i in units[s].out_index for s in ORDER)])
         links = {n: [(i, src, units[src].out_index[name]) for i, name in enumerate(u.inputs) for src in ORDER if src != n and name in units[src].out_index] for n, u in units.items()}
         conn = {n: (np.zeros(len(u.inputs)) if zero_initial_inputs else np.array([units[s].out[j] for _, s, j in links[n]])) for n, u in units.items()}
         rec = {k: np.empty(N) for k in RECORDED}

@@ -245,9 +245,12 @@ fn run(args: &[String]) -> Result<(), String> {
             });
             match src {
                 Some((j, vr)) if inp.ty == Ty::Real => w.push((inp.vr, j, vr)),
-                _ => {
+                // An input no other FMU provides keeps its start value (the plant's
+                // collective `thrust` defaults to hover).
+                None => {}
+                Some(_) => {
                     return Err(format!(
-                        "{}: input `{}` has no Real output of that name in the other FMUs",
+                        "{}: input `{}` is not Real, so it cannot take a Real output",
                         u.name, inp.name
                     ))
                 }

@@ -281,7 +281,11 @@ impl Model for QuadrotorPlant {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
-        self.plant.set_thrust(self.thrust).map_err(|e| e.to_string())?;
+        // The per-axis model has no thrust: the input is read in rotor-level mode only, so a
+        // master that leaves it unconnected (or writes noise into it) changes nothing there.
+        if self.params.rotor_level {
+            self.plant.set_thrust(self.thrust).map_err(|e| e.to_string())?;
+        }
         self.plant.set_time(t);
         let out = self.plant.step(h, &Vec3::from(self.command)).map_err(|e| e.to_string())?;
         if out.attitude.iter().chain(out.rates.iter()).all(|x| x.is_finite()) {
