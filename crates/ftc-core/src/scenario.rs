@@ -1,10 +1,11 @@
 //! Scenario files (serde_json) and the built-in presets.
 
+use crate::airframe::Airframe;
 use crate::controller::ControllerParams;
 use crate::error::{ParamError, Range};
 use crate::ftc::FtcParams;
 use crate::plant::PlantParams;
-use crate::reference::ReferenceProfile;
+use crate::reference::{ReferenceProfile, Signal, StepList};
 use crate::smc_ndo::SmcNdoParams;
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -247,6 +248,138 @@ pub fn presets() -> Vec<Scenario> {
         CASE2_OFFSET,
         ftc(FtcParams { constraint_enabled: false, ..h }),
     ));
+    v.extend(family_presets());
+    v
+}
+
+/// Scenario suffixes of the vehicle-family presets `family-<airframe>-<scenario>`.
+pub const FAMILY_SCENARIOS: [&str; 5] = ["nominal", "rotor30", "rotor50", "com-shift", "roll-step"];
+
+/// Disturbance amplitude as a fraction of the hover moment authority, on every airframe.
+/// The paper's 2.5–5.5 N·m do not fit even `lee` at rotor level: its yaw authority at hover
+/// is 4 c_τf (m g/4) ≈ 0.035 N·m, so d₃ = 5.5 N·m would be 160 times what the rotors can hold.
+pub const FAMILY_DISTURBANCE_FRACTION: f64 = 0.1;
+
+/// Horizon of the family presets (s): the paper's profile up to its second switch and 2 s
+/// after it.
+pub const FAMILY_DURATION: f64 = 10.0;
+
+/// One fixed seed per airframe for the rotor-fault time and rotor.
+fn family_seed(a: Airframe) -> u64 {
+    match a {
+        Airframe::Crazyflie => 0x0c4a_f11e,
+        Airframe::Small => 0x5a11_0001,
+        Airframe::Iris => 0x1415_0002,
+        Airframe::Lee => 0x1ee0_0003,
+    }
+}
+
+/// SplitMix64 (Steele, Lea, Flood 2014): one pseudo-random draw from a seed.
+fn splitmix64(seed: u64) -> u64 {
+    let mut z = seed.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
+
+/// The pseudo-random rotor fault of an airframe: rotor index 0–3 and onset time in
+/// [3, 7) s (after the 2 s transient, before the 8 s reference switch ends the window).
+pub fn family_rotor_fault(a: Airframe) -> (usize, f64) {
+    let r = splitmix64(family_seed(a));
+    let rotor = (r & 3) as usize;
+    let u = (r >> 11) as f64 / (1u64 << 53) as f64;
+    (rotor, 3.0 + crate::math::round(4000.0 * u) / 1000.0)
+}
+
+/// The disturbance of an airframe's family presets: the paper's frequencies and phases,
+/// amplitudes [`FAMILY_DISTURBANCE_FRACTION`] of the hover moment authority per axis.
+pub fn family_disturbance(a: Airframe) -> crate::disturbance::Disturbance {
+    use crate::disturbance::Disturbance;
+    let m = a.moment_authority();
+    let f = FAMILY_DISTURBANCE_FRACTION;
+    Disturbance { amplitude: [f * m[0], f * m[1], f * m[2]], scale: 1.0, ..Disturbance::default() }
+}
+
+/// CoM shift of an airframe (m, along x): the paper's Case 2 offset scaled by arm length.
+pub fn family_com_shift(a: Airframe) -> f64 {
+    CASE2_OFFSET * a.rotors().arm_length / Airframe::Lee.rotors().arm_length
+}
+
+fn roll_step_reference() -> ReferenceProfile {
+    // One point always fits in a StepList (MAX_STEPS ≥ 1).
+    let roll = match StepList::from_slice(&[(1.0, 0.087)]) {
+        Some(steps) => Signal::Steps { initial: 0.0, steps },
+        None => Signal::Constant { value: 0.0 },
+    };
+    ReferenceProfile {
+        roll,
+        pitch: Signal::Constant { value: 0.0 },
+        yaw: Signal::Constant { value: 0.0 },
+    }
+}
+
+/// The vehicle family: each airframe's rotor-level plant flown by the hardened law with the
+/// airframe's inertia and hover moment authority as its nominal values and limits.
+fn family_presets() -> Vec<Scenario> {
+    let mut v = Vec::new();
+    for a in Airframe::ALL {
+        let id = a.id();
+        let auth = a.moment_authority();
+        let limit = [auth[0], auth[1], auth[2]];
+        let c = ftc(FtcParams::hardened(a.inertia(), limit));
+        let d = family_disturbance(a);
+        let plant = PlantParams { disturbance: d, ..a.plant_params() };
+        let dist = format!(
+            "disturbance {:.3e}, {:.3e}, {:.3e} N·m",
+            d.amplitude[0] * d.scale,
+            d.amplitude[1] * d.scale,
+            d.amplitude[2] * d.scale
+        );
+        let mk = |scenario: &str, description: String, plant: PlantParams| Scenario {
+            name: format!("family-{id}-{scenario}"),
+            description,
+            duration: FAMILY_DURATION,
+            step: 0.001,
+            transient: 2.0,
+            plant,
+            controller: c,
+            reference: ReferenceProfile::paper(),
+        };
+        v.push(mk("nominal", format!("{id}, hardened FTC, rotor-level, no fault, {dist}"), plant));
+        let (rotor, t) = family_rotor_fault(a);
+        for loss in [30u32, 50] {
+            let mut p = plant;
+            p.rotors.effectiveness[rotor] = 1.0 - f64::from(loss) / 100.0;
+            p.rotors.effectiveness_time[rotor] = t;
+            v.push(mk(
+                &format!("rotor{loss}"),
+                format!(
+                    "{id}, hardened FTC, rotor {} loses {loss} % of its thrust at {t} s \
+                     (seeded draw), {dist}",
+                    rotor + 1
+                ),
+                p,
+            ));
+        }
+        let dx = family_com_shift(a);
+        v.push(mk(
+            "com-shift",
+            format!(
+                "{id}, hardened FTC, CoM shift Δx = {:.2} mm at 5 s (Case 2's 4.5 cm × arm / \
+                 lee's arm), {dist}",
+                dx * 1000.0
+            ),
+            PlantParams { com_offset: [dx, 0.0, 0.0], com_offset_time: 5.0, ..plant },
+        ));
+        let mut s = mk(
+            "roll-step",
+            format!("{id}, hardened FTC, 0.087 rad roll step at 1 s, no fault, no disturbance"),
+            PlantParams { initial_attitude: [0.0; 3], ..a.plant_params() },
+        );
+        s.duration = 4.0;
+        s.reference = roll_step_reference();
+        v.push(s);
+    }
     v
 }
 
@@ -280,6 +413,20 @@ pub fn preset_groups() -> Vec<(&'static str, Vec<String>)> {
         "hardened-case2",
         vec!["hardened-case2-constrained".into(), "hardened-case2-unconstrained".into()],
     ));
+    let mut all = Vec::new();
+    for a in Airframe::ALL {
+        let names: Vec<String> =
+            FAMILY_SCENARIOS.iter().map(|s| format!("family-{}-{s}", a.id())).collect();
+        all.extend(names.iter().cloned());
+        let group: &'static str = match a {
+            Airframe::Crazyflie => "family-crazyflie",
+            Airframe::Small => "family-small",
+            Airframe::Iris => "family-iris",
+            Airframe::Lee => "family-lee",
+        };
+        g.push((group, names));
+    }
+    g.push(("family", all));
     g
 }
 
