@@ -7,8 +7,9 @@ use ftc_core::scenario::resolve_preset;
 use ftc_core::sim::simulate;
 use ftc_core::ControllerParams;
 
-/// Last time |roll − 0.087| leaves the 2 % band (±0.00174 rad), minus the step time 1 s.
-fn settling_time(t: &[f64], roll: &[f64]) -> f64 {
+/// Last time |roll − 0.087| leaves the 2 % band (±0.00174 rad), minus the step time 1 s;
+/// `None` if roll is still outside the band in the last 10 ms of the run.
+fn settling_time(t: &[f64], roll: &[f64]) -> Option<f64> {
     let (target, band, t0) = (0.087, 0.02 * 0.087, 1.0);
     let mut last_out = t0;
     for (ti, r) in t.iter().zip(roll) {
@@ -16,7 +17,8 @@ fn settling_time(t: &[f64], roll: &[f64]) -> f64 {
             last_out = *ti;
         }
     }
-    last_out - t0
+    let end = t.last().copied().unwrap_or(t0);
+    (last_out < end - 0.01).then_some(last_out - t0)
 }
 
 fn main() {
@@ -29,9 +31,9 @@ fn main() {
     };
     println!(
         "| preset | bounded | RMS error roll, pitch, yaw (rad) | max RMS | max |cmd|/limit \
-         | 2 % settling (s) |"
+         | plant saturated fraction | 2 % settling (s) |"
     );
-    println!("|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|");
     for s in &family {
         let run = match simulate(s) {
             Ok(r) => r,
@@ -51,13 +53,16 @@ fn main() {
             .map(|(i, c)| run.col(c).iter().fold(0.0_f64, |w, v| w.max(v.abs())) / limit[i])
             .fold(0.0_f64, f64::max);
         let settle = if s.name.ends_with("roll-step") {
-            format!("{:.3}", settling_time(run.col("time"), run.col("roll")))
+            match settling_time(run.col("time"), run.col("roll")) {
+                Some(ts) => format!("{ts:.3}"),
+                None => format!("not settled by {:.1} s", s.duration),
+            }
         } else {
             "–".into()
         };
         let r = m.rms_error;
         println!(
-            "| `{}` | {} | {:.2e}, {:.2e}, {:.2e} | {:.2e} | {:.3} | {} |",
+            "| `{}` | {} | {:.2e}, {:.2e}, {:.2e} | {:.2e} | {:.3} | {:.3} | {} |",
             s.name,
             m.bounded,
             r[0],
@@ -65,6 +70,7 @@ fn main() {
             r[2],
             r[0].max(r[1]).max(r[2]),
             ratio,
+            m.saturated_fraction,
             settle
         );
     }
