@@ -47,7 +47,9 @@ fn preset(name: &str) -> Scenario {
 
 #[test]
 fn every_preset_meets_its_bounds() {
-    for s in presets() {
+    // The vehicle family (rotor-level plants, shorter horizons) has its own bounds in
+    // tests/family.rs.
+    for s in presets().into_iter().filter(|s| !s.name.starts_with("family-")) {
         let f = run_to_end(&s);
         let run = &f.run;
         let m = compute(run, &s);

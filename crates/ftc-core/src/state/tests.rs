@@ -127,7 +127,9 @@ fn plant_restored_state_continues_bit_identically() {
     }
     let mut saved = Save(Vec::new());
     a.save_state(&mut saved).unwrap();
-    assert_eq!(saved.0.len(), 1 + 6 + 4 + 15 + 9 + 4 + 4);
+    // clock, γ and ω, rotor speeds, 5 report vectors, J, reported rotor speeds and thrusts,
+    // 3 + 1 saturation flags, 4 clipping flags, thrust.
+    assert_eq!(saved.0.len(), 1 + 6 + 4 + 15 + 9 + 4 + 4 + 4 + 4 + 1);
     let mut b = Plant::new(p).unwrap();
     b.load_state(&mut Load(&saved.0)).unwrap();
     assert_eq!(a.output(), b.output());
