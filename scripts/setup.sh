@@ -102,7 +102,7 @@ done
 # rebuilt only when a source it is made of changed (a stamp of their hash in the venv).
 .venv/bin/python -c "import maturin, pyarrow, dask.distributed" 2>/dev/null \
   || .venv/bin/pip install -q $(grep -E '^(maturin|pyarrow|dask\[distributed\])==' requirements.txt)
-QUAD_FTC_HASH=$(cat Cargo.lock $(find crates/quad-ftc-py crates/ftc-campaign crates/ftc-core \
+QUAD_FTC_HASH=$(cat Cargo.toml Cargo.lock $(find crates/quad-ftc-py crates/ftc-campaign crates/ftc-core \
   -type f \( -name '*.rs' -o -name '*.toml' -o -name '*.py' -o -name '*.pyi' \) | sort) \
   | sha256sum | cut -d' ' -f1)
 if [ "$(cat .venv/.quad_ftc.installed 2>/dev/null)" != "$QUAD_FTC_HASH" ] \
