@@ -46,6 +46,29 @@ def case1_grid(runs, channel, path, ylabel, title, reference=None):
     savefig(fig, path)
 
 
+def law_grid(runs, channel, path, ylabel, title, reference=None):
+    """1×2: the FTC under the paper's law and under the hardened law, one line per CoM offset.
+    `runs[law]` is a list of (label, run)."""
+    fig, axs = plt.subplots(1, 2, figsize=(12, 3.8), sharey=True)
+    for ax, law in zip(axs, ("paper", "hardened")):
+        members = runs.get(law, [])
+        for (label, run), col in zip(members, OFFSET_COLOURS):
+            ax.plot(_thin(run["time"]), _thin(run[channel]), color=col, lw=0.9, label=label)
+        if reference and members:
+            r = members[0][1]
+            ax.plot(_thin(r["time"]), _thin(r[reference]), "k--", lw=1.0, label="reference")
+        ax.set_title("paper's law" if law == "paper" else "hardened law", fontsize=10)
+        ax.set_xlabel("time (s)")
+        ax.grid(alpha=0.3)
+        ax.axvline(5.0, color="grey", lw=0.6, ls=":")
+        ax.axvline(10.0, color="grey", lw=0.6, ls=":")
+        ax.legend(fontsize=7, loc="upper right", ncol=2)
+    axs[0].set_ylabel(ylabel)
+    fig.suptitle(title)
+    fig.tight_layout()
+    savefig(fig, path)
+
+
 def adaptive_states(runs, path, title):
     """χ, N(χ), Γ̂ and ĥ over time; `runs` is a list of (label, run) of FTC runs."""
     fig, axs = plt.subplots(2, 2, figsize=(12, 7), sharex=True)

@@ -47,9 +47,12 @@ FAULT_WINDOW = 3.0
 # ----------------------------------------------------------------------------- CLI / presets
 
 def ensure_cli() -> Path:
-    """Build the native CLI if it is missing (it prints the presets and runs the sweep)."""
+    """Build the native CLI if it is missing (it prints the presets and runs the sweep). The
+    examples need only `show` and `simulate`, so it is built without the `campaign` feature
+    (no rayon or Parquet: about half the build); `cargo build --release -p ftc-cli` (or any
+    `cargo run -p ftc-cli`) builds the full CLI over it."""
     if not FTC_BIN.exists():
-        subprocess.run(["cargo", "build", "--release", "-p", "ftc-cli", "--quiet"], cwd=ROOT, check=True)
+        subprocess.run(["cargo", "build", "--release", "-p", "ftc-cli", "--no-default-features", "--quiet"], cwd=ROOT, check=True)
     return FTC_BIN
 
 

@@ -32,6 +32,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import ftc_plots  # noqa: E402
 import paper_case1  # noqa: E402
 import paper_case2  # noqa: E402
+import report_hardened  # noqa: E402
 from ftc_results import (AXES, CHANNELS, ROOT, boundary, default_backend, duration_override, fmt, metrics, preset,  # noqa: E402
                          simulate_native, summary_native, variant)
 
@@ -1091,6 +1092,7 @@ def build_document(res, rel, backend_cases, args):
     L.append("")
     L.append(img(figs, "sweep", rel, "Recovered region (green) of both controllers"))
 
+    L.append(report_hardened.section(res["hardened"], rel, args.quick))
     L.append("## Parameters\n")
     L.append("Values read from the scenario files (`ftc show <preset>`); **ours** marks a value the paper does not give.\n")
     p1 = preset("paper-case1-dx-m4cm")
@@ -1169,6 +1171,9 @@ def generate(args, log):
     ftc_plots.heatmaps(res["sweep"][0], res["sweep"][1], res["sweep"][2], RECOVERED_THRESHOLD, img_dir / "sweep.png",
                        "Robustness: CoM offset × remaining effectiveness, tuned gains")
     figs["sweep"] = img_dir / "sweep.png"
+    log("Hardened law: Case 1, Case 2, vehicle family, one ablation per repair (native)")
+    res["hardened"] = report_hardened.run(img_dir, args.duration, args.quick, log)
+    figs.update(res["hardened"]["figs"])
     docs = Path(args.docs)
     rel = os.path.relpath(img_dir, docs.parent)
     return build_document(res, rel, backend, args), figs

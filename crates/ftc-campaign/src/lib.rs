@@ -11,11 +11,14 @@ pub mod campaign;
 pub mod csv;
 pub mod design;
 pub mod jsonpath;
+#[cfg(feature = "runner")]
 pub mod output;
+#[cfg(feature = "runner")]
 pub mod runner;
 pub mod spec;
 
 pub use campaign::{Campaign, RunRow};
+#[cfg(feature = "runner")]
 pub use runner::{run_rows, run_to_dir, Options, Progress, Summary};
 pub use spec::{Shard, Spec, SpecError};
 
@@ -30,6 +33,7 @@ pub fn load_file(path: &str) -> Result<Campaign, SpecError> {
     Campaign::new(spec).map_err(|e| SpecError::new(e.path, format!("{path}: {}", e.message)))
 }
 
+#[cfg(feature = "runner")]
 /// The rows of a shard as the bytes of one Parquet file (rows sorted by id).
 pub fn shard_parquet(
     c: &Campaign,

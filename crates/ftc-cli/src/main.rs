@@ -143,6 +143,15 @@ fn run_one(s: &Scenario, path: Option<&Path>) -> Result<ftc_core::metrics::Metri
     Ok(m)
 }
 
+/// Without the `campaign` feature: say how to get the command instead of failing obscurely.
+#[cfg(not(feature = "campaign"))]
+fn campaign_cmd(_args: &[String]) -> Result<(), String> {
+    Err("campaign: this `ftc` was built without the `campaign` feature (a lean build for \
+         `show` and `simulate`); build the full CLI with `cargo build --release -p ftc-cli`"
+        .into())
+}
+
+#[cfg(feature = "campaign")]
 fn campaign_cmd(args: &[String]) -> Result<(), String> {
     let spec = args.first().ok_or(USAGE)?;
     let mut out: Option<PathBuf> = None;
