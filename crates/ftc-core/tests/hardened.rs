@@ -3,6 +3,7 @@
 #![allow(clippy::unwrap_used, clippy::panic)]
 
 use ftc_core::ftc::{constraint_boundary, Law};
+use ftc_core::reference::{Signal, StepList};
 use ftc_core::scenario::{resolve_preset, Scenario};
 use ftc_core::sim::{simulate, Run};
 use ftc_core::{ControllerParams, Ftc, FtcParams, Measurement, Reference};
@@ -186,4 +187,65 @@ fn one_set_of_gains_fits_a_scaled_vehicle_gain_scaling() {
     assert!(d_on < 1e-6, "scaled vehicle differs by {d_on} rad");
     let d_off = worst(&fly(1.0, false), &fly(0.01, false));
     assert!(d_off > 1e-3, "without gain scaling the trajectories should differ: {d_off}");
+}
+
+/// The critic stress run: Case 2 (hardened) with the roll reference one step at 1 s to
+/// `roll` rad (0.14 rad = 1.17 b lies outside the set), optionally a step sequence.
+fn critic_stress(roll: &[(f64, f64)], edit: impl Fn(&mut FtcParams)) -> (Run, [f64; 3]) {
+    let mut s = preset("hardened-case2-constrained");
+    s.reference.roll = Signal::Steps { initial: 0.0, steps: StepList::from_slice(roll).unwrap() };
+    edit(ftc_params(&mut s));
+    let b = constraint_boundary(ftc_params(&mut s));
+    let run = simulate(&s).unwrap();
+    assert!(!rejected(&run));
+    (run, b)
+}
+
+/// Time (s) with |roll| > b after `from`, and the largest |roll|/b there.
+fn roll_outside(run: &Run, b: f64, from: f64) -> (f64, f64) {
+    let t = run.col("time");
+    let dt = t[1] - t[0];
+    run.col("roll").iter().zip(t).filter(|(_, t)| **t >= from).fold((0.0, 0.0), |(o, m), (v, _)| {
+        (if v.abs() > b { o + dt } else { o }, f64::max(m, v.abs() / b))
+    })
+}
+
+/// Guards `critic_scaling` and `reward_margin`: a roll reference at 1.17 b (outside the set)
+/// is held inside by the penalty of (28). Measured: 0 s outside after 2 s, max roll 0.999 b;
+/// with the repair off, with ℓΓ = 0 (the actor alone) or without the margin
+/// (`reward_margin` = 1, κ as printed) roll stays out 28 s, 28 s and 6.9 s.
+#[test]
+fn penalty_holds_the_constraint_critic_scaling_and_reward_margin() {
+    let step = [(1.0, 0.14)];
+    let outside = |edit: fn(&mut FtcParams)| {
+        let (run, b) = critic_stress(&step, edit);
+        roll_outside(&run, b[0], 2.0)
+    };
+    let (on, max_on) = outside(|_| {});
+    assert!(on < 0.05 && max_on < 1.02, "repair on: {on} s outside, max {max_on} b");
+    let (off, _) = outside(|p| p.hardened.critic_scaling = false);
+    assert!(off > 10.0, "critic_scaling off should leave the set: {off} s");
+    let (actor, _) = outside(|p| p.ell_gamma = 0.0);
+    assert!(actor > 10.0, "ℓΓ = 0 (no penalty) should leave the set: {actor} s");
+    let (step_reward, _) = outside(|p| p.hardened.reward_margin = 1.0);
+    assert!(step_reward > 1.0, "without the margin the critic learns late: {step_reward} s");
+}
+
+/// Guards `critic_projection`: a roll reference switching between ±0.2 rad (±1.67 b) every
+/// second trains Ŵc on both sides; Γ̂ stays ≥ 0 throughout (measured: without the projection
+/// min Γ̂ = −0.056, a penalty pushing outward).
+#[test]
+fn gamma_hat_stays_non_negative_critic_projection() {
+    let seq = [(1.0, 0.2), (2.0, 0.0), (3.0, -0.2), (4.0, 0.2), (5.0, -0.2), (6.0, 0.0)];
+    let min_gamma = |projection: bool| {
+        let (run, _) = critic_stress(&seq, |p| p.hardened.critic_projection = projection);
+        ["gamma_hat_x", "gamma_hat_y", "gamma_hat_z"]
+            .iter()
+            .flat_map(|c| run.col(c).iter().copied())
+            .fold(f64::MAX, f64::min)
+    };
+    let on = min_gamma(true);
+    assert!(on >= 0.0, "Γ̂ went negative with the projection: {on}");
+    let off = min_gamma(false);
+    assert!(off < -0.02, "without the projection Γ̂ should go negative: {off}");
 }

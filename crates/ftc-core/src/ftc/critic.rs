@@ -8,8 +8,8 @@ use crate::types::{Vec3, Weights};
 
 /// What one critic update produces: Γ̂, the penalty of (28) and the new critic states.
 pub(super) struct CriticStep {
-    /// κ(z₁ᵢ) of (18), 1 or 0.
-    pub reward: Vec3,
+    /// 1 where z₁ᵢ² > c_κᵢ (outside the set), else 0.
+    pub violation: Vec3,
     /// Γ̂ = Ŵcᵀ H_c(z₁), eq. (22).
     pub gamma_hat: Vec3,
     /// ℓΓ Γ̂ (pᵀκ̂c), the penalty of (28).
@@ -39,9 +39,19 @@ impl Ftc {
     pub(super) fn critic_step(&mut self, co: &Coordinates, dt: f64) -> CriticStep {
         let pr = self.params;
         let z1 = co.z1;
-        let reward = Vec3::from_fn(|i, _| if z1[i] * z1[i] > pr.c_kappa[i] { 1.0 } else { 0.0 });
+        let violation = Vec3::from_fn(|i, _| if z1[i] * z1[i] > pr.c_kappa[i] { 1.0 } else { 0.0 });
+        let scaled = self.hardened().is_some_and(|h| h.critic_scaling);
+        // Hardened: x_c = z₁ᵢ/√c_κᵢ = γᵢ/bᵢ, the state in units of the boundary.
+        let xc = if scaled { Vec3::from_fn(|i, _| z1[i] / sqrt(pr.c_kappa[i])) } else { z1 };
+        // κ of (18): 1 or 0 (hardened with `critic_scaling`: ramped from the margin).
+        let reward = if scaled {
+            let m = pr.hardened.reward_margin;
+            xc.map(|x| ramp(x.abs(), m))
+        } else {
+            violation
+        };
         let mut out = CriticStep {
-            reward,
+            violation,
             gamma_hat: Vec3::zeros(),
             penalty: Vec3::zeros(),
             td: Vec3::zeros(),
@@ -53,7 +63,7 @@ impl Ftc {
             return out;
         }
         self.follow_step(dt);
-        let h_now = self.critic.features(&z1);
+        let h_now = self.critic.features(&xc);
         let (h_old, r_old) = if self.samples < self.delay as u64 {
             // History not yet one interval long: treat the state as constant before t = 0.
             (h_now, [0.0; 3])
@@ -100,14 +110,15 @@ impl Ftc {
         let dk = (out.cost - self.kappa_hat) * (pr.eta_kappa * pr.kappa_leakage)
             - Vec3::repeat(pr.eta_kappa * coupling);
         out.kappa = (self.kappa_hat + dk * dt).map(|k| if k < 0.0 { 0.0 } else { k });
-        if hr.is_some_and(|h| h.critic_scaling) {
-            // ℓΓ sign(z₁ᵢ) k₁ᵢ bᵢ Γ̂ᵢ/Γ_full: Γ̂ over the return of a permanent violation,
-            // c_full/(1 − λ), times the attitude loop's k₁ at the boundary bᵢ.
+        if scaled {
+            // ℓΓ sign(z₁ᵢ) k₁ᵢ bᵢ min(Γ̂ᵢ/Γ_full, 1): Γ̂ over the return of a permanent
+            // violation, c_full/(1 − λ), times the attitude loop's k₁ at the boundary bᵢ.
             let full =
                 full_interval_cost(self.delay as f64 * dt, pr.discount) / (1.0 - pr.discount);
             let b = constraint_boundary(&pr);
             out.penalty = Vec3::from_fn(|i, _| {
-                pr.ell_gamma * signum(z1[i]) * pr.k1[i] * b[i] * gamma_hat[i] / full
+                let g = (gamma_hat[i] / full).min(1.0);
+                pr.ell_gamma * signum(z1[i]) * pr.k1[i] * b[i] * g
             });
         } else {
             // Penalty of (28): ℓΓ Γ̂ (pᵀκ̂c).
@@ -162,6 +173,18 @@ impl Ftc {
             }
         }
         self.interval_cost = c;
+    }
+}
+
+/// κ of (18) in units of the boundary, s = |γᵢ|/bᵢ: 0 up to the margin m, 1 from s = 1,
+/// linear between (m = 1: the printed step).
+fn ramp(s: f64, m: f64) -> f64 {
+    if s >= 1.0 {
+        1.0
+    } else if s <= m {
+        0.0
+    } else {
+        (s - m) / (1.0 - m)
     }
 }
 

@@ -282,7 +282,7 @@ impl Ftc {
         st.interval_cost = self.interval_cost.into();
         st.critic_interval = self.delay as f64 * self.critic_dt;
         st.td_error = cr.td.into();
-        st.violation = [cr.reward[0] > 0.0, cr.reward[1] > 0.0, cr.reward[2] > 0.0];
+        st.violation = [cr.violation[0] > 0.0, cr.violation[1] > 0.0, cr.violation[2] > 0.0];
         st.constraint_measure = co.z1.dot(&co.z1);
         st.z2 = co.z2.into();
         st.z3 = rl.z3.into();

@@ -133,7 +133,9 @@ impl FtcParams {
     }
 
     /// The hardened law with its dimensionless gains for a vehicle of nominal inertia
-    /// `inertia` (kg·m²) and actuator limit `limit` (N·m): k₁ = 12/s, k_a = 50/s.
+    /// `inertia` (kg·m²) and actuator limit `limit` (N·m): k₁ = 12/s, k_a = 50/s. The critic
+    /// (`critic_scaling`): ℓΓ = 1 (largest penalty k₁b), H_c widths 1 in units of b, λ = 0.6
+    /// and Λc = 100 so that Γ̂ learns within about a second (the rate scales with (1 − λ)²).
     pub fn hardened(inertia: [f64; 3], limit: [f64; 3]) -> Self {
         FtcParams {
             law: Law::Hardened,
@@ -143,6 +145,10 @@ impl FtcParams {
             moment_limit: limit,
             nominal_inertia: inertia,
             penalty: PenaltyMode::Signed,
+            ell_gamma: 1.0,
+            discount: 0.6,
+            critic_rate: 100.0,
+            critic_rbf: RbfLayer { widths: [1.0; crate::types::RBF_NODES], ..RbfLayer::default() },
             ..FtcParams::default()
         }
     }
@@ -247,7 +253,8 @@ pub struct HardenedRepairs {
     pub chi_dead_zone: bool,
     /// Γ̂ ≥ 0: each column of Ŵc projected onto ŴcᵀH_c ≥ 0 after its update.
     pub critic_projection: bool,
-    /// Penalty signed and scaled to the boundary: ℓΓ sign(z₁ᵢ) k₁ᵢ bᵢ Γ̂ᵢ/Γ_full.
+    /// Critic and penalty in units of the boundary bᵢ: x_c = z₁ᵢ/√c_κᵢ = γᵢ/bᵢ in (21), κ
+    /// of (18) ramped from `reward_margin`·bᵢ, penalty ℓΓ sign(z₁ᵢ) k₁ᵢ bᵢ min(Γ̂ᵢ/Γ_full, 1).
     pub critic_scaling: bool,
     /// τ = J₀ N(χ) ω_a (k₁, k_a are bandwidths in 1/s) and χ̇ scaled by J₀/u_max.
     pub gain_scaling: bool,
@@ -257,6 +264,8 @@ pub struct HardenedRepairs {
     pub max_gain: f64,
     /// Dead zone on |z₃ᵢ| (rad/s).
     pub dead_zone: f64,
+    /// m: with `critic_scaling`, κ of (18) rises from 0 at |γᵢ| = m bᵢ to 1 at bᵢ (1: as printed).
+    pub reward_margin: f64,
 }
 
 impl Default for HardenedRepairs {
@@ -272,6 +281,7 @@ impl Default for HardenedRepairs {
             nominal_gain: 1.0,
             max_gain: 10.0,
             dead_zone: 0.15,
+            reward_margin: 0.8,
         }
     }
 }

@@ -466,18 +466,23 @@ fn hardened_critic_projection_keeps_gamma_hat_non_negative() {
 
 #[test]
 fn hardened_penalty_is_scaled_to_the_boundary() {
-    // Features ≈ 1 (widths 1e6), Ŵc = 0.1 → Γ̂ = 0.7 per axis. Γ_full = T(λ−1)/ln λ/(1−λ)
-    // = 0.0984921/0.03 = 3.283070; b = 0.25·√0.23 = 0.1198958; ℓΓ k₁ b Γ̂/Γ_full =
-    // 0.15·12·0.1198958·0.7/3.283070 = 0.0460146, signed with z₁.
-    let mut c = Ftc::new(hardened_params()).unwrap();
-    let mut s = c.state();
-    s.critic_weights = Weights::from_element(0.1);
-    c.set_state(&s);
-    c.update(&meas([0.02, -0.02, 0.01]), &Reference::default(), 0.001).unwrap();
-    let pen = c.status().penalty;
-    for (v, sign) in pen.iter().zip([1.0, -1.0, 1.0]) {
-        assert!((v - sign * 0.0460146).abs() < 1e-6, "{pen:?}");
+    // Features ≈ 1 (widths 1e6), Ŵc = 0.02 → Γ̂ = 0.14 per axis. Γ_full = T(λ−1)/ln λ/(1−λ)
+    // = 0.1957615 (λ = 0.6); b = 0.25·√0.23 = 0.1198958; ℓΓ k₁ b Γ̂/Γ_full =
+    // 1·12·0.1198958·0.14/0.1957615 = 1.0289301, signed with z₁. Ŵc = 0.1 (Γ̂ > Γ_full):
+    // capped at ℓΓ k₁ b = 1.4387495.
+    for (w, want) in [(0.02, 1.0289301), (0.1, 1.4387495)] {
+        let mut c = Ftc::new(hardened_params()).unwrap();
+        let mut s = c.state();
+        s.critic_weights = Weights::from_element(w);
+        c.set_state(&s);
+        c.update(&meas([0.02, -0.02, 0.01]), &Reference::default(), 0.001).unwrap();
+        let pen = c.status().penalty;
+        for (v, sign) in pen.iter().zip([1.0, -1.0, 1.0]) {
+            assert!((v - sign * want).abs() < 1e-6, "{pen:?}");
+        }
     }
+    let mut s = Ftc::new(hardened_params()).unwrap().state();
+    s.critic_weights = Weights::from_element(0.1);
     let mut p = hardened_params();
     p.hardened.critic_scaling = false;
     let mut c = Ftc::new(p).unwrap();

@@ -33,7 +33,7 @@ pub static LAW: Choices = Choices {
 
 /// Every parameter of [`FtcParams`], in FMU order (later additions at the end, so value
 /// references stay).
-pub static FTC: [Param<FtcParams>; 45] = [
+pub static FTC: [Param<FtcParams>; 46] = [
     vector!(
         k1,
         3,
@@ -444,5 +444,14 @@ pub static FTC: [Param<FtcParams>; 45] = [
         "",
         Range::closed(0.0, 1e6),
         "Ablation: N(χ) replaced by this constant gain when > 0 (χ held); 0 = off."
+    ),
+    scalar!(
+        hardened.reward_margin,
+        flat!("hardened_reward_margin"),
+        "m",
+        "(18)",
+        "",
+        Range::closed(0.0, 1.0),
+        "Hardened law (critic_scaling): the reward κ rises from 0 at |γ| = m·b to 1 at b; 1 = as printed."
     ),
 ];
