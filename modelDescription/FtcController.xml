@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{b46cb574-c1c9-35e6-73a6-cac9a8502519}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{9c029529-80e4-3df4-4777-95c9159669e3}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FtcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -523,6 +523,10 @@
     <!-- index 115 -->
     <ScalarVariable name="ablation_fixed_gain" valueReference="114" description="Ablation: N(χ) replaced by this constant gain when &gt; 0 (χ held); 0 = off. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact">
       <Real start="0.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="hardened_reward_margin" valueReference="115" description="Hardened law (critic_scaling): the reward κ rises from 0 at |γ| = m·b to 1 at b; 1 = as printed. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.8" min="0.0" max="1.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
