@@ -214,6 +214,7 @@ fn campaign_cmd(args: &[String]) -> Result<(), String> {
     Ok(())
 }
 
+#[cfg(feature = "campaign")]
 fn rayon_threads() -> usize {
     std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)
 }
