@@ -1,40 +1,38 @@
 #!/usr/bin/env bash
 # Every test: Rust workspace, no_std build, Python (fmpy, libcosim), Node and Chromium.
+# Each phase prints its wall and CPU time (scripts/phase.sh); docs/ci-time.md tabulates them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh test
+source scripts/phase.sh
+phase "setup (bash scripts/setup.sh test)" bash scripts/setup.sh test
 
 # --- lint gates: formatting, clippy (unsafe blocks and unsafe fns documented), ruff ---
-echo "== cargo fmt --all --check"
-cargo fmt --all --check
-echo "== cargo clippy --workspace --all-targets -- -D warnings"
-cargo clippy --workspace --all-targets --quiet -- -D warnings
-echo "== ruff check (Python: examples, benches, tests)"
-.venv/bin/ruff check .
+phase "cargo fmt --all --check" cargo fmt --all --check
+phase "cargo clippy --workspace --all-targets -- -D warnings" \
+  cargo clippy --workspace --all-targets --quiet -- -D warnings
+phase "ruff check (Python: examples, benches, tests)" .venv/bin/ruff check .
 
-echo "== cargo test --workspace (the README's core snippet is a doc test of ftc-core)"
-cargo test --workspace --quiet
-echo "== no_std build (thumbv7em-none-eabihf)"
+phase "cargo test --workspace (the README's core snippet is a doc test of ftc-core)" \
+  cargo test --workspace --quiet
 rustup target add thumbv7em-none-eabihf >/dev/null 2>&1 || true
-cargo build -p ftc-core --no-default-features --target thumbv7em-none-eabihf --quiet
+phase "no_std build (thumbv7em-none-eabihf)" \
+  cargo build -p ftc-core --no-default-features --target thumbv7em-none-eabihf --quiet
 
-# --- fmu tests (owned by the FMU work: cargo xtask fmu, pytest through fmpy and libcosim) ---
-echo "== cargo xtask fmu (FMUs into target/fmu/, modelDescription drift check)"
-cargo xtask fmu
-echo "== pytest tests/python (fmpy and libcosim)"
-.venv/bin/python -m pytest -q tests/python
+# --- FMUs: cargo xtask fmu, pytest through fmpy and libcosim ---
+phase "cargo xtask fmu (FMUs into target/fmu/, modelDescription drift check)" cargo xtask fmu
+phase "pytest tests/python (fmpy and libcosim)" .venv/bin/python -m pytest -q tests/python
 
-# --- portable tests (owned by the portable-FMU work: tests/portable) ---
+# --- portable FMUs ---
 # The FMUs above hold linux64, win64 and aarch64-linux binaries. The harness (crates/fmu-harness)
 # runs each platform's binaries (Wine with a fresh WINEPREFIX, qemu-aarch64-static) and must match
 # linux64 to 1e-12; the SSP and OSP system files run 30 s under fmpy and libcosim.
-echo "== portable: win64 (Wine) and aarch64-linux (qemu-user) = linux64; SSP (fmpy), OSP (libcosim)"
-.venv/bin/python -m pytest -q tests/portable
+phase "portable: win64 (Wine) and aarch64-linux (qemu-user) = linux64; SSP (fmpy), OSP (libcosim)" \
+  .venv/bin/python -m pytest -q tests/portable
 
-# --- web tests (owned by the web work: cargo xtask web, node --test, Chromium) ---
-echo "== web: cargo xtask web, node --test (wasm = native to 1e-9; page in Chromium)"
-cargo xtask web
-cargo build --release -p ftc-cli --quiet
-(cd web && node --test --test-concurrency=1 tests/*.test.mjs)
+# --- web: cargo xtask web, node --test, Chromium ---
+phase "web: cargo xtask web" cargo xtask web
+phase "web: cargo build --release -p ftc-cli" cargo build --release -p ftc-cli --quiet
+phase "web: node --test (wasm = native to 1e-9; page in Chromium)" \
+  bash -c 'cd web && node --test --test-concurrency=1 tests/*.test.mjs'
 
-echo "== all tests passed"
+echo "== all tests passed in $SECONDS s wall, $(cpu_seconds) s CPU"
