@@ -7,6 +7,8 @@ bash scripts/setup.sh test
 # --- lint gates: formatting, clippy (unsafe blocks and unsafe fns documented), ruff ---
 echo "== cargo fmt --all --check"
 cargo fmt --all --check
+echo "== line width (Rust sources ≤ 100 columns)"
+bash scripts/check_line_width.sh
 echo "== cargo clippy --workspace --all-targets -- -D warnings"
 cargo clippy --workspace --all-targets --quiet -- -D warnings
 echo "== ruff check (Python: examples, benches, tests)"

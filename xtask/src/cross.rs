@@ -1,5 +1,6 @@
 //! Cross-built FMU binaries, so the FMUs run on the platforms importers use: win64
-//! (`x86_64-pc-windows-gnu`, Debian's mingw-w64) and aarch64-linux (`aarch64-unknown-linux-gnu`, Debian's aarch64 cross gcc).
+//! (`x86_64-pc-windows-gnu`, Debian's mingw-w64) and aarch64-linux
+//! (`aarch64-unknown-linux-gnu`, Debian's aarch64 cross gcc).
 //!
 //! Linkers, `CC_<target>` and the static-libgcc/winpthread flags live in
 //! `.cargo/config.toml`; scripts/setup.sh installs the toolchains. Each target is one cargo
@@ -65,7 +66,8 @@ pub fn build(root: &Path, p: &Platform, packages: &[&str]) -> Result<(), String>
         Ok(())
     } else {
         Err(format!(
-            "cargo build of the FMU crates for {} ({triple}) failed; the cross toolchains come from `bash scripts/setup.sh`, or build with `cargo xtask fmu --host-only`",
+            "cargo build of the FMU crates for {} ({triple}) failed; the cross toolchains come \
+             from `bash scripts/setup.sh`, or build with `cargo xtask fmu --host-only`",
             p.folder
         ))
     }
@@ -198,7 +200,14 @@ mod tests {
 
     #[test]
     fn reads_pe_imports_and_export_names() {
-        let text = "The Import Tables (interpreted .idata section contents)\n\tDLL Name: KERNEL32.dll\n\tvma:  Hint/Ord Member-Name Bound-To\n\tDLL Name: libgcc_s_seh-1.dll\n\n[Ordinal/Name Pointer] Table\n\t[   0] fmi2CancelStep\n\t[   1] rust_eh_personality\n\nThe Function Table";
+        let text = "The Import Tables (interpreted .idata section contents)\n\
+            \tDLL Name: KERNEL32.dll\n\
+            \tvma:  Hint/Ord Member-Name Bound-To\n\
+            \tDLL Name: libgcc_s_seh-1.dll\n\n\
+            [Ordinal/Name Pointer] Table\n\
+            \t[   0] fmi2CancelStep\n\
+            \t[   1] rust_eh_personality\n\n\
+            The Function Table";
         let (imports, exports) = pe_tables(text);
         assert_eq!(imports, ["KERNEL32.dll", "libgcc_s_seh-1.dll"]);
         assert_eq!(exports, ["fmi2CancelStep", "rust_eh_personality"]);

@@ -149,7 +149,12 @@ pub fn run(args: &[String]) -> Result<(), String> {
             "--bless" => opt.bless = true,
             "--host-only" => opt.host_only = true,
             "-h" | "--help" => {
-                println!("usage: cargo xtask fmu [--bless] [--host-only]\n  --bless      rewrite modelDescription/*.xml from the code instead of failing on drift\n  --host-only  build only the host platform's binary");
+                println!(concat!(
+                    "usage: cargo xtask fmu [--bless] [--host-only]\n",
+                    "  --bless      rewrite modelDescription/*.xml from the code instead of ",
+                    "failing on drift\n",
+                    "  --host-only  build only the host platform's binary",
+                ));
                 return Ok(());
             }
             other => return Err(format!("fmu: unknown option `{other}` (try --help)")),
@@ -215,7 +220,11 @@ pub fn run(args: &[String]) -> Result<(), String> {
         drifted.push(p);
     }
     if !drifted.is_empty() {
-        return Err(format!("modelDescription drift: {} differ from the code; run `cargo xtask fmu --bless` and commit", drifted.join(", ")));
+        return Err(format!(
+            "modelDescription drift: {} differ from the code; run `cargo xtask fmu --bless` and \
+             commit",
+            drifted.join(", ")
+        ));
     }
     Ok(())
 }
@@ -339,7 +348,8 @@ fn check_ldd(so: &Path) -> Result<(), String> {
     }
 }
 
-/// The native simulator's run of the FMU's reference scenario, decimated to 20 ms, 7 significant digits.
+/// The native simulator's run of the FMU's reference scenario, decimated to 20 ms, 7 significant
+/// digits.
 fn reference_csv(f: &Fmu) -> Result<(String, String), String> {
     let sc = resolve_preset(f.preset).map_err(|e| e.to_string())?;
     let sc = sc.first().ok_or_else(|| format!("preset {} is empty", f.preset))?;

@@ -1,4 +1,5 @@
-//! Build tasks: `cargo xtask fmu` (FMUs into target/fmu/) and `cargo xtask web` (demo site into target/web/).
+//! Build tasks: `cargo xtask fmu` (FMUs into target/fmu/) and `cargo xtask web` (demo site into
+//! target/web/).
 
 mod cross;
 mod fmu;

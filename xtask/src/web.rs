@@ -77,7 +77,10 @@ pub fn run(args: &[String]) -> Result<(), String> {
 
     let bg = pkg.join("ftc_wasm_bg.wasm");
     if optimize {
-        let wasm_opt = find_on_path("wasm-opt").ok_or("wasm-opt not found: install Debian's `binaryen` (bash scripts/setup.sh does), or pass --no-opt")?;
+        let wasm_opt = find_on_path("wasm-opt").ok_or(
+            "wasm-opt not found: install Debian's `binaryen` (bash scripts/setup.sh does), or pass \
+             --no-opt",
+        )?;
         eprintln!("web: wasm-opt -O3");
         let before = std::fs::read(&bg).map_err(|e| format!("{}: {e}", bg.display()))?;
         run_cmd(
@@ -106,7 +109,12 @@ pub fn run(args: &[String]) -> Result<(), String> {
         copy_file(&lic, &vendor.join("uPlot.LICENSE"))?;
     }
     let size = std::fs::metadata(&bg).map(|m| m.len()).unwrap_or(0);
-    eprintln!("web: site in {} (ftc_wasm_bg.wasm {} bytes); serve with `python3 -m http.server -d target/web`", out.display(), size);
+    eprintln!(
+        "web: site in {} (ftc_wasm_bg.wasm {} bytes); serve with \
+         `python3 -m http.server -d target/web`",
+        out.display(),
+        size
+    );
     Ok(())
 }
 
@@ -121,7 +129,10 @@ fn pinned_wasm_bindgen(root: &Path) -> Result<String, String> {
 }
 
 fn check_bindgen(bin: &Path, version: &str) -> Result<(), String> {
-    let hint = format!("run `bash scripts/setup.sh` (it runs `cargo install wasm-bindgen-cli --version ={version} --root .tools`)");
+    let hint = format!(
+        "run `bash scripts/setup.sh` (it runs `cargo install wasm-bindgen-cli --version ={version} \
+         --root .tools`)"
+    );
     let out = Command::new(bin)
         .arg("--version")
         .output()
@@ -343,7 +354,14 @@ pub fn repair_table_exports(before: &[u8], after: &[u8]) -> Result<(Vec<u8>, usi
                 e.2 = *k as u32;
                 fixed += 1;
             }
-            _ => return Err(format!("wasm-opt changed the type of exported table `{}` and {} tables have the old type; cannot repair", e.0, candidates.len())),
+            _ => {
+                return Err(format!(
+                    "wasm-opt changed the type of exported table `{}` and {} tables have the old \
+                     type; cannot repair",
+                    e.0,
+                    candidates.len()
+                ))
+            }
         }
     }
     if fixed == 0 {

@@ -1,4 +1,5 @@
-//! `AttitudeReference-describe <xml|html|guid>`: the generated modelDescription.xml and documentation.
+//! `AttitudeReference-describe <xml|html|guid>`: the generated modelDescription.xml and
+//! documentation.
 fn main() -> std::process::ExitCode {
     fmu_glue::xml::describe_main::<fmu_attitude_reference::AttitudeReference>()
 }

@@ -112,7 +112,11 @@ pub static SIGNAL_KIND: EnumType = EnumType {
     description: "Shape of one axis of the commanded attitude",
     items: &[
         ("constant", "γc = initial"),
-        ("steps", "γc = initial, then step_value_k from step_time_k (k = 1..step_count, times increasing)"),
+        (
+            "steps",
+            "γc = initial, then step_value_k from step_time_k \
+             (k = 1..step_count, times increasing)",
+        ),
         ("ramp", "γc = initial + ramp_slope·(t - ramp_start) for t ≥ ramp_start"),
         ("sine", "γc = initial + sine_amplitude·sin(sine_frequency·t + sine_phase)"),
     ],
@@ -148,7 +152,8 @@ fn real(
 
 impl Model for AttitudeReference {
     const MODEL_NAME: &'static str = "AttitudeReference";
-    const DESCRIPTION: &'static str = "Commanded attitude γc(t) and its rate γ̇c(t); default: the profile of Section 6 of Yang et al., Drones 2023, 7, 107";
+    const DESCRIPTION: &'static str = "Commanded attitude γc(t) and its rate γ̇c(t); default: \
+        the profile of Section 6 of Yang et al., Drones 2023, 7, 107";
 
     fn new() -> Result<Self, String> {
         let p = ReferenceProfile::paper();
@@ -230,7 +235,18 @@ impl Model for AttitudeReference {
                 )
                 .core(signal::AXES[i]),
             );
-            real(&mut v, i, "initial", &format!("Constant value, initial value (steps, ramp) or offset (sine) of the commanded {a}."), &signal::LEVEL, |x| x.initial, |x, y| x.initial = y);
+            real(
+                &mut v,
+                i,
+                "initial",
+                &format!(
+                    "Constant value, initial value (steps, ramp) or offset (sine) of the \
+                     commanded {a}."
+                ),
+                &signal::LEVEL,
+                |x| x.initial,
+                |x, y| x.initial = y,
+            );
             v.push(
                 Var::param_int(
                     &format!("{a}_step_count"),
@@ -374,10 +390,11 @@ impl Model for AttitudeReference {
     }
 
     fn documentation() -> String {
-        "<h2>Timing</h2><p>A source: after <code>fmi2DoStep(t, h)</code> the outputs are γc(t + h) and γ̇c(t + h); after \
-         initialization they are γc(startTime). A master must read them before stepping this FMU (step it last). The default \
-         is the paper's Section 6 profile: roll 0 before 1 s, 0.087 rad on 1–8 s, 0.02 rad on 8–20 s, 0.05 rad after 20 s; \
-         pitch 0; yaw 0.035 rad.</p>"
+        "<h2>Timing</h2><p>A source: after <code>fmi2DoStep(t, h)</code> the outputs are \
+         γc(t + h) and γ̇c(t + h); after initialization they are γc(startTime). A master must \
+         read them before stepping this FMU (step it last). The default is the paper's Section 6 \
+         profile: roll 0 before 1 s, 0.087 rad on 1–8 s, 0.02 rad on 8–20 s, 0.05 rad after \
+         20 s; pitch 0; yaw 0.035 rad.</p>"
             .to_string()
     }
 }

@@ -65,7 +65,8 @@ fn main() {
     };
     let in_vr: Vec<u32> = (0..12).collect(); // roll..yaw_ref_rate are value references 0..11
     let out_vr: [u32; 3] = [12, 13, 14]; // Mx My Mz
-                                         // SAFETY: the strings and callbacks outlive the instance; the GUID is this FMU's own.
+
+    // SAFETY: the strings and callbacks outlive the instance; the GUID is this FMU's own.
     let new_instance = || unsafe {
         let c = instantiate(
             name.as_ptr(),

@@ -30,7 +30,9 @@ const RATE: [&str; 3] = ["p", "q", "r"];
 
 impl Model for FtcController {
     const MODEL_NAME: &'static str = "FtcController";
-    const DESCRIPTION: &'static str = "Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)";
+    const DESCRIPTION: &'static str = "Adaptive fault-tolerant quadrotor attitude controller \
+        (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, \
+        107, eqs. (17)-(43)";
 
     fn new() -> Result<Self, String> {
         let params = FtcParams::default();
@@ -163,7 +165,8 @@ impl Model for FtcController {
                 Var::output_bool(
                     &format!("violation_{}", AX[i]),
                     &format!(
-                        "κ(z1{}) of eq. (18): true while z1{}² > c_κ{} (state constraint violated)",
+                        "κ(z1{}) of eq. (18): true while z1{}² > c_κ{} \
+                         (state constraint violated)",
                         i + 1,
                         i + 1,
                         i + 1
@@ -243,15 +246,18 @@ impl Model for FtcController {
     }
 
     fn documentation() -> String {
-        "<h2>Timing</h2><p>The controller samples its inputs at the start of each <code>fmi2DoStep(t, h)</code>; \
-         after the step its outputs <code>Mx My Mz</code> are the moments computed from those samples (sample and hold). \
-         A Gauss–Seidel master that steps the controller, then the plant, then the reference reproduces the native closed loop \
-         (<code>ftc simulate</code>) exactly. The internal sample time is the parameter <code>sample_time</code> (default 1 ms); \
-         a communication step h is split into n = max(1, ceil(h/sample_time)) controller updates of h/n with the inputs held, \
-         so variable communication steps are allowed. The critic's interval T spans round(T n/h) updates of h/n; a step that \
-         changes that count restarts the critic's history.</p>\
-         <p>Non-finite inputs are refused by fmi2SetReal (fmi2Error, value kept). Parameters are checked against their ranges \
-         when set and as a whole at fmi2ExitInitializationMode, with a message naming the parameter and its allowed range.</p>"
+        "<h2>Timing</h2><p>The controller samples its inputs at the start of each \
+         <code>fmi2DoStep(t, h)</code>; after the step its outputs <code>Mx My Mz</code> are the \
+         moments computed from those samples (sample and hold). A Gauss–Seidel master that steps \
+         the controller, then the plant, then the reference reproduces the native closed loop \
+         (<code>ftc simulate</code>) exactly. The internal sample time is the parameter \
+         <code>sample_time</code> (default 1 ms); a communication step h is split into \
+         n = max(1, ceil(h/sample_time)) controller updates of h/n with the inputs held, so \
+         variable communication steps are allowed. The critic's interval T spans round(T n/h) \
+         updates of h/n; a step that changes that count restarts the critic's history.</p>\
+         <p>Non-finite inputs are refused by fmi2SetReal (fmi2Error, value kept). Parameters are \
+         checked against their ranges when set and as a whole at fmi2ExitInitializationMode, with \
+         a message naming the parameter and its allowed range.</p>"
             .to_string()
     }
 }

@@ -82,11 +82,13 @@ macro_rules! api {
             pub fn load(path: &Path) -> Result<Api, String> {
                 // SAFETY: loading a shared library runs its initialisers; ours are Rust cdylibs
                 // with none of their own.
-                let lib = unsafe { libloading::Library::new(path) }.map_err(|e| format!("{}: {e}", path.display()))?;
+                let lib = unsafe { libloading::Library::new(path) }
+                    .map_err(|e| format!("{}: {e}", path.display()))?;
                 $(
                     // SAFETY: the symbol has the FMI 2.0 signature (checked by the glue's
                     // `const _: [fmi2…TYPE; 1]` assertions at build time).
-                    let $field: $ty = *unsafe { lib.get::<$ty>($sym) }.map_err(|e| format!("{}: {e}", path.display()))?;
+                    let $field: $ty = *unsafe { lib.get::<$ty>($sym) }
+                        .map_err(|e| format!("{}: {e}", path.display()))?;
                     let $field = $field.ok_or_else(|| format!("{} is NULL", stringify!($field)))?;
                 )*
                 Ok(Api { path: path.to_path_buf(), $($field,)* _lib: lib })
@@ -130,7 +132,8 @@ api! {
     serialized_fmu_state_size: fmi2SerializedFMUstateSizeTYPE = b"fmi2SerializedFMUstateSize\0",
     serialize_fmu_state: fmi2SerializeFMUstateTYPE = b"fmi2SerializeFMUstate\0",
     deserialize_fmu_state: fmi2DeSerializeFMUstateTYPE = b"fmi2DeSerializeFMUstate\0",
-    get_directional_derivative: fmi2GetDirectionalDerivativeTYPE = b"fmi2GetDirectionalDerivative\0",
+    get_directional_derivative:
+        fmi2GetDirectionalDerivativeTYPE = b"fmi2GetDirectionalDerivative\0",
     enter_event_mode: fmi2EnterEventModeTYPE = b"fmi2EnterEventMode\0",
     new_discrete_states: fmi2NewDiscreteStatesTYPE = b"fmi2NewDiscreteStates\0",
     enter_continuous_time_mode: fmi2EnterContinuousTimeModeTYPE = b"fmi2EnterContinuousTimeMode\0",
@@ -142,7 +145,8 @@ api! {
     get_continuous_states: fmi2GetContinuousStatesTYPE = b"fmi2GetContinuousStates\0",
     get_nominals: fmi2GetNominalsOfContinuousStatesTYPE = b"fmi2GetNominalsOfContinuousStates\0",
     set_real_input_derivatives: fmi2SetRealInputDerivativesTYPE = b"fmi2SetRealInputDerivatives\0",
-    get_real_output_derivatives: fmi2GetRealOutputDerivativesTYPE = b"fmi2GetRealOutputDerivatives\0",
+    get_real_output_derivatives:
+        fmi2GetRealOutputDerivativesTYPE = b"fmi2GetRealOutputDerivatives\0",
     do_step: fmi2DoStepTYPE = b"fmi2DoStep\0",
     cancel_step: fmi2CancelStepTYPE = b"fmi2CancelStep\0",
     get_status: fmi2GetStatusTYPE = b"fmi2GetStatus\0",

@@ -144,7 +144,9 @@ impl Report {
             self.status_totals().iter().map(|(s, n)| format!("{s} {n}")).collect();
         format!(
             "{}: seed {}, {} calls, {} instances, {} distinct (call, status) pairs; statuses: {}; \
-                states saved {}, restored {}, corrupt blobs rejected {}, corrupt payloads accepted by the envelope {} (restored {}, non-finite reads from them {}, all in the Error state), model step errors {}, log messages {}; failures {}",
+                states saved {}, restored {}, corrupt blobs rejected {}, corrupt payloads \
+                accepted by the envelope {} (restored {}, non-finite reads from them {}, all in \
+                the Error state), model step errors {}, log messages {}; failures {}",
             self.model,
             self.seed,
             self.calls,

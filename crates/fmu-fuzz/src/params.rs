@@ -325,7 +325,8 @@ pub fn run_all() -> Result<(Vec<ParamResult>, Vec<ComboResult>, String), String>
         + combos.iter().filter(|c| c.refused_at == "ACCEPTED" || !c.message_ok).count();
     let summary = format!(
         "parameters: {} parameters in 4 FMUs, {} out-of-range values tried: {} refused at set \
-            time, {} at fmi2ExitInitializationMode, {} accepted; {} combinations refused at init: {}; parameters failing the check: {}",
+            time, {} at fmi2ExitInitializationMode, {} accepted; {} combinations refused at \
+            init: {}; parameters failing the check: {}",
         results.len(),
         probes,
         at_set,

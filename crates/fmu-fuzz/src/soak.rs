@@ -57,7 +57,12 @@ impl SoakReport {
     pub fn summary(&self) -> String {
         format!(
             "soak {} ({}): {} steps ({} s simulated at 1 kHz), {} FMI calls, {:.1} s wall; max \
-                |angle| {:.4} rad, max |rate| {:.4} rad/s, max |moment| {:.4} N.m, RMS attitude error over the last minute {:.2e} rad; non-finite values {}, steps out of bounds (|angle| > 1.5 rad or |rate| > 20 rad/s) {} (in minutes {:?}), excursions (|angle| > 0.5 rad or |rate| > 5 rad/s) {} steps (in minutes {:?}); RSS after 1 min {:.2} MiB, at end {:.2} MiB, range over {} per-minute samples {:.2}..{:.2} MiB (max - min {} bytes, end - first {} bytes); fingerprint {:016x}",
+                |angle| {:.4} rad, max |rate| {:.4} rad/s, max |moment| {:.4} N.m, RMS attitude \
+                error over the last minute {:.2e} rad; non-finite values {}, steps out of bounds \
+                (|angle| > 1.5 rad or |rate| > 20 rad/s) {} (in minutes {:?}), excursions \
+                (|angle| > 0.5 rad or |rate| > 5 rad/s) {} steps (in minutes {:?}); RSS after 1 \
+                min {:.2} MiB, at end {:.2} MiB, range over {} per-minute samples {:.2}..{:.2} \
+                MiB (max - min {} bytes, end - first {} bytes); fingerprint {:016x}",
             self.controller,
             self.reference,
             self.steps,

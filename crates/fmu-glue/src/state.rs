@@ -225,7 +225,9 @@ pub fn open<'a>(guid: &str, data: &'a [u8]) -> Result<&'a [u8], String> {
         ));
     }
     if &data[..8] != MAGIC {
-        return Err("serialized FMU state does not start with the magic \"QFTCFMU\"; not a state of this FMU".into());
+        return Err("serialized FMU state does not start with the magic \"QFTCFMU\"; not a state \
+            of this FMU"
+            .into());
     }
     let (body, tail) = data.split_at(data.len() - 8);
     let mut t = [0u8; 8];
@@ -233,12 +235,18 @@ pub fn open<'a>(guid: &str, data: &'a [u8]) -> Result<&'a [u8], String> {
     let want = u64::from_le_bytes(t);
     let got = fnv1a64(body, FNV_OFFSET);
     if want != got {
-        return Err(format!("serialized FMU state checksum mismatch (stored {want:#018x}, computed {got:#018x}); the data is corrupt"));
+        return Err(format!(
+            "serialized FMU state checksum mismatch (stored {want:#018x}, computed \
+             {got:#018x}); the data is corrupt"
+        ));
     }
     let mut r = StateReader::new(&body[8..]);
     let version = r.u32()?;
     if version != FORMAT_VERSION {
-        return Err(format!("serialized FMU state has format version {version}; this FMU reads version {FORMAT_VERSION}"));
+        return Err(format!(
+            "serialized FMU state has format version {version}; this FMU reads version \
+             {FORMAT_VERSION}"
+        ));
     }
     let n = r.u32()? as usize;
     let g = r.take(n)?;

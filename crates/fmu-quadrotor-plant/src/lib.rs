@@ -52,7 +52,9 @@ type M = QuadrotorPlant;
 
 impl Model for QuadrotorPlant {
     const MODEL_NAME: &'static str = "QuadrotorPlant";
-    const DESCRIPTION: &'static str = "Quadrotor attitude dynamics with CoM-offset inertia uncertainty, eccentric moment, actuator faults, saturation and disturbances, Yang et al., Drones 2023, 7, 107, eqs. (1)-(9)";
+    const DESCRIPTION: &'static str = "Quadrotor attitude dynamics with CoM-offset inertia \
+        uncertainty, eccentric moment, actuator faults, saturation and disturbances, Yang et al., \
+        Drones 2023, 7, 107, eqs. (1)-(9)";
 
     fn new() -> Result<Self, String> {
         let params = PlantParams::default();
@@ -304,11 +306,13 @@ impl Model for QuadrotorPlant {
     }
 
     fn documentation() -> String {
-        "<h2>Stepping</h2><p><code>fmi2DoStep(t, h)</code> sets the plant clock to t and integrates over [t, t + h] with the \
-         commanded moments Mx My Mz held (zero-order hold): classic RK4 with <code>substeps</code> equal substeps; a fault, \
-         CoM-offset or stuck onset inside the step splits it at the onset. Outputs after the step are the state at t + h, the \
-         applied moment and eccentric moment during the step, the disturbance at t + h and the effective inertia in force. \
-         Variable communication steps are allowed. A non-finite state ends the step with fmi2Error.</p>\
+        "<h2>Stepping</h2><p><code>fmi2DoStep(t, h)</code> sets the plant clock to t and \
+         integrates over [t, t + h] with the commanded moments Mx My Mz held (zero-order hold): \
+         classic RK4 with <code>substeps</code> equal substeps; a fault, CoM-offset or stuck onset \
+         inside the step splits it at the onset. Outputs after the step are the state at t + h, \
+         the applied moment and eccentric moment during the step, the disturbance at t + h and the \
+         effective inertia in force. Variable communication steps are allowed. A non-finite state \
+         ends the step with fmi2Error.</p>\
          <h2>Rotor-level actuators</h2><p>With <code>rotor_level</code> = true the commanded \
          moments and the collective <code>thrust</code> input are allocated to four rotor \
          speeds of an X quadrotor (rotors 1 front-right CCW, 2 rear-left CCW, 3 front-left CW, \
@@ -321,7 +325,8 @@ impl Model for QuadrotorPlant {
          <code>thrust</code> it is m·g of the current mass. The per-axis effectiveness, stuck \
          moment and moment limit are not used in this mode. Defaults: the paper's 4.34 kg \
          vehicle (see docs/paper-map.md).</p>\
-         <p>The defaults reproduce the paper's Section 6 scenario, Case 1 with Δx = -4 cm at 10 s; set <code>com_offset_x</code> for the other offsets.</p>"
+         <p>The defaults reproduce the paper's Section 6 scenario, Case 1 with Δx = -4 cm at \
+         10 s; set <code>com_offset_x</code> for the other offsets.</p>"
             .to_string()
     }
 }

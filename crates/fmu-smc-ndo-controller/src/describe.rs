@@ -1,4 +1,5 @@
-//! `SmcNdoController-describe <xml|html|guid>`: the generated modelDescription.xml and documentation.
+//! `SmcNdoController-describe <xml|html|guid>`: the generated modelDescription.xml and
+//! documentation.
 fn main() -> std::process::ExitCode {
     fmu_glue::xml::describe_main::<fmu_smc_ndo_controller::SmcNdoController>()
 }

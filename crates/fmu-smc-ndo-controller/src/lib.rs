@@ -28,7 +28,9 @@ type M = SmcNdoController;
 
 impl Model for SmcNdoController {
     const MODEL_NAME: &'static str = "SmcNdoController";
-    const DESCRIPTION: &'static str = "Sliding-mode attitude controller with a nonlinear disturbance observer on the nominal inertia: the Case 2 baseline of Yang et al., Drones 2023, 7, 107";
+    const DESCRIPTION: &'static str = "Sliding-mode attitude controller with a nonlinear \
+        disturbance observer on the nominal inertia: the Case 2 baseline of Yang et al., Drones \
+        2023, 7, 107";
 
     fn new() -> Result<Self, String> {
         let params = SmcNdoParams::default();
@@ -174,10 +176,11 @@ impl Model for SmcNdoController {
     }
 
     fn documentation() -> String {
-        "<h2>Timing</h2><p>Sample and hold, as FtcController: inputs are sampled at the start of each <code>fmi2DoStep(t, h)</code> \
-         and the outputs after the step are the moments computed from them. The internal sample time is the parameter \
-         <code>sample_time</code> (default 1 ms); a step h is split into n = max(1, ceil(h/sample_time)) updates of h/n with the \
-         inputs held.</p>"
+        "<h2>Timing</h2><p>Sample and hold, as FtcController: inputs are sampled at the start of \
+         each <code>fmi2DoStep(t, h)</code> and the outputs after the step are the moments \
+         computed from them. The internal sample time is the parameter <code>sample_time</code> \
+         (default 1 ms); a step h is split into n = max(1, ceil(h/sample_time)) updates of h/n \
+         with the inputs held.</p>"
             .to_string()
     }
 }

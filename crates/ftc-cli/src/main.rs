@@ -134,8 +134,19 @@ fn run_one(s: &Scenario, path: Option<&Path>) -> Result<ftc_core::metrics::Metri
     let dest =
         path.map_or_else(|| "(no --out: nothing written)".into(), |p| p.display().to_string());
     eprintln!(
-        "{:34} rms after {:.1}s [{:.4} {:.4} {:.4}] rad  max [{:.4} {:.4} {:.4}]  outside {:.2}s  bounded {}  -> {}",
-        s.name, s.transient, m.rms_error[0], m.rms_error[1], m.rms_error[2], m.max_error[0], m.max_error[1], m.max_error[2], m.time_outside_constraint, m.bounded, dest
+        "{:34} rms after {:.1}s [{:.4} {:.4} {:.4}] rad  max [{:.4} {:.4} {:.4}]  \
+         outside {:.2}s  bounded {}  -> {}",
+        s.name,
+        s.transient,
+        m.rms_error[0],
+        m.rms_error[1],
+        m.rms_error[2],
+        m.max_error[0],
+        m.max_error[1],
+        m.max_error[2],
+        m.time_outside_constraint,
+        m.bounded,
+        dest
     );
     if let Some(why) = &run.stopped_early {
         eprintln!("  stopped early: {why}");

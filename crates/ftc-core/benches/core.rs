@@ -330,7 +330,14 @@ fn summary() {
             let rt = 30.0e9 / ns;
             let cpu_txt = cpu.map(|c| format!("{:.2} ms", c / 1e6)).unwrap_or_default();
             let cpu_ok = cpu.map(|c| yes(30.0e9 / c >= 1000.0)).unwrap_or("");
-            println!("{label:<46} {:>11.2} ms {:>12} {:>8} {cpu_txt:>16} {cpu_ok:>8}   ({rt:.0}x real time wall{})", ns / 1e6, ">=1000x RT", yes(rt >= 1000.0), cpu.map(|c| format!(", {:.0}x CPU", 30.0e9 / c)).unwrap_or_default());
+            println!(
+                "{label:<46} {:>11.2} ms {:>12} {:>8} {cpu_txt:>16} {cpu_ok:>8}   \
+                 ({rt:.0}x real time wall{})",
+                ns / 1e6,
+                ">=1000x RT",
+                yes(rt >= 1000.0),
+                cpu.map(|c| format!(", {:.0}x CPU", 30.0e9 / c)).unwrap_or_default()
+            );
         } else {
             let cpu_txt = cpu.map(|c| format!("{c:.1} ns")).unwrap_or_default();
             match target {

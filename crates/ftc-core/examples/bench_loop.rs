@@ -1,7 +1,8 @@
 //! Native closed-loop timing for the peer comparison and the horizon plot
 //! (benches/peer_comparison.py, benches/horizon.py). Prints one JSON object on stdout.
 //!
-//! cargo run --release -p ftc-core --example bench_loop -- loop [--preset P] [--repeats N] [--duration S]
+//! cargo run --release -p ftc-core --example bench_loop -- loop [--preset P] [--repeats N]
+//!     [--duration S]
 //! cargo run --release -p ftc-core --example bench_loop -- horizon [--horizons 1,2,5] [--repeats N]
 //!
 //! Two loops, both in the core's order (plant output → reference(t_k) → update → plant step):
@@ -175,7 +176,11 @@ fn main() {
             let (mb, ml) = (median(&mut tb.clone()), median(&mut tl.clone()));
             let (mcb, mcl) = (median(&mut cb), median(&mut cl));
             println!(
-                "{{\"preset\": \"{preset}\", \"duration_s\": {}, \"steps\": {}, \"repeats\": {repeats}, \"bare_s\": {}, \"simulate_s\": {}, \"bare_median_s\": {mb:.6e}, \"simulate_median_s\": {ml:.6e}, \"bare_cpu_median_s\": {mcb:.6e}, \"simulate_cpu_median_s\": {mcl:.6e}, \"bare_realtime_factor\": {:.1}, \"simulate_realtime_factor\": {:.1}, \"bare_allocs_while_stepping\": {allocs}}}",
+                "{{\"preset\": \"{preset}\", \"duration_s\": {}, \"steps\": {}, \"repeats\": \
+                 {repeats}, \"bare_s\": {}, \"simulate_s\": {}, \"bare_median_s\": {mb:.6e}, \
+                 \"simulate_median_s\": {ml:.6e}, \"bare_cpu_median_s\": {mcb:.6e}, \
+                 \"simulate_cpu_median_s\": {mcl:.6e}, \"bare_realtime_factor\": {:.1}, \
+                 \"simulate_realtime_factor\": {:.1}, \"bare_allocs_while_stepping\": {allocs}}}",
                 s.duration,
                 s.steps(),
                 fmt_list(&tb),
@@ -210,7 +215,11 @@ fn main() {
                     pl = pl.max(p);
                 }
                 rows.push(format!(
-                    "{{\"horizon_s\": {d}, \"steps\": {}, \"bare_median_s\": {:.6e}, \"simulate_median_s\": {:.6e}, \"bare_cpu_median_s\": {:.6e}, \"simulate_cpu_median_s\": {:.6e}, \"bare_peak_heap_growth_bytes\": {pb}, \"bare_allocs_while_stepping\": {allocs}, \"simulate_peak_heap_growth_bytes\": {pl}}}",
+                    "{{\"horizon_s\": {d}, \"steps\": {}, \"bare_median_s\": {:.6e}, \
+                     \"simulate_median_s\": {:.6e}, \"bare_cpu_median_s\": {:.6e}, \
+                     \"simulate_cpu_median_s\": {:.6e}, \"bare_peak_heap_growth_bytes\": {pb}, \
+                     \"bare_allocs_while_stepping\": {allocs}, \
+                     \"simulate_peak_heap_growth_bytes\": {pl}}}",
                     s.steps(),
                     median(&mut tb),
                     median(&mut tl),

@@ -263,12 +263,21 @@ fn main() {
     );
     println!();
     println!("lower bound: {bound:.1} ns (of which transcendentals {transc:.1} ns)");
-    println!("measured FTC update median (same run, thread CPU time): {update:.1} ns = {:.2} x the bound", update / bound);
+    println!(
+        "measured FTC update median (same run, thread CPU time): {update:.1} ns = {:.2} x the \
+         bound",
+        update / bound
+    );
     if let Ok(l) = std::fs::read_to_string("/proc/loadavg") {
         println!("load average: {}", l.trim());
     }
     println!(
-        "{{\"bound_ns\": {bound:.2}, \"transcendental_ns\": {transc:.2}, \"update_median_ns\": {update:.2}, \"ratio\": {:.3}, \"counts\": {{\"flops\": {flops}, \"div\": {divs}, \"sqrt\": {sqrts}, \"exp\": {exps}, \"sin\": {sins}, \"cos\": {coss}, \"tanh\": {tanhs}}}, \"ns_per_op\": {{\"flop\": {t_flop:.4}, \"div\": {t_div:.4}, \"sqrt\": {t_sqrt:.4}, \"exp\": {t_exp:.4}, \"sin\": {t_sin:.4}, \"cos\": {t_cos:.4}, \"tanh\": {t_tanh:.4}}}}}",
+        "{{\"bound_ns\": {bound:.2}, \"transcendental_ns\": {transc:.2}, \"update_median_ns\": \
+         {update:.2}, \"ratio\": {:.3}, \"counts\": {{\"flops\": {flops}, \"div\": {divs}, \
+         \"sqrt\": {sqrts}, \"exp\": {exps}, \"sin\": {sins}, \"cos\": {coss}, \"tanh\": \
+         {tanhs}}}, \"ns_per_op\": {{\"flop\": {t_flop:.4}, \"div\": {t_div:.4}, \"sqrt\": \
+         {t_sqrt:.4}, \"exp\": {t_exp:.4}, \"sin\": {t_sin:.4}, \"cos\": {t_cos:.4}, \"tanh\": \
+         {t_tanh:.4}}}}}",
         update / bound
     );
 }

@@ -19,7 +19,8 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct SmcNdoParams {
-    /// c_s, sliding-surface slope on the attitude error (1/s). Default = the paper's k₁ for the FTC.
+    /// c_s, sliding-surface slope on the attitude error (1/s). Default = the paper's k₁ for the
+    /// FTC.
     pub surface_slope: [f64; 3],
     /// K, linear reaching gain on s (1/s). Default = the paper's k_a for the FTC.
     pub reaching_gain: [f64; 3],

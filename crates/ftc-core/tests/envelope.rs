@@ -136,8 +136,8 @@ fn controllers_accept_every_update_over_the_envelope() {
     }
     assert!(refused.is_empty(), "non-finite adaptive state or output refused: {refused:#?}");
     println!(
-        "envelope: {} parameter sets, {total} updates, none refused outside the Euler-unstable sets \
-         (refused there: {guarded:?}); largest |χ| = {chi_max_seen:.6}, \
+        "envelope: {} parameter sets, {total} updates, none refused outside the Euler-unstable \
+         sets (refused there: {guarded:?}); largest |χ| = {chi_max_seen:.6}, \
          largest |N(χ)| = {n_max_seen:.6e}, χ projected in {chi_clamps} FTC updates",
         edge_params().len()
     );

@@ -35,7 +35,11 @@ proptest! {
     ) {
         let p = FtcParams { k1: [k1; 3], ka, kn, eta, h_leakage: h_leak, ell_gamma: ell,
             kb: [kb; 3], discount: lam, critic_rate: rate,
-            penalty: if signed { ftc_core::PenaltyMode::Signed } else { ftc_core::PenaltyMode::AsPrinted },
+            penalty: if signed {
+                ftc_core::PenaltyMode::Signed
+            } else {
+                ftc_core::PenaltyMode::AsPrinted
+            },
             constraint_enabled: enabled, ..FtcParams::default() };
         let dt = p.sample_time;
         let mut c = Ftc::new(p).unwrap();
@@ -64,10 +68,15 @@ proptest! {
     }
 
     #[test]
-    fn smc_accepts_every_update(att in arr3(1.4), rates in arr3(20.0), refs in arr3(1.0), l in 0.0f64..500.0) {
-        let mut c = SmcNdo::new(SmcNdoParams { observer_gain: l, ..SmcNdoParams::default() }).unwrap();
+    fn smc_accepts_every_update(
+        att in arr3(1.4), rates in arr3(20.0), refs in arr3(1.0), l in 0.0f64..500.0,
+    ) {
+        let mut c =
+            SmcNdo::new(SmcNdoParams { observer_gain: l, ..SmcNdoParams::default() }).unwrap();
+        let m = Measurement { attitude: att, rates };
+        let r = Reference { attitude: refs, rate: [0.0; 3] };
         for _ in 0..300 {
-            c.update(&Measurement { attitude: att, rates }, &Reference { attitude: refs, rate: [0.0; 3] }, 0.001).unwrap();
+            c.update(&m, &r, 0.001).unwrap();
         }
         prop_assert_eq!(c.status().rejected_updates, 0);
         prop_assert_eq!(c.status().rejected_inputs, 0);
@@ -75,13 +84,24 @@ proptest! {
 
     /// Applied moments never exceed the limits of (9), whatever the command.
     #[test]
-    fn plant_applies_at_most_the_limit(cmd in arr3(1e3), att in arr3(1.5), w in arr3(10.0), dx in -0.1f64..0.1, printed in any::<bool>()) {
-        let mut p = Plant::new(PlantParams { initial_attitude: att, initial_rates: w, com_offset: [dx, 0.0, 0.0], com_offset_time: 0.0,
-            eccentric: if printed { ftc_core::EccentricModel::AsPrinted } else { ftc_core::EccentricModel::Thrust }, ..PlantParams::default() }).unwrap();
+    fn plant_applies_at_most_the_limit(
+        cmd in arr3(1e3), att in arr3(1.5), w in arr3(10.0), dx in -0.1f64..0.1,
+        printed in any::<bool>(),
+    ) {
+        let eccentric = if printed {
+            ftc_core::EccentricModel::AsPrinted
+        } else {
+            ftc_core::EccentricModel::Thrust
+        };
+        let mut p = Plant::new(PlantParams { initial_attitude: att, initial_rates: w,
+            com_offset: [dx, 0.0, 0.0], com_offset_time: 0.0, eccentric,
+            ..PlantParams::default() }).unwrap();
         for _ in 0..100 {
             let o = p.step(0.001, &Vec3::from(cmd)).unwrap();
             prop_assert!(o.attitude.iter().chain(o.rates.iter()).all(|v| v.is_finite()));
-            prop_assert!(o.applied.iter().zip([10.0, 10.0, 10.0]).all(|(v, l)| v.abs() <= l + 1e-9));
+            prop_assert!(
+                o.applied.iter().zip([10.0, 10.0, 10.0]).all(|(v, l)| v.abs() <= l + 1e-9)
+            );
         }
     }
 
@@ -89,7 +109,9 @@ proptest! {
     /// invariants, for any (shifted, non-diagonal) J. RK4 at h = 1 ms with |ω| ≤ 10√3 rad/s has
     /// a local error of order (|ω|h)⁵ ≈ 1e-8 of the state, so 100 steps stay within 1e-6.
     #[test]
-    fn plant_conserves_torque_free_invariants(w in arr3(10.0), prod in arr3(0.01), dx in arr3(0.1)) {
+    fn plant_conserves_torque_free_invariants(
+        w in arr3(10.0), prod in arr3(0.01), dx in arr3(0.1),
+    ) {
         let mut pp = PlantParams { initial_rates: w, inertia_products: prod, com_offset: dx,
             com_offset_time: 0.0, ..PlantParams::default() };
         pp.disturbance.scale = 0.0;

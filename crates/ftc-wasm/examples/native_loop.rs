@@ -53,6 +53,11 @@ fn main() -> ExitCode {
     times.sort_by(f64::total_cmp);
     let cpu_min =
         cpu.iter().copied().min_by(f64::total_cmp).map_or("null".to_string(), |v| v.to_string());
-    println!("{{\"preset\":\"{preset}\",\"steps\":{steps},\"runs\":{runs},\"median_ms\":{},\"min_ms\":{},\"cpu_min_ms\":{cpu_min}}}", times[runs / 2], times[0]);
+    println!(
+        "{{\"preset\":\"{preset}\",\"steps\":{steps},\"runs\":{runs},\"median_ms\":{},\
+         \"min_ms\":{},\"cpu_min_ms\":{cpu_min}}}",
+        times[runs / 2],
+        times[0]
+    );
     ExitCode::SUCCESS
 }

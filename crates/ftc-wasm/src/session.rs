@@ -196,7 +196,8 @@ impl Session {
         self.set_plant_params(p)
     }
 
-    /// A stuck (bias) moment ūᵢ (N·m) on one axis from now on; the other axes keep what is in force.
+    /// A stuck (bias) moment ūᵢ (N·m) on one axis from now on; the other axes keep what is in
+    /// force.
     pub fn inject_stuck(&mut self, axis: u32, moment: f64) -> Result<(), String> {
         let i = axis_index(axis)?;
         let moment = finite("stuck moment", moment)?;
@@ -221,7 +222,16 @@ impl Session {
 
 /// Every single-run preset: name, description, controller kind, as a JSON array.
 pub fn presets_json() -> String {
-    let v: Vec<Value> = presets().iter().map(|s| json!({"name": s.name, "description": s.description, "controller": s.controller.name()})).collect();
+    let v: Vec<Value> = presets()
+        .iter()
+        .map(|s| {
+            json!({
+                "name": s.name,
+                "description": s.description,
+                "controller": s.controller.name(),
+            })
+        })
+        .collect();
     Value::Array(v).to_string()
 }
 

@@ -187,7 +187,8 @@ impl Fuzzer<'_> {
                     if !s.is_null() {
                         self.fail("fmi2FreeFMUstate did not set the handle to NULL".into());
                     }
-                    // The standard's double free: the handle is now NULL; freeing it again is a no-op.
+                    // The standard's double free: the handle is now NULL; freeing it again is a
+                    // no-op.
                     if self.rng.chance(0.5) {
                         // SAFETY: pointer to the (now NULL) handle.
                         self.call("fmi2FreeFMUstate", Some(i), &[OK], || unsafe {

@@ -452,6 +452,7 @@ pub static FTC: [Param<FtcParams>; 46] = [
         "(18)",
         "",
         Range::closed(0.0, 1.0),
-        "Hardened law (critic_scaling): the reward κ rises from 0 at |γ| = m·b to 1 at b; 1 = as printed."
+        "Hardened law (critic_scaling): the reward κ rises from 0 at |γ| = m·b to 1 at b; 1 = as \
+         printed."
     ),
 ];
