@@ -8,6 +8,7 @@ phase "setup (bash scripts/setup.sh test)" bash scripts/setup.sh test
 
 # --- lint gates: formatting, clippy (unsafe blocks and unsafe fns documented), ruff ---
 phase "cargo fmt --all --check" cargo fmt --all --check
+phase "line width (Rust sources ≤ 100 columns)" bash scripts/check_line_width.sh
 phase "cargo clippy --workspace --all-targets -- -D warnings" \
   cargo clippy --workspace --all-targets --quiet -- -D warnings
 phase "ruff check (Python: examples, benches, tests)" .venv/bin/ruff check .
