@@ -13,6 +13,7 @@ pq = pytest.importorskip("pyarrow.parquet")
 
 ROOT = Path(__file__).resolve().parents[2]
 SMOKE = ROOT / "examples" / "campaigns" / "smoke.json"
+ENVELOPE = ROOT / "examples" / "campaigns" / "envelope.json"
 
 
 def ftc(*args, **kw):
@@ -127,3 +128,17 @@ def test_errors_are_python_exceptions_with_the_core_message(tmp_path):
     assert same_bits(c.update(a, z, z, z, 1e-3), fresh.update(a, z, z, z, 1e-3))
     with pytest.raises(quad_ftc.QuadFtcError, match="3 float64"):
         c.update(np.zeros(2), z, z, z, 1e-3)
+
+
+def test_envelope_campaign_hardened_value_is_the_hardened_preset_controller():
+    """docs/campaigns.md's hardened maps are only about the hardened law if the campaign's
+    inline controller resolves to the one the `hardened-*` presets fly."""
+    spec = json.loads(ENVELOPE.read_text())
+    labels = next(f["labels"] for f in spec["factors"] if f["path"] == "controller")
+    runs = spec["design"]["runs"]
+    ids = {json.loads(ftc("campaign", str(ENVELOPE), "--show", str(i)).stdout)["controller"].get("params", {}).get("law"): i
+           for i in (0, runs, 2 * runs)}
+    assert labels == ["ftc", "ftc_hardened", "smc_ndo"] and "hardened" in ids, ids
+    resolved = json.loads(ftc("campaign", str(ENVELOPE), "--show", str(ids["hardened"])).stdout)["controller"]
+    preset = json.loads(ftc("show", "hardened-case1-dx-p3cm").stdout)["controller"]
+    assert resolved == preset
