@@ -1092,7 +1092,7 @@ def build_document(res, rel, backend_cases, args):
     L.append("")
     L.append(img(figs, "sweep", rel, "Recovered region (green) of both controllers"))
 
-    L.append(report_hardened.section(res["hardened"], rel, args.quick))
+    L.append(report_hardened.section(res["hardened"], rel))
     L.append("## Parameters\n")
     L.append("Values read from the scenario files (`ftc show <preset>`); **ours** marks a value the paper does not give.\n")
     p1 = preset("paper-case1-dx-m4cm")
@@ -1172,7 +1172,7 @@ def generate(args, log):
                        "Robustness: CoM offset × remaining effectiveness, tuned gains")
     figs["sweep"] = img_dir / "sweep.png"
     log("Hardened law: Case 1, Case 2, vehicle family, one ablation per repair (native)")
-    res["hardened"] = report_hardened.run(img_dir, args.duration, args.quick, log)
+    res["hardened"] = report_hardened.run(img_dir, args.duration, log)
     figs.update(res["hardened"]["figs"])
     docs = Path(args.docs)
     rel = os.path.relpath(img_dir, docs.parent)

@@ -106,6 +106,8 @@ def outside_after(run, sc):
     t = run["time"]
     after = t >= float(sc["transient"])
     ang = np.column_stack([run[a] for a in AXES])
+    if not after.any():
+        return 0.0, 0.0  # a run shorter than the transient (the report's quick test)
     out = (np.abs(ang[after]) >= b).any(axis=1)
     return float(out.sum() * float(sc["step"])), float(np.max(np.abs(run["roll"][after])) / b[0])
 
@@ -239,9 +241,9 @@ def gain_scaling_rows(log, workers):
 
 # ------------------------------------------------------------------ the runs
 
-def run(img_dir, duration, quick, log, workers=2):
-    """All runs of the section; `duration` shortens Case 1/2 (the test), `quick` skips the long
-    run and the ablations that need it."""
+def run(img_dir, duration, log, workers=2):
+    """All runs of the section; `duration` shortens Case 1/2 (the test); the family and the
+    ablations always run in full (native, a few seconds)."""
     res = {"case1": {}, "case2": {}, "family": [], "figs": {}}
 
     def dur(sc):
@@ -267,8 +269,9 @@ def run(img_dir, duration, quick, log, workers=2):
         res["family"].append({"scenario": sc, "metrics": m, "at_limit": at_limit_axes(r, sc), "max_cmd": max_cmd_ratio(r, sc),
                               "settling": settling(r) if sc["name"].endswith("roll-step") else None})
     log(f"  hardened: vehicle family, {len(fam)} runs")
-    res["repairs"] = repair_runs(log, workers) if not quick else {}
-    res["gain_scaling"] = gain_scaling_rows(log, workers) if not quick else {}
+    # The ablations keep their full horizons even in a quick report: they are native and cheap.
+    res["repairs"] = repair_runs(log, workers)
+    res["gain_scaling"] = gain_scaling_rows(log, workers)
     # Figures: Case 1 roll and yaw of both laws; Case 2 attitude; the long run's χ and ĥ.
     c1 = {"paper": [], "hardened": []}
     for o in OFFSETS:
@@ -315,7 +318,7 @@ def _claims(res):
     rows.append(("2. The SMC+NDO baseline diverges after the shift.", "— (baseline)",
                  "A claim about the baseline, which the law variant does not change: see the paper's section."))
     ms = [mean_rms(m) for m in h1]
-    sp = (max(ms) - min(ms)) / min(ms)
+    sp = (max(ms) - min(ms)) / min(ms) if min(ms) > 0 else 0.0
     mono = all(ms[i] < ms[i + 1] for i in range(3))
     rows.append(("3. Tracking degrades as the CoM moves further.", "holds" if mono and sp >= 0.05 else "does not hold",
                  f"Mean RMS {', '.join(fmt(x) for x in ms)} rad for Δx = −4, −1, 3, 4.5 cm: spread {fmt(100 * sp)} % "
@@ -323,7 +326,9 @@ def _claims(res):
     u = c2["hardened-case2-unconstrained"]
     t = u[1]["time"]
     err = np.max(np.abs(np.column_stack([u[1][a] - u[1][a + "_ref"] for a in AXES])), axis=1)
-    before, after = float(np.max(err[(t >= 2) & (t < 22)])), float(np.max(err[t >= 22])) if (t >= 22).any() else 0.0
+    pre, post = err[(t >= 2) & (t < 22)], err[t >= 22]
+    before = float(np.max(pre)) if pre.size else 0.0
+    after = float(np.max(post)) if post.size else 0.0
     fails = (not u[2]["bounded"]) or after > 2 * before
     rows.append(("4. Without the constraint the FTC fails at about 22 s.", "holds" if fails else "does not hold",
                  f"Hardened, unconstrained: bounded = {u[2]['bounded']}, largest error before / after 22 s {fmt(before)} / {fmt(after)} rad."))
@@ -339,7 +344,7 @@ def _claims(res):
         ctext = (f" With the roll reference outside the set ({STRESS_ROLL} rad), the time outside after 2 s is {fmt(s_with)} s with the penalty, "
                  f"{fmt(s_ell0)} s with ℓΓ = 0 and {fmt(s_unc)} s without the constraint.")
     else:
-        penalty_acts, ctext = False, " (The stress runs are skipped in --quick.)"
+        penalty_acts, ctext = False, ""
     if toc == 0 and penalty_acts:
         v = "holds"
     else:
@@ -387,7 +392,7 @@ def _measure_txt(v):
     return fmt(v)
 
 
-def section(res, rel, quick):
+def section(res, rel):
     """Markdown of the hardened law's section."""
     L = ["## The hardened law", "",
          "`law = hardened` keeps the paper's structure and adds the repairs of docs/paper-map.md (*Hardened law*). Presets `hardened-*` "
@@ -415,9 +420,6 @@ def section(res, rel, quick):
     L += ["### The vehicle family", "",
           f"Four airframes (crazyflie ≈ 30 g, small ≈ 0.5 kg, iris ≈ 1.5 kg, lee = the paper's 4.34 kg; sources in docs/paper-map.md), "
           f"rotor-level plant, one set of dimensionless gains. {met} of {len(res['family'])} runs meet their target.", ""] + fam + [""]
-    if quick:
-        L += ["*(--quick: the repair ablations and the long run are skipped.)*", ""]
-        return "\n".join(L)
     L += ["### One ablation per repair", "",
           "Each repair's scenario run with the repair and without it; *breaks* means that without it the target the repair serves is missed.", "",
           "| repair | target it serves | measure | with | without | target met with / without | verdict |", "|---|---|---|---|---|---|---|"]

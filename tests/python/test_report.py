@@ -45,9 +45,16 @@ def test_every_linked_figure_exists_and_every_figure_is_linked(report):
         assert f"{name}.png" in on_disk, name
 
 
+def section(text, heading):
+    """The lines of one `## ` section."""
+    i = text.index(heading + "\n")
+    j = text.find("\n## ", i + len(heading))
+    return text[i:j if j >= 0 else len(text)].splitlines()
+
+
 def test_table_is_complete(report):
     tmp, docs, text = report
-    rows = [l for l in text.splitlines() if l.startswith("| `")]
+    rows = [l for l in section(text, "## Metrics") if l.startswith("| `")]
     names = {re.match(r"\| `([^`]+)`", l).group(1) for l in rows}
     expected = set()
     for g in ["paper", "tuned"]:
@@ -109,3 +116,21 @@ def test_python_metrics_match_the_core(tmp_path):
     for a, b in zip(mine["fault_peaks"], core["fault_peaks"]):
         assert a["event"] == b["event"]
         np.testing.assert_allclose(a["max_error"], b["max_error"], rtol=1e-12)
+
+
+def test_hardened_section_every_repair_breaks_its_target_without_it(report):
+    """The hardened law's section: the paper's six claims, the 20 family runs, and one
+    ablation row per repair whose verdict is computed from the runs (none may say that the
+    repair has no effect or misses its own target)."""
+    _, _, text = report
+    lines = section(text, "## The hardened law")
+    claims = [l for l in lines if re.match(r"\| [1-6]\. ", l)]
+    assert len(claims) == 6
+    family = [l for l in lines if l.startswith("| `family-")]
+    assert len(family) == 20
+    repairs = {"moment_limit", "anti_windup", "nussbaum_start", "nussbaum_lobe", "chi_dead_zone", "critic_projection",
+               "reward_margin", "critic_scaling", "gain_scaling"}
+    rows = {m.group(1): l for l in lines if (m := re.match(r"\| [^|]*\(`([a-z_]+)`\) \|", l))}
+    assert set(rows) == repairs, sorted(set(rows) ^ repairs)
+    for key, l in rows.items():
+        assert l.rstrip().endswith("| breaks without it |"), f"{key}: {l}"
