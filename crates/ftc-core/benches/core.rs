@@ -1,8 +1,8 @@
-//! Criterion benchmarks of the core (issue 6 part 1, issue 2 "Performance").
+//! Criterion benchmarks of the core: updates, plant step and closed loop against their targets.
 //!
 //! Run: `cargo bench -p ftc-core` (add `-- --quick` for a fast, noisier pass).
 //! After criterion's own report, a summary table prints the *median* of every benchmark and
-//! the ratio to its target (issue 2/6): controller update ≤ 1 µs, plant RK4 step of 1 ms
+//! the ratio to its target (docs/benchmarks.md): controller update ≤ 1 µs, plant RK4 step of 1 ms
 //! ≤ 0.5 µs, 30 s closed loop at 1 kHz ≥ 1000× real time.
 //!
 //! Inputs are realistic, not synthetic: each controller is fed the measurement/reference

@@ -1,7 +1,7 @@
-//! The floor of one FTC update (issue 6, part 3): count its floating-point operations and
-//! transcendental calls, measure this machine's throughput for each kind, derive a lower
-//! bound in ns, and report the measured median update as a multiple of it. One run, one
-//! process, so the ratio is measured under the same conditions.
+//! The floor of one FTC update (how far the update is from the hardware): count its
+//! floating-point operations and transcendental calls, measure this machine's throughput for
+//! each kind, derive a lower bound in ns, and report the measured median update as a multiple
+//! of it. One run, one process, so the ratio is measured under the same conditions.
 //!
 //! cargo run --release -p ftc-core --example floor            (prints a table and JSON)
 //!

@@ -1,4 +1,5 @@
-//! Zero heap allocations per controller update and per plant step (issue 2, issue 6).
+//! Zero heap allocations per controller update and per plant step: the core must run on a
+//! flight computer without an allocator in the loop.
 //!
 //! A counting global allocator wraps the system allocator. Every controller and the plant
 //! are built first (construction may allocate nothing either, but that is not the claim);
