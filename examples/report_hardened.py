@@ -224,6 +224,33 @@ def repair_runs(log, workers):
     return out
 
 
+TRADE_AIRFRAMES = ["small", "lee"]  # the airframes with the 0.05 s motor lag
+TRADE_K1 = [12.0, 6.0]
+
+
+def trade_off_rows(log, workers):
+    """The attitude gain k₁ against the two family targets it pulls apart: RMS under the
+    vehicle's disturbances (nominal) and the 2 % settling of the roll step."""
+    jobs = []
+    for af in TRADE_AIRFRAMES:
+        for k1 in TRADE_K1:
+            for kind in ("nominal", "roll-step"):
+                sc = with_changes(preset(f"family-{af}-{kind}"), f"family-{af}-{kind}--k1-{k1:g}", {C + "k1": [k1] * 3})
+                jobs.append((af, k1, kind, sc))
+    with ThreadPoolExecutor(workers) as ex:
+        runs = list(ex.map(lambda j: (*j, simulate_native(j[3])), jobs))
+    rows = {}
+    for af, k1, kind, sc, run in runs:
+        r = rows.setdefault((af, k1), {"tau_m": sc["plant"]["rotors"]["time_constant"]})
+        if kind == "nominal":
+            r["rms"] = max(metrics(run, sc)["rms_error"])
+        else:
+            r["settling"] = settling(run)
+            r["at_limit"] = at_limit_axes(run, sc)
+    log(f"  k1 trade-off: {len(jobs)} runs")
+    return rows
+
+
 def gain_scaling_rows(log, workers):
     """Family, no fault: the share of time a command sits at its limit with and without
     gain scaling (without it the dimensionless gains are read as N·m/(rad/s))."""
@@ -272,6 +299,7 @@ def run(img_dir, duration, log, workers=2):
     # The ablations keep their full horizons even in a quick report: they are native and cheap.
     res["repairs"] = repair_runs(log, workers)
     res["gain_scaling"] = gain_scaling_rows(log, workers)
+    res["trade_off"] = trade_off_rows(log, workers)
     # Figures: Case 1 roll and yaw of both laws; Case 2 attitude; the long run's χ and ĥ.
     c1 = {"paper": [], "hardened": []}
     for o in OFFSETS:
@@ -450,6 +478,25 @@ def section(res, rel):
     L += ["", "Without gain scaling the RMS error is no worse (" + "; ".join(
         f"{af} {fmt(gs[af][True][1])} / {fmt(gs[af][False][1])} rad" for af in AIRFRAMES)
         + ", with / without): the cost is a command that chatters between its limits, which RMS does not see.", ""]
+    L += trade_off_text(res["trade_off"])
     if "hardened_long_run" in res["figs"]:
         L += [f"![χ and ĥ over {LONG_RUN:g} s]({rel}/{res['figs']['hardened_long_run'].name})", ""]
     return "\n".join(L)
+
+
+def trade_off_text(rows):
+    """Why the family's roll steps miss 0.5 s on the airframes with a slow motor."""
+    L = ["### Where the family misses its targets", "",
+         f"The roll steps of {' and '.join(TRADE_AIRFRAMES)} (the airframes with the slowest motors) miss {SETTLE_TARGET} s. "
+         f"Their nominal and roll-step scenarios rerun with the attitude gain k₁ at {' and '.join(fmt(k) for k in TRADE_K1)} 1/s "
+         "show the two targets pulling apart:", "",
+         "| airframe | motor lag τ_m (s) | k₁ (1/s) | nominal: max RMS (rad) | roll step: 2 % settling (s) | roll step: time at limit (axis) |",
+         "|---|---|---|---|---|---|"]
+    for (af, k1), r in rows.items():
+        st = "not settled" if r["settling"] is None else fmt(r["settling"])
+        L.append(f"| {af} | {fmt(r['tau_m'])} | {fmt(k1)} | {fmt(r['rms'])} | {st} | {at_limit_txt(r['at_limit'])} |")
+    both = [f"{af} k₁ = {fmt(k1)}" for (af, k1), r in rows.items()
+            if r["rms"] < RMS_NOMINAL and r["settling"] is not None and r["settling"] <= SETTLE_TARGET]
+    L += ["", f"Settings meeting both RMS < {RMS_NOMINAL} and settling ≤ {SETTLE_TARGET} s: {', '.join(both) or 'none'}. "
+          "A gain that follows the actuator's bandwidth, or a step reference shaped to the authority, is the open repair.", ""]
+    return L
