@@ -24,8 +24,10 @@ use ftc_core::kinematics::{euler_rate_matrix, euler_rate_matrix_inverse};
 use ftc_core::nussbaum::nussbaum;
 use ftc_core::rbf::RbfEval;
 use ftc_core::scenario::{resolve_preset, Scenario};
-use ftc_core::sim::simulate;
-use ftc_core::{ControllerParams, Ftc, FtcParams, Measurement, Plant, Reference, SmcNdo, Vec3};
+use ftc_core::sim::{sample, simulate};
+use ftc_core::{
+    Controller, ControllerParams, Ftc, FtcParams, Measurement, Plant, Reference, SmcNdo, Vec3,
+};
 use std::hint::black_box;
 use std::path::PathBuf;
 use std::time::Duration;
@@ -256,17 +258,12 @@ fn bench_closed_loop<M: CMeasurement>(c: &mut Criterion<M>, suffix: &str) {
 
 /// plant output → reference(t_k) → controller.update(h) → plant.step(h, τ), as `sim` does.
 fn bare_loop(s: &Scenario) -> f64 {
-    let ControllerParams::Ftc { params } = s.controller else { unreachable!("FTC preset") };
-    let mut ctl = Box::new(Ftc::new(params).unwrap_or_else(|e| unreachable!("{e}")));
+    let mut ctl = Box::new(Controller::new(&s.controller).unwrap_or_else(|e| unreachable!("{e}")));
     let mut plant = Plant::new(s.plant).unwrap_or_else(|e| unreachable!("{e}"));
     let h = s.step;
     for k in 0..s.steps() {
-        let t = k as f64 * h;
-        plant.set_time(t);
-        let m = plant.measurement();
-        let r = s.reference.at(t);
-        let tau = ctl.update(&m, &r, h).map(|m| m.to_vec()).unwrap_or_else(|_| Vec3::zeros());
-        let _ = plant.step(h, &tau);
+        // A refused sample leaves the states as they were; the presets never refuse one.
+        let _ = sample(&mut plant, &mut ctl, &s.reference, k as f64 * h, h);
     }
     plant.output().attitude[0]
 }

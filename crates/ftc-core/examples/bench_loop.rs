@@ -19,8 +19,8 @@
 #[path = "../benches/cpu_clock.rs"]
 mod cpu_clock;
 use ftc_core::scenario::{resolve_preset, Scenario};
-use ftc_core::sim::simulate;
-use ftc_core::{Controller, Plant, Vec3};
+use ftc_core::sim::{sample, simulate};
+use ftc_core::{Controller, Plant};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::hint::black_box;
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering::Relaxed};
@@ -92,12 +92,8 @@ fn bare(s: &Scenario) -> BareResult {
     let c0 = thread_cpu();
     let t0 = Instant::now();
     for k in 0..n {
-        let t = k as f64 * h;
-        plant.set_time(t);
-        let m = plant.measurement();
-        let r = s.reference.at(t);
-        let tau = ctl.update(&m, &r, h).map(|m| m.to_vec()).unwrap_or_else(|_| Vec3::zeros());
-        let _ = plant.step(h, &tau);
+        // A refused sample leaves the states as they were; the presets never refuse one.
+        let _ = sample(&mut plant, &mut ctl, &s.reference, k as f64 * h, h);
     }
     let seconds = t0.elapsed().as_secs_f64();
     let cpu_seconds = thread_cpu() - c0;

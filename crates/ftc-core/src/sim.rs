@@ -4,13 +4,55 @@
 //! controller before the plant (Gauss–Seidel) reproduces this exactly.
 
 use crate::controller::Controller;
-use crate::error::ParamError;
+use crate::error::{ParamError, UpdateError};
 use crate::ftc::{constraint_boundary, FtcParams};
-use crate::plant::Plant;
+use crate::plant::{Plant, PlantOutput, StepError};
+use crate::reference::ReferenceProfile;
 use crate::scenario::Scenario;
-use crate::types::{Measurement, Vec3};
+use crate::types::{Measurement, Moments, Reference, Vec3};
 use crate::ControllerParams;
 use serde::Serialize;
+
+/// What one closed-loop sample read and did.
+#[derive(Debug, Clone, Copy)]
+pub struct Sample {
+    /// The plant's attitude and rates at t.
+    pub measurement: Measurement,
+    /// γc(t) and its derivative.
+    pub reference: Reference,
+    /// The controller's command, held over [t, t + h].
+    pub command: Moments,
+    /// The plant's output at t + h (attitude, rates, applied moments, saturation).
+    pub after: PlantOutput,
+}
+
+/// Why a closed-loop sample stopped; the failing part's state is untouched.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SampleError {
+    Controller(UpdateError),
+    Plant(StepError),
+}
+
+/// One sample of the closed loop at t, in the order of the module doc: the plant's output
+/// and γc(t) go to the controller, whose command drives the plant over [t, t + h]. Every
+/// runner (the simulator, the benchmarks, the allocation test) steps through this.
+#[inline]
+pub fn sample(
+    plant: &mut Plant,
+    controller: &mut Controller,
+    reference: &ReferenceProfile,
+    t: f64,
+    h: f64,
+) -> Result<Sample, SampleError> {
+    plant.set_time(t);
+    let out = *plant.output();
+    let measurement = Measurement { attitude: out.attitude.into(), rates: out.rates.into() };
+    let reference = reference.at(t);
+    let command =
+        controller.update(&measurement, &reference, h).map_err(SampleError::Controller)?;
+    let after = *plant.step(h, &command.to_vec()).map_err(SampleError::Plant)?;
+    Ok(Sample { measurement, reference, command, after })
+}
 
 /// Logged channels, in CSV column order.
 pub const CHANNELS: [&str; 38] = [
@@ -187,16 +229,13 @@ impl ClosedLoop {
     fn one_step(&mut self) -> Result<[f64; CHANNELS.len()], String> {
         let h = self.scenario.step;
         let t = self.k as f64 * h;
-        self.plant.set_time(t);
-        let out = *self.plant.output();
-        let meas = Measurement { attitude: out.attitude.into(), rates: out.rates.into() };
-        let reference = self.scenario.reference.at(t);
-        let tau = self
-            .controller
-            .update(&meas, &reference, h)
-            .map_err(|e| format!("t = {t}: controller: {e}"))?;
-        let tau_v = tau.to_vec();
-        let after = *self.plant.step(h, &tau_v).map_err(|e| format!("t = {t}: plant: {e}"))?;
+        let Sample { measurement: meas, reference, command: tau, after } =
+            sample(&mut self.plant, &mut self.controller, &self.scenario.reference, t, h).map_err(
+                |e| match e {
+                    SampleError::Controller(e) => format!("t = {t}: controller: {e}"),
+                    SampleError::Plant(e) => format!("t = {t}: plant: {e}"),
+                },
+            )?;
         let mut row = [0.0f64; CHANNELS.len()];
         row[0] = t;
         row[1..4].copy_from_slice(&meas.attitude);

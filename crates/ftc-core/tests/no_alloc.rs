@@ -12,6 +12,7 @@
 #![allow(clippy::expect_used)]
 
 use ftc_core::scenario::{presets, Scenario};
+use ftc_core::sim::sample;
 use ftc_core::{Controller, Plant, Vec3};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -55,7 +56,7 @@ fn events() -> u64 {
     EVENTS.with(|c| c.get())
 }
 
-/// Runs the scenario's closed loop (same order as `sim`) and returns the number of steps.
+/// Runs the scenario's closed loop through `sim::sample` and returns the number of steps.
 fn check_scenario(s: &Scenario) -> usize {
     let mut ctl = Box::new(Controller::new(&s.controller).expect("valid preset"));
     let mut plant = Plant::new(s.plant).expect("valid preset");
@@ -63,30 +64,16 @@ fn check_scenario(s: &Scenario) -> usize {
     let n = s.steps();
     for k in 0..n {
         let t = k as f64 * h;
-        plant.set_time(t);
-        let m = plant.measurement();
-        let r = s.reference.at(t);
-
         let before = events();
-        let tau = ctl.update(&m, &r, h);
-        let during_update = events() - before;
+        let out = sample(&mut plant, &mut ctl, &s.reference, t, h).expect("finite closed loop");
+        let during = events() - before;
         assert_eq!(
-            during_update, 0,
-            "{}: controller update at t = {t} touched the heap {during_update} times",
+            during, 0,
+            "{}: the closed-loop sample at t = {t} (controller update and plant step) touched \
+             the heap {during} times",
             s.name
         );
-        let tau = tau.expect("finite closed loop").to_vec();
-
-        let before = events();
-        let out = plant.step(h, &tau).expect("finite command");
-        let x = out.attitude[0];
-        let during_step = events() - before;
-        assert_eq!(
-            during_step, 0,
-            "{}: plant step at t = {t} touched the heap {during_step} times",
-            s.name
-        );
-        assert!(x.is_finite());
+        assert!(out.after.attitude[0].is_finite());
     }
     n
 }
