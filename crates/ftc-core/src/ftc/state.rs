@@ -1,4 +1,5 @@
-//! A snapshot of every adaptive and filter state, for FMU get/set/serialise.
+//! A snapshot of every adaptive and filter state, for FMU get/set/serialise (the order of
+//! its serialisation is the visitor of `crate::state`).
 
 use super::status::FtcStatus;
 use super::CRITIC_DELAY_CAPACITY;
@@ -24,22 +25,4 @@ pub struct FtcState {
     pub critic_dt: f64,
     pub last_output: Vec3,
     pub status: FtcStatus,
-}
-
-impl FtcState {
-    /// Every f64 of the state in a fixed order (for serialisation); `head`, `samples` and
-    /// `delay` are integers and not included.
-    pub fn for_each_f64(&self, mut f: impl FnMut(f64)) {
-        self.critic_weights.iter().for_each(|v| f(*v));
-        self.actor_weights.iter().for_each(|v| f(*v));
-        self.kappa_hat.iter().for_each(|v| f(*v));
-        self.chi.iter().for_each(|v| f(*v));
-        f(self.h_hat);
-        self.filtered_omega_c.iter().for_each(|v| f(*v));
-        self.interval_cost.iter().for_each(|v| f(*v));
-        self.history_features.iter().for_each(|h| h.iter().for_each(|v| f(*v)));
-        self.history_reward.iter().for_each(|r| r.iter().for_each(|v| f(*v)));
-        self.last_output.iter().for_each(|v| f(*v));
-        f(self.critic_dt);
-    }
 }
