@@ -213,6 +213,19 @@ struct Regime {
     rotor_stuck_on: bool,
 }
 
+/// d(t) through a one-entry cache keyed by the bits of t: a step starts where the previous
+/// one ended, so its first evaluation is a hit.
+#[inline]
+fn cached_disturbance(cache: &mut (u64, Vec3), dist: &Disturbance, t: f64) -> Vec3 {
+    if cache.0 == t.to_bits() {
+        cache.1
+    } else {
+        let d = dist.at(t);
+        *cache = (t.to_bits(), d);
+        d
+    }
+}
+
 impl Plant {
     /// A plant at t = 0 in its initial state. Fails on invalid parameters.
     pub fn new(params: PlantParams) -> Result<Self, ParamError> {
@@ -460,13 +473,8 @@ impl Plant {
         let r = self.regime_at(t1);
         self.last.attitude = self.attitude;
         self.last.rates = self.rates;
-        self.last.disturbance = if self.dist_cache.0 == t1.to_bits() {
-            self.dist_cache.1
-        } else {
-            let d = self.params.disturbance.at(t1);
-            self.dist_cache = (t1.to_bits(), d);
-            d
-        };
+        self.last.disturbance =
+            cached_disturbance(&mut self.dist_cache, &self.params.disturbance, t1);
         self.last.inertia = if r.offset_on { self.inertia_after } else { self.inertia_before };
         if !self.params.rotor_level {
             let lim = Vec3::from(self.params.moment_limit);
@@ -509,15 +517,7 @@ impl Plant {
         };
         let (model, mass, dist) = (p.eccentric, p.mass, p.disturbance);
         let dist_cache = &mut self.dist_cache;
-        let mut dist_at = |t: f64| -> Vec3 {
-            if dist_cache.0 == t.to_bits() {
-                dist_cache.1
-            } else {
-                let d = dist.at(t);
-                *dist_cache = (t.to_bits(), d);
-                d
-            }
-        };
+        let mut dist_at = |t: f64| cached_disturbance(dist_cache, &dist, t);
         let deriv = |d: Vec3, v: &Vec3, g: &Vec3, w: &Vec3| -> (Vec3, Vec3) {
             let lam = eccentric_moment(model, v, &rho, mass);
             // (1): γ̇ = ℜ(γ)ω.  (3): J ω̇ = −ω^× J ω + Λ + v + d, v from the rotors.
@@ -564,15 +564,7 @@ impl Plant {
         let dist = p.disturbance;
         // d(t) through the cache (hit: the previous step ended at this very t).
         let dist_cache = &mut self.dist_cache;
-        let mut dist_at = |t: f64| -> Vec3 {
-            if dist_cache.0 == t.to_bits() {
-                dist_cache.1
-            } else {
-                let d = dist.at(t);
-                *dist_cache = (t.to_bits(), d);
-                d
-            }
-        };
+        let mut dist_at = |t: f64| cached_disturbance(dist_cache, &dist, t);
         let rate_cache = &self.rate_cache;
         let rate_matrix = |g: &Vec3| -> Mat3 {
             if rate_cache.0 == bits3(g) {
