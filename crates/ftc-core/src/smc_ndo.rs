@@ -200,11 +200,7 @@ impl SmcNdo {
         dt: f64,
     ) -> Result<Moments, UpdateError> {
         let UpdateInputs { gamma, omega, gamma_c, gamma_c_dot } =
-            check_update_inputs(meas, reference, dt).inspect_err(|e| {
-                if matches!(e, UpdateError::NonFiniteInput { .. }) {
-                    self.status.rejected_inputs = self.status.rejected_inputs.saturating_add(1);
-                }
-            })?;
+            check_update_inputs(meas, reference, dt, &mut self.status.rejected_inputs)?;
         let pr = self.params;
         let z2 = gamma - gamma_c;
         let omega_r = euler_rate_matrix_inverse(&gamma)

@@ -55,11 +55,13 @@ pub(crate) struct UpdateInputs {
 }
 
 /// The one input check of every controller's `update`: dt finite and > 0, then every
-/// measurement and reference component finite (the error names the first bad field).
+/// measurement and reference component finite (the error names the first bad field; such a
+/// refusal is counted in `rejected_inputs`, the controller status's counter).
 pub(crate) fn check_update_inputs(
     meas: &Measurement,
     reference: &Reference,
     dt: f64,
+    rejected_inputs: &mut u32,
 ) -> Result<UpdateInputs, crate::error::UpdateError> {
     use crate::error::UpdateError;
     if !(dt.is_finite() && dt > 0.0) {
@@ -87,6 +89,7 @@ pub(crate) fn check_update_inputs(
     if let Some((field, value)) =
         NAMES.iter().zip(values.iter()).find(|(_, v)| !v.is_finite()).map(|(n, v)| (*n, *v))
     {
+        *rejected_inputs = rejected_inputs.saturating_add(1);
         return Err(UpdateError::NonFiniteInput { field, value });
     }
     Ok(UpdateInputs {

@@ -193,11 +193,7 @@ impl Ftc {
         dt: f64,
     ) -> Result<Moments, UpdateError> {
         let UpdateInputs { gamma, omega, gamma_c, gamma_c_dot } =
-            check_update_inputs(meas, reference, dt).inspect_err(|e| {
-                if matches!(e, UpdateError::NonFiniteInput { .. }) {
-                    self.status.rejected_inputs = self.status.rejected_inputs.saturating_add(1);
-                }
-            })?;
+            check_update_inputs(meas, reference, dt, &mut self.status.rejected_inputs)?;
         let co = self.coordinates(&gamma, &gamma_c);
         let cr = self.critic_step(&co, dt);
         let vc = self.virtual_control(&co, &gamma_c_dot, &cr.penalty, dt);
