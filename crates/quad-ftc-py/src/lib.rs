@@ -71,6 +71,21 @@ fn vec3(a: &PyReadonlyArray1<'_, f64>, name: &str) -> PyResult<[f64; 3]> {
         .map_err(|_| err(format!("{name}: expected 3 float64 values, got {}", s.len())))
 }
 
+/// The four arrays of a controller's `update`, each checked for length 3 by name.
+fn update_inputs(
+    attitude: &PyReadonlyArray1<'_, f64>,
+    rates: &PyReadonlyArray1<'_, f64>,
+    ref_attitude: &PyReadonlyArray1<'_, f64>,
+    ref_rate: &PyReadonlyArray1<'_, f64>,
+) -> PyResult<(Measurement, CoreReference)> {
+    let m = Measurement { attitude: vec3(attitude, "attitude")?, rates: vec3(rates, "rates")? };
+    let r = CoreReference {
+        attitude: vec3(ref_attitude, "ref_attitude")?,
+        rate: vec3(ref_rate, "ref_rate")?,
+    };
+    Ok((m, r))
+}
+
 fn array3<'py>(py: Python<'py>, v: [f64; 3]) -> Bound<'py, PyArray1<f64>> {
     PyArray1::from_slice(py, &v)
 }
@@ -156,12 +171,7 @@ impl Ftc {
         ref_rate: PyReadonlyArray1<'py, f64>,
         dt: f64,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let m =
-            Measurement { attitude: vec3(&attitude, "attitude")?, rates: vec3(&rates, "rates")? };
-        let r = CoreReference {
-            attitude: vec3(&ref_attitude, "ref_attitude")?,
-            rate: vec3(&ref_rate, "ref_rate")?,
-        };
+        let (m, r) = update_inputs(&attitude, &rates, &ref_attitude, &ref_rate)?;
         let tau = self.inner.update(&m, &r, dt).map_err(err)?;
         Ok(array3(py, tau.to_array()))
     }
@@ -203,12 +213,7 @@ impl SmcNdo {
         ref_rate: PyReadonlyArray1<'py, f64>,
         dt: f64,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let m =
-            Measurement { attitude: vec3(&attitude, "attitude")?, rates: vec3(&rates, "rates")? };
-        let r = CoreReference {
-            attitude: vec3(&ref_attitude, "ref_attitude")?,
-            rate: vec3(&ref_rate, "ref_rate")?,
-        };
+        let (m, r) = update_inputs(&attitude, &rates, &ref_attitude, &ref_rate)?;
         let tau = self.inner.update(&m, &r, dt).map_err(err)?;
         Ok(array3(py, tau.to_array()))
     }
