@@ -18,6 +18,20 @@ def _thin(x, k=5):
     return x[::k]
 
 
+def _offset_panel(ax, members, channel, reference, title):
+    """One Case 1 panel: a line per CoM offset, the reference, the fault (5 s) and shift (10 s)."""
+    for (label, run), col in zip(members, OFFSET_COLOURS):
+        ax.plot(_thin(run["time"]), _thin(run[channel]), color=col, lw=0.9, label=label)
+    if reference and members:
+        r = members[0][1]
+        ax.plot(_thin(r["time"]), _thin(r[reference]), "k--", lw=1.0, label="reference")
+    ax.set_title(title, fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.axvline(5.0, color="grey", lw=0.6, ls=":")
+    ax.axvline(10.0, color="grey", lw=0.6, ls=":")
+    ax.legend(fontsize=7, loc="upper right", ncol=2)
+
+
 def case1_grid(runs, channel, path, ylabel, title, reference=None):
     """2×2: rows = gain sets, columns = controllers; one line per CoM offset.
     `runs[(gains, controller)]` is a list of (label, run)."""
@@ -27,20 +41,11 @@ def case1_grid(runs, channel, path, ylabel, title, reference=None):
     for i, g in enumerate(gains):
         for j, c in enumerate(ctrls):
             ax = axs[i][j]
-            members = runs.get((g, c), [])
-            for (label, run), col in zip(members, OFFSET_COLOURS):
-                ax.plot(_thin(run["time"]), _thin(run[channel]), color=col, lw=0.9, label=label)
-            if reference and members:
-                r = members[0][1]
-                ax.plot(_thin(r["time"]), _thin(r[reference]), "k--", lw=1.0, label="reference")
-            ax.set_title(f"{'FTC' if c == 'ftc' else 'SMC+NDO'}, {'paper' if g == 'paper' else 'tuned'} gains", fontsize=10)
-            ax.grid(alpha=0.3)
+            _offset_panel(ax, runs.get((g, c), []), channel, reference,
+                          f"{'FTC' if c == 'ftc' else 'SMC+NDO'}, {'paper' if g == 'paper' else 'tuned'} gains")
             ax.set_ylabel(ylabel)
             if i == len(gains) - 1:
                 ax.set_xlabel("time (s)")
-            ax.axvline(5.0, color="grey", lw=0.6, ls=":")
-            ax.axvline(10.0, color="grey", lw=0.6, ls=":")
-            ax.legend(fontsize=7, loc="upper right", ncol=2)
     fig.suptitle(title)
     fig.tight_layout()
     savefig(fig, path)
@@ -51,18 +56,8 @@ def law_grid(runs, channel, path, ylabel, title, reference=None):
     `runs[law]` is a list of (label, run)."""
     fig, axs = plt.subplots(1, 2, figsize=(12, 3.8), sharey=True)
     for ax, law in zip(axs, ("paper", "hardened")):
-        members = runs.get(law, [])
-        for (label, run), col in zip(members, OFFSET_COLOURS):
-            ax.plot(_thin(run["time"]), _thin(run[channel]), color=col, lw=0.9, label=label)
-        if reference and members:
-            r = members[0][1]
-            ax.plot(_thin(r["time"]), _thin(r[reference]), "k--", lw=1.0, label="reference")
-        ax.set_title("paper's law" if law == "paper" else "hardened law", fontsize=10)
+        _offset_panel(ax, runs.get(law, []), channel, reference, "paper's law" if law == "paper" else "hardened law")
         ax.set_xlabel("time (s)")
-        ax.grid(alpha=0.3)
-        ax.axvline(5.0, color="grey", lw=0.6, ls=":")
-        ax.axvline(10.0, color="grey", lw=0.6, ls=":")
-        ax.legend(fontsize=7, loc="upper right", ncol=2)
     axs[0].set_ylabel(ylabel)
     fig.suptitle(title)
     fig.tight_layout()

@@ -8,13 +8,12 @@ native (`ftc simulate`); tests/python/test_hardened_fmu.py shows the FMUs give t
 """
 from __future__ import annotations
 
-import copy
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
 import ftc_plots
-from ftc_results import AXES, boundary, fmt, metrics, preset, simulate_native
+from ftc_results import AXES, boundary, fmt, metrics, preset, simulate_native, variant
 
 OFFSETS = ["dx-m4cm", "dx-m1cm", "dx-p3cm", "dx-p4.5cm"]
 AIRFRAMES = ["crazyflie", "small", "iris", "lee"]
@@ -31,18 +30,9 @@ PINNED = 0.5  # a command at its limit more than half of the run is pinned (bang
 
 
 def with_changes(sc, name, changes):
-    """Copy of `sc` named `name` with dotted-path changes ("controller.params.ka": 1.0)."""
-    s = copy.deepcopy(sc)
-    s["name"] = name
-    for path, v in changes.items():
-        node = s
-        keys = path.split(".")
-        for k in keys[:-1]:
-            node = node[k]
-        if keys[-1] not in node:
-            raise KeyError(f"{path}: no such field in scenario {sc['name']}")
-        node[keys[-1]] = v
-    return s
+    """Copy of `sc` named `name` with dotted-path changes ("controller.params.ka": 1.0):
+    ftc_results.variant with its `__` separators spelled as dots."""
+    return variant(sc, name, **{path.replace(".", "__"): v for path, v in changes.items()})
 
 
 H = "controller.params.hardened."
