@@ -29,9 +29,11 @@ import tempfile
 import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2OK
+from fmpy.fmi3 import FMU3Slave
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FMU_DIR = os.path.join(ROOT, "target", "fmu")
+FMU3_DIR = os.path.join(FMU_DIR, "fmi3")
 CONTROLLERS = ("FtcController", "SmcNdoController")
 
 # Recorded name -> (FMU role, variable name, when): "pre" = before the step of t_k, "post" = after.
@@ -141,18 +143,113 @@ class Unit:
         shutil.rmtree(self.unzipdir, ignore_errors=True)
 
 
-class CoSim:
-    """Reference -> controller -> plant, connected by name (see the module docstring)."""
+class Unit3(Unit):
+    """The same unit through FMI 3.0 Co-Simulation (target/fmu/fmi3/*.fmu, fmpy's FMU3Slave).
 
-    def __init__(self, controller="FtcController", fmu_dir=FMU_DIR):
+    With event_mode=False the controller ticks its sample clock itself inside fmi3DoStep. With
+    event_mode=True the master ticks it: before each step it enters the event mode, sets the
+    inputs, activates `sample_clock` and updates the discrete states, then returns to the step
+    mode; fmi3DoStep only advances time. Both give the FMI 2.0 loop's numbers."""
+
+    def __init__(self, name, fmu_dir, instance_name=None, unzip_root=None, event_mode=False):
+        path = os.path.join(fmu_dir, name + ".fmu")
+        if not os.path.exists(path):
+            raise FileNotFoundError(f"{path} not found; run `cargo xtask fmu`")
+        self.name = name
+        self.md = read_model_description(path)
+        self.unzipdir = extract(path, unzipdir=tempfile.mkdtemp(prefix=name + "-", dir=unzip_root))
+        self.vars = {v.name: v for v in self.md.modelVariables}
+        self.messages = []
+        self.clock = [v.valueReference for v in self.md.modelVariables if v.type == "Clock"]
+        self.event_mode = event_mode and bool(self.clock)
+        self.fmu = FMU3Slave(guid=self.md.guid, unzipDirectory=self.unzipdir, modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance_name or name)
+        self.fmu.instantiate(eventModeUsed=self.event_mode, logMessage=lambda env, status, cat, msg: self.messages.append((status, cat, msg)))
+        self.outputs = [v.name for v in self.md.modelVariables if v.causality == "output" and v.type == "Float64"]
+        self.inputs = [v.name for v in self.md.modelVariables if v.causality == "input" and v.type == "Float64"]
+        self.out_index = {n: i for i, n in enumerate(self.outputs)}
+        self.out = np.zeros(len(self.outputs))
+        self.inp = np.zeros(len(self.inputs))
+        self._out_vr = [self.vars[n].valueReference for n in self.outputs]
+        self._in_vr = [self.vars[n].valueReference for n in self.inputs]
+
+    def keep_inputs(self, names):
+        self.inputs = [n for n in self.inputs if n in names]
+        self._in_vr = [self.vars[n].valueReference for n in self.inputs]
+        self.inp = np.zeros(len(self.inputs))
+
+    def set(self, **params):
+        for k, value in params.items():
+            if k not in self.vars:
+                raise KeyError(f"{self.name} has no variable `{k}`")
+            v = self.vars[k]
+            if v.type == "Float64":
+                self.fmu.setFloat64([v.valueReference], [float(value)])
+            elif v.type == "Int32":
+                self.fmu.setInt32([v.valueReference], [int(value)])
+            elif v.type == "Enumeration":
+                self.fmu.setInt64([v.valueReference], [int(value)])
+            elif v.type == "Boolean":
+                self.fmu.setBoolean([v.valueReference], [bool(value)])
+            else:
+                raise TypeError(f"{k}: type {v.type} not supported")
+
+    def initialize(self, start, stop):
+        self.fmu.enterInitializationMode(startTime=start, stopTime=stop)
+        self.fmu.exitInitializationMode()
+        if self.event_mode:
+            self.fmu.enterStepMode()
+
+    def read_outputs(self):
+        self.out[:] = self.fmu.getFloat64(self._out_vr)
+
+    def write_inputs(self):
+        if self.inputs:
+            self.fmu.setFloat64(self._in_vr, list(self.inp))
+
+    def do_step(self, t, h):
+        if self.event_mode:
+            self.fmu.enterEventMode()
+            self.write_inputs()
+            self.fmu.setClock(self.clock, [True])
+            self.fmu.updateDiscreteStates()
+            self.fmu.enterStepMode()
+        self.fmu.doStep(t, h)
+
+    def free(self):
+        try:
+            self.fmu.terminate()
+        except Exception:
+            pass
+        self.fmu.freeInstance()
+        shutil.rmtree(self.unzipdir, ignore_errors=True)
+
+
+class CoSim:
+    """Reference -> controller -> plant, connected by name (see the module docstring).
+    fmi=3 loads the FMI 3.0 FMUs (Unit3); event_mode=True lets the master tick the
+    controller's clock."""
+
+    def __init__(self, controller="FtcController", fmu_dir=None, fmi=2, event_mode=False):
         if controller not in CONTROLLERS:
             raise ValueError(f"controller must be one of {CONTROLLERS}")
+        if fmi not in (2, 3):
+            raise ValueError(f"fmi must be 2 or 3, not {fmi!r}")
         self.controller_name = controller
-        self.units = {
-            "controller": Unit(controller, fmu_dir),
-            "plant": Unit("QuadrotorPlant", fmu_dir),
-            "reference": Unit("AttitudeReference", fmu_dir),
-        }
+        self.fmi = fmi
+        if fmi == 3:
+            fmu_dir = fmu_dir or FMU3_DIR
+            self.units = {
+                "controller": Unit3(controller, fmu_dir, event_mode=event_mode),
+                "plant": Unit3("QuadrotorPlant", fmu_dir),
+                "reference": Unit3("AttitudeReference", fmu_dir),
+            }
+        else:
+            fmu_dir = fmu_dir or FMU_DIR
+            self.units = {
+                "controller": Unit(controller, fmu_dir),
+                "plant": Unit("QuadrotorPlant", fmu_dir),
+                "reference": Unit("AttitudeReference", fmu_dir),
+            }
         self.by_name = {u.name: u for u in self.units.values()}
         # Connections by name: for each input, the unit whose output has the same name; an
         # input that no unit provides (the plant's `thrust`) keeps the FMU's own value.
@@ -187,6 +284,9 @@ class CoSim:
 
     def initialize(self, start=0.0, stop=30.0):
         for u in self.units.values():
+            if self.fmi == 3:
+                u.initialize(start, stop)
+                continue
             u.check(u.fmu.fmi2SetupExperiment(u.fmu.component, 0, 0.0, start, 1, stop), "setupExperiment")
             u.check(u.fmu.fmi2EnterInitializationMode(u.fmu.component), "enterInitializationMode")
             u.check(u.fmu.fmi2ExitInitializationMode(u.fmu.component), "exitInitializationMode")
@@ -231,9 +331,9 @@ class CoSim:
         return data
 
 
-def run_case(controller="FtcController", plant=None, ctrl=None, reference=None, stop=30.0, step=1e-3, fmu_dir=FMU_DIR):
+def run_case(controller="FtcController", plant=None, ctrl=None, reference=None, stop=30.0, step=1e-3, fmu_dir=None, fmi=2, event_mode=False):
     """Convenience: one run with parameter dicts for the plant, controller and reference."""
-    with CoSim(controller, fmu_dir) as sim:
+    with CoSim(controller, fmu_dir, fmi=fmi, event_mode=event_mode) as sim:
         if plant:
             sim.set("QuadrotorPlant", **plant)
         if ctrl:

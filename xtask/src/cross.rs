@@ -23,12 +23,14 @@ pub fn platforms() -> Vec<Platform> {
     vec![
         Platform {
             folder: "win64",
+            tuple: "x86_64-windows",
             triple: Some("x86_64-pc-windows-gnu"),
             lib_file: |c| format!("{c}.dll"),
             lib_ext: "dll",
         },
         Platform {
             folder: "aarch64-linux",
+            tuple: "aarch64-linux",
             triple: Some("aarch64-unknown-linux-gnu"),
             lib_file: |c| format!("lib{c}.so"),
             lib_ext: "so",
@@ -141,7 +143,10 @@ pub fn check(p: &Platform, lib: &Path) -> Result<(), String> {
             if exports.is_empty() {
                 return Err(format!("{}: objdump -p shows no export name table", lib.display()));
             }
-            let bad: Vec<&String> = exports.iter().filter(|s| !s.starts_with("fmi2")).collect();
+            let bad: Vec<&String> = exports
+                .iter()
+                .filter(|s| !(s.starts_with("fmi2") || s.starts_with("fmi3")))
+                .collect();
             if !bad.is_empty() {
                 return Err(format!("{} exports non-FMI symbols: {bad:?}", lib.display()));
             }
@@ -166,7 +171,7 @@ pub fn check(p: &Platform, lib: &Path) -> Result<(), String> {
             let bad: Vec<&str> = syms
                 .lines()
                 .filter_map(|l| l.split_whitespace().nth(2))
-                .filter(|s| !s.starts_with("fmi2"))
+                .filter(|s| !(s.starts_with("fmi2") || s.starts_with("fmi3")))
                 .collect();
             if !bad.is_empty() {
                 return Err(format!(

@@ -1,13 +1,15 @@
-//! `cargo xtask fmu [--bless] [--host-only]`: build the four FMI 2.0 Co-Simulation FMUs
-//! into `target/fmu/`.
+//! `cargo xtask fmu [--bless] [--host-only]`: build the four FMUs, FMI 2.0 Co-Simulation
+//! into `target/fmu/` and FMI 3.0 (Co-Simulation; the controllers also Scheduled Execution)
+//! into `target/fmu/fmi3/`.
 //!
-//! Per FMU: build the cdylib (release; only `fmi2*` exported, stripped — see
-//! `crates/fmu-glue/build_cdylib.rs`), generate modelDescription.xml and
-//! documentation/index.html with the shell's `<Model>-describe` binary (the same variable
-//! table the library uses), compare the XML with `modelDescription/<Model>.xml` (drift is an
-//! error; `--bless` rewrites the checked-in files), check the library's exported symbols and
-//! its `ldd` dependencies, write a reference CSV from the native simulator under `extra/`,
-//! and zip it all with the `zip` crate.
+//! Per FMU: build the cdylib (release; only `fmi2*` and `fmi3*` exported, stripped — see
+//! `crates/fmu-glue/build_cdylib.rs`), generate both modelDescription.xml files,
+//! documentation/index.html and (FMI 3.0) terminalsAndIcons.xml with the shell's
+//! `<Model>-describe` binary (the same variable table the library uses), compare the XML with
+//! `modelDescription/<Model>.xml` and `modelDescription/fmi3/<Model>.xml` (drift is an error;
+//! `--bless` rewrites the checked-in files), check the library's exported symbols and its
+//! `ldd` dependencies, write a reference CSV from the native simulator under `extra/`, and
+//! zip it all with the `zip` crate. The same library goes into both FMUs.
 //!
 //! Platforms: the host (linux64) plus the cross targets of `crate::cross` (win64,
 //! aarch64-linux; built and checked there); `--host-only` keeps only the host.
@@ -109,6 +111,8 @@ const CSV_DECIMATION: usize = 20;
 pub struct Platform {
     /// FMI 2.0 platform folder under binaries/.
     pub folder: &'static str,
+    /// FMI 3.0 platform tuple, the folder under binaries/ of the FMI 3.0 FMU.
+    pub tuple: &'static str,
     /// `--target` triple; None = the host.
     pub triple: Option<&'static str>,
     /// Library file name for crate `c` (lib<c>.so, <c>.dll, lib<c>.dylib).
@@ -120,6 +124,7 @@ fn host_platform() -> Result<Platform, String> {
     match (std::env::consts::OS, std::env::consts::ARCH) {
         ("linux", "x86_64") => Ok(Platform {
             folder: "linux64",
+            tuple: "x86_64-linux",
             triple: None,
             lib_file: |c| format!("lib{c}.so"),
             lib_ext: "so",
@@ -198,7 +203,23 @@ pub fn run(args: &[String]) -> Result<(), String> {
                 drifted.push(md_path.display().to_string());
             }
         }
+        let xml3 = describe(&host_release, f.name, "xml3")?;
+        let md3_path = md_dir.join("fmi3").join(format!("{}.xml", f.name));
+        if std::fs::read_to_string(&md3_path).ok().as_deref() != Some(xml3.as_str()) {
+            if opt.bless {
+                std::fs::create_dir_all(md_dir.join("fmi3"))
+                    .map_err(|e| format!("{}: {e}", md_dir.display()))?;
+                std::fs::write(&md3_path, &xml3)
+                    .map_err(|e| format!("{}: {e}", md3_path.display()))?;
+                println!("fmu: wrote {}", md3_path.display());
+            } else {
+                drifted.push(md3_path.display().to_string());
+            }
+        }
+        let html3 = describe(&host_release, f.name, "html3")?;
+        let terminals = describe(&host_release, f.name, "terminals")?;
         let mut binaries = Vec::new();
+        let mut binaries3 = Vec::new();
         for p in &plats {
             let so = release(p).join((p.lib_file)(&f.package.replace('-', "_")));
             if p.triple.is_none() {
@@ -208,13 +229,38 @@ pub fn run(args: &[String]) -> Result<(), String> {
                 crate::cross::check(p, &so)?;
             }
             let bytes = std::fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
+            // One library serves both versions: it exports the fmi2* and the fmi3* functions.
+            binaries3
+                .push((format!("binaries/{}/{}.{}", p.tuple, f.name, p.lib_ext), bytes.clone()));
             binaries.push((format!("binaries/{}/{}.{}", p.folder, f.name, p.lib_ext), bytes));
         }
         let (csv_name, csv) = reference_csv(f)?;
         let fmu_path = out_dir.join(format!("{}.fmu", f.name));
-        write_zip(&fmu_path, &xml, &html, &binaries, &csv_name, &csv)?;
+        let mut entries: Vec<(&str, &[u8])> = vec![
+            ("modelDescription.xml", xml.as_bytes()),
+            ("documentation/index.html", html.as_bytes()),
+        ];
+        entries.extend(binaries.iter().map(|(n, b)| (n.as_str(), b.as_slice())));
+        entries.push((&csv_name, csv.as_bytes()));
+        write_zip(&fmu_path, &entries)?;
         let size = std::fs::metadata(&fmu_path).map(|m| m.len()).unwrap_or(0);
         println!("fmu: {} ({} bytes)", fmu_path.display(), size);
+
+        let fmu3_path = out_dir.join("fmi3").join(format!("{}.fmu", f.name));
+        std::fs::create_dir_all(out_dir.join("fmi3"))
+            .map_err(|e| format!("{}: {e}", out_dir.display()))?;
+        let mut entries: Vec<(&str, &[u8])> = vec![
+            ("modelDescription.xml", xml3.as_bytes()),
+            ("documentation/index.html", html3.as_bytes()),
+        ];
+        if !terminals.is_empty() {
+            entries.push(("terminalsAndIcons/terminalsAndIcons.xml", terminals.as_bytes()));
+        }
+        entries.extend(binaries3.iter().map(|(n, b)| (n.as_str(), b.as_slice())));
+        entries.push((&csv_name, csv.as_bytes()));
+        write_zip(&fmu3_path, &entries)?;
+        let size = std::fs::metadata(&fmu3_path).map(|m| m.len()).unwrap_or(0);
+        println!("fmu: {} ({} bytes)", fmu3_path.display(), size);
     }
     if let Some(p) = variables_doc(&root, &docs, opt.bless)? {
         drifted.push(p);
@@ -303,7 +349,7 @@ fn check_exports(so: &Path) -> Result<(), String> {
     let bad: Vec<&str> = text
         .lines()
         .filter_map(|l| l.split_whitespace().nth(2))
-        .filter(|s| !s.starts_with("fmi2"))
+        .filter(|s| !(s.starts_with("fmi2") || s.starts_with("fmi3")))
         .collect();
     if bad.is_empty() {
         Ok(())
@@ -369,14 +415,7 @@ fn reference_csv(f: &Fmu) -> Result<(String, String), String> {
     Ok((format!("extra/reference_{}_20ms.csv", f.preset), s))
 }
 
-fn write_zip(
-    path: &Path,
-    xml: &str,
-    html: &str,
-    binaries: &[(String, Vec<u8>)],
-    csv_name: &str,
-    csv: &str,
-) -> Result<(), String> {
+fn write_zip(path: &Path, entries: &[(&str, &[u8])]) -> Result<(), String> {
     use zip::write::SimpleFileOptions;
     let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut z = zip::ZipWriter::new(file);
@@ -385,15 +424,7 @@ fn write_zip(
         .last_modified_time(zip::DateTime::DEFAULT)
         .unix_permissions(0o644);
     let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
-    let mut entries: Vec<(&str, &[u8])> = vec![
-        ("modelDescription.xml", xml.as_bytes()),
-        ("documentation/index.html", html.as_bytes()),
-    ];
-    for (n, b) in binaries {
-        entries.push((n.as_str(), b.as_slice()));
-    }
-    entries.push((csv_name, csv.as_bytes()));
-    for (name, data) in entries {
+    for &(name, data) in entries {
         // Entry names: forward slashes, no leading "./" (checked, not assumed).
         if name.starts_with("./") || name.starts_with('/') || name.contains('\\') {
             return Err(format!("illegal zip entry name `{name}`"));

@@ -400,6 +400,7 @@ impl Model for AttitudeReference {
 }
 
 fmu_glue::export_fmi2!(crate::AttitudeReference);
+fmu_glue::export_fmi3!(crate::AttitudeReference);
 
 #[cfg(test)]
 #[allow(clippy::unwrap_used, clippy::panic)]
@@ -418,6 +419,15 @@ mod tests {
     fn checked_in_model_description_has_not_drifted() {
         if let Err(e) =
             fmu_glue::xml::check_no_drift::<AttitudeReference>(env!("CARGO_MANIFEST_DIR"))
+        {
+            panic!("{e}");
+        }
+    }
+
+    #[test]
+    fn checked_in_fmi3_model_description_has_not_drifted() {
+        if let Err(e) =
+            fmu_glue::xml3::check_no_drift::<AttitudeReference>(env!("CARGO_MANIFEST_DIR"))
         {
             panic!("{e}");
         }

@@ -235,6 +235,11 @@ impl Model for FtcController {
         Ok(())
     }
 
+    const CLOCKED: bool = true;
+    fn clock_interval(&self) -> Option<f64> {
+        Some(self.params.sample_time)
+    }
+
     fn save_state(&self, w: &mut StateWriter) {
         w.save(|w| self.ctrl.save_state(w));
         w.f64s(self.out.iter());
@@ -263,6 +268,7 @@ impl Model for FtcController {
 }
 
 fmu_glue::export_fmi2!(crate::FtcController);
+fmu_glue::export_fmi3!(crate::FtcController);
 
 #[cfg(test)]
 #[allow(clippy::unwrap_used, clippy::panic)]
@@ -292,6 +298,14 @@ mod tests {
     #[test]
     fn checked_in_model_description_has_not_drifted() {
         if let Err(e) = fmu_glue::xml::check_no_drift::<FtcController>(env!("CARGO_MANIFEST_DIR")) {
+            panic!("{e}");
+        }
+    }
+
+    #[test]
+    fn checked_in_fmi3_model_description_has_not_drifted() {
+        if let Err(e) = fmu_glue::xml3::check_no_drift::<FtcController>(env!("CARGO_MANIFEST_DIR"))
+        {
             panic!("{e}");
         }
     }

@@ -34,10 +34,30 @@ pub unsafe fn with<M: Model>(
     call: &'static str,
     f: impl FnOnce(&mut Instance<M>) -> Status,
 ) -> Status {
+    // SAFETY: this function's contract is with_version's.
+    unsafe { with_version(c, call, false, f) }
+}
+
+/// [`with`] for an FMI 2.0 (`fmi3` false) or FMI 3.0 call: an instance made through the
+/// other version's functions is refused with a message.
+///
+/// # Safety
+/// `c` keeps the component contract of the module docs.
+pub unsafe fn with_version<M: Model>(
+    c: fmi2Component,
+    call: &'static str,
+    fmi3: bool,
+    f: impl FnOnce(&mut Instance<M>) -> Status,
+) -> Status {
     // SAFETY: `c` is NULL or a live component of this model (this function's contract).
     let Some(inst) = (unsafe { instance::<M>(c) }) else {
         return ERROR;
     };
+    if inst.fmi3.is_some() != fmi3 {
+        let (made, by) =
+            if fmi3 { ("2.0", "fmi2Instantiate") } else { ("3.0", "fmi3Instantiate*") };
+        return inst.error(call, &format!("this instance was made by {by} (FMI {made})"));
+    }
     match catch_unwind(AssertUnwindSafe(|| f(inst))) {
         Ok(s) => s,
         Err(_) => {
@@ -48,7 +68,7 @@ pub unsafe fn with<M: Model>(
                     Some(i) => i.fatal(
                         call,
                         "internal error: a panic was caught at the FMI boundary; the instance \
-                         is unusable (fmi2Reset or fmi2FreeInstance)",
+                         is unusable (reset or free it)",
                     ),
                     None => FATAL,
                 }
@@ -121,7 +141,7 @@ pub unsafe fn fmi2SetDebugLogging<M: Model>(
     // to `n` entries, each NULL or NUL-terminated (strings' contract).
     unsafe {
         with::<M>(c, CALL, |i| match strings(cats, n) {
-            Some(v) => i.set_debug_logging(on != 0, &v),
+            Some(v) => i.set_debug_logging(CALL, on != 0, &v),
             None => i.error(
                 CALL,
                 &format!("nCategories = {n} but categories is NULL or holds a NULL entry"),
@@ -143,7 +163,7 @@ pub unsafe fn fmi2SetupExperiment<M: Model>(
     // SAFETY: `c` keeps the component contract (this function's).
     unsafe {
         with::<M>(c, "fmi2SetupExperiment", |i| {
-            i.setup_experiment(tol_def != 0, tol, start, stop_def != 0, stop)
+            i.setup_experiment("fmi2SetupExperiment", tol_def != 0, tol, start, stop_def != 0, stop)
         })
     }
 }
@@ -151,25 +171,33 @@ pub unsafe fn fmi2SetupExperiment<M: Model>(
 /// `c` keeps the component contract.
 pub unsafe fn fmi2EnterInitializationMode<M: Model>(c: fmi2Component) -> Status {
     // SAFETY: `c` keeps the component contract (this function's).
-    unsafe { with::<M>(c, "fmi2EnterInitializationMode", |i| i.enter_initialization_mode()) }
+    unsafe {
+        with::<M>(c, "fmi2EnterInitializationMode", |i| {
+            i.enter_initialization_mode("fmi2EnterInitializationMode")
+        })
+    }
 }
 /// # Safety
 /// `c` keeps the component contract.
 pub unsafe fn fmi2ExitInitializationMode<M: Model>(c: fmi2Component) -> Status {
     // SAFETY: `c` keeps the component contract (this function's).
-    unsafe { with::<M>(c, "fmi2ExitInitializationMode", |i| i.exit_initialization_mode()) }
+    unsafe {
+        with::<M>(c, "fmi2ExitInitializationMode", |i| {
+            i.exit_initialization_mode("fmi2ExitInitializationMode")
+        })
+    }
 }
 /// # Safety
 /// `c` keeps the component contract.
 pub unsafe fn fmi2Terminate<M: Model>(c: fmi2Component) -> Status {
     // SAFETY: `c` keeps the component contract (this function's).
-    unsafe { with::<M>(c, "fmi2Terminate", |i| i.terminate()) }
+    unsafe { with::<M>(c, "fmi2Terminate", |i| i.terminate("fmi2Terminate")) }
 }
 /// # Safety
 /// `c` keeps the component contract.
 pub unsafe fn fmi2Reset<M: Model>(c: fmi2Component) -> Status {
     // SAFETY: `c` keeps the component contract (this function's).
-    unsafe { with::<M>(c, "fmi2Reset", |i| i.reset()) }
+    unsafe { with::<M>(c, "fmi2Reset", |i| i.reset("fmi2Reset")) }
 }
 
 macro_rules! getter {
@@ -192,7 +220,7 @@ macro_rules! getter {
                         return s;
                     }
                     match (slice(vr, n), slice_mut(values, n)) {
-                        (Some(r), Some(v)) => i.$method(r, v),
+                        (Some(r), Some(v)) => i.$method($call, r, v),
                         _ => i.error($call, "NULL array"),
                     }
                 })
@@ -222,7 +250,7 @@ pub unsafe fn fmi2GetString<M: Model>(
                 return s;
             }
             match slice(vr, n) {
-                Some(r) => i.get_string(r),
+                Some(r) => i.get_string(CALL, r),
                 None => ERROR,
             }
         })
@@ -248,7 +276,7 @@ macro_rules! setter {
                         return s;
                     }
                     match (slice(vr, n), slice(values, n)) {
-                        (Some(r), Some(v)) => i.$method(r, v),
+                        (Some(r), Some(v)) => i.$method($call, r, v),
                         _ => i.error(
                             $call,
                             &format!("nvr = {n} but the value or value-reference array is NULL"),
@@ -307,7 +335,7 @@ pub unsafe fn fmi2GetFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUsta
     // handle's value is read, to be looked up; what it points to is never read.
     unsafe {
         with::<M>(c, CALL, |i| match state.as_mut() {
-            Some(handle) => i.get_fmu_state(handle),
+            Some(handle) => i.get_fmu_state(CALL, handle),
             None => i.error(CALL, "FMUstate pointer is NULL"),
         })
     }
@@ -318,7 +346,7 @@ pub unsafe fn fmi2GetFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUsta
 /// instance's own states, never dereferenced.
 pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> Status {
     // SAFETY: `c` keeps the component contract (this function's).
-    unsafe { with::<M>(c, "fmi2SetFMUstate", |i| i.set_fmu_state(state)) }
+    unsafe { with::<M>(c, "fmi2SetFMUstate", |i| i.set_fmu_state("fmi2SetFMUstate", state)) }
 }
 
 /// # Safety
@@ -330,7 +358,7 @@ pub unsafe fn fmi2FreeFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUst
     // handle is looked up before anything is freed, never dereferenced.
     unsafe {
         with::<M>(c, CALL, |i| match state.as_mut() {
-            Some(handle) => i.free_fmu_state(handle),
+            Some(handle) => i.free_fmu_state(CALL, handle),
             None => i.error(CALL, "FMUstate pointer is NULL"),
         })
     }
@@ -421,7 +449,7 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
                 return i.error(CALL, "FMUstate pointer is NULL");
             };
             match slice(data as *const u8, size) {
-                Some(bytes) => i.deserialize_fmu_state(bytes, handle),
+                Some(bytes) => i.deserialize_fmu_state(CALL, bytes, handle),
                 None => i.error(CALL, "serializedState is NULL"),
             }
         })
@@ -437,7 +465,7 @@ pub unsafe fn fmi2DoStep<M: Model>(
     _no_set_prior: fmi2Boolean,
 ) -> Status {
     // SAFETY: `c` keeps the component contract (this function's).
-    unsafe { with::<M>(c, "fmi2DoStep", |i| i.do_step(t, h)) }
+    unsafe { with::<M>(c, "fmi2DoStep", |i| i.do_step("fmi2DoStep", t, h, true)) }
 }
 
 /// # Safety

@@ -10,7 +10,7 @@
 //! The methods are split by what they serve: the life cycle and stepping here, logging in
 //! [`crate::logging`], get/set in [`crate::variables`], FMU states in [`crate::snapshot`].
 
-use crate::logging::{log_raw, CATEGORIES};
+use crate::logging::{log_raw, Logger, CATEGORIES};
 use crate::pointers::{c_str, cstring};
 use crate::snapshot::Snapshot;
 use crate::sys::*;
@@ -28,6 +28,9 @@ pub enum State {
     StepFailed = 8,
     Terminated = 16,
     Error = 32,
+    /// FMI 3.0 Co-Simulation with `eventModeUsed`: clocks are set and discrete states
+    /// updated here, between steps.
+    EventMode = 64,
 }
 
 impl State {
@@ -39,6 +42,7 @@ impl State {
             State::StepFailed => "StepFailed",
             State::Terminated => "Terminated",
             State::Error => "Error",
+            State::EventMode => "EventMode",
         }
     }
     pub(crate) fn from_u8(v: u8) -> Option<State> {
@@ -49,27 +53,52 @@ impl State {
             8 => State::StepFailed,
             16 => State::Terminated,
             32 => State::Error,
+            64 => State::EventMode,
             _ => return None,
         })
     }
 }
 
-const ANY: u8 = 63;
+const ANY: u8 = 127;
 pub const MASK_SETUP_EXPERIMENT: u8 = State::Instantiated as u8;
 pub const MASK_ENTER_INIT: u8 = State::Instantiated as u8;
 pub const MASK_EXIT_INIT: u8 = State::InitializationMode as u8;
-pub const MASK_TERMINATE: u8 = State::StepComplete as u8 | State::StepFailed as u8;
+pub const MASK_TERMINATE: u8 =
+    State::StepComplete as u8 | State::StepFailed as u8 | State::EventMode as u8;
 pub const MASK_GET: u8 = State::InitializationMode as u8
     | State::StepComplete as u8
+    | State::EventMode as u8
     | State::StepFailed as u8
     | State::Terminated as u8
     | State::Error as u8;
-pub const MASK_SET: u8 =
-    State::Instantiated as u8 | State::InitializationMode as u8 | State::StepComplete as u8;
+pub const MASK_SET: u8 = State::Instantiated as u8
+    | State::InitializationMode as u8
+    | State::StepComplete as u8
+    | State::EventMode as u8;
 pub const MASK_FMU_STATE: u8 = ANY;
 pub const MASK_DO_STEP: u8 = State::StepComplete as u8;
 pub const MASK_STATUS: u8 =
     State::StepComplete as u8 | State::StepFailed as u8 | State::Terminated as u8;
+
+/// The FMI 3.0 interface an instance was made for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interface {
+    /// fmi3InstantiateCoSimulation. Without `event_mode_used` a clocked model ticks its
+    /// clock itself inside fmi3DoStep, every sample period, as the FMI 2.0 FMU does; with
+    /// it the importer activates the clock in the event mode.
+    CoSimulation { event_mode_used: bool },
+    /// fmi3InstantiateScheduledExecution: the importer activates the model partition.
+    ScheduledExecution,
+}
+
+/// What an FMI 3.0 instance adds to the shared state machine.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Fmi3 {
+    pub interface: Interface,
+    /// fmi3SetClock set the input clock in the event mode; fmi3UpdateDiscreteStates runs
+    /// the partition and clears it.
+    pub clock_active: bool,
+}
 
 const INSTANCE_MAGIC: u64 = 0x5146_5443_464d_5532; // "QFTCFMU2"
 
@@ -83,8 +112,9 @@ pub struct Instance<M: Model> {
     pub guid: String,
     pub instance_name: CString,
     pub resource_location: Option<CString>,
-    pub(crate) logger: fmi2CallbackLogger,
-    pub(crate) environment: fmi2ComponentEnvironment,
+    pub(crate) logger: Logger,
+    /// `Some` for an instance made by fmi3Instantiate*: which interface, and its clock.
+    pub fmi3: Option<Fmi3>,
     pub(crate) categories: [bool; CATEGORIES.len()],
     pub start_time: f64,
     pub stop_time: Option<f64>,
@@ -116,7 +146,7 @@ impl<M: Model> Instance<M> {
         instance_name: &str,
         guid: String,
         resource_location: Option<String>,
-        functions: &fmi2CallbackFunctions,
+        logger: Logger,
         logging_on: bool,
     ) -> Result<Self, String> {
         let mut categories = [false; CATEGORIES.len()];
@@ -142,8 +172,8 @@ impl<M: Model> Instance<M> {
             guid,
             instance_name: cstring(instance_name),
             resource_location: resource_location.map(|s| cstring(&s)),
-            logger: functions.logger,
-            environment: functions.componentEnvironment,
+            logger,
+            fmi3: None,
             categories,
             start_time: 0.0,
             stop_time: None,
@@ -155,6 +185,14 @@ impl<M: Model> Instance<M> {
         })
     }
 
+    /// An FMI 3.0 Co-Simulation instance made with `eventModeUsed = true`.
+    pub fn event_mode_used(&self) -> bool {
+        matches!(
+            self.fmi3,
+            Some(Fmi3 { interface: Interface::CoSimulation { event_mode_used: true }, .. })
+        )
+    }
+
     /// True when `p` looks like a live instance of this model (best effort).
     pub fn is_valid(&self) -> bool {
         self.magic == INSTANCE_MAGIC
@@ -162,6 +200,19 @@ impl<M: Model> Instance<M> {
 
     pub fn invalidate(&mut self) {
         self.magic = 0;
+    }
+
+    /// A state's name as this instance's standard calls it: FMI 3.0 names the state after
+    /// a completed step the step mode (Co-Simulation) or the clock activation mode
+    /// (Scheduled Execution).
+    pub fn state_name(&self, s: State) -> &'static str {
+        match (s, self.fmi3) {
+            (State::StepComplete, Some(Fmi3 { interface: Interface::ScheduledExecution, .. })) => {
+                "ClockActivationMode"
+            }
+            (State::StepComplete, Some(_)) => "StepMode",
+            _ => s.name(),
+        }
     }
 
     /// Refuse a call in the wrong state.
@@ -176,16 +227,17 @@ impl<M: Model> Instance<M> {
                 State::StepFailed,
                 State::Terminated,
                 State::Error,
+                State::EventMode,
             ]
             .iter()
-            .filter(|s| **s as u8 & mask != 0)
-            .map(|s| s.name())
+            .filter(|s| **s as u8 & mask != 0 && (self.fmi3.is_some() || **s != State::EventMode))
+            .map(|s| self.state_name(*s))
             .collect();
             Err(self.error(
                 call,
                 &format!(
                     "illegal call sequence: not allowed in state {}; allowed in {}",
-                    self.state.name(),
+                    self.state_name(self.state),
                     allowed.join(", ")
                 ),
             ))
@@ -196,22 +248,22 @@ impl<M: Model> Instance<M> {
 
     pub fn setup_experiment(
         &mut self,
+        call: &str,
         tolerance_defined: bool,
         tolerance: f64,
         start: f64,
         stop_defined: bool,
         stop: f64,
     ) -> Status {
-        const CALL: &str = "fmi2SetupExperiment";
-        if let Err(s) = self.allowed(CALL, MASK_SETUP_EXPERIMENT) {
+        if let Err(s) = self.allowed(call, MASK_SETUP_EXPERIMENT) {
             return s;
         }
         if !start.is_finite() {
-            return self.error(CALL, &format!("startTime = {start} is not finite"));
+            return self.error(call, &format!("startTime = {start} is not finite"));
         }
         if stop_defined && !(stop.is_finite() && stop >= start) {
             return self.error(
-                CALL,
+                call,
                 &format!(
                     "stopTime = {stop} is not allowed: allowed range [startTime = {start}, inf)"
                 ),
@@ -219,7 +271,7 @@ impl<M: Model> Instance<M> {
         }
         if tolerance_defined && !(tolerance.is_finite() && tolerance > 0.0) {
             return self.error(
-                CALL,
+                call,
                 &format!("tolerance = {tolerance} is not allowed: allowed range (0, inf)"),
             );
         }
@@ -230,15 +282,15 @@ impl<M: Model> Instance<M> {
         self.dirty = true;
         self.trace(|| {
             format!(
-                "{CALL}(startTime = {start}, stopTime = {})",
+                "{call}(startTime = {start}, stopTime = {})",
                 if stop_defined { stop.to_string() } else { "undefined".into() }
             )
         });
         OK
     }
 
-    pub fn enter_initialization_mode(&mut self) -> Status {
-        if let Err(s) = self.allowed("fmi2EnterInitializationMode", MASK_ENTER_INIT) {
+    pub fn enter_initialization_mode(&mut self, call: &str) -> Status {
+        if let Err(s) = self.allowed(call, MASK_ENTER_INIT) {
             return s;
         }
         self.state = State::InitializationMode;
@@ -279,24 +331,30 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    pub fn exit_initialization_mode(&mut self) -> Status {
-        const CALL: &str = "fmi2ExitInitializationMode";
-        if let Err(s) = self.allowed(CALL, MASK_EXIT_INIT) {
+    /// Initialise the model and enter the step mode, or the event mode for an FMI 3.0
+    /// instance with `eventModeUsed`.
+    pub fn exit_initialization_mode(&mut self, call: &str) -> Status {
+        if let Err(s) = self.allowed(call, MASK_EXIT_INIT) {
             return s;
         }
         self.dirty = true;
-        if let Err(s) = self.ensure_initialized(CALL) {
+        if let Err(s) = self.ensure_initialized(call) {
             return s;
         }
-        self.state = State::StepComplete;
+        self.state = match self.fmi3 {
+            Some(Fmi3 { interface: Interface::CoSimulation { event_mode_used: true }, .. }) => {
+                State::EventMode
+            }
+            _ => State::StepComplete,
+        };
         self.time = self.start_time;
         self.last_successful_time = self.start_time;
         self.event(&format!("initialized at t = {}", self.start_time));
         OK
     }
 
-    pub fn terminate(&mut self) -> Status {
-        if let Err(s) = self.allowed("fmi2Terminate", MASK_TERMINATE) {
+    pub fn terminate(&mut self, call: &str) -> Status {
+        if let Err(s) = self.allowed(call, MASK_TERMINATE) {
             return s;
         }
         self.state = State::Terminated;
@@ -304,10 +362,13 @@ impl<M: Model> Instance<M> {
         OK
     }
 
-    pub fn reset(&mut self) -> Status {
+    pub fn reset(&mut self, call: &str) -> Status {
         match M::new() {
             Ok(m) => self.model = m,
-            Err(e) => return self.error("fmi2Reset", &e),
+            Err(e) => return self.error(call, &e),
+        }
+        if let Some(f) = &mut self.fmi3 {
+            f.clock_active = false;
         }
         self.state = State::Instantiated;
         self.start_time = 0.0;
@@ -322,31 +383,32 @@ impl<M: Model> Instance<M> {
 
     // ---------------------------------------------------------------- stepping
 
-    pub fn do_step(&mut self, t: f64, h: f64) -> Status {
-        const CALL: &str = "fmi2DoStep";
-        if let Err(s) = self.allowed(CALL, MASK_DO_STEP) {
+    /// A communication step. `tick` false only for an FMI 3.0 instance whose clock the
+    /// importer drives in the event mode: time advances, the model holds its outputs.
+    pub fn do_step(&mut self, call: &str, t: f64, h: f64, tick: bool) -> Status {
+        if let Err(s) = self.allowed(call, MASK_DO_STEP) {
             return s;
         }
         if !(h.is_finite() && h > 0.0) {
             return self.error(
-                CALL,
+                call,
                 &format!("communicationStepSize = {h} is not allowed: allowed range (0, inf)"),
             );
         }
         let eps = 1e-9 * self.time.abs().max(1.0);
         if !t.is_finite() || (t - self.time).abs() > eps {
             return self.error(
-                CALL,
+                call,
                 &format!(
                     "currentCommunicationPoint = {t} does not match the \
-                FMU's time {} (tolerance {eps:e}); call fmi2SetFMUstate to go back",
+                FMU's time {} (tolerance {eps:e}); restore an FMU state to go back",
                     self.time
                 ),
             );
         }
         if !(t + h).is_finite() {
             return self.error(
-                CALL,
+                call,
                 &format!(
                     "step from t = {t} by h = {h} would end at t = {}, which is not finite",
                     t + h
@@ -356,25 +418,11 @@ impl<M: Model> Instance<M> {
         if let Some(stop) = self.stop_time {
             if t + h > stop + eps {
                 return self
-                    .error(CALL, &format!("step to t = {} would pass stopTime = {stop}", t + h));
+                    .error(call, &format!("step to t = {} would pass stopTime = {stop}", t + h));
             }
         }
-        self.trace(|| format!("{CALL}(t = {t}, h = {h})"));
-        // A step that leaves a Real output non-finite failed, whatever the model says: no
-        // NaN or Inf leaves the FMU with fmi2OK.
-        let result = self.model.do_step(t, h).map_err(|e| e.to_string()).and_then(|()| match self
-            .real_outputs
-            .iter()
-            .filter_map(|&i| self.vars.get(i))
-            .find_map(|v| match &v.kind {
-                Kind::Real { get, .. } if !get(&self.model).is_finite() => {
-                    Some((v.name.as_str(), get(&self.model)))
-                }
-                _ => None,
-            }) {
-            Some((name, x)) => Err(format!("output `{name}` = {x} is not finite")),
-            None => Ok(()),
-        });
+        self.trace(|| format!("{call}(t = {t}, h = {h})"));
+        let result = if tick { self.run_model(t, h) } else { Ok(()) };
         match result {
             Ok(()) => {
                 self.time = t + h;
@@ -384,13 +432,30 @@ impl<M: Model> Instance<M> {
             Err(msg) => {
                 self.state = State::Error;
                 self.error(
-                    CALL,
+                    call,
                     &format!(
                         "step from t = {t} by h = {h} failed: {msg}; the \
-                    instance is now in the Error state (fmi2Reset or fmi2SetFMUstate to continue)"
+                    instance is now in the Error state (reset or restore an FMU state to continue)"
                     ),
                 )
             }
+        }
+    }
+
+    /// The model's step from `t` by `h`, failed if it leaves a Real output non-finite,
+    /// whatever the model says: no NaN or Inf leaves the FMU with an OK status.
+    pub(crate) fn run_model(&mut self, t: f64, h: f64) -> Result<(), String> {
+        self.model.do_step(t, h).map_err(|e| e.to_string())?;
+        match self.real_outputs.iter().filter_map(|&i| self.vars.get(i)).find_map(|v| {
+            match &v.kind {
+                Kind::Real { get, .. } if !get(&self.model).is_finite() => {
+                    Some((v.name.as_str(), get(&self.model)))
+                }
+                _ => None,
+            }
+        }) {
+            Some((name, x)) => Err(format!("output `{name}` = {x} is not finite")),
+            None => Ok(()),
         }
     }
 
@@ -491,7 +556,8 @@ pub unsafe fn instantiate<M: Model>(
     }
     // SAFETY: FMI 2.0: fmuResourceLocation is NULL or a NUL-terminated string.
     let resources = unsafe { c_str(resource_location) };
-    let inst = match Instance::<M>::new(&name, want, resources, &functions, logging_on != 0) {
+    let logger = Logger::Fmi2(functions.logger, functions.componentEnvironment);
+    let inst = match Instance::<M>::new(&name, want, resources, logger, logging_on != 0) {
         Ok(i) => i,
         Err(e) => return fail(&e),
     };

@@ -25,6 +25,8 @@
 
 pub mod error;
 pub mod export;
+pub mod export3;
+pub mod fmi3;
 pub mod instance;
 pub mod logging;
 pub mod pointers;
@@ -33,13 +35,23 @@ pub mod state;
 pub mod table;
 pub mod variables;
 pub mod xml;
+pub mod xml3;
 
 pub use error::ModelError;
 pub use fmi_sys::fmi2 as sys;
+pub use fmi_sys::fmi3 as sys3;
 pub use ftc_core::Range;
 pub use state::{StateReader, StateWriter};
 pub use table::{params_from, Causality, EnumType, Initial, Kind, Var, Variability};
 pub use variables::VarType;
+
+/// FMI 3.0 value reference of the independent variable `time` (FMI 3.0 requires one; FMI 2.0
+/// has none). Outside the table's range, so table value references are the same in both.
+pub const TIME_VR: u32 = 1_000_000;
+/// FMI 3.0 value reference of a clocked model's input clock `sample_clock`.
+pub const CLOCK_VR: u32 = 1_000_001;
+/// The input clock's name.
+pub const CLOCK_NAME: &str = "sample_clock";
 
 /// Tool name written into `generationTool`.
 pub const GENERATION_TOOL: &str = concat!("quad-ftc fmu-glue ", env!("CARGO_PKG_VERSION"));
@@ -75,6 +87,14 @@ pub trait Model: Sized + 'static {
     /// Read what [`Model::save_state`] wrote, after `initialize` with the same parameters
     /// (the core's `load_state` with a [`StateReader`]).
     fn load_state(&mut self, r: &mut StateReader) -> Result<(), String>;
+    /// The period of the model's input clock: `Some(sample_time)` for a sampled controller,
+    /// which then gets a Scheduled Execution interface and a periodic clock in FMI 3.0.
+    /// `do_step(t, sample_time)` is one update of that partition.
+    fn clock_interval(&self) -> Option<f64> {
+        None
+    }
+    /// Whether the model has an input clock (a constant of the type, unlike the interval).
+    const CLOCKED: bool = false;
     /// An HTML fragment for documentation/index.html (sample time, substepping, notes).
     fn documentation() -> String {
         String::new()

@@ -4,7 +4,8 @@
 
 use crate::instance::{Instance, State, Status, ERROR, FATAL, OK};
 use crate::pointers::cstring;
-use crate::sys::fmi2CallbackFunctions;
+use crate::sys::{fmi2CallbackFunctions, fmi2CallbackLogger, fmi2ComponentEnvironment};
+use crate::sys3::{fmi3InstanceEnvironment, fmi3LogMessageCallback};
 use crate::Model;
 
 /// Log categories, in the order of `<LogCategories>`.
@@ -54,6 +55,34 @@ pub unsafe fn log_raw(
     }
 }
 
+/// Where an instance's messages go: the callback and environment the importer passed at
+/// instantiation, in the signature of its FMI version.
+#[derive(Clone, Copy)]
+pub enum Logger {
+    Fmi2(fmi2CallbackLogger, fmi2ComponentEnvironment),
+    Fmi3(fmi3LogMessageCallback, fmi3InstanceEnvironment),
+}
+
+/// Log before an FMI 3.0 instance exists (fmi3Instantiate* failures).
+///
+/// # Safety
+/// `logger`, when set, is a callback of the FMI 3.0 signature, callable with `env`.
+pub unsafe fn log_raw3(
+    logger: fmi3LogMessageCallback,
+    env: fmi3InstanceEnvironment,
+    status: Status,
+    category: &str,
+    msg: &str,
+) {
+    if let Some(logger) = logger {
+        let cat = cstring(category);
+        let text = cstring(msg);
+        // SAFETY: `logger` is the importer's callback (this function's contract); both
+        // strings are NUL-terminated CStrings alive until the call returns.
+        unsafe { logger(env, status, cat.as_ptr(), text.as_ptr()) };
+    }
+}
+
 impl<M: Model> Instance<M> {
     fn enabled(&self, cat: usize) -> bool {
         self.categories[cat] || self.categories[CAT_ALL]
@@ -63,21 +92,27 @@ impl<M: Model> Instance<M> {
         if !self.enabled(cat) {
             return;
         }
-        if let Some(logger) = self.logger {
-            let c = cstring(CATEGORIES[cat].0);
-            let text = cstring(&msg.replace('%', "%%"));
-            // SAFETY: `logger` and `environment` are what the master passed to fmi2Instantiate,
-            // valid until fmi2FreeInstance (FMI 2.0); the strings are NUL-terminated and alive
-            // until the call returns; the message holds no conversion (`%` doubled).
-            unsafe {
-                logger(
-                    self.environment,
-                    self.instance_name.as_ptr(),
-                    status,
-                    c.as_ptr(),
-                    text.as_ptr(),
-                )
-            };
+        let c = cstring(CATEGORIES[cat].0);
+        match self.logger {
+            Logger::Fmi2(Some(logger), env) => {
+                let text = cstring(&msg.replace('%', "%%"));
+                // SAFETY: `logger` and `env` are what the master passed to fmi2Instantiate,
+                // valid until fmi2FreeInstance (FMI 2.0); the strings are NUL-terminated and
+                // alive until the call returns; the message holds no conversion (`%`
+                // doubled).
+                unsafe {
+                    logger(env, self.instance_name.as_ptr(), status, c.as_ptr(), text.as_ptr())
+                };
+            }
+            Logger::Fmi3(Some(logger), env) => {
+                // The FMI 3.0 logger takes the message as it is (not printf-style).
+                let text = cstring(msg);
+                // SAFETY: `logger` and `env` are what the importer passed to
+                // fmi3Instantiate*, valid until fmi3FreeInstance (FMI 3.0); the strings are
+                // NUL-terminated and alive until the call returns.
+                unsafe { logger(env, status, c.as_ptr(), text.as_ptr()) };
+            }
+            _ => {}
         }
     }
 
@@ -105,7 +140,12 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi2SetDebugLogging: every category name is checked before any switch changes.
-    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[String]) -> Status {
+    pub fn set_debug_logging(
+        &mut self,
+        call: &str,
+        logging_on: bool,
+        categories: &[String],
+    ) -> Status {
         if categories.is_empty() {
             self.categories = [logging_on; CATEGORIES.len()];
             return OK;
@@ -115,7 +155,7 @@ impl<M: Model> Instance<M> {
             if !CATEGORIES.iter().any(|(c, _)| c == name) {
                 let known: Vec<&str> = CATEGORIES.iter().map(|c| c.0).collect();
                 return self.error(
-                    "fmi2SetDebugLogging",
+                    call,
                     &format!(
                         "unknown log category `{name}`; known categories: {}",
                         known.join(", ")

@@ -18,6 +18,8 @@ pub struct Snapshot {
     pub bytes: Vec<u8>,
 }
 
+const CLOCK_BIT: u8 = 0x80;
+
 const NOT_OWNED: &str = "is NULL, was freed, or is not a state of this instance (a state of \
 another instance moves here through fmi2SerializeFMUstate and fmi2DeSerializeFMUstate)";
 
@@ -51,8 +53,8 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi2GetFMUstate.
-    pub fn get_fmu_state(&mut self, handle: &mut fmi2FMUstate) -> Status {
-        if let Err(s) = self.allowed("fmi2GetFMUstate", MASK_FMU_STATE) {
+    pub fn get_fmu_state(&mut self, call: &str, handle: &mut fmi2FMUstate) -> Status {
+        if let Err(s) = self.allowed(call, MASK_FMU_STATE) {
             return s;
         }
         let bytes = self.snapshot_bytes();
@@ -62,12 +64,11 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi2SetFMUstate.
-    pub fn set_fmu_state(&mut self, handle: fmi2FMUstate) -> Status {
-        const CALL: &str = "fmi2SetFMUstate";
-        if let Err(s) = self.allowed(CALL, MASK_FMU_STATE) {
+    pub fn set_fmu_state(&mut self, call: &str, handle: fmi2FMUstate) -> Status {
+        if let Err(s) = self.allowed(call, MASK_FMU_STATE) {
             return s;
         }
-        let bytes = match self.snapshot(CALL, handle) {
+        let bytes = match self.snapshot(call, handle) {
             Ok(b) => b.to_vec(),
             Err(s) => return s,
         };
@@ -76,19 +77,19 @@ impl<M: Model> Instance<M> {
                 self.event(&format!("FMU state restored at t = {}", self.time));
                 OK
             }
-            Err(m) => self.error(CALL, &m),
+            Err(m) => self.error(call, &m),
         }
     }
 
     /// fmi2FreeFMUstate: `*handle == NULL` is a no-op (the standard's second free through a
     /// handle the first free set to NULL).
-    pub fn free_fmu_state(&mut self, handle: &mut fmi2FMUstate) -> Status {
+    pub fn free_fmu_state(&mut self, call: &str, handle: &mut fmi2FMUstate) -> Status {
         if handle.is_null() {
             return OK;
         }
         let Some(k) = self.owned(*handle) else {
             return self.error(
-                "fmi2FreeFMUstate",
+                call,
                 &format!(
                     "FMUstate {NOT_OWNED}; it was not freed (free it with the instance that \
                     made it, or fmi2FreeInstance of that instance)"
@@ -101,9 +102,14 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi2DeSerializeFMUstate: checked (seal, GUID, version) before a state is made.
-    pub fn deserialize_fmu_state(&mut self, bytes: &[u8], handle: &mut fmi2FMUstate) -> Status {
+    pub fn deserialize_fmu_state(
+        &mut self,
+        call: &str,
+        bytes: &[u8],
+        handle: &mut fmi2FMUstate,
+    ) -> Status {
         if let Err(m) = state::open(&self.guid, bytes) {
-            return self.error("fmi2DeSerializeFMUstate", &m);
+            return self.error(call, &m);
         }
         self.store(handle, bytes.to_vec());
         OK
@@ -112,7 +118,10 @@ impl<M: Model> Instance<M> {
     /// The payload: glue fields, every settable variable's value, and the model state.
     pub fn snapshot_bytes(&self) -> Vec<u8> {
         let mut w = StateWriter::new();
-        w.u8(self.state as u8);
+        // The top bit carries an FMI 3.0 input clock set in the event mode (never set in
+        // FMI 2.0, whose states keep their bytes).
+        let clock = self.fmi3.is_some_and(|f| f.clock_active);
+        w.u8(self.state as u8 | if clock { CLOCK_BIT } else { 0 });
         w.f64(self.start_time);
         w.bool(self.stop_time.is_some());
         w.f64(self.stop_time.unwrap_or(0.0));
@@ -149,8 +158,15 @@ impl<M: Model> Instance<M> {
     pub fn restore(&mut self, sealed: &[u8]) -> Result<(), String> {
         let payload = state::open(&self.guid, sealed)?;
         let mut r = StateReader::new(payload);
-        let st = r.u8()?;
-        let st = State::from_u8(st).ok_or_else(|| format!("FMU state corrupt: state code {st}"))?;
+        let code = r.u8()?;
+        let clock = code & CLOCK_BIT != 0;
+        let st = State::from_u8(code & !CLOCK_BIT)
+            .ok_or_else(|| format!("FMU state corrupt: state code {code}"))?;
+        if (clock && self.fmi3.is_none()) || (st == State::EventMode && !self.event_mode_used()) {
+            return Err(format!(
+                "FMU state corrupt: state code {code} is not a state of this interface"
+            ));
+        }
         let start_time = r.f64()?;
         let stop_defined = r.bool()?;
         let stop = r.f64()?;
@@ -248,6 +264,9 @@ impl<M: Model> Instance<M> {
         }
         self.model = model;
         self.state = st;
+        if let Some(f) = &mut self.fmi3 {
+            f.clock_active = clock;
+        }
         self.start_time = start_time;
         self.stop_time = if stop_defined { Some(stop) } else { None };
         self.time = time;

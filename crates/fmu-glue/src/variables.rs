@@ -101,7 +101,7 @@ impl<M: Model> Instance<M> {
                 call,
                 &format!(
                     "parameter `{}` (value reference {vr}) has \
-                variability {}; set it before fmi2ExitInitializationMode",
+                variability {}; set it before ExitInitializationMode",
                     v.name,
                     v.variability.as_str()
                 ),
@@ -130,10 +130,9 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    pub fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Status {
-        const CALL: &str = "fmi2GetReal";
+    pub fn get_real(&mut self, call: &str, vr: &[u32], out: &mut [f64]) -> Status {
         for (i, r) in vr.iter().enumerate() {
-            match self.var(CALL, *r, VarType::Real) {
+            match self.var(call, *r, VarType::Real) {
                 Ok(Var { kind: Kind::Real { get, .. }, .. }) => out[i] = get(&self.model),
                 Ok(_) => return ERROR,
                 Err(s) => return s,
@@ -142,10 +141,9 @@ impl<M: Model> Instance<M> {
         OK
     }
 
-    pub fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Status {
-        const CALL: &str = "fmi2GetInteger";
+    pub fn get_integer(&mut self, call: &str, vr: &[u32], out: &mut [i32]) -> Status {
         for (i, r) in vr.iter().enumerate() {
-            match self.var(CALL, *r, VarType::Integer) {
+            match self.var(call, *r, VarType::Integer) {
                 Ok(Var {
                     kind: Kind::Integer { get, .. } | Kind::Enumeration { get, .. }, ..
                 }) => out[i] = get(&self.model),
@@ -156,10 +154,9 @@ impl<M: Model> Instance<M> {
         OK
     }
 
-    pub fn get_boolean(&mut self, vr: &[u32], out: &mut [fmi2Boolean]) -> Status {
-        const CALL: &str = "fmi2GetBoolean";
+    pub fn get_boolean(&mut self, call: &str, vr: &[u32], out: &mut [fmi2Boolean]) -> Status {
         for (i, r) in vr.iter().enumerate() {
-            match self.var(CALL, *r, VarType::Boolean) {
+            match self.var(call, *r, VarType::Boolean) {
                 Ok(Var { kind: Kind::Boolean { get, .. }, .. }) => {
                     out[i] = get(&self.model) as fmi2Boolean
                 }
@@ -171,14 +168,13 @@ impl<M: Model> Instance<M> {
     }
 
     /// Validate every value first, then write them all (a refused call changes nothing).
-    pub fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Status {
-        const CALL: &str = "fmi2SetReal";
+    pub fn set_real(&mut self, call: &str, vr: &[u32], values: &[f64]) -> Status {
         for (r, v) in vr.iter().zip(values) {
-            let var = match self.var(CALL, *r, VarType::Real) {
+            let var = match self.var(call, *r, VarType::Real) {
                 Ok(x) => x,
                 Err(s) => return s,
             };
-            if let Err(s) = self.check_settable(CALL, *r, var) {
+            if let Err(s) = self.check_settable(call, *r, var) {
                 return s;
             }
             if !v.is_finite() {
@@ -189,7 +185,7 @@ impl<M: Model> Instance<M> {
                     _ => String::new(),
                 };
                 return self.error(
-                    CALL,
+                    call,
                     &format!(
                         "`{}` (value reference {r}) = {v} is not \
                     finite{allowed}; value rejected, previous value kept",
@@ -200,7 +196,7 @@ impl<M: Model> Instance<M> {
             if let Kind::Real { range: Some(range), .. } = &var.kind {
                 if !range.contains(*v) {
                     return self.error(
-                        CALL,
+                        call,
                         &format!(
                             "parameter `{}` (value reference {r}) = {v} \
                         is not allowed: allowed range {}; value rejected",
@@ -224,20 +220,19 @@ impl<M: Model> Instance<M> {
         OK
     }
 
-    pub fn set_integer(&mut self, vr: &[u32], values: &[i32]) -> Status {
-        const CALL: &str = "fmi2SetInteger";
+    pub fn set_integer(&mut self, call: &str, vr: &[u32], values: &[i32]) -> Status {
         for (r, v) in vr.iter().zip(values) {
-            let var = match self.var(CALL, *r, VarType::Integer) {
+            let var = match self.var(call, *r, VarType::Integer) {
                 Ok(x) => x,
                 Err(s) => return s,
             };
-            if let Err(s) = self.check_settable(CALL, *r, var) {
+            if let Err(s) = self.check_settable(call, *r, var) {
                 return s;
             }
             match &var.kind {
                 Kind::Integer { min, max, .. } if !(*min..=*max).contains(v) => {
                     return self.error(
-                        CALL,
+                        call,
                         &format!(
                             "parameter `{}` (value reference {r}) = {v} \
                         is not allowed: allowed range [{min}, {max}]; value rejected",
@@ -253,7 +248,7 @@ impl<M: Model> Instance<M> {
                         .map(|(i, (n, _))| format!("{}={n}", i + 1))
                         .collect();
                     return self.error(
-                        CALL,
+                        call,
                         &format!(
                             "parameter `{}` (value reference {r}) = {v} \
                         is not an item of {}: allowed {}; value rejected",
@@ -283,14 +278,13 @@ impl<M: Model> Instance<M> {
         OK
     }
 
-    pub fn set_boolean(&mut self, vr: &[u32], values: &[fmi2Boolean]) -> Status {
-        const CALL: &str = "fmi2SetBoolean";
+    pub fn set_boolean(&mut self, call: &str, vr: &[u32], values: &[fmi2Boolean]) -> Status {
         for r in vr {
-            let var = match self.var(CALL, *r, VarType::Boolean) {
+            let var = match self.var(call, *r, VarType::Boolean) {
                 Ok(x) => x,
                 Err(s) => return s,
             };
-            if let Err(s) = self.check_settable(CALL, *r, var) {
+            if let Err(s) = self.check_settable(call, *r, var) {
                 return s;
             }
         }
@@ -307,10 +301,10 @@ impl<M: Model> Instance<M> {
         OK
     }
 
-    pub fn get_string(&mut self, vr: &[u32]) -> Status {
+    pub fn get_string(&mut self, call: &str, vr: &[u32]) -> Status {
         match vr.first() {
             None => OK,
-            Some(r) => match self.var("fmi2GetString", *r, VarType::String) {
+            Some(r) => match self.var(call, *r, VarType::String) {
                 Ok(_) => OK,
                 Err(s) => s,
             },

@@ -332,6 +332,7 @@ impl Model for QuadrotorPlant {
 }
 
 fmu_glue::export_fmi2!(crate::QuadrotorPlant);
+fmu_glue::export_fmi3!(crate::QuadrotorPlant);
 
 #[cfg(test)]
 #[allow(clippy::unwrap_used, clippy::panic)]
@@ -356,6 +357,14 @@ mod tests {
     #[test]
     fn checked_in_model_description_has_not_drifted() {
         if let Err(e) = fmu_glue::xml::check_no_drift::<QuadrotorPlant>(env!("CARGO_MANIFEST_DIR"))
+        {
+            panic!("{e}");
+        }
+    }
+
+    #[test]
+    fn checked_in_fmi3_model_description_has_not_drifted() {
+        if let Err(e) = fmu_glue::xml3::check_no_drift::<QuadrotorPlant>(env!("CARGO_MANIFEST_DIR"))
         {
             panic!("{e}");
         }

@@ -165,6 +165,11 @@ impl Model for SmcNdoController {
         Ok(())
     }
 
+    const CLOCKED: bool = true;
+    fn clock_interval(&self) -> Option<f64> {
+        Some(self.sample_time)
+    }
+
     fn save_state(&self, w: &mut StateWriter) {
         w.save(|w| self.ctrl.save_state(w));
         w.f64s(self.out.iter());
@@ -186,6 +191,7 @@ impl Model for SmcNdoController {
 }
 
 fmu_glue::export_fmi2!(crate::SmcNdoController);
+fmu_glue::export_fmi3!(crate::SmcNdoController);
 
 #[cfg(test)]
 #[allow(clippy::unwrap_used, clippy::panic)]
@@ -211,6 +217,15 @@ mod tests {
     fn checked_in_model_description_has_not_drifted() {
         if let Err(e) =
             fmu_glue::xml::check_no_drift::<SmcNdoController>(env!("CARGO_MANIFEST_DIR"))
+        {
+            panic!("{e}");
+        }
+    }
+
+    #[test]
+    fn checked_in_fmi3_model_description_has_not_drifted() {
+        if let Err(e) =
+            fmu_glue::xml3::check_no_drift::<SmcNdoController>(env!("CARGO_MANIFEST_DIR"))
         {
             panic!("{e}");
         }

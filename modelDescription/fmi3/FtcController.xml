@@ -1,0 +1,217 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="FtcController" instantiationToken="{e9e2c39a-7cae-f8f2-8a3f-99358f6e688f}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat">
+  <CoSimulation modelIdentifier="FtcController" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
+  <ScheduledExecution modelIdentifier="FtcController" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false"/>
+  <UnitDefinitions>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="Angle" quantity="Angle" unit="rad"/>
+    <Float64Type name="AngularVelocity" quantity="AngularVelocity" unit="rad/s"/>
+    <Float64Type name="Torque" quantity="Torque" unit="N.m"/>
+    <Float64Type name="MomentOfInertia" quantity="MomentOfInertia" unit="kg.m2"/>
+    <Float64Type name="Time" quantity="Time" unit="s"/>
+    <Float64Type name="Rate" quantity="Frequency" unit="1/s"/>
+    <EnumerationType name="PenaltyMode" description="Direction of the penalty term of eq. (28)">
+      <Item name="as_printed" value="1" description="As printed: -lΓ Γ̂ (pᵀκ̂c) on every axis"/>
+      <Item name="signed" value="2" description="Ours: -lΓ sign(z1i) Γ̂i (pᵀκ̂c), back toward the inside"/>
+    </EnumerationType>
+    <EnumerationType name="Law" description="Which control law">
+      <Item name="paper" value="1" description="The paper&apos;s law, eqs. (17)-(43), as printed"/>
+      <Item name="hardened" value="2" description="The paper&apos;s structure with the engineering repairs (docs/paper-map.md)"/>
+    </EnumerationType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Instance life cycle: initialization, termination, reset, FMU state"/>
+    <Category name="logCalls" description="Every call with its arguments (verbose)"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Calls that return fmi2Discard"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error, with the reason"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
+    <Category name="logAll" description="Every message of every category"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="30" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="1000000" causality="independent" variability="continuous" description="Simulation time"/>
+    <Clock name="sample_clock" valueReference="1000001" causality="input" variability="discrete" intervalVariability="fixed" priority="0" description="The controller's sample clock: one update per activation. Fixed periodic; its interval is the parameter sample_time (fmi3GetIntervalDecimal), shift 0."/>
+    <Float64 name="roll" valueReference="0" description="Measured Euler angle γ1 (roll), eq. (1)" causality="input" variability="continuous" declaredType="Angle" start="0.0"/>
+    <Float64 name="pitch" valueReference="1" description="Measured Euler angle γ2 (pitch), eq. (1)" causality="input" variability="continuous" declaredType="Angle" start="0.0"/>
+    <Float64 name="yaw" valueReference="2" description="Measured Euler angle γ3 (yaw), eq. (1)" causality="input" variability="continuous" declaredType="Angle" start="0.0"/>
+    <Float64 name="p" valueReference="3" description="Measured body rate ω1 (p), eq. (1)" causality="input" variability="continuous" declaredType="AngularVelocity" start="0.0"/>
+    <Float64 name="q" valueReference="4" description="Measured body rate ω2 (q), eq. (1)" causality="input" variability="continuous" declaredType="AngularVelocity" start="0.0"/>
+    <Float64 name="r" valueReference="5" description="Measured body rate ω3 (r), eq. (1)" causality="input" variability="continuous" declaredType="AngularVelocity" start="0.0"/>
+    <Float64 name="roll_ref" valueReference="6" description="Commanded roll γc1" causality="input" variability="continuous" declaredType="Angle" start="0.0"/>
+    <Float64 name="pitch_ref" valueReference="7" description="Commanded pitch γc2" causality="input" variability="continuous" declaredType="Angle" start="0.0"/>
+    <Float64 name="yaw_ref" valueReference="8" description="Commanded yaw γc3" causality="input" variability="continuous" declaredType="Angle" start="0.0"/>
+    <Float64 name="roll_ref_rate" valueReference="9" description="Time derivative of the commanded roll, γ̇c1 (0 for steps)" causality="input" variability="continuous" declaredType="AngularVelocity" start="0.0"/>
+    <Float64 name="pitch_ref_rate" valueReference="10" description="Time derivative of the commanded pitch, γ̇c2 (0 for steps)" causality="input" variability="continuous" declaredType="AngularVelocity" start="0.0"/>
+    <Float64 name="yaw_ref_rate" valueReference="11" description="Time derivative of the commanded yaw, γ̇c3 (0 for steps)" causality="input" variability="continuous" declaredType="AngularVelocity" start="0.0"/>
+    <Float64 name="Mx" valueReference="12" description="Commanded body moment τ1, eq. (41)" causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
+    <Float64 name="My" valueReference="13" description="Commanded body moment τ2, eq. (41)" causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
+    <Float64 name="Mz" valueReference="14" description="Commanded body moment τ3, eq. (41)" causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
+    <Float64 name="chi_x" valueReference="15" description="Nussbaum state χ1, eq. (41)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="chi_y" valueReference="16" description="Nussbaum state χ2, eq. (41)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="chi_z" valueReference="17" description="Nussbaum state χ3, eq. (41)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="N_x" valueReference="18" description="Nussbaum gain N(χ1), eq. (15)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="N_y" valueReference="19" description="Nussbaum gain N(χ2), eq. (15)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="N_z" valueReference="20" description="Nussbaum gain N(χ3), eq. (15)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="h_hat" valueReference="21" description="Adaptive bound ĥ, eq. (41)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="gamma_hat_x" valueReference="22" description="Critic output Γ̂1 = Ŵcᵀ Hc, eq. (22)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="gamma_hat_y" valueReference="23" description="Critic output Γ̂2 = Ŵcᵀ Hc, eq. (22)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="gamma_hat_z" valueReference="24" description="Critic output Γ̂3 = Ŵcᵀ Hc, eq. (22)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="kappa_hat_x" valueReference="25" description="κ̂c1, estimated interval cost, eq. (25)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="kappa_hat_y" valueReference="26" description="κ̂c2, estimated interval cost, eq. (25)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="kappa_hat_z" valueReference="27" description="κ̂c3, estimated interval cost, eq. (25)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="constraint_measure" valueReference="28" description="z1ᵀz1 with z1 = γ/kb; the constraint set is z1i² ≤ c_κi, eq. (18)" causality="output" variability="continuous" initial="calculated"/>
+    <Boolean name="violation_x" valueReference="29" description="κ(z11) of eq. (18): true while z11² &gt; c_κ1 (state constraint violated)" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="violation_y" valueReference="30" description="κ(z12) of eq. (18): true while z12² &gt; c_κ2 (state constraint violated)" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="violation_z" valueReference="31" description="κ(z13) of eq. (18): true while z13² &gt; c_κ3 (state constraint violated)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="penalty_norm" valueReference="32" description="‖lΓ Γ̂ (pᵀκ̂c)‖, the penalty term of eq. (28)" causality="output" variability="continuous" initial="calculated" declaredType="AngularVelocity"/>
+    <Int32 name="rejected_updates" valueReference="33" description="Adaptive-state updates refused because a new value was not finite (cumulative)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="k1_x" valueReference="34" description="k1 (diagonal entry 1), attitude gain of the virtual control, eq. (28). Paper: 1.23. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact" declaredType="Rate" start="1.23" min="0.0" max="1000000.0"/>
+    <Float64 name="k1_y" valueReference="35" description="k1 (diagonal entry 2), attitude gain of the virtual control, eq. (28). Paper: 1.23. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact" declaredType="Rate" start="1.23" min="0.0" max="1000000.0"/>
+    <Float64 name="k1_z" valueReference="36" description="k1 (diagonal entry 3), attitude gain of the virtual control, eq. (28). Paper: 1.23. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact" declaredType="Rate" start="1.23" min="0.0" max="1000000.0"/>
+    <Float64 name="ka" valueReference="37" description="k_a, rate-error gain in ω_a, eq. (41). Paper: 1.23. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact" declaredType="Rate" start="1.23" min="0.0" max="1000000.0"/>
+    <Float64 name="kn" valueReference="38" description="k_N, Nussbaum adaptation gain, eq. (41). Paper: 0.8. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact" start="0.8" min="0.0" max="1000000.0"/>
+    <Float64 name="eta" valueReference="39" description="η, adaptation rate of ĥ, eq. (41). Paper: 0.5. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact" start="0.5" min="0.0" max="1000000.0"/>
+    <Float64 name="h_leakage" valueReference="40" description="l_ĥ, leakage of ĥ, eq. (41). Paper silent; ours. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact" start="0.01" min="0.0" max="1000000.0"/>
+    <Float64 name="k_vartheta" valueReference="41" description="k_ϑ in ϑ = k_ϑ/(1 + ‖𝔖‖∞), eq. (41). Paper silent; ours. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact" start="0.05" min="0.0" max="1000.0"/>
+    <Float64 name="ell_gamma" valueReference="42" description="lΓ, penalty gain, eq. (28). Paper: 0.15. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact" start="0.15" min="0.0" max="1000000.0"/>
+    <Float64 name="c_kappa_x" valueReference="43" description="c_κ1, reward threshold on z11², eq. (18). Paper: 0.23. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact" start="0.23" min="0.0" max="1000.0"/>
+    <Float64 name="c_kappa_y" valueReference="44" description="c_κ2, reward threshold on z12², eq. (18). Paper: 0.23. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact" start="0.23" min="0.0" max="1000.0"/>
+    <Float64 name="c_kappa_z" valueReference="45" description="c_κ3, reward threshold on z13², eq. (18). Paper: 0.23. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact" start="0.23" min="0.0" max="1000.0"/>
+    <Float64 name="kb_x" valueReference="46" description="k_b1 in z11 = γ1/k_b1; the boundary is |γ1| &lt; k_b1·√c_κ1. Paper silent; ours. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact" declaredType="Angle" start="0.25" min="0.0" max="1000.0"/>
+    <Float64 name="kb_y" valueReference="47" description="k_b2 in z12 = γ2/k_b2; the boundary is |γ2| &lt; k_b2·√c_κ2. Paper silent; ours. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact" declaredType="Angle" start="0.25" min="0.0" max="1000.0"/>
+    <Float64 name="kb_z" valueReference="48" description="k_b3 in z13 = γ3/k_b3; the boundary is |γ3| &lt; k_b3·√c_κ3. Paper silent; ours. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact" declaredType="Angle" start="0.25" min="0.0" max="1000.0"/>
+    <Float64 name="discount" valueReference="49" description="λ, discount factor, eq. (17). Paper: 0.97. Allowed: (0, 1)." causality="parameter" variability="fixed" initial="exact" start="0.97" min="0.0" max="1.0"/>
+    <Float64 name="interval" valueReference="50" description="T, integral reinforcement interval, eq. (17); T/sample_time must lie in [1, 1024]. Paper silent; ours. Allowed: (0, 100]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="0.1" min="0.0" max="100.0"/>
+    <Float64 name="critic_rate" valueReference="51" description="Λc, critic learning rate, eq. (25). Paper: 0.75. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact" start="0.75" min="0.0" max="1000000.0"/>
+    <Float64 name="critic_leakage" valueReference="52" description="lc, critic leakage, eq. (25). Paper silent; ours. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact" start="0.01" min="0.0" max="1000000.0"/>
+    <Float64 name="eta_kappa" valueReference="53" description="η_κ, rate of κ̂c, eq. (25). Paper: 0.75. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact" start="0.75" min="0.0" max="1000000.0"/>
+    <Float64 name="kappa_leakage" valueReference="54" description="l_κ, rate at which κ̂c tracks the measured interval cost, eq. (25). Paper silent; ours. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact" start="1.0" min="0.0" max="1000000.0"/>
+    <Float64 name="actor_rate" valueReference="55" description="Λa, actor learning rate, eq. (43). Paper: 0.82. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact" start="0.82" min="0.0" max="1000000.0"/>
+    <Float64 name="actor_leakage" valueReference="56" description="Actor leakage, written k_a in eq. (43). Paper: 1.23. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact" start="1.23" min="0.0" max="1000000.0"/>
+    <Float64 name="critic_rbf_centre_1" valueReference="57" description="Centre c1 of node 1 of Hc, eq. (21) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact" start="-1.5" min="-1000.0" max="1000.0"/>
+    <Float64 name="critic_rbf_width_1" valueReference="58" description="Width b1 of node 1 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact" start="10.0" min="1e-6" max="1000000.0"/>
+    <Float64 name="critic_rbf_centre_2" valueReference="59" description="Centre c2 of node 2 of Hc, eq. (21) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact" start="-1.0" min="-1000.0" max="1000.0"/>
+    <Float64 name="critic_rbf_width_2" valueReference="60" description="Width b2 of node 2 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact" start="10.0" min="1e-6" max="1000000.0"/>
+    <Float64 name="critic_rbf_centre_3" valueReference="61" description="Centre c3 of node 3 of Hc, eq. (21) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact" start="-0.5" min="-1000.0" max="1000.0"/>
+    <Float64 name="critic_rbf_width_3" valueReference="62" description="Width b3 of node 3 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact" start="10.0" min="1e-6" max="1000000.0"/>
+    <Float64 name="critic_rbf_centre_4" valueReference="63" description="Centre c4 of node 4 of Hc, eq. (21) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact" start="0.0" min="-1000.0" max="1000.0"/>
+    <Float64 name="critic_rbf_width_4" valueReference="64" description="Width b4 of node 4 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact" start="10.0" min="1e-6" max="1000000.0"/>
+    <Float64 name="critic_rbf_centre_5" valueReference="65" description="Centre c5 of node 5 of Hc, eq. (21) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact" start="0.5" min="-1000.0" max="1000.0"/>
+    <Float64 name="critic_rbf_width_5" valueReference="66" description="Width b5 of node 5 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact" start="10.0" min="1e-6" max="1000000.0"/>
+    <Float64 name="critic_rbf_centre_6" valueReference="67" description="Centre c6 of node 6 of Hc, eq. (21) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact" start="1.0" min="-1000.0" max="1000.0"/>
+    <Float64 name="critic_rbf_width_6" valueReference="68" description="Width b6 of node 6 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact" start="10.0" min="1e-6" max="1000000.0"/>
+    <Float64 name="critic_rbf_centre_7" valueReference="69" description="Centre c7 of node 7 of Hc, eq. (21) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact" start="1.5" min="-1000.0" max="1000.0"/>
+    <Float64 name="critic_rbf_width_7" valueReference="70" description="Width b7 of node 7 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact" start="10.0" min="1e-6" max="1000000.0"/>
+    <Float64 name="actor_rbf_centre_1" valueReference="71" description="Centre c1 of node 1 of φa, eq. (38) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact" start="-1.5" min="-1000.0" max="1000.0"/>
+    <Float64 name="actor_rbf_width_1" valueReference="72" description="Width b1 of node 1 of φa, exp(-‖x - c‖²/b²), eq. (38). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact" start="10.0" min="1e-6" max="1000000.0"/>
+    <Float64 name="actor_rbf_centre_2" valueReference="73" description="Centre c2 of node 2 of φa, eq. (38) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact" start="-1.0" min="-1000.0" max="1000.0"/>
+    <Float64 name="actor_rbf_width_2" valueReference="74" description="Width b2 of node 2 of φa, exp(-‖x - c‖²/b²), eq. (38). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact" start="10.0" min="1e-6" max="1000000.0"/>
+    <Float64 name="actor_rbf_centre_3" valueReference="75" description="Centre c3 of node 3 of φa, eq. (38) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact" start="-0.5" min="-1000.0" max="1000.0"/>
+    <Float64 name="actor_rbf_width_3" valueReference="76" description="Width b3 of node 3 of φa, exp(-‖x - c‖²/b²), eq. (38). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact" start="10.0" min="1e-6" max="1000000.0"/>
+    <Float64 name="actor_rbf_centre_4" valueReference="77" description="Centre c4 of node 4 of φa, eq. (38) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact" start="0.0" min="-1000.0" max="1000.0"/>
+    <Float64 name="actor_rbf_width_4" valueReference="78" description="Width b4 of node 4 of φa, exp(-‖x - c‖²/b²), eq. (38). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact" start="10.0" min="1e-6" max="1000000.0"/>
+    <Float64 name="actor_rbf_centre_5" valueReference="79" description="Centre c5 of node 5 of φa, eq. (38) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact" start="0.5" min="-1000.0" max="1000.0"/>
+    <Float64 name="actor_rbf_width_5" valueReference="80" description="Width b5 of node 5 of φa, exp(-‖x - c‖²/b²), eq. (38). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact" start="10.0" min="1e-6" max="1000000.0"/>
+    <Float64 name="actor_rbf_centre_6" valueReference="81" description="Centre c6 of node 6 of φa, eq. (38) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact" start="1.0" min="-1000.0" max="1000.0"/>
+    <Float64 name="actor_rbf_width_6" valueReference="82" description="Width b6 of node 6 of φa, exp(-‖x - c‖²/b²), eq. (38). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact" start="10.0" min="1e-6" max="1000000.0"/>
+    <Float64 name="actor_rbf_centre_7" valueReference="83" description="Centre c7 of node 7 of φa, eq. (38) (repeated on the 3 inputs). Paper: -1.5…1.5. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact" start="1.5" min="-1000.0" max="1000.0"/>
+    <Float64 name="actor_rbf_width_7" valueReference="84" description="Width b7 of node 7 of φa, exp(-‖x - c‖²/b²), eq. (38). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact" start="10.0" min="1e-6" max="1000000.0"/>
+    <Float64 name="filter_time_constant" valueReference="85" description="τf, time constant of the command filter that gives ω̇c. Ours. Allowed: (0, 10]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="0.02" min="0.0" max="10.0"/>
+    <Float64 name="chi_max" valueReference="86" description="χ_max, projection bound that keeps χ and N(χ) finite. Ours. Allowed: (0, 30]." causality="parameter" variability="fixed" initial="exact" start="7.853981633974483" min="0.0" max="30.0"/>
+    <Float64 name="chi_initial_x" valueReference="87" description="χ1(0); Lemma 1 requires 0. Must lie in [-chi_max, chi_max]. Allowed: [-30, 30]." causality="parameter" variability="fixed" initial="exact" start="0.0" min="-30.0" max="30.0"/>
+    <Float64 name="chi_initial_y" valueReference="88" description="χ2(0); Lemma 1 requires 0. Must lie in [-chi_max, chi_max]. Allowed: [-30, 30]." causality="parameter" variability="fixed" initial="exact" start="0.0" min="-30.0" max="30.0"/>
+    <Float64 name="chi_initial_z" valueReference="89" description="χ3(0); Lemma 1 requires 0. Must lie in [-chi_max, chi_max]. Allowed: [-30, 30]." causality="parameter" variability="fixed" initial="exact" start="0.0" min="-30.0" max="30.0"/>
+    <Float64 name="h_initial" valueReference="90" description="ĥ(0). Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact" start="0.0" min="0.0" max="1000000.0"/>
+    <Float64 name="sample_time" valueReference="91" description="Controller sample time h. A communication step is split into n = ceil(step/h) updates of step/n; the critic delay line holds T/(step/n) samples. Allowed: (0, 1]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="0.001" min="0.0" max="1.0"/>
+    <Boolean name="constraint_enabled" valueReference="92" description="State-constraint mechanism (critic and penalty) on. false = Case 2&apos;s unconstrained control group." causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Enumeration name="penalty" valueReference="93" description="Direction of the penalty term of eq. (28): 1 = as printed, 2 = signed (ours)." causality="parameter" variability="fixed" initial="exact" declaredType="PenaltyMode" start="1"/>
+    <Enumeration name="law" valueReference="94" description="Control law: 1 = paper (eqs. (17)-(43) as printed), 2 = hardened (the paper&apos;s structure with the repairs of docs/paper-map.md)." causality="parameter" variability="fixed" initial="exact" declaredType="Law" start="1"/>
+    <Float64 name="moment_limit_x" valueReference="95" description="Limit on the commanded moment 1: the output never exceeds it (both laws). Allowed: (0, 1000000000000]." causality="parameter" variability="fixed" initial="exact" declaredType="Torque" start="1000000000000.0" min="0.0" max="1000000000000.0"/>
+    <Float64 name="moment_limit_y" valueReference="96" description="Limit on the commanded moment 2: the output never exceeds it (both laws). Allowed: (0, 1000000000000]." causality="parameter" variability="fixed" initial="exact" declaredType="Torque" start="1000000000000.0" min="0.0" max="1000000000000.0"/>
+    <Float64 name="moment_limit_z" valueReference="97" description="Limit on the commanded moment 3: the output never exceeds it (both laws). Allowed: (0, 1000000000000]." causality="parameter" variability="fixed" initial="exact" declaredType="Torque" start="1000000000000.0" min="0.0" max="1000000000000.0"/>
+    <Float64 name="nominal_inertia_x" valueReference="98" description="Nominal inertia J₀ entry 1, from which the hardened law scales its gains. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact" declaredType="MomentOfInertia" start="0.082" min="0.0" max="1000.0"/>
+    <Float64 name="nominal_inertia_y" valueReference="99" description="Nominal inertia J₀ entry 2, from which the hardened law scales its gains. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact" declaredType="MomentOfInertia" start="0.0845" min="0.0" max="1000.0"/>
+    <Float64 name="nominal_inertia_z" valueReference="100" description="Nominal inertia J₀ entry 3, from which the hardened law scales its gains. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact" declaredType="MomentOfInertia" start="0.1377" min="0.0" max="1000.0"/>
+    <Boolean name="hardened_anti_windup" valueReference="101" description="Hardened repair: χ, Ŵa and ĥ held while the command is at its limit." causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="hardened_nussbaum_start" valueReference="102" description="Hardened repair: χ(0) = χ₀ with N(χ₀) = hardened_nominal_gain." causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="hardened_nussbaum_lobe" valueReference="103" description="Hardened repair: χ kept on the first lobe of N, where N &gt; 0 and rises with χ." causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="hardened_chi_dead_zone" valueReference="104" description="Hardened repair: χ and ĥ frozen while |z₃| is inside the dead zone." causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="hardened_critic_projection" valueReference="105" description="Hardened repair: Γ̂ ≥ 0 by projection of the critic weights." causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="hardened_critic_scaling" valueReference="106" description="Hardened repair: penalty signed and scaled to the constraint boundary." causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Boolean name="hardened_gain_scaling" valueReference="107" description="Hardened repair: τ = J₀ N(χ) ω_a, gains as bandwidths, χ̇ scaled by J₀/u_max." causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Float64 name="hardened_nominal_gain" valueReference="108" description="Hardened law: the Nussbaum gain at start, N(χ₀). Allowed: (0, 150]." causality="parameter" variability="fixed" initial="exact" start="1.0" min="0.0" max="150.0"/>
+    <Float64 name="hardened_max_gain" valueReference="109" description="Hardened law: N at the top of the lobe; not below hardened_nominal_gain. Allowed: (0, 150]." causality="parameter" variability="fixed" initial="exact" start="10.0" min="0.0" max="150.0"/>
+    <Float64 name="hardened_dead_zone" valueReference="110" description="Hardened law: dead zone on |z₃ᵢ| for the χ and ĥ laws. Allowed: [0, 1000]." causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" start="0.15" min="0.0" max="1000.0"/>
+    <Boolean name="ablation_no_gamma_in_actor" valueReference="111" description="Ablation: Γ̂ left out of the actor&apos;s error term of (42)-(43)." causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Boolean name="ablation_no_actor" valueReference="112" description="Ablation: no actor (f̂ = 0, Ŵa held at 0)." causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Boolean name="ablation_no_adaptive_bound" valueReference="113" description="Ablation: ĥ held at ĥ(0) and the tanh robust term removed." causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="ablation_fixed_gain" valueReference="114" description="Ablation: N(χ) replaced by this constant gain when &gt; 0 (χ held); 0 = off. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact" start="0.0" min="0.0" max="1000000.0"/>
+    <Float64 name="hardened_reward_margin" valueReference="115" description="Hardened law (critic_scaling): the reward κ rises from 0 at |γ| = m·b to 1 at b; 1 = as printed. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact" start="0.8" min="0.0" max="1.0"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="12" dependencies="1000001"/>
+    <Output valueReference="13" dependencies="1000001"/>
+    <Output valueReference="14" dependencies="1000001"/>
+    <Output valueReference="15" dependencies="1000001"/>
+    <Output valueReference="16" dependencies="1000001"/>
+    <Output valueReference="17" dependencies="1000001"/>
+    <Output valueReference="18" dependencies="1000001"/>
+    <Output valueReference="19" dependencies="1000001"/>
+    <Output valueReference="20" dependencies="1000001"/>
+    <Output valueReference="21" dependencies="1000001"/>
+    <Output valueReference="22" dependencies="1000001"/>
+    <Output valueReference="23" dependencies="1000001"/>
+    <Output valueReference="24" dependencies="1000001"/>
+    <Output valueReference="25" dependencies="1000001"/>
+    <Output valueReference="26" dependencies="1000001"/>
+    <Output valueReference="27" dependencies="1000001"/>
+    <Output valueReference="28" dependencies="1000001"/>
+    <Output valueReference="29" dependencies="1000001"/>
+    <Output valueReference="30" dependencies="1000001"/>
+    <Output valueReference="31" dependencies="1000001"/>
+    <Output valueReference="32" dependencies="1000001"/>
+    <Output valueReference="33" dependencies="1000001"/>
+    <InitialUnknown valueReference="12" dependencies=""/>
+    <InitialUnknown valueReference="13" dependencies=""/>
+    <InitialUnknown valueReference="14" dependencies=""/>
+    <InitialUnknown valueReference="15" dependencies="87"/>
+    <InitialUnknown valueReference="16" dependencies="88"/>
+    <InitialUnknown valueReference="17" dependencies="89"/>
+    <InitialUnknown valueReference="18" dependencies="87"/>
+    <InitialUnknown valueReference="19" dependencies="88"/>
+    <InitialUnknown valueReference="20" dependencies="89"/>
+    <InitialUnknown valueReference="21" dependencies="90"/>
+    <InitialUnknown valueReference="22" dependencies=""/>
+    <InitialUnknown valueReference="23" dependencies=""/>
+    <InitialUnknown valueReference="24" dependencies=""/>
+    <InitialUnknown valueReference="25" dependencies=""/>
+    <InitialUnknown valueReference="26" dependencies=""/>
+    <InitialUnknown valueReference="27" dependencies=""/>
+    <InitialUnknown valueReference="28" dependencies=""/>
+    <InitialUnknown valueReference="29" dependencies=""/>
+    <InitialUnknown valueReference="30" dependencies=""/>
+    <InitialUnknown valueReference="31" dependencies=""/>
+    <InitialUnknown valueReference="32" dependencies=""/>
+    <InitialUnknown valueReference="33" dependencies=""/>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,244 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="QuadrotorPlant" instantiationToken="{0082337e-52d3-c04a-08e7-e78074b1425b}" description="Quadrotor attitude dynamics with CoM-offset inertia uncertainty, eccentric moment, actuator faults, saturation and disturbances, Yang et al., Drones 2023, 7, 107, eqs. (1)-(9)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat">
+  <CoSimulation modelIdentifier="QuadrotorPlant" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
+  <UnitDefinitions>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s2/rad2">
+      <BaseUnit kg="1" m="1" rad="-2"/>
+    </Unit>
+    <Unit name="N.m.s2/rad2">
+      <BaseUnit kg="1" m="2" rad="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="Angle" quantity="Angle" unit="rad"/>
+    <Float64Type name="AngularVelocity" quantity="AngularVelocity" unit="rad/s"/>
+    <Float64Type name="Torque" quantity="Torque" unit="N.m"/>
+    <Float64Type name="MomentOfInertia" quantity="MomentOfInertia" unit="kg.m2"/>
+    <Float64Type name="Mass" quantity="Mass" unit="kg"/>
+    <Float64Type name="Length" quantity="Length" unit="m"/>
+    <Float64Type name="Time" quantity="Time" unit="s"/>
+    <Float64Type name="Force" quantity="Force" unit="N"/>
+    <Float64Type name="ThrustCoefficient" quantity="ThrustCoefficient" unit="N.s2/rad2"/>
+    <Float64Type name="TorqueCoefficient" quantity="TorqueCoefficient" unit="N.m.s2/rad2"/>
+    <EnumerationType name="EccentricModel" description="Model of the eccentric moment Λ of eq. (7)">
+      <Item name="as_printed" value="1" description="Eq. (7) as printed: Λ = v^× ρ̄ (applied moment × CoM offset)"/>
+      <Item name="thrust" value="2" description="Physical reading: hover thrust m·g acting at the geometric centre, Λ = ρ̄ × [0, 0, m g]"/>
+      <Item name="none" value="3" description="No eccentric moment (ablation)"/>
+    </EnumerationType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Instance life cycle: initialization, termination, reset, FMU state"/>
+    <Category name="logCalls" description="Every call with its arguments (verbose)"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Calls that return fmi2Discard"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error, with the reason"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
+    <Category name="logAll" description="Every message of every category"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="30" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="1000000" causality="independent" variability="continuous" description="Simulation time"/>
+    <Float64 name="Mx" valueReference="0" description="Commanded body moment τ1 (held over the step), eq. (8)" causality="input" variability="continuous" declaredType="Torque" start="0.0"/>
+    <Float64 name="My" valueReference="1" description="Commanded body moment τ2 (held over the step), eq. (8)" causality="input" variability="continuous" declaredType="Torque" start="0.0"/>
+    <Float64 name="Mz" valueReference="2" description="Commanded body moment τ3 (held over the step), eq. (8)" causality="input" variability="continuous" declaredType="Torque" start="0.0"/>
+    <Float64 name="thrust" valueReference="3" description="Collective thrust T (held over the step), rotor-level mode only. Until set: hover m·g of the current mass (the start value is m·g for the default mass)." causality="input" variability="continuous" declaredType="Force" start="42.560860999999996"/>
+    <Float64 name="roll" valueReference="4" description="Euler angle γ1 (roll), eq. (1)" causality="output" variability="continuous" initial="calculated" declaredType="Angle"/>
+    <Float64 name="pitch" valueReference="5" description="Euler angle γ2 (pitch), eq. (1)" causality="output" variability="continuous" initial="calculated" declaredType="Angle"/>
+    <Float64 name="yaw" valueReference="6" description="Euler angle γ3 (yaw), eq. (1)" causality="output" variability="continuous" initial="calculated" declaredType="Angle"/>
+    <Float64 name="p" valueReference="7" description="Body rate ω1 (p), eq. (3)" causality="output" variability="continuous" initial="calculated" declaredType="AngularVelocity"/>
+    <Float64 name="q" valueReference="8" description="Body rate ω2 (q), eq. (3)" causality="output" variability="continuous" initial="calculated" declaredType="AngularVelocity"/>
+    <Float64 name="r" valueReference="9" description="Body rate ω3 (r), eq. (3)" causality="output" variability="continuous" initial="calculated" declaredType="AngularVelocity"/>
+    <Float64 name="Mx_applied" valueReference="10" description="Applied moment v1 = l1·sat(τ1) + ū1 during the last step, eq. (8)" causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
+    <Float64 name="My_applied" valueReference="11" description="Applied moment v2 = l2·sat(τ2) + ū2 during the last step, eq. (8)" causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
+    <Float64 name="Mz_applied" valueReference="12" description="Applied moment v3 = l3·sat(τ3) + ū3 during the last step, eq. (8)" causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
+    <Float64 name="eccentric_x" valueReference="13" description="Eccentric moment Λ1 during the last step, eq. (7)" causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
+    <Float64 name="eccentric_y" valueReference="14" description="Eccentric moment Λ2 during the last step, eq. (7)" causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
+    <Float64 name="eccentric_z" valueReference="15" description="Eccentric moment Λ3 during the last step, eq. (7)" causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
+    <Float64 name="disturbance_x" valueReference="16" description="External disturbance d1 at the end of the step, eq. (3)" causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
+    <Float64 name="disturbance_y" valueReference="17" description="External disturbance d2 at the end of the step, eq. (3)" causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
+    <Float64 name="disturbance_z" valueReference="18" description="External disturbance d3 at the end of the step, eq. (3)" causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
+    <Float64 name="J_xx" valueReference="19" description="Effective inertia (J* + ΔJ)[1,1] in force, eqs. (3), (5)-(6)" causality="output" variability="continuous" initial="calculated" declaredType="MomentOfInertia"/>
+    <Float64 name="J_yy" valueReference="20" description="Effective inertia (J* + ΔJ)[2,2] in force, eqs. (3), (5)-(6)" causality="output" variability="continuous" initial="calculated" declaredType="MomentOfInertia"/>
+    <Float64 name="J_zz" valueReference="21" description="Effective inertia (J* + ΔJ)[3,3] in force, eqs. (3), (5)-(6)" causality="output" variability="continuous" initial="calculated" declaredType="MomentOfInertia"/>
+    <Float64 name="J_xy" valueReference="22" description="Effective inertia (J* + ΔJ)[1,2] in force, eqs. (3), (5)-(6)" causality="output" variability="continuous" initial="calculated" declaredType="MomentOfInertia"/>
+    <Float64 name="J_xz" valueReference="23" description="Effective inertia (J* + ΔJ)[1,3] in force, eqs. (3), (5)-(6)" causality="output" variability="continuous" initial="calculated" declaredType="MomentOfInertia"/>
+    <Float64 name="J_yz" valueReference="24" description="Effective inertia (J* + ΔJ)[2,3] in force, eqs. (3), (5)-(6)" causality="output" variability="continuous" initial="calculated" declaredType="MomentOfInertia"/>
+    <Boolean name="saturated_x" valueReference="25" description="|τ1| exceeded its limit u_max,1 in the last step, eq. (9)" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="saturated_y" valueReference="26" description="|τ2| exceeded its limit u_max,2 in the last step, eq. (9)" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="saturated_z" valueReference="27" description="|τ3| exceeded its limit u_max,3 in the last step, eq. (9)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="rotor_speed_1" valueReference="28" description="Rotor 1 speed at the end of the step (rotor-level mode; 0 otherwise)" causality="output" variability="continuous" initial="calculated" declaredType="AngularVelocity"/>
+    <Float64 name="rotor_speed_2" valueReference="29" description="Rotor 2 speed at the end of the step (rotor-level mode; 0 otherwise)" causality="output" variability="continuous" initial="calculated" declaredType="AngularVelocity"/>
+    <Float64 name="rotor_speed_3" valueReference="30" description="Rotor 3 speed at the end of the step (rotor-level mode; 0 otherwise)" causality="output" variability="continuous" initial="calculated" declaredType="AngularVelocity"/>
+    <Float64 name="rotor_speed_4" valueReference="31" description="Rotor 4 speed at the end of the step (rotor-level mode; 0 otherwise)" causality="output" variability="continuous" initial="calculated" declaredType="AngularVelocity"/>
+    <Float64 name="rotor_thrust_1" valueReference="32" description="Rotor 1 thrust e·k_f·ϖ² at the end of the step (rotor-level mode; 0 otherwise)" causality="output" variability="continuous" initial="calculated" declaredType="Force"/>
+    <Float64 name="rotor_thrust_2" valueReference="33" description="Rotor 2 thrust e·k_f·ϖ² at the end of the step (rotor-level mode; 0 otherwise)" causality="output" variability="continuous" initial="calculated" declaredType="Force"/>
+    <Float64 name="rotor_thrust_3" valueReference="34" description="Rotor 3 thrust e·k_f·ϖ² at the end of the step (rotor-level mode; 0 otherwise)" causality="output" variability="continuous" initial="calculated" declaredType="Force"/>
+    <Float64 name="rotor_thrust_4" valueReference="35" description="Rotor 4 thrust e·k_f·ϖ² at the end of the step (rotor-level mode; 0 otherwise)" causality="output" variability="continuous" initial="calculated" declaredType="Force"/>
+    <Boolean name="rotor_clipped_1" valueReference="36" description="Rotor 1 speed command was clipped to its limits in the last step" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="rotor_clipped_2" valueReference="37" description="Rotor 2 speed command was clipped to its limits in the last step" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="rotor_clipped_3" valueReference="38" description="Rotor 3 speed command was clipped to its limits in the last step" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="rotor_clipped_4" valueReference="39" description="Rotor 4 speed command was clipped to its limits in the last step" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="thrust_applied" valueReference="40" description="Collective thrust ΣTᵢ of the rotors at the end of the step (rotor-level mode; 0 otherwise)" causality="output" variability="continuous" initial="calculated" declaredType="Force"/>
+    <Boolean name="kinematics_guard" valueReference="41" description="The θ = ±90° guard of eq. (2) is active" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="inertia_xx" valueReference="42" description="Nominal inertia J*, diagonal entry 1 (eq. 3). Default: Lee et al. multirotor. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact" declaredType="MomentOfInertia" start="0.082" min="0.0" max="1000.0"/>
+    <Float64 name="inertia_yy" valueReference="43" description="Nominal inertia J*, diagonal entry 2 (eq. 3). Default: Lee et al. multirotor. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact" declaredType="MomentOfInertia" start="0.0845" min="0.0" max="1000.0"/>
+    <Float64 name="inertia_zz" valueReference="44" description="Nominal inertia J*, diagonal entry 3 (eq. 3). Default: Lee et al. multirotor. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact" declaredType="MomentOfInertia" start="0.1377" min="0.0" max="1000.0"/>
+    <Float64 name="inertia_xy" valueReference="45" description="Nominal inertia J*, product of inertia 1 (matrix entries J12, J13, J23). J* must be positive definite. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact" declaredType="MomentOfInertia" start="0.0" min="-1000.0" max="1000.0"/>
+    <Float64 name="inertia_xz" valueReference="46" description="Nominal inertia J*, product of inertia 2 (matrix entries J12, J13, J23). J* must be positive definite. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact" declaredType="MomentOfInertia" start="0.0" min="-1000.0" max="1000.0"/>
+    <Float64 name="inertia_yz" valueReference="47" description="Nominal inertia J*, product of inertia 3 (matrix entries J12, J13, J23). J* must be positive definite. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact" declaredType="MomentOfInertia" start="0.0" min="-1000.0" max="1000.0"/>
+    <Float64 name="mass" valueReference="48" description="m, vehicle mass, used by ΔJ of eq. (6) and the thrust reading of eq. (7). Paper: 4.34. Allowed: (0, 10000]." causality="parameter" variability="fixed" initial="exact" declaredType="Mass" start="4.34" min="0.0" max="10000.0"/>
+    <Float64 name="com_offset_x" valueReference="49" description="CoM offset ρ̄ component 1 (Δx, Δy, Δz), eqs. (5)-(7). Paper Case 1: Δx = -0.04. Allowed: [-1, 1]." causality="parameter" variability="fixed" initial="exact" declaredType="Length" start="-0.04" min="-1.0" max="1.0"/>
+    <Float64 name="com_offset_y" valueReference="50" description="CoM offset ρ̄ component 2 (Δx, Δy, Δz), eqs. (5)-(7). Paper Case 1: Δx = -0.04. Allowed: [-1, 1]." causality="parameter" variability="fixed" initial="exact" declaredType="Length" start="0.0" min="-1.0" max="1.0"/>
+    <Float64 name="com_offset_z" valueReference="51" description="CoM offset ρ̄ component 3 (Δx, Δy, Δz), eqs. (5)-(7). Paper Case 1: Δx = -0.04. Allowed: [-1, 1]." causality="parameter" variability="fixed" initial="exact" declaredType="Length" start="0.0" min="-1.0" max="1.0"/>
+    <Float64 name="com_offset_time" valueReference="52" description="When the CoM offset appears. Paper: 10 s. Allowed: [0, 1000000000]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="10.0" min="0.0" max="1000000000.0"/>
+    <Float64 name="effectiveness_x" valueReference="53" description="Remaining effectiveness l1 ∈ [0, 1] after fault_time (F of eq. 8). Paper: 0.8, 0.83, 0.8. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact" start="0.8" min="0.0" max="1.0"/>
+    <Float64 name="effectiveness_y" valueReference="54" description="Remaining effectiveness l2 ∈ [0, 1] after fault_time (F of eq. 8). Paper: 0.8, 0.83, 0.8. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact" start="0.83" min="0.0" max="1.0"/>
+    <Float64 name="effectiveness_z" valueReference="55" description="Remaining effectiveness l3 ∈ [0, 1] after fault_time (F of eq. 8). Paper: 0.8, 0.83, 0.8. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact" start="0.8" min="0.0" max="1.0"/>
+    <Float64 name="fault_time" valueReference="56" description="Onset of the loss-of-effectiveness fault. Paper: 5 s. Allowed: [0, 1000000000]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="5.0" min="0.0" max="1000000000.0"/>
+    <Float64 name="stuck_moment_x" valueReference="57" description="Stuck/bias moment ū1 of eq. (8), active from stuck_time. Allowed: [-10000, 10000]." causality="parameter" variability="fixed" initial="exact" declaredType="Torque" start="0.0" min="-10000.0" max="10000.0"/>
+    <Float64 name="stuck_moment_y" valueReference="58" description="Stuck/bias moment ū2 of eq. (8), active from stuck_time. Allowed: [-10000, 10000]." causality="parameter" variability="fixed" initial="exact" declaredType="Torque" start="0.0" min="-10000.0" max="10000.0"/>
+    <Float64 name="stuck_moment_z" valueReference="59" description="Stuck/bias moment ū3 of eq. (8), active from stuck_time. Allowed: [-10000, 10000]." causality="parameter" variability="fixed" initial="exact" declaredType="Torque" start="0.0" min="-10000.0" max="10000.0"/>
+    <Float64 name="stuck_time" valueReference="60" description="Onset of the stuck fault. Allowed: [0, 1000000000]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="0.0" min="0.0" max="1000000000.0"/>
+    <Float64 name="moment_limit_x" valueReference="61" description="Saturation limit u_max,1 of eq. (9). Allowed: (0, 10000]." causality="parameter" variability="fixed" initial="exact" declaredType="Torque" start="10.0" min="0.0" max="10000.0"/>
+    <Float64 name="moment_limit_y" valueReference="62" description="Saturation limit u_max,2 of eq. (9). Allowed: (0, 10000]." causality="parameter" variability="fixed" initial="exact" declaredType="Torque" start="10.0" min="0.0" max="10000.0"/>
+    <Float64 name="moment_limit_z" valueReference="63" description="Saturation limit u_max,3 of eq. (9). Allowed: (0, 10000]." causality="parameter" variability="fixed" initial="exact" declaredType="Torque" start="10.0" min="0.0" max="10000.0"/>
+    <Float64 name="disturbance_amplitude_x" valueReference="64" description="Disturbance amplitude A1 of d1 = s·A·sin(ω t + φ), eq. (3). Paper: 2.5, 5.5, 5.5. Allowed: [0, 10000]." causality="parameter" variability="fixed" initial="exact" declaredType="Torque" start="2.5" min="0.0" max="10000.0"/>
+    <Float64 name="disturbance_amplitude_y" valueReference="65" description="Disturbance amplitude A2 of d2 = s·A·sin(ω t + φ), eq. (3). Paper: 2.5, 5.5, 5.5. Allowed: [0, 10000]." causality="parameter" variability="fixed" initial="exact" declaredType="Torque" start="5.5" min="0.0" max="10000.0"/>
+    <Float64 name="disturbance_amplitude_z" valueReference="66" description="Disturbance amplitude A3 of d3 = s·A·sin(ω t + φ), eq. (3). Paper: 2.5, 5.5, 5.5. Allowed: [0, 10000]." causality="parameter" variability="fixed" initial="exact" declaredType="Torque" start="5.5" min="0.0" max="10000.0"/>
+    <Float64 name="disturbance_frequency_x" valueReference="67" description="Disturbance angular frequency ω1. Paper: 3, 4, 4. Allowed: [0, 10000]." causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" start="3.0" min="0.0" max="10000.0"/>
+    <Float64 name="disturbance_frequency_y" valueReference="68" description="Disturbance angular frequency ω2. Paper: 3, 4, 4. Allowed: [0, 10000]." causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" start="4.0" min="0.0" max="10000.0"/>
+    <Float64 name="disturbance_frequency_z" valueReference="69" description="Disturbance angular frequency ω3. Paper: 3, 4, 4. Allowed: [0, 10000]." causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" start="4.0" min="0.0" max="10000.0"/>
+    <Float64 name="disturbance_phase_x" valueReference="70" description="Disturbance phase φ1. Paper: 0.2, -0.2, 0.2. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact" declaredType="Angle" start="0.2" min="-1000.0" max="1000.0"/>
+    <Float64 name="disturbance_phase_y" valueReference="71" description="Disturbance phase φ2. Paper: 0.2, -0.2, 0.2. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact" declaredType="Angle" start="-0.2" min="-1000.0" max="1000.0"/>
+    <Float64 name="disturbance_phase_z" valueReference="72" description="Disturbance phase φ3. Paper: 0.2, -0.2, 0.2. Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact" declaredType="Angle" start="0.2" min="-1000.0" max="1000.0"/>
+    <Float64 name="disturbance_scale" valueReference="73" description="s, one scale factor on all three disturbance amplitudes (1 = the paper&apos;s). Allowed: [0, 100]." causality="parameter" variability="fixed" initial="exact" start="1.0" min="0.0" max="100.0"/>
+    <Enumeration name="eccentric_model" valueReference="74" description="Model of the eccentric moment Λ, eq. (7): 1 = as printed, 2 = thrust, 3 = none." causality="parameter" variability="fixed" initial="exact" declaredType="EccentricModel" start="1"/>
+    <Float64 name="initial_roll" valueReference="75" description="Initial Euler angle γ1(0). Paper: 0.017, 0.026, 0.017. Allowed: [-3.2, 3.2]." causality="parameter" variability="fixed" initial="exact" declaredType="Angle" start="0.017" min="-3.2" max="3.2"/>
+    <Float64 name="initial_pitch" valueReference="76" description="Initial Euler angle γ2(0). Paper: 0.017, 0.026, 0.017. Allowed: [-3.2, 3.2]." causality="parameter" variability="fixed" initial="exact" declaredType="Angle" start="0.026" min="-3.2" max="3.2"/>
+    <Float64 name="initial_yaw" valueReference="77" description="Initial Euler angle γ3(0). Paper: 0.017, 0.026, 0.017. Allowed: [-3.2, 3.2]." causality="parameter" variability="fixed" initial="exact" declaredType="Angle" start="0.017" min="-3.2" max="3.2"/>
+    <Float64 name="initial_p" valueReference="78" description="Initial body rate ω1(0). Allowed: [-100, 100]." causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" start="0.0" min="-100.0" max="100.0"/>
+    <Float64 name="initial_q" valueReference="79" description="Initial body rate ω2(0). Allowed: [-100, 100]." causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" start="0.0" min="-100.0" max="100.0"/>
+    <Float64 name="initial_r" valueReference="80" description="Initial body rate ω3(0). Allowed: [-100, 100]." causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" start="0.0" min="-100.0" max="100.0"/>
+    <Int32 name="substeps" valueReference="81" description="RK4 substeps per communication step." causality="parameter" variability="fixed" initial="exact" start="1" min="1" max="1000"/>
+    <Boolean name="rotor_level" valueReference="82" description="Actuators: false = the paper&apos;s per-axis loss of effectiveness and saturation, eqs. (8)-(9); true = an X quadrotor&apos;s four rotors (allocation, speed limits, motor lag, per-rotor faults), which ignores effectiveness_*, fault_time, stuck_moment_*, stuck_time and moment_limit_*." causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="arm_length" valueReference="83" description="Rotor-level: distance l from the body centre to each rotor axis. Default: the lee airframe (Lee et al. d = 0.315 m). Allowed: (0, 10]." causality="parameter" variability="fixed" initial="exact" declaredType="Length" start="0.315" min="0.0" max="10.0"/>
+    <Float64 name="arm_angle" valueReference="84" description="Rotor-level: angle α of the front arms from the body x axis (π/4 = symmetric X); lever arms lx = l cos α, ly = l sin α. Allowed: (0, 1.5707963267948966)." causality="parameter" variability="fixed" initial="exact" declaredType="Angle" start="0.7853981633974483" min="0.0" max="1.5707963267948966"/>
+    <Float64 name="thrust_coefficient" valueReference="85" description="Rotor-level: k_f, rotor thrust T = k_f ϖ². Allowed: (0, 1]." causality="parameter" variability="fixed" initial="exact" declaredType="ThrustCoefficient" start="2.1280430499999997e-5" min="0.0" max="1.0"/>
+    <Float64 name="drag_coefficient" valueReference="86" description="Rotor-level: k_m, rotor drag torque Q = k_m ϖ². Allowed: (0, 1]." causality="parameter" variability="fixed" initial="exact" declaredType="TorqueCoefficient" start="1.70328565722e-8" min="0.0" max="1.0"/>
+    <Float64 name="rotor_speed_min" valueReference="87" description="Rotor-level: lower limit of every rotor speed. Allowed: [0, 100000]." causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" start="0.0" min="0.0" max="100000.0"/>
+    <Float64 name="rotor_speed_max" valueReference="88" description="Rotor-level: upper limit of every rotor speed; above rotor_speed_min. Allowed: (0, 100000]." causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" start="1000.0" min="0.0" max="100000.0"/>
+    <Float64 name="motor_time_constant" valueReference="89" description="Rotor-level: τ_m of the first-order motor lag dϖ/dt = (ϖ_c − ϖ)/τ_m; 0 = no lag. Allowed: [0, 10]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="0.05" min="0.0" max="10.0"/>
+    <Float64 name="rotor_effectiveness_1" valueReference="90" description="Rotor-level: remaining effectiveness of rotor 1 (thrust and torque) from its fault time. Rotors: 1 front-right CCW, 2 rear-left CCW, 3 front-left CW, 4 rear-right CW. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact" start="1.0" min="0.0" max="1.0"/>
+    <Float64 name="rotor_effectiveness_2" valueReference="91" description="Rotor-level: remaining effectiveness of rotor 2 (thrust and torque) from its fault time. Rotors: 1 front-right CCW, 2 rear-left CCW, 3 front-left CW, 4 rear-right CW. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact" start="1.0" min="0.0" max="1.0"/>
+    <Float64 name="rotor_effectiveness_3" valueReference="92" description="Rotor-level: remaining effectiveness of rotor 3 (thrust and torque) from its fault time. Rotors: 1 front-right CCW, 2 rear-left CCW, 3 front-left CW, 4 rear-right CW. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact" start="1.0" min="0.0" max="1.0"/>
+    <Float64 name="rotor_effectiveness_4" valueReference="93" description="Rotor-level: remaining effectiveness of rotor 4 (thrust and torque) from its fault time. Rotors: 1 front-right CCW, 2 rear-left CCW, 3 front-left CW, 4 rear-right CW. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact" start="1.0" min="0.0" max="1.0"/>
+    <Float64 name="rotor_fault_time_1" valueReference="94" description="Rotor-level: onset of rotor 1&apos;s loss of effectiveness. Allowed: [0, 1000000000]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="0.0" min="0.0" max="1000000000.0"/>
+    <Float64 name="rotor_fault_time_2" valueReference="95" description="Rotor-level: onset of rotor 2&apos;s loss of effectiveness. Allowed: [0, 1000000000]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="0.0" min="0.0" max="1000000000.0"/>
+    <Float64 name="rotor_fault_time_3" valueReference="96" description="Rotor-level: onset of rotor 3&apos;s loss of effectiveness. Allowed: [0, 1000000000]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="0.0" min="0.0" max="1000000000.0"/>
+    <Float64 name="rotor_fault_time_4" valueReference="97" description="Rotor-level: onset of rotor 4&apos;s loss of effectiveness. Allowed: [0, 1000000000]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="0.0" min="0.0" max="1000000000.0"/>
+    <Int32 name="stuck_rotor" valueReference="98" description="Rotor-level: rotor (1-4) that keeps its speed from stuck_rotor_time; 0 = none." causality="parameter" variability="fixed" initial="exact" start="0" min="0" max="4"/>
+    <Float64 name="stuck_rotor_time" valueReference="99" description="Rotor-level: onset of the stuck rotor. Allowed: [0, 1000000000]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="0.0" min="0.0" max="1000000000.0"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="4" dependencies=""/>
+    <Output valueReference="5" dependencies=""/>
+    <Output valueReference="6" dependencies=""/>
+    <Output valueReference="7" dependencies=""/>
+    <Output valueReference="8" dependencies=""/>
+    <Output valueReference="9" dependencies=""/>
+    <Output valueReference="10" dependencies=""/>
+    <Output valueReference="11" dependencies=""/>
+    <Output valueReference="12" dependencies=""/>
+    <Output valueReference="13" dependencies=""/>
+    <Output valueReference="14" dependencies=""/>
+    <Output valueReference="15" dependencies=""/>
+    <Output valueReference="16" dependencies=""/>
+    <Output valueReference="17" dependencies=""/>
+    <Output valueReference="18" dependencies=""/>
+    <Output valueReference="19" dependencies=""/>
+    <Output valueReference="20" dependencies=""/>
+    <Output valueReference="21" dependencies=""/>
+    <Output valueReference="22" dependencies=""/>
+    <Output valueReference="23" dependencies=""/>
+    <Output valueReference="24" dependencies=""/>
+    <Output valueReference="25" dependencies=""/>
+    <Output valueReference="26" dependencies=""/>
+    <Output valueReference="27" dependencies=""/>
+    <Output valueReference="28" dependencies=""/>
+    <Output valueReference="29" dependencies=""/>
+    <Output valueReference="30" dependencies=""/>
+    <Output valueReference="31" dependencies=""/>
+    <Output valueReference="32" dependencies=""/>
+    <Output valueReference="33" dependencies=""/>
+    <Output valueReference="34" dependencies=""/>
+    <Output valueReference="35" dependencies=""/>
+    <Output valueReference="36" dependencies=""/>
+    <Output valueReference="37" dependencies=""/>
+    <Output valueReference="38" dependencies=""/>
+    <Output valueReference="39" dependencies=""/>
+    <Output valueReference="40" dependencies=""/>
+    <Output valueReference="41" dependencies=""/>
+    <InitialUnknown valueReference="4" dependencies="75"/>
+    <InitialUnknown valueReference="5" dependencies="76"/>
+    <InitialUnknown valueReference="6" dependencies="77"/>
+    <InitialUnknown valueReference="7" dependencies="78"/>
+    <InitialUnknown valueReference="8" dependencies="79"/>
+    <InitialUnknown valueReference="9" dependencies="80"/>
+    <InitialUnknown valueReference="10" dependencies="48 57 60 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
+    <InitialUnknown valueReference="11" dependencies="48 58 60 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
+    <InitialUnknown valueReference="12" dependencies="48 59 60 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
+    <InitialUnknown valueReference="13" dependencies=""/>
+    <InitialUnknown valueReference="14" dependencies=""/>
+    <InitialUnknown valueReference="15" dependencies=""/>
+    <InitialUnknown valueReference="16" dependencies="64 67 70 73"/>
+    <InitialUnknown valueReference="17" dependencies="65 68 71 73"/>
+    <InitialUnknown valueReference="18" dependencies="66 69 72 73"/>
+    <InitialUnknown valueReference="19" dependencies="42 43 44 45 46 47 48 49 50 51 52"/>
+    <InitialUnknown valueReference="20" dependencies="42 43 44 45 46 47 48 49 50 51 52"/>
+    <InitialUnknown valueReference="21" dependencies="42 43 44 45 46 47 48 49 50 51 52"/>
+    <InitialUnknown valueReference="22" dependencies="42 43 44 45 46 47 48 49 50 51 52"/>
+    <InitialUnknown valueReference="23" dependencies="42 43 44 45 46 47 48 49 50 51 52"/>
+    <InitialUnknown valueReference="24" dependencies="42 43 44 45 46 47 48 49 50 51 52"/>
+    <InitialUnknown valueReference="25" dependencies=""/>
+    <InitialUnknown valueReference="26" dependencies=""/>
+    <InitialUnknown valueReference="27" dependencies=""/>
+    <InitialUnknown valueReference="28" dependencies="48 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
+    <InitialUnknown valueReference="29" dependencies="48 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
+    <InitialUnknown valueReference="30" dependencies="48 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
+    <InitialUnknown valueReference="31" dependencies="48 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
+    <InitialUnknown valueReference="32" dependencies="48 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
+    <InitialUnknown valueReference="33" dependencies="48 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
+    <InitialUnknown valueReference="34" dependencies="48 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
+    <InitialUnknown valueReference="35" dependencies="48 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
+    <InitialUnknown valueReference="36" dependencies=""/>
+    <InitialUnknown valueReference="37" dependencies=""/>
+    <InitialUnknown valueReference="38" dependencies=""/>
+    <InitialUnknown valueReference="39" dependencies=""/>
+    <InitialUnknown valueReference="40" dependencies="48 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
+    <InitialUnknown valueReference="41" dependencies="75 76 77"/>
+  </ModelStructure>
+</fmiModelDescription>
