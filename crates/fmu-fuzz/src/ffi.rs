@@ -4,7 +4,7 @@
 use fmi_sys::fmi2::*;
 use std::ffi::{c_void, CStr};
 use std::os::raw::c_char;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Mutex;
 
@@ -69,33 +69,35 @@ pub fn find_library(model: &str) -> Result<PathBuf, String> {
     ))
 }
 
+/// A struct of every function of one FMI version, resolved from one loaded library.
 macro_rules! api {
-    ($($field:ident : $ty:ident = $sym:literal,)*) => {
-        /// Every fmi2* function of one loaded FMU library.
-        pub struct Api {
-            pub path: PathBuf,
-            $(pub $field: <$ty as Unwrap>::F,)*
+    ($(#[$doc:meta])* $api:ident; $($field:ident : $ty:ident = $sym:literal,)*) => {
+        $(#[$doc])*
+        pub struct $api {
+            pub path: std::path::PathBuf,
+            $(pub $field: <$ty as $crate::ffi::Unwrap>::F,)*
             _lib: libloading::Library,
         }
-        impl Api {
-            /// Load the library and resolve every FMI 2.0 symbol (a missing one is an error).
-            pub fn load(path: &Path) -> Result<Api, String> {
+        impl $api {
+            /// Load the library and resolve every symbol (a missing one is an error).
+            pub fn load(path: &std::path::Path) -> Result<$api, String> {
                 // SAFETY: loading a shared library runs its initialisers; ours are Rust cdylibs
                 // with none of their own.
                 let lib = unsafe { libloading::Library::new(path) }
                     .map_err(|e| format!("{}: {e}", path.display()))?;
                 $(
-                    // SAFETY: the symbol has the FMI 2.0 signature (checked by the glue's
-                    // `const _: [fmi2…TYPE; 1]` assertions at build time).
+                    // SAFETY: the symbol has the signature of the header's type (checked by
+                    // the glue's `const _: fmi…TYPE` assertions at build time).
                     let $field: $ty = *unsafe { lib.get::<$ty>($sym) }
                         .map_err(|e| format!("{}: {e}", path.display()))?;
                     let $field = $field.ok_or_else(|| format!("{} is NULL", stringify!($field)))?;
                 )*
-                Ok(Api { path: path.to_path_buf(), $($field,)* _lib: lib })
+                Ok($api { path: path.to_path_buf(), $($field,)* _lib: lib })
             }
         }
     };
 }
+pub(crate) use api;
 
 /// The function type inside an `Option<fn>` binding type.
 pub trait Unwrap {
@@ -108,6 +110,8 @@ impl<F: Copy> Unwrap for Option<F> {
 type GetTypesPlatform = Option<unsafe extern "C" fn() -> *const c_char>;
 
 api! {
+    /// Every fmi2* function of one loaded FMU library.
+    Api;
     get_types_platform: GetTypesPlatform = b"fmi2GetTypesPlatform\0",
     get_version: GetTypesPlatform = b"fmi2GetVersion\0",
     set_debug_logging: fmi2SetDebugLoggingTYPE = b"fmi2SetDebugLogging\0",
@@ -196,7 +200,11 @@ impl LogSink {
 pub static ALLOCATIONS: AtomicU64 = AtomicU64::new(0);
 pub static FREES: AtomicU64 = AtomicU64::new(0);
 
-unsafe fn text(p: *const c_char) -> String {
+/// A C string from the FMU as text (`<NULL>` for NULL).
+///
+/// # Safety
+/// `p` is NULL or NUL-terminated.
+pub(crate) unsafe fn text(p: *const c_char) -> String {
     if p.is_null() {
         "<NULL>".into()
     } else {

@@ -31,6 +31,7 @@ use std::sync::atomic::Ordering;
 // The call families, one file each beside the mirror and the driver kept here.
 mod fmu_state;
 mod values;
+pub(crate) use fmu_state::reseal;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum St {
@@ -189,10 +190,56 @@ const MAX_FAILURES: usize = 20;
 
 /// The lowest value of input `name` the step of `model` accepts: the plant's collective
 /// `thrust` (N) must be >= 0 (a negative one fails fmi2DoStep); other inputs: any finite.
-fn step_input_low(model: &str, name: &str) -> f64 {
+pub(crate) fn step_input_low(model: &str, name: &str) -> f64 {
     match (model, name) {
         ("QuadrotorPlant", "thrust") => 0.0,
         _ => f64::NEG_INFINITY,
+    }
+}
+
+/// A real for an input or a bad argument: mostly moderate, else wide or special (NaN,
+/// ±Inf, ±1e300, the extremes, denormals, ±0).
+pub(crate) fn wild_real(rng: &mut Rng) -> f64 {
+    let specials = [
+        f64::NAN,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        1e300,
+        -1e300,
+        f64::MAX,
+        f64::MIN,
+        f64::MIN_POSITIVE,
+        5e-324,
+        -0.0,
+        0.0,
+        1e-300,
+        1e12,
+        -1e12,
+    ];
+    match rng.below(10) {
+        0..=5 => rng.uniform(-2.0, 2.0),
+        6 => rng.uniform(-100.0, 100.0),
+        _ => *rng.pick(&specials),
+    }
+}
+
+/// A value for a Real parameter: mostly inside its range, else at, just beyond or far
+/// beyond an edge, or special.
+pub(crate) fn param_value(rng: &mut Rng, v: &Variable) -> f64 {
+    let (lo, hi) = (v.min.unwrap_or(-1e300), v.max.unwrap_or(1e300));
+    match rng.below(8) {
+        0..=2 => v.start_f64().unwrap_or(0.0),
+        3 => {
+            let x = rng.uniform(lo.max(-1e6), hi.min(1e6));
+            if x.is_finite() {
+                x
+            } else {
+                0.0
+            }
+        }
+        4 => *rng.pick(&[lo, hi]),
+        5 => *rng.pick(&[lo.next_down(), hi.next_up(), lo - 1.0, hi * 2.0 + 1.0]),
+        _ => wild_real(rng),
     }
 }
 
@@ -302,47 +349,11 @@ impl<'a> Fuzzer<'a> {
     }
 
     fn wild_real(&mut self) -> f64 {
-        let specials = [
-            f64::NAN,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            1e300,
-            -1e300,
-            f64::MAX,
-            f64::MIN,
-            f64::MIN_POSITIVE,
-            5e-324,
-            -0.0,
-            0.0,
-            1e-300,
-            1e12,
-            -1e12,
-        ];
-        match self.rng.below(10) {
-            0..=5 => self.rng.uniform(-2.0, 2.0),
-            6 => self.rng.uniform(-100.0, 100.0),
-            _ => *self.rng.pick(&specials),
-        }
+        wild_real(&mut self.rng)
     }
 
-    /// A value for a Real parameter: mostly inside its range, else at, just beyond or far
-    /// beyond an edge, or special.
     fn param_value(&mut self, v: &Variable) -> f64 {
-        let (lo, hi) = (v.min.unwrap_or(-1e300), v.max.unwrap_or(1e300));
-        match self.rng.below(8) {
-            0..=2 => v.start_f64().unwrap_or(0.0),
-            3 => {
-                let x = self.rng.uniform(lo.max(-1e6), hi.min(1e6));
-                if x.is_finite() {
-                    x
-                } else {
-                    0.0
-                }
-            }
-            4 => *self.rng.pick(&[lo, hi]),
-            5 => *self.rng.pick(&[lo.next_down(), hi.next_up(), lo - 1.0, hi * 2.0 + 1.0]),
-            _ => self.wild_real(),
-        }
+        param_value(&mut self.rng, v)
     }
 
     // ------------------------------------------------------------------ actions

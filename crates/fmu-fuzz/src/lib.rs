@@ -7,6 +7,8 @@
 //! - [`fuzz`]: random call sequences (wrong states, NULLs, unknown value references,
 //!   NaN/Inf/huge values, bad steps and communication points, corrupt serialized states,
 //!   double frees the standard allows), every status checked against the state machine;
+//! - [`fuzz3`]: the same for the FMI 3.0 functions of the same libraries (three interfaces,
+//!   event mode, the input clock, FMI 2.0 handles and states given to FMI 3.0 and back);
 //! - [`params`]: every parameter outside its range is refused with a message naming it;
 //! - [`threads`]: 16 instances stepped in parallel equal 16 sequential runs bit for bit;
 //! - [`soak`]: a closed loop through the FMUs for a long simulated time.
@@ -15,8 +17,11 @@
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
 
 pub mod ffi;
+pub mod ffi3;
 pub mod fuzz;
+pub mod fuzz3;
 pub mod md;
+pub mod md3;
 pub mod params;
 pub mod sim;
 pub mod soak;

@@ -1,7 +1,9 @@
 //! `fmu-fuzz <fuzz|params|threads|soak> [options]`: the long forms of the FMU robustness
 //! checks (see docs/reliability.md for the commands and figures).
 use fmu_fuzz::ffi::{find_library, Api, FMUS};
+use fmu_fuzz::ffi3::Api3;
 use fmu_fuzz::md::ModelDescription;
+use fmu_fuzz::md3::ModelDescription3;
 use std::process::ExitCode;
 
 fn arg<T: std::str::FromStr>(args: &[String], name: &str, default: T) -> Result<T, String> {
@@ -21,25 +23,52 @@ fn models(args: &[String]) -> Vec<String> {
     }
 }
 
+/// Which FMI versions `fuzz` drives: `--fmi 2`, `--fmi 3` or `--fmi both` (the default).
+fn versions(args: &[String]) -> Result<(bool, bool), String> {
+    match arg(args, "--fmi", "both".to_string())?.as_str() {
+        "2" => Ok((true, false)),
+        "3" => Ok((false, true)),
+        "both" => Ok((true, true)),
+        v => Err(format!("--fmi {v}: expected 2, 3 or both")),
+    }
+}
+
+fn print_report(r: &fmu_fuzz::fuzz::Report, secs: f64, statuses: bool) {
+    println!("{} ({secs:.1} s)", r.summary());
+    if statuses {
+        for ((call, st), n) in &r.statuses {
+            println!("  {call:36} {st:10} {n}");
+        }
+    }
+    for f in &r.failures {
+        println!("  FAILURE {f}");
+    }
+}
+
 fn fuzz(args: &[String]) -> Result<bool, String> {
     let calls: u64 = arg(args, "--calls", 1_000_000)?;
     let seed: u64 = arg(args, "--seed", 1)?;
+    let (v2, v3) = versions(args)?;
+    let statuses = args.iter().any(|a| a == "--statuses");
     let mut ok = true;
     for m in models(args) {
-        let api = Api::load(&find_library(&m)?)?;
+        let path = find_library(&m)?;
+        let api = Api::load(&path)?;
         let md = ModelDescription::of(&m)?;
-        let t0 = std::time::Instant::now();
-        let r = fmu_fuzz::fuzz::run(&api, &md, seed, calls);
-        println!("{} ({:.1} s)", r.summary(), t0.elapsed().as_secs_f64());
-        if args.iter().any(|a| a == "--statuses") {
-            for ((call, st), n) in &r.statuses {
-                println!("  {call:32} {st:10} {n}");
-            }
+        if v2 {
+            let t0 = std::time::Instant::now();
+            let r = fmu_fuzz::fuzz::run(&api, &md, seed, calls);
+            print_report(&r, t0.elapsed().as_secs_f64(), statuses);
+            ok &= r.failure_count == 0;
         }
-        for f in &r.failures {
-            println!("  FAILURE {f}");
+        if v3 {
+            let api3 = Api3::load(&path)?;
+            let md3 = ModelDescription3::of(&m)?;
+            let t0 = std::time::Instant::now();
+            let r = fmu_fuzz::fuzz3::run3(&api, &api3, &md, &md3, seed, calls);
+            print_report(&r, t0.elapsed().as_secs_f64(), statuses);
+            ok &= r.failure_count == 0;
         }
-        ok &= r.failure_count == 0;
     }
     println!(
         "allocateMemory calls {}, freeMemory calls {}",
@@ -146,7 +175,9 @@ fn main() -> ExitCode {
         Some("params") => params(&args[1..]),
         Some("threads") => threads(&args[1..]),
         Some("soak") => soak(&args[1..]),
-        _ => Err("usage: fmu-fuzz <fuzz|params|threads|soak> [--fmu NAME] [options]".into()),
+        _ => Err("usage: fmu-fuzz <fuzz|params|threads|soak> [--fmu NAME] [options] (fuzz: \
+                   --calls N --seed S --fmi 2|3|both --statuses)"
+            .into()),
     };
     match r {
         Ok(true) => ExitCode::SUCCESS,

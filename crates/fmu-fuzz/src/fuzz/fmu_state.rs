@@ -14,7 +14,8 @@ fn fnv1a64(data: &[u8]) -> u64 {
     h
 }
 
-fn reseal(body: &mut Vec<u8>) {
+/// Append the envelope checksum to `body` (a state re-sealed after a change).
+pub(crate) fn reseal(body: &mut Vec<u8>) {
     let sum = fnv1a64(body);
     body.extend_from_slice(&sum.to_le_bytes());
 }

@@ -1,0 +1,1061 @@
+//! Call-sequence fuzzing of the FMI 3.0 surface through the C ABI, as [`crate::fuzz`] does
+//! for FMI 2.0.
+//!
+//! A seeded generator drives up to three live FMI 3.0 instances of one FMU, each made for
+//! one interface (Co-Simulation without or with `eventModeUsed`, Scheduled Execution), and
+//! one FMI 2.0 instance of the same library beside them, with random `fmi3*` calls: every
+//! function of `fmi3Functions.h`, in legal and illegal states and interfaces; NULL
+//! instance, arrays and out-pointers; unknown value references, `time`, the clock and
+//! references of the wrong type in every typed get/set (the types the FMUs lack
+//! included); `nValues ≠ nValueReferences`; NaN/±Inf/huge values and out-of-range
+//! parameters; bad steps, communication points and activation times; clocks set, updated
+//! and activated; FMU states saved, restored, serialized, corrupted, deserialized (FMI 2.0
+//! states too), freed, freed twice the standard's way, and used after being freed; FMI
+//! 2.0 handles given to `fmi3*` functions and FMI 3.0 handles to `fmi2*` functions.
+//!
+//! A mirror of the FMI 3.0 state machine (state, interface, time, stop time, clock,
+//! parameters changed, inputs tame) gives the statuses each call may return: where the
+//! outcome is certain that is one status, else {fmi3OK, fmi3Error}. fmi3Fatal (the glue's
+//! status for a caught panic), fmi3Warning and fmi3Discard are never allowed. Further
+//! checks: every fmi3Error comes with a logged error message while error logging is on,
+//! values read are finite outside the Error state, `time` and `lastSuccessfulTime` equal
+//! the mirror's bit for bit, the interval of the input clock is the parameter
+//! `sample_time`, the output flags of fmi3DoStep and fmi3UpdateDiscreteStates are false,
+//! fmi3FreeFMUState sets the handle to NULL.
+
+use crate::ffi::{Api, LogSink};
+use crate::ffi3::{logger3_for, status_name3, Api3, ERROR3 as ERROR, FATAL3 as FATAL, OK3 as OK};
+use crate::fuzz::{param_value, reseal, step_input_low, wild_real, Report};
+use crate::md::{ModelDescription, Ty, Variable};
+use crate::md3::ModelDescription3;
+use crate::Rng;
+use fmi_sys::fmi3::*;
+use std::ffi::CString;
+use std::os::raw::c_char;
+use std::ptr::{null, null_mut};
+use std::sync::atomic::Ordering;
+
+mod cross;
+mod fmu_state;
+mod values;
+
+/// The interface an FMI 3.0 instance was made for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Iface {
+    /// fmi3InstantiateCoSimulation with eventModeUsed = false.
+    Cs,
+    /// fmi3InstantiateCoSimulation with eventModeUsed = true (clocked models only).
+    CsEvent,
+    /// fmi3InstantiateScheduledExecution (clocked models only).
+    Se,
+}
+
+/// The mirror's states: `Step` is the step mode (Co-Simulation) or the clock activation
+/// mode (Scheduled Execution).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum St {
+    Instantiated,
+    Init,
+    Step,
+    Event,
+    Terminated,
+    Error,
+}
+
+const MASK_GET: [St; 5] = [St::Init, St::Step, St::Event, St::Terminated, St::Error];
+const MASK_SET: [St; 4] = [St::Instantiated, St::Init, St::Step, St::Event];
+
+/// What the mirror knows about one instance (also what a saved FMU state holds).
+#[derive(Clone, Debug)]
+struct Snap {
+    st: St,
+    start: f64,
+    stop: Option<f64>,
+    time: f64,
+    last: f64,
+    params_changed: bool,
+    inputs: Vec<f64>,
+    /// Restored from a payload we corrupted: unknown until reset.
+    tainted: bool,
+    /// Every input moderate and every step short since initialisation.
+    calm: bool,
+    /// fmi3SetClock activated the input clock in this event mode.
+    clock_active: bool,
+    /// The parameter `sample_time` (the clock's interval), NaN for a model without clock.
+    sample: f64,
+    /// Model updates run since initialisation by clock activations (event mode and
+    /// Scheduled Execution): a long open-loop run may fail, a short one must not.
+    updates: u64,
+}
+
+impl Snap {
+    fn fresh(starts: &[f64], sample: f64) -> Snap {
+        Snap {
+            st: St::Instantiated,
+            start: 0.0,
+            stop: None,
+            time: 0.0,
+            last: 0.0,
+            params_changed: false,
+            inputs: starts.to_vec(),
+            tainted: false,
+            calm: true,
+            clock_active: false,
+            sample,
+            updates: 0,
+        }
+    }
+    fn inputs_moderate(&self) -> bool {
+        self.inputs.iter().all(|x| x.abs() <= 2.0)
+    }
+}
+
+struct Live {
+    c: fmi3Instance,
+    iface: Iface,
+    sink: Box<LogSink>,
+    /// Made with a logger (fmi3 allows none; then nothing is logged).
+    logger: bool,
+    m: Snap,
+    cats: [bool; 7],
+    /// FMU states made through this instance.
+    states: Vec<(fmi3FMUState, Snap)>,
+}
+
+impl Live {
+    fn errors_logged(&self) -> bool {
+        self.logger && (self.cats[4] || self.cats[6])
+    }
+}
+
+/// The FMI 2.0 instance of the same library (cross-version calls, FMI 2.0 states).
+struct Live2 {
+    c: fmi_sys::fmi2::fmi2Component,
+    sink: Box<LogSink>,
+    /// Initialised (StepComplete) at time `time`.
+    time: Option<f64>,
+    states: Vec<fmi_sys::fmi2::fmi2FMUstate>,
+}
+
+/// Where a serialized state came from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Origin {
+    Fmi3,
+    Fmi2,
+}
+
+#[derive(Clone)]
+struct Blob {
+    bytes: Vec<u8>,
+    snap: Snap,
+    origin: Origin,
+}
+
+const CATEGORIES: [&str; 7] = [
+    "logEvents",
+    "logCalls",
+    "logStatusWarning",
+    "logStatusDiscard",
+    "logStatusError",
+    "logStatusFatal",
+    "logAll",
+];
+
+const MAX_LIVE: usize = 3;
+const MAX_STATES: usize = 6;
+const MAX_BLOBS: usize = 8;
+const MAX_STALE: usize = 8;
+const MAX_FAILURES: usize = 20;
+/// Updates of the clocked partition after which a run is no longer certain to succeed.
+const TAME_UPDATES: u64 = 200;
+
+pub struct Fuzzer3<'a> {
+    api2: &'a Api,
+    api: &'a Api3,
+    md: &'a ModelDescription,
+    md2: &'a ModelDescription,
+    time_vr: u32,
+    clock_vr: Option<u32>,
+    rng: Rng,
+    live: Vec<Live>,
+    live2: Option<Live2>,
+    blobs: Vec<Blob>,
+    /// Handles this run freed (their addresses may be given to a new state later).
+    stale: Vec<fmi3FMUState>,
+    inputs: Vec<Variable>,
+    input_starts: Vec<f64>,
+    input_lows: Vec<f64>,
+    sample_vr: Option<u32>,
+    sample_start: f64,
+    pub report: Report,
+    budget: u64,
+    next_name: u64,
+}
+
+/// Run `calls` fuzzed FMI 3.0 calls against the library whose FMI 2.0 and FMI 3.0 tables
+/// are `api2` and `api` (described by `md2` and `md3`).
+pub fn run3(
+    api2: &Api,
+    api: &Api3,
+    md2: &ModelDescription,
+    md3: &ModelDescription3,
+    seed: u64,
+    calls: u64,
+) -> Report {
+    let md = &md3.md;
+    let inputs: Vec<Variable> = md.vars.iter().filter(|v| v.is_input()).cloned().collect();
+    let input_starts = inputs.iter().map(|v| v.start_f64().unwrap_or(0.0)).collect();
+    let input_lows = inputs.iter().map(|v| step_input_low(&md.model, &v.name)).collect();
+    let sample = md3.clock_vr.and_then(|_| md.by_name("sample_time"));
+    let mut f = Fuzzer3 {
+        api2,
+        api,
+        md,
+        md2,
+        time_vr: md3.time_vr,
+        clock_vr: md3.clock_vr,
+        rng: Rng::new(seed),
+        live: Vec::new(),
+        live2: None,
+        blobs: Vec::new(),
+        stale: Vec::new(),
+        inputs,
+        input_starts,
+        input_lows,
+        sample_vr: sample.map(|v| v.vr),
+        sample_start: sample.and_then(|v| v.start_f64()).unwrap_or(f64::NAN),
+        report: Report { model: format!("{} (FMI 3.0)", md.model), seed, ..Default::default() },
+        budget: calls,
+        next_name: 0,
+    };
+    while f.report.calls < f.budget {
+        f.action();
+    }
+    f.teardown();
+    f.report
+}
+
+impl Fuzzer3<'_> {
+    fn fail(&mut self, msg: String) {
+        self.report.failure_count += 1;
+        if self.report.failures.len() < MAX_FAILURES {
+            self.report
+                .failures
+                .push(format!("call #{} (seed {}): {msg}", self.report.calls, self.report.seed));
+        }
+    }
+
+    fn count(&mut self, name: &str, status: &str) {
+        self.report.calls += 1;
+        *self.report.statuses.entry((name.to_string(), status.to_string())).or_insert(0) += 1;
+    }
+
+    /// Make one call to FMI 3.0 instance `inst` (None: NULL or a handle that is not a live
+    /// FMI 3.0 instance) and check its status against `allowed`.
+    fn call(
+        &mut self,
+        name: &'static str,
+        inst: Option<usize>,
+        allowed: &[fmi3Status],
+        f: impl FnOnce() -> fmi3Status,
+    ) -> fmi3Status {
+        if let Some(i) = inst {
+            self.live[i].sink.clear();
+        }
+        let s = f();
+        self.count(name, status_name3(s));
+        let tainted = inst.is_some_and(|i| self.live[i].m.tainted);
+        let ok = if tainted { s == OK || s == ERROR } else { allowed.contains(&s) };
+        let logs = inst.map(|i| self.live[i].sink.take()).unwrap_or_default();
+        if !ok || s == FATAL {
+            let want: Vec<&str> = allowed.iter().map(|s| status_name3(*s)).collect();
+            let st = inst
+                .map(|i| format!("{:?} {:?}", self.live[i].iface, self.live[i].m))
+                .unwrap_or_else(|| "no instance".into());
+            let msgs: Vec<String> = logs.iter().map(|e| e.message.clone()).collect();
+            self.fail(format!(
+                "{name} returned {}, allowed {want:?}; mirror {st}; log: {msgs:?}",
+                status_name3(s)
+            ));
+        } else if s == ERROR
+            && inst.is_some_and(|i| self.live[i].errors_logged())
+            && !logs.iter().any(|e| e.status == ERROR && e.category == "logStatusError")
+        {
+            self.fail(format!("{name} returned fmi3Error without an error message ({logs:?})"));
+        }
+        s
+    }
+
+    fn pick_instance(&mut self) -> Option<usize> {
+        if self.live.is_empty() {
+            None
+        } else {
+            Some(self.rng.below(self.live.len()))
+        }
+    }
+
+    /// A live instance, or NULL 4 % of the time.
+    fn target(&mut self, inst: Option<usize>) -> (fmi3Instance, Option<usize>) {
+        match inst {
+            Some(i) if !self.rng.chance(0.04) => (self.live[i].c, Some(i)),
+            _ => (null_mut(), None),
+        }
+    }
+
+    /// As [`Self::target`], but never NULL for a sane call.
+    fn target_or_live(&mut self, inst: Option<usize>, sane: bool) -> (fmi3Instance, Option<usize>) {
+        match inst {
+            Some(i) if sane => (self.live[i].c, Some(i)),
+            _ => self.target(inst),
+        }
+    }
+
+    fn clocked(&self) -> bool {
+        self.clock_vr.is_some()
+    }
+
+    /// Is a model update from mirror state `m` certain to succeed?
+    fn tame(&self, m: &Snap) -> bool {
+        let inputs_in_range = m.inputs.iter().zip(&self.input_lows).all(|(x, lo)| *x >= *lo);
+        inputs_in_range
+            && !m.params_changed
+            && m.calm
+            && m.inputs_moderate()
+            && m.start.abs() <= 1e6
+            && m.updates <= TAME_UPDATES
+    }
+
+    // ------------------------------------------------------------------ actions
+
+    fn action(&mut self) {
+        if let Some(i) = self.live.iter().position(|l| l.m.tainted) {
+            match self.rng.below(6) {
+                0 => self.reset(Some(i)),
+                1 => self.get_values(Some(i)),
+                2 => self.get_fmu_state(Some(i)),
+                _ => self.advance(i, true),
+            }
+            return;
+        }
+        let w = self.rng.below(100);
+        let inst = self.pick_instance();
+        match w {
+            0..=4 => self.instantiate(),
+            5..=6 => self.free_instance(),
+            7..=8 => self.set_debug_logging(inst),
+            9..=20 => self.progress(inst),
+            21..=23 => self.enter_init(inst, true),
+            24..=25 => self.simple(inst, "fmi3ExitInitializationMode"),
+            26 => self.simple(inst, "fmi3Terminate"),
+            27..=28 => self.reset(inst),
+            29 => self.simple(inst, "fmi3EnterEventMode"),
+            30 => self.simple(inst, "fmi3EnterStepMode"),
+            31..=37 => self.get_values(inst),
+            38..=43 => self.set_reals(inst, false),
+            44..=47 => self.set_reals(inst, true),
+            48..=49 => self.set_int_bool(inst),
+            50..=51 => self.no_such_type(inst),
+            52..=59 => self.do_step(inst, false),
+            60..=62 => self.activate(inst, false),
+            63..=64 => self.set_clock(inst, false),
+            65..=66 => self.update_discrete_states(inst),
+            67..=68 => self.clock_timing(inst),
+            69..=71 => self.get_fmu_state(inst),
+            72..=73 => self.set_fmu_state(inst),
+            74..=76 => self.free_fmu_state(inst),
+            77..=79 => self.serialize(inst),
+            80..=83 => self.deserialize(inst),
+            84..=89 => self.cross_version(inst),
+            90..=97 => self.unsupported(inst),
+            _ => self.version(),
+        }
+    }
+
+    fn version(&mut self) {
+        let api = self.api;
+        // SAFETY: no arguments; returns a static string.
+        let v = unsafe { std::ffi::CStr::from_ptr((api.get_version)()) }.to_string_lossy();
+        let ok = v == "3.0";
+        self.count("fmi3GetVersion", if ok { "3.0" } else { "other" });
+        if !ok {
+            self.fail(format!("fmi3GetVersion gave `{v}`"));
+        }
+    }
+
+    /// fmi3InstantiateCoSimulation (both eventModeUsed), ScheduledExecution and
+    /// ModelExchange, valid or with one bad argument.
+    fn instantiate(&mut self) {
+        let api = self.api;
+        let sink = LogSink::new(32);
+        self.next_name += 1;
+        let name = CString::new(format!("fuzz3_{}", self.next_name)).unwrap_or_default();
+        let token = CString::new(self.md.guid.clone()).unwrap_or_default();
+        let guid2 = CString::new(self.md2.guid.clone()).unwrap_or_default();
+        let full = self.live.len() >= MAX_LIVE;
+        let kind = self.rng.below(20);
+        // 0 valid; 1 valid without logger; 2.. one bad argument.
+        let variant = if full {
+            2 + self.rng.below(7)
+        } else if self.rng.chance(0.7) {
+            self.rng.below(100) / 90
+        } else {
+            self.rng.below(9)
+        };
+        let (mut p_name, mut p_token): (*const c_char, *const c_char) =
+            (name.as_ptr(), token.as_ptr());
+        let mut n_required = 0usize;
+        let required = [0u32; 2];
+        let (mut logger, env) = logger3_for(&sink);
+        match variant {
+            0 => {}
+            1 => logger = None,
+            2 => p_name = null(),
+            3 => p_name = *self.rng.pick(&[c"".as_ptr(), c"  \t".as_ptr()]),
+            4 => p_token = null(),
+            5 => p_token = c"{00000000-0000-0000-0000-000000000000}".as_ptr(),
+            6 => p_token = guid2.as_ptr(),
+            // Only Co-Simulation takes nRequiredIntermediateVariables.
+            7 if kind <= 12 => n_required = 1 + self.rng.below(2),
+            _ => p_token = c"".as_ptr(),
+        }
+        let res: *const c_char = match self.rng.below(3) {
+            0 => null(),
+            1 => c"/tmp/resources/".as_ptr(),
+            _ => c"\x01\x7f not a path %s %n".as_ptr(),
+        };
+        let logging = self.rng.chance(0.15);
+        let (iface, call_name): (Option<Iface>, &'static str) = match kind {
+            0..=6 => (Some(Iface::Cs), "fmi3InstantiateCoSimulation"),
+            7..=12 => (Some(Iface::CsEvent), "fmi3InstantiateCoSimulation"),
+            13..=18 => (Some(Iface::Se), "fmi3InstantiateScheduledExecution"),
+            _ => (None, "fmi3InstantiateModelExchange"),
+        };
+        let visible = self.rng.chance(0.5);
+        let early = self.rng.chance(0.5);
+        // SAFETY: every pointer is NULL or valid for the call; `required` holds 2 ≥
+        // n_required entries; the logger's environment is `sink`, kept while the instance
+        // lives.
+        let c = unsafe {
+            match iface {
+                Some(Iface::Cs) | Some(Iface::CsEvent) => (api.instantiate_cs)(
+                    p_name,
+                    p_token,
+                    res,
+                    visible,
+                    logging,
+                    iface == Some(Iface::CsEvent),
+                    early,
+                    required.as_ptr(),
+                    n_required,
+                    env,
+                    logger,
+                    None,
+                ),
+                Some(Iface::Se) => (api.instantiate_se)(
+                    p_name, p_token, res, visible, logging, env, logger, None, None, None,
+                ),
+                None => (api.instantiate_me)(p_name, p_token, res, visible, logging, env, logger),
+            }
+        };
+        let made = !c.is_null();
+        self.count(call_name, if made { "instance" } else { "NULL" });
+        let logs = sink.take();
+        let iface_ok = match iface {
+            None => false,
+            Some(Iface::Cs) => true,
+            Some(_) => self.clocked(),
+        };
+        let want = (variant <= 1 || (variant == 7 && n_required == 0)) && iface_ok;
+        if made != want {
+            self.fail(format!(
+                "{call_name} ({iface:?}, variant {variant}) returned {}, expected {}: {logs:?}",
+                if made { "an instance" } else { "NULL" },
+                if want { "an instance" } else { "NULL" },
+            ));
+            if made {
+                // SAFETY: an instance this library just made; freed once.
+                unsafe { (api.free_instance)(c) };
+            }
+            return;
+        }
+        if !made {
+            if logger.is_some() && !logs.iter().any(|e| e.status == ERROR) {
+                self.fail(format!("{call_name} ({iface:?}, variant {variant}) refused silently"));
+            }
+            return;
+        }
+        self.report.instances += 1;
+        let mut cats = [false; 7];
+        for (i, x) in cats.iter_mut().enumerate() {
+            *x = logging || (2..=5).contains(&i);
+        }
+        let iface = iface.unwrap_or(Iface::Cs);
+        let m = Snap::fresh(&self.input_starts, self.sample_start);
+        self.live.push(Live {
+            c,
+            iface,
+            sink,
+            logger: logger.is_some(),
+            m,
+            cats,
+            states: Vec::new(),
+        });
+    }
+
+    fn free_instance(&mut self) {
+        let api = self.api;
+        match self.pick_instance() {
+            Some(i) if !self.rng.chance(0.1) => {
+                let mut l = self.live.swap_remove(i);
+                if self.rng.chance(0.5) {
+                    for (mut s, _) in std::mem::take(&mut l.states) {
+                        let freed = s;
+                        // SAFETY: our live handle.
+                        let st = unsafe { (api.free_fmu_state)(l.c, &mut s) };
+                        self.count("fmi3FreeFMUState", status_name3(st));
+                        self.forget_handle(freed);
+                        if st != OK || !s.is_null() {
+                            self.fail(format!(
+                                "fmi3FreeFMUState of an own state gave {} (handle NULL: {})",
+                                status_name3(st),
+                                s.is_null()
+                            ));
+                        }
+                    }
+                }
+                // SAFETY: live instance, freed once (with the states it still holds).
+                unsafe { (api.free_instance)(l.c) };
+                self.count("fmi3FreeInstance", "void");
+                self.account_logs(&l);
+                for (s, _) in std::mem::take(&mut l.states) {
+                    self.forget_handle(s);
+                }
+            }
+            _ => {
+                // The standard allows fmi3FreeInstance(NULL) as a no-op.
+                // SAFETY: NULL is handled by the FMU.
+                unsafe { (api.free_instance)(null_mut()) };
+                self.count("fmi3FreeInstance", "void");
+            }
+        }
+    }
+
+    fn set_debug_logging(&mut self, inst: Option<usize>) {
+        let api = self.api;
+        let (c, inst) = self.target(inst);
+        let on = self.rng.chance(0.3);
+        let names: Vec<CString> =
+            CATEGORIES.iter().map(|s| CString::new(*s).unwrap_or_default()).collect();
+        let mut ptrs: Vec<*const c_char> = Vec::new();
+        let mut chosen: Vec<usize> = Vec::new();
+        let (n, p, valid) = match self.rng.below(6) {
+            0 => (0, null(), true),
+            1 | 2 => {
+                for _ in 0..1 + self.rng.below(3) {
+                    let k = self.rng.below(7);
+                    chosen.push(k);
+                    ptrs.push(names[k].as_ptr());
+                }
+                (ptrs.len(), ptrs.as_ptr(), true)
+            }
+            3 => {
+                ptrs.push(names[4].as_ptr());
+                ptrs.push(c"logEverythingPlease".as_ptr());
+                (2, ptrs.as_ptr(), false)
+            }
+            4 => (2, null(), false),
+            _ => {
+                ptrs.push(names[0].as_ptr());
+                ptrs.push(null());
+                (2, ptrs.as_ptr(), false)
+            }
+        };
+        let want = if inst.is_some() && valid { OK } else { ERROR };
+        // SAFETY: p is NULL or holds n entries (each NULL or a C string).
+        let s = self.call("fmi3SetDebugLogging", inst, &[want], || unsafe {
+            (api.set_debug_logging)(c, on, n, p)
+        });
+        if let (Some(i), OK) = (inst, s) {
+            let l = &mut self.live[i];
+            if chosen.is_empty() {
+                l.cats = [on; 7];
+            } else {
+                for k in chosen {
+                    l.cats[k] = on;
+                    if k == 6 && !on {
+                        l.cats = [false; 7];
+                    }
+                }
+            }
+        }
+    }
+
+    /// Move an instance one legal step along its interface's cycle.
+    fn progress(&mut self, inst: Option<usize>) {
+        let Some(i) = inst else {
+            self.instantiate();
+            return;
+        };
+        match self.live[i].m.st {
+            St::Instantiated => self.enter_init(Some(i), false),
+            St::Init => {
+                if self.rng.chance(0.2) {
+                    self.set_reals(Some(i), false)
+                } else {
+                    self.simple(Some(i), "fmi3ExitInitializationMode")
+                }
+            }
+            St::Step => {
+                if self.rng.chance(0.5) {
+                    self.set_reals(Some(i), false);
+                }
+                self.advance(i, false)
+            }
+            St::Event => self.advance(i, false),
+            St::Terminated | St::Error => self.reset(Some(i)),
+        }
+    }
+
+    /// One valid move of a stepping instance: a step (Co-Simulation), an activation
+    /// (Scheduled Execution), or the event-mode cycle (enter, set the clock, update, leave).
+    fn advance(&mut self, i: usize, sane: bool) {
+        let m = &self.live[i].m;
+        match (self.live[i].iface, m.st) {
+            (Iface::Se, _) => self.activate(Some(i), true),
+            (Iface::CsEvent, St::Event) if m.clock_active => self.update_discrete_states(Some(i)),
+            (Iface::CsEvent, St::Event) if !sane && self.rng.chance(0.7) => {
+                self.set_clock(Some(i), true)
+            }
+            (Iface::CsEvent, St::Event) => self.simple(Some(i), "fmi3EnterStepMode"),
+            (Iface::CsEvent, St::Step) if self.rng.chance(0.5) => {
+                self.simple(Some(i), "fmi3EnterEventMode")
+            }
+            _ => self.do_step(Some(i), true),
+        }
+    }
+
+    /// fmi3EnterInitializationMode with the experiment's times (sane or wild).
+    fn enter_init(&mut self, inst: Option<usize>, wild: bool) {
+        let api = self.api;
+        let (c, inst) = self.target(inst);
+        let (tol_def, tol, start, stop_def, stop) = if wild {
+            let start = match self.rng.below(6) {
+                0 | 1 => 0.0,
+                2 => self.rng.uniform(-10.0, 10.0),
+                _ => wild_real(&mut self.rng),
+            };
+            let stop = match self.rng.below(4) {
+                0 => start + self.rng.uniform(0.0, 0.5),
+                1 => start - 1.0,
+                _ => wild_real(&mut self.rng),
+            };
+            let tol = wild_real(&mut self.rng);
+            (self.rng.chance(0.5), tol, start, self.rng.chance(0.5), stop)
+        } else {
+            let start = if self.rng.chance(0.7) { 0.0 } else { self.rng.uniform(-5.0, 5.0) };
+            let stop = start + self.rng.uniform(0.01, 2.0);
+            (self.rng.chance(0.5), 1e-6, start, self.rng.chance(0.3), stop)
+        };
+        let valid = inst.is_some_and(|i| self.live[i].m.st == St::Instantiated)
+            && start.is_finite()
+            && !(stop_def && !(stop.is_finite() && stop >= start))
+            && !(tol_def && !(tol.is_finite() && tol > 0.0));
+        let want = if valid { OK } else { ERROR };
+        // SAFETY: live instance or NULL.
+        let s = self.call("fmi3EnterInitializationMode", inst, &[want], || unsafe {
+            (api.enter_initialization_mode)(c, tol_def, tol, start, stop_def, stop)
+        });
+        if let (Some(i), OK) = (inst, s) {
+            let m = &mut self.live[i].m;
+            m.st = St::Init;
+            m.start = start;
+            m.time = start;
+            m.last = start;
+            m.stop = stop_def.then_some(stop);
+        }
+    }
+
+    /// The one-argument transitions: exit initialization, event mode, step mode, terminate.
+    fn simple(&mut self, inst: Option<usize>, name: &'static str) {
+        let api = self.api;
+        let (c, inst) = self.target(inst);
+        let f = match name {
+            "fmi3ExitInitializationMode" => api.exit_initialization_mode,
+            "fmi3EnterEventMode" => api.enter_event_mode,
+            "fmi3EnterStepMode" => api.enter_step_mode,
+            _ => api.terminate,
+        };
+        let Some(i) = inst else {
+            // SAFETY: NULL is refused.
+            self.call(name, None, &[ERROR], || unsafe { f(c) });
+            return;
+        };
+        let (m, iface) = (self.live[i].m.clone(), self.live[i].iface);
+        let allowed: &[fmi3Status] = match (name, m.st) {
+            ("fmi3ExitInitializationMode", St::Init) if m.params_changed || m.start.abs() > 1e9 => {
+                &[OK, ERROR]
+            }
+            ("fmi3ExitInitializationMode", St::Init) => &[OK],
+            ("fmi3EnterEventMode", St::Step) if iface == Iface::CsEvent => &[OK],
+            ("fmi3EnterStepMode", St::Event) => &[OK],
+            ("fmi3Terminate", St::Step | St::Event) => &[OK],
+            _ => &[ERROR],
+        };
+        // SAFETY: live instance.
+        let s = self.call(name, Some(i), allowed, || unsafe { f(c) });
+        if s == OK {
+            let m = &mut self.live[i].m;
+            match name {
+                "fmi3ExitInitializationMode" => {
+                    m.st = if iface == Iface::CsEvent { St::Event } else { St::Step };
+                    m.time = m.start;
+                    m.last = m.start;
+                    m.calm = m.inputs_moderate();
+                    m.updates = 0;
+                }
+                "fmi3EnterEventMode" => m.st = St::Event,
+                "fmi3EnterStepMode" => {
+                    m.st = St::Step;
+                    m.clock_active = false;
+                }
+                _ => m.st = St::Terminated,
+            }
+        }
+    }
+
+    fn reset(&mut self, inst: Option<usize>) {
+        let api = self.api;
+        let (c, inst) = self.target(inst);
+        let want = if inst.is_some() { OK } else { ERROR };
+        // SAFETY: live instance or NULL.
+        let s = self.call("fmi3Reset", inst, &[want], || unsafe { (api.reset)(c) });
+        if let (Some(i), OK) = (inst, s) {
+            self.live[i].m = Snap::fresh(&self.input_starts, self.sample_start);
+        }
+    }
+
+    /// fmi3DoStep with sane or wild arguments; NULL out-pointers sometimes.
+    fn do_step(&mut self, inst: Option<usize>, sane: bool) {
+        let api = self.api;
+        let (c, inst) = self.target_or_live(inst, sane);
+        let (mut ev, mut term, mut early, mut last) = (true, true, true, f64::NAN);
+        let null_out = !sane && self.rng.chance(0.03);
+        let p_last: *mut f64 = if null_out { null_mut() } else { &mut last };
+        let no_set_prior = self.rng.chance(0.3);
+        let Some(i) = inst else {
+            // SAFETY: NULL instance is refused; pointers valid.
+            self.call("fmi3DoStep", None, &[ERROR], || unsafe {
+                (api.do_step)(c, 0.0, 0.001, no_set_prior, &mut ev, &mut term, &mut early, p_last)
+            });
+            return;
+        };
+        let (m, iface) = (self.live[i].m.clone(), self.live[i].iface);
+        let (t, h) = if sane || self.rng.chance(0.6) {
+            let h = if iface == Iface::CsEvent && self.rng.chance(0.5) {
+                m.sample
+            } else {
+                *self.rng.pick(&[0.001, 0.001, 0.002, 0.0005, 0.01])
+            };
+            (m.time, h)
+        } else {
+            let t = match self.rng.below(6) {
+                0..=2 => m.time,
+                3 => m.time + *self.rng.pick(&[1e-3, -1e-3, 1.0, 1e-12, -1e-12]),
+                4 => m.time * (1.0 + 1e-12),
+                _ => wild_real(&mut self.rng),
+            };
+            let h = match self.rng.below(6) {
+                0 | 1 => self.rng.uniform(1e-6, 0.02),
+                2 => *self.rng.pick(&[0.0, -0.001, -1.0, -0.0]),
+                3 => *self.rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY]),
+                4 => *self.rng.pick(&[1e9, 1e300, 5e-324, 1.0, 100.0]),
+                _ => wild_real(&mut self.rng),
+            };
+            (t, h)
+        };
+        let eps = 1e-9 * m.time.abs().max(1.0);
+        let arg_ok = iface != Iface::Se
+            && !null_out
+            && m.st == St::Step
+            && h.is_finite()
+            && h > 0.0
+            && t.is_finite()
+            && (t - m.time).abs() <= eps
+            && (t + h).is_finite()
+            && m.stop.is_none_or(|stop| t + h <= stop + eps);
+        // With the event mode the importer runs the clock: a step only advances time.
+        let certain =
+            iface == Iface::CsEvent || (self.tame(&m) && h <= 0.05 && m.time - m.start <= 0.2);
+        let allowed: &[fmi3Status] = if !arg_ok {
+            &[ERROR]
+        } else if certain {
+            &[OK]
+        } else {
+            &[OK, ERROR]
+        };
+        // SAFETY: live instance; out-pointers valid (or `p_last` NULL, refused).
+        let s = self.call("fmi3DoStep", Some(i), allowed, || unsafe {
+            (api.do_step)(c, t, h, no_set_prior, &mut ev, &mut term, &mut early, p_last)
+        });
+        if self.live[i].m.tainted || null_out {
+            return;
+        }
+        if arg_ok && s == OK {
+            let m = &mut self.live[i].m;
+            m.time = t + h;
+            m.last = m.time;
+            m.calm &= h <= 0.05;
+            if ev || term || early {
+                self.fail(format!(
+                    "fmi3DoStep OK with eventHandlingNeeded {ev}, terminateSimulation {term}, \
+                     earlyReturn {early}"
+                ));
+            }
+        } else if arg_ok && s == ERROR {
+            self.report.model_step_errors += 1;
+            self.live[i].m.st = St::Error;
+        }
+        let want = self.live[i].m.last;
+        if last.to_bits() != want.to_bits() {
+            self.fail(format!("fmi3DoStep gave lastSuccessfulTime {last}, mirror {want}"));
+        }
+        if arg_ok && s == OK && self.rng.chance(0.3) {
+            self.check_outputs(i);
+        }
+    }
+
+    /// fmi3ActivateModelPartition: sane (the next tick) or wild activation times and clock
+    /// references.
+    fn activate(&mut self, inst: Option<usize>, sane: bool) {
+        let api = self.api;
+        let (c, inst) = self.target_or_live(inst, sane);
+        let clock = self.clock_vr.unwrap_or(self.time_vr + 1);
+        let Some(i) = inst else {
+            // SAFETY: NULL is refused.
+            self.call("fmi3ActivateModelPartition", None, &[ERROR], || unsafe {
+                (api.activate_model_partition)(c, clock, 0.0)
+            });
+            return;
+        };
+        let (m, iface) = (self.live[i].m.clone(), self.live[i].iface);
+        let vr = if sane || self.rng.chance(0.85) {
+            clock
+        } else {
+            *self.rng.pick(&[0, self.time_vr, u32::MAX, clock + 1])
+        };
+        let at = if sane || self.rng.chance(0.6) {
+            if self.rng.chance(0.1) {
+                m.time
+            } else {
+                m.time + if m.sample.is_finite() { m.sample } else { 0.001 }
+            }
+        } else {
+            match self.rng.below(5) {
+                0 => m.time - *self.rng.pick(&[1e-3, 1.0, 1e-12]),
+                1 => m.time + *self.rng.pick(&[1e-12, 0.5, 1e3]),
+                2 => *self.rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY]),
+                3 => m.stop.unwrap_or(m.time) + *self.rng.pick(&[0.0, 1e-3]),
+                _ => wild_real(&mut self.rng),
+            }
+        };
+        let eps = 1e-9 * m.time.abs().max(1.0);
+        let arg_ok = iface == Iface::Se
+            && m.st == St::Step
+            && Some(vr) == self.clock_vr
+            && at.is_finite()
+            && at >= m.time - eps
+            && m.stop.is_none_or(|stop| at <= stop + eps);
+        let allowed: &[fmi3Status] = if !arg_ok {
+            &[ERROR]
+        } else if self.tame(&m) {
+            &[OK]
+        } else {
+            &[OK, ERROR]
+        };
+        // SAFETY: live instance.
+        let s = self.call("fmi3ActivateModelPartition", Some(i), allowed, || unsafe {
+            (api.activate_model_partition)(c, vr, at)
+        });
+        if self.live[i].m.tainted || !arg_ok {
+            return;
+        }
+        let m = &mut self.live[i].m;
+        m.calm &= at - m.time <= 0.05;
+        m.time = at;
+        if s == OK {
+            m.last = at;
+            m.updates += 1;
+        } else {
+            self.report.model_step_errors += 1;
+            m.st = St::Error;
+        }
+    }
+
+    /// fmi3SetClock: the input clock (valid), other references, a deactivation, NULL.
+    fn set_clock(&mut self, inst: Option<usize>, sane: bool) {
+        let api = self.api;
+        let (c, inst) = self.target_or_live(inst, sane);
+        let clock = self.clock_vr.unwrap_or(self.time_vr + 1);
+        let n = if sane { 1 } else { self.rng.below(3) };
+        let mut vr = vec![clock; n];
+        let mut vals = vec![true; n];
+        let mut bad = false;
+        if !sane && n > 0 && self.rng.chance(0.3) {
+            let k = self.rng.below(n);
+            if self.rng.chance(0.5) {
+                vr[k] = *self.rng.pick(&[0, self.time_vr, u32::MAX, clock + 1]);
+            } else {
+                vals[k] = false;
+            }
+            bad = true;
+        }
+        let null_arr = !sane && n > 0 && self.rng.chance(0.05);
+        let p_vr = if null_arr && self.rng.chance(0.5) { null() } else { vr.as_ptr() };
+        let p_v = if null_arr && !p_vr.is_null() { null() } else { vals.as_ptr() };
+        let ok = inst.is_some_and(|i| {
+            self.live[i].iface == Iface::CsEvent && self.live[i].m.st == St::Event
+        }) && !bad
+            && !null_arr
+            && (n == 0 || self.clocked());
+        // SAFETY: arrays of n or NULL.
+        let s = self.call("fmi3SetClock", inst, &[if ok { OK } else { ERROR }], || unsafe {
+            (api.set_clock)(c, p_vr, n, p_v)
+        });
+        if let (Some(i), OK, true) = (inst, s, n > 0) {
+            self.live[i].m.clock_active = true;
+        }
+    }
+
+    /// fmi3UpdateDiscreteStates: runs the partition when the clock was set.
+    fn update_discrete_states(&mut self, inst: Option<usize>) {
+        let api = self.api;
+        let (c, inst) = self.target(inst);
+        let mut flags = [true; 5];
+        let mut next = f64::NAN;
+        let null_out = self.rng.chance(0.03);
+        let p_next: *mut f64 = if null_out { null_mut() } else { &mut next };
+        let legal = inst.is_some_and(|i| self.live[i].m.st == St::Event) && !null_out;
+        let active = inst.is_some_and(|i| self.live[i].m.clock_active);
+        let allowed: &[fmi3Status] = match inst {
+            Some(i) if legal && (!active || self.tame(&self.live[i].m)) => &[OK],
+            Some(_) if legal => &[OK, ERROR],
+            _ => &[ERROR],
+        };
+        let [a, b, d, e, g] = &mut flags;
+        // SAFETY: live instance or NULL; every out-pointer valid (or `p_next` NULL).
+        let s = self.call("fmi3UpdateDiscreteStates", inst, allowed, || unsafe {
+            (api.update_discrete_states)(c, a, b, d, e, g, p_next)
+        });
+        let Some(i) = inst else { return };
+        if self.live[i].m.tainted || !legal {
+            return;
+        }
+        let m = &mut self.live[i].m;
+        m.clock_active = false;
+        if s == OK {
+            if active {
+                m.updates += 1;
+                m.last = m.time;
+            }
+            if flags.iter().any(|f| *f) || next != 0.0 {
+                self.fail(format!("fmi3UpdateDiscreteStates OK with flags {flags:?}, {next}"));
+            }
+        } else {
+            self.report.model_step_errors += 1;
+            m.st = St::Error;
+        }
+    }
+
+    /// fmi3GetIntervalDecimal / fmi3GetShiftDecimal / fmi3GetClock of the input clock.
+    fn clock_timing(&mut self, inst: Option<usize>) {
+        let api = self.api;
+        let (c, inst) = self.target(inst);
+        let clock = self.clock_vr.unwrap_or(self.time_vr + 1);
+        let n = self.rng.below(3);
+        let mut vr = vec![clock; n];
+        let mut bad = n > 0 && !self.clocked();
+        if n > 0 && self.rng.chance(0.15) {
+            vr[self.rng.below(n)] = *self.rng.pick(&[0, self.time_vr, u32::MAX]);
+            bad = true;
+        }
+        let null_arr = n > 0 && self.rng.chance(0.05);
+        let m = inst.map(|i| self.live[i].m.clone());
+        let iface = inst.map(|i| self.live[i].iface);
+        let mut out = vec![f64::NAN; n];
+        let mut q = vec![99 as fmi3IntervalQualifier; n];
+        match self.rng.below(3) {
+            which @ (0 | 1) => {
+                let shift = which == 1;
+                let state_ok = m.as_ref().is_some_and(|m| MASK_GET.contains(&m.st));
+                let uncertain = m.as_ref().is_some_and(|m| m.st == St::Init && m.params_changed);
+                let allowed: &[fmi3Status] = if !state_ok || bad || null_arr {
+                    &[ERROR]
+                } else if uncertain {
+                    &[OK, ERROR]
+                } else {
+                    &[OK]
+                };
+                let p_out = if null_arr { null_mut() } else { out.as_mut_ptr() };
+                let (name, s) = if shift {
+                    // SAFETY: arrays of n or NULL.
+                    let s = self.call("fmi3GetShiftDecimal", inst, allowed, || unsafe {
+                        (api.get_shift_decimal)(c, vr.as_ptr(), n, p_out)
+                    });
+                    ("fmi3GetShiftDecimal", s)
+                } else {
+                    // SAFETY: arrays of n or NULL.
+                    let s = self.call("fmi3GetIntervalDecimal", inst, allowed, || unsafe {
+                        (api.get_interval_decimal)(c, vr.as_ptr(), n, p_out, q.as_mut_ptr())
+                    });
+                    ("fmi3GetIntervalDecimal", s)
+                };
+                let tainted = m.as_ref().is_some_and(|m| m.tainted);
+                if s == OK && !tainted {
+                    let want = if shift { 0.0 } else { m.map_or(f64::NAN, |m| m.sample) };
+                    if out.iter().any(|x| x.to_bits() != want.to_bits())
+                        || (!shift && q.iter().any(|x| *x != 2))
+                    {
+                        self.fail(format!("{name} gave {out:?} {q:?}, expected {want}"));
+                    }
+                }
+            }
+            _ => {
+                // No output clocks: only nValueReferences = 0 is accepted, in the event mode
+                // or the clock activation mode.
+                let state_ok = matches!(
+                    (iface, m.as_ref().map(|m| m.st)),
+                    (Some(Iface::CsEvent), Some(St::Event)) | (Some(Iface::Se), Some(St::Step))
+                );
+                let ok = state_ok && n == 0;
+                let mut v = vec![false; n];
+                let p_vr = if null_arr { null() } else { vr.as_ptr() };
+                // SAFETY: arrays of n or NULL.
+                self.call("fmi3GetClock", inst, &[if ok { OK } else { ERROR }], || unsafe {
+                    (api.get_clock)(c, p_vr, n, v.as_mut_ptr())
+                });
+            }
+        }
+    }
+
+    fn teardown(&mut self) {
+        let api = self.api;
+        for mut l in std::mem::take(&mut self.live) {
+            for (mut s, _) in std::mem::take(&mut l.states) {
+                // SAFETY: our live handle.
+                unsafe { (api.free_fmu_state)(l.c, &mut s) };
+            }
+            // SAFETY: live instance, freed once.
+            unsafe { (api.free_instance)(l.c) };
+            self.account_logs(&l);
+        }
+        self.free_fmi2();
+    }
+
+    fn account_logs(&mut self, l: &Live) {
+        self.report.log_messages += l.sink.total.load(Ordering::Relaxed);
+        let panics = l.sink.take().iter().filter(|e| e.message.contains("panic")).count();
+        if panics > 0 {
+            self.fail(format!("{panics} logged messages report a panic"));
+        }
+    }
+}

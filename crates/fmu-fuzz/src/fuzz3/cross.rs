@@ -1,0 +1,444 @@
+//! Handles of one FMI version given to the other's functions (the shared library exports
+//! both), FMI 2.0 states fed to FMI 3.0 and back, and the FMI 3.0 functions the FMUs do not
+//! provide.
+
+use super::*;
+use crate::ffi::{callbacks, status_name, ERROR as ERROR2, OK as OK2};
+use fmi_sys::fmi2::{fmi2Component, fmi2FMUstate, fmi2Type_fmi2CoSimulation};
+
+impl Fuzzer3<'_> {
+    /// Record an FMI 2.0 call of this run (to the FMI 2.0 instance or with an FMI 3.0
+    /// handle) and check its status.
+    fn call2(&mut self, name: &'static str, want: u32, s: u32, logs: &[crate::ffi::LogEntry]) {
+        self.count(name, status_name(s));
+        if s != want {
+            let msgs: Vec<&str> = logs.iter().map(|e| e.message.as_str()).collect();
+            self.fail(format!(
+                "{name} returned {}, expected {}; log {msgs:?}",
+                status_name(s),
+                status_name(want)
+            ));
+        }
+    }
+
+    /// The FMI 2.0 instance of this library, made and initialised on first use.
+    fn fmi2_instance(&mut self) -> Option<fmi2Component> {
+        if let Some(l) = &self.live2 {
+            return Some(l.c);
+        }
+        let api = self.api2;
+        let sink = LogSink::new(16);
+        let cb = callbacks(&sink);
+        let guid = CString::new(self.md2.guid.clone()).unwrap_or_default();
+        // SAFETY: valid strings and callbacks; `sink` is kept with the instance.
+        let c = unsafe {
+            (api.instantiate)(
+                c"fmi2_beside".as_ptr(),
+                fmi2Type_fmi2CoSimulation,
+                guid.as_ptr(),
+                null(),
+                &cb,
+                0,
+                0,
+            )
+        };
+        self.count("fmi2Instantiate", if c.is_null() { "NULL" } else { "instance" });
+        if c.is_null() {
+            self.fail(format!(
+                "fmi2Instantiate beside the FMI 3.0 instances failed: {:?}",
+                sink.take()
+            ));
+            return None;
+        }
+        // SAFETY: live FMI 2.0 instance.
+        let s = unsafe {
+            [
+                (api.setup_experiment)(c, 0, 0.0, 0.0, 0, 0.0),
+                (api.enter_initialization_mode)(c),
+                (api.exit_initialization_mode)(c),
+            ]
+        };
+        for (name, s) in
+            ["fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode"]
+                .into_iter()
+                .zip(s)
+        {
+            self.call2(name, OK2, s, &sink.take());
+        }
+        self.live2 = Some(Live2 { c, sink, time: Some(0.0), states: Vec::new() });
+        Some(c)
+    }
+
+    pub(super) fn free_fmi2(&mut self) {
+        let api = self.api2;
+        if let Some(mut l) = self.live2.take() {
+            for mut s in std::mem::take(&mut l.states) {
+                // SAFETY: the FMI 2.0 instance's own handle.
+                unsafe { (api.free_fmu_state)(l.c, &mut s) };
+            }
+            // SAFETY: live FMI 2.0 instance, freed once.
+            unsafe { (api.free_instance)(l.c) };
+            self.report.log_messages += l.sink.total.load(Ordering::Relaxed);
+        }
+    }
+
+    /// An FMI 3.0 call with the FMI 2.0 instance's handle: refused, with a message in the
+    /// FMI 2.0 instance's log naming the mix-up.
+    fn fmi3_call_on_fmi2(&mut self, c2: fmi2Component) {
+        let api = self.api;
+        let c = c2 as fmi3Instance;
+        let vr = [0u32];
+        let mut x = [0.0f64; 2];
+        let (mut a, mut b, mut d, mut e, mut g) = (false, false, false, false, false);
+        let mut t = 0.0;
+        let mut s3: fmi3FMUState = null_mut();
+        let mut q = [0 as fmi3IntervalQualifier];
+        let clock = [self.clock_vr.unwrap_or(0)];
+        let k = self.rng.below(14);
+        let names = [
+            "fmi3GetFloat64",
+            "fmi3SetFloat64",
+            "fmi3DoStep",
+            "fmi3EnterInitializationMode",
+            "fmi3ExitInitializationMode",
+            "fmi3Terminate",
+            "fmi3Reset",
+            "fmi3EnterEventMode",
+            "fmi3SetClock",
+            "fmi3UpdateDiscreteStates",
+            "fmi3ActivateModelPartition",
+            "fmi3GetFMUState",
+            "fmi3GetIntervalDecimal",
+            "fmi3SetDebugLogging",
+        ];
+        if let Some(l) = &self.live2 {
+            l.sink.clear();
+        }
+        // SAFETY: an FMI 2.0 instance of this library, which every fmi3 function refuses
+        // before using it; every other pointer is valid for the call.
+        let s = unsafe {
+            match k {
+                0 => (api.get_float64)(c, vr.as_ptr(), 1, x.as_mut_ptr(), 1),
+                1 => (api.set_float64)(c, vr.as_ptr(), 1, x.as_ptr(), 1),
+                2 => (api.do_step)(c, 0.0, 0.001, false, &mut a, &mut b, &mut d, &mut t),
+                3 => (api.enter_initialization_mode)(c, false, 0.0, 0.0, false, 0.0),
+                4 => (api.exit_initialization_mode)(c),
+                5 => (api.terminate)(c),
+                6 => (api.reset)(c),
+                7 => (api.enter_event_mode)(c),
+                8 => (api.set_clock)(c, clock.as_ptr(), 1, [true].as_ptr()),
+                9 => {
+                    (api.update_discrete_states)(c, &mut a, &mut b, &mut d, &mut e, &mut g, &mut t)
+                }
+                10 => (api.activate_model_partition)(c, clock[0], 0.001),
+                11 => (api.get_fmu_state)(c, &mut s3),
+                12 => {
+                    (api.get_interval_decimal)(c, clock.as_ptr(), 1, x.as_mut_ptr(), q.as_mut_ptr())
+                }
+                _ => (api.set_debug_logging)(c, true, 0, null()),
+            }
+        };
+        let logs = self.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
+        self.count(names[k], status_name3(s));
+        let named = logs.iter().any(|e| e.status == ERROR && e.message.contains("fmi2Instantiate"));
+        if s != ERROR || !named {
+            self.fail(format!(
+                "{} with an FMI 2.0 instance returned {} (log {logs:?})",
+                names[k],
+                status_name3(s)
+            ));
+        }
+    }
+
+    /// An FMI 2.0 call with FMI 3.0 instance `i`: refused; the FMI 3.0 mirror is unchanged.
+    fn fmi2_call_on_fmi3(&mut self, i: usize) {
+        let api = self.api2;
+        let c = self.live[i].c as fmi2Component;
+        let vr = [0u32];
+        let mut x = [0.0f64];
+        let mut s2: fmi2FMUstate = null_mut();
+        let k = self.rng.below(10);
+        let names = [
+            "fmi2DoStep",
+            "fmi2GetReal",
+            "fmi2SetReal",
+            "fmi2Reset",
+            "fmi2Terminate",
+            "fmi2SetupExperiment",
+            "fmi2EnterInitializationMode",
+            "fmi2GetFMUstate",
+            "fmi2SetDebugLogging",
+            "fmi2GetRealStatus",
+        ];
+        self.live[i].sink.clear();
+        // SAFETY: an FMI 3.0 instance of this library, which every fmi2 function refuses
+        // before using it; every other pointer is valid for the call.
+        let s = unsafe {
+            match k {
+                0 => (api.do_step)(c, 0.0, 0.001, 1),
+                1 => (api.get_real)(c, vr.as_ptr(), 1, x.as_mut_ptr()),
+                2 => (api.set_real)(c, vr.as_ptr(), 1, x.as_ptr()),
+                3 => (api.reset)(c),
+                4 => (api.terminate)(c),
+                5 => (api.setup_experiment)(c, 0, 0.0, 0.0, 0, 0.0),
+                6 => (api.enter_initialization_mode)(c),
+                7 => (api.get_fmu_state)(c, &mut s2),
+                8 => (api.set_debug_logging)(c, 1, 0, null()),
+                _ => (api.get_real_status)(c, 2, x.as_mut_ptr()),
+            }
+        };
+        let logs = self.live[i].sink.take();
+        self.call2(names[k], ERROR2, s, &logs);
+        if self.live[i].errors_logged()
+            && !logs.iter().any(|e| e.status == ERROR2 && e.message.contains("fmi3Instantiate"))
+        {
+            self.fail(format!(
+                "{} with an FMI 3.0 instance: no message naming it ({logs:?})",
+                names[k]
+            ));
+        }
+    }
+
+    pub(super) fn cross_version(&mut self, inst: Option<usize>) {
+        let Some(c2) = self.fmi2_instance() else { return };
+        match self.rng.below(8) {
+            0 | 1 => self.fmi3_call_on_fmi2(c2),
+            2 => {
+                // fmi3FreeInstance leaves an FMI 2.0 instance alone (and says so).
+                if let Some(l) = &self.live2 {
+                    l.sink.clear();
+                }
+                // SAFETY: an FMI 2.0 instance, refused by fmi3FreeInstance.
+                unsafe { (self.api.free_instance)(c2 as fmi3Instance) };
+                self.count("fmi3FreeInstance", "void");
+                let logs = self.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
+                let vr = [0u32];
+                let mut x = [0.0f64];
+                // SAFETY: the FMI 2.0 instance, still live when fmi3FreeInstance refused it.
+                let s = unsafe { (self.api2.get_real)(c2, vr.as_ptr(), 1, x.as_mut_ptr()) };
+                self.call2("fmi2GetReal", OK2, s, &logs);
+                if !logs.iter().any(|e| e.message.contains("fmi2Instantiate")) {
+                    self.fail(format!("fmi3FreeInstance of an FMI 2.0 instance: {logs:?}"));
+                }
+            }
+            3 | 4 => match inst {
+                Some(i) => self.fmi2_call_on_fmi3(i),
+                None => self.fmi3_call_on_fmi2(c2),
+            },
+            5 => match inst {
+                Some(i) if self.live[i].errors_logged() => self.fmi2_free_of_fmi3(i),
+                _ => self.fmi2_state_blob(c2),
+            },
+            6 => self.fmi2_state_blob(c2),
+            _ => self.fmi3_blob_to_fmi2(c2),
+        }
+    }
+
+    /// fmi2FreeInstance with an FMI 3.0 handle must refuse it (the importer frees it with
+    /// fmi3FreeInstance later). If it freed it, the instance is gone: forget it.
+    fn fmi2_free_of_fmi3(&mut self, i: usize) {
+        let c = self.live[i].c;
+        self.live[i].sink.clear();
+        // SAFETY: an FMI 3.0 instance of this library.
+        unsafe { (self.api2.free_instance)(c as fmi2Component) };
+        self.count("fmi2FreeInstance", "void");
+        let logs = self.live[i].sink.take();
+        if !logs.iter().any(|e| e.status == ERROR && e.message.contains("fmi3Instantiate")) {
+            self.fail(format!(
+                "fmi2FreeInstance of an FMI 3.0 instance was not refused (log {logs:?}); the \
+                 instance is taken as freed"
+            ));
+            let l = self.live.swap_remove(i);
+            for (s, _) in l.states {
+                self.forget_handle(s);
+            }
+        }
+    }
+
+    /// Save, serialize and keep a state of the FMI 2.0 instance (after a step, sometimes).
+    fn fmi2_state_blob(&mut self, c2: fmi2Component) {
+        let api = self.api2;
+        let take = |f: &Self| f.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
+        if self.rng.chance(0.5) {
+            let t = self.live2.as_ref().and_then(|l| l.time).unwrap_or(0.0);
+            // SAFETY: live FMI 2.0 instance in StepComplete at time t.
+            let s = unsafe { (api.do_step)(c2, t, 0.001, 1) };
+            self.call2("fmi2DoStep", OK2, s, &take(self));
+            if let (Some(l), OK2) = (&mut self.live2, s) {
+                l.time = Some(t + 0.001);
+            }
+        }
+        let mut h: fmi2FMUstate = null_mut();
+        let mut n = 0usize;
+        // SAFETY: live FMI 2.0 instance; valid out-pointers.
+        let s = unsafe { (api.get_fmu_state)(c2, &mut h) };
+        self.call2("fmi2GetFMUstate", OK2, s, &take(self));
+        if s != OK2 {
+            return;
+        }
+        // SAFETY: its own handle, valid out-pointer.
+        let s = unsafe { (api.serialized_fmu_state_size)(c2, h, &mut n) };
+        self.call2("fmi2SerializedFMUstateSize", OK2, s, &take(self));
+        let mut buf = vec![0u8; n];
+        // SAFETY: buffer of n bytes.
+        let s = unsafe { (api.serialize_fmu_state)(c2, h, buf.as_mut_ptr().cast(), n) };
+        self.call2("fmi2SerializeFMUstate", OK2, s, &take(self));
+        if let Some(l) = &mut self.live2 {
+            if l.states.len() >= 2 {
+                let mut old = l.states.remove(0);
+                // SAFETY: its own handle.
+                unsafe { (api.free_fmu_state)(c2, &mut old) };
+            }
+            l.states.push(h);
+        }
+        if s == OK2 && n > 16 {
+            let snap = Snap::fresh(&self.input_starts, self.sample_start);
+            self.push_blob(Blob { bytes: buf, snap, origin: Origin::Fmi2 });
+        }
+    }
+
+    /// A state serialized by an FMI 3.0 instance is refused by fmi2DeSerializeFMUstate;
+    /// an FMI 3.0 handle by fmi2SetFMUstate.
+    fn fmi3_blob_to_fmi2(&mut self, c2: fmi2Component) {
+        let api = self.api2;
+        let pick: Vec<usize> =
+            (0..self.blobs.len()).filter(|k| self.blobs[*k].origin == Origin::Fmi3).collect();
+        if let Some(l) = &self.live2 {
+            l.sink.clear();
+        }
+        if pick.is_empty() || self.rng.chance(0.3) {
+            let Some(h) = self.live.iter().find_map(|l| l.states.first().map(|s| s.0)) else {
+                return;
+            };
+            // SAFETY: an FMI 3.0 state handle: looked up in the FMI 2.0 instance's list and
+            // refused, never read.
+            let s = unsafe { (api.set_fmu_state)(c2, h) };
+            let logs = self.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
+            self.call2("fmi2SetFMUstate", ERROR2, s, &logs);
+            return;
+        }
+        let b = self.blobs[pick[self.rng.below(pick.len())]].bytes.clone();
+        let mut h: fmi2FMUstate = null_mut();
+        // SAFETY: bytes of the given length, valid out-pointer.
+        let s = unsafe { (api.deserialize_fmu_state)(c2, b.as_ptr().cast(), b.len(), &mut h) };
+        let logs = self.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
+        self.call2("fmi2DeSerializeFMUstate", ERROR2, s, &logs);
+        if s == OK2 {
+            if let Some(l) = &mut self.live2 {
+                l.states.push(h);
+            }
+        }
+    }
+
+    /// The FMI 3.0 functions the FMUs do not provide: always fmi3Error.
+    pub(super) fn unsupported(&mut self, inst: Option<usize>) {
+        let api = self.api;
+        let (c, inst) = self.target(inst);
+        let vr = [0u32, 1];
+        let mut x = [0.0f64; 4];
+        let p = x.as_mut_ptr();
+        let mut u = [0u64; 2];
+        let mut r = [0u64; 2];
+        let mut q = [0 as fmi3IntervalQualifier; 2];
+        let mut n = 0usize;
+        let mut sz = [0usize; 2];
+        let mut kinds = [0 as fmi3DependencyKind; 2];
+        let mut vrs = [0u32; 2];
+        let orders = [1i32, 1];
+        let (mut a, mut b) = (false, false);
+        let names = [
+            "fmi3GetNumberOfVariableDependencies",
+            "fmi3GetVariableDependencies",
+            "fmi3GetDirectionalDerivative",
+            "fmi3GetAdjointDerivative",
+            "fmi3EnterConfigurationMode",
+            "fmi3ExitConfigurationMode",
+            "fmi3GetIntervalFraction",
+            "fmi3GetShiftFraction",
+            "fmi3SetIntervalDecimal",
+            "fmi3SetIntervalFraction",
+            "fmi3SetShiftDecimal",
+            "fmi3SetShiftFraction",
+            "fmi3EvaluateDiscreteStates",
+            "fmi3EnterContinuousTimeMode",
+            "fmi3CompletedIntegratorStep",
+            "fmi3SetTime",
+            "fmi3SetContinuousStates",
+            "fmi3GetContinuousStateDerivatives",
+            "fmi3GetEventIndicators",
+            "fmi3GetContinuousStates",
+            "fmi3GetNominalsOfContinuousStates",
+            "fmi3GetNumberOfEventIndicators",
+            "fmi3GetNumberOfContinuousStates",
+            "fmi3GetOutputDerivatives",
+        ];
+        let k = self.rng.below(names.len());
+        // SAFETY: every pointer is valid for the sizes passed; the FMU refuses the call.
+        self.call(names[k], inst, &[ERROR], || unsafe {
+            match k {
+                0 => (api.get_number_of_variable_dependencies)(c, 0, &mut n),
+                1 => (api.get_variable_dependencies)(
+                    c,
+                    0,
+                    sz.as_mut_ptr(),
+                    vrs.as_mut_ptr(),
+                    sz.as_mut_ptr().add(1),
+                    kinds.as_mut_ptr(),
+                    2,
+                ),
+                2 => (api.get_directional_derivative)(
+                    c,
+                    vr.as_ptr(),
+                    2,
+                    vr.as_ptr(),
+                    2,
+                    p,
+                    2,
+                    p.add(2),
+                    2,
+                ),
+                3 => (api.get_adjoint_derivative)(
+                    c,
+                    vr.as_ptr(),
+                    2,
+                    vr.as_ptr(),
+                    2,
+                    p,
+                    2,
+                    p.add(2),
+                    2,
+                ),
+                4 => (api.enter_configuration_mode)(c),
+                5 => (api.exit_configuration_mode)(c),
+                6 => (api.get_interval_fraction)(
+                    c,
+                    vr.as_ptr(),
+                    1,
+                    u.as_mut_ptr(),
+                    r.as_mut_ptr(),
+                    q.as_mut_ptr(),
+                ),
+                7 => (api.get_shift_fraction)(c, vr.as_ptr(), 1, u.as_mut_ptr(), r.as_mut_ptr()),
+                8 => (api.set_interval_decimal)(c, vr.as_ptr(), 1, p),
+                9 => (api.set_interval_fraction)(c, vr.as_ptr(), 1, u.as_ptr(), r.as_ptr()),
+                10 => (api.set_shift_decimal)(c, vr.as_ptr(), 1, p),
+                11 => (api.set_shift_fraction)(c, vr.as_ptr(), 1, u.as_ptr(), r.as_ptr()),
+                12 => (api.evaluate_discrete_states)(c),
+                13 => (api.enter_continuous_time_mode)(c),
+                14 => (api.completed_integrator_step)(c, true, &mut a, &mut b),
+                15 => (api.set_time)(c, 1.0),
+                16 => (api.set_continuous_states)(c, p, 4),
+                17 => (api.get_continuous_state_derivatives)(c, p, 4),
+                18 => (api.get_event_indicators)(c, p, 4),
+                19 => (api.get_continuous_states)(c, p, 4),
+                20 => (api.get_nominals_of_continuous_states)(c, p, 4),
+                21 => (api.get_number_of_event_indicators)(c, &mut n),
+                22 => (api.get_number_of_continuous_states)(c, &mut n),
+                _ => (api.get_output_derivatives)(c, vr.as_ptr(), 2, orders.as_ptr(), p, 2),
+            }
+        });
+    }
+}
+
+/// The FMI 2.0 status of a refused call has the FMI 3.0 value too.
+const _: () = assert!(ERROR2 == ERROR && OK2 == OK && FATAL != OK2);

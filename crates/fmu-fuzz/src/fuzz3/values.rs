@@ -1,0 +1,518 @@
+//! The typed get/set families of FMI 3.0: Float64 (with `time`), Int32, Int64
+//! (enumerations), Boolean, and the types the FMUs have no variables of; value references
+//! of the wrong type, unknown, `time` and the clock; NULL arrays and nValues ≠ nvr.
+
+use super::*;
+use crate::ffi3::status_name3;
+
+/// The FMI 3.0 call family a table variable belongs to (Int32 for Integer, Int64 for
+/// Enumeration: no sharing, unlike FMI 2.0).
+fn family(ty: Ty) -> &'static str {
+    match ty {
+        Ty::Real => "Float64",
+        Ty::Integer => "Int32",
+        Ty::Enumeration => "Int64",
+        Ty::Boolean => "Boolean",
+        Ty::String => "String",
+    }
+}
+
+impl Fuzzer3<'_> {
+    /// Value references for a get/set of family `ty`: mostly from `pool`, sometimes unknown,
+    /// of another family, `time` or the clock. Returns them and whether all are of `ty`.
+    fn vrs3(&mut self, ty: Ty, pool: &[u32], time_ok: bool) -> (Vec<u32>, bool) {
+        let n = self.rng.below(5);
+        let mut out = Vec::new();
+        let mut all_ok = true;
+        for _ in 0..n {
+            match self.rng.below(24) {
+                0 => {
+                    let n = self.md.vars.len() as u32;
+                    out.push(*self.rng.pick(&[n, n + 7, u32::MAX, u32::MAX / 2]));
+                    all_ok = false;
+                }
+                1 => {
+                    let v = &self.md.vars[self.rng.below(self.md.vars.len())];
+                    all_ok &= family(v.ty) == family(ty);
+                    out.push(v.vr);
+                }
+                2 => {
+                    out.push(self.time_vr);
+                    all_ok &= time_ok;
+                }
+                3 => {
+                    out.push(self.clock_vr.unwrap_or(self.time_vr + 1));
+                    all_ok = false;
+                }
+                _ if !pool.is_empty() => out.push(pool[self.rng.below(pool.len())]),
+                _ => {}
+            }
+        }
+        (out, all_ok)
+    }
+
+    /// nValues for `n` value references: `n`, or (4 %) one more or one less.
+    fn n_values(&mut self, n: usize) -> usize {
+        if self.rng.chance(0.04) {
+            if n > 0 && self.rng.chance(0.5) {
+                n - 1
+            } else {
+                n + 1
+            }
+        } else {
+            n
+        }
+    }
+
+    pub(super) fn get_values(&mut self, inst: Option<usize>) {
+        let api = self.api;
+        let (c, inst) = self.target(inst);
+        let ty = *self.rng.pick(&[
+            Ty::Real,
+            Ty::Real,
+            Ty::Real,
+            Ty::Integer,
+            Ty::Enumeration,
+            Ty::Boolean,
+        ]);
+        let pool: Vec<u32> = self.md.vars.iter().filter(|v| v.ty == ty).map(|v| v.vr).collect();
+        let (vr, types_ok) = self.vrs3(ty, &pool, ty == Ty::Real);
+        let n = vr.len();
+        let nv = self.n_values(n);
+        let null_values = n > 0 && self.rng.chance(0.04);
+        let null_vr = n > 0 && self.rng.chance(0.04);
+        let m = inst.map(|i| self.live[i].m.clone());
+        let allowed: &[fmi3Status] = match &m {
+            None => &[ERROR],
+            Some(m) if !MASK_GET.contains(&m.st) || null_values || null_vr => &[ERROR],
+            Some(_) if nv != n || !types_ok => &[ERROR],
+            Some(m) if m.st == St::Init && (m.params_changed || m.start.abs() > 1e9) => {
+                &[OK, ERROR]
+            }
+            Some(_) => &[OK],
+        };
+        let pvr = if null_vr { null() } else { vr.as_ptr() };
+        let cap = n.max(nv) + 1;
+        let mut reals = vec![f64::NAN; cap];
+        let mut ints = vec![i64::MIN; cap];
+        let (name, s) = match ty {
+            Ty::Real => {
+                let pv = if null_values { null_mut() } else { reals.as_mut_ptr() };
+                // SAFETY: arrays of at least nv and n elements, or NULL.
+                let s = self.call("fmi3GetFloat64", inst, allowed, || unsafe {
+                    (api.get_float64)(c, pvr, n, pv, nv)
+                });
+                ("fmi3GetFloat64", s)
+            }
+            Ty::Integer => {
+                let mut out = vec![i32::MIN; cap];
+                let pv = if null_values { null_mut() } else { out.as_mut_ptr() };
+                // SAFETY: as above.
+                let s = self.call("fmi3GetInt32", inst, allowed, || unsafe {
+                    (api.get_int32)(c, pvr, n, pv, nv)
+                });
+                for (o, x) in ints.iter_mut().zip(&out) {
+                    *o = i64::from(*x);
+                }
+                ("fmi3GetInt32", s)
+            }
+            Ty::Enumeration => {
+                let pv = if null_values { null_mut() } else { ints.as_mut_ptr() };
+                // SAFETY: as above.
+                let s = self.call("fmi3GetInt64", inst, allowed, || unsafe {
+                    (api.get_int64)(c, pvr, n, pv, nv)
+                });
+                ("fmi3GetInt64", s)
+            }
+            _ => {
+                let mut out = vec![false; cap];
+                let pv = if null_values { null_mut() } else { out.as_mut_ptr() };
+                // SAFETY: as above.
+                let s = self.call("fmi3GetBoolean", inst, allowed, || unsafe {
+                    (api.get_boolean)(c, pvr, n, pv, nv)
+                });
+                ("fmi3GetBoolean", s)
+            }
+        };
+        let Some(m) = m else { return };
+        if s != OK {
+            return;
+        }
+        if m.tainted {
+            if ty == Ty::Real && reals[..n].iter().any(|x| !x.is_finite()) {
+                self.tainted_nonfinite(inst);
+            }
+            return;
+        }
+        for (k, r) in vr.iter().enumerate() {
+            let var = self.md.vars.get(*r as usize);
+            let bad = match ty {
+                Ty::Real if *r == self.time_vr => reals[k].to_bits() != m.time.to_bits(),
+                Ty::Real => !reals[k].is_finite() && m.st != St::Error,
+                Ty::Integer => var.is_some_and(|v| {
+                    v.min.is_some_and(|lo| (ints[k] as f64) < lo)
+                        || v.max.is_some_and(|hi| (ints[k] as f64) > hi)
+                }),
+                Ty::Enumeration => var.is_some_and(|v| !(1..=v.items as i64).contains(&ints[k])),
+                _ => false,
+            };
+            if bad {
+                let vname = var.map(|v| v.name.clone()).unwrap_or_else(|| "time".into());
+                let got = if ty == Ty::Real { reals[k].to_string() } else { ints[k].to_string() };
+                self.fail(format!("{name} gave `{vname}` = {got}; mirror {m:?}"));
+                return;
+            }
+        }
+    }
+
+    /// Read every Float64 output after a successful step: all must be finite.
+    pub(super) fn check_outputs(&mut self, i: usize) {
+        let api = self.api;
+        let c = self.live[i].c;
+        let vr: Vec<u32> = self
+            .md
+            .vars
+            .iter()
+            .filter(|v| v.ty == Ty::Real && v.is_output())
+            .map(|v| v.vr)
+            .collect();
+        let mut out = vec![0.0; vr.len()];
+        // SAFETY: arrays of vr.len().
+        let s = self.call("fmi3GetFloat64", Some(i), &[OK], || unsafe {
+            (api.get_float64)(c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), vr.len())
+        });
+        if s != OK {
+            return;
+        }
+        if self.live[i].m.tainted {
+            if out.iter().any(|x| !x.is_finite()) {
+                self.tainted_nonfinite(Some(i));
+            }
+        } else if let Some(k) = out.iter().position(|x| !x.is_finite()) {
+            let name = self.md.vars[vr[k] as usize].name.clone();
+            let m = format!("{:?}", self.live[i].m);
+            self.fail(format!("after a successful step `{name}` = {}; mirror {m}", out[k]));
+        }
+    }
+
+    /// fmi3SetFloat64 of inputs or parameters (wild values, other references, `time`).
+    pub(super) fn set_reals(&mut self, inst: Option<usize>, params: bool) {
+        let api = self.api;
+        let (c, inst) = self.target(inst);
+        let pool: Vec<Variable> = self
+            .md
+            .vars
+            .iter()
+            .filter(|v| v.ty == Ty::Real && if params { v.is_parameter() } else { v.is_input() })
+            .cloned()
+            .collect();
+        let n = if pool.is_empty() { self.rng.below(2) } else { 1 + self.rng.below(3) };
+        let st = inst.map(|i| self.live[i].m.st);
+        let mut certain_error = !st.is_some_and(|s| MASK_SET.contains(&s));
+        let mut uncertain = false;
+        let (mut vr, mut vals) = (Vec::new(), Vec::new());
+        for _ in 0..n {
+            let (r, x, verdict) = if pool.is_empty() || self.rng.chance(0.1) {
+                match self.rng.below(4) {
+                    0 => (self.md.vars.len() as u32 + self.rng.below(100) as u32, 1.0, Some(false)),
+                    1 => (
+                        *self.rng.pick(&[self.time_vr, self.clock_vr.unwrap_or(self.time_vr)]),
+                        0.0,
+                        None,
+                    ),
+                    _ => {
+                        let v = self.md.vars[self.rng.below(self.md.vars.len())].clone();
+                        let x = if v.is_parameter() {
+                            param_value(&mut self.rng, &v)
+                        } else {
+                            wild_real(&mut self.rng)
+                        };
+                        (v.vr, x, verdict3(&v, x, st))
+                    }
+                }
+            } else {
+                let v = pool[self.rng.below(pool.len())].clone();
+                let x = if params {
+                    param_value(&mut self.rng, &v)
+                } else if self.rng.chance(0.85) {
+                    self.rng.uniform(-1.5, 1.5)
+                } else {
+                    wild_real(&mut self.rng)
+                };
+                (v.vr, x, verdict3(&v, x, st))
+            };
+            // `time` is independent and the clock is not a Float64: both refused.
+            let verdict =
+                if r == self.time_vr || Some(r) == self.clock_vr { Some(false) } else { verdict };
+            match verdict {
+                Some(false) => certain_error = true,
+                None => uncertain = true,
+                Some(true) => {}
+            }
+            vr.push(r);
+            vals.push(x);
+        }
+        let nv = self.n_values(n);
+        let null_values = n > 0 && self.rng.chance(0.03);
+        certain_error |= null_values || nv != n || inst.is_none();
+        let allowed: &[fmi3Status] = if certain_error {
+            &[ERROR]
+        } else if uncertain {
+            &[OK, ERROR]
+        } else {
+            &[OK]
+        };
+        vals.resize(n.max(nv) + 1, 0.0);
+        let pv = if null_values { null() } else { vals.as_ptr() };
+        // SAFETY: arrays of at least n and nv elements, or NULL.
+        let s = self.call("fmi3SetFloat64", inst, allowed, || unsafe {
+            (api.set_float64)(c, vr.as_ptr(), n, pv, nv)
+        });
+        if let (Some(i), OK) = (inst, s) {
+            self.after_set(i, &vr, &vals);
+        }
+    }
+
+    /// The mirror after an accepted set.
+    fn after_set(&mut self, i: usize, vr: &[u32], vals: &[f64]) {
+        for (r, x) in vr.iter().zip(vals) {
+            if let Some(k) = self.inputs.iter().position(|v| v.vr == *r) {
+                self.live[i].m.inputs[k] = *x;
+                if x.abs() > 2.0 {
+                    self.live[i].m.calm = false;
+                }
+            }
+            if self.md.vars.get(*r as usize).is_some_and(|v| v.is_parameter()) {
+                self.live[i].m.params_changed = true;
+            }
+            if Some(*r) == self.sample_vr {
+                self.live[i].m.sample = *x;
+            }
+        }
+    }
+
+    /// fmi3SetInt32 (Integer), fmi3SetInt64 (Enumeration) and fmi3SetBoolean, with values in
+    /// and out of range and references of the other families.
+    pub(super) fn set_int_bool(&mut self, inst: Option<usize>) {
+        let api = self.api;
+        let (c, inst) = self.target(inst);
+        let st = inst.map(|i| self.live[i].m.st);
+        let state_ok = st.is_some_and(|s| MASK_SET.contains(&s));
+        let ty = *self.rng.pick(&[Ty::Integer, Ty::Enumeration, Ty::Boolean]);
+        let pool: Vec<Variable> = self.md.vars.iter().filter(|v| v.ty == ty).cloned().collect();
+        let (var, ok) = if pool.is_empty() || self.rng.chance(0.1) {
+            match self.rng.below(3) {
+                0 => (None, false),
+                _ => {
+                    let v = self.md.vars[self.rng.below(self.md.vars.len())].clone();
+                    let same = v.ty == ty;
+                    (Some(v), same)
+                }
+            }
+        } else {
+            (Some(pool[self.rng.below(pool.len())].clone()), true)
+        };
+        let vr = match &var {
+            Some(v) => v.vr,
+            None => *self.rng.pick(&[self.time_vr, self.md.vars.len() as u32, u32::MAX]),
+        };
+        let settable = var.as_ref().is_some_and(|v| {
+            v.settable()
+                && !(matches!(st, Some(St::Step | St::Event))
+                    && v.is_parameter()
+                    && v.variability != "tunable")
+        });
+        let x: i64 = match self.rng.below(5) {
+            0 => var.as_ref().and_then(|v| v.start_f64()).unwrap_or(0.0) as i64,
+            1 => *self.rng.pick(&[0, -1, i64::from(i32::MIN), i64::from(i32::MAX), 1000]),
+            2 if ty == Ty::Enumeration => {
+                *self.rng.pick(&[i64::MAX, i64::MIN, i64::from(i32::MAX) + 1])
+            }
+            _ => self.rng.below(6) as i64,
+        };
+        let in_range = match (&var, ty) {
+            (Some(v), Ty::Enumeration) => (1..=v.items as i64).contains(&x),
+            (Some(v), Ty::Integer) => {
+                let lo = v.min.unwrap_or(f64::from(i32::MIN)) as i64;
+                let hi = v.max.unwrap_or(f64::from(i32::MAX)) as i64;
+                (lo..=hi).contains(&x)
+            }
+            _ => true,
+        };
+        let empty = self.rng.chance(0.05);
+        let n = usize::from(!empty);
+        let nv = self.n_values(n);
+        let good = inst.is_some() && state_ok && nv == n && (empty || (ok && settable && in_range));
+        let want = if good { OK } else { ERROR };
+        let vrs = [vr, vr];
+        let (name, s) = match ty {
+            Ty::Integer => {
+                let v = [x as i32; 2];
+                // SAFETY: arrays of 2 ≥ n, nv elements.
+                let s = self.call("fmi3SetInt32", inst, &[want], || unsafe {
+                    (api.set_int32)(c, vrs.as_ptr(), n, v.as_ptr(), nv)
+                });
+                ("fmi3SetInt32", s)
+            }
+            Ty::Enumeration => {
+                let v = [x; 2];
+                // SAFETY: as above.
+                let s = self.call("fmi3SetInt64", inst, &[want], || unsafe {
+                    (api.set_int64)(c, vrs.as_ptr(), n, v.as_ptr(), nv)
+                });
+                ("fmi3SetInt64", s)
+            }
+            _ => {
+                let v = [x % 2 == 0; 2];
+                // SAFETY: as above.
+                let s = self.call("fmi3SetBoolean", inst, &[want], || unsafe {
+                    (api.set_boolean)(c, vrs.as_ptr(), n, v.as_ptr(), nv)
+                });
+                ("fmi3SetBoolean", s)
+            }
+        };
+        let _ = name;
+        if let (Some(i), OK, false) = (inst, s, empty) {
+            if var.as_ref().is_some_and(|v| v.is_parameter()) {
+                self.live[i].m.params_changed = true;
+            }
+        }
+    }
+
+    /// A typed get/set of a type the FMUs have no variables of: nValueReferences = 0 is
+    /// accepted where the call's state allows it, any reference is unknown.
+    pub(super) fn no_such_type(&mut self, inst: Option<usize>) {
+        let api = self.api;
+        let (c, inst) = self.target(inst);
+        let n = *self.rng.pick(&[0usize, 0, 1, 2]);
+        let vr = [*self.rng.pick(&[0u32, 1, self.time_vr, u32::MAX]), 0];
+        let p_vr = if n > 0 && self.rng.chance(0.1) { null() } else { vr.as_ptr() };
+        let get = self.rng.chance(0.5);
+        let st = inst.map(|i| self.live[i].m.st);
+        let state_ok =
+            st.is_some_and(|s| if get { MASK_GET.contains(&s) } else { MASK_SET.contains(&s) });
+        let want = if state_ok && n == 0 { OK } else { ERROR };
+        let mut buf = [0u64; 4];
+        let p = buf.as_mut_ptr();
+        let mut sizes = [0usize; 2];
+        let strs: [fmi3String; 2] = [c"x".as_ptr(), c"y".as_ptr()];
+        let bins: [fmi3Binary; 2] = [b"ab".as_ptr(), b"cd".as_ptr()];
+        let mut strs_out: [fmi3String; 2] = [null(); 2];
+        let mut bins_out: [fmi3Binary; 2] = [null(); 2];
+        let k = self.rng.below(9);
+        let names_get = [
+            "fmi3GetFloat32",
+            "fmi3GetInt8",
+            "fmi3GetUInt8",
+            "fmi3GetInt16",
+            "fmi3GetUInt16",
+            "fmi3GetUInt32",
+            "fmi3GetUInt64",
+            "fmi3GetString",
+            "fmi3GetBinary",
+        ];
+        let names_set = [
+            "fmi3SetFloat32",
+            "fmi3SetInt8",
+            "fmi3SetUInt8",
+            "fmi3SetInt16",
+            "fmi3SetUInt16",
+            "fmi3SetUInt32",
+            "fmi3SetUInt64",
+            "fmi3SetString",
+            "fmi3SetBinary",
+        ];
+        let name = if get { names_get[k] } else { names_set[k] };
+        // SAFETY: every value array holds at least 2 ≥ n elements of its type (`buf` is 32
+        // bytes, aligned for any of the numeric types); `p_vr` is NULL or 2 references.
+        self.call(name, inst, &[want], || unsafe {
+            match (get, k) {
+                (true, 0) => (api.get_float32)(c, p_vr, n, p.cast(), n),
+                (true, 1) => (api.get_int8)(c, p_vr, n, p.cast(), n),
+                (true, 2) => (api.get_uint8)(c, p_vr, n, p.cast(), n),
+                (true, 3) => (api.get_int16)(c, p_vr, n, p.cast(), n),
+                (true, 4) => (api.get_uint16)(c, p_vr, n, p.cast(), n),
+                (true, 5) => (api.get_uint32)(c, p_vr, n, p.cast(), n),
+                (true, 6) => (api.get_uint64)(c, p_vr, n, p.cast(), n),
+                (true, 7) => (api.get_string)(c, p_vr, n, strs_out.as_mut_ptr(), n),
+                (true, _) => {
+                    (api.get_binary)(c, p_vr, n, sizes.as_mut_ptr(), bins_out.as_mut_ptr(), n)
+                }
+                (false, 0) => (api.set_float32)(c, p_vr, n, p.cast(), n),
+                (false, 1) => (api.set_int8)(c, p_vr, n, p.cast(), n),
+                (false, 2) => (api.set_uint8)(c, p_vr, n, p.cast(), n),
+                (false, 3) => (api.set_int16)(c, p_vr, n, p.cast(), n),
+                (false, 4) => (api.set_uint16)(c, p_vr, n, p.cast(), n),
+                (false, 5) => (api.set_uint32)(c, p_vr, n, p.cast(), n),
+                (false, 6) => (api.set_uint64)(c, p_vr, n, p.cast(), n),
+                (false, 7) => (api.set_string)(c, p_vr, n, strs.as_ptr(), n),
+                (false, _) => {
+                    sizes = [2, 2];
+                    (api.set_binary)(c, p_vr, n, sizes.as_ptr(), bins.as_ptr(), n)
+                }
+            }
+        });
+    }
+
+    /// A non-finite value read from an instance restored from a corrupt payload: allowed
+    /// only in the Error state. Ask the FMU: fmi3Terminate is refused with a message
+    /// naming the state unless it is the step or event mode.
+    pub(super) fn tainted_nonfinite(&mut self, inst: Option<usize>) {
+        self.report.tainted_nonfinite_reads += 1;
+        let Some(i) = inst else { return };
+        if !self.live[i].logger {
+            self.reset(Some(i));
+            return;
+        }
+        let api = self.api;
+        let c = self.live[i].c;
+        let cats = self.live[i].cats;
+        let on = [c"logStatusError".as_ptr()];
+        // SAFETY: live instance; one valid category name.
+        unsafe { (api.set_debug_logging)(c, true, 1, on.as_ptr()) };
+        self.live[i].sink.clear();
+        // SAFETY: live instance.
+        let s = unsafe { (api.terminate)(c) };
+        self.report.calls += 2;
+        let logs = self.live[i].sink.take();
+        let in_error =
+            s == ERROR && logs.iter().any(|e| e.message.contains("not allowed in state Error"));
+        if !in_error {
+            let msgs: Vec<String> = logs.into_iter().map(|e| e.message).collect();
+            self.fail(format!(
+                "a restored state gave a non-finite value outside the Error state \
+                 (fmi3Terminate: {}, {msgs:?})",
+                status_name3(s)
+            ));
+        }
+        if !cats[4] && !cats[6] {
+            // SAFETY: as above.
+            unsafe { (api.set_debug_logging)(c, false, 1, on.as_ptr()) };
+            self.report.calls += 1;
+        }
+        self.reset(Some(i));
+    }
+}
+
+/// Is setting Float64 variable `v` to `x` in state `st` certain to succeed (Some(true)),
+/// certain to be refused (Some(false)), or either (None: `x` on a bound whose openness the
+/// XML cannot say)? A fixed parameter is refused after initialisation, in the step mode
+/// and in the event mode alike.
+fn verdict3(v: &Variable, x: f64, st: Option<St>) -> Option<bool> {
+    if v.ty != Ty::Real || !v.settable() || !x.is_finite() {
+        return Some(false);
+    }
+    if matches!(st, Some(St::Step | St::Event)) && v.is_parameter() && v.variability != "tunable" {
+        return Some(false);
+    }
+    if v.is_parameter() {
+        let (lo, hi) = (v.min.unwrap_or(f64::NEG_INFINITY), v.max.unwrap_or(f64::INFINITY));
+        if x < lo || x > hi {
+            return Some(false);
+        }
+        if x == lo || x == hi {
+            return None;
+        }
+    }
+    Some(true)
+}
