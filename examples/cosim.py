@@ -16,6 +16,11 @@ reference outputs at t_k), then the plant (it takes the controller's new moments
 reference, a source whose outputs at t_k were read before it advances. This is exactly the
 native loop of `ftc simulate`, so the trajectories agree to rounding.
 
+`CoSim(..., fmi=3)` runs the same loop over the FMI 3.0 FMUs (target/fmu/fmi3/, fmpy's
+FMU3Slave); `event_mode=True` has the master tick the controller's `sample_clock` in the event
+mode, and `scheduled=True` drives the controller through Scheduled Execution
+(fmi3ActivateModelPartition at every tick). All give the FMI 2.0 loop's numbers.
+
 Recorded channels use the native CSV names: row k holds the plant state and reference at
 t_k, the controller outputs computed from them (Mx_cmd.. and diagnostics), and the moments
 the plant applied over [t_k, t_k + h] (Mx..).
@@ -29,7 +34,7 @@ import tempfile
 import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2OK
-from fmpy.fmi3 import FMU3Slave
+from fmpy.fmi3 import FMU3ScheduledExecution, FMU3Slave, fmi3IntervalQualifier
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FMU_DIR = os.path.join(ROOT, "target", "fmu")
@@ -224,12 +229,67 @@ class Unit3(Unit):
         shutil.rmtree(self.unzipdir, ignore_errors=True)
 
 
+class UnitSE(Unit3):
+    """A controller through FMI 3.0 Scheduled Execution (fmpy's FMU3ScheduledExecution).
+
+    After initialization the master reads the clock's interval (fmi3GetIntervalDecimal: the
+    parameter `sample_time`). A communication step [t, t + h) then activates the model
+    partition at every clock tick t0 + i*interval inside it, with the inputs the master set
+    before: the controller's update runs in fmi3ActivateModelPartition."""
+
+    def __init__(self, name, fmu_dir, instance_name=None, unzip_root=None):
+        path = os.path.join(fmu_dir, name + ".fmu")
+        if not os.path.exists(path):
+            raise FileNotFoundError(f"{path} not found; run `cargo xtask fmu`")
+        self.name = name
+        self.md = read_model_description(path)
+        if self.md.scheduledExecution is None:
+            raise ValueError(f"{name} has no Scheduled Execution interface")
+        self.unzipdir = extract(path, unzipdir=tempfile.mkdtemp(prefix=name + "-", dir=unzip_root))
+        self.vars = {v.name: v for v in self.md.modelVariables}
+        self.messages = []
+        self.clock = [v.valueReference for v in self.md.modelVariables if v.type == "Clock"]
+        self.event_mode = False
+        self.fmu = FMU3ScheduledExecution(guid=self.md.guid, unzipDirectory=self.unzipdir, modelIdentifier=self.md.scheduledExecution.modelIdentifier, instanceName=instance_name or name)
+        self.fmu.instantiate(logMessage=lambda env, status, cat, msg: self.messages.append((status, cat, msg)))
+        self.outputs = [v.name for v in self.md.modelVariables if v.causality == "output" and v.type == "Float64"]
+        self.inputs = [v.name for v in self.md.modelVariables if v.causality == "input" and v.type == "Float64"]
+        self.out_index = {n: i for i, n in enumerate(self.outputs)}
+        self.out = np.zeros(len(self.outputs))
+        self.inp = np.zeros(len(self.inputs))
+        self._out_vr = [self.vars[n].valueReference for n in self.outputs]
+        self._in_vr = [self.vars[n].valueReference for n in self.inputs]
+        self.ticks = 0
+
+    def interval(self):
+        """The clock interval the FMU reports (fmi3GetIntervalDecimal) and its qualifier."""
+        vr = (ctypes.c_uint32 * 1)(*self.clock)
+        out = (ctypes.c_double * 1)()
+        q = (fmi3IntervalQualifier * 1)()
+        self.fmu.getIntervalDecimal(vr, out, q)
+        return out[0], q[0]
+
+    def initialize(self, start, stop):
+        self.fmu.enterInitializationMode(startTime=start, stopTime=stop)
+        self.period, _ = self.interval()
+        self.fmu.exitInitializationMode()
+        self.start = start
+        self.ticks = 0
+
+    def do_step(self, t, h):
+        # Every tick in [t, t + h): counted from the start, so no interval is accumulated.
+        while self.start + self.ticks * self.period < t + h - 1e-12 * max(1.0, abs(t)):
+            self.fmu.activateModelPartition(self.clock[0], self.start + self.ticks * self.period)
+            self.ticks += 1
+
+
 class CoSim:
     """Reference -> controller -> plant, connected by name (see the module docstring).
     fmi=3 loads the FMI 3.0 FMUs (Unit3); event_mode=True lets the master tick the
-    controller's clock."""
+    controller's clock; scheduled=True runs the controller through Scheduled Execution
+    (UnitSE)."""
 
-    def __init__(self, controller="FtcController", fmu_dir=None, fmi=2, event_mode=False):
+    def __init__(self, controller="FtcController", fmu_dir=None, fmi=2, event_mode=False, scheduled=False):
         if controller not in CONTROLLERS:
             raise ValueError(f"controller must be one of {CONTROLLERS}")
         if fmi not in (2, 3):
@@ -238,12 +298,15 @@ class CoSim:
         self.fmi = fmi
         if fmi == 3:
             fmu_dir = fmu_dir or FMU3_DIR
+            ctrl_unit = UnitSE(controller, fmu_dir) if scheduled else Unit3(controller, fmu_dir, event_mode=event_mode)
             self.units = {
-                "controller": Unit3(controller, fmu_dir, event_mode=event_mode),
+                "controller": ctrl_unit,
                 "plant": Unit3("QuadrotorPlant", fmu_dir),
                 "reference": Unit3("AttitudeReference", fmu_dir),
             }
         else:
+            if event_mode or scheduled:
+                raise ValueError("event_mode and scheduled need fmi=3")
             fmu_dir = fmu_dir or FMU_DIR
             self.units = {
                 "controller": Unit(controller, fmu_dir),
@@ -331,9 +394,9 @@ class CoSim:
         return data
 
 
-def run_case(controller="FtcController", plant=None, ctrl=None, reference=None, stop=30.0, step=1e-3, fmu_dir=None, fmi=2, event_mode=False):
+def run_case(controller="FtcController", plant=None, ctrl=None, reference=None, stop=30.0, step=1e-3, fmu_dir=None, fmi=2, event_mode=False, scheduled=False):
     """Convenience: one run with parameter dicts for the plant, controller and reference."""
-    with CoSim(controller, fmu_dir, fmi=fmi, event_mode=event_mode) as sim:
+    with CoSim(controller, fmu_dir, fmi=fmi, event_mode=event_mode, scheduled=scheduled) as sim:
         if plant:
             sim.set("QuadrotorPlant", **plant)
         if ctrl:

@@ -19,7 +19,7 @@ CASE2_OFFSET = 0.045
 
 
 def pytest_configure(config):
-    missing = [n for n in NAMES if not os.path.exists(os.path.join(FMU_DIR, n + ".fmu"))]
+    missing = [n for n in NAMES for d in (FMU_DIR, os.path.join(FMU_DIR, "fmi3")) if not os.path.exists(os.path.join(d, n + ".fmu"))]
     if missing:
         subprocess.run(["cargo", "xtask", "fmu"], cwd=ROOT, check=True)
 
