@@ -7,9 +7,11 @@ import os
 import xml.etree.ElementTree as ET
 import zipfile
 
+import fmpy
 import numpy as np
 import pytest
 from fmpy import extract, read_model_description
+from lxml import etree
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi3 import FMU3ScheduledExecution, FMU3Slave, fmi3IntervalQualifier
 from fmpy.validation import validate_fmu
@@ -215,7 +217,12 @@ def test_fmi2_serialized_state_is_refused_by_the_fmi3_fmu():
 
 def terminals(name):
     with zipfile.ZipFile(fmu3(name)) as z:
-        root = ET.fromstring(z.read("terminalsAndIcons/terminalsAndIcons.xml"))
+        text = z.read("terminalsAndIcons/terminalsAndIcons.xml")
+    # The standard's schema, as fmpy ships it (validate_fmu does not read this file).
+    schema = etree.XMLSchema(file=os.path.join(os.path.dirname(fmpy.__file__), "schema", "fmi3", "fmi3TerminalsAndIcons.xsd"))
+    doc = etree.fromstring(text)
+    assert schema.validate(doc), [str(e) for e in schema.error_log]
+    root = ET.fromstring(text)
     assert root.tag == "fmiTerminalsAndIcons" and root.get("fmiVersion") == "3.0"
     return {t.get("name"): t for t in root.iter("Terminal")}
 
