@@ -1,6 +1,7 @@
 //! Benchmark (not a test): the cost of `fmi2DoStep` of FtcController through the C ABI
 //! (the release `.so` loaded with libloading, as an importer would) beside the core's bare
-//! `Ftc::update`, with the same inputs.
+//! `Ftc::update`, with the same inputs; and the FMI 3.0 calls that run the same update,
+//! `fmi3DoStep` (Co-Simulation) and `fmi3ActivateModelPartition` (Scheduled Execution).
 //!
 //!     cargo run --release -p fmu-ftc-controller --example bench_ffi
 //!
@@ -92,8 +93,48 @@ fn main() {
     };
     // Four loops of N calls each, repeated alternately; the minimum over repeats is kept
     // (least disturbed by other processes on the machine).
+    // SAFETY: the same library; fmi-sys's FMI 3.0 binding looks the fmi3* symbols up.
+    let lib3 = unsafe { fmu_glue::sys3::Fmi3Binding::new(&so) }.unwrap();
+    let token = CString::new(fmu_glue::xml3::token::<fmu_ftc_controller::FtcController>().unwrap())
+        .unwrap();
+    let new_instance3 = |scheduled: bool| {
+        let (n, t) = (name.as_ptr(), token.as_ptr());
+        let null = std::ptr::null_mut();
+        // SAFETY: the strings outlive the instance; the token is this FMU's own; the
+        // callbacks may be NULL in FMI 3.0.
+        unsafe {
+            let c = if scheduled {
+                let f = *lib3.fmi3InstantiateScheduledExecution.as_ref().unwrap();
+                f(n, t, std::ptr::null(), false, false, null, None, None, None, None)
+            } else {
+                let f = *lib3.fmi3InstantiateCoSimulation.as_ref().unwrap();
+                f(
+                    n,
+                    t,
+                    std::ptr::null(),
+                    false,
+                    false,
+                    false,
+                    false,
+                    std::ptr::null(),
+                    0,
+                    null,
+                    None,
+                    None,
+                )
+            };
+            assert!(!c.is_null());
+            let enter = *lib3.fmi3EnterInitializationMode.as_ref().unwrap();
+            assert_eq!(enter(c, false, 0.0, 0.0, false, 0.0), 0);
+            assert_eq!((*lib3.fmi3ExitInitializationMode.as_ref().unwrap())(c), 0);
+            let set = *lib3.fmi3SetFloat64.as_ref().unwrap();
+            assert_eq!(set(c, in_vr.as_ptr(), 12, fixed.as_ptr(), 12), 0);
+            c
+        }
+    };
     let (mut bare_c, mut shell_c, mut step_c, mut bare_v, mut cycle_v) =
         (f64::MAX, f64::MAX, f64::MAX, f64::MAX, f64::MAX);
+    let (mut step3_c, mut activate_c) = (f64::MAX, f64::MAX);
     for _ in 0..REPEATS {
         // (1) bare update, constant inputs
         let mut c = Box::new(Ftc::new(FtcParams::default()).unwrap());
@@ -154,6 +195,32 @@ fn main() {
         cycle_v = cycle_v.min(t0.elapsed().as_secs_f64() / N as f64);
         // SAFETY: `inst` is live and not used after this call.
         unsafe { free(inst) };
+        // (5) fmi3DoStep (Co-Simulation, the clock ticked inside), same inputs
+        let free3 = *lib3.fmi3FreeInstance.as_ref().unwrap();
+        let step3 = *lib3.fmi3DoStep.as_ref().unwrap();
+        let inst = new_instance3(false);
+        let (mut a, mut b, mut c3, mut last) = (false, false, false, 0.0);
+        let t0 = Instant::now();
+        for k in 0..N {
+            // SAFETY: `inst` is a live, initialised instance; the flag pointers are locals.
+            black_box(unsafe {
+                step3(inst, k as f64 * 1e-3, 1e-3, true, &mut a, &mut b, &mut c3, &mut last)
+            });
+        }
+        step3_c = step3_c.min(t0.elapsed().as_secs_f64() / N as f64);
+        // SAFETY: `inst` is live and not used after this call.
+        unsafe { free3(inst) };
+        // (6) fmi3ActivateModelPartition (Scheduled Execution), same inputs
+        let activate = *lib3.fmi3ActivateModelPartition.as_ref().unwrap();
+        let inst = new_instance3(true);
+        let t0 = Instant::now();
+        for k in 0..N {
+            // SAFETY: `inst` is a live, initialised instance; 1000001 is its clock.
+            black_box(unsafe { activate(inst, fmu_glue::CLOCK_VR, k as f64 * 1e-3) });
+        }
+        activate_c = activate_c.min(t0.elapsed().as_secs_f64() / N as f64);
+        // SAFETY: `inst` is live and not used after this call.
+        unsafe { free3(inst) };
     }
     let us = 1e6;
     println!("FtcController, {N} calls per loop, min over {REPEATS} alternating repeats:");
@@ -169,6 +236,16 @@ fn main() {
         "  fmi2SetReal(12) + fmi2DoStep + fmi2GetReal(3) {:7.3} us/step  overhead {:+.3} us",
         cycle_v * us,
         (cycle_v - bare_v) * us
+    );
+    println!(
+        "  fmi3DoStep via the C ABI (same inputs)     {:7.3} us/call   FFI overhead {:+.3} us",
+        step3_c * us,
+        (step3_c - bare_c) * us
+    );
+    println!(
+        "  fmi3ActivateModelPartition (same inputs)   {:7.3} us/call   FFI overhead {:+.3} us",
+        activate_c * us,
+        (activate_c - bare_c) * us
     );
 }
 
