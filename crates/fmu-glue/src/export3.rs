@@ -801,8 +801,9 @@ macro_rules! export_fmi3 {
                 _vr: fmi3ValueReference,
                 _n: *mut usize,
             ) -> fmi3Status {
+                let call = "fmi3GetNumberOfVariableDependencies";
                 // SAFETY: as above.
-                unsafe { e::unsupported::<M>(c, "fmi3GetNumberOfVariableDependencies", e::WHY_DEPS) }
+                unsafe { e::unsupported::<M>(c, call, e::WHY_DEPS) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetVariableDependencies(
@@ -996,7 +997,8 @@ macro_rules! export_fmi3 {
             ) -> fmi3Status {
                 // SAFETY: as above.
                 unsafe {
-                    e::update_discrete_states::<M>(c, need, term, nominals, values, next_defined, next)
+                    let nd = next_defined;
+                    e::update_discrete_states::<M>(c, need, term, nominals, values, nd, next)
                 }
             }
             #[no_mangle]

@@ -420,7 +420,10 @@ impl<M: Model> Instance<M> {
                 Ok(Some(_)) => {
                     return self.error(
                         call,
-                        &format!("value reference {r} (`time`) is the independent variable and cannot be set"),
+                        &format!(
+                            "value reference {r} (`time`) is the independent variable and \
+                             cannot be set"
+                        ),
                     )
                 }
                 Ok(None) => {}
