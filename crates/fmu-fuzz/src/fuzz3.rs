@@ -267,6 +267,9 @@ impl Fuzzer3<'_> {
         let tainted = inst.is_some_and(|i| self.live[i].m.tainted);
         let ok = if tainted { s == OK || s == ERROR } else { allowed.contains(&s) };
         let logs = inst.map(|i| self.live[i].sink.take()).unwrap_or_default();
+        if logs.iter().any(|e| e.message.contains("panic")) {
+            self.fail(format!("{name}: a panic reached the FMI boundary ({logs:?})"));
+        }
         if !ok || s == FATAL {
             let want: Vec<&str> = allowed.iter().map(|s| status_name3(*s)).collect();
             let st = inst
@@ -415,7 +418,7 @@ impl Fuzzer3<'_> {
             5 => p_token = c"{00000000-0000-0000-0000-000000000000}".as_ptr(),
             6 => p_token = guid2.as_ptr(),
             // Only Co-Simulation takes nRequiredIntermediateVariables.
-            7 if kind <= 12 => n_required = 1 + self.rng.below(2),
+            7 => n_required = if kind <= 12 { 1 + self.rng.below(2) } else { 0 },
             _ => p_token = c"".as_ptr(),
         }
         let res: *const c_char = match self.rng.below(3) {

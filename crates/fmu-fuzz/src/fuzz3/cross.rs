@@ -11,6 +11,9 @@ impl Fuzzer3<'_> {
     /// handle) and check its status.
     fn call2(&mut self, name: &'static str, want: u32, s: u32, logs: &[crate::ffi::LogEntry]) {
         self.count(name, status_name(s));
+        if logs.iter().any(|e| e.message.contains("panic")) {
+            self.fail(format!("{name}: a panic reached the FMI boundary ({logs:?})"));
+        }
         if s != want {
             let msgs: Vec<&str> = logs.iter().map(|e| e.message.as_str()).collect();
             self.fail(format!(
