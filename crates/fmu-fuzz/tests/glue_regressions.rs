@@ -179,3 +179,106 @@ fn restored_state_with_nan_value_is_refused() {
         assert_eq!((api.free_fmu_state)(i.c, &mut s), OK);
     }
 }
+
+// ------------------------------------------------------------------ FMI 3.0 (fuzz3)
+
+use fmi_sys::fmi3::{fmi3Instance, fmi3IntervalQualifier};
+use fmu_fuzz::ffi::{find_library, Api, LogSink};
+use fmu_fuzz::ffi3::{logger3_for, status_name3, Api3, ERROR3, OK3};
+use fmu_fuzz::md3::ModelDescription3;
+
+/// One FMU's FMI 2.0 and FMI 3.0 tables and its FMI 3.0 description.
+struct Lib3 {
+    api2: Api,
+    api: Api3,
+    md: ModelDescription3,
+}
+
+fn lib3(model: &str) -> Lib3 {
+    let path = find_library(model).unwrap();
+    Lib3 {
+        api2: Api::load(&path).unwrap(),
+        api: Api3::load(&path).unwrap(),
+        md: ModelDescription3::of(model).unwrap(),
+    }
+}
+
+#[derive(Clone, Copy)]
+enum Iface {
+    Cs,
+    CsEvent,
+    Se,
+}
+
+/// A valid FMI 3.0 instance logging into `sink` (all categories on).
+fn inst3(l: &Lib3, sink: &LogSink, iface: Iface) -> fmi3Instance {
+    let token = std::ffi::CString::new(l.md.md.guid.clone()).unwrap();
+    let (logger, env) = logger3_for(sink);
+    let name = c"regression".as_ptr();
+    // SAFETY: valid strings; `sink` outlives the instance in every test.
+    let c = unsafe {
+        match iface {
+            Iface::Cs | Iface::CsEvent => (l.api.instantiate_cs)(
+                name,
+                token.as_ptr(),
+                std::ptr::null(),
+                false,
+                true,
+                matches!(iface, Iface::CsEvent),
+                false,
+                std::ptr::null(),
+                0,
+                env,
+                logger,
+                None,
+            ),
+            Iface::Se => (l.api.instantiate_se)(
+                name,
+                token.as_ptr(),
+                std::ptr::null(),
+                false,
+                true,
+                env,
+                logger,
+                None,
+                None,
+                None,
+            ),
+        }
+    };
+    assert!(!c.is_null(), "{:?}", sink.take());
+    c
+}
+
+fn log_text(sink: &LogSink) -> String {
+    sink.take().into_iter().map(|e| e.message).collect::<Vec<_>>().join(" | ")
+}
+
+/// Initialise an FMI 3.0 instance at t = 0 (the event mode with eventModeUsed).
+fn init3(l: &Lib3, c: fmi3Instance) {
+    // SAFETY: live instance.
+    unsafe {
+        assert_eq!((l.api.enter_initialization_mode)(c, false, 0.0, 0.0, false, 0.0), OK3);
+        assert_eq!((l.api.exit_initialization_mode)(c), OK3);
+    }
+}
+
+/// fmi2FreeInstance refuses an instance made by fmi3Instantiate*, as fmi3FreeInstance
+/// refuses an FMI 2.0 one (before: it freed it, and the importer's later fmi3FreeInstance
+/// or any fmi3 call used freed memory). The fuzzer showed it as "fmi2FreeInstance of an
+/// FMI 3.0 instance was not refused (log [... \"freeing instance\"])".
+#[test]
+fn fmi2_free_instance_refuses_an_fmi3_instance() {
+    let l = lib3("AttitudeReference");
+    let sink = LogSink::new(16);
+    let c = inst3(&l, &sink, Iface::Cs);
+    sink.clear();
+    // SAFETY: an FMI 3.0 instance of this library, which fmi2FreeInstance must leave alone.
+    unsafe { (l.api2.free_instance)(c as fmi_sys::fmi2::fmi2Component) };
+    let m = log_text(&sink);
+    // Checked before the instance is used again: had it been freed, it must not be touched.
+    assert!(m.contains("fmi3Instantiate") && !m.contains("freeing instance"), "{m}");
+    init3(&l, c);
+    // SAFETY: still live; freed once, the FMI 3.0 way.
+    unsafe { (l.api.free_instance)(c) };
+}

@@ -117,6 +117,12 @@ pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
     let _ = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: `c` is NULL or a live component of this model (this function's contract).
         if let Some(inst) = unsafe { instance::<M>(c) } {
+            // Left to fmi3FreeInstance, which the importer of an FMI 3.0 instance calls: had
+            // this freed it, that call would use freed memory.
+            if inst.fmi3.is_some() {
+                inst.error("fmi2FreeInstance", "this instance was made by fmi3Instantiate*");
+                return;
+            }
             inst.event("freeing instance");
             inst.invalidate();
             // SAFETY: `c` is the pointer Box::into_raw gave in fmi2Instantiate and the master
