@@ -282,3 +282,32 @@ fn fmi2_free_instance_refuses_an_fmi3_instance() {
     // SAFETY: still live; freed once, the FMI 3.0 way.
     unsafe { (l.api.free_instance)(c) };
 }
+
+/// A fixed parameter is refused in the event mode as in the step mode (before: accepted in
+/// the event mode, which marked the model for re-initialisation: the next
+/// fmi3GetIntervalDecimal rebuilt the controller mid-run, or failed on the new value). The
+/// fuzzer showed it as "fmi3SetFloat64 returned fmi3OK, allowed [fmi3Error]; CsEvent
+/// Event" and "fmi3GetIntervalDecimal: parameter `chi_initial[0]` = -30 is not allowed".
+#[test]
+fn fixed_parameter_is_refused_in_the_event_mode() {
+    let l = lib3("FtcController");
+    let sink = LogSink::new(16);
+    let c = inst3(&l, &sink, Iface::CsEvent);
+    init3(&l, c);
+    let vr = [l.md.md.vr("sample_time").unwrap()];
+    sink.clear();
+    // SAFETY: live instance in the event mode; arrays of one.
+    let s = unsafe { (l.api.set_float64)(c, vr.as_ptr(), 1, [0.002].as_ptr(), 1) };
+    let m = log_text(&sink);
+    assert_eq!(s, ERROR3, "{}: {m}", status_name3(s));
+    assert!(m.contains("`sample_time`") && m.contains("fixed"), "{m}");
+    let clock = [l.md.clock_vr.unwrap()];
+    let (mut x, mut q) = ([0.0], [0 as fmi3IntervalQualifier]);
+    // SAFETY: arrays of one.
+    let s = unsafe {
+        (l.api.get_interval_decimal)(c, clock.as_ptr(), 1, x.as_mut_ptr(), q.as_mut_ptr())
+    };
+    assert_eq!((s, x[0]), (OK3, 0.001), "{}", log_text(&sink));
+    // SAFETY: live instance, freed once.
+    unsafe { (l.api.free_instance)(c) };
+}

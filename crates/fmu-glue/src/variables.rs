@@ -93,7 +93,9 @@ impl<M: Model> Instance<M> {
                 ),
             ));
         }
-        if self.state == State::StepComplete
+        // After initialisation (the step mode, and FMI 3.0's event mode) only tunable
+        // parameters may change: a fixed one would mark the model for re-initialisation.
+        if matches!(self.state, State::StepComplete | State::EventMode)
             && v.causality == Causality::Parameter
             && v.variability != Variability::Tunable
         {
