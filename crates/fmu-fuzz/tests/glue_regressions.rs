@@ -311,3 +311,24 @@ fn fixed_parameter_is_refused_in_the_event_mode() {
     // SAFETY: live instance, freed once.
     unsafe { (l.api.free_instance)(c) };
 }
+
+/// fmi3GetClock is a call of the event mode (Co-Simulation) and the clock activation mode
+/// (Scheduled Execution), also with nValueReferences = 0 (before: fmi3OK in any state).
+#[test]
+fn get_clock_is_refused_outside_its_modes() {
+    let l = lib3("SmcNdoController");
+    let sink = LogSink::new(16);
+    let get_clock = |c: fmi3Instance| {
+        // SAFETY: live instance; no value references.
+        unsafe { (l.api.get_clock)(c, std::ptr::null(), 0, std::ptr::null_mut()) }
+    };
+    for (iface, legal) in [(Iface::Cs, false), (Iface::CsEvent, true), (Iface::Se, true)] {
+        let c = inst3(&l, &sink, iface);
+        assert_eq!(get_clock(c), ERROR3, "Instantiated");
+        assert!(log_text(&sink).contains("illegal call sequence"));
+        init3(&l, c);
+        assert_eq!(get_clock(c), if legal { OK3 } else { ERROR3 });
+        // SAFETY: live instance, freed once.
+        unsafe { (l.api.free_instance)(c) };
+    }
+}

@@ -232,8 +232,16 @@ impl<M: Model> Instance<M> {
         OK
     }
 
-    /// fmi3GetClock: this FMU has input clocks only, which cannot be read.
+    /// fmi3GetClock: this FMU has input clocks only, which cannot be read. The call
+    /// belongs to the event mode, or the clock activation mode of Scheduled Execution.
     pub fn get_clock(&mut self, call: &str, vr: &[u32]) -> Status {
+        let mode = match self.interface() {
+            Some(Interface::ScheduledExecution) => State::StepComplete,
+            _ => State::EventMode,
+        };
+        if let Err(s) = self.allowed(call, mode as u8) {
+            return s;
+        }
         match vr.first() {
             None => OK,
             Some(r) => match self.clock_ref(call, *r) {
