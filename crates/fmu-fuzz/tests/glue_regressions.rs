@@ -332,3 +332,35 @@ fn get_clock_is_refused_outside_its_modes() {
         unsafe { (l.api.free_instance)(c) };
     }
 }
+
+/// The get and set of the types the FMUs have no variables of follow the get and set
+/// states even with nValueReferences = 0 (before: fmi3OK in every state, a get in the
+/// Instantiated state or a set after fmi3Terminate included).
+#[test]
+fn absent_type_calls_follow_the_get_and_set_states() {
+    let l = lib3("QuadrotorPlant");
+    let sink = LogSink::new(16);
+    let c = inst3(&l, &sink, Iface::Cs);
+    let (mut f, mut s) = ([0f32; 1], [std::ptr::null(); 1]);
+    // SAFETY: live instance; no value references, value arrays of one.
+    let (get, set) = unsafe {
+        (
+            (l.api.get_float32)(c, std::ptr::null(), 0, f.as_mut_ptr(), 0),
+            (l.api.set_float32)(c, std::ptr::null(), 0, f.as_ptr(), 0),
+        )
+    };
+    assert_eq!((get, set), (ERROR3, OK3), "Instantiated: {}", log_text(&sink));
+    init3(&l, c);
+    // SAFETY: live instance in the step mode.
+    assert_eq!(unsafe { (l.api.terminate)(c) }, OK3);
+    // SAFETY: as above.
+    let (get, set) = unsafe {
+        (
+            (l.api.get_string)(c, std::ptr::null(), 0, s.as_mut_ptr(), 0),
+            (l.api.set_string)(c, std::ptr::null(), 0, s.as_ptr(), 0),
+        )
+    };
+    assert_eq!((get, set), (OK3, ERROR3), "Terminated: {}", log_text(&sink));
+    // SAFETY: live instance, freed once.
+    unsafe { (l.api.free_instance)(c) };
+}

@@ -330,7 +330,14 @@ pub unsafe fn no_such_type<M: Model>(
     // function's contract).
     unsafe {
         with3::<M>(c, call, |i| {
-            if let Err(s) = i.allowed(call, crate::instance::MASK_GET | crate::instance::MASK_SET) {
+            // A get in the states of a get, a set in those of a set, as for the types the
+            // FMU has.
+            let mask = if call.starts_with("fmi3Get") {
+                crate::instance::MASK_GET
+            } else {
+                crate::instance::MASK_SET
+            };
+            if let Err(s) = i.allowed(call, mask) {
                 return s;
             }
             match slice(vr, nvr) {
