@@ -6,7 +6,9 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use fmu_fuzz::ffi::{find_library, Api, FMUS};
+use fmu_fuzz::ffi3::Api3;
 use fmu_fuzz::md::ModelDescription;
+use fmu_fuzz::md3::ModelDescription3;
 use fmu_fuzz::sim::Fmu;
 
 /// 25 000 fuzzed calls per FMU and seed, two seeds: every status allowed, no failure.
@@ -45,6 +47,65 @@ fn call_sequence_fuzz_short() {
     }
 }
 
+/// The FMI 3.0 surface, short form: 20 000 fuzzed fmi3 calls per FMU and seed (13, 14), every
+/// status allowed by the FMI 3.0 mirror, no failure, and the run reached the interfaces,
+/// the event mode, the clock and the cross-version calls it is meant to reach.
+#[test]
+fn fmi3_call_sequence_fuzz_short() {
+    for (model, _) in FMUS {
+        let path = find_library(model).unwrap();
+        let (api, api3) = (Api::load(&path).unwrap(), Api3::load(&path).unwrap());
+        let md = ModelDescription::of(model).unwrap();
+        let md3 = ModelDescription3::of(model).unwrap();
+        for seed in [13, 14] {
+            let r = fmu_fuzz::fuzz3::run3(&api, &api3, &md, &md3, seed, 20_000);
+            println!("{}", r.summary());
+            assert_eq!(r.failure_count, 0, "{}: {:#?}", r.summary(), r.failures);
+            assert!(r.calls >= 20_000);
+            let n = |call: &str, st: &str| {
+                r.statuses.get(&(call.to_string(), st.to_string())).copied().unwrap_or(0)
+            };
+            let mut reached = vec![
+                ("fmi3InstantiateCoSimulation", "instance"),
+                ("fmi3InstantiateModelExchange", "NULL"),
+                ("fmi3DoStep", "fmi3OK"),
+                ("fmi3DoStep", "fmi3Error"),
+                ("fmi3GetFloat64", "fmi3OK"),
+                ("fmi3SetFloat64", "fmi3OK"),
+                ("fmi3GetInt64", "fmi3OK"),
+                ("fmi3GetFloat32", "fmi3Error"),
+                ("fmi3SetFMUState", "fmi3OK"),
+                ("fmi3DeserializeFMUState", "fmi3OK"),
+                ("fmi3DeserializeFMUState", "fmi3Error"),
+                ("fmi3FreeFMUState", "fmi3OK"),
+                ("fmi3Reset", "fmi3OK"),
+                ("fmi2DeSerializeFMUstate", "fmi2Error"),
+                ("fmi2DoStep", "fmi2Error"),
+                ("fmi3GetIntervalDecimal", "fmi3Error"),
+            ];
+            if md3.clock_vr.is_some() {
+                reached.extend([
+                    ("fmi3InstantiateScheduledExecution", "instance"),
+                    ("fmi3ActivateModelPartition", "fmi3OK"),
+                    ("fmi3EnterEventMode", "fmi3OK"),
+                    ("fmi3SetClock", "fmi3OK"),
+                    ("fmi3UpdateDiscreteStates", "fmi3OK"),
+                    ("fmi3EnterStepMode", "fmi3OK"),
+                    ("fmi3GetIntervalDecimal", "fmi3OK"),
+                    ("fmi3GetClock", "fmi3OK"),
+                ]);
+            } else {
+                reached.push(("fmi3InstantiateScheduledExecution", "NULL"));
+            }
+            for (call, st) in reached {
+                assert!(n(call, st) > 0, "{model}: {call} never returned {st}: {}", r.summary());
+            }
+            assert!(n("fmi3DoStep", "fmi3OK") + n("fmi3ActivateModelPartition", "fmi3OK") > 300);
+            assert!(!r.statuses.keys().any(|(_, s)| s == "fmi3Fatal"), "{}", r.summary());
+        }
+    }
+}
+
 /// The same seed gives the same run (statuses and counts).
 #[test]
 fn fuzz_is_reproducible_from_its_seed() {
@@ -52,6 +113,19 @@ fn fuzz_is_reproducible_from_its_seed() {
     let md = ModelDescription::of("QuadrotorPlant").unwrap();
     let a = fmu_fuzz::fuzz::run(&api, &md, 99, 5_000);
     let b = fmu_fuzz::fuzz::run(&api, &md, 99, 5_000);
+    assert_eq!(a.statuses, b.statuses);
+    assert_eq!(a.summary(), b.summary());
+}
+
+/// The FMI 3.0 fuzzer is reproducible from its seed too.
+#[test]
+fn fmi3_fuzz_is_reproducible_from_its_seed() {
+    let path = find_library("SmcNdoController").unwrap();
+    let (api, api3) = (Api::load(&path).unwrap(), Api3::load(&path).unwrap());
+    let md = ModelDescription::of("SmcNdoController").unwrap();
+    let md3 = ModelDescription3::of("SmcNdoController").unwrap();
+    let a = fmu_fuzz::fuzz3::run3(&api, &api3, &md, &md3, 99, 5_000);
+    let b = fmu_fuzz::fuzz3::run3(&api, &api3, &md, &md3, 99, 5_000);
     assert_eq!(a.statuses, b.statuses);
     assert_eq!(a.summary(), b.summary());
 }
