@@ -383,6 +383,10 @@ impl Fuzzer3<'_> {
         let Some(i) = inst else { return };
         let c = self.live[i].c;
         let (bytes, outcome) = self.blob_variant();
+        // A plain value beside the flag, as in the FMI 2.0 fuzzer: no Option is matched
+        // after the FFI call (valgrind flagged the optimised match on its None arm).
+        let accept = outcome.is_some();
+        let snap = outcome.unwrap_or_else(|| Snap::fresh(&[], f64::NAN));
         if self.rng.chance(0.04) {
             let mut s: fmi3FMUState = null_mut();
             // SAFETY: NULL data with size > 0 is refused.
@@ -403,13 +407,13 @@ impl Fuzzer3<'_> {
         let k = reuse.then(|| self.rng.below(self.live[i].states.len()));
         let mut s = k.map_or(null_mut(), |k| self.live[i].states[k].0);
         let before = s;
-        let allowed: &[fmi3Status] = if outcome.is_some() { &[OK] } else { &[ERROR] };
+        let allowed: &[fmi3Status] = if accept { &[OK] } else { &[ERROR] };
         // SAFETY: bytes of the given length; s NULL or our live handle.
         let r = self.call("fmi3DeserializeFMUState", Some(i), allowed, || unsafe {
             (api.deserialize_fmu_state)(c, bytes.as_ptr(), bytes.len(), &mut s)
         });
-        match (r, outcome) {
-            (OK, Some(snap)) => {
+        match (r, accept) {
+            (OK, true) => {
                 if snap.tainted {
                     self.report.corrupt_payloads_accepted += 1;
                 }
@@ -422,7 +426,7 @@ impl Fuzzer3<'_> {
                     None => self.live[i].states.push((s, snap)),
                 }
             }
-            (ERROR, None) => {
+            (ERROR, false) => {
                 self.report.corrupt_blobs_rejected += 1;
                 if s != before {
                     self.fail("a refused fmi3DeserializeFMUState changed the handle".into());
