@@ -87,12 +87,16 @@ impl Fuzzer3<'_> {
         }
     }
 
-    /// A handle this instance does not own: freed, of the FMI 2.0 instance, or NULL.
+    /// A handle this instance does not own: freed, made up, of the FMI 2.0 instance, or
+    /// NULL.
     fn foreign_handle(&mut self) -> (fmi3FMUState, &'static str) {
         match self.rng.below(3) {
             0 => match self.stale_handle() {
                 Some(h) => (h, "freed"),
-                None => (null_mut(), "NULL"),
+                // No freed address that is not live again: an address that is never a state
+                // (the fuzzer's own), so that the run does not depend on where the
+                // allocator puts states.
+                None => (&self.stale as *const Vec<fmi3FMUState> as fmi3FMUState, "made-up"),
             },
             1 => match self.live2.as_ref().and_then(|l| l.states.first().copied()) {
                 Some(h) => (h, "FMI 2.0"),
