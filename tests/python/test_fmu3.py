@@ -297,6 +297,7 @@ def test_refused_calls_name_the_call_and_the_variable_and_change_nothing():
 
 def test_unsupported_calls_say_why():
     fmu, v, msgs = slave("QuadrotorPlant")
+    fmu.enterInitializationMode(startTime=0.0)  # a get state: the refusal names the type
     with pytest.raises(FMICallException):
         fmu.getFloat32([v["Mx"].valueReference])
     assert "no Float32 variables" in msgs[-1]
