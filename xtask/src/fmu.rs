@@ -6,104 +6,39 @@
 //! documentation/index.html with the shell's `<Model>-describe` binary (the same variable
 //! table the library uses), compare the XML with `modelDescription/<Model>.xml` (drift is an
 //! error; `--bless` rewrites the checked-in files), check the library's exported symbols and
-//! its `ldd` dependencies, write a reference CSV from the native simulator under `extra/`,
+//! its `ldd` dependencies, record the reference experiment with the FMU's own host binary
+//! (the fmi-ls-ref files under `extra/org.fmi-standard.fmi-ls-ref/`, see `crate::ls_ref`),
 //! and zip it all with the `zip` crate.
 //!
 //! Platforms: the host (linux64) plus the cross targets of `crate::cross` (win64,
 //! aarch64-linux; built and checked there); `--host-only` keeps only the host.
 
 use crate::workspace_root;
-use ftc_core::scenario::resolve_preset;
-use ftc_core::sim::{channel, simulate, Run};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// One FMU: model identifier, cargo package, reference scenario and CSV columns.
-struct Fmu {
-    name: &'static str,
+/// One FMU: model identifier, cargo package and the preset its reference inputs come from.
+pub struct Fmu {
+    pub name: &'static str,
     package: &'static str,
-    preset: &'static str,
-    columns: &'static [&'static str],
+    pub preset: &'static str,
 }
 
-const FMUS: [Fmu; 4] = [
-    Fmu {
-        name: "FtcController",
-        package: "fmu-ftc-controller",
-        preset: "paper-case1-dx-m4cm",
-        columns: &[
-            "time",
-            "roll",
-            "pitch",
-            "yaw",
-            "p",
-            "q",
-            "r",
-            "roll_ref",
-            "pitch_ref",
-            "yaw_ref",
-            "Mx_cmd",
-            "My_cmd",
-            "Mz_cmd",
-            "chi_x",
-            "chi_y",
-            "chi_z",
-            "N_x",
-            "N_y",
-            "N_z",
-            "h_hat",
-            "gamma_hat_x",
-            "gamma_hat_y",
-            "gamma_hat_z",
-            "constraint_measure",
-        ],
-    },
+pub const FMUS: [Fmu; 4] = [
+    Fmu { name: "FtcController", package: "fmu-ftc-controller", preset: "paper-case1-dx-m4cm" },
     Fmu {
         name: "SmcNdoController",
         package: "fmu-smc-ndo-controller",
         preset: "paper-case1-smc-ndo-dx-m4cm",
-        columns: &[
-            "time",
-            "roll",
-            "pitch",
-            "yaw",
-            "p",
-            "q",
-            "r",
-            "roll_ref",
-            "pitch_ref",
-            "yaw_ref",
-            "Mx_cmd",
-            "My_cmd",
-            "Mz_cmd",
-            "dist_est_x",
-            "dist_est_y",
-            "dist_est_z",
-            "sliding_x",
-            "sliding_y",
-            "sliding_z",
-        ],
     },
-    Fmu {
-        name: "QuadrotorPlant",
-        package: "fmu-quadrotor-plant",
-        preset: "paper-case1-dx-m4cm",
-        columns: &[
-            "time", "Mx_cmd", "My_cmd", "Mz_cmd", "roll", "pitch", "yaw", "p", "q", "r", "Mx",
-            "My", "Mz",
-        ],
-    },
+    Fmu { name: "QuadrotorPlant", package: "fmu-quadrotor-plant", preset: "paper-case1-dx-m4cm" },
     Fmu {
         name: "AttitudeReference",
         package: "fmu-attitude-reference",
         preset: "paper-case1-dx-m4cm",
-        columns: &["time", "roll_ref", "pitch_ref", "yaw_ref"],
     },
 ];
-
-/// Every this many native samples (1 ms) go into the reference CSV (20 ms; keeps the FMU small).
-const CSV_DECIMATION: usize = 20;
 
 /// Where a platform's binary goes in the FMU and how cargo builds it.
 pub struct Platform {
@@ -173,6 +108,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
     }
     let out_dir = target_dir.join("fmu");
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    let runner = crate::ls_ref::Runner::build(&root, &target_dir)?;
     let md_dir = root.join("modelDescription");
     let mut drifted = Vec::new();
     let mut docs = String::new();
@@ -210,9 +146,10 @@ pub fn run(args: &[String]) -> Result<(), String> {
             let bytes = std::fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
             binaries.push((format!("binaries/{}/{}.{}", p.folder, f.name, p.lib_ext), bytes));
         }
-        let (csv_name, csv) = reference_csv(f)?;
+        let extra = fmi2_reference(&runner, f, &xml, &binaries)?;
+        let html = crate::ls_ref::link_documentation(&html)?;
         let fmu_path = out_dir.join(format!("{}.fmu", f.name));
-        write_zip(&fmu_path, &xml, &html, &binaries, &csv_name, &csv)?;
+        write_zip(&fmu_path, &xml, &html, &binaries, &extra)?;
         let size = std::fs::metadata(&fmu_path).map(|m| m.len()).unwrap_or(0);
         println!("fmu: {} ({} bytes)", fmu_path.display(), size);
     }
@@ -348,25 +285,18 @@ fn check_ldd(so: &Path) -> Result<(), String> {
     }
 }
 
-/// The native simulator's run of the FMU's reference scenario, decimated to 20 ms, 7 significant
-/// digits.
-fn reference_csv(f: &Fmu) -> Result<(String, String), String> {
-    let sc = resolve_preset(f.preset).map_err(|e| e.to_string())?;
-    let sc = sc.first().ok_or_else(|| format!("preset {} is empty", f.preset))?;
-    let run: Run = simulate(sc).map_err(|e| e.to_string())?;
-    let idx: Vec<usize> = f
-        .columns
-        .iter()
-        .map(|c| channel(c).ok_or_else(|| format!("no channel `{c}`")))
-        .collect::<Result<_, _>>()?;
-    let mut s = f.columns.join(",");
-    s.push('\n');
-    for k in (0..run.len()).step_by(CSV_DECIMATION) {
-        let row: Vec<String> = idx.iter().map(|&i| format!("{:.6e}", run.data[i][k])).collect();
-        s.push_str(&row.join(","));
-        s.push('\n');
-    }
-    Ok((format!("extra/reference_{}_20ms.csv", f.preset), s))
+/// The fmi-ls-ref entries of an FMI 2.0 FMU, recorded with its linux64 binary (the first
+/// of `binaries`, the host's).
+fn fmi2_reference(
+    runner: &crate::ls_ref::Runner,
+    f: &Fmu,
+    xml: &str,
+    binaries: &[(String, Vec<u8>)],
+) -> Result<Vec<(String, Vec<u8>)>, String> {
+    let host = binaries.first().ok_or("no host binary")?;
+    let folder = host.0.split('/').nth(1).ok_or("binary entry without a platform folder")?;
+    let r = runner.reference("fmi2", f.name, f.preset, xml, folder, host)?;
+    crate::ls_ref::entries(f.name, "2.0", &r)
 }
 
 fn write_zip(
@@ -374,8 +304,7 @@ fn write_zip(
     xml: &str,
     html: &str,
     binaries: &[(String, Vec<u8>)],
-    csv_name: &str,
-    csv: &str,
+    extra: &[(String, Vec<u8>)],
 ) -> Result<(), String> {
     use zip::write::SimpleFileOptions;
     let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
@@ -392,7 +321,9 @@ fn write_zip(
     for (n, b) in binaries {
         entries.push((n.as_str(), b.as_slice()));
     }
-    entries.push((csv_name, csv.as_bytes()));
+    for (n, b) in extra {
+        entries.push((n.as_str(), b.as_slice()));
+    }
     for (name, data) in entries {
         // Entry names: forward slashes, no leading "./" (checked, not assumed).
         if name.starts_with("./") || name.starts_with('/') || name.contains('\\') {

@@ -1,8 +1,11 @@
-//! Build tasks: `cargo xtask fmu` (FMUs into target/fmu/) and `cargo xtask web` (demo site into
+//! Build tasks: `cargo xtask fmu` (FMUs into target/fmu/), `cargo xtask cross-check` (the FMI
+//! cross-check tree into target/cross-check/) and `cargo xtask web` (demo site into
 //! target/web/).
 
 mod cross;
+mod cross_check;
 mod fmu;
+mod ls_ref;
 mod web;
 
 use std::process::ExitCode;
@@ -11,8 +14,9 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
         Some("fmu") => fmu::run(&args[1..]),
+        Some("cross-check") => cross_check::run(&args[1..]),
         Some("web") => web::run(&args[1..]),
-        _ => Err("usage: cargo xtask <fmu|web> [options]".to_string()),
+        _ => Err("usage: cargo xtask <fmu|cross-check|web> [options]".to_string()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

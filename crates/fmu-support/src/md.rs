@@ -116,7 +116,7 @@ impl ModelDescription {
 }
 
 /// An element's attributes (name, unescaped value) in document order.
-type Attributes = Vec<(String, String)>;
+pub(crate) type Attributes = Vec<(String, String)>;
 
 /// Attributes of the element whose name ended just before `s`, and the rest after `>`.
 fn attributes(s: &str) -> Result<(Attributes, &str), String> {
@@ -150,12 +150,12 @@ fn unescape(s: &str) -> String {
         .replace("&amp;", "&")
 }
 
-fn attr<'a>(a: &'a [(String, String)], k: &str) -> Option<&'a str> {
+pub(crate) fn attr<'a>(a: &'a [(String, String)], k: &str) -> Option<&'a str> {
     a.iter().find(|(n, _)| n == k).map(|(_, v)| v.as_str())
 }
 
 /// Start tags in document order: element name and attributes.
-fn start_tags(xml: &str) -> Result<Vec<(String, Attributes)>, String> {
+pub(crate) fn start_tags(xml: &str) -> Result<Vec<(String, Attributes)>, String> {
     let mut out = Vec::new();
     let mut rest = xml;
     while let Some(i) = rest.find('<') {
