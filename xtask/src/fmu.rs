@@ -1,14 +1,16 @@
-//! `cargo xtask fmu [--bless] [--host-only]`: build the four FMI 2.0 Co-Simulation FMUs
-//! into `target/fmu/`.
+//! `cargo xtask fmu [--bless] [--host-only]`: build the four FMUs, FMI 2.0 Co-Simulation
+//! into `target/fmu/` and FMI 3.0 (Co-Simulation; the controllers also Scheduled Execution)
+//! into `target/fmu/fmi3/`.
 //!
-//! Per FMU: build the cdylib (release; only `fmi2*` exported, stripped — see
-//! `crates/fmu-glue/build_cdylib.rs`), generate modelDescription.xml and
-//! documentation/index.html with the shell's `<Model>-describe` binary (the same variable
-//! table the library uses), compare the XML with `modelDescription/<Model>.xml` (drift is an
-//! error; `--bless` rewrites the checked-in files), check the library's exported symbols and
-//! its `ldd` dependencies, record the reference experiment with the FMU's own host binary
-//! (the fmi-ls-ref files under `extra/org.fmi-standard.fmi-ls-ref/`, see `crate::ls_ref`),
-//! and zip it all with the `zip` crate.
+//! Per FMU: build the cdylib (release; only `fmi2*` and `fmi3*` exported, stripped — see
+//! `crates/fmu-glue/build_cdylib.rs`), generate both modelDescription.xml files,
+//! documentation/index.html and (FMI 3.0) terminalsAndIcons.xml with the shell's
+//! `<Model>-describe` binary (the same variable table the library uses), compare the XML with
+//! `modelDescription/<Model>.xml` and `modelDescription/fmi3/<Model>.xml` (drift is an error;
+//! `--bless` rewrites the checked-in files), check the library's exported symbols and its
+//! `ldd` dependencies, record each FMU's reference experiment with its own host binary (the
+//! fmi-ls-ref files under `extra/org.fmi-standard.fmi-ls-ref/`, see `crate::ls_ref`), and
+//! zip it all with the `zip` crate. The same library goes into both FMUs.
 //!
 //! Platforms: the host (linux64) plus the cross targets of `crate::cross` (win64,
 //! aarch64-linux; built and checked there); `--host-only` keeps only the host.
@@ -44,6 +46,8 @@ pub const FMUS: [Fmu; 4] = [
 pub struct Platform {
     /// FMI 2.0 platform folder under binaries/.
     pub folder: &'static str,
+    /// FMI 3.0 platform tuple, the folder under binaries/ of the FMI 3.0 FMU.
+    pub tuple: &'static str,
     /// `--target` triple; None = the host.
     pub triple: Option<&'static str>,
     /// Library file name for crate `c` (lib<c>.so, <c>.dll, lib<c>.dylib).
@@ -55,6 +59,7 @@ fn host_platform() -> Result<Platform, String> {
     match (std::env::consts::OS, std::env::consts::ARCH) {
         ("linux", "x86_64") => Ok(Platform {
             folder: "linux64",
+            tuple: "x86_64-linux",
             triple: None,
             lib_file: |c| format!("lib{c}.so"),
             lib_ext: "so",
@@ -134,7 +139,23 @@ pub fn run(args: &[String]) -> Result<(), String> {
                 drifted.push(md_path.display().to_string());
             }
         }
+        let xml3 = describe(&host_release, f.name, "xml3")?;
+        let md3_path = md_dir.join("fmi3").join(format!("{}.xml", f.name));
+        if std::fs::read_to_string(&md3_path).ok().as_deref() != Some(xml3.as_str()) {
+            if opt.bless {
+                std::fs::create_dir_all(md_dir.join("fmi3"))
+                    .map_err(|e| format!("{}: {e}", md_dir.display()))?;
+                std::fs::write(&md3_path, &xml3)
+                    .map_err(|e| format!("{}: {e}", md3_path.display()))?;
+                println!("fmu: wrote {}", md3_path.display());
+            } else {
+                drifted.push(md3_path.display().to_string());
+            }
+        }
+        let html3 = describe(&host_release, f.name, "html3")?;
+        let terminals = describe(&host_release, f.name, "terminals")?;
         let mut binaries = Vec::new();
+        let mut binaries3 = Vec::new();
         for p in &plats {
             let so = release(p).join((p.lib_file)(&f.package.replace('-', "_")));
             if p.triple.is_none() {
@@ -144,14 +165,41 @@ pub fn run(args: &[String]) -> Result<(), String> {
                 crate::cross::check(p, &so)?;
             }
             let bytes = std::fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
+            // One library serves both versions: it exports the fmi2* and the fmi3* functions.
+            binaries3
+                .push((format!("binaries/{}/{}.{}", p.tuple, f.name, p.lib_ext), bytes.clone()));
             binaries.push((format!("binaries/{}/{}.{}", p.folder, f.name, p.lib_ext), bytes));
         }
-        let extra = fmi2_reference(&runner, f, &xml, &binaries)?;
+        let extra = reference(&runner, f, "2.0", &xml, &binaries)?;
         let html = crate::ls_ref::link_documentation(&html)?;
         let fmu_path = out_dir.join(format!("{}.fmu", f.name));
-        write_zip(&fmu_path, &xml, &html, &binaries, &extra)?;
+        let mut entries: Vec<(&str, &[u8])> = vec![
+            ("modelDescription.xml", xml.as_bytes()),
+            ("documentation/index.html", html.as_bytes()),
+        ];
+        entries.extend(binaries.iter().map(|(n, b)| (n.as_str(), b.as_slice())));
+        entries.extend(extra.iter().map(|(n, b)| (n.as_str(), b.as_slice())));
+        write_zip(&fmu_path, &entries)?;
         let size = std::fs::metadata(&fmu_path).map(|m| m.len()).unwrap_or(0);
         println!("fmu: {} ({} bytes)", fmu_path.display(), size);
+
+        let fmu3_path = out_dir.join("fmi3").join(format!("{}.fmu", f.name));
+        std::fs::create_dir_all(out_dir.join("fmi3"))
+            .map_err(|e| format!("{}: {e}", out_dir.display()))?;
+        let extra3 = reference(&runner, f, "3.0", &xml3, &binaries3)?;
+        let html3 = crate::ls_ref::link_documentation(&html3)?;
+        let mut entries: Vec<(&str, &[u8])> = vec![
+            ("modelDescription.xml", xml3.as_bytes()),
+            ("documentation/index.html", html3.as_bytes()),
+        ];
+        if !terminals.is_empty() {
+            entries.push(("terminalsAndIcons/terminalsAndIcons.xml", terminals.as_bytes()));
+        }
+        entries.extend(binaries3.iter().map(|(n, b)| (n.as_str(), b.as_slice())));
+        entries.extend(extra3.iter().map(|(n, b)| (n.as_str(), b.as_slice())));
+        write_zip(&fmu3_path, &entries)?;
+        let size = std::fs::metadata(&fmu3_path).map(|m| m.len()).unwrap_or(0);
+        println!("fmu: {} ({} bytes)", fmu3_path.display(), size);
     }
     if let Some(p) = variables_doc(&root, &docs, opt.bless)? {
         drifted.push(p);
@@ -240,7 +288,7 @@ fn check_exports(so: &Path) -> Result<(), String> {
     let bad: Vec<&str> = text
         .lines()
         .filter_map(|l| l.split_whitespace().nth(2))
-        .filter(|s| !s.starts_with("fmi2"))
+        .filter(|s| !(s.starts_with("fmi2") || s.starts_with("fmi3")))
         .collect();
     if bad.is_empty() {
         Ok(())
@@ -285,27 +333,22 @@ fn check_ldd(so: &Path) -> Result<(), String> {
     }
 }
 
-/// The fmi-ls-ref entries of an FMI 2.0 FMU, recorded with its linux64 binary (the first
-/// of `binaries`, the host's).
-fn fmi2_reference(
+/// The fmi-ls-ref entries of the FMI `version` FMU, recorded with its host binary (the
+/// first of `binaries`).
+fn reference(
     runner: &crate::ls_ref::Runner,
     f: &Fmu,
+    version: &str,
     xml: &str,
     binaries: &[(String, Vec<u8>)],
 ) -> Result<Vec<(String, Vec<u8>)>, String> {
     let host = binaries.first().ok_or("no host binary")?;
     let folder = host.0.split('/').nth(1).ok_or("binary entry without a platform folder")?;
-    let r = runner.reference("fmi2", f.name, f.preset, xml, folder, host)?;
-    crate::ls_ref::entries(f.name, "2.0", &r)
+    let r = runner.reference(version, f.name, f.preset, xml, folder, host)?;
+    crate::ls_ref::entries(f.name, version, &r)
 }
 
-fn write_zip(
-    path: &Path,
-    xml: &str,
-    html: &str,
-    binaries: &[(String, Vec<u8>)],
-    extra: &[(String, Vec<u8>)],
-) -> Result<(), String> {
+fn write_zip(path: &Path, entries: &[(&str, &[u8])]) -> Result<(), String> {
     use zip::write::SimpleFileOptions;
     let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut z = zip::ZipWriter::new(file);
@@ -314,17 +357,7 @@ fn write_zip(
         .last_modified_time(zip::DateTime::DEFAULT)
         .unix_permissions(0o644);
     let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
-    let mut entries: Vec<(&str, &[u8])> = vec![
-        ("modelDescription.xml", xml.as_bytes()),
-        ("documentation/index.html", html.as_bytes()),
-    ];
-    for (n, b) in binaries {
-        entries.push((n.as_str(), b.as_slice()));
-    }
-    for (n, b) in extra {
-        entries.push((n.as_str(), b.as_slice()));
-    }
-    for (name, data) in entries {
+    for &(name, data) in entries {
         // Entry names: forward slashes, no leading "./" (checked, not assumed).
         if name.starts_with("./") || name.starts_with('/') || name.contains('\\') {
             return Err(format!("illegal zip entry name `{name}`"));
