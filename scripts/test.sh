@@ -20,8 +20,10 @@ phase "no_std build (thumbv7em-none-eabihf)" \
   cargo build -p ftc-core --no-default-features --target thumbv7em-none-eabihf --quiet
 
 # --- FMUs: cargo xtask fmu, pytest through fmpy and libcosim ---
+# tests/python/test_cross_check.py runs `cargo xtask cross-check` itself (about 2 s on the FMUs
+# built here) and validates target/cross-check/ with fmpy's cross-check validator.
 phase "cargo xtask fmu (FMUs into target/fmu/, modelDescription drift check)" cargo xtask fmu
-phase "pytest tests/python (fmpy and libcosim)" .venv/bin/python -m pytest -q tests/python
+phase "pytest tests/python (fmpy, libcosim, FMI cross-check tree)" .venv/bin/python -m pytest -q tests/python
 
 # --- portable FMUs ---
 # The FMUs above hold linux64, win64 and aarch64-linux binaries. The harness (crates/fmu-harness)

@@ -72,14 +72,8 @@ pub fn run(args: &[String]) -> Result<(), String> {
     let target_dir = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"));
-    let out = target_dir.join("cross-check");
-    let fmus = out.join("fmus");
-    if fmus.exists() {
-        std::fs::remove_dir_all(&fmus).map_err(|e| format!("{}: {e}", fmus.display()))?;
-    }
-    let runner = Runner::build(&root, &target_dir)?;
-    // Every FMU of both versions is looked at before anything is written, so a missing FMI
-    // 3.0 build fails the command instead of leaving a tree without it.
+    // Every FMU of both versions is looked for before anything is built or written, so a
+    // missing FMI 3.0 build fails the command instead of leaving a tree without it.
     let mut jobs = Vec::new();
     for v in &VERSIONS {
         for f in &FMUS {
@@ -94,6 +88,12 @@ pub fn run(args: &[String]) -> Result<(), String> {
             jobs.push((v, f, path));
         }
     }
+    let out = target_dir.join("cross-check");
+    let fmus = out.join("fmus");
+    if fmus.exists() {
+        std::fs::remove_dir_all(&fmus).map_err(|e| format!("{}: {e}", fmus.display()))?;
+    }
+    let runner = Runner::build(&root, &target_dir)?;
     let version = env!("CARGO_PKG_VERSION");
     for (v, f, path) in jobs {
         let model = f.name;
@@ -259,6 +259,7 @@ fn readme(
     let names = outputs.iter().map(|o| format!("`{o}`")).collect::<Vec<_>>().join(", ");
     let no_events = if fmi == "3.0" { ", event mode off" } else { "" };
     let every = (interval / step).round() as usize;
+    let host = if fmi == "3.0" { "x86_64-linux" } else { "linux64" };
     Ok(format!(
         "# {model} — FMI {fmi} Co-Simulation, {platform}\n\n\
          Exported by {TOOL} {version} (`cargo xtask fmu`, then `cargo xtask cross-check`).\n\n\
@@ -271,11 +272,12 @@ fn readme(
          - `{model}_ref.opt`: start {start} s, stop {stop} s, fixed communication step \
          {step} s, output interval {interval} s; every parameter at its start value.\n\n\
          ## How the reference was made\n\n\
-         The FMU's own linux64 binary was run with `{model}_in.csv` by the project's test \
-         importer (`fmu-harness run`, FMI {fmi} Co-Simulation{no_events}); the same files \
-         ship inside the FMU under `{LS_DIR}/` (layered standard fmi-ls-ref). The project's \
-         portable tests run the win64 (Wine) and aarch64-linux (qemu-user) binaries and find \
-         them bit-identical to linux64. fmpy reproduces the reference exactly:\n\n\
+         The FMU's own Linux x86-64 binary (`binaries/{host}/`) was run with \
+         `{model}_in.csv` by the project's test importer (`fmu-harness run`, FMI {fmi} \
+         Co-Simulation{no_events}); the same files ship inside the FMU under `{LS_DIR}/` \
+         (layered standard fmi-ls-ref). The project's portable tests run the win64 (Wine) \
+         and aarch64-linux (qemu-user) binaries with this `_in.csv` and record this \
+         `_ref.csv` byte for byte. fmpy reproduces the reference exactly:\n\n\
          ```python\n\
          from fmpy import simulate_fmu\nfrom fmpy.util import read_csv\n\
          res = simulate_fmu(\"{model}.fmu\", stop_time={stop}, output_interval={step}\
