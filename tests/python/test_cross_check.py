@@ -120,6 +120,11 @@ def test_reference_is_what_fmpy_computes(tree, fmi, name):
     worst = max((float(np.max(np.abs(res[n] - ref[n]))), n) for n in ref.dtype.names[1:])
     print(f"FMI {fmi} {name}: {len(ref)} rows, max |fmpy - ref| = {worst[0]:.3e} ({worst[1]})")
     assert worst[0] <= TOL, f"{worst[1]} differs by {worst[0]:.3e}"
+    # Same doubles in, same arithmetic: the run is bit-identical. 1e-12 alone would let a
+    # recorder that steps with a constant 1 ms instead of fmpy's t(k+1) - t(k) through (it
+    # was tried: 6.8e-13 in the plant's roll).
+    for n in ref.dtype.names:
+        assert np.array_equal(res[n], ref[n]), f"{n}: fmpy's run is not bit-identical to the reference"
     moving = [n for n in ref.dtype.names[1:] if np.ptp(ref[n]) > 0]
     assert moving, "the reference never changes: the comparison would be vacuous"
 
