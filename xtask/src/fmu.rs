@@ -8,104 +8,39 @@
 //! `<Model>-describe` binary (the same variable table the library uses), compare the XML with
 //! `modelDescription/<Model>.xml` and `modelDescription/fmi3/<Model>.xml` (drift is an error;
 //! `--bless` rewrites the checked-in files), check the library's exported symbols and its
-//! `ldd` dependencies, write a reference CSV from the native simulator under `extra/`, and
+//! `ldd` dependencies, record each FMU's reference experiment with its own host binary (the
+//! fmi-ls-ref files under `extra/org.fmi-standard.fmi-ls-ref/`, see `crate::ls_ref`), and
 //! zip it all with the `zip` crate. The same library goes into both FMUs.
 //!
 //! Platforms: the host (linux64) plus the cross targets of `crate::cross` (win64,
 //! aarch64-linux; built and checked there); `--host-only` keeps only the host.
 
 use crate::workspace_root;
-use ftc_core::scenario::resolve_preset;
-use ftc_core::sim::{channel, simulate, Run};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// One FMU: model identifier, cargo package, reference scenario and CSV columns.
-struct Fmu {
-    name: &'static str,
+/// One FMU: model identifier, cargo package and the preset its reference inputs come from.
+pub struct Fmu {
+    pub name: &'static str,
     package: &'static str,
-    preset: &'static str,
-    columns: &'static [&'static str],
+    pub preset: &'static str,
 }
 
-const FMUS: [Fmu; 4] = [
-    Fmu {
-        name: "FtcController",
-        package: "fmu-ftc-controller",
-        preset: "paper-case1-dx-m4cm",
-        columns: &[
-            "time",
-            "roll",
-            "pitch",
-            "yaw",
-            "p",
-            "q",
-            "r",
-            "roll_ref",
-            "pitch_ref",
-            "yaw_ref",
-            "Mx_cmd",
-            "My_cmd",
-            "Mz_cmd",
-            "chi_x",
-            "chi_y",
-            "chi_z",
-            "N_x",
-            "N_y",
-            "N_z",
-            "h_hat",
-            "gamma_hat_x",
-            "gamma_hat_y",
-            "gamma_hat_z",
-            "constraint_measure",
-        ],
-    },
+pub const FMUS: [Fmu; 4] = [
+    Fmu { name: "FtcController", package: "fmu-ftc-controller", preset: "paper-case1-dx-m4cm" },
     Fmu {
         name: "SmcNdoController",
         package: "fmu-smc-ndo-controller",
         preset: "paper-case1-smc-ndo-dx-m4cm",
-        columns: &[
-            "time",
-            "roll",
-            "pitch",
-            "yaw",
-            "p",
-            "q",
-            "r",
-            "roll_ref",
-            "pitch_ref",
-            "yaw_ref",
-            "Mx_cmd",
-            "My_cmd",
-            "Mz_cmd",
-            "dist_est_x",
-            "dist_est_y",
-            "dist_est_z",
-            "sliding_x",
-            "sliding_y",
-            "sliding_z",
-        ],
     },
-    Fmu {
-        name: "QuadrotorPlant",
-        package: "fmu-quadrotor-plant",
-        preset: "paper-case1-dx-m4cm",
-        columns: &[
-            "time", "Mx_cmd", "My_cmd", "Mz_cmd", "roll", "pitch", "yaw", "p", "q", "r", "Mx",
-            "My", "Mz",
-        ],
-    },
+    Fmu { name: "QuadrotorPlant", package: "fmu-quadrotor-plant", preset: "paper-case1-dx-m4cm" },
     Fmu {
         name: "AttitudeReference",
         package: "fmu-attitude-reference",
         preset: "paper-case1-dx-m4cm",
-        columns: &["time", "roll_ref", "pitch_ref", "yaw_ref"],
     },
 ];
-
-/// Every this many native samples (1 ms) go into the reference CSV (20 ms; keeps the FMU small).
-const CSV_DECIMATION: usize = 20;
 
 /// Where a platform's binary goes in the FMU and how cargo builds it.
 pub struct Platform {
@@ -178,6 +113,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
     }
     let out_dir = target_dir.join("fmu");
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+    let runner = crate::ls_ref::Runner::build(&root, &target_dir)?;
     let md_dir = root.join("modelDescription");
     let mut drifted = Vec::new();
     let mut docs = String::new();
@@ -234,14 +170,15 @@ pub fn run(args: &[String]) -> Result<(), String> {
                 .push((format!("binaries/{}/{}.{}", p.tuple, f.name, p.lib_ext), bytes.clone()));
             binaries.push((format!("binaries/{}/{}.{}", p.folder, f.name, p.lib_ext), bytes));
         }
-        let (csv_name, csv) = reference_csv(f)?;
+        let extra = reference(&runner, f, "2.0", &xml, &binaries)?;
+        let html = crate::ls_ref::link_documentation(&html)?;
         let fmu_path = out_dir.join(format!("{}.fmu", f.name));
         let mut entries: Vec<(&str, &[u8])> = vec![
             ("modelDescription.xml", xml.as_bytes()),
             ("documentation/index.html", html.as_bytes()),
         ];
         entries.extend(binaries.iter().map(|(n, b)| (n.as_str(), b.as_slice())));
-        entries.push((&csv_name, csv.as_bytes()));
+        entries.extend(extra.iter().map(|(n, b)| (n.as_str(), b.as_slice())));
         write_zip(&fmu_path, &entries)?;
         let size = std::fs::metadata(&fmu_path).map(|m| m.len()).unwrap_or(0);
         println!("fmu: {} ({} bytes)", fmu_path.display(), size);
@@ -249,6 +186,8 @@ pub fn run(args: &[String]) -> Result<(), String> {
         let fmu3_path = out_dir.join("fmi3").join(format!("{}.fmu", f.name));
         std::fs::create_dir_all(out_dir.join("fmi3"))
             .map_err(|e| format!("{}: {e}", out_dir.display()))?;
+        let extra3 = reference(&runner, f, "3.0", &xml3, &binaries3)?;
+        let html3 = crate::ls_ref::link_documentation(&html3)?;
         let mut entries: Vec<(&str, &[u8])> = vec![
             ("modelDescription.xml", xml3.as_bytes()),
             ("documentation/index.html", html3.as_bytes()),
@@ -257,7 +196,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
             entries.push(("terminalsAndIcons/terminalsAndIcons.xml", terminals.as_bytes()));
         }
         entries.extend(binaries3.iter().map(|(n, b)| (n.as_str(), b.as_slice())));
-        entries.push((&csv_name, csv.as_bytes()));
+        entries.extend(extra3.iter().map(|(n, b)| (n.as_str(), b.as_slice())));
         write_zip(&fmu3_path, &entries)?;
         let size = std::fs::metadata(&fmu3_path).map(|m| m.len()).unwrap_or(0);
         println!("fmu: {} ({} bytes)", fmu3_path.display(), size);
@@ -394,25 +333,19 @@ fn check_ldd(so: &Path) -> Result<(), String> {
     }
 }
 
-/// The native simulator's run of the FMU's reference scenario, decimated to 20 ms, 7 significant
-/// digits.
-fn reference_csv(f: &Fmu) -> Result<(String, String), String> {
-    let sc = resolve_preset(f.preset).map_err(|e| e.to_string())?;
-    let sc = sc.first().ok_or_else(|| format!("preset {} is empty", f.preset))?;
-    let run: Run = simulate(sc).map_err(|e| e.to_string())?;
-    let idx: Vec<usize> = f
-        .columns
-        .iter()
-        .map(|c| channel(c).ok_or_else(|| format!("no channel `{c}`")))
-        .collect::<Result<_, _>>()?;
-    let mut s = f.columns.join(",");
-    s.push('\n');
-    for k in (0..run.len()).step_by(CSV_DECIMATION) {
-        let row: Vec<String> = idx.iter().map(|&i| format!("{:.6e}", run.data[i][k])).collect();
-        s.push_str(&row.join(","));
-        s.push('\n');
-    }
-    Ok((format!("extra/reference_{}_20ms.csv", f.preset), s))
+/// The fmi-ls-ref entries of the FMI `version` FMU, recorded with its host binary (the
+/// first of `binaries`).
+fn reference(
+    runner: &crate::ls_ref::Runner,
+    f: &Fmu,
+    version: &str,
+    xml: &str,
+    binaries: &[(String, Vec<u8>)],
+) -> Result<Vec<(String, Vec<u8>)>, String> {
+    let host = binaries.first().ok_or("no host binary")?;
+    let folder = host.0.split('/').nth(1).ok_or("binary entry without a platform folder")?;
+    let r = runner.reference(version, f.name, f.preset, xml, folder, host)?;
+    crate::ls_ref::entries(f.name, version, &r)
 }
 
 fn write_zip(path: &Path, entries: &[(&str, &[u8])]) -> Result<(), String> {

@@ -156,7 +156,7 @@ pub fn attr<'a>(a: &'a [(String, String)], k: &str) -> Option<&'a str> {
 }
 
 /// Start tags in document order: element name and attributes (also read by the FMI 3.0
-/// reader of fmu-fuzz).
+/// readers, [`crate::md3`] and fmu-fuzz's, which needs ranges and enumeration items).
 pub fn start_tags(xml: &str) -> Result<Vec<(String, Attributes)>, String> {
     let mut out = Vec::new();
     let mut rest = xml;
