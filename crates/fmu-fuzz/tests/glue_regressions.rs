@@ -179,3 +179,188 @@ fn restored_state_with_nan_value_is_refused() {
         assert_eq!((api.free_fmu_state)(i.c, &mut s), OK);
     }
 }
+
+// ------------------------------------------------------------------ FMI 3.0 (fuzz3)
+
+use fmi_sys::fmi3::{fmi3Instance, fmi3IntervalQualifier};
+use fmu_fuzz::ffi::{find_library, Api, LogSink};
+use fmu_fuzz::ffi3::{logger3_for, status_name3, Api3, ERROR3, OK3};
+use fmu_fuzz::md3::ModelDescription3;
+
+/// One FMU's FMI 2.0 and FMI 3.0 tables and its FMI 3.0 description.
+struct Lib3 {
+    api2: Api,
+    api: Api3,
+    md: ModelDescription3,
+}
+
+fn lib3(model: &str) -> Lib3 {
+    let path = find_library(model).unwrap();
+    Lib3 {
+        api2: Api::load(&path).unwrap(),
+        api: Api3::load(&path).unwrap(),
+        md: ModelDescription3::of(model).unwrap(),
+    }
+}
+
+#[derive(Clone, Copy)]
+enum Iface {
+    Cs,
+    CsEvent,
+    Se,
+}
+
+/// A valid FMI 3.0 instance logging into `sink` (all categories on).
+fn inst3(l: &Lib3, sink: &LogSink, iface: Iface) -> fmi3Instance {
+    let token = std::ffi::CString::new(l.md.md.guid.clone()).unwrap();
+    let (logger, env) = logger3_for(sink);
+    let name = c"regression".as_ptr();
+    // SAFETY: valid strings; `sink` outlives the instance in every test.
+    let c = unsafe {
+        match iface {
+            Iface::Cs | Iface::CsEvent => (l.api.instantiate_cs)(
+                name,
+                token.as_ptr(),
+                std::ptr::null(),
+                false,
+                true,
+                matches!(iface, Iface::CsEvent),
+                false,
+                std::ptr::null(),
+                0,
+                env,
+                logger,
+                None,
+            ),
+            Iface::Se => (l.api.instantiate_se)(
+                name,
+                token.as_ptr(),
+                std::ptr::null(),
+                false,
+                true,
+                env,
+                logger,
+                None,
+                None,
+                None,
+            ),
+        }
+    };
+    assert!(!c.is_null(), "{:?}", sink.take());
+    c
+}
+
+fn log_text(sink: &LogSink) -> String {
+    sink.take().into_iter().map(|e| e.message).collect::<Vec<_>>().join(" | ")
+}
+
+/// Initialise an FMI 3.0 instance at t = 0 (the event mode with eventModeUsed).
+fn init3(l: &Lib3, c: fmi3Instance) {
+    // SAFETY: live instance.
+    unsafe {
+        assert_eq!((l.api.enter_initialization_mode)(c, false, 0.0, 0.0, false, 0.0), OK3);
+        assert_eq!((l.api.exit_initialization_mode)(c), OK3);
+    }
+}
+
+/// fmi2FreeInstance refuses an instance made by fmi3Instantiate*, as fmi3FreeInstance
+/// refuses an FMI 2.0 one (before: it freed it, and the importer's later fmi3FreeInstance
+/// or any fmi3 call used freed memory). The fuzzer showed it as "fmi2FreeInstance of an
+/// FMI 3.0 instance was not refused (log [... \"freeing instance\"])".
+#[test]
+fn fmi2_free_instance_refuses_an_fmi3_instance() {
+    let l = lib3("AttitudeReference");
+    let sink = LogSink::new(16);
+    let c = inst3(&l, &sink, Iface::Cs);
+    sink.clear();
+    // SAFETY: an FMI 3.0 instance of this library, which fmi2FreeInstance must leave alone.
+    unsafe { (l.api2.free_instance)(c as fmi_sys::fmi2::fmi2Component) };
+    let m = log_text(&sink);
+    // Checked before the instance is used again: had it been freed, it must not be touched.
+    assert!(m.contains("fmi3Instantiate") && !m.contains("freeing instance"), "{m}");
+    init3(&l, c);
+    // SAFETY: still live; freed once, the FMI 3.0 way.
+    unsafe { (l.api.free_instance)(c) };
+}
+
+/// A fixed parameter is refused in the event mode as in the step mode (before: accepted in
+/// the event mode, which marked the model for re-initialisation: the next
+/// fmi3GetIntervalDecimal rebuilt the controller mid-run, or failed on the new value). The
+/// fuzzer showed it as "fmi3SetFloat64 returned fmi3OK, allowed [fmi3Error]; CsEvent
+/// Event" and "fmi3GetIntervalDecimal: parameter `chi_initial[0]` = -30 is not allowed".
+#[test]
+fn fixed_parameter_is_refused_in_the_event_mode() {
+    let l = lib3("FtcController");
+    let sink = LogSink::new(16);
+    let c = inst3(&l, &sink, Iface::CsEvent);
+    init3(&l, c);
+    let vr = [l.md.md.vr("sample_time").unwrap()];
+    sink.clear();
+    // SAFETY: live instance in the event mode; arrays of one.
+    let s = unsafe { (l.api.set_float64)(c, vr.as_ptr(), 1, [0.002].as_ptr(), 1) };
+    let m = log_text(&sink);
+    assert_eq!(s, ERROR3, "{}: {m}", status_name3(s));
+    assert!(m.contains("`sample_time`") && m.contains("fixed"), "{m}");
+    let clock = [l.md.clock_vr.unwrap()];
+    let (mut x, mut q) = ([0.0], [0 as fmi3IntervalQualifier]);
+    // SAFETY: arrays of one.
+    let s = unsafe {
+        (l.api.get_interval_decimal)(c, clock.as_ptr(), 1, x.as_mut_ptr(), q.as_mut_ptr())
+    };
+    assert_eq!((s, x[0]), (OK3, 0.001), "{}", log_text(&sink));
+    // SAFETY: live instance, freed once.
+    unsafe { (l.api.free_instance)(c) };
+}
+
+/// fmi3GetClock is a call of the event mode (Co-Simulation) and the clock activation mode
+/// (Scheduled Execution), also with nValueReferences = 0 (before: fmi3OK in any state).
+#[test]
+fn get_clock_is_refused_outside_its_modes() {
+    let l = lib3("SmcNdoController");
+    let sink = LogSink::new(16);
+    let get_clock = |c: fmi3Instance| {
+        // SAFETY: live instance; no value references.
+        unsafe { (l.api.get_clock)(c, std::ptr::null(), 0, std::ptr::null_mut()) }
+    };
+    for (iface, legal) in [(Iface::Cs, false), (Iface::CsEvent, true), (Iface::Se, true)] {
+        let c = inst3(&l, &sink, iface);
+        assert_eq!(get_clock(c), ERROR3, "Instantiated");
+        assert!(log_text(&sink).contains("illegal call sequence"));
+        init3(&l, c);
+        assert_eq!(get_clock(c), if legal { OK3 } else { ERROR3 });
+        // SAFETY: live instance, freed once.
+        unsafe { (l.api.free_instance)(c) };
+    }
+}
+
+/// The get and set of the types the FMUs have no variables of follow the get and set
+/// states even with nValueReferences = 0 (before: fmi3OK in every state, a get in the
+/// Instantiated state or a set after fmi3Terminate included).
+#[test]
+fn absent_type_calls_follow_the_get_and_set_states() {
+    let l = lib3("QuadrotorPlant");
+    let sink = LogSink::new(16);
+    let c = inst3(&l, &sink, Iface::Cs);
+    let (mut f, mut s) = ([0f32; 1], [std::ptr::null(); 1]);
+    // SAFETY: live instance; no value references, value arrays of one.
+    let (get, set) = unsafe {
+        (
+            (l.api.get_float32)(c, std::ptr::null(), 0, f.as_mut_ptr(), 0),
+            (l.api.set_float32)(c, std::ptr::null(), 0, f.as_ptr(), 0),
+        )
+    };
+    assert_eq!((get, set), (ERROR3, OK3), "Instantiated: {}", log_text(&sink));
+    init3(&l, c);
+    // SAFETY: live instance in the step mode.
+    assert_eq!(unsafe { (l.api.terminate)(c) }, OK3);
+    // SAFETY: as above.
+    let (get, set) = unsafe {
+        (
+            (l.api.get_string)(c, std::ptr::null(), 0, s.as_mut_ptr(), 0),
+            (l.api.set_string)(c, std::ptr::null(), 0, s.as_ptr(), 0),
+        )
+    };
+    assert_eq!((get, set), (OK3, ERROR3), "Terminated: {}", log_text(&sink));
+    // SAFETY: live instance, freed once.
+    unsafe { (l.api.free_instance)(c) };
+}
