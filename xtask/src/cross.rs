@@ -3,8 +3,8 @@
 //! (`aarch64-unknown-linux-gnu`, Debian's aarch64 cross gcc).
 //!
 //! Linkers, `CC_<target>` and the static-libgcc/winpthread flags live in
-//! `.cargo/config.toml`; scripts/setup.sh installs the toolchains. Each target is one cargo
-//! invocation (`--lib` of the four FMU crates). Each binary is checked:
+//! `.cargo/config.toml`; scripts/setup.sh installs the toolchains. Each binary is one
+//! `cargo rustc` (`crate::fmu::cdylib_command`) and is checked:
 //!
 //! * win64: the PE export table (`objdump -p`) holds only `fmi2*` names, and every imported
 //!   DLL is a Windows system DLL (no libgcc_s, libwinpthread, libstdc++).
@@ -36,13 +36,29 @@ pub fn platforms() -> Vec<Platform> {
     ]
 }
 
-/// One cargo invocation per target: the cdylibs of `packages` (no describe binaries).
+/// The cdylibs of `packages` (no describe binaries), one cargo invocation each.
 pub fn build(root: &Path, p: &Platform, packages: &[&str]) -> Result<(), String> {
     let triple = p.triple.ok_or("cross::build called for the host")?;
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let mut cmd = Command::new(cargo);
-    cmd.current_dir(root).args(["build", "--release", "--quiet", "--lib", "--target", triple]);
-    if p.lib_ext == "dll" {
+    let env = build_env(p)?;
+    for pkg in packages {
+        let mut cmd = crate::fmu::cdylib_command(root, p, pkg, crate::fmu::FMU_PROFILE, &[]);
+        cmd.envs(env.iter().cloned());
+        let st = cmd.status().map_err(|e| format!("cargo rustc --target {triple}: {e}"))?;
+        if !st.success() {
+            return Err(format!(
+                "cargo rustc of {pkg} for {} ({triple}) failed; the cross toolchains come from \
+                 `bash scripts/setup.sh`, or build with `cargo xtask fmu --host-only`",
+                p.folder
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Environment of a cargo build for `p` (none for the host).
+pub fn build_env(p: &Platform) -> Result<Vec<(String, String)>, String> {
+    let mut env = Vec::new();
+    if let (Some(triple), "dll") = (p.triple, p.lib_ext) {
         // fmi-sys runs bindgen. libclang finds the mingw headers but, with no clang
         // executable installed, not its own resource headers (mingw's malloc.h includes
         // <mm_malloc.h>); the cross gcc's compiler headers stand in, searched last.
@@ -55,22 +71,10 @@ pub fn build(root: &Path, p: &Platform, packages: &[&str]) -> Result<(), String>
                     format!("x86_64-w64-mingw32-gcc: {e} (run `bash scripts/setup.sh`)")
                 })?;
             let inc = String::from_utf8_lossy(&inc.stdout).trim().to_string();
-            cmd.env(var, format!("-idirafter {inc}"));
+            env.push((var, format!("-idirafter {inc}")));
         }
     }
-    for pkg in packages {
-        cmd.args(["-p", pkg]);
-    }
-    let st = cmd.status().map_err(|e| format!("cargo build --target {triple}: {e}"))?;
-    if st.success() {
-        Ok(())
-    } else {
-        Err(format!(
-            "cargo build of the FMU crates for {} ({triple}) failed; the cross toolchains come \
-             from `bash scripts/setup.sh`, or build with `cargo xtask fmu --host-only`",
-            p.folder
-        ))
-    }
+    Ok(env)
 }
 
 fn tool_output(candidates: &[&str], args: &[&str], file: &Path) -> Result<String, String> {

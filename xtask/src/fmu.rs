@@ -1,8 +1,8 @@
 //! `cargo xtask fmu [--bless] [--host-only]`: build the four FMI 2.0 Co-Simulation FMUs
 //! into `target/fmu/`.
 //!
-//! Per FMU: build the cdylib (release; only `fmi2*` exported, stripped — see
-//! `crates/fmu-glue/build_cdylib.rs`), generate modelDescription.xml and
+//! Per FMU: build the cdylib (profile `fmu-release`, see [`FMU_PROFILE`]; only `fmi2*`
+//! exported, stripped — see `crates/fmu-glue/build_cdylib.rs`), generate modelDescription.xml and
 //! documentation/index.html with the shell's `<Model>-describe` binary (the same variable
 //! table the library uses), compare the XML with `modelDescription/<Model>.xml` (drift is an
 //! error; `--bless` rewrites the checked-in files), check the library's exported symbols and
@@ -20,14 +20,14 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 /// One FMU: model identifier, cargo package, reference scenario and CSV columns.
-struct Fmu {
-    name: &'static str,
-    package: &'static str,
+pub struct Fmu {
+    pub name: &'static str,
+    pub package: &'static str,
     preset: &'static str,
     columns: &'static [&'static str],
 }
 
-const FMUS: [Fmu; 4] = [
+pub const FMUS: [Fmu; 4] = [
     Fmu {
         name: "FtcController",
         package: "fmu-ftc-controller",
@@ -102,6 +102,13 @@ const FMUS: [Fmu; 4] = [
     },
 ];
 
+/// The cargo profile of the FMU binaries (Cargo.toml: release plus size settings), apart from
+/// `release` so that the CLI and the benchmarks keep theirs.
+pub const FMU_PROFILE: &str = "fmu-release";
+
+/// A three-platform FMU must stay below this many bytes (the .fmu zip).
+const MAX_FMU_BYTES: u64 = 1_000_000;
+
 /// Every this many native samples (1 ms) go into the reference CSV (20 ms; keeps the FMU small).
 const CSV_DECIMATION: usize = 20;
 
@@ -129,7 +136,7 @@ fn host_platform() -> Result<Platform, String> {
 }
 
 /// The platforms to build. Cross targets join this list; `--host-only` keeps the host.
-fn platforms(host_only: bool) -> Result<Vec<Platform>, String> {
+pub fn platforms(host_only: bool) -> Result<Vec<Platform>, String> {
     let mut v = vec![host_platform()?];
     if !host_only {
         v.extend(crate::cross::platforms());
@@ -175,13 +182,14 @@ pub fn run(args: &[String]) -> Result<(), String> {
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let md_dir = root.join("modelDescription");
     let mut drifted = Vec::new();
+    let mut too_big = Vec::new();
     let mut docs = String::new();
     for f in &FMUS {
-        let release = |p: &Platform| match p.triple {
-            Some(t) => target_dir.join(t).join("release"),
-            None => target_dir.join("release"),
+        let lib_dir = |p: &Platform| match p.triple {
+            Some(t) => target_dir.join(t).join(FMU_PROFILE),
+            None => target_dir.join(FMU_PROFILE),
         };
-        let host_release = release(&plats[0]);
+        let host_release = target_dir.join("release");
         let xml = describe(&host_release, f.name, "xml")?;
         let html = describe(&host_release, f.name, "html")?;
         docs.push_str(&describe(&host_release, f.name, "md")?);
@@ -200,7 +208,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
         }
         let mut binaries = Vec::new();
         for p in &plats {
-            let so = release(p).join((p.lib_file)(&f.package.replace('-', "_")));
+            let so = lib_dir(p).join((p.lib_file)(&f.package.replace('-', "_")));
             if p.triple.is_none() {
                 check_exports(&so)?;
                 check_ldd(&so)?;
@@ -215,6 +223,9 @@ pub fn run(args: &[String]) -> Result<(), String> {
         write_zip(&fmu_path, &xml, &html, &binaries, &csv_name, &csv)?;
         let size = std::fs::metadata(&fmu_path).map(|m| m.len()).unwrap_or(0);
         println!("fmu: {} ({} bytes)", fmu_path.display(), size);
+        if size >= MAX_FMU_BYTES {
+            too_big.push(format!("{} ({size} bytes)", fmu_path.display()));
+        }
     }
     if let Some(p) = variables_doc(&root, &docs, opt.bless)? {
         drifted.push(p);
@@ -225,6 +236,11 @@ pub fn run(args: &[String]) -> Result<(), String> {
              commit",
             drifted.join(", ")
         ));
+    }
+    if !too_big.is_empty() {
+        // The size target of the FMUs (three platforms); `cargo xtask fmu-size` shows what
+        // weighs.
+        return Err(format!("FMUs of {MAX_FMU_BYTES} bytes or more: {}", too_big.join(", ")));
     }
     Ok(())
 }
@@ -259,22 +275,53 @@ fn variables_doc(root: &Path, generated: &str, bless: bool) -> Result<Option<Str
     Ok(None)
 }
 
+/// The host's FMU binaries and the `<Model>-describe` binaries (release) that print the model
+/// descriptions.
 fn build(root: &Path, p: &Platform) -> Result<(), String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(cargo);
-    cmd.current_dir(root).args(["build", "--release", "--quiet"]);
+    cmd.current_dir(root).args(["build", "--release", "--quiet", "--bins"]);
     for f in &FMUS {
         cmd.args(["-p", f.package]);
     }
+    let st = cmd.status().map_err(|e| format!("cargo build: {e}"))?;
+    if !st.success() {
+        return Err("cargo build of the describe binaries failed".into());
+    }
+    for f in &FMUS {
+        let st = cdylib_command(root, p, f.package, FMU_PROFILE, &[])
+            .status()
+            .map_err(|e| format!("cargo rustc: {e}"))?;
+        if !st.success() {
+            return Err(format!("cargo rustc of {} for {} failed", f.package, p.folder));
+        }
+    }
+    Ok(())
+}
+
+/// The build of one FMU binary: `cargo rustc --crate-type cdylib` (in [`FMU_PROFILE`] for the
+/// FMUs; `config` as `cargo --config`). The FMU crates are `["cdylib", "rlib"]` (the describe
+/// binaries link the rlib), and cargo runs no LTO for a crate with an rlib among its types;
+/// built as a cdylib alone, the library gets the profile's LTO (`cargo xtask fmu-size
+/// --options` measures what that saves).
+pub fn cdylib_command(
+    root: &Path,
+    p: &Platform,
+    package: &str,
+    profile: &str,
+    config: &[String],
+) -> Command {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let mut cmd = Command::new(cargo);
+    cmd.current_dir(root).args(["rustc", "--quiet", "--lib", "--crate-type", "cdylib"]);
+    cmd.args(["--profile", profile, "-p", package]);
     if let Some(t) = p.triple {
         cmd.args(["--target", t]);
     }
-    let st = cmd.status().map_err(|e| format!("cargo build: {e}"))?;
-    if st.success() {
-        Ok(())
-    } else {
-        Err(format!("cargo build of the FMU crates for {} failed", p.folder))
+    for c in config {
+        cmd.args(["--config", c]);
     }
+    cmd
 }
 
 fn describe(release: &Path, name: &str, what: &str) -> Result<String, String> {

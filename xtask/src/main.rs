@@ -1,8 +1,9 @@
-//! Build tasks: `cargo xtask fmu` (FMUs into target/fmu/) and `cargo xtask web` (demo site into
-//! target/web/).
+//! Build tasks: `cargo xtask fmu` (FMUs into target/fmu/), `cargo xtask fmu-size` (what they
+//! weigh) and `cargo xtask web` (demo site into target/web/).
 
 mod cross;
 mod fmu;
+mod fmu_size;
 mod web;
 
 use std::process::ExitCode;
@@ -11,8 +12,9 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
         Some("fmu") => fmu::run(&args[1..]),
+        Some("fmu-size") => fmu_size::run(&args[1..]),
         Some("web") => web::run(&args[1..]),
-        _ => Err("usage: cargo xtask <fmu|web> [options]".to_string()),
+        _ => Err("usage: cargo xtask <fmu|fmu-size|web> [options]".to_string()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
