@@ -40,8 +40,10 @@ const LS_DESCRIPTION: &str =
 /// Every reference experiment starts at 0 and steps with the paper's 1 ms communication
 /// step. The inputs are written for every communication point (no interpolation anywhere,
 /// so each FMU alone sees exactly the values of the native closed loop and reproduces it);
-/// that, and the cross-check's 1 MB per file, bound the experiments with inputs to 4 s
-/// (the controllers' 12 inputs take ~170 bytes a row). See `Spec::stop`.
+/// that, and the cross-check's 1 MB per file, bound the experiments with inputs to about
+/// 5 s (the controllers' 12 inputs take ~170 bytes a row). They run 2 s: the input file is
+/// the biggest part of an FMU after the binaries, and 2 s keep every three-platform FMU
+/// under 1 MB. See `Spec::stop`.
 pub const START: f64 = 0.0;
 pub const STEP: f64 = 1e-3;
 /// Required by `_ref.opt`; the FMUs integrate with fixed steps and ignore it.
@@ -91,7 +93,7 @@ const CONTROLLER_INPUTS: &[(&str, Source)] = &[
 const SPECS: [Spec; 4] = [
     Spec {
         model: "FtcController",
-        stop: 4.0,
+        stop: 2.0,
         interval: 0.01,
         inputs: CONTROLLER_INPUTS,
         outputs: &[
@@ -109,7 +111,7 @@ const SPECS: [Spec; 4] = [
     },
     Spec {
         model: "SmcNdoController",
-        stop: 4.0,
+        stop: 2.0,
         interval: 0.01,
         inputs: CONTROLLER_INPUTS,
         outputs: &[
@@ -126,7 +128,7 @@ const SPECS: [Spec; 4] = [
     },
     Spec {
         model: "QuadrotorPlant",
-        stop: 4.0,
+        stop: 2.0,
         interval: 0.01,
         // The controller's command held over the step; the collective thrust stays at its
         // start value (hover), as in the native loop.

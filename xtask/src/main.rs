@@ -1,10 +1,11 @@
-//! Build tasks: `cargo xtask fmu` (FMUs into target/fmu/), `cargo xtask cross-check` (the FMI
-//! cross-check tree into target/cross-check/) and `cargo xtask web` (demo site into
-//! target/web/).
+//! Build tasks: `cargo xtask fmu` (FMUs into target/fmu/), `cargo xtask fmu-size` (what they
+//! weigh), `cargo xtask cross-check` (the FMI cross-check tree into target/cross-check/) and
+//! `cargo xtask web` (demo site into target/web/).
 
 mod cross;
 mod cross_check;
 mod fmu;
+mod fmu_size;
 mod ls_ref;
 mod web;
 
@@ -15,8 +16,9 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("fmu") => fmu::run(&args[1..]),
         Some("cross-check") => cross_check::run(&args[1..]),
+        Some("fmu-size") => fmu_size::run(&args[1..]),
         Some("web") => web::run(&args[1..]),
-        _ => Err("usage: cargo xtask <fmu|cross-check|web> [options]".to_string()),
+        _ => Err("usage: cargo xtask <fmu|fmu-size|cross-check|web> [options]".to_string()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
