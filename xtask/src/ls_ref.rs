@@ -560,7 +560,7 @@ mod tests {
     fn options_file_is_what_fmpy_reads() {
         assert_eq!(
             options_text("FtcController").unwrap(),
-            "StartTime, 0.0\nStopTime, 4.0\nStepSize, 0.001\nRelTol, 0.0001\n\
+            "StartTime, 0.0\nStopTime, 2.0\nStepSize, 0.001\nRelTol, 0.0001\n\
              OutputIntervalLength, 0.01\n"
         );
     }
