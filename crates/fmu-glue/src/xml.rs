@@ -113,6 +113,33 @@ pub fn check_table<M: Model>() -> Result<(), String> {
     Ok(())
 }
 
+/// `<UnitDefinitions>` of the units a table uses (the same element in FMI 2.0 and 3.0).
+pub(crate) fn unit_definitions(o: &mut String, units: &[&(&str, &str, &str, [i32; 4])]) {
+    if units.is_empty() {
+        return;
+    }
+    o.push_str("  <UnitDefinitions>\n");
+    for (u, _, _, e) in units {
+        let mut b = String::new();
+        for (name, x) in ["kg", "m", "s", "rad"].iter().zip(e) {
+            if *x != 0 {
+                let _ = write!(b, " {name}=\"{x}\"");
+            }
+        }
+        let _ = writeln!(o, "    <Unit name=\"{u}\">\n      <BaseUnit{b}/>\n    </Unit>");
+    }
+    o.push_str("  </UnitDefinitions>\n");
+}
+
+/// `<LogCategories>`: the glue's categories (the same element in FMI 2.0 and 3.0).
+pub(crate) fn log_categories(o: &mut String) {
+    o.push_str("  <LogCategories>\n");
+    for (n, d) in CATEGORIES {
+        let _ = writeln!(o, "    <Category name=\"{n}\" description=\"{}\"/>", escape(d));
+    }
+    o.push_str("  </LogCategories>\n");
+}
+
 pub(crate) fn attr_range(o: &mut String, v: &Var<impl Sized>) {
     match &v.kind {
         Kind::Real { range: Some(r), .. } => {
@@ -167,19 +194,7 @@ fn model_description_with<M: Model>(guid: &str) -> Result<String, String> {
         M::MODEL_NAME
     );
     let units = used_units(&vars);
-    if !units.is_empty() {
-        o.push_str("  <UnitDefinitions>\n");
-        for (u, _, _, e) in &units {
-            let mut b = String::new();
-            for (name, x) in ["kg", "m", "s", "rad"].iter().zip(e) {
-                if *x != 0 {
-                    let _ = write!(b, " {name}=\"{x}\"");
-                }
-            }
-            let _ = writeln!(o, "    <Unit name=\"{u}\">\n      <BaseUnit{b}/>\n    </Unit>");
-        }
-        o.push_str("  </UnitDefinitions>\n");
-    }
+    unit_definitions(&mut o, &units);
     let enums = used_enums(&vars);
     if !units.is_empty() || !enums.is_empty() {
         o.push_str("  <TypeDefinitions>\n");
@@ -209,11 +224,7 @@ fn model_description_with<M: Model>(guid: &str) -> Result<String, String> {
         }
         o.push_str("  </TypeDefinitions>\n");
     }
-    o.push_str("  <LogCategories>\n");
-    for (n, d) in CATEGORIES {
-        let _ = writeln!(o, "    <Category name=\"{n}\" description=\"{}\"/>", escape(d));
-    }
-    o.push_str("  </LogCategories>\n");
+    log_categories(&mut o);
     o.push_str("  <DefaultExperiment startTime=\"0\" stopTime=\"30\" stepSize=\"0.001\"/>\n");
     o.push_str("  <ModelVariables>\n");
     for (i, v) in vars.iter().enumerate() {

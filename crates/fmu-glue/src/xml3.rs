@@ -12,9 +12,11 @@
 //! The instantiation token is a hash of the text with a placeholder token, as the FMI 2.0
 //! GUID is, so it differs from the GUID and changes with any change of the description.
 
-use crate::logging::CATEGORIES;
 use crate::table::{format_real, Causality, Kind, Var};
-use crate::xml::{attr_range, description, escape, guid_from, unit_entry, used_enums, used_units};
+use crate::xml::{
+    attr_range, description, escape, guid_from, log_categories, unit_definitions, unit_entry,
+    used_enums, used_units,
+};
 use crate::{Model, CLOCK_NAME, CLOCK_VR, GENERATION_TOOL, TIME_VR};
 use std::fmt::Write;
 
@@ -111,19 +113,7 @@ fn model_description_with<M: Model>(token: &str) -> Result<String, String> {
             writeln!(o, "  <ScheduledExecution modelIdentifier=\"{}\" {common}/>", M::MODEL_NAME);
     }
     let units = used_units(&vars);
-    if !units.is_empty() {
-        o.push_str("  <UnitDefinitions>\n");
-        for (u, _, _, e) in &units {
-            let mut b = String::new();
-            for (name, x) in ["kg", "m", "s", "rad"].iter().zip(e) {
-                if *x != 0 {
-                    let _ = write!(b, " {name}=\"{x}\"");
-                }
-            }
-            let _ = writeln!(o, "    <Unit name=\"{u}\">\n      <BaseUnit{b}/>\n    </Unit>");
-        }
-        o.push_str("  </UnitDefinitions>\n");
-    }
+    unit_definitions(&mut o, &units);
     let enums = used_enums(&vars);
     if !units.is_empty() || !enums.is_empty() {
         o.push_str("  <TypeDefinitions>\n");
@@ -149,11 +139,7 @@ fn model_description_with<M: Model>(token: &str) -> Result<String, String> {
         }
         o.push_str("  </TypeDefinitions>\n");
     }
-    o.push_str("  <LogCategories>\n");
-    for (n, d) in CATEGORIES {
-        let _ = writeln!(o, "    <Category name=\"{n}\" description=\"{}\"/>", escape(d));
-    }
-    o.push_str("  </LogCategories>\n");
+    log_categories(&mut o);
     o.push_str("  <DefaultExperiment startTime=\"0\" stopTime=\"30\" stepSize=\"0.001\"/>\n");
     o.push_str("  <ModelVariables>\n");
     let _ = writeln!(
