@@ -405,33 +405,13 @@ pub unsafe fn fmi2SerializeFMUstate<M: Model>(
     size: usize,
 ) -> Status {
     const CALL: &str = "fmi2SerializeFMUstate";
-    // SAFETY: `c` keeps the component contract; `out` is NULL (refused by slice_mut) or
-    // points to `size` writable bytes (this function's contract), of which only the
-    // state's length (checked ≤ size first) is written; `state` is looked up, never
-    // dereferenced.
+    // SAFETY: `c` keeps the component contract; `out` is NULL (None) or points to `size`
+    // writable bytes (this function's contract), of which only the state's length (checked
+    // ≤ size first) is written; `state` is looked up, never dereferenced.
     unsafe {
         with::<M>(c, CALL, |i| {
-            let bytes = match i.snapshot(CALL, state) {
-                Ok(b) => b,
-                Err(s) => return s,
-            };
-            if size < bytes.len() {
-                return i.error(
-                    CALL,
-                    &format!(
-                        "buffer of {size} bytes is smaller than the state ({} bytes, see \
-                         fmi2SerializedFMUstateSize)",
-                        bytes.len()
-                    ),
-                );
-            }
-            match slice_mut(out as *mut u8, bytes.len()) {
-                Some(dst) => {
-                    dst.copy_from_slice(bytes);
-                    OK
-                }
-                None => i.error(CALL, "serializedState buffer is NULL"),
-            }
+            let out = slice_mut(out as *mut u8, size);
+            i.serialize_into(CALL, "fmi2SerializedFMUstateSize", state, size, out)
         })
     }
 }

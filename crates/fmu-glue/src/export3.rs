@@ -554,31 +554,12 @@ pub unsafe fn serialize<M: Model>(
     size: usize,
 ) -> fmi3Status {
     const CALL: &str = "fmi3SerializeFMUState";
-    // SAFETY: `c` keeps the instance contract; `out` NULL (refused) or `size` writable
-    // bytes, of which only the state's length (checked ≤ size first) is written.
+    // SAFETY: `c` keeps the instance contract; `out` NULL (None) or `size` writable bytes,
+    // of which only the state's length (checked ≤ size first) is written.
     unsafe {
         with3::<M>(c, CALL, |i| {
-            let bytes = match i.snapshot(CALL, state) {
-                Ok(b) => b,
-                Err(s) => return s,
-            };
-            if size < bytes.len() {
-                return i.error(
-                    CALL,
-                    &format!(
-                        "buffer of {size} bytes is smaller than the state ({} bytes, see \
-                         fmi3SerializedFMUStateSize)",
-                        bytes.len()
-                    ),
-                );
-            }
-            match slice_mut(out, bytes.len()) {
-                Some(dst) => {
-                    dst.copy_from_slice(bytes);
-                    OK
-                }
-                None => i.error(CALL, "serializedState buffer is NULL"),
-            }
+            let out = slice_mut(out, size);
+            i.serialize_into(CALL, "fmi3SerializedFMUStateSize", state, size, out)
         })
     }
 }

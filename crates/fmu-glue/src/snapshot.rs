@@ -101,6 +101,40 @@ impl<M: Model> Instance<M> {
         OK
     }
 
+    /// fmi2SerializeFMUstate / fmi3SerializeFMUState: the state behind `handle` into the
+    /// start of `out` (the importer's buffer of `size` bytes, None for NULL). A buffer smaller
+    /// than the state is refused, naming `size_call`, the call that tells the size.
+    pub fn serialize_into(
+        &self,
+        call: &str,
+        size_call: &str,
+        handle: fmi2FMUstate,
+        size: usize,
+        out: Option<&mut [u8]>,
+    ) -> Status {
+        let bytes = match self.snapshot(call, handle) {
+            Ok(b) => b,
+            Err(s) => return s,
+        };
+        if size < bytes.len() {
+            return self.error(
+                call,
+                &format!(
+                    "buffer of {size} bytes is smaller than the state ({} bytes, see \
+                     {size_call})",
+                    bytes.len()
+                ),
+            );
+        }
+        match out {
+            Some(dst) => {
+                dst[..bytes.len()].copy_from_slice(bytes);
+                OK
+            }
+            None => self.error(call, "serializedState buffer is NULL"),
+        }
+    }
+
     /// fmi2DeSerializeFMUstate: checked (seal, GUID, version) before a state is made.
     pub fn deserialize_fmu_state(
         &mut self,
