@@ -39,7 +39,7 @@ from fmpy.fmi3 import FMU3ScheduledExecution, FMU3Slave, fmi3IntervalQualifier
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FMU_DIR = os.path.join(ROOT, "target", "fmu")
 FMU3_DIR = os.path.join(FMU_DIR, "fmi3")
-CONTROLLERS = ("FtcController", "SmcNdoController")
+CONTROLLERS = ("FtcController", "SmcNdoController", "PidController")
 
 # Recorded name -> (FMU role, variable name, when): "pre" = before the step of t_k, "post" = after.
 RECORD = {
@@ -51,6 +51,8 @@ RECORD = {
 }
 FTC_DIAGNOSTICS = ["chi_x", "chi_y", "chi_z", "N_x", "N_y", "N_z", "h_hat", "gamma_hat_x", "gamma_hat_y", "gamma_hat_z", "constraint_measure"]
 SMC_DIAGNOSTICS = ["dist_est_x", "dist_est_y", "dist_est_z", "sliding_x", "sliding_y", "sliding_z"]
+# The native log holds -integrator in dist_est_* (crates/ftc-core/src/sim.rs).
+PID_DIAGNOSTICS = ["rate_setpoint_x", "rate_setpoint_y", "rate_setpoint_z", "integrator_x", "integrator_y", "integrator_z"]
 
 
 class FmuError(RuntimeError):
@@ -375,7 +377,7 @@ class CoSim:
         if not self.initialized:
             self.initialize(start, stop)
         n = int(round((stop - start) / step))
-        diag = FTC_DIAGNOSTICS if self.controller_name == "FtcController" else SMC_DIAGNOSTICS
+        diag = {"FtcController": FTC_DIAGNOSTICS, "PidController": PID_DIAGNOSTICS}.get(self.controller_name, SMC_DIAGNOSTICS)
         rec = dict(RECORD)
         for d in diag:
             rec[d] = ("controller", d, "post")

@@ -20,7 +20,7 @@ from conftest import FMU_DIR, NAMES
 from cosim import CoSim, run_case
 
 FMU3_DIR = os.path.join(FMU_DIR, "fmi3")
-CONTROLLERS = ["FtcController", "SmcNdoController"]
+CONTROLLERS = ["FtcController", "SmcNdoController", "PidController"]
 # The issue's bound. The loops run the same code on the same time grid; observed: exactly 0.
 TOL = 1e-12
 INTERVAL_CHANGED = 2  # fmi3IntervalChanged
@@ -62,17 +62,18 @@ def test_fmi3_description_matches_fmi2_names_units_and_starts(name):
 @pytest.fixture(scope="module")
 def fmi2_runs():
     """The FMI 2.0 closed loops the FMI 3.0 ones must equal: Case 1 at −4 cm (30 s) with the
-    FTC, Case 2 (10 s) with SMC+NDO."""
+    FTC, Case 2 (10 s) with SMC+NDO and with the PID."""
     return {
         "FtcController": run_case("FtcController", plant={"com_offset_x": -0.04}),
         "SmcNdoController": run_case("SmcNdoController", plant={"com_offset_x": 0.045}, stop=10.0),
+        "PidController": run_case("PidController", plant={"com_offset_x": 0.045}, stop=10.0),
     }
 
 
 def run3(controller, **kw):
     if controller == "FtcController":
         return run_case("FtcController", plant={"com_offset_x": -0.04}, fmi=3, **kw)
-    return run_case("SmcNdoController", plant={"com_offset_x": 0.045}, stop=10.0, fmi=3, **kw)
+    return run_case(controller, plant={"com_offset_x": 0.045}, stop=10.0, fmi=3, **kw)
 
 
 @pytest.mark.parametrize("controller", CONTROLLERS)
@@ -232,6 +233,7 @@ def test_terminals_connect_controller_plant_and_reference():
     want = {
         "FtcController": {"attitude_measurement": "input", "attitude_reference": "input", "moment_command": "output"},
         "SmcNdoController": {"attitude_measurement": "input", "attitude_reference": "input", "moment_command": "output"},
+        "PidController": {"attitude_measurement": "input", "attitude_reference": "input", "moment_command": "output"},
         "QuadrotorPlant": {"attitude_measurement": "output", "moment_command": "input"},
         "AttitudeReference": {"attitude_reference": "output"},
     }

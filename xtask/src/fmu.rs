@@ -1,4 +1,4 @@
-//! `cargo xtask fmu [--bless] [--host-only]`: build the four FMUs, FMI 2.0 Co-Simulation
+//! `cargo xtask fmu [--bless] [--host-only]`: build the five FMUs, FMI 2.0 Co-Simulation
 //! into `target/fmu/` and FMI 3.0 (Co-Simulation; the controllers also Scheduled Execution)
 //! into `target/fmu/fmi3/`.
 //!
@@ -28,13 +28,14 @@ pub struct Fmu {
     pub preset: &'static str,
 }
 
-pub const FMUS: [Fmu; 4] = [
+pub const FMUS: [Fmu; 5] = [
     Fmu { name: "FtcController", package: "fmu-ftc-controller", preset: "paper-case1-dx-m4cm" },
     Fmu {
         name: "SmcNdoController",
         package: "fmu-smc-ndo-controller",
         preset: "paper-case1-smc-ndo-dx-m4cm",
     },
+    Fmu { name: "PidController", package: "fmu-pid-controller", preset: "pid-case1-dx-m4cm" },
     Fmu { name: "QuadrotorPlant", package: "fmu-quadrotor-plant", preset: "paper-case1-dx-m4cm" },
     Fmu {
         name: "AttitudeReference",

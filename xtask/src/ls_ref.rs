@@ -90,7 +90,7 @@ const CONTROLLER_INPUTS: &[(&str, Source)] = &[
     ("yaw_ref_rate", Source::ReferenceRate(2)),
 ];
 
-const SPECS: [Spec; 4] = [
+const SPECS: [Spec; 5] = [
     Spec {
         model: "FtcController",
         stop: 2.0,
@@ -124,6 +124,23 @@ const SPECS: [Spec; 4] = [
             "sliding_x",
             "sliding_y",
             "sliding_z",
+        ],
+    },
+    Spec {
+        model: "PidController",
+        stop: 2.0,
+        interval: 0.01,
+        inputs: CONTROLLER_INPUTS,
+        outputs: &[
+            "Mx",
+            "My",
+            "Mz",
+            "rate_setpoint_x",
+            "rate_setpoint_y",
+            "rate_setpoint_z",
+            "integrator_x",
+            "integrator_y",
+            "integrator_z",
         ],
     },
     Spec {

@@ -21,10 +21,11 @@ const _: () = assert!(
         && PENDING == fmi2Status_fmi2Pending
 );
 
-/// The four FMUs: model identifier and cargo library name.
-pub const FMUS: [(&str, &str); 4] = [
+/// The five FMUs: model identifier and cargo library name.
+pub const FMUS: [(&str, &str); 5] = [
     ("FtcController", "fmu_ftc_controller"),
     ("SmcNdoController", "fmu_smc_ndo_controller"),
+    ("PidController", "fmu_pid_controller"),
     ("QuadrotorPlant", "fmu_quadrotor_plant"),
     ("AttitudeReference", "fmu_attitude_reference"),
 ];

@@ -1,6 +1,6 @@
 //! # fmu-fuzz
 //!
-//! Robustness checks of the four FMUs through their real C ABI. The shared
+//! Robustness checks of the five FMUs through their real C ABI. The shared
 //! libraries are loaded with libloading, exactly as an importer does, and given the
 //! callbacks an importer gives (logger, allocateMemory, freeMemory, componentEnvironment):
 //!

@@ -124,7 +124,7 @@ fn soak(args: &[String]) -> Result<bool, String> {
     let seconds: u64 = arg(args, "--seconds", 3600)?;
     let controllers: Vec<String> = match args.iter().position(|a| a == "--controller") {
         Some(i) => args.get(i + 1).map(|m| vec![m.clone()]).unwrap_or_default(),
-        None => vec!["FtcController".into(), "SmcNdoController".into()],
+        None => vec!["FtcController".into(), "SmcNdoController".into(), "PidController".into()],
     };
     let sine = args.iter().any(|a| a == "--sine");
     let mut ok = true;

@@ -23,13 +23,14 @@ pub struct ModelDescription3 {
 }
 
 impl ModelDescription3 {
-    /// The checked-in FMI 3.0 description of one of this repo's four FMUs.
+    /// The checked-in FMI 3.0 description of one of this repo's five FMUs.
     pub fn of(model: &str) -> Result<ModelDescription3, String> {
         let xml = match model {
             "FtcController" => include_str!("../../../modelDescription/fmi3/FtcController.xml"),
             "SmcNdoController" => {
                 include_str!("../../../modelDescription/fmi3/SmcNdoController.xml")
             }
+            "PidController" => include_str!("../../../modelDescription/fmi3/PidController.xml"),
             "QuadrotorPlant" => include_str!("../../../modelDescription/fmi3/QuadrotorPlant.xml"),
             "AttitudeReference" => {
                 include_str!("../../../modelDescription/fmi3/AttitudeReference.xml")
@@ -141,7 +142,13 @@ mod tests {
 
     #[test]
     fn reads_every_checked_in_fmi3_description_like_its_fmi2_twin() {
-        for m in ["FtcController", "SmcNdoController", "QuadrotorPlant", "AttitudeReference"] {
+        for m in [
+            "FtcController",
+            "SmcNdoController",
+            "PidController",
+            "QuadrotorPlant",
+            "AttitudeReference",
+        ] {
             let d3 = ModelDescription3::of(m).unwrap();
             let d2 = ModelDescription::of(m).unwrap();
             assert_eq!(d3.md.model, m);

@@ -211,6 +211,7 @@ pub const COMBINATIONS: &[Combination] = &[
     ("FtcController", &[("sample_time", 0.01), ("interval", 0.004)], "`interval`"),
     ("FtcController", &[("eta", 1e6), ("h_leakage", 1e6)], "`h_leakage`"),
     ("SmcNdoController", &[("inertia_xy", 1.0)], "`inertia`"),
+    ("PidController", &[("inertia_xy", 1.0)], "`inertia`"),
     ("QuadrotorPlant", &[("inertia_xy", 1.0)], "`inertia`"),
     ("AttitudeReference", &[("roll_step_time_2", 0.5)], "step times must increase"),
 ];

@@ -94,8 +94,8 @@ fn vrs(i: &Instance, names: &[&str]) -> Result<Vec<u32>, String> {
     names.iter().map(|n| i.vr(n)).collect()
 }
 
-/// Run the loop for `seconds` of simulated time with `controller` ("FtcController" or
-/// "SmcNdoController").
+/// Run the loop for `seconds` of simulated time with `controller` ("FtcController",
+/// "SmcNdoController" or "PidController").
 /// `sine`: add a pitch sine (0.05 rad, 0.5 rad/s) to the paper's profile.
 pub fn run(controller: &str, seconds: u64, sine: bool) -> Result<SoakReport, String> {
     let t0 = std::time::Instant::now();

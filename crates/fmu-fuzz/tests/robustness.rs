@@ -178,11 +178,11 @@ fn parameter_table_in_docs_is_current() {
     );
 }
 
-/// Soak, short form: 60 s at 1 kHz closed loop through the three FMUs, both controllers,
+/// Soak, short form: 60 s at 1 kHz closed loop through the three FMUs, every controller,
 /// twice: bounded, finite, bit-identical.
 #[test]
 fn closed_loop_soak_short() {
-    for c in ["FtcController", "SmcNdoController"] {
+    for c in ["FtcController", "SmcNdoController", "PidController"] {
         let a = fmu_fuzz::soak::run(c, 60, false).unwrap();
         let b = fmu_fuzz::soak::run(c, 60, false).unwrap();
         println!("{}", a.summary());

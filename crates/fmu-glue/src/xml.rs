@@ -9,7 +9,7 @@ use crate::{Model, GENERATION_TOOL, PAPER};
 use std::fmt::Write;
 
 /// (unit, type name, quantity, base-unit exponents kg, m, s, rad)
-const UNITS: [(&str, &str, &str, [i32; 4]); 12] = [
+const UNITS: [(&str, &str, &str, [i32; 4]); 14] = [
     ("rad", "Angle", "Angle", [0, 0, 0, 1]),
     ("rad/s", "AngularVelocity", "AngularVelocity", [0, 0, -1, 1]),
     ("rad/s2", "AngularAcceleration", "AngularAcceleration", [0, 0, -2, 1]),
@@ -22,6 +22,8 @@ const UNITS: [(&str, &str, &str, [i32; 4]); 12] = [
     ("N", "Force", "Force", [1, 1, -2, 0]),
     ("N.s2/rad2", "ThrustCoefficient", "ThrustCoefficient", [1, 1, 0, -2]),
     ("N.m.s2/rad2", "TorqueCoefficient", "TorqueCoefficient", [1, 2, 0, -2]),
+    ("1/s2", "RateSquared", "RateSquared", [0, 0, -2, 0]),
+    ("Hz", "Frequency", "Frequency", [0, 0, -1, 0]),
 ];
 
 const GUID_PLACEHOLDER: &str = "@GUID@";

@@ -83,12 +83,13 @@ pub struct ModelDescription {
 }
 
 impl ModelDescription {
-    /// The checked-in `modelDescription/<model>.xml` of one of this repo's four FMUs
+    /// The checked-in `modelDescription/<model>.xml` of one of this repo's five FMUs
     /// (generated from the same tables as the binaries; `cargo xtask fmu` keeps them equal).
     pub fn of(model: &str) -> Result<ModelDescription, String> {
         let xml = match model {
             "FtcController" => include_str!("../../../modelDescription/FtcController.xml"),
             "SmcNdoController" => include_str!("../../../modelDescription/SmcNdoController.xml"),
+            "PidController" => include_str!("../../../modelDescription/PidController.xml"),
             "QuadrotorPlant" => include_str!("../../../modelDescription/QuadrotorPlant.xml"),
             "AttitudeReference" => {
                 include_str!("../../../modelDescription/AttitudeReference.xml")
@@ -303,7 +304,13 @@ mod tests {
 
     #[test]
     fn reads_every_checked_in_description() {
-        for m in ["FtcController", "SmcNdoController", "QuadrotorPlant", "AttitudeReference"] {
+        for m in [
+            "FtcController",
+            "SmcNdoController",
+            "PidController",
+            "QuadrotorPlant",
+            "AttitudeReference",
+        ] {
             let md = ModelDescription::of(m).unwrap();
             assert_eq!((md.model.as_str(), md.model_identifier.as_str()), (m, m));
             assert!(md.guid.starts_with('{'), "{m}");

@@ -7,10 +7,13 @@
 //! ftc registry                 # every parameter: name, symbol, unit, range (JSON)
 //! ftc campaign SPEC.json --out DIR [--threads N] [--shard I/N] [--resume] [--progress MODE]
 //! ftc campaign SPEC.json --show ID   # print run ID's scenario (replay it with `simulate`)
+//! ftc airframe check FILE...   # hover speed, thrust-to-weight, moment limits, bandwidth
+//! ftc airframe ssv FILE [--out F.ssv]  # SSP parameter values for the plant and controllers
 //! ```
 //!
 //! `simulate` writes files only when asked (`--out`, `--summary`).
 
+use ftc_core::airframe_file::{AirframeFigures, AirframeSpec};
 use ftc_core::metrics::compute;
 use ftc_core::scenario::{load, preset_groups, presets, Scenario};
 use ftc_core::sim::simulate;
@@ -24,7 +27,9 @@ const USAGE: &str = "usage:
   ftc simulate <preset|file.json> [--out run.csv] [--summary summary.json] [--duration S]
   ftc campaign SPEC.json --out DIR [--threads N] [--shard I/N] [--resume]
                [--progress auto|plain|off]
-  ftc campaign SPEC.json --show ID";
+  ftc campaign SPEC.json --show ID
+  ftc airframe check FILE...
+  ftc airframe ssv FILE [--out F.ssv]";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -62,6 +67,7 @@ fn run(args: &[String]) -> Result<(), String> {
         }
         Some("simulate") => simulate_cmd(&args[1..]),
         Some("campaign") => campaign_cmd(&args[1..]),
+        Some("airframe") => airframe_cmd(&args[1..]),
         Some("-h") | Some("--help") | None => {
             println!("{USAGE}");
             Ok(())
@@ -118,6 +124,73 @@ fn simulate_cmd(args: &[String]) -> Result<(), String> {
         .map_err(|e| format!("{}: {e}", summary_path.display()))?;
     eprintln!("summary: {}", summary_path.display());
     Ok(())
+}
+
+fn load_airframe(path: &str) -> Result<AirframeSpec, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
+    AirframeSpec::from_json(&text).map_err(|e| format!("{path}: {e}"))
+}
+
+fn airframe_cmd(args: &[String]) -> Result<(), String> {
+    match args.first().map(String::as_str) {
+        Some("check") if args.len() > 1 => {
+            // Every file is checked; the exit status says whether any was refused.
+            let mut refused = 0;
+            for path in &args[1..] {
+                match load_airframe(path).and_then(|a| a.figures().map_err(|e| e.to_string())) {
+                    Ok(f) => print_figures(path, &f),
+                    Err(e) => {
+                        eprintln!("ftc: {e}");
+                        refused += 1;
+                    }
+                }
+            }
+            match refused {
+                0 => Ok(()),
+                n => Err(format!("airframe check: {n} of {} file(s) refused", args.len() - 1)),
+            }
+        }
+        Some("ssv") if args.len() > 1 => {
+            let a = load_airframe(&args[1])?;
+            let text = a.ssv().map_err(|e| format!("{}: {e}", args[1]))?;
+            match args.get(2).map(String::as_str) {
+                None => print!("{text}"),
+                Some("--out") => {
+                    let out = args.get(3).ok_or("option `--out` needs a value")?;
+                    std::fs::write(out, text).map_err(|e| format!("{out}: {e}"))?;
+                    eprintln!("ssv: {out}");
+                }
+                Some(o) => return Err(format!("unknown option `{o}`\n{USAGE}")),
+            }
+            Ok(())
+        }
+        _ => Err(format!("airframe: give `check FILE...` or `ssv FILE`\n{USAGE}")),
+    }
+}
+
+fn print_figures(path: &str, f: &AirframeFigures) {
+    let [mx, my, mz] = f.moment_authority;
+    let [ax, ay, az] = f.acceleration_authority;
+    println!("{path}");
+    println!("  mass                      {:.4} kg", f.mass);
+    println!(
+        "  hover speed               {:.1} rad/s ({:.0} rpm)",
+        f.hover_speed,
+        f.hover_speed * 30.0 / std::f64::consts::PI
+    );
+    println!("  thrust-to-weight          {:.3}", f.thrust_to_weight);
+    println!("  moment authority at hover Mx {mx:.4e}  My {my:.4e}  Mz {mz:.4e} N.m");
+    println!("    (set moment_limit to these)");
+    println!("  angular accel. authority  {ax:.1}  {ay:.1}  {az:.1} rad/s2");
+    if f.motor_bandwidth.is_finite() {
+        println!("  motor bandwidth 1/tau_m   {:.1} rad/s", f.motor_bandwidth);
+        println!(
+            "  rate-loop bandwidth       {:.1} rad/s (30 deg of motor lag; PID rate_p)",
+            f.rate_bandwidth
+        );
+    } else {
+        println!("  motor bandwidth           no motor lag (tau_m = 0): not limited by the motors");
+    }
 }
 
 fn member_path(out: &Path, name: &str) -> PathBuf {

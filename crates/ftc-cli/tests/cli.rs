@@ -63,3 +63,43 @@ fn bad_scenario_file_fails_with_path_and_field() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("known presets"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn airframe_check_prints_the_figures_of_every_family_file() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/airframes");
+    let files: Vec<String> =
+        ["crazyflie", "small", "iris", "lee"].iter().map(|a| format!("{dir}/{a}.json")).collect();
+    let out = ftc().args(["airframe", "check"]).args(&files).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    for f in &files {
+        assert!(text.contains(f.as_str()), "{text}");
+    }
+    // lee: hover at ϖ_max/√2 = 707.1 rad/s, thrust-to-weight 2, τ_m = 0.05 s.
+    assert!(text.contains("707.1 rad/s") && text.contains("2.000"), "{text}");
+    assert!(text.contains("motor bandwidth 1/tau_m   20.0 rad/s"), "{text}");
+    assert_eq!(text.matches("moment authority at hover").count(), 4);
+}
+
+#[test]
+fn airframe_check_refuses_a_bad_file_naming_its_json_path() {
+    let dir = std::env::temp_dir().join(format!("ftc-cli-airframe-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let lee = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/airframes/lee.json");
+    let text = std::fs::read_to_string(lee).unwrap();
+    let bad = dir.join("bad.json");
+    std::fs::write(&bad, text.replace("\"value\": 4.34", "\"value\": -4.34")).unwrap();
+    let out = ftc().args(["airframe", "check", lee]).arg(&bad).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("bad.json: field `mass.value`") && err.contains("-4.34"), "{err}");
+    assert!(err.contains("1 of 2 file(s) refused"), "{err}");
+    // The good file's figures are still printed.
+    assert!(String::from_utf8_lossy(&out.stdout).contains("lee.json"));
+    let ssv = dir.join("lee.ssv");
+    let out = ftc().args(["airframe", "ssv", lee, "--out"]).arg(&ssv).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = std::fs::read_to_string(&ssv).unwrap();
+    assert!(text.contains(r#"name="QuadrotorPlant.rotor_level"><ssv:Boolean value="true"/>"#));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,7 +1,8 @@
-//! One type for "either controller", so the simulator and the shells pick at run time.
+//! One type for "any of the controllers", so the simulator and the shells pick at run time.
 
 use crate::error::{ParamError, UpdateError};
 use crate::ftc::{Ftc, FtcParams};
+use crate::pid::{Pid, PidParams};
 use crate::smc_ndo::{SmcNdo, SmcNdoParams};
 use crate::types::{Measurement, Moments, Reference};
 #[cfg(feature = "alloc")]
@@ -26,6 +27,10 @@ pub enum ControllerParams {
         #[cfg_attr(feature = "alloc", serde(default))]
         params: SmcNdoParams,
     },
+    Pid {
+        #[cfg_attr(feature = "alloc", serde(default))]
+        params: PidParams,
+    },
 }
 
 impl Default for ControllerParams {
@@ -39,12 +44,14 @@ impl ControllerParams {
         match self {
             ControllerParams::Ftc { params } => params.validate(),
             ControllerParams::SmcNdo { params } => params.validate(),
+            ControllerParams::Pid { params } => params.validate(),
         }
     }
     pub fn name(&self) -> &'static str {
         match self {
             ControllerParams::Ftc { .. } => "ftc",
             ControllerParams::SmcNdo { .. } => "smc_ndo",
+            ControllerParams::Pid { .. } => "pid",
         }
     }
 }
@@ -56,6 +63,7 @@ impl ControllerParams {
 pub enum Controller {
     Ftc(Ftc),
     SmcNdo(SmcNdo),
+    Pid(Pid),
 }
 
 impl Controller {
@@ -63,6 +71,7 @@ impl Controller {
         Ok(match p {
             ControllerParams::Ftc { params } => Controller::Ftc(Ftc::new(*params)?),
             ControllerParams::SmcNdo { params } => Controller::SmcNdo(SmcNdo::new(*params)?),
+            ControllerParams::Pid { params } => Controller::Pid(Pid::new(*params)?),
         })
     }
 
@@ -75,6 +84,7 @@ impl Controller {
         match self {
             Controller::Ftc(c) => c.update(m, r, dt),
             Controller::SmcNdo(c) => c.update(m, r, dt),
+            Controller::Pid(c) => c.update(m, r, dt),
         }
     }
 
@@ -82,6 +92,7 @@ impl Controller {
         match self {
             Controller::Ftc(c) => c.reset(),
             Controller::SmcNdo(c) => c.reset(),
+            Controller::Pid(c) => c.reset(),
         }
     }
 }

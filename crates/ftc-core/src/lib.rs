@@ -9,6 +9,7 @@
 //!   the rotor-level actuators of [`rotor`] and the published airframes of [`airframe`].
 //! - [`ftc`]: eqs. (17)–(43), the controller ([`Ftc`]).
 //! - [`smc_ndo`]: the Case 2 baseline ([`SmcNdo`]).
+//! - [`pid`]: a PX4-style cascaded attitude-P / rate-PID baseline ([`Pid`]).
 //! - the reference γc(t): [`reference`].
 //! - `scenario`, `sim`, `metrics` (feature `std`): scenario files, the closed loop and its figures.
 //!
@@ -22,6 +23,8 @@ extern crate alloc;
 
 pub mod actuator;
 pub mod airframe;
+#[cfg(feature = "alloc")]
+pub mod airframe_file;
 pub mod controller;
 pub mod disturbance;
 pub mod error;
@@ -30,6 +33,7 @@ pub mod inertia;
 pub mod kinematics;
 pub mod math;
 pub mod nussbaum;
+pub mod pid;
 pub mod plant;
 pub mod rbf;
 pub mod reference;
@@ -51,6 +55,7 @@ pub use controller::{Controller, ControllerParams};
 pub use error::{ParamError, Range, UpdateError};
 pub use ftc::{Ftc, FtcAblation, FtcParams, FtcStatus, HardenedRepairs, Law, PenaltyMode};
 pub use inertia::EccentricModel;
+pub use pid::{Pid, PidParams, PidStatus};
 pub use plant::{Plant, PlantOutput, PlantParams, StepError};
 pub use reference::{ReferenceProfile, Signal};
 pub use rotor::RotorParams;

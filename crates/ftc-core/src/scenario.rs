@@ -1,9 +1,11 @@
 //! Scenario files (serde_json) and the built-in presets.
 
 use crate::airframe::Airframe;
+use crate::airframe_file::{AirframeError, AirframeSpec};
 use crate::controller::ControllerParams;
 use crate::error::{ParamError, Range};
 use crate::ftc::FtcParams;
+use crate::pid::PidParams;
 use crate::plant::PlantParams;
 use crate::reference::{ReferenceProfile, Signal, StepList};
 use crate::smc_ndo::SmcNdoParams;
@@ -128,15 +130,24 @@ impl Scenario {
         Ok(())
     }
 
-    /// Parse and validate a scenario; `source` names the file in messages.
+    /// Parse and validate a scenario; `source` names the file in messages. A top-level
+    /// `"airframe": "file.json"` (relative to the scenario file) sets the plant from that
+    /// airframe file ([`AirframeSpec::plant_params`]) and the controller's nominal inertia
+    /// and moment limits from it; the file's own `plant` and `controller.params` fields
+    /// override those.
     pub fn from_json(text: &str, source: &str) -> Result<Self, ScenarioError> {
-        let de = &mut serde_json::Deserializer::from_str(text);
-        let s: Scenario =
-            serde_path_to_error::deserialize(de).map_err(|e| ScenarioError::Parse {
-                source: source.to_string(),
-                path: e.path().to_string(),
-                message: e.inner().to_string(),
-            })?;
+        let parse_error = |e: serde_path_to_error::Error<serde_json::Error>| ScenarioError::Parse {
+            source: source.to_string(),
+            path: e.path().to_string(),
+            message: e.inner().to_string(),
+        };
+        let s: Scenario = match with_airframe(text, source)? {
+            Some(value) => serde_path_to_error::deserialize(value).map_err(parse_error)?,
+            None => {
+                let de = &mut serde_json::Deserializer::from_str(text);
+                serde_path_to_error::deserialize(de).map_err(parse_error)?
+            }
+        };
         s.validate_at().map_err(|(path, error)| ScenarioError::Param {
             source: source.to_string(),
             path,
@@ -152,6 +163,83 @@ impl Scenario {
     /// Number of controller samples in the horizon.
     pub fn steps(&self) -> usize {
         crate::math::round(self.duration / self.step) as usize
+    }
+}
+
+/// The scenario text as a JSON value with its `airframe` applied (None: no airframe named).
+fn with_airframe(text: &str, source: &str) -> Result<Option<serde_json::Value>, ScenarioError> {
+    use serde_json::{json, Value};
+    let parse = |path: &str, message: String| ScenarioError::Parse {
+        source: source.to_string(),
+        path: path.to_string(),
+        message,
+    };
+    // Only an object with an `airframe` key takes this path; anything else is left to the
+    // typed parse, which names the error.
+    let Ok(Value::Object(mut top)) = serde_json::from_str::<Value>(text) else { return Ok(None) };
+    let Some(name) = top.remove("airframe") else { return Ok(None) };
+    let Value::String(name) = name else {
+        return Err(parse("airframe", "expected the path of an airframe file".into()));
+    };
+    let dir =
+        std::path::Path::new(source).parent().filter(|_| std::path::Path::new(source).is_file());
+    let path = match dir {
+        Some(d) if std::path::Path::new(&name).is_relative() => d.join(&name),
+        _ => std::path::PathBuf::from(&name),
+    };
+    let file_text = std::fs::read_to_string(&path)
+        .map_err(|e| parse("airframe", format!("{}: {e}", path.display())))?;
+    let spec = AirframeSpec::from_json(&file_text)
+        .and_then(|a| a.plant_params().map(|p| (a, p)))
+        .map_err(|e| parse("airframe", format!("{}: {e}", path.display())));
+    let (_, plant) = spec?;
+    let mut base_plant = serde_json::to_value(plant).unwrap_or(Value::Null);
+    if let Some(user) = top.remove("plant") {
+        merge(&mut base_plant, user);
+    }
+    top.insert("plant".into(), base_plant);
+    let controller = top.remove("controller").unwrap_or_else(|| json!({"type": "ftc"}));
+    let limits = match controller.get("type").and_then(Value::as_str) {
+        Some("ftc") => {
+            json!({"moment_limit": plant.moment_limit, "nominal_inertia": plant.inertia})
+        }
+        Some("smc_ndo") => {
+            json!({"inertia": plant.inertia, "inertia_products": plant.inertia_products})
+        }
+        Some("pid") => json!({
+            "inertia": plant.inertia,
+            "inertia_products": plant.inertia_products,
+            "moment_limit": plant.moment_limit,
+        }),
+        _ => Value::Null,
+    };
+    let mut controller = controller;
+    if let (Value::Object(c), Value::Object(_)) = (&mut controller, &limits) {
+        let mut params = limits;
+        if let Some(user) = c.remove("params") {
+            merge(&mut params, user);
+        }
+        c.insert("params".into(), params);
+    }
+    top.insert("controller".into(), controller);
+    Ok(Some(Value::Object(top)))
+}
+
+/// `over` written onto `base`, objects merged key by key.
+fn merge(base: &mut serde_json::Value, over: serde_json::Value) {
+    use serde_json::Value;
+    match (base, over) {
+        (Value::Object(b), Value::Object(o)) => {
+            for (k, v) in o {
+                match b.get_mut(&k) {
+                    Some(slot) => merge(slot, v),
+                    None => {
+                        b.insert(k, v);
+                    }
+                }
+            }
+        }
+        (b, o) => *b = o,
     }
 }
 
@@ -248,6 +336,24 @@ pub fn presets() -> Vec<Scenario> {
         CASE2_OFFSET,
         ftc(FtcParams { constraint_enabled: false, ..h }),
     ));
+    let pid = ControllerParams::Pid { params: PidParams::default() };
+    for (dx, suffix) in CASE1_OFFSETS {
+        v.push(base(
+            format!("pid-case1-{suffix}"),
+            format!(
+                "Case 1, PX4-style PID (default gains), CoM offset Δx = {} cm at 10 s",
+                dx * 100.0
+            ),
+            dx,
+            pid,
+        ));
+    }
+    v.push(base(
+        "pid-case2".into(),
+        "Case 2, PX4-style PID (default gains), Δx = 4.5 cm".into(),
+        CASE2_OFFSET,
+        pid,
+    ));
     v.extend(family_presets());
     v
 }
@@ -294,8 +400,13 @@ pub fn family_rotor_fault(a: Airframe) -> (usize, f64) {
 /// The disturbance of an airframe's family presets: the paper's frequencies and phases,
 /// amplitudes [`FAMILY_DISTURBANCE_FRACTION`] of the hover moment authority per axis.
 pub fn family_disturbance(a: Airframe) -> crate::disturbance::Disturbance {
-    use crate::disturbance::Disturbance;
     let m = a.moment_authority();
+    family_disturbance_for([m[0], m[1], m[2]])
+}
+
+/// [`family_disturbance`] for a hover moment authority `m` (N·m).
+pub fn family_disturbance_for(m: [f64; 3]) -> crate::disturbance::Disturbance {
+    use crate::disturbance::Disturbance;
     let f = FAMILY_DISTURBANCE_FRACTION;
     Disturbance { amplitude: [f * m[0], f * m[1], f * m[2]], scale: 1.0, ..Disturbance::default() }
 }
@@ -318,17 +429,35 @@ fn roll_step_reference() -> ReferenceProfile {
     }
 }
 
-/// The vehicle family: each airframe's rotor-level plant flown by the hardened law with the
-/// airframe's inertia and hover moment authority as its nominal values and limits.
+/// The checked-in file of a family airframe (`examples/airframes/<id>.json`).
+pub fn family_airframe_json(a: Airframe) -> &'static str {
+    match a {
+        Airframe::Crazyflie => include_str!("../../../examples/airframes/crazyflie.json"),
+        Airframe::Small => include_str!("../../../examples/airframes/small.json"),
+        Airframe::Iris => include_str!("../../../examples/airframes/iris.json"),
+        Airframe::Lee => include_str!("../../../examples/airframes/lee.json"),
+    }
+}
+
+/// A family airframe's plant, inertia and hover moment authority, from its file.
+fn family_airframe(a: Airframe) -> Result<(PlantParams, [f64; 3], [f64; 3]), AirframeError> {
+    let f = AirframeSpec::from_json(family_airframe_json(a))?;
+    Ok((f.plant_params()?, f.inertia()?, f.moment_authority()?))
+}
+
+/// The vehicle family: each airframe's rotor-level plant (from its file under
+/// `examples/airframes/`) flown by the hardened law with the airframe's inertia and hover
+/// moment authority as its nominal values and limits.
 fn family_presets() -> Vec<Scenario> {
     let mut v = Vec::new();
     for a in Airframe::ALL {
         let id = a.id();
-        let auth = a.moment_authority();
-        let limit = [auth[0], auth[1], auth[2]];
-        let c = ftc(FtcParams::hardened(a.inertia(), limit));
-        let d = family_disturbance(a);
-        let plant = PlantParams { disturbance: d, ..a.plant_params() };
+        // A checked-in file that does not load leaves its presets out (tests/family.rs
+        // counts them).
+        let Ok((airframe_plant, inertia, limit)) = family_airframe(a) else { continue };
+        let c = ftc(FtcParams::hardened(inertia, limit));
+        let d = family_disturbance_for(limit);
+        let plant = PlantParams { disturbance: d, ..airframe_plant };
         let dist = format!(
             "disturbance {:.3e}, {:.3e}, {:.3e} N·m",
             d.amplitude[0] * d.scale,
@@ -374,7 +503,7 @@ fn family_presets() -> Vec<Scenario> {
         let mut s = mk(
             "roll-step",
             format!("{id}, hardened FTC, 0.087 rad roll step at 1 s, no fault, no disturbance"),
-            PlantParams { initial_attitude: [0.0; 3], ..a.plant_params() },
+            PlantParams { initial_attitude: [0.0; 3], ..airframe_plant },
         );
         s.duration = 4.0;
         s.reference = roll_step_reference();
@@ -413,6 +542,7 @@ pub fn preset_groups() -> Vec<(&'static str, Vec<String>)> {
         "hardened-case2",
         vec!["hardened-case2-constrained".into(), "hardened-case2-unconstrained".into()],
     ));
+    g.push(("pid-case1", CASE1_OFFSETS.iter().map(|(_, s)| format!("pid-case1-{s}")).collect()));
     let mut all = Vec::new();
     for a in Airframe::ALL {
         let names: Vec<String> =
@@ -547,6 +677,23 @@ mod tests {
             {"no_actorr":true}}}}"#;
         let m = Scenario::from_json(text, "a.json").unwrap_err().to_string();
         assert!(m.contains("no_actorr") && m.contains("no_gamma_in_actor"), "{m}");
+    }
+
+    #[test]
+    fn pid_controller_parses_with_defaults_and_names_bad_fields() {
+        let s =
+            Scenario::from_json(r#"{"name":"p","controller":{"type":"pid"}}"#, "p.json").unwrap();
+        assert_eq!(s.controller, ControllerParams::Pid { params: crate::PidParams::default() });
+        assert_eq!(s.controller.name(), "pid");
+        let text = r#"{"name":"p","controller":{"type":"pid","params":{"rate_p":[40,-1,40]}}}"#;
+        let m = Scenario::from_json(text, "p.json").unwrap_err().to_string();
+        assert!(
+            m.contains("field `controller.params.rate_p[1]`") && m.contains("(0, 100000]"),
+            "{m}"
+        );
+        let text = r#"{"name":"p","controller":{"type":"pid","params":{"rate_pp":1}}}"#;
+        let m = Scenario::from_json(text, "p.json").unwrap_err().to_string();
+        assert!(m.contains("rate_pp") && m.contains("controller"), "{m}");
     }
 
     #[test]

@@ -147,11 +147,13 @@ impl Run {
 }
 
 /// The boundary used for "time outside the constraint set": the FTC's own k_b√c_κ, or the
-/// default FTC boundary for the baseline (so both are judged against the same set).
+/// default FTC boundary for the baselines (so all are judged against the same set).
 pub fn boundary_for(c: &ControllerParams) -> [f64; 3] {
     match c {
         ControllerParams::Ftc { params } => constraint_boundary(params),
-        ControllerParams::SmcNdo { .. } => constraint_boundary(&FtcParams::default()),
+        ControllerParams::SmcNdo { .. } | ControllerParams::Pid { .. } => {
+            constraint_boundary(&FtcParams::default())
+        }
     }
 }
 
@@ -259,8 +261,17 @@ impl ClosedLoop {
                 row[27..30].copy_from_slice(&s.disturbance_estimate);
                 row[30..33].copy_from_slice(&s.sliding_variable);
             }
+            Controller::Pid(c) => {
+                // The moment the integrator holds against the disturbance, and ω − ω_sp:
+                // the PID's counterparts of the observer estimate and the sliding variable.
+                let s = c.status();
+                for i in 0..3 {
+                    row[27 + i] = -s.integrator[i];
+                    row[30 + i] = -s.rate_error[i];
+                }
+            }
         }
-        if let Controller::SmcNdo(_) = self.controller {
+        if let Controller::SmcNdo(_) | Controller::Pid(_) = self.controller {
             let kb = FtcParams::default().kb;
             row[26] = (0..3).map(|i| (meas.attitude[i] / kb[i]).powi(2)).sum();
         }

@@ -7,6 +7,7 @@
 //! a value bumps [`LAYOUT_VERSION`].
 
 use crate::ftc::{Ftc, FtcState};
+use crate::pid::{Pid, PidState};
 use crate::plant::{Plant, PlantOutput};
 use crate::smc_ndo::{SmcNdo, SmcNdoState};
 use crate::types::Vec3;
@@ -106,6 +107,25 @@ impl Visit for SmcNdoState {
     }
 }
 
+impl Visit for PidState {
+    fn visit<V: Visitor>(&mut self, v: &mut V) -> Result<(), V::Error> {
+        v.f64s(self.integrator.iter_mut())?;
+        v.f64s(self.acceleration.iter_mut())?;
+        v.f64s(self.previous_rates.iter_mut())?;
+        v.bool(&mut self.started)?;
+        v.f64s(self.last_output.iter_mut())?;
+        let st = &mut self.status;
+        for a in
+            [&mut st.rate_setpoint, &mut st.rate_error, &mut st.integrator, &mut st.acceleration]
+        {
+            v.f64s(a.iter_mut())?;
+        }
+        v.bools(&mut st.saturated)?;
+        v.u32(&mut st.rejected_inputs)?;
+        v.u32(&mut st.rejected_updates)
+    }
+}
+
 /// The plant's dynamic state: clock, attitude, rates and the report of the last step.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PlantState {
@@ -155,6 +175,20 @@ impl Ftc {
 }
 
 impl SmcNdo {
+    /// Show every state value to `v` (save).
+    pub fn save_state<V: Visitor>(&self, v: &mut V) -> Result<(), V::Error> {
+        self.state().visit(v)
+    }
+    /// Overwrite the state with what `v` supplies; on error the controller is unchanged.
+    pub fn load_state<V: Visitor>(&mut self, v: &mut V) -> Result<(), V::Error> {
+        let mut s = self.state();
+        s.visit(v)?;
+        self.set_state(&s);
+        Ok(())
+    }
+}
+
+impl Pid {
     /// Show every state value to `v` (save).
     pub fn save_state<V: Visitor>(&self, v: &mut V) -> Result<(), V::Error> {
         self.state().visit(v)

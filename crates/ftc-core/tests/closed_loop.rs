@@ -37,6 +37,7 @@ fn run_to_end(s: &Scenario) -> Finished {
     let (rejected_updates, rejected_inputs) = match &cl.controller {
         Controller::Ftc(c) => (c.status().rejected_updates, c.status().rejected_inputs),
         Controller::SmcNdo(c) => (c.status().rejected_updates, c.status().rejected_inputs),
+        Controller::Pid(c) => (c.status().rejected_updates, c.status().rejected_inputs),
     };
     Finished { run: cl.run, rejected_updates, rejected_inputs }
 }

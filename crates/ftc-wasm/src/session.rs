@@ -5,6 +5,7 @@
 use ftc_core::controller::{Controller, ControllerParams};
 use ftc_core::ftc::{constraint_boundary, FtcParams};
 use ftc_core::metrics::compute;
+use ftc_core::pid::PidParams;
 use ftc_core::plant::PlantParams;
 use ftc_core::scenario::{presets, resolve_preset, Scenario};
 use ftc_core::sim::{channel, ClosedLoop, CHANNELS};
@@ -151,11 +152,12 @@ impl Session {
         Ok(())
     }
 
-    /// The running controller's parameters (FtcParams or SmcNdoParams) as JSON.
+    /// The running controller's parameters (FtcParams, SmcNdoParams or PidParams) as JSON.
     pub fn controller_params_json(&self) -> String {
         let r = match &self.cl.controller {
             Controller::Ftc(c) => serde_json::to_string(c.params()),
             Controller::SmcNdo(c) => serde_json::to_string(c.params()),
+            Controller::Pid(c) => serde_json::to_string(c.params()),
         };
         r.unwrap_or_default()
     }
@@ -176,6 +178,12 @@ impl Session {
                     serde_json::from_str(text).map_err(|e| format!("SMC+NDO parameters: {e}"))?;
                 c.set_params(p).map_err(|e| e.to_string())?;
                 self.cl.scenario.controller = ControllerParams::SmcNdo { params: p };
+            }
+            Controller::Pid(c) => {
+                let p: PidParams =
+                    serde_json::from_str(text).map_err(|e| format!("PID parameters: {e}"))?;
+                c.set_params(p).map_err(|e| e.to_string())?;
+                self.cl.scenario.controller = ControllerParams::Pid { params: p };
             }
         }
         Ok(())

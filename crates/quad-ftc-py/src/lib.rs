@@ -3,6 +3,7 @@
 //! so results are bit-identical to the `ftc` CLI.
 
 use ftc_core::ftc::{Ftc as CoreFtc, FtcParams};
+use ftc_core::pid::{Pid as CorePid, PidParams};
 use ftc_core::plant::{Plant as CorePlant, PlantParams};
 use ftc_core::reference::ReferenceProfile;
 use ftc_core::scenario::{load, Scenario};
@@ -228,6 +229,47 @@ impl SmcNdo {
     }
 }
 
+/// The PX4-style cascaded PID baseline: attitude P → rate setpoint, rate PID → moment.
+#[pyclass(module = "quad_ftc")]
+struct Pid {
+    inner: CorePid,
+}
+
+#[pymethods]
+impl Pid {
+    /// Pid(params=None): `params` a dict of PidParams fields.
+    #[new]
+    #[pyo3(signature = (params=None))]
+    fn new(params: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+        let p: PidParams = parse_params(params, "Pid params")?;
+        Ok(Pid { inner: CorePid::new(p).map_err(err)? })
+    }
+
+    /// update(attitude, rates, ref_attitude, ref_rate, dt) -> ndarray (3,): τ (N·m).
+    fn update<'py>(
+        &mut self,
+        py: Python<'py>,
+        attitude: PyReadonlyArray1<'py, f64>,
+        rates: PyReadonlyArray1<'py, f64>,
+        ref_attitude: PyReadonlyArray1<'py, f64>,
+        ref_rate: PyReadonlyArray1<'py, f64>,
+        dt: f64,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let (m, r) = update_inputs(&attitude, &rates, &ref_attitude, &ref_rate)?;
+        let tau = self.inner.update(&m, &r, dt).map_err(err)?;
+        Ok(array3(py, tau.to_array()))
+    }
+
+    fn reset(&mut self) {
+        self.inner.reset();
+    }
+
+    /// Diagnostics of the last update (rate setpoint, rate error, integrator, …) as a dict.
+    fn status<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        to_py(py, self.inner.status())
+    }
+}
+
 /// The attitude plant, eqs. (1)–(9), integrated by fixed-step RK4.
 #[pyclass(module = "quad_ftc")]
 struct Plant {
@@ -346,6 +388,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(campaign_size, m)?)?;
     m.add_class::<Ftc>()?;
     m.add_class::<SmcNdo>()?;
+    m.add_class::<Pid>()?;
     m.add_class::<Plant>()?;
     m.add_class::<Reference>()?;
     m.add("QuadFtcError", m.py().get_type::<QuadFtcError>())?;

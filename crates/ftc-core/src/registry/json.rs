@@ -1,7 +1,7 @@
 //! The registry as JSON (feature `std`): what the browser page (through `ftc-wasm`) and
 //! `ftc registry` read, so the page keeps no copy of any range.
 
-use super::{signal, Access, Param, Spec, FTC, PLANT, SCENARIO, SMC_NDO};
+use super::{signal, Access, Param, Spec, FTC, PID, PLANT, SCENARIO, SMC_NDO};
 use crate::error::Range;
 use serde_json::{json, Value};
 
@@ -58,12 +58,13 @@ fn table<P>(t: &[Param<P>]) -> Value {
     )
 }
 
-/// `{ftc, smc_ndo, plant, scenario, signal}`: every entry with name, element names, symbol,
+/// `{ftc, smc_ndo, pid, plant, scenario, signal}`: every entry with name, element names, symbol,
 /// equation, unit, description, kind, range (`null` for an infinite end) and slider.
 pub fn to_json() -> String {
     json!({
         "ftc": table(&FTC),
         "smc_ndo": table(&SMC_NDO),
+        "pid": table(&PID),
         "plant": table(&PLANT),
         "scenario": table(&SCENARIO),
         "signal": signal::ALL.iter().map(|s| spec(s, "real")).collect::<Vec<_>>(),

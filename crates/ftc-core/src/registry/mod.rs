@@ -7,7 +7,8 @@
 //! (exported by `ftc-wasm`) and the scenario-file errors. A range is written nowhere else.
 //!
 //! Tables: [`FTC`] ([`crate::FtcParams`], RBF layers included), [`SMC_NDO`]
-//! ([`crate::SmcNdoParams`]), [`PLANT`] ([`crate::PlantParams`], disturbance included),
+//! ([`crate::SmcNdoParams`]), [`PID`] ([`crate::PidParams`]), [`PLANT`]
+//! ([`crate::PlantParams`], disturbance included),
 //! [`signal`] (the fields of a reference [`crate::Signal`]) and `SCENARIO` (feature `std`).
 //!
 //! # Adding a parameter
@@ -29,6 +30,7 @@ use crate::error::{ParamError, Range};
 mod ftc;
 #[cfg(feature = "std")]
 mod json;
+mod pid;
 mod plant;
 #[cfg(feature = "std")]
 mod scenario;
@@ -38,6 +40,7 @@ mod smc_ndo;
 pub use ftc::{FTC, PENALTY};
 #[cfg(feature = "std")]
 pub use json::to_json;
+pub use pid::{PID, PID_SAMPLE_TIME};
 pub use plant::{ECCENTRIC, PLANT};
 #[cfg(feature = "std")]
 pub use scenario::SCENARIO;

@@ -1,7 +1,7 @@
 #![allow(clippy::unwrap_used, clippy::panic)]
 
 use super::*;
-use crate::{FtcParams, PlantParams, SmcNdoParams};
+use crate::{FtcParams, PidParams, PlantParams, SmcNdoParams};
 
 fn every_table_is_consistent<P: Default>(table: &[Param<P>]) {
     let d = P::default();
@@ -33,6 +33,7 @@ fn tables_are_consistent_and_defaults_valid() {
     every_table_is_consistent(&FTC);
     every_table_is_consistent(&PLANT);
     every_table_is_consistent(&SMC_NDO);
+    every_table_is_consistent(&PID);
 }
 
 #[test]
@@ -98,4 +99,17 @@ fn disturbance_validate_walks_its_plant_entries() {
     let d = crate::disturbance::Disturbance { scale: 101.0, ..Default::default() };
     let e = d.validate().unwrap_err();
     assert_eq!((e.name, e.allowed), ("disturbance.scale", Range::closed(0.0, 100.0)));
+}
+
+#[test]
+fn pid_entries_name_their_fields() {
+    let mut p = PidParams::default();
+    let (e, i) = find_element(&PID, "rate_p[1]").unwrap();
+    let Access::Real { get, set } = e.access else { panic!("rate_p is real") };
+    set(&mut p, i, 55.0);
+    assert_eq!((p.rate_p, get(&p, i), e.spec.flat[i]), ([40.0, 55.0, 40.0], 55.0, "rate_p_y"));
+    let (e, i) = find_element(&PID, "inertia_products[2]").unwrap();
+    assert_eq!(e.spec.flat[i], "inertia_yz");
+    let err = PidParams { derivative_cutoff: 0.0, ..p }.validate().unwrap_err();
+    assert_eq!((err.name, err.allowed), ("derivative_cutoff", Range::left_open(0.0, 1e5)));
 }

@@ -1,7 +1,7 @@
 #![allow(clippy::unwrap_used, clippy::panic)]
 
 use super::*;
-use crate::{FtcParams, Measurement, PlantParams, Reference, SmcNdoParams};
+use crate::{FtcParams, Measurement, PidParams, PlantParams, Reference, SmcNdoParams};
 
 /// Values as bit patterns, in visit order.
 struct Save(Vec<u64>);
@@ -111,6 +111,26 @@ fn smc_ndo_restored_state_continues_bit_identically() {
     assert_eq!(saved.0.len(), 3 + 3 + 1 + 3 + 9 + 2);
     let mut b = SmcNdo::new(SmcNdoParams::default()).unwrap();
     b.load_state(&mut Load(&saved.0)).unwrap();
+    for k in 100..400 {
+        let ya = a.update(&meas(k), &r, 1e-3).unwrap().to_array().map(f64::to_bits);
+        assert_eq!(ya, b.update(&meas(k), &r, 1e-3).unwrap().to_array().map(f64::to_bits));
+    }
+}
+
+#[test]
+fn pid_restored_state_continues_bit_identically() {
+    let mut a = Pid::new(PidParams::default()).unwrap();
+    let r = Reference { attitude: [0.1, -0.05, 0.02], rate: [0.0; 3] };
+    for k in 0..100 {
+        a.update(&meas(k), &r, 1e-3).unwrap();
+    }
+    let mut saved = Save(Vec::new());
+    a.save_state(&mut saved).unwrap();
+    // ι, α̂, ω_prev, started, last output, 4 status vectors, 3 flags, 2 counters.
+    assert_eq!(saved.0.len(), 3 + 3 + 3 + 1 + 3 + 12 + 3 + 2);
+    let mut b = Pid::new(PidParams::default()).unwrap();
+    b.load_state(&mut Load(&saved.0)).unwrap();
+    assert_eq!(a.state(), b.state());
     for k in 100..400 {
         let ya = a.update(&meas(k), &r, 1e-3).unwrap().to_array().map(f64::to_bits);
         assert_eq!(ya, b.update(&meas(k), &r, 1e-3).unwrap().to_array().map(f64::to_bits));

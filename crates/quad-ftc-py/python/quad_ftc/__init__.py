@@ -2,7 +2,8 @@
 
 - ``simulate(scenario)`` runs a scenario (preset name, file, JSON text or dict) and returns a
   dict of NumPy arrays, one per logged channel (the columns of ``ftc simulate --out``).
-- ``Ftc``, ``SmcNdo``, ``Plant`` and ``Reference`` are step objects for Python simulators.
+- ``Ftc``, ``SmcNdo``, ``Pid``, ``Plant`` and ``Reference`` are step objects for Python
+  simulators.
 - ``campaign(spec, shard=(i, n))`` runs one shard of a campaign and returns a
   ``pyarrow.Table``, one row per run, identical to the rows ``ftc campaign`` writes.
 
@@ -19,6 +20,7 @@ from typing import Any, Mapping
 from ._native import (  # noqa: F401  (re-exported)
     CHANNELS,
     Ftc,
+    Pid,
     Plant,
     QuadFtcError,
     Reference,
@@ -31,6 +33,7 @@ from ._native import (  # noqa: F401  (re-exported)
 __all__ = [
     "CHANNELS",
     "Ftc",
+    "Pid",
     "Plant",
     "QuadFtcError",
     "Reference",

@@ -5,7 +5,7 @@ from typing import Any, Mapping
 
 import pyarrow
 
-from ._native import (CHANNELS as CHANNELS, Ftc as Ftc, Plant as Plant,
+from ._native import (CHANNELS as CHANNELS, Ftc as Ftc, Pid as Pid, Plant as Plant,
                       QuadFtcError as QuadFtcError, Reference as Reference, SmcNdo as SmcNdo,
                       campaign_parquet as campaign_parquet, campaign_size as campaign_size,
                       simulate as simulate)

@@ -1,0 +1,461 @@
+//! A PX4-style cascaded attitude controller: attitude P → body-rate setpoint, rate PID →
+//! moment. The structure of PX4's `mc_att_control` (`AttitudeControl::update`) and
+//! `rate_control` (`RateControl::update`, `updateIntegral`); `docs/paper-map.md`, "PID
+//! baseline", lists the equations (P1)–(P5) and where PX4 differs.
+//!
+//! - (P1) ω_sp = sat_ω̄(ℜ(γ)⁻¹(γ̇c + K_att (γc − γ))): P on the attitude error, the reference
+//!   rate fed forward, the setpoint limited to the rate limit ω̄.
+//! - (P2) e_ω = ω_sp − ω.
+//! - (P3) α̂ₖ = α̂ₖ₋₁ + β((ωₖ − ωₖ₋₁)/h − α̂ₖ₋₁), β = 1 − exp(−2π f_d h): the measured angular
+//!   acceleration through a first-order low-pass (derivative on the measurement).
+//! - (P4) τ = sat_u_max(J*(K_p e_ω − K_d α̂) + ι).
+//! - (P5) ιₖ₊₁ = sat_{f_I u_max}(ιₖ + h J* K_i ẽ_ω), ẽ_ω without the component that drives
+//!   an axis further into its moment limit (anti-windup at the output limit).
+//!
+//! The rate gains act on angular acceleration and J* turns it into a moment, so K_p is the
+//! rate-loop bandwidth (rad/s) and K_att the attitude-loop bandwidth on any airframe.
+
+use crate::error::{ParamError, Range, UpdateError};
+use crate::kinematics::euler_rate_matrix_inverse;
+use crate::math::exp;
+use crate::types::{
+    check_update_inputs, Mat3, Measurement, Moments, Reference, UpdateInputs, Vec3,
+};
+use serde::{Deserialize, Serialize};
+
+/// Gains, limits and the nominal inertia of the PID law.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PidParams {
+    /// K_att of (P1), attitude-loop bandwidth (1/s).
+    pub attitude_gain: [f64; 3],
+    /// K_p of (P4), rate-loop bandwidth (1/s).
+    pub rate_p: [f64; 3],
+    /// K_i of (P5) (1/s²).
+    pub rate_i: [f64; 3],
+    /// K_d of (P4), dimensionless (the fraction of J* α̂ subtracted).
+    pub rate_d: [f64; 3],
+    /// f_d of (P3), cutoff of the derivative low-pass (Hz).
+    pub derivative_cutoff: f64,
+    /// ω̄ of (P1), body-rate setpoint limit (rad/s).
+    pub rate_limit: [f64; 3],
+    /// f_I of (P5): the integrator's limit as a fraction of the moment limit.
+    pub integrator_limit: f64,
+    /// u_max of (P4) (N·m); set it to the airframe's hover moment authority.
+    pub moment_limit: [f64; 3],
+    /// Diagonal of J* (kg·m²).
+    pub inertia: [f64; 3],
+    /// Off-diagonal entries of J*: [J₁₂, J₁₃, J₂₃] (kg·m²).
+    pub inertia_products: [f64; 3],
+}
+
+/// Default rate-loop bandwidth (rad/s): a fifth of the 1 kHz sample rate's Nyquist
+/// frequency over 2π, and the order of PX4's default rate gains on a 250-class vehicle.
+pub const DEFAULT_RATE_BANDWIDTH: f64 = 40.0;
+
+impl Default for PidParams {
+    /// [`PidParams::from_bandwidth`] at [`DEFAULT_RATE_BANDWIDTH`] on the paper's vehicle
+    /// (J* of `PlantParams::default`, u_max = 10 N·m).
+    fn default() -> Self {
+        PidParams::from_bandwidth(
+            DEFAULT_RATE_BANDWIDTH,
+            [0.0820, 0.0845, 0.1377],
+            [0.0; 3],
+            [10.0; 3],
+        )
+    }
+}
+
+impl PidParams {
+    /// Gains from one rate-loop bandwidth ω_r (rad/s): K_p = ω_r, K_att = ω_r/4 (the
+    /// attitude loop a factor 4 slower), K_i = ω_r²/4 (the PI zero K_i/K_p at the attitude
+    /// bandwidth ω_r/4), K_d = 0.1; f_d = 30 Hz and ω̄ = 220 °/s (PX4's `IMU_DGYRO_CUTOFF`
+    /// and `MC_ROLLRATE_MAX` defaults); f_I = 0.6, twice PX4's `MC_ROLLRATE_I_LIM`, because
+    /// the paper's disturbance reaches 55 % of u_max and a 0.3 integrator cannot hold it.
+    pub fn from_bandwidth(
+        rate_bandwidth: f64,
+        inertia: [f64; 3],
+        inertia_products: [f64; 3],
+        moment_limit: [f64; 3],
+    ) -> Self {
+        let w = rate_bandwidth;
+        PidParams {
+            attitude_gain: [w / 4.0; 3],
+            rate_p: [w; 3],
+            rate_i: [w * w / 4.0; 3],
+            rate_d: [0.1; 3],
+            derivative_cutoff: 30.0,
+            rate_limit: [220f64.to_radians(); 3],
+            integrator_limit: 0.6,
+            moment_limit,
+            inertia,
+            inertia_products,
+        }
+    }
+
+    pub fn nominal_inertia(&self) -> Mat3 {
+        let [a, b, c] = self.inertia;
+        let [xy, xz, yz] = self.inertia_products;
+        Mat3::new(a, xy, xz, xy, b, yz, xz, yz, c)
+    }
+
+    /// Every entry of [`crate::registry::PID`], then J* positive definite.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        crate::registry::check_table(&crate::registry::PID, self)?;
+        if self.nominal_inertia().cholesky().is_none() {
+            return Err(ParamError {
+                name: "inertia",
+                value: self.nominal_inertia().determinant(),
+                allowed: Range::POSITIVE,
+                reason: "J* must be symmetric positive definite (value shown: det J*)",
+            });
+        }
+        Ok(())
+    }
+}
+
+/// PID diagnostics.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct PidStatus {
+    /// ω_sp of (P1) (rad/s).
+    pub rate_setpoint: [f64; 3],
+    /// e_ω of (P2) (rad/s).
+    pub rate_error: [f64; 3],
+    /// ι of (P5) after the update (N·m).
+    pub integrator: [f64; 3],
+    /// α̂ of (P3) (rad/s²).
+    pub acceleration: [f64; 3],
+    /// Whether the unlimited moment of (P4) exceeded u_max on each axis.
+    pub saturated: [bool; 3],
+    /// Updates refused because an input was not finite (cumulative).
+    pub rejected_inputs: u32,
+    /// State updates refused because a new value was not finite (cumulative).
+    pub rejected_updates: u32,
+}
+
+/// Every state of [`Pid`] (FMU get/set/serialize).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PidState {
+    pub integrator: Vec3,
+    pub acceleration: Vec3,
+    pub previous_rates: Vec3,
+    pub started: bool,
+    pub last_output: Vec3,
+    pub status: PidStatus,
+}
+
+/// The PX4-style cascaded PID controller.
+#[derive(Debug, Clone)]
+pub struct Pid {
+    params: PidParams,
+    j: Mat3,
+    integrator: Vec3,
+    acceleration: Vec3,
+    previous_rates: Vec3,
+    started: bool,
+    last_output: Vec3,
+    status: PidStatus,
+}
+
+/// (P1): the body-rate setpoint.
+pub fn rate_setpoint(p: &PidParams, gamma: &Vec3, gamma_c: &Vec3, gamma_c_dot: &Vec3) -> Vec3 {
+    let euler_rate = gamma_c_dot + Vec3::from(p.attitude_gain).component_mul(&(gamma_c - gamma));
+    let w = euler_rate_matrix_inverse(gamma) * euler_rate;
+    Vec3::from_fn(|i, _| w[i].clamp(-p.rate_limit[i], p.rate_limit[i]))
+}
+
+/// (P3): one step of the filtered measured acceleration.
+pub fn filtered_acceleration(previous: &Vec3, raw: &Vec3, cutoff_hz: f64, dt: f64) -> Vec3 {
+    let beta = 1.0 - exp(-2.0 * core::f64::consts::PI * cutoff_hz * dt);
+    previous + (raw - previous) * beta
+}
+
+/// (P5): the next integrator from the rate error and the unlimited moment of (P4).
+pub fn next_integrator(
+    p: &PidParams,
+    j: &Mat3,
+    integrator: &Vec3,
+    rate_error: &Vec3,
+    unlimited: &Vec3,
+    dt: f64,
+) -> Vec3 {
+    let e = Vec3::from_fn(|i, _| {
+        if unlimited[i] > p.moment_limit[i] {
+            rate_error[i].min(0.0)
+        } else if unlimited[i] < -p.moment_limit[i] {
+            rate_error[i].max(0.0)
+        } else {
+            rate_error[i]
+        }
+    });
+    let next = integrator + j * Vec3::from(p.rate_i).component_mul(&e) * dt;
+    Vec3::from_fn(|i, _| {
+        let lim = p.integrator_limit * p.moment_limit[i];
+        next[i].clamp(-lim, lim)
+    })
+}
+
+impl Pid {
+    pub fn new(params: PidParams) -> Result<Self, ParamError> {
+        params.validate()?;
+        Ok(Pid {
+            params,
+            j: params.nominal_inertia(),
+            integrator: Vec3::zeros(),
+            acceleration: Vec3::zeros(),
+            previous_rates: Vec3::zeros(),
+            started: false,
+            last_output: Vec3::zeros(),
+            status: PidStatus::default(),
+        })
+    }
+
+    pub fn reset(&mut self) {
+        self.integrator = Vec3::zeros();
+        self.acceleration = Vec3::zeros();
+        self.previous_rates = Vec3::zeros();
+        self.started = false;
+        self.last_output = Vec3::zeros();
+        self.status = PidStatus::default();
+    }
+
+    pub fn params(&self) -> &PidParams {
+        &self.params
+    }
+
+    /// Replace the gains live; the integrator and the filter are kept.
+    pub fn set_params(&mut self, params: PidParams) -> Result<(), ParamError> {
+        params.validate()?;
+        self.params = params;
+        self.j = params.nominal_inertia();
+        Ok(())
+    }
+
+    pub fn status(&self) -> &PidStatus {
+        &self.status
+    }
+
+    pub fn state(&self) -> PidState {
+        PidState {
+            integrator: self.integrator,
+            acceleration: self.acceleration,
+            previous_rates: self.previous_rates,
+            started: self.started,
+            last_output: self.last_output,
+            status: self.status,
+        }
+    }
+
+    pub fn set_state(&mut self, s: &PidState) {
+        self.integrator = s.integrator;
+        self.acceleration = s.acceleration;
+        self.previous_rates = s.previous_rates;
+        self.started = s.started;
+        self.last_output = s.last_output;
+        self.status = s.status;
+    }
+
+    /// One update, same contract as `Ftc::update`: (P1)–(P5).
+    pub fn update(
+        &mut self,
+        meas: &Measurement,
+        reference: &Reference,
+        dt: f64,
+    ) -> Result<Moments, UpdateError> {
+        let UpdateInputs { gamma, omega, gamma_c, gamma_c_dot } =
+            check_update_inputs(meas, reference, dt, &mut self.status.rejected_inputs)?;
+        let p = self.params;
+        let w_sp = rate_setpoint(&p, &gamma, &gamma_c, &gamma_c_dot);
+        let e = w_sp - omega;
+        // No previous sample on the first update: the derivative starts at zero.
+        let accel = if self.started {
+            filtered_acceleration(
+                &self.acceleration,
+                &((omega - self.previous_rates) / dt),
+                p.derivative_cutoff,
+                dt,
+            )
+        } else {
+            Vec3::zeros()
+        };
+        let unlimited = self.j
+            * (Vec3::from(p.rate_p).component_mul(&e) - Vec3::from(p.rate_d).component_mul(&accel))
+            + self.integrator;
+        let tau = Vec3::from_fn(|i, _| unlimited[i].clamp(-p.moment_limit[i], p.moment_limit[i]));
+        let next_i = next_integrator(&p, &self.j, &self.integrator, &e, &unlimited, dt);
+
+        let mut rejected = 0u32;
+        if next_i.iter().chain(accel.iter()).all(|v| v.is_finite()) {
+            self.integrator = next_i;
+            self.acceleration = accel;
+        } else {
+            rejected += 1;
+        }
+        let out = if tau.iter().all(|v| v.is_finite()) {
+            tau
+        } else {
+            rejected += 1;
+            self.last_output
+        };
+        self.previous_rates = omega;
+        self.last_output = out;
+        self.started = true;
+        self.status.rate_setpoint = w_sp.into();
+        self.status.rate_error = e.into();
+        self.status.integrator = self.integrator.into();
+        self.status.acceleration = self.acceleration.into();
+        self.status.saturated = [0, 1, 2].map(|i| unlimited[i].abs() > p.moment_limit[i]);
+        self.status.rejected_updates = self.status.rejected_updates.saturating_add(rejected);
+        Ok(Moments::from_vec(&out))
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    fn close(a: f64, b: f64) {
+        assert!((a - b).abs() <= 1e-12 * (1.0 + b.abs()), "{a} vs {b}");
+    }
+
+    #[test]
+    fn defaults_validate_and_are_bandwidths() {
+        let p = PidParams::default();
+        p.validate().unwrap();
+        assert_eq!(p.rate_p, [40.0; 3]);
+        assert_eq!(p.attitude_gain, [10.0; 3]);
+        assert_eq!(p.rate_i, [400.0; 3]);
+        assert_eq!(p.integrator_limit, 0.6);
+    }
+
+    #[test]
+    fn p1_rate_setpoint_by_hand() {
+        let p = PidParams { attitude_gain: [2.0, 3.0, 4.0], ..PidParams::default() };
+        // Level: ℜ⁻¹ = I, so ω_sp = γ̇c + K_att (γc − γ) = [0.1+2·0.1, 0.2+3·(−0.1), 0+4·0.05].
+        let w = rate_setpoint(
+            &p,
+            &Vec3::zeros(),
+            &Vec3::new(0.1, -0.1, 0.05),
+            &Vec3::new(0.1, 0.2, 0.0),
+        );
+        close(w[0], 0.3);
+        close(w[1], -0.1);
+        close(w[2], 0.2);
+        // θ = 0.3: ℜ⁻¹ first row [1, 0, −sin θ]; Euler-rate setpoint [0, 0, 4·0.5 = 2].
+        let w =
+            rate_setpoint(&p, &Vec3::new(0.0, 0.3, 0.0), &Vec3::new(0.0, 0.3, 0.5), &Vec3::zeros());
+        close(w[0], -2.0 * 0.3f64.sin());
+        close(w[1], 0.0);
+        close(w[2], 2.0 * 0.3f64.cos());
+        // The limit: 100 rad attitude error gives ω̄.
+        let w = rate_setpoint(&p, &Vec3::zeros(), &Vec3::new(100.0, -100.0, 0.0), &Vec3::zeros());
+        close(w[0], 220f64.to_radians());
+        close(w[1], -220f64.to_radians());
+    }
+
+    #[test]
+    fn p3_filter_by_hand() {
+        // β = 1 − e^{−2π·10·0.001} = 1 − e^{−0.0628318…} = 0.0608986…
+        let beta = 1.0 - (-0.02 * core::f64::consts::PI).exp();
+        close(beta, 0.060_898_632_575_000_25);
+        let a = filtered_acceleration(
+            &Vec3::new(1.0, 0.0, -1.0),
+            &Vec3::new(11.0, 2.0, -1.0),
+            10.0,
+            0.001,
+        );
+        close(a[0], 1.0 + 10.0 * beta);
+        close(a[1], 2.0 * beta);
+        close(a[2], -1.0);
+    }
+
+    #[test]
+    fn p4_p5_first_update_by_hand() {
+        let p = PidParams {
+            attitude_gain: [2.0; 3],
+            rate_p: [10.0; 3],
+            rate_i: [50.0; 3],
+            rate_d: [0.5; 3],
+            inertia: [0.1, 0.2, 0.3],
+            moment_limit: [1.0; 3],
+            ..PidParams::default()
+        };
+        let mut c = Pid::new(p).unwrap();
+        let m = Measurement { attitude: [0.0; 3], rates: [0.1, 0.0, 0.0] };
+        let r = Reference { attitude: [0.2, 0.0, 0.0], rate: [0.0; 3] };
+        // ω_sp = [0.4, 0, 0]; e = [0.3, 0, 0]; α̂ = 0; τ = J K_p e = 0.1·10·0.3 = 0.3.
+        let tau = c.update(&m, &r, 0.001).unwrap();
+        close(tau.x, 0.3);
+        assert_eq!((tau.y, tau.z), (0.0, 0.0));
+        // ι = h J K_i e = 0.001·0.1·50·0.3 = 1.5e-3.
+        close(c.status().integrator[0], 1.5e-3);
+        // Second update, ω = 0.2: raw α = 100, α̂ = β·100 with f_d = 30 Hz.
+        let m2 = Measurement { attitude: [0.0; 3], rates: [0.2, 0.0, 0.0] };
+        let tau = c.update(&m2, &r, 0.001).unwrap();
+        let beta = 1.0 - (-2.0 * core::f64::consts::PI * 30.0 * 0.001).exp();
+        let alpha = 100.0 * beta;
+        close(c.status().acceleration[0], alpha);
+        // τ = J(K_p·0.2 − K_d α̂) + ι₁.
+        close(tau.x, 0.1 * (10.0 * 0.2 - 0.5 * alpha) + 1.5e-3);
+        close(c.status().integrator[0], 1.5e-3 + 0.001 * 0.1 * 50.0 * 0.2);
+    }
+
+    #[test]
+    fn output_limited_and_integrator_stops_at_the_limit() {
+        let p = PidParams { moment_limit: [0.5; 3], rate_i: [1e4; 3], ..PidParams::default() };
+        let mut c = Pid::new(p).unwrap();
+        let m = Measurement { attitude: [0.0; 3], rates: [0.0; 3] };
+        let r = Reference { attitude: [1.0, -1.0, 0.0], rate: [0.0; 3] };
+        // ω_sp = ±ω̄ (10 rad/s asked); τ_u = 0.082·40·3.84 = 12.6 > 0.5: saturated from the
+        // first update, so the integrator never grows toward the saturating side.
+        for _ in 0..100 {
+            let tau = c.update(&m, &r, 0.001).unwrap();
+            assert_eq!(tau.x, 0.5);
+            assert_eq!(tau.y, -0.5);
+        }
+        assert_eq!(c.status().integrator[0], 0.0);
+        assert_eq!(c.status().integrator[1], 0.0);
+        assert_eq!(c.status().saturated, [true, true, false]);
+        // Unsaturated, the integrator is clamped at f_I u_max = 0.6·10.
+        let p = PidParams { rate_i: [1e6; 3], ..PidParams::default() };
+        let mut c = Pid::new(p).unwrap();
+        let r = Reference { attitude: [0.0; 3], rate: [0.0; 3] };
+        let m = Measurement { attitude: [0.0; 3], rates: [-0.01, 0.0, 0.0] };
+        for _ in 0..100 {
+            c.update(&m, &r, 0.001).unwrap();
+        }
+        close(c.status().integrator[0], 0.6 * 10.0);
+    }
+
+    #[test]
+    fn next_integrator_keeps_the_component_that_leaves_the_limit() {
+        let p = PidParams { rate_i: [10.0; 3], inertia: [1.0; 3], ..PidParams::default() };
+        let j = p.nominal_inertia();
+        // Axis 0 saturated positive with e > 0 (blocked), axis 1 saturated positive with e < 0
+        // (kept: it unwinds), axis 2 free.
+        let n = next_integrator(
+            &p,
+            &j,
+            &Vec3::zeros(),
+            &Vec3::new(1.0, -1.0, 1.0),
+            &Vec3::new(20.0, 20.0, 0.0),
+            0.01,
+        );
+        assert_eq!(n[0], 0.0);
+        close(n[1], -0.1);
+        close(n[2], 0.1);
+    }
+
+    #[test]
+    fn bad_inputs_are_refused_and_counted() {
+        let mut c = Pid::new(PidParams::default()).unwrap();
+        let m = Measurement { attitude: [f64::NAN, 0.0, 0.0], rates: [0.0; 3] };
+        assert!(c.update(&m, &Reference::default(), 0.001).is_err());
+        assert_eq!(c.status().rejected_inputs, 1);
+        let m = Measurement { attitude: [0.0; 3], rates: [0.0; 3] };
+        assert!(c.update(&m, &Reference::default(), 0.0).is_err());
+        let e = PidParams { integrator_limit: 1.5, ..PidParams::default() }.validate();
+        assert_eq!(e.unwrap_err().name, "integrator_limit");
+    }
+}
