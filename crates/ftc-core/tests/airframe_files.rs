@@ -110,7 +110,7 @@ fn bad_files_are_refused_with_the_json_path() {
     refused(
         |v| v["rotors"]["spin"]["value"] = serde_json::json!(["cw", "cw", "cw", "cw"]),
         "rotors.spin.value",
-        &["yaw"],
+        &["cannot produce a yaw moment"],
     );
     refused(
         |v| v["rotors"]["spin"]["value"] = serde_json::json!(["cw", "cw", "ccw", "ccw"]),
