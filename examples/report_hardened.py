@@ -198,7 +198,7 @@ def repair_runs(log, workers):
         jobs.append((key, "without", with_changes(sc, sc["name"] + "--off", off)))
     s = stress("hardened-ablation-critic_scaling")
     for key in ("critic_scaling", "reward_margin"):
-        jobs.append((key, "no_penalty", with_changes(s, s["name"] + "--ell0", {C + "ell_gamma": 0.0})))
+        jobs.append((key, "no_penalty", with_changes(s, s["name"] + "--ell0", {H + "penalty_gain": 0.0})))
     jobs.append(("critic_scaling", "unconstrained", with_changes(s, s["name"] + "--unconstrained", {C + "constraint_enabled": False})))
 
     def one(job):
@@ -225,7 +225,7 @@ def trade_off_rows(log, workers):
     for af in TRADE_AIRFRAMES:
         for k1 in TRADE_K1:
             for kind in ("nominal", "roll-step"):
-                sc = with_changes(preset(f"family-{af}-{kind}"), f"family-{af}-{kind}--k1-{k1:g}", {C + "k1": [k1] * 3})
+                sc = with_changes(preset(f"family-{af}-{kind}"), f"family-{af}-{kind}--k1-{k1:g}", {H + "attitude_gain": [k1] * 3})
                 jobs.append((af, k1, kind, sc))
     with ThreadPoolExecutor(workers) as ex:
         runs = list(ex.map(lambda j: (*j, simulate_native(j[3])), jobs))

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{9c029529-80e4-3df4-4777-95c9159669e3}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{904a1b8e-3782-f5c8-6c8a-c05badd4c4f9}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FtcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -201,23 +201,23 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="k1_x" valueReference="34" description="k1 (diagonal entry 1), attitude gain of the virtual control, eq. (28). Paper: 1.23. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k1_x" valueReference="34" description="k1 (diagonal entry 1), attitude gain of the virtual control, eq. (28). Paper: 1.23. Paper law only (hardened: hardened_attitude_gain). Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Rate" start="1.23" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="k1_y" valueReference="35" description="k1 (diagonal entry 2), attitude gain of the virtual control, eq. (28). Paper: 1.23. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k1_y" valueReference="35" description="k1 (diagonal entry 2), attitude gain of the virtual control, eq. (28). Paper: 1.23. Paper law only (hardened: hardened_attitude_gain). Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Rate" start="1.23" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="k1_z" valueReference="36" description="k1 (diagonal entry 3), attitude gain of the virtual control, eq. (28). Paper: 1.23. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k1_z" valueReference="36" description="k1 (diagonal entry 3), attitude gain of the virtual control, eq. (28). Paper: 1.23. Paper law only (hardened: hardened_attitude_gain). Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Rate" start="1.23" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="ka" valueReference="37" description="k_a, rate-error gain in ω_a, eq. (41). Paper: 1.23. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ka" valueReference="37" description="k_a, rate-error gain in ω_a, eq. (41). Paper: 1.23. Paper law only (hardened: hardened_rate_gain). Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Rate" start="1.23" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="kn" valueReference="38" description="k_N, Nussbaum adaptation gain, eq. (41). Paper: 0.8. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kn" valueReference="38" description="k_N, Nussbaum adaptation gain, eq. (41). Paper: 0.8. Paper law only (hardened: hardened_adaptation_gain). Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
       <Real start="0.8" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 40 -->
@@ -233,7 +233,7 @@
       <Real start="0.05" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="ell_gamma" valueReference="42" description="lΓ, penalty gain, eq. (28). Paper: 0.15. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ell_gamma" valueReference="42" description="lΓ, penalty gain, eq. (28). Paper: 0.15. Paper law only (hardened: hardened_penalty_gain). Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact">
       <Real start="0.15" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 44 -->
@@ -261,7 +261,7 @@
       <Real declaredType="Angle" start="0.25" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="discount" valueReference="49" description="λ, discount factor, eq. (17). Paper: 0.97. Allowed: (0, 1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="discount" valueReference="49" description="λ, discount factor, eq. (17). Paper: 0.97. Paper law only (hardened: hardened_discount). Allowed: (0, 1)." causality="parameter" variability="fixed" initial="exact">
       <Real start="0.97" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 51 -->
@@ -269,7 +269,7 @@
       <Real declaredType="Time" start="0.1" min="0.0" max="100.0"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="critic_rate" valueReference="51" description="Λc, critic learning rate, eq. (25). Paper: 0.75. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="critic_rate" valueReference="51" description="Λc, critic learning rate, eq. (25). Paper: 0.75. Paper law only (hardened: hardened_critic_rate). Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact">
       <Real start="0.75" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 53 -->
@@ -297,7 +297,7 @@
       <Real start="-1.5" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="critic_rbf_width_1" valueReference="58" description="Width b1 of node 1 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="critic_rbf_width_1" valueReference="58" description="Width b1 of node 1 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Paper law only (hardened: hardened_critic_width). Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
       <Real start="10.0" min="1e-6" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 60 -->
@@ -305,7 +305,7 @@
       <Real start="-1.0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="critic_rbf_width_2" valueReference="60" description="Width b2 of node 2 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="critic_rbf_width_2" valueReference="60" description="Width b2 of node 2 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Paper law only (hardened: hardened_critic_width). Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
       <Real start="10.0" min="1e-6" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 62 -->
@@ -313,7 +313,7 @@
       <Real start="-0.5" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="critic_rbf_width_3" valueReference="62" description="Width b3 of node 3 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="critic_rbf_width_3" valueReference="62" description="Width b3 of node 3 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Paper law only (hardened: hardened_critic_width). Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
       <Real start="10.0" min="1e-6" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 64 -->
@@ -321,7 +321,7 @@
       <Real start="0.0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="critic_rbf_width_4" valueReference="64" description="Width b4 of node 4 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="critic_rbf_width_4" valueReference="64" description="Width b4 of node 4 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Paper law only (hardened: hardened_critic_width). Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
       <Real start="10.0" min="1e-6" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 66 -->
@@ -329,7 +329,7 @@
       <Real start="0.5" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="critic_rbf_width_5" valueReference="66" description="Width b5 of node 5 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="critic_rbf_width_5" valueReference="66" description="Width b5 of node 5 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Paper law only (hardened: hardened_critic_width). Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
       <Real start="10.0" min="1e-6" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 68 -->
@@ -337,7 +337,7 @@
       <Real start="1.0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="critic_rbf_width_6" valueReference="68" description="Width b6 of node 6 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="critic_rbf_width_6" valueReference="68" description="Width b6 of node 6 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Paper law only (hardened: hardened_critic_width). Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
       <Real start="10.0" min="1e-6" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 70 -->
@@ -345,7 +345,7 @@
       <Real start="1.5" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="critic_rbf_width_7" valueReference="70" description="Width b7 of node 7 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="critic_rbf_width_7" valueReference="70" description="Width b7 of node 7 of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Paper law only (hardened: hardened_critic_width). Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
       <Real start="10.0" min="1e-6" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 72 -->
@@ -441,7 +441,7 @@
       <Enumeration declaredType="PenaltyMode" start="1"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="law" valueReference="94" description="Control law: 1 = paper (eqs. (17)-(43) as printed), 2 = hardened (the paper&apos;s structure with the repairs of docs/paper-map.md)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="law" valueReference="94" description="Control law: 1 = paper (eqs. (17)-(43) as printed), 2 = hardened (the paper&apos;s structure with the repairs of docs/paper-map.md). The hardened law brings its own gains (the hardened_* parameters; k1, ka, kn, ell_gamma, discount, critic_rate, the critic widths and penalty are read by the paper law only): set only the vehicle&apos;s moment_limit (required, the authority about hover) and nominal_inertia." causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Law" start="1"/>
     </ScalarVariable>
     <!-- index 96 -->
@@ -527,6 +527,50 @@
     <!-- index 116 -->
     <ScalarVariable name="hardened_reward_margin" valueReference="115" description="Hardened law (critic_scaling): the reward κ rises from 0 at |γ| = m·b to 1 at b; 1 = as printed. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact">
       <Real start="0.8" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="hardened_attitude_gain_x" valueReference="116" description="Hardened law: k1 (entry 1) of eq. (28), an attitude bandwidth with hardened_gain_scaling. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="12.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="hardened_attitude_gain_y" valueReference="117" description="Hardened law: k1 (entry 2) of eq. (28), an attitude bandwidth with hardened_gain_scaling. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="12.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="hardened_attitude_gain_z" valueReference="118" description="Hardened law: k1 (entry 3) of eq. (28), an attitude bandwidth with hardened_gain_scaling. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="12.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="hardened_rate_gain_x" valueReference="119" description="Hardened law: k_a of eq. (41) on axis 1, a rate bandwidth with hardened_gain_scaling. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="50.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="hardened_rate_gain_y" valueReference="120" description="Hardened law: k_a of eq. (41) on axis 2, a rate bandwidth with hardened_gain_scaling. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="50.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="hardened_rate_gain_z" valueReference="121" description="Hardened law: k_a of eq. (41) on axis 3, a rate bandwidth with hardened_gain_scaling. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="50.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="hardened_adaptation_gain" valueReference="122" description="Hardened law: k_N of eq. (41); χ̇ in fractions of the authority with gain scaling. Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="20.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="hardened_penalty_gain" valueReference="123" description="Hardened law: lΓ of eq. (28); 1 = the largest penalty is k1·b. Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="hardened_discount" valueReference="124" description="Hardened law: λ, discount factor of eq. (17). Allowed: (0, 1)." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.6" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="hardened_critic_rate" valueReference="125" description="Hardened law: Λc, critic learning rate of eq. (25). Allowed: [0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="100.0" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="hardened_critic_width" valueReference="126" description="Hardened law: width of every Hc node of eq. (21), in units of the boundary. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0" min="1e-6" max="1000000.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

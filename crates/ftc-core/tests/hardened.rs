@@ -225,7 +225,7 @@ fn penalty_holds_the_constraint_critic_scaling_and_reward_margin() {
     assert!(on < 0.05 && max_on < 1.02, "repair on: {on} s outside, max {max_on} b");
     let (off, _) = outside(|p| p.hardened.critic_scaling = false);
     assert!(off > 10.0, "critic_scaling off should leave the set: {off} s");
-    let (actor, _) = outside(|p| p.ell_gamma = 0.0);
+    let (actor, _) = outside(|p| p.hardened.penalty_gain = 0.0);
     assert!(actor > 10.0, "ℓΓ = 0 (no penalty) should leave the set: {actor} s");
     let (step_reward, _) = outside(|p| p.hardened.reward_margin = 1.0);
     assert!(step_reward > 1.0, "without the margin the critic learns late: {step_reward} s");

@@ -41,7 +41,12 @@ pub const CRITIC_DELAY_CAPACITY: usize = 1024;
 /// The controller. Fixed-size, no heap; construct once, `update` every sample.
 #[derive(Debug, Clone)]
 pub struct Ftc {
+    /// The parameters as given (what [`Ftc::params`] returns).
+    given: FtcParams,
+    /// The values the law runs with, [`FtcParams::effective`].
     params: FtcParams,
+    /// k_a per axis, [`FtcParams::rate_gains`].
+    rate_gain: Vec3,
     critic: RbfEval,
     actor: RbfEval,
     /// Samples in one interval T: round(T / critic_dt), in [1, CRITIC_DELAY_CAPACITY].
@@ -85,8 +90,12 @@ struct Coordinates {
 impl Ftc {
     pub fn new(params: FtcParams) -> Result<Self, ParamError> {
         params.validate()?;
+        let given = params;
+        let params = given.effective();
         let mut c = Ftc {
+            given,
             params,
+            rate_gain: Vec3::from(given.rate_gains()),
             critic: RbfEval::new(&params.critic_rbf),
             actor: RbfEval::new(&params.actor_rbf),
             delay: 1,
@@ -144,19 +153,25 @@ impl Ftc {
         }
     }
 
+    /// The parameters as given (the law runs [`FtcParams::effective`] of them).
+    #[allow(clippy::misnamed_getters)]
     pub fn params(&self) -> &FtcParams {
-        &self.params
+        &self.given
     }
 
     /// Replace the gains live (browser sliders). Adaptive states are kept; changing
     /// `interval`, the step or the critic layer restarts the critic history.
     pub fn set_params(&mut self, params: FtcParams) -> Result<(), ParamError> {
         params.validate()?;
+        let given = params;
+        let params = given.effective();
         let delay = critic::delay_for(params.interval, self.critic_dt);
         let restart_history = delay != self.delay
             || params.critic_rbf != self.params.critic_rbf
             || params.discount != self.params.discount;
+        self.given = given;
         self.params = params;
+        self.rate_gain = Vec3::from(given.rate_gains());
         self.critic = RbfEval::new(&params.critic_rbf);
         self.actor = RbfEval::new(&params.actor_rbf);
         self.build_delay(delay);

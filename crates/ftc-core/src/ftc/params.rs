@@ -79,7 +79,8 @@ pub struct FtcParams {
     pub ablation: FtcAblation,
     /// Which law: the paper's as printed (default) or with the engineering repairs.
     pub law: Law,
-    /// |τᵢ| never exceeds this (N·m), in both laws. Default 10¹² (no practical limit).
+    /// |τᵢ| never exceeds this (N·m), in both laws. Default 10¹² (no practical limit); the
+    /// hardened law scales its gains to it and refuses the default.
     pub moment_limit: [f64; 3],
     /// Nominal principal inertia J₀ (kg·m²) from which the hardened gains scale.
     pub nominal_inertia: [f64; 3],
@@ -132,24 +133,46 @@ impl FtcParams {
         FtcParams { k1: [4.0; 3], ka: 12.0, kn: 0.8, ..FtcParams::default() }
     }
 
-    /// The hardened law with its dimensionless gains for a vehicle of nominal inertia
-    /// `inertia` (kg·m²) and actuator limit `limit` (N·m): k₁ = 12/s, k_a = 50/s. The critic
-    /// (`critic_scaling`): ℓΓ = 1 (largest penalty k₁b), H_c widths 1 in units of b, λ = 0.6
-    /// and Λc = 100 so that Γ̂ learns within about a second (the rate scales with (1 − λ)²).
+    /// The hardened law for a vehicle of nominal inertia `inertia` (kg·m²) and moment limit
+    /// `limit` (N·m); every gain is the law's own default in [`HardenedRepairs`].
     pub fn hardened(inertia: [f64; 3], limit: [f64; 3]) -> Self {
         FtcParams {
             law: Law::Hardened,
-            k1: [12.0; 3],
-            ka: 50.0,
-            kn: 20.0,
             moment_limit: limit,
             nominal_inertia: inertia,
-            penalty: PenaltyMode::Signed,
-            ell_gamma: 1.0,
-            discount: 0.6,
-            critic_rate: 100.0,
-            critic_rbf: RbfLayer { widths: [1.0; crate::types::RBF_NODES], ..RbfLayer::default() },
             ..FtcParams::default()
+        }
+    }
+
+    /// The values the law runs with. The paper's law reads every field as given. The hardened
+    /// law takes k₁, k_N, ℓΓ, λ, Λc and the H_c widths from [`HardenedRepairs`] (its own
+    /// dimensionless defaults, so selecting it is enough) and signs its penalty; the paper's
+    /// fields keep their values for a switch back.
+    pub fn effective(&self) -> FtcParams {
+        match self.law {
+            Law::Paper => *self,
+            Law::Hardened => {
+                let h = &self.hardened;
+                let widths = [h.critic_width; crate::types::RBF_NODES];
+                FtcParams {
+                    k1: h.attitude_gain,
+                    kn: h.adaptation_gain,
+                    ell_gamma: h.penalty_gain,
+                    discount: h.discount,
+                    critic_rate: h.critic_rate,
+                    critic_rbf: RbfLayer { widths, ..self.critic_rbf },
+                    penalty: PenaltyMode::Signed,
+                    ..*self
+                }
+            }
+        }
+    }
+
+    /// k_a per axis (1/s): the paper's scalar on every axis, or the hardened law's own.
+    pub fn rate_gains(&self) -> [f64; 3] {
+        match self.law {
+            Law::Paper => [self.ka; 3],
+            Law::Hardened => self.hardened.rate_gain,
         }
     }
 
@@ -169,6 +192,23 @@ impl FtcParams {
             if !chi.contains(v) {
                 let reason = "|χᵢ(0)| must not exceed chi_max";
                 return Err(ParamError { name, value: v, allowed: chi, reason });
+            }
+        }
+        // The hardened law's gains are fractions of the authority: it needs the vehicle's limit.
+        if self.law == Law::Hardened {
+            let names = crate::registry::find(&crate::registry::FTC, "moment_limit")
+                .map_or(&[][..], |e| e.spec.elements);
+            for (name, v) in names.iter().zip(self.moment_limit) {
+                if v >= MOMENT_LIMIT_MAX {
+                    return Err(ParamError {
+                        name,
+                        value: v,
+                        allowed: Range::left_open(0.0, MOMENT_LIMIT_MAX),
+                        reason: "law = hardened scales its gains to the vehicle's moment \
+                                 limit: set moment_limit to the moment the rotors can \
+                                 produce about hover (N·m), below 1e12",
+                    });
+                }
             }
         }
         // The lobe's top may not lie below its start.
@@ -266,6 +306,21 @@ pub struct HardenedRepairs {
     pub dead_zone: f64,
     /// m: with `critic_scaling`, κ of (18) rises from 0 at |γᵢ| = m bᵢ to 1 at bᵢ (1: as printed).
     pub reward_margin: f64,
+    /// k₁ of (28) under this law (1/s, a bandwidth with `gain_scaling`).
+    pub attitude_gain: [f64; 3],
+    /// k_a of (41) per axis under this law (1/s).
+    pub rate_gain: [f64; 3],
+    /// k_N of (41) under this law (χ̇ in fractions of the authority with `gain_scaling`).
+    pub adaptation_gain: f64,
+    /// ℓΓ of (28) under this law: 1 = the largest penalty is k₁ᵢ bᵢ.
+    pub penalty_gain: f64,
+    /// λ of (17) under this law.
+    pub discount: f64,
+    /// Λc of (25) under this law: Γ̂ learns within about a second (the rate scales with
+    /// (1 − λ)²).
+    pub critic_rate: f64,
+    /// Width of every H_c node of (21) under this law, in units of the boundary b.
+    pub critic_width: f64,
 }
 
 impl Default for HardenedRepairs {
@@ -282,6 +337,13 @@ impl Default for HardenedRepairs {
             max_gain: 10.0,
             dead_zone: 0.15,
             reward_margin: 0.8,
+            attitude_gain: [12.0; 3],
+            rate_gain: [50.0; 3],
+            adaptation_gain: 20.0,
+            penalty_gain: 1.0,
+            discount: 0.6,
+            critic_rate: 100.0,
+            critic_width: 1.0,
         }
     }
 }

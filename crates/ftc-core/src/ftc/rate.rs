@@ -51,9 +51,12 @@ impl Ftc {
         let phi = self.actor.features(&z3);
         let f_hat = if ab.no_actor { Vec3::zeros() } else { self.actor_weights.transpose() * phi };
         let omega_a = if ab.no_adaptive_bound {
-            -z3 * pr.ka - co.rm.transpose() * co.z2 - f_hat
+            -z3.component_mul(&self.rate_gain) - co.rm.transpose() * co.z2 - f_hat
         } else {
-            -z3 * pr.ka - robust * (psi * self.h_hat) - co.rm.transpose() * co.z2 - f_hat
+            -z3.component_mul(&self.rate_gain)
+                - robust * (psi * self.h_hat)
+                - co.rm.transpose() * co.z2
+                - f_hat
         };
         let n_gain = Vec3::from_fn(|i, _| self.gain(i));
         let raw = n_gain.component_mul(&omega_a);

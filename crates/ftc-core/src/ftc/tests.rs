@@ -401,6 +401,47 @@ fn validate_names_parameter_and_range() {
     }
 }
 
+/// The hardened law scales its gains to the moment limit: selecting it with a limit left at
+/// its default (10¹², no limit) is refused, naming the axis.
+#[test]
+fn hardened_law_refuses_an_unset_moment_limit() {
+    let unset = FtcParams { law: Law::Hardened, ..FtcParams::default() };
+    let e = Ftc::new(unset).unwrap_err();
+    assert_eq!(e.name, "moment_limit[0]");
+    assert!(e.to_string().contains("set moment_limit"), "{e}");
+    let one_unset = FtcParams { moment_limit: [10.0, 10.0, MOMENT_LIMIT_MAX], ..unset };
+    assert_eq!(Ftc::new(one_unset).unwrap_err().name, "moment_limit[2]");
+    assert!(Ftc::new(FtcParams { moment_limit: [10.0; 3], ..unset }).is_ok());
+    // The paper's law keeps its default (no practical limit).
+    assert!(Ftc::new(FtcParams::default()).is_ok());
+}
+
+/// Selecting the hardened law is enough: with only the law, the limit and J₀ set it runs
+/// its own gains, and the paper's fields are read only by the paper's law.
+#[test]
+fn hardened_law_reads_its_own_gains() {
+    let p = FtcParams::hardened([0.082, 0.0845, 0.1377], [10.0; 3]);
+    let e = p.effective();
+    let h = HardenedRepairs::default();
+    assert_eq!((e.k1, e.kn, e.ell_gamma), (h.attitude_gain, h.adaptation_gain, h.penalty_gain));
+    assert_eq!((e.discount, e.critic_rate), (h.discount, h.critic_rate));
+    assert!(e.critic_rbf.widths.iter().all(|w| *w == h.critic_width));
+    assert_eq!(p.rate_gains(), h.rate_gain);
+    // A paper gain changed under the hardened law changes nothing.
+    let mut c = Ftc::new(p).unwrap();
+    let mut d = Ftc::new(FtcParams { k1: [0.1; 3], ka: 0.1, kn: 0.1, ..p }).unwrap();
+    let m = meas([0.05, -0.02, 0.01]);
+    for _ in 0..100 {
+        let a = c.update(&m, &Reference::default(), 0.001).unwrap();
+        let b = d.update(&m, &Reference::default(), 0.001).unwrap();
+        assert_eq!(a, b);
+    }
+    // Under the paper's law every field is read as given.
+    let q = FtcParams { k1: [0.1; 3], ..FtcParams::default() };
+    assert_eq!(q.effective(), q);
+    assert_eq!(q.rate_gains(), [q.ka; 3]);
+}
+
 #[test]
 fn chi_stays_inside_its_bound_under_persistent_error() {
     let p = FtcParams { chi_max: 4.0, kn: 100.0, ..FtcParams::default() };
@@ -438,10 +479,9 @@ fn state_restores_the_delay_line_of_the_step_it_was_taken_at() {
 }
 
 fn hardened_params() -> FtcParams {
-    FtcParams {
-        critic_rbf: RbfLayer { widths: [1e6; 7], ..RbfLayer::default() },
-        ..FtcParams::hardened([0.082, 0.0845, 0.1377], [10.0; 3])
-    }
+    let mut p = FtcParams::hardened([0.082, 0.0845, 0.1377], [10.0; 3]);
+    p.hardened.critic_width = 1e6;
+    p
 }
 
 #[test]

@@ -33,7 +33,7 @@ pub static LAW: Choices = Choices {
 
 /// Every parameter of [`FtcParams`], in FMU order (later additions at the end, so value
 /// references stay).
-pub static FTC: [Param<FtcParams>; 46] = [
+pub static FTC: [Param<FtcParams>; 53] = [
     vector!(
         k1,
         3,
@@ -42,7 +42,8 @@ pub static FTC: [Param<FtcParams>; 46] = [
         "(28)",
         "1/s",
         GAIN,
-        "k1 (diagonal entry {n}), attitude gain of the virtual control, eq. (28). Paper: 1.23.",
+        "k1 (diagonal entry {n}), attitude gain of the virtual control, eq. (28). Paper: 1.23. \
+         Paper law only (hardened: hardened_attitude_gain).",
         Tuning { key: "k1", label: "attitude gain", min: 0.1, max: 10.0, step: 0.01 }
     ),
     scalar!(
@@ -52,7 +53,8 @@ pub static FTC: [Param<FtcParams>; 46] = [
         "(41)",
         "1/s",
         GAIN,
-        "k_a, rate-error gain in ω_a, eq. (41). Paper: 1.23.",
+        "k_a, rate-error gain in ω_a, eq. (41). Paper: 1.23. Paper law only (hardened: \
+         hardened_rate_gain).",
         Tuning { key: "ka", label: "rate-error gain", min: 0.1, max: 20.0, step: 0.01 }
     ),
     scalar!(
@@ -62,7 +64,8 @@ pub static FTC: [Param<FtcParams>; 46] = [
         "(41)",
         "",
         GAIN,
-        "k_N, Nussbaum adaptation gain, eq. (41). Paper: 0.8.",
+        "k_N, Nussbaum adaptation gain, eq. (41). Paper: 0.8. Paper law only (hardened: \
+         hardened_adaptation_gain).",
         Tuning { key: "kN", label: "Nussbaum adaptation gain", min: 0.01, max: 5.0, step: 0.01 }
     ),
     scalar!(
@@ -99,7 +102,8 @@ pub static FTC: [Param<FtcParams>; 46] = [
         "(28)",
         "",
         RATE,
-        "lΓ, penalty gain, eq. (28). Paper: 0.15.",
+        "lΓ, penalty gain, eq. (28). Paper: 0.15. Paper law only (hardened: \
+         hardened_penalty_gain).",
         Tuning { key: "lG", label: "constraint penalty gain", min: 0.0, max: 5.0, step: 0.01 }
     ),
     vector!(
@@ -138,7 +142,7 @@ pub static FTC: [Param<FtcParams>; 46] = [
         "(17)",
         "",
         Range::OPEN_UNIT,
-        "λ, discount factor, eq. (17). Paper: 0.97."
+        "λ, discount factor, eq. (17). Paper: 0.97. Paper law only (hardened: hardened_discount)."
     ),
     scalar!(
         interval,
@@ -157,7 +161,8 @@ pub static FTC: [Param<FtcParams>; 46] = [
         "(25)",
         "",
         RATE,
-        "Λc, critic learning rate, eq. (25). Paper: 0.75."
+        "Λc, critic learning rate, eq. (25). Paper: 0.75. Paper law only (hardened: \
+         hardened_critic_rate)."
     ),
     scalar!(
         critic_leakage,
@@ -222,7 +227,8 @@ pub static FTC: [Param<FtcParams>; 46] = [
         "(21)",
         "",
         WIDTH,
-        "Width b{n} of node {n} of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10."
+        "Width b{n} of node {n} of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Paper law only \
+         (hardened: hardened_critic_width)."
     ),
     vector!(
         actor_rbf.centres,
@@ -311,7 +317,10 @@ pub static FTC: [Param<FtcParams>; 46] = [
         "",
         "",
         "Control law: 1 = paper (eqs. (17)-(43) as printed), 2 = hardened (the paper's \
-         structure with the repairs of docs/paper-map.md).",
+         structure with the repairs of docs/paper-map.md). The hardened law brings its own \
+         gains (the hardened_* parameters; k1, ka, kn, ell_gamma, discount, critic_rate, the \
+         critic widths and penalty are read by the paper law only): set only the vehicle's \
+         moment_limit (required, the authority about hover) and nominal_inertia.",
         &LAW,
         |p| match p.law {
             Law::Paper => 0,
@@ -454,5 +463,71 @@ pub static FTC: [Param<FtcParams>; 46] = [
         Range::closed(0.0, 1.0),
         "Hardened law (critic_scaling): the reward κ rises from 0 at |γ| = m·b to 1 at b; 1 = as \
          printed."
+    ),
+    vector!(
+        hardened.attitude_gain,
+        3,
+        flat!("hardened_attitude_gain", "x", "y", "z"),
+        "k₁",
+        "(28)",
+        "1/s",
+        GAIN,
+        "Hardened law: k1 (entry {n}) of eq. (28), an attitude bandwidth with \
+         hardened_gain_scaling."
+    ),
+    vector!(
+        hardened.rate_gain,
+        3,
+        flat!("hardened_rate_gain", "x", "y", "z"),
+        "k_a",
+        "(41)",
+        "1/s",
+        GAIN,
+        "Hardened law: k_a of eq. (41) on axis {n}, a rate bandwidth with hardened_gain_scaling."
+    ),
+    scalar!(
+        hardened.adaptation_gain,
+        flat!("hardened_adaptation_gain"),
+        "k_N",
+        "(41)",
+        "",
+        GAIN,
+        "Hardened law: k_N of eq. (41); χ̇ in fractions of the authority with gain scaling."
+    ),
+    scalar!(
+        hardened.penalty_gain,
+        flat!("hardened_penalty_gain"),
+        "ℓ_Γ",
+        "(28)",
+        "",
+        RATE,
+        "Hardened law: lΓ of eq. (28); 1 = the largest penalty is k1·b."
+    ),
+    scalar!(
+        hardened.discount,
+        flat!("hardened_discount"),
+        "λ",
+        "(17)",
+        "",
+        Range::OPEN_UNIT,
+        "Hardened law: λ, discount factor of eq. (17)."
+    ),
+    scalar!(
+        hardened.critic_rate,
+        flat!("hardened_critic_rate"),
+        "Λ_c",
+        "(25)",
+        "",
+        RATE,
+        "Hardened law: Λc, critic learning rate of eq. (25)."
+    ),
+    scalar!(
+        hardened.critic_width,
+        flat!("hardened_critic_width"),
+        "b_j",
+        "(21)",
+        "",
+        WIDTH,
+        "Hardened law: width of every Hc node of eq. (21), in units of the boundary."
     ),
 ];
