@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{904a1b8e-3782-f5c8-6c8a-c05badd4c4f9}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{efc942b4-fdf0-8e36-62af-15002ab3c799}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FtcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -441,7 +441,7 @@
       <Enumeration declaredType="PenaltyMode" start="1"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="law" valueReference="94" description="Control law: 1 = paper (eqs. (17)-(43) as printed), 2 = hardened (the paper&apos;s structure with the repairs of docs/paper-map.md). The hardened law brings its own gains (the hardened_* parameters; k1, ka, kn, ell_gamma, discount, critic_rate, the critic widths and penalty are read by the paper law only): set only the vehicle&apos;s moment_limit (required, the authority about hover) and nominal_inertia." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="law" valueReference="94" description="Control law: 1 = paper (eqs. (17)-(43) as printed), 2 = hardened (the paper&apos;s structure with the repairs of docs/paper-map.md). The hardened law brings its own gains (the hardened_* parameters; k1, ka, kn, ell_gamma, discount, critic_rate, the critic widths and penalty are read by the paper law only): set only the vehicle&apos;s moment_limit (required, the authority about hover), nominal_inertia and actuator_time_constant." causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Law" start="1"/>
     </ScalarVariable>
     <!-- index 96 -->
@@ -506,7 +506,7 @@
     </ScalarVariable>
     <!-- index 111 -->
     <ScalarVariable name="hardened_dead_zone" valueReference="110" description="Hardened law: dead zone on |z₃ᵢ| for the χ and ĥ laws. Allowed: [0, 1000]." causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="AngularVelocity" start="0.15" min="0.0" max="1000.0"/>
+      <Real declaredType="AngularVelocity" start="0.3" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 112 -->
     <ScalarVariable name="ablation_no_gamma_in_actor" valueReference="111" description="Ablation: Γ̂ left out of the actor&apos;s error term of (42)-(43)." causality="parameter" variability="fixed" initial="exact">
@@ -571,6 +571,50 @@
     <!-- index 127 -->
     <ScalarVariable name="hardened_critic_width" valueReference="126" description="Hardened law: width of every Hc node of eq. (21), in units of the boundary. Allowed: (0.000001, 1000000]." causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0" min="1e-6" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="actuator_time_constant" valueReference="127" description="The vehicle&apos;s motor time constant τ_m; the hardened law bounds its rate gain by the phase margin this lag leaves. 0 = an ideal actuator. Allowed: [0, 10]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="hardened_actuator_bandwidth" valueReference="128" description="Hardened repair: k_a (and k1 with it) within the phase margin the motor lag leaves, N(χ) capped where half of it is left, robust slope at most 0.25 k_a." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="hardened_phase_margin" valueReference="129" description="Hardened law: the rate loop&apos;s phase margin at the nominal gain, in degrees (actuator_bandwidth). Allowed: (0, 89]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="60.0" min="0.0" max="89.0"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="hardened_gain_return" valueReference="130" description="Hardened repair: χ̇ gets -σ(χ - χ0), so N comes back to its start." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="hardened_gain_return_rate" valueReference="131" description="Hardened law: σ of gain_return. Allowed: [0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="0.5" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="hardened_allocation_limit" valueReference="132" description="Hardened repair: |τx|/ux + |τy|/uy ≤ 1 with roll and pitch first, yaw gets what is left (the rotors&apos; limit about hover). Off by default (a moment-level plant); on for a rotor vehicle." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="hardened_reference_shaping" valueReference="133" description="Hardened repair: the reference passes a model (s + ω_r)³ from the measured attitude; feedforward J0·(r̈ + τ_m·r⃛); yaw error wrapped." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="hardened_reference_bandwidth" valueReference="134" description="Hardened law: ω_r of reference_shaping, at most 1/actuator_time_constant and sized to the authority. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="20.0" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="hardened_disturbance_observer" valueReference="135" description="Hardened repair: an observer of J0·ω&apos; = τ_a - ω×J0·ω + d (τ_a: the command through the motor lag) and τ less its estimate d̂." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="hardened_observer_bandwidth" valueReference="136" description="Hardened law: the disturbance observer&apos;s bandwidth, at most 1/actuator_time_constant. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="50.0" min="0.0" max="1000.0"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="hardened_disturbance_share" valueReference="137" description="Hardened law: largest |d̂| as a share of moment_limit. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.5" min="0.0" max="1.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -326,7 +326,12 @@ fn family_presets() -> Vec<Scenario> {
         let id = a.id();
         let auth = a.moment_authority();
         let limit = [auth[0], auth[1], auth[2]];
-        let c = ftc(FtcParams::hardened(a.inertia(), limit));
+        let mut params = FtcParams {
+            actuator_time_constant: a.rotors().time_constant,
+            ..FtcParams::hardened(a.inertia(), limit)
+        };
+        params.hardened.allocation_limit = true;
+        let c = ftc(params);
         let d = family_disturbance(a);
         let plant = PlantParams { disturbance: d, ..a.plant_params() };
         let dist = format!(

@@ -88,7 +88,13 @@ impl Visit for FtcState {
         v.bool(&mut st.kinematics_guard)?;
         v.bool(&mut st.chi_clamped)?;
         v.u32(&mut st.rejected_updates)?;
-        v.u32(&mut st.rejected_inputs)
+        v.u32(&mut st.rejected_inputs)?;
+        let m = &mut self.shaping;
+        let o = &mut self.observer;
+        for a in [&mut m.r, &mut m.v, &mut m.a, &mut o.z, &mut o.applied] {
+            v.f64s(a.iter_mut())?;
+        }
+        Ok(())
     }
 }
 

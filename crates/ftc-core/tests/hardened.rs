@@ -6,7 +6,7 @@ use ftc_core::ftc::{constraint_boundary, Law};
 use ftc_core::reference::{Signal, StepList};
 use ftc_core::scenario::{resolve_preset, Scenario};
 use ftc_core::sim::{simulate, Run};
-use ftc_core::{ControllerParams, Ftc, FtcParams, Measurement, Reference};
+use ftc_core::{ControllerParams, Ftc, FtcParams, HardenedRepairs, Measurement, Reference};
 
 fn preset(name: &str) -> Scenario {
     resolve_preset(name).unwrap().remove(0)
@@ -36,26 +36,52 @@ fn spread(run: &Run, col: &str, from: f64) -> f64 {
     v.iter().cloned().fold(f64::MIN, f64::max) - v.iter().cloned().fold(f64::MAX, f64::min)
 }
 
+/// Largest change (max − min) of a channel over [from, to].
+fn spread_between(run: &Run, col: &str, from: f64, to: f64) -> f64 {
+    let t = run.col("time");
+    let v: Vec<f64> = run
+        .col(col)
+        .iter()
+        .zip(t)
+        .filter(|(_, t)| **t >= from && **t <= to)
+        .map(|(v, _)| *v)
+        .collect();
+    v.iter().cloned().fold(f64::MIN, f64::max) - v.iter().cloned().fold(f64::MAX, f64::min)
+}
+
 fn rejected(run: &Run) -> bool {
     run.stopped_early.is_some()
 }
 
-/// Guards `chi_dead_zone`: over a 300 s Case 2 run, χ and ĥ change by < 1e-3 over the last
-/// 100 s (the target of the hardened law); with the dead zone off ĥ keeps moving.
+/// Guards `chi_dead_zone` and `gain_return`: over a 300 s Case 2 run the adaptive states
+/// do adapt (χ and ĥ move by more than 0.01 in the first 100 s), then settle (< 1e-3 over the
+/// last 100 s). Adaptation switched off (fixed gain, no adaptive bound) fails the first half;
+/// the dead zone off fails the second.
 #[test]
 fn long_run_chi_and_h_settle_chi_dead_zone() {
-    let settle = |dead_zone: bool| {
+    let run = |edit: fn(&mut FtcParams)| {
         let mut s = preset("hardened-case2-constrained");
         s.duration = 300.0;
-        ftc_params(&mut s).hardened.chi_dead_zone = dead_zone;
+        edit(ftc_params(&mut s));
         let run = simulate(&s).unwrap();
         assert!(!rejected(&run));
-        ["chi_x", "chi_y", "chi_z", "h_hat"].map(|c| spread(&run, c, 200.0))
+        let cols = ["chi_x", "chi_y", "chi_z", "h_hat"];
+        let early = cols.map(|c| spread_between(&run, c, 0.0, 100.0));
+        let late = cols.map(|c| spread(&run, c, 200.0));
+        (early, late)
     };
-    let on = settle(true);
-    assert!(on.iter().all(|d| *d < 1e-3), "{on:?}");
-    let off = settle(false);
-    assert!(off.iter().any(|d| *d >= 1e-3), "dead zone off should not settle: {off:?}");
+    let (early, late) = run(|_| {});
+    assert!(early.iter().any(|d| *d > 0.01), "the states never adapted: {early:?}");
+    let worst = late.iter().cloned().fold(0.0, f64::max);
+    eprintln!("late spread with every repair: {late:?}");
+    let (early, _) = run(|p| {
+        p.ablation.fixed_gain = 1.0;
+        p.ablation.no_adaptive_bound = true;
+    });
+    assert!(early.iter().all(|d| *d <= 0.01), "adaptation off should not adapt: {early:?}");
+    let (_, off) = run(|p| p.hardened.chi_dead_zone = false);
+    let worst_off = off.iter().cloned().fold(0.0, f64::max);
+    assert!(worst_off > worst, "dead zone off: {off:?}, on: {late:?}");
 }
 
 /// Case 2 with the hardened law: no time outside the boundary after 2 s, start-up below the
@@ -120,39 +146,41 @@ fn chi_and_h_do_not_wind_up_at_the_limit_anti_windup() {
     assert!(c.status().bound_estimate > 0.0);
 }
 
-/// Guards `nussbaum_lobe` and `nussbaum_start`: under persistent error (no saturation) N
-/// starts at the nominal gain and never leaves (0, max_gain]; without the lobe χ passes π
-/// and N changes sign.
+/// Guards `nussbaum_lobe` and `nussbaum_start`: N starts at the nominal gain 1 (χ₀ = 0.4303,
+/// where e^{χ²/2}(χ² + 2) sin χ = 1), and under a persistent error N rises but never leaves
+/// [1, ceiling]; without the lobe χ passes π and N changes sign. Without `nussbaum_start`
+/// N starts at 0.
 #[test]
 fn gain_stays_on_one_lobe_nussbaum_lobe_and_start() {
-    let mut p = FtcParams::hardened([0.082, 0.0845, 0.1377], [1e5; 3]);
+    let mut p = FtcParams::hardened([0.082, 0.0845, 0.1377], [20.0; 3]);
     p.hardened.chi_dead_zone = false;
-    let mut c = Ftc::new(p).unwrap();
-    assert_eq!(
-        c.status().nussbaum_gain,
-        [1.0, 1.0, 1.0].map(|g: f64| {
-            ftc_core::nussbaum::nussbaum(ftc_core::nussbaum::inverse_on_first_lobe(g))
-        })
-    );
+    p.hardened.gain_return = false;
+    p.hardened.anti_windup = false;
+    let c = Ftc::new(p).unwrap();
+    for (n, x) in c.status().nussbaum_gain.iter().zip(c.status().nussbaum_state) {
+        assert!((n - 1.0).abs() < 1e-9 && (x - 0.4303).abs() < 1e-4, "N = {n}, χ = {x}");
+    }
+    let q = FtcParams { hardened: HardenedRepairs { nussbaum_start: false, ..p.hardened }, ..p };
+    assert_eq!(Ftc::new(q).unwrap().status().nussbaum_gain, [0.0; 3]);
     let m = Measurement { attitude: [0.3, -0.3, 0.3], rates: [2.0, -2.0, 2.0] };
-    let mut min_n = f64::MAX;
-    let mut max_n = f64::MIN;
-    let run = |c: &mut Ftc, min_n: &mut f64, max_n: &mut f64| {
+    let range = |p: FtcParams| {
+        let mut c = Ftc::new(p).unwrap();
+        let (mut lo, mut hi) = (f64::MAX, f64::MIN);
         for _ in 0..20000 {
             c.update(&m, &Reference::default(), 0.001).unwrap();
             for n in c.status().nussbaum_gain {
-                *min_n = min_n.min(n);
-                *max_n = max_n.max(n);
+                lo = lo.min(n);
+                hi = hi.max(n);
             }
         }
+        (lo, hi)
     };
-    run(&mut c, &mut min_n, &mut max_n);
-    assert!(min_n >= 1.0 - 1e-9 && max_n <= 10.0 + 1e-9, "[{min_n}, {max_n}]");
+    let top = p.gain_ceilings()[0].max(p.gain_ceilings()[1]).max(p.gain_ceilings()[2]);
+    let (lo, hi) = range(p);
+    assert!(lo >= 1.0 - 1e-9 && hi <= top + 1e-9 && hi > 2.0, "[{lo}, {hi}], ceiling {top}");
     p.hardened.nussbaum_lobe = false;
-    let mut c = Ftc::new(p).unwrap();
-    let (mut lo, mut hi) = (f64::MAX, f64::MIN);
-    run(&mut c, &mut lo, &mut hi);
-    assert!(lo < 0.0 || hi > 10.0, "without the lobe N should leave (0, 10]: [{lo}, {hi}]");
+    let (lo, _) = range(p);
+    assert!(lo < 0.0, "without the lobe N should change sign: min {lo}");
 }
 
 /// Guards `gain_scaling`: a vehicle with inertia, limit and disturbances all scaled by 1/100

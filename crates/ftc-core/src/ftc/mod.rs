@@ -10,18 +10,22 @@
 //! the commit of every new state that is finite.
 
 mod critic;
+mod observer;
 mod outer;
 mod params;
 mod rate;
+mod shaping;
 mod state;
 mod status;
 #[cfg(test)]
 mod tests;
 
 pub use critic::{constraint_boundary, full_interval_cost};
+pub use observer::{observer_bandwidth, DisturbanceObserver};
 pub use params::{
     FtcAblation, FtcParams, HardenedRepairs, Law, PenaltyMode, MOMENT_LIMIT_MAX, NOMINAL_GAIN_MAX,
 };
+pub use shaping::{shaping_bandwidths, wrap_angle, ReferenceModel};
 pub use state::FtcState;
 pub use status::FtcStatus;
 
@@ -47,6 +51,8 @@ pub struct Ftc {
     params: FtcParams,
     /// k_a per axis, [`FtcParams::rate_gains`].
     rate_gain: Vec3,
+    /// ω_r per axis of the reference model, [`shaping_bandwidths`].
+    shaping_bandwidth: [f64; 3],
     critic: RbfEval,
     actor: RbfEval,
     /// Samples in one interval T: round(T / critic_dt), in [1, CRITIC_DELAY_CAPACITY].
@@ -58,7 +64,7 @@ pub struct Ftc {
     /// χ₀ and the χ interval [χ_lo, χ_hi] of the hardened law's lobe (unused by the paper's).
     chi_start: f64,
     chi_lo: f64,
-    chi_hi: f64,
+    chi_hi: Vec3,
     /// Cache of the command filter's 1 − e^{−dt/τ_f} for the last (dt, τ_f): a pure function
     /// of its key, not state (the sample time rarely changes between updates).
     filter_gain_cache: (f64, f64, f64),
@@ -75,6 +81,10 @@ pub struct Ftc {
     head: usize,
     samples: u64,
     last_output: Vec3,
+    /// The hardened law's reference model (unused by the paper's).
+    shaping: ReferenceModel,
+    /// The hardened law's disturbance observer (unused by the paper's).
+    observer: DisturbanceObserver,
     status: FtcStatus,
 }
 
@@ -96,6 +106,9 @@ impl Ftc {
             given,
             params,
             rate_gain: Vec3::from(given.rate_gains()),
+            shaping_bandwidth: shaping_bandwidths(&params),
+            shaping: ReferenceModel::default(),
+            observer: DisturbanceObserver::default(),
             critic: RbfEval::new(&params.critic_rbf),
             actor: RbfEval::new(&params.actor_rbf),
             delay: 1,
@@ -104,7 +117,7 @@ impl Ftc {
             cost_shift: 1.0,
             chi_start: 0.0,
             chi_lo: 0.0,
-            chi_hi: 0.0,
+            chi_hi: Vec3::zeros(),
             filter_gain_cache: (f64::NAN, f64::NAN, f64::NAN),
             critic_weights: Weights::zeros(),
             actor_weights: Weights::zeros(),
@@ -142,6 +155,8 @@ impl Ftc {
         self.head = 0;
         self.samples = 0;
         self.last_output = Vec3::zeros();
+        self.shaping = ReferenceModel::default();
+        self.observer = DisturbanceObserver::default();
         self.status = FtcStatus {
             nussbaum_state: self.chi.into(),
             bound_estimate: self.h_hat,
@@ -172,6 +187,7 @@ impl Ftc {
         self.given = given;
         self.params = params;
         self.rate_gain = Vec3::from(given.rate_gains());
+        self.shaping_bandwidth = shaping_bandwidths(&params);
         self.critic = RbfEval::new(&params.critic_rbf);
         self.actor = RbfEval::new(&params.actor_rbf);
         self.build_delay(delay);
@@ -209,19 +225,32 @@ impl Ftc {
     ) -> Result<Moments, UpdateError> {
         let UpdateInputs { gamma, omega, gamma_c, gamma_c_dot } =
             check_update_inputs(meas, reference, dt, &mut self.status.rejected_inputs)?;
-        let co = self.coordinates(&gamma, &gamma_c);
+        let sh = self.shape_reference(&gamma, &gamma_c, &gamma_c_dot, dt);
+        let co = self.coordinates(&gamma, &sh.gamma_c);
         let cr = self.critic_step(&co, dt);
-        let vc = self.virtual_control(&co, &gamma_c_dot, &cr.penalty, dt);
-        let rl = self.rate_law(&co, &omega, &vc);
+        let vc = self.virtual_control(&co, &sh.gamma_c_dot, &cr.penalty, dt);
+        let rl = self.rate_law(&co, &omega, &vc, &sh.accel);
         let ad = self.adaptive_laws(&rl, &cr.gamma_hat, dt);
         let out = self.commit(&co, &cr, &vc, &rl, &ad);
+        if self.hardened().is_some_and(|h| h.disturbance_observer) {
+            let l = observer_bandwidth(&self.params);
+            let mut next = self.observer;
+            next.advance(&self.params, l, &omega, &out, dt);
+            if next.z.iter().chain(next.applied.iter()).all(|v| v.is_finite()) {
+                self.observer = next;
+            }
+        }
         Ok(Moments::from_vec(&out))
     }
 
     /// z₁ = γ/k_b (constraint coordinates), z₂ = γ − γc (tracking error), ℜ and ℜ⁻¹.
     fn coordinates(&self, gamma: &Vec3, gamma_c: &Vec3) -> Coordinates {
         let z1 = gamma.component_div(&Vec3::from(self.params.kb));
-        let z2 = gamma - gamma_c;
+        let mut z2 = gamma - gamma_c;
+        if self.hardened().is_some_and(|h| h.reference_shaping) {
+            // Yaw is an angle: the error is the short way round.
+            z2[2] = wrap_angle(z2[2]);
+        }
         let (rm, guard, rm_inv) = euler_rate_matrices(gamma);
         Coordinates { z1, z2, rm, rm_inv, guard }
     }
@@ -231,11 +260,13 @@ impl Ftc {
         (self.params.law == Law::Hardened).then_some(&self.params.hardened)
     }
 
-    /// χ₀ = N⁻¹(nominal gain) and χ_hi = N⁻¹(max gain) on the rising part of the first lobe.
+    /// χ₀ = N⁻¹(nominal gain) and χ_hi,i = N⁻¹(ceiling of axis i) on the rising part of the
+    /// first lobe ([`FtcParams::gain_ceilings`]).
     fn build_lobe(&mut self) {
         let h = self.params.hardened;
         self.chi_start = crate::nussbaum::inverse_on_first_lobe(h.nominal_gain);
-        self.chi_hi = crate::nussbaum::inverse_on_first_lobe(h.max_gain);
+        let top = self.given.gain_ceilings();
+        self.chi_hi = Vec3::from_fn(|i, _| crate::nussbaum::inverse_on_first_lobe(top[i]));
         self.chi_lo = if h.nussbaum_start { self.chi_start } else { 0.0 };
     }
 
@@ -328,6 +359,8 @@ impl Ftc {
             delay: self.delay,
             critic_dt: self.critic_dt,
             last_output: self.last_output,
+            shaping: self.shaping,
+            observer: self.observer,
             status: self.status,
         }
     }
@@ -357,6 +390,8 @@ impl Ftc {
         self.head = s.head % self.delay;
         self.samples = s.samples;
         self.last_output = s.last_output;
+        self.shaping = s.shaping;
+        self.observer = s.observer;
         self.status = s.status;
     }
 

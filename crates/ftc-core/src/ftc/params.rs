@@ -84,6 +84,9 @@ pub struct FtcParams {
     pub moment_limit: [f64; 3],
     /// Nominal principal inertia J₀ (kg·m²) from which the hardened gains scale.
     pub nominal_inertia: [f64; 3],
+    /// The vehicle's motor time constant τ_m (s), which bounds the hardened law's rate gain;
+    /// 0 = an ideal actuator.
+    pub actuator_time_constant: f64,
     /// The hardened law's repairs, each switchable (read only when `law = hardened`).
     pub hardened: HardenedRepairs,
 }
@@ -121,6 +124,7 @@ impl Default for FtcParams {
             law: Law::Paper,
             moment_limit: [MOMENT_LIMIT_MAX; 3],
             nominal_inertia: [0.0820, 0.0845, 0.1377],
+            actuator_time_constant: 0.0,
             hardened: HardenedRepairs::default(),
         }
     }
@@ -154,8 +158,10 @@ impl FtcParams {
             Law::Hardened => {
                 let h = &self.hardened;
                 let widths = [h.critic_width; crate::types::RBF_NODES];
+                let ka = self.rate_gains();
+                let k1 = core::array::from_fn(|i| h.attitude_gain[i] * ka[i] / h.rate_gain[i]);
                 FtcParams {
-                    k1: h.attitude_gain,
+                    k1,
                     kn: h.adaptation_gain,
                     ell_gamma: h.penalty_gain,
                     discount: h.discount,
@@ -168,12 +174,47 @@ impl FtcParams {
         }
     }
 
-    /// k_a per axis (1/s): the paper's scalar on every axis, or the hardened law's own.
+    /// k_a per axis (1/s): the paper's scalar on every axis, or the hardened law's own, with
+    /// `actuator_bandwidth` at most [`rate_gain_ceiling`] of the motor lag (k₁ follows in the
+    /// same ratio, [`FtcParams::effective`]).
     pub fn rate_gains(&self) -> [f64; 3] {
         match self.law {
             Law::Paper => [self.ka; 3],
-            Law::Hardened => self.hardened.rate_gain,
+            Law::Hardened => {
+                let h = &self.hardened;
+                let cap = if h.actuator_bandwidth {
+                    rate_gain_ceiling(
+                        h.phase_margin,
+                        self.actuator_time_constant,
+                        h.nominal_gain * (1.0 + ROBUST_SLOPE),
+                    )
+                } else {
+                    f64::INFINITY
+                };
+                h.rate_gain.map(|k| k.min(cap))
+            }
         }
+    }
+
+    /// The hardened law's ceiling on N(χᵢ) per axis: `max_gain`, and with
+    /// `actuator_bandwidth` the gain at which the rate loop keeps half the design phase
+    /// margin, [`rate_gain_ceiling`] at φ/2 over k_a; never below `nominal_gain`.
+    pub fn gain_ceilings(&self) -> [f64; 3] {
+        let h = &self.hardened;
+        let ka = self.rate_gains();
+        core::array::from_fn(|i| {
+            let lag = if h.actuator_bandwidth {
+                let top = rate_gain_ceiling(
+                    0.5 * h.phase_margin,
+                    self.actuator_time_constant,
+                    1.0 + ROBUST_SLOPE,
+                );
+                top / ka[i]
+            } else {
+                f64::INFINITY
+            };
+            h.max_gain.min(lag).max(h.nominal_gain)
+        })
     }
 
     /// Number of controller samples in one interval T.
@@ -210,6 +251,19 @@ impl FtcParams {
                     });
                 }
             }
+        }
+        // Explicit Euler of the disturbance observer: L·h ≤ 0.5.
+        let h = &self.hardened;
+        if self.law == Law::Hardened
+            && h.disturbance_observer
+            && super::observer_bandwidth(self) * self.sample_time > 0.5
+        {
+            return Err(ParamError {
+                name: "hardened.observer_bandwidth",
+                value: h.observer_bandwidth,
+                allowed: Range::left_open(0.0, 0.5 / self.sample_time),
+                reason: "hardened.observer_bandwidth·sample_time must be ≤ 0.5",
+            });
         }
         // The lobe's top may not lie below its start.
         let hr = &self.hardened;
@@ -266,6 +320,21 @@ pub const MOMENT_LIMIT_MAX: f64 = 1e12;
 /// Largest N on the first lobe of (15) is about 167 (near χ = 2.9); gains stay below it.
 pub const NOMINAL_GAIN_MAX: f64 = 150.0;
 
+/// s_r: with `actuator_bandwidth` the robust term's slope is at most s_r k_a.
+pub const ROBUST_SLOPE: f64 = 0.25;
+
+/// Largest k_a (1/s) at which a loop N k_a/(s(τ_m s + 1)) at N = `gain` keeps the phase margin
+/// `phase_margin` (degrees): G(φ)/(gain τ_m), G(φ) = cos φ/sin²φ (crossover ω τ_m = cot φ).
+/// τ_m = 0: no ceiling.
+pub fn rate_gain_ceiling(phase_margin: f64, time_constant: f64, gain: f64) -> f64 {
+    if time_constant <= 0.0 {
+        return f64::INFINITY;
+    }
+    let phi = phase_margin.to_radians();
+    let s = crate::math::sin(phi);
+    crate::math::cos(phi) / (s * s) / (gain * time_constant)
+}
+
 /// Which control law.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -306,6 +375,36 @@ pub struct HardenedRepairs {
     pub dead_zone: f64,
     /// m: with `critic_scaling`, κ of (18) rises from 0 at |γᵢ| = m bᵢ to 1 at bᵢ (1: as printed).
     pub reward_margin: f64,
+    /// k_a of (41) at most G(φ)/(N₀(1 + s_r)τ_m) with G(φ) = cos φ/sin²φ, the loop gain at
+    /// which a first-order actuator lag τ_m leaves the phase margin φ (`phase_margin`);
+    /// k₁ scales with it; N(χ) at most the gain that leaves φ/2; the robust term's slope
+    /// Ψĥ/ϑ at most s_r k_a (ϑᵢ ≥ Ψĥ/(s_r k_aᵢ)).
+    pub actuator_bandwidth: bool,
+    /// φ (degrees): the rate loop's phase margin at the nominal gain.
+    pub phase_margin: f64,
+    /// χ̇ᵢ gets −σ(χᵢ − χ₀) (σ-modification): N comes back to its start once the error is
+    /// inside the dead zone.
+    pub gain_return: bool,
+    /// σ (1/s) of `gain_return`.
+    pub gain_return_rate: f64,
+    /// The reference passes a critically damped model (s + ω_r)³ (`reference_bandwidth`, at
+    /// most 1/τ_m and sized to the authority) starting at the measured attitude; (28) tracks
+    /// its r, ṙ, τ gets J₀ℜ⁻¹(r̈ + τ_m r⃛), and the yaw error is wrapped to [−π, π).
+    pub reference_shaping: bool,
+    /// ω_r (1/s) of `reference_shaping` before its caps.
+    pub reference_bandwidth: f64,
+    /// A disturbance estimate d̂ (observer of J₀ω̇ = τ_a − ω×J₀ω + d, τ_a the command through
+    /// the actuator lag τ_m) subtracted from τ, within ±`disturbance_share`·u_max.
+    pub disturbance_observer: bool,
+    /// L (1/s), the observer's bandwidth, at most 1/τ_m.
+    pub observer_bandwidth: f64,
+    /// Largest |d̂ᵢ| as a share of uᵢ.
+    pub disturbance_share: f64,
+    /// Limit shaped like an X quadrotor's rotors: |τx|/ux + |τy|/uy ≤ 1 (roll and pitch
+    /// scaled together), yaw gets what is left, |τz| ≤ uz(1 − |τx|/ux − |τy|/uy). Off by
+    /// default: a moment-level plant (Case 2's box limits) is not shaped so; on for a rotor
+    /// vehicle whose `moment_limit` is the authority about hover (the family presets).
+    pub allocation_limit: bool,
     /// k₁ of (28) under this law (1/s, a bandwidth with `gain_scaling`).
     pub attitude_gain: [f64; 3],
     /// k_a of (41) per axis under this law (1/s).
@@ -335,8 +434,18 @@ impl Default for HardenedRepairs {
             gain_scaling: true,
             nominal_gain: 1.0,
             max_gain: 10.0,
-            dead_zone: 0.15,
+            dead_zone: 0.3,
             reward_margin: 0.8,
+            actuator_bandwidth: true,
+            phase_margin: 60.0,
+            gain_return: true,
+            gain_return_rate: 0.5,
+            allocation_limit: false,
+            disturbance_observer: true,
+            observer_bandwidth: 50.0,
+            disturbance_share: 0.5,
+            reference_shaping: true,
+            reference_bandwidth: 20.0,
             attitude_gain: [12.0; 3],
             rate_gain: [50.0; 3],
             adaptation_gain: 20.0,

@@ -8,6 +8,8 @@ use crate::math::tanh;
 use crate::nussbaum::clamp_chi;
 use crate::types::{Features, Vec3, Weights};
 
+use super::params::ROBUST_SLOPE;
+
 /// The terms of (41) at this sample.
 pub(super) struct RateLaw {
     /// z₃ = ω − ω_c, eq. (34).
@@ -40,14 +42,29 @@ pub(super) struct AdaptiveStep {
 
 impl Ftc {
     /// ω_a = −k_a z₃ − Ψ ĥ tanh(z₃/ϑ) − ℜᵀz₂ − f̂ and τ = N(χ) ω_a, eq. (41).
-    pub(super) fn rate_law(&self, co: &Coordinates, omega: &Vec3, vc: &VirtualControl) -> RateLaw {
+    pub(super) fn rate_law(
+        &self,
+        co: &Coordinates,
+        omega: &Vec3,
+        vc: &VirtualControl,
+        accel: &Vec3,
+    ) -> RateLaw {
         let pr = &self.params;
         let ab = &pr.ablation;
         let z3 = omega - vc.omega_c;
         let s = regressor(omega, &vc.omega_c_dot);
         let psi = s.norm();
         let vartheta = pr.k_vartheta / (1.0 + regressor_inf_norm(&s));
-        let robust = Vec3::from_fn(|i, _| tanh(z3[i] / vartheta));
+        let hr = self.hardened();
+        let robust = match hr {
+            // The slope Ψĥ/ϑ at most s_r k_aᵢ: the robust term adds at most that to the rate
+            // gain the actuator's phase margin was sized for.
+            Some(h) if h.actuator_bandwidth => Vec3::from_fn(|i, _| {
+                let floor = psi * self.h_hat / (ROBUST_SLOPE * self.rate_gain[i]);
+                tanh(z3[i] / vartheta.max(floor))
+            }),
+            _ => Vec3::from_fn(|i, _| tanh(z3[i] / vartheta)),
+        };
         let phi = self.actor.features(&z3);
         let f_hat = if ab.no_actor { Vec3::zeros() } else { self.actor_weights.transpose() * phi };
         let omega_a = if ab.no_adaptive_bound {
@@ -60,21 +77,27 @@ impl Ftc {
         };
         let n_gain = Vec3::from_fn(|i, _| self.gain(i));
         let raw = n_gain.component_mul(&omega_a);
-        let raw = match self.hardened() {
+        let raw = match hr {
             Some(h) if h.gain_scaling => raw.component_mul(&Vec3::from(pr.nominal_inertia)),
             _ => raw,
         };
-        // The limit; a non-finite τ passes through so that the commit refuses it.
-        let mut saturated = [false; 3];
-        let tau = Vec3::from_fn(|i, _| {
-            let l = pr.moment_limit[i];
-            saturated[i] = raw[i].abs() > l;
-            if raw[i].is_finite() {
-                raw[i].clamp(-l, l)
-            } else {
-                raw[i]
+        let raw = match hr {
+            // The shaped reference's acceleration, lead τ_m for the motor: J₀ ℜ⁻¹(r̈ + τ_m r⃛).
+            Some(h) if h.reference_shaping => {
+                raw + (co.rm_inv * accel).component_mul(&Vec3::from(pr.nominal_inertia))
             }
-        });
+            _ => raw,
+        };
+        let raw = match hr {
+            Some(h) if h.disturbance_observer => {
+                raw - self.observer.estimate(pr, super::observer_bandwidth(pr), omega)
+            }
+            _ => raw,
+        };
+        let (tau, saturated) = match hr {
+            Some(h) if h.allocation_limit => allocation_limit(&raw, &pr.moment_limit),
+            _ => box_limit(&raw, &pr.moment_limit),
+        };
         RateLaw { z3, psi, vartheta, robust, phi, f_hat, omega_a, n_gain, tau, saturated }
     }
 
@@ -87,6 +110,10 @@ impl Ftc {
         let mut chi_clamped = false;
         let hr = self.hardened();
         let windup = |i: usize| hr.is_some_and(|h| h.anti_windup) && rl.saturated[i];
+        let sigma = match hr {
+            Some(h) if h.gain_return => h.gain_return_rate,
+            _ => 0.0,
+        };
         let dead =
             |i: usize| hr.is_some_and(|h| h.chi_dead_zone) && z3[i].abs() < pr.hardened.dead_zone;
         let chi = if ab.fixed_gain > 0.0 {
@@ -102,12 +129,14 @@ impl Ftc {
                     if windup(i) || dead(i) {
                         chi_dot[i] = 0.0;
                     }
+                    // σ-modification: back toward χ₀ (N back to its start).
+                    chi_dot[i] -= sigma * (self.chi[i] - self.chi_lo);
                 }
             }
             Vec3::from_fn(|i, _| {
                 let raw = self.chi[i] + chi_dot[i] * dt;
                 let c = match hr {
-                    Some(h) if h.nussbaum_lobe => raw.clamp(self.chi_lo, self.chi_hi),
+                    Some(h) if h.nussbaum_lobe => raw.clamp(self.chi_lo, self.chi_hi[i]),
                     _ => clamp_chi(raw, pr.chi_max),
                 };
                 chi_clamped |= c != raw;
@@ -115,13 +144,19 @@ impl Ftc {
             })
         };
         let h_held = hr.is_some_and(|h| {
-            (h.anti_windup && rl.saturated.iter().any(|s| *s)) || (0..3).all(&dead)
+            (h.anti_windup && rl.saturated.iter().all(|s| *s)) || (0..3).all(&dead)
         });
+        // z₃ᵀtanh(z₃/ϑ); the hardened law sums only the axes that are neither at their limit
+        // (anti-windup) nor inside the dead zone.
+        let drive = if hr.is_some() {
+            (0..3).filter(|i| !windup(*i) && !dead(*i)).map(|i| z3[i] * rl.robust[i]).sum::<f64>()
+        } else {
+            z3.dot(&rl.robust)
+        };
         let h = if ab.no_adaptive_bound || h_held {
             self.h_hat
         } else {
-            self.h_hat
-                + (pr.eta * rl.psi * z3.dot(&rl.robust) - pr.eta * pr.h_leakage * self.h_hat) * dt
+            self.h_hat + (pr.eta * rl.psi * drive - pr.eta * pr.h_leakage * self.h_hat) * dt
         };
         let actor = if ab.no_actor {
             Weights::zeros()
@@ -140,4 +175,34 @@ impl Ftc {
         };
         AdaptiveStep { chi, chi_clamped, h, actor }
     }
+}
+
+/// |τᵢ| ≤ uᵢ on each axis alone. A non-finite τ passes through so that the commit refuses it.
+fn box_limit(raw: &Vec3, limit: &[f64; 3]) -> (Vec3, [bool; 3]) {
+    let mut saturated = [false; 3];
+    let tau = Vec3::from_fn(|i, _| {
+        let l = limit[i];
+        saturated[i] = raw[i].abs() > l;
+        if raw[i].is_finite() {
+            raw[i].clamp(-l, l)
+        } else {
+            raw[i]
+        }
+    });
+    (tau, saturated)
+}
+
+/// The rotors' limit about hover on an X quadrotor: a rotor's share is
+/// |τx|/ux + |τy|/uy + |τz|/uz of its margin. Roll and pitch keep priority (scaled together
+/// to |τx|/ux + |τy|/uy ≤ 1, so the direction of the tilt demand is kept) and yaw gets what
+/// is left.
+pub(super) fn allocation_limit(raw: &Vec3, limit: &[f64; 3]) -> (Vec3, [bool; 3]) {
+    if !raw.iter().all(|v| v.is_finite()) {
+        return (*raw, [false; 3]);
+    }
+    let share = raw[0].abs() / limit[0] + raw[1].abs() / limit[1];
+    let (scale, tilt_cut) = if share > 1.0 { (1.0 / share, true) } else { (1.0, false) };
+    let room = limit[2] * (1.0 - share.min(1.0));
+    let tau = Vec3::new(raw[0] * scale, raw[1] * scale, raw[2].clamp(-room, room));
+    (tau, [tilt_cut, tilt_cut, raw[2].abs() > room])
 }

@@ -24,5 +24,9 @@ pub struct FtcState {
     /// The step the delay line was built for (s).
     pub critic_dt: f64,
     pub last_output: Vec3,
+    /// The hardened law's reference model.
+    pub shaping: super::shaping::ReferenceModel,
+    /// The hardened law's disturbance observer.
+    pub observer: super::observer::DisturbanceObserver,
     pub status: FtcStatus,
 }

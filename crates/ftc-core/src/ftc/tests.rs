@@ -531,3 +531,69 @@ fn hardened_penalty_is_scaled_to_the_boundary() {
     // Unscaled, with κ̂c = 0 the printed penalty vanishes.
     assert_eq!(c.status().penalty, [0.0; 3]);
 }
+
+#[test]
+fn rate_gain_ceiling_hand_computed() {
+    // cos 60°/sin²60° = 0.5/0.75; over N₀(1 + s_r)τ_m = 1.25·0.05: 10.6667 1/s.
+    let k = params::rate_gain_ceiling(60.0, 0.05, 1.25);
+    assert!((k - 0.5 / 0.75 / 0.0625).abs() < 1e-9, "{k}");
+    assert_eq!(params::rate_gain_ceiling(60.0, 0.0, 1.0), f64::INFINITY);
+    // The hardened law with 50 ms motors: k_a = 10.667 on every axis, k₁ = 12·10.667/50.
+    let p = FtcParams { actuator_time_constant: 0.05, ..hardened_params() };
+    assert!(p.rate_gains().iter().all(|g| (g - 10.666_666_666_7).abs() < 1e-6));
+    assert!((p.effective().k1[0] - 12.0 * 10.666_666_666_7 / 50.0).abs() < 1e-6);
+    // Ceiling: G(30°)/(1.25·0.05·k_a) = 3.4641/(0.0625·10.6667) = 5.196.
+    assert!((p.gain_ceilings()[0] - 5.196_152_4).abs() < 1e-6, "{:?}", p.gain_ceilings());
+}
+
+#[test]
+fn allocation_limit_hand_computed() {
+    // |τx|/ux + |τy|/uy = 1.2: roll and pitch scaled by 1/1.2, nothing left for yaw.
+    let (t, s) = rate::allocation_limit(&Vec3::new(6.0, -6.0, 1.0), &[10.0, 10.0, 1.0]);
+    assert!((t - Vec3::new(5.0, -5.0, 0.0)).norm() < 1e-12, "{t}");
+    assert_eq!(s, [true, true, true]);
+    // Share 0.5: roll and pitch as asked, yaw within 0.5 uz.
+    let (t, s) = rate::allocation_limit(&Vec3::new(3.0, 2.0, -1.0), &[10.0, 10.0, 1.0]);
+    assert_eq!((t, s), (Vec3::new(3.0, 2.0, -0.5), [false, false, true]));
+}
+
+#[test]
+fn wrap_angle_hand_computed() {
+    use core::f64::consts::PI;
+    assert!((wrap_angle(1.5 * PI) + 0.5 * PI).abs() < 1e-12);
+    assert!((wrap_angle(-1.5 * PI) - 0.5 * PI).abs() < 1e-12);
+    assert!((wrap_angle(PI) + PI).abs() < 1e-12);
+    assert_eq!(wrap_angle(0.3), 0.3);
+}
+
+#[test]
+fn disturbance_observer_one_step_hand_computed() {
+    // z = 0, τ_a = 0, ω = (1, 0, 0), J₀ₓ = 0.1, L = 10, τ = (1, 0, 0), dt = 0.01, τ_m = 0:
+    // d̂ = 0 + 10·0.1·1 = 1; ż = −L(τ_a − ω×J₀ω + d̂) = −10 → z = −0.1; τ_a = τ.
+    let p =
+        FtcParams { nominal_inertia: [0.1, 0.1, 0.1], ..FtcParams::hardened([0.1; 3], [10.0; 3]) };
+    let w = Vec3::new(1.0, 0.0, 0.0);
+    let mut o = DisturbanceObserver::default();
+    assert!((o.estimate(&p, 10.0, &w)[0] - 1.0).abs() < 1e-12);
+    o.advance(&p, 10.0, &w, &Vec3::new(1.0, 0.0, 0.0), 0.01);
+    assert!((o.z[0] + 0.1).abs() < 1e-12 && o.applied[0] == 1.0, "{o:?}");
+    assert!((o.estimate(&p, 10.0, &w)[0] - 0.9).abs() < 1e-12);
+    // The share caps it: 0.5·10 N·m.
+    assert_eq!(o.estimate(&p, 10.0, &Vec3::new(100.0, 0.0, 0.0))[0], 5.0);
+}
+
+#[test]
+fn shaping_bandwidth_and_step_peak_hand_computed() {
+    // x(1 − x/2)e^{−x} at x = 2 − √2: 0.585786·0.707107·0.556677 = 0.230579.
+    let x = 2.0 - 2f64.sqrt();
+    let peak = x * (1.0 - x / 2.0) * (-x).exp();
+    assert!((peak - shaping::STEP_PEAK_ACCELERATION).abs() < 1e-12);
+    // lee, limit 10 N·m: √(0.5·(10/0.082)/(0.230579·0.119896)) = 46.97 > 20: ω_r = 20; with
+    // 80 ms motors 1/τ_m = 12.5; yaw with 0.034 N·m on 0.1377: √(0.5·0.2469/0.027645) = 2.113.
+    let p = FtcParams::hardened([0.082, 0.0845, 0.1377], [10.0, 10.0, 0.034]);
+    let w = shaping_bandwidths(&p);
+    assert_eq!(w[0], 20.0);
+    assert!((w[2] - 2.113).abs() < 1e-3, "{w:?}");
+    let q = FtcParams { actuator_time_constant: 0.08, ..p };
+    assert_eq!(shaping_bandwidths(&q)[0], 12.5);
+}

@@ -33,7 +33,7 @@ pub static LAW: Choices = Choices {
 
 /// Every parameter of [`FtcParams`], in FMU order (later additions at the end, so value
 /// references stay).
-pub static FTC: [Param<FtcParams>; 53] = [
+pub static FTC: [Param<FtcParams>; 64] = [
     vector!(
         k1,
         3,
@@ -320,7 +320,8 @@ pub static FTC: [Param<FtcParams>; 53] = [
          structure with the repairs of docs/paper-map.md). The hardened law brings its own \
          gains (the hardened_* parameters; k1, ka, kn, ell_gamma, discount, critic_rate, the \
          critic widths and penalty are read by the paper law only): set only the vehicle's \
-         moment_limit (required, the authority about hover) and nominal_inertia.",
+         moment_limit (required, the authority about hover), nominal_inertia and \
+         actuator_time_constant.",
         &LAW,
         |p| match p.law {
             Law::Paper => 0,
@@ -529,5 +530,102 @@ pub static FTC: [Param<FtcParams>; 53] = [
         "",
         WIDTH,
         "Hardened law: width of every Hc node of eq. (21), in units of the boundary."
+    ),
+    scalar!(
+        actuator_time_constant,
+        flat!("actuator_time_constant"),
+        "τ_m",
+        "",
+        "s",
+        Range::closed(0.0, 10.0),
+        "The vehicle's motor time constant τ_m; the hardened law bounds its rate gain by the \
+         phase margin this lag leaves. 0 = an ideal actuator."
+    ),
+    flag!(
+        hardened.actuator_bandwidth,
+        flat!("hardened_actuator_bandwidth"),
+        "",
+        "(41)",
+        "Hardened repair: k_a (and k1 with it) within the phase margin the motor lag leaves, \
+         N(χ) capped where half of it is left, robust slope at most 0.25 k_a."
+    ),
+    scalar!(
+        hardened.phase_margin,
+        flat!("hardened_phase_margin"),
+        "φ",
+        "(41)",
+        "",
+        Range::left_open(0.0, 89.0),
+        "Hardened law: the rate loop's phase margin at the nominal gain, in degrees \
+         (actuator_bandwidth)."
+    ),
+    flag!(
+        hardened.gain_return,
+        flat!("hardened_gain_return"),
+        "",
+        "(41)",
+        "Hardened repair: χ̇ gets -σ(χ - χ0), so N comes back to its start."
+    ),
+    scalar!(
+        hardened.gain_return_rate,
+        flat!("hardened_gain_return_rate"),
+        "σ",
+        "(41)",
+        "1/s",
+        Range::closed(0.0, 1e3),
+        "Hardened law: σ of gain_return."
+    ),
+    flag!(
+        hardened.allocation_limit,
+        flat!("hardened_allocation_limit"),
+        "",
+        "(9)",
+        "Hardened repair: |τx|/ux + |τy|/uy ≤ 1 with roll and pitch first, yaw gets what is \
+         left (the rotors' limit about hover). Off by default (a moment-level plant); on for a \
+         rotor vehicle."
+    ),
+    flag!(
+        hardened.reference_shaping,
+        flat!("hardened_reference_shaping"),
+        "",
+        "(28)",
+        "Hardened repair: the reference passes a model (s + ω_r)³ from the measured attitude; \
+         feedforward J0·(r̈ + τ_m·r⃛); yaw error wrapped."
+    ),
+    scalar!(
+        hardened.reference_bandwidth,
+        flat!("hardened_reference_bandwidth"),
+        "ω_r",
+        "(28)",
+        "1/s",
+        Range::left_open(0.0, 1e3),
+        "Hardened law: ω_r of reference_shaping, at most 1/actuator_time_constant and sized \
+         to the authority."
+    ),
+    flag!(
+        hardened.disturbance_observer,
+        flat!("hardened_disturbance_observer"),
+        "",
+        "(41)",
+        "Hardened repair: an observer of J0·ω' = τ_a - ω×J0·ω + d (τ_a: the command through \
+         the motor lag) and τ less its estimate d̂."
+    ),
+    scalar!(
+        hardened.observer_bandwidth,
+        flat!("hardened_observer_bandwidth"),
+        "L",
+        "(41)",
+        "1/s",
+        Range::left_open(0.0, 1e3),
+        "Hardened law: the disturbance observer's bandwidth, at most 1/actuator_time_constant."
+    ),
+    scalar!(
+        hardened.disturbance_share,
+        flat!("hardened_disturbance_share"),
+        "",
+        "(41)",
+        "",
+        Range::UNIT,
+        "Hardened law: largest |d̂| as a share of moment_limit."
     ),
 ];

@@ -1,0 +1,111 @@
+//! Reference shaping of the hardened law: a critically damped third-order model
+//! (s + ω_r)³ between the reference and the backstepping of (28), and the nominal
+//! feedforward J₀ ℜ⁻¹(r̈ + τ_m r⃛) it makes possible.
+
+use super::params::FtcParams;
+use crate::types::Vec3;
+
+/// Peak acceleration of the unit step response of (s + ω)³, over ω²: max of
+/// x(1 − x/2)e^{−x} at x = 2 − √2.
+pub const STEP_PEAK_ACCELERATION: f64 = 0.230_579_396_003_601_75;
+
+/// Fraction of the angular acceleration u/J₀ a step of one boundary b may ask for.
+pub const SHAPING_AUTHORITY: f64 = 0.5;
+
+/// ω_r per axis (1/s): `reference_bandwidth`, at most 1/τ_m (the motor follows with its lag
+/// compensated) and at most the ω at which a step of bᵢ peaks at `SHAPING_AUTHORITY` of
+/// uᵢ/J₀ᵢ (0.2306 b ω² ≤ 0.5 u/J₀).
+pub fn shaping_bandwidths(p: &FtcParams) -> [f64; 3] {
+    let b = super::constraint_boundary(p);
+    let h = &p.hardened;
+    let lag =
+        if p.actuator_time_constant > 0.0 { 1.0 / p.actuator_time_constant } else { f64::INFINITY };
+    core::array::from_fn(|i| {
+        let accel = p.moment_limit[i] / p.nominal_inertia[i];
+        let auth = crate::math::sqrt(SHAPING_AUTHORITY * accel / (STEP_PEAK_ACCELERATION * b[i]));
+        h.reference_bandwidth.min(lag).min(auth)
+    })
+}
+
+/// The model's state: r, ṙ, r̈ per axis.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ReferenceModel {
+    pub r: Vec3,
+    pub v: Vec3,
+    pub a: Vec3,
+}
+
+/// What the law uses of the model at this sample.
+pub(super) struct Shaped {
+    pub gamma_c: Vec3,
+    pub gamma_c_dot: Vec3,
+    /// r̈ + τ_m r⃛, the acceleration the feedforward asks for (before ℜ⁻¹ and J₀).
+    pub accel: Vec3,
+}
+
+impl ReferenceModel {
+    /// r⃛ = ω³(wrap(γc − r)) + 3ω²(γ̇c − ṙ) − 3ω r̈, explicit Euler in sub-steps of at most
+    /// 0.05/ω. Returns the state after `dt` and r⃛ at its start.
+    pub fn advance(&mut self, target: &Vec3, target_rate: &Vec3, w: &[f64; 3], dt: f64) -> Vec3 {
+        let mut jerk0 = Vec3::zeros();
+        for i in 0..3 {
+            let wi = w[i];
+            let n = crate::math::round(wi * dt / 0.05 + 0.5).max(1.0);
+            let h = dt / n;
+            let (mut r, mut v, mut a) = (self.r[i], self.v[i], self.a[i]);
+            for k in 0..n as usize {
+                let e = if i == 2 { wrap_angle(target[i] - r) } else { target[i] - r };
+                let j = wi * wi * wi * e + 3.0 * wi * wi * (target_rate[i] - v) - 3.0 * wi * a;
+                if k == 0 {
+                    jerk0[i] = j;
+                }
+                r += v * h;
+                v += a * h;
+                a += j * h;
+            }
+            (self.r[i], self.v[i], self.a[i]) = (r, v, a);
+        }
+        jerk0
+    }
+}
+
+/// x wrapped to [−π, π).
+pub fn wrap_angle(x: f64) -> f64 {
+    use core::f64::consts::PI;
+    if (-PI..PI).contains(&x) {
+        return x;
+    }
+    let t = 2.0 * PI;
+    let y = x - t * crate::math::round(x / t);
+    if y >= PI {
+        y - t
+    } else if y < -PI {
+        y + t
+    } else {
+        y
+    }
+}
+
+impl super::Ftc {
+    /// The reference the law tracks: under the hardened law with `reference_shaping` the
+    /// model's r, ṙ (starting at the measured attitude, at rest) and the feedforward
+    /// acceleration; otherwise the reference as given.
+    pub(super) fn shape_reference(
+        &mut self,
+        gamma: &Vec3,
+        gamma_c: &Vec3,
+        gamma_c_dot: &Vec3,
+        dt: f64,
+    ) -> Shaped {
+        if !self.hardened().is_some_and(|h| h.reference_shaping) {
+            return Shaped { gamma_c: *gamma_c, gamma_c_dot: *gamma_c_dot, accel: Vec3::zeros() };
+        }
+        if self.samples == 0 {
+            self.shaping = ReferenceModel { r: *gamma, ..ReferenceModel::default() };
+        }
+        let now = self.shaping;
+        let jerk = self.shaping.advance(gamma_c, gamma_c_dot, &self.shaping_bandwidth, dt);
+        let accel = now.a + jerk * self.params.actuator_time_constant;
+        Shaped { gamma_c: now.r, gamma_c_dot: now.v, accel }
+    }
+}
