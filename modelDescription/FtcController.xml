@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{efc942b4-fdf0-8e36-62af-15002ab3c799}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{6d8f3724-45fa-4146-c515-c4008c0c1143}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FtcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -615,6 +615,10 @@
     <!-- index 138 -->
     <ScalarVariable name="hardened_disturbance_share" valueReference="137" description="Hardened law: largest |d̂| as a share of moment_limit. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact">
       <Real start="0.5" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="hardened_reference_governor" valueReference="138" description="Hardened repair (with reference_shaping and the constraint on): the reference model&apos;s target kept within ±0.95·b, so a reference outside the set is held inside it." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -149,8 +149,8 @@ fn main() {
             let r = measure(&with_lag(step.clone(), tau), true);
             let settle = r.settling.map_or("not settled".to_string(), |t| format!("{t:.3}"));
             println!(
-                "| {id} | {:.1} | {}, {:.2e} ({}), {:.1} %, {:.2} | {}, {:.2e} ({}), {:.1} % | {settle}, \
-                 {:.2} |",
+                "| {id} | {:.1} | {}, {:.2e} ({}), {:.1} %, {:.2} | {}, {:.2e} ({}), {:.1} % \
+                 | {settle}, {:.2} |",
                 tau * 1e3,
                 n.bounded,
                 n.rms,

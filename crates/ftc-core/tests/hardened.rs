@@ -84,23 +84,35 @@ fn long_run_chi_and_h_settle_chi_dead_zone() {
     assert!(worst_off > worst, "dead zone off: {off:?}, on: {late:?}");
 }
 
-/// Case 2 with the hardened law: no time outside the boundary after 2 s, start-up below the
-/// boundary, commands within the 10 N·m limit (`moment_limit`).
+/// Guards `reference_governor`: Case 2 with the hardened law and the roll reference at 2.5 b
+/// from 1 s. The constrained run holds the set (≤ 0.1 s outside after 2 s); the
+/// unconstrained one (`constraint_enabled` off, the control group) and the governor off (the
+/// critic alone) do not; the command is at its limit < 5 % of the time after 2 s (a share
+/// of samples, not the clamp).
 #[test]
 fn case2_stays_inside_and_commands_within_limit() {
-    let s = preset("hardened-case2-constrained");
-    let run = simulate(&s).unwrap();
-    assert!(!rejected(&run));
-    let b = constraint_boundary(match &s.controller {
-        ControllerParams::Ftc { params } => params,
-        _ => unreachable!(),
-    });
-    for (i, c) in ["roll", "pitch", "yaw"].iter().enumerate() {
-        assert!(max_abs_over(&run, c, 0.0, s.duration) < b[i], "{c} left the set");
-    }
-    for c in ["Mx_cmd", "My_cmd", "Mz_cmd"] {
-        assert!(max_abs_over(&run, c, 0.0, s.duration) <= 10.0);
-    }
+    let fly = |constrained: bool, governor: bool| {
+        let (run, b) = critic_stress(&[(1.0, 0.2998)], |p| {
+            p.constraint_enabled = constrained;
+            p.hardened.reference_governor = governor;
+        });
+        let (out, _) = roll_outside(&run, b[0], 2.0);
+        let t = run.col("time");
+        let cols = [run.col("Mx_cmd"), run.col("My_cmd"), run.col("Mz_cmd")];
+        let n = t.iter().filter(|t| **t >= 2.0).count() as f64;
+        let at = (0..t.len())
+            .filter(|k| t[*k] >= 2.0 && (0..3).any(|i| cols[i][*k].abs() >= 0.999 * 10.0))
+            .count() as f64;
+        (out, at / n)
+    };
+    let (out, at) = fly(true, true);
+    eprintln!("constrained: {out} s outside, {at} of the time at the limit");
+    assert!(out <= 0.1 && at < 0.05, "{out} s outside, {at} at the limit");
+    let (out_free, _) = fly(false, true);
+    assert!(out_free > 10.0, "the unconstrained run should leave the set: {out_free} s");
+    let (critic_only, _) = fly(true, false);
+    eprintln!("governor off: {critic_only} s outside");
+    assert!(critic_only > 10.0, "the critic alone should not hold 2.5 b: {critic_only} s");
 }
 
 /// Guards `moment_limit` in the paper's law: with the limit equal to the plant's u_max the
@@ -222,6 +234,8 @@ fn one_set_of_gains_fits_a_scaled_vehicle_gain_scaling() {
 fn critic_stress(roll: &[(f64, f64)], edit: impl Fn(&mut FtcParams)) -> (Run, [f64; 3]) {
     let mut s = preset("hardened-case2-constrained");
     s.reference.roll = Signal::Steps { initial: 0.0, steps: StepList::from_slice(roll).unwrap() };
+    // The critic alone: the reference governor would keep these references inside the set.
+    ftc_params(&mut s).hardened.reference_governor = false;
     edit(ftc_params(&mut s));
     let b = constraint_boundary(ftc_params(&mut s));
     let run = simulate(&s).unwrap();

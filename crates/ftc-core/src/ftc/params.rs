@@ -391,6 +391,10 @@ pub struct HardenedRepairs {
     /// most 1/τ_m and sized to the authority) starting at the measured attitude; (28) tracks
     /// its r, ṙ, τ gets J₀ℜ⁻¹(r̈ + τ_m r⃛), and the yaw error is wrapped to [−π, π).
     pub reference_shaping: bool,
+    /// With `reference_shaping` and the constraint on: the model's target is kept within
+    /// ±`GOVERNOR_SHARE`·bᵢ (a reference governor), so a reference outside the set is held
+    /// just inside it without relying on the critic; references inside pass unchanged.
+    pub reference_governor: bool,
     /// ω_r (1/s) of `reference_shaping` before its caps.
     pub reference_bandwidth: f64,
     /// A disturbance estimate d̂ (observer of J₀ω̇ = τ_a − ω×J₀ω + d, τ_a the command through
@@ -445,6 +449,7 @@ impl Default for HardenedRepairs {
             observer_bandwidth: 50.0,
             disturbance_share: 0.5,
             reference_shaping: true,
+            reference_governor: true,
             reference_bandwidth: 20.0,
             attitude_gain: [12.0; 3],
             rate_gain: [50.0; 3],

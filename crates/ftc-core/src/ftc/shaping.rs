@@ -9,6 +9,9 @@ use crate::types::Vec3;
 /// x(1 − x/2)e^{−x} at x = 2 − √2.
 pub const STEP_PEAK_ACCELERATION: f64 = 0.230_579_396_003_601_75;
 
+/// The reference governor's target bound, as a share of the boundary b.
+pub const GOVERNOR_SHARE: f64 = 0.95;
+
 /// Fraction of the angular acceleration u/J₀ a step of one boundary b may ask for.
 pub const SHAPING_AUTHORITY: f64 = 0.5;
 
@@ -104,7 +107,24 @@ impl super::Ftc {
             self.shaping = ReferenceModel { r: *gamma, ..ReferenceModel::default() };
         }
         let now = self.shaping;
-        let jerk = self.shaping.advance(gamma_c, gamma_c_dot, &self.shaping_bandwidth, dt);
+        let governed =
+            self.params.constraint_enabled && self.hardened().is_some_and(|h| h.reference_governor);
+        let (target, rate) = if governed {
+            let b = super::constraint_boundary(&self.params);
+            let mut t = *gamma_c;
+            let mut r = *gamma_c_dot;
+            for i in 0..3 {
+                let m = GOVERNOR_SHARE * b[i];
+                if t[i].abs() > m {
+                    t[i] = t[i].clamp(-m, m);
+                    r[i] = 0.0;
+                }
+            }
+            (t, r)
+        } else {
+            (*gamma_c, *gamma_c_dot)
+        };
+        let jerk = self.shaping.advance(&target, &rate, &self.shaping_bandwidth, dt);
         let accel = now.a + jerk * self.params.actuator_time_constant;
         Shaped { gamma_c: now.r, gamma_c_dot: now.v, accel }
     }

@@ -597,3 +597,30 @@ fn shaping_bandwidth_and_step_peak_hand_computed() {
     let q = FtcParams { actuator_time_constant: 0.08, ..p };
     assert_eq!(shaping_bandwidths(&q)[0], 12.5);
 }
+
+/// The weight projection alone (not the clip of Γ̂ at its output) keeps the critic's raw
+/// output ŴcᵀH_c(x_c) ≥ 0 at the present state: a roll swinging between ±1.67 b trains Ŵc
+/// on both sides; the unclipped output is checked after every update.
+#[test]
+fn hardened_weight_projection_keeps_raw_critic_output_non_negative() {
+    let run = |projection: bool| {
+        let mut p = FtcParams::hardened([0.082, 0.0845, 0.1377], [10.0; 3]);
+        p.hardened.critic_projection = projection;
+        let mut c = Ftc::new(p).unwrap();
+        let b = constraint_boundary(&c.params);
+        let mut worst = f64::MAX;
+        for k in 0..6000 {
+            let t = k as f64 * 1e-3;
+            let g = [0.2 * (3.0 * t).sin(), 0.1 * (2.0 * t).cos(), 0.0];
+            c.update(&meas(g), &Reference::default(), 0.001).unwrap();
+            let xc = Vec3::new(g[0] / b[0], g[1] / b[1], g[2] / b[2]);
+            let raw = c.critic_weights.transpose() * c.critic.features(&xc);
+            worst = raw.iter().fold(worst, |w, v| w.min(*v));
+        }
+        worst
+    };
+    let on = run(true);
+    assert!(on >= -1e-12, "raw Ŵcᵀ H_c went negative with the projection: {on}");
+    let off = run(false);
+    assert!(off < -1e-3, "without the projection the raw output should go negative: {off}");
+}

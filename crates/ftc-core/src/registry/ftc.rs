@@ -33,7 +33,7 @@ pub static LAW: Choices = Choices {
 
 /// Every parameter of [`FtcParams`], in FMU order (later additions at the end, so value
 /// references stay).
-pub static FTC: [Param<FtcParams>; 64] = [
+pub static FTC: [Param<FtcParams>; 65] = [
     vector!(
         k1,
         3,
@@ -627,5 +627,13 @@ pub static FTC: [Param<FtcParams>; 64] = [
         "",
         Range::UNIT,
         "Hardened law: largest |d̂| as a share of moment_limit."
+    ),
+    flag!(
+        hardened.reference_governor,
+        flat!("hardened_reference_governor"),
+        "",
+        "(28)",
+        "Hardened repair (with reference_shaping and the constraint on): the reference model's \
+         target kept within ±0.95·b, so a reference outside the set is held inside it."
     ),
 ];
