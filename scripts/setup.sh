@@ -6,7 +6,8 @@
 #                                and a .venv with requirements-main.txt (fmpy, numpy,
 #                                matplotlib). Host FMUs are built by main.sh itself.
 #   bash scripts/setup.sh test   (the default) main, then everything scripts/test.sh needs:
-#                                requirements.txt (pytest, libcosimpy, pythonfmu, ruff, …),
+#                                requirements.txt (pytest, libcosimpy, ecospy, pythonfmu, ruff,
+#                                …) and libtbb12 for ecospy's binaries,
 #                                the wasm toolchain and Chromium, the cross toolchains, Wine
 #                                and qemu for the portable FMUs.
 set -euo pipefail
@@ -53,10 +54,15 @@ apt_install libclang-dev
 pip_install requirements-main.txt
 if [ "$PROFILE" = main ]; then exit 0; fi
 
-# --- test: the rest of the Python tools (pytest, libcosimpy, pythonfmu, ruff) ---
+# --- test: the rest of the Python tools (pytest, libcosimpy, ecospy, pythonfmu, ruff) ---
 pip_install requirements.txt
 # ldd and nm check the FMU binaries.
 apt_install binutils
+# ecospy's binaries (the `ecos` CLI, libecosc.so, proxyfmu) link libtbb.so.12. The wheel ships
+# the two executables without the execute bit, so the CLI cannot be run as installed.
+apt_install libtbb12
+chmod +x .venv/lib/python3*/site-packages/ecospy/binaries/ecos \
+  .venv/lib/python3*/site-packages/ecospy/binaries/proxyfmu
 
 # --- web toolchain (wasm target, wasm-bindgen-cli, binaryen, chromium, npm packages) ---
 # wasm-bindgen-cli must be exactly the version crates/ftc-wasm pins (no --locked: it fails here).
