@@ -1,103 +1,211 @@
-"""Scenario files (`ftc show <preset>`) → FMU parameters, run through examples/cosim.py.
+"""Scenario files (`ftc show <preset>`) → FMU start values, run through examples/cosim.py.
 
-`run_scenario(scenario)` sets every plant and controller parameter of the scenario on
-QuadrotorPlant.fmu and FtcController.fmu / SmcNdoController.fmu (AttitudeReference.fmu keeps
-its default, the paper's profile; other references are refused), lets cosim.CoSim connect and
-step them, and records the channels of `ftc_core::sim::CHANNELS`. Channels no FMU exports are
-derived the way the core defines them: `sat_*` = |τ_cmd| > u_max (plant.rs), the baseline's
+The mapping is read from the parameter registry (`ftc registry`), not written here: every
+entry of the `plant`, `ftc` and `smc_ndo` tables names the scenario path of each element
+(`rotors.effectiveness[2]`, `hardened.max_gain`) and the FMU variable that carries it
+(`rotor_effectiveness_3`, `hardened_max_gain`); a choice is the FMU's Enumeration item
+1, 2, … in the registry's order. The reference goes to AttitudeReference.fmu's profile
+parameters (`<axis>_kind`, `_initial`, `_step_count`, `_step_time_k`, `_step_value_k`,
+`_ramp_*`, `_sine_*`). A parameter the registry gains reaches the FMU without a change here.
+
+Nothing is dropped silently: `fmu_start_values(scenario)` raises `Unmappable` naming the
+field's JSON path and the reason when a field has no registry entry, its FMU lacks the
+variable, or the reference does not fit the FMU (more switch points than it has).
+
+`run_scenario(scenario)` sets those values, lets cosim.CoSim connect and step the FMUs, and
+records the channels of `ftc_core::sim::CHANNELS`. Channels no FMU exports are derived the
+way the core defines them: `sat_*` = |τ_cmd| > u_max (plant.rs), the baseline's
 `constraint_measure` = Σ (γᵢ/k_b)² with the default FTC k_b (sim.rs).
 """
 from __future__ import annotations
 
+import json
+import re
+import subprocess
 import sys
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
+from fmpy import read_model_description
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import cosim  # noqa: E402  (the FMU work's master; not edited here)
-from ftc_results import CHANNELS, default_ftc_params, preset  # noqa: E402
+from ftc_results import CHANNELS, ROOT, default_ftc_params, ensure_cli  # noqa: E402
 
 AX = "xyz"
-ECCENTRIC = {"as_printed": 1, "thrust": 2, "none": 3}
-PENALTY = {"as_printed": 1, "signed": 2}
+ANGLES = ("roll", "pitch", "yaw")
+CONTROLLERS = {"ftc": ("FtcController", "ftc"), "smc_ndo": ("SmcNdoController", "smc_ndo")}
+# Scenario fields that are not FMU parameters, and where they go instead.
+MASTER_FIELDS = {
+    "name": "label only",
+    "description": "label only",
+    "duration": "the master's stop time",
+    "step": "the master's communication step (and SmcNdoController.sample_time)",
+    "transient": "metrics only (ftc_results.metrics)",
+}
+
+
+class Unmappable(ValueError):
+    """A scenario field that no FMU parameter carries; `path` is its JSON path."""
+
+    def __init__(self, path: str, reason: str):
+        super().__init__(f"scenario field `{path}`: {reason}; the FMU backend refuses the run (use backend=\"native\")")
+        self.path = path
+        self.reason = reason
+
+
+@lru_cache(maxsize=1)
+def registry() -> dict:
+    """`ftc registry`: every parameter table with element paths and FMU names."""
+    out = subprocess.run([str(ensure_cli()), "registry"], cwd=ROOT, check=True, capture_output=True, text=True).stdout
+    return json.loads(out)
+
+
+@lru_cache(maxsize=None)
+def fmu_variables(name: str, fmu_dir: str = cosim.FMU_DIR) -> dict:
+    """{variable name: fmpy ModelVariable} of target/fmu/<name>.fmu."""
+    return {v.name: v for v in read_model_description(str(Path(fmu_dir) / f"{name}.fmu")).modelVariables}
+
+
+def leaves(node, path: str = ""):
+    """(JSON path, value) of every scalar in `node`: `a.b`, `a[2]`."""
+    if isinstance(node, dict):
+        for k, v in node.items():
+            yield from leaves(v, f"{path}.{k}" if path else k)
+    elif isinstance(node, list):
+        for i, v in enumerate(node):
+            yield from leaves(v, f"{path}[{i}]")
+    else:
+        yield path, node
+
+
+def element(params: dict, path: str):
+    """`rotors.effectiveness[2]` → params["rotors"]["effectiveness"][2] (KeyError if absent)."""
+    v = params
+    for part in path.split("."):
+        m = re.fullmatch(r"(\w+)\[(\d+)\]", part)
+        v = v[m.group(1)][int(m.group(2))] if m else v[part]
+    return v
+
+
+def table_values(table: list, params: dict, prefix: str, fmu: str) -> dict:
+    """FMU start values of `params` (a scenario's `plant` or `controller.params`) through the
+    registry `table`; every leaf of `params` must be an element of the table."""
+    fmu_vars = fmu_variables(fmu)
+    out, covered = {}, set()
+    for e in table:
+        for flat, path in zip(e["flat"], e["elements"]):
+            try:
+                v = element(params, path)
+            except (KeyError, IndexError, TypeError):
+                continue  # left out of the file: the core's default, which is the FMU's start value
+            covered.add(path)
+            if flat not in fmu_vars:
+                raise Unmappable(f"{prefix}.{path}", f"{fmu}.fmu has no variable `{flat}` (registry name of this element)")
+            if e["kind"] == "choice":
+                if v not in e["items"]:
+                    raise Unmappable(f"{prefix}.{path}", f"{v!r} is not one of {e['items']}")
+                v = e["items"].index(v) + 1  # FMI enumeration values start at 1
+            out[flat] = v
+    for path, _ in leaves(params):
+        if path not in covered:
+            raise Unmappable(f"{prefix}.{path}", f"not in the registry's parameter table of {fmu}, so no FMU variable carries it")
+    return out
+
+
+# Reference signal fields (ftc_core::Signal, serde tag `kind`) → AttitudeReference suffixes.
+SIGNAL_FIELDS = {
+    "constant": {"value": "initial"},
+    "steps": {"initial": "initial", "steps": None},
+    "ramp": {"initial": "initial", "start": "ramp_start", "slope": "ramp_slope"},
+    "sine": {"offset": "initial", "amplitude": "sine_amplitude", "frequency": "sine_frequency", "phase": "sine_phase"},
+}
+
+
+def reference_values(reference: dict) -> dict:
+    """AttitudeReference.fmu start values of a scenario's `reference`."""
+    fmu_vars = fmu_variables("AttitudeReference")
+    out = {}
+    for path, _ in leaves(reference):
+        if path.split(".")[0].split("[")[0] not in ANGLES:
+            raise Unmappable(f"reference.{path}", "AttitudeReference.fmu has a profile for roll, pitch and yaw only")
+    for axis in ANGLES:
+        if axis not in reference:
+            continue  # the default profile's axis, which is the FMU's start value
+        sig = reference[axis]
+        kinds = [it.name for it in fmu_vars[f"{axis}_kind"].declaredType.items]
+        kind = sig.get("kind")
+        if kind not in kinds or kind not in SIGNAL_FIELDS:
+            raise Unmappable(f"reference.{axis}.kind", f"{kind!r} is not a signal kind of AttitudeReference.fmu ({kinds})")
+        out[f"{axis}_kind"] = kinds.index(kind) + 1
+        for field, value in sig.items():
+            if field == "kind":
+                continue
+            if field not in SIGNAL_FIELDS[kind]:
+                raise Unmappable(f"reference.{axis}.{field}", f"not a field of a `{kind}` signal")
+            if field == "steps":
+                slots = sum(1 for n in fmu_vars if re.fullmatch(rf"{axis}_step_time_\d+", n))
+                if len(value) > slots:
+                    raise Unmappable(f"reference.{axis}.steps", f"{len(value)} switch points; AttitudeReference.fmu takes at most {slots}")
+                out[f"{axis}_step_count"] = len(value)
+                for k, (t, v) in enumerate(value, start=1):
+                    out[f"{axis}_step_time_{k}"] = t
+                    out[f"{axis}_step_value_{k}"] = v
+            else:
+                out[f"{axis}_{SIGNAL_FIELDS[kind][field]}"] = value
+    return out
+
+
+def fmu_start_values(scenario: dict) -> dict:
+    """{FMU name: {variable: start value}} for every field of the scenario, or Unmappable."""
+    reg = registry()
+    for k in scenario:
+        if k not in MASTER_FIELDS and k not in ("plant", "controller", "reference"):
+            raise Unmappable(k, "not a scenario field the FMU backend knows")
+    ctrl = scenario.get("controller", {"type": "ftc", "params": {}})
+    for k in ctrl:
+        if k not in ("type", "params"):
+            raise Unmappable(f"controller.{k}", "not a controller field the FMU backend knows")
+    if ctrl.get("type") not in CONTROLLERS:
+        raise Unmappable("controller.type", f"{ctrl.get('type')!r} has no controller FMU (one of {sorted(CONTROLLERS)})")
+    fmu, table = CONTROLLERS[ctrl["type"]]
+    values = {
+        "QuadrotorPlant": table_values(reg["plant"], scenario.get("plant", {}), "plant", "QuadrotorPlant"),
+        fmu: table_values(reg[table], ctrl.get("params", {}), "controller.params", fmu),
+        "AttitudeReference": reference_values(scenario.get("reference", {})),
+    }
+    if ctrl["type"] == "smc_ndo":
+        # The baseline's law has no sample time; its FMU holds it (registry SMC_SAMPLE_TIME).
+        values[fmu]["sample_time"] = float(scenario.get("step", 1e-3))
+    return values
 
 
 def plant_params(p: dict) -> dict:
-    out = {}
-    for i, a in enumerate(AX):
-        out[f"inertia_{a}{a}"] = p["inertia"][i]
-        out[f"com_offset_{a}"] = p["com_offset"][i]
-        out[f"effectiveness_{a}"] = p["effectiveness"][i]
-        out[f"stuck_moment_{a}"] = p["stuck_moment"][i]
-        out[f"moment_limit_{a}"] = p["moment_limit"][i]
-        out[f"disturbance_amplitude_{a}"] = p["disturbance"]["amplitude"][i]
-        out[f"disturbance_frequency_{a}"] = p["disturbance"]["frequency"][i]
-        out[f"disturbance_phase_{a}"] = p["disturbance"]["phase"][i]
-    for k, name in enumerate(["xy", "xz", "yz"]):
-        out[f"inertia_{name}"] = p["inertia_products"][k]
-    for i, a in enumerate(["roll", "pitch", "yaw"]):
-        out[f"initial_{a}"] = p["initial_attitude"][i]
-    for i, a in enumerate("pqr"):
-        out[f"initial_{a}"] = p["initial_rates"][i]
-    out.update(mass=p["mass"], com_offset_time=p["com_offset_time"], fault_time=p["fault_time"], stuck_time=p["stuck_time"],
-               disturbance_scale=p["disturbance"]["scale"], eccentric_model=ECCENTRIC[p["eccentric"]], substeps=p["substeps"])
-    return out
+    """QuadrotorPlant start values of a scenario's `plant`."""
+    return table_values(registry()["plant"], p, "plant", "QuadrotorPlant")
 
 
 def ftc_params(c: dict) -> dict:
-    out = {}
-    for i, a in enumerate(AX):
-        out[f"k1_{a}"] = c["k1"][i]
-        out[f"c_kappa_{a}"] = c["c_kappa"][i]
-        out[f"kb_{a}"] = c["kb"][i]
-        out[f"chi_initial_{a}"] = c["chi_initial"][i]
-    for layer in ("critic_rbf", "actor_rbf"):
-        for j in range(7):
-            out[f"{layer}_centre_{j + 1}"] = c[layer]["centres"][j]
-            out[f"{layer}_width_{j + 1}"] = c[layer]["widths"][j]
-    for k in ["ka", "kn", "eta", "h_leakage", "k_vartheta", "ell_gamma", "discount", "interval", "critic_rate", "critic_leakage",
-              "eta_kappa", "kappa_leakage", "actor_rate", "actor_leakage", "filter_time_constant", "chi_max", "h_initial", "sample_time"]:
-        out[k] = c[k]
-    out["constraint_enabled"] = bool(c["constraint_enabled"])
-    out["penalty"] = PENALTY[c["penalty"]]
-    return out
+    """FtcController start values of a scenario's `controller.params` (FTC)."""
+    return table_values(registry()["ftc"], c, "controller.params", "FtcController")
 
 
 def smc_params(c: dict) -> dict:
-    out = {}
-    for i, a in enumerate(AX):
-        out[f"surface_slope_{a}"] = c["surface_slope"][i]
-        out[f"reaching_gain_{a}"] = c["reaching_gain"][i]
-        out[f"switching_gain_{a}"] = c["switching_gain"][i]
-        out[f"inertia_{a}{a}"] = c["inertia"][i]
-    for k, name in enumerate(["xy", "xz", "yz"]):
-        out[f"inertia_{name}"] = c["inertia_products"][k]
-    out.update(boundary_layer=c["boundary_layer"], observer_gain=c["observer_gain"], filter_time_constant=c["filter_time_constant"])
-    return out
-
-
-_PAPER_REFERENCE = None
+    """SmcNdoController start values of a scenario's `controller.params` (SMC+NDO)."""
+    return table_values(registry()["smc_ndo"], c, "controller.params", "SmcNdoController")
 
 
 def run_scenario(scenario: dict) -> dict:
-    global _PAPER_REFERENCE
-    if _PAPER_REFERENCE is None:
-        _PAPER_REFERENCE = preset("paper-case1-dx-m4cm")["reference"]
-    if scenario["reference"] != _PAPER_REFERENCE:
-        raise ValueError(f"{scenario['name']}: only the paper's reference profile is mapped to AttitudeReference.fmu")
+    values = fmu_start_values(scenario)  # refuses before any FMU is loaded
     kind = scenario["controller"]["type"]
-    cp = scenario["controller"]["params"]
     h = float(scenario["step"])
     n = int(round(float(scenario["duration"]) / h))
-    ctrl_name = "FtcController" if kind == "ftc" else "SmcNdoController"
+    ctrl_name = CONTROLLERS[kind][0]
     with cosim.CoSim(controller=ctrl_name) as sim:
-        sim.set("QuadrotorPlant", **plant_params(scenario["plant"]))
-        if kind == "ftc":
-            sim.set(ctrl_name, **ftc_params(cp))
-        else:
-            sim.set(ctrl_name, **smc_params(dict(cp)), sample_time=h)
+        for fmu, v in values.items():
+            sim.set(fmu, **v)
         sim.initialize(0.0, float(scenario["duration"]))
         pl, ct, rf = sim.units["plant"], sim.units["controller"], sim.units["reference"]
         pre = [(c, pl, pl.out_index[c]) for c in ["roll", "pitch", "yaw", "p", "q", "r"]]

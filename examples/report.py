@@ -1171,8 +1171,8 @@ def generate(args, log):
     ftc_plots.heatmaps(res["sweep"][0], res["sweep"][1], res["sweep"][2], RECOVERED_THRESHOLD, img_dir / "sweep.png",
                        "Robustness: CoM offset × remaining effectiveness, tuned gains")
     figs["sweep"] = img_dir / "sweep.png"
-    log("Hardened law: Case 1, Case 2, vehicle family, one ablation per repair (native)")
-    res["hardened"] = report_hardened.run(img_dir, args.duration, log)
+    log(f"Hardened law: Case 1, Case 2, vehicle family ({backend}), one ablation per repair (native)")
+    res["hardened"] = report_hardened.run(img_dir, args.duration, log, backend=backend)
     figs.update(res["hardened"]["figs"])
     docs = Path(args.docs)
     rel = os.path.relpath(img_dir, docs.parent)

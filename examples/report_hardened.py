@@ -3,8 +3,11 @@
 Reruns Case 1 and Case 2 with `law = hardened` beside the paper's law, the paper's claims under
 the hardened law, the vehicle family (`family-*` presets) against the targets of the hardened
 law, a 300 s run for the settling of χ and ĥ, and one ablation per repair: the same scenario
-with that repair switched off, judged against the target the repair serves. Every run is
-native (`ftc simulate`); tests/python/test_hardened_fmu.py shows the FMUs give the same.
+with that repair switched off, judged against the target the repair serves. With the FMU
+backend (the default, as for the paper's sections) the Case 1, Case 2 and family runs go
+through the FMUs (`ftc_results.simulate(..., backend="fmu")`) and each is compared with the
+native run of the same scenario (column "= native"); the ablations, the gain-scaling and the
+k₁ rows are native (`ftc simulate`).
 """
 from __future__ import annotations
 
@@ -13,7 +16,7 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 
 import ftc_plots
-from ftc_results import AXES, boundary, fmt, metrics, preset, simulate_native, variant
+from ftc_results import AXES, CHANNELS, boundary, fmt, metrics, preset, simulate, simulate_native, variant
 
 OFFSETS = ["dx-m4cm", "dx-m1cm", "dx-p3cm", "dx-p4.5cm"]
 AIRFRAMES = ["crazyflie", "small", "iris", "lee"]
@@ -27,6 +30,7 @@ STRESS_ROLL = 0.14
 STRESS_OUT = 0.1  # s: "holds the set" = at most this long outside after 2 s (of 28 s asked outside)
 # Ablation "breaks the target" when the ablated run misses it; the rules are in REPAIRS.
 PINNED = 0.5  # a command at its limit more than half of the run is pinned (bang-bang)
+EQUAL_TOL = 1e-9  # "= native": the same tolerance as the paper's sections (examples/report.py)
 
 
 def with_changes(sc, name, changes):
@@ -258,10 +262,28 @@ def gain_scaling_rows(log, workers):
 
 # ------------------------------------------------------------------ the runs
 
-def run(img_dir, duration, log, workers=2):
+def run_checked(sc, backend):
+    """One run through `backend`; an FMU run is compared with the native run of the same
+    scenario (largest difference over every logged channel, in run["_native_diff"])."""
+    r = simulate(sc, backend=backend)
+    if backend == "fmu":
+        nat = simulate_native(sc)
+        same = len(r["time"]) == len(nat["time"])
+        r["_native_diff"] = max(float(np.max(np.abs(r[c] - nat[c]))) for c in CHANNELS) if same else float("inf")
+    return r
+
+
+def native_eq(run):
+    """The "= native" cell of a run (or a family row)."""
+    d = run.get("_native_diff", run.get("native_diff"))
+    return "—" if d is None else ("✓" if d <= EQUAL_TOL else "✗")
+
+
+def run(img_dir, duration, log, workers=2, backend="native"):
     """All runs of the section; `duration` shortens Case 1/2 (the test); the family and the
-    ablations always run in full (native, a few seconds)."""
-    res = {"case1": {}, "case2": {}, "family": [], "figs": {}}
+    ablations always run in full. `backend="fmu"` runs Case 1, Case 2 and the family through
+    the FMUs, each checked against the native run."""
+    res = {"case1": {}, "case2": {}, "family": [], "figs": {}, "backend": backend}
 
     def dur(sc):
         if duration is not None:
@@ -273,19 +295,19 @@ def run(img_dir, duration, log, workers=2):
     names += ["tuned-case2-smc-ndo", "paper-case2-smc-ndo"]
     scs = [dur(preset(n)) for n in names]
     with ThreadPoolExecutor(workers) as ex:
-        runs = list(ex.map(simulate_native, scs))
+        runs = list(ex.map(lambda sc: run_checked(sc, backend), scs))
     for sc, r in zip(scs, runs):
         key = "case1" if "case1" in sc["name"] else "case2"
         res[key][sc["name"]] = (sc, r, metrics(r, sc))
-    log(f"  hardened: Case 1 and Case 2, {len(scs)} runs")
+    log(f"  hardened: Case 1 and Case 2, {len(scs)} runs ({backend})")
     fam = [preset(f"family-{af}-{s}") for af in AIRFRAMES for s in FAMILY_SCENARIOS]
     with ThreadPoolExecutor(workers) as ex:
-        fr = list(ex.map(simulate_native, fam))
+        fr = list(ex.map(lambda sc: run_checked(sc, backend), fam))
     for sc, r in zip(fam, fr):
         m = metrics(r, sc)
         res["family"].append({"scenario": sc, "metrics": m, "at_limit": at_limit_axes(r, sc), "max_cmd": max_cmd_ratio(r, sc),
-                              "settling": settling(r) if sc["name"].endswith("roll-step") else None})
-    log(f"  hardened: vehicle family, {len(fam)} runs")
+                              "settling": settling(r) if sc["name"].endswith("roll-step") else None, "native_diff": r.get("_native_diff")})
+    log(f"  hardened: vehicle family, {len(fam)} runs ({backend})")
     # The ablations keep their full horizons even in a quick report: they are native and cheap.
     res["repairs"] = repair_runs(log, workers)
     res["gain_scaling"] = gain_scaling_rows(log, workers)
@@ -380,8 +402,8 @@ def _claims(res):
 
 
 def _family_table(res):
-    lines = ["| preset | bounded | RMS roll, pitch, yaw (rad) | target | max \\|cmd\\|/limit | time at limit (axis) | 2 % settling (s) | meets |",
-             "|---|---|---|---|---|---|---|---|"]
+    lines = ["| preset | bounded | RMS roll, pitch, yaw (rad) | target | max \\|cmd\\|/limit | time at limit (axis) | 2 % settling (s) | meets "
+             "| = native |", "|---|---|---|---|---|---|---|---|---|"]
     met = 0
     for row in res["family"]:
         sc, m = row["scenario"], row["metrics"]
@@ -400,7 +422,7 @@ def _family_table(res):
         met += ok
         st = "—" if row["settling"] is None and kind != "roll-step" else ("not settled" if row["settling"] is None else fmt(row["settling"]))
         lines.append(f"| `{sc['name']}` | {m['bounded']} | {', '.join(fmt(x) for x in m['rms_error'])} | {target} | {fmt(row['max_cmd'])} | "
-                     f"{at_limit_txt(row['at_limit'])} | {st} | {'yes' if ok else '**no**'} |")
+                     f"{at_limit_txt(row['at_limit'])} | {st} | {'yes' if ok else '**no**'} | {native_eq(row)} |")
     return lines, met
 
 
@@ -410,25 +432,38 @@ def _measure_txt(v):
     return fmt(v)
 
 
+def _backend_txt(res):
+    runs = [r for key in ("case1", "case2") for _, r, _ in res[key].values()]
+    if res.get("backend") != "fmu":
+        return ("Every run is native (`ftc simulate`); tests/python/test_fmu_backend.py shows the FMU backend gives the same "
+                "(column \"= native\": —, not compared here).")
+    worst = max([r["_native_diff"] for r in runs] + [row["native_diff"] for row in res["family"]])
+    return ("The Case 1, Case 2 and family runs go through the FMUs (FtcController.fmu / SmcNdoController.fmu, QuadrotorPlant.fmu and "
+            "AttitudeReference.fmu through fmpy, `ftc_results.simulate(..., backend=\"fmu\")`, every scenario field set through the "
+            "parameter registry) and each was rerun natively on the same scenario file: largest difference over all logged channels "
+            f"{fmt(worst)} (tolerance {EQUAL_TOL:g}; column \"= native\"). The ablations, the gain-scaling and the k₁ rows are native "
+            "(`ftc simulate`).")
+
+
 def section(res, rel):
     """Markdown of the hardened law's section."""
     L = ["## The hardened law", "",
          "`law = hardened` keeps the paper's structure and adds the repairs of docs/paper-map.md (*Hardened law*). Presets `hardened-*` "
-         "and `family-*`; all runs native (`ftc simulate`), which the FMUs match (tests/python/test_hardened_fmu.py). "
+         f"and `family-*`. {_backend_txt(res)} "
          "Each verdict below is computed from the runs by examples/report_hardened.py.", "",
          "### The paper's claims under the hardened law", "",
          "| claim | hardened law | evidence |", "|---|---|---|"]
     for c, v, e in _claims(res):
         L.append(f"| {c} | **{v}** | {e} |")
     L += ["", "### Case 1 and Case 2", "",
-          "| run | bounded | RMS roll, pitch, yaw (rad) | max \\|cmd\\| (N·m) | time outside after 2 s (s) |", "|---|---|---|---|---|"]
+          "| run | bounded | RMS roll, pitch, yaw (rad) | max \\|cmd\\| (N·m) | time outside after 2 s (s) | = native |", "|---|---|---|---|---|---|"]
     for key in ("case1", "case2"):
         for name, (sc, r, m) in res[key].items():
             if sc["controller"]["type"] != "ftc":
                 cmd = max(float(np.max(np.abs(r[c + "_cmd"]))) for c in ("Mx", "My", "Mz"))
             else:
                 cmd = max_cmd_ratio(r, sc) * sc["controller"]["params"]["moment_limit"][0]
-            L.append(f"| `{name}` | {m['bounded']} | {', '.join(fmt(x) for x in m['rms_error'])} | {fmt(cmd)} | {fmt(outside_after(r, sc)[0])} |")
+            L.append(f"| `{name}` | {m['bounded']} | {', '.join(fmt(x) for x in m['rms_error'])} | {fmt(cmd)} | {fmt(outside_after(r, sc)[0])} | {native_eq(r)} |")
     L.append("")
     for k, cap in (("hardened_case1_roll", "Case 1 roll, paper's law and hardened law"), ("hardened_case1_yaw", "Case 1 yaw"),
                    ("hardened_case2_attitude", "Case 2 attitude, hardened law with and without the constraint"),

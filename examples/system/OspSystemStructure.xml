@@ -8,51 +8,20 @@
     <Simulator name="FtcController" source="../../target/fmu/FtcController.fmu" stepSize="0.001">
       <InitialValues>
         <InitialValue variable="k1_x"><Real value="1.23"/></InitialValue>
-        <InitialValue variable="c_kappa_x"><Real value="0.23"/></InitialValue>
-        <InitialValue variable="kb_x"><Real value="0.25"/></InitialValue>
-        <InitialValue variable="chi_initial_x"><Real value="0.0"/></InitialValue>
         <InitialValue variable="k1_y"><Real value="1.23"/></InitialValue>
-        <InitialValue variable="c_kappa_y"><Real value="0.23"/></InitialValue>
-        <InitialValue variable="kb_y"><Real value="0.25"/></InitialValue>
-        <InitialValue variable="chi_initial_y"><Real value="0.0"/></InitialValue>
         <InitialValue variable="k1_z"><Real value="1.23"/></InitialValue>
-        <InitialValue variable="c_kappa_z"><Real value="0.23"/></InitialValue>
-        <InitialValue variable="kb_z"><Real value="0.25"/></InitialValue>
-        <InitialValue variable="chi_initial_z"><Real value="0.0"/></InitialValue>
-        <InitialValue variable="critic_rbf_centre_1"><Real value="-1.5"/></InitialValue>
-        <InitialValue variable="critic_rbf_width_1"><Real value="10.0"/></InitialValue>
-        <InitialValue variable="critic_rbf_centre_2"><Real value="-1.0"/></InitialValue>
-        <InitialValue variable="critic_rbf_width_2"><Real value="10.0"/></InitialValue>
-        <InitialValue variable="critic_rbf_centre_3"><Real value="-0.5"/></InitialValue>
-        <InitialValue variable="critic_rbf_width_3"><Real value="10.0"/></InitialValue>
-        <InitialValue variable="critic_rbf_centre_4"><Real value="0.0"/></InitialValue>
-        <InitialValue variable="critic_rbf_width_4"><Real value="10.0"/></InitialValue>
-        <InitialValue variable="critic_rbf_centre_5"><Real value="0.5"/></InitialValue>
-        <InitialValue variable="critic_rbf_width_5"><Real value="10.0"/></InitialValue>
-        <InitialValue variable="critic_rbf_centre_6"><Real value="1.0"/></InitialValue>
-        <InitialValue variable="critic_rbf_width_6"><Real value="10.0"/></InitialValue>
-        <InitialValue variable="critic_rbf_centre_7"><Real value="1.5"/></InitialValue>
-        <InitialValue variable="critic_rbf_width_7"><Real value="10.0"/></InitialValue>
-        <InitialValue variable="actor_rbf_centre_1"><Real value="-1.5"/></InitialValue>
-        <InitialValue variable="actor_rbf_width_1"><Real value="10.0"/></InitialValue>
-        <InitialValue variable="actor_rbf_centre_2"><Real value="-1.0"/></InitialValue>
-        <InitialValue variable="actor_rbf_width_2"><Real value="10.0"/></InitialValue>
-        <InitialValue variable="actor_rbf_centre_3"><Real value="-0.5"/></InitialValue>
-        <InitialValue variable="actor_rbf_width_3"><Real value="10.0"/></InitialValue>
-        <InitialValue variable="actor_rbf_centre_4"><Real value="0.0"/></InitialValue>
-        <InitialValue variable="actor_rbf_width_4"><Real value="10.0"/></InitialValue>
-        <InitialValue variable="actor_rbf_centre_5"><Real value="0.5"/></InitialValue>
-        <InitialValue variable="actor_rbf_width_5"><Real value="10.0"/></InitialValue>
-        <InitialValue variable="actor_rbf_centre_6"><Real value="1.0"/></InitialValue>
-        <InitialValue variable="actor_rbf_width_6"><Real value="10.0"/></InitialValue>
-        <InitialValue variable="actor_rbf_centre_7"><Real value="1.5"/></InitialValue>
-        <InitialValue variable="actor_rbf_width_7"><Real value="10.0"/></InitialValue>
         <InitialValue variable="ka"><Real value="1.23"/></InitialValue>
         <InitialValue variable="kn"><Real value="0.8"/></InitialValue>
         <InitialValue variable="eta"><Real value="0.5"/></InitialValue>
         <InitialValue variable="h_leakage"><Real value="0.01"/></InitialValue>
         <InitialValue variable="k_vartheta"><Real value="0.05"/></InitialValue>
         <InitialValue variable="ell_gamma"><Real value="0.15"/></InitialValue>
+        <InitialValue variable="c_kappa_x"><Real value="0.23"/></InitialValue>
+        <InitialValue variable="c_kappa_y"><Real value="0.23"/></InitialValue>
+        <InitialValue variable="c_kappa_z"><Real value="0.23"/></InitialValue>
+        <InitialValue variable="kb_x"><Real value="0.25"/></InitialValue>
+        <InitialValue variable="kb_y"><Real value="0.25"/></InitialValue>
+        <InitialValue variable="kb_z"><Real value="0.25"/></InitialValue>
         <InitialValue variable="discount"><Real value="0.97"/></InitialValue>
         <InitialValue variable="interval"><Real value="0.1"/></InitialValue>
         <InitialValue variable="critic_rate"><Real value="0.75"/></InitialValue>
@@ -61,56 +30,127 @@
         <InitialValue variable="kappa_leakage"><Real value="1.0"/></InitialValue>
         <InitialValue variable="actor_rate"><Real value="0.82"/></InitialValue>
         <InitialValue variable="actor_leakage"><Real value="1.23"/></InitialValue>
+        <InitialValue variable="critic_rbf_centre_1"><Real value="-1.5"/></InitialValue>
+        <InitialValue variable="critic_rbf_centre_2"><Real value="-1.0"/></InitialValue>
+        <InitialValue variable="critic_rbf_centre_3"><Real value="-0.5"/></InitialValue>
+        <InitialValue variable="critic_rbf_centre_4"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="critic_rbf_centre_5"><Real value="0.5"/></InitialValue>
+        <InitialValue variable="critic_rbf_centre_6"><Real value="1.0"/></InitialValue>
+        <InitialValue variable="critic_rbf_centre_7"><Real value="1.5"/></InitialValue>
+        <InitialValue variable="critic_rbf_width_1"><Real value="10.0"/></InitialValue>
+        <InitialValue variable="critic_rbf_width_2"><Real value="10.0"/></InitialValue>
+        <InitialValue variable="critic_rbf_width_3"><Real value="10.0"/></InitialValue>
+        <InitialValue variable="critic_rbf_width_4"><Real value="10.0"/></InitialValue>
+        <InitialValue variable="critic_rbf_width_5"><Real value="10.0"/></InitialValue>
+        <InitialValue variable="critic_rbf_width_6"><Real value="10.0"/></InitialValue>
+        <InitialValue variable="critic_rbf_width_7"><Real value="10.0"/></InitialValue>
+        <InitialValue variable="actor_rbf_centre_1"><Real value="-1.5"/></InitialValue>
+        <InitialValue variable="actor_rbf_centre_2"><Real value="-1.0"/></InitialValue>
+        <InitialValue variable="actor_rbf_centre_3"><Real value="-0.5"/></InitialValue>
+        <InitialValue variable="actor_rbf_centre_4"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="actor_rbf_centre_5"><Real value="0.5"/></InitialValue>
+        <InitialValue variable="actor_rbf_centre_6"><Real value="1.0"/></InitialValue>
+        <InitialValue variable="actor_rbf_centre_7"><Real value="1.5"/></InitialValue>
+        <InitialValue variable="actor_rbf_width_1"><Real value="10.0"/></InitialValue>
+        <InitialValue variable="actor_rbf_width_2"><Real value="10.0"/></InitialValue>
+        <InitialValue variable="actor_rbf_width_3"><Real value="10.0"/></InitialValue>
+        <InitialValue variable="actor_rbf_width_4"><Real value="10.0"/></InitialValue>
+        <InitialValue variable="actor_rbf_width_5"><Real value="10.0"/></InitialValue>
+        <InitialValue variable="actor_rbf_width_6"><Real value="10.0"/></InitialValue>
+        <InitialValue variable="actor_rbf_width_7"><Real value="10.0"/></InitialValue>
         <InitialValue variable="filter_time_constant"><Real value="0.02"/></InitialValue>
         <InitialValue variable="chi_max"><Real value="7.853981633974483"/></InitialValue>
+        <InitialValue variable="chi_initial_x"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="chi_initial_y"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="chi_initial_z"><Real value="0.0"/></InitialValue>
         <InitialValue variable="h_initial"><Real value="0.0"/></InitialValue>
         <InitialValue variable="sample_time"><Real value="0.001"/></InitialValue>
         <InitialValue variable="constraint_enabled"><Boolean value="true"/></InitialValue>
         <!-- penalty = 1 (Enumeration): the FMU's start value; OSP has no Enumeration initial value -->
+        <!-- law = 1 (Enumeration): the FMU's start value; OSP has no Enumeration initial value -->
+        <InitialValue variable="moment_limit_x"><Real value="1000000000000.0"/></InitialValue>
+        <InitialValue variable="moment_limit_y"><Real value="1000000000000.0"/></InitialValue>
+        <InitialValue variable="moment_limit_z"><Real value="1000000000000.0"/></InitialValue>
+        <InitialValue variable="nominal_inertia_x"><Real value="0.082"/></InitialValue>
+        <InitialValue variable="nominal_inertia_y"><Real value="0.0845"/></InitialValue>
+        <InitialValue variable="nominal_inertia_z"><Real value="0.1377"/></InitialValue>
+        <InitialValue variable="hardened_anti_windup"><Boolean value="true"/></InitialValue>
+        <InitialValue variable="hardened_nussbaum_start"><Boolean value="true"/></InitialValue>
+        <InitialValue variable="hardened_nussbaum_lobe"><Boolean value="true"/></InitialValue>
+        <InitialValue variable="hardened_chi_dead_zone"><Boolean value="true"/></InitialValue>
+        <InitialValue variable="hardened_critic_projection"><Boolean value="true"/></InitialValue>
+        <InitialValue variable="hardened_critic_scaling"><Boolean value="true"/></InitialValue>
+        <InitialValue variable="hardened_gain_scaling"><Boolean value="true"/></InitialValue>
+        <InitialValue variable="hardened_nominal_gain"><Real value="1.0"/></InitialValue>
+        <InitialValue variable="hardened_max_gain"><Real value="10.0"/></InitialValue>
+        <InitialValue variable="hardened_dead_zone"><Real value="0.15"/></InitialValue>
+        <InitialValue variable="ablation_no_gamma_in_actor"><Boolean value="false"/></InitialValue>
+        <InitialValue variable="ablation_no_actor"><Boolean value="false"/></InitialValue>
+        <InitialValue variable="ablation_no_adaptive_bound"><Boolean value="false"/></InitialValue>
+        <InitialValue variable="ablation_fixed_gain"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="hardened_reward_margin"><Real value="0.8"/></InitialValue>
       </InitialValues>
     </Simulator>
     <Simulator name="QuadrotorPlant" source="../../target/fmu/QuadrotorPlant.fmu" stepSize="0.001">
       <InitialValues>
         <InitialValue variable="inertia_xx"><Real value="0.082"/></InitialValue>
-        <InitialValue variable="com_offset_x"><Real value="-0.04"/></InitialValue>
-        <InitialValue variable="effectiveness_x"><Real value="0.8"/></InitialValue>
-        <InitialValue variable="stuck_moment_x"><Real value="0.0"/></InitialValue>
-        <InitialValue variable="moment_limit_x"><Real value="10.0"/></InitialValue>
-        <InitialValue variable="disturbance_amplitude_x"><Real value="2.5"/></InitialValue>
-        <InitialValue variable="disturbance_frequency_x"><Real value="3.0"/></InitialValue>
-        <InitialValue variable="disturbance_phase_x"><Real value="0.2"/></InitialValue>
         <InitialValue variable="inertia_yy"><Real value="0.0845"/></InitialValue>
-        <InitialValue variable="com_offset_y"><Real value="0.0"/></InitialValue>
-        <InitialValue variable="effectiveness_y"><Real value="0.83"/></InitialValue>
-        <InitialValue variable="stuck_moment_y"><Real value="0.0"/></InitialValue>
-        <InitialValue variable="moment_limit_y"><Real value="10.0"/></InitialValue>
-        <InitialValue variable="disturbance_amplitude_y"><Real value="5.5"/></InitialValue>
-        <InitialValue variable="disturbance_frequency_y"><Real value="4.0"/></InitialValue>
-        <InitialValue variable="disturbance_phase_y"><Real value="-0.2"/></InitialValue>
         <InitialValue variable="inertia_zz"><Real value="0.1377"/></InitialValue>
-        <InitialValue variable="com_offset_z"><Real value="0.0"/></InitialValue>
-        <InitialValue variable="effectiveness_z"><Real value="0.8"/></InitialValue>
-        <InitialValue variable="stuck_moment_z"><Real value="0.0"/></InitialValue>
-        <InitialValue variable="moment_limit_z"><Real value="10.0"/></InitialValue>
-        <InitialValue variable="disturbance_amplitude_z"><Real value="5.5"/></InitialValue>
-        <InitialValue variable="disturbance_frequency_z"><Real value="4.0"/></InitialValue>
-        <InitialValue variable="disturbance_phase_z"><Real value="0.2"/></InitialValue>
         <InitialValue variable="inertia_xy"><Real value="0.0"/></InitialValue>
         <InitialValue variable="inertia_xz"><Real value="0.0"/></InitialValue>
         <InitialValue variable="inertia_yz"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="mass"><Real value="4.34"/></InitialValue>
+        <InitialValue variable="com_offset_x"><Real value="-0.04"/></InitialValue>
+        <InitialValue variable="com_offset_y"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="com_offset_z"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="com_offset_time"><Real value="10.0"/></InitialValue>
+        <InitialValue variable="effectiveness_x"><Real value="0.8"/></InitialValue>
+        <InitialValue variable="effectiveness_y"><Real value="0.83"/></InitialValue>
+        <InitialValue variable="effectiveness_z"><Real value="0.8"/></InitialValue>
+        <InitialValue variable="fault_time"><Real value="5.0"/></InitialValue>
+        <InitialValue variable="stuck_moment_x"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="stuck_moment_y"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="stuck_moment_z"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="stuck_time"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="moment_limit_x"><Real value="10.0"/></InitialValue>
+        <InitialValue variable="moment_limit_y"><Real value="10.0"/></InitialValue>
+        <InitialValue variable="moment_limit_z"><Real value="10.0"/></InitialValue>
+        <InitialValue variable="disturbance_amplitude_x"><Real value="2.5"/></InitialValue>
+        <InitialValue variable="disturbance_amplitude_y"><Real value="5.5"/></InitialValue>
+        <InitialValue variable="disturbance_amplitude_z"><Real value="5.5"/></InitialValue>
+        <InitialValue variable="disturbance_frequency_x"><Real value="3.0"/></InitialValue>
+        <InitialValue variable="disturbance_frequency_y"><Real value="4.0"/></InitialValue>
+        <InitialValue variable="disturbance_frequency_z"><Real value="4.0"/></InitialValue>
+        <InitialValue variable="disturbance_phase_x"><Real value="0.2"/></InitialValue>
+        <InitialValue variable="disturbance_phase_y"><Real value="-0.2"/></InitialValue>
+        <InitialValue variable="disturbance_phase_z"><Real value="0.2"/></InitialValue>
+        <InitialValue variable="disturbance_scale"><Real value="1.0"/></InitialValue>
+        <!-- eccentric_model = 1 (Enumeration): the FMU's start value; OSP has no Enumeration initial value -->
         <InitialValue variable="initial_roll"><Real value="0.017"/></InitialValue>
         <InitialValue variable="initial_pitch"><Real value="0.026"/></InitialValue>
         <InitialValue variable="initial_yaw"><Real value="0.017"/></InitialValue>
         <InitialValue variable="initial_p"><Real value="0.0"/></InitialValue>
         <InitialValue variable="initial_q"><Real value="0.0"/></InitialValue>
         <InitialValue variable="initial_r"><Real value="0.0"/></InitialValue>
-        <InitialValue variable="mass"><Real value="4.34"/></InitialValue>
-        <InitialValue variable="com_offset_time"><Real value="10.0"/></InitialValue>
-        <InitialValue variable="fault_time"><Real value="5.0"/></InitialValue>
-        <InitialValue variable="stuck_time"><Real value="0.0"/></InitialValue>
-        <InitialValue variable="disturbance_scale"><Real value="1.0"/></InitialValue>
-        <!-- eccentric_model = 1 (Enumeration): the FMU's start value; OSP has no Enumeration initial value -->
         <InitialValue variable="substeps"><Integer value="1"/></InitialValue>
+        <InitialValue variable="rotor_level"><Boolean value="false"/></InitialValue>
+        <InitialValue variable="arm_length"><Real value="0.315"/></InitialValue>
+        <InitialValue variable="arm_angle"><Real value="0.7853981633974483"/></InitialValue>
+        <InitialValue variable="thrust_coefficient"><Real value="2.1280430499999997e-05"/></InitialValue>
+        <InitialValue variable="drag_coefficient"><Real value="1.70328565722e-08"/></InitialValue>
+        <InitialValue variable="rotor_speed_min"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="rotor_speed_max"><Real value="1000.0"/></InitialValue>
+        <InitialValue variable="motor_time_constant"><Real value="0.05"/></InitialValue>
+        <InitialValue variable="rotor_effectiveness_1"><Real value="1.0"/></InitialValue>
+        <InitialValue variable="rotor_effectiveness_2"><Real value="1.0"/></InitialValue>
+        <InitialValue variable="rotor_effectiveness_3"><Real value="1.0"/></InitialValue>
+        <InitialValue variable="rotor_effectiveness_4"><Real value="1.0"/></InitialValue>
+        <InitialValue variable="rotor_fault_time_1"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="rotor_fault_time_2"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="rotor_fault_time_3"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="rotor_fault_time_4"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="stuck_rotor"><Integer value="0"/></InitialValue>
+        <InitialValue variable="stuck_rotor_time"><Real value="0.0"/></InitialValue>
       </InitialValues>
     </Simulator>
     <Simulator name="AttitudeReference" source="../../target/fmu/AttitudeReference.fmu" stepSize="0.001">

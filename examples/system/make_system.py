@@ -8,6 +8,9 @@ dx = -4 cm), for masters other than the project's own (examples/cosim.py):
   examples/system/paper-case1.ssp       the SSP archive: the .ssd, resources/paper-case1.ssv
                                         and resources/*.fmu from target/fmu (git-ignored:
                                         rebuild it after `cargo xtask fmu`)
+  examples/system/paper-case1-fmi3.ssp  the same system of the FMI 3.0 FMUs (target/fmu/fmi3,
+                                        same names, value references and parameters;
+                                        git-ignored)
 
 Connections come from the FMUs' modelDescription.xml (every input takes the output of the
 same name of another FMU), parameter values from the scenario (`ftc show <preset>`) mapped
@@ -178,15 +181,26 @@ def main(argv=None):
             path.write_text(text)
     if stale:
         raise SystemExit(f"stale system files {stale}: run `python examples/system/make_system.py` and commit")
-    ssp = HERE / "paper-case1.ssp"
-    tmp = ssp.with_suffix(".ssp.tmp")
+    ssp = ssp_archive(HERE / "paper-case1.ssp", {n: FMU_DIR for n in ORDER})
+    written = [ssp]
+    if all((FMU_DIR / "fmi3" / f"{n}.fmu").exists() for n in ORDER):
+        written.append(ssp_archive(HERE / "paper-case1-fmi3.ssp", {n: FMU_DIR / "fmi3" for n in ORDER}))
+    sizes = ", ".join(f"{p.relative_to(ROOT)} ({p.stat().st_size} bytes)" for p in written)
+    print(f"make_system: {', '.join(files)} {'up to date' if args.check else 'written'}; {sizes}")
+
+
+def ssp_archive(path, fmu_dirs):
+    """Zip the checked-in .ssd and .ssv with resources/<name>.fmu from fmu_dirs[name] (one
+    folder per component, so a system may mix FMI 2.0 and FMI 3.0 FMUs of the same names)."""
+    path = Path(path)
+    tmp = path.with_name(path.name + ".tmp")
     with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
-        z.writestr("SystemStructure.ssd", files["SystemStructure.ssd"])
-        z.writestr("resources/paper-case1.ssv", files["paper-case1.ssv"])
+        z.write(HERE / "SystemStructure.ssd", "SystemStructure.ssd")
+        z.write(HERE / "paper-case1.ssv", "resources/paper-case1.ssv")
         for name in ORDER:
-            z.write(FMU_DIR / f"{name}.fmu", f"resources/{name}.fmu")
-    os.replace(tmp, ssp)
-    print(f"make_system: {', '.join(files)} {'up to date' if args.check else 'written'}; {ssp.relative_to(ROOT)} ({ssp.stat().st_size} bytes)")
+            z.write(Path(fmu_dirs[name]) / f"{name}.fmu", f"resources/{name}.fmu")
+    os.replace(tmp, path)
+    return path
 
 
 if __name__ == "__main__":

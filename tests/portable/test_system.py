@@ -110,7 +110,14 @@ def test_ssp_runs_under_fmpy(system_files):
     # fmpy reads the system's ParameterBinding but simulate_ssp applies only the parameter set
     # it is given: hand it the one the SSD binds.
     pset = read_ssv(SSP, resource="resources/paper-case1.ssv")
-    assert len(pset.parameters) == 100, len(pset.parameters)  # every plant and FTC parameter of the preset
+    # every plant and FTC parameter of the preset, as the registry maps them
+    import cosim_bridge
+    from ftc_results import preset
+
+    sc = preset("paper-case1-dx-m4cm")
+    mapped = {f"QuadrotorPlant.{k}" for k in cosim_bridge.plant_params(sc["plant"])}
+    mapped |= {f"FtcController.{k}" for k in cosim_bridge.ftc_params(sc["controller"]["params"])}
+    assert {p.name for p in pset.parameters} == mapped, len(pset.parameters)
     res = simulate_ssp(SSP, stop_time=STOP, step_size=H, parameter_set=pset)
     # fmpy records one row per step (the connector values after it) and accumulates t += h;
     # its `while time < stop_time` may add one step at the end.
