@@ -29,7 +29,7 @@ LONG_RUN, LONG_WINDOW, SETTLED = 300.0, 100.0, 1e-3
 STRESS_ROLL = 0.14
 STRESS_OUT = 0.1  # s: "holds the set" = at most this long outside after 2 s (of 28 s asked outside)
 # Ablation "breaks the target" when the ablated run misses it; the rules are in REPAIRS.
-PINNED = 0.5  # a command at its limit more than half of the run is pinned (bang-bang)
+PINNED = 0.05  # a command at its limit more than 5 % of the run is pinned (the targets' threshold)
 EQUAL_TOL = 1e-9  # "= native": the same tolerance as the paper's sections (examples/report.py)
 
 
@@ -47,7 +47,8 @@ def stress(name):
     sc = preset("hardened-case2-constrained")
     sc["reference"]["roll"] = {"kind": "steps", "initial": 0.0, "steps": [[1.0, STRESS_ROLL]]}
     sc["description"] = f"hardened Case 2 with the roll reference at {STRESS_ROLL} rad (outside the set) from 1 s"
-    return with_changes(sc, name, {})
+    # The critic alone: the reference governor would keep the reference inside the set.
+    return with_changes(sc, name, {H + "reference_governor": False})
 
 
 # Roll reference switching ±0.2 rad every second: the critic unlearns, and without the
@@ -59,7 +60,7 @@ def switching(name):
     sc = preset("hardened-case2-constrained")
     sc["reference"]["roll"] = {"kind": "steps", "initial": 0.0, "steps": SWITCHING_ROLL}
     sc["description"] = "hardened Case 2 with the roll reference switching between ±0.2 rad every second"
-    return with_changes(sc, name, {})
+    return with_changes(sc, name, {H + "reference_governor": False})
 
 
 def saturating(name):
@@ -68,8 +69,11 @@ def saturating(name):
                         {"plant.moment_limit": [6.0] * 3, C + "moment_limit": [6.0] * 3})
 
 
+OFFSET_START = 0.1  # rad on every axis at t = 0
+
+
 def offset_start(name):
-    return with_changes(preset("hardened-case2-constrained"), name, {"plant.initial_attitude": [0.1, 0.1, 0.1]})
+    return with_changes(preset("hardened-case2-constrained"), name, {"plant.initial_attitude": [OFFSET_START] * 3})
 
 
 def long_run(name):
@@ -176,9 +180,11 @@ REPAIRS = [
     ("moment_limit", "command limits", "|command| ≤ moment_limit (both laws)", lambda n: preset("hardened-case2-constrained") | {"name": n},
      {C + "moment_limit": [1e12] * 3}, _limit_measure, "max |command| / u_max (10 N·m)", lambda a, b, sc: (a <= 1.0, b <= 1.0)),
     ("anti_windup", "anti-windup", "ĥ does not wind up while the command is at its limit", saturating,
-     {H + "anti_windup": False}, _windup_measure, "ĥ at 30 s (6 N·m of authority)", lambda a, b, sc: (True, b <= 10 * max(a, 1e-9))),
+     {H + "anti_windup": False}, _windup_measure, "ĥ at 30 s (6 N·m of authority)",
+     lambda a, b, sc: (a <= 10 * max(b, 1e-9), b <= 10 * max(a, 1e-9))),
     ("nussbaum_start", "Nussbaum start χ₀", "closed loop from the first sample: |error| at 0.2 s from a 0.1 rad start", offset_start,
-     {H + "nussbaum_start": False}, _start_measure, "max |γᵢ − γcᵢ| at 0.2 s (rad)", lambda a, b, sc: (True, b <= 1.1 * a)),
+     {H + "nussbaum_start": False}, _start_measure, "max |γᵢ − γcᵢ| at 0.2 s (rad)",
+     lambda a, b, sc: (a < OFFSET_START, b < OFFSET_START)),
     ("nussbaum_lobe", "one Nussbaum lobe", "N(χ) stays in (0, max_gain]", lambda n: with_changes(saturating(n), n, {H + "anti_windup": False}),
      {H + "nussbaum_lobe": False}, _lobe_measure, "min, max N(χ) (6 N·m, anti-windup off)",
      lambda a, b, sc: tuple(x[0] > 0 and x[1] <= sc["controller"]["params"]["hardened"]["max_gain"] * (1 + 1e-9) for x in (a, b))),
