@@ -2,7 +2,7 @@
 //! that repair switched off, that the same check fails.
 #![allow(clippy::unwrap_used, clippy::panic)]
 
-use ftc_core::ftc::{constraint_boundary, Law};
+use ftc_core::ftc::constraint_boundary;
 use ftc_core::reference::{Signal, StepList};
 use ftc_core::scenario::{resolve_preset, Scenario};
 use ftc_core::sim::{simulate, Run};
@@ -195,38 +195,44 @@ fn gain_stays_on_one_lobe_nussbaum_lobe_and_start() {
     assert!(lo < 0.0, "without the lobe N should change sign: min {lo}");
 }
 
-/// Guards `gain_scaling`: a vehicle with inertia, limit and disturbances all scaled by 1/100
-/// flies the same attitude trajectory with the same dimensionless gains.
+/// Guards `gain_scaling`: a vehicle whose inertia, limit and disturbance do not scale
+/// together (J × 0.01, u_max × 0.02, d × 0.005 of Case 2's, no CoM offset) flies with the
+/// same dimensionless gains: bounded, mean RMS after 2 s < 0.01 rad (the family's nominal
+/// target), command at its limit < 5 % of the time. Without the scaling the gains act in
+/// N·m/(rad/s) on a 100 times smaller inertia and the run fails one of these.
 #[test]
 fn one_set_of_gains_fits_a_scaled_vehicle_gain_scaling() {
-    let fly = |scale: f64, gain_scaling: bool| {
+    let fly = |gain_scaling: bool| {
         let mut s = preset("hardened-case2-constrained");
-        s.duration = 5.0;
+        s.duration = 10.0;
         s.plant.com_offset = [0.0; 3];
         for i in 0..3 {
-            s.plant.inertia[i] *= scale;
-            s.plant.moment_limit[i] *= scale;
-            s.plant.disturbance.amplitude[i] *= scale;
+            s.plant.inertia[i] *= 0.01;
+            s.plant.moment_limit[i] *= 0.02;
+            s.plant.disturbance.amplitude[i] *= 0.005;
         }
+        let (inertia, limit) = (s.plant.inertia, s.plant.moment_limit);
         let p = ftc_params(&mut s);
-        p.law = Law::Hardened;
         p.hardened.gain_scaling = gain_scaling;
-        for i in 0..3 {
-            p.nominal_inertia[i] *= scale;
-            p.moment_limit[i] *= scale;
-        }
-        simulate(&s).unwrap()
+        p.nominal_inertia = inertia;
+        p.moment_limit = limit;
+        let run = simulate(&s).unwrap();
+        let m = ftc_core::metrics::compute(&run, &s);
+        let t = run.col("time");
+        let cols = [run.col("Mx_cmd"), run.col("My_cmd"), run.col("Mz_cmd")];
+        let n = t.iter().filter(|t| **t >= 2.0).count().max(1) as f64;
+        let at = (0..t.len())
+            .filter(|k| t[*k] >= 2.0 && (0..3).any(|i| cols[i][*k].abs() >= 0.999 * limit[i]))
+            .count() as f64;
+        let rms = m.rms_error.iter().sum::<f64>() / 3.0;
+        (m.bounded && !rejected(&run), rms, at / n)
     };
-    let worst = |a: &Run, b: &Run| {
-        ["roll", "pitch", "yaw"]
-            .iter()
-            .flat_map(|c| a.col(c).iter().zip(b.col(c)).map(|(x, y)| (x - y).abs()))
-            .fold(0.0, f64::max)
-    };
-    let d_on = worst(&fly(1.0, true), &fly(0.01, true));
-    assert!(d_on < 1e-6, "scaled vehicle differs by {d_on} rad");
-    let d_off = worst(&fly(1.0, false), &fly(0.01, false));
-    assert!(d_off > 1e-3, "without gain scaling the trajectories should differ: {d_off}");
+    let (bounded, rms, at) = fly(true);
+    eprintln!("gain scaling on: bounded {bounded}, RMS {rms}, at limit {at}");
+    assert!(bounded && rms < 0.01 && at < 0.05, "{bounded} {rms} {at}");
+    let (bounded, rms, at) = fly(false);
+    eprintln!("gain scaling off: bounded {bounded}, RMS {rms}, at limit {at}");
+    assert!(!bounded || rms >= 0.01 || at >= 0.05, "should fail without: {bounded} {rms} {at}");
 }
 
 /// The critic stress run: Case 2 (hardened) with the roll reference one step at 1 s to
