@@ -45,10 +45,10 @@ fn main() {
     let paper = FtcParams { law: Law::Paper, ..hard };
     let base = ns_per_update(hard, &inputs);
     println!("{:<28} {:>9}", "configuration", "ns/update");
-    println!("{:<28} {:>9.1}", "paper law, same gains", ns_per_update(paper, &inputs));
+    println!("{:<28} {:>9.1}", "paper law", ns_per_update(paper, &inputs));
     println!("{:<28} {:>9.1}", "hardened, every repair", base);
     type Off = (&'static str, fn(&mut FtcParams));
-    let offs: [Off; 7] = [
+    let offs: [Off; 12] = [
         ("anti_windup", |p| p.hardened.anti_windup = false),
         ("nussbaum_start", |p| p.hardened.nussbaum_start = false),
         ("nussbaum_lobe", |p| p.hardened.nussbaum_lobe = false),
@@ -56,6 +56,11 @@ fn main() {
         ("critic_projection", |p| p.hardened.critic_projection = false),
         ("critic_scaling", |p| p.hardened.critic_scaling = false),
         ("gain_scaling", |p| p.hardened.gain_scaling = false),
+        ("actuator_bandwidth", |p| p.hardened.actuator_bandwidth = false),
+        ("gain_return", |p| p.hardened.gain_return = false),
+        ("reference_shaping", |p| p.hardened.reference_shaping = false),
+        ("reference_governor", |p| p.hardened.reference_governor = false),
+        ("disturbance_observer", |p| p.hardened.disturbance_observer = false),
     ];
     for (name, off) in offs {
         let mut q = hard;
