@@ -118,6 +118,12 @@ def test_ssp_runs_under_fmpy(system_files):
     mapped = {f"QuadrotorPlant.{k}" for k in cosim_bridge.plant_params(sc["plant"])}
     mapped |= {f"FtcController.{k}" for k in cosim_bridge.ftc_params(sc["controller"]["params"])}
     assert {p.name for p in pset.parameters} == mapped, len(pset.parameters)
+    # fmpy 0.3.32's read_ssv keeps a Boolean value as the text "true"/"false", which its
+    # master then sets as bool(text): "false" would switch rotor_level on. Hand it booleans.
+    for p in pset.parameters:
+        if p.type == "Boolean":
+            assert p.value in ("true", "false"), (p.name, p.value)
+            p.value = p.value == "true"
     res = simulate_ssp(SSP, stop_time=STOP, step_size=H, parameter_set=pset)
     # fmpy records one row per step (the connector values after it) and accumulates t += h;
     # its `while time < stop_time` may add one step at the end.
