@@ -128,6 +128,10 @@ def test_hardened_section_every_repair_breaks_its_target_without_it(report):
     assert len(claims) == 6
     family = [l for l in lines if l.startswith("| `family-")]
     assert len(family) == 20
+    # Case 1, Case 2 and the family run through the FMUs, each equal to its native run.
+    runs = [l for l in lines if re.match(r"\| `(paper|hardened|tuned|family)-", l)]
+    assert len(runs) == 14 + 20
+    assert all(l.rstrip().endswith("| ✓ |") for l in runs), [l for l in runs if not l.rstrip().endswith("| ✓ |")]
     repairs = {"moment_limit", "anti_windup", "nussbaum_start", "nussbaum_lobe", "chi_dead_zone", "critic_projection",
                "reward_margin", "critic_scaling", "gain_scaling"}
     rows = {m.group(1): l for l in lines if (m := re.match(r"\| [^|]*\(`([a-z_]+)`\) \|", l))}
