@@ -89,6 +89,17 @@
         <InitialValue variable="ablation_no_adaptive_bound"><Boolean value="false"/></InitialValue>
         <InitialValue variable="ablation_fixed_gain"><Real value="0.0"/></InitialValue>
         <InitialValue variable="hardened_reward_margin"><Real value="0.8"/></InitialValue>
+        <InitialValue variable="hardened_attitude_gain_x"><Real value="12.0"/></InitialValue>
+        <InitialValue variable="hardened_attitude_gain_y"><Real value="12.0"/></InitialValue>
+        <InitialValue variable="hardened_attitude_gain_z"><Real value="12.0"/></InitialValue>
+        <InitialValue variable="hardened_rate_gain_x"><Real value="50.0"/></InitialValue>
+        <InitialValue variable="hardened_rate_gain_y"><Real value="50.0"/></InitialValue>
+        <InitialValue variable="hardened_rate_gain_z"><Real value="50.0"/></InitialValue>
+        <InitialValue variable="hardened_adaptation_gain"><Real value="20.0"/></InitialValue>
+        <InitialValue variable="hardened_penalty_gain"><Real value="1.0"/></InitialValue>
+        <InitialValue variable="hardened_discount"><Real value="0.6"/></InitialValue>
+        <InitialValue variable="hardened_critic_rate"><Real value="100.0"/></InitialValue>
+        <InitialValue variable="hardened_critic_width"><Real value="1.0"/></InitialValue>
       </InitialValues>
     </Simulator>
     <Simulator name="QuadrotorPlant" source="../../target/fmu/QuadrotorPlant.fmu" stepSize="0.001">
