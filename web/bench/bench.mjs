@@ -10,10 +10,14 @@
 // 2. The page's frame rate at ×10 in headless Chromium (free mode, 120 s horizon, so ×10
 //    lasts 12 s): delivered frames per second and the main-thread work per frame.
 // 3. Transfer size: .wasm + JS, gzipped (level 9), and the whole page.
-import { execFileSync } from 'node:child_process';
-import { readFileSync, readdirSync, writeFileSync, existsSync } from 'node:fs';
+// 4. The browser campaign against the native runner on the same spec: the page's 256-run
+//    Sobol campaign (family-small-rotor30, rotor 1 effectiveness × onset) run in the page's
+//    Web Workers, then the exported spec run by `ftc campaign` with as many threads; runs/s
+//    of each, in this same run.
+import { execFileSync, spawnSync } from 'node:child_process';
+import { readFileSync, readdirSync, writeFileSync, existsSync, mkdtempSync, rmSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
-import { cpus, loadavg } from 'node:os';
+import { cpus, loadavg, tmpdir } from 'node:os';
 import { join, dirname } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 
@@ -21,6 +25,9 @@ const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 const SITE = join(ROOT, 'target', 'web');
 const WASM = join(SITE, 'pkg', 'ftc_wasm_bg.wasm');
 const PRESET = 'paper-case1-dx-m4cm';
+const CAMPAIGN_PRESET = 'family-small-rotor30';
+const CAMPAIGN_RUNS = 256;
+const campaign = { preset: CAMPAIGN_PRESET, runs: CAMPAIGN_RUNS };
 
 const args = process.argv.slice(2);
 const opt = (name, dflt) => {
@@ -148,8 +155,42 @@ try {
     };
     await page.close();
   }
+  {
+    const page = await ctx.newPage();
+    await page.goto(site.url(`/#preset=${CAMPAIGN_PRESET}&mode=ftc&speed=1&cruns=${CAMPAIGN_RUNS}`));
+    await page.waitForSelector('#status[data-state="running"]');
+    await page.click('#run-toggle'); // the live run paused: the campaign has the page to itself
+    campaign.workers = Number(await page.inputValue('#campaign-workers'));
+    await page.click('#campaign-start');
+    await page.waitForSelector('#campaign[data-done="true"]', { timeout: 900000 });
+    const st = await page.evaluate(() => ({ ...window.ftcCampaignStats }));
+    campaign.browser_runs_per_s = st.runsPerSecond;
+    campaign.browser_seconds = st.seconds;
+    const [d] = await Promise.all([page.waitForEvent('download'), page.click('#campaign-export-spec')]);
+    campaign.spec = join(tmpdir(), `ftc-bench-campaign-${process.pid}.json`);
+    await d.saveAs(campaign.spec);
+    await page.close();
+  }
 } finally {
   await site.close();
+}
+
+// ---- 4. the same campaign, native -------------------------------------------------------
+{
+  execFileSync('cargo', ['build', '--release', '--quiet', '-p', 'ftc-cli'], { cwd: ROOT, stdio: 'inherit' });
+  const outDir = mkdtempSync(join(tmpdir(), 'ftc-bench-campaign-'));
+  try {
+    const t0 = performance.now();
+    const r = spawnSync(join(ROOT, 'target', 'release', 'ftc'), ['campaign', campaign.spec, '--out', join(outDir, 'out'), '--threads', String(campaign.workers), '--progress', 'off'], { encoding: 'utf8' });
+    if (r.status !== 0) throw new Error(`ftc campaign failed: ${r.stderr}`);
+    const text = r.stderr;
+    campaign.native_wall_s = (performance.now() - t0) / 1000;
+    const m = /= ([0-9.]+) runs\/s/.exec(text);
+    campaign.native_runs_per_s = m ? Number(m[1]) : CAMPAIGN_RUNS / campaign.native_wall_s;
+  } finally {
+    rmSync(outDir, { recursive: true, force: true });
+    rmSync(campaign.spec, { force: true });
+  }
 }
 
 // ---- 3. sizes -----------------------------------------------------------------------------
@@ -184,6 +225,7 @@ const result = {
     ratio_chromium_cpu: nativeCpu.length ? chromiumCpuPerRun / Math.min(...nativeCpu) : null,
   },
   fps_x10: fps,
+  campaign: { preset: campaign.preset, runs: campaign.runs, workers_and_threads: campaign.workers, browser_runs_per_s: campaign.browser_runs_per_s, native_runs_per_s: campaign.native_runs_per_s, ratio_native_over_browser: campaign.native_runs_per_s / campaign.browser_runs_per_s },
   size_bytes: {
     wasm_raw: readFileSync(WASM).length,
     wasm_gz: wasmGz,
@@ -218,6 +260,9 @@ for (const [mode, v] of Object.entries(fps)) {
   console.log(`| page at ×10, ${mode === 'ftc' ? 'FTC' : 'both overlaid'}: frame rate | ${f1(v.fps)} fps (p95 gap ${f1(v.gap_p95_ms)} ms, max ${f1(v.gap_max_ms)} ms) | steady 60 fps |`);
   console.log(`| page at ×10, ${mode === 'ftc' ? 'FTC' : 'both overlaid'}: work per frame (median / p95) | ${v.work_median_ms.toFixed(2)} / ${v.work_p95_ms.toFixed(2)} ms, sim at ×${f1(v.sim_speed)} | < 16.7 ms |`);
 }
+console.log(`| campaign ${campaign.runs} runs (${campaign.preset}), browser, ${campaign.workers} Web Worker(s) | ${f1(campaign.browser_runs_per_s)} runs/s | |`);
+console.log(`| same spec, \`ftc campaign --threads ${campaign.workers}\` (native) | ${f1(campaign.native_runs_per_s)} runs/s | |`);
+console.log(`| native / browser campaign throughput | ${(campaign.native_runs_per_s / campaign.browser_runs_per_s).toFixed(2)}× | |`);
 console.log(`| .wasm + JS gzipped (wasm ${kb(wasmGz)}, bindgen JS ${kb(glueGz)}, page JS ${kb(pageJsGz)}) | ${kb(result.size_bytes.wasm_plus_js_gz)} | < 300 KB |`);
 console.log(`| whole page gzipped (with uPlot ${kb(uplotGz)}, HTML, CSS) | ${kb(allGz)} | |`);
 if (jsonOut) writeFileSync(jsonOut, JSON.stringify(result, null, 2) + '\n');

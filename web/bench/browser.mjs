@@ -25,7 +25,7 @@ function freePort() {
  * address of `path` (e.g. '/#preset=x'); `close()` stops Chromium and the server and deletes
  * the profile; call it in a `finally`.
  */
-export async function openSite(site, { viewport, profilePrefix = 'ftc-chromium-' }) {
+export async function openSite(site, { viewport, profilePrefix = 'ftc-chromium-', acceptDownloads = false }) {
   const port = await freePort();
   const server = spawn('python3', ['-m', 'http.server', String(port), '--bind', '127.0.0.1', '-d', site], {
     stdio: 'ignore',
@@ -54,6 +54,7 @@ export async function openSite(site, { viewport, profilePrefix = 'ftc-chromium-'
       headless: true,
       args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
       viewport,
+      acceptDownloads,
     });
   } catch (e) {
     await close();

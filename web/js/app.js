@@ -1,15 +1,25 @@
 // The demo page: wires the controls to the wasm runs and the charts.
-import { loadWasm, presetList, presetObject, registry, Run } from './sim.js';
-import { GAINS, useRegistry, MODES, SPEEDS, FREE, parseHash, formatHash, family, freeScenario, buildScenarios, stepsDue, readGain, applyGains } from './state.js';
+import { loadWasm, presetList, presetObject, registry, Run, lawList, lawController, airframeList } from './sim.js';
+import { GAINS, useRegistry, MODES, SPEEDS, FREE, PAPER_PLANT, parseHash, formatHash, family, presetGroup, presetForAirframe, lawOf, freeScenario, buildScenarios, stepsDue, readGain, applyGains } from './state.js';
 import { Charts } from './charts.js';
+import { RotorPanel } from './rotors.js';
+import { CampaignPanel } from './campaign.js';
 
 const $ = (id) => document.getElementById(id);
 const AXES = ['roll', 'pitch', 'yaw'];
 const MAX_BUDGET_MS = 12; // "as fast as possible": wasm time per frame
 const METRICS_EVERY_MS = 250;
 
-const state = { preset: 'paper-case1-dx-m4cm', mode: 'ftc', speed: '1', gains: {}, paused: false };
+// `law`: the user's pick for the main run (null: the preset's own); `replay`: a campaign
+// run's scenario being replayed instead of the preset.
+const state = { preset: 'paper-case1-dx-m4cm', law: null, airframe: PAPER_PLANT, mode: 'ftc', speed: '1', gains: {}, paused: false, replay: null };
 let presets = [];
+let laws = [];
+let airframes = [];
+let rotorPanel = null;
+let campaignPanel = null;
+let wantedCampaign = {};
+let refs = null; // { ftcRef, smcRef, ownLaw }: the comparison controllers of the scenario
 let runs = { ftc: null, smc: null };
 let charts = null;
 let scenario = null; // the preset (or free) scenario the runs were built from
@@ -32,9 +42,34 @@ function active() {
   return [runs.ftc, runs.smc].filter(Boolean);
 }
 
-function presetScenarioFor(name) {
-  if (name === FREE) return freeScenario(presetObject('paper-case1-dx-m4cm'));
+function presetScenarioFor(name, airframe) {
+  if (name === FREE) return freeScenario(presetObject(airframe === PAPER_PLANT ? 'paper-case1-dx-m4cm' : `family-${airframe}-nominal`));
   return presetObject(name);
+}
+
+function airframeOf(name) {
+  return presets.find((p) => p.name === name)?.airframe ?? PAPER_PLANT;
+}
+
+/** The law the main run flies: the user's pick, else the scenario's own (the paper's law
+ * for an SMC+NDO preset, whose comparison FTC is the paper's). */
+function effectiveLaw() {
+  if (state.law) return state.law;
+  const own = refs?.ownLaw ?? 'paper';
+  return own === 'smc_ndo' ? 'paper' : own;
+}
+
+/** The main run's controller of the selected law, or null when it is the scenario's own. */
+function lawControllerFor(sc) {
+  const law = effectiveLaw();
+  const own = lawOf(sc.controller);
+  if (law === own || (own === 'smc_ndo' && law === 'paper')) return null;
+  return lawController(law, sc.plant);
+}
+
+/** The scenarios of the current state: `{ ftc, smc }` (either null). */
+function currentScenarios(mode = state.mode) {
+  return buildScenarios(scenario, mode, state.gains, refs.ftcRef, refs.smcRef, lawControllerFor(scenario));
 }
 
 function defaultModeOf(name) {
@@ -49,12 +84,13 @@ function start() {
   runs = { ftc: null, smc: null };
   showError('');
   try {
-    scenario = presetScenarioFor(state.preset);
-    const fam = state.preset === FREE ? 'paper' : family(state.preset);
+    scenario = state.replay ? structuredClone(state.replay) : presetScenarioFor(state.preset, state.airframe);
+    const fam = state.preset === FREE || state.replay ? 'paper' : family(state.preset);
     const ftcRef = presetObject(`${fam}-case2-constrained`).controller;
-    ftcDefaults = ftcRef.params;
     const smcRef = presetObject(`${fam}-case2-smc-ndo`).controller;
-    const sc = buildScenarios(scenario, state.mode, state.gains, ftcRef, smcRef);
+    refs = { ftcRef, smcRef, ownLaw: lawOf(scenario.controller) };
+    const sc = currentScenarios();
+    ftcDefaults = (currentScenarios('ftc').ftc.controller.params) ?? ftcRef.params;
     runs.ftc = sc.ftc ? new Run(sc.ftc) : null;
     runs.smc = sc.smc ? new Run(sc.smc) : null;
   } catch (e) {
@@ -67,10 +103,20 @@ function start() {
   const first = active()[0];
   charts.rebuild(state.mode, first.scenario.duration, first.total);
   charts.setMarkers(scheduledFaults(first.scenario));
+  charts.setLimits(first.scenario.plant.moment_limit);
   simTime = 0;
   lastFrame = null;
   $('events').replaceChildren();
-  $('preset-description').textContent = scenario.description;
+  $('preset-description').textContent = state.replay ? `Replaying ${scenario.name} of the campaign below: ${replayNote}` : scenario.description;
+  const rotorLevel = !!scenario.plant.rotor_level;
+  $('rotors').hidden = !rotorLevel;
+  $('faults').hidden = rotorLevel;
+  rotorPanel.setAirframe(rotorLevel ? airframes.find((a) => a.id === state.airframe) ?? airframeFromPlant(scenario.plant) : null);
+  rotorPanel.update(first);
+  syncLaw();
+  showAirframe();
+  campaignPanel.setBase(campaignBase(), wantedCampaign);
+  wantedCampaign = {};
   syncSliders();
   writeHash();
   updateMetrics();
@@ -85,11 +131,87 @@ function scheduledFaults(sc) {
   if (p.effectiveness.some((l) => l !== 1) && p.fault_time < sc.duration) m.push({ t: p.fault_time, label: 'loss' });
   if (p.com_offset.some((d) => d !== 0) && p.com_offset_time < sc.duration) m.push({ t: p.com_offset_time, label: 'CoM' });
   if (p.stuck_moment.some((u) => u !== 0) && p.stuck_time < sc.duration) m.push({ t: p.stuck_time, label: 'stuck' });
+  if (p.rotor_level) {
+    p.rotors.effectiveness.forEach((e, i) => {
+      if (e !== 1 && p.rotors.effectiveness_time[i] < sc.duration) m.push({ t: p.rotors.effectiveness_time[i], label: `rotor ${i + 1}` });
+    });
+    if (p.rotors.stuck_rotor > 0 && p.rotors.stuck_time < sc.duration) m.push({ t: p.rotors.stuck_time, label: `rotor ${p.rotors.stuck_rotor} stuck` });
+  }
   return m;
 }
 
+let replayNote = '';
+
+/** The airframe whose rotors a plant has (a replayed run's), if any. */
+function airframeFromPlant(plant) {
+  return airframes.find((a) => a.rotors.arm_length === plant.rotors.arm_length && a.rotors.thrust_coefficient === plant.rotors.thrust_coefficient) ?? null;
+}
+
+/** The scenario a campaign varies: the main run as it starts (law, gains, scheduled faults). */
+function campaignBase() {
+  const sc = currentScenarios(state.mode === 'smc_ndo' ? 'smc_ndo' : 'ftc');
+  const b = structuredClone(sc.ftc ?? sc.smc);
+  b.name = state.replay ? scenario.name : state.preset;
+  return b;
+}
+
+// ---- law and airframe ----------------------------------------------------------------
+function syncLaw() {
+  const sel = $('law');
+  const law = effectiveLaw();
+  sel.value = law;
+  const noMain = state.mode === 'smc_ndo';
+  sel.disabled = noMain;
+  const l = laws.find((x) => x.id === law);
+  $('law-description').textContent = noMain ? 'SMC+NDO alone: choose “The selected law” or “Both” to fly a law.' : `${l ? l.description : law}. Changing it starts that law now, from its own initial states; Reset starts it at t = 0.`;
+}
+
+function onLaw() {
+  const law = $('law').value;
+  state.law = law;
+  if (!runs.ftc) return syncLaw();
+  try {
+    const ctl = currentScenarios('ftc').ftc.controller;
+    const t = runs.ftc.now();
+    runs.ftc.setController(ctl);
+    addEvent(t, `law → ${law}`, `law ${law}`);
+    showError('');
+  } catch (e) {
+    showError(`Law ${law}: ${e.message}`);
+  }
+  syncLaw();
+  syncSliders();
+  campaignPanel.setBase(campaignBase());
+  updateMetrics();
+  writeHash();
+}
+
+function showAirframe() {
+  $('airframe').value = state.replay ? airframeFromPlant(scenario.plant)?.id ?? PAPER_PLANT : state.airframe;
+  const el = $('airframe-params');
+  const a = airframes.find((x) => x.id === $('airframe').value);
+  const num = (v) => fmt(v);
+  if (!a) {
+    const p = scenario.plant;
+    el.innerHTML = `The paper's plant: per-axis actuators of eqs. (8)–(9), J* = diag(${p.inertia.map(num).join(', ')}) kg·m², m = ${num(p.mass)} kg, u_max = ${p.moment_limit.map(num).join(', ')} N·m.`;
+    return;
+  }
+  const r = a.rotors;
+  const rows = [
+    ['m', `${num(a.mass)} kg`],
+    ['J', `diag(${a.inertia.map(num).join(', ')}) kg·m²`],
+    ['arm l, angle α', `${num(r.arm_length)} m, ${num((r.arm_angle * 180) / Math.PI)}°`],
+    ['k_f', `${num(r.thrust_coefficient)} N/(rad/s)²`],
+    ['k_m', `${num(r.drag_coefficient)} N·m/(rad/s)²`],
+    ['ϖ range', `${num(r.speed_min)}–${num(r.speed_max)} rad/s`],
+    ['τ_m', `${num(r.time_constant)} s`],
+    ['moment authority at hover', `${a.moment_authority.map(num).join(', ')} N·m`],
+  ];
+  el.innerHTML = `<table data-airframe="${a.id}"><tbody>${rows.map(([k, v]) => `<tr><th scope="row">${k}</th><td>${v}</td></tr>`).join('')}</tbody></table><span>Source: ${a.source}.</span>`;
+}
+
 function syncSliders() {
-  const ftcParams = runs.ftc ? runs.ftc.controllerParams() : null;
+  const ftcParams = runs.ftc && runs.ftc.kind === 'ftc' ? runs.ftc.controllerParams() : null;
   const plant = active()[0].plantParams();
   for (const g of GAINS) {
     const s = sliders.get(g.key);
@@ -120,18 +242,34 @@ function fmt(v) {
 }
 
 // ---- hash ------------------------------------------------------------------------------
+function hashState() {
+  return { ...state, law: runs.ftc || state.law ? effectiveLaw() : null, campaign: campaignPanel?.hashState() };
+}
+
 function writeHash() {
-  const h = formatHash(state);
+  const h = formatHash(hashState());
   history.replaceState(null, '', h);
   $('share-url').value = location.href;
 }
 
 function readHash() {
-  const parsed = parseHash(location.hash, presets.map((p) => p.name));
+  const names = presets.map((p) => p.name);
+  const parsed = parseHash(location.hash, names, { laws: laws.map((l) => l.id), airframes: airframes.map((a) => a.id) });
+  state.replay = null;
   if (parsed.preset) state.preset = parsed.preset;
+  if (parsed.airframe) {
+    if (!parsed.preset) state.preset = presetForAirframe(state.preset, parsed.airframe, parsed.law, names);
+    const flies = state.preset === FREE ? parsed.airframe : airframeOf(state.preset);
+    if (flies !== parsed.airframe) parsed.errors.push(`airframe \`${parsed.airframe}\` in the URL does not match preset \`${state.preset}\`, which flies \`${flies}\``);
+    state.airframe = flies;
+  } else {
+    state.airframe = state.preset === FREE ? PAPER_PLANT : airframeOf(state.preset);
+  }
+  state.law = parsed.law;
   state.mode = parsed.mode ?? defaultModeOf(state.preset);
   if (parsed.speed) state.speed = parsed.speed;
   state.gains = parsed.gains;
+  wantedCampaign = parsed.campaign;
   return parsed.errors;
 }
 
@@ -184,6 +322,7 @@ function frame(ts) {
     simTime = Math.min(simTime, first.total * h);
   }
   charts.update(runs);
+  if (!$('rotors').hidden) rotorPanel.update(rs[0]);
   const done = allFinished();
   if (done || ts - lastMetrics > METRICS_EVERY_MS) {
     updateMetrics();
@@ -214,15 +353,21 @@ function updateMetrics() {
       d[camel(`${prefix}rms-${a}`)] = String(m.rms_error[i]);
       d[camel(`${prefix}max-${a}`)] = String(m.max_error[i]);
     });
+    AXES.forEach((a, i) => {
+      d[camel(`${prefix}at-limit-${a}`)] = String(m.at_limit_fraction[i]);
+      d[camel(`${prefix}tv-${a}`)] = String(m.command_variation[i]);
+    });
     d[camel(`${prefix}time-outside`)] = String(m.time_outside_constraint);
     d[camel(`${prefix}steps`)] = String(m.steps);
     d[camel(`${prefix}controller`)] = m.controller;
   };
   for (const k of Object.keys(d)) delete d[k];
   put('', m0);
+  if (runs.ftc) d.law = lawOf(runs.ftc.controller());
   if (ms.length > 1) put('smc-', ms[1][1]);
   d.finished = String(allFinished());
-  const head = ms.map(([k]) => `<th scope="col">${k === 'ftc' ? 'FTC' : 'SMC+NDO'}</th>`).join('');
+  const mainLabel = runs.ftc ? (runs.ftc.kind === 'ftc' ? `FTC, ${lawOf(runs.ftc.controller())} law` : runs.ftc.kind) : '';
+  const head = ms.map(([k]) => `<th scope="col">${k === 'ftc' ? mainLabel : 'SMC+NDO'}</th>`).join('');
   const row = (label, f) => `<tr><th scope="row">${label}</th>${ms.map(([, m]) => `<td>${f(m)}</td>`).join('')}</tr>`;
   const rows = [];
   AXES.forEach((a, i) => rows.push(row(`RMS error ${a} (rad)`, (m) => fmt(m.rms_error[i]))));
@@ -230,6 +375,8 @@ function updateMetrics() {
   rows.push(row('Time outside the constraint set (s)', (m) => fmt(m.time_outside_constraint)));
   rows.push(row('Largest excursion beyond it (rad)', (m) => fmt(m.largest_excursion)));
   rows.push(row('Saturated samples', (m) => `${(100 * m.saturated_fraction).toFixed(1)} %`));
+  AXES.forEach((a, i) => rows.push(row(`Time at the limit |τ${'xyz'[i]}| ≥ u_max (${a})`, (m) => `${(100 * m.at_limit_fraction[i]).toFixed(1)} %`)));
+  AXES.forEach((a, i) => rows.push(row(`Command total variation Σ|Δτ${'xyz'[i]}| (N·m)`, (m) => fmt(m.command_variation[i]))));
   el.innerHTML = `<table><caption>Errors are |γᵢ − γcᵢ| after the ${fmt(rs[0][1].scenario.transient)} s transient; ${m0.steps} samples so far.</caption><thead><tr><td></td>${head}</tr></thead><tbody>${rows.join('')}</tbody></table><p class="note" id="boundary-note"></p>`;
   updateBoundaryNote();
 }
@@ -269,11 +416,16 @@ function inject(label, fn, tag) {
     showError(`${label}: ${e.message}`);
     return;
   }
+  addEvent(t, label, tag);
+  if (!$('rotors').hidden) rotorPanel.update(rs[0]);
+  updateMetrics();
+}
+
+function addEvent(t, label, tag) {
   const li = document.createElement('li');
   li.textContent = `t = ${t.toFixed(3)} s: ${label}`;
   $('events').append(li);
   charts.setMarkers([...charts.markers, { t, label: tag }]);
-  updateMetrics();
 }
 
 function numberInput(id, min, max) {
@@ -313,12 +465,11 @@ function exportCsv() {
 function buildControls() {
   const sel = $('preset');
   const groups = [
-    ['Case 1, paper gains (CoM offset at 10 s)', (n) => /^paper-case1-dx/.test(n)],
-    ['Case 2, paper gains (Δx = 4.5 cm)', (n) => /^paper-case2/.test(n)],
-    ['Case 1, tuned gains', (n) => /^tuned-case1-dx/.test(n)],
-    ['Case 2, tuned gains', (n) => /^tuned-case2/.test(n)],
-    ['Case 1, SMC+NDO baseline', (n) => /-case1-smc-ndo-/.test(n)],
-  ];
+    ['Paper: the article’s law and gains, Cases 1 and 2', 'paper'],
+    ['Tuned: the paper’s law, our tuned gains', 'tuned'],
+    ['Hardened: the law with the engineering repairs', 'hardened'],
+    ['Family: four airframes, rotor-level, hardened law', 'family'],
+  ].map(([label, g]) => [label, (n) => presetGroup(n) === g]);
   for (const [label, test] of groups) {
     const og = document.createElement('optgroup');
     og.label = label;
@@ -336,15 +487,51 @@ function buildControls() {
   sel.append(free);
   sel.addEventListener('change', () => {
     state.preset = sel.value;
+    state.replay = null;
+    state.law = null;
+    if (state.preset !== FREE) state.airframe = airframeOf(state.preset);
     state.mode = defaultModeOf(state.preset);
     state.gains = {};
     syncRadios();
     start();
   });
+  const lawSel = $('law');
+  for (const l of laws) lawSel.append(new Option(l.id === 'paper' ? 'paper — eqs. (17)–(43) as printed' : `${l.id} — ${l.description}`, l.id));
+  lawSel.addEventListener('change', onLaw);
+  const afSel = $('airframe');
+  afSel.append(new Option('paper’s plant — per-axis actuators, eqs. (8)–(9)', PAPER_PLANT));
+  for (const a of airframes) afSel.append(new Option(`${a.id} — ${Number(a.mass.toPrecision(3))} kg, rotor-level (${a.source})`, a.id));
+  afSel.addEventListener('change', () => {
+    state.airframe = afSel.value;
+    state.replay = null;
+    state.preset = presetForAirframe(state.preset, state.airframe, effectiveLaw(), presets.map((p) => p.name));
+    state.mode = state.mode === 'ftc' || state.mode === 'both' ? state.mode : defaultModeOf(state.preset);
+    state.gains = {};
+    syncRadios();
+    start();
+  });
+  rotorPanel = new RotorPanel({ inject });
+  campaignPanel = new CampaignPanel({
+    getBase: campaignBase,
+    onReplay: (sc, id, row) => {
+      state.replay = sc;
+      replayNote = row.failed ? `failed (left the envelope) at t = ${row.failure_time} s` : 'stayed in the envelope';
+      state.mode = sc.controller.type === 'smc_ndo' ? 'smc_ndo' : 'ftc';
+      state.law = null;
+      state.paused = false;
+      if (state.speed === '1') state.speed = 'max';
+      syncRadios();
+      start();
+      document.getElementById('plots').scrollIntoView({ block: 'start' });
+    },
+    onChange: () => writeHash(),
+    showError,
+  });
 
   for (const el of document.querySelectorAll('input[name=mode]')) {
     el.addEventListener('change', () => {
       state.mode = el.value;
+      state.replay = null;
       start();
     });
   }
@@ -421,7 +608,7 @@ function buildControls() {
     else if (ev.key === 'r' || ev.key === 'R') start();
   });
   window.addEventListener('hashchange', () => {
-    if (location.hash === formatHash(state)) return;
+    if (location.hash === formatHash(hashState())) return;
     const errors = readHash();
     syncRadios();
     start();
@@ -453,6 +640,8 @@ async function main() {
     return;
   }
   presets = presetList();
+  laws = lawList();
+  airframes = airframeList();
   charts = new Charts($('plots'));
   buildControls();
   const errors = readHash();

@@ -38,7 +38,11 @@ export function chartSpecs(mode) {
     moments.push({ run: primary, channel: `M${a.sub}_cmd`, label: `M${a.sub} commanded`, stroke: AXIS_COLOR[i], width: 1, dash: [5, 3] });
     moments.push({ run: primary, channel: `M${a.sub}`, label: `M${a.sub} applied`, stroke: AXIS_COLOR[i], width: 1.6 });
   });
-  specs.push({ id: 'chart-moments', title: `Moments τ commanded and v applied (N·m)${hasFtc && hasSmc ? ', FTC run' : ''}`, series: moments });
+  AXIS.forEach((a, i) => {
+    moments.push({ limit: i, sign: 1, label: `+u_max,${a.sub}`, stroke: AXIS_COLOR[i], width: 1, dash: [1, 3] });
+    moments.push({ limit: i, sign: -1, label: `−u_max,${a.sub}`, stroke: AXIS_COLOR[i], width: 1, dash: [1, 3] });
+  });
+  specs.push({ id: 'chart-moments', title: `Moments τ commanded and v applied, ±u_max dotted (N·m)${hasFtc && hasSmc ? ', main run' : ''}`, series: moments });
   if (hasFtc) {
     const chi = [];
     AXIS.forEach((a, i) => chi.push({ run: 'ftc', channel: `chi_${a.sub}`, label: `χ${a.sub}`, stroke: AXIS_COLOR[i], width: 1.6 }));
@@ -68,6 +72,7 @@ export class Charts {
     this.plots = [];
     this.runs = null;
     this.markers = []; // [{ t, label }]: fault onsets drawn as vertical lines
+    this.limits = [Infinity, Infinity, Infinity]; // u_max per axis (N·m), eq. (9)
     this.resize = new ResizeObserver(() => this.fit());
     this.resize.observe(container);
     // Charts scrolled out of view are not redrawn; one that comes into view catches up.
@@ -127,6 +132,13 @@ export class Charts {
     }
   }
 
+  /** The actuator limit u_max per axis (N·m), drawn as ±lines on the moment chart. */
+  setLimits(limits) {
+    this.limits = limits;
+    const p = this.plots.find((x) => x.spec.id === 'chart-moments');
+    if (p) p.fig.dataset.limits = limits.join(',');
+  }
+
   /** Fault onsets to mark; redrawn at once. */
   setMarkers(markers) {
     this.markers = markers;
@@ -177,11 +189,14 @@ export class Charts {
     const bounds = (runs.ftc ?? runs.smc).boundary();
     for (const p of this.plots) {
       if (!p.visible) continue;
-      // Boundary series are constants: left out of the decimation and filled to the x length.
-      const series = p.spec.series.map((s) => (s.boundary !== undefined ? null : view(s.run, s.channel)));
+      // Boundary and limit series are constants: left out of the decimation and filled to
+      // the x length.
+      const constant = (s) => s.boundary !== undefined || s.limit !== undefined;
+      const series = p.spec.series.map((s) => (constant(s) ? null : view(s.run, s.channel)));
       const data = p.dec.update(t, series);
       p.spec.series.forEach((s, j) => {
         if (s.boundary !== undefined) data[j + 1] = new Array(data[0].length).fill(s.sign * bounds[s.boundary]);
+        if (s.limit !== undefined) data[j + 1] = new Array(data[0].length).fill(s.sign * this.limits[s.limit]);
       });
       p.plot.setData(data);
     }

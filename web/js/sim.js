@@ -1,6 +1,6 @@
 // The wasm core, wrapped: load it (browser: fetch; Node: bytes), list presets, and run a
 // scenario with typed-array views straight into wasm memory (no copies).
-import init, { initSync, Simulation, presets, presetScenario, channels, registry as registryJson } from '../pkg/ftc_wasm.js';
+import init, { initSync, Simulation, Campaign, presets, presetScenario, channels, registry as registryJson, laws as lawsJson, lawController as lawControllerJson, airframes as airframesJson } from '../pkg/ftc_wasm.js';
 
 let wasm = null;
 let channelNames = null;
@@ -34,6 +34,43 @@ export function channelList() {
  * units, ranges, sliders). */
 export function registry() {
   return JSON.parse(registryJson());
+}
+
+/** The laws of the main run's selector: `[{id, description, controller}]`. */
+export function lawList() {
+  return JSON.parse(lawsJson());
+}
+
+/** The controller of `law` for a plant (parameter object), as a scenario's `controller`. */
+export function lawController(law, plant) {
+  return JSON.parse(lawControllerJson(law, JSON.stringify(plant)));
+}
+
+/** The vehicle family's airframes with their published parameters. */
+export function airframeList() {
+  return JSON.parse(airframesJson());
+}
+
+/** A campaign (`ftc campaign`'s file format) run id by id on the wasm core. */
+export class CampaignRun {
+  constructor(spec) {
+    if (!wasm) throw new Error('the wasm module is not loaded yet');
+    this.c = new Campaign(typeof spec === 'string' ? spec : JSON.stringify(spec));
+    this.total = this.c.total();
+    this.columns = JSON.parse(this.c.columnsJson());
+  }
+  run(id) {
+    return JSON.parse(this.c.runJson(id));
+  }
+  scenario(id) {
+    return JSON.parse(this.c.scenarioJson(id));
+  }
+  specText() {
+    return this.c.specJson();
+  }
+  free() {
+    this.c.free();
+  }
 }
 
 export function presetList() {
@@ -112,6 +149,29 @@ export class Run {
   }
   injectComShift(dx, dy, dz) {
     this.sim.injectComShift(dx, dy, dz);
+  }
+  /** Replace the controller now (`{type, params}`); it starts from its own initial states. */
+  setController(c) {
+    this.sim.setController(JSON.stringify(c));
+    this.kind = this.sim.controllerKind();
+  }
+  controller() {
+    return JSON.parse(this.sim.controllerJson());
+  }
+  rotorThrusts() {
+    return Array.from(this.sim.rotorThrusts());
+  }
+  rotorThrustLimits() {
+    return Array.from(this.sim.rotorThrustLimits());
+  }
+  stuckRotor() {
+    return this.sim.stuckRotor();
+  }
+  injectRotorEffectiveness(rotor, remaining) {
+    this.sim.injectRotorEffectiveness(rotor, remaining);
+  }
+  injectRotorStuck(rotor) {
+    this.sim.injectRotorStuck(rotor);
   }
   free() {
     this.sim.free();

@@ -60,10 +60,27 @@ export function applyGains(ftc, plant, gains) {
   return { ftc: f, plant: p };
 }
 
-/** Parse `#preset=…&mode=…&speed=…&k1=…`. Unknown or malformed entries are reported in
- * `errors` and ignored; the rest still applies. */
-export function parseHash(hash, knownPresets) {
-  const out = { preset: null, mode: null, speed: null, gains: {}, errors: [] };
+/** The paper's per-axis plant, beside the airframes of the vehicle family. */
+export const PAPER_PLANT = 'paper';
+
+/** A campaign factor in the URL: `id:lo:hi` (numbers in shortest round-trip form). */
+export function formatFactor(f) {
+  return `${f.id}:${String(f.lo)}:${String(f.hi)}`;
+}
+
+export function parseFactor(raw) {
+  const [id, lo, hi, extra] = raw.split(':');
+  const a = Number(lo);
+  const b = Number(hi);
+  if (!id || extra !== undefined || lo === undefined || hi === undefined || lo.trim() === '' || hi.trim() === '' || !Number.isFinite(a) || !Number.isFinite(b) || !(a < b)) return null;
+  return { id, lo: a, hi: b };
+}
+
+/** Parse `#preset=…&law=…&airframe=…&mode=…&speed=…&k1=…&cx=…&cy=…&cruns=…`. Unknown or
+ * malformed entries are reported in `errors` and ignored; the rest still applies.
+ * `known` lists what is allowed: `{laws, airframes}` (ids). */
+export function parseHash(hash, knownPresets, known = { laws: [], airframes: [] }) {
+  const out = { preset: null, mode: null, speed: null, law: null, airframe: null, campaign: {}, gains: {}, errors: [] };
   const text = (hash || '').replace(/^#/, '');
   if (!text) return out;
   for (const part of text.split('&')) {
@@ -77,6 +94,21 @@ export function parseHash(hash, knownPresets) {
     } else if (key === 'mode') {
       if (MODES.includes(raw)) out.mode = raw;
       else out.errors.push(`mode \`${raw}\` in the URL is not one of ${MODES.join(', ')}`);
+    } else if (key === 'law') {
+      if (known.laws.includes(raw)) out.law = raw;
+      else out.errors.push(`law \`${raw}\` in the URL is not one of ${known.laws.join(', ')}`);
+    } else if (key === 'airframe') {
+      const all = [PAPER_PLANT, ...known.airframes];
+      if (all.includes(raw)) out.airframe = raw;
+      else out.errors.push(`airframe \`${raw}\` in the URL is not one of ${all.join(', ')}`);
+    } else if (key === 'cx' || key === 'cy') {
+      const f = parseFactor(raw);
+      if (f) out.campaign[key] = f;
+      else out.errors.push(`campaign factor ${key} = \`${raw}\` in the URL is not id:min:max with min < max`);
+    } else if (key === 'cruns') {
+      const n = Number(raw);
+      if (CAMPAIGN_RUNS.includes(n)) out.campaign.runs = n;
+      else out.errors.push(`campaign runs \`${raw}\` in the URL is not one of ${CAMPAIGN_RUNS.join(', ')}`);
     } else if (key === 'speed') {
       if (SPEEDS.includes(raw)) out.speed = raw;
       else out.errors.push(`speed \`${raw}\` in the URL is not one of ${SPEEDS.join(', ')}`);
@@ -93,19 +125,50 @@ export function parseHash(hash, knownPresets) {
 }
 
 /** The hash for a state; numbers in shortest round-trip form, so a shared link reproduces the run. */
-export function formatHash({ preset, mode, speed, gains }) {
-  const parts = [`preset=${encodeURIComponent(preset)}`, `mode=${mode}`];
+export function formatHash({ preset, law, airframe, mode, speed, gains, campaign }) {
+  const parts = [`preset=${encodeURIComponent(preset)}`];
+  if (law) parts.push(`law=${law}`);
+  if (airframe) parts.push(`airframe=${airframe}`);
+  parts.push(`mode=${mode}`);
   if (speed) parts.push(`speed=${speed}`);
   for (const g of GAINS) if (gains[g.key] !== undefined) parts.push(`${g.key}=${String(gains[g.key])}`);
+  if (campaign?.cx) parts.push(`cx=${formatFactor(campaign.cx)}`);
+  if (campaign?.cy) parts.push(`cy=${formatFactor(campaign.cy)}`);
+  if (campaign?.runs) parts.push(`cruns=${campaign.runs}`);
   return '#' + parts.join('&');
 }
 
-/** `paper` or `tuned`: which gain family a preset belongs to. */
+/** Campaign sizes the page offers (a Sobol design is best at powers of two). */
+export const CAMPAIGN_RUNS = [64, 128, 256, 512, 1024];
+
+/** `paper` or `tuned`: which gain family a preset belongs to (the SMC+NDO and paper-law
+ * references of the comparison are that family's). */
 export function family(name) {
   return name.startsWith('tuned-') ? 'tuned' : 'paper';
 }
 
-/** The free-mode scenario: the paper's plant and reference with no scheduled fault, 120 s. */
+/** What a preset shows, for the grouped preset list: `paper`, `tuned`, `hardened`, `family`. */
+export function presetGroup(name) {
+  for (const g of ['paper', 'tuned', 'hardened', 'family']) if (name.startsWith(g + '-')) return g;
+  return null;
+}
+
+/** The preset to switch to when the airframe selector changes: the same scenario on the
+ * other airframe for a family preset; otherwise the family's rotor-fault scenario, or back
+ * to Case 1 on the paper's plant (the hardened one when the hardened law is selected). */
+export function presetForAirframe(current, airframe, law, knownPresets) {
+  if (current === FREE) return FREE;
+  const m = /^family-[a-z0-9]+-(.+)$/.exec(current);
+  if (airframe === PAPER_PLANT) {
+    const p = law === 'hardened' ? 'hardened-case1-dx-m4cm' : 'paper-case1-dx-m4cm';
+    return m ? p : current;
+  }
+  const want = `family-${airframe}-${m ? m[1] : 'rotor30'}`;
+  return knownPresets.includes(want) ? want : `family-${airframe}-nominal`;
+}
+
+/** The free-mode scenario: the base's plant (the paper's, or an airframe's) and reference
+ * with no scheduled fault, 120 s. */
 export function freeScenario(base) {
   const s = structuredClone(base);
   s.name = FREE;
@@ -117,23 +180,37 @@ export function freeScenario(base) {
   s.plant.fault_time = 0;
   s.plant.stuck_moment = [0, 0, 0];
   s.plant.stuck_time = 0;
+  if (s.plant.rotors) {
+    s.plant.rotors.effectiveness = [1, 1, 1, 1];
+    s.plant.rotors.effectiveness_time = [0, 0, 0, 0];
+    s.plant.rotors.stuck_rotor = 0;
+    s.plant.rotors.stuck_time = 0;
+  }
   return s;
+}
+
+/** The law a scenario's controller runs: `paper`/`hardened` for the FTC, else its type. */
+export function lawOf(controller) {
+  return controller.type === 'ftc' ? (controller.params?.law ?? 'paper') : controller.type;
 }
 
 /**
  * The scenarios to run. `preset` is the preset's scenario object; `ftcRef`/`smcRef` are the
  * family's FTC and SMC+NDO controllers (used when the preset's own controller is the other
- * kind). Both runs share the plant, reference and disturbances. Returns `{ ftc, smc }`,
- * either null when not run.
+ * kind); `lawCtl`, when given, is the main run's controller of the selected law (it replaces
+ * the preset's own). Both runs share the plant, reference and disturbances. Returns
+ * `{ ftc, smc }`, either null when not run; `ftc` is the main run, whatever its law.
  */
-export function buildScenarios(preset, mode, gains, ftcRef, smcRef) {
+export function buildScenarios(preset, mode, gains, ftcRef, smcRef, lawCtl = null) {
   const own = preset.controller;
-  const ftcCtl = own.type === 'ftc' ? own : ftcRef;
+  const ftcCtl = lawCtl ?? (own.type === 'ftc' ? own : ftcRef);
   const smcCtl = own.type === 'smc_ndo' ? own : smcRef;
-  const { ftc: ftcParams, plant } = applyGains(ftcCtl.params, preset.plant, gains);
+  const isFtc = ftcCtl.type === 'ftc';
+  const { ftc: ftcParams, plant } = applyGains(isFtc ? ftcCtl.params : null, preset.plant, gains);
+  const mainCtl = isFtc ? { type: 'ftc', params: ftcParams } : structuredClone(ftcCtl);
   const make = (controller, suffix) => ({ ...structuredClone(preset), name: preset.name + suffix, plant: structuredClone(plant), controller });
   return {
-    ftc: mode === 'smc_ndo' ? null : make({ type: 'ftc', params: ftcParams }, own.type === 'ftc' ? '' : ' (FTC)'),
+    ftc: mode === 'smc_ndo' ? null : make(mainCtl, own.type === 'ftc' && !lawCtl ? '' : ` (${lawOf(mainCtl)})`),
     smc: mode === 'ftc' ? null : make(structuredClone(smcCtl), own.type === 'smc_ndo' ? '' : ' (SMC+NDO)'),
   };
 }

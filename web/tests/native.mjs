@@ -55,3 +55,24 @@ export function parseCsv(text) {
   }
   return new Map(names.map((n, i) => [n, cols[i]]));
 }
+
+/** `ftc campaign SPEC --out DIR` with the native CLI, its Parquet rows read by pyarrow (the
+ * project's .venv): an array of row objects sorted by id, floats exact (Python's repr). */
+export function campaignRowsNative(specPath) {
+  buildCli();
+  const dir = mkdtempSync(join(tmpdir(), 'ftc-campaign-'));
+  const py = join(ROOT, '.venv', 'bin', 'python');
+  if (!existsSync(py)) throw new Error(`${py} is missing: run \`bash scripts/setup.sh\` (pyarrow reads the CLI's Parquet)`);
+  try {
+    execFileSync(CLI, ['campaign', specPath, '--out', join(dir, 'out'), '--progress', 'off'], { stdio: ['ignore', 'ignore', 'pipe'] });
+    const code = [
+      'import json, sys, math, pyarrow.dataset as ds',
+      't = ds.dataset(sys.argv[1], format="parquet").to_table().sort_by("id").to_pylist()',
+      'f = lambda v: None if isinstance(v, float) and math.isnan(v) else (str(v) if isinstance(v, int) and not isinstance(v, bool) and v > 2**53 else v)',
+      'print(json.dumps([{k: f(v) for k, v in r.items()} for r in t]))',
+    ].join('\n');
+    return JSON.parse(execFileSync(py, ['-c', code, join(dir, 'out')], { encoding: 'utf8', maxBuffer: 1 << 28 }));
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+}

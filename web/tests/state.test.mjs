@@ -1,7 +1,8 @@
 // The page's pure logic: URL hash, gain overrides, scenario building, pacing, decimation.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { GAINS, useRegistry, parseHash, formatHash, applyGains, buildScenarios, freeScenario, family, stepsDue, readGain } from '../js/state.js';
+import { GAINS, useRegistry, parseHash, formatHash, applyGains, buildScenarios, freeScenario, family, stepsDue, readGain, presetGroup, presetForAirframe, lawOf } from '../js/state.js';
+import { factorsFor, defaultFactors, buildSpec, rowsCsv } from '../js/campaign-spec.js';
 import { Decimator } from '../js/decimate.js';
 import { nativeRegistry } from './native.mjs';
 
@@ -129,4 +130,82 @@ test('decimation keeps each bucket’s extremes in time order, only recomputes t
   assert.equal(out[2][4], null);
   // Each bucket's x pair spans its first and last sample.
   assert.deepEqual(out[0].slice(0, 2), [0, 0.099]);
+});
+
+const KNOWN = { laws: ['paper', 'hardened'], airframes: ['crazyflie', 'small', 'iris', 'lee'] };
+
+test('hash round-trips law, airframe and the campaign factors exactly', () => {
+  const campaign = { cx: { id: 'rotor1_effectiveness', lo: 0, hi: 0.1 + 0.2 }, cy: { id: 'rotor1_time', lo: 1, hi: 9 }, runs: 256 };
+  const st = { preset: 'family-iris-rotor30', law: 'paper', airframe: 'iris', mode: 'ftc', speed: 'max', gains: {}, campaign };
+  const back = parseHash(formatHash(st), ['family-iris-rotor30'], KNOWN);
+  assert.deepEqual(back.errors, []);
+  assert.equal(back.law, 'paper');
+  assert.equal(back.airframe, 'iris');
+  assert.deepEqual(back.campaign, campaign);
+  assert.equal(back.campaign.cx.hi, 0.1 + 0.2);
+});
+
+test('bad law, airframe and campaign entries in the hash are named, the rest applies', () => {
+  const back = parseHash('#law=pd&airframe=boeing&cx=a:2:1&cy=b&cruns=65&mode=both', [], KNOWN);
+  assert.equal(back.mode, 'both');
+  assert.equal(back.law, null);
+  assert.equal(back.airframe, null);
+  assert.deepEqual(back.campaign, {});
+  const text = back.errors.join('\n');
+  for (const s of ['law `pd`', 'airframe `boeing`', 'cx = `a:2:1`', 'cy = `b`', 'campaign runs `65`']) assert.ok(text.includes(s), `${s} in ${text}`);
+});
+
+test('presets are grouped by what they show and the airframe selector maps presets', () => {
+  assert.equal(presetGroup('paper-case2-smc-ndo'), 'paper');
+  assert.equal(presetGroup('tuned-case1-dx-m1cm'), 'tuned');
+  assert.equal(presetGroup('hardened-case1-dx-m4cm'), 'hardened');
+  assert.equal(presetGroup('family-lee-rotor50'), 'family');
+  const names = ['family-small-rotor30', 'family-small-com-shift', 'family-iris-com-shift', 'family-iris-nominal'];
+  assert.equal(presetForAirframe('family-small-com-shift', 'iris', 'hardened', names), 'family-iris-com-shift');
+  assert.equal(presetForAirframe('paper-case1-dx-m4cm', 'small', 'paper', names), 'family-small-rotor30');
+  assert.equal(presetForAirframe('family-small-com-shift', 'paper', 'hardened', names), 'hardened-case1-dx-m4cm');
+  assert.equal(presetForAirframe('family-small-com-shift', 'paper', 'paper', names), 'paper-case1-dx-m4cm');
+  assert.equal(presetForAirframe('free', 'iris', 'paper', names), 'free');
+});
+
+test('a law controller replaces the preset controller of the main run only', () => {
+  const preset = { name: 'p', plant: { disturbance: { scale: 1 } }, controller: { type: 'ftc', params: { k1: [1, 1, 1], law: 'paper' } } };
+  const hardened = { type: 'ftc', params: { k1: [12, 12, 12], law: 'hardened' } };
+  const smc = { type: 'smc_ndo', params: { c: 1 } };
+  const sc = buildScenarios(preset, 'both', { k1: 3 }, null, smc, hardened);
+  assert.equal(sc.ftc.controller.params.law, 'hardened');
+  assert.deepEqual(sc.ftc.controller.params.k1, [3, 3, 3]);
+  assert.equal(sc.smc.controller.type, 'smc_ndo');
+  assert.equal(lawOf(sc.ftc.controller), 'hardened');
+  assert.equal(lawOf(smc), 'smc_ndo');
+  assert.equal(lawOf({ type: 'ftc' }), 'paper');
+});
+
+test('the campaign spec names the factors by path and refuses bad picks', () => {
+  const paper = { name: 'paper-case1-dx-m4cm', duration: 30, plant: { rotor_level: false } };
+  const f = factorsFor(paper);
+  assert.deepEqual(defaultFactors(paper).map((x) => x.id), ['effectiveness', 'com_offset_x']);
+  const spec = buildSpec(paper, [{ id: 'effectiveness', lo: 0.2, hi: 0.9 }, { id: 'fault_time', lo: 1, hi: 20 }], 64);
+  assert.deepEqual(spec.design, { type: 'sobol', runs: 64 });
+  assert.deepEqual(spec.factors[0], { path: 'plant.effectiveness[0]', name: 'effectiveness', range: [0.2, 0.9], also: ['plant.effectiveness[1]', 'plant.effectiveness[2]'] });
+  assert.equal(spec.factors[1].path, 'plant.fault_time');
+  assert.equal(spec.base.name, paper.name);
+  assert.ok(spec.metrics.includes('at_limit_fraction') && spec.metrics.includes('command_variation'));
+  assert.equal(spec.envelope, undefined, 'the envelope is the crate default');
+  assert.throws(() => buildSpec(paper, [f[0], f[0]], 64), /two different factors/);
+  assert.throws(() => buildSpec(paper, [{ id: 'rotor1_time', lo: 0, hi: 1 }, f[1]], 64), /not one of/);
+  assert.throws(() => buildSpec(paper, [{ id: 'effectiveness', lo: 1, hi: 0 }, f[1]], 64), /min < max/);
+  const rotor = { name: 'family-small-nominal', duration: 10, plant: { rotor_level: true, rotors: { arm_length: 0.175 } } };
+  assert.deepEqual(defaultFactors(rotor).map((x) => x.path), ['plant.rotors.effectiveness[0]', 'plant.rotors.effectiveness_time[0]']);
+  const com = factorsFor(rotor).find((x) => x.id === 'com_offset_x');
+  assert.deepEqual([com.lo, com.hi], [-0.0525, 0.0525]);
+});
+
+test('campaign rows become the Parquet columns as CSV, sorted by id', () => {
+  const columns = { factors: ['a', 'b'], metrics: ['rms_error_x'] };
+  const rows = [
+    { id: 1, seed: '18446744073709551615', factors: [0.5, 0.25], failed: true, failure_time: 1.5, metrics: [null] },
+    { id: 0, seed: '7', factors: [0.1, 0.2], failed: false, failure_time: null, metrics: [0.1 + 0.2] },
+  ];
+  assert.equal(rowsCsv(rows, columns), 'id,seed,a,b,failed,failure_time,rms_error_x\n0,7,0.1,0.2,false,,0.30000000000000004\n1,18446744073709551615,0.5,0.25,true,1.5,\n');
 });

@@ -40,6 +40,12 @@ pub struct Metrics {
     pub largest_excursion: f64,
     /// Fraction of steps with some axis saturated.
     pub saturated_fraction: f64,
+    /// Per axis, fraction of steps with |τᵢ| ≥ u_max,ᵢ, the actuator limit of eq. (9)
+    /// (the plant's `moment_limit`; at rotor level, the hover authority).
+    pub at_limit_fraction: [f64; 3],
+    /// Total variation Σₖ |τᵢ(tₖ) − τᵢ(tₖ₋₁)| of the commanded moment (N·m): large when the
+    /// command chatters between its limits.
+    pub command_variation: [f64; 3],
     pub bounded: bool,
     pub duration: f64,
     pub steps: usize,
@@ -73,6 +79,9 @@ pub struct Accumulator {
     sq: [f64; 3],
     sq_all: [f64; 3],
     saturated: usize,
+    limit: [f64; 3],
+    at_limit: [usize; 3],
+    last_cmd: Option<[f64; 3]>,
 }
 
 impl Accumulator {
@@ -103,6 +112,8 @@ impl Accumulator {
                 time_outside_constraint: 0.0,
                 largest_excursion: 0.0,
                 saturated_fraction: 0.0,
+                at_limit_fraction: [0.0; 3],
+                command_variation: [0.0; 3],
                 bounded: true,
                 duration: 0.0,
                 steps: 0,
@@ -117,6 +128,9 @@ impl Accumulator {
             sq: [0.0; 3],
             sq_all: [0.0; 3],
             saturated: 0,
+            limit: p.moment_limit,
+            at_limit: [0; 3],
+            last_cmd: None,
         }
     }
 
@@ -148,6 +162,12 @@ impl Accumulator {
             }
             let cmd = row[ic + i];
             m.control_effort[i] += cmd * cmd * h;
+            if cmd.abs() >= self.limit[i] {
+                self.at_limit[i] += 1;
+            }
+            if let Some(last) = self.last_cmd {
+                m.command_variation[i] += (cmd - last[i]).abs();
+            }
             outside = outside.max(row[ia + i].abs() - self.boundary[i]);
         }
         if t >= self.transient {
@@ -160,6 +180,7 @@ impl Accumulator {
         if (0..3).any(|i| row[is + i] > 0.5) {
             self.saturated += 1;
         }
+        self.last_cmd = Some([row[ic], row[ic + 1], row[ic + 2]]);
         self.n += 1;
     }
 
@@ -175,6 +196,47 @@ impl Accumulator {
             m.rms_error_overall[i] = if n > 0 { (self.sq_all[i] / n as f64).sqrt() } else { 0.0 };
         }
         m.saturated_fraction = if n > 0 { self.saturated as f64 / n as f64 } else { 0.0 };
+        for i in 0..3 {
+            m.at_limit_fraction[i] = if n > 0 { self.at_limit[i] as f64 / n as f64 } else { 0.0 };
+        }
         m
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    /// A 4-sample run with a hand-written command; every other channel 0.
+    fn run_with(commands: [[f64; 3]; 4]) -> Run {
+        let mut data = vec![vec![0.0; 4]; CHANNELS.len()];
+        let (t, c) = (channel("time").unwrap(), channel("Mx_cmd").unwrap());
+        for (k, cmd) in commands.iter().enumerate() {
+            data[t][k] = k as f64 * 0.001;
+            for i in 0..3 {
+                data[c + i][k] = cmd[i];
+            }
+        }
+        Run {
+            name: "hand".into(),
+            controller: "ftc".into(),
+            boundary: [1.0; 3],
+            data,
+            stopped_early: None,
+        }
+    }
+
+    #[test]
+    fn time_at_limit_and_total_variation_hand_computed() {
+        let mut s = Scenario::from_json(r#"{"name":"hand"}"#, "hand").unwrap();
+        s.plant.moment_limit = [10.0, 2.0, 5.0];
+        // x: 10 and −10 reach |τ| ≥ 10 (2 of 4); TV = 10 + 20 + 10 = 40.
+        // y: 1, 2, 3, 1 → 2 of 4 at |τ| ≥ 2; TV = 1 + 1 + 2 = 4.
+        // z: constant 0 → 0 of 4; TV 0.
+        let run = run_with([[0.0, 1.0, 0.0], [10.0, 2.0, 0.0], [-10.0, 3.0, 0.0], [0.0, 1.0, 0.0]]);
+        let m = compute(&run, &s);
+        assert_eq!(m.at_limit_fraction, [0.5, 0.5, 0.0]);
+        assert_eq!(m.command_variation, [40.0, 4.0, 0.0]);
     }
 }

@@ -10,8 +10,10 @@
 //! the allowed range (the core's messages). Nothing here panics on bad input.
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
 
+pub mod campaign;
 pub mod session;
 
+use campaign::CampaignSession;
 use session::Session;
 use wasm_bindgen::prelude::*;
 
@@ -148,6 +150,59 @@ impl Simulation {
         self.inner.inject_stuck(axis, moment).map_err(js)
     }
 
+    /// Replace the controller now (a scenario file's `controller` as JSON); the new one
+    /// starts from its own initial states, plant and clock are kept.
+    #[wasm_bindgen(js_name = setController)]
+    pub fn set_controller(&mut self, json: &str) -> Result<(), JsError> {
+        self.inner.set_controller_json(json).map_err(js)
+    }
+
+    /// The running controller as a scenario file's `controller` (JSON).
+    #[wasm_bindgen(js_name = controllerJson)]
+    pub fn controller_json(&self) -> String {
+        self.inner.controller_json()
+    }
+
+    /// Rotor-level plant: rotor thrusts after the last step (N), rotors 1–4.
+    #[wasm_bindgen(js_name = rotorThrusts)]
+    pub fn rotor_thrusts(&self) -> Vec<f64> {
+        self.inner.rotor_thrusts().to_vec()
+    }
+
+    /// Rotor-level plant: rotor speeds after the last step (rad/s).
+    #[wasm_bindgen(js_name = rotorSpeeds)]
+    pub fn rotor_speeds(&self) -> Vec<f64> {
+        self.inner.rotor_speeds().to_vec()
+    }
+
+    /// Rotor-level plant: each rotor's largest thrust now, eᵢ k_f ϖ²_max (N).
+    #[wasm_bindgen(js_name = rotorThrustLimits)]
+    pub fn rotor_thrust_limits(&self) -> Vec<f64> {
+        self.inner.rotor_thrust_limits().to_vec()
+    }
+
+    /// The rotor stuck now (1–4), or 0.
+    #[wasm_bindgen(js_name = stuckRotor)]
+    pub fn stuck_rotor(&self) -> u32 {
+        self.inner.stuck_rotor()
+    }
+
+    /// Rotor 0–3 keeps `remaining` ∈ [0, 1] of its thrust from now on (0 = lost).
+    #[wasm_bindgen(js_name = injectRotorEffectiveness)]
+    pub fn inject_rotor_effectiveness(
+        &mut self,
+        rotor: u32,
+        remaining: f64,
+    ) -> Result<(), JsError> {
+        self.inner.inject_rotor_effectiveness(rotor, remaining).map_err(js)
+    }
+
+    /// Rotor 0–3 sticks at its present speed from now on.
+    #[wasm_bindgen(js_name = injectRotorStuck)]
+    pub fn inject_rotor_stuck(&mut self, rotor: u32) -> Result<(), JsError> {
+        self.inner.inject_rotor_stuck(rotor).map_err(js)
+    }
+
     /// The centre of mass moves to [dx, dy, dz] (m) now.
     #[wasm_bindgen(js_name = injectComShift)]
     pub fn inject_com_shift(&mut self, dx: f64, dy: f64, dz: f64) -> Result<(), JsError> {
@@ -184,4 +239,68 @@ pub fn constraint_boundary(ftc_params_json: &str) -> Result<Vec<f64>, JsError> {
 #[wasm_bindgen]
 pub fn registry() -> String {
     ftc_core::registry::to_json()
+}
+
+/// The laws of the main run's selector, as JSON `[{id, description, controller}]`.
+#[wasm_bindgen]
+pub fn laws() -> String {
+    session::laws_json()
+}
+
+/// The controller of a law for a plant (JSON of `PlantParams`), as a scenario file's
+/// `controller` (JSON); the hardened law's gains and limits follow the plant.
+#[wasm_bindgen(js_name = lawController)]
+pub fn law_controller(law: &str, plant_json: &str) -> Result<String, JsError> {
+    session::law_controller_json(law, plant_json).map_err(js)
+}
+
+/// The airframes of the vehicle family with their published parameters, as JSON.
+#[wasm_bindgen]
+pub fn airframes() -> String {
+    session::airframes_json()
+}
+
+/// A fault campaign (`ftc campaign`'s file format), run one id at a time.
+#[wasm_bindgen]
+pub struct Campaign {
+    inner: CampaignSession,
+}
+
+#[wasm_bindgen]
+impl Campaign {
+    /// From a campaign file's JSON text; errors name the JSON path and what is allowed.
+    #[wasm_bindgen(constructor)]
+    pub fn new(spec_json: &str) -> Result<Campaign, JsError> {
+        CampaignSession::from_json(spec_json).map(|inner| Campaign { inner }).map_err(js)
+    }
+
+    /// Number of runs.
+    pub fn total(&self) -> f64 {
+        self.inner.total() as f64
+    }
+
+    /// `{factors: [..], metrics: [..]}`: the row's column names.
+    #[wasm_bindgen(js_name = columnsJson)]
+    pub fn columns_json(&self) -> String {
+        self.inner.columns_json()
+    }
+
+    /// Run `id` and return its row as JSON (`{id, seed, factors, failed, failure_time,
+    /// metrics}`, the seed as a decimal string).
+    #[wasm_bindgen(js_name = runJson)]
+    pub fn run_json(&self, id: u32) -> Result<String, JsError> {
+        self.inner.run_json(u64::from(id)).map_err(js)
+    }
+
+    /// The scenario of run `id` (a scenario file), to replay it.
+    #[wasm_bindgen(js_name = scenarioJson)]
+    pub fn scenario_json(&self, id: u32) -> Result<String, JsError> {
+        self.inner.scenario_json(u64::from(id)).map_err(js)
+    }
+
+    /// The campaign file as checked, defaults filled in.
+    #[wasm_bindgen(js_name = specJson)]
+    pub fn spec_json(&self) -> String {
+        self.inner.spec_json()
+    }
 }

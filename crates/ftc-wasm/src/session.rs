@@ -2,12 +2,14 @@
 //! translation of JSON and "now" into the core's parameter structs. No formula lives here;
 //! every change goes through the core's `set_params`, which validates it.
 
+use ftc_core::airframe::Airframe;
 use ftc_core::controller::{Controller, ControllerParams};
-use ftc_core::ftc::{constraint_boundary, FtcParams};
+use ftc_core::ftc::{constraint_boundary, FtcParams, Law};
 use ftc_core::metrics::compute;
 use ftc_core::plant::PlantParams;
+use ftc_core::registry::{Access, FTC};
 use ftc_core::scenario::{presets, resolve_preset, Scenario};
-use ftc_core::sim::{channel, ClosedLoop, CHANNELS};
+use ftc_core::sim::{boundary_for, channel, ClosedLoop, CHANNELS};
 use ftc_core::smc_ndo::SmcNdoParams;
 use serde_json::{json, Value};
 
@@ -21,6 +23,14 @@ fn axis_index(axis: u32) -> Result<usize, String> {
     match axis {
         0..=2 => Ok(axis as usize),
         _ => Err(format!("axis {axis} is not allowed: use 0 (roll), 1 (pitch) or 2 (yaw)")),
+    }
+}
+
+/// Which rotor a fault names: 0–3 for rotors 1–4 (PX4 quad-X order, `ftc_core::rotor`).
+fn rotor_index(rotor: u32) -> Result<usize, String> {
+    match rotor {
+        0..=3 => Ok(rotor as usize),
+        _ => Err(format!("rotor {rotor} is not allowed: use 0, 1, 2 or 3 (rotors 1 to 4)")),
     }
 }
 
@@ -181,6 +191,96 @@ impl Session {
         Ok(())
     }
 
+    /// Replace the running controller now by a new one of `json` (a scenario file's
+    /// `controller`: `{"type": "ftc", "params": {...}}` or `{"type": "smc_ndo", ...}`). The new
+    /// controller starts from its own initial states at the current time; the plant, the
+    /// clock and the log are kept.
+    pub fn set_controller_json(&mut self, text: &str) -> Result<(), String> {
+        let c: ControllerParams =
+            serde_json::from_str(text).map_err(|e| format!("controller: {e}"))?;
+        let mut s = self.cl.scenario.clone();
+        s.controller = c;
+        s.validate_at().map_err(|(path, e)| format!("controller: `{path}`: {e}"))?;
+        self.cl.controller = Controller::new(&c).map_err(|e| format!("controller: {e}"))?;
+        self.cl.scenario.controller = c;
+        self.cl.run.controller = c.name().to_string();
+        self.cl.run.boundary = boundary_for(&c);
+        Ok(())
+    }
+
+    /// The running controller as a scenario file's `controller` (JSON).
+    pub fn controller_json(&self) -> String {
+        serde_json::to_string(&self.cl.scenario.controller).unwrap_or_default()
+    }
+
+    /// Rotor-level plant: each rotor's thrust eᵢ k_f ϖᵢ² after the last step (N).
+    pub fn rotor_thrusts(&self) -> [f64; 4] {
+        self.cl.plant.output().rotor_thrust
+    }
+
+    /// Rotor-level plant: each rotor's speed ϖᵢ after the last step (rad/s).
+    pub fn rotor_speeds(&self) -> [f64; 4] {
+        self.cl.plant.rotor_speeds()
+    }
+
+    /// Rotor-level plant: each rotor's largest thrust now, eᵢ k_f ϖ²_max (N), with the loss
+    /// of effectiveness eᵢ in force at the current time (1 before its onset).
+    pub fn rotor_thrust_limits(&self) -> [f64; 4] {
+        let r = &self.cl.plant.params().rotors;
+        let now = self.now();
+        let full = r.thrust_coefficient * r.speed_max * r.speed_max;
+        core::array::from_fn(|i| {
+            if now >= r.effectiveness_time[i] {
+                r.effectiveness[i] * full
+            } else {
+                full
+            }
+        })
+    }
+
+    /// The rotor that is stuck now: 1–4, or 0 for none.
+    pub fn stuck_rotor(&self) -> u32 {
+        let r = &self.cl.plant.params().rotors;
+        if r.stuck_rotor > 0 && self.now() >= r.stuck_time {
+            r.stuck_rotor
+        } else {
+            0
+        }
+    }
+
+    fn rotor_level(&self) -> Result<(), String> {
+        if self.cl.plant.params().rotor_level {
+            Ok(())
+        } else {
+            Err("rotor faults need a rotor-level plant (an airframe of the vehicle family); \
+                 the paper's plant takes per-axis faults"
+                .into())
+        }
+    }
+
+    /// Rotor `rotor` (0–3) keeps `remaining` ∈ [0, 1] of its thrust and torque from now on
+    /// (0: the rotor is lost). The other rotors keep their own faults and onsets.
+    pub fn inject_rotor_effectiveness(&mut self, rotor: u32, remaining: f64) -> Result<(), String> {
+        self.rotor_level()?;
+        let i = rotor_index(rotor)?;
+        let remaining = finite("remaining rotor effectiveness", remaining)?;
+        let mut p = *self.cl.plant.params();
+        p.rotors.effectiveness[i] = remaining;
+        p.rotors.effectiveness_time[i] = self.now();
+        self.set_plant_params(p)
+    }
+
+    /// Rotor `rotor` (0–3) sticks at its present speed from now on. One rotor can be stuck at
+    /// a time (the plant's model): a rotor stuck before is released.
+    pub fn inject_rotor_stuck(&mut self, rotor: u32) -> Result<(), String> {
+        self.rotor_level()?;
+        let i = rotor_index(rotor)?;
+        let mut p = *self.cl.plant.params();
+        p.rotors.stuck_rotor = i as u32 + 1;
+        p.rotors.stuck_time = self.now();
+        self.set_plant_params(p)
+    }
+
     /// Loss of effectiveness on one axis from now on: lᵢ = `remaining` ∈ [0, 1]. The other
     /// axes keep the effectiveness in force now (a scheduled fault that has not begun yet is
     /// replaced, since the plant has one onset time).
@@ -220,7 +320,26 @@ impl Session {
     }
 }
 
-/// Every single-run preset: name, description, controller kind, as a JSON array.
+/// The law a controller runs: `paper` or `hardened` for the FTC, else the controller kind.
+pub fn law_of(c: &ControllerParams) -> &'static str {
+    match c {
+        ControllerParams::Ftc { params } => match params.law {
+            Law::Paper => "paper",
+            Law::Hardened => "hardened",
+        },
+        other => other.name(),
+    }
+}
+
+/// The airframe a preset flies: `family-<id>-…` names one; the others fly the paper's plant.
+pub fn airframe_of(s: &Scenario) -> &'static str {
+    Airframe::ALL
+        .into_iter()
+        .find(|a| s.plant.rotor_level && s.name.starts_with(&format!("family-{}-", a.id())))
+        .map_or("paper", |a| a.id())
+}
+
+/// Every single-run preset: name, description, controller kind, law and airframe, as JSON.
 pub fn presets_json() -> String {
     let v: Vec<Value> = presets()
         .iter()
@@ -229,6 +348,66 @@ pub fn presets_json() -> String {
                 "name": s.name,
                 "description": s.description,
                 "controller": s.controller.name(),
+                "law": law_of(&s.controller),
+                "airframe": airframe_of(s),
+            })
+        })
+        .collect();
+    Value::Array(v).to_string()
+}
+
+/// The laws a user can pick for the main run: the FTC's `law` choices of the registry, each
+/// with its description, as a JSON array `[{id, description, controller}]`.
+pub fn laws_json() -> String {
+    let mut v = Vec::new();
+    for e in FTC.iter() {
+        if let (Access::Choice { ty, .. }, "law") = (&e.access, e.spec.name) {
+            for (id, description) in ty.items {
+                v.push(json!({"id": id, "description": description, "controller": "ftc"}));
+            }
+        }
+    }
+    Value::Array(v).to_string()
+}
+
+/// The controller of `law` for a plant (JSON of `PlantParams`), as a scenario file's
+/// `controller`: `paper` is the paper's law with its gains; `hardened` scales its gains from
+/// the plant's nominal inertia and takes its moment limit (`FtcParams::hardened`).
+pub fn law_controller_json(law: &str, plant_json: &str) -> Result<String, String> {
+    let p: PlantParams =
+        serde_json::from_str(plant_json).map_err(|e| format!("plant parameters: {e}"))?;
+    let c = match law {
+        "paper" => ControllerParams::Ftc { params: FtcParams::default() },
+        "hardened" => {
+            ControllerParams::Ftc { params: FtcParams::hardened(p.inertia, p.moment_limit) }
+        }
+        other => {
+            let v: Vec<Value> = serde_json::from_str(&laws_json()).unwrap_or_default();
+            let ids: Vec<String> = v.iter().map(|l| l["id"].to_string()).collect();
+            return Err(format!("unknown law `{other}`; allowed: {}", ids.join(", ")));
+        }
+    };
+    serde_json::to_string(&c).map_err(|e| e.to_string())
+}
+
+/// The four airframes of the vehicle family with their published parameters, the values
+/// derived from them (hover thrust, rotor thrust limit, moment authority) and a source
+/// line, as a JSON array.
+pub fn airframes_json() -> String {
+    let v: Vec<Value> = Airframe::ALL
+        .iter()
+        .map(|a| {
+            let r = a.rotors();
+            let auth = a.moment_authority();
+            json!({
+                "id": a.id(),
+                "source": a.source(),
+                "mass": a.mass(),
+                "inertia": a.inertia(),
+                "rotors": r,
+                "hover_thrust": a.hover_thrust(),
+                "rotor_thrust_max": r.thrust_coefficient * r.speed_max * r.speed_max,
+                "moment_authority": [auth[0], auth[1], auth[2]],
             })
         })
         .collect();
@@ -389,5 +568,76 @@ mod tests {
         assert!(boundary_for_json(r#"{"kb":[0,1,1]}"#).is_err());
         let ch: Vec<String> = serde_json::from_str(&channels_json()).unwrap();
         assert_eq!(ch.len(), CHANNELS.len());
+    }
+
+    #[test]
+    fn law_controller_is_the_cores_and_switches_live() {
+        let hardened = resolve_preset("hardened-case1-dx-m4cm").unwrap().remove(0);
+        let paper = resolve_preset("paper-case1-dx-m4cm").unwrap().remove(0);
+        let plant = serde_json::to_string(&paper.plant).unwrap();
+        let c: ControllerParams =
+            serde_json::from_str(&law_controller_json("hardened", &plant).unwrap()).unwrap();
+        assert_eq!(c, hardened.controller);
+        let c: ControllerParams =
+            serde_json::from_str(&law_controller_json("paper", &plant).unwrap()).unwrap();
+        assert_eq!(c, paper.controller);
+        let e = law_controller_json("pd", &plant).unwrap_err();
+        assert!(e.contains("unknown law `pd`") && e.contains("hardened"), "{e}");
+        let laws: Vec<Value> = serde_json::from_str(&laws_json()).unwrap();
+        assert_eq!(
+            laws.iter().map(|l| l["id"].as_str().unwrap()).collect::<Vec<_>>(),
+            ["paper", "hardened"]
+        );
+        // Switched at sample 3000: the command differs from there on, not before.
+        let mut a = Session::from_scenario(&paper).unwrap();
+        let mut b = Session::from_scenario(&paper).unwrap();
+        a.step(3000);
+        b.step(3000);
+        b.set_controller_json(&serde_json::to_string(&hardened.controller).unwrap()).unwrap();
+        assert_eq!(law_of(&b.closed_loop().scenario.controller), "hardened");
+        a.step(2);
+        b.step(2);
+        let c = Session::channel_index("Mx_cmd").unwrap();
+        assert_eq!(a.channel(c).unwrap()[2999], b.channel(c).unwrap()[2999]);
+        assert_ne!(a.channel(c).unwrap()[3000], b.channel(c).unwrap()[3000]);
+        let e = b.set_controller_json(r#"{"type":"ftc","params":{"k1":[-1,1,1]}}"#).unwrap_err();
+        assert!(e.contains("k1"), "{e}");
+        assert!(b.set_controller_json(r#"{"type":"lqr"}"#).unwrap_err().contains("controller"));
+    }
+
+    #[test]
+    fn rotor_faults_act_from_now_on_one_rotor() {
+        let mut s = Session::from_preset("family-small-nominal").unwrap();
+        s.step(3000);
+        let full = s.rotor_thrust_limits();
+        assert!(full.iter().all(|t| *t == full[0] && *t > 0.0));
+        let before = s.rotor_thrusts();
+        assert!(before.iter().all(|t| *t > 0.0 && *t < full[0]), "{before:?}");
+        s.inject_rotor_effectiveness(1, 0.3).unwrap();
+        let lim = s.rotor_thrust_limits();
+        assert_eq!(lim, [full[0], 0.3 * full[1], full[2], full[3]]);
+        let p = *s.closed_loop().plant.params();
+        assert_eq!(p.rotors.effectiveness_time[1], 3.0);
+        s.step(200);
+        assert!(s.rotor_thrusts()[1] <= lim[1] * (1.0 + 1e-12));
+        assert_eq!(s.stuck_rotor(), 0);
+        s.inject_rotor_stuck(3).unwrap();
+        assert_eq!(s.stuck_rotor(), 4);
+        s.inject_rotor_effectiveness(0, 0.0).unwrap();
+        assert_eq!(s.rotor_thrust_limits()[0], 0.0);
+        assert!(s.inject_rotor_effectiveness(4, 0.5).unwrap_err().contains("rotor 4"));
+        assert!(s.inject_rotor_effectiveness(0, 1.5).unwrap_err().contains("effectiveness[0]"));
+        let mut paper = Session::from_preset("paper-case1-dx-m4cm").unwrap();
+        assert!(paper.inject_rotor_stuck(0).unwrap_err().contains("rotor-level"));
+        let v: Vec<Value> = serde_json::from_str(&presets_json()).unwrap();
+        let find = |n: &str| v.iter().find(|p| p["name"] == n).unwrap().clone();
+        assert_eq!(find("family-iris-rotor30")["airframe"], "iris");
+        assert_eq!(find("family-iris-rotor30")["law"], "hardened");
+        assert_eq!(find("paper-case2-smc-ndo")["law"], "smc_ndo");
+        assert_eq!(find("tuned-case1-dx-m1cm")["airframe"], "paper");
+        let a: Vec<Value> = serde_json::from_str(&airframes_json()).unwrap();
+        assert_eq!(a.len(), 4);
+        assert_eq!(a[0]["id"], "crazyflie");
+        assert!((a[0]["mass"].as_f64().unwrap() - 0.027).abs() < 1e-15);
     }
 }
