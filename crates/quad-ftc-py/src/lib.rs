@@ -109,6 +109,19 @@ fn simulate<'py>(py: Python<'py>, scenario: &Bound<'py, PyAny>) -> PyResult<Boun
     Ok(d)
 }
 
+/// scenario_json(scenario) -> str: the scenario with every default filled in (`ftc show`).
+#[pyfunction]
+fn scenario_json(scenario: &Bound<'_, PyAny>) -> PyResult<String> {
+    Ok(parse_scenario(scenario)?.to_json())
+}
+
+/// registry_json() -> str: every parameter's name, FMU names, scenario paths, unit and range
+/// (`ftc registry`).
+#[pyfunction]
+fn registry_json() -> String {
+    ftc_core::registry::to_json()
+}
+
 /// campaign_parquet(spec, index, count, threads) -> bytes: one shard as a Parquet file.
 #[pyfunction]
 #[pyo3(signature = (spec, index=0, count=1, threads=None))]
@@ -344,6 +357,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
     m.add_function(wrap_pyfunction!(campaign_parquet, m)?)?;
     m.add_function(wrap_pyfunction!(campaign_size, m)?)?;
+    m.add_function(wrap_pyfunction!(scenario_json, m)?)?;
+    m.add_function(wrap_pyfunction!(registry_json, m)?)?;
     m.add_class::<Ftc>()?;
     m.add_class::<SmcNdo>()?;
     m.add_class::<Plant>()?;

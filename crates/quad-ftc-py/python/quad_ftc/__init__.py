@@ -25,6 +25,8 @@ from ._native import (  # noqa: F401  (re-exported)
     SmcNdo,
     campaign_parquet,
     campaign_size,
+    registry_json,
+    scenario_json,
     simulate,
 )
 
@@ -38,6 +40,10 @@ __all__ = [
     "campaign",
     "campaign_parquet",
     "campaign_size",
+    "registry",
+    "registry_json",
+    "scenario",
+    "scenario_json",
     "simulate",
 ]
 
@@ -48,6 +54,18 @@ def _spec_arg(spec: str | os.PathLike | Mapping[str, Any]) -> str:
     if isinstance(spec, Mapping):
         return json.dumps(spec)
     return spec
+
+
+def scenario(spec: str | os.PathLike | Mapping[str, Any]) -> dict:
+    """The scenario (preset name, file, JSON text or dict) with every default filled in, as
+    ``ftc show`` prints it."""
+    return json.loads(scenario_json(_spec_arg(spec)))
+
+
+def registry() -> dict:
+    """Every parameter of the plant and controllers: name, FMU names, scenario paths, unit,
+    range (``ftc registry``)."""
+    return json.loads(registry_json())
 
 
 def campaign(spec: str | os.PathLike | Mapping[str, Any], shard: tuple[int, int] = (0, 1),

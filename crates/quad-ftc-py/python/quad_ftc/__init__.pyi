@@ -8,7 +8,12 @@ import pyarrow
 from ._native import (CHANNELS as CHANNELS, Ftc as Ftc, Plant as Plant,
                       QuadFtcError as QuadFtcError, Reference as Reference, SmcNdo as SmcNdo,
                       campaign_parquet as campaign_parquet, campaign_size as campaign_size,
+                      registry_json as registry_json, scenario_json as scenario_json,
                       simulate as simulate)
+
+def registry() -> dict[str, Any]: ...
+
+def scenario(spec: str | os.PathLike[str] | Mapping[str, Any]) -> dict[str, Any]: ...
 
 def campaign(spec: str | os.PathLike[str] | Mapping[str, Any], shard: tuple[int, int] = (0, 1),
              threads: int | None = None) -> pyarrow.Table: ...

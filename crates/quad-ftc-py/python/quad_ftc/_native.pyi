@@ -18,6 +18,12 @@ def campaign_parquet(spec: str | Mapping[str, Any], index: int = 0, count: int =
                      threads: int | None = None) -> bytes:
     """One shard of a campaign as the bytes of a Parquet file."""
 
+def scenario_json(scenario: str | Mapping[str, Any]) -> str:
+    """The scenario with every default filled in, as JSON text (``ftc show``)."""
+
+def registry_json() -> str:
+    """Every parameter's names, scenario paths, unit and range, as JSON (``ftc registry``)."""
+
 def campaign_size(spec: str | Mapping[str, Any]) -> int:
     """Number of runs of a campaign."""
 
