@@ -354,7 +354,7 @@ function updateMetrics() {
       d[camel(`${prefix}max-${a}`)] = String(m.max_error[i]);
     });
     AXES.forEach((a, i) => {
-      d[camel(`${prefix}at-limit-${a}`)] = String(m.at_limit_fraction[i]);
+      d[camel(`${prefix}at-limit-${a}`)] = String(m.time_at_limit[i]);
       d[camel(`${prefix}tv-${a}`)] = String(m.command_variation[i]);
     });
     d[camel(`${prefix}time-outside`)] = String(m.time_outside_constraint);
@@ -375,8 +375,8 @@ function updateMetrics() {
   rows.push(row('Time outside the constraint set (s)', (m) => fmt(m.time_outside_constraint)));
   rows.push(row('Largest excursion beyond it (rad)', (m) => fmt(m.largest_excursion)));
   rows.push(row('Saturated samples', (m) => `${(100 * m.saturated_fraction).toFixed(1)} %`));
-  AXES.forEach((a, i) => rows.push(row(`Time at the limit |τ${'xyz'[i]}| ≥ u_max (${a})`, (m) => `${(100 * m.at_limit_fraction[i]).toFixed(1)} %`)));
-  AXES.forEach((a, i) => rows.push(row(`Command total variation Σ|Δτ${'xyz'[i]}| (N·m)`, (m) => fmt(m.command_variation[i]))));
+  AXES.forEach((a, i) => rows.push(row(`Time at the limit (${a})`, (m) => `${(100 * m.time_at_limit[i]).toFixed(1)} %`)));
+  AXES.forEach((a, i) => rows.push(row(`Command variation Σ|Δτ${'xyz'[i]}|/(u_max·T) (1/s)`, (m) => fmt(m.command_variation[i]))));
   el.innerHTML = `<table><caption>Errors are |γᵢ − γcᵢ| after the ${fmt(rs[0][1].scenario.transient)} s transient; ${m0.steps} samples so far.</caption><thead><tr><td></td>${head}</tr></thead><tbody>${rows.join('')}</tbody></table><p class="note" id="boundary-note"></p>`;
   updateBoundaryNote();
 }

@@ -4,7 +4,7 @@
 // file, so the page's spec is one `ftc campaign` reads as it is.
 
 /** Metrics kept per run: the CLI's defaults and the command-quality figures. */
-export const CAMPAIGN_METRICS = ['rms_error', 'max_error_overall', 'time_outside_constraint', 'largest_excursion', 'saturated_fraction', 'control_effort', 'at_limit_fraction', 'command_variation'];
+export const CAMPAIGN_METRICS = ['rms_error', 'max_error_overall', 'time_outside_constraint', 'largest_excursion', 'saturated_fraction', 'control_effort', 'time_at_limit', 'command_variation'];
 
 /** The page's campaign seed (any u64 gives a different scrambling of the Sobol points). */
 export const CAMPAIGN_SEED = 2023;

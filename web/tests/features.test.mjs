@@ -78,7 +78,7 @@ test('selecting the hardened law runs the core’s hardened controller: the numb
   await finished(page);
   const r = await metrics(page);
   ['Roll', 'Pitch', 'Yaw'].forEach((a, i) => assert.equal(Number(r[`rms${a}`]), hardened.rms_error[i], `RMS ${a}`));
-  assert.equal(Number(r.atLimitRoll), hardened.at_limit_fraction[0]);
+  assert.equal(Number(r.atLimitRoll), hardened.time_at_limit[0]);
   assert.equal(Number(r.tvRoll), hardened.command_variation[0]);
   await page.close();
 });
@@ -148,7 +148,7 @@ test('the moment chart draws ±u_max and the metrics show the time at the limit 
   assert.deepEqual(limits, want);
   const d = await metrics(page);
   ['Roll', 'Pitch', 'Yaw'].forEach((a, i) => {
-    assert.equal(Number(d[`atLimit${a}`]), s.at_limit_fraction[i], `at limit ${a}`);
+    assert.equal(Number(d[`atLimit${a}`]), s.time_at_limit[i], `at limit ${a}`);
     assert.equal(Number(d[`tv${a}`]), s.command_variation[i], `TV ${a}`);
   });
   const table = await page.textContent('#metrics table');

@@ -190,7 +190,7 @@ test('the campaign spec names the factors by path and refuses bad picks', () => 
   assert.deepEqual(spec.factors[0], { path: 'plant.effectiveness[0]', name: 'effectiveness', range: [0.2, 0.9], also: ['plant.effectiveness[1]', 'plant.effectiveness[2]'] });
   assert.equal(spec.factors[1].path, 'plant.fault_time');
   assert.equal(spec.base.name, paper.name);
-  assert.ok(spec.metrics.includes('at_limit_fraction') && spec.metrics.includes('command_variation'));
+  assert.ok(spec.metrics.includes('time_at_limit') && spec.metrics.includes('command_variation'));
   assert.equal(spec.envelope, undefined, 'the envelope is the crate default');
   assert.throws(() => buildSpec(paper, [f[0], f[0]], 64), /two different factors/);
   assert.throws(() => buildSpec(paper, [{ id: 'rotor1_time', lo: 0, hi: 1 }, f[1]], 64), /not one of/);
