@@ -7,28 +7,115 @@
 //! ftc registry                 # every parameter: name, symbol, unit, range (JSON)
 //! ftc campaign SPEC.json --out DIR [--threads N] [--shard I/N] [--resume] [--progress MODE]
 //! ftc campaign SPEC.json --show ID   # print run ID's scenario (replay it with `simulate`)
+//! ftc completions bash         # a shell completion script (bash, zsh, fish, elvish, powershell)
 //! ```
 //!
-//! `simulate` writes files only when asked (`--out`, `--summary`).
+//! `simulate` writes files only when asked (`--out`, `--summary`). Usage errors exit 2 (clap's
+//! convention), and so do refused scenarios and campaign files.
 
+use clap::{CommandFactory, Parser, Subcommand, ValueEnum};
 use ftc_core::metrics::compute;
 use ftc_core::scenario::{load, preset_groups, presets, Scenario};
 use ftc_core::sim::simulate;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-const USAGE: &str = "usage:
-  ftc presets
-  ftc show <preset>
-  ftc registry
-  ftc simulate <preset|file.json> [--out run.csv] [--summary summary.json] [--duration S]
-  ftc campaign SPEC.json --out DIR [--threads N] [--shard I/N] [--resume]
-               [--progress auto|plain|off]
-  ftc campaign SPEC.json --show ID";
+/// Run the adaptive fault-tolerant attitude controller's closed loop natively.
+#[derive(Parser)]
+#[command(name = "ftc", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// List the preset scenarios and preset groups.
+    Presets,
+    /// Print a preset (or each member of a group) as a scenario file.
+    Show {
+        /// A preset or group name (`ftc presets`), or a scenario file.
+        preset: String,
+    },
+    /// Every parameter: name, symbol, unit, range (JSON).
+    Registry,
+    /// Run a preset, a group or a scenario file; writes files only when asked.
+    Simulate(SimulateArgs),
+    /// Run a campaign file in parallel to Parquet parts, or print one run's scenario.
+    Campaign(CampaignArgs),
+    /// Print a shell completion script to standard output.
+    Completions {
+        /// The shell the script is for.
+        shell: clap_complete::Shell,
+    },
+}
+
+#[derive(clap::Args)]
+struct SimulateArgs {
+    /// A preset or group name (`ftc presets`), or a scenario file (JSON).
+    #[arg(value_name = "preset|file.json")]
+    spec: String,
+    /// The run's CSV; a group writes one file per member (`run.<member>.csv`).
+    #[arg(long, value_name = "run.csv")]
+    out: Option<PathBuf>,
+    /// The metrics as JSON (default with --out: next to it, `.summary.json`).
+    #[arg(long, value_name = "summary.json")]
+    summary: Option<PathBuf>,
+    /// Override the scenario's duration in seconds.
+    #[arg(long, value_name = "S")]
+    duration: Option<f64>,
+}
+
+#[derive(clap::Args)]
+#[cfg_attr(not(feature = "campaign"), allow(dead_code))]
+struct CampaignArgs {
+    /// The campaign file (JSON; docs/campaigns.md).
+    #[arg(value_name = "SPEC.json")]
+    spec: String,
+    /// The output directory of the Parquet parts (required unless --show).
+    #[arg(long, value_name = "DIR", required_unless_present = "show")]
+    out: Option<PathBuf>,
+    /// Worker threads (default: one per core).
+    #[arg(long, value_name = "N", value_parser = parse_threads)]
+    threads: Option<usize>,
+    /// Run only shard I of N (0 ≤ I < N).
+    #[arg(long, value_name = "I/N", value_parser = parse_shard)]
+    shard: Option<ftc_campaign::Shard>,
+    /// Skip the parts already present in DIR.
+    #[arg(long)]
+    resume: bool,
+    /// How progress is shown on standard error.
+    #[arg(long, value_name = "MODE", value_enum, default_value_t = ProgressArg::Auto)]
+    progress: ProgressArg,
+    /// Print run ID's scenario instead of running (replay it with `ftc simulate`).
+    #[arg(long, value_name = "ID")]
+    show: Option<u64>,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+#[cfg_attr(not(feature = "campaign"), allow(dead_code))]
+enum ProgressArg {
+    /// A bar with rate and ETA on a terminal, plain lines otherwise.
+    Auto,
+    /// Plain lines only.
+    Plain,
+    Off,
+}
+
+fn parse_threads(val: &str) -> Result<usize, String> {
+    val.parse()
+        .ok()
+        .filter(|n| *n > 0)
+        .ok_or_else(|| format!("`{val}` is not allowed: give an integer ≥ 1"))
+}
+
+fn parse_shard(val: &str) -> Result<ftc_campaign::Shard, String> {
+    ftc_campaign::Shard::parse(val).map_err(|e| e.to_string())
+}
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    match run(&args) {
+    let cli = Cli::parse();
+    match run(cli.command) {
         Ok(()) => ExitCode::SUCCESS,
         Err(msg) => {
             eprintln!("ftc: {msg}");
@@ -37,9 +124,9 @@ fn main() -> ExitCode {
     }
 }
 
-fn run(args: &[String]) -> Result<(), String> {
-    match args.first().map(String::as_str) {
-        Some("presets") => {
+fn run(command: Option<Command>) -> Result<(), String> {
+    match command {
+        Some(Command::Presets) => {
             for (g, members) in preset_groups() {
                 println!("{g:32} group: {}", members.join(" "));
             }
@@ -48,49 +135,30 @@ fn run(args: &[String]) -> Result<(), String> {
             }
             Ok(())
         }
-        Some("show") => {
-            let name = args.get(1).ok_or(USAGE)?;
-            let s = load(name).map_err(|e| e.to_string())?;
+        Some(Command::Show { preset }) => {
+            let s = load(&preset).map_err(|e| e.to_string())?;
             for sc in s {
                 println!("{}", sc.to_json());
             }
             Ok(())
         }
-        Some("registry") => {
+        Some(Command::Registry) => {
             println!("{}", ftc_core::registry::to_json());
             Ok(())
         }
-        Some("simulate") => simulate_cmd(&args[1..]),
-        Some("campaign") => campaign_cmd(&args[1..]),
-        Some("-h") | Some("--help") | None => {
-            println!("{USAGE}");
+        Some(Command::Simulate(a)) => simulate_cmd(a),
+        Some(Command::Campaign(a)) => campaign_cmd(a),
+        Some(Command::Completions { shell }) => {
+            clap_complete::generate(shell, &mut Cli::command(), "ftc", &mut std::io::stdout());
             Ok(())
         }
-        Some(other) => Err(format!("unknown command `{other}`\n{USAGE}")),
+        None => Cli::command().print_help().map_err(|e| e.to_string()),
     }
 }
 
-fn simulate_cmd(args: &[String]) -> Result<(), String> {
-    let spec = args.first().ok_or(USAGE)?;
-    let mut out: Option<PathBuf> = None;
-    let mut summary: Option<PathBuf> = None;
-    let mut duration: Option<f64> = None;
-    let mut i = 1;
-    while i < args.len() {
-        let val = args.get(i + 1).ok_or_else(|| format!("option `{}` needs a value", args[i]))?;
-        match args[i].as_str() {
-            "--out" => out = Some(PathBuf::from(val)),
-            "--summary" => summary = Some(PathBuf::from(val)),
-            "--duration" => {
-                let d: f64 =
-                    val.parse().map_err(|_| format!("--duration: `{val}` is not a number"))?;
-                duration = Some(d);
-            }
-            o => return Err(format!("unknown option `{o}`\n{USAGE}")),
-        }
-        i += 2;
-    }
-    let mut scenarios = load(spec).map_err(|e| e.to_string())?;
+fn simulate_cmd(a: SimulateArgs) -> Result<(), String> {
+    let SimulateArgs { spec, out, summary, duration } = a;
+    let mut scenarios = load(&spec).map_err(|e| e.to_string())?;
     if let Some(d) = duration {
         for s in scenarios.iter_mut() {
             s.duration = d;
@@ -156,58 +224,30 @@ fn run_one(s: &Scenario, path: Option<&Path>) -> Result<ftc_core::metrics::Metri
 
 /// Without the `campaign` feature: say how to get the command instead of failing obscurely.
 #[cfg(not(feature = "campaign"))]
-fn campaign_cmd(_args: &[String]) -> Result<(), String> {
+fn campaign_cmd(_a: CampaignArgs) -> Result<(), String> {
     Err("campaign: this `ftc` was built without the `campaign` feature (a lean build for \
          `show` and `simulate`); build the full CLI with `cargo build --release -p ftc-cli`"
         .into())
 }
 
 #[cfg(feature = "campaign")]
-fn campaign_cmd(args: &[String]) -> Result<(), String> {
-    let spec = args.first().ok_or(USAGE)?;
-    let mut out: Option<PathBuf> = None;
-    let mut show: Option<u64> = None;
-    let mut o = ftc_campaign::Options::default();
-    let mut i = 1;
-    while i < args.len() {
-        let flag = args[i].as_str();
-        if flag == "--resume" {
-            o.resume = true;
-            i += 1;
-            continue;
-        }
-        let val = args.get(i + 1).ok_or_else(|| format!("option `{flag}` needs a value"))?;
-        match flag {
-            "--out" => out = Some(PathBuf::from(val)),
-            "--threads" => {
-                let n: usize = val.parse().ok().filter(|n| *n > 0).ok_or_else(|| {
-                    format!("--threads: `{val}` is not allowed: give an integer ≥ 1")
-                })?;
-                o.threads = Some(n);
-            }
-            "--shard" => o.shard = ftc_campaign::Shard::parse(val).map_err(|e| e.to_string())?,
-            "--progress" => {
-                o.progress = match val.as_str() {
-                    "auto" => ftc_campaign::Progress::Auto,
-                    "plain" => ftc_campaign::Progress::Plain,
-                    "off" => ftc_campaign::Progress::Off,
-                    _ => return Err(format!("--progress: `{val}`; allowed: auto, plain, off")),
-                }
-            }
-            "--show" => {
-                let id = val.parse().map_err(|_| format!("--show: `{val}` is not a run id"))?;
-                show = Some(id);
-            }
-            _ => return Err(format!("unknown option `{flag}`\n{USAGE}")),
-        }
-        i += 2;
-    }
-    let c = ftc_campaign::load_file(spec).map_err(|e| e.to_string())?;
-    if let Some(id) = show {
+fn campaign_cmd(a: CampaignArgs) -> Result<(), String> {
+    let o = ftc_campaign::Options {
+        threads: a.threads,
+        shard: a.shard.unwrap_or(ftc_campaign::Shard::ALL),
+        resume: a.resume,
+        progress: match a.progress {
+            ProgressArg::Auto => ftc_campaign::Progress::Auto,
+            ProgressArg::Plain => ftc_campaign::Progress::Plain,
+            ProgressArg::Off => ftc_campaign::Progress::Off,
+        },
+    };
+    let c = ftc_campaign::load_file(&a.spec).map_err(|e| e.to_string())?;
+    if let Some(id) = a.show {
         println!("{}", c.scenario(id)?.to_json());
         return Ok(());
     }
-    let dir = out.ok_or_else(|| format!("campaign: --out DIR is required\n{USAGE}"))?;
+    let dir = a.out.ok_or("campaign: --out DIR is required")?;
     let s = ftc_campaign::run_to_dir(&c, &dir, &o)?;
     let threads = o.threads.unwrap_or_else(rayon_threads);
     eprintln!(

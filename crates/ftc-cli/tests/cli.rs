@@ -63,3 +63,76 @@ fn bad_scenario_file_fails_with_path_and_field() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("known presets"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `ftc <sub> --help` prints that subcommand's usage (with its own flags) and exits 0.
+#[test]
+fn each_subcommand_has_help() {
+    let subs: [(&str, &[&str]); 6] = [
+        ("presets", &[]),
+        ("show", &["<PRESET>"]),
+        ("registry", &[]),
+        ("simulate", &["<preset|file.json>", "--out", "--summary", "--duration"]),
+        ("campaign", &["<SPEC.json>", "--out", "--threads", "--shard", "--resume", "--show"]),
+        ("completions", &["bash", "zsh", "fish"]),
+    ];
+    for (sub, flags) in subs {
+        let out = ftc().args([sub, "--help"]).output().unwrap();
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert_eq!(out.status.code(), Some(0), "{sub}: {text}");
+        assert!(text.contains(&format!("Usage: ftc {sub}")), "{sub}:\n{text}");
+        for f in flags {
+            assert!(text.contains(f), "{sub}: `{f}` missing from:\n{text}");
+        }
+    }
+    let top = ftc().arg("--help").output().unwrap();
+    assert!(top.status.success());
+    let text = String::from_utf8_lossy(&top.stdout);
+    for sub in ["presets", "show", "registry", "simulate", "campaign", "completions"] {
+        assert!(text.contains(sub), "{sub} missing from:\n{text}");
+    }
+}
+
+#[test]
+fn version_names_the_package_version() {
+    let out = ftc().arg("--version").output().unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(text.trim(), format!("ftc {}", env!("CARGO_PKG_VERSION")));
+}
+
+/// A bad flag, a missing argument or a bad value: exit 2, the error names it, usage follows,
+/// and nothing runs.
+#[test]
+fn usage_errors_exit_2_with_usage() {
+    let cases: [(&[&str], &[&str]); 6] = [
+        (&["simulate", "paper-case2", "--bogus"], &["--bogus", "Usage: ftc simulate"]),
+        (&["simulate"], &["<preset|file.json>", "Usage: ftc simulate"]),
+        (&["simulate", "paper-case2", "--duration", "x"], &["--duration", "x"]),
+        (&["campaign", "spec.json"], &["--out", "Usage: ftc campaign"]),
+        (&["campaign", "spec.json", "--out", "d", "--progress", "loud"], &["loud", "plain"]),
+        (&["frobnicate"], &["frobnicate", "Usage: ftc"]),
+    ];
+    for (args, needles) in cases {
+        let out = ftc().args(args).output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        for n in needles {
+            assert!(err.contains(n), "{args:?}: `{n}` missing from:\n{err}");
+        }
+        assert!(out.stdout.is_empty(), "{args:?} printed to stdout");
+    }
+}
+
+#[test]
+fn completions_cover_the_subcommands() {
+    for shell in ["bash", "zsh", "fish"] {
+        let out = ftc().args(["completions", shell]).output().unwrap();
+        assert!(out.status.success(), "{shell}");
+        let text = String::from_utf8_lossy(&out.stdout);
+        for word in ["simulate", "campaign", "duration", "shard", "progress"] {
+            assert!(text.contains(word), "{shell}: `{word}` missing");
+        }
+    }
+    let out = ftc().args(["completions", "tcsh"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+}
