@@ -13,8 +13,8 @@ field's JSON path and the reason when a field has no registry entry, its FMU lac
 variable, or the reference does not fit the FMU (more switch points than it has).
 
 `run_scenario(scenario)` sets those values, lets cosim.CoSim connect and step the FMUs, and
-records the channels of `ftc_core::sim::CHANNELS`. Channels no FMU exports are derived the
-way the core defines them: `sat_*` = |τ_cmd| > u_max (plant.rs), the baseline's
+records the channels of `ftc_core::sim::CHANNELS` (`sat_*` are the plant's `saturated_*`).
+Channels no FMU exports are derived the way the core defines them: the baseline's
 `constraint_measure` = Σ (γᵢ/k_b)² with the default FTC k_b (sim.rs).
 """
 from __future__ import annotations
@@ -215,6 +215,8 @@ def run_scenario(scenario: dict) -> dict:
                 + ["constraint_measure", "penalty_norm"] + [f"kappa_hat_{a}" for a in AX]) if kind == "ftc" else \
             [f"dist_est_{a}" for a in AX] + [f"sliding_{a}" for a in AX]
         post += [(c, ct, ct.out_index[c]) for c in diag]
+        # The plant's own saturation flags: |τ| > u_max, or any rotor clipped (rotor level).
+        sat_vr = [pl.vars[f"saturated_{a}"].valueReference for a in AX]
         data = {c: np.zeros(n) for c in CHANNELS}
         for c in diag:
             data[c] = np.zeros(n)
@@ -233,14 +235,13 @@ def run_scenario(scenario: dict) -> dict:
                 break
             for c, u, j in post:
                 data[c][k] = u.out[j]
+            for a, b in zip(AX, pl.fmu.getBoolean(sat_vr)):
+                data[f"sat_{a}"][k] = 1.0 if b else 0.0
             if not np.all(np.isfinite(pl.out[[pl.out_index[x] for x in ("roll", "pitch", "yaw", "p", "q", "r")]])):
                 stopped = f"t = {t + h}: plant state is not finite"
                 for c in data:
                     data[c] = data[c][:k + 1]
                 break
-    lim = np.array(scenario["plant"]["moment_limit"])
-    for i, a in enumerate(AX):
-        data[f"sat_{a}"] = (np.abs(data[f"M{a}_cmd"]) > lim[i]).astype(float)
     if kind == "ftc":
         data["kappa_hat_sum"] = data.pop("kappa_hat_x") + data.pop("kappa_hat_y") + data.pop("kappa_hat_z")
     else:

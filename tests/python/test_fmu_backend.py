@@ -17,7 +17,8 @@ from ftc_results import CHANNELS, preset, simulate
 TOL = 1e-12
 # hardened: the law switch and every hardened.* field; family: the rotor-level plant, the
 # 30 g airframe's gains and limits, a step reference other than the paper's.
-PRESETS = ["hardened-case2-constrained", "family-crazyflie-roll-step"]
+# family-lee-nominal: rotors clip, so the plant's saturation flags are exercised.
+PRESETS = ["hardened-case2-constrained", "family-crazyflie-roll-step", "family-lee-nominal"]
 
 
 @pytest.mark.parametrize("name", PRESETS)
@@ -29,7 +30,8 @@ def test_fmu_backend_equals_native(name):
         assert values["FtcController"]["law"] == 2  # FMI enumeration item 2 of (paper, hardened)
     else:
         assert sc["plant"]["rotor_level"] and values["QuadrotorPlant"]["rotor_level"] is True
-        assert sc["reference"] != preset("paper-case1-dx-m4cm")["reference"]
+        if name.endswith("roll-step"):
+            assert sc["reference"] != preset("paper-case1-dx-m4cm")["reference"]
     fmu = simulate(sc, backend="fmu")
     nat = simulate(sc, backend="native")
     assert "_stopped_early" not in fmu
@@ -38,6 +40,8 @@ def test_fmu_backend_equals_native(name):
     bad = {c: d for c, d in worst.items() if not d <= TOL}
     assert not bad, f"{name}: channels differ from the native run: {bad}"
     assert np.ptp(fmu["roll"]) > 0.01  # the loop moved
+    if name == "family-lee-nominal":
+        assert fmu["sat_x"].sum() > 0  # a rotor clipped: sat_* is the plant's, not |τ| > u_max
 
 
 def test_every_registry_parameter_reaches_the_fmu():
