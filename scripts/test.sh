@@ -24,6 +24,10 @@ phase "no_std build (thumbv7em-none-eabihf)" \
 # built here) and validates target/cross-check/ with fmpy's cross-check validator.
 phase "cargo xtask fmu (FMUs into target/fmu/, modelDescription drift check)" cargo xtask fmu
 phase "pytest tests/python (fmpy, libcosim, FMI cross-check tree)" .venv/bin/python -m pytest -q tests/python
+# docs/controllers.md: the tuner and held-out pipeline twice at a reduced budget (same text),
+# and the checked-in report's intervals and verdicts against its own tables.
+phase "docs/controllers.md --check (reduced run twice, the doc's tables and verdicts)" \
+  .venv/bin/python examples/controllers_report.py --check
 
 # --- portable FMUs ---
 # The FMUs above hold linux64, win64 and aarch64-linux binaries. The harness (crates/fmu-harness)
