@@ -45,6 +45,9 @@ def test_authority_budget():
     base = {"effectiveness": 1.0, "disturbance_scale": 1.0, "com_offset_x": 0.0, "stuck_time": 15.0}
     assert cr.feasible(plant, base, 10.0)  # the healthy vehicle holds its own preset
     assert not cr.feasible(plant, {**base, "effectiveness": 0.4}, 10.0)  # 60 % loss
+    # A 30 % loss is held by four working rotors, not with rotor 3 stuck inside the horizon.
+    assert cr.feasible(plant, {**base, "effectiveness": 0.7}, 10.0)
+    assert not cr.feasible(plant, {**base, "effectiveness": 0.7, "stuck_time": 5.0}, 10.0)
     # A demand beyond the hover authority on one axis is infeasible whatever else.
     auth = plant["moment_limit"][0]
     amp = plant["disturbance"]["amplitude"][0]
