@@ -7,6 +7,8 @@
 //! ftc registry                 # every parameter: name, symbol, unit, range (JSON)
 //! ftc campaign SPEC.json --out DIR [--threads N] [--shard I/N] [--resume] [--progress MODE]
 //! ftc campaign SPEC.json --show ID   # print run ID's scenario (replay it with `simulate`)
+//! ftc airframe check FILE...   # hover speed, thrust-to-weight, moment limits, bandwidth
+//! ftc airframe ssv FILE [--out F.ssv]  # SSP parameter values for the plant and controllers
 //! ftc completions bash         # a shell completion script (bash, zsh, fish, elvish, powershell)
 //! ```
 //!
@@ -14,6 +16,7 @@
 //! convention), and so do refused scenarios and campaign files.
 
 use clap::{CommandFactory, Parser, Subcommand, ValueEnum};
+use ftc_core::airframe_file::{AirframeFigures, AirframeSpec};
 use ftc_core::metrics::compute;
 use ftc_core::scenario::{load, preset_groups, presets, Scenario};
 use ftc_core::sim::simulate;
@@ -43,10 +46,33 @@ enum Command {
     Simulate(SimulateArgs),
     /// Run a campaign file in parallel to Parquet parts, or print one run's scenario.
     Campaign(CampaignArgs),
+    /// Check airframe files, or write one as SSP parameter values.
+    #[command(subcommand)]
+    Airframe(AirframeCommand),
     /// Print a shell completion script to standard output.
     Completions {
         /// The shell the script is for.
         shell: clap_complete::Shell,
+    },
+}
+
+#[derive(Subcommand)]
+enum AirframeCommand {
+    /// Print hover speed, thrust-to-weight, the moment authority about hover (the moment
+    /// limits to set) and the bandwidth the motors allow; refused files name the JSON path.
+    Check {
+        /// Airframe files (JSON; examples/airframes/).
+        #[arg(value_name = "FILE", required = true)]
+        files: Vec<String>,
+    },
+    /// Write an SSP parameter-value file for the plant and the controllers' limits.
+    Ssv {
+        /// An airframe file (JSON).
+        #[arg(value_name = "FILE")]
+        file: String,
+        /// Where to write it (default: standard output).
+        #[arg(long, value_name = "F.ssv")]
+        out: Option<PathBuf>,
     },
 }
 
@@ -148,6 +174,7 @@ fn run(command: Option<Command>) -> Result<(), String> {
         }
         Some(Command::Simulate(a)) => simulate_cmd(a),
         Some(Command::Campaign(a)) => campaign_cmd(a),
+        Some(Command::Airframe(a)) => airframe_cmd(a),
         Some(Command::Completions { shell }) => {
             clap_complete::generate(shell, &mut Cli::command(), "ftc", &mut std::io::stdout());
             Ok(())
@@ -186,6 +213,70 @@ fn simulate_cmd(a: SimulateArgs) -> Result<(), String> {
         .map_err(|e| format!("{}: {e}", summary_path.display()))?;
     eprintln!("summary: {}", summary_path.display());
     Ok(())
+}
+
+fn load_airframe(path: &str) -> Result<AirframeSpec, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
+    AirframeSpec::from_json(&text).map_err(|e| format!("{path}: {e}"))
+}
+
+fn airframe_cmd(command: AirframeCommand) -> Result<(), String> {
+    match command {
+        AirframeCommand::Check { files } => {
+            // Every file is checked; the exit status says whether any was refused.
+            let mut refused = 0;
+            for path in &files {
+                match load_airframe(path).and_then(|a| a.figures().map_err(|e| e.to_string())) {
+                    Ok(f) => print_figures(path, &f),
+                    Err(e) => {
+                        eprintln!("ftc: {e}");
+                        refused += 1;
+                    }
+                }
+            }
+            match refused {
+                0 => Ok(()),
+                n => Err(format!("airframe check: {n} of {} file(s) refused", files.len())),
+            }
+        }
+        AirframeCommand::Ssv { file, out } => {
+            let a = load_airframe(&file)?;
+            let text = a.ssv().map_err(|e| format!("{file}: {e}"))?;
+            match out {
+                None => print!("{text}"),
+                Some(out) => {
+                    std::fs::write(&out, text).map_err(|e| format!("{}: {e}", out.display()))?;
+                    eprintln!("ssv: {}", out.display());
+                }
+            }
+            Ok(())
+        }
+    }
+}
+
+fn print_figures(path: &str, f: &AirframeFigures) {
+    let [mx, my, mz] = f.moment_authority;
+    let [ax, ay, az] = f.acceleration_authority;
+    println!("{path}");
+    println!("  mass                      {:.4} kg", f.mass);
+    println!(
+        "  hover speed               {:.1} rad/s ({:.0} rpm)",
+        f.hover_speed,
+        f.hover_speed * 30.0 / std::f64::consts::PI
+    );
+    println!("  thrust-to-weight          {:.3}", f.thrust_to_weight);
+    println!("  moment authority at hover Mx {mx:.4e}  My {my:.4e}  Mz {mz:.4e} N.m");
+    println!("    (set moment_limit to these)");
+    println!("  angular accel. authority  {ax:.1}  {ay:.1}  {az:.1} rad/s2");
+    if f.motor_bandwidth.is_finite() {
+        println!("  motor bandwidth 1/tau_m   {:.1} rad/s", f.motor_bandwidth);
+        println!(
+            "  rate-loop bandwidth       {:.1} rad/s (30 deg of motor lag; PID rate_p)",
+            f.rate_bandwidth
+        );
+    } else {
+        println!("  motor bandwidth           no motor lag (tau_m = 0): not limited by the motors");
+    }
 }
 
 fn member_path(out: &Path, name: &str) -> PathBuf {
