@@ -215,11 +215,12 @@ function syncSliders() {
   const plant = active()[0].plantParams();
   for (const g of GAINS) {
     const s = sliders.get(g.key);
-    const disabled = g.target === 'ftc' && !ftcParams;
+    const notRead = g.paperOnly && ftcParams && ftcParams.law !== 'paper';
+    const disabled = (g.target === 'ftc' && !ftcParams) || notRead;
     s.input.disabled = disabled;
     const v = state.gains[g.key] ?? readGain(g, ftcParams ?? ftcDefaults, plant);
     s.input.value = String(v);
-    s.output.textContent = disabled ? 'FTC only' : `${fmt(v)} ${g.unit === '—' ? '' : g.unit}`;
+    s.output.textContent = notRead ? 'paper law only' : disabled ? 'FTC only' : `${fmt(v)} ${g.unit === '—' ? '' : g.unit}`;
   }
   updateBoundaryNote();
 }

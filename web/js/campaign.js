@@ -327,7 +327,7 @@ export class CampaignPanel {
     }
     const fail = rows.filter((r) => r.failed).length;
     $('campaign-legend').textContent = rows.length
-      ? `${rows.length} runs: ${fail} failed (×, left the envelope |γᵢ − γcᵢ| ≥ ${this.envelope.max_angle_error} rad or |ωᵢ| ≥ ${this.envelope.max_rate} rad/s, \`ftc campaign\`'s default), ${rows.length - fail} passed (●, colour = largest per-axis RMS error after the transient, 0 to ${Number(top.toPrecision(3))} rad, blue to yellow).`
+      ? `${rows.length} runs: ${fail} failed (×, left the envelope |γᵢ − γcᵢ| ≥ ${this.envelope.max_angle_error} rad or |ωᵢ| ≥ ${this.envelope.max_rate} rad/s, the default of ftc campaign), ${rows.length - fail} passed (●, colour = largest per-axis RMS error after the transient, 0 to ${Number(top.toPrecision(3))} rad, blue to yellow).`
       : '';
     canvas.dataset.points = String(rows.length);
   }

@@ -17,7 +17,9 @@ export function gainsFrom(registry) {
     for (const e of registry[target]) {
       if (!e.tuning) continue;
       const t = e.tuning;
-      out.push({ key: t.key, symbol: e.symbol, name: t.label, unit: e.unit || '—', eq: e.equation, min: t.min, max: t.max, step: t.step, target, field: e.name, vector: e.elements.length > 1 });
+      // The registry says which gains only the paper's law reads (the hardened law has its own).
+      const paperOnly = /Paper law only/.test(e.description);
+      out.push({ key: t.key, symbol: e.symbol, name: t.label, unit: e.unit || '—', eq: e.equation, min: t.min, max: t.max, step: t.step, target, field: e.name, vector: e.elements.length > 1, paperOnly });
     }
   }
   return out;

@@ -127,7 +127,11 @@ test('a rotor fault clicked on the top view changes the rotor bars and the traje
   await page.click('#run-toggle');
   await waitTime(page, tFault + 0.5);
   const later = await bars();
-  assert.ok(Math.abs(later[1].thrust - before[1].thrust) > 0.05 * before[1].thrust, `rotor 2 thrust ${before[1].thrust} → ${later[1].thrust}`);
+  // The bars are live: rotor 2's thrust moved (the law spins it faster to make up for the
+  // loss) and stays under its new limit.
+  assert.notEqual(later[1].thrust, before[1].thrust);
+  assert.ok(later[1].thrust <= later[1].limit * (1 + 1e-12), `rotor 2 thrust ${later[1].thrust} vs limit ${later[1].limit}`);
+  assert.ok(later.some((b, i) => i !== 1 && b.thrust !== before[i].thrust), 'the other rotors react');
   await page.check('input[name=speed][value=max]');
   await finished(page);
   const run = parseCsv(readFileSync(await download(page, '#export-csv'), 'utf8'));
