@@ -78,7 +78,6 @@ def main(argv=None) -> int:
             rows.append((f"native campaign, {threads} core{'s' if threads > 1 else ''}",
                          a.runs / s, s / a.runs * threads, f"{a.runs} runs in {s:.2f} s"))
 
-        sys.path.insert(0, str(ROOT / "examples"))
         import campaign_dask
         runs, s = campaign_dask.run(str(spec_path), str(Path(tmp) / "dask"), None, a.workers,
                                     4 * a.workers)

@@ -9,15 +9,11 @@ derived the way the core defines them: `sat_*` = |τ_cmd| > u_max (plant.rs), th
 """
 from __future__ import annotations
 
-import sys
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import cosim  # noqa: E402  (the FMU work's master; not edited here)
-from ftc_results import CHANNELS, default_ftc_params, preset  # noqa: E402
+import cosim  # the FMU work's master; not edited here
+from ftc_results import CHANNELS, default_ftc_params, preset
 
 AX = "xyz"
 ECCENTRIC = {"as_printed": 1, "thrust": 2, "none": 3}

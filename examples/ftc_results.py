@@ -16,7 +16,6 @@ import copy
 import json
 import os
 import subprocess
-import sys
 import tempfile
 from pathlib import Path
 
@@ -113,7 +112,6 @@ def default_ftc_params() -> dict:
 
 def fmu_available() -> bool:
     try:
-        sys.path.insert(0, str(Path(__file__).resolve().parent))
         import cosim  # noqa: F401
     except ImportError:
         return False

@@ -13,13 +13,10 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import ftc_plots  # noqa: E402
-from ftc_results import ROOT, default_backend, duration_override, metrics, preset, simulate  # noqa: E402
+import ftc_plots
+from ftc_results import ROOT, default_backend, duration_override, metrics, preset, simulate
 
 OFFSETS = [("dx-m4cm", "Δx = −4 cm"), ("dx-m1cm", "Δx = −1 cm"), ("dx-p3cm", "Δx = 3 cm"), ("dx-p4.5cm", "Δx = 4.5 cm")]
 GAINS = ["paper", "tuned"]

@@ -12,14 +12,11 @@ Writes out/<run>.csv, out/fig/case2_*.png and the "case2" entry of out/summary.j
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import ftc_plots  # noqa: E402
-from ftc_results import ROOT, default_backend, duration_override, metrics, preset, simulate  # noqa: E402
-from paper_case1 import write_summary  # noqa: E402
+import ftc_plots
+from ftc_results import ROOT, default_backend, duration_override, metrics, preset, simulate
+from paper_case1 import write_summary
 
 MEMBERS = [("constrained", "FTC, constrained", {"color": "tab:blue"}),
            ("unconstrained", "FTC, unconstrained", {"color": "tab:orange", "ls": "--"}),

@@ -51,6 +51,10 @@ pip_install() {
 # fmi-sys generates its FMI bindings with bindgen, which loads libclang.
 apt_install libclang-dev
 pip_install requirements-main.txt
+# examples/ as importable modules in the .venv (the scripts import each other, and
+# examples/system/make_system.py imports them from a subfolder).
+site=$(.venv/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')
+echo "$ROOT/examples" >"$site/quad_ftc_examples.pth"
 if [ "$PROFILE" = main ]; then exit 0; fi
 
 # --- test: the rest of the Python tools (pytest, libcosimpy, pythonfmu, ruff) ---

@@ -23,19 +23,18 @@ from __future__ import annotations
 
 import argparse
 import os
-import sys
 import zipfile
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
+from fmpy import read_model_description
+
+# examples/ is on the path through the .venv (scripts/setup.sh) or PYTHONPATH=examples.
+import cosim_bridge
+from ftc_results import preset
+
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
-sys.path.insert(0, str(ROOT / "examples"))
-
-from fmpy import read_model_description  # noqa: E402
-
-import cosim_bridge  # noqa: E402
-from ftc_results import preset  # noqa: E402
 
 PRESET = "paper-case1-dx-m4cm"
 STEP = 1e-3

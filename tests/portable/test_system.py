@@ -21,7 +21,6 @@ import numpy as np
 import pytest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(ROOT, "examples"))
 SYSDIR = os.path.join(ROOT, "examples", "system")
 SSP = os.path.join(SYSDIR, "paper-case1.ssp")
 OSP = os.path.join(SYSDIR, "OspSystemStructure.xml")
@@ -36,7 +35,8 @@ RECORDED = [("QuadrotorPlant", "roll"), ("QuadrotorPlant", "pitch"), ("Quadrotor
 @pytest.fixture(scope="module")
 def system_files():
     """The checked-in files must be what make_system.py generates now; it also zips the .ssp."""
-    r = subprocess.run([sys.executable, os.path.join(SYSDIR, "make_system.py"), "--check"], cwd=ROOT, capture_output=True, text=True)
+    env = {**os.environ, "PYTHONPATH": os.path.join(ROOT, "examples")}
+    r = subprocess.run([sys.executable, os.path.join(SYSDIR, "make_system.py"), "--check"], cwd=ROOT, capture_output=True, text=True, env=env)
     assert r.returncode == 0, f"make_system.py --check failed:\n{r.stdout}\n{r.stderr}"
     assert os.path.exists(SSP)
 

@@ -3,13 +3,11 @@ and the native simulator's CSVs (`ftc simulate`) to compare against."""
 
 import os
 import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(ROOT, "examples"))
 FMU_DIR = os.path.join(ROOT, "target", "fmu")
 NAMES = ["FtcController", "SmcNdoController", "QuadrotorPlant", "AttitudeReference"]
 

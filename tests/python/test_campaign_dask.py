@@ -17,8 +17,7 @@ pq = pytest.importorskip("pyarrow.parquet")
 
 ROOT = Path(__file__).resolve().parents[2]
 SMOKE = ROOT / "examples" / "campaigns" / "smoke.json"
-sys.path.insert(0, str(ROOT / "examples"))
-import campaign_dask  # noqa: E402
+import campaign_dask  # noqa: E402  (after the importorskip above: it imports dask)
 
 
 def native(spec_path, out):

@@ -8,13 +8,11 @@ import subprocess
 import sys
 from pathlib import Path
 
+import ftc_results
 import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "examples"))
-
-import ftc_results  # noqa: E402
 
 DURATION = 1.5
 
