@@ -28,11 +28,10 @@ import tempfile
 import time
 from pathlib import Path
 
+import tune_auto
+
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
-sys.path.insert(0, str(HERE))
-
-import tune_auto  # noqa: E402
 
 DOC = ROOT / "docs" / "controllers.md"
 FIG = ROOT / "docs" / "fig"

@@ -22,17 +22,14 @@ from __future__ import annotations
 import json
 import re
 import subprocess
-import sys
 from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
 from fmpy import read_model_description
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-import cosim  # noqa: E402  (the FMU work's master; not edited here)
-from ftc_results import CHANNELS, ROOT, default_ftc_params, ensure_cli  # noqa: E402
+import cosim  # the FMU work's master; not edited here
+from ftc_results import CHANNELS, ROOT, default_ftc_params, ensure_cli
 
 AX = "xyz"
 ANGLES = ("roll", "pitch", "yaw")

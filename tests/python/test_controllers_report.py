@@ -2,15 +2,13 @@
 rule, the authority budget, and the doc check that catches an edited table or verdict."""
 
 import math
-import sys
 from pathlib import Path
 
 import pytest
 
 quad_ftc = pytest.importorskip("quad_ftc")
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "examples"))
-import controllers_report as cr  # noqa: E402
+import controllers_report as cr  # noqa: E402  (after the importorskip above)
 
 
 def test_wilson_interval_by_hand():

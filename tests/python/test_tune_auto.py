@@ -15,8 +15,7 @@ quad_ftc = pytest.importorskip("quad_ftc")
 optuna = pytest.importorskip("optuna")
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "examples"))
-import tune_auto  # noqa: E402
+import tune_auto  # noqa: E402  (after the importorskip above)
 
 AIRFRAME, CONTROLLER = "crazyflie", "ftc_hardened"
 POP = tune_auto.popsize(len(tune_auto.CONTROLLERS[CONTROLLER].space))
