@@ -394,7 +394,9 @@ def method_text(trials: int, points: int) -> list[str]:
 
 
 def airframe_text(a, tune_rows, summ, rows, spec_path, points, n_feasible) -> list[str]:
-    rel = spec_path.relative_to(ROOT) if spec_path.is_relative_to(ROOT) else spec_path
+    # Named as the full generation writes it (--check's reduced runs write to a temporary
+    # directory, and their text must not depend on its name).
+    rel = f"{CAMPAIGNS.relative_to(ROOT)}/{spec_path.name}"
     L = [f"## {a}", "",
          "| controller | trials | training score, own gains | tuned | tuned parameters |",
          "|---|---|---|---|---|"]
