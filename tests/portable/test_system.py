@@ -21,7 +21,6 @@ import numpy as np
 import pytest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(ROOT, "examples"))
 SYSDIR = os.path.join(ROOT, "examples", "system")
 SSP = os.path.join(SYSDIR, "paper-case1.ssp")
 OSP = os.path.join(SYSDIR, "OspSystemStructure.xml")
@@ -36,7 +35,8 @@ RECORDED = [("QuadrotorPlant", "roll"), ("QuadrotorPlant", "pitch"), ("Quadrotor
 @pytest.fixture(scope="module")
 def system_files():
     """The checked-in files must be what make_system.py generates now; it also zips the .ssp."""
-    r = subprocess.run([sys.executable, os.path.join(SYSDIR, "make_system.py"), "--check"], cwd=ROOT, capture_output=True, text=True)
+    env = {**os.environ, "PYTHONPATH": os.path.join(ROOT, "examples")}
+    r = subprocess.run([sys.executable, os.path.join(SYSDIR, "make_system.py"), "--check"], cwd=ROOT, capture_output=True, text=True, env=env)
     assert r.returncode == 0, f"make_system.py --check failed:\n{r.stdout}\n{r.stderr}"
     assert os.path.exists(SSP)
 
@@ -110,7 +110,20 @@ def test_ssp_runs_under_fmpy(system_files):
     # fmpy reads the system's ParameterBinding but simulate_ssp applies only the parameter set
     # it is given: hand it the one the SSD binds.
     pset = read_ssv(SSP, resource="resources/paper-case1.ssv")
-    assert len(pset.parameters) == 100, len(pset.parameters)  # every plant and FTC parameter of the preset
+    # every plant and FTC parameter of the preset, as the registry maps them
+    import cosim_bridge
+    from ftc_results import preset
+
+    sc = preset("paper-case1-dx-m4cm")
+    mapped = {f"QuadrotorPlant.{k}" for k in cosim_bridge.plant_params(sc["plant"])}
+    mapped |= {f"FtcController.{k}" for k in cosim_bridge.ftc_params(sc["controller"]["params"])}
+    assert {p.name for p in pset.parameters} == mapped, len(pset.parameters)
+    # fmpy 0.3.32's read_ssv keeps a Boolean value as the text "true"/"false", which its
+    # master then sets as bool(text): "false" would switch rotor_level on. Hand it booleans.
+    for p in pset.parameters:
+        if p.type == "Boolean":
+            assert p.value in ("true", "false"), (p.name, p.value)
+            p.value = p.value == "true"
     res = simulate_ssp(SSP, stop_time=STOP, step_size=H, parameter_set=pset)
     # fmpy records one row per step (the connector values after it) and accumulates t += h;
     # its `while time < stop_time` may add one step at the end.

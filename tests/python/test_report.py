@@ -8,13 +8,11 @@ import subprocess
 import sys
 from pathlib import Path
 
+import ftc_results
 import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "examples"))
-
-import ftc_results  # noqa: E402
 
 DURATION = 1.5
 
@@ -128,6 +126,10 @@ def test_hardened_section_every_repair_breaks_its_target_without_it(report):
     assert len(claims) == 6
     family = [l for l in lines if l.startswith("| `family-")]
     assert len(family) == 20
+    # Case 1, Case 2 and the family run through the FMUs, each equal to its native run.
+    runs = [l for l in lines if re.match(r"\| `(paper|hardened|tuned|family)-", l)]
+    assert len(runs) == 14 + 20
+    assert all(l.rstrip().endswith("| ✓ |") for l in runs), [l for l in runs if not l.rstrip().endswith("| ✓ |")]
     repairs = {"moment_limit", "anti_windup", "nussbaum_start", "nussbaum_lobe", "chi_dead_zone", "critic_projection",
                "reward_margin", "critic_scaling", "gain_scaling"}
     rows = {m.group(1): l for l in lines if (m := re.match(r"\| [^|]*\(`([a-z_]+)`\) \|", l))}

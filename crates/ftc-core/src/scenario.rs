@@ -455,7 +455,12 @@ fn family_presets() -> Vec<Scenario> {
         // A checked-in file that does not load leaves its presets out (tests/family.rs
         // counts them).
         let Ok((airframe_plant, inertia, limit)) = family_airframe(a) else { continue };
-        let c = ftc(FtcParams::hardened(inertia, limit));
+        let mut params = FtcParams {
+            actuator_time_constant: airframe_plant.rotors.time_constant,
+            ..FtcParams::hardened(inertia, limit)
+        };
+        params.hardened.allocation_limit = true;
+        let c = ftc(params);
         let d = family_disturbance_for(limit);
         let plant = PlantParams { disturbance: d, ..airframe_plant };
         let dist = format!(
