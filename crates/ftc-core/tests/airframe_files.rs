@@ -37,7 +37,14 @@ fn family_presets_built_from_the_files_equal_the_compiled_in_ones() {
     for a in Airframe::ALL {
         let auth = a.moment_authority();
         let limit = [auth[0], auth[1], auth[2]];
-        let hardened = ControllerParams::Ftc { params: FtcParams::hardened(a.inertia(), limit) };
+        // The hardened law as the family flies it: the airframe's motor time constant and the
+        // allocation limit on.
+        let mut params = FtcParams {
+            actuator_time_constant: a.rotors().time_constant,
+            ..FtcParams::hardened(a.inertia(), limit)
+        };
+        params.hardened.allocation_limit = true;
+        let hardened = ControllerParams::Ftc { params };
         let plant = PlantParams { disturbance: family_disturbance(a), ..a.plant_params() };
         for s in FAMILY_SCENARIOS {
             let p = resolve_preset(&format!("family-{}-{s}", a.id())).unwrap().remove(0);
