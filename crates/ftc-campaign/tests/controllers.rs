@@ -10,7 +10,8 @@ const SPEC: &str = r#"{
   "set": {"duration": 1.0, "transient": 0.5},
   "factors": [
     {"path": "controller", "name": "controller",
-     "values": [{"type": "ftc"}, {"type": "smc_ndo"}, {"type": "pid", "params": {"rate_p": [30, 30, 30]}}],
+     "values": [{"type": "ftc"}, {"type": "smc_ndo"},
+                {"type": "pid", "params": {"rate_p": [30, 30, 30]}}],
      "labels": ["ftc", "smc_ndo", "pid"]},
     {"path": "plant.com_offset[0]", "range": [-0.08, 0.08]}
   ],

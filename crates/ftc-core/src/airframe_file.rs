@@ -588,9 +588,10 @@ impl AirframeSpec {
         let fields = ["inertia", "inertia_products", "moment_limit"];
         ssv_entries(&mut v, "PidController", &PID, &fields, &pid);
         let mut s = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+        const NS: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
         s.push_str(&format!(
-            "<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" \
-             version=\"1.0\" name=\"{}\">\n  <ssv:Parameters>\n",
+            "<ssv:ParameterSet xmlns:ssv=\"{NS}\" version=\"1.0\" name=\"{}\">\n  \
+             <ssv:Parameters>\n",
             xml_escape(&self.name)
         ));
         for (name, value) in v {
