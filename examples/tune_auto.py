@@ -82,10 +82,11 @@ CONTROLLERS = {
         {"paper": {}, "tuned-preset": {"k1": [4.0] * 3, "ka": 12.0, "kn": 0.8}}),
     "ftc_hardened": Controller(
         "ftc_hardened", "hardened",
-        (Param("k1", axes("controller.params.k1"), 1.0, 60.0),
-         Param("ka", ("controller.params.ka",), 1.0, 500.0),
-         Param("kn", ("controller.params.kn",), 0.5, 200.0),
-         Param("discount", ("controller.params.discount",), 0.1, 0.95, log=False)),
+        # The hardened law reads its gains from `hardened` (FtcParams::effective).
+        (Param("attitude_gain", axes("controller.params.hardened.attitude_gain"), 1.0, 60.0),
+         Param("rate_gain", axes("controller.params.hardened.rate_gain"), 1.0, 500.0),
+         Param("adaptation_gain", ("controller.params.hardened.adaptation_gain",), 0.5, 200.0),
+         Param("discount", ("controller.params.hardened.discount",), 0.1, 0.95, log=False)),
         "FtcController",
         {"hardened-preset": {}}),
     "smc_ndo": Controller(

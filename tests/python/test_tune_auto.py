@@ -63,7 +63,7 @@ def test_end_to_end_outputs_agree(uninterrupted):
     assert tr[0][2] == tune_auto.start_values(ctl, base)
     tuned = json.loads((out / "tuned-scenario.json").read_text())["controller"]
     assert tuned == tune_auto.with_params(base, ctl, best[2])
-    assert tuned["params"]["k1"] == [best[2]["k1"]] * 3
+    assert tuned["params"]["hardened"]["attitude_gain"] == [best[2]["attitude_gain"]] * 3
     # The written training campaign re-run by the runner gives the best trial's score.
     ev = tune_auto.Evaluator(threads=2)
     again = ev.scores(AIRFRAME, [tuned], 7)[0]["score"]
@@ -75,7 +75,8 @@ def test_end_to_end_outputs_agree(uninterrupted):
         assert quad_ftc.campaign_size(spec) >= 2
     # FMU start values: every registry entry, the tuned values among them; the .ssv the same.
     sv = json.loads((out / "fmu-start-values.json").read_text())["FtcController"]
-    assert sv["k1_x"] == sv["k1_z"] == best[2]["k1"] and sv["ka"] == best[2]["ka"]
+    assert sv["hardened_attitude_gain_x"] == sv["hardened_attitude_gain_z"] == best[2]["attitude_gain"]
+    assert sv["hardened_rate_gain_y"] == best[2]["rate_gain"]
     assert sv["law"] == 2 and sv["moment_limit_y"] == tuned["params"]["moment_limit"][1]
     from fmpy.ssp.ssd import read_ssv
 
