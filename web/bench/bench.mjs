@@ -85,7 +85,7 @@ for (let i = 0; i < rounds; i++) {
 
 // ---- 2. frame rate at ×10 in Chromium -----------------------------------------------------
 const { openSite } = await import('./browser.mjs');
-const site = await openSite(SITE, { viewport: { width: 1400, height: 1000 }, profilePrefix: 'ftc-bench-chromium-' });
+const site = await openSite(SITE, { viewport: { width: 1400, height: 1000 }, profilePrefix: 'ftc-bench-chromium-', acceptDownloads: true });
 const ctx = site.ctx;
 const fps = {};
 const chromiumMs = [];
