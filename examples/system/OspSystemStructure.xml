@@ -83,7 +83,7 @@
         <InitialValue variable="hardened_gain_scaling"><Boolean value="true"/></InitialValue>
         <InitialValue variable="hardened_nominal_gain"><Real value="1.0"/></InitialValue>
         <InitialValue variable="hardened_max_gain"><Real value="10.0"/></InitialValue>
-        <InitialValue variable="hardened_dead_zone"><Real value="0.15"/></InitialValue>
+        <InitialValue variable="hardened_dead_zone"><Real value="0.3"/></InitialValue>
         <InitialValue variable="ablation_no_gamma_in_actor"><Boolean value="false"/></InitialValue>
         <InitialValue variable="ablation_no_actor"><Boolean value="false"/></InitialValue>
         <InitialValue variable="ablation_no_adaptive_bound"><Boolean value="false"/></InitialValue>
@@ -100,6 +100,18 @@
         <InitialValue variable="hardened_discount"><Real value="0.6"/></InitialValue>
         <InitialValue variable="hardened_critic_rate"><Real value="100.0"/></InitialValue>
         <InitialValue variable="hardened_critic_width"><Real value="1.0"/></InitialValue>
+        <InitialValue variable="actuator_time_constant"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="hardened_actuator_bandwidth"><Boolean value="true"/></InitialValue>
+        <InitialValue variable="hardened_phase_margin"><Real value="60.0"/></InitialValue>
+        <InitialValue variable="hardened_gain_return"><Boolean value="true"/></InitialValue>
+        <InitialValue variable="hardened_gain_return_rate"><Real value="0.5"/></InitialValue>
+        <InitialValue variable="hardened_allocation_limit"><Boolean value="false"/></InitialValue>
+        <InitialValue variable="hardened_reference_shaping"><Boolean value="true"/></InitialValue>
+        <InitialValue variable="hardened_reference_bandwidth"><Real value="20.0"/></InitialValue>
+        <InitialValue variable="hardened_disturbance_observer"><Boolean value="true"/></InitialValue>
+        <InitialValue variable="hardened_observer_bandwidth"><Real value="50.0"/></InitialValue>
+        <InitialValue variable="hardened_disturbance_share"><Real value="0.5"/></InitialValue>
+        <InitialValue variable="hardened_reference_governor"><Boolean value="true"/></InitialValue>
       </InitialValues>
     </Simulator>
     <Simulator name="QuadrotorPlant" source="../../target/fmu/QuadrotorPlant.fmu" stepSize="0.001">

@@ -325,10 +325,11 @@ pub fn run_all() -> Result<(Vec<ParamResult>, Vec<ComboResult>, String), String>
     let bad = results.iter().filter(|r| !r.ok()).count()
         + combos.iter().filter(|c| c.refused_at == "ACCEPTED" || !c.message_ok).count();
     let summary = format!(
-        "parameters: {} parameters in 4 FMUs, {} out-of-range values tried: {} refused at set \
-            time, {} at fmi2ExitInitializationMode, {} accepted; {} combinations refused at \
+        "parameters: {} parameters in {} FMUs, {} out-of-range values tried: {} refused at \
+            set time, {} at fmi2ExitInitializationMode, {} accepted; {} combinations refused at \
             init: {}; parameters failing the check: {}",
         results.len(),
+        fmus.len(),
         probes,
         at_set,
         at_init,
