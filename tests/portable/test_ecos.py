@@ -32,8 +32,8 @@ from test_system import H, ORDER, RECORDED, ROOT, SSP
 FMU_DIR = os.path.join(ROOT, "target", "fmu")
 FMU3_DIR = os.path.join(FMU_DIR, "fmi3")
 ECOS = os.path.join(os.path.dirname(ecospy.__file__), "binaries", "ecos")
-NAMES = ["FtcController", "SmcNdoController", "QuadrotorPlant", "AttitudeReference"]
-CONTROLLERS = ["FtcController", "SmcNdoController"]
+NAMES = ["FtcController", "SmcNdoController", "PidController", "QuadrotorPlant", "AttitudeReference"]
+CONTROLLERS = ["FtcController", "SmcNdoController", "PidController"]
 TOL = 1e-12
 ALONE_STOP = 2.0
 ALONE_N = 2000
