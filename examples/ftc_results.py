@@ -142,7 +142,10 @@ def simulate_native(scenario: dict, csv_path: Path | None = None) -> dict:
         summ = Path(tmp) / "summary.json"
         subprocess.run([str(FTC_BIN), "simulate", str(spec), "--out", str(csv), "--summary", str(summ)],
                        cwd=ROOT, check=True, capture_output=True, text=True)
-        data = np.loadtxt(csv, delimiter=",", skiprows=1, ndmin=2)
+        # An open file, not a path: numpy resolves a path against the working directory,
+        # which fmpy changes (and an FMU's cleanup may delete) while another thread loads.
+        with open(csv) as fh:
+            data = np.loadtxt(fh, delimiter=",", skiprows=1, ndmin=2)
         summary = json.loads(summ.read_text())
     run = {c: data[:, i] for i, c in enumerate(CHANNELS)}
     run["_summary"] = summary

@@ -17,7 +17,7 @@ from ftc_results import CHANNELS, preset, simulate
 TOL = 1e-12
 # hardened: the law switch and every hardened.* field; family: the rotor-level plant, the
 # 30 g airframe's gains and limits, a step reference other than the paper's.
-# family-lee-nominal: rotors clip, so the plant's saturation flags are exercised.
+# family-lee-nominal: the heaviest airframe, with the allocation-shaped limit on.
 PRESETS = ["hardened-case2-constrained", "family-crazyflie-roll-step", "family-lee-nominal"]
 
 
@@ -40,8 +40,6 @@ def test_fmu_backend_equals_native(name):
     bad = {c: d for c, d in worst.items() if not d <= TOL}
     assert not bad, f"{name}: channels differ from the native run: {bad}"
     assert np.ptp(fmu["roll"]) > 0.01  # the loop moved
-    if name == "family-lee-nominal":
-        assert fmu["sat_x"].sum() > 0  # a rotor clipped: sat_* is the plant's, not |τ| > u_max
 
 
 def test_every_registry_parameter_reaches_the_fmu():

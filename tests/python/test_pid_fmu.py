@@ -87,10 +87,10 @@ def test_twenty_bad_calls_are_refused_and_the_instance_carries_on(pid):
     n += refused(pid, lambda: f.exitInitializationMode(), "fmi2ExitInitializationMode", "illegal call sequence")
     n += refused(pid, lambda: f.getReal([0]), "fmi2GetReal", "illegal call sequence")
     # Out-of-range parameters, each named with its range.
-    n += refused(pid, lambda: f.setReal([vr(pid, "rate_p_x")], [-1.0]), "`rate_p[0]`", "(0, 100000]")
+    n += refused(pid, lambda: f.setReal([vr(pid, "rate_p_x")], [-1.0]), "`rate_p_x`", "(0, 100000]")
     n += refused(pid, lambda: f.setReal([vr(pid, "integrator_limit")], [1.5]), "`integrator_limit`", "[0, 1]")
     n += refused(pid, lambda: f.setReal([vr(pid, "derivative_cutoff")], [0.0]), "`derivative_cutoff`", "(0, 100000]")
-    n += refused(pid, lambda: f.setReal([vr(pid, "moment_limit_z")], [float("inf")]), "`moment_limit[2]`")
+    n += refused(pid, lambda: f.setReal([vr(pid, "moment_limit_z")], [float("inf")]), "`moment_limit_z`")
     n += refused(pid, lambda: f.setReal([vr(pid, "sample_time")], [0.0]), "`sample_time`", "(0, 1]")
     n += refused(pid, lambda: f.setDebugLogging(True, ["logNonsense"]), "unknown log category `logNonsense`")
     # A combination only the whole set can check: J* not positive definite, at exit init.
