@@ -30,11 +30,17 @@ import ctypes
 import os
 import shutil
 import tempfile
+import threading
 
 import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2OK
 from fmpy.fmi3 import FMU3ScheduledExecution, FMU3Slave, fmi3IntervalQualifier
+
+# fmpy changes the process's working directory while it loads an FMU's library and restores
+# it afterwards; with units loaded and freed from several threads, one thread could restore a
+# directory that another has just deleted. Loading and deleting hold this lock.
+_FMU_DIRS = threading.Lock()
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FMU_DIR = os.path.join(ROOT, "target", "fmu")
@@ -91,7 +97,8 @@ class Unit:
         self.vars = {v.name: v for v in self.md.modelVariables}
         self.messages = []
         self.callbacks = make_callbacks(self.messages)
-        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipdir, modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance_name or name)
+        with _FMU_DIRS:
+            self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipdir, modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance_name or name)
         self.fmu.instantiate(callbacks=self.callbacks)
         self.outputs = [v.name for v in self.md.modelVariables if v.causality == "output" and v.type == "Real"]
         self.inputs = [v.name for v in self.md.modelVariables if v.causality == "input"]
@@ -147,7 +154,8 @@ class Unit:
         except Exception:
             pass
         self.fmu.freeInstance()
-        shutil.rmtree(self.unzipdir, ignore_errors=True)
+        with _FMU_DIRS:
+            shutil.rmtree(self.unzipdir, ignore_errors=True)
 
 
 class Unit3(Unit):
@@ -169,7 +177,8 @@ class Unit3(Unit):
         self.messages = []
         self.clock = [v.valueReference for v in self.md.modelVariables if v.type == "Clock"]
         self.event_mode = event_mode and bool(self.clock)
-        self.fmu = FMU3Slave(guid=self.md.guid, unzipDirectory=self.unzipdir, modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance_name or name)
+        with _FMU_DIRS:
+            self.fmu = FMU3Slave(guid=self.md.guid, unzipDirectory=self.unzipdir, modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance_name or name)
         self.fmu.instantiate(eventModeUsed=self.event_mode, logMessage=lambda env, status, cat, msg: self.messages.append((status, cat, msg)))
         self.outputs = [v.name for v in self.md.modelVariables if v.causality == "output" and v.type == "Float64"]
         self.inputs = [v.name for v in self.md.modelVariables if v.causality == "input" and v.type == "Float64"]
@@ -228,7 +237,8 @@ class Unit3(Unit):
         except Exception:
             pass
         self.fmu.freeInstance()
-        shutil.rmtree(self.unzipdir, ignore_errors=True)
+        with _FMU_DIRS:
+            shutil.rmtree(self.unzipdir, ignore_errors=True)
 
 
 class UnitSE(Unit3):
@@ -252,7 +262,8 @@ class UnitSE(Unit3):
         self.messages = []
         self.clock = [v.valueReference for v in self.md.modelVariables if v.type == "Clock"]
         self.event_mode = False
-        self.fmu = FMU3ScheduledExecution(guid=self.md.guid, unzipDirectory=self.unzipdir, modelIdentifier=self.md.scheduledExecution.modelIdentifier, instanceName=instance_name or name)
+        with _FMU_DIRS:
+            self.fmu = FMU3ScheduledExecution(guid=self.md.guid, unzipDirectory=self.unzipdir, modelIdentifier=self.md.scheduledExecution.modelIdentifier, instanceName=instance_name or name)
         self.fmu.instantiate(logMessage=lambda env, status, cat, msg: self.messages.append((status, cat, msg)))
         self.outputs = [v.name for v in self.md.modelVariables if v.causality == "output" and v.type == "Float64"]
         self.inputs = [v.name for v in self.md.modelVariables if v.causality == "input" and v.type == "Float64"]

@@ -177,10 +177,10 @@ def _stress_measure(run, sc):
 # key, words, repair's target, scenario builder, changes that remove it, measure, its words,
 # rule(with, without, scenario) -> (target met with, target met without)
 REPAIRS = [
-    ("moment_limit", "command limits", "|command| ≤ moment_limit (both laws)", lambda n: preset("hardened-case2-constrained") | {"name": n},
+    ("moment_limit", "command limits", "|command| ≤ moment_limit (both laws)", saturating,
      # Without the command limit: the controller's limit far above the actuator's (the
      # hardened law refuses the unset 1e12, since its gains scale to the limit).
-     {C + "moment_limit": [1e6] * 3}, _limit_measure, "max |command| / u_max (10 N·m)", lambda a, b, sc: (a <= 1.0, b <= 1.0)),
+     {C + "moment_limit": [1e6] * 3}, _limit_measure, "max |command| / u_max (6 N·m of authority)", lambda a, b, sc: (a <= 1.0, b <= 1.0)),
     ("anti_windup", "anti-windup", "ĥ does not wind up while the command is at its limit", saturating,
      {H + "anti_windup": False}, _windup_measure, "ĥ at 30 s (6 N·m of authority)",
      lambda a, b, sc: (a <= 10 * max(b, 1e-9), b <= 10 * max(a, 1e-9))),

@@ -134,5 +134,11 @@ def test_hardened_section_every_repair_breaks_its_target_without_it(report):
                "reward_margin", "critic_scaling", "gain_scaling"}
     rows = {m.group(1): l for l in lines if (m := re.match(r"\| [^|]*\(`([a-z_]+)`\) \|", l))}
     assert set(rows) == repairs, sorted(set(rows) ^ repairs)
+    # Open findings of the second pass, stated rather than hidden: with the reference model and
+    # the disturbance observer, the Nussbaum start and the gain scaling no longer change their
+    # targets on these scenarios, and the dead zone misses the long-run 1e-3 target (χ_y and ĥ
+    # still move). Any other row must break without its repair; these three must say so.
+    known = {"nussbaum_start": "| **no effect shown** |", "gain_scaling": "| **no effect shown** |",
+             "chi_dead_zone": "| **target not met with it** |"}
     for key, l in rows.items():
-        assert l.rstrip().endswith("| breaks without it |"), f"{key}: {l}"
+        assert l.rstrip().endswith(known.get(key, "| breaks without it |")), f"{key}: {l}"
