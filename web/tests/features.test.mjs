@@ -157,7 +157,7 @@ test('the moment chart draws ±u_max and the metrics show the time at the limit 
   });
   const table = await page.textContent('#metrics table');
   assert.match(table, /Time at the limit/);
-  assert.match(table, /Command total variation/);
+  assert.match(table, /Command variation Σ\|Δτx\|\/\(u_max·T\) \(1\/s\)/);
   await page.close();
 });
 
