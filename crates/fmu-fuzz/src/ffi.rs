@@ -6,8 +6,8 @@ use std::ffi::{c_void, CStr};
 use std::os::raw::c_char;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicU64, Ordering};
-use std::sync::Mutex;
 
+pub use fmu_support::log::{LogEntry, LogSink};
 pub use fmu_support::status::{status_name, DISCARD, ERROR, FATAL, OK, PENDING, WARNING};
 
 // The shared status codes have fmi-sys's (the header's) type and values.
@@ -161,41 +161,6 @@ api! {
     get_string_status: fmi2GetStringStatusTYPE = b"fmi2GetStringStatus\0",
 }
 
-/// One logged message.
-#[derive(Debug, Clone)]
-pub struct LogEntry {
-    pub instance: String,
-    pub status: fmi2Status,
-    pub category: String,
-    pub message: String,
-}
-
-/// What the logger of one instance received; the `componentEnvironment` points here.
-#[derive(Default)]
-pub struct LogSink {
-    pub entries: Mutex<Vec<LogEntry>>,
-    /// Messages with a `%` that is not part of `%%` (a printf-style logger would misread it).
-    pub unescaped_percent: AtomicU64,
-    pub total: AtomicU64,
-    /// Keep at most this many entries (older ones are dropped; counts stay exact).
-    pub keep: usize,
-}
-
-impl LogSink {
-    pub fn new(keep: usize) -> Box<LogSink> {
-        Box::new(LogSink { keep, ..Default::default() })
-    }
-    pub fn take(&self) -> Vec<LogEntry> {
-        match self.entries.lock() {
-            Ok(mut e) => std::mem::take(&mut *e),
-            Err(p) => std::mem::take(&mut *p.into_inner()),
-        }
-    }
-    pub fn clear(&self) {
-        let _ = self.take();
-    }
-}
-
 /// Allocations made through our allocateMemory / freeMemory (the FMUs declare
 /// canNotUseMemoryManagementFunctions = true, so these stay 0; counted to show it).
 pub static ALLOCATIONS: AtomicU64 = AtomicU64::new(0);
@@ -231,41 +196,8 @@ unsafe extern "C" fn logger(
     // SAFETY: env is the LogSink we passed as componentEnvironment; it outlives the instance.
     let sink = unsafe { &*(env as *const LogSink) };
     // SAFETY: NUL-terminated strings from the FMU.
-    let raw = unsafe { text(message) };
-    // printf semantics: "%%" is one '%'; any other '%' would be a conversion.
-    let mut msg = String::with_capacity(raw.len());
-    let mut chars = raw.chars().peekable();
-    let mut bad = false;
-    while let Some(c) = chars.next() {
-        if c == '%' {
-            if chars.peek() == Some(&'%') {
-                chars.next();
-            } else {
-                bad = true;
-            }
-        }
-        msg.push(c);
-    }
-    if bad {
-        sink.unescaped_percent.fetch_add(1, Ordering::Relaxed);
-    }
-    sink.total.fetch_add(1, Ordering::Relaxed);
-    let entry = LogEntry {
-        // SAFETY: as above.
-        instance: unsafe { text(instance) },
-        status,
-        // SAFETY: as above.
-        category: unsafe { text(category) },
-        message: msg,
-    };
-    let mut e = match sink.entries.lock() {
-        Ok(e) => e,
-        Err(p) => p.into_inner(),
-    };
-    if e.len() >= sink.keep.max(1) {
-        e.remove(0);
-    }
-    e.push(entry);
+    let (instance, category, raw) = unsafe { (text(instance), text(category), text(message)) };
+    sink.push_printf(instance, status, category, &raw);
 }
 
 unsafe extern "C" fn allocate_memory(n: usize, size: usize) -> *mut c_void {

@@ -4,26 +4,20 @@
 
 use crate::ffi::{api, text, LogEntry, LogSink};
 use fmi_sys::fmi3::*;
-use std::sync::atomic::Ordering;
 
-/// fmi3Status values (fmi3PlatformTypes.h); FMI 3.0 has no Pending.
-pub const OK3: fmi3Status = fmi3Status_fmi3OK;
-pub const WARNING3: fmi3Status = fmi3Status_fmi3Warning;
-pub const DISCARD3: fmi3Status = fmi3Status_fmi3Discard;
-pub const ERROR3: fmi3Status = fmi3Status_fmi3Error;
-pub const FATAL3: fmi3Status = fmi3Status_fmi3Fatal;
-
-/// The standard's name of an FMI 3.0 status, for messages and the histogram.
-pub fn status_name3(s: fmi3Status) -> &'static str {
-    match s {
-        OK3 => "fmi3OK",
-        WARNING3 => "fmi3Warning",
-        DISCARD3 => "fmi3Discard",
-        ERROR3 => "fmi3Error",
-        FATAL3 => "fmi3Fatal",
-        _ => "out-of-range status",
-    }
-}
+/// fmi3Status values (fmi3PlatformTypes.h): fmu-support's codes, FMI 3.0 has no Pending.
+pub use fmu_support::status::{
+    status_name3, DISCARD as DISCARD3, ERROR as ERROR3, FATAL as FATAL3, OK as OK3,
+    WARNING as WARNING3,
+};
+const _: [fmi3Status; 5] = [OK3, WARNING3, DISCARD3, ERROR3, FATAL3];
+const _: () = assert!(
+    OK3 == fmi3Status_fmi3OK
+        && WARNING3 == fmi3Status_fmi3Warning
+        && DISCARD3 == fmi3Status_fmi3Discard
+        && ERROR3 == fmi3Status_fmi3Error
+        && FATAL3 == fmi3Status_fmi3Fatal
+);
 
 api! {
     /// Every fmi3* function of one loaded FMU library.
@@ -127,23 +121,14 @@ unsafe extern "C" fn logger3(
     }
     // SAFETY: env is the LogSink passed as instanceEnvironment; it outlives the instance.
     let sink = unsafe { &*(env as *const LogSink) };
-    sink.total.fetch_add(1, Ordering::Relaxed);
-    let entry = LogEntry {
+    sink.push(LogEntry {
         instance: String::new(),
         status,
         // SAFETY: NUL-terminated strings from the FMU.
         category: unsafe { text(category) },
         // SAFETY: as above.
         message: unsafe { text(message) },
-    };
-    let mut e = match sink.entries.lock() {
-        Ok(e) => e,
-        Err(p) => p.into_inner(),
-    };
-    if e.len() >= sink.keep.max(1) {
-        e.remove(0);
-    }
-    e.push(entry);
+    });
 }
 
 /// The logger to pass to fmi3Instantiate*, with the sink as its `instanceEnvironment`.

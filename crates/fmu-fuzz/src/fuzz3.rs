@@ -27,7 +27,6 @@ use crate::ffi::{Api, LogSink};
 use crate::ffi3::{logger3_for, status_name3, Api3, ERROR3 as ERROR, FATAL3 as FATAL, OK3 as OK};
 use crate::fuzz::{param_value, reseal, step_input_low, wild_real, Report};
 use crate::md::{ModelDescription, Ty, Variable};
-use crate::md3::ModelDescription3;
 use crate::Rng;
 use fmi_sys::fmi3::*;
 use std::ffi::CString;
@@ -37,7 +36,9 @@ use std::sync::atomic::Ordering;
 
 mod cross;
 mod fmu_state;
+mod model;
 mod values;
+pub use model::ModelDescription3;
 
 /// The interface an FMI 3.0 instance was made for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

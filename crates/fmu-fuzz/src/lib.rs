@@ -18,10 +18,10 @@
 
 pub mod ffi;
 pub mod ffi3;
+/// The FMI 2.0 model-description reader shared with fmu-harness.
+pub use fmu_support::md;
 pub mod fuzz;
 pub mod fuzz3;
-pub mod md;
-pub mod md3;
 pub mod params;
 pub mod sim;
 pub mod soak;

@@ -2,8 +2,8 @@
 //! checks (see docs/reliability.md for the commands and figures).
 use fmu_fuzz::ffi::{find_library, Api, FMUS};
 use fmu_fuzz::ffi3::Api3;
+use fmu_fuzz::fuzz3::ModelDescription3;
 use fmu_fuzz::md::ModelDescription;
-use fmu_fuzz::md3::ModelDescription3;
 use std::process::ExitCode;
 
 fn arg<T: std::str::FromStr>(args: &[String], name: &str, default: T) -> Result<T, String> {

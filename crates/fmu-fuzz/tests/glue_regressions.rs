@@ -185,7 +185,7 @@ fn restored_state_with_nan_value_is_refused() {
 use fmi_sys::fmi3::{fmi3Instance, fmi3IntervalQualifier};
 use fmu_fuzz::ffi::{find_library, Api, LogSink};
 use fmu_fuzz::ffi3::{logger3_for, status_name3, Api3, ERROR3, OK3};
-use fmu_fuzz::md3::ModelDescription3;
+use fmu_fuzz::fuzz3::ModelDescription3;
 
 /// One FMU's FMI 2.0 and FMI 3.0 tables and its FMI 3.0 description.
 struct Lib3 {

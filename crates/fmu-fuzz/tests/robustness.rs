@@ -7,8 +7,8 @@
 
 use fmu_fuzz::ffi::{find_library, Api, FMUS};
 use fmu_fuzz::ffi3::Api3;
+use fmu_fuzz::fuzz3::ModelDescription3;
 use fmu_fuzz::md::ModelDescription;
-use fmu_fuzz::md3::ModelDescription3;
 use fmu_fuzz::sim::Fmu;
 
 /// 25 000 fuzzed calls per FMU and seed, two seeds: every status allowed, no failure.

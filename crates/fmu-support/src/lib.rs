@@ -1,16 +1,19 @@
 //! # fmu-support
 //!
 //! What the two test importers of this repo share, so each FMI fact is written once:
-//! - [`status`]: the FMI 2.0 status codes and their names;
+//! - [`status`]: the FMI status codes and their names (2.0 and 3.0);
+//! - [`log`]: the log sink an importer's logger writes into (printf escapes checked);
 //! - [`md`]: one reader for `modelDescription.xml` (GUID, model identifier, every
 //!   ScalarVariable with its type, start, range and enumeration size);
 //! - [`md3`]: the same for an FMI 3.0 `modelDescription.xml` (instantiation token, model
-//!   identifier, every variable element with its type and start).
+//!   identifier, event mode, Scheduled Execution, every variable element with its type,
+//!   start, range and enumeration size).
 //!
 //! `fmu-fuzz` drives the FMUs through fmi-sys's typed functions; `fmu-harness` is cross-built
 //! and declares the few functions it calls itself. Both read the model description here.
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
 
+pub mod log;
 pub mod md;
 pub mod md3;
 pub mod status;

@@ -1,8 +1,11 @@
-//! The FMI 3.0 side of [`crate::md`]: instantiation token, Co-Simulation model identifier
-//! and, per variable element of `<ModelVariables>`, its name, value reference, causality,
-//! variability, type element and start. Same start-tag tokenizer as the 2.0 reader.
+//! The FMI 3.0 side of [`crate::md`]: instantiation token, Co-Simulation model identifier,
+//! whether the FMU has the event mode and Scheduled Execution and, per variable element of
+//! `<ModelVariables>`, its name, value reference, description, causality, variability, type
+//! element, start, min/max and (enumerations) item count. Same start-tag tokenizer as the
+//! 2.0 reader.
 
 use crate::md::{attr, start_tags};
+use std::collections::HashMap;
 
 /// The variable element names of FMI 3.0 (fmi3Variable.xsd).
 const TYPES: [&str; 15] = [
@@ -35,6 +38,18 @@ pub struct Variable {
     /// floating-point types and `discrete` for the others.
     pub variability: String,
     pub start: Option<String>,
+    pub description: String,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub declared_type: Option<String>,
+    /// Enumeration: number of items of its declared type (values 1..=n); 0 otherwise.
+    pub items: usize,
+}
+
+impl Variable {
+    pub fn is_input(&self) -> bool {
+        self.causality == "input"
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -45,7 +60,30 @@ pub struct ModelDescription {
     pub instantiation_token: String,
     /// `CoSimulation/@modelIdentifier`: the shared library's file stem.
     pub model_identifier: String,
+    /// `CoSimulation/@hasEventMode`.
+    pub has_event_mode: bool,
+    /// A `<ScheduledExecution>` element is present.
+    pub scheduled_execution: bool,
     pub vars: Vec<Variable>,
+}
+
+impl ModelDescription {
+    /// The checked-in `modelDescription/fmi3/<model>.xml` of one of this repo's five FMUs.
+    pub fn of(model: &str) -> Result<ModelDescription, String> {
+        let xml = match model {
+            "FtcController" => include_str!("../../../modelDescription/fmi3/FtcController.xml"),
+            "SmcNdoController" => {
+                include_str!("../../../modelDescription/fmi3/SmcNdoController.xml")
+            }
+            "PidController" => include_str!("../../../modelDescription/fmi3/PidController.xml"),
+            "QuadrotorPlant" => include_str!("../../../modelDescription/fmi3/QuadrotorPlant.xml"),
+            "AttitudeReference" => {
+                include_str!("../../../modelDescription/fmi3/AttitudeReference.xml")
+            }
+            m => return Err(format!("unknown FMU `{m}`")),
+        };
+        parse(xml).map_err(|e| format!("{model} (FMI 3.0): {e}"))
+    }
 }
 
 /// The `fmiVersion` attribute of a model description (2.0 or 3.x), without parsing the rest.
@@ -75,6 +113,22 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
         .find(|(n, _)| n == "CoSimulation")
         .ok_or("not a Co-Simulation FMU (no <CoSimulation>)")?;
     let model_identifier = attr(cs, "modelIdentifier").ok_or("no modelIdentifier")?.to_string();
+    let has_event_mode = attr(cs, "hasEventMode") == Some("true");
+    let scheduled_execution = tags.iter().any(|(n, _)| n == "ScheduledExecution");
+    // Enumeration types (`<EnumerationType>` then its `<Item>`s) by name: their item counts.
+    let mut enum_items: HashMap<&str, usize> = HashMap::new();
+    let mut current_enum: Option<&str> = None;
+    for (n, a) in &tags {
+        match n.as_str() {
+            "EnumerationType" => current_enum = attr(a, "name"),
+            "Item" => {
+                if let Some(t) = current_enum {
+                    *enum_items.entry(t).or_insert(0) += 1;
+                }
+            }
+            _ => {}
+        }
+    }
     // Variables are the typed elements between <ModelVariables> and <ModelStructure>
     // (type definitions are `Float64Type` etc., so they never match).
     let begin = tags
@@ -93,6 +147,11 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
         let vr: u32 = vr.parse().map_err(|e| format!("valueReference `{vr}` of `{name}`: {e}"))?;
         let float = n == "Float32" || n == "Float64";
         let default_variability = if float { "continuous" } else { "discrete" };
+        let declared_type = attr(a, "declaredType").map(str::to_string);
+        let items = match declared_type.as_deref() {
+            Some(d) if n == "Enumeration" => enum_items.get(d).copied().unwrap_or(0),
+            _ => 0,
+        };
         vars.push(Variable {
             name,
             vr,
@@ -100,12 +159,25 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
             causality: attr(a, "causality").unwrap_or("local").to_string(),
             variability: attr(a, "variability").unwrap_or(default_variability).to_string(),
             start: attr(a, "start").map(str::to_string),
+            description: attr(a, "description").unwrap_or_default().to_string(),
+            min: attr(a, "min").and_then(|s| s.parse().ok()),
+            max: attr(a, "max").and_then(|s| s.parse().ok()),
+            declared_type,
+            items,
         });
     }
     if vars.is_empty() {
         return Err("no variable in <ModelVariables>".into());
     }
-    Ok(ModelDescription { fmi_version, model, instantiation_token: token, model_identifier, vars })
+    Ok(ModelDescription {
+        fmi_version,
+        model,
+        instantiation_token: token,
+        model_identifier,
+        has_event_mode,
+        scheduled_execution,
+        vars,
+    })
 }
 
 #[cfg(test)]
@@ -115,14 +187,20 @@ mod tests {
 
     const XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="3.0" modelName="M" instantiationToken="{t-1}">
-  <CoSimulation modelIdentifier="M_id" canHandleVariableCommunicationStepSize="true"/>
-  <TypeDefinitions><Float64Type name="Angle" unit="rad"/></TypeDefinitions>
+  <CoSimulation modelIdentifier="M_id" canHandleVariableCommunicationStepSize="true"
+    hasEventMode="true"/>
+  <ScheduledExecution modelIdentifier="M_id"/>
+  <TypeDefinitions><Float64Type name="Angle" unit="rad"/>
+    <EnumerationType name="Mode"><Item name="a" value="1"/><Item name="b" value="2"/>
+    <Item name="c" value="3"/></EnumerationType></TypeDefinitions>
   <ModelVariables>
     <Float64 name="time" valueReference="0" causality="independent"/>
     <!-- <Float64 name="ghost" valueReference="99"/> -->
     <Float64 name="x" valueReference="3" causality="input" declaredType="Angle" start="0.5"/>
     <Int32 name="n" valueReference="4" causality="parameter" variability="fixed" start="2"/>
     <Boolean name="b" valueReference="5" causality="output"/>
+    <Float64 name="k" valueReference="6" causality="parameter" min="-1.5" max="2e3"/>
+    <Enumeration name="mode" valueReference="7" causality="parameter" declaredType="Mode"/>
   </ModelVariables>
   <ModelStructure><Output valueReference="5"/></ModelStructure>
 </fmiModelDescription>"#;
@@ -134,7 +212,15 @@ mod tests {
         assert_eq!((md.instantiation_token.as_str(), md.model.as_str()), ("{t-1}", "M"));
         assert_eq!(md.model_identifier, "M_id");
         let names: Vec<&str> = md.vars.iter().map(|v| v.name.as_str()).collect();
-        assert_eq!(names, ["time", "x", "n", "b"], "comments and ModelStructure are skipped");
+        assert_eq!(
+            names,
+            ["time", "x", "n", "b", "k", "mode"],
+            "comments and ModelStructure are skipped"
+        );
+        assert!(md.has_event_mode && md.scheduled_execution);
+        assert_eq!((md.vars[4].min, md.vars[4].max), (Some(-1.5), Some(2e3)));
+        assert_eq!((md.vars[1].min, md.vars[1].items), (None, 0));
+        assert_eq!((md.vars[5].items, md.vars[5].declared_type.as_deref()), (3, Some("Mode")));
         let x = &md.vars[1];
         assert_eq!((x.vr, x.ty.as_str(), x.causality.as_str()), (3, "Float64", "input"));
         assert_eq!((x.variability.as_str(), x.start.as_deref()), ("continuous", Some("0.5")));

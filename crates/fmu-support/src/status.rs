@@ -1,4 +1,5 @@
-//! FMI 2.0 status codes (`fmi2Status`, fmi2FunctionTypes.h) as the functions return them.
+//! FMI 2.0 status codes (`fmi2Status`, fmi2FunctionTypes.h) as the functions return them,
+//! and the FMI 3.0 ones (`fmi3Status`, fmi3PlatformTypes.h: the same codes, no Pending).
 
 /// `fmi2Status`: a C enum, passed as a 32-bit integer (fmi-sys's type on Linux).
 pub type Status = std::os::raw::c_uint;
@@ -23,9 +24,30 @@ pub fn status_name(s: Status) -> &'static str {
     }
 }
 
+/// The standard's name of an FMI 3.0 status (`fmi3Status`, same C type and codes as FMI
+/// 2.0 up to Fatal), for messages.
+pub fn status_name3(s: Status) -> &'static str {
+    match s {
+        OK => "fmi3OK",
+        WARNING => "fmi3Warning",
+        DISCARD => "fmi3Discard",
+        ERROR => "fmi3Error",
+        FATAL => "fmi3Fatal",
+        _ => "out-of-range status",
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn fmi3_names_follow_the_header_order() {
+        let names: Vec<&str> = (0..6).map(status_name3).collect();
+        let want = ["fmi3OK", "fmi3Warning", "fmi3Discard", "fmi3Error", "fmi3Fatal"];
+        assert_eq!(names[..5], want);
+        assert_eq!(names[5], "out-of-range status", "FMI 3.0 has no Pending");
+    }
 
     #[test]
     fn names_follow_the_header_order() {
