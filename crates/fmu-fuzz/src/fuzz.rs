@@ -18,11 +18,12 @@
 //! read after a successful step are finite, fmi2LastSuccessfulTime equals the mirror's,
 //! fmi2FreeFMUstate sets the handle to NULL.
 
-use crate::ffi::{callbacks, status_name, Api, LogSink, ERROR, FATAL, OK};
+use crate::ffi::{callbacks, status_name, Api, LogSink, ERROR, OK};
 use crate::md::{ModelDescription, Ty, Variable};
+pub use crate::shared::Report;
+use crate::shared::{Core, Instance, CATEGORIES, MAX_LIVE, MAX_STATES, V2};
 use crate::Rng;
 use fmi_sys::fmi2::*;
-use std::collections::BTreeMap;
 use std::ffi::CString;
 use std::os::raw::c_char;
 use std::ptr::null_mut;
@@ -31,7 +32,6 @@ use std::sync::atomic::Ordering;
 // The call families, one file each beside the mirror and the driver kept here.
 mod fmu_state;
 mod values;
-pub(crate) use fmu_state::reseal;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum St {
@@ -93,100 +93,37 @@ struct Live {
     states: Vec<(fmi2FMUstate, Snap)>,
 }
 
-impl Live {
+impl Instance for Live {
+    fn sink(&self) -> &LogSink {
+        &self.sink
+    }
+    fn tainted(&self) -> bool {
+        self.m.tainted
+    }
     fn errors_logged(&self) -> bool {
         self.cats[4] || self.cats[6]
     }
-}
-
-const CATEGORIES: [&str; 7] = [
-    "logEvents",
-    "logCalls",
-    "logStatusWarning",
-    "logStatusDiscard",
-    "logStatusError",
-    "logStatusFatal",
-    "logAll",
-];
-
-/// Results of one fuzzing run on one FMU.
-#[derive(Debug, Default)]
-pub struct Report {
-    pub model: String,
-    pub seed: u64,
-    pub calls: u64,
-    /// (function, status) → count.
-    pub statuses: BTreeMap<(String, String), u64>,
-    pub instances: u64,
-    pub states_saved: u64,
-    pub states_restored: u64,
-    pub corrupt_blobs_rejected: u64,
-    pub corrupt_payloads_accepted: u64,
-    pub tainted_restores: u64,
-    pub model_step_errors: u64,
-    /// Reads of a non-finite value from an instance restored from a corrupt payload (each
-    /// checked to be in the Error state, else a failure).
-    pub tainted_nonfinite_reads: u64,
-    pub log_messages: u64,
-    pub failures: Vec<String>,
-    pub failure_count: u64,
-}
-
-impl Report {
-    pub fn status_totals(&self) -> BTreeMap<String, u64> {
-        let mut t = BTreeMap::new();
-        for ((_, s), n) in &self.statuses {
-            *t.entry(s.clone()).or_insert(0) += n;
-        }
-        t
+    fn log_name(&self) -> Option<String> {
+        Some(self.name.to_string_lossy().into_owned())
     }
-    pub fn summary(&self) -> String {
-        let totals: Vec<String> =
-            self.status_totals().iter().map(|(s, n)| format!("{s} {n}")).collect();
-        format!(
-            "{}: seed {}, {} calls, {} instances, {} distinct (call, status) pairs; statuses: {}; \
-                states saved {}, restored {}, corrupt blobs rejected {}, corrupt payloads \
-                accepted by the envelope {} (restored {}, non-finite reads from them {}, all in \
-                the Error state), model step errors {}, log messages {}; failures {}",
-            self.model,
-            self.seed,
-            self.calls,
-            self.instances,
-            self.statuses.len(),
-            totals.join(", "),
-            self.states_saved,
-            self.states_restored,
-            self.corrupt_blobs_rejected,
-            self.corrupt_payloads_accepted,
-            self.tainted_restores,
-            self.tainted_nonfinite_reads,
-            self.model_step_errors,
-            self.log_messages,
-            self.failure_count
-        )
+    fn mirror(&self) -> String {
+        format!("{:?}", self.m)
     }
 }
 
 pub struct Fuzzer<'a> {
     api: &'a Api,
     md: &'a ModelDescription,
-    rng: Rng,
+    core: Core<V2>,
     live: Vec<Live>,
-    blobs: Vec<(Vec<u8>, Snap)>,
+    /// Serialized states and the mirror state they hold.
+    blobs: Vec<(Vec<u8>, Option<Snap>)>,
     inputs: Vec<Variable>,
     input_starts: Vec<f64>,
     /// Per input: the lowest value the model's step accepts (the XML declares no min; the
     /// step refuses a value below it with fmi2Error, after fmi2SetReal accepted it).
     input_lows: Vec<f64>,
-    pub report: Report,
-    budget: u64,
-    next_name: u64,
 }
-
-const MAX_LIVE: usize = 3;
-const MAX_STATES: usize = 6;
-const MAX_BLOBS: usize = 8;
-const MAX_FAILURES: usize = 20;
 
 /// The lowest value of input `name` the step of `model` accepts: the plant's collective
 /// `thrust` (N) must be >= 0 (a negative one fails fmi2DoStep); other inputs: any finite.
@@ -251,33 +188,21 @@ pub fn run(api: &Api, md: &ModelDescription, seed: u64, calls: u64) -> Report {
     let mut f = Fuzzer {
         api,
         md,
-        rng: Rng::new(seed),
+        core: Core::new(md.model.clone(), seed, calls),
         live: Vec::new(),
         blobs: Vec::new(),
         inputs,
         input_starts,
         input_lows,
-        report: Report { model: md.model.clone(), seed, ..Default::default() },
-        budget: calls,
-        next_name: 0,
     };
-    while f.report.calls < f.budget {
+    while f.core.report.calls < f.core.budget {
         f.action();
     }
     f.teardown();
-    f.report
+    f.core.report
 }
 
 impl<'a> Fuzzer<'a> {
-    fn fail(&mut self, msg: String) {
-        self.report.failure_count += 1;
-        if self.report.failures.len() < MAX_FAILURES {
-            self.report
-                .failures
-                .push(format!("call #{} (seed {}): {msg}", self.report.calls, self.report.seed));
-        }
-    }
-
     /// Make one call and check its status against `allowed`. `inst` = index of the live
     /// instance the call goes to (None: NULL component or no instance).
     fn call(
@@ -287,73 +212,31 @@ impl<'a> Fuzzer<'a> {
         allowed: &[fmi2Status],
         f: impl FnOnce() -> fmi2Status,
     ) -> fmi2Status {
-        if let Some(i) = inst {
-            self.live[i].sink.clear();
-        }
-        let s = f();
-        self.report.calls += 1;
-        *self.report.statuses.entry((name.to_string(), status_name(s).to_string())).or_insert(0) +=
-            1;
-        let tainted = inst.is_some_and(|i| self.live[i].m.tainted);
-        let ok = if tainted { s == OK || s == ERROR } else { allowed.contains(&s) };
-        let logs = inst.map(|i| self.live[i].sink.take()).unwrap_or_default();
-        if !ok || s == FATAL {
-            let want: Vec<&str> = allowed.iter().map(|s| status_name(*s)).collect();
-            let st = inst
-                .map(|i| format!("{:?}", self.live[i].m))
-                .unwrap_or_else(|| "no instance".into());
-            let msgs: Vec<String> = logs.iter().map(|e| e.message.clone()).collect();
-            self.fail(format!(
-                "{name} returned {}, allowed {want:?}; mirror {st}; log: {msgs:?}",
-                status_name(s)
-            ));
-        } else if s == ERROR {
-            if let Some(i) = inst {
-                if self.live[i].errors_logged()
-                    && !logs.iter().any(|e| e.status == ERROR && e.category == "logStatusError")
-                {
-                    self.fail(format!(
-                        "{name} returned fmi2Error without an error message (log: {logs:?})"
-                    ));
-                }
-            }
-        }
-        if let Some(i) = inst {
-            for e in &logs {
-                if e.instance != self.live[i].name.to_string_lossy() {
-                    let who = self.live[i].name.to_string_lossy().into_owned();
-                    self.fail(format!(
-                        "{name}: logged with instance name `{}`, not `{who}`",
-                        e.instance
-                    ));
-                }
-            }
-        }
-        s
+        self.core.call(name, inst.map(|i| &self.live[i]), allowed, f)
     }
 
     fn pick_instance(&mut self) -> Option<usize> {
         if self.live.is_empty() {
             None
         } else {
-            Some(self.rng.below(self.live.len()))
+            Some(self.core.rng.below(self.live.len()))
         }
     }
 
     /// A component pointer: a live instance, or NULL 4 % of the time.
     fn target(&mut self) -> (fmi2Component, Option<usize>) {
         match self.pick_instance() {
-            Some(i) if !self.rng.chance(0.04) => (self.live[i].c, Some(i)),
+            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
             _ => (null_mut(), None),
         }
     }
 
     fn wild_real(&mut self) -> f64 {
-        wild_real(&mut self.rng)
+        wild_real(&mut self.core.rng)
     }
 
     fn param_value(&mut self, v: &Variable) -> f64 {
-        param_value(&mut self.rng, v)
+        param_value(&mut self.core.rng, v)
     }
 
     // ------------------------------------------------------------------ actions
@@ -362,7 +245,7 @@ impl<'a> Fuzzer<'a> {
         // While an instance holds a state restored from a corrupt payload, exercise it and
         // reset it soon.
         if let Some(i) = self.live.iter().position(|l| l.m.tainted) {
-            match self.rng.below(6) {
+            match self.core.rng.below(6) {
                 0 => self.reset(Some(i)),
                 1 => self.get_values(Some(i)),
                 2 => self.get_fmu_state(Some(i)),
@@ -370,7 +253,7 @@ impl<'a> Fuzzer<'a> {
             }
             return;
         }
-        let w = self.rng.below(100);
+        let w = self.core.rng.below(100);
         let inst = self.pick_instance();
         match w {
             0..=4 => self.instantiate(),
@@ -407,9 +290,9 @@ impl<'a> Fuzzer<'a> {
         // SAFETY: as above.
         let ver =
             unsafe { std::ffi::CStr::from_ptr((api.get_version)()) }.to_string_lossy().into_owned();
-        self.report.calls += 2;
+        self.core.report.calls += 2;
         if tp != "default" || ver != "2.0" {
-            self.fail(format!("fmi2GetTypesPlatform/fmi2GetVersion gave `{tp}`/`{ver}`"));
+            self.core.fail(format!("fmi2GetTypesPlatform/fmi2GetVersion gave `{tp}`/`{ver}`"));
         }
     }
 
@@ -417,19 +300,19 @@ impl<'a> Fuzzer<'a> {
         let api = self.api;
         let sink = LogSink::new(32);
         let mut cb = callbacks(&sink);
-        self.next_name += 1;
-        let name = CString::new(format!("fuzz{}", self.next_name)).unwrap_or_default();
+        self.core.next_name += 1;
+        let name = CString::new(format!("fuzz{}", self.core.next_name)).unwrap_or_default();
         let guid = CString::new(self.md.guid.clone()).unwrap_or_default();
         let bad_guid = c"{00000000-0000-0000-0000-000000000000}";
         let empty = c"";
         let junk_res = c"\x01\x7f not a URI %s %n";
         let full = self.live.len() >= MAX_LIVE;
         let variant = if full {
-            1 + self.rng.below(8)
-        } else if self.rng.chance(0.7) {
+            1 + self.core.rng.below(8)
+        } else if self.core.rng.chance(0.7) {
             0
         } else {
-            self.rng.below(9)
+            self.core.rng.below(9)
         };
         let mut p_name: *const c_char = name.as_ptr();
         let mut ty = fmi2Type_fmi2CoSimulation;
@@ -440,7 +323,7 @@ impl<'a> Fuzzer<'a> {
             0 => expect_log = false,
             1 => p_name = std::ptr::null(),
             2 => p_name = empty.as_ptr(),
-            3 => ty = *self.rng.pick(&[fmi2Type_fmi2ModelExchange, 2, 255]),
+            3 => ty = *self.core.rng.pick(&[fmi2Type_fmi2ModelExchange, 2, 255]),
             4 => p_guid = std::ptr::null(),
             5 => p_guid = bad_guid.as_ptr(),
             6 => {
@@ -454,25 +337,27 @@ impl<'a> Fuzzer<'a> {
             }
             _ => p_guid = empty.as_ptr(),
         }
-        let res: *const c_char = match self.rng.below(3) {
+        let res: *const c_char = match self.core.rng.below(3) {
             0 => std::ptr::null(),
             1 => c"file:///tmp/resources/".as_ptr(),
             _ => junk_res.as_ptr(),
         };
-        let logging = self.rng.chance(0.15) as fmi2Boolean;
-        let visible = self.rng.below(3) as fmi2Boolean;
+        let logging = self.core.rng.chance(0.15) as fmi2Boolean;
+        let visible = self.core.rng.below(3) as fmi2Boolean;
         // SAFETY: every pointer is NULL or valid for the call.
         let c = unsafe { (api.instantiate)(p_name, ty, p_guid, res, p_cb, visible, logging) };
-        self.report.calls += 1;
+        self.core.report.calls += 1;
         let status = if c.is_null() { "NULL" } else { "instance" };
-        *self.report.statuses.entry(("fmi2Instantiate".into(), status.into())).or_insert(0) += 1;
+        *self.core.report.statuses.entry(("fmi2Instantiate".into(), status.into())).or_insert(0) +=
+            1;
         let logs = sink.take();
         if variant == 0 {
             if c.is_null() {
-                self.fail(format!("fmi2Instantiate with valid arguments returned NULL: {logs:?}"));
+                self.core
+                    .fail(format!("fmi2Instantiate with valid arguments returned NULL: {logs:?}"));
                 return;
             }
-            self.report.instances += 1;
+            self.core.report.instances += 1;
             let mut cats = [false; 7];
             for (i, x) in cats.iter_mut().enumerate() {
                 *x = logging != 0 || (2..=5).contains(&i);
@@ -481,7 +366,7 @@ impl<'a> Fuzzer<'a> {
             self.live.push(Live { c, sink, name, m, cats, states: Vec::new() });
         } else {
             if !c.is_null() {
-                self.fail(format!(
+                self.core.fail(format!(
                     "fmi2Instantiate variant {variant} (invalid argument) returned an instance"
                 ));
                 // SAFETY: it is an instance; free it.
@@ -489,7 +374,7 @@ impl<'a> Fuzzer<'a> {
                 return;
             }
             if expect_log && !logs.iter().any(|e| e.status == ERROR) {
-                self.fail(format!(
+                self.core.fail(format!(
                     "fmi2Instantiate variant {variant} refused without an error message"
                 ));
             }
@@ -499,17 +384,17 @@ impl<'a> Fuzzer<'a> {
     fn free_instance(&mut self) {
         let api = self.api;
         match self.pick_instance() {
-            Some(i) if !self.rng.chance(0.1) => {
+            Some(i) if !self.core.rng.chance(0.1) => {
                 let mut l = self.live.swap_remove(i);
                 // Sometimes free the FMU states first, sometimes leave them to
                 // fmi2FreeInstance (which frees everything the instance allocated).
-                if self.rng.chance(0.5) {
+                if self.core.rng.chance(0.5) {
                     for (mut s, _) in std::mem::take(&mut l.states) {
                         // SAFETY: our live handle.
                         let st = unsafe { (api.free_fmu_state)(l.c, &mut s) };
-                        self.report.calls += 1;
+                        self.core.report.calls += 1;
                         if st != OK || !s.is_null() {
-                            self.fail(format!(
+                            self.core.fail(format!(
                                 "fmi2FreeFMUstate of an own state gave {} (handle NULL: {})",
                                 status_name(st),
                                 s.is_null()
@@ -519,14 +404,14 @@ impl<'a> Fuzzer<'a> {
                 }
                 // SAFETY: live instance, freed once.
                 unsafe { (api.free_instance)(l.c) };
-                self.report.calls += 1;
+                self.core.report.calls += 1;
                 self.account_logs(&l);
             }
             _ => {
                 // The standard allows fmi2FreeInstance(NULL) as a no-op.
                 // SAFETY: NULL is handled by the FMU.
                 unsafe { (api.free_instance)(null_mut()) };
-                self.report.calls += 1;
+                self.core.report.calls += 1;
             }
         }
     }
@@ -534,18 +419,18 @@ impl<'a> Fuzzer<'a> {
     fn set_debug_logging(&mut self) {
         let api = self.api;
         let (c, inst) = self.target();
-        let on = self.rng.chance(0.3);
+        let on = self.core.rng.chance(0.3);
         let names: Vec<CString> =
             CATEGORIES.iter().map(|s| CString::new(*s).unwrap_or_default()).collect();
         let mut ptrs: Vec<*const c_char> = Vec::new();
         let mut chosen: Vec<usize> = Vec::new();
-        let variant = self.rng.below(6);
+        let variant = self.core.rng.below(6);
         let bogus = c"logEverythingPlease";
         let (n, p, valid) = match variant {
             0 => (0, std::ptr::null(), true),
             1 | 2 => {
-                for _ in 0..1 + self.rng.below(3) {
-                    let k = self.rng.below(7);
+                for _ in 0..1 + self.core.rng.below(3) {
+                    let k = self.core.rng.below(7);
                     chosen.push(k);
                     ptrs.push(names[k].as_ptr());
                 }
@@ -591,14 +476,14 @@ impl<'a> Fuzzer<'a> {
         };
         match self.live[i].m.st {
             St::Instantiated => {
-                if self.rng.chance(0.5) {
+                if self.core.rng.chance(0.5) {
                     self.setup_experiment_with(i, false)
                 } else {
                     self.simple(Some(i), "fmi2EnterInitializationMode")
                 }
             }
             St::Init => {
-                if self.rng.chance(0.2) {
+                if self.core.rng.chance(0.2) {
                     self.get_values(Some(i))
                 } else {
                     self.simple(Some(i), "fmi2ExitInitializationMode")
@@ -614,7 +499,7 @@ impl<'a> Fuzzer<'a> {
 
     fn setup_experiment(&mut self, inst: Option<usize>) {
         match inst {
-            Some(i) if !self.rng.chance(0.05) => self.setup_experiment_with(i, true),
+            Some(i) if !self.core.rng.chance(0.05) => self.setup_experiment_with(i, true),
             _ => {
                 let api = self.api;
                 // SAFETY: NULL component is refused by the FMU.
@@ -629,25 +514,26 @@ impl<'a> Fuzzer<'a> {
         let api = self.api;
         let c = self.live[i].c;
         let (tol_def, tol, start, stop_def, stop) = if wild {
-            let start = match self.rng.below(6) {
+            let start = match self.core.rng.below(6) {
                 0 | 1 => 0.0,
-                2 => self.rng.uniform(-10.0, 10.0),
+                2 => self.core.rng.uniform(-10.0, 10.0),
                 _ => self.wild_real(),
             };
-            let stop = match self.rng.below(4) {
-                0 => start + self.rng.uniform(0.0, 0.5),
+            let stop = match self.core.rng.below(4) {
+                0 => start + self.core.rng.uniform(0.0, 0.5),
                 1 => start - 1.0,
                 _ => self.wild_real(),
             };
-            (self.rng.chance(0.5), self.wild_real(), start, self.rng.chance(0.5), stop)
+            (self.core.rng.chance(0.5), self.wild_real(), start, self.core.rng.chance(0.5), stop)
         } else {
-            let start = if self.rng.chance(0.7) { 0.0 } else { self.rng.uniform(-5.0, 5.0) };
+            let start =
+                if self.core.rng.chance(0.7) { 0.0 } else { self.core.rng.uniform(-5.0, 5.0) };
             (
-                self.rng.chance(0.5),
+                self.core.rng.chance(0.5),
                 1e-6,
                 start,
-                self.rng.chance(0.3),
-                start + self.rng.uniform(0.01, 2.0),
+                self.core.rng.chance(0.3),
+                start + self.core.rng.uniform(0.01, 2.0),
             )
         };
         let st = self.live[i].m.st;
@@ -679,7 +565,7 @@ impl<'a> Fuzzer<'a> {
     fn simple(&mut self, inst: Option<usize>, name: &'static str) {
         let api = self.api;
         let (c, inst) = match inst {
-            Some(i) if !self.rng.chance(0.04) => (self.live[i].c, Some(i)),
+            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
             _ => (null_mut(), None),
         };
         let f = match name {
@@ -724,7 +610,7 @@ impl<'a> Fuzzer<'a> {
     fn reset(&mut self, inst: Option<usize>) {
         let api = self.api;
         let (c, inst) = match inst {
-            Some(i) if !self.rng.chance(0.04) => (self.live[i].c, Some(i)),
+            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
             _ => (null_mut(), None),
         };
         let want = if inst.is_some() { OK } else { ERROR };
@@ -738,7 +624,7 @@ impl<'a> Fuzzer<'a> {
     fn do_step(&mut self, inst: Option<usize>, sane: bool) {
         let api = self.api;
         let (c, inst) = match inst {
-            Some(i) if sane || !self.rng.chance(0.04) => (self.live[i].c, Some(i)),
+            Some(i) if sane || !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
             _ => (null_mut(), None),
         };
         let Some(i) = inst else {
@@ -747,20 +633,20 @@ impl<'a> Fuzzer<'a> {
             return;
         };
         let m = self.live[i].m.clone();
-        let (t, h) = if sane || self.rng.chance(0.6) {
-            (m.time, *self.rng.pick(&[0.001, 0.001, 0.002, 0.0005, 0.01]))
+        let (t, h) = if sane || self.core.rng.chance(0.6) {
+            (m.time, *self.core.rng.pick(&[0.001, 0.001, 0.002, 0.0005, 0.01]))
         } else {
-            let t = match self.rng.below(6) {
+            let t = match self.core.rng.below(6) {
                 0..=2 => m.time,
-                3 => m.time + *self.rng.pick(&[1e-3, -1e-3, 1.0, 1e-12, -1e-12]),
+                3 => m.time + *self.core.rng.pick(&[1e-3, -1e-3, 1.0, 1e-12, -1e-12]),
                 4 => m.time * (1.0 + 1e-12),
                 _ => self.wild_real(),
             };
-            let h = match self.rng.below(6) {
-                0 | 1 => self.rng.uniform(1e-6, 0.02),
-                2 => *self.rng.pick(&[0.0, -0.001, -1.0, -0.0]),
-                3 => *self.rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY]),
-                4 => *self.rng.pick(&[1e9, 1e300, 5e-324, 1.0, 100.0]),
+            let h = match self.core.rng.below(6) {
+                0 | 1 => self.core.rng.uniform(1e-6, 0.02),
+                2 => *self.core.rng.pick(&[0.0, -0.001, -1.0, -0.0]),
+                3 => *self.core.rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY]),
+                4 => *self.core.rng.pick(&[1e9, 1e300, 5e-324, 1.0, 100.0]),
                 _ => self.wild_real(),
             };
             (t, h)
@@ -802,11 +688,11 @@ impl<'a> Fuzzer<'a> {
                 m.time = t + h;
                 m.last = m.time;
                 m.calm &= h <= 0.05;
-                if self.rng.chance(0.5) {
+                if self.core.rng.chance(0.5) {
                     self.check_outputs(i);
                 }
             } else if s == ERROR {
-                self.report.model_step_errors += 1;
+                self.core.report.model_step_errors += 1;
                 self.live[i].m.st = St::Error;
             }
         }
@@ -815,18 +701,18 @@ impl<'a> Fuzzer<'a> {
     fn status_calls(&mut self, inst: Option<usize>) {
         let api = self.api;
         let (c, inst) = match inst {
-            Some(i) if !self.rng.chance(0.04) => (self.live[i].c, Some(i)),
+            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
             _ => (null_mut(), None),
         };
         let st = inst.map(|i| self.live[i].m.st);
         let state_ok = matches!(st, Some(St::StepComplete | St::Terminated));
-        let null = self.rng.chance(0.05);
-        match self.rng.below(5) {
+        let null = self.core.rng.chance(0.05);
+        match self.core.rng.below(5) {
             0 => {
-                let kind = if self.rng.chance(0.8) {
+                let kind = if self.core.rng.chance(0.8) {
                     fmi2StatusKind_fmi2LastSuccessfulTime
                 } else {
-                    *self.rng.pick(&[0, 1, 3, 99])
+                    *self.core.rng.pick(&[0, 1, 3, 99])
                 };
                 let mut v = f64::NAN;
                 let pv: *mut f64 = if null { null_mut() } else { &mut v };
@@ -844,15 +730,15 @@ impl<'a> Fuzzer<'a> {
                 if let (Some(i), OK) = (inst, s) {
                     let last = self.live[i].m.last;
                     if v.to_bits() != last.to_bits() && !self.live[i].m.tainted {
-                        self.fail(format!("fmi2LastSuccessfulTime = {v}, expected {last}"));
+                        self.core.fail(format!("fmi2LastSuccessfulTime = {v}, expected {last}"));
                     }
                 }
             }
             1 => {
-                let kind = if self.rng.chance(0.8) {
+                let kind = if self.core.rng.chance(0.8) {
                     fmi2StatusKind_fmi2Terminated
                 } else {
-                    *self.rng.pick(&[0, 1, 2, 77])
+                    *self.core.rng.pick(&[0, 1, 2, 77])
                 };
                 let mut v: fmi2Boolean = 7;
                 let pv: *mut fmi2Boolean = if null { null_mut() } else { &mut v };
@@ -866,7 +752,7 @@ impl<'a> Fuzzer<'a> {
                     || unsafe { (api.get_boolean_status)(c, kind, pv) },
                 );
                 if s == OK && v != 0 && v != 1 {
-                    self.fail(format!("fmi2GetBooleanStatus(fmi2Terminated) wrote {v}"));
+                    self.core.fail(format!("fmi2GetBooleanStatus(fmi2Terminated) wrote {v}"));
                 }
             }
             2 => {
@@ -903,7 +789,7 @@ impl<'a> Fuzzer<'a> {
         let p = buf.as_mut_ptr();
         // SAFETY: every pointer is valid for the sizes passed; the FMU refuses the call.
         unsafe {
-            match self.rng.below(15) {
+            match self.core.rng.below(15) {
                 0 => self.call("fmi2GetDirectionalDerivative", inst, &[ERROR], || {
                     (api.get_directional_derivative)(c, vr.as_ptr(), 2, vr.as_ptr(), 2, p, p)
                 }),
@@ -971,10 +857,10 @@ impl<'a> Fuzzer<'a> {
     }
 
     fn account_logs(&mut self, l: &Live) {
-        self.report.log_messages += l.sink.total.load(Ordering::Relaxed);
+        self.core.report.log_messages += l.sink.total.load(Ordering::Relaxed);
         let bad = l.sink.unescaped_percent.load(Ordering::Relaxed);
         if bad > 0 {
-            self.fail(format!("{bad} logged messages hold an unescaped `%`"));
+            self.core.fail(format!("{bad} logged messages hold an unescaped `%`"));
         }
     }
 }

@@ -25,9 +25,9 @@
 
 use crate::ffi::{Api, LogSink};
 use crate::ffi3::{logger3_for, status_name3, Api3, ERROR3 as ERROR, FATAL3 as FATAL, OK3 as OK};
-use crate::fuzz::{param_value, reseal, step_input_low, wild_real, Report};
+use crate::fuzz::{param_value, step_input_low, wild_real, Report};
 use crate::md::{ModelDescription, Ty, Variable};
-use crate::Rng;
+use crate::shared::{Core, Instance, CATEGORIES, MAX_LIVE, MAX_STATES, V3};
 use fmi_sys::fmi3::*;
 use std::ffi::CString;
 use std::os::raw::c_char;
@@ -123,9 +123,21 @@ struct Live {
     states: Vec<(fmi3FMUState, Snap)>,
 }
 
-impl Live {
+impl Instance for Live {
+    fn sink(&self) -> &LogSink {
+        &self.sink
+    }
+    fn tainted(&self) -> bool {
+        self.m.tainted
+    }
     fn errors_logged(&self) -> bool {
         self.logger && (self.cats[4] || self.cats[6])
+    }
+    fn log_name(&self) -> Option<String> {
+        None
+    }
+    fn mirror(&self) -> String {
+        format!("{:?} {:?}", self.iface, self.m)
     }
 }
 
@@ -138,35 +150,7 @@ struct Live2 {
     states: Vec<fmi_sys::fmi2::fmi2FMUstate>,
 }
 
-/// Where a serialized state came from.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Origin {
-    Fmi3,
-    Fmi2,
-}
-
-#[derive(Clone)]
-struct Blob {
-    bytes: Vec<u8>,
-    snap: Snap,
-    origin: Origin,
-}
-
-const CATEGORIES: [&str; 7] = [
-    "logEvents",
-    "logCalls",
-    "logStatusWarning",
-    "logStatusDiscard",
-    "logStatusError",
-    "logStatusFatal",
-    "logAll",
-];
-
-const MAX_LIVE: usize = 3;
-const MAX_STATES: usize = 6;
-const MAX_BLOBS: usize = 8;
 const MAX_STALE: usize = 8;
-const MAX_FAILURES: usize = 20;
 /// Updates of the clocked partition after which a run is no longer certain to succeed.
 const TAME_UPDATES: u64 = 200;
 
@@ -177,10 +161,12 @@ pub struct Fuzzer3<'a> {
     md2: &'a ModelDescription,
     time_vr: u32,
     clock_vr: Option<u32>,
-    rng: Rng,
+    core: Core<V3>,
     live: Vec<Live>,
     live2: Option<Live2>,
-    blobs: Vec<Blob>,
+    /// Serialized states and the mirror state they hold (None: made by the FMI 2.0
+    /// instance, refused whatever its shape).
+    blobs: Vec<(Vec<u8>, Option<Snap>)>,
     /// Handles this run freed (their addresses may be given to a new state later).
     stale: Vec<fmi3FMUState>,
     inputs: Vec<Variable>,
@@ -188,9 +174,6 @@ pub struct Fuzzer3<'a> {
     input_lows: Vec<f64>,
     sample_vr: Option<u32>,
     sample_start: f64,
-    pub report: Report,
-    budget: u64,
-    next_name: u64,
 }
 
 /// Run `calls` fuzzed FMI 3.0 calls against the library whose FMI 2.0 and FMI 3.0 tables
@@ -215,7 +198,7 @@ pub fn run3(
         md2,
         time_vr: md3.time_vr,
         clock_vr: md3.clock_vr,
-        rng: Rng::new(seed),
+        core: Core::new(format!("{} (FMI 3.0)", md.model), seed, calls),
         live: Vec::new(),
         live2: None,
         blobs: Vec::new(),
@@ -225,32 +208,15 @@ pub fn run3(
         input_lows,
         sample_vr: sample.map(|v| v.vr),
         sample_start: sample.and_then(|v| v.start_f64()).unwrap_or(f64::NAN),
-        report: Report { model: format!("{} (FMI 3.0)", md.model), seed, ..Default::default() },
-        budget: calls,
-        next_name: 0,
     };
-    while f.report.calls < f.budget {
+    while f.core.report.calls < f.core.budget {
         f.action();
     }
     f.teardown();
-    f.report
+    f.core.report
 }
 
 impl Fuzzer3<'_> {
-    fn fail(&mut self, msg: String) {
-        self.report.failure_count += 1;
-        if self.report.failures.len() < MAX_FAILURES {
-            self.report
-                .failures
-                .push(format!("call #{} (seed {}): {msg}", self.report.calls, self.report.seed));
-        }
-    }
-
-    fn count(&mut self, name: &str, status: &str) {
-        self.report.calls += 1;
-        *self.report.statuses.entry((name.to_string(), status.to_string())).or_insert(0) += 1;
-    }
-
     /// Make one call to FMI 3.0 instance `inst` (None: NULL or a handle that is not a live
     /// FMI 3.0 instance) and check its status against `allowed`.
     fn call(
@@ -260,48 +226,21 @@ impl Fuzzer3<'_> {
         allowed: &[fmi3Status],
         f: impl FnOnce() -> fmi3Status,
     ) -> fmi3Status {
-        if let Some(i) = inst {
-            self.live[i].sink.clear();
-        }
-        let s = f();
-        self.count(name, status_name3(s));
-        let tainted = inst.is_some_and(|i| self.live[i].m.tainted);
-        let ok = if tainted { s == OK || s == ERROR } else { allowed.contains(&s) };
-        let logs = inst.map(|i| self.live[i].sink.take()).unwrap_or_default();
-        if logs.iter().any(|e| e.message.contains("panic")) {
-            self.fail(format!("{name}: a panic reached the FMI boundary ({logs:?})"));
-        }
-        if !ok || s == FATAL {
-            let want: Vec<&str> = allowed.iter().map(|s| status_name3(*s)).collect();
-            let st = inst
-                .map(|i| format!("{:?} {:?}", self.live[i].iface, self.live[i].m))
-                .unwrap_or_else(|| "no instance".into());
-            let msgs: Vec<String> = logs.iter().map(|e| e.message.clone()).collect();
-            self.fail(format!(
-                "{name} returned {}, allowed {want:?}; mirror {st}; log: {msgs:?}",
-                status_name3(s)
-            ));
-        } else if s == ERROR
-            && inst.is_some_and(|i| self.live[i].errors_logged())
-            && !logs.iter().any(|e| e.status == ERROR && e.category == "logStatusError")
-        {
-            self.fail(format!("{name} returned fmi3Error without an error message ({logs:?})"));
-        }
-        s
+        self.core.call(name, inst.map(|i| &self.live[i]), allowed, f)
     }
 
     fn pick_instance(&mut self) -> Option<usize> {
         if self.live.is_empty() {
             None
         } else {
-            Some(self.rng.below(self.live.len()))
+            Some(self.core.rng.below(self.live.len()))
         }
     }
 
     /// A live instance, or NULL 4 % of the time.
     fn target(&mut self, inst: Option<usize>) -> (fmi3Instance, Option<usize>) {
         match inst {
-            Some(i) if !self.rng.chance(0.04) => (self.live[i].c, Some(i)),
+            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
             _ => (null_mut(), None),
         }
     }
@@ -333,7 +272,7 @@ impl Fuzzer3<'_> {
 
     fn action(&mut self) {
         if let Some(i) = self.live.iter().position(|l| l.m.tainted) {
-            match self.rng.below(6) {
+            match self.core.rng.below(6) {
                 0 => self.reset(Some(i)),
                 1 => self.get_values(Some(i)),
                 2 => self.get_fmu_state(Some(i)),
@@ -341,7 +280,7 @@ impl Fuzzer3<'_> {
             }
             return;
         }
-        let w = self.rng.below(100);
+        let w = self.core.rng.below(100);
         let inst = self.pick_instance();
         match w {
             0..=4 => self.instantiate(),
@@ -380,9 +319,9 @@ impl Fuzzer3<'_> {
         // SAFETY: no arguments; returns a static string.
         let v = unsafe { std::ffi::CStr::from_ptr((api.get_version)()) }.to_string_lossy();
         let ok = v == "3.0";
-        self.count("fmi3GetVersion", if ok { "3.0" } else { "other" });
+        self.core.count("fmi3GetVersion", if ok { "3.0" } else { "other" });
         if !ok {
-            self.fail(format!("fmi3GetVersion gave `{v}`"));
+            self.core.fail(format!("fmi3GetVersion gave `{v}`"));
         }
     }
 
@@ -391,19 +330,19 @@ impl Fuzzer3<'_> {
     fn instantiate(&mut self) {
         let api = self.api;
         let sink = LogSink::new(32);
-        self.next_name += 1;
-        let name = CString::new(format!("fuzz3_{}", self.next_name)).unwrap_or_default();
+        self.core.next_name += 1;
+        let name = CString::new(format!("fuzz3_{}", self.core.next_name)).unwrap_or_default();
         let token = CString::new(self.md.guid.clone()).unwrap_or_default();
         let guid2 = CString::new(self.md2.guid.clone()).unwrap_or_default();
         let full = self.live.len() >= MAX_LIVE;
-        let kind = self.rng.below(20);
+        let kind = self.core.rng.below(20);
         // 0 valid; 1 valid without logger; 2.. one bad argument.
         let variant = if full {
-            2 + self.rng.below(7)
-        } else if self.rng.chance(0.7) {
-            self.rng.below(100) / 90
+            2 + self.core.rng.below(7)
+        } else if self.core.rng.chance(0.7) {
+            self.core.rng.below(100) / 90
         } else {
-            self.rng.below(9)
+            self.core.rng.below(9)
         };
         let (mut p_name, mut p_token): (*const c_char, *const c_char) =
             (name.as_ptr(), token.as_ptr());
@@ -414,28 +353,28 @@ impl Fuzzer3<'_> {
             0 => {}
             1 => logger = None,
             2 => p_name = null(),
-            3 => p_name = *self.rng.pick(&[c"".as_ptr(), c"  \t".as_ptr()]),
+            3 => p_name = *self.core.rng.pick(&[c"".as_ptr(), c"  \t".as_ptr()]),
             4 => p_token = null(),
             5 => p_token = c"{00000000-0000-0000-0000-000000000000}".as_ptr(),
             6 => p_token = guid2.as_ptr(),
             // Only Co-Simulation takes nRequiredIntermediateVariables.
-            7 => n_required = if kind <= 12 { 1 + self.rng.below(2) } else { 0 },
+            7 => n_required = if kind <= 12 { 1 + self.core.rng.below(2) } else { 0 },
             _ => p_token = c"".as_ptr(),
         }
-        let res: *const c_char = match self.rng.below(3) {
+        let res: *const c_char = match self.core.rng.below(3) {
             0 => null(),
             1 => c"/tmp/resources/".as_ptr(),
             _ => c"\x01\x7f not a path %s %n".as_ptr(),
         };
-        let logging = self.rng.chance(0.15);
+        let logging = self.core.rng.chance(0.15);
         let (iface, call_name): (Option<Iface>, &'static str) = match kind {
             0..=6 => (Some(Iface::Cs), "fmi3InstantiateCoSimulation"),
             7..=12 => (Some(Iface::CsEvent), "fmi3InstantiateCoSimulation"),
             13..=18 => (Some(Iface::Se), "fmi3InstantiateScheduledExecution"),
             _ => (None, "fmi3InstantiateModelExchange"),
         };
-        let visible = self.rng.chance(0.5);
-        let early = self.rng.chance(0.5);
+        let visible = self.core.rng.chance(0.5);
+        let early = self.core.rng.chance(0.5);
         // SAFETY: every pointer is NULL or valid for the call; `required` holds 2 ≥
         // n_required entries; the logger's environment is `sink`, kept while the instance
         // lives.
@@ -462,7 +401,7 @@ impl Fuzzer3<'_> {
             }
         };
         let made = !c.is_null();
-        self.count(call_name, if made { "instance" } else { "NULL" });
+        self.core.count(call_name, if made { "instance" } else { "NULL" });
         let logs = sink.take();
         let iface_ok = match iface {
             None => false,
@@ -471,7 +410,7 @@ impl Fuzzer3<'_> {
         };
         let want = (variant <= 1 || (variant == 7 && n_required == 0)) && iface_ok;
         if made != want {
-            self.fail(format!(
+            self.core.fail(format!(
                 "{call_name} ({iface:?}, variant {variant}) returned {}, expected {}: {logs:?}",
                 if made { "an instance" } else { "NULL" },
                 if want { "an instance" } else { "NULL" },
@@ -484,11 +423,12 @@ impl Fuzzer3<'_> {
         }
         if !made {
             if logger.is_some() && !logs.iter().any(|e| e.status == ERROR) {
-                self.fail(format!("{call_name} ({iface:?}, variant {variant}) refused silently"));
+                self.core
+                    .fail(format!("{call_name} ({iface:?}, variant {variant}) refused silently"));
             }
             return;
         }
-        self.report.instances += 1;
+        self.core.report.instances += 1;
         let mut cats = [false; 7];
         for (i, x) in cats.iter_mut().enumerate() {
             *x = logging || (2..=5).contains(&i);
@@ -509,17 +449,17 @@ impl Fuzzer3<'_> {
     fn free_instance(&mut self) {
         let api = self.api;
         match self.pick_instance() {
-            Some(i) if !self.rng.chance(0.1) => {
+            Some(i) if !self.core.rng.chance(0.1) => {
                 let mut l = self.live.swap_remove(i);
-                if self.rng.chance(0.5) {
+                if self.core.rng.chance(0.5) {
                     for (mut s, _) in std::mem::take(&mut l.states) {
                         let freed = s;
                         // SAFETY: our live handle.
                         let st = unsafe { (api.free_fmu_state)(l.c, &mut s) };
-                        self.count("fmi3FreeFMUState", status_name3(st));
+                        self.core.count("fmi3FreeFMUState", status_name3(st));
                         self.forget_handle(freed);
                         if st != OK || !s.is_null() {
-                            self.fail(format!(
+                            self.core.fail(format!(
                                 "fmi3FreeFMUState of an own state gave {} (handle NULL: {})",
                                 status_name3(st),
                                 s.is_null()
@@ -529,7 +469,7 @@ impl Fuzzer3<'_> {
                 }
                 // SAFETY: live instance, freed once (with the states it still holds).
                 unsafe { (api.free_instance)(l.c) };
-                self.count("fmi3FreeInstance", "void");
+                self.core.count("fmi3FreeInstance", "void");
                 self.account_logs(&l);
                 for (s, _) in std::mem::take(&mut l.states) {
                     self.forget_handle(s);
@@ -539,7 +479,7 @@ impl Fuzzer3<'_> {
                 // The standard allows fmi3FreeInstance(NULL) as a no-op.
                 // SAFETY: NULL is handled by the FMU.
                 unsafe { (api.free_instance)(null_mut()) };
-                self.count("fmi3FreeInstance", "void");
+                self.core.count("fmi3FreeInstance", "void");
             }
         }
     }
@@ -547,16 +487,16 @@ impl Fuzzer3<'_> {
     fn set_debug_logging(&mut self, inst: Option<usize>) {
         let api = self.api;
         let (c, inst) = self.target(inst);
-        let on = self.rng.chance(0.3);
+        let on = self.core.rng.chance(0.3);
         let names: Vec<CString> =
             CATEGORIES.iter().map(|s| CString::new(*s).unwrap_or_default()).collect();
         let mut ptrs: Vec<*const c_char> = Vec::new();
         let mut chosen: Vec<usize> = Vec::new();
-        let (n, p, valid) = match self.rng.below(6) {
+        let (n, p, valid) = match self.core.rng.below(6) {
             0 => (0, null(), true),
             1 | 2 => {
-                for _ in 0..1 + self.rng.below(3) {
-                    let k = self.rng.below(7);
+                for _ in 0..1 + self.core.rng.below(3) {
+                    let k = self.core.rng.below(7);
                     chosen.push(k);
                     ptrs.push(names[k].as_ptr());
                 }
@@ -603,14 +543,14 @@ impl Fuzzer3<'_> {
         match self.live[i].m.st {
             St::Instantiated => self.enter_init(Some(i), false),
             St::Init => {
-                if self.rng.chance(0.2) {
+                if self.core.rng.chance(0.2) {
                     self.set_reals(Some(i), false)
                 } else {
                     self.simple(Some(i), "fmi3ExitInitializationMode")
                 }
             }
             St::Step => {
-                if self.rng.chance(0.5) {
+                if self.core.rng.chance(0.5) {
                     self.set_reals(Some(i), false);
                 }
                 self.advance(i, false)
@@ -627,11 +567,11 @@ impl Fuzzer3<'_> {
         match (self.live[i].iface, m.st) {
             (Iface::Se, _) => self.activate(Some(i), true),
             (Iface::CsEvent, St::Event) if m.clock_active => self.update_discrete_states(Some(i)),
-            (Iface::CsEvent, St::Event) if !sane && self.rng.chance(0.7) => {
+            (Iface::CsEvent, St::Event) if !sane && self.core.rng.chance(0.7) => {
                 self.set_clock(Some(i), true)
             }
             (Iface::CsEvent, St::Event) => self.simple(Some(i), "fmi3EnterStepMode"),
-            (Iface::CsEvent, St::Step) if self.rng.chance(0.5) => {
+            (Iface::CsEvent, St::Step) if self.core.rng.chance(0.5) => {
                 self.simple(Some(i), "fmi3EnterEventMode")
             }
             _ => self.do_step(Some(i), true),
@@ -643,22 +583,23 @@ impl Fuzzer3<'_> {
         let api = self.api;
         let (c, inst) = self.target(inst);
         let (tol_def, tol, start, stop_def, stop) = if wild {
-            let start = match self.rng.below(6) {
+            let start = match self.core.rng.below(6) {
                 0 | 1 => 0.0,
-                2 => self.rng.uniform(-10.0, 10.0),
-                _ => wild_real(&mut self.rng),
+                2 => self.core.rng.uniform(-10.0, 10.0),
+                _ => wild_real(&mut self.core.rng),
             };
-            let stop = match self.rng.below(4) {
-                0 => start + self.rng.uniform(0.0, 0.5),
+            let stop = match self.core.rng.below(4) {
+                0 => start + self.core.rng.uniform(0.0, 0.5),
                 1 => start - 1.0,
-                _ => wild_real(&mut self.rng),
+                _ => wild_real(&mut self.core.rng),
             };
-            let tol = wild_real(&mut self.rng);
-            (self.rng.chance(0.5), tol, start, self.rng.chance(0.5), stop)
+            let tol = wild_real(&mut self.core.rng);
+            (self.core.rng.chance(0.5), tol, start, self.core.rng.chance(0.5), stop)
         } else {
-            let start = if self.rng.chance(0.7) { 0.0 } else { self.rng.uniform(-5.0, 5.0) };
-            let stop = start + self.rng.uniform(0.01, 2.0);
-            (self.rng.chance(0.5), 1e-6, start, self.rng.chance(0.3), stop)
+            let start =
+                if self.core.rng.chance(0.7) { 0.0 } else { self.core.rng.uniform(-5.0, 5.0) };
+            let stop = start + self.core.rng.uniform(0.01, 2.0);
+            (self.core.rng.chance(0.5), 1e-6, start, self.core.rng.chance(0.3), stop)
         };
         let valid = inst.is_some_and(|i| self.live[i].m.st == St::Instantiated)
             && start.is_finite()
@@ -743,9 +684,9 @@ impl Fuzzer3<'_> {
         let api = self.api;
         let (c, inst) = self.target_or_live(inst, sane);
         let (mut ev, mut term, mut early, mut last) = (true, true, true, f64::NAN);
-        let null_out = !sane && self.rng.chance(0.03);
+        let null_out = !sane && self.core.rng.chance(0.03);
         let p_last: *mut f64 = if null_out { null_mut() } else { &mut last };
-        let no_set_prior = self.rng.chance(0.3);
+        let no_set_prior = self.core.rng.chance(0.3);
         let Some(i) = inst else {
             // SAFETY: NULL instance is refused; pointers valid.
             self.call("fmi3DoStep", None, &[ERROR], || unsafe {
@@ -754,26 +695,26 @@ impl Fuzzer3<'_> {
             return;
         };
         let (m, iface) = (self.live[i].m.clone(), self.live[i].iface);
-        let (t, h) = if sane || self.rng.chance(0.6) {
-            let h = if iface == Iface::CsEvent && self.rng.chance(0.5) {
+        let (t, h) = if sane || self.core.rng.chance(0.6) {
+            let h = if iface == Iface::CsEvent && self.core.rng.chance(0.5) {
                 m.sample
             } else {
-                *self.rng.pick(&[0.001, 0.001, 0.002, 0.0005, 0.01])
+                *self.core.rng.pick(&[0.001, 0.001, 0.002, 0.0005, 0.01])
             };
             (m.time, h)
         } else {
-            let t = match self.rng.below(6) {
+            let t = match self.core.rng.below(6) {
                 0..=2 => m.time,
-                3 => m.time + *self.rng.pick(&[1e-3, -1e-3, 1.0, 1e-12, -1e-12]),
+                3 => m.time + *self.core.rng.pick(&[1e-3, -1e-3, 1.0, 1e-12, -1e-12]),
                 4 => m.time * (1.0 + 1e-12),
-                _ => wild_real(&mut self.rng),
+                _ => wild_real(&mut self.core.rng),
             };
-            let h = match self.rng.below(6) {
-                0 | 1 => self.rng.uniform(1e-6, 0.02),
-                2 => *self.rng.pick(&[0.0, -0.001, -1.0, -0.0]),
-                3 => *self.rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY]),
-                4 => *self.rng.pick(&[1e9, 1e300, 5e-324, 1.0, 100.0]),
-                _ => wild_real(&mut self.rng),
+            let h = match self.core.rng.below(6) {
+                0 | 1 => self.core.rng.uniform(1e-6, 0.02),
+                2 => *self.core.rng.pick(&[0.0, -0.001, -1.0, -0.0]),
+                3 => *self.core.rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY]),
+                4 => *self.core.rng.pick(&[1e9, 1e300, 5e-324, 1.0, 100.0]),
+                _ => wild_real(&mut self.core.rng),
             };
             (t, h)
         };
@@ -810,20 +751,20 @@ impl Fuzzer3<'_> {
             m.last = m.time;
             m.calm &= h <= 0.05;
             if ev || term || early {
-                self.fail(format!(
+                self.core.fail(format!(
                     "fmi3DoStep OK with eventHandlingNeeded {ev}, terminateSimulation {term}, \
                      earlyReturn {early}"
                 ));
             }
         } else if arg_ok && s == ERROR {
-            self.report.model_step_errors += 1;
+            self.core.report.model_step_errors += 1;
             self.live[i].m.st = St::Error;
         }
         let want = self.live[i].m.last;
         if last.to_bits() != want.to_bits() {
-            self.fail(format!("fmi3DoStep gave lastSuccessfulTime {last}, mirror {want}"));
+            self.core.fail(format!("fmi3DoStep gave lastSuccessfulTime {last}, mirror {want}"));
         }
-        if arg_ok && s == OK && self.rng.chance(0.3) {
+        if arg_ok && s == OK && self.core.rng.chance(0.3) {
             self.check_outputs(i);
         }
     }
@@ -842,24 +783,24 @@ impl Fuzzer3<'_> {
             return;
         };
         let (m, iface) = (self.live[i].m.clone(), self.live[i].iface);
-        let vr = if sane || self.rng.chance(0.85) {
+        let vr = if sane || self.core.rng.chance(0.85) {
             clock
         } else {
-            *self.rng.pick(&[0, self.time_vr, u32::MAX, clock + 1])
+            *self.core.rng.pick(&[0, self.time_vr, u32::MAX, clock + 1])
         };
-        let at = if sane || self.rng.chance(0.6) {
-            if self.rng.chance(0.1) {
+        let at = if sane || self.core.rng.chance(0.6) {
+            if self.core.rng.chance(0.1) {
                 m.time
             } else {
                 m.time + if m.sample.is_finite() { m.sample } else { 0.001 }
             }
         } else {
-            match self.rng.below(5) {
-                0 => m.time - *self.rng.pick(&[1e-3, 1.0, 1e-12]),
-                1 => m.time + *self.rng.pick(&[1e-12, 0.5, 1e3]),
-                2 => *self.rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY]),
-                3 => m.stop.unwrap_or(m.time) + *self.rng.pick(&[0.0, 1e-3]),
-                _ => wild_real(&mut self.rng),
+            match self.core.rng.below(5) {
+                0 => m.time - *self.core.rng.pick(&[1e-3, 1.0, 1e-12]),
+                1 => m.time + *self.core.rng.pick(&[1e-12, 0.5, 1e3]),
+                2 => *self.core.rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY]),
+                3 => m.stop.unwrap_or(m.time) + *self.core.rng.pick(&[0.0, 1e-3]),
+                _ => wild_real(&mut self.core.rng),
             }
         };
         let eps = 1e-9 * m.time.abs().max(1.0);
@@ -890,7 +831,7 @@ impl Fuzzer3<'_> {
             m.last = at;
             m.updates += 1;
         } else {
-            self.report.model_step_errors += 1;
+            self.core.report.model_step_errors += 1;
             m.st = St::Error;
         }
     }
@@ -900,21 +841,21 @@ impl Fuzzer3<'_> {
         let api = self.api;
         let (c, inst) = self.target_or_live(inst, sane);
         let clock = self.clock_vr.unwrap_or(self.time_vr + 1);
-        let n = if sane { 1 } else { self.rng.below(3) };
+        let n = if sane { 1 } else { self.core.rng.below(3) };
         let mut vr = vec![clock; n];
         let mut vals = vec![true; n];
         let mut bad = false;
-        if !sane && n > 0 && self.rng.chance(0.3) {
-            let k = self.rng.below(n);
-            if self.rng.chance(0.5) {
-                vr[k] = *self.rng.pick(&[0, self.time_vr, u32::MAX, clock + 1]);
+        if !sane && n > 0 && self.core.rng.chance(0.3) {
+            let k = self.core.rng.below(n);
+            if self.core.rng.chance(0.5) {
+                vr[k] = *self.core.rng.pick(&[0, self.time_vr, u32::MAX, clock + 1]);
             } else {
                 vals[k] = false;
             }
             bad = true;
         }
-        let null_arr = !sane && n > 0 && self.rng.chance(0.05);
-        let p_vr = if null_arr && self.rng.chance(0.5) { null() } else { vr.as_ptr() };
+        let null_arr = !sane && n > 0 && self.core.rng.chance(0.05);
+        let p_vr = if null_arr && self.core.rng.chance(0.5) { null() } else { vr.as_ptr() };
         let p_v = if null_arr && !p_vr.is_null() { null() } else { vals.as_ptr() };
         let ok = inst.is_some_and(|i| {
             self.live[i].iface == Iface::CsEvent && self.live[i].m.st == St::Event
@@ -936,7 +877,7 @@ impl Fuzzer3<'_> {
         let (c, inst) = self.target(inst);
         let mut flags = [true; 5];
         let mut next = f64::NAN;
-        let null_out = self.rng.chance(0.03);
+        let null_out = self.core.rng.chance(0.03);
         let p_next: *mut f64 = if null_out { null_mut() } else { &mut next };
         let legal = inst.is_some_and(|i| self.live[i].m.st == St::Event) && !null_out;
         let active = inst.is_some_and(|i| self.live[i].m.clock_active);
@@ -962,10 +903,10 @@ impl Fuzzer3<'_> {
                 m.last = m.time;
             }
             if flags.iter().any(|f| *f) || next != 0.0 {
-                self.fail(format!("fmi3UpdateDiscreteStates OK with flags {flags:?}, {next}"));
+                self.core.fail(format!("fmi3UpdateDiscreteStates OK with flags {flags:?}, {next}"));
             }
         } else {
-            self.report.model_step_errors += 1;
+            self.core.report.model_step_errors += 1;
             m.st = St::Error;
         }
     }
@@ -975,19 +916,19 @@ impl Fuzzer3<'_> {
         let api = self.api;
         let (c, inst) = self.target(inst);
         let clock = self.clock_vr.unwrap_or(self.time_vr + 1);
-        let n = self.rng.below(3);
+        let n = self.core.rng.below(3);
         let mut vr = vec![clock; n];
         let mut bad = n > 0 && !self.clocked();
-        if n > 0 && self.rng.chance(0.15) {
-            vr[self.rng.below(n)] = *self.rng.pick(&[0, self.time_vr, u32::MAX]);
+        if n > 0 && self.core.rng.chance(0.15) {
+            vr[self.core.rng.below(n)] = *self.core.rng.pick(&[0, self.time_vr, u32::MAX]);
             bad = true;
         }
-        let null_arr = n > 0 && self.rng.chance(0.05);
+        let null_arr = n > 0 && self.core.rng.chance(0.05);
         let m = inst.map(|i| self.live[i].m.clone());
         let iface = inst.map(|i| self.live[i].iface);
         let mut out = vec![f64::NAN; n];
         let mut q = vec![99 as fmi3IntervalQualifier; n];
-        match self.rng.below(3) {
+        match self.core.rng.below(3) {
             which @ (0 | 1) => {
                 let shift = which == 1;
                 let state_ok = m.as_ref().is_some_and(|m| MASK_GET.contains(&m.st));
@@ -1019,7 +960,7 @@ impl Fuzzer3<'_> {
                     if out.iter().any(|x| x.to_bits() != want.to_bits())
                         || (!shift && q.iter().any(|x| *x != 2))
                     {
-                        self.fail(format!("{name} gave {out:?} {q:?}, expected {want}"));
+                        self.core.fail(format!("{name} gave {out:?} {q:?}, expected {want}"));
                     }
                 }
             }
@@ -1056,10 +997,10 @@ impl Fuzzer3<'_> {
     }
 
     fn account_logs(&mut self, l: &Live) {
-        self.report.log_messages += l.sink.total.load(Ordering::Relaxed);
+        self.core.report.log_messages += l.sink.total.load(Ordering::Relaxed);
         let panics = l.sink.take().iter().filter(|e| e.message.contains("panic")).count();
         if panics > 0 {
-            self.fail(format!("{panics} logged messages report a panic"));
+            self.core.fail(format!("{panics} logged messages report a panic"));
         }
     }
 }

@@ -18,6 +18,7 @@
 
 pub mod ffi;
 pub mod ffi3;
+pub mod shared;
 /// The FMI 2.0 model-description reader shared with fmu-harness.
 pub use fmu_support::md;
 pub mod fuzz;

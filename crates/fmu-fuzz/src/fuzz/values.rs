@@ -7,13 +7,13 @@ impl Fuzzer<'_> {
     /// Value references for a get/set: mostly of `ty`, sometimes of another type or unknown.
     /// Returns the list and whether every entry is of `ty`.
     pub(super) fn vrs(&mut self, ty: Ty, pool: &[u32]) -> (Vec<u32>, bool) {
-        let n = self.rng.below(5);
+        let n = self.core.rng.below(5);
         let mut out = Vec::new();
         let mut all_ok = true;
         for _ in 0..n {
-            match self.rng.below(20) {
+            match self.core.rng.below(20) {
                 0 => {
-                    out.push(*self.rng.pick(&[
+                    out.push(*self.core.rng.pick(&[
                         self.md.vars.len() as u32,
                         self.md.vars.len() as u32 + 7,
                         u32::MAX,
@@ -22,12 +22,12 @@ impl Fuzzer<'_> {
                     all_ok = false;
                 }
                 1 => {
-                    let v = &self.md.vars[self.rng.below(self.md.vars.len())];
+                    let v = &self.md.vars[self.core.rng.below(self.md.vars.len())];
                     let same = v.ty == ty || (ty == Ty::Integer && v.ty == Ty::Enumeration);
                     all_ok &= same;
                     out.push(v.vr);
                 }
-                _ if !pool.is_empty() => out.push(pool[self.rng.below(pool.len())]),
+                _ if !pool.is_empty() => out.push(pool[self.core.rng.below(pool.len())]),
                 _ => {}
             }
         }
@@ -37,15 +37,15 @@ impl Fuzzer<'_> {
     pub(super) fn get_values(&mut self, inst: Option<usize>) {
         let api = self.api;
         let (c, inst) = match inst {
-            Some(i) if !self.rng.chance(0.04) => (self.live[i].c, Some(i)),
+            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
             _ => (null_mut(), None),
         };
-        let ty = *self.rng.pick(&[Ty::Real, Ty::Real, Ty::Real, Ty::Integer, Ty::Boolean]);
-        let string = self.rng.chance(0.05);
+        let ty = *self.core.rng.pick(&[Ty::Real, Ty::Real, Ty::Real, Ty::Integer, Ty::Boolean]);
+        let string = self.core.rng.chance(0.05);
         let pool: Vec<u32> = self.md.of_type(ty).iter().map(|v| v.vr).collect();
         let (vr, types_ok) = if string { (vec![0], false) } else { self.vrs(ty, &pool) };
-        let null_values = !vr.is_empty() && self.rng.chance(0.04);
-        let null_vr = !vr.is_empty() && self.rng.chance(0.04);
+        let null_values = !vr.is_empty() && self.core.rng.chance(0.04);
+        let null_vr = !vr.is_empty() && self.core.rng.chance(0.04);
         let (allowed, st): (Vec<fmi2Status>, Option<St>) = match inst {
             None => (vec![ERROR], None),
             Some(i) => {
@@ -103,7 +103,8 @@ impl Fuzzer<'_> {
             if let Some(k) = reals.iter().position(|x| !x.is_finite()) {
                 let vname =
                     self.md.vars.get(vr[k] as usize).map(|v| v.name.clone()).unwrap_or_default();
-                self.fail(format!("fmi2GetReal gave `{vname}` = {} in state {st:?}", reals[k]));
+                self.core
+                    .fail(format!("fmi2GetReal gave `{vname}` = {} in state {st:?}", reals[k]));
             }
         }
     }
@@ -132,7 +133,7 @@ impl Fuzzer<'_> {
             if let Some(k) = out.iter().position(|x| !x.is_finite()) {
                 let name = self.md.vars[vr[k] as usize].name.clone();
                 let m = format!("{:?}", self.live[i].m);
-                self.fail(format!(
+                self.core.fail(format!(
                     "after a successful fmi2DoStep `{name}` = {}; mirror {m}",
                     out[k]
                 ));
@@ -143,7 +144,7 @@ impl Fuzzer<'_> {
     pub(super) fn set_reals(&mut self, inst: Option<usize>, params: bool) {
         let api = self.api;
         let (c, inst) = match inst {
-            Some(i) if !self.rng.chance(0.04) => (self.live[i].c, Some(i)),
+            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
             _ => (null_mut(), None),
         };
         let pool: Vec<Variable> = self
@@ -153,7 +154,7 @@ impl Fuzzer<'_> {
             .filter(|v| v.ty == Ty::Real && if params { v.is_parameter() } else { v.is_input() })
             .cloned()
             .collect();
-        let n = if pool.is_empty() { self.rng.below(2) } else { 1 + self.rng.below(3) };
+        let n = if pool.is_empty() { self.core.rng.below(2) } else { 1 + self.core.rng.below(3) };
         let mut vr = Vec::new();
         let mut vals = Vec::new();
         // Outcome: Some(false) certain error, None uncertain, Some(true) certain OK.
@@ -164,14 +165,14 @@ impl Fuzzer<'_> {
             certain_error = true;
         }
         for _ in 0..n {
-            let pick_other = pool.is_empty() || self.rng.chance(0.08);
+            let pick_other = pool.is_empty() || self.core.rng.chance(0.08);
             if pick_other {
-                if self.rng.chance(0.3) {
-                    vr.push(self.md.vars.len() as u32 + self.rng.below(100) as u32);
+                if self.core.rng.chance(0.3) {
+                    vr.push(self.md.vars.len() as u32 + self.core.rng.below(100) as u32);
                     vals.push(1.0);
                     certain_error = true;
                 } else {
-                    let v = self.md.vars[self.rng.below(self.md.vars.len())].clone();
+                    let v = self.md.vars[self.core.rng.below(self.md.vars.len())].clone();
                     let x = if v.is_parameter() { self.param_value(&v) } else { self.wild_real() };
                     let verdict = set_verdict(&v, x, st);
                     vr.push(v.vr);
@@ -183,11 +184,11 @@ impl Fuzzer<'_> {
                     }
                 }
             } else {
-                let v = pool[self.rng.below(pool.len())].clone();
+                let v = pool[self.core.rng.below(pool.len())].clone();
                 let x = if params {
                     self.param_value(&v)
-                } else if self.rng.chance(0.85) {
-                    self.rng.uniform(-1.5, 1.5)
+                } else if self.core.rng.chance(0.85) {
+                    self.core.rng.uniform(-1.5, 1.5)
                 } else {
                     self.wild_real()
                 };
@@ -200,7 +201,7 @@ impl Fuzzer<'_> {
                 vals.push(x);
             }
         }
-        let null = !vr.is_empty() && self.rng.chance(0.03);
+        let null = !vr.is_empty() && self.core.rng.chance(0.03);
         if null {
             certain_error = true;
         }
@@ -241,12 +242,12 @@ impl Fuzzer<'_> {
     pub(super) fn set_int_bool_string(&mut self, inst: Option<usize>) {
         let api = self.api;
         let (c, inst) = match inst {
-            Some(i) if !self.rng.chance(0.04) => (self.live[i].c, Some(i)),
+            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
             _ => (null_mut(), None),
         };
         let st = inst.map(|i| self.live[i].m.st);
         let state_ok = matches!(st, Some(St::Instantiated | St::Init | St::StepComplete));
-        match self.rng.below(3) {
+        match self.core.rng.below(3) {
             0 => {
                 let pool: Vec<Variable> = self
                     .md
@@ -255,14 +256,14 @@ impl Fuzzer<'_> {
                     .filter(|v| matches!(v.ty, Ty::Integer | Ty::Enumeration))
                     .cloned()
                     .collect();
-                let (vr, v, verdict) = if pool.is_empty() || self.rng.chance(0.1) {
+                let (vr, v, verdict) = if pool.is_empty() || self.core.rng.chance(0.1) {
                     (vec![self.md.vars.len() as u32], vec![1], Some(false))
                 } else {
-                    let var = pool[self.rng.below(pool.len())].clone();
-                    let x: i32 = match self.rng.below(4) {
+                    let var = pool[self.core.rng.below(pool.len())].clone();
+                    let x: i32 = match self.core.rng.below(4) {
                         0 => var.start_f64().unwrap_or(0.0) as i32,
-                        1 => *self.rng.pick(&[0, -1, i32::MIN, i32::MAX, 1000]),
-                        _ => self.rng.below(6) as i32,
+                        1 => *self.core.rng.pick(&[0, -1, i32::MIN, i32::MAX, 1000]),
+                        _ => self.core.rng.below(6) as i32,
                     };
                     let (lo, hi) = if var.ty == Ty::Enumeration {
                         (1, var.items as i32)
@@ -298,17 +299,17 @@ impl Fuzzer<'_> {
             1 => {
                 let pool: Vec<Variable> =
                     self.md.vars.iter().filter(|v| v.ty == Ty::Boolean).cloned().collect();
-                let (vr, ok) = if pool.is_empty() || self.rng.chance(0.1) {
+                let (vr, ok) = if pool.is_empty() || self.core.rng.chance(0.1) {
                     (vec![u32::MAX], false)
                 } else {
-                    let var = pool[self.rng.below(pool.len())].clone();
+                    let var = pool[self.core.rng.below(pool.len())].clone();
                     let ok = var.settable()
                         && !(st == Some(St::StepComplete)
                             && var.is_parameter()
                             && var.variability != "tunable");
                     (vec![var.vr], ok)
                 };
-                let v = [*self.rng.pick(&[0, 1, 2, -1])];
+                let v = [*self.core.rng.pick(&[0, 1, 2, -1])];
                 let allowed: &[fmi2Status] =
                     if inst.is_some() && state_ok && ok { &[OK] } else { &[ERROR] };
                 // SAFETY: arrays of length 1.
@@ -323,7 +324,7 @@ impl Fuzzer<'_> {
             }
             _ => {
                 // No String variables: n = 0 is OK, any reference is unknown.
-                let n = self.rng.below(2);
+                let n = self.core.rng.below(2);
                 let vr = [0u32];
                 let text = c"x";
                 let v = [text.as_ptr()];

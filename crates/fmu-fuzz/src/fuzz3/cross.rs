@@ -10,13 +10,13 @@ impl Fuzzer3<'_> {
     /// Record an FMI 2.0 call of this run (to the FMI 2.0 instance or with an FMI 3.0
     /// handle) and check its status.
     fn call2(&mut self, name: &'static str, want: u32, s: u32, logs: &[crate::ffi::LogEntry]) {
-        self.count(name, status_name(s));
+        self.core.count(name, status_name(s));
         if logs.iter().any(|e| e.message.contains("panic")) {
-            self.fail(format!("{name}: a panic reached the FMI boundary ({logs:?})"));
+            self.core.fail(format!("{name}: a panic reached the FMI boundary ({logs:?})"));
         }
         if s != want {
             let msgs: Vec<&str> = logs.iter().map(|e| e.message.as_str()).collect();
-            self.fail(format!(
+            self.core.fail(format!(
                 "{name} returned {}, expected {}; log {msgs:?}",
                 status_name(s),
                 status_name(want)
@@ -45,9 +45,9 @@ impl Fuzzer3<'_> {
                 0,
             )
         };
-        self.count("fmi2Instantiate", if c.is_null() { "NULL" } else { "instance" });
+        self.core.count("fmi2Instantiate", if c.is_null() { "NULL" } else { "instance" });
         if c.is_null() {
-            self.fail(format!(
+            self.core.fail(format!(
                 "fmi2Instantiate beside the FMI 3.0 instances failed: {:?}",
                 sink.take()
             ));
@@ -81,7 +81,7 @@ impl Fuzzer3<'_> {
             }
             // SAFETY: live FMI 2.0 instance, freed once.
             unsafe { (api.free_instance)(l.c) };
-            self.report.log_messages += l.sink.total.load(Ordering::Relaxed);
+            self.core.report.log_messages += l.sink.total.load(Ordering::Relaxed);
         }
     }
 
@@ -97,7 +97,7 @@ impl Fuzzer3<'_> {
         let mut s3: fmi3FMUState = null_mut();
         let mut q = [0 as fmi3IntervalQualifier];
         let clock = [self.clock_vr.unwrap_or(0)];
-        let k = self.rng.below(14);
+        let k = self.core.rng.below(14);
         let names = [
             "fmi3GetFloat64",
             "fmi3SetFloat64",
@@ -142,10 +142,10 @@ impl Fuzzer3<'_> {
             }
         };
         let logs = self.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
-        self.count(names[k], status_name3(s));
+        self.core.count(names[k], status_name3(s));
         let named = logs.iter().any(|e| e.status == ERROR && e.message.contains("fmi2Instantiate"));
         if s != ERROR || !named {
-            self.fail(format!(
+            self.core.fail(format!(
                 "{} with an FMI 2.0 instance returned {} (log {logs:?})",
                 names[k],
                 status_name3(s)
@@ -160,7 +160,7 @@ impl Fuzzer3<'_> {
         let vr = [0u32];
         let mut x = [0.0f64];
         let mut s2: fmi2FMUstate = null_mut();
-        let k = self.rng.below(10);
+        let k = self.core.rng.below(10);
         let names = [
             "fmi2DoStep",
             "fmi2GetReal",
@@ -195,7 +195,7 @@ impl Fuzzer3<'_> {
         if self.live[i].errors_logged()
             && !logs.iter().any(|e| e.status == ERROR2 && e.message.contains("fmi3Instantiate"))
         {
-            self.fail(format!(
+            self.core.fail(format!(
                 "{} with an FMI 3.0 instance: no message naming it ({logs:?})",
                 names[k]
             ));
@@ -204,7 +204,7 @@ impl Fuzzer3<'_> {
 
     pub(super) fn cross_version(&mut self, inst: Option<usize>) {
         let Some(c2) = self.fmi2_instance() else { return };
-        match self.rng.below(8) {
+        match self.core.rng.below(8) {
             0 | 1 => self.fmi3_call_on_fmi2(c2),
             2 => {
                 // fmi3FreeInstance leaves an FMI 2.0 instance alone (and says so).
@@ -213,7 +213,7 @@ impl Fuzzer3<'_> {
                 }
                 // SAFETY: an FMI 2.0 instance, refused by fmi3FreeInstance.
                 unsafe { (self.api.free_instance)(c2 as fmi3Instance) };
-                self.count("fmi3FreeInstance", "void");
+                self.core.count("fmi3FreeInstance", "void");
                 let logs = self.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
                 let vr = [0u32];
                 let mut x = [0.0f64];
@@ -221,7 +221,7 @@ impl Fuzzer3<'_> {
                 let s = unsafe { (self.api2.get_real)(c2, vr.as_ptr(), 1, x.as_mut_ptr()) };
                 self.call2("fmi2GetReal", OK2, s, &logs);
                 if !logs.iter().any(|e| e.message.contains("fmi2Instantiate")) {
-                    self.fail(format!("fmi3FreeInstance of an FMI 2.0 instance: {logs:?}"));
+                    self.core.fail(format!("fmi3FreeInstance of an FMI 2.0 instance: {logs:?}"));
                 }
             }
             3 | 4 => match inst {
@@ -244,10 +244,10 @@ impl Fuzzer3<'_> {
         self.live[i].sink.clear();
         // SAFETY: an FMI 3.0 instance of this library.
         unsafe { (self.api2.free_instance)(c as fmi2Component) };
-        self.count("fmi2FreeInstance", "void");
+        self.core.count("fmi2FreeInstance", "void");
         let logs = self.live[i].sink.take();
         if !logs.iter().any(|e| e.status == ERROR && e.message.contains("fmi3Instantiate")) {
-            self.fail(format!(
+            self.core.fail(format!(
                 "fmi2FreeInstance of an FMI 3.0 instance was not refused (log {logs:?}); the \
                  instance is taken as freed"
             ));
@@ -262,7 +262,7 @@ impl Fuzzer3<'_> {
     fn fmi2_state_blob(&mut self, c2: fmi2Component) {
         let api = self.api2;
         let take = |f: &Self| f.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
-        if self.rng.chance(0.5) {
+        if self.core.rng.chance(0.5) {
             let t = self.live2.as_ref().and_then(|l| l.time).unwrap_or(0.0);
             // SAFETY: live FMI 2.0 instance in StepComplete at time t.
             let s = unsafe { (api.do_step)(c2, t, 0.001, 1) };
@@ -295,8 +295,7 @@ impl Fuzzer3<'_> {
             l.states.push(h);
         }
         if s == OK2 && n > 16 {
-            let snap = Snap::fresh(&self.input_starts, self.sample_start);
-            self.push_blob(Blob { bytes: buf, snap, origin: Origin::Fmi2 });
+            self.core.push_blob(&mut self.blobs, (buf, None));
         }
     }
 
@@ -305,11 +304,11 @@ impl Fuzzer3<'_> {
     fn fmi3_blob_to_fmi2(&mut self, c2: fmi2Component) {
         let api = self.api2;
         let pick: Vec<usize> =
-            (0..self.blobs.len()).filter(|k| self.blobs[*k].origin == Origin::Fmi3).collect();
+            (0..self.blobs.len()).filter(|k| self.blobs[*k].1.is_some()).collect();
         if let Some(l) = &self.live2 {
             l.sink.clear();
         }
-        if pick.is_empty() || self.rng.chance(0.3) {
+        if pick.is_empty() || self.core.rng.chance(0.3) {
             let Some(h) = self.live.iter().find_map(|l| l.states.first().map(|s| s.0)) else {
                 return;
             };
@@ -320,7 +319,7 @@ impl Fuzzer3<'_> {
             self.call2("fmi2SetFMUstate", ERROR2, s, &logs);
             return;
         }
-        let b = self.blobs[pick[self.rng.below(pick.len())]].bytes.clone();
+        let b = self.blobs[pick[self.core.rng.below(pick.len())]].0.clone();
         let mut h: fmi2FMUstate = null_mut();
         // SAFETY: bytes of the given length, valid out-pointer.
         let s = unsafe { (api.deserialize_fmu_state)(c2, b.as_ptr().cast(), b.len(), &mut h) };
@@ -375,7 +374,7 @@ impl Fuzzer3<'_> {
             "fmi3GetNumberOfContinuousStates",
             "fmi3GetOutputDerivatives",
         ];
-        let k = self.rng.below(names.len());
+        let k = self.core.rng.below(names.len());
         // SAFETY: every pointer is valid for the sizes passed; the FMU refuses the call.
         self.call(names[k], inst, &[ERROR], || unsafe {
             match k {

@@ -21,18 +21,18 @@ impl Fuzzer3<'_> {
     /// Value references for a get/set of family `ty`: mostly from `pool`, sometimes unknown,
     /// of another family, `time` or the clock. Returns them and whether all are of `ty`.
     fn vrs3(&mut self, ty: Ty, pool: &[u32], time_ok: bool) -> (Vec<u32>, bool) {
-        let n = self.rng.below(5);
+        let n = self.core.rng.below(5);
         let mut out = Vec::new();
         let mut all_ok = true;
         for _ in 0..n {
-            match self.rng.below(24) {
+            match self.core.rng.below(24) {
                 0 => {
                     let n = self.md.vars.len() as u32;
-                    out.push(*self.rng.pick(&[n, n + 7, u32::MAX, u32::MAX / 2]));
+                    out.push(*self.core.rng.pick(&[n, n + 7, u32::MAX, u32::MAX / 2]));
                     all_ok = false;
                 }
                 1 => {
-                    let v = &self.md.vars[self.rng.below(self.md.vars.len())];
+                    let v = &self.md.vars[self.core.rng.below(self.md.vars.len())];
                     all_ok &= family(v.ty) == family(ty);
                     out.push(v.vr);
                 }
@@ -44,7 +44,7 @@ impl Fuzzer3<'_> {
                     out.push(self.clock_vr.unwrap_or(self.time_vr + 1));
                     all_ok = false;
                 }
-                _ if !pool.is_empty() => out.push(pool[self.rng.below(pool.len())]),
+                _ if !pool.is_empty() => out.push(pool[self.core.rng.below(pool.len())]),
                 _ => {}
             }
         }
@@ -53,8 +53,8 @@ impl Fuzzer3<'_> {
 
     /// nValues for `n` value references: `n`, or (4 %) one more or one less.
     fn n_values(&mut self, n: usize) -> usize {
-        if self.rng.chance(0.04) {
-            if n > 0 && self.rng.chance(0.5) {
+        if self.core.rng.chance(0.04) {
+            if n > 0 && self.core.rng.chance(0.5) {
                 n - 1
             } else {
                 n + 1
@@ -67,7 +67,7 @@ impl Fuzzer3<'_> {
     pub(super) fn get_values(&mut self, inst: Option<usize>) {
         let api = self.api;
         let (c, inst) = self.target(inst);
-        let ty = *self.rng.pick(&[
+        let ty = *self.core.rng.pick(&[
             Ty::Real,
             Ty::Real,
             Ty::Real,
@@ -79,8 +79,8 @@ impl Fuzzer3<'_> {
         let (vr, types_ok) = self.vrs3(ty, &pool, ty == Ty::Real);
         let n = vr.len();
         let nv = self.n_values(n);
-        let null_values = n > 0 && self.rng.chance(0.04);
-        let null_vr = n > 0 && self.rng.chance(0.04);
+        let null_values = n > 0 && self.core.rng.chance(0.04);
+        let null_vr = n > 0 && self.core.rng.chance(0.04);
         let m = inst.map(|i| self.live[i].m.clone());
         let allowed: &[fmi3Status] = match &m {
             None => &[ERROR],
@@ -159,7 +159,7 @@ impl Fuzzer3<'_> {
             if bad {
                 let vname = var.map(|v| v.name.clone()).unwrap_or_else(|| "time".into());
                 let got = if ty == Ty::Real { reals[k].to_string() } else { ints[k].to_string() };
-                self.fail(format!("{name} gave `{vname}` = {got}; mirror {m:?}"));
+                self.core.fail(format!("{name} gave `{vname}` = {got}; mirror {m:?}"));
                 return;
             }
         }
@@ -191,7 +191,7 @@ impl Fuzzer3<'_> {
         } else if let Some(k) = out.iter().position(|x| !x.is_finite()) {
             let name = self.md.vars[vr[k] as usize].name.clone();
             let m = format!("{:?}", self.live[i].m);
-            self.fail(format!("after a successful step `{name}` = {}; mirror {m}", out[k]));
+            self.core.fail(format!("after a successful step `{name}` = {}; mirror {m}", out[k]));
         }
     }
 
@@ -206,38 +206,42 @@ impl Fuzzer3<'_> {
             .filter(|v| v.ty == Ty::Real && if params { v.is_parameter() } else { v.is_input() })
             .cloned()
             .collect();
-        let n = if pool.is_empty() { self.rng.below(2) } else { 1 + self.rng.below(3) };
+        let n = if pool.is_empty() { self.core.rng.below(2) } else { 1 + self.core.rng.below(3) };
         let st = inst.map(|i| self.live[i].m.st);
         let mut certain_error = !st.is_some_and(|s| MASK_SET.contains(&s));
         let mut uncertain = false;
         let (mut vr, mut vals) = (Vec::new(), Vec::new());
         for _ in 0..n {
-            let (r, x, verdict) = if pool.is_empty() || self.rng.chance(0.1) {
-                match self.rng.below(4) {
-                    0 => (self.md.vars.len() as u32 + self.rng.below(100) as u32, 1.0, Some(false)),
+            let (r, x, verdict) = if pool.is_empty() || self.core.rng.chance(0.1) {
+                match self.core.rng.below(4) {
+                    0 => (
+                        self.md.vars.len() as u32 + self.core.rng.below(100) as u32,
+                        1.0,
+                        Some(false),
+                    ),
                     1 => (
-                        *self.rng.pick(&[self.time_vr, self.clock_vr.unwrap_or(self.time_vr)]),
+                        *self.core.rng.pick(&[self.time_vr, self.clock_vr.unwrap_or(self.time_vr)]),
                         0.0,
                         None,
                     ),
                     _ => {
-                        let v = self.md.vars[self.rng.below(self.md.vars.len())].clone();
+                        let v = self.md.vars[self.core.rng.below(self.md.vars.len())].clone();
                         let x = if v.is_parameter() {
-                            param_value(&mut self.rng, &v)
+                            param_value(&mut self.core.rng, &v)
                         } else {
-                            wild_real(&mut self.rng)
+                            wild_real(&mut self.core.rng)
                         };
                         (v.vr, x, verdict3(&v, x, st))
                     }
                 }
             } else {
-                let v = pool[self.rng.below(pool.len())].clone();
+                let v = pool[self.core.rng.below(pool.len())].clone();
                 let x = if params {
-                    param_value(&mut self.rng, &v)
-                } else if self.rng.chance(0.85) {
-                    self.rng.uniform(-1.5, 1.5)
+                    param_value(&mut self.core.rng, &v)
+                } else if self.core.rng.chance(0.85) {
+                    self.core.rng.uniform(-1.5, 1.5)
                 } else {
-                    wild_real(&mut self.rng)
+                    wild_real(&mut self.core.rng)
                 };
                 (v.vr, x, verdict3(&v, x, st))
             };
@@ -253,7 +257,7 @@ impl Fuzzer3<'_> {
             vals.push(x);
         }
         let nv = self.n_values(n);
-        let null_values = n > 0 && self.rng.chance(0.03);
+        let null_values = n > 0 && self.core.rng.chance(0.03);
         certain_error |= null_values || nv != n || inst.is_none();
         let allowed: &[fmi3Status] = if certain_error {
             &[ERROR]
@@ -298,23 +302,23 @@ impl Fuzzer3<'_> {
         let (c, inst) = self.target(inst);
         let st = inst.map(|i| self.live[i].m.st);
         let state_ok = st.is_some_and(|s| MASK_SET.contains(&s));
-        let ty = *self.rng.pick(&[Ty::Integer, Ty::Enumeration, Ty::Boolean]);
+        let ty = *self.core.rng.pick(&[Ty::Integer, Ty::Enumeration, Ty::Boolean]);
         let pool: Vec<Variable> = self.md.vars.iter().filter(|v| v.ty == ty).cloned().collect();
-        let (var, ok) = if pool.is_empty() || self.rng.chance(0.1) {
-            match self.rng.below(3) {
+        let (var, ok) = if pool.is_empty() || self.core.rng.chance(0.1) {
+            match self.core.rng.below(3) {
                 0 => (None, false),
                 _ => {
-                    let v = self.md.vars[self.rng.below(self.md.vars.len())].clone();
+                    let v = self.md.vars[self.core.rng.below(self.md.vars.len())].clone();
                     let same = v.ty == ty;
                     (Some(v), same)
                 }
             }
         } else {
-            (Some(pool[self.rng.below(pool.len())].clone()), true)
+            (Some(pool[self.core.rng.below(pool.len())].clone()), true)
         };
         let vr = match &var {
             Some(v) => v.vr,
-            None => *self.rng.pick(&[self.time_vr, self.md.vars.len() as u32, u32::MAX]),
+            None => *self.core.rng.pick(&[self.time_vr, self.md.vars.len() as u32, u32::MAX]),
         };
         let settable = var.as_ref().is_some_and(|v| {
             v.settable()
@@ -322,13 +326,13 @@ impl Fuzzer3<'_> {
                     && v.is_parameter()
                     && v.variability != "tunable")
         });
-        let x: i64 = match self.rng.below(5) {
+        let x: i64 = match self.core.rng.below(5) {
             0 => var.as_ref().and_then(|v| v.start_f64()).unwrap_or(0.0) as i64,
-            1 => *self.rng.pick(&[0, -1, i64::from(i32::MIN), i64::from(i32::MAX), 1000]),
+            1 => *self.core.rng.pick(&[0, -1, i64::from(i32::MIN), i64::from(i32::MAX), 1000]),
             2 if ty == Ty::Enumeration => {
-                *self.rng.pick(&[i64::MAX, i64::MIN, i64::from(i32::MAX) + 1])
+                *self.core.rng.pick(&[i64::MAX, i64::MIN, i64::from(i32::MAX) + 1])
             }
-            _ => self.rng.below(6) as i64,
+            _ => self.core.rng.below(6) as i64,
         };
         let in_range = match (&var, ty) {
             (Some(v), Ty::Enumeration) => (1..=v.items as i64).contains(&x),
@@ -339,7 +343,7 @@ impl Fuzzer3<'_> {
             }
             _ => true,
         };
-        let empty = self.rng.chance(0.05);
+        let empty = self.core.rng.chance(0.05);
         let n = usize::from(!empty);
         let nv = self.n_values(n);
         let good = inst.is_some() && state_ok && nv == n && (empty || (ok && settable && in_range));
@@ -384,10 +388,10 @@ impl Fuzzer3<'_> {
     pub(super) fn no_such_type(&mut self, inst: Option<usize>) {
         let api = self.api;
         let (c, inst) = self.target(inst);
-        let n = *self.rng.pick(&[0usize, 0, 1, 2]);
-        let vr = [*self.rng.pick(&[0u32, 1, self.time_vr, u32::MAX]), 0];
-        let p_vr = if n > 0 && self.rng.chance(0.1) { null() } else { vr.as_ptr() };
-        let get = self.rng.chance(0.5);
+        let n = *self.core.rng.pick(&[0usize, 0, 1, 2]);
+        let vr = [*self.core.rng.pick(&[0u32, 1, self.time_vr, u32::MAX]), 0];
+        let p_vr = if n > 0 && self.core.rng.chance(0.1) { null() } else { vr.as_ptr() };
+        let get = self.core.rng.chance(0.5);
         let st = inst.map(|i| self.live[i].m.st);
         let state_ok =
             st.is_some_and(|s| if get { MASK_GET.contains(&s) } else { MASK_SET.contains(&s) });
@@ -399,7 +403,7 @@ impl Fuzzer3<'_> {
         let bins: [fmi3Binary; 2] = [b"ab".as_ptr(), b"cd".as_ptr()];
         let mut strs_out: [fmi3String; 2] = [null(); 2];
         let mut bins_out: [fmi3Binary; 2] = [null(); 2];
-        let k = self.rng.below(9);
+        let k = self.core.rng.below(9);
         let names_get = [
             "fmi3GetFloat32",
             "fmi3GetInt8",
@@ -458,7 +462,7 @@ impl Fuzzer3<'_> {
     /// only in the Error state. Ask the FMU: fmi3Terminate is refused with a message
     /// naming the state unless it is the step or event mode.
     pub(super) fn tainted_nonfinite(&mut self, inst: Option<usize>) {
-        self.report.tainted_nonfinite_reads += 1;
+        self.core.report.tainted_nonfinite_reads += 1;
         let Some(i) = inst else { return };
         if !self.live[i].logger {
             self.reset(Some(i));
@@ -473,13 +477,13 @@ impl Fuzzer3<'_> {
         self.live[i].sink.clear();
         // SAFETY: live instance.
         let s = unsafe { (api.terminate)(c) };
-        self.report.calls += 2;
+        self.core.report.calls += 2;
         let logs = self.live[i].sink.take();
         let in_error =
             s == ERROR && logs.iter().any(|e| e.message.contains("not allowed in state Error"));
         if !in_error {
             let msgs: Vec<String> = logs.into_iter().map(|e| e.message).collect();
-            self.fail(format!(
+            self.core.fail(format!(
                 "a restored state gave a non-finite value outside the Error state \
                  (fmi3Terminate: {}, {msgs:?})",
                 status_name3(s)
@@ -488,7 +492,7 @@ impl Fuzzer3<'_> {
         if !cats[4] && !cats[6] {
             // SAFETY: as above.
             unsafe { (api.set_debug_logging)(c, false, 1, on.as_ptr()) };
-            self.report.calls += 1;
+            self.core.report.calls += 1;
         }
         self.reset(Some(i));
     }

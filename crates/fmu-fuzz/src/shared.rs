@@ -1,0 +1,346 @@
+//! What the FMI 2.0 and FMI 3.0 call-sequence fuzzers share, written once over a
+//! [`Version`]: the report, the call wrapper and its checks, failure recording, and the
+//! serialized-state flows (truncate, bit flip, re-seal wrong, corrupt the payload). The
+//! state mirrors and the calls themselves stay per version ([`crate::fuzz`],
+//! [`crate::fuzz3`]).
+
+use crate::ffi::LogSink;
+use crate::Rng;
+use fmu_support::status::{status_name, status_name3, Status, ERROR, FATAL, OK};
+use std::collections::BTreeMap;
+use std::marker::PhantomData;
+
+/// The FMI version a fuzzer drives: how its statuses are named.
+pub trait Version {
+    fn status_name(s: Status) -> &'static str;
+}
+
+/// FMI 2.0.
+pub struct V2;
+/// FMI 3.0.
+pub struct V3;
+
+impl Version for V2 {
+    fn status_name(s: Status) -> &'static str {
+        status_name(s)
+    }
+}
+
+impl Version for V3 {
+    fn status_name(s: Status) -> &'static str {
+        status_name3(s)
+    }
+}
+
+pub const MAX_LIVE: usize = 3;
+pub const MAX_STATES: usize = 6;
+pub const MAX_BLOBS: usize = 8;
+const MAX_FAILURES: usize = 20;
+
+/// The log categories of every FMU (both versions).
+pub const CATEGORIES: [&str; 7] = [
+    "logEvents",
+    "logCalls",
+    "logStatusWarning",
+    "logStatusDiscard",
+    "logStatusError",
+    "logStatusFatal",
+    "logAll",
+];
+
+/// Results of one fuzzing run on one FMU.
+#[derive(Debug, Default)]
+pub struct Report {
+    pub model: String,
+    pub seed: u64,
+    pub calls: u64,
+    /// (function, status) → count.
+    pub statuses: BTreeMap<(String, String), u64>,
+    pub instances: u64,
+    pub states_saved: u64,
+    pub states_restored: u64,
+    pub corrupt_blobs_rejected: u64,
+    pub corrupt_payloads_accepted: u64,
+    pub tainted_restores: u64,
+    pub model_step_errors: u64,
+    /// Reads of a non-finite value from an instance restored from a corrupt payload (each
+    /// checked to be in the Error state, else a failure).
+    pub tainted_nonfinite_reads: u64,
+    pub log_messages: u64,
+    pub failures: Vec<String>,
+    pub failure_count: u64,
+}
+
+impl Report {
+    pub fn status_totals(&self) -> BTreeMap<String, u64> {
+        let mut t = BTreeMap::new();
+        for ((_, s), n) in &self.statuses {
+            *t.entry(s.clone()).or_insert(0) += n;
+        }
+        t
+    }
+    pub fn summary(&self) -> String {
+        let totals: Vec<String> =
+            self.status_totals().iter().map(|(s, n)| format!("{s} {n}")).collect();
+        format!(
+            "{}: seed {}, {} calls, {} instances, {} distinct (call, status) pairs; statuses: {}; \
+                states saved {}, restored {}, corrupt blobs rejected {}, corrupt payloads \
+                accepted by the envelope {} (restored {}, non-finite reads from them {}, all in \
+                the Error state), model step errors {}, log messages {}; failures {}",
+            self.model,
+            self.seed,
+            self.calls,
+            self.instances,
+            self.statuses.len(),
+            totals.join(", "),
+            self.states_saved,
+            self.states_restored,
+            self.corrupt_blobs_rejected,
+            self.corrupt_payloads_accepted,
+            self.tainted_restores,
+            self.tainted_nonfinite_reads,
+            self.model_step_errors,
+            self.log_messages,
+            self.failure_count
+        )
+    }
+}
+
+/// What the call wrapper asks of a live instance.
+pub trait Instance {
+    fn sink(&self) -> &LogSink;
+    /// Restored from a payload we corrupted: any of OK and Error may come back.
+    fn tainted(&self) -> bool;
+    /// Error messages are logged (the categories are on and there is a logger).
+    fn errors_logged(&self) -> bool;
+    /// The instance name every logged message must carry (FMI 3.0's logger passes none).
+    fn log_name(&self) -> Option<String>;
+    /// The mirror's view, for a failure message.
+    fn mirror(&self) -> String;
+}
+
+/// The generator, the report and the call counter of one run.
+pub struct Core<V> {
+    pub rng: Rng,
+    pub report: Report,
+    pub budget: u64,
+    pub next_name: u64,
+    v: PhantomData<V>,
+}
+
+impl<V: Version> Core<V> {
+    pub fn new(model: String, seed: u64, calls: u64) -> Core<V> {
+        Core {
+            rng: Rng::new(seed),
+            report: Report { model, seed, ..Default::default() },
+            budget: calls,
+            next_name: 0,
+            v: PhantomData,
+        }
+    }
+
+    pub fn fail(&mut self, msg: String) {
+        self.report.failure_count += 1;
+        if self.report.failures.len() < MAX_FAILURES {
+            self.report
+                .failures
+                .push(format!("call #{} (seed {}): {msg}", self.report.calls, self.report.seed));
+        }
+    }
+
+    pub fn count(&mut self, name: &str, status: &str) {
+        self.report.calls += 1;
+        *self.report.statuses.entry((name.to_string(), status.to_string())).or_insert(0) += 1;
+    }
+
+    /// Make one call to `live` (None: NULL or a handle that is not a live instance) and
+    /// check it: its status is in `allowed` (OK or Error for a tainted instance), never
+    /// Fatal (the glue's status for a caught panic), no logged message mentions a panic,
+    /// an Error comes with an error message while errors are logged, and every message
+    /// carries the instance's name.
+    pub fn call<L: Instance>(
+        &mut self,
+        name: &str,
+        live: Option<&L>,
+        allowed: &[Status],
+        f: impl FnOnce() -> Status,
+    ) -> Status {
+        if let Some(l) = live {
+            l.sink().clear();
+        }
+        let s = f();
+        self.count(name, V::status_name(s));
+        let ok = if live.is_some_and(|l| l.tainted()) {
+            s == OK || s == ERROR
+        } else {
+            allowed.contains(&s)
+        };
+        let logs = live.map(|l| l.sink().take()).unwrap_or_default();
+        if logs.iter().any(|e| e.message.contains("panic")) {
+            self.fail(format!("{name}: a panic reached the FMI boundary ({logs:?})"));
+        }
+        if !ok || s == FATAL {
+            let want: Vec<&str> = allowed.iter().map(|s| V::status_name(*s)).collect();
+            let st = live.map_or_else(|| "no instance".into(), |l| l.mirror());
+            let msgs: Vec<&str> = logs.iter().map(|e| e.message.as_str()).collect();
+            self.fail(format!(
+                "{name} returned {}, allowed {want:?}; mirror {st}; log: {msgs:?}",
+                V::status_name(s)
+            ));
+        } else if s == ERROR
+            && live.is_some_and(|l| l.errors_logged())
+            && !logs.iter().any(|e| e.status == ERROR && e.category == "logStatusError")
+        {
+            let e = V::status_name(ERROR);
+            self.fail(format!("{name} returned {e} without an error message (log: {logs:?})"));
+        }
+        if let Some(who) = live.and_then(|l| l.log_name()) {
+            for e in logs.iter().filter(|e| e.instance != who) {
+                self.fail(format!(
+                    "{name}: logged with instance name `{}`, not `{who}`",
+                    e.instance
+                ));
+            }
+        }
+        s
+    }
+
+    /// Keep `blob` among at most [`MAX_BLOBS`] (a random one dropped when full).
+    pub fn push_blob<B>(&mut self, blobs: &mut Vec<B>, blob: B) {
+        if blobs.len() >= MAX_BLOBS {
+            let k = self.rng.below(blobs.len());
+            blobs.swap_remove(k);
+        }
+        blobs.push(blob);
+    }
+}
+
+/// FNV-1a 64 (the state envelope's checksum; re-sealing lets us build blobs with a valid
+/// checksum but a wrong version, GUID or payload).
+fn fnv1a64(data: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in data {
+        h ^= *b as u64;
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    h
+}
+
+/// Append the envelope checksum to `body` (a state re-sealed after a change).
+pub(crate) fn reseal(body: &mut Vec<u8>) {
+    let sum = fnv1a64(body);
+    body.extend_from_slice(&sum.to_le_bytes());
+}
+
+/// How a fuzzer changes the format version of a serialized state.
+#[derive(Clone, Copy)]
+pub enum WrongVersion {
+    /// One of 0, the version ± 1, 999, u32::MAX (never the version itself).
+    Pick,
+    /// The version with its top and bottom bits flipped.
+    Flip,
+}
+
+/// A blob to deserialize, from garbage or from a state serialized earlier (`blobs`): valid,
+/// truncated, bit-flipped, re-sealed with a wrong version, GUID or trailing bytes, or with a
+/// corrupt payload. Returns the bytes and what the FMU must do: `Some(snap)` accept them as
+/// that state (`taint` marks the snap of a corrupt payload the envelope accepts), `None`
+/// refuse them. `valid` = how many of the nine variants keep the blob as it is.
+pub fn blob_variant<S: Clone>(
+    rng: &mut Rng,
+    blobs: &[(Vec<u8>, Option<S>)],
+    valid: usize,
+    version: WrongVersion,
+    taint: impl FnOnce(S) -> S,
+) -> (Vec<u8>, Option<S>) {
+    if blobs.is_empty() || rng.chance(0.1) {
+        let n = *rng.pick(&[0usize, 1, 7, 31, 64, 300]);
+        let mut b: Vec<u8> = (0..n).map(|_| rng.next_u64() as u8).collect();
+        if n >= 8 && rng.chance(0.5) {
+            b[..8].copy_from_slice(b"QFTCFMU\0");
+        }
+        return (b, None);
+    }
+    let (blob, snap) = blobs[rng.below(blobs.len())].clone();
+    let n = blob.len();
+    let body_len = n - 8;
+    let mut b = blob.clone();
+    let v = rng.below(9);
+    if v < valid {
+        return (b, snap);
+    }
+    match v + 2 - valid {
+        2 => {
+            b.truncate(rng.below(n));
+            return (b, None);
+        }
+        3 => {
+            let k = rng.below(n);
+            b[k] ^= 1 << rng.below(8);
+            return (b, None);
+        }
+        4 => {
+            b.truncate(body_len);
+            let cur = u32::from_le_bytes([b[8], b[9], b[10], b[11]]);
+            let v = match version {
+                // A fixed list went stale when the format moved to version 2: the values
+                // around the blob's own, which is never taken.
+                WrongVersion::Pick => {
+                    let v = match *rng.pick(&[0u32, 1, 2, 3, 4]) {
+                        0 => 0,
+                        1 => cur.wrapping_sub(1),
+                        2 => cur.wrapping_add(1),
+                        3 => 999,
+                        _ => u32::MAX,
+                    };
+                    if v == cur {
+                        cur ^ 0x8000_0000
+                    } else {
+                        v
+                    }
+                }
+                WrongVersion::Flip => cur ^ 0x8000_0001,
+            };
+            b[8..12].copy_from_slice(&v.to_le_bytes());
+        }
+        5 => {
+            b.truncate(body_len);
+            // The GUID text starts after magic(8) + version(4) + length(4); change one digit.
+            let k = 16 + 1 + rng.below(8);
+            b[k] = if b[k] == b'0' { b'1' } else { b'0' };
+        }
+        6 => {
+            b.truncate(body_len);
+            b.extend_from_slice(&[0, 1, 2]);
+        }
+        _ => {
+            // Corrupt the payload and reseal: the envelope is valid, the content is not.
+            b.truncate(body_len);
+            let guid_len = u32::from_le_bytes([b[12], b[13], b[14], b[15]]) as usize;
+            let payload_start = 16 + guid_len + 8;
+            if payload_start >= body_len {
+                return (blob, snap);
+            }
+            let span = body_len - payload_start;
+            for _ in 0..1 + rng.below(3) {
+                let k = payload_start + rng.below(span);
+                if rng.chance(0.5) && k + 8 <= body_len {
+                    let word = *rng.pick(&[
+                        u64::MAX,
+                        0x7ff8_0000_0000_0000,
+                        0x7ff0_0000_0000_0000,
+                        1 << 40,
+                        0,
+                    ]);
+                    b[k..k + 8].copy_from_slice(&word.to_le_bytes());
+                } else {
+                    b[k] = rng.next_u64() as u8;
+                }
+            }
+            reseal(&mut b);
+            return (b, snap.map(taint));
+        }
+    }
+    reseal(&mut b);
+    (b, None)
+}
