@@ -21,7 +21,8 @@
 use crate::ffi::{callbacks, status_name, Api, LogSink, ERROR, OK};
 use crate::md::{ModelDescription, Ty, Variable};
 pub use crate::shared::Report;
-use crate::shared::{Core, Instance, CATEGORIES, MAX_LIVE, MAX_STATES, V2};
+use crate::shared::{Core, Instance, CATEGORIES, MAX_LIVE, V2};
+use crate::states::States;
 use crate::Rng;
 use fmi_sys::fmi2::*;
 use std::ffi::CString;
@@ -44,7 +45,7 @@ enum St {
 
 /// What the mirror knows about one instance (also what a saved FMU state holds).
 #[derive(Clone, Debug)]
-struct Snap {
+pub(crate) struct Snap {
     st: St,
     start: f64,
     stop: Option<f64>,

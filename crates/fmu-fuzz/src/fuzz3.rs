@@ -27,7 +27,8 @@ use crate::ffi::{Api, LogSink};
 use crate::ffi3::{logger3_for, status_name3, Api3, ERROR3 as ERROR, FATAL3 as FATAL, OK3 as OK};
 use crate::fuzz::{param_value, step_input_low, wild_real, Report};
 use crate::md::{ModelDescription, Ty, Variable};
-use crate::shared::{Core, Instance, CATEGORIES, MAX_LIVE, MAX_STATES, V3};
+use crate::shared::{Core, Instance, CATEGORIES, MAX_LIVE, V3};
+use crate::states::States;
 use fmi_sys::fmi3::*;
 use std::ffi::CString;
 use std::os::raw::c_char;
@@ -68,7 +69,7 @@ const MASK_SET: [St; 4] = [St::Instantiated, St::Init, St::Step, St::Event];
 
 /// What the mirror knows about one instance (also what a saved FMU state holds).
 #[derive(Clone, Debug)]
-struct Snap {
+pub(crate) struct Snap {
     st: St,
     start: f64,
     stop: Option<f64>,

@@ -26,6 +26,7 @@ pub mod fuzz3;
 pub mod params;
 pub mod sim;
 pub mod soak;
+pub(crate) mod states;
 pub mod threads;
 
 /// splitmix64: a small, reproducible generator (the seed is the whole state).

@@ -2,81 +2,11 @@
 //! and deserialize, with blobs that are valid, truncated, bit-flipped or re-sealed wrong.
 
 use super::*;
-use crate::shared::{blob_variant, WrongVersion};
+use crate::shared::{Core, WrongVersion, V2};
+use crate::states::{Handle, StateFns, States};
 
 impl Fuzzer<'_> {
     // ------------------------------------------------------------------ FMU states
-
-    pub(super) fn get_fmu_state(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = match inst {
-            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
-            _ => (null_mut(), None),
-        };
-        let Some(i) = inst else {
-            let mut s: fmi2FMUstate = null_mut();
-            // SAFETY: NULL component is refused.
-            self.call("fmi2GetFMUstate", None, &[ERROR], || unsafe {
-                (api.get_fmu_state)(c, &mut s)
-            });
-            return;
-        };
-        if self.core.rng.chance(0.05) {
-            // SAFETY: NULL out-pointer is refused.
-            self.call("fmi2GetFMUstate", Some(i), &[ERROR], || unsafe {
-                (api.get_fmu_state)(c, null_mut())
-            });
-            return;
-        }
-        let reuse = !self.live[i].states.is_empty()
-            && (self.live[i].states.len() >= MAX_STATES || self.core.rng.chance(0.4));
-        if reuse {
-            let k = self.core.rng.below(self.live[i].states.len());
-            let mut s = self.live[i].states[k].0;
-            let before = s;
-            // SAFETY: our live handle: the FMU overwrites it in place.
-            let st = self.call("fmi2GetFMUstate", Some(i), &[OK], || unsafe {
-                (api.get_fmu_state)(c, &mut s)
-            });
-            if st == OK {
-                if s != before {
-                    self.core
-                        .fail("fmi2GetFMUstate on an existing handle allocated a new one".into());
-                }
-                self.live[i].states[k].1 = self.live[i].m.clone();
-                self.core.report.states_saved += 1;
-            }
-        } else {
-            let mut s: fmi2FMUstate = null_mut();
-            // SAFETY: new handle.
-            let st = self.call("fmi2GetFMUstate", Some(i), &[OK], || unsafe {
-                (api.get_fmu_state)(c, &mut s)
-            });
-            if st == OK {
-                if s.is_null() {
-                    self.core.fail("fmi2GetFMUstate returned OK and a NULL state".into());
-                } else {
-                    let m = self.live[i].m.clone();
-                    self.live[i].states.push((s, m));
-                    self.core.report.states_saved += 1;
-                }
-            }
-        }
-    }
-
-    /// A state handle to use: own (most often), another live instance's, or none.
-    pub(super) fn any_state(&mut self, i: usize) -> Option<(usize, usize)> {
-        let own = !self.live[i].states.is_empty() && self.core.rng.chance(0.85);
-        if own {
-            return Some((i, self.core.rng.below(self.live[i].states.len())));
-        }
-        let j = self.core.rng.below(self.live.len());
-        if self.live[j].states.is_empty() {
-            None
-        } else {
-            Some((j, self.core.rng.below(self.live[j].states.len())))
-        }
-    }
 
     pub(super) fn set_fmu_state(&mut self, inst: Option<usize>) {
         let api = self.api;
@@ -186,143 +116,6 @@ impl Fuzzer<'_> {
         }
     }
 
-    pub(super) fn serialize(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let Some(i) = inst else { return };
-        let c = self.live[i].c;
-        let Some((j, k)) = self.any_state(i) else {
-            let mut n = 0usize;
-            // SAFETY: NULL state is refused.
-            self.call("fmi2SerializedFMUstateSize", Some(i), &[ERROR], || unsafe {
-                (api.serialized_fmu_state_size)(c, null_mut(), &mut n)
-            });
-            return;
-        };
-        let (s, snap) = self.live[j].states[k].clone();
-        if self.core.rng.chance(0.05) {
-            // SAFETY: NULL size pointer is refused.
-            self.call("fmi2SerializedFMUstateSize", Some(i), &[ERROR], || unsafe {
-                (api.serialized_fmu_state_size)(c, s, null_mut())
-            });
-            return;
-        }
-        let mut n = 0usize;
-        // Another instance's state is refused: only the instance that made it serializes it.
-        let allowed: &[fmi2Status] = if j == i { &[OK] } else { &[ERROR] };
-        // SAFETY: live handle, valid out-pointer.
-        let r = self.call("fmi2SerializedFMUstateSize", Some(i), allowed, || unsafe {
-            (api.serialized_fmu_state_size)(c, s, &mut n)
-        });
-        if r != OK {
-            return;
-        }
-        if n == 0 || n > 1 << 24 {
-            self.core.fail(format!("fmi2SerializedFMUstateSize = {n}"));
-            return;
-        }
-        let mut buf = vec![0u8; n + 16];
-        match self.core.rng.below(10) {
-            0 => {
-                let small = self.core.rng.below(n);
-                // SAFETY: buffer larger than `small`; the FMU must refuse a too-small size.
-                self.call("fmi2SerializeFMUstate", Some(i), &[ERROR], || unsafe {
-                    (api.serialize_fmu_state)(c, s, buf.as_mut_ptr() as *mut fmi2Byte, small)
-                });
-            }
-            1 => {
-                // SAFETY: NULL buffer is refused.
-                self.call("fmi2SerializeFMUstate", Some(i), &[ERROR], || unsafe {
-                    (api.serialize_fmu_state)(c, s, null_mut(), n)
-                });
-            }
-            _ => {
-                let size = if self.core.rng.chance(0.2) { n + 16 } else { n };
-                // SAFETY: buffer of n + 16 ≥ size bytes.
-                let r = self.call("fmi2SerializeFMUstate", Some(i), &[OK], || unsafe {
-                    (api.serialize_fmu_state)(c, s, buf.as_mut_ptr() as *mut fmi2Byte, size)
-                });
-                if r == OK {
-                    if buf[n..].iter().any(|b| *b != 0) {
-                        self.core
-                            .fail("fmi2SerializeFMUstate wrote past the serialized size".into());
-                    }
-                    buf.truncate(n);
-                    self.core.push_blob(&mut self.blobs, (buf, Some(snap)));
-                }
-            }
-        }
-    }
-
-    pub(super) fn deserialize(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let Some(i) = inst else { return };
-        let c = self.live[i].c;
-        let (bytes, outcome) =
-            blob_variant(&mut self.core.rng, &self.blobs, 2, WrongVersion::Pick, |mut t| {
-                t.tainted = true;
-                t
-            });
-        let accept = outcome.is_some();
-        let snap = outcome.unwrap_or_else(|| Snap::fresh(0, &[]));
-        if self.core.rng.chance(0.04) {
-            let mut s: fmi2FMUstate = null_mut();
-            // SAFETY: NULL data with size > 0 is refused.
-            self.call("fmi2DeSerializeFMUstate", Some(i), &[ERROR], || unsafe {
-                (api.deserialize_fmu_state)(c, std::ptr::null(), 40, &mut s)
-            });
-            return;
-        }
-        if self.core.rng.chance(0.03) {
-            // SAFETY: NULL out-pointer is refused.
-            self.call("fmi2DeSerializeFMUstate", Some(i), &[ERROR], || unsafe {
-                (api.deserialize_fmu_state)(
-                    c,
-                    bytes.as_ptr() as *const fmi2Byte,
-                    bytes.len(),
-                    null_mut(),
-                )
-            });
-            return;
-        }
-        let reuse = !self.live[i].states.is_empty()
-            && (self.live[i].states.len() >= MAX_STATES || self.core.rng.chance(0.3));
-        let k = if reuse { Some(self.core.rng.below(self.live[i].states.len())) } else { None };
-        let mut s: fmi2FMUstate = k.map(|k| self.live[i].states[k].0).unwrap_or(null_mut());
-        let before = s;
-        let allowed: &[fmi2Status] = if accept { &[OK] } else { &[ERROR] };
-        // SAFETY: bytes of the given length; s NULL or our live handle.
-        let r = self.call("fmi2DeSerializeFMUstate", Some(i), allowed, || unsafe {
-            (api.deserialize_fmu_state)(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s)
-        });
-        match (r, accept) {
-            (OK, true) => {
-                if snap.tainted {
-                    self.core.report.corrupt_payloads_accepted += 1;
-                }
-                match k {
-                    Some(k) => {
-                        if s != before {
-                            self.core.fail(
-                                "fmi2DeSerializeFMUstate into an existing handle allocated a \
-                                new one"
-                                    .into(),
-                            );
-                        }
-                        self.live[i].states[k].1 = snap;
-                    }
-                    None => self.live[i].states.push((s, snap)),
-                }
-            }
-            (ERROR, false) => {
-                self.core.report.corrupt_blobs_rejected += 1;
-                if s != before {
-                    self.core.fail("a refused fmi2DeSerializeFMUstate changed the handle".into());
-                }
-            }
-            _ => {}
-        }
-    }
-
     /// A non-finite value read from an instance restored from a corrupt payload: allowed
     /// only in the Error state (a state saved after a failed step). Ask the FMU which
     /// state it is in: fmi2Terminate is refused with a message naming the state unless the
@@ -358,5 +151,68 @@ impl Fuzzer<'_> {
         }
         // The state is now unknown (fmi2Terminate may have been accepted): reset it.
         self.reset(Some(i));
+    }
+}
+
+impl States for Fuzzer<'_> {
+    type V = V2;
+    type Snap = Snap;
+    type Byte = fmi2Byte;
+    const NAMES: [&'static str; 4] = [
+        "fmi2GetFMUstate",
+        "fmi2SerializedFMUstateSize",
+        "fmi2SerializeFMUstate",
+        "fmi2DeSerializeFMUstate",
+    ];
+    const VALID_BLOBS: usize = 2;
+    const WRONG_VERSION: WrongVersion = WrongVersion::Pick;
+    fn core(&mut self) -> &mut Core<V2> {
+        &mut self.core
+    }
+    fn fns(&self) -> StateFns<fmi2Byte> {
+        let a = self.api;
+        StateFns {
+            get: a.get_fmu_state,
+            size: a.serialized_fmu_state_size,
+            serialize: a.serialize_fmu_state,
+            deserialize: a.deserialize_fmu_state,
+        }
+    }
+    fn live_len(&self) -> usize {
+        self.live.len()
+    }
+    fn instance(&self, i: usize) -> Handle {
+        self.live[i].c
+    }
+    fn mirror(&self, i: usize) -> Snap {
+        self.live[i].m.clone()
+    }
+    fn states(&mut self, i: usize) -> &mut Vec<(Handle, Snap)> {
+        &mut self.live[i].states
+    }
+    fn blobs(&mut self) -> (&mut Core<V2>, &mut Vec<(Vec<u8>, Option<Snap>)>) {
+        (&mut self.core, &mut self.blobs)
+    }
+    fn checked(
+        &mut self,
+        name: &'static str,
+        inst: Option<usize>,
+        allowed: &[fmi2Status],
+        f: impl FnOnce() -> fmi2Status,
+    ) -> fmi2Status {
+        self.call(name, inst, allowed, f)
+    }
+    fn refused_state(&mut self) -> Handle {
+        null_mut()
+    }
+    fn taint(mut s: Snap) -> Snap {
+        s.tainted = true;
+        s
+    }
+    fn empty_snap(&self) -> Snap {
+        Snap::fresh(0, &[])
+    }
+    fn is_tainted(s: &Snap) -> bool {
+        s.tainted
     }
 }

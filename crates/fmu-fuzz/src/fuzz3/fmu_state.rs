@@ -4,7 +4,8 @@
 //! FMI 2.0 instance, and handles already freed.
 
 use super::*;
-use crate::shared::{blob_variant, WrongVersion};
+use crate::shared::{Core, WrongVersion, V3};
+use crate::states::{Handle, StateFns, States};
 
 impl Fuzzer3<'_> {
     /// May a state of mirror `snap` be restored into an instance of `iface`? The event mode
@@ -32,60 +33,6 @@ impl Fuzzer3<'_> {
         }
         let h = self.stale[self.core.rng.below(self.stale.len())];
         (!self.handle_live(h)).then_some(h)
-    }
-
-    pub(super) fn get_fmu_state(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
-        let Some(i) = inst else {
-            let mut s: fmi3FMUState = null_mut();
-            // SAFETY: NULL instance is refused.
-            self.call("fmi3GetFMUState", None, &[ERROR], || unsafe {
-                (api.get_fmu_state)(c, &mut s)
-            });
-            return;
-        };
-        if self.core.rng.chance(0.05) {
-            // SAFETY: NULL out-pointer is refused.
-            self.call("fmi3GetFMUState", Some(i), &[ERROR], || unsafe {
-                (api.get_fmu_state)(c, null_mut())
-            });
-            return;
-        }
-        let reuse = !self.live[i].states.is_empty()
-            && (self.live[i].states.len() >= MAX_STATES || self.core.rng.chance(0.4));
-        let k = reuse.then(|| self.core.rng.below(self.live[i].states.len()));
-        let mut s = k.map_or(null_mut(), |k| self.live[i].states[k].0);
-        let before = s;
-        // SAFETY: NULL or our live handle (overwritten in place).
-        let st = self
-            .call("fmi3GetFMUState", Some(i), &[OK], || unsafe { (api.get_fmu_state)(c, &mut s) });
-        if st != OK {
-            return;
-        }
-        let m = self.live[i].m.clone();
-        match k {
-            Some(k) if s == before => self.live[i].states[k].1 = m,
-            Some(_) => {
-                self.core.fail("fmi3GetFMUState on an existing handle allocated a new one".into())
-            }
-            None if s.is_null() => self.core.fail("fmi3GetFMUState returned OK and NULL".into()),
-            None => self.live[i].states.push((s, m)),
-        }
-        self.core.report.states_saved += 1;
-    }
-
-    /// A state handle to use: own (most often), another live instance's, or none.
-    fn any_state(&mut self, i: usize) -> Option<(usize, usize)> {
-        if !self.live[i].states.is_empty() && self.core.rng.chance(0.85) {
-            return Some((i, self.core.rng.below(self.live[i].states.len())));
-        }
-        let j = self.core.rng.below(self.live.len());
-        if self.live[j].states.is_empty() {
-            None
-        } else {
-            Some((j, self.core.rng.below(self.live[j].states.len())))
-        }
     }
 
     /// A handle this instance does not own: freed, made up, of the FMI 2.0 instance, or
@@ -228,135 +175,67 @@ impl Fuzzer3<'_> {
             }
         }
     }
+}
 
-    pub(super) fn serialize(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let Some(i) = inst else { return };
-        let c = self.live[i].c;
-        let Some((j, k)) = self.any_state(i) else {
-            let (h, _) = self.foreign_handle();
-            let mut n = 0usize;
-            // SAFETY: a handle the FMU refuses.
-            self.call("fmi3SerializedFMUStateSize", Some(i), &[ERROR], || unsafe {
-                (api.serialized_fmu_state_size)(c, h, &mut n)
-            });
-            return;
-        };
-        let (s, snap) = self.live[j].states[k].clone();
-        if self.core.rng.chance(0.05) {
-            // SAFETY: NULL size pointer is refused.
-            self.call("fmi3SerializedFMUStateSize", Some(i), &[ERROR], || unsafe {
-                (api.serialized_fmu_state_size)(c, s, null_mut())
-            });
-            return;
-        }
-        let mut n = 0usize;
-        let allowed: &[fmi3Status] = if j == i { &[OK] } else { &[ERROR] };
-        // SAFETY: live handle, valid out-pointer.
-        let r = self.call("fmi3SerializedFMUStateSize", Some(i), allowed, || unsafe {
-            (api.serialized_fmu_state_size)(c, s, &mut n)
-        });
-        if r != OK {
-            return;
-        }
-        if n == 0 || n > 1 << 24 {
-            self.core.fail(format!("fmi3SerializedFMUStateSize = {n}"));
-            return;
-        }
-        let mut buf = vec![0u8; n + 16];
-        match self.core.rng.below(10) {
-            0 => {
-                let small = self.core.rng.below(n);
-                // SAFETY: buffer larger than `small`; a too-small size is refused.
-                self.call("fmi3SerializeFMUState", Some(i), &[ERROR], || unsafe {
-                    (api.serialize_fmu_state)(c, s, buf.as_mut_ptr(), small)
-                });
-            }
-            1 => {
-                // SAFETY: NULL buffer is refused.
-                self.call("fmi3SerializeFMUState", Some(i), &[ERROR], || unsafe {
-                    (api.serialize_fmu_state)(c, s, null_mut(), n)
-                });
-            }
-            _ => {
-                let size = if self.core.rng.chance(0.2) { n + 16 } else { n };
-                // SAFETY: buffer of n + 16 ≥ size bytes.
-                let r = self.call("fmi3SerializeFMUState", Some(i), &[OK], || unsafe {
-                    (api.serialize_fmu_state)(c, s, buf.as_mut_ptr(), size)
-                });
-                if r == OK {
-                    if buf[n..].iter().any(|b| *b != 0) {
-                        self.core
-                            .fail("fmi3SerializeFMUState wrote past the serialized size".into());
-                    }
-                    buf.truncate(n);
-                    self.core.push_blob(&mut self.blobs, (buf, Some(snap)));
-                }
-            }
+impl States for Fuzzer3<'_> {
+    type V = V3;
+    type Snap = Snap;
+    type Byte = fmi3Byte;
+    const NAMES: [&'static str; 4] = [
+        "fmi3GetFMUState",
+        "fmi3SerializedFMUStateSize",
+        "fmi3SerializeFMUState",
+        "fmi3DeserializeFMUState",
+    ];
+    const VALID_BLOBS: usize = 3;
+    const WRONG_VERSION: WrongVersion = WrongVersion::Flip;
+    fn core(&mut self) -> &mut Core<V3> {
+        &mut self.core
+    }
+    fn fns(&self) -> StateFns<fmi3Byte> {
+        let a = self.api;
+        StateFns {
+            get: a.get_fmu_state,
+            size: a.serialized_fmu_state_size,
+            serialize: a.serialize_fmu_state,
+            deserialize: a.deserialize_fmu_state,
         }
     }
-
-    pub(super) fn deserialize(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let Some(i) = inst else { return };
-        let c = self.live[i].c;
-        // A state of the FMI 2.0 instance is refused whatever its shape: its envelope carries
-        // the FMI 2.0 GUID, not the instantiation token.
-        let (bytes, outcome) =
-            blob_variant(&mut self.core.rng, &self.blobs, 3, WrongVersion::Flip, |mut t| {
-                t.tainted = true;
-                t
-            });
-        // A plain value beside the flag, as in the FMI 2.0 fuzzer: no Option is matched
-        // after the FFI call (valgrind flagged the optimised match on its None arm).
-        let accept = outcome.is_some();
-        let snap = outcome.unwrap_or_else(|| Snap::fresh(&[], f64::NAN));
-        if self.core.rng.chance(0.04) {
-            let mut s: fmi3FMUState = null_mut();
-            // SAFETY: NULL data with size > 0 is refused.
-            self.call("fmi3DeserializeFMUState", Some(i), &[ERROR], || unsafe {
-                (api.deserialize_fmu_state)(c, null(), 40, &mut s)
-            });
-            return;
-        }
-        if self.core.rng.chance(0.03) {
-            // SAFETY: NULL out-pointer is refused.
-            self.call("fmi3DeserializeFMUState", Some(i), &[ERROR], || unsafe {
-                (api.deserialize_fmu_state)(c, bytes.as_ptr(), bytes.len(), null_mut())
-            });
-            return;
-        }
-        let reuse = !self.live[i].states.is_empty()
-            && (self.live[i].states.len() >= MAX_STATES || self.core.rng.chance(0.3));
-        let k = reuse.then(|| self.core.rng.below(self.live[i].states.len()));
-        let mut s = k.map_or(null_mut(), |k| self.live[i].states[k].0);
-        let before = s;
-        let allowed: &[fmi3Status] = if accept { &[OK] } else { &[ERROR] };
-        // SAFETY: bytes of the given length; s NULL or our live handle.
-        let r = self.call("fmi3DeserializeFMUState", Some(i), allowed, || unsafe {
-            (api.deserialize_fmu_state)(c, bytes.as_ptr(), bytes.len(), &mut s)
-        });
-        match (r, accept) {
-            (OK, true) => {
-                if snap.tainted {
-                    self.core.report.corrupt_payloads_accepted += 1;
-                }
-                match k {
-                    Some(k) if s == before => self.live[i].states[k].1 = snap,
-                    Some(_) => self.core.fail(
-                        "fmi3DeserializeFMUState into an existing handle allocated a new one"
-                            .into(),
-                    ),
-                    None => self.live[i].states.push((s, snap)),
-                }
-            }
-            (ERROR, false) => {
-                self.core.report.corrupt_blobs_rejected += 1;
-                if s != before {
-                    self.core.fail("a refused fmi3DeserializeFMUState changed the handle".into());
-                }
-            }
-            _ => {}
-        }
+    fn live_len(&self) -> usize {
+        self.live.len()
+    }
+    fn instance(&self, i: usize) -> Handle {
+        self.live[i].c
+    }
+    fn mirror(&self, i: usize) -> Snap {
+        self.live[i].m.clone()
+    }
+    fn states(&mut self, i: usize) -> &mut Vec<(Handle, Snap)> {
+        &mut self.live[i].states
+    }
+    fn blobs(&mut self) -> (&mut Core<V3>, &mut Vec<(Vec<u8>, Option<Snap>)>) {
+        (&mut self.core, &mut self.blobs)
+    }
+    fn checked(
+        &mut self,
+        name: &'static str,
+        inst: Option<usize>,
+        allowed: &[fmi3Status],
+        f: impl FnOnce() -> fmi3Status,
+    ) -> fmi3Status {
+        self.call(name, inst, allowed, f)
+    }
+    fn refused_state(&mut self) -> Handle {
+        self.foreign_handle().0
+    }
+    fn taint(mut s: Snap) -> Snap {
+        s.tainted = true;
+        s
+    }
+    fn empty_snap(&self) -> Snap {
+        Snap::fresh(&[], f64::NAN)
+    }
+    fn is_tainted(s: &Snap) -> bool {
+        s.tainted
     }
 }

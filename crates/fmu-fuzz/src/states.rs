@@ -1,0 +1,248 @@
+//! The FMU-state flows both fuzzers share, written once over [`States`]: get (new and
+//! reused handles), serialize (too small, NULL buffer, exact or larger size, never written
+//! past) and deserialize (valid, truncated, bit-flipped, re-sealed wrong, corrupt payload,
+//! garbage; into new or reused handles; NULL data and out-pointers). Set and free stay per
+//! version: FMI 3.0 adds freed, made-up and FMI 2.0 handles and the event mode.
+
+use crate::shared::{blob_variant, Core, Version, WrongVersion, MAX_STATES};
+use fmu_support::status::{Status, ERROR, OK};
+use std::ffi::c_void;
+use std::ptr::{null, null_mut};
+
+/// An instance or state handle (`fmi2Component`/`fmi3Instance`, `fmi2FMUstate`/`fmi3FMUState`).
+pub type Handle = *mut c_void;
+
+/// The state functions of one version (`B`: its byte type, `fmi2Byte` or `fmi3Byte`).
+pub struct StateFns<B> {
+    pub get: unsafe extern "C" fn(Handle, *mut Handle) -> Status,
+    pub size: unsafe extern "C" fn(Handle, Handle, *mut usize) -> Status,
+    pub serialize: unsafe extern "C" fn(Handle, Handle, *mut B, usize) -> Status,
+    pub deserialize: unsafe extern "C" fn(Handle, *const B, usize, *mut Handle) -> Status,
+}
+
+impl<B> Clone for StateFns<B> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<B> Copy for StateFns<B> {}
+
+/// What the shared flows ask of a fuzzer.
+pub(crate) trait States {
+    type V: Version;
+    /// The mirror's view of an instance, which a saved state holds.
+    type Snap: Clone;
+    type Byte;
+    /// fmiXGetFMUState, SerializedFMUStateSize, SerializeFMUState, DeserializeFMUState.
+    const NAMES: [&'static str; 4];
+    /// How many of the nine blob variants keep a serialized state as it is.
+    const VALID_BLOBS: usize;
+    const WRONG_VERSION: WrongVersion;
+
+    fn core(&mut self) -> &mut Core<Self::V>;
+    fn fns(&self) -> StateFns<Self::Byte>;
+    fn live_len(&self) -> usize;
+    fn instance(&self, i: usize) -> Handle;
+    fn mirror(&self, i: usize) -> Self::Snap;
+    fn states(&mut self, i: usize) -> &mut Vec<(Handle, Self::Snap)>;
+    /// The generator and the serialized states with the mirror state each holds (None: the
+    /// FMU must refuse it whatever its shape).
+    #[allow(clippy::type_complexity)]
+    fn blobs(&mut self) -> (&mut Core<Self::V>, &mut Vec<(Vec<u8>, Option<Self::Snap>)>);
+    /// The call wrapper of the fuzzer (the checks of [`Core::call`] on its instance `inst`).
+    fn checked(
+        &mut self,
+        name: &'static str,
+        inst: Option<usize>,
+        allowed: &[Status],
+        f: impl FnOnce() -> Status,
+    ) -> Status;
+    /// A handle the FMU refuses to serialize when no state is at hand.
+    fn refused_state(&mut self) -> Handle;
+    /// The mirror state a corrupt payload restores: unknown until reset.
+    fn taint(s: Self::Snap) -> Self::Snap;
+    /// A placeholder mirror for a blob the FMU must refuse.
+    fn empty_snap(&self) -> Self::Snap;
+
+    /// A live instance, or NULL 4 % of the time.
+    fn target_of(&mut self, inst: Option<usize>) -> (Handle, Option<usize>) {
+        match inst {
+            Some(i) if !self.core().rng.chance(0.04) => (self.instance(i), Some(i)),
+            _ => (null_mut(), None),
+        }
+    }
+
+    /// A state handle to use: own (most often), another live instance's, or none.
+    fn any_state(&mut self, i: usize) -> Option<(usize, usize)> {
+        if !self.states(i).is_empty() && self.core().rng.chance(0.85) {
+            let n = self.states(i).len();
+            return Some((i, self.core().rng.below(n)));
+        }
+        let live = self.live_len();
+        let j = self.core().rng.below(live);
+        let n = self.states(j).len();
+        (n > 0).then(|| (j, self.core().rng.below(n)))
+    }
+
+    fn get_fmu_state(&mut self, inst: Option<usize>) {
+        let (fns, name) = (self.fns(), Self::NAMES[0]);
+        let (c, inst) = self.target_of(inst);
+        let Some(i) = inst else {
+            let mut s: Handle = null_mut();
+            // SAFETY: NULL instance is refused.
+            self.checked(name, None, &[ERROR], || unsafe { (fns.get)(c, &mut s) });
+            return;
+        };
+        if self.core().rng.chance(0.05) {
+            // SAFETY: NULL out-pointer is refused.
+            self.checked(name, Some(i), &[ERROR], || unsafe { (fns.get)(c, null_mut()) });
+            return;
+        }
+        let n = self.states(i).len();
+        let reuse = n > 0 && (n >= MAX_STATES || self.core().rng.chance(0.4));
+        let k = reuse.then(|| self.core().rng.below(n));
+        let mut s = k.map_or(null_mut(), |k| self.states(i)[k].0);
+        let before = s;
+        // SAFETY: NULL or our live handle (overwritten in place).
+        let st = self.checked(name, Some(i), &[OK], || unsafe { (fns.get)(c, &mut s) });
+        if st != OK {
+            return;
+        }
+        let m = self.mirror(i);
+        match k {
+            Some(k) if s == before => self.states(i)[k].1 = m,
+            Some(_) => {
+                let e = format!("{name} on an existing handle allocated a new one");
+                return self.core().fail(e);
+            }
+            None if s.is_null() => return self.core().fail(format!("{name} returned OK and NULL")),
+            None => self.states(i).push((s, m)),
+        }
+        self.core().report.states_saved += 1;
+    }
+
+    fn serialize(&mut self, inst: Option<usize>) {
+        let fns = self.fns();
+        let [_, size_name, name, _] = Self::NAMES;
+        let Some(i) = inst else { return };
+        let c = self.instance(i);
+        let Some((j, k)) = self.any_state(i) else {
+            let h = self.refused_state();
+            let mut n = 0usize;
+            // SAFETY: a handle the FMU refuses.
+            self.checked(size_name, Some(i), &[ERROR], || unsafe { (fns.size)(c, h, &mut n) });
+            return;
+        };
+        let (s, snap) = self.states(j)[k].clone();
+        if self.core().rng.chance(0.05) {
+            // SAFETY: NULL size pointer is refused.
+            self.checked(size_name, Some(i), &[ERROR], || unsafe { (fns.size)(c, s, null_mut()) });
+            return;
+        }
+        let mut n = 0usize;
+        // Another instance's state is refused: only the instance that made it serializes it.
+        let allowed = if j == i { [OK] } else { [ERROR] };
+        // SAFETY: live handle, valid out-pointer.
+        let r = self.checked(size_name, Some(i), &allowed, || unsafe { (fns.size)(c, s, &mut n) });
+        if r != OK {
+            return;
+        }
+        if n == 0 || n > 1 << 24 {
+            return self.core().fail(format!("{size_name} = {n}"));
+        }
+        let mut buf = vec![0u8; n + 16];
+        let p = buf.as_mut_ptr().cast::<Self::Byte>();
+        match self.core().rng.below(10) {
+            0 => {
+                let small = self.core().rng.below(n);
+                // SAFETY: buffer larger than `small`; a too-small size is refused.
+                self.checked(name, Some(i), &[ERROR], || unsafe {
+                    (fns.serialize)(c, s, p, small)
+                });
+            }
+            1 => {
+                // SAFETY: NULL buffer is refused.
+                self.checked(name, Some(i), &[ERROR], || unsafe {
+                    (fns.serialize)(c, s, null_mut(), n)
+                });
+            }
+            _ => {
+                let size = if self.core().rng.chance(0.2) { n + 16 } else { n };
+                // SAFETY: buffer of n + 16 ≥ size bytes.
+                let r = self
+                    .checked(name, Some(i), &[OK], || unsafe { (fns.serialize)(c, s, p, size) });
+                if r == OK {
+                    if buf[n..].iter().any(|b| *b != 0) {
+                        self.core().fail(format!("{name} wrote past the serialized size"));
+                    }
+                    buf.truncate(n);
+                    let (core, blobs) = self.blobs();
+                    core.push_blob(blobs, (buf, Some(snap)));
+                }
+            }
+        }
+    }
+
+    fn deserialize(&mut self, inst: Option<usize>) {
+        let fns = self.fns();
+        let name = Self::NAMES[3];
+        let Some(i) = inst else { return };
+        let c = self.instance(i);
+        let (core, blobs) = self.blobs();
+        let (bytes, outcome) =
+            blob_variant(&mut core.rng, blobs, Self::VALID_BLOBS, Self::WRONG_VERSION, Self::taint);
+        // A plain value beside the flag: no Option is matched after the FFI call (valgrind
+        // flagged the optimised match on its None arm).
+        let accept = outcome.is_some();
+        let snap = outcome.unwrap_or_else(|| self.empty_snap());
+        let (p, len) = (bytes.as_ptr().cast::<Self::Byte>(), bytes.len());
+        if self.core().rng.chance(0.04) {
+            let mut s: Handle = null_mut();
+            // SAFETY: NULL data with size > 0 is refused.
+            self.checked(name, Some(i), &[ERROR], || unsafe {
+                (fns.deserialize)(c, null(), 40, &mut s)
+            });
+            return;
+        }
+        if self.core().rng.chance(0.03) {
+            // SAFETY: NULL out-pointer is refused.
+            self.checked(name, Some(i), &[ERROR], || unsafe {
+                (fns.deserialize)(c, p, len, null_mut())
+            });
+            return;
+        }
+        let n = self.states(i).len();
+        let reuse = n > 0 && (n >= MAX_STATES || self.core().rng.chance(0.3));
+        let k = reuse.then(|| self.core().rng.below(n));
+        let mut s = k.map_or(null_mut(), |k| self.states(i)[k].0);
+        let before = s;
+        let allowed = if accept { [OK] } else { [ERROR] };
+        // SAFETY: bytes of the given length; s NULL or our live handle.
+        let r = self
+            .checked(name, Some(i), &allowed, || unsafe { (fns.deserialize)(c, p, len, &mut s) });
+        match (r, accept) {
+            (OK, true) => {
+                if Self::is_tainted(&snap) {
+                    self.core().report.corrupt_payloads_accepted += 1;
+                }
+                match k {
+                    Some(k) if s == before => self.states(i)[k].1 = snap,
+                    Some(_) => {
+                        let e = format!("{name} into an existing handle allocated a new one");
+                        self.core().fail(e)
+                    }
+                    None => self.states(i).push((s, snap)),
+                }
+            }
+            (ERROR, false) => {
+                self.core().report.corrupt_blobs_rejected += 1;
+                if s != before {
+                    self.core().fail(format!("a refused {name} changed the handle"));
+                }
+            }
+            _ => {}
+        }
+    }
+
+    fn is_tainted(s: &Self::Snap) -> bool;
+}
