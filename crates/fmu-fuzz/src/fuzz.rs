@@ -21,7 +21,7 @@
 use crate::ffi::{callbacks, status_name, Api, LogSink, ERROR, OK};
 use crate::md::{ModelDescription, Ty, Variable};
 pub use crate::shared::Report;
-use crate::shared::{Core, Instance, CATEGORIES, MAX_LIVE, V2};
+use crate::shared::{Core, Instance, LogArgs, MAX_LIVE, V2};
 use crate::states::States;
 use crate::Rng;
 use fmi_sys::fmi2::*;
@@ -420,52 +420,14 @@ impl<'a> Fuzzer<'a> {
     fn set_debug_logging(&mut self) {
         let api = self.api;
         let (c, inst) = self.target();
-        let on = self.core.rng.chance(0.3);
-        let names: Vec<CString> =
-            CATEGORIES.iter().map(|s| CString::new(*s).unwrap_or_default()).collect();
-        let mut ptrs: Vec<*const c_char> = Vec::new();
-        let mut chosen: Vec<usize> = Vec::new();
-        let variant = self.core.rng.below(6);
-        let bogus = c"logEverythingPlease";
-        let (n, p, valid) = match variant {
-            0 => (0, std::ptr::null(), true),
-            1 | 2 => {
-                for _ in 0..1 + self.core.rng.below(3) {
-                    let k = self.core.rng.below(7);
-                    chosen.push(k);
-                    ptrs.push(names[k].as_ptr());
-                }
-                (ptrs.len(), ptrs.as_ptr(), true)
-            }
-            3 => {
-                ptrs.push(names[4].as_ptr());
-                ptrs.push(bogus.as_ptr());
-                (2, ptrs.as_ptr(), false)
-            }
-            4 => (2, std::ptr::null(), false),
-            _ => {
-                ptrs.push(names[0].as_ptr());
-                ptrs.push(std::ptr::null());
-                (2, ptrs.as_ptr(), false)
-            }
-        };
-        let want = if inst.is_some() && valid { OK } else { ERROR };
-        // SAFETY: p is NULL or holds n entries (each NULL or a C string).
+        let a = LogArgs::draw(&mut self.core.rng);
+        let want = if inst.is_some() && a.valid { OK } else { ERROR };
+        // SAFETY: the array is NULL or holds n entries (each NULL or a C string).
         let s = self.call("fmi2SetDebugLogging", inst, &[want], || unsafe {
-            (api.set_debug_logging)(c, on as fmi2Boolean, n, p)
+            (api.set_debug_logging)(c, a.on as fmi2Boolean, a.n, a.array())
         });
-        if let (Some(i), true) = (inst, s == OK) {
-            let l = &mut self.live[i];
-            if chosen.is_empty() {
-                l.cats = [on; 7];
-            } else {
-                for k in chosen {
-                    l.cats[k] = on;
-                    if k == 6 && !on {
-                        l.cats = [false; 7];
-                    }
-                }
-            }
+        if let (Some(i), OK) = (inst, s) {
+            a.apply(&mut self.live[i].cats);
         }
     }
 

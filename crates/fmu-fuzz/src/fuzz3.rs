@@ -27,7 +27,7 @@ use crate::ffi::{Api, LogSink};
 use crate::ffi3::{logger3_for, status_name3, Api3, ERROR3 as ERROR, FATAL3 as FATAL, OK3 as OK};
 use crate::fuzz::{param_value, step_input_low, wild_real, Report};
 use crate::md::{ModelDescription, Ty, Variable};
-use crate::shared::{Core, Instance, CATEGORIES, MAX_LIVE, V3};
+use crate::shared::{Core, Instance, LogArgs, MAX_LIVE, V3};
 use crate::states::States;
 use fmi_sys::fmi3::*;
 use std::ffi::CString;
@@ -488,50 +488,14 @@ impl Fuzzer3<'_> {
     fn set_debug_logging(&mut self, inst: Option<usize>) {
         let api = self.api;
         let (c, inst) = self.target(inst);
-        let on = self.core.rng.chance(0.3);
-        let names: Vec<CString> =
-            CATEGORIES.iter().map(|s| CString::new(*s).unwrap_or_default()).collect();
-        let mut ptrs: Vec<*const c_char> = Vec::new();
-        let mut chosen: Vec<usize> = Vec::new();
-        let (n, p, valid) = match self.core.rng.below(6) {
-            0 => (0, null(), true),
-            1 | 2 => {
-                for _ in 0..1 + self.core.rng.below(3) {
-                    let k = self.core.rng.below(7);
-                    chosen.push(k);
-                    ptrs.push(names[k].as_ptr());
-                }
-                (ptrs.len(), ptrs.as_ptr(), true)
-            }
-            3 => {
-                ptrs.push(names[4].as_ptr());
-                ptrs.push(c"logEverythingPlease".as_ptr());
-                (2, ptrs.as_ptr(), false)
-            }
-            4 => (2, null(), false),
-            _ => {
-                ptrs.push(names[0].as_ptr());
-                ptrs.push(null());
-                (2, ptrs.as_ptr(), false)
-            }
-        };
-        let want = if inst.is_some() && valid { OK } else { ERROR };
-        // SAFETY: p is NULL or holds n entries (each NULL or a C string).
+        let a = LogArgs::draw(&mut self.core.rng);
+        let want = if inst.is_some() && a.valid { OK } else { ERROR };
+        // SAFETY: the array is NULL or holds n entries (each NULL or a C string).
         let s = self.call("fmi3SetDebugLogging", inst, &[want], || unsafe {
-            (api.set_debug_logging)(c, on, n, p)
+            (api.set_debug_logging)(c, a.on, a.n, a.array())
         });
         if let (Some(i), OK) = (inst, s) {
-            let l = &mut self.live[i];
-            if chosen.is_empty() {
-                l.cats = [on; 7];
-            } else {
-                for k in chosen {
-                    l.cats[k] = on;
-                    if k == 6 && !on {
-                        l.cats = [false; 7];
-                    }
-                }
-            }
+            a.apply(&mut self.live[i].cats);
         }
     }
 

@@ -8,7 +8,10 @@ use crate::ffi::LogSink;
 use crate::Rng;
 use fmu_support::status::{status_name, status_name3, Status, ERROR, FATAL, OK};
 use std::collections::BTreeMap;
+use std::ffi::CString;
 use std::marker::PhantomData;
+use std::os::raw::c_char;
+use std::ptr::null;
 
 /// The FMI version a fuzzer drives: how its statuses are named.
 pub trait Version {
@@ -343,4 +346,71 @@ pub fn blob_variant<S: Clone>(
     }
     reseal(&mut b);
     (b, None)
+}
+
+/// The arguments of one fmiXSetDebugLogging call: on or off, for all categories, one to
+/// three of them, or a bad list (an unknown name, a NULL array with n > 0, a NULL entry).
+pub struct LogArgs {
+    pub on: bool,
+    /// The categories named (indices into [`CATEGORIES`]).
+    chosen: Vec<usize>,
+    _names: Vec<CString>,
+    ptrs: Vec<*const c_char>,
+    pub n: usize,
+    null_array: bool,
+    /// The FMU must accept the call (from a live instance).
+    pub valid: bool,
+}
+
+impl LogArgs {
+    pub fn draw(rng: &mut Rng) -> LogArgs {
+        let on = rng.chance(0.3);
+        let names: Vec<CString> =
+            CATEGORIES.iter().map(|s| CString::new(*s).unwrap_or_default()).collect();
+        let mut ptrs: Vec<*const c_char> = Vec::new();
+        let mut chosen: Vec<usize> = Vec::new();
+        let (n, null_array, valid) = match rng.below(6) {
+            0 => (0, true, true),
+            1 | 2 => {
+                for _ in 0..1 + rng.below(3) {
+                    let k = rng.below(7);
+                    chosen.push(k);
+                    ptrs.push(names[k].as_ptr());
+                }
+                (ptrs.len(), false, true)
+            }
+            3 => {
+                ptrs.extend([names[4].as_ptr(), c"logEverythingPlease".as_ptr()]);
+                (2, false, false)
+            }
+            4 => (2, true, false),
+            _ => {
+                ptrs.extend([names[0].as_ptr(), null()]);
+                (2, false, false)
+            }
+        };
+        LogArgs { on, chosen, _names: names, ptrs, n, null_array, valid }
+    }
+
+    /// The category array to pass (valid while `self` lives).
+    pub fn array(&self) -> *const *const c_char {
+        if self.null_array {
+            null()
+        } else {
+            self.ptrs.as_ptr()
+        }
+    }
+
+    /// What an accepted call turns on or off (`logAll` off turns every category off).
+    pub fn apply(&self, cats: &mut [bool; 7]) {
+        if self.chosen.is_empty() {
+            *cats = [self.on; 7];
+        }
+        for &k in &self.chosen {
+            cats[k] = self.on;
+            if k == 6 && !self.on {
+                *cats = [false; 7];
+            }
+        }
+    }
 }
