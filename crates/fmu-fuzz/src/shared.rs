@@ -5,6 +5,7 @@
 //! [`crate::fuzz3`]).
 
 use crate::ffi::LogSink;
+use crate::md::{Ty, Variable};
 use crate::Rng;
 use fmu_support::status::{status_name, status_name3, Status, ERROR, FATAL, OK};
 use std::collections::BTreeMap;
@@ -411,6 +412,65 @@ impl LogArgs {
             if k == 6 && !self.on {
                 *cats = [false; 7];
             }
+        }
+    }
+}
+
+/// Is setting Real (Float64) variable `v` to `x` certain to succeed (Some(true)), certain to
+/// be refused (Some(false)), or either (None: `x` on a bound whose openness the XML min/max
+/// cannot say)? `initialised`: the instance is past initialisation, where a fixed parameter
+/// is refused.
+pub fn set_verdict(v: &Variable, x: f64, initialised: bool) -> Option<bool> {
+    if v.ty != Ty::Real || !v.settable() || !x.is_finite() {
+        return Some(false);
+    }
+    if initialised && v.is_parameter() && v.variability != "tunable" {
+        return Some(false);
+    }
+    if v.is_parameter() {
+        let (lo, hi) = (v.min.unwrap_or(f64::NEG_INFINITY), v.max.unwrap_or(f64::INFINITY));
+        if x < lo || x > hi {
+            return Some(false);
+        }
+        if x == lo || x == hi {
+            return None;
+        }
+    }
+    Some(true)
+}
+
+impl<V: Version> Core<V> {
+    /// A non-finite value read from an instance restored from a corrupt payload: allowed
+    /// only in the Error state (a state saved after a failed step). Ask the FMU which state
+    /// it is in: `terminate` is refused with a message naming the state unless the state
+    /// allows it (then it is accepted, and the caller resets the instance). `logging`
+    /// switches `logStatusError` on or off; `cats` are the instance's categories before.
+    pub fn check_in_error(
+        &mut self,
+        sink: &LogSink,
+        cats: [bool; 7],
+        terminate_name: &str,
+        logging: impl Fn(bool) -> Status,
+        terminate: impl FnOnce() -> Status,
+    ) {
+        logging(true);
+        sink.clear();
+        let s = terminate();
+        self.report.calls += 2;
+        let logs = sink.take();
+        let in_error =
+            s == ERROR && logs.iter().any(|e| e.message.contains("not allowed in state Error"));
+        if !in_error {
+            let msgs: Vec<String> = logs.into_iter().map(|e| e.message).collect();
+            self.fail(format!(
+                "a restored state gave a non-finite value outside the Error state \
+                ({terminate_name}: {}, {msgs:?})",
+                V::status_name(s)
+            ));
+        }
+        if !cats[4] && !cats[6] {
+            logging(false);
+            self.report.calls += 1;
         }
     }
 }

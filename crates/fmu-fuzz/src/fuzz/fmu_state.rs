@@ -123,32 +123,13 @@ impl Fuzzer<'_> {
     pub(super) fn tainted_nonfinite(&mut self, inst: Option<usize>) {
         self.core.report.tainted_nonfinite_reads += 1;
         let Some(i) = inst else { return };
-        let api = self.api;
-        let c = self.live[i].c;
-        let cats = self.live[i].cats;
+        let (api, c, cats) = (self.api, self.live[i].c, self.live[i].cats);
         let on = [c"logStatusError".as_ptr()];
         // SAFETY: live instance; one valid category name.
-        unsafe { (api.set_debug_logging)(c, 1, 1, on.as_ptr()) };
-        self.live[i].sink.clear();
+        let logging = |x| unsafe { (api.set_debug_logging)(c, x as fmi2Boolean, 1, on.as_ptr()) };
         // SAFETY: live instance.
-        let s = unsafe { (api.terminate)(c) };
-        self.core.report.calls += 2;
-        let logs = self.live[i].sink.take();
-        let in_error =
-            s == ERROR && logs.iter().any(|e| e.message.contains("not allowed in state Error"));
-        if !in_error {
-            let msgs: Vec<String> = logs.into_iter().map(|e| e.message).collect();
-            self.core.fail(format!(
-                "a restored state gave a non-finite value outside the Error state \
-                (fmi2Terminate: {}, {msgs:?})",
-                status_name(s)
-            ));
-        }
-        if !cats[4] && !cats[6] {
-            // SAFETY: as above.
-            unsafe { (api.set_debug_logging)(c, 0, 1, on.as_ptr()) };
-            self.core.report.calls += 1;
-        }
+        let terminate = || unsafe { (api.terminate)(c) };
+        self.core.check_in_error(&self.live[i].sink, cats, "fmi2Terminate", logging, terminate);
         // The state is now unknown (fmi2Terminate may have been accepted): reset it.
         self.reset(Some(i));
     }

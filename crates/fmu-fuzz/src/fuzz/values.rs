@@ -2,6 +2,7 @@
 //! in-range values, and the mirror's verdict on each.
 
 use super::*;
+use crate::shared::set_verdict;
 
 impl Fuzzer<'_> {
     /// Value references for a get/set: mostly of `ty`, sometimes of another type or unknown.
@@ -174,7 +175,7 @@ impl Fuzzer<'_> {
                 } else {
                     let v = self.md.vars[self.core.rng.below(self.md.vars.len())].clone();
                     let x = if v.is_parameter() { self.param_value(&v) } else { self.wild_real() };
-                    let verdict = set_verdict(&v, x, st);
+                    let verdict = set_verdict(&v, x, st == Some(St::StepComplete));
                     vr.push(v.vr);
                     vals.push(x);
                     match verdict {
@@ -192,7 +193,7 @@ impl Fuzzer<'_> {
                 } else {
                     self.wild_real()
                 };
-                match set_verdict(&v, x, st) {
+                match set_verdict(&v, x, st == Some(St::StepComplete)) {
                     Some(false) => certain_error = true,
                     None => uncertain = true,
                     _ => {}
@@ -337,26 +338,4 @@ impl Fuzzer<'_> {
             }
         }
     }
-}
-
-/// Is setting Real variable `v` to `x` in state `st` certain to succeed (Some(true)), certain
-/// to be refused (Some(false)), or either (None: `x` sits on a bound whose openness the XML
-/// min/max cannot say)?
-pub(super) fn set_verdict(v: &Variable, x: f64, st: Option<St>) -> Option<bool> {
-    if v.ty != Ty::Real || !v.settable() || !x.is_finite() {
-        return Some(false);
-    }
-    if st == Some(St::StepComplete) && v.is_parameter() && v.variability != "tunable" {
-        return Some(false);
-    }
-    if v.is_parameter() {
-        let (lo, hi) = (v.min.unwrap_or(f64::NEG_INFINITY), v.max.unwrap_or(f64::INFINITY));
-        if x < lo || x > hi {
-            return Some(false);
-        }
-        if x == lo || x == hi {
-            return None;
-        }
-    }
-    Some(true)
 }

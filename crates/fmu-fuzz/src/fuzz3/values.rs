@@ -3,7 +3,7 @@
 //! of the wrong type, unknown, `time` and the clock; NULL arrays and nValues ≠ nvr.
 
 use super::*;
-use crate::ffi3::status_name3;
+use crate::shared::set_verdict;
 
 /// The FMI 3.0 call family a table variable belongs to (Int32 for Integer, Int64 for
 /// Enumeration: no sharing, unlike FMI 2.0).
@@ -231,7 +231,7 @@ impl Fuzzer3<'_> {
                         } else {
                             wild_real(&mut self.core.rng)
                         };
-                        (v.vr, x, verdict3(&v, x, st))
+                        (v.vr, x, set_verdict(&v, x, matches!(st, Some(St::Step | St::Event))))
                     }
                 }
             } else {
@@ -243,7 +243,7 @@ impl Fuzzer3<'_> {
                 } else {
                     wild_real(&mut self.core.rng)
                 };
-                (v.vr, x, verdict3(&v, x, st))
+                (v.vr, x, set_verdict(&v, x, matches!(st, Some(St::Step | St::Event))))
             };
             // `time` is independent and the clock is not a Float64: both refused.
             let verdict =
@@ -468,55 +468,13 @@ impl Fuzzer3<'_> {
             self.reset(Some(i));
             return;
         }
-        let api = self.api;
-        let c = self.live[i].c;
-        let cats = self.live[i].cats;
+        let (api, c, cats) = (self.api, self.live[i].c, self.live[i].cats);
         let on = [c"logStatusError".as_ptr()];
         // SAFETY: live instance; one valid category name.
-        unsafe { (api.set_debug_logging)(c, true, 1, on.as_ptr()) };
-        self.live[i].sink.clear();
+        let logging = |x| unsafe { (api.set_debug_logging)(c, x, 1, on.as_ptr()) };
         // SAFETY: live instance.
-        let s = unsafe { (api.terminate)(c) };
-        self.core.report.calls += 2;
-        let logs = self.live[i].sink.take();
-        let in_error =
-            s == ERROR && logs.iter().any(|e| e.message.contains("not allowed in state Error"));
-        if !in_error {
-            let msgs: Vec<String> = logs.into_iter().map(|e| e.message).collect();
-            self.core.fail(format!(
-                "a restored state gave a non-finite value outside the Error state \
-                 (fmi3Terminate: {}, {msgs:?})",
-                status_name3(s)
-            ));
-        }
-        if !cats[4] && !cats[6] {
-            // SAFETY: as above.
-            unsafe { (api.set_debug_logging)(c, false, 1, on.as_ptr()) };
-            self.core.report.calls += 1;
-        }
+        let terminate = || unsafe { (api.terminate)(c) };
+        self.core.check_in_error(&self.live[i].sink, cats, "fmi3Terminate", logging, terminate);
         self.reset(Some(i));
     }
-}
-
-/// Is setting Float64 variable `v` to `x` in state `st` certain to succeed (Some(true)),
-/// certain to be refused (Some(false)), or either (None: `x` on a bound whose openness the
-/// XML cannot say)? A fixed parameter is refused after initialisation, in the step mode
-/// and in the event mode alike.
-fn verdict3(v: &Variable, x: f64, st: Option<St>) -> Option<bool> {
-    if v.ty != Ty::Real || !v.settable() || !x.is_finite() {
-        return Some(false);
-    }
-    if matches!(st, Some(St::Step | St::Event)) && v.is_parameter() && v.variability != "tunable" {
-        return Some(false);
-    }
-    if v.is_parameter() {
-        let (lo, hi) = (v.min.unwrap_or(f64::NEG_INFINITY), v.max.unwrap_or(f64::INFINITY));
-        if x < lo || x > hi {
-            return Some(false);
-        }
-        if x == lo || x == hi {
-            return None;
-        }
-    }
-    Some(true)
 }
