@@ -246,3 +246,73 @@ pub(crate) trait States {
 
     fn is_tainted(s: &Self::Snap) -> bool;
 }
+
+/// `impl States` for a fuzzer with fields `core`, `api`, `live` (each with `c`, `m`,
+/// `states`) and `blobs`: the version, its byte type, function names, blob variants, the
+/// handle it refuses to serialize and the placeholder mirror.
+macro_rules! impl_states {
+    ($fuzzer:ident, $v:ident, $byte:ty, $names:expr, $valid:expr, $wrong:expr,
+     refused: |$me:ident| $refused:expr, empty: $empty:expr) => {
+        impl $crate::states::States for $fuzzer<'_> {
+            type V = $v;
+            type Snap = Snap;
+            type Byte = $byte;
+            const NAMES: [&'static str; 4] = $names;
+            const VALID_BLOBS: usize = $valid;
+            const WRONG_VERSION: $crate::shared::WrongVersion = $wrong;
+            fn core(&mut self) -> &mut $crate::shared::Core<$v> {
+                &mut self.core
+            }
+            fn fns(&self) -> $crate::states::StateFns<$byte> {
+                let a = self.api;
+                $crate::states::StateFns {
+                    get: a.get_fmu_state,
+                    size: a.serialized_fmu_state_size,
+                    serialize: a.serialize_fmu_state,
+                    deserialize: a.deserialize_fmu_state,
+                }
+            }
+            fn live_len(&self) -> usize {
+                self.live.len()
+            }
+            fn instance(&self, i: usize) -> $crate::states::Handle {
+                self.live[i].c
+            }
+            fn mirror(&self, i: usize) -> Snap {
+                self.live[i].m.clone()
+            }
+            fn states(&mut self, i: usize) -> &mut Vec<($crate::states::Handle, Snap)> {
+                &mut self.live[i].states
+            }
+            fn blobs(
+                &mut self,
+            ) -> (&mut $crate::shared::Core<$v>, &mut Vec<(Vec<u8>, Option<Snap>)>) {
+                (&mut self.core, &mut self.blobs)
+            }
+            fn checked(
+                &mut self,
+                name: &'static str,
+                inst: Option<usize>,
+                allowed: &[fmu_support::status::Status],
+                f: impl FnOnce() -> fmu_support::status::Status,
+            ) -> fmu_support::status::Status {
+                self.call(name, inst, allowed, f)
+            }
+            fn refused_state(&mut self) -> $crate::states::Handle {
+                let $me = self;
+                $refused
+            }
+            fn taint(mut s: Snap) -> Snap {
+                s.tainted = true;
+                s
+            }
+            fn empty_snap(&self) -> Snap {
+                $empty
+            }
+            fn is_tainted(s: &Snap) -> bool {
+                s.tainted
+            }
+        }
+    };
+}
+pub(crate) use impl_states;

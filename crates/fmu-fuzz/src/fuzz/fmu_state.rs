@@ -2,8 +2,8 @@
 //! and deserialize, with blobs that are valid, truncated, bit-flipped or re-sealed wrong.
 
 use super::*;
-use crate::shared::{Core, WrongVersion, V2};
-use crate::states::{Handle, StateFns, States};
+use crate::shared::{WrongVersion, V2};
+use crate::states::{impl_states, States};
 
 impl Fuzzer<'_> {
     // ------------------------------------------------------------------ FMU states
@@ -135,65 +135,18 @@ impl Fuzzer<'_> {
     }
 }
 
-impl States for Fuzzer<'_> {
-    type V = V2;
-    type Snap = Snap;
-    type Byte = fmi2Byte;
-    const NAMES: [&'static str; 4] = [
+impl_states!(
+    Fuzzer,
+    V2,
+    fmi2Byte,
+    [
         "fmi2GetFMUstate",
         "fmi2SerializedFMUstateSize",
         "fmi2SerializeFMUstate",
         "fmi2DeSerializeFMUstate",
-    ];
-    const VALID_BLOBS: usize = 2;
-    const WRONG_VERSION: WrongVersion = WrongVersion::Pick;
-    fn core(&mut self) -> &mut Core<V2> {
-        &mut self.core
-    }
-    fn fns(&self) -> StateFns<fmi2Byte> {
-        let a = self.api;
-        StateFns {
-            get: a.get_fmu_state,
-            size: a.serialized_fmu_state_size,
-            serialize: a.serialize_fmu_state,
-            deserialize: a.deserialize_fmu_state,
-        }
-    }
-    fn live_len(&self) -> usize {
-        self.live.len()
-    }
-    fn instance(&self, i: usize) -> Handle {
-        self.live[i].c
-    }
-    fn mirror(&self, i: usize) -> Snap {
-        self.live[i].m.clone()
-    }
-    fn states(&mut self, i: usize) -> &mut Vec<(Handle, Snap)> {
-        &mut self.live[i].states
-    }
-    fn blobs(&mut self) -> (&mut Core<V2>, &mut Vec<(Vec<u8>, Option<Snap>)>) {
-        (&mut self.core, &mut self.blobs)
-    }
-    fn checked(
-        &mut self,
-        name: &'static str,
-        inst: Option<usize>,
-        allowed: &[fmi2Status],
-        f: impl FnOnce() -> fmi2Status,
-    ) -> fmi2Status {
-        self.call(name, inst, allowed, f)
-    }
-    fn refused_state(&mut self) -> Handle {
-        null_mut()
-    }
-    fn taint(mut s: Snap) -> Snap {
-        s.tainted = true;
-        s
-    }
-    fn empty_snap(&self) -> Snap {
-        Snap::fresh(0, &[])
-    }
-    fn is_tainted(s: &Snap) -> bool {
-        s.tainted
-    }
-}
+    ],
+    2,
+    WrongVersion::Pick,
+    refused: |_f| null_mut(),
+    empty: Snap::fresh(0, &[])
+);

@@ -4,8 +4,8 @@
 //! FMI 2.0 instance, and handles already freed.
 
 use super::*;
-use crate::shared::{Core, WrongVersion, V3};
-use crate::states::{Handle, StateFns, States};
+use crate::shared::{WrongVersion, V3};
+use crate::states::{impl_states, States};
 
 impl Fuzzer3<'_> {
     /// May a state of mirror `snap` be restored into an instance of `iface`? The event mode
@@ -177,65 +177,18 @@ impl Fuzzer3<'_> {
     }
 }
 
-impl States for Fuzzer3<'_> {
-    type V = V3;
-    type Snap = Snap;
-    type Byte = fmi3Byte;
-    const NAMES: [&'static str; 4] = [
+impl_states!(
+    Fuzzer3,
+    V3,
+    fmi3Byte,
+    [
         "fmi3GetFMUState",
         "fmi3SerializedFMUStateSize",
         "fmi3SerializeFMUState",
         "fmi3DeserializeFMUState",
-    ];
-    const VALID_BLOBS: usize = 3;
-    const WRONG_VERSION: WrongVersion = WrongVersion::Flip;
-    fn core(&mut self) -> &mut Core<V3> {
-        &mut self.core
-    }
-    fn fns(&self) -> StateFns<fmi3Byte> {
-        let a = self.api;
-        StateFns {
-            get: a.get_fmu_state,
-            size: a.serialized_fmu_state_size,
-            serialize: a.serialize_fmu_state,
-            deserialize: a.deserialize_fmu_state,
-        }
-    }
-    fn live_len(&self) -> usize {
-        self.live.len()
-    }
-    fn instance(&self, i: usize) -> Handle {
-        self.live[i].c
-    }
-    fn mirror(&self, i: usize) -> Snap {
-        self.live[i].m.clone()
-    }
-    fn states(&mut self, i: usize) -> &mut Vec<(Handle, Snap)> {
-        &mut self.live[i].states
-    }
-    fn blobs(&mut self) -> (&mut Core<V3>, &mut Vec<(Vec<u8>, Option<Snap>)>) {
-        (&mut self.core, &mut self.blobs)
-    }
-    fn checked(
-        &mut self,
-        name: &'static str,
-        inst: Option<usize>,
-        allowed: &[fmi3Status],
-        f: impl FnOnce() -> fmi3Status,
-    ) -> fmi3Status {
-        self.call(name, inst, allowed, f)
-    }
-    fn refused_state(&mut self) -> Handle {
-        self.foreign_handle().0
-    }
-    fn taint(mut s: Snap) -> Snap {
-        s.tainted = true;
-        s
-    }
-    fn empty_snap(&self) -> Snap {
-        Snap::fresh(&[], f64::NAN)
-    }
-    fn is_tainted(s: &Snap) -> bool {
-        s.tainted
-    }
-}
+    ],
+    3,
+    WrongVersion::Flip,
+    refused: |f| f.foreign_handle().0,
+    empty: Snap::fresh(&[], f64::NAN)
+);
