@@ -1,8 +1,10 @@
 //! The FMU-state flows both fuzzers share, written once over [`States`]: get (new and
-//! reused handles), serialize (too small, NULL buffer, exact or larger size, never written
-//! past) and deserialize (valid, truncated, bit-flipped, re-sealed wrong, corrupt payload,
-//! garbage; into new or reused handles; NULL data and out-pointers). Set and free stay per
-//! version: FMI 3.0 adds freed, made-up and FMI 2.0 handles and the event mode.
+//! reused handles), set (own, another instance's or a refused handle), free (NULL pointer,
+//! the standard's second free through the NULL handle, another instance's, a foreign one,
+//! our own), serialize (too small, NULL buffer, exact or larger size, never written past)
+//! and deserialize (valid, truncated, bit-flipped, re-sealed wrong, corrupt payload,
+//! garbage; into new or reused handles; NULL data and out-pointers). What FMI 3.0 adds
+//! (freed, made-up and FMI 2.0 handles, the event mode) comes in through the hooks.
 
 use crate::shared::{blob_variant, Core, Version, WrongVersion, MAX_STATES};
 use fmu_support::status::{Status, ERROR, OK};
@@ -15,6 +17,8 @@ pub type Handle = *mut c_void;
 /// The state functions of one version (`B`: its byte type, `fmi2Byte` or `fmi3Byte`).
 pub struct StateFns<B> {
     pub get: unsafe extern "C" fn(Handle, *mut Handle) -> Status,
+    pub set: unsafe extern "C" fn(Handle, Handle) -> Status,
+    pub free: unsafe extern "C" fn(Handle, *mut Handle) -> Status,
     pub size: unsafe extern "C" fn(Handle, Handle, *mut usize) -> Status,
     pub serialize: unsafe extern "C" fn(Handle, Handle, *mut B, usize) -> Status,
     pub deserialize: unsafe extern "C" fn(Handle, *const B, usize, *mut Handle) -> Status,
@@ -27,14 +31,32 @@ impl<B> Clone for StateFns<B> {
 }
 impl<B> Copy for StateFns<B> {}
 
+/// What one fmiXFreeFMUState call frees.
+#[derive(Clone, Copy)]
+pub enum FreeArm {
+    /// A NULL pointer to the handle: refused.
+    NullPointer,
+    /// A NULL handle: nothing to free (what a second free through the same handle does).
+    NullHandle,
+    /// Another instance's state: refused (it owns it and frees it).
+    Other,
+    /// A handle of no instance ([`States::foreign_handle`]): refused.
+    Foreign,
+    /// One of our own states: freed, the handle set to NULL, then maybe freed again.
+    Own,
+}
+
 /// What the shared flows ask of a fuzzer.
 pub(crate) trait States {
     type V: Version;
     /// The mirror's view of an instance, which a saved state holds.
     type Snap: Clone;
     type Byte;
-    /// fmiXGetFMUState, SerializedFMUStateSize, SerializeFMUState, DeserializeFMUState.
-    const NAMES: [&'static str; 4];
+    /// fmiXGetFMUState, SetFMUState, FreeFMUState, SerializedFMUStateSize,
+    /// SerializeFMUState, DeserializeFMUState.
+    const NAMES: [&'static str; 6];
+    /// fmiXFreeFMUState: what a draw of 0..10 frees.
+    const FREE_ARMS: [FreeArm; 10];
     /// How many of the nine blob variants keep a serialized state as it is.
     const VALID_BLOBS: usize;
     const WRONG_VERSION: WrongVersion;
@@ -44,6 +66,7 @@ pub(crate) trait States {
     fn live_len(&self) -> usize;
     fn instance(&self, i: usize) -> Handle;
     fn mirror(&self, i: usize) -> Self::Snap;
+    fn mirror_mut(&mut self, i: usize) -> &mut Self::Snap;
     fn states(&mut self, i: usize) -> &mut Vec<(Handle, Self::Snap)>;
     /// The generator and the serialized states with the mirror state each holds (None: the
     /// FMU must refuse it whatever its shape).
@@ -57,8 +80,14 @@ pub(crate) trait States {
         allowed: &[Status],
         f: impl FnOnce() -> Status,
     ) -> Status;
-    /// A handle the FMU refuses to serialize when no state is at hand.
-    fn refused_state(&mut self) -> Handle;
+    /// A handle no instance owns, and what it is (the FMU refuses it everywhere).
+    fn foreign_handle(&mut self) -> (Handle, &'static str);
+    /// Use the state found for fmiXSetFMUState (else a foreign handle).
+    fn keep_found(&mut self) -> bool;
+    /// May state `snap` be restored into instance `i`?
+    fn restorable(&self, i: usize, snap: &Self::Snap) -> bool;
+    /// A handle this run freed.
+    fn forget(&mut self, h: Handle);
     /// The mirror state a corrupt payload restores: unknown until reset.
     fn taint(s: Self::Snap) -> Self::Snap;
     /// A placeholder mirror for a blob the FMU must refuse.
@@ -121,13 +150,120 @@ pub(crate) trait States {
         self.core().report.states_saved += 1;
     }
 
+    fn set_fmu_state(&mut self, inst: Option<usize>) {
+        let (fns, name) = (self.fns(), Self::NAMES[1]);
+        let Some(i) = inst else { return };
+        let c = self.instance(i);
+        match self.any_state(i) {
+            Some((j, k)) if self.keep_found() => {
+                let (s, snap) = self.states(j)[k].clone();
+                // Another instance's state is refused (a state moves by serializing it), so
+                // is one this instance cannot hold; one restored from a corrupt payload may
+                // be refused.
+                let tainted = Self::is_tainted(&snap);
+                let allowed: &[Status] = if j != i || !self.restorable(i, &snap) {
+                    &[ERROR]
+                } else if tainted {
+                    &[OK, ERROR]
+                } else {
+                    &[OK]
+                };
+                // SAFETY: a live handle of this library (looked up, never read, by the FMU).
+                let r = self.checked(name, Some(i), allowed, || unsafe { (fns.set)(c, s) });
+                if r == OK {
+                    self.core().report.states_restored += 1;
+                    if tainted {
+                        self.core().report.tainted_restores += 1;
+                    }
+                    *self.mirror_mut(i) = snap;
+                }
+            }
+            _ => {
+                let (h, _) = self.foreign_handle();
+                // SAFETY: a handle the FMU looks up in its own list and refuses.
+                self.checked(name, Some(i), &[ERROR], || unsafe { (fns.set)(c, h) });
+            }
+        }
+    }
+
+    fn free_fmu_state(&mut self, inst: Option<usize>) {
+        let (fns, name) = (self.fns(), Self::NAMES[2]);
+        let Some(i) = inst else {
+            let mut s: Handle = null_mut();
+            // SAFETY: NULL instance.
+            self.checked(name, None, &[ERROR], || unsafe { (fns.free)(null_mut(), &mut s) });
+            return;
+        };
+        let c = self.instance(i);
+        match Self::FREE_ARMS[self.core().rng.below(10)] {
+            FreeArm::NullPointer => {
+                // SAFETY: NULL out-pointer is refused.
+                self.checked(name, Some(i), &[ERROR], || unsafe { (fns.free)(c, null_mut()) });
+            }
+            FreeArm::NullHandle => {
+                let mut s: Handle = null_mut();
+                // SAFETY: pointer to a NULL handle.
+                self.checked(name, Some(i), &[OK], || unsafe { (fns.free)(c, &mut s) });
+            }
+            FreeArm::Other => {
+                let live = self.live_len();
+                let j = self.core().rng.below(live);
+                let n = self.states(j).len();
+                if j == i || n == 0 {
+                    return;
+                }
+                let k = self.core().rng.below(n);
+                let mut s = self.states(j)[k].0;
+                // SAFETY: a live handle of another instance: refused, not freed.
+                let r = self.checked(name, Some(i), &[ERROR], || unsafe { (fns.free)(c, &mut s) });
+                if r == OK {
+                    self.states(j).swap_remove(k);
+                }
+            }
+            FreeArm::Foreign => {
+                let (mut h, what) = self.foreign_handle();
+                if h.is_null() {
+                    return;
+                }
+                // SAFETY: a freed or foreign handle: looked up and refused, never read.
+                let r = self.checked(name, Some(i), &[ERROR], || unsafe { (fns.free)(c, &mut h) });
+                if r == OK {
+                    self.core().fail(format!("{name} freed a {what} handle"));
+                }
+            }
+            FreeArm::Own => {
+                let n = self.states(i).len();
+                if n == 0 {
+                    return;
+                }
+                let k = self.core().rng.below(n);
+                let mut s = self.states(i)[k].0;
+                let freed = s;
+                // SAFETY: our live handle.
+                let r = self.checked(name, Some(i), &[OK], || unsafe { (fns.free)(c, &mut s) });
+                if r == OK {
+                    self.states(i).swap_remove(k);
+                    self.forget(freed);
+                    if !s.is_null() {
+                        self.core().fail(format!("{name} did not set the handle to NULL"));
+                    }
+                    // The standard's double free: the handle is now NULL, a no-op.
+                    if self.core().rng.chance(0.5) {
+                        // SAFETY: pointer to the (now NULL) handle.
+                        self.checked(name, Some(i), &[OK], || unsafe { (fns.free)(c, &mut s) });
+                    }
+                }
+            }
+        }
+    }
+
     fn serialize(&mut self, inst: Option<usize>) {
         let fns = self.fns();
-        let [_, size_name, name, _] = Self::NAMES;
+        let [.., size_name, name, _] = Self::NAMES;
         let Some(i) = inst else { return };
         let c = self.instance(i);
         let Some((j, k)) = self.any_state(i) else {
-            let h = self.refused_state();
+            let (h, _) = self.foreign_handle();
             let mut n = 0usize;
             // SAFETY: a handle the FMU refuses.
             self.checked(size_name, Some(i), &[ERROR], || unsafe { (fns.size)(c, h, &mut n) });
@@ -185,7 +321,7 @@ pub(crate) trait States {
 
     fn deserialize(&mut self, inst: Option<usize>) {
         let fns = self.fns();
-        let name = Self::NAMES[3];
+        let name = Self::NAMES[5];
         let Some(i) = inst else { return };
         let c = self.instance(i);
         let (core, blobs) = self.blobs();
@@ -248,16 +384,18 @@ pub(crate) trait States {
 }
 
 /// `impl States` for a fuzzer with fields `core`, `api`, `live` (each with `c`, `m`,
-/// `states`) and `blobs`: the version, its byte type, function names, blob variants, the
-/// handle it refuses to serialize and the placeholder mirror.
+/// `states`) and `blobs`, and methods `foreign`, `keep_found_state`, `may_restore` and
+/// `forget_handle` (the hooks): the version, its byte type, function names, free arms, blob
+/// variants and the placeholder mirror.
 macro_rules! impl_states {
-    ($fuzzer:ident, $v:ident, $byte:ty, $names:expr, $valid:expr, $wrong:expr,
-     refused: |$me:ident| $refused:expr, empty: $empty:expr) => {
+    ($fuzzer:ident, $v:ident, $byte:ty, $names:expr, $free:expr, $valid:expr, $wrong:expr,
+     empty: $empty:expr) => {
         impl $crate::states::States for $fuzzer<'_> {
             type V = $v;
             type Snap = Snap;
             type Byte = $byte;
-            const NAMES: [&'static str; 4] = $names;
+            const NAMES: [&'static str; 6] = $names;
+            const FREE_ARMS: [$crate::states::FreeArm; 10] = $free;
             const VALID_BLOBS: usize = $valid;
             const WRONG_VERSION: $crate::shared::WrongVersion = $wrong;
             fn core(&mut self) -> &mut $crate::shared::Core<$v> {
@@ -267,6 +405,8 @@ macro_rules! impl_states {
                 let a = self.api;
                 $crate::states::StateFns {
                     get: a.get_fmu_state,
+                    set: a.set_fmu_state,
+                    free: a.free_fmu_state,
                     size: a.serialized_fmu_state_size,
                     serialize: a.serialize_fmu_state,
                     deserialize: a.deserialize_fmu_state,
@@ -280,6 +420,9 @@ macro_rules! impl_states {
             }
             fn mirror(&self, i: usize) -> Snap {
                 self.live[i].m.clone()
+            }
+            fn mirror_mut(&mut self, i: usize) -> &mut Snap {
+                &mut self.live[i].m
             }
             fn states(&mut self, i: usize) -> &mut Vec<($crate::states::Handle, Snap)> {
                 &mut self.live[i].states
@@ -298,9 +441,17 @@ macro_rules! impl_states {
             ) -> fmu_support::status::Status {
                 self.call(name, inst, allowed, f)
             }
-            fn refused_state(&mut self) -> $crate::states::Handle {
-                let $me = self;
-                $refused
+            fn foreign_handle(&mut self) -> ($crate::states::Handle, &'static str) {
+                self.foreign()
+            }
+            fn keep_found(&mut self) -> bool {
+                self.keep_found_state()
+            }
+            fn restorable(&self, i: usize, snap: &Snap) -> bool {
+                self.may_restore(i, snap)
+            }
+            fn forget(&mut self, h: $crate::states::Handle) {
+                self.forget_handle(h)
             }
             fn taint(mut s: Snap) -> Snap {
                 s.tainted = true;
