@@ -28,7 +28,6 @@ use fmi_sys::fmi2::*;
 use std::ffi::CString;
 use std::os::raw::c_char;
 use std::ptr::null_mut;
-use std::sync::atomic::Ordering;
 
 // The call families, one file each beside the mirror and the driver kept here.
 mod fmu_state;
@@ -406,7 +405,7 @@ impl<'a> Fuzzer<'a> {
                 // SAFETY: live instance, freed once.
                 unsafe { (api.free_instance)(l.c) };
                 self.core.report.calls += 1;
-                self.account_logs(&l);
+                self.core.account_logs(&l.sink);
             }
             _ => {
                 // The standard allows fmi2FreeInstance(NULL) as a no-op.
@@ -815,15 +814,7 @@ impl<'a> Fuzzer<'a> {
             }
             // SAFETY: live instance, freed once.
             unsafe { (api.free_instance)(l.c) };
-            self.account_logs(&l);
-        }
-    }
-
-    fn account_logs(&mut self, l: &Live) {
-        self.core.report.log_messages += l.sink.total.load(Ordering::Relaxed);
-        let bad = l.sink.unescaped_percent.load(Ordering::Relaxed);
-        if bad > 0 {
-            self.core.fail(format!("{bad} logged messages hold an unescaped `%`"));
+            self.core.account_logs(&l.sink);
         }
     }
 }

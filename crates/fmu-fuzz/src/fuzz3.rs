@@ -471,7 +471,7 @@ impl Fuzzer3<'_> {
                 // SAFETY: live instance, freed once (with the states it still holds).
                 unsafe { (api.free_instance)(l.c) };
                 self.core.count("fmi3FreeInstance", "void");
-                self.account_logs(&l);
+                self.core.account_logs(&l.sink);
                 for (s, _) in std::mem::take(&mut l.states) {
                     self.forget_handle(s);
                 }
@@ -956,16 +956,8 @@ impl Fuzzer3<'_> {
             }
             // SAFETY: live instance, freed once.
             unsafe { (api.free_instance)(l.c) };
-            self.account_logs(&l);
+            self.core.account_logs(&l.sink);
         }
         self.free_fmi2();
-    }
-
-    fn account_logs(&mut self, l: &Live) {
-        self.core.report.log_messages += l.sink.total.load(Ordering::Relaxed);
-        let panics = l.sink.take().iter().filter(|e| e.message.contains("panic")).count();
-        if panics > 0 {
-            self.core.fail(format!("{panics} logged messages report a panic"));
-        }
     }
 }

@@ -13,6 +13,7 @@ use std::ffi::CString;
 use std::marker::PhantomData;
 use std::os::raw::c_char;
 use std::ptr::null;
+use std::sync::atomic::Ordering;
 
 /// The FMI version a fuzzer drives: how its statuses are named.
 pub trait Version {
@@ -207,6 +208,21 @@ impl<V: Version> Core<V> {
             }
         }
         s
+    }
+
+    /// Count what an instance's logger received, at its end, and check it: no message holds
+    /// an unescaped `%` (FMI 2.0 messages are printf formats), none still kept reports a
+    /// panic.
+    pub fn account_logs(&mut self, sink: &LogSink) {
+        self.report.log_messages += sink.total.load(Ordering::Relaxed);
+        let bad = sink.unescaped_percent.load(Ordering::Relaxed);
+        if bad > 0 {
+            self.fail(format!("{bad} logged messages hold an unescaped `%`"));
+        }
+        let panics = sink.take().iter().filter(|e| e.message.contains("panic")).count();
+        if panics > 0 {
+            self.fail(format!("{panics} logged messages report a panic"));
+        }
     }
 
     /// Keep `blob` among at most [`MAX_BLOBS`] (a random one dropped when full).
