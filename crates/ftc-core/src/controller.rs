@@ -1,9 +1,10 @@
-//! One type for "any of the controllers", so the simulator and the shells pick at run time.
+//! What every attitude controller offers ([`AttitudeLaw`]), and one type for "any of the
+//! controllers" ([`Controller`]), so the simulator and the shells pick at run time.
 
 use crate::error::{ParamError, UpdateError};
-use crate::ftc::{Ftc, FtcParams};
-use crate::pid::{Pid, PidParams};
-use crate::smc_ndo::{SmcNdo, SmcNdoParams};
+use crate::ftc::{Ftc, FtcParams, FtcStatus};
+use crate::pid::{Pid, PidParams, PidStatus};
+use crate::smc_ndo::{SmcNdo, SmcNdoParams, SmcNdoStatus};
 use crate::types::{Measurement, Moments, Reference};
 #[cfg(feature = "alloc")]
 use serde::{Deserialize, Serialize};
@@ -56,7 +57,72 @@ impl ControllerParams {
     }
 }
 
-/// A running controller of either kind. The FTC variant is large (its critic history);
+/// An attitude controller as its shells see it: built from its parameters, one update per
+/// sample, a reset, and the diagnostics of the last update. The FMUs, `quad_ftc` and the
+/// simulator drive every controller through this and nothing else.
+pub trait AttitudeLaw: Sized {
+    type Params: Copy;
+    type Status;
+    /// The scenario file's `controller.type`.
+    const NAME: &'static str;
+    /// Validates `params` and builds the controller in its initial state.
+    fn new(params: Self::Params) -> Result<Self, ParamError>;
+    /// One sample: the commanded body moments τ (N·m). A non-finite input is refused and
+    /// leaves the state untouched.
+    fn update(&mut self, m: &Measurement, r: &Reference, dt: f64) -> Result<Moments, UpdateError>;
+    /// Back to the initial state, parameters kept.
+    fn reset(&mut self);
+    fn params(&self) -> &Self::Params;
+    /// Replaces the parameters live, adaptive states kept; invalid ones are refused.
+    fn set_params(&mut self, params: Self::Params) -> Result<(), ParamError>;
+    /// Diagnostics of the last update.
+    fn status(&self) -> &Self::Status;
+    /// (state updates refused for a non-finite value, inputs refused), both cumulative.
+    fn rejections(&self) -> (u32, u32);
+}
+
+// Each controller already has these as inherent methods; the trait names what they share.
+macro_rules! attitude_law {
+    ($law:ty, $params:ty, $status:ty, $name:literal) => {
+        impl AttitudeLaw for $law {
+            type Params = $params;
+            type Status = $status;
+            const NAME: &'static str = $name;
+            fn new(params: $params) -> Result<Self, ParamError> {
+                <$law>::new(params)
+            }
+            fn update(
+                &mut self,
+                m: &Measurement,
+                r: &Reference,
+                dt: f64,
+            ) -> Result<Moments, UpdateError> {
+                <$law>::update(self, m, r, dt)
+            }
+            fn reset(&mut self) {
+                <$law>::reset(self)
+            }
+            fn params(&self) -> &$params {
+                <$law>::params(self)
+            }
+            fn set_params(&mut self, params: $params) -> Result<(), ParamError> {
+                <$law>::set_params(self, params)
+            }
+            fn status(&self) -> &$status {
+                <$law>::status(self)
+            }
+            fn rejections(&self) -> (u32, u32) {
+                let s = <$law>::status(self);
+                (s.rejected_updates, s.rejected_inputs)
+            }
+        }
+    };
+}
+attitude_law!(Ftc, FtcParams, FtcStatus, "ftc");
+attitude_law!(SmcNdo, SmcNdoParams, SmcNdoStatus, "smc_ndo");
+attitude_law!(Pid, PidParams, PidStatus, "pid");
+
+/// A running controller of any kind. The FTC variant is large (its critic history);
 /// box it where stack space is scarce.
 #[derive(Debug, Clone)]
 #[allow(clippy::large_enum_variant)]
@@ -64,6 +130,17 @@ pub enum Controller {
     Ftc(Ftc),
     SmcNdo(SmcNdo),
     Pid(Pid),
+}
+
+/// `each!(controller, c => expr)`: `expr` with `c` bound to whichever controller runs.
+macro_rules! each {
+    ($ctrl:expr, $c:ident => $e:expr) => {
+        match $ctrl {
+            Controller::Ftc($c) => $e,
+            Controller::SmcNdo($c) => $e,
+            Controller::Pid($c) => $e,
+        }
+    };
 }
 
 impl Controller {
@@ -81,18 +158,23 @@ impl Controller {
         r: &Reference,
         dt: f64,
     ) -> Result<Moments, UpdateError> {
-        match self {
-            Controller::Ftc(c) => c.update(m, r, dt),
-            Controller::SmcNdo(c) => c.update(m, r, dt),
-            Controller::Pid(c) => c.update(m, r, dt),
-        }
+        each!(self, c => AttitudeLaw::update(c, m, r, dt))
     }
 
     pub fn reset(&mut self) {
-        match self {
-            Controller::Ftc(c) => c.reset(),
-            Controller::SmcNdo(c) => c.reset(),
-            Controller::Pid(c) => c.reset(),
+        each!(self, c => AttitudeLaw::reset(c))
+    }
+
+    /// The scenario file's `controller.type` of the running controller.
+    pub fn name(&self) -> &'static str {
+        fn name_of<L: AttitudeLaw>(_: &L) -> &'static str {
+            L::NAME
         }
+        each!(self, c => name_of(c))
+    }
+
+    /// (state updates refused, inputs refused) of the running controller.
+    pub fn rejections(&self) -> (u32, u32) {
+        each!(self, c => AttitudeLaw::rejections(c))
     }
 }

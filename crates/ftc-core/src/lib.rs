@@ -51,7 +51,7 @@ pub mod scenario;
 pub mod sim;
 
 pub use airframe::Airframe;
-pub use controller::{Controller, ControllerParams};
+pub use controller::{AttitudeLaw, Controller, ControllerParams};
 pub use error::{ParamError, Range, UpdateError};
 pub use ftc::{Ftc, FtcAblation, FtcParams, FtcStatus, HardenedRepairs, Law, PenaltyMode};
 pub use inertia::EccentricModel;

@@ -22,7 +22,6 @@
 use ftc_core::metrics::compute;
 use ftc_core::scenario::{presets, resolve_preset, Scenario};
 use ftc_core::sim::{simulate, ClosedLoop, Run};
-use ftc_core::Controller;
 
 /// A finished run with the controller's cumulative refusal counters.
 struct Finished {
@@ -34,11 +33,7 @@ struct Finished {
 fn run_to_end(s: &Scenario) -> Finished {
     let mut cl = ClosedLoop::new(s).unwrap();
     cl.advance(usize::MAX);
-    let (rejected_updates, rejected_inputs) = match &cl.controller {
-        Controller::Ftc(c) => (c.status().rejected_updates, c.status().rejected_inputs),
-        Controller::SmcNdo(c) => (c.status().rejected_updates, c.status().rejected_inputs),
-        Controller::Pid(c) => (c.status().rejected_updates, c.status().rejected_inputs),
-    };
+    let (rejected_updates, rejected_inputs) = cl.controller.rejections();
     Finished { run: cl.run, rejected_updates, rejected_inputs }
 }
 

@@ -2,13 +2,14 @@
 //! here (JSON in, NumPy arrays and Parquet bytes out); the law, plant and loop are the core's,
 //! so results are bit-identical to the `ftc` CLI.
 
-use ftc_core::ftc::{Ftc as CoreFtc, FtcParams};
-use ftc_core::pid::{Pid as CorePid, PidParams};
+use ftc_core::controller::AttitudeLaw;
+use ftc_core::ftc::Ftc as CoreFtc;
+use ftc_core::pid::Pid as CorePid;
 use ftc_core::plant::{Plant as CorePlant, PlantParams};
 use ftc_core::reference::ReferenceProfile;
 use ftc_core::scenario::{load, Scenario};
 use ftc_core::sim::{simulate as core_simulate, CHANNELS};
-use ftc_core::smc_ndo::{SmcNdo as CoreSmcNdo, SmcNdoParams};
+use ftc_core::smc_ndo::SmcNdo as CoreSmcNdo;
 use ftc_core::types::{Measurement, Reference as CoreReference, Vec3};
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
 use pyo3::exceptions::PyValueError;
@@ -158,130 +159,78 @@ fn campaign_size(spec: &Bound<'_, PyAny>) -> PyResult<u64> {
     Ok(c.total())
 }
 
-/// The adaptive fault-tolerant controller, eqs. (17)–(43), one sample per `update`.
-#[pyclass(module = "quad_ftc")]
-struct Ftc {
-    inner: CoreFtc,
+/// One Python class per core controller, all from this one definition: the class holds the
+/// core's controller and forwards to its [`AttitudeLaw`] methods, nothing more.
+macro_rules! law_class {
+    ($class:ident, $core:ty, $params:literal, $doc:literal, $status_doc:literal) => {
+        #[doc = $doc]
+        #[pyclass(module = "quad_ftc")]
+        struct $class {
+            inner: $core,
+        }
+
+        #[pymethods]
+        impl $class {
+            #[doc = concat!(stringify!($class), "(params=None): `params` a dict of ", $params,
+                        " fields (missing ones: the defaults).")]
+            #[new]
+            #[pyo3(signature = (params=None))]
+            fn new(params: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+                let p = parse_params(params, concat!(stringify!($class), " params"))?;
+                Ok($class { inner: <$core as AttitudeLaw>::new(p).map_err(err)? })
+            }
+
+            /// update(attitude, rates, ref_attitude, ref_rate, dt) -> ndarray (3,): the
+            /// commanded moments τ (N·m). Arrays are float64 of length 3; a non-finite input
+            /// raises and keeps the state.
+            fn update<'py>(
+                &mut self,
+                py: Python<'py>,
+                attitude: PyReadonlyArray1<'py, f64>,
+                rates: PyReadonlyArray1<'py, f64>,
+                ref_attitude: PyReadonlyArray1<'py, f64>,
+                ref_rate: PyReadonlyArray1<'py, f64>,
+                dt: f64,
+            ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+                let (m, r) = update_inputs(&attitude, &rates, &ref_attitude, &ref_rate)?;
+                let tau = AttitudeLaw::update(&mut self.inner, &m, &r, dt).map_err(err)?;
+                Ok(array3(py, tau.to_array()))
+            }
+
+            /// Back to the initial state.
+            fn reset(&mut self) {
+                AttitudeLaw::reset(&mut self.inner);
+            }
+
+            #[doc = $status_doc]
+            fn status<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+                to_py(py, AttitudeLaw::status(&self.inner))
+            }
+        }
+    };
 }
 
-#[pymethods]
-impl Ftc {
-    /// Ftc(params=None): `params` a dict of FtcParams fields (missing ones: paper defaults).
-    #[new]
-    #[pyo3(signature = (params=None))]
-    fn new(params: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
-        let p: FtcParams = parse_params(params, "Ftc params")?;
-        Ok(Ftc { inner: CoreFtc::new(p).map_err(err)? })
-    }
-
-    /// update(attitude, rates, ref_attitude, ref_rate, dt) -> ndarray (3,): τ of (41), N·m.
-    /// Arrays are float64 of length 3; a non-finite input raises and keeps the state.
-    fn update<'py>(
-        &mut self,
-        py: Python<'py>,
-        attitude: PyReadonlyArray1<'py, f64>,
-        rates: PyReadonlyArray1<'py, f64>,
-        ref_attitude: PyReadonlyArray1<'py, f64>,
-        ref_rate: PyReadonlyArray1<'py, f64>,
-        dt: f64,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let (m, r) = update_inputs(&attitude, &rates, &ref_attitude, &ref_rate)?;
-        let tau = self.inner.update(&m, &r, dt).map_err(err)?;
-        Ok(array3(py, tau.to_array()))
-    }
-
-    /// Back to the initial state.
-    fn reset(&mut self) {
-        self.inner.reset();
-    }
-
-    /// Diagnostics of the last update (χ, N(χ), ĥ, Γ̂, …) as a dict.
-    fn status<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        to_py(py, self.inner.status())
-    }
-}
-
-/// The SMC + NDO baseline controller.
-#[pyclass(module = "quad_ftc")]
-struct SmcNdo {
-    inner: CoreSmcNdo,
-}
-
-#[pymethods]
-impl SmcNdo {
-    /// SmcNdo(params=None): `params` a dict of SmcNdoParams fields.
-    #[new]
-    #[pyo3(signature = (params=None))]
-    fn new(params: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
-        let p: SmcNdoParams = parse_params(params, "SmcNdo params")?;
-        Ok(SmcNdo { inner: CoreSmcNdo::new(p).map_err(err)? })
-    }
-
-    /// update(attitude, rates, ref_attitude, ref_rate, dt) -> ndarray (3,): τ (N·m).
-    fn update<'py>(
-        &mut self,
-        py: Python<'py>,
-        attitude: PyReadonlyArray1<'py, f64>,
-        rates: PyReadonlyArray1<'py, f64>,
-        ref_attitude: PyReadonlyArray1<'py, f64>,
-        ref_rate: PyReadonlyArray1<'py, f64>,
-        dt: f64,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let (m, r) = update_inputs(&attitude, &rates, &ref_attitude, &ref_rate)?;
-        let tau = self.inner.update(&m, &r, dt).map_err(err)?;
-        Ok(array3(py, tau.to_array()))
-    }
-
-    fn reset(&mut self) {
-        self.inner.reset();
-    }
-
-    /// Diagnostics of the last update (disturbance estimate, sliding variable) as a dict.
-    fn status<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        to_py(py, self.inner.status())
-    }
-}
-
-/// The PX4-style cascaded PID baseline: attitude P → rate setpoint, rate PID → moment.
-#[pyclass(module = "quad_ftc")]
-struct Pid {
-    inner: CorePid,
-}
-
-#[pymethods]
-impl Pid {
-    /// Pid(params=None): `params` a dict of PidParams fields.
-    #[new]
-    #[pyo3(signature = (params=None))]
-    fn new(params: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
-        let p: PidParams = parse_params(params, "Pid params")?;
-        Ok(Pid { inner: CorePid::new(p).map_err(err)? })
-    }
-
-    /// update(attitude, rates, ref_attitude, ref_rate, dt) -> ndarray (3,): τ (N·m).
-    fn update<'py>(
-        &mut self,
-        py: Python<'py>,
-        attitude: PyReadonlyArray1<'py, f64>,
-        rates: PyReadonlyArray1<'py, f64>,
-        ref_attitude: PyReadonlyArray1<'py, f64>,
-        ref_rate: PyReadonlyArray1<'py, f64>,
-        dt: f64,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let (m, r) = update_inputs(&attitude, &rates, &ref_attitude, &ref_rate)?;
-        let tau = self.inner.update(&m, &r, dt).map_err(err)?;
-        Ok(array3(py, tau.to_array()))
-    }
-
-    fn reset(&mut self) {
-        self.inner.reset();
-    }
-
-    /// Diagnostics of the last update (rate setpoint, rate error, integrator, …) as a dict.
-    fn status<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        to_py(py, self.inner.status())
-    }
-}
+law_class!(
+    Ftc,
+    CoreFtc,
+    "FtcParams",
+    "The adaptive fault-tolerant controller, eqs. (17)–(43), one sample per `update`.",
+    "Diagnostics of the last update (χ, N(χ), ĥ, Γ̂, …) as a dict."
+);
+law_class!(
+    SmcNdo,
+    CoreSmcNdo,
+    "SmcNdoParams",
+    "The SMC + NDO baseline controller.",
+    "Diagnostics of the last update (disturbance estimate, sliding variable) as a dict."
+);
+law_class!(
+    Pid,
+    CorePid,
+    "PidParams",
+    "The PX4-style cascaded PID baseline: attitude P → rate setpoint, rate PID → moment.",
+    "Diagnostics of the last update (rate setpoint, rate error, integrator, …) as a dict."
+);
 
 /// The attitude plant, eqs. (1)–(9), integrated by fixed-step RK4.
 #[pyclass(module = "quad_ftc")]
