@@ -388,8 +388,11 @@ def method_text(trials: int, points: int) -> list[str]:
         "- Compared with the tuned controllers: the paper's gains (`ftc paper`, `smc_ndo paper`; "
         "SMC+NDO with the airframe's inertia as its model), the hand-tuned presets "
         "(`ftc tuned-preset`, `smc_ndo tuned-preset`: `FtcParams::tuned`, `SmcNdoParams::tuned`) "
-        "and the hardened law's own airframe defaults (`ftc_hardened hardened-preset`, the "
-        "family presets' controller).", ""]
+        "the hardened law's own airframe defaults (`ftc_hardened hardened-preset`, the "
+        "family presets' controller) and the PX4-style PID's defaults (`pid default`: "
+        "`PidParams::from_bandwidth` at 40 rad/s — K_att 10, K_p 40, K_i 400, K_d 0.1, "
+        "f_d 30 Hz, f_I 0.6 — with the airframe's inertia and hover authority as J* and "
+        "output limit; the PID has no paper gains).", ""]
 
 
 def airframe_text(a, tune_rows, summ, rows, spec_path, points, n_feasible) -> list[str]:

@@ -2,9 +2,13 @@
 """Auto-tune a controller for an airframe: CMA-ES (Optuna's CmaEsSampler) over a small
 training campaign that the campaign runner evaluates (rayon natively, or shards on Dask).
 
-    python examples/tune_auto.py --airframe iris --controller ftc_hardened --trials 60 \\
-        --out tuned/iris-ftc_hardened [--seed 0] [--resume] [--threads N]
+    python examples/tune_auto.py --airframe my-quad.json --controller ftc_hardened \\
+        --trials 60 --out tuned/my-quad-ftc_hardened [--seed 0] [--resume] [--threads N]
         [--dask-workers N | --scheduler ADDRESS] [--quiet]
+
+--airframe is an airframe file (examples/airframes/*.json, or one's own; `ftc airframe check
+FILE` checks it) or the name of a family airframe (crazyflie, small, iris, lee). The training
+cases are the family recipe applied to that airframe (quad_ftc.airframe_presets).
 
 Controllers and their parameter spaces are the table CONTROLLERS (scenario JSON paths,
 ranges, log scale); the training cases are CASES, the score's weights WEIGHTS (all described
@@ -27,6 +31,7 @@ import math
 import sys
 import time
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
@@ -56,7 +61,7 @@ class Controller:
     """A tunable controller: its base (the controller object for an airframe, from the
     family preset), its parameter space, and the presets it is compared with."""
     name: str
-    base: str  # "hardened": the family preset's controller; "ftc"/"smc_ndo": defaults
+    base: str  # "hardened": the family preset's controller; "ftc"/"smc_ndo"/"pid": defaults
     space: tuple[Param, ...]
     fmu: str
     presets: dict = field(default_factory=dict)
@@ -99,6 +104,23 @@ CONTROLLERS = {
         "SmcNdoController",
         {"paper": {}, "tuned-preset": {"surface_slope": [8.0] * 3, "reaching_gain": [24.0] * 3,
                                        "observer_gain": 200.0}}),
+    # The PX4-style cascade: attitude P (P1), rate PID (P4, P5) with the derivative's
+    # low-pass (P3) and the integrator's limit; ranges span a decade or more around the
+    # defaults (PidParams::from_bandwidth at 40 rad/s: K_att 10, K_p 40, K_i 400, K_d 0.1,
+    # f_d 30 Hz, f_I 0.6). The rate limit and the output limit are the airframe's, not tuned.
+    "pid": Controller(
+        "pid", "pid",
+        (Param("attitude_gain", axes("controller.params.attitude_gain"), 1.0, 60.0),
+         Param("rate_p", axes("controller.params.rate_p"), 5.0, 500.0),
+         Param("rate_i", axes("controller.params.rate_i"), 1.0, 10000.0),
+         Param("rate_d", axes("controller.params.rate_d"), 0.005, 1.0),
+         Param("derivative_cutoff", ("controller.params.derivative_cutoff",), 5.0, 200.0),
+         Param("integrator_limit", ("controller.params.integrator_limit",), 0.1, 1.0,
+               log=False)),
+        "PidController",
+        # `PidParams::from_bandwidth` at 40 rad/s with the airframe's inertia and limits: the
+        # PX4-derived hand preset (the base itself).
+        {"default": {}}),
 }
 
 # The training cases (family presets of the airframe), each a campaign over the
@@ -138,11 +160,51 @@ def set_path(obj, path: str, value) -> None:
     node[parts[-1]] = value
 
 
-def base_controller(ctl: Controller, airframe: str) -> dict:
+@dataclass(frozen=True)
+class AirframeCases:
+    """An airframe and its training bases: `name` (a family id or the file's `name`),
+    `source` (the --airframe argument), `digest` (sha256 of the file, None for a family name),
+    `scenarios` {case: scenario} and `bases` {case: a campaign `base`: the preset name for a
+    family airframe, the scenario object for a file}."""
+    name: str
+    source: str
+    digest: str | None
+    scenarios: dict
+    bases: dict
+
+
+@lru_cache(maxsize=None)
+def _load_airframe(arg: str, digest: str | None) -> AirframeCases:
+    import quad_ftc
+
+    if digest is None:
+        scenarios = {c: quad_ftc.scenario(f"family-{arg}-{c}") for c in CASES}
+        return AirframeCases(arg, arg, None, scenarios,
+                             {c: f"family-{arg}-{c}" for c in CASES})
+    presets = quad_ftc.airframe_presets(arg)
+    name = presets[0]["name"][len("family-"):-len("-nominal")]
+    scenarios = dict(zip(CASES, presets))
+    return AirframeCases(name, arg, digest, scenarios, dict(scenarios))
+
+
+def airframe_cases(airframe) -> AirframeCases:
+    """`airframe` as AirframeCases: a family name, or the path of an airframe file (a
+    string ending in .json or naming an existing file). A bad file raises the core's error,
+    which names the field's JSON path."""
+    if isinstance(airframe, AirframeCases):
+        return airframe
+    arg = str(airframe)
+    if arg in AIRFRAMES and not Path(arg).is_file():
+        return _load_airframe(arg, None)
+    text = Path(arg).read_bytes()
+    return _load_airframe(str(Path(arg).resolve()), hashlib.sha256(text).hexdigest())
+
+
+def base_controller(ctl: Controller, airframe) -> dict:
     """The controller object the tuner starts from on this airframe (trial 0)."""
     import quad_ftc
 
-    sc = quad_ftc.scenario(f"family-{airframe}-nominal")
+    sc = airframe_cases(airframe).scenarios["nominal"]
     plant = sc["plant"]
     if ctl.base == "hardened":
         return copy.deepcopy(sc["controller"])
@@ -157,6 +219,13 @@ def base_controller(ctl: Controller, airframe: str) -> dict:
         c["params"]["inertia"] = list(plant["inertia"])
         c["params"]["inertia_products"] = list(plant["inertia_products"])
         return c
+    if ctl.base == "pid":
+        c = quad_ftc.scenario({"name": "x", "controller": {"type": "pid"}})["controller"]
+        # The airframe's inertia (the derivative's J*) and hover authority (the output limit).
+        c["params"]["inertia"] = list(plant["inertia"])
+        c["params"]["inertia_products"] = list(plant["inertia_products"])
+        c["params"]["moment_limit"] = list(plant["moment_limit"])
+        return c
     raise ValueError(f"controller {ctl.name}: unknown base {ctl.base!r}")
 
 
@@ -169,7 +238,7 @@ def with_params(base: dict, ctl: Controller, values: dict) -> dict:
     return sc["controller"]
 
 
-def preset_controller(ctl: Controller, airframe: str, name: str) -> dict:
+def preset_controller(ctl: Controller, airframe, name: str) -> dict:
     """A comparison preset (the paper's gains, the hand-tuned gains) on this airframe."""
     c = base_controller(ctl, airframe)
     for k, v in ctl.presets[name].items():
@@ -190,17 +259,19 @@ def start_values(ctl: Controller, base: dict) -> dict:
     return out
 
 
-def training_specs(airframe: str, controllers: list[dict], labels: list[str],
+def training_specs(airframe, controllers: list[dict], labels: list[str],
                    seed: int) -> list[dict]:
-    """The training campaign: one campaign file per case over the given controllers."""
+    """The training campaign: one campaign file per case (in CASES order) over the given
+    controllers."""
+    af = airframe_cases(airframe)
     ctl = {"path": "controller", "name": "controller", "values": controllers,
            "labels": labels}
     common = {"seed": seed, "metrics": METRICS, "envelope": ENVELOPE, "part_size": 4096}
     specs = []
     for case in CASES:
-        s = {"name": f"train-{airframe}-{case}",
-             "description": f"tuner training case {case} on {airframe} (examples/tune_auto.py)",
-             "base": f"family-{airframe}-{case}", "factors": [ctl],
+        s = {"name": f"train-{af.name}-{case}",
+             "description": f"tuner training case {case} on {af.name} (examples/tune_auto.py)",
+             "base": af.bases[case], "factors": [ctl],
              "design": {"type": "grid"}, **common}
         if case.startswith("rotor"):
             loss = 1.0 - int(case[5:]) / 100.0
@@ -267,15 +338,13 @@ class Evaluator:
         self.runs += t.num_rows
         return t
 
-    def scores(self, airframe: str, controllers: list[dict], seed: int) -> list[dict]:
+    def scores(self, airframe, controllers: list[dict], seed: int) -> list[dict]:
         """Per controller: the score and the per-case mean scores."""
-        import quad_ftc
-
+        af = airframe_cases(airframe)
         labels = [f"c{k}" for k in range(len(controllers))]
         per = [{c: [] for c in CASES} for _ in controllers]
-        for spec in training_specs(airframe, controllers, labels, seed):
-            case = spec["name"].rsplit(f"{airframe}-", 1)[1]
-            horizon = quad_ftc.scenario(spec["base"])["duration"]
+        for case, spec in zip(CASES, training_specs(af, controllers, labels, seed)):
+            horizon = af.scenarios[case]["duration"]
             for row in self.table(spec).to_pylist():
                 per[labels.index(row["controller"])][case].append(
                     run_score(case, row, horizon))
@@ -318,7 +387,10 @@ def sampler_for(seed: int, number: int, n_params: int):
 
 
 def config_of(args, ctl: Controller) -> dict:
-    return {"airframe": args.airframe, "controller": ctl.name, "seed": args.seed,
+    af = airframe_cases(args.airframe)
+    # A file is named by its content: an edited file is another study.
+    airframe = af.name if af.digest is None else {"name": af.name, "sha256": af.digest}
+    return {"airframe": airframe, "controller": ctl.name, "seed": args.seed,
             "space": [[p.name, list(p.paths), p.lo, p.hi, p.log] for p in ctl.space],
             "cases": CASES, "weights": WEIGHTS, "rms_target": RMS_TARGET,
             "envelope": ENVELOPE}
@@ -349,14 +421,15 @@ def tune(args, ctl: Controller, evaluator: Evaluator, log=sys.stderr):
     import optuna
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    base = base_controller(ctl, args.airframe)
+    af = airframe_cases(args.airframe)
+    base = base_controller(ctl, af)
     x0 = start_values(ctl, base)
     dists = distributions(ctl)
     pop = popsize(len(ctl.space))
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     storage = f"sqlite:///{out / 'study.db'}"
-    study = open_study(storage, f"{args.airframe}-{ctl.name}", config_of(args, ctl), args.resume)
+    study = open_study(storage, f"{af.name}-{ctl.name}", config_of(args, ctl), args.resume)
     start = time.perf_counter()
     done_at_start = None
     while True:
@@ -392,7 +465,7 @@ def tune(args, ctl: Controller, evaluator: Evaluator, log=sys.stderr):
                 t = study.ask(fixed_distributions=dists)
                 batch.append((t.number, dict(t.params)))
         controllers = [with_params(base, ctl, p) for _, p in batch]
-        res = evaluator.scores(args.airframe, controllers, args.seed)
+        res = evaluator.scores(af, controllers, args.seed)
         for (num, _), r in zip(batch, res):
             study.set_user_attr(f"cases:{num}", r["cases"])
             study.tell(num, r["score"])
@@ -402,7 +475,7 @@ def tune(args, ctl: Controller, evaluator: Evaluator, log=sys.stderr):
             dt = time.perf_counter() - start
             new = max(1, done - done_at_start)
             eta = (args.trials - done) * dt / new
-            print(f"tune {args.airframe}/{ctl.name}: trial {done}/{args.trials}, best "
+            print(f"tune {af.name}/{ctl.name}: trial {done}/{args.trials}, best "
                   f"{best.value:.4g} (trial {best.number}), {evaluator.runs} runs, "
                   f"{evaluator.runs / max(dt, 1e-9):.0f} runs/s, ETA {eta:.0f} s",
                   file=log, flush=True)
@@ -463,11 +536,12 @@ def write_outputs(args, ctl: Controller, study, log=sys.stderr) -> dict:
     import optuna
 
     out = Path(args.out)
-    base = base_controller(ctl, args.airframe)
+    af = airframe_cases(args.airframe)
+    base = base_controller(ctl, af)
     best = best_of(study)
     tuned = with_params(base, ctl, best.params)
     default = study.trials[0]
-    summary = {"airframe": args.airframe, "controller": ctl.name, "seed": args.seed,
+    summary = {"airframe": af.name, "airframe_source": af.source, "controller": ctl.name, "seed": args.seed,
                "trials": len(study.trials), "best_trial": best.number,
                "best_score": best.value, "default_score": default.value,
                "params": {p.name: best.params[p.name] for p in ctl.space},
@@ -475,10 +549,10 @@ def write_outputs(args, ctl: Controller, study, log=sys.stderr) -> dict:
     (out / "tuned-scenario.json").write_text(json.dumps({"controller": tuned}, indent=2) + "\n")
     sv = fmu_start_values(tuned)
     (out / "fmu-start-values.json").write_text(json.dumps({ctl.fmu: sv}, indent=2) + "\n")
-    (out / "tuned.ssv").write_text(ssv_text(ctl.fmu, sv, f"{args.airframe}-{ctl.name}-tuned"))
+    (out / "tuned.ssv").write_text(ssv_text(ctl.fmu, sv, f"{af.name}-{ctl.name}-tuned"))
     (out / "training").mkdir(exist_ok=True)
-    for s in training_specs(args.airframe, [base, tuned], ["default", "tuned"], args.seed):
-        case = s["name"][len(f"train-{args.airframe}-"):]
+    for case, s in zip(CASES, training_specs(af, [base, tuned], ["default", "tuned"],
+                                             args.seed)):
         (out / "training" / f"{case}.json").write_text(json.dumps(s, indent=2) + "\n")
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     import matplotlib
@@ -492,7 +566,7 @@ def write_outputs(args, ctl: Controller, study, log=sys.stderr) -> dict:
         warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
         ax = optuna.visualization.matplotlib.plot_optimization_history(study)
     ax.set_yscale("log")
-    ax.set_title(f"{args.airframe} / {ctl.name}: optimisation history")
+    ax.set_title(f"{af.name} / {ctl.name}: optimisation history")
     ax.figure.savefig(out / "history.png", dpi=90, bbox_inches="tight")
     plt.close(ax.figure)
     rows = "\n".join(f"| {p.name} | {x0:.6g} | {best.params[p.name]:.6g} | "
@@ -500,7 +574,7 @@ def write_outputs(args, ctl: Controller, study, log=sys.stderr) -> dict:
                      for p, x0 in zip(ctl.space, start_values(ctl, base).values()))
     dc, bc = study.user_attrs["cases:0"], study.user_attrs[f"cases:{best.number}"]
     cases = "\n".join(f"| {c} | {dc[c]:.4g} | {bc[c]:.4g} |" for c in CASES)
-    (out / "report.md").write_text(f"""# Tuning {ctl.name} on {args.airframe}
+    (out / "report.md").write_text(f"""# Tuning {ctl.name} on {af.name}
 
 CMA-ES (Optuna CmaEsSampler, population {popsize(len(ctl.space))}), seed {args.seed},
 {len(study.trials)} trials; best trial {best.number}. Score (lower is better; weights in
@@ -520,7 +594,7 @@ Replay a training case: `ftc campaign training/rotor30.json --out runs-rotor30` 
 and the tuned controller). Files: tuned-scenario.json, fmu-start-values.json, tuned.ssv.
 """)
     if not args.quiet:
-        print(f"tune {args.airframe}/{ctl.name}: best {best.value:.4g} (trial {best.number}; "
+        print(f"tune {af.name}/{ctl.name}: best {best.value:.4g} (trial {best.number}; "
               f"default {default.value:.4g}) -> {out}", file=log)
     return summary
 
@@ -539,8 +613,9 @@ def make_client(args):
 
 def parse_args(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--airframe", required=True, choices=AIRFRAMES,
-                    help="family airframe (its family-<airframe>-* presets are the cases)")
+    ap.add_argument("--airframe", required=True,
+                    help="an airframe file (JSON, as examples/airframes/*.json) or a family "
+                         f"airframe's name ({', '.join(AIRFRAMES)})")
     ap.add_argument("--controller", required=True, choices=sorted(CONTROLLERS))
     ap.add_argument("--trials", type=int, default=60, help="budget: trials (default 60)")
     ap.add_argument("--seed", type=int, default=0)
@@ -558,6 +633,14 @@ def parse_args(argv=None):
         ap.error(f"--threads {args.threads}: allowed 1 or more")
     if args.dask_workers is not None and args.dask_workers < 1:
         ap.error(f"--dask-workers {args.dask_workers}: allowed 1 or more")
+    if args.airframe not in AIRFRAMES or Path(args.airframe).is_file():
+        if not Path(args.airframe).is_file():
+            ap.error(f"--airframe {args.airframe}: no such file; give an airframe file (JSON) "
+                     f"or one of {', '.join(AIRFRAMES)}")
+        try:
+            airframe_cases(args.airframe)
+        except ValueError as e:  # the core's message names the field's JSON path
+            ap.error(f"--airframe {args.airframe}: {e}")
     return args
 
 

@@ -391,7 +391,12 @@ fn splitmix64(seed: u64) -> u64 {
 /// The pseudo-random rotor fault of an airframe: rotor index 0–3 and onset time in
 /// [3, 7) s (after the 2 s transient, before the 8 s reference switch ends the window).
 pub fn family_rotor_fault(a: Airframe) -> (usize, f64) {
-    let r = splitmix64(family_seed(a));
+    rotor_fault_from(family_seed(a))
+}
+
+/// The rotor fault drawn from `seed`: rotor 0–3, onset in [3, 7) s (ms resolution).
+fn rotor_fault_from(seed: u64) -> (usize, f64) {
+    let r = splitmix64(seed);
     let rotor = (r & 3) as usize;
     let u = (r >> 11) as f64 / (1u64 << 53) as f64;
     (rotor, 3.0 + crate::math::round(4000.0 * u) / 1000.0)
@@ -451,69 +456,94 @@ fn family_airframe(a: Airframe) -> Result<(PlantParams, [f64; 3], [f64; 3]), Air
 fn family_presets() -> Vec<Scenario> {
     let mut v = Vec::new();
     for a in Airframe::ALL {
-        let id = a.id();
         // A checked-in file that does not load leaves its presets out (tests/family.rs
         // counts them).
-        let Ok((airframe_plant, inertia, limit)) = family_airframe(a) else { continue };
-        let mut params = FtcParams {
-            actuator_time_constant: airframe_plant.rotors.time_constant,
-            ..FtcParams::hardened(inertia, limit)
-        };
-        params.hardened.allocation_limit = true;
-        let c = ftc(params);
-        let d = family_disturbance_for(limit);
-        let plant = PlantParams { disturbance: d, ..airframe_plant };
-        let dist = format!(
-            "disturbance {:.3e}, {:.3e}, {:.3e} N·m",
-            d.amplitude[0] * d.scale,
-            d.amplitude[1] * d.scale,
-            d.amplitude[2] * d.scale
-        );
-        let mk = |scenario: &str, description: String, plant: PlantParams| Scenario {
-            name: format!("family-{id}-{scenario}"),
-            description,
-            duration: FAMILY_DURATION,
-            step: 0.001,
-            transient: 2.0,
-            plant,
-            controller: c,
-            reference: ReferenceProfile::paper(),
-        };
-        v.push(mk("nominal", format!("{id}, hardened FTC, rotor-level, no fault, {dist}"), plant));
-        let (rotor, t) = family_rotor_fault(a);
-        for loss in [30u32, 50] {
-            let mut p = plant;
-            p.rotors.effectiveness[rotor] = 1.0 - f64::from(loss) / 100.0;
-            p.rotors.effectiveness_time[rotor] = t;
-            v.push(mk(
-                &format!("rotor{loss}"),
-                format!(
-                    "{id}, hardened FTC, rotor {} loses {loss} % of its thrust at {t} s \
-                     (seeded draw), {dist}",
-                    rotor + 1
-                ),
-                p,
-            ));
-        }
-        let dx = family_com_shift(a);
-        v.push(mk(
-            "com-shift",
-            format!(
-                "{id}, hardened FTC, CoM shift Δx = {:.2} mm at 5 s (Case 2's 4.5 cm × arm / \
-                 lee's arm), {dist}",
-                dx * 1000.0
-            ),
-            PlantParams { com_offset: [dx, 0.0, 0.0], com_offset_time: 5.0, ..plant },
-        ));
-        let mut s = mk(
-            "roll-step",
-            format!("{id}, hardened FTC, 0.087 rad roll step at 1 s, no fault, no disturbance"),
-            PlantParams { initial_attitude: [0.0; 3], ..airframe_plant },
-        );
-        s.duration = 4.0;
-        s.reference = roll_step_reference();
-        v.push(s);
+        let Ok(airframe) = family_airframe(a) else { continue };
+        v.extend(presets_for(a.id(), airframe, family_rotor_fault(a), family_com_shift(a)));
     }
+    v
+}
+
+/// The five family scenarios ([`FAMILY_SCENARIOS`], named `family-<name>-<scenario>`) for
+/// any airframe file: the family recipe applied to the file's plant. The rotor fault is a
+/// seeded draw from the name (rotor 0–3, onset in [3, 7) s), the CoM shift Case 2's offset
+/// scaled by the file's arm length over `lee`'s.
+pub fn airframe_presets(spec: &AirframeSpec) -> Result<Vec<Scenario>, AirframeError> {
+    let plant = spec.plant_params()?;
+    let dx = CASE2_OFFSET * plant.rotors.arm_length / Airframe::Lee.rotors().arm_length;
+    // FNV-1a of the name: a fixed, platform-independent seed for the fault draw.
+    let seed = spec.name.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    });
+    let airframe = (plant, spec.inertia()?, spec.moment_authority()?);
+    Ok(presets_for(&spec.name, airframe, rotor_fault_from(seed), dx))
+}
+
+/// The family recipe: the hardened law with the airframe's inertia, hover authority `limit`
+/// and motor time constant; disturbance [`FAMILY_DISTURBANCE_FRACTION`] of `limit`.
+fn presets_for(
+    id: &str,
+    (airframe_plant, inertia, limit): (PlantParams, [f64; 3], [f64; 3]),
+    (rotor, t): (usize, f64),
+    dx: f64,
+) -> Vec<Scenario> {
+    let mut v = Vec::new();
+    let mut params = FtcParams {
+        actuator_time_constant: airframe_plant.rotors.time_constant,
+        ..FtcParams::hardened(inertia, limit)
+    };
+    params.hardened.allocation_limit = true;
+    let c = ftc(params);
+    let d = family_disturbance_for(limit);
+    let plant = PlantParams { disturbance: d, ..airframe_plant };
+    let dist = format!(
+        "disturbance {:.3e}, {:.3e}, {:.3e} N·m",
+        d.amplitude[0] * d.scale,
+        d.amplitude[1] * d.scale,
+        d.amplitude[2] * d.scale
+    );
+    let mk = |scenario: &str, description: String, plant: PlantParams| Scenario {
+        name: format!("family-{id}-{scenario}"),
+        description,
+        duration: FAMILY_DURATION,
+        step: 0.001,
+        transient: 2.0,
+        plant,
+        controller: c,
+        reference: ReferenceProfile::paper(),
+    };
+    v.push(mk("nominal", format!("{id}, hardened FTC, rotor-level, no fault, {dist}"), plant));
+    for loss in [30u32, 50] {
+        let mut p = plant;
+        p.rotors.effectiveness[rotor] = 1.0 - f64::from(loss) / 100.0;
+        p.rotors.effectiveness_time[rotor] = t;
+        v.push(mk(
+            &format!("rotor{loss}"),
+            format!(
+                "{id}, hardened FTC, rotor {} loses {loss} % of its thrust at {t} s \
+                 (seeded draw), {dist}",
+                rotor + 1
+            ),
+            p,
+        ));
+    }
+    v.push(mk(
+        "com-shift",
+        format!(
+            "{id}, hardened FTC, CoM shift Δx = {:.2} mm at 5 s (Case 2's 4.5 cm × arm / \
+             lee's arm), {dist}",
+            dx * 1000.0
+        ),
+        PlantParams { com_offset: [dx, 0.0, 0.0], com_offset_time: 5.0, ..plant },
+    ));
+    let mut s = mk(
+        "roll-step",
+        format!("{id}, hardened FTC, 0.087 rad roll step at 1 s, no fault, no disturbance"),
+        PlantParams { initial_attitude: [0.0; 3], ..airframe_plant },
+    );
+    s.duration = 4.0;
+    s.reference = roll_step_reference();
+    v.push(s);
     v
 }
 

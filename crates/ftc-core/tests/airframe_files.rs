@@ -235,3 +235,36 @@ fn ssv_names_the_fmu_variables() {
     assert!(ssv.contains(r#"name="FtcController.nominal_inertia_x"><ssv:Real value="0.082"/>"#));
     assert!(ssv.contains(r#"name="QuadrotorPlant.motor_time_constant"><ssv:Real value="0.05"/>"#));
 }
+
+/// `airframe_presets` is the family recipe for any file: on a family file it gives that
+/// airframe's presets (the rotor faults aside, drawn from the name instead of the airframe's
+/// seed), and on an edited file the edited plant.
+#[test]
+fn airframe_presets_of_a_file_follow_the_family_recipe() {
+    use ftc_core::scenario::airframe_presets;
+    for a in Airframe::ALL {
+        let f = AirframeSpec::from_json(family_airframe_json(a)).unwrap();
+        let got = airframe_presets(&f).unwrap();
+        assert_eq!(got.len(), FAMILY_SCENARIOS.len());
+        for (s, p) in FAMILY_SCENARIOS.iter().zip(&got) {
+            let want = resolve_preset(&format!("family-{}-{s}", a.id())).unwrap().remove(0);
+            assert_eq!(p.name, want.name);
+            if s.starts_with("rotor") {
+                let lost: Vec<_> =
+                    p.plant.rotors.effectiveness.iter().filter(|e| **e < 1.0).collect();
+                assert_eq!(lost.len(), 1, "{}", p.name);
+                assert_eq!(p.controller, want.controller);
+                continue;
+            }
+            assert_eq!(format!("{p:?}"), format!("{want:?}"), "{}", p.name);
+        }
+    }
+    let text = family_airframe_json(Airframe::Iris).replace("\"iris\"", "\"my-quad\"");
+    let text = text.replace("\"value\": 1.52", "\"value\": 1.7");
+    let got = airframe_presets(&AirframeSpec::from_json(&text).unwrap()).unwrap();
+    assert_eq!(got[0].name, "family-my-quad-nominal");
+    assert_eq!(got[0].plant.mass, 1.7);
+    let bad = text.replace("\"value\": 1.7", "\"value\": -1.7");
+    let e = AirframeSpec::from_json(&bad).and_then(|f| airframe_presets(&f)).unwrap_err();
+    assert_eq!(e.path, "mass.value", "{e}");
+}

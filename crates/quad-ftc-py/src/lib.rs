@@ -116,6 +116,15 @@ fn scenario_json(scenario: &Bound<'_, PyAny>) -> PyResult<String> {
     Ok(parse_scenario(scenario)?.to_json())
 }
 
+/// airframe_presets_json(text) -> str: the five family scenarios of an airframe file's JSON
+/// text (`family-<name>-nominal` …), as a JSON array.
+#[pyfunction]
+fn airframe_presets_json(text: &str) -> PyResult<String> {
+    let spec = ftc_core::airframe_file::AirframeSpec::from_json(text).map_err(err)?;
+    let v = ftc_core::scenario::airframe_presets(&spec).map_err(err)?;
+    serde_json::to_string(&v).map_err(err)
+}
+
 /// registry_json() -> str: every parameter's name, FMU names, scenario paths, unit and range
 /// (`ftc registry`).
 #[pyfunction]
@@ -401,6 +410,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(campaign_size, m)?)?;
     m.add_function(wrap_pyfunction!(scenario_json, m)?)?;
     m.add_function(wrap_pyfunction!(registry_json, m)?)?;
+    m.add_function(wrap_pyfunction!(airframe_presets_json, m)?)?;
     m.add_class::<Ftc>()?;
     m.add_class::<SmcNdo>()?;
     m.add_class::<Pid>()?;

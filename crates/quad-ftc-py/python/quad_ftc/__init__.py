@@ -25,6 +25,7 @@ from ._native import (  # noqa: F401  (re-exported)
     QuadFtcError,
     Reference,
     SmcNdo,
+    airframe_presets_json,
     campaign_parquet,
     campaign_size,
     registry_json,
@@ -40,6 +41,8 @@ __all__ = [
     "QuadFtcError",
     "Reference",
     "SmcNdo",
+    "airframe_presets",
+    "airframe_presets_json",
     "campaign",
     "campaign_parquet",
     "campaign_size",
@@ -63,6 +66,14 @@ def scenario(spec: str | os.PathLike | Mapping[str, Any]) -> dict:
     """The scenario (preset name, file, JSON text or dict) with every default filled in, as
     ``ftc show`` prints it."""
     return json.loads(scenario_json(_spec_arg(spec)))
+
+
+def airframe_presets(airframe: str | os.PathLike) -> list[dict]:
+    """The five family scenarios (nominal, rotor30, rotor50, com-shift, roll-step) of an
+    airframe file, named ``family-<name>-<scenario>``, with every default filled in."""
+    with open(airframe, encoding="utf-8") as f:
+        text = f.read()
+    return json.loads(airframe_presets_json(text))
 
 
 def registry() -> dict:

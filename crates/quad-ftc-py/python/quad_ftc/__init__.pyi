@@ -7,9 +7,12 @@ import pyarrow
 
 from ._native import (CHANNELS as CHANNELS, Ftc as Ftc, Pid as Pid, Plant as Plant,
                       QuadFtcError as QuadFtcError, Reference as Reference, SmcNdo as SmcNdo,
+                      airframe_presets_json as airframe_presets_json,
                       campaign_parquet as campaign_parquet, campaign_size as campaign_size,
                       registry_json as registry_json, scenario_json as scenario_json,
                       simulate as simulate)
+
+def airframe_presets(airframe: str | os.PathLike[str]) -> list[dict[str, Any]]: ...
 
 def registry() -> dict[str, Any]: ...
 

@@ -21,6 +21,9 @@ def campaign_parquet(spec: str | Mapping[str, Any], index: int = 0, count: int =
 def scenario_json(scenario: str | Mapping[str, Any]) -> str:
     """The scenario with every default filled in, as JSON text (``ftc show``)."""
 
+def airframe_presets_json(text: str) -> str:
+    """The five family scenarios of an airframe file's JSON text, as a JSON array."""
+
 def registry_json() -> str:
     """Every parameter's names, scenario paths, unit and range, as JSON (``ftc registry``)."""
 
