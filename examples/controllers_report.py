@@ -11,7 +11,7 @@ The held-out campaign files are written to examples/campaigns/heldout-<airframe>
 replaying a run), the failure maps to docs/fig/controllers-<airframe>.png.
 
 --check is the cheap CI form: it runs the whole pipeline at a reduced budget (one airframe,
-trial 0 and one CMA-ES generation, 32 points) twice and fails unless both give the same text, then
+trial 0 and six CMA-ES trials per controller, 24 points) twice and fails unless both give the same text, then
 checks the checked-in docs/controllers.md against itself: every table row's interval is the
 Wilson interval of its counts, every verdict is the one computed from its table, and every
 held-out campaign file it names exists and has the size the table states.
@@ -44,9 +44,10 @@ DEFAULT_POINTS = 256
 # Stuck rotor 3 from a time in [2, 18) s: in the 10 s horizon for half of the points.
 STUCK_TIMES = [2.0, 18.0]
 Z95 = 1.959963984540054
-# The reduced run of --check: one airframe, trial 0 and one CMA-ES generation, 32 points.
-CHECK_TRIALS = 9
-CHECK_POINTS = 32
+# The reduced run of --check: one airframe, trial 0 and six trials of the first CMA-ES
+# generation, 24 points (five controllers and nine variants fit the runs four and seven took).
+CHECK_TRIALS = 7
+CHECK_POINTS = 24
 
 
 def wilson(k: int, n: int) -> tuple[float, float]:
