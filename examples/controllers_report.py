@@ -388,7 +388,7 @@ def method_text(trials: int, points: int) -> list[str]:
         "after the 8 s step (s; 2 s = not settled), all over the feasible runs that held.",
         "- Compared with the tuned controllers: the paper's gains (`ftc paper`, `smc_ndo paper`; "
         "SMC+NDO with the airframe's inertia as its model), the hand-tuned presets "
-        "(`ftc tuned-preset`, `smc_ndo tuned-preset`: `FtcParams::tuned`, `SmcNdoParams::tuned`) "
+        "(`ftc tuned-preset`, `smc_ndo tuned-preset`: `FtcParams::tuned`, `SmcNdoParams::tuned`), "
         "the hardened law's own airframe defaults (`ftc_hardened hardened-preset`, the "
         "family presets' controller) and the PX4-style PID's defaults (`pid default`: "
         "`PidParams::from_bandwidth` at 40 rad/s — K_att 10, K_p 40, K_i 400, K_d 0.1, "
