@@ -16,6 +16,7 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 
 import ftc_plots
+import report_second_pass
 from ftc_results import AXES, CHANNELS, boundary, fmt, metrics, preset, simulate, simulate_native, variant
 
 OFFSETS = ["dx-m4cm", "dx-m1cm", "dx-p3cm", "dx-p4.5cm"]
@@ -320,6 +321,7 @@ def run(img_dir, duration, log, workers=2, backend="native"):
     res["repairs"] = repair_runs(log, workers)
     res["gain_scaling"] = gain_scaling_rows(log, workers)
     res["trade_off"] = trade_off_rows(log, workers)
+    res["second"] = report_second_pass.run(log, workers)
     # Figures: Case 1 roll and yaw of both laws; Case 2 attitude; the long run's χ and ĥ.
     c1 = {"paper": [], "hardened": []}
     for o in OFFSETS:
@@ -512,6 +514,7 @@ def section(res, rel):
         f"{af} {fmt(gs[af][True][1])} / {fmt(gs[af][False][1])} rad" for af in AIRFRAMES)
         + ", with / without): the cost is a command that chatters between its limits, which RMS does not see.", ""]
     L += trade_off_text(res["trade_off"])
+    L += report_second_pass.section(res["second"])
     if "hardened_long_run" in res["figs"]:
         L += [f"![χ and ĥ over {LONG_RUN:g} s]({rel}/{res['figs']['hardened_long_run'].name})", ""]
     return "\n".join(L)

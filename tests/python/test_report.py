@@ -122,6 +122,8 @@ def test_hardened_section_every_repair_breaks_its_target_without_it(report):
     repair has no effect or misses its own target)."""
     _, _, text = report
     lines = section(text, "## The hardened law")
+    # The second pass has its own tables (test_hardened_second_pass_is_computed below).
+    lines = lines[:lines.index(SECOND_PASS)]
     claims = [l for l in lines if re.match(r"\| [1-6]\. ", l)]
     assert len(claims) == 6
     family = [l for l in lines if l.startswith("| `family-")]
@@ -140,5 +142,35 @@ def test_hardened_section_every_repair_breaks_its_target_without_it(report):
     # still move). Any other row must break without its repair; these three must say so.
     known = {"nussbaum_start": "| **no effect shown** |", "gain_scaling": "| **no effect shown** |",
              "chi_dead_zone": "| **target not met with it** |"}
+    for key, l in rows.items():
+        assert l.rstrip().endswith(known.get(key, "| breaks without it |")), f"{key}: {l}"
+
+
+SECOND_PASS = "### Second pass: defaults, motor lag, shaping, governor, observer"
+
+
+def test_hardened_second_pass_is_computed(report):
+    """The second pass of the hardened section (examples/report_second_pass.py): the Case 2
+    table against the tuned SMC+NDO, the authority budget of the 20 family scenarios with a
+    verdict each, the motor-lag sweep (4 airframes × 5 time constants) and one computed
+    ablation row per second-pass repair."""
+    _, _, text = report
+    lines = section(text, "## The hardened law")
+    lines = lines[lines.index(SECOND_PASS):]
+    case2 = [l for l in lines if re.match(r"\| (hardened, every repair|tuned SMC\+NDO|paper's law) \|", l)]
+    assert len(case2) == 3, case2
+    budget = [l for l in lines if l.startswith("| `family-")]
+    assert len(budget) == 20
+    assert all(re.search(r"\| (feasible|infeasible|trim only)[^|]* \|$", l.rstrip()) for l in budget), budget
+    # Only the Crazyflie's half rotor loss lacks a trim (tests/family.rs computes the same).
+    assert [l.split("`")[1] for l in budget if "infeasible" in l] == ["family-crazyflie-rotor50"]
+    lag = [l for l in lines if re.match(r"\| (crazyflie|small|iris|lee) \| [0-9.]+ \|", l)]
+    assert len(lag) == 20
+    rows = {m.group(1): l for l in lines if (m := re.match(r"\| [^|]*\(`([a-z_]+)`\) \|", l))}
+    assert set(rows) == {"actuator_bandwidth", "allocation_limit", "gain_return", "reference_shaping",
+                         "reference_governor", "disturbance_observer"}, sorted(rows)
+    # Open finding, stated rather than hidden: the observer halves Case 2's RMS but leaves it
+    # above 1.2 times the tuned SMC+NDO's. Every other second-pass repair must break its target.
+    known = {"disturbance_observer": "| **target not met with it** |"}
     for key, l in rows.items():
         assert l.rstrip().endswith(known.get(key, "| breaks without it |")), f"{key}: {l}"
