@@ -297,3 +297,59 @@ fn gamma_hat_stays_non_negative_critic_projection() {
     let off = min_gamma(false);
     assert!(off < -0.02, "without the projection Γ̂ should go negative: {off}");
 }
+
+/// A rigid body J₀ω̇ = b τ, γ̇ = ω (small angles) with the sign b of the control direction,
+/// flown by `p` from γ(0) = 0.1 rad on every axis for `seconds`. Returns the smallest and
+/// largest N(χᵢ) seen and max |γᵢ| over the last second.
+fn fly_direction(p: FtcParams, b: f64, seconds: f64) -> (f64, f64, f64) {
+    let (dt, j) = (0.001, p.nominal_inertia);
+    let mut c = Ftc::new(p).unwrap();
+    let (mut gamma, mut omega) = ([0.1; 3], [0.0; 3]);
+    let (mut lo, mut hi, mut last) = (f64::MAX, f64::MIN, 0.0_f64);
+    let n = (seconds / dt) as usize;
+    for k in 0..n {
+        let m = Measurement { attitude: gamma, rates: omega };
+        let tau = c.update(&m, &Reference::default(), dt).unwrap().to_array();
+        for i in 0..3 {
+            omega[i] += b * tau[i] / j[i] * dt;
+            gamma[i] += omega[i] * dt;
+        }
+        for g in c.status().nussbaum_gain {
+            lo = lo.min(g);
+            hi = hi.max(g);
+        }
+        if k + 1000 >= n {
+            last = gamma.iter().fold(last, |w, g| w.max(g.abs()));
+        }
+        if !gamma.iter().all(|g| g.is_finite() && g.abs() < 1e3) {
+            return (lo, hi, f64::INFINITY);
+        }
+    }
+    (lo, hi, last)
+}
+
+/// Guards `nussbaum_lobe` against a reversed control direction (b = −1): the hardened law
+/// keeps N(χ) on the first lobe, in [nominal_gain, ceiling], so it never turns the command
+/// round (it assumes the direction the vehicle's allocation gives, b = +1, which it
+/// regulates). Without the lobe, the paper's Nussbaum search drives N negative on the same
+/// reversed plant. Anti-windup, the dead zone and the σ-return are off, so only the lobe
+/// can stop χ.
+#[test]
+fn reversed_control_direction_nussbaum_lobe() {
+    let mut p = FtcParams::hardened([0.082, 0.0845, 0.1377], [20.0; 3]);
+    // Only the lobe may stop χ: nothing holds it at the limit, in the dead zone or pulls it back.
+    p.hardened.anti_windup = false;
+    p.hardened.chi_dead_zone = false;
+    p.hardened.gain_return = false;
+    let top = p.gain_ceilings().iter().fold(0.0_f64, |a, b| a.max(*b));
+    let (lo, hi, end) = fly_direction(p, 1.0, 10.0);
+    eprintln!("b = +1: N in [{lo}, {hi}], last |γ| {end}");
+    assert!(end < 0.01, "b = +1 should be regulated: {end}");
+    let (lo, hi, end) = fly_direction(p, -1.0, 10.0);
+    eprintln!("b = -1, lobe: N in [{lo}, {hi}], last |γ| {end}");
+    assert!(lo >= p.hardened.nominal_gain - 1e-9 && hi <= top + 1e-9, "[{lo}, {hi}], top {top}");
+    p.hardened.nussbaum_lobe = false;
+    let (lo, hi, end) = fly_direction(p, -1.0, 10.0);
+    eprintln!("b = -1, no lobe: N in [{lo}, {hi}], last |γ| {end}");
+    assert!(lo < 0.0, "without the lobe N should change sign on a reversed plant: {lo}");
+}
