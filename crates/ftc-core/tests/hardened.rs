@@ -310,9 +310,9 @@ fn fly_direction(p: FtcParams, b: f64, seconds: f64) -> (f64, f64, f64) {
     for k in 0..n {
         let m = Measurement { attitude: gamma, rates: omega };
         let tau = c.update(&m, &Reference::default(), dt).unwrap().to_array();
-        for i in 0..3 {
-            omega[i] += b * tau[i] / j[i] * dt;
-            gamma[i] += omega[i] * dt;
+        for ((w, g), (t, j)) in omega.iter_mut().zip(gamma.iter_mut()).zip(tau.iter().zip(j)) {
+            *w += b * t / j * dt;
+            *g += *w * dt;
         }
         for g in c.status().nussbaum_gain {
             lo = lo.min(g);
