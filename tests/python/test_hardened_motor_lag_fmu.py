@@ -23,7 +23,10 @@ from conftest import ROOT, fmu_path
 from cosim import CoSim
 from test_hardened_fmu import start_values
 
-AIRFRAMES = ["crazyflie", "small", "iris", "lee"]
+# Through the FMUs: the two airframes whose loop the motor lag limits (with the lag ceiling on
+# the rate gain removed, small and lee at 80 ms were the runs pinned at the limit). The native
+# motor-lag sweep in docs/results.md covers all four airframes from 5 to 80 ms.
+AIRFRAMES = ["small", "lee"]
 MOTORS = [0.05, 0.08]  # s
 PINNED = 0.05  # the targets' threshold: at the limit more than 5 % of the time is pinned
 AT_LIMIT = 0.999  # |τᵢ| ≥ 0.999 uᵢ counts as at the limit (the examples' measure)
