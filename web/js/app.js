@@ -90,7 +90,9 @@ function start() {
     const smcRef = presetObject(`${fam}-case2-smc-ndo`).controller;
     refs = { ftcRef, smcRef, ownLaw: lawOf(scenario.controller) };
     const sc = currentScenarios();
-    ftcDefaults = (currentScenarios('ftc').ftc.controller.params) ?? ftcRef.params;
+    // The FTC sliders show the main run's FTC gains, or the family's when it flies another law.
+    const main = currentScenarios('ftc').ftc.controller;
+    ftcDefaults = main.type === 'ftc' ? main.params : ftcRef.params;
     runs.ftc = sc.ftc ? new Run(sc.ftc) : null;
     runs.smc = sc.smc ? new Run(sc.smc) : null;
   } catch (e) {
@@ -367,7 +369,8 @@ function updateMetrics() {
   if (runs.ftc) d.law = lawOf(runs.ftc.controller());
   if (ms.length > 1) put('smc-', ms[1][1]);
   d.finished = String(allFinished());
-  const mainLabel = runs.ftc ? (runs.ftc.kind === 'ftc' ? `FTC, ${lawOf(runs.ftc.controller())} law` : runs.ftc.kind) : '';
+  const KIND = { pid: 'PID (PX4-style)', smc_ndo: 'SMC+NDO' };
+  const mainLabel = runs.ftc ? (runs.ftc.kind === 'ftc' ? `FTC, ${lawOf(runs.ftc.controller())} law` : KIND[runs.ftc.kind] ?? runs.ftc.kind) : '';
   const head = ms.map(([k]) => `<th scope="col">${k === 'ftc' ? mainLabel : 'SMC+NDO'}</th>`).join('');
   const row = (label, f) => `<tr><th scope="row">${label}</th>${ms.map(([, m]) => `<td>${f(m)}</td>`).join('')}</tr>`;
   const rows = [];
@@ -469,6 +472,7 @@ function buildControls() {
     ['Paper: the article’s law and gains, Cases 1 and 2', 'paper'],
     ['Tuned: the paper’s law, our tuned gains', 'tuned'],
     ['Hardened: the law with the engineering repairs', 'hardened'],
+    ['PID: the PX4-style cascaded baseline, default gains', 'pid'],
     ['Family: four airframes, rotor-level, hardened law', 'family'],
   ].map(([label, g]) => [label, (n) => presetGroup(n) === g]);
   for (const [label, test] of groups) {

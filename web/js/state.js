@@ -149,20 +149,21 @@ export function family(name) {
   return name.startsWith('tuned-') ? 'tuned' : 'paper';
 }
 
-/** What a preset shows, for the grouped preset list: `paper`, `tuned`, `hardened`, `family`. */
+/** What a preset shows, for the grouped preset list: `paper`, `tuned`, `hardened`, `pid`,
+ * `family`. */
 export function presetGroup(name) {
-  for (const g of ['paper', 'tuned', 'hardened', 'family']) if (name.startsWith(g + '-')) return g;
+  for (const g of ['paper', 'tuned', 'hardened', 'pid', 'family']) if (name.startsWith(g + '-')) return g;
   return null;
 }
 
 /** The preset to switch to when the airframe selector changes: the same scenario on the
  * other airframe for a family preset; otherwise the family's rotor-fault scenario, or back
- * to Case 1 on the paper's plant (the hardened one when the hardened law is selected). */
+ * to Case 1 on the paper's plant (the hardened or PID one when that law is selected). */
 export function presetForAirframe(current, airframe, law, knownPresets) {
   if (current === FREE) return FREE;
   const m = /^family-[a-z0-9]+-(.+)$/.exec(current);
   if (airframe === PAPER_PLANT) {
-    const p = law === 'hardened' ? 'hardened-case1-dx-m4cm' : 'paper-case1-dx-m4cm';
+    const p = law === 'hardened' || law === 'pid' ? `${law}-case1-dx-m4cm` : 'paper-case1-dx-m4cm';
     return m ? p : current;
   }
   const want = `family-${airframe}-${m ? m[1] : 'rotor30'}`;

@@ -7,7 +7,7 @@ import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, statSync } fr
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { openSite } from '../bench/browser.mjs';
-import { ROOT, SITE, requireSite, nativeRun, parseCsv, campaignRowsNative } from './native.mjs';
+import { ROOT, SITE, requireSite, nativeRun, nativeRunScenario, nativeShow, campaignScenarioNative, parseCsv, campaignRowsNative } from './native.mjs';
 
 const ARTIFACTS = join(ROOT, 'target', 'web-test');
 let site;
@@ -80,6 +80,89 @@ test('selecting the hardened law runs the core’s hardened controller: the numb
   ['Roll', 'Pitch', 'Yaw'].forEach((a, i) => assert.equal(Number(r[`rms${a}`]), hardened.rms_error[i], `RMS ${a}`));
   assert.equal(Number(r.atLimitRoll), hardened.time_at_limit[0]);
   assert.equal(Number(r.tvRoll), hardened.command_variation[0]);
+  await page.close();
+});
+
+/** The law of a campaign spec's base controller. */
+function lawOfSpec(spec) {
+  const c = spec.base?.controller ?? spec.scenario?.controller;
+  return c?.type === 'ftc' ? (c.params?.law ?? 'paper') : c?.type;
+}
+
+/** Every figure of the metrics table equals the native summary's, exactly. */
+function sameMetrics(d, s, what) {
+  ['Roll', 'Pitch', 'Yaw'].forEach((a, i) => {
+    assert.equal(Number(d[`rms${a}`]), s.rms_error[i], `${what}: RMS ${a}`);
+    assert.equal(Number(d[`max${a}`]), s.max_error[i], `${what}: max ${a}`);
+    assert.equal(Number(d[`atLimit${a}`]), s.time_at_limit[i], `${what}: at limit ${a}`);
+    assert.equal(Number(d[`tv${a}`]), s.command_variation[i], `${what}: TV ${a}`);
+  });
+}
+
+test('the law selector offers the core’s PID, which runs live and equals the native PID runs', async () => {
+  const pid = nativeRun('pid-case1-dx-m4cm').summary;
+  const page = await open('#preset=paper-case1-dx-m4cm&mode=ftc&speed=10');
+  assert.deepEqual(await page.$$eval('#law option', (els) => els.map((e) => e.value)), ['paper', 'hardened', 'pid']);
+  await waitTime(page, 2);
+  await page.click('#run-toggle');
+  await page.waitForSelector('#status[data-state="paused"]');
+  const tSwitch = await simTime(page);
+  await page.selectOption('#law', 'pid');
+  assert.match(page.url(), /law=pid/);
+  assert.match(await page.textContent('#events'), /law → pid/);
+  assert.match(await page.textContent('#law-description'), /PID/);
+  await page.click('#run-toggle');
+  await page.check('input[name=speed][value=max]');
+  await finished(page);
+  const d = await metrics(page);
+  assert.equal(d.controller, 'pid');
+  assert.equal(d.law, 'pid');
+  assert.match(await page.textContent('#metrics thead'), /PID/);
+  const run = parseCsv(readFileSync(await download(page, '#export-csv'), 'utf8'));
+  const native = nativeRun('paper-case1-dx-m4cm').columns;
+  assert.equal(firstDifference(run, native, ['Mx_cmd', 'My_cmd', 'Mz_cmd']), Math.round(tSwitch / 0.001), 'the command changes at the switch');
+  // Reset flies the PID from t = 0: the core's preset pid-case1, bit for bit.
+  await page.click('#reset');
+  await finished(page);
+  sameMetrics(await metrics(page), pid, 'pid-case1-dx-m4cm');
+  // On a family airframe the PID takes that airframe's J* and moment authority: the native
+  // run of a scenario naming the airframe file with a default PID.
+  const preset = 'family-iris-nominal';
+  const base = nativeShow(preset);
+  const onIris = nativeRunScenario({ ...base, name: 'iris-pid', airframe: join(ROOT, 'examples', 'airframes', 'iris.json'), controller: { type: 'pid' } }).summary;
+  const fam = await open(`#preset=${preset}&law=pid&mode=ftc&speed=max`);
+  await finished(fam);
+  assert.equal((await metrics(fam)).controller, 'pid');
+  sameMetrics(await metrics(fam), onIris, `${preset} with the PID`);
+  await fam.close();
+  await page.close();
+});
+
+test('the hardened law on a family airframe is the family’s: motor lag and allocation limit, as natively', async () => {
+  // A campaign of the paper's law on small, one run replayed, then the hardened law selected:
+  // the page builds the hardened controller for that plant (the run's own law is paper).
+  const page = await open('#preset=family-small-rotor30&law=paper&mode=ftc&speed=max&cruns=64');
+  await page.click('#campaign-start');
+  await page.waitForSelector('#campaign[data-done="true"]', { timeout: 300000 });
+  const specPath = await download(page, '#campaign-export-spec');
+  const id = 3;
+  const [x, y] = await page.evaluate((id) => window.ftcCampaignPanel.pointOf(id), id);
+  const box = await page.locator('#campaign-map').boundingBox();
+  await page.mouse.click(box.x + x, box.y + y);
+  await page.waitForFunction(() => /Replaying/.test(document.getElementById('preset-description').textContent));
+  const spec = JSON.parse(readFileSync(specPath, 'utf8'));
+  assert.equal(lawOfSpec(spec), 'paper', 'the campaign flies the paper law');
+  const replayed = Number(new RegExp(`${spec.name}-(\\d+)`).exec(await page.textContent('#preset-description'))[1]);
+  assert.equal(await page.inputValue('#law'), 'paper');
+  await page.selectOption('#law', 'hardened');
+  await page.click('#reset');
+  await finished(page);
+  const d = await metrics(page);
+  assert.equal(d.law, 'hardened');
+  // Natively: the same run's scenario flown by the law of the family presets of small.
+  const sc = campaignScenarioNative(specPath, replayed);
+  const want = nativeRunScenario({ ...sc, controller: nativeShow('family-small-nominal').controller }).summary;
+  sameMetrics(d, want, `run ${replayed}, hardened`);
   await page.close();
 });
 
@@ -283,6 +366,14 @@ test('the URL hash round-trips law, airframe and the campaign factors', async ()
   assert.equal(await again.inputValue('#campaign-y'), 'rotor1_time');
   assert.equal(await again.inputValue('#law'), 'hardened');
   assert.equal(decodeURIComponent(new URL(again.url()).hash), decodeURIComponent(link));
+  // The PID too, on an airframe.
+  const pidHash = '#preset=family-lee-rotor50&law=pid&airframe=lee&mode=ftc&speed=10&cx=rotor1_effectiveness:0.2:0.9&cy=rotor1_time:3:7&cruns=64';
+  const pidPage = await open(pidHash);
+  assert.equal(await pidPage.inputValue('#law'), 'pid');
+  assert.equal(await pidPage.inputValue('#airframe'), 'lee');
+  assert.equal((await metrics(pidPage)).controller, 'pid');
+  assert.equal(decodeURIComponent(new URL(pidPage.url()).hash), pidHash);
+  await pidPage.close();
   const bad = await open('#preset=paper-case1-dx-m4cm&airframe=iris&law=pd');
   const err = await bad.textContent('#error');
   assert.match(err, /airframe `iris` in the URL does not match preset `paper-case1-dx-m4cm`/);

@@ -1,6 +1,6 @@
 // Helpers shared by the tests: paths, the native CLI's run of a preset, CSV parsing.
 import { execFileSync } from 'node:child_process';
-import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -30,7 +30,7 @@ export function nativeRegistry() {
   return JSON.parse(execFileSync(CLI, ['registry'], { encoding: 'utf8' }));
 }
 
-/** Run a preset with the native CLI (built first, so it is never older than the core);
+/** Run a preset (or a scenario file) with the native CLI (built first, so it is never older than the core);
  * returns { columns: Map(name -> Float64Array), summary }. */
 export function nativeRun(preset) {
   buildCli();
@@ -40,6 +40,30 @@ export function nativeRun(preset) {
   try {
     execFileSync(CLI, ['simulate', preset, '--out', csv, '--summary', sum], { stdio: ['ignore', 'ignore', 'pipe'] });
     return { columns: parseCsv(readFileSync(csv, 'utf8')), summary: JSON.parse(readFileSync(sum, 'utf8')) };
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+}
+
+/** `ftc show PRESET`: the native core's scenario of a preset, as an object. */
+export function nativeShow(preset) {
+  buildCli();
+  return JSON.parse(execFileSync(CLI, ['show', preset], { encoding: 'utf8' }));
+}
+
+/** `ftc campaign SPEC --show ID`: the scenario of one campaign run, as an object. */
+export function campaignScenarioNative(specPath, id) {
+  buildCli();
+  return JSON.parse(execFileSync(CLI, ['campaign', specPath, '--show', String(id)], { encoding: 'utf8' }));
+}
+
+/** `ftc simulate` of a scenario object (written to a file first); as `nativeRun`. */
+export function nativeRunScenario(scenario) {
+  const dir = mkdtempSync(join(tmpdir(), 'ftc-scenario-'));
+  try {
+    const path = join(dir, 'scenario.json');
+    writeFileSync(path, JSON.stringify(scenario));
+    return nativeRun(path);
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }

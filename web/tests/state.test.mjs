@@ -160,11 +160,13 @@ test('presets are grouped by what they show and the airframe selector maps prese
   assert.equal(presetGroup('tuned-case1-dx-m1cm'), 'tuned');
   assert.equal(presetGroup('hardened-case1-dx-m4cm'), 'hardened');
   assert.equal(presetGroup('family-lee-rotor50'), 'family');
+  assert.equal(presetGroup('pid-case2'), 'pid');
   const names = ['family-small-rotor30', 'family-small-com-shift', 'family-iris-com-shift', 'family-iris-nominal'];
   assert.equal(presetForAirframe('family-small-com-shift', 'iris', 'hardened', names), 'family-iris-com-shift');
   assert.equal(presetForAirframe('paper-case1-dx-m4cm', 'small', 'paper', names), 'family-small-rotor30');
   assert.equal(presetForAirframe('family-small-com-shift', 'paper', 'hardened', names), 'hardened-case1-dx-m4cm');
   assert.equal(presetForAirframe('family-small-com-shift', 'paper', 'paper', names), 'paper-case1-dx-m4cm');
+  assert.equal(presetForAirframe('family-small-com-shift', 'paper', 'pid', names), 'pid-case1-dx-m4cm');
   assert.equal(presetForAirframe('free', 'iris', 'paper', names), 'free');
 });
 

@@ -315,7 +315,7 @@ pub fn presets() -> Vec<Scenario> {
         ));
     }
     let plant = PlantParams::default();
-    let h = FtcParams::hardened(plant.inertia, plant.moment_limit);
+    let h = hardened_for(&plant);
     for (dx, suffix) in CASE1_OFFSETS {
         v.push(base(
             format!("hardened-case1-{suffix}"),
@@ -336,7 +336,7 @@ pub fn presets() -> Vec<Scenario> {
         CASE2_OFFSET,
         ftc(FtcParams { constraint_enabled: false, ..h }),
     ));
-    let pid = ControllerParams::Pid { params: PidParams::default() };
+    let pid = ControllerParams::Pid { params: pid_for(&plant) };
     for (dx, suffix) in CASE1_OFFSETS {
         v.push(base(
             format!("pid-case1-{suffix}"),
@@ -439,10 +439,34 @@ pub fn family_airframe_json(a: Airframe) -> &'static str {
     }
 }
 
-/// A family airframe's plant, inertia and hover moment authority, from its file.
-fn family_airframe(a: Airframe) -> Result<(PlantParams, [f64; 3], [f64; 3]), AirframeError> {
-    let f = AirframeSpec::from_json(family_airframe_json(a))?;
-    Ok((f.plant_params()?, f.inertia()?, f.moment_authority()?))
+/// A family airframe's plant, from its file.
+fn family_airframe(a: Airframe) -> Result<PlantParams, AirframeError> {
+    AirframeSpec::from_json(family_airframe_json(a))?.plant_params()
+}
+
+/// The hardened law for a plant: gains from its nominal inertia J*, its moment limit, and on
+/// a rotor-level plant the motor time constant and the allocation-shaped limit (the law the
+/// family presets fly; on the paper's plant, the `hardened-*` presets' law).
+pub fn hardened_for(plant: &PlantParams) -> FtcParams {
+    let mut p = FtcParams::hardened(plant.inertia, plant.moment_limit);
+    if plant.rotor_level {
+        // The rate loop's bandwidth is capped by the motor lag; the rotors' authority is
+        // shared between the axes, so the limit is the allocation's (roll/pitch first).
+        p.actuator_time_constant = plant.rotors.time_constant;
+        p.hardened.allocation_limit = true;
+    }
+    p
+}
+
+/// The PID baseline for a plant: the default gains ([`PidParams::default`]) with its J* and
+/// moment limit, as a scenario naming an airframe file gets it.
+pub fn pid_for(plant: &PlantParams) -> PidParams {
+    PidParams {
+        inertia: plant.inertia,
+        inertia_products: plant.inertia_products,
+        moment_limit: plant.moment_limit,
+        ..PidParams::default()
+    }
 }
 
 /// The vehicle family: each airframe's rotor-level plant (from its file under
@@ -454,14 +478,10 @@ fn family_presets() -> Vec<Scenario> {
         let id = a.id();
         // A checked-in file that does not load leaves its presets out (tests/family.rs
         // counts them).
-        let Ok((airframe_plant, inertia, limit)) = family_airframe(a) else { continue };
-        let mut params = FtcParams {
-            actuator_time_constant: airframe_plant.rotors.time_constant,
-            ..FtcParams::hardened(inertia, limit)
-        };
-        params.hardened.allocation_limit = true;
-        let c = ftc(params);
-        let d = family_disturbance_for(limit);
+        let Ok(airframe_plant) = family_airframe(a) else { continue };
+        let c = ftc(hardened_for(&airframe_plant));
+        // The airframe's per-axis limit is its hover moment authority.
+        let d = family_disturbance_for(airframe_plant.moment_limit);
         let plant = PlantParams { disturbance: d, ..airframe_plant };
         let dist = format!(
             "disturbance {:.3e}, {:.3e}, {:.3e} N·m",
@@ -682,6 +702,21 @@ mod tests {
             {"no_actorr":true}}}}"#;
         let m = Scenario::from_json(text, "a.json").unwrap_err().to_string();
         assert!(m.contains("no_actorr") && m.contains("no_gamma_in_actor"), "{m}");
+    }
+
+    #[test]
+    fn the_law_for_a_plant_is_the_presets_law() {
+        let paper = PlantParams::default();
+        assert_eq!(pid_for(&paper), PidParams::default());
+        assert_eq!(hardened_for(&paper), FtcParams::hardened(paper.inertia, paper.moment_limit));
+        let iris = Airframe::Iris.plant_params();
+        let h = hardened_for(&iris);
+        assert_eq!(h.actuator_time_constant, iris.rotors.time_constant);
+        assert!(h.actuator_time_constant > 0.0 && h.hardened.allocation_limit);
+        assert_eq!((h.nominal_inertia, h.moment_limit), (iris.inertia, iris.moment_limit));
+        let p = pid_for(&iris);
+        assert_eq!((p.inertia, p.moment_limit), (iris.inertia, iris.moment_limit));
+        assert_eq!(p.rate_p, PidParams::default().rate_p);
     }
 
     #[test]

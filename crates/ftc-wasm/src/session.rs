@@ -9,7 +9,7 @@ use ftc_core::metrics::compute;
 use ftc_core::pid::PidParams;
 use ftc_core::plant::PlantParams;
 use ftc_core::registry::{Access, FTC};
-use ftc_core::scenario::{presets, resolve_preset, Scenario};
+use ftc_core::scenario::{hardened_for, pid_for, presets, resolve_preset, Scenario};
 use ftc_core::sim::{boundary_for, channel, ClosedLoop, CHANNELS};
 use ftc_core::smc_ndo::SmcNdoParams;
 use serde_json::{json, Value};
@@ -364,8 +364,13 @@ pub fn presets_json() -> String {
     Value::Array(v).to_string()
 }
 
+/// The PID baseline's entry in the law selector.
+const PID_LAW: &str = "PX4-style cascaded PID baseline, eqs. (P1)–(P5): attitude P, rate PID \
+                       with anti-windup, default gains on the airframe's J* and moment limit";
+
 /// The laws a user can pick for the main run: the FTC's `law` choices of the registry, each
-/// with its description, as a JSON array `[{id, description, controller}]`.
+/// with its description, then the core's PID baseline, as a JSON array
+/// `[{id, description, controller}]`.
 pub fn laws_json() -> String {
     let mut v = Vec::new();
     for e in FTC.iter() {
@@ -375,20 +380,21 @@ pub fn laws_json() -> String {
             }
         }
     }
+    v.push(json!({"id": "pid", "description": PID_LAW, "controller": "pid"}));
     Value::Array(v).to_string()
 }
 
 /// The controller of `law` for a plant (JSON of `PlantParams`), as a scenario file's
-/// `controller`: `paper` is the paper's law with its gains; `hardened` scales its gains from
-/// the plant's nominal inertia and takes its moment limit (`FtcParams::hardened`).
+/// `controller`: `paper` is the paper's law with its gains; `hardened` and `pid` are the
+/// core's laws for that plant (`scenario::hardened_for`, `scenario::pid_for`: J*, moment
+/// limit and, on a rotor-level plant, what its motors and allocation give).
 pub fn law_controller_json(law: &str, plant_json: &str) -> Result<String, String> {
     let p: PlantParams =
         serde_json::from_str(plant_json).map_err(|e| format!("plant parameters: {e}"))?;
     let c = match law {
         "paper" => ControllerParams::Ftc { params: FtcParams::default() },
-        "hardened" => {
-            ControllerParams::Ftc { params: FtcParams::hardened(p.inertia, p.moment_limit) }
-        }
+        "hardened" => ControllerParams::Ftc { params: hardened_for(&p) },
+        "pid" => ControllerParams::Pid { params: pid_for(&p) },
         other => {
             let v: Vec<Value> = serde_json::from_str(&laws_json()).unwrap_or_default();
             let ids: Vec<String> = v.iter().map(|l| l["id"].to_string()).collect();
@@ -594,8 +600,30 @@ mod tests {
         let laws: Vec<Value> = serde_json::from_str(&laws_json()).unwrap();
         assert_eq!(
             laws.iter().map(|l| l["id"].as_str().unwrap()).collect::<Vec<_>>(),
-            ["paper", "hardened"]
+            ["paper", "hardened", "pid"]
         );
+        let pid = resolve_preset("pid-case1-dx-m4cm").unwrap().remove(0);
+        let c: ControllerParams =
+            serde_json::from_str(&law_controller_json("pid", &plant).unwrap()).unwrap();
+        assert_eq!(c, pid.controller);
+        // On an airframe of the family, the law its presets fly: the motor lag and the
+        // allocation limit included, and the PID on its J* and authority.
+        for a in Airframe::ALL {
+            let fam = resolve_preset(&format!("family-{}-nominal", a.id())).unwrap().remove(0);
+            let plant = serde_json::to_string(&fam.plant).unwrap();
+            let c: ControllerParams =
+                serde_json::from_str(&law_controller_json("hardened", &plant).unwrap()).unwrap();
+            assert_eq!(c, fam.controller, "{}", a.id());
+            let ControllerParams::Pid { params } =
+                serde_json::from_str(&law_controller_json("pid", &plant).unwrap()).unwrap()
+            else {
+                panic!("pid")
+            };
+            assert_eq!(
+                (params.inertia, params.moment_limit),
+                (a.inertia(), fam.plant.moment_limit)
+            );
+        }
         // Switched at sample 3000: the command differs from there on, not before.
         let mut a = Session::from_scenario(&paper).unwrap();
         let mut b = Session::from_scenario(&paper).unwrap();
