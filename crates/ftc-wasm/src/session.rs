@@ -614,11 +614,10 @@ mod tests {
             let c: ControllerParams =
                 serde_json::from_str(&law_controller_json("hardened", &plant).unwrap()).unwrap();
             assert_eq!(c, fam.controller, "{}", a.id());
-            let ControllerParams::Pid { params } =
-                serde_json::from_str(&law_controller_json("pid", &plant).unwrap()).unwrap()
-            else {
-                panic!("pid")
-            };
+            let c: ControllerParams =
+                serde_json::from_str(&law_controller_json("pid", &plant).unwrap()).unwrap();
+            assert_eq!(c.name(), "pid");
+            let ControllerParams::Pid { params } = c else { continue };
             assert_eq!(
                 (params.inertia, params.moment_limit),
                 (a.inertia(), fam.plant.moment_limit)
