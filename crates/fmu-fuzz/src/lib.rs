@@ -18,13 +18,15 @@
 
 pub mod ffi;
 pub mod ffi3;
+pub mod shared;
+/// The FMI 2.0 model-description reader shared with fmu-harness.
+pub use fmu_support::md;
 pub mod fuzz;
 pub mod fuzz3;
-pub mod md;
-pub mod md3;
 pub mod params;
 pub mod sim;
 pub mod soak;
+pub(crate) mod states;
 pub mod threads;
 
 /// splitmix64: a small, reproducible generator (the seed is the whole state).
