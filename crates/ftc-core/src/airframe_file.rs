@@ -559,7 +559,8 @@ fn ssv_entries<P>(
 impl AirframeSpec {
     /// An SSP 1.0 parameter-value file (`.ssv`): the airframe's plant parameters for
     /// `QuadrotorPlant` and the limits and nominal inertia of each controller FMU
-    /// (`FtcController` moment_limit and nominal_inertia, `SmcNdoController` inertia,
+    /// (`FtcController` moment_limit, nominal_inertia and actuator_time_constant,
+    /// `SmcNdoController` inertia,
     /// `PidController` inertia and moment_limit), every variable named as in its
     /// modelDescription.xml.
     pub fn ssv(&self) -> Result<String, AirframeError> {
@@ -570,9 +571,11 @@ impl AirframeSpec {
         let ftc = crate::FtcParams {
             moment_limit: plant.moment_limit,
             nominal_inertia: plant.inertia,
+            actuator_time_constant: plant.rotors.time_constant,
             ..crate::FtcParams::default()
         };
-        ssv_entries(&mut v, "FtcController", &FTC, &["moment_limit", "nominal_inertia"], &ftc);
+        let ftc_fields = ["moment_limit", "nominal_inertia", "actuator_time_constant"];
+        ssv_entries(&mut v, "FtcController", &FTC, &ftc_fields, &ftc);
         let smc = crate::SmcNdoParams {
             inertia: plant.inertia,
             inertia_products: plant.inertia_products,

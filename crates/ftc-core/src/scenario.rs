@@ -200,9 +200,13 @@ fn with_airframe(text: &str, source: &str) -> Result<Option<serde_json::Value>, 
     top.insert("plant".into(), base_plant);
     let controller = top.remove("controller").unwrap_or_else(|| json!({"type": "ftc"}));
     let limits = match controller.get("type").and_then(Value::as_str) {
-        Some("ftc") => {
-            json!({"moment_limit": plant.moment_limit, "nominal_inertia": plant.inertia})
-        }
+        // What describes the vehicle; the hardened law sizes its gains from it (the motor lag
+        // caps its rate loop), the paper's law reads only the limit and J*.
+        Some("ftc") => json!({
+            "moment_limit": plant.moment_limit,
+            "nominal_inertia": plant.inertia,
+            "actuator_time_constant": plant.rotors.time_constant,
+        }),
         Some("smc_ndo") => {
             json!({"inertia": plant.inertia, "inertia_products": plant.inertia_products})
         }
@@ -315,7 +319,7 @@ pub fn presets() -> Vec<Scenario> {
         ));
     }
     let plant = PlantParams::default();
-    let h = FtcParams::hardened(plant.inertia, plant.moment_limit);
+    let h = hardened_for(&plant);
     for (dx, suffix) in CASE1_OFFSETS {
         v.push(base(
             format!("hardened-case1-{suffix}"),
@@ -336,7 +340,7 @@ pub fn presets() -> Vec<Scenario> {
         CASE2_OFFSET,
         ftc(FtcParams { constraint_enabled: false, ..h }),
     ));
-    let pid = ControllerParams::Pid { params: PidParams::default() };
+    let pid = ControllerParams::Pid { params: pid_for(&plant) };
     for (dx, suffix) in CASE1_OFFSETS {
         v.push(base(
             format!("pid-case1-{suffix}"),
@@ -444,10 +448,34 @@ pub fn family_airframe_json(a: Airframe) -> &'static str {
     }
 }
 
-/// A family airframe's plant, inertia and hover moment authority, from its file.
-fn family_airframe(a: Airframe) -> Result<(PlantParams, [f64; 3], [f64; 3]), AirframeError> {
-    let f = AirframeSpec::from_json(family_airframe_json(a))?;
-    Ok((f.plant_params()?, f.inertia()?, f.moment_authority()?))
+/// A family airframe's plant, from its file.
+fn family_airframe(a: Airframe) -> Result<PlantParams, AirframeError> {
+    AirframeSpec::from_json(family_airframe_json(a))?.plant_params()
+}
+
+/// The hardened law for a plant: gains from its nominal inertia J*, its moment limit, and on
+/// a rotor-level plant the motor time constant and the allocation-shaped limit (the law the
+/// family presets fly; on the paper's plant, the `hardened-*` presets' law).
+pub fn hardened_for(plant: &PlantParams) -> FtcParams {
+    let mut p = FtcParams::hardened(plant.inertia, plant.moment_limit);
+    if plant.rotor_level {
+        // The rate loop's bandwidth is capped by the motor lag; the rotors' authority is
+        // shared between the axes, so the limit is the allocation's (roll/pitch first).
+        p.actuator_time_constant = plant.rotors.time_constant;
+        p.hardened.allocation_limit = true;
+    }
+    p
+}
+
+/// The PID baseline for a plant: the default gains ([`PidParams::default`]) with its J* and
+/// moment limit, as a scenario naming an airframe file gets it.
+pub fn pid_for(plant: &PlantParams) -> PidParams {
+    PidParams {
+        inertia: plant.inertia,
+        inertia_products: plant.inertia_products,
+        moment_limit: plant.moment_limit,
+        ..PidParams::default()
+    }
 }
 
 /// The vehicle family: each airframe's rotor-level plant (from its file under
@@ -458,8 +486,8 @@ fn family_presets() -> Vec<Scenario> {
     for a in Airframe::ALL {
         // A checked-in file that does not load leaves its presets out (tests/family.rs
         // counts them).
-        let Ok(airframe) = family_airframe(a) else { continue };
-        v.extend(presets_for(a.id(), airframe, family_rotor_fault(a), family_com_shift(a)));
+        let Ok(airframe_plant) = family_airframe(a) else { continue };
+        v.extend(presets_for(a.id(), airframe_plant, family_rotor_fault(a), family_com_shift(a)));
     }
     v
 }
@@ -475,26 +503,21 @@ pub fn airframe_presets(spec: &AirframeSpec) -> Result<Vec<Scenario>, AirframeEr
     let seed = spec.name.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
         (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
     });
-    let airframe = (plant, spec.inertia()?, spec.moment_authority()?);
-    Ok(presets_for(&spec.name, airframe, rotor_fault_from(seed), dx))
+    Ok(presets_for(&spec.name, plant, rotor_fault_from(seed), dx))
 }
 
-/// The family recipe: the hardened law with the airframe's inertia, hover authority `limit`
-/// and motor time constant; disturbance [`FAMILY_DISTURBANCE_FRACTION`] of `limit`.
+/// The family recipe: the hardened law for the airframe's plant ([`hardened_for`]: its
+/// inertia, hover authority and motor time constant); disturbance
+/// [`FAMILY_DISTURBANCE_FRACTION`] of the hover authority.
 fn presets_for(
     id: &str,
-    (airframe_plant, inertia, limit): (PlantParams, [f64; 3], [f64; 3]),
+    airframe_plant: PlantParams,
     (rotor, t): (usize, f64),
     dx: f64,
 ) -> Vec<Scenario> {
     let mut v = Vec::new();
-    let mut params = FtcParams {
-        actuator_time_constant: airframe_plant.rotors.time_constant,
-        ..FtcParams::hardened(inertia, limit)
-    };
-    params.hardened.allocation_limit = true;
-    let c = ftc(params);
-    let d = family_disturbance_for(limit);
+    let c = ftc(hardened_for(&airframe_plant));
+    let d = family_disturbance_for(airframe_plant.moment_limit);
     let plant = PlantParams { disturbance: d, ..airframe_plant };
     let dist = format!(
         "disturbance {:.3e}, {:.3e}, {:.3e} N·m",
@@ -712,6 +735,21 @@ mod tests {
             {"no_actorr":true}}}}"#;
         let m = Scenario::from_json(text, "a.json").unwrap_err().to_string();
         assert!(m.contains("no_actorr") && m.contains("no_gamma_in_actor"), "{m}");
+    }
+
+    #[test]
+    fn the_law_for_a_plant_is_the_presets_law() {
+        let paper = PlantParams::default();
+        assert_eq!(pid_for(&paper), PidParams::default());
+        assert_eq!(hardened_for(&paper), FtcParams::hardened(paper.inertia, paper.moment_limit));
+        let iris = Airframe::Iris.plant_params();
+        let h = hardened_for(&iris);
+        assert_eq!(h.actuator_time_constant, iris.rotors.time_constant);
+        assert!(h.actuator_time_constant > 0.0 && h.hardened.allocation_limit);
+        assert_eq!((h.nominal_inertia, h.moment_limit), (iris.inertia, iris.moment_limit));
+        let p = pid_for(&iris);
+        assert_eq!((p.inertia, p.moment_limit), (iris.inertia, iris.moment_limit));
+        assert_eq!(p.rate_p, PidParams::default().rate_p);
     }
 
     #[test]

@@ -181,7 +181,7 @@ macro_rules! law_class {
         #[pymethods]
         impl $class {
             #[doc = concat!(stringify!($class), "(params=None): `params` a dict of ", $params,
-                        " fields (missing ones: the defaults).")]
+                                " fields (missing ones: the defaults).")]
             #[new]
             #[pyo3(signature = (params=None))]
             fn new(params: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
