@@ -172,7 +172,7 @@ fn campaign_size(spec: &Bound<'_, PyAny>) -> PyResult<u64> {
 /// core's controller and forwards to its [`AttitudeLaw`] methods, nothing more.
 macro_rules! law_class {
     ($class:ident, $core:ty, $params:literal, $doc:literal, $status_doc:literal) => {
-        #[doc = $doc]
+        #[doc = concat!($doc, " Parameters: the fields of `", $params, "`.")]
         #[pyclass(module = "quad_ftc")]
         struct $class {
             inner: $core,
@@ -180,8 +180,8 @@ macro_rules! law_class {
 
         #[pymethods]
         impl $class {
-            #[doc = concat!(stringify!($class), "(params=None): `params` a dict of ", $params,
-                                " fields (missing ones: the defaults).")]
+            /// `Class(params=None)`: `params` a dict of the parameter fields named in the
+            /// class's doc (missing ones: the defaults).
             #[new]
             #[pyo3(signature = (params=None))]
             fn new(params: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
