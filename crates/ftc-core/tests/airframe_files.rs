@@ -211,6 +211,20 @@ fn a_scenario_names_an_airframe_file() {
     assert_eq!(params.rate_p, [30.0; 3]);
     // The round trip keeps the resolved plant, without the file.
     assert_eq!(Scenario::from_json(&s.to_json(), "mem").unwrap(), s);
+    // The FTC gets what describes the vehicle: its limits, J* and the motors' time constant,
+    // with the law the user picks.
+    std::fs::write(
+        &scenario,
+        r#"{"name": "h", "airframe": "iris.json",
+            "controller": {"type": "ftc", "params": {"law": "hardened"}}}"#,
+    )
+    .unwrap();
+    let s = ftc_core::scenario::load(scenario.to_str().unwrap()).unwrap().remove(0);
+    let ControllerParams::Ftc { params } = s.controller else { panic!("ftc") };
+    assert_eq!(params.law, ftc_core::Law::Hardened);
+    assert_eq!(params.moment_limit, want.moment_limit);
+    assert_eq!(params.nominal_inertia, want.inertia);
+    assert_eq!(params.actuator_time_constant, want.rotors.time_constant);
     std::fs::write(&scenario, r#"{"name": "x", "airframe": "missing.json"}"#).unwrap();
     let e = ftc_core::scenario::load(scenario.to_str().unwrap()).unwrap_err().to_string();
     assert!(e.contains("field `airframe`") && e.contains("missing.json"), "{e}");
@@ -233,6 +247,7 @@ fn ssv_names_the_fmu_variables() {
     }
     assert!(ssv.contains(r#"name="SmcNdoController.inertia_yy"><ssv:Real value="0.0845"/>"#));
     assert!(ssv.contains(r#"name="FtcController.nominal_inertia_x"><ssv:Real value="0.082"/>"#));
+    assert!(ssv.contains(r#"name="FtcController.actuator_time_constant"><ssv:Real value="0.05"/>"#));
     assert!(ssv.contains(r#"name="QuadrotorPlant.motor_time_constant"><ssv:Real value="0.05"/>"#));
 }
 
