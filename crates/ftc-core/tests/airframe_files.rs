@@ -247,7 +247,8 @@ fn ssv_names_the_fmu_variables() {
     }
     assert!(ssv.contains(r#"name="SmcNdoController.inertia_yy"><ssv:Real value="0.0845"/>"#));
     assert!(ssv.contains(r#"name="FtcController.nominal_inertia_x"><ssv:Real value="0.082"/>"#));
-    assert!(ssv.contains(r#"name="FtcController.actuator_time_constant"><ssv:Real value="0.05"/>"#));
+    let tau_m = r#"name="FtcController.actuator_time_constant"><ssv:Real value="0.05"/>"#;
+    assert!(ssv.contains(tau_m), "{ssv}");
     assert!(ssv.contains(r#"name="QuadrotorPlant.motor_time_constant"><ssv:Real value="0.05"/>"#));
 }
 
