@@ -199,22 +199,18 @@ fn with_airframe(text: &str, source: &str) -> Result<Option<serde_json::Value>, 
     }
     top.insert("plant".into(), base_plant);
     let controller = top.remove("controller").unwrap_or_else(|| json!({"type": "ftc"}));
+    // What describes the vehicle, from the same functions the presets use; the user's
+    // `params` go on top (for the FTC the law too: the paper's unless they pick another).
     let limits = match controller.get("type").and_then(Value::as_str) {
-        // What describes the vehicle; the hardened law sizes its gains from it (the motor lag
-        // caps its rate loop), the paper's law reads only the limit and J*.
-        Some("ftc") => json!({
-            "moment_limit": plant.moment_limit,
-            "nominal_inertia": plant.inertia,
-            "actuator_time_constant": plant.rotors.time_constant,
-        }),
+        Some("ftc") => serde_json::to_value(FtcParams {
+            law: FtcParams::default().law,
+            ..hardened_for(&plant)
+        })
+        .unwrap_or(Value::Null),
         Some("smc_ndo") => {
             json!({"inertia": plant.inertia, "inertia_products": plant.inertia_products})
         }
-        Some("pid") => json!({
-            "inertia": plant.inertia,
-            "inertia_products": plant.inertia_products,
-            "moment_limit": plant.moment_limit,
-        }),
+        Some("pid") => serde_json::to_value(pid_for(&plant)).unwrap_or(Value::Null),
         _ => Value::Null,
     };
     let mut controller = controller;

@@ -211,8 +211,8 @@ fn a_scenario_names_an_airframe_file() {
     assert_eq!(params.rate_p, [30.0; 3]);
     // The round trip keeps the resolved plant, without the file.
     assert_eq!(Scenario::from_json(&s.to_json(), "mem").unwrap(), s);
-    // The FTC gets what describes the vehicle: its limits, J* and the motors' time constant,
-    // with the law the user picks.
+    // The FTC gets what describes the vehicle: its limits, J*, the motors' time constant and
+    // the rotors' shared limit, with the law the user picks.
     std::fs::write(
         &scenario,
         r#"{"name": "h", "airframe": "iris.json",
@@ -225,6 +225,7 @@ fn a_scenario_names_an_airframe_file() {
     assert_eq!(params.moment_limit, want.moment_limit);
     assert_eq!(params.nominal_inertia, want.inertia);
     assert_eq!(params.actuator_time_constant, want.rotors.time_constant);
+    assert!(params.hardened.allocation_limit, "the rotors' limit, as the family presets fly it");
     std::fs::write(&scenario, r#"{"name": "x", "airframe": "missing.json"}"#).unwrap();
     let e = ftc_core::scenario::load(scenario.to_str().unwrap()).unwrap_err().to_string();
     assert!(e.contains("field `airframe`") && e.contains("missing.json"), "{e}");
