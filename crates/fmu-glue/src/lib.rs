@@ -23,13 +23,16 @@
 //! There is no global mutable state: every instance owns its model, table and settings.
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
 
+pub mod controller;
 pub mod error;
 pub mod export;
 pub mod export3;
 pub mod fmi3;
 pub mod instance;
 pub mod logging;
+pub mod model_tests;
 pub mod pointers;
+pub mod ports;
 pub mod snapshot;
 pub mod state;
 pub mod table;

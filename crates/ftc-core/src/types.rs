@@ -67,20 +67,8 @@ pub(crate) fn check_update_inputs(
     if !(dt.is_finite() && dt > 0.0) {
         return Err(UpdateError::InvalidStep { dt });
     }
-    const NAMES: [&str; 12] = [
-        "roll",
-        "pitch",
-        "yaw",
-        "p",
-        "q",
-        "r",
-        "roll_ref",
-        "pitch_ref",
-        "yaw_ref",
-        "roll_ref_rate",
-        "pitch_ref_rate",
-        "yaw_ref_rate",
-    ];
+    // The controllers' FMU input names, in the order of `values`.
+    const NAMES: [&str; 12] = crate::registry::ports::CONTROLLER_INPUTS;
     let [a, b, c] = meas.attitude;
     let [p, q, r] = meas.rates;
     let [ra, rb, rc] = reference.attitude;

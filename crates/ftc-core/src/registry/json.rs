@@ -1,6 +1,7 @@
 //! The registry as JSON (feature `std`): what the browser page (through `ftc-wasm`) and
 //! `ftc registry` read, so the page keeps no copy of any range.
 
+use super::ports::{Causality, Kind, INTERFACES};
 use super::{signal, Access, Param, Spec, FTC, PID, PLANT, SCENARIO, SMC_NDO};
 use crate::error::Range;
 use serde_json::{json, Value};
@@ -35,6 +36,8 @@ fn spec(s: &Spec, kind: &str) -> Value {
         "tuning": s.tuning.map(|t| json!({
             "key": t.key, "label": t.label, "min": t.min, "max": t.max, "step": t.step,
         })),
+        "source": s.origin.source.as_str(),
+        "cite": s.origin.cite,
     })
 }
 
@@ -58,8 +61,38 @@ fn table<P>(t: &[Param<P>]) -> Value {
     )
 }
 
-/// `{ftc, smc_ndo, pid, plant, scenario, signal}`: every entry with name, element names, symbol,
-/// equation, unit, description, kind, range (`null` for an infinite end) and slider.
+/// `{model: [port]}`: every FMU's ports in FMU order, descriptions filled per element.
+fn interfaces() -> Value {
+    let mut m = serde_json::Map::new();
+    for i in INTERFACES {
+        let ports = i.ports.iter().map(|p| {
+            json!({
+                "name": p.name,
+                "elements": p.elements,
+                "causality": match p.causality {
+                    Causality::Input => "input",
+                    Causality::Output => "output",
+                },
+                "kind": match p.kind {
+                    Kind::Real => "real",
+                    Kind::Boolean => "boolean",
+                    Kind::Integer => "integer",
+                },
+                "unit": p.unit,
+                "descriptions": (0..p.elements.len()).map(|k| p.describe(k)).collect::<Vec<_>>(),
+                "diagnostic": p.diagnostic,
+                "source": p.origin.source.as_str(),
+                "cite": p.origin.cite,
+            })
+        });
+        m.insert(i.model.into(), ports.collect());
+    }
+    Value::Object(m)
+}
+
+/// `{ftc, smc_ndo, pid, plant, scenario, signal, smc_sample_time, interfaces}`: every entry
+/// with name, element names, symbol, equation, unit, description, kind, range (`null` for an
+/// infinite end), slider, source (`paper` or `ours`) and citation; the FMUs' ports.
 pub fn to_json() -> String {
     json!({
         "ftc": table(&FTC),
@@ -68,6 +101,8 @@ pub fn to_json() -> String {
         "plant": table(&PLANT),
         "scenario": table(&SCENARIO),
         "signal": signal::ALL.iter().map(|s| spec(s, "real")).collect::<Vec<_>>(),
+        "smc_sample_time": spec(&super::SMC_SAMPLE_TIME, "real"),
+        "interfaces": interfaces(),
     })
     .to_string()
 }

@@ -13,7 +13,9 @@
 //!
 //! # Adding a parameter
 //! One entry in the struct's table, in the position its FMU variable should take (the
-//! table order is the FMU's value-reference order, so append rather than insert):
+//! table order, element by element, is the FMU's value-reference order, so append rather
+//! than insert; the one exception is [`FTC_INTERLEAVED`], two pairs of entries whose
+//! elements alternate node by node):
 //!
 //! ```text
 //! vector!(moment_limit, 3, flat!("moment_limit", "x", "y", "z"), "u_max", "(9)", "N.m",
@@ -32,12 +34,13 @@ mod ftc;
 mod json;
 mod pid;
 mod plant;
+pub mod ports;
 #[cfg(feature = "std")]
 mod scenario;
 pub mod signal;
 mod smc_ndo;
 
-pub use ftc::{FTC, PENALTY};
+pub use ftc::{FTC, FTC_INTERLEAVED, PENALTY};
 #[cfg(feature = "std")]
 pub use json::to_json;
 pub use pid::{PID, PID_SAMPLE_TIME};
@@ -97,6 +100,43 @@ pub struct Spec {
     pub range: Range,
     /// The demo's slider, if the parameter has one.
     pub tuning: Option<Tuning>,
+    /// Whether the default value is the paper's, and where it says so.
+    pub origin: Origin,
+}
+
+/// Whose a value is: printed in the paper, or chosen by us.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Source {
+    Paper,
+    Ours,
+}
+
+/// The source of an entry and its citation: for [`Source::Paper`] the section or equation
+/// (`Section 6`, `Eq. (43)`, `Lemma 1`), for [`Source::Ours`] why the paper does not fix it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Origin {
+    pub source: Source,
+    pub cite: &'static str,
+}
+
+impl Source {
+    /// `paper` or `ours` (the JSON and report spelling).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Source::Paper => "paper",
+            Source::Ours => "ours",
+        }
+    }
+}
+
+/// A value the paper gives at `cite`.
+pub const fn paper(cite: &'static str) -> Origin {
+    Origin { source: Source::Paper, cite }
+}
+
+/// A value of ours; `why` says what the paper leaves open.
+pub const fn ours(why: &'static str) -> Origin {
+    Origin { source: Source::Ours, cite: why }
 }
 
 /// How a parameter is read and written.
@@ -210,22 +250,32 @@ macro_rules! flat {
     ($base:literal, $($s:literal),+) => { &[$(concat!($base, "_", $s)),+] };
 }
 
+/// The [`Spec`] of an entry; every entry macro below fills it the same way.
+macro_rules! spec {
+    ($name:expr, $elements:expr, $flat:expr, $sym:expr, $eq:expr, $unit:expr, $range:expr,
+     $origin:expr, $desc:expr, $tuning:expr) => {
+        $crate::registry::Spec {
+            name: $name,
+            elements: $elements,
+            flat: $flat,
+            symbol: $sym,
+            equation: $eq,
+            unit: $unit,
+            description: $desc,
+            range: $range,
+            tuning: $tuning,
+            origin: $origin,
+        }
+    };
+}
+
 /// An `[f64; N]` field (path `a.b`) with its metadata.
 macro_rules! vector {
     ($($f:ident).+, $n:tt, $flat:expr, $sym:literal, $eq:literal, $unit:literal, $range:expr,
-     $desc:literal $(, $tuning:expr)?) => {
+     $origin:expr, $desc:literal $(, $tuning:expr)?) => {
         $crate::registry::Param {
-            spec: $crate::registry::Spec {
-                name: registry_path!($($f).+),
-                elements: elements!(($($f).+), $n),
-                flat: $flat,
-                symbol: $sym,
-                equation: $eq,
-                unit: $unit,
-                description: $desc,
-                range: $range,
-                tuning: tuning_opt!($($tuning)?),
-            },
+            spec: spec!(registry_path!($($f).+), elements!(($($f).+), $n), $flat, $sym, $eq,
+                $unit, $range, $origin, $desc, tuning_opt!($($tuning)?)),
             access: $crate::registry::Access::Real {
                 get: |p, i| p.$($f).+[i],
                 set: |p, i, v| p.$($f).+[i] = v,
@@ -237,19 +287,10 @@ macro_rules! vector {
 /// An `f64` field with its metadata.
 macro_rules! scalar {
     ($($f:ident).+, $flat:expr, $sym:literal, $eq:literal, $unit:literal, $range:expr,
-     $desc:literal $(, $tuning:expr)?) => {
+     $origin:expr, $desc:literal $(, $tuning:expr)?) => {
         $crate::registry::Param {
-            spec: $crate::registry::Spec {
-                name: registry_path!($($f).+),
-                elements: &[registry_path!($($f).+)],
-                flat: $flat,
-                symbol: $sym,
-                equation: $eq,
-                unit: $unit,
-                description: $desc,
-                range: $range,
-                tuning: tuning_opt!($($tuning)?),
-            },
+            spec: spec!(registry_path!($($f).+), &[registry_path!($($f).+)], $flat, $sym, $eq,
+                $unit, $range, $origin, $desc, tuning_opt!($($tuning)?)),
             access: $crate::registry::Access::Real {
                 get: |p, _| p.$($f).+,
                 set: |p, _, v| p.$($f).+ = v,
@@ -258,70 +299,41 @@ macro_rules! scalar {
     };
 }
 
+/// A one-element entry that is not a real number: `$access` is its [`Access`].
+macro_rules! single {
+    ($($f:ident).+, $flat:expr, $sym:literal, $eq:literal, $range:expr, $origin:expr,
+     $desc:literal, $access:expr) => {
+        $crate::registry::Param {
+            spec: spec!(registry_path!($($f).+), &[registry_path!($($f).+)], $flat, $sym, $eq,
+                "", $range, $origin, $desc, None),
+            access: $access,
+        }
+    };
+}
+
 /// A `u32` field with its metadata.
 macro_rules! count {
-    ($($f:ident).+, $flat:expr, $sym:literal, $eq:literal, $range:expr, $desc:literal) => {
-        $crate::registry::Param {
-            spec: $crate::registry::Spec {
-                name: registry_path!($($f).+),
-                elements: &[registry_path!($($f).+)],
-                flat: $flat,
-                symbol: $sym,
-                equation: $eq,
-                unit: "",
-                description: $desc,
-                range: $range,
-                tuning: None,
-            },
-            access: $crate::registry::Access::Count {
-                get: |p| p.$($f).+,
-                set: |p, v| p.$($f).+ = v,
-            },
-        }
+    ($($f:ident).+, $flat:expr, $sym:literal, $eq:literal, $range:expr, $origin:expr,
+     $desc:literal) => {
+        single!($($f).+, $flat, $sym, $eq, $range, $origin, $desc,
+            $crate::registry::Access::Count { get: |p| p.$($f).+, set: |p, v| p.$($f).+ = v })
     };
 }
 
 /// A `bool` field with its metadata.
 macro_rules! flag {
-    ($($f:ident).+, $flat:expr, $sym:literal, $eq:literal, $desc:literal) => {
-        $crate::registry::Param {
-            spec: $crate::registry::Spec {
-                name: registry_path!($($f).+),
-                elements: &[registry_path!($($f).+)],
-                flat: $flat,
-                symbol: $sym,
-                equation: $eq,
-                unit: "",
-                description: $desc,
-                range: $crate::error::Range::UNIT,
-                tuning: None,
-            },
-            access: $crate::registry::Access::Flag {
-                get: |p| p.$($f).+,
-                set: |p, v| p.$($f).+ = v,
-            },
-        }
+    ($($f:ident).+, $flat:expr, $sym:literal, $eq:literal, $origin:expr, $desc:literal) => {
+        single!($($f).+, $flat, $sym, $eq, $crate::error::Range::UNIT, $origin, $desc,
+            $crate::registry::Access::Flag { get: |p| p.$($f).+, set: |p, v| p.$($f).+ = v })
     };
 }
 
 /// An enum field: `ty` lists the items, `get`/`set` map the enum to and from the item index.
 macro_rules! choice {
-    ($($f:ident).+, $flat:expr, $sym:literal, $eq:literal, $desc:literal, $ty:expr,
-     $get:expr, $set:expr) => {
-        $crate::registry::Param {
-            spec: $crate::registry::Spec {
-                name: registry_path!($($f).+),
-                elements: &[registry_path!($($f).+)],
-                flat: $flat,
-                symbol: $sym,
-                equation: $eq,
-                unit: "",
-                description: $desc,
-                range: $crate::error::Range::UNIT,
-                tuning: None,
-            },
-            access: $crate::registry::Access::Choice { ty: $ty, get: $get, set: $set },
-        }
+    ($($f:ident).+, $flat:expr, $sym:literal, $eq:literal, $origin:expr, $desc:literal,
+     $ty:expr, $get:expr, $set:expr) => {
+        single!($($f).+, $flat, $sym, $eq, $crate::error::Range::UNIT, $origin, $desc,
+            $crate::registry::Access::Choice { ty: $ty, get: $get, set: $set })
     };
 }
 
@@ -340,7 +352,8 @@ macro_rules! tuning_opt {
     };
 }
 
-pub(crate) use {choice, count, elements, flag, flat, registry_path, scalar, tuning_opt, vector};
+pub(crate) use {choice, count, elements, flag, flat, registry_path, scalar, single, spec};
+pub(crate) use {tuning_opt, vector};
 
 #[cfg(test)]
 mod tests;

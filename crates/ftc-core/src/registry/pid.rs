@@ -1,114 +1,48 @@
 //! [`PidParams`]: the PX4-style cascaded PID baseline.
 
-use super::{elements, flat, registry_path, scalar, tuning_opt, vector};
+use super::{elements, flat, ours, registry_path, scalar, spec, tuning_opt, vector, Origin};
 use super::{Param, Tuning};
 use crate::error::Range;
 use crate::pid::PidParams;
 
+/// The PID baseline is not in the paper.
+const PX4: Origin = ours("PX4-style baseline, not in the paper");
+
 /// Every parameter of [`PidParams`], in FMU order.
 pub static PID: [Param<PidParams>; 10] = [
-    vector!(
-        attitude_gain,
-        3,
-        flat!("attitude_gain", "x", "y", "z"),
-        "K_att",
-        "(P1)",
-        "1/s",
-        Range::left_open(0.0, 1e4),
-        "K_att{n}, attitude P gain (attitude-loop bandwidth).",
-        Tuning { key: "katt", label: "attitude gain", min: 0.5, max: 40.0, step: 0.1 }
-    ),
-    vector!(
-        rate_p,
-        3,
-        flat!("rate_p", "x", "y", "z"),
-        "K_p",
-        "(P4)",
-        "1/s",
-        Range::left_open(0.0, 1e5),
-        "K_p{n}, rate P gain (rate-loop bandwidth).",
-        Tuning { key: "kp", label: "rate P gain", min: 1.0, max: 200.0, step: 0.5 }
-    ),
-    vector!(
-        rate_i,
-        3,
-        flat!("rate_i", "x", "y", "z"),
-        "K_i",
-        "(P5)",
-        "1/s2",
-        Range::closed(0.0, 1e7),
-        "K_i{n}, rate I gain.",
-        Tuning { key: "ki", label: "rate I gain", min: 0.0, max: 2000.0, step: 1.0 }
-    ),
-    vector!(
-        rate_d,
-        3,
-        flat!("rate_d", "x", "y", "z"),
-        "K_d",
-        "(P4)",
-        "",
-        Range::closed(0.0, 100.0),
-        "K_d{n}, rate D gain on the filtered measured angular acceleration.",
-        Tuning { key: "kd", label: "rate D gain", min: 0.0, max: 2.0, step: 0.01 }
-    ),
-    scalar!(
-        derivative_cutoff,
-        flat!("derivative_cutoff"),
-        "f_d",
-        "(P3)",
-        "Hz",
-        Range::left_open(0.0, 1e5),
-        "f_d, cutoff frequency of the low-pass on the measured angular acceleration."
-    ),
-    vector!(
-        rate_limit,
-        3,
-        flat!("rate_limit", "x", "y", "z"),
-        "ω̄",
-        "(P1)",
-        "rad/s",
-        Range::left_open(0.0, 1e3),
-        "ω̄{n}, limit of the body-rate setpoint."
-    ),
-    scalar!(
-        integrator_limit,
-        flat!("integrator_limit"),
-        "f_I",
-        "(P5)",
-        "",
-        Range::UNIT,
-        "f_I, the integrator limit as a fraction of the moment limit."
-    ),
-    vector!(
-        moment_limit,
-        3,
-        flat!("moment_limit", "x", "y", "z"),
-        "u_max",
-        "(P4)",
-        "N.m",
-        Range::left_open(0.0, 1e4),
-        "u_max{n}, output limit (the airframe's moment authority about hover)."
-    ),
-    vector!(
-        inertia,
-        3,
-        flat!("inertia", "xx", "yy", "zz"),
-        "J*",
-        "(P4)",
-        "kg.m2",
-        Range::left_open(0.0, 1e3),
-        "Nominal inertia J* the law uses, diagonal entry {n}."
-    ),
-    vector!(
-        inertia_products,
-        3,
-        flat!("inertia", "xy", "xz", "yz"),
-        "J*",
-        "(P4)",
-        "kg.m2",
-        Range::closed(-1e3, 1e3),
-        "Nominal inertia J*, product of inertia {n} (J12, J13, J23)."
-    ),
+    vector! { attitude_gain, 3, flat!("attitude_gain", "x", "y", "z"), "K_att", "(P1)", "1/s",
+    Range::left_open(0.0, 1e4), PX4,
+    "K_att{n}, attitude P gain (attitude-loop bandwidth).",
+    Tuning { key: "katt", label: "attitude gain", min: 0.5, max: 40.0, step: 0.1 } },
+    vector! { rate_p, 3, flat!("rate_p", "x", "y", "z"), "K_p", "(P4)", "1/s",
+    Range::left_open(0.0, 1e5), PX4,
+    "K_p{n}, rate P gain (rate-loop bandwidth).",
+    Tuning { key: "kp", label: "rate P gain", min: 1.0, max: 200.0, step: 0.5 } },
+    vector! { rate_i, 3, flat!("rate_i", "x", "y", "z"), "K_i", "(P5)", "1/s2",
+    Range::closed(0.0, 1e7), PX4,
+    "K_i{n}, rate I gain.",
+    Tuning { key: "ki", label: "rate I gain", min: 0.0, max: 2000.0, step: 1.0 } },
+    vector! { rate_d, 3, flat!("rate_d", "x", "y", "z"), "K_d", "(P4)", "",
+    Range::closed(0.0, 100.0), PX4,
+    "K_d{n}, rate D gain on the filtered measured angular acceleration.",
+    Tuning { key: "kd", label: "rate D gain", min: 0.0, max: 2.0, step: 0.01 } },
+    scalar! { derivative_cutoff, flat!("derivative_cutoff"), "f_d", "(P3)", "Hz",
+    Range::left_open(0.0, 1e5), PX4,
+    "f_d, cutoff frequency of the low-pass on the measured angular acceleration." },
+    vector! { rate_limit, 3, flat!("rate_limit", "x", "y", "z"), "ω̄", "(P1)", "rad/s",
+    Range::left_open(0.0, 1e3), PX4,
+    "ω̄{n}, limit of the body-rate setpoint." },
+    scalar! { integrator_limit, flat!("integrator_limit"), "f_I", "(P5)", "", Range::UNIT, PX4,
+    "f_I, the integrator limit as a fraction of the moment limit." },
+    vector! { moment_limit, 3, flat!("moment_limit", "x", "y", "z"), "u_max", "(P4)", "N.m",
+    Range::left_open(0.0, 1e4), PX4,
+    "u_max{n}, output limit (the airframe's moment authority about hover)." },
+    vector! { inertia, 3, flat!("inertia", "xx", "yy", "zz"), "J*", "(P4)", "kg.m2",
+    Range::left_open(0.0, 1e3), PX4,
+    "Nominal inertia J* the law uses, diagonal entry {n}." },
+    vector! { inertia_products, 3, flat!("inertia", "xy", "xz", "yz"), "J*", "(P4)", "kg.m2",
+    Range::closed(-1e3, 1e3), PX4,
+    "Nominal inertia J*, product of inertia {n} (J12, J13, J23)." },
 ];
 
 /// The PID's sample time: like the SMC+NDO law it has none of its own, so its shells hold it

@@ -1,89 +1,37 @@
 //! [`SmcNdoParams`]: the Case 2 baseline (sliding mode + disturbance observer).
 
-use super::{elements, flat, registry_path, scalar, tuning_opt, vector};
+use super::{elements, flat, ours, registry_path, scalar, spec, tuning_opt, vector};
 use super::{Param, Spec};
 use crate::error::Range;
 use crate::smc_ndo::SmcNdoParams;
 
 /// Every parameter of [`SmcNdoParams`], in FMU order.
 pub static SMC_NDO: [Param<SmcNdoParams>; 8] = [
-    vector!(
-        surface_slope,
-        3,
-        flat!("surface_slope", "x", "y", "z"),
-        "c_s",
-        "",
-        "1/s",
-        Range::left_open(0.0, 1e6),
-        "c_s{n}, sliding-surface slope on the attitude error."
-    ),
-    vector!(
-        reaching_gain,
-        3,
-        flat!("reaching_gain", "x", "y", "z"),
-        "K",
-        "",
-        "1/s",
-        Range::left_open(0.0, 1e6),
-        "K{n}, linear reaching gain on s."
-    ),
-    vector!(
-        switching_gain,
-        3,
-        flat!("switching_gain", "x", "y", "z"),
-        "k_sw",
-        "",
-        "rad/s2",
-        Range::closed(0.0, 1e6),
-        "k_sw{n}, switching gain of the boundary-layer term."
-    ),
-    scalar!(
-        boundary_layer,
-        flat!("boundary_layer"),
-        "φ",
-        "",
-        "rad/s",
-        Range::left_open(0.0, 1e3),
-        "φ, boundary-layer width of tanh(s/φ)."
-    ),
-    scalar!(
-        observer_gain,
-        flat!("observer_gain"),
-        "L",
-        "",
-        "1/s",
-        Range::closed(0.0, 1e5),
-        "L, observer gain (bandwidth) of the disturbance observer."
-    ),
-    vector!(
-        inertia,
-        3,
-        flat!("inertia", "xx", "yy", "zz"),
-        "J*",
-        "",
-        "kg.m2",
-        Range::left_open(0.0, 1e3),
-        "Nominal inertia J* the law and observer use, diagonal entry {n}."
-    ),
-    vector!(
-        inertia_products,
-        3,
-        flat!("inertia", "xy", "xz", "yz"),
-        "J*",
-        "",
-        "kg.m2",
-        Range::closed(-1e3, 1e3),
-        "Nominal inertia J*, product of inertia {n} (J12, J13, J23)."
-    ),
-    scalar!(
-        filter_time_constant,
-        flat!("filter_time_constant"),
-        "τ_f",
-        "",
-        "s",
-        Range::left_open(0.0, 10.0),
-        "Time constant of the command filter that gives ω̇r (same filter as the FTC)."
-    ),
+    vector! { surface_slope, 3, flat!("surface_slope", "x", "y", "z"), "c_s", "", "1/s",
+    Range::left_open(0.0, 1e6),
+    ours("paper gives no SMC+NDO gains; paper-equivalent = the FTC's k1"),
+    "c_s{n}, sliding-surface slope on the attitude error." },
+    vector! { reaching_gain, 3, flat!("reaching_gain", "x", "y", "z"), "K", "", "1/s",
+    Range::left_open(0.0, 1e6), ours("paper-equivalent = the FTC's k_a"),
+    "K{n}, linear reaching gain on s." },
+    vector! { switching_gain, 3, flat!("switching_gain", "x", "y", "z"), "k_sw", "", "rad/s2",
+    Range::closed(0.0, 1e6), ours("boundary-layer switching term"),
+    "k_sw{n}, switching gain of the boundary-layer term." },
+    scalar! { boundary_layer, flat!("boundary_layer"), "φ", "", "rad/s", Range::left_open(0.0, 1e3),
+    ours("tanh boundary layer"),
+    "φ, boundary-layer width of tanh(s/φ)." },
+    scalar! { observer_gain, flat!("observer_gain"), "L", "", "1/s", Range::closed(0.0, 1e5),
+    ours("observer bandwidth well above the disturbance frequencies (Chen's NDO rule)"),
+    "L, observer gain (bandwidth) of the disturbance observer." },
+    vector! { inertia, 3, flat!("inertia", "xx", "yy", "zz"), "J*", "", "kg.m2",
+    Range::left_open(0.0, 1e3), ours("the nominal J* (the baseline relies on it)"),
+    "Nominal inertia J* the law and observer use, diagonal entry {n}." },
+    vector! { inertia_products, 3, flat!("inertia", "xy", "xz", "yz"), "J*", "", "kg.m2",
+    Range::closed(-1e3, 1e3), ours("nominal J* diagonal"),
+    "Nominal inertia J*, product of inertia {n} (J12, J13, J23)." },
+    scalar! { filter_time_constant, flat!("filter_time_constant"), "τ_f", "", "s",
+    Range::left_open(0.0, 10.0), ours("same command filter as the FTC"),
+    "Time constant of the command filter that gives ω̇r (same filter as the FTC)." },
 ];
 
 /// The baseline's sample time: the law has none, so its shells (FMU, simulator step) hold it.
@@ -98,4 +46,5 @@ pub const SMC_SAMPLE_TIME: Spec = Spec {
                   ceil(step/sample_time) updates.",
     range: Range::left_open(0.0, 1.0),
     tuning: None,
+    origin: ours("sample time never given"),
 };

@@ -113,3 +113,71 @@ fn pid_entries_name_their_fields() {
     let err = PidParams { derivative_cutoff: 0.0, ..p }.validate().unwrap_err();
     assert_eq!((err.name, err.allowed), ("derivative_cutoff", Range::left_open(0.0, 1e5)));
 }
+
+/// A citation names a section, an equation or a lemma: `Section 6`, `Eq. (43)`,
+/// `Eqs. (5)-(6)`, `Lemma 1`, the number right after the word.
+fn cites_the_paper(cite: &str) -> bool {
+    let number_after = |word: &str| {
+        cite.match_indices(word).any(|(at, _)| {
+            let rest = cite[at + word.len()..].trim_start_matches('(');
+            rest.starts_with(|c: char| c.is_ascii_digit())
+        })
+    };
+    ["Section ", "Eq. ", "Eqs. ", "Lemma "].iter().any(|w| number_after(w))
+}
+
+fn origins() -> Vec<(&'static str, Origin)> {
+    let mut v: Vec<(&str, Origin)> = Vec::new();
+    v.extend(FTC.iter().map(|e| (e.spec.name, e.spec.origin)));
+    v.extend(SMC_NDO.iter().map(|e| (e.spec.name, e.spec.origin)));
+    v.extend(PID.iter().map(|e| (e.spec.name, e.spec.origin)));
+    v.extend(PLANT.iter().map(|e| (e.spec.name, e.spec.origin)));
+    v.extend(SCENARIO.iter().map(|e| (e.spec.name, e.spec.origin)));
+    v.extend(signal::ALL.iter().map(|s| (s.name, s.origin)));
+    v.push((SMC_SAMPLE_TIME.name, SMC_SAMPLE_TIME.origin));
+    for i in ports::INTERFACES {
+        v.extend(i.ports.iter().map(|p| (p.name, p.origin)));
+    }
+    v
+}
+
+#[test]
+fn every_paper_entry_cites_a_section_or_equation_and_every_ours_says_why() {
+    assert!(cites_the_paper("Eq. (43): k_a reused") && cites_the_paper("Section 6 (Λc)"));
+    assert!(!cites_the_paper("Section six") && !cites_the_paper("eq. 6") && !cites_the_paper(""));
+    let all = origins();
+    assert!(all.len() > 100, "{}", all.len());
+    for (name, o) in all {
+        match o.source {
+            Source::Paper => assert!(cites_the_paper(o.cite), "{name}: `{}` cites no section", o.cite),
+            Source::Ours => assert!(!o.cite.trim().is_empty(), "{name}: ours without a reason"),
+        }
+    }
+}
+
+#[test]
+fn mass_is_ours() {
+    // The paper uses m in eq. (6) and gives no value (Section 6 lists none).
+    assert_eq!(find(&PLANT, "mass").unwrap().spec.origin.source, Source::Ours);
+}
+
+#[test]
+fn ports_are_unique_and_the_controllers_share_their_inputs() {
+    for i in ports::INTERFACES {
+        let names: Vec<&str> = i.ports.iter().flat_map(|p| p.elements.iter().copied()).collect();
+        for (k, n) in names.iter().enumerate() {
+            assert!(!names[..k].contains(n), "{}: {n} twice", i.model);
+        }
+        for p in i.ports {
+            assert!(!p.elements.is_empty() && !p.description.is_empty(), "{}", p.name);
+            assert!(p.kind == ports::Kind::Real || p.unit.is_empty(), "{}", p.name);
+        }
+    }
+    for i in [&ports::FTC, &ports::SMC_NDO, &ports::PID] {
+        let inputs: Vec<&str> = i.inputs().flat_map(|p| p.elements.iter().copied()).collect();
+        assert_eq!(inputs, ports::CONTROLLER_INPUTS, "{}", i.model);
+        assert!(i.outputs().all(|p| p.diagnostic != (p.name == "moment")), "{}", i.model);
+    }
+    let j = ports::interface("QuadrotorPlant").unwrap().port("inertia").unwrap();
+    assert_eq!(j.describe(4), "Effective inertia (J* + ΔJ)[1,3] in force, eqs. (3), (5)-(6)");
+}

@@ -1,0 +1,477 @@
+//! The FMUs' inputs and outputs: per model, every port (a group of FMU variables) with its
+//! causality, type, unit, description, whether it is a diagnostic and its [`Origin`], in the
+//! FMU's value-reference order (inputs first). The FMU variable tables, the fmi-ls-ref input
+//! files (xtask), the FMU co-simulation bridge (examples/cosim_bridge.py, through `ftc
+//! registry`) and the controllers' input check read them here.
+
+use super::{ours, paper, Origin};
+
+/// Whether the master writes or reads the port.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Input,
+    Output,
+}
+
+/// The FMI type of every element of a port.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    Real,
+    Boolean,
+    Integer,
+}
+
+/// A group of FMU variables of one meaning (`chi_x`, `chi_y`, `chi_z`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Port {
+    /// The group's key (`chi`), unique within its model.
+    pub name: &'static str,
+    /// The FMU variable of each element.
+    pub elements: &'static [&'static str],
+    pub causality: Causality,
+    pub kind: Kind,
+    /// FMI unit of a Real port; empty for dimensionless, booleans and integers.
+    pub unit: &'static str,
+    /// One sentence per element: `{n}` is the element number 1…N, `{e}` its variable name,
+    /// `{a}` its axis (roll, pitch, yaw) and `{ij}` its entry of the inertia matrix.
+    pub description: &'static str,
+    /// A controller's internal state or health, not its command.
+    pub diagnostic: bool,
+    pub origin: Origin,
+}
+
+/// One FMU's ports.
+#[derive(Debug)]
+pub struct Interface {
+    /// `modelName` of the FMU.
+    pub model: &'static str,
+    pub ports: &'static [Port],
+}
+
+impl Interface {
+    pub fn inputs(&self) -> impl Iterator<Item = &'static Port> {
+        self.ports.iter().filter(|p| p.causality == Causality::Input)
+    }
+    pub fn outputs(&self) -> impl Iterator<Item = &'static Port> {
+        self.ports.iter().filter(|p| p.causality == Causality::Output)
+    }
+    /// The port named `name`.
+    pub fn port(&self, name: &str) -> Option<&'static Port> {
+        self.ports.iter().find(|p| p.name == name)
+    }
+}
+
+const AXES: [&str; 3] = ["roll", "pitch", "yaw"];
+/// Entries of the inertia matrix in the order J_xx, J_yy, J_zz, J_xy, J_xz, J_yz.
+const INERTIA_ENTRIES: [&str; 6] = ["1,1", "2,2", "3,3", "1,2", "1,3", "2,3"];
+
+#[cfg(feature = "alloc")]
+impl Port {
+    /// The description of element `i`, placeholders filled.
+    pub fn describe(&self, i: usize) -> alloc::string::String {
+        let n = alloc::format!("{}", i + 1);
+        self.description
+            .replace("{n}", &n)
+            .replace("{e}", self.elements.get(i).copied().unwrap_or(""))
+            .replace("{a}", AXES.get(i).copied().unwrap_or(""))
+            .replace("{ij}", INERTIA_ENTRIES.get(i).copied().unwrap_or(""))
+    }
+}
+
+/// Measured Euler angles γ.
+pub const ATTITUDE: [&str; 3] = AXES;
+/// Measured body rates ω.
+pub const RATES: [&str; 3] = ["p", "q", "r"];
+/// Commanded attitude γc.
+pub const REFERENCE: [&str; 3] = ["roll_ref", "pitch_ref", "yaw_ref"];
+/// Its rate γ̇c.
+pub const REFERENCE_RATE: [&str; 3] = ["roll_ref_rate", "pitch_ref_rate", "yaw_ref_rate"];
+/// Body moments.
+pub const MOMENT: [&str; 3] = ["Mx", "My", "Mz"];
+
+/// Every controller's twelve inputs in FMU order: γ, ω, γc, γ̇c (also the field names of
+/// the controllers' input check).
+pub const CONTROLLER_INPUTS: [&str; 12] = {
+    let mut v = [""; 12];
+    let mut i = 0;
+    while i < 3 {
+        v[i] = ATTITUDE[i];
+        v[3 + i] = RATES[i];
+        v[6 + i] = REFERENCE[i];
+        v[9 + i] = REFERENCE_RATE[i];
+        i += 1;
+    }
+    v
+};
+
+const fn port(
+    name: &'static str,
+    elements: &'static [&'static str],
+    causality: Causality,
+    kind: Kind,
+    unit: &'static str,
+    diagnostic: bool,
+    origin: Origin,
+    description: &'static str,
+) -> Port {
+    Port { name, elements, causality, kind, unit, description, diagnostic, origin }
+}
+
+/// A Real input.
+const fn input(
+    name: &'static str,
+    elements: &'static [&'static str],
+    unit: &'static str,
+    origin: Origin,
+    description: &'static str,
+) -> Port {
+    port(name, elements, Causality::Input, Kind::Real, unit, false, origin, description)
+}
+
+/// A controller's diagnostic output.
+const fn diag(
+    name: &'static str,
+    elements: &'static [&'static str],
+    kind: Kind,
+    unit: &'static str,
+    origin: Origin,
+    description: &'static str,
+) -> Port {
+    port(name, elements, Causality::Output, kind, unit, true, origin, description)
+}
+
+/// An output that is not a diagnostic: a command or the plant's state.
+const fn output(
+    name: &'static str,
+    elements: &'static [&'static str],
+    kind: Kind,
+    unit: &'static str,
+    origin: Origin,
+    description: &'static str,
+) -> Port {
+    port(name, elements, Causality::Output, kind, unit, false, origin, description)
+}
+
+use Kind::{Boolean, Integer, Real};
+
+const MEASURED: Origin = paper("Eq. (1): the measured γ and ω");
+const COMMANDED: Origin = paper("Section 6: the commanded attitude");
+const COMMAND_RATE: Origin = paper("Eq. (28): γ̇c");
+const GUARD: Origin = ours("a guard of ours: a non-finite update is refused, not applied");
+const BASELINE: Origin = ours("the baseline's design (docs/paper-map.md); the paper names it only");
+const PX4: Origin = ours("PX4-style baseline, not in the paper");
+const ROTORS: Origin = ours("rotor-level actuators (lee airframe); not in the paper");
+
+/// The twelve inputs of the SMC+NDO and PID controllers.
+const BASELINE_INPUTS: [Port; 4] = [
+    input("attitude", &ATTITUDE, "rad", MEASURED, "Measured Euler angle γ{n} ({e})"),
+    input("rates", &RATES, "rad/s", MEASURED, "Measured body rate ω{n} ({e})"),
+    input("reference", &REFERENCE, "rad", COMMANDED, "Commanded {a} γc{n}"),
+    input(
+        "reference_rate",
+        &REFERENCE_RATE,
+        "rad/s",
+        COMMAND_RATE,
+        "Time derivative γ̇c{n} of the commanded {a} (0 for steps)",
+    ),
+];
+
+const REJECTED: &str = "State updates refused because a new value was not finite (cumulative)";
+
+/// FtcController.fmu.
+pub static FTC: Interface = Interface {
+    model: "FtcController",
+    ports: &[
+        input("attitude", &ATTITUDE, "rad", MEASURED, "Measured Euler angle γ{n} ({e}), eq. (1)"),
+        input("rates", &RATES, "rad/s", MEASURED, "Measured body rate ω{n} ({e}), eq. (1)"),
+        input("reference", &REFERENCE, "rad", COMMANDED, "Commanded {a} γc{n}"),
+        input(
+            "reference_rate",
+            &REFERENCE_RATE,
+            "rad/s",
+            COMMAND_RATE,
+            "Time derivative of the commanded {a}, γ̇c{n} (0 for steps)",
+        ),
+        output(
+            "moment",
+            &MOMENT,
+            Real,
+            "N.m",
+            paper("Eq. (41)"),
+            "Commanded body moment τ{n}, eq. (41)",
+        ),
+        diag(
+            "chi",
+            &["chi_x", "chi_y", "chi_z"],
+            Real,
+            "",
+            paper("Eq. (41)"),
+            "Nussbaum state χ{n}, eq. (41)",
+        ),
+        diag(
+            "nussbaum_gain",
+            &["N_x", "N_y", "N_z"],
+            Real,
+            "",
+            paper("Eq. (15)"),
+            "Nussbaum gain N(χ{n}), eq. (15)",
+        ),
+        diag("h_hat", &["h_hat"], Real, "", paper("Eq. (41)"), "Adaptive bound ĥ, eq. (41)"),
+        diag(
+            "gamma_hat",
+            &["gamma_hat_x", "gamma_hat_y", "gamma_hat_z"],
+            Real,
+            "",
+            paper("Eq. (22)"),
+            "Critic output Γ̂{n} = Ŵcᵀ Hc, eq. (22)",
+        ),
+        diag(
+            "kappa_hat",
+            &["kappa_hat_x", "kappa_hat_y", "kappa_hat_z"],
+            Real,
+            "",
+            paper("Eq. (25)"),
+            "κ̂c{n}, estimated interval cost, eq. (25)",
+        ),
+        diag(
+            "constraint_measure",
+            &["constraint_measure"],
+            Real,
+            "",
+            paper("Eq. (18)"),
+            "z1ᵀz1 with z1 = γ/kb; the constraint set is z1i² ≤ c_κi, eq. (18)",
+        ),
+        diag(
+            "violation",
+            &["violation_x", "violation_y", "violation_z"],
+            Boolean,
+            "",
+            paper("Eq. (18)"),
+            "κ(z1{n}) of eq. (18): true while z1{n}² > c_κ{n} (state constraint violated)",
+        ),
+        diag(
+            "penalty_norm",
+            &["penalty_norm"],
+            Real,
+            "rad/s",
+            paper("Eq. (28)"),
+            "‖lΓ Γ̂ (pᵀκ̂c)‖, the penalty term of eq. (28)",
+        ),
+        diag(
+            "rejected_updates",
+            &["rejected_updates"],
+            Integer,
+            "",
+            GUARD,
+            "Adaptive-state updates refused because a new value was not finite (cumulative)",
+        ),
+    ],
+};
+
+/// SmcNdoController.fmu.
+pub static SMC_NDO: Interface = Interface {
+    model: "SmcNdoController",
+    ports: &[
+        BASELINE_INPUTS[0],
+        BASELINE_INPUTS[1],
+        BASELINE_INPUTS[2],
+        BASELINE_INPUTS[3],
+        output(
+            "moment",
+            &MOMENT,
+            Real,
+            "N.m",
+            BASELINE,
+            "Commanded body moment τ{n} = J*(-f0 + ω̇r - K s - k_sw tanh(s/φ) - δ̂)",
+        ),
+        diag(
+            "disturbance_estimate",
+            &["dist_est_x", "dist_est_y", "dist_est_z"],
+            Real,
+            "N.m",
+            BASELINE,
+            "Observer disturbance estimate J*δ̂ component {n}",
+        ),
+        diag(
+            "sliding_variable",
+            &["sliding_x", "sliding_y", "sliding_z"],
+            Real,
+            "rad/s",
+            BASELINE,
+            "Sliding variable s{n} = ω{n} - ωr{n}",
+        ),
+        diag("rejected_updates", &["rejected_updates"], Integer, "", GUARD, REJECTED),
+    ],
+};
+
+/// PidController.fmu.
+pub static PID: Interface = Interface {
+    model: "PidController",
+    ports: &[
+        BASELINE_INPUTS[0],
+        BASELINE_INPUTS[1],
+        BASELINE_INPUTS[2],
+        BASELINE_INPUTS[3],
+        output(
+            "moment",
+            &MOMENT,
+            Real,
+            "N.m",
+            PX4,
+            "Commanded body moment τ{n} = sat(J*(K_p e_ω - K_d α̂) + ι)",
+        ),
+        diag(
+            "rate_setpoint",
+            &["rate_setpoint_x", "rate_setpoint_y", "rate_setpoint_z"],
+            Real,
+            "rad/s",
+            PX4,
+            "Body-rate setpoint ω_sp{n} of the attitude loop",
+        ),
+        diag(
+            "integrator",
+            &["integrator_x", "integrator_y", "integrator_z"],
+            Real,
+            "N.m",
+            PX4,
+            "Rate-loop integrator ι{n} (anti-windup, clamped)",
+        ),
+        diag("rejected_updates", &["rejected_updates"], Integer, "", GUARD, REJECTED),
+    ],
+};
+
+/// QuadrotorPlant.fmu.
+pub static PLANT: Interface = Interface {
+    model: "QuadrotorPlant",
+    ports: &[
+        input(
+            "moment",
+            &MOMENT,
+            "N.m",
+            paper("Eq. (8): τ"),
+            "Commanded body moment τ{n} (held over the step), eq. (8)",
+        ),
+        input(
+            "thrust",
+            &["thrust"],
+            "N",
+            ROTORS,
+            "Collective thrust T (held over the step), rotor-level mode only. Until set: hover \
+             m·g of the current mass (the start value is m·g for the default mass).",
+        ),
+        output(
+            "attitude",
+            &ATTITUDE,
+            Real,
+            "rad",
+            paper("Eq. (1)"),
+            "Euler angle γ{n} ({e}), eq. (1)",
+        ),
+        output("rates", &RATES, Real, "rad/s", paper("Eq. (3)"), "Body rate ω{n} ({e}), eq. (3)"),
+        diag(
+            "applied",
+            &["Mx_applied", "My_applied", "Mz_applied"],
+            Real,
+            "N.m",
+            paper("Eq. (8)"),
+            "Applied moment v{n} = l{n}·sat(τ{n}) + ū{n} during the last step, eq. (8)",
+        ),
+        diag(
+            "eccentric",
+            &["eccentric_x", "eccentric_y", "eccentric_z"],
+            Real,
+            "N.m",
+            paper("Eq. (7)"),
+            "Eccentric moment Λ{n} during the last step, eq. (7)",
+        ),
+        diag(
+            "disturbance",
+            &["disturbance_x", "disturbance_y", "disturbance_z"],
+            Real,
+            "N.m",
+            paper("Section 6: d_f1..d_f3"),
+            "External disturbance d{n} at the end of the step, eq. (3)",
+        ),
+        diag(
+            "inertia",
+            &["J_xx", "J_yy", "J_zz", "J_xy", "J_xz", "J_yz"],
+            Real,
+            "kg.m2",
+            paper("Eqs. (5)-(6)"),
+            "Effective inertia (J* + ΔJ)[{ij}] in force, eqs. (3), (5)-(6)",
+        ),
+        diag(
+            "saturated",
+            &["saturated_x", "saturated_y", "saturated_z"],
+            Boolean,
+            "",
+            paper("Eq. (9)"),
+            "|τ{n}| exceeded its limit u_max,{n} in the last step, eq. (9)",
+        ),
+        diag(
+            "rotor_speed",
+            &["rotor_speed_1", "rotor_speed_2", "rotor_speed_3", "rotor_speed_4"],
+            Real,
+            "rad/s",
+            ROTORS,
+            "Rotor {n} speed at the end of the step (rotor-level mode; 0 otherwise)",
+        ),
+        diag(
+            "rotor_thrust",
+            &["rotor_thrust_1", "rotor_thrust_2", "rotor_thrust_3", "rotor_thrust_4"],
+            Real,
+            "N",
+            ROTORS,
+            "Rotor {n} thrust e·k_f·ϖ² at the end of the step (rotor-level mode; 0 otherwise)",
+        ),
+        diag(
+            "rotor_clipped",
+            &["rotor_clipped_1", "rotor_clipped_2", "rotor_clipped_3", "rotor_clipped_4"],
+            Boolean,
+            "",
+            ROTORS,
+            "Rotor {n} speed command was clipped to its limits in the last step",
+        ),
+        diag(
+            "thrust_applied",
+            &["thrust_applied"],
+            Real,
+            "N",
+            ROTORS,
+            "Collective thrust ΣTᵢ of the rotors at the end of the step (rotor-level mode; \
+             0 otherwise)",
+        ),
+        diag(
+            "kinematics_guard",
+            &["kinematics_guard"],
+            Boolean,
+            "",
+            ours("a guard of ours at the singularity of eq. (2)"),
+            "The θ = ±90° guard of eq. (2) is active",
+        ),
+    ],
+};
+
+/// AttitudeReference.fmu.
+pub static REFERENCE_FMU: Interface = Interface {
+    model: "AttitudeReference",
+    ports: &[
+        output("reference", &REFERENCE, Real, "rad", COMMANDED, "Commanded {a} γc{n}(t)"),
+        output(
+            "reference_rate",
+            &REFERENCE_RATE,
+            Real,
+            "rad/s",
+            COMMAND_RATE,
+            "γ̇c{n}(t), rate of the commanded {a} (0 for steps)",
+        ),
+    ],
+};
+
+/// Every FMU's interface.
+pub static INTERFACES: [&Interface; 5] = [&FTC, &SMC_NDO, &PID, &PLANT, &REFERENCE_FMU];
+
+/// The interface of the FMU `model`.
+pub fn interface(model: &str) -> Option<&'static Interface> {
+    INTERFACES.iter().copied().find(|i| i.model == model)
+}
