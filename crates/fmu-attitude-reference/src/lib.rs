@@ -7,9 +7,10 @@
 // Variable tables index per-axis name arrays and fields together; indices read best.
 #![allow(clippy::needless_range_loop, clippy::too_many_arguments, clippy::type_complexity)]
 
+use fmu_glue::ports::Value;
 use fmu_glue::{EnumType, Model, ModelError, StateReader, StateWriter, Var};
 use ftc_core::reference::StepList;
-use ftc_core::registry::{signal, Spec};
+use ftc_core::registry::{ports, signal, Spec};
 use ftc_core::{ReferenceProfile, Signal};
 
 /// Switch points per axis exposed as parameters.
@@ -122,7 +123,7 @@ pub static SIGNAL_KIND: EnumType = EnumType {
     ],
 };
 
-const ANG: [&str; 3] = ["roll", "pitch", "yaw"];
+const ANG: [&str; 3] = ports::ATTITUDE;
 
 type M = AttitudeReference;
 
@@ -150,6 +151,24 @@ fn real(
     );
 }
 
+/// The parameters output element `i` depends on: the attitude on every field of its axis,
+/// the rate on those that shape a slope (a step's rate is 0).
+fn depends(attitude: bool, i: usize) -> Vec<String> {
+    let mut fields = vec!["kind", "initial", "step_count"];
+    if !attitude {
+        fields = vec!["kind"];
+    }
+    fields.extend(["ramp_start", "ramp_slope", "sine_amplitude", "sine_frequency", "sine_phase"]);
+    let mut names: Vec<String> = fields.iter().map(|f| format!("{}_{f}", ANG[i])).collect();
+    if attitude {
+        for k in 1..=STEPS {
+            names.push(format!("{}_step_time_{k}", ANG[i]));
+            names.push(format!("{}_step_value_{k}", ANG[i]));
+        }
+    }
+    names
+}
+
 impl Model for AttitudeReference {
     const MODEL_NAME: &'static str = "AttitudeReference";
     const DESCRIPTION: &'static str = "Commanded attitude γc(t) and its rate γ̇c(t); default: \
@@ -170,56 +189,15 @@ impl Model for AttitudeReference {
 
     fn variables() -> Vec<Var<M>> {
         let mut v: Vec<Var<M>> = Vec::new();
-        for i in 0..3 {
-            let mut fields: Vec<String> = [
-                "kind",
-                "initial",
-                "step_count",
-                "ramp_start",
-                "ramp_slope",
-                "sine_amplitude",
-                "sine_frequency",
-                "sine_phase",
-            ]
-            .iter()
-            .map(|f| f.to_string())
-            .collect();
-            for k in 1..=STEPS {
-                fields.push(format!("step_time_{k}"));
-                fields.push(format!("step_value_{k}"));
+        for p in ports::REFERENCE_FMU.outputs() {
+            for i in 0..p.elements.len() {
+                let value: Value<M> = if p.name == "reference" {
+                    Value::Real(Box::new(move |m: &M| m.profile.at(m.time).attitude[i]))
+                } else {
+                    Value::Real(Box::new(move |m: &M| m.profile.at(m.time).rate[i]))
+                };
+                v.push(fmu_glue::ports::output(p, i, value, &depends(p.name == "reference", i)));
             }
-            let deps: Vec<String> = fields.iter().map(|f| format!("{}_{f}", ANG[i])).collect();
-            v.push(
-                Var::output(
-                    &format!("{}_ref", ANG[i]),
-                    "rad",
-                    &format!("Commanded {} γc{}(t)", ANG[i], i + 1),
-                    Box::new(move |m: &M| m.profile.at(m.time).attitude[i]),
-                )
-                .depends_on(&deps),
-            );
-        }
-        for i in 0..3 {
-            let deps: Vec<String> = [
-                "kind",
-                "ramp_start",
-                "ramp_slope",
-                "sine_amplitude",
-                "sine_frequency",
-                "sine_phase",
-            ]
-            .iter()
-            .map(|f| format!("{}_{f}", ANG[i]))
-            .collect();
-            v.push(
-                Var::output(
-                    &format!("{}_ref_rate", ANG[i]),
-                    "rad/s",
-                    &format!("γ̇c{}(t), rate of the commanded {} (0 for steps)", i + 1, ANG[i]),
-                    Box::new(move |m: &M| m.profile.at(m.time).rate[i]),
-                )
-                .depends_on(&deps),
-            );
         }
         for i in 0..3 {
             let a = ANG[i];
@@ -402,6 +380,8 @@ impl Model for AttitudeReference {
 fmu_glue::export_fmi2!(crate::AttitudeReference);
 fmu_glue::export_fmi3!(crate::AttitudeReference);
 
+fmu_glue::model_tests!(AttitudeReference);
+
 #[cfg(test)]
 #[allow(clippy::unwrap_used, clippy::panic)]
 mod tests {
@@ -412,24 +392,5 @@ mod tests {
         let mut m = AttitudeReference::new().unwrap();
         m.initialize(0.0).unwrap();
         assert_eq!(m.profile, ReferenceProfile::paper());
-        fmu_glue::xml::check_table::<AttitudeReference>().unwrap();
-    }
-
-    #[test]
-    fn checked_in_model_description_has_not_drifted() {
-        if let Err(e) =
-            fmu_glue::xml::check_no_drift::<AttitudeReference>(env!("CARGO_MANIFEST_DIR"))
-        {
-            panic!("{e}");
-        }
-    }
-
-    #[test]
-    fn checked_in_fmi3_model_description_has_not_drifted() {
-        if let Err(e) =
-            fmu_glue::xml3::check_no_drift::<AttitudeReference>(env!("CARGO_MANIFEST_DIR"))
-        {
-            panic!("{e}");
-        }
     }
 }

@@ -9,10 +9,12 @@
 // Variable tables index per-axis name arrays and fields together; indices read best.
 #![allow(clippy::needless_range_loop, clippy::too_many_arguments, clippy::type_complexity)]
 
+use fmu_glue::ports::Value;
+use fmu_glue::table::{Getter, Setter};
 use fmu_glue::{params_from, Model, ModelError, StateReader, StateWriter, Var};
 use ftc_core::inertia::GRAVITY;
-use ftc_core::registry;
-use ftc_core::{Plant, PlantParams, Vec3};
+use ftc_core::registry::{self, ports};
+use ftc_core::{Plant, PlantOutput, PlantParams, Vec3};
 
 pub struct QuadrotorPlant {
     pub params: PlantParams,
@@ -45,10 +47,88 @@ const ROTOR_DEPS: [&str; 17] = [
 ];
 
 const AX: [&str; 3] = ["x", "y", "z"];
-const ANG: [&str; 3] = ["roll", "pitch", "yaw"];
-const RATE: [&str; 3] = ["p", "q", "r"];
+const ANG: [&str; 3] = ports::ATTITUDE;
+const RATE: [&str; 3] = ports::RATES;
 
 type M = QuadrotorPlant;
+
+/// The accessor of input element `i` of `port`.
+fn input(port: &str, i: usize) -> (Getter<M, f64>, Setter<M, f64>) {
+    match port {
+        "thrust" => (
+            Box::new(|m: &M| m.thrust.unwrap_or(m.params.mass * GRAVITY)),
+            Box::new(|m: &mut M, x| m.thrust = Some(x)),
+        ),
+        _ => (Box::new(move |m: &M| m.command[i]), Box::new(move |m: &mut M, x| m.command[i] = x)),
+    }
+}
+
+/// Element `i` of the output `port`, read from the plant's last output.
+fn output(port: &str, i: usize) -> Value<M> {
+    let real = |f: fn(&PlantOutput, usize) -> f64| {
+        Value::Real(Box::new(move |m: &M| f(m.plant.output(), i)))
+    };
+    let boolean = |f: fn(&PlantOutput, usize) -> bool| {
+        Value::Boolean(Box::new(move |m: &M| f(m.plant.output(), i)))
+    };
+    match port {
+        "attitude" => real(|o, i| o.attitude[i]),
+        "rates" => real(|o, i| o.rates[i]),
+        "applied" => real(|o, i| o.applied[i]),
+        "eccentric" => real(|o, i| o.eccentric[i]),
+        "disturbance" => real(|o, i| o.disturbance[i]),
+        "inertia" => real(|o, i| {
+            let (a, b) = INERTIA_ENTRIES[i];
+            o.inertia[(a, b)]
+        }),
+        "saturated" => boolean(|o, i| o.saturated[i]),
+        "rotor_speed" => real(|o, i| o.rotor_speed[i]),
+        "rotor_thrust" => real(|o, i| o.rotor_thrust[i]),
+        "rotor_clipped" => boolean(|o, i| o.rotor_clipped[i]),
+        "thrust_applied" => real(|o, _| o.thrust),
+        _ => boolean(|o, _| o.kinematics_guard),
+    }
+}
+
+/// The parameters the initial value of element `i` of the output `port` depends on.
+fn depends(port: &str, i: usize) -> Vec<String> {
+    let names = |v: &[&str]| v.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+    match port {
+        "attitude" => vec![format!("initial_{}", ANG[i])],
+        "rates" => vec![format!("initial_{}", RATE[i])],
+        "applied" => [format!("stuck_moment_{}", AX[i]), "stuck_time".to_string()]
+            .into_iter()
+            .chain(names(&ROTOR_DEPS))
+            .collect(),
+        "disturbance" => ["amplitude", "frequency", "phase"]
+            .iter()
+            .map(|f| format!("disturbance_{f}_{}", AX[i]))
+            .chain(["disturbance_scale".to_string()])
+            .collect(),
+        "inertia" => names(&INERTIA_DEPS),
+        "rotor_speed" | "rotor_thrust" | "thrust_applied" => names(&ROTOR_DEPS),
+        "kinematics_guard" => names(&["initial_roll", "initial_pitch", "initial_yaw"]),
+        _ => Vec::new(),
+    }
+}
+
+/// Parameters the effective inertia depends on.
+const INERTIA_DEPS: [&str; 11] = [
+    "inertia_xx",
+    "inertia_yy",
+    "inertia_zz",
+    "inertia_xy",
+    "inertia_xz",
+    "inertia_yz",
+    "mass",
+    "com_offset_x",
+    "com_offset_y",
+    "com_offset_z",
+    "com_offset_time",
+];
+
+/// Matrix index of J_xx, J_yy, J_zz, J_xy, J_xz, J_yz.
+const INERTIA_ENTRIES: [(usize, usize); 6] = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
 
 impl Model for QuadrotorPlant {
     const MODEL_NAME: &'static str = "QuadrotorPlant";
@@ -68,209 +148,17 @@ impl Model for QuadrotorPlant {
 
     fn variables() -> Vec<Var<M>> {
         let mut v: Vec<Var<M>> = Vec::new();
-        for i in 0..3 {
-            v.push(Var::input(
-                &format!("M{}", AX[i]),
-                "N.m",
-                &format!("Commanded body moment τ{} (held over the step), eq. (8)", i + 1),
-                (
-                    Box::new(move |m: &M| m.command[i]),
-                    Box::new(move |m: &mut M, x| m.command[i] = x),
-                ),
-            ));
+        let ports = &ports::PLANT;
+        for p in ports.inputs() {
+            for i in 0..p.elements.len() {
+                v.push(fmu_glue::ports::input(p, i, input(p.name, i)));
+            }
         }
-        v.push(Var::input(
-            "thrust",
-            "N",
-            "Collective thrust T (held over the step), rotor-level mode only. Until set: hover \
-             m·g of the current mass (the start value is m·g for the default mass).",
-            (
-                Box::new(|m: &M| m.thrust.unwrap_or(m.params.mass * GRAVITY)),
-                Box::new(|m: &mut M, x| m.thrust = Some(x)),
-            ),
-        ));
-        let init_att = ["initial_roll", "initial_pitch", "initial_yaw"];
-        let init_rate = ["initial_p", "initial_q", "initial_r"];
-        for i in 0..3 {
-            v.push(
-                Var::output(
-                    ANG[i],
-                    "rad",
-                    &format!("Euler angle γ{} ({}), eq. (1)", i + 1, ANG[i]),
-                    Box::new(move |m: &M| m.plant.output().attitude[i]),
-                )
-                .depends_on(&[init_att[i]]),
-            );
+        for p in ports.outputs() {
+            for i in 0..p.elements.len() {
+                v.push(fmu_glue::ports::output(p, i, output(p.name, i), &depends(p.name, i)));
+            }
         }
-        for i in 0..3 {
-            v.push(
-                Var::output(
-                    RATE[i],
-                    "rad/s",
-                    &format!("Body rate ω{} ({}), eq. (3)", i + 1, RATE[i]),
-                    Box::new(move |m: &M| m.plant.output().rates[i]),
-                )
-                .depends_on(&[init_rate[i]]),
-            );
-        }
-        for i in 0..3 {
-            v.push(
-                Var::output(
-                    &format!("M{}_applied", AX[i]),
-                    "N.m",
-                    &format!(
-                        "Applied moment v{} = l{}·sat(τ{}) + ū{} during the last step, eq. (8)",
-                        i + 1,
-                        i + 1,
-                        i + 1,
-                        i + 1
-                    ),
-                    Box::new(move |m: &M| m.plant.output().applied[i]),
-                )
-                .depends_on(
-                    &[format!("stuck_moment_{}", AX[i]), "stuck_time".to_string()]
-                        .into_iter()
-                        .chain(ROTOR_DEPS.iter().map(|s| s.to_string()))
-                        .collect::<Vec<_>>(),
-                ),
-            );
-        }
-        for i in 0..3 {
-            v.push(
-                Var::output(
-                    &format!("eccentric_{}", AX[i]),
-                    "N.m",
-                    &format!("Eccentric moment Λ{} during the last step, eq. (7)", i + 1),
-                    Box::new(move |m: &M| m.plant.output().eccentric[i]),
-                )
-                .depends_on(&[] as &[&str]),
-            );
-        }
-        for i in 0..3 {
-            v.push(
-                Var::output(
-                    &format!("disturbance_{}", AX[i]),
-                    "N.m",
-                    &format!("External disturbance d{} at the end of the step, eq. (3)", i + 1),
-                    Box::new(move |m: &M| m.plant.output().disturbance[i]),
-                )
-                .depends_on(&[
-                    format!("disturbance_amplitude_{}", AX[i]),
-                    format!("disturbance_frequency_{}", AX[i]),
-                    format!("disturbance_phase_{}", AX[i]),
-                    "disturbance_scale".to_string(),
-                ]),
-            );
-        }
-        let inertia_deps = [
-            "inertia_xx",
-            "inertia_yy",
-            "inertia_zz",
-            "inertia_xy",
-            "inertia_xz",
-            "inertia_yz",
-            "mass",
-            "com_offset_x",
-            "com_offset_y",
-            "com_offset_z",
-            "com_offset_time",
-        ];
-        for (name, (a, b)) in ["J_xx", "J_yy", "J_zz", "J_xy", "J_xz", "J_yz"].iter().zip([
-            (0, 0),
-            (1, 1),
-            (2, 2),
-            (0, 1),
-            (0, 2),
-            (1, 2),
-        ]) {
-            v.push(
-                Var::output(
-                    name,
-                    "kg.m2",
-                    &format!(
-                        "Effective inertia (J* + ΔJ)[{},{}] in force, eqs. (3), (5)-(6)",
-                        a + 1,
-                        b + 1
-                    ),
-                    Box::new(move |m: &M| m.plant.output().inertia[(a, b)]),
-                )
-                .depends_on(&inertia_deps),
-            );
-        }
-        for i in 0..3 {
-            v.push(
-                Var::output_bool(
-                    &format!("saturated_{}", AX[i]),
-                    &format!(
-                        "|τ{}| exceeded its limit u_max,{} in the last step, eq. (9)",
-                        i + 1,
-                        i + 1
-                    ),
-                    Box::new(move |m: &M| m.plant.output().saturated[i]),
-                )
-                .depends_on(&[] as &[&str]),
-            );
-        }
-        for i in 0..4 {
-            v.push(
-                Var::output(
-                    &format!("rotor_speed_{}", i + 1),
-                    "rad/s",
-                    &format!(
-                        "Rotor {} speed at the end of the step (rotor-level mode; 0 otherwise)",
-                        i + 1
-                    ),
-                    Box::new(move |m: &M| m.plant.output().rotor_speed[i]),
-                )
-                .depends_on(&ROTOR_DEPS),
-            );
-        }
-        for i in 0..4 {
-            v.push(
-                Var::output(
-                    &format!("rotor_thrust_{}", i + 1),
-                    "N",
-                    &format!(
-                        "Rotor {} thrust e·k_f·ϖ² at the end of the step (rotor-level mode; \
-                         0 otherwise)",
-                        i + 1
-                    ),
-                    Box::new(move |m: &M| m.plant.output().rotor_thrust[i]),
-                )
-                .depends_on(&ROTOR_DEPS),
-            );
-        }
-        for i in 0..4 {
-            v.push(
-                Var::output_bool(
-                    &format!("rotor_clipped_{}", i + 1),
-                    &format!(
-                        "Rotor {} speed command was clipped to its limits in the last step",
-                        i + 1
-                    ),
-                    Box::new(move |m: &M| m.plant.output().rotor_clipped[i]),
-                )
-                .depends_on(&[] as &[&str]),
-            );
-        }
-        v.push(
-            Var::output(
-                "thrust_applied",
-                "N",
-                "Collective thrust ΣTᵢ of the rotors at the end of the step (rotor-level mode; \
-                 0 otherwise)",
-                Box::new(|m: &M| m.plant.output().thrust),
-            )
-            .depends_on(&ROTOR_DEPS),
-        );
-        v.push(
-            Var::output_bool(
-                "kinematics_guard",
-                "The θ = ±90° guard of eq. (2) is active",
-                Box::new(|m: &M| m.plant.output().kinematics_guard),
-            )
-            .depends_on(&init_att),
-        );
         // ---- parameters
         v.extend(params_from(&registry::PLANT, |m: &M| &m.params, |m: &mut M| &mut m.params));
         v
@@ -334,39 +222,4 @@ impl Model for QuadrotorPlant {
 fmu_glue::export_fmi2!(crate::QuadrotorPlant);
 fmu_glue::export_fmi3!(crate::QuadrotorPlant);
 
-#[cfg(test)]
-#[allow(clippy::unwrap_used, clippy::panic)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn table_consistent_and_every_parameter_from_the_registry() {
-        fmu_glue::xml::check_table::<QuadrotorPlant>().unwrap();
-        let vars = QuadrotorPlant::variables();
-        for e in &registry::PLANT {
-            for (flat, core) in e.spec.flat.iter().zip(e.spec.elements) {
-                let v = vars.iter().find(|v| v.name == *flat).unwrap();
-                assert_eq!(v.core_name.as_deref(), Some(*core));
-                if let fmu_glue::Kind::Real { range, unit, .. } = &v.kind {
-                    assert_eq!((*range, *unit), (Some(e.spec.range), e.spec.unit), "{flat}");
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn checked_in_model_description_has_not_drifted() {
-        if let Err(e) = fmu_glue::xml::check_no_drift::<QuadrotorPlant>(env!("CARGO_MANIFEST_DIR"))
-        {
-            panic!("{e}");
-        }
-    }
-
-    #[test]
-    fn checked_in_fmi3_model_description_has_not_drifted() {
-        if let Err(e) = fmu_glue::xml3::check_no_drift::<QuadrotorPlant>(env!("CARGO_MANIFEST_DIR"))
-        {
-            panic!("{e}");
-        }
-    }
-}
+fmu_glue::model_tests!(QuadrotorPlant, registry::PLANT);

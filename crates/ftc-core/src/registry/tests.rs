@@ -149,7 +149,9 @@ fn every_paper_entry_cites_a_section_or_equation_and_every_ours_says_why() {
     assert!(all.len() > 100, "{}", all.len());
     for (name, o) in all {
         match o.source {
-            Source::Paper => assert!(cites_the_paper(o.cite), "{name}: `{}` cites no section", o.cite),
+            Source::Paper => {
+                assert!(cites_the_paper(o.cite), "{name}: `{}` cites no section", o.cite)
+            }
             Source::Ours => assert!(!o.cite.trim().is_empty(), "{name}: ours without a reason"),
         }
     }
