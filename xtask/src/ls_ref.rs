@@ -22,6 +22,7 @@
 //! `documentation/fmi-ls-ref.txt` describes the experiment and `documentation/index.html`
 //! links to it (both recommended by the layered standard).
 
+use ftc_core::registry::ports::{self, Interface, Kind, Port};
 use ftc_core::scenario::resolve_preset;
 use ftc_core::sim::{channel, simulate};
 use std::path::{Path, PathBuf};
@@ -53,14 +54,29 @@ pub const MAX_VARIABLES: usize = 10;
 pub const MAX_BYTES: usize = 1_000_000;
 
 /// Where an input column of `<Model>_in.csv` comes from in the native closed loop.
-#[derive(Clone, Copy)]
+#[derive(Clone)]
 enum Source {
     /// A logged channel of `ftc_core::sim::CHANNELS`.
-    Channel(&'static str),
+    Channel(String),
     /// Component i of γ̇c(t) of the scenario's reference profile (not a logged channel).
     ReferenceRate(usize),
     /// The FMU's start value (an input the native loop does not drive).
     Start,
+}
+
+impl Source {
+    /// The native loop's value for element `i` of the input `port`: a controller's inputs
+    /// are the channels of the same name but γ̇c, which is not logged; the plant's moments
+    /// are the controller's command held over the step (`Mx_cmd`), and its collective
+    /// thrust stays at its start value (hover), as in the native loop.
+    fn of(port: &Port, i: usize) -> Source {
+        match port.name {
+            "reference_rate" => Source::ReferenceRate(i),
+            "thrust" => Source::Start,
+            "moment" => Source::Channel(format!("{}_cmd", port.elements[i])),
+            _ => Source::Channel(port.elements[i].to_string()),
+        }
+    }
 }
 
 struct Spec {
@@ -69,108 +85,69 @@ struct Spec {
     /// size above which fmpy's cross-check report warns).
     stop: f64,
     interval: f64,
-    /// The FMU's continuous floating-point inputs, in modelDescription order.
-    inputs: &'static [(&'static str, Source)],
-    /// The recorded outputs (≤ 10).
+    /// The recorded outputs (≤ 10 variables): ports of the model's registry interface.
     outputs: &'static [&'static str],
 }
 
-const CONTROLLER_INPUTS: &[(&str, Source)] = &[
-    ("roll", Source::Channel("roll")),
-    ("pitch", Source::Channel("pitch")),
-    ("yaw", Source::Channel("yaw")),
-    ("p", Source::Channel("p")),
-    ("q", Source::Channel("q")),
-    ("r", Source::Channel("r")),
-    ("roll_ref", Source::Channel("roll_ref")),
-    ("pitch_ref", Source::Channel("pitch_ref")),
-    ("yaw_ref", Source::Channel("yaw_ref")),
-    ("roll_ref_rate", Source::ReferenceRate(0)),
-    ("pitch_ref_rate", Source::ReferenceRate(1)),
-    ("yaw_ref_rate", Source::ReferenceRate(2)),
-];
+impl Spec {
+    fn interface(&self) -> Result<&'static Interface, String> {
+        ports::interface(self.model)
+            .ok_or_else(|| format!("no registry interface `{}`", self.model))
+    }
+
+    /// The FMU's continuous floating-point inputs, in modelDescription order, and their source.
+    fn inputs(&self) -> Result<Vec<(&'static str, Source)>, String> {
+        let inputs = self.interface()?.inputs();
+        let real = inputs.filter(|p| p.kind == Kind::Real);
+        Ok(real
+            .flat_map(|p| p.elements.iter().enumerate().map(move |(i, e)| (*e, Source::of(p, i))))
+            .collect())
+    }
+
+    /// The recorded output variables.
+    fn outputs(&self) -> Result<Vec<String>, String> {
+        let i = self.interface()?;
+        let mut v = Vec::new();
+        for name in self.outputs {
+            let p = i.port(name).ok_or_else(|| format!("{}: no port `{name}`", self.model))?;
+            v.extend(p.elements.iter().map(|e| e.to_string()));
+        }
+        Ok(v)
+    }
+}
 
 const SPECS: [Spec; 5] = [
+    // N(χ) is a function of χ, so the FTC's record leaves it out.
     Spec {
         model: "FtcController",
         stop: 2.0,
         interval: 0.01,
-        inputs: CONTROLLER_INPUTS,
-        outputs: &[
-            "Mx",
-            "My",
-            "Mz",
-            "chi_x",
-            "chi_y",
-            "chi_z",
-            "h_hat",
-            "gamma_hat_x",
-            "gamma_hat_y",
-            "gamma_hat_z",
-        ],
+        outputs: &["moment", "chi", "h_hat", "gamma_hat"],
     },
     Spec {
         model: "SmcNdoController",
         stop: 2.0,
         interval: 0.01,
-        inputs: CONTROLLER_INPUTS,
-        outputs: &[
-            "Mx",
-            "My",
-            "Mz",
-            "dist_est_x",
-            "dist_est_y",
-            "dist_est_z",
-            "sliding_x",
-            "sliding_y",
-            "sliding_z",
-        ],
+        outputs: &["moment", "disturbance_estimate", "sliding_variable"],
     },
     Spec {
         model: "PidController",
         stop: 2.0,
         interval: 0.01,
-        inputs: CONTROLLER_INPUTS,
-        outputs: &[
-            "Mx",
-            "My",
-            "Mz",
-            "rate_setpoint_x",
-            "rate_setpoint_y",
-            "rate_setpoint_z",
-            "integrator_x",
-            "integrator_y",
-            "integrator_z",
-        ],
+        outputs: &["moment", "rate_setpoint", "integrator"],
     },
     Spec {
         model: "QuadrotorPlant",
         stop: 2.0,
         interval: 0.01,
-        // The controller's command held over the step; the collective thrust stays at its
-        // start value (hover), as in the native loop.
-        inputs: &[
-            ("Mx", Source::Channel("Mx_cmd")),
-            ("My", Source::Channel("My_cmd")),
-            ("Mz", Source::Channel("Mz_cmd")),
-            ("thrust", Source::Start),
-        ],
-        outputs: &["roll", "pitch", "yaw", "p", "q", "r", "Mx_applied", "My_applied", "Mz_applied"],
+        outputs: &["attitude", "rates", "applied"],
     },
+    // No inputs, so the whole default experiment (the commanded steps up to 30 s).
     Spec {
         model: "AttitudeReference",
-        // No inputs, so the whole default experiment (the commanded steps up to 30 s).
         stop: 30.0,
         interval: 0.05,
-        inputs: &[],
-        outputs: &[
-            "roll_ref",
-            "pitch_ref",
-            "yaw_ref",
-            "roll_ref_rate",
-            "pitch_ref_rate",
-            "yaw_ref_rate",
-        ],
+        outputs: &["reference", "reference_rate"],
     },
 ];
 
@@ -182,8 +159,8 @@ fn spec(model: &str) -> Result<&'static Spec, String> {
 }
 
 /// The recorded outputs of `model`'s reference experiment.
-pub fn outputs(model: &str) -> Result<&'static [&'static str], String> {
-    Ok(spec(model)?.outputs)
+pub fn outputs(model: &str) -> Result<Vec<String>, String> {
+    spec(model)?.outputs()
 }
 
 /// The reference files of one FMU (text as written into the FMU and the cross-check tree).
@@ -246,14 +223,15 @@ fn input_csv(model: &str, preset: &str, xml: &str) -> Result<Option<String>, Str
     let s = spec(model)?;
     let fmu_inputs = inputs_of(xml).map_err(|e| format!("{model}: modelDescription: {e}"))?;
     let names: Vec<&str> = fmu_inputs.iter().map(|i| i.name.as_str()).collect();
-    let expected: Vec<&str> = s.inputs.iter().map(|(n, _)| *n).collect();
+    let inputs = s.inputs()?;
+    let expected: Vec<&str> = inputs.iter().map(|(n, _)| *n).collect();
     if names != expected {
         return Err(format!(
             "{model}: the FMU's continuous inputs {names:?} differ from the reference \
-             experiment's {expected:?} (xtask/src/ls_ref.rs)"
+             registry's {expected:?} (ftc_core::registry::ports)"
         ));
     }
-    if s.inputs.is_empty() {
+    if inputs.is_empty() {
         return Ok(None);
     }
     let sc = resolve_preset(preset).map_err(|e| format!("preset {preset}: {e}"))?;
@@ -282,13 +260,13 @@ fn input_csv(model: &str, preset: &str, xml: &str) -> Result<Option<String>, Str
     for k in 0..=last {
         let t = run.data[time][k];
         let mut row = vec![t];
-        for ((name, src), inp) in s.inputs.iter().zip(&fmu_inputs) {
-            row.push(match *src {
+        for ((name, src), inp) in inputs.iter().zip(&fmu_inputs) {
+            row.push(match src {
                 Source::Channel(c) => {
                     let i = channel(c).ok_or_else(|| format!("no channel `{c}`"))?;
                     run.data[i][k]
                 }
-                Source::ReferenceRate(i) => sc.reference.at(t).rate[i],
+                Source::ReferenceRate(i) => sc.reference.at(t).rate[*i],
                 Source::Start => inp
                     .start
                     .ok_or_else(|| format!("{model}: input `{name}` has no numeric start"))?,
@@ -364,7 +342,8 @@ impl Runner {
         let mut cmd = Command::new(&self.exe);
         cmd.arg("run").arg(dir).arg(platform);
         cmd.args(["--stop", &format!("{:e}", s.stop), "--step", &format!("{STEP:e}")]);
-        cmd.args(["--interval", &format!("{:e}", s.interval), "--outputs", &s.outputs.join(",")]);
+        let outputs = s.outputs()?.join(",");
+        cmd.args(["--interval", &format!("{:e}", s.interval), "--outputs", &outputs]);
         if let Some(text) = input {
             let path = dir.join(format!("{model}_in.csv"));
             std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))?;
@@ -443,7 +422,7 @@ fn xml_escape(s: &str) -> String {
 /// `fmi-ls-manifest.xml` for `model`.
 pub fn manifest(model: &str, r: &Reference) -> Result<String, String> {
     let sp = spec(model)?;
-    let outputs = sp.outputs.join(", ");
+    let outputs = sp.outputs()?.join(", ");
     let mut related = vec![(
         format!("{model}_ref.csv"),
         "result",
@@ -495,7 +474,7 @@ pub fn manifest(model: &str, r: &Reference) -> Result<String, String> {
 /// `documentation/fmi-ls-ref.txt`: what the reference files are and how to reproduce them.
 pub fn documentation(model: &str, fmi_version: &str, r: &Reference) -> Result<String, String> {
     let sp = spec(model)?;
-    let outputs = sp.outputs.join(", ");
+    let outputs = sp.outputs()?.join(", ");
     let inputs = match &r.input {
         Some(_) => format!(
             "{model}_in.csv holds every continuous input of the FMU at every communication \
@@ -567,7 +546,7 @@ mod tests {
     #[test]
     fn at_most_ten_outputs_and_whole_intervals() {
         for s in &SPECS {
-            assert!(s.outputs.len() <= MAX_VARIABLES, "{}", s.model);
+            assert!(s.outputs().unwrap().len() <= MAX_VARIABLES, "{}", s.model);
             assert_eq!(decimation(s) as f64 * STEP, s.interval, "{}", s.model);
             assert!((s.stop / s.interval).round() <= 1000.0, "{}", s.model);
         }
