@@ -13,15 +13,14 @@ field's JSON path and the reason when a field has no registry entry, its FMU lac
 variable, or the reference does not fit the FMU (more switch points than it has).
 
 `run_scenario(scenario)` sets those values, lets cosim.CoSim connect and step the FMUs, and
-records the channels of `ftc_core::sim::CHANNELS` (`sat_*` are the plant's `saturated_*`).
+records the channels of `ftc_core::sim::CHANNELS` (`sat_*` are the plant's `saturated_*`) and
+the controller's real diagnostic outputs (the registry's ports marked `diagnostic`).
 Channels no FMU exports are derived the way the core defines them: the baseline's
 `constraint_measure` = Σ (γᵢ/k_b)² with the default FTC k_b (sim.rs).
 """
 from __future__ import annotations
 
-import json
 import re
-import subprocess
 from functools import lru_cache
 from pathlib import Path
 
@@ -29,7 +28,8 @@ import numpy as np
 from fmpy import read_model_description
 
 import cosim  # the FMU work's master; not edited here
-from ftc_results import CHANNELS, ROOT, default_ftc_params, ensure_cli
+from ftc_results import CHANNELS, default_ftc_params
+from registry_sources import registry
 
 AX = "xyz"
 ANGLES = ("roll", "pitch", "yaw")
@@ -53,11 +53,10 @@ class Unmappable(ValueError):
         self.reason = reason
 
 
-@lru_cache(maxsize=1)
-def registry() -> dict:
-    """`ftc registry`: every parameter table with element paths and FMU names."""
-    out = subprocess.run([str(ensure_cli()), "registry"], cwd=ROOT, check=True, capture_output=True, text=True).stdout
-    return json.loads(out)
+def diagnostics(model: str) -> list:
+    """The real diagnostic outputs of the controller FMU `model`, in FMU order (registry ports)."""
+    ports = registry()["interfaces"][model]
+    return [e for p in ports if p["diagnostic"] and p["kind"] == "real" for e in p["elements"]]
 
 
 @lru_cache(maxsize=None)
@@ -175,7 +174,7 @@ def fmu_start_values(scenario: dict) -> dict:
     }
     if ctrl["type"] == "smc_ndo":
         # The baseline's law has no sample time; its FMU holds it (registry SMC_SAMPLE_TIME).
-        values[fmu]["sample_time"] = float(scenario.get("step", 1e-3))
+        values[fmu][reg["smc_sample_time"]["flat"][0]] = float(scenario.get("step", 1e-3))
     return values
 
 
@@ -208,9 +207,7 @@ def run_scenario(scenario: dict) -> dict:
         pre = [(c, pl, pl.out_index[c]) for c in ["roll", "pitch", "yaw", "p", "q", "r"]]
         pre += [(c, rf, rf.out_index[c]) for c in ["roll_ref", "pitch_ref", "yaw_ref"]]
         post = [(f"M{a}_cmd", ct, ct.out_index[f"M{a}"]) for a in AX] + [(f"M{a}", pl, pl.out_index[f"M{a}_applied"]) for a in AX]
-        diag = ([f"chi_{a}" for a in AX] + [f"N_{a}" for a in AX] + ["h_hat"] + [f"gamma_hat_{a}" for a in AX]
-                + ["constraint_measure", "penalty_norm"] + [f"kappa_hat_{a}" for a in AX]) if kind == "ftc" else \
-            [f"dist_est_{a}" for a in AX] + [f"sliding_{a}" for a in AX]
+        diag = diagnostics(ctrl_name)
         post += [(c, ct, ct.out_index[c]) for c in diag]
         # The plant's own saturation flags: |τ| > u_max, or any rotor clipped (rotor level).
         sat_vr = [pl.vars[f"saturated_{a}"].valueReference for a in AX]

@@ -33,6 +33,7 @@ import paper_case2
 import report_hardened
 from claims import (ABLATIONS, CASE2_ABLATIONS, CONSTRAINT_SHARE, DEGRADED, DJ_ABLATIONS, SHOWS_EFFECT, claims, mean_rms,
                     per_axis)
+from registry_sources import source_text
 from ftc_results import (AXES, CHANNELS, ROOT, boundary, default_backend, duration_override, fmt, metrics, preset,
                          simulate_native, summary_native, variant)
 
@@ -78,56 +79,6 @@ READINGS = [
 ]
 
 # Where each parameter value comes from (the values themselves are read from the scenario files).
-SOURCES = {
-    "plant.inertia": ("ours", "Lee et al. multirotor model (paper gives no J*)"),
-    "plant.inertia_products": ("ours", "J* diagonal; products of inertia come only from ΔJ, eqs. (5)–(6)"),
-    "plant.mass": ("ours", "Lee et al. multirotor model (paper gives no m)"),
-    "plant.com_offset": ("paper", "Section 6, Case 1 (Case 2 uses the largest offset: 'similar conditions', ours)"),
-    "plant.com_offset_time": ("paper", "Section 6: 'in the 10th second'"),
-    "plant.effectiveness": ("paper, reading ours", "λ = diag{0.2, 0.17, 0.2} read as the lost fraction (docs/readings.md)"),
-    "plant.fault_time": ("paper", "Section 6: 'as the 5th second'"),
-    "plant.stuck_moment": ("ours", "no stuck fault in the paper's simulations"),
-    "plant.stuck_time": ("ours", "unused (no stuck fault)"),
-    "plant.moment_limit": ("ours", "u_max of (9) never given; must exceed the disturbance over the remaining effectiveness"),
-    "plant.disturbance": ("paper", "Section 6, d_f1..d_f3"),
-    "plant.eccentric": ("paper, as printed", "eq. (7) read literally; thrust form is the alternative"),
-    "plant.initial_attitude": ("paper", "Section 6"),
-    "plant.initial_rates": ("paper", "Section 6"),
-    "plant.substeps": ("ours", "RK4 substeps per communication step"),
-    "scenario.step": ("ours", "sample time never given"),
-    "scenario.duration": ("paper", "horizon of Figures 3–10"),
-    "scenario.transient": ("ours", "metrics ignore the initial transient"),
-    "ftc.k1": ("paper", "Section 6"), "ftc.ka": ("paper", "Section 6"), "ftc.kn": ("paper", "Section 6"),
-    "ftc.eta": ("paper", "Section 6"), "ftc.ell_gamma": ("paper", "Section 6"), "ftc.c_kappa": ("paper", "Section 6"),
-    "ftc.discount": ("paper", "Section 6"), "ftc.critic_rate": ("paper", "Section 6 (Λc)"),
-    "ftc.eta_kappa": ("paper", "Section 6 (ηκ = Λc)"), "ftc.actor_rate": ("paper", "Section 6 (Λa)"),
-    "ftc.actor_leakage": ("paper", "k_a reused in (43)"),
-    "ftc.critic_rbf": ("paper", "Section 6 centres and b"), "ftc.actor_rbf": ("paper", "Section 6 centres and b"),
-    "ftc.h_leakage": ("ours", "leakage l_ĥ not given"), "ftc.k_vartheta": ("ours", "k_ϑ not given"),
-    "ftc.kb": ("ours", "k_b not given; puts the boundary above the references"),
-    "ftc.interval": ("ours", "T not given"), "ftc.critic_leakage": ("ours", "ℓc not given"),
-    "ftc.kappa_leakage": ("ours", "l_κ not given (κ̂c reading of (25), docs/readings.md)"),
-    "ftc.filter_time_constant": ("ours", "ω̇c is not available; first-order command filter"),
-    "ftc.chi_max": ("ours", "projection bound keeping N(χ) finite"),
-    "ftc.chi_initial": ("paper (Lemma 1)", "χ(0) = 0"), "ftc.h_initial": ("ours", "ĥ(0) not given"),
-    "ftc.constraint_enabled": ("paper", "on; off is Case 2's control group"),
-    "ftc.penalty": ("paper, as printed", "signed is the alternative"),
-    "ftc.sample_time": ("ours", "sample time never given"),
-    "ftc.ablation": ("ours", "switches that remove one mechanism each, for the ablations; all off in every preset"),
-    "ftc.law": ("paper", "`paper` is the printed law; `hardened` (ours) adds repairs"),
-    "ftc.moment_limit": ("ours", "limit on the controller's output; above u_max, so inactive in the paper presets"),
-    "ftc.hardened": ("ours", "repairs of the hardened law, read only when law = hardened"),
-    "ftc.nominal_inertia": ("ours", "used only by the hardened law's gain scaling"),
-    "smc_ndo.surface_slope": ("ours", "paper gives no SMC+NDO gains; paper-equivalent = the FTC's k1"),
-    "smc_ndo.reaching_gain": ("ours", "paper-equivalent = the FTC's k_a"),
-    "smc_ndo.switching_gain": ("ours", "boundary-layer switching term"),
-    "smc_ndo.boundary_layer": ("ours", "tanh boundary layer"),
-    "smc_ndo.observer_gain": ("ours", "observer bandwidth well above the disturbance frequencies (Chen's NDO rule, smc_ndo.rs)"),
-    "smc_ndo.inertia": ("ours", "the nominal J* (the baseline relies on it)"),
-    "smc_ndo.inertia_products": ("ours", "nominal J* diagonal"),
-    "smc_ndo.filter_time_constant": ("ours", "same command filter as the FTC"),
-}
-
 
 def v2s(v):
     if isinstance(v, bool):
@@ -770,20 +721,16 @@ def build_document(res, rel, backend_cases, args):
     st1 = preset("tuned-case1-smc-ndo-dx-m4cm")
     L.append("| parameter | paper's reading (default) | tuned | source |\n|---|---|---|---|")
     for k in ("step", "duration", "transient"):
-        src = SOURCES[f"scenario.{k}"]
-        L.append(f"| scenario `{k}` | {v2s(p1[k])} | | {'**ours**' if src[0] == 'ours' else src[0]}: {src[1]} |")
+        L.append(f"| scenario `{k}` | {v2s(p1[k])} | | {source_text('scenario', k)} |")
     L.append(f"| reference | {v2s(p1['reference']['roll'])}; pitch {v2s(p1['reference']['pitch'])}; yaw {v2s(p1['reference']['yaw'])} | | paper (Section 6); roll before 1 s **ours** |")
     for k, v in p1["plant"].items():
-        src = SOURCES.get(f"plant.{k}", ("?", ""))
-        L.append(f"| plant `{k}` | {v2s(v)} | | {'**ours**' if src[0] == 'ours' else src[0]}: {src[1]} |")
+        L.append(f"| plant `{k}` | {v2s(v)} | | {source_text('plant', k)} |")
     for k, v in p1["controller"]["params"].items():
-        src = SOURCES.get(f"ftc.{k}", ("?", ""))
         tv = t1["controller"]["params"][k]
-        L.append(f"| FTC `{k}` | {v2s(v)} | {v2s(tv) if tv != v else ''} | {'**ours**' if src[0] == 'ours' else src[0]}: {src[1]} |")
+        L.append(f"| FTC `{k}` | {v2s(v)} | {v2s(tv) if tv != v else ''} | {source_text('ftc', k)} |")
     for k, v in s1["controller"]["params"].items():
-        src = SOURCES.get(f"smc_ndo.{k}", ("?", ""))
         tv = st1["controller"]["params"][k]
-        L.append(f"| SMC+NDO `{k}` | {v2s(v)} | {v2s(tv) if tv != v else ''} | {'**ours**' if src[0] == 'ours' else src[0]}: {src[1]} |")
+        L.append(f"| SMC+NDO `{k}` | {v2s(v)} | {v2s(tv) if tv != v else ''} | {source_text('smc_ndo', k)} |")
     L.append("")
     return "\n".join(L) + "\n"
 
