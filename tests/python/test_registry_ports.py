@@ -22,7 +22,12 @@ def fmu_rows(path):
     input clock `sample_clock` is the glue's scheduling, not a port of the model."""
     md = read_model_description(path)
     io = [v for v in md.modelVariables if v.causality in ("input", "output") and v.type != "Clock"]
-    return [(v.name, v.causality, v.unit or "") for v in io]
+    return [(v.name, v.causality, unit(v)) for v in io]
+
+
+def unit(v):
+    """The unit of a variable: its own, or its declared type's (the FMUs declare Angle, …)."""
+    return v.unit or (v.declaredType.unit if v.declaredType is not None else None) or ""
 
 
 @pytest.mark.parametrize("fmi", ["2.0", "3.0"])
