@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorPlant" guid="{742e1860-d757-c2c6-e40f-721be652df89}" description="Quadrotor attitude dynamics with CoM-offset inertia uncertainty, eccentric moment, actuator faults, saturation and disturbances, Yang et al., Drones 2023, 7, 107, eqs. (1)-(9)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorPlant" guid="{d1c7c02e-a066-36a6-07f8-5963c380ffd9}" description="Quadrotor attitude dynamics with CoM-offset inertia uncertainty, eccentric moment, actuator faults, saturation and disturbances, Yang et al., Drones 2023, 7, 107, eqs. (1)-(9)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="QuadrotorPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -276,7 +276,7 @@
       <Real declaredType="MomentOfInertia" start="0.0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="mass" valueReference="48" description="m, vehicle mass, used by ΔJ of eq. (6) and the thrust reading of eq. (7). Paper: 4.34. Allowed: (0, 10000]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mass" valueReference="48" description="m, vehicle mass, used by ΔJ of eq. (6) and the thrust reading of eq. (7). Ours: 4.34 (Lee et al.; the paper gives no value). Allowed: (0, 10000]." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Mass" start="4.34" min="0.0" max="10000.0"/>
     </ScalarVariable>
     <!-- index 50 -->

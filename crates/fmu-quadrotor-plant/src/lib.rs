@@ -211,8 +211,8 @@ impl Model for QuadrotorPlant {
          moments are those of the actual rotor thrusts and drag torques, evaluated at every RK4 \
          stage. The rotors start at the hover trim for m·g; until the master sets \
          <code>thrust</code> it is m·g of the current mass. The per-axis effectiveness, stuck \
-         moment and moment limit are not used in this mode. Defaults: the paper's 4.34 kg \
-         vehicle (see docs/paper-map.md).</p>\
+         moment and moment limit are not used in this mode. Defaults: the 4.34 kg vehicle \
+         of Lee et al. (ours: the paper gives no mass; see docs/paper-map.md).</p>\
          <p>The defaults reproduce the paper's Section 6 scenario, Case 1 with Δx = -4 cm at \
          10 s; set <code>com_offset_x</code> for the other offsets.</p>"
             .to_string()

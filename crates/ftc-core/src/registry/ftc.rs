@@ -48,15 +48,15 @@ pub const FTC_INTERLEAVED: [(&str, &str); 2] =
 pub static FTC: [Param<FtcParams>; 65] = [
     vector! { k1, 3, flat!("k1", "x", "y", "z"), "k₁", "(28)", "1/s", GAIN, paper("Section 6"),
     "k1 (diagonal entry {n}), attitude gain of the virtual control, eq. (28). Paper: 1.23. \
-     Paper law only (hardened: hardened_attitude_gain).",
+    Paper law only (hardened: hardened_attitude_gain).",
     Tuning { key: "k1", label: "attitude gain", min: 0.1, max: 10.0, step: 0.01 } },
     scalar! { ka, flat!("ka"), "k_a", "(41)", "1/s", GAIN, paper("Section 6"),
     "k_a, rate-error gain in ω_a, eq. (41). Paper: 1.23. Paper law only (hardened: \
-     hardened_rate_gain).",
+    hardened_rate_gain).",
     Tuning { key: "ka", label: "rate-error gain", min: 0.1, max: 20.0, step: 0.01 } },
     scalar! { kn, flat!("kn"), "k_N", "(41)", "", GAIN, paper("Section 6"),
     "k_N, Nussbaum adaptation gain, eq. (41). Paper: 0.8. Paper law only (hardened: \
-     hardened_adaptation_gain).",
+    hardened_adaptation_gain).",
     Tuning { key: "kN", label: "Nussbaum adaptation gain", min: 0.01, max: 5.0, step: 0.01 } },
     scalar! { eta, flat!("eta"), "η", "(41)", "", RATE, paper("Section 6"),
     "η, adaptation rate of ĥ, eq. (41). Paper: 0.5." },
@@ -67,7 +67,7 @@ pub static FTC: [Param<FtcParams>; 65] = [
     "k_ϑ in ϑ = k_ϑ/(1 + ‖𝔖‖∞), eq. (41). Paper silent; ours." },
     scalar! { ell_gamma, flat!("ell_gamma"), "ℓ_Γ", "(28)", "", RATE, paper("Section 6"),
     "lΓ, penalty gain, eq. (28). Paper: 0.15. Paper law only (hardened: \
-     hardened_penalty_gain).",
+    hardened_penalty_gain).",
     Tuning { key: "lG", label: "constraint penalty gain", min: 0.0, max: 5.0, step: 0.01 } },
     vector! { c_kappa, 3, flat!("c_kappa", "x", "y", "z"), "c_κ", "(18)", "",
     Range::left_open(0.0, 1e3), paper("Section 6"),
@@ -76,24 +76,24 @@ pub static FTC: [Param<FtcParams>; 65] = [
     vector! { kb, 3, flat!("kb", "x", "y", "z"), "k_b", "(18)", "rad", Range::left_open(0.0, 1e3),
     ours("k_b not given; puts the boundary above the references"),
     "k_b{n} in z1{n} = γ{n}/k_b{n}; the boundary is |γ{n}| < k_b{n}·√c_κ{n}. \
-     Paper silent; ours.",
+    Paper silent; ours.",
     Tuning {
-        key: "kb",
-        label: "constraint scale (z₁ = γ/k_b)",
-        min: 0.05,
-        max: 1.0,
-        step: 0.01
+    key: "kb",
+    label: "constraint scale (z₁ = γ/k_b)",
+    min: 0.05,
+    max: 1.0,
+    step: 0.01
     } },
     scalar! { discount, flat!("discount"), "λ", "(17)", "", Range::OPEN_UNIT, paper("Section 6"),
-        "λ, discount factor, eq. (17). Paper: 0.97. Paper law only (hardened: hardened_discount)."
+    "λ, discount factor, eq. (17). Paper: 0.97. Paper law only (hardened: hardened_discount)."
     },
     scalar! { interval, flat!("interval"), "T", "(17)", "s", Range::left_open(0.0, 100.0),
-    ours("T not given"),
-    "T, integral reinforcement interval, eq. (17); T/sample_time must lie in [1, 1024]. \
-     Paper silent; ours." },
+       ours("T not given"),
+       "T, integral reinforcement interval, eq. (17); T/sample_time must lie in [1, 1024]. \
+    Paper silent; ours." },
     scalar! { critic_rate, flat!("critic_rate"), "Λ_c", "(25)", "", RATE, paper("Section 6 (Λc)"),
-    "Λc, critic learning rate, eq. (25). Paper: 0.75. Paper law only (hardened: \
-     hardened_critic_rate)." },
+       "Λc, critic learning rate, eq. (25). Paper: 0.75. Paper law only (hardened: \
+    hardened_critic_rate)." },
     scalar! { critic_leakage, flat!("critic_leakage"), "ℓ_c", "(25)", "", RATE,
     ours("ℓc not given"),
     "lc, critic leakage, eq. (25). Paper silent; ours." },
@@ -111,9 +111,9 @@ pub static FTC: [Param<FtcParams>; 65] = [
     "c_j", "(21)", "", CENTRE, paper("Section 6: centres and b"),
     "Centre c{n} of node {n} of Hc, eq. (21) (repeated on the 3 inputs). Paper: -1.5…1.5." },
     vector! { critic_rbf.widths, 7, flat!("critic_rbf_width", "1", "2", "3", "4", "5", "6", "7"),
-    "b_j", "(21)", "", WIDTH, paper("Section 6: centres and b"),
-    "Width b{n} of node {n} of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Paper law only \
-     (hardened: hardened_critic_width)." },
+       "b_j", "(21)", "", WIDTH, paper("Section 6: centres and b"),
+       "Width b{n} of node {n} of Hc, exp(-‖x - c‖²/b²), eq. (21). Paper: 10. Paper law only \
+    (hardened: hardened_critic_width)." },
     vector! { actor_rbf.centres, 7, flat!("actor_rbf_centre", "1", "2", "3", "4", "5", "6", "7"),
     "c_j", "(38)", "", CENTRE, paper("Section 6: centres and b"),
     "Centre c{n} of node {n} of φa, eq. (38) (repeated on the 3 inputs). Paper: -1.5…1.5." },
@@ -134,13 +134,13 @@ pub static FTC: [Param<FtcParams>; 65] = [
     ours("ĥ(0) not given"),
     "ĥ(0)." },
     scalar! { sample_time, flat!("sample_time"), "h", "", "s", Range::left_open(0.0, 1.0),
-    ours("sample time never given"),
-    "Controller sample time h. A communication step is split into n = ceil(step/h) \
-     updates of step/n; the critic delay line holds T/(step/n) samples." },
+       ours("sample time never given"),
+       "Controller sample time h. A communication step is split into n = ceil(step/h) \
+    updates of step/n; the critic delay line holds T/(step/n) samples." },
     flag! { constraint_enabled, flat!("constraint_enabled"), "", "(28)",
-    paper("Section 6, Case 2: on; off is the control group"),
-    "State-constraint mechanism (critic and penalty) on. false = Case 2's unconstrained \
-     control group." },
+       paper("Section 6, Case 2: on; off is the control group"),
+       "State-constraint mechanism (critic and penalty) on. false = Case 2's unconstrained \
+    control group." },
     choice! { penalty, flat!("penalty"), "", "(28)",
     paper("Eq. (28) as printed; signed is the alternative"),
     "Direction of the penalty term of eq. (28): 1 = as printed, 2 = signed (ours).",
@@ -150,11 +150,11 @@ pub static FTC: [Param<FtcParams>; 65] = [
     choice! { law, flat!("law"), "", "",
     paper("Eqs. (17)-(43): `paper` is the printed law; `hardened` (ours) adds repairs"),
     "Control law: 1 = paper (eqs. (17)-(43) as printed), 2 = hardened (the paper's \
-     structure with the repairs of docs/paper-map.md). The hardened law brings its own \
-     gains (the hardened_* parameters; k1, ka, kn, ell_gamma, discount, critic_rate, the \
-     critic widths and penalty are read by the paper law only): set only the vehicle's \
-     moment_limit (required, the authority about hover), nominal_inertia and \
-     actuator_time_constant.",
+    structure with the repairs of docs/paper-map.md). The hardened law brings its own \
+    gains (the hardened_* parameters; k1, ka, kn, ell_gamma, discount, critic_rate, the \
+    critic widths and penalty are read by the paper law only): set only the vehicle's \
+    moment_limit (required, the authority about hover), nominal_inertia and \
+    actuator_time_constant.",
     &LAW,
     |p| match p.law { Law::Paper => 0, Law::Hardened => 1 },
     |p, i| p.law = if i == 1 { Law::Hardened } else { Law::Paper } },
@@ -198,13 +198,13 @@ pub static FTC: [Param<FtcParams>; 65] = [
     Range::closed(0.0, 1e6), ABLATION,
     "Ablation: N(χ) replaced by this constant gain when > 0 (χ held); 0 = off." },
     scalar! { hardened.reward_margin, flat!("hardened_reward_margin"), "m", "(18)", "",
-    Range::closed(0.0, 1.0), HARDENED,
-    "Hardened law (critic_scaling): the reward κ rises from 0 at |γ| = m·b to 1 at b; 1 = as \
-     printed." },
+       Range::closed(0.0, 1.0), HARDENED,
+       "Hardened law (critic_scaling): the reward κ rises from 0 at |γ| = m·b to 1 at b; 1 = as \
+    printed." },
     vector! { hardened.attitude_gain, 3, flat!("hardened_attitude_gain", "x", "y", "z"), "k₁",
-    "(28)", "1/s", GAIN, HARDENED,
-    "Hardened law: k1 (entry {n}) of eq. (28), an attitude bandwidth with \
-     hardened_gain_scaling." },
+       "(28)", "1/s", GAIN, HARDENED,
+       "Hardened law: k1 (entry {n}) of eq. (28), an attitude bandwidth with \
+    hardened_gain_scaling." },
     vector! { hardened.rate_gain, 3, flat!("hardened_rate_gain", "x", "y", "z"), "k_a", "(41)",
     "1/s", GAIN, HARDENED,
     "Hardened law: k_a of eq. (41) on axis {n}, a rate bandwidth with hardened_gain_scaling." },
@@ -224,37 +224,37 @@ pub static FTC: [Param<FtcParams>; 65] = [
     HARDENED,
     "Hardened law: width of every Hc node of eq. (21), in units of the boundary." },
     scalar! { actuator_time_constant, flat!("actuator_time_constant"), "τ_m", "", "s",
-    Range::closed(0.0, 10.0),
-    ours("the vehicle's motor lag, read by the hardened law; the paper has none"),
-    "The vehicle's motor time constant τ_m; the hardened law bounds its rate gain by the \
-     phase margin this lag leaves. 0 = an ideal actuator." },
+       Range::closed(0.0, 10.0),
+       ours("the vehicle's motor lag, read by the hardened law; the paper has none"),
+       "The vehicle's motor time constant τ_m; the hardened law bounds its rate gain by the \
+    phase margin this lag leaves. 0 = an ideal actuator." },
     flag! { hardened.actuator_bandwidth, flat!("hardened_actuator_bandwidth"), "", "(41)", HARDENED,
-    "Hardened repair: k_a (and k1 with it) within the phase margin the motor lag leaves, \
-     N(χ) capped where half of it is left, robust slope at most 0.25 k_a." },
+       "Hardened repair: k_a (and k1 with it) within the phase margin the motor lag leaves, \
+    N(χ) capped where half of it is left, robust slope at most 0.25 k_a." },
     scalar! { hardened.phase_margin, flat!("hardened_phase_margin"), "φ", "(41)", "",
-    Range::left_open(0.0, 89.0), HARDENED,
-    "Hardened law: the rate loop's phase margin at the nominal gain, in degrees \
-     (actuator_bandwidth)." },
+       Range::left_open(0.0, 89.0), HARDENED,
+       "Hardened law: the rate loop's phase margin at the nominal gain, in degrees \
+    (actuator_bandwidth)." },
     flag! { hardened.gain_return, flat!("hardened_gain_return"), "", "(41)", HARDENED,
     "Hardened repair: χ̇ gets -σ(χ - χ0), so N comes back to its start." },
     scalar! { hardened.gain_return_rate, flat!("hardened_gain_return_rate"), "σ", "(41)", "1/s",
     Range::closed(0.0, 1e3), HARDENED,
     "Hardened law: σ of gain_return." },
     flag! { hardened.allocation_limit, flat!("hardened_allocation_limit"), "", "(9)", HARDENED,
-    "Hardened repair: |τx|/ux + |τy|/uy ≤ 1 with roll and pitch first, yaw gets what is \
-     left (the rotors' limit about hover). Off by default (a moment-level plant); on for a \
-     rotor vehicle." },
+       "Hardened repair: |τx|/ux + |τy|/uy ≤ 1 with roll and pitch first, yaw gets what is \
+    left (the rotors' limit about hover). Off by default (a moment-level plant); on for a \
+    rotor vehicle." },
     flag! { hardened.reference_shaping, flat!("hardened_reference_shaping"), "", "(28)", HARDENED,
-    "Hardened repair: the reference passes a model (s + ω_r)³ from the measured attitude; \
-     feedforward J0·(r̈ + τ_m·r⃛); yaw error wrapped." },
+       "Hardened repair: the reference passes a model (s + ω_r)³ from the measured attitude; \
+    feedforward J0·(r̈ + τ_m·r⃛); yaw error wrapped." },
     scalar! { hardened.reference_bandwidth, flat!("hardened_reference_bandwidth"), "ω_r", "(28)",
-    "1/s", Range::left_open(0.0, 1e3), HARDENED,
-    "Hardened law: ω_r of reference_shaping, at most 1/actuator_time_constant and sized \
-     to the authority." },
+       "1/s", Range::left_open(0.0, 1e3), HARDENED,
+       "Hardened law: ω_r of reference_shaping, at most 1/actuator_time_constant and sized \
+    to the authority." },
     flag! { hardened.disturbance_observer, flat!("hardened_disturbance_observer"), "", "(41)",
-    HARDENED,
-    "Hardened repair: an observer of J0·ω' = τ_a - ω×J0·ω + d (τ_a: the command through \
-     the motor lag) and τ less its estimate d̂." },
+       HARDENED,
+       "Hardened repair: an observer of J0·ω' = τ_a - ω×J0·ω + d (τ_a: the command through \
+    the motor lag) and τ less its estimate d̂." },
     scalar! { hardened.observer_bandwidth, flat!("hardened_observer_bandwidth"), "L", "(41)", "1/s",
     Range::left_open(0.0, 1e3), HARDENED,
     "Hardened law: the disturbance observer's bandwidth, at most 1/actuator_time_constant." },
@@ -262,6 +262,6 @@ pub static FTC: [Param<FtcParams>; 65] = [
     Range::UNIT, HARDENED,
     "Hardened law: largest |d̂| as a share of moment_limit." },
     flag! { hardened.reference_governor, flat!("hardened_reference_governor"), "", "(28)", HARDENED,
-    "Hardened repair (with reference_shaping and the constraint on): the reference model's \
-     target kept within ±0.95·b, so a reference outside the set is held inside it." },
+       "Hardened repair (with reference_shaping and the constraint on): the reference model's \
+    target kept within ±0.95·b, so a reference outside the set is held inside it." },
 ];
