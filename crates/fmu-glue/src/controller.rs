@@ -54,7 +54,8 @@ pub trait ControllerFmu: Sized + 'static {
 /// A controller FMU: the law, its parameters, the held inputs and the last command.
 pub struct Controller<C: ControllerFmu> {
     pub params: ParamsOf<C>,
-    /// The shell's sample time (s), used when the law has none ([`ControllerFmu::SHELL_SAMPLE_TIME`]).
+    /// The shell's sample time (s), used when the law has none
+    /// ([`ControllerFmu::SHELL_SAMPLE_TIME`]).
     pub sample_time: f64,
     /// roll, pitch, yaw, p, q, r
     pub meas: [f64; 6],

@@ -104,19 +104,6 @@ pub const CONTROLLER_INPUTS: [&str; 12] = {
     v
 };
 
-const fn port(
-    name: &'static str,
-    elements: &'static [&'static str],
-    causality: Causality,
-    kind: Kind,
-    unit: &'static str,
-    diagnostic: bool,
-    origin: Origin,
-    description: &'static str,
-) -> Port {
-    Port { name, elements, causality, kind, unit, description, diagnostic, origin }
-}
-
 /// A Real input.
 const fn input(
     name: &'static str,
@@ -125,7 +112,8 @@ const fn input(
     origin: Origin,
     description: &'static str,
 ) -> Port {
-    port(name, elements, Causality::Input, Kind::Real, unit, false, origin, description)
+    let (causality, kind, diagnostic) = (Causality::Input, Kind::Real, false);
+    Port { name, elements, causality, kind, unit, description, diagnostic, origin }
 }
 
 /// A controller's diagnostic output.
@@ -137,7 +125,8 @@ const fn diag(
     origin: Origin,
     description: &'static str,
 ) -> Port {
-    port(name, elements, Causality::Output, kind, unit, true, origin, description)
+    let (causality, diagnostic) = (Causality::Output, true);
+    Port { name, elements, causality, kind, unit, description, diagnostic, origin }
 }
 
 /// An output that is not a diagnostic: a command or the plant's state.
@@ -149,7 +138,8 @@ const fn output(
     origin: Origin,
     description: &'static str,
 ) -> Port {
-    port(name, elements, Causality::Output, kind, unit, false, origin, description)
+    let (causality, diagnostic) = (Causality::Output, false);
+    Port { name, elements, causality, kind, unit, description, diagnostic, origin }
 }
 
 use Kind::{Boolean, Integer, Real};
