@@ -23,8 +23,8 @@
 //! `<ModelStructure>` instead.
 
 use crate::instance::{Fmi3, Instance, Interface, State, Status, ERROR, MASK_GET, OK};
-use crate::logging::{log_raw3, Logger};
 use crate::pointers::c_str;
+use crate::sink::{log_raw3, Logger};
 use crate::sys3::*;
 use crate::table::Kind;
 use crate::variables::VarType;

@@ -10,9 +10,11 @@
 //! The methods are split by what they serve: the life cycle and stepping here, logging in
 //! [`crate::logging`], get/set in [`crate::variables`], FMU states in [`crate::snapshot`].
 
-use crate::logging::{log_raw, Logger, CATEGORIES};
+use crate::codes::CATEGORIES;
+pub use crate::codes::{Status, ERROR, FATAL, OK, WARNING};
 use crate::pointers::{c_str, cstring};
-use crate::snapshot::Snapshot;
+use crate::sink::{log_raw, Logger};
+use crate::state::Snapshot;
 use crate::sys::*;
 use crate::table::{Causality, Kind, Var};
 use crate::{Model, ModelError};
@@ -133,12 +135,6 @@ pub struct Instance<M: Model> {
     /// without scanning the whole table).
     real_outputs: Vec<usize>,
 }
-
-pub type Status = fmi2Status;
-pub const OK: Status = fmi2Status_fmi2OK;
-pub const WARNING: Status = fmi2Status_fmi2Warning;
-pub const ERROR: Status = fmi2Status_fmi2Error;
-pub const FATAL: Status = fmi2Status_fmi2Fatal;
 
 impl<M: Model> Instance<M> {
     /// fmi2Instantiate after its argument checks (done by the caller, which can log).

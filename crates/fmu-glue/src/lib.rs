@@ -23,6 +23,8 @@
 //! There is no global mutable state: every instance owns its model, table and settings.
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
 
+pub mod boundary;
+pub mod codes;
 pub mod error;
 pub mod export;
 pub mod export3;
@@ -30,6 +32,7 @@ pub mod fmi3;
 pub mod instance;
 pub mod logging;
 pub mod pointers;
+pub mod sink;
 pub mod snapshot;
 pub mod state;
 pub mod table;

@@ -1,87 +1,15 @@
-//! The FMI logger: categories, per-instance switches (fmi2SetDebugLogging) and the
+//! The FMI logger of an instance: per-instance switches (fmi2SetDebugLogging) and the
 //! messages every call writes. Messages reach the master pre-formatted, with `%` escaped,
-//! because the FMI logger is a printf-style function.
+//! because the FMI logger is a printf-style function. The categories are in
+//! [`crate::codes`], the callbacks in [`crate::sink`].
 
-use crate::instance::{Instance, State, Status, ERROR, FATAL, OK};
+pub use crate::codes::CATEGORIES;
+use crate::codes::{Status, CAT_ALL, CAT_CALLS, CAT_ERROR, CAT_EVENTS, CAT_FATAL};
+use crate::codes::{ERROR, FATAL, OK};
+use crate::instance::{Instance, State};
 use crate::pointers::cstring;
-use crate::sys::{fmi2CallbackFunctions, fmi2CallbackLogger, fmi2ComponentEnvironment};
-use crate::sys3::{fmi3InstanceEnvironment, fmi3LogMessageCallback};
+pub use crate::sink::{log_raw, log_raw3, Logger};
 use crate::Model;
-
-/// Log categories, in the order of `<LogCategories>`.
-pub const CATEGORIES: [(&str, &str); 7] = [
-    ("logEvents", "Instance life cycle: initialization, termination, reset, FMU state"),
-    ("logCalls", "Every call with its arguments (verbose)"),
-    ("logStatusWarning", "Calls that return fmi2Warning"),
-    ("logStatusDiscard", "Calls that return fmi2Discard"),
-    ("logStatusError", "Calls that return fmi2Error, with the reason"),
-    ("logStatusFatal", "Calls that return fmi2Fatal"),
-    ("logAll", "Every message of every category"),
-];
-pub(crate) const CAT_EVENTS: usize = 0;
-pub(crate) const CAT_CALLS: usize = 1;
-pub(crate) const CAT_ERROR: usize = 4;
-pub(crate) const CAT_FATAL: usize = 5;
-pub(crate) const CAT_ALL: usize = 6;
-
-/// Log before an instance exists (fmi2Instantiate failures).
-///
-/// # Safety
-/// `functions.logger`, when set, is a logger callback of the FMI 2.0 signature that may be
-/// called with `functions.componentEnvironment`.
-pub unsafe fn log_raw(
-    functions: &fmi2CallbackFunctions,
-    instance_name: &str,
-    status: Status,
-    category: &str,
-    msg: &str,
-) {
-    if let Some(logger) = functions.logger {
-        let name = cstring(instance_name);
-        let cat = cstring(category);
-        let text = cstring(&msg.replace('%', "%%"));
-        // SAFETY: `logger` is the master's callback (this function's contract); the three
-        // strings are NUL-terminated CStrings alive until the call returns, and the message
-        // holds no conversion (`%` doubled), so the variadic part is never read.
-        unsafe {
-            logger(
-                functions.componentEnvironment,
-                name.as_ptr(),
-                status,
-                cat.as_ptr(),
-                text.as_ptr(),
-            )
-        };
-    }
-}
-
-/// Where an instance's messages go: the callback and environment the importer passed at
-/// instantiation, in the signature of its FMI version.
-#[derive(Clone, Copy)]
-pub enum Logger {
-    Fmi2(fmi2CallbackLogger, fmi2ComponentEnvironment),
-    Fmi3(fmi3LogMessageCallback, fmi3InstanceEnvironment),
-}
-
-/// Log before an FMI 3.0 instance exists (fmi3Instantiate* failures).
-///
-/// # Safety
-/// `logger`, when set, is a callback of the FMI 3.0 signature, callable with `env`.
-pub unsafe fn log_raw3(
-    logger: fmi3LogMessageCallback,
-    env: fmi3InstanceEnvironment,
-    status: Status,
-    category: &str,
-    msg: &str,
-) {
-    if let Some(logger) = logger {
-        let cat = cstring(category);
-        let text = cstring(msg);
-        // SAFETY: `logger` is the importer's callback (this function's contract); both
-        // strings are NUL-terminated CStrings alive until the call returns.
-        unsafe { logger(env, status, cat.as_ptr(), text.as_ptr()) };
-    }
-}
 
 impl<M: Model> Instance<M> {
     fn enabled(&self, cat: usize) -> bool {

@@ -76,3 +76,36 @@ pub unsafe fn strings(p: *const fmi2String, n: usize) -> Option<Vec<String>> {
     }
     Some(out)
 }
+
+/// An importer's value array: `*const T` for a set (read), `*mut T` for a get (written).
+/// One generic get/set serves both directions, with the direction in the type.
+pub trait Values: Copy {
+    /// The Rust view of the array: `&[T]` or `&mut [T]`.
+    type View<'a>;
+    /// True for an output array (a get).
+    const WRITTEN: bool;
+    fn is_null(self) -> bool;
+    /// The `n` elements; None for NULL with `n > 0`.
+    ///
+    /// # Safety
+    /// The contract of [`slice`] (read) or [`slice_mut`] (written).
+    unsafe fn view<'a>(self, n: usize) -> Option<Self::View<'a>>;
+}
+
+macro_rules! values {
+    ($p:ty, $view:ty, $written:literal, $f:ident) => {
+        impl<T: 'static> Values for $p {
+            type View<'a> = $view;
+            const WRITTEN: bool = $written;
+            fn is_null(self) -> bool {
+                <$p>::is_null(self)
+            }
+            unsafe fn view<'a>(self, n: usize) -> Option<$view> {
+                // SAFETY: the contract of `slice` / `slice_mut` is this function's.
+                unsafe { $f(self, n) }
+            }
+        }
+    };
+}
+values!(*const T, &'a [T], false, slice);
+values!(*mut T, &'a mut [T], true, slice_mut);

@@ -8,15 +8,11 @@
 //! fmi2FreeInstance frees the states that are left (the list is dropped with the instance).
 
 use crate::instance::{Instance, State, Status, MASK_FMU_STATE, OK};
+pub use crate::state::Snapshot;
 use crate::state::{self, StateReader, StateWriter};
 use crate::sys::fmi2FMUstate;
 use crate::table::{range_text, Causality, Kind};
 use crate::Model;
-
-/// An FMU state handed out by fmi2GetFMUstate or fmi2DeSerializeFMUstate: the sealed bytes.
-pub struct Snapshot {
-    pub bytes: Vec<u8>,
-}
 
 const CLOCK_BIT: u8 = 0x80;
 

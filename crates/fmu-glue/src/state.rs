@@ -21,6 +21,12 @@ const MAGIC: &[u8; 8] = b"QFTCFMU\0";
 use ftc_core::state::Visitor;
 use std::convert::Infallible;
 
+/// An FMU state handed out by fmi2GetFMUstate / fmi3GetFMUState or the deserialization
+/// calls: the sealed bytes of this format. Its address is the handle.
+pub struct Snapshot {
+    pub bytes: Vec<u8>,
+}
+
 /// FNV-1a, 64 bit.
 pub fn fnv1a64(data: &[u8], seed: u64) -> u64 {
     let mut h = seed;

@@ -1,0 +1,359 @@
+//! The C boundary both FMI versions share: [`with_version`] (null and liveness check,
+//! `catch_unwind`, an instance of the other version refused), the calls whose FMI 2.0 and
+//! FMI 3.0 forms differ only in names (debug logging, free, FMU states, unsupported calls),
+//! and the macro whose arms define the exported symbols, one arm per function shape
+//! ([`export_fmi2!`](crate::export_fmi2), [`export_fmi3!`](crate::export_fmi3) are its tables).
+//!
+//! # Safety
+//! Every function here is `unsafe` for one reason: it takes the raw arguments of the FMI call
+//! it serves and relies on the importer keeping that call's contract (FMI 2.0, 2.1; FMI 3.0,
+//! 2.2.3):
+//! - an instance `c` is NULL or a value fmi2Instantiate / fmi3Instantiate* of this library
+//!   returned that has not been freed (see [`instance()`]);
+//! - an array argument of length `n` (`vr`, `value`, a state buffer of `size` bytes) is NULL
+//!   or points to at least `n` elements, readable or, for outputs, writable, and not used by
+//!   anything else during the call;
+//! - a string argument is NULL or NUL-terminated; a pointer to a handle or a result is NULL
+//!   or points to writable storage of that type.
+//!
+//! NULL where the standard allows none is refused with an error status and a message; an
+//! FMU state handle is looked up, never dereferenced ([`crate::snapshot`]).
+
+use crate::codes::{Status, FATAL, OK};
+use crate::instance::{instance, Instance};
+use crate::pointers::{slice, slice_mut, strings};
+use crate::sys::{fmi2Component, fmi2FMUstate, fmi2String};
+use crate::Model;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+/// What the shared calls name differently in the two versions.
+pub struct Version {
+    pub fmi3: bool,
+    /// The standard's spelling of an FMU state in messages.
+    pub fmu_state: &'static str,
+    /// The call that tells a serialized state's size.
+    pub size_call: &'static str,
+    /// The other version's instantiation, named when its instance is refused.
+    pub other: &'static str,
+}
+
+pub const FMI2: Version = Version {
+    fmi3: false,
+    fmu_state: "FMUstate",
+    size_call: "fmi2SerializedFMUstateSize",
+    other: "fmi3Instantiate*",
+};
+pub const FMI3: Version = Version {
+    fmi3: true,
+    fmu_state: "FMUState",
+    size_call: "fmi3SerializedFMUStateSize",
+    other: "fmi2Instantiate",
+};
+
+/// Run `f` on the instance behind `c` for an FMI 2.0 (`fmi3` false) or FMI 3.0 call. Null or
+/// dead pointers give an error status, an instance made through the other version's functions
+/// is refused with a message, and a panic gives the fatal status (logged, instance moved to
+/// Error).
+///
+/// # Safety
+/// `c` keeps the instance contract of the module docs.
+pub unsafe fn with_version<M: Model>(
+    c: fmi2Component,
+    call: &'static str,
+    fmi3: bool,
+    f: impl FnOnce(&mut Instance<M>) -> Status,
+) -> Status {
+    // SAFETY: `c` is NULL or a live instance of this model (this function's contract).
+    let Some(inst) = (unsafe { instance::<M>(c) }) else {
+        return crate::codes::ERROR;
+    };
+    if inst.fmi3.is_some() != fmi3 {
+        let (made, by) =
+            if fmi3 { ("2.0", "fmi2Instantiate") } else { ("3.0", "fmi3Instantiate*") };
+        return inst.error(call, &format!("this instance was made by {by} (FMI {made})"));
+    }
+    match catch_unwind(AssertUnwindSafe(|| f(inst))) {
+        Ok(s) => s,
+        Err(_) => {
+            let r = catch_unwind(AssertUnwindSafe(|| {
+                // SAFETY: the same live instance; the borrow the panicking closure held
+                // ended with the unwind, so this is the only reference.
+                match unsafe { instance::<M>(c) } {
+                    Some(i) => i.fatal(
+                        call,
+                        "internal error: a panic was caught at the FMI boundary; the instance \
+                         is unusable (reset or free it)",
+                    ),
+                    None => FATAL,
+                }
+            }));
+            r.unwrap_or(FATAL)
+        }
+    }
+}
+
+/// [`with_version`] for version `v`, with the call's name passed on to `f`.
+///
+/// # Safety
+/// `c` keeps the instance contract.
+pub unsafe fn with_call<M: Model>(
+    v: &Version,
+    call: &'static str,
+    c: fmi2Component,
+    f: impl FnOnce(&mut Instance<M>, &'static str) -> Status,
+) -> Status {
+    // SAFETY: this function's contract is with_version's.
+    unsafe { with_version(c, call, v.fmi3, |i| f(i, call)) }
+}
+
+/// Frees the instance and every FMU state it still holds (fmi2FreeInstance frees all memory
+/// the FMU allocated, states included); an instance of the other version is left to that
+/// version's free, which its importer calls (freeing it here would make that call use freed
+/// memory).
+///
+/// # Safety
+/// `c` keeps the instance contract; it is not used again after this call.
+pub unsafe fn free_instance<M: Model>(v: &Version, call: &'static str, c: fmi2Component) {
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: `c` is NULL or a live instance of this model (this function's contract).
+        if let Some(inst) = unsafe { instance::<M>(c) } {
+            if inst.fmi3.is_some() != v.fmi3 {
+                inst.error(call, &format!("this instance was made by {}", v.other));
+                return;
+            }
+            inst.event("freeing instance");
+            inst.invalidate();
+            // SAFETY: `c` is the pointer Box::into_raw gave at instantiation and the importer
+            // frees an instance once; the reference above is not used after this.
+            drop(unsafe { Box::from_raw(c as *mut Instance<M>) });
+        }
+    }));
+}
+
+/// # Safety
+/// `c` keeps the instance contract; `cats` is NULL or points to `n` strings.
+pub unsafe fn set_debug_logging<M: Model>(
+    v: &Version,
+    call: &'static str,
+    c: fmi2Component,
+    on: bool,
+    n: usize,
+    cats: *const fmi2String,
+) -> Status {
+    // SAFETY: `c` keeps the instance contract (this function's); `cats` is NULL or points
+    // to `n` entries, each NULL or NUL-terminated (strings' contract).
+    unsafe {
+        with_call::<M>(v, call, c, |i, call| match strings(cats, n) {
+            Some(names) => i.set_debug_logging(call, on, &names),
+            None => i.error(
+                call,
+                &format!("nCategories = {n} but categories is NULL or holds a NULL entry"),
+            ),
+        })
+    }
+}
+
+/// # Safety
+/// `c` keeps the instance contract; `state` is NULL or points to a writable handle.
+pub unsafe fn get_fmu_state<M: Model>(
+    v: &Version,
+    call: &'static str,
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> Status {
+    // SAFETY: `c` keeps the instance contract; `state` is NULL (refused by as_mut) or points
+    // to the importer's writable handle variable (this function's contract). Only the
+    // handle's value is read, to be looked up; what it points to is never read.
+    unsafe {
+        with_call::<M>(v, call, c, |i, call| match state.as_mut() {
+            Some(handle) => i.get_fmu_state(call, handle),
+            None => i.error(call, &format!("{} pointer is NULL", v.fmu_state)),
+        })
+    }
+}
+
+/// # Safety
+/// `c` keeps the instance contract. `state` may be anything: it is looked up in the
+/// instance's own states, never dereferenced.
+pub unsafe fn set_fmu_state<M: Model>(
+    v: &Version,
+    call: &'static str,
+    c: fmi2Component,
+    state: fmi2FMUstate,
+) -> Status {
+    // SAFETY: `c` keeps the instance contract (this function's).
+    unsafe { with_call::<M>(v, call, c, |i, call| i.set_fmu_state(call, state)) }
+}
+
+/// # Safety
+/// `c` keeps the instance contract; `state` is NULL or points to a writable handle.
+pub unsafe fn free_fmu_state<M: Model>(
+    v: &Version,
+    call: &'static str,
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> Status {
+    // SAFETY: as in get_fmu_state; the handle is looked up before anything is freed.
+    unsafe {
+        with_call::<M>(v, call, c, |i, call| match state.as_mut() {
+            Some(handle) => i.free_fmu_state(call, handle),
+            None => i.error(call, &format!("{} pointer is NULL", v.fmu_state)),
+        })
+    }
+}
+
+/// # Safety
+/// `c` keeps the instance contract; `size` is NULL or points to a writable `usize`.
+pub unsafe fn serialized_size<M: Model>(
+    v: &Version,
+    call: &'static str,
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> Status {
+    // SAFETY: `c` keeps the instance contract; `size` is NULL (refused by as_mut) or
+    // writable (this function's contract); `state` is looked up, never dereferenced.
+    unsafe {
+        with_call::<M>(v, call, c, |i, call| {
+            let Some(size) = size.as_mut() else {
+                return i.error(call, "size pointer is NULL");
+            };
+            i.snapshot(call, state).map_or_else(
+                |s| s,
+                |bytes| {
+                    *size = bytes.len();
+                    OK
+                },
+            )
+        })
+    }
+}
+
+/// # Safety
+/// `c` keeps the instance contract; `out` is NULL or points to `size` writable bytes.
+pub unsafe fn serialize<M: Model>(
+    v: &Version,
+    call: &'static str,
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    out: *mut u8,
+    size: usize,
+) -> Status {
+    // SAFETY: `c` keeps the instance contract; `out` is NULL (None) or points to `size`
+    // writable bytes (this function's contract), of which only the state's length (checked
+    // ≤ size first) is written; `state` is looked up, never dereferenced.
+    unsafe {
+        with_call::<M>(v, call, c, |i, call| {
+            i.serialize_into(call, v.size_call, state, size, slice_mut(out, size))
+        })
+    }
+}
+
+/// Checked (seal, GUID, version) before a state is made.
+///
+/// # Safety
+/// `c` keeps the instance contract; `data` is NULL or points to `size` bytes; `state` is
+/// NULL or points to a writable handle.
+pub unsafe fn deserialize<M: Model>(
+    v: &Version,
+    call: &'static str,
+    c: fmi2Component,
+    data: *const u8,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> Status {
+    // SAFETY: `c` keeps the instance contract; `data` is NULL (refused by slice) or points
+    // to `size` readable bytes, `state` NULL (refused by as_mut) or the importer's writable
+    // handle variable (this function's contract).
+    unsafe {
+        with_call::<M>(v, call, c, |i, call| {
+            let Some(handle) = state.as_mut() else {
+                return i.error(call, &format!("{} pointer is NULL", v.fmu_state));
+            };
+            match slice(data, size) {
+                Some(bytes) => i.deserialize_fmu_state(call, bytes, handle),
+                None => i.error(call, "serializedState is NULL"),
+            }
+        })
+    }
+}
+
+/// A call this FMU does not support: an error status with the reason logged.
+///
+/// # Safety
+/// `c` keeps the instance contract; no other argument is read.
+pub unsafe fn unsupported<M: Model>(
+    v: &Version,
+    call: &'static str,
+    c: fmi2Component,
+    why: &'static str,
+) -> Status {
+    // SAFETY: `c` keeps the instance contract (this function's).
+    unsafe { with_call::<M>(v, call, c, |i, call| i.error(call, &format!("not supported: {why}"))) }
+}
+
+/// The arms of the export tables, one per function shape. Each row names the symbol and
+/// its fmi-sys function type; the arm defines the `extern "C"` function and binds it to
+/// that type in a const item, so an export whose signature is not the standard's does not
+/// compile. Expanded inside `export_fmi2!` / `export_fmi3!`, which define `M` (the model),
+/// `C` (instance), `S` (status), `Vr` (value-reference array), `V` (the [`Version`]) and
+/// the paths `k` (this module) and `e` (the version's export module).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi_export {
+    // Forward the raw arguments to a glue function.
+    (@fn $name:ident : $ty:ident ($($a:ident : $t:ty),* $(,)?) $(-> $r:ty)? => $body:expr) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name($($a: $t),*) $(-> $r)? {
+            // SAFETY: the importer keeps this call's contract (FMI 2.0, 2.1; FMI 3.0, 2.2.3:
+            // the `fmu_glue::boundary` docs), which is the contract of the glue function the
+            // row forwards to.
+            unsafe { $body }
+        }
+        const _: $ty = Some($name);
+    };
+    // A static string (the version and platform queries).
+    (@str $name:ident : $ty:ident = $s:literal) => {
+        #[no_mangle]
+        pub extern "C" fn $name() -> *const std::os::raw::c_char {
+            $s.as_ptr()
+        }
+        const _: $ty = Some($name);
+    };
+    // A version-shared call of this module, given its name.
+    (@k $name:ident : $ty:ident ($($a:ident : $t:ty),*) $(-> $r:ty)? => $f:ident($($x:expr),*)) => {
+        $crate::__fmi_export!(@fn $name: $ty ($($a: $t),*) $(-> $r)?
+            => k::$f::<M>(&V, stringify!($name), $($x),*));
+    };
+    // An instance method run through `with_call` (only `c` is a pointer).
+    (@with $name:ident : $ty:ident ($($a:ident : $t:ty),*) |$i:ident, $n:ident| $body:expr) => {
+        $crate::__fmi_export!(@fn $name: $ty (c: C, $($a: $t),*) -> S
+            => k::with_call::<M>(&V, stringify!($name), c, |$i, $n| $body));
+    };
+    // A mode change: the instance and nothing else.
+    (@mode $name:ident : $ty:ident => $method:ident) => {
+        $crate::__fmi_export!(@with $name: $ty () |i, call| i.$method(call));
+    };
+    // Refused with the reason `e::$why`; the other arguments are not read.
+    (@unsupported $name:ident : $ty:ident ($($a:ident : $t:ty),*) $why:ident) => {
+        $crate::__fmi_export!(@fn $name: $ty (c: C, $($a: $t),*) -> S
+            => k::unsupported::<M>(&V, stringify!($name), c, e::$why));
+    };
+    // A typed get (`*mut`) or set (`*const`) of FMI 2.0: (c, vr, n, values).
+    (@access2 $name:ident : $ty:ident, $p:ty => $method:ident) => {
+        $crate::__fmi_export!(@fn $name: $ty (c: C, vr: Vr, n: usize, v: $p) -> S
+            => e::access::<M, $p>(stringify!($name), c, vr, n, v,
+                |i, call, r, v| i.$method(call, r, v)));
+    };
+    // A typed get or set of FMI 3.0: (c, vr, nvr, values, nValues).
+    (@access3 $name:ident : $ty:ident, $p:ty => $method:ident) => {
+        $crate::__fmi_export!(@fn $name: $ty (c: C, vr: Vr, nvr: usize, v: $p, nv: usize) -> S
+            => e::access::<M, $p>(stringify!($name), c, vr, nvr, v, nv,
+                |i, call, r, v| i.$method(call, r, v)));
+    };
+    // A get or set of an FMI 3.0 type this FMU has no variables of.
+    (@none $name:ident : $ty:ident $what:literal ($($a:ident : $t:ty),*)) => {
+        $crate::__fmi_export!(@fn $name: $ty (c: C, vr: Vr, nvr: usize, $($a: $t),*) -> S
+            => e::no_such_type::<M>(stringify!($name), $what, c, vr, nvr));
+    };
+}
