@@ -91,7 +91,7 @@ pub unsafe fn instantiate<M: Model>(a: Instantiate) -> Option<Box<Instance<M>>> 
             a.n_intermediate
         ));
     }
-    let want = match crate::xml3::token::<M>() {
+    let want = match crate::xml::fmi3::token::<M>() {
         Ok(g) => g,
         Err(e) => return fail(&e),
     };

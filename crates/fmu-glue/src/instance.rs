@@ -535,7 +535,7 @@ pub unsafe fn instantiate<M: Model>(
             M::MODEL_NAME
         ));
     }
-    let want = match crate::xml::guid::<M>() {
+    let want = match crate::xml::fmi2::guid::<M>() {
         Ok(g) => g,
         Err(e) => return fail(&e),
     };
