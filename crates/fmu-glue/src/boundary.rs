@@ -50,6 +50,14 @@ pub const FMI3: Version = Version {
     other: "fmi2Instantiate",
 };
 
+/// The instance `make` builds as the pointer the importer gets: NULL when it fails or panics.
+pub fn leak<M: Model>(make: impl FnOnce() -> Option<Box<Instance<M>>>) -> fmi2Component {
+    match catch_unwind(AssertUnwindSafe(make)) {
+        Ok(Some(b)) => Box::into_raw(b) as fmi2Component,
+        _ => std::ptr::null_mut(),
+    }
+}
+
 /// Run `f` on the instance behind `c` for an FMI 2.0 (`fmi3` false) or FMI 3.0 call. Null or
 /// dead pointers give an error status, an instance made through the other version's functions
 /// is refused with a message, and a panic gives the fatal status (logged, instance moved to
@@ -153,20 +161,23 @@ pub unsafe fn set_debug_logging<M: Model>(
     }
 }
 
+/// fmi2GetFMUstate, fmi2FreeFMUstate and FMI 3.0's: `f` on the importer's handle variable.
+/// The handle's value is only looked up ([`crate::snapshot`]), never dereferenced.
+///
 /// # Safety
 /// `c` keeps the instance contract; `state` is NULL or points to a writable handle.
-pub unsafe fn get_fmu_state<M: Model>(
+pub unsafe fn handle<M: Model>(
     v: &Version,
     call: &'static str,
     c: fmi2Component,
     state: *mut fmi2FMUstate,
+    f: impl FnOnce(&mut Instance<M>, &'static str, &mut fmi2FMUstate) -> Status,
 ) -> Status {
     // SAFETY: `c` keeps the instance contract; `state` is NULL (refused by as_mut) or points
-    // to the importer's writable handle variable (this function's contract). Only the
-    // handle's value is read, to be looked up; what it points to is never read.
+    // to the importer's writable handle variable (this function's contract).
     unsafe {
         with_call::<M>(v, call, c, |i, call| match state.as_mut() {
-            Some(handle) => i.get_fmu_state(call, handle),
+            Some(handle) => f(i, call, handle),
             None => i.error(call, &format!("{} pointer is NULL", v.fmu_state)),
         })
     }
@@ -183,23 +194,6 @@ pub unsafe fn set_fmu_state<M: Model>(
 ) -> Status {
     // SAFETY: `c` keeps the instance contract (this function's).
     unsafe { with_call::<M>(v, call, c, |i, call| i.set_fmu_state(call, state)) }
-}
-
-/// # Safety
-/// `c` keeps the instance contract; `state` is NULL or points to a writable handle.
-pub unsafe fn free_fmu_state<M: Model>(
-    v: &Version,
-    call: &'static str,
-    c: fmi2Component,
-    state: *mut fmi2FMUstate,
-) -> Status {
-    // SAFETY: as in get_fmu_state; the handle is looked up before anything is freed.
-    unsafe {
-        with_call::<M>(v, call, c, |i, call| match state.as_mut() {
-            Some(handle) => i.free_fmu_state(call, handle),
-            None => i.error(call, &format!("{} pointer is NULL", v.fmu_state)),
-        })
-    }
 }
 
 /// # Safety
@@ -262,18 +256,12 @@ pub unsafe fn deserialize<M: Model>(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> Status {
-    // SAFETY: `c` keeps the instance contract; `data` is NULL (refused by slice) or points
-    // to `size` readable bytes, `state` NULL (refused by as_mut) or the importer's writable
-    // handle variable (this function's contract).
+    // SAFETY: `c` and `state` keep handle's contract; `data` is NULL (refused by slice) or
+    // points to `size` readable bytes (this function's contract).
     unsafe {
-        with_call::<M>(v, call, c, |i, call| {
-            let Some(handle) = state.as_mut() else {
-                return i.error(call, &format!("{} pointer is NULL", v.fmu_state));
-            };
-            match slice(data, size) {
-                Some(bytes) => i.deserialize_fmu_state(call, bytes, handle),
-                None => i.error(call, "serializedState is NULL"),
-            }
+        handle::<M>(v, call, c, state, |i, call, h| match slice(data, size) {
+            Some(bytes) => i.deserialize_fmu_state(call, bytes, h),
+            None => i.error(call, "serializedState is NULL"),
         })
     }
 }
@@ -301,6 +289,25 @@ pub unsafe fn unsupported<M: Model>(
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __fmi_export {
+    // The module of one version's exports: the names the rows and arms use, then the rows.
+    (@module $mod:ident, $m:ty, $sys:ident, $e:ident, $v:ident, $c:ty, $s:ty, $b:ty, $vr:ty;
+        $($rows:tt)*) => {
+        mod $mod {
+            #![allow(non_snake_case, clippy::missing_safety_doc)]
+            use super::*;
+            use $crate::__fmi_export as x;
+            use $crate::boundary as k;
+            use $crate::$e as e;
+            use $crate::$sys::*;
+            type M = $m;
+            type C = $c;
+            type S = $s;
+            type B = $b;
+            type Vr = *const $vr;
+            const V: k::Version = k::$v;
+            $($rows)*
+        }
+    };
     // Forward the raw arguments to a glue function.
     (@fn $name:ident : $ty:ident ($($a:ident : $t:ty),* $(,)?) $(-> $r:ty)? => $body:expr) => {
         #[no_mangle]
@@ -351,9 +358,16 @@ macro_rules! __fmi_export {
             => e::access::<M, $p>(stringify!($name), c, vr, nvr, v, nv,
                 |i, call, r, v| i.$method(call, r, v)));
     };
-    // A get or set of an FMI 3.0 type this FMU has no variables of.
-    (@none $name:ident : $ty:ident $what:literal ($($a:ident : $t:ty),*)) => {
+    // A get or set of an FMI 3.0 type this FMU has no variables of (named `$what`).
+    (@none $name:ident : $ty:ident ($($a:ident : $t:ty),*) $what:expr) => {
         $crate::__fmi_export!(@fn $name: $ty (c: C, vr: Vr, nvr: usize, $($a: $t),*) -> S
             => e::no_such_type::<M>(stringify!($name), $what, c, vr, nvr));
+    };
+    // The get and the set of each such type: its name, the two calls, its C type.
+    (@none_types $($what:ident $get:ident $gty:ident $set:ident $sty:ident $t:ty);* $(;)?) => {
+        $(
+            $crate::__fmi_export!(@none $get: $gty (_v: *mut $t, _n: usize) stringify!($what));
+            $crate::__fmi_export!(@none $set: $sty (_v: *const $t, _n: usize) stringify!($what));
+        )*
     };
 }

@@ -10,26 +10,12 @@
 //! a string is NULL or NUL-terminated.
 #![allow(non_snake_case, clippy::too_many_arguments)]
 
-use crate::boundary::with_version;
-use crate::codes::{Status, ERROR, OK};
+use crate::boundary::{leak, with_version};
+use crate::codes::Status;
 use crate::instance::{self, Instance, MASK_SET};
 use crate::pointers::{slice, Values};
 use crate::sys::*;
 use crate::Model;
-use std::panic::{catch_unwind, AssertUnwindSafe};
-
-/// Run `f` on the FMI 2.0 instance behind `c` ([`with_version`]).
-///
-/// # Safety
-/// `c` keeps the component contract of the module docs.
-pub unsafe fn with<M: Model>(
-    c: fmi2Component,
-    call: &'static str,
-    f: impl FnOnce(&mut Instance<M>) -> Status,
-) -> Status {
-    // SAFETY: this function's contract is with_version's.
-    unsafe { with_version(c, call, false, f) }
-}
 
 /// # Safety
 /// The string and callback arguments keep the contract of the module docs.
@@ -44,16 +30,10 @@ pub unsafe fn instantiate<M: Model>(
 ) -> fmi2Component {
     // SAFETY: strings NULL or NUL-terminated, `functions` NULL or the master's callbacks
     // (this function's contract, which is instantiate's).
-    let r = catch_unwind(AssertUnwindSafe(|| unsafe {
-        instance::instantiate::<M>(name, ty, guid, res, functions, visible, logging)
-    }));
-    match r {
-        Ok(Some(b)) => Box::into_raw(b) as fmi2Component,
-        _ => std::ptr::null_mut(),
-    }
+    leak(|| unsafe { instance::instantiate::<M>(name, ty, guid, res, functions, visible, logging) })
 }
 
-/// fmi2Get/fmi2Set of Real, Integer, Boolean: the state and NULL checks, then `f` on the
+/// Every typed fmi2Get/fmi2Set: the state and NULL checks, then `f` on the
 /// value references and the values.
 ///
 /// # Safety
@@ -71,7 +51,7 @@ pub unsafe fn access<M: Model, P: Values>(
     // before_get and the slicing) or point to `n` elements, an output array writable and
     // used by nothing else during the call (this function's contract).
     unsafe {
-        with::<M>(c, call, |i| {
+        with_version::<M>(c, call, false, |i| {
             let allowed = if P::WRITTEN {
                 i.before_get(call, n, values.is_null(), vr.is_null())
             } else {
@@ -92,66 +72,6 @@ pub unsafe fn access<M: Model, P: Values>(
     }
 }
 
-/// # Safety
-/// `c` keeps the component contract; `vr` is NULL or points to `n` value references.
-pub unsafe fn get_string<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    values: *mut fmi2String,
-) -> Status {
-    const CALL: &str = "fmi2GetString";
-    // SAFETY: `c` keeps the component contract; `vr` is NULL (checked) or points to `n`
-    // value references (this function's contract). `values` is only null-checked: this FMU
-    // has no String variables, so nothing is written.
-    unsafe {
-        with::<M>(c, CALL, |i| {
-            if let Err(s) = i.before_get(CALL, n, values.is_null(), vr.is_null()) {
-                return s;
-            }
-            match slice(vr, n) {
-                Some(r) => i.get_string(CALL, r),
-                None => ERROR,
-            }
-        })
-    }
-}
-
-/// # Safety
-/// `c` keeps the component contract; `vr` is NULL or points to `n` value references.
-pub unsafe fn set_string<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    values: *const fmi2String,
-) -> Status {
-    const CALL: &str = "fmi2SetString";
-    // SAFETY: `c` keeps the component contract; `vr` is NULL (checked) or points to `n`
-    // value references (this function's contract). `values` is only null-checked: every
-    // value reference is refused (no String variables), so no string is read.
-    unsafe {
-        with::<M>(c, CALL, |i| {
-            if let Err(s) = i.allowed(CALL, MASK_SET) {
-                return s;
-            }
-            if n > 0 && (vr.is_null() || values.is_null()) {
-                return i.error(
-                    CALL,
-                    &format!("nvr = {n} but the value or value-reference array is NULL"),
-                );
-            }
-            match slice(vr, n) {
-                Some([]) => OK,
-                Some([r, ..]) => i.error(
-                    CALL,
-                    &format!("unknown value reference {r}: this FMU has no String variables"),
-                ),
-                None => ERROR,
-            }
-        })
-    }
-}
-
 /// fmi2GetRealStatus / fmi2GetBooleanStatus: `f` writes the status value.
 ///
 /// # Safety
@@ -166,7 +86,7 @@ pub unsafe fn status<M: Model, T>(
     // SAFETY: `c` keeps the component contract; `value` is NULL (refused by as_mut) or
     // writable (this function's contract).
     unsafe {
-        with::<M>(c, call, |i| match value.as_mut() {
+        with_version::<M>(c, call, false, |i| match value.as_mut() {
             Some(v) => f(i, kind, v),
             None => i.error(call, "value pointer is NULL"),
         })
@@ -188,20 +108,9 @@ pub const WHY_STATUS: &str = "only fmi2GetRealStatus(fmi2LastSuccessfulTime) and
 #[macro_export]
 macro_rules! export_fmi2 {
     ($m:ty) => {
-        mod __fmi2_exports {
-            #![allow(non_snake_case, clippy::missing_safety_doc)]
-            use super::*;
-            use $crate::__fmi_export as x;
-            use $crate::boundary as k;
-            use $crate::export as e;
-            use $crate::sys::*;
-            type M = $m;
-            type C = fmi2Component;
-            type S = fmi2Status;
-            type Vr = *const fmi2ValueReference;
-            type B = fmi2Boolean;
+        $crate::__fmi_export! { @module __fmi2_exports, $m, sys, export, FMI2, fmi2Component,
+            fmi2Status, fmi2Boolean, fmi2ValueReference;
             type R = fmi2Real;
-            const V: k::Version = k::FMI2;
 
             x!(@str fmi2GetTypesPlatform: fmi2GetTypesPlatformTYPE = c"default");
             x!(@str fmi2GetVersion: fmi2GetVersionTYPE = c"2.0");
@@ -226,21 +135,18 @@ macro_rules! export_fmi2 {
             x!(@access2 fmi2GetReal: fmi2GetRealTYPE, *mut R => get_real);
             x!(@access2 fmi2GetInteger: fmi2GetIntegerTYPE, *mut fmi2Integer => get_integer);
             x!(@access2 fmi2GetBoolean: fmi2GetBooleanTYPE, *mut B => get_boolean);
-            x!(@fn fmi2GetString: fmi2GetStringTYPE (c: C, vr: Vr, n: usize, v: *mut fmi2String)
-                -> S => e::get_string::<M>(c, vr, n, v));
+            x!(@access2 fmi2GetString: fmi2GetStringTYPE, *mut fmi2String => get_string);
             x!(@access2 fmi2SetReal: fmi2SetRealTYPE, *const R => set_real);
             x!(@access2 fmi2SetInteger: fmi2SetIntegerTYPE, *const fmi2Integer => set_integer);
             x!(@access2 fmi2SetBoolean: fmi2SetBooleanTYPE, *const B => set_boolean);
-            x!(@fn fmi2SetString: fmi2SetStringTYPE
-                (c: C, vr: Vr, n: usize, v: *const fmi2String)
-                -> S => e::set_string::<M>(c, vr, n, v));
+            x!(@access2 fmi2SetString: fmi2SetStringTYPE, *const fmi2String => set_string);
 
             x!(@k fmi2GetFMUstate: fmi2GetFMUstateTYPE (c: C, s: *mut fmi2FMUstate) -> S
-                => get_fmu_state(c, s));
+                => handle(c, s, |i, call, h| i.get_fmu_state(call, h)));
             x!(@k fmi2SetFMUstate: fmi2SetFMUstateTYPE (c: C, s: fmi2FMUstate) -> S
                 => set_fmu_state(c, s));
             x!(@k fmi2FreeFMUstate: fmi2FreeFMUstateTYPE (c: C, s: *mut fmi2FMUstate) -> S
-                => free_fmu_state(c, s));
+                => handle(c, s, |i, call, h| i.free_fmu_state(call, h)));
             x!(@k fmi2SerializedFMUstateSize: fmi2SerializedFMUstateSizeTYPE
                 (c: C, s: fmi2FMUstate, size: *mut usize) -> S => serialized_size(c, s, size));
             x!(@k fmi2SerializeFMUstate: fmi2SerializeFMUstateTYPE

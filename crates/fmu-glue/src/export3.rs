@@ -11,7 +11,7 @@
 //! or NUL-terminated; a pointer to a result is NULL or writable.
 #![allow(non_snake_case, clippy::too_many_arguments)]
 
-use crate::boundary::with_version;
+use crate::boundary::{leak, with_version};
 use crate::codes::{Status, ERROR, OK};
 use crate::fmi3::{instantiate as make, Instantiate};
 use crate::instance::{Instance, Interface, MASK_GET, MASK_SET};
@@ -19,19 +19,6 @@ use crate::pointers::{slice, slice_mut, Values};
 use crate::sys3::*;
 use crate::Model;
 use std::panic::{catch_unwind, AssertUnwindSafe};
-
-/// Run `f` on the FMI 3.0 instance behind `c`.
-///
-/// # Safety
-/// `c` keeps the instance contract of the module docs.
-pub unsafe fn with3<M: Model>(
-    c: fmi3Instance,
-    call: &'static str,
-    f: impl FnOnce(&mut Instance<M>) -> Status,
-) -> fmi3Status {
-    // SAFETY: this function's contract is with_version's.
-    unsafe { with_version(c, call, true, f) }
-}
 
 /// fmi3InstantiateCoSimulation and fmi3InstantiateScheduledExecution.
 ///
@@ -62,10 +49,7 @@ pub unsafe fn instantiate<M: Model>(
     };
     // SAFETY: strings NULL or NUL-terminated, logger NULL or the importer's (this
     // function's contract, which is instantiate's).
-    match catch_unwind(AssertUnwindSafe(|| unsafe { make::<M>(a) })) {
-        Ok(Some(b)) => Box::into_raw(b) as fmi3Instance,
-        _ => std::ptr::null_mut(),
-    }
+    leak(|| unsafe { make::<M>(a) })
 }
 
 /// fmi3InstantiateModelExchange: this FMU has no Model Exchange interface.
@@ -106,7 +90,7 @@ pub unsafe fn access<M: Model, P: Values>(
     // SAFETY: the arrays hold `nvr` and `nv` elements (this function's contract); `nv ==
     // nvr` is checked before `values` is sliced; `vr` is NULL only with nvr = 0 by then.
     unsafe {
-        with3::<M>(c, call, |i| {
+        with_version::<M>(c, call, true, |i| {
             if P::WRITTEN {
                 if let Err(s) = i.before_get(call, nvr, values.is_null(), vr.is_null()) {
                     return s;
@@ -150,7 +134,7 @@ pub unsafe fn no_such_type<M: Model>(
     // SAFETY: `c` keeps the instance contract; `vr` NULL or `nvr` elements (this
     // function's contract).
     unsafe {
-        with3::<M>(c, call, |i| {
+        with_version::<M>(c, call, true, |i| {
             // A get in the states of a get, a set in those of a set, as for the types the
             // FMU has.
             let mask = if call.starts_with("fmi3Get") { MASK_GET } else { MASK_SET };
@@ -182,11 +166,13 @@ pub unsafe fn clock<M: Model>(
 ) -> fmi3Status {
     // SAFETY: `c` keeps the instance contract; both arrays NULL or `nvr` elements.
     unsafe {
-        with3::<M>(c, call, |i| match (slice(vr, nvr), values.map(|v| slice(v, nvr))) {
-            (Some(r), None) => i.get_clock(call, r),
-            (Some(r), Some(Some(v))) => i.set_clock(call, r, v),
-            (None, None) => i.error(call, "NULL value-reference array"),
-            _ => i.error(call, "NULL array"),
+        with_version::<M>(c, call, true, |i| {
+            match (slice(vr, nvr), values.map(|v| slice(v, nvr))) {
+                (Some(r), None) => i.get_clock(call, r),
+                (Some(r), Some(Some(v))) => i.set_clock(call, r, v),
+                (None, None) => i.error(call, "NULL value-reference array"),
+                _ => i.error(call, "NULL array"),
+            }
         })
     }
 }
@@ -206,7 +192,7 @@ pub unsafe fn clock_timing<M: Model>(
 ) -> fmi3Status {
     // SAFETY: `c` keeps the instance contract; the arrays NULL or `nvr` elements.
     unsafe {
-        with3::<M>(c, call, |i| {
+        with_version::<M>(c, call, true, |i| {
             let q = if shift { None } else { slice_mut(qualifiers, nvr) };
             match (slice(vr, nvr), slice_mut(out, nvr)) {
                 (Some(r), Some(o)) if shift || q.is_some() => i.clock_timing(call, r, o, q, shift),
@@ -232,7 +218,7 @@ pub unsafe fn with_results<M: Model>(
     // SAFETY: `c` keeps the instance contract; each result pointer NULL (refused) or
     // writable (this function's contract).
     unsafe {
-        with3::<M>(c, call, |i| {
+        with_version::<M>(c, call, true, |i| {
             if flags.iter().any(|p| p.is_null()) || time.is_null() {
                 return i.error(call, "an output argument pointer is NULL");
             }
@@ -262,18 +248,8 @@ pub const WHY_OUTDER: &str = "maxOutputDerivativeOrder is 0";
 #[macro_export]
 macro_rules! export_fmi3 {
     ($m:ty) => {
-        mod __fmi3_exports {
-            #![allow(non_snake_case, clippy::missing_safety_doc)]
-            use super::*;
-            use $crate::__fmi_export as x;
-            use $crate::boundary as k;
-            use $crate::export3 as e;
-            use $crate::sys3::*;
-            type M = $m;
-            type C = fmi3Instance;
-            type S = fmi3Status;
-            type Vr = *const fmi3ValueReference;
-            type B = fmi3Boolean;
+        $crate::__fmi_export! { @module __fmi3_exports, $m, sys3, export3, FMI3, fmi3Instance,
+            fmi3Status, fmi3Boolean, fmi3ValueReference;
             type F = fmi3Float64;
             type F32 = fmi3Float32;
             type U = fmi3UInt64;
@@ -281,7 +257,6 @@ macro_rules! export_fmi3 {
             type Env = fmi3InstanceEnvironment;
             type Log = fmi3LogMessageCallback;
             type Q = fmi3IntervalQualifier;
-            const V: k::Version = k::FMI3;
 
             x!(@str fmi3GetVersion: fmi3GetVersionTYPE = c"3.0");
             x!(@k fmi3SetDebugLogging: fmi3SetDebugLoggingTYPE
@@ -330,26 +305,20 @@ macro_rules! export_fmi3 {
             x!(@access3 fmi3SetInt32: fmi3SetInt32TYPE, *const fmi3Int32 => set_int32);
             x!(@access3 fmi3SetInt64: fmi3SetInt64TYPE, *const fmi3Int64 => set_int64);
             x!(@access3 fmi3SetBoolean: fmi3SetBooleanTYPE, *const B => set_boolean3);
-            x!(@none fmi3GetFloat32: fmi3GetFloat32TYPE "Float32" (_v: *mut F32, _n: usize));
-            x!(@none fmi3GetInt8: fmi3GetInt8TYPE "Int8" (_v: *mut fmi3Int8, _n: usize));
-            x!(@none fmi3GetUInt8: fmi3GetUInt8TYPE "UInt8" (_v: *mut fmi3UInt8, _n: usize));
-            x!(@none fmi3GetInt16: fmi3GetInt16TYPE "Int16" (_v: *mut fmi3Int16, _n: usize));
-            x!(@none fmi3GetUInt16: fmi3GetUInt16TYPE "UInt16" (_v: *mut fmi3UInt16, _n: usize));
-            x!(@none fmi3GetUInt32: fmi3GetUInt32TYPE "UInt32" (_v: *mut fmi3UInt32, _n: usize));
-            x!(@none fmi3GetUInt64: fmi3GetUInt64TYPE "UInt64" (_v: *mut U, _n: usize));
-            x!(@none fmi3GetString: fmi3GetStringTYPE "String" (_v: *mut Str, _n: usize));
-            x!(@none fmi3GetBinary: fmi3GetBinaryTYPE "Binary"
-                (_sizes: *mut usize, _v: *mut fmi3Binary, _n: usize));
-            x!(@none fmi3SetFloat32: fmi3SetFloat32TYPE "Float32" (_v: *const F32, _n: usize));
-            x!(@none fmi3SetInt8: fmi3SetInt8TYPE "Int8" (_v: *const fmi3Int8, _n: usize));
-            x!(@none fmi3SetUInt8: fmi3SetUInt8TYPE "UInt8" (_v: *const fmi3UInt8, _n: usize));
-            x!(@none fmi3SetInt16: fmi3SetInt16TYPE "Int16" (_v: *const fmi3Int16, _n: usize));
-            x!(@none fmi3SetUInt16: fmi3SetUInt16TYPE "UInt16" (_v: *const fmi3UInt16, _n: usize));
-            x!(@none fmi3SetUInt32: fmi3SetUInt32TYPE "UInt32" (_v: *const fmi3UInt32, _n: usize));
-            x!(@none fmi3SetUInt64: fmi3SetUInt64TYPE "UInt64" (_v: *const U, _n: usize));
-            x!(@none fmi3SetString: fmi3SetStringTYPE "String" (_v: *const Str, _n: usize));
-            x!(@none fmi3SetBinary: fmi3SetBinaryTYPE "Binary"
-                (_sizes: *const usize, _v: *const fmi3Binary, _n: usize));
+            x!(@none_types
+                Float32 fmi3GetFloat32 fmi3GetFloat32TYPE fmi3SetFloat32 fmi3SetFloat32TYPE F32;
+                Int8 fmi3GetInt8 fmi3GetInt8TYPE fmi3SetInt8 fmi3SetInt8TYPE fmi3Int8;
+                UInt8 fmi3GetUInt8 fmi3GetUInt8TYPE fmi3SetUInt8 fmi3SetUInt8TYPE fmi3UInt8;
+                Int16 fmi3GetInt16 fmi3GetInt16TYPE fmi3SetInt16 fmi3SetInt16TYPE fmi3Int16;
+                UInt16 fmi3GetUInt16 fmi3GetUInt16TYPE fmi3SetUInt16 fmi3SetUInt16TYPE fmi3UInt16;
+                UInt32 fmi3GetUInt32 fmi3GetUInt32TYPE fmi3SetUInt32 fmi3SetUInt32TYPE fmi3UInt32;
+                UInt64 fmi3GetUInt64 fmi3GetUInt64TYPE fmi3SetUInt64 fmi3SetUInt64TYPE U;
+                String fmi3GetString fmi3GetStringTYPE fmi3SetString fmi3SetStringTYPE Str;
+            );
+            x!(@none fmi3GetBinary: fmi3GetBinaryTYPE
+                (_sizes: *mut usize, _v: *mut fmi3Binary, _n: usize) "Binary");
+            x!(@none fmi3SetBinary: fmi3SetBinaryTYPE
+                (_sizes: *const usize, _v: *const fmi3Binary, _n: usize) "Binary");
             x!(@fn fmi3GetClock: fmi3GetClockTYPE (c: C, vr: Vr, nvr: usize, _v: *mut fmi3Clock)
                 -> S => e::clock::<M>("fmi3GetClock", c, vr, nvr, None));
             x!(@fn fmi3SetClock: fmi3SetClockTYPE (c: C, vr: Vr, nvr: usize, v: *const fmi3Clock)
@@ -359,16 +328,17 @@ macro_rules! export_fmi3 {
                 fmi3GetNumberOfVariableDependenciesTYPE
                 (_vr: fmi3ValueReference, _n: *mut usize) WHY_DEPS);
             x!(@unsupported fmi3GetVariableDependencies: fmi3GetVariableDependenciesTYPE (
-                _dependent: fmi3ValueReference, _ei: *mut usize, _independents: *mut u32,
-                _eii: *mut usize, _kinds: *mut fmi3DependencyKind, _n: usize
+                _dependent: fmi3ValueReference, _ei: *mut usize,
+                _independents: *mut fmi3ValueReference, _eii: *mut usize,
+                _kinds: *mut fmi3DependencyKind, _n: usize
             ) WHY_DEPS);
 
             x!(@k fmi3GetFMUState: fmi3GetFMUStateTYPE (c: C, s: *mut fmi3FMUState) -> S
-                => get_fmu_state(c, s));
+                => handle(c, s, |i, call, h| i.get_fmu_state(call, h)));
             x!(@k fmi3SetFMUState: fmi3SetFMUStateTYPE (c: C, s: fmi3FMUState) -> S
                 => set_fmu_state(c, s));
             x!(@k fmi3FreeFMUState: fmi3FreeFMUStateTYPE (c: C, s: *mut fmi3FMUState) -> S
-                => free_fmu_state(c, s));
+                => handle(c, s, |i, call, h| i.free_fmu_state(call, h)));
             x!(@k fmi3SerializedFMUStateSize: fmi3SerializedFMUStateSizeTYPE
                 (c: C, s: fmi3FMUState, size: *mut usize) -> S => serialized_size(c, s, size));
             x!(@k fmi3SerializeFMUState: fmi3SerializeFMUStateTYPE

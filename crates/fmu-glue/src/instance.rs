@@ -455,34 +455,37 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// fmi2GetRealStatus: the last successful time, the one Real status this FMU has.
     pub fn get_real_status(&mut self, kind: fmi2StatusKind, value: &mut f64) -> Status {
-        const CALL: &str = "fmi2GetRealStatus";
-        if let Err(s) = self.allowed(CALL, MASK_STATUS) {
-            return s;
-        }
-        if kind == fmi2StatusKind_fmi2LastSuccessfulTime {
-            *value = self.last_successful_time;
-            OK
-        } else {
-            self.error(
-                CALL,
-                &format!("status kind {kind} is not supported; only fmi2LastSuccessfulTime (2) is"),
-            )
-        }
+        let (want, t) = (fmi2StatusKind_fmi2LastSuccessfulTime, self.last_successful_time);
+        self.status("fmi2GetRealStatus", kind, (want, "fmi2LastSuccessfulTime"), value, t)
     }
 
+    /// fmi2GetBooleanStatus: whether the model asked to terminate, the one Boolean status.
     pub fn get_boolean_status(&mut self, kind: fmi2StatusKind, value: &mut fmi2Boolean) -> Status {
-        const CALL: &str = "fmi2GetBooleanStatus";
-        if let Err(s) = self.allowed(CALL, MASK_STATUS) {
+        let (want, t) = (fmi2StatusKind_fmi2Terminated, self.terminated as fmi2Boolean);
+        self.status("fmi2GetBooleanStatus", kind, (want, "fmi2Terminated"), value, t)
+    }
+
+    /// `x` into `out` if `kind` is the one kind (`want`, named) the call provides.
+    fn status<T>(
+        &mut self,
+        call: &str,
+        kind: fmi2StatusKind,
+        (want, name): (fmi2StatusKind, &str),
+        out: &mut T,
+        x: T,
+    ) -> Status {
+        if let Err(s) = self.allowed(call, MASK_STATUS) {
             return s;
         }
-        if kind == fmi2StatusKind_fmi2Terminated {
-            *value = self.terminated as fmi2Boolean;
+        if kind == want {
+            *out = x;
             OK
         } else {
             self.error(
-                CALL,
-                &format!("status kind {kind} is not supported; only fmi2Terminated (3) is"),
+                call,
+                &format!("status kind {kind} is not supported; only {name} ({want}) is"),
             )
         }
     }

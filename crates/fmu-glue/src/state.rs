@@ -82,25 +82,26 @@ impl StateWriter {
     }
 }
 
+/// The visitor methods of the writer (append the value) or the reader (replace it).
+macro_rules! visits {
+    (write $($t:ident)*) => {$(
+        fn $t(&mut self, v: &mut $t) -> Result<(), Infallible> {
+            StateWriter::$t(self, *v);
+            Ok(())
+        }
+    )*};
+    (read $($t:ident)*) => {$(
+        fn $t(&mut self, v: &mut $t) -> Result<(), String> {
+            *v = StateReader::$t(self)?;
+            Ok(())
+        }
+    )*};
+}
+
 /// The writer as the core's state visitor: each value it is shown is appended.
 impl Visitor for StateWriter {
     type Error = Infallible;
-    fn f64(&mut self, v: &mut f64) -> Result<(), Infallible> {
-        StateWriter::f64(self, *v);
-        Ok(())
-    }
-    fn u64(&mut self, v: &mut u64) -> Result<(), Infallible> {
-        StateWriter::u64(self, *v);
-        Ok(())
-    }
-    fn u32(&mut self, v: &mut u32) -> Result<(), Infallible> {
-        StateWriter::u32(self, *v);
-        Ok(())
-    }
-    fn bool(&mut self, v: &mut bool) -> Result<(), Infallible> {
-        StateWriter::bool(self, *v);
-        Ok(())
-    }
+    visits!(write f64 u64 u32 bool);
 }
 
 impl StateWriter {
@@ -121,22 +122,7 @@ pub struct StateReader<'a> {
 
 impl Visitor for StateReader<'_> {
     type Error = String;
-    fn f64(&mut self, v: &mut f64) -> Result<(), String> {
-        *v = StateReader::f64(self)?;
-        Ok(())
-    }
-    fn u64(&mut self, v: &mut u64) -> Result<(), String> {
-        *v = StateReader::u64(self)?;
-        Ok(())
-    }
-    fn u32(&mut self, v: &mut u32) -> Result<(), String> {
-        *v = StateReader::u32(self)?;
-        Ok(())
-    }
-    fn bool(&mut self, v: &mut bool) -> Result<(), String> {
-        *v = StateReader::bool(self)?;
-        Ok(())
-    }
+    visits!(read f64 u64 u32 bool);
 }
 
 impl<'a> StateReader<'a> {

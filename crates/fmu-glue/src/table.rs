@@ -135,22 +135,31 @@ impl<M> Var<M> {
         }
     }
 
-    /// A fixed Real parameter (initial = exact, start = the model's default).
+    /// A parameter: fixed, initial = exact, start = the model's default.
+    fn parameter(name: &str, description: &str, kind: Kind<M>) -> Self {
+        let (c, v, i) = (Causality::Parameter, Variability::Fixed, Some(Initial::Exact));
+        Self::base(name, description, c, v, i, kind)
+    }
+    /// An output (initial = calculated).
+    fn calculated(name: &str, description: &str, variability: Variability, kind: Kind<M>) -> Self {
+        Self::base(
+            name,
+            description,
+            Causality::Output,
+            variability,
+            Some(Initial::Calculated),
+            kind,
+        )
+    }
+
+    /// A fixed Real parameter.
     pub fn param(
         name: &str,
         unit: &'static str,
         description: &str,
-        acc: (Getter<M, f64>, Setter<M, f64>),
+        (get, set): (Getter<M, f64>, Setter<M, f64>),
     ) -> Self {
-        let (get, set) = acc;
-        Self::base(
-            name,
-            description,
-            Causality::Parameter,
-            Variability::Fixed,
-            Some(Initial::Exact),
-            Kind::Real { get, set: Some(set), unit, range: None },
-        )
+        Self::parameter(name, description, Kind::Real { get, set: Some(set), unit, range: None })
     }
     /// A fixed Integer parameter with its inclusive range.
     pub fn param_int(
@@ -158,17 +167,9 @@ impl<M> Var<M> {
         description: &str,
         min: i32,
         max: i32,
-        acc: (Getter<M, i32>, Setter<M, i32>),
+        (get, set): (Getter<M, i32>, Setter<M, i32>),
     ) -> Self {
-        let (get, set) = acc;
-        Self::base(
-            name,
-            description,
-            Causality::Parameter,
-            Variability::Fixed,
-            Some(Initial::Exact),
-            Kind::Integer { get, set: Some(set), min, max },
-        )
+        Self::parameter(name, description, Kind::Integer { get, set: Some(set), min, max })
     }
     /// A fixed Boolean parameter.
     pub fn param_bool(
@@ -176,82 +177,40 @@ impl<M> Var<M> {
         description: &str,
         acc: (Getter<M, bool>, Setter<M, bool>),
     ) -> Self {
-        let (get, set) = acc;
-        Self::base(
-            name,
-            description,
-            Causality::Parameter,
-            Variability::Fixed,
-            Some(Initial::Exact),
-            Kind::Boolean { get, set: Some(set) },
-        )
+        Self::parameter(name, description, Kind::Boolean { get: acc.0, set: Some(acc.1) })
     }
     /// A fixed Enumeration parameter.
     pub fn param_enum(
         name: &str,
         description: &str,
         ty: &'static EnumType,
-        acc: (Getter<M, i32>, Setter<M, i32>),
+        (get, set): (Getter<M, i32>, Setter<M, i32>),
     ) -> Self {
-        let (get, set) = acc;
-        Self::base(
-            name,
-            description,
-            Causality::Parameter,
-            Variability::Fixed,
-            Some(Initial::Exact),
-            Kind::Enumeration { get, set: Some(set), ty },
-        )
+        Self::parameter(name, description, Kind::Enumeration { get, set: Some(set), ty })
     }
     /// A continuous Real input (start required, no `initial`).
     pub fn input(
         name: &str,
         unit: &'static str,
         description: &str,
-        acc: (Getter<M, f64>, Setter<M, f64>),
+        (get, set): (Getter<M, f64>, Setter<M, f64>),
     ) -> Self {
-        let (get, set) = acc;
-        Self::base(
-            name,
-            description,
-            Causality::Input,
-            Variability::Continuous,
-            None,
-            Kind::Real { get, set: Some(set), unit, range: None },
-        )
+        let kind = Kind::Real { get, set: Some(set), unit, range: None };
+        Self::base(name, description, Causality::Input, Variability::Continuous, None, kind)
     }
-    /// A continuous Real output (initial = calculated).
+    /// A continuous Real output.
     pub fn output(name: &str, unit: &'static str, description: &str, get: Getter<M, f64>) -> Self {
-        Self::base(
-            name,
-            description,
-            Causality::Output,
-            Variability::Continuous,
-            Some(Initial::Calculated),
-            Kind::Real { get, set: None, unit, range: None },
-        )
+        let kind = Kind::Real { get, set: None, unit, range: None };
+        Self::calculated(name, description, Variability::Continuous, kind)
     }
-    /// A discrete Boolean output (initial = calculated).
+    /// A discrete Boolean output.
     pub fn output_bool(name: &str, description: &str, get: Getter<M, bool>) -> Self {
-        Self::base(
-            name,
-            description,
-            Causality::Output,
-            Variability::Discrete,
-            Some(Initial::Calculated),
-            Kind::Boolean { get, set: None },
-        )
+        Self::calculated(name, description, Variability::Discrete, Kind::Boolean { get, set: None })
     }
-    /// A discrete Integer output (initial = calculated).
+    /// A discrete Integer output.
     pub fn output_int(name: &str, description: &str, get: Getter<M, i32>) -> Self {
-        Self::base(
-            name,
-            description,
-            Causality::Output,
-            Variability::Discrete,
-            Some(Initial::Calculated),
-            Kind::Integer { get, set: None, min: i32::MIN, max: i32::MAX },
-        )
+        let kind = Kind::Integer { get, set: None, min: i32::MIN, max: i32::MAX };
+        Self::calculated(name, description, Variability::Discrete, kind)
     }
 
     /// Attach the allowed range (Real only) and the core's name for this value.

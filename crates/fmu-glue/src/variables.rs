@@ -81,8 +81,9 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// Check that variable `v` may be written now.
-    pub(crate) fn check_settable(&self, call: &str, vr: u32, v: &Var<M>) -> Result<(), Status> {
+    /// The variable behind `vr` if it is of type `want` and may be written now.
+    pub(crate) fn settable(&self, call: &str, vr: u32, want: VarType) -> Result<&Var<M>, Status> {
+        let v = self.var(call, vr, want)?;
         if !v.settable() {
             return Err(self.error(
                 call,
@@ -109,7 +110,7 @@ impl<M: Model> Instance<M> {
                 ),
             ));
         }
-        Ok(())
+        Ok(v)
     }
 
     pub fn before_get(
@@ -172,13 +173,10 @@ impl<M: Model> Instance<M> {
     /// Validate every value first, then write them all (a refused call changes nothing).
     pub fn set_real(&mut self, call: &str, vr: &[u32], values: &[f64]) -> Status {
         for (r, v) in vr.iter().zip(values) {
-            let var = match self.var(call, *r, VarType::Real) {
+            let var = match self.settable(call, *r, VarType::Real) {
                 Ok(x) => x,
                 Err(s) => return s,
             };
-            if let Err(s) = self.check_settable(call, *r, var) {
-                return s;
-            }
             if !v.is_finite() {
                 let allowed = match &var.kind {
                     Kind::Real { range: Some(range), .. } => {
@@ -224,13 +222,10 @@ impl<M: Model> Instance<M> {
 
     pub fn set_integer(&mut self, call: &str, vr: &[u32], values: &[i32]) -> Status {
         for (r, v) in vr.iter().zip(values) {
-            let var = match self.var(call, *r, VarType::Integer) {
+            let var = match self.settable(call, *r, VarType::Integer) {
                 Ok(x) => x,
                 Err(s) => return s,
             };
-            if let Err(s) = self.check_settable(call, *r, var) {
-                return s;
-            }
             match &var.kind {
                 Kind::Integer { min, max, .. } if !(*min..=*max).contains(v) => {
                     return self.error(
@@ -281,14 +276,10 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_boolean(&mut self, call: &str, vr: &[u32], values: &[fmi2Boolean]) -> Status {
-        for r in vr {
-            let var = match self.var(call, *r, VarType::Boolean) {
-                Ok(x) => x,
-                Err(s) => return s,
-            };
-            if let Err(s) = self.check_settable(call, *r, var) {
-                return s;
-            }
+        if let Some(Err(s)) =
+            vr.iter().map(|r| self.settable(call, *r, VarType::Boolean)).find(|x| x.is_err())
+        {
+            return s;
         }
         for (r, v) in vr.iter().zip(values) {
             if let Some(Var { kind: Kind::Boolean { set: Some(set), .. }, causality, .. }) =
@@ -303,13 +294,23 @@ impl<M: Model> Instance<M> {
         OK
     }
 
-    pub fn get_string(&mut self, call: &str, vr: &[u32]) -> Status {
+    /// fmi2GetString: this FMU has no String variables, so nothing is written and any
+    /// value reference is refused as of the wrong type.
+    pub fn get_string(&mut self, call: &str, vr: &[u32], _out: &mut [fmi2String]) -> Status {
         match vr.first() {
             None => OK,
-            Some(r) => match self.var(call, *r, VarType::String) {
-                Ok(_) => OK,
-                Err(s) => s,
-            },
+            Some(r) => self.var(call, *r, VarType::String).map_or_else(|s| s, |_| OK),
+        }
+    }
+
+    /// fmi2SetString: every value reference is refused, so no string is read.
+    pub fn set_string(&mut self, call: &str, vr: &[u32], _values: &[fmi2String]) -> Status {
+        match vr.first() {
+            None => OK,
+            Some(r) => self.error(
+                call,
+                &format!("unknown value reference {r}: this FMU has no String variables"),
+            ),
         }
     }
 }

@@ -56,9 +56,17 @@ pub(crate) fn unit_entry(u: &str) -> Option<&'static Unit> {
     UNITS.iter().find(|e| e.0 == u)
 }
 
-/// `<fmiModelDescription` with the attributes both versions write; `id` is the GUID or
-/// token attribute, `tail` what follows the naming convention.
-pub(crate) fn header<M: Model>(o: &mut String, version: &str, id: &str, tail: &str) {
+/// The start of a description: the table, a model at its defaults and the text up to
+/// `<fmiModelDescription` with the attributes both versions write (`id` the GUID or token
+/// attribute, `tail` what follows the naming convention).
+pub(crate) fn header<M: Model>(
+    version: &str,
+    id: &str,
+    tail: &str,
+) -> Result<(Vec<Var<M>>, M, String), String> {
+    let vars = M::variables();
+    let m = M::new()?;
+    let mut o = String::with_capacity(64 * 1024);
     o.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         o,
@@ -71,7 +79,27 @@ pub(crate) fn header<M: Model>(o: &mut String, version: &str, id: &str, tail: &s
         ver = env!("CARGO_PKG_VERSION"),
         tool = escape(GENERATION_TOOL),
     );
+    Ok((vars, m, o))
 }
+
+/// The public functions of one version's description: `$id` (the GUID or token: a hash of
+/// the text written by `$write` with `$placeholder` in its place) and `model_description`
+/// (the text with that `$id`).
+macro_rules! self_hashed {
+    ($id:ident, $placeholder:literal, $write:ident, $what:literal) => {
+        #[doc = concat!("The ", $what, " of model M: a hash of its description written with ")]
+        #[doc = concat!("the placeholder `", $placeholder, "` in its place.")]
+        pub fn $id<M: Model>() -> Result<String, String> {
+            Ok($crate::xml::common::guid_from(&$write::<M>($placeholder)?))
+        }
+
+        #[doc = concat!("The complete description of model M, with its ", $what, ".")]
+        pub fn model_description<M: Model>() -> Result<String, String> {
+            $write::<M>(&$id::<M>()?)
+        }
+    };
+}
+pub(crate) use self_hashed;
 
 /// How a version writes its type definitions.
 pub(crate) struct TypeSyntax {

@@ -2,13 +2,11 @@
 //! placeholder in place of the GUID, so any change of a variable, unit, start value or range
 //! changes it.
 
-use super::common::{attr_range, guid_from, header, outputs, unit_entry};
-use super::common::{units_to_variables, variable_attributes, TypeSyntax};
+use super::common::{attr_range, header, outputs, unit_entry};
+use super::common::{self_hashed, units_to_variables, variable_attributes, TypeSyntax};
 use crate::table::Kind;
 use crate::Model;
 use std::fmt::Write;
-
-const GUID_PLACEHOLDER: &str = "@GUID@";
 
 const TYPES: TypeSyntax = TypeSyntax {
     unit: |u, t, q| {
@@ -24,11 +22,9 @@ const TYPES: TypeSyntax = TypeSyntax {
     close_enum: "      </Enumeration>\n    </SimpleType>\n",
 };
 
-fn model_description_with<M: Model>(guid: &str) -> Result<String, String> {
-    let vars = M::variables();
-    let m = M::new()?;
-    let mut o = String::with_capacity(64 * 1024);
-    header::<M>(&mut o, "2.0", &format!("guid=\"{guid}\""), " numberOfEventIndicators=\"0\"");
+fn text<M: Model>(guid: &str) -> Result<String, String> {
+    let (vars, m, mut o) =
+        header::<M>("2.0", &format!("guid=\"{guid}\""), " numberOfEventIndicators=\"0\"")?;
     let _ = writeln!(
         o,
         "  <CoSimulation modelIdentifier=\"{}\" needsExecutionTool=\"false\" \
@@ -81,13 +77,4 @@ fn model_description_with<M: Model>(guid: &str) -> Result<String, String> {
     Ok(o)
 }
 
-/// The GUID of model M (a hash of its modelDescription.xml with a placeholder GUID).
-pub fn guid<M: Model>() -> Result<String, String> {
-    Ok(guid_from(&model_description_with::<M>(GUID_PLACEHOLDER)?))
-}
-
-/// The complete modelDescription.xml of model M.
-pub fn model_description<M: Model>() -> Result<String, String> {
-    let g = guid::<M>()?;
-    model_description_with::<M>(&g)
-}
+self_hashed!(guid, "@GUID@", text, "GUID");

@@ -9,13 +9,11 @@
 //! The instantiation token is a hash of the text with a placeholder token, as the FMI 2.0
 //! GUID is, so it differs from the GUID and changes with any change of the description.
 
-use super::common::{attr_range, guid_from, header, outputs, unit_entry};
-use super::common::{units_to_variables, variable_attributes, TypeSyntax};
+use super::common::{attr_range, header, outputs, unit_entry};
+use super::common::{self_hashed, units_to_variables, variable_attributes, TypeSyntax};
 use crate::table::{format_real, Kind};
 use crate::{Model, CLOCK_NAME, CLOCK_VR, TIME_VR};
 use std::fmt::Write;
-
-const TOKEN_PLACEHOLDER: &str = "@TOKEN@";
 
 const TYPES: TypeSyntax = TypeSyntax {
     unit: |u, t, q| format!("    <Float64Type name=\"{t}\" quantity=\"{q}\" unit=\"{u}\"/>\n"),
@@ -24,11 +22,8 @@ const TYPES: TypeSyntax = TypeSyntax {
     close_enum: "    </EnumerationType>\n",
 };
 
-fn model_description_with<M: Model>(token: &str) -> Result<String, String> {
-    let vars = M::variables();
-    let m = M::new()?;
-    let mut o = String::with_capacity(64 * 1024);
-    header::<M>(&mut o, "3.0", &format!("instantiationToken=\"{token}\""), "");
+fn text<M: Model>(token: &str) -> Result<String, String> {
+    let (vars, m, mut o) = header::<M>("3.0", &format!("instantiationToken=\"{token}\""), "")?;
     let common = "needsExecutionTool=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" \
                   canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" \
                   providesDirectionalDerivatives=\"false\" providesAdjointDerivatives=\"false\" \
@@ -108,13 +103,4 @@ fn model_description_with<M: Model>(token: &str) -> Result<String, String> {
     Ok(o)
 }
 
-/// The instantiation token of model M.
-pub fn token<M: Model>() -> Result<String, String> {
-    Ok(guid_from(&model_description_with::<M>(TOKEN_PLACEHOLDER)?))
-}
-
-/// The complete FMI 3.0 modelDescription.xml of model M.
-pub fn model_description<M: Model>() -> Result<String, String> {
-    let t = token::<M>()?;
-    model_description_with::<M>(&t)
-}
+self_hashed!(token, "@TOKEN@", text, "instantiation token");
