@@ -1,8 +1,8 @@
-//! The FMI 2.0 C ABI. [`export_fmi2!`] is the table of every `fmi2*` symbol for one model
-//! type: each row names the function, its fmi-sys type and the glue function it forwards
-//! to; the arms of [`crate::boundary`] define the symbols and check each signature against
-//! the standard's function type. The glue functions here are the FMI 2.0-only ones; the
-//! calls both versions share are in [`crate::boundary`].
+//! The FMI 2.0 C ABI. [`export_fmi2!`](crate::export_fmi2) is the table of every `fmi2*`
+//! symbol for one model type: each row names the function, its fmi-sys type and the glue
+//! function it forwards to; the arms of [`crate::boundary`] define the symbols and check
+//! each signature against the standard's function type. The glue functions here are the
+//! FMI 2.0-only ones; the calls both versions share are in [`crate::boundary`].
 //!
 //! # Safety
 //! The contract of every function here is the one in the [`crate::boundary`] docs (FMI 2.0,

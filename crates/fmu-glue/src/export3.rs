@@ -1,8 +1,8 @@
-//! The FMI 3.0 C ABI. [`export_fmi3!`] is the table of every function of `fmi3Functions.h`
-//! for one model type: each row names the function, its fmi-sys type and the glue function
-//! it forwards to; the arms of [`crate::boundary`] define the symbols and check each
-//! signature against the standard's function type. The shared library exports both
-//! versions; the FMU's modelDescription.xml says which one an importer uses.
+//! The FMI 3.0 C ABI. [`export_fmi3!`](crate::export_fmi3) is the table of every function
+//! of `fmi3Functions.h` for one model type: each row names the function, its fmi-sys type
+//! and the glue function it forwards to; the arms of [`crate::boundary`] define the symbols
+//! and check each signature against the standard's function type. The shared library
+//! exports both versions; the FMU's modelDescription.xml says which one an importer uses.
 //!
 //! # Safety
 //! The contract of every function here is the one in the [`crate::boundary`] docs (FMI 3.0,

@@ -17,6 +17,9 @@
 //!   ([`state`]); handles checked against the instance's own list, never dereferenced
 //!   ([`snapshot`]);
 //! - `catch_unwind` around every export ([`export_fmi2!`]): a panic never crosses the C ABI;
+//! - the exports as tables, one row per function and one macro arm per function shape, each
+//!   export bound to fmi-sys's type of that function, so a wrong signature does not compile
+//!   ([`boundary`]); status codes and log categories in the leaf module [`codes`];
 //! - the `modelDescription.xml` and `documentation/index.html` text, generated from the same
 //!   table the binary uses ([`xml`]).
 //!

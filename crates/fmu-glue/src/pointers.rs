@@ -43,7 +43,7 @@ pub unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     }
 }
 
-/// As [`slice`], writable.
+/// As [`slice()`], writable.
 ///
 /// # Safety
 /// When non-null, `p` points to at least `n` writable elements that nothing else reads or
@@ -61,7 +61,7 @@ pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     }
 }
 
-/// C string array to Vec<String> (fmi2SetDebugLogging's categories); None when the array
+/// C string array to `Vec<String>` (fmi2SetDebugLogging's categories); None when the array
 /// is NULL with n > 0 or holds a NULL entry.
 ///
 /// # Safety
@@ -88,7 +88,7 @@ pub trait Values: Copy {
     /// The `n` elements; None for NULL with `n > 0`.
     ///
     /// # Safety
-    /// The contract of [`slice`] (read) or [`slice_mut`] (written).
+    /// The contract of [`slice()`] (read) or [`slice_mut()`] (written).
     unsafe fn view<'a>(self, n: usize) -> Option<Self::View<'a>>;
 }
 
