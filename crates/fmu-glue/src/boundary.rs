@@ -20,8 +20,8 @@
 //! FMU state handle is looked up, never dereferenced ([`crate::snapshot`]).
 
 use crate::codes::{Status, FATAL, OK};
-use crate::instance::{instance, Instance};
-use crate::pointers::{slice, slice_mut, strings};
+use crate::instance::{instance, Instance, MASK_SET};
+use crate::pointers::{slice, slice_mut, strings, Values};
 use crate::sys::{fmi2Component, fmi2FMUstate, fmi2String};
 use crate::Model;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -266,6 +266,60 @@ pub unsafe fn deserialize<M: Model>(
     }
 }
 
+/// Every typed get/set of both versions: the state and NULL checks, for FMI 3.0 (`nv` set)
+/// also nValues = nvr (every variable of this FMU is a scalar), then `f` on the value
+/// references and the values. The messages are each version's (they name its arguments).
+///
+/// # Safety
+/// `c` keeps the instance contract; `vr` and `values` are NULL or point to `nvr` elements
+/// (and `nv` values; `values` writable for a get).
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn access<M: Model, P: Values>(
+    v: &Version,
+    call: &'static str,
+    c: fmi2Component,
+    vr: *const u32,
+    nvr: usize,
+    values: P,
+    nv: Option<usize>,
+    f: impl FnOnce(&mut Instance<M>, &'static str, &[u32], P::View<'_>) -> Status,
+) -> Status {
+    let null = "but the value or value-reference array is NULL";
+    // SAFETY: `c` keeps the instance contract; `vr` and `values` are NULL (checked by
+    // before_get and the slicing) or point to `nvr` elements, an output array writable and
+    // used by nothing else during the call (this function's contract); for FMI 3.0 `nv ==
+    // nvr` is checked before `values` is sliced.
+    unsafe {
+        with_call::<M>(v, call, c, |i, call| {
+            if P::WRITTEN {
+                if let Err(s) = i.before_get(call, nvr, values.is_null(), vr.is_null()) {
+                    return s;
+                }
+            } else if let Err(s) = i.allowed(call, MASK_SET) {
+                return s;
+            } else if v.fmi3 && nvr > 0 && (values.is_null() || vr.is_null()) {
+                return i.error(call, &format!("nValueReferences = {nvr} {null}"));
+            }
+            if let Some(nv) = nv.filter(|nv| *nv != nvr) {
+                return i.error(
+                    call,
+                    &format!(
+                        "nValues = {nv} but nValueReferences = {nvr}: every variable of this \
+                         FMU is a scalar, so the two must be equal"
+                    ),
+                );
+            }
+            match (slice(vr, nvr), values.view(nvr)) {
+                (Some(r), Some(x)) => f(i, call, r, x),
+                _ if !v.fmi3 && P::WRITTEN => i.error(call, "NULL array"),
+                _ if !v.fmi3 => i.error(call, &format!("nvr = {nvr} {null}")),
+                (None, _) => i.error(call, "NULL value-reference array"),
+                (_, None) => i.error(call, "NULL value array"),
+            }
+        })
+    }
+}
+
 /// A call this FMU does not support: an error status with the reason logged.
 ///
 /// # Safety
@@ -346,16 +400,40 @@ macro_rules! __fmi_export {
         $crate::__fmi_export!(@fn $name: $ty (c: C, $($a: $t),*) -> S
             => k::unsupported::<M>(&V, stringify!($name), c, e::$why));
     };
+    // The six FMU-state calls (get, set, free, size, serialize, deserialize), given their
+    // names and types, the handle type and the byte type.
+    (@fmu_states $g:ident $gt:ident $s:ident $st:ident $f:ident $ft:ident $z:ident $zt:ident
+        $w:ident $wt:ident $d:ident $dt:ident; $h:ty, $byte:ty) => {
+        $crate::__fmi_export!(@k $g: $gt (c: C, s: *mut $h) -> S
+            => handle(c, s, |i, call, h| i.get_fmu_state(call, h)));
+        $crate::__fmi_export!(@k $s: $st (c: C, s: $h) -> S => set_fmu_state(c, s));
+        $crate::__fmi_export!(@k $f: $ft (c: C, s: *mut $h) -> S
+            => handle(c, s, |i, call, h| i.free_fmu_state(call, h)));
+        $crate::__fmi_export!(@k $z: $zt (c: C, s: $h, size: *mut usize) -> S
+            => serialized_size(c, s, size));
+        $crate::__fmi_export!(@k $w: $wt (c: C, s: $h, b: *mut $byte, size: usize) -> S
+            => serialize(c, s, b.cast(), size));
+        $crate::__fmi_export!(@k $d: $dt (c: C, b: *const $byte, size: usize, s: *mut $h) -> S
+            => deserialize(c, b.cast(), size, s));
+    };
     // A typed get (`*mut`) or set (`*const`) of FMI 2.0: (c, vr, n, values).
     (@access2 $name:ident : $ty:ident, $p:ty => $method:ident) => {
         $crate::__fmi_export!(@fn $name: $ty (c: C, vr: Vr, n: usize, v: $p) -> S
-            => e::access::<M, $p>(stringify!($name), c, vr, n, v,
+            => k::access::<M, $p>(&V, stringify!($name), c, vr, n, v, None,
                 |i, call, r, v| i.$method(call, r, v)));
+    };
+    // The get (values `*mut $t`) and the set (`*const $t`) of each FMI 2.0 type.
+    (@access2_types $($get:ident $gty:ident $set:ident $sty:ident $t:ty
+        => $gm:ident, $sm:ident);* $(;)?) => {
+        $(
+            $crate::__fmi_export!(@access2 $get: $gty, *mut $t => $gm);
+            $crate::__fmi_export!(@access2 $set: $sty, *const $t => $sm);
+        )*
     };
     // A typed get or set of FMI 3.0: (c, vr, nvr, values, nValues).
     (@access3 $name:ident : $ty:ident, $p:ty => $method:ident) => {
         $crate::__fmi_export!(@fn $name: $ty (c: C, vr: Vr, nvr: usize, v: $p, nv: usize) -> S
-            => e::access::<M, $p>(stringify!($name), c, vr, nvr, v, nv,
+            => k::access::<M, $p>(&V, stringify!($name), c, vr, nvr, v, Some(nv),
                 |i, call, r, v| i.$method(call, r, v)));
     };
     // A get or set of an FMI 3.0 type this FMU has no variables of (named `$what`).

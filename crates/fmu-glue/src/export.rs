@@ -12,8 +12,7 @@
 
 use crate::boundary::{leak, with_version};
 use crate::codes::Status;
-use crate::instance::{self, Instance, MASK_SET};
-use crate::pointers::{slice, Values};
+use crate::instance::{self, Instance};
 use crate::sys::*;
 use crate::Model;
 
@@ -31,45 +30,6 @@ pub unsafe fn instantiate<M: Model>(
     // SAFETY: strings NULL or NUL-terminated, `functions` NULL or the master's callbacks
     // (this function's contract, which is instantiate's).
     leak(|| unsafe { instance::instantiate::<M>(name, ty, guid, res, functions, visible, logging) })
-}
-
-/// Every typed fmi2Get/fmi2Set: the state and NULL checks, then `f` on the
-/// value references and the values.
-///
-/// # Safety
-/// `c` keeps the component contract; `vr` and `values` are NULL or point to `n` elements
-/// (`values` writable for a get).
-pub unsafe fn access<M: Model, P: Values>(
-    call: &'static str,
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    values: P,
-    f: impl FnOnce(&mut Instance<M>, &'static str, &[u32], P::View<'_>) -> Status,
-) -> Status {
-    // SAFETY: `c` keeps the component contract; `vr` and `values` are NULL (checked by
-    // before_get and the slicing) or point to `n` elements, an output array writable and
-    // used by nothing else during the call (this function's contract).
-    unsafe {
-        with_version::<M>(c, call, false, |i| {
-            let allowed = if P::WRITTEN {
-                i.before_get(call, n, values.is_null(), vr.is_null())
-            } else {
-                i.allowed(call, MASK_SET)
-            };
-            if let Err(s) = allowed {
-                return s;
-            }
-            match (slice(vr, n), values.view(n)) {
-                (Some(r), Some(v)) => f(i, call, r, v),
-                _ if P::WRITTEN => i.error(call, "NULL array"),
-                _ => i.error(
-                    call,
-                    &format!("nvr = {n} but the value or value-reference array is NULL"),
-                ),
-            }
-        })
-    }
 }
 
 /// fmi2GetRealStatus / fmi2GetBooleanStatus: `f` writes the status value.
@@ -132,29 +92,22 @@ macro_rules! export_fmi2 {
             x!(@mode fmi2Terminate: fmi2TerminateTYPE => terminate);
             x!(@mode fmi2Reset: fmi2ResetTYPE => reset);
 
-            x!(@access2 fmi2GetReal: fmi2GetRealTYPE, *mut R => get_real);
-            x!(@access2 fmi2GetInteger: fmi2GetIntegerTYPE, *mut fmi2Integer => get_integer);
-            x!(@access2 fmi2GetBoolean: fmi2GetBooleanTYPE, *mut B => get_boolean);
-            x!(@access2 fmi2GetString: fmi2GetStringTYPE, *mut fmi2String => get_string);
-            x!(@access2 fmi2SetReal: fmi2SetRealTYPE, *const R => set_real);
-            x!(@access2 fmi2SetInteger: fmi2SetIntegerTYPE, *const fmi2Integer => set_integer);
-            x!(@access2 fmi2SetBoolean: fmi2SetBooleanTYPE, *const B => set_boolean);
-            x!(@access2 fmi2SetString: fmi2SetStringTYPE, *const fmi2String => set_string);
+            x!(@access2_types
+                fmi2GetReal fmi2GetRealTYPE fmi2SetReal fmi2SetRealTYPE R => get_real, set_real;
+                fmi2GetInteger fmi2GetIntegerTYPE fmi2SetInteger fmi2SetIntegerTYPE fmi2Integer
+                    => get_integer, set_integer;
+                fmi2GetBoolean fmi2GetBooleanTYPE fmi2SetBoolean fmi2SetBooleanTYPE B
+                    => get_boolean, set_boolean;
+                fmi2GetString fmi2GetStringTYPE fmi2SetString fmi2SetStringTYPE fmi2String
+                    => get_string, set_string;
+            );
 
-            x!(@k fmi2GetFMUstate: fmi2GetFMUstateTYPE (c: C, s: *mut fmi2FMUstate) -> S
-                => handle(c, s, |i, call, h| i.get_fmu_state(call, h)));
-            x!(@k fmi2SetFMUstate: fmi2SetFMUstateTYPE (c: C, s: fmi2FMUstate) -> S
-                => set_fmu_state(c, s));
-            x!(@k fmi2FreeFMUstate: fmi2FreeFMUstateTYPE (c: C, s: *mut fmi2FMUstate) -> S
-                => handle(c, s, |i, call, h| i.free_fmu_state(call, h)));
-            x!(@k fmi2SerializedFMUstateSize: fmi2SerializedFMUstateSizeTYPE
-                (c: C, s: fmi2FMUstate, size: *mut usize) -> S => serialized_size(c, s, size));
-            x!(@k fmi2SerializeFMUstate: fmi2SerializeFMUstateTYPE
-                (c: C, s: fmi2FMUstate, b: *mut fmi2Byte, size: usize) -> S
-                => serialize(c, s, b as *mut u8, size));
-            x!(@k fmi2DeSerializeFMUstate: fmi2DeSerializeFMUstateTYPE
-                (c: C, b: *const fmi2Byte, size: usize, s: *mut fmi2FMUstate) -> S
-                => deserialize(c, b as *const u8, size, s));
+            x!(@fmu_states
+                fmi2GetFMUstate fmi2GetFMUstateTYPE fmi2SetFMUstate fmi2SetFMUstateTYPE
+                fmi2FreeFMUstate fmi2FreeFMUstateTYPE
+                fmi2SerializedFMUstateSize fmi2SerializedFMUstateSizeTYPE
+                fmi2SerializeFMUstate fmi2SerializeFMUstateTYPE
+                fmi2DeSerializeFMUstate fmi2DeSerializeFMUstateTYPE; fmi2FMUstate, fmi2Byte);
             x!(@unsupported fmi2GetDirectionalDerivative: fmi2GetDirectionalDerivativeTYPE (
                 _u: Vr, _nu: usize, _z: Vr, _nz: usize, _dv: *const R, _dz: *mut R
             ) WHY_DIR);

@@ -15,7 +15,7 @@ use crate::boundary::{leak, with_version};
 use crate::codes::{Status, ERROR, OK};
 use crate::fmi3::{instantiate as make, Instantiate};
 use crate::instance::{Instance, Interface, MASK_GET, MASK_SET};
-use crate::pointers::{slice, slice_mut, Values};
+use crate::pointers::{slice, slice_mut};
 use crate::sys3::*;
 use crate::Model;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -70,53 +70,6 @@ pub unsafe fn instantiate_me<M: Model>(
         crate::sink::log_raw3(logger, env, ERROR, "logStatusError", &msg)
     }));
     std::ptr::null_mut()
-}
-
-/// Every typed get/set: the state, NULL arrays, and nValues = nvr (every variable of this
-/// FMU is a scalar), then `f` on the value references and the values.
-///
-/// # Safety
-/// `c` keeps the instance contract; `vr` and `values` are NULL or point to `nvr` and `nv`
-/// elements (`values` writable for a get).
-pub unsafe fn access<M: Model, P: Values>(
-    call: &'static str,
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    nvr: usize,
-    values: P,
-    nv: usize,
-    f: impl FnOnce(&mut Instance<M>, &'static str, &[u32], P::View<'_>) -> Status,
-) -> fmi3Status {
-    // SAFETY: the arrays hold `nvr` and `nv` elements (this function's contract); `nv ==
-    // nvr` is checked before `values` is sliced; `vr` is NULL only with nvr = 0 by then.
-    unsafe {
-        with_version::<M>(c, call, true, |i| {
-            if P::WRITTEN {
-                if let Err(s) = i.before_get(call, nvr, values.is_null(), vr.is_null()) {
-                    return s;
-                }
-            } else if let Err(s) = i.allowed(call, MASK_SET) {
-                return s;
-            } else if nvr > 0 && (values.is_null() || vr.is_null()) {
-                let m = "but the value or value-reference array is NULL";
-                return i.error(call, &format!("nValueReferences = {nvr} {m}"));
-            }
-            if nv != nvr {
-                return i.error(
-                    call,
-                    &format!(
-                        "nValues = {nv} but nValueReferences = {nvr}: every variable of this \
-                         FMU is a scalar, so the two must be equal"
-                    ),
-                );
-            }
-            match (slice(vr, nvr), values.view(nvr)) {
-                (Some(r), Some(v)) => f(i, call, r, v),
-                (None, _) => i.error(call, "NULL value-reference array"),
-                (_, None) => i.error(call, "NULL value array"),
-            }
-        })
-    }
 }
 
 /// A typed get/set of a type this FMU has no variables of (Float32, the small integers,
@@ -333,20 +286,12 @@ macro_rules! export_fmi3 {
                 _kinds: *mut fmi3DependencyKind, _n: usize
             ) WHY_DEPS);
 
-            x!(@k fmi3GetFMUState: fmi3GetFMUStateTYPE (c: C, s: *mut fmi3FMUState) -> S
-                => handle(c, s, |i, call, h| i.get_fmu_state(call, h)));
-            x!(@k fmi3SetFMUState: fmi3SetFMUStateTYPE (c: C, s: fmi3FMUState) -> S
-                => set_fmu_state(c, s));
-            x!(@k fmi3FreeFMUState: fmi3FreeFMUStateTYPE (c: C, s: *mut fmi3FMUState) -> S
-                => handle(c, s, |i, call, h| i.free_fmu_state(call, h)));
-            x!(@k fmi3SerializedFMUStateSize: fmi3SerializedFMUStateSizeTYPE
-                (c: C, s: fmi3FMUState, size: *mut usize) -> S => serialized_size(c, s, size));
-            x!(@k fmi3SerializeFMUState: fmi3SerializeFMUStateTYPE
-                (c: C, s: fmi3FMUState, out: *mut fmi3Byte, size: usize) -> S
-                => serialize(c, s, out, size));
-            x!(@k fmi3DeserializeFMUState: fmi3DeserializeFMUStateTYPE
-                (c: C, data: *const fmi3Byte, size: usize, s: *mut fmi3FMUState) -> S
-                => deserialize(c, data, size, s));
+            x!(@fmu_states
+                fmi3GetFMUState fmi3GetFMUStateTYPE fmi3SetFMUState fmi3SetFMUStateTYPE
+                fmi3FreeFMUState fmi3FreeFMUStateTYPE
+                fmi3SerializedFMUStateSize fmi3SerializedFMUStateSizeTYPE
+                fmi3SerializeFMUState fmi3SerializeFMUStateTYPE
+                fmi3DeserializeFMUState fmi3DeserializeFMUStateTYPE; fmi3FMUState, fmi3Byte);
 
             x!(@unsupported fmi3GetDirectionalDerivative: fmi3GetDirectionalDerivativeTYPE (
                 _u: Vr, _nu: usize, _k: Vr, _nk: usize, _seed: *const F, _ns: usize,
@@ -402,16 +347,16 @@ macro_rules! export_fmi3 {
                 (_x: *const F, _n: usize) WHY_ME);
             x!(@unsupported fmi3GetContinuousStateDerivatives:
                 fmi3GetContinuousStateDerivativesTYPE (_x: *mut F, _n: usize) WHY_ME);
+            x!(@unsupported fmi3GetNumberOfEventIndicators: fmi3GetNumberOfEventIndicatorsTYPE
+                (_n: *mut usize) WHY_ME);
             x!(@unsupported fmi3GetEventIndicators: fmi3GetEventIndicatorsTYPE
                 (_x: *mut F, _n: usize) WHY_ME);
+            x!(@unsupported fmi3GetNumberOfContinuousStates:
+                fmi3GetNumberOfContinuousStatesTYPE (_n: *mut usize) WHY_ME);
             x!(@unsupported fmi3GetContinuousStates: fmi3GetContinuousStatesTYPE
                 (_x: *mut F, _n: usize) WHY_ME);
             x!(@unsupported fmi3GetNominalsOfContinuousStates:
                 fmi3GetNominalsOfContinuousStatesTYPE (_x: *mut F, _n: usize) WHY_ME);
-            x!(@unsupported fmi3GetNumberOfEventIndicators: fmi3GetNumberOfEventIndicatorsTYPE
-                (_n: *mut usize) WHY_ME);
-            x!(@unsupported fmi3GetNumberOfContinuousStates:
-                fmi3GetNumberOfContinuousStatesTYPE (_n: *mut usize) WHY_ME);
 
             // Co-Simulation and Scheduled Execution.
             x!(@unsupported fmi3GetOutputDerivatives: fmi3GetOutputDerivativesTYPE (
