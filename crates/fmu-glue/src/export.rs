@@ -116,11 +116,11 @@ macro_rules! export_fmi2 {
             x!(@unsupported fmi2EnterEventMode: fmi2EnterEventModeTYPE () WHY_ME);
             x!(@unsupported fmi2NewDiscreteStates: fmi2NewDiscreteStatesTYPE
                 (_i: *mut fmi2EventInfo) WHY_ME);
+            x!(@unsupported fmi2SetTime: fmi2SetTimeTYPE (_t: R) WHY_ME);
             x!(@unsupported fmi2EnterContinuousTimeMode: fmi2EnterContinuousTimeModeTYPE ()
                 WHY_ME);
             x!(@unsupported fmi2CompletedIntegratorStep: fmi2CompletedIntegratorStepTYPE
                 (_n: B, _e: *mut B, _t: *mut B) WHY_ME);
-            x!(@unsupported fmi2SetTime: fmi2SetTimeTYPE (_t: R) WHY_ME);
             x!(@unsupported fmi2SetContinuousStates: fmi2SetContinuousStatesTYPE
                 (_x: *const R, _n: usize) WHY_ME);
             x!(@unsupported fmi2GetDerivatives: fmi2GetDerivativesTYPE
