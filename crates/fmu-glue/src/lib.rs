@@ -17,12 +17,17 @@
 //!   ([`state`]); handles checked against the instance's own list, never dereferenced
 //!   ([`snapshot`]);
 //! - `catch_unwind` around every export ([`export_fmi2!`]): a panic never crosses the C ABI;
+//! - the exports as tables, one row per function and one macro arm per function shape, each
+//!   export bound to fmi-sys's type of that function, so a wrong signature does not compile
+//!   ([`boundary`]); status codes and log categories in the leaf module [`codes`];
 //! - the `modelDescription.xml` and `documentation/index.html` text, generated from the same
 //!   table the binary uses ([`xml`]).
 //!
 //! There is no global mutable state: every instance owns its model, table and settings.
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
 
+pub mod boundary;
+pub mod codes;
 pub mod controller;
 pub mod error;
 pub mod export;
@@ -33,6 +38,7 @@ pub mod logging;
 pub mod model_tests;
 pub mod pointers;
 pub mod ports;
+pub mod sink;
 pub mod snapshot;
 pub mod state;
 pub mod table;
