@@ -63,6 +63,7 @@ impl Interface {
 
 const AXES: [&str; 3] = ["roll", "pitch", "yaw"];
 /// Entries of the inertia matrix in the order J_xx, J_yy, J_zz, J_xy, J_xz, J_yz.
+#[cfg(feature = "alloc")]
 const INERTIA_ENTRIES: [&str; 6] = ["1,1", "2,2", "3,3", "1,2", "1,3", "2,3"];
 
 #[cfg(feature = "alloc")]
@@ -104,41 +105,27 @@ pub const CONTROLLER_INPUTS: [&str; 12] = {
     v
 };
 
-/// A Real input.
-const fn input(
-    name: &'static str,
-    elements: &'static [&'static str],
-    unit: &'static str,
-    origin: Origin,
-    description: &'static str,
-) -> Port {
-    let (causality, kind, diagnostic) = (Causality::Input, Kind::Real, false);
-    Port { name, elements, causality, kind, unit, description, diagnostic, origin }
+/// What a port is to the master.
+#[derive(Clone, Copy)]
+enum Role {
+    Input,
+    /// An output that is not a diagnostic: a command or the plant's state.
+    Output,
+    /// A controller's internal state or health.
+    Diagnostic,
 }
 
-/// A controller's diagnostic output.
-const fn diag(
+const fn port(
     name: &'static str,
     elements: &'static [&'static str],
+    role: Role,
     kind: Kind,
     unit: &'static str,
     origin: Origin,
     description: &'static str,
 ) -> Port {
-    let (causality, diagnostic) = (Causality::Output, true);
-    Port { name, elements, causality, kind, unit, description, diagnostic, origin }
-}
-
-/// An output that is not a diagnostic: a command or the plant's state.
-const fn output(
-    name: &'static str,
-    elements: &'static [&'static str],
-    kind: Kind,
-    unit: &'static str,
-    origin: Origin,
-    description: &'static str,
-) -> Port {
-    let (causality, diagnostic) = (Causality::Output, false);
+    let causality = if let Role::Input = role { Causality::Input } else { Causality::Output };
+    let diagnostic = matches!(role, Role::Diagnostic);
     Port { name, elements, causality, kind, unit, description, diagnostic, origin }
 }
 
@@ -154,12 +141,22 @@ const ROTORS: Origin = ours("rotor-level actuators (lee airframe); not in the pa
 
 /// The twelve inputs of the SMC+NDO and PID controllers.
 const BASELINE_INPUTS: [Port; 4] = [
-    input("attitude", &ATTITUDE, "rad", MEASURED, "Measured Euler angle γ{n} ({e})"),
-    input("rates", &RATES, "rad/s", MEASURED, "Measured body rate ω{n} ({e})"),
-    input("reference", &REFERENCE, "rad", COMMANDED, "Commanded {a} γc{n}"),
-    input(
+    port(
+        "attitude",
+        &ATTITUDE,
+        Role::Input,
+        Real,
+        "rad",
+        MEASURED,
+        "Measured Euler angle γ{n} ({e})",
+    ),
+    port("rates", &RATES, Role::Input, Real, "rad/s", MEASURED, "Measured body rate ω{n} ({e})"),
+    port("reference", &REFERENCE, Role::Input, Real, "rad", COMMANDED, "Commanded {a} γc{n}"),
+    port(
         "reference_rate",
         &REFERENCE_RATE,
+        Role::Input,
+        Real,
         "rad/s",
         COMMAND_RATE,
         "Time derivative γ̇c{n} of the commanded {a} (0 for steps)",
@@ -172,84 +169,119 @@ const REJECTED: &str = "State updates refused because a new value was not finite
 pub static FTC: Interface = Interface {
     model: "FtcController",
     ports: &[
-        input("attitude", &ATTITUDE, "rad", MEASURED, "Measured Euler angle γ{n} ({e}), eq. (1)"),
-        input("rates", &RATES, "rad/s", MEASURED, "Measured body rate ω{n} ({e}), eq. (1)"),
-        input("reference", &REFERENCE, "rad", COMMANDED, "Commanded {a} γc{n}"),
-        input(
+        port(
+            "attitude",
+            &ATTITUDE,
+            Role::Input,
+            Real,
+            "rad",
+            MEASURED,
+            "Measured Euler angle γ{n} ({e}), eq. (1)",
+        ),
+        port(
+            "rates",
+            &RATES,
+            Role::Input,
+            Real,
+            "rad/s",
+            MEASURED,
+            "Measured body rate ω{n} ({e}), eq. (1)",
+        ),
+        port("reference", &REFERENCE, Role::Input, Real, "rad", COMMANDED, "Commanded {a} γc{n}"),
+        port(
             "reference_rate",
             &REFERENCE_RATE,
+            Role::Input,
+            Real,
             "rad/s",
             COMMAND_RATE,
             "Time derivative of the commanded {a}, γ̇c{n} (0 for steps)",
         ),
-        output(
+        port(
             "moment",
             &MOMENT,
+            Role::Output,
             Real,
             "N.m",
             paper("Eq. (41)"),
             "Commanded body moment τ{n}, eq. (41)",
         ),
-        diag(
+        port(
             "chi",
             &["chi_x", "chi_y", "chi_z"],
+            Role::Diagnostic,
             Real,
             "",
             paper("Eq. (41)"),
             "Nussbaum state χ{n}, eq. (41)",
         ),
-        diag(
+        port(
             "nussbaum_gain",
             &["N_x", "N_y", "N_z"],
+            Role::Diagnostic,
             Real,
             "",
             paper("Eq. (15)"),
             "Nussbaum gain N(χ{n}), eq. (15)",
         ),
-        diag("h_hat", &["h_hat"], Real, "", paper("Eq. (41)"), "Adaptive bound ĥ, eq. (41)"),
-        diag(
+        port(
+            "h_hat",
+            &["h_hat"],
+            Role::Diagnostic,
+            Real,
+            "",
+            paper("Eq. (41)"),
+            "Adaptive bound ĥ, eq. (41)",
+        ),
+        port(
             "gamma_hat",
             &["gamma_hat_x", "gamma_hat_y", "gamma_hat_z"],
+            Role::Diagnostic,
             Real,
             "",
             paper("Eq. (22)"),
             "Critic output Γ̂{n} = Ŵcᵀ Hc, eq. (22)",
         ),
-        diag(
+        port(
             "kappa_hat",
             &["kappa_hat_x", "kappa_hat_y", "kappa_hat_z"],
+            Role::Diagnostic,
             Real,
             "",
             paper("Eq. (25)"),
             "κ̂c{n}, estimated interval cost, eq. (25)",
         ),
-        diag(
+        port(
             "constraint_measure",
             &["constraint_measure"],
+            Role::Diagnostic,
             Real,
             "",
             paper("Eq. (18)"),
             "z1ᵀz1 with z1 = γ/kb; the constraint set is z1i² ≤ c_κi, eq. (18)",
         ),
-        diag(
+        port(
             "violation",
             &["violation_x", "violation_y", "violation_z"],
+            Role::Diagnostic,
             Boolean,
             "",
             paper("Eq. (18)"),
             "κ(z1{n}) of eq. (18): true while z1{n}² > c_κ{n} (state constraint violated)",
         ),
-        diag(
+        port(
             "penalty_norm",
             &["penalty_norm"],
+            Role::Diagnostic,
             Real,
             "rad/s",
             paper("Eq. (28)"),
             "‖lΓ Γ̂ (pᵀκ̂c)‖, the penalty term of eq. (28)",
         ),
-        diag(
+        port(
             "rejected_updates",
             &["rejected_updates"],
+            Role::Diagnostic,
             Integer,
             "",
             GUARD,
@@ -266,31 +298,42 @@ pub static SMC_NDO: Interface = Interface {
         BASELINE_INPUTS[1],
         BASELINE_INPUTS[2],
         BASELINE_INPUTS[3],
-        output(
+        port(
             "moment",
             &MOMENT,
+            Role::Output,
             Real,
             "N.m",
             BASELINE,
             "Commanded body moment τ{n} = J*(-f0 + ω̇r - K s - k_sw tanh(s/φ) - δ̂)",
         ),
-        diag(
+        port(
             "disturbance_estimate",
             &["dist_est_x", "dist_est_y", "dist_est_z"],
+            Role::Diagnostic,
             Real,
             "N.m",
             BASELINE,
             "Observer disturbance estimate J*δ̂ component {n}",
         ),
-        diag(
+        port(
             "sliding_variable",
             &["sliding_x", "sliding_y", "sliding_z"],
+            Role::Diagnostic,
             Real,
             "rad/s",
             BASELINE,
             "Sliding variable s{n} = ω{n} - ωr{n}",
         ),
-        diag("rejected_updates", &["rejected_updates"], Integer, "", GUARD, REJECTED),
+        port(
+            "rejected_updates",
+            &["rejected_updates"],
+            Role::Diagnostic,
+            Integer,
+            "",
+            GUARD,
+            REJECTED,
+        ),
     ],
 };
 
@@ -302,31 +345,42 @@ pub static PID: Interface = Interface {
         BASELINE_INPUTS[1],
         BASELINE_INPUTS[2],
         BASELINE_INPUTS[3],
-        output(
+        port(
             "moment",
             &MOMENT,
+            Role::Output,
             Real,
             "N.m",
             PX4,
             "Commanded body moment τ{n} = sat(J*(K_p e_ω - K_d α̂) + ι)",
         ),
-        diag(
+        port(
             "rate_setpoint",
             &["rate_setpoint_x", "rate_setpoint_y", "rate_setpoint_z"],
+            Role::Diagnostic,
             Real,
             "rad/s",
             PX4,
             "Body-rate setpoint ω_sp{n} of the attitude loop",
         ),
-        diag(
+        port(
             "integrator",
             &["integrator_x", "integrator_y", "integrator_z"],
+            Role::Diagnostic,
             Real,
             "N.m",
             PX4,
             "Rate-loop integrator ι{n} (anti-windup, clamped)",
         ),
-        diag("rejected_updates", &["rejected_updates"], Integer, "", GUARD, REJECTED),
+        port(
+            "rejected_updates",
+            &["rejected_updates"],
+            Role::Diagnostic,
+            Integer,
+            "",
+            GUARD,
+            REJECTED,
+        ),
     ],
 };
 
@@ -334,106 +388,129 @@ pub static PID: Interface = Interface {
 pub static PLANT: Interface = Interface {
     model: "QuadrotorPlant",
     ports: &[
-        input(
+        port(
             "moment",
             &MOMENT,
+            Role::Input,
+            Real,
             "N.m",
             paper("Eq. (8): τ"),
             "Commanded body moment τ{n} (held over the step), eq. (8)",
         ),
-        input(
+        port(
             "thrust",
             &["thrust"],
+            Role::Input,
+            Real,
             "N",
             ROTORS,
             "Collective thrust T (held over the step), rotor-level mode only. Until set: hover \
              m·g of the current mass (the start value is m·g for the default mass).",
         ),
-        output(
+        port(
             "attitude",
             &ATTITUDE,
+            Role::Output,
             Real,
             "rad",
             paper("Eq. (1)"),
             "Euler angle γ{n} ({e}), eq. (1)",
         ),
-        output("rates", &RATES, Real, "rad/s", paper("Eq. (3)"), "Body rate ω{n} ({e}), eq. (3)"),
-        diag(
+        port(
+            "rates",
+            &RATES,
+            Role::Output,
+            Real,
+            "rad/s",
+            paper("Eq. (3)"),
+            "Body rate ω{n} ({e}), eq. (3)",
+        ),
+        port(
             "applied",
             &["Mx_applied", "My_applied", "Mz_applied"],
+            Role::Diagnostic,
             Real,
             "N.m",
             paper("Eq. (8)"),
             "Applied moment v{n} = l{n}·sat(τ{n}) + ū{n} during the last step, eq. (8)",
         ),
-        diag(
+        port(
             "eccentric",
             &["eccentric_x", "eccentric_y", "eccentric_z"],
+            Role::Diagnostic,
             Real,
             "N.m",
             paper("Eq. (7)"),
             "Eccentric moment Λ{n} during the last step, eq. (7)",
         ),
-        diag(
+        port(
             "disturbance",
             &["disturbance_x", "disturbance_y", "disturbance_z"],
+            Role::Diagnostic,
             Real,
             "N.m",
             paper("Section 6: d_f1..d_f3"),
             "External disturbance d{n} at the end of the step, eq. (3)",
         ),
-        diag(
+        port(
             "inertia",
             &["J_xx", "J_yy", "J_zz", "J_xy", "J_xz", "J_yz"],
+            Role::Diagnostic,
             Real,
             "kg.m2",
             paper("Eqs. (5)-(6)"),
             "Effective inertia (J* + ΔJ)[{ij}] in force, eqs. (3), (5)-(6)",
         ),
-        diag(
+        port(
             "saturated",
             &["saturated_x", "saturated_y", "saturated_z"],
+            Role::Diagnostic,
             Boolean,
             "",
             paper("Eq. (9)"),
             "|τ{n}| exceeded its limit u_max,{n} in the last step, eq. (9)",
         ),
-        diag(
+        port(
             "rotor_speed",
             &["rotor_speed_1", "rotor_speed_2", "rotor_speed_3", "rotor_speed_4"],
+            Role::Diagnostic,
             Real,
             "rad/s",
             ROTORS,
             "Rotor {n} speed at the end of the step (rotor-level mode; 0 otherwise)",
         ),
-        diag(
+        port(
             "rotor_thrust",
             &["rotor_thrust_1", "rotor_thrust_2", "rotor_thrust_3", "rotor_thrust_4"],
+            Role::Diagnostic,
             Real,
             "N",
             ROTORS,
             "Rotor {n} thrust e·k_f·ϖ² at the end of the step (rotor-level mode; 0 otherwise)",
         ),
-        diag(
+        port(
             "rotor_clipped",
             &["rotor_clipped_1", "rotor_clipped_2", "rotor_clipped_3", "rotor_clipped_4"],
+            Role::Diagnostic,
             Boolean,
             "",
             ROTORS,
             "Rotor {n} speed command was clipped to its limits in the last step",
         ),
-        diag(
+        port(
             "thrust_applied",
             &["thrust_applied"],
+            Role::Diagnostic,
             Real,
             "N",
             ROTORS,
             "Collective thrust ΣTᵢ of the rotors at the end of the step (rotor-level mode; \
              0 otherwise)",
         ),
-        diag(
+        port(
             "kinematics_guard",
             &["kinematics_guard"],
+            Role::Diagnostic,
             Boolean,
             "",
             ours("a guard of ours at the singularity of eq. (2)"),
@@ -446,10 +523,19 @@ pub static PLANT: Interface = Interface {
 pub static REFERENCE_FMU: Interface = Interface {
     model: "AttitudeReference",
     ports: &[
-        output("reference", &REFERENCE, Real, "rad", COMMANDED, "Commanded {a} γc{n}(t)"),
-        output(
+        port(
+            "reference",
+            &REFERENCE,
+            Role::Output,
+            Real,
+            "rad",
+            COMMANDED,
+            "Commanded {a} γc{n}(t)",
+        ),
+        port(
             "reference_rate",
             &REFERENCE_RATE,
+            Role::Output,
             Real,
             "rad/s",
             COMMAND_RATE,
