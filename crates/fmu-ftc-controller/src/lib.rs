@@ -10,7 +10,6 @@
 
 use fmu_glue::controller::{self as c, Controller, ControllerFmu};
 use fmu_glue::ports::Value;
-use fmu_glue::{StateReader, StateWriter};
 use ftc_core::registry::{self, ports};
 use ftc_core::{Ftc, FtcParams};
 
@@ -59,14 +58,6 @@ impl ControllerFmu for FtcShell {
             "h_hat" => vec!["h_initial".to_string()],
             _ => Vec::new(),
         }
-    }
-
-    fn save(law: &Ftc, w: &mut StateWriter) {
-        w.save(|w| law.save_state(w));
-    }
-
-    fn load(law: &mut Ftc, r: &mut StateReader) -> Result<(), String> {
-        law.load_state(r)
     }
 
     fn documentation() -> String {

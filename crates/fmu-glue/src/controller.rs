@@ -14,6 +14,27 @@ use ftc_core::registry::ports::{Interface, CONTROLLER_INPUTS};
 use ftc_core::registry::{Param, Spec};
 use ftc_core::{AttitudeLaw, Measurement, Reference};
 
+/// A law's dynamic state through the glue's state visitors (each law's own `save_state` and
+/// `load_state`).
+pub trait LawState {
+    fn save_state(&self, w: &mut StateWriter) -> Result<(), std::convert::Infallible>;
+    fn load_state(&mut self, r: &mut StateReader) -> Result<(), String>;
+}
+
+macro_rules! law_state {
+    ($($law:ty),+) => {$(
+        impl LawState for $law {
+            fn save_state(&self, w: &mut StateWriter) -> Result<(), std::convert::Infallible> {
+                <$law>::save_state(self, w)
+            }
+            fn load_state(&mut self, r: &mut StateReader) -> Result<(), String> {
+                <$law>::load_state(self, r)
+            }
+        }
+    )+};
+}
+law_state!(ftc_core::Ftc, ftc_core::SmcNdo, ftc_core::Pid);
+
 /// The law's parameters.
 pub type ParamsOf<C> = <<C as ControllerFmu>::Law as AttitudeLaw>::Params;
 /// The law's status (its diagnostics).
@@ -21,7 +42,7 @@ pub type StatusOf<C> = <<C as ControllerFmu>::Law as AttitudeLaw>::Status;
 
 /// What one controller FMU adds to the shared shell.
 pub trait ControllerFmu: Sized + 'static {
-    type Law: AttitudeLaw;
+    type Law: AttitudeLaw + LawState;
     /// `modelIdentifier` and `modelName`.
     const MODEL_NAME: &'static str;
     /// One line for modelDescription.xml.
@@ -45,8 +66,6 @@ pub trait ControllerFmu: Sized + 'static {
     fn depends(_port: &str, _i: usize) -> Vec<String> {
         Vec::new()
     }
-    fn save(law: &Self::Law, w: &mut StateWriter);
-    fn load(law: &mut Self::Law, r: &mut StateReader) -> Result<(), String>;
     /// The HTML fragment of documentation/index.html.
     fn documentation() -> String;
 }
@@ -219,12 +238,12 @@ where
     }
 
     fn save_state(&self, w: &mut StateWriter) {
-        C::save(&self.ctrl, w);
+        w.save(|w| self.ctrl.save_state(w));
         w.f64s(self.out.iter());
     }
 
     fn load_state(&mut self, r: &mut StateReader) -> Result<(), String> {
-        C::load(&mut self.ctrl, r)?;
+        LawState::load_state(&mut *self.ctrl, r)?;
         r.f64s(self.out.iter_mut())
     }
 

@@ -9,7 +9,6 @@
 
 use fmu_glue::controller::{self as c, Controller, ControllerFmu};
 use fmu_glue::ports::Value;
-use fmu_glue::{StateReader, StateWriter};
 use ftc_core::registry::{self, ports, Spec};
 use ftc_core::{Pid, PidParams};
 
@@ -35,14 +34,6 @@ impl ControllerFmu for PidShell {
             "rejected_updates" => c::rejected_updates::<Self>(),
             _ => None,
         }
-    }
-
-    fn save(law: &Pid, w: &mut StateWriter) {
-        w.save(|w| law.save_state(w));
-    }
-
-    fn load(law: &mut Pid, r: &mut StateReader) -> Result<(), String> {
-        law.load_state(r)
     }
 
     fn documentation() -> String {

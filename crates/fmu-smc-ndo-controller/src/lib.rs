@@ -9,7 +9,6 @@
 
 use fmu_glue::controller::{self as c, Controller, ControllerFmu};
 use fmu_glue::ports::Value;
-use fmu_glue::{StateReader, StateWriter};
 use ftc_core::registry::{self, ports, Spec};
 use ftc_core::{SmcNdo, SmcNdoParams};
 
@@ -35,14 +34,6 @@ impl ControllerFmu for SmcNdoShell {
             "rejected_updates" => c::rejected_updates::<Self>(),
             _ => None,
         }
-    }
-
-    fn save(law: &SmcNdo, w: &mut StateWriter) {
-        w.save(|w| law.save_state(w));
-    }
-
-    fn load(law: &mut SmcNdo, r: &mut StateReader) -> Result<(), String> {
-        law.load_state(r)
     }
 
     fn documentation() -> String {
