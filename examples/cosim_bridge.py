@@ -59,6 +59,12 @@ def diagnostics(model: str) -> list:
     return [e for p in ports if p["diagnostic"] and p["kind"] == "real" for e in p["elements"]]
 
 
+def port_elements(model: str, *names: str) -> list:
+    """The FMU variables of the ports `names` of `model`, in the order given (registry ports)."""
+    ports = {p["name"]: p["elements"] for p in registry()["interfaces"][model]}
+    return [e for n in names for e in ports[n]]
+
+
 @lru_cache(maxsize=None)
 def fmu_variables(name: str, fmu_dir: str = cosim.FMU_DIR) -> dict:
     """{variable name: fmpy ModelVariable} of target/fmu/<name>.fmu."""
@@ -204,8 +210,9 @@ def run_scenario(scenario: dict) -> dict:
             sim.set(fmu, **v)
         sim.initialize(0.0, float(scenario["duration"]))
         pl, ct, rf = sim.units["plant"], sim.units["controller"], sim.units["reference"]
-        pre = [(c, pl, pl.out_index[c]) for c in ["roll", "pitch", "yaw", "p", "q", "r"]]
-        pre += [(c, rf, rf.out_index[c]) for c in ["roll_ref", "pitch_ref", "yaw_ref"]]
+        # Before the step: the plant's state and the commanded attitude (registry ports).
+        pre = [(c, pl, pl.out_index[c]) for c in port_elements("QuadrotorPlant", "attitude", "rates")]
+        pre += [(c, rf, rf.out_index[c]) for c in port_elements("AttitudeReference", "reference")]
         post = [(f"M{a}_cmd", ct, ct.out_index[f"M{a}"]) for a in AX] + [(f"M{a}", pl, pl.out_index[f"M{a}_applied"]) for a in AX]
         diag = diagnostics(ctrl_name)
         post += [(c, ct, ct.out_index[c]) for c in diag]
