@@ -11,7 +11,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 FMU_DIR = os.path.join(ROOT, "target", "fmu")
 NAMES = ["FtcController", "SmcNdoController", "PidController", "QuadrotorPlant", "AttitudeReference"]
 
-# The presets' parameters (crates/ftc-core/src/scenario.rs): Case 1 offsets and Case 2.
+# The presets' parameters (crates/ftc-core/src/scenario/presets.rs): Case 1 offsets and Case 2.
 CASE1 = [("paper-case1-dx-m4cm", -0.04), ("paper-case1-dx-m1cm", -0.01), ("paper-case1-dx-p3cm", 0.03), ("paper-case1-dx-p4.5cm", 0.045)]
 CASE2_OFFSET = 0.045
 

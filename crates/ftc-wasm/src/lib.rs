@@ -11,6 +11,7 @@
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
 
 pub mod campaign;
+pub mod catalogue;
 pub mod session;
 
 use campaign::CampaignSession;
@@ -213,25 +214,25 @@ impl Simulation {
 /// Every single-run preset as JSON: `[{name, description, controller}]`.
 #[wasm_bindgen]
 pub fn presets() -> String {
-    session::presets_json()
+    catalogue::presets_json()
 }
 
 /// One preset as a scenario file (JSON text).
 #[wasm_bindgen(js_name = presetScenario)]
 pub fn preset_scenario(name: &str) -> Result<String, JsError> {
-    session::preset_scenario_json(name).map_err(js)
+    catalogue::preset_scenario_json(name).map_err(js)
 }
 
 /// Channel names in storage order, as JSON.
 #[wasm_bindgen]
 pub fn channels() -> String {
-    session::channels_json()
+    catalogue::channels_json()
 }
 
 /// k_b √c_κ for FTC parameters given as JSON (rad).
 #[wasm_bindgen(js_name = constraintBoundary)]
 pub fn constraint_boundary(ftc_params_json: &str) -> Result<Vec<f64>, JsError> {
-    session::boundary_for_json(ftc_params_json).map(|b| b.to_vec()).map_err(js)
+    catalogue::boundary_for_json(ftc_params_json).map(|b| b.to_vec()).map_err(js)
 }
 
 /// The core's parameter registry as JSON (`ftc_core::registry::to_json`): the sliders'
@@ -244,20 +245,20 @@ pub fn registry() -> String {
 /// The laws of the main run's selector, as JSON `[{id, description, controller}]`.
 #[wasm_bindgen]
 pub fn laws() -> String {
-    session::laws_json()
+    catalogue::laws_json()
 }
 
 /// The controller of a law for a plant (JSON of `PlantParams`), as a scenario file's
 /// `controller` (JSON); the hardened law's gains and limits follow the plant.
 #[wasm_bindgen(js_name = lawController)]
 pub fn law_controller(law: &str, plant_json: &str) -> Result<String, JsError> {
-    session::law_controller_json(law, plant_json).map_err(js)
+    catalogue::law_controller_json(law, plant_json).map_err(js)
 }
 
 /// The airframes of the vehicle family with their published parameters, as JSON.
 #[wasm_bindgen]
 pub fn airframes() -> String {
-    session::airframes_json()
+    catalogue::airframes_json()
 }
 
 /// A fault campaign (`ftc campaign`'s file format), run one id at a time.
