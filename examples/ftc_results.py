@@ -6,9 +6,8 @@
                 (examples/cosim.py, the FMU work's master);
     * "native": the `ftc` CLI (crates/ftc-cli), same core, used for the robustness sweep.
   Both give one array per channel of `ftc_core::sim::CHANNELS`.
-- `metrics(run, scenario)` computes the figures of merit with the definitions of
-  `crates/ftc-core/src/metrics.rs` (tests/python/test_report.py checks that it agrees with
-  the CLI's own summary).
+- `metrics(run, scenario)` asks the core for the figures of merit (`ftc metrics`), and
+  `CHANNELS` is the core's channel list (`ftc channels`): nothing here restates them.
 """
 from __future__ import annotations
 
@@ -25,22 +24,10 @@ ROOT = Path(__file__).resolve().parents[1]
 FTC_BIN = ROOT / "target" / "release" / "ftc"
 FMU_DIR = ROOT / "target" / "fmu"
 
-# ftc_core::sim::CHANNELS, in CSV column order.
-CHANNELS = [
-    "time", "roll", "pitch", "yaw", "roll_ref", "pitch_ref", "yaw_ref", "p", "q", "r",
-    "Mx_cmd", "My_cmd", "Mz_cmd", "Mx", "My", "Mz",
-    "chi_x", "chi_y", "chi_z", "N_x", "N_y", "N_z", "h_hat", "gamma_hat_x", "gamma_hat_y", "gamma_hat_z",
-    "constraint_measure", "dist_est_x", "dist_est_y", "dist_est_z", "sliding_x", "sliding_y", "sliding_z",
-    "sat_x", "sat_y", "sat_z", "kappa_hat_sum", "penalty_norm",
-]
 AXES = ["roll", "pitch", "yaw"]
 RATES = ["p", "q", "r"]
 MOMENTS = ["Mx", "My", "Mz"]
 
-# ftc_core::metrics constants.
-BOUNDED_ANGLE = 1.0
-BOUNDED_RATE = 50.0
-FAULT_WINDOW = 3.0
 
 
 # ----------------------------------------------------------------------------- CLI / presets
@@ -56,6 +43,10 @@ def ensure_cli() -> Path:
 
 
 _PRESETS: dict = {}
+
+# ftc_core::sim::CHANNELS, in CSV column order, as the core lists them.
+CHANNELS = json.loads(subprocess.run([str(ensure_cli()), "channels"], cwd=ROOT, check=True, capture_output=True,
+                                     text=True).stdout)
 
 
 def preset(name: str) -> dict:
@@ -195,46 +186,27 @@ def write_csv(run: dict, path: Path) -> None:
 # ----------------------------------------------------------------------------- metrics
 
 def metrics(run: dict, scenario: dict) -> dict:
-    """The figures of merit of crates/ftc-core/src/metrics.rs, from the logged channels."""
-    h = float(scenario["step"])
-    t = run["time"]
-    n = len(t)
-    steps = int(round(float(scenario["duration"]) / h))
-    ang = np.column_stack([run[a] for a in AXES])
-    ref = np.column_stack([run[a + "_ref"] for a in AXES])
-    rates = np.column_stack([run[r] for r in RATES])
-    cmd = np.column_stack([run[m + "_cmd"] for m in MOMENTS])
-    sat = np.column_stack([run[f"sat_{x}"] for x in "xyz"])
-    err = np.abs(ang - ref)
-    after = t >= float(scenario["transient"])
-    bnd = boundary(scenario)
-    bounded = bool(n == steps and not run.get("_stopped_early") and np.all(err < BOUNDED_ANGLE) and np.all(np.abs(rates) < BOUNDED_RATE))
-    p = scenario["plant"]
-    events = [("effectiveness", p["fault_time"]), ("com_offset", p["com_offset_time"])]
-    if any(v != 0.0 for v in p["stuck_moment"]):
-        events.append(("stuck", p["stuck_time"]))
-    peaks = []
-    for ev, ft in events:
-        w = (t >= ft) & (t <= ft + FAULT_WINDOW)
-        peaks.append({"event": ev, "time": ft, "max_error": (err[w].max(axis=0) if w.any() else np.zeros(3)).tolist()})
-    outside = (np.abs(ang) - bnd).max(axis=1)
-    out_mask = outside > 0.0
-    return {
-        "name": scenario["name"],
-        "controller": controller_kind(scenario),
-        "rms_error": (np.sqrt((err[after] ** 2).sum(axis=0) / after.sum()) if after.any() else np.zeros(3)).tolist(),
-        "iae": (err[after].sum(axis=0) * h).tolist(),
-        "max_error": (err[after].max(axis=0) if after.any() else np.zeros(3)).tolist(),
-        "max_error_overall": err.max(axis=0).tolist(),
-        "fault_peaks": peaks,
-        "control_effort": ((cmd ** 2).sum(axis=0) * h).tolist(),
-        "time_outside_constraint": float(out_mask.sum() * h),
-        "largest_excursion": float(outside[out_mask].max()) if out_mask.any() else 0.0,
-        "saturated_fraction": float((sat > 0.5).any(axis=1).mean()) if n else 0.0,
-        "bounded": bounded,
-        "duration": n * h,
-        "steps": n,
-    }
+    """The figures of merit of a run, computed by the core (`ftc metrics`, the definitions of
+    crates/ftc-core/src/metrics.rs). A native run carries the core's own summary; any other
+    (an FMU co-simulation) is handed to the core as a CSV in shortest round-trip form, so the
+    figures are the same to the bit as for the same channels logged natively."""
+    if "_summary" in run:
+        return run["_summary"]
+    with tempfile.TemporaryDirectory() as tmp:
+        spec = Path(tmp) / "scenario.json"
+        spec.write_text(json.dumps(scenario))
+        csv = Path(tmp) / "run.csv"
+        data = np.column_stack([np.asarray(run[c], dtype=float) for c in CHANNELS])
+        with open(csv, "w") as fh:
+            fh.write(",".join(CHANNELS) + "\n")
+            fh.writelines(",".join(map(repr, row)) + "\n" for row in data.tolist())
+        cmd = [str(ensure_cli()), "metrics", str(csv), "--scenario", str(spec)]
+        if run.get("_stopped_early"):
+            cmd += ["--stopped-early", str(run["_stopped_early"])]
+        out = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+        if out.returncode != 0:
+            raise RuntimeError(f"ftc metrics: {out.stderr.strip()}")
+        return json.loads(out.stdout)
 
 
 def last_window_max_error(run: dict, window: float) -> list:
@@ -270,3 +242,28 @@ def duration_override(scenario: dict, duration: float | None) -> dict:
     s["duration"] = float(duration)
     s["transient"] = min(float(s["transient"]), float(duration) / 2)
     return s
+
+
+def write_summary(out_dir: Path, key: str, table: list, backend: str):
+    """Merge one case's table into `out_dir/summary.json` under `key`."""
+    path = out_dir / "summary.json"
+    data = json.loads(path.read_text()) if path.exists() else {}
+    data[key] = {"backend": backend, "runs": [{k: v for k, v in row.items() if k != "scenario"} for row in table]}
+    path.write_text(json.dumps(data, indent=2) + "\n")
+    return path
+
+
+def case_main(doc: str, run, key: str, argv=None):
+    """The command line shared by paper_case1.py and paper_case2.py: run the case, write its
+    CSVs, figures and summary entry."""
+    import argparse
+
+    ap = argparse.ArgumentParser(description=doc.splitlines()[0])
+    ap.add_argument("--out", type=Path, default=ROOT / "out")
+    ap.add_argument("--duration", type=float, default=None, help="shorter horizon (s) for a quick run")
+    ap.add_argument("--backend", choices=["fmu", "native"], default=None)
+    a = ap.parse_args(argv)
+    res = run(a.out, a.out / "fig", a.duration, a.backend)
+    s = write_summary(a.out, key, res["table"], res["backend"])
+    n = key.replace("case", "case ")
+    print(f"{n}: {len(res['table'])} runs ({res['backend']}), CSVs in {a.out}, figures in {a.out / 'fig'}, summary {s}")

@@ -11,12 +11,10 @@ out/summary.json.
 """
 from __future__ import annotations
 
-import argparse
-import json
 from pathlib import Path
 
 import ftc_plots
-from ftc_results import ROOT, default_backend, duration_override, metrics, preset, simulate
+from ftc_results import case_main, default_backend, duration_override, metrics, preset, simulate
 
 OFFSETS = [("dx-m4cm", "Δx = −4 cm"), ("dx-m1cm", "Δx = −1 cm"), ("dx-p3cm", "Δx = 3 cm"), ("dx-p4.5cm", "Δx = 4.5 cm")]
 GAINS = ["paper", "tuned"]
@@ -70,23 +68,8 @@ def run(out_dir: Path, fig_dir: Path, duration=None, backend=None, log=print, ga
     return {"runs": runs, "table": table, "figures": figs, "backend": backend}
 
 
-def write_summary(out_dir: Path, key: str, table: list, backend: str):
-    path = out_dir / "summary.json"
-    data = json.loads(path.read_text()) if path.exists() else {}
-    data[key] = {"backend": backend, "runs": [{k: v for k, v in row.items() if k != "scenario"} for row in table]}
-    path.write_text(json.dumps(data, indent=2) + "\n")
-    return path
-
-
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--out", type=Path, default=ROOT / "out")
-    ap.add_argument("--duration", type=float, default=None, help="shorter horizon (s) for a quick run")
-    ap.add_argument("--backend", choices=["fmu", "native"], default=None)
-    a = ap.parse_args(argv)
-    res = run(a.out, a.out / "fig", a.duration, a.backend)
-    s = write_summary(a.out, "case1", res["table"], res["backend"])
-    print(f"case 1: {len(res['table'])} runs ({res['backend']}), CSVs in {a.out}, figures in {a.out / 'fig'}, summary {s}")
+    case_main(__doc__, run, "case1", argv)
 
 
 if __name__ == "__main__":

@@ -11,12 +11,10 @@ Writes out/<run>.csv, out/fig/case2_*.png and the "case2" entry of out/summary.j
 """
 from __future__ import annotations
 
-import argparse
 from pathlib import Path
 
 import ftc_plots
-from ftc_results import ROOT, default_backend, duration_override, metrics, preset, simulate
-from paper_case1 import write_summary
+from ftc_results import case_main, default_backend, duration_override, metrics, preset, simulate
 
 MEMBERS = [("constrained", "FTC, constrained", {"color": "tab:blue"}),
            ("unconstrained", "FTC, unconstrained", {"color": "tab:orange", "ls": "--"}),
@@ -72,14 +70,7 @@ def run(out_dir: Path, fig_dir: Path, duration=None, backend=None, log=print, ga
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--out", type=Path, default=ROOT / "out")
-    ap.add_argument("--duration", type=float, default=None, help="shorter horizon (s) for a quick run")
-    ap.add_argument("--backend", choices=["fmu", "native"], default=None)
-    a = ap.parse_args(argv)
-    res = run(a.out, a.out / "fig", a.duration, a.backend)
-    s = write_summary(a.out, "case2", res["table"], res["backend"])
-    print(f"case 2: {len(res['table'])} runs ({res['backend']}), CSVs in {a.out}, figures in {a.out / 'fig'}, summary {s}")
+    case_main(__doc__, run, "case2", argv)
 
 
 if __name__ == "__main__":

@@ -34,7 +34,7 @@ import report_hardened
 from claims import (ABLATIONS, CASE2_ABLATIONS, CONSTRAINT_SHARE, DEGRADED, DJ_ABLATIONS, SHOWS_EFFECT, claims, mean_rms,
                     per_axis)
 from ftc_results import (AXES, CHANNELS, ROOT, boundary, default_backend, duration_override, fmt, metrics, preset,
-                         simulate_native, summary_native, variant)
+                         simulate_native, summary_native, variant, write_summary)
 
 EQUAL_TOL = 1e-9
 RECOVERED_THRESHOLD = 0.05  # rad: "recovered" = max |γ − γc| over the last 5 s below this
@@ -799,12 +799,12 @@ def generate(args, log):
     log(f"Case 1 ({backend})")
     r1 = paper_case1.run(out_dir, img_dir, args.duration, backend, log=log, on_run=col.hook())
     figs.update(r1["figures"])
-    paper_case1.write_summary(out_dir, "case1", r1["table"], r1["backend"])
+    write_summary(out_dir, "case1", r1["table"], r1["backend"])
     del r1
     log(f"Case 2 ({backend})")
     r2 = paper_case2.run(out_dir, img_dir, args.duration, backend, log=log, on_run=col.hook())
     figs.update(r2["figures"])
-    paper_case1.write_summary(out_dir, "case2", r2["table"], r2["backend"])
+    write_summary(out_dir, "case2", r2["table"], r2["backend"])
     del r2
     alt_backend = args.alt_backend or "native"
     alt_col = Collector(compare_native=(alt_backend == "fmu"))

@@ -9,7 +9,6 @@ import sys
 from pathlib import Path
 
 import ftc_results
-import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -99,21 +98,19 @@ def test_mechanism_claims_cite_their_ablation_rows(report):
     assert "nan" not in text.lower().replace("nanoseconds", "")
 
 
-def test_python_metrics_match_the_core(tmp_path):
+def test_metrics_of_a_logged_run_are_the_cores(tmp_path):
+    """A run without the core's summary (as an FMU co-simulation returns it) is judged by the
+    core (`ftc metrics`): the same figures, to the bit, as the native run's own summary, and a
+    run that stopped early is not bounded."""
     sc = ftc_results.duration_override(ftc_results.preset("paper-case2-smc-ndo"), 6.0)
     sc["transient"] = 1.0
     run = ftc_results.simulate_native(sc, tmp_path / "r.csv")
-    mine = ftc_results.metrics(run, sc)
-    core = run["_summary"]
-    for k in ["rms_error", "iae", "max_error", "control_effort"]:
-        np.testing.assert_allclose(mine[k], core[k], rtol=1e-9, atol=1e-15, err_msg=k)
-    for k in ["time_outside_constraint", "largest_excursion", "saturated_fraction"]:
-        assert mine[k] == pytest.approx(core[k], rel=1e-9, abs=1e-12), k
+    core = run.pop("_summary")
     assert core["time_outside_constraint"] > 0, "the check would be vacuous"
-    assert mine["bounded"] == core["bounded"]
-    for a, b in zip(mine["fault_peaks"], core["fault_peaks"]):
-        assert a["event"] == b["event"]
-        np.testing.assert_allclose(a["max_error"], b["max_error"], rtol=1e-12)
+    assert ftc_results.metrics(run, sc) == core
+    run["_stopped_early"] = "plant state not finite"
+    assert core["bounded"] and not ftc_results.metrics(run, sc)["bounded"]
+    assert ftc_results.CHANNELS[:4] == ["time", "roll", "pitch", "yaw"]
 
 
 def test_hardened_section_every_repair_breaks_its_target_without_it(report):

@@ -5,6 +5,8 @@
 //! ftc simulate <preset|file.json> [--out run.csv] [--summary summary.json] [--duration S]
 //! ftc show <preset>            # print a preset as a scenario file
 //! ftc registry                 # every parameter: name, symbol, unit, range (JSON)
+//! ftc channels                 # the logged channels, in CSV column order (JSON)
+//! ftc metrics run.csv --scenario <preset|file.json>  # the metrics of a run logged anywhere
 //! ftc campaign SPEC.json --out DIR [--threads N] [--shard I/N] [--resume] [--progress MODE]
 //! ftc campaign SPEC.json --show ID   # print run ID's scenario (replay it with `simulate`)
 //! ftc airframe check FILE...   # hover speed, thrust-to-weight, moment limits, bandwidth
@@ -19,7 +21,7 @@ use clap::{CommandFactory, Parser, Subcommand, ValueEnum};
 use ftc_core::airframe_file::{AirframeFigures, AirframeSpec};
 use ftc_core::metrics::compute;
 use ftc_core::scenario::{load, preset_groups, presets, Scenario};
-use ftc_core::sim::simulate;
+use ftc_core::sim::{simulate, Run};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -42,8 +44,23 @@ enum Command {
     },
     /// Every parameter: name, symbol, unit, range (JSON).
     Registry,
+    /// The logged channels, in CSV column order (JSON list).
+    Channels,
     /// Run a preset, a group or a scenario file; writes files only when asked.
     Simulate(SimulateArgs),
+    /// Compute the metrics of a logged run (a CSV with the channels of `simulate --out`, from
+    /// any simulator) as JSON, with the core's definitions.
+    Metrics {
+        /// The run's CSV: header = the channels of `ftc_core::sim::CHANNELS`, in order.
+        #[arg(value_name = "run.csv")]
+        csv: PathBuf,
+        /// The scenario the run flew: a preset name or a scenario file (JSON).
+        #[arg(long, value_name = "preset|file.json")]
+        scenario: String,
+        /// The run stopped before its horizon, for this reason (it is then not bounded).
+        #[arg(long, value_name = "REASON")]
+        stopped_early: Option<String>,
+    },
     /// Run a campaign file in parallel to Parquet parts, or print one run's scenario.
     Campaign(CampaignArgs),
     /// Check airframe files, or write one as SSP parameter values.
@@ -168,11 +185,18 @@ fn run(command: Option<Command>) -> Result<(), String> {
             }
             Ok(())
         }
+        Some(Command::Channels) => {
+            println!("{}", serde_json::json!(ftc_core::sim::CHANNELS.as_slice()));
+            Ok(())
+        }
         Some(Command::Registry) => {
             println!("{}", ftc_core::registry::to_json());
             Ok(())
         }
         Some(Command::Simulate(a)) => simulate_cmd(a),
+        Some(Command::Metrics { csv, scenario, stopped_early }) => {
+            metrics_cmd(&csv, &scenario, stopped_early)
+        }
         Some(Command::Campaign(a)) => campaign_cmd(a),
         Some(Command::Airframe(a)) => airframe_cmd(a),
         Some(Command::Completions { shell }) => {
@@ -212,6 +236,20 @@ fn simulate_cmd(a: SimulateArgs) -> Result<(), String> {
     std::fs::write(&summary_path, json + "\n")
         .map_err(|e| format!("{}: {e}", summary_path.display()))?;
     eprintln!("summary: {}", summary_path.display());
+    Ok(())
+}
+
+fn metrics_cmd(csv: &Path, spec: &str, stopped_early: Option<String>) -> Result<(), String> {
+    let mut scenarios = load(spec).map_err(|e| e.to_string())?;
+    if scenarios.len() != 1 {
+        return Err(format!("--scenario {spec}: a group; name one member (`ftc presets`)"));
+    }
+    let s = scenarios.remove(0);
+    let text = std::fs::read_to_string(csv).map_err(|e| format!("{}: {e}", csv.display()))?;
+    let run =
+        Run::from_csv(&s, &text, stopped_early).map_err(|e| format!("{}: {e}", csv.display()))?;
+    let json = serde_json::to_string_pretty(&compute(&run, &s)).map_err(|e| e.to_string())?;
+    println!("{json}");
     Ok(())
 }
 

@@ -67,12 +67,14 @@ fn bad_scenario_file_fails_with_path_and_field() {
 /// `ftc <sub> --help` prints that subcommand's usage (with its own flags) and exits 0.
 #[test]
 fn each_subcommand_has_help() {
-    let subs: [(&str, &[&str]); 7] = [
+    let subs: [(&str, &[&str]); 9] = [
         ("presets", &[]),
         ("airframe", &["check", "ssv"]),
         ("show", &["<PRESET>"]),
         ("registry", &[]),
+        ("channels", &[]),
         ("simulate", &["<preset|file.json>", "--out", "--summary", "--duration"]),
+        ("metrics", &["<run.csv>", "--scenario", "--stopped-early"]),
         ("campaign", &["<SPEC.json>", "--out", "--threads", "--shard", "--resume", "--show"]),
         ("completions", &["bash", "zsh", "fish"]),
     ];
@@ -88,7 +90,8 @@ fn each_subcommand_has_help() {
     let top = ftc().arg("--help").output().unwrap();
     assert!(top.status.success());
     let text = String::from_utf8_lossy(&top.stdout);
-    for sub in ["presets", "show", "registry", "simulate", "campaign", "airframe", "completions"] {
+    let subs = ["presets", "show", "registry", "channels", "simulate", "metrics", "campaign"];
+    for sub in subs.into_iter().chain(["airframe", "completions"]) {
         assert!(text.contains(sub), "{sub} missing from:\n{text}");
     }
 }
@@ -175,5 +178,40 @@ fn airframe_check_refuses_a_bad_file_naming_its_json_path() {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let text = std::fs::read_to_string(&ssv).unwrap();
     assert!(text.contains(r#"name="QuadrotorPlant.rotor_level"><ssv:Boolean value="true"/>"#));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `ftc metrics` on the CSV `simulate --out` wrote gives the summary `simulate` wrote, to the
+/// byte; a CSV that is not a run is refused with exit 2, naming the file and the header.
+#[test]
+fn metrics_of_a_logged_run_equal_the_simulate_summary() {
+    let dir = std::env::temp_dir().join(format!("ftc-cli-metrics-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("run.csv");
+    let preset = "hardened-case2-constrained";
+    let sim = ftc().args(["simulate", preset, "--duration", "3", "--out"]).arg(&csv).output();
+    assert!(sim.unwrap().status.success());
+    let text = String::from_utf8(ftc().args(["show", preset]).output().unwrap().stdout).unwrap();
+    // The run flew 3 s: the scenario file says so, or `steps` would not match.
+    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    v["duration"] = 3.0.into();
+    let spec = dir.join("s.json");
+    std::fs::write(&spec, v.to_string()).unwrap();
+    let out = ftc().arg("metrics").arg(&csv).arg("--scenario").arg(&spec).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let got: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let summary = std::fs::read_to_string(dir.join("run.summary.json")).unwrap();
+    let want: serde_json::Value = serde_json::from_str(&summary).unwrap();
+    assert_eq!(got, want);
+    // `ftc channels` names the CSV's columns in order.
+    let channels = ftc().arg("channels").output().unwrap().stdout;
+    let channels: Vec<String> = serde_json::from_slice(&channels).unwrap();
+    let run_csv = std::fs::read_to_string(&csv).unwrap();
+    assert_eq!(run_csv.lines().next().unwrap(), channels.join(","));
+
+    let out = ftc().arg("metrics").arg(&spec).args(["--scenario", preset]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("s.json: CSV header"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -1,12 +1,34 @@
 //! Inertia uncertainty from a centre-of-mass shift, eqs. (5)–(7), and the
 //! linear-in-parameters operator L(x) behind the regressor (36).
 
+use crate::error::{ParamError, Range};
 use crate::kinematics::skew;
 use crate::types::{Mat3, Vec3};
 use nalgebra::SMatrix;
 
 /// Regressor type 𝔖 ∈ R^{3×6}, eq. (36).
 pub type Regressor = SMatrix<f64, 3, 6>;
+
+/// J* from its diagonal [J₁, J₂, J₃] and products [J₁₂, J₁₃, J₂₃] (kg·m²), symmetric.
+pub fn inertia_matrix(diagonal: [f64; 3], products: [f64; 3]) -> Mat3 {
+    let [a, b, c] = diagonal;
+    let [xy, xz, yz] = products;
+    Mat3::new(a, xy, xz, xy, b, yz, xz, yz, c)
+}
+
+/// Refuses a J* that is not symmetric positive definite (Assumption 2 needs it invertible;
+/// every law inverts it), naming the `inertia` parameter.
+pub fn check_positive_definite(j: &Mat3) -> Result<(), ParamError> {
+    if j.cholesky().is_none() {
+        return Err(ParamError {
+            name: "inertia",
+            value: j.determinant(),
+            allowed: Range::POSITIVE,
+            reason: "J* must be symmetric positive definite (value shown: det J*)",
+        });
+    }
+    Ok(())
+}
 
 /// ΔJ of eqs. (5)–(6), the parallel-axis terms for a CoM offset ρ̄ = [Δx, Δy, Δz] (m)
 /// and mass m (kg): ΔJ = m(‖ρ̄‖²I − ρ̄ρ̄ᵀ), so the off-diagonal entries are −J_xy, −J_xz, −J_yz
@@ -100,6 +122,26 @@ pub fn regressor_inf_norm(s: &Regressor) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn inertia_matrix_places_products_symmetrically() {
+        let j = inertia_matrix([1.0, 2.0, 3.0], [0.1, 0.2, 0.3]);
+        // Row-major [J₁ J₁₂ J₁₃; J₁₂ J₂ J₂₃; J₁₃ J₂₃ J₃].
+        let want = [[1.0, 0.1, 0.2], [0.1, 2.0, 0.3], [0.2, 0.3, 3.0]];
+        for (i, row) in want.iter().enumerate() {
+            for (k, v) in row.iter().enumerate() {
+                assert_eq!(j[(i, k)], *v, "entry ({i}, {k})");
+            }
+        }
+    }
+
+    #[test]
+    fn an_indefinite_inertia_is_refused_by_name() {
+        assert!(check_positive_definite(&inertia_matrix([1.0, 1.0, 1.0], [0.0; 3])).is_ok());
+        // Positive diagonal, but J₁₂ = 2 > √(J₁J₂): det of the leading 2×2 block is −3.
+        let e = check_positive_definite(&inertia_matrix([1.0, 1.0, 1.0], [2.0, 0.0, 0.0]));
+        assert_eq!(e.map_err(|e| e.name), Err("inertia"));
+    }
 
     #[test]
     fn eq6_hand_computed() {

@@ -15,7 +15,7 @@
 //! The rate gains act on angular acceleration and J* turns it into a moment, so K_p is the
 //! rate-loop bandwidth (rad/s) and K_att the attitude-loop bandwidth on any airframe.
 
-use crate::error::{ParamError, Range, UpdateError};
+use crate::error::{ParamError, UpdateError};
 use crate::kinematics::euler_rate_matrix_inverse;
 use crate::math::exp;
 use crate::types::{
@@ -94,23 +94,13 @@ impl PidParams {
     }
 
     pub fn nominal_inertia(&self) -> Mat3 {
-        let [a, b, c] = self.inertia;
-        let [xy, xz, yz] = self.inertia_products;
-        Mat3::new(a, xy, xz, xy, b, yz, xz, yz, c)
+        crate::inertia::inertia_matrix(self.inertia, self.inertia_products)
     }
 
     /// Every entry of [`crate::registry::PID`], then J* positive definite.
     pub fn validate(&self) -> Result<(), ParamError> {
         crate::registry::check_table(&crate::registry::PID, self)?;
-        if self.nominal_inertia().cholesky().is_none() {
-            return Err(ParamError {
-                name: "inertia",
-                value: self.nominal_inertia().determinant(),
-                allowed: Range::POSITIVE,
-                reason: "J* must be symmetric positive definite (value shown: det J*)",
-            });
-        }
-        Ok(())
+        crate::inertia::check_positive_definite(&self.nominal_inertia())
     }
 }
 

@@ -128,6 +128,49 @@ impl Run {
         }
     }
 
+    /// A run of `scenario` read back from the CSV text [`Run::to_csv`] writes (or any CSV
+    /// whose header is [`CHANNELS`] in order): so a log made elsewhere (an FMU co-simulation)
+    /// is judged by the same [`crate::metrics::compute`]. Errors name the line and column.
+    pub fn from_csv(
+        scenario: &Scenario,
+        text: &str,
+        stopped_early: Option<String>,
+    ) -> Result<Run, String> {
+        let mut lines = text.lines();
+        let header: Vec<&str> = lines.next().unwrap_or("").split(',').map(str::trim).collect();
+        if header != CHANNELS {
+            return Err(format!(
+                "CSV header: expected the {} channels of ftc_core::sim::CHANNELS in order \
+                 ({}, …), got {} columns starting {:?}",
+                CHANNELS.len(),
+                CHANNELS[..3].join(","),
+                header.len(),
+                &header[..header.len().min(3)]
+            ));
+        }
+        let mut data: Vec<Vec<f64>> = CHANNELS.iter().map(|_| Vec::new()).collect();
+        for (k, line) in lines.enumerate().filter(|(_, l)| !l.trim().is_empty()) {
+            let cells: Vec<&str> = line.split(',').collect();
+            if cells.len() != CHANNELS.len() {
+                let n = cells.len();
+                return Err(format!("CSV line {}: {n} columns, expected {}", k + 2, data.len()));
+            }
+            for ((col, cell), name) in data.iter_mut().zip(cells).zip(CHANNELS) {
+                let v = cell.trim().parse::<f64>().map_err(|e| {
+                    format!("CSV line {}, column `{name}`: {cell:?} is not a number ({e})", k + 2)
+                })?;
+                col.push(v);
+            }
+        }
+        Ok(Run {
+            name: scenario.name.clone(),
+            controller: scenario.controller.name().to_string(),
+            boundary: boundary_for(&scenario.controller),
+            data,
+            stopped_early,
+        })
+    }
+
     /// CSV text with a header row; floats in shortest round-trip form.
     pub fn to_csv(&self) -> String {
         let mut s = String::with_capacity(self.len() * CHANNELS.len() * 12);

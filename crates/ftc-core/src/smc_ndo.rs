@@ -67,23 +67,13 @@ impl SmcNdoParams {
     }
 
     pub fn nominal_inertia(&self) -> Mat3 {
-        let [a, b, c] = self.inertia;
-        let [xy, xz, yz] = self.inertia_products;
-        Mat3::new(a, xy, xz, xy, b, yz, xz, yz, c)
+        crate::inertia::inertia_matrix(self.inertia, self.inertia_products)
     }
 
     /// Every entry of [`crate::registry::SMC_NDO`], then J* positive definite.
     pub fn validate(&self) -> Result<(), ParamError> {
         crate::registry::check_table(&crate::registry::SMC_NDO, self)?;
-        if self.nominal_inertia().cholesky().is_none() {
-            return Err(ParamError {
-                name: "inertia",
-                value: self.nominal_inertia().determinant(),
-                allowed: Range::POSITIVE,
-                reason: "J* must be symmetric positive definite (value shown: det J*)",
-            });
-        }
-        Ok(())
+        crate::inertia::check_positive_definite(&self.nominal_inertia())
     }
 }
 

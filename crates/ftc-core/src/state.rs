@@ -165,48 +165,27 @@ impl Visit for PlantState {
     }
 }
 
-impl Ftc {
-    /// Show every state value to `v` (save).
-    pub fn save_state<V: Visitor>(&self, v: &mut V) -> Result<(), V::Error> {
-        self.state().visit(v)
-    }
-    /// Overwrite the state with what `v` supplies (restore, after `new` with the same
-    /// parameters). On error the controller is unchanged.
-    pub fn load_state<V: Visitor>(&mut self, v: &mut V) -> Result<(), V::Error> {
-        let mut s = self.state();
-        s.visit(v)?;
-        self.set_state(&s);
-        Ok(())
-    }
+/// `save_state` and `load_state` of a controller from its `state()` / `set_state()` pair.
+macro_rules! state_through_visitor {
+    ($($law:ty),+) => {$(
+        impl $law {
+            /// Show every state value to `v` (save).
+            pub fn save_state<V: Visitor>(&self, v: &mut V) -> Result<(), V::Error> {
+                self.state().visit(v)
+            }
+            /// Overwrite the state with what `v` supplies (restore, after `new` with the same
+            /// parameters). On error the controller is unchanged.
+            pub fn load_state<V: Visitor>(&mut self, v: &mut V) -> Result<(), V::Error> {
+                let mut s = self.state();
+                s.visit(v)?;
+                self.set_state(&s);
+                Ok(())
+            }
+        }
+    )+};
 }
 
-impl SmcNdo {
-    /// Show every state value to `v` (save).
-    pub fn save_state<V: Visitor>(&self, v: &mut V) -> Result<(), V::Error> {
-        self.state().visit(v)
-    }
-    /// Overwrite the state with what `v` supplies; on error the controller is unchanged.
-    pub fn load_state<V: Visitor>(&mut self, v: &mut V) -> Result<(), V::Error> {
-        let mut s = self.state();
-        s.visit(v)?;
-        self.set_state(&s);
-        Ok(())
-    }
-}
-
-impl Pid {
-    /// Show every state value to `v` (save).
-    pub fn save_state<V: Visitor>(&self, v: &mut V) -> Result<(), V::Error> {
-        self.state().visit(v)
-    }
-    /// Overwrite the state with what `v` supplies; on error the controller is unchanged.
-    pub fn load_state<V: Visitor>(&mut self, v: &mut V) -> Result<(), V::Error> {
-        let mut s = self.state();
-        s.visit(v)?;
-        self.set_state(&s);
-        Ok(())
-    }
-}
+state_through_visitor!(Ftc, SmcNdo, Pid);
 
 impl Plant {
     /// The dynamic state (everything `new` does not rebuild from the parameters).

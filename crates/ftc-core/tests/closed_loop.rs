@@ -200,3 +200,29 @@ fn critic_acts_only_through_the_penalty_and_the_actor() {
         assert!(signals.iter().any(|ch| f.run.col(ch) != off.run.col(ch)), "{label}: no effect");
     }
 }
+
+/// A run written with `to_csv` and read back with `from_csv` gives the same metrics to the
+/// bit (shortest round-trip floats), so a log made by an FMU co-simulation is judged by the
+/// core's definitions; a wrong header or cell is refused by line and column name.
+#[test]
+fn csv_round_trip_keeps_the_metrics_and_bad_csv_is_named() {
+    let mut s = resolve_preset("hardened-case2-constrained").unwrap().remove(0);
+    s.duration = 3.0;
+    let run = simulate(&s).unwrap();
+    let back = Run::from_csv(&s, &run.to_csv(), None).unwrap();
+    assert_eq!(compute(&back, &s), compute(&run, &s));
+    // Stopping early is part of `bounded`; it travels beside the CSV.
+    let stopped = Run::from_csv(&s, &run.to_csv(), Some("test".into())).unwrap();
+    assert!(compute(&run, &s).bounded && !compute(&stopped, &s).bounded);
+
+    let csv = run.to_csv();
+    let swapped = csv.replacen("roll,pitch", "pitch,roll", 1);
+    let e = Run::from_csv(&s, &swapped, None).unwrap_err();
+    assert!(e.starts_with("CSV header"), "{e}");
+    let mut lines: Vec<String> = csv.lines().map(str::to_string).collect();
+    let mut cells: Vec<&str> = lines[5].split(',').collect();
+    cells[2] = "x";
+    lines[5] = cells.join(",");
+    let e = Run::from_csv(&s, &lines.join("\n"), None).unwrap_err();
+    assert!(e.contains("line 6, column `pitch`"), "{e}");
+}

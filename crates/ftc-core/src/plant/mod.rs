@@ -86,9 +86,7 @@ pub const MAX_SUBSTEPS: u32 = 1000;
 impl PlantParams {
     /// J* as a matrix.
     pub fn nominal_inertia(&self) -> Mat3 {
-        let [a, b, c] = self.inertia;
-        let [xy, xz, yz] = self.inertia_products;
-        Mat3::new(a, xy, xz, xy, b, yz, xz, yz, c)
+        crate::inertia::inertia_matrix(self.inertia, self.inertia_products)
     }
 
     /// J* + ΔJ(ρ̄), eqs. (3), (5)–(6).
@@ -100,16 +98,7 @@ impl PlantParams {
     pub fn validate(&self) -> Result<(), ParamError> {
         crate::registry::check_table(&crate::registry::PLANT, self)?;
         self.rotors.validate()?;
-        let j = self.nominal_inertia();
-        if j.cholesky().is_none() {
-            return Err(ParamError {
-                name: "inertia",
-                value: j.determinant(),
-                allowed: Range::POSITIVE,
-                reason: "J* must be symmetric positive definite (value shown: det J*)",
-            });
-        }
-        Ok(())
+        crate::inertia::check_positive_definite(&self.nominal_inertia())
     }
 }
 
