@@ -231,15 +231,6 @@ class Unit3(Unit):
             self.fmu.enterStepMode()
         self.fmu.doStep(t, h)
 
-    def free(self):
-        try:
-            self.fmu.terminate()
-        except Exception:
-            pass
-        self.fmu.freeInstance()
-        with _FMU_DIRS:
-            shutil.rmtree(self.unzipdir, ignore_errors=True)
-
 
 class UnitSE(Unit3):
     """A controller through FMI 3.0 Scheduled Execution (fmpy's FMU3ScheduledExecution).

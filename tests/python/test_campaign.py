@@ -1,6 +1,7 @@
 """quad_ftc against the ftc CLI: the same closed loop and campaign rows, bit for bit."""
 
 import json
+import os
 import subprocess
 from pathlib import Path
 
@@ -48,6 +49,23 @@ def test_simulate_equals_cli_csv_bit_for_bit(tmp_path, preset):
     for ch in quad_ftc.CHANNELS:
         assert same_bits(py[ch], cli[ch]), ch
     assert "stopped_early" not in py
+
+
+def test_metrics_of_a_simulated_run_equal_the_cli_summary(tmp_path):
+    """quad_ftc.metrics judges a run with the core's definitions: on simulate's channels it
+    gives `ftc simulate`'s summary; a run that stopped early is not bounded; a missing channel
+    is refused by name."""
+    sc = json.loads(ftc("show", "hardened-case2-constrained").stdout)
+    sc["duration"] = 3.0
+    f = tmp_path / "s.json"
+    f.write_text(json.dumps(sc))
+    ftc("simulate", str(f), "--out", os.devnull, "--summary", str(tmp_path / "m.json"))
+    run = quad_ftc.simulate(sc)
+    assert quad_ftc.metrics(run, sc) == json.loads((tmp_path / "m.json").read_text())
+    assert not quad_ftc.metrics({**run, "stopped_early": "test"}, sc)["bounded"]
+    del run["sat_x"]
+    with pytest.raises(quad_ftc.QuadFtcError, match="no channel `sat_x`"):
+        quad_ftc.metrics(run, sc)
 
 
 def table_of_dir(d):

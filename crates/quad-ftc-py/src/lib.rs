@@ -111,6 +111,42 @@ fn simulate<'py>(py: Python<'py>, scenario: &Bound<'py, PyAny>) -> PyResult<Boun
     Ok(d)
 }
 
+/// metrics_json(run, scenario) -> str: the metrics (`ftc_core::metrics`) of a logged run, a
+/// dict of one array per channel of `CHANNELS` (what `simulate` returns, or the same channels
+/// logged by any simulator), as JSON. A `stopped_early` key marks a run that stopped early.
+#[pyfunction]
+fn metrics_json(run: &Bound<'_, PyDict>, scenario: &Bound<'_, PyAny>) -> PyResult<String> {
+    let s = parse_scenario(scenario)?;
+    let mut data = Vec::with_capacity(CHANNELS.len());
+    for name in CHANNELS {
+        let col = run.get_item(name)?.ok_or_else(|| {
+            QuadFtcError::new_err(format!("metrics: run has no channel `{name}` (CHANNELS)"))
+        })?;
+        let col: Vec<f64> = col.extract().map_err(|e| {
+            QuadFtcError::new_err(format!("metrics: channel `{name}`: not floats ({e})"))
+        })?;
+        if let Some(first) = data.first().map(Vec::len).filter(|n| *n != col.len()) {
+            let n = col.len();
+            return Err(QuadFtcError::new_err(format!(
+                "metrics: channel `{name}` has {n} samples, `time` has {first}"
+            )));
+        }
+        data.push(col);
+    }
+    let stopped_early = match run.get_item("stopped_early")? {
+        Some(v) => Some(v.str()?.to_string()),
+        None => None,
+    };
+    let r = ftc_core::sim::Run {
+        name: s.name.clone(),
+        controller: s.controller.name().to_string(),
+        boundary: ftc_core::sim::boundary_for(&s.controller),
+        data,
+        stopped_early,
+    };
+    serde_json::to_string(&ftc_core::metrics::compute(&r, &s)).map_err(err)
+}
+
 /// scenario_json(scenario) -> str: the scenario with every default filled in (`ftc show`).
 #[pyfunction]
 fn scenario_json(scenario: &Bound<'_, PyAny>) -> PyResult<String> {
@@ -358,6 +394,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(campaign_parquet, m)?)?;
     m.add_function(wrap_pyfunction!(campaign_size, m)?)?;
     m.add_function(wrap_pyfunction!(scenario_json, m)?)?;
+    m.add_function(wrap_pyfunction!(metrics_json, m)?)?;
     m.add_function(wrap_pyfunction!(registry_json, m)?)?;
     m.add_function(wrap_pyfunction!(airframe_presets_json, m)?)?;
     m.add_class::<Ftc>()?;

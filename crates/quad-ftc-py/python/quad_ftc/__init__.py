@@ -28,6 +28,7 @@ from ._native import (  # noqa: F401  (re-exported)
     airframe_presets_json,
     campaign_parquet,
     campaign_size,
+    metrics_json,
     registry_json,
     scenario_json,
     simulate,
@@ -74,6 +75,13 @@ def airframe_presets(airframe: str | os.PathLike) -> list[dict]:
     with open(airframe, encoding="utf-8") as f:
         text = f.read()
     return json.loads(airframe_presets_json(text))
+
+
+def metrics(run: Mapping[str, Any], scenario: str | os.PathLike | Mapping[str, Any]) -> dict:
+    """The core's metrics (RMS, IAE, time outside the set, time at the limit, settling …) of a
+    run: a dict of one array per channel of ``CHANNELS``, as ``simulate`` returns it or as
+    any simulator logged the same channels, flown on ``scenario``."""
+    return json.loads(metrics_json(dict(run), _spec_arg(scenario)))
 
 
 def registry() -> dict:
