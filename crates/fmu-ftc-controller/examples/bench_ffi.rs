@@ -42,10 +42,14 @@ fn main() {
         .unwrap_or_else(|| root.join("target"));
     let so = target.join("release/libfmu_ftc_controller.so");
 
-    // SAFETY: the library is this crate's own FMU binary, built from this workspace; loading
-    // it runs no initialisers beyond Rust's.
-    let lib = unsafe { Fmi2Binding::new(&so) }
-        .unwrap_or_else(|e| panic!("{}: {e}; build it with `cargo xtask fmu`", so.display()));
+    // Loaded the way every importer of this repo loads an FMU (fmu-support), then bound by
+    // fmi-sys.
+    let open = || {
+        fmu_support::loader::open(&so)
+            .unwrap_or_else(|e| panic!("{e}; build it with `cargo xtask fmu`"))
+    };
+    // SAFETY: the library is this crate's own FMU binary, with the header's signatures.
+    let lib = unsafe { Fmi2Binding::from_library(open()) }.unwrap();
     let instantiate = *lib.fmi2Instantiate.as_ref().unwrap();
     let setup = *lib.fmi2SetupExperiment.as_ref().unwrap();
     let enter = *lib.fmi2EnterInitializationMode.as_ref().unwrap();
@@ -94,7 +98,7 @@ fn main() {
     // Four loops of N calls each, repeated alternately; the minimum over repeats is kept
     // (least disturbed by other processes on the machine).
     // SAFETY: the same library; fmi-sys's FMI 3.0 binding looks the fmi3* symbols up.
-    let lib3 = unsafe { fmu_glue::sys3::Fmi3Binding::new(&so) }.unwrap();
+    let lib3 = unsafe { fmu_glue::sys3::Fmi3Binding::from_library(open()) }.unwrap();
     let token = CString::new(fmu_glue::xml3::token::<fmu_ftc_controller::FtcController>().unwrap())
         .unwrap();
     let new_instance3 = |scheduled: bool| {

@@ -70,95 +70,63 @@ pub fn find_library(model: &str) -> Result<PathBuf, String> {
     ))
 }
 
-/// A struct of every function of one FMI version, resolved from one loaded library.
+/// One FMI version's functions: fmi-sys's binding of a library loaded through fmu-support,
+/// with every function required (a missing symbol is an error at load, not a panic at the
+/// call) and the six FMU-state functions taken out for the flows both versions share.
 macro_rules! api {
-    ($(#[$doc:meta])* $api:ident; $($field:ident : $ty:ident = $sym:literal,)*) => {
+    ($(#[$doc:meta])* $api:ident($binding:ty, $byte:ty);
+     states: $get:ident $set:ident $free:ident $size:ident $ser:ident $de:ident;
+     $($sym:ident)*) => {
         $(#[$doc])*
         pub struct $api {
-            pub path: std::path::PathBuf,
-            $(pub $field: <$ty as $crate::ffi::Unwrap>::F,)*
-            _lib: libloading::Library,
+            b: $binding,
+            pub(crate) states: $crate::states::StateFns<$byte>,
+        }
+        impl std::ops::Deref for $api {
+            type Target = $binding;
+            fn deref(&self) -> &$binding {
+                &self.b
+            }
         }
         impl $api {
-            /// Load the library and resolve every symbol (a missing one is an error).
+            /// Load the library and resolve every symbol.
             pub fn load(path: &std::path::Path) -> Result<$api, String> {
-                // SAFETY: loading a shared library runs its initialisers; ours are Rust cdylibs
-                // with none of their own.
-                let lib = unsafe { libloading::Library::new(path) }
-                    .map_err(|e| format!("{}: {e}", path.display()))?;
-                $(
-                    // SAFETY: the symbol has the signature of the header's type (checked by
-                    // the glue's `const _: fmi…TYPE` assertions at build time).
-                    let $field: $ty = *unsafe { lib.get::<$ty>($sym) }
-                        .map_err(|e| format!("{}: {e}", path.display()))?;
-                    let $field = $field.ok_or_else(|| format!("{} is NULL", stringify!($field)))?;
-                )*
-                Ok($api { path: path.to_path_buf(), $($field,)* _lib: lib })
+                let at = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+                // SAFETY: each symbol has the header's signature (checked by the glue's
+                // `const _: fmi…TYPE` assertions at build time).
+                let b = unsafe { <$binding>::from_library(fmu_support::loader::open(path)?) }
+                    .map_err(|e| at(&e))?;
+                $(b.$sym.as_ref().map_err(|e| at(e))?;)*
+                let states = $crate::states::StateFns {
+                    get: *b.$get.as_ref().map_err(|e| at(e))?,
+                    set: *b.$set.as_ref().map_err(|e| at(e))?,
+                    free: *b.$free.as_ref().map_err(|e| at(e))?,
+                    size: *b.$size.as_ref().map_err(|e| at(e))?,
+                    serialize: *b.$ser.as_ref().map_err(|e| at(e))?,
+                    deserialize: *b.$de.as_ref().map_err(|e| at(e))?,
+                };
+                Ok($api { b, states })
             }
         }
     };
 }
 pub(crate) use api;
 
-/// The function type inside an `Option<fn>` binding type.
-pub trait Unwrap {
-    type F: Copy;
-}
-impl<F: Copy> Unwrap for Option<F> {
-    type F = F;
-}
-
-type GetTypesPlatform = Option<unsafe extern "C" fn() -> *const c_char>;
-
 api! {
     /// Every fmi2* function of one loaded FMU library.
-    Api;
-    get_types_platform: GetTypesPlatform = b"fmi2GetTypesPlatform\0",
-    get_version: GetTypesPlatform = b"fmi2GetVersion\0",
-    set_debug_logging: fmi2SetDebugLoggingTYPE = b"fmi2SetDebugLogging\0",
-    instantiate: fmi2InstantiateTYPE = b"fmi2Instantiate\0",
-    free_instance: fmi2FreeInstanceTYPE = b"fmi2FreeInstance\0",
-    setup_experiment: fmi2SetupExperimentTYPE = b"fmi2SetupExperiment\0",
-    enter_initialization_mode: fmi2EnterInitializationModeTYPE = b"fmi2EnterInitializationMode\0",
-    exit_initialization_mode: fmi2ExitInitializationModeTYPE = b"fmi2ExitInitializationMode\0",
-    terminate: fmi2TerminateTYPE = b"fmi2Terminate\0",
-    reset: fmi2ResetTYPE = b"fmi2Reset\0",
-    get_real: fmi2GetRealTYPE = b"fmi2GetReal\0",
-    get_integer: fmi2GetIntegerTYPE = b"fmi2GetInteger\0",
-    get_boolean: fmi2GetBooleanTYPE = b"fmi2GetBoolean\0",
-    get_string: fmi2GetStringTYPE = b"fmi2GetString\0",
-    set_real: fmi2SetRealTYPE = b"fmi2SetReal\0",
-    set_integer: fmi2SetIntegerTYPE = b"fmi2SetInteger\0",
-    set_boolean: fmi2SetBooleanTYPE = b"fmi2SetBoolean\0",
-    set_string: fmi2SetStringTYPE = b"fmi2SetString\0",
-    get_fmu_state: fmi2GetFMUstateTYPE = b"fmi2GetFMUstate\0",
-    set_fmu_state: fmi2SetFMUstateTYPE = b"fmi2SetFMUstate\0",
-    free_fmu_state: fmi2FreeFMUstateTYPE = b"fmi2FreeFMUstate\0",
-    serialized_fmu_state_size: fmi2SerializedFMUstateSizeTYPE = b"fmi2SerializedFMUstateSize\0",
-    serialize_fmu_state: fmi2SerializeFMUstateTYPE = b"fmi2SerializeFMUstate\0",
-    deserialize_fmu_state: fmi2DeSerializeFMUstateTYPE = b"fmi2DeSerializeFMUstate\0",
-    get_directional_derivative:
-        fmi2GetDirectionalDerivativeTYPE = b"fmi2GetDirectionalDerivative\0",
-    enter_event_mode: fmi2EnterEventModeTYPE = b"fmi2EnterEventMode\0",
-    new_discrete_states: fmi2NewDiscreteStatesTYPE = b"fmi2NewDiscreteStates\0",
-    enter_continuous_time_mode: fmi2EnterContinuousTimeModeTYPE = b"fmi2EnterContinuousTimeMode\0",
-    completed_integrator_step: fmi2CompletedIntegratorStepTYPE = b"fmi2CompletedIntegratorStep\0",
-    set_time: fmi2SetTimeTYPE = b"fmi2SetTime\0",
-    set_continuous_states: fmi2SetContinuousStatesTYPE = b"fmi2SetContinuousStates\0",
-    get_derivatives: fmi2GetDerivativesTYPE = b"fmi2GetDerivatives\0",
-    get_event_indicators: fmi2GetEventIndicatorsTYPE = b"fmi2GetEventIndicators\0",
-    get_continuous_states: fmi2GetContinuousStatesTYPE = b"fmi2GetContinuousStates\0",
-    get_nominals: fmi2GetNominalsOfContinuousStatesTYPE = b"fmi2GetNominalsOfContinuousStates\0",
-    set_real_input_derivatives: fmi2SetRealInputDerivativesTYPE = b"fmi2SetRealInputDerivatives\0",
-    get_real_output_derivatives:
-        fmi2GetRealOutputDerivativesTYPE = b"fmi2GetRealOutputDerivatives\0",
-    do_step: fmi2DoStepTYPE = b"fmi2DoStep\0",
-    cancel_step: fmi2CancelStepTYPE = b"fmi2CancelStep\0",
-    get_status: fmi2GetStatusTYPE = b"fmi2GetStatus\0",
-    get_real_status: fmi2GetRealStatusTYPE = b"fmi2GetRealStatus\0",
-    get_integer_status: fmi2GetIntegerStatusTYPE = b"fmi2GetIntegerStatus\0",
-    get_boolean_status: fmi2GetBooleanStatusTYPE = b"fmi2GetBooleanStatus\0",
-    get_string_status: fmi2GetStringStatusTYPE = b"fmi2GetStringStatus\0",
+    Api(Fmi2Binding, fmi2Byte);
+    states: fmi2GetFMUstate fmi2SetFMUstate fmi2FreeFMUstate fmi2SerializedFMUstateSize
+        fmi2SerializeFMUstate fmi2DeSerializeFMUstate;
+    fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate fmi2FreeInstance
+    fmi2SetupExperiment fmi2EnterInitializationMode fmi2ExitInitializationMode fmi2Terminate
+    fmi2Reset fmi2GetReal fmi2GetInteger fmi2GetBoolean fmi2GetString fmi2SetReal
+    fmi2SetInteger fmi2SetBoolean fmi2SetString fmi2GetDirectionalDerivative
+    fmi2EnterEventMode fmi2NewDiscreteStates fmi2EnterContinuousTimeMode
+    fmi2CompletedIntegratorStep fmi2SetTime fmi2SetContinuousStates fmi2GetDerivatives
+    fmi2GetEventIndicators fmi2GetContinuousStates fmi2GetNominalsOfContinuousStates
+    fmi2SetRealInputDerivatives fmi2GetRealOutputDerivatives fmi2DoStep fmi2CancelStep
+    fmi2GetStatus fmi2GetRealStatus fmi2GetIntegerStatus fmi2GetBooleanStatus
+    fmi2GetStringStatus
 }
 
 /// Allocations made through our allocateMemory / freeMemory (the FMUs declare

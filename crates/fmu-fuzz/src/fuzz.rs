@@ -284,12 +284,13 @@ impl<'a> Fuzzer<'a> {
     fn platform(&mut self) {
         let api = self.api;
         // SAFETY: no arguments; returns a static string.
-        let tp = unsafe { std::ffi::CStr::from_ptr((api.get_types_platform)()) }
+        let tp = unsafe { std::ffi::CStr::from_ptr(api.fmi2GetTypesPlatform()) }
             .to_string_lossy()
             .into_owned();
         // SAFETY: as above.
-        let ver =
-            unsafe { std::ffi::CStr::from_ptr((api.get_version)()) }.to_string_lossy().into_owned();
+        let ver = unsafe { std::ffi::CStr::from_ptr(api.fmi2GetVersion()) }
+            .to_string_lossy()
+            .into_owned();
         self.core.report.calls += 2;
         if tp != "default" || ver != "2.0" {
             self.core.fail(format!("fmi2GetTypesPlatform/fmi2GetVersion gave `{tp}`/`{ver}`"));
@@ -345,7 +346,7 @@ impl<'a> Fuzzer<'a> {
         let logging = self.core.rng.chance(0.15) as fmi2Boolean;
         let visible = self.core.rng.below(3) as fmi2Boolean;
         // SAFETY: every pointer is NULL or valid for the call.
-        let c = unsafe { (api.instantiate)(p_name, ty, p_guid, res, p_cb, visible, logging) };
+        let c = unsafe { api.fmi2Instantiate(p_name, ty, p_guid, res, p_cb, visible, logging) };
         self.core.report.calls += 1;
         let status = if c.is_null() { "NULL" } else { "instance" };
         *self.core.report.statuses.entry(("fmi2Instantiate".into(), status.into())).or_insert(0) +=
@@ -370,7 +371,7 @@ impl<'a> Fuzzer<'a> {
                     "fmi2Instantiate variant {variant} (invalid argument) returned an instance"
                 ));
                 // SAFETY: it is an instance; free it.
-                unsafe { (api.free_instance)(c) };
+                unsafe { api.fmi2FreeInstance(c) };
                 return;
             }
             if expect_log && !logs.iter().any(|e| e.status == ERROR) {
@@ -391,7 +392,7 @@ impl<'a> Fuzzer<'a> {
                 if self.core.rng.chance(0.5) {
                     for (mut s, _) in std::mem::take(&mut l.states) {
                         // SAFETY: our live handle.
-                        let st = unsafe { (api.free_fmu_state)(l.c, &mut s) };
+                        let st = unsafe { api.fmi2FreeFMUstate(l.c, &mut s) };
                         self.core.report.calls += 1;
                         if st != OK || !s.is_null() {
                             self.core.fail(format!(
@@ -403,14 +404,14 @@ impl<'a> Fuzzer<'a> {
                     }
                 }
                 // SAFETY: live instance, freed once.
-                unsafe { (api.free_instance)(l.c) };
+                unsafe { api.fmi2FreeInstance(l.c) };
                 self.core.report.calls += 1;
                 self.core.account_logs(&l.sink);
             }
             _ => {
                 // The standard allows fmi2FreeInstance(NULL) as a no-op.
                 // SAFETY: NULL is handled by the FMU.
-                unsafe { (api.free_instance)(null_mut()) };
+                unsafe { api.fmi2FreeInstance(null_mut()) };
                 self.core.report.calls += 1;
             }
         }
@@ -423,7 +424,7 @@ impl<'a> Fuzzer<'a> {
         let want = if inst.is_some() && a.valid { OK } else { ERROR };
         // SAFETY: the array is NULL or holds n entries (each NULL or a C string).
         let s = self.call("fmi2SetDebugLogging", inst, &[want], || unsafe {
-            (api.set_debug_logging)(c, a.on as fmi2Boolean, a.n, a.array())
+            api.fmi2SetDebugLogging(c, a.on as fmi2Boolean, a.n, a.array())
         });
         if let (Some(i), OK) = (inst, s) {
             a.apply(&mut self.live[i].cats);
@@ -466,7 +467,7 @@ impl<'a> Fuzzer<'a> {
                 let api = self.api;
                 // SAFETY: NULL component is refused by the FMU.
                 self.call("fmi2SetupExperiment", None, &[ERROR], || unsafe {
-                    (api.setup_experiment)(null_mut(), 0, 0.0, 0.0, 0, 0.0)
+                    api.fmi2SetupExperiment(null_mut(), 0, 0.0, 0.0, 0, 0.0)
                 });
             }
         }
@@ -506,7 +507,7 @@ impl<'a> Fuzzer<'a> {
         let want = if valid { OK } else { ERROR };
         // SAFETY: live instance.
         let s = self.call("fmi2SetupExperiment", Some(i), &[want], || unsafe {
-            (api.setup_experiment)(
+            api.fmi2SetupExperiment(
                 c,
                 tol_def as fmi2Boolean,
                 tol,
@@ -530,14 +531,16 @@ impl<'a> Fuzzer<'a> {
             Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
             _ => (null_mut(), None),
         };
-        let f = match name {
-            "fmi2EnterInitializationMode" => api.enter_initialization_mode,
-            "fmi2ExitInitializationMode" => api.exit_initialization_mode,
-            _ => api.terminate,
+        // SAFETY: `c` is a live instance or NULL (refused).
+        let f = |c| unsafe {
+            match name {
+                "fmi2EnterInitializationMode" => api.fmi2EnterInitializationMode(c),
+                "fmi2ExitInitializationMode" => api.fmi2ExitInitializationMode(c),
+                _ => api.fmi2Terminate(c),
+            }
         };
         let Some(i) = inst else {
-            // SAFETY: NULL is refused.
-            self.call(name, None, &[ERROR], || unsafe { f(c) });
+            self.call(name, None, &[ERROR], || f(c));
             return;
         };
         let m = self.live[i].m.clone();
@@ -552,8 +555,7 @@ impl<'a> Fuzzer<'a> {
             ("fmi2Terminate", St::StepComplete) => &[OK],
             _ => &[ERROR],
         };
-        // SAFETY: live instance.
-        let s = self.call(name, Some(i), allowed, || unsafe { f(c) });
+        let s = self.call(name, Some(i), allowed, || f(c));
         if s == OK {
             let m = &mut self.live[i].m;
             match name {
@@ -577,7 +579,7 @@ impl<'a> Fuzzer<'a> {
         };
         let want = if inst.is_some() { OK } else { ERROR };
         // SAFETY: live instance or NULL.
-        let s = self.call("fmi2Reset", inst, &[want], || unsafe { (api.reset)(c) });
+        let s = self.call("fmi2Reset", inst, &[want], || unsafe { api.fmi2Reset(c) });
         if let (Some(i), OK) = (inst, s) {
             self.live[i].m = Snap::fresh(self.inputs.len(), &self.input_starts);
         }
@@ -591,7 +593,7 @@ impl<'a> Fuzzer<'a> {
         };
         let Some(i) = inst else {
             // SAFETY: NULL is refused.
-            self.call("fmi2DoStep", None, &[ERROR], || unsafe { (api.do_step)(c, 0.0, 0.001, 1) });
+            self.call("fmi2DoStep", None, &[ERROR], || unsafe { api.fmi2DoStep(c, 0.0, 0.001, 1) });
             return;
         };
         let m = self.live[i].m.clone();
@@ -640,7 +642,7 @@ impl<'a> Fuzzer<'a> {
             &[OK, ERROR]
         };
         // SAFETY: live instance.
-        let s = self.call("fmi2DoStep", Some(i), allowed, || unsafe { (api.do_step)(c, t, h, 1) });
+        let s = self.call("fmi2DoStep", Some(i), allowed, || unsafe { api.fmi2DoStep(c, t, h, 1) });
         if self.live[i].m.tainted {
             return;
         }
@@ -687,7 +689,7 @@ impl<'a> Fuzzer<'a> {
                     "fmi2GetRealStatus",
                     inst,
                     &[if good { OK } else { ERROR }],
-                    || unsafe { (api.get_real_status)(c, kind, pv) },
+                    || unsafe { api.fmi2GetRealStatus(c, kind, pv) },
                 );
                 if let (Some(i), OK) = (inst, s) {
                     let last = self.live[i].m.last;
@@ -711,7 +713,7 @@ impl<'a> Fuzzer<'a> {
                     "fmi2GetBooleanStatus",
                     inst,
                     &[if good { OK } else { ERROR }],
-                    || unsafe { (api.get_boolean_status)(c, kind, pv) },
+                    || unsafe { api.fmi2GetBooleanStatus(c, kind, pv) },
                 );
                 if s == OK && v != 0 && v != 1 {
                     self.core.fail(format!("fmi2GetBooleanStatus(fmi2Terminated) wrote {v}"));
@@ -721,21 +723,21 @@ impl<'a> Fuzzer<'a> {
                 let mut v: fmi2Status = 0;
                 // SAFETY: valid pointer; the call is refused.
                 self.call("fmi2GetStatus", inst, &[ERROR], || unsafe {
-                    (api.get_status)(c, 0, &mut v)
+                    api.fmi2GetStatus(c, 0, &mut v)
                 });
             }
             3 => {
                 let mut v: fmi2Integer = 0;
                 // SAFETY: valid pointer; the call is refused.
                 self.call("fmi2GetIntegerStatus", inst, &[ERROR], || unsafe {
-                    (api.get_integer_status)(c, 0, &mut v)
+                    api.fmi2GetIntegerStatus(c, 0, &mut v)
                 });
             }
             _ => {
                 let mut v: fmi2String = std::ptr::null();
                 // SAFETY: valid pointer; the call is refused.
                 self.call("fmi2GetStringStatus", inst, &[ERROR], || unsafe {
-                    (api.get_string_status)(c, 0, &mut v)
+                    api.fmi2GetStringStatus(c, 0, &mut v)
                 });
             }
         }
@@ -753,45 +755,45 @@ impl<'a> Fuzzer<'a> {
         unsafe {
             match self.core.rng.below(15) {
                 0 => self.call("fmi2GetDirectionalDerivative", inst, &[ERROR], || {
-                    (api.get_directional_derivative)(c, vr.as_ptr(), 2, vr.as_ptr(), 2, p, p)
+                    api.fmi2GetDirectionalDerivative(c, vr.as_ptr(), 2, vr.as_ptr(), 2, p, p)
                 }),
-                1 => self.call("fmi2EnterEventMode", inst, &[ERROR], || (api.enter_event_mode)(c)),
+                1 => self.call("fmi2EnterEventMode", inst, &[ERROR], || api.fmi2EnterEventMode(c)),
                 2 => {
                     let mut info: fmi2EventInfo = std::mem::zeroed();
                     self.call("fmi2NewDiscreteStates", inst, &[ERROR], || {
-                        (api.new_discrete_states)(c, &mut info)
+                        api.fmi2NewDiscreteStates(c, &mut info)
                     })
                 }
                 3 => self.call("fmi2EnterContinuousTimeMode", inst, &[ERROR], || {
-                    (api.enter_continuous_time_mode)(c)
+                    api.fmi2EnterContinuousTimeMode(c)
                 }),
                 4 => self.call("fmi2CompletedIntegratorStep", inst, &[ERROR], || {
-                    (api.completed_integrator_step)(c, 1, b.as_mut_ptr(), b.as_mut_ptr().add(1))
+                    api.fmi2CompletedIntegratorStep(c, 1, b.as_mut_ptr(), b.as_mut_ptr().add(1))
                 }),
-                5 => self.call("fmi2SetTime", inst, &[ERROR], || (api.set_time)(c, 1.0)),
+                5 => self.call("fmi2SetTime", inst, &[ERROR], || api.fmi2SetTime(c, 1.0)),
                 6 => self.call("fmi2SetContinuousStates", inst, &[ERROR], || {
-                    (api.set_continuous_states)(c, p, 4)
+                    api.fmi2SetContinuousStates(c, p, 4)
                 }),
                 7 => self
-                    .call("fmi2GetDerivatives", inst, &[ERROR], || (api.get_derivatives)(c, p, 4)),
+                    .call("fmi2GetDerivatives", inst, &[ERROR], || api.fmi2GetDerivatives(c, p, 4)),
                 8 => self.call("fmi2GetEventIndicators", inst, &[ERROR], || {
-                    (api.get_event_indicators)(c, p, 4)
+                    api.fmi2GetEventIndicators(c, p, 4)
                 }),
                 9 => self.call("fmi2GetContinuousStates", inst, &[ERROR], || {
-                    (api.get_continuous_states)(c, p, 4)
+                    api.fmi2GetContinuousStates(c, p, 4)
                 }),
                 10 => self.call("fmi2GetNominalsOfContinuousStates", inst, &[ERROR], || {
-                    (api.get_nominals)(c, p, 4)
+                    api.fmi2GetNominalsOfContinuousStates(c, p, 4)
                 }),
                 11 => self.call("fmi2SetRealInputDerivatives", inst, &[ERROR], || {
-                    (api.set_real_input_derivatives)(c, vr.as_ptr(), 2, order.as_ptr(), p)
+                    api.fmi2SetRealInputDerivatives(c, vr.as_ptr(), 2, order.as_ptr(), p)
                 }),
                 12 => self.call("fmi2GetRealOutputDerivatives", inst, &[ERROR], || {
-                    (api.get_real_output_derivatives)(c, vr.as_ptr(), 2, order.as_ptr(), p)
+                    api.fmi2GetRealOutputDerivatives(c, vr.as_ptr(), 2, order.as_ptr(), p)
                 }),
-                13 => self.call("fmi2CancelStep", inst, &[ERROR], || (api.cancel_step)(c)),
+                13 => self.call("fmi2CancelStep", inst, &[ERROR], || api.fmi2CancelStep(c)),
                 _ => self.call("fmi2GetDirectionalDerivative", inst, &[ERROR], || {
-                    (api.get_directional_derivative)(
+                    api.fmi2GetDirectionalDerivative(
                         c,
                         std::ptr::null(),
                         3,
@@ -810,10 +812,10 @@ impl<'a> Fuzzer<'a> {
         for mut l in std::mem::take(&mut self.live) {
             for (mut s, _) in std::mem::take(&mut l.states) {
                 // SAFETY: our live handle.
-                unsafe { (api.free_fmu_state)(l.c, &mut s) };
+                unsafe { api.fmi2FreeFMUstate(l.c, &mut s) };
             }
             // SAFETY: live instance, freed once.
-            unsafe { (api.free_instance)(l.c) };
+            unsafe { api.fmi2FreeInstance(l.c) };
             self.core.account_logs(&l.sink);
         }
     }

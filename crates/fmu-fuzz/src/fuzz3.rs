@@ -318,7 +318,7 @@ impl Fuzzer3<'_> {
     fn version(&mut self) {
         let api = self.api;
         // SAFETY: no arguments; returns a static string.
-        let v = unsafe { std::ffi::CStr::from_ptr((api.get_version)()) }.to_string_lossy();
+        let v = unsafe { std::ffi::CStr::from_ptr(api.fmi3GetVersion()) }.to_string_lossy();
         let ok = v == "3.0";
         self.core.count("fmi3GetVersion", if ok { "3.0" } else { "other" });
         if !ok {
@@ -381,7 +381,7 @@ impl Fuzzer3<'_> {
         // lives.
         let c = unsafe {
             match iface {
-                Some(Iface::Cs) | Some(Iface::CsEvent) => (api.instantiate_cs)(
+                Some(Iface::Cs) | Some(Iface::CsEvent) => api.fmi3InstantiateCoSimulation(
                     p_name,
                     p_token,
                     res,
@@ -395,10 +395,12 @@ impl Fuzzer3<'_> {
                     logger,
                     None,
                 ),
-                Some(Iface::Se) => (api.instantiate_se)(
+                Some(Iface::Se) => api.fmi3InstantiateScheduledExecution(
                     p_name, p_token, res, visible, logging, env, logger, None, None, None,
                 ),
-                None => (api.instantiate_me)(p_name, p_token, res, visible, logging, env, logger),
+                None => api.fmi3InstantiateModelExchange(
+                    p_name, p_token, res, visible, logging, env, logger,
+                ),
             }
         };
         let made = !c.is_null();
@@ -418,7 +420,7 @@ impl Fuzzer3<'_> {
             ));
             if made {
                 // SAFETY: an instance this library just made; freed once.
-                unsafe { (api.free_instance)(c) };
+                unsafe { api.fmi3FreeInstance(c) };
             }
             return;
         }
@@ -456,7 +458,7 @@ impl Fuzzer3<'_> {
                     for (mut s, _) in std::mem::take(&mut l.states) {
                         let freed = s;
                         // SAFETY: our live handle.
-                        let st = unsafe { (api.free_fmu_state)(l.c, &mut s) };
+                        let st = unsafe { api.fmi3FreeFMUState(l.c, &mut s) };
                         self.core.count("fmi3FreeFMUState", status_name3(st));
                         self.forget_handle(freed);
                         if st != OK || !s.is_null() {
@@ -469,7 +471,7 @@ impl Fuzzer3<'_> {
                     }
                 }
                 // SAFETY: live instance, freed once (with the states it still holds).
-                unsafe { (api.free_instance)(l.c) };
+                unsafe { api.fmi3FreeInstance(l.c) };
                 self.core.count("fmi3FreeInstance", "void");
                 self.core.account_logs(&l.sink);
                 for (s, _) in std::mem::take(&mut l.states) {
@@ -479,7 +481,7 @@ impl Fuzzer3<'_> {
             _ => {
                 // The standard allows fmi3FreeInstance(NULL) as a no-op.
                 // SAFETY: NULL is handled by the FMU.
-                unsafe { (api.free_instance)(null_mut()) };
+                unsafe { api.fmi3FreeInstance(null_mut()) };
                 self.core.count("fmi3FreeInstance", "void");
             }
         }
@@ -492,7 +494,7 @@ impl Fuzzer3<'_> {
         let want = if inst.is_some() && a.valid { OK } else { ERROR };
         // SAFETY: the array is NULL or holds n entries (each NULL or a C string).
         let s = self.call("fmi3SetDebugLogging", inst, &[want], || unsafe {
-            (api.set_debug_logging)(c, a.on, a.n, a.array())
+            api.fmi3SetDebugLogging(c, a.on, a.n, a.array())
         });
         if let (Some(i), OK) = (inst, s) {
             a.apply(&mut self.live[i].cats);
@@ -573,7 +575,7 @@ impl Fuzzer3<'_> {
         let want = if valid { OK } else { ERROR };
         // SAFETY: live instance or NULL.
         let s = self.call("fmi3EnterInitializationMode", inst, &[want], || unsafe {
-            (api.enter_initialization_mode)(c, tol_def, tol, start, stop_def, stop)
+            api.fmi3EnterInitializationMode(c, tol_def, tol, start, stop_def, stop)
         });
         if let (Some(i), OK) = (inst, s) {
             let m = &mut self.live[i].m;
@@ -589,15 +591,17 @@ impl Fuzzer3<'_> {
     fn simple(&mut self, inst: Option<usize>, name: &'static str) {
         let api = self.api;
         let (c, inst) = self.target(inst);
-        let f = match name {
-            "fmi3ExitInitializationMode" => api.exit_initialization_mode,
-            "fmi3EnterEventMode" => api.enter_event_mode,
-            "fmi3EnterStepMode" => api.enter_step_mode,
-            _ => api.terminate,
+        // SAFETY: `c` is a live instance or NULL (refused).
+        let f = |c| unsafe {
+            match name {
+                "fmi3ExitInitializationMode" => api.fmi3ExitInitializationMode(c),
+                "fmi3EnterEventMode" => api.fmi3EnterEventMode(c),
+                "fmi3EnterStepMode" => api.fmi3EnterStepMode(c),
+                _ => api.fmi3Terminate(c),
+            }
         };
         let Some(i) = inst else {
-            // SAFETY: NULL is refused.
-            self.call(name, None, &[ERROR], || unsafe { f(c) });
+            self.call(name, None, &[ERROR], || f(c));
             return;
         };
         let (m, iface) = (self.live[i].m.clone(), self.live[i].iface);
@@ -611,8 +615,7 @@ impl Fuzzer3<'_> {
             ("fmi3Terminate", St::Step | St::Event) => &[OK],
             _ => &[ERROR],
         };
-        // SAFETY: live instance.
-        let s = self.call(name, Some(i), allowed, || unsafe { f(c) });
+        let s = self.call(name, Some(i), allowed, || f(c));
         if s == OK {
             let m = &mut self.live[i].m;
             match name {
@@ -638,7 +641,7 @@ impl Fuzzer3<'_> {
         let (c, inst) = self.target(inst);
         let want = if inst.is_some() { OK } else { ERROR };
         // SAFETY: live instance or NULL.
-        let s = self.call("fmi3Reset", inst, &[want], || unsafe { (api.reset)(c) });
+        let s = self.call("fmi3Reset", inst, &[want], || unsafe { api.fmi3Reset(c) });
         if let (Some(i), OK) = (inst, s) {
             self.live[i].m = Snap::fresh(&self.input_starts, self.sample_start);
         }
@@ -655,7 +658,7 @@ impl Fuzzer3<'_> {
         let Some(i) = inst else {
             // SAFETY: NULL instance is refused; pointers valid.
             self.call("fmi3DoStep", None, &[ERROR], || unsafe {
-                (api.do_step)(c, 0.0, 0.001, no_set_prior, &mut ev, &mut term, &mut early, p_last)
+                api.fmi3DoStep(c, 0.0, 0.001, no_set_prior, &mut ev, &mut term, &mut early, p_last)
             });
             return;
         };
@@ -705,7 +708,7 @@ impl Fuzzer3<'_> {
         };
         // SAFETY: live instance; out-pointers valid (or `p_last` NULL, refused).
         let s = self.call("fmi3DoStep", Some(i), allowed, || unsafe {
-            (api.do_step)(c, t, h, no_set_prior, &mut ev, &mut term, &mut early, p_last)
+            api.fmi3DoStep(c, t, h, no_set_prior, &mut ev, &mut term, &mut early, p_last)
         });
         if self.live[i].m.tainted || null_out {
             return;
@@ -743,7 +746,7 @@ impl Fuzzer3<'_> {
         let Some(i) = inst else {
             // SAFETY: NULL is refused.
             self.call("fmi3ActivateModelPartition", None, &[ERROR], || unsafe {
-                (api.activate_model_partition)(c, clock, 0.0)
+                api.fmi3ActivateModelPartition(c, clock, 0.0)
             });
             return;
         };
@@ -784,7 +787,7 @@ impl Fuzzer3<'_> {
         };
         // SAFETY: live instance.
         let s = self.call("fmi3ActivateModelPartition", Some(i), allowed, || unsafe {
-            (api.activate_model_partition)(c, vr, at)
+            api.fmi3ActivateModelPartition(c, vr, at)
         });
         if self.live[i].m.tainted || !arg_ok {
             return;
@@ -829,7 +832,7 @@ impl Fuzzer3<'_> {
             && (n == 0 || self.clocked());
         // SAFETY: arrays of n or NULL.
         let s = self.call("fmi3SetClock", inst, &[if ok { OK } else { ERROR }], || unsafe {
-            (api.set_clock)(c, p_vr, n, p_v)
+            api.fmi3SetClock(c, p_vr, n, p_v)
         });
         if let (Some(i), OK, true) = (inst, s, n > 0) {
             self.live[i].m.clock_active = true;
@@ -854,7 +857,7 @@ impl Fuzzer3<'_> {
         let [a, b, d, e, g] = &mut flags;
         // SAFETY: live instance or NULL; every out-pointer valid (or `p_next` NULL).
         let s = self.call("fmi3UpdateDiscreteStates", inst, allowed, || unsafe {
-            (api.update_discrete_states)(c, a, b, d, e, g, p_next)
+            api.fmi3UpdateDiscreteStates(c, a, b, d, e, g, p_next)
         });
         let Some(i) = inst else { return };
         if self.live[i].m.tainted || !legal {
@@ -909,13 +912,13 @@ impl Fuzzer3<'_> {
                 let (name, s) = if shift {
                     // SAFETY: arrays of n or NULL.
                     let s = self.call("fmi3GetShiftDecimal", inst, allowed, || unsafe {
-                        (api.get_shift_decimal)(c, vr.as_ptr(), n, p_out)
+                        api.fmi3GetShiftDecimal(c, vr.as_ptr(), n, p_out)
                     });
                     ("fmi3GetShiftDecimal", s)
                 } else {
                     // SAFETY: arrays of n or NULL.
                     let s = self.call("fmi3GetIntervalDecimal", inst, allowed, || unsafe {
-                        (api.get_interval_decimal)(c, vr.as_ptr(), n, p_out, q.as_mut_ptr())
+                        api.fmi3GetIntervalDecimal(c, vr.as_ptr(), n, p_out, q.as_mut_ptr())
                     });
                     ("fmi3GetIntervalDecimal", s)
                 };
@@ -941,7 +944,7 @@ impl Fuzzer3<'_> {
                 let p_vr = if null_arr { null() } else { vr.as_ptr() };
                 // SAFETY: arrays of n or NULL.
                 self.call("fmi3GetClock", inst, &[if ok { OK } else { ERROR }], || unsafe {
-                    (api.get_clock)(c, p_vr, n, v.as_mut_ptr())
+                    api.fmi3GetClock(c, p_vr, n, v.as_mut_ptr())
                 });
             }
         }
@@ -952,10 +955,10 @@ impl Fuzzer3<'_> {
         for mut l in std::mem::take(&mut self.live) {
             for (mut s, _) in std::mem::take(&mut l.states) {
                 // SAFETY: our live handle.
-                unsafe { (api.free_fmu_state)(l.c, &mut s) };
+                unsafe { api.fmi3FreeFMUState(l.c, &mut s) };
             }
             // SAFETY: live instance, freed once.
-            unsafe { (api.free_instance)(l.c) };
+            unsafe { api.fmi3FreeInstance(l.c) };
             self.core.account_logs(&l.sink);
         }
         self.free_fmi2();

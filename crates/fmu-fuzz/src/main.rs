@@ -136,24 +136,15 @@ fn soak(args: &[String]) -> Result<bool, String> {
         let same = a.fingerprint == b.fingerprint;
         println!("soak {c}: second run reproduces the first bit for bit: {same}");
         if args.iter().any(|a| a == "--per-minute") {
-            let show = [
-                "chi_x",
-                "chi_y",
-                "chi_z",
-                "N_x",
-                "N_y",
-                "N_z",
-                "h_hat",
-                "dist_est_x",
-                "dist_est_y",
-                "dist_est_z",
-            ];
+            // The adaptive states (chi, N, h_hat) and the disturbance estimates.
+            let show =
+                |n: &str| ["chi_", "N_", "h_hat", "dist_est_"].iter().any(|p| n.starts_with(p));
             for (k, (ang, mom)) in a.per_minute.iter().enumerate() {
                 let outs: Vec<String> = a
                     .output_names
                     .iter()
                     .zip(&a.per_minute_outputs[k])
-                    .filter(|(n, _)| show.contains(&n.as_str()))
+                    .filter(|(n, _)| show(n))
                     .map(|(n, v)| format!("{n} {v:.3e}"))
                     .collect();
                 println!(

@@ -70,17 +70,9 @@ fn try_value(
     let (refused_at, message) = match set(&mut inst) {
         Err(m) => ("set", m),
         Ok(()) => {
-            inst.enter_init(0.0)?;
-            let s = inst.exit_init_status();
-            let msgs: Vec<String> = inst
-                .sink
-                .take()
-                .into_iter()
-                .filter(|e| e.status == ERROR)
-                .map(|e| e.message)
-                .collect();
+            let (s, msgs) = inst.init_errors()?;
             if s == ERROR {
-                ("init", msgs.join(" | "))
+                ("init", msgs)
             } else if s == OK {
                 ("ACCEPTED", String::new())
             } else {
@@ -239,16 +231,8 @@ pub fn check_combinations(fmus: &[Arc<Fmu>]) -> Result<Vec<ComboResult>, String>
         let (refused_at, message) = match set_err {
             Some(e) => ("set", e),
             None => {
-                inst.enter_init(0.0)?;
-                let s = inst.exit_init_status();
-                let msgs: Vec<String> = inst
-                    .sink
-                    .take()
-                    .into_iter()
-                    .filter(|e| e.status == ERROR)
-                    .map(|e| e.message)
-                    .collect();
-                (if s == ERROR { "init" } else { "ACCEPTED" }, msgs.join(" | "))
+                let (s, msgs) = inst.init_errors()?;
+                (if s == ERROR { "init" } else { "ACCEPTED" }, msgs)
             }
         };
         let text: Vec<String> = settings.iter().map(|(n, x)| format!("{n} = {x}")).collect();

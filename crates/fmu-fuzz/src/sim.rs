@@ -2,7 +2,7 @@
 //! and soak checks). Every call's status is checked; a refusal becomes an `Err` with the
 //! FMU's logged messages.
 
-use crate::ffi::{callbacks, find_library, status_name, Api, LogSink, OK};
+use crate::ffi::{callbacks, find_library, status_name, Api, LogSink, ERROR, OK};
 use crate::md::ModelDescription;
 use fmi_sys::fmi2::*;
 use std::ffi::CString;
@@ -41,7 +41,7 @@ impl Instance {
         let guid = CString::new(fmu.md.guid.clone()).map_err(|e| e.to_string())?;
         // SAFETY: valid strings and callbacks; the sink outlives the instance (freed in Drop).
         let c = unsafe {
-            (fmu.api.instantiate)(
+            fmu.api.fmi2Instantiate(
                 name.as_ptr(),
                 fmi2Type_fmi2CoSimulation,
                 guid.as_ptr(),
@@ -85,28 +85,28 @@ impl Instance {
 
     pub fn set_real(&mut self, vr: &[u32], v: &[f64]) -> Result<(), String> {
         // SAFETY: arrays of equal length.
-        let s = unsafe { (self.fmu.api.set_real)(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) };
+        let s = unsafe { self.fmu.api.fmi2SetReal(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) };
         self.check("fmi2SetReal", s)
     }
     pub fn set_integer(&mut self, vr: &[u32], v: &[i32]) -> Result<(), String> {
         // SAFETY: arrays of equal length.
-        let s = unsafe { (self.fmu.api.set_integer)(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) };
+        let s = unsafe { self.fmu.api.fmi2SetInteger(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) };
         self.check("fmi2SetInteger", s)
     }
     pub fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Result<(), String> {
         let n = vr.len().min(out.len());
         // SAFETY: arrays of length n.
-        let s = unsafe { (self.fmu.api.get_real)(self.c, vr.as_ptr(), n, out.as_mut_ptr()) };
+        let s = unsafe { self.fmu.api.fmi2GetReal(self.c, vr.as_ptr(), n, out.as_mut_ptr()) };
         self.check("fmi2GetReal", s)
     }
 
     /// SetupExperiment(start, no stop), EnterInitializationMode.
     pub fn enter_init(&mut self, start: f64) -> Result<(), String> {
         // SAFETY: live instance.
-        let s = unsafe { (self.fmu.api.setup_experiment)(self.c, 0, 0.0, start, 0, 0.0) };
+        let s = unsafe { self.fmu.api.fmi2SetupExperiment(self.c, 0, 0.0, start, 0, 0.0) };
         self.check("fmi2SetupExperiment", s)?;
         // SAFETY: live instance.
-        let s = unsafe { (self.fmu.api.enter_initialization_mode)(self.c) };
+        let s = unsafe { self.fmu.api.fmi2EnterInitializationMode(self.c) };
         self.check("fmi2EnterInitializationMode", s)?;
         self.time = start;
         Ok(())
@@ -114,7 +114,16 @@ impl Instance {
     /// ExitInitializationMode: the raw status (the parameter check wants to see refusals).
     pub fn exit_init_status(&mut self) -> fmi2Status {
         // SAFETY: live instance.
-        unsafe { (self.fmu.api.exit_initialization_mode)(self.c) }
+        unsafe { self.fmu.api.fmi2ExitInitializationMode(self.c) }
+    }
+    /// Initialise at t = 0 and return ExitInitializationMode's raw status with the error
+    /// messages logged, joined by ` | `.
+    pub fn init_errors(&mut self) -> Result<(fmi2Status, String), String> {
+        self.enter_init(0.0)?;
+        let s = self.exit_init_status();
+        let msgs: Vec<String> =
+            self.sink.take().into_iter().filter(|e| e.status == ERROR).map(|e| e.message).collect();
+        Ok((s, msgs.join(" | ")))
     }
     pub fn exit_init(&mut self) -> Result<(), String> {
         let s = self.exit_init_status();
@@ -128,7 +137,7 @@ impl Instance {
 
     pub fn do_step(&mut self, h: f64) -> Result<(), String> {
         // SAFETY: live instance.
-        let s = unsafe { (self.fmu.api.do_step)(self.c, self.time, h, 1) };
+        let s = unsafe { self.fmu.api.fmi2DoStep(self.c, self.time, h, 1) };
         self.check("fmi2DoStep", s)?;
         self.time += h;
         Ok(())
@@ -138,6 +147,6 @@ impl Instance {
 impl Drop for Instance {
     fn drop(&mut self) {
         // SAFETY: c came from fmi2Instantiate and is freed once.
-        unsafe { (self.fmu.api.free_instance)(self.c) };
+        unsafe { self.fmu.api.fmi2FreeInstance(self.c) };
     }
 }

@@ -402,15 +402,7 @@ macro_rules! impl_states {
                 &mut self.core
             }
             fn fns(&self) -> $crate::states::StateFns<$byte> {
-                let a = self.api;
-                $crate::states::StateFns {
-                    get: a.get_fmu_state,
-                    set: a.set_fmu_state,
-                    free: a.free_fmu_state,
-                    size: a.serialized_fmu_state_size,
-                    serialize: a.serialize_fmu_state,
-                    deserialize: a.deserialize_fmu_state,
-                }
+                self.api.states
             }
             fn live_len(&self) -> usize {
                 self.live.len()

@@ -19,17 +19,17 @@ fn fmu_state_of_another_instance_is_not_freed() {
     let b = Instance::new(&fmu, "b").unwrap();
     let mut s = null_mut();
     // SAFETY: live instance, valid out-pointer.
-    assert_eq!(unsafe { (fmu.api.get_fmu_state)(a.c, &mut s) }, OK);
+    assert_eq!(unsafe { fmu.api.fmi2GetFMUstate(a.c, &mut s) }, OK);
     let mut copy = s;
     // SAFETY: a live handle of this FMU.
-    let st = unsafe { (fmu.api.free_fmu_state)(b.c, &mut copy) };
+    let st = unsafe { fmu.api.fmi2FreeFMUstate(b.c, &mut copy) };
     assert_eq!(st, ERROR, "{}", status_name(st));
     assert!(messages(&b).contains("another instance"));
     // The owner can still use and free it.
     // SAFETY: as above.
-    assert_eq!(unsafe { (fmu.api.set_fmu_state)(a.c, s) }, OK);
+    assert_eq!(unsafe { fmu.api.fmi2SetFMUstate(a.c, s) }, OK);
     // SAFETY: as above.
-    assert_eq!(unsafe { (fmu.api.free_fmu_state)(a.c, &mut s) }, OK);
+    assert_eq!(unsafe { fmu.api.fmi2FreeFMUstate(a.c, &mut s) }, OK);
     assert!(s.is_null());
 }
 
@@ -47,29 +47,29 @@ fn fmu_state_of_another_instance_is_not_read() {
     a.do_step(0.001).unwrap();
     let mut s = null_mut();
     // SAFETY: live instance, valid out-pointer.
-    assert_eq!(unsafe { (fmu.api.get_fmu_state)(a.c, &mut s) }, OK);
+    assert_eq!(unsafe { fmu.api.fmi2GetFMUstate(a.c, &mut s) }, OK);
     // SAFETY: live instance; the handle is a's, which b must refuse.
-    let st = unsafe { (fmu.api.set_fmu_state)(b.c, s) };
+    let st = unsafe { fmu.api.fmi2SetFMUstate(b.c, s) };
     assert_eq!(st, ERROR, "{}", status_name(st));
     assert!(messages(&b).contains("another instance"));
     let mut n = 0usize;
     // SAFETY: as above, valid out-pointer.
-    let st = unsafe { (fmu.api.serialized_fmu_state_size)(b.c, s, &mut n) };
+    let st = unsafe { fmu.api.fmi2SerializedFMUstateSize(b.c, s, &mut n) };
     assert_eq!((st, n), (ERROR, 0), "{}", status_name(st));
     // SAFETY: a's own handle, valid out-pointer.
-    assert_eq!(unsafe { (fmu.api.serialized_fmu_state_size)(a.c, s, &mut n) }, OK);
+    assert_eq!(unsafe { fmu.api.fmi2SerializedFMUstateSize(a.c, s, &mut n) }, OK);
     let mut buf = vec![0u8; n];
     // SAFETY: buffer of n bytes.
-    assert_eq!(unsafe { (fmu.api.serialize_fmu_state)(a.c, s, buf.as_mut_ptr().cast(), n) }, OK);
+    assert_eq!(unsafe { fmu.api.fmi2SerializeFMUstate(a.c, s, buf.as_mut_ptr().cast(), n) }, OK);
     let mut t = null_mut();
     // SAFETY: n readable bytes, valid out-pointer.
-    assert_eq!(unsafe { (fmu.api.deserialize_fmu_state)(b.c, buf.as_ptr().cast(), n, &mut t) }, OK);
+    assert_eq!(unsafe { fmu.api.fmi2DeSerializeFMUstate(b.c, buf.as_ptr().cast(), n, &mut t) }, OK);
     // SAFETY: b's own handle now.
-    assert_eq!(unsafe { (fmu.api.set_fmu_state)(b.c, t) }, OK);
+    assert_eq!(unsafe { fmu.api.fmi2SetFMUstate(b.c, t) }, OK);
     let mut tb = 0.0;
     // SAFETY: live instance, valid out-pointer.
     let st = unsafe {
-        (fmu.api.get_real_status)(
+        fmu.api.fmi2GetRealStatus(
             b.c,
             fmi_sys::fmi2::fmi2StatusKind_fmi2LastSuccessfulTime,
             &mut tb,
@@ -78,8 +78,8 @@ fn fmu_state_of_another_instance_is_not_read() {
     assert_eq!((st, tb), (OK, 0.001));
     // SAFETY: each instance frees its own state.
     unsafe {
-        assert_eq!((fmu.api.free_fmu_state)(a.c, &mut s), OK);
-        assert_eq!((fmu.api.free_fmu_state)(b.c, &mut t), OK);
+        assert_eq!(fmu.api.fmi2FreeFMUstate(a.c, &mut s), OK);
+        assert_eq!(fmu.api.fmi2FreeFMUstate(b.c, &mut t), OK);
     }
 }
 
@@ -93,7 +93,7 @@ fn step_with_non_finite_output_fails_and_names_it() {
     let pitch = i.vr("pitch").unwrap();
     i.set_real(&[pitch], &[-f64::MAX]).unwrap();
     // SAFETY: live instance.
-    let st = unsafe { (fmu.api.do_step)(i.c, 0.0, 0.001, 1) };
+    let st = unsafe { fmu.api.fmi2DoStep(i.c, 0.0, 0.001, 1) };
     assert_eq!(st, ERROR, "{}", status_name(st));
     let m = messages(&i);
     assert!(m.contains("is not finite") && m.contains("output `"), "{m}");
@@ -107,16 +107,16 @@ fn step_ending_past_f64_max_is_refused() {
     i.initialize(0.0).unwrap();
     let h = f64::MAX / 1.5;
     // SAFETY: live instance.
-    assert_eq!(unsafe { (fmu.api.do_step)(i.c, 0.0, h, 1) }, OK);
+    assert_eq!(unsafe { fmu.api.fmi2DoStep(i.c, 0.0, h, 1) }, OK);
     // SAFETY: live instance.
-    let st = unsafe { (fmu.api.do_step)(i.c, h, h, 1) };
+    let st = unsafe { fmu.api.fmi2DoStep(i.c, h, h, 1) };
     assert_eq!(st, ERROR, "{}", status_name(st));
     assert!(messages(&i).contains("not finite"));
     let mut t = 0.0;
     assert_eq!(
         // SAFETY: live instance, valid out-pointer.
         unsafe {
-            (fmu.api.get_real_status)(
+            fmu.api.fmi2GetRealStatus(
                 i.c,
                 fmi_sys::fmi2::fmi2StatusKind_fmi2LastSuccessfulTime,
                 &mut t,
@@ -142,12 +142,12 @@ fn restored_state_with_nan_value_is_refused() {
     let mut n = 0usize;
     // SAFETY: live instance and handles, buffers of the reported size.
     unsafe {
-        assert_eq!((api.get_fmu_state)(i.c, &mut s), OK);
-        assert_eq!((api.serialized_fmu_state_size)(i.c, s, &mut n), OK);
+        assert_eq!(api.fmi2GetFMUstate(i.c, &mut s), OK);
+        assert_eq!(api.fmi2SerializedFMUstateSize(i.c, s, &mut n), OK);
     }
     let mut blob = vec![0u8; n];
     // SAFETY: buffer of n bytes.
-    assert_eq!(unsafe { (api.serialize_fmu_state)(i.c, s, blob.as_mut_ptr() as *mut _, n) }, OK);
+    assert_eq!(unsafe { api.fmi2SerializeFMUstate(i.c, s, blob.as_mut_ptr() as *mut _, n) }, OK);
     // Replace the input's value by NaN and re-seal (FNV-1a 64 of everything before the sum).
     let pos = blob
         .windows(8)
@@ -164,19 +164,19 @@ fn restored_state_with_nan_value_is_refused() {
     let mut t = null_mut();
     assert_eq!(
         // SAFETY: bytes of the given length, new handle.
-        unsafe { (api.deserialize_fmu_state)(i.c, blob.as_ptr() as *const _, blob.len(), &mut t) },
+        unsafe { api.fmi2DeSerializeFMUstate(i.c, blob.as_ptr() as *const _, blob.len(), &mut t) },
         OK,
         "envelope is valid"
     );
     // SAFETY: a live handle of this FMU.
-    let st = unsafe { (api.set_fmu_state)(i.c, t) };
+    let st = unsafe { api.fmi2SetFMUstate(i.c, t) };
     assert_eq!(st, ERROR, "{}", status_name(st));
     let m = messages(&i);
     assert!(m.contains("`Mx`") && m.contains("not finite"), "{m}");
     // SAFETY: our handles.
     unsafe {
-        assert_eq!((api.free_fmu_state)(i.c, &mut t), OK);
-        assert_eq!((api.free_fmu_state)(i.c, &mut s), OK);
+        assert_eq!(api.fmi2FreeFMUstate(i.c, &mut t), OK);
+        assert_eq!(api.fmi2FreeFMUstate(i.c, &mut s), OK);
     }
 }
 
@@ -218,7 +218,7 @@ fn inst3(l: &Lib3, sink: &LogSink, iface: Iface) -> fmi3Instance {
     // SAFETY: valid strings; `sink` outlives the instance in every test.
     let c = unsafe {
         match iface {
-            Iface::Cs | Iface::CsEvent => (l.api.instantiate_cs)(
+            Iface::Cs | Iface::CsEvent => l.api.fmi3InstantiateCoSimulation(
                 name,
                 token.as_ptr(),
                 std::ptr::null(),
@@ -232,7 +232,7 @@ fn inst3(l: &Lib3, sink: &LogSink, iface: Iface) -> fmi3Instance {
                 logger,
                 None,
             ),
-            Iface::Se => (l.api.instantiate_se)(
+            Iface::Se => l.api.fmi3InstantiateScheduledExecution(
                 name,
                 token.as_ptr(),
                 std::ptr::null(),
@@ -258,8 +258,8 @@ fn log_text(sink: &LogSink) -> String {
 fn init3(l: &Lib3, c: fmi3Instance) {
     // SAFETY: live instance.
     unsafe {
-        assert_eq!((l.api.enter_initialization_mode)(c, false, 0.0, 0.0, false, 0.0), OK3);
-        assert_eq!((l.api.exit_initialization_mode)(c), OK3);
+        assert_eq!(l.api.fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0), OK3);
+        assert_eq!(l.api.fmi3ExitInitializationMode(c), OK3);
     }
 }
 
@@ -274,13 +274,13 @@ fn fmi2_free_instance_refuses_an_fmi3_instance() {
     let c = inst3(&l, &sink, Iface::Cs);
     sink.clear();
     // SAFETY: an FMI 3.0 instance of this library, which fmi2FreeInstance must leave alone.
-    unsafe { (l.api2.free_instance)(c as fmi_sys::fmi2::fmi2Component) };
+    unsafe { l.api2.fmi2FreeInstance(c as fmi_sys::fmi2::fmi2Component) };
     let m = log_text(&sink);
     // Checked before the instance is used again: had it been freed, it must not be touched.
     assert!(m.contains("fmi3Instantiate") && !m.contains("freeing instance"), "{m}");
     init3(&l, c);
     // SAFETY: still live; freed once, the FMI 3.0 way.
-    unsafe { (l.api.free_instance)(c) };
+    unsafe { l.api.fmi3FreeInstance(c) };
 }
 
 /// A fixed parameter is refused in the event mode as in the step mode (before: accepted in
@@ -297,7 +297,7 @@ fn fixed_parameter_is_refused_in_the_event_mode() {
     let vr = [l.md.md.vr("sample_time").unwrap()];
     sink.clear();
     // SAFETY: live instance in the event mode; arrays of one.
-    let s = unsafe { (l.api.set_float64)(c, vr.as_ptr(), 1, [0.002].as_ptr(), 1) };
+    let s = unsafe { l.api.fmi3SetFloat64(c, vr.as_ptr(), 1, [0.002].as_ptr(), 1) };
     let m = log_text(&sink);
     assert_eq!(s, ERROR3, "{}: {m}", status_name3(s));
     assert!(m.contains("`sample_time`") && m.contains("fixed"), "{m}");
@@ -305,11 +305,11 @@ fn fixed_parameter_is_refused_in_the_event_mode() {
     let (mut x, mut q) = ([0.0], [0 as fmi3IntervalQualifier]);
     // SAFETY: arrays of one.
     let s = unsafe {
-        (l.api.get_interval_decimal)(c, clock.as_ptr(), 1, x.as_mut_ptr(), q.as_mut_ptr())
+        l.api.fmi3GetIntervalDecimal(c, clock.as_ptr(), 1, x.as_mut_ptr(), q.as_mut_ptr())
     };
     assert_eq!((s, x[0]), (OK3, 0.001), "{}", log_text(&sink));
     // SAFETY: live instance, freed once.
-    unsafe { (l.api.free_instance)(c) };
+    unsafe { l.api.fmi3FreeInstance(c) };
 }
 
 /// fmi3GetClock is a call of the event mode (Co-Simulation) and the clock activation mode
@@ -320,7 +320,7 @@ fn get_clock_is_refused_outside_its_modes() {
     let sink = LogSink::new(16);
     let get_clock = |c: fmi3Instance| {
         // SAFETY: live instance; no value references.
-        unsafe { (l.api.get_clock)(c, std::ptr::null(), 0, std::ptr::null_mut()) }
+        unsafe { l.api.fmi3GetClock(c, std::ptr::null(), 0, std::ptr::null_mut()) }
     };
     for (iface, legal) in [(Iface::Cs, false), (Iface::CsEvent, true), (Iface::Se, true)] {
         let c = inst3(&l, &sink, iface);
@@ -329,7 +329,7 @@ fn get_clock_is_refused_outside_its_modes() {
         init3(&l, c);
         assert_eq!(get_clock(c), if legal { OK3 } else { ERROR3 });
         // SAFETY: live instance, freed once.
-        unsafe { (l.api.free_instance)(c) };
+        unsafe { l.api.fmi3FreeInstance(c) };
     }
 }
 
@@ -345,22 +345,22 @@ fn absent_type_calls_follow_the_get_and_set_states() {
     // SAFETY: live instance; no value references, value arrays of one.
     let (get, set) = unsafe {
         (
-            (l.api.get_float32)(c, std::ptr::null(), 0, f.as_mut_ptr(), 0),
-            (l.api.set_float32)(c, std::ptr::null(), 0, f.as_ptr(), 0),
+            l.api.fmi3GetFloat32(c, std::ptr::null(), 0, f.as_mut_ptr(), 0),
+            l.api.fmi3SetFloat32(c, std::ptr::null(), 0, f.as_ptr(), 0),
         )
     };
     assert_eq!((get, set), (ERROR3, OK3), "Instantiated: {}", log_text(&sink));
     init3(&l, c);
     // SAFETY: live instance in the step mode.
-    assert_eq!(unsafe { (l.api.terminate)(c) }, OK3);
+    assert_eq!(unsafe { l.api.fmi3Terminate(c) }, OK3);
     // SAFETY: as above.
     let (get, set) = unsafe {
         (
-            (l.api.get_string)(c, std::ptr::null(), 0, s.as_mut_ptr(), 0),
-            (l.api.set_string)(c, std::ptr::null(), 0, s.as_ptr(), 0),
+            l.api.fmi3GetString(c, std::ptr::null(), 0, s.as_mut_ptr(), 0),
+            l.api.fmi3SetString(c, std::ptr::null(), 0, s.as_ptr(), 0),
         )
     };
     assert_eq!((get, set), (OK3, ERROR3), "Terminated: {}", log_text(&sink));
     // SAFETY: live instance, freed once.
-    unsafe { (l.api.free_instance)(c) };
+    unsafe { l.api.fmi3FreeInstance(c) };
 }

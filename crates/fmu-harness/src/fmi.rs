@@ -4,13 +4,14 @@
 //! fmi3FunctionTypes.h): instantiate, initialise, set/get floating-point values, step,
 //! terminate, free.
 
-use libloading::Library;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::path::Path;
 
+use fmu_support::loader::{open, sym};
 use fmu_support::md::{self, Ty};
 use fmu_support::md3;
 use fmu_support::status::{status_name, Status, OK};
+use libloading::Library;
 
 /// One model variable as both versions describe it.
 #[derive(Debug, Clone)]
@@ -100,16 +101,7 @@ type GetReal2 = unsafe extern "C" fn(Component, *const u32, usize, *mut f64) -> 
 type SetReal2 = unsafe extern "C" fn(Component, *const u32, usize, *const f64) -> Status;
 type DoStep2 = unsafe extern "C" fn(Component, f64, f64, c_int) -> Status;
 
-struct Api2 {
-    setup: SetupExperiment2,
-    enter_init: OneArg,
-    exit_init: OneArg,
-    terminate: OneArg,
-    free: Free,
-    get_real: GetReal2,
-    set_real: SetReal2,
-    do_step: DoStep2,
-}
+type Api2 = Fns<OneArg, OneArg, GetReal2, SetReal2, DoStep2>;
 
 // --- FMI 3.0 ---
 
@@ -160,14 +152,40 @@ type DoStep3 = unsafe extern "C" fn(
     *mut f64,
 ) -> c_int;
 
-struct Api3 {
-    enter_init: EnterInit3,
-    exit_init: OneArg3,
-    terminate: OneArg3,
+type Api3 = Fns<EnterInit3, OneArg3, GetFloat64, SetFloat64, DoStep3>;
+
+/// The functions the harness calls, of either version (`E`: enter initialisation, `O`: the
+/// one-argument calls, `G`/`S`: get/set the float type, `D`: step).
+struct Fns<E, O, G, S, D> {
+    enter_init: E,
+    exit_init: O,
+    terminate: O,
     free: Free,
-    get: GetFloat64,
-    set: SetFloat64,
-    do_step: DoStep3,
+    get: G,
+    set: S,
+    do_step: D,
+}
+
+impl<E: Copy, O: Copy, G: Copy, S: Copy, D: Copy> Fns<E, O, G, S, D> {
+    /// `fmi<v>EnterInitializationMode`, ..., `fmi<v>Get<float>`, `fmi<v>Set<float>`.
+    ///
+    /// # Safety
+    /// The type parameters are the C signatures of those functions of FMI `v`.
+    unsafe fn load(lib: &Library, v: u8, float: &str) -> Result<Self, String> {
+        let f = |name: &str| format!("fmi{v}{name}");
+        // SAFETY: the caller names the types.
+        unsafe {
+            Ok(Fns {
+                enter_init: sym(lib, &f("EnterInitializationMode"))?,
+                exit_init: sym(lib, &f("ExitInitializationMode"))?,
+                terminate: sym(lib, &f("Terminate"))?,
+                free: sym(lib, &f("FreeInstance"))?,
+                get: sym(lib, &f(&format!("Get{float}")))?,
+                set: sym(lib, &f(&format!("Set{float}")))?,
+                do_step: sym(lib, &f("DoStep"))?,
+            })
+        }
+    }
 }
 
 fn status_name3(s: c_int) -> &'static str {
@@ -182,7 +200,8 @@ fn status_name3(s: c_int) -> &'static str {
 }
 
 enum Api {
-    V2(Api2),
+    /// With fmi2SetupExperiment.
+    V2(Api2, SetupExperiment2),
     V3(Api3),
 }
 
@@ -198,11 +217,6 @@ pub struct Unit {
     _env: Box<CString>,
     /// Keeps the library mapped while `api` is in use; dropped (dlclose/FreeLibrary) last.
     _lib: Library,
-}
-
-fn sym<T: Copy>(lib: &Library, name: &str) -> Result<T, String> {
-    // SAFETY: every caller names T as the C signature of `name` from the FMI headers.
-    unsafe { lib.get::<T>(name.as_bytes()).map(|s| *s).map_err(|e| format!("{name}: {e}")) }
 }
 
 /// The native path form of `dir` (Windows verbatim prefix `\\?\` removed).
@@ -268,9 +282,7 @@ impl Unit {
         let windows = platform.starts_with("win") || platform.ends_with("-windows");
         let ext = if windows { "dll" } else { "so" };
         let lib_path = dir.join("binaries").join(platform).join(format!("{identifier}.{ext}"));
-        // SAFETY: loading an FMU binary runs its initialisers; that is what an importer does.
-        let lib = unsafe { Library::new(&lib_path) }
-            .map_err(|e| format!("loading {}: {e}", lib_path.display()))?;
+        let lib = open(&lib_path)?;
         let callbacks = Box::new(Callbacks2 {
             logger: Some(logger2),
             allocate_memory: Some(alloc_cb),
@@ -283,35 +295,23 @@ impl Unit {
         let token = cstring(&token)?;
         let resources = dir.join("resources");
         let (api, comp) = if fmi_version == "2.0" {
-            let instantiate: Instantiate2 = sym(&lib, "fmi2Instantiate")?;
-            let api = Api2 {
-                setup: sym(&lib, "fmi2SetupExperiment")?,
-                enter_init: sym(&lib, "fmi2EnterInitializationMode")?,
-                exit_init: sym(&lib, "fmi2ExitInitializationMode")?,
-                terminate: sym(&lib, "fmi2Terminate")?,
-                free: sym(&lib, "fmi2FreeInstance")?,
-                get_real: sym(&lib, "fmi2GetReal")?,
-                set_real: sym(&lib, "fmi2SetReal")?,
-                do_step: sym(&lib, "fmi2DoStep")?,
-            };
+            // SAFETY: the types are fmi2FunctionTypes.h's.
+            let (instantiate, setup): (Instantiate2, SetupExperiment2) =
+                unsafe { (sym(&lib, "fmi2Instantiate")?, sym(&lib, "fmi2SetupExperiment")?) };
+            // SAFETY: as above.
+            let api = unsafe { Api2::load(&lib, 2, "Real")? };
             let uri = cstring(&file_uri(&resources))?;
             let cb: *const Callbacks2 = &*callbacks;
             // SAFETY: valid C strings alive for the call (the FMU copies them); the callback
             // struct is boxed in the Unit and outlives the instance. 1 = fmi2CoSimulation.
             let comp =
                 unsafe { instantiate(iname.as_ptr(), 1, token.as_ptr(), uri.as_ptr(), cb, 0, 0) };
-            (Api::V2(api), comp)
+            (Api::V2(api, setup), comp)
         } else {
-            let instantiate: Instantiate3 = sym(&lib, "fmi3InstantiateCoSimulation")?;
-            let api = Api3 {
-                enter_init: sym(&lib, "fmi3EnterInitializationMode")?,
-                exit_init: sym(&lib, "fmi3ExitInitializationMode")?,
-                terminate: sym(&lib, "fmi3Terminate")?,
-                free: sym(&lib, "fmi3FreeInstance")?,
-                get: sym(&lib, "fmi3GetFloat64")?,
-                set: sym(&lib, "fmi3SetFloat64")?,
-                do_step: sym(&lib, "fmi3DoStep")?,
-            };
+            // SAFETY: the types are fmi3FunctionTypes.h's.
+            let instantiate: Instantiate3 = unsafe { sym(&lib, "fmi3InstantiateCoSimulation")? };
+            // SAFETY: as above.
+            let api = unsafe { Api3::load(&lib, 3, "Float64")? };
             // FMI 3.0 passes a native path with a trailing separator, not a URI.
             let path = format!("{}{}", native(&resources), std::path::MAIN_SEPARATOR);
             let path = cstring(&path)?;
@@ -370,9 +370,9 @@ impl Unit {
     /// fmi2EnterInitializationMode; FMI 3.0: fmi3EnterInitializationMode with the same.
     pub fn enter_init(&self, start: f64, stop: f64) -> Result<(), String> {
         match &self.api {
-            Api::V2(a) => {
+            Api::V2(a, setup) => {
                 // SAFETY: live component.
-                let st = unsafe { (a.setup)(self.comp, 0, 0.0, start, 1, stop) };
+                let st = unsafe { (setup)(self.comp, 0, 0.0, start, 1, stop) };
                 self.check2("fmi2SetupExperiment", st)?;
                 // SAFETY: live component.
                 self.check2("fmi2EnterInitializationMode", unsafe { (a.enter_init)(self.comp) })
@@ -387,7 +387,7 @@ impl Unit {
 
     pub fn exit_init(&self) -> Result<(), String> {
         match &self.api {
-            Api::V2(a) => {
+            Api::V2(a, _) => {
                 // SAFETY: live component.
                 let st = unsafe { (a.exit_init)(self.comp) };
                 self.check2("fmi2ExitInitializationMode", st)
@@ -403,9 +403,9 @@ impl Unit {
     pub fn get(&self, vr: u32) -> Result<f64, String> {
         let mut v = 0.0;
         match &self.api {
-            Api::V2(a) => {
+            Api::V2(a, _) => {
                 // SAFETY: one value reference, one value.
-                let st = unsafe { (a.get_real)(self.comp, &vr, 1, &mut v) };
+                let st = unsafe { (a.get)(self.comp, &vr, 1, &mut v) };
                 self.check2("fmi2GetReal", st)?;
             }
             Api::V3(a) => {
@@ -419,9 +419,9 @@ impl Unit {
 
     pub fn set(&self, vr: u32, v: f64) -> Result<(), String> {
         match &self.api {
-            Api::V2(a) => {
+            Api::V2(a, _) => {
                 // SAFETY: one value reference, one value.
-                let st = unsafe { (a.set_real)(self.comp, &vr, 1, &v) };
+                let st = unsafe { (a.set)(self.comp, &vr, 1, &v) };
                 self.check2("fmi2SetReal", st)
             }
             Api::V3(a) => {
@@ -436,7 +436,7 @@ impl Unit {
     /// return early (event mode is off), which is checked.
     pub fn do_step(&self, t: f64, h: f64) -> Result<(), String> {
         match &self.api {
-            Api::V2(a) => {
+            Api::V2(a, _) => {
                 // SAFETY: live component.
                 self.check2("fmi2DoStep", unsafe { (a.do_step)(self.comp, t, h, 1) })
             }
@@ -472,7 +472,7 @@ impl Unit {
     pub fn terminate(&self) -> Result<(), String> {
         match &self.api {
             // SAFETY: live component.
-            Api::V2(a) => self.check2("fmi2Terminate", unsafe { (a.terminate)(self.comp) }),
+            Api::V2(a, _) => self.check2("fmi2Terminate", unsafe { (a.terminate)(self.comp) }),
             // SAFETY: live instance.
             Api::V3(a) => self.check3("fmi3Terminate", unsafe { (a.terminate)(self.comp) }),
         }
@@ -491,7 +491,7 @@ impl Unit {
 impl Drop for Unit {
     fn drop(&mut self) {
         let free = match &self.api {
-            Api::V2(a) => a.free,
+            Api::V2(a, _) => a.free,
             Api::V3(a) => a.free,
         };
         // SAFETY: comp came from this library's instantiate and is freed once; the callback

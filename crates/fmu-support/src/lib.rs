@@ -1,6 +1,7 @@
 //! # fmu-support
 //!
-//! What the two test importers of this repo share, so each FMI fact is written once:
+//! What the test importers of this repo share, so each FMI fact is written once:
+//! - [`loader`]: loading an FMU's shared library (dlopen/LoadLibrary) and resolving a symbol;
 //! - [`status`]: the FMI status codes and their names (2.0 and 3.0);
 //! - [`log`]: the log sink an importer's logger writes into (printf escapes checked);
 //! - [`md`]: one reader for `modelDescription.xml` (GUID, model identifier, every
@@ -9,10 +10,12 @@
 //!   identifier, event mode, Scheduled Execution, every variable element with its type,
 //!   start, range and enumeration size).
 //!
-//! `fmu-fuzz` drives the FMUs through fmi-sys's typed functions; `fmu-harness` is cross-built
-//! and declares the few functions it calls itself. Both read the model description here.
+//! `fmu-fuzz` drives the FMUs through fmi-sys's typed functions over a library opened here;
+//! `fmu-harness` (cross-built) and the FFI benchmark resolve the few functions they call
+//! with [`loader::sym`]. All read the model description here.
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
 
+pub mod loader;
 pub mod log;
 pub mod md;
 pub mod md3;

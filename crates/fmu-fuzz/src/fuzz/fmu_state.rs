@@ -31,9 +31,9 @@ impl Fuzzer<'_> {
         let (api, c, cats) = (self.api, self.live[i].c, self.live[i].cats);
         let on = [c"logStatusError".as_ptr()];
         // SAFETY: live instance; one valid category name.
-        let logging = |x| unsafe { (api.set_debug_logging)(c, x as fmi2Boolean, 1, on.as_ptr()) };
+        let logging = |x| unsafe { api.fmi2SetDebugLogging(c, x as fmi2Boolean, 1, on.as_ptr()) };
         // SAFETY: live instance.
-        let terminate = || unsafe { (api.terminate)(c) };
+        let terminate = || unsafe { api.fmi2Terminate(c) };
         self.core.check_in_error(&self.live[i].sink, cats, "fmi2Terminate", logging, terminate);
         // The state is now unknown (fmi2Terminate may have been accepted): reset it.
         self.reset(Some(i));

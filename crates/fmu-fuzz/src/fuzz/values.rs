@@ -72,28 +72,28 @@ impl Fuzzer<'_> {
             let mut out: Vec<fmi2String> = vec![std::ptr::null(); n];
             let pv = if null_values { null_mut() } else { out.as_mut_ptr() };
             // SAFETY: arrays of n or NULL.
-            self.call(name, inst, &allowed, || unsafe { (api.get_string)(c, pvr, n, pv) })
+            self.call(name, inst, &allowed, || unsafe { api.fmi2GetString(c, pvr, n, pv) })
         } else {
             match ty {
                 Ty::Real => {
                     name = "fmi2GetReal";
                     let pv = if null_values { null_mut() } else { reals.as_mut_ptr() };
                     // SAFETY: arrays of n or NULL.
-                    self.call(name, inst, &allowed, || unsafe { (api.get_real)(c, pvr, n, pv) })
+                    self.call(name, inst, &allowed, || unsafe { api.fmi2GetReal(c, pvr, n, pv) })
                 }
                 Ty::Boolean => {
                     name = "fmi2GetBoolean";
                     let mut out = vec![0 as fmi2Boolean; n];
                     let pv = if null_values { null_mut() } else { out.as_mut_ptr() };
                     // SAFETY: arrays of n or NULL.
-                    self.call(name, inst, &allowed, || unsafe { (api.get_boolean)(c, pvr, n, pv) })
+                    self.call(name, inst, &allowed, || unsafe { api.fmi2GetBoolean(c, pvr, n, pv) })
                 }
                 _ => {
                     name = "fmi2GetInteger";
                     let mut out = vec![0 as fmi2Integer; n];
                     let pv = if null_values { null_mut() } else { out.as_mut_ptr() };
                     // SAFETY: arrays of n or NULL.
-                    self.call(name, inst, &allowed, || unsafe { (api.get_integer)(c, pvr, n, pv) })
+                    self.call(name, inst, &allowed, || unsafe { api.fmi2GetInteger(c, pvr, n, pv) })
                 }
             }
         };
@@ -124,7 +124,7 @@ impl Fuzzer<'_> {
         let mut out = vec![0.0; vr.len()];
         // SAFETY: arrays of vr.len().
         let s = self.call("fmi2GetReal", Some(i), &[OK], || unsafe {
-            (api.get_real)(c, vr.as_ptr(), vr.len(), out.as_mut_ptr())
+            api.fmi2GetReal(c, vr.as_ptr(), vr.len(), out.as_mut_ptr())
         });
         if s == OK && self.live[i].m.tainted {
             if out.iter().any(|x| !x.is_finite()) {
@@ -216,7 +216,7 @@ impl Fuzzer<'_> {
         let pv = if null { std::ptr::null() } else { vals.as_ptr() };
         // SAFETY: arrays of vr.len() or NULL.
         let s = self.call("fmi2SetReal", inst, allowed, || unsafe {
-            (api.set_real)(c, vr.as_ptr(), vr.len(), pv)
+            api.fmi2SetReal(c, vr.as_ptr(), vr.len(), pv)
         });
         if let (Some(i), OK) = (inst, s) {
             for (r, x) in vr.iter().zip(&vals) {
@@ -289,7 +289,7 @@ impl Fuzzer<'_> {
                 };
                 // SAFETY: arrays of equal length.
                 let s = self.call("fmi2SetInteger", inst, allowed, || unsafe {
-                    (api.set_integer)(c, vr.as_ptr(), vr.len(), v.as_ptr())
+                    api.fmi2SetInteger(c, vr.as_ptr(), vr.len(), v.as_ptr())
                 });
                 if let (Some(i), OK) = (inst, s) {
                     if self.md.vars[vr[0] as usize].is_parameter() {
@@ -315,7 +315,7 @@ impl Fuzzer<'_> {
                     if inst.is_some() && state_ok && ok { &[OK] } else { &[ERROR] };
                 // SAFETY: arrays of length 1.
                 let s = self.call("fmi2SetBoolean", inst, allowed, || unsafe {
-                    (api.set_boolean)(c, vr.as_ptr(), 1, v.as_ptr())
+                    api.fmi2SetBoolean(c, vr.as_ptr(), 1, v.as_ptr())
                 });
                 if let (Some(i), OK) = (inst, s) {
                     if self.md.vars[vr[0] as usize].is_parameter() {
@@ -333,7 +333,7 @@ impl Fuzzer<'_> {
                     if inst.is_some() && state_ok && n == 0 { &[OK] } else { &[ERROR] };
                 // SAFETY: arrays of length 1 ≥ n.
                 self.call("fmi2SetString", inst, allowed, || unsafe {
-                    (api.set_string)(c, vr.as_ptr(), n, v.as_ptr())
+                    api.fmi2SetString(c, vr.as_ptr(), n, v.as_ptr())
                 });
             }
         }

@@ -35,7 +35,7 @@ impl Fuzzer3<'_> {
         let guid = CString::new(self.md2.guid.clone()).unwrap_or_default();
         // SAFETY: valid strings and callbacks; `sink` is kept with the instance.
         let c = unsafe {
-            (api.instantiate)(
+            api.fmi2Instantiate(
                 c"fmi2_beside".as_ptr(),
                 fmi2Type_fmi2CoSimulation,
                 guid.as_ptr(),
@@ -56,9 +56,9 @@ impl Fuzzer3<'_> {
         // SAFETY: live FMI 2.0 instance.
         let s = unsafe {
             [
-                (api.setup_experiment)(c, 0, 0.0, 0.0, 0, 0.0),
-                (api.enter_initialization_mode)(c),
-                (api.exit_initialization_mode)(c),
+                api.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
+                api.fmi2EnterInitializationMode(c),
+                api.fmi2ExitInitializationMode(c),
             ]
         };
         for (name, s) in
@@ -77,10 +77,10 @@ impl Fuzzer3<'_> {
         if let Some(mut l) = self.live2.take() {
             for mut s in std::mem::take(&mut l.states) {
                 // SAFETY: the FMI 2.0 instance's own handle.
-                unsafe { (api.free_fmu_state)(l.c, &mut s) };
+                unsafe { api.fmi2FreeFMUstate(l.c, &mut s) };
             }
             // SAFETY: live FMI 2.0 instance, freed once.
-            unsafe { (api.free_instance)(l.c) };
+            unsafe { api.fmi2FreeInstance(l.c) };
             self.core.report.log_messages += l.sink.total.load(Ordering::Relaxed);
         }
     }
@@ -121,24 +121,24 @@ impl Fuzzer3<'_> {
         // before using it; every other pointer is valid for the call.
         let s = unsafe {
             match k {
-                0 => (api.get_float64)(c, vr.as_ptr(), 1, x.as_mut_ptr(), 1),
-                1 => (api.set_float64)(c, vr.as_ptr(), 1, x.as_ptr(), 1),
-                2 => (api.do_step)(c, 0.0, 0.001, false, &mut a, &mut b, &mut d, &mut t),
-                3 => (api.enter_initialization_mode)(c, false, 0.0, 0.0, false, 0.0),
-                4 => (api.exit_initialization_mode)(c),
-                5 => (api.terminate)(c),
-                6 => (api.reset)(c),
-                7 => (api.enter_event_mode)(c),
-                8 => (api.set_clock)(c, clock.as_ptr(), 1, [true].as_ptr()),
+                0 => api.fmi3GetFloat64(c, vr.as_ptr(), 1, x.as_mut_ptr(), 1),
+                1 => api.fmi3SetFloat64(c, vr.as_ptr(), 1, x.as_ptr(), 1),
+                2 => api.fmi3DoStep(c, 0.0, 0.001, false, &mut a, &mut b, &mut d, &mut t),
+                3 => api.fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
+                4 => api.fmi3ExitInitializationMode(c),
+                5 => api.fmi3Terminate(c),
+                6 => api.fmi3Reset(c),
+                7 => api.fmi3EnterEventMode(c),
+                8 => api.fmi3SetClock(c, clock.as_ptr(), 1, [true].as_ptr()),
                 9 => {
-                    (api.update_discrete_states)(c, &mut a, &mut b, &mut d, &mut e, &mut g, &mut t)
+                    api.fmi3UpdateDiscreteStates(c, &mut a, &mut b, &mut d, &mut e, &mut g, &mut t)
                 }
-                10 => (api.activate_model_partition)(c, clock[0], 0.001),
-                11 => (api.get_fmu_state)(c, &mut s3),
+                10 => api.fmi3ActivateModelPartition(c, clock[0], 0.001),
+                11 => api.fmi3GetFMUState(c, &mut s3),
                 12 => {
-                    (api.get_interval_decimal)(c, clock.as_ptr(), 1, x.as_mut_ptr(), q.as_mut_ptr())
+                    api.fmi3GetIntervalDecimal(c, clock.as_ptr(), 1, x.as_mut_ptr(), q.as_mut_ptr())
                 }
-                _ => (api.set_debug_logging)(c, true, 0, null()),
+                _ => api.fmi3SetDebugLogging(c, true, 0, null()),
             }
         };
         let logs = self.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
@@ -178,16 +178,16 @@ impl Fuzzer3<'_> {
         // before using it; every other pointer is valid for the call.
         let s = unsafe {
             match k {
-                0 => (api.do_step)(c, 0.0, 0.001, 1),
-                1 => (api.get_real)(c, vr.as_ptr(), 1, x.as_mut_ptr()),
-                2 => (api.set_real)(c, vr.as_ptr(), 1, x.as_ptr()),
-                3 => (api.reset)(c),
-                4 => (api.terminate)(c),
-                5 => (api.setup_experiment)(c, 0, 0.0, 0.0, 0, 0.0),
-                6 => (api.enter_initialization_mode)(c),
-                7 => (api.get_fmu_state)(c, &mut s2),
-                8 => (api.set_debug_logging)(c, 1, 0, null()),
-                _ => (api.get_real_status)(c, 2, x.as_mut_ptr()),
+                0 => api.fmi2DoStep(c, 0.0, 0.001, 1),
+                1 => api.fmi2GetReal(c, vr.as_ptr(), 1, x.as_mut_ptr()),
+                2 => api.fmi2SetReal(c, vr.as_ptr(), 1, x.as_ptr()),
+                3 => api.fmi2Reset(c),
+                4 => api.fmi2Terminate(c),
+                5 => api.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
+                6 => api.fmi2EnterInitializationMode(c),
+                7 => api.fmi2GetFMUstate(c, &mut s2),
+                8 => api.fmi2SetDebugLogging(c, 1, 0, null()),
+                _ => api.fmi2GetRealStatus(c, 2, x.as_mut_ptr()),
             }
         };
         let logs = self.live[i].sink.take();
@@ -212,13 +212,13 @@ impl Fuzzer3<'_> {
                     l.sink.clear();
                 }
                 // SAFETY: an FMI 2.0 instance, refused by fmi3FreeInstance.
-                unsafe { (self.api.free_instance)(c2 as fmi3Instance) };
+                unsafe { self.api.fmi3FreeInstance(c2 as fmi3Instance) };
                 self.core.count("fmi3FreeInstance", "void");
                 let logs = self.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
                 let vr = [0u32];
                 let mut x = [0.0f64];
                 // SAFETY: the FMI 2.0 instance, still live when fmi3FreeInstance refused it.
-                let s = unsafe { (self.api2.get_real)(c2, vr.as_ptr(), 1, x.as_mut_ptr()) };
+                let s = unsafe { self.api2.fmi2GetReal(c2, vr.as_ptr(), 1, x.as_mut_ptr()) };
                 self.call2("fmi2GetReal", OK2, s, &logs);
                 if !logs.iter().any(|e| e.message.contains("fmi2Instantiate")) {
                     self.core.fail(format!("fmi3FreeInstance of an FMI 2.0 instance: {logs:?}"));
@@ -243,7 +243,7 @@ impl Fuzzer3<'_> {
         let c = self.live[i].c;
         self.live[i].sink.clear();
         // SAFETY: an FMI 3.0 instance of this library.
-        unsafe { (self.api2.free_instance)(c as fmi2Component) };
+        unsafe { self.api2.fmi2FreeInstance(c as fmi2Component) };
         self.core.count("fmi2FreeInstance", "void");
         let logs = self.live[i].sink.take();
         if !logs.iter().any(|e| e.status == ERROR && e.message.contains("fmi3Instantiate")) {
@@ -265,7 +265,7 @@ impl Fuzzer3<'_> {
         if self.core.rng.chance(0.5) {
             let t = self.live2.as_ref().and_then(|l| l.time).unwrap_or(0.0);
             // SAFETY: live FMI 2.0 instance in StepComplete at time t.
-            let s = unsafe { (api.do_step)(c2, t, 0.001, 1) };
+            let s = unsafe { api.fmi2DoStep(c2, t, 0.001, 1) };
             self.call2("fmi2DoStep", OK2, s, &take(self));
             if let (Some(l), OK2) = (&mut self.live2, s) {
                 l.time = Some(t + 0.001);
@@ -274,23 +274,23 @@ impl Fuzzer3<'_> {
         let mut h: fmi2FMUstate = null_mut();
         let mut n = 0usize;
         // SAFETY: live FMI 2.0 instance; valid out-pointers.
-        let s = unsafe { (api.get_fmu_state)(c2, &mut h) };
+        let s = unsafe { api.fmi2GetFMUstate(c2, &mut h) };
         self.call2("fmi2GetFMUstate", OK2, s, &take(self));
         if s != OK2 {
             return;
         }
         // SAFETY: its own handle, valid out-pointer.
-        let s = unsafe { (api.serialized_fmu_state_size)(c2, h, &mut n) };
+        let s = unsafe { api.fmi2SerializedFMUstateSize(c2, h, &mut n) };
         self.call2("fmi2SerializedFMUstateSize", OK2, s, &take(self));
         let mut buf = vec![0u8; n];
         // SAFETY: buffer of n bytes.
-        let s = unsafe { (api.serialize_fmu_state)(c2, h, buf.as_mut_ptr().cast(), n) };
+        let s = unsafe { api.fmi2SerializeFMUstate(c2, h, buf.as_mut_ptr().cast(), n) };
         self.call2("fmi2SerializeFMUstate", OK2, s, &take(self));
         if let Some(l) = &mut self.live2 {
             if l.states.len() >= 2 {
                 let mut old = l.states.remove(0);
                 // SAFETY: its own handle.
-                unsafe { (api.free_fmu_state)(c2, &mut old) };
+                unsafe { api.fmi2FreeFMUstate(c2, &mut old) };
             }
             l.states.push(h);
         }
@@ -314,7 +314,7 @@ impl Fuzzer3<'_> {
             };
             // SAFETY: an FMI 3.0 state handle: looked up in the FMI 2.0 instance's list and
             // refused, never read.
-            let s = unsafe { (api.set_fmu_state)(c2, h) };
+            let s = unsafe { api.fmi2SetFMUstate(c2, h) };
             let logs = self.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
             self.call2("fmi2SetFMUstate", ERROR2, s, &logs);
             return;
@@ -322,7 +322,7 @@ impl Fuzzer3<'_> {
         let b = self.blobs[pick[self.core.rng.below(pick.len())]].0.clone();
         let mut h: fmi2FMUstate = null_mut();
         // SAFETY: bytes of the given length, valid out-pointer.
-        let s = unsafe { (api.deserialize_fmu_state)(c2, b.as_ptr().cast(), b.len(), &mut h) };
+        let s = unsafe { api.fmi2DeSerializeFMUstate(c2, b.as_ptr().cast(), b.len(), &mut h) };
         let logs = self.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
         self.call2("fmi2DeSerializeFMUstate", ERROR2, s, &logs);
         if s == OK2 {
@@ -378,8 +378,8 @@ impl Fuzzer3<'_> {
         // SAFETY: every pointer is valid for the sizes passed; the FMU refuses the call.
         self.call(names[k], inst, &[ERROR], || unsafe {
             match k {
-                0 => (api.get_number_of_variable_dependencies)(c, 0, &mut n),
-                1 => (api.get_variable_dependencies)(
+                0 => api.fmi3GetNumberOfVariableDependencies(c, 0, &mut n),
+                1 => api.fmi3GetVariableDependencies(
                     c,
                     0,
                     sz.as_mut_ptr(),
@@ -388,7 +388,7 @@ impl Fuzzer3<'_> {
                     kinds.as_mut_ptr(),
                     2,
                 ),
-                2 => (api.get_directional_derivative)(
+                2 => api.fmi3GetDirectionalDerivative(
                     c,
                     vr.as_ptr(),
                     2,
@@ -399,7 +399,7 @@ impl Fuzzer3<'_> {
                     p.add(2),
                     2,
                 ),
-                3 => (api.get_adjoint_derivative)(
+                3 => api.fmi3GetAdjointDerivative(
                     c,
                     vr.as_ptr(),
                     2,
@@ -410,9 +410,9 @@ impl Fuzzer3<'_> {
                     p.add(2),
                     2,
                 ),
-                4 => (api.enter_configuration_mode)(c),
-                5 => (api.exit_configuration_mode)(c),
-                6 => (api.get_interval_fraction)(
+                4 => api.fmi3EnterConfigurationMode(c),
+                5 => api.fmi3ExitConfigurationMode(c),
+                6 => api.fmi3GetIntervalFraction(
                     c,
                     vr.as_ptr(),
                     1,
@@ -420,23 +420,23 @@ impl Fuzzer3<'_> {
                     r.as_mut_ptr(),
                     q.as_mut_ptr(),
                 ),
-                7 => (api.get_shift_fraction)(c, vr.as_ptr(), 1, u.as_mut_ptr(), r.as_mut_ptr()),
-                8 => (api.set_interval_decimal)(c, vr.as_ptr(), 1, p),
-                9 => (api.set_interval_fraction)(c, vr.as_ptr(), 1, u.as_ptr(), r.as_ptr()),
-                10 => (api.set_shift_decimal)(c, vr.as_ptr(), 1, p),
-                11 => (api.set_shift_fraction)(c, vr.as_ptr(), 1, u.as_ptr(), r.as_ptr()),
-                12 => (api.evaluate_discrete_states)(c),
-                13 => (api.enter_continuous_time_mode)(c),
-                14 => (api.completed_integrator_step)(c, true, &mut a, &mut b),
-                15 => (api.set_time)(c, 1.0),
-                16 => (api.set_continuous_states)(c, p, 4),
-                17 => (api.get_continuous_state_derivatives)(c, p, 4),
-                18 => (api.get_event_indicators)(c, p, 4),
-                19 => (api.get_continuous_states)(c, p, 4),
-                20 => (api.get_nominals_of_continuous_states)(c, p, 4),
-                21 => (api.get_number_of_event_indicators)(c, &mut n),
-                22 => (api.get_number_of_continuous_states)(c, &mut n),
-                _ => (api.get_output_derivatives)(c, vr.as_ptr(), 2, orders.as_ptr(), p, 2),
+                7 => api.fmi3GetShiftFraction(c, vr.as_ptr(), 1, u.as_mut_ptr(), r.as_mut_ptr()),
+                8 => api.fmi3SetIntervalDecimal(c, vr.as_ptr(), 1, p),
+                9 => api.fmi3SetIntervalFraction(c, vr.as_ptr(), 1, u.as_ptr(), r.as_ptr()),
+                10 => api.fmi3SetShiftDecimal(c, vr.as_ptr(), 1, p),
+                11 => api.fmi3SetShiftFraction(c, vr.as_ptr(), 1, u.as_ptr(), r.as_ptr()),
+                12 => api.fmi3EvaluateDiscreteStates(c),
+                13 => api.fmi3EnterContinuousTimeMode(c),
+                14 => api.fmi3CompletedIntegratorStep(c, true, &mut a, &mut b),
+                15 => api.fmi3SetTime(c, 1.0),
+                16 => api.fmi3SetContinuousStates(c, p, 4),
+                17 => api.fmi3GetContinuousStateDerivatives(c, p, 4),
+                18 => api.fmi3GetEventIndicators(c, p, 4),
+                19 => api.fmi3GetContinuousStates(c, p, 4),
+                20 => api.fmi3GetNominalsOfContinuousStates(c, p, 4),
+                21 => api.fmi3GetNumberOfEventIndicators(c, &mut n),
+                22 => api.fmi3GetNumberOfContinuousStates(c, &mut n),
+                _ => api.fmi3GetOutputDerivatives(c, vr.as_ptr(), 2, orders.as_ptr(), p, 2),
             }
         });
     }

@@ -100,7 +100,7 @@ impl Fuzzer3<'_> {
                 let pv = if null_values { null_mut() } else { reals.as_mut_ptr() };
                 // SAFETY: arrays of at least nv and n elements, or NULL.
                 let s = self.call("fmi3GetFloat64", inst, allowed, || unsafe {
-                    (api.get_float64)(c, pvr, n, pv, nv)
+                    api.fmi3GetFloat64(c, pvr, n, pv, nv)
                 });
                 ("fmi3GetFloat64", s)
             }
@@ -109,7 +109,7 @@ impl Fuzzer3<'_> {
                 let pv = if null_values { null_mut() } else { out.as_mut_ptr() };
                 // SAFETY: as above.
                 let s = self.call("fmi3GetInt32", inst, allowed, || unsafe {
-                    (api.get_int32)(c, pvr, n, pv, nv)
+                    api.fmi3GetInt32(c, pvr, n, pv, nv)
                 });
                 for (o, x) in ints.iter_mut().zip(&out) {
                     *o = i64::from(*x);
@@ -120,7 +120,7 @@ impl Fuzzer3<'_> {
                 let pv = if null_values { null_mut() } else { ints.as_mut_ptr() };
                 // SAFETY: as above.
                 let s = self.call("fmi3GetInt64", inst, allowed, || unsafe {
-                    (api.get_int64)(c, pvr, n, pv, nv)
+                    api.fmi3GetInt64(c, pvr, n, pv, nv)
                 });
                 ("fmi3GetInt64", s)
             }
@@ -129,7 +129,7 @@ impl Fuzzer3<'_> {
                 let pv = if null_values { null_mut() } else { out.as_mut_ptr() };
                 // SAFETY: as above.
                 let s = self.call("fmi3GetBoolean", inst, allowed, || unsafe {
-                    (api.get_boolean)(c, pvr, n, pv, nv)
+                    api.fmi3GetBoolean(c, pvr, n, pv, nv)
                 });
                 ("fmi3GetBoolean", s)
             }
@@ -179,7 +179,7 @@ impl Fuzzer3<'_> {
         let mut out = vec![0.0; vr.len()];
         // SAFETY: arrays of vr.len().
         let s = self.call("fmi3GetFloat64", Some(i), &[OK], || unsafe {
-            (api.get_float64)(c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), vr.len())
+            api.fmi3GetFloat64(c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), vr.len())
         });
         if s != OK {
             return;
@@ -270,7 +270,7 @@ impl Fuzzer3<'_> {
         let pv = if null_values { null() } else { vals.as_ptr() };
         // SAFETY: arrays of at least n and nv elements, or NULL.
         let s = self.call("fmi3SetFloat64", inst, allowed, || unsafe {
-            (api.set_float64)(c, vr.as_ptr(), n, pv, nv)
+            api.fmi3SetFloat64(c, vr.as_ptr(), n, pv, nv)
         });
         if let (Some(i), OK) = (inst, s) {
             self.after_set(i, &vr, &vals);
@@ -354,7 +354,7 @@ impl Fuzzer3<'_> {
                 let v = [x as i32; 2];
                 // SAFETY: arrays of 2 ≥ n, nv elements.
                 let s = self.call("fmi3SetInt32", inst, &[want], || unsafe {
-                    (api.set_int32)(c, vrs.as_ptr(), n, v.as_ptr(), nv)
+                    api.fmi3SetInt32(c, vrs.as_ptr(), n, v.as_ptr(), nv)
                 });
                 ("fmi3SetInt32", s)
             }
@@ -362,7 +362,7 @@ impl Fuzzer3<'_> {
                 let v = [x; 2];
                 // SAFETY: as above.
                 let s = self.call("fmi3SetInt64", inst, &[want], || unsafe {
-                    (api.set_int64)(c, vrs.as_ptr(), n, v.as_ptr(), nv)
+                    api.fmi3SetInt64(c, vrs.as_ptr(), n, v.as_ptr(), nv)
                 });
                 ("fmi3SetInt64", s)
             }
@@ -370,7 +370,7 @@ impl Fuzzer3<'_> {
                 let v = [x % 2 == 0; 2];
                 // SAFETY: as above.
                 let s = self.call("fmi3SetBoolean", inst, &[want], || unsafe {
-                    (api.set_boolean)(c, vrs.as_ptr(), n, v.as_ptr(), nv)
+                    api.fmi3SetBoolean(c, vrs.as_ptr(), n, v.as_ptr(), nv)
                 });
                 ("fmi3SetBoolean", s)
             }
@@ -431,28 +431,28 @@ impl Fuzzer3<'_> {
         // bytes, aligned for any of the numeric types); `p_vr` is NULL or 2 references.
         self.call(name, inst, &[want], || unsafe {
             match (get, k) {
-                (true, 0) => (api.get_float32)(c, p_vr, n, p.cast(), n),
-                (true, 1) => (api.get_int8)(c, p_vr, n, p.cast(), n),
-                (true, 2) => (api.get_uint8)(c, p_vr, n, p.cast(), n),
-                (true, 3) => (api.get_int16)(c, p_vr, n, p.cast(), n),
-                (true, 4) => (api.get_uint16)(c, p_vr, n, p.cast(), n),
-                (true, 5) => (api.get_uint32)(c, p_vr, n, p.cast(), n),
-                (true, 6) => (api.get_uint64)(c, p_vr, n, p.cast(), n),
-                (true, 7) => (api.get_string)(c, p_vr, n, strs_out.as_mut_ptr(), n),
+                (true, 0) => api.fmi3GetFloat32(c, p_vr, n, p.cast(), n),
+                (true, 1) => api.fmi3GetInt8(c, p_vr, n, p.cast(), n),
+                (true, 2) => api.fmi3GetUInt8(c, p_vr, n, p.cast(), n),
+                (true, 3) => api.fmi3GetInt16(c, p_vr, n, p.cast(), n),
+                (true, 4) => api.fmi3GetUInt16(c, p_vr, n, p.cast(), n),
+                (true, 5) => api.fmi3GetUInt32(c, p_vr, n, p.cast(), n),
+                (true, 6) => api.fmi3GetUInt64(c, p_vr, n, p.cast(), n),
+                (true, 7) => api.fmi3GetString(c, p_vr, n, strs_out.as_mut_ptr(), n),
                 (true, _) => {
-                    (api.get_binary)(c, p_vr, n, sizes.as_mut_ptr(), bins_out.as_mut_ptr(), n)
+                    api.fmi3GetBinary(c, p_vr, n, sizes.as_mut_ptr(), bins_out.as_mut_ptr(), n)
                 }
-                (false, 0) => (api.set_float32)(c, p_vr, n, p.cast(), n),
-                (false, 1) => (api.set_int8)(c, p_vr, n, p.cast(), n),
-                (false, 2) => (api.set_uint8)(c, p_vr, n, p.cast(), n),
-                (false, 3) => (api.set_int16)(c, p_vr, n, p.cast(), n),
-                (false, 4) => (api.set_uint16)(c, p_vr, n, p.cast(), n),
-                (false, 5) => (api.set_uint32)(c, p_vr, n, p.cast(), n),
-                (false, 6) => (api.set_uint64)(c, p_vr, n, p.cast(), n),
-                (false, 7) => (api.set_string)(c, p_vr, n, strs.as_ptr(), n),
+                (false, 0) => api.fmi3SetFloat32(c, p_vr, n, p.cast(), n),
+                (false, 1) => api.fmi3SetInt8(c, p_vr, n, p.cast(), n),
+                (false, 2) => api.fmi3SetUInt8(c, p_vr, n, p.cast(), n),
+                (false, 3) => api.fmi3SetInt16(c, p_vr, n, p.cast(), n),
+                (false, 4) => api.fmi3SetUInt16(c, p_vr, n, p.cast(), n),
+                (false, 5) => api.fmi3SetUInt32(c, p_vr, n, p.cast(), n),
+                (false, 6) => api.fmi3SetUInt64(c, p_vr, n, p.cast(), n),
+                (false, 7) => api.fmi3SetString(c, p_vr, n, strs.as_ptr(), n),
                 (false, _) => {
                     sizes = [2, 2];
-                    (api.set_binary)(c, p_vr, n, sizes.as_ptr(), bins.as_ptr(), n)
+                    api.fmi3SetBinary(c, p_vr, n, sizes.as_ptr(), bins.as_ptr(), n)
                 }
             }
         });
@@ -471,9 +471,9 @@ impl Fuzzer3<'_> {
         let (api, c, cats) = (self.api, self.live[i].c, self.live[i].cats);
         let on = [c"logStatusError".as_ptr()];
         // SAFETY: live instance; one valid category name.
-        let logging = |x| unsafe { (api.set_debug_logging)(c, x, 1, on.as_ptr()) };
+        let logging = |x| unsafe { api.fmi3SetDebugLogging(c, x, 1, on.as_ptr()) };
         // SAFETY: live instance.
-        let terminate = || unsafe { (api.terminate)(c) };
+        let terminate = || unsafe { api.fmi3Terminate(c) };
         self.core.check_in_error(&self.live[i].sink, cats, "fmi3Terminate", logging, terminate);
         self.reset(Some(i));
     }
