@@ -158,14 +158,21 @@ unsafe extern "C" fn logger(
     category: fmi2String,
     message: fmi2String,
 ) {
-    if env.is_null() {
-        return;
+    // SAFETY: env is the componentEnvironment we passed.
+    if let Some(sink) = unsafe { sink(env) } {
+        // SAFETY: NUL-terminated strings from the FMU.
+        let (instance, category, raw) = unsafe { (text(instance), text(category), text(message)) };
+        sink.push_printf(instance, status, category, &raw);
     }
-    // SAFETY: env is the LogSink we passed as componentEnvironment; it outlives the instance.
-    let sink = unsafe { &*(env as *const LogSink) };
-    // SAFETY: NUL-terminated strings from the FMU.
-    let (instance, category, raw) = unsafe { (text(instance), text(category), text(message)) };
-    sink.push_printf(instance, status, category, &raw);
+}
+
+/// The sink an instance logs into: the environment given at instantiation (or none).
+///
+/// # Safety
+/// `env` is NULL or a [`LogSink`] that outlives the instance.
+pub(crate) unsafe fn sink<'a>(env: *mut c_void) -> Option<&'a LogSink> {
+    // SAFETY: the caller's contract.
+    unsafe { (env as *const LogSink).as_ref() }
 }
 
 unsafe extern "C" fn allocate_memory(n: usize, size: usize) -> *mut c_void {

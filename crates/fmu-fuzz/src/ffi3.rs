@@ -2,7 +2,7 @@
 //! with libloading from the same library as the FMI 2.0 [`crate::ffi::Api`], and the logger
 //! an importer gives to `fmi3Instantiate*` (its `instanceEnvironment` is a [`LogSink`]).
 
-use crate::ffi::{api, text, LogEntry, LogSink};
+use crate::ffi::{api, sink, text, LogEntry, LogSink};
 use fmi_sys::fmi3::*;
 
 /// fmi3Status values (fmi3PlatformTypes.h): fmu-support's codes, FMI 3.0 has no Pending.
@@ -52,19 +52,12 @@ unsafe extern "C" fn logger3(
     category: fmi3String,
     message: fmi3String,
 ) {
-    if env.is_null() {
-        return;
-    }
-    // SAFETY: env is the LogSink passed as instanceEnvironment; it outlives the instance.
-    let sink = unsafe { &*(env as *const LogSink) };
-    sink.push(LogEntry {
-        instance: String::new(),
-        status,
+    // SAFETY: env is the instanceEnvironment we passed.
+    if let Some(sink) = unsafe { sink(env) } {
         // SAFETY: NUL-terminated strings from the FMU.
-        category: unsafe { text(category) },
-        // SAFETY: as above.
-        message: unsafe { text(message) },
-    });
+        let (category, message) = unsafe { (text(category), text(message)) };
+        sink.push(LogEntry { instance: String::new(), status, category, message });
+    }
 }
 
 /// The logger to pass to fmi3Instantiate*, with the sink as its `instanceEnvironment`.

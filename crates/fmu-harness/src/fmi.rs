@@ -24,6 +24,25 @@ pub struct Var {
     pub float: bool,
 }
 
+impl Var {
+    fn new(name: &str, vr: u32, causality: &str, variability: &str, float: bool) -> Var {
+        let (name, causality, variability) = (name.into(), causality.into(), variability.into());
+        Var { name, vr, causality, variability, float }
+    }
+}
+
+impl From<&md::Variable> for Var {
+    fn from(v: &md::Variable) -> Var {
+        Var::new(&v.name, v.vr, &v.causality, &v.variability, v.ty == Ty::Real)
+    }
+}
+
+impl From<&md3::Variable> for Var {
+    fn from(v: &md3::Variable) -> Var {
+        Var::new(&v.name, v.vr, &v.causality, &v.variability, v.ty == "Float64")
+    }
+}
+
 type Component = *mut c_void;
 
 // --- FMI 2.0 ---
@@ -250,32 +269,10 @@ impl Unit {
         let fmi_version = md3::fmi_version(&xml).map_err(at)?;
         let (identifier, token, vars) = if fmi_version == "2.0" {
             let m = md::parse(&xml).map_err(at)?;
-            let vars = m
-                .vars
-                .iter()
-                .map(|v| Var {
-                    name: v.name.clone(),
-                    vr: v.vr,
-                    causality: v.causality.clone(),
-                    variability: v.variability.clone(),
-                    float: v.ty == Ty::Real,
-                })
-                .collect();
-            (m.model_identifier, m.guid, vars)
+            (m.model_identifier, m.guid, m.vars.iter().map(Var::from).collect())
         } else if fmi_version.starts_with("3.") {
             let m = md3::parse(&xml).map_err(at)?;
-            let vars = m
-                .vars
-                .iter()
-                .map(|v| Var {
-                    name: v.name.clone(),
-                    vr: v.vr,
-                    causality: v.causality.clone(),
-                    variability: v.variability.clone(),
-                    float: v.ty == "Float64",
-                })
-                .collect();
-            (m.model_identifier, m.instantiation_token, vars)
+            (m.model_identifier, m.instantiation_token, m.vars.iter().map(Var::from).collect())
         } else {
             return Err(at(format!("fmiVersion `{fmi_version}` is neither 2.0 nor 3.x")));
         };

@@ -82,22 +82,24 @@ pub struct ModelDescription {
     pub vars: Vec<Variable>,
 }
 
-impl ModelDescription {
-    /// The checked-in `modelDescription/<model>.xml` of one of this repo's five FMUs
-    /// (generated from the same tables as the binaries; `cargo xtask fmu` keeps them equal).
-    pub fn of(model: &str) -> Result<ModelDescription, String> {
-        let xml = match model {
-            "FtcController" => include_str!("../../../modelDescription/FtcController.xml"),
-            "SmcNdoController" => include_str!("../../../modelDescription/SmcNdoController.xml"),
-            "PidController" => include_str!("../../../modelDescription/PidController.xml"),
-            "QuadrotorPlant" => include_str!("../../../modelDescription/QuadrotorPlant.xml"),
-            "AttitudeReference" => {
-                include_str!("../../../modelDescription/AttitudeReference.xml")
+/// `ModelDescription::of` of one FMI version: `fmi3` picks the reader's XML, `suffix` ends
+/// the model's name in an error.
+macro_rules! of_checked_in {
+    ($fmi3:literal, $suffix:literal) => {
+        impl ModelDescription {
+            /// The checked-in `modelDescription/[fmi3/]<model>.xml` of one of this repo's five
+            /// FMUs (generated from the binaries' tables; `cargo xtask fmu` keeps them equal).
+            pub fn of(model: &str) -> Result<ModelDescription, String> {
+                let xml = $crate::md::checked_in(model, $fmi3)?;
+                parse(xml).map_err(|e| format!("{model}{}: {e}", $suffix))
             }
-            m => return Err(format!("unknown FMU `{m}`")),
-        };
-        parse(xml).map_err(|e| format!("{model}: {e}"))
-    }
+        }
+    };
+}
+pub(crate) use of_checked_in;
+of_checked_in!(false, "");
+
+impl ModelDescription {
     pub fn by_name(&self, name: &str) -> Option<&Variable> {
         self.vars.iter().find(|v| v.name == name)
     }
@@ -114,6 +116,30 @@ impl ModelDescription {
             .filter(|v| v.ty == ty || (ty == Ty::Integer && v.ty == Ty::Enumeration))
             .collect()
     }
+}
+
+/// The checked-in descriptions of the five FMUs: (model, FMI 2.0 XML, FMI 3.0 XML).
+macro_rules! checked_in {
+    ($($m:literal)*) => {
+        [$((
+            $m,
+            include_str!(concat!("../../../modelDescription/", $m, ".xml")),
+            include_str!(concat!("../../../modelDescription/fmi3/", $m, ".xml")),
+        )),*]
+    };
+}
+const CHECKED_IN: [(&str, &str, &str); 5] = checked_in!(
+    "FtcController" "SmcNdoController" "PidController" "QuadrotorPlant" "AttitudeReference"
+);
+
+/// The checked-in `modelDescription/[fmi3/]<model>.xml` (generated from the same tables as
+/// the binaries; `cargo xtask fmu` keeps them equal).
+pub(crate) fn checked_in(model: &str, fmi3: bool) -> Result<&'static str, String> {
+    let (_, x2, x3) = CHECKED_IN
+        .iter()
+        .find(|(m, _, _)| *m == model)
+        .ok_or_else(|| format!("unknown FMU `{model}`"))?;
+    Ok(if fmi3 { x3 } else { x2 })
 }
 
 /// An element's attributes (name, unescaped value) in document order.
@@ -156,6 +182,31 @@ pub fn attr<'a>(a: &'a [(String, String)], k: &str) -> Option<&'a str> {
     a.iter().find(|(n, _)| n == k).map(|(_, v)| v.as_str())
 }
 
+/// The attributes of the root `<fmiModelDescription>`.
+pub(crate) fn root(tags: &[(String, Attributes)]) -> Result<&Attributes, String> {
+    let root = tags.iter().find(|(n, _)| n == "fmiModelDescription");
+    root.map(|(_, a)| a).ok_or_else(|| "no <fmiModelDescription> element".into())
+}
+
+/// The attributes of `<CoSimulation>` and its modelIdentifier.
+pub(crate) fn co_simulation(
+    tags: &[(String, Attributes)],
+) -> Result<(&Attributes, String), String> {
+    let (_, cs) = tags
+        .iter()
+        .find(|(n, _)| n == "CoSimulation")
+        .ok_or("not a Co-Simulation FMU (no <CoSimulation>)")?;
+    Ok((cs, attr(cs, "modelIdentifier").ok_or("no modelIdentifier")?.to_string()))
+}
+
+/// A variable's name and value reference (`what`: the element, for the error).
+pub(crate) fn name_vr(a: &Attributes, what: &str) -> Result<(String, u32), String> {
+    let name = attr(a, "name").ok_or_else(|| format!("{what} without name"))?.to_string();
+    let vr = attr(a, "valueReference").ok_or_else(|| format!("`{name}` has no valueReference"))?;
+    let vr = vr.parse().map_err(|e| format!("valueReference `{vr}` of `{name}`: {e}"))?;
+    Ok((name, vr))
+}
+
 /// Start tags in document order: element name and attributes (also read by the FMI 3.0
 /// readers, [`crate::md3`] and fmu-fuzz's, which needs ranges and enumeration items).
 pub fn start_tags(xml: &str) -> Result<Vec<(String, Attributes)>, String> {
@@ -186,20 +237,13 @@ pub fn start_tags(xml: &str) -> Result<Vec<(String, Attributes)>, String> {
 
 pub fn parse(xml: &str) -> Result<ModelDescription, String> {
     let tags = start_tags(xml)?;
-    let (_, root) = tags
-        .iter()
-        .find(|(n, _)| n == "fmiModelDescription")
-        .ok_or("no <fmiModelDescription> element")?;
+    let root = root(&tags)?;
     if attr(root, "fmiVersion") != Some("2.0") {
         return Err("not an FMI 2.0 model description".into());
     }
     let guid = attr(root, "guid").ok_or("no guid")?.to_string();
     let model = attr(root, "modelName").unwrap_or_default().to_string();
-    let (_, cs) = tags
-        .iter()
-        .find(|(n, _)| n == "CoSimulation")
-        .ok_or("not a Co-Simulation FMU (no <CoSimulation>)")?;
-    let model_identifier = attr(cs, "modelIdentifier").ok_or("no modelIdentifier")?.to_string();
+    let (_, model_identifier) = co_simulation(&tags)?;
 
     let mut enum_items: HashMap<String, usize> = HashMap::new();
     let mut current_type: Option<&str> = None;
@@ -217,11 +261,7 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
             _ => {
                 let (Some(ty), Some(sv)) = (Ty::from_element(n), pending) else { continue };
                 pending = None;
-                let name = attr(sv, "name").ok_or("ScalarVariable without name")?.to_string();
-                let vr = attr(sv, "valueReference")
-                    .ok_or_else(|| format!("`{name}` has no valueReference"))?;
-                let vr: u32 =
-                    vr.parse().map_err(|e| format!("valueReference `{vr}` of `{name}`: {e}"))?;
+                let (name, vr) = name_vr(sv, "ScalarVariable")?;
                 let declared_type = attr(a, "declaredType").map(str::to_string);
                 let items = match (&declared_type, ty) {
                     (Some(d), Ty::Enumeration) => enum_items.get(d).copied().unwrap_or(0),

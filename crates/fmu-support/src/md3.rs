@@ -4,7 +4,7 @@
 //! element, start, min/max and (enumerations) item count. Same start-tag tokenizer as the
 //! 2.0 reader.
 
-use crate::md::{attr, start_tags};
+use crate::md::{attr, co_simulation, name_vr, root, start_tags};
 use std::collections::HashMap;
 
 /// The variable element names of FMI 3.0 (fmi3Variable.xsd).
@@ -67,52 +67,25 @@ pub struct ModelDescription {
     pub vars: Vec<Variable>,
 }
 
-impl ModelDescription {
-    /// The checked-in `modelDescription/fmi3/<model>.xml` of one of this repo's five FMUs.
-    pub fn of(model: &str) -> Result<ModelDescription, String> {
-        let xml = match model {
-            "FtcController" => include_str!("../../../modelDescription/fmi3/FtcController.xml"),
-            "SmcNdoController" => {
-                include_str!("../../../modelDescription/fmi3/SmcNdoController.xml")
-            }
-            "PidController" => include_str!("../../../modelDescription/fmi3/PidController.xml"),
-            "QuadrotorPlant" => include_str!("../../../modelDescription/fmi3/QuadrotorPlant.xml"),
-            "AttitudeReference" => {
-                include_str!("../../../modelDescription/fmi3/AttitudeReference.xml")
-            }
-            m => return Err(format!("unknown FMU `{m}`")),
-        };
-        parse(xml).map_err(|e| format!("{model} (FMI 3.0): {e}"))
-    }
-}
+crate::md::of_checked_in!(true, " (FMI 3.0)");
 
 /// The `fmiVersion` attribute of a model description (2.0 or 3.x), without parsing the rest.
 pub fn fmi_version(xml: &str) -> Result<String, String> {
     let tags = start_tags(xml)?;
-    let (_, root) = tags
-        .iter()
-        .find(|(n, _)| n == "fmiModelDescription")
-        .ok_or("no <fmiModelDescription> element")?;
+    let root = root(&tags)?;
     Ok(attr(root, "fmiVersion").ok_or("no fmiVersion attribute")?.to_string())
 }
 
 pub fn parse(xml: &str) -> Result<ModelDescription, String> {
     let tags = start_tags(xml)?;
-    let (_, root) = tags
-        .iter()
-        .find(|(n, _)| n == "fmiModelDescription")
-        .ok_or("no <fmiModelDescription> element")?;
+    let root = root(&tags)?;
     let fmi_version = attr(root, "fmiVersion").unwrap_or_default().to_string();
     if !fmi_version.starts_with("3.") {
         return Err(format!("not an FMI 3 model description (fmiVersion `{fmi_version}`)"));
     }
     let token = attr(root, "instantiationToken").ok_or("no instantiationToken")?.to_string();
     let model = attr(root, "modelName").unwrap_or_default().to_string();
-    let (_, cs) = tags
-        .iter()
-        .find(|(n, _)| n == "CoSimulation")
-        .ok_or("not a Co-Simulation FMU (no <CoSimulation>)")?;
-    let model_identifier = attr(cs, "modelIdentifier").ok_or("no modelIdentifier")?.to_string();
+    let (cs, model_identifier) = co_simulation(&tags)?;
     let has_event_mode = attr(cs, "hasEventMode") == Some("true");
     let scheduled_execution = tags.iter().any(|(n, _)| n == "ScheduledExecution");
     // Enumeration types (`<EnumerationType>` then its `<Item>`s) by name: their item counts.
@@ -141,10 +114,7 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
         if !TYPES.contains(&n.as_str()) {
             continue;
         }
-        let name = attr(a, "name").ok_or_else(|| format!("<{n}> without name"))?.to_string();
-        let vr =
-            attr(a, "valueReference").ok_or_else(|| format!("`{name}` has no valueReference"))?;
-        let vr: u32 = vr.parse().map_err(|e| format!("valueReference `{vr}` of `{name}`: {e}"))?;
+        let (name, vr) = name_vr(a, &format!("<{n}>"))?;
         let float = n == "Float32" || n == "Float64";
         let default_variability = if float { "continuous" } else { "discrete" };
         let declared_type = attr(a, "declaredType").map(str::to_string);
