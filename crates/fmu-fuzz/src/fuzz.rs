@@ -20,9 +20,10 @@
 
 use crate::ffi::{callbacks, status_name, Api, LogSink, ERROR, OK};
 use crate::md::{ModelDescription, Ty, Variable};
+use crate::mirror::{Drive, Fuzz, Live};
 pub use crate::shared::Report;
-use crate::shared::{Core, Instance, LogArgs, MAX_LIVE, V2};
-use crate::states::States;
+use crate::shared::{LogArgs, Version, WrongVersion, MAX_LIVE, V2};
+use crate::states::{FreeArm, FreeArm::*, StateFns, States};
 use crate::Rng;
 use fmi_sys::fmi2::*;
 use std::ffi::CString;
@@ -33,8 +34,9 @@ use std::ptr::null_mut;
 mod fmu_state;
 mod values;
 
+/// The FMI 2.0 Co-Simulation states.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum St {
+pub enum St {
     Instantiated,
     Init,
     StepComplete,
@@ -42,95 +44,40 @@ enum St {
     Error,
 }
 
-/// What the mirror knows about one instance (also what a saved FMU state holds).
-#[derive(Clone, Debug)]
-pub(crate) struct Snap {
-    st: St,
-    start: f64,
-    stop: Option<f64>,
-    time: f64,
-    last: f64,
-    /// A parameter was set since instantiation/reset: initialisation may be refused (the
-    /// combination is checked at fmi2ExitInitializationMode).
-    params_changed: bool,
-    /// Input values by position in the model's input list.
-    inputs: Vec<f64>,
-    /// Restored from a payload we corrupted: the state is unknown until reset.
-    tainted: bool,
-    /// Since initialisation every input stayed moderate and every step was short: the
-    /// model's state is tame, a short valid step must succeed.
-    calm: bool,
-}
+pub(crate) type Snap = crate::mirror::Snap<V2>;
+pub type Fuzzer<'a> = Fuzz<'a, V2>;
 
-impl Snap {
-    fn fresh(n_inputs: usize, starts: &[f64]) -> Snap {
-        let mut inputs = vec![0.0; n_inputs];
-        inputs.copy_from_slice(&starts[..n_inputs]);
-        Snap {
-            st: St::Instantiated,
-            start: 0.0,
-            stop: None,
-            time: 0.0,
-            last: 0.0,
-            params_changed: false,
-            inputs,
-            tainted: false,
-            calm: true,
-        }
+impl Version for V2 {
+    type Api = Api;
+    type Byte = fmi2Byte;
+    type St = St;
+    type SnapX = ();
+    type Iface = ();
+    type Extra<'a> = ();
+    const INSTANTIATED: St = St::Instantiated;
+    const STATE_NAMES: [&'static str; 6] = [
+        "fmi2GetFMUstate",
+        "fmi2SetFMUstate",
+        "fmi2FreeFMUstate",
+        "fmi2SerializedFMUstateSize",
+        "fmi2SerializeFMUstate",
+        "fmi2DeSerializeFMUstate",
+    ];
+    const FREE_ARMS: [FreeArm; 10] =
+        [NullPointer, NullHandle, NullHandle, Other, Own, Own, Own, Own, Own, Own];
+    const VALID_BLOBS: usize = 2;
+    const WRONG_VERSION: WrongVersion = WrongVersion::Pick;
+    fn status_name(s: fmi2Status) -> &'static str {
+        status_name(s)
     }
-    fn inputs_moderate(&self) -> bool {
-        self.inputs.iter().all(|x| x.abs() <= 2.0)
+    fn state_fns(api: &Api) -> StateFns<fmi2Byte> {
+        api.states
     }
-}
-
-struct Live {
-    c: fmi2Component,
-    sink: Box<LogSink>,
-    name: CString,
-    m: Snap,
-    cats: [bool; 7],
-    /// FMU states created through this instance (it owns them).
-    states: Vec<(fmi2FMUstate, Snap)>,
-}
-
-impl Instance for Live {
-    fn sink(&self) -> &LogSink {
-        &self.sink
+    fn empty_snap() -> Snap {
+        Snap::fresh(&[], ())
     }
-    fn tainted(&self) -> bool {
-        self.m.tainted
-    }
-    fn errors_logged(&self) -> bool {
-        self.cats[4] || self.cats[6]
-    }
-    fn log_name(&self) -> Option<String> {
-        Some(self.name.to_string_lossy().into_owned())
-    }
-    fn mirror(&self) -> String {
-        format!("{:?}", self.m)
-    }
-}
-
-pub struct Fuzzer<'a> {
-    api: &'a Api,
-    md: &'a ModelDescription,
-    core: Core<V2>,
-    live: Vec<Live>,
-    /// Serialized states and the mirror state they hold.
-    blobs: Vec<(Vec<u8>, Option<Snap>)>,
-    inputs: Vec<Variable>,
-    input_starts: Vec<f64>,
-    /// Per input: the lowest value the model's step accepts (the XML declares no min; the
-    /// step refuses a value below it with fmi2Error, after fmi2SetReal accepted it).
-    input_lows: Vec<f64>,
-}
-
-/// The lowest value of input `name` the step of `model` accepts: the plant's collective
-/// `thrust` (N) must be >= 0 (a negative one fails fmi2DoStep); other inputs: any finite.
-pub(crate) fn step_input_low(model: &str, name: &str) -> f64 {
-    match (model, name) {
-        ("QuadrotorPlant", "thrust") => 0.0,
-        _ => f64::NEG_INFINITY,
+    fn mirror(_: &(), m: &Snap) -> String {
+        format!("{m:?}")
     }
 }
 
@@ -182,55 +129,10 @@ pub(crate) fn param_value(rng: &mut Rng, v: &Variable) -> f64 {
 
 /// Run `calls` fuzzed calls against `api` (the library of the FMU described by `md`).
 pub fn run(api: &Api, md: &ModelDescription, seed: u64, calls: u64) -> Report {
-    let inputs: Vec<Variable> = md.vars.iter().filter(|v| v.is_input()).cloned().collect();
-    let input_starts = inputs.iter().map(|v| v.start_f64().unwrap_or(0.0)).collect();
-    let input_lows = inputs.iter().map(|v| step_input_low(&md.model, &v.name)).collect();
-    let mut f = Fuzzer {
-        api,
-        md,
-        core: Core::new(md.model.clone(), seed, calls),
-        live: Vec::new(),
-        blobs: Vec::new(),
-        inputs,
-        input_starts,
-        input_lows,
-    };
-    while f.core.report.calls < f.core.budget {
-        f.action();
-    }
-    f.teardown();
-    f.core.report
+    Fuzz::<V2>::new(api, md, md.model.clone(), seed, calls, ()).run()
 }
 
-impl<'a> Fuzzer<'a> {
-    /// Make one call and check its status against `allowed`. `inst` = index of the live
-    /// instance the call goes to (None: NULL component or no instance).
-    fn call(
-        &mut self,
-        name: &'static str,
-        inst: Option<usize>,
-        allowed: &[fmi2Status],
-        f: impl FnOnce() -> fmi2Status,
-    ) -> fmi2Status {
-        self.core.call(name, inst.map(|i| &self.live[i]), allowed, f)
-    }
-
-    fn pick_instance(&mut self) -> Option<usize> {
-        if self.live.is_empty() {
-            None
-        } else {
-            Some(self.core.rng.below(self.live.len()))
-        }
-    }
-
-    /// A component pointer: a live instance, or NULL 4 % of the time.
-    fn target(&mut self) -> (fmi2Component, Option<usize>) {
-        match self.pick_instance() {
-            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
-            _ => (null_mut(), None),
-        }
-    }
-
+impl Fuzzer<'_> {
     fn wild_real(&mut self) -> f64 {
         wild_real(&mut self.core.rng)
     }
@@ -238,7 +140,9 @@ impl<'a> Fuzzer<'a> {
     fn param_value(&mut self, v: &Variable) -> f64 {
         param_value(&mut self.core.rng, v)
     }
+}
 
+impl Drive for Fuzzer<'_> {
     // ------------------------------------------------------------------ actions
 
     fn action(&mut self) {
@@ -281,6 +185,14 @@ impl<'a> Fuzzer<'a> {
         }
     }
 
+    fn teardown(&mut self) {
+        let api = self.api;
+        // SAFETY: live instance, freed once.
+        self.free_all(api.states, |c| unsafe { api.fmi2FreeInstance(c) });
+    }
+}
+
+impl Fuzzer<'_> {
     fn platform(&mut self) {
         let api = self.api;
         // SAFETY: no arguments; returns a static string.
@@ -359,12 +271,10 @@ impl<'a> Fuzzer<'a> {
                 return;
             }
             self.core.report.instances += 1;
-            let mut cats = [false; 7];
-            for (i, x) in cats.iter_mut().enumerate() {
-                *x = logging != 0 || (2..=5).contains(&i);
-            }
-            let m = Snap::fresh(self.inputs.len(), &self.input_starts);
-            self.live.push(Live { c, sink, name, m, cats, states: Vec::new() });
+            let cats = Live::<V2>::categories(logging != 0);
+            let m = Snap::fresh(&self.input_starts, ());
+            let (name, logger, iface, states) = (Some(name), true, (), Vec::new());
+            self.live.push(Live { c, sink, name, logger, iface, m, cats, states });
         } else {
             if !c.is_null() {
                 self.core.fail(format!(
@@ -419,7 +329,7 @@ impl<'a> Fuzzer<'a> {
 
     fn set_debug_logging(&mut self) {
         let api = self.api;
-        let (c, inst) = self.target();
+        let (c, inst) = self.target_any();
         let a = LogArgs::draw(&mut self.core.rng);
         let want = if inst.is_some() && a.valid { OK } else { ERROR };
         // SAFETY: the array is NULL or holds n entries (each NULL or a C string).
@@ -527,10 +437,7 @@ impl<'a> Fuzzer<'a> {
 
     fn simple(&mut self, inst: Option<usize>, name: &'static str) {
         let api = self.api;
-        let (c, inst) = match inst {
-            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
-            _ => (null_mut(), None),
-        };
+        let (c, inst) = self.target(inst);
         // SAFETY: `c` is a live instance or NULL (refused).
         let f = |c| unsafe {
             match name {
@@ -573,15 +480,12 @@ impl<'a> Fuzzer<'a> {
 
     fn reset(&mut self, inst: Option<usize>) {
         let api = self.api;
-        let (c, inst) = match inst {
-            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
-            _ => (null_mut(), None),
-        };
+        let (c, inst) = self.target(inst);
         let want = if inst.is_some() { OK } else { ERROR };
         // SAFETY: live instance or NULL.
         let s = self.call("fmi2Reset", inst, &[want], || unsafe { api.fmi2Reset(c) });
         if let (Some(i), OK) = (inst, s) {
-            self.live[i].m = Snap::fresh(self.inputs.len(), &self.input_starts);
+            self.live[i].m = Snap::fresh(&self.input_starts, ());
         }
     }
 
@@ -664,10 +568,7 @@ impl<'a> Fuzzer<'a> {
 
     fn status_calls(&mut self, inst: Option<usize>) {
         let api = self.api;
-        let (c, inst) = match inst {
-            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
-            _ => (null_mut(), None),
-        };
+        let (c, inst) = self.target(inst);
         let st = inst.map(|i| self.live[i].m.st);
         let state_ok = matches!(st, Some(St::StepComplete | St::Terminated));
         let null = self.core.rng.chance(0.05);
@@ -745,7 +646,7 @@ impl<'a> Fuzzer<'a> {
 
     fn unsupported(&mut self) {
         let api = self.api;
-        let (c, inst) = self.target();
+        let (c, inst) = self.target_any();
         let mut buf = [0.0f64; 4];
         let mut b = [0 as fmi2Boolean; 2];
         let vr = [0u32, 1];
@@ -804,19 +705,6 @@ impl<'a> Fuzzer<'a> {
                     )
                 }),
             };
-        }
-    }
-
-    fn teardown(&mut self) {
-        let api = self.api;
-        for mut l in std::mem::take(&mut self.live) {
-            for (mut s, _) in std::mem::take(&mut l.states) {
-                // SAFETY: our live handle.
-                unsafe { api.fmi2FreeFMUstate(l.c, &mut s) };
-            }
-            // SAFETY: live instance, freed once.
-            unsafe { api.fmi2FreeInstance(l.c) };
-            self.core.account_logs(&l.sink);
         }
     }
 }

@@ -25,10 +25,11 @@
 
 use crate::ffi::{Api, LogSink};
 use crate::ffi3::{logger3_for, status_name3, Api3, ERROR3 as ERROR, FATAL3 as FATAL, OK3 as OK};
-use crate::fuzz::{param_value, step_input_low, wild_real, Report};
+use crate::fuzz::{param_value, wild_real, Report};
 use crate::md::{ModelDescription, Ty, Variable};
-use crate::shared::{Core, Instance, LogArgs, MAX_LIVE, V3};
-use crate::states::States;
+use crate::mirror::{Drive, Fuzz, Live};
+use crate::shared::{Instance, LogArgs, Version, WrongVersion, MAX_LIVE, V3};
+use crate::states::{FreeArm, FreeArm::*, Hooks, StateFns, States};
 use fmi_sys::fmi3::*;
 use std::ffi::CString;
 use std::os::raw::c_char;
@@ -55,7 +56,7 @@ pub enum Iface {
 /// The mirror's states: `Step` is the step mode (Co-Simulation) or the clock activation
 /// mode (Scheduled Execution).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum St {
+pub enum St {
     Instantiated,
     Init,
     Step,
@@ -67,20 +68,9 @@ enum St {
 const MASK_GET: [St; 5] = [St::Init, St::Step, St::Event, St::Terminated, St::Error];
 const MASK_SET: [St; 4] = [St::Instantiated, St::Init, St::Step, St::Event];
 
-/// What the mirror knows about one instance (also what a saved FMU state holds).
+/// What the FMI 3.0 mirror adds.
 #[derive(Clone, Debug)]
-pub(crate) struct Snap {
-    st: St,
-    start: f64,
-    stop: Option<f64>,
-    time: f64,
-    last: f64,
-    params_changed: bool,
-    inputs: Vec<f64>,
-    /// Restored from a payload we corrupted: unknown until reset.
-    tainted: bool,
-    /// Every input moderate and every step short since initialisation.
-    calm: bool,
+pub struct Clocked {
     /// fmi3SetClock activated the input clock in this event mode.
     clock_active: bool,
     /// The parameter `sample_time` (the clock's interval), NaN for a model without clock.
@@ -90,60 +80,15 @@ pub(crate) struct Snap {
     updates: u64,
 }
 
-impl Snap {
-    fn fresh(starts: &[f64], sample: f64) -> Snap {
-        Snap {
-            st: St::Instantiated,
-            start: 0.0,
-            stop: None,
-            time: 0.0,
-            last: 0.0,
-            params_changed: false,
-            inputs: starts.to_vec(),
-            tainted: false,
-            calm: true,
-            clock_active: false,
-            sample,
-            updates: 0,
-        }
-    }
-    fn inputs_moderate(&self) -> bool {
-        self.inputs.iter().all(|x| x.abs() <= 2.0)
-    }
-}
+pub(crate) type Snap = crate::mirror::Snap<V3>;
+pub type Fuzzer3<'a> = Fuzz<'a, V3>;
 
-struct Live {
-    c: fmi3Instance,
-    iface: Iface,
-    sink: Box<LogSink>,
-    /// Made with a logger (fmi3 allows none; then nothing is logged).
-    logger: bool,
-    m: Snap,
-    cats: [bool; 7],
-    /// FMU states made through this instance.
-    states: Vec<(fmi3FMUState, Snap)>,
-}
-
-impl Instance for Live {
-    fn sink(&self) -> &LogSink {
-        &self.sink
-    }
-    fn tainted(&self) -> bool {
-        self.m.tainted
-    }
-    fn errors_logged(&self) -> bool {
-        self.logger && (self.cats[4] || self.cats[6])
-    }
-    fn log_name(&self) -> Option<String> {
-        None
-    }
-    fn mirror(&self) -> String {
-        format!("{:?} {:?}", self.iface, self.m)
-    }
+fn fresh(starts: &[f64], sample: f64) -> Snap {
+    Snap::fresh(starts, Clocked { clock_active: false, sample, updates: 0 })
 }
 
 /// The FMI 2.0 instance of the same library (cross-version calls, FMI 2.0 states).
-struct Live2 {
+pub struct Live2 {
     c: fmi_sys::fmi2::fmi2Component,
     sink: Box<LogSink>,
     /// Initialised (StepComplete) at time `time`.
@@ -155,26 +100,52 @@ const MAX_STALE: usize = 8;
 /// Updates of the clocked partition after which a run is no longer certain to succeed.
 const TAME_UPDATES: u64 = 200;
 
-pub struct Fuzzer3<'a> {
+/// What the FMI 3.0 fuzzer adds: the FMI 2.0 side of the same library, the independent
+/// variable, the clock and its interval, the handles freed.
+pub struct Extra3<'a> {
     api2: &'a Api,
-    api: &'a Api3,
-    md: &'a ModelDescription,
     md2: &'a ModelDescription,
     time_vr: u32,
     clock_vr: Option<u32>,
-    core: Core<V3>,
-    live: Vec<Live>,
     live2: Option<Live2>,
-    /// Serialized states and the mirror state they hold (None: made by the FMI 2.0
-    /// instance, refused whatever its shape).
-    blobs: Vec<(Vec<u8>, Option<Snap>)>,
     /// Handles this run freed (their addresses may be given to a new state later).
     stale: Vec<fmi3FMUState>,
-    inputs: Vec<Variable>,
-    input_starts: Vec<f64>,
-    input_lows: Vec<f64>,
     sample_vr: Option<u32>,
     sample_start: f64,
+}
+
+impl Version for V3 {
+    type Api = Api3;
+    type Byte = fmi3Byte;
+    type St = St;
+    type SnapX = Clocked;
+    type Iface = Iface;
+    type Extra<'a> = Extra3<'a>;
+    const INSTANTIATED: St = St::Instantiated;
+    const STATE_NAMES: [&'static str; 6] = [
+        "fmi3GetFMUState",
+        "fmi3SetFMUState",
+        "fmi3FreeFMUState",
+        "fmi3SerializedFMUStateSize",
+        "fmi3SerializeFMUState",
+        "fmi3DeserializeFMUState",
+    ];
+    const FREE_ARMS: [FreeArm; 10] =
+        [NullPointer, NullHandle, Other, Foreign, Own, Own, Own, Own, Own, Own];
+    const VALID_BLOBS: usize = 3;
+    const WRONG_VERSION: WrongVersion = WrongVersion::Flip;
+    fn status_name(s: fmi3Status) -> &'static str {
+        status_name3(s)
+    }
+    fn state_fns(api: &Api3) -> StateFns<fmi3Byte> {
+        api.states
+    }
+    fn empty_snap() -> Snap {
+        fresh(&[], f64::NAN)
+    }
+    fn mirror(iface: &Iface, m: &Snap) -> String {
+        format!("{iface:?} {m:?}")
+    }
 }
 
 /// Run `calls` fuzzed FMI 3.0 calls against the library whose FMI 2.0 and FMI 3.0 tables
@@ -188,65 +159,22 @@ pub fn run3(
     calls: u64,
 ) -> Report {
     let md = &md3.md;
-    let inputs: Vec<Variable> = md.vars.iter().filter(|v| v.is_input()).cloned().collect();
-    let input_starts = inputs.iter().map(|v| v.start_f64().unwrap_or(0.0)).collect();
-    let input_lows = inputs.iter().map(|v| step_input_low(&md.model, &v.name)).collect();
     let sample = md3.clock_vr.and_then(|_| md.by_name("sample_time"));
-    let mut f = Fuzzer3 {
+    let x = Extra3 {
         api2,
-        api,
-        md,
         md2,
         time_vr: md3.time_vr,
         clock_vr: md3.clock_vr,
-        core: Core::new(format!("{} (FMI 3.0)", md.model), seed, calls),
-        live: Vec::new(),
         live2: None,
-        blobs: Vec::new(),
         stale: Vec::new(),
-        inputs,
-        input_starts,
-        input_lows,
         sample_vr: sample.map(|v| v.vr),
         sample_start: sample.and_then(|v| v.start_f64()).unwrap_or(f64::NAN),
     };
-    while f.core.report.calls < f.core.budget {
-        f.action();
-    }
-    f.teardown();
-    f.core.report
+    Fuzz::<V3>::new(api, md, format!("{} (FMI 3.0)", md.model), seed, calls, x).run()
 }
 
 impl Fuzzer3<'_> {
-    /// Make one call to FMI 3.0 instance `inst` (None: NULL or a handle that is not a live
-    /// FMI 3.0 instance) and check its status against `allowed`.
-    fn call(
-        &mut self,
-        name: &'static str,
-        inst: Option<usize>,
-        allowed: &[fmi3Status],
-        f: impl FnOnce() -> fmi3Status,
-    ) -> fmi3Status {
-        self.core.call(name, inst.map(|i| &self.live[i]), allowed, f)
-    }
-
-    fn pick_instance(&mut self) -> Option<usize> {
-        if self.live.is_empty() {
-            None
-        } else {
-            Some(self.core.rng.below(self.live.len()))
-        }
-    }
-
-    /// A live instance, or NULL 4 % of the time.
-    fn target(&mut self, inst: Option<usize>) -> (fmi3Instance, Option<usize>) {
-        match inst {
-            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
-            _ => (null_mut(), None),
-        }
-    }
-
-    /// As [`Self::target`], but never NULL for a sane call.
+    /// As [`Fuzz::target`], but never NULL for a sane call.
     fn target_or_live(&mut self, inst: Option<usize>, sane: bool) -> (fmi3Instance, Option<usize>) {
         match inst {
             Some(i) if sane => (self.live[i].c, Some(i)),
@@ -255,7 +183,7 @@ impl Fuzzer3<'_> {
     }
 
     fn clocked(&self) -> bool {
-        self.clock_vr.is_some()
+        self.x.clock_vr.is_some()
     }
 
     /// Is a model update from mirror state `m` certain to succeed?
@@ -266,9 +194,11 @@ impl Fuzzer3<'_> {
             && m.calm
             && m.inputs_moderate()
             && m.start.abs() <= 1e6
-            && m.updates <= TAME_UPDATES
+            && m.x.updates <= TAME_UPDATES
     }
+}
 
+impl Drive for Fuzzer3<'_> {
     // ------------------------------------------------------------------ actions
 
     fn action(&mut self) {
@@ -315,6 +245,15 @@ impl Fuzzer3<'_> {
         }
     }
 
+    fn teardown(&mut self) {
+        let api = self.api;
+        // SAFETY: live instance, freed once.
+        self.free_all(api.states, |c| unsafe { api.fmi3FreeInstance(c) });
+        self.free_fmi2();
+    }
+}
+
+impl Fuzzer3<'_> {
     fn version(&mut self) {
         let api = self.api;
         // SAFETY: no arguments; returns a static string.
@@ -334,7 +273,7 @@ impl Fuzzer3<'_> {
         self.core.next_name += 1;
         let name = CString::new(format!("fuzz3_{}", self.core.next_name)).unwrap_or_default();
         let token = CString::new(self.md.guid.clone()).unwrap_or_default();
-        let guid2 = CString::new(self.md2.guid.clone()).unwrap_or_default();
+        let guid2 = CString::new(self.x.md2.guid.clone()).unwrap_or_default();
         let full = self.live.len() >= MAX_LIVE;
         let kind = self.core.rng.below(20);
         // 0 valid; 1 valid without logger; 2.. one bad argument.
@@ -432,21 +371,11 @@ impl Fuzzer3<'_> {
             return;
         }
         self.core.report.instances += 1;
-        let mut cats = [false; 7];
-        for (i, x) in cats.iter_mut().enumerate() {
-            *x = logging || (2..=5).contains(&i);
-        }
-        let iface = iface.unwrap_or(Iface::Cs);
-        let m = Snap::fresh(&self.input_starts, self.sample_start);
-        self.live.push(Live {
-            c,
-            iface,
-            sink,
-            logger: logger.is_some(),
-            m,
-            cats,
-            states: Vec::new(),
-        });
+        let cats = Live::<V3>::categories(logging);
+        let (iface, logger, name, states) =
+            (iface.unwrap_or(Iface::Cs), logger.is_some(), None, vec![]);
+        let m = fresh(&self.input_starts, self.x.sample_start);
+        self.live.push(Live { c, sink, name, logger, iface, m, cats, states });
     }
 
     fn free_instance(&mut self) {
@@ -533,7 +462,7 @@ impl Fuzzer3<'_> {
         let m = &self.live[i].m;
         match (self.live[i].iface, m.st) {
             (Iface::Se, _) => self.activate(Some(i), true),
-            (Iface::CsEvent, St::Event) if m.clock_active => self.update_discrete_states(Some(i)),
+            (Iface::CsEvent, St::Event) if m.x.clock_active => self.update_discrete_states(Some(i)),
             (Iface::CsEvent, St::Event) if !sane && self.core.rng.chance(0.7) => {
                 self.set_clock(Some(i), true)
             }
@@ -624,12 +553,12 @@ impl Fuzzer3<'_> {
                     m.time = m.start;
                     m.last = m.start;
                     m.calm = m.inputs_moderate();
-                    m.updates = 0;
+                    m.x.updates = 0;
                 }
                 "fmi3EnterEventMode" => m.st = St::Event,
                 "fmi3EnterStepMode" => {
                     m.st = St::Step;
-                    m.clock_active = false;
+                    m.x.clock_active = false;
                 }
                 _ => m.st = St::Terminated,
             }
@@ -643,7 +572,7 @@ impl Fuzzer3<'_> {
         // SAFETY: live instance or NULL.
         let s = self.call("fmi3Reset", inst, &[want], || unsafe { api.fmi3Reset(c) });
         if let (Some(i), OK) = (inst, s) {
-            self.live[i].m = Snap::fresh(&self.input_starts, self.sample_start);
+            self.live[i].m = fresh(&self.input_starts, self.x.sample_start);
         }
     }
 
@@ -665,7 +594,7 @@ impl Fuzzer3<'_> {
         let (m, iface) = (self.live[i].m.clone(), self.live[i].iface);
         let (t, h) = if sane || self.core.rng.chance(0.6) {
             let h = if iface == Iface::CsEvent && self.core.rng.chance(0.5) {
-                m.sample
+                m.x.sample
             } else {
                 *self.core.rng.pick(&[0.001, 0.001, 0.002, 0.0005, 0.01])
             };
@@ -742,7 +671,7 @@ impl Fuzzer3<'_> {
     fn activate(&mut self, inst: Option<usize>, sane: bool) {
         let api = self.api;
         let (c, inst) = self.target_or_live(inst, sane);
-        let clock = self.clock_vr.unwrap_or(self.time_vr + 1);
+        let clock = self.x.clock_vr.unwrap_or(self.x.time_vr + 1);
         let Some(i) = inst else {
             // SAFETY: NULL is refused.
             self.call("fmi3ActivateModelPartition", None, &[ERROR], || unsafe {
@@ -754,13 +683,13 @@ impl Fuzzer3<'_> {
         let vr = if sane || self.core.rng.chance(0.85) {
             clock
         } else {
-            *self.core.rng.pick(&[0, self.time_vr, u32::MAX, clock + 1])
+            *self.core.rng.pick(&[0, self.x.time_vr, u32::MAX, clock + 1])
         };
         let at = if sane || self.core.rng.chance(0.6) {
             if self.core.rng.chance(0.1) {
                 m.time
             } else {
-                m.time + if m.sample.is_finite() { m.sample } else { 0.001 }
+                m.time + if m.x.sample.is_finite() { m.x.sample } else { 0.001 }
             }
         } else {
             match self.core.rng.below(5) {
@@ -774,7 +703,7 @@ impl Fuzzer3<'_> {
         let eps = 1e-9 * m.time.abs().max(1.0);
         let arg_ok = iface == Iface::Se
             && m.st == St::Step
-            && Some(vr) == self.clock_vr
+            && Some(vr) == self.x.clock_vr
             && at.is_finite()
             && at >= m.time - eps
             && m.stop.is_none_or(|stop| at <= stop + eps);
@@ -797,7 +726,7 @@ impl Fuzzer3<'_> {
         m.time = at;
         if s == OK {
             m.last = at;
-            m.updates += 1;
+            m.x.updates += 1;
         } else {
             self.core.report.model_step_errors += 1;
             m.st = St::Error;
@@ -808,7 +737,7 @@ impl Fuzzer3<'_> {
     fn set_clock(&mut self, inst: Option<usize>, sane: bool) {
         let api = self.api;
         let (c, inst) = self.target_or_live(inst, sane);
-        let clock = self.clock_vr.unwrap_or(self.time_vr + 1);
+        let clock = self.x.clock_vr.unwrap_or(self.x.time_vr + 1);
         let n = if sane { 1 } else { self.core.rng.below(3) };
         let mut vr = vec![clock; n];
         let mut vals = vec![true; n];
@@ -816,7 +745,7 @@ impl Fuzzer3<'_> {
         if !sane && n > 0 && self.core.rng.chance(0.3) {
             let k = self.core.rng.below(n);
             if self.core.rng.chance(0.5) {
-                vr[k] = *self.core.rng.pick(&[0, self.time_vr, u32::MAX, clock + 1]);
+                vr[k] = *self.core.rng.pick(&[0, self.x.time_vr, u32::MAX, clock + 1]);
             } else {
                 vals[k] = false;
             }
@@ -835,7 +764,7 @@ impl Fuzzer3<'_> {
             api.fmi3SetClock(c, p_vr, n, p_v)
         });
         if let (Some(i), OK, true) = (inst, s, n > 0) {
-            self.live[i].m.clock_active = true;
+            self.live[i].m.x.clock_active = true;
         }
     }
 
@@ -848,7 +777,7 @@ impl Fuzzer3<'_> {
         let null_out = self.core.rng.chance(0.03);
         let p_next: *mut f64 = if null_out { null_mut() } else { &mut next };
         let legal = inst.is_some_and(|i| self.live[i].m.st == St::Event) && !null_out;
-        let active = inst.is_some_and(|i| self.live[i].m.clock_active);
+        let active = inst.is_some_and(|i| self.live[i].m.x.clock_active);
         let allowed: &[fmi3Status] = match inst {
             Some(i) if legal && (!active || self.tame(&self.live[i].m)) => &[OK],
             Some(_) if legal => &[OK, ERROR],
@@ -864,10 +793,10 @@ impl Fuzzer3<'_> {
             return;
         }
         let m = &mut self.live[i].m;
-        m.clock_active = false;
+        m.x.clock_active = false;
         if s == OK {
             if active {
-                m.updates += 1;
+                m.x.updates += 1;
                 m.last = m.time;
             }
             if flags.iter().any(|f| *f) || next != 0.0 {
@@ -883,12 +812,12 @@ impl Fuzzer3<'_> {
     fn clock_timing(&mut self, inst: Option<usize>) {
         let api = self.api;
         let (c, inst) = self.target(inst);
-        let clock = self.clock_vr.unwrap_or(self.time_vr + 1);
+        let clock = self.x.clock_vr.unwrap_or(self.x.time_vr + 1);
         let n = self.core.rng.below(3);
         let mut vr = vec![clock; n];
         let mut bad = n > 0 && !self.clocked();
         if n > 0 && self.core.rng.chance(0.15) {
-            vr[self.core.rng.below(n)] = *self.core.rng.pick(&[0, self.time_vr, u32::MAX]);
+            vr[self.core.rng.below(n)] = *self.core.rng.pick(&[0, self.x.time_vr, u32::MAX]);
             bad = true;
         }
         let null_arr = n > 0 && self.core.rng.chance(0.05);
@@ -924,7 +853,7 @@ impl Fuzzer3<'_> {
                 };
                 let tainted = m.as_ref().is_some_and(|m| m.tainted);
                 if s == OK && !tainted {
-                    let want = if shift { 0.0 } else { m.map_or(f64::NAN, |m| m.sample) };
+                    let want = if shift { 0.0 } else { m.map_or(f64::NAN, |m| m.x.sample) };
                     if out.iter().any(|x| x.to_bits() != want.to_bits())
                         || (!shift && q.iter().any(|x| *x != 2))
                     {
@@ -948,19 +877,5 @@ impl Fuzzer3<'_> {
                 });
             }
         }
-    }
-
-    fn teardown(&mut self) {
-        let api = self.api;
-        for mut l in std::mem::take(&mut self.live) {
-            for (mut s, _) in std::mem::take(&mut l.states) {
-                // SAFETY: our live handle.
-                unsafe { api.fmi3FreeFMUState(l.c, &mut s) };
-            }
-            // SAFETY: live instance, freed once.
-            unsafe { api.fmi3FreeInstance(l.c) };
-            self.core.account_logs(&l.sink);
-        }
-        self.free_fmi2();
     }
 }

@@ -23,10 +23,11 @@ pub mod shared;
 pub use fmu_support::md;
 pub mod fuzz;
 pub mod fuzz3;
+pub mod mirror;
 pub mod params;
 pub mod sim;
 pub mod soak;
-pub(crate) mod states;
+pub mod states;
 pub mod threads;
 
 /// splitmix64: a small, reproducible generator (the seed is the whole state).

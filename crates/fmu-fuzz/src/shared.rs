@@ -6,8 +6,10 @@
 
 use crate::ffi::LogSink;
 use crate::md::{Ty, Variable};
+use crate::mirror::Snap;
+use crate::states::{FreeArm, StateFns};
 use crate::Rng;
-use fmu_support::status::{status_name, status_name3, Status, ERROR, FATAL, OK};
+use fmu_support::status::{Status, ERROR, FATAL, OK};
 use std::collections::BTreeMap;
 use std::ffi::CString;
 use std::marker::PhantomData;
@@ -15,27 +17,40 @@ use std::os::raw::c_char;
 use std::ptr::null;
 use std::sync::atomic::Ordering;
 
-/// The FMI version a fuzzer drives: how its statuses are named.
-pub trait Version {
+/// The FMI version a fuzzer drives: its functions, how its statuses are named, the states
+/// of its mirror and what its mirror, instances and fuzzer add to what both versions keep
+/// ([`crate::mirror`]), and how its FMU states are named and varied ([`crate::states`]).
+pub trait Version: Sized + Clone + std::fmt::Debug {
+    type Api;
+    /// `fmi2Byte` or `fmi3Byte`.
+    type Byte;
+    type St: Copy + std::fmt::Debug + PartialEq;
+    type SnapX: Clone + std::fmt::Debug;
+    type Iface: Copy + std::fmt::Debug;
+    type Extra<'a>;
+    const INSTANTIATED: Self::St;
+    /// fmiXGetFMUState, SetFMUState, FreeFMUState, SerializedFMUStateSize,
+    /// SerializeFMUState, DeserializeFMUState.
+    const STATE_NAMES: [&'static str; 6];
+    /// fmiXFreeFMUState: what a draw of 0..10 frees.
+    const FREE_ARMS: [FreeArm; 10];
+    /// How many of the nine blob variants keep a serialized state as it is.
+    const VALID_BLOBS: usize;
+    const WRONG_VERSION: WrongVersion;
     fn status_name(s: Status) -> &'static str;
+    fn state_fns(api: &Self::Api) -> StateFns<Self::Byte>;
+    /// The placeholder mirror of a state no instance of ours made.
+    fn empty_snap() -> Snap<Self>;
+    /// The mirror's view of an instance, for a failure message.
+    fn mirror(iface: &Self::Iface, m: &Snap<Self>) -> String;
 }
 
-/// FMI 2.0.
+/// FMI 2.0 (implemented in [`crate::fuzz`]).
+#[derive(Clone, Debug)]
 pub struct V2;
-/// FMI 3.0.
+/// FMI 3.0 (implemented in [`crate::fuzz3`]).
+#[derive(Clone, Debug)]
 pub struct V3;
-
-impl Version for V2 {
-    fn status_name(s: Status) -> &'static str {
-        status_name(s)
-    }
-}
-
-impl Version for V3 {
-    fn status_name(s: Status) -> &'static str {
-        status_name3(s)
-    }
-}
 
 pub const MAX_LIVE: usize = 3;
 pub const MAX_STATES: usize = 6;

@@ -6,6 +6,7 @@
 //! garbage; into new or reused handles; NULL data and out-pointers). What FMI 3.0 adds
 //! (freed, made-up and FMI 2.0 handles, the event mode) comes in through the hooks.
 
+use crate::mirror::{Fuzz, Snap};
 use crate::shared::{blob_variant, Core, Version, WrongVersion, MAX_STATES};
 use fmu_support::status::{Status, ERROR, OK};
 use std::ffi::c_void;
@@ -383,79 +384,83 @@ pub(crate) trait States {
     fn is_tainted(s: &Self::Snap) -> bool;
 }
 
-/// `impl States` for a fuzzer with fields `core`, `api`, `live` (each with `c`, `m`,
-/// `states`) and `blobs`, and methods `foreign`, `keep_found_state`, `may_restore` and
-/// `forget_handle` (the hooks): the version, its byte type, function names, free arms, blob
-/// variants and the placeholder mirror.
-macro_rules! impl_states {
-    ($fuzzer:ident, $v:ident, $byte:ty, $names:expr, $free:expr, $valid:expr, $wrong:expr,
-     empty: $empty:expr) => {
-        impl $crate::states::States for $fuzzer<'_> {
-            type V = $v;
-            type Snap = Snap;
-            type Byte = $byte;
-            const NAMES: [&'static str; 6] = $names;
-            const FREE_ARMS: [$crate::states::FreeArm; 10] = $free;
-            const VALID_BLOBS: usize = $valid;
-            const WRONG_VERSION: $crate::shared::WrongVersion = $wrong;
-            fn core(&mut self) -> &mut $crate::shared::Core<$v> {
-                &mut self.core
-            }
-            fn fns(&self) -> $crate::states::StateFns<$byte> {
-                self.api.states
-            }
-            fn live_len(&self) -> usize {
-                self.live.len()
-            }
-            fn instance(&self, i: usize) -> $crate::states::Handle {
-                self.live[i].c
-            }
-            fn mirror(&self, i: usize) -> Snap {
-                self.live[i].m.clone()
-            }
-            fn mirror_mut(&mut self, i: usize) -> &mut Snap {
-                &mut self.live[i].m
-            }
-            fn states(&mut self, i: usize) -> &mut Vec<($crate::states::Handle, Snap)> {
-                &mut self.live[i].states
-            }
-            fn blobs(
-                &mut self,
-            ) -> (&mut $crate::shared::Core<$v>, &mut Vec<(Vec<u8>, Option<Snap>)>) {
-                (&mut self.core, &mut self.blobs)
-            }
-            fn checked(
-                &mut self,
-                name: &'static str,
-                inst: Option<usize>,
-                allowed: &[fmu_support::status::Status],
-                f: impl FnOnce() -> fmu_support::status::Status,
-            ) -> fmu_support::status::Status {
-                self.call(name, inst, allowed, f)
-            }
-            fn foreign_handle(&mut self) -> ($crate::states::Handle, &'static str) {
-                self.foreign()
-            }
-            fn keep_found(&mut self) -> bool {
-                self.keep_found_state()
-            }
-            fn restorable(&self, i: usize, snap: &Snap) -> bool {
-                self.may_restore(i, snap)
-            }
-            fn forget(&mut self, h: $crate::states::Handle) {
-                self.forget_handle(h)
-            }
-            fn taint(mut s: Snap) -> Snap {
-                s.tainted = true;
-                s
-            }
-            fn empty_snap(&self) -> Snap {
-                $empty
-            }
-            fn is_tainted(s: &Snap) -> bool {
-                s.tainted
-            }
-        }
-    };
+/// What a version adds to the shared flows.
+pub(crate) trait Hooks {
+    type V: Version;
+    /// A handle no instance owns, and what it is (the FMU refuses it everywhere).
+    fn foreign(&mut self) -> (Handle, &'static str);
+    /// Use the state found for fmiXSetFMUState (else a foreign handle).
+    fn keep_found_state(&mut self) -> bool;
+    /// May state `snap` be restored into instance `i`?
+    fn may_restore(&self, i: usize, snap: &Snap<Self::V>) -> bool;
+    /// A handle this run freed.
+    fn forget_handle(&mut self, h: Handle);
 }
-pub(crate) use impl_states;
+
+impl<'a, V: Version> States for Fuzz<'a, V>
+where
+    Fuzz<'a, V>: Hooks<V = V>,
+{
+    type V = V;
+    type Snap = Snap<V>;
+    type Byte = V::Byte;
+    const NAMES: [&'static str; 6] = V::STATE_NAMES;
+    const FREE_ARMS: [FreeArm; 10] = V::FREE_ARMS;
+    const VALID_BLOBS: usize = V::VALID_BLOBS;
+    const WRONG_VERSION: WrongVersion = V::WRONG_VERSION;
+    fn core(&mut self) -> &mut Core<V> {
+        &mut self.core
+    }
+    fn fns(&self) -> StateFns<V::Byte> {
+        V::state_fns(self.api)
+    }
+    fn live_len(&self) -> usize {
+        self.live.len()
+    }
+    fn instance(&self, i: usize) -> Handle {
+        self.live[i].c
+    }
+    fn mirror(&self, i: usize) -> Snap<V> {
+        self.live[i].m.clone()
+    }
+    fn mirror_mut(&mut self, i: usize) -> &mut Snap<V> {
+        &mut self.live[i].m
+    }
+    fn states(&mut self, i: usize) -> &mut Vec<(Handle, Snap<V>)> {
+        &mut self.live[i].states
+    }
+    fn blobs(&mut self) -> (&mut Core<V>, &mut Vec<(Vec<u8>, Option<Snap<V>>)>) {
+        (&mut self.core, &mut self.blobs)
+    }
+    fn checked(
+        &mut self,
+        name: &'static str,
+        inst: Option<usize>,
+        allowed: &[Status],
+        f: impl FnOnce() -> Status,
+    ) -> Status {
+        self.call(name, inst, allowed, f)
+    }
+    fn foreign_handle(&mut self) -> (Handle, &'static str) {
+        self.foreign()
+    }
+    fn keep_found(&mut self) -> bool {
+        self.keep_found_state()
+    }
+    fn restorable(&self, i: usize, snap: &Snap<V>) -> bool {
+        self.may_restore(i, snap)
+    }
+    fn forget(&mut self, h: Handle) {
+        self.forget_handle(h)
+    }
+    fn taint(mut s: Snap<V>) -> Snap<V> {
+        s.tainted = true;
+        s
+    }
+    fn empty_snap(&self) -> Snap<V> {
+        V::empty_snap()
+    }
+    fn is_tainted(s: &Snap<V>) -> bool {
+        s.tainted
+    }
+}

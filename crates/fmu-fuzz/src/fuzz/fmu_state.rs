@@ -2,14 +2,12 @@
 //! and deserialize, with blobs that are valid, truncated, bit-flipped or re-sealed wrong.
 
 use super::*;
-use crate::shared::{WrongVersion, V2};
-use crate::states::{impl_states, FreeArm::*, Handle};
+use crate::states::{Handle, Hooks};
 
-impl Fuzzer<'_> {
-    // ------------------------------------------------------------------ FMU states
-
-    /// The FMI 2.0 hooks of the shared state flows: no foreign handles (NULL is refused),
-    /// every state restorable, nothing kept of freed handles.
+/// The FMI 2.0 hooks of the shared state flows: no foreign handles (NULL is refused), every
+/// state restorable, nothing kept of freed handles.
+impl Hooks for Fuzzer<'_> {
+    type V = V2;
     fn foreign(&mut self) -> (Handle, &'static str) {
         (null_mut(), "NULL")
     }
@@ -20,7 +18,9 @@ impl Fuzzer<'_> {
         true
     }
     fn forget_handle(&mut self, _h: Handle) {}
+}
 
+impl Fuzzer<'_> {
     /// A non-finite value read from an instance restored from a corrupt payload: allowed
     /// only in the Error state (a state saved after a failed step). Ask the FMU which
     /// state it is in: fmi2Terminate is refused with a message naming the state unless the
@@ -39,21 +39,3 @@ impl Fuzzer<'_> {
         self.reset(Some(i));
     }
 }
-
-impl_states!(
-    Fuzzer,
-    V2,
-    fmi2Byte,
-    [
-        "fmi2GetFMUstate",
-        "fmi2SetFMUstate",
-        "fmi2FreeFMUstate",
-        "fmi2SerializedFMUstateSize",
-        "fmi2SerializeFMUstate",
-        "fmi2DeSerializeFMUstate",
-    ],
-    [NullPointer, NullHandle, NullHandle, Other, Own, Own, Own, Own, Own, Own],
-    2,
-    WrongVersion::Pick,
-    empty: Snap::fresh(0, &[])
-);

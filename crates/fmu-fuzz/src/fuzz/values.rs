@@ -37,10 +37,7 @@ impl Fuzzer<'_> {
 
     pub(super) fn get_values(&mut self, inst: Option<usize>) {
         let api = self.api;
-        let (c, inst) = match inst {
-            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
-            _ => (null_mut(), None),
-        };
+        let (c, inst) = self.target(inst);
         let ty = *self.core.rng.pick(&[Ty::Real, Ty::Real, Ty::Real, Ty::Integer, Ty::Boolean]);
         let string = self.core.rng.chance(0.05);
         let pool: Vec<u32> = self.md.of_type(ty).iter().map(|v| v.vr).collect();
@@ -114,40 +111,20 @@ impl Fuzzer<'_> {
     pub(super) fn check_outputs(&mut self, i: usize) {
         let api = self.api;
         let c = self.live[i].c;
-        let vr: Vec<u32> = self
-            .md
-            .vars
-            .iter()
-            .filter(|v| v.ty == Ty::Real && v.causality == "output")
-            .map(|v| v.vr)
-            .collect();
+        let vr = self.output_vrs();
         let mut out = vec![0.0; vr.len()];
         // SAFETY: arrays of vr.len().
         let s = self.call("fmi2GetReal", Some(i), &[OK], || unsafe {
             api.fmi2GetReal(c, vr.as_ptr(), vr.len(), out.as_mut_ptr())
         });
-        if s == OK && self.live[i].m.tainted {
-            if out.iter().any(|x| !x.is_finite()) {
-                self.tainted_nonfinite(Some(i));
-            }
-        } else if s == OK {
-            if let Some(k) = out.iter().position(|x| !x.is_finite()) {
-                let name = self.md.vars[vr[k] as usize].name.clone();
-                let m = format!("{:?}", self.live[i].m);
-                self.core.fail(format!(
-                    "after a successful fmi2DoStep `{name}` = {}; mirror {m}",
-                    out[k]
-                ));
-            }
+        if s == OK {
+            self.finite_outputs(i, &vr, &out, "fmi2DoStep", |f| f.tainted_nonfinite(Some(i)));
         }
     }
 
     pub(super) fn set_reals(&mut self, inst: Option<usize>, params: bool) {
         let api = self.api;
-        let (c, inst) = match inst {
-            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
-            _ => (null_mut(), None),
-        };
+        let (c, inst) = self.target(inst);
         let pool: Vec<Variable> = self
             .md
             .vars
@@ -219,17 +196,7 @@ impl Fuzzer<'_> {
             api.fmi2SetReal(c, vr.as_ptr(), vr.len(), pv)
         });
         if let (Some(i), OK) = (inst, s) {
-            for (r, x) in vr.iter().zip(&vals) {
-                if let Some(k) = self.inputs.iter().position(|v| v.vr == *r) {
-                    self.live[i].m.inputs[k] = *x;
-                    if x.abs() > 2.0 {
-                        self.live[i].m.calm = false;
-                    }
-                }
-                if self.md.vars.get(*r as usize).is_some_and(|v| v.is_parameter()) {
-                    self.live[i].m.params_changed = true;
-                }
-            }
+            self.after_set(i, &vr, &vals);
         }
     }
 
@@ -242,10 +209,7 @@ impl Fuzzer<'_> {
 
     pub(super) fn set_int_bool_string(&mut self, inst: Option<usize>) {
         let api = self.api;
-        let (c, inst) = match inst {
-            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
-            _ => (null_mut(), None),
-        };
+        let (c, inst) = self.target(inst);
         let st = inst.map(|i| self.live[i].m.st);
         let state_ok = matches!(st, Some(St::Instantiated | St::Init | St::StepComplete));
         match self.core.rng.below(3) {

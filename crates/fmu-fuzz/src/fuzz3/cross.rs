@@ -26,13 +26,13 @@ impl Fuzzer3<'_> {
 
     /// The FMI 2.0 instance of this library, made and initialised on first use.
     fn fmi2_instance(&mut self) -> Option<fmi2Component> {
-        if let Some(l) = &self.live2 {
+        if let Some(l) = &self.x.live2 {
             return Some(l.c);
         }
-        let api = self.api2;
+        let api = self.x.api2;
         let sink = LogSink::new(16);
         let cb = callbacks(&sink);
-        let guid = CString::new(self.md2.guid.clone()).unwrap_or_default();
+        let guid = CString::new(self.x.md2.guid.clone()).unwrap_or_default();
         // SAFETY: valid strings and callbacks; `sink` is kept with the instance.
         let c = unsafe {
             api.fmi2Instantiate(
@@ -68,13 +68,13 @@ impl Fuzzer3<'_> {
         {
             self.call2(name, OK2, s, &sink.take());
         }
-        self.live2 = Some(Live2 { c, sink, time: Some(0.0), states: Vec::new() });
+        self.x.live2 = Some(Live2 { c, sink, time: Some(0.0), states: Vec::new() });
         Some(c)
     }
 
     pub(super) fn free_fmi2(&mut self) {
-        let api = self.api2;
-        if let Some(mut l) = self.live2.take() {
+        let api = self.x.api2;
+        if let Some(mut l) = self.x.live2.take() {
             for mut s in std::mem::take(&mut l.states) {
                 // SAFETY: the FMI 2.0 instance's own handle.
                 unsafe { api.fmi2FreeFMUstate(l.c, &mut s) };
@@ -96,7 +96,7 @@ impl Fuzzer3<'_> {
         let mut t = 0.0;
         let mut s3: fmi3FMUState = null_mut();
         let mut q = [0 as fmi3IntervalQualifier];
-        let clock = [self.clock_vr.unwrap_or(0)];
+        let clock = [self.x.clock_vr.unwrap_or(0)];
         let k = self.core.rng.below(14);
         let names = [
             "fmi3GetFloat64",
@@ -114,7 +114,7 @@ impl Fuzzer3<'_> {
             "fmi3GetIntervalDecimal",
             "fmi3SetDebugLogging",
         ];
-        if let Some(l) = &self.live2 {
+        if let Some(l) = &self.x.live2 {
             l.sink.clear();
         }
         // SAFETY: an FMI 2.0 instance of this library, which every fmi3 function refuses
@@ -141,7 +141,7 @@ impl Fuzzer3<'_> {
                 _ => api.fmi3SetDebugLogging(c, true, 0, null()),
             }
         };
-        let logs = self.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
+        let logs = self.x.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
         self.core.count(names[k], status_name3(s));
         let named = logs.iter().any(|e| e.status == ERROR && e.message.contains("fmi2Instantiate"));
         if s != ERROR || !named {
@@ -155,7 +155,7 @@ impl Fuzzer3<'_> {
 
     /// An FMI 2.0 call with FMI 3.0 instance `i`: refused; the FMI 3.0 mirror is unchanged.
     fn fmi2_call_on_fmi3(&mut self, i: usize) {
-        let api = self.api2;
+        let api = self.x.api2;
         let c = self.live[i].c as fmi2Component;
         let vr = [0u32];
         let mut x = [0.0f64];
@@ -208,17 +208,17 @@ impl Fuzzer3<'_> {
             0 | 1 => self.fmi3_call_on_fmi2(c2),
             2 => {
                 // fmi3FreeInstance leaves an FMI 2.0 instance alone (and says so).
-                if let Some(l) = &self.live2 {
+                if let Some(l) = &self.x.live2 {
                     l.sink.clear();
                 }
                 // SAFETY: an FMI 2.0 instance, refused by fmi3FreeInstance.
                 unsafe { self.api.fmi3FreeInstance(c2 as fmi3Instance) };
                 self.core.count("fmi3FreeInstance", "void");
-                let logs = self.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
+                let logs = self.x.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
                 let vr = [0u32];
                 let mut x = [0.0f64];
                 // SAFETY: the FMI 2.0 instance, still live when fmi3FreeInstance refused it.
-                let s = unsafe { self.api2.fmi2GetReal(c2, vr.as_ptr(), 1, x.as_mut_ptr()) };
+                let s = unsafe { self.x.api2.fmi2GetReal(c2, vr.as_ptr(), 1, x.as_mut_ptr()) };
                 self.call2("fmi2GetReal", OK2, s, &logs);
                 if !logs.iter().any(|e| e.message.contains("fmi2Instantiate")) {
                     self.core.fail(format!("fmi3FreeInstance of an FMI 2.0 instance: {logs:?}"));
@@ -243,7 +243,7 @@ impl Fuzzer3<'_> {
         let c = self.live[i].c;
         self.live[i].sink.clear();
         // SAFETY: an FMI 3.0 instance of this library.
-        unsafe { self.api2.fmi2FreeInstance(c as fmi2Component) };
+        unsafe { self.x.api2.fmi2FreeInstance(c as fmi2Component) };
         self.core.count("fmi2FreeInstance", "void");
         let logs = self.live[i].sink.take();
         if !logs.iter().any(|e| e.status == ERROR && e.message.contains("fmi3Instantiate")) {
@@ -260,14 +260,14 @@ impl Fuzzer3<'_> {
 
     /// Save, serialize and keep a state of the FMI 2.0 instance (after a step, sometimes).
     fn fmi2_state_blob(&mut self, c2: fmi2Component) {
-        let api = self.api2;
-        let take = |f: &Self| f.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
+        let api = self.x.api2;
+        let take = |f: &Self| f.x.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
         if self.core.rng.chance(0.5) {
-            let t = self.live2.as_ref().and_then(|l| l.time).unwrap_or(0.0);
+            let t = self.x.live2.as_ref().and_then(|l| l.time).unwrap_or(0.0);
             // SAFETY: live FMI 2.0 instance in StepComplete at time t.
             let s = unsafe { api.fmi2DoStep(c2, t, 0.001, 1) };
             self.call2("fmi2DoStep", OK2, s, &take(self));
-            if let (Some(l), OK2) = (&mut self.live2, s) {
+            if let (Some(l), OK2) = (&mut self.x.live2, s) {
                 l.time = Some(t + 0.001);
             }
         }
@@ -286,7 +286,7 @@ impl Fuzzer3<'_> {
         // SAFETY: buffer of n bytes.
         let s = unsafe { api.fmi2SerializeFMUstate(c2, h, buf.as_mut_ptr().cast(), n) };
         self.call2("fmi2SerializeFMUstate", OK2, s, &take(self));
-        if let Some(l) = &mut self.live2 {
+        if let Some(l) = &mut self.x.live2 {
             if l.states.len() >= 2 {
                 let mut old = l.states.remove(0);
                 // SAFETY: its own handle.
@@ -302,10 +302,10 @@ impl Fuzzer3<'_> {
     /// A state serialized by an FMI 3.0 instance is refused by fmi2DeSerializeFMUstate;
     /// an FMI 3.0 handle by fmi2SetFMUstate.
     fn fmi3_blob_to_fmi2(&mut self, c2: fmi2Component) {
-        let api = self.api2;
+        let api = self.x.api2;
         let pick: Vec<usize> =
             (0..self.blobs.len()).filter(|k| self.blobs[*k].1.is_some()).collect();
-        if let Some(l) = &self.live2 {
+        if let Some(l) = &self.x.live2 {
             l.sink.clear();
         }
         if pick.is_empty() || self.core.rng.chance(0.3) {
@@ -315,7 +315,7 @@ impl Fuzzer3<'_> {
             // SAFETY: an FMI 3.0 state handle: looked up in the FMI 2.0 instance's list and
             // refused, never read.
             let s = unsafe { api.fmi2SetFMUstate(c2, h) };
-            let logs = self.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
+            let logs = self.x.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
             self.call2("fmi2SetFMUstate", ERROR2, s, &logs);
             return;
         }
@@ -323,10 +323,10 @@ impl Fuzzer3<'_> {
         let mut h: fmi2FMUstate = null_mut();
         // SAFETY: bytes of the given length, valid out-pointer.
         let s = unsafe { api.fmi2DeSerializeFMUstate(c2, b.as_ptr().cast(), b.len(), &mut h) };
-        let logs = self.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
+        let logs = self.x.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
         self.call2("fmi2DeSerializeFMUstate", ERROR2, s, &logs);
         if s == OK2 {
-            if let Some(l) = &mut self.live2 {
+            if let Some(l) = &mut self.x.live2 {
                 l.states.push(h);
             }
         }

@@ -4,8 +4,7 @@
 //! FMI 2.0 instance, and handles already freed.
 
 use super::*;
-use crate::shared::{WrongVersion, V3};
-use crate::states::{impl_states, FreeArm::*, Handle};
+use crate::states::Handle;
 
 impl Fuzzer3<'_> {
     /// May a state of mirror `snap` be restored into an instance of `iface`? The event mode
@@ -19,19 +18,12 @@ impl Fuzzer3<'_> {
         self.live.iter().any(|l| l.states.iter().any(|(s, _)| *s == h))
     }
 
-    pub(super) fn forget_handle(&mut self, h: fmi3FMUState) {
-        if self.stale.len() >= MAX_STALE {
-            self.stale.remove(0);
-        }
-        self.stale.push(h);
-    }
-
     /// A freed handle whose address is not live again, if there is one.
     fn stale_handle(&mut self) -> Option<fmi3FMUState> {
-        if self.stale.is_empty() {
+        if self.x.stale.is_empty() {
             return None;
         }
-        let h = self.stale[self.core.rng.below(self.stale.len())];
+        let h = self.x.stale[self.core.rng.below(self.x.stale.len())];
         (!self.handle_live(h)).then_some(h)
     }
 
@@ -44,17 +36,20 @@ impl Fuzzer3<'_> {
                 // No freed address that is not live again: an address that is never a state
                 // (the fuzzer's own), so that the run does not depend on where the
                 // allocator puts states.
-                None => (&self.stale as *const Vec<fmi3FMUState> as fmi3FMUState, "made-up"),
+                None => (&self.x.stale as *const Vec<fmi3FMUState> as fmi3FMUState, "made-up"),
             },
-            1 => match self.live2.as_ref().and_then(|l| l.states.first().copied()) {
+            1 => match self.x.live2.as_ref().and_then(|l| l.states.first().copied()) {
                 Some(h) => (h, "FMI 2.0"),
                 None => (null_mut(), "NULL"),
             },
             _ => (null_mut(), "NULL"),
         }
     }
+}
 
-    /// The FMI 3.0 hooks of the shared state flows.
+/// The FMI 3.0 hooks of the shared state flows.
+impl Hooks for Fuzzer3<'_> {
+    type V = V3;
     fn foreign(&mut self) -> (Handle, &'static str) {
         self.foreign_handle()
     }
@@ -65,22 +60,10 @@ impl Fuzzer3<'_> {
     fn may_restore(&self, i: usize, snap: &Snap) -> bool {
         Self::restorable(snap, self.live[i].iface)
     }
+    fn forget_handle(&mut self, h: Handle) {
+        if self.x.stale.len() >= MAX_STALE {
+            self.x.stale.remove(0);
+        }
+        self.x.stale.push(h);
+    }
 }
-
-impl_states!(
-    Fuzzer3,
-    V3,
-    fmi3Byte,
-    [
-        "fmi3GetFMUState",
-        "fmi3SetFMUState",
-        "fmi3FreeFMUState",
-        "fmi3SerializedFMUStateSize",
-        "fmi3SerializeFMUState",
-        "fmi3DeserializeFMUState",
-    ],
-    [NullPointer, NullHandle, Other, Foreign, Own, Own, Own, Own, Own, Own],
-    3,
-    WrongVersion::Flip,
-    empty: Snap::fresh(&[], f64::NAN)
-);

@@ -37,11 +37,11 @@ impl Fuzzer3<'_> {
                     out.push(v.vr);
                 }
                 2 => {
-                    out.push(self.time_vr);
+                    out.push(self.x.time_vr);
                     all_ok &= time_ok;
                 }
                 3 => {
-                    out.push(self.clock_vr.unwrap_or(self.time_vr + 1));
+                    out.push(self.x.clock_vr.unwrap_or(self.x.time_vr + 1));
                     all_ok = false;
                 }
                 _ if !pool.is_empty() => out.push(pool[self.core.rng.below(pool.len())]),
@@ -147,7 +147,7 @@ impl Fuzzer3<'_> {
         for (k, r) in vr.iter().enumerate() {
             let var = self.md.vars.get(*r as usize);
             let bad = match ty {
-                Ty::Real if *r == self.time_vr => reals[k].to_bits() != m.time.to_bits(),
+                Ty::Real if *r == self.x.time_vr => reals[k].to_bits() != m.time.to_bits(),
                 Ty::Real => !reals[k].is_finite() && m.st != St::Error,
                 Ty::Integer => var.is_some_and(|v| {
                     v.min.is_some_and(|lo| (ints[k] as f64) < lo)
@@ -169,29 +169,14 @@ impl Fuzzer3<'_> {
     pub(super) fn check_outputs(&mut self, i: usize) {
         let api = self.api;
         let c = self.live[i].c;
-        let vr: Vec<u32> = self
-            .md
-            .vars
-            .iter()
-            .filter(|v| v.ty == Ty::Real && v.is_output())
-            .map(|v| v.vr)
-            .collect();
+        let vr = self.output_vrs();
         let mut out = vec![0.0; vr.len()];
         // SAFETY: arrays of vr.len().
         let s = self.call("fmi3GetFloat64", Some(i), &[OK], || unsafe {
             api.fmi3GetFloat64(c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), vr.len())
         });
-        if s != OK {
-            return;
-        }
-        if self.live[i].m.tainted {
-            if out.iter().any(|x| !x.is_finite()) {
-                self.tainted_nonfinite(Some(i));
-            }
-        } else if let Some(k) = out.iter().position(|x| !x.is_finite()) {
-            let name = self.md.vars[vr[k] as usize].name.clone();
-            let m = format!("{:?}", self.live[i].m);
-            self.core.fail(format!("after a successful step `{name}` = {}; mirror {m}", out[k]));
+        if s == OK {
+            self.finite_outputs(i, &vr, &out, "step", |f| f.tainted_nonfinite(Some(i)));
         }
     }
 
@@ -220,7 +205,10 @@ impl Fuzzer3<'_> {
                         Some(false),
                     ),
                     1 => (
-                        *self.core.rng.pick(&[self.time_vr, self.clock_vr.unwrap_or(self.time_vr)]),
+                        *self
+                            .core
+                            .rng
+                            .pick(&[self.x.time_vr, self.x.clock_vr.unwrap_or(self.x.time_vr)]),
                         0.0,
                         None,
                     ),
@@ -246,8 +234,11 @@ impl Fuzzer3<'_> {
                 (v.vr, x, set_verdict(&v, x, matches!(st, Some(St::Step | St::Event))))
             };
             // `time` is independent and the clock is not a Float64: both refused.
-            let verdict =
-                if r == self.time_vr || Some(r) == self.clock_vr { Some(false) } else { verdict };
+            let verdict = if r == self.x.time_vr || Some(r) == self.x.clock_vr {
+                Some(false)
+            } else {
+                verdict
+            };
             match verdict {
                 Some(false) => certain_error = true,
                 None => uncertain = true,
@@ -273,24 +264,16 @@ impl Fuzzer3<'_> {
             api.fmi3SetFloat64(c, vr.as_ptr(), n, pv, nv)
         });
         if let (Some(i), OK) = (inst, s) {
-            self.after_set(i, &vr, &vals);
+            self.after_set3(i, &vr, &vals);
         }
     }
 
-    /// The mirror after an accepted set.
-    fn after_set(&mut self, i: usize, vr: &[u32], vals: &[f64]) {
+    /// The mirror after an accepted set, the clock's interval included.
+    fn after_set3(&mut self, i: usize, vr: &[u32], vals: &[f64]) {
+        self.after_set(i, vr, vals);
         for (r, x) in vr.iter().zip(vals) {
-            if let Some(k) = self.inputs.iter().position(|v| v.vr == *r) {
-                self.live[i].m.inputs[k] = *x;
-                if x.abs() > 2.0 {
-                    self.live[i].m.calm = false;
-                }
-            }
-            if self.md.vars.get(*r as usize).is_some_and(|v| v.is_parameter()) {
-                self.live[i].m.params_changed = true;
-            }
-            if Some(*r) == self.sample_vr {
-                self.live[i].m.sample = *x;
+            if Some(*r) == self.x.sample_vr {
+                self.live[i].m.x.sample = *x;
             }
         }
     }
@@ -318,7 +301,7 @@ impl Fuzzer3<'_> {
         };
         let vr = match &var {
             Some(v) => v.vr,
-            None => *self.core.rng.pick(&[self.time_vr, self.md.vars.len() as u32, u32::MAX]),
+            None => *self.core.rng.pick(&[self.x.time_vr, self.md.vars.len() as u32, u32::MAX]),
         };
         let settable = var.as_ref().is_some_and(|v| {
             v.settable()
@@ -389,7 +372,7 @@ impl Fuzzer3<'_> {
         let api = self.api;
         let (c, inst) = self.target(inst);
         let n = *self.core.rng.pick(&[0usize, 0, 1, 2]);
-        let vr = [*self.core.rng.pick(&[0u32, 1, self.time_vr, u32::MAX]), 0];
+        let vr = [*self.core.rng.pick(&[0u32, 1, self.x.time_vr, u32::MAX]), 0];
         let p_vr = if n > 0 && self.core.rng.chance(0.1) { null() } else { vr.as_ptr() };
         let get = self.core.rng.chance(0.5);
         let st = inst.map(|i| self.live[i].m.st);

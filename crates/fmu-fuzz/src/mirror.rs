@@ -1,0 +1,257 @@
+//! The fuzzer of one FMU, generic over the FMI version: the mirror of each live instance
+//! (state, times, parameters changed, inputs tame), the live instances, the serialized states
+//! and the generator, and what both versions do with them (the call wrapper, picking an
+//! instance, the log categories, the reads that must be finite, the mirror after a set, the
+//! teardown). What a version adds is in its [`Version`]'s associated types; its calls are in
+//! [`crate::fuzz`] and [`crate::fuzz3`].
+
+use crate::ffi::LogSink;
+use crate::md::{ModelDescription, Ty, Variable};
+use crate::shared::{Core, Instance, Report, Version};
+use crate::states::{Handle, StateFns};
+use fmu_support::status::Status;
+use std::ffi::CString;
+
+/// What the mirror knows about one instance (also what a saved FMU state holds).
+#[derive(Clone, Debug)]
+pub struct Snap<V: Version> {
+    pub st: V::St,
+    pub start: f64,
+    pub stop: Option<f64>,
+    pub time: f64,
+    pub last: f64,
+    /// A parameter was set since instantiation/reset: initialisation may be refused (the
+    /// combination is checked when initialisation ends).
+    pub params_changed: bool,
+    /// Input values by position in the model's input list.
+    pub inputs: Vec<f64>,
+    /// Restored from a payload we corrupted: the state is unknown until reset.
+    pub tainted: bool,
+    /// Since initialisation every input stayed moderate and every step was short: the
+    /// model's state is tame, a short valid step must succeed.
+    pub calm: bool,
+    /// What the version's mirror adds.
+    pub x: V::SnapX,
+}
+
+impl<V: Version> Snap<V> {
+    pub fn fresh(starts: &[f64], x: V::SnapX) -> Snap<V> {
+        Snap {
+            st: V::INSTANTIATED,
+            start: 0.0,
+            stop: None,
+            time: 0.0,
+            last: 0.0,
+            params_changed: false,
+            inputs: starts.to_vec(),
+            tainted: false,
+            calm: true,
+            x,
+        }
+    }
+    pub fn inputs_moderate(&self) -> bool {
+        self.inputs.iter().all(|x| x.abs() <= 2.0)
+    }
+}
+
+/// One live instance.
+pub struct Live<V: Version> {
+    pub c: Handle,
+    pub sink: Box<LogSink>,
+    /// The name every logged message must carry (FMI 3.0's logger passes none).
+    pub name: Option<CString>,
+    /// Made with a logger (FMI 3.0 allows none; then nothing is logged).
+    pub logger: bool,
+    pub iface: V::Iface,
+    pub m: Snap<V>,
+    pub cats: [bool; 7],
+    /// FMU states made through this instance (it owns them).
+    pub states: Vec<(Handle, Snap<V>)>,
+}
+
+impl<V: Version> Live<V> {
+    /// The categories of a new instance: all with `logging`, else the status ones
+    /// (`logStatusWarning` to `logStatusFatal`).
+    pub fn categories(logging: bool) -> [bool; 7] {
+        std::array::from_fn(|i| logging || (2..=5).contains(&i))
+    }
+}
+
+impl<V: Version> Instance for Live<V> {
+    fn sink(&self) -> &LogSink {
+        &self.sink
+    }
+    fn tainted(&self) -> bool {
+        self.m.tainted
+    }
+    fn errors_logged(&self) -> bool {
+        self.logger && (self.cats[4] || self.cats[6])
+    }
+    fn log_name(&self) -> Option<String> {
+        self.name.as_ref().map(|n| n.to_string_lossy().into_owned())
+    }
+    fn mirror(&self) -> String {
+        V::mirror(&self.iface, &self.m)
+    }
+}
+
+/// The calls a version's fuzzer makes: one random action, and the end of the run.
+pub trait Drive {
+    fn action(&mut self);
+    fn teardown(&mut self);
+}
+
+/// The fuzzer of one FMU through one FMI version.
+pub struct Fuzz<'a, V: Version> {
+    pub(crate) api: &'a V::Api,
+    pub(crate) md: &'a ModelDescription,
+    pub(crate) core: Core<V>,
+    pub(crate) live: Vec<Live<V>>,
+    /// Serialized states and the mirror state they hold (None: refused whatever its shape).
+    pub(crate) blobs: Vec<(Vec<u8>, Option<Snap<V>>)>,
+    pub(crate) inputs: Vec<Variable>,
+    pub(crate) input_starts: Vec<f64>,
+    /// Per input: the lowest value the model's step accepts (the XML declares no min; the
+    /// step refuses a value below it with an Error, after the set accepted it).
+    pub(crate) input_lows: Vec<f64>,
+    /// What the version's fuzzer adds.
+    pub(crate) x: V::Extra<'a>,
+}
+
+/// The lowest value of input `name` the step of `model` accepts: the plant's collective
+/// `thrust` (N) must be >= 0 (a negative one fails the step); other inputs: any finite.
+pub(crate) fn step_input_low(model: &str, name: &str) -> f64 {
+    match (model, name) {
+        ("QuadrotorPlant", "thrust") => 0.0,
+        _ => f64::NEG_INFINITY,
+    }
+}
+
+impl<'a, V: Version> Fuzz<'a, V> {
+    /// A fuzzer of `md`'s FMU through `api`, its report named `model`.
+    pub fn new(
+        api: &'a V::Api,
+        md: &'a ModelDescription,
+        model: String,
+        seed: u64,
+        calls: u64,
+        x: V::Extra<'a>,
+    ) -> Self {
+        let inputs: Vec<Variable> = md.vars.iter().filter(|v| v.is_input()).cloned().collect();
+        let input_starts = inputs.iter().map(|v| v.start_f64().unwrap_or(0.0)).collect();
+        let input_lows = inputs.iter().map(|v| step_input_low(&md.model, &v.name)).collect();
+        Fuzz {
+            api,
+            md,
+            core: Core::new(model, seed, calls),
+            live: Vec::new(),
+            blobs: Vec::new(),
+            inputs,
+            input_starts,
+            input_lows,
+            x,
+        }
+    }
+
+    /// Make the calls of the budget, then free everything.
+    pub fn run(mut self) -> Report
+    where
+        Self: Drive,
+    {
+        while self.core.report.calls < self.core.budget {
+            self.action();
+        }
+        self.teardown();
+        self.core.report
+    }
+
+    /// Make one call to live instance `inst` (None: NULL or a handle that is not a live
+    /// instance) and check its status against `allowed` ([`Core::call`]).
+    pub(crate) fn call(
+        &mut self,
+        name: &'static str,
+        inst: Option<usize>,
+        allowed: &[Status],
+        f: impl FnOnce() -> Status,
+    ) -> Status {
+        self.core.call(name, inst.map(|i| &self.live[i]), allowed, f)
+    }
+
+    pub(crate) fn pick_instance(&mut self) -> Option<usize> {
+        if self.live.is_empty() {
+            None
+        } else {
+            Some(self.core.rng.below(self.live.len()))
+        }
+    }
+
+    /// A live instance, or NULL 4 % of the time.
+    pub(crate) fn target(&mut self, inst: Option<usize>) -> (Handle, Option<usize>) {
+        match inst {
+            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
+            _ => (std::ptr::null_mut(), None),
+        }
+    }
+
+    /// Any live instance, or NULL 4 % of the time.
+    pub(crate) fn target_any(&mut self) -> (Handle, Option<usize>) {
+        let inst = self.pick_instance();
+        self.target(inst)
+    }
+
+    /// The value references of the floating-point outputs.
+    pub(crate) fn output_vrs(&self) -> Vec<u32> {
+        let outputs = self.md.vars.iter().filter(|v| v.ty == Ty::Real && v.is_output());
+        outputs.map(|v| v.vr).collect()
+    }
+
+    /// The outputs `out` (of `vr`) read from instance `i` with status `s`: a non-finite one
+    /// is a failure (`after`: what they were read after), or, from an instance restored from
+    /// a corrupt payload, the Error state's to prove (`tainted`).
+    pub(crate) fn finite_outputs(
+        &mut self,
+        i: usize,
+        vr: &[u32],
+        out: &[f64],
+        after: &str,
+        tainted: impl FnOnce(&mut Self),
+    ) {
+        if self.live[i].m.tainted {
+            if out.iter().any(|x| !x.is_finite()) {
+                tainted(self);
+            }
+        } else if let Some(k) = out.iter().position(|x| !x.is_finite()) {
+            let name = self.md.vars[vr[k] as usize].name.clone();
+            let m = format!("{:?}", self.live[i].m);
+            self.core.fail(format!("after a successful {after} `{name}` = {}; mirror {m}", out[k]));
+        }
+    }
+
+    /// The mirror of instance `i` after an accepted set of `vals` to `vr`.
+    pub(crate) fn after_set(&mut self, i: usize, vr: &[u32], vals: &[f64]) {
+        for (r, x) in vr.iter().zip(vals) {
+            if let Some(k) = self.inputs.iter().position(|v| v.vr == *r) {
+                self.live[i].m.inputs[k] = *x;
+                if x.abs() > 2.0 {
+                    self.live[i].m.calm = false;
+                }
+            }
+            if self.md.vars.get(*r as usize).is_some_and(|v| v.is_parameter()) {
+                self.live[i].m.params_changed = true;
+            }
+        }
+    }
+
+    /// Free every live instance (their states first, through `free_state`) and count
+    /// their logs.
+    pub(crate) fn free_all(&mut self, fns: StateFns<V::Byte>, free: impl Fn(Handle)) {
+        for mut l in std::mem::take(&mut self.live) {
+            for (mut s, _) in std::mem::take(&mut l.states) {
+                // SAFETY: our live handle.
+                unsafe { (fns.free)(l.c, &mut s) };
+            }
+            free(l.c);
+            self.core.account_logs(&l.sink);
+        }
+    }
+}
