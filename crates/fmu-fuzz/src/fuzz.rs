@@ -22,8 +22,8 @@ use crate::ffi::{callbacks, status_name, Api, LogSink, ERROR, OK};
 use crate::md::{ModelDescription, Ty, Variable};
 use crate::mirror::{Drive, Fuzz, Live};
 pub use crate::shared::Report;
-use crate::shared::{LogArgs, Version, WrongVersion, MAX_LIVE, V2};
-use crate::states::{FreeArm, FreeArm::*, StateFns, States};
+use crate::shared::{Version, WrongVersion, MAX_LIVE, V2};
+use crate::states::{FreeArm, FreeArm::*, StateFns};
 use crate::Rng;
 use fmi_sys::fmi2::*;
 use std::ffi::CString;
@@ -32,6 +32,7 @@ use std::ptr::null_mut;
 
 // The call families, one file each beside the mirror and the driver kept here.
 mod fmu_state;
+mod status;
 mod values;
 
 /// The FMI 2.0 Co-Simulation states.
@@ -67,6 +68,15 @@ impl Version for V2 {
         [NullPointer, NullHandle, NullHandle, Other, Own, Own, Own, Own, Own, Own];
     const VALID_BLOBS: usize = 2;
     const WRONG_VERSION: WrongVersion = WrongVersion::Pick;
+    const FREE_INSTANCE: &'static str = "fmi2FreeInstance";
+    /// Counted, not in the histogram.
+    fn count_free(
+        core: &mut crate::shared::Core<V2>,
+        _: &str,
+        _: Option<fmu_support::status::Status>,
+    ) {
+        core.report.calls += 1;
+    }
     fn status_name(s: fmi2Status) -> &'static str {
         status_name(s)
     }
@@ -294,51 +304,15 @@ impl Fuzzer<'_> {
 
     fn free_instance(&mut self) {
         let api = self.api;
-        match self.pick_instance() {
-            Some(i) if !self.core.rng.chance(0.1) => {
-                let mut l = self.live.swap_remove(i);
-                // Sometimes free the FMU states first, sometimes leave them to
-                // fmi2FreeInstance (which frees everything the instance allocated).
-                if self.core.rng.chance(0.5) {
-                    for (mut s, _) in std::mem::take(&mut l.states) {
-                        // SAFETY: our live handle.
-                        let st = unsafe { api.fmi2FreeFMUstate(l.c, &mut s) };
-                        self.core.report.calls += 1;
-                        if st != OK || !s.is_null() {
-                            self.core.fail(format!(
-                                "fmi2FreeFMUstate of an own state gave {} (handle NULL: {})",
-                                status_name(st),
-                                s.is_null()
-                            ));
-                        }
-                    }
-                }
-                // SAFETY: live instance, freed once.
-                unsafe { api.fmi2FreeInstance(l.c) };
-                self.core.report.calls += 1;
-                self.core.account_logs(&l.sink);
-            }
-            _ => {
-                // The standard allows fmi2FreeInstance(NULL) as a no-op.
-                // SAFETY: NULL is handled by the FMU.
-                unsafe { api.fmi2FreeInstance(null_mut()) };
-                self.core.report.calls += 1;
-            }
-        }
+        // SAFETY: a live instance (freed once) or NULL.
+        self.free_instance_with(|c| unsafe { api.fmi2FreeInstance(c) });
     }
 
     fn set_debug_logging(&mut self) {
-        let api = self.api;
-        let (c, inst) = self.target_any();
-        let a = LogArgs::draw(&mut self.core.rng);
-        let want = if inst.is_some() && a.valid { OK } else { ERROR };
+        let (api, target) = (self.api, self.target_any());
         // SAFETY: the array is NULL or holds n entries (each NULL or a C string).
-        let s = self.call("fmi2SetDebugLogging", inst, &[want], || unsafe {
-            api.fmi2SetDebugLogging(c, a.on as fmi2Boolean, a.n, a.array())
-        });
-        if let (Some(i), OK) = (inst, s) {
-            a.apply(&mut self.live[i].cats);
-        }
+        let f = |c, on, n, cats| unsafe { api.fmi2SetDebugLogging(c, on as fmi2Boolean, n, cats) };
+        self.debug_logging("fmi2SetDebugLogging", target, f);
     }
 
     /// Move an instance one legal step toward StepComplete (keeps the deep states reached).
@@ -504,20 +478,7 @@ impl Fuzzer<'_> {
         let (t, h) = if sane || self.core.rng.chance(0.6) {
             (m.time, *self.core.rng.pick(&[0.001, 0.001, 0.002, 0.0005, 0.01]))
         } else {
-            let t = match self.core.rng.below(6) {
-                0..=2 => m.time,
-                3 => m.time + *self.core.rng.pick(&[1e-3, -1e-3, 1.0, 1e-12, -1e-12]),
-                4 => m.time * (1.0 + 1e-12),
-                _ => self.wild_real(),
-            };
-            let h = match self.core.rng.below(6) {
-                0 | 1 => self.core.rng.uniform(1e-6, 0.02),
-                2 => *self.core.rng.pick(&[0.0, -0.001, -1.0, -0.0]),
-                3 => *self.core.rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY]),
-                4 => *self.core.rng.pick(&[1e9, 1e300, 5e-324, 1.0, 100.0]),
-                _ => self.wild_real(),
-            };
-            (t, h)
+            self.wild_step(m.time)
         };
         let eps = 1e-9 * m.time.abs().max(1.0);
         let arg_ok = m.st == St::StepComplete
@@ -563,148 +524,6 @@ impl Fuzzer<'_> {
                 self.core.report.model_step_errors += 1;
                 self.live[i].m.st = St::Error;
             }
-        }
-    }
-
-    fn status_calls(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
-        let st = inst.map(|i| self.live[i].m.st);
-        let state_ok = matches!(st, Some(St::StepComplete | St::Terminated));
-        let null = self.core.rng.chance(0.05);
-        match self.core.rng.below(5) {
-            0 => {
-                let kind = if self.core.rng.chance(0.8) {
-                    fmi2StatusKind_fmi2LastSuccessfulTime
-                } else {
-                    *self.core.rng.pick(&[0, 1, 3, 99])
-                };
-                let mut v = f64::NAN;
-                let pv: *mut f64 = if null { null_mut() } else { &mut v };
-                let good = inst.is_some()
-                    && state_ok
-                    && !null
-                    && kind == fmi2StatusKind_fmi2LastSuccessfulTime;
-                // SAFETY: pv NULL or valid.
-                let s = self.call(
-                    "fmi2GetRealStatus",
-                    inst,
-                    &[if good { OK } else { ERROR }],
-                    || unsafe { api.fmi2GetRealStatus(c, kind, pv) },
-                );
-                if let (Some(i), OK) = (inst, s) {
-                    let last = self.live[i].m.last;
-                    if v.to_bits() != last.to_bits() && !self.live[i].m.tainted {
-                        self.core.fail(format!("fmi2LastSuccessfulTime = {v}, expected {last}"));
-                    }
-                }
-            }
-            1 => {
-                let kind = if self.core.rng.chance(0.8) {
-                    fmi2StatusKind_fmi2Terminated
-                } else {
-                    *self.core.rng.pick(&[0, 1, 2, 77])
-                };
-                let mut v: fmi2Boolean = 7;
-                let pv: *mut fmi2Boolean = if null { null_mut() } else { &mut v };
-                let good =
-                    inst.is_some() && state_ok && !null && kind == fmi2StatusKind_fmi2Terminated;
-                // SAFETY: pv NULL or valid.
-                let s = self.call(
-                    "fmi2GetBooleanStatus",
-                    inst,
-                    &[if good { OK } else { ERROR }],
-                    || unsafe { api.fmi2GetBooleanStatus(c, kind, pv) },
-                );
-                if s == OK && v != 0 && v != 1 {
-                    self.core.fail(format!("fmi2GetBooleanStatus(fmi2Terminated) wrote {v}"));
-                }
-            }
-            2 => {
-                let mut v: fmi2Status = 0;
-                // SAFETY: valid pointer; the call is refused.
-                self.call("fmi2GetStatus", inst, &[ERROR], || unsafe {
-                    api.fmi2GetStatus(c, 0, &mut v)
-                });
-            }
-            3 => {
-                let mut v: fmi2Integer = 0;
-                // SAFETY: valid pointer; the call is refused.
-                self.call("fmi2GetIntegerStatus", inst, &[ERROR], || unsafe {
-                    api.fmi2GetIntegerStatus(c, 0, &mut v)
-                });
-            }
-            _ => {
-                let mut v: fmi2String = std::ptr::null();
-                // SAFETY: valid pointer; the call is refused.
-                self.call("fmi2GetStringStatus", inst, &[ERROR], || unsafe {
-                    api.fmi2GetStringStatus(c, 0, &mut v)
-                });
-            }
-        }
-    }
-
-    fn unsupported(&mut self) {
-        let api = self.api;
-        let (c, inst) = self.target_any();
-        let mut buf = [0.0f64; 4];
-        let mut b = [0 as fmi2Boolean; 2];
-        let vr = [0u32, 1];
-        let order = [1 as fmi2Integer, 1];
-        let p = buf.as_mut_ptr();
-        // SAFETY: every pointer is valid for the sizes passed; the FMU refuses the call.
-        unsafe {
-            match self.core.rng.below(15) {
-                0 => self.call("fmi2GetDirectionalDerivative", inst, &[ERROR], || {
-                    api.fmi2GetDirectionalDerivative(c, vr.as_ptr(), 2, vr.as_ptr(), 2, p, p)
-                }),
-                1 => self.call("fmi2EnterEventMode", inst, &[ERROR], || api.fmi2EnterEventMode(c)),
-                2 => {
-                    let mut info: fmi2EventInfo = std::mem::zeroed();
-                    self.call("fmi2NewDiscreteStates", inst, &[ERROR], || {
-                        api.fmi2NewDiscreteStates(c, &mut info)
-                    })
-                }
-                3 => self.call("fmi2EnterContinuousTimeMode", inst, &[ERROR], || {
-                    api.fmi2EnterContinuousTimeMode(c)
-                }),
-                4 => self.call("fmi2CompletedIntegratorStep", inst, &[ERROR], || {
-                    api.fmi2CompletedIntegratorStep(c, 1, b.as_mut_ptr(), b.as_mut_ptr().add(1))
-                }),
-                5 => self.call("fmi2SetTime", inst, &[ERROR], || api.fmi2SetTime(c, 1.0)),
-                6 => self.call("fmi2SetContinuousStates", inst, &[ERROR], || {
-                    api.fmi2SetContinuousStates(c, p, 4)
-                }),
-                7 => self
-                    .call("fmi2GetDerivatives", inst, &[ERROR], || api.fmi2GetDerivatives(c, p, 4)),
-                8 => self.call("fmi2GetEventIndicators", inst, &[ERROR], || {
-                    api.fmi2GetEventIndicators(c, p, 4)
-                }),
-                9 => self.call("fmi2GetContinuousStates", inst, &[ERROR], || {
-                    api.fmi2GetContinuousStates(c, p, 4)
-                }),
-                10 => self.call("fmi2GetNominalsOfContinuousStates", inst, &[ERROR], || {
-                    api.fmi2GetNominalsOfContinuousStates(c, p, 4)
-                }),
-                11 => self.call("fmi2SetRealInputDerivatives", inst, &[ERROR], || {
-                    api.fmi2SetRealInputDerivatives(c, vr.as_ptr(), 2, order.as_ptr(), p)
-                }),
-                12 => self.call("fmi2GetRealOutputDerivatives", inst, &[ERROR], || {
-                    api.fmi2GetRealOutputDerivatives(c, vr.as_ptr(), 2, order.as_ptr(), p)
-                }),
-                13 => self.call("fmi2CancelStep", inst, &[ERROR], || api.fmi2CancelStep(c)),
-                _ => self.call("fmi2GetDirectionalDerivative", inst, &[ERROR], || {
-                    api.fmi2GetDirectionalDerivative(
-                        c,
-                        std::ptr::null(),
-                        3,
-                        std::ptr::null(),
-                        3,
-                        std::ptr::null(),
-                        null_mut(),
-                    )
-                }),
-            };
         }
     }
 }

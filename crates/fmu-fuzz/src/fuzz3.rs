@@ -28,8 +28,8 @@ use crate::ffi3::{logger3_for, status_name3, Api3, ERROR3 as ERROR, FATAL3 as FA
 use crate::fuzz::{param_value, wild_real, Report};
 use crate::md::{ModelDescription, Ty, Variable};
 use crate::mirror::{Drive, Fuzz, Live};
-use crate::shared::{Instance, LogArgs, Version, WrongVersion, MAX_LIVE, V3};
-use crate::states::{FreeArm, FreeArm::*, Hooks, StateFns, States};
+use crate::shared::{Instance, Version, WrongVersion, MAX_LIVE, V3};
+use crate::states::{FreeArm, FreeArm::*, Hooks, StateFns};
 use fmi_sys::fmi3::*;
 use std::ffi::CString;
 use std::os::raw::c_char;
@@ -39,6 +39,7 @@ use std::sync::atomic::Ordering;
 mod cross;
 mod fmu_state;
 mod model;
+mod step;
 mod values;
 pub use model::ModelDescription3;
 
@@ -134,6 +135,14 @@ impl Version for V3 {
         [NullPointer, NullHandle, Other, Foreign, Own, Own, Own, Own, Own, Own];
     const VALID_BLOBS: usize = 3;
     const WRONG_VERSION: WrongVersion = WrongVersion::Flip;
+    const FREE_INSTANCE: &'static str = "fmi3FreeInstance";
+    fn count_free(
+        core: &mut crate::shared::Core<V3>,
+        name: &str,
+        status: Option<fmu_support::status::Status>,
+    ) {
+        core.count(name, status.map_or("void", status_name3));
+    }
     fn status_name(s: fmi3Status) -> &'static str {
         status_name3(s)
     }
@@ -380,54 +389,15 @@ impl Fuzzer3<'_> {
 
     fn free_instance(&mut self) {
         let api = self.api;
-        match self.pick_instance() {
-            Some(i) if !self.core.rng.chance(0.1) => {
-                let mut l = self.live.swap_remove(i);
-                if self.core.rng.chance(0.5) {
-                    for (mut s, _) in std::mem::take(&mut l.states) {
-                        let freed = s;
-                        // SAFETY: our live handle.
-                        let st = unsafe { api.fmi3FreeFMUState(l.c, &mut s) };
-                        self.core.count("fmi3FreeFMUState", status_name3(st));
-                        self.forget_handle(freed);
-                        if st != OK || !s.is_null() {
-                            self.core.fail(format!(
-                                "fmi3FreeFMUState of an own state gave {} (handle NULL: {})",
-                                status_name3(st),
-                                s.is_null()
-                            ));
-                        }
-                    }
-                }
-                // SAFETY: live instance, freed once (with the states it still holds).
-                unsafe { api.fmi3FreeInstance(l.c) };
-                self.core.count("fmi3FreeInstance", "void");
-                self.core.account_logs(&l.sink);
-                for (s, _) in std::mem::take(&mut l.states) {
-                    self.forget_handle(s);
-                }
-            }
-            _ => {
-                // The standard allows fmi3FreeInstance(NULL) as a no-op.
-                // SAFETY: NULL is handled by the FMU.
-                unsafe { api.fmi3FreeInstance(null_mut()) };
-                self.core.count("fmi3FreeInstance", "void");
-            }
-        }
+        // SAFETY: a live instance (freed once, with the states it still holds) or NULL.
+        self.free_instance_with(|c| unsafe { api.fmi3FreeInstance(c) });
     }
 
     fn set_debug_logging(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
-        let a = LogArgs::draw(&mut self.core.rng);
-        let want = if inst.is_some() && a.valid { OK } else { ERROR };
+        let (api, target) = (self.api, self.target(inst));
         // SAFETY: the array is NULL or holds n entries (each NULL or a C string).
-        let s = self.call("fmi3SetDebugLogging", inst, &[want], || unsafe {
-            api.fmi3SetDebugLogging(c, a.on, a.n, a.array())
-        });
-        if let (Some(i), OK) = (inst, s) {
-            a.apply(&mut self.live[i].cats);
-        }
+        let f = |c, on, n, cats| unsafe { api.fmi3SetDebugLogging(c, on, n, cats) };
+        self.debug_logging("fmi3SetDebugLogging", target, f);
     }
 
     /// Move an instance one legal step along its interface's cycle.
@@ -573,309 +543,6 @@ impl Fuzzer3<'_> {
         let s = self.call("fmi3Reset", inst, &[want], || unsafe { api.fmi3Reset(c) });
         if let (Some(i), OK) = (inst, s) {
             self.live[i].m = fresh(&self.input_starts, self.x.sample_start);
-        }
-    }
-
-    /// fmi3DoStep with sane or wild arguments; NULL out-pointers sometimes.
-    fn do_step(&mut self, inst: Option<usize>, sane: bool) {
-        let api = self.api;
-        let (c, inst) = self.target_or_live(inst, sane);
-        let (mut ev, mut term, mut early, mut last) = (true, true, true, f64::NAN);
-        let null_out = !sane && self.core.rng.chance(0.03);
-        let p_last: *mut f64 = if null_out { null_mut() } else { &mut last };
-        let no_set_prior = self.core.rng.chance(0.3);
-        let Some(i) = inst else {
-            // SAFETY: NULL instance is refused; pointers valid.
-            self.call("fmi3DoStep", None, &[ERROR], || unsafe {
-                api.fmi3DoStep(c, 0.0, 0.001, no_set_prior, &mut ev, &mut term, &mut early, p_last)
-            });
-            return;
-        };
-        let (m, iface) = (self.live[i].m.clone(), self.live[i].iface);
-        let (t, h) = if sane || self.core.rng.chance(0.6) {
-            let h = if iface == Iface::CsEvent && self.core.rng.chance(0.5) {
-                m.x.sample
-            } else {
-                *self.core.rng.pick(&[0.001, 0.001, 0.002, 0.0005, 0.01])
-            };
-            (m.time, h)
-        } else {
-            let t = match self.core.rng.below(6) {
-                0..=2 => m.time,
-                3 => m.time + *self.core.rng.pick(&[1e-3, -1e-3, 1.0, 1e-12, -1e-12]),
-                4 => m.time * (1.0 + 1e-12),
-                _ => wild_real(&mut self.core.rng),
-            };
-            let h = match self.core.rng.below(6) {
-                0 | 1 => self.core.rng.uniform(1e-6, 0.02),
-                2 => *self.core.rng.pick(&[0.0, -0.001, -1.0, -0.0]),
-                3 => *self.core.rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY]),
-                4 => *self.core.rng.pick(&[1e9, 1e300, 5e-324, 1.0, 100.0]),
-                _ => wild_real(&mut self.core.rng),
-            };
-            (t, h)
-        };
-        let eps = 1e-9 * m.time.abs().max(1.0);
-        let arg_ok = iface != Iface::Se
-            && !null_out
-            && m.st == St::Step
-            && h.is_finite()
-            && h > 0.0
-            && t.is_finite()
-            && (t - m.time).abs() <= eps
-            && (t + h).is_finite()
-            && m.stop.is_none_or(|stop| t + h <= stop + eps);
-        // With the event mode the importer runs the clock: a step only advances time.
-        let certain =
-            iface == Iface::CsEvent || (self.tame(&m) && h <= 0.05 && m.time - m.start <= 0.2);
-        let allowed: &[fmi3Status] = if !arg_ok {
-            &[ERROR]
-        } else if certain {
-            &[OK]
-        } else {
-            &[OK, ERROR]
-        };
-        // SAFETY: live instance; out-pointers valid (or `p_last` NULL, refused).
-        let s = self.call("fmi3DoStep", Some(i), allowed, || unsafe {
-            api.fmi3DoStep(c, t, h, no_set_prior, &mut ev, &mut term, &mut early, p_last)
-        });
-        if self.live[i].m.tainted || null_out {
-            return;
-        }
-        if arg_ok && s == OK {
-            let m = &mut self.live[i].m;
-            m.time = t + h;
-            m.last = m.time;
-            m.calm &= h <= 0.05;
-            if ev || term || early {
-                self.core.fail(format!(
-                    "fmi3DoStep OK with eventHandlingNeeded {ev}, terminateSimulation {term}, \
-                     earlyReturn {early}"
-                ));
-            }
-        } else if arg_ok && s == ERROR {
-            self.core.report.model_step_errors += 1;
-            self.live[i].m.st = St::Error;
-        }
-        let want = self.live[i].m.last;
-        if last.to_bits() != want.to_bits() {
-            self.core.fail(format!("fmi3DoStep gave lastSuccessfulTime {last}, mirror {want}"));
-        }
-        if arg_ok && s == OK && self.core.rng.chance(0.3) {
-            self.check_outputs(i);
-        }
-    }
-
-    /// fmi3ActivateModelPartition: sane (the next tick) or wild activation times and clock
-    /// references.
-    fn activate(&mut self, inst: Option<usize>, sane: bool) {
-        let api = self.api;
-        let (c, inst) = self.target_or_live(inst, sane);
-        let clock = self.x.clock_vr.unwrap_or(self.x.time_vr + 1);
-        let Some(i) = inst else {
-            // SAFETY: NULL is refused.
-            self.call("fmi3ActivateModelPartition", None, &[ERROR], || unsafe {
-                api.fmi3ActivateModelPartition(c, clock, 0.0)
-            });
-            return;
-        };
-        let (m, iface) = (self.live[i].m.clone(), self.live[i].iface);
-        let vr = if sane || self.core.rng.chance(0.85) {
-            clock
-        } else {
-            *self.core.rng.pick(&[0, self.x.time_vr, u32::MAX, clock + 1])
-        };
-        let at = if sane || self.core.rng.chance(0.6) {
-            if self.core.rng.chance(0.1) {
-                m.time
-            } else {
-                m.time + if m.x.sample.is_finite() { m.x.sample } else { 0.001 }
-            }
-        } else {
-            match self.core.rng.below(5) {
-                0 => m.time - *self.core.rng.pick(&[1e-3, 1.0, 1e-12]),
-                1 => m.time + *self.core.rng.pick(&[1e-12, 0.5, 1e3]),
-                2 => *self.core.rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY]),
-                3 => m.stop.unwrap_or(m.time) + *self.core.rng.pick(&[0.0, 1e-3]),
-                _ => wild_real(&mut self.core.rng),
-            }
-        };
-        let eps = 1e-9 * m.time.abs().max(1.0);
-        let arg_ok = iface == Iface::Se
-            && m.st == St::Step
-            && Some(vr) == self.x.clock_vr
-            && at.is_finite()
-            && at >= m.time - eps
-            && m.stop.is_none_or(|stop| at <= stop + eps);
-        let allowed: &[fmi3Status] = if !arg_ok {
-            &[ERROR]
-        } else if self.tame(&m) {
-            &[OK]
-        } else {
-            &[OK, ERROR]
-        };
-        // SAFETY: live instance.
-        let s = self.call("fmi3ActivateModelPartition", Some(i), allowed, || unsafe {
-            api.fmi3ActivateModelPartition(c, vr, at)
-        });
-        if self.live[i].m.tainted || !arg_ok {
-            return;
-        }
-        let m = &mut self.live[i].m;
-        m.calm &= at - m.time <= 0.05;
-        m.time = at;
-        if s == OK {
-            m.last = at;
-            m.x.updates += 1;
-        } else {
-            self.core.report.model_step_errors += 1;
-            m.st = St::Error;
-        }
-    }
-
-    /// fmi3SetClock: the input clock (valid), other references, a deactivation, NULL.
-    fn set_clock(&mut self, inst: Option<usize>, sane: bool) {
-        let api = self.api;
-        let (c, inst) = self.target_or_live(inst, sane);
-        let clock = self.x.clock_vr.unwrap_or(self.x.time_vr + 1);
-        let n = if sane { 1 } else { self.core.rng.below(3) };
-        let mut vr = vec![clock; n];
-        let mut vals = vec![true; n];
-        let mut bad = false;
-        if !sane && n > 0 && self.core.rng.chance(0.3) {
-            let k = self.core.rng.below(n);
-            if self.core.rng.chance(0.5) {
-                vr[k] = *self.core.rng.pick(&[0, self.x.time_vr, u32::MAX, clock + 1]);
-            } else {
-                vals[k] = false;
-            }
-            bad = true;
-        }
-        let null_arr = !sane && n > 0 && self.core.rng.chance(0.05);
-        let p_vr = if null_arr && self.core.rng.chance(0.5) { null() } else { vr.as_ptr() };
-        let p_v = if null_arr && !p_vr.is_null() { null() } else { vals.as_ptr() };
-        let ok = inst.is_some_and(|i| {
-            self.live[i].iface == Iface::CsEvent && self.live[i].m.st == St::Event
-        }) && !bad
-            && !null_arr
-            && (n == 0 || self.clocked());
-        // SAFETY: arrays of n or NULL.
-        let s = self.call("fmi3SetClock", inst, &[if ok { OK } else { ERROR }], || unsafe {
-            api.fmi3SetClock(c, p_vr, n, p_v)
-        });
-        if let (Some(i), OK, true) = (inst, s, n > 0) {
-            self.live[i].m.x.clock_active = true;
-        }
-    }
-
-    /// fmi3UpdateDiscreteStates: runs the partition when the clock was set.
-    fn update_discrete_states(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
-        let mut flags = [true; 5];
-        let mut next = f64::NAN;
-        let null_out = self.core.rng.chance(0.03);
-        let p_next: *mut f64 = if null_out { null_mut() } else { &mut next };
-        let legal = inst.is_some_and(|i| self.live[i].m.st == St::Event) && !null_out;
-        let active = inst.is_some_and(|i| self.live[i].m.x.clock_active);
-        let allowed: &[fmi3Status] = match inst {
-            Some(i) if legal && (!active || self.tame(&self.live[i].m)) => &[OK],
-            Some(_) if legal => &[OK, ERROR],
-            _ => &[ERROR],
-        };
-        let [a, b, d, e, g] = &mut flags;
-        // SAFETY: live instance or NULL; every out-pointer valid (or `p_next` NULL).
-        let s = self.call("fmi3UpdateDiscreteStates", inst, allowed, || unsafe {
-            api.fmi3UpdateDiscreteStates(c, a, b, d, e, g, p_next)
-        });
-        let Some(i) = inst else { return };
-        if self.live[i].m.tainted || !legal {
-            return;
-        }
-        let m = &mut self.live[i].m;
-        m.x.clock_active = false;
-        if s == OK {
-            if active {
-                m.x.updates += 1;
-                m.last = m.time;
-            }
-            if flags.iter().any(|f| *f) || next != 0.0 {
-                self.core.fail(format!("fmi3UpdateDiscreteStates OK with flags {flags:?}, {next}"));
-            }
-        } else {
-            self.core.report.model_step_errors += 1;
-            m.st = St::Error;
-        }
-    }
-
-    /// fmi3GetIntervalDecimal / fmi3GetShiftDecimal / fmi3GetClock of the input clock.
-    fn clock_timing(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
-        let clock = self.x.clock_vr.unwrap_or(self.x.time_vr + 1);
-        let n = self.core.rng.below(3);
-        let mut vr = vec![clock; n];
-        let mut bad = n > 0 && !self.clocked();
-        if n > 0 && self.core.rng.chance(0.15) {
-            vr[self.core.rng.below(n)] = *self.core.rng.pick(&[0, self.x.time_vr, u32::MAX]);
-            bad = true;
-        }
-        let null_arr = n > 0 && self.core.rng.chance(0.05);
-        let m = inst.map(|i| self.live[i].m.clone());
-        let iface = inst.map(|i| self.live[i].iface);
-        let mut out = vec![f64::NAN; n];
-        let mut q = vec![99 as fmi3IntervalQualifier; n];
-        match self.core.rng.below(3) {
-            which @ (0 | 1) => {
-                let shift = which == 1;
-                let state_ok = m.as_ref().is_some_and(|m| MASK_GET.contains(&m.st));
-                let uncertain = m.as_ref().is_some_and(|m| m.st == St::Init && m.params_changed);
-                let allowed: &[fmi3Status] = if !state_ok || bad || null_arr {
-                    &[ERROR]
-                } else if uncertain {
-                    &[OK, ERROR]
-                } else {
-                    &[OK]
-                };
-                let p_out = if null_arr { null_mut() } else { out.as_mut_ptr() };
-                let (name, s) = if shift {
-                    // SAFETY: arrays of n or NULL.
-                    let s = self.call("fmi3GetShiftDecimal", inst, allowed, || unsafe {
-                        api.fmi3GetShiftDecimal(c, vr.as_ptr(), n, p_out)
-                    });
-                    ("fmi3GetShiftDecimal", s)
-                } else {
-                    // SAFETY: arrays of n or NULL.
-                    let s = self.call("fmi3GetIntervalDecimal", inst, allowed, || unsafe {
-                        api.fmi3GetIntervalDecimal(c, vr.as_ptr(), n, p_out, q.as_mut_ptr())
-                    });
-                    ("fmi3GetIntervalDecimal", s)
-                };
-                let tainted = m.as_ref().is_some_and(|m| m.tainted);
-                if s == OK && !tainted {
-                    let want = if shift { 0.0 } else { m.map_or(f64::NAN, |m| m.x.sample) };
-                    if out.iter().any(|x| x.to_bits() != want.to_bits())
-                        || (!shift && q.iter().any(|x| *x != 2))
-                    {
-                        self.core.fail(format!("{name} gave {out:?} {q:?}, expected {want}"));
-                    }
-                }
-            }
-            _ => {
-                // No output clocks: only nValueReferences = 0 is accepted, in the event mode
-                // or the clock activation mode.
-                let state_ok = matches!(
-                    (iface, m.as_ref().map(|m| m.st)),
-                    (Some(Iface::CsEvent), Some(St::Event)) | (Some(Iface::Se), Some(St::Step))
-                );
-                let ok = state_ok && n == 0;
-                let mut v = vec![false; n];
-                let p_vr = if null_arr { null() } else { vr.as_ptr() };
-                // SAFETY: arrays of n or NULL.
-                self.call("fmi3GetClock", inst, &[if ok { OK } else { ERROR }], || unsafe {
-                    api.fmi3GetClock(c, p_vr, n, v.as_mut_ptr())
-                });
-            }
         }
     }
 }

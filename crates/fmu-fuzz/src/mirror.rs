@@ -6,11 +6,13 @@
 //! [`crate::fuzz`] and [`crate::fuzz3`].
 
 use crate::ffi::LogSink;
+use crate::fuzz::wild_real;
 use crate::md::{ModelDescription, Ty, Variable};
-use crate::shared::{Core, Instance, Report, Version};
+use crate::shared::{Core, Instance, LogArgs, Report, Version};
 use crate::states::{Handle, StateFns};
-use fmu_support::status::Status;
+use fmu_support::status::{Status, ERROR, OK};
 use std::ffi::CString;
+use std::os::raw::c_char;
 
 /// What the mirror knows about one instance (also what a saved FMU state holds).
 #[derive(Clone, Debug)]
@@ -197,6 +199,63 @@ impl<'a, V: Version> Fuzz<'a, V> {
     pub(crate) fn target_any(&mut self) -> (Handle, Option<usize>) {
         let inst = self.pick_instance();
         self.target(inst)
+    }
+
+    /// A wild communication point near `time` (on it, off by 1e-12 to 1, or any real) and
+    /// step size (short, zero, negative, non-finite, huge, denormal or any real).
+    pub(crate) fn wild_step(&mut self, time: f64) -> (f64, f64) {
+        let rng = &mut self.core.rng;
+        let t = match rng.below(6) {
+            0..=2 => time,
+            3 => time + *rng.pick(&[1e-3, -1e-3, 1.0, 1e-12, -1e-12]),
+            4 => time * (1.0 + 1e-12),
+            _ => wild_real(rng),
+        };
+        let h = match rng.below(6) {
+            0 | 1 => rng.uniform(1e-6, 0.02),
+            2 => *rng.pick(&[0.0, -0.001, -1.0, -0.0]),
+            3 => *rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY]),
+            4 => *rng.pick(&[1e9, 1e300, 5e-324, 1.0, 100.0]),
+            _ => wild_real(rng),
+        };
+        (t, h)
+    }
+
+    /// fmiXSetDebugLogging to `inst` (`c`) with drawn arguments, made by `f(c, on, n,
+    /// categories)`; the mirror's categories follow an accepted call.
+    pub(crate) fn debug_logging(
+        &mut self,
+        name: &'static str,
+        (c, inst): (Handle, Option<usize>),
+        f: impl FnOnce(Handle, bool, usize, *const *const c_char) -> Status,
+    ) {
+        let a = LogArgs::draw(&mut self.core.rng);
+        let want = if inst.is_some() && a.valid { OK } else { ERROR };
+        let s = self.call(name, inst, &[want], || f(c, a.on, a.n, a.array()));
+        if let (Some(i), OK) = (inst, s) {
+            a.apply(&mut self.live[i].cats);
+        }
+    }
+
+    /// A non-finite value read from instance `inst`, restored from a corrupt payload:
+    /// allowed only in the Error state, asked of the FMU ([`Core::check_in_error`] through
+    /// `logging(c, on)` and `terminate(c)`) when it has a logger. Returns the instance, whose
+    /// state is now unknown (to reset).
+    pub(crate) fn tainted_read(
+        &mut self,
+        inst: Option<usize>,
+        terminate_name: &str,
+        logging: impl Fn(Handle, bool) -> Status,
+        terminate: impl FnOnce(Handle) -> Status,
+    ) -> Option<usize> {
+        self.core.report.tainted_nonfinite_reads += 1;
+        let i = inst?;
+        if self.live[i].logger {
+            let (c, cats, sink) = (self.live[i].c, self.live[i].cats, &self.live[i].sink);
+            let (on, term) = (|x| logging(c, x), || terminate(c));
+            self.core.check_in_error(sink, cats, terminate_name, on, term);
+        }
+        Some(i)
     }
 
     /// The value references of the floating-point outputs.

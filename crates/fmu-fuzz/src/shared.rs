@@ -37,7 +37,11 @@ pub trait Version: Sized + Clone + std::fmt::Debug {
     /// How many of the nine blob variants keep a serialized state as it is.
     const VALID_BLOBS: usize;
     const WRONG_VERSION: WrongVersion;
+    /// fmiXFreeInstance.
+    const FREE_INSTANCE: &'static str;
     fn status_name(s: Status) -> &'static str;
+    /// Count a call of `name` without a status (`status`: None) or a call made while freeing.
+    fn count_free(core: &mut Core<Self>, name: &str, status: Option<Status>);
     fn state_fns(api: &Self::Api) -> StateFns<Self::Byte>;
     /// The placeholder mirror of a state no instance of ours made.
     fn empty_snap() -> Snap<Self>;

@@ -26,16 +26,15 @@ impl Fuzzer<'_> {
     /// state it is in: fmi2Terminate is refused with a message naming the state unless the
     /// state is StepComplete (then it is accepted, which also ends the tainted run).
     pub(super) fn tainted_nonfinite(&mut self, inst: Option<usize>) {
-        self.core.report.tainted_nonfinite_reads += 1;
-        let Some(i) = inst else { return };
-        let (api, c, cats) = (self.api, self.live[i].c, self.live[i].cats);
-        let on = [c"logStatusError".as_ptr()];
-        // SAFETY: live instance; one valid category name.
-        let logging = |x| unsafe { api.fmi2SetDebugLogging(c, x as fmi2Boolean, 1, on.as_ptr()) };
-        // SAFETY: live instance.
-        let terminate = || unsafe { api.fmi2Terminate(c) };
-        self.core.check_in_error(&self.live[i].sink, cats, "fmi2Terminate", logging, terminate);
+        let (api, on) = (self.api, [c"logStatusError".as_ptr()]);
+        // SAFETY: a live instance; one valid category name.
+        let logging =
+            |c, x| unsafe { api.fmi2SetDebugLogging(c, x as fmi2Boolean, 1, on.as_ptr()) };
+        // SAFETY: a live instance.
+        let terminate = |c| unsafe { api.fmi2Terminate(c) };
         // The state is now unknown (fmi2Terminate may have been accepted): reset it.
-        self.reset(Some(i));
+        if let Some(i) = self.tainted_read(inst, "fmi2Terminate", logging, terminate) {
+            self.reset(Some(i));
+        }
     }
 }

@@ -445,19 +445,13 @@ impl Fuzzer3<'_> {
     /// only in the Error state. Ask the FMU: fmi3Terminate is refused with a message
     /// naming the state unless it is the step or event mode.
     pub(super) fn tainted_nonfinite(&mut self, inst: Option<usize>) {
-        self.core.report.tainted_nonfinite_reads += 1;
-        let Some(i) = inst else { return };
-        if !self.live[i].logger {
+        let (api, on) = (self.api, [c"logStatusError".as_ptr()]);
+        // SAFETY: a live instance; one valid category name.
+        let logging = |c, x| unsafe { api.fmi3SetDebugLogging(c, x, 1, on.as_ptr()) };
+        // SAFETY: a live instance.
+        let terminate = |c| unsafe { api.fmi3Terminate(c) };
+        if let Some(i) = self.tainted_read(inst, "fmi3Terminate", logging, terminate) {
             self.reset(Some(i));
-            return;
         }
-        let (api, c, cats) = (self.api, self.live[i].c, self.live[i].cats);
-        let on = [c"logStatusError".as_ptr()];
-        // SAFETY: live instance; one valid category name.
-        let logging = |x| unsafe { api.fmi3SetDebugLogging(c, x, 1, on.as_ptr()) };
-        // SAFETY: live instance.
-        let terminate = || unsafe { api.fmi3Terminate(c) };
-        self.core.check_in_error(&self.live[i].sink, cats, "fmi3Terminate", logging, terminate);
-        self.reset(Some(i));
     }
 }

@@ -1,0 +1,149 @@
+//! The status queries (fmi2GetRealStatus for the last successful time, fmi2GetBooleanStatus
+//! for termination, the kinds the FMUs refuse) and the Model Exchange and derivative
+//! functions a Co-Simulation FMU refuses.
+
+use super::*;
+
+impl Fuzzer<'_> {
+    pub(super) fn status_calls(&mut self, inst: Option<usize>) {
+        let api = self.api;
+        let (c, inst) = self.target(inst);
+        let st = inst.map(|i| self.live[i].m.st);
+        let state_ok = matches!(st, Some(St::StepComplete | St::Terminated));
+        let null = self.core.rng.chance(0.05);
+        match self.core.rng.below(5) {
+            0 => {
+                let kind = if self.core.rng.chance(0.8) {
+                    fmi2StatusKind_fmi2LastSuccessfulTime
+                } else {
+                    *self.core.rng.pick(&[0, 1, 3, 99])
+                };
+                let mut v = f64::NAN;
+                let pv: *mut f64 = if null { null_mut() } else { &mut v };
+                let good = inst.is_some()
+                    && state_ok
+                    && !null
+                    && kind == fmi2StatusKind_fmi2LastSuccessfulTime;
+                // SAFETY: pv NULL or valid.
+                let s = self.call(
+                    "fmi2GetRealStatus",
+                    inst,
+                    &[if good { OK } else { ERROR }],
+                    || unsafe { api.fmi2GetRealStatus(c, kind, pv) },
+                );
+                if let (Some(i), OK) = (inst, s) {
+                    let last = self.live[i].m.last;
+                    if v.to_bits() != last.to_bits() && !self.live[i].m.tainted {
+                        self.core.fail(format!("fmi2LastSuccessfulTime = {v}, expected {last}"));
+                    }
+                }
+            }
+            1 => {
+                let kind = if self.core.rng.chance(0.8) {
+                    fmi2StatusKind_fmi2Terminated
+                } else {
+                    *self.core.rng.pick(&[0, 1, 2, 77])
+                };
+                let mut v: fmi2Boolean = 7;
+                let pv: *mut fmi2Boolean = if null { null_mut() } else { &mut v };
+                let good =
+                    inst.is_some() && state_ok && !null && kind == fmi2StatusKind_fmi2Terminated;
+                // SAFETY: pv NULL or valid.
+                let s = self.call(
+                    "fmi2GetBooleanStatus",
+                    inst,
+                    &[if good { OK } else { ERROR }],
+                    || unsafe { api.fmi2GetBooleanStatus(c, kind, pv) },
+                );
+                if s == OK && v != 0 && v != 1 {
+                    self.core.fail(format!("fmi2GetBooleanStatus(fmi2Terminated) wrote {v}"));
+                }
+            }
+            2 => {
+                let mut v: fmi2Status = 0;
+                // SAFETY: valid pointer; the call is refused.
+                self.call("fmi2GetStatus", inst, &[ERROR], || unsafe {
+                    api.fmi2GetStatus(c, 0, &mut v)
+                });
+            }
+            3 => {
+                let mut v: fmi2Integer = 0;
+                // SAFETY: valid pointer; the call is refused.
+                self.call("fmi2GetIntegerStatus", inst, &[ERROR], || unsafe {
+                    api.fmi2GetIntegerStatus(c, 0, &mut v)
+                });
+            }
+            _ => {
+                let mut v: fmi2String = std::ptr::null();
+                // SAFETY: valid pointer; the call is refused.
+                self.call("fmi2GetStringStatus", inst, &[ERROR], || unsafe {
+                    api.fmi2GetStringStatus(c, 0, &mut v)
+                });
+            }
+        }
+    }
+
+    pub(super) fn unsupported(&mut self) {
+        let api = self.api;
+        let (c, inst) = self.target_any();
+        let mut buf = [0.0f64; 4];
+        let mut b = [0 as fmi2Boolean; 2];
+        let vr = [0u32, 1];
+        let order = [1 as fmi2Integer, 1];
+        let p = buf.as_mut_ptr();
+        // SAFETY: every pointer is valid for the sizes passed; the FMU refuses the call.
+        unsafe {
+            match self.core.rng.below(15) {
+                0 => self.call("fmi2GetDirectionalDerivative", inst, &[ERROR], || {
+                    api.fmi2GetDirectionalDerivative(c, vr.as_ptr(), 2, vr.as_ptr(), 2, p, p)
+                }),
+                1 => self.call("fmi2EnterEventMode", inst, &[ERROR], || api.fmi2EnterEventMode(c)),
+                2 => {
+                    let mut info: fmi2EventInfo = std::mem::zeroed();
+                    self.call("fmi2NewDiscreteStates", inst, &[ERROR], || {
+                        api.fmi2NewDiscreteStates(c, &mut info)
+                    })
+                }
+                3 => self.call("fmi2EnterContinuousTimeMode", inst, &[ERROR], || {
+                    api.fmi2EnterContinuousTimeMode(c)
+                }),
+                4 => self.call("fmi2CompletedIntegratorStep", inst, &[ERROR], || {
+                    api.fmi2CompletedIntegratorStep(c, 1, b.as_mut_ptr(), b.as_mut_ptr().add(1))
+                }),
+                5 => self.call("fmi2SetTime", inst, &[ERROR], || api.fmi2SetTime(c, 1.0)),
+                6 => self.call("fmi2SetContinuousStates", inst, &[ERROR], || {
+                    api.fmi2SetContinuousStates(c, p, 4)
+                }),
+                7 => self
+                    .call("fmi2GetDerivatives", inst, &[ERROR], || api.fmi2GetDerivatives(c, p, 4)),
+                8 => self.call("fmi2GetEventIndicators", inst, &[ERROR], || {
+                    api.fmi2GetEventIndicators(c, p, 4)
+                }),
+                9 => self.call("fmi2GetContinuousStates", inst, &[ERROR], || {
+                    api.fmi2GetContinuousStates(c, p, 4)
+                }),
+                10 => self.call("fmi2GetNominalsOfContinuousStates", inst, &[ERROR], || {
+                    api.fmi2GetNominalsOfContinuousStates(c, p, 4)
+                }),
+                11 => self.call("fmi2SetRealInputDerivatives", inst, &[ERROR], || {
+                    api.fmi2SetRealInputDerivatives(c, vr.as_ptr(), 2, order.as_ptr(), p)
+                }),
+                12 => self.call("fmi2GetRealOutputDerivatives", inst, &[ERROR], || {
+                    api.fmi2GetRealOutputDerivatives(c, vr.as_ptr(), 2, order.as_ptr(), p)
+                }),
+                13 => self.call("fmi2CancelStep", inst, &[ERROR], || api.fmi2CancelStep(c)),
+                _ => self.call("fmi2GetDirectionalDerivative", inst, &[ERROR], || {
+                    api.fmi2GetDirectionalDerivative(
+                        c,
+                        std::ptr::null(),
+                        3,
+                        std::ptr::null(),
+                        3,
+                        std::ptr::null(),
+                        null_mut(),
+                    )
+                }),
+            };
+        }
+    }
+}
