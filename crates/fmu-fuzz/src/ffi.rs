@@ -88,6 +88,12 @@ macro_rules! api {
                 &self.b
             }
         }
+        impl $crate::ffi::Binding for $api {
+            type Byte = $byte;
+            fn states(&self) -> $crate::states::StateFns<$byte> {
+                self.states
+            }
+        }
         impl $api {
             /// Load the library and resolve every symbol.
             pub fn load(path: &std::path::Path) -> Result<$api, String> {
@@ -111,6 +117,13 @@ macro_rules! api {
     };
 }
 pub(crate) use api;
+
+/// A loaded binding of one FMI version: its FMU-state functions.
+pub trait Binding {
+    /// `fmi2Byte` or `fmi3Byte`.
+    type Byte;
+    fn states(&self) -> crate::states::StateFns<Self::Byte>;
+}
 
 api! {
     /// Every fmi2* function of one loaded FMU library.

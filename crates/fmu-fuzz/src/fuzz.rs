@@ -22,8 +22,8 @@ use crate::ffi::{callbacks, status_name, Api, LogSink, ERROR, OK};
 use crate::md::{ModelDescription, Ty, Variable};
 use crate::mirror::{Drive, Fuzz, Live};
 pub use crate::shared::Report;
-use crate::shared::{Version, WrongVersion, MAX_LIVE, V2};
-use crate::states::{FreeArm, FreeArm::*, StateFns};
+use crate::shared::{outcome, Version, WrongVersion, MAX_LIVE, V2};
+use crate::states::{state_names, FreeArm, FreeArm::*};
 use crate::Rng;
 use fmi_sys::fmi2::*;
 use std::ffi::CString;
@@ -56,14 +56,8 @@ impl Version for V2 {
     type Iface = ();
     type Extra<'a> = ();
     const INSTANTIATED: St = St::Instantiated;
-    const STATE_NAMES: [&'static str; 6] = [
-        "fmi2GetFMUstate",
-        "fmi2SetFMUstate",
-        "fmi2FreeFMUstate",
-        "fmi2SerializedFMUstateSize",
-        "fmi2SerializeFMUstate",
-        "fmi2DeSerializeFMUstate",
-    ];
+    const ERROR: St = St::Error;
+    const STATE_NAMES: [&'static str; 6] = state_names!("2", "FMUstate", "DeSerialize");
     const FREE_ARMS: [FreeArm; 10] =
         [NullPointer, NullHandle, NullHandle, Other, Own, Own, Own, Own, Own, Own];
     const VALID_BLOBS: usize = 2;
@@ -80,9 +74,7 @@ impl Version for V2 {
     fn status_name(s: fmi2Status) -> &'static str {
         status_name(s)
     }
-    fn state_fns(api: &Api) -> StateFns<fmi2Byte> {
-        api.states
-    }
+    fn fresh_x(_: &()) {}
     fn empty_snap() -> Snap {
         Snap::fresh(&[], ())
     }
@@ -282,7 +274,7 @@ impl Fuzzer<'_> {
             }
             self.core.report.instances += 1;
             let cats = Live::<V2>::categories(logging != 0);
-            let m = Snap::fresh(&self.input_starts, ());
+            let m = self.fresh();
             let (name, logger, iface, states) = (Some(name), true, (), Vec::new());
             self.live.push(Live { c, sink, name, logger, iface, m, cats, states });
         } else {
@@ -454,21 +446,13 @@ impl Fuzzer<'_> {
 
     fn reset(&mut self, inst: Option<usize>) {
         let api = self.api;
-        let (c, inst) = self.target(inst);
-        let want = if inst.is_some() { OK } else { ERROR };
-        // SAFETY: live instance or NULL.
-        let s = self.call("fmi2Reset", inst, &[want], || unsafe { api.fmi2Reset(c) });
-        if let (Some(i), OK) = (inst, s) {
-            self.live[i].m = Snap::fresh(&self.input_starts, ());
-        }
+        // SAFETY: a live instance or NULL.
+        self.reset_with(inst, "fmi2Reset", |c| unsafe { api.fmi2Reset(c) });
     }
 
     fn do_step(&mut self, inst: Option<usize>, sane: bool) {
         let api = self.api;
-        let (c, inst) = match inst {
-            Some(i) if sane || !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
-            _ => (null_mut(), None),
-        };
+        let (c, inst) = self.target_or_live(inst, sane);
         let Some(i) = inst else {
             // SAFETY: NULL is refused.
             self.call("fmi2DoStep", None, &[ERROR], || unsafe { api.fmi2DoStep(c, 0.0, 0.001, 1) });
@@ -480,32 +464,11 @@ impl Fuzzer<'_> {
         } else {
             self.wild_step(m.time)
         };
-        let eps = 1e-9 * m.time.abs().max(1.0);
-        let arg_ok = m.st == St::StepComplete
-            && h.is_finite()
-            && h > 0.0
-            && t.is_finite()
-            && (t - m.time).abs() <= eps
-            && (t + h).is_finite()
-            && m.stop.is_none_or(|stop| t + h <= stop + eps);
+        let arg_ok = m.st == St::StepComplete && m.valid_step(t, h);
         // Open loop the models drift (the plant reaches the Euler singularity at ±90° pitch,
         // the adaptive laws integrate a constant error): only early, tame steps are certain.
-        let inputs_in_range = m.inputs.iter().zip(&self.input_lows).all(|(x, lo)| *x >= *lo);
-        let certain = arg_ok
-            && inputs_in_range
-            && !m.params_changed
-            && m.calm
-            && m.inputs_moderate()
-            && h <= 0.05
-            && m.start.abs() <= 1e6
-            && m.time - m.start <= 0.2;
-        let allowed: &[fmi2Status] = if !arg_ok {
-            &[ERROR]
-        } else if certain {
-            &[OK]
-        } else {
-            &[OK, ERROR]
-        };
+        let certain = self.tame_state(&m) && h <= 0.05 && m.time - m.start <= 0.2;
+        let allowed = outcome(arg_ok, certain);
         // SAFETY: live instance.
         let s = self.call("fmi2DoStep", Some(i), allowed, || unsafe { api.fmi2DoStep(c, t, h, 1) });
         if self.live[i].m.tainted {
@@ -513,16 +476,12 @@ impl Fuzzer<'_> {
         }
         if arg_ok {
             if s == OK {
-                let m = &mut self.live[i].m;
-                m.time = t + h;
-                m.last = m.time;
-                m.calm &= h <= 0.05;
+                self.live[i].m.stepped(t + h, h);
                 if self.core.rng.chance(0.5) {
                     self.check_outputs(i);
                 }
             } else if s == ERROR {
-                self.core.report.model_step_errors += 1;
-                self.live[i].m.st = St::Error;
+                self.model_failed(i);
             }
         }
     }

@@ -28,8 +28,8 @@ use crate::ffi3::{logger3_for, status_name3, Api3, ERROR3 as ERROR, FATAL3 as FA
 use crate::fuzz::{param_value, wild_real, Report};
 use crate::md::{ModelDescription, Ty, Variable};
 use crate::mirror::{Drive, Fuzz, Live};
-use crate::shared::{Instance, Version, WrongVersion, MAX_LIVE, V3};
-use crate::states::{FreeArm, FreeArm::*, Hooks, StateFns};
+use crate::shared::{outcome, Instance, Version, WrongVersion, MAX_LIVE, V3};
+use crate::states::{state_names, FreeArm, FreeArm::*, Hooks};
 use fmi_sys::fmi3::*;
 use std::ffi::CString;
 use std::os::raw::c_char;
@@ -84,10 +84,6 @@ pub struct Clocked {
 pub(crate) type Snap = crate::mirror::Snap<V3>;
 pub type Fuzzer3<'a> = Fuzz<'a, V3>;
 
-fn fresh(starts: &[f64], sample: f64) -> Snap {
-    Snap::fresh(starts, Clocked { clock_active: false, sample, updates: 0 })
-}
-
 /// The FMI 2.0 instance of the same library (cross-version calls, FMI 2.0 states).
 pub struct Live2 {
     c: fmi_sys::fmi2::fmi2Component,
@@ -123,14 +119,8 @@ impl Version for V3 {
     type Iface = Iface;
     type Extra<'a> = Extra3<'a>;
     const INSTANTIATED: St = St::Instantiated;
-    const STATE_NAMES: [&'static str; 6] = [
-        "fmi3GetFMUState",
-        "fmi3SetFMUState",
-        "fmi3FreeFMUState",
-        "fmi3SerializedFMUStateSize",
-        "fmi3SerializeFMUState",
-        "fmi3DeserializeFMUState",
-    ];
+    const ERROR: St = St::Error;
+    const STATE_NAMES: [&'static str; 6] = state_names!("3", "FMUState", "Deserialize");
     const FREE_ARMS: [FreeArm; 10] =
         [NullPointer, NullHandle, Other, Foreign, Own, Own, Own, Own, Own, Own];
     const VALID_BLOBS: usize = 3;
@@ -146,11 +136,11 @@ impl Version for V3 {
     fn status_name(s: fmi3Status) -> &'static str {
         status_name3(s)
     }
-    fn state_fns(api: &Api3) -> StateFns<fmi3Byte> {
-        api.states
+    fn fresh_x(x: &Extra3) -> Clocked {
+        Clocked { clock_active: false, sample: x.sample_start, updates: 0 }
     }
     fn empty_snap() -> Snap {
-        fresh(&[], f64::NAN)
+        Snap::fresh(&[], Clocked { clock_active: false, sample: f64::NAN, updates: 0 })
     }
     fn mirror(iface: &Iface, m: &Snap) -> String {
         format!("{iface:?} {m:?}")
@@ -183,27 +173,13 @@ pub fn run3(
 }
 
 impl Fuzzer3<'_> {
-    /// As [`Fuzz::target`], but never NULL for a sane call.
-    fn target_or_live(&mut self, inst: Option<usize>, sane: bool) -> (fmi3Instance, Option<usize>) {
-        match inst {
-            Some(i) if sane => (self.live[i].c, Some(i)),
-            _ => self.target(inst),
-        }
-    }
-
     fn clocked(&self) -> bool {
         self.x.clock_vr.is_some()
     }
 
     /// Is a model update from mirror state `m` certain to succeed?
     fn tame(&self, m: &Snap) -> bool {
-        let inputs_in_range = m.inputs.iter().zip(&self.input_lows).all(|(x, lo)| *x >= *lo);
-        inputs_in_range
-            && !m.params_changed
-            && m.calm
-            && m.inputs_moderate()
-            && m.start.abs() <= 1e6
-            && m.x.updates <= TAME_UPDATES
+        self.tame_state(m) && m.x.updates <= TAME_UPDATES
     }
 }
 
@@ -383,7 +359,7 @@ impl Fuzzer3<'_> {
         let cats = Live::<V3>::categories(logging);
         let (iface, logger, name, states) =
             (iface.unwrap_or(Iface::Cs), logger.is_some(), None, vec![]);
-        let m = fresh(&self.input_starts, self.x.sample_start);
+        let m = self.fresh();
         self.live.push(Live { c, sink, name, logger, iface, m, cats, states });
     }
 
@@ -537,12 +513,7 @@ impl Fuzzer3<'_> {
 
     fn reset(&mut self, inst: Option<usize>) {
         let api = self.api;
-        let (c, inst) = self.target(inst);
-        let want = if inst.is_some() { OK } else { ERROR };
-        // SAFETY: live instance or NULL.
-        let s = self.call("fmi3Reset", inst, &[want], || unsafe { api.fmi3Reset(c) });
-        if let (Some(i), OK) = (inst, s) {
-            self.live[i].m = fresh(&self.input_starts, self.x.sample_start);
-        }
+        // SAFETY: a live instance or NULL.
+        self.reset_with(inst, "fmi3Reset", |c| unsafe { api.fmi3Reset(c) });
     }
 }

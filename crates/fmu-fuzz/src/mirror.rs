@@ -54,6 +54,23 @@ impl<V: Version> Snap<V> {
     pub fn inputs_moderate(&self) -> bool {
         self.inputs.iter().all(|x| x.abs() <= 2.0)
     }
+    /// A step from `t` of `h` the standard allows (the state aside): finite, positive,
+    /// from the mirror's time and within the stop time.
+    pub fn valid_step(&self, t: f64, h: f64) -> bool {
+        let eps = 1e-9 * self.time.abs().max(1.0);
+        h.is_finite()
+            && h > 0.0
+            && t.is_finite()
+            && (t - self.time).abs() <= eps
+            && (t + h).is_finite()
+            && self.stop.is_none_or(|stop| t + h <= stop + eps)
+    }
+    /// After an accepted step to `t`, `h` long.
+    pub fn stepped(&mut self, t: f64, h: f64) {
+        self.time = t;
+        self.last = t;
+        self.calm &= h <= 0.05;
+    }
 }
 
 /// One live instance.
@@ -195,6 +212,38 @@ impl<'a, V: Version> Fuzz<'a, V> {
         }
     }
 
+    /// As [`Self::target`], but never NULL for a sane call.
+    pub(crate) fn target_or_live(
+        &mut self,
+        inst: Option<usize>,
+        sane: bool,
+    ) -> (Handle, Option<usize>) {
+        match inst {
+            Some(i) if sane => (self.live[i].c, Some(i)),
+            _ => self.target(inst),
+        }
+    }
+
+    /// The mirror of a new or reset instance.
+    pub(crate) fn fresh(&self) -> Snap<V> {
+        Snap::fresh(&self.input_starts, V::fresh_x(&self.x))
+    }
+
+    /// fmiXReset (made by `f`) of `inst` or NULL: the mirror starts afresh.
+    pub(crate) fn reset_with(
+        &mut self,
+        inst: Option<usize>,
+        name: &'static str,
+        f: impl FnOnce(Handle) -> Status,
+    ) {
+        let (c, inst) = self.target(inst);
+        let want = if inst.is_some() { OK } else { ERROR };
+        let s = self.call(name, inst, &[want], || f(c));
+        if let (Some(i), OK) = (inst, s) {
+            self.live[i].m = self.fresh();
+        }
+    }
+
     /// Any live instance, or NULL 4 % of the time.
     pub(crate) fn target_any(&mut self) -> (Handle, Option<usize>) {
         let inst = self.pick_instance();
@@ -256,6 +305,29 @@ impl<'a, V: Version> Fuzz<'a, V> {
             self.core.check_in_error(sink, cats, terminate_name, on, term);
         }
         Some(i)
+    }
+
+    /// The floating-point parameters (`params`) or inputs.
+    pub(crate) fn real_pool(&self, params: bool) -> Vec<Variable> {
+        let vars = self.md.vars.iter().filter(|v| v.ty == Ty::Real);
+        vars.filter(|v| if params { v.is_parameter() } else { v.is_input() }).cloned().collect()
+    }
+
+    /// Is an update of the model from mirror state `m` tame: inputs in range and moderate,
+    /// no parameter changed, a calm run from a moderate start?
+    pub(crate) fn tame_state(&self, m: &Snap<V>) -> bool {
+        let inputs_in_range = m.inputs.iter().zip(&self.input_lows).all(|(x, lo)| *x >= *lo);
+        inputs_in_range
+            && !m.params_changed
+            && m.calm
+            && m.inputs_moderate()
+            && m.start.abs() <= 1e6
+    }
+
+    /// A model update of instance `i` failed (logged): its mirror is in the Error state.
+    pub(crate) fn model_failed(&mut self, i: usize) {
+        self.core.report.model_step_errors += 1;
+        self.live[i].m.st = V::ERROR;
     }
 
     /// The value references of the floating-point outputs.

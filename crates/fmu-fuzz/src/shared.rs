@@ -7,7 +7,7 @@
 use crate::ffi::LogSink;
 use crate::md::{Ty, Variable};
 use crate::mirror::Snap;
-use crate::states::{FreeArm, StateFns};
+use crate::states::FreeArm;
 use crate::Rng;
 use fmu_support::status::{Status, ERROR, FATAL, OK};
 use std::collections::BTreeMap;
@@ -21,7 +21,7 @@ use std::sync::atomic::Ordering;
 /// of its mirror and what its mirror, instances and fuzzer add to what both versions keep
 /// ([`crate::mirror`]), and how its FMU states are named and varied ([`crate::states`]).
 pub trait Version: Sized + Clone + std::fmt::Debug {
-    type Api;
+    type Api: crate::ffi::Binding<Byte = Self::Byte>;
     /// `fmi2Byte` or `fmi3Byte`.
     type Byte;
     type St: Copy + std::fmt::Debug + PartialEq;
@@ -29,6 +29,7 @@ pub trait Version: Sized + Clone + std::fmt::Debug {
     type Iface: Copy + std::fmt::Debug;
     type Extra<'a>;
     const INSTANTIATED: Self::St;
+    const ERROR: Self::St;
     /// fmiXGetFMUState, SetFMUState, FreeFMUState, SerializedFMUStateSize,
     /// SerializeFMUState, DeserializeFMUState.
     const STATE_NAMES: [&'static str; 6];
@@ -42,7 +43,8 @@ pub trait Version: Sized + Clone + std::fmt::Debug {
     fn status_name(s: Status) -> &'static str;
     /// Count a call of `name` without a status (`status`: None) or a call made while freeing.
     fn count_free(core: &mut Core<Self>, name: &str, status: Option<Status>);
-    fn state_fns(api: &Self::Api) -> StateFns<Self::Byte>;
+    /// What the mirror of a new or reset instance adds.
+    fn fresh_x(x: &Self::Extra<'_>) -> Self::SnapX;
     /// The placeholder mirror of a state no instance of ours made.
     fn empty_snap() -> Snap<Self>;
     /// The mirror's view of an instance, for a failure message.
@@ -251,6 +253,18 @@ impl<V: Version> Core<V> {
             blobs.swap_remove(k);
         }
         blobs.push(blob);
+    }
+}
+
+/// The statuses a call may return: Error for invalid arguments, else OK where the outcome is
+/// `certain`, else either.
+pub fn outcome(valid: bool, certain: bool) -> &'static [Status] {
+    if !valid {
+        &[ERROR]
+    } else if certain {
+        &[OK]
+    } else {
+        &[OK, ERROR]
     }
 }
 
@@ -507,5 +521,54 @@ impl<V: Version> Core<V> {
             logging(false);
             self.report.calls += 1;
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ffi::LogEntry;
+
+    /// An instance whose logger received what the call pushes.
+    struct Logged(Box<LogSink>);
+
+    impl Instance for Logged {
+        fn sink(&self) -> &LogSink {
+            &self.0
+        }
+        fn tainted(&self) -> bool {
+            false
+        }
+        fn errors_logged(&self) -> bool {
+            false
+        }
+        fn log_name(&self) -> Option<String> {
+            None
+        }
+        fn mirror(&self) -> String {
+            String::new()
+        }
+    }
+
+    /// The call wrapper of either version fails a call that logs a panic, though its status
+    /// is the one allowed.
+    fn logged_panic_fails<V: Version>() {
+        let mut core = Core::<V>::new("M".into(), 1, 10);
+        let live = Logged(LogSink::new(4));
+        let message = "thread 'main' panicked at src/lib.rs".to_string();
+        let entry =
+            LogEntry { instance: String::new(), status: ERROR, category: "".into(), message };
+        let s = core.call("fmiXDoStep", Some(&live), &[OK], || {
+            live.0.push(entry);
+            OK
+        });
+        assert_eq!((s, core.report.failure_count), (OK, 1), "{:?}", core.report.failures);
+        assert!(core.report.failures[0].contains("a panic reached the FMI boundary"));
+    }
+
+    #[test]
+    fn a_logged_panic_fails_the_call_in_both_versions() {
+        logged_panic_fails::<V2>();
+        logged_panic_fails::<V3>();
     }
 }

@@ -6,6 +6,7 @@
 //! garbage; into new or reused handles; NULL data and out-pointers). What FMI 3.0 adds
 //! (freed, made-up and FMI 2.0 handles, the event mode) comes in through the hooks.
 
+use crate::ffi::Binding;
 use crate::mirror::{Fuzz, Snap};
 use crate::shared::{blob_variant, Version, MAX_STATES};
 use fmu_support::status::{Status, ERROR, OK};
@@ -56,7 +57,7 @@ where
     /// the time and else left to it (it frees what it allocated), or of NULL (a no-op the
     /// standard allows).
     pub(crate) fn free_instance_with(&mut self, free: impl Fn(Handle)) {
-        let (fns, name) = (V::state_fns(self.api), V::STATE_NAMES[2]);
+        let (fns, name) = (self.api.states(), V::STATE_NAMES[2]);
         match self.pick_instance() {
             Some(i) if !self.core.rng.chance(0.1) => {
                 let mut l = self.live.swap_remove(i);
@@ -103,7 +104,7 @@ where
     }
 
     pub(crate) fn get_fmu_state(&mut self, inst: Option<usize>) {
-        let (fns, name) = (V::state_fns(self.api), V::STATE_NAMES[0]);
+        let (fns, name) = (self.api.states(), V::STATE_NAMES[0]);
         let (c, inst) = self.target(inst);
         let Some(i) = inst else {
             let mut s: Handle = null_mut();
@@ -140,7 +141,7 @@ where
     }
 
     pub(crate) fn set_fmu_state(&mut self, inst: Option<usize>) {
-        let (fns, name) = (V::state_fns(self.api), V::STATE_NAMES[1]);
+        let (fns, name) = (self.api.states(), V::STATE_NAMES[1]);
         let Some(i) = inst else { return };
         let c = self.live[i].c;
         match self.any_state(i) {
@@ -176,7 +177,7 @@ where
     }
 
     pub(crate) fn free_fmu_state(&mut self, inst: Option<usize>) {
-        let (fns, name) = (V::state_fns(self.api), V::STATE_NAMES[2]);
+        let (fns, name) = (self.api.states(), V::STATE_NAMES[2]);
         let Some(i) = inst else {
             let mut s: Handle = null_mut();
             // SAFETY: NULL instance.
@@ -247,7 +248,7 @@ where
     }
 
     pub(crate) fn serialize(&mut self, inst: Option<usize>) {
-        let fns = V::state_fns(self.api);
+        let fns = self.api.states();
         let [.., size_name, name, _] = V::STATE_NAMES;
         let Some(i) = inst else { return };
         let c = self.live[i].c;
@@ -307,7 +308,7 @@ where
     }
 
     pub(crate) fn deserialize(&mut self, inst: Option<usize>) {
-        let fns = V::state_fns(self.api);
+        let fns = self.api.states();
         let name = V::STATE_NAMES[5];
         let Some(i) = inst else { return };
         let c = self.live[i].c;
@@ -386,3 +387,19 @@ pub trait Hooks {
     /// A handle this run freed.
     fn forget_handle(&mut self, h: Handle);
 }
+
+/// The six FMU-state function names of FMI `$v`: Get, Set, Free, SerializedSize, Serialize
+/// and `$de` (`DeSerialize` in 2.0) of `$state` (`FMUstate` in 2.0, `FMUState` in 3.0).
+macro_rules! state_names {
+    ($v:literal, $state:literal, $de:literal) => {
+        [
+            concat!("fmi", $v, "Get", $state),
+            concat!("fmi", $v, "Set", $state),
+            concat!("fmi", $v, "Free", $state),
+            concat!("fmi", $v, "Serialized", $state, "Size"),
+            concat!("fmi", $v, "Serialize", $state),
+            concat!("fmi", $v, $de, $state),
+        ]
+    };
+}
+pub(crate) use state_names;

@@ -125,13 +125,7 @@ impl Fuzzer<'_> {
     pub(super) fn set_reals(&mut self, inst: Option<usize>, params: bool) {
         let api = self.api;
         let (c, inst) = self.target(inst);
-        let pool: Vec<Variable> = self
-            .md
-            .vars
-            .iter()
-            .filter(|v| v.ty == Ty::Real && if params { v.is_parameter() } else { v.is_input() })
-            .cloned()
-            .collect();
+        let pool = self.real_pool(params);
         let n = if pool.is_empty() { self.core.rng.below(2) } else { 1 + self.core.rng.below(3) };
         let mut vr = Vec::new();
         let mut vals = Vec::new();
@@ -183,13 +177,7 @@ impl Fuzzer<'_> {
         if null {
             certain_error = true;
         }
-        let allowed: &[fmi2Status] = if inst.is_none() || certain_error {
-            &[ERROR]
-        } else if uncertain {
-            &[OK, ERROR]
-        } else {
-            &[OK]
-        };
+        let allowed = outcome(inst.is_some() && !certain_error, !uncertain);
         let pv = if null { std::ptr::null() } else { vals.as_ptr() };
         // SAFETY: arrays of vr.len() or NULL.
         let s = self.call("fmi2SetReal", inst, allowed, || unsafe {

@@ -31,26 +31,11 @@ impl Fuzzer3<'_> {
         } else {
             self.wild_step(m.time)
         };
-        let eps = 1e-9 * m.time.abs().max(1.0);
-        let arg_ok = iface != Iface::Se
-            && !null_out
-            && m.st == St::Step
-            && h.is_finite()
-            && h > 0.0
-            && t.is_finite()
-            && (t - m.time).abs() <= eps
-            && (t + h).is_finite()
-            && m.stop.is_none_or(|stop| t + h <= stop + eps);
+        let arg_ok = iface != Iface::Se && !null_out && m.st == St::Step && m.valid_step(t, h);
         // With the event mode the importer runs the clock: a step only advances time.
         let certain =
             iface == Iface::CsEvent || (self.tame(&m) && h <= 0.05 && m.time - m.start <= 0.2);
-        let allowed: &[fmi3Status] = if !arg_ok {
-            &[ERROR]
-        } else if certain {
-            &[OK]
-        } else {
-            &[OK, ERROR]
-        };
+        let allowed = outcome(arg_ok, certain);
         // SAFETY: live instance; out-pointers valid (or `p_last` NULL, refused).
         let s = self.call("fmi3DoStep", Some(i), allowed, || unsafe {
             api.fmi3DoStep(c, t, h, no_set_prior, &mut ev, &mut term, &mut early, p_last)
@@ -59,10 +44,7 @@ impl Fuzzer3<'_> {
             return;
         }
         if arg_ok && s == OK {
-            let m = &mut self.live[i].m;
-            m.time = t + h;
-            m.last = m.time;
-            m.calm &= h <= 0.05;
+            self.live[i].m.stepped(t + h, h);
             if ev || term || early {
                 self.core.fail(format!(
                     "fmi3DoStep OK with eventHandlingNeeded {ev}, terminateSimulation {term}, \
@@ -70,8 +52,7 @@ impl Fuzzer3<'_> {
                 ));
             }
         } else if arg_ok && s == ERROR {
-            self.core.report.model_step_errors += 1;
-            self.live[i].m.st = St::Error;
+            self.model_failed(i);
         }
         let want = self.live[i].m.last;
         if last.to_bits() != want.to_bits() {
@@ -123,13 +104,7 @@ impl Fuzzer3<'_> {
             && at.is_finite()
             && at >= m.time - eps
             && m.stop.is_none_or(|stop| at <= stop + eps);
-        let allowed: &[fmi3Status] = if !arg_ok {
-            &[ERROR]
-        } else if self.tame(&m) {
-            &[OK]
-        } else {
-            &[OK, ERROR]
-        };
+        let allowed = outcome(arg_ok, self.tame(&m));
         // SAFETY: live instance.
         let s = self.call("fmi3ActivateModelPartition", Some(i), allowed, || unsafe {
             api.fmi3ActivateModelPartition(c, vr, at)
@@ -246,13 +221,7 @@ impl Fuzzer3<'_> {
                 let shift = which == 1;
                 let state_ok = m.as_ref().is_some_and(|m| MASK_GET.contains(&m.st));
                 let uncertain = m.as_ref().is_some_and(|m| m.st == St::Init && m.params_changed);
-                let allowed: &[fmi3Status] = if !state_ok || bad || null_arr {
-                    &[ERROR]
-                } else if uncertain {
-                    &[OK, ERROR]
-                } else {
-                    &[OK]
-                };
+                let allowed = outcome(state_ok && !bad && !null_arr, !uncertain);
                 let p_out = if null_arr { null_mut() } else { out.as_mut_ptr() };
                 let (name, s) = if shift {
                     // SAFETY: arrays of n or NULL.

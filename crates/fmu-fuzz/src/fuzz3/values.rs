@@ -184,13 +184,7 @@ impl Fuzzer3<'_> {
     pub(super) fn set_reals(&mut self, inst: Option<usize>, params: bool) {
         let api = self.api;
         let (c, inst) = self.target(inst);
-        let pool: Vec<Variable> = self
-            .md
-            .vars
-            .iter()
-            .filter(|v| v.ty == Ty::Real && if params { v.is_parameter() } else { v.is_input() })
-            .cloned()
-            .collect();
+        let pool = self.real_pool(params);
         let n = if pool.is_empty() { self.core.rng.below(2) } else { 1 + self.core.rng.below(3) };
         let st = inst.map(|i| self.live[i].m.st);
         let mut certain_error = !st.is_some_and(|s| MASK_SET.contains(&s));
@@ -250,13 +244,7 @@ impl Fuzzer3<'_> {
         let nv = self.n_values(n);
         let null_values = n > 0 && self.core.rng.chance(0.03);
         certain_error |= null_values || nv != n || inst.is_none();
-        let allowed: &[fmi3Status] = if certain_error {
-            &[ERROR]
-        } else if uncertain {
-            &[OK, ERROR]
-        } else {
-            &[OK]
-        };
+        let allowed = outcome(!certain_error, !uncertain);
         vals.resize(n.max(nv) + 1, 0.0);
         let pv = if null_values { null() } else { vals.as_ptr() };
         // SAFETY: arrays of at least n and nv elements, or NULL.
