@@ -20,7 +20,7 @@
 
 use crate::ffi::{callbacks, status_name, Api, LogSink, ERROR, OK};
 use crate::md::{ModelDescription, Ty, Variable};
-use crate::mirror::{Drive, Fuzz, Live};
+use crate::mirror::{experiment_valid, Drive, Fuzz, Live};
 pub use crate::shared::Report;
 use crate::shared::{outcome, Version, WrongVersion, MAX_LIVE, V2};
 use crate::states::{state_names, FreeArm, FreeArm::*};
@@ -353,20 +353,10 @@ impl Fuzzer<'_> {
         let api = self.api;
         let c = self.live[i].c;
         let (tol_def, tol, start, stop_def, stop) = if wild {
-            let start = match self.core.rng.below(6) {
-                0 | 1 => 0.0,
-                2 => self.core.rng.uniform(-10.0, 10.0),
-                _ => self.wild_real(),
-            };
-            let stop = match self.core.rng.below(4) {
-                0 => start + self.core.rng.uniform(0.0, 0.5),
-                1 => start - 1.0,
-                _ => self.wild_real(),
-            };
+            let (start, stop) = self.wild_times();
             (self.core.rng.chance(0.5), self.wild_real(), start, self.core.rng.chance(0.5), stop)
         } else {
-            let start =
-                if self.core.rng.chance(0.7) { 0.0 } else { self.core.rng.uniform(-5.0, 5.0) };
+            let start = self.sane_start();
             (
                 self.core.rng.chance(0.5),
                 1e-6,
@@ -375,11 +365,8 @@ impl Fuzzer<'_> {
                 start + self.core.rng.uniform(0.01, 2.0),
             )
         };
-        let st = self.live[i].m.st;
-        let valid = st == St::Instantiated
-            && start.is_finite()
-            && !(stop_def && !(stop.is_finite() && stop >= start))
-            && !(tol_def && !(tol.is_finite() && tol > 0.0));
+        let valid = self.live[i].m.st == St::Instantiated
+            && experiment_valid(start, stop_def.then_some(stop), tol_def.then_some(tol));
         let want = if valid { OK } else { ERROR };
         // SAFETY: live instance.
         let s = self.call("fmi2SetupExperiment", Some(i), &[want], || unsafe {
@@ -393,17 +380,12 @@ impl Fuzzer<'_> {
             )
         });
         if s == OK {
-            let m = &mut self.live[i].m;
-            m.start = start;
-            m.time = start;
-            m.last = start;
-            m.stop = if stop_def { Some(stop) } else { None };
+            self.live[i].m.experiment(start, stop_def.then_some(stop));
         }
     }
 
     fn simple(&mut self, inst: Option<usize>, name: &'static str) {
         let api = self.api;
-        let (c, inst) = self.target(inst);
         // SAFETY: `c` is a live instance or NULL (refused).
         let f = |c| unsafe {
             match name {
@@ -412,36 +394,28 @@ impl Fuzzer<'_> {
                 _ => api.fmi2Terminate(c),
             }
         };
-        let Some(i) = inst else {
-            self.call(name, None, &[ERROR], || f(c));
-            return;
-        };
-        let m = self.live[i].m.clone();
-        let allowed: &[fmi2Status] = match (name, m.st) {
-            ("fmi2EnterInitializationMode", St::Instantiated) => &[OK],
-            ("fmi2ExitInitializationMode", St::Init)
-                if m.params_changed || !m.start.is_finite() || m.start.abs() > 1e9 =>
-            {
-                &[OK, ERROR]
-            }
-            ("fmi2ExitInitializationMode", St::Init) => &[OK],
-            ("fmi2Terminate", St::StepComplete) => &[OK],
-            _ => &[ERROR],
-        };
-        let s = self.call(name, Some(i), allowed, || f(c));
-        if s == OK {
-            let m = &mut self.live[i].m;
-            match name {
-                "fmi2EnterInitializationMode" => m.st = St::Init,
-                "fmi2ExitInitializationMode" => {
-                    m.st = St::StepComplete;
-                    m.time = m.start;
-                    m.last = m.start;
-                    m.calm = m.inputs_moderate();
+        let allowed = |m: &Snap, _| -> &'static [fmi2Status] {
+            match (name, m.st) {
+                ("fmi2EnterInitializationMode", St::Instantiated) => &[OK],
+                ("fmi2ExitInitializationMode", St::Init)
+                    if m.params_changed || !m.start.is_finite() || m.start.abs() > 1e9 =>
+                {
+                    &[OK, ERROR]
                 }
-                _ => m.st = St::Terminated,
+                ("fmi2ExitInitializationMode", St::Init) => &[OK],
+                ("fmi2Terminate", St::StepComplete) => &[OK],
+                _ => &[ERROR],
             }
-        }
+        };
+        let then = |m: &mut Snap, _| match name {
+            "fmi2EnterInitializationMode" => m.st = St::Init,
+            "fmi2ExitInitializationMode" => {
+                m.st = St::StepComplete;
+                m.initialised();
+            }
+            _ => m.st = St::Terminated,
+        };
+        self.transition(inst, name, f, allowed, then);
     }
 
     fn reset(&mut self, inst: Option<usize>) {

@@ -27,7 +27,7 @@ use crate::ffi::{Api, LogSink};
 use crate::ffi3::{logger3_for, status_name3, Api3, ERROR3 as ERROR, FATAL3 as FATAL, OK3 as OK};
 use crate::fuzz::{param_value, wild_real, Report};
 use crate::md::{ModelDescription, Ty, Variable};
-use crate::mirror::{Drive, Fuzz, Live};
+use crate::mirror::{experiment_valid, Drive, Fuzz, Live};
 use crate::shared::{outcome, Instance, Version, WrongVersion, MAX_LIVE, V3};
 use crate::states::{state_names, FreeArm, FreeArm::*, Hooks};
 use fmi_sys::fmi3::*;
@@ -425,47 +425,30 @@ impl Fuzzer3<'_> {
         let api = self.api;
         let (c, inst) = self.target(inst);
         let (tol_def, tol, start, stop_def, stop) = if wild {
-            let start = match self.core.rng.below(6) {
-                0 | 1 => 0.0,
-                2 => self.core.rng.uniform(-10.0, 10.0),
-                _ => wild_real(&mut self.core.rng),
-            };
-            let stop = match self.core.rng.below(4) {
-                0 => start + self.core.rng.uniform(0.0, 0.5),
-                1 => start - 1.0,
-                _ => wild_real(&mut self.core.rng),
-            };
+            let (start, stop) = self.wild_times();
             let tol = wild_real(&mut self.core.rng);
             (self.core.rng.chance(0.5), tol, start, self.core.rng.chance(0.5), stop)
         } else {
-            let start =
-                if self.core.rng.chance(0.7) { 0.0 } else { self.core.rng.uniform(-5.0, 5.0) };
+            let start = self.sane_start();
             let stop = start + self.core.rng.uniform(0.01, 2.0);
             (self.core.rng.chance(0.5), 1e-6, start, self.core.rng.chance(0.3), stop)
         };
         let valid = inst.is_some_and(|i| self.live[i].m.st == St::Instantiated)
-            && start.is_finite()
-            && !(stop_def && !(stop.is_finite() && stop >= start))
-            && !(tol_def && !(tol.is_finite() && tol > 0.0));
+            && experiment_valid(start, stop_def.then_some(stop), tol_def.then_some(tol));
         let want = if valid { OK } else { ERROR };
         // SAFETY: live instance or NULL.
         let s = self.call("fmi3EnterInitializationMode", inst, &[want], || unsafe {
             api.fmi3EnterInitializationMode(c, tol_def, tol, start, stop_def, stop)
         });
         if let (Some(i), OK) = (inst, s) {
-            let m = &mut self.live[i].m;
-            m.st = St::Init;
-            m.start = start;
-            m.time = start;
-            m.last = start;
-            m.stop = stop_def.then_some(stop);
+            self.live[i].m.st = St::Init;
+            self.live[i].m.experiment(start, stop_def.then_some(stop));
         }
     }
 
     /// The one-argument transitions: exit initialization, event mode, step mode, terminate.
     fn simple(&mut self, inst: Option<usize>, name: &'static str) {
         let api = self.api;
-        let (c, inst) = self.target(inst);
         // SAFETY: `c` is a live instance or NULL (refused).
         let f = |c| unsafe {
             match name {
@@ -475,40 +458,34 @@ impl Fuzzer3<'_> {
                 _ => api.fmi3Terminate(c),
             }
         };
-        let Some(i) = inst else {
-            self.call(name, None, &[ERROR], || f(c));
-            return;
-        };
-        let (m, iface) = (self.live[i].m.clone(), self.live[i].iface);
-        let allowed: &[fmi3Status] = match (name, m.st) {
-            ("fmi3ExitInitializationMode", St::Init) if m.params_changed || m.start.abs() > 1e9 => {
-                &[OK, ERROR]
-            }
-            ("fmi3ExitInitializationMode", St::Init) => &[OK],
-            ("fmi3EnterEventMode", St::Step) if iface == Iface::CsEvent => &[OK],
-            ("fmi3EnterStepMode", St::Event) => &[OK],
-            ("fmi3Terminate", St::Step | St::Event) => &[OK],
-            _ => &[ERROR],
-        };
-        let s = self.call(name, Some(i), allowed, || f(c));
-        if s == OK {
-            let m = &mut self.live[i].m;
-            match name {
-                "fmi3ExitInitializationMode" => {
-                    m.st = if iface == Iface::CsEvent { St::Event } else { St::Step };
-                    m.time = m.start;
-                    m.last = m.start;
-                    m.calm = m.inputs_moderate();
-                    m.x.updates = 0;
+        let allowed = |m: &Snap, iface| -> &'static [fmi3Status] {
+            match (name, m.st) {
+                ("fmi3ExitInitializationMode", St::Init)
+                    if m.params_changed || m.start.abs() > 1e9 =>
+                {
+                    &[OK, ERROR]
                 }
-                "fmi3EnterEventMode" => m.st = St::Event,
-                "fmi3EnterStepMode" => {
-                    m.st = St::Step;
-                    m.x.clock_active = false;
-                }
-                _ => m.st = St::Terminated,
+                ("fmi3ExitInitializationMode", St::Init) => &[OK],
+                ("fmi3EnterEventMode", St::Step) if iface == Iface::CsEvent => &[OK],
+                ("fmi3EnterStepMode", St::Event) => &[OK],
+                ("fmi3Terminate", St::Step | St::Event) => &[OK],
+                _ => &[ERROR],
             }
-        }
+        };
+        let then = |m: &mut Snap, iface| match name {
+            "fmi3ExitInitializationMode" => {
+                m.st = if iface == Iface::CsEvent { St::Event } else { St::Step };
+                m.initialised();
+                m.x.updates = 0;
+            }
+            "fmi3EnterEventMode" => m.st = St::Event,
+            "fmi3EnterStepMode" => {
+                m.st = St::Step;
+                m.x.clock_active = false;
+            }
+            _ => m.st = St::Terminated,
+        };
+        self.transition(inst, name, f, allowed, then);
     }
 
     fn reset(&mut self, inst: Option<usize>) {

@@ -1,14 +1,17 @@
 //! # fmu-fuzz
 //!
-//! Robustness checks of the five FMUs through their real C ABI. The shared
-//! libraries are loaded with libloading, exactly as an importer does, and given the
-//! callbacks an importer gives (logger, allocateMemory, freeMemory, componentEnvironment):
+//! Robustness checks of the five FMUs through their real C ABI. The shared libraries are
+//! loaded by fmu-support's loader (libloading) and bound by fmi-sys, as an importer does,
+//! and given the callbacks an importer gives (logger, allocateMemory, freeMemory,
+//! componentEnvironment):
 //!
 //! - [`fuzz`]: random call sequences (wrong states, NULLs, unknown value references,
 //!   NaN/Inf/huge values, bad steps and communication points, corrupt serialized states,
 //!   double frees the standard allows), every status checked against the state machine;
 //! - [`fuzz3`]: the same for the FMI 3.0 functions of the same libraries (three interfaces,
 //!   event mode, the input clock, FMI 2.0 handles and states given to FMI 3.0 and back);
+//!   both are one [`mirror::Fuzz`] over a [`shared::Version`], with the FMU-state flows of
+//!   [`states`] and the call wrapper and report of [`shared`];
 //! - [`params`]: every parameter outside its range is refused with a message naming it;
 //! - [`threads`]: 16 instances stepped in parallel equal 16 sequential runs bit for bit;
 //! - [`soak`]: a closed loop through the FMUs for a long simulated time.

@@ -65,6 +65,14 @@ impl<V: Version> Snap<V> {
             && (t + h).is_finite()
             && self.stop.is_none_or(|stop| t + h <= stop + eps)
     }
+    /// After an accepted experiment setup: from `start`, until `stop`.
+    pub fn experiment(&mut self, start: f64, stop: Option<f64>) {
+        (self.start, self.time, self.last, self.stop) = (start, start, start, stop);
+    }
+    /// After initialisation: at the start time, calm if the inputs are moderate.
+    pub fn initialised(&mut self) {
+        (self.time, self.last, self.calm) = (self.start, self.start, self.inputs_moderate());
+    }
     /// After an accepted step to `t`, `h` long.
     pub fn stepped(&mut self, t: f64, h: f64) {
         self.time = t;
@@ -135,6 +143,14 @@ pub struct Fuzz<'a, V: Version> {
     pub(crate) input_lows: Vec<f64>,
     /// What the version's fuzzer adds.
     pub(crate) x: V::Extra<'a>,
+}
+
+/// Are the experiment's times valid: a finite start, a stop (if any) not before it, a
+/// tolerance (if any) finite and positive?
+pub(crate) fn experiment_valid(start: f64, stop: Option<f64>, tol: Option<f64>) -> bool {
+    start.is_finite()
+        && stop.is_none_or(|stop| stop.is_finite() && stop >= start)
+        && tol.is_none_or(|tol| tol.is_finite() && tol > 0.0)
 }
 
 /// The lowest value of input `name` the step of `model` accepts: the plant's collective
@@ -241,6 +257,54 @@ impl<'a, V: Version> Fuzz<'a, V> {
         let s = self.call(name, inst, &[want], || f(c));
         if let (Some(i), OK) = (inst, s) {
             self.live[i].m = self.fresh();
+        }
+    }
+
+    /// A wild experiment start (mostly 0, else within ±10 s or any real) and stop (shortly
+    /// after, before, or any real).
+    pub(crate) fn wild_times(&mut self) -> (f64, f64) {
+        let rng = &mut self.core.rng;
+        let start = match rng.below(6) {
+            0 | 1 => 0.0,
+            2 => rng.uniform(-10.0, 10.0),
+            _ => wild_real(rng),
+        };
+        let stop = match rng.below(4) {
+            0 => start + rng.uniform(0.0, 0.5),
+            1 => start - 1.0,
+            _ => wild_real(rng),
+        };
+        (start, stop)
+    }
+
+    /// A sane experiment start: mostly 0, else within ±5 s.
+    pub(crate) fn sane_start(&mut self) -> f64 {
+        if self.core.rng.chance(0.7) {
+            0.0
+        } else {
+            self.core.rng.uniform(-5.0, 5.0)
+        }
+    }
+
+    /// A one-argument transition `name` (made by `f`) of `inst` or NULL: `allowed` gives its
+    /// statuses from the mirror and interface, `then` the mirror after an accepted call.
+    pub(crate) fn transition(
+        &mut self,
+        inst: Option<usize>,
+        name: &'static str,
+        f: impl Fn(Handle) -> Status,
+        allowed: impl FnOnce(&Snap<V>, V::Iface) -> &'static [Status],
+        then: impl FnOnce(&mut Snap<V>, V::Iface),
+    ) {
+        let (c, inst) = self.target(inst);
+        let Some(i) = inst else {
+            self.call(name, None, &[ERROR], || f(c));
+            return;
+        };
+        let iface = self.live[i].iface;
+        let allowed = allowed(&self.live[i].m, iface);
+        if self.call(name, Some(i), allowed, || f(c)) == OK {
+            then(&mut self.live[i].m, iface);
         }
     }
 
