@@ -400,17 +400,22 @@ impl<'a, V: Version> Fuzz<'a, V> {
         outputs.map(|v| v.vr).collect()
     }
 
-    /// The outputs `out` (of `vr`) read from instance `i` with status `s`: a non-finite one
-    /// is a failure (`after`: what they were read after), or, from an instance restored from
-    /// a corrupt payload, the Error state's to prove (`tainted`).
+    /// Read every floating-point output of instance `i` (call `name`, made by `read(c, vr,
+    /// out)`, which must succeed) after a successful `after`: a non-finite one is a failure,
+    /// or, from an instance restored from a corrupt payload, the Error state's to prove
+    /// (`tainted`).
     pub(crate) fn finite_outputs(
         &mut self,
         i: usize,
-        vr: &[u32],
-        out: &[f64],
-        after: &str,
+        (name, after): (&'static str, &str),
+        read: impl FnOnce(Handle, &[u32], &mut [f64]) -> Status,
         tainted: impl FnOnce(&mut Self),
     ) {
+        let (c, vr) = (self.live[i].c, self.output_vrs());
+        let mut out = vec![0.0; vr.len()];
+        if self.call(name, Some(i), &[OK], || read(c, &vr, &mut out)) != OK {
+            return;
+        }
         if self.live[i].m.tainted {
             if out.iter().any(|x| !x.is_finite()) {
                 tainted(self);
@@ -420,6 +425,19 @@ impl<'a, V: Version> Fuzz<'a, V> {
             let m = format!("{:?}", self.live[i].m);
             self.core.fail(format!("after a successful {after} `{name}` = {}; mirror {m}", out[k]));
         }
+    }
+
+    /// The target of a set of floats (`params` or inputs), their pool and how many to set.
+    #[allow(clippy::type_complexity)]
+    pub(crate) fn real_draw(
+        &mut self,
+        inst: Option<usize>,
+        params: bool,
+    ) -> (Handle, Option<usize>, Vec<Variable>, usize) {
+        let (c, inst) = self.target(inst);
+        let pool = self.real_pool(params);
+        let n = if pool.is_empty() { self.core.rng.below(2) } else { 1 + self.core.rng.below(3) };
+        (c, inst, pool, n)
     }
 
     /// The mirror of instance `i` after an accepted set of `vals` to `vr`.

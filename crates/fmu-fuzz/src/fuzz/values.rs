@@ -110,23 +110,18 @@ impl Fuzzer<'_> {
     /// Read every Real output after a successful step: all must be finite.
     pub(super) fn check_outputs(&mut self, i: usize) {
         let api = self.api;
-        let c = self.live[i].c;
-        let vr = self.output_vrs();
-        let mut out = vec![0.0; vr.len()];
         // SAFETY: arrays of vr.len().
-        let s = self.call("fmi2GetReal", Some(i), &[OK], || unsafe {
+        let read = |c, vr: &[u32], out: &mut [f64]| unsafe {
             api.fmi2GetReal(c, vr.as_ptr(), vr.len(), out.as_mut_ptr())
+        };
+        self.finite_outputs(i, ("fmi2GetReal", "fmi2DoStep"), read, |f| {
+            f.tainted_nonfinite(Some(i))
         });
-        if s == OK {
-            self.finite_outputs(i, &vr, &out, "fmi2DoStep", |f| f.tainted_nonfinite(Some(i)));
-        }
     }
 
     pub(super) fn set_reals(&mut self, inst: Option<usize>, params: bool) {
         let api = self.api;
-        let (c, inst) = self.target(inst);
-        let pool = self.real_pool(params);
-        let n = if pool.is_empty() { self.core.rng.below(2) } else { 1 + self.core.rng.below(3) };
+        let (c, inst, pool, n) = self.real_draw(inst, params);
         let mut vr = Vec::new();
         let mut vals = Vec::new();
         // Outcome: Some(false) certain error, None uncertain, Some(true) certain OK.

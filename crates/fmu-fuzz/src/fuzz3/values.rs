@@ -168,24 +168,17 @@ impl Fuzzer3<'_> {
     /// Read every Float64 output after a successful step: all must be finite.
     pub(super) fn check_outputs(&mut self, i: usize) {
         let api = self.api;
-        let c = self.live[i].c;
-        let vr = self.output_vrs();
-        let mut out = vec![0.0; vr.len()];
         // SAFETY: arrays of vr.len().
-        let s = self.call("fmi3GetFloat64", Some(i), &[OK], || unsafe {
+        let read = |c, vr: &[u32], out: &mut [f64]| unsafe {
             api.fmi3GetFloat64(c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), vr.len())
-        });
-        if s == OK {
-            self.finite_outputs(i, &vr, &out, "step", |f| f.tainted_nonfinite(Some(i)));
-        }
+        };
+        self.finite_outputs(i, ("fmi3GetFloat64", "step"), read, |f| f.tainted_nonfinite(Some(i)));
     }
 
     /// fmi3SetFloat64 of inputs or parameters (wild values, other references, `time`).
     pub(super) fn set_reals(&mut self, inst: Option<usize>, params: bool) {
         let api = self.api;
-        let (c, inst) = self.target(inst);
-        let pool = self.real_pool(params);
-        let n = if pool.is_empty() { self.core.rng.below(2) } else { 1 + self.core.rng.below(3) };
+        let (c, inst, pool, n) = self.real_draw(inst, params);
         let st = inst.map(|i| self.live[i].m.st);
         let mut certain_error = !st.is_some_and(|s| MASK_SET.contains(&s));
         let mut uncertain = false;
