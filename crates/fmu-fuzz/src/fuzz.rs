@@ -20,9 +20,10 @@
 
 use crate::ffi::{callbacks, status_name, Api, LogSink, ERROR, OK};
 use crate::md::{ModelDescription, Ty, Variable};
+use crate::mirror::{experiment_valid, Drive, Fuzz, Live};
 pub use crate::shared::Report;
-use crate::shared::{Core, Instance, LogArgs, MAX_LIVE, V2};
-use crate::states::States;
+use crate::shared::{outcome, Version, WrongVersion, MAX_LIVE, V2};
+use crate::states::{state_names, FreeArm, FreeArm::*};
 use crate::Rng;
 use fmi_sys::fmi2::*;
 use std::ffi::CString;
@@ -31,10 +32,12 @@ use std::ptr::null_mut;
 
 // The call families, one file each beside the mirror and the driver kept here.
 mod fmu_state;
+mod status;
 mod values;
 
+/// The FMI 2.0 Co-Simulation states.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum St {
+pub enum St {
     Instantiated,
     Init,
     StepComplete,
@@ -42,95 +45,41 @@ enum St {
     Error,
 }
 
-/// What the mirror knows about one instance (also what a saved FMU state holds).
-#[derive(Clone, Debug)]
-pub(crate) struct Snap {
-    st: St,
-    start: f64,
-    stop: Option<f64>,
-    time: f64,
-    last: f64,
-    /// A parameter was set since instantiation/reset: initialisation may be refused (the
-    /// combination is checked at fmi2ExitInitializationMode).
-    params_changed: bool,
-    /// Input values by position in the model's input list.
-    inputs: Vec<f64>,
-    /// Restored from a payload we corrupted: the state is unknown until reset.
-    tainted: bool,
-    /// Since initialisation every input stayed moderate and every step was short: the
-    /// model's state is tame, a short valid step must succeed.
-    calm: bool,
-}
+pub(crate) type Snap = crate::mirror::Snap<V2>;
+pub type Fuzzer<'a> = Fuzz<'a, V2>;
 
-impl Snap {
-    fn fresh(n_inputs: usize, starts: &[f64]) -> Snap {
-        let mut inputs = vec![0.0; n_inputs];
-        inputs.copy_from_slice(&starts[..n_inputs]);
-        Snap {
-            st: St::Instantiated,
-            start: 0.0,
-            stop: None,
-            time: 0.0,
-            last: 0.0,
-            params_changed: false,
-            inputs,
-            tainted: false,
-            calm: true,
-        }
+impl Version for V2 {
+    type Api = Api;
+    type Byte = fmi2Byte;
+    type St = St;
+    type SnapX = ();
+    type Iface = ();
+    type Extra<'a> = ();
+    const INSTANTIATED: St = St::Instantiated;
+    const ERROR: St = St::Error;
+    const STATE_NAMES: [&'static str; 6] = state_names!("2", "FMUstate", "DeSerialize");
+    const FREE_ARMS: [FreeArm; 10] =
+        [NullPointer, NullHandle, NullHandle, Other, Own, Own, Own, Own, Own, Own];
+    const VALID_BLOBS: usize = 2;
+    const WRONG_VERSION: WrongVersion = WrongVersion::Pick;
+    const FREE_INSTANCE: &'static str = "fmi2FreeInstance";
+    /// Counted, not in the histogram.
+    fn count_free(
+        core: &mut crate::shared::Core<V2>,
+        _: &str,
+        _: Option<fmu_support::status::Status>,
+    ) {
+        core.report.calls += 1;
     }
-    fn inputs_moderate(&self) -> bool {
-        self.inputs.iter().all(|x| x.abs() <= 2.0)
+    fn status_name(s: fmi2Status) -> &'static str {
+        status_name(s)
     }
-}
-
-struct Live {
-    c: fmi2Component,
-    sink: Box<LogSink>,
-    name: CString,
-    m: Snap,
-    cats: [bool; 7],
-    /// FMU states created through this instance (it owns them).
-    states: Vec<(fmi2FMUstate, Snap)>,
-}
-
-impl Instance for Live {
-    fn sink(&self) -> &LogSink {
-        &self.sink
+    fn fresh_x(_: &()) {}
+    fn empty_snap() -> Snap {
+        Snap::fresh(&[], ())
     }
-    fn tainted(&self) -> bool {
-        self.m.tainted
-    }
-    fn errors_logged(&self) -> bool {
-        self.cats[4] || self.cats[6]
-    }
-    fn log_name(&self) -> Option<String> {
-        Some(self.name.to_string_lossy().into_owned())
-    }
-    fn mirror(&self) -> String {
-        format!("{:?}", self.m)
-    }
-}
-
-pub struct Fuzzer<'a> {
-    api: &'a Api,
-    md: &'a ModelDescription,
-    core: Core<V2>,
-    live: Vec<Live>,
-    /// Serialized states and the mirror state they hold.
-    blobs: Vec<(Vec<u8>, Option<Snap>)>,
-    inputs: Vec<Variable>,
-    input_starts: Vec<f64>,
-    /// Per input: the lowest value the model's step accepts (the XML declares no min; the
-    /// step refuses a value below it with fmi2Error, after fmi2SetReal accepted it).
-    input_lows: Vec<f64>,
-}
-
-/// The lowest value of input `name` the step of `model` accepts: the plant's collective
-/// `thrust` (N) must be >= 0 (a negative one fails fmi2DoStep); other inputs: any finite.
-pub(crate) fn step_input_low(model: &str, name: &str) -> f64 {
-    match (model, name) {
-        ("QuadrotorPlant", "thrust") => 0.0,
-        _ => f64::NEG_INFINITY,
+    fn mirror(_: &(), m: &Snap) -> String {
+        format!("{m:?}")
     }
 }
 
@@ -182,55 +131,10 @@ pub(crate) fn param_value(rng: &mut Rng, v: &Variable) -> f64 {
 
 /// Run `calls` fuzzed calls against `api` (the library of the FMU described by `md`).
 pub fn run(api: &Api, md: &ModelDescription, seed: u64, calls: u64) -> Report {
-    let inputs: Vec<Variable> = md.vars.iter().filter(|v| v.is_input()).cloned().collect();
-    let input_starts = inputs.iter().map(|v| v.start_f64().unwrap_or(0.0)).collect();
-    let input_lows = inputs.iter().map(|v| step_input_low(&md.model, &v.name)).collect();
-    let mut f = Fuzzer {
-        api,
-        md,
-        core: Core::new(md.model.clone(), seed, calls),
-        live: Vec::new(),
-        blobs: Vec::new(),
-        inputs,
-        input_starts,
-        input_lows,
-    };
-    while f.core.report.calls < f.core.budget {
-        f.action();
-    }
-    f.teardown();
-    f.core.report
+    Fuzz::<V2>::new(api, md, md.model.clone(), seed, calls, ()).run()
 }
 
-impl<'a> Fuzzer<'a> {
-    /// Make one call and check its status against `allowed`. `inst` = index of the live
-    /// instance the call goes to (None: NULL component or no instance).
-    fn call(
-        &mut self,
-        name: &'static str,
-        inst: Option<usize>,
-        allowed: &[fmi2Status],
-        f: impl FnOnce() -> fmi2Status,
-    ) -> fmi2Status {
-        self.core.call(name, inst.map(|i| &self.live[i]), allowed, f)
-    }
-
-    fn pick_instance(&mut self) -> Option<usize> {
-        if self.live.is_empty() {
-            None
-        } else {
-            Some(self.core.rng.below(self.live.len()))
-        }
-    }
-
-    /// A component pointer: a live instance, or NULL 4 % of the time.
-    fn target(&mut self) -> (fmi2Component, Option<usize>) {
-        match self.pick_instance() {
-            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
-            _ => (null_mut(), None),
-        }
-    }
-
+impl Fuzzer<'_> {
     fn wild_real(&mut self) -> f64 {
         wild_real(&mut self.core.rng)
     }
@@ -238,7 +142,9 @@ impl<'a> Fuzzer<'a> {
     fn param_value(&mut self, v: &Variable) -> f64 {
         param_value(&mut self.core.rng, v)
     }
+}
 
+impl Drive for Fuzzer<'_> {
     // ------------------------------------------------------------------ actions
 
     fn action(&mut self) {
@@ -281,15 +187,24 @@ impl<'a> Fuzzer<'a> {
         }
     }
 
+    fn teardown(&mut self) {
+        let api = self.api;
+        // SAFETY: live instance, freed once.
+        self.free_all(api.states, |c| unsafe { api.fmi2FreeInstance(c) });
+    }
+}
+
+impl Fuzzer<'_> {
     fn platform(&mut self) {
         let api = self.api;
         // SAFETY: no arguments; returns a static string.
-        let tp = unsafe { std::ffi::CStr::from_ptr((api.get_types_platform)()) }
+        let tp = unsafe { std::ffi::CStr::from_ptr(api.fmi2GetTypesPlatform()) }
             .to_string_lossy()
             .into_owned();
         // SAFETY: as above.
-        let ver =
-            unsafe { std::ffi::CStr::from_ptr((api.get_version)()) }.to_string_lossy().into_owned();
+        let ver = unsafe { std::ffi::CStr::from_ptr(api.fmi2GetVersion()) }
+            .to_string_lossy()
+            .into_owned();
         self.core.report.calls += 2;
         if tp != "default" || ver != "2.0" {
             self.core.fail(format!("fmi2GetTypesPlatform/fmi2GetVersion gave `{tp}`/`{ver}`"));
@@ -345,7 +260,7 @@ impl<'a> Fuzzer<'a> {
         let logging = self.core.rng.chance(0.15) as fmi2Boolean;
         let visible = self.core.rng.below(3) as fmi2Boolean;
         // SAFETY: every pointer is NULL or valid for the call.
-        let c = unsafe { (api.instantiate)(p_name, ty, p_guid, res, p_cb, visible, logging) };
+        let c = unsafe { api.fmi2Instantiate(p_name, ty, p_guid, res, p_cb, visible, logging) };
         self.core.report.calls += 1;
         let status = if c.is_null() { "NULL" } else { "instance" };
         *self.core.report.statuses.entry(("fmi2Instantiate".into(), status.into())).or_insert(0) +=
@@ -358,19 +273,17 @@ impl<'a> Fuzzer<'a> {
                 return;
             }
             self.core.report.instances += 1;
-            let mut cats = [false; 7];
-            for (i, x) in cats.iter_mut().enumerate() {
-                *x = logging != 0 || (2..=5).contains(&i);
-            }
-            let m = Snap::fresh(self.inputs.len(), &self.input_starts);
-            self.live.push(Live { c, sink, name, m, cats, states: Vec::new() });
+            let cats = Live::<V2>::categories(logging != 0);
+            let m = self.fresh();
+            let (name, logger, iface, states) = (Some(name), true, (), Vec::new());
+            self.live.push(Live { c, sink, name, logger, iface, m, cats, states });
         } else {
             if !c.is_null() {
                 self.core.fail(format!(
                     "fmi2Instantiate variant {variant} (invalid argument) returned an instance"
                 ));
                 // SAFETY: it is an instance; free it.
-                unsafe { (api.free_instance)(c) };
+                unsafe { api.fmi2FreeInstance(c) };
                 return;
             }
             if expect_log && !logs.iter().any(|e| e.status == ERROR) {
@@ -383,51 +296,15 @@ impl<'a> Fuzzer<'a> {
 
     fn free_instance(&mut self) {
         let api = self.api;
-        match self.pick_instance() {
-            Some(i) if !self.core.rng.chance(0.1) => {
-                let mut l = self.live.swap_remove(i);
-                // Sometimes free the FMU states first, sometimes leave them to
-                // fmi2FreeInstance (which frees everything the instance allocated).
-                if self.core.rng.chance(0.5) {
-                    for (mut s, _) in std::mem::take(&mut l.states) {
-                        // SAFETY: our live handle.
-                        let st = unsafe { (api.free_fmu_state)(l.c, &mut s) };
-                        self.core.report.calls += 1;
-                        if st != OK || !s.is_null() {
-                            self.core.fail(format!(
-                                "fmi2FreeFMUstate of an own state gave {} (handle NULL: {})",
-                                status_name(st),
-                                s.is_null()
-                            ));
-                        }
-                    }
-                }
-                // SAFETY: live instance, freed once.
-                unsafe { (api.free_instance)(l.c) };
-                self.core.report.calls += 1;
-                self.core.account_logs(&l.sink);
-            }
-            _ => {
-                // The standard allows fmi2FreeInstance(NULL) as a no-op.
-                // SAFETY: NULL is handled by the FMU.
-                unsafe { (api.free_instance)(null_mut()) };
-                self.core.report.calls += 1;
-            }
-        }
+        // SAFETY: a live instance (freed once) or NULL.
+        self.free_instance_with(|c| unsafe { api.fmi2FreeInstance(c) });
     }
 
     fn set_debug_logging(&mut self) {
-        let api = self.api;
-        let (c, inst) = self.target();
-        let a = LogArgs::draw(&mut self.core.rng);
-        let want = if inst.is_some() && a.valid { OK } else { ERROR };
+        let (api, target) = (self.api, self.target_any());
         // SAFETY: the array is NULL or holds n entries (each NULL or a C string).
-        let s = self.call("fmi2SetDebugLogging", inst, &[want], || unsafe {
-            (api.set_debug_logging)(c, a.on as fmi2Boolean, a.n, a.array())
-        });
-        if let (Some(i), OK) = (inst, s) {
-            a.apply(&mut self.live[i].cats);
-        }
+        let f = |c, on, n, cats| unsafe { api.fmi2SetDebugLogging(c, on as fmi2Boolean, n, cats) };
+        self.debug_logging("fmi2SetDebugLogging", target, f);
     }
 
     /// Move an instance one legal step toward StepComplete (keeps the deep states reached).
@@ -466,7 +343,7 @@ impl<'a> Fuzzer<'a> {
                 let api = self.api;
                 // SAFETY: NULL component is refused by the FMU.
                 self.call("fmi2SetupExperiment", None, &[ERROR], || unsafe {
-                    (api.setup_experiment)(null_mut(), 0, 0.0, 0.0, 0, 0.0)
+                    api.fmi2SetupExperiment(null_mut(), 0, 0.0, 0.0, 0, 0.0)
                 });
             }
         }
@@ -476,20 +353,10 @@ impl<'a> Fuzzer<'a> {
         let api = self.api;
         let c = self.live[i].c;
         let (tol_def, tol, start, stop_def, stop) = if wild {
-            let start = match self.core.rng.below(6) {
-                0 | 1 => 0.0,
-                2 => self.core.rng.uniform(-10.0, 10.0),
-                _ => self.wild_real(),
-            };
-            let stop = match self.core.rng.below(4) {
-                0 => start + self.core.rng.uniform(0.0, 0.5),
-                1 => start - 1.0,
-                _ => self.wild_real(),
-            };
+            let (start, stop) = self.wild_times();
             (self.core.rng.chance(0.5), self.wild_real(), start, self.core.rng.chance(0.5), stop)
         } else {
-            let start =
-                if self.core.rng.chance(0.7) { 0.0 } else { self.core.rng.uniform(-5.0, 5.0) };
+            let start = self.sane_start();
             (
                 self.core.rng.chance(0.5),
                 1e-6,
@@ -498,15 +365,12 @@ impl<'a> Fuzzer<'a> {
                 start + self.core.rng.uniform(0.01, 2.0),
             )
         };
-        let st = self.live[i].m.st;
-        let valid = st == St::Instantiated
-            && start.is_finite()
-            && !(stop_def && !(stop.is_finite() && stop >= start))
-            && !(tol_def && !(tol.is_finite() && tol > 0.0));
+        let valid = self.live[i].m.st == St::Instantiated
+            && experiment_valid(start, stop_def.then_some(stop), tol_def.then_some(tol));
         let want = if valid { OK } else { ERROR };
         // SAFETY: live instance.
         let s = self.call("fmi2SetupExperiment", Some(i), &[want], || unsafe {
-            (api.setup_experiment)(
+            api.fmi2SetupExperiment(
                 c,
                 tol_def as fmi2Boolean,
                 tol,
@@ -516,305 +380,83 @@ impl<'a> Fuzzer<'a> {
             )
         });
         if s == OK {
-            let m = &mut self.live[i].m;
-            m.start = start;
-            m.time = start;
-            m.last = start;
-            m.stop = if stop_def { Some(stop) } else { None };
+            self.live[i].m.experiment(start, stop_def.then_some(stop));
         }
     }
 
     fn simple(&mut self, inst: Option<usize>, name: &'static str) {
         let api = self.api;
-        let (c, inst) = match inst {
-            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
-            _ => (null_mut(), None),
-        };
-        let f = match name {
-            "fmi2EnterInitializationMode" => api.enter_initialization_mode,
-            "fmi2ExitInitializationMode" => api.exit_initialization_mode,
-            _ => api.terminate,
-        };
-        let Some(i) = inst else {
-            // SAFETY: NULL is refused.
-            self.call(name, None, &[ERROR], || unsafe { f(c) });
-            return;
-        };
-        let m = self.live[i].m.clone();
-        let allowed: &[fmi2Status] = match (name, m.st) {
-            ("fmi2EnterInitializationMode", St::Instantiated) => &[OK],
-            ("fmi2ExitInitializationMode", St::Init)
-                if m.params_changed || !m.start.is_finite() || m.start.abs() > 1e9 =>
-            {
-                &[OK, ERROR]
-            }
-            ("fmi2ExitInitializationMode", St::Init) => &[OK],
-            ("fmi2Terminate", St::StepComplete) => &[OK],
-            _ => &[ERROR],
-        };
-        // SAFETY: live instance.
-        let s = self.call(name, Some(i), allowed, || unsafe { f(c) });
-        if s == OK {
-            let m = &mut self.live[i].m;
+        // SAFETY: `c` is a live instance or NULL (refused).
+        let f = |c| unsafe {
             match name {
-                "fmi2EnterInitializationMode" => m.st = St::Init,
-                "fmi2ExitInitializationMode" => {
-                    m.st = St::StepComplete;
-                    m.time = m.start;
-                    m.last = m.start;
-                    m.calm = m.inputs_moderate();
-                }
-                _ => m.st = St::Terminated,
+                "fmi2EnterInitializationMode" => api.fmi2EnterInitializationMode(c),
+                "fmi2ExitInitializationMode" => api.fmi2ExitInitializationMode(c),
+                _ => api.fmi2Terminate(c),
             }
-        }
+        };
+        let allowed = |m: &Snap, _| -> &'static [fmi2Status] {
+            match (name, m.st) {
+                ("fmi2EnterInitializationMode", St::Instantiated) => &[OK],
+                ("fmi2ExitInitializationMode", St::Init)
+                    if m.params_changed || !m.start.is_finite() || m.start.abs() > 1e9 =>
+                {
+                    &[OK, ERROR]
+                }
+                ("fmi2ExitInitializationMode", St::Init) => &[OK],
+                ("fmi2Terminate", St::StepComplete) => &[OK],
+                _ => &[ERROR],
+            }
+        };
+        let then = |m: &mut Snap, _| match name {
+            "fmi2EnterInitializationMode" => m.st = St::Init,
+            "fmi2ExitInitializationMode" => {
+                m.st = St::StepComplete;
+                m.initialised();
+            }
+            _ => m.st = St::Terminated,
+        };
+        self.transition(inst, name, f, allowed, then);
     }
 
     fn reset(&mut self, inst: Option<usize>) {
         let api = self.api;
-        let (c, inst) = match inst {
-            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
-            _ => (null_mut(), None),
-        };
-        let want = if inst.is_some() { OK } else { ERROR };
-        // SAFETY: live instance or NULL.
-        let s = self.call("fmi2Reset", inst, &[want], || unsafe { (api.reset)(c) });
-        if let (Some(i), OK) = (inst, s) {
-            self.live[i].m = Snap::fresh(self.inputs.len(), &self.input_starts);
-        }
+        // SAFETY: a live instance or NULL.
+        self.reset_with(inst, "fmi2Reset", |c| unsafe { api.fmi2Reset(c) });
     }
 
     fn do_step(&mut self, inst: Option<usize>, sane: bool) {
         let api = self.api;
-        let (c, inst) = match inst {
-            Some(i) if sane || !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
-            _ => (null_mut(), None),
-        };
+        let (c, inst) = self.target_or_live(inst, sane);
         let Some(i) = inst else {
             // SAFETY: NULL is refused.
-            self.call("fmi2DoStep", None, &[ERROR], || unsafe { (api.do_step)(c, 0.0, 0.001, 1) });
+            self.call("fmi2DoStep", None, &[ERROR], || unsafe { api.fmi2DoStep(c, 0.0, 0.001, 1) });
             return;
         };
         let m = self.live[i].m.clone();
         let (t, h) = if sane || self.core.rng.chance(0.6) {
             (m.time, *self.core.rng.pick(&[0.001, 0.001, 0.002, 0.0005, 0.01]))
         } else {
-            let t = match self.core.rng.below(6) {
-                0..=2 => m.time,
-                3 => m.time + *self.core.rng.pick(&[1e-3, -1e-3, 1.0, 1e-12, -1e-12]),
-                4 => m.time * (1.0 + 1e-12),
-                _ => self.wild_real(),
-            };
-            let h = match self.core.rng.below(6) {
-                0 | 1 => self.core.rng.uniform(1e-6, 0.02),
-                2 => *self.core.rng.pick(&[0.0, -0.001, -1.0, -0.0]),
-                3 => *self.core.rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY]),
-                4 => *self.core.rng.pick(&[1e9, 1e300, 5e-324, 1.0, 100.0]),
-                _ => self.wild_real(),
-            };
-            (t, h)
+            self.wild_step(m.time)
         };
-        let eps = 1e-9 * m.time.abs().max(1.0);
-        let arg_ok = m.st == St::StepComplete
-            && h.is_finite()
-            && h > 0.0
-            && t.is_finite()
-            && (t - m.time).abs() <= eps
-            && (t + h).is_finite()
-            && m.stop.is_none_or(|stop| t + h <= stop + eps);
+        let arg_ok = m.st == St::StepComplete && m.valid_step(t, h);
         // Open loop the models drift (the plant reaches the Euler singularity at ±90° pitch,
         // the adaptive laws integrate a constant error): only early, tame steps are certain.
-        let inputs_in_range = m.inputs.iter().zip(&self.input_lows).all(|(x, lo)| *x >= *lo);
-        let certain = arg_ok
-            && inputs_in_range
-            && !m.params_changed
-            && m.calm
-            && m.inputs_moderate()
-            && h <= 0.05
-            && m.start.abs() <= 1e6
-            && m.time - m.start <= 0.2;
-        let allowed: &[fmi2Status] = if !arg_ok {
-            &[ERROR]
-        } else if certain {
-            &[OK]
-        } else {
-            &[OK, ERROR]
-        };
+        let certain = self.tame_state(&m) && h <= 0.05 && m.time - m.start <= 0.2;
+        let allowed = outcome(arg_ok, certain);
         // SAFETY: live instance.
-        let s = self.call("fmi2DoStep", Some(i), allowed, || unsafe { (api.do_step)(c, t, h, 1) });
+        let s = self.call("fmi2DoStep", Some(i), allowed, || unsafe { api.fmi2DoStep(c, t, h, 1) });
         if self.live[i].m.tainted {
             return;
         }
         if arg_ok {
             if s == OK {
-                let m = &mut self.live[i].m;
-                m.time = t + h;
-                m.last = m.time;
-                m.calm &= h <= 0.05;
+                self.live[i].m.stepped(t + h, h);
                 if self.core.rng.chance(0.5) {
                     self.check_outputs(i);
                 }
             } else if s == ERROR {
-                self.core.report.model_step_errors += 1;
-                self.live[i].m.st = St::Error;
+                self.model_failed(i);
             }
-        }
-    }
-
-    fn status_calls(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = match inst {
-            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
-            _ => (null_mut(), None),
-        };
-        let st = inst.map(|i| self.live[i].m.st);
-        let state_ok = matches!(st, Some(St::StepComplete | St::Terminated));
-        let null = self.core.rng.chance(0.05);
-        match self.core.rng.below(5) {
-            0 => {
-                let kind = if self.core.rng.chance(0.8) {
-                    fmi2StatusKind_fmi2LastSuccessfulTime
-                } else {
-                    *self.core.rng.pick(&[0, 1, 3, 99])
-                };
-                let mut v = f64::NAN;
-                let pv: *mut f64 = if null { null_mut() } else { &mut v };
-                let good = inst.is_some()
-                    && state_ok
-                    && !null
-                    && kind == fmi2StatusKind_fmi2LastSuccessfulTime;
-                // SAFETY: pv NULL or valid.
-                let s = self.call(
-                    "fmi2GetRealStatus",
-                    inst,
-                    &[if good { OK } else { ERROR }],
-                    || unsafe { (api.get_real_status)(c, kind, pv) },
-                );
-                if let (Some(i), OK) = (inst, s) {
-                    let last = self.live[i].m.last;
-                    if v.to_bits() != last.to_bits() && !self.live[i].m.tainted {
-                        self.core.fail(format!("fmi2LastSuccessfulTime = {v}, expected {last}"));
-                    }
-                }
-            }
-            1 => {
-                let kind = if self.core.rng.chance(0.8) {
-                    fmi2StatusKind_fmi2Terminated
-                } else {
-                    *self.core.rng.pick(&[0, 1, 2, 77])
-                };
-                let mut v: fmi2Boolean = 7;
-                let pv: *mut fmi2Boolean = if null { null_mut() } else { &mut v };
-                let good =
-                    inst.is_some() && state_ok && !null && kind == fmi2StatusKind_fmi2Terminated;
-                // SAFETY: pv NULL or valid.
-                let s = self.call(
-                    "fmi2GetBooleanStatus",
-                    inst,
-                    &[if good { OK } else { ERROR }],
-                    || unsafe { (api.get_boolean_status)(c, kind, pv) },
-                );
-                if s == OK && v != 0 && v != 1 {
-                    self.core.fail(format!("fmi2GetBooleanStatus(fmi2Terminated) wrote {v}"));
-                }
-            }
-            2 => {
-                let mut v: fmi2Status = 0;
-                // SAFETY: valid pointer; the call is refused.
-                self.call("fmi2GetStatus", inst, &[ERROR], || unsafe {
-                    (api.get_status)(c, 0, &mut v)
-                });
-            }
-            3 => {
-                let mut v: fmi2Integer = 0;
-                // SAFETY: valid pointer; the call is refused.
-                self.call("fmi2GetIntegerStatus", inst, &[ERROR], || unsafe {
-                    (api.get_integer_status)(c, 0, &mut v)
-                });
-            }
-            _ => {
-                let mut v: fmi2String = std::ptr::null();
-                // SAFETY: valid pointer; the call is refused.
-                self.call("fmi2GetStringStatus", inst, &[ERROR], || unsafe {
-                    (api.get_string_status)(c, 0, &mut v)
-                });
-            }
-        }
-    }
-
-    fn unsupported(&mut self) {
-        let api = self.api;
-        let (c, inst) = self.target();
-        let mut buf = [0.0f64; 4];
-        let mut b = [0 as fmi2Boolean; 2];
-        let vr = [0u32, 1];
-        let order = [1 as fmi2Integer, 1];
-        let p = buf.as_mut_ptr();
-        // SAFETY: every pointer is valid for the sizes passed; the FMU refuses the call.
-        unsafe {
-            match self.core.rng.below(15) {
-                0 => self.call("fmi2GetDirectionalDerivative", inst, &[ERROR], || {
-                    (api.get_directional_derivative)(c, vr.as_ptr(), 2, vr.as_ptr(), 2, p, p)
-                }),
-                1 => self.call("fmi2EnterEventMode", inst, &[ERROR], || (api.enter_event_mode)(c)),
-                2 => {
-                    let mut info: fmi2EventInfo = std::mem::zeroed();
-                    self.call("fmi2NewDiscreteStates", inst, &[ERROR], || {
-                        (api.new_discrete_states)(c, &mut info)
-                    })
-                }
-                3 => self.call("fmi2EnterContinuousTimeMode", inst, &[ERROR], || {
-                    (api.enter_continuous_time_mode)(c)
-                }),
-                4 => self.call("fmi2CompletedIntegratorStep", inst, &[ERROR], || {
-                    (api.completed_integrator_step)(c, 1, b.as_mut_ptr(), b.as_mut_ptr().add(1))
-                }),
-                5 => self.call("fmi2SetTime", inst, &[ERROR], || (api.set_time)(c, 1.0)),
-                6 => self.call("fmi2SetContinuousStates", inst, &[ERROR], || {
-                    (api.set_continuous_states)(c, p, 4)
-                }),
-                7 => self
-                    .call("fmi2GetDerivatives", inst, &[ERROR], || (api.get_derivatives)(c, p, 4)),
-                8 => self.call("fmi2GetEventIndicators", inst, &[ERROR], || {
-                    (api.get_event_indicators)(c, p, 4)
-                }),
-                9 => self.call("fmi2GetContinuousStates", inst, &[ERROR], || {
-                    (api.get_continuous_states)(c, p, 4)
-                }),
-                10 => self.call("fmi2GetNominalsOfContinuousStates", inst, &[ERROR], || {
-                    (api.get_nominals)(c, p, 4)
-                }),
-                11 => self.call("fmi2SetRealInputDerivatives", inst, &[ERROR], || {
-                    (api.set_real_input_derivatives)(c, vr.as_ptr(), 2, order.as_ptr(), p)
-                }),
-                12 => self.call("fmi2GetRealOutputDerivatives", inst, &[ERROR], || {
-                    (api.get_real_output_derivatives)(c, vr.as_ptr(), 2, order.as_ptr(), p)
-                }),
-                13 => self.call("fmi2CancelStep", inst, &[ERROR], || (api.cancel_step)(c)),
-                _ => self.call("fmi2GetDirectionalDerivative", inst, &[ERROR], || {
-                    (api.get_directional_derivative)(
-                        c,
-                        std::ptr::null(),
-                        3,
-                        std::ptr::null(),
-                        3,
-                        std::ptr::null(),
-                        null_mut(),
-                    )
-                }),
-            };
-        }
-    }
-
-    fn teardown(&mut self) {
-        let api = self.api;
-        for mut l in std::mem::take(&mut self.live) {
-            for (mut s, _) in std::mem::take(&mut l.states) {
-                // SAFETY: our live handle.
-                unsafe { (api.free_fmu_state)(l.c, &mut s) };
-            }
-            // SAFETY: live instance, freed once.
-            unsafe { (api.free_instance)(l.c) };
-            self.core.account_logs(&l.sink);
         }
     }
 }

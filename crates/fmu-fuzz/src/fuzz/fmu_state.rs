@@ -2,14 +2,12 @@
 //! and deserialize, with blobs that are valid, truncated, bit-flipped or re-sealed wrong.
 
 use super::*;
-use crate::shared::{WrongVersion, V2};
-use crate::states::{impl_states, FreeArm::*, Handle};
+use crate::states::{Handle, Hooks};
 
-impl Fuzzer<'_> {
-    // ------------------------------------------------------------------ FMU states
-
-    /// The FMI 2.0 hooks of the shared state flows: no foreign handles (NULL is refused),
-    /// every state restorable, nothing kept of freed handles.
+/// The FMI 2.0 hooks of the shared state flows: no foreign handles (NULL is refused), every
+/// state restorable, nothing kept of freed handles.
+impl Hooks for Fuzzer<'_> {
+    type V = V2;
     fn foreign(&mut self) -> (Handle, &'static str) {
         (null_mut(), "NULL")
     }
@@ -20,40 +18,23 @@ impl Fuzzer<'_> {
         true
     }
     fn forget_handle(&mut self, _h: Handle) {}
+}
 
+impl Fuzzer<'_> {
     /// A non-finite value read from an instance restored from a corrupt payload: allowed
     /// only in the Error state (a state saved after a failed step). Ask the FMU which
     /// state it is in: fmi2Terminate is refused with a message naming the state unless the
     /// state is StepComplete (then it is accepted, which also ends the tainted run).
     pub(super) fn tainted_nonfinite(&mut self, inst: Option<usize>) {
-        self.core.report.tainted_nonfinite_reads += 1;
-        let Some(i) = inst else { return };
-        let (api, c, cats) = (self.api, self.live[i].c, self.live[i].cats);
-        let on = [c"logStatusError".as_ptr()];
-        // SAFETY: live instance; one valid category name.
-        let logging = |x| unsafe { (api.set_debug_logging)(c, x as fmi2Boolean, 1, on.as_ptr()) };
-        // SAFETY: live instance.
-        let terminate = || unsafe { (api.terminate)(c) };
-        self.core.check_in_error(&self.live[i].sink, cats, "fmi2Terminate", logging, terminate);
+        let (api, on) = (self.api, [c"logStatusError".as_ptr()]);
+        // SAFETY: a live instance; one valid category name.
+        let logging =
+            |c, x| unsafe { api.fmi2SetDebugLogging(c, x as fmi2Boolean, 1, on.as_ptr()) };
+        // SAFETY: a live instance.
+        let terminate = |c| unsafe { api.fmi2Terminate(c) };
         // The state is now unknown (fmi2Terminate may have been accepted): reset it.
-        self.reset(Some(i));
+        if let Some(i) = self.tainted_read(inst, "fmi2Terminate", logging, terminate) {
+            self.reset(Some(i));
+        }
     }
 }
-
-impl_states!(
-    Fuzzer,
-    V2,
-    fmi2Byte,
-    [
-        "fmi2GetFMUstate",
-        "fmi2SetFMUstate",
-        "fmi2FreeFMUstate",
-        "fmi2SerializedFMUstateSize",
-        "fmi2SerializeFMUstate",
-        "fmi2DeSerializeFMUstate",
-    ],
-    [NullPointer, NullHandle, NullHandle, Other, Own, Own, Own, Own, Own, Own],
-    2,
-    WrongVersion::Pick,
-    empty: Snap::fresh(0, &[])
-);
