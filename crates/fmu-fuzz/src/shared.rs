@@ -6,8 +6,10 @@
 
 use crate::ffi::LogSink;
 use crate::md::{Ty, Variable};
+use crate::mirror::Snap;
+use crate::states::FreeArm;
 use crate::Rng;
-use fmu_support::status::{status_name, status_name3, Status, ERROR, FATAL, OK};
+use fmu_support::status::{Status, ERROR, FATAL, OK};
 use std::collections::BTreeMap;
 use std::ffi::CString;
 use std::marker::PhantomData;
@@ -15,27 +17,46 @@ use std::os::raw::c_char;
 use std::ptr::null;
 use std::sync::atomic::Ordering;
 
-/// The FMI version a fuzzer drives: how its statuses are named.
-pub trait Version {
+/// The FMI version a fuzzer drives: its functions, how its statuses are named, the states
+/// of its mirror and what its mirror, instances and fuzzer add to what both versions keep
+/// ([`crate::mirror`]), and how its FMU states are named and varied ([`crate::states`]).
+pub trait Version: Sized + Clone + std::fmt::Debug {
+    type Api: crate::ffi::Binding<Byte = Self::Byte>;
+    /// `fmi2Byte` or `fmi3Byte`.
+    type Byte;
+    type St: Copy + std::fmt::Debug + PartialEq;
+    type SnapX: Clone + std::fmt::Debug;
+    type Iface: Copy + std::fmt::Debug;
+    type Extra<'a>;
+    const INSTANTIATED: Self::St;
+    const ERROR: Self::St;
+    /// fmiXGetFMUState, SetFMUState, FreeFMUState, SerializedFMUStateSize,
+    /// SerializeFMUState, DeserializeFMUState.
+    const STATE_NAMES: [&'static str; 6];
+    /// fmiXFreeFMUState: what a draw of 0..10 frees.
+    const FREE_ARMS: [FreeArm; 10];
+    /// How many of the nine blob variants keep a serialized state as it is.
+    const VALID_BLOBS: usize;
+    const WRONG_VERSION: WrongVersion;
+    /// fmiXFreeInstance.
+    const FREE_INSTANCE: &'static str;
     fn status_name(s: Status) -> &'static str;
+    /// Count a call of `name` without a status (`status`: None) or a call made while freeing.
+    fn count_free(core: &mut Core<Self>, name: &str, status: Option<Status>);
+    /// What the mirror of a new or reset instance adds.
+    fn fresh_x(x: &Self::Extra<'_>) -> Self::SnapX;
+    /// The placeholder mirror of a state no instance of ours made.
+    fn empty_snap() -> Snap<Self>;
+    /// The mirror's view of an instance, for a failure message.
+    fn mirror(iface: &Self::Iface, m: &Snap<Self>) -> String;
 }
 
-/// FMI 2.0.
+/// FMI 2.0 (implemented in [`crate::fuzz`]).
+#[derive(Clone, Debug)]
 pub struct V2;
-/// FMI 3.0.
+/// FMI 3.0 (implemented in [`crate::fuzz3`]).
+#[derive(Clone, Debug)]
 pub struct V3;
-
-impl Version for V2 {
-    fn status_name(s: Status) -> &'static str {
-        status_name(s)
-    }
-}
-
-impl Version for V3 {
-    fn status_name(s: Status) -> &'static str {
-        status_name3(s)
-    }
-}
 
 pub const MAX_LIVE: usize = 3;
 pub const MAX_STATES: usize = 6;
@@ -232,6 +253,18 @@ impl<V: Version> Core<V> {
             blobs.swap_remove(k);
         }
         blobs.push(blob);
+    }
+}
+
+/// The statuses a call may return: Error for invalid arguments, else OK where the outcome is
+/// `certain`, else either.
+pub fn outcome(valid: bool, certain: bool) -> &'static [Status] {
+    if !valid {
+        &[ERROR]
+    } else if certain {
+        &[OK]
+    } else {
+        &[OK, ERROR]
     }
 }
 
@@ -488,5 +521,54 @@ impl<V: Version> Core<V> {
             logging(false);
             self.report.calls += 1;
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ffi::LogEntry;
+
+    /// An instance whose logger received what the call pushes.
+    struct Logged(Box<LogSink>);
+
+    impl Instance for Logged {
+        fn sink(&self) -> &LogSink {
+            &self.0
+        }
+        fn tainted(&self) -> bool {
+            false
+        }
+        fn errors_logged(&self) -> bool {
+            false
+        }
+        fn log_name(&self) -> Option<String> {
+            None
+        }
+        fn mirror(&self) -> String {
+            String::new()
+        }
+    }
+
+    /// The call wrapper of either version fails a call that logs a panic, though its status
+    /// is the one allowed.
+    fn logged_panic_fails<V: Version>() {
+        let mut core = Core::<V>::new("M".into(), 1, 10);
+        let live = Logged(LogSink::new(4));
+        let message = "thread 'main' panicked at src/lib.rs".to_string();
+        let entry =
+            LogEntry { instance: String::new(), status: ERROR, category: "".into(), message };
+        let s = core.call("fmiXDoStep", Some(&live), &[OK], || {
+            live.0.push(entry);
+            OK
+        });
+        assert_eq!((s, core.report.failure_count), (OK, 1), "{:?}", core.report.failures);
+        assert!(core.report.failures[0].contains("a panic reached the FMI boundary"));
+    }
+
+    #[test]
+    fn a_logged_panic_fails_the_call_in_both_versions() {
+        logged_panic_fails::<V2>();
+        logged_panic_fails::<V3>();
     }
 }

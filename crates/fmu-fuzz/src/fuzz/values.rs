@@ -37,10 +37,7 @@ impl Fuzzer<'_> {
 
     pub(super) fn get_values(&mut self, inst: Option<usize>) {
         let api = self.api;
-        let (c, inst) = match inst {
-            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
-            _ => (null_mut(), None),
-        };
+        let (c, inst) = self.target(inst);
         let ty = *self.core.rng.pick(&[Ty::Real, Ty::Real, Ty::Real, Ty::Integer, Ty::Boolean]);
         let string = self.core.rng.chance(0.05);
         let pool: Vec<u32> = self.md.of_type(ty).iter().map(|v| v.vr).collect();
@@ -72,28 +69,28 @@ impl Fuzzer<'_> {
             let mut out: Vec<fmi2String> = vec![std::ptr::null(); n];
             let pv = if null_values { null_mut() } else { out.as_mut_ptr() };
             // SAFETY: arrays of n or NULL.
-            self.call(name, inst, &allowed, || unsafe { (api.get_string)(c, pvr, n, pv) })
+            self.call(name, inst, &allowed, || unsafe { api.fmi2GetString(c, pvr, n, pv) })
         } else {
             match ty {
                 Ty::Real => {
                     name = "fmi2GetReal";
                     let pv = if null_values { null_mut() } else { reals.as_mut_ptr() };
                     // SAFETY: arrays of n or NULL.
-                    self.call(name, inst, &allowed, || unsafe { (api.get_real)(c, pvr, n, pv) })
+                    self.call(name, inst, &allowed, || unsafe { api.fmi2GetReal(c, pvr, n, pv) })
                 }
                 Ty::Boolean => {
                     name = "fmi2GetBoolean";
                     let mut out = vec![0 as fmi2Boolean; n];
                     let pv = if null_values { null_mut() } else { out.as_mut_ptr() };
                     // SAFETY: arrays of n or NULL.
-                    self.call(name, inst, &allowed, || unsafe { (api.get_boolean)(c, pvr, n, pv) })
+                    self.call(name, inst, &allowed, || unsafe { api.fmi2GetBoolean(c, pvr, n, pv) })
                 }
                 _ => {
                     name = "fmi2GetInteger";
                     let mut out = vec![0 as fmi2Integer; n];
                     let pv = if null_values { null_mut() } else { out.as_mut_ptr() };
                     // SAFETY: arrays of n or NULL.
-                    self.call(name, inst, &allowed, || unsafe { (api.get_integer)(c, pvr, n, pv) })
+                    self.call(name, inst, &allowed, || unsafe { api.fmi2GetInteger(c, pvr, n, pv) })
                 }
             }
         };
@@ -113,49 +110,18 @@ impl Fuzzer<'_> {
     /// Read every Real output after a successful step: all must be finite.
     pub(super) fn check_outputs(&mut self, i: usize) {
         let api = self.api;
-        let c = self.live[i].c;
-        let vr: Vec<u32> = self
-            .md
-            .vars
-            .iter()
-            .filter(|v| v.ty == Ty::Real && v.causality == "output")
-            .map(|v| v.vr)
-            .collect();
-        let mut out = vec![0.0; vr.len()];
         // SAFETY: arrays of vr.len().
-        let s = self.call("fmi2GetReal", Some(i), &[OK], || unsafe {
-            (api.get_real)(c, vr.as_ptr(), vr.len(), out.as_mut_ptr())
+        let read = |c, vr: &[u32], out: &mut [f64]| unsafe {
+            api.fmi2GetReal(c, vr.as_ptr(), vr.len(), out.as_mut_ptr())
+        };
+        self.finite_outputs(i, ("fmi2GetReal", "fmi2DoStep"), read, |f| {
+            f.tainted_nonfinite(Some(i))
         });
-        if s == OK && self.live[i].m.tainted {
-            if out.iter().any(|x| !x.is_finite()) {
-                self.tainted_nonfinite(Some(i));
-            }
-        } else if s == OK {
-            if let Some(k) = out.iter().position(|x| !x.is_finite()) {
-                let name = self.md.vars[vr[k] as usize].name.clone();
-                let m = format!("{:?}", self.live[i].m);
-                self.core.fail(format!(
-                    "after a successful fmi2DoStep `{name}` = {}; mirror {m}",
-                    out[k]
-                ));
-            }
-        }
     }
 
     pub(super) fn set_reals(&mut self, inst: Option<usize>, params: bool) {
         let api = self.api;
-        let (c, inst) = match inst {
-            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
-            _ => (null_mut(), None),
-        };
-        let pool: Vec<Variable> = self
-            .md
-            .vars
-            .iter()
-            .filter(|v| v.ty == Ty::Real && if params { v.is_parameter() } else { v.is_input() })
-            .cloned()
-            .collect();
-        let n = if pool.is_empty() { self.core.rng.below(2) } else { 1 + self.core.rng.below(3) };
+        let (c, inst, pool, n) = self.real_draw(inst, params);
         let mut vr = Vec::new();
         let mut vals = Vec::new();
         // Outcome: Some(false) certain error, None uncertain, Some(true) certain OK.
@@ -206,30 +172,14 @@ impl Fuzzer<'_> {
         if null {
             certain_error = true;
         }
-        let allowed: &[fmi2Status] = if inst.is_none() || certain_error {
-            &[ERROR]
-        } else if uncertain {
-            &[OK, ERROR]
-        } else {
-            &[OK]
-        };
+        let allowed = outcome(inst.is_some() && !certain_error, !uncertain);
         let pv = if null { std::ptr::null() } else { vals.as_ptr() };
         // SAFETY: arrays of vr.len() or NULL.
         let s = self.call("fmi2SetReal", inst, allowed, || unsafe {
-            (api.set_real)(c, vr.as_ptr(), vr.len(), pv)
+            api.fmi2SetReal(c, vr.as_ptr(), vr.len(), pv)
         });
         if let (Some(i), OK) = (inst, s) {
-            for (r, x) in vr.iter().zip(&vals) {
-                if let Some(k) = self.inputs.iter().position(|v| v.vr == *r) {
-                    self.live[i].m.inputs[k] = *x;
-                    if x.abs() > 2.0 {
-                        self.live[i].m.calm = false;
-                    }
-                }
-                if self.md.vars.get(*r as usize).is_some_and(|v| v.is_parameter()) {
-                    self.live[i].m.params_changed = true;
-                }
-            }
+            self.after_set(i, &vr, &vals);
         }
     }
 
@@ -242,10 +192,7 @@ impl Fuzzer<'_> {
 
     pub(super) fn set_int_bool_string(&mut self, inst: Option<usize>) {
         let api = self.api;
-        let (c, inst) = match inst {
-            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
-            _ => (null_mut(), None),
-        };
+        let (c, inst) = self.target(inst);
         let st = inst.map(|i| self.live[i].m.st);
         let state_ok = matches!(st, Some(St::Instantiated | St::Init | St::StepComplete));
         match self.core.rng.below(3) {
@@ -289,7 +236,7 @@ impl Fuzzer<'_> {
                 };
                 // SAFETY: arrays of equal length.
                 let s = self.call("fmi2SetInteger", inst, allowed, || unsafe {
-                    (api.set_integer)(c, vr.as_ptr(), vr.len(), v.as_ptr())
+                    api.fmi2SetInteger(c, vr.as_ptr(), vr.len(), v.as_ptr())
                 });
                 if let (Some(i), OK) = (inst, s) {
                     if self.md.vars[vr[0] as usize].is_parameter() {
@@ -315,7 +262,7 @@ impl Fuzzer<'_> {
                     if inst.is_some() && state_ok && ok { &[OK] } else { &[ERROR] };
                 // SAFETY: arrays of length 1.
                 let s = self.call("fmi2SetBoolean", inst, allowed, || unsafe {
-                    (api.set_boolean)(c, vr.as_ptr(), 1, v.as_ptr())
+                    api.fmi2SetBoolean(c, vr.as_ptr(), 1, v.as_ptr())
                 });
                 if let (Some(i), OK) = (inst, s) {
                     if self.md.vars[vr[0] as usize].is_parameter() {
@@ -333,7 +280,7 @@ impl Fuzzer<'_> {
                     if inst.is_some() && state_ok && n == 0 { &[OK] } else { &[ERROR] };
                 // SAFETY: arrays of length 1 ≥ n.
                 self.call("fmi2SetString", inst, allowed, || unsafe {
-                    (api.set_string)(c, vr.as_ptr(), n, v.as_ptr())
+                    api.fmi2SetString(c, vr.as_ptr(), n, v.as_ptr())
                 });
             }
         }
