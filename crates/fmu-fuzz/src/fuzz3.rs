@@ -25,10 +25,11 @@
 
 use crate::ffi::{Api, LogSink};
 use crate::ffi3::{logger3_for, status_name3, Api3, ERROR3 as ERROR, FATAL3 as FATAL, OK3 as OK};
-use crate::fuzz::{param_value, step_input_low, wild_real, Report};
+use crate::fuzz::{param_value, wild_real, Report};
 use crate::md::{ModelDescription, Ty, Variable};
-use crate::shared::{Core, Instance, LogArgs, MAX_LIVE, V3};
-use crate::states::States;
+use crate::mirror::{experiment_valid, Drive, Fuzz, Live};
+use crate::shared::{outcome, Instance, Version, WrongVersion, MAX_LIVE, V3};
+use crate::states::{state_names, FreeArm, FreeArm::*, Hooks};
 use fmi_sys::fmi3::*;
 use std::ffi::CString;
 use std::os::raw::c_char;
@@ -38,6 +39,7 @@ use std::sync::atomic::Ordering;
 mod cross;
 mod fmu_state;
 mod model;
+mod step;
 mod values;
 pub use model::ModelDescription3;
 
@@ -55,7 +57,7 @@ pub enum Iface {
 /// The mirror's states: `Step` is the step mode (Co-Simulation) or the clock activation
 /// mode (Scheduled Execution).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum St {
+pub enum St {
     Instantiated,
     Init,
     Step,
@@ -67,20 +69,9 @@ enum St {
 const MASK_GET: [St; 5] = [St::Init, St::Step, St::Event, St::Terminated, St::Error];
 const MASK_SET: [St; 4] = [St::Instantiated, St::Init, St::Step, St::Event];
 
-/// What the mirror knows about one instance (also what a saved FMU state holds).
+/// What the FMI 3.0 mirror adds.
 #[derive(Clone, Debug)]
-pub(crate) struct Snap {
-    st: St,
-    start: f64,
-    stop: Option<f64>,
-    time: f64,
-    last: f64,
-    params_changed: bool,
-    inputs: Vec<f64>,
-    /// Restored from a payload we corrupted: unknown until reset.
-    tainted: bool,
-    /// Every input moderate and every step short since initialisation.
-    calm: bool,
+pub struct Clocked {
     /// fmi3SetClock activated the input clock in this event mode.
     clock_active: bool,
     /// The parameter `sample_time` (the clock's interval), NaN for a model without clock.
@@ -90,60 +81,11 @@ pub(crate) struct Snap {
     updates: u64,
 }
 
-impl Snap {
-    fn fresh(starts: &[f64], sample: f64) -> Snap {
-        Snap {
-            st: St::Instantiated,
-            start: 0.0,
-            stop: None,
-            time: 0.0,
-            last: 0.0,
-            params_changed: false,
-            inputs: starts.to_vec(),
-            tainted: false,
-            calm: true,
-            clock_active: false,
-            sample,
-            updates: 0,
-        }
-    }
-    fn inputs_moderate(&self) -> bool {
-        self.inputs.iter().all(|x| x.abs() <= 2.0)
-    }
-}
-
-struct Live {
-    c: fmi3Instance,
-    iface: Iface,
-    sink: Box<LogSink>,
-    /// Made with a logger (fmi3 allows none; then nothing is logged).
-    logger: bool,
-    m: Snap,
-    cats: [bool; 7],
-    /// FMU states made through this instance.
-    states: Vec<(fmi3FMUState, Snap)>,
-}
-
-impl Instance for Live {
-    fn sink(&self) -> &LogSink {
-        &self.sink
-    }
-    fn tainted(&self) -> bool {
-        self.m.tainted
-    }
-    fn errors_logged(&self) -> bool {
-        self.logger && (self.cats[4] || self.cats[6])
-    }
-    fn log_name(&self) -> Option<String> {
-        None
-    }
-    fn mirror(&self) -> String {
-        format!("{:?} {:?}", self.iface, self.m)
-    }
-}
+pub(crate) type Snap = crate::mirror::Snap<V3>;
+pub type Fuzzer3<'a> = Fuzz<'a, V3>;
 
 /// The FMI 2.0 instance of the same library (cross-version calls, FMI 2.0 states).
-struct Live2 {
+pub struct Live2 {
     c: fmi_sys::fmi2::fmi2Component,
     sink: Box<LogSink>,
     /// Initialised (StepComplete) at time `time`.
@@ -155,26 +97,54 @@ const MAX_STALE: usize = 8;
 /// Updates of the clocked partition after which a run is no longer certain to succeed.
 const TAME_UPDATES: u64 = 200;
 
-pub struct Fuzzer3<'a> {
+/// What the FMI 3.0 fuzzer adds: the FMI 2.0 side of the same library, the independent
+/// variable, the clock and its interval, the handles freed.
+pub struct Extra3<'a> {
     api2: &'a Api,
-    api: &'a Api3,
-    md: &'a ModelDescription,
     md2: &'a ModelDescription,
     time_vr: u32,
     clock_vr: Option<u32>,
-    core: Core<V3>,
-    live: Vec<Live>,
     live2: Option<Live2>,
-    /// Serialized states and the mirror state they hold (None: made by the FMI 2.0
-    /// instance, refused whatever its shape).
-    blobs: Vec<(Vec<u8>, Option<Snap>)>,
     /// Handles this run freed (their addresses may be given to a new state later).
     stale: Vec<fmi3FMUState>,
-    inputs: Vec<Variable>,
-    input_starts: Vec<f64>,
-    input_lows: Vec<f64>,
     sample_vr: Option<u32>,
     sample_start: f64,
+}
+
+impl Version for V3 {
+    type Api = Api3;
+    type Byte = fmi3Byte;
+    type St = St;
+    type SnapX = Clocked;
+    type Iface = Iface;
+    type Extra<'a> = Extra3<'a>;
+    const INSTANTIATED: St = St::Instantiated;
+    const ERROR: St = St::Error;
+    const STATE_NAMES: [&'static str; 6] = state_names!("3", "FMUState", "Deserialize");
+    const FREE_ARMS: [FreeArm; 10] =
+        [NullPointer, NullHandle, Other, Foreign, Own, Own, Own, Own, Own, Own];
+    const VALID_BLOBS: usize = 3;
+    const WRONG_VERSION: WrongVersion = WrongVersion::Flip;
+    const FREE_INSTANCE: &'static str = "fmi3FreeInstance";
+    fn count_free(
+        core: &mut crate::shared::Core<V3>,
+        name: &str,
+        status: Option<fmu_support::status::Status>,
+    ) {
+        core.count(name, status.map_or("void", status_name3));
+    }
+    fn status_name(s: fmi3Status) -> &'static str {
+        status_name3(s)
+    }
+    fn fresh_x(x: &Extra3) -> Clocked {
+        Clocked { clock_active: false, sample: x.sample_start, updates: 0 }
+    }
+    fn empty_snap() -> Snap {
+        Snap::fresh(&[], Clocked { clock_active: false, sample: f64::NAN, updates: 0 })
+    }
+    fn mirror(iface: &Iface, m: &Snap) -> String {
+        format!("{iface:?} {m:?}")
+    }
 }
 
 /// Run `calls` fuzzed FMI 3.0 calls against the library whose FMI 2.0 and FMI 3.0 tables
@@ -188,87 +158,32 @@ pub fn run3(
     calls: u64,
 ) -> Report {
     let md = &md3.md;
-    let inputs: Vec<Variable> = md.vars.iter().filter(|v| v.is_input()).cloned().collect();
-    let input_starts = inputs.iter().map(|v| v.start_f64().unwrap_or(0.0)).collect();
-    let input_lows = inputs.iter().map(|v| step_input_low(&md.model, &v.name)).collect();
     let sample = md3.clock_vr.and_then(|_| md.by_name("sample_time"));
-    let mut f = Fuzzer3 {
+    let x = Extra3 {
         api2,
-        api,
-        md,
         md2,
         time_vr: md3.time_vr,
         clock_vr: md3.clock_vr,
-        core: Core::new(format!("{} (FMI 3.0)", md.model), seed, calls),
-        live: Vec::new(),
         live2: None,
-        blobs: Vec::new(),
         stale: Vec::new(),
-        inputs,
-        input_starts,
-        input_lows,
         sample_vr: sample.map(|v| v.vr),
         sample_start: sample.and_then(|v| v.start_f64()).unwrap_or(f64::NAN),
     };
-    while f.core.report.calls < f.core.budget {
-        f.action();
-    }
-    f.teardown();
-    f.core.report
+    Fuzz::<V3>::new(api, md, format!("{} (FMI 3.0)", md.model), seed, calls, x).run()
 }
 
 impl Fuzzer3<'_> {
-    /// Make one call to FMI 3.0 instance `inst` (None: NULL or a handle that is not a live
-    /// FMI 3.0 instance) and check its status against `allowed`.
-    fn call(
-        &mut self,
-        name: &'static str,
-        inst: Option<usize>,
-        allowed: &[fmi3Status],
-        f: impl FnOnce() -> fmi3Status,
-    ) -> fmi3Status {
-        self.core.call(name, inst.map(|i| &self.live[i]), allowed, f)
-    }
-
-    fn pick_instance(&mut self) -> Option<usize> {
-        if self.live.is_empty() {
-            None
-        } else {
-            Some(self.core.rng.below(self.live.len()))
-        }
-    }
-
-    /// A live instance, or NULL 4 % of the time.
-    fn target(&mut self, inst: Option<usize>) -> (fmi3Instance, Option<usize>) {
-        match inst {
-            Some(i) if !self.core.rng.chance(0.04) => (self.live[i].c, Some(i)),
-            _ => (null_mut(), None),
-        }
-    }
-
-    /// As [`Self::target`], but never NULL for a sane call.
-    fn target_or_live(&mut self, inst: Option<usize>, sane: bool) -> (fmi3Instance, Option<usize>) {
-        match inst {
-            Some(i) if sane => (self.live[i].c, Some(i)),
-            _ => self.target(inst),
-        }
-    }
-
     fn clocked(&self) -> bool {
-        self.clock_vr.is_some()
+        self.x.clock_vr.is_some()
     }
 
     /// Is a model update from mirror state `m` certain to succeed?
     fn tame(&self, m: &Snap) -> bool {
-        let inputs_in_range = m.inputs.iter().zip(&self.input_lows).all(|(x, lo)| *x >= *lo);
-        inputs_in_range
-            && !m.params_changed
-            && m.calm
-            && m.inputs_moderate()
-            && m.start.abs() <= 1e6
-            && m.updates <= TAME_UPDATES
+        self.tame_state(m) && m.x.updates <= TAME_UPDATES
     }
+}
 
+impl Drive for Fuzzer3<'_> {
     // ------------------------------------------------------------------ actions
 
     fn action(&mut self) {
@@ -315,10 +230,19 @@ impl Fuzzer3<'_> {
         }
     }
 
+    fn teardown(&mut self) {
+        let api = self.api;
+        // SAFETY: live instance, freed once.
+        self.free_all(api.states, |c| unsafe { api.fmi3FreeInstance(c) });
+        self.free_fmi2();
+    }
+}
+
+impl Fuzzer3<'_> {
     fn version(&mut self) {
         let api = self.api;
         // SAFETY: no arguments; returns a static string.
-        let v = unsafe { std::ffi::CStr::from_ptr((api.get_version)()) }.to_string_lossy();
+        let v = unsafe { std::ffi::CStr::from_ptr(api.fmi3GetVersion()) }.to_string_lossy();
         let ok = v == "3.0";
         self.core.count("fmi3GetVersion", if ok { "3.0" } else { "other" });
         if !ok {
@@ -334,7 +258,7 @@ impl Fuzzer3<'_> {
         self.core.next_name += 1;
         let name = CString::new(format!("fuzz3_{}", self.core.next_name)).unwrap_or_default();
         let token = CString::new(self.md.guid.clone()).unwrap_or_default();
-        let guid2 = CString::new(self.md2.guid.clone()).unwrap_or_default();
+        let guid2 = CString::new(self.x.md2.guid.clone()).unwrap_or_default();
         let full = self.live.len() >= MAX_LIVE;
         let kind = self.core.rng.below(20);
         // 0 valid; 1 valid without logger; 2.. one bad argument.
@@ -381,7 +305,7 @@ impl Fuzzer3<'_> {
         // lives.
         let c = unsafe {
             match iface {
-                Some(Iface::Cs) | Some(Iface::CsEvent) => (api.instantiate_cs)(
+                Some(Iface::Cs) | Some(Iface::CsEvent) => api.fmi3InstantiateCoSimulation(
                     p_name,
                     p_token,
                     res,
@@ -395,10 +319,12 @@ impl Fuzzer3<'_> {
                     logger,
                     None,
                 ),
-                Some(Iface::Se) => (api.instantiate_se)(
+                Some(Iface::Se) => api.fmi3InstantiateScheduledExecution(
                     p_name, p_token, res, visible, logging, env, logger, None, None, None,
                 ),
-                None => (api.instantiate_me)(p_name, p_token, res, visible, logging, env, logger),
+                None => api.fmi3InstantiateModelExchange(
+                    p_name, p_token, res, visible, logging, env, logger,
+                ),
             }
         };
         let made = !c.is_null();
@@ -418,7 +344,7 @@ impl Fuzzer3<'_> {
             ));
             if made {
                 // SAFETY: an instance this library just made; freed once.
-                unsafe { (api.free_instance)(c) };
+                unsafe { api.fmi3FreeInstance(c) };
             }
             return;
         }
@@ -430,73 +356,24 @@ impl Fuzzer3<'_> {
             return;
         }
         self.core.report.instances += 1;
-        let mut cats = [false; 7];
-        for (i, x) in cats.iter_mut().enumerate() {
-            *x = logging || (2..=5).contains(&i);
-        }
-        let iface = iface.unwrap_or(Iface::Cs);
-        let m = Snap::fresh(&self.input_starts, self.sample_start);
-        self.live.push(Live {
-            c,
-            iface,
-            sink,
-            logger: logger.is_some(),
-            m,
-            cats,
-            states: Vec::new(),
-        });
+        let cats = Live::<V3>::categories(logging);
+        let (iface, logger, name, states) =
+            (iface.unwrap_or(Iface::Cs), logger.is_some(), None, vec![]);
+        let m = self.fresh();
+        self.live.push(Live { c, sink, name, logger, iface, m, cats, states });
     }
 
     fn free_instance(&mut self) {
         let api = self.api;
-        match self.pick_instance() {
-            Some(i) if !self.core.rng.chance(0.1) => {
-                let mut l = self.live.swap_remove(i);
-                if self.core.rng.chance(0.5) {
-                    for (mut s, _) in std::mem::take(&mut l.states) {
-                        let freed = s;
-                        // SAFETY: our live handle.
-                        let st = unsafe { (api.free_fmu_state)(l.c, &mut s) };
-                        self.core.count("fmi3FreeFMUState", status_name3(st));
-                        self.forget_handle(freed);
-                        if st != OK || !s.is_null() {
-                            self.core.fail(format!(
-                                "fmi3FreeFMUState of an own state gave {} (handle NULL: {})",
-                                status_name3(st),
-                                s.is_null()
-                            ));
-                        }
-                    }
-                }
-                // SAFETY: live instance, freed once (with the states it still holds).
-                unsafe { (api.free_instance)(l.c) };
-                self.core.count("fmi3FreeInstance", "void");
-                self.core.account_logs(&l.sink);
-                for (s, _) in std::mem::take(&mut l.states) {
-                    self.forget_handle(s);
-                }
-            }
-            _ => {
-                // The standard allows fmi3FreeInstance(NULL) as a no-op.
-                // SAFETY: NULL is handled by the FMU.
-                unsafe { (api.free_instance)(null_mut()) };
-                self.core.count("fmi3FreeInstance", "void");
-            }
-        }
+        // SAFETY: a live instance (freed once, with the states it still holds) or NULL.
+        self.free_instance_with(|c| unsafe { api.fmi3FreeInstance(c) });
     }
 
     fn set_debug_logging(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
-        let a = LogArgs::draw(&mut self.core.rng);
-        let want = if inst.is_some() && a.valid { OK } else { ERROR };
+        let (api, target) = (self.api, self.target(inst));
         // SAFETY: the array is NULL or holds n entries (each NULL or a C string).
-        let s = self.call("fmi3SetDebugLogging", inst, &[want], || unsafe {
-            (api.set_debug_logging)(c, a.on, a.n, a.array())
-        });
-        if let (Some(i), OK) = (inst, s) {
-            a.apply(&mut self.live[i].cats);
-        }
+        let f = |c, on, n, cats| unsafe { api.fmi3SetDebugLogging(c, on, n, cats) };
+        self.debug_logging("fmi3SetDebugLogging", target, f);
     }
 
     /// Move an instance one legal step along its interface's cycle.
@@ -531,7 +408,7 @@ impl Fuzzer3<'_> {
         let m = &self.live[i].m;
         match (self.live[i].iface, m.st) {
             (Iface::Se, _) => self.activate(Some(i), true),
-            (Iface::CsEvent, St::Event) if m.clock_active => self.update_discrete_states(Some(i)),
+            (Iface::CsEvent, St::Event) if m.x.clock_active => self.update_discrete_states(Some(i)),
             (Iface::CsEvent, St::Event) if !sane && self.core.rng.chance(0.7) => {
                 self.set_clock(Some(i), true)
             }
@@ -548,416 +425,72 @@ impl Fuzzer3<'_> {
         let api = self.api;
         let (c, inst) = self.target(inst);
         let (tol_def, tol, start, stop_def, stop) = if wild {
-            let start = match self.core.rng.below(6) {
-                0 | 1 => 0.0,
-                2 => self.core.rng.uniform(-10.0, 10.0),
-                _ => wild_real(&mut self.core.rng),
-            };
-            let stop = match self.core.rng.below(4) {
-                0 => start + self.core.rng.uniform(0.0, 0.5),
-                1 => start - 1.0,
-                _ => wild_real(&mut self.core.rng),
-            };
+            let (start, stop) = self.wild_times();
             let tol = wild_real(&mut self.core.rng);
             (self.core.rng.chance(0.5), tol, start, self.core.rng.chance(0.5), stop)
         } else {
-            let start =
-                if self.core.rng.chance(0.7) { 0.0 } else { self.core.rng.uniform(-5.0, 5.0) };
+            let start = self.sane_start();
             let stop = start + self.core.rng.uniform(0.01, 2.0);
             (self.core.rng.chance(0.5), 1e-6, start, self.core.rng.chance(0.3), stop)
         };
         let valid = inst.is_some_and(|i| self.live[i].m.st == St::Instantiated)
-            && start.is_finite()
-            && !(stop_def && !(stop.is_finite() && stop >= start))
-            && !(tol_def && !(tol.is_finite() && tol > 0.0));
+            && experiment_valid(start, stop_def.then_some(stop), tol_def.then_some(tol));
         let want = if valid { OK } else { ERROR };
         // SAFETY: live instance or NULL.
         let s = self.call("fmi3EnterInitializationMode", inst, &[want], || unsafe {
-            (api.enter_initialization_mode)(c, tol_def, tol, start, stop_def, stop)
+            api.fmi3EnterInitializationMode(c, tol_def, tol, start, stop_def, stop)
         });
         if let (Some(i), OK) = (inst, s) {
-            let m = &mut self.live[i].m;
-            m.st = St::Init;
-            m.start = start;
-            m.time = start;
-            m.last = start;
-            m.stop = stop_def.then_some(stop);
+            self.live[i].m.st = St::Init;
+            self.live[i].m.experiment(start, stop_def.then_some(stop));
         }
     }
 
     /// The one-argument transitions: exit initialization, event mode, step mode, terminate.
     fn simple(&mut self, inst: Option<usize>, name: &'static str) {
         let api = self.api;
-        let (c, inst) = self.target(inst);
-        let f = match name {
-            "fmi3ExitInitializationMode" => api.exit_initialization_mode,
-            "fmi3EnterEventMode" => api.enter_event_mode,
-            "fmi3EnterStepMode" => api.enter_step_mode,
-            _ => api.terminate,
-        };
-        let Some(i) = inst else {
-            // SAFETY: NULL is refused.
-            self.call(name, None, &[ERROR], || unsafe { f(c) });
-            return;
-        };
-        let (m, iface) = (self.live[i].m.clone(), self.live[i].iface);
-        let allowed: &[fmi3Status] = match (name, m.st) {
-            ("fmi3ExitInitializationMode", St::Init) if m.params_changed || m.start.abs() > 1e9 => {
-                &[OK, ERROR]
-            }
-            ("fmi3ExitInitializationMode", St::Init) => &[OK],
-            ("fmi3EnterEventMode", St::Step) if iface == Iface::CsEvent => &[OK],
-            ("fmi3EnterStepMode", St::Event) => &[OK],
-            ("fmi3Terminate", St::Step | St::Event) => &[OK],
-            _ => &[ERROR],
-        };
-        // SAFETY: live instance.
-        let s = self.call(name, Some(i), allowed, || unsafe { f(c) });
-        if s == OK {
-            let m = &mut self.live[i].m;
+        // SAFETY: `c` is a live instance or NULL (refused).
+        let f = |c| unsafe {
             match name {
-                "fmi3ExitInitializationMode" => {
-                    m.st = if iface == Iface::CsEvent { St::Event } else { St::Step };
-                    m.time = m.start;
-                    m.last = m.start;
-                    m.calm = m.inputs_moderate();
-                    m.updates = 0;
-                }
-                "fmi3EnterEventMode" => m.st = St::Event,
-                "fmi3EnterStepMode" => {
-                    m.st = St::Step;
-                    m.clock_active = false;
-                }
-                _ => m.st = St::Terminated,
+                "fmi3ExitInitializationMode" => api.fmi3ExitInitializationMode(c),
+                "fmi3EnterEventMode" => api.fmi3EnterEventMode(c),
+                "fmi3EnterStepMode" => api.fmi3EnterStepMode(c),
+                _ => api.fmi3Terminate(c),
             }
-        }
+        };
+        let allowed = |m: &Snap, iface| -> &'static [fmi3Status] {
+            match (name, m.st) {
+                ("fmi3ExitInitializationMode", St::Init)
+                    if m.params_changed || m.start.abs() > 1e9 =>
+                {
+                    &[OK, ERROR]
+                }
+                ("fmi3ExitInitializationMode", St::Init) => &[OK],
+                ("fmi3EnterEventMode", St::Step) if iface == Iface::CsEvent => &[OK],
+                ("fmi3EnterStepMode", St::Event) => &[OK],
+                ("fmi3Terminate", St::Step | St::Event) => &[OK],
+                _ => &[ERROR],
+            }
+        };
+        let then = |m: &mut Snap, iface| match name {
+            "fmi3ExitInitializationMode" => {
+                m.st = if iface == Iface::CsEvent { St::Event } else { St::Step };
+                m.initialised();
+                m.x.updates = 0;
+            }
+            "fmi3EnterEventMode" => m.st = St::Event,
+            "fmi3EnterStepMode" => {
+                m.st = St::Step;
+                m.x.clock_active = false;
+            }
+            _ => m.st = St::Terminated,
+        };
+        self.transition(inst, name, f, allowed, then);
     }
 
     fn reset(&mut self, inst: Option<usize>) {
         let api = self.api;
-        let (c, inst) = self.target(inst);
-        let want = if inst.is_some() { OK } else { ERROR };
-        // SAFETY: live instance or NULL.
-        let s = self.call("fmi3Reset", inst, &[want], || unsafe { (api.reset)(c) });
-        if let (Some(i), OK) = (inst, s) {
-            self.live[i].m = Snap::fresh(&self.input_starts, self.sample_start);
-        }
-    }
-
-    /// fmi3DoStep with sane or wild arguments; NULL out-pointers sometimes.
-    fn do_step(&mut self, inst: Option<usize>, sane: bool) {
-        let api = self.api;
-        let (c, inst) = self.target_or_live(inst, sane);
-        let (mut ev, mut term, mut early, mut last) = (true, true, true, f64::NAN);
-        let null_out = !sane && self.core.rng.chance(0.03);
-        let p_last: *mut f64 = if null_out { null_mut() } else { &mut last };
-        let no_set_prior = self.core.rng.chance(0.3);
-        let Some(i) = inst else {
-            // SAFETY: NULL instance is refused; pointers valid.
-            self.call("fmi3DoStep", None, &[ERROR], || unsafe {
-                (api.do_step)(c, 0.0, 0.001, no_set_prior, &mut ev, &mut term, &mut early, p_last)
-            });
-            return;
-        };
-        let (m, iface) = (self.live[i].m.clone(), self.live[i].iface);
-        let (t, h) = if sane || self.core.rng.chance(0.6) {
-            let h = if iface == Iface::CsEvent && self.core.rng.chance(0.5) {
-                m.sample
-            } else {
-                *self.core.rng.pick(&[0.001, 0.001, 0.002, 0.0005, 0.01])
-            };
-            (m.time, h)
-        } else {
-            let t = match self.core.rng.below(6) {
-                0..=2 => m.time,
-                3 => m.time + *self.core.rng.pick(&[1e-3, -1e-3, 1.0, 1e-12, -1e-12]),
-                4 => m.time * (1.0 + 1e-12),
-                _ => wild_real(&mut self.core.rng),
-            };
-            let h = match self.core.rng.below(6) {
-                0 | 1 => self.core.rng.uniform(1e-6, 0.02),
-                2 => *self.core.rng.pick(&[0.0, -0.001, -1.0, -0.0]),
-                3 => *self.core.rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY]),
-                4 => *self.core.rng.pick(&[1e9, 1e300, 5e-324, 1.0, 100.0]),
-                _ => wild_real(&mut self.core.rng),
-            };
-            (t, h)
-        };
-        let eps = 1e-9 * m.time.abs().max(1.0);
-        let arg_ok = iface != Iface::Se
-            && !null_out
-            && m.st == St::Step
-            && h.is_finite()
-            && h > 0.0
-            && t.is_finite()
-            && (t - m.time).abs() <= eps
-            && (t + h).is_finite()
-            && m.stop.is_none_or(|stop| t + h <= stop + eps);
-        // With the event mode the importer runs the clock: a step only advances time.
-        let certain =
-            iface == Iface::CsEvent || (self.tame(&m) && h <= 0.05 && m.time - m.start <= 0.2);
-        let allowed: &[fmi3Status] = if !arg_ok {
-            &[ERROR]
-        } else if certain {
-            &[OK]
-        } else {
-            &[OK, ERROR]
-        };
-        // SAFETY: live instance; out-pointers valid (or `p_last` NULL, refused).
-        let s = self.call("fmi3DoStep", Some(i), allowed, || unsafe {
-            (api.do_step)(c, t, h, no_set_prior, &mut ev, &mut term, &mut early, p_last)
-        });
-        if self.live[i].m.tainted || null_out {
-            return;
-        }
-        if arg_ok && s == OK {
-            let m = &mut self.live[i].m;
-            m.time = t + h;
-            m.last = m.time;
-            m.calm &= h <= 0.05;
-            if ev || term || early {
-                self.core.fail(format!(
-                    "fmi3DoStep OK with eventHandlingNeeded {ev}, terminateSimulation {term}, \
-                     earlyReturn {early}"
-                ));
-            }
-        } else if arg_ok && s == ERROR {
-            self.core.report.model_step_errors += 1;
-            self.live[i].m.st = St::Error;
-        }
-        let want = self.live[i].m.last;
-        if last.to_bits() != want.to_bits() {
-            self.core.fail(format!("fmi3DoStep gave lastSuccessfulTime {last}, mirror {want}"));
-        }
-        if arg_ok && s == OK && self.core.rng.chance(0.3) {
-            self.check_outputs(i);
-        }
-    }
-
-    /// fmi3ActivateModelPartition: sane (the next tick) or wild activation times and clock
-    /// references.
-    fn activate(&mut self, inst: Option<usize>, sane: bool) {
-        let api = self.api;
-        let (c, inst) = self.target_or_live(inst, sane);
-        let clock = self.clock_vr.unwrap_or(self.time_vr + 1);
-        let Some(i) = inst else {
-            // SAFETY: NULL is refused.
-            self.call("fmi3ActivateModelPartition", None, &[ERROR], || unsafe {
-                (api.activate_model_partition)(c, clock, 0.0)
-            });
-            return;
-        };
-        let (m, iface) = (self.live[i].m.clone(), self.live[i].iface);
-        let vr = if sane || self.core.rng.chance(0.85) {
-            clock
-        } else {
-            *self.core.rng.pick(&[0, self.time_vr, u32::MAX, clock + 1])
-        };
-        let at = if sane || self.core.rng.chance(0.6) {
-            if self.core.rng.chance(0.1) {
-                m.time
-            } else {
-                m.time + if m.sample.is_finite() { m.sample } else { 0.001 }
-            }
-        } else {
-            match self.core.rng.below(5) {
-                0 => m.time - *self.core.rng.pick(&[1e-3, 1.0, 1e-12]),
-                1 => m.time + *self.core.rng.pick(&[1e-12, 0.5, 1e3]),
-                2 => *self.core.rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY]),
-                3 => m.stop.unwrap_or(m.time) + *self.core.rng.pick(&[0.0, 1e-3]),
-                _ => wild_real(&mut self.core.rng),
-            }
-        };
-        let eps = 1e-9 * m.time.abs().max(1.0);
-        let arg_ok = iface == Iface::Se
-            && m.st == St::Step
-            && Some(vr) == self.clock_vr
-            && at.is_finite()
-            && at >= m.time - eps
-            && m.stop.is_none_or(|stop| at <= stop + eps);
-        let allowed: &[fmi3Status] = if !arg_ok {
-            &[ERROR]
-        } else if self.tame(&m) {
-            &[OK]
-        } else {
-            &[OK, ERROR]
-        };
-        // SAFETY: live instance.
-        let s = self.call("fmi3ActivateModelPartition", Some(i), allowed, || unsafe {
-            (api.activate_model_partition)(c, vr, at)
-        });
-        if self.live[i].m.tainted || !arg_ok {
-            return;
-        }
-        let m = &mut self.live[i].m;
-        m.calm &= at - m.time <= 0.05;
-        m.time = at;
-        if s == OK {
-            m.last = at;
-            m.updates += 1;
-        } else {
-            self.core.report.model_step_errors += 1;
-            m.st = St::Error;
-        }
-    }
-
-    /// fmi3SetClock: the input clock (valid), other references, a deactivation, NULL.
-    fn set_clock(&mut self, inst: Option<usize>, sane: bool) {
-        let api = self.api;
-        let (c, inst) = self.target_or_live(inst, sane);
-        let clock = self.clock_vr.unwrap_or(self.time_vr + 1);
-        let n = if sane { 1 } else { self.core.rng.below(3) };
-        let mut vr = vec![clock; n];
-        let mut vals = vec![true; n];
-        let mut bad = false;
-        if !sane && n > 0 && self.core.rng.chance(0.3) {
-            let k = self.core.rng.below(n);
-            if self.core.rng.chance(0.5) {
-                vr[k] = *self.core.rng.pick(&[0, self.time_vr, u32::MAX, clock + 1]);
-            } else {
-                vals[k] = false;
-            }
-            bad = true;
-        }
-        let null_arr = !sane && n > 0 && self.core.rng.chance(0.05);
-        let p_vr = if null_arr && self.core.rng.chance(0.5) { null() } else { vr.as_ptr() };
-        let p_v = if null_arr && !p_vr.is_null() { null() } else { vals.as_ptr() };
-        let ok = inst.is_some_and(|i| {
-            self.live[i].iface == Iface::CsEvent && self.live[i].m.st == St::Event
-        }) && !bad
-            && !null_arr
-            && (n == 0 || self.clocked());
-        // SAFETY: arrays of n or NULL.
-        let s = self.call("fmi3SetClock", inst, &[if ok { OK } else { ERROR }], || unsafe {
-            (api.set_clock)(c, p_vr, n, p_v)
-        });
-        if let (Some(i), OK, true) = (inst, s, n > 0) {
-            self.live[i].m.clock_active = true;
-        }
-    }
-
-    /// fmi3UpdateDiscreteStates: runs the partition when the clock was set.
-    fn update_discrete_states(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
-        let mut flags = [true; 5];
-        let mut next = f64::NAN;
-        let null_out = self.core.rng.chance(0.03);
-        let p_next: *mut f64 = if null_out { null_mut() } else { &mut next };
-        let legal = inst.is_some_and(|i| self.live[i].m.st == St::Event) && !null_out;
-        let active = inst.is_some_and(|i| self.live[i].m.clock_active);
-        let allowed: &[fmi3Status] = match inst {
-            Some(i) if legal && (!active || self.tame(&self.live[i].m)) => &[OK],
-            Some(_) if legal => &[OK, ERROR],
-            _ => &[ERROR],
-        };
-        let [a, b, d, e, g] = &mut flags;
-        // SAFETY: live instance or NULL; every out-pointer valid (or `p_next` NULL).
-        let s = self.call("fmi3UpdateDiscreteStates", inst, allowed, || unsafe {
-            (api.update_discrete_states)(c, a, b, d, e, g, p_next)
-        });
-        let Some(i) = inst else { return };
-        if self.live[i].m.tainted || !legal {
-            return;
-        }
-        let m = &mut self.live[i].m;
-        m.clock_active = false;
-        if s == OK {
-            if active {
-                m.updates += 1;
-                m.last = m.time;
-            }
-            if flags.iter().any(|f| *f) || next != 0.0 {
-                self.core.fail(format!("fmi3UpdateDiscreteStates OK with flags {flags:?}, {next}"));
-            }
-        } else {
-            self.core.report.model_step_errors += 1;
-            m.st = St::Error;
-        }
-    }
-
-    /// fmi3GetIntervalDecimal / fmi3GetShiftDecimal / fmi3GetClock of the input clock.
-    fn clock_timing(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
-        let clock = self.clock_vr.unwrap_or(self.time_vr + 1);
-        let n = self.core.rng.below(3);
-        let mut vr = vec![clock; n];
-        let mut bad = n > 0 && !self.clocked();
-        if n > 0 && self.core.rng.chance(0.15) {
-            vr[self.core.rng.below(n)] = *self.core.rng.pick(&[0, self.time_vr, u32::MAX]);
-            bad = true;
-        }
-        let null_arr = n > 0 && self.core.rng.chance(0.05);
-        let m = inst.map(|i| self.live[i].m.clone());
-        let iface = inst.map(|i| self.live[i].iface);
-        let mut out = vec![f64::NAN; n];
-        let mut q = vec![99 as fmi3IntervalQualifier; n];
-        match self.core.rng.below(3) {
-            which @ (0 | 1) => {
-                let shift = which == 1;
-                let state_ok = m.as_ref().is_some_and(|m| MASK_GET.contains(&m.st));
-                let uncertain = m.as_ref().is_some_and(|m| m.st == St::Init && m.params_changed);
-                let allowed: &[fmi3Status] = if !state_ok || bad || null_arr {
-                    &[ERROR]
-                } else if uncertain {
-                    &[OK, ERROR]
-                } else {
-                    &[OK]
-                };
-                let p_out = if null_arr { null_mut() } else { out.as_mut_ptr() };
-                let (name, s) = if shift {
-                    // SAFETY: arrays of n or NULL.
-                    let s = self.call("fmi3GetShiftDecimal", inst, allowed, || unsafe {
-                        (api.get_shift_decimal)(c, vr.as_ptr(), n, p_out)
-                    });
-                    ("fmi3GetShiftDecimal", s)
-                } else {
-                    // SAFETY: arrays of n or NULL.
-                    let s = self.call("fmi3GetIntervalDecimal", inst, allowed, || unsafe {
-                        (api.get_interval_decimal)(c, vr.as_ptr(), n, p_out, q.as_mut_ptr())
-                    });
-                    ("fmi3GetIntervalDecimal", s)
-                };
-                let tainted = m.as_ref().is_some_and(|m| m.tainted);
-                if s == OK && !tainted {
-                    let want = if shift { 0.0 } else { m.map_or(f64::NAN, |m| m.sample) };
-                    if out.iter().any(|x| x.to_bits() != want.to_bits())
-                        || (!shift && q.iter().any(|x| *x != 2))
-                    {
-                        self.core.fail(format!("{name} gave {out:?} {q:?}, expected {want}"));
-                    }
-                }
-            }
-            _ => {
-                // No output clocks: only nValueReferences = 0 is accepted, in the event mode
-                // or the clock activation mode.
-                let state_ok = matches!(
-                    (iface, m.as_ref().map(|m| m.st)),
-                    (Some(Iface::CsEvent), Some(St::Event)) | (Some(Iface::Se), Some(St::Step))
-                );
-                let ok = state_ok && n == 0;
-                let mut v = vec![false; n];
-                let p_vr = if null_arr { null() } else { vr.as_ptr() };
-                // SAFETY: arrays of n or NULL.
-                self.call("fmi3GetClock", inst, &[if ok { OK } else { ERROR }], || unsafe {
-                    (api.get_clock)(c, p_vr, n, v.as_mut_ptr())
-                });
-            }
-        }
-    }
-
-    fn teardown(&mut self) {
-        let api = self.api;
-        for mut l in std::mem::take(&mut self.live) {
-            for (mut s, _) in std::mem::take(&mut l.states) {
-                // SAFETY: our live handle.
-                unsafe { (api.free_fmu_state)(l.c, &mut s) };
-            }
-            // SAFETY: live instance, freed once.
-            unsafe { (api.free_instance)(l.c) };
-            self.core.account_logs(&l.sink);
-        }
-        self.free_fmi2();
+        // SAFETY: a live instance or NULL.
+        self.reset_with(inst, "fmi3Reset", |c| unsafe { api.fmi3Reset(c) });
     }
 }

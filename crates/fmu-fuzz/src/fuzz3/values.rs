@@ -37,11 +37,11 @@ impl Fuzzer3<'_> {
                     out.push(v.vr);
                 }
                 2 => {
-                    out.push(self.time_vr);
+                    out.push(self.x.time_vr);
                     all_ok &= time_ok;
                 }
                 3 => {
-                    out.push(self.clock_vr.unwrap_or(self.time_vr + 1));
+                    out.push(self.x.clock_vr.unwrap_or(self.x.time_vr + 1));
                     all_ok = false;
                 }
                 _ if !pool.is_empty() => out.push(pool[self.core.rng.below(pool.len())]),
@@ -100,7 +100,7 @@ impl Fuzzer3<'_> {
                 let pv = if null_values { null_mut() } else { reals.as_mut_ptr() };
                 // SAFETY: arrays of at least nv and n elements, or NULL.
                 let s = self.call("fmi3GetFloat64", inst, allowed, || unsafe {
-                    (api.get_float64)(c, pvr, n, pv, nv)
+                    api.fmi3GetFloat64(c, pvr, n, pv, nv)
                 });
                 ("fmi3GetFloat64", s)
             }
@@ -109,7 +109,7 @@ impl Fuzzer3<'_> {
                 let pv = if null_values { null_mut() } else { out.as_mut_ptr() };
                 // SAFETY: as above.
                 let s = self.call("fmi3GetInt32", inst, allowed, || unsafe {
-                    (api.get_int32)(c, pvr, n, pv, nv)
+                    api.fmi3GetInt32(c, pvr, n, pv, nv)
                 });
                 for (o, x) in ints.iter_mut().zip(&out) {
                     *o = i64::from(*x);
@@ -120,7 +120,7 @@ impl Fuzzer3<'_> {
                 let pv = if null_values { null_mut() } else { ints.as_mut_ptr() };
                 // SAFETY: as above.
                 let s = self.call("fmi3GetInt64", inst, allowed, || unsafe {
-                    (api.get_int64)(c, pvr, n, pv, nv)
+                    api.fmi3GetInt64(c, pvr, n, pv, nv)
                 });
                 ("fmi3GetInt64", s)
             }
@@ -129,7 +129,7 @@ impl Fuzzer3<'_> {
                 let pv = if null_values { null_mut() } else { out.as_mut_ptr() };
                 // SAFETY: as above.
                 let s = self.call("fmi3GetBoolean", inst, allowed, || unsafe {
-                    (api.get_boolean)(c, pvr, n, pv, nv)
+                    api.fmi3GetBoolean(c, pvr, n, pv, nv)
                 });
                 ("fmi3GetBoolean", s)
             }
@@ -147,7 +147,7 @@ impl Fuzzer3<'_> {
         for (k, r) in vr.iter().enumerate() {
             let var = self.md.vars.get(*r as usize);
             let bad = match ty {
-                Ty::Real if *r == self.time_vr => reals[k].to_bits() != m.time.to_bits(),
+                Ty::Real if *r == self.x.time_vr => reals[k].to_bits() != m.time.to_bits(),
                 Ty::Real => !reals[k].is_finite() && m.st != St::Error,
                 Ty::Integer => var.is_some_and(|v| {
                     v.min.is_some_and(|lo| (ints[k] as f64) < lo)
@@ -168,45 +168,17 @@ impl Fuzzer3<'_> {
     /// Read every Float64 output after a successful step: all must be finite.
     pub(super) fn check_outputs(&mut self, i: usize) {
         let api = self.api;
-        let c = self.live[i].c;
-        let vr: Vec<u32> = self
-            .md
-            .vars
-            .iter()
-            .filter(|v| v.ty == Ty::Real && v.is_output())
-            .map(|v| v.vr)
-            .collect();
-        let mut out = vec![0.0; vr.len()];
         // SAFETY: arrays of vr.len().
-        let s = self.call("fmi3GetFloat64", Some(i), &[OK], || unsafe {
-            (api.get_float64)(c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), vr.len())
-        });
-        if s != OK {
-            return;
-        }
-        if self.live[i].m.tainted {
-            if out.iter().any(|x| !x.is_finite()) {
-                self.tainted_nonfinite(Some(i));
-            }
-        } else if let Some(k) = out.iter().position(|x| !x.is_finite()) {
-            let name = self.md.vars[vr[k] as usize].name.clone();
-            let m = format!("{:?}", self.live[i].m);
-            self.core.fail(format!("after a successful step `{name}` = {}; mirror {m}", out[k]));
-        }
+        let read = |c, vr: &[u32], out: &mut [f64]| unsafe {
+            api.fmi3GetFloat64(c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), vr.len())
+        };
+        self.finite_outputs(i, ("fmi3GetFloat64", "step"), read, |f| f.tainted_nonfinite(Some(i)));
     }
 
     /// fmi3SetFloat64 of inputs or parameters (wild values, other references, `time`).
     pub(super) fn set_reals(&mut self, inst: Option<usize>, params: bool) {
         let api = self.api;
-        let (c, inst) = self.target(inst);
-        let pool: Vec<Variable> = self
-            .md
-            .vars
-            .iter()
-            .filter(|v| v.ty == Ty::Real && if params { v.is_parameter() } else { v.is_input() })
-            .cloned()
-            .collect();
-        let n = if pool.is_empty() { self.core.rng.below(2) } else { 1 + self.core.rng.below(3) };
+        let (c, inst, pool, n) = self.real_draw(inst, params);
         let st = inst.map(|i| self.live[i].m.st);
         let mut certain_error = !st.is_some_and(|s| MASK_SET.contains(&s));
         let mut uncertain = false;
@@ -220,7 +192,10 @@ impl Fuzzer3<'_> {
                         Some(false),
                     ),
                     1 => (
-                        *self.core.rng.pick(&[self.time_vr, self.clock_vr.unwrap_or(self.time_vr)]),
+                        *self
+                            .core
+                            .rng
+                            .pick(&[self.x.time_vr, self.x.clock_vr.unwrap_or(self.x.time_vr)]),
                         0.0,
                         None,
                     ),
@@ -246,8 +221,11 @@ impl Fuzzer3<'_> {
                 (v.vr, x, set_verdict(&v, x, matches!(st, Some(St::Step | St::Event))))
             };
             // `time` is independent and the clock is not a Float64: both refused.
-            let verdict =
-                if r == self.time_vr || Some(r) == self.clock_vr { Some(false) } else { verdict };
+            let verdict = if r == self.x.time_vr || Some(r) == self.x.clock_vr {
+                Some(false)
+            } else {
+                verdict
+            };
             match verdict {
                 Some(false) => certain_error = true,
                 None => uncertain = true,
@@ -259,38 +237,24 @@ impl Fuzzer3<'_> {
         let nv = self.n_values(n);
         let null_values = n > 0 && self.core.rng.chance(0.03);
         certain_error |= null_values || nv != n || inst.is_none();
-        let allowed: &[fmi3Status] = if certain_error {
-            &[ERROR]
-        } else if uncertain {
-            &[OK, ERROR]
-        } else {
-            &[OK]
-        };
+        let allowed = outcome(!certain_error, !uncertain);
         vals.resize(n.max(nv) + 1, 0.0);
         let pv = if null_values { null() } else { vals.as_ptr() };
         // SAFETY: arrays of at least n and nv elements, or NULL.
         let s = self.call("fmi3SetFloat64", inst, allowed, || unsafe {
-            (api.set_float64)(c, vr.as_ptr(), n, pv, nv)
+            api.fmi3SetFloat64(c, vr.as_ptr(), n, pv, nv)
         });
         if let (Some(i), OK) = (inst, s) {
-            self.after_set(i, &vr, &vals);
+            self.after_set3(i, &vr, &vals);
         }
     }
 
-    /// The mirror after an accepted set.
-    fn after_set(&mut self, i: usize, vr: &[u32], vals: &[f64]) {
+    /// The mirror after an accepted set, the clock's interval included.
+    fn after_set3(&mut self, i: usize, vr: &[u32], vals: &[f64]) {
+        self.after_set(i, vr, vals);
         for (r, x) in vr.iter().zip(vals) {
-            if let Some(k) = self.inputs.iter().position(|v| v.vr == *r) {
-                self.live[i].m.inputs[k] = *x;
-                if x.abs() > 2.0 {
-                    self.live[i].m.calm = false;
-                }
-            }
-            if self.md.vars.get(*r as usize).is_some_and(|v| v.is_parameter()) {
-                self.live[i].m.params_changed = true;
-            }
-            if Some(*r) == self.sample_vr {
-                self.live[i].m.sample = *x;
+            if Some(*r) == self.x.sample_vr {
+                self.live[i].m.x.sample = *x;
             }
         }
     }
@@ -318,7 +282,7 @@ impl Fuzzer3<'_> {
         };
         let vr = match &var {
             Some(v) => v.vr,
-            None => *self.core.rng.pick(&[self.time_vr, self.md.vars.len() as u32, u32::MAX]),
+            None => *self.core.rng.pick(&[self.x.time_vr, self.md.vars.len() as u32, u32::MAX]),
         };
         let settable = var.as_ref().is_some_and(|v| {
             v.settable()
@@ -354,7 +318,7 @@ impl Fuzzer3<'_> {
                 let v = [x as i32; 2];
                 // SAFETY: arrays of 2 ≥ n, nv elements.
                 let s = self.call("fmi3SetInt32", inst, &[want], || unsafe {
-                    (api.set_int32)(c, vrs.as_ptr(), n, v.as_ptr(), nv)
+                    api.fmi3SetInt32(c, vrs.as_ptr(), n, v.as_ptr(), nv)
                 });
                 ("fmi3SetInt32", s)
             }
@@ -362,7 +326,7 @@ impl Fuzzer3<'_> {
                 let v = [x; 2];
                 // SAFETY: as above.
                 let s = self.call("fmi3SetInt64", inst, &[want], || unsafe {
-                    (api.set_int64)(c, vrs.as_ptr(), n, v.as_ptr(), nv)
+                    api.fmi3SetInt64(c, vrs.as_ptr(), n, v.as_ptr(), nv)
                 });
                 ("fmi3SetInt64", s)
             }
@@ -370,7 +334,7 @@ impl Fuzzer3<'_> {
                 let v = [x % 2 == 0; 2];
                 // SAFETY: as above.
                 let s = self.call("fmi3SetBoolean", inst, &[want], || unsafe {
-                    (api.set_boolean)(c, vrs.as_ptr(), n, v.as_ptr(), nv)
+                    api.fmi3SetBoolean(c, vrs.as_ptr(), n, v.as_ptr(), nv)
                 });
                 ("fmi3SetBoolean", s)
             }
@@ -389,7 +353,7 @@ impl Fuzzer3<'_> {
         let api = self.api;
         let (c, inst) = self.target(inst);
         let n = *self.core.rng.pick(&[0usize, 0, 1, 2]);
-        let vr = [*self.core.rng.pick(&[0u32, 1, self.time_vr, u32::MAX]), 0];
+        let vr = [*self.core.rng.pick(&[0u32, 1, self.x.time_vr, u32::MAX]), 0];
         let p_vr = if n > 0 && self.core.rng.chance(0.1) { null() } else { vr.as_ptr() };
         let get = self.core.rng.chance(0.5);
         let st = inst.map(|i| self.live[i].m.st);
@@ -431,28 +395,28 @@ impl Fuzzer3<'_> {
         // bytes, aligned for any of the numeric types); `p_vr` is NULL or 2 references.
         self.call(name, inst, &[want], || unsafe {
             match (get, k) {
-                (true, 0) => (api.get_float32)(c, p_vr, n, p.cast(), n),
-                (true, 1) => (api.get_int8)(c, p_vr, n, p.cast(), n),
-                (true, 2) => (api.get_uint8)(c, p_vr, n, p.cast(), n),
-                (true, 3) => (api.get_int16)(c, p_vr, n, p.cast(), n),
-                (true, 4) => (api.get_uint16)(c, p_vr, n, p.cast(), n),
-                (true, 5) => (api.get_uint32)(c, p_vr, n, p.cast(), n),
-                (true, 6) => (api.get_uint64)(c, p_vr, n, p.cast(), n),
-                (true, 7) => (api.get_string)(c, p_vr, n, strs_out.as_mut_ptr(), n),
+                (true, 0) => api.fmi3GetFloat32(c, p_vr, n, p.cast(), n),
+                (true, 1) => api.fmi3GetInt8(c, p_vr, n, p.cast(), n),
+                (true, 2) => api.fmi3GetUInt8(c, p_vr, n, p.cast(), n),
+                (true, 3) => api.fmi3GetInt16(c, p_vr, n, p.cast(), n),
+                (true, 4) => api.fmi3GetUInt16(c, p_vr, n, p.cast(), n),
+                (true, 5) => api.fmi3GetUInt32(c, p_vr, n, p.cast(), n),
+                (true, 6) => api.fmi3GetUInt64(c, p_vr, n, p.cast(), n),
+                (true, 7) => api.fmi3GetString(c, p_vr, n, strs_out.as_mut_ptr(), n),
                 (true, _) => {
-                    (api.get_binary)(c, p_vr, n, sizes.as_mut_ptr(), bins_out.as_mut_ptr(), n)
+                    api.fmi3GetBinary(c, p_vr, n, sizes.as_mut_ptr(), bins_out.as_mut_ptr(), n)
                 }
-                (false, 0) => (api.set_float32)(c, p_vr, n, p.cast(), n),
-                (false, 1) => (api.set_int8)(c, p_vr, n, p.cast(), n),
-                (false, 2) => (api.set_uint8)(c, p_vr, n, p.cast(), n),
-                (false, 3) => (api.set_int16)(c, p_vr, n, p.cast(), n),
-                (false, 4) => (api.set_uint16)(c, p_vr, n, p.cast(), n),
-                (false, 5) => (api.set_uint32)(c, p_vr, n, p.cast(), n),
-                (false, 6) => (api.set_uint64)(c, p_vr, n, p.cast(), n),
-                (false, 7) => (api.set_string)(c, p_vr, n, strs.as_ptr(), n),
+                (false, 0) => api.fmi3SetFloat32(c, p_vr, n, p.cast(), n),
+                (false, 1) => api.fmi3SetInt8(c, p_vr, n, p.cast(), n),
+                (false, 2) => api.fmi3SetUInt8(c, p_vr, n, p.cast(), n),
+                (false, 3) => api.fmi3SetInt16(c, p_vr, n, p.cast(), n),
+                (false, 4) => api.fmi3SetUInt16(c, p_vr, n, p.cast(), n),
+                (false, 5) => api.fmi3SetUInt32(c, p_vr, n, p.cast(), n),
+                (false, 6) => api.fmi3SetUInt64(c, p_vr, n, p.cast(), n),
+                (false, 7) => api.fmi3SetString(c, p_vr, n, strs.as_ptr(), n),
                 (false, _) => {
                     sizes = [2, 2];
-                    (api.set_binary)(c, p_vr, n, sizes.as_ptr(), bins.as_ptr(), n)
+                    api.fmi3SetBinary(c, p_vr, n, sizes.as_ptr(), bins.as_ptr(), n)
                 }
             }
         });
@@ -462,19 +426,13 @@ impl Fuzzer3<'_> {
     /// only in the Error state. Ask the FMU: fmi3Terminate is refused with a message
     /// naming the state unless it is the step or event mode.
     pub(super) fn tainted_nonfinite(&mut self, inst: Option<usize>) {
-        self.core.report.tainted_nonfinite_reads += 1;
-        let Some(i) = inst else { return };
-        if !self.live[i].logger {
+        let (api, on) = (self.api, [c"logStatusError".as_ptr()]);
+        // SAFETY: a live instance; one valid category name.
+        let logging = |c, x| unsafe { api.fmi3SetDebugLogging(c, x, 1, on.as_ptr()) };
+        // SAFETY: a live instance.
+        let terminate = |c| unsafe { api.fmi3Terminate(c) };
+        if let Some(i) = self.tainted_read(inst, "fmi3Terminate", logging, terminate) {
             self.reset(Some(i));
-            return;
         }
-        let (api, c, cats) = (self.api, self.live[i].c, self.live[i].cats);
-        let on = [c"logStatusError".as_ptr()];
-        // SAFETY: live instance; one valid category name.
-        let logging = |x| unsafe { (api.set_debug_logging)(c, x, 1, on.as_ptr()) };
-        // SAFETY: live instance.
-        let terminate = || unsafe { (api.terminate)(c) };
-        self.core.check_in_error(&self.live[i].sink, cats, "fmi3Terminate", logging, terminate);
-        self.reset(Some(i));
     }
 }

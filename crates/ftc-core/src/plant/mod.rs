@@ -4,12 +4,14 @@
 use crate::actuator::{applied_moment, saturate};
 use crate::disturbance::Disturbance;
 use crate::error::{ParamError, Range};
-use crate::inertia::{eccentric_moment, inertia_shift, EccentricModel, GRAVITY};
+use crate::inertia::{eccentric_moment, inertia_shift, EccentricModel};
 use crate::kinematics::{euler_rate_matrix, skew};
-use crate::rotor::{motor_lag, RotorParams};
+use crate::rotor::RotorParams;
 use crate::types::{Mat3, Measurement, Vec3};
 use core::fmt;
 use serde::{Deserialize, Serialize};
+
+mod rotor_level;
 
 /// Plant parameters. Defaults: the paper's Section 6 scenario (Case 1, Δx = −4 cm) on the
 /// Lee et al. multirotor inertia; see `docs/paper-map.md` for where each value comes from.
@@ -84,9 +86,7 @@ pub const MAX_SUBSTEPS: u32 = 1000;
 impl PlantParams {
     /// J* as a matrix.
     pub fn nominal_inertia(&self) -> Mat3 {
-        let [a, b, c] = self.inertia;
-        let [xy, xz, yz] = self.inertia_products;
-        Mat3::new(a, xy, xz, xy, b, yz, xz, yz, c)
+        crate::inertia::inertia_matrix(self.inertia, self.inertia_products)
     }
 
     /// J* + ΔJ(ρ̄), eqs. (3), (5)–(6).
@@ -98,16 +98,7 @@ impl PlantParams {
     pub fn validate(&self) -> Result<(), ParamError> {
         crate::registry::check_table(&crate::registry::PLANT, self)?;
         self.rotors.validate()?;
-        let j = self.nominal_inertia();
-        if j.cholesky().is_none() {
-            return Err(ParamError {
-                name: "inertia",
-                value: j.determinant(),
-                allowed: Range::POSITIVE,
-                reason: "J* must be symmetric positive definite (value shown: det J*)",
-            });
-        }
-        Ok(())
+        crate::inertia::check_positive_definite(&self.nominal_inertia())
     }
 }
 
@@ -301,65 +292,6 @@ impl Plant {
         }
     }
 
-    /// Collective thrust in force (N): the input, or hover m g when none was set.
-    pub fn collective_thrust(&self) -> f64 {
-        self.thrust.unwrap_or(self.params.mass * GRAVITY)
-    }
-
-    /// Set the collective thrust input T (N), held like the moment command; `None` = hover
-    /// m g. Used in rotor-level mode only. Refused (input kept) unless finite and ≥ 0.
-    pub fn set_thrust(&mut self, thrust: Option<f64>) -> Result<(), StepError> {
-        if let Some(t) = thrust {
-            if !t.is_finite() {
-                return Err(StepError::NonFiniteInput { field: "thrust", value: t });
-            }
-            if t < 0.0 {
-                return Err(StepError::NegativeThrust { value: t });
-            }
-        }
-        self.thrust = thrust;
-        Ok(())
-    }
-
-    /// The thrust input as set (`None` = hover m g).
-    pub fn thrust_input(&self) -> Option<f64> {
-        self.thrust
-    }
-
-    /// Rotor speeds ϖᵢ (rad/s), rotor-level state.
-    pub fn rotor_speeds(&self) -> [f64; 4] {
-        self.rotor_speed
-    }
-
-    /// Overwrite the rotor speeds (used by FMU state restore).
-    pub fn set_rotor_speeds(&mut self, w: [f64; 4]) {
-        self.rotor_speed = w;
-    }
-
-    /// Per-rotor effectiveness in a regime.
-    fn rotor_effectiveness(&self, r: Regime) -> [f64; 4] {
-        let e = &self.params.rotors.effectiveness;
-        core::array::from_fn(|i| if r.rotor_fault_on[i] { e[i] } else { 1.0 })
-    }
-
-    /// Body moments of the rotors at speeds w in regime r.
-    fn rotor_moment(&self, w: &[f64; 4], r: Regime) -> Vec3 {
-        let rp = &self.params.rotors;
-        rp.wrench(&rp.thrusts(w, &self.rotor_effectiveness(r))).1
-    }
-
-    /// Fill the rotor part of the report from the current rotor speeds.
-    fn report_rotors(&mut self, r: Regime, clipped: [bool; 4]) {
-        let rp = &self.params.rotors;
-        let t = rp.thrusts(&self.rotor_speed, &self.rotor_effectiveness(r));
-        self.last.rotor_speed = self.rotor_speed;
-        self.last.rotor_thrust = t;
-        self.last.rotor_clipped = clipped;
-        self.last.thrust = t.iter().sum();
-        let any = clipped.iter().any(|&c| c);
-        self.last.saturated = [any; 3];
-    }
-
     /// Replace the parameters mid-run (live fault injection). The state and clock are kept;
     /// the initial-state fields take effect at the next `reset`.
     pub fn set_params(&mut self, params: PlantParams) -> Result<(), ParamError> {
@@ -487,66 +419,6 @@ impl Plant {
         Ok(&self.last)
     }
 
-    /// Rotor-level RK4 over [a, b] with one regime: the command is allocated to rotor speeds
-    /// once (zero-order hold); each rotor follows the exact first-order lag towards its
-    /// command (the stuck rotor keeps its speed), and every RK4 stage uses the moments of the
-    /// rotor speeds at its own time.
-    fn integrate_rotors(&mut self, a: f64, b: f64, command: &Vec3) {
-        let r = self.regime_at(0.5 * (a + b));
-        let p = &self.params;
-        let rp = p.rotors;
-        let (wc, clipped) = rp.speeds_for(&rp.allocate(self.collective_thrust(), command));
-        let w0 = self.rotor_speed;
-        let stuck = if r.rotor_stuck_on { rp.stuck_rotor as usize - 1 } else { 4 };
-        let eff = self.rotor_effectiveness(r);
-        let speeds_at = |s: f64| -> [f64; 4] {
-            core::array::from_fn(|i| {
-                if i == stuck {
-                    w0[i]
-                } else {
-                    motor_lag(w0[i], wc[i], s, rp.time_constant)
-                }
-            })
-        };
-        let moment_at = |s: f64| rp.wrench(&rp.thrusts(&speeds_at(s), &eff)).1;
-        let rho = if r.offset_on { Vec3::from(p.com_offset) } else { Vec3::zeros() };
-        let (j, jinv) = if r.offset_on {
-            (self.inertia_after, self.inertia_after_inv)
-        } else {
-            (self.inertia_before, self.inertia_before_inv)
-        };
-        let (model, mass, dist) = (p.eccentric, p.mass, p.disturbance);
-        let dist_cache = &mut self.dist_cache;
-        let mut dist_at = |t: f64| cached_disturbance(dist_cache, &dist, t);
-        let deriv = |d: Vec3, v: &Vec3, g: &Vec3, w: &Vec3| -> (Vec3, Vec3) {
-            let lam = eccentric_moment(model, v, &rho, mass);
-            // (1): γ̇ = ℜ(γ)ω.  (3): J ω̇ = −ω^× J ω + Λ + v + d, v from the rotors.
-            let wd = jinv * (-(skew(w) * (j * w)) + lam + v + d);
-            (euler_rate_matrix(g).0 * w, wd)
-        };
-        let n = p.substeps.max(1);
-        let h = (b - a) / n as f64;
-        let (mut g, mut w) = (self.attitude, self.rates);
-        for k in 0..n {
-            let t = a + h * k as f64;
-            let (v1, v2, v4) = (moment_at(t - a), moment_at(t + 0.5 * h - a), moment_at(t + h - a));
-            let (k1g, k1w) = deriv(dist_at(t), &v1, &g, &w);
-            let d_mid = dist_at(t + 0.5 * h);
-            let (k2g, k2w) = deriv(d_mid, &v2, &(g + k1g * (0.5 * h)), &(w + k1w * (0.5 * h)));
-            let (k3g, k3w) = deriv(d_mid, &v2, &(g + k2g * (0.5 * h)), &(w + k2w * (0.5 * h)));
-            let (k4g, k4w) = deriv(dist_at(t + h), &v4, &(g + k3g * h), &(w + k3w * h));
-            g += (k1g + k2g * 2.0 + k3g * 2.0 + k4g) * (h / 6.0);
-            w += (k1w + k2w * 2.0 + k3w * 2.0 + k4w) * (h / 6.0);
-        }
-        self.attitude = g;
-        self.rates = w;
-        self.rotor_speed = speeds_at(b - a);
-        let v = moment_at(b - a);
-        self.last.applied = v;
-        self.last.eccentric = eccentric_moment(model, &v, &rho, mass);
-        self.report_rotors(r, clipped);
-    }
-
     /// RK4 over [a, b] with one regime, `substeps` equal substeps.
     fn integrate(&mut self, a: f64, b: f64, command: &Vec3) {
         let r = self.regime_at(0.5 * (a + b));
@@ -606,203 +478,4 @@ impl Plant {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used, clippy::panic)]
-mod tests {
-    use super::*;
-
-    fn quiet() -> PlantParams {
-        PlantParams {
-            disturbance: Disturbance { scale: 0.0, ..Default::default() },
-            initial_attitude: [0.0; 3],
-            ..Default::default()
-        }
-    }
-
-    #[test]
-    fn rk4_matches_constant_moment_closed_form() {
-        // Pure roll: J11 ω̇ = M, no coupling with q = r = 0: p(t) = M t / J11, φ = M t²/(2 J11).
-        let mut p =
-            Plant::new(PlantParams { fault_time: 100.0, com_offset_time: 100.0, ..quiet() })
-                .unwrap();
-        for _ in 0..100 {
-            p.step(0.001, &Vec3::new(0.082, 0.0, 0.0)).unwrap();
-        }
-        let o = p.output();
-        assert!((o.rates[0] - 0.1).abs() < 1e-12, "{}", o.rates[0]);
-        assert!((o.attitude[0] - 0.005).abs() < 1e-12);
-    }
-
-    #[test]
-    fn step_is_split_at_fault_onset() {
-        // Fault at 0.0105 s inside the step [0.01, 0.011]: half the step at effectiveness 1,
-        // half at 0.5.
-        let params = PlantParams {
-            effectiveness: [0.5, 1.0, 1.0],
-            fault_time: 0.0105,
-            com_offset_time: 100.0,
-            ..quiet()
-        };
-        let mut p = Plant::new(params).unwrap();
-        p.set_time(0.01);
-        p.step(0.001, &Vec3::new(1.0, 0.0, 0.0)).unwrap();
-        let want = (0.0005 * 1.0 + 0.0005 * 0.5) / 0.0820;
-        assert!((p.output().rates[0] - want).abs() < 1e-12);
-    }
-
-    #[test]
-    fn rejects_bad_parameters() {
-        let e = Plant::new(PlantParams { effectiveness: [0.8, 1.2, 0.8], ..Default::default() })
-            .unwrap_err();
-        assert_eq!(e.name, "effectiveness[1]");
-        let e = Plant::new(PlantParams { inertia: [0.1, -0.1, 0.1], ..Default::default() })
-            .unwrap_err();
-        assert_eq!(e.name, "inertia[1]");
-        let e = Plant::new(PlantParams { inertia_products: [0.2, 0.0, 0.0], ..Default::default() })
-            .unwrap_err();
-        assert_eq!(e.name, "inertia");
-        assert!(e.to_string().contains("positive definite"));
-    }
-
-    #[test]
-    fn com_shift_changes_inertia_at_onset() {
-        let mut p = Plant::new(PlantParams { com_offset_time: 0.002, ..quiet() }).unwrap();
-        p.step(0.001, &Vec3::zeros()).unwrap();
-        assert_eq!(p.output().inertia[(1, 1)], 0.0845);
-        p.step(0.001, &Vec3::zeros()).unwrap();
-        assert!((p.output().inertia[(1, 1)] - (0.0845 + 4.34 * 0.0016)).abs() < 1e-15);
-    }
-
-    /// Rotor-level plant on the `small` airframe, quiet, with easy-to-check rotor data.
-    fn rotor_plant(rotors: RotorParams) -> Plant {
-        let base = crate::airframe::Airframe::Small.plant_params();
-        Plant::new(PlantParams { rotors, initial_attitude: [0.0; 3], ..base }).unwrap()
-    }
-
-    fn small_rotors() -> RotorParams {
-        crate::airframe::Airframe::Small.rotors()
-    }
-
-    #[test]
-    fn non_finite_command_is_refused_and_state_kept() {
-        for rotor_level in [false, true] {
-            let params = PlantParams { rotor_level, ..quiet() };
-            let mut p = Plant::new(params).unwrap();
-            p.step(0.001, &Vec3::new(0.1, 0.2, 0.3)).unwrap();
-            let (t, m, w, out) = (p.time(), p.measurement(), p.rotor_speeds(), *p.output());
-            let e = p.step(0.001, &Vec3::new(0.1, f64::NAN, 0.3)).unwrap_err();
-            assert!(
-                matches!(e, StepError::NonFiniteInput { field: "My", value } if value.is_nan()),
-                "{e:?}"
-            );
-            let msg = e.to_string();
-            assert!(msg.contains("`My`") && msg.contains("state kept"), "{msg}");
-            let e = p.step(0.001, &Vec3::new(f64::INFINITY, 0.0, 0.0)).unwrap_err();
-            assert!(matches!(e, StepError::NonFiniteInput { field: "Mx", .. }));
-            let e = p.step(f64::NAN, &Vec3::zeros()).unwrap_err();
-            assert!(matches!(e, StepError::InvalidStep { .. }));
-            let e = p.set_thrust(Some(f64::NAN)).unwrap_err();
-            assert!(e.to_string().contains("`thrust`"), "{e}");
-            assert!(matches!(p.set_thrust(Some(-1.0)), Err(StepError::NegativeThrust { .. })));
-            assert_eq!(p.thrust_input(), None);
-            assert_eq!((p.time(), p.measurement(), p.rotor_speeds()), (t, m, w));
-            assert_eq!(*p.output(), out);
-        }
-    }
-
-    #[test]
-    fn rotor_level_without_lag_applies_the_command_exactly() {
-        // No lag, no fault, command inside the authority: the rotors give τ back, so pure
-        // roll follows p(t) = M t / J11 as in the per-axis closed form.
-        let mut p = rotor_plant(RotorParams { time_constant: 0.0, ..small_rotors() });
-        let j11 = 2.32e-3;
-        let m = 0.05;
-        for _ in 0..100 {
-            p.step(0.001, &Vec3::new(m, 0.0, 0.0)).unwrap();
-        }
-        let o = p.output();
-        assert!((o.applied - Vec3::new(m, 0.0, 0.0)).norm() < 1e-12, "{}", o.applied);
-        assert!((o.rates[0] - m * 0.1 / j11).abs() < 1e-9, "{}", o.rates[0]);
-        assert!((o.thrust - 0.5 * GRAVITY).abs() < 1e-12);
-        assert_eq!(o.saturated, [false; 3]);
-    }
-
-    #[test]
-    fn motor_lag_after_one_step() {
-        // From hover, a thrust step to 1.2 m g: every rotor goes from ϖ_h towards ϖ_h √1.2,
-        // after h: ϖ_c + (ϖ_h − ϖ_c) e^{−h/τ}, τ = 0.05 s, h = 0.01 s.
-        let mut p = rotor_plant(small_rotors());
-        let r = small_rotors();
-        let w_h = (0.25 * 0.5 * GRAVITY / r.thrust_coefficient).sqrt();
-        assert!((p.rotor_speeds()[2] - w_h).abs() < 1e-9);
-        p.set_thrust(Some(1.2 * 0.5 * GRAVITY)).unwrap();
-        p.step(0.01, &Vec3::zeros()).unwrap();
-        let w_c = w_h * 1.2f64.sqrt();
-        let want = w_c + (w_h - w_c) * (-0.2f64).exp();
-        for w in p.output().rotor_speed {
-            assert!((w - want).abs() < 1e-9, "{w} vs {want}");
-        }
-    }
-
-    #[test]
-    fn rotor_loss_starts_at_its_onset_and_not_before() {
-        // Rotor 3 keeps 70 % from 0.0105 s, inside the step [0.01, 0.011]: its thrust is
-        // whole at 0.01 s and 0.7 of it at 0.011 s; the others are unchanged.
-        let mut rotors = small_rotors();
-        rotors.effectiveness[2] = 0.7;
-        rotors.effectiveness_time[2] = 0.0105;
-        rotors.time_constant = 0.0;
-        let mut p = rotor_plant(rotors);
-        for _ in 0..10 {
-            p.step(0.001, &Vec3::zeros()).unwrap();
-        }
-        let before = p.output().rotor_thrust;
-        assert!((before[2] - 0.125 * GRAVITY).abs() < 1e-12, "{before:?}");
-        p.step(0.001, &Vec3::zeros()).unwrap();
-        let after = p.output().rotor_thrust;
-        assert!((after[2] - 0.7 * before[2]).abs() < 1e-12, "{after:?}");
-        assert_eq!([after[0], after[1], after[3]], [before[0], before[1], before[3]]);
-        // Front-left rotor 3 (CW) loses 0.3 T₃: roll left and nose down, Mx = −0.3 ly T₃ and
-        // My = −0.3 lx T₃; its drag torque (−z) shrinks, so Mz = +0.3 c T₃.
-        let v = p.output().applied;
-        let dt3 = 0.3 * before[2];
-        let [lx, ly] = rotors.lever_arms();
-        let want = Vec3::new(-ly * dt3, -lx * dt3, rotors.torque_ratio() * dt3);
-        assert!((v - want).norm() < 1e-12, "{v} vs {want}");
-        // Zero moment before the onset, `want` for the last 0.5 ms: p = Mx · 0.0005 / J11.
-        let j11 = 2.32e-3;
-        let p_rate = p.output().rates[0];
-        assert!((p_rate - want[0] * 0.0005 / j11).abs() < 1e-7, "{p_rate}");
-    }
-
-    #[test]
-    fn stuck_rotor_holds_its_speed() {
-        // Rotor 1 sticks at 0.005 s; then a large roll command moves the others, not it.
-        let mut p =
-            rotor_plant(RotorParams { stuck_rotor: 1, stuck_time: 0.005, ..small_rotors() });
-        for _ in 0..5 {
-            p.step(0.001, &Vec3::zeros()).unwrap();
-        }
-        let held = p.rotor_speeds()[0];
-        for _ in 0..50 {
-            p.step(0.001, &Vec3::new(0.2, 0.0, 0.0)).unwrap();
-        }
-        let w = p.rotor_speeds();
-        assert_eq!(w[0], held);
-        assert!(w[1] > held * 1.05 && w[3] < held * 0.95, "{w:?}");
-    }
-
-    #[test]
-    fn rotor_speed_limits_clip_and_are_reported() {
-        // A roll command far past the authority: rotors 2, 3 at ϖ_max, 1, 4 at ϖ_min.
-        let r = RotorParams { time_constant: 0.0, ..small_rotors() };
-        let mut p = rotor_plant(r);
-        p.step(0.001, &Vec3::new(100.0, 0.0, 0.0)).unwrap();
-        let o = p.output();
-        assert_eq!(o.rotor_speed, [r.speed_min, r.speed_max, r.speed_max, r.speed_min]);
-        assert_eq!(o.rotor_clipped, [true; 4]);
-        assert_eq!(o.saturated, [true; 3]);
-        let tmax = r.thrust_coefficient * r.speed_max * r.speed_max;
-        let tmin = r.thrust_coefficient * r.speed_min * r.speed_min;
-        assert!((o.applied[0] - r.lever_arms()[1] * 2.0 * (tmax - tmin)).abs() < 1e-12);
-    }
-}
+mod tests;
