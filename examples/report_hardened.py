@@ -481,7 +481,7 @@ def section(res, rel):
         L += [f"![{cap}]({rel}/{res['figs'][k].name})", ""]
     fam, met = _family_table(res)
     L += ["### The vehicle family", "",
-          f"Four airframes (crazyflie ≈ 30 g, small ≈ 0.5 kg, iris ≈ 1.5 kg, lee = the paper's 4.34 kg; sources in docs/paper-map.md), "
+          f"Four airframes (crazyflie ≈ 30 g, small ≈ 0.5 kg, iris ≈ 1.5 kg, lee = the 4.34 kg Lee et al. vehicle we fly as the paper's plant; sources in docs/paper-map.md), "
           f"rotor-level plant, one set of dimensionless gains. {met} of {len(res['family'])} runs meet their target.", ""] + fam + [""]
     L += ["### One ablation per repair", "",
           "Each repair's scenario run with the repair and without it; *breaks* means that without it the target the repair serves is missed.", "",
