@@ -32,13 +32,32 @@ MOMENTS = ["Mx", "My", "Mz"]
 
 # ----------------------------------------------------------------------------- CLI / presets
 
+# What the CLI is built from: a binary older than any of these is rebuilt, so a checkout that
+# adds a subcommand (`channels`, `metrics`) is not met by a stale `ftc`.
+CLI_SOURCES = ["crates/ftc-core/src", "crates/ftc-cli/src", "crates/ftc-campaign/src", "examples/airframes"]
+
+
+_CLI_CHECKED = False
+
+
+def cli_is_stale() -> bool:
+    built = FTC_BIN.stat().st_mtime
+    return any(p.stat().st_mtime > built for d in CLI_SOURCES for p in (ROOT / d).rglob("*") if p.is_file())
+
+
 def ensure_cli() -> Path:
-    """Build the native CLI if it is missing (it prints the presets and runs the sweep). The
-    examples need only `show` and `simulate`, so it is built without the `campaign` feature
-    (no rayon or Parquet: about half the build); `cargo build --release -p ftc-cli` (or any
-    `cargo run -p ftc-cli`) builds the full CLI over it."""
-    if not FTC_BIN.exists():
+    """Build the native CLI if it is missing or older than its sources (it prints the presets
+    and runs the sweep). The examples need only `show`, `simulate`, `channels` and `metrics`, so
+    it is built without the `campaign` feature (no rayon or Parquet: about half the build);
+    `cargo build --release -p ftc-cli` (or any `cargo run -p ftc-cli`) builds the full CLI over
+    it."""
+    global _CLI_CHECKED
+    if not _CLI_CHECKED and (not FTC_BIN.exists() or cli_is_stale()):
         subprocess.run(["cargo", "build", "--release", "-p", "ftc-cli", "--no-default-features", "--quiet"], cwd=ROOT, check=True)
+        # Cargo found it up to date or rebuilt it; either way it is current now (a source
+        # the CLI does not depend on must not trigger a build on every call).
+        os.utime(FTC_BIN)
+    _CLI_CHECKED = True
     return FTC_BIN
 
 
