@@ -162,13 +162,19 @@ impl Run {
                 col.push(v);
             }
         }
-        Ok(Run {
+        Ok(Run::of(scenario, data, stopped_early))
+    }
+
+    /// A run of `scenario` holding `data` (one column per channel of [`CHANNELS`]): its name,
+    /// controller and constraint boundary are the scenario's.
+    pub fn of(scenario: &Scenario, data: Vec<Vec<f64>>, stopped_early: Option<String>) -> Run {
+        Run {
             name: scenario.name.clone(),
             controller: scenario.controller.name().to_string(),
             boundary: boundary_for(&scenario.controller),
             data,
             stopped_early,
-        })
+        }
     }
 
     /// CSV text with a header row; floats in shortest round-trip form.
@@ -229,13 +235,7 @@ impl ClosedLoop {
             plant,
             controller,
             k: 0,
-            run: Run {
-                name: scenario.name.clone(),
-                controller: scenario.controller.name().to_string(),
-                boundary: boundary_for(&scenario.controller),
-                data,
-                stopped_early: None,
-            },
+            run: Run::of(scenario, data, None),
             scenario: scenario.clone(),
         })
     }

@@ -137,13 +137,7 @@ fn metrics_json(run: &Bound<'_, PyDict>, scenario: &Bound<'_, PyAny>) -> PyResul
         Some(v) => Some(v.str()?.to_string()),
         None => None,
     };
-    let r = ftc_core::sim::Run {
-        name: s.name.clone(),
-        controller: s.controller.name().to_string(),
-        boundary: ftc_core::sim::boundary_for(&s.controller),
-        data,
-        stopped_early,
-    };
+    let r = ftc_core::sim::Run::of(&s, data, stopped_early);
     serde_json::to_string(&ftc_core::metrics::compute(&r, &s)).map_err(err)
 }
 
