@@ -4,6 +4,13 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/phase.sh
+# The release builds here (the quad_ftc wheel, the `ftc` CLI, the describe binaries, the
+# harness) without LTO and with 16 codegen units, as scripts/setup.sh builds the wheel: one
+# set of release artefacts for all of them instead of a second, single-unit LTO build of
+# parquet and arrow for the CLI. LTO and codegen units change speed and size, not results
+# (`ftc simulate` CSVs and campaign Parquet byte-identical either way; docs/ci-time.md). The
+# FMUs' profile sets both itself (Cargo.toml), and the web phase builds the wasm as declared.
+export CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16
 phase "setup (bash scripts/setup.sh test)" bash scripts/setup.sh test
 
 # --- lint gates: formatting, clippy (unsafe blocks and unsafe fns documented), ruff ---
@@ -37,7 +44,8 @@ phase "portable: win64 (Wine) and aarch64-linux (qemu-user) = linux64; SSP (fmpy
   .venv/bin/python -m pytest -q tests/portable
 
 # --- web: cargo xtask web, node --test, Chromium ---
-phase "web: cargo xtask web" cargo xtask web
+phase "web: cargo xtask web" \
+  env -u CARGO_PROFILE_RELEASE_LTO -u CARGO_PROFILE_RELEASE_CODEGEN_UNITS cargo xtask web
 phase "web: cargo build --release -p ftc-cli" cargo build --release -p ftc-cli --quiet
 phase "web: node --test (wasm = native to 1e-9; page in Chromium)" \
   bash -c 'cd web && node --test --test-concurrency=1 tests/*.test.mjs'
