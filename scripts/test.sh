@@ -11,6 +11,9 @@ source scripts/phase.sh
 # (`ftc simulate` CSVs and campaign Parquet byte-identical either way; docs/ci-time.md). The
 # FMUs' profile sets both itself (Cargo.toml), and the web phase builds the wasm as declared.
 export CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16
+# A clean clone gains nothing from incremental compilation's bookkeeping: without it the
+# workspace crates build in about 15 % less CPU time (docs/ci-time.md).
+export CARGO_INCREMENTAL=0
 phase "setup (bash scripts/setup.sh test)" bash scripts/setup.sh test
 
 # --- lint gates: formatting, clippy (unsafe blocks and unsafe fns documented), ruff ---
