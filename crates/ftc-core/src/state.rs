@@ -92,7 +92,7 @@ impl Visit for FtcState {
         v.u32(&mut st.rejected_inputs)?;
         let m = &mut self.shaping;
         let o = &mut self.observer;
-        for a in [&mut m.r, &mut m.v, &mut m.a, &mut o.z, &mut o.applied] {
+        for a in [&mut m.r, &mut m.v, &mut m.a, &mut o.z, &mut o.applied, &mut self.lead] {
             v.f64s(a.iter_mut())?;
         }
         Ok(())

@@ -53,10 +53,11 @@ fn rejected(run: &Run) -> bool {
     run.stopped_early.is_some()
 }
 
-/// Guards `chi_dead_zone` and `gain_return`: over a 300 s Case 2 run the adaptive states
-/// do adapt (χ and ĥ move by more than 0.01 in the first 100 s), then settle (< 1e-3 over the
-/// last 100 s). Adaptation switched off (fixed gain, no adaptive bound) fails the first half;
-/// the dead zone off fails the second.
+/// Guards `chi_dead_zone`: over a 300 s Case 2 run with every repair, χ and ĥ change by
+/// < 1e-3 over the last 100 s (the target); with the dead zone off they do not settle so.
+/// With the disturbance observer on, it carries the fault and the disturbance and the error
+/// stays inside the dead zone, so the adaptation is also shown with the observer off: χ and
+/// ĥ then move by more than 0.01 in the first 100 s, and not with adaptation switched off.
 #[test]
 fn long_run_chi_and_h_settle_chi_dead_zone() {
     let run = |edit: fn(&mut FtcParams)| {
@@ -70,18 +71,21 @@ fn long_run_chi_and_h_settle_chi_dead_zone() {
         let late = cols.map(|c| spread(&run, c, 200.0));
         (early, late)
     };
-    let (early, late) = run(|_| {});
-    assert!(early.iter().any(|d| *d > 0.01), "the states never adapted: {early:?}");
-    let worst = late.iter().cloned().fold(0.0, f64::max);
+    let worst = |v: [f64; 4]| v.iter().cloned().fold(0.0, f64::max);
+    let (_, late) = run(|_| {});
     eprintln!("late spread with every repair: {late:?}");
+    assert!(worst(late) < 1e-3, "every repair: {late:?}");
+    let (_, off) = run(|p| p.hardened.chi_dead_zone = false);
+    eprintln!("late spread, dead zone off: {off:?}");
+    assert!(worst(off) >= 1e-3, "dead zone off should not settle to 1e-3: {off:?}");
+    let (early, _) = run(|p| p.hardened.disturbance_observer = false);
+    assert!(early.iter().any(|d| *d > 0.01), "the states never adapted: {early:?}");
     let (early, _) = run(|p| {
+        p.hardened.disturbance_observer = false;
         p.ablation.fixed_gain = 1.0;
         p.ablation.no_adaptive_bound = true;
     });
     assert!(early.iter().all(|d| *d <= 0.01), "adaptation off should not adapt: {early:?}");
-    let (_, off) = run(|p| p.hardened.chi_dead_zone = false);
-    let worst_off = off.iter().cloned().fold(0.0, f64::max);
-    assert!(worst_off > worst, "dead zone off: {off:?}, on: {late:?}");
 }
 
 /// Guards `reference_governor`: Case 2 with the hardened law and the roll reference at 2.5 b

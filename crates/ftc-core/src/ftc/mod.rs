@@ -85,6 +85,8 @@ pub struct Ftc {
     shaping: ReferenceModel,
     /// The hardened law's disturbance observer (unused by the paper's).
     observer: DisturbanceObserver,
+    /// The low-pass of ω_a in the hardened law's motor lead (unused by the paper's).
+    lead: Vec3,
     status: FtcStatus,
 }
 
@@ -109,6 +111,7 @@ impl Ftc {
             shaping_bandwidth: shaping_bandwidths(&params),
             shaping: ReferenceModel::default(),
             observer: DisturbanceObserver::default(),
+            lead: Vec3::zeros(),
             critic: RbfEval::new(&params.critic_rbf),
             actor: RbfEval::new(&params.actor_rbf),
             delay: 1,
@@ -157,6 +160,7 @@ impl Ftc {
         self.last_output = Vec3::zeros();
         self.shaping = ReferenceModel::default();
         self.observer = DisturbanceObserver::default();
+        self.lead = Vec3::zeros();
         self.status = FtcStatus {
             nussbaum_state: self.chi.into(),
             bound_estimate: self.h_hat,
@@ -229,7 +233,7 @@ impl Ftc {
         let co = self.coordinates(&gamma, &sh.gamma_c);
         let cr = self.critic_step(&co, dt);
         let vc = self.virtual_control(&co, &sh.gamma_c_dot, &cr.penalty, dt);
-        let rl = self.rate_law(&co, &omega, &vc, &sh.accel);
+        let rl = self.rate_law(&co, &omega, &vc, &sh.accel, dt);
         let ad = self.adaptive_laws(&rl, &cr.gamma_hat, dt);
         let out = self.commit(&co, &cr, &vc, &rl, &ad);
         if self.hardened().is_some_and(|h| h.disturbance_observer) {
@@ -302,6 +306,7 @@ impl Ftc {
         commit_vec(&mut self.kappa_hat, cr.kappa, &mut rejected);
         commit_vec(&mut self.interval_cost, cr.cost, &mut rejected);
         commit_vec(&mut self.filtered_omega_c, vc.filtered, &mut rejected);
+        commit_vec(&mut self.lead, rl.lead, &mut rejected);
         let out = if rl.tau.iter().all(|v| v.is_finite()) {
             rl.tau
         } else {
@@ -361,6 +366,7 @@ impl Ftc {
             last_output: self.last_output,
             shaping: self.shaping,
             observer: self.observer,
+            lead: self.lead,
             status: self.status,
         }
     }
@@ -392,6 +398,7 @@ impl Ftc {
         self.last_output = s.last_output;
         self.shaping = s.shaping;
         self.observer = s.observer;
+        self.lead = s.lead;
         self.status = s.status;
     }
 

@@ -13,11 +13,13 @@ pub struct DisturbanceObserver {
     pub applied: Vec3,
 }
 
-/// L per axis (1/s): `observer_bandwidth`, at most 1/τ_m.
+/// L per axis (1/s): `observer_bandwidth`, at most 1/τ of the lag left in the rate loop
+/// ([`FtcParams::loop_lag`]) and at most 0.5/h, where explicit Euler over the sample time h
+/// stays monotone.
 pub fn observer_bandwidth(p: &FtcParams) -> f64 {
-    let l = p.hardened.observer_bandwidth;
-    if p.actuator_time_constant > 0.0 {
-        l.min(1.0 / p.actuator_time_constant)
+    let l = p.hardened.observer_bandwidth.min(0.5 / p.sample_time);
+    if p.loop_lag() > 0.0 {
+        l.min(1.0 / p.loop_lag())
     } else {
         l
     }

@@ -185,7 +185,7 @@ impl FtcParams {
                 let cap = if h.actuator_bandwidth {
                     rate_gain_ceiling(
                         h.phase_margin,
-                        self.actuator_time_constant,
+                        self.loop_lag(),
                         h.nominal_gain * (1.0 + ROBUST_SLOPE),
                     )
                 } else {
@@ -204,17 +204,35 @@ impl FtcParams {
         let ka = self.rate_gains();
         core::array::from_fn(|i| {
             let lag = if h.actuator_bandwidth {
-                let top = rate_gain_ceiling(
-                    0.5 * h.phase_margin,
-                    self.actuator_time_constant,
-                    1.0 + ROBUST_SLOPE,
-                );
+                let top =
+                    rate_gain_ceiling(0.5 * h.phase_margin, self.loop_lag(), 1.0 + ROBUST_SLOPE);
                 top / ka[i]
             } else {
                 f64::INFINITY
             };
             h.max_gain.min(lag).max(h.nominal_gain)
         })
+    }
+
+    /// τ_d = 1/(2π `lead_cutoff`) (s), the hardened lead's derivative filter.
+    pub fn lead_time_constant(&self) -> f64 {
+        1.0 / (2.0 * core::f64::consts::PI * self.hardened.lead_cutoff)
+    }
+
+    /// Whether the hardened law's motor lead acts: `motor_lead` on and τ_m > τ_d.
+    pub fn lead_active(&self) -> bool {
+        self.law == Law::Hardened
+            && self.hardened.motor_lead
+            && self.actuator_time_constant > self.lead_time_constant()
+    }
+
+    /// The first-order lag left in the rate loop: τ_d where the lead cancels τ_m, else τ_m.
+    pub fn loop_lag(&self) -> f64 {
+        if self.lead_active() {
+            self.lead_time_constant()
+        } else {
+            self.actuator_time_constant
+        }
     }
 
     /// Number of controller samples in one interval T.
@@ -251,19 +269,6 @@ impl FtcParams {
                     });
                 }
             }
-        }
-        // Explicit Euler of the disturbance observer: L·h ≤ 0.5.
-        let h = &self.hardened;
-        if self.law == Law::Hardened
-            && h.disturbance_observer
-            && super::observer_bandwidth(self) * self.sample_time > 0.5
-        {
-            return Err(ParamError {
-                name: "hardened.observer_bandwidth",
-                value: h.observer_bandwidth,
-                allowed: Range::left_open(0.0, 0.5 / self.sample_time),
-                reason: "hardened.observer_bandwidth·sample_time must be ≤ 0.5",
-            });
         }
         // The lobe's top may not lie below its start.
         let hr = &self.hardened;
@@ -400,10 +405,17 @@ pub struct HardenedRepairs {
     /// A disturbance estimate d̂ (observer of J₀ω̇ = τ_a − ω×J₀ω + d, τ_a the command through
     /// the actuator lag τ_m) subtracted from τ, within ±`disturbance_share`·u_max.
     pub disturbance_observer: bool,
-    /// L (1/s), the observer's bandwidth, at most 1/τ_m.
+    /// L (1/s), the observer's bandwidth, at most 1/τ of the loop's lag and 0.5/h.
     pub observer_bandwidth: f64,
     /// Largest |d̂ᵢ| as a share of uᵢ.
     pub disturbance_share: f64,
+    /// The rate law's feedback ω_a passes a lead (1 + τ_m s)/(1 + τ_d s) that cancels the
+    /// motor lag τ_m, leaving the derivative filter τ_d = 1/(2π `lead_cutoff`) in the rate
+    /// loop: the phase-margin ceilings of `actuator_bandwidth` then use τ_d instead of τ_m.
+    /// Acts only when τ_m > τ_d.
+    pub motor_lead: bool,
+    /// Cut-off (Hz) of the lead's derivative filter, as a flight stack's D-term low-pass.
+    pub lead_cutoff: f64,
     /// Limit shaped like an X quadrotor's rotors: |τx|/ux + |τy|/uy ≤ 1 (roll and pitch
     /// scaled together), yaw gets what is left, |τz| ≤ uz(1 − |τx|/ux − |τy|/uy). Off by
     /// default: a moment-level plant (Case 2's box limits) is not shaped so; on for a rotor
@@ -445,9 +457,11 @@ impl Default for HardenedRepairs {
             gain_return: true,
             gain_return_rate: 0.5,
             allocation_limit: false,
+            motor_lead: true,
+            lead_cutoff: 30.0,
             disturbance_observer: true,
-            observer_bandwidth: 50.0,
-            disturbance_share: 0.5,
+            observer_bandwidth: 100.0,
+            disturbance_share: 1.0,
             reference_shaping: true,
             reference_governor: true,
             reference_bandwidth: 20.0,

@@ -4,7 +4,7 @@
 use super::outer::VirtualControl;
 use super::{Coordinates, Ftc};
 use crate::inertia::{regressor, regressor_inf_norm};
-use crate::math::tanh;
+use crate::math::{exp, tanh};
 use crate::nussbaum::clamp_chi;
 use crate::types::{Features, Vec3, Weights};
 
@@ -25,6 +25,8 @@ pub(super) struct RateLaw {
     /// f̂ = Ŵaᵀφ_a, eq. (39).
     pub f_hat: Vec3,
     pub omega_a: Vec3,
+    /// The lead's low-pass of ω_a after this sample (hardened `motor_lead`).
+    pub lead: Vec3,
     pub n_gain: Vec3,
     /// τ = N(χ) ω_a (hardened with gain scaling: J₀ N(χ) ω_a), within ±moment_limit.
     pub tau: Vec3,
@@ -48,6 +50,7 @@ impl Ftc {
         omega: &Vec3,
         vc: &VirtualControl,
         accel: &Vec3,
+        dt: f64,
     ) -> RateLaw {
         let pr = &self.params;
         let ab = &pr.ablation;
@@ -75,8 +78,10 @@ impl Ftc {
                 - co.rm.transpose() * co.z2
                 - f_hat
         };
+        let (fed, lead) =
+            if pr.lead_active() { self.motor_lead(&omega_a, dt) } else { (omega_a, self.lead) };
         let n_gain = Vec3::from_fn(|i, _| self.gain(i));
-        let raw = n_gain.component_mul(&omega_a);
+        let raw = n_gain.component_mul(&fed);
         let raw = match hr {
             Some(h) if h.gain_scaling => raw.component_mul(&Vec3::from(pr.nominal_inertia)),
             _ => raw,
@@ -98,7 +103,18 @@ impl Ftc {
             Some(h) if h.allocation_limit => allocation_limit(&raw, &pr.moment_limit),
             _ => box_limit(&raw, &pr.moment_limit),
         };
-        RateLaw { z3, psi, vartheta, robust, phi, f_hat, omega_a, n_gain, tau, saturated }
+        RateLaw { z3, psi, vartheta, robust, phi, f_hat, omega_a, lead, n_gain, tau, saturated }
+    }
+
+    /// y = (1 + τ_m s)/(1 + τ_d s) ω_a = ω_a + (τ_m/τ_d − 1)(ω_a − x), x the low-pass
+    /// x' = (ω_a − x)/τ_d discretised exactly over `dt` (x starts at ω_a: no kick at start).
+    /// Returns y and x after this sample.
+    pub(super) fn motor_lead(&self, omega_a: &Vec3, dt: f64) -> (Vec3, Vec3) {
+        let pr = &self.params;
+        let td = pr.lead_time_constant();
+        let x = if self.samples == 0 { *omega_a } else { self.lead };
+        let y = omega_a + (omega_a - x) * (pr.actuator_time_constant / td - 1.0);
+        (y, x + (omega_a - x) * (1.0 - exp(-dt / td)))
     }
 
     /// χ̇ = −k_N z₃ ⊙ ω_a, ĥ̇ = η Ψ z₃ᵀtanh(z₃/ϑ) − η l_ĥ ĥ (41) and

@@ -21,8 +21,7 @@ pub const SHAPING_AUTHORITY: f64 = 0.5;
 pub fn shaping_bandwidths(p: &FtcParams) -> [f64; 3] {
     let b = super::constraint_boundary(p);
     let h = &p.hardened;
-    let lag =
-        if p.actuator_time_constant > 0.0 { 1.0 / p.actuator_time_constant } else { f64::INFINITY };
+    let lag = if p.loop_lag() > 0.0 { 1.0 / p.loop_lag() } else { f64::INFINITY };
     core::array::from_fn(|i| {
         let accel = p.moment_limit[i] / p.nominal_inertia[i];
         let auth = crate::math::sqrt(SHAPING_AUTHORITY * accel / (STEP_PEAK_ACCELERATION * b[i]));

@@ -28,5 +28,7 @@ pub struct FtcState {
     pub shaping: super::shaping::ReferenceModel,
     /// The hardened law's disturbance observer.
     pub observer: super::observer::DisturbanceObserver,
+    /// The low-pass of the hardened law's motor lead.
+    pub lead: Vec3,
     pub status: FtcStatus,
 }

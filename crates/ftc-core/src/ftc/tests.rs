@@ -538,12 +538,41 @@ fn rate_gain_ceiling_hand_computed() {
     let k = params::rate_gain_ceiling(60.0, 0.05, 1.25);
     assert!((k - 0.5 / 0.75 / 0.0625).abs() < 1e-9, "{k}");
     assert_eq!(params::rate_gain_ceiling(60.0, 0.0, 1.0), f64::INFINITY);
-    // The hardened law with 50 ms motors: k_a = 10.667 on every axis, k₁ = 12·10.667/50.
-    let p = FtcParams { actuator_time_constant: 0.05, ..hardened_params() };
+    // The hardened law with 50 ms motors and no lead: k_a = 10.667 on every axis, k₁ =
+    // 12·10.667/50.
+    let mut p = FtcParams { actuator_time_constant: 0.05, ..hardened_params() };
+    p.hardened.motor_lead = false;
     assert!(p.rate_gains().iter().all(|g| (g - 10.666_666_666_7).abs() < 1e-6));
     assert!((p.effective().k1[0] - 12.0 * 10.666_666_666_7 / 50.0).abs() < 1e-6);
     // Ceiling: G(30°)/(1.25·0.05·k_a) = 3.4641/(0.0625·10.6667) = 5.196.
     assert!((p.gain_ceilings()[0] - 5.196_152_4).abs() < 1e-6, "{:?}", p.gain_ceilings());
+    // With the lead (30 Hz: τ_d = 1/(60π) = 5.3052 ms) the loop keeps τ_d: the ceiling
+    // 0.6667/(1.25·0.0053052) = 100.53 lies above 50, so k_a = 50 and k₁ = 12; N at most
+    // 3.4641/(1.25·0.0053052·50) = 10.45, so max_gain 10 holds.
+    p.hardened.motor_lead = true;
+    assert!((p.loop_lag() - 1.0 / (60.0 * core::f64::consts::PI)).abs() < 1e-15);
+    assert_eq!(p.rate_gains(), [50.0; 3]);
+    assert_eq!(p.gain_ceilings(), [10.0; 3]);
+    // Motors faster than the filter: no lead, τ_m stays the loop's lag.
+    let q = FtcParams { actuator_time_constant: 0.004, ..p };
+    assert!(!q.lead_active() && q.loop_lag() == 0.004);
+}
+
+/// y = ω_a + (τ_m/τ_d − 1)(ω_a − x): the first sample passes ω_a (x starts there); a step
+/// of ω_a from 0 to 1 then gives 1 + (0.05/0.01 − 1)(1 − 0) = 5 with τ_d = 0.01 s, and x
+/// moves by 1 − e^{−0.1} = 0.0951626 of the step in dt = 1 ms.
+#[test]
+fn motor_lead_hand_computed() {
+    let mut p = FtcParams { actuator_time_constant: 0.05, ..hardened_params() };
+    p.hardened.lead_cutoff = 1.0 / (2.0 * core::f64::consts::PI * 0.01);
+    let mut c = Ftc::new(p).unwrap();
+    let (y, x) = c.motor_lead(&Vec3::new(0.3, 0.0, 0.0), 0.001);
+    assert_eq!((y, x), (Vec3::new(0.3, 0.0, 0.0), Vec3::new(0.3, 0.0, 0.0)));
+    c.samples = 1;
+    c.lead = Vec3::zeros();
+    let (y, x) = c.motor_lead(&Vec3::new(1.0, 0.0, 0.0), 0.001);
+    assert!((y[0] - 5.0).abs() < 1e-9, "{y}");
+    assert!((x[0] - (1.0 - (-0.1f64).exp())).abs() < 1e-12, "{x}");
 }
 
 #[test]
@@ -578,8 +607,17 @@ fn disturbance_observer_one_step_hand_computed() {
     o.advance(&p, 10.0, &w, &Vec3::new(1.0, 0.0, 0.0), 0.01);
     assert!((o.z[0] + 0.1).abs() < 1e-12 && o.applied[0] == 1.0, "{o:?}");
     assert!((o.estimate(&p, 10.0, &w)[0] - 0.9).abs() < 1e-12);
-    // The share caps it: 0.5·10 N·m.
-    assert_eq!(o.estimate(&p, 10.0, &Vec3::new(100.0, 0.0, 0.0))[0], 5.0);
+    // The share caps it: 1·10 N·m by default, 0.5·10 N·m at share 0.5.
+    assert_eq!(o.estimate(&p, 10.0, &Vec3::new(100.0, 0.0, 0.0))[0], 10.0);
+    let mut half = p;
+    half.hardened.disturbance_share = 0.5;
+    assert_eq!(o.estimate(&half, 10.0, &Vec3::new(100.0, 0.0, 0.0))[0], 5.0);
+    // L at most 0.5/h (h = 1 ms: 100 < 500; h = 10 ms: 50) and 1/τ of the loop's lag.
+    let slow = FtcParams { sample_time: 0.01, ..p };
+    assert_eq!((observer_bandwidth(&p), observer_bandwidth(&slow)), (100.0, 50.0));
+    let mut lag = FtcParams { actuator_time_constant: 0.05, ..p };
+    lag.hardened.motor_lead = false;
+    assert_eq!(observer_bandwidth(&lag), 20.0);
 }
 
 #[test]
@@ -594,8 +632,12 @@ fn shaping_bandwidth_and_step_peak_hand_computed() {
     let w = shaping_bandwidths(&p);
     assert_eq!(w[0], 20.0);
     assert!((w[2] - 2.113).abs() < 1e-3, "{w:?}");
-    let q = FtcParams { actuator_time_constant: 0.08, ..p };
+    let mut q = FtcParams { actuator_time_constant: 0.08, ..p };
+    q.hardened.motor_lead = false;
     assert_eq!(shaping_bandwidths(&q)[0], 12.5);
+    // With the lead the loop keeps τ_d = 5.3 ms: 1/τ_d = 188.5 > 20.
+    q.hardened.motor_lead = true;
+    assert_eq!(shaping_bandwidths(&q)[0], 20.0);
 }
 
 /// The weight projection alone (not the clip of Γ̂ at its output) keeps the critic's raw

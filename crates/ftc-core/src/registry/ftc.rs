@@ -45,7 +45,7 @@ pub const FTC_INTERLEAVED: [(&str, &str); 2] =
 
 /// Every parameter of [`FtcParams`], in FMU order but for [`FTC_INTERLEAVED`] (later
 /// additions at the end, so value references stay).
-pub static FTC: [Param<FtcParams>; 65] = [
+pub static FTC: [Param<FtcParams>; 67] = [
     vector! { k1, 3, flat!("k1", "x", "y", "z"), "k₁", "(28)", "1/s", GAIN, paper("Section 6"),
     "k1 (diagonal entry {n}), attitude gain of the virtual control, eq. (28). Paper: 1.23. \
     Paper law only (hardened: hardened_attitude_gain).",
@@ -257,11 +257,18 @@ pub static FTC: [Param<FtcParams>; 65] = [
     the motor lag) and τ less its estimate d̂." },
     scalar! { hardened.observer_bandwidth, flat!("hardened_observer_bandwidth"), "L", "(41)", "1/s",
     Range::left_open(0.0, 1e3), HARDENED,
-    "Hardened law: the disturbance observer's bandwidth, at most 1/actuator_time_constant." },
+    "Hardened law: the disturbance observer's bandwidth, at most 1/τ of the lag left in the \
+    rate loop and 0.5/sample_time." },
     scalar! { hardened.disturbance_share, flat!("hardened_disturbance_share"), "", "(41)", "",
     Range::UNIT, HARDENED,
     "Hardened law: largest |d̂| as a share of moment_limit." },
     flag! { hardened.reference_governor, flat!("hardened_reference_governor"), "", "(28)", HARDENED,
        "Hardened repair (with reference_shaping and the constraint on): the reference model's \
     target kept within ±0.95·b, so a reference outside the set is held inside it." },
+    flag! { hardened.motor_lead, flat!("hardened_motor_lead"), "", "(41)", HARDENED,
+       "Hardened repair: the rate feedback passes a lead (1 + τ_m·s)/(1 + τ_d·s) that cancels \
+    the motor lag, so the rate gain is bounded by τ_d instead of actuator_time_constant." },
+    scalar! { hardened.lead_cutoff, flat!("hardened_lead_cutoff"), "", "(41)", "Hz",
+    Range::left_open(0.0, 1e4), HARDENED,
+    "Hardened law: cut-off of the motor lead's derivative filter, τ_d = 1/(2π·cutoff)." },
 ];
