@@ -357,3 +357,48 @@ fn reversed_control_direction_nussbaum_lobe() {
     eprintln!("b = -1, no lobe: N in [{lo}, {hi}], last |γ| {end}");
     assert!(lo < 0.0, "without the lobe N should change sign on a reversed plant: {lo}");
 }
+
+/// Guards `reward_past_reference`: a constant roll reference of 0.11 rad, inside the set
+/// (b = 0.1199 rad), on Case 2 settles within 1 % of itself (mean roll over the last 5 s of
+/// 30 s); with the reward ramped from the margin alone (0.8 b = 0.096 rad) the critic
+/// penalises holding it and roll settles more than 5 % short.
+#[test]
+fn a_reference_inside_the_set_is_not_biased_reward_past_reference() {
+    let settle = |past_reference: bool| {
+        let mut s = preset("hardened-case2-constrained");
+        s.reference.roll = Signal::Constant { value: 0.11 };
+        ftc_params(&mut s).hardened.reward_past_reference = past_reference;
+        let run = simulate(&s).unwrap();
+        assert!(!rejected(&run));
+        let t = run.col("time");
+        let late: Vec<f64> =
+            run.col("roll").iter().zip(t).filter(|(_, t)| **t >= 25.0).map(|(v, _)| *v).collect();
+        (0.11 - late.iter().sum::<f64>() / late.len() as f64) / 0.11
+    };
+    let on = settle(true);
+    eprintln!("0.11 rad inside the set: error {:.3} %", on * 100.0);
+    assert!(on.abs() < 0.01, "with the repair: {:.3} % short", on * 100.0);
+    let off = settle(false);
+    assert!(off > 0.05, "reward from the margin alone should bias it: {:.3} %", off * 100.0);
+}
+
+/// Guards `motor_lead`: `family-small-nominal` (0.5 kg, 50 ms motors, a disturbance of 10 % of
+/// the authority at 3–4 rad/s) meets its no-fault RMS target of 0.01 rad after 2 s without
+/// pinning the command; without the lead the rate gain stays under the ceiling the motor lag
+/// leaves and the RMS error is several times the target.
+#[test]
+fn slow_motors_meet_the_rms_target_motor_lead() {
+    let fly = |lead: bool| {
+        let mut s = preset("family-small-nominal");
+        ftc_params(&mut s).hardened.motor_lead = lead;
+        let run = simulate(&s).unwrap();
+        assert!(!rejected(&run));
+        let m = ftc_core::metrics::compute(&run, &s);
+        (m.rms_error.iter().cloned().fold(0.0, f64::max), m.time_at_limit)
+    };
+    let (on, at) = fly(true);
+    eprintln!("small, 50 ms motors: RMS {on:.4} rad, at the limit {at:?}");
+    assert!(on < 0.01 && at.iter().all(|a| *a < 0.05), "with the lead: {on} rad, {at:?}");
+    let (off, _) = fly(false);
+    assert!(off > 0.03, "without the lead: {off} rad");
+}

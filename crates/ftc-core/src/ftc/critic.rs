@@ -43,10 +43,18 @@ impl Ftc {
         let scaled = self.hardened().is_some_and(|h| h.critic_scaling);
         // Hardened: x_c = z₁ᵢ/√c_κᵢ = γᵢ/bᵢ, the state in units of the boundary.
         let xc = if scaled { Vec3::from_fn(|i, _| z1[i] / sqrt(pr.c_kappa[i])) } else { z1 };
-        // κ of (18): 1 or 0 (hardened with `critic_scaling`: ramped from the margin).
+        // κ of (18): 1 or 0 (hardened with `critic_scaling`: ramped from the margin, or,
+        // for a reference inside the set, from halfway between it and the boundary where that
+        // lies further out: holding a reference inside the set, with its tracking error, is
+        // not a cost, only an excursion past it toward the boundary is).
         let reward = if scaled {
             let m = pr.hardened.reward_margin;
-            xc.map(|x| ramp(x.abs(), m))
+            if pr.hardened.reward_past_reference {
+                let b = constraint_boundary(&pr);
+                Vec3::from_fn(|i, _| ramp(xc[i].abs(), reward_start(m, co.gamma_c[i].abs() / b[i])))
+            } else {
+                xc.map(|x| ramp(x.abs(), m))
+            }
         } else {
             violation
         };
@@ -173,6 +181,16 @@ impl Ftc {
             }
         }
         self.interval_cost = c;
+    }
+}
+
+/// Where the hardened κ starts to rise, in units of the boundary: the margin m, or
+/// (1 + r)/2 for a reference at r = |γcᵢ|/bᵢ inside the set (r < 1) where that is larger.
+pub(super) fn reward_start(m: f64, r: f64) -> f64 {
+    if r < 1.0 {
+        m.max(0.5 * (1.0 + r))
+    } else {
+        m
     }
 }
 

@@ -90,10 +90,12 @@ pub struct Ftc {
     status: FtcStatus,
 }
 
-/// z₁ = γ/k_b, z₂ = γ − γc and the Euler-rate matrices ℜ(γ), ℜ⁻¹(γ) of (2).
+/// z₁ = γ/k_b, z₂ = γ − γc, γc and the Euler-rate matrices ℜ(γ), ℜ⁻¹(γ) of (2).
 struct Coordinates {
     z1: Vec3,
     z2: Vec3,
+    /// The reference the law tracks (shaped under the hardened law).
+    gamma_c: Vec3,
     rm: Mat3,
     rm_inv: Mat3,
     guard: bool,
@@ -256,7 +258,7 @@ impl Ftc {
             z2[2] = wrap_angle(z2[2]);
         }
         let (rm, guard, rm_inv) = euler_rate_matrices(gamma);
-        Coordinates { z1, z2, rm, rm_inv, guard }
+        Coordinates { z1, z2, gamma_c: *gamma_c, rm, rm_inv, guard }
     }
 
     /// The repairs in force: `Some` only under the hardened law.

@@ -380,6 +380,10 @@ pub struct HardenedRepairs {
     pub dead_zone: f64,
     /// m: with `critic_scaling`, κ of (18) rises from 0 at |γᵢ| = m bᵢ to 1 at bᵢ (1: as printed).
     pub reward_margin: f64,
+    /// With `critic_scaling`: for a reference inside the set at rᵢ = |γcᵢ|/bᵢ < 1, κ rises
+    /// from max(m, (1 + rᵢ)/2) instead of m, so that holding a reference near the boundary
+    /// is not a cost (no steady-state bias), only an excursion past it is.
+    pub reward_past_reference: bool,
     /// k_a of (41) at most G(φ)/(N₀(1 + s_r)τ_m) with G(φ) = cos φ/sin²φ, the loop gain at
     /// which a first-order actuator lag τ_m leaves the phase margin φ (`phase_margin`);
     /// k₁ scales with it; N(χ) at most the gain that leaves φ/2; the robust term's slope
@@ -452,6 +456,7 @@ impl Default for HardenedRepairs {
             max_gain: 10.0,
             dead_zone: 0.3,
             reward_margin: 0.8,
+            reward_past_reference: true,
             actuator_bandwidth: true,
             phase_margin: 60.0,
             gain_return: true,

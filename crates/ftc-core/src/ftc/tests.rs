@@ -575,6 +575,15 @@ fn motor_lead_hand_computed() {
     assert!((x[0] - (1.0 - (-0.1f64).exp())).abs() < 1e-12, "{x}");
 }
 
+/// The reward's start: the margin 0.8 for a reference at 0.5 b ((1 + 0.5)/2 = 0.75 < 0.8),
+/// (1 + 0.9)/2 = 0.95 at 0.9 b, and the margin again for a reference outside (1.2 b).
+#[test]
+fn reward_start_hand_computed() {
+    assert_eq!(critic::reward_start(0.8, 0.5), 0.8);
+    assert!((critic::reward_start(0.8, 0.9) - 0.95).abs() < 1e-15);
+    assert_eq!(critic::reward_start(0.8, 1.2), 0.8);
+}
+
 #[test]
 fn allocation_limit_hand_computed() {
     // |τx|/ux + |τy|/uy = 1.2: roll and pitch scaled by 1/1.2, nothing left for yaw.

@@ -45,7 +45,7 @@ pub const FTC_INTERLEAVED: [(&str, &str); 2] =
 
 /// Every parameter of [`FtcParams`], in FMU order but for [`FTC_INTERLEAVED`] (later
 /// additions at the end, so value references stay).
-pub static FTC: [Param<FtcParams>; 67] = [
+pub static FTC: [Param<FtcParams>; 68] = [
     vector! { k1, 3, flat!("k1", "x", "y", "z"), "k₁", "(28)", "1/s", GAIN, paper("Section 6"),
     "k1 (diagonal entry {n}), attitude gain of the virtual control, eq. (28). Paper: 1.23. \
     Paper law only (hardened: hardened_attitude_gain).",
@@ -271,4 +271,8 @@ pub static FTC: [Param<FtcParams>; 67] = [
     scalar! { hardened.lead_cutoff, flat!("hardened_lead_cutoff"), "", "(41)", "Hz",
     Range::left_open(0.0, 1e4), HARDENED,
     "Hardened law: cut-off of the motor lead's derivative filter, τ_d = 1/(2π·cutoff)." },
+    flag! { hardened.reward_past_reference, flat!("hardened_reward_past_reference"), "",
+       "(18)", HARDENED,
+       "Hardened repair (with critic_scaling): for a reference inside the set the reward rises \
+    from halfway between it and the boundary, so holding it is not penalised (no bias)." },
 ];
