@@ -263,6 +263,19 @@ def _m_rms(run, sc):
     return mean_rms(run, sc)
 
 
+def _inside(name):
+    """Case 2 with a constant 0.11 rad roll reference, inside the set."""
+    sc = changed(preset("hardened-case2-constrained"), name)
+    sc["reference"]["roll"] = {"kind": "constant", "value": INSIDE_REF}
+    return sc
+
+
+def _m_inside(run, sc):
+    """Error of the mean roll over the last 5 s, as a share of the reference."""
+    w = run["time"] >= run["time"][-1] - 5.0
+    return abs(float(np.mean(run["roll"][w])) - INSIDE_REF) / INSIDE_REF
+
+
 def _ok_pinned(v, sc):
     return v[0] and v[1] < PINNED and v[2] < VARIATION
 
@@ -292,6 +305,14 @@ ABLATIONS = [
     ("reference_governor", "reference governor",
      f"Case 2 with a 2.5 b roll reference: ≤ {STRESS_OUT:g} s outside after 2 s",
      _stress, _m_out, "time outside after 2 s (s)", fmt, lambda v, sc, smc: v <= STRESS_OUT),
+    ("motor_lead", "motor lead on the rate feedback",
+     f"`family-small-nominal` (50 ms motors): no-fault RMS < {RMS_NOMINAL:g} rad after 2 s",
+     _family("family-small-nominal"), max_rms, "largest RMS after 2 s (rad), axis",
+     lambda v: f"{fmt(v[0])} ({v[1]})", lambda v, sc, smc: v[2] and v[0] < RMS_NOMINAL),
+    ("reward_past_reference", "reward from past the reference",
+     f"Case 2 with a constant {INSIDE_REF} rad roll reference (inside the set): mean roll over the last 5 s within {INSIDE_BIAS:.0%}",
+     _inside, _m_inside, "error of the mean roll (share of the reference)", pct,
+     lambda v, sc, smc: v < INSIDE_BIAS),
     ("disturbance_observer", "disturbance observer",
      f"Case 2 mean RMS within {SMC_RATIO:g}× of the tuned SMC+NDO",
      _family("hardened-case2-constrained"), _m_rms, "mean RMS after 2 s (rad)", fmt,
