@@ -1,6 +1,7 @@
 //! Update-time cost of the hardened law and of each of its repairs: the median over 21
 //! batches of the thread-CPU time per `Ftc::update`, replaying the measurements and
-//! references of the `hardened-case2-constrained` closed loop (30 000 updates per batch).
+//! references of the `hardened-case2-constrained` closed loop (30 000 updates per batch),
+//! the controller told of 50 ms motors so that the motor lead acts.
 //! Run: `cargo run --release -p ftc-core --example repair_cost`.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
@@ -29,6 +30,7 @@ fn ns_per_update(p: FtcParams, inputs: &[(Measurement, Reference)]) -> f64 {
 fn main() {
     let s = resolve_preset("hardened-case2-constrained").unwrap().remove(0);
     let ControllerParams::Ftc { params: hard } = s.controller else { panic!("not ftc") };
+    let hard = FtcParams { actuator_time_constant: 0.05, ..hard };
     let run = simulate(&s).unwrap();
     let col = |n: &str| run.col(n).to_vec();
     let (r, p, y) = (col("roll"), col("pitch"), col("yaw"));
@@ -48,7 +50,7 @@ fn main() {
     println!("{:<28} {:>9.1}", "paper law", ns_per_update(paper, &inputs));
     println!("{:<28} {:>9.1}", "hardened, every repair", base);
     type Off = (&'static str, fn(&mut FtcParams));
-    let offs: [Off; 12] = [
+    let offs: [Off; 14] = [
         ("anti_windup", |p| p.hardened.anti_windup = false),
         ("nussbaum_start", |p| p.hardened.nussbaum_start = false),
         ("nussbaum_lobe", |p| p.hardened.nussbaum_lobe = false),
@@ -61,6 +63,8 @@ fn main() {
         ("reference_shaping", |p| p.hardened.reference_shaping = false),
         ("reference_governor", |p| p.hardened.reference_governor = false),
         ("disturbance_observer", |p| p.hardened.disturbance_observer = false),
+        ("motor_lead", |p| p.hardened.motor_lead = false),
+        ("reward_past_reference", |p| p.hardened.reward_past_reference = false),
     ];
     for (name, off) in offs {
         let mut q = hard;
