@@ -10,7 +10,7 @@
 use crate::ports::{self, Value};
 use crate::table::{params_from, Var};
 use crate::{Model, ModelError, StateReader, StateWriter};
-use ftc_core::registry::ports::{Interface, CONTROLLER_INPUTS};
+use ftc_core::registry::ports::{Interface, Port, ALLOCATED, CONTROLLER_INPUTS};
 use ftc_core::registry::{Param, Spec};
 use ftc_core::{AttitudeLaw, Measurement, Reference};
 
@@ -80,6 +80,9 @@ pub struct Controller<C: ControllerFmu> {
     pub meas: [f64; 6],
     /// roll_ref, pitch_ref, yaw_ref, roll_ref_rate, pitch_ref_rate, yaw_ref_rate
     pub reference: [f64; 6],
+    /// Mx_allocated, My_allocated, Mz_allocated: the saturation feedback, if the interface
+    /// has it ([`ftc_core::AttitudeLaw::set_allocated`]).
+    pub allocated: [f64; 3],
     /// Boxed: the FTC's critic history is large.
     pub ctrl: Box<C::Law>,
     pub out: [f64; 3],
@@ -165,6 +168,7 @@ where
             sample_time: 0.001,
             meas: [0.0; 6],
             reference: [0.0; 6],
+            allocated: [0.0; 3],
             ctrl,
             out: [0.0; 3],
         })
@@ -172,9 +176,12 @@ where
 
     fn variables() -> Vec<Var<Self>> {
         let mut v: Vec<Var<Self>> = Vec::new();
-        for p in C::INTERFACE.inputs() {
+        let (measured, feedback): (Vec<&Port>, Vec<&Port>) = C::INTERFACE
+            .inputs()
+            .partition(|p| p.elements.iter().all(|e| CONTROLLER_INPUTS.contains(e)));
+        for p in measured {
             for (i, name) in p.elements.iter().enumerate() {
-                let k = CONTROLLER_INPUTS.iter().position(|n| n == name).unwrap_or(0);
+                let Some(k) = CONTROLLER_INPUTS.iter().position(|n| n == name) else { continue };
                 let get =
                     Box::new(move |m: &Self| if k < 6 { m.meas[k] } else { m.reference[k - 6] });
                 let set = Box::new(move |m: &mut Self, x| *m.input_slot(k) = x);
@@ -205,6 +212,15 @@ where
                     .range(Some(st.range), st.elements[0]),
             );
         }
+        // The saturation feedback was added after the parameters: their value references stay.
+        for p in feedback {
+            for (i, name) in p.elements.iter().enumerate() {
+                let Some(k) = ALLOCATED.iter().position(|n| n == name) else { continue };
+                let get = Box::new(move |m: &Self| m.allocated[k]);
+                let set = Box::new(move |m: &mut Self, x| m.allocated[k] = x);
+                v.push(ports::input(p, i, (get, set)));
+            }
+        }
         v
     }
 
@@ -227,6 +243,8 @@ where
             attitude: [self.reference[0], self.reference[1], self.reference[2]],
             rate: [self.reference[3], self.reference[4], self.reference[5]],
         };
+        // The allocated moment of the command sent at the last step, held over this one.
+        self.ctrl.set_allocated(Some(self.allocated))?;
         for _ in 0..n {
             self.out = self.ctrl.update(&meas, &r, dt)?.to_array();
         }

@@ -86,6 +86,7 @@ fn output(port: &str, i: usize) -> Value<M> {
         "rotor_thrust" => real(|o, i| o.rotor_thrust[i]),
         "rotor_clipped" => boolean(|o, i| o.rotor_clipped[i]),
         "thrust_applied" => real(|o, _| o.thrust),
+        "allocated" => real(|o, i| o.allocated[i]),
         _ => boolean(|o, _| o.kinematics_guard),
     }
 }
@@ -106,11 +107,14 @@ fn depends(port: &str, i: usize) -> Vec<String> {
             .chain(["disturbance_scale".to_string()])
             .collect(),
         "inertia" => names(&INERTIA_DEPS),
-        "rotor_speed" | "rotor_thrust" | "thrust_applied" => names(&ROTOR_DEPS),
+        "rotor_speed" | "rotor_thrust" | "thrust_applied" | "allocated" => names(&ROTOR_DEPS),
         "kinematics_guard" => names(&["initial_roll", "initial_pitch", "initial_yaw"]),
         _ => Vec::new(),
     }
 }
+
+/// Outputs added after the parameters were published, listed after them in the FMU.
+const LATE: [&str; 1] = ["allocated"];
 
 /// Parameters the effective inertia depends on.
 const INERTIA_DEPS: [&str; 11] = [
@@ -154,13 +158,18 @@ impl Model for QuadrotorPlant {
                 v.push(fmu_glue::ports::input(p, i, input(p.name, i)));
             }
         }
-        for p in ports.outputs() {
+        let push = |v: &mut Vec<Var<M>>, p: &ports::Port| {
             for i in 0..p.elements.len() {
                 v.push(fmu_glue::ports::output(p, i, output(p.name, i), &depends(p.name, i)));
             }
-        }
+        };
+        // The allocated moment was added after the parameters: their value references stay.
+        let (late, outputs): (Vec<_>, Vec<_>) =
+            ports.outputs().partition(|p| LATE.contains(&p.name));
+        outputs.into_iter().for_each(|p| push(&mut v, p));
         // ---- parameters
         v.extend(params_from(&registry::PLANT, |m: &M| &m.params, |m: &mut M| &mut m.params));
+        late.into_iter().for_each(|p| push(&mut v, p));
         v
     }
 

@@ -79,11 +79,17 @@ pub trait AttitudeLaw: Sized {
     fn status(&self) -> &Self::Status;
     /// (state updates refused for a non-finite value, inputs refused), both cumulative.
     fn rejections(&self) -> (u32, u32);
+    /// The saturation feedback before the next `update`: the moment the allocator realised
+    /// from the last command (N·m), `None` = not connected. A law without anti-windup on it
+    /// ignores it.
+    fn set_allocated(&mut self, _allocated: Option<[f64; 3]>) -> Result<(), UpdateError> {
+        Ok(())
+    }
 }
 
 // Each controller already has these as inherent methods; the trait names what they share.
 macro_rules! attitude_law {
-    ($law:ty, $params:ty, $status:ty, $name:literal) => {
+    ($law:ty, $params:ty, $status:ty, $name:literal $(, $feedback:ident)?) => {
         impl AttitudeLaw for $law {
             type Params = $params;
             type Status = $status;
@@ -115,10 +121,15 @@ macro_rules! attitude_law {
                 let s = <$law>::status(self);
                 (s.rejected_updates, s.rejected_inputs)
             }
+            $(
+                fn $feedback(&mut self, a: Option<[f64; 3]>) -> Result<(), UpdateError> {
+                    <$law>::$feedback(self, a)
+                }
+            )?
         }
     };
 }
-attitude_law!(Ftc, FtcParams, FtcStatus, "ftc");
+attitude_law!(Ftc, FtcParams, FtcStatus, "ftc", set_allocated);
 attitude_law!(SmcNdo, SmcNdoParams, SmcNdoStatus, "smc_ndo");
 attitude_law!(Pid, PidParams, PidStatus, "pid");
 
@@ -163,6 +174,11 @@ impl Controller {
 
     pub fn reset(&mut self) {
         each!(self, c => AttitudeLaw::reset(c))
+    }
+
+    /// [`AttitudeLaw::set_allocated`] of the running controller.
+    pub fn set_allocated(&mut self, allocated: Option<[f64; 3]>) -> Result<(), UpdateError> {
+        each!(self, c => AttitudeLaw::set_allocated(c, allocated))
     }
 
     /// The scenario file's `controller.type` of the running controller.

@@ -1,6 +1,7 @@
 //! The closed loop: controller sampled every `step`, plant integrated over the step with the
 //! command held. Order per step k (t_k = k·h): read plant output and γc(t_k), update the
-//! controller, log, integrate the plant over [t_k, t_k + h]. An FMU master that steps the
+//! controller (first its saturation feedback: the plant's allocated moment of the last
+//! command), log, integrate the plant over [t_k, t_k + h]. An FMU master that steps the
 //! controller before the plant (Gauss–Seidel) reproduces this exactly.
 
 use crate::controller::Controller;
@@ -48,6 +49,9 @@ pub fn sample(
     let out = *plant.output();
     let measurement = Measurement { attitude: out.attitude.into(), rates: out.rates.into() };
     let reference = reference.at(t);
+    // The saturation feedback is always wired, as a master connecting by name wires the FMUs;
+    // the FTC reads it only with `hardened.saturation_feedback`.
+    controller.set_allocated(Some(out.allocated.into())).map_err(SampleError::Controller)?;
     let command =
         controller.update(&measurement, &reference, h).map_err(SampleError::Controller)?;
     let after = *plant.step(h, &command.to_vec()).map_err(SampleError::Plant)?;

@@ -14,7 +14,8 @@ use crate::types::Vec3;
 
 /// Version of the value order of every `visit` below.
 /// 2: the plant's rotor speeds; the critic's delay length and step.
-pub const LAYOUT_VERSION: u32 = 2;
+/// 3: the plant's allocated moment; the FTC's saturation feedback.
+pub const LAYOUT_VERSION: u32 = 3;
 
 /// Reads (save) or overwrites (restore) each value it is shown.
 pub trait Visitor {
@@ -95,7 +96,7 @@ impl Visit for FtcState {
         for a in [&mut m.r, &mut m.v, &mut m.a, &mut o.z, &mut o.applied] {
             v.f64s(a.iter_mut())?;
         }
-        Ok(())
+        v.bools(&mut self.allocator_short)
     }
 }
 
@@ -150,9 +151,14 @@ impl Visit for PlantState {
         v.f64s(self.rates.iter_mut())?;
         v.f64s(self.rotor_speed.iter_mut())?;
         let o = &mut self.last;
-        for x in
-            [&mut o.attitude, &mut o.rates, &mut o.applied, &mut o.eccentric, &mut o.disturbance]
-        {
+        for x in [
+            &mut o.attitude,
+            &mut o.rates,
+            &mut o.applied,
+            &mut o.eccentric,
+            &mut o.disturbance,
+            &mut o.allocated,
+        ] {
             v.f64s(x.iter_mut())?;
         }
         v.f64s(o.inertia.iter_mut())?;

@@ -353,3 +353,132 @@ fn reversed_control_direction_nussbaum_lobe() {
     eprintln!("b = -1, no lobe: N in [{lo}, {hi}], last |γ| {end}");
     assert!(lo < 0.0, "without the lobe N should change sign on a reversed plant: {lo}");
 }
+
+/// `family-small-rotor30` as a user might set it up wrong: the rotors' top speed lowered to a
+/// thrust-to-weight ratio of 1.3 (authority about hover 0.15 of the preset's), `moment_limit`
+/// left at the preset's full-speed authority, `allocation_limit` off, no disturbance. After
+/// the 30 % loss at 3.7 s the rotors clip: the law's own limit model never sees it.
+fn wrong_limit_model(feedback: bool) -> Scenario {
+    let mut s = preset("family-small-rotor30");
+    let r = &mut s.plant.rotors;
+    let hover = (s.plant.mass * ftc_core::inertia::GRAVITY / 4.0 / r.thrust_coefficient).sqrt();
+    r.speed_max = hover * 1.3f64.sqrt();
+    s.plant.disturbance.scale = 0.0;
+    s.duration = 10.0;
+    let p = ftc_params(&mut s);
+    p.hardened.allocation_limit = false;
+    p.hardened.saturation_feedback = feedback;
+    s
+}
+
+/// What the adaptation did while the allocator cut the command: per sample k whose previous
+/// command the allocator realised short (by more than the law's tolerance), the rise of χᵢ
+/// summed over the axes (N rises with χ on the hardened law's lobe); over the run the largest
+/// N(χᵢ), the largest ĥ, the share of samples cut, the largest |γ − γc| and |χ − χ(0)|.
+struct Windup {
+    rise_while_cut: f64,
+    max_gain: f64,
+    max_h: f64,
+    cut_share: f64,
+    max_error: f64,
+    chi_moved: f64,
+}
+
+fn windup_of(s: &Scenario) -> Windup {
+    use ftc_core::sim::ClosedLoop;
+    let tol = ftc_core::ftc::ALLOCATION_TOLERANCE;
+    let limit = match &s.controller {
+        ControllerParams::Ftc { params } => params.moment_limit,
+        _ => unreachable!(),
+    };
+    let mut cl = ClosedLoop::new(s).unwrap();
+    let mut w = Windup {
+        rise_while_cut: 0.0,
+        max_gain: 0.0,
+        max_h: 0.0,
+        cut_share: 0.0,
+        max_error: 0.0,
+        chi_moved: 0.0,
+    };
+    let status = |cl: &ClosedLoop| match &cl.controller {
+        ftc_core::Controller::Ftc(c) => *c.status(),
+        _ => unreachable!(),
+    };
+    let chi0 = status(&cl).nussbaum_state;
+    let (mut cut, mut n, mut chi) = ([false; 3], 0usize, chi0);
+    while let Some(row) = cl.step() {
+        let st = status(&cl);
+        for i in 0..3 {
+            if cut[i] {
+                w.rise_while_cut += (st.nussbaum_state[i] - chi[i]).max(0.0);
+            }
+            w.max_gain = w.max_gain.max(st.nussbaum_gain[i]);
+            w.max_error = w.max_error.max((row[1 + i] - row[4 + i]).abs());
+            w.chi_moved = w.chi_moved.max((st.nussbaum_state[i] - chi0[i]).abs());
+        }
+        chi = st.nussbaum_state;
+        w.max_h = w.max_h.max(st.bound_estimate);
+        let a = cl.plant.output().allocated;
+        cut = core::array::from_fn(|i| {
+            let tau = row[10 + i];
+            tau.signum() * (tau - a[i]) > tol * limit[i] && tau != 0.0
+        });
+        w.cut_share += cut.iter().any(|c| *c) as u8 as f64;
+        n += 1;
+    }
+    assert!(cl.run.stopped_early.is_none(), "{:?}", cl.run.stopped_early);
+    w.cut_share /= n as f64;
+    w
+}
+
+/// Guards `saturation_feedback`: with the law's limit model wrong (see [`wrong_limit_model`])
+/// and the allocator's realised moment connected, χ does not rise while the allocator cuts
+/// the command, and the run's largest N and ĥ stay below half of, and 3/4 of, those of the
+/// same run without the feedback, where they wind up.
+#[test]
+fn allocated_moment_stops_the_windup_the_limit_model_misses_saturation_feedback() {
+    let with = windup_of(&wrong_limit_model(true));
+    let without = windup_of(&wrong_limit_model(false));
+    for (name, w) in [("with", &with), ("without", &without)] {
+        eprintln!(
+            "{name} feedback: rise of χ while cut {:.4}, max N {:.3}, max ĥ {:.3}, cut {:.1} % \
+             of the samples, max |γ − γc| {:.3} rad",
+            w.rise_while_cut,
+            w.max_gain,
+            w.max_h,
+            100.0 * w.cut_share,
+            w.max_error
+        );
+    }
+    // The allocator does cut, in both runs: the case is there.
+    assert!(with.cut_share > 0.02 && without.cut_share > 0.02);
+    assert!(without.rise_while_cut > 0.01, "no windup to repair: {}", without.rise_while_cut);
+    assert!(with.rise_while_cut == 0.0, "χ rose while cut: {}", with.rise_while_cut);
+    assert!(with.max_gain - 1.0 < 0.5 * (without.max_gain - 1.0));
+    assert!(with.max_h < 0.75 * without.max_h, "{} vs {}", with.max_h, without.max_h);
+    assert!(with.max_error < 1.0, "not bounded: {}", with.max_error);
+}
+
+/// Guards the choice of the allocated (not the applied) moment: on `family-small-rotor30` and
+/// `family-lee-rotor30` as given (the vehicle's limits, allocation_limit on) with the feedback
+/// connected, the 30 % rotor loss makes the applied moment fall short of the command without
+/// any saturation; the law still adapts through it (χ moves by at least 0.005, as much as
+/// without the feedback) and stays bounded.
+#[test]
+fn rotor_loss_with_feedback_connected_still_adapts_saturation_feedback() {
+    for name in ["family-small-rotor30", "family-lee-rotor30"] {
+        let run = |feedback: bool| {
+            let mut s = preset(name);
+            ftc_params(&mut s).hardened.saturation_feedback = feedback;
+            windup_of(&s)
+        };
+        let (with, without) = (run(true), run(false));
+        eprintln!(
+            "{name}: χ moved {:.4} with the feedback, {:.4} without; max |γ − γc| {:.3} rad",
+            with.chi_moved, without.chi_moved, with.max_error
+        );
+        assert!(with.chi_moved > 0.005, "{name}: χ froze during the fault: {}", with.chi_moved);
+        assert!(with.chi_moved > 0.9 * without.chi_moved, "{name}: adaptation cut");
+        assert!(with.max_error < 1.0, "{name}: not bounded");
+    }
+}

@@ -23,7 +23,8 @@ mod tests;
 pub use critic::{constraint_boundary, full_interval_cost};
 pub use observer::{observer_bandwidth, DisturbanceObserver};
 pub use params::{
-    FtcAblation, FtcParams, HardenedRepairs, Law, PenaltyMode, MOMENT_LIMIT_MAX, NOMINAL_GAIN_MAX,
+    FtcAblation, FtcParams, HardenedRepairs, Law, PenaltyMode, ALLOCATION_TOLERANCE,
+    MOMENT_LIMIT_MAX, NOMINAL_GAIN_MAX,
 };
 pub use shaping::{shaping_bandwidths, wrap_angle, ReferenceModel};
 pub use state::FtcState;
@@ -85,6 +86,9 @@ pub struct Ftc {
     shaping: ReferenceModel,
     /// The hardened law's disturbance observer (unused by the paper's).
     observer: DisturbanceObserver,
+    /// Per axis: the allocator's realised moment fell short of the last command
+    /// ([`Ftc::set_allocated`]); read by anti-windup with `saturation_feedback`.
+    allocator_short: [bool; 3],
     status: FtcStatus,
 }
 
@@ -109,6 +113,7 @@ impl Ftc {
             shaping_bandwidth: shaping_bandwidths(&params),
             shaping: ReferenceModel::default(),
             observer: DisturbanceObserver::default(),
+            allocator_short: [false; 3],
             critic: RbfEval::new(&params.critic_rbf),
             actor: RbfEval::new(&params.actor_rbf),
             delay: 1,
@@ -157,6 +162,7 @@ impl Ftc {
         self.last_output = Vec3::zeros();
         self.shaping = ReferenceModel::default();
         self.observer = DisturbanceObserver::default();
+        self.allocator_short = [false; 3];
         self.status = FtcStatus {
             nussbaum_state: self.chi.into(),
             bound_estimate: self.h_hat,
@@ -212,6 +218,42 @@ impl Ftc {
     /// Ŵa, actor weights, eq. (39).
     pub fn actor_weights(&self) -> &Weights {
         &self.actor_weights
+    }
+
+    /// The saturation feedback: the moment the vehicle's allocator realised from the last
+    /// command this controller returned (N·m), before faults and motor lag (PX4's allocator
+    /// reports it to its rate controller for anti-windup). Axis i counts as cut while
+    /// sgn(τᵢ)(τᵢ − aᵢ) > [`ALLOCATION_TOLERANCE`]·uᵢ; held until the next call. Read by
+    /// anti-windup only with `hardened.saturation_feedback`; `None` = not connected. A
+    /// non-finite value is refused and the last feedback kept.
+    pub fn set_allocated(&mut self, allocated: Option<[f64; 3]>) -> Result<(), UpdateError> {
+        let Some(a) = allocated else {
+            self.allocator_short = [false; 3];
+            return Ok(());
+        };
+        const NAMES: [&str; 3] = crate::registry::ports::ALLOCATED;
+        if let Some(i) = (0..3).find(|&i| !a[i].is_finite()) {
+            self.status.rejected_inputs = self.status.rejected_inputs.saturating_add(1);
+            return Err(UpdateError::NonFiniteInput { field: NAMES[i], value: a[i] });
+        }
+        let tau = self.last_output;
+        let lim = self.params.moment_limit;
+        self.allocator_short = core::array::from_fn(|i| {
+            let shortfall = if tau[i] > 0.0 {
+                tau[i] - a[i]
+            } else if tau[i] < 0.0 {
+                a[i] - tau[i]
+            } else {
+                0.0
+            };
+            shortfall > ALLOCATION_TOLERANCE * lim[i]
+        });
+        Ok(())
+    }
+
+    /// Whether the last feedback ([`Ftc::set_allocated`]) found each axis cut.
+    pub fn allocator_short(&self) -> [bool; 3] {
+        self.allocator_short
     }
 
     /// One control update: measurement and reference at the sample instant, `dt` the time
@@ -361,6 +403,7 @@ impl Ftc {
             last_output: self.last_output,
             shaping: self.shaping,
             observer: self.observer,
+            allocator_short: self.allocator_short,
             status: self.status,
         }
     }
@@ -392,6 +435,7 @@ impl Ftc {
         self.last_output = s.last_output;
         self.shaping = s.shaping;
         self.observer = s.observer;
+        self.allocator_short = s.allocator_short;
         self.status = s.status;
     }
 

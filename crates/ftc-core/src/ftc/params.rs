@@ -252,8 +252,18 @@ impl FtcParams {
                 }
             }
         }
-        // Explicit Euler of the disturbance observer: L·h ≤ 0.5.
+        // The feedback acts only through anti-windup: connected without it, it would be ignored.
         let h = &self.hardened;
+        if self.law == Law::Hardened && h.saturation_feedback && !h.anti_windup {
+            return Err(ParamError {
+                name: "hardened.saturation_feedback",
+                value: 1.0,
+                allowed: Range::closed(0.0, 0.0),
+                reason: "hardened.saturation_feedback acts through anti-windup: set \
+                         hardened.anti_windup = true, or saturation_feedback = false",
+            });
+        }
+        // Explicit Euler of the disturbance observer: L·h ≤ 0.5.
         if self.law == Law::Hardened
             && h.disturbance_observer
             && super::observer_bandwidth(self) * self.sample_time > 0.5
@@ -319,6 +329,12 @@ pub const MOMENT_LIMIT_MAX: f64 = 1e12;
 
 /// Largest N on the first lobe of (15) is about 167 (near χ = 2.9); gains stay below it.
 pub const NOMINAL_GAIN_MAX: f64 = 150.0;
+
+/// Shortfall of the allocated moment behind the command, as a share of uᵢ, above which an
+/// axis counts as saturated (`saturation_feedback`): far above the round-off of an allocation
+/// that realises the command (about 1e-15 uᵢ through the rotors' √ and square), far below a
+/// cut that winds the adaptation up.
+pub const ALLOCATION_TOLERANCE: f64 = 1e-3;
 
 /// s_r: with `actuator_bandwidth` the robust term's slope is at most s_r k_a.
 pub const ROBUST_SLOPE: f64 = 0.25;
@@ -409,6 +425,10 @@ pub struct HardenedRepairs {
     /// default: a moment-level plant (Case 2's box limits) is not shaped so; on for a rotor
     /// vehicle whose `moment_limit` is the authority about hover (the family presets).
     pub allocation_limit: bool,
+    /// With `anti_windup`: axis i also counts as at its limit while the allocator's realised
+    /// moment ([`super::Ftc::set_allocated`]) fell short of the last command by more than
+    /// [`ALLOCATION_TOLERANCE`]·uᵢ. Off by default (nothing connected).
+    pub saturation_feedback: bool,
     /// k₁ of (28) under this law (1/s, a bandwidth with `gain_scaling`).
     pub attitude_gain: [f64; 3],
     /// k_a of (41) per axis under this law (1/s).
@@ -445,6 +465,7 @@ impl Default for HardenedRepairs {
             gain_return: true,
             gain_return_rate: 0.5,
             allocation_limit: false,
+            saturation_feedback: false,
             disturbance_observer: true,
             observer_bandwidth: 50.0,
             disturbance_share: 0.5,

@@ -109,7 +109,12 @@ impl Ftc {
         let z3 = rl.z3;
         let mut chi_clamped = false;
         let hr = self.hardened();
-        let windup = |i: usize| hr.is_some_and(|h| h.anti_windup) && rl.saturated[i];
+        // At the limit: cut by the law's own limit, or (feedback connected) by the allocator.
+        let cut = |i: usize| {
+            rl.saturated[i]
+                || (hr.is_some_and(|h| h.saturation_feedback) && self.allocator_short[i])
+        };
+        let windup = |i: usize| hr.is_some_and(|h| h.anti_windup) && cut(i);
         let sigma = match hr {
             Some(h) if h.gain_return => h.gain_return_rate,
             _ => 0.0,
@@ -143,9 +148,7 @@ impl Ftc {
                 c
             })
         };
-        let h_held = hr.is_some_and(|h| {
-            (h.anti_windup && rl.saturated.iter().all(|s| *s)) || (0..3).all(&dead)
-        });
+        let h_held = hr.is_some_and(|h| (h.anti_windup && (0..3).all(&cut)) || (0..3).all(&dead));
         // z₃ᵀtanh(z₃/ϑ); the hardened law sums only the axes that are neither at their limit
         // (anti-windup) nor inside the dead zone.
         let drive = if hr.is_some() {

@@ -28,5 +28,7 @@ pub struct FtcState {
     pub shaping: super::shaping::ReferenceModel,
     /// The hardened law's disturbance observer.
     pub observer: super::observer::DisturbanceObserver,
+    /// The saturation feedback's per-axis cut, [`super::Ftc::set_allocated`].
+    pub allocator_short: [bool; 3],
     pub status: FtcStatus,
 }

@@ -624,3 +624,43 @@ fn hardened_weight_projection_keeps_raw_critic_output_non_negative() {
     let off = run(false);
     assert!(off < -1e-3, "without the projection the raw output should go negative: {off}");
 }
+
+/// The saturation feedback's cut at a hand-computed point: limits 1 N·m, so the tolerance is
+/// 1e-3 N·m. Command [0.5, −0.5, 0.2]; allocated [0.4989, −0.4991, 0.25]: roll short by
+/// 1.1e-3 (cut), pitch by 0.9e-3 (not cut), yaw beyond the command (not cut).
+#[test]
+fn allocator_shortfall_beyond_the_tolerance_counts_as_cut() {
+    let mut c = Ftc::new(FtcParams::hardened([0.01; 3], [1.0; 3])).unwrap();
+    c.last_output = Vec3::new(0.5, -0.5, 0.2);
+    c.set_allocated(Some([0.5 - 1.1e-3, -0.5 + 0.9e-3, 0.25])).unwrap();
+    assert_eq!(c.allocator_short(), [true, false, false]);
+    // A refused value names its input and keeps the last feedback.
+    let e = c.set_allocated(Some([0.5, f64::NAN, 0.2])).unwrap_err();
+    assert!(e.to_string().contains("My_allocated"), "{e}");
+    assert_eq!(c.allocator_short(), [true, false, false]);
+    c.set_allocated(None).unwrap();
+    assert_eq!(c.allocator_short(), [false; 3]);
+}
+
+/// The cut holds χ and Ŵa of that axis only when `saturation_feedback` is on: one update
+/// outside the dead zone (ω = 0.6 rad/s on every axis, τ well inside the law's own limit)
+/// with roll cut by the allocator.
+#[test]
+fn allocator_cut_holds_that_axis_adaptation_only_with_saturation_feedback() {
+    let step = |feedback: bool| {
+        let mut p = FtcParams::hardened([0.001; 3], [1.0; 3]);
+        p.hardened.saturation_feedback = feedback;
+        let mut c = Ftc::new(p).unwrap();
+        c.last_output = Vec3::new(0.5, 0.5, 0.5);
+        c.set_allocated(Some([0.3, 0.5, 0.5])).unwrap();
+        let chi0 = c.status().nussbaum_state;
+        let m = Measurement { attitude: [0.0; 3], rates: [0.6; 3] };
+        c.update(&m, &Reference::default(), p.sample_time).unwrap();
+        assert!(c.status().omega_a.iter().all(|w| 0.001 * w.abs() * 1.5 < 1.0), "own limit");
+        let chi = c.status().nussbaum_state;
+        let column = |i: usize| c.actor_weights().column(i).iter().any(|w| *w != 0.0);
+        ([chi[0] != chi0[0], chi[1] != chi0[1]], [column(0), column(1)])
+    };
+    assert_eq!(step(true), ([false, true], [false, true]));
+    assert_eq!(step(false), ([true, true], [true, true]));
+}

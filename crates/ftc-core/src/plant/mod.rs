@@ -117,6 +117,11 @@ pub struct PlantOutput {
     pub inertia: Mat3,
     /// Whether each commanded moment exceeded its limit.
     pub saturated: [bool; 3],
+    /// The moment the allocator realised from the command held over the last step (N·m),
+    /// before faults and motor lag: sat(τ) of (9) per axis; rotor-level, the moment of the
+    /// allocated, clipped rotor thrusts with healthy rotors. The saturation feedback a flight
+    /// stack's allocator gives its rate controller.
+    pub allocated: Vec3,
     /// Whether the θ = ±90° guard of (2) was active.
     pub kinematics_guard: bool,
     /// Rotor-level mode: rotor speeds ϖᵢ at the end of the step (rad/s); zero otherwise.
@@ -248,6 +253,7 @@ impl Plant {
                 disturbance: Vec3::zeros(),
                 inertia: jb,
                 saturated: [false; 3],
+                allocated: Vec3::zeros(),
                 kinematics_guard: false,
                 rotor_speed: [0.0; 4],
                 rotor_thrust: [0.0; 4],
@@ -277,6 +283,7 @@ impl Plant {
         self.dist_cache = (0.0f64.to_bits(), self.last.disturbance);
         self.last.inertia = if r.offset_on { self.inertia_after } else { self.inertia_before };
         self.last.saturated = [false; 3];
+        self.last.allocated = Vec3::zeros();
         let (rm, guard) = euler_rate_matrix(&self.attitude);
         self.rate_cache = (bits3(&self.attitude), rm);
         self.last.kinematics_guard = guard;
@@ -285,6 +292,7 @@ impl Plant {
             let r = &self.params.rotors;
             let (w, _) = r.speeds_for(&r.allocate(self.collective_thrust(), &Vec3::zeros()));
             self.rotor_speed = w;
+            self.last.allocated = r.wrench(&r.thrusts(&w, &[1.0; 4])).1;
             self.report_rotors(self.regime_at(0.0), [false; 4]);
             self.last.applied = self.rotor_moment(&w, self.regime_at(0.0));
         } else {
@@ -412,6 +420,7 @@ impl Plant {
             let lim = Vec3::from(self.params.moment_limit);
             self.last.saturated =
                 [command[0].abs() > lim[0], command[1].abs() > lim[1], command[2].abs() > lim[2]];
+            self.last.allocated = saturate(command, &lim);
         }
         let (rm, guard) = euler_rate_matrix(&self.attitude);
         self.rate_cache = (bits3(&self.attitude), rm);

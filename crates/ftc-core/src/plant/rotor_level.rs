@@ -124,6 +124,8 @@ impl Plant {
         let v = moment_at(b - a);
         self.last.applied = v;
         self.last.eccentric = eccentric_moment(model, &v, &rho, mass);
+        // What the allocator realised: the clipped commanded speeds' moment, healthy rotors.
+        self.last.allocated = rp.wrench(&rp.thrusts(&wc, &[1.0; 4])).1;
         self.report_rotors(r, clipped);
     }
 }

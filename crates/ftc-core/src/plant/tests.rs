@@ -198,3 +198,27 @@ fn rotor_speed_limits_clip_and_are_reported() {
     let tmin = r.thrust_coefficient * r.speed_min * r.speed_min;
     assert!((o.applied[0] - r.lever_arms()[1] * 2.0 * (tmax - tmin)).abs() < 1e-12);
 }
+
+/// The allocated moment is the allocator's result, not the rotors' or the faults': per axis
+/// sat(τ) of (9) whatever F and ū; rotor-level, the command itself while no rotor clips (also
+/// with a 50 % rotor loss and motor lag), and the clipped rotors' 2 l_y (T_max − T_min) when
+/// roll asks for far more.
+#[test]
+fn allocated_moment_is_before_faults_and_lag() {
+    let mut p =
+        Plant::new(PlantParams { fault_time: 0.0, stuck_moment: [0.3; 3], ..quiet() }).unwrap();
+    let o = *p.step(0.001, &Vec3::new(12.0, -3.0, -20.0)).unwrap();
+    assert_eq!(o.allocated, Vec3::new(10.0, -3.0, -10.0));
+    assert_ne!(o.applied, o.allocated);
+    let r =
+        RotorParams { effectiveness: [1.0, 0.5, 1.0, 1.0], time_constant: 0.05, ..small_rotors() };
+    let mut p = rotor_plant(r);
+    let tau = Vec3::new(0.05, -0.03, 0.01);
+    let o = *p.step(0.001, &tau).unwrap();
+    assert!((o.allocated - tau).norm() < 1e-15, "{}", o.allocated - tau);
+    assert!((o.applied - tau).norm() > 1e-3, "the loss and the lag did not show");
+    let o = *p.step(0.001, &Vec3::new(100.0, 0.0, 0.0)).unwrap();
+    let tmax = r.thrust_coefficient * r.speed_max * r.speed_max;
+    let tmin = r.thrust_coefficient * r.speed_min * r.speed_min;
+    assert!((o.allocated[0] - r.lever_arms()[1] * 2.0 * (tmax - tmin)).abs() < 1e-12);
+}

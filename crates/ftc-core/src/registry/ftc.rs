@@ -45,7 +45,7 @@ pub const FTC_INTERLEAVED: [(&str, &str); 2] =
 
 /// Every parameter of [`FtcParams`], in FMU order but for [`FTC_INTERLEAVED`] (later
 /// additions at the end, so value references stay).
-pub static FTC: [Param<FtcParams>; 65] = [
+pub static FTC: [Param<FtcParams>; 66] = [
     vector! { k1, 3, flat!("k1", "x", "y", "z"), "k₁", "(28)", "1/s", GAIN, paper("Section 6"),
     "k1 (diagonal entry {n}), attitude gain of the virtual control, eq. (28). Paper: 1.23. \
     Paper law only (hardened: hardened_attitude_gain).",
@@ -264,4 +264,12 @@ pub static FTC: [Param<FtcParams>; 65] = [
     flag! { hardened.reference_governor, flat!("hardened_reference_governor"), "", "(28)", HARDENED,
        "Hardened repair (with reference_shaping and the constraint on): the reference model's \
     target kept within ±0.95·b, so a reference outside the set is held inside it." },
+    flag! { hardened.saturation_feedback, flat!("hardened_saturation_feedback"), "", "(41)",
+       HARDENED,
+       "Hardened repair (with anti_windup): connect the inputs Mx_allocated, My_allocated, \
+    Mz_allocated to the moment your allocator realised from this controller's last Mx, My, Mz \
+    (before rotor faults and motor lag; QuadrotorPlant's outputs of the same names, PX4's \
+    achieved torque setpoint) and set true: an axis whose allocated moment fell short of the \
+    command by more than 0.1 % of moment_limit counts as saturated, so χ, Ŵa and ĥ do not \
+    wind up. false = not connected, the inputs are ignored." },
 ];

@@ -89,6 +89,8 @@ pub const REFERENCE: [&str; 3] = ["roll_ref", "pitch_ref", "yaw_ref"];
 pub const REFERENCE_RATE: [&str; 3] = ["roll_ref_rate", "pitch_ref_rate", "yaw_ref_rate"];
 /// Body moments.
 pub const MOMENT: [&str; 3] = ["Mx", "My", "Mz"];
+/// The moment the allocator realised from the command (the saturation feedback).
+pub const ALLOCATED: [&str; 3] = ["Mx_allocated", "My_allocated", "Mz_allocated"];
 
 /// Every controller's twelve inputs in FMU order: γ, ω, γc, γ̇c (also the field names of
 /// the controllers' input check).
@@ -146,6 +148,8 @@ const GUARD: Origin = ours("a guard of ours: a non-finite update is refused, not
 const BASELINE: Origin = ours("the baseline's design (docs/paper-map.md); the paper names it only");
 const PX4: Origin = ours("PX4-style baseline, not in the paper");
 const ROTORS: Origin = ours("rotor-level actuators (lee airframe); not in the paper");
+const SATURATION_FEEDBACK: Origin =
+    ours("saturation feedback of the allocator (as PX4's), for the hardened anti-windup");
 
 /// The twelve inputs of the SMC+NDO and PID controllers.
 const BASELINE_INPUTS: [Port; 4] = [
@@ -199,6 +203,12 @@ pub static FTC: Interface = Interface {
         "‖lΓ Γ̂ (pᵀκ̂c)‖, the penalty term of eq. (28)" },
         port! { "rejected_updates", &["rejected_updates"], Role::Diagnostic, Integer, "", GUARD,
         "Adaptive-state updates refused because a new value was not finite (cumulative)" },
+        // Added after the published variables (the shell puts it after the parameters), so
+        // their value references stay.
+        port! { "allocated", &ALLOCATED, Role::Input, Real, "N.m", SATURATION_FEEDBACK,
+        "Saturation feedback: the {a} moment your allocator realised from this controller's \
+        last command, before faults and motor lag; read only with \
+        hardened_saturation_feedback = true" },
     ],
 };
 
@@ -293,6 +303,11 @@ pub static PLANT: Interface = Interface {
         port! { "kinematics_guard", &["kinematics_guard"], Role::Diagnostic, Boolean, "",
         ours("a guard of ours at the singularity of eq. (2)"),
         "The θ = ±90° guard of eq. (2) is active" },
+        // After the parameters in the FMU, so their value references stay.
+        port! { "allocated", &ALLOCATED, Role::Output, Real, "N.m", SATURATION_FEEDBACK,
+        "The {a} moment the allocator realised from the command over the last step, before \
+        faults and motor lag: sat(τ{n}) of eq. (9); rotor-level, that of the clipped rotor \
+        commands. Connect to FtcController's input of the same name." },
     ],
 };
 
