@@ -664,3 +664,15 @@ fn allocator_cut_holds_that_axis_adaptation_only_with_saturation_feedback() {
     assert_eq!(step(true), ([false, true], [false, true]));
     assert_eq!(step(false), ([true, true], [true, true]));
 }
+
+/// Feedback connected with anti-windup off would be read by nothing: refused, naming both.
+#[test]
+fn saturation_feedback_without_anti_windup_is_refused() {
+    let mut p = FtcParams::hardened([0.01; 3], [1.0; 3]);
+    p.hardened.saturation_feedback = true;
+    assert!(Ftc::new(p).is_ok());
+    p.hardened.anti_windup = false;
+    let e = Ftc::new(p).unwrap_err();
+    assert_eq!(e.name, "hardened.saturation_feedback");
+    assert!(e.to_string().contains("hardened.anti_windup"), "{e}");
+}
