@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{6d8f3724-45fa-4146-c515-c4008c0c1143}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{55658577-71a7-b728-2b9b-ca80a35ccee3}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FtcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -619,6 +619,22 @@
     <!-- index 139 -->
     <ScalarVariable name="hardened_reference_governor" valueReference="138" description="Hardened repair (with reference_shaping and the constraint on): the reference model&apos;s target kept within ±0.95·b, so a reference outside the set is held inside it." causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="hardened_saturation_feedback" valueReference="139" description="Hardened repair (with anti_windup): connect the inputs Mx_allocated, My_allocated, Mz_allocated to the moment your allocator realised from this controller&apos;s last Mx, My, Mz (before rotor faults and motor lag; QuadrotorPlant&apos;s outputs of the same names, PX4&apos;s achieved torque setpoint) and set true: an axis whose allocated moment fell short of the command by more than 0.1 % of moment_limit counts as saturated, so χ, Ŵa and ĥ do not wind up. false = not connected, the inputs are ignored." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="Mx_allocated" valueReference="140" description="Saturation feedback: the roll moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous">
+      <Real declaredType="Torque" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="My_allocated" valueReference="141" description="Saturation feedback: the pitch moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous">
+      <Real declaredType="Torque" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="Mz_allocated" valueReference="142" description="Saturation feedback: the yaw moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous">
+      <Real declaredType="Torque" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorPlant" guid="{d1c7c02e-a066-36a6-07f8-5963c380ffd9}" description="Quadrotor attitude dynamics with CoM-offset inertia uncertainty, eccentric moment, actuator faults, saturation and disturbances, Yang et al., Drones 2023, 7, 107, eqs. (1)-(9)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorPlant" guid="{a548fcbd-2de3-ed88-da06-76f04989ab89}" description="Quadrotor attitude dynamics with CoM-offset inertia uncertainty, eccentric moment, actuator faults, saturation and disturbances, Yang et al., Drones 2023, 7, 107, eqs. (1)-(9)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="QuadrotorPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -483,6 +483,18 @@
     <ScalarVariable name="stuck_rotor_time" valueReference="99" description="Rotor-level: onset of the stuck rotor. Allowed: [0, 1000000000]." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" start="0.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="Mx_allocated" valueReference="100" description="The roll moment the allocator realised from the command over the last step, before faults and motor lag: sat(τ1) of eq. (9); rotor-level, that of the clipped rotor commands. Connect to FtcController&apos;s input of the same name." causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="My_allocated" valueReference="101" description="The pitch moment the allocator realised from the command over the last step, before faults and motor lag: sat(τ2) of eq. (9); rotor-level, that of the clipped rotor commands. Connect to FtcController&apos;s input of the same name." causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="Mz_allocated" valueReference="102" description="The yaw moment the allocator realised from the command over the last step, before faults and motor lag: sat(τ3) of eq. (9); rotor-level, that of the clipped rotor commands. Connect to FtcController&apos;s input of the same name." causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -524,6 +536,9 @@
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="5" dependencies="76"/>
@@ -564,6 +579,9 @@
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies="49 83 84 85 86 87 88 89 91 92 93 94 95 96 97 98 99"/>
       <Unknown index="42" dependencies="76 77 78"/>
+      <Unknown index="101" dependencies="49 83 84 85 86 87 88 89 91 92 93 94 95 96 97 98 99"/>
+      <Unknown index="102" dependencies="49 83 84 85 86 87 88 89 91 92 93 94 95 96 97 98 99"/>
+      <Unknown index="103" dependencies="49 83 84 85 86 87 88 89 91 92 93 94 95 96 97 98 99"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

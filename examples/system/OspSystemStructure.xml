@@ -112,6 +112,7 @@
         <InitialValue variable="hardened_observer_bandwidth"><Real value="50.0"/></InitialValue>
         <InitialValue variable="hardened_disturbance_share"><Real value="0.5"/></InitialValue>
         <InitialValue variable="hardened_reference_governor"><Boolean value="true"/></InitialValue>
+        <InitialValue variable="hardened_saturation_feedback"><Boolean value="false"/></InitialValue>
       </InitialValues>
     </Simulator>
     <Simulator name="QuadrotorPlant" source="../../target/fmu/QuadrotorPlant.fmu" stepSize="0.001">
@@ -192,6 +193,9 @@
     <VariableConnection><Variable simulator="AttitudeReference" name="roll_ref_rate"/><Variable simulator="FtcController" name="roll_ref_rate"/></VariableConnection>
     <VariableConnection><Variable simulator="AttitudeReference" name="pitch_ref_rate"/><Variable simulator="FtcController" name="pitch_ref_rate"/></VariableConnection>
     <VariableConnection><Variable simulator="AttitudeReference" name="yaw_ref_rate"/><Variable simulator="FtcController" name="yaw_ref_rate"/></VariableConnection>
+    <VariableConnection><Variable simulator="QuadrotorPlant" name="Mx_allocated"/><Variable simulator="FtcController" name="Mx_allocated"/></VariableConnection>
+    <VariableConnection><Variable simulator="QuadrotorPlant" name="My_allocated"/><Variable simulator="FtcController" name="My_allocated"/></VariableConnection>
+    <VariableConnection><Variable simulator="QuadrotorPlant" name="Mz_allocated"/><Variable simulator="FtcController" name="Mz_allocated"/></VariableConnection>
     <VariableConnection><Variable simulator="FtcController" name="Mx"/><Variable simulator="QuadrotorPlant" name="Mx"/></VariableConnection>
     <VariableConnection><Variable simulator="FtcController" name="My"/><Variable simulator="QuadrotorPlant" name="My"/></VariableConnection>
     <VariableConnection><Variable simulator="FtcController" name="Mz"/><Variable simulator="QuadrotorPlant" name="Mz"/></VariableConnection>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="QuadrotorPlant" instantiationToken="{9735dc8b-5c47-88fe-0773-8527fe69ed5b}" description="Quadrotor attitude dynamics with CoM-offset inertia uncertainty, eccentric moment, actuator faults, saturation and disturbances, Yang et al., Drones 2023, 7, 107, eqs. (1)-(9)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="QuadrotorPlant" instantiationToken="{29a4a5d0-87dc-f4d3-ec03-1ccc80609c42}" description="Quadrotor attitude dynamics with CoM-offset inertia uncertainty, eccentric moment, actuator faults, saturation and disturbances, Yang et al., Drones 2023, 7, 107, eqs. (1)-(9)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="QuadrotorPlant" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -162,6 +162,9 @@
     <Float64 name="rotor_fault_time_4" valueReference="97" description="Rotor-level: onset of rotor 4&apos;s loss of effectiveness. Allowed: [0, 1000000000]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="0.0" min="0.0" max="1000000000.0"/>
     <Int32 name="stuck_rotor" valueReference="98" description="Rotor-level: rotor (1-4) that keeps its speed from stuck_rotor_time; 0 = none." causality="parameter" variability="fixed" initial="exact" start="0" min="0" max="4"/>
     <Float64 name="stuck_rotor_time" valueReference="99" description="Rotor-level: onset of the stuck rotor. Allowed: [0, 1000000000]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="0.0" min="0.0" max="1000000000.0"/>
+    <Float64 name="Mx_allocated" valueReference="100" description="The roll moment the allocator realised from the command over the last step, before faults and motor lag: sat(τ1) of eq. (9); rotor-level, that of the clipped rotor commands. Connect to FtcController&apos;s input of the same name." causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
+    <Float64 name="My_allocated" valueReference="101" description="The pitch moment the allocator realised from the command over the last step, before faults and motor lag: sat(τ2) of eq. (9); rotor-level, that of the clipped rotor commands. Connect to FtcController&apos;s input of the same name." causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
+    <Float64 name="Mz_allocated" valueReference="102" description="The yaw moment the allocator realised from the command over the last step, before faults and motor lag: sat(τ3) of eq. (9); rotor-level, that of the clipped rotor commands. Connect to FtcController&apos;s input of the same name." causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="4" dependencies=""/>
@@ -202,6 +205,9 @@
     <Output valueReference="39" dependencies=""/>
     <Output valueReference="40" dependencies=""/>
     <Output valueReference="41" dependencies=""/>
+    <Output valueReference="100" dependencies=""/>
+    <Output valueReference="101" dependencies=""/>
+    <Output valueReference="102" dependencies=""/>
     <InitialUnknown valueReference="4" dependencies="75"/>
     <InitialUnknown valueReference="5" dependencies="76"/>
     <InitialUnknown valueReference="6" dependencies="77"/>
@@ -240,5 +246,8 @@
     <InitialUnknown valueReference="39" dependencies=""/>
     <InitialUnknown valueReference="40" dependencies="48 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
     <InitialUnknown valueReference="41" dependencies="75 76 77"/>
+    <InitialUnknown valueReference="100" dependencies="48 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
+    <InitialUnknown valueReference="101" dependencies="48 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
+    <InitialUnknown valueReference="102" dependencies="48 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
   </ModelStructure>
 </fmiModelDescription>

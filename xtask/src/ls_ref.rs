@@ -68,11 +68,12 @@ impl Source {
     /// The native loop's value for element `i` of the input `port`: a controller's inputs
     /// are the channels of the same name but γ̇c, which is not logged; the plant's moments
     /// are the controller's command held over the step (`Mx_cmd`), and its collective
-    /// thrust stays at its start value (hover), as in the native loop.
+    /// thrust stays at its start value (hover), as in the native loop. The FTC's saturation
+    /// feedback keeps its start value: the reference presets' law does not read it.
     fn of(port: &Port, i: usize) -> Source {
         match port.name {
             "reference_rate" => Source::ReferenceRate(i),
-            "thrust" => Source::Start,
+            "thrust" | "allocated" => Source::Start,
             "moment" => Source::Channel(format!("{}_cmd", port.elements[i])),
             _ => Source::Channel(port.elements[i].to_string()),
         }
