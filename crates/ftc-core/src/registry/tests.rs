@@ -177,7 +177,10 @@ fn ports_are_unique_and_the_controllers_share_their_inputs() {
     }
     for i in [&ports::FTC, &ports::SMC_NDO, &ports::PID] {
         let inputs: Vec<&str> = i.inputs().flat_map(|p| p.elements.iter().copied()).collect();
-        assert_eq!(inputs, ports::CONTROLLER_INPUTS, "{}", i.model);
+        assert_eq!(inputs[..12], ports::CONTROLLER_INPUTS, "{}", i.model);
+        // The FTC alone has the saturation feedback, after the shared inputs.
+        let rest: &[&str] = if i.model == "FtcController" { &ports::ALLOCATED } else { &[] };
+        assert_eq!(inputs[12..], *rest, "{}", i.model);
         assert!(i.outputs().all(|p| p.diagnostic != (p.name == "moment")), "{}", i.model);
     }
     let j = ports::interface("QuadrotorPlant").unwrap().port("inertia").unwrap();

@@ -73,8 +73,8 @@ fn ftc_restored_state_continues_bit_identically() {
     a.save_state(&mut saved).unwrap();
     // 21 + 21 + 4·3 + 1 weights/vectors, 1024·(7 + 3) history, head, samples, delay, critic
     // step, 3 outputs, 13·3 + 5 status reals, 5 flags, 2 counters, the hardened law's
-    // reference model (3·3) and disturbance observer (2·3).
-    assert_eq!(saved.0.len(), 21 + 21 + 12 + 1 + 10240 + 4 + 3 + 39 + 5 + 5 + 2 + 9 + 6);
+    // reference model (3·3) and disturbance observer (2·3), the saturation feedback's 3 cuts.
+    assert_eq!(saved.0.len(), 21 + 21 + 12 + 1 + 10240 + 4 + 3 + 39 + 5 + 5 + 2 + 9 + 6 + 3);
     let mut b = Ftc::new(p).unwrap();
     b.load_state(&mut Load(&saved.0)).unwrap();
     assert_eq!(a.status(), b.status());
@@ -148,9 +148,9 @@ fn plant_restored_state_continues_bit_identically() {
     }
     let mut saved = Save(Vec::new());
     a.save_state(&mut saved).unwrap();
-    // clock, γ and ω, rotor speeds, 5 report vectors, J, reported rotor speeds and thrusts,
+    // clock, γ and ω, rotor speeds, 6 report vectors, J, reported rotor speeds and thrusts,
     // 3 + 1 saturation flags, 4 clipping flags, thrust.
-    assert_eq!(saved.0.len(), 1 + 6 + 4 + 15 + 9 + 4 + 4 + 4 + 4 + 1);
+    assert_eq!(saved.0.len(), 1 + 6 + 4 + 18 + 9 + 4 + 4 + 4 + 4 + 1);
     let mut b = Plant::new(p).unwrap();
     b.load_state(&mut Load(&saved.0)).unwrap();
     assert_eq!(a.output(), b.output());
