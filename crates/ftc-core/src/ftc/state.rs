@@ -30,5 +30,7 @@ pub struct FtcState {
     pub observer: super::observer::DisturbanceObserver,
     /// The low-pass of the hardened law's motor lead.
     pub lead: Vec3,
+    /// The saturation feedback's per-axis cut, [`super::Ftc::set_allocated`].
+    pub allocator_short: [bool; 3],
     pub status: FtcStatus,
 }
