@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{55658577-71a7-b728-2b9b-ca80a35ccee3}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{9b3230e8-1e13-dfb2-2be8-c755426e45b3}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FtcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -18,6 +18,9 @@
       <BaseUnit s="1"/>
     </Unit>
     <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="Hz">
       <BaseUnit s="-1"/>
     </Unit>
   </UnitDefinitions>
@@ -39,6 +42,9 @@
     </SimpleType>
     <SimpleType name="Rate">
       <Real quantity="Frequency" unit="1/s"/>
+    </SimpleType>
+    <SimpleType name="Frequency">
+      <Real quantity="Frequency" unit="Hz"/>
     </SimpleType>
     <SimpleType name="PenaltyMode" description="Direction of the penalty term of eq. (28)">
       <Enumeration>
@@ -609,12 +615,12 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="hardened_observer_bandwidth" valueReference="136" description="Hardened law: the disturbance observer&apos;s bandwidth, at most 1/actuator_time_constant. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Rate" start="50.0" min="0.0" max="1000.0"/>
+    <ScalarVariable name="hardened_observer_bandwidth" valueReference="136" description="Hardened law: the disturbance observer&apos;s bandwidth, at most 1/τ of the lag left in the rate loop and 0.5/sample_time. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="100.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 138 -->
     <ScalarVariable name="hardened_disturbance_share" valueReference="137" description="Hardened law: largest |d̂| as a share of moment_limit. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.5" min="0.0" max="1.0"/>
+      <Real start="1.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 139 -->
     <ScalarVariable name="hardened_reference_governor" valueReference="138" description="Hardened repair (with reference_shaping and the constraint on): the reference model&apos;s target kept within ±0.95·b, so a reference outside the set is held inside it." causality="parameter" variability="fixed" initial="exact">
@@ -625,15 +631,27 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="Mx_allocated" valueReference="140" description="Saturation feedback: the roll moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous">
-      <Real declaredType="Torque" start="0.0"/>
+    <ScalarVariable name="hardened_motor_lead" valueReference="140" description="Hardened repair: the rate feedback passes a lead (1 + τ_m·s)/(1 + τ_d·s) that cancels the motor lag, so the rate gain is bounded by τ_d instead of actuator_time_constant." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="My_allocated" valueReference="141" description="Saturation feedback: the pitch moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous">
-      <Real declaredType="Torque" start="0.0"/>
+    <ScalarVariable name="hardened_lead_cutoff" valueReference="141" description="Hardened law: cut-off of the motor lead&apos;s derivative filter, τ_d = 1/(2π·cutoff). Allowed: (0, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Frequency" start="30.0" min="0.0" max="10000.0"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="Mz_allocated" valueReference="142" description="Saturation feedback: the yaw moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous">
+    <ScalarVariable name="hardened_reward_past_reference" valueReference="142" description="Hardened repair (with critic_scaling): for a reference inside the set the reward rises from halfway between it and the boundary, so holding it is not penalised (no bias)." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="Mx_allocated" valueReference="143" description="Saturation feedback: the roll moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous">
+      <Real declaredType="Torque" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="My_allocated" valueReference="144" description="Saturation feedback: the pitch moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous">
+      <Real declaredType="Torque" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="Mz_allocated" valueReference="145" description="Saturation feedback: the yaw moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous">
       <Real declaredType="Torque" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FtcController" instantiationToken="{b0e97dfa-3822-235a-9d0c-8070ce714b87}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FtcController" instantiationToken="{d864dd00-c947-5889-b227-fe75ee1c041c}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FtcController" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <ScheduledExecution modelIdentifier="FtcController" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false"/>
   <UnitDefinitions>
@@ -21,6 +21,9 @@
     <Unit name="1/s">
       <BaseUnit s="-1"/>
     </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <Float64Type name="Angle" quantity="Angle" unit="rad"/>
@@ -29,6 +32,7 @@
     <Float64Type name="MomentOfInertia" quantity="MomentOfInertia" unit="kg.m2"/>
     <Float64Type name="Time" quantity="Time" unit="s"/>
     <Float64Type name="Rate" quantity="Frequency" unit="1/s"/>
+    <Float64Type name="Frequency" quantity="Frequency" unit="Hz"/>
     <EnumerationType name="PenaltyMode" description="Direction of the penalty term of eq. (28)">
       <Item name="as_printed" value="1" description="As printed: -lΓ Γ̂ (pᵀκ̂c) on every axis"/>
       <Item name="signed" value="2" description="Ours: -lΓ sign(z1i) Γ̂i (pᵀκ̂c), back toward the inside"/>
@@ -187,13 +191,16 @@
     <Boolean name="hardened_reference_shaping" valueReference="133" description="Hardened repair: the reference passes a model (s + ω_r)³ from the measured attitude; feedforward J0·(r̈ + τ_m·r⃛); yaw error wrapped." causality="parameter" variability="fixed" initial="exact" start="true"/>
     <Float64 name="hardened_reference_bandwidth" valueReference="134" description="Hardened law: ω_r of reference_shaping, at most 1/actuator_time_constant and sized to the authority. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact" declaredType="Rate" start="20.0" min="0.0" max="1000.0"/>
     <Boolean name="hardened_disturbance_observer" valueReference="135" description="Hardened repair: an observer of J0·ω&apos; = τ_a - ω×J0·ω + d (τ_a: the command through the motor lag) and τ less its estimate d̂." causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Float64 name="hardened_observer_bandwidth" valueReference="136" description="Hardened law: the disturbance observer&apos;s bandwidth, at most 1/actuator_time_constant. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact" declaredType="Rate" start="50.0" min="0.0" max="1000.0"/>
-    <Float64 name="hardened_disturbance_share" valueReference="137" description="Hardened law: largest |d̂| as a share of moment_limit. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact" start="0.5" min="0.0" max="1.0"/>
+    <Float64 name="hardened_observer_bandwidth" valueReference="136" description="Hardened law: the disturbance observer&apos;s bandwidth, at most 1/τ of the lag left in the rate loop and 0.5/sample_time. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact" declaredType="Rate" start="100.0" min="0.0" max="1000.0"/>
+    <Float64 name="hardened_disturbance_share" valueReference="137" description="Hardened law: largest |d̂| as a share of moment_limit. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact" start="1.0" min="0.0" max="1.0"/>
     <Boolean name="hardened_reference_governor" valueReference="138" description="Hardened repair (with reference_shaping and the constraint on): the reference model&apos;s target kept within ±0.95·b, so a reference outside the set is held inside it." causality="parameter" variability="fixed" initial="exact" start="true"/>
     <Boolean name="hardened_saturation_feedback" valueReference="139" description="Hardened repair (with anti_windup): connect the inputs Mx_allocated, My_allocated, Mz_allocated to the moment your allocator realised from this controller&apos;s last Mx, My, Mz (before rotor faults and motor lag; QuadrotorPlant&apos;s outputs of the same names, PX4&apos;s achieved torque setpoint) and set true: an axis whose allocated moment fell short of the command by more than 0.1 % of moment_limit counts as saturated, so χ, Ŵa and ĥ do not wind up. false = not connected, the inputs are ignored." causality="parameter" variability="fixed" initial="exact" start="false"/>
-    <Float64 name="Mx_allocated" valueReference="140" description="Saturation feedback: the roll moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous" declaredType="Torque" start="0.0"/>
-    <Float64 name="My_allocated" valueReference="141" description="Saturation feedback: the pitch moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous" declaredType="Torque" start="0.0"/>
-    <Float64 name="Mz_allocated" valueReference="142" description="Saturation feedback: the yaw moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous" declaredType="Torque" start="0.0"/>
+    <Boolean name="hardened_motor_lead" valueReference="140" description="Hardened repair: the rate feedback passes a lead (1 + τ_m·s)/(1 + τ_d·s) that cancels the motor lag, so the rate gain is bounded by τ_d instead of actuator_time_constant." causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Float64 name="hardened_lead_cutoff" valueReference="141" description="Hardened law: cut-off of the motor lead&apos;s derivative filter, τ_d = 1/(2π·cutoff). Allowed: (0, 10000]." causality="parameter" variability="fixed" initial="exact" declaredType="Frequency" start="30.0" min="0.0" max="10000.0"/>
+    <Boolean name="hardened_reward_past_reference" valueReference="142" description="Hardened repair (with critic_scaling): for a reference inside the set the reward rises from halfway between it and the boundary, so holding it is not penalised (no bias)." causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Float64 name="Mx_allocated" valueReference="143" description="Saturation feedback: the roll moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous" declaredType="Torque" start="0.0"/>
+    <Float64 name="My_allocated" valueReference="144" description="Saturation feedback: the pitch moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous" declaredType="Torque" start="0.0"/>
+    <Float64 name="Mz_allocated" valueReference="145" description="Saturation feedback: the yaw moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous" declaredType="Torque" start="0.0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="12" dependencies="1000001"/>
