@@ -207,17 +207,15 @@ def with_lag(sc, tau):
 
 # ------------------------------------------------------------------ ablations
 
-SWITCH_ROLL = [[1.0 + k, 0.08 * (-1) ** k] for k in range(7)] + [[8.0, 0.0]]  # at most 8 steps
-SWITCH_DURATION = 30.0
+GAIN_DURATION = 30.0
 
 
-def _switching(name):
-    """`family-lee-nominal` for 30 s with ±0.08 rad roll steps every second until 8 s, the
-    disturbance observer off (with it the error stays inside the dead zone and N never rises)."""
-    sc = changed(preset("family-lee-nominal"), name, duration=SWITCH_DURATION,
-                 **{H + "disturbance_observer": False})
-    sc["reference"]["roll"] = {"kind": "steps", "initial": 0.0, "steps": SWITCH_ROLL}
-    return sc
+def _gain_rise(name):
+    """`family-lee-rotor30` for 30 s with the disturbance observer off: the observer carries the
+    loss (the error stays inside the dead zone and N never rises), and so do the reference model
+    and the motor lead on repeated roll steps."""
+    return changed(preset("family-lee-rotor30"), name, duration=GAIN_DURATION,
+                   **{H + "disturbance_observer": False})
 
 
 def _stress(name):
@@ -318,9 +316,8 @@ ABLATIONS = [
      _family("family-iris-rotor50"), _m_clipped, "share of the time with a rotor clipped", pct,
      lambda v, sc, smc: v < LOSS_AT_LIMIT),
     ("gain_return", "σ-return of the Nussbaum gain",
-     f"N(χ) comes back down: `family-lee-nominal`, {SWITCH_DURATION:g} s, ±0.08 rad roll steps every second to 8 s, "
-     "the disturbance observer off",
-     _switching, _m_gain, "largest N(χᵢ) over the last 5 s / its peak over the run", fmt,
+     f"N(χ) comes back down after it rose: `family-lee-rotor30`, {GAIN_DURATION:g} s, the disturbance observer off",
+     _gain_rise, _m_gain, "largest N(χᵢ) over the last 5 s / its peak over the run", fmt,
      lambda v, sc, smc: v < 1.0 - 1e-6),
     ("reference_shaping", "reference shaping",
      f"`family-lee-roll-step`: settles (2 %) within {SETTLE_TARGET} s without a kick to the limit",
