@@ -15,18 +15,38 @@ pub const GOVERNOR_SHARE: f64 = 0.95;
 /// Fraction of the angular acceleration u/J₀ a step of one boundary b may ask for.
 pub const SHAPING_AUTHORITY: f64 = 0.5;
 
-/// ω_r per axis (1/s): `reference_bandwidth`, at most 1/τ_m (the motor follows with its lag
-/// compensated) and at most the ω at which a step of bᵢ peaks at `SHAPING_AUTHORITY` of
-/// uᵢ/J₀ᵢ (0.2306 b ω² ≤ 0.5 u/J₀).
+/// ω_r per axis (1/s): `reference_bandwidth`, at most 1/τ of the lag left in the rate loop
+/// ([`FtcParams::loop_lag`]) and at most the ω at which the feedforward of a step of bᵢ,
+/// J₀(r̈ + τ_m r⃛), peaks at `SHAPING_AUTHORITY` of uᵢ: the peaks of r̈ (0.2306 b ω²) and of
+/// τ_m r⃛ (τ_m b ω³, at the step) added, b(0.2306 ω² + τ_m ω³) ≤ 0.5 u/J₀.
 pub fn shaping_bandwidths(p: &FtcParams) -> [f64; 3] {
     let b = super::constraint_boundary(p);
     let h = &p.hardened;
     let lag = if p.loop_lag() > 0.0 { 1.0 / p.loop_lag() } else { f64::INFINITY };
+    let tm = p.actuator_time_constant;
     core::array::from_fn(|i| {
-        let accel = p.moment_limit[i] / p.nominal_inertia[i];
-        let auth = crate::math::sqrt(SHAPING_AUTHORITY * accel / (STEP_PEAK_ACCELERATION * b[i]));
-        h.reference_bandwidth.min(lag).min(auth)
+        let room = SHAPING_AUTHORITY * p.moment_limit[i] / p.nominal_inertia[i] / b[i];
+        h.reference_bandwidth.min(lag).min(authority_bandwidth(room, tm))
     })
+}
+
+/// The ω ≥ 0 with 0.2306 ω² + τ ω³ = `room` (increasing in ω): √(room/0.2306) for τ = 0,
+/// else by bisection below it.
+fn authority_bandwidth(room: f64, tau: f64) -> f64 {
+    let top = crate::math::sqrt(room / STEP_PEAK_ACCELERATION);
+    if tau <= 0.0 || !top.is_finite() {
+        return top;
+    }
+    let (mut lo, mut hi) = (0.0, top);
+    for _ in 0..60 {
+        let w = 0.5 * (lo + hi);
+        if STEP_PEAK_ACCELERATION * w * w + tau * w * w * w > room {
+            hi = w;
+        } else {
+            lo = w;
+        }
+    }
+    lo
 }
 
 /// The model's state: r, ṙ, r̈ per axis.

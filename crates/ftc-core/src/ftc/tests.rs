@@ -644,9 +644,14 @@ fn shaping_bandwidth_and_step_peak_hand_computed() {
     let mut q = FtcParams { actuator_time_constant: 0.08, ..p };
     q.hardened.motor_lead = false;
     assert_eq!(shaping_bandwidths(&q)[0], 12.5);
-    // With the lead the loop keeps τ_d = 5.3 ms: 1/τ_d = 188.5 > 20.
+    // With the lead the loop keeps τ_d = 5.3 ms (1/τ_d = 188.5), but the feedforward's τ_m r⃛
+    // counts against the authority: 0.230579 ω² + 0.08 ω³ = 0.5·121.95/0.119896 = 508.57,
+    // 71.52 + 437.05 at ω = 17.612, so ω_r = 17.612 < 20.
     q.hardened.motor_lead = true;
-    assert_eq!(shaping_bandwidths(&q)[0], 20.0);
+    let w = shaping_bandwidths(&q)[0];
+    let g = |w: f64| 0.230_579_396 * w * w + 0.08 * w * w * w;
+    assert!((g(w) - 0.5 * (10.0 / 0.082) / 0.119_895_788).abs() < 1e-6, "{w}");
+    assert!((w - 17.612).abs() < 1e-3, "{w}");
 }
 
 /// The weight projection alone (not the clip of Γ̂ at its output) keeps the critic's raw
