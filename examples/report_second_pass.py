@@ -207,15 +207,15 @@ def with_lag(sc, tau):
 
 # ------------------------------------------------------------------ ablations
 
-SWITCH_ROLL = [[1.0 + k, 0.08 * (-1) ** k] for k in range(7)] + [[8.0, 0.0]]  # at most 8 steps
-SWITCH_DURATION = 30.0
+GAIN_DURATION = 30.0
 
 
-def _switching(name):
-    """`family-lee-nominal` for 30 s with ±0.08 rad roll steps every second until 8 s."""
-    sc = changed(preset("family-lee-nominal"), name, duration=SWITCH_DURATION)
-    sc["reference"]["roll"] = {"kind": "steps", "initial": 0.0, "steps": SWITCH_ROLL}
-    return sc
+def _gain_rise(name):
+    """`family-lee-rotor30` for 30 s with the disturbance observer off: the observer carries the
+    loss (the error stays inside the dead zone and N never rises), and so do the reference model
+    and the motor lead on repeated roll steps."""
+    return changed(preset("family-lee-rotor30"), name, duration=GAIN_DURATION,
+                   **{H + "disturbance_observer": False})
 
 
 def _stress(name):
@@ -225,9 +225,9 @@ def _stress(name):
     return sc
 
 
-def _family(name_of, tau=None):
+def _family(name_of, tau=None, **extra):
     def build(name):
-        sc = changed(preset(name_of), name)
+        sc = changed(preset(name_of), name, **extra)
         return sc if tau is None else with_lag(sc, tau)
     return build
 
@@ -263,6 +263,39 @@ def _m_rms(run, sc):
     return mean_rms(run, sc)
 
 
+def _inside(name):
+    """Case 2 with a constant 0.11 rad roll reference, inside the set."""
+    sc = changed(preset("hardened-case2-constrained"), name)
+    sc["reference"]["roll"] = {"kind": "constant", "value": INSIDE_REF}
+    return sc
+
+
+def _m_inside(run, sc):
+    """Error of the mean roll over the last 5 s, as a share of the reference."""
+    w = run["time"] >= run["time"][-1] - 5.0
+    return abs(float(np.mean(run["roll"][w])) - INSIDE_REF) / INSIDE_REF
+
+
+def _wrong_limit(name):
+    """`family-small-rotor30` set up wrong: rotor top speed at a thrust-to-weight ratio of 1.3,
+    `moment_limit` left at the full-speed authority, `allocation_limit` off, no disturbance; the
+    saturation feedback on (the native loop hands the law the plant's allocated moments)."""
+    sc = changed(preset("family-small-rotor30"), name, duration=10.0, plant__disturbance__scale=0.0)
+    r = sc["plant"]["rotors"]
+    hover = np.sqrt(sc["plant"]["mass"] * G / 4.0 / r["thrust_coefficient"])
+    r["speed_max"] = float(hover * np.sqrt(1.3))
+    sc["controller"]["params"]["hardened"]["allocation_limit"] = False
+    sc["controller"]["params"]["hardened"]["saturation_feedback"] = True
+    return sc
+
+
+def _m_windup(run, sc):
+    """Largest N(χᵢ) over its start, and the largest ĥ."""
+    n = max(float(np.max(run[c])) for c in ("N_x", "N_y", "N_z"))
+    n0 = max(float(run[c][0]) for c in ("N_x", "N_y", "N_z"))
+    return n / n0 - 1.0, float(np.max(run["h_hat"]))
+
+
 def _ok_pinned(v, sc):
     return v[0] and v[1] < PINNED and v[2] < VARIATION
 
@@ -274,16 +307,17 @@ def _ok_step(v, sc):
 # key, words, target, builder, measure, its words, txt(value), ok(value, scenario, smc)
 ABLATIONS = [
     ("actuator_bandwidth", "gains from the actuator's bandwidth",
-     f"`family-small-nominal` with 80 ms motors: bounded, command not pinned (< {PINNED:.0%} at the limit), variation < {VARIATION:g}/s",
-     _family("family-small-nominal", 0.08), _m_pinned, "bounded, time at the limit, variation (1/s)",
+     f"`family-small-nominal` with 80 ms motors and `motor_lead` off (the lag left in the loop is the motor's): "
+     f"bounded, command not pinned (< {PINNED:.0%} at the limit), variation < {VARIATION:g}/s",
+     _family("family-small-nominal", 0.08, **{H + "motor_lead": False}), _m_pinned, "bounded, time at the limit, variation (1/s)",
      lambda v: f"{v[0]}, {pct(v[1])}, {fmt(v[2])}", lambda v, sc, smc: _ok_pinned(v, sc)),
     ("allocation_limit", "allocation-aware limit",
      f"`family-iris-rotor50`: rotors clipped < {LOSS_AT_LIMIT:.0%} of the time after 2 s (the rotor-fault runs' at-limit target)",
      _family("family-iris-rotor50"), _m_clipped, "share of the time with a rotor clipped", pct,
      lambda v, sc, smc: v < LOSS_AT_LIMIT),
     ("gain_return", "σ-return of the Nussbaum gain",
-     f"N(χ) comes back down: `family-lee-nominal`, {SWITCH_DURATION:g} s, ±0.08 rad roll steps every second to 8 s",
-     _switching, _m_gain, "largest N(χᵢ) over the last 5 s / its peak over the run", fmt,
+     f"N(χ) comes back down after it rose: `family-lee-rotor30`, {GAIN_DURATION:g} s, the disturbance observer off",
+     _gain_rise, _m_gain, "largest N(χᵢ) over the last 5 s / its peak over the run", fmt,
      lambda v, sc, smc: v < 1.0 - 1e-6),
     ("reference_shaping", "reference shaping",
      f"`family-lee-roll-step`: settles (2 %) within {SETTLE_TARGET} s without a kick to the limit",
@@ -292,6 +326,19 @@ ABLATIONS = [
     ("reference_governor", "reference governor",
      f"Case 2 with a 2.5 b roll reference: ≤ {STRESS_OUT:g} s outside after 2 s",
      _stress, _m_out, "time outside after 2 s (s)", fmt, lambda v, sc, smc: v <= STRESS_OUT),
+    ("motor_lead", "motor lead on the rate feedback",
+     f"`family-small-nominal` (50 ms motors): no-fault RMS < {RMS_NOMINAL:g} rad after 2 s",
+     _family("family-small-nominal"), max_rms, "largest RMS after 2 s (rad), axis",
+     lambda v: f"{fmt(v[0])} ({v[1]})", lambda v, sc, smc: v[2] and v[0] < RMS_NOMINAL),
+    ("reward_past_reference", "reward from past the reference",
+     f"Case 2 with a constant {INSIDE_REF} rad roll reference (inside the set): mean roll over the last 5 s within {INSIDE_BIAS:.0%}",
+     _inside, _m_inside, "error of the mean roll (share of the reference)", pct,
+     lambda v, sc, smc: v < INSIDE_BIAS),
+    ("saturation_feedback", "saturation feedback (allocated moments connected)",
+     "χ and ĥ do not wind up while only the allocator cuts (`family-small-rotor30` with the limit set "
+     "6.8× too high, thrust-to-weight 1.3): largest N(χᵢ) within 10 % of its start",
+     _wrong_limit, _m_windup, "largest N(χᵢ)/N(χ₀) − 1, largest ĥ",
+     lambda v: f"{fmt(v[0])}, {fmt(v[1])}", lambda v, sc, smc: v[0] < 0.1),
     ("disturbance_observer", "disturbance observer",
      f"Case 2 mean RMS within {SMC_RATIO:g}× of the tuned SMC+NDO",
      _family("hardened-case2-constrained"), _m_rms, "mean RMS after 2 s (rad)", fmt,
@@ -364,7 +411,7 @@ def run(log, workers=2):
 
 def section(res):
     smc = res["smc_rms"]
-    L = ["### Second pass: defaults, motor lag, shaping, governor, observer", "",
+    L = ["### Second pass: defaults, motor lag and lead, shaping, governor, observer, reward, saturation feedback", "",
          "Computed by examples/report_second_pass.py from native runs (`ftc simulate`). The hardened law runs its own gains "
          "(`hardened_*`, docs/paper-map.md): selecting it and giving the vehicle's `moment_limit`, `nominal_inertia` and "
          "`actuator_time_constant` is the whole configuration (the `family-*` presets add `allocation_limit`). "

@@ -53,10 +53,11 @@ fn rejected(run: &Run) -> bool {
     run.stopped_early.is_some()
 }
 
-/// Guards `chi_dead_zone` and `gain_return`: over a 300 s Case 2 run the adaptive states
-/// do adapt (χ and ĥ move by more than 0.01 in the first 100 s), then settle (< 1e-3 over the
-/// last 100 s). Adaptation switched off (fixed gain, no adaptive bound) fails the first half;
-/// the dead zone off fails the second.
+/// Guards `chi_dead_zone`: over a 300 s Case 2 run with every repair, χ and ĥ change by
+/// < 1e-3 over the last 100 s (the target); with the dead zone off they do not settle so.
+/// With the disturbance observer on, it carries the fault and the disturbance and the error
+/// stays inside the dead zone, so the adaptation is also shown with the observer off: χ and
+/// ĥ then move by more than 0.01 in the first 100 s, and not with adaptation switched off.
 #[test]
 fn long_run_chi_and_h_settle_chi_dead_zone() {
     let run = |edit: fn(&mut FtcParams)| {
@@ -70,18 +71,21 @@ fn long_run_chi_and_h_settle_chi_dead_zone() {
         let late = cols.map(|c| spread(&run, c, 200.0));
         (early, late)
     };
-    let (early, late) = run(|_| {});
-    assert!(early.iter().any(|d| *d > 0.01), "the states never adapted: {early:?}");
-    let worst = late.iter().cloned().fold(0.0, f64::max);
+    let worst = |v: [f64; 4]| v.iter().cloned().fold(0.0, f64::max);
+    let (_, late) = run(|_| {});
     eprintln!("late spread with every repair: {late:?}");
+    assert!(worst(late) < 1e-3, "every repair: {late:?}");
+    let (_, off) = run(|p| p.hardened.chi_dead_zone = false);
+    eprintln!("late spread, dead zone off: {off:?}");
+    assert!(worst(off) >= 1e-3, "dead zone off should not settle to 1e-3: {off:?}");
+    let (early, _) = run(|p| p.hardened.disturbance_observer = false);
+    assert!(early.iter().any(|d| *d > 0.01), "the states never adapted: {early:?}");
     let (early, _) = run(|p| {
+        p.hardened.disturbance_observer = false;
         p.ablation.fixed_gain = 1.0;
         p.ablation.no_adaptive_bound = true;
     });
     assert!(early.iter().all(|d| *d <= 0.01), "adaptation off should not adapt: {early:?}");
-    let (_, off) = run(|p| p.hardened.chi_dead_zone = false);
-    let worst_off = off.iter().cloned().fold(0.0, f64::max);
-    assert!(worst_off > worst, "dead zone off: {off:?}, on: {late:?}");
 }
 
 /// Guards `reference_governor`: Case 2 with the hardened law and the roll reference at 2.5 b
@@ -352,4 +356,180 @@ fn reversed_control_direction_nussbaum_lobe() {
     let (lo, hi, end) = fly_direction(p, -1.0, 10.0);
     eprintln!("b = -1, no lobe: N in [{lo}, {hi}], last |γ| {end}");
     assert!(lo < 0.0, "without the lobe N should change sign on a reversed plant: {lo}");
+}
+
+/// Guards `reward_past_reference`: a constant roll reference of 0.11 rad, inside the set
+/// (b = 0.1199 rad), on Case 2 settles within 1 % of itself (mean roll over the last 5 s of
+/// 30 s); with the reward ramped from the margin alone (0.8 b = 0.096 rad) the critic
+/// penalises holding it and roll settles more than 5 % short.
+#[test]
+fn a_reference_inside_the_set_is_not_biased_reward_past_reference() {
+    let settle = |past_reference: bool| {
+        let mut s = preset("hardened-case2-constrained");
+        s.reference.roll = Signal::Constant { value: 0.11 };
+        ftc_params(&mut s).hardened.reward_past_reference = past_reference;
+        let run = simulate(&s).unwrap();
+        assert!(!rejected(&run));
+        let t = run.col("time");
+        let late: Vec<f64> =
+            run.col("roll").iter().zip(t).filter(|(_, t)| **t >= 25.0).map(|(v, _)| *v).collect();
+        (0.11 - late.iter().sum::<f64>() / late.len() as f64) / 0.11
+    };
+    let on = settle(true);
+    eprintln!("0.11 rad inside the set: error {:.3} %", on * 100.0);
+    assert!(on.abs() < 0.01, "with the repair: {:.3} % short", on * 100.0);
+    let off = settle(false);
+    assert!(off > 0.05, "reward from the margin alone should bias it: {:.3} %", off * 100.0);
+}
+
+/// Guards `motor_lead`: `family-small-nominal` (0.5 kg, 50 ms motors, a disturbance of 10 % of
+/// the authority at 3–4 rad/s) meets its no-fault RMS target of 0.01 rad after 2 s without
+/// pinning the command; without the lead the rate gain stays under the ceiling the motor lag
+/// leaves and the RMS error is several times the target.
+#[test]
+fn slow_motors_meet_the_rms_target_motor_lead() {
+    let fly = |lead: bool| {
+        let mut s = preset("family-small-nominal");
+        ftc_params(&mut s).hardened.motor_lead = lead;
+        let run = simulate(&s).unwrap();
+        assert!(!rejected(&run));
+        let m = ftc_core::metrics::compute(&run, &s);
+        (m.rms_error.iter().cloned().fold(0.0, f64::max), m.time_at_limit)
+    };
+    let (on, at) = fly(true);
+    eprintln!("small, 50 ms motors: RMS {on:.4} rad, at the limit {at:?}");
+    assert!(on < 0.01 && at.iter().all(|a| *a < 0.05), "with the lead: {on} rad, {at:?}");
+    let (off, _) = fly(false);
+    assert!(off > 0.03, "without the lead: {off} rad");
+}
+
+/// `family-small-rotor30` as a user might set it up wrong: the rotors' top speed lowered to a
+/// thrust-to-weight ratio of 1.3 (authority about hover 0.15 of the preset's), `moment_limit`
+/// left at the preset's full-speed authority, `allocation_limit` off, no disturbance. After
+/// the 30 % loss at 3.7 s the rotors clip: the law's own limit model never sees it.
+fn wrong_limit_model(feedback: bool) -> Scenario {
+    let mut s = preset("family-small-rotor30");
+    let r = &mut s.plant.rotors;
+    let hover = (s.plant.mass * ftc_core::inertia::GRAVITY / 4.0 / r.thrust_coefficient).sqrt();
+    r.speed_max = hover * 1.3f64.sqrt();
+    s.plant.disturbance.scale = 0.0;
+    s.duration = 10.0;
+    let p = ftc_params(&mut s);
+    p.hardened.allocation_limit = false;
+    p.hardened.saturation_feedback = feedback;
+    s
+}
+
+/// What the adaptation did while the allocator cut the command: per sample k whose previous
+/// command the allocator realised short (by more than the law's tolerance), the rise of χᵢ
+/// summed over the axes (N rises with χ on the hardened law's lobe); over the run the largest
+/// N(χᵢ), the largest ĥ, the share of samples cut, the largest |γ − γc| and |χ − χ(0)|.
+struct Windup {
+    rise_while_cut: f64,
+    max_gain: f64,
+    max_h: f64,
+    cut_share: f64,
+    max_error: f64,
+    chi_moved: f64,
+}
+
+fn windup_of(s: &Scenario) -> Windup {
+    use ftc_core::sim::ClosedLoop;
+    let tol = ftc_core::ftc::ALLOCATION_TOLERANCE;
+    let limit = match &s.controller {
+        ControllerParams::Ftc { params } => params.moment_limit,
+        _ => unreachable!(),
+    };
+    let mut cl = ClosedLoop::new(s).unwrap();
+    let mut w = Windup {
+        rise_while_cut: 0.0,
+        max_gain: 0.0,
+        max_h: 0.0,
+        cut_share: 0.0,
+        max_error: 0.0,
+        chi_moved: 0.0,
+    };
+    let status = |cl: &ClosedLoop| match &cl.controller {
+        ftc_core::Controller::Ftc(c) => *c.status(),
+        _ => unreachable!(),
+    };
+    let chi0 = status(&cl).nussbaum_state;
+    let (mut cut, mut n, mut chi) = ([false; 3], 0usize, chi0);
+    while let Some(row) = cl.step() {
+        let st = status(&cl);
+        for i in 0..3 {
+            if cut[i] {
+                w.rise_while_cut += (st.nussbaum_state[i] - chi[i]).max(0.0);
+            }
+            w.max_gain = w.max_gain.max(st.nussbaum_gain[i]);
+            w.max_error = w.max_error.max((row[1 + i] - row[4 + i]).abs());
+            w.chi_moved = w.chi_moved.max((st.nussbaum_state[i] - chi0[i]).abs());
+        }
+        chi = st.nussbaum_state;
+        w.max_h = w.max_h.max(st.bound_estimate);
+        let a = cl.plant.output().allocated;
+        cut = core::array::from_fn(|i| {
+            let tau = row[10 + i];
+            tau.signum() * (tau - a[i]) > tol * limit[i] && tau != 0.0
+        });
+        w.cut_share += cut.iter().any(|c| *c) as u8 as f64;
+        n += 1;
+    }
+    assert!(cl.run.stopped_early.is_none(), "{:?}", cl.run.stopped_early);
+    w.cut_share /= n as f64;
+    w
+}
+
+/// Guards `saturation_feedback`: with the law's limit model wrong (see [`wrong_limit_model`])
+/// and the allocator's realised moment connected, χ does not rise while the allocator cuts
+/// the command, and the run's largest N and ĥ stay below half of, and 3/4 of, those of the
+/// same run without the feedback, where they wind up.
+#[test]
+fn allocated_moment_stops_the_windup_the_limit_model_misses_saturation_feedback() {
+    let with = windup_of(&wrong_limit_model(true));
+    let without = windup_of(&wrong_limit_model(false));
+    for (name, w) in [("with", &with), ("without", &without)] {
+        eprintln!(
+            "{name} feedback: rise of χ while cut {:.4}, max N {:.3}, max ĥ {:.3}, cut {:.1} % \
+             of the samples, max |γ − γc| {:.3} rad",
+            w.rise_while_cut,
+            w.max_gain,
+            w.max_h,
+            100.0 * w.cut_share,
+            w.max_error
+        );
+    }
+    // The allocator does cut, in both runs: the case is there.
+    assert!(with.cut_share > 0.02 && without.cut_share > 0.02);
+    assert!(without.rise_while_cut > 0.01, "no windup to repair: {}", without.rise_while_cut);
+    assert!(with.rise_while_cut == 0.0, "χ rose while cut: {}", with.rise_while_cut);
+    assert!(with.max_gain - 1.0 < 0.5 * (without.max_gain - 1.0));
+    assert!(with.max_h < 0.75 * without.max_h, "{} vs {}", with.max_h, without.max_h);
+    assert!(with.max_error < 1.0, "not bounded: {}", with.max_error);
+}
+
+/// Guards the choice of the allocated (not the applied) moment: on `family-small-rotor30` and
+/// `family-lee-rotor30` as given (the vehicle's limits, allocation_limit on) with the feedback
+/// connected, the 30 % rotor loss makes the applied moment fall short of the command without
+/// any saturation; the law still adapts through it (χ moves by at least 0.005, as much as
+/// without the feedback) and stays bounded. The disturbance observer is off here: with it,
+/// it carries the loss and the error stays inside the dead zone, so nothing would adapt.
+#[test]
+fn rotor_loss_with_feedback_connected_still_adapts_saturation_feedback() {
+    for name in ["family-small-rotor30", "family-lee-rotor30"] {
+        let run = |feedback: bool| {
+            let mut s = preset(name);
+            ftc_params(&mut s).hardened.saturation_feedback = feedback;
+            ftc_params(&mut s).hardened.disturbance_observer = false;
+            windup_of(&s)
+        };
+        let (with, without) = (run(true), run(false));
+        eprintln!(
+            "{name}: χ moved {:.4} with the feedback, {:.4} without; max |γ − γc| {:.3} rad",
+            with.chi_moved, without.chi_moved, with.max_error
+        );
+        assert!(with.chi_moved > 0.005, "{name}: χ froze during the fault: {}", with.chi_moved);
+        assert!(with.chi_moved > 0.9 * without.chi_moved, "{name}: adaptation cut");
+        assert!(with.max_error < 1.0, "{name}: not bounded");
+    }
 }

@@ -23,7 +23,8 @@ mod tests;
 pub use critic::{constraint_boundary, full_interval_cost};
 pub use observer::{observer_bandwidth, DisturbanceObserver};
 pub use params::{
-    FtcAblation, FtcParams, HardenedRepairs, Law, PenaltyMode, MOMENT_LIMIT_MAX, NOMINAL_GAIN_MAX,
+    FtcAblation, FtcParams, HardenedRepairs, Law, PenaltyMode, ALLOCATION_TOLERANCE,
+    MOMENT_LIMIT_MAX, NOMINAL_GAIN_MAX,
 };
 pub use shaping::{shaping_bandwidths, wrap_angle, ReferenceModel};
 pub use state::FtcState;
@@ -85,13 +86,20 @@ pub struct Ftc {
     shaping: ReferenceModel,
     /// The hardened law's disturbance observer (unused by the paper's).
     observer: DisturbanceObserver,
+    /// The low-pass of ω_a in the hardened law's motor lead (unused by the paper's).
+    lead: Vec3,
+    /// Per axis: the allocator's realised moment fell short of the last command
+    /// ([`Ftc::set_allocated`]); read by anti-windup with `saturation_feedback`.
+    allocator_short: [bool; 3],
     status: FtcStatus,
 }
 
-/// z₁ = γ/k_b, z₂ = γ − γc and the Euler-rate matrices ℜ(γ), ℜ⁻¹(γ) of (2).
+/// z₁ = γ/k_b, z₂ = γ − γc, γc and the Euler-rate matrices ℜ(γ), ℜ⁻¹(γ) of (2).
 struct Coordinates {
     z1: Vec3,
     z2: Vec3,
+    /// The reference the law tracks (shaped under the hardened law).
+    gamma_c: Vec3,
     rm: Mat3,
     rm_inv: Mat3,
     guard: bool,
@@ -109,6 +117,8 @@ impl Ftc {
             shaping_bandwidth: shaping_bandwidths(&params),
             shaping: ReferenceModel::default(),
             observer: DisturbanceObserver::default(),
+            lead: Vec3::zeros(),
+            allocator_short: [false; 3],
             critic: RbfEval::new(&params.critic_rbf),
             actor: RbfEval::new(&params.actor_rbf),
             delay: 1,
@@ -157,6 +167,8 @@ impl Ftc {
         self.last_output = Vec3::zeros();
         self.shaping = ReferenceModel::default();
         self.observer = DisturbanceObserver::default();
+        self.lead = Vec3::zeros();
+        self.allocator_short = [false; 3];
         self.status = FtcStatus {
             nussbaum_state: self.chi.into(),
             bound_estimate: self.h_hat,
@@ -214,6 +226,42 @@ impl Ftc {
         &self.actor_weights
     }
 
+    /// The saturation feedback: the moment the vehicle's allocator realised from the last
+    /// command this controller returned (N·m), before faults and motor lag (PX4's allocator
+    /// reports it to its rate controller for anti-windup). Axis i counts as cut while
+    /// sgn(τᵢ)(τᵢ − aᵢ) > [`ALLOCATION_TOLERANCE`]·uᵢ; held until the next call. Read by
+    /// anti-windup only with `hardened.saturation_feedback`; `None` = not connected. A
+    /// non-finite value is refused and the last feedback kept.
+    pub fn set_allocated(&mut self, allocated: Option<[f64; 3]>) -> Result<(), UpdateError> {
+        let Some(a) = allocated else {
+            self.allocator_short = [false; 3];
+            return Ok(());
+        };
+        const NAMES: [&str; 3] = crate::registry::ports::ALLOCATED;
+        if let Some(i) = (0..3).find(|&i| !a[i].is_finite()) {
+            self.status.rejected_inputs = self.status.rejected_inputs.saturating_add(1);
+            return Err(UpdateError::NonFiniteInput { field: NAMES[i], value: a[i] });
+        }
+        let tau = self.last_output;
+        let lim = self.params.moment_limit;
+        self.allocator_short = core::array::from_fn(|i| {
+            let shortfall = if tau[i] > 0.0 {
+                tau[i] - a[i]
+            } else if tau[i] < 0.0 {
+                a[i] - tau[i]
+            } else {
+                0.0
+            };
+            shortfall > ALLOCATION_TOLERANCE * lim[i]
+        });
+        Ok(())
+    }
+
+    /// Whether the last feedback ([`Ftc::set_allocated`]) found each axis cut.
+    pub fn allocator_short(&self) -> [bool; 3] {
+        self.allocator_short
+    }
+
     /// One control update: measurement and reference at the sample instant, `dt` the time
     /// since the last update (s). Returns the commanded moments τ of (41). A non-finite input
     /// is refused and leaves the state untouched.
@@ -229,7 +277,7 @@ impl Ftc {
         let co = self.coordinates(&gamma, &sh.gamma_c);
         let cr = self.critic_step(&co, dt);
         let vc = self.virtual_control(&co, &sh.gamma_c_dot, &cr.penalty, dt);
-        let rl = self.rate_law(&co, &omega, &vc, &sh.accel);
+        let rl = self.rate_law(&co, &omega, &vc, &sh.accel, dt);
         let ad = self.adaptive_laws(&rl, &cr.gamma_hat, dt);
         let out = self.commit(&co, &cr, &vc, &rl, &ad);
         if self.hardened().is_some_and(|h| h.disturbance_observer) {
@@ -252,7 +300,7 @@ impl Ftc {
             z2[2] = wrap_angle(z2[2]);
         }
         let (rm, guard, rm_inv) = euler_rate_matrices(gamma);
-        Coordinates { z1, z2, rm, rm_inv, guard }
+        Coordinates { z1, z2, gamma_c: *gamma_c, rm, rm_inv, guard }
     }
 
     /// The repairs in force: `Some` only under the hardened law.
@@ -302,6 +350,7 @@ impl Ftc {
         commit_vec(&mut self.kappa_hat, cr.kappa, &mut rejected);
         commit_vec(&mut self.interval_cost, cr.cost, &mut rejected);
         commit_vec(&mut self.filtered_omega_c, vc.filtered, &mut rejected);
+        commit_vec(&mut self.lead, rl.lead, &mut rejected);
         let out = if rl.tau.iter().all(|v| v.is_finite()) {
             rl.tau
         } else {
@@ -361,6 +410,8 @@ impl Ftc {
             last_output: self.last_output,
             shaping: self.shaping,
             observer: self.observer,
+            lead: self.lead,
+            allocator_short: self.allocator_short,
             status: self.status,
         }
     }
@@ -392,6 +443,8 @@ impl Ftc {
         self.last_output = s.last_output;
         self.shaping = s.shaping;
         self.observer = s.observer;
+        self.lead = s.lead;
+        self.allocator_short = s.allocator_short;
         self.status = s.status;
     }
 

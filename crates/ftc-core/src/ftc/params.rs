@@ -185,7 +185,7 @@ impl FtcParams {
                 let cap = if h.actuator_bandwidth {
                     rate_gain_ceiling(
                         h.phase_margin,
-                        self.actuator_time_constant,
+                        self.loop_lag(),
                         h.nominal_gain * (1.0 + ROBUST_SLOPE),
                     )
                 } else {
@@ -204,17 +204,35 @@ impl FtcParams {
         let ka = self.rate_gains();
         core::array::from_fn(|i| {
             let lag = if h.actuator_bandwidth {
-                let top = rate_gain_ceiling(
-                    0.5 * h.phase_margin,
-                    self.actuator_time_constant,
-                    1.0 + ROBUST_SLOPE,
-                );
+                let top =
+                    rate_gain_ceiling(0.5 * h.phase_margin, self.loop_lag(), 1.0 + ROBUST_SLOPE);
                 top / ka[i]
             } else {
                 f64::INFINITY
             };
             h.max_gain.min(lag).max(h.nominal_gain)
         })
+    }
+
+    /// τ_d = 1/(2π `lead_cutoff`) (s), the hardened lead's derivative filter.
+    pub fn lead_time_constant(&self) -> f64 {
+        1.0 / (2.0 * core::f64::consts::PI * self.hardened.lead_cutoff)
+    }
+
+    /// Whether the hardened law's motor lead acts: `motor_lead` on and τ_m > τ_d.
+    pub fn lead_active(&self) -> bool {
+        self.law == Law::Hardened
+            && self.hardened.motor_lead
+            && self.actuator_time_constant > self.lead_time_constant()
+    }
+
+    /// The first-order lag left in the rate loop: τ_d where the lead cancels τ_m, else τ_m.
+    pub fn loop_lag(&self) -> f64 {
+        if self.lead_active() {
+            self.lead_time_constant()
+        } else {
+            self.actuator_time_constant
+        }
     }
 
     /// Number of controller samples in one interval T.
@@ -252,17 +270,15 @@ impl FtcParams {
                 }
             }
         }
-        // Explicit Euler of the disturbance observer: L·h ≤ 0.5.
+        // The feedback acts only through anti-windup: connected without it, it would be ignored.
         let h = &self.hardened;
-        if self.law == Law::Hardened
-            && h.disturbance_observer
-            && super::observer_bandwidth(self) * self.sample_time > 0.5
-        {
+        if self.law == Law::Hardened && h.saturation_feedback && !h.anti_windup {
             return Err(ParamError {
-                name: "hardened.observer_bandwidth",
-                value: h.observer_bandwidth,
-                allowed: Range::left_open(0.0, 0.5 / self.sample_time),
-                reason: "hardened.observer_bandwidth·sample_time must be ≤ 0.5",
+                name: "hardened.saturation_feedback",
+                value: 1.0,
+                allowed: Range::closed(0.0, 0.0),
+                reason: "hardened.saturation_feedback acts through anti-windup: set \
+                         hardened.anti_windup = true, or saturation_feedback = false",
             });
         }
         // The lobe's top may not lie below its start.
@@ -320,6 +336,12 @@ pub const MOMENT_LIMIT_MAX: f64 = 1e12;
 /// Largest N on the first lobe of (15) is about 167 (near χ = 2.9); gains stay below it.
 pub const NOMINAL_GAIN_MAX: f64 = 150.0;
 
+/// Shortfall of the allocated moment behind the command, as a share of uᵢ, above which an
+/// axis counts as saturated (`saturation_feedback`): far above the round-off of an allocation
+/// that realises the command (about 1e-15 uᵢ through the rotors' √ and square), far below a
+/// cut that winds the adaptation up.
+pub const ALLOCATION_TOLERANCE: f64 = 1e-3;
+
 /// s_r: with `actuator_bandwidth` the robust term's slope is at most s_r k_a.
 pub const ROBUST_SLOPE: f64 = 0.25;
 
@@ -375,6 +397,10 @@ pub struct HardenedRepairs {
     pub dead_zone: f64,
     /// m: with `critic_scaling`, κ of (18) rises from 0 at |γᵢ| = m bᵢ to 1 at bᵢ (1: as printed).
     pub reward_margin: f64,
+    /// With `critic_scaling`: for a reference inside the set at rᵢ = |γcᵢ|/bᵢ < 1, κ rises
+    /// from max(m, (1 + rᵢ)/2) instead of m, so that holding a reference near the boundary
+    /// is not a cost (no steady-state bias), only an excursion past it is.
+    pub reward_past_reference: bool,
     /// k_a of (41) at most G(φ)/(N₀(1 + s_r)τ_m) with G(φ) = cos φ/sin²φ, the loop gain at
     /// which a first-order actuator lag τ_m leaves the phase margin φ (`phase_margin`);
     /// k₁ scales with it; N(χ) at most the gain that leaves φ/2; the robust term's slope
@@ -400,15 +426,26 @@ pub struct HardenedRepairs {
     /// A disturbance estimate d̂ (observer of J₀ω̇ = τ_a − ω×J₀ω + d, τ_a the command through
     /// the actuator lag τ_m) subtracted from τ, within ±`disturbance_share`·u_max.
     pub disturbance_observer: bool,
-    /// L (1/s), the observer's bandwidth, at most 1/τ_m.
+    /// L (1/s), the observer's bandwidth, at most 1/τ of the loop's lag and 0.5/h.
     pub observer_bandwidth: f64,
     /// Largest |d̂ᵢ| as a share of uᵢ.
     pub disturbance_share: f64,
+    /// The rate law's feedback ω_a passes a lead (1 + τ_m s)/(1 + τ_d s) that cancels the
+    /// motor lag τ_m, leaving the derivative filter τ_d = 1/(2π `lead_cutoff`) in the rate
+    /// loop: the phase-margin ceilings of `actuator_bandwidth` then use τ_d instead of τ_m.
+    /// Acts only when τ_m > τ_d.
+    pub motor_lead: bool,
+    /// Cut-off (Hz) of the lead's derivative filter, as a flight stack's D-term low-pass.
+    pub lead_cutoff: f64,
     /// Limit shaped like an X quadrotor's rotors: |τx|/ux + |τy|/uy ≤ 1 (roll and pitch
     /// scaled together), yaw gets what is left, |τz| ≤ uz(1 − |τx|/ux − |τy|/uy). Off by
     /// default: a moment-level plant (Case 2's box limits) is not shaped so; on for a rotor
     /// vehicle whose `moment_limit` is the authority about hover (the family presets).
     pub allocation_limit: bool,
+    /// With `anti_windup`: axis i also counts as at its limit while the allocator's realised
+    /// moment ([`super::Ftc::set_allocated`]) fell short of the last command by more than
+    /// [`ALLOCATION_TOLERANCE`]·uᵢ. Off by default (nothing connected).
+    pub saturation_feedback: bool,
     /// k₁ of (28) under this law (1/s, a bandwidth with `gain_scaling`).
     pub attitude_gain: [f64; 3],
     /// k_a of (41) per axis under this law (1/s).
@@ -440,14 +477,18 @@ impl Default for HardenedRepairs {
             max_gain: 10.0,
             dead_zone: 0.3,
             reward_margin: 0.8,
+            reward_past_reference: true,
             actuator_bandwidth: true,
             phase_margin: 60.0,
             gain_return: true,
             gain_return_rate: 0.5,
             allocation_limit: false,
+            motor_lead: true,
+            lead_cutoff: 30.0,
+            saturation_feedback: false,
             disturbance_observer: true,
-            observer_bandwidth: 50.0,
-            disturbance_share: 0.5,
+            observer_bandwidth: 100.0,
+            disturbance_share: 1.0,
             reference_shaping: true,
             reference_governor: true,
             reference_bandwidth: 20.0,

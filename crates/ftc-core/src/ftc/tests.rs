@@ -538,12 +538,50 @@ fn rate_gain_ceiling_hand_computed() {
     let k = params::rate_gain_ceiling(60.0, 0.05, 1.25);
     assert!((k - 0.5 / 0.75 / 0.0625).abs() < 1e-9, "{k}");
     assert_eq!(params::rate_gain_ceiling(60.0, 0.0, 1.0), f64::INFINITY);
-    // The hardened law with 50 ms motors: k_a = 10.667 on every axis, k₁ = 12·10.667/50.
-    let p = FtcParams { actuator_time_constant: 0.05, ..hardened_params() };
+    // The hardened law with 50 ms motors and no lead: k_a = 10.667 on every axis, k₁ =
+    // 12·10.667/50.
+    let mut p = FtcParams { actuator_time_constant: 0.05, ..hardened_params() };
+    p.hardened.motor_lead = false;
     assert!(p.rate_gains().iter().all(|g| (g - 10.666_666_666_7).abs() < 1e-6));
     assert!((p.effective().k1[0] - 12.0 * 10.666_666_666_7 / 50.0).abs() < 1e-6);
     // Ceiling: G(30°)/(1.25·0.05·k_a) = 3.4641/(0.0625·10.6667) = 5.196.
     assert!((p.gain_ceilings()[0] - 5.196_152_4).abs() < 1e-6, "{:?}", p.gain_ceilings());
+    // With the lead (30 Hz: τ_d = 1/(60π) = 5.3052 ms) the loop keeps τ_d: the ceiling
+    // 0.6667/(1.25·0.0053052) = 100.53 lies above 50, so k_a = 50 and k₁ = 12; N at most
+    // 3.4641/(1.25·0.0053052·50) = 10.45, so max_gain 10 holds.
+    p.hardened.motor_lead = true;
+    assert!((p.loop_lag() - 1.0 / (60.0 * core::f64::consts::PI)).abs() < 1e-15);
+    assert_eq!(p.rate_gains(), [50.0; 3]);
+    assert_eq!(p.gain_ceilings(), [10.0; 3]);
+    // Motors faster than the filter: no lead, τ_m stays the loop's lag.
+    let q = FtcParams { actuator_time_constant: 0.004, ..p };
+    assert!(!q.lead_active() && q.loop_lag() == 0.004);
+}
+
+/// y = ω_a + (τ_m/τ_d − 1)(ω_a − x): the first sample passes ω_a (x starts there); a step
+/// of ω_a from 0 to 1 then gives 1 + (0.05/0.01 − 1)(1 − 0) = 5 with τ_d = 0.01 s, and x
+/// moves by 1 − e^{−0.1} = 0.0951626 of the step in dt = 1 ms.
+#[test]
+fn motor_lead_hand_computed() {
+    let mut p = FtcParams { actuator_time_constant: 0.05, ..hardened_params() };
+    p.hardened.lead_cutoff = 1.0 / (2.0 * core::f64::consts::PI * 0.01);
+    let mut c = Ftc::new(p).unwrap();
+    let (y, x) = c.motor_lead(&Vec3::new(0.3, 0.0, 0.0), 0.001);
+    assert_eq!((y, x), (Vec3::new(0.3, 0.0, 0.0), Vec3::new(0.3, 0.0, 0.0)));
+    c.samples = 1;
+    c.lead = Vec3::zeros();
+    let (y, x) = c.motor_lead(&Vec3::new(1.0, 0.0, 0.0), 0.001);
+    assert!((y[0] - 5.0).abs() < 1e-9, "{y}");
+    assert!((x[0] - (1.0 - (-0.1f64).exp())).abs() < 1e-12, "{x}");
+}
+
+/// The reward's start: the margin 0.8 for a reference at 0.5 b ((1 + 0.5)/2 = 0.75 < 0.8),
+/// (1 + 0.9)/2 = 0.95 at 0.9 b, and the margin again for a reference outside (1.2 b).
+#[test]
+fn reward_start_hand_computed() {
+    assert_eq!(critic::reward_start(0.8, 0.5), 0.8);
+    assert!((critic::reward_start(0.8, 0.9) - 0.95).abs() < 1e-15);
+    assert_eq!(critic::reward_start(0.8, 1.2), 0.8);
 }
 
 #[test]
@@ -578,8 +616,17 @@ fn disturbance_observer_one_step_hand_computed() {
     o.advance(&p, 10.0, &w, &Vec3::new(1.0, 0.0, 0.0), 0.01);
     assert!((o.z[0] + 0.1).abs() < 1e-12 && o.applied[0] == 1.0, "{o:?}");
     assert!((o.estimate(&p, 10.0, &w)[0] - 0.9).abs() < 1e-12);
-    // The share caps it: 0.5·10 N·m.
-    assert_eq!(o.estimate(&p, 10.0, &Vec3::new(100.0, 0.0, 0.0))[0], 5.0);
+    // The share caps it: 1·10 N·m by default, 0.5·10 N·m at share 0.5.
+    assert_eq!(o.estimate(&p, 10.0, &Vec3::new(100.0, 0.0, 0.0))[0], 10.0);
+    let mut half = p;
+    half.hardened.disturbance_share = 0.5;
+    assert_eq!(o.estimate(&half, 10.0, &Vec3::new(100.0, 0.0, 0.0))[0], 5.0);
+    // L at most 0.5/h (h = 1 ms: 100 < 500; h = 10 ms: 50) and 1/τ of the loop's lag.
+    let slow = FtcParams { sample_time: 0.01, ..p };
+    assert_eq!((observer_bandwidth(&p), observer_bandwidth(&slow)), (100.0, 50.0));
+    let mut lag = FtcParams { actuator_time_constant: 0.05, ..p };
+    lag.hardened.motor_lead = false;
+    assert_eq!(observer_bandwidth(&lag), 20.0);
 }
 
 #[test]
@@ -594,8 +641,17 @@ fn shaping_bandwidth_and_step_peak_hand_computed() {
     let w = shaping_bandwidths(&p);
     assert_eq!(w[0], 20.0);
     assert!((w[2] - 2.113).abs() < 1e-3, "{w:?}");
-    let q = FtcParams { actuator_time_constant: 0.08, ..p };
+    let mut q = FtcParams { actuator_time_constant: 0.08, ..p };
+    q.hardened.motor_lead = false;
     assert_eq!(shaping_bandwidths(&q)[0], 12.5);
+    // With the lead the loop keeps τ_d = 5.3 ms (1/τ_d = 188.5), but the feedforward's τ_m r⃛
+    // counts against the authority: 0.230579 ω² + 0.08 ω³ = 0.5·121.95/0.119896 = 508.57,
+    // 71.52 + 437.05 at ω = 17.612, so ω_r = 17.612 < 20.
+    q.hardened.motor_lead = true;
+    let w = shaping_bandwidths(&q)[0];
+    let g = |w: f64| 0.230_579_396 * w * w + 0.08 * w * w * w;
+    assert!((g(w) - 0.5 * (10.0 / 0.082) / 0.119_895_788).abs() < 1e-6, "{w}");
+    assert!((w - 17.612).abs() < 1e-3, "{w}");
 }
 
 /// The weight projection alone (not the clip of Γ̂ at its output) keeps the critic's raw
@@ -623,4 +679,56 @@ fn hardened_weight_projection_keeps_raw_critic_output_non_negative() {
     assert!(on >= -1e-12, "raw Ŵcᵀ H_c went negative with the projection: {on}");
     let off = run(false);
     assert!(off < -1e-3, "without the projection the raw output should go negative: {off}");
+}
+
+/// The saturation feedback's cut at a hand-computed point: limits 1 N·m, so the tolerance is
+/// 1e-3 N·m. Command [0.5, −0.5, 0.2]; allocated [0.4989, −0.4991, 0.25]: roll short by
+/// 1.1e-3 (cut), pitch by 0.9e-3 (not cut), yaw beyond the command (not cut).
+#[test]
+fn allocator_shortfall_beyond_the_tolerance_counts_as_cut() {
+    let mut c = Ftc::new(FtcParams::hardened([0.01; 3], [1.0; 3])).unwrap();
+    c.last_output = Vec3::new(0.5, -0.5, 0.2);
+    c.set_allocated(Some([0.5 - 1.1e-3, -0.5 + 0.9e-3, 0.25])).unwrap();
+    assert_eq!(c.allocator_short(), [true, false, false]);
+    // A refused value names its input and keeps the last feedback.
+    let e = c.set_allocated(Some([0.5, f64::NAN, 0.2])).unwrap_err();
+    assert!(e.to_string().contains("My_allocated"), "{e}");
+    assert_eq!(c.allocator_short(), [true, false, false]);
+    c.set_allocated(None).unwrap();
+    assert_eq!(c.allocator_short(), [false; 3]);
+}
+
+/// The cut holds χ and Ŵa of that axis only when `saturation_feedback` is on: one update
+/// outside the dead zone (ω = 0.6 rad/s on every axis, τ well inside the law's own limit)
+/// with roll cut by the allocator.
+#[test]
+fn allocator_cut_holds_that_axis_adaptation_only_with_saturation_feedback() {
+    let step = |feedback: bool| {
+        let mut p = FtcParams::hardened([0.001; 3], [1.0; 3]);
+        p.hardened.saturation_feedback = feedback;
+        let mut c = Ftc::new(p).unwrap();
+        c.last_output = Vec3::new(0.5, 0.5, 0.5);
+        c.set_allocated(Some([0.3, 0.5, 0.5])).unwrap();
+        let chi0 = c.status().nussbaum_state;
+        let m = Measurement { attitude: [0.0; 3], rates: [0.6; 3] };
+        c.update(&m, &Reference::default(), p.sample_time).unwrap();
+        assert!(c.status().omega_a.iter().all(|w| 0.001 * w.abs() * 1.5 < 1.0), "own limit");
+        let chi = c.status().nussbaum_state;
+        let column = |i: usize| c.actor_weights().column(i).iter().any(|w| *w != 0.0);
+        ([chi[0] != chi0[0], chi[1] != chi0[1]], [column(0), column(1)])
+    };
+    assert_eq!(step(true), ([false, true], [false, true]));
+    assert_eq!(step(false), ([true, true], [true, true]));
+}
+
+/// Feedback connected with anti-windup off would be read by nothing: refused, naming both.
+#[test]
+fn saturation_feedback_without_anti_windup_is_refused() {
+    let mut p = FtcParams::hardened([0.01; 3], [1.0; 3]);
+    p.hardened.saturation_feedback = true;
+    assert!(Ftc::new(p).is_ok());
+    p.hardened.anti_windup = false;
+    let e = Ftc::new(p).unwrap_err();
+    assert_eq!(e.name, "hardened.saturation_feedback");
+    assert!(e.to_string().contains("hardened.anti_windup"), "{e}");
 }
