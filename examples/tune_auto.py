@@ -390,7 +390,11 @@ def config_of(args, ctl: Controller) -> dict:
     af = airframe_cases(args.airframe)
     # A file is named by its content: an edited file is another study.
     airframe = af.name if af.digest is None else {"name": af.name, "sha256": af.digest}
+    # So is the controller it starts from, every default of its law included: a study scored
+    # under other defaults (an older law) is another study, not one to resume.
+    base = json.dumps(base_controller(ctl, af), sort_keys=True).encode()
     return {"airframe": airframe, "controller": ctl.name, "seed": args.seed,
+            "base_sha256": hashlib.sha256(base).hexdigest(),
             "space": [[p.name, list(p.paths), p.lo, p.hi, p.log] for p in ctl.space],
             "cases": CASES, "weights": WEIGHTS, "rms_target": RMS_TARGET,
             "envelope": ENVELOPE}
@@ -411,8 +415,8 @@ def open_study(storage: str, name: str, config: dict, resume: bool):
         study.set_user_attr("config", config)
     elif study.user_attrs.get("config") != config:
         raise SystemExit(f"tune_auto: study `{name}` in {storage} was made with another "
-                         "configuration (airframe, controller, seed, space, cases or weights): "
-                         "use another --out")
+                         "configuration (airframe, controller or its defaults, seed, space, cases "
+                         "or weights): use another --out, or delete it to tune afresh")
     return study
 
 

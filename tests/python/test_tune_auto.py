@@ -131,3 +131,28 @@ def test_bad_input_is_refused_with_its_option(tmp_path):
                            cwd=ROOT, capture_output=True, text=True, timeout=60)
         assert r.returncode == 2 and word in r.stderr, r.stderr
     assert not (tmp_path / "x").exists()
+
+
+def test_a_study_made_under_other_controller_defaults_is_not_resumed(tmp_path, monkeypatch):
+    """The study's key holds the digest of the controller the tuner starts from (every default
+    of its law on this airframe): a study made before the law's defaults changed is refused on
+    --resume, instead of being continued with trials the old law scored."""
+    import types
+
+    ctl = tune_auto.CONTROLLERS[CONTROLLER]
+    args = types.SimpleNamespace(airframe=AIRFRAME, seed=7)
+    storage = f"sqlite:///{tmp_path / 'study.db'}"
+    now = tune_auto.config_of(args, ctl)
+    tune_auto.open_study(storage, "s", now, resume=False)
+    real = tune_auto.base_controller
+
+    def older(c, af):
+        b = real(c, af)
+        b["params"]["hardened"]["observer_bandwidth"] = 50.0
+        return b
+
+    monkeypatch.setattr(tune_auto, "base_controller", older)
+    with pytest.raises(SystemExit, match="or its defaults"):
+        tune_auto.open_study(storage, "s", tune_auto.config_of(args, ctl), resume=True)
+    monkeypatch.setattr(tune_auto, "base_controller", real)
+    assert tune_auto.open_study(storage, "s", tune_auto.config_of(args, ctl), resume=True)
