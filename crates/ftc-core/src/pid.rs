@@ -124,7 +124,7 @@ pub struct PidStatus {
 }
 
 /// Every state of [`Pid`] (FMU get/set/serialize).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct PidState {
     pub integrator: Vec3,
     pub acceleration: Vec3,
@@ -139,12 +139,7 @@ pub struct PidState {
 pub struct Pid {
     params: PidParams,
     j: Mat3,
-    integrator: Vec3,
-    acceleration: Vec3,
-    previous_rates: Vec3,
-    started: bool,
-    last_output: Vec3,
-    status: PidStatus,
+    s: PidState,
 }
 
 /// (P1): the body-rate setpoint.
@@ -188,25 +183,11 @@ pub fn next_integrator(
 impl Pid {
     pub fn new(params: PidParams) -> Result<Self, ParamError> {
         params.validate()?;
-        Ok(Pid {
-            params,
-            j: params.nominal_inertia(),
-            integrator: Vec3::zeros(),
-            acceleration: Vec3::zeros(),
-            previous_rates: Vec3::zeros(),
-            started: false,
-            last_output: Vec3::zeros(),
-            status: PidStatus::default(),
-        })
+        Ok(Pid { params, j: params.nominal_inertia(), s: PidState::default() })
     }
 
     pub fn reset(&mut self) {
-        self.integrator = Vec3::zeros();
-        self.acceleration = Vec3::zeros();
-        self.previous_rates = Vec3::zeros();
-        self.started = false;
-        self.last_output = Vec3::zeros();
-        self.status = PidStatus::default();
+        self.s = PidState::default();
     }
 
     pub fn params(&self) -> &PidParams {
@@ -222,27 +203,15 @@ impl Pid {
     }
 
     pub fn status(&self) -> &PidStatus {
-        &self.status
+        &self.s.status
     }
 
     pub fn state(&self) -> PidState {
-        PidState {
-            integrator: self.integrator,
-            acceleration: self.acceleration,
-            previous_rates: self.previous_rates,
-            started: self.started,
-            last_output: self.last_output,
-            status: self.status,
-        }
+        self.s
     }
 
     pub fn set_state(&mut self, s: &PidState) {
-        self.integrator = s.integrator;
-        self.acceleration = s.acceleration;
-        self.previous_rates = s.previous_rates;
-        self.started = s.started;
-        self.last_output = s.last_output;
-        self.status = s.status;
+        self.s = *s;
     }
 
     /// One update, same contract as `Ftc::update`: (P1)–(P5).
@@ -253,15 +222,15 @@ impl Pid {
         dt: f64,
     ) -> Result<Moments, UpdateError> {
         let UpdateInputs { gamma, omega, gamma_c, gamma_c_dot } =
-            check_update_inputs(meas, reference, dt, &mut self.status.rejected_inputs)?;
+            check_update_inputs(meas, reference, dt, &mut self.s.status.rejected_inputs)?;
         let p = self.params;
         let w_sp = rate_setpoint(&p, &gamma, &gamma_c, &gamma_c_dot);
         let e = w_sp - omega;
         // No previous sample on the first update: the derivative starts at zero.
-        let accel = if self.started {
+        let accel = if self.s.started {
             filtered_acceleration(
-                &self.acceleration,
-                &((omega - self.previous_rates) / dt),
+                &self.s.acceleration,
+                &((omega - self.s.previous_rates) / dt),
                 p.derivative_cutoff,
                 dt,
             )
@@ -270,14 +239,14 @@ impl Pid {
         };
         let unlimited = self.j
             * (Vec3::from(p.rate_p).component_mul(&e) - Vec3::from(p.rate_d).component_mul(&accel))
-            + self.integrator;
+            + self.s.integrator;
         let tau = Vec3::from_fn(|i, _| unlimited[i].clamp(-p.moment_limit[i], p.moment_limit[i]));
-        let next_i = next_integrator(&p, &self.j, &self.integrator, &e, &unlimited, dt);
+        let next_i = next_integrator(&p, &self.j, &self.s.integrator, &e, &unlimited, dt);
 
         let mut rejected = 0u32;
         if next_i.iter().chain(accel.iter()).all(|v| v.is_finite()) {
-            self.integrator = next_i;
-            self.acceleration = accel;
+            self.s.integrator = next_i;
+            self.s.acceleration = accel;
         } else {
             rejected += 1;
         }
@@ -285,17 +254,17 @@ impl Pid {
             tau
         } else {
             rejected += 1;
-            self.last_output
+            self.s.last_output
         };
-        self.previous_rates = omega;
-        self.last_output = out;
-        self.started = true;
-        self.status.rate_setpoint = w_sp.into();
-        self.status.rate_error = e.into();
-        self.status.integrator = self.integrator.into();
-        self.status.acceleration = self.acceleration.into();
-        self.status.saturated = [0, 1, 2].map(|i| unlimited[i].abs() > p.moment_limit[i]);
-        self.status.rejected_updates = self.status.rejected_updates.saturating_add(rejected);
+        self.s.previous_rates = omega;
+        self.s.last_output = out;
+        self.s.started = true;
+        self.s.status.rate_setpoint = w_sp.into();
+        self.s.status.rate_error = e.into();
+        self.s.status.integrator = self.s.integrator.into();
+        self.s.status.acceleration = self.s.acceleration.into();
+        self.s.status.saturated = [0, 1, 2].map(|i| unlimited[i].abs() > p.moment_limit[i]);
+        self.s.status.rejected_updates = self.s.status.rejected_updates.saturating_add(rejected);
         Ok(Moments::from_vec(&out))
     }
 }

@@ -98,15 +98,11 @@ pub struct SmcNdo {
     params: SmcNdoParams,
     j: Mat3,
     j_inv: Mat3,
-    observer_state: Vec3,
-    filtered_omega_r: Vec3,
-    started: bool,
-    last_output: Vec3,
-    status: SmcNdoStatus,
+    s: SmcNdoState,
 }
 
 /// Every state of [`SmcNdo`] (FMU get/set/serialize).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct SmcNdoState {
     pub observer_state: Vec3,
     pub filtered_omega_r: Vec3,
@@ -127,24 +123,11 @@ impl SmcNdo {
                 reason: "J* must be invertible",
             });
         };
-        Ok(SmcNdo {
-            params,
-            j,
-            j_inv,
-            observer_state: Vec3::zeros(),
-            filtered_omega_r: Vec3::zeros(),
-            started: false,
-            last_output: Vec3::zeros(),
-            status: SmcNdoStatus::default(),
-        })
+        Ok(SmcNdo { params, j, j_inv, s: SmcNdoState::default() })
     }
 
     pub fn reset(&mut self) {
-        self.observer_state = Vec3::zeros();
-        self.filtered_omega_r = Vec3::zeros();
-        self.started = false;
-        self.last_output = Vec3::zeros();
-        self.status = SmcNdoStatus::default();
+        self.s = SmcNdoState::default();
     }
 
     pub fn params(&self) -> &SmcNdoParams {
@@ -161,25 +144,15 @@ impl SmcNdo {
     }
 
     pub fn status(&self) -> &SmcNdoStatus {
-        &self.status
+        &self.s.status
     }
 
     pub fn state(&self) -> SmcNdoState {
-        SmcNdoState {
-            observer_state: self.observer_state,
-            filtered_omega_r: self.filtered_omega_r,
-            started: self.started,
-            last_output: self.last_output,
-            status: self.status,
-        }
+        self.s
     }
 
     pub fn set_state(&mut self, s: &SmcNdoState) {
-        self.observer_state = s.observer_state;
-        self.filtered_omega_r = s.filtered_omega_r;
-        self.started = s.started;
-        self.last_output = s.last_output;
-        self.status = s.status;
+        self.s = *s;
     }
 
     /// One update, same contract as `Ftc::update`.
@@ -190,23 +163,23 @@ impl SmcNdo {
         dt: f64,
     ) -> Result<Moments, UpdateError> {
         let UpdateInputs { gamma, omega, gamma_c, gamma_c_dot } =
-            check_update_inputs(meas, reference, dt, &mut self.status.rejected_inputs)?;
+            check_update_inputs(meas, reference, dt, &mut self.s.status.rejected_inputs)?;
         let pr = self.params;
         let z2 = gamma - gamma_c;
         let omega_r = euler_rate_matrix_inverse(&gamma)
             * (gamma_c_dot - Vec3::from(pr.surface_slope).component_mul(&z2));
-        if !self.started {
-            self.filtered_omega_r = omega_r;
+        if !self.s.started {
+            self.s.filtered_omega_r = omega_r;
             // Start the observer at δ̂ = 0.
-            self.observer_state = -omega * pr.observer_gain;
+            self.s.observer_state = -omega * pr.observer_gain;
         }
-        let omega_r_dot = (omega_r - self.filtered_omega_r) / pr.filter_time_constant;
-        let new_filtered = self.filtered_omega_r
-            + (omega_r - self.filtered_omega_r) * (1.0 - exp(-dt / pr.filter_time_constant));
+        let omega_r_dot = (omega_r - self.s.filtered_omega_r) / pr.filter_time_constant;
+        let new_filtered = self.s.filtered_omega_r
+            + (omega_r - self.s.filtered_omega_r) * (1.0 - exp(-dt / pr.filter_time_constant));
         let s = omega - omega_r;
         let f0 = -(self.j_inv * (skew(&omega) * (self.j * omega)));
         let l = pr.observer_gain;
-        let delta_hat = self.observer_state + omega * l;
+        let delta_hat = self.s.observer_state + omega * l;
         let switching = Vec3::from_fn(|i, _| pr.switching_gain[i] * tanh(s[i] / pr.boundary_layer));
         let accel = -f0 + omega_r_dot
             - Vec3::from(pr.reaching_gain).component_mul(&s)
@@ -214,13 +187,13 @@ impl SmcNdo {
             - delta_hat;
         let tau = self.j * accel;
         // Observer: ξ̇ = −L ξ − L(f₀ + J*⁻¹τ + L ω).
-        let xi_dot = -self.observer_state * l - (f0 + self.j_inv * tau + omega * l) * l;
-        let new_xi = self.observer_state + xi_dot * dt;
+        let xi_dot = -self.s.observer_state * l - (f0 + self.j_inv * tau + omega * l) * l;
+        let new_xi = self.s.observer_state + xi_dot * dt;
 
         let mut rejected = 0u32;
         if new_xi.iter().all(|v| v.is_finite()) && new_filtered.iter().all(|v| v.is_finite()) {
-            self.observer_state = new_xi;
-            self.filtered_omega_r = new_filtered;
+            self.s.observer_state = new_xi;
+            self.s.filtered_omega_r = new_filtered;
         } else {
             rejected += 1;
         }
@@ -228,14 +201,14 @@ impl SmcNdo {
             tau
         } else {
             rejected += 1;
-            self.last_output
+            self.s.last_output
         };
-        self.last_output = out;
-        self.started = true;
-        self.status.disturbance_estimate = (self.j * delta_hat).into();
-        self.status.sliding_variable = s.into();
-        self.status.z2 = z2.into();
-        self.status.rejected_updates = self.status.rejected_updates.saturating_add(rejected);
+        self.s.last_output = out;
+        self.s.started = true;
+        self.s.status.disturbance_estimate = (self.j * delta_hat).into();
+        self.s.status.sliding_variable = s.into();
+        self.s.status.z2 = z2.into();
+        self.s.status.rejected_updates = self.s.status.rejected_updates.saturating_add(rejected);
         Ok(Moments::from_vec(&out))
     }
 }
