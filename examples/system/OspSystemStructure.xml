@@ -109,10 +109,13 @@
         <InitialValue variable="hardened_reference_shaping"><Boolean value="true"/></InitialValue>
         <InitialValue variable="hardened_reference_bandwidth"><Real value="20.0"/></InitialValue>
         <InitialValue variable="hardened_disturbance_observer"><Boolean value="true"/></InitialValue>
-        <InitialValue variable="hardened_observer_bandwidth"><Real value="50.0"/></InitialValue>
-        <InitialValue variable="hardened_disturbance_share"><Real value="0.5"/></InitialValue>
+        <InitialValue variable="hardened_observer_bandwidth"><Real value="100.0"/></InitialValue>
+        <InitialValue variable="hardened_disturbance_share"><Real value="1.0"/></InitialValue>
         <InitialValue variable="hardened_reference_governor"><Boolean value="true"/></InitialValue>
         <InitialValue variable="hardened_saturation_feedback"><Boolean value="false"/></InitialValue>
+        <InitialValue variable="hardened_motor_lead"><Boolean value="true"/></InitialValue>
+        <InitialValue variable="hardened_lead_cutoff"><Real value="30.0"/></InitialValue>
+        <InitialValue variable="hardened_reward_past_reference"><Boolean value="true"/></InitialValue>
       </InitialValues>
     </Simulator>
     <Simulator name="QuadrotorPlant" source="../../target/fmu/QuadrotorPlant.fmu" stepSize="0.001">
