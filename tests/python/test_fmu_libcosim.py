@@ -44,7 +44,9 @@ def run_libcosim(dx):
                 if src != dst and name in sv and causality(sv[name]) == CosimVariableCausality.OUTPUT.value:
                     assert ex.connect_real_variables(idx[src], sv[name].reference, idx[dst], v.reference) == 0  # libcosim: 0 = success
                     links += 1
-    assert links == 3 + 12  # Mx My Mz into the plant; 6 measurements + 6 reference signals into the controller
+    # Mx My Mz into the plant; 6 measurements + 6 reference signals into the controller; the
+    # plant's allocated moments back into it (saturation feedback, which the paper's law ignores).
+    assert links == 3 + 12 + 3
     plant = vars_["QuadrotorPlant"]
     assert ex.real_initial_value(idx["QuadrotorPlant"], plant["com_offset_x"].reference, dx) in (0, True)
     obs = CosimObserver.create_time_series(buffer_size=N + 10)

@@ -135,15 +135,14 @@ def test_hardened_section_every_repair_breaks_its_target_without_it(report):
     assert set(rows) == repairs, sorted(set(rows) ^ repairs)
     # Open findings of the second pass, stated rather than hidden: with the reference model and
     # the disturbance observer, the Nussbaum start and the gain scaling no longer change their
-    # targets on these scenarios, and the dead zone misses the long-run 1e-3 target (χ_y and ĥ
-    # still move). Any other row must break without its repair; these three must say so.
-    known = {"nussbaum_start": "| **no effect shown** |", "gain_scaling": "| **no effect shown** |",
-             "chi_dead_zone": "| **target not met with it** |"}
+    # targets on these scenarios. Any other row must break without its repair; these two must
+    # say so.
+    known = {"nussbaum_start": "| **no effect shown** |", "gain_scaling": "| **no effect shown** |"}
     for key, l in rows.items():
         assert l.rstrip().endswith(known.get(key, "| breaks without it |")), f"{key}: {l}"
 
 
-SECOND_PASS = "### Second pass: defaults, motor lag, shaping, governor, observer"
+SECOND_PASS = "### Second pass: defaults, motor lag and lead, shaping, governor, observer, reward, saturation feedback"
 
 
 def test_hardened_second_pass_is_computed(report):
@@ -165,9 +164,8 @@ def test_hardened_second_pass_is_computed(report):
     assert len(lag) == 20
     rows = {m.group(1): l for l in lines if (m := re.match(r"\| [^|]*\(`([a-z_]+)`\) \|", l))}
     assert set(rows) == {"actuator_bandwidth", "allocation_limit", "gain_return", "reference_shaping",
-                         "reference_governor", "disturbance_observer"}, sorted(rows)
-    # Open finding, stated rather than hidden: the observer halves Case 2's RMS but leaves it
-    # above 1.2 times the tuned SMC+NDO's. Every other second-pass repair must break its target.
-    known = {"disturbance_observer": "| **target not met with it** |"}
+                         "reference_governor", "motor_lead", "reward_past_reference", "saturation_feedback",
+                         "disturbance_observer"}, sorted(rows)
+    # Every second-pass repair must break its target without it.
     for key, l in rows.items():
-        assert l.rstrip().endswith(known.get(key, "| breaks without it |")), f"{key}: {l}"
+        assert l.rstrip().endswith("| breaks without it |"), f"{key}: {l}"

@@ -9,8 +9,8 @@ in that schedule; the core's `simulate` closes the loop Gauss-Seidel-style (the 
 the new command in the same step), a one-step command delay away, so it is not the
 reference here. The FMUs wrap the same core objects, so the tolerance is 1e-12 on every
 recorded signal: equal operations in the same order give equal doubles, and 1e-12 leaves
-room only for nothing but the last bits (a wrong parameter moves them by 1e-6 or more; see
-the default-gains check below).
+room only for nothing but the last bits (the same master without the tuned .ssv moves them
+by 1e-6 or more; checked below).
 """
 
 import json
@@ -243,9 +243,8 @@ def test_tuned_ssv_under_fmpy_ssp_master_is_the_tuned_native_run(tuned, controll
     bad = {k: e for k, e in worst.items() if not e <= TOL}
     assert not bad, f"fmpy's SSP master with tuned.ssv differs from the native run: {bad}"
     print(f"{controller}: SSP vs native, max |diff| {max(worst.values()):.3e}")
-    # The .ssv is what made the difference: the controller's own gains fly another run.
-    default = json.loads((out / "training" / f"{CASE}.json").read_text())
-    sd = quad_ftc.scenario({**case["base"], "controller": default["factors"][0]["values"][0]})
-    sd["plant"] = sc["plant"]
-    other = native_jacobi(sd, n)
+    # The .ssv is what made the difference: the same master without it (the controller FMU's
+    # start values) flies another run. Not the untuned gains: where the study keeps its trial
+    # 0 (the controller's own defaults scored best), those are the tuned run.
+    other = ssp_run(ssp, fmu, [read_ssv(str(plant_ssv))])
     assert max(float(np.max(np.abs(other[k] - want[k]))) for k in want) > 1e-6
