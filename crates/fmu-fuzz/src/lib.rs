@@ -19,6 +19,21 @@
 //! The `fmu-fuzz` binary runs the long forms; `tests/robustness.rs` the short ones.
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
 
+/// The `k`-th of the calls `f(args)` of `api` (`k` below their count): its name and a closure
+/// making it (capturing by value: what it writes is not read), its arguments NULL or valid.
+macro_rules! nth_call {
+    ($k:expr, $api:ident; $($f:ident($($a:expr),* $(,)?)),+ $(,)?) => {{
+        let k: usize = $k;
+        // SAFETY: the caller's: every argument is NULL or valid for the call it is given to.
+        let f = move || unsafe { nth_call!(@go k, 0usize, $api; $($f($($a),*)),+) };
+        ([$(stringify!($f)),+][k], f)
+    }};
+    (@go $k:ident, $i:expr, $api:ident; $f:ident($($a:expr),*)) => { $api.$f($($a),*) };
+    (@go $k:ident, $i:expr, $api:ident; $f:ident($($a:expr),*), $($rest:tt)+) => {
+        if $k == $i { $api.$f($($a),*) } else { nth_call!(@go $k, $i + 1, $api; $($rest)+) }
+    };
+}
+
 pub mod ffi;
 pub mod ffi3;
 pub mod shared;

@@ -268,6 +268,15 @@ pub fn outcome(valid: bool, certain: bool) -> &'static [Status] {
     }
 }
 
+/// NULL if `null`, else `p`.
+pub fn null_if<T>(null: bool, p: *mut T) -> *mut T {
+    if null {
+        std::ptr::null_mut()
+    } else {
+        p
+    }
+}
+
 /// FNV-1a 64 (the state envelope's checksum; re-sealing lets us build blobs with a valid
 /// checksum but a wrong version, GUID or payload).
 fn fnv1a64(data: &[u8]) -> u64 {

@@ -90,60 +90,28 @@ impl Fuzzer<'_> {
         let mut b = [0 as fmi2Boolean; 2];
         let vr = [0u32, 1];
         let order = [1 as fmi2Integer, 1];
-        let p = buf.as_mut_ptr();
-        // SAFETY: every pointer is valid for the sizes passed; the FMU refuses the call.
-        unsafe {
-            match self.core.rng.below(15) {
-                0 => self.call("fmi2GetDirectionalDerivative", inst, &[ERROR], || {
-                    api.fmi2GetDirectionalDerivative(c, vr.as_ptr(), 2, vr.as_ptr(), 2, p, p)
-                }),
-                1 => self.call("fmi2EnterEventMode", inst, &[ERROR], || api.fmi2EnterEventMode(c)),
-                2 => {
-                    let mut info: fmi2EventInfo = std::mem::zeroed();
-                    self.call("fmi2NewDiscreteStates", inst, &[ERROR], || {
-                        api.fmi2NewDiscreteStates(c, &mut info)
-                    })
-                }
-                3 => self.call("fmi2EnterContinuousTimeMode", inst, &[ERROR], || {
-                    api.fmi2EnterContinuousTimeMode(c)
-                }),
-                4 => self.call("fmi2CompletedIntegratorStep", inst, &[ERROR], || {
-                    api.fmi2CompletedIntegratorStep(c, 1, b.as_mut_ptr(), b.as_mut_ptr().add(1))
-                }),
-                5 => self.call("fmi2SetTime", inst, &[ERROR], || api.fmi2SetTime(c, 1.0)),
-                6 => self.call("fmi2SetContinuousStates", inst, &[ERROR], || {
-                    api.fmi2SetContinuousStates(c, p, 4)
-                }),
-                7 => self
-                    .call("fmi2GetDerivatives", inst, &[ERROR], || api.fmi2GetDerivatives(c, p, 4)),
-                8 => self.call("fmi2GetEventIndicators", inst, &[ERROR], || {
-                    api.fmi2GetEventIndicators(c, p, 4)
-                }),
-                9 => self.call("fmi2GetContinuousStates", inst, &[ERROR], || {
-                    api.fmi2GetContinuousStates(c, p, 4)
-                }),
-                10 => self.call("fmi2GetNominalsOfContinuousStates", inst, &[ERROR], || {
-                    api.fmi2GetNominalsOfContinuousStates(c, p, 4)
-                }),
-                11 => self.call("fmi2SetRealInputDerivatives", inst, &[ERROR], || {
-                    api.fmi2SetRealInputDerivatives(c, vr.as_ptr(), 2, order.as_ptr(), p)
-                }),
-                12 => self.call("fmi2GetRealOutputDerivatives", inst, &[ERROR], || {
-                    api.fmi2GetRealOutputDerivatives(c, vr.as_ptr(), 2, order.as_ptr(), p)
-                }),
-                13 => self.call("fmi2CancelStep", inst, &[ERROR], || api.fmi2CancelStep(c)),
-                _ => self.call("fmi2GetDirectionalDerivative", inst, &[ERROR], || {
-                    api.fmi2GetDirectionalDerivative(
-                        c,
-                        std::ptr::null(),
-                        3,
-                        std::ptr::null(),
-                        3,
-                        std::ptr::null(),
-                        null_mut(),
-                    )
-                }),
-            };
-        }
+        let (p, null) = (buf.as_mut_ptr(), std::ptr::null());
+        let (b0, b1) = (b.as_mut_ptr(), b[1..].as_mut_ptr());
+        // SAFETY: plain integers and a double, for which zero is valid.
+        let mut info: fmi2EventInfo = unsafe { std::mem::zeroed() };
+        // Every pointer is valid for the sizes passed (or NULL); the FMU refuses the call.
+        let (name, f) = nth_call!(self.core.rng.below(15), api;
+            fmi2GetDirectionalDerivative(c, vr.as_ptr(), 2, vr.as_ptr(), 2, p, p),
+            fmi2EnterEventMode(c),
+            fmi2NewDiscreteStates(c, &mut info),
+            fmi2EnterContinuousTimeMode(c),
+            fmi2CompletedIntegratorStep(c, 1, b0, b1),
+            fmi2SetTime(c, 1.0),
+            fmi2SetContinuousStates(c, p, 4),
+            fmi2GetDerivatives(c, p, 4),
+            fmi2GetEventIndicators(c, p, 4),
+            fmi2GetContinuousStates(c, p, 4),
+            fmi2GetNominalsOfContinuousStates(c, p, 4),
+            fmi2SetRealInputDerivatives(c, vr.as_ptr(), 2, order.as_ptr(), p),
+            fmi2GetRealOutputDerivatives(c, vr.as_ptr(), 2, order.as_ptr(), p),
+            fmi2CancelStep(c),
+            fmi2GetDirectionalDerivative(c, null, 3, null, 3, std::ptr::null(), null_mut()),
+        );
+        self.call(name, inst, &[ERROR], f);
     }
 }

@@ -2,7 +2,8 @@
 //! in-range values, and the mirror's verdict on each.
 
 use super::*;
-use crate::shared::set_verdict;
+use crate::shared::{null_if, set_verdict};
+use std::ptr::null;
 
 impl Fuzzer<'_> {
     /// Value references for a get/set: mostly of `ty`, sometimes of another type or unknown.
@@ -62,38 +63,25 @@ impl Fuzzer<'_> {
         };
         let n = vr.len();
         let pvr = if null_vr { std::ptr::null() } else { vr.as_ptr() };
-        let name: &'static str;
         let mut reals = vec![0.0f64; n];
-        let s = if string {
-            name = "fmi2GetString";
-            let mut out: Vec<fmi2String> = vec![std::ptr::null(); n];
-            let pv = if null_values { null_mut() } else { out.as_mut_ptr() };
-            // SAFETY: arrays of n or NULL.
-            self.call(name, inst, &allowed, || unsafe { api.fmi2GetString(c, pvr, n, pv) })
+        let (mut strs, mut bools, mut ints) = (vec![null(); n], vec![0; n], vec![0; n]);
+        let (pr, ps) =
+            (null_if(null_values, reals.as_mut_ptr()), null_if(null_values, strs.as_mut_ptr()));
+        let (pb, pi) =
+            (null_if(null_values, bools.as_mut_ptr()), null_if(null_values, ints.as_mut_ptr()));
+        let k = if string {
+            0
         } else {
-            match ty {
-                Ty::Real => {
-                    name = "fmi2GetReal";
-                    let pv = if null_values { null_mut() } else { reals.as_mut_ptr() };
-                    // SAFETY: arrays of n or NULL.
-                    self.call(name, inst, &allowed, || unsafe { api.fmi2GetReal(c, pvr, n, pv) })
-                }
-                Ty::Boolean => {
-                    name = "fmi2GetBoolean";
-                    let mut out = vec![0 as fmi2Boolean; n];
-                    let pv = if null_values { null_mut() } else { out.as_mut_ptr() };
-                    // SAFETY: arrays of n or NULL.
-                    self.call(name, inst, &allowed, || unsafe { api.fmi2GetBoolean(c, pvr, n, pv) })
-                }
-                _ => {
-                    name = "fmi2GetInteger";
-                    let mut out = vec![0 as fmi2Integer; n];
-                    let pv = if null_values { null_mut() } else { out.as_mut_ptr() };
-                    // SAFETY: arrays of n or NULL.
-                    self.call(name, inst, &allowed, || unsafe { api.fmi2GetInteger(c, pvr, n, pv) })
-                }
-            }
+            [Ty::Real, Ty::Boolean].iter().position(|t| *t == ty).map_or(3, |k| k + 1)
         };
+        // Arrays of n or NULL.
+        let (name, f) = nth_call!(k, api;
+            fmi2GetString(c, pvr, n, ps),
+            fmi2GetReal(c, pvr, n, pr),
+            fmi2GetBoolean(c, pvr, n, pb),
+            fmi2GetInteger(c, pvr, n, pi),
+        );
+        let s = self.call(name, inst, &allowed, f);
         let tainted = inst.is_some_and(|i| self.live[i].m.tainted);
         if s == OK && name == "fmi2GetReal" && tainted && reals.iter().any(|x| !x.is_finite()) {
             self.tainted_nonfinite(inst);

@@ -97,57 +97,34 @@ impl Fuzzer3<'_> {
         let mut s3: fmi3FMUState = null_mut();
         let mut q = [0 as fmi3IntervalQualifier];
         let clock = [self.x.clock_vr.unwrap_or(0)];
-        let k = self.core.rng.below(14);
-        let names = [
-            "fmi3GetFloat64",
-            "fmi3SetFloat64",
-            "fmi3DoStep",
-            "fmi3EnterInitializationMode",
-            "fmi3ExitInitializationMode",
-            "fmi3Terminate",
-            "fmi3Reset",
-            "fmi3EnterEventMode",
-            "fmi3SetClock",
-            "fmi3UpdateDiscreteStates",
-            "fmi3ActivateModelPartition",
-            "fmi3GetFMUState",
-            "fmi3GetIntervalDecimal",
-            "fmi3SetDebugLogging",
-        ];
+        // An FMI 2.0 instance of this library, which every fmi3 function refuses before using
+        // it; every other pointer is valid for the call.
+        let (name, mut f) = nth_call!(self.core.rng.below(14), api;
+            fmi3GetFloat64(c, vr.as_ptr(), 1, x.as_mut_ptr(), 1),
+            fmi3SetFloat64(c, vr.as_ptr(), 1, x.as_ptr(), 1),
+            fmi3DoStep(c, 0.0, 0.001, false, &mut a, &mut b, &mut d, &mut t),
+            fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
+            fmi3ExitInitializationMode(c),
+            fmi3Terminate(c),
+            fmi3Reset(c),
+            fmi3EnterEventMode(c),
+            fmi3SetClock(c, clock.as_ptr(), 1, [true].as_ptr()),
+            fmi3UpdateDiscreteStates(c, &mut a, &mut b, &mut d, &mut e, &mut g, &mut t),
+            fmi3ActivateModelPartition(c, clock[0], 0.001),
+            fmi3GetFMUState(c, &mut s3),
+            fmi3GetIntervalDecimal(c, clock.as_ptr(), 1, x.as_mut_ptr(), q.as_mut_ptr()),
+            fmi3SetDebugLogging(c, true, 0, null()),
+        );
         if let Some(l) = &self.x.live2 {
             l.sink.clear();
         }
-        // SAFETY: an FMI 2.0 instance of this library, which every fmi3 function refuses
-        // before using it; every other pointer is valid for the call.
-        let s = unsafe {
-            match k {
-                0 => api.fmi3GetFloat64(c, vr.as_ptr(), 1, x.as_mut_ptr(), 1),
-                1 => api.fmi3SetFloat64(c, vr.as_ptr(), 1, x.as_ptr(), 1),
-                2 => api.fmi3DoStep(c, 0.0, 0.001, false, &mut a, &mut b, &mut d, &mut t),
-                3 => api.fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
-                4 => api.fmi3ExitInitializationMode(c),
-                5 => api.fmi3Terminate(c),
-                6 => api.fmi3Reset(c),
-                7 => api.fmi3EnterEventMode(c),
-                8 => api.fmi3SetClock(c, clock.as_ptr(), 1, [true].as_ptr()),
-                9 => {
-                    api.fmi3UpdateDiscreteStates(c, &mut a, &mut b, &mut d, &mut e, &mut g, &mut t)
-                }
-                10 => api.fmi3ActivateModelPartition(c, clock[0], 0.001),
-                11 => api.fmi3GetFMUState(c, &mut s3),
-                12 => {
-                    api.fmi3GetIntervalDecimal(c, clock.as_ptr(), 1, x.as_mut_ptr(), q.as_mut_ptr())
-                }
-                _ => api.fmi3SetDebugLogging(c, true, 0, null()),
-            }
-        };
+        let s = f();
         let logs = self.x.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
-        self.core.count(names[k], status_name3(s));
+        self.core.count(name, status_name3(s));
         let named = logs.iter().any(|e| e.status == ERROR && e.message.contains("fmi2Instantiate"));
         if s != ERROR || !named {
             self.core.fail(format!(
-                "{} with an FMI 2.0 instance returned {} (log {logs:?})",
-                names[k],
+                "{name} with an FMI 2.0 instance returned {} (log {logs:?})",
                 status_name3(s)
             ));
         }
@@ -160,45 +137,29 @@ impl Fuzzer3<'_> {
         let vr = [0u32];
         let mut x = [0.0f64];
         let mut s2: fmi2FMUstate = null_mut();
-        let k = self.core.rng.below(10);
-        let names = [
-            "fmi2DoStep",
-            "fmi2GetReal",
-            "fmi2SetReal",
-            "fmi2Reset",
-            "fmi2Terminate",
-            "fmi2SetupExperiment",
-            "fmi2EnterInitializationMode",
-            "fmi2GetFMUstate",
-            "fmi2SetDebugLogging",
-            "fmi2GetRealStatus",
-        ];
+        // An FMI 3.0 instance of this library, which every fmi2 function refuses before using
+        // it; every other pointer is valid for the call.
+        let (name, mut f) = nth_call!(self.core.rng.below(10), api;
+            fmi2DoStep(c, 0.0, 0.001, 1),
+            fmi2GetReal(c, vr.as_ptr(), 1, x.as_mut_ptr()),
+            fmi2SetReal(c, vr.as_ptr(), 1, x.as_ptr()),
+            fmi2Reset(c),
+            fmi2Terminate(c),
+            fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
+            fmi2EnterInitializationMode(c),
+            fmi2GetFMUstate(c, &mut s2),
+            fmi2SetDebugLogging(c, 1, 0, null()),
+            fmi2GetRealStatus(c, 2, x.as_mut_ptr()),
+        );
         self.live[i].sink.clear();
-        // SAFETY: an FMI 3.0 instance of this library, which every fmi2 function refuses
-        // before using it; every other pointer is valid for the call.
-        let s = unsafe {
-            match k {
-                0 => api.fmi2DoStep(c, 0.0, 0.001, 1),
-                1 => api.fmi2GetReal(c, vr.as_ptr(), 1, x.as_mut_ptr()),
-                2 => api.fmi2SetReal(c, vr.as_ptr(), 1, x.as_ptr()),
-                3 => api.fmi2Reset(c),
-                4 => api.fmi2Terminate(c),
-                5 => api.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
-                6 => api.fmi2EnterInitializationMode(c),
-                7 => api.fmi2GetFMUstate(c, &mut s2),
-                8 => api.fmi2SetDebugLogging(c, 1, 0, null()),
-                _ => api.fmi2GetRealStatus(c, 2, x.as_mut_ptr()),
-            }
-        };
+        let s = f();
         let logs = self.live[i].sink.take();
-        self.call2(names[k], ERROR2, s, &logs);
+        self.call2(name, ERROR2, s, &logs);
         if self.live[i].errors_logged()
             && !logs.iter().any(|e| e.status == ERROR2 && e.message.contains("fmi3Instantiate"))
         {
-            self.core.fail(format!(
-                "{} with an FMI 3.0 instance: no message naming it ({logs:?})",
-                names[k]
-            ));
+            self.core
+                .fail(format!("{name} with an FMI 3.0 instance: no message naming it ({logs:?})"));
         }
     }
 
@@ -348,97 +309,39 @@ impl Fuzzer3<'_> {
         let mut vrs = [0u32; 2];
         let orders = [1i32, 1];
         let (mut a, mut b) = (false, false);
-        let names = [
-            "fmi3GetNumberOfVariableDependencies",
-            "fmi3GetVariableDependencies",
-            "fmi3GetDirectionalDerivative",
-            "fmi3GetAdjointDerivative",
-            "fmi3EnterConfigurationMode",
-            "fmi3ExitConfigurationMode",
-            "fmi3GetIntervalFraction",
-            "fmi3GetShiftFraction",
-            "fmi3SetIntervalDecimal",
-            "fmi3SetIntervalFraction",
-            "fmi3SetShiftDecimal",
-            "fmi3SetShiftFraction",
-            "fmi3EvaluateDiscreteStates",
-            "fmi3EnterContinuousTimeMode",
-            "fmi3CompletedIntegratorStep",
-            "fmi3SetTime",
-            "fmi3SetContinuousStates",
-            "fmi3GetContinuousStateDerivatives",
-            "fmi3GetEventIndicators",
-            "fmi3GetContinuousStates",
-            "fmi3GetNominalsOfContinuousStates",
-            "fmi3GetNumberOfEventIndicators",
-            "fmi3GetNumberOfContinuousStates",
-            "fmi3GetOutputDerivatives",
-        ];
-        let k = self.core.rng.below(names.len());
-        // SAFETY: every pointer is valid for the sizes passed; the FMU refuses the call.
-        self.call(names[k], inst, &[ERROR], || unsafe {
-            match k {
-                0 => api.fmi3GetNumberOfVariableDependencies(c, 0, &mut n),
-                1 => api.fmi3GetVariableDependencies(
-                    c,
-                    0,
-                    sz.as_mut_ptr(),
-                    vrs.as_mut_ptr(),
-                    sz.as_mut_ptr().add(1),
-                    kinds.as_mut_ptr(),
-                    2,
-                ),
-                2 => api.fmi3GetDirectionalDerivative(
-                    c,
-                    vr.as_ptr(),
-                    2,
-                    vr.as_ptr(),
-                    2,
-                    p,
-                    2,
-                    p.add(2),
-                    2,
-                ),
-                3 => api.fmi3GetAdjointDerivative(
-                    c,
-                    vr.as_ptr(),
-                    2,
-                    vr.as_ptr(),
-                    2,
-                    p,
-                    2,
-                    p.add(2),
-                    2,
-                ),
-                4 => api.fmi3EnterConfigurationMode(c),
-                5 => api.fmi3ExitConfigurationMode(c),
-                6 => api.fmi3GetIntervalFraction(
-                    c,
-                    vr.as_ptr(),
-                    1,
-                    u.as_mut_ptr(),
-                    r.as_mut_ptr(),
-                    q.as_mut_ptr(),
-                ),
-                7 => api.fmi3GetShiftFraction(c, vr.as_ptr(), 1, u.as_mut_ptr(), r.as_mut_ptr()),
-                8 => api.fmi3SetIntervalDecimal(c, vr.as_ptr(), 1, p),
-                9 => api.fmi3SetIntervalFraction(c, vr.as_ptr(), 1, u.as_ptr(), r.as_ptr()),
-                10 => api.fmi3SetShiftDecimal(c, vr.as_ptr(), 1, p),
-                11 => api.fmi3SetShiftFraction(c, vr.as_ptr(), 1, u.as_ptr(), r.as_ptr()),
-                12 => api.fmi3EvaluateDiscreteStates(c),
-                13 => api.fmi3EnterContinuousTimeMode(c),
-                14 => api.fmi3CompletedIntegratorStep(c, true, &mut a, &mut b),
-                15 => api.fmi3SetTime(c, 1.0),
-                16 => api.fmi3SetContinuousStates(c, p, 4),
-                17 => api.fmi3GetContinuousStateDerivatives(c, p, 4),
-                18 => api.fmi3GetEventIndicators(c, p, 4),
-                19 => api.fmi3GetContinuousStates(c, p, 4),
-                20 => api.fmi3GetNominalsOfContinuousStates(c, p, 4),
-                21 => api.fmi3GetNumberOfEventIndicators(c, &mut n),
-                22 => api.fmi3GetNumberOfContinuousStates(c, &mut n),
-                _ => api.fmi3GetOutputDerivatives(c, vr.as_ptr(), 2, orders.as_ptr(), p, 2),
-            }
-        });
+        let (p2, sz1) = (x[2..].as_mut_ptr(), sz[1..].as_mut_ptr());
+        // Every pointer is valid for the sizes passed; the FMU refuses the call.
+        let (name, f) = nth_call!(self.core.rng.below(24), api;
+            fmi3GetNumberOfVariableDependencies(c, 0, &mut n),
+            fmi3GetVariableDependencies(
+                c, 0, sz.as_mut_ptr(), vrs.as_mut_ptr(), sz1, kinds.as_mut_ptr(), 2
+            ),
+            fmi3GetDirectionalDerivative(c, vr.as_ptr(), 2, vr.as_ptr(), 2, p, 2, p2, 2),
+            fmi3GetAdjointDerivative(c, vr.as_ptr(), 2, vr.as_ptr(), 2, p, 2, p2, 2),
+            fmi3EnterConfigurationMode(c),
+            fmi3ExitConfigurationMode(c),
+            fmi3GetIntervalFraction(
+                c, vr.as_ptr(), 1, u.as_mut_ptr(), r.as_mut_ptr(), q.as_mut_ptr()
+            ),
+            fmi3GetShiftFraction(c, vr.as_ptr(), 1, u.as_mut_ptr(), r.as_mut_ptr()),
+            fmi3SetIntervalDecimal(c, vr.as_ptr(), 1, p),
+            fmi3SetIntervalFraction(c, vr.as_ptr(), 1, u.as_ptr(), r.as_ptr()),
+            fmi3SetShiftDecimal(c, vr.as_ptr(), 1, p),
+            fmi3SetShiftFraction(c, vr.as_ptr(), 1, u.as_ptr(), r.as_ptr()),
+            fmi3EvaluateDiscreteStates(c),
+            fmi3EnterContinuousTimeMode(c),
+            fmi3CompletedIntegratorStep(c, true, &mut a, &mut b),
+            fmi3SetTime(c, 1.0),
+            fmi3SetContinuousStates(c, p, 4),
+            fmi3GetContinuousStateDerivatives(c, p, 4),
+            fmi3GetEventIndicators(c, p, 4),
+            fmi3GetContinuousStates(c, p, 4),
+            fmi3GetNominalsOfContinuousStates(c, p, 4),
+            fmi3GetNumberOfEventIndicators(c, &mut n),
+            fmi3GetNumberOfContinuousStates(c, &mut n),
+            fmi3GetOutputDerivatives(c, vr.as_ptr(), 2, orders.as_ptr(), p, 2),
+        );
+        self.call(name, inst, &[ERROR], f);
     }
 }
 

@@ -3,7 +3,7 @@
 //! of the wrong type, unknown, `time` and the clock; NULL arrays and nValues ≠ nvr.
 
 use super::*;
-use crate::shared::set_verdict;
+use crate::shared::{null_if, set_verdict};
 
 /// The FMI 3.0 call family a table variable belongs to (Int32 for Integer, Int64 for
 /// Enumeration: no sharing, unlike FMI 2.0).
@@ -93,47 +93,26 @@ impl Fuzzer3<'_> {
         };
         let pvr = if null_vr { null() } else { vr.as_ptr() };
         let cap = n.max(nv) + 1;
-        let mut reals = vec![f64::NAN; cap];
-        let mut ints = vec![i64::MIN; cap];
-        let (name, s) = match ty {
-            Ty::Real => {
-                let pv = if null_values { null_mut() } else { reals.as_mut_ptr() };
-                // SAFETY: arrays of at least nv and n elements, or NULL.
-                let s = self.call("fmi3GetFloat64", inst, allowed, || unsafe {
-                    api.fmi3GetFloat64(c, pvr, n, pv, nv)
-                });
-                ("fmi3GetFloat64", s)
+        let (mut reals, mut ints) = (vec![f64::NAN; cap], vec![i64::MIN; cap]);
+        let (mut i32s, mut bools) = (vec![i32::MIN; cap], vec![false; cap]);
+        let k = [Ty::Real, Ty::Integer, Ty::Enumeration].iter().position(|t| *t == ty);
+        let (pr, p32) =
+            (null_if(null_values, reals.as_mut_ptr()), null_if(null_values, i32s.as_mut_ptr()));
+        let (p64, pb) =
+            (null_if(null_values, ints.as_mut_ptr()), null_if(null_values, bools.as_mut_ptr()));
+        // Arrays of at least nv and n elements, or NULL.
+        let (name, f) = nth_call!(k.unwrap_or(3), api;
+            fmi3GetFloat64(c, pvr, n, pr, nv),
+            fmi3GetInt32(c, pvr, n, p32, nv),
+            fmi3GetInt64(c, pvr, n, p64, nv),
+            fmi3GetBoolean(c, pvr, n, pb, nv),
+        );
+        let s = self.call(name, inst, allowed, f);
+        if ty == Ty::Integer {
+            for (o, x) in ints.iter_mut().zip(&i32s) {
+                *o = i64::from(*x);
             }
-            Ty::Integer => {
-                let mut out = vec![i32::MIN; cap];
-                let pv = if null_values { null_mut() } else { out.as_mut_ptr() };
-                // SAFETY: as above.
-                let s = self.call("fmi3GetInt32", inst, allowed, || unsafe {
-                    api.fmi3GetInt32(c, pvr, n, pv, nv)
-                });
-                for (o, x) in ints.iter_mut().zip(&out) {
-                    *o = i64::from(*x);
-                }
-                ("fmi3GetInt32", s)
-            }
-            Ty::Enumeration => {
-                let pv = if null_values { null_mut() } else { ints.as_mut_ptr() };
-                // SAFETY: as above.
-                let s = self.call("fmi3GetInt64", inst, allowed, || unsafe {
-                    api.fmi3GetInt64(c, pvr, n, pv, nv)
-                });
-                ("fmi3GetInt64", s)
-            }
-            _ => {
-                let mut out = vec![false; cap];
-                let pv = if null_values { null_mut() } else { out.as_mut_ptr() };
-                // SAFETY: as above.
-                let s = self.call("fmi3GetBoolean", inst, allowed, || unsafe {
-                    api.fmi3GetBoolean(c, pvr, n, pv, nv)
-                });
-                ("fmi3GetBoolean", s)
-            }
-        };
+        }
         let Some(m) = m else { return };
         if s != OK {
             return;
@@ -312,34 +291,15 @@ impl Fuzzer3<'_> {
         let nv = self.n_values(n);
         let good = inst.is_some() && state_ok && nv == n && (empty || (ok && settable && in_range));
         let want = if good { OK } else { ERROR };
-        let vrs = [vr, vr];
-        let (name, s) = match ty {
-            Ty::Integer => {
-                let v = [x as i32; 2];
-                // SAFETY: arrays of 2 ≥ n, nv elements.
-                let s = self.call("fmi3SetInt32", inst, &[want], || unsafe {
-                    api.fmi3SetInt32(c, vrs.as_ptr(), n, v.as_ptr(), nv)
-                });
-                ("fmi3SetInt32", s)
-            }
-            Ty::Enumeration => {
-                let v = [x; 2];
-                // SAFETY: as above.
-                let s = self.call("fmi3SetInt64", inst, &[want], || unsafe {
-                    api.fmi3SetInt64(c, vrs.as_ptr(), n, v.as_ptr(), nv)
-                });
-                ("fmi3SetInt64", s)
-            }
-            _ => {
-                let v = [x % 2 == 0; 2];
-                // SAFETY: as above.
-                let s = self.call("fmi3SetBoolean", inst, &[want], || unsafe {
-                    api.fmi3SetBoolean(c, vrs.as_ptr(), n, v.as_ptr(), nv)
-                });
-                ("fmi3SetBoolean", s)
-            }
-        };
-        let _ = name;
+        let (vrs, v32, v64, vb) = ([vr, vr], [x as i32; 2], [x; 2], [x % 2 == 0; 2]);
+        let k = [Ty::Integer, Ty::Enumeration].iter().position(|t| *t == ty).unwrap_or(2);
+        // Arrays of 2 ≥ n, nv elements.
+        let (name, f) = nth_call!(k, api;
+            fmi3SetInt32(c, vrs.as_ptr(), n, v32.as_ptr(), nv),
+            fmi3SetInt64(c, vrs.as_ptr(), n, v64.as_ptr(), nv),
+            fmi3SetBoolean(c, vrs.as_ptr(), n, vb.as_ptr(), nv),
+        );
+        let s = self.call(name, inst, &[want], f);
         if let (Some(i), OK, false) = (inst, s, empty) {
             if var.as_ref().is_some_and(|v| v.is_parameter()) {
                 self.live[i].m.params_changed = true;
@@ -367,59 +327,30 @@ impl Fuzzer3<'_> {
         let bins: [fmi3Binary; 2] = [b"ab".as_ptr(), b"cd".as_ptr()];
         let mut strs_out: [fmi3String; 2] = [null(); 2];
         let mut bins_out: [fmi3Binary; 2] = [null(); 2];
-        let k = self.core.rng.below(9);
-        let names_get = [
-            "fmi3GetFloat32",
-            "fmi3GetInt8",
-            "fmi3GetUInt8",
-            "fmi3GetInt16",
-            "fmi3GetUInt16",
-            "fmi3GetUInt32",
-            "fmi3GetUInt64",
-            "fmi3GetString",
-            "fmi3GetBinary",
-        ];
-        let names_set = [
-            "fmi3SetFloat32",
-            "fmi3SetInt8",
-            "fmi3SetUInt8",
-            "fmi3SetInt16",
-            "fmi3SetUInt16",
-            "fmi3SetUInt32",
-            "fmi3SetUInt64",
-            "fmi3SetString",
-            "fmi3SetBinary",
-        ];
-        let name = if get { names_get[k] } else { names_set[k] };
-        // SAFETY: every value array holds at least 2 ≥ n elements of its type (`buf` is 32
-        // bytes, aligned for any of the numeric types); `p_vr` is NULL or 2 references.
-        self.call(name, inst, &[want], || unsafe {
-            match (get, k) {
-                (true, 0) => api.fmi3GetFloat32(c, p_vr, n, p.cast(), n),
-                (true, 1) => api.fmi3GetInt8(c, p_vr, n, p.cast(), n),
-                (true, 2) => api.fmi3GetUInt8(c, p_vr, n, p.cast(), n),
-                (true, 3) => api.fmi3GetInt16(c, p_vr, n, p.cast(), n),
-                (true, 4) => api.fmi3GetUInt16(c, p_vr, n, p.cast(), n),
-                (true, 5) => api.fmi3GetUInt32(c, p_vr, n, p.cast(), n),
-                (true, 6) => api.fmi3GetUInt64(c, p_vr, n, p.cast(), n),
-                (true, 7) => api.fmi3GetString(c, p_vr, n, strs_out.as_mut_ptr(), n),
-                (true, _) => {
-                    api.fmi3GetBinary(c, p_vr, n, sizes.as_mut_ptr(), bins_out.as_mut_ptr(), n)
-                }
-                (false, 0) => api.fmi3SetFloat32(c, p_vr, n, p.cast(), n),
-                (false, 1) => api.fmi3SetInt8(c, p_vr, n, p.cast(), n),
-                (false, 2) => api.fmi3SetUInt8(c, p_vr, n, p.cast(), n),
-                (false, 3) => api.fmi3SetInt16(c, p_vr, n, p.cast(), n),
-                (false, 4) => api.fmi3SetUInt16(c, p_vr, n, p.cast(), n),
-                (false, 5) => api.fmi3SetUInt32(c, p_vr, n, p.cast(), n),
-                (false, 6) => api.fmi3SetUInt64(c, p_vr, n, p.cast(), n),
-                (false, 7) => api.fmi3SetString(c, p_vr, n, strs.as_ptr(), n),
-                (false, _) => {
-                    sizes = [2, 2];
-                    api.fmi3SetBinary(c, p_vr, n, sizes.as_ptr(), bins.as_ptr(), n)
-                }
-            }
-        });
+        let k = self.core.rng.below(9) + if get { 0 } else { 9 };
+        // Every value array holds at least 2 ≥ n elements of its type (`buf` is 32 bytes,
+        // aligned for any of the numeric types); `p_vr` is NULL or 2 references.
+        let (name, f) = nth_call!(k, api;
+            fmi3GetFloat32(c, p_vr, n, p.cast(), n),
+            fmi3GetInt8(c, p_vr, n, p.cast(), n),
+            fmi3GetUInt8(c, p_vr, n, p.cast(), n),
+            fmi3GetInt16(c, p_vr, n, p.cast(), n),
+            fmi3GetUInt16(c, p_vr, n, p.cast(), n),
+            fmi3GetUInt32(c, p_vr, n, p.cast(), n),
+            fmi3GetUInt64(c, p_vr, n, p.cast(), n),
+            fmi3GetString(c, p_vr, n, strs_out.as_mut_ptr(), n),
+            fmi3GetBinary(c, p_vr, n, sizes.as_mut_ptr(), bins_out.as_mut_ptr(), n),
+            fmi3SetFloat32(c, p_vr, n, p.cast(), n),
+            fmi3SetInt8(c, p_vr, n, p.cast(), n),
+            fmi3SetUInt8(c, p_vr, n, p.cast(), n),
+            fmi3SetInt16(c, p_vr, n, p.cast(), n),
+            fmi3SetUInt16(c, p_vr, n, p.cast(), n),
+            fmi3SetUInt32(c, p_vr, n, p.cast(), n),
+            fmi3SetUInt64(c, p_vr, n, p.cast(), n),
+            fmi3SetString(c, p_vr, n, strs.as_ptr(), n),
+            fmi3SetBinary(c, p_vr, n, [2usize, 2].as_ptr(), bins.as_ptr(), n),
+        );
+        self.call(name, inst, &[want], f);
     }
 
     /// A non-finite value read from an instance restored from a corrupt payload: allowed
