@@ -1,22 +1,6 @@
-//! Call-sequence fuzzing through the C ABI.
-//!
-//! A seeded generator drives up to three live instances of one FMU with random `fmi2*`
-//! calls: legal and illegal sequences, NULL pointers, unknown and wrongly typed value
-//! references, NaN/±Inf/huge/denormal values, zero/negative/NaN/huge steps, wrong
-//! communication points, steps past the stop time, and FMU states that are saved,
-//! restored, serialized, truncated, bit-flipped, re-sealed with another version or GUID
-//! or a corrupt payload, deserialized into new or reused handles, freed, and freed again
-//! through a handle the FMU has set to NULL (the double free the standard allows).
-//!
-//! Next to the FMU runs a mirror of the FMI 2.0 Co-Simulation state machine (state, time,
-//! stop time, which parameters changed, whether inputs are moderate). Every call's status
-//! must be in the set the mirror allows; where the outcome is certain (a call in a state
-//! where the standard forbids it, a bad argument, a legal call with valid arguments) that
-//! set is one status. Further checks on every call: no fmi2Fatal (the glue only returns
-//! it for a caught panic), every fmi2Error comes with a logged message while error
-//! logging is on, every logged message is a safe printf format (`%` escaped), values
-//! read after a successful step are finite, fmi2LastSuccessfulTime equals the mirror's,
-//! fmi2FreeFMUstate sets the handle to NULL.
+//! Call-sequence fuzzing of the FMI 2.0 functions through the C ABI: random legal and illegal
+//! calls and arguments on up to three live instances, each status checked against a mirror of
+//! the Co-Simulation state machine (what it tries and checks: docs/reliability.md, section 1).
 
 use crate::ffi::{callbacks, status_name, Api, LogSink, ERROR, OK};
 use crate::md::{ModelDescription, Ty, Variable};

@@ -1,27 +1,6 @@
-//! Call-sequence fuzzing of the FMI 3.0 surface through the C ABI, as [`crate::fuzz`] does
-//! for FMI 2.0.
-//!
-//! A seeded generator drives up to three live FMI 3.0 instances of one FMU, each made for
-//! one interface (Co-Simulation without or with `eventModeUsed`, Scheduled Execution), and
-//! one FMI 2.0 instance of the same library beside them, with random `fmi3*` calls: every
-//! function of `fmi3Functions.h`, in legal and illegal states and interfaces; NULL
-//! instance, arrays and out-pointers; unknown value references, `time`, the clock and
-//! references of the wrong type in every typed get/set (the types the FMUs lack
-//! included); `nValues ≠ nValueReferences`; NaN/±Inf/huge values and out-of-range
-//! parameters; bad steps, communication points and activation times; clocks set, updated
-//! and activated; FMU states saved, restored, serialized, corrupted, deserialized (FMI 2.0
-//! states too), freed, freed twice the standard's way, and used after being freed; FMI
-//! 2.0 handles given to `fmi3*` functions and FMI 3.0 handles to `fmi2*` functions.
-//!
-//! A mirror of the FMI 3.0 state machine (state, interface, time, stop time, clock,
-//! parameters changed, inputs tame) gives the statuses each call may return: where the
-//! outcome is certain that is one status, else {fmi3OK, fmi3Error}. fmi3Fatal (the glue's
-//! status for a caught panic), fmi3Warning and fmi3Discard are never allowed. Further
-//! checks: every fmi3Error comes with a logged error message while error logging is on,
-//! values read are finite outside the Error state, `time` and `lastSuccessfulTime` equal
-//! the mirror's bit for bit, the interval of the input clock is the parameter
-//! `sample_time`, the output flags of fmi3DoStep and fmi3UpdateDiscreteStates are false,
-//! fmi3FreeFMUState sets the handle to NULL.
+//! Call-sequence fuzzing of the FMI 3.0 functions of the same libraries, as [`crate::fuzz`]
+//! does for FMI 2.0: three interfaces, event mode, the input clock, FMI 2.0 handles and states
+//! given to FMI 3.0 and back (what it tries and checks: docs/reliability.md, section 1a).
 
 use crate::ffi::{Api, LogSink};
 use crate::ffi3::{logger3_for, status_name3, Api3, ERROR3 as ERROR, FATAL3 as FATAL, OK3 as OK};

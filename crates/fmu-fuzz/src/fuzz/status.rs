@@ -59,26 +59,15 @@ impl Fuzzer<'_> {
                     self.core.fail(format!("fmi2GetBooleanStatus(fmi2Terminated) wrote {v}"));
                 }
             }
-            2 => {
-                let mut v: fmi2Status = 0;
-                // SAFETY: valid pointer; the call is refused.
-                self.call("fmi2GetStatus", inst, &[ERROR], || unsafe {
-                    api.fmi2GetStatus(c, 0, &mut v)
-                });
-            }
-            3 => {
-                let mut v: fmi2Integer = 0;
-                // SAFETY: valid pointer; the call is refused.
-                self.call("fmi2GetIntegerStatus", inst, &[ERROR], || unsafe {
-                    api.fmi2GetIntegerStatus(c, 0, &mut v)
-                });
-            }
-            _ => {
-                let mut v: fmi2String = std::ptr::null();
-                // SAFETY: valid pointer; the call is refused.
-                self.call("fmi2GetStringStatus", inst, &[ERROR], || unsafe {
-                    api.fmi2GetStringStatus(c, 0, &mut v)
-                });
+            k => {
+                let (mut v0, mut v1, mut v2) = (0, 0, std::ptr::null());
+                // Valid out-pointers; the call is refused.
+                let (name, f) = nth_call!(k - 2, api;
+                    fmi2GetStatus(c, 0, &mut v0),
+                    fmi2GetIntegerStatus(c, 0, &mut v1),
+                    fmi2GetStringStatus(c, 0, &mut v2),
+                );
+                self.call(name, inst, &[ERROR], f);
             }
         }
     }
