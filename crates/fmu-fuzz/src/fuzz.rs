@@ -118,16 +118,6 @@ pub fn run(api: &Api, md: &ModelDescription, seed: u64, calls: u64) -> Report {
     Fuzz::<V2>::new(api, md, md.model.clone(), seed, calls, ()).run()
 }
 
-impl Fuzzer<'_> {
-    fn wild_real(&mut self) -> f64 {
-        wild_real(&mut self.core.rng)
-    }
-
-    fn param_value(&mut self, v: &Variable) -> f64 {
-        param_value(&mut self.core.rng, v)
-    }
-}
-
 impl Drive for Fuzzer<'_> {
     // ------------------------------------------------------------------ actions
 
@@ -338,7 +328,13 @@ impl Fuzzer<'_> {
         let c = self.live[i].c;
         let (tol_def, tol, start, stop_def, stop) = if wild {
             let (start, stop) = self.wild_times();
-            (self.core.rng.chance(0.5), self.wild_real(), start, self.core.rng.chance(0.5), stop)
+            (
+                self.core.rng.chance(0.5),
+                wild_real(&mut self.core.rng),
+                start,
+                self.core.rng.chance(0.5),
+                stop,
+            )
         } else {
             let start = self.sane_start();
             (
@@ -409,8 +405,7 @@ impl Fuzzer<'_> {
     }
 
     fn do_step(&mut self, inst: Option<usize>, sane: bool) {
-        let api = self.api;
-        let (c, inst) = self.target_or_live(inst, sane);
+        let (api, (c, inst)) = (self.api, self.target_or_live(inst, sane));
         let Some(i) = inst else {
             // SAFETY: NULL is refused.
             self.call("fmi2DoStep", None, &[ERROR], || unsafe { api.fmi2DoStep(c, 0.0, 0.001, 1) });

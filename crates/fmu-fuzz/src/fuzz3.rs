@@ -4,7 +4,7 @@
 
 use crate::ffi::{Api, LogSink};
 use crate::ffi3::{logger3_for, status_name3, Api3, ERROR3 as ERROR, FATAL3 as FATAL, OK3 as OK};
-use crate::fuzz::{param_value, wild_real, Report};
+use crate::fuzz::{wild_real, Report};
 use crate::md::{ModelDescription, Ty, Variable};
 use crate::mirror::{experiment_valid, Drive, Fuzz, Live};
 use crate::shared::{outcome, Instance, Version, WrongVersion, MAX_LIVE, V3};
@@ -401,8 +401,7 @@ impl Fuzzer3<'_> {
 
     /// fmi3EnterInitializationMode with the experiment's times (sane or wild).
     fn enter_init(&mut self, inst: Option<usize>, wild: bool) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
+        let (api, (c, inst)) = (self.api, self.target(inst));
         let (tol_def, tol, start, stop_def, stop) = if wild {
             let (start, stop) = self.wild_times();
             let tol = wild_real(&mut self.core.rng);

@@ -6,7 +6,7 @@
 //! [`crate::fuzz`] and [`crate::fuzz3`].
 
 use crate::ffi::LogSink;
-use crate::fuzz::wild_real;
+use crate::fuzz::{param_value, wild_real};
 use crate::md::{ModelDescription, Ty, Variable};
 use crate::shared::{Core, Instance, LogArgs, Report, Version};
 use crate::states::{Handle, StateFns};
@@ -438,6 +438,31 @@ impl<'a, V: Version> Fuzz<'a, V> {
         let pool = self.real_pool(params);
         let n = if pool.is_empty() { self.core.rng.below(2) } else { 1 + self.core.rng.below(3) };
         (c, inst, pool, n)
+    }
+
+    /// A float to set: to a variable of `pool` (a parameter's value, else mostly moderate) or,
+    /// `other`, to any variable (a parameter's value or a wild real).
+    pub(crate) fn real_value(
+        &mut self,
+        pool: &[Variable],
+        params: bool,
+        other: bool,
+    ) -> (Variable, f64) {
+        let rng = &mut self.core.rng;
+        if other {
+            let v = self.md.vars[rng.below(self.md.vars.len())].clone();
+            let x = if v.is_parameter() { param_value(rng, &v) } else { wild_real(rng) };
+            return (v, x);
+        }
+        let v = pool[rng.below(pool.len())].clone();
+        let x = if params {
+            param_value(rng, &v)
+        } else if rng.chance(0.85) {
+            rng.uniform(-1.5, 1.5)
+        } else {
+            wild_real(rng)
+        };
+        (v, x)
     }
 
     /// The mirror of instance `i` after an accepted set of `vals` to `vr`.

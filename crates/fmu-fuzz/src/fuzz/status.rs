@@ -6,8 +6,7 @@ use super::*;
 
 impl Fuzzer<'_> {
     pub(super) fn status_calls(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
+        let (api, (c, inst)) = (self.api, self.target(inst));
         let st = inst.map(|i| self.live[i].m.st);
         let state_ok = matches!(st, Some(St::StepComplete | St::Terminated));
         let null = self.core.rng.chance(0.05);
@@ -73,8 +72,7 @@ impl Fuzzer<'_> {
     }
 
     pub(super) fn unsupported(&mut self) {
-        let api = self.api;
-        let (c, inst) = self.target_any();
+        let (api, (c, inst)) = (self.api, self.target_any());
         let mut buf = [0.0f64; 4];
         let mut b = [0 as fmi2Boolean; 2];
         let vr = [0u32, 1];

@@ -37,8 +37,7 @@ impl Fuzzer<'_> {
     }
 
     pub(super) fn get_values(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
+        let (api, (c, inst)) = (self.api, self.target(inst));
         let ty = *self.core.rng.pick(&[Ty::Real, Ty::Real, Ty::Real, Ty::Integer, Ty::Boolean]);
         let string = self.core.rng.chance(0.05);
         let pool: Vec<u32> = self.md.of_type(ty).iter().map(|v| v.vr).collect();
@@ -110,51 +109,21 @@ impl Fuzzer<'_> {
     pub(super) fn set_reals(&mut self, inst: Option<usize>, params: bool) {
         let api = self.api;
         let (c, inst, pool, n) = self.real_draw(inst, params);
-        let mut vr = Vec::new();
-        let mut vals = Vec::new();
-        // Outcome: Some(false) certain error, None uncertain, Some(true) certain OK.
-        let mut certain_error = false;
-        let mut uncertain = false;
         let st = inst.map(|i| self.live[i].m.st);
-        if !matches!(st, Some(St::Instantiated | St::Init | St::StepComplete)) {
-            certain_error = true;
-        }
+        let (mut vr, mut vals, mut uncertain) = (Vec::new(), Vec::new(), false);
+        let mut certain_error = !matches!(st, Some(St::Instantiated | St::Init | St::StepComplete));
         for _ in 0..n {
-            let pick_other = pool.is_empty() || self.core.rng.chance(0.08);
-            if pick_other {
-                if self.core.rng.chance(0.3) {
-                    vr.push(self.md.vars.len() as u32 + self.core.rng.below(100) as u32);
-                    vals.push(1.0);
-                    certain_error = true;
-                } else {
-                    let v = self.md.vars[self.core.rng.below(self.md.vars.len())].clone();
-                    let x = if v.is_parameter() { self.param_value(&v) } else { self.wild_real() };
-                    let verdict = set_verdict(&v, x, st == Some(St::StepComplete));
-                    vr.push(v.vr);
-                    vals.push(x);
-                    match verdict {
-                        Some(false) => certain_error = true,
-                        None => uncertain = true,
-                        _ => {}
-                    }
-                }
+            let other = pool.is_empty() || self.core.rng.chance(0.08);
+            let (r, x, verdict) = if other && self.core.rng.chance(0.3) {
+                (self.md.vars.len() as u32 + self.core.rng.below(100) as u32, 1.0, Some(false))
             } else {
-                let v = pool[self.core.rng.below(pool.len())].clone();
-                let x = if params {
-                    self.param_value(&v)
-                } else if self.core.rng.chance(0.85) {
-                    self.core.rng.uniform(-1.5, 1.5)
-                } else {
-                    self.wild_real()
-                };
-                match set_verdict(&v, x, st == Some(St::StepComplete)) {
-                    Some(false) => certain_error = true,
-                    None => uncertain = true,
-                    _ => {}
-                }
-                vr.push(v.vr);
-                vals.push(x);
-            }
+                let (v, x) = self.real_value(&pool, params, other);
+                (v.vr, x, set_verdict(&v, x, st == Some(St::StepComplete)))
+            };
+            certain_error |= verdict == Some(false);
+            uncertain |= verdict.is_none();
+            vr.push(r);
+            vals.push(x);
         }
         let null = !vr.is_empty() && self.core.rng.chance(0.03);
         if null {
@@ -178,24 +147,23 @@ impl Fuzzer<'_> {
         self.set_reals(inst, true)
     }
 
+    /// fmi2SetInteger (Integer and Enumeration), fmi2SetBoolean and fmi2SetString (no String
+    /// variables: n = 0 is OK, any reference is unknown) of one variable.
     pub(super) fn set_int_bool_string(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
+        let (api, md, (c, inst)) = (self.api, self.md, self.target(inst));
         let st = inst.map(|i| self.live[i].m.st);
         let state_ok = matches!(st, Some(St::Instantiated | St::Init | St::StepComplete));
-        match self.core.rng.below(3) {
+        let want = |ok: bool| if inst.is_some() && state_ok && ok { OK } else { ERROR };
+        let fixed = |v: &Variable| v.is_parameter() && v.variability != "tunable";
+        let settable = |v: &Variable| v.settable() && !(st == Some(St::StepComplete) && fixed(v));
+        let (s, vr) = match self.core.rng.below(3) {
             0 => {
-                let pool: Vec<Variable> = self
-                    .md
-                    .vars
-                    .iter()
-                    .filter(|v| matches!(v.ty, Ty::Integer | Ty::Enumeration))
-                    .cloned()
-                    .collect();
-                let (vr, v, verdict) = if pool.is_empty() || self.core.rng.chance(0.1) {
-                    (vec![self.md.vars.len() as u32], vec![1], Some(false))
+                let ints = md.vars.iter().filter(|v| matches!(v.ty, Ty::Integer | Ty::Enumeration));
+                let pool: Vec<&Variable> = ints.collect();
+                let (vr, x, ok) = if pool.is_empty() || self.core.rng.chance(0.1) {
+                    (md.vars.len() as u32, 1, false)
                 } else {
-                    let var = pool[self.core.rng.below(pool.len())].clone();
+                    let var = pool[self.core.rng.below(pool.len())];
                     let x: i32 = match self.core.rng.below(4) {
                         0 => var.start_f64().unwrap_or(0.0) as i32,
                         1 => *self.core.rng.pick(&[0, -1, i32::MIN, i32::MAX, 1000]),
@@ -204,72 +172,39 @@ impl Fuzzer<'_> {
                     let (lo, hi) = if var.ty == Ty::Enumeration {
                         (1, var.items as i32)
                     } else {
-                        (
-                            var.min.unwrap_or(i32::MIN as f64) as i32,
-                            var.max.unwrap_or(i32::MAX as f64) as i32,
-                        )
+                        let (lo, hi) = (var.min.unwrap_or(i32::MIN as f64), var.max);
+                        (lo as i32, hi.unwrap_or(i32::MAX as f64) as i32)
                     };
-                    let ok = var.settable()
-                        && (lo..=hi).contains(&x)
-                        && !(st == Some(St::StepComplete)
-                            && var.is_parameter()
-                            && var.variability != "tunable");
-                    (vec![var.vr], vec![x], Some(ok))
+                    (var.vr, x, settable(var) && (lo..=hi).contains(&x))
                 };
-                let allowed: &[fmi2Status] = if inst.is_some() && state_ok && verdict == Some(true)
-                {
-                    &[OK]
-                } else {
-                    &[ERROR]
-                };
-                // SAFETY: arrays of equal length.
-                let s = self.call("fmi2SetInteger", inst, allowed, || unsafe {
-                    api.fmi2SetInteger(c, vr.as_ptr(), vr.len(), v.as_ptr())
-                });
-                if let (Some(i), OK) = (inst, s) {
-                    if self.md.vars[vr[0] as usize].is_parameter() {
-                        self.live[i].m.params_changed = true;
-                    }
-                }
+                // SAFETY: arrays of length 1.
+                let f = || unsafe { api.fmi2SetInteger(c, &vr, 1, &x) };
+                (self.call("fmi2SetInteger", inst, &[want(ok)], f), vr)
             }
             1 => {
-                let pool: Vec<Variable> =
-                    self.md.vars.iter().filter(|v| v.ty == Ty::Boolean).cloned().collect();
+                let pool: Vec<&Variable> = md.vars.iter().filter(|v| v.ty == Ty::Boolean).collect();
                 let (vr, ok) = if pool.is_empty() || self.core.rng.chance(0.1) {
-                    (vec![u32::MAX], false)
+                    (u32::MAX, false)
                 } else {
-                    let var = pool[self.core.rng.below(pool.len())].clone();
-                    let ok = var.settable()
-                        && !(st == Some(St::StepComplete)
-                            && var.is_parameter()
-                            && var.variability != "tunable");
-                    (vec![var.vr], ok)
+                    let var = pool[self.core.rng.below(pool.len())];
+                    (var.vr, settable(var))
                 };
-                let v = [*self.core.rng.pick(&[0, 1, 2, -1])];
-                let allowed: &[fmi2Status] =
-                    if inst.is_some() && state_ok && ok { &[OK] } else { &[ERROR] };
+                let v = *self.core.rng.pick(&[0, 1, 2, -1]);
                 // SAFETY: arrays of length 1.
-                let s = self.call("fmi2SetBoolean", inst, allowed, || unsafe {
-                    api.fmi2SetBoolean(c, vr.as_ptr(), 1, v.as_ptr())
-                });
-                if let (Some(i), OK) = (inst, s) {
-                    if self.md.vars[vr[0] as usize].is_parameter() {
-                        self.live[i].m.params_changed = true;
-                    }
-                }
+                let f = || unsafe { api.fmi2SetBoolean(c, &vr, 1, &v) };
+                (self.call("fmi2SetBoolean", inst, &[want(ok)], f), vr)
             }
             _ => {
-                // No String variables: n = 0 is OK, any reference is unknown.
                 let n = self.core.rng.below(2);
-                let vr = [0u32];
-                let text = c"x";
-                let v = [text.as_ptr()];
-                let allowed: &[fmi2Status] =
-                    if inst.is_some() && state_ok && n == 0 { &[OK] } else { &[ERROR] };
                 // SAFETY: arrays of length 1 ≥ n.
-                self.call("fmi2SetString", inst, allowed, || unsafe {
-                    api.fmi2SetString(c, vr.as_ptr(), n, v.as_ptr())
-                });
+                let f = || unsafe { api.fmi2SetString(c, &0, n, &c"x".as_ptr()) };
+                self.call("fmi2SetString", inst, &[want(n == 0)], f);
+                return;
+            }
+        };
+        if let (Some(i), OK) = (inst, s) {
+            if md.vars.get(vr as usize).is_some_and(|v| v.is_parameter()) {
+                self.live[i].m.params_changed = true;
             }
         }
     }

@@ -295,8 +295,7 @@ impl Fuzzer3<'_> {
 
     /// The FMI 3.0 functions the FMUs do not provide: always fmi3Error.
     pub(super) fn unsupported(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
+        let (api, (c, inst)) = (self.api, self.target(inst));
         let vr = [0u32, 1];
         let mut x = [0.0f64; 4];
         let p = x.as_mut_ptr();

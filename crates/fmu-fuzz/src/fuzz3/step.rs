@@ -7,8 +7,7 @@ use super::*;
 impl Fuzzer3<'_> {
     /// fmi3DoStep with sane or wild arguments; NULL out-pointers sometimes.
     pub(super) fn do_step(&mut self, inst: Option<usize>, sane: bool) {
-        let api = self.api;
-        let (c, inst) = self.target_or_live(inst, sane);
+        let (api, (c, inst)) = (self.api, self.target_or_live(inst, sane));
         let (mut ev, mut term, mut early, mut last) = (true, true, true, f64::NAN);
         let null_out = !sane && self.core.rng.chance(0.03);
         let p_last: *mut f64 = if null_out { null_mut() } else { &mut last };
@@ -66,8 +65,7 @@ impl Fuzzer3<'_> {
     /// fmi3ActivateModelPartition: sane (the next tick) or wild activation times and clock
     /// references.
     pub(super) fn activate(&mut self, inst: Option<usize>, sane: bool) {
-        let api = self.api;
-        let (c, inst) = self.target_or_live(inst, sane);
+        let (api, (c, inst)) = (self.api, self.target_or_live(inst, sane));
         let clock = self.x.clock_vr.unwrap_or(self.x.time_vr + 1);
         let Some(i) = inst else {
             // SAFETY: NULL is refused.
@@ -126,8 +124,7 @@ impl Fuzzer3<'_> {
 
     /// fmi3SetClock: the input clock (valid), other references, a deactivation, NULL.
     pub(super) fn set_clock(&mut self, inst: Option<usize>, sane: bool) {
-        let api = self.api;
-        let (c, inst) = self.target_or_live(inst, sane);
+        let (api, (c, inst)) = (self.api, self.target_or_live(inst, sane));
         let clock = self.x.clock_vr.unwrap_or(self.x.time_vr + 1);
         let n = if sane { 1 } else { self.core.rng.below(3) };
         let mut vr = vec![clock; n];
@@ -161,8 +158,7 @@ impl Fuzzer3<'_> {
 
     /// fmi3UpdateDiscreteStates: runs the partition when the clock was set.
     pub(super) fn update_discrete_states(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
+        let (api, (c, inst)) = (self.api, self.target(inst));
         let mut flags = [true; 5];
         let mut next = f64::NAN;
         let null_out = self.core.rng.chance(0.03);
@@ -201,8 +197,7 @@ impl Fuzzer3<'_> {
 
     /// fmi3GetIntervalDecimal / fmi3GetShiftDecimal / fmi3GetClock of the input clock.
     pub(super) fn clock_timing(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
+        let (api, (c, inst)) = (self.api, self.target(inst));
         let clock = self.x.clock_vr.unwrap_or(self.x.time_vr + 1);
         let n = self.core.rng.below(3);
         let mut vr = vec![clock; n];

@@ -65,8 +65,7 @@ impl Fuzzer3<'_> {
     }
 
     pub(super) fn get_values(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
+        let (api, (c, inst)) = (self.api, self.target(inst));
         let ty = *self.core.rng.pick(&[
             Ty::Real,
             Ty::Real,
@@ -163,41 +162,19 @@ impl Fuzzer3<'_> {
         let mut uncertain = false;
         let (mut vr, mut vals) = (Vec::new(), Vec::new());
         for _ in 0..n {
-            let (r, x, verdict) = if pool.is_empty() || self.core.rng.chance(0.1) {
-                match self.core.rng.below(4) {
-                    0 => (
-                        self.md.vars.len() as u32 + self.core.rng.below(100) as u32,
-                        1.0,
-                        Some(false),
-                    ),
-                    1 => (
-                        *self
-                            .core
-                            .rng
-                            .pick(&[self.x.time_vr, self.x.clock_vr.unwrap_or(self.x.time_vr)]),
-                        0.0,
-                        None,
-                    ),
-                    _ => {
-                        let v = self.md.vars[self.core.rng.below(self.md.vars.len())].clone();
-                        let x = if v.is_parameter() {
-                            param_value(&mut self.core.rng, &v)
-                        } else {
-                            wild_real(&mut self.core.rng)
-                        };
-                        (v.vr, x, set_verdict(&v, x, matches!(st, Some(St::Step | St::Event))))
-                    }
+            let other = pool.is_empty() || self.core.rng.chance(0.1);
+            let (r, x, verdict) = match other.then(|| self.core.rng.below(4)) {
+                Some(0) => {
+                    (self.md.vars.len() as u32 + self.core.rng.below(100) as u32, 1.0, Some(false))
                 }
-            } else {
-                let v = pool[self.core.rng.below(pool.len())].clone();
-                let x = if params {
-                    param_value(&mut self.core.rng, &v)
-                } else if self.core.rng.chance(0.85) {
-                    self.core.rng.uniform(-1.5, 1.5)
-                } else {
-                    wild_real(&mut self.core.rng)
-                };
-                (v.vr, x, set_verdict(&v, x, matches!(st, Some(St::Step | St::Event))))
+                Some(1) => {
+                    let (t, clock) = (self.x.time_vr, self.x.clock_vr);
+                    (*self.core.rng.pick(&[t, clock.unwrap_or(t)]), 0.0, None)
+                }
+                _ => {
+                    let (v, x) = self.real_value(&pool, params, other);
+                    (v.vr, x, set_verdict(&v, x, matches!(st, Some(St::Step | St::Event))))
+                }
             };
             // `time` is independent and the clock is not a Float64: both refused.
             let verdict = if r == self.x.time_vr || Some(r) == self.x.clock_vr {
@@ -205,11 +182,8 @@ impl Fuzzer3<'_> {
             } else {
                 verdict
             };
-            match verdict {
-                Some(false) => certain_error = true,
-                None => uncertain = true,
-                Some(true) => {}
-            }
+            certain_error |= verdict == Some(false);
+            uncertain |= verdict.is_none();
             vr.push(r);
             vals.push(x);
         }
@@ -241,48 +215,39 @@ impl Fuzzer3<'_> {
     /// fmi3SetInt32 (Integer), fmi3SetInt64 (Enumeration) and fmi3SetBoolean, with values in
     /// and out of range and references of the other families.
     pub(super) fn set_int_bool(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
+        let (api, (c, inst)) = (self.api, self.target(inst));
         let st = inst.map(|i| self.live[i].m.st);
         let state_ok = st.is_some_and(|s| MASK_SET.contains(&s));
         let ty = *self.core.rng.pick(&[Ty::Integer, Ty::Enumeration, Ty::Boolean]);
-        let pool: Vec<Variable> = self.md.vars.iter().filter(|v| v.ty == ty).cloned().collect();
+        let md = self.md;
+        let pool: Vec<&Variable> = md.vars.iter().filter(|v| v.ty == ty).collect();
         let (var, ok) = if pool.is_empty() || self.core.rng.chance(0.1) {
-            match self.core.rng.below(3) {
-                0 => (None, false),
-                _ => {
-                    let v = self.md.vars[self.core.rng.below(self.md.vars.len())].clone();
-                    let same = v.ty == ty;
-                    (Some(v), same)
-                }
-            }
+            let v =
+                (self.core.rng.below(3) > 0).then(|| &md.vars[self.core.rng.below(md.vars.len())]);
+            (v, v.is_some_and(|v| v.ty == ty))
         } else {
-            (Some(pool[self.core.rng.below(pool.len())].clone()), true)
+            (Some(pool[self.core.rng.below(pool.len())]), true)
         };
-        let vr = match &var {
+        let vr = match var {
             Some(v) => v.vr,
-            None => *self.core.rng.pick(&[self.x.time_vr, self.md.vars.len() as u32, u32::MAX]),
+            None => *self.core.rng.pick(&[self.x.time_vr, md.vars.len() as u32, u32::MAX]),
         };
-        let settable = var.as_ref().is_some_and(|v| {
-            v.settable()
-                && !(matches!(st, Some(St::Step | St::Event))
-                    && v.is_parameter()
-                    && v.variability != "tunable")
-        });
+        let fixed = |v: &Variable| v.is_parameter() && v.variability != "tunable";
+        let step = matches!(st, Some(St::Step | St::Event));
+        let settable = var.is_some_and(|v| v.settable() && !(step && fixed(v)));
         let x: i64 = match self.core.rng.below(5) {
-            0 => var.as_ref().and_then(|v| v.start_f64()).unwrap_or(0.0) as i64,
+            0 => var.and_then(|v| v.start_f64()).unwrap_or(0.0) as i64,
             1 => *self.core.rng.pick(&[0, -1, i64::from(i32::MIN), i64::from(i32::MAX), 1000]),
             2 if ty == Ty::Enumeration => {
                 *self.core.rng.pick(&[i64::MAX, i64::MIN, i64::from(i32::MAX) + 1])
             }
             _ => self.core.rng.below(6) as i64,
         };
-        let in_range = match (&var, ty) {
-            (Some(v), Ty::Enumeration) => (1..=v.items as i64).contains(&x),
-            (Some(v), Ty::Integer) => {
-                let lo = v.min.unwrap_or(f64::from(i32::MIN)) as i64;
-                let hi = v.max.unwrap_or(f64::from(i32::MAX)) as i64;
-                (lo..=hi).contains(&x)
+        let in_range = match var {
+            Some(v) if ty == Ty::Enumeration => (1..=v.items as i64).contains(&x),
+            Some(v) if ty == Ty::Integer => {
+                let (lo, hi) = (v.min.unwrap_or(f64::from(i32::MIN)), v.max);
+                (lo as i64..=hi.unwrap_or(f64::from(i32::MAX)) as i64).contains(&x)
             }
             _ => true,
         };
@@ -301,7 +266,7 @@ impl Fuzzer3<'_> {
         );
         let s = self.call(name, inst, &[want], f);
         if let (Some(i), OK, false) = (inst, s, empty) {
-            if var.as_ref().is_some_and(|v| v.is_parameter()) {
+            if var.is_some_and(|v| v.is_parameter()) {
                 self.live[i].m.params_changed = true;
             }
         }
@@ -310,8 +275,7 @@ impl Fuzzer3<'_> {
     /// A typed get/set of a type the FMUs have no variables of: nValueReferences = 0 is
     /// accepted where the call's state allows it, any reference is unknown.
     pub(super) fn no_such_type(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
+        let (api, (c, inst)) = (self.api, self.target(inst));
         let n = *self.core.rng.pick(&[0usize, 0, 1, 2]);
         let vr = [*self.core.rng.pick(&[0u32, 1, self.x.time_vr, u32::MAX]), 0];
         let p_vr = if n > 0 && self.core.rng.chance(0.1) { null() } else { vr.as_ptr() };
