@@ -271,41 +271,29 @@ impl Fuzzer3<'_> {
             _ => c"\x01\x7f not a path %s %n".as_ptr(),
         };
         let logging = self.core.rng.chance(0.15);
-        let (iface, call_name): (Option<Iface>, &'static str) = match kind {
-            0..=6 => (Some(Iface::Cs), "fmi3InstantiateCoSimulation"),
-            7..=12 => (Some(Iface::CsEvent), "fmi3InstantiateCoSimulation"),
-            13..=18 => (Some(Iface::Se), "fmi3InstantiateScheduledExecution"),
-            _ => (None, "fmi3InstantiateModelExchange"),
+        let iface = match kind {
+            0..=6 => Some(Iface::Cs),
+            7..=12 => Some(Iface::CsEvent),
+            13..=18 => Some(Iface::Se),
+            _ => None,
         };
-        let visible = self.core.rng.chance(0.5);
-        let early = self.core.rng.chance(0.5);
-        // SAFETY: every pointer is NULL or valid for the call; `required` holds 2 ≥
-        // n_required entries; the logger's environment is `sink`, kept while the instance
-        // lives.
-        let c = unsafe {
-            match iface {
-                Some(Iface::Cs) | Some(Iface::CsEvent) => api.fmi3InstantiateCoSimulation(
-                    p_name,
-                    p_token,
-                    res,
-                    visible,
-                    logging,
-                    iface == Some(Iface::CsEvent),
-                    early,
-                    required.as_ptr(),
-                    n_required,
-                    env,
-                    logger,
-                    None,
-                ),
-                Some(Iface::Se) => api.fmi3InstantiateScheduledExecution(
-                    p_name, p_token, res, visible, logging, env, logger, None, None, None,
-                ),
-                None => api.fmi3InstantiateModelExchange(
-                    p_name, p_token, res, visible, logging, env, logger,
-                ),
-            }
+        let (visible, early) = (self.core.rng.chance(0.5), self.core.rng.chance(0.5));
+        let event = iface == Some(Iface::CsEvent);
+        let k = match iface {
+            Some(Iface::Se) => 1,
+            None => 2,
+            _ => 0,
         };
+        // Every pointer is NULL or valid for the call; `required` holds 2 ≥ n_required entries;
+        // the logger's environment is `sink`, kept while the instance lives.
+        let (call_name, f) = nth_call!(k, api;
+            fmi3InstantiateCoSimulation(p_name, p_token, res, visible, logging, event, early,
+                required.as_ptr(), n_required, env, logger, None),
+            fmi3InstantiateScheduledExecution(p_name, p_token, res, visible, logging, env, logger,
+                None, None, None),
+            fmi3InstantiateModelExchange(p_name, p_token, res, visible, logging, env, logger),
+        );
+        let c = f();
         let made = !c.is_null();
         self.core.count(call_name, if made { "instance" } else { "NULL" });
         let logs = sink.take();

@@ -440,6 +440,36 @@ impl<'a, V: Version> Fuzz<'a, V> {
         (c, inst, pool, n)
     }
 
+    /// Up to four value references for a get/set: mostly from `pool`, sometimes unknown, of any
+    /// variable (of the call's type if `same` its type), or, for draws 2.. of `0..arms`, what
+    /// `extra` gives (a reference and whether it is of the call's type).
+    pub(crate) fn value_refs(
+        &mut self,
+        arms: usize,
+        pool: &[u32],
+        same: impl Fn(Ty) -> bool,
+        extra: impl Fn(&Self, usize) -> Option<(u32, bool)>,
+    ) -> (Vec<u32>, bool) {
+        let (n, nv) = (self.core.rng.below(5), self.md.vars.len() as u32);
+        let (mut out, mut all_ok) = (Vec::new(), true);
+        for _ in 0..n {
+            let k = self.core.rng.below(arms);
+            let (r, ok) = match (k, (k >= 2).then(|| extra(self, k)).flatten()) {
+                (0, _) => (*self.core.rng.pick(&[nv, nv + 7, u32::MAX, u32::MAX / 2]), false),
+                (1, _) => {
+                    let v = &self.md.vars[self.core.rng.below(self.md.vars.len())];
+                    (v.vr, same(v.ty))
+                }
+                (_, Some(e)) => e,
+                _ if !pool.is_empty() => (pool[self.core.rng.below(pool.len())], true),
+                _ => continue,
+            };
+            out.push(r);
+            all_ok &= ok;
+        }
+        (out, all_ok)
+    }
+
     /// A float to set: to a variable of `pool` (a parameter's value, else mostly moderate) or,
     /// `other`, to any variable (a parameter's value or a wild real).
     pub(crate) fn real_value(

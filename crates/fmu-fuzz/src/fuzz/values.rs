@@ -6,60 +6,22 @@ use crate::shared::{null_if, set_verdict};
 use std::ptr::null;
 
 impl Fuzzer<'_> {
-    /// Value references for a get/set: mostly of `ty`, sometimes of another type or unknown.
-    /// Returns the list and whether every entry is of `ty`.
-    pub(super) fn vrs(&mut self, ty: Ty, pool: &[u32]) -> (Vec<u32>, bool) {
-        let n = self.core.rng.below(5);
-        let mut out = Vec::new();
-        let mut all_ok = true;
-        for _ in 0..n {
-            match self.core.rng.below(20) {
-                0 => {
-                    out.push(*self.core.rng.pick(&[
-                        self.md.vars.len() as u32,
-                        self.md.vars.len() as u32 + 7,
-                        u32::MAX,
-                        u32::MAX / 2,
-                    ]));
-                    all_ok = false;
-                }
-                1 => {
-                    let v = &self.md.vars[self.core.rng.below(self.md.vars.len())];
-                    let same = v.ty == ty || (ty == Ty::Integer && v.ty == Ty::Enumeration);
-                    all_ok &= same;
-                    out.push(v.vr);
-                }
-                _ if !pool.is_empty() => out.push(pool[self.core.rng.below(pool.len())]),
-                _ => {}
-            }
-        }
-        (out, all_ok)
-    }
-
     pub(super) fn get_values(&mut self, inst: Option<usize>) {
         let (api, (c, inst)) = (self.api, self.target(inst));
         let ty = *self.core.rng.pick(&[Ty::Real, Ty::Real, Ty::Real, Ty::Integer, Ty::Boolean]);
         let string = self.core.rng.chance(0.05);
         let pool: Vec<u32> = self.md.of_type(ty).iter().map(|v| v.vr).collect();
-        let (vr, types_ok) = if string { (vec![0], false) } else { self.vrs(ty, &pool) };
+        // Integer calls take Enumeration references too.
+        let same = |t| t == ty || (ty == Ty::Integer && t == Ty::Enumeration);
+        let (vr, types_ok) =
+            if string { (vec![0], false) } else { self.value_refs(20, &pool, same, |_, _| None) };
         let null_values = !vr.is_empty() && self.core.rng.chance(0.04);
         let null_vr = !vr.is_empty() && self.core.rng.chance(0.04);
-        let (allowed, st): (Vec<fmi2Status>, Option<St>) = match inst {
-            None => (vec![ERROR], None),
-            Some(i) => {
-                let m = &self.live[i].m;
-                let state_ok =
-                    matches!(m.st, St::Init | St::StepComplete | St::Terminated | St::Error);
-                let a = if !state_ok || null_values || null_vr || !types_ok {
-                    vec![ERROR]
-                } else if m.st == St::Init && m.params_changed {
-                    vec![OK, ERROR]
-                } else {
-                    vec![OK]
-                };
-                (a, Some(m.st))
-            }
-        };
+        let st = inst.map(|i| self.live[i].m.st);
+        let state_ok = matches!(st, Some(St::Init | St::StepComplete | St::Terminated | St::Error));
+        let params_changed = inst.is_some_and(|i| self.live[i].m.params_changed);
+        let valid = state_ok && !null_values && !null_vr && types_ok;
+        let allowed = outcome(valid, !(st == Some(St::Init) && params_changed));
         let n = vr.len();
         let pvr = if null_vr { std::ptr::null() } else { vr.as_ptr() };
         let mut reals = vec![0.0f64; n];
@@ -80,7 +42,7 @@ impl Fuzzer<'_> {
             fmi2GetBoolean(c, pvr, n, pb),
             fmi2GetInteger(c, pvr, n, pi),
         );
-        let s = self.call(name, inst, &allowed, f);
+        let s = self.call(name, inst, allowed, f);
         let tainted = inst.is_some_and(|i| self.live[i].m.tainted);
         if s == OK && name == "fmi2GetReal" && tainted && reals.iter().any(|x| !x.is_finite()) {
             self.tainted_nonfinite(inst);

@@ -218,19 +218,13 @@ impl Fuzzer3<'_> {
                 let uncertain = m.as_ref().is_some_and(|m| m.st == St::Init && m.params_changed);
                 let allowed = outcome(state_ok && !bad && !null_arr, !uncertain);
                 let p_out = if null_arr { null_mut() } else { out.as_mut_ptr() };
-                let (name, s) = if shift {
-                    // SAFETY: arrays of n or NULL.
-                    let s = self.call("fmi3GetShiftDecimal", inst, allowed, || unsafe {
-                        api.fmi3GetShiftDecimal(c, vr.as_ptr(), n, p_out)
-                    });
-                    ("fmi3GetShiftDecimal", s)
-                } else {
-                    // SAFETY: arrays of n or NULL.
-                    let s = self.call("fmi3GetIntervalDecimal", inst, allowed, || unsafe {
-                        api.fmi3GetIntervalDecimal(c, vr.as_ptr(), n, p_out, q.as_mut_ptr())
-                    });
-                    ("fmi3GetIntervalDecimal", s)
-                };
+                let (pv, pq) = (vr.as_ptr(), q.as_mut_ptr());
+                // Arrays of n or NULL.
+                let (name, f) = nth_call!(which, api;
+                    fmi3GetIntervalDecimal(c, pv, n, p_out, pq),
+                    fmi3GetShiftDecimal(c, pv, n, p_out),
+                );
+                let s = self.call(name, inst, allowed, f);
                 let tainted = m.as_ref().is_some_and(|m| m.tainted);
                 if s == OK && !tainted {
                     let want = if shift { 0.0 } else { m.map_or(f64::NAN, |m| m.x.sample) };

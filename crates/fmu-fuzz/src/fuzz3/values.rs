@@ -18,39 +18,6 @@ fn family(ty: Ty) -> &'static str {
 }
 
 impl Fuzzer3<'_> {
-    /// Value references for a get/set of family `ty`: mostly from `pool`, sometimes unknown,
-    /// of another family, `time` or the clock. Returns them and whether all are of `ty`.
-    fn vrs3(&mut self, ty: Ty, pool: &[u32], time_ok: bool) -> (Vec<u32>, bool) {
-        let n = self.core.rng.below(5);
-        let mut out = Vec::new();
-        let mut all_ok = true;
-        for _ in 0..n {
-            match self.core.rng.below(24) {
-                0 => {
-                    let n = self.md.vars.len() as u32;
-                    out.push(*self.core.rng.pick(&[n, n + 7, u32::MAX, u32::MAX / 2]));
-                    all_ok = false;
-                }
-                1 => {
-                    let v = &self.md.vars[self.core.rng.below(self.md.vars.len())];
-                    all_ok &= family(v.ty) == family(ty);
-                    out.push(v.vr);
-                }
-                2 => {
-                    out.push(self.x.time_vr);
-                    all_ok &= time_ok;
-                }
-                3 => {
-                    out.push(self.x.clock_vr.unwrap_or(self.x.time_vr + 1));
-                    all_ok = false;
-                }
-                _ if !pool.is_empty() => out.push(pool[self.core.rng.below(pool.len())]),
-                _ => {}
-            }
-        }
-        (out, all_ok)
-    }
-
     /// nValues for `n` value references: `n`, or (4 %) one more or one less.
     fn n_values(&mut self, n: usize) -> usize {
         if self.core.rng.chance(0.04) {
@@ -66,30 +33,23 @@ impl Fuzzer3<'_> {
 
     pub(super) fn get_values(&mut self, inst: Option<usize>) {
         let (api, (c, inst)) = (self.api, self.target(inst));
-        let ty = *self.core.rng.pick(&[
-            Ty::Real,
-            Ty::Real,
-            Ty::Real,
-            Ty::Integer,
-            Ty::Enumeration,
-            Ty::Boolean,
-        ]);
+        let (r, e) = (Ty::Real, Ty::Enumeration);
+        let ty = *self.core.rng.pick(&[r, r, r, Ty::Integer, e, Ty::Boolean]);
         let pool: Vec<u32> = self.md.vars.iter().filter(|v| v.ty == ty).map(|v| v.vr).collect();
-        let (vr, types_ok) = self.vrs3(ty, &pool, ty == Ty::Real);
+        // Sometimes `time` (a Float64) or the clock (of no typed family).
+        let (t, clock) = (self.x.time_vr, self.x.clock_vr.unwrap_or(self.x.time_vr + 1));
+        let extra = |_: &Self, k| [(t, ty == Ty::Real), (clock, false)].get(k - 2).copied();
+        let same = |t| family(t) == family(ty);
+        let (vr, types_ok) = self.value_refs(24, &pool, same, extra);
         let n = vr.len();
         let nv = self.n_values(n);
         let null_values = n > 0 && self.core.rng.chance(0.04);
         let null_vr = n > 0 && self.core.rng.chance(0.04);
         let m = inst.map(|i| self.live[i].m.clone());
-        let allowed: &[fmi3Status] = match &m {
-            None => &[ERROR],
-            Some(m) if !MASK_GET.contains(&m.st) || null_values || null_vr => &[ERROR],
-            Some(_) if nv != n || !types_ok => &[ERROR],
-            Some(m) if m.st == St::Init && (m.params_changed || m.start.abs() > 1e9) => {
-                &[OK, ERROR]
-            }
-            Some(_) => &[OK],
-        };
+        let state_ok = m.as_ref().is_some_and(|m| MASK_GET.contains(&m.st));
+        let valid = state_ok && !null_values && !null_vr && nv == n && types_ok;
+        let init = |m: &Snap| m.st == St::Init && (m.params_changed || m.start.abs() > 1e9);
+        let allowed = outcome(valid, !m.as_ref().is_some_and(init));
         let pvr = if null_vr { null() } else { vr.as_ptr() };
         let cap = n.max(nv) + 1;
         let (mut reals, mut ints) = (vec![f64::NAN; cap], vec![i64::MIN; cap]);
