@@ -217,22 +217,18 @@ pub fn callbacks(sink: &LogSink) -> fmi2CallbackFunctions {
         fmi2String,
     );
     let fixed: Fixed = logger;
+    type Variadic = unsafe extern "C" fn(
+        fmi2ComponentEnvironment,
+        fmi2String,
+        fmi2Status,
+        fmi2String,
+        fmi2String,
+        ...
+    );
     // SAFETY: see `logger`: same fixed parameters, no variadic arguments are ever read.
-    let variadic: fmi2CallbackLogger = Some(unsafe {
-        std::mem::transmute::<
-            Fixed,
-            unsafe extern "C" fn(
-                fmi2ComponentEnvironment,
-                fmi2String,
-                fmi2Status,
-                fmi2String,
-                fmi2String,
-                ...
-            ),
-        >(fixed)
-    });
+    let variadic: Variadic = unsafe { std::mem::transmute::<Fixed, Variadic>(fixed) };
     fmi2CallbackFunctions {
-        logger: variadic,
+        logger: Some(variadic),
         allocateMemory: Some(allocate_memory),
         freeMemory: Some(free_memory),
         stepFinished: None,

@@ -6,10 +6,11 @@ use crate::ffi::{callbacks, status_name, Api, LogSink, ERROR, OK};
 use crate::md::{ModelDescription, Ty, Variable};
 use crate::mirror::{experiment_valid, Drive, Fuzz, Live};
 pub use crate::shared::Report;
-use crate::shared::{outcome, Version, WrongVersion, MAX_LIVE, V2};
+use crate::shared::{outcome, Core, Version, WrongVersion, MAX_LIVE, V2};
 use crate::states::{state_names, FreeArm, FreeArm::*};
 use crate::Rng;
 use fmi_sys::fmi2::*;
+use fmu_support::status::Status;
 use std::ffi::CString;
 use std::os::raw::c_char;
 use std::ptr::null_mut;
@@ -48,11 +49,7 @@ impl Version for V2 {
     const WRONG_VERSION: WrongVersion = WrongVersion::Pick;
     const FREE_INSTANCE: &'static str = "fmi2FreeInstance";
     /// Counted, not in the histogram.
-    fn count_free(
-        core: &mut crate::shared::Core<V2>,
-        _: &str,
-        _: Option<fmu_support::status::Status>,
-    ) {
+    fn count_free(core: &mut Core<V2>, _: &str, _: Option<Status>) {
         core.report.calls += 1;
     }
     fn status_name(s: fmi2Status) -> &'static str {
@@ -235,10 +232,7 @@ impl Fuzzer<'_> {
         let visible = self.core.rng.below(3) as fmi2Boolean;
         // SAFETY: every pointer is NULL or valid for the call.
         let c = unsafe { api.fmi2Instantiate(p_name, ty, p_guid, res, p_cb, visible, logging) };
-        self.core.report.calls += 1;
-        let status = if c.is_null() { "NULL" } else { "instance" };
-        *self.core.report.statuses.entry(("fmi2Instantiate".into(), status.into())).or_insert(0) +=
-            1;
+        self.core.count("fmi2Instantiate", if c.is_null() { "NULL" } else { "instance" });
         let logs = sink.take();
         if variant == 0 {
             if c.is_null() {

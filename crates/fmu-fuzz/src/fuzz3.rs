@@ -7,9 +7,10 @@ use crate::ffi3::{logger3_for, status_name3, Api3, ERROR3 as ERROR, FATAL3 as FA
 use crate::fuzz::{wild_real, Report};
 use crate::md::{ModelDescription, Ty, Variable};
 use crate::mirror::{experiment_valid, Drive, Fuzz, Live};
-use crate::shared::{outcome, Instance, Version, WrongVersion, MAX_LIVE, V3};
+use crate::shared::{outcome, Core, Instance, Version, WrongVersion, MAX_LIVE, V3};
 use crate::states::{state_names, FreeArm, FreeArm::*, Hooks};
 use fmi_sys::fmi3::*;
+use fmu_support::status::Status;
 use std::ffi::CString;
 use std::os::raw::c_char;
 use std::ptr::{null, null_mut};
@@ -105,11 +106,7 @@ impl Version for V3 {
     const VALID_BLOBS: usize = 3;
     const WRONG_VERSION: WrongVersion = WrongVersion::Flip;
     const FREE_INSTANCE: &'static str = "fmi3FreeInstance";
-    fn count_free(
-        core: &mut crate::shared::Core<V3>,
-        name: &str,
-        status: Option<fmu_support::status::Status>,
-    ) {
+    fn count_free(core: &mut Core<V3>, name: &str, status: Option<Status>) {
         core.count(name, status.map_or("void", status_name3));
     }
     fn status_name(s: fmi3Status) -> &'static str {

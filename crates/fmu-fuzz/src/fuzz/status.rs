@@ -12,25 +12,22 @@ impl Fuzzer<'_> {
         let null = self.core.rng.chance(0.05);
         match self.core.rng.below(5) {
             0 => {
+                let last_time = fmi2StatusKind_fmi2LastSuccessfulTime;
                 let kind = if self.core.rng.chance(0.8) {
-                    fmi2StatusKind_fmi2LastSuccessfulTime
+                    last_time
                 } else {
                     *self.core.rng.pick(&[0, 1, 3, 99])
                 };
                 let mut v = f64::NAN;
                 let pv: *mut f64 = if null { null_mut() } else { &mut v };
-                let good = inst.is_some()
-                    && state_ok
-                    && !null
-                    && kind == fmi2StatusKind_fmi2LastSuccessfulTime;
+                let want = if inst.is_some() && state_ok && !null && kind == last_time {
+                    OK
+                } else {
+                    ERROR
+                };
                 // SAFETY: pv NULL or valid.
-                let s = self.call(
-                    "fmi2GetRealStatus",
-                    inst,
-                    &[if good { OK } else { ERROR }],
-                    || unsafe { api.fmi2GetRealStatus(c, kind, pv) },
-                );
-                if let (Some(i), OK) = (inst, s) {
+                let f = || unsafe { api.fmi2GetRealStatus(c, kind, pv) };
+                if let (Some(i), OK) = (inst, self.call("fmi2GetRealStatus", inst, &[want], f)) {
                     let last = self.live[i].m.last;
                     if v.to_bits() != last.to_bits() && !self.live[i].m.tainted {
                         self.core.fail(format!("fmi2LastSuccessfulTime = {v}, expected {last}"));
@@ -38,23 +35,22 @@ impl Fuzzer<'_> {
                 }
             }
             1 => {
+                let terminated = fmi2StatusKind_fmi2Terminated;
                 let kind = if self.core.rng.chance(0.8) {
-                    fmi2StatusKind_fmi2Terminated
+                    terminated
                 } else {
                     *self.core.rng.pick(&[0, 1, 2, 77])
                 };
                 let mut v: fmi2Boolean = 7;
                 let pv: *mut fmi2Boolean = if null { null_mut() } else { &mut v };
-                let good =
-                    inst.is_some() && state_ok && !null && kind == fmi2StatusKind_fmi2Terminated;
+                let want = if inst.is_some() && state_ok && !null && kind == terminated {
+                    OK
+                } else {
+                    ERROR
+                };
                 // SAFETY: pv NULL or valid.
-                let s = self.call(
-                    "fmi2GetBooleanStatus",
-                    inst,
-                    &[if good { OK } else { ERROR }],
-                    || unsafe { api.fmi2GetBooleanStatus(c, kind, pv) },
-                );
-                if s == OK && v != 0 && v != 1 {
+                let f = || unsafe { api.fmi2GetBooleanStatus(c, kind, pv) };
+                if self.call("fmi2GetBooleanStatus", inst, &[want], f) == OK && v != 0 && v != 1 {
                     self.core.fail(format!("fmi2GetBooleanStatus(fmi2Terminated) wrote {v}"));
                 }
             }

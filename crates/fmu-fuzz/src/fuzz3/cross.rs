@@ -24,6 +24,11 @@ impl Fuzzer3<'_> {
         }
     }
 
+    /// What the FMI 2.0 instance logged since this was last asked (its log is emptied).
+    fn logs2(&self) -> Vec<crate::ffi::LogEntry> {
+        self.x.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default()
+    }
+
     /// The FMI 2.0 instance of this library, made and initialised on first use.
     fn fmi2_instance(&mut self) -> Option<fmi2Component> {
         if let Some(l) = &self.x.live2 {
@@ -115,11 +120,9 @@ impl Fuzzer3<'_> {
             fmi3GetIntervalDecimal(c, clock.as_ptr(), 1, x.as_mut_ptr(), q.as_mut_ptr()),
             fmi3SetDebugLogging(c, true, 0, null()),
         );
-        if let Some(l) = &self.x.live2 {
-            l.sink.clear();
-        }
+        self.logs2();
         let s = f();
-        let logs = self.x.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
+        let logs = self.logs2();
         self.core.count(name, status_name3(s));
         let named = logs.iter().any(|e| e.status == ERROR && e.message.contains("fmi2Instantiate"));
         if s != ERROR || !named {
@@ -169,13 +172,11 @@ impl Fuzzer3<'_> {
             0 | 1 => self.fmi3_call_on_fmi2(c2),
             2 => {
                 // fmi3FreeInstance leaves an FMI 2.0 instance alone (and says so).
-                if let Some(l) = &self.x.live2 {
-                    l.sink.clear();
-                }
+                self.logs2();
                 // SAFETY: an FMI 2.0 instance, refused by fmi3FreeInstance.
                 unsafe { self.api.fmi3FreeInstance(c2 as fmi3Instance) };
                 self.core.count("fmi3FreeInstance", "void");
-                let logs = self.x.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
+                let logs = self.logs2();
                 let vr = [0u32];
                 let mut x = [0.0f64];
                 // SAFETY: the FMI 2.0 instance, still live when fmi3FreeInstance refused it.
@@ -222,12 +223,11 @@ impl Fuzzer3<'_> {
     /// Save, serialize and keep a state of the FMI 2.0 instance (after a step, sometimes).
     fn fmi2_state_blob(&mut self, c2: fmi2Component) {
         let api = self.x.api2;
-        let take = |f: &Self| f.x.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
         if self.core.rng.chance(0.5) {
             let t = self.x.live2.as_ref().and_then(|l| l.time).unwrap_or(0.0);
             // SAFETY: live FMI 2.0 instance in StepComplete at time t.
             let s = unsafe { api.fmi2DoStep(c2, t, 0.001, 1) };
-            self.call2("fmi2DoStep", OK2, s, &take(self));
+            self.call2("fmi2DoStep", OK2, s, &self.logs2());
             if let (Some(l), OK2) = (&mut self.x.live2, s) {
                 l.time = Some(t + 0.001);
             }
@@ -236,17 +236,17 @@ impl Fuzzer3<'_> {
         let mut n = 0usize;
         // SAFETY: live FMI 2.0 instance; valid out-pointers.
         let s = unsafe { api.fmi2GetFMUstate(c2, &mut h) };
-        self.call2("fmi2GetFMUstate", OK2, s, &take(self));
+        self.call2("fmi2GetFMUstate", OK2, s, &self.logs2());
         if s != OK2 {
             return;
         }
         // SAFETY: its own handle, valid out-pointer.
         let s = unsafe { api.fmi2SerializedFMUstateSize(c2, h, &mut n) };
-        self.call2("fmi2SerializedFMUstateSize", OK2, s, &take(self));
+        self.call2("fmi2SerializedFMUstateSize", OK2, s, &self.logs2());
         let mut buf = vec![0u8; n];
         // SAFETY: buffer of n bytes.
         let s = unsafe { api.fmi2SerializeFMUstate(c2, h, buf.as_mut_ptr().cast(), n) };
-        self.call2("fmi2SerializeFMUstate", OK2, s, &take(self));
+        self.call2("fmi2SerializeFMUstate", OK2, s, &self.logs2());
         if let Some(l) = &mut self.x.live2 {
             if l.states.len() >= 2 {
                 let mut old = l.states.remove(0);
@@ -266,9 +266,7 @@ impl Fuzzer3<'_> {
         let api = self.x.api2;
         let pick: Vec<usize> =
             (0..self.blobs.len()).filter(|k| self.blobs[*k].1.is_some()).collect();
-        if let Some(l) = &self.x.live2 {
-            l.sink.clear();
-        }
+        self.logs2();
         if pick.is_empty() || self.core.rng.chance(0.3) {
             let Some(h) = self.live.iter().find_map(|l| l.states.first().map(|s| s.0)) else {
                 return;
@@ -276,7 +274,7 @@ impl Fuzzer3<'_> {
             // SAFETY: an FMI 3.0 state handle: looked up in the FMI 2.0 instance's list and
             // refused, never read.
             let s = unsafe { api.fmi2SetFMUstate(c2, h) };
-            let logs = self.x.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
+            let logs = self.logs2();
             self.call2("fmi2SetFMUstate", ERROR2, s, &logs);
             return;
         }
@@ -284,7 +282,7 @@ impl Fuzzer3<'_> {
         let mut h: fmi2FMUstate = null_mut();
         // SAFETY: bytes of the given length, valid out-pointer.
         let s = unsafe { api.fmi2DeSerializeFMUstate(c2, b.as_ptr().cast(), b.len(), &mut h) };
-        let logs = self.x.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
+        let logs = self.logs2();
         self.call2("fmi2DeSerializeFMUstate", ERROR2, s, &logs);
         if s == OK2 {
             if let Some(l) = &mut self.x.live2 {
