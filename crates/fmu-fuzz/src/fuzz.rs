@@ -189,9 +189,6 @@ impl Fuzzer<'_> {
         self.core.next_name += 1;
         let name = CString::new(format!("fuzz{}", self.core.next_name)).unwrap_or_default();
         let guid = CString::new(self.md.guid.clone()).unwrap_or_default();
-        let bad_guid = c"{00000000-0000-0000-0000-000000000000}";
-        let empty = c"";
-        let junk_res = c"\x01\x7f not a URI %s %n";
         let full = self.live.len() >= MAX_LIVE;
         let variant = if full {
             1 + self.core.rng.below(8)
@@ -208,10 +205,10 @@ impl Fuzzer<'_> {
         match variant {
             0 => expect_log = false,
             1 => p_name = std::ptr::null(),
-            2 => p_name = empty.as_ptr(),
+            2 => p_name = c"".as_ptr(),
             3 => ty = *self.core.rng.pick(&[fmi2Type_fmi2ModelExchange, 2, 255]),
             4 => p_guid = std::ptr::null(),
-            5 => p_guid = bad_guid.as_ptr(),
+            5 => p_guid = c"{00000000-0000-0000-0000-000000000000}".as_ptr(),
             6 => {
                 p_cb = std::ptr::null();
                 expect_log = false;
@@ -221,12 +218,12 @@ impl Fuzzer<'_> {
                 p_cb = &cb;
                 expect_log = false;
             }
-            _ => p_guid = empty.as_ptr(),
+            _ => p_guid = c"".as_ptr(),
         }
         let res: *const c_char = match self.core.rng.below(3) {
             0 => std::ptr::null(),
             1 => c"file:///tmp/resources/".as_ptr(),
-            _ => junk_res.as_ptr(),
+            _ => c"\x01\x7f not a URI %s %n".as_ptr(),
         };
         let logging = self.core.rng.chance(0.15) as fmi2Boolean;
         let visible = self.core.rng.below(3) as fmi2Boolean;
@@ -318,41 +315,23 @@ impl Fuzzer<'_> {
     }
 
     fn setup_experiment_with(&mut self, i: usize, wild: bool) {
-        let api = self.api;
-        let c = self.live[i].c;
+        let (api, c) = (self.api, self.live[i].c);
         let (tol_def, tol, start, stop_def, stop) = if wild {
             let (start, stop) = self.wild_times();
-            (
-                self.core.rng.chance(0.5),
-                wild_real(&mut self.core.rng),
-                start,
-                self.core.rng.chance(0.5),
-                stop,
-            )
+            let rng = &mut self.core.rng;
+            (rng.chance(0.5), wild_real(rng), start, rng.chance(0.5), stop)
         } else {
             let start = self.sane_start();
-            (
-                self.core.rng.chance(0.5),
-                1e-6,
-                start,
-                self.core.rng.chance(0.3),
-                start + self.core.rng.uniform(0.01, 2.0),
-            )
+            let rng = &mut self.core.rng;
+            (rng.chance(0.5), 1e-6, start, rng.chance(0.3), start + rng.uniform(0.01, 2.0))
         };
         let valid = self.live[i].m.st == St::Instantiated
             && experiment_valid(start, stop_def.then_some(stop), tol_def.then_some(tol));
         let want = if valid { OK } else { ERROR };
+        let (td, sd) = (tol_def as fmi2Boolean, stop_def as fmi2Boolean);
         // SAFETY: live instance.
-        let s = self.call("fmi2SetupExperiment", Some(i), &[want], || unsafe {
-            api.fmi2SetupExperiment(
-                c,
-                tol_def as fmi2Boolean,
-                tol,
-                start,
-                stop_def as fmi2Boolean,
-                stop,
-            )
-        });
+        let f = || unsafe { api.fmi2SetupExperiment(c, td, tol, start, sd, stop) };
+        let s = self.call("fmi2SetupExperiment", Some(i), &[want], f);
         if s == OK {
             self.live[i].m.experiment(start, stop_def.then_some(stop));
         }

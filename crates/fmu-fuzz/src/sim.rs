@@ -39,18 +39,10 @@ impl Instance {
         let cb = callbacks(&sink);
         let name = CString::new(name).map_err(|e| e.to_string())?;
         let guid = CString::new(fmu.md.guid.clone()).map_err(|e| e.to_string())?;
+        let (cs, res) = (fmi2Type_fmi2CoSimulation, c"file:///tmp".as_ptr());
         // SAFETY: valid strings and callbacks; the sink outlives the instance (freed in Drop).
-        let c = unsafe {
-            fmu.api.fmi2Instantiate(
-                name.as_ptr(),
-                fmi2Type_fmi2CoSimulation,
-                guid.as_ptr(),
-                c"file:///tmp".as_ptr(),
-                &cb,
-                0,
-                0,
-            )
-        };
+        let c =
+            unsafe { fmu.api.fmi2Instantiate(name.as_ptr(), cs, guid.as_ptr(), res, &cb, 0, 0) };
         if c.is_null() {
             return Err(format!(
                 "{}: fmi2Instantiate returned NULL: {:?}",

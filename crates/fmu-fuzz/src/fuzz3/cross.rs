@@ -38,18 +38,9 @@ impl Fuzzer3<'_> {
         let sink = LogSink::new(16);
         let cb = callbacks(&sink);
         let guid = CString::new(self.x.md2.guid.clone()).unwrap_or_default();
+        let (name, cs) = (c"fmi2_beside".as_ptr(), fmi2Type_fmi2CoSimulation);
         // SAFETY: valid strings and callbacks; `sink` is kept with the instance.
-        let c = unsafe {
-            api.fmi2Instantiate(
-                c"fmi2_beside".as_ptr(),
-                fmi2Type_fmi2CoSimulation,
-                guid.as_ptr(),
-                null(),
-                &cb,
-                0,
-                0,
-            )
-        };
+        let c = unsafe { api.fmi2Instantiate(name, cs, guid.as_ptr(), null(), &cb, 0, 0) };
         self.core.count("fmi2Instantiate", if c.is_null() { "NULL" } else { "instance" });
         if c.is_null() {
             self.core.fail(format!(
@@ -66,11 +57,9 @@ impl Fuzzer3<'_> {
                 api.fmi2ExitInitializationMode(c),
             ]
         };
-        for (name, s) in
-            ["fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode"]
-                .into_iter()
-                .zip(s)
-        {
+        let names =
+            ["fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode"];
+        for (name, s) in names.into_iter().zip(s) {
             self.call2(name, OK2, s, &sink.take());
         }
         self.x.live2 = Some(Live2 { c, sink, time: Some(0.0), states: Vec::new() });
