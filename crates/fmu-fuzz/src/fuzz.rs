@@ -1,31 +1,16 @@
-//! Call-sequence fuzzing through the C ABI.
-//!
-//! A seeded generator drives up to three live instances of one FMU with random `fmi2*`
-//! calls: legal and illegal sequences, NULL pointers, unknown and wrongly typed value
-//! references, NaN/±Inf/huge/denormal values, zero/negative/NaN/huge steps, wrong
-//! communication points, steps past the stop time, and FMU states that are saved,
-//! restored, serialized, truncated, bit-flipped, re-sealed with another version or GUID
-//! or a corrupt payload, deserialized into new or reused handles, freed, and freed again
-//! through a handle the FMU has set to NULL (the double free the standard allows).
-//!
-//! Next to the FMU runs a mirror of the FMI 2.0 Co-Simulation state machine (state, time,
-//! stop time, which parameters changed, whether inputs are moderate). Every call's status
-//! must be in the set the mirror allows; where the outcome is certain (a call in a state
-//! where the standard forbids it, a bad argument, a legal call with valid arguments) that
-//! set is one status. Further checks on every call: no fmi2Fatal (the glue only returns
-//! it for a caught panic), every fmi2Error comes with a logged message while error
-//! logging is on, every logged message is a safe printf format (`%` escaped), values
-//! read after a successful step are finite, fmi2LastSuccessfulTime equals the mirror's,
-//! fmi2FreeFMUstate sets the handle to NULL.
+//! Call-sequence fuzzing of the FMI 2.0 functions through the C ABI: random legal and illegal
+//! calls and arguments on up to three live instances, each status checked against a mirror of
+//! the Co-Simulation state machine (what it tries and checks: docs/reliability.md, section 1).
 
 use crate::ffi::{callbacks, status_name, Api, LogSink, ERROR, OK};
 use crate::md::{ModelDescription, Ty, Variable};
 use crate::mirror::{experiment_valid, Drive, Fuzz, Live};
 pub use crate::shared::Report;
-use crate::shared::{outcome, Version, WrongVersion, MAX_LIVE, V2};
+use crate::shared::{outcome, Core, Version, WrongVersion, MAX_LIVE, V2};
 use crate::states::{state_names, FreeArm, FreeArm::*};
 use crate::Rng;
 use fmi_sys::fmi2::*;
+use fmu_support::status::Status;
 use std::ffi::CString;
 use std::os::raw::c_char;
 use std::ptr::null_mut;
@@ -64,11 +49,7 @@ impl Version for V2 {
     const WRONG_VERSION: WrongVersion = WrongVersion::Pick;
     const FREE_INSTANCE: &'static str = "fmi2FreeInstance";
     /// Counted, not in the histogram.
-    fn count_free(
-        core: &mut crate::shared::Core<V2>,
-        _: &str,
-        _: Option<fmu_support::status::Status>,
-    ) {
+    fn count_free(core: &mut Core<V2>, _: &str, _: Option<Status>) {
         core.report.calls += 1;
     }
     fn status_name(s: fmi2Status) -> &'static str {
@@ -132,16 +113,6 @@ pub(crate) fn param_value(rng: &mut Rng, v: &Variable) -> f64 {
 /// Run `calls` fuzzed calls against `api` (the library of the FMU described by `md`).
 pub fn run(api: &Api, md: &ModelDescription, seed: u64, calls: u64) -> Report {
     Fuzz::<V2>::new(api, md, md.model.clone(), seed, calls, ()).run()
-}
-
-impl Fuzzer<'_> {
-    fn wild_real(&mut self) -> f64 {
-        wild_real(&mut self.core.rng)
-    }
-
-    fn param_value(&mut self, v: &Variable) -> f64 {
-        param_value(&mut self.core.rng, v)
-    }
 }
 
 impl Drive for Fuzzer<'_> {
@@ -218,9 +189,6 @@ impl Fuzzer<'_> {
         self.core.next_name += 1;
         let name = CString::new(format!("fuzz{}", self.core.next_name)).unwrap_or_default();
         let guid = CString::new(self.md.guid.clone()).unwrap_or_default();
-        let bad_guid = c"{00000000-0000-0000-0000-000000000000}";
-        let empty = c"";
-        let junk_res = c"\x01\x7f not a URI %s %n";
         let full = self.live.len() >= MAX_LIVE;
         let variant = if full {
             1 + self.core.rng.below(8)
@@ -237,10 +205,10 @@ impl Fuzzer<'_> {
         match variant {
             0 => expect_log = false,
             1 => p_name = std::ptr::null(),
-            2 => p_name = empty.as_ptr(),
+            2 => p_name = c"".as_ptr(),
             3 => ty = *self.core.rng.pick(&[fmi2Type_fmi2ModelExchange, 2, 255]),
             4 => p_guid = std::ptr::null(),
-            5 => p_guid = bad_guid.as_ptr(),
+            5 => p_guid = c"{00000000-0000-0000-0000-000000000000}".as_ptr(),
             6 => {
                 p_cb = std::ptr::null();
                 expect_log = false;
@@ -250,21 +218,18 @@ impl Fuzzer<'_> {
                 p_cb = &cb;
                 expect_log = false;
             }
-            _ => p_guid = empty.as_ptr(),
+            _ => p_guid = c"".as_ptr(),
         }
         let res: *const c_char = match self.core.rng.below(3) {
             0 => std::ptr::null(),
             1 => c"file:///tmp/resources/".as_ptr(),
-            _ => junk_res.as_ptr(),
+            _ => c"\x01\x7f not a URI %s %n".as_ptr(),
         };
         let logging = self.core.rng.chance(0.15) as fmi2Boolean;
         let visible = self.core.rng.below(3) as fmi2Boolean;
         // SAFETY: every pointer is NULL or valid for the call.
         let c = unsafe { api.fmi2Instantiate(p_name, ty, p_guid, res, p_cb, visible, logging) };
-        self.core.report.calls += 1;
-        let status = if c.is_null() { "NULL" } else { "instance" };
-        *self.core.report.statuses.entry(("fmi2Instantiate".into(), status.into())).or_insert(0) +=
-            1;
+        self.core.count("fmi2Instantiate", if c.is_null() { "NULL" } else { "instance" });
         let logs = sink.take();
         if variant == 0 {
             if c.is_null() {
@@ -350,35 +315,23 @@ impl Fuzzer<'_> {
     }
 
     fn setup_experiment_with(&mut self, i: usize, wild: bool) {
-        let api = self.api;
-        let c = self.live[i].c;
+        let (api, c) = (self.api, self.live[i].c);
         let (tol_def, tol, start, stop_def, stop) = if wild {
             let (start, stop) = self.wild_times();
-            (self.core.rng.chance(0.5), self.wild_real(), start, self.core.rng.chance(0.5), stop)
+            let rng = &mut self.core.rng;
+            (rng.chance(0.5), wild_real(rng), start, rng.chance(0.5), stop)
         } else {
             let start = self.sane_start();
-            (
-                self.core.rng.chance(0.5),
-                1e-6,
-                start,
-                self.core.rng.chance(0.3),
-                start + self.core.rng.uniform(0.01, 2.0),
-            )
+            let rng = &mut self.core.rng;
+            (rng.chance(0.5), 1e-6, start, rng.chance(0.3), start + rng.uniform(0.01, 2.0))
         };
         let valid = self.live[i].m.st == St::Instantiated
             && experiment_valid(start, stop_def.then_some(stop), tol_def.then_some(tol));
         let want = if valid { OK } else { ERROR };
+        let (td, sd) = (tol_def as fmi2Boolean, stop_def as fmi2Boolean);
         // SAFETY: live instance.
-        let s = self.call("fmi2SetupExperiment", Some(i), &[want], || unsafe {
-            api.fmi2SetupExperiment(
-                c,
-                tol_def as fmi2Boolean,
-                tol,
-                start,
-                stop_def as fmi2Boolean,
-                stop,
-            )
-        });
+        let f = || unsafe { api.fmi2SetupExperiment(c, td, tol, start, sd, stop) };
+        let s = self.call("fmi2SetupExperiment", Some(i), &[want], f);
         if s == OK {
             self.live[i].m.experiment(start, stop_def.then_some(stop));
         }
@@ -425,8 +378,7 @@ impl Fuzzer<'_> {
     }
 
     fn do_step(&mut self, inst: Option<usize>, sane: bool) {
-        let api = self.api;
-        let (c, inst) = self.target_or_live(inst, sane);
+        let (api, (c, inst)) = (self.api, self.target_or_live(inst, sane));
         let Some(i) = inst else {
             // SAFETY: NULL is refused.
             self.call("fmi2DoStep", None, &[ERROR], || unsafe { api.fmi2DoStep(c, 0.0, 0.001, 1) });

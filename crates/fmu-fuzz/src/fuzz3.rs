@@ -1,36 +1,16 @@
-//! Call-sequence fuzzing of the FMI 3.0 surface through the C ABI, as [`crate::fuzz`] does
-//! for FMI 2.0.
-//!
-//! A seeded generator drives up to three live FMI 3.0 instances of one FMU, each made for
-//! one interface (Co-Simulation without or with `eventModeUsed`, Scheduled Execution), and
-//! one FMI 2.0 instance of the same library beside them, with random `fmi3*` calls: every
-//! function of `fmi3Functions.h`, in legal and illegal states and interfaces; NULL
-//! instance, arrays and out-pointers; unknown value references, `time`, the clock and
-//! references of the wrong type in every typed get/set (the types the FMUs lack
-//! included); `nValues ≠ nValueReferences`; NaN/±Inf/huge values and out-of-range
-//! parameters; bad steps, communication points and activation times; clocks set, updated
-//! and activated; FMU states saved, restored, serialized, corrupted, deserialized (FMI 2.0
-//! states too), freed, freed twice the standard's way, and used after being freed; FMI
-//! 2.0 handles given to `fmi3*` functions and FMI 3.0 handles to `fmi2*` functions.
-//!
-//! A mirror of the FMI 3.0 state machine (state, interface, time, stop time, clock,
-//! parameters changed, inputs tame) gives the statuses each call may return: where the
-//! outcome is certain that is one status, else {fmi3OK, fmi3Error}. fmi3Fatal (the glue's
-//! status for a caught panic), fmi3Warning and fmi3Discard are never allowed. Further
-//! checks: every fmi3Error comes with a logged error message while error logging is on,
-//! values read are finite outside the Error state, `time` and `lastSuccessfulTime` equal
-//! the mirror's bit for bit, the interval of the input clock is the parameter
-//! `sample_time`, the output flags of fmi3DoStep and fmi3UpdateDiscreteStates are false,
-//! fmi3FreeFMUState sets the handle to NULL.
+//! Call-sequence fuzzing of the FMI 3.0 functions of the same libraries, as [`crate::fuzz`]
+//! does for FMI 2.0: three interfaces, event mode, the input clock, FMI 2.0 handles and states
+//! given to FMI 3.0 and back (what it tries and checks: docs/reliability.md, section 1a).
 
 use crate::ffi::{Api, LogSink};
 use crate::ffi3::{logger3_for, status_name3, Api3, ERROR3 as ERROR, FATAL3 as FATAL, OK3 as OK};
-use crate::fuzz::{param_value, wild_real, Report};
+use crate::fuzz::{wild_real, Report};
 use crate::md::{ModelDescription, Ty, Variable};
 use crate::mirror::{experiment_valid, Drive, Fuzz, Live};
-use crate::shared::{outcome, Instance, Version, WrongVersion, MAX_LIVE, V3};
+use crate::shared::{outcome, Core, Instance, Version, WrongVersion, MAX_LIVE, V3};
 use crate::states::{state_names, FreeArm, FreeArm::*, Hooks};
 use fmi_sys::fmi3::*;
+use fmu_support::status::Status;
 use std::ffi::CString;
 use std::os::raw::c_char;
 use std::ptr::{null, null_mut};
@@ -126,11 +106,7 @@ impl Version for V3 {
     const VALID_BLOBS: usize = 3;
     const WRONG_VERSION: WrongVersion = WrongVersion::Flip;
     const FREE_INSTANCE: &'static str = "fmi3FreeInstance";
-    fn count_free(
-        core: &mut crate::shared::Core<V3>,
-        name: &str,
-        status: Option<fmu_support::status::Status>,
-    ) {
+    fn count_free(core: &mut Core<V3>, name: &str, status: Option<Status>) {
         core.count(name, status.map_or("void", status_name3));
     }
     fn status_name(s: fmi3Status) -> &'static str {
@@ -292,41 +268,29 @@ impl Fuzzer3<'_> {
             _ => c"\x01\x7f not a path %s %n".as_ptr(),
         };
         let logging = self.core.rng.chance(0.15);
-        let (iface, call_name): (Option<Iface>, &'static str) = match kind {
-            0..=6 => (Some(Iface::Cs), "fmi3InstantiateCoSimulation"),
-            7..=12 => (Some(Iface::CsEvent), "fmi3InstantiateCoSimulation"),
-            13..=18 => (Some(Iface::Se), "fmi3InstantiateScheduledExecution"),
-            _ => (None, "fmi3InstantiateModelExchange"),
+        let iface = match kind {
+            0..=6 => Some(Iface::Cs),
+            7..=12 => Some(Iface::CsEvent),
+            13..=18 => Some(Iface::Se),
+            _ => None,
         };
-        let visible = self.core.rng.chance(0.5);
-        let early = self.core.rng.chance(0.5);
-        // SAFETY: every pointer is NULL or valid for the call; `required` holds 2 ≥
-        // n_required entries; the logger's environment is `sink`, kept while the instance
-        // lives.
-        let c = unsafe {
-            match iface {
-                Some(Iface::Cs) | Some(Iface::CsEvent) => api.fmi3InstantiateCoSimulation(
-                    p_name,
-                    p_token,
-                    res,
-                    visible,
-                    logging,
-                    iface == Some(Iface::CsEvent),
-                    early,
-                    required.as_ptr(),
-                    n_required,
-                    env,
-                    logger,
-                    None,
-                ),
-                Some(Iface::Se) => api.fmi3InstantiateScheduledExecution(
-                    p_name, p_token, res, visible, logging, env, logger, None, None, None,
-                ),
-                None => api.fmi3InstantiateModelExchange(
-                    p_name, p_token, res, visible, logging, env, logger,
-                ),
-            }
+        let (visible, early) = (self.core.rng.chance(0.5), self.core.rng.chance(0.5));
+        let event = iface == Some(Iface::CsEvent);
+        let k = match iface {
+            Some(Iface::Se) => 1,
+            None => 2,
+            _ => 0,
         };
+        // Every pointer is NULL or valid for the call; `required` holds 2 ≥ n_required entries;
+        // the logger's environment is `sink`, kept while the instance lives.
+        let (call_name, f) = nth_call!(k, api;
+            fmi3InstantiateCoSimulation(p_name, p_token, res, visible, logging, event, early,
+                required.as_ptr(), n_required, env, logger, None),
+            fmi3InstantiateScheduledExecution(p_name, p_token, res, visible, logging, env, logger,
+                None, None, None),
+            fmi3InstantiateModelExchange(p_name, p_token, res, visible, logging, env, logger),
+        );
+        let c = f();
         let made = !c.is_null();
         self.core.count(call_name, if made { "instance" } else { "NULL" });
         let logs = sink.take();
@@ -422,8 +386,7 @@ impl Fuzzer3<'_> {
 
     /// fmi3EnterInitializationMode with the experiment's times (sane or wild).
     fn enter_init(&mut self, inst: Option<usize>, wild: bool) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
+        let (api, (c, inst)) = (self.api, self.target(inst));
         let (tol_def, tol, start, stop_def, stop) = if wild {
             let (start, stop) = self.wild_times();
             let tol = wild_real(&mut self.core.rng);

@@ -6,7 +6,7 @@
 //! [`crate::fuzz`] and [`crate::fuzz3`].
 
 use crate::ffi::LogSink;
-use crate::fuzz::wild_real;
+use crate::fuzz::{param_value, wild_real};
 use crate::md::{ModelDescription, Ty, Variable};
 use crate::shared::{Core, Instance, LogArgs, Report, Version};
 use crate::states::{Handle, StateFns};
@@ -438,6 +438,61 @@ impl<'a, V: Version> Fuzz<'a, V> {
         let pool = self.real_pool(params);
         let n = if pool.is_empty() { self.core.rng.below(2) } else { 1 + self.core.rng.below(3) };
         (c, inst, pool, n)
+    }
+
+    /// Up to four value references for a get/set: mostly from `pool`, sometimes unknown, of any
+    /// variable (of the call's type if `same` its type), or, for draws 2.. of `0..arms`, what
+    /// `extra` gives (a reference and whether it is of the call's type).
+    pub(crate) fn value_refs(
+        &mut self,
+        arms: usize,
+        pool: &[u32],
+        same: impl Fn(Ty) -> bool,
+        extra: impl Fn(&Self, usize) -> Option<(u32, bool)>,
+    ) -> (Vec<u32>, bool) {
+        let (n, nv) = (self.core.rng.below(5), self.md.vars.len() as u32);
+        let (mut out, mut all_ok) = (Vec::new(), true);
+        for _ in 0..n {
+            let k = self.core.rng.below(arms);
+            let (r, ok) = match (k, (k >= 2).then(|| extra(self, k)).flatten()) {
+                (0, _) => (*self.core.rng.pick(&[nv, nv + 7, u32::MAX, u32::MAX / 2]), false),
+                (1, _) => {
+                    let v = &self.md.vars[self.core.rng.below(self.md.vars.len())];
+                    (v.vr, same(v.ty))
+                }
+                (_, Some(e)) => e,
+                _ if !pool.is_empty() => (pool[self.core.rng.below(pool.len())], true),
+                _ => continue,
+            };
+            out.push(r);
+            all_ok &= ok;
+        }
+        (out, all_ok)
+    }
+
+    /// A float to set: to a variable of `pool` (a parameter's value, else mostly moderate) or,
+    /// `other`, to any variable (a parameter's value or a wild real).
+    pub(crate) fn real_value(
+        &mut self,
+        pool: &[Variable],
+        params: bool,
+        other: bool,
+    ) -> (Variable, f64) {
+        let rng = &mut self.core.rng;
+        if other {
+            let v = self.md.vars[rng.below(self.md.vars.len())].clone();
+            let x = if v.is_parameter() { param_value(rng, &v) } else { wild_real(rng) };
+            return (v, x);
+        }
+        let v = pool[rng.below(pool.len())].clone();
+        let x = if params {
+            param_value(rng, &v)
+        } else if rng.chance(0.85) {
+            rng.uniform(-1.5, 1.5)
+        } else {
+            wild_real(rng)
+        };
+        (v, x)
     }
 
     /// The mirror of instance `i` after an accepted set of `vals` to `vr`.

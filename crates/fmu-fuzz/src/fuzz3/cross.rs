@@ -24,6 +24,11 @@ impl Fuzzer3<'_> {
         }
     }
 
+    /// What the FMI 2.0 instance logged since this was last asked (its log is emptied).
+    fn logs2(&self) -> Vec<crate::ffi::LogEntry> {
+        self.x.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default()
+    }
+
     /// The FMI 2.0 instance of this library, made and initialised on first use.
     fn fmi2_instance(&mut self) -> Option<fmi2Component> {
         if let Some(l) = &self.x.live2 {
@@ -33,18 +38,9 @@ impl Fuzzer3<'_> {
         let sink = LogSink::new(16);
         let cb = callbacks(&sink);
         let guid = CString::new(self.x.md2.guid.clone()).unwrap_or_default();
+        let (name, cs) = (c"fmi2_beside".as_ptr(), fmi2Type_fmi2CoSimulation);
         // SAFETY: valid strings and callbacks; `sink` is kept with the instance.
-        let c = unsafe {
-            api.fmi2Instantiate(
-                c"fmi2_beside".as_ptr(),
-                fmi2Type_fmi2CoSimulation,
-                guid.as_ptr(),
-                null(),
-                &cb,
-                0,
-                0,
-            )
-        };
+        let c = unsafe { api.fmi2Instantiate(name, cs, guid.as_ptr(), null(), &cb, 0, 0) };
         self.core.count("fmi2Instantiate", if c.is_null() { "NULL" } else { "instance" });
         if c.is_null() {
             self.core.fail(format!(
@@ -61,11 +57,9 @@ impl Fuzzer3<'_> {
                 api.fmi2ExitInitializationMode(c),
             ]
         };
-        for (name, s) in
-            ["fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode"]
-                .into_iter()
-                .zip(s)
-        {
+        let names =
+            ["fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode"];
+        for (name, s) in names.into_iter().zip(s) {
             self.call2(name, OK2, s, &sink.take());
         }
         self.x.live2 = Some(Live2 { c, sink, time: Some(0.0), states: Vec::new() });
@@ -97,57 +91,32 @@ impl Fuzzer3<'_> {
         let mut s3: fmi3FMUState = null_mut();
         let mut q = [0 as fmi3IntervalQualifier];
         let clock = [self.x.clock_vr.unwrap_or(0)];
-        let k = self.core.rng.below(14);
-        let names = [
-            "fmi3GetFloat64",
-            "fmi3SetFloat64",
-            "fmi3DoStep",
-            "fmi3EnterInitializationMode",
-            "fmi3ExitInitializationMode",
-            "fmi3Terminate",
-            "fmi3Reset",
-            "fmi3EnterEventMode",
-            "fmi3SetClock",
-            "fmi3UpdateDiscreteStates",
-            "fmi3ActivateModelPartition",
-            "fmi3GetFMUState",
-            "fmi3GetIntervalDecimal",
-            "fmi3SetDebugLogging",
-        ];
-        if let Some(l) = &self.x.live2 {
-            l.sink.clear();
-        }
-        // SAFETY: an FMI 2.0 instance of this library, which every fmi3 function refuses
-        // before using it; every other pointer is valid for the call.
-        let s = unsafe {
-            match k {
-                0 => api.fmi3GetFloat64(c, vr.as_ptr(), 1, x.as_mut_ptr(), 1),
-                1 => api.fmi3SetFloat64(c, vr.as_ptr(), 1, x.as_ptr(), 1),
-                2 => api.fmi3DoStep(c, 0.0, 0.001, false, &mut a, &mut b, &mut d, &mut t),
-                3 => api.fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
-                4 => api.fmi3ExitInitializationMode(c),
-                5 => api.fmi3Terminate(c),
-                6 => api.fmi3Reset(c),
-                7 => api.fmi3EnterEventMode(c),
-                8 => api.fmi3SetClock(c, clock.as_ptr(), 1, [true].as_ptr()),
-                9 => {
-                    api.fmi3UpdateDiscreteStates(c, &mut a, &mut b, &mut d, &mut e, &mut g, &mut t)
-                }
-                10 => api.fmi3ActivateModelPartition(c, clock[0], 0.001),
-                11 => api.fmi3GetFMUState(c, &mut s3),
-                12 => {
-                    api.fmi3GetIntervalDecimal(c, clock.as_ptr(), 1, x.as_mut_ptr(), q.as_mut_ptr())
-                }
-                _ => api.fmi3SetDebugLogging(c, true, 0, null()),
-            }
-        };
-        let logs = self.x.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
-        self.core.count(names[k], status_name3(s));
+        // An FMI 2.0 instance of this library, which every fmi3 function refuses before using
+        // it; every other pointer is valid for the call.
+        let (name, mut f) = nth_call!(self.core.rng.below(14), api;
+            fmi3GetFloat64(c, vr.as_ptr(), 1, x.as_mut_ptr(), 1),
+            fmi3SetFloat64(c, vr.as_ptr(), 1, x.as_ptr(), 1),
+            fmi3DoStep(c, 0.0, 0.001, false, &mut a, &mut b, &mut d, &mut t),
+            fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
+            fmi3ExitInitializationMode(c),
+            fmi3Terminate(c),
+            fmi3Reset(c),
+            fmi3EnterEventMode(c),
+            fmi3SetClock(c, clock.as_ptr(), 1, [true].as_ptr()),
+            fmi3UpdateDiscreteStates(c, &mut a, &mut b, &mut d, &mut e, &mut g, &mut t),
+            fmi3ActivateModelPartition(c, clock[0], 0.001),
+            fmi3GetFMUState(c, &mut s3),
+            fmi3GetIntervalDecimal(c, clock.as_ptr(), 1, x.as_mut_ptr(), q.as_mut_ptr()),
+            fmi3SetDebugLogging(c, true, 0, null()),
+        );
+        self.logs2();
+        let s = f();
+        let logs = self.logs2();
+        self.core.count(name, status_name3(s));
         let named = logs.iter().any(|e| e.status == ERROR && e.message.contains("fmi2Instantiate"));
         if s != ERROR || !named {
             self.core.fail(format!(
-                "{} with an FMI 2.0 instance returned {} (log {logs:?})",
-                names[k],
+                "{name} with an FMI 2.0 instance returned {} (log {logs:?})",
                 status_name3(s)
             ));
         }
@@ -160,45 +129,29 @@ impl Fuzzer3<'_> {
         let vr = [0u32];
         let mut x = [0.0f64];
         let mut s2: fmi2FMUstate = null_mut();
-        let k = self.core.rng.below(10);
-        let names = [
-            "fmi2DoStep",
-            "fmi2GetReal",
-            "fmi2SetReal",
-            "fmi2Reset",
-            "fmi2Terminate",
-            "fmi2SetupExperiment",
-            "fmi2EnterInitializationMode",
-            "fmi2GetFMUstate",
-            "fmi2SetDebugLogging",
-            "fmi2GetRealStatus",
-        ];
+        // An FMI 3.0 instance of this library, which every fmi2 function refuses before using
+        // it; every other pointer is valid for the call.
+        let (name, mut f) = nth_call!(self.core.rng.below(10), api;
+            fmi2DoStep(c, 0.0, 0.001, 1),
+            fmi2GetReal(c, vr.as_ptr(), 1, x.as_mut_ptr()),
+            fmi2SetReal(c, vr.as_ptr(), 1, x.as_ptr()),
+            fmi2Reset(c),
+            fmi2Terminate(c),
+            fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
+            fmi2EnterInitializationMode(c),
+            fmi2GetFMUstate(c, &mut s2),
+            fmi2SetDebugLogging(c, 1, 0, null()),
+            fmi2GetRealStatus(c, 2, x.as_mut_ptr()),
+        );
         self.live[i].sink.clear();
-        // SAFETY: an FMI 3.0 instance of this library, which every fmi2 function refuses
-        // before using it; every other pointer is valid for the call.
-        let s = unsafe {
-            match k {
-                0 => api.fmi2DoStep(c, 0.0, 0.001, 1),
-                1 => api.fmi2GetReal(c, vr.as_ptr(), 1, x.as_mut_ptr()),
-                2 => api.fmi2SetReal(c, vr.as_ptr(), 1, x.as_ptr()),
-                3 => api.fmi2Reset(c),
-                4 => api.fmi2Terminate(c),
-                5 => api.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
-                6 => api.fmi2EnterInitializationMode(c),
-                7 => api.fmi2GetFMUstate(c, &mut s2),
-                8 => api.fmi2SetDebugLogging(c, 1, 0, null()),
-                _ => api.fmi2GetRealStatus(c, 2, x.as_mut_ptr()),
-            }
-        };
+        let s = f();
         let logs = self.live[i].sink.take();
-        self.call2(names[k], ERROR2, s, &logs);
+        self.call2(name, ERROR2, s, &logs);
         if self.live[i].errors_logged()
             && !logs.iter().any(|e| e.status == ERROR2 && e.message.contains("fmi3Instantiate"))
         {
-            self.core.fail(format!(
-                "{} with an FMI 3.0 instance: no message naming it ({logs:?})",
-                names[k]
-            ));
+            self.core
+                .fail(format!("{name} with an FMI 3.0 instance: no message naming it ({logs:?})"));
         }
     }
 
@@ -208,13 +161,11 @@ impl Fuzzer3<'_> {
             0 | 1 => self.fmi3_call_on_fmi2(c2),
             2 => {
                 // fmi3FreeInstance leaves an FMI 2.0 instance alone (and says so).
-                if let Some(l) = &self.x.live2 {
-                    l.sink.clear();
-                }
+                self.logs2();
                 // SAFETY: an FMI 2.0 instance, refused by fmi3FreeInstance.
                 unsafe { self.api.fmi3FreeInstance(c2 as fmi3Instance) };
                 self.core.count("fmi3FreeInstance", "void");
-                let logs = self.x.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
+                let logs = self.logs2();
                 let vr = [0u32];
                 let mut x = [0.0f64];
                 // SAFETY: the FMI 2.0 instance, still live when fmi3FreeInstance refused it.
@@ -261,12 +212,11 @@ impl Fuzzer3<'_> {
     /// Save, serialize and keep a state of the FMI 2.0 instance (after a step, sometimes).
     fn fmi2_state_blob(&mut self, c2: fmi2Component) {
         let api = self.x.api2;
-        let take = |f: &Self| f.x.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
         if self.core.rng.chance(0.5) {
             let t = self.x.live2.as_ref().and_then(|l| l.time).unwrap_or(0.0);
             // SAFETY: live FMI 2.0 instance in StepComplete at time t.
             let s = unsafe { api.fmi2DoStep(c2, t, 0.001, 1) };
-            self.call2("fmi2DoStep", OK2, s, &take(self));
+            self.call2("fmi2DoStep", OK2, s, &self.logs2());
             if let (Some(l), OK2) = (&mut self.x.live2, s) {
                 l.time = Some(t + 0.001);
             }
@@ -275,17 +225,17 @@ impl Fuzzer3<'_> {
         let mut n = 0usize;
         // SAFETY: live FMI 2.0 instance; valid out-pointers.
         let s = unsafe { api.fmi2GetFMUstate(c2, &mut h) };
-        self.call2("fmi2GetFMUstate", OK2, s, &take(self));
+        self.call2("fmi2GetFMUstate", OK2, s, &self.logs2());
         if s != OK2 {
             return;
         }
         // SAFETY: its own handle, valid out-pointer.
         let s = unsafe { api.fmi2SerializedFMUstateSize(c2, h, &mut n) };
-        self.call2("fmi2SerializedFMUstateSize", OK2, s, &take(self));
+        self.call2("fmi2SerializedFMUstateSize", OK2, s, &self.logs2());
         let mut buf = vec![0u8; n];
         // SAFETY: buffer of n bytes.
         let s = unsafe { api.fmi2SerializeFMUstate(c2, h, buf.as_mut_ptr().cast(), n) };
-        self.call2("fmi2SerializeFMUstate", OK2, s, &take(self));
+        self.call2("fmi2SerializeFMUstate", OK2, s, &self.logs2());
         if let Some(l) = &mut self.x.live2 {
             if l.states.len() >= 2 {
                 let mut old = l.states.remove(0);
@@ -305,9 +255,7 @@ impl Fuzzer3<'_> {
         let api = self.x.api2;
         let pick: Vec<usize> =
             (0..self.blobs.len()).filter(|k| self.blobs[*k].1.is_some()).collect();
-        if let Some(l) = &self.x.live2 {
-            l.sink.clear();
-        }
+        self.logs2();
         if pick.is_empty() || self.core.rng.chance(0.3) {
             let Some(h) = self.live.iter().find_map(|l| l.states.first().map(|s| s.0)) else {
                 return;
@@ -315,7 +263,7 @@ impl Fuzzer3<'_> {
             // SAFETY: an FMI 3.0 state handle: looked up in the FMI 2.0 instance's list and
             // refused, never read.
             let s = unsafe { api.fmi2SetFMUstate(c2, h) };
-            let logs = self.x.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
+            let logs = self.logs2();
             self.call2("fmi2SetFMUstate", ERROR2, s, &logs);
             return;
         }
@@ -323,7 +271,7 @@ impl Fuzzer3<'_> {
         let mut h: fmi2FMUstate = null_mut();
         // SAFETY: bytes of the given length, valid out-pointer.
         let s = unsafe { api.fmi2DeSerializeFMUstate(c2, b.as_ptr().cast(), b.len(), &mut h) };
-        let logs = self.x.live2.as_ref().map(|l| l.sink.take()).unwrap_or_default();
+        let logs = self.logs2();
         self.call2("fmi2DeSerializeFMUstate", ERROR2, s, &logs);
         if s == OK2 {
             if let Some(l) = &mut self.x.live2 {
@@ -334,8 +282,7 @@ impl Fuzzer3<'_> {
 
     /// The FMI 3.0 functions the FMUs do not provide: always fmi3Error.
     pub(super) fn unsupported(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
+        let (api, (c, inst)) = (self.api, self.target(inst));
         let vr = [0u32, 1];
         let mut x = [0.0f64; 4];
         let p = x.as_mut_ptr();
@@ -348,97 +295,39 @@ impl Fuzzer3<'_> {
         let mut vrs = [0u32; 2];
         let orders = [1i32, 1];
         let (mut a, mut b) = (false, false);
-        let names = [
-            "fmi3GetNumberOfVariableDependencies",
-            "fmi3GetVariableDependencies",
-            "fmi3GetDirectionalDerivative",
-            "fmi3GetAdjointDerivative",
-            "fmi3EnterConfigurationMode",
-            "fmi3ExitConfigurationMode",
-            "fmi3GetIntervalFraction",
-            "fmi3GetShiftFraction",
-            "fmi3SetIntervalDecimal",
-            "fmi3SetIntervalFraction",
-            "fmi3SetShiftDecimal",
-            "fmi3SetShiftFraction",
-            "fmi3EvaluateDiscreteStates",
-            "fmi3EnterContinuousTimeMode",
-            "fmi3CompletedIntegratorStep",
-            "fmi3SetTime",
-            "fmi3SetContinuousStates",
-            "fmi3GetContinuousStateDerivatives",
-            "fmi3GetEventIndicators",
-            "fmi3GetContinuousStates",
-            "fmi3GetNominalsOfContinuousStates",
-            "fmi3GetNumberOfEventIndicators",
-            "fmi3GetNumberOfContinuousStates",
-            "fmi3GetOutputDerivatives",
-        ];
-        let k = self.core.rng.below(names.len());
-        // SAFETY: every pointer is valid for the sizes passed; the FMU refuses the call.
-        self.call(names[k], inst, &[ERROR], || unsafe {
-            match k {
-                0 => api.fmi3GetNumberOfVariableDependencies(c, 0, &mut n),
-                1 => api.fmi3GetVariableDependencies(
-                    c,
-                    0,
-                    sz.as_mut_ptr(),
-                    vrs.as_mut_ptr(),
-                    sz.as_mut_ptr().add(1),
-                    kinds.as_mut_ptr(),
-                    2,
-                ),
-                2 => api.fmi3GetDirectionalDerivative(
-                    c,
-                    vr.as_ptr(),
-                    2,
-                    vr.as_ptr(),
-                    2,
-                    p,
-                    2,
-                    p.add(2),
-                    2,
-                ),
-                3 => api.fmi3GetAdjointDerivative(
-                    c,
-                    vr.as_ptr(),
-                    2,
-                    vr.as_ptr(),
-                    2,
-                    p,
-                    2,
-                    p.add(2),
-                    2,
-                ),
-                4 => api.fmi3EnterConfigurationMode(c),
-                5 => api.fmi3ExitConfigurationMode(c),
-                6 => api.fmi3GetIntervalFraction(
-                    c,
-                    vr.as_ptr(),
-                    1,
-                    u.as_mut_ptr(),
-                    r.as_mut_ptr(),
-                    q.as_mut_ptr(),
-                ),
-                7 => api.fmi3GetShiftFraction(c, vr.as_ptr(), 1, u.as_mut_ptr(), r.as_mut_ptr()),
-                8 => api.fmi3SetIntervalDecimal(c, vr.as_ptr(), 1, p),
-                9 => api.fmi3SetIntervalFraction(c, vr.as_ptr(), 1, u.as_ptr(), r.as_ptr()),
-                10 => api.fmi3SetShiftDecimal(c, vr.as_ptr(), 1, p),
-                11 => api.fmi3SetShiftFraction(c, vr.as_ptr(), 1, u.as_ptr(), r.as_ptr()),
-                12 => api.fmi3EvaluateDiscreteStates(c),
-                13 => api.fmi3EnterContinuousTimeMode(c),
-                14 => api.fmi3CompletedIntegratorStep(c, true, &mut a, &mut b),
-                15 => api.fmi3SetTime(c, 1.0),
-                16 => api.fmi3SetContinuousStates(c, p, 4),
-                17 => api.fmi3GetContinuousStateDerivatives(c, p, 4),
-                18 => api.fmi3GetEventIndicators(c, p, 4),
-                19 => api.fmi3GetContinuousStates(c, p, 4),
-                20 => api.fmi3GetNominalsOfContinuousStates(c, p, 4),
-                21 => api.fmi3GetNumberOfEventIndicators(c, &mut n),
-                22 => api.fmi3GetNumberOfContinuousStates(c, &mut n),
-                _ => api.fmi3GetOutputDerivatives(c, vr.as_ptr(), 2, orders.as_ptr(), p, 2),
-            }
-        });
+        let (p2, sz1) = (x[2..].as_mut_ptr(), sz[1..].as_mut_ptr());
+        // Every pointer is valid for the sizes passed; the FMU refuses the call.
+        let (name, f) = nth_call!(self.core.rng.below(24), api;
+            fmi3GetNumberOfVariableDependencies(c, 0, &mut n),
+            fmi3GetVariableDependencies(
+                c, 0, sz.as_mut_ptr(), vrs.as_mut_ptr(), sz1, kinds.as_mut_ptr(), 2
+            ),
+            fmi3GetDirectionalDerivative(c, vr.as_ptr(), 2, vr.as_ptr(), 2, p, 2, p2, 2),
+            fmi3GetAdjointDerivative(c, vr.as_ptr(), 2, vr.as_ptr(), 2, p, 2, p2, 2),
+            fmi3EnterConfigurationMode(c),
+            fmi3ExitConfigurationMode(c),
+            fmi3GetIntervalFraction(
+                c, vr.as_ptr(), 1, u.as_mut_ptr(), r.as_mut_ptr(), q.as_mut_ptr()
+            ),
+            fmi3GetShiftFraction(c, vr.as_ptr(), 1, u.as_mut_ptr(), r.as_mut_ptr()),
+            fmi3SetIntervalDecimal(c, vr.as_ptr(), 1, p),
+            fmi3SetIntervalFraction(c, vr.as_ptr(), 1, u.as_ptr(), r.as_ptr()),
+            fmi3SetShiftDecimal(c, vr.as_ptr(), 1, p),
+            fmi3SetShiftFraction(c, vr.as_ptr(), 1, u.as_ptr(), r.as_ptr()),
+            fmi3EvaluateDiscreteStates(c),
+            fmi3EnterContinuousTimeMode(c),
+            fmi3CompletedIntegratorStep(c, true, &mut a, &mut b),
+            fmi3SetTime(c, 1.0),
+            fmi3SetContinuousStates(c, p, 4),
+            fmi3GetContinuousStateDerivatives(c, p, 4),
+            fmi3GetEventIndicators(c, p, 4),
+            fmi3GetContinuousStates(c, p, 4),
+            fmi3GetNominalsOfContinuousStates(c, p, 4),
+            fmi3GetNumberOfEventIndicators(c, &mut n),
+            fmi3GetNumberOfContinuousStates(c, &mut n),
+            fmi3GetOutputDerivatives(c, vr.as_ptr(), 2, orders.as_ptr(), p, 2),
+        );
+        self.call(name, inst, &[ERROR], f);
     }
 }
 

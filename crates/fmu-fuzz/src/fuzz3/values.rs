@@ -3,7 +3,7 @@
 //! of the wrong type, unknown, `time` and the clock; NULL arrays and nValues ≠ nvr.
 
 use super::*;
-use crate::shared::set_verdict;
+use crate::shared::{null_if, set_verdict};
 
 /// The FMI 3.0 call family a table variable belongs to (Int32 for Integer, Int64 for
 /// Enumeration: no sharing, unlike FMI 2.0).
@@ -18,39 +18,6 @@ fn family(ty: Ty) -> &'static str {
 }
 
 impl Fuzzer3<'_> {
-    /// Value references for a get/set of family `ty`: mostly from `pool`, sometimes unknown,
-    /// of another family, `time` or the clock. Returns them and whether all are of `ty`.
-    fn vrs3(&mut self, ty: Ty, pool: &[u32], time_ok: bool) -> (Vec<u32>, bool) {
-        let n = self.core.rng.below(5);
-        let mut out = Vec::new();
-        let mut all_ok = true;
-        for _ in 0..n {
-            match self.core.rng.below(24) {
-                0 => {
-                    let n = self.md.vars.len() as u32;
-                    out.push(*self.core.rng.pick(&[n, n + 7, u32::MAX, u32::MAX / 2]));
-                    all_ok = false;
-                }
-                1 => {
-                    let v = &self.md.vars[self.core.rng.below(self.md.vars.len())];
-                    all_ok &= family(v.ty) == family(ty);
-                    out.push(v.vr);
-                }
-                2 => {
-                    out.push(self.x.time_vr);
-                    all_ok &= time_ok;
-                }
-                3 => {
-                    out.push(self.x.clock_vr.unwrap_or(self.x.time_vr + 1));
-                    all_ok = false;
-                }
-                _ if !pool.is_empty() => out.push(pool[self.core.rng.below(pool.len())]),
-                _ => {}
-            }
-        }
-        (out, all_ok)
-    }
-
     /// nValues for `n` value references: `n`, or (4 %) one more or one less.
     fn n_values(&mut self, n: usize) -> usize {
         if self.core.rng.chance(0.04) {
@@ -65,75 +32,46 @@ impl Fuzzer3<'_> {
     }
 
     pub(super) fn get_values(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
-        let ty = *self.core.rng.pick(&[
-            Ty::Real,
-            Ty::Real,
-            Ty::Real,
-            Ty::Integer,
-            Ty::Enumeration,
-            Ty::Boolean,
-        ]);
+        let (api, (c, inst)) = (self.api, self.target(inst));
+        let (r, e) = (Ty::Real, Ty::Enumeration);
+        let ty = *self.core.rng.pick(&[r, r, r, Ty::Integer, e, Ty::Boolean]);
         let pool: Vec<u32> = self.md.vars.iter().filter(|v| v.ty == ty).map(|v| v.vr).collect();
-        let (vr, types_ok) = self.vrs3(ty, &pool, ty == Ty::Real);
+        // Sometimes `time` (a Float64) or the clock (of no typed family).
+        let (t, clock) = (self.x.time_vr, self.x.clock_vr.unwrap_or(self.x.time_vr + 1));
+        let extra = |_: &Self, k| [(t, ty == Ty::Real), (clock, false)].get(k - 2).copied();
+        let same = |t| family(t) == family(ty);
+        let (vr, types_ok) = self.value_refs(24, &pool, same, extra);
         let n = vr.len();
         let nv = self.n_values(n);
         let null_values = n > 0 && self.core.rng.chance(0.04);
         let null_vr = n > 0 && self.core.rng.chance(0.04);
         let m = inst.map(|i| self.live[i].m.clone());
-        let allowed: &[fmi3Status] = match &m {
-            None => &[ERROR],
-            Some(m) if !MASK_GET.contains(&m.st) || null_values || null_vr => &[ERROR],
-            Some(_) if nv != n || !types_ok => &[ERROR],
-            Some(m) if m.st == St::Init && (m.params_changed || m.start.abs() > 1e9) => {
-                &[OK, ERROR]
-            }
-            Some(_) => &[OK],
-        };
+        let state_ok = m.as_ref().is_some_and(|m| MASK_GET.contains(&m.st));
+        let valid = state_ok && !null_values && !null_vr && nv == n && types_ok;
+        let init = |m: &Snap| m.st == St::Init && (m.params_changed || m.start.abs() > 1e9);
+        let allowed = outcome(valid, !m.as_ref().is_some_and(init));
         let pvr = if null_vr { null() } else { vr.as_ptr() };
         let cap = n.max(nv) + 1;
-        let mut reals = vec![f64::NAN; cap];
-        let mut ints = vec![i64::MIN; cap];
-        let (name, s) = match ty {
-            Ty::Real => {
-                let pv = if null_values { null_mut() } else { reals.as_mut_ptr() };
-                // SAFETY: arrays of at least nv and n elements, or NULL.
-                let s = self.call("fmi3GetFloat64", inst, allowed, || unsafe {
-                    api.fmi3GetFloat64(c, pvr, n, pv, nv)
-                });
-                ("fmi3GetFloat64", s)
+        let (mut reals, mut ints) = (vec![f64::NAN; cap], vec![i64::MIN; cap]);
+        let (mut i32s, mut bools) = (vec![i32::MIN; cap], vec![false; cap]);
+        let k = [Ty::Real, Ty::Integer, Ty::Enumeration].iter().position(|t| *t == ty);
+        let (pr, p32) =
+            (null_if(null_values, reals.as_mut_ptr()), null_if(null_values, i32s.as_mut_ptr()));
+        let (p64, pb) =
+            (null_if(null_values, ints.as_mut_ptr()), null_if(null_values, bools.as_mut_ptr()));
+        // Arrays of at least nv and n elements, or NULL.
+        let (name, f) = nth_call!(k.unwrap_or(3), api;
+            fmi3GetFloat64(c, pvr, n, pr, nv),
+            fmi3GetInt32(c, pvr, n, p32, nv),
+            fmi3GetInt64(c, pvr, n, p64, nv),
+            fmi3GetBoolean(c, pvr, n, pb, nv),
+        );
+        let s = self.call(name, inst, allowed, f);
+        if ty == Ty::Integer {
+            for (o, x) in ints.iter_mut().zip(&i32s) {
+                *o = i64::from(*x);
             }
-            Ty::Integer => {
-                let mut out = vec![i32::MIN; cap];
-                let pv = if null_values { null_mut() } else { out.as_mut_ptr() };
-                // SAFETY: as above.
-                let s = self.call("fmi3GetInt32", inst, allowed, || unsafe {
-                    api.fmi3GetInt32(c, pvr, n, pv, nv)
-                });
-                for (o, x) in ints.iter_mut().zip(&out) {
-                    *o = i64::from(*x);
-                }
-                ("fmi3GetInt32", s)
-            }
-            Ty::Enumeration => {
-                let pv = if null_values { null_mut() } else { ints.as_mut_ptr() };
-                // SAFETY: as above.
-                let s = self.call("fmi3GetInt64", inst, allowed, || unsafe {
-                    api.fmi3GetInt64(c, pvr, n, pv, nv)
-                });
-                ("fmi3GetInt64", s)
-            }
-            _ => {
-                let mut out = vec![false; cap];
-                let pv = if null_values { null_mut() } else { out.as_mut_ptr() };
-                // SAFETY: as above.
-                let s = self.call("fmi3GetBoolean", inst, allowed, || unsafe {
-                    api.fmi3GetBoolean(c, pvr, n, pv, nv)
-                });
-                ("fmi3GetBoolean", s)
-            }
-        };
+        }
         let Some(m) = m else { return };
         if s != OK {
             return;
@@ -184,41 +122,19 @@ impl Fuzzer3<'_> {
         let mut uncertain = false;
         let (mut vr, mut vals) = (Vec::new(), Vec::new());
         for _ in 0..n {
-            let (r, x, verdict) = if pool.is_empty() || self.core.rng.chance(0.1) {
-                match self.core.rng.below(4) {
-                    0 => (
-                        self.md.vars.len() as u32 + self.core.rng.below(100) as u32,
-                        1.0,
-                        Some(false),
-                    ),
-                    1 => (
-                        *self
-                            .core
-                            .rng
-                            .pick(&[self.x.time_vr, self.x.clock_vr.unwrap_or(self.x.time_vr)]),
-                        0.0,
-                        None,
-                    ),
-                    _ => {
-                        let v = self.md.vars[self.core.rng.below(self.md.vars.len())].clone();
-                        let x = if v.is_parameter() {
-                            param_value(&mut self.core.rng, &v)
-                        } else {
-                            wild_real(&mut self.core.rng)
-                        };
-                        (v.vr, x, set_verdict(&v, x, matches!(st, Some(St::Step | St::Event))))
-                    }
+            let other = pool.is_empty() || self.core.rng.chance(0.1);
+            let (r, x, verdict) = match other.then(|| self.core.rng.below(4)) {
+                Some(0) => {
+                    (self.md.vars.len() as u32 + self.core.rng.below(100) as u32, 1.0, Some(false))
                 }
-            } else {
-                let v = pool[self.core.rng.below(pool.len())].clone();
-                let x = if params {
-                    param_value(&mut self.core.rng, &v)
-                } else if self.core.rng.chance(0.85) {
-                    self.core.rng.uniform(-1.5, 1.5)
-                } else {
-                    wild_real(&mut self.core.rng)
-                };
-                (v.vr, x, set_verdict(&v, x, matches!(st, Some(St::Step | St::Event))))
+                Some(1) => {
+                    let (t, clock) = (self.x.time_vr, self.x.clock_vr);
+                    (*self.core.rng.pick(&[t, clock.unwrap_or(t)]), 0.0, None)
+                }
+                _ => {
+                    let (v, x) = self.real_value(&pool, params, other);
+                    (v.vr, x, set_verdict(&v, x, matches!(st, Some(St::Step | St::Event))))
+                }
             };
             // `time` is independent and the clock is not a Float64: both refused.
             let verdict = if r == self.x.time_vr || Some(r) == self.x.clock_vr {
@@ -226,11 +142,8 @@ impl Fuzzer3<'_> {
             } else {
                 verdict
             };
-            match verdict {
-                Some(false) => certain_error = true,
-                None => uncertain = true,
-                Some(true) => {}
-            }
+            certain_error |= verdict == Some(false);
+            uncertain |= verdict.is_none();
             vr.push(r);
             vals.push(x);
         }
@@ -262,48 +175,39 @@ impl Fuzzer3<'_> {
     /// fmi3SetInt32 (Integer), fmi3SetInt64 (Enumeration) and fmi3SetBoolean, with values in
     /// and out of range and references of the other families.
     pub(super) fn set_int_bool(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
+        let (api, (c, inst)) = (self.api, self.target(inst));
         let st = inst.map(|i| self.live[i].m.st);
         let state_ok = st.is_some_and(|s| MASK_SET.contains(&s));
         let ty = *self.core.rng.pick(&[Ty::Integer, Ty::Enumeration, Ty::Boolean]);
-        let pool: Vec<Variable> = self.md.vars.iter().filter(|v| v.ty == ty).cloned().collect();
+        let md = self.md;
+        let pool: Vec<&Variable> = md.vars.iter().filter(|v| v.ty == ty).collect();
         let (var, ok) = if pool.is_empty() || self.core.rng.chance(0.1) {
-            match self.core.rng.below(3) {
-                0 => (None, false),
-                _ => {
-                    let v = self.md.vars[self.core.rng.below(self.md.vars.len())].clone();
-                    let same = v.ty == ty;
-                    (Some(v), same)
-                }
-            }
+            let v =
+                (self.core.rng.below(3) > 0).then(|| &md.vars[self.core.rng.below(md.vars.len())]);
+            (v, v.is_some_and(|v| v.ty == ty))
         } else {
-            (Some(pool[self.core.rng.below(pool.len())].clone()), true)
+            (Some(pool[self.core.rng.below(pool.len())]), true)
         };
-        let vr = match &var {
+        let vr = match var {
             Some(v) => v.vr,
-            None => *self.core.rng.pick(&[self.x.time_vr, self.md.vars.len() as u32, u32::MAX]),
+            None => *self.core.rng.pick(&[self.x.time_vr, md.vars.len() as u32, u32::MAX]),
         };
-        let settable = var.as_ref().is_some_and(|v| {
-            v.settable()
-                && !(matches!(st, Some(St::Step | St::Event))
-                    && v.is_parameter()
-                    && v.variability != "tunable")
-        });
+        let fixed = |v: &Variable| v.is_parameter() && v.variability != "tunable";
+        let step = matches!(st, Some(St::Step | St::Event));
+        let settable = var.is_some_and(|v| v.settable() && !(step && fixed(v)));
         let x: i64 = match self.core.rng.below(5) {
-            0 => var.as_ref().and_then(|v| v.start_f64()).unwrap_or(0.0) as i64,
+            0 => var.and_then(|v| v.start_f64()).unwrap_or(0.0) as i64,
             1 => *self.core.rng.pick(&[0, -1, i64::from(i32::MIN), i64::from(i32::MAX), 1000]),
             2 if ty == Ty::Enumeration => {
                 *self.core.rng.pick(&[i64::MAX, i64::MIN, i64::from(i32::MAX) + 1])
             }
             _ => self.core.rng.below(6) as i64,
         };
-        let in_range = match (&var, ty) {
-            (Some(v), Ty::Enumeration) => (1..=v.items as i64).contains(&x),
-            (Some(v), Ty::Integer) => {
-                let lo = v.min.unwrap_or(f64::from(i32::MIN)) as i64;
-                let hi = v.max.unwrap_or(f64::from(i32::MAX)) as i64;
-                (lo..=hi).contains(&x)
+        let in_range = match var {
+            Some(v) if ty == Ty::Enumeration => (1..=v.items as i64).contains(&x),
+            Some(v) if ty == Ty::Integer => {
+                let (lo, hi) = (v.min.unwrap_or(f64::from(i32::MIN)), v.max);
+                (lo as i64..=hi.unwrap_or(f64::from(i32::MAX)) as i64).contains(&x)
             }
             _ => true,
         };
@@ -312,36 +216,17 @@ impl Fuzzer3<'_> {
         let nv = self.n_values(n);
         let good = inst.is_some() && state_ok && nv == n && (empty || (ok && settable && in_range));
         let want = if good { OK } else { ERROR };
-        let vrs = [vr, vr];
-        let (name, s) = match ty {
-            Ty::Integer => {
-                let v = [x as i32; 2];
-                // SAFETY: arrays of 2 ≥ n, nv elements.
-                let s = self.call("fmi3SetInt32", inst, &[want], || unsafe {
-                    api.fmi3SetInt32(c, vrs.as_ptr(), n, v.as_ptr(), nv)
-                });
-                ("fmi3SetInt32", s)
-            }
-            Ty::Enumeration => {
-                let v = [x; 2];
-                // SAFETY: as above.
-                let s = self.call("fmi3SetInt64", inst, &[want], || unsafe {
-                    api.fmi3SetInt64(c, vrs.as_ptr(), n, v.as_ptr(), nv)
-                });
-                ("fmi3SetInt64", s)
-            }
-            _ => {
-                let v = [x % 2 == 0; 2];
-                // SAFETY: as above.
-                let s = self.call("fmi3SetBoolean", inst, &[want], || unsafe {
-                    api.fmi3SetBoolean(c, vrs.as_ptr(), n, v.as_ptr(), nv)
-                });
-                ("fmi3SetBoolean", s)
-            }
-        };
-        let _ = name;
+        let (vrs, v32, v64, vb) = ([vr, vr], [x as i32; 2], [x; 2], [x % 2 == 0; 2]);
+        let k = [Ty::Integer, Ty::Enumeration].iter().position(|t| *t == ty).unwrap_or(2);
+        // Arrays of 2 ≥ n, nv elements.
+        let (name, f) = nth_call!(k, api;
+            fmi3SetInt32(c, vrs.as_ptr(), n, v32.as_ptr(), nv),
+            fmi3SetInt64(c, vrs.as_ptr(), n, v64.as_ptr(), nv),
+            fmi3SetBoolean(c, vrs.as_ptr(), n, vb.as_ptr(), nv),
+        );
+        let s = self.call(name, inst, &[want], f);
         if let (Some(i), OK, false) = (inst, s, empty) {
-            if var.as_ref().is_some_and(|v| v.is_parameter()) {
+            if var.is_some_and(|v| v.is_parameter()) {
                 self.live[i].m.params_changed = true;
             }
         }
@@ -350,8 +235,7 @@ impl Fuzzer3<'_> {
     /// A typed get/set of a type the FMUs have no variables of: nValueReferences = 0 is
     /// accepted where the call's state allows it, any reference is unknown.
     pub(super) fn no_such_type(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        let (c, inst) = self.target(inst);
+        let (api, (c, inst)) = (self.api, self.target(inst));
         let n = *self.core.rng.pick(&[0usize, 0, 1, 2]);
         let vr = [*self.core.rng.pick(&[0u32, 1, self.x.time_vr, u32::MAX]), 0];
         let p_vr = if n > 0 && self.core.rng.chance(0.1) { null() } else { vr.as_ptr() };
@@ -367,59 +251,30 @@ impl Fuzzer3<'_> {
         let bins: [fmi3Binary; 2] = [b"ab".as_ptr(), b"cd".as_ptr()];
         let mut strs_out: [fmi3String; 2] = [null(); 2];
         let mut bins_out: [fmi3Binary; 2] = [null(); 2];
-        let k = self.core.rng.below(9);
-        let names_get = [
-            "fmi3GetFloat32",
-            "fmi3GetInt8",
-            "fmi3GetUInt8",
-            "fmi3GetInt16",
-            "fmi3GetUInt16",
-            "fmi3GetUInt32",
-            "fmi3GetUInt64",
-            "fmi3GetString",
-            "fmi3GetBinary",
-        ];
-        let names_set = [
-            "fmi3SetFloat32",
-            "fmi3SetInt8",
-            "fmi3SetUInt8",
-            "fmi3SetInt16",
-            "fmi3SetUInt16",
-            "fmi3SetUInt32",
-            "fmi3SetUInt64",
-            "fmi3SetString",
-            "fmi3SetBinary",
-        ];
-        let name = if get { names_get[k] } else { names_set[k] };
-        // SAFETY: every value array holds at least 2 ≥ n elements of its type (`buf` is 32
-        // bytes, aligned for any of the numeric types); `p_vr` is NULL or 2 references.
-        self.call(name, inst, &[want], || unsafe {
-            match (get, k) {
-                (true, 0) => api.fmi3GetFloat32(c, p_vr, n, p.cast(), n),
-                (true, 1) => api.fmi3GetInt8(c, p_vr, n, p.cast(), n),
-                (true, 2) => api.fmi3GetUInt8(c, p_vr, n, p.cast(), n),
-                (true, 3) => api.fmi3GetInt16(c, p_vr, n, p.cast(), n),
-                (true, 4) => api.fmi3GetUInt16(c, p_vr, n, p.cast(), n),
-                (true, 5) => api.fmi3GetUInt32(c, p_vr, n, p.cast(), n),
-                (true, 6) => api.fmi3GetUInt64(c, p_vr, n, p.cast(), n),
-                (true, 7) => api.fmi3GetString(c, p_vr, n, strs_out.as_mut_ptr(), n),
-                (true, _) => {
-                    api.fmi3GetBinary(c, p_vr, n, sizes.as_mut_ptr(), bins_out.as_mut_ptr(), n)
-                }
-                (false, 0) => api.fmi3SetFloat32(c, p_vr, n, p.cast(), n),
-                (false, 1) => api.fmi3SetInt8(c, p_vr, n, p.cast(), n),
-                (false, 2) => api.fmi3SetUInt8(c, p_vr, n, p.cast(), n),
-                (false, 3) => api.fmi3SetInt16(c, p_vr, n, p.cast(), n),
-                (false, 4) => api.fmi3SetUInt16(c, p_vr, n, p.cast(), n),
-                (false, 5) => api.fmi3SetUInt32(c, p_vr, n, p.cast(), n),
-                (false, 6) => api.fmi3SetUInt64(c, p_vr, n, p.cast(), n),
-                (false, 7) => api.fmi3SetString(c, p_vr, n, strs.as_ptr(), n),
-                (false, _) => {
-                    sizes = [2, 2];
-                    api.fmi3SetBinary(c, p_vr, n, sizes.as_ptr(), bins.as_ptr(), n)
-                }
-            }
-        });
+        let k = self.core.rng.below(9) + if get { 0 } else { 9 };
+        // Every value array holds at least 2 ≥ n elements of its type (`buf` is 32 bytes,
+        // aligned for any of the numeric types); `p_vr` is NULL or 2 references.
+        let (name, f) = nth_call!(k, api;
+            fmi3GetFloat32(c, p_vr, n, p.cast(), n),
+            fmi3GetInt8(c, p_vr, n, p.cast(), n),
+            fmi3GetUInt8(c, p_vr, n, p.cast(), n),
+            fmi3GetInt16(c, p_vr, n, p.cast(), n),
+            fmi3GetUInt16(c, p_vr, n, p.cast(), n),
+            fmi3GetUInt32(c, p_vr, n, p.cast(), n),
+            fmi3GetUInt64(c, p_vr, n, p.cast(), n),
+            fmi3GetString(c, p_vr, n, strs_out.as_mut_ptr(), n),
+            fmi3GetBinary(c, p_vr, n, sizes.as_mut_ptr(), bins_out.as_mut_ptr(), n),
+            fmi3SetFloat32(c, p_vr, n, p.cast(), n),
+            fmi3SetInt8(c, p_vr, n, p.cast(), n),
+            fmi3SetUInt8(c, p_vr, n, p.cast(), n),
+            fmi3SetInt16(c, p_vr, n, p.cast(), n),
+            fmi3SetUInt16(c, p_vr, n, p.cast(), n),
+            fmi3SetUInt32(c, p_vr, n, p.cast(), n),
+            fmi3SetUInt64(c, p_vr, n, p.cast(), n),
+            fmi3SetString(c, p_vr, n, strs.as_ptr(), n),
+            fmi3SetBinary(c, p_vr, n, [2usize, 2].as_ptr(), bins.as_ptr(), n),
+        );
+        self.call(name, inst, &[want], f);
     }
 
     /// A non-finite value read from an instance restored from a corrupt payload: allowed
