@@ -2,7 +2,7 @@
 //! batches of the thread-CPU time per `Ftc::update`, replaying the measurements and
 //! references of the `hardened-case2-constrained` closed loop (30 000 updates per batch),
 //! the controller told of 50 ms motors so that the motor lead acts.
-//! Run: `cargo run --release -p ftc-core --example repair_cost`.
+//! Run: `cargo run --release -p ftc-core --example repair_cost [rounds]` (default 1 round).
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 #[path = "../benches/cpu_clock.rs"]
@@ -44,11 +44,6 @@ fn main() {
             )
         })
         .collect();
-    let paper = FtcParams { law: Law::Paper, ..hard };
-    let base = ns_per_update(hard, &inputs);
-    println!("{:<28} {:>9}", "configuration", "ns/update");
-    println!("{:<28} {:>9.1}", "paper law", ns_per_update(paper, &inputs));
-    println!("{:<28} {:>9.1}", "hardened, every repair", base);
     type Off = (&'static str, fn(&mut FtcParams));
     let offs: [Off; 14] = [
         ("anti_windup", |p| p.hardened.anti_windup = false),
@@ -66,15 +61,41 @@ fn main() {
         ("motor_lead", |p| p.hardened.motor_lead = false),
         ("reward_past_reference", |p| p.hardened.reward_past_reference = false),
     ];
+    let mut configs = vec![
+        ("paper law".to_string(), FtcParams { law: Law::Paper, ..hard }),
+        ("hardened, every repair".to_string(), hard),
+    ];
     for (name, off) in offs {
         let mut q = hard;
         off(&mut q);
-        let t = ns_per_update(q, &inputs);
+        configs.push((format!("hardened without {name}"), q));
+    }
+    // A shared or throttled machine changes the speed of whole stretches of time: measure every
+    // configuration once per round, and compare within a round (the ratio to the paper law and
+    // the repair's cost against "every repair" of the same round).
+    let rounds: usize = std::env::args().nth(1).map_or(1, |a| a.parse().expect("rounds: a count"));
+    let mut t = vec![Vec::new(); configs.len()];
+    for _ in 0..rounds {
+        for (ts, (_, p)) in t.iter_mut().zip(&configs) {
+            ts.push(ns_per_update(*p, &inputs));
+        }
+    }
+    let median = |mut v: Vec<f64>| {
+        v.sort_by(|a, b| a.total_cmp(b));
+        v[v.len() / 2]
+    };
+    let per_round = |i: usize, f: &dyn Fn(f64, f64, f64) -> f64| {
+        median((0..rounds).map(|k| f(t[i][k], t[0][k], t[1][k])).collect())
+    };
+    println!("{rounds} round(s); medians over the rounds");
+    println!("{:<42} {:>9} {:>7} {:>9}", "configuration", "ns/update", "/paper", "repair ns");
+    for (i, (name, _)) in configs.iter().enumerate() {
+        let cost =
+            if i > 1 { format!("{:+.1}", per_round(i, &|x, _, all| all - x)) } else { "".into() };
         println!(
-            "{:<28} {:>9.1}   (repair costs {:+.1} ns)",
-            format!("hardened without {name}"),
-            t,
-            base - t
+            "{name:<42} {:>9.1} {:>7.3} {cost:>9}",
+            median(t[i].clone()),
+            per_round(i, &|x, paper, _| x / paper)
         );
     }
 }
