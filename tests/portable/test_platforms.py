@@ -3,8 +3,8 @@
 The Rust harness (crates/fmu-harness) is built for linux64, win64 and aarch64-linux; each
 build loads that platform's binaries out of the extracted FMUs the way an importer does
 (dlopen / LoadLibrary, instantiate, init, 1000 x doStep, get, free) and prints every output
-after every step. win64 runs under Wine (/usr/lib/wine/wine64, WINEARCH=win64, a fresh
-WINEPREFIX), aarch64-linux under qemu-aarch64-static with the Debian cross sysroot. Both
+after every step. win64 runs under Wine (/usr/lib/wine/wine64, WINEARCH=win64, one WINEPREFIX
+made for the session), aarch64-linux under qemu-aarch64-static with the Debian cross sysroot. Both
 trajectories must equal the linux64 one to 1e-12. Both FMI versions: the FMI 2.0 FMUs
 (target/fmu/, folders linux64, win64, aarch64-linux) through fmi2*, the FMI 3.0 FMUs
 (target/fmu/fmi3/, folders x86_64-linux, x86_64-windows, aarch64-linux) through fmi3*
@@ -31,6 +31,7 @@ FMU_DIR = os.path.join(ROOT, "target", "fmu")
 TARGET_DIR = os.environ.get("CARGO_TARGET_DIR", os.path.join(ROOT, "target"))
 FMUS = ["AttitudeReference", "FtcController", "SmcNdoController", "QuadrotorPlant"]
 WINE = "/usr/lib/wine/wine64"
+WINESERVER = "/usr/lib/wine/wineserver"
 QEMU = "qemu-aarch64-static"
 SYSROOT = "/usr/aarch64-linux-gnu"
 TRIPLES = {"linux64": "x86_64-unknown-linux-gnu", "win64": "x86_64-pc-windows-gnu", "aarch64-linux": "aarch64-unknown-linux-gnu"}
@@ -87,6 +88,27 @@ def harness(tmp_path_factory):
     return out
 
 
+@pytest.fixture(scope="session")
+def wineprefix(tmp_path_factory):
+    """One Wine prefix for the session, made by `wineboot --init` before any FMU runs in it.
+    On a machine where Wine was just installed, its first start once exited 1 with no output
+    at all (not reproduced since): the prefix's bring-up is tried twice, with the first
+    attempt's output shown, so that only Wine's own start-up is retried, never a harness run."""
+    need(WINE, "Debian's wine64 runs the win64 harness")
+    prefix = tmp_path_factory.mktemp("wine") / "prefix"
+    env = dict(os.environ, WINEARCH="win64", WINEPREFIX=str(prefix), WINEDEBUG="-all", WINEDLLOVERRIDES="mscoree,mshtml=")
+    tries = []
+    for _ in range(2):
+        r = subprocess.run([WINE, "wineboot", "--init"], env=env, capture_output=True, text=True, timeout=300)
+        subprocess.run([WINESERVER, "-w"], env=env, timeout=300)
+        tries.append(f"exit {r.returncode}: {r.stdout[-1000:]}{r.stderr[-1000:]}")
+        if r.returncode == 0 and (prefix / "system.reg").exists():
+            if len(tries) > 1:
+                print(f"Wine's first start failed, the second succeeded: {tries[0]}")
+            return prefix
+    pytest.fail("wineboot --init failed twice:\n" + "\n".join(tries))
+
+
 def execute(platform, exe, args, cwd, wineprefix, timeout=600):
     """Run the harness of `platform` with `args` (paths relative to `cwd`); returns stdout."""
     if platform == "linux64":
@@ -105,10 +127,10 @@ def execute(platform, exe, args, cwd, wineprefix, timeout=600):
     return r.stdout
 
 
-def closed_loop(fmi, platform, exe, extracted, controller, tmp_path):
+def closed_loop(fmi, platform, exe, extracted, controller, tmp_path, wineprefix=None):
     root = extracted[fmi]
     folder = VERSIONS[fmi][1][platform]
-    text = execute(platform, exe, [os.path.relpath(root, tmp_path), folder, controller], tmp_path, tmp_path / "wineprefix")
+    text = execute(platform, exe, [os.path.relpath(root, tmp_path), folder, controller], tmp_path, wineprefix)
     lines = [ln.strip() for ln in text.splitlines() if ln.strip()]
     header = lines[0].split(",")
     data = np.array([[float(x) for x in ln.split(",")] for ln in lines[1:]])
@@ -118,12 +140,13 @@ def closed_loop(fmi, platform, exe, extracted, controller, tmp_path):
 @pytest.mark.parametrize("controller", ["FtcController", "SmcNdoController"])
 @pytest.mark.parametrize("platform", ["win64", "aarch64-linux"])
 @pytest.mark.parametrize("fmi", list(VERSIONS))
-def test_platform_matches_linux64(fmi, platform, controller, extracted, harness, tmp_path):
+def test_platform_matches_linux64(fmi, platform, controller, extracted, harness, tmp_path, request):
     ref_header, ref = closed_loop(fmi, "linux64", harness["linux64"], extracted, controller, tmp_path)
     assert ref.shape[0] == 1000, ref.shape
     roll = ref[:, ref_header.index("QuadrotorPlant.roll")]
     assert np.all(np.isfinite(ref)) and np.ptp(roll) > 1e-3, "the linux64 closed loop did not move; the comparison would be vacuous"
-    header, data = closed_loop(fmi, platform, harness[platform], extracted, controller, tmp_path)
+    prefix = request.getfixturevalue("wineprefix") if platform == "win64" else None
+    header, data = closed_loop(fmi, platform, harness[platform], extracted, controller, tmp_path, prefix)
     assert header == ref_header
     assert data.shape == ref.shape
     diff = np.abs(data - ref)
@@ -150,11 +173,12 @@ def cross_check_tree():
 
 @pytest.mark.parametrize("platform", ["win64", "aarch64-linux"])
 @pytest.mark.parametrize("fmi", list(VERSIONS))
-def test_cross_check_reference_on_platform(fmi, platform, cross_check_tree, extracted, harness, tmp_path_factory):
+def test_cross_check_reference_on_platform(fmi, platform, cross_check_tree, extracted, harness, tmp_path_factory, request):
     """The win64 / aarch64-linux binaries record the cross-check references of linux64 exactly."""
     version = os.listdir(os.path.join(cross_check_tree, fmi, "cs", platform, "quad-ftc"))
     assert len(version) == 1, version
     work = tmp_path_factory.mktemp("xc")
+    prefix = request.getfixturevalue("wineprefix") if platform == "win64" else None
     for name in FMUS:
         d = os.path.join(cross_check_tree, fmi, "cs", platform, "quad-ftc", version[0], name)
         opt = dict(line.split(", ") for line in open(os.path.join(d, name + "_ref.opt")).read().splitlines())
@@ -165,7 +189,7 @@ def test_cross_check_reference_on_platform(fmi, platform, cross_check_tree, extr
         if os.path.exists(os.path.join(d, name + "_in.csv")):
             shutil.copy(os.path.join(d, name + "_in.csv"), work / "in.csv")
             args += ["--input", "in.csv"]
-        text = execute(platform, harness[platform], ["run"] + args, work, work / "wineprefix")
+        text = execute(platform, harness[platform], ["run"] + args, work, prefix)
         assert text == ref, f"FMI {fmi} {name} on {platform}: the recorded reference differs from {d}"
 
 
