@@ -1,11 +1,11 @@
 //! What every attitude controller offers ([`AttitudeLaw`]), and one type for "any of the
 //! controllers" ([`Controller`]), so the simulator and the shells pick at run time.
 
-use crate::error::{ParamError, UpdateError};
+use crate::error::{ParamError, UpdateError, UpdateResult};
 use crate::ftc::{Ftc, FtcParams, FtcStatus};
 use crate::pid::{Pid, PidParams, PidStatus};
 use crate::smc_ndo::{SmcNdo, SmcNdoParams, SmcNdoStatus};
-use crate::types::{Measurement, Moments, Reference};
+use crate::types::{Measurement, Reference};
 #[cfg(feature = "alloc")]
 use serde::{Deserialize, Serialize};
 
@@ -69,7 +69,7 @@ pub trait AttitudeLaw: Sized {
     fn new(params: Self::Params) -> Result<Self, ParamError>;
     /// One sample: the commanded body moments τ (N·m). A non-finite input is refused and
     /// leaves the state untouched.
-    fn update(&mut self, m: &Measurement, r: &Reference, dt: f64) -> Result<Moments, UpdateError>;
+    fn update(&mut self, m: &Measurement, r: &Reference, dt: f64) -> UpdateResult;
     /// Back to the initial state, parameters kept.
     fn reset(&mut self);
     fn params(&self) -> &Self::Params;
@@ -97,12 +97,7 @@ macro_rules! attitude_law {
             fn new(params: $params) -> Result<Self, ParamError> {
                 <$law>::new(params)
             }
-            fn update(
-                &mut self,
-                m: &Measurement,
-                r: &Reference,
-                dt: f64,
-            ) -> Result<Moments, UpdateError> {
+            fn update(&mut self, m: &Measurement, r: &Reference, dt: f64) -> UpdateResult {
                 <$law>::update(self, m, r, dt)
             }
             fn reset(&mut self) {
@@ -163,12 +158,7 @@ impl Controller {
         })
     }
 
-    pub fn update(
-        &mut self,
-        m: &Measurement,
-        r: &Reference,
-        dt: f64,
-    ) -> Result<Moments, UpdateError> {
+    pub fn update(&mut self, m: &Measurement, r: &Reference, dt: f64) -> UpdateResult {
         each!(self, c => AttitudeLaw::update(c, m, r, dt))
     }
 

@@ -110,6 +110,10 @@ pub fn check3(
     Ok(())
 }
 
+/// What every controller's `update` returns: the commanded moments τ (N·m), or why the sample
+/// was refused.
+pub type UpdateResult = Result<crate::types::Moments, UpdateError>;
+
 /// Why a controller update was refused. The controller state is untouched.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum UpdateError {

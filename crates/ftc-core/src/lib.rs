@@ -52,7 +52,7 @@ pub mod sim;
 
 pub use airframe::Airframe;
 pub use controller::{AttitudeLaw, Controller, ControllerParams};
-pub use error::{ParamError, Range, UpdateError};
+pub use error::{ParamError, Range, UpdateError, UpdateResult};
 pub use ftc::{Ftc, FtcAblation, FtcParams, FtcStatus, HardenedRepairs, Law, PenaltyMode};
 pub use inertia::EccentricModel;
 pub use pid::{Pid, PidParams, PidStatus};

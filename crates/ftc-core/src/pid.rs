@@ -15,7 +15,7 @@
 //! The rate gains act on angular acceleration and J* turns it into a moment, so K_p is the
 //! rate-loop bandwidth (rad/s) and K_att the attitude-loop bandwidth on any airframe.
 
-use crate::error::{ParamError, UpdateError};
+use crate::error::{ParamError, UpdateResult};
 use crate::kinematics::euler_rate_matrix_inverse;
 use crate::math::exp;
 use crate::types::{
@@ -215,12 +215,7 @@ impl Pid {
     }
 
     /// One update, same contract as `Ftc::update`: (P1)–(P5).
-    pub fn update(
-        &mut self,
-        meas: &Measurement,
-        reference: &Reference,
-        dt: f64,
-    ) -> Result<Moments, UpdateError> {
+    pub fn update(&mut self, meas: &Measurement, reference: &Reference, dt: f64) -> UpdateResult {
         let UpdateInputs { gamma, omega, gamma_c, gamma_c_dot } =
             check_update_inputs(meas, reference, dt, &mut self.s.status.rejected_inputs)?;
         let p = self.params;

@@ -7,7 +7,7 @@
 //! - Observer: δ̂ = ξ + L ω, ξ̇ = −L ξ − L(f₀(ω) + J*⁻¹τ + L ω), so δ̂̇ = L(δ − δ̂).
 //! - Law: τ = J*(−f₀(ω) + ω̇_r − K s − k_sw tanh(s/φ) − δ̂) (boundary-layer switching term).
 
-use crate::error::{ParamError, Range, UpdateError};
+use crate::error::{ParamError, Range, UpdateResult};
 use crate::kinematics::{euler_rate_matrix_inverse, skew};
 use crate::math::{exp, tanh};
 use crate::types::{
@@ -156,12 +156,7 @@ impl SmcNdo {
     }
 
     /// One update, same contract as `Ftc::update`.
-    pub fn update(
-        &mut self,
-        meas: &Measurement,
-        reference: &Reference,
-        dt: f64,
-    ) -> Result<Moments, UpdateError> {
+    pub fn update(&mut self, meas: &Measurement, reference: &Reference, dt: f64) -> UpdateResult {
         let UpdateInputs { gamma, omega, gamma_c, gamma_c_dot } =
             check_update_inputs(meas, reference, dt, &mut self.s.status.rejected_inputs)?;
         let pr = self.params;

@@ -30,7 +30,7 @@ pub use shaping::{shaping_bandwidths, wrap_angle, ReferenceModel};
 pub use state::FtcState;
 pub use status::FtcStatus;
 
-use crate::error::{ParamError, UpdateError};
+use crate::error::{ParamError, UpdateError, UpdateResult};
 use crate::kinematics::euler_rate_matrices;
 use crate::math::pow;
 use crate::nussbaum::{clamp_chi, nussbaum};
@@ -265,12 +265,7 @@ impl Ftc {
     /// One control update: measurement and reference at the sample instant, `dt` the time
     /// since the last update (s). Returns the commanded moments τ of (41). A non-finite input
     /// is refused and leaves the state untouched.
-    pub fn update(
-        &mut self,
-        meas: &Measurement,
-        reference: &Reference,
-        dt: f64,
-    ) -> Result<Moments, UpdateError> {
+    pub fn update(&mut self, meas: &Measurement, reference: &Reference, dt: f64) -> UpdateResult {
         let UpdateInputs { gamma, omega, gamma_c, gamma_c_dot } =
             check_update_inputs(meas, reference, dt, &mut self.status.rejected_inputs)?;
         let sh = self.shape_reference(&gamma, &gamma_c, &gamma_c_dot, dt);
