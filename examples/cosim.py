@@ -88,14 +88,7 @@ class Unit:
     """One loaded FMU instance: variables by name and preallocated transfer buffers."""
 
     def __init__(self, name, fmu_dir, instance_name=None, unzip_root=None):
-        path = os.path.join(fmu_dir, name + ".fmu")
-        if not os.path.exists(path):
-            raise FileNotFoundError(f"{path} not found; run `cargo xtask fmu`")
-        self.name = name
-        self.md = read_model_description(path)
-        self.unzipdir = extract(path, unzipdir=tempfile.mkdtemp(prefix=name + "-", dir=unzip_root))
-        self.vars = {v.name: v for v in self.md.modelVariables}
-        self.messages = []
+        self._open(name, fmu_dir, unzip_root)
         self.callbacks = make_callbacks(self.messages)
         with _FMU_DIRS:
             self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipdir, modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance_name or name)
@@ -109,6 +102,17 @@ class Unit:
         self._in_vr = (ctypes.c_uint * len(self.inputs))(*[self.vars[n].valueReference for n in self.inputs])
         self._in_buf = (ctypes.c_double * len(self.inputs))()
         self.inp = np.frombuffer(self._in_buf, dtype=np.float64)
+
+    def _open(self, name, fmu_dir, unzip_root):
+        """Read `<fmu_dir>/<name>.fmu`'s description and unzip it (both FMI versions)."""
+        path = os.path.join(fmu_dir, name + ".fmu")
+        if not os.path.exists(path):
+            raise FileNotFoundError(f"{path} not found; run `cargo xtask fmu`")
+        self.name = name
+        self.md = read_model_description(path)
+        self.unzipdir = extract(path, unzipdir=tempfile.mkdtemp(prefix=name + "-", dir=unzip_root))
+        self.vars = {v.name: v for v in self.md.modelVariables}
+        self.messages = []
 
     def keep_inputs(self, names):
         """Write only these inputs; the others keep the FMU's own value (e.g. the plant's
@@ -167,14 +171,7 @@ class Unit3(Unit):
     mode; fmi3DoStep only advances time. Both give the FMI 2.0 loop's numbers."""
 
     def __init__(self, name, fmu_dir, instance_name=None, unzip_root=None, event_mode=False):
-        path = os.path.join(fmu_dir, name + ".fmu")
-        if not os.path.exists(path):
-            raise FileNotFoundError(f"{path} not found; run `cargo xtask fmu`")
-        self.name = name
-        self.md = read_model_description(path)
-        self.unzipdir = extract(path, unzipdir=tempfile.mkdtemp(prefix=name + "-", dir=unzip_root))
-        self.vars = {v.name: v for v in self.md.modelVariables}
-        self.messages = []
+        self._open(name, fmu_dir, unzip_root)
         self.clock = [v.valueReference for v in self.md.modelVariables if v.type == "Clock"]
         self.event_mode = event_mode and bool(self.clock)
         with _FMU_DIRS:
