@@ -177,6 +177,10 @@ class Unit3(Unit):
         with _FMU_DIRS:
             self.fmu = FMU3Slave(guid=self.md.guid, unzipDirectory=self.unzipdir, modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=instance_name or name)
         self.fmu.instantiate(eventModeUsed=self.event_mode, logMessage=lambda env, status, cat, msg: self.messages.append((status, cat, msg)))
+        self._ports()
+
+    def _ports(self):
+        """The Float64 inputs and outputs, by name and value reference, and their buffers."""
         self.outputs = [v.name for v in self.md.modelVariables if v.causality == "output" and v.type == "Float64"]
         self.inputs = [v.name for v in self.md.modelVariables if v.causality == "input" and v.type == "Float64"]
         self.out_index = {n: i for i, n in enumerate(self.outputs)}
@@ -238,28 +242,15 @@ class UnitSE(Unit3):
     before: the controller's update runs in fmi3ActivateModelPartition."""
 
     def __init__(self, name, fmu_dir, instance_name=None, unzip_root=None):
-        path = os.path.join(fmu_dir, name + ".fmu")
-        if not os.path.exists(path):
-            raise FileNotFoundError(f"{path} not found; run `cargo xtask fmu`")
-        self.name = name
-        self.md = read_model_description(path)
+        self._open(name, fmu_dir, unzip_root)
         if self.md.scheduledExecution is None:
             raise ValueError(f"{name} has no Scheduled Execution interface")
-        self.unzipdir = extract(path, unzipdir=tempfile.mkdtemp(prefix=name + "-", dir=unzip_root))
-        self.vars = {v.name: v for v in self.md.modelVariables}
-        self.messages = []
         self.clock = [v.valueReference for v in self.md.modelVariables if v.type == "Clock"]
         self.event_mode = False
         with _FMU_DIRS:
             self.fmu = FMU3ScheduledExecution(guid=self.md.guid, unzipDirectory=self.unzipdir, modelIdentifier=self.md.scheduledExecution.modelIdentifier, instanceName=instance_name or name)
         self.fmu.instantiate(logMessage=lambda env, status, cat, msg: self.messages.append((status, cat, msg)))
-        self.outputs = [v.name for v in self.md.modelVariables if v.causality == "output" and v.type == "Float64"]
-        self.inputs = [v.name for v in self.md.modelVariables if v.causality == "input" and v.type == "Float64"]
-        self.out_index = {n: i for i, n in enumerate(self.outputs)}
-        self.out = np.zeros(len(self.outputs))
-        self.inp = np.zeros(len(self.inputs))
-        self._out_vr = [self.vars[n].valueReference for n in self.outputs]
-        self._in_vr = [self.vars[n].valueReference for n in self.inputs]
+        self._ports()
         self.ticks = 0
 
     def interval(self):
