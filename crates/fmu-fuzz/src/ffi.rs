@@ -1,11 +1,10 @@
-//! Loading an FMU's shared library through libloading, and the callbacks an importer gives
-//! to `fmi2Instantiate` (logger, allocateMemory, freeMemory, componentEnvironment).
+//! Finding and loading an FMU's shared library, bound by fmi-sys, and fmu-support's
+//! callbacks (logger, allocateMemory, freeMemory, componentEnvironment) as fmi-sys's type.
 
 use fmi_sys::fmi2::*;
-use std::ffi::{c_void, CStr};
-use std::os::raw::c_char;
+pub use fmu_harness::fmi::Unit;
+use fmu_support::callbacks::Callbacks2;
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicU64, Ordering};
 
 pub use fmu_support::log::{LogEntry, LogSink};
 pub use fmu_support::status::{status_name, DISCARD, ERROR, FATAL, OK, PENDING, WARNING};
@@ -68,6 +67,24 @@ pub fn find_library(model: &str) -> Result<PathBuf, String> {
         "{file} not found in {dirs:?}; build it with `cargo build -p fmu-fuzz` (or set \
         FMU_LIB_DIR)"
     ))
+}
+
+/// One of the five FMUs as the well-behaved checks use it: its library and checked-in FMI
+/// 2.0 description, instantiated through fmu-harness's importer.
+pub struct Fmu {
+    pub path: PathBuf,
+    pub md: crate::md::ModelDescription,
+}
+
+impl Fmu {
+    pub fn load(model: &str) -> Result<Fmu, String> {
+        Ok(Fmu { path: find_library(model)?, md: crate::md::ModelDescription::of(model)? })
+    }
+
+    /// A new Co-Simulation instance (resource location `file:///tmp`: the FMUs read none).
+    pub fn instance(&self, name: &str) -> Result<Unit, String> {
+        Unit::open(&self.path, &self.md, name, std::path::Path::new("/tmp"))
+    }
 }
 
 /// One FMI version's functions: fmi-sys's binding of a library loaded through fmu-support,
@@ -142,96 +159,23 @@ api! {
     fmi2GetStringStatus
 }
 
-/// Allocations made through our allocateMemory / freeMemory (the FMUs declare
-/// canNotUseMemoryManagementFunctions = true, so these stay 0; counted to show it).
-pub static ALLOCATIONS: AtomicU64 = AtomicU64::new(0);
-pub static FREES: AtomicU64 = AtomicU64::new(0);
+pub use fmu_support::callbacks::{ALLOCATIONS, FREES};
 
-/// A C string from the FMU as text (`<NULL>` for NULL).
-///
-/// # Safety
-/// `p` is NULL or NUL-terminated.
-pub(crate) unsafe fn text(p: *const c_char) -> String {
-    if p.is_null() {
-        "<NULL>".into()
-    } else {
-        // SAFETY: the FMU passes NUL-terminated strings.
-        unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
-    }
-}
+// fmu-support's callback struct is the header's, as fmi-sys binds it.
+const _: () = assert!(
+    size_of::<Callbacks2>() == size_of::<fmi2CallbackFunctions>()
+        && align_of::<Callbacks2>() == align_of::<fmi2CallbackFunctions>()
+);
 
-/// The logger. FMI declares it variadic (printf-style); the glue passes a complete message
-/// with `%` escaped as `%%` and no further arguments, so a non-variadic function with the
-/// five fixed parameters receives them correctly (x86-64 System V and AArch64 pass the fixed
-/// arguments of a variadic call exactly like a normal call).
-unsafe extern "C" fn logger(
-    env: fmi2ComponentEnvironment,
-    instance: fmi2String,
-    status: fmi2Status,
-    category: fmi2String,
-    message: fmi2String,
-) {
-    // SAFETY: env is the componentEnvironment we passed.
-    if let Some(sink) = unsafe { sink(env) } {
-        // SAFETY: NUL-terminated strings from the FMU.
-        let (instance, category, raw) = unsafe { (text(instance), text(category), text(message)) };
-        sink.push_printf(instance, status, category, &raw);
-    }
-}
-
-/// The sink an instance logs into: the environment given at instantiation (or none).
-///
-/// # Safety
-/// `env` is NULL or a [`LogSink`] that outlives the instance.
-pub(crate) unsafe fn sink<'a>(env: *mut c_void) -> Option<&'a LogSink> {
-    // SAFETY: the caller's contract.
-    unsafe { (env as *const LogSink).as_ref() }
-}
-
-unsafe extern "C" fn allocate_memory(n: usize, size: usize) -> *mut c_void {
-    ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-    // SAFETY: plain calloc, as the standard specifies for allocateMemory.
-    unsafe { libc_calloc(n, size) }
-}
-
-unsafe extern "C" fn free_memory(p: *mut c_void) {
-    FREES.fetch_add(1, Ordering::Relaxed);
-    // SAFETY: p came from allocate_memory (or is NULL, which free accepts).
-    unsafe { libc_free(p) }
-}
-
-extern "C" {
-    #[link_name = "calloc"]
-    fn libc_calloc(n: usize, size: usize) -> *mut c_void;
-    #[link_name = "free"]
-    fn libc_free(p: *mut c_void);
-}
-
-/// The callback struct an importer passes to fmi2Instantiate, logging into `sink`.
+/// The callback struct an importer passes to fmi2Instantiate, logging into `sink`
+/// (fmu-support's, as fmi-sys's type: each field has the same type in both).
 pub fn callbacks(sink: &LogSink) -> fmi2CallbackFunctions {
-    type Fixed = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-    );
-    let fixed: Fixed = logger;
-    type Variadic = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-        ...
-    );
-    // SAFETY: see `logger`: same fixed parameters, no variadic arguments are ever read.
-    let variadic: Variadic = unsafe { std::mem::transmute::<Fixed, Variadic>(fixed) };
+    let c = fmu_support::callbacks::callbacks2(sink);
     fmi2CallbackFunctions {
-        logger: Some(variadic),
-        allocateMemory: Some(allocate_memory),
-        freeMemory: Some(free_memory),
-        stepFinished: None,
-        componentEnvironment: sink as *const LogSink as *mut c_void,
+        logger: c.logger,
+        allocateMemory: c.allocate_memory,
+        freeMemory: c.free_memory,
+        stepFinished: c.step_finished,
+        componentEnvironment: c.component_environment,
     }
 }

@@ -1,8 +1,9 @@
 //! The FMI 3.0 side of an FMU's shared library: every function of `fmi3Functions.h`, resolved
 //! with libloading from the same library as the FMI 2.0 [`crate::ffi::Api`], and the logger
-//! an importer gives to `fmi3Instantiate*` (its `instanceEnvironment` is a [`LogSink`]).
+//! an importer gives to `fmi3Instantiate*` (fmu-support's; its `instanceEnvironment` is a
+//! [`LogSink`]).
 
-use crate::ffi::{api, sink, text, LogEntry, LogSink};
+use crate::ffi::{api, LogSink};
 use fmi_sys::fmi3::*;
 
 /// fmi3Status values (fmi3PlatformTypes.h): fmu-support's codes, FMI 3.0 has no Pending.
@@ -44,23 +45,6 @@ api! {
     fmi3ActivateModelPartition
 }
 
-/// The FMI 3.0 logger (not printf-style: the message is plain text; no instance name is
-/// passed, the environment tells the instance).
-unsafe extern "C" fn logger3(
-    env: fmi3InstanceEnvironment,
-    status: fmi3Status,
-    category: fmi3String,
-    message: fmi3String,
-) {
-    // SAFETY: env is the instanceEnvironment we passed.
-    if let Some(sink) = unsafe { sink(env) } {
-        // SAFETY: NUL-terminated strings from the FMU.
-        let (category, message) = unsafe { (text(category), text(message)) };
-        sink.push(LogEntry { instance: String::new(), status, category, message });
-    }
-}
-
-/// The logger to pass to fmi3Instantiate*, with the sink as its `instanceEnvironment`.
-pub fn logger3_for(sink: &LogSink) -> (fmi3LogMessageCallback, fmi3InstanceEnvironment) {
-    (Some(logger3), sink as *const LogSink as fmi3InstanceEnvironment)
-}
+/// fmu-support's FMI 3.0 logger, as fmi-sys's types (checked here).
+pub use fmu_support::callbacks::logger3_for;
+const _: fn(&LogSink) -> (fmi3LogMessageCallback, fmi3InstanceEnvironment) = logger3_for;

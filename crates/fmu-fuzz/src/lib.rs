@@ -43,7 +43,6 @@ pub mod fuzz;
 pub mod fuzz3;
 pub mod mirror;
 pub mod params;
-pub mod sim;
 pub mod soak;
 pub mod states;
 pub mod threads;

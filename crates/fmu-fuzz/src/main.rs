@@ -100,7 +100,7 @@ fn threads(args: &[String]) -> Result<bool, String> {
     let steps: usize = arg(args, "--steps", 30_000)?;
     let mut ok = true;
     for m in models(args) {
-        let fmu = fmu_fuzz::sim::Fmu::load(&m)?;
+        let fmu = fmu_fuzz::ffi::Fmu::load(&m)?;
         let t0 = std::time::Instant::now();
         let (seq, par) = fmu_fuzz::threads::compare(&fmu, n, steps)?;
         let same = seq.iter().zip(&par).filter(|(a, b)| a == b).count();

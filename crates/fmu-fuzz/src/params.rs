@@ -5,10 +5,9 @@
 //! parameter, the value and the allowed range. Combinations that are each in range but
 //! invalid together (checked at fmi2ExitInitializationMode) are tried from a short list.
 
-use crate::ffi::{status_name, ERROR, OK};
+use crate::ffi::{status_name, Fmu, Unit, ERROR, OK};
 use crate::md::{Ty, Variable};
-use crate::sim::{Fmu, Instance};
-use std::sync::Arc;
+use fmu_support::status::Status;
 
 /// One tried value and what happened.
 #[derive(Debug, Clone)]
@@ -58,19 +57,25 @@ fn range_in(msg: &str) -> Option<String> {
     Some(rest[..end].trim().trim_end_matches(',').to_string())
 }
 
+/// Initialise at t = 0: ExitInitializationMode's status and the error messages logged.
+fn init_errors(inst: &Unit) -> Result<(Status, String), String> {
+    inst.enter_init(0.0, None)?;
+    Ok(inst.exit_init_status())
+}
+
 /// Set one value on a fresh instance, then initialise; where was it refused?
 fn try_value(
-    fmu: &Arc<Fmu>,
+    fmu: &Fmu,
     v: &Variable,
-    set: &dyn Fn(&mut Instance) -> Result<(), String>,
+    set: &dyn Fn(&Unit) -> Result<(), String>,
     value_text: &str,
     value_forms: &[String],
 ) -> Result<Probe, String> {
-    let mut inst = Instance::new(fmu, "params")?;
-    let (refused_at, message) = match set(&mut inst) {
+    let inst = fmu.instance("params")?;
+    let (refused_at, message) = match set(&inst) {
         Err(m) => ("set", m),
         Ok(()) => {
-            let (s, msgs) = inst.init_errors()?;
+            let (s, msgs) = init_errors(&inst)?;
             if s == ERROR {
                 ("init", msgs)
             } else if s == OK {
@@ -99,7 +104,7 @@ fn try_value(
 }
 
 /// Every parameter of one FMU.
-pub fn check_fmu(fmu: &Arc<Fmu>) -> Result<Vec<ParamResult>, String> {
+pub fn check_fmu(fmu: &Fmu) -> Result<Vec<ParamResult>, String> {
     let mut out = Vec::new();
     for v in fmu.md.vars.iter().filter(|v| v.is_parameter()) {
         let vr = v.vr;
@@ -113,7 +118,7 @@ pub fn check_fmu(fmu: &Arc<Fmu>) -> Result<Vec<ParamResult>, String> {
                 let first = try_value(
                     fmu,
                     v,
-                    &|i: &mut Instance| i.set_real(&[vr], &[values[0]]),
+                    &|i: &Unit| i.set_reals(&[vr], &[values[0]]),
                     &short(values[0]),
                     &[format!("{}", values[0])],
                 )?;
@@ -132,7 +137,7 @@ pub fn check_fmu(fmu: &Arc<Fmu>) -> Result<Vec<ParamResult>, String> {
                     probes.push(try_value(
                         fmu,
                         v,
-                        &|i: &mut Instance| i.set_real(&[vr], &[x]),
+                        &|i: &Unit| i.set_reals(&[vr], &[x]),
                         &short(x),
                         &forms,
                     )?);
@@ -160,7 +165,7 @@ pub fn check_fmu(fmu: &Arc<Fmu>) -> Result<Vec<ParamResult>, String> {
                     probes.push(try_value(
                         fmu,
                         v,
-                        &|i: &mut Instance| i.set_integer(&[vr], &[x]),
+                        &|i: &Unit| i.set_integers(&[vr], &[x]),
                         &x.to_string(),
                         &[x.to_string()],
                     )?);
@@ -217,21 +222,21 @@ pub struct ComboResult {
     pub message_ok: bool,
 }
 
-pub fn check_combinations(fmus: &[Arc<Fmu>]) -> Result<Vec<ComboResult>, String> {
+pub fn check_combinations(fmus: &[Fmu]) -> Result<Vec<ComboResult>, String> {
     let mut out = Vec::new();
     for (model, settings, needle) in COMBINATIONS {
         let Some(fmu) = fmus.iter().find(|f| f.md.model == *model) else { continue };
-        let mut inst = Instance::new(fmu, "combo")?;
+        let inst = fmu.instance("combo")?;
         let mut set_err = None;
         for (name, x) in settings.iter() {
-            if let Err(e) = inst.set_real(&[inst.vr(name)?], &[*x]) {
+            if let Err(e) = inst.set_reals(&[inst.vr(name)?], &[*x]) {
                 set_err = Some(e);
             }
         }
         let (refused_at, message) = match set_err {
             Some(e) => ("set", e),
             None => {
-                let (s, msgs) = inst.init_errors()?;
+                let (s, msgs) = init_errors(&inst)?;
                 (if s == ERROR { "init" } else { "ACCEPTED" }, msgs)
             }
         };

@@ -5,10 +5,9 @@
 //! every plant and controller output goes into a fingerprint (two runs must match bit for
 //! bit); the process RSS is sampled every simulated minute.
 
+use crate::ffi::{Fmu, Unit};
 use crate::md::Ty;
-use crate::sim::{Fmu, Instance};
 use crate::{rss_bytes, Fingerprint};
-use std::sync::Arc;
 
 /// Bounds the closed loop must respect: leaving them is divergence (1.5 rad is short of the
 /// Euler-angle singularity at ±π/2 pitch; 20 rad/s is the edge of the core's envelope grid).
@@ -90,7 +89,7 @@ impl SoakReport {
     }
 }
 
-fn vrs(i: &Instance, names: &[&str]) -> Result<Vec<u32>, String> {
+fn vrs(i: &Unit, names: &[&str]) -> Result<Vec<u32>, String> {
     names.iter().map(|n| i.vr(n)).collect()
 }
 
@@ -106,26 +105,26 @@ pub fn run(controller: &str, seconds: u64, sine: bool) -> Result<SoakReport, Str
 }
 
 pub fn run_with(
-    cfmu: &Arc<Fmu>,
-    pfmu: &Arc<Fmu>,
-    rfmu: &Arc<Fmu>,
+    cfmu: &Fmu,
+    pfmu: &Fmu,
+    rfmu: &Fmu,
     seconds: u64,
     sine: bool,
     t0: std::time::Instant,
 ) -> Result<SoakReport, String> {
-    let mut ctrl = Instance::new(cfmu, "controller")?;
-    let mut plant = Instance::new(pfmu, "plant")?;
-    let mut refr = Instance::new(rfmu, "reference")?;
+    let ctrl = cfmu.instance("controller")?;
+    let plant = pfmu.instance("plant")?;
+    let refr = rfmu.instance("reference")?;
     // Optionally keep the reference moving for the whole run: a pitch sine on top of the
     // paper's roll steps and yaw constant.
     if sine {
         let kind = refr.vr("pitch_kind")?;
-        refr.set_integer(&[kind], &[4])?;
+        refr.set_integers(&[kind], &[4])?;
         let amp = refr.vr("pitch_sine_amplitude")?;
         let freq = refr.vr("pitch_sine_frequency")?;
-        refr.set_real(&[amp, freq], &[0.05, 0.5])?;
+        refr.set_reals(&[amp, freq], &[0.05, 0.5])?;
     }
-    for i in [&mut ctrl, &mut plant, &mut refr] {
+    for i in [&ctrl, &plant, &refr] {
         i.initialize(0.0)?;
     }
     let c_in = vrs(
@@ -165,6 +164,8 @@ pub fn run_with(
     let mut y = [0.0; 6];
     let mut rr = [0.0; 6];
     let h = 0.001;
+    // The communication point of all three, advanced by h after each step.
+    let mut time = 0.0;
     let steps = seconds * 1000;
     let mut rep = SoakReport {
         controller: cfmu.md.model.clone(),
@@ -194,26 +195,27 @@ pub fn run_with(
     let (mut min_ang, mut min_mom) = (0.0f64, 0.0f64);
     let mut err2 = 0.0;
     let mut err_n = 0u64;
-    plant.get_real(&p_out, &mut y)?;
-    refr.get_real(&r_out, &mut rr)?;
+    plant.get_reals(&p_out, &mut y)?;
+    refr.get_reals(&r_out, &mut rr)?;
     rep.calls += 2;
     for n in 0..steps {
         x[..6].copy_from_slice(&y);
         x[6..].copy_from_slice(&rr);
-        ctrl.set_real(&c_in, &x)?;
-        ctrl.do_step(h)?;
-        ctrl.get_real(&c_out, &mut m)?;
-        plant.set_real(&p_in, &m)?;
-        plant.do_step(h)?;
-        refr.do_step(h)?;
-        plant.get_real(&p_out, &mut y)?;
-        refr.get_real(&r_out, &mut rr)?;
+        ctrl.set_reals(&c_in, &x)?;
+        ctrl.do_step(time, h)?;
+        ctrl.get_reals(&c_out, &mut m)?;
+        plant.set_reals(&p_in, &m)?;
+        plant.do_step(time, h)?;
+        refr.do_step(time, h)?;
+        time += h;
+        plant.get_reals(&p_out, &mut y)?;
+        refr.get_reals(&r_out, &mut rr)?;
         rep.calls += 8;
         let minute_end = (n + 1) % 60_000 == 0;
         // Every controller output (diagnostics too) goes into the fingerprint once per
         // 100 steps; the exchanged values every step.
         if n % 100 == 0 || minute_end {
-            ctrl.get_real(&c_all, &mut c_all_v)?;
+            ctrl.get_reals(&c_all, &mut c_all_v)?;
             rep.calls += 1;
             for v in &c_all_v {
                 rep.fingerprint.add(*v);

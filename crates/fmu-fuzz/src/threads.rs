@@ -3,10 +3,9 @@
 //! one after another. Every Real output at every step goes into a per-run fingerprint;
 //! the final outputs are compared too.
 
+use crate::ffi::Fmu;
 use crate::md::Ty;
-use crate::sim::{Fmu, Instance};
 use crate::Fingerprint;
-use std::sync::Arc;
 
 /// Result of one run: fingerprint of every Real output at every step, and the final ones.
 #[derive(Debug, Clone, PartialEq)]
@@ -33,7 +32,7 @@ fn is_held_input(model: &str, name: &str) -> bool {
 }
 
 /// One run of `steps` steps of h = 1 ms through the C ABI.
-pub fn one_run(fmu: &Arc<Fmu>, run: usize, steps: usize) -> Result<RunResult, String> {
+pub fn one_run(fmu: &Fmu, run: usize, steps: usize) -> Result<RunResult, String> {
     let md = &fmu.md;
     // The plant's collective `thrust` input (N, must be >= 0) is left at its start value
     // (hover m·g): the signals below are small signed moments/angles, not thrusts.
@@ -49,7 +48,7 @@ pub fn one_run(fmu: &Arc<Fmu>, run: usize, steps: usize) -> Result<RunResult, St
         .filter(|v| v.causality == "output" && v.ty == Ty::Real)
         .map(|v| v.vr)
         .collect();
-    let mut inst = Instance::new(fmu, &format!("run{run}"))?;
+    let inst = fmu.instance(&format!("run{run}"))?;
     if inputs.is_empty() {
         // A source (AttitudeReference): make each run differ through a parameter.
         if let (Ok(kind), Ok(amp), Ok(freq)) = (
@@ -57,8 +56,8 @@ pub fn one_run(fmu: &Arc<Fmu>, run: usize, steps: usize) -> Result<RunResult, St
             inst.vr("pitch_sine_amplitude"),
             inst.vr("pitch_sine_frequency"),
         ) {
-            inst.set_integer(&[kind], &[4])?;
-            inst.set_real(&[amp, freq], &[0.01 * (1 + run) as f64, 2.0])?;
+            inst.set_integers(&[kind], &[4])?;
+            inst.set_reals(&[amp, freq], &[0.01 * (1 + run) as f64, 2.0])?;
         }
     }
     let start = 0.25 * run as f64;
@@ -67,16 +66,19 @@ pub fn one_run(fmu: &Arc<Fmu>, run: usize, steps: usize) -> Result<RunResult, St
     let mut u = vec![0.0; inputs.len()];
     let mut y = vec![0.0; outputs.len()];
     let h = 0.001;
+    // The communication point, advanced by h after each step.
+    let mut time = start;
     for n in 0..steps {
         let t = start + n as f64 * h;
         for (k, x) in u.iter_mut().enumerate() {
             *x = input(&md.model, run, k, t);
         }
         if !inputs.is_empty() {
-            inst.set_real(&inputs, &u)?;
+            inst.set_reals(&inputs, &u)?;
         }
-        inst.do_step(h)?;
-        inst.get_real(&outputs, &mut y)?;
+        inst.do_step(time, h)?;
+        time += h;
+        inst.get_reals(&outputs, &mut y)?;
         for x in &y {
             fp.add(*x);
         }
@@ -86,7 +88,7 @@ pub fn one_run(fmu: &Arc<Fmu>, run: usize, steps: usize) -> Result<RunResult, St
 
 /// (sequential, parallel) results of `n` runs.
 pub fn compare(
-    fmu: &Arc<Fmu>,
+    fmu: &Fmu,
     n: usize,
     steps: usize,
 ) -> Result<(Vec<RunResult>, Vec<RunResult>), String> {

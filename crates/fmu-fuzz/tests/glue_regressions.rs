@@ -2,34 +2,43 @@
 //! behaviour the fix introduced (the fuzzer first showed the old behaviour, quoted per test).
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use fmu_fuzz::ffi::{status_name, ERROR, OK};
-use fmu_fuzz::sim::{Fmu, Instance};
+use fmu_fuzz::ffi::{status_name, Fmu, Unit, ERROR, OK};
 use std::ptr::null_mut;
 
-fn messages(i: &Instance) -> String {
+fn messages(i: &Unit) -> String {
     i.sink.take().into_iter().map(|e| e.message).collect::<Vec<_>>().join(" | ")
+}
+
+/// One FMU for the importer, and its fmi-sys binding for the calls the importer does not
+/// make (on the importer's instances: the same library, loaded twice, is mapped once).
+fn load(model: &str) -> (Fmu, Api) {
+    let fmu = Fmu::load(model).unwrap();
+    let api = Api::load(&fmu.path).unwrap();
+    (fmu, api)
 }
 
 /// A state belongs to the instance that made it: freeing it through another instance is
 /// refused (before: freed under its owner, which then held a dangling handle).
 #[test]
 fn fmu_state_of_another_instance_is_not_freed() {
-    let fmu = Fmu::load("AttitudeReference").unwrap();
-    let a = Instance::new(&fmu, "a").unwrap();
-    let b = Instance::new(&fmu, "b").unwrap();
+    let (fmu, api) = load("AttitudeReference");
+    let a = fmu.instance("a").unwrap();
+    let ca = a.component();
+    let b = fmu.instance("b").unwrap();
+    let cb = b.component();
     let mut s = null_mut();
     // SAFETY: live instance, valid out-pointer.
-    assert_eq!(unsafe { fmu.api.fmi2GetFMUstate(a.c, &mut s) }, OK);
+    assert_eq!(unsafe { api.fmi2GetFMUstate(ca, &mut s) }, OK);
     let mut copy = s;
     // SAFETY: a live handle of this FMU.
-    let st = unsafe { fmu.api.fmi2FreeFMUstate(b.c, &mut copy) };
+    let st = unsafe { api.fmi2FreeFMUstate(cb, &mut copy) };
     assert_eq!(st, ERROR, "{}", status_name(st));
     assert!(messages(&b).contains("another instance"));
     // The owner can still use and free it.
     // SAFETY: as above.
-    assert_eq!(unsafe { fmu.api.fmi2SetFMUstate(a.c, s) }, OK);
+    assert_eq!(unsafe { api.fmi2SetFMUstate(ca, s) }, OK);
     // SAFETY: as above.
-    assert_eq!(unsafe { fmu.api.fmi2FreeFMUstate(a.c, &mut s) }, OK);
+    assert_eq!(unsafe { api.fmi2FreeFMUstate(ca, &mut s) }, OK);
     assert!(s.is_null());
 }
 
@@ -39,47 +48,45 @@ fn fmu_state_of_another_instance_is_not_freed() {
 /// deserialize, works.
 #[test]
 fn fmu_state_of_another_instance_is_not_read() {
-    let fmu = Fmu::load("AttitudeReference").unwrap();
-    let mut a = Instance::new(&fmu, "a").unwrap();
-    let mut b = Instance::new(&fmu, "b").unwrap();
+    let (fmu, api) = load("AttitudeReference");
+    let a = fmu.instance("a").unwrap();
+    let ca = a.component();
+    let b = fmu.instance("b").unwrap();
+    let cb = b.component();
     a.initialize(0.0).unwrap();
     b.initialize(0.0).unwrap();
-    a.do_step(0.001).unwrap();
+    a.do_step(0.0, 0.001).unwrap();
     let mut s = null_mut();
     // SAFETY: live instance, valid out-pointer.
-    assert_eq!(unsafe { fmu.api.fmi2GetFMUstate(a.c, &mut s) }, OK);
+    assert_eq!(unsafe { api.fmi2GetFMUstate(ca, &mut s) }, OK);
     // SAFETY: live instance; the handle is a's, which b must refuse.
-    let st = unsafe { fmu.api.fmi2SetFMUstate(b.c, s) };
+    let st = unsafe { api.fmi2SetFMUstate(cb, s) };
     assert_eq!(st, ERROR, "{}", status_name(st));
     assert!(messages(&b).contains("another instance"));
     let mut n = 0usize;
     // SAFETY: as above, valid out-pointer.
-    let st = unsafe { fmu.api.fmi2SerializedFMUstateSize(b.c, s, &mut n) };
+    let st = unsafe { api.fmi2SerializedFMUstateSize(cb, s, &mut n) };
     assert_eq!((st, n), (ERROR, 0), "{}", status_name(st));
     // SAFETY: a's own handle, valid out-pointer.
-    assert_eq!(unsafe { fmu.api.fmi2SerializedFMUstateSize(a.c, s, &mut n) }, OK);
+    assert_eq!(unsafe { api.fmi2SerializedFMUstateSize(ca, s, &mut n) }, OK);
     let mut buf = vec![0u8; n];
     // SAFETY: buffer of n bytes.
-    assert_eq!(unsafe { fmu.api.fmi2SerializeFMUstate(a.c, s, buf.as_mut_ptr().cast(), n) }, OK);
+    assert_eq!(unsafe { api.fmi2SerializeFMUstate(ca, s, buf.as_mut_ptr().cast(), n) }, OK);
     let mut t = null_mut();
     // SAFETY: n readable bytes, valid out-pointer.
-    assert_eq!(unsafe { fmu.api.fmi2DeSerializeFMUstate(b.c, buf.as_ptr().cast(), n, &mut t) }, OK);
+    assert_eq!(unsafe { api.fmi2DeSerializeFMUstate(cb, buf.as_ptr().cast(), n, &mut t) }, OK);
     // SAFETY: b's own handle now.
-    assert_eq!(unsafe { fmu.api.fmi2SetFMUstate(b.c, t) }, OK);
+    assert_eq!(unsafe { api.fmi2SetFMUstate(cb, t) }, OK);
     let mut tb = 0.0;
     // SAFETY: live instance, valid out-pointer.
     let st = unsafe {
-        fmu.api.fmi2GetRealStatus(
-            b.c,
-            fmi_sys::fmi2::fmi2StatusKind_fmi2LastSuccessfulTime,
-            &mut tb,
-        )
+        api.fmi2GetRealStatus(cb, fmi_sys::fmi2::fmi2StatusKind_fmi2LastSuccessfulTime, &mut tb)
     };
     assert_eq!((st, tb), (OK, 0.001));
     // SAFETY: each instance frees its own state.
     unsafe {
-        assert_eq!(fmu.api.fmi2FreeFMUstate(a.c, &mut s), OK);
-        assert_eq!(fmu.api.fmi2FreeFMUstate(b.c, &mut t), OK);
+        assert_eq!(api.fmi2FreeFMUstate(ca, &mut s), OK);
+        assert_eq!(api.fmi2FreeFMUstate(cb, &mut t), OK);
     }
 }
 
@@ -87,13 +94,14 @@ fn fmu_state_of_another_instance_is_not_read() {
 /// sliding_x = NaN).
 #[test]
 fn step_with_non_finite_output_fails_and_names_it() {
-    let fmu = Fmu::load("SmcNdoController").unwrap();
-    let mut i = Instance::new(&fmu, "smc").unwrap();
+    let (fmu, api) = load("SmcNdoController");
+    let i = fmu.instance("smc").unwrap();
+    let ci = i.component();
     i.initialize(0.0).unwrap();
     let pitch = i.vr("pitch").unwrap();
-    i.set_real(&[pitch], &[-f64::MAX]).unwrap();
+    i.set_reals(&[pitch], &[-f64::MAX]).unwrap();
     // SAFETY: live instance.
-    let st = unsafe { fmu.api.fmi2DoStep(i.c, 0.0, 0.001, 1) };
+    let st = unsafe { api.fmi2DoStep(ci, 0.0, 0.001, 1) };
     assert_eq!(st, ERROR, "{}", status_name(st));
     let m = messages(&i);
     assert!(m.contains("is not finite") && m.contains("output `"), "{m}");
@@ -102,25 +110,22 @@ fn step_with_non_finite_output_fails_and_names_it() {
 /// A step whose end time overflows is refused (before: accepted, time became inf).
 #[test]
 fn step_ending_past_f64_max_is_refused() {
-    let fmu = Fmu::load("AttitudeReference").unwrap();
-    let mut i = Instance::new(&fmu, "ref").unwrap();
+    let (fmu, api) = load("AttitudeReference");
+    let i = fmu.instance("ref").unwrap();
+    let ci = i.component();
     i.initialize(0.0).unwrap();
     let h = f64::MAX / 1.5;
     // SAFETY: live instance.
-    assert_eq!(unsafe { fmu.api.fmi2DoStep(i.c, 0.0, h, 1) }, OK);
+    assert_eq!(unsafe { api.fmi2DoStep(ci, 0.0, h, 1) }, OK);
     // SAFETY: live instance.
-    let st = unsafe { fmu.api.fmi2DoStep(i.c, h, h, 1) };
+    let st = unsafe { api.fmi2DoStep(ci, h, h, 1) };
     assert_eq!(st, ERROR, "{}", status_name(st));
     assert!(messages(&i).contains("not finite"));
     let mut t = 0.0;
     assert_eq!(
         // SAFETY: live instance, valid out-pointer.
         unsafe {
-            fmu.api.fmi2GetRealStatus(
-                i.c,
-                fmi_sys::fmi2::fmi2StatusKind_fmi2LastSuccessfulTime,
-                &mut t,
-            )
+            api.fmi2GetRealStatus(ci, fmi_sys::fmi2::fmi2StatusKind_fmi2LastSuccessfulTime, &mut t)
         },
         OK
     );
@@ -131,23 +136,23 @@ fn step_ending_past_f64_max_is_refused() {
 /// by fmi2SetFMUstate (before: restored, NaN input accepted).
 #[test]
 fn restored_state_with_nan_value_is_refused() {
-    let fmu = Fmu::load("QuadrotorPlant").unwrap();
-    let mut i = Instance::new(&fmu, "plant").unwrap();
+    let (fmu, api) = load("QuadrotorPlant");
+    let i = fmu.instance("plant").unwrap();
+    let ci = i.component();
     i.initialize(0.0).unwrap();
     let mx = i.vr("Mx").unwrap();
     let marker = 0.123_456_789_f64;
-    i.set_real(&[mx], &[marker]).unwrap();
-    let api = &fmu.api;
+    i.set_reals(&[mx], &[marker]).unwrap();
     let mut s = null_mut();
     let mut n = 0usize;
     // SAFETY: live instance and handles, buffers of the reported size.
     unsafe {
-        assert_eq!(api.fmi2GetFMUstate(i.c, &mut s), OK);
-        assert_eq!(api.fmi2SerializedFMUstateSize(i.c, s, &mut n), OK);
+        assert_eq!(api.fmi2GetFMUstate(ci, &mut s), OK);
+        assert_eq!(api.fmi2SerializedFMUstateSize(ci, s, &mut n), OK);
     }
     let mut blob = vec![0u8; n];
     // SAFETY: buffer of n bytes.
-    assert_eq!(unsafe { api.fmi2SerializeFMUstate(i.c, s, blob.as_mut_ptr() as *mut _, n) }, OK);
+    assert_eq!(unsafe { api.fmi2SerializeFMUstate(ci, s, blob.as_mut_ptr() as *mut _, n) }, OK);
     // Replace the input's value by NaN and re-seal (FNV-1a 64 of everything before the sum).
     let pos = blob
         .windows(8)
@@ -164,19 +169,19 @@ fn restored_state_with_nan_value_is_refused() {
     let mut t = null_mut();
     assert_eq!(
         // SAFETY: bytes of the given length, new handle.
-        unsafe { api.fmi2DeSerializeFMUstate(i.c, blob.as_ptr() as *const _, blob.len(), &mut t) },
+        unsafe { api.fmi2DeSerializeFMUstate(ci, blob.as_ptr() as *const _, blob.len(), &mut t,) },
         OK,
         "envelope is valid"
     );
     // SAFETY: a live handle of this FMU.
-    let st = unsafe { api.fmi2SetFMUstate(i.c, t) };
+    let st = unsafe { api.fmi2SetFMUstate(ci, t) };
     assert_eq!(st, ERROR, "{}", status_name(st));
     let m = messages(&i);
     assert!(m.contains("`Mx`") && m.contains("not finite"), "{m}");
     // SAFETY: our handles.
     unsafe {
-        assert_eq!(api.fmi2FreeFMUstate(i.c, &mut t), OK);
-        assert_eq!(api.fmi2FreeFMUstate(i.c, &mut s), OK);
+        assert_eq!(api.fmi2FreeFMUstate(ci, &mut t), OK);
+        assert_eq!(api.fmi2FreeFMUstate(ci, &mut s), OK);
     }
 }
 

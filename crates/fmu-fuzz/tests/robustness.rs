@@ -5,11 +5,10 @@
 //! (see docs/reliability.md).
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use fmu_fuzz::ffi::{find_library, Api, FMUS};
+use fmu_fuzz::ffi::{find_library, Api, Fmu, FMUS};
 use fmu_fuzz::ffi3::Api3;
 use fmu_fuzz::fuzz3::ModelDescription3;
 use fmu_fuzz::md::ModelDescription;
-use fmu_fuzz::sim::Fmu;
 
 /// 25 000 fuzzed calls per FMU and seed, two seeds: every status allowed, no failure.
 #[test]

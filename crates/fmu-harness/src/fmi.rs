@@ -1,16 +1,18 @@
 //! One FMU binary, loaded and instantiated for Co-Simulation: FMI 2.0 (`fmi2*`) or FMI 3.0
 //! (`fmi3*`), chosen by the `fmiVersion` of the FMU's modelDescription.xml. Only the calls
-//! the harness makes are declared, with their C signatures (fmi2FunctionTypes.h,
-//! fmi3FunctionTypes.h): instantiate, initialise, set/get floating-point values, step,
-//! terminate, free.
+//! the importer makes are declared, with their C signatures (fmi2FunctionTypes.h,
+//! fmi3FunctionTypes.h): instantiate, initialise, set/get floating-point values and set
+//! integers, step, terminate, free. The callbacks and the log sink are fmu-support's.
 
-use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::ffi::{c_char, c_int, c_void, CString};
 use std::path::Path;
 
+use fmu_support::callbacks::{callbacks2, logger3_for, Callbacks2, Logger3};
 use fmu_support::loader::{open, sym};
+use fmu_support::log::LogSink;
 use fmu_support::md::{self, Ty};
 use fmu_support::md3;
-use fmu_support::status::{status_name, Status, OK};
+use fmu_support::status::{status_name, status_name3, Status, ERROR, OK};
 use libloading::Library;
 
 /// One model variable as both versions describe it.
@@ -47,63 +49,6 @@ type Component = *mut c_void;
 
 // --- FMI 2.0 ---
 
-type Logger2 =
-    unsafe extern "C" fn(*mut c_void, *const c_char, Status, *const c_char, *const c_char);
-
-#[repr(C)]
-struct Callbacks2 {
-    logger: Option<Logger2>,
-    allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
-    free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
-    step_finished: Option<unsafe extern "C" fn(*mut c_void, Status)>,
-    env: *mut c_void,
-}
-
-extern "C" {
-    fn calloc(n: usize, size: usize) -> *mut c_void;
-    fn free(p: *mut c_void);
-}
-
-unsafe extern "C" fn alloc_cb(n: usize, size: usize) -> *mut c_void {
-    // SAFETY: plain C calloc.
-    unsafe { calloc(n, size) }
-}
-
-unsafe extern "C" fn free_cb(p: *mut c_void) {
-    // SAFETY: p came from alloc_cb (or is NULL).
-    unsafe { free(p) }
-}
-
-/// Copy of a C string the FMU passed (NULL gives "").
-///
-/// # Safety
-/// `p` is NULL or a NUL-terminated string alive for the call.
-unsafe fn text(p: *const c_char) -> String {
-    if p.is_null() {
-        String::new()
-    } else {
-        // SAFETY: non-null and NUL-terminated by the caller's contract; copied at once.
-        unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
-    }
-}
-
-/// The FMI 2.0 logger is variadic in C; the fixed arguments are passed the same way on every
-/// target this harness is built for, and the message is printed as it comes (no formatting).
-unsafe extern "C" fn logger2(
-    _env: *mut c_void,
-    name: *const c_char,
-    status: Status,
-    category: *const c_char,
-    message: *const c_char,
-) {
-    if status != OK {
-        let st = status_name(status);
-        // SAFETY: the FMU passes NUL-terminated strings alive for the call (FMI 2.0 logger).
-        let (n, c, m) = unsafe { (text(name), text(category), text(message)) };
-        eprintln!("fmu-harness: [{n}] {st} {c}: {m}");
-    }
-}
-
 type Instantiate2 = unsafe extern "C" fn(
     *const c_char,
     c_int,
@@ -118,28 +63,12 @@ type OneArg = unsafe extern "C" fn(Component) -> Status;
 type Free = unsafe extern "C" fn(Component);
 type GetReal2 = unsafe extern "C" fn(Component, *const u32, usize, *mut f64) -> Status;
 type SetReal2 = unsafe extern "C" fn(Component, *const u32, usize, *const f64) -> Status;
+type SetInteger2 = unsafe extern "C" fn(Component, *const u32, usize, *const c_int) -> Status;
 type DoStep2 = unsafe extern "C" fn(Component, f64, f64, c_int) -> Status;
 
-type Api2 = Fns<OneArg, OneArg, GetReal2, SetReal2, DoStep2>;
+type Api2 = Fns<OneArg, OneArg, GetReal2, SetReal2, SetInteger2, DoStep2>;
 
 // --- FMI 3.0 ---
-
-/// `fmi3LogMessageCallback`: not variadic in 3.0; `fmi3Status` is a C enum (int).
-type Logger3 = unsafe extern "C" fn(*mut c_void, c_int, *const c_char, *const c_char);
-
-unsafe extern "C" fn logger3(
-    env: *mut c_void,
-    status: c_int,
-    category: *const c_char,
-    message: *const c_char,
-) {
-    if status != 0 {
-        // SAFETY: env is the unit's boxed CString (alive until after fmi3FreeInstance), the
-        // strings are NUL-terminated and alive for the call (FMI 3.0 logMessage contract).
-        let (n, c, m) = unsafe { (text(env as *const c_char), text(category), text(message)) };
-        eprintln!("fmu-harness: [{n}] {} {c}: {m}", status_name3(status));
-    }
-}
 
 /// `fmi3InstantiateCoSimulation`; fmi3Boolean is C `bool` (Rust `bool` has its ABI).
 type Instantiate3 = unsafe extern "C" fn(
@@ -156,10 +85,10 @@ type Instantiate3 = unsafe extern "C" fn(
     Option<Logger3>,
     *const c_void,
 ) -> Component;
-type EnterInit3 = unsafe extern "C" fn(Component, bool, f64, f64, bool, f64) -> c_int;
-type OneArg3 = unsafe extern "C" fn(Component) -> c_int;
-type GetFloat64 = unsafe extern "C" fn(Component, *const u32, usize, *mut f64, usize) -> c_int;
-type SetFloat64 = unsafe extern "C" fn(Component, *const u32, usize, *const f64, usize) -> c_int;
+type EnterInit3 = unsafe extern "C" fn(Component, bool, f64, f64, bool, f64) -> Status;
+type GetFloat64 = unsafe extern "C" fn(Component, *const u32, usize, *mut f64, usize) -> Status;
+type SetFloat64 = unsafe extern "C" fn(Component, *const u32, usize, *const f64, usize) -> Status;
+type SetInt32 = unsafe extern "C" fn(Component, *const u32, usize, *const i32, usize) -> Status;
 type DoStep3 = unsafe extern "C" fn(
     Component,
     f64,
@@ -169,28 +98,31 @@ type DoStep3 = unsafe extern "C" fn(
     *mut bool,
     *mut bool,
     *mut f64,
-) -> c_int;
+) -> Status;
 
-type Api3 = Fns<EnterInit3, OneArg3, GetFloat64, SetFloat64, DoStep3>;
+type Api3 = Fns<EnterInit3, OneArg, GetFloat64, SetFloat64, SetInt32, DoStep3>;
 
-/// The functions the harness calls, of either version (`E`: enter initialisation, `O`: the
-/// one-argument calls, `G`/`S`: get/set the float type, `D`: step).
-struct Fns<E, O, G, S, D> {
+/// The functions the importer calls, of either version (`E`: enter initialisation, `O`: the
+/// one-argument calls, `G`/`S`: get/set the float type, `I`: set the 32-bit integer type,
+/// `D`: step).
+struct Fns<E, O, G, S, I, D> {
     enter_init: E,
     exit_init: O,
     terminate: O,
     free: Free,
     get: G,
     set: S,
+    set_int: I,
     do_step: D,
 }
 
-impl<E: Copy, O: Copy, G: Copy, S: Copy, D: Copy> Fns<E, O, G, S, D> {
-    /// `fmi<v>EnterInitializationMode`, ..., `fmi<v>Get<float>`, `fmi<v>Set<float>`.
+impl<E: Copy, O: Copy, G: Copy, S: Copy, I: Copy, D: Copy> Fns<E, O, G, S, I, D> {
+    /// `fmi<v>EnterInitializationMode`, ..., `fmi<v>Get<float>`, `fmi<v>Set<float>`,
+    /// `fmi<v>Set<int>`.
     ///
     /// # Safety
     /// The type parameters are the C signatures of those functions of FMI `v`.
-    unsafe fn load(lib: &Library, v: u8, float: &str) -> Result<Self, String> {
+    unsafe fn load(lib: &Library, v: u8, float: &str, int: &str) -> Result<Self, String> {
         let f = |name: &str| format!("fmi{v}{name}");
         // SAFETY: the caller names the types.
         unsafe {
@@ -201,20 +133,10 @@ impl<E: Copy, O: Copy, G: Copy, S: Copy, D: Copy> Fns<E, O, G, S, D> {
                 free: sym(lib, &f("FreeInstance"))?,
                 get: sym(lib, &f(&format!("Get{float}")))?,
                 set: sym(lib, &f(&format!("Set{float}")))?,
+                set_int: sym(lib, &f(&format!("Set{int}")))?,
                 do_step: sym(lib, &f("DoStep"))?,
             })
         }
-    }
-}
-
-fn status_name3(s: c_int) -> &'static str {
-    match s {
-        0 => "fmi3OK",
-        1 => "fmi3Warning",
-        2 => "fmi3Discard",
-        3 => "fmi3Error",
-        4 => "fmi3Fatal",
-        _ => "out-of-range status",
     }
 }
 
@@ -226,17 +148,26 @@ enum Api {
 
 /// One loaded, instantiated FMU.
 pub struct Unit {
+    /// The instance name.
     pub name: String,
     pub vars: Vec<Var>,
     api: Api,
     comp: Component,
+    /// What the FMU logged (the environment of its callbacks), until taken.
+    pub sink: Box<LogSink>,
+    /// After each call, print the non-OK messages logged to stderr and drop them (the
+    /// binary's units, see [`Unit::load`]) instead of keeping them in `sink`.
+    pub echo: bool,
     /// FMI 2.0 callback struct, kept at a fixed address for the instance's lifetime.
     _callbacks: Box<Callbacks2>,
-    /// FMI 3.0 instance environment (the instance name for the logger).
-    _env: Box<CString>,
     /// Keeps the library mapped while `api` is in use; dropped (dlclose/FreeLibrary) last.
     _lib: Library,
 }
+
+// SAFETY: an instance may be used from any one thread at a time (the FMUs keep no global
+// state: canBeInstantiatedOnlyOncePerProcess = false); the sink it logs into is Sync and
+// boxed with it. `Unit` is not Sync.
+unsafe impl Send for Unit {}
 
 /// The native path form of `dir` (Windows verbatim prefix `\\?\` removed).
 fn native(dir: &Path) -> String {
@@ -260,7 +191,8 @@ fn cstring(s: &str) -> Result<CString, String> {
 impl Unit {
     /// Load `<dir>/binaries/<platform>/<modelIdentifier>.<so|dll>` and instantiate it for
     /// Co-Simulation as `instance` (FMI 3.0: eventModeUsed = false, earlyReturnAllowed =
-    /// false, so a step is a plain step with the inputs sampled at its start).
+    /// false, so a step is a plain step with the inputs sampled at its start). The unit
+    /// echoes what the FMU logs (`echo`).
     pub fn load(dir: &Path, instance: &str, platform: &str) -> Result<Unit, String> {
         let xml_path = dir.join("modelDescription.xml");
         let xml = std::fs::read_to_string(&xml_path)
@@ -279,28 +211,50 @@ impl Unit {
         let windows = platform.starts_with("win") || platform.ends_with("-windows");
         let ext = if windows { "dll" } else { "so" };
         let lib_path = dir.join("binaries").join(platform).join(format!("{identifier}.{ext}"));
-        let lib = open(&lib_path)?;
-        let callbacks = Box::new(Callbacks2 {
-            logger: Some(logger2),
-            allocate_memory: Some(alloc_cb),
-            free_memory: Some(free_cb),
-            step_finished: None,
-            env: std::ptr::null_mut(),
-        });
-        let env = Box::new(cstring(instance)?);
+        let fmi3 = fmi_version != "2.0";
+        let mut unit =
+            Unit::instantiate(&lib_path, fmi3, &token, vars, instance, &dir.join("resources"))?;
+        unit.echo = true;
+        Ok(unit)
+    }
+
+    /// The FMI 2.0 library at `lib` described by `md` (a shared library outside an FMU and
+    /// its model description), instantiated for Co-Simulation as `instance` with
+    /// `resources` as the resource location; what it logs stays in `sink`.
+    pub fn open(
+        lib: &Path,
+        md: &md::ModelDescription,
+        instance: &str,
+        resources: &Path,
+    ) -> Result<Unit, String> {
+        let vars = md.vars.iter().map(Var::from).collect();
+        Unit::instantiate(lib, false, &md.guid, vars, instance, resources)
+    }
+
+    fn instantiate(
+        lib_path: &Path,
+        fmi3: bool,
+        token: &str,
+        vars: Vec<Var>,
+        instance: &str,
+        resources: &Path,
+    ) -> Result<Unit, String> {
+        let lib = open(lib_path)?;
+        let sink = LogSink::new(64);
+        let callbacks = Box::new(callbacks2(&sink));
         let iname = cstring(instance)?;
-        let token = cstring(&token)?;
-        let resources = dir.join("resources");
-        let (api, comp) = if fmi_version == "2.0" {
+        let token = cstring(token)?;
+        let (api, comp) = if !fmi3 {
             // SAFETY: the types are fmi2FunctionTypes.h's.
             let (instantiate, setup): (Instantiate2, SetupExperiment2) =
                 unsafe { (sym(&lib, "fmi2Instantiate")?, sym(&lib, "fmi2SetupExperiment")?) };
             // SAFETY: as above.
-            let api = unsafe { Api2::load(&lib, 2, "Real")? };
-            let uri = cstring(&file_uri(&resources))?;
+            let api = unsafe { Api2::load(&lib, 2, "Real", "Integer")? };
+            let uri = cstring(&file_uri(resources))?;
             let cb: *const Callbacks2 = &*callbacks;
             // SAFETY: valid C strings alive for the call (the FMU copies them); the callback
-            // struct is boxed in the Unit and outlives the instance. 1 = fmi2CoSimulation.
+            // struct and the sink it names are boxed in the Unit and outlive the instance.
+            // 1 = fmi2CoSimulation.
             let comp =
                 unsafe { instantiate(iname.as_ptr(), 1, token.as_ptr(), uri.as_ptr(), cb, 0, 0) };
             (Api::V2(api, setup), comp)
@@ -308,13 +262,13 @@ impl Unit {
             // SAFETY: the types are fmi3FunctionTypes.h's.
             let instantiate: Instantiate3 = unsafe { sym(&lib, "fmi3InstantiateCoSimulation")? };
             // SAFETY: as above.
-            let api = unsafe { Api3::load(&lib, 3, "Float64")? };
+            let api = unsafe { Api3::load(&lib, 3, "Float64", "Int32")? };
             // FMI 3.0 passes a native path with a trailing separator, not a URI.
-            let path = format!("{}{}", native(&resources), std::path::MAIN_SEPARATOR);
+            let path = format!("{}{}", native(resources), std::path::MAIN_SEPARATOR);
             let path = cstring(&path)?;
-            let env_ptr = env.as_ptr() as *mut c_void;
-            // SAFETY: valid C strings alive for the call; env points to the boxed CString,
-            // alive until after fmi3FreeInstance; no intermediate variables or callback.
+            let (logger, env) = logger3_for(&sink);
+            // SAFETY: valid C strings alive for the call; env is the boxed sink, alive until
+            // after fmi3FreeInstance; no intermediate variables or callback.
             let comp = unsafe {
                 instantiate(
                     iname.as_ptr(),
@@ -326,107 +280,150 @@ impl Unit {
                     false,
                     std::ptr::null(),
                     0,
-                    env_ptr,
-                    Some(logger3),
+                    env,
+                    logger,
                     std::ptr::null(),
                 )
             };
             (Api::V3(api), comp)
         };
         if comp.is_null() {
-            return Err(format!("{instance}: instantiation (FMI {fmi_version}) returned NULL"));
+            let v = if fmi3 { "3.0" } else { "2.0" };
+            let logged: Vec<String> = sink.take().into_iter().map(|e| e.message).collect();
+            return Err(format!(
+                "{instance}: instantiation (FMI {v}) returned NULL{}",
+                tail(&logged)
+            ));
         }
-        Ok(Unit {
-            name: instance.to_string(),
-            vars,
-            api,
-            comp,
-            _callbacks: callbacks,
-            _env: env,
-            _lib: lib,
-        })
+        let name = instance.to_string();
+        Ok(Unit { name, vars, api, comp, sink, echo: false, _callbacks: callbacks, _lib: lib })
     }
 
-    fn check2(&self, what: &str, st: Status) -> Result<(), String> {
+    fn status_name(&self, st: Status) -> &'static str {
+        match self.api {
+            Api::V2(..) => status_name(st),
+            Api::V3(_) => status_name3(st),
+        }
+    }
+
+    /// `st` of the call `what` as a result; an error names what the FMU logged (unless
+    /// echoed: then every non-OK message has been printed to stderr).
+    fn check(&self, what: &str, st: Status) -> Result<(), String> {
+        if self.echo {
+            for e in self.sink.take().into_iter().filter(|e| e.status != OK) {
+                let n = if e.instance.is_empty() { &self.name } else { &e.instance };
+                let st = self.status_name(e.status);
+                eprintln!("fmu-harness: [{n}] {st} {}: {}", e.category, e.message);
+            }
+        }
         if st == OK {
-            Ok(())
-        } else {
-            Err(format!("{}: {what} returned {} ({st})", self.name, status_name(st)))
+            return Ok(());
         }
+        let logged: Vec<String> = self.sink.take().into_iter().map(|e| e.message).collect();
+        Err(format!(
+            "{}: {what} returned {} ({st}){}",
+            self.name,
+            self.status_name(st),
+            tail(&logged)
+        ))
     }
 
-    fn check3(&self, what: &str, st: c_int) -> Result<(), String> {
-        if st == 0 {
-            Ok(())
-        } else {
-            Err(format!("{}: {what} returned {} ({st})", self.name, status_name3(st)))
-        }
-    }
-
-    /// FMI 2.0: fmi2SetupExperiment (no tolerance, stop time defined) and
+    /// FMI 2.0: fmi2SetupExperiment (no tolerance; the stop time if given) and
     /// fmi2EnterInitializationMode; FMI 3.0: fmi3EnterInitializationMode with the same.
-    pub fn enter_init(&self, start: f64, stop: f64) -> Result<(), String> {
+    pub fn enter_init(&self, start: f64, stop: Option<f64>) -> Result<(), String> {
+        let (defined, stop) = (stop.is_some(), stop.unwrap_or(0.0));
         match &self.api {
             Api::V2(a, setup) => {
                 // SAFETY: live component.
-                let st = unsafe { (setup)(self.comp, 0, 0.0, start, 1, stop) };
-                self.check2("fmi2SetupExperiment", st)?;
+                let st = unsafe { (setup)(self.comp, 0, 0.0, start, defined.into(), stop) };
+                self.check("fmi2SetupExperiment", st)?;
                 // SAFETY: live component.
-                self.check2("fmi2EnterInitializationMode", unsafe { (a.enter_init)(self.comp) })
+                self.check("fmi2EnterInitializationMode", unsafe { (a.enter_init)(self.comp) })
             }
             Api::V3(a) => {
                 // SAFETY: live instance.
-                let st = unsafe { (a.enter_init)(self.comp, false, 0.0, start, true, stop) };
-                self.check3("fmi3EnterInitializationMode", st)
+                let st = unsafe { (a.enter_init)(self.comp, false, 0.0, start, defined, stop) };
+                self.check("fmi3EnterInitializationMode", st)
             }
         }
+    }
+
+    /// fmi<v>ExitInitializationMode's status and the error messages logged until then,
+    /// joined by ` | ` (for a caller that expects refusals).
+    pub fn exit_init_status(&self) -> (Status, String) {
+        let st = match &self.api {
+            // SAFETY: live component.
+            Api::V2(a, _) => unsafe { (a.exit_init)(self.comp) },
+            // SAFETY: live instance.
+            Api::V3(a) => unsafe { (a.exit_init)(self.comp) },
+        };
+        let logged = self.sink.take().into_iter().filter(|e| e.status == ERROR);
+        (st, logged.map(|e| e.message).collect::<Vec<_>>().join(" | "))
     }
 
     pub fn exit_init(&self) -> Result<(), String> {
-        match &self.api {
-            Api::V2(a, _) => {
-                // SAFETY: live component.
-                let st = unsafe { (a.exit_init)(self.comp) };
-                self.check2("fmi2ExitInitializationMode", st)
-            }
-            Api::V3(a) => {
-                // SAFETY: live instance.
-                let st = unsafe { (a.exit_init)(self.comp) };
-                self.check3("fmi3ExitInitializationMode", st)
-            }
-        }
+        let (what, exit) = match &self.api {
+            Api::V2(a, _) => ("fmi2ExitInitializationMode", a.exit_init),
+            Api::V3(a) => ("fmi3ExitInitializationMode", a.exit_init),
+        };
+        // SAFETY: live instance.
+        self.check(what, unsafe { exit(self.comp) })
+    }
+
+    /// [`Unit::enter_init`] at `start` without a stop time, then [`Unit::exit_init`].
+    pub fn initialize(&self, start: f64) -> Result<(), String> {
+        self.enter_init(start, None)?;
+        self.exit_init()
+    }
+
+    /// The floating-point values of `vrs` into `out` (as many as the shorter has).
+    pub fn get_reals(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
+        let n = vrs.len().min(out.len());
+        let (vr, v) = (vrs.as_ptr(), out.as_mut_ptr());
+        let (call, st) = match &self.api {
+            // SAFETY: n value references, room for n values.
+            Api::V2(a, _) => ("fmi2GetReal", unsafe { (a.get)(self.comp, vr, n, v) }),
+            // SAFETY: n scalar value references, room for n values.
+            Api::V3(a) => ("fmi3GetFloat64", unsafe { (a.get)(self.comp, vr, n, v, n) }),
+        };
+        self.check(call, st)
+    }
+
+    /// Set the floating-point variables `vrs` to `values` (one each).
+    pub fn set_reals(&self, vrs: &[u32], values: &[f64]) -> Result<(), String> {
+        let n = same_length("set_reals", vrs, values)?;
+        let (vr, v) = (vrs.as_ptr(), values.as_ptr());
+        let (call, st) = match &self.api {
+            // SAFETY: n value references, n values.
+            Api::V2(a, _) => ("fmi2SetReal", unsafe { (a.set)(self.comp, vr, n, v) }),
+            // SAFETY: n scalar value references, n values.
+            Api::V3(a) => ("fmi3SetFloat64", unsafe { (a.set)(self.comp, vr, n, v, n) }),
+        };
+        self.check(call, st)
+    }
+
+    /// Set the integer variables `vrs` to `values` (one each): fmi2SetInteger (Integer and
+    /// Enumeration) or fmi3SetInt32 (Int32 only: an FMI 3.0 enumeration is an Int64).
+    pub fn set_integers(&self, vrs: &[u32], values: &[i32]) -> Result<(), String> {
+        let n = same_length("set_integers", vrs, values)?;
+        let (vr, v) = (vrs.as_ptr(), values.as_ptr());
+        let (call, st) = match &self.api {
+            // SAFETY: n value references, n values.
+            Api::V2(a, _) => ("fmi2SetInteger", unsafe { (a.set_int)(self.comp, vr, n, v) }),
+            // SAFETY: n scalar value references, n values.
+            Api::V3(a) => ("fmi3SetInt32", unsafe { (a.set_int)(self.comp, vr, n, v, n) }),
+        };
+        self.check(call, st)
     }
 
     pub fn get(&self, vr: u32) -> Result<f64, String> {
-        let mut v = 0.0;
-        match &self.api {
-            Api::V2(a, _) => {
-                // SAFETY: one value reference, one value.
-                let st = unsafe { (a.get)(self.comp, &vr, 1, &mut v) };
-                self.check2("fmi2GetReal", st)?;
-            }
-            Api::V3(a) => {
-                // SAFETY: one (scalar) value reference, one value.
-                let st = unsafe { (a.get)(self.comp, &vr, 1, &mut v, 1) };
-                self.check3("fmi3GetFloat64", st)?;
-            }
-        }
-        Ok(v)
+        let mut v = [0.0];
+        self.get_reals(&[vr], &mut v)?;
+        Ok(v[0])
     }
 
     pub fn set(&self, vr: u32, v: f64) -> Result<(), String> {
-        match &self.api {
-            Api::V2(a, _) => {
-                // SAFETY: one value reference, one value.
-                let st = unsafe { (a.set)(self.comp, &vr, 1, &v) };
-                self.check2("fmi2SetReal", st)
-            }
-            Api::V3(a) => {
-                // SAFETY: one (scalar) value reference, one value.
-                let st = unsafe { (a.set)(self.comp, &vr, 1, &v, 1) };
-                self.check3("fmi3SetFloat64", st)
-            }
-        }
+        self.set_reals(&[vr], &[v])
     }
 
     /// One communication step [t, t + h]; FMI 3.0 must neither ask for event handling nor
@@ -435,7 +432,7 @@ impl Unit {
         match &self.api {
             Api::V2(a, _) => {
                 // SAFETY: live component.
-                self.check2("fmi2DoStep", unsafe { (a.do_step)(self.comp, t, h, 1) })
+                self.check("fmi2DoStep", unsafe { (a.do_step)(self.comp, t, h, 1) })
             }
             Api::V3(a) => {
                 let (mut event, mut terminate, mut early, mut last) = (false, false, false, t);
@@ -452,7 +449,7 @@ impl Unit {
                         &mut last,
                     )
                 };
-                self.check3("fmi3DoStep", st)?;
+                self.check("fmi3DoStep", st)?;
                 if event || terminate || early {
                     return Err(format!(
                         "{}: fmi3DoStep({t}, {h}) set eventHandlingNeeded = {event}, \
@@ -469,19 +466,48 @@ impl Unit {
     pub fn terminate(&self) -> Result<(), String> {
         match &self.api {
             // SAFETY: live component.
-            Api::V2(a, _) => self.check2("fmi2Terminate", unsafe { (a.terminate)(self.comp) }),
+            Api::V2(a, _) => self.check("fmi2Terminate", unsafe { (a.terminate)(self.comp) }),
             // SAFETY: live instance.
-            Api::V3(a) => self.check3("fmi3Terminate", unsafe { (a.terminate)(self.comp) }),
+            Api::V3(a) => self.check("fmi3Terminate", unsafe { (a.terminate)(self.comp) }),
         }
+    }
+
+    /// The instance handle, for the calls this importer does not make (valid until the unit
+    /// is dropped; it logs into `sink`).
+    pub fn component(&self) -> *mut c_void {
+        self.comp
     }
 
     pub fn var(&self, name: &str) -> Option<&Var> {
         self.vars.iter().find(|v| v.name == name)
     }
 
+    /// The value reference of the variable `name`.
+    pub fn vr(&self, name: &str) -> Result<u32, String> {
+        self.var(name).map(|v| v.vr).ok_or_else(|| format!("{}: no variable `{name}`", self.name))
+    }
+
     /// The floating-point outputs, in model-description order.
     pub fn float_outputs(&self) -> impl Iterator<Item = &Var> {
         self.vars.iter().filter(|v| v.causality == "output" && v.float)
+    }
+}
+
+/// `: m1 | m2` for logged messages, nothing for none.
+fn tail(logged: &[String]) -> String {
+    if logged.is_empty() {
+        String::new()
+    } else {
+        format!(": {}", logged.join(" | "))
+    }
+}
+
+/// The common length of value references and values, or an error naming the call.
+fn same_length<T>(call: &str, vrs: &[u32], values: &[T]) -> Result<usize, String> {
+    if vrs.len() == values.len() {
+        Ok(vrs.len())
+    } else {
+        Err(format!("{call}: {} value references but {} values", vrs.len(), values.len()))
     }
 }
 
@@ -492,7 +518,7 @@ impl Drop for Unit {
             Api::V3(a) => a.free,
         };
         // SAFETY: comp came from this library's instantiate and is freed once; the callback
-        // struct and the environment are dropped after this.
+        // struct and the sink are dropped after this.
         unsafe { free(self.comp) };
     }
 }

@@ -24,11 +24,8 @@
 //!
 //! Exit status 0 only if every FMI call returned OK.
 
-mod csv;
-mod fmi;
-mod run;
-
-use fmi::Unit;
+use fmu_harness::fmi::{self, Unit};
+use fmu_harness::run;
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -52,7 +49,7 @@ fn closed_loop(args: &[String]) -> Result<(), String> {
     let h = 1e-3;
     let stop = h * steps as f64;
     for u in &units {
-        u.enter_init(0.0, stop)?;
+        u.enter_init(0.0, Some(stop))?;
         u.exit_init()?;
     }
     // Wiring by name: input (unit, vr) <- output (unit, vr) of the same name in another unit.

@@ -157,7 +157,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
         Ok(row)
     };
 
-    unit.enter_init(0.0, o.stop)?;
+    unit.enter_init(0.0, Some(o.stop))?;
     apply(0.0)?;
     unit.exit_init()?;
     let mut rows = vec![sample(0.0)?];

@@ -4,6 +4,7 @@
 //! - [`loader`]: loading an FMU's shared library (dlopen/LoadLibrary) and resolving a symbol;
 //! - [`status`]: the FMI status codes and their names (2.0 and 3.0);
 //! - [`log`]: the log sink an importer's logger writes into (printf escapes checked);
+//! - [`callbacks`]: the loggers (FMI 2.0, 3.0) writing into it, allocateMemory/freeMemory;
 //! - [`md`]: one reader for `modelDescription.xml` (GUID, model identifier, every
 //!   ScalarVariable with its type, start, range and enumeration size);
 //! - [`md3`]: the same for an FMI 3.0 `modelDescription.xml` (instantiation token, model
@@ -15,6 +16,7 @@
 //! with [`loader::sym`]. All read the model description here.
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
 
+pub mod callbacks;
 pub mod loader;
 pub mod log;
 pub mod md;
