@@ -61,17 +61,20 @@ fn main() {
     let guid =
         CString::new(fmu_glue::xml::guid::<fmu_ftc_controller::FtcController>().unwrap()).unwrap();
     let name = CString::new("bench").unwrap();
+    // The callbacks every importer of this repo gives (fmu-support's), as fmi-sys's type.
+    let sink = fmu_support::log::LogSink::new(16);
+    let c = fmu_support::callbacks::callbacks2(&sink);
     let callbacks = fmi2CallbackFunctions {
-        logger: Some(fmi_logger),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
+        logger: c.logger,
+        allocateMemory: c.allocate_memory,
+        freeMemory: c.free_memory,
+        stepFinished: c.step_finished,
+        componentEnvironment: c.component_environment,
     };
     let in_vr: Vec<u32> = (0..12).collect(); // roll..yaw_ref_rate are value references 0..11
     let out_vr: [u32; 3] = [12, 13, 14]; // Mx My Mz
 
-    // SAFETY: the strings and callbacks outlive the instance; the GUID is this FMU's own.
+    // SAFETY: the strings, callbacks and sink outlive the instance; the GUID is this FMU's own.
     let new_instance = || unsafe {
         let c = instantiate(
             name.as_ptr(),
@@ -252,18 +255,3 @@ fn main() {
         (activate_c - bare_c) * us
     );
 }
-
-// The FMI logger is variadic; fmi-sys provides a C implementation that formats and drops
-// the message into the `log` crate (no logger installed here).
-unsafe extern "C" {
-    #[link_name = "callback_logger_handler"]
-    fn fmi_logger_c(
-        env: fmi2ComponentEnvironment,
-        name: fmi2String,
-        status: fmi2Status,
-        category: fmi2String,
-        message: fmi2String,
-        ...
-    );
-}
-use fmi_logger_c as fmi_logger;
