@@ -231,6 +231,17 @@ impl Unit {
         Unit::instantiate(lib, false, &md.guid, vars, instance, resources)
     }
 
+    /// [`Unit::open`] for an FMI 3.0 description.
+    pub fn open3(
+        lib: &Path,
+        md: &md3::ModelDescription,
+        instance: &str,
+        resources: &Path,
+    ) -> Result<Unit, String> {
+        let vars = md.vars.iter().map(Var::from).collect();
+        Unit::instantiate(lib, true, &md.instantiation_token, vars, instance, resources)
+    }
+
     fn instantiate(
         lib_path: &Path,
         fmi3: bool,
