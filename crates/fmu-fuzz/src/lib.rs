@@ -1,9 +1,10 @@
 //! # fmu-fuzz
 //!
 //! Robustness checks of the five FMUs through their real C ABI. The shared libraries are
-//! loaded by fmu-support's loader (libloading) and bound by fmi-sys, as an importer does,
-//! and given the callbacks an importer gives (logger, allocateMemory, freeMemory,
-//! componentEnvironment):
+//! loaded by fmu-support's loader (libloading) and given fmu-support's callbacks (logger,
+//! allocateMemory, freeMemory, componentEnvironment), as an importer does; the fuzzers bind
+//! them with fmi-sys, the well-behaved checks instantiate them through fmu-harness's
+//! importer ([`ffi::Fmu`]):
 //!
 //! - [`fuzz`]: random call sequences (wrong states, NULLs, unknown value references,
 //!   NaN/Inf/huge values, bad steps and communication points, corrupt serialized states,

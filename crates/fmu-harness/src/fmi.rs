@@ -359,7 +359,7 @@ impl Unit {
         }
     }
 
-    /// fmi<v>ExitInitializationMode's status and the error messages logged until then,
+    /// `fmi<v>ExitInitializationMode`'s status and the error messages logged until then,
     /// joined by ` | ` (for a caller that expects refusals).
     pub fn exit_init_status(&self) -> (Status, String) {
         let st = match &self.api {

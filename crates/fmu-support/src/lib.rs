@@ -12,8 +12,9 @@
 //!   start, range and enumeration size).
 //!
 //! `fmu-fuzz` drives the FMUs through fmi-sys's typed functions over a library opened here;
-//! `fmu-harness` (cross-built) and the FFI benchmark resolve the few functions they call
-//! with [`loader::sym`]. All read the model description here.
+//! `fmu-harness` (cross-built) resolves the few functions it calls with [`loader::sym`]. All
+//! of them and the FFI benchmark give the FMUs the [`callbacks`] here; all read the model
+//! description here.
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
 
 pub mod callbacks;
