@@ -6,8 +6,8 @@ use crate::ffi::{callbacks, status_name, Api, LogSink, ERROR, OK};
 use crate::md::{ModelDescription, Ty, Variable};
 use crate::mirror::{experiment_valid, Drive, Fuzz, Live};
 pub use crate::shared::Report;
-use crate::shared::{outcome, Core, Version, WrongVersion, MAX_LIVE, V2};
-use crate::states::{state_names, FreeArm, FreeArm::*};
+use crate::shared::{null_if, outcome, Core, Values, Version, WrongVersion, MAX_LIVE, V2};
+use crate::states::{state_names, FreeArm, FreeArm::*, Handle};
 use crate::Rng;
 use fmi_sys::fmi2::*;
 use fmu_support::status::Status;
@@ -32,6 +32,9 @@ pub enum St {
 
 pub(crate) type Snap = crate::mirror::Snap<V2>;
 pub type Fuzzer<'a> = Fuzz<'a, V2>;
+
+const R: Ty = Ty::Real;
+const B: Ty = Ty::Boolean;
 
 impl Version for V2 {
     type Api = Api;
@@ -61,6 +64,64 @@ impl Version for V2 {
     }
     fn mirror(_: &(), m: &Snap) -> String {
         format!("{m:?}")
+    }
+    const GET_STATES: &'static [St] = &[St::Init, St::StepComplete, St::Terminated, St::Error];
+    const SET_STATES: &'static [St] = &[St::Instantiated, St::Init, St::StepComplete];
+    const RUN_STATES: &'static [St] = &[St::StepComplete];
+    const INIT: St = St::Init;
+    const GET_TYPES: &'static [Ty] =
+        &[R, R, R, R, R, R, Ty::Integer, Ty::Integer, B, B, Ty::String];
+    const N_VALUES: bool = false;
+    const TERMINATE: &'static str = "fmi2Terminate";
+    const RESET: &'static str = "fmi2Reset";
+    const GET_REAL: &'static str = "fmi2GetReal";
+    /// Integer calls take Enumeration references too.
+    fn same_family(call: Ty, var: Ty) -> bool {
+        var == call || (call == Ty::Integer && var == Ty::Enumeration)
+    }
+    fn specials(_: &()) -> Vec<(u32, Option<Ty>)> {
+        Vec::new()
+    }
+    fn time_vr(_: &()) -> Option<u32> {
+        None
+    }
+    unsafe fn get(
+        api: &Api,
+        ty: Ty,
+        c: Handle,
+        (vr, n, _): (*const u32, usize, usize),
+        out: &mut Values,
+        null: bool,
+    ) -> (&'static str, Status) {
+        let mut ints = vec![i32::MIN; out.ints.len()];
+        let mut strs = vec![std::ptr::null(); out.ints.len()];
+        let (pr, pi) = (null_if(null, out.reals.as_mut_ptr()), null_if(null, ints.as_mut_ptr()));
+        let ps = null_if(null, strs.as_mut_ptr());
+        let r = match ty {
+            Ty::Real => ("fmi2GetReal", api.fmi2GetReal(c, vr, n, pr)),
+            Ty::Integer | Ty::Enumeration => ("fmi2GetInteger", api.fmi2GetInteger(c, vr, n, pi)),
+            Ty::Boolean => ("fmi2GetBoolean", api.fmi2GetBoolean(c, vr, n, pi)),
+            Ty::String => ("fmi2GetString", api.fmi2GetString(c, vr, n, ps)),
+        };
+        for (o, x) in out.ints.iter_mut().zip(ints) {
+            *o = i64::from(x);
+        }
+        r
+    }
+    unsafe fn set_debug_logging(
+        api: &Api,
+        c: Handle,
+        on: bool,
+        n: usize,
+        cats: *const *const c_char,
+    ) -> Status {
+        api.fmi2SetDebugLogging(c, on as fmi2Boolean, n, cats)
+    }
+    unsafe fn terminate(api: &Api, c: Handle) -> Status {
+        api.fmi2Terminate(c)
+    }
+    unsafe fn reset(api: &Api, c: Handle) -> Status {
+        api.fmi2Reset(c)
     }
 }
 
@@ -371,12 +432,6 @@ impl Fuzzer<'_> {
         self.transition(inst, name, f, allowed, then);
     }
 
-    fn reset(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        // SAFETY: a live instance or NULL.
-        self.reset_with(inst, "fmi2Reset", |c| unsafe { api.fmi2Reset(c) });
-    }
-
     fn do_step(&mut self, inst: Option<usize>, sane: bool) {
         let (api, (c, inst)) = (self.api, self.target_or_live(inst, sane));
         let Some(i) = inst else {
@@ -404,7 +459,7 @@ impl Fuzzer<'_> {
             if s == OK {
                 self.live[i].m.stepped(t + h, h);
                 if self.core.rng.chance(0.5) {
-                    self.check_outputs(i);
+                    self.check_outputs(i, "fmi2DoStep");
                 }
             } else if s == ERROR {
                 self.model_failed(i);

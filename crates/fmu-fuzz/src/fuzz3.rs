@@ -7,8 +7,10 @@ use crate::ffi3::{logger3_for, status_name3, Api3, ERROR3 as ERROR, FATAL3 as FA
 use crate::fuzz::{wild_real, Report};
 use crate::md::{ModelDescription, Ty, Variable};
 use crate::mirror::{experiment_valid, Drive, Fuzz, Live};
-use crate::shared::{outcome, Core, Instance, Version, WrongVersion, MAX_LIVE, V3};
-use crate::states::{state_names, FreeArm, FreeArm::*, Hooks};
+use crate::shared::{
+    null_if, outcome, Core, Instance, Values, Version, WrongVersion, MAX_LIVE, V3,
+};
+use crate::states::{state_names, FreeArm, FreeArm::*, Handle, Hooks};
 use fmi_sys::fmi3::*;
 use fmu_support::status::Status;
 use std::ffi::CString;
@@ -121,7 +123,70 @@ impl Version for V3 {
     fn mirror(iface: &Iface, m: &Snap) -> String {
         format!("{iface:?} {m:?}")
     }
+    const GET_STATES: &'static [St] = &MASK_GET;
+    const SET_STATES: &'static [St] = &MASK_SET;
+    const RUN_STATES: &'static [St] = &[St::Step, St::Event];
+    const INIT: St = St::Init;
+    const GET_TYPES: &'static [Ty] = &[R, R, R, Ty::Integer, Ty::Enumeration, Ty::Boolean];
+    const N_VALUES: bool = true;
+    const TERMINATE: &'static str = "fmi3Terminate";
+    const RESET: &'static str = "fmi3Reset";
+    const GET_REAL: &'static str = "fmi3GetFloat64";
+    /// Int32 for Integer, Int64 for Enumeration: no sharing, unlike FMI 2.0.
+    fn same_family(call: Ty, var: Ty) -> bool {
+        call == var
+    }
+    /// `time` and the clock (an unknown reference for a model without one).
+    fn specials(x: &Extra3) -> Vec<(u32, Option<Ty>)> {
+        vec![(x.time_vr, Some(R)), (x.clock_vr.unwrap_or(x.time_vr + 1), None)]
+    }
+    fn time_vr(x: &Extra3) -> Option<u32> {
+        Some(x.time_vr)
+    }
+    unsafe fn get(
+        api: &Api3,
+        ty: Ty,
+        c: Handle,
+        (vr, n, nv): (*const u32, usize, usize),
+        out: &mut Values,
+        null: bool,
+    ) -> (&'static str, Status) {
+        let cap = out.ints.len();
+        // Booleans as bytes: a value other than 0 or 1 is seen, not read as a bool.
+        let (mut i32s, mut bools) = (vec![i32::MIN; cap], vec![0xa5u8; cap]);
+        let (pr, p32) = (null_if(null, out.reals.as_mut_ptr()), null_if(null, i32s.as_mut_ptr()));
+        let (p64, pb) = (null_if(null, out.ints.as_mut_ptr()), null_if(null, bools.as_mut_ptr()));
+        let r = match ty {
+            Ty::Real => ("fmi3GetFloat64", api.fmi3GetFloat64(c, vr, n, pr, nv)),
+            Ty::Integer => ("fmi3GetInt32", api.fmi3GetInt32(c, vr, n, p32, nv)),
+            Ty::Enumeration => ("fmi3GetInt64", api.fmi3GetInt64(c, vr, n, p64, nv)),
+            _ => ("fmi3GetBoolean", api.fmi3GetBoolean(c, vr, n, pb.cast(), nv)),
+        };
+        match ty {
+            Ty::Integer => out.ints.iter_mut().zip(i32s).for_each(|(o, x)| *o = i64::from(x)),
+            Ty::Boolean => out.ints.iter_mut().zip(bools).for_each(|(o, x)| *o = i64::from(x)),
+            _ => {}
+        }
+        r
+    }
+    unsafe fn set_debug_logging(
+        api: &Api3,
+        c: Handle,
+        on: bool,
+        n: usize,
+        cats: *const *const c_char,
+    ) -> Status {
+        api.fmi3SetDebugLogging(c, on, n, cats)
+    }
+    unsafe fn terminate(api: &Api3, c: Handle) -> Status {
+        api.fmi3Terminate(c)
+    }
+    unsafe fn reset(api: &Api3, c: Handle) -> Status {
+        api.fmi3Reset(c)
+    }
 }
+
+const R: Ty = Ty::Real;
 
 /// Run `calls` fuzzed FMI 3.0 calls against the library whose FMI 2.0 and FMI 3.0 tables
 /// are `api2` and `api` (described by `md2` and `md3`).
@@ -449,11 +514,5 @@ impl Fuzzer3<'_> {
             _ => m.st = St::Terminated,
         };
         self.transition(inst, name, f, allowed, then);
-    }
-
-    fn reset(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        // SAFETY: a live instance or NULL.
-        self.reset_with(inst, "fmi3Reset", |c| unsafe { api.fmi3Reset(c) });
     }
 }

@@ -34,6 +34,7 @@ macro_rules! nth_call {
     };
 }
 
+pub mod calls;
 pub mod ffi;
 pub mod ffi3;
 pub mod shared;

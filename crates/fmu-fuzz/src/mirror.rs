@@ -212,6 +212,16 @@ impl<'a, V: Version> Fuzz<'a, V> {
         self.core.call(name, inst.map(|i| &self.live[i]), allowed, f)
     }
 
+    /// [`Self::call`] of a call that gives its name with its status.
+    pub(crate) fn call_n(
+        &mut self,
+        inst: Option<usize>,
+        allowed: &[Status],
+        f: impl FnOnce() -> (&'static str, Status),
+    ) -> (&'static str, Status) {
+        self.core.call_n(inst.map(|i| &self.live[i]), allowed, f)
+    }
+
     pub(crate) fn pick_instance(&mut self) -> Option<usize> {
         if self.live.is_empty() {
             None
@@ -398,33 +408,6 @@ impl<'a, V: Version> Fuzz<'a, V> {
     pub(crate) fn output_vrs(&self) -> Vec<u32> {
         let outputs = self.md.vars.iter().filter(|v| v.ty == Ty::Real && v.is_output());
         outputs.map(|v| v.vr).collect()
-    }
-
-    /// Read every floating-point output of instance `i` (call `name`, made by `read(c, vr,
-    /// out)`, which must succeed) after a successful `after`: a non-finite one is a failure,
-    /// or, from an instance restored from a corrupt payload, the Error state's to prove
-    /// (`tainted`).
-    pub(crate) fn finite_outputs(
-        &mut self,
-        i: usize,
-        (name, after): (&'static str, &str),
-        read: impl FnOnce(Handle, &[u32], &mut [f64]) -> Status,
-        tainted: impl FnOnce(&mut Self),
-    ) {
-        let (c, vr) = (self.live[i].c, self.output_vrs());
-        let mut out = vec![0.0; vr.len()];
-        if self.call(name, Some(i), &[OK], || read(c, &vr, &mut out)) != OK {
-            return;
-        }
-        if self.live[i].m.tainted {
-            if out.iter().any(|x| !x.is_finite()) {
-                tainted(self);
-            }
-        } else if let Some(k) = out.iter().position(|x| !x.is_finite()) {
-            let name = self.md.vars[vr[k] as usize].name.clone();
-            let m = format!("{:?}", self.live[i].m);
-            self.core.fail(format!("after a successful {after} `{name}` = {}; mirror {m}", out[k]));
-        }
     }
 
     /// The target of a set of floats (`params` or inputs), their pool and how many to set.

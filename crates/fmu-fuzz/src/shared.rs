@@ -7,7 +7,7 @@
 use crate::ffi::LogSink;
 use crate::md::{Ty, Variable};
 use crate::mirror::Snap;
-use crate::states::FreeArm;
+use crate::states::{FreeArm, Handle};
 use crate::Rng;
 use fmu_support::status::{Status, ERROR, FATAL, OK};
 use std::collections::BTreeMap;
@@ -24,7 +24,7 @@ pub trait Version: Sized + Clone + std::fmt::Debug {
     type Api: crate::ffi::Binding<Byte = Self::Byte>;
     /// `fmi2Byte` or `fmi3Byte`.
     type Byte;
-    type St: Copy + std::fmt::Debug + PartialEq;
+    type St: Copy + std::fmt::Debug + PartialEq + 'static;
     type SnapX: Clone + std::fmt::Debug;
     type Iface: Copy + std::fmt::Debug;
     type Extra<'a>;
@@ -49,6 +49,75 @@ pub trait Version: Sized + Clone + std::fmt::Debug {
     fn empty_snap() -> Snap<Self>;
     /// The mirror's view of an instance, for a failure message.
     fn mirror(iface: &Self::Iface, m: &Snap<Self>) -> String;
+
+    // What the call families written once ([`crate::calls`]) ask of the version.
+    /// The mirror states that allow a get, a set; those where the model runs (a fixed
+    /// parameter is refused there).
+    const GET_STATES: &'static [Self::St];
+    const SET_STATES: &'static [Self::St];
+    const RUN_STATES: &'static [Self::St];
+    const INIT: Self::St;
+    /// The types a get draws (FMI 2.0's String: a type the FMUs have no variables of).
+    const GET_TYPES: &'static [Ty];
+    /// Calls take an nValues beside nValueReferences (FMI 3.0).
+    const N_VALUES: bool;
+    /// fmiXTerminate, fmiXReset, fmiXGetReal/Float64.
+    const TERMINATE: &'static str;
+    const RESET: &'static str;
+    const GET_REAL: &'static str;
+    /// Does a variable of type `var` belong to the call family of type `call`?
+    fn same_family(call: Ty, var: Ty) -> bool;
+    /// References beside the table variables, each with the type family it reads as (FMI
+    /// 3.0's `time`, a Float64, and its clock, of none).
+    fn specials(x: &Self::Extra<'_>) -> Vec<(u32, Option<Ty>)>;
+    /// The independent variable's reference (FMI 3.0's `time`).
+    fn time_vr(x: &Self::Extra<'_>) -> Option<u32>;
+    /// fmiXGet of `ty`'s family: `n` references at `vr`, `nv` values (FMI 3.0) into `out`
+    /// (integers and Booleans widened), NULL arrays if `null`; its name and status.
+    ///
+    /// # Safety
+    /// `c` is a live instance or NULL, `vr` NULL or `n` references; `out`'s arrays hold more
+    /// than `n` and `nv` elements.
+    unsafe fn get(
+        api: &Self::Api,
+        ty: Ty,
+        c: Handle,
+        refs: (*const u32, usize, usize),
+        out: &mut Values,
+        null: bool,
+    ) -> (&'static str, Status);
+    /// fmiXSetDebugLogging.
+    ///
+    /// # Safety
+    /// `c` is a live instance or NULL; `cats` NULL or `n` entries, each NULL or a C string.
+    unsafe fn set_debug_logging(
+        api: &Self::Api,
+        c: Handle,
+        on: bool,
+        n: usize,
+        cats: *const *const c_char,
+    ) -> Status;
+    /// fmiXTerminate, fmiXReset.
+    ///
+    /// # Safety
+    /// `c` is a live instance or NULL.
+    unsafe fn terminate(api: &Self::Api, c: Handle) -> Status;
+    /// # Safety
+    /// `c` is a live instance or NULL.
+    unsafe fn reset(api: &Self::Api, c: Handle) -> Status;
+}
+
+/// The value arrays a get writes: floats, and integers, enumerations and Booleans widened.
+pub struct Values {
+    pub reals: Vec<f64>,
+    pub ints: Vec<i64>,
+}
+
+impl Values {
+    /// `cap` of each, NaN and i64::MIN (what no call writes).
+    pub fn new(cap: usize) -> Values {
+        Values { reals: vec![f64::NAN; cap], ints: vec![i64::MIN; cap] }
+    }
 }
 
 /// FMI 2.0 (implemented in [`crate::fuzz`]).
@@ -191,10 +260,20 @@ impl<V: Version> Core<V> {
         allowed: &[Status],
         f: impl FnOnce() -> Status,
     ) -> Status {
+        self.call_n(live, allowed, || (name, f())).1
+    }
+
+    /// [`Self::call`] of a call that gives its name with its status.
+    pub fn call_n<'n, L: Instance>(
+        &mut self,
+        live: Option<&L>,
+        allowed: &[Status],
+        f: impl FnOnce() -> (&'n str, Status),
+    ) -> (&'n str, Status) {
         if let Some(l) = live {
             l.sink().clear();
         }
-        let s = f();
+        let (name, s) = f();
         self.count(name, V::status_name(s));
         let ok = if live.is_some_and(|l| l.tainted()) {
             s == OK || s == ERROR
@@ -228,7 +307,7 @@ impl<V: Version> Core<V> {
                 ));
             }
         }
-        s
+        (name, s)
     }
 
     /// Count what an instance's logger received, at its end, and check it: no message holds

@@ -19,22 +19,3 @@ impl Hooks for Fuzzer<'_> {
     }
     fn forget_handle(&mut self, _h: Handle) {}
 }
-
-impl Fuzzer<'_> {
-    /// A non-finite value read from an instance restored from a corrupt payload: allowed
-    /// only in the Error state (a state saved after a failed step). Ask the FMU which
-    /// state it is in: fmi2Terminate is refused with a message naming the state unless the
-    /// state is StepComplete (then it is accepted, which also ends the tainted run).
-    pub(super) fn tainted_nonfinite(&mut self, inst: Option<usize>) {
-        let (api, on) = (self.api, [c"logStatusError".as_ptr()]);
-        // SAFETY: a live instance; one valid category name.
-        let logging =
-            |c, x| unsafe { api.fmi2SetDebugLogging(c, x as fmi2Boolean, 1, on.as_ptr()) };
-        // SAFETY: a live instance.
-        let terminate = |c| unsafe { api.fmi2Terminate(c) };
-        // The state is now unknown (fmi2Terminate may have been accepted): reset it.
-        if let Some(i) = self.tainted_read(inst, "fmi2Terminate", logging, terminate) {
-            self.reset(Some(i));
-        }
-    }
-}

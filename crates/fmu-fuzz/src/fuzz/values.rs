@@ -2,72 +2,9 @@
 //! in-range values, and the mirror's verdict on each.
 
 use super::*;
-use crate::shared::{null_if, set_verdict};
-use std::ptr::null;
+use crate::shared::set_verdict;
 
 impl Fuzzer<'_> {
-    pub(super) fn get_values(&mut self, inst: Option<usize>) {
-        let (api, (c, inst)) = (self.api, self.target(inst));
-        let ty = *self.core.rng.pick(&[Ty::Real, Ty::Real, Ty::Real, Ty::Integer, Ty::Boolean]);
-        let string = self.core.rng.chance(0.05);
-        let pool: Vec<u32> = self.md.of_type(ty).iter().map(|v| v.vr).collect();
-        // Integer calls take Enumeration references too.
-        let same = |t| t == ty || (ty == Ty::Integer && t == Ty::Enumeration);
-        let (vr, types_ok) =
-            if string { (vec![0], false) } else { self.value_refs(20, &pool, same, |_, _| None) };
-        let null_values = !vr.is_empty() && self.core.rng.chance(0.04);
-        let null_vr = !vr.is_empty() && self.core.rng.chance(0.04);
-        let st = inst.map(|i| self.live[i].m.st);
-        let state_ok = matches!(st, Some(St::Init | St::StepComplete | St::Terminated | St::Error));
-        let params_changed = inst.is_some_and(|i| self.live[i].m.params_changed);
-        let valid = state_ok && !null_values && !null_vr && types_ok;
-        let allowed = outcome(valid, !(st == Some(St::Init) && params_changed));
-        let n = vr.len();
-        let pvr = if null_vr { std::ptr::null() } else { vr.as_ptr() };
-        let mut reals = vec![0.0f64; n];
-        let (mut strs, mut bools, mut ints) = (vec![null(); n], vec![0; n], vec![0; n]);
-        let (pr, ps) =
-            (null_if(null_values, reals.as_mut_ptr()), null_if(null_values, strs.as_mut_ptr()));
-        let (pb, pi) =
-            (null_if(null_values, bools.as_mut_ptr()), null_if(null_values, ints.as_mut_ptr()));
-        let k = if string {
-            0
-        } else {
-            [Ty::Real, Ty::Boolean].iter().position(|t| *t == ty).map_or(3, |k| k + 1)
-        };
-        // Arrays of n or NULL.
-        let (name, f) = nth_call!(k, api;
-            fmi2GetString(c, pvr, n, ps),
-            fmi2GetReal(c, pvr, n, pr),
-            fmi2GetBoolean(c, pvr, n, pb),
-            fmi2GetInteger(c, pvr, n, pi),
-        );
-        let s = self.call(name, inst, allowed, f);
-        let tainted = inst.is_some_and(|i| self.live[i].m.tainted);
-        if s == OK && name == "fmi2GetReal" && tainted && reals.iter().any(|x| !x.is_finite()) {
-            self.tainted_nonfinite(inst);
-        } else if s == OK && name == "fmi2GetReal" && st != Some(St::Error) {
-            if let Some(k) = reals.iter().position(|x| !x.is_finite()) {
-                let vname =
-                    self.md.vars.get(vr[k] as usize).map(|v| v.name.clone()).unwrap_or_default();
-                self.core
-                    .fail(format!("fmi2GetReal gave `{vname}` = {} in state {st:?}", reals[k]));
-            }
-        }
-    }
-
-    /// Read every Real output after a successful step: all must be finite.
-    pub(super) fn check_outputs(&mut self, i: usize) {
-        let api = self.api;
-        // SAFETY: arrays of vr.len().
-        let read = |c, vr: &[u32], out: &mut [f64]| unsafe {
-            api.fmi2GetReal(c, vr.as_ptr(), vr.len(), out.as_mut_ptr())
-        };
-        self.finite_outputs(i, ("fmi2GetReal", "fmi2DoStep"), read, |f| {
-            f.tainted_nonfinite(Some(i))
-        });
-    }
-
     pub(super) fn set_reals(&mut self, inst: Option<usize>, params: bool) {
         let api = self.api;
         let (c, inst, pool, n) = self.real_draw(inst, params);

@@ -58,7 +58,7 @@ impl Fuzzer3<'_> {
             self.core.fail(format!("fmi3DoStep gave lastSuccessfulTime {last}, mirror {want}"));
         }
         if arg_ok && s == OK && self.core.rng.chance(0.3) {
-            self.check_outputs(i);
+            self.check_outputs(i, "step");
         }
     }
 

@@ -3,116 +3,9 @@
 //! of the wrong type, unknown, `time` and the clock; NULL arrays and nValues ≠ nvr.
 
 use super::*;
-use crate::shared::{null_if, set_verdict};
-
-/// The FMI 3.0 call family a table variable belongs to (Int32 for Integer, Int64 for
-/// Enumeration: no sharing, unlike FMI 2.0).
-fn family(ty: Ty) -> &'static str {
-    match ty {
-        Ty::Real => "Float64",
-        Ty::Integer => "Int32",
-        Ty::Enumeration => "Int64",
-        Ty::Boolean => "Boolean",
-        Ty::String => "String",
-    }
-}
+use crate::shared::set_verdict;
 
 impl Fuzzer3<'_> {
-    /// nValues for `n` value references: `n`, or (4 %) one more or one less.
-    fn n_values(&mut self, n: usize) -> usize {
-        if self.core.rng.chance(0.04) {
-            if n > 0 && self.core.rng.chance(0.5) {
-                n - 1
-            } else {
-                n + 1
-            }
-        } else {
-            n
-        }
-    }
-
-    pub(super) fn get_values(&mut self, inst: Option<usize>) {
-        let (api, (c, inst)) = (self.api, self.target(inst));
-        let (r, e) = (Ty::Real, Ty::Enumeration);
-        let ty = *self.core.rng.pick(&[r, r, r, Ty::Integer, e, Ty::Boolean]);
-        let pool: Vec<u32> = self.md.vars.iter().filter(|v| v.ty == ty).map(|v| v.vr).collect();
-        // Sometimes `time` (a Float64) or the clock (of no typed family).
-        let (t, clock) = (self.x.time_vr, self.x.clock_vr.unwrap_or(self.x.time_vr + 1));
-        let extra = |_: &Self, k| [(t, ty == Ty::Real), (clock, false)].get(k - 2).copied();
-        let same = |t| family(t) == family(ty);
-        let (vr, types_ok) = self.value_refs(24, &pool, same, extra);
-        let n = vr.len();
-        let nv = self.n_values(n);
-        let null_values = n > 0 && self.core.rng.chance(0.04);
-        let null_vr = n > 0 && self.core.rng.chance(0.04);
-        let m = inst.map(|i| self.live[i].m.clone());
-        let state_ok = m.as_ref().is_some_and(|m| MASK_GET.contains(&m.st));
-        let valid = state_ok && !null_values && !null_vr && nv == n && types_ok;
-        let init = |m: &Snap| m.st == St::Init && (m.params_changed || m.start.abs() > 1e9);
-        let allowed = outcome(valid, !m.as_ref().is_some_and(init));
-        let pvr = if null_vr { null() } else { vr.as_ptr() };
-        let cap = n.max(nv) + 1;
-        let (mut reals, mut ints) = (vec![f64::NAN; cap], vec![i64::MIN; cap]);
-        let (mut i32s, mut bools) = (vec![i32::MIN; cap], vec![false; cap]);
-        let k = [Ty::Real, Ty::Integer, Ty::Enumeration].iter().position(|t| *t == ty);
-        let (pr, p32) =
-            (null_if(null_values, reals.as_mut_ptr()), null_if(null_values, i32s.as_mut_ptr()));
-        let (p64, pb) =
-            (null_if(null_values, ints.as_mut_ptr()), null_if(null_values, bools.as_mut_ptr()));
-        // Arrays of at least nv and n elements, or NULL.
-        let (name, f) = nth_call!(k.unwrap_or(3), api;
-            fmi3GetFloat64(c, pvr, n, pr, nv),
-            fmi3GetInt32(c, pvr, n, p32, nv),
-            fmi3GetInt64(c, pvr, n, p64, nv),
-            fmi3GetBoolean(c, pvr, n, pb, nv),
-        );
-        let s = self.call(name, inst, allowed, f);
-        if ty == Ty::Integer {
-            for (o, x) in ints.iter_mut().zip(&i32s) {
-                *o = i64::from(*x);
-            }
-        }
-        let Some(m) = m else { return };
-        if s != OK {
-            return;
-        }
-        if m.tainted {
-            if ty == Ty::Real && reals[..n].iter().any(|x| !x.is_finite()) {
-                self.tainted_nonfinite(inst);
-            }
-            return;
-        }
-        for (k, r) in vr.iter().enumerate() {
-            let var = self.md.vars.get(*r as usize);
-            let bad = match ty {
-                Ty::Real if *r == self.x.time_vr => reals[k].to_bits() != m.time.to_bits(),
-                Ty::Real => !reals[k].is_finite() && m.st != St::Error,
-                Ty::Integer => var.is_some_and(|v| {
-                    v.min.is_some_and(|lo| (ints[k] as f64) < lo)
-                        || v.max.is_some_and(|hi| (ints[k] as f64) > hi)
-                }),
-                Ty::Enumeration => var.is_some_and(|v| !(1..=v.items as i64).contains(&ints[k])),
-                _ => false,
-            };
-            if bad {
-                let vname = var.map(|v| v.name.clone()).unwrap_or_else(|| "time".into());
-                let got = if ty == Ty::Real { reals[k].to_string() } else { ints[k].to_string() };
-                self.core.fail(format!("{name} gave `{vname}` = {got}; mirror {m:?}"));
-                return;
-            }
-        }
-    }
-
-    /// Read every Float64 output after a successful step: all must be finite.
-    pub(super) fn check_outputs(&mut self, i: usize) {
-        let api = self.api;
-        // SAFETY: arrays of vr.len().
-        let read = |c, vr: &[u32], out: &mut [f64]| unsafe {
-            api.fmi3GetFloat64(c, vr.as_ptr(), vr.len(), out.as_mut_ptr(), vr.len())
-        };
-        self.finite_outputs(i, ("fmi3GetFloat64", "step"), read, |f| f.tainted_nonfinite(Some(i)));
-    }
-
     /// fmi3SetFloat64 of inputs or parameters (wild values, other references, `time`).
     pub(super) fn set_reals(&mut self, inst: Option<usize>, params: bool) {
         let api = self.api;
@@ -275,19 +168,5 @@ impl Fuzzer3<'_> {
             fmi3SetBinary(c, p_vr, n, [2usize, 2].as_ptr(), bins.as_ptr(), n),
         );
         self.call(name, inst, &[want], f);
-    }
-
-    /// A non-finite value read from an instance restored from a corrupt payload: allowed
-    /// only in the Error state. Ask the FMU: fmi3Terminate is refused with a message
-    /// naming the state unless it is the step or event mode.
-    pub(super) fn tainted_nonfinite(&mut self, inst: Option<usize>) {
-        let (api, on) = (self.api, [c"logStatusError".as_ptr()]);
-        // SAFETY: a live instance; one valid category name.
-        let logging = |c, x| unsafe { api.fmi3SetDebugLogging(c, x, 1, on.as_ptr()) };
-        // SAFETY: a live instance.
-        let terminate = |c| unsafe { api.fmi3Terminate(c) };
-        if let Some(i) = self.tainted_read(inst, "fmi3Terminate", logging, terminate) {
-            self.reset(Some(i));
-        }
     }
 }
