@@ -2,10 +2,11 @@
 //! generator and the same checks, what differs (function names, the states that allow a
 //! call, FMI 3.0's nValues, `time` and clock) being the version's items.
 
-use crate::md::Ty;
-use crate::mirror::Fuzz;
-use crate::shared::{outcome, Values, Version};
-use fmu_support::status::OK;
+use crate::fuzz::wild_real;
+use crate::md::{Ty, Variable};
+use crate::mirror::{experiment_valid, Fuzz};
+use crate::shared::{outcome, set_verdict, StepOut, Values, Version};
+use fmu_support::status::{ERROR, OK};
 use std::ptr::null;
 
 impl<V: Version> Fuzz<'_, V> {
@@ -122,6 +123,197 @@ impl<V: Version> Fuzz<'_, V> {
         let terminate = |c| unsafe { V::terminate(api, c) };
         if let Some(i) = self.tainted_read(inst, V::TERMINATE, logging, terminate) {
             self.reset(Some(i));
+        }
+    }
+
+    /// A set of floats to inputs or (`params`) parameters: values of the pool (a
+    /// parameter's, else mostly moderate), of any variable, unknown or special references
+    /// (`time` is independent, the clock no float: both refused), NULL values, nValues ≠ n;
+    /// the mirror follows an accepted call.
+    pub(crate) fn set_reals(&mut self, inst: Option<usize>, params: bool) {
+        let api = self.api;
+        let (c, inst, pool, n) = self.real_draw(inst, params);
+        let st = inst.map(|i| self.live[i].m.st);
+        let running = st.is_some_and(|s| V::RUN_STATES.contains(&s));
+        let mut certain_error = !st.is_some_and(|s| V::SET_STATES.contains(&s));
+        let (mut vr, mut vals, mut uncertain) = (Vec::new(), Vec::new(), false);
+        let (specials, unknown) = (V::specials(&self.x), self.md.vars.len() as u32);
+        for _ in 0..n {
+            let other = pool.is_empty() || self.core.rng.chance(0.1);
+            let (r, x, verdict) = match other.then(|| self.core.rng.below(4)) {
+                Some(0) => (unknown + self.core.rng.below(100) as u32, 1.0, Some(false)),
+                Some(1) if !specials.is_empty() => {
+                    (self.core.rng.pick(&specials).0, 0.0, Some(false))
+                }
+                _ => {
+                    let (v, x) = self.real_value(&pool, params, other);
+                    (v.vr, x, set_verdict(&v, x, running))
+                }
+            };
+            certain_error |= verdict == Some(false);
+            uncertain |= verdict.is_none();
+            vr.push(r);
+            vals.push(x);
+        }
+        let nv = self.n_values(n);
+        let null_values = n > 0 && self.core.rng.chance(0.03);
+        certain_error |= null_values || nv != n || inst.is_none();
+        let allowed = outcome(!certain_error, !uncertain);
+        vals.resize(n.max(nv) + 1, 0.0);
+        let pv = if null_values { null() } else { vals.as_ptr() };
+        // SAFETY: arrays of at least n and nv elements, or NULL.
+        let s = self.call(V::SET_REAL, inst, allowed, || unsafe {
+            V::set_reals(api, c, (vr.as_ptr(), n, nv), pv)
+        });
+        if let (Some(i), OK) = (inst, s) {
+            self.after_set(i, &vr, &vals);
+        }
+    }
+
+    /// A set of one integer, enumeration or Boolean (FMI 2.0: or String, of which the FMUs
+    /// have none), with values in and out of range, references of the other families,
+    /// unknown or special ones, nValueReferences = 0, nValues ≠ n.
+    pub(crate) fn set_ints(&mut self, inst: Option<usize>) {
+        let (api, md, (c, inst)) = (self.api, self.md, self.target(inst));
+        let st = inst.map(|i| self.live[i].m.st);
+        let state_ok = st.is_some_and(|s| V::SET_STATES.contains(&s));
+        let ty = *self.core.rng.pick(&V::SET_TYPES);
+        let pool: Vec<&Variable> = md.vars.iter().filter(|v| V::same_family(ty, v.ty)).collect();
+        let (var, ok) = if pool.is_empty() || self.core.rng.chance(0.1) {
+            let v =
+                (self.core.rng.below(3) > 0).then(|| &md.vars[self.core.rng.below(md.vars.len())]);
+            (v, v.is_some_and(|v| V::same_family(ty, v.ty)))
+        } else {
+            (Some(pool[self.core.rng.below(pool.len())]), true)
+        };
+        let far = V::time_vr(&self.x).unwrap_or(u32::MAX / 2);
+        let vr = var
+            .map_or_else(|| *self.core.rng.pick(&[far, md.vars.len() as u32, u32::MAX]), |v| v.vr);
+        let fixed = |v: &Variable| v.is_parameter() && v.variability != "tunable";
+        let running = st.is_some_and(|s| V::RUN_STATES.contains(&s));
+        let settable = var.is_some_and(|v| v.settable() && !(running && fixed(v)));
+        let x: i64 = match self.core.rng.below(5) {
+            0 => var.and_then(|v| v.start_f64()).unwrap_or(0.0) as i64,
+            1 => *self.core.rng.pick(&[0, -1, i64::from(i32::MIN), i64::from(i32::MAX), 1000]),
+            // FMI 3.0's Int64 takes values beyond i32.
+            2 if ty == Ty::Enumeration => {
+                *self.core.rng.pick(&[i64::MAX, i64::MIN, i64::from(i32::MAX) + 1])
+            }
+            _ => self.core.rng.below(6) as i64,
+        };
+        let in_range = match var {
+            Some(v) if v.ty == Ty::Enumeration => (1..=v.items as i64).contains(&x),
+            Some(v) if v.ty == Ty::Integer => {
+                let (lo, hi) = (v.min.unwrap_or(f64::from(i32::MIN)), v.max);
+                (lo as i64..=hi.unwrap_or(f64::from(i32::MAX)) as i64).contains(&x)
+            }
+            _ => true,
+        };
+        // A family without variables (FMI 2.0's String): mostly nValueReferences = 0.
+        let empty = self.core.rng.chance(if pool.is_empty() { 0.5 } else { 0.05 });
+        let n = usize::from(!empty);
+        let nv = self.n_values(n);
+        let good = inst.is_some() && state_ok && nv == n && (empty || (ok && settable && in_range));
+        let (vrs, vals) = ([vr; 2], [x; 2]);
+        // SAFETY: arrays of 2 ≥ n, nv elements.
+        let (_, s) = self.call_n(inst, &[if good { OK } else { ERROR }], || unsafe {
+            V::set_ints(api, ty, c, (vrs.as_ptr(), n, nv), &vals)
+        });
+        if let (Some(i), OK, false) = (inst, s, empty) {
+            if var.is_some_and(|v| v.is_parameter()) {
+                self.live[i].m.params_changed = true;
+            }
+        }
+    }
+
+    /// The experiment's tolerance, start and stop (fmi2SetupExperiment,
+    /// fmi3EnterInitializationMode), sane or wild, to `inst` or NULL.
+    pub(crate) fn experiment(&mut self, inst: Option<usize>, wild: bool) {
+        let (api, (c, inst)) = (self.api, self.target_or_live(inst, !wild));
+        let (tol_def, tol, start, stop_def, stop) = if wild {
+            let (start, stop) = self.wild_times();
+            let rng = &mut self.core.rng;
+            (rng.chance(0.5), wild_real(rng), start, rng.chance(0.5), stop)
+        } else {
+            let start = self.sane_start();
+            let rng = &mut self.core.rng;
+            (rng.chance(0.5), 1e-6, start, rng.chance(0.3), start + rng.uniform(0.01, 2.0))
+        };
+        let valid = inst.is_some_and(|i| self.live[i].m.st == V::INSTANTIATED)
+            && experiment_valid(start, stop_def.then_some(stop), tol_def.then_some(tol));
+        let want = if valid { OK } else { ERROR };
+        // SAFETY: live instance or NULL.
+        let s = self.call(V::EXPERIMENT, inst, &[want], || unsafe {
+            V::experiment(api, c, (tol_def, tol), start, (stop_def, stop))
+        });
+        if let (Some(i), OK) = (inst, s) {
+            let m = &mut self.live[i].m;
+            m.experiment(start, stop_def.then_some(stop));
+            if V::EXPERIMENT_INITS {
+                m.st = V::INIT;
+            }
+        }
+    }
+
+    /// fmiXDoStep with sane or wild arguments (FMI 3.0: NULL out-pointers sometimes): the
+    /// mirror follows an accepted step, a failed one is logged; FMI 3.0's out-arguments
+    /// (the flags false, lastSuccessfulTime the mirror's) and, at random, every output
+    /// read after it are checked.
+    pub(crate) fn do_step(&mut self, inst: Option<usize>, sane: bool) {
+        let (api, (c, inst)) = (self.api, self.target_or_live(inst, sane));
+        let mut out = StepOut::new(V::STEP_OUTS && !sane && self.core.rng.chance(0.03));
+        let no_set_prior = self.core.rng.chance(0.3);
+        let Some(i) = inst else {
+            // SAFETY: NULL instance is refused; out-pointers valid.
+            self.call(V::DO_STEP, None, &[ERROR], || unsafe {
+                V::do_step(api, c, (0.0, 0.001), no_set_prior, &mut out)
+            });
+            return;
+        };
+        let (m, iface) = (self.live[i].m.clone(), self.live[i].iface);
+        let clock_step = V::clock_step(iface, &m);
+        let (t, h) = if sane || self.core.rng.chance(0.6) {
+            let h = match clock_step {
+                Some(h) if self.core.rng.chance(0.5) => h,
+                _ => *self.core.rng.pick(&[0.001, 0.001, 0.002, 0.0005, 0.01]),
+            };
+            (m.time, h)
+        } else {
+            self.wild_step(m.time)
+        };
+        let arg_ok = V::steps(iface) && !out.null_last && m.st == V::STEP && m.valid_step(t, h);
+        // Open loop the models drift (the plant reaches the Euler singularity at ±90° pitch,
+        // the adaptive laws integrate a constant error): only early, tame steps are certain;
+        // with the event mode the importer runs the clock: a step only advances time.
+        let certain =
+            clock_step.is_some() || (self.tame(&m) && h <= 0.05 && m.time - m.start <= 0.2);
+        // SAFETY: live instance; out-pointers valid (or lastSuccessfulTime NULL, refused).
+        let s = self.call(V::DO_STEP, Some(i), outcome(arg_ok, certain), || unsafe {
+            V::do_step(api, c, (t, h), no_set_prior, &mut out)
+        });
+        if self.live[i].m.tainted || out.null_last {
+            return;
+        }
+        if arg_ok && s == OK {
+            self.live[i].m.stepped(t + h, h);
+            if V::STEP_OUTS && out.flags.iter().any(|f| *f) {
+                let [ev, term, early] = out.flags;
+                self.core.fail(format!(
+                    "{} OK with eventHandlingNeeded {ev}, terminateSimulation {term}, \
+                     earlyReturn {early}",
+                    V::DO_STEP
+                ));
+            }
+        } else if arg_ok && s == ERROR {
+            self.model_failed(i);
+        }
+        let want = self.live[i].m.last;
+        if V::STEP_OUTS && out.last.to_bits() != want.to_bits() {
+            let last = out.last;
+            self.core.fail(format!("{} gave lastSuccessfulTime {last}, mirror {want}", V::DO_STEP));
+        }
+        if arg_ok && s == OK && self.core.rng.chance(0.5) {
+            self.check_outputs(i, V::DO_STEP);
         }
     }
 }

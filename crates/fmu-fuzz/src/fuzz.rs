@@ -4,9 +4,9 @@
 
 use crate::ffi::{callbacks, status_name, Api, LogSink, ERROR, OK};
 use crate::md::{ModelDescription, Ty, Variable};
-use crate::mirror::{experiment_valid, Drive, Fuzz, Live};
+use crate::mirror::{Drive, Fuzz, Live};
 pub use crate::shared::Report;
-use crate::shared::{null_if, outcome, Core, Values, Version, WrongVersion, MAX_LIVE, V2};
+use crate::shared::{null_if, Core, StepOut, Values, Version, WrongVersion, MAX_LIVE, V2};
 use crate::states::{state_names, FreeArm, FreeArm::*, Handle};
 use crate::Rng;
 use fmi_sys::fmi2::*;
@@ -18,7 +18,6 @@ use std::ptr::null_mut;
 // The call families, one file each beside the mirror and the driver kept here.
 mod fmu_state;
 mod status;
-mod values;
 
 /// The FMI 2.0 Co-Simulation states.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -107,6 +106,66 @@ impl Version for V2 {
             *o = i64::from(x);
         }
         r
+    }
+    const STEP: St = St::StepComplete;
+    const SET_TYPES: [Ty; 3] = [Ty::Integer, Ty::Boolean, Ty::String];
+    const SET_REAL: &'static str = "fmi2SetReal";
+    const DO_STEP: &'static str = "fmi2DoStep";
+    const EXPERIMENT: &'static str = "fmi2SetupExperiment";
+    const EXPERIMENT_INITS: bool = false;
+    const STEP_OUTS: bool = false;
+    fn steps(_: ()) -> bool {
+        true
+    }
+    fn clock_step(_: (), _: &Snap) -> Option<f64> {
+        None
+    }
+    fn tame_x(_: &()) -> bool {
+        true
+    }
+    fn after_set_x(_: &(), _: &mut (), _: u32, _: f64) {}
+    unsafe fn set_reals(
+        api: &Api,
+        c: Handle,
+        (vr, n, _): (*const u32, usize, usize),
+        v: *const f64,
+    ) -> Status {
+        api.fmi2SetReal(c, vr, n, v)
+    }
+    unsafe fn set_ints(
+        api: &Api,
+        ty: Ty,
+        c: Handle,
+        (vr, n, _): (*const u32, usize, usize),
+        v: &[i64; 2],
+    ) -> (&'static str, Status) {
+        let ints = v.map(|x| x as fmi2Integer);
+        match ty {
+            Ty::Boolean => ("fmi2SetBoolean", api.fmi2SetBoolean(c, vr, n, ints.as_ptr())),
+            Ty::String => {
+                ("fmi2SetString", api.fmi2SetString(c, vr, n, [c"x".as_ptr(); 2].as_ptr()))
+            }
+            _ => ("fmi2SetInteger", api.fmi2SetInteger(c, vr, n, ints.as_ptr())),
+        }
+    }
+    unsafe fn experiment(
+        api: &Api,
+        c: Handle,
+        tol: (bool, f64),
+        start: f64,
+        stop: (bool, f64),
+    ) -> Status {
+        let (td, sd) = (tol.0 as fmi2Boolean, stop.0 as fmi2Boolean);
+        api.fmi2SetupExperiment(c, td, tol.1, start, sd, stop.1)
+    }
+    unsafe fn do_step(
+        api: &Api,
+        c: Handle,
+        (t, h): (f64, f64),
+        no_prior: bool,
+        _: &mut StepOut,
+    ) -> Status {
+        api.fmi2DoStep(c, t, h, no_prior as fmi2Boolean)
     }
     unsafe fn set_debug_logging(
         api: &Api,
@@ -198,15 +257,15 @@ impl Drive for Fuzzer<'_> {
             5..=6 => self.free_instance(),
             7..=9 => self.set_debug_logging(),
             10..=21 => self.progress(inst),
-            22..=24 => self.setup_experiment(inst),
+            22..=24 => self.experiment(inst, true),
             25..=26 => self.simple(inst, "fmi2EnterInitializationMode"),
             27..=28 => self.simple(inst, "fmi2ExitInitializationMode"),
             29 => self.simple(inst, "fmi2Terminate"),
             30..=31 => self.reset(inst),
             32..=39 => self.get_values(inst),
-            40..=47 => self.set_inputs(inst),
-            48..=52 => self.set_params(inst),
-            53..=54 => self.set_int_bool_string(inst),
+            40..=47 => self.set_reals(inst, false),
+            48..=52 => self.set_reals(inst, true),
+            53..=54 => self.set_ints(inst),
             55..=72 => self.do_step(inst, false),
             73..=75 => self.status_calls(inst),
             76..=79 => self.get_fmu_state(inst),
@@ -342,7 +401,7 @@ impl Fuzzer<'_> {
         match self.live[i].m.st {
             St::Instantiated => {
                 if self.core.rng.chance(0.5) {
-                    self.setup_experiment_with(i, false)
+                    self.experiment(Some(i), false)
                 } else {
                     self.simple(Some(i), "fmi2EnterInitializationMode")
                 }
@@ -355,46 +414,10 @@ impl Fuzzer<'_> {
                 }
             }
             St::StepComplete => {
-                self.set_inputs(Some(i));
+                self.set_reals(Some(i), false);
                 self.do_step(Some(i), true)
             }
             St::Terminated | St::Error => self.reset(Some(i)),
-        }
-    }
-
-    fn setup_experiment(&mut self, inst: Option<usize>) {
-        match inst {
-            Some(i) if !self.core.rng.chance(0.05) => self.setup_experiment_with(i, true),
-            _ => {
-                let api = self.api;
-                // SAFETY: NULL component is refused by the FMU.
-                self.call("fmi2SetupExperiment", None, &[ERROR], || unsafe {
-                    api.fmi2SetupExperiment(null_mut(), 0, 0.0, 0.0, 0, 0.0)
-                });
-            }
-        }
-    }
-
-    fn setup_experiment_with(&mut self, i: usize, wild: bool) {
-        let (api, c) = (self.api, self.live[i].c);
-        let (tol_def, tol, start, stop_def, stop) = if wild {
-            let (start, stop) = self.wild_times();
-            let rng = &mut self.core.rng;
-            (rng.chance(0.5), wild_real(rng), start, rng.chance(0.5), stop)
-        } else {
-            let start = self.sane_start();
-            let rng = &mut self.core.rng;
-            (rng.chance(0.5), 1e-6, start, rng.chance(0.3), start + rng.uniform(0.01, 2.0))
-        };
-        let valid = self.live[i].m.st == St::Instantiated
-            && experiment_valid(start, stop_def.then_some(stop), tol_def.then_some(tol));
-        let want = if valid { OK } else { ERROR };
-        let (td, sd) = (tol_def as fmi2Boolean, stop_def as fmi2Boolean);
-        // SAFETY: live instance.
-        let f = || unsafe { api.fmi2SetupExperiment(c, td, tol, start, sd, stop) };
-        let s = self.call("fmi2SetupExperiment", Some(i), &[want], f);
-        if s == OK {
-            self.live[i].m.experiment(start, stop_def.then_some(stop));
         }
     }
 
@@ -430,40 +453,5 @@ impl Fuzzer<'_> {
             _ => m.st = St::Terminated,
         };
         self.transition(inst, name, f, allowed, then);
-    }
-
-    fn do_step(&mut self, inst: Option<usize>, sane: bool) {
-        let (api, (c, inst)) = (self.api, self.target_or_live(inst, sane));
-        let Some(i) = inst else {
-            // SAFETY: NULL is refused.
-            self.call("fmi2DoStep", None, &[ERROR], || unsafe { api.fmi2DoStep(c, 0.0, 0.001, 1) });
-            return;
-        };
-        let m = self.live[i].m.clone();
-        let (t, h) = if sane || self.core.rng.chance(0.6) {
-            (m.time, *self.core.rng.pick(&[0.001, 0.001, 0.002, 0.0005, 0.01]))
-        } else {
-            self.wild_step(m.time)
-        };
-        let arg_ok = m.st == St::StepComplete && m.valid_step(t, h);
-        // Open loop the models drift (the plant reaches the Euler singularity at ±90° pitch,
-        // the adaptive laws integrate a constant error): only early, tame steps are certain.
-        let certain = self.tame_state(&m) && h <= 0.05 && m.time - m.start <= 0.2;
-        let allowed = outcome(arg_ok, certain);
-        // SAFETY: live instance.
-        let s = self.call("fmi2DoStep", Some(i), allowed, || unsafe { api.fmi2DoStep(c, t, h, 1) });
-        if self.live[i].m.tainted {
-            return;
-        }
-        if arg_ok {
-            if s == OK {
-                self.live[i].m.stepped(t + h, h);
-                if self.core.rng.chance(0.5) {
-                    self.check_outputs(i, "fmi2DoStep");
-                }
-            } else if s == ERROR {
-                self.model_failed(i);
-            }
-        }
     }
 }

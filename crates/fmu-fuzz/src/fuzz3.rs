@@ -5,10 +5,10 @@
 use crate::ffi::{Api, LogSink};
 use crate::ffi3::{logger3_for, status_name3, Api3, ERROR3 as ERROR, FATAL3 as FATAL, OK3 as OK};
 use crate::fuzz::{wild_real, Report};
-use crate::md::{ModelDescription, Ty, Variable};
-use crate::mirror::{experiment_valid, Drive, Fuzz, Live};
+use crate::md::{ModelDescription, Ty};
+use crate::mirror::{Drive, Fuzz, Live};
 use crate::shared::{
-    null_if, outcome, Core, Instance, Values, Version, WrongVersion, MAX_LIVE, V3,
+    null_if, outcome, Core, Instance, StepOut, Values, Version, WrongVersion, MAX_LIVE, V3,
 };
 use crate::states::{state_names, FreeArm, FreeArm::*, Handle, Hooks};
 use fmi_sys::fmi3::*;
@@ -169,6 +169,72 @@ impl Version for V3 {
         }
         r
     }
+    const STEP: St = St::Step;
+    const SET_TYPES: [Ty; 3] = [Ty::Integer, Ty::Enumeration, Ty::Boolean];
+    const SET_REAL: &'static str = "fmi3SetFloat64";
+    const DO_STEP: &'static str = "fmi3DoStep";
+    const EXPERIMENT: &'static str = "fmi3EnterInitializationMode";
+    const EXPERIMENT_INITS: bool = true;
+    const STEP_OUTS: bool = true;
+    fn steps(iface: Iface) -> bool {
+        iface != Iface::Se
+    }
+    fn clock_step(iface: Iface, m: &Snap) -> Option<f64> {
+        (iface == Iface::CsEvent).then_some(m.x.sample)
+    }
+    fn tame_x(x: &Clocked) -> bool {
+        x.updates <= TAME_UPDATES
+    }
+    fn after_set_x(x: &Extra3, m: &mut Clocked, vr: u32, val: f64) {
+        if Some(vr) == x.sample_vr {
+            m.sample = val;
+        }
+    }
+    unsafe fn set_reals(
+        api: &Api3,
+        c: Handle,
+        (vr, n, nv): (*const u32, usize, usize),
+        v: *const f64,
+    ) -> Status {
+        api.fmi3SetFloat64(c, vr, n, v, nv)
+    }
+    unsafe fn set_ints(
+        api: &Api3,
+        ty: Ty,
+        c: Handle,
+        (vr, n, nv): (*const u32, usize, usize),
+        v: &[i64; 2],
+    ) -> (&'static str, Status) {
+        match ty {
+            Ty::Integer => {
+                ("fmi3SetInt32", api.fmi3SetInt32(c, vr, n, v.map(|x| x as i32).as_ptr(), nv))
+            }
+            Ty::Enumeration => ("fmi3SetInt64", api.fmi3SetInt64(c, vr, n, v.as_ptr(), nv)),
+            _ => {
+                ("fmi3SetBoolean", api.fmi3SetBoolean(c, vr, n, v.map(|x| x % 2 == 0).as_ptr(), nv))
+            }
+        }
+    }
+    unsafe fn experiment(
+        api: &Api3,
+        c: Handle,
+        tol: (bool, f64),
+        start: f64,
+        stop: (bool, f64),
+    ) -> Status {
+        api.fmi3EnterInitializationMode(c, tol.0, tol.1, start, stop.0, stop.1)
+    }
+    unsafe fn do_step(
+        api: &Api3,
+        c: Handle,
+        (t, h): (f64, f64),
+        no_prior: bool,
+        out: &mut StepOut,
+    ) -> Status {
+        let [ev, term, early] = &mut out.flags;
+        let p_last: *mut f64 = if out.null_last { null_mut() } else { &mut out.last };
+        api.fmi3DoStep(c, t, h, no_prior, ev, term, early, p_last)
+    }
     unsafe fn set_debug_logging(
         api: &Api3,
         c: Handle,
@@ -217,11 +283,6 @@ impl Fuzzer3<'_> {
     fn clocked(&self) -> bool {
         self.x.clock_vr.is_some()
     }
-
-    /// Is a model update from mirror state `m` certain to succeed?
-    fn tame(&self, m: &Snap) -> bool {
-        self.tame_state(m) && m.x.updates <= TAME_UPDATES
-    }
 }
 
 impl Drive for Fuzzer3<'_> {
@@ -244,7 +305,7 @@ impl Drive for Fuzzer3<'_> {
             5..=6 => self.free_instance(),
             7..=8 => self.set_debug_logging(inst),
             9..=20 => self.progress(inst),
-            21..=23 => self.enter_init(inst, true),
+            21..=23 => self.experiment(inst, true),
             24..=25 => self.simple(inst, "fmi3ExitInitializationMode"),
             26 => self.simple(inst, "fmi3Terminate"),
             27..=28 => self.reset(inst),
@@ -253,7 +314,7 @@ impl Drive for Fuzzer3<'_> {
             31..=37 => self.get_values(inst),
             38..=43 => self.set_reals(inst, false),
             44..=47 => self.set_reals(inst, true),
-            48..=49 => self.set_int_bool(inst),
+            48..=49 => self.set_ints(inst),
             50..=51 => self.no_such_type(inst),
             52..=59 => self.do_step(inst, false),
             60..=62 => self.activate(inst, false),
@@ -412,7 +473,7 @@ impl Fuzzer3<'_> {
             return;
         };
         match self.live[i].m.st {
-            St::Instantiated => self.enter_init(Some(i), false),
+            St::Instantiated => self.experiment(Some(i), false),
             St::Init => {
                 if self.core.rng.chance(0.2) {
                     self.set_reals(Some(i), false)
@@ -446,31 +507,6 @@ impl Fuzzer3<'_> {
                 self.simple(Some(i), "fmi3EnterEventMode")
             }
             _ => self.do_step(Some(i), true),
-        }
-    }
-
-    /// fmi3EnterInitializationMode with the experiment's times (sane or wild).
-    fn enter_init(&mut self, inst: Option<usize>, wild: bool) {
-        let (api, (c, inst)) = (self.api, self.target(inst));
-        let (tol_def, tol, start, stop_def, stop) = if wild {
-            let (start, stop) = self.wild_times();
-            let tol = wild_real(&mut self.core.rng);
-            (self.core.rng.chance(0.5), tol, start, self.core.rng.chance(0.5), stop)
-        } else {
-            let start = self.sane_start();
-            let stop = start + self.core.rng.uniform(0.01, 2.0);
-            (self.core.rng.chance(0.5), 1e-6, start, self.core.rng.chance(0.3), stop)
-        };
-        let valid = inst.is_some_and(|i| self.live[i].m.st == St::Instantiated)
-            && experiment_valid(start, stop_def.then_some(stop), tol_def.then_some(tol));
-        let want = if valid { OK } else { ERROR };
-        // SAFETY: live instance or NULL.
-        let s = self.call("fmi3EnterInitializationMode", inst, &[want], || unsafe {
-            api.fmi3EnterInitializationMode(c, tol_def, tol, start, stop_def, stop)
-        });
-        if let (Some(i), OK) = (inst, s) {
-            self.live[i].m.st = St::Init;
-            self.live[i].m.experiment(start, stop_def.then_some(stop));
         }
     }
 

@@ -398,6 +398,11 @@ impl<'a, V: Version> Fuzz<'a, V> {
             && m.start.abs() <= 1e6
     }
 
+    /// Is a model update from mirror state `m` certain to succeed?
+    pub(crate) fn tame(&self, m: &Snap<V>) -> bool {
+        self.tame_state(m) && V::tame_x(&m.x)
+    }
+
     /// A model update of instance `i` failed (logged): its mirror is in the Error state.
     pub(crate) fn model_failed(&mut self, i: usize) {
         self.core.report.model_step_errors += 1;
@@ -490,6 +495,7 @@ impl<'a, V: Version> Fuzz<'a, V> {
             if self.md.vars.get(*r as usize).is_some_and(|v| v.is_parameter()) {
                 self.live[i].m.params_changed = true;
             }
+            V::after_set_x(&self.x, &mut self.live[i].m.x, *r, *x);
         }
     }
 

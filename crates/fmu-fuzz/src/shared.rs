@@ -86,6 +86,70 @@ pub trait Version: Sized + Clone + std::fmt::Debug {
         out: &mut Values,
         null: bool,
     ) -> (&'static str, Status);
+    /// The mirror's state of a stepping instance (FMI 2.0's StepComplete).
+    const STEP: Self::St;
+    /// The types of an integer set (FMI 2.0: Integer, Boolean, String).
+    const SET_TYPES: [Ty; 3];
+    /// fmiXSetReal/Float64, fmiXDoStep, the experiment's call.
+    const SET_REAL: &'static str;
+    const DO_STEP: &'static str;
+    const EXPERIMENT: &'static str;
+    /// The experiment's call enters initialisation (FMI 3.0).
+    const EXPERIMENT_INITS: bool;
+    /// fmiXDoStep has out-arguments (FMI 3.0).
+    const STEP_OUTS: bool;
+    /// Does an instance of `iface` step (not Scheduled Execution)?
+    fn steps(iface: Self::Iface) -> bool;
+    /// With the event mode the importer runs the clock: a step only advances time; a step
+    /// of the clock's interval then (FMI 3.0's CsEvent).
+    fn clock_step(iface: Self::Iface, m: &Snap<Self>) -> Option<f64>;
+    /// What the version's mirror adds keeps an update certain (FMI 3.0: few clock ticks).
+    fn tame_x(x: &Self::SnapX) -> bool;
+    /// The mirror after an accepted set of `x` to `vr` (FMI 3.0: the clock's interval).
+    fn after_set_x(x: &Self::Extra<'_>, m: &mut Self::SnapX, vr: u32, val: f64);
+    /// fmiXSetReal/Float64.
+    ///
+    /// # Safety
+    /// `c` live or NULL; `vr` `n` references; `v` NULL or at least `n` and `nv` values.
+    unsafe fn set_reals(
+        api: &Self::Api,
+        c: Handle,
+        refs: (*const u32, usize, usize),
+        v: *const f64,
+    ) -> Status;
+    /// The set of `ty`'s family ([`Self::SET_TYPES`]) of `v` (narrowed); its name and status.
+    ///
+    /// # Safety
+    /// `c` live or NULL; `vr` `n` references; `n`, `nv` ≤ 2.
+    unsafe fn set_ints(
+        api: &Self::Api,
+        ty: Ty,
+        c: Handle,
+        refs: (*const u32, usize, usize),
+        v: &[i64; 2],
+    ) -> (&'static str, Status);
+    /// The experiment's call (tolerance and stop: defined?, value).
+    ///
+    /// # Safety
+    /// `c` live or NULL.
+    unsafe fn experiment(
+        api: &Self::Api,
+        c: Handle,
+        tol: (bool, f64),
+        start: f64,
+        stop: (bool, f64),
+    ) -> Status;
+    /// fmiXDoStep from `t` of `h` (FMI 3.0 writes `out`).
+    ///
+    /// # Safety
+    /// `c` live or NULL.
+    unsafe fn do_step(
+        api: &Self::Api,
+        c: Handle,
+        step: (f64, f64),
+        no_set_prior: bool,
+        out: &mut StepOut,
+    ) -> Status;
     /// fmiXSetDebugLogging.
     ///
     /// # Safety
@@ -111,6 +175,21 @@ pub trait Version: Sized + Clone + std::fmt::Debug {
 pub struct Values {
     pub reals: Vec<f64>,
     pub ints: Vec<i64>,
+}
+
+/// FMI 3.0's out-arguments of fmi3DoStep: the three flags, lastSuccessfulTime (passed
+/// NULL with `null_last`).
+pub struct StepOut {
+    pub flags: [bool; 3],
+    pub last: f64,
+    pub null_last: bool,
+}
+
+impl StepOut {
+    /// The flags true and the time NaN (what an accepted step never leaves).
+    pub fn new(null_last: bool) -> StepOut {
+        StepOut { flags: [true; 3], last: f64::NAN, null_last }
+    }
 }
 
 impl Values {

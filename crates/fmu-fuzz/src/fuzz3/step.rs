@@ -5,63 +5,6 @@
 use super::*;
 
 impl Fuzzer3<'_> {
-    /// fmi3DoStep with sane or wild arguments; NULL out-pointers sometimes.
-    pub(super) fn do_step(&mut self, inst: Option<usize>, sane: bool) {
-        let (api, (c, inst)) = (self.api, self.target_or_live(inst, sane));
-        let (mut ev, mut term, mut early, mut last) = (true, true, true, f64::NAN);
-        let null_out = !sane && self.core.rng.chance(0.03);
-        let p_last: *mut f64 = if null_out { null_mut() } else { &mut last };
-        let no_set_prior = self.core.rng.chance(0.3);
-        let Some(i) = inst else {
-            // SAFETY: NULL instance is refused; pointers valid.
-            self.call("fmi3DoStep", None, &[ERROR], || unsafe {
-                api.fmi3DoStep(c, 0.0, 0.001, no_set_prior, &mut ev, &mut term, &mut early, p_last)
-            });
-            return;
-        };
-        let (m, iface) = (self.live[i].m.clone(), self.live[i].iface);
-        let (t, h) = if sane || self.core.rng.chance(0.6) {
-            let h = if iface == Iface::CsEvent && self.core.rng.chance(0.5) {
-                m.x.sample
-            } else {
-                *self.core.rng.pick(&[0.001, 0.001, 0.002, 0.0005, 0.01])
-            };
-            (m.time, h)
-        } else {
-            self.wild_step(m.time)
-        };
-        let arg_ok = iface != Iface::Se && !null_out && m.st == St::Step && m.valid_step(t, h);
-        // With the event mode the importer runs the clock: a step only advances time.
-        let certain =
-            iface == Iface::CsEvent || (self.tame(&m) && h <= 0.05 && m.time - m.start <= 0.2);
-        let allowed = outcome(arg_ok, certain);
-        // SAFETY: live instance; out-pointers valid (or `p_last` NULL, refused).
-        let s = self.call("fmi3DoStep", Some(i), allowed, || unsafe {
-            api.fmi3DoStep(c, t, h, no_set_prior, &mut ev, &mut term, &mut early, p_last)
-        });
-        if self.live[i].m.tainted || null_out {
-            return;
-        }
-        if arg_ok && s == OK {
-            self.live[i].m.stepped(t + h, h);
-            if ev || term || early {
-                self.core.fail(format!(
-                    "fmi3DoStep OK with eventHandlingNeeded {ev}, terminateSimulation {term}, \
-                     earlyReturn {early}"
-                ));
-            }
-        } else if arg_ok && s == ERROR {
-            self.model_failed(i);
-        }
-        let want = self.live[i].m.last;
-        if last.to_bits() != want.to_bits() {
-            self.core.fail(format!("fmi3DoStep gave lastSuccessfulTime {last}, mirror {want}"));
-        }
-        if arg_ok && s == OK && self.core.rng.chance(0.3) {
-            self.check_outputs(i, "step");
-        }
-    }
-
     /// fmi3ActivateModelPartition: sane (the next tick) or wild activation times and clock
     /// references.
     pub(super) fn activate(&mut self, inst: Option<usize>, sane: bool) {
