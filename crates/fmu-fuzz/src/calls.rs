@@ -5,7 +5,7 @@
 use crate::fuzz::wild_real;
 use crate::md::{Ty, Variable};
 use crate::mirror::{experiment_valid, Fuzz};
-use crate::shared::{outcome, set_verdict, StepOut, Values, Version};
+use crate::shared::{outcome, set_verdict, Call, LogArgs, StepOut, Values, Version};
 use fmu_support::status::{ERROR, OK};
 use std::ptr::null;
 
@@ -23,9 +23,26 @@ impl<V: Version> Fuzz<'_, V> {
 
     /// fmiXReset of `inst` or NULL: the mirror starts afresh.
     pub(crate) fn reset(&mut self, inst: Option<usize>) {
-        let api = self.api;
+        let (api, (c, inst)) = (self.api, self.target(inst));
+        let want = if inst.is_some() { OK } else { ERROR };
         // SAFETY: a live instance or NULL.
-        self.reset_with(inst, V::RESET, |c| unsafe { V::reset(api, c) });
+        let (_, s) = self.call_n(inst, &[want], || unsafe { V::make(api, c, Call::Reset) });
+        if let (Some(i), OK) = (inst, s) {
+            self.live[i].m = self.fresh();
+        }
+    }
+
+    /// fmiXSetDebugLogging to `inst` or NULL with drawn arguments ([`LogArgs`]); the
+    /// mirror's categories follow an accepted call.
+    pub(crate) fn set_debug_logging(&mut self, inst: Option<usize>) {
+        let (api, (c, inst)) = (self.api, self.target(inst));
+        let a = LogArgs::draw(&mut self.core.rng);
+        let want = if inst.is_some() && a.valid { OK } else { ERROR };
+        // SAFETY: the array is NULL or holds n entries (each NULL or a C string).
+        let f = || unsafe { V::make(api, c, Call::Logging(a.on, a.n, a.array())) };
+        if let (Some(i), (_, OK)) = (inst, self.call_n(inst, &[want], f)) {
+            a.apply(&mut self.live[i].cats);
+        }
     }
 
     /// A get of floats, integers, enumerations or Booleans: value references of the call's
@@ -54,7 +71,7 @@ impl<V: Version> Fuzz<'_, V> {
         let mut out = Values::new(n.max(nv) + 1);
         // SAFETY: `pvr` is NULL or n references; the arrays hold more than n and nv values.
         let (name, s) = self.call_n(inst, allowed, || unsafe {
-            V::get(api, ty, c, (pvr, n, nv), &mut out, null_values)
+            V::make(api, c, Call::Get(ty, (pvr, n, nv), &mut out, null_values))
         });
         let Some(m) = m.filter(|_| s == OK) else { return };
         if m.tainted {
@@ -92,7 +109,9 @@ impl<V: Version> Fuzz<'_, V> {
         let (api, c, vr) = (self.api, self.live[i].c, self.output_vrs());
         let (n, mut out) = (vr.len(), Values::new(vr.len() + 1));
         // SAFETY: n references, arrays of n + 1 values.
-        let read = || unsafe { V::get(api, Ty::Real, c, (vr.as_ptr(), n, n), &mut out, false) };
+        let read = || unsafe {
+            V::make(api, c, Call::Get(Ty::Real, (vr.as_ptr(), n, n), &mut out, false))
+        };
         if self.call_n(Some(i), &[OK], read).1 != OK {
             return;
         }
@@ -111,19 +130,40 @@ impl<V: Version> Fuzz<'_, V> {
         }
     }
 
-    /// A non-finite value read from an instance restored from a corrupt payload: allowed
-    /// only in the Error state (a state saved after a failed step). Ask the FMU which state
-    /// it is in: fmiXTerminate is refused with a message naming the state unless the state
-    /// allows it ([`Self::tainted_read`]); the state is then unknown: reset it.
+    /// A non-finite value read from instance `inst`, restored from a corrupt payload:
+    /// allowed only in the Error state (a state saved after a failed step). Ask the FMU
+    /// which state it is in (if it has a logger): fmiXTerminate is refused with a message
+    /// naming the state unless the state allows it; the state is then unknown: reset it.
     pub(crate) fn tainted_nonfinite(&mut self, inst: Option<usize>) {
-        let (api, on) = (self.api, [c"logStatusError".as_ptr()]);
-        // SAFETY: a live instance; one valid category name.
-        let logging = |c, x| unsafe { V::set_debug_logging(api, c, x, 1, on.as_ptr()) };
-        // SAFETY: a live instance.
-        let terminate = |c| unsafe { V::terminate(api, c) };
-        if let Some(i) = self.tainted_read(inst, V::TERMINATE, logging, terminate) {
-            self.reset(Some(i));
+        self.core.report.tainted_nonfinite_reads += 1;
+        let Some(i) = inst else { return };
+        if self.live[i].logger {
+            let (api, c, cats) = (self.api, self.live[i].c, self.live[i].cats);
+            let on = [c"logStatusError".as_ptr()];
+            // SAFETY: a live instance; one valid category name.
+            let logging = |x| unsafe { V::make(api, c, Call::Logging(x, 1, on.as_ptr())) };
+            logging(true);
+            self.live[i].sink.clear();
+            // SAFETY: a live instance.
+            let (name, s) = unsafe { V::make(api, c, Call::Terminate) };
+            self.core.report.calls += 2;
+            let logs = self.live[i].sink.take();
+            let in_error =
+                s == ERROR && logs.iter().any(|e| e.message.contains("not allowed in state Error"));
+            if !in_error {
+                let msgs: Vec<String> = logs.into_iter().map(|e| e.message).collect();
+                self.core.fail(format!(
+                    "a restored state gave a non-finite value outside the Error state \
+                    ({name}: {}, {msgs:?})",
+                    V::status_name(s)
+                ));
+            }
+            if !cats[4] && !cats[6] {
+                logging(false);
+                self.core.report.calls += 1;
+            }
         }
+        self.reset(Some(i));
     }
 
     /// A set of floats to inputs or (`params`) parameters: values of the pool (a
@@ -162,8 +202,8 @@ impl<V: Version> Fuzz<'_, V> {
         vals.resize(n.max(nv) + 1, 0.0);
         let pv = if null_values { null() } else { vals.as_ptr() };
         // SAFETY: arrays of at least n and nv elements, or NULL.
-        let s = self.call(V::SET_REAL, inst, allowed, || unsafe {
-            V::set_reals(api, c, (vr.as_ptr(), n, nv), pv)
+        let (_, s) = self.call_n(inst, allowed, || unsafe {
+            V::make(api, c, Call::SetReals((vr.as_ptr(), n, nv), pv))
         });
         if let (Some(i), OK) = (inst, s) {
             self.after_set(i, &vr, &vals);
@@ -217,7 +257,7 @@ impl<V: Version> Fuzz<'_, V> {
         let (vrs, vals) = ([vr; 2], [x; 2]);
         // SAFETY: arrays of 2 ≥ n, nv elements.
         let (_, s) = self.call_n(inst, &[if good { OK } else { ERROR }], || unsafe {
-            V::set_ints(api, ty, c, (vrs.as_ptr(), n, nv), &vals)
+            V::make(api, c, Call::SetInts(ty, (vrs.as_ptr(), n, nv), &vals))
         });
         if let (Some(i), OK, false) = (inst, s, empty) {
             if var.is_some_and(|v| v.is_parameter()) {
@@ -243,8 +283,8 @@ impl<V: Version> Fuzz<'_, V> {
             && experiment_valid(start, stop_def.then_some(stop), tol_def.then_some(tol));
         let want = if valid { OK } else { ERROR };
         // SAFETY: live instance or NULL.
-        let s = self.call(V::EXPERIMENT, inst, &[want], || unsafe {
-            V::experiment(api, c, (tol_def, tol), start, (stop_def, stop))
+        let (_, s) = self.call_n(inst, &[want], || unsafe {
+            V::make(api, c, Call::Experiment((tol_def, tol), start, (stop_def, stop)))
         });
         if let (Some(i), OK) = (inst, s) {
             let m = &mut self.live[i].m;
@@ -265,8 +305,8 @@ impl<V: Version> Fuzz<'_, V> {
         let no_set_prior = self.core.rng.chance(0.3);
         let Some(i) = inst else {
             // SAFETY: NULL instance is refused; out-pointers valid.
-            self.call(V::DO_STEP, None, &[ERROR], || unsafe {
-                V::do_step(api, c, (0.0, 0.001), no_set_prior, &mut out)
+            self.call_n(None, &[ERROR], || unsafe {
+                V::make(api, c, Call::DoStep(0.0, 0.001, no_set_prior, &mut out))
             });
             return;
         };
@@ -288,8 +328,8 @@ impl<V: Version> Fuzz<'_, V> {
         let certain =
             clock_step.is_some() || (self.tame(&m) && h <= 0.05 && m.time - m.start <= 0.2);
         // SAFETY: live instance; out-pointers valid (or lastSuccessfulTime NULL, refused).
-        let s = self.call(V::DO_STEP, Some(i), outcome(arg_ok, certain), || unsafe {
-            V::do_step(api, c, (t, h), no_set_prior, &mut out)
+        let (name, s) = self.call_n(Some(i), outcome(arg_ok, certain), || unsafe {
+            V::make(api, c, Call::DoStep(t, h, no_set_prior, &mut out))
         });
         if self.live[i].m.tainted || out.null_last {
             return;
@@ -299,9 +339,8 @@ impl<V: Version> Fuzz<'_, V> {
             if V::STEP_OUTS && out.flags.iter().any(|f| *f) {
                 let [ev, term, early] = out.flags;
                 self.core.fail(format!(
-                    "{} OK with eventHandlingNeeded {ev}, terminateSimulation {term}, \
-                     earlyReturn {early}",
-                    V::DO_STEP
+                    "{name} OK with eventHandlingNeeded {ev}, terminateSimulation {term}, \
+                     earlyReturn {early}"
                 ));
             }
         } else if arg_ok && s == ERROR {
@@ -310,10 +349,10 @@ impl<V: Version> Fuzz<'_, V> {
         let want = self.live[i].m.last;
         if V::STEP_OUTS && out.last.to_bits() != want.to_bits() {
             let last = out.last;
-            self.core.fail(format!("{} gave lastSuccessfulTime {last}, mirror {want}", V::DO_STEP));
+            self.core.fail(format!("{name} gave lastSuccessfulTime {last}, mirror {want}"));
         }
         if arg_ok && s == OK && self.core.rng.chance(0.5) {
-            self.check_outputs(i, V::DO_STEP);
+            self.check_outputs(i, name);
         }
     }
 }

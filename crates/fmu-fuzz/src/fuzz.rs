@@ -6,7 +6,7 @@ use crate::ffi::{callbacks, status_name, Api, LogSink, ERROR, OK};
 use crate::md::{ModelDescription, Ty, Variable};
 use crate::mirror::{Drive, Fuzz, Live};
 pub use crate::shared::Report;
-use crate::shared::{null_if, Core, StepOut, Values, Version, WrongVersion, MAX_LIVE, V2};
+use crate::shared::{null_if, Call, Core, Version, WrongVersion, MAX_LIVE, V2};
 use crate::states::{state_names, FreeArm, FreeArm::*, Handle};
 use crate::Rng;
 use fmi_sys::fmi2::*;
@@ -68,12 +68,13 @@ impl Version for V2 {
     const SET_STATES: &'static [St] = &[St::Instantiated, St::Init, St::StepComplete];
     const RUN_STATES: &'static [St] = &[St::StepComplete];
     const INIT: St = St::Init;
+    const STEP: St = St::StepComplete;
     const GET_TYPES: &'static [Ty] =
         &[R, R, R, R, R, R, Ty::Integer, Ty::Integer, B, B, Ty::String];
+    const SET_TYPES: [Ty; 3] = [Ty::Integer, B, Ty::String];
     const N_VALUES: bool = false;
-    const TERMINATE: &'static str = "fmi2Terminate";
-    const RESET: &'static str = "fmi2Reset";
-    const GET_REAL: &'static str = "fmi2GetReal";
+    const EXPERIMENT_INITS: bool = false;
+    const STEP_OUTS: bool = false;
     /// Integer calls take Enumeration references too.
     fn same_family(call: Ty, var: Ty) -> bool {
         var == call || (call == Ty::Integer && var == Ty::Enumeration)
@@ -84,36 +85,6 @@ impl Version for V2 {
     fn time_vr(_: &()) -> Option<u32> {
         None
     }
-    unsafe fn get(
-        api: &Api,
-        ty: Ty,
-        c: Handle,
-        (vr, n, _): (*const u32, usize, usize),
-        out: &mut Values,
-        null: bool,
-    ) -> (&'static str, Status) {
-        let mut ints = vec![i32::MIN; out.ints.len()];
-        let mut strs = vec![std::ptr::null(); out.ints.len()];
-        let (pr, pi) = (null_if(null, out.reals.as_mut_ptr()), null_if(null, ints.as_mut_ptr()));
-        let ps = null_if(null, strs.as_mut_ptr());
-        let r = match ty {
-            Ty::Real => ("fmi2GetReal", api.fmi2GetReal(c, vr, n, pr)),
-            Ty::Integer | Ty::Enumeration => ("fmi2GetInteger", api.fmi2GetInteger(c, vr, n, pi)),
-            Ty::Boolean => ("fmi2GetBoolean", api.fmi2GetBoolean(c, vr, n, pi)),
-            Ty::String => ("fmi2GetString", api.fmi2GetString(c, vr, n, ps)),
-        };
-        for (o, x) in out.ints.iter_mut().zip(ints) {
-            *o = i64::from(x);
-        }
-        r
-    }
-    const STEP: St = St::StepComplete;
-    const SET_TYPES: [Ty; 3] = [Ty::Integer, Ty::Boolean, Ty::String];
-    const SET_REAL: &'static str = "fmi2SetReal";
-    const DO_STEP: &'static str = "fmi2DoStep";
-    const EXPERIMENT: &'static str = "fmi2SetupExperiment";
-    const EXPERIMENT_INITS: bool = false;
-    const STEP_OUTS: bool = false;
     fn steps(_: ()) -> bool {
         true
     }
@@ -124,63 +95,47 @@ impl Version for V2 {
         true
     }
     fn after_set_x(_: &(), _: &mut (), _: u32, _: f64) {}
-    unsafe fn set_reals(
-        api: &Api,
-        c: Handle,
-        (vr, n, _): (*const u32, usize, usize),
-        v: *const f64,
-    ) -> Status {
-        api.fmi2SetReal(c, vr, n, v)
-    }
-    unsafe fn set_ints(
-        api: &Api,
-        ty: Ty,
-        c: Handle,
-        (vr, n, _): (*const u32, usize, usize),
-        v: &[i64; 2],
-    ) -> (&'static str, Status) {
-        let ints = v.map(|x| x as fmi2Integer);
-        match ty {
-            Ty::Boolean => ("fmi2SetBoolean", api.fmi2SetBoolean(c, vr, n, ints.as_ptr())),
-            Ty::String => {
-                ("fmi2SetString", api.fmi2SetString(c, vr, n, [c"x".as_ptr(); 2].as_ptr()))
+    unsafe fn make(api: &Api, c: Handle, call: Call) -> (&'static str, Status) {
+        let b = |x: bool| x as fmi2Boolean;
+        match call {
+            Call::Terminate => ("fmi2Terminate", api.fmi2Terminate(c)),
+            Call::Reset => ("fmi2Reset", api.fmi2Reset(c)),
+            Call::Logging(on, n, cats) => {
+                ("fmi2SetDebugLogging", api.fmi2SetDebugLogging(c, b(on), n, cats))
             }
-            _ => ("fmi2SetInteger", api.fmi2SetInteger(c, vr, n, ints.as_ptr())),
+            Call::Get(ty, (vr, n, _), out, null) => {
+                let mut ints = vec![i32::MIN; out.ints.len()];
+                let mut strs = vec![std::ptr::null(); out.ints.len()];
+                let (pr, pi) =
+                    (null_if(null, out.reals.as_mut_ptr()), null_if(null, ints.as_mut_ptr()));
+                let ps = null_if(null, strs.as_mut_ptr());
+                let r = match ty {
+                    R => ("fmi2GetReal", api.fmi2GetReal(c, vr, n, pr)),
+                    B => ("fmi2GetBoolean", api.fmi2GetBoolean(c, vr, n, pi)),
+                    Ty::String => ("fmi2GetString", api.fmi2GetString(c, vr, n, ps)),
+                    _ => ("fmi2GetInteger", api.fmi2GetInteger(c, vr, n, pi)),
+                };
+                out.ints.iter_mut().zip(ints).for_each(|(o, x)| *o = i64::from(x));
+                r
+            }
+            Call::SetReals((vr, n, _), v) => ("fmi2SetReal", api.fmi2SetReal(c, vr, n, v)),
+            Call::SetInts(ty, (vr, n, _), v) => {
+                let ints = v.map(|x| x as fmi2Integer);
+                match ty {
+                    B => ("fmi2SetBoolean", api.fmi2SetBoolean(c, vr, n, ints.as_ptr())),
+                    Ty::String => {
+                        let strs = [c"x".as_ptr(); 2];
+                        ("fmi2SetString", api.fmi2SetString(c, vr, n, strs.as_ptr()))
+                    }
+                    _ => ("fmi2SetInteger", api.fmi2SetInteger(c, vr, n, ints.as_ptr())),
+                }
+            }
+            Call::Experiment((td, tol), start, (sd, stop)) => {
+                let f = api.fmi2SetupExperiment(c, b(td), tol, start, b(sd), stop);
+                ("fmi2SetupExperiment", f)
+            }
+            Call::DoStep(t, h, prior, _) => ("fmi2DoStep", api.fmi2DoStep(c, t, h, b(prior))),
         }
-    }
-    unsafe fn experiment(
-        api: &Api,
-        c: Handle,
-        tol: (bool, f64),
-        start: f64,
-        stop: (bool, f64),
-    ) -> Status {
-        let (td, sd) = (tol.0 as fmi2Boolean, stop.0 as fmi2Boolean);
-        api.fmi2SetupExperiment(c, td, tol.1, start, sd, stop.1)
-    }
-    unsafe fn do_step(
-        api: &Api,
-        c: Handle,
-        (t, h): (f64, f64),
-        no_prior: bool,
-        _: &mut StepOut,
-    ) -> Status {
-        api.fmi2DoStep(c, t, h, no_prior as fmi2Boolean)
-    }
-    unsafe fn set_debug_logging(
-        api: &Api,
-        c: Handle,
-        on: bool,
-        n: usize,
-        cats: *const *const c_char,
-    ) -> Status {
-        api.fmi2SetDebugLogging(c, on as fmi2Boolean, n, cats)
-    }
-    unsafe fn terminate(api: &Api, c: Handle) -> Status {
-        api.fmi2Terminate(c)
-    }
-    unsafe fn reset(api: &Api, c: Handle) -> Status {
-        api.fmi2Reset(c)
     }
 }
 
@@ -255,7 +210,7 @@ impl Drive for Fuzzer<'_> {
         match w {
             0..=4 => self.instantiate(),
             5..=6 => self.free_instance(),
-            7..=9 => self.set_debug_logging(),
+            7..=9 => self.set_debug_logging(inst),
             10..=21 => self.progress(inst),
             22..=24 => self.experiment(inst, true),
             25..=26 => self.simple(inst, "fmi2EnterInitializationMode"),
@@ -383,13 +338,6 @@ impl Fuzzer<'_> {
         let api = self.api;
         // SAFETY: a live instance (freed once) or NULL.
         self.free_instance_with(|c| unsafe { api.fmi2FreeInstance(c) });
-    }
-
-    fn set_debug_logging(&mut self) {
-        let (api, target) = (self.api, self.target_any());
-        // SAFETY: the array is NULL or holds n entries (each NULL or a C string).
-        let f = |c, on, n, cats| unsafe { api.fmi2SetDebugLogging(c, on as fmi2Boolean, n, cats) };
-        self.debug_logging("fmi2SetDebugLogging", target, f);
     }
 
     /// Move an instance one legal step toward StepComplete (keeps the deep states reached).

@@ -7,9 +7,7 @@ use crate::ffi3::{logger3_for, status_name3, Api3, ERROR3 as ERROR, FATAL3 as FA
 use crate::fuzz::{wild_real, Report};
 use crate::md::{ModelDescription, Ty};
 use crate::mirror::{Drive, Fuzz, Live};
-use crate::shared::{
-    null_if, outcome, Core, Instance, StepOut, Values, Version, WrongVersion, MAX_LIVE, V3,
-};
+use crate::shared::{null_if, outcome, Call, Core, Instance, Version, WrongVersion, MAX_LIVE, V3};
 use crate::states::{state_names, FreeArm, FreeArm::*, Handle, Hooks};
 use fmi_sys::fmi3::*;
 use fmu_support::status::Status;
@@ -127,11 +125,12 @@ impl Version for V3 {
     const SET_STATES: &'static [St] = &MASK_SET;
     const RUN_STATES: &'static [St] = &[St::Step, St::Event];
     const INIT: St = St::Init;
+    const STEP: St = St::Step;
     const GET_TYPES: &'static [Ty] = &[R, R, R, Ty::Integer, Ty::Enumeration, Ty::Boolean];
+    const SET_TYPES: [Ty; 3] = [Ty::Integer, Ty::Enumeration, Ty::Boolean];
     const N_VALUES: bool = true;
-    const TERMINATE: &'static str = "fmi3Terminate";
-    const RESET: &'static str = "fmi3Reset";
-    const GET_REAL: &'static str = "fmi3GetFloat64";
+    const EXPERIMENT_INITS: bool = true;
+    const STEP_OUTS: bool = true;
     /// Int32 for Integer, Int64 for Enumeration: no sharing, unlike FMI 2.0.
     fn same_family(call: Ty, var: Ty) -> bool {
         call == var
@@ -143,39 +142,6 @@ impl Version for V3 {
     fn time_vr(x: &Extra3) -> Option<u32> {
         Some(x.time_vr)
     }
-    unsafe fn get(
-        api: &Api3,
-        ty: Ty,
-        c: Handle,
-        (vr, n, nv): (*const u32, usize, usize),
-        out: &mut Values,
-        null: bool,
-    ) -> (&'static str, Status) {
-        let cap = out.ints.len();
-        // Booleans as bytes: a value other than 0 or 1 is seen, not read as a bool.
-        let (mut i32s, mut bools) = (vec![i32::MIN; cap], vec![0xa5u8; cap]);
-        let (pr, p32) = (null_if(null, out.reals.as_mut_ptr()), null_if(null, i32s.as_mut_ptr()));
-        let (p64, pb) = (null_if(null, out.ints.as_mut_ptr()), null_if(null, bools.as_mut_ptr()));
-        let r = match ty {
-            Ty::Real => ("fmi3GetFloat64", api.fmi3GetFloat64(c, vr, n, pr, nv)),
-            Ty::Integer => ("fmi3GetInt32", api.fmi3GetInt32(c, vr, n, p32, nv)),
-            Ty::Enumeration => ("fmi3GetInt64", api.fmi3GetInt64(c, vr, n, p64, nv)),
-            _ => ("fmi3GetBoolean", api.fmi3GetBoolean(c, vr, n, pb.cast(), nv)),
-        };
-        match ty {
-            Ty::Integer => out.ints.iter_mut().zip(i32s).for_each(|(o, x)| *o = i64::from(x)),
-            Ty::Boolean => out.ints.iter_mut().zip(bools).for_each(|(o, x)| *o = i64::from(x)),
-            _ => {}
-        }
-        r
-    }
-    const STEP: St = St::Step;
-    const SET_TYPES: [Ty; 3] = [Ty::Integer, Ty::Enumeration, Ty::Boolean];
-    const SET_REAL: &'static str = "fmi3SetFloat64";
-    const DO_STEP: &'static str = "fmi3DoStep";
-    const EXPERIMENT: &'static str = "fmi3EnterInitializationMode";
-    const EXPERIMENT_INITS: bool = true;
-    const STEP_OUTS: bool = true;
     fn steps(iface: Iface) -> bool {
         iface != Iface::Se
     }
@@ -190,65 +156,61 @@ impl Version for V3 {
             m.sample = val;
         }
     }
-    unsafe fn set_reals(
-        api: &Api3,
-        c: Handle,
-        (vr, n, nv): (*const u32, usize, usize),
-        v: *const f64,
-    ) -> Status {
-        api.fmi3SetFloat64(c, vr, n, v, nv)
-    }
-    unsafe fn set_ints(
-        api: &Api3,
-        ty: Ty,
-        c: Handle,
-        (vr, n, nv): (*const u32, usize, usize),
-        v: &[i64; 2],
-    ) -> (&'static str, Status) {
-        match ty {
-            Ty::Integer => {
-                ("fmi3SetInt32", api.fmi3SetInt32(c, vr, n, v.map(|x| x as i32).as_ptr(), nv))
+    unsafe fn make(api: &Api3, c: Handle, call: Call) -> (&'static str, Status) {
+        match call {
+            Call::Terminate => ("fmi3Terminate", api.fmi3Terminate(c)),
+            Call::Reset => ("fmi3Reset", api.fmi3Reset(c)),
+            Call::Logging(on, n, cats) => {
+                ("fmi3SetDebugLogging", api.fmi3SetDebugLogging(c, on, n, cats))
             }
-            Ty::Enumeration => ("fmi3SetInt64", api.fmi3SetInt64(c, vr, n, v.as_ptr(), nv)),
-            _ => {
-                ("fmi3SetBoolean", api.fmi3SetBoolean(c, vr, n, v.map(|x| x % 2 == 0).as_ptr(), nv))
+            Call::Get(ty, (vr, n, nv), out, null) => {
+                let cap = out.ints.len();
+                // Booleans as bytes: a value other than 0 or 1 is seen, not read as a bool.
+                let (mut i32s, mut bools) = (vec![i32::MIN; cap], vec![0xa5u8; cap]);
+                let p32 = null_if(null, i32s.as_mut_ptr());
+                let (pr, pb) =
+                    (null_if(null, out.reals.as_mut_ptr()), null_if(null, bools.as_mut_ptr()));
+                let p64 = null_if(null, out.ints.as_mut_ptr());
+                let r = match ty {
+                    R => ("fmi3GetFloat64", api.fmi3GetFloat64(c, vr, n, pr, nv)),
+                    Ty::Integer => ("fmi3GetInt32", api.fmi3GetInt32(c, vr, n, p32, nv)),
+                    Ty::Enumeration => ("fmi3GetInt64", api.fmi3GetInt64(c, vr, n, p64, nv)),
+                    _ => ("fmi3GetBoolean", api.fmi3GetBoolean(c, vr, n, pb.cast(), nv)),
+                };
+                let wide = |o: &mut i64, x| *o = i64::from(x);
+                match ty {
+                    Ty::Integer => out.ints.iter_mut().zip(i32s).for_each(|(o, x)| wide(o, x)),
+                    Ty::Boolean => {
+                        out.ints.iter_mut().zip(bools).for_each(|(o, x)| wide(o, x.into()))
+                    }
+                    _ => {}
+                }
+                r
+            }
+            Call::SetReals((vr, n, nv), v) => {
+                ("fmi3SetFloat64", api.fmi3SetFloat64(c, vr, n, v, nv))
+            }
+            Call::SetInts(ty, (vr, n, nv), v) => match ty {
+                Ty::Integer => {
+                    let v = v.map(|x| x as i32);
+                    ("fmi3SetInt32", api.fmi3SetInt32(c, vr, n, v.as_ptr(), nv))
+                }
+                Ty::Enumeration => ("fmi3SetInt64", api.fmi3SetInt64(c, vr, n, v.as_ptr(), nv)),
+                _ => {
+                    let v = v.map(|x| x % 2 == 0);
+                    ("fmi3SetBoolean", api.fmi3SetBoolean(c, vr, n, v.as_ptr(), nv))
+                }
+            },
+            Call::Experiment((td, tol), start, (sd, stop)) => {
+                let f = api.fmi3EnterInitializationMode(c, td, tol, start, sd, stop);
+                ("fmi3EnterInitializationMode", f)
+            }
+            Call::DoStep(t, h, prior, out) => {
+                let [ev, term, early] = &mut out.flags;
+                let p_last: *mut f64 = if out.null_last { null_mut() } else { &mut out.last };
+                ("fmi3DoStep", api.fmi3DoStep(c, t, h, prior, ev, term, early, p_last))
             }
         }
-    }
-    unsafe fn experiment(
-        api: &Api3,
-        c: Handle,
-        tol: (bool, f64),
-        start: f64,
-        stop: (bool, f64),
-    ) -> Status {
-        api.fmi3EnterInitializationMode(c, tol.0, tol.1, start, stop.0, stop.1)
-    }
-    unsafe fn do_step(
-        api: &Api3,
-        c: Handle,
-        (t, h): (f64, f64),
-        no_prior: bool,
-        out: &mut StepOut,
-    ) -> Status {
-        let [ev, term, early] = &mut out.flags;
-        let p_last: *mut f64 = if out.null_last { null_mut() } else { &mut out.last };
-        api.fmi3DoStep(c, t, h, no_prior, ev, term, early, p_last)
-    }
-    unsafe fn set_debug_logging(
-        api: &Api3,
-        c: Handle,
-        on: bool,
-        n: usize,
-        cats: *const *const c_char,
-    ) -> Status {
-        api.fmi3SetDebugLogging(c, on, n, cats)
-    }
-    unsafe fn terminate(api: &Api3, c: Handle) -> Status {
-        api.fmi3Terminate(c)
-    }
-    unsafe fn reset(api: &Api3, c: Handle) -> Status {
-        api.fmi3Reset(c)
     }
 }
 
@@ -457,13 +419,6 @@ impl Fuzzer3<'_> {
         let api = self.api;
         // SAFETY: a live instance (freed once, with the states it still holds) or NULL.
         self.free_instance_with(|c| unsafe { api.fmi3FreeInstance(c) });
-    }
-
-    fn set_debug_logging(&mut self, inst: Option<usize>) {
-        let (api, target) = (self.api, self.target(inst));
-        // SAFETY: the array is NULL or holds n entries (each NULL or a C string).
-        let f = |c, on, n, cats| unsafe { api.fmi3SetDebugLogging(c, on, n, cats) };
-        self.debug_logging("fmi3SetDebugLogging", target, f);
     }
 
     /// Move an instance one legal step along its interface's cycle.

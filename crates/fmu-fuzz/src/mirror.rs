@@ -8,11 +8,10 @@
 use crate::ffi::LogSink;
 use crate::fuzz::{param_value, wild_real};
 use crate::md::{ModelDescription, Ty, Variable};
-use crate::shared::{Core, Instance, LogArgs, Report, Version};
+use crate::shared::{Core, Instance, Report, Version};
 use crate::states::{Handle, StateFns};
 use fmu_support::status::{Status, ERROR, OK};
 use std::ffi::CString;
-use std::os::raw::c_char;
 
 /// What the mirror knows about one instance (also what a saved FMU state holds).
 #[derive(Clone, Debug)]
@@ -255,21 +254,6 @@ impl<'a, V: Version> Fuzz<'a, V> {
         Snap::fresh(&self.input_starts, V::fresh_x(&self.x))
     }
 
-    /// fmiXReset (made by `f`) of `inst` or NULL: the mirror starts afresh.
-    pub(crate) fn reset_with(
-        &mut self,
-        inst: Option<usize>,
-        name: &'static str,
-        f: impl FnOnce(Handle) -> Status,
-    ) {
-        let (c, inst) = self.target(inst);
-        let want = if inst.is_some() { OK } else { ERROR };
-        let s = self.call(name, inst, &[want], || f(c));
-        if let (Some(i), OK) = (inst, s) {
-            self.live[i].m = self.fresh();
-        }
-    }
-
     /// A wild experiment start (mostly 0, else within ±10 s or any real) and stop (shortly
     /// after, before, or any real).
     pub(crate) fn wild_times(&mut self) -> (f64, f64) {
@@ -342,43 +326,6 @@ impl<'a, V: Version> Fuzz<'a, V> {
             _ => wild_real(rng),
         };
         (t, h)
-    }
-
-    /// fmiXSetDebugLogging to `inst` (`c`) with drawn arguments, made by `f(c, on, n,
-    /// categories)`; the mirror's categories follow an accepted call.
-    pub(crate) fn debug_logging(
-        &mut self,
-        name: &'static str,
-        (c, inst): (Handle, Option<usize>),
-        f: impl FnOnce(Handle, bool, usize, *const *const c_char) -> Status,
-    ) {
-        let a = LogArgs::draw(&mut self.core.rng);
-        let want = if inst.is_some() && a.valid { OK } else { ERROR };
-        let s = self.call(name, inst, &[want], || f(c, a.on, a.n, a.array()));
-        if let (Some(i), OK) = (inst, s) {
-            a.apply(&mut self.live[i].cats);
-        }
-    }
-
-    /// A non-finite value read from instance `inst`, restored from a corrupt payload:
-    /// allowed only in the Error state, asked of the FMU ([`Core::check_in_error`] through
-    /// `logging(c, on)` and `terminate(c)`) when it has a logger. Returns the instance, whose
-    /// state is now unknown (to reset).
-    pub(crate) fn tainted_read(
-        &mut self,
-        inst: Option<usize>,
-        terminate_name: &str,
-        logging: impl Fn(Handle, bool) -> Status,
-        terminate: impl FnOnce(Handle) -> Status,
-    ) -> Option<usize> {
-        self.core.report.tainted_nonfinite_reads += 1;
-        let i = inst?;
-        if self.live[i].logger {
-            let (c, cats, sink) = (self.live[i].c, self.live[i].cats, &self.live[i].sink);
-            let (on, term) = (|x| logging(c, x), || terminate(c));
-            self.core.check_in_error(sink, cats, terminate_name, on, term);
-        }
-        Some(i)
     }
 
     /// The floating-point parameters (`params`) or inputs.

@@ -61,10 +61,6 @@ pub trait Version: Sized + Clone + std::fmt::Debug {
     const GET_TYPES: &'static [Ty];
     /// Calls take an nValues beside nValueReferences (FMI 3.0).
     const N_VALUES: bool;
-    /// fmiXTerminate, fmiXReset, fmiXGetReal/Float64.
-    const TERMINATE: &'static str;
-    const RESET: &'static str;
-    const GET_REAL: &'static str;
     /// Does a variable of type `var` belong to the call family of type `call`?
     fn same_family(call: Ty, var: Ty) -> bool;
     /// References beside the table variables, each with the type family it reads as (FMI
@@ -72,28 +68,10 @@ pub trait Version: Sized + Clone + std::fmt::Debug {
     fn specials(x: &Self::Extra<'_>) -> Vec<(u32, Option<Ty>)>;
     /// The independent variable's reference (FMI 3.0's `time`).
     fn time_vr(x: &Self::Extra<'_>) -> Option<u32>;
-    /// fmiXGet of `ty`'s family: `n` references at `vr`, `nv` values (FMI 3.0) into `out`
-    /// (integers and Booleans widened), NULL arrays if `null`; its name and status.
-    ///
-    /// # Safety
-    /// `c` is a live instance or NULL, `vr` NULL or `n` references; `out`'s arrays hold more
-    /// than `n` and `nv` elements.
-    unsafe fn get(
-        api: &Self::Api,
-        ty: Ty,
-        c: Handle,
-        refs: (*const u32, usize, usize),
-        out: &mut Values,
-        null: bool,
-    ) -> (&'static str, Status);
     /// The mirror's state of a stepping instance (FMI 2.0's StepComplete).
     const STEP: Self::St;
     /// The types of an integer set (FMI 2.0: Integer, Boolean, String).
     const SET_TYPES: [Ty; 3];
-    /// fmiXSetReal/Float64, fmiXDoStep, the experiment's call.
-    const SET_REAL: &'static str;
-    const DO_STEP: &'static str;
-    const EXPERIMENT: &'static str;
     /// The experiment's call enters initialisation (FMI 3.0).
     const EXPERIMENT_INITS: bool;
     /// fmiXDoStep has out-arguments (FMI 3.0).
@@ -107,68 +85,33 @@ pub trait Version: Sized + Clone + std::fmt::Debug {
     fn tame_x(x: &Self::SnapX) -> bool;
     /// The mirror after an accepted set of `x` to `vr` (FMI 3.0: the clock's interval).
     fn after_set_x(x: &Self::Extra<'_>, m: &mut Self::SnapX, vr: u32, val: f64);
-    /// fmiXSetReal/Float64.
+    /// Make `call` to `c` through fmi-sys's binding: its name and status.
     ///
     /// # Safety
-    /// `c` live or NULL; `vr` `n` references; `v` NULL or at least `n` and `nv` values.
-    unsafe fn set_reals(
-        api: &Self::Api,
-        c: Handle,
-        refs: (*const u32, usize, usize),
-        v: *const f64,
-    ) -> Status;
-    /// The set of `ty`'s family ([`Self::SET_TYPES`]) of `v` (narrowed); its name and status.
-    ///
-    /// # Safety
-    /// `c` live or NULL; `vr` `n` references; `n`, `nv` ≤ 2.
-    unsafe fn set_ints(
-        api: &Self::Api,
-        ty: Ty,
-        c: Handle,
-        refs: (*const u32, usize, usize),
-        v: &[i64; 2],
-    ) -> (&'static str, Status);
-    /// The experiment's call (tolerance and stop: defined?, value).
-    ///
-    /// # Safety
-    /// `c` live or NULL.
-    unsafe fn experiment(
-        api: &Self::Api,
-        c: Handle,
-        tol: (bool, f64),
-        start: f64,
-        stop: (bool, f64),
-    ) -> Status;
-    /// fmiXDoStep from `t` of `h` (FMI 3.0 writes `out`).
-    ///
-    /// # Safety
-    /// `c` live or NULL.
-    unsafe fn do_step(
-        api: &Self::Api,
-        c: Handle,
-        step: (f64, f64),
-        no_set_prior: bool,
-        out: &mut StepOut,
-    ) -> Status;
-    /// fmiXSetDebugLogging.
-    ///
-    /// # Safety
-    /// `c` is a live instance or NULL; `cats` NULL or `n` entries, each NULL or a C string.
-    unsafe fn set_debug_logging(
-        api: &Self::Api,
-        c: Handle,
-        on: bool,
-        n: usize,
-        cats: *const *const c_char,
-    ) -> Status;
-    /// fmiXTerminate, fmiXReset.
-    ///
-    /// # Safety
-    /// `c` is a live instance or NULL.
-    unsafe fn terminate(api: &Self::Api, c: Handle) -> Status;
-    /// # Safety
-    /// `c` is a live instance or NULL.
-    unsafe fn reset(api: &Self::Api, c: Handle) -> Status;
+    /// `c` is a live instance or NULL; every pointer in `call` is NULL or valid for it.
+    unsafe fn make(api: &Self::Api, c: Handle, call: Call<'_>) -> (&'static str, Status);
+}
+
+/// Value references, nValueReferences and nValues (FMI 3.0).
+pub type Refs = (*const u32, usize, usize);
+
+/// A call both versions make alike, with its arguments.
+pub enum Call<'a> {
+    Terminate,
+    Reset,
+    /// On, nCategories, the categories (NULL or n entries).
+    Logging(bool, usize, *const *const c_char),
+    /// A get of a type's family into the values (integers and Booleans widened; NULL arrays
+    /// if the flag), the arrays longer than nValueReferences and nValues.
+    Get(Ty, Refs, &'a mut Values, bool),
+    /// Floats (NULL or at least nValueReferences and nValues).
+    SetReals(Refs, *const f64),
+    /// Of a type of [`Version::SET_TYPES`], narrowed; nValueReferences, nValues ≤ 2.
+    SetInts(Ty, Refs, &'a [i64; 2]),
+    /// Tolerance (defined, value), start, stop (defined, value).
+    Experiment((bool, f64), f64, (bool, f64)),
+    /// From t, of h, noSetFMUStatePriorToCurrentPoint; FMI 3.0's out-arguments.
+    DoStep(f64, f64, bool, &'a mut StepOut),
 }
 
 /// The value arrays a get writes: floats, and integers, enumerations and Booleans widened.
@@ -653,42 +596,6 @@ pub fn set_verdict(v: &Variable, x: f64, initialised: bool) -> Option<bool> {
         }
     }
     Some(true)
-}
-
-impl<V: Version> Core<V> {
-    /// A non-finite value read from an instance restored from a corrupt payload: allowed
-    /// only in the Error state (a state saved after a failed step). Ask the FMU which state
-    /// it is in: `terminate` is refused with a message naming the state unless the state
-    /// allows it (then it is accepted, and the caller resets the instance). `logging`
-    /// switches `logStatusError` on or off; `cats` are the instance's categories before.
-    pub fn check_in_error(
-        &mut self,
-        sink: &LogSink,
-        cats: [bool; 7],
-        terminate_name: &str,
-        logging: impl Fn(bool) -> Status,
-        terminate: impl FnOnce() -> Status,
-    ) {
-        logging(true);
-        sink.clear();
-        let s = terminate();
-        self.report.calls += 2;
-        let logs = sink.take();
-        let in_error =
-            s == ERROR && logs.iter().any(|e| e.message.contains("not allowed in state Error"));
-        if !in_error {
-            let msgs: Vec<String> = logs.into_iter().map(|e| e.message).collect();
-            self.fail(format!(
-                "a restored state gave a non-finite value outside the Error state \
-                ({terminate_name}: {}, {msgs:?})",
-                V::status_name(s)
-            ));
-        }
-        if !cats[4] && !cats[6] {
-            logging(false);
-            self.report.calls += 1;
-        }
-    }
 }
 
 #[cfg(test)]
