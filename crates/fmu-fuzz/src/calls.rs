@@ -2,11 +2,15 @@
 //! generator and the same checks, what differs (function names, the states that allow a
 //! call, FMI 3.0's nValues, `time` and clock) being the version's items.
 
+use crate::ffi::LogSink;
 use crate::fuzz::wild_real;
 use crate::md::{Ty, Variable};
-use crate::mirror::{experiment_valid, Fuzz};
-use crate::shared::{outcome, set_verdict, Call, LogArgs, StepOut, Values, Version};
+use crate::mirror::{experiment_valid, Fuzz, Live, Snap};
+use crate::shared::{outcome, set_verdict, Arm, Call, InstArgs, LogArgs, StepOut, Values};
+use crate::shared::{Version, MAX_LIVE};
+use crate::states::Hooks;
 use fmu_support::status::{ERROR, OK};
+use std::ffi::CString;
 use std::ptr::null;
 
 impl<V: Version> Fuzz<'_, V> {
@@ -353,6 +357,142 @@ impl<V: Version> Fuzz<'_, V> {
         }
         if arg_ok && s == OK && self.core.rng.chance(0.5) {
             self.check_outputs(i, name);
+        }
+    }
+
+    /// One random action: while an instance holds a state restored from a corrupt payload,
+    /// exercise it and reset it soon; else one of the version's actions, by weight.
+    pub(crate) fn action(&mut self)
+    where
+        Self: Hooks<V = V>,
+    {
+        if let Some(i) = self.live.iter().position(|l| l.m.tainted) {
+            match self.core.rng.below(6) {
+                0 => self.reset(Some(i)),
+                1 => self.get_values(Some(i)),
+                2 => self.get_fmu_state(Some(i)),
+                _ => V::advance(self, i, true),
+            }
+            return;
+        }
+        let (mut w, inst) = (self.core.rng.below(100), self.pick_instance());
+        for (weight, act) in V::ACTIONS {
+            if w < *weight {
+                return act(self, inst);
+            }
+            w -= weight;
+        }
+    }
+
+    /// Move an instance one legal step along its cycle (keeps the deep states reached); with
+    /// none, make one.
+    pub(crate) fn progress(&mut self, inst: Option<usize>) {
+        let Some(i) = inst else { return self.instantiate() };
+        let st = self.live[i].m.st;
+        if st == V::INSTANTIATED {
+            V::begin(self, i)
+        } else if st == V::INIT {
+            match self.core.rng.below(10) {
+                0 => self.get_values(Some(i)),
+                1 => self.set_reals(Some(i), false),
+                _ => self.exit_init(Some(i)),
+            }
+        } else if V::RUN_STATES.contains(&st) {
+            if st == V::STEP && self.core.rng.chance(0.75) {
+                self.set_reals(Some(i), false);
+            }
+            V::advance(self, i, false)
+        } else {
+            self.reset(Some(i))
+        }
+    }
+
+    /// fmiXExitInitializationMode: certain unless a parameter changed or the start is huge
+    /// (the combination is checked here).
+    pub(crate) fn exit_init(&mut self, inst: Option<usize>) {
+        let api = self.api;
+        let allowed =
+            |m: &Snap<V>, _| outcome(m.st == V::INIT, !m.params_changed && m.start.abs() <= 1e9);
+        let then = |m: &mut Snap<V>, iface| {
+            m.initialised();
+            V::exited(m, iface)
+        };
+        // SAFETY: a live instance or NULL (refused).
+        self.transition(inst, |c| unsafe { V::make(api, c, Call::ExitInit) }, allowed, then);
+    }
+
+    /// fmiXTerminate, accepted while the model runs.
+    pub(crate) fn terminate(&mut self, inst: Option<usize>) {
+        let api = self.api;
+        let allowed = |m: &Snap<V>, _| outcome(V::RUN_STATES.contains(&m.st), true);
+        let then = |m: &mut Snap<V>, _| m.st = V::TERMINATED;
+        // SAFETY: a live instance or NULL (refused).
+        self.transition(inst, |c| unsafe { V::make(api, c, Call::Terminate) }, allowed, then);
+    }
+
+    /// fmiXFreeInstance of a live instance or NULL ([`Self::free_instance_with`]).
+    pub(crate) fn free_instance(&mut self)
+    where
+        Self: Hooks<V = V>,
+    {
+        let api = self.api;
+        // SAFETY: a live instance (freed once, with the states it still holds) or NULL.
+        self.free_instance_with(|c| unsafe { V::free_instance(api, c) });
+    }
+
+    /// An instantiation, valid or with one bad argument (a NULL, empty or blank name, a
+    /// NULL, zero, empty or wrong GUID/token, the version's own): an instance exactly when
+    /// it is due, a refusal logged when there is a logger; the instance joins the live ones.
+    pub(crate) fn instantiate(&mut self) {
+        let sink = LogSink::new(32);
+        self.core.next_name += 1;
+        let name = format!("{}{}", V::NAME_PREFIX, self.core.next_name);
+        let name = CString::new(name).unwrap_or_default();
+        let token = CString::new(self.md.guid.clone()).unwrap_or_default();
+        let (arms, rng) = (V::INST_ARMS, &mut self.core.rng);
+        let arm = if self.live.len() >= MAX_LIVE {
+            arms[1 + rng.below(arms.len() - 1)]
+        } else if rng.chance(0.7) {
+            arms[0]
+        } else {
+            *rng.pick(arms)
+        };
+        let res = [null(), V::RESOURCE.as_ptr(), c"\x01\x7f not a location %s %n".as_ptr()];
+        let res = *rng.pick(&res);
+        let (visible, logging) = (rng.chance(0.5), rng.chance(0.15));
+        let mut a = InstArgs { name: name.as_ptr(), token: token.as_ptr(), res, visible, logging };
+        match arm {
+            Arm::NullName => a.name = null(),
+            Arm::EmptyName => a.name = rng.pick(V::EMPTY_NAMES).as_ptr(),
+            Arm::NullToken => a.token = null(),
+            Arm::ZeroToken => a.token = c"{00000000-0000-0000-0000-000000000000}".as_ptr(),
+            Arm::EmptyToken => a.token = c"".as_ptr(),
+            _ => {}
+        }
+        // SAFETY: every pointer of `a` is NULL or a C string; `sink` is kept with the instance.
+        let (call, c, want, iface, logger) = unsafe { V::instantiate(self, &a, arm, &sink) };
+        let made = !c.is_null();
+        self.core.count(call, if made { "instance" } else { "NULL" });
+        let logs = sink.take();
+        let what = |m: bool| if m { "an instance" } else { "NULL" };
+        if made != want {
+            let (m, w) = (what(made), what(want));
+            self.core
+                .fail(format!("{call} ({iface:?}, {arm:?}) returned {m}, expected {w}: {logs:?}"));
+            if made {
+                // SAFETY: an instance this library just made; freed once.
+                unsafe { V::free_instance(self.api, c) };
+            }
+        } else if !made {
+            if logger && !logs.iter().any(|e| e.status == ERROR) {
+                self.core
+                    .fail(format!("{call} ({iface:?}, {arm:?}) refused without an error message"));
+            }
+        } else if let Some(iface) = iface {
+            self.core.report.instances += 1;
+            let (cats, m) = (Live::<V>::categories(logging), self.fresh());
+            let name = V::LOG_NAMES.then_some(name);
+            self.live.push(Live { c, sink, name, logger, iface, m, cats, states: Vec::new() });
         }
     }
 }

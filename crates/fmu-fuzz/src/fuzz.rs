@@ -4,16 +4,17 @@
 
 use crate::ffi::{callbacks, status_name, Api, LogSink, ERROR, OK};
 use crate::md::{ModelDescription, Ty, Variable};
-use crate::mirror::{Drive, Fuzz, Live};
+use crate::mirror::Fuzz;
 pub use crate::shared::Report;
-use crate::shared::{null_if, Call, Core, Version, WrongVersion, MAX_LIVE, V2};
+use crate::shared::{
+    null_if, outcome, Action, Arm, Call, Core, InstArgs, Version, WrongVersion, V2,
+};
 use crate::states::{state_names, FreeArm, FreeArm::*, Handle};
 use crate::Rng;
 use fmi_sys::fmi2::*;
 use fmu_support::status::Status;
-use std::ffi::CString;
-use std::os::raw::c_char;
-use std::ptr::null_mut;
+use std::ffi::CStr;
+use std::ptr::{null, null_mut};
 
 // The call families, one file each beside the mirror and the driver kept here.
 mod fmu_state;
@@ -95,9 +96,88 @@ impl Version for V2 {
         true
     }
     fn after_set_x(_: &(), _: &mut (), _: u32, _: f64) {}
+    const TERMINATED: St = St::Terminated;
+    const ACTIONS: &'static [(usize, Action<V2>)] = &[
+        (5, |f, _| f.instantiate()),
+        (2, |f, _| f.free_instance()),
+        (3, |f, i| f.set_debug_logging(i)),
+        (12, |f, i| f.progress(i)),
+        (3, |f, i| f.experiment(i, true)),
+        (2, |f, i| f.enter_init(i)),
+        (2, |f, i| f.exit_init(i)),
+        (1, |f, i| f.terminate(i)),
+        (2, |f, i| f.reset(i)),
+        (8, |f, i| f.get_values(i)),
+        (8, |f, i| f.set_reals(i, false)),
+        (5, |f, i| f.set_reals(i, true)),
+        (2, |f, i| f.set_ints(i)),
+        (18, |f, i| f.do_step(i, false)),
+        (3, |f, i| f.status_calls(i)),
+        (4, |f, i| f.get_fmu_state(i)),
+        (3, |f, i| f.set_fmu_state(i)),
+        (3, |f, i| f.free_fmu_state(i)),
+        (3, |f, i| f.serialize(i)),
+        (5, |f, i| f.deserialize(i)),
+        (4, |f, _| f.unsupported()),
+        (2, |f, _| f.platform()),
+    ];
+    const INST_ARMS: &'static [Arm] = &[
+        Arm::Valid,
+        Arm::NullName,
+        Arm::EmptyName,
+        Arm::NullToken,
+        Arm::ZeroToken,
+        Arm::EmptyToken,
+        // A bad fmuType, NULL callbacks, no logger.
+        Arm::Own(0),
+        Arm::Own(1),
+        Arm::Own(2),
+    ];
+    const EMPTY_NAMES: &'static [&'static CStr] = &[c""];
+    const RESOURCE: &'static CStr = c"file:///tmp/resources/";
+    const NAME_PREFIX: &'static str = "fuzz";
+    const LOG_NAMES: bool = true;
+    /// Half the time the experiment is left to its defaults.
+    fn begin(fz: &mut Fuzzer, i: usize) {
+        if fz.core.rng.chance(0.5) {
+            fz.experiment(Some(i), false)
+        } else {
+            fz.enter_init(Some(i))
+        }
+    }
+    fn advance(fz: &mut Fuzzer, i: usize, _: bool) {
+        fz.do_step(Some(i), true)
+    }
+    fn exited(m: &mut Snap, _: ()) {
+        m.st = St::StepComplete;
+    }
+    fn finish(_: &mut Fuzzer) {}
+    unsafe fn instantiate(
+        fz: &mut Fuzzer,
+        a: &InstArgs,
+        arm: Arm,
+        sink: &LogSink,
+    ) -> (&'static str, Handle, bool, Option<()>, bool) {
+        let mut cb = callbacks(sink);
+        let mut ty = fmi2Type_fmi2CoSimulation;
+        match arm {
+            Arm::Own(0) => ty = *fz.core.rng.pick(&[fmi2Type_fmi2ModelExchange, 2, 255]),
+            Arm::Own(2) => cb.logger = None,
+            _ => {}
+        }
+        let p_cb: *const fmi2CallbackFunctions = if arm == Arm::Own(1) { null() } else { &cb };
+        let (vis, log) = (a.visible as fmi2Boolean, a.logging as fmi2Boolean);
+        let c = fz.api.fmi2Instantiate(a.name, ty, a.token, a.res, p_cb, vis, log);
+        let logger = !p_cb.is_null() && cb.logger.is_some();
+        ("fmi2Instantiate", c, arm == Arm::Valid, Some(()), logger)
+    }
+    unsafe fn free_instance(api: &Api, c: Handle) {
+        api.fmi2FreeInstance(c)
+    }
     unsafe fn make(api: &Api, c: Handle, call: Call) -> (&'static str, Status) {
         let b = |x: bool| x as fmi2Boolean;
         match call {
+            Call::ExitInit => ("fmi2ExitInitializationMode", api.fmi2ExitInitializationMode(c)),
             Call::Terminate => ("fmi2Terminate", api.fmi2Terminate(c)),
             Call::Reset => ("fmi2Reset", api.fmi2Reset(c)),
             Call::Logging(on, n, cats) => {
@@ -190,56 +270,6 @@ pub fn run(api: &Api, md: &ModelDescription, seed: u64, calls: u64) -> Report {
     Fuzz::<V2>::new(api, md, md.model.clone(), seed, calls, ()).run()
 }
 
-impl Drive for Fuzzer<'_> {
-    // ------------------------------------------------------------------ actions
-
-    fn action(&mut self) {
-        // While an instance holds a state restored from a corrupt payload, exercise it and
-        // reset it soon.
-        if let Some(i) = self.live.iter().position(|l| l.m.tainted) {
-            match self.core.rng.below(6) {
-                0 => self.reset(Some(i)),
-                1 => self.get_values(Some(i)),
-                2 => self.get_fmu_state(Some(i)),
-                _ => self.do_step(Some(i), true),
-            }
-            return;
-        }
-        let w = self.core.rng.below(100);
-        let inst = self.pick_instance();
-        match w {
-            0..=4 => self.instantiate(),
-            5..=6 => self.free_instance(),
-            7..=9 => self.set_debug_logging(inst),
-            10..=21 => self.progress(inst),
-            22..=24 => self.experiment(inst, true),
-            25..=26 => self.simple(inst, "fmi2EnterInitializationMode"),
-            27..=28 => self.simple(inst, "fmi2ExitInitializationMode"),
-            29 => self.simple(inst, "fmi2Terminate"),
-            30..=31 => self.reset(inst),
-            32..=39 => self.get_values(inst),
-            40..=47 => self.set_reals(inst, false),
-            48..=52 => self.set_reals(inst, true),
-            53..=54 => self.set_ints(inst),
-            55..=72 => self.do_step(inst, false),
-            73..=75 => self.status_calls(inst),
-            76..=79 => self.get_fmu_state(inst),
-            80..=82 => self.set_fmu_state(inst),
-            83..=85 => self.free_fmu_state(inst),
-            86..=88 => self.serialize(inst),
-            89..=93 => self.deserialize(inst),
-            94..=97 => self.unsupported(),
-            _ => self.platform(),
-        }
-    }
-
-    fn teardown(&mut self) {
-        let api = self.api;
-        // SAFETY: live instance, freed once.
-        self.free_all(api.states, |c| unsafe { api.fmi2FreeInstance(c) });
-    }
-}
-
 impl Fuzzer<'_> {
     fn platform(&mut self) {
         let api = self.api;
@@ -257,149 +287,12 @@ impl Fuzzer<'_> {
         }
     }
 
-    fn instantiate(&mut self) {
+    /// fmi2EnterInitializationMode, accepted after instantiation (and setting up).
+    fn enter_init(&mut self, inst: Option<usize>) {
         let api = self.api;
-        let sink = LogSink::new(32);
-        let mut cb = callbacks(&sink);
-        self.core.next_name += 1;
-        let name = CString::new(format!("fuzz{}", self.core.next_name)).unwrap_or_default();
-        let guid = CString::new(self.md.guid.clone()).unwrap_or_default();
-        let full = self.live.len() >= MAX_LIVE;
-        let variant = if full {
-            1 + self.core.rng.below(8)
-        } else if self.core.rng.chance(0.7) {
-            0
-        } else {
-            self.core.rng.below(9)
-        };
-        let mut p_name: *const c_char = name.as_ptr();
-        let mut ty = fmi2Type_fmi2CoSimulation;
-        let mut p_guid: *const c_char = guid.as_ptr();
-        let mut p_cb: *const fmi2CallbackFunctions = &cb;
-        let mut expect_log = true;
-        match variant {
-            0 => expect_log = false,
-            1 => p_name = std::ptr::null(),
-            2 => p_name = c"".as_ptr(),
-            3 => ty = *self.core.rng.pick(&[fmi2Type_fmi2ModelExchange, 2, 255]),
-            4 => p_guid = std::ptr::null(),
-            5 => p_guid = c"{00000000-0000-0000-0000-000000000000}".as_ptr(),
-            6 => {
-                p_cb = std::ptr::null();
-                expect_log = false;
-            }
-            7 => {
-                cb.logger = None;
-                p_cb = &cb;
-                expect_log = false;
-            }
-            _ => p_guid = c"".as_ptr(),
-        }
-        let res: *const c_char = match self.core.rng.below(3) {
-            0 => std::ptr::null(),
-            1 => c"file:///tmp/resources/".as_ptr(),
-            _ => c"\x01\x7f not a URI %s %n".as_ptr(),
-        };
-        let logging = self.core.rng.chance(0.15) as fmi2Boolean;
-        let visible = self.core.rng.below(3) as fmi2Boolean;
-        // SAFETY: every pointer is NULL or valid for the call.
-        let c = unsafe { api.fmi2Instantiate(p_name, ty, p_guid, res, p_cb, visible, logging) };
-        self.core.count("fmi2Instantiate", if c.is_null() { "NULL" } else { "instance" });
-        let logs = sink.take();
-        if variant == 0 {
-            if c.is_null() {
-                self.core
-                    .fail(format!("fmi2Instantiate with valid arguments returned NULL: {logs:?}"));
-                return;
-            }
-            self.core.report.instances += 1;
-            let cats = Live::<V2>::categories(logging != 0);
-            let m = self.fresh();
-            let (name, logger, iface, states) = (Some(name), true, (), Vec::new());
-            self.live.push(Live { c, sink, name, logger, iface, m, cats, states });
-        } else {
-            if !c.is_null() {
-                self.core.fail(format!(
-                    "fmi2Instantiate variant {variant} (invalid argument) returned an instance"
-                ));
-                // SAFETY: it is an instance; free it.
-                unsafe { api.fmi2FreeInstance(c) };
-                return;
-            }
-            if expect_log && !logs.iter().any(|e| e.status == ERROR) {
-                self.core.fail(format!(
-                    "fmi2Instantiate variant {variant} refused without an error message"
-                ));
-            }
-        }
-    }
-
-    fn free_instance(&mut self) {
-        let api = self.api;
-        // SAFETY: a live instance (freed once) or NULL.
-        self.free_instance_with(|c| unsafe { api.fmi2FreeInstance(c) });
-    }
-
-    /// Move an instance one legal step toward StepComplete (keeps the deep states reached).
-    fn progress(&mut self, inst: Option<usize>) {
-        let Some(i) = inst else {
-            self.instantiate();
-            return;
-        };
-        match self.live[i].m.st {
-            St::Instantiated => {
-                if self.core.rng.chance(0.5) {
-                    self.experiment(Some(i), false)
-                } else {
-                    self.simple(Some(i), "fmi2EnterInitializationMode")
-                }
-            }
-            St::Init => {
-                if self.core.rng.chance(0.2) {
-                    self.get_values(Some(i))
-                } else {
-                    self.simple(Some(i), "fmi2ExitInitializationMode")
-                }
-            }
-            St::StepComplete => {
-                self.set_reals(Some(i), false);
-                self.do_step(Some(i), true)
-            }
-            St::Terminated | St::Error => self.reset(Some(i)),
-        }
-    }
-
-    fn simple(&mut self, inst: Option<usize>, name: &'static str) {
-        let api = self.api;
-        // SAFETY: `c` is a live instance or NULL (refused).
-        let f = |c| unsafe {
-            match name {
-                "fmi2EnterInitializationMode" => api.fmi2EnterInitializationMode(c),
-                "fmi2ExitInitializationMode" => api.fmi2ExitInitializationMode(c),
-                _ => api.fmi2Terminate(c),
-            }
-        };
-        let allowed = |m: &Snap, _| -> &'static [fmi2Status] {
-            match (name, m.st) {
-                ("fmi2EnterInitializationMode", St::Instantiated) => &[OK],
-                ("fmi2ExitInitializationMode", St::Init)
-                    if m.params_changed || !m.start.is_finite() || m.start.abs() > 1e9 =>
-                {
-                    &[OK, ERROR]
-                }
-                ("fmi2ExitInitializationMode", St::Init) => &[OK],
-                ("fmi2Terminate", St::StepComplete) => &[OK],
-                _ => &[ERROR],
-            }
-        };
-        let then = |m: &mut Snap, _| match name {
-            "fmi2EnterInitializationMode" => m.st = St::Init,
-            "fmi2ExitInitializationMode" => {
-                m.st = St::StepComplete;
-                m.initialised();
-            }
-            _ => m.st = St::Terminated,
-        };
-        self.transition(inst, name, f, allowed, then);
+        let allowed = |m: &Snap, _| outcome(m.st == St::Instantiated, true);
+        // SAFETY: a live instance or NULL (refused).
+        let f = |c| ("fmi2EnterInitializationMode", unsafe { api.fmi2EnterInitializationMode(c) });
+        self.transition(inst, f, allowed, |m, _| m.st = St::Init);
     }
 }

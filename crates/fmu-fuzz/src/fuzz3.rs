@@ -6,13 +6,13 @@ use crate::ffi::{Api, LogSink};
 use crate::ffi3::{logger3_for, status_name3, Api3, ERROR3 as ERROR, FATAL3 as FATAL, OK3 as OK};
 use crate::fuzz::{wild_real, Report};
 use crate::md::{ModelDescription, Ty};
-use crate::mirror::{Drive, Fuzz, Live};
-use crate::shared::{null_if, outcome, Call, Core, Instance, Version, WrongVersion, MAX_LIVE, V3};
+use crate::mirror::Fuzz;
+use crate::shared::{null_if, outcome, Action, Arm, Call, Core, InstArgs, Instance, Version};
+use crate::shared::{WrongVersion, V3};
 use crate::states::{state_names, FreeArm, FreeArm::*, Handle, Hooks};
 use fmi_sys::fmi3::*;
 use fmu_support::status::Status;
-use std::ffi::CString;
-use std::os::raw::c_char;
+use std::ffi::{CStr, CString};
 use std::ptr::{null, null_mut};
 use std::sync::atomic::Ordering;
 
@@ -156,8 +156,116 @@ impl Version for V3 {
             m.sample = val;
         }
     }
+    const TERMINATED: St = St::Terminated;
+    const ACTIONS: &'static [(usize, Action<V3>)] = &[
+        (5, |f, _| f.instantiate()),
+        (2, |f, _| f.free_instance()),
+        (2, |f, i| f.set_debug_logging(i)),
+        (12, |f, i| f.progress(i)),
+        (3, |f, i| f.experiment(i, true)),
+        (2, |f, i| f.exit_init(i)),
+        (1, |f, i| f.terminate(i)),
+        (2, |f, i| f.reset(i)),
+        (1, |f, i| f.enter_mode(i, true)),
+        (1, |f, i| f.enter_mode(i, false)),
+        (7, |f, i| f.get_values(i)),
+        (6, |f, i| f.set_reals(i, false)),
+        (4, |f, i| f.set_reals(i, true)),
+        (2, |f, i| f.set_ints(i)),
+        (2, |f, i| f.no_such_type(i)),
+        (8, |f, i| f.do_step(i, false)),
+        (3, |f, i| f.activate(i, false)),
+        (2, |f, i| f.set_clock(i, false)),
+        (2, |f, i| f.update_discrete_states(i)),
+        (2, |f, i| f.clock_timing(i)),
+        (3, |f, i| f.get_fmu_state(i)),
+        (2, |f, i| f.set_fmu_state(i)),
+        (3, |f, i| f.free_fmu_state(i)),
+        (3, |f, i| f.serialize(i)),
+        (4, |f, i| f.deserialize(i)),
+        (6, |f, i| f.cross_version(i)),
+        (8, |f, i| f.unsupported(i)),
+        (2, |f, _| f.version()),
+    ];
+    const INST_ARMS: &'static [Arm] = &[
+        Arm::Valid,
+        Arm::NullName,
+        Arm::EmptyName,
+        Arm::NullToken,
+        Arm::ZeroToken,
+        Arm::EmptyToken,
+        // The FMI 2.0 GUID as the token, nRequiredIntermediateVariables > 0.
+        Arm::Own(0),
+        Arm::Own(1),
+    ];
+    const EMPTY_NAMES: &'static [&'static CStr] = &[c"", c"  \t"];
+    const RESOURCE: &'static CStr = c"/tmp/resources/";
+    const NAME_PREFIX: &'static str = "fuzz3_";
+    const LOG_NAMES: bool = false;
+    fn begin(fz: &mut Fuzzer3, i: usize) {
+        fz.experiment(Some(i), false)
+    }
+    fn advance(fz: &mut Fuzzer3, i: usize, sane: bool) {
+        fz.advance(i, sane)
+    }
+    fn exited(m: &mut Snap, iface: Iface) {
+        m.st = if iface == Iface::CsEvent { St::Event } else { St::Step };
+        m.x.updates = 0;
+    }
+    fn finish(fz: &mut Fuzzer3) {
+        fz.free_fmi2()
+    }
+    /// Co-Simulation (eventModeUsed false or true), Scheduled Execution, Model Exchange.
+    unsafe fn instantiate(
+        fz: &mut Fuzzer3,
+        a: &InstArgs,
+        arm: Arm,
+        sink: &LogSink,
+    ) -> (&'static str, Handle, bool, Option<Iface>, bool) {
+        let (api, rng) = (fz.api, &mut fz.core.rng);
+        let iface = match rng.below(20) {
+            0..=6 => Some(Iface::Cs),
+            7..=12 => Some(Iface::CsEvent),
+            13..=18 => Some(Iface::Se),
+            _ => None,
+        };
+        let cs = matches!(iface, Some(Iface::Cs | Iface::CsEvent));
+        let guid2 = CString::new(fz.x.md2.guid.clone()).unwrap_or_default();
+        let (mut token, mut n_required, required) = (a.token, 0usize, [0u32; 2]);
+        let (mut logger, env) = logger3_for(sink);
+        match arm {
+            Arm::Own(0) => token = guid2.as_ptr(),
+            // Only Co-Simulation takes nRequiredIntermediateVariables.
+            Arm::Own(1) if cs => n_required = 1 + rng.below(2),
+            // Valid: the standard allows no logger.
+            Arm::Valid if rng.chance(0.1) => logger = None,
+            _ => {}
+        }
+        let (name, res, visible, logging) = (a.name, a.res, a.visible, a.logging);
+        let (early, event) = (rng.chance(0.5), iface == Some(Iface::CsEvent));
+        let k = match iface {
+            Some(Iface::Se) => 1,
+            None => 2,
+            _ => 0,
+        };
+        // `required` holds 2 ≥ n_required entries; the logger's environment is `sink`.
+        let (call, f) = nth_call!(k, api;
+            fmi3InstantiateCoSimulation(name, token, res, visible, logging, event, early,
+                required.as_ptr(), n_required, env, logger, None),
+            fmi3InstantiateScheduledExecution(name, token, res, visible, logging, env, logger,
+                None, None, None),
+            fmi3InstantiateModelExchange(name, token, res, visible, logging, env, logger),
+        );
+        let iface_ok = iface == Some(Iface::Cs) || (iface.is_some() && fz.clocked());
+        let arm_ok = arm == Arm::Valid || arm == Arm::Own(1) && !cs;
+        (call, f(), iface_ok && arm_ok, iface, logger.is_some())
+    }
+    unsafe fn free_instance(api: &Api3, c: Handle) {
+        api.fmi3FreeInstance(c)
+    }
     unsafe fn make(api: &Api3, c: Handle, call: Call) -> (&'static str, Status) {
         match call {
+            Call::ExitInit => ("fmi3ExitInitializationMode", api.fmi3ExitInitializationMode(c)),
             Call::Terminate => ("fmi3Terminate", api.fmi3Terminate(c)),
             Call::Reset => ("fmi3Reset", api.fmi3Reset(c)),
             Call::Logging(on, n, cats) => {
@@ -247,61 +355,6 @@ impl Fuzzer3<'_> {
     }
 }
 
-impl Drive for Fuzzer3<'_> {
-    // ------------------------------------------------------------------ actions
-
-    fn action(&mut self) {
-        if let Some(i) = self.live.iter().position(|l| l.m.tainted) {
-            match self.core.rng.below(6) {
-                0 => self.reset(Some(i)),
-                1 => self.get_values(Some(i)),
-                2 => self.get_fmu_state(Some(i)),
-                _ => self.advance(i, true),
-            }
-            return;
-        }
-        let w = self.core.rng.below(100);
-        let inst = self.pick_instance();
-        match w {
-            0..=4 => self.instantiate(),
-            5..=6 => self.free_instance(),
-            7..=8 => self.set_debug_logging(inst),
-            9..=20 => self.progress(inst),
-            21..=23 => self.experiment(inst, true),
-            24..=25 => self.simple(inst, "fmi3ExitInitializationMode"),
-            26 => self.simple(inst, "fmi3Terminate"),
-            27..=28 => self.reset(inst),
-            29 => self.simple(inst, "fmi3EnterEventMode"),
-            30 => self.simple(inst, "fmi3EnterStepMode"),
-            31..=37 => self.get_values(inst),
-            38..=43 => self.set_reals(inst, false),
-            44..=47 => self.set_reals(inst, true),
-            48..=49 => self.set_ints(inst),
-            50..=51 => self.no_such_type(inst),
-            52..=59 => self.do_step(inst, false),
-            60..=62 => self.activate(inst, false),
-            63..=64 => self.set_clock(inst, false),
-            65..=66 => self.update_discrete_states(inst),
-            67..=68 => self.clock_timing(inst),
-            69..=71 => self.get_fmu_state(inst),
-            72..=73 => self.set_fmu_state(inst),
-            74..=76 => self.free_fmu_state(inst),
-            77..=79 => self.serialize(inst),
-            80..=83 => self.deserialize(inst),
-            84..=89 => self.cross_version(inst),
-            90..=97 => self.unsupported(inst),
-            _ => self.version(),
-        }
-    }
-
-    fn teardown(&mut self) {
-        let api = self.api;
-        // SAFETY: live instance, freed once.
-        self.free_all(api.states, |c| unsafe { api.fmi3FreeInstance(c) });
-        self.free_fmi2();
-    }
-}
-
 impl Fuzzer3<'_> {
     fn version(&mut self) {
         let api = self.api;
@@ -314,142 +367,9 @@ impl Fuzzer3<'_> {
         }
     }
 
-    /// fmi3InstantiateCoSimulation (both eventModeUsed), ScheduledExecution and
-    /// ModelExchange, valid or with one bad argument.
-    fn instantiate(&mut self) {
-        let api = self.api;
-        let sink = LogSink::new(32);
-        self.core.next_name += 1;
-        let name = CString::new(format!("fuzz3_{}", self.core.next_name)).unwrap_or_default();
-        let token = CString::new(self.md.guid.clone()).unwrap_or_default();
-        let guid2 = CString::new(self.x.md2.guid.clone()).unwrap_or_default();
-        let full = self.live.len() >= MAX_LIVE;
-        let kind = self.core.rng.below(20);
-        // 0 valid; 1 valid without logger; 2.. one bad argument.
-        let variant = if full {
-            2 + self.core.rng.below(7)
-        } else if self.core.rng.chance(0.7) {
-            self.core.rng.below(100) / 90
-        } else {
-            self.core.rng.below(9)
-        };
-        let (mut p_name, mut p_token): (*const c_char, *const c_char) =
-            (name.as_ptr(), token.as_ptr());
-        let mut n_required = 0usize;
-        let required = [0u32; 2];
-        let (mut logger, env) = logger3_for(&sink);
-        match variant {
-            0 => {}
-            1 => logger = None,
-            2 => p_name = null(),
-            3 => p_name = *self.core.rng.pick(&[c"".as_ptr(), c"  \t".as_ptr()]),
-            4 => p_token = null(),
-            5 => p_token = c"{00000000-0000-0000-0000-000000000000}".as_ptr(),
-            6 => p_token = guid2.as_ptr(),
-            // Only Co-Simulation takes nRequiredIntermediateVariables.
-            7 => n_required = if kind <= 12 { 1 + self.core.rng.below(2) } else { 0 },
-            _ => p_token = c"".as_ptr(),
-        }
-        let res: *const c_char = match self.core.rng.below(3) {
-            0 => null(),
-            1 => c"/tmp/resources/".as_ptr(),
-            _ => c"\x01\x7f not a path %s %n".as_ptr(),
-        };
-        let logging = self.core.rng.chance(0.15);
-        let iface = match kind {
-            0..=6 => Some(Iface::Cs),
-            7..=12 => Some(Iface::CsEvent),
-            13..=18 => Some(Iface::Se),
-            _ => None,
-        };
-        let (visible, early) = (self.core.rng.chance(0.5), self.core.rng.chance(0.5));
-        let event = iface == Some(Iface::CsEvent);
-        let k = match iface {
-            Some(Iface::Se) => 1,
-            None => 2,
-            _ => 0,
-        };
-        // Every pointer is NULL or valid for the call; `required` holds 2 ≥ n_required entries;
-        // the logger's environment is `sink`, kept while the instance lives.
-        let (call_name, f) = nth_call!(k, api;
-            fmi3InstantiateCoSimulation(p_name, p_token, res, visible, logging, event, early,
-                required.as_ptr(), n_required, env, logger, None),
-            fmi3InstantiateScheduledExecution(p_name, p_token, res, visible, logging, env, logger,
-                None, None, None),
-            fmi3InstantiateModelExchange(p_name, p_token, res, visible, logging, env, logger),
-        );
-        let c = f();
-        let made = !c.is_null();
-        self.core.count(call_name, if made { "instance" } else { "NULL" });
-        let logs = sink.take();
-        let iface_ok = match iface {
-            None => false,
-            Some(Iface::Cs) => true,
-            Some(_) => self.clocked(),
-        };
-        let want = (variant <= 1 || (variant == 7 && n_required == 0)) && iface_ok;
-        if made != want {
-            self.core.fail(format!(
-                "{call_name} ({iface:?}, variant {variant}) returned {}, expected {}: {logs:?}",
-                if made { "an instance" } else { "NULL" },
-                if want { "an instance" } else { "NULL" },
-            ));
-            if made {
-                // SAFETY: an instance this library just made; freed once.
-                unsafe { api.fmi3FreeInstance(c) };
-            }
-            return;
-        }
-        if !made {
-            if logger.is_some() && !logs.iter().any(|e| e.status == ERROR) {
-                self.core
-                    .fail(format!("{call_name} ({iface:?}, variant {variant}) refused silently"));
-            }
-            return;
-        }
-        self.core.report.instances += 1;
-        let cats = Live::<V3>::categories(logging);
-        let (iface, logger, name, states) =
-            (iface.unwrap_or(Iface::Cs), logger.is_some(), None, vec![]);
-        let m = self.fresh();
-        self.live.push(Live { c, sink, name, logger, iface, m, cats, states });
-    }
-
-    fn free_instance(&mut self) {
-        let api = self.api;
-        // SAFETY: a live instance (freed once, with the states it still holds) or NULL.
-        self.free_instance_with(|c| unsafe { api.fmi3FreeInstance(c) });
-    }
-
-    /// Move an instance one legal step along its interface's cycle.
-    fn progress(&mut self, inst: Option<usize>) {
-        let Some(i) = inst else {
-            self.instantiate();
-            return;
-        };
-        match self.live[i].m.st {
-            St::Instantiated => self.experiment(Some(i), false),
-            St::Init => {
-                if self.core.rng.chance(0.2) {
-                    self.set_reals(Some(i), false)
-                } else {
-                    self.simple(Some(i), "fmi3ExitInitializationMode")
-                }
-            }
-            St::Step => {
-                if self.core.rng.chance(0.5) {
-                    self.set_reals(Some(i), false);
-                }
-                self.advance(i, false)
-            }
-            St::Event => self.advance(i, false),
-            St::Terminated | St::Error => self.reset(Some(i)),
-        }
-    }
-
     /// One valid move of a stepping instance: a step (Co-Simulation), an activation
     /// (Scheduled Execution), or the event-mode cycle (enter, set the clock, update, leave).
-    fn advance(&mut self, i: usize, sane: bool) {
+    pub(crate) fn advance(&mut self, i: usize, sane: bool) {
         let m = &self.live[i].m;
         match (self.live[i].iface, m.st) {
             (Iface::Se, _) => self.activate(Some(i), true),
@@ -457,53 +377,33 @@ impl Fuzzer3<'_> {
             (Iface::CsEvent, St::Event) if !sane && self.core.rng.chance(0.7) => {
                 self.set_clock(Some(i), true)
             }
-            (Iface::CsEvent, St::Event) => self.simple(Some(i), "fmi3EnterStepMode"),
+            (Iface::CsEvent, St::Event) => self.enter_mode(Some(i), false),
             (Iface::CsEvent, St::Step) if self.core.rng.chance(0.5) => {
-                self.simple(Some(i), "fmi3EnterEventMode")
+                self.enter_mode(Some(i), true)
             }
             _ => self.do_step(Some(i), true),
         }
     }
 
-    /// The one-argument transitions: exit initialization, event mode, step mode, terminate.
-    fn simple(&mut self, inst: Option<usize>, name: &'static str) {
+    /// fmi3EnterEventMode (`event`: from the step mode, with eventModeUsed) or
+    /// fmi3EnterStepMode (from the event mode).
+    fn enter_mode(&mut self, inst: Option<usize>, event: bool) {
         let api = self.api;
-        // SAFETY: `c` is a live instance or NULL (refused).
-        let f = |c| unsafe {
-            match name {
-                "fmi3ExitInitializationMode" => api.fmi3ExitInitializationMode(c),
-                "fmi3EnterEventMode" => api.fmi3EnterEventMode(c),
-                "fmi3EnterStepMode" => api.fmi3EnterStepMode(c),
-                _ => api.fmi3Terminate(c),
+        let allowed = move |m: &Snap, iface| match event {
+            true => outcome(m.st == St::Step && iface == Iface::CsEvent, true),
+            false => outcome(m.st == St::Event, true),
+        };
+        // SAFETY: a live instance or NULL (refused).
+        let f = move |c| unsafe {
+            match event {
+                true => ("fmi3EnterEventMode", api.fmi3EnterEventMode(c)),
+                false => ("fmi3EnterStepMode", api.fmi3EnterStepMode(c)),
             }
         };
-        let allowed = |m: &Snap, iface| -> &'static [fmi3Status] {
-            match (name, m.st) {
-                ("fmi3ExitInitializationMode", St::Init)
-                    if m.params_changed || m.start.abs() > 1e9 =>
-                {
-                    &[OK, ERROR]
-                }
-                ("fmi3ExitInitializationMode", St::Init) => &[OK],
-                ("fmi3EnterEventMode", St::Step) if iface == Iface::CsEvent => &[OK],
-                ("fmi3EnterStepMode", St::Event) => &[OK],
-                ("fmi3Terminate", St::Step | St::Event) => &[OK],
-                _ => &[ERROR],
-            }
+        let then = move |m: &mut Snap, _| {
+            m.st = if event { St::Event } else { St::Step };
+            m.x.clock_active &= event;
         };
-        let then = |m: &mut Snap, iface| match name {
-            "fmi3ExitInitializationMode" => {
-                m.st = if iface == Iface::CsEvent { St::Event } else { St::Step };
-                m.initialised();
-                m.x.updates = 0;
-            }
-            "fmi3EnterEventMode" => m.st = St::Event,
-            "fmi3EnterStepMode" => {
-                m.st = St::Step;
-                m.x.clock_active = false;
-            }
-            _ => m.st = St::Terminated,
-        };
-        self.transition(inst, name, f, allowed, then);
+        self.transition(inst, f, allowed, then);
     }
 }

@@ -5,11 +5,12 @@
 //! teardown). What a version adds is in its [`Version`]'s associated types; its calls are in
 //! [`crate::fuzz`] and [`crate::fuzz3`].
 
+use crate::ffi::Binding;
 use crate::ffi::LogSink;
 use crate::fuzz::{param_value, wild_real};
 use crate::md::{ModelDescription, Ty, Variable};
 use crate::shared::{Core, Instance, Report, Version};
-use crate::states::{Handle, StateFns};
+use crate::states::{Handle, Hooks, StateFns};
 use fmu_support::status::{Status, ERROR, OK};
 use std::ffi::CString;
 
@@ -121,12 +122,6 @@ impl<V: Version> Instance for Live<V> {
     }
 }
 
-/// The calls a version's fuzzer makes: one random action, and the end of the run.
-pub trait Drive {
-    fn action(&mut self);
-    fn teardown(&mut self);
-}
-
 /// The fuzzer of one FMU through one FMI version.
 pub struct Fuzz<'a, V: Version> {
     pub(crate) api: &'a V::Api,
@@ -190,12 +185,15 @@ impl<'a, V: Version> Fuzz<'a, V> {
     /// Make the calls of the budget, then free everything.
     pub fn run(mut self) -> Report
     where
-        Self: Drive,
+        Self: Hooks<V = V>,
     {
         while self.core.report.calls < self.core.budget {
             self.action();
         }
-        self.teardown();
+        let api = self.api;
+        // SAFETY: live instances, freed once.
+        self.free_all(api.states(), |c| unsafe { V::free_instance(api, c) });
+        V::finish(&mut self);
         self.core.report
     }
 
@@ -280,24 +278,23 @@ impl<'a, V: Version> Fuzz<'a, V> {
         }
     }
 
-    /// A one-argument transition `name` (made by `f`) of `inst` or NULL: `allowed` gives its
+    /// A one-argument transition (made by `f`) of `inst` or NULL: `allowed` gives its
     /// statuses from the mirror and interface, `then` the mirror after an accepted call.
     pub(crate) fn transition(
         &mut self,
         inst: Option<usize>,
-        name: &'static str,
-        f: impl Fn(Handle) -> Status,
+        f: impl FnOnce(Handle) -> (&'static str, Status),
         allowed: impl FnOnce(&Snap<V>, V::Iface) -> &'static [Status],
         then: impl FnOnce(&mut Snap<V>, V::Iface),
     ) {
         let (c, inst) = self.target(inst);
         let Some(i) = inst else {
-            self.call(name, None, &[ERROR], || f(c));
+            self.call_n(None, &[ERROR], || f(c));
             return;
         };
         let iface = self.live[i].iface;
         let allowed = allowed(&self.live[i].m, iface);
-        if self.call(name, Some(i), allowed, || f(c)) == OK {
+        if self.call_n(Some(i), allowed, || f(c)).1 == OK {
             then(&mut self.live[i].m, iface);
         }
     }

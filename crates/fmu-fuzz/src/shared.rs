@@ -6,12 +6,12 @@
 
 use crate::ffi::LogSink;
 use crate::md::{Ty, Variable};
-use crate::mirror::Snap;
+use crate::mirror::{Fuzz, Snap};
 use crate::states::{FreeArm, Handle};
 use crate::Rng;
 use fmu_support::status::{Status, ERROR, FATAL, OK};
 use std::collections::BTreeMap;
-use std::ffi::CString;
+use std::ffi::{CStr, CString};
 use std::marker::PhantomData;
 use std::os::raw::c_char;
 use std::ptr::null;
@@ -20,7 +20,7 @@ use std::sync::atomic::Ordering;
 /// The FMI version a fuzzer drives: its functions, how its statuses are named, the states
 /// of its mirror and what its mirror, instances and fuzzer add to what both versions keep
 /// ([`crate::mirror`]), and how its FMU states are named and varied ([`crate::states`]).
-pub trait Version: Sized + Clone + std::fmt::Debug {
+pub trait Version: Sized + Clone + std::fmt::Debug + 'static {
     type Api: crate::ffi::Binding<Byte = Self::Byte>;
     /// `fmi2Byte` or `fmi3Byte`.
     type Byte;
@@ -85,6 +85,43 @@ pub trait Version: Sized + Clone + std::fmt::Debug {
     fn tame_x(x: &Self::SnapX) -> bool;
     /// The mirror after an accepted set of `x` to `vr` (FMI 3.0: the clock's interval).
     fn after_set_x(x: &Self::Extra<'_>, m: &mut Self::SnapX, vr: u32, val: f64);
+    const TERMINATED: Self::St;
+    /// The driver's actions: weights (of 100) and what each does to the instance drawn.
+    const ACTIONS: &'static [(usize, Action<Self>)];
+    /// What an instantiation may change (the first: nothing); the instance names refused
+    /// as empty; a resource location; the prefix of instance names.
+    const INST_ARMS: &'static [Arm];
+    const EMPTY_NAMES: &'static [&'static CStr];
+    const RESOURCE: &'static CStr;
+    const NAME_PREFIX: &'static str;
+    /// The logger passes the instance name (FMI 2.0).
+    const LOG_NAMES: bool;
+    /// Begin initialising instance `i` (in the Instantiated state) the sane way.
+    fn begin(fz: &mut Fuzz<'_, Self>, i: usize);
+    /// One valid move of instance `i`, which runs (FMI 2.0: a step).
+    fn advance(fz: &mut Fuzz<'_, Self>, i: usize, sane: bool);
+    /// The mirror after an accepted exit from initialisation (after [`Snap::initialised`]).
+    fn exited(m: &mut Snap<Self>, iface: Self::Iface);
+    /// What the end of a run frees beside the instances.
+    fn finish(fz: &mut Fuzz<'_, Self>);
+    /// Instantiate with `a` and the version's own part of `arm`, the logger writing to
+    /// `sink`: the function's name, the instance (or NULL), whether an instance is due, its
+    /// interface (None: one the FMUs lack) and whether it has a logger.
+    ///
+    /// # Safety
+    /// The pointers of `a` are NULL or C strings; `sink` outlives the instance.
+    #[allow(clippy::type_complexity)]
+    unsafe fn instantiate(
+        fz: &mut Fuzz<'_, Self>,
+        a: &InstArgs,
+        arm: Arm,
+        sink: &LogSink,
+    ) -> (&'static str, Handle, bool, Option<Self::Iface>, bool);
+    /// fmiXFreeInstance.
+    ///
+    /// # Safety
+    /// `c` is a live instance (freed once) or NULL.
+    unsafe fn free_instance(api: &Self::Api, c: Handle);
     /// Make `call` to `c` through fmi-sys's binding: its name and status.
     ///
     /// # Safety
@@ -92,11 +129,38 @@ pub trait Version: Sized + Clone + std::fmt::Debug {
     unsafe fn make(api: &Self::Api, c: Handle, call: Call<'_>) -> (&'static str, Status);
 }
 
+/// One action of the driver, given the instance drawn.
+pub type Action<V> = fn(&mut Fuzz<'_, V>, Option<usize>);
+
+/// What an instantiation changes: nothing, an argument both versions take, or one of the
+/// version's own (`Own(k)`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Arm {
+    Valid,
+    NullName,
+    EmptyName,
+    NullToken,
+    ZeroToken,
+    EmptyToken,
+    Own(u8),
+}
+
+/// The arguments of an instantiation both versions take.
+pub struct InstArgs {
+    pub name: *const c_char,
+    /// GUID (FMI 2.0) or instantiationToken.
+    pub token: *const c_char,
+    pub res: *const c_char,
+    pub visible: bool,
+    pub logging: bool,
+}
+
 /// Value references, nValueReferences and nValues (FMI 3.0).
 pub type Refs = (*const u32, usize, usize);
 
 /// A call both versions make alike, with its arguments.
 pub enum Call<'a> {
+    ExitInit,
     Terminate,
     Reset,
     /// On, nCategories, the categories (NULL or n entries).
