@@ -5,7 +5,7 @@
 use crate::ffi::LogSink;
 use crate::fuzz::wild_real;
 use crate::md::{Ty, Variable};
-use crate::mirror::{experiment_valid, Fuzz, Live, Snap};
+use crate::mirror::{Fuzz, Live, Snap};
 use crate::shared::{outcome, set_verdict, Arm, Call, InstArgs, LogArgs, StepOut, Values};
 use crate::shared::{Version, MAX_LIVE};
 use crate::states::Hooks;
@@ -110,7 +110,8 @@ impl<V: Version> Fuzz<'_, V> {
     /// must be finite, or, from an instance restored from a corrupt payload, come from the
     /// Error state ([`Self::tainted_nonfinite`]).
     pub(crate) fn check_outputs(&mut self, i: usize, after: &str) {
-        let (api, c, vr) = (self.api, self.live[i].c, self.output_vrs());
+        let outputs = self.md.vars.iter().filter(|v| v.ty == Ty::Real && v.is_output());
+        let (api, c, vr) = (self.api, self.live[i].c, outputs.map(|v| v.vr).collect::<Vec<_>>());
         let (n, mut out) = (vr.len(), Values::new(vr.len() + 1));
         // SAFETY: n references, arrays of n + 1 values.
         let read = || unsafe {
@@ -176,7 +177,13 @@ impl<V: Version> Fuzz<'_, V> {
     /// the mirror follows an accepted call.
     pub(crate) fn set_reals(&mut self, inst: Option<usize>, params: bool) {
         let api = self.api;
-        let (c, inst, pool, n) = self.real_draw(inst, params);
+        let (c, inst) = self.target(inst);
+        let reals = self.md.vars.iter().filter(|v| v.ty == Ty::Real);
+        let pool: Vec<Variable> = reals
+            .filter(|v| if params { v.is_parameter() } else { v.is_input() })
+            .cloned()
+            .collect();
+        let n = if pool.is_empty() { self.core.rng.below(2) } else { 1 + self.core.rng.below(3) };
         let st = inst.map(|i| self.live[i].m.st);
         let running = st.is_some_and(|s| V::RUN_STATES.contains(&s));
         let mut certain_error = !st.is_some_and(|s| V::SET_STATES.contains(&s));
@@ -274,17 +281,30 @@ impl<V: Version> Fuzz<'_, V> {
     /// fmi3EnterInitializationMode), sane or wild, to `inst` or NULL.
     pub(crate) fn experiment(&mut self, inst: Option<usize>, wild: bool) {
         let (api, (c, inst)) = (self.api, self.target_or_live(inst, !wild));
+        let rng = &mut self.core.rng;
+        // Wild: the start mostly 0, else within ±10 s or any real, the stop shortly after,
+        // before or any real; sane: the start mostly 0, else within ±5 s.
         let (tol_def, tol, start, stop_def, stop) = if wild {
-            let (start, stop) = self.wild_times();
-            let rng = &mut self.core.rng;
+            let start = match rng.below(6) {
+                0 | 1 => 0.0,
+                2 => rng.uniform(-10.0, 10.0),
+                _ => wild_real(rng),
+            };
+            let stop = match rng.below(4) {
+                0 => start + rng.uniform(0.0, 0.5),
+                1 => start - 1.0,
+                _ => wild_real(rng),
+            };
             (rng.chance(0.5), wild_real(rng), start, rng.chance(0.5), stop)
         } else {
-            let start = self.sane_start();
-            let rng = &mut self.core.rng;
+            let start = if rng.chance(0.7) { 0.0 } else { rng.uniform(-5.0, 5.0) };
             (rng.chance(0.5), 1e-6, start, rng.chance(0.3), start + rng.uniform(0.01, 2.0))
         };
+        // A finite start, a stop (if any) not before it, a tolerance (if any) positive.
         let valid = inst.is_some_and(|i| self.live[i].m.st == V::INSTANTIATED)
-            && experiment_valid(start, stop_def.then_some(stop), tol_def.then_some(tol));
+            && start.is_finite()
+            && (!stop_def || stop.is_finite() && stop >= start)
+            && (!tol_def || tol.is_finite() && tol > 0.0);
         let want = if valid { OK } else { ERROR };
         // SAFETY: live instance or NULL.
         let (_, s) = self.call_n(inst, &[want], || unsafe {

@@ -73,29 +73,10 @@ impl Version for V2 {
     const GET_TYPES: &'static [Ty] =
         &[R, R, R, R, R, R, Ty::Integer, Ty::Integer, B, B, Ty::String];
     const SET_TYPES: [Ty; 3] = [Ty::Integer, B, Ty::String];
-    const N_VALUES: bool = false;
-    const EXPERIMENT_INITS: bool = false;
-    const STEP_OUTS: bool = false;
     /// Integer calls take Enumeration references too.
     fn same_family(call: Ty, var: Ty) -> bool {
         var == call || (call == Ty::Integer && var == Ty::Enumeration)
     }
-    fn specials(_: &()) -> Vec<(u32, Option<Ty>)> {
-        Vec::new()
-    }
-    fn time_vr(_: &()) -> Option<u32> {
-        None
-    }
-    fn steps(_: ()) -> bool {
-        true
-    }
-    fn clock_step(_: (), _: &Snap) -> Option<f64> {
-        None
-    }
-    fn tame_x(_: &()) -> bool {
-        true
-    }
-    fn after_set_x(_: &(), _: &mut (), _: u32, _: f64) {}
     const TERMINATED: St = St::Terminated;
     const ACTIONS: &'static [(usize, Action<V2>)] = &[
         (5, |f, _| f.instantiate()),
@@ -136,7 +117,6 @@ impl Version for V2 {
     const EMPTY_NAMES: &'static [&'static CStr] = &[c""];
     const RESOURCE: &'static CStr = c"file:///tmp/resources/";
     const NAME_PREFIX: &'static str = "fuzz";
-    const LOG_NAMES: bool = true;
     /// Half the time the experiment is left to its defaults.
     fn begin(fz: &mut Fuzzer, i: usize) {
         if fz.core.rng.chance(0.5) {
@@ -151,7 +131,6 @@ impl Version for V2 {
     fn exited(m: &mut Snap, _: ()) {
         m.st = St::StepComplete;
     }
-    fn finish(_: &mut Fuzzer) {}
     unsafe fn instantiate(
         fz: &mut Fuzzer,
         a: &InstArgs,

@@ -10,7 +10,7 @@ use crate::ffi::LogSink;
 use crate::fuzz::{param_value, wild_real};
 use crate::md::{ModelDescription, Ty, Variable};
 use crate::shared::{Core, Instance, Report, Version};
-use crate::states::{Handle, Hooks, StateFns};
+use crate::states::{Handle, Hooks};
 use fmu_support::status::{Status, ERROR, OK};
 use std::ffi::CString;
 
@@ -139,14 +139,6 @@ pub struct Fuzz<'a, V: Version> {
     pub(crate) x: V::Extra<'a>,
 }
 
-/// Are the experiment's times valid: a finite start, a stop (if any) not before it, a
-/// tolerance (if any) finite and positive?
-pub(crate) fn experiment_valid(start: f64, stop: Option<f64>, tol: Option<f64>) -> bool {
-    start.is_finite()
-        && stop.is_none_or(|stop| stop.is_finite() && stop >= start)
-        && tol.is_none_or(|tol| tol.is_finite() && tol > 0.0)
-}
-
 /// The lowest value of input `name` the step of `model` accepts: the plant's collective
 /// `thrust` (N) must be >= 0 (a negative one fails the step); other inputs: any finite.
 pub(crate) fn step_input_low(model: &str, name: &str) -> f64 {
@@ -190,9 +182,17 @@ impl<'a, V: Version> Fuzz<'a, V> {
         while self.core.report.calls < self.core.budget {
             self.action();
         }
-        let api = self.api;
-        // SAFETY: live instances, freed once.
-        self.free_all(api.states(), |c| unsafe { V::free_instance(api, c) });
+        let (api, fns) = (self.api, self.api.states());
+        // Every live instance, its states first; its logs counted.
+        for mut l in std::mem::take(&mut self.live) {
+            for (mut s, _) in std::mem::take(&mut l.states) {
+                // SAFETY: our live handle.
+                unsafe { (fns.free)(l.c, &mut s) };
+            }
+            // SAFETY: a live instance, freed once.
+            unsafe { V::free_instance(api, l.c) };
+            self.core.account_logs(&l.sink);
+        }
         V::finish(&mut self);
         self.core.report
     }
@@ -252,32 +252,6 @@ impl<'a, V: Version> Fuzz<'a, V> {
         Snap::fresh(&self.input_starts, V::fresh_x(&self.x))
     }
 
-    /// A wild experiment start (mostly 0, else within ±10 s or any real) and stop (shortly
-    /// after, before, or any real).
-    pub(crate) fn wild_times(&mut self) -> (f64, f64) {
-        let rng = &mut self.core.rng;
-        let start = match rng.below(6) {
-            0 | 1 => 0.0,
-            2 => rng.uniform(-10.0, 10.0),
-            _ => wild_real(rng),
-        };
-        let stop = match rng.below(4) {
-            0 => start + rng.uniform(0.0, 0.5),
-            1 => start - 1.0,
-            _ => wild_real(rng),
-        };
-        (start, stop)
-    }
-
-    /// A sane experiment start: mostly 0, else within ±5 s.
-    pub(crate) fn sane_start(&mut self) -> f64 {
-        if self.core.rng.chance(0.7) {
-            0.0
-        } else {
-            self.core.rng.uniform(-5.0, 5.0)
-        }
-    }
-
     /// A one-argument transition (made by `f`) of `inst` or NULL: `allowed` gives its
     /// statuses from the mirror and interface, `then` the mirror after an accepted call.
     pub(crate) fn transition(
@@ -325,51 +299,23 @@ impl<'a, V: Version> Fuzz<'a, V> {
         (t, h)
     }
 
-    /// The floating-point parameters (`params`) or inputs.
-    pub(crate) fn real_pool(&self, params: bool) -> Vec<Variable> {
-        let vars = self.md.vars.iter().filter(|v| v.ty == Ty::Real);
-        vars.filter(|v| if params { v.is_parameter() } else { v.is_input() }).cloned().collect()
-    }
-
-    /// Is an update of the model from mirror state `m` tame: inputs in range and moderate,
-    /// no parameter changed, a calm run from a moderate start?
-    pub(crate) fn tame_state(&self, m: &Snap<V>) -> bool {
+    /// Is a model update from mirror state `m` certain to succeed: inputs in range and
+    /// moderate, no parameter changed, a calm run from a moderate start, and what the
+    /// version adds ([`Version::tame_x`])?
+    pub(crate) fn tame(&self, m: &Snap<V>) -> bool {
         let inputs_in_range = m.inputs.iter().zip(&self.input_lows).all(|(x, lo)| *x >= *lo);
         inputs_in_range
             && !m.params_changed
             && m.calm
             && m.inputs_moderate()
             && m.start.abs() <= 1e6
-    }
-
-    /// Is a model update from mirror state `m` certain to succeed?
-    pub(crate) fn tame(&self, m: &Snap<V>) -> bool {
-        self.tame_state(m) && V::tame_x(&m.x)
+            && V::tame_x(&m.x)
     }
 
     /// A model update of instance `i` failed (logged): its mirror is in the Error state.
     pub(crate) fn model_failed(&mut self, i: usize) {
         self.core.report.model_step_errors += 1;
         self.live[i].m.st = V::ERROR;
-    }
-
-    /// The value references of the floating-point outputs.
-    pub(crate) fn output_vrs(&self) -> Vec<u32> {
-        let outputs = self.md.vars.iter().filter(|v| v.ty == Ty::Real && v.is_output());
-        outputs.map(|v| v.vr).collect()
-    }
-
-    /// The target of a set of floats (`params` or inputs), their pool and how many to set.
-    #[allow(clippy::type_complexity)]
-    pub(crate) fn real_draw(
-        &mut self,
-        inst: Option<usize>,
-        params: bool,
-    ) -> (Handle, Option<usize>, Vec<Variable>, usize) {
-        let (c, inst) = self.target(inst);
-        let pool = self.real_pool(params);
-        let n = if pool.is_empty() { self.core.rng.below(2) } else { 1 + self.core.rng.below(3) };
-        (c, inst, pool, n)
     }
 
     /// Up to four value references for a get/set: mostly from `pool`, sometimes unknown, of any
@@ -440,19 +386,6 @@ impl<'a, V: Version> Fuzz<'a, V> {
                 self.live[i].m.params_changed = true;
             }
             V::after_set_x(&self.x, &mut self.live[i].m.x, *r, *x);
-        }
-    }
-
-    /// Free every live instance (their states first, through `free_state`) and count
-    /// their logs.
-    pub(crate) fn free_all(&mut self, fns: StateFns<V::Byte>, free: impl Fn(Handle)) {
-        for mut l in std::mem::take(&mut self.live) {
-            for (mut s, _) in std::mem::take(&mut l.states) {
-                // SAFETY: our live handle.
-                unsafe { (fns.free)(l.c, &mut s) };
-            }
-            free(l.c);
-            self.core.account_logs(&l.sink);
         }
     }
 }

@@ -50,7 +50,8 @@ pub trait Version: Sized + Clone + std::fmt::Debug + 'static {
     /// The mirror's view of an instance, for a failure message.
     fn mirror(iface: &Self::Iface, m: &Snap<Self>) -> String;
 
-    // What the call families written once ([`crate::calls`]) ask of the version.
+    // What the call families written once ([`crate::calls`]) ask of the version; the
+    // defaults are FMI 2.0's.
     /// The mirror states that allow a get, a set; those where the model runs (a fixed
     /// parameter is refused there).
     const GET_STATES: &'static [Self::St];
@@ -60,31 +61,41 @@ pub trait Version: Sized + Clone + std::fmt::Debug + 'static {
     /// The types a get draws (FMI 2.0's String: a type the FMUs have no variables of).
     const GET_TYPES: &'static [Ty];
     /// Calls take an nValues beside nValueReferences (FMI 3.0).
-    const N_VALUES: bool;
+    const N_VALUES: bool = false;
     /// Does a variable of type `var` belong to the call family of type `call`?
     fn same_family(call: Ty, var: Ty) -> bool;
     /// References beside the table variables, each with the type family it reads as (FMI
     /// 3.0's `time`, a Float64, and its clock, of none).
-    fn specials(x: &Self::Extra<'_>) -> Vec<(u32, Option<Ty>)>;
+    fn specials(_: &Self::Extra<'_>) -> Vec<(u32, Option<Ty>)> {
+        Vec::new()
+    }
     /// The independent variable's reference (FMI 3.0's `time`).
-    fn time_vr(x: &Self::Extra<'_>) -> Option<u32>;
+    fn time_vr(_: &Self::Extra<'_>) -> Option<u32> {
+        None
+    }
     /// The mirror's state of a stepping instance (FMI 2.0's StepComplete).
     const STEP: Self::St;
     /// The types of an integer set (FMI 2.0: Integer, Boolean, String).
     const SET_TYPES: [Ty; 3];
     /// The experiment's call enters initialisation (FMI 3.0).
-    const EXPERIMENT_INITS: bool;
+    const EXPERIMENT_INITS: bool = false;
     /// fmiXDoStep has out-arguments (FMI 3.0).
-    const STEP_OUTS: bool;
+    const STEP_OUTS: bool = false;
     /// Does an instance of `iface` step (not Scheduled Execution)?
-    fn steps(iface: Self::Iface) -> bool;
+    fn steps(_: Self::Iface) -> bool {
+        true
+    }
     /// With the event mode the importer runs the clock: a step only advances time; a step
     /// of the clock's interval then (FMI 3.0's CsEvent).
-    fn clock_step(iface: Self::Iface, m: &Snap<Self>) -> Option<f64>;
+    fn clock_step(_: Self::Iface, _: &Snap<Self>) -> Option<f64> {
+        None
+    }
     /// What the version's mirror adds keeps an update certain (FMI 3.0: few clock ticks).
-    fn tame_x(x: &Self::SnapX) -> bool;
+    fn tame_x(_: &Self::SnapX) -> bool {
+        true
+    }
     /// The mirror after an accepted set of `x` to `vr` (FMI 3.0: the clock's interval).
-    fn after_set_x(x: &Self::Extra<'_>, m: &mut Self::SnapX, vr: u32, val: f64);
+    fn after_set_x(_: &Self::Extra<'_>, _: &mut Self::SnapX, _: u32, _: f64) {}
     const TERMINATED: Self::St;
     /// The driver's actions: weights (of 100) and what each does to the instance drawn.
     const ACTIONS: &'static [(usize, Action<Self>)];
@@ -95,7 +106,7 @@ pub trait Version: Sized + Clone + std::fmt::Debug + 'static {
     const RESOURCE: &'static CStr;
     const NAME_PREFIX: &'static str;
     /// The logger passes the instance name (FMI 2.0).
-    const LOG_NAMES: bool;
+    const LOG_NAMES: bool = true;
     /// Begin initialising instance `i` (in the Instantiated state) the sane way.
     fn begin(fz: &mut Fuzz<'_, Self>, i: usize);
     /// One valid move of instance `i`, which runs (FMI 2.0: a step).
@@ -103,7 +114,7 @@ pub trait Version: Sized + Clone + std::fmt::Debug + 'static {
     /// The mirror after an accepted exit from initialisation (after [`Snap::initialised`]).
     fn exited(m: &mut Snap<Self>, iface: Self::Iface);
     /// What the end of a run frees beside the instances.
-    fn finish(fz: &mut Fuzz<'_, Self>);
+    fn finish(_: &mut Fuzz<'_, Self>) {}
     /// Instantiate with `a` and the version's own part of `arm`, the logger writing to
     /// `sink`: the function's name, the instance (or NULL), whether an instance is due, its
     /// interface (None: one the FMUs lack) and whether it has a logger.
