@@ -3,7 +3,7 @@
 //! call, FMI 3.0's nValues, `time` and clock) being the version's items.
 
 use crate::ffi::LogSink;
-use crate::fuzz::wild_real;
+use crate::fuzz::{param_value, wild_real};
 use crate::md::{Ty, Variable};
 use crate::mirror::{Fuzz, Live, Snap};
 use crate::shared::{outcome, set_verdict, Arm, Call, InstArgs, LogArgs, StepOut, Values};
@@ -59,9 +59,26 @@ impl<V: Version> Fuzz<'_, V> {
         let ty = *self.core.rng.pick(V::GET_TYPES);
         let same = |t| V::same_family(ty, t);
         let pool: Vec<u32> = md.vars.iter().filter(|v| same(v.ty)).map(|v| v.vr).collect();
-        let specials = V::specials(&self.x);
-        let extra = |_: &Self, k: usize| specials.get(k - 2).map(|(r, t)| (*r, *t == Some(ty)));
-        let (vr, types_ok) = self.value_refs(20 + 2 * specials.len(), &pool, same, extra);
+        // Up to four references: mostly of the pool, sometimes unknown, of any variable (of
+        // the call's family or not) or, for draws 2.. of the arms, special.
+        let (specials, unknown) = (V::specials(&self.x), md.vars.len() as u32);
+        let (mut vr, mut types_ok) = (Vec::new(), true);
+        for _ in 0..self.core.rng.below(5) {
+            let rng = &mut self.core.rng;
+            let k = rng.below(20 + 2 * specials.len());
+            let (r, ok) = match (k, specials.get(k.wrapping_sub(2))) {
+                (0, _) => (*rng.pick(&[unknown, unknown + 7, u32::MAX, u32::MAX / 2]), false),
+                (1, _) => {
+                    let v = &md.vars[rng.below(md.vars.len())];
+                    (v.vr, same(v.ty))
+                }
+                (_, Some((r, t))) => (*r, *t == Some(ty)),
+                _ if !pool.is_empty() => (pool[rng.below(pool.len())], true),
+                _ => continue,
+            };
+            vr.push(r);
+            types_ok &= ok;
+        }
         let n = vr.len();
         let nv = self.n_values(n);
         let null_values = n > 0 && self.core.rng.chance(0.04);
@@ -196,9 +213,23 @@ impl<V: Version> Fuzz<'_, V> {
                 Some(1) if !specials.is_empty() => {
                     (self.core.rng.pick(&specials).0, 0.0, Some(false))
                 }
+                // Any variable (a parameter's value or a wild real), or one of the pool (a
+                // parameter's value, else mostly moderate).
                 _ => {
-                    let (v, x) = self.real_value(&pool, params, other);
-                    (v.vr, x, set_verdict(&v, x, running))
+                    let rng = &mut self.core.rng;
+                    let v = if other {
+                        &self.md.vars[rng.below(unknown as usize)]
+                    } else {
+                        &pool[rng.below(pool.len())]
+                    };
+                    let x = if v.is_parameter() && (other || params) {
+                        param_value(rng, v)
+                    } else if !other && !params && rng.chance(0.85) {
+                        rng.uniform(-1.5, 1.5)
+                    } else {
+                        wild_real(rng)
+                    };
+                    (v.vr, x, set_verdict(v, x, running))
                 }
             };
             certain_error |= verdict == Some(false);
@@ -216,8 +247,17 @@ impl<V: Version> Fuzz<'_, V> {
         let (_, s) = self.call_n(inst, allowed, || unsafe {
             V::make(api, c, Call::SetReals((vr.as_ptr(), n, nv), pv))
         });
-        if let (Some(i), OK) = (inst, s) {
-            self.after_set(i, &vr, &vals);
+        let Some(i) = inst.filter(|_| s == OK) else { return };
+        for (r, x) in vr.iter().zip(&vals) {
+            let m = &mut self.live[i].m;
+            if let Some(k) = self.inputs.iter().position(|v| v.vr == *r) {
+                m.inputs[k] = *x;
+                if x.abs() > 2.0 {
+                    m.calm = false;
+                }
+            }
+            m.params_changed |= self.md.vars.get(*r as usize).is_some_and(|v| v.is_parameter());
+            V::after_set_x(&self.x, &mut m.x, *r, *x);
         }
     }
 
@@ -312,7 +352,7 @@ impl<V: Version> Fuzz<'_, V> {
         });
         if let (Some(i), OK) = (inst, s) {
             let m = &mut self.live[i].m;
-            m.experiment(start, stop_def.then_some(stop));
+            (m.start, m.time, m.last, m.stop) = (start, start, start, stop_def.then_some(stop));
             if V::EXPERIMENT_INITS {
                 m.st = V::INIT;
             }
@@ -359,7 +399,8 @@ impl<V: Version> Fuzz<'_, V> {
             return;
         }
         if arg_ok && s == OK {
-            self.live[i].m.stepped(t + h, h);
+            let m = &mut self.live[i].m;
+            (m.time, m.last, m.calm) = (t + h, t + h, m.calm && h <= 0.05);
             if V::STEP_OUTS && out.flags.iter().any(|f| *f) {
                 let [ev, term, early] = out.flags;
                 self.core.fail(format!(
@@ -434,7 +475,8 @@ impl<V: Version> Fuzz<'_, V> {
         let allowed =
             |m: &Snap<V>, _| outcome(m.st == V::INIT, !m.params_changed && m.start.abs() <= 1e9);
         let then = |m: &mut Snap<V>, iface| {
-            m.initialised();
+            // At the start time, calm if the inputs are moderate.
+            (m.time, m.last, m.calm) = (m.start, m.start, m.inputs_moderate());
             V::exited(m, iface)
         };
         // SAFETY: a live instance or NULL (refused).
@@ -510,7 +552,9 @@ impl<V: Version> Fuzz<'_, V> {
             }
         } else if let Some(iface) = iface {
             self.core.report.instances += 1;
-            let (cats, m) = (Live::<V>::categories(logging), self.fresh());
+            // All categories with `logging`, else the status ones (Warning to Fatal).
+            let cats = std::array::from_fn(|i| logging || (2..=5).contains(&i));
+            let m = self.fresh();
             let name = V::LOG_NAMES.then_some(name);
             self.live.push(Live { c, sink, name, logger, iface, m, cats, states: Vec::new() });
         }

@@ -17,7 +17,6 @@ use std::ffi::CStr;
 use std::ptr::{null, null_mut};
 
 // The call families, one file each beside the mirror and the driver kept here.
-mod fmu_state;
 mod status;
 
 /// The FMI 2.0 Co-Simulation states.
@@ -32,6 +31,10 @@ pub enum St {
 
 pub(crate) type Snap = crate::mirror::Snap<V2>;
 pub type Fuzzer<'a> = Fuzz<'a, V2>;
+
+impl crate::states::Hooks for Fuzzer<'_> {
+    type V = V2;
+}
 
 const R: Ty = Ty::Real;
 const B: Ty = Ty::Boolean;

@@ -20,7 +20,6 @@ mod cross;
 mod fmu_state;
 mod model;
 mod step;
-mod values;
 pub use model::ModelDescription3;
 
 /// The interface an FMI 3.0 instance was made for.
@@ -205,9 +204,22 @@ impl Version for V3 {
     fn begin(fz: &mut Fuzzer3, i: usize) {
         fz.experiment(Some(i), false)
     }
+    /// One valid move of a stepping instance: a step (Co-Simulation), an activation
+    /// (Scheduled Execution), or the event-mode cycle (enter, set the clock, update, leave).
     fn advance(fz: &mut Fuzzer3, i: usize, sane: bool) {
-        fz.advance(i, sane)
+        let m = &fz.live[i].m;
+        match (fz.live[i].iface, m.st) {
+            (Iface::Se, _) => fz.activate(Some(i), true),
+            (Iface::CsEvent, St::Event) if m.x.clock_active => fz.update_discrete_states(Some(i)),
+            (Iface::CsEvent, St::Event) if !sane && fz.core.rng.chance(0.7) => {
+                fz.set_clock(Some(i), true)
+            }
+            (Iface::CsEvent, St::Event) => fz.enter_mode(Some(i), false),
+            (Iface::CsEvent, St::Step) if fz.core.rng.chance(0.5) => fz.enter_mode(Some(i), true),
+            _ => fz.do_step(Some(i), true),
+        }
     }
+
     fn exited(m: &mut Snap, iface: Iface) {
         m.st = if iface == Iface::CsEvent { St::Event } else { St::Step };
         m.x.updates = 0;
@@ -364,24 +376,6 @@ impl Fuzzer3<'_> {
         self.core.count("fmi3GetVersion", if ok { "3.0" } else { "other" });
         if !ok {
             self.core.fail(format!("fmi3GetVersion gave `{v}`"));
-        }
-    }
-
-    /// One valid move of a stepping instance: a step (Co-Simulation), an activation
-    /// (Scheduled Execution), or the event-mode cycle (enter, set the clock, update, leave).
-    pub(crate) fn advance(&mut self, i: usize, sane: bool) {
-        let m = &self.live[i].m;
-        match (self.live[i].iface, m.st) {
-            (Iface::Se, _) => self.activate(Some(i), true),
-            (Iface::CsEvent, St::Event) if m.x.clock_active => self.update_discrete_states(Some(i)),
-            (Iface::CsEvent, St::Event) if !sane && self.core.rng.chance(0.7) => {
-                self.set_clock(Some(i), true)
-            }
-            (Iface::CsEvent, St::Event) => self.enter_mode(Some(i), false),
-            (Iface::CsEvent, St::Step) if self.core.rng.chance(0.5) => {
-                self.enter_mode(Some(i), true)
-            }
-            _ => self.do_step(Some(i), true),
         }
     }
 

@@ -7,8 +7,8 @@
 
 use crate::ffi::Binding;
 use crate::ffi::LogSink;
-use crate::fuzz::{param_value, wild_real};
-use crate::md::{ModelDescription, Ty, Variable};
+use crate::fuzz::wild_real;
+use crate::md::{ModelDescription, Variable};
 use crate::shared::{Core, Instance, Report, Version};
 use crate::states::{Handle, Hooks};
 use fmu_support::status::{Status, ERROR, OK};
@@ -65,20 +65,6 @@ impl<V: Version> Snap<V> {
             && (t + h).is_finite()
             && self.stop.is_none_or(|stop| t + h <= stop + eps)
     }
-    /// After an accepted experiment setup: from `start`, until `stop`.
-    pub fn experiment(&mut self, start: f64, stop: Option<f64>) {
-        (self.start, self.time, self.last, self.stop) = (start, start, start, stop);
-    }
-    /// After initialisation: at the start time, calm if the inputs are moderate.
-    pub fn initialised(&mut self) {
-        (self.time, self.last, self.calm) = (self.start, self.start, self.inputs_moderate());
-    }
-    /// After an accepted step to `t`, `h` long.
-    pub fn stepped(&mut self, t: f64, h: f64) {
-        self.time = t;
-        self.last = t;
-        self.calm &= h <= 0.05;
-    }
 }
 
 /// One live instance.
@@ -94,14 +80,6 @@ pub struct Live<V: Version> {
     pub cats: [bool; 7],
     /// FMU states made through this instance (it owns them).
     pub states: Vec<(Handle, Snap<V>)>,
-}
-
-impl<V: Version> Live<V> {
-    /// The categories of a new instance: all with `logging`, else the status ones
-    /// (`logStatusWarning` to `logStatusFatal`).
-    pub fn categories(logging: bool) -> [bool; 7] {
-        std::array::from_fn(|i| logging || (2..=5).contains(&i))
-    }
 }
 
 impl<V: Version> Instance for Live<V> {
@@ -139,15 +117,6 @@ pub struct Fuzz<'a, V: Version> {
     pub(crate) x: V::Extra<'a>,
 }
 
-/// The lowest value of input `name` the step of `model` accepts: the plant's collective
-/// `thrust` (N) must be >= 0 (a negative one fails the step); other inputs: any finite.
-pub(crate) fn step_input_low(model: &str, name: &str) -> f64 {
-    match (model, name) {
-        ("QuadrotorPlant", "thrust") => 0.0,
-        _ => f64::NEG_INFINITY,
-    }
-}
-
 impl<'a, V: Version> Fuzz<'a, V> {
     /// A fuzzer of `md`'s FMU through `api`, its report named `model`.
     pub fn new(
@@ -160,7 +129,13 @@ impl<'a, V: Version> Fuzz<'a, V> {
     ) -> Self {
         let inputs: Vec<Variable> = md.vars.iter().filter(|v| v.is_input()).cloned().collect();
         let input_starts = inputs.iter().map(|v| v.start_f64().unwrap_or(0.0)).collect();
-        let input_lows = inputs.iter().map(|v| step_input_low(&md.model, &v.name)).collect();
+        // The plant's collective `thrust` (N) must be >= 0 (a negative one fails the step);
+        // other inputs: any finite.
+        let low = |v: &Variable| match (md.model.as_str(), v.name.as_str()) {
+            ("QuadrotorPlant", "thrust") => 0.0,
+            _ => f64::NEG_INFINITY,
+        };
+        let input_lows = inputs.iter().map(low).collect();
         Fuzz {
             api,
             md,
@@ -273,12 +248,6 @@ impl<'a, V: Version> Fuzz<'a, V> {
         }
     }
 
-    /// Any live instance, or NULL 4 % of the time.
-    pub(crate) fn target_any(&mut self) -> (Handle, Option<usize>) {
-        let inst = self.pick_instance();
-        self.target(inst)
-    }
-
     /// A wild communication point near `time` (on it, off by 1e-12 to 1, or any real) and
     /// step size (short, zero, negative, non-finite, huge, denormal or any real).
     pub(crate) fn wild_step(&mut self, time: f64) -> (f64, f64) {
@@ -316,76 +285,5 @@ impl<'a, V: Version> Fuzz<'a, V> {
     pub(crate) fn model_failed(&mut self, i: usize) {
         self.core.report.model_step_errors += 1;
         self.live[i].m.st = V::ERROR;
-    }
-
-    /// Up to four value references for a get/set: mostly from `pool`, sometimes unknown, of any
-    /// variable (of the call's type if `same` its type), or, for draws 2.. of `0..arms`, what
-    /// `extra` gives (a reference and whether it is of the call's type).
-    pub(crate) fn value_refs(
-        &mut self,
-        arms: usize,
-        pool: &[u32],
-        same: impl Fn(Ty) -> bool,
-        extra: impl Fn(&Self, usize) -> Option<(u32, bool)>,
-    ) -> (Vec<u32>, bool) {
-        let (n, nv) = (self.core.rng.below(5), self.md.vars.len() as u32);
-        let (mut out, mut all_ok) = (Vec::new(), true);
-        for _ in 0..n {
-            let k = self.core.rng.below(arms);
-            let (r, ok) = match (k, (k >= 2).then(|| extra(self, k)).flatten()) {
-                (0, _) => (*self.core.rng.pick(&[nv, nv + 7, u32::MAX, u32::MAX / 2]), false),
-                (1, _) => {
-                    let v = &self.md.vars[self.core.rng.below(self.md.vars.len())];
-                    (v.vr, same(v.ty))
-                }
-                (_, Some(e)) => e,
-                _ if !pool.is_empty() => (pool[self.core.rng.below(pool.len())], true),
-                _ => continue,
-            };
-            out.push(r);
-            all_ok &= ok;
-        }
-        (out, all_ok)
-    }
-
-    /// A float to set: to a variable of `pool` (a parameter's value, else mostly moderate) or,
-    /// `other`, to any variable (a parameter's value or a wild real).
-    pub(crate) fn real_value(
-        &mut self,
-        pool: &[Variable],
-        params: bool,
-        other: bool,
-    ) -> (Variable, f64) {
-        let rng = &mut self.core.rng;
-        if other {
-            let v = self.md.vars[rng.below(self.md.vars.len())].clone();
-            let x = if v.is_parameter() { param_value(rng, &v) } else { wild_real(rng) };
-            return (v, x);
-        }
-        let v = pool[rng.below(pool.len())].clone();
-        let x = if params {
-            param_value(rng, &v)
-        } else if rng.chance(0.85) {
-            rng.uniform(-1.5, 1.5)
-        } else {
-            wild_real(rng)
-        };
-        (v, x)
-    }
-
-    /// The mirror of instance `i` after an accepted set of `vals` to `vr`.
-    pub(crate) fn after_set(&mut self, i: usize, vr: &[u32], vals: &[f64]) {
-        for (r, x) in vr.iter().zip(vals) {
-            if let Some(k) = self.inputs.iter().position(|v| v.vr == *r) {
-                self.live[i].m.inputs[k] = *x;
-                if x.abs() > 2.0 {
-                    self.live[i].m.calm = false;
-                }
-            }
-            if self.md.vars.get(*r as usize).is_some_and(|v| v.is_parameter()) {
-                self.live[i].m.params_changed = true;
-            }
-            V::after_set_x(&self.x, &mut self.live[i].m.x, *r, *x);
-        }
     }
 }

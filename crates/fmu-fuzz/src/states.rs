@@ -375,17 +375,24 @@ fn taint<V: Version>(mut s: Snap<V>) -> Snap<V> {
     s
 }
 
-/// What a version adds to the shared flows.
+/// What a version adds to the shared flows; the defaults are FMI 2.0's: no foreign handles
+/// (NULL is refused), every state restorable, nothing kept of freed handles.
 pub trait Hooks {
     type V: Version;
     /// A handle no instance owns, and what it is (the FMU refuses it everywhere).
-    fn foreign(&mut self) -> (Handle, &'static str);
+    fn foreign(&mut self) -> (Handle, &'static str) {
+        (null_mut(), "NULL")
+    }
     /// Use the state found for fmiXSetFMUState (else a foreign handle).
-    fn keep_found_state(&mut self) -> bool;
+    fn keep_found_state(&mut self) -> bool {
+        true
+    }
     /// May state `snap` be restored into instance `i`?
-    fn may_restore(&self, i: usize, snap: &Snap<Self::V>) -> bool;
+    fn may_restore(&self, _i: usize, _snap: &Snap<Self::V>) -> bool {
+        true
+    }
     /// A handle this run freed.
-    fn forget_handle(&mut self, h: Handle);
+    fn forget_handle(&mut self, _h: Handle) {}
 }
 
 /// The six FMU-state function names of FMI `$v`: Get, Set, Free, SerializedSize, Serialize

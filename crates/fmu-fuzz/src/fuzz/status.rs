@@ -68,7 +68,8 @@ impl Fuzzer<'_> {
     }
 
     pub(super) fn unsupported(&mut self) {
-        let (api, (c, inst)) = (self.api, self.target_any());
+        let (api, inst) = (self.api, self.pick_instance());
+        let (c, inst) = self.target(inst);
         let mut buf = [0.0f64; 4];
         let mut b = [0 as fmi2Boolean; 2];
         let vr = [0u32, 1];
