@@ -86,7 +86,7 @@ impl<V: Version> Fuzz<'_, V> {
         let m = inst.map(|i| self.live[i].m.clone());
         let state_ok = m.as_ref().is_some_and(|m| V::GET_STATES.contains(&m.st));
         let valid = state_ok && !null_values && !null_vr && nv == n && types_ok;
-        let init = |m: &crate::mirror::Snap<V>| m.st == V::INIT && m.params_changed;
+        let init = |m: &Snap<V>| m.st == V::INIT && m.params_changed;
         let allowed = outcome(valid, !m.as_ref().is_some_and(init));
         let pvr = if null_vr { null() } else { vr.as_ptr() };
         let mut out = Values::new(n.max(nv) + 1);

@@ -365,9 +365,7 @@ impl Fuzzer3<'_> {
     fn clocked(&self) -> bool {
         self.x.clock_vr.is_some()
     }
-}
 
-impl Fuzzer3<'_> {
     fn version(&mut self) {
         let api = self.api;
         // SAFETY: no arguments; returns a static string.
