@@ -4,21 +4,20 @@
 
 use crate::ffi::{callbacks, status_name, Api, LogSink, ERROR, OK};
 use crate::md::{ModelDescription, Ty, Variable};
-use crate::mirror::{experiment_valid, Drive, Fuzz, Live};
+use crate::mirror::Fuzz;
 pub use crate::shared::Report;
-use crate::shared::{outcome, Core, Version, WrongVersion, MAX_LIVE, V2};
-use crate::states::{state_names, FreeArm, FreeArm::*};
+use crate::shared::{
+    null_if, outcome, Action, Arm, Call, Core, InstArgs, Version, WrongVersion, V2,
+};
+use crate::states::{state_names, FreeArm, FreeArm::*, Handle};
 use crate::Rng;
 use fmi_sys::fmi2::*;
 use fmu_support::status::Status;
-use std::ffi::CString;
-use std::os::raw::c_char;
-use std::ptr::null_mut;
+use std::ffi::CStr;
+use std::ptr::{null, null_mut};
 
 // The call families, one file each beside the mirror and the driver kept here.
-mod fmu_state;
 mod status;
-mod values;
 
 /// The FMI 2.0 Co-Simulation states.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -32,6 +31,13 @@ pub enum St {
 
 pub(crate) type Snap = crate::mirror::Snap<V2>;
 pub type Fuzzer<'a> = Fuzz<'a, V2>;
+
+impl crate::states::Hooks for Fuzzer<'_> {
+    type V = V2;
+}
+
+const R: Ty = Ty::Real;
+const B: Ty = Ty::Boolean;
 
 impl Version for V2 {
     type Api = Api;
@@ -61,6 +67,137 @@ impl Version for V2 {
     }
     fn mirror(_: &(), m: &Snap) -> String {
         format!("{m:?}")
+    }
+    const GET_STATES: &'static [St] = &[St::Init, St::StepComplete, St::Terminated, St::Error];
+    const SET_STATES: &'static [St] = &[St::Instantiated, St::Init, St::StepComplete];
+    const RUN_STATES: &'static [St] = &[St::StepComplete];
+    const INIT: St = St::Init;
+    const STEP: St = St::StepComplete;
+    const GET_TYPES: &'static [Ty] =
+        &[R, R, R, R, R, R, Ty::Integer, Ty::Integer, B, B, Ty::String];
+    const SET_TYPES: [Ty; 3] = [Ty::Integer, B, Ty::String];
+    /// Integer calls take Enumeration references too.
+    fn same_family(call: Ty, var: Ty) -> bool {
+        var == call || (call == Ty::Integer && var == Ty::Enumeration)
+    }
+    const TERMINATED: St = St::Terminated;
+    const ACTIONS: &'static [(usize, Action<V2>)] = &[
+        (5, |f, _| f.instantiate()),
+        (2, |f, _| f.free_instance()),
+        (3, |f, i| f.set_debug_logging(i)),
+        (12, |f, i| f.progress(i)),
+        (3, |f, i| f.experiment(i, true)),
+        (2, |f, i| f.enter_init(i)),
+        (2, |f, i| f.exit_init(i)),
+        (1, |f, i| f.terminate(i)),
+        (2, |f, i| f.reset(i)),
+        (8, |f, i| f.get_values(i)),
+        (8, |f, i| f.set_reals(i, false)),
+        (5, |f, i| f.set_reals(i, true)),
+        (2, |f, i| f.set_ints(i)),
+        (18, |f, i| f.do_step(i, false)),
+        (3, |f, i| f.status_calls(i)),
+        (4, |f, i| f.get_fmu_state(i)),
+        (3, |f, i| f.set_fmu_state(i)),
+        (3, |f, i| f.free_fmu_state(i)),
+        (3, |f, i| f.serialize(i)),
+        (5, |f, i| f.deserialize(i)),
+        (4, |f, _| f.unsupported()),
+        (2, |f, _| f.platform()),
+    ];
+    const INST_ARMS: &'static [Arm] = &[
+        Arm::Valid,
+        Arm::NullName,
+        Arm::EmptyName,
+        Arm::NullToken,
+        Arm::ZeroToken,
+        Arm::EmptyToken,
+        // A bad fmuType, NULL callbacks, no logger.
+        Arm::Own(0),
+        Arm::Own(1),
+        Arm::Own(2),
+    ];
+    const EMPTY_NAMES: &'static [&'static CStr] = &[c""];
+    const RESOURCE: &'static CStr = c"file:///tmp/resources/";
+    const NAME_PREFIX: &'static str = "fuzz";
+    /// Half the time the experiment is left to its defaults.
+    fn begin(fz: &mut Fuzzer, i: usize) {
+        if fz.core.rng.chance(0.5) {
+            fz.experiment(Some(i), false)
+        } else {
+            fz.enter_init(Some(i))
+        }
+    }
+    fn advance(fz: &mut Fuzzer, i: usize, _: bool) {
+        fz.do_step(Some(i), true)
+    }
+    fn exited(m: &mut Snap, _: ()) {
+        m.st = St::StepComplete;
+    }
+    unsafe fn instantiate(
+        fz: &mut Fuzzer,
+        a: &InstArgs,
+        arm: Arm,
+        sink: &LogSink,
+    ) -> (&'static str, Handle, bool, Option<()>, bool) {
+        let mut cb = callbacks(sink);
+        let mut ty = fmi2Type_fmi2CoSimulation;
+        match arm {
+            Arm::Own(0) => ty = *fz.core.rng.pick(&[fmi2Type_fmi2ModelExchange, 2, 255]),
+            Arm::Own(2) => cb.logger = None,
+            _ => {}
+        }
+        let p_cb: *const fmi2CallbackFunctions = if arm == Arm::Own(1) { null() } else { &cb };
+        let (vis, log) = (a.visible as fmi2Boolean, a.logging as fmi2Boolean);
+        let c = fz.api.fmi2Instantiate(a.name, ty, a.token, a.res, p_cb, vis, log);
+        let logger = !p_cb.is_null() && cb.logger.is_some();
+        ("fmi2Instantiate", c, arm == Arm::Valid, Some(()), logger)
+    }
+    unsafe fn free_instance(api: &Api, c: Handle) {
+        api.fmi2FreeInstance(c)
+    }
+    unsafe fn make(api: &Api, c: Handle, call: Call) -> (&'static str, Status) {
+        let b = |x: bool| x as fmi2Boolean;
+        match call {
+            Call::ExitInit => ("fmi2ExitInitializationMode", api.fmi2ExitInitializationMode(c)),
+            Call::Terminate => ("fmi2Terminate", api.fmi2Terminate(c)),
+            Call::Reset => ("fmi2Reset", api.fmi2Reset(c)),
+            Call::Logging(on, n, cats) => {
+                ("fmi2SetDebugLogging", api.fmi2SetDebugLogging(c, b(on), n, cats))
+            }
+            Call::Get(ty, (vr, n, _), out, null) => {
+                let mut ints = vec![i32::MIN; out.ints.len()];
+                let mut strs = vec![std::ptr::null(); out.ints.len()];
+                let (pr, pi) =
+                    (null_if(null, out.reals.as_mut_ptr()), null_if(null, ints.as_mut_ptr()));
+                let ps = null_if(null, strs.as_mut_ptr());
+                let r = match ty {
+                    R => ("fmi2GetReal", api.fmi2GetReal(c, vr, n, pr)),
+                    B => ("fmi2GetBoolean", api.fmi2GetBoolean(c, vr, n, pi)),
+                    Ty::String => ("fmi2GetString", api.fmi2GetString(c, vr, n, ps)),
+                    _ => ("fmi2GetInteger", api.fmi2GetInteger(c, vr, n, pi)),
+                };
+                out.ints.iter_mut().zip(ints).for_each(|(o, x)| *o = i64::from(x));
+                r
+            }
+            Call::SetReals((vr, n, _), v) => ("fmi2SetReal", api.fmi2SetReal(c, vr, n, v)),
+            Call::SetInts(ty, (vr, n, _), v) => {
+                let ints = v.map(|x| x as fmi2Integer);
+                match ty {
+                    B => ("fmi2SetBoolean", api.fmi2SetBoolean(c, vr, n, ints.as_ptr())),
+                    Ty::String => {
+                        let strs = [c"x".as_ptr(); 2];
+                        ("fmi2SetString", api.fmi2SetString(c, vr, n, strs.as_ptr()))
+                    }
+                    _ => ("fmi2SetInteger", api.fmi2SetInteger(c, vr, n, ints.as_ptr())),
+                }
+            }
+            Call::Experiment((td, tol), start, (sd, stop)) => {
+                let f = api.fmi2SetupExperiment(c, b(td), tol, start, b(sd), stop);
+                ("fmi2SetupExperiment", f)
+            }
+            Call::DoStep(t, h, prior, _) => ("fmi2DoStep", api.fmi2DoStep(c, t, h, b(prior))),
+        }
     }
 }
 
@@ -115,56 +252,6 @@ pub fn run(api: &Api, md: &ModelDescription, seed: u64, calls: u64) -> Report {
     Fuzz::<V2>::new(api, md, md.model.clone(), seed, calls, ()).run()
 }
 
-impl Drive for Fuzzer<'_> {
-    // ------------------------------------------------------------------ actions
-
-    fn action(&mut self) {
-        // While an instance holds a state restored from a corrupt payload, exercise it and
-        // reset it soon.
-        if let Some(i) = self.live.iter().position(|l| l.m.tainted) {
-            match self.core.rng.below(6) {
-                0 => self.reset(Some(i)),
-                1 => self.get_values(Some(i)),
-                2 => self.get_fmu_state(Some(i)),
-                _ => self.do_step(Some(i), true),
-            }
-            return;
-        }
-        let w = self.core.rng.below(100);
-        let inst = self.pick_instance();
-        match w {
-            0..=4 => self.instantiate(),
-            5..=6 => self.free_instance(),
-            7..=9 => self.set_debug_logging(),
-            10..=21 => self.progress(inst),
-            22..=24 => self.setup_experiment(inst),
-            25..=26 => self.simple(inst, "fmi2EnterInitializationMode"),
-            27..=28 => self.simple(inst, "fmi2ExitInitializationMode"),
-            29 => self.simple(inst, "fmi2Terminate"),
-            30..=31 => self.reset(inst),
-            32..=39 => self.get_values(inst),
-            40..=47 => self.set_inputs(inst),
-            48..=52 => self.set_params(inst),
-            53..=54 => self.set_int_bool_string(inst),
-            55..=72 => self.do_step(inst, false),
-            73..=75 => self.status_calls(inst),
-            76..=79 => self.get_fmu_state(inst),
-            80..=82 => self.set_fmu_state(inst),
-            83..=85 => self.free_fmu_state(inst),
-            86..=88 => self.serialize(inst),
-            89..=93 => self.deserialize(inst),
-            94..=97 => self.unsupported(),
-            _ => self.platform(),
-        }
-    }
-
-    fn teardown(&mut self) {
-        let api = self.api;
-        // SAFETY: live instance, freed once.
-        self.free_all(api.states, |c| unsafe { api.fmi2FreeInstance(c) });
-    }
-}
-
 impl Fuzzer<'_> {
     fn platform(&mut self) {
         let api = self.api;
@@ -182,233 +269,12 @@ impl Fuzzer<'_> {
         }
     }
 
-    fn instantiate(&mut self) {
+    /// fmi2EnterInitializationMode, accepted after instantiation (and setting up).
+    fn enter_init(&mut self, inst: Option<usize>) {
         let api = self.api;
-        let sink = LogSink::new(32);
-        let mut cb = callbacks(&sink);
-        self.core.next_name += 1;
-        let name = CString::new(format!("fuzz{}", self.core.next_name)).unwrap_or_default();
-        let guid = CString::new(self.md.guid.clone()).unwrap_or_default();
-        let full = self.live.len() >= MAX_LIVE;
-        let variant = if full {
-            1 + self.core.rng.below(8)
-        } else if self.core.rng.chance(0.7) {
-            0
-        } else {
-            self.core.rng.below(9)
-        };
-        let mut p_name: *const c_char = name.as_ptr();
-        let mut ty = fmi2Type_fmi2CoSimulation;
-        let mut p_guid: *const c_char = guid.as_ptr();
-        let mut p_cb: *const fmi2CallbackFunctions = &cb;
-        let mut expect_log = true;
-        match variant {
-            0 => expect_log = false,
-            1 => p_name = std::ptr::null(),
-            2 => p_name = c"".as_ptr(),
-            3 => ty = *self.core.rng.pick(&[fmi2Type_fmi2ModelExchange, 2, 255]),
-            4 => p_guid = std::ptr::null(),
-            5 => p_guid = c"{00000000-0000-0000-0000-000000000000}".as_ptr(),
-            6 => {
-                p_cb = std::ptr::null();
-                expect_log = false;
-            }
-            7 => {
-                cb.logger = None;
-                p_cb = &cb;
-                expect_log = false;
-            }
-            _ => p_guid = c"".as_ptr(),
-        }
-        let res: *const c_char = match self.core.rng.below(3) {
-            0 => std::ptr::null(),
-            1 => c"file:///tmp/resources/".as_ptr(),
-            _ => c"\x01\x7f not a URI %s %n".as_ptr(),
-        };
-        let logging = self.core.rng.chance(0.15) as fmi2Boolean;
-        let visible = self.core.rng.below(3) as fmi2Boolean;
-        // SAFETY: every pointer is NULL or valid for the call.
-        let c = unsafe { api.fmi2Instantiate(p_name, ty, p_guid, res, p_cb, visible, logging) };
-        self.core.count("fmi2Instantiate", if c.is_null() { "NULL" } else { "instance" });
-        let logs = sink.take();
-        if variant == 0 {
-            if c.is_null() {
-                self.core
-                    .fail(format!("fmi2Instantiate with valid arguments returned NULL: {logs:?}"));
-                return;
-            }
-            self.core.report.instances += 1;
-            let cats = Live::<V2>::categories(logging != 0);
-            let m = self.fresh();
-            let (name, logger, iface, states) = (Some(name), true, (), Vec::new());
-            self.live.push(Live { c, sink, name, logger, iface, m, cats, states });
-        } else {
-            if !c.is_null() {
-                self.core.fail(format!(
-                    "fmi2Instantiate variant {variant} (invalid argument) returned an instance"
-                ));
-                // SAFETY: it is an instance; free it.
-                unsafe { api.fmi2FreeInstance(c) };
-                return;
-            }
-            if expect_log && !logs.iter().any(|e| e.status == ERROR) {
-                self.core.fail(format!(
-                    "fmi2Instantiate variant {variant} refused without an error message"
-                ));
-            }
-        }
-    }
-
-    fn free_instance(&mut self) {
-        let api = self.api;
-        // SAFETY: a live instance (freed once) or NULL.
-        self.free_instance_with(|c| unsafe { api.fmi2FreeInstance(c) });
-    }
-
-    fn set_debug_logging(&mut self) {
-        let (api, target) = (self.api, self.target_any());
-        // SAFETY: the array is NULL or holds n entries (each NULL or a C string).
-        let f = |c, on, n, cats| unsafe { api.fmi2SetDebugLogging(c, on as fmi2Boolean, n, cats) };
-        self.debug_logging("fmi2SetDebugLogging", target, f);
-    }
-
-    /// Move an instance one legal step toward StepComplete (keeps the deep states reached).
-    fn progress(&mut self, inst: Option<usize>) {
-        let Some(i) = inst else {
-            self.instantiate();
-            return;
-        };
-        match self.live[i].m.st {
-            St::Instantiated => {
-                if self.core.rng.chance(0.5) {
-                    self.setup_experiment_with(i, false)
-                } else {
-                    self.simple(Some(i), "fmi2EnterInitializationMode")
-                }
-            }
-            St::Init => {
-                if self.core.rng.chance(0.2) {
-                    self.get_values(Some(i))
-                } else {
-                    self.simple(Some(i), "fmi2ExitInitializationMode")
-                }
-            }
-            St::StepComplete => {
-                self.set_inputs(Some(i));
-                self.do_step(Some(i), true)
-            }
-            St::Terminated | St::Error => self.reset(Some(i)),
-        }
-    }
-
-    fn setup_experiment(&mut self, inst: Option<usize>) {
-        match inst {
-            Some(i) if !self.core.rng.chance(0.05) => self.setup_experiment_with(i, true),
-            _ => {
-                let api = self.api;
-                // SAFETY: NULL component is refused by the FMU.
-                self.call("fmi2SetupExperiment", None, &[ERROR], || unsafe {
-                    api.fmi2SetupExperiment(null_mut(), 0, 0.0, 0.0, 0, 0.0)
-                });
-            }
-        }
-    }
-
-    fn setup_experiment_with(&mut self, i: usize, wild: bool) {
-        let (api, c) = (self.api, self.live[i].c);
-        let (tol_def, tol, start, stop_def, stop) = if wild {
-            let (start, stop) = self.wild_times();
-            let rng = &mut self.core.rng;
-            (rng.chance(0.5), wild_real(rng), start, rng.chance(0.5), stop)
-        } else {
-            let start = self.sane_start();
-            let rng = &mut self.core.rng;
-            (rng.chance(0.5), 1e-6, start, rng.chance(0.3), start + rng.uniform(0.01, 2.0))
-        };
-        let valid = self.live[i].m.st == St::Instantiated
-            && experiment_valid(start, stop_def.then_some(stop), tol_def.then_some(tol));
-        let want = if valid { OK } else { ERROR };
-        let (td, sd) = (tol_def as fmi2Boolean, stop_def as fmi2Boolean);
-        // SAFETY: live instance.
-        let f = || unsafe { api.fmi2SetupExperiment(c, td, tol, start, sd, stop) };
-        let s = self.call("fmi2SetupExperiment", Some(i), &[want], f);
-        if s == OK {
-            self.live[i].m.experiment(start, stop_def.then_some(stop));
-        }
-    }
-
-    fn simple(&mut self, inst: Option<usize>, name: &'static str) {
-        let api = self.api;
-        // SAFETY: `c` is a live instance or NULL (refused).
-        let f = |c| unsafe {
-            match name {
-                "fmi2EnterInitializationMode" => api.fmi2EnterInitializationMode(c),
-                "fmi2ExitInitializationMode" => api.fmi2ExitInitializationMode(c),
-                _ => api.fmi2Terminate(c),
-            }
-        };
-        let allowed = |m: &Snap, _| -> &'static [fmi2Status] {
-            match (name, m.st) {
-                ("fmi2EnterInitializationMode", St::Instantiated) => &[OK],
-                ("fmi2ExitInitializationMode", St::Init)
-                    if m.params_changed || !m.start.is_finite() || m.start.abs() > 1e9 =>
-                {
-                    &[OK, ERROR]
-                }
-                ("fmi2ExitInitializationMode", St::Init) => &[OK],
-                ("fmi2Terminate", St::StepComplete) => &[OK],
-                _ => &[ERROR],
-            }
-        };
-        let then = |m: &mut Snap, _| match name {
-            "fmi2EnterInitializationMode" => m.st = St::Init,
-            "fmi2ExitInitializationMode" => {
-                m.st = St::StepComplete;
-                m.initialised();
-            }
-            _ => m.st = St::Terminated,
-        };
-        self.transition(inst, name, f, allowed, then);
-    }
-
-    fn reset(&mut self, inst: Option<usize>) {
-        let api = self.api;
-        // SAFETY: a live instance or NULL.
-        self.reset_with(inst, "fmi2Reset", |c| unsafe { api.fmi2Reset(c) });
-    }
-
-    fn do_step(&mut self, inst: Option<usize>, sane: bool) {
-        let (api, (c, inst)) = (self.api, self.target_or_live(inst, sane));
-        let Some(i) = inst else {
-            // SAFETY: NULL is refused.
-            self.call("fmi2DoStep", None, &[ERROR], || unsafe { api.fmi2DoStep(c, 0.0, 0.001, 1) });
-            return;
-        };
-        let m = self.live[i].m.clone();
-        let (t, h) = if sane || self.core.rng.chance(0.6) {
-            (m.time, *self.core.rng.pick(&[0.001, 0.001, 0.002, 0.0005, 0.01]))
-        } else {
-            self.wild_step(m.time)
-        };
-        let arg_ok = m.st == St::StepComplete && m.valid_step(t, h);
-        // Open loop the models drift (the plant reaches the Euler singularity at ±90° pitch,
-        // the adaptive laws integrate a constant error): only early, tame steps are certain.
-        let certain = self.tame_state(&m) && h <= 0.05 && m.time - m.start <= 0.2;
-        let allowed = outcome(arg_ok, certain);
-        // SAFETY: live instance.
-        let s = self.call("fmi2DoStep", Some(i), allowed, || unsafe { api.fmi2DoStep(c, t, h, 1) });
-        if self.live[i].m.tainted {
-            return;
-        }
-        if arg_ok {
-            if s == OK {
-                self.live[i].m.stepped(t + h, h);
-                if self.core.rng.chance(0.5) {
-                    self.check_outputs(i);
-                }
-            } else if s == ERROR {
-                self.model_failed(i);
-            }
-        }
+        let allowed = |m: &Snap, _| outcome(m.st == St::Instantiated, true);
+        // SAFETY: a live instance or NULL (refused).
+        let f = |c| ("fmi2EnterInitializationMode", unsafe { api.fmi2EnterInitializationMode(c) });
+        self.transition(inst, f, allowed, |m, _| m.st = St::Init);
     }
 }

@@ -5,14 +5,14 @@
 //! teardown). What a version adds is in its [`Version`]'s associated types; its calls are in
 //! [`crate::fuzz`] and [`crate::fuzz3`].
 
+use crate::ffi::Binding;
 use crate::ffi::LogSink;
-use crate::fuzz::{param_value, wild_real};
-use crate::md::{ModelDescription, Ty, Variable};
-use crate::shared::{Core, Instance, LogArgs, Report, Version};
-use crate::states::{Handle, StateFns};
+use crate::fuzz::wild_real;
+use crate::md::{ModelDescription, Variable};
+use crate::shared::{Core, Instance, Report, Version};
+use crate::states::{Handle, Hooks};
 use fmu_support::status::{Status, ERROR, OK};
 use std::ffi::CString;
-use std::os::raw::c_char;
 
 /// What the mirror knows about one instance (also what a saved FMU state holds).
 #[derive(Clone, Debug)]
@@ -65,20 +65,6 @@ impl<V: Version> Snap<V> {
             && (t + h).is_finite()
             && self.stop.is_none_or(|stop| t + h <= stop + eps)
     }
-    /// After an accepted experiment setup: from `start`, until `stop`.
-    pub fn experiment(&mut self, start: f64, stop: Option<f64>) {
-        (self.start, self.time, self.last, self.stop) = (start, start, start, stop);
-    }
-    /// After initialisation: at the start time, calm if the inputs are moderate.
-    pub fn initialised(&mut self) {
-        (self.time, self.last, self.calm) = (self.start, self.start, self.inputs_moderate());
-    }
-    /// After an accepted step to `t`, `h` long.
-    pub fn stepped(&mut self, t: f64, h: f64) {
-        self.time = t;
-        self.last = t;
-        self.calm &= h <= 0.05;
-    }
 }
 
 /// One live instance.
@@ -94,14 +80,6 @@ pub struct Live<V: Version> {
     pub cats: [bool; 7],
     /// FMU states made through this instance (it owns them).
     pub states: Vec<(Handle, Snap<V>)>,
-}
-
-impl<V: Version> Live<V> {
-    /// The categories of a new instance: all with `logging`, else the status ones
-    /// (`logStatusWarning` to `logStatusFatal`).
-    pub fn categories(logging: bool) -> [bool; 7] {
-        std::array::from_fn(|i| logging || (2..=5).contains(&i))
-    }
 }
 
 impl<V: Version> Instance for Live<V> {
@@ -122,12 +100,6 @@ impl<V: Version> Instance for Live<V> {
     }
 }
 
-/// The calls a version's fuzzer makes: one random action, and the end of the run.
-pub trait Drive {
-    fn action(&mut self);
-    fn teardown(&mut self);
-}
-
 /// The fuzzer of one FMU through one FMI version.
 pub struct Fuzz<'a, V: Version> {
     pub(crate) api: &'a V::Api,
@@ -145,23 +117,6 @@ pub struct Fuzz<'a, V: Version> {
     pub(crate) x: V::Extra<'a>,
 }
 
-/// Are the experiment's times valid: a finite start, a stop (if any) not before it, a
-/// tolerance (if any) finite and positive?
-pub(crate) fn experiment_valid(start: f64, stop: Option<f64>, tol: Option<f64>) -> bool {
-    start.is_finite()
-        && stop.is_none_or(|stop| stop.is_finite() && stop >= start)
-        && tol.is_none_or(|tol| tol.is_finite() && tol > 0.0)
-}
-
-/// The lowest value of input `name` the step of `model` accepts: the plant's collective
-/// `thrust` (N) must be >= 0 (a negative one fails the step); other inputs: any finite.
-pub(crate) fn step_input_low(model: &str, name: &str) -> f64 {
-    match (model, name) {
-        ("QuadrotorPlant", "thrust") => 0.0,
-        _ => f64::NEG_INFINITY,
-    }
-}
-
 impl<'a, V: Version> Fuzz<'a, V> {
     /// A fuzzer of `md`'s FMU through `api`, its report named `model`.
     pub fn new(
@@ -174,7 +129,13 @@ impl<'a, V: Version> Fuzz<'a, V> {
     ) -> Self {
         let inputs: Vec<Variable> = md.vars.iter().filter(|v| v.is_input()).cloned().collect();
         let input_starts = inputs.iter().map(|v| v.start_f64().unwrap_or(0.0)).collect();
-        let input_lows = inputs.iter().map(|v| step_input_low(&md.model, &v.name)).collect();
+        // The plant's collective `thrust` (N) must be >= 0 (a negative one fails the step);
+        // other inputs: any finite.
+        let low = |v: &Variable| match (md.model.as_str(), v.name.as_str()) {
+            ("QuadrotorPlant", "thrust") => 0.0,
+            _ => f64::NEG_INFINITY,
+        };
+        let input_lows = inputs.iter().map(low).collect();
         Fuzz {
             api,
             md,
@@ -191,12 +152,23 @@ impl<'a, V: Version> Fuzz<'a, V> {
     /// Make the calls of the budget, then free everything.
     pub fn run(mut self) -> Report
     where
-        Self: Drive,
+        Self: Hooks<V = V>,
     {
         while self.core.report.calls < self.core.budget {
             self.action();
         }
-        self.teardown();
+        let (api, fns) = (self.api, self.api.states());
+        // Every live instance, its states first; its logs counted.
+        for mut l in std::mem::take(&mut self.live) {
+            for (mut s, _) in std::mem::take(&mut l.states) {
+                // SAFETY: our live handle.
+                unsafe { (fns.free)(l.c, &mut s) };
+            }
+            // SAFETY: a live instance, freed once.
+            unsafe { V::free_instance(api, l.c) };
+            self.core.account_logs(&l.sink);
+        }
+        V::finish(&mut self);
         self.core.report
     }
 
@@ -210,6 +182,16 @@ impl<'a, V: Version> Fuzz<'a, V> {
         f: impl FnOnce() -> Status,
     ) -> Status {
         self.core.call(name, inst.map(|i| &self.live[i]), allowed, f)
+    }
+
+    /// [`Self::call`] of a call that gives its name with its status.
+    pub(crate) fn call_n(
+        &mut self,
+        inst: Option<usize>,
+        allowed: &[Status],
+        f: impl FnOnce() -> (&'static str, Status),
+    ) -> (&'static str, Status) {
+        self.core.call_n(inst.map(|i| &self.live[i]), allowed, f)
     }
 
     pub(crate) fn pick_instance(&mut self) -> Option<usize> {
@@ -245,73 +227,25 @@ impl<'a, V: Version> Fuzz<'a, V> {
         Snap::fresh(&self.input_starts, V::fresh_x(&self.x))
     }
 
-    /// fmiXReset (made by `f`) of `inst` or NULL: the mirror starts afresh.
-    pub(crate) fn reset_with(
-        &mut self,
-        inst: Option<usize>,
-        name: &'static str,
-        f: impl FnOnce(Handle) -> Status,
-    ) {
-        let (c, inst) = self.target(inst);
-        let want = if inst.is_some() { OK } else { ERROR };
-        let s = self.call(name, inst, &[want], || f(c));
-        if let (Some(i), OK) = (inst, s) {
-            self.live[i].m = self.fresh();
-        }
-    }
-
-    /// A wild experiment start (mostly 0, else within ±10 s or any real) and stop (shortly
-    /// after, before, or any real).
-    pub(crate) fn wild_times(&mut self) -> (f64, f64) {
-        let rng = &mut self.core.rng;
-        let start = match rng.below(6) {
-            0 | 1 => 0.0,
-            2 => rng.uniform(-10.0, 10.0),
-            _ => wild_real(rng),
-        };
-        let stop = match rng.below(4) {
-            0 => start + rng.uniform(0.0, 0.5),
-            1 => start - 1.0,
-            _ => wild_real(rng),
-        };
-        (start, stop)
-    }
-
-    /// A sane experiment start: mostly 0, else within ±5 s.
-    pub(crate) fn sane_start(&mut self) -> f64 {
-        if self.core.rng.chance(0.7) {
-            0.0
-        } else {
-            self.core.rng.uniform(-5.0, 5.0)
-        }
-    }
-
-    /// A one-argument transition `name` (made by `f`) of `inst` or NULL: `allowed` gives its
+    /// A one-argument transition (made by `f`) of `inst` or NULL: `allowed` gives its
     /// statuses from the mirror and interface, `then` the mirror after an accepted call.
     pub(crate) fn transition(
         &mut self,
         inst: Option<usize>,
-        name: &'static str,
-        f: impl Fn(Handle) -> Status,
+        f: impl FnOnce(Handle) -> (&'static str, Status),
         allowed: impl FnOnce(&Snap<V>, V::Iface) -> &'static [Status],
         then: impl FnOnce(&mut Snap<V>, V::Iface),
     ) {
         let (c, inst) = self.target(inst);
         let Some(i) = inst else {
-            self.call(name, None, &[ERROR], || f(c));
+            self.call_n(None, &[ERROR], || f(c));
             return;
         };
         let iface = self.live[i].iface;
         let allowed = allowed(&self.live[i].m, iface);
-        if self.call(name, Some(i), allowed, || f(c)) == OK {
+        if self.call_n(Some(i), allowed, || f(c)).1 == OK {
             then(&mut self.live[i].m, iface);
         }
-    }
-
-    /// Any live instance, or NULL 4 % of the time.
-    pub(crate) fn target_any(&mut self) -> (Handle, Option<usize>) {
-        let inst = self.pick_instance();
-        self.target(inst)
     }
 
     /// A wild communication point near `time` (on it, off by 1e-12 to 1, or any real) and
@@ -334,192 +268,22 @@ impl<'a, V: Version> Fuzz<'a, V> {
         (t, h)
     }
 
-    /// fmiXSetDebugLogging to `inst` (`c`) with drawn arguments, made by `f(c, on, n,
-    /// categories)`; the mirror's categories follow an accepted call.
-    pub(crate) fn debug_logging(
-        &mut self,
-        name: &'static str,
-        (c, inst): (Handle, Option<usize>),
-        f: impl FnOnce(Handle, bool, usize, *const *const c_char) -> Status,
-    ) {
-        let a = LogArgs::draw(&mut self.core.rng);
-        let want = if inst.is_some() && a.valid { OK } else { ERROR };
-        let s = self.call(name, inst, &[want], || f(c, a.on, a.n, a.array()));
-        if let (Some(i), OK) = (inst, s) {
-            a.apply(&mut self.live[i].cats);
-        }
-    }
-
-    /// A non-finite value read from instance `inst`, restored from a corrupt payload:
-    /// allowed only in the Error state, asked of the FMU ([`Core::check_in_error`] through
-    /// `logging(c, on)` and `terminate(c)`) when it has a logger. Returns the instance, whose
-    /// state is now unknown (to reset).
-    pub(crate) fn tainted_read(
-        &mut self,
-        inst: Option<usize>,
-        terminate_name: &str,
-        logging: impl Fn(Handle, bool) -> Status,
-        terminate: impl FnOnce(Handle) -> Status,
-    ) -> Option<usize> {
-        self.core.report.tainted_nonfinite_reads += 1;
-        let i = inst?;
-        if self.live[i].logger {
-            let (c, cats, sink) = (self.live[i].c, self.live[i].cats, &self.live[i].sink);
-            let (on, term) = (|x| logging(c, x), || terminate(c));
-            self.core.check_in_error(sink, cats, terminate_name, on, term);
-        }
-        Some(i)
-    }
-
-    /// The floating-point parameters (`params`) or inputs.
-    pub(crate) fn real_pool(&self, params: bool) -> Vec<Variable> {
-        let vars = self.md.vars.iter().filter(|v| v.ty == Ty::Real);
-        vars.filter(|v| if params { v.is_parameter() } else { v.is_input() }).cloned().collect()
-    }
-
-    /// Is an update of the model from mirror state `m` tame: inputs in range and moderate,
-    /// no parameter changed, a calm run from a moderate start?
-    pub(crate) fn tame_state(&self, m: &Snap<V>) -> bool {
+    /// Is a model update from mirror state `m` certain to succeed: inputs in range and
+    /// moderate, no parameter changed, a calm run from a moderate start, and what the
+    /// version adds ([`Version::tame_x`])?
+    pub(crate) fn tame(&self, m: &Snap<V>) -> bool {
         let inputs_in_range = m.inputs.iter().zip(&self.input_lows).all(|(x, lo)| *x >= *lo);
         inputs_in_range
             && !m.params_changed
             && m.calm
             && m.inputs_moderate()
             && m.start.abs() <= 1e6
+            && V::tame_x(&m.x)
     }
 
     /// A model update of instance `i` failed (logged): its mirror is in the Error state.
     pub(crate) fn model_failed(&mut self, i: usize) {
         self.core.report.model_step_errors += 1;
         self.live[i].m.st = V::ERROR;
-    }
-
-    /// The value references of the floating-point outputs.
-    pub(crate) fn output_vrs(&self) -> Vec<u32> {
-        let outputs = self.md.vars.iter().filter(|v| v.ty == Ty::Real && v.is_output());
-        outputs.map(|v| v.vr).collect()
-    }
-
-    /// Read every floating-point output of instance `i` (call `name`, made by `read(c, vr,
-    /// out)`, which must succeed) after a successful `after`: a non-finite one is a failure,
-    /// or, from an instance restored from a corrupt payload, the Error state's to prove
-    /// (`tainted`).
-    pub(crate) fn finite_outputs(
-        &mut self,
-        i: usize,
-        (name, after): (&'static str, &str),
-        read: impl FnOnce(Handle, &[u32], &mut [f64]) -> Status,
-        tainted: impl FnOnce(&mut Self),
-    ) {
-        let (c, vr) = (self.live[i].c, self.output_vrs());
-        let mut out = vec![0.0; vr.len()];
-        if self.call(name, Some(i), &[OK], || read(c, &vr, &mut out)) != OK {
-            return;
-        }
-        if self.live[i].m.tainted {
-            if out.iter().any(|x| !x.is_finite()) {
-                tainted(self);
-            }
-        } else if let Some(k) = out.iter().position(|x| !x.is_finite()) {
-            let name = self.md.vars[vr[k] as usize].name.clone();
-            let m = format!("{:?}", self.live[i].m);
-            self.core.fail(format!("after a successful {after} `{name}` = {}; mirror {m}", out[k]));
-        }
-    }
-
-    /// The target of a set of floats (`params` or inputs), their pool and how many to set.
-    #[allow(clippy::type_complexity)]
-    pub(crate) fn real_draw(
-        &mut self,
-        inst: Option<usize>,
-        params: bool,
-    ) -> (Handle, Option<usize>, Vec<Variable>, usize) {
-        let (c, inst) = self.target(inst);
-        let pool = self.real_pool(params);
-        let n = if pool.is_empty() { self.core.rng.below(2) } else { 1 + self.core.rng.below(3) };
-        (c, inst, pool, n)
-    }
-
-    /// Up to four value references for a get/set: mostly from `pool`, sometimes unknown, of any
-    /// variable (of the call's type if `same` its type), or, for draws 2.. of `0..arms`, what
-    /// `extra` gives (a reference and whether it is of the call's type).
-    pub(crate) fn value_refs(
-        &mut self,
-        arms: usize,
-        pool: &[u32],
-        same: impl Fn(Ty) -> bool,
-        extra: impl Fn(&Self, usize) -> Option<(u32, bool)>,
-    ) -> (Vec<u32>, bool) {
-        let (n, nv) = (self.core.rng.below(5), self.md.vars.len() as u32);
-        let (mut out, mut all_ok) = (Vec::new(), true);
-        for _ in 0..n {
-            let k = self.core.rng.below(arms);
-            let (r, ok) = match (k, (k >= 2).then(|| extra(self, k)).flatten()) {
-                (0, _) => (*self.core.rng.pick(&[nv, nv + 7, u32::MAX, u32::MAX / 2]), false),
-                (1, _) => {
-                    let v = &self.md.vars[self.core.rng.below(self.md.vars.len())];
-                    (v.vr, same(v.ty))
-                }
-                (_, Some(e)) => e,
-                _ if !pool.is_empty() => (pool[self.core.rng.below(pool.len())], true),
-                _ => continue,
-            };
-            out.push(r);
-            all_ok &= ok;
-        }
-        (out, all_ok)
-    }
-
-    /// A float to set: to a variable of `pool` (a parameter's value, else mostly moderate) or,
-    /// `other`, to any variable (a parameter's value or a wild real).
-    pub(crate) fn real_value(
-        &mut self,
-        pool: &[Variable],
-        params: bool,
-        other: bool,
-    ) -> (Variable, f64) {
-        let rng = &mut self.core.rng;
-        if other {
-            let v = self.md.vars[rng.below(self.md.vars.len())].clone();
-            let x = if v.is_parameter() { param_value(rng, &v) } else { wild_real(rng) };
-            return (v, x);
-        }
-        let v = pool[rng.below(pool.len())].clone();
-        let x = if params {
-            param_value(rng, &v)
-        } else if rng.chance(0.85) {
-            rng.uniform(-1.5, 1.5)
-        } else {
-            wild_real(rng)
-        };
-        (v, x)
-    }
-
-    /// The mirror of instance `i` after an accepted set of `vals` to `vr`.
-    pub(crate) fn after_set(&mut self, i: usize, vr: &[u32], vals: &[f64]) {
-        for (r, x) in vr.iter().zip(vals) {
-            if let Some(k) = self.inputs.iter().position(|v| v.vr == *r) {
-                self.live[i].m.inputs[k] = *x;
-                if x.abs() > 2.0 {
-                    self.live[i].m.calm = false;
-                }
-            }
-            if self.md.vars.get(*r as usize).is_some_and(|v| v.is_parameter()) {
-                self.live[i].m.params_changed = true;
-            }
-        }
-    }
-
-    /// Free every live instance (their states first, through `free_state`) and count
-    /// their logs.
-    pub(crate) fn free_all(&mut self, fns: StateFns<V::Byte>, free: impl Fn(Handle)) {
-        for mut l in std::mem::take(&mut self.live) {
-            for (mut s, _) in std::mem::take(&mut l.states) {
-                // SAFETY: our live handle.
-                unsafe { (fns.free)(l.c, &mut s) };
-            }
-            free(l.c);
-            self.core.account_logs(&l.sink);
-        }
     }
 }

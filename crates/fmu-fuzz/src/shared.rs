@@ -6,12 +6,12 @@
 
 use crate::ffi::LogSink;
 use crate::md::{Ty, Variable};
-use crate::mirror::Snap;
-use crate::states::FreeArm;
+use crate::mirror::{Fuzz, Snap};
+use crate::states::{FreeArm, Handle};
 use crate::Rng;
 use fmu_support::status::{Status, ERROR, FATAL, OK};
 use std::collections::BTreeMap;
-use std::ffi::CString;
+use std::ffi::{CStr, CString};
 use std::marker::PhantomData;
 use std::os::raw::c_char;
 use std::ptr::null;
@@ -20,11 +20,11 @@ use std::sync::atomic::Ordering;
 /// The FMI version a fuzzer drives: its functions, how its statuses are named, the states
 /// of its mirror and what its mirror, instances and fuzzer add to what both versions keep
 /// ([`crate::mirror`]), and how its FMU states are named and varied ([`crate::states`]).
-pub trait Version: Sized + Clone + std::fmt::Debug {
+pub trait Version: Sized + Clone + std::fmt::Debug + 'static {
     type Api: crate::ffi::Binding<Byte = Self::Byte>;
     /// `fmi2Byte` or `fmi3Byte`.
     type Byte;
-    type St: Copy + std::fmt::Debug + PartialEq;
+    type St: Copy + std::fmt::Debug + PartialEq + 'static;
     type SnapX: Clone + std::fmt::Debug;
     type Iface: Copy + std::fmt::Debug;
     type Extra<'a>;
@@ -49,6 +49,172 @@ pub trait Version: Sized + Clone + std::fmt::Debug {
     fn empty_snap() -> Snap<Self>;
     /// The mirror's view of an instance, for a failure message.
     fn mirror(iface: &Self::Iface, m: &Snap<Self>) -> String;
+
+    // What the call families written once ([`crate::calls`]) ask of the version; the
+    // defaults are FMI 2.0's.
+    /// The mirror states that allow a get, a set; those where the model runs (a fixed
+    /// parameter is refused there).
+    const GET_STATES: &'static [Self::St];
+    const SET_STATES: &'static [Self::St];
+    const RUN_STATES: &'static [Self::St];
+    const INIT: Self::St;
+    /// The types a get draws (FMI 2.0's String: a type the FMUs have no variables of).
+    const GET_TYPES: &'static [Ty];
+    /// Calls take an nValues beside nValueReferences (FMI 3.0).
+    const N_VALUES: bool = false;
+    /// Does a variable of type `var` belong to the call family of type `call`?
+    fn same_family(call: Ty, var: Ty) -> bool;
+    /// References beside the table variables, each with the type family it reads as (FMI
+    /// 3.0's `time`, a Float64, and its clock, of none).
+    fn specials(_: &Self::Extra<'_>) -> Vec<(u32, Option<Ty>)> {
+        Vec::new()
+    }
+    /// The independent variable's reference (FMI 3.0's `time`).
+    fn time_vr(_: &Self::Extra<'_>) -> Option<u32> {
+        None
+    }
+    /// The mirror's state of a stepping instance (FMI 2.0's StepComplete).
+    const STEP: Self::St;
+    /// The types of an integer set (FMI 2.0: Integer, Boolean, String).
+    const SET_TYPES: [Ty; 3];
+    /// The experiment's call enters initialisation (FMI 3.0).
+    const EXPERIMENT_INITS: bool = false;
+    /// fmiXDoStep has out-arguments (FMI 3.0).
+    const STEP_OUTS: bool = false;
+    /// Does an instance of `iface` step (not Scheduled Execution)?
+    fn steps(_: Self::Iface) -> bool {
+        true
+    }
+    /// With the event mode the importer runs the clock: a step only advances time; a step
+    /// of the clock's interval then (FMI 3.0's CsEvent).
+    fn clock_step(_: Self::Iface, _: &Snap<Self>) -> Option<f64> {
+        None
+    }
+    /// What the version's mirror adds keeps an update certain (FMI 3.0: few clock ticks).
+    fn tame_x(_: &Self::SnapX) -> bool {
+        true
+    }
+    /// The mirror after an accepted set of `x` to `vr` (FMI 3.0: the clock's interval).
+    fn after_set_x(_: &Self::Extra<'_>, _: &mut Self::SnapX, _: u32, _: f64) {}
+    const TERMINATED: Self::St;
+    /// The driver's actions: weights (of 100) and what each does to the instance drawn.
+    const ACTIONS: &'static [(usize, Action<Self>)];
+    /// What an instantiation may change (the first: nothing); the instance names refused
+    /// as empty; a resource location; the prefix of instance names.
+    const INST_ARMS: &'static [Arm];
+    const EMPTY_NAMES: &'static [&'static CStr];
+    const RESOURCE: &'static CStr;
+    const NAME_PREFIX: &'static str;
+    /// The logger passes the instance name (FMI 2.0).
+    const LOG_NAMES: bool = true;
+    /// Begin initialising instance `i` (in the Instantiated state) the sane way.
+    fn begin(fz: &mut Fuzz<'_, Self>, i: usize);
+    /// One valid move of instance `i`, which runs (FMI 2.0: a step).
+    fn advance(fz: &mut Fuzz<'_, Self>, i: usize, sane: bool);
+    /// The mirror after an accepted exit from initialisation (after [`Snap::initialised`]).
+    fn exited(m: &mut Snap<Self>, iface: Self::Iface);
+    /// What the end of a run frees beside the instances.
+    fn finish(_: &mut Fuzz<'_, Self>) {}
+    /// Instantiate with `a` and the version's own part of `arm`, the logger writing to
+    /// `sink`: the function's name, the instance (or NULL), whether an instance is due, its
+    /// interface (None: one the FMUs lack) and whether it has a logger.
+    ///
+    /// # Safety
+    /// The pointers of `a` are NULL or C strings; `sink` outlives the instance.
+    #[allow(clippy::type_complexity)]
+    unsafe fn instantiate(
+        fz: &mut Fuzz<'_, Self>,
+        a: &InstArgs,
+        arm: Arm,
+        sink: &LogSink,
+    ) -> (&'static str, Handle, bool, Option<Self::Iface>, bool);
+    /// fmiXFreeInstance.
+    ///
+    /// # Safety
+    /// `c` is a live instance (freed once) or NULL.
+    unsafe fn free_instance(api: &Self::Api, c: Handle);
+    /// Make `call` to `c` through fmi-sys's binding: its name and status.
+    ///
+    /// # Safety
+    /// `c` is a live instance or NULL; every pointer in `call` is NULL or valid for it.
+    unsafe fn make(api: &Self::Api, c: Handle, call: Call<'_>) -> (&'static str, Status);
+}
+
+/// One action of the driver, given the instance drawn.
+pub type Action<V> = fn(&mut Fuzz<'_, V>, Option<usize>);
+
+/// What an instantiation changes: nothing, an argument both versions take, or one of the
+/// version's own (`Own(k)`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Arm {
+    Valid,
+    NullName,
+    EmptyName,
+    NullToken,
+    ZeroToken,
+    EmptyToken,
+    Own(u8),
+}
+
+/// The arguments of an instantiation both versions take.
+pub struct InstArgs {
+    pub name: *const c_char,
+    /// GUID (FMI 2.0) or instantiationToken.
+    pub token: *const c_char,
+    pub res: *const c_char,
+    pub visible: bool,
+    pub logging: bool,
+}
+
+/// Value references, nValueReferences and nValues (FMI 3.0).
+pub type Refs = (*const u32, usize, usize);
+
+/// A call both versions make alike, with its arguments.
+pub enum Call<'a> {
+    ExitInit,
+    Terminate,
+    Reset,
+    /// On, nCategories, the categories (NULL or n entries).
+    Logging(bool, usize, *const *const c_char),
+    /// A get of a type's family into the values (integers and Booleans widened; NULL arrays
+    /// if the flag), the arrays longer than nValueReferences and nValues.
+    Get(Ty, Refs, &'a mut Values, bool),
+    /// Floats (NULL or at least nValueReferences and nValues).
+    SetReals(Refs, *const f64),
+    /// Of a type of [`Version::SET_TYPES`], narrowed; nValueReferences, nValues ≤ 2.
+    SetInts(Ty, Refs, &'a [i64; 2]),
+    /// Tolerance (defined, value), start, stop (defined, value).
+    Experiment((bool, f64), f64, (bool, f64)),
+    /// From t, of h, noSetFMUStatePriorToCurrentPoint; FMI 3.0's out-arguments.
+    DoStep(f64, f64, bool, &'a mut StepOut),
+}
+
+/// The value arrays a get writes: floats, and integers, enumerations and Booleans widened.
+pub struct Values {
+    pub reals: Vec<f64>,
+    pub ints: Vec<i64>,
+}
+
+/// FMI 3.0's out-arguments of fmi3DoStep: the three flags, lastSuccessfulTime (passed
+/// NULL with `null_last`).
+pub struct StepOut {
+    pub flags: [bool; 3],
+    pub last: f64,
+    pub null_last: bool,
+}
+
+impl StepOut {
+    /// The flags true and the time NaN (what an accepted step never leaves).
+    pub fn new(null_last: bool) -> StepOut {
+        StepOut { flags: [true; 3], last: f64::NAN, null_last }
+    }
+}
+
+impl Values {
+    /// `cap` of each, NaN and i64::MIN (what no call writes).
+    pub fn new(cap: usize) -> Values {
+        Values { reals: vec![f64::NAN; cap], ints: vec![i64::MIN; cap] }
+    }
 }
 
 /// FMI 2.0 (implemented in [`crate::fuzz`]).
@@ -191,10 +357,20 @@ impl<V: Version> Core<V> {
         allowed: &[Status],
         f: impl FnOnce() -> Status,
     ) -> Status {
+        self.call_n(live, allowed, || (name, f())).1
+    }
+
+    /// [`Self::call`] of a call that gives its name with its status.
+    pub fn call_n<'n, L: Instance>(
+        &mut self,
+        live: Option<&L>,
+        allowed: &[Status],
+        f: impl FnOnce() -> (&'n str, Status),
+    ) -> (&'n str, Status) {
         if let Some(l) = live {
             l.sink().clear();
         }
-        let s = f();
+        let (name, s) = f();
         self.count(name, V::status_name(s));
         let ok = if live.is_some_and(|l| l.tainted()) {
             s == OK || s == ERROR
@@ -228,7 +404,7 @@ impl<V: Version> Core<V> {
                 ));
             }
         }
-        s
+        (name, s)
     }
 
     /// Count what an instance's logger received, at its end, and check it: no message holds
@@ -495,42 +671,6 @@ pub fn set_verdict(v: &Variable, x: f64, initialised: bool) -> Option<bool> {
         }
     }
     Some(true)
-}
-
-impl<V: Version> Core<V> {
-    /// A non-finite value read from an instance restored from a corrupt payload: allowed
-    /// only in the Error state (a state saved after a failed step). Ask the FMU which state
-    /// it is in: `terminate` is refused with a message naming the state unless the state
-    /// allows it (then it is accepted, and the caller resets the instance). `logging`
-    /// switches `logStatusError` on or off; `cats` are the instance's categories before.
-    pub fn check_in_error(
-        &mut self,
-        sink: &LogSink,
-        cats: [bool; 7],
-        terminate_name: &str,
-        logging: impl Fn(bool) -> Status,
-        terminate: impl FnOnce() -> Status,
-    ) {
-        logging(true);
-        sink.clear();
-        let s = terminate();
-        self.report.calls += 2;
-        let logs = sink.take();
-        let in_error =
-            s == ERROR && logs.iter().any(|e| e.message.contains("not allowed in state Error"));
-        if !in_error {
-            let msgs: Vec<String> = logs.into_iter().map(|e| e.message).collect();
-            self.fail(format!(
-                "a restored state gave a non-finite value outside the Error state \
-                ({terminate_name}: {}, {msgs:?})",
-                V::status_name(s)
-            ));
-        }
-        if !cats[4] && !cats[6] {
-            logging(false);
-            self.report.calls += 1;
-        }
-    }
 }
 
 #[cfg(test)]
