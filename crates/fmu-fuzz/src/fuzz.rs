@@ -2,13 +2,12 @@
 //! calls and arguments on up to three live instances, each status checked against a mirror of
 //! the Co-Simulation state machine (what it tries and checks: docs/reliability.md, section 1).
 
+use crate::blobs::WrongVersion;
 use crate::ffi::{callbacks, status_name, Api, LogSink, ERROR, OK};
 use crate::md::{ModelDescription, Ty, Variable};
 use crate::mirror::Fuzz;
 pub use crate::shared::Report;
-use crate::shared::{
-    null_if, outcome, Action, Arm, Call, Core, InstArgs, Version, WrongVersion, V2,
-};
+use crate::shared::{null_if, outcome, Action, Arm, Call, Core, InstArgs, Version, V2};
 use crate::states::{state_names, FreeArm, FreeArm::*, Handle};
 use crate::Rng;
 use fmi_sys::fmi2::*;

@@ -2,13 +2,14 @@
 //! does for FMI 2.0: three interfaces, event mode, the input clock, FMI 2.0 handles and states
 //! given to FMI 3.0 and back (what it tries and checks: docs/reliability.md, section 1a).
 
+use crate::blobs::WrongVersion;
 use crate::ffi::{Api, LogSink};
 use crate::ffi3::{logger3_for, status_name3, Api3, ERROR3 as ERROR, FATAL3 as FATAL, OK3 as OK};
 use crate::fuzz::{wild_real, Report};
 use crate::md::{ModelDescription, Ty};
 use crate::mirror::Fuzz;
+use crate::shared::V3;
 use crate::shared::{null_if, outcome, Action, Arm, Call, Core, InstArgs, Instance, Version};
-use crate::shared::{WrongVersion, V3};
 use crate::states::{state_names, FreeArm, FreeArm::*, Handle, Hooks};
 use fmi_sys::fmi3::*;
 use fmu_support::status::Status;

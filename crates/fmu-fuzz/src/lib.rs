@@ -35,6 +35,7 @@ macro_rules! nth_call {
     };
 }
 
+pub mod blobs;
 pub mod calls;
 pub mod ffi;
 pub mod ffi3;

@@ -6,9 +6,10 @@
 //! garbage; into new or reused handles; NULL data and out-pointers). What FMI 3.0 adds
 //! (freed, made-up and FMI 2.0 handles, the event mode) comes in through the hooks.
 
+use crate::blobs::blob_variant;
 use crate::ffi::Binding;
 use crate::mirror::{Fuzz, Snap};
-use crate::shared::{blob_variant, Version, MAX_STATES};
+use crate::shared::{Version, MAX_STATES};
 use fmu_support::status::{Status, ERROR, OK};
 use std::ffi::c_void;
 use std::ptr::{null, null_mut};
