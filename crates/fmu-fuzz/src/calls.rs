@@ -525,7 +525,7 @@ impl<V: Version> Fuzz<'_, V> {
         let mut a = InstArgs { name: name.as_ptr(), token: token.as_ptr(), res, visible, logging };
         match arm {
             Arm::NullName => a.name = null(),
-            Arm::EmptyName => a.name = rng.pick(V::EMPTY_NAMES).as_ptr(),
+            Arm::EmptyName => a.name = rng.pick(&[c"", c"  \t"]).as_ptr(),
             Arm::NullToken => a.token = null(),
             Arm::ZeroToken => a.token = c"{00000000-0000-0000-0000-000000000000}".as_ptr(),
             Arm::EmptyToken => a.token = c"".as_ptr(),

@@ -116,7 +116,6 @@ impl Version for V2 {
         Arm::Own(1),
         Arm::Own(2),
     ];
-    const EMPTY_NAMES: &'static [&'static CStr] = &[c""];
     const RESOURCE: &'static CStr = c"file:///tmp/resources/";
     const NAME_PREFIX: &'static str = "fuzz";
     /// Half the time the experiment is left to its defaults.

@@ -198,7 +198,6 @@ impl Version for V3 {
         Arm::Own(0),
         Arm::Own(1),
     ];
-    const EMPTY_NAMES: &'static [&'static CStr] = &[c"", c"  \t"];
     const RESOURCE: &'static CStr = c"/tmp/resources/";
     const NAME_PREFIX: &'static str = "fuzz3_";
     const LOG_NAMES: bool = false;

@@ -100,10 +100,9 @@ pub trait Version: Sized + Clone + std::fmt::Debug + 'static {
     const TERMINATED: Self::St;
     /// The driver's actions: weights (of 100) and what each does to the instance drawn.
     const ACTIONS: &'static [(usize, Action<Self>)];
-    /// What an instantiation may change (the first: nothing); the instance names refused
-    /// as empty; a resource location; the prefix of instance names.
+    /// What an instantiation may change (the first: nothing); a resource location; the
+    /// prefix of instance names.
     const INST_ARMS: &'static [Arm];
-    const EMPTY_NAMES: &'static [&'static CStr];
     const RESOURCE: &'static CStr;
     const NAME_PREFIX: &'static str;
     /// The logger passes the instance name (FMI 2.0).
@@ -150,6 +149,7 @@ pub type Action<V> = fn(&mut Fuzz<'_, V>, Option<usize>);
 pub enum Arm {
     Valid,
     NullName,
+    /// "" or white space only (both refused: FMI 2.0 2.1.5, FMI 3.0 2.3.1).
     EmptyName,
     NullToken,
     ZeroToken,

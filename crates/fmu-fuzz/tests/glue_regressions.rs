@@ -17,6 +17,21 @@ fn load(model: &str) -> (Fmu, Api) {
     (fmu, api)
 }
 
+/// An instance name of white space only is refused, as FMI 2.0 asks (2.1.5: at least one
+/// character that is not white space). Before, fmi2Instantiate accepted "  \t" (the FMI 3.0
+/// functions already refused it).
+#[test]
+fn fmi2_instantiate_refuses_a_blank_name() {
+    let (fmu, _) = load("AttitudeReference");
+    for name in ["", "  \t"] {
+        match fmu.instance(name) {
+            Ok(_) => panic!("fmi2Instantiate accepted the instance name {name:?}"),
+            Err(e) => assert!(e.contains("empty or only white space"), "{e}"),
+        }
+    }
+    assert!(fmu.instance(" a\tb ").is_ok());
+}
+
 /// A state belongs to the instance that made it: freeing it through another instance is
 /// refused (before: freed under its owner, which then held a dangling handle).
 #[test]

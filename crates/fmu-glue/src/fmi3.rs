@@ -66,7 +66,7 @@ pub unsafe fn instantiate<M: Model>(a: Instantiate) -> Option<Box<Instance<M>>> 
         None
     };
     if name.trim().is_empty() {
-        return fail("instanceName is NULL or empty");
+        return fail("instanceName is NULL, empty or only white space");
     }
     match a.interface {
         Interface::CoSimulation { event_mode_used: true } if !M::CLOCKED => {

@@ -520,7 +520,7 @@ pub unsafe fn instantiate<M: Model>(
         unsafe {
             log_raw(
                 &functions,
-                if name.is_empty() { M::MODEL_NAME } else { &name },
+                if name.trim().is_empty() { M::MODEL_NAME } else { &name },
                 ERROR,
                 "logStatusError",
                 &format!("fmi2Instantiate: {msg}"),
@@ -528,8 +528,9 @@ pub unsafe fn instantiate<M: Model>(
         };
         None
     };
-    if name.is_empty() {
-        return fail("instanceName is NULL or empty");
+    // FMI 2.0 (2.1.5): non-empty, with at least one character that is not white space.
+    if name.trim().is_empty() {
+        return fail("instanceName is NULL, empty or only white space");
     }
     if fmu_type != fmi2Type_fmi2CoSimulation {
         return fail(&format!(
