@@ -511,13 +511,13 @@ impl<V: Version> Fuzz<'_, V> {
         let name = format!("{}{}", V::NAME_PREFIX, self.core.next_name);
         let name = CString::new(name).unwrap_or_default();
         let token = CString::new(self.md.guid.clone()).unwrap_or_default();
-        let (arms, rng) = (V::INST_ARMS, &mut self.core.rng);
+        let (arms, rng) = (Arm::SHARED.len() + V::OWN_ARMS as usize, &mut self.core.rng);
         let arm = if self.live.len() >= MAX_LIVE {
-            arms[1 + rng.below(arms.len() - 1)]
+            Arm::nth(1 + rng.below(arms - 1))
         } else if rng.chance(0.7) {
-            arms[0]
+            Arm::Valid
         } else {
-            *rng.pick(arms)
+            Arm::nth(rng.below(arms))
         };
         let res = [null(), V::RESOURCE.as_ptr(), c"\x01\x7f not a location %s %n".as_ptr()];
         let res = *rng.pick(&res);

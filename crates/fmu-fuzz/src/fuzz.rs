@@ -104,18 +104,8 @@ impl Version for V2 {
         (4, |f, _| f.unsupported()),
         (2, |f, _| f.platform()),
     ];
-    const INST_ARMS: &'static [Arm] = &[
-        Arm::Valid,
-        Arm::NullName,
-        Arm::EmptyName,
-        Arm::NullToken,
-        Arm::ZeroToken,
-        Arm::EmptyToken,
-        // A bad fmuType, NULL callbacks, no logger.
-        Arm::Own(0),
-        Arm::Own(1),
-        Arm::Own(2),
-    ];
+    /// Its own arms: a bad fmuType, NULL callbacks, no logger.
+    const OWN_ARMS: u8 = 3;
     const RESOURCE: &'static CStr = c"file:///tmp/resources/";
     const NAME_PREFIX: &'static str = "fuzz";
     /// Half the time the experiment is left to its defaults.

@@ -187,17 +187,8 @@ impl Version for V3 {
         (8, |f, i| f.unsupported(i)),
         (2, |f, _| f.version()),
     ];
-    const INST_ARMS: &'static [Arm] = &[
-        Arm::Valid,
-        Arm::NullName,
-        Arm::EmptyName,
-        Arm::NullToken,
-        Arm::ZeroToken,
-        Arm::EmptyToken,
-        // The FMI 2.0 GUID as the token, nRequiredIntermediateVariables > 0.
-        Arm::Own(0),
-        Arm::Own(1),
-    ];
+    /// Its own arms: the FMI 2.0 GUID as the token, nRequiredIntermediateVariables > 0.
+    const OWN_ARMS: u8 = 2;
     const RESOURCE: &'static CStr = c"/tmp/resources/";
     const NAME_PREFIX: &'static str = "fuzz3_";
     const LOG_NAMES: bool = false;

@@ -100,9 +100,9 @@ pub trait Version: Sized + Clone + std::fmt::Debug + 'static {
     const TERMINATED: Self::St;
     /// The driver's actions: weights (of 100) and what each does to the instance drawn.
     const ACTIONS: &'static [(usize, Action<Self>)];
-    /// What an instantiation may change (the first: nothing); a resource location; the
-    /// prefix of instance names.
-    const INST_ARMS: &'static [Arm];
+    /// How many bad arguments of its own an instantiation may take (`Arm::Own(0..n)`, after
+    /// those both versions take); a resource location; the prefix of instance names.
+    const OWN_ARMS: u8;
     const RESOURCE: &'static CStr;
     const NAME_PREFIX: &'static str;
     /// The logger passes the instance name (FMI 2.0).
@@ -144,7 +144,7 @@ pub trait Version: Sized + Clone + std::fmt::Debug + 'static {
 pub type Action<V> = fn(&mut Fuzz<'_, V>, Option<usize>);
 
 /// What an instantiation changes: nothing, an argument both versions take, or one of the
-/// version's own (`Own(k)`).
+/// version's own (`Own(k)`, k < [`Version::OWN_ARMS`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Arm {
     Valid,
@@ -155,6 +155,23 @@ pub enum Arm {
     ZeroToken,
     EmptyToken,
     Own(u8),
+}
+
+impl Arm {
+    /// The arms both versions take, in draw order (the version's own follow them).
+    pub const SHARED: [Arm; 6] = [
+        Arm::Valid,
+        Arm::NullName,
+        Arm::EmptyName,
+        Arm::NullToken,
+        Arm::ZeroToken,
+        Arm::EmptyToken,
+    ];
+
+    /// The `k`-th arm: a shared one, then the version's own.
+    pub fn nth(k: usize) -> Arm {
+        Arm::SHARED.get(k).copied().unwrap_or(Arm::Own((k - Arm::SHARED.len()) as u8))
+    }
 }
 
 /// The arguments of an instantiation both versions take.
