@@ -170,7 +170,10 @@ impl Arm {
 
     /// The `k`-th arm: a shared one, then the version's own.
     pub fn nth(k: usize) -> Arm {
-        Arm::SHARED.get(k).copied().unwrap_or(Arm::Own((k - Arm::SHARED.len()) as u8))
+        match k.checked_sub(Arm::SHARED.len()) {
+            None => Arm::SHARED[k],
+            Some(own) => Arm::Own(own as u8),
+        }
     }
 }
 
@@ -601,6 +604,13 @@ mod tests {
         });
         assert_eq!((s, core.report.failure_count), (OK, 1), "{:?}", core.report.failures);
         assert!(core.report.failures[0].contains("a panic reached the FMI boundary"));
+    }
+
+    #[test]
+    fn instantiation_arms_are_the_shared_ones_then_the_versions_own() {
+        let arms: Vec<Arm> = (0..9).map(Arm::nth).collect();
+        assert_eq!(arms[..6], Arm::SHARED);
+        assert_eq!(arms[6..], [Arm::Own(0), Arm::Own(1), Arm::Own(2)]);
     }
 
     #[test]
