@@ -6,7 +6,7 @@ use crate::ffi::LogSink;
 use crate::fuzz::{param_value, wild_real};
 use crate::md::{Ty, Variable};
 use crate::mirror::{Fuzz, Live, Snap};
-use crate::shared::{outcome, set_verdict, Arm, Call, InstArgs, LogArgs, StepOut, Values};
+use crate::shared::{outcome, Arm, Call, InstArgs, LogArgs, StepOut, Values};
 use crate::shared::{Version, MAX_LIVE};
 use crate::states::Hooks;
 use fmu_support::status::{ERROR, OK};
@@ -559,4 +559,27 @@ impl<V: Version> Fuzz<'_, V> {
             self.live.push(Live { c, sink, name, logger, iface, m, cats, states: Vec::new() });
         }
     }
+}
+
+/// Is setting Real (Float64) variable `v` to `x` certain to succeed (Some(true)), certain to
+/// be refused (Some(false)), or either (None: `x` on a bound whose openness the XML min/max
+/// cannot say)? `initialised`: the instance is past initialisation, where a fixed parameter
+/// is refused.
+pub fn set_verdict(v: &Variable, x: f64, initialised: bool) -> Option<bool> {
+    if v.ty != Ty::Real || !v.settable() || !x.is_finite() {
+        return Some(false);
+    }
+    if initialised && v.is_parameter() && v.variability != "tunable" {
+        return Some(false);
+    }
+    if v.is_parameter() {
+        let (lo, hi) = (v.min.unwrap_or(f64::NEG_INFINITY), v.max.unwrap_or(f64::INFINITY));
+        if x < lo || x > hi {
+            return Some(false);
+        }
+        if x == lo || x == hi {
+            return None;
+        }
+    }
+    Some(true)
 }

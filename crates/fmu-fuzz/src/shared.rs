@@ -6,7 +6,7 @@
 
 use crate::blobs::WrongVersion;
 use crate::ffi::LogSink;
-use crate::md::{Ty, Variable};
+use crate::md::Ty;
 use crate::mirror::{Fuzz, Snap};
 use crate::states::{FreeArm, Handle};
 use crate::Rng;
@@ -539,29 +539,6 @@ impl LogArgs {
             }
         }
     }
-}
-
-/// Is setting Real (Float64) variable `v` to `x` certain to succeed (Some(true)), certain to
-/// be refused (Some(false)), or either (None: `x` on a bound whose openness the XML min/max
-/// cannot say)? `initialised`: the instance is past initialisation, where a fixed parameter
-/// is refused.
-pub fn set_verdict(v: &Variable, x: f64, initialised: bool) -> Option<bool> {
-    if v.ty != Ty::Real || !v.settable() || !x.is_finite() {
-        return Some(false);
-    }
-    if initialised && v.is_parameter() && v.variability != "tunable" {
-        return Some(false);
-    }
-    if v.is_parameter() {
-        let (lo, hi) = (v.min.unwrap_or(f64::NEG_INFINITY), v.max.unwrap_or(f64::INFINITY));
-        if x < lo || x > hi {
-            return Some(false);
-        }
-        if x == lo || x == hi {
-            return None;
-        }
-    }
-    Some(true)
 }
 
 #[cfg(test)]
