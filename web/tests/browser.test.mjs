@@ -8,7 +8,7 @@ import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { chromium } from 'playwright-core';
-import { ROOT, SITE, requireSite, nativeRun, parseCsv } from './native.mjs';
+import { ROOT, SITE, requireSite, nativeRun, parseCsv, clickAtTime, pauseAt } from './native.mjs';
 
 export const CHROMIUM_ARGS = ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync'];
 const ARTIFACTS = join(ROOT, 'target', 'web-test');
@@ -121,9 +121,8 @@ test('a Case 1 preset run to the end in fast mode shows the native metrics in #m
 
 test('a loss-of-effectiveness fault clicked mid-run changes the trajectory from that time on', async () => {
   const page = await open(`#preset=${PRESET}&mode=ftc&speed=10`);
-  await page.waitForFunction(() => Number(document.getElementById('status').dataset.time) >= 6, null, { timeout: 60000 });
   await page.fill('#loe-remaining', '0.4');
-  await page.click('#fault-loe-0');
+  await clickAtTime(page, 6, '#fault-loe-0');
   const event = await page.textContent('#events li');
   const tFault = Number(/t = ([0-9.]+) s/.exec(event)[1]);
   assert.ok(tFault >= 6 && tFault < 30, event);
@@ -146,9 +145,7 @@ test('a loss-of-effectiveness fault clicked mid-run changes the trajectory from 
 
 test('moving a gain slider with the keyboard changes the running controller and the shared URL', async () => {
   const page = await open(`#preset=${PRESET}&mode=ftc&speed=10`);
-  await page.waitForFunction(() => Number(document.getElementById('status').dataset.time) >= 3, null, { timeout: 60000 });
-  await page.click('#run-toggle'); // pause
-  await page.waitForSelector('#status[data-state="paused"]');
+  await pauseAt(page, 3);
   const tChange = await simTime(page);
   await page.focus('#gain-k1');
   await page.keyboard.press('End'); // k1 to its maximum, 10

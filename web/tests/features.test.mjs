@@ -7,7 +7,7 @@ import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, statSync } fr
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { openSite } from '../bench/browser.mjs';
-import { ROOT, SITE, requireSite, nativeRun, nativeRunScenario, nativeShow, campaignScenarioNative, parseCsv, campaignRowsNative } from './native.mjs';
+import { ROOT, SITE, requireSite, nativeRun, nativeRunScenario, nativeShow, campaignScenarioNative, parseCsv, campaignRowsNative, pauseAt } from './native.mjs';
 
 const ARTIFACTS = join(ROOT, 'target', 'web-test');
 let site;
@@ -57,9 +57,7 @@ test('selecting the hardened law runs the core’s hardened controller: the numb
   const hardened = nativeRun('hardened-case1-dx-m4cm').summary;
   const page = await open('#preset=paper-case1-dx-m4cm&mode=ftc&speed=10');
   assert.equal(await page.inputValue('#law'), 'paper');
-  await waitTime(page, 3);
-  await page.click('#run-toggle');
-  await page.waitForSelector('#status[data-state="paused"]');
+  await pauseAt(page, 3);
   const tSwitch = await simTime(page);
   await page.selectOption('#law', 'hardened');
   assert.match(page.url(), /law=hardened/);
@@ -103,9 +101,7 @@ test('the law selector offers the core’s PID, which runs live and equals the n
   const pid = nativeRun('pid-case1-dx-m4cm').summary;
   const page = await open('#preset=paper-case1-dx-m4cm&mode=ftc&speed=10');
   assert.deepEqual(await page.$$eval('#law option', (els) => els.map((e) => e.value)), ['paper', 'hardened', 'pid']);
-  await waitTime(page, 2);
-  await page.click('#run-toggle');
-  await page.waitForSelector('#status[data-state="paused"]');
+  await pauseAt(page, 2);
   const tSwitch = await simTime(page);
   await page.selectOption('#law', 'pid');
   assert.match(page.url(), /law=pid/);
@@ -190,11 +186,8 @@ test('the airframe selector flies the family and shows each airframe’s publish
 test('a rotor fault clicked on the top view changes the rotor bars and the trajectory', async () => {
   const preset = 'family-small-nominal';
   const native = nativeRun(preset).columns;
-  // Real time: the 10 s horizon leaves time to pause at 3 s on a busy machine.
   const page = await open(`#preset=${preset}&mode=ftc&speed=1`);
-  await waitTime(page, 3);
-  await page.click('#run-toggle');
-  await page.waitForSelector('#status[data-state="paused"]');
+  await pauseAt(page, 3);
   const bars = () => page.$$eval('.rotor-bar', (els) => els.map((e) => ({ thrust: Number(e.dataset.thrust), limit: Number(e.dataset.limit), state: e.dataset.state })));
   const before = await bars();
   assert.ok(before.every((b) => b.state === 'healthy' && b.thrust > 0 && b.thrust < b.limit), JSON.stringify(before));

@@ -100,3 +100,20 @@ export function campaignRowsNative(specPath) {
     rmSync(dir, { recursive: true, force: true });
   }
 }
+
+/** Click `selector` in the page at the first moment its run's simulated time is at least `t`
+ * (`#status`'s data-time): the check and the click are one task in the page, so a busy
+ * machine cannot let the run go on, or end, between them. */
+export async function clickAtTime(page, t, selector, timeout = 120000) {
+  await page.waitForFunction(([t, selector]) => {
+    if (!(Number(document.getElementById('status').dataset.time) >= t)) return false;
+    document.querySelector(selector).click();
+    return true;
+  }, [t, selector], { timeout, polling: 'raf' });
+}
+
+/** Pause the page's run at the first frame with simulated time at least `t`. */
+export async function pauseAt(page, t) {
+  await clickAtTime(page, t, '#run-toggle');
+  await page.waitForSelector('#status[data-state="paused"]');
+}
