@@ -1,6 +1,9 @@
 //! `cargo xtask web [--no-opt]`: the static demo site in `target/web/`.
 //!
-//! 1. `cargo build -p ftc-wasm --target wasm32-unknown-unknown --release`;
+//! 1. `cargo build -p ftc-wasm --target wasm32-unknown-unknown --release`, in a target
+//!    directory of its own (`target/wasm-build`): the wasm shares no artefact with the host
+//!    builds, and a build of its own never waits for cargo's lock on `target/` (scripts/test.sh
+//!    runs it beside the FMU builds);
 //! 2. the project-local `wasm-bindgen --target web` (`.tools/bin`, installed by
 //!    `scripts/setup.sh` at exactly the version `crates/ftc-wasm` pins);
 //! 3. `wasm-opt -O3` from Debian's binaryen (skipped with `--no-opt`);
@@ -49,16 +52,17 @@ pub fn run(args: &[String]) -> Result<(), String> {
     }
 
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
+    let build_dir = root.join("target/wasm-build");
     eprintln!("web: cargo build -p ftc-wasm --target wasm32-unknown-unknown --release");
-    run_cmd(Command::new(&cargo).current_dir(&root).args([
-        "build",
-        "-p",
-        "ftc-wasm",
-        "--target",
-        "wasm32-unknown-unknown",
-        "--release",
-    ]))?;
-    let wasm = root.join("target/wasm32-unknown-unknown/release/ftc_wasm.wasm");
+    run_cmd(
+        Command::new(&cargo)
+            .current_dir(&root)
+            .arg("build")
+            .arg("--target-dir")
+            .arg(&build_dir)
+            .args(["-p", "ftc-wasm", "--target", "wasm32-unknown-unknown", "--release"]),
+    )?;
+    let wasm = build_dir.join("wasm32-unknown-unknown/release/ftc_wasm.wasm");
 
     if out.exists() {
         std::fs::remove_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
