@@ -5,23 +5,51 @@
 #   bash scripts/setup.sh main   what scripts/main.sh needs: libclang-dev (bindgen in fmi-sys)
 #                                and a .venv with requirements-main.txt (fmpy, numpy,
 #                                matplotlib). Host FMUs are built by main.sh itself.
-#   bash scripts/setup.sh test   (the default) main, then everything scripts/test.sh needs:
+#   bash scripts/setup.sh tools  main, then what scripts/test.sh needs besides wasm-bindgen-cli:
 #                                requirements.txt (pytest, libcosimpy, ecospy, pythonfmu, ruff,
-#                                …) and libtbb12 for ecospy's binaries,
-#                                the wasm toolchain and Chromium, the cross toolchains, Wine
-#                                and qemu for the portable FMUs.
+#                                …) and libtbb12 for ecospy's binaries, the wasm target,
+#                                binaryen, Chromium and the npm packages, the cross toolchains,
+#                                Wine and qemu for the portable FMUs, the quad_ftc wheel.
+#   bash scripts/setup.sh wasm-bindgen
+#                                wasm-bindgen-cli into .tools/, built by cargo (no apt, no venv),
+#                                so scripts/test.sh runs it beside other phases.
+#   bash scripts/setup.sh test   (the default) tools and wasm-bindgen: everything test.sh needs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$PWD
 
 PROFILE=${1:-test}
 case "$PROFILE" in
-  main | test) ;;
+  main | tools | wasm-bindgen | test) ;;
   *)
-    echo "setup: unknown profile \`$PROFILE\`; allowed: main, test" >&2
+    echo "setup: unknown profile \`$PROFILE\`; allowed: main, tools, wasm-bindgen, test" >&2
     exit 2
     ;;
 esac
+
+# wasm-bindgen-cli must be exactly the version crates/ftc-wasm pins (no --locked: it fails here).
+install_wasm_bindgen() {
+  local version
+  version=$(sed -n 's/^wasm-bindgen = "=\([0-9.]*\)".*/\1/p' crates/ftc-wasm/Cargo.toml)
+  if [ -z "$version" ]; then
+    echo "setup: no exact wasm-bindgen pin in crates/ftc-wasm/Cargo.toml" >&2
+    exit 1
+  fi
+  if [ "$(.tools/bin/wasm-bindgen --version 2>/dev/null)" != "wasm-bindgen $version" ]; then
+    echo "setup: cargo install wasm-bindgen-cli $version into .tools/ (a minute or two)"
+    # Only the `wasm-bindgen` binary, in the dev profile: it builds in less than half the CPU
+    # time of the release build (157 s against 369 s here) and writes the same files, in 0.7 s
+    # instead of 0.1 s (docs/ci-time.md). A build directory outside the clone lets a fresh
+    # clone on the same machine reuse the build.
+    CARGO_TARGET_DIR="${XDG_CACHE_HOME:-$HOME/.cache}/quad-ftc/wasm-bindgen-cli-build" \
+      cargo install wasm-bindgen-cli --version "=$version" --bin wasm-bindgen --debug \
+      --root .tools --quiet
+  fi
+}
+if [ "$PROFILE" = wasm-bindgen ]; then
+  install_wasm_bindgen
+  exit 0
+fi
 
 apt_install() {
   local missing=()
@@ -58,7 +86,7 @@ site=$(.venv/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["purel
 echo "$ROOT/examples" >"$site/quad_ftc_examples.pth"
 if [ "$PROFILE" = main ]; then exit 0; fi
 
-# --- test: the rest of the Python tools (pytest, libcosimpy, ecospy, pythonfmu, ruff) ---
+# --- tools: the rest of the Python tools (pytest, libcosimpy, ecospy, pythonfmu, ruff) ---
 pip_install requirements.txt
 # ldd and nm check the FMU binaries.
 apt_install binutils
@@ -68,24 +96,11 @@ apt_install libtbb12
 chmod +x .venv/lib/python3*/site-packages/ecospy/binaries/ecos \
   .venv/lib/python3*/site-packages/ecospy/binaries/proxyfmu
 
-# --- web toolchain (wasm target, wasm-bindgen-cli, binaryen, chromium, npm packages) ---
-# wasm-bindgen-cli must be exactly the version crates/ftc-wasm pins (no --locked: it fails here).
-WASM_BINDGEN_VERSION=$(sed -n 's/^wasm-bindgen = "=\([0-9.]*\)".*/\1/p' crates/ftc-wasm/Cargo.toml)
-if [ -z "$WASM_BINDGEN_VERSION" ]; then
-  echo "setup: no exact wasm-bindgen pin in crates/ftc-wasm/Cargo.toml" >&2
-  exit 1
-fi
+# --- web toolchain (wasm target, binaryen, chromium, npm packages; wasm-bindgen-cli at the end) ---
 rustup target list --installed 2>/dev/null | grep -qx wasm32-unknown-unknown \
   || rustup target add wasm32-unknown-unknown
 apt_install binaryen
 [ -x /usr/bin/chromium ] || apt_install chromium
-if [ "$(.tools/bin/wasm-bindgen --version 2>/dev/null)" != "wasm-bindgen $WASM_BINDGEN_VERSION" ]
-then
-  echo "setup: cargo install wasm-bindgen-cli $WASM_BINDGEN_VERSION into .tools/ (a few minutes)"
-  # A build directory outside the clone lets a fresh clone on the same machine reuse the build.
-  CARGO_TARGET_DIR="${XDG_CACHE_HOME:-$HOME/.cache}/quad-ftc/wasm-bindgen-cli-build" \
-    cargo install wasm-bindgen-cli --version "=$WASM_BINDGEN_VERSION" --root .tools --quiet
-fi
 if ! cmp -s web/package-lock.json web/node_modules/.package-lock.installed 2>/dev/null; then
   (cd web && npm ci --no-audit --no-fund --loglevel=error)
   cp web/package-lock.json web/node_modules/.package-lock.installed
@@ -127,3 +142,6 @@ if [ "$(cat .venv/.quad_ftc.installed 2>/dev/null)" != "$QUAD_FTC_HASH" ] \
   .venv/bin/pip install -q --force-reinstall --no-deps "$WHEELS"/quad_ftc-*.whl
   echo "$QUAD_FTC_HASH" > .venv/.quad_ftc.installed
 fi
+
+# --- wasm-bindgen-cli (test; `tools` leaves it to scripts/test.sh's web phases) ---
+if [ "$PROFILE" = test ]; then install_wasm_bindgen; fi
