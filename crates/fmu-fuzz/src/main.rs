@@ -1,36 +1,94 @@
 //! `fmu-fuzz <fuzz|params|threads|soak> [options]`: the long forms of the FMU robustness
-//! checks (see docs/reliability.md for the commands and figures).
+//! checks (see docs/reliability.md for the commands and figures). A check that finds a failure
+//! exits 1; a usage error or an FMU that cannot be loaded exits 2.
+use clap::{Parser, Subcommand, ValueEnum};
 use fmu_fuzz::ffi::{find_library, Api, FMUS};
 use fmu_fuzz::ffi3::Api3;
 use fmu_fuzz::fuzz3::ModelDescription3;
 use fmu_fuzz::md::ModelDescription;
 use std::process::ExitCode;
 
-fn arg<T: std::str::FromStr>(args: &[String], name: &str, default: T) -> Result<T, String> {
-    match args.iter().position(|a| a == name) {
-        None => Ok(default),
-        Some(i) => args
-            .get(i + 1)
-            .and_then(|v| v.parse().ok())
-            .ok_or_else(|| format!("{name} needs a value")),
-    }
+/// Robustness checks of the five FMUs through their real C ABI.
+#[derive(Parser)]
+#[command(name = "fmu-fuzz", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    check: Check,
 }
 
-fn models(args: &[String]) -> Vec<String> {
-    match args.iter().position(|a| a == "--fmu") {
-        Some(i) => args.get(i + 1).map(|m| vec![m.clone()]).unwrap_or_default(),
-        None => FMUS.iter().map(|(m, _)| m.to_string()).collect(),
-    }
+/// The controller FMUs the soak closes the loop with.
+const CONTROLLERS: [&str; 3] = ["FtcController", "SmcNdoController", "PidController"];
+
+#[derive(Subcommand)]
+enum Check {
+    /// Random call sequences, every status checked against the FMI state machine.
+    Fuzz {
+        /// Calls per FMU and FMI version.
+        #[arg(long, default_value_t = 1_000_000)]
+        calls: u64,
+        /// The generator's seed (a run is reproducible from it).
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Which FMI version's functions to drive.
+        #[arg(long, value_enum, default_value_t = Fmi::Both)]
+        fmi: Fmi,
+        /// Print the count of every (function, status) pair.
+        #[arg(long)]
+        statuses: bool,
+        /// One FMU (default: all five).
+        #[arg(long, value_name = "NAME", value_parser = fmu_names())]
+        fmu: Option<String>,
+    },
+    /// Every parameter outside its range is refused with a message naming it.
+    Params {
+        /// Print the table of docs/reliability.md instead of the failures and a summary.
+        #[arg(long)]
+        markdown: bool,
+    },
+    /// Instances stepped in parallel equal as many sequential runs bit for bit.
+    Threads {
+        #[arg(long, default_value_t = 16)]
+        instances: usize,
+        /// Steps per instance.
+        #[arg(long, default_value_t = 30_000)]
+        steps: usize,
+        /// One FMU (default: all five).
+        #[arg(long, value_name = "NAME", value_parser = fmu_names())]
+        fmu: Option<String>,
+    },
+    /// A closed loop through the FMUs for a long simulated time, run twice.
+    Soak {
+        /// Simulated seconds per run.
+        #[arg(long, default_value_t = 3600)]
+        seconds: u64,
+        /// One controller FMU (default: all three).
+        #[arg(long, value_name = "NAME", value_parser = CONTROLLERS)]
+        controller: Option<String>,
+        /// Add a pitch sine (0.05 rad, 0.5 rad/s) to the paper's reference.
+        #[arg(long)]
+        sine: bool,
+        /// Print each minute's peaks and the adaptive states at its end.
+        #[arg(long)]
+        per_minute: bool,
+    },
 }
 
-/// Which FMI versions `fuzz` drives: `--fmi 2`, `--fmi 3` or `--fmi both` (the default).
-fn versions(args: &[String]) -> Result<(bool, bool), String> {
-    match arg(args, "--fmi", "both".to_string())?.as_str() {
-        "2" => Ok((true, false)),
-        "3" => Ok((false, true)),
-        "both" => Ok((true, true)),
-        v => Err(format!("--fmi {v}: expected 2, 3 or both")),
-    }
+#[derive(Clone, Copy, ValueEnum)]
+enum Fmi {
+    #[value(name = "2")]
+    V2,
+    #[value(name = "3")]
+    V3,
+    Both,
+}
+
+fn fmu_names() -> clap::builder::PossibleValuesParser {
+    FMUS.iter().map(|(m, _)| *m).collect::<Vec<_>>().into()
+}
+
+/// The FMU named, or all of them.
+fn models(fmu: Option<String>) -> Vec<String> {
+    fmu.map_or_else(|| FMUS.iter().map(|(m, _)| m.to_string()).collect(), |m| vec![m])
 }
 
 fn print_report(r: &fmu_fuzz::fuzz::Report, secs: f64, statuses: bool) {
@@ -45,13 +103,20 @@ fn print_report(r: &fmu_fuzz::fuzz::Report, secs: f64, statuses: bool) {
     }
 }
 
-fn fuzz(args: &[String]) -> Result<bool, String> {
-    let calls: u64 = arg(args, "--calls", 1_000_000)?;
-    let seed: u64 = arg(args, "--seed", 1)?;
-    let (v2, v3) = versions(args)?;
-    let statuses = args.iter().any(|a| a == "--statuses");
+fn fuzz(
+    calls: u64,
+    seed: u64,
+    fmi: Fmi,
+    statuses: bool,
+    fmu: Option<String>,
+) -> Result<bool, String> {
+    let (v2, v3) = match fmi {
+        Fmi::V2 => (true, false),
+        Fmi::V3 => (false, true),
+        Fmi::Both => (true, true),
+    };
     let mut ok = true;
-    for m in models(args) {
+    for m in models(fmu) {
         let path = find_library(&m)?;
         let api = Api::load(&path)?;
         let md = ModelDescription::of(&m)?;
@@ -78,9 +143,9 @@ fn fuzz(args: &[String]) -> Result<bool, String> {
     Ok(ok)
 }
 
-fn params(args: &[String]) -> Result<bool, String> {
+fn params(markdown: bool) -> Result<bool, String> {
     let (results, combos, summary) = fmu_fuzz::params::run_all()?;
-    if args.iter().any(|a| a == "--markdown") {
+    if markdown {
         print!("{}", fmu_fuzz::params::markdown(&results, &combos));
     } else {
         for r in results.iter().filter(|r| !r.ok()) {
@@ -95,11 +160,9 @@ fn params(args: &[String]) -> Result<bool, String> {
         && combos.iter().all(|c| c.refused_at != "ACCEPTED" && c.message_ok))
 }
 
-fn threads(args: &[String]) -> Result<bool, String> {
-    let n: usize = arg(args, "--instances", 16)?;
-    let steps: usize = arg(args, "--steps", 30_000)?;
+fn threads(n: usize, steps: usize, fmu: Option<String>) -> Result<bool, String> {
     let mut ok = true;
-    for m in models(args) {
+    for m in models(fmu) {
         let fmu = fmu_fuzz::ffi::Fmu::load(&m)?;
         let t0 = std::time::Instant::now();
         let (seq, par) = fmu_fuzz::threads::compare(&fmu, n, steps)?;
@@ -120,13 +183,14 @@ fn threads(args: &[String]) -> Result<bool, String> {
     Ok(ok)
 }
 
-fn soak(args: &[String]) -> Result<bool, String> {
-    let seconds: u64 = arg(args, "--seconds", 3600)?;
-    let controllers: Vec<String> = match args.iter().position(|a| a == "--controller") {
-        Some(i) => args.get(i + 1).map(|m| vec![m.clone()]).unwrap_or_default(),
-        None => vec!["FtcController".into(), "SmcNdoController".into(), "PidController".into()],
-    };
-    let sine = args.iter().any(|a| a == "--sine");
+fn soak(
+    seconds: u64,
+    controller: Option<String>,
+    sine: bool,
+    per_minute: bool,
+) -> Result<bool, String> {
+    let controllers =
+        controller.map_or_else(|| CONTROLLERS.iter().map(|c| c.to_string()).collect(), |c| vec![c]);
     let mut ok = true;
     for c in controllers {
         let a = fmu_fuzz::soak::run(&c, seconds, sine)?;
@@ -135,7 +199,7 @@ fn soak(args: &[String]) -> Result<bool, String> {
         println!("{}", b.summary());
         let same = a.fingerprint == b.fingerprint;
         println!("soak {c}: second run reproduces the first bit for bit: {same}");
-        if args.iter().any(|a| a == "--per-minute") {
+        if per_minute {
             // The adaptive states (chi, N, h_hat) and the disturbance estimates.
             let show =
                 |n: &str| ["chi_", "N_", "h_hat", "dist_est_"].iter().any(|p| n.starts_with(p));
@@ -160,15 +224,13 @@ fn soak(args: &[String]) -> Result<bool, String> {
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let r = match args.first().map(String::as_str) {
-        Some("fuzz") => fuzz(&args[1..]),
-        Some("params") => params(&args[1..]),
-        Some("threads") => threads(&args[1..]),
-        Some("soak") => soak(&args[1..]),
-        _ => Err("usage: fmu-fuzz <fuzz|params|threads|soak> [--fmu NAME] [options] (fuzz: \
-                   --calls N --seed S --fmi 2|3|both --statuses)"
-            .into()),
+    let r = match Cli::parse().check {
+        Check::Fuzz { calls, seed, fmi, statuses, fmu } => fuzz(calls, seed, fmi, statuses, fmu),
+        Check::Params { markdown } => params(markdown),
+        Check::Threads { instances, steps, fmu } => threads(instances, steps, fmu),
+        Check::Soak { seconds, controller, sine, per_minute } => {
+            soak(seconds, controller, sine, per_minute)
+        }
     };
     match r {
         Ok(true) => ExitCode::SUCCESS,
