@@ -6,6 +6,7 @@ use fmu_fuzz::ffi::{find_library, Api, FMUS};
 use fmu_fuzz::ffi3::Api3;
 use fmu_fuzz::fuzz3::ModelDescription3;
 use fmu_fuzz::md::ModelDescription;
+use fmu_fuzz::soak::CONTROLLERS;
 use std::process::ExitCode;
 
 /// Robustness checks of the five FMUs through their real C ABI.
@@ -15,9 +16,6 @@ struct Cli {
     #[command(subcommand)]
     check: Check,
 }
-
-/// The controller FMUs the soak closes the loop with.
-const CONTROLLERS: [&str; 3] = ["FtcController", "SmcNdoController", "PidController"];
 
 #[derive(Subcommand)]
 enum Check {

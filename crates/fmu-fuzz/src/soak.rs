@@ -93,8 +93,10 @@ fn vrs(i: &Unit, names: &[&str]) -> Result<Vec<u32>, String> {
     names.iter().map(|n| i.vr(n)).collect()
 }
 
-/// Run the loop for `seconds` of simulated time with `controller` ("FtcController",
-/// "SmcNdoController" or "PidController").
+/// The controller FMUs the soak closes the loop with.
+pub const CONTROLLERS: [&str; 3] = ["FtcController", "SmcNdoController", "PidController"];
+
+/// Run the loop for `seconds` of simulated time with `controller` (one of [`CONTROLLERS`]).
 /// `sine`: add a pitch sine (0.05 rad, 0.5 rad/s) to the paper's profile.
 pub fn run(controller: &str, seconds: u64, sine: bool) -> Result<SoakReport, String> {
     let t0 = std::time::Instant::now();

@@ -181,7 +181,7 @@ fn parameter_table_in_docs_is_current() {
 /// twice: bounded, finite, bit-identical.
 #[test]
 fn closed_loop_soak_short() {
-    for c in ["FtcController", "SmcNdoController", "PidController"] {
+    for c in fmu_fuzz::soak::CONTROLLERS {
         let a = fmu_fuzz::soak::run(c, 60, false).unwrap();
         let b = fmu_fuzz::soak::run(c, 60, false).unwrap();
         println!("{}", a.summary());
