@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{9b3230e8-1e13-dfb2-2be8-c755426e45b3}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{6241f951-c317-2daf-6c24-29a82c238d0c}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FtcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -447,7 +447,7 @@
       <Enumeration declaredType="PenaltyMode" start="1"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="law" valueReference="94" description="Control law: 1 = paper (eqs. (17)-(43) as printed), 2 = hardened (the paper&apos;s structure with the repairs of docs/paper-map.md). The hardened law brings its own gains (the hardened_* parameters; k1, ka, kn, ell_gamma, discount, critic_rate, the critic widths and penalty are read by the paper law only): set only the vehicle&apos;s moment_limit (required, the authority about hover), nominal_inertia and actuator_time_constant." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="law" valueReference="94" description="Control law: 1 = paper (eqs. (17)-(43) as printed), 2 = hardened (the paper&apos;s structure with the repairs of docs/paper-map.md). The hardened law brings its own gains (the hardened_* parameters; k1, ka, kn, ell_gamma, discount, critic_rate, the critic widths and penalty are read by the paper law only): set only the vehicle&apos;s moment_limit (required, the authority about hover), nominal_inertia and actuator_time_constant. Under hardened, validate refuses nominal_inertia = 0 (unset) and actuator_time_constant = 0 unless ideal_actuators = true says the motors have no lag." causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Law" start="1"/>
     </ScalarVariable>
     <!-- index 96 -->
@@ -463,16 +463,16 @@
       <Real declaredType="Torque" start="1000000000000.0" min="0.0" max="1000000000000.0"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="nominal_inertia_x" valueReference="98" description="Nominal inertia J₀ entry 1, from which the hardened law scales its gains. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="MomentOfInertia" start="0.082" min="0.0" max="1000.0"/>
+    <ScalarVariable name="nominal_inertia_x" valueReference="98" description="Nominal inertia J₀ entry 1, from which the hardened law scales its gains. 0 = unset (the default): law = hardened refuses it. Allowed: [0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" start="0.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="nominal_inertia_y" valueReference="99" description="Nominal inertia J₀ entry 2, from which the hardened law scales its gains. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="MomentOfInertia" start="0.0845" min="0.0" max="1000.0"/>
+    <ScalarVariable name="nominal_inertia_y" valueReference="99" description="Nominal inertia J₀ entry 2, from which the hardened law scales its gains. 0 = unset (the default): law = hardened refuses it. Allowed: [0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" start="0.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="nominal_inertia_z" valueReference="100" description="Nominal inertia J₀ entry 3, from which the hardened law scales its gains. Allowed: (0, 1000]." causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="MomentOfInertia" start="0.1377" min="0.0" max="1000.0"/>
+    <ScalarVariable name="nominal_inertia_z" valueReference="100" description="Nominal inertia J₀ entry 3, from which the hardened law scales its gains. 0 = unset (the default): law = hardened refuses it. Allowed: [0, 1000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="MomentOfInertia" start="0.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 102 -->
     <ScalarVariable name="hardened_anti_windup" valueReference="101" description="Hardened repair: χ, Ŵa and ĥ held while the command is at its limit." causality="parameter" variability="fixed" initial="exact">
@@ -579,7 +579,7 @@
       <Real start="1.0" min="1e-6" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="actuator_time_constant" valueReference="127" description="The vehicle&apos;s motor time constant τ_m; the hardened law bounds its rate gain by the phase margin this lag leaves. 0 = an ideal actuator. Allowed: [0, 10]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="actuator_time_constant" valueReference="127" description="The vehicle&apos;s motor time constant τ_m; the hardened law bounds its rate gain by the phase margin this lag leaves. 0 = unset: law = hardened refuses it unless ideal_actuators = true. Allowed: [0, 10]." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
     <!-- index 129 -->
@@ -643,16 +643,56 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="Mx_allocated" valueReference="143" description="Saturation feedback: the roll moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous">
-      <Real declaredType="Torque" start="0.0"/>
+    <ScalarVariable name="ideal_actuators" valueReference="143" description="The motors respond at once: actuator_time_constant = 0 on purpose (a moment-level plant such as the paper&apos;s). false: law = hardened refuses actuator_time_constant = 0 as a value left unset." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="My_allocated" valueReference="144" description="Saturation feedback: the pitch moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous">
-      <Real declaredType="Torque" start="0.0"/>
+    <ScalarVariable name="hardened_lead_max_gain" valueReference="144" description="Hardened law: the motor lead&apos;s largest high-frequency gain, τ_d ≥ τ_m/G (the lead multiplies measurement noise by τ_m/τ_d; docs/paper-map.md, Input stage). Allowed: [1, 100]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="3.0" min="1.0" max="100.0"/>
     </ScalarVariable>
     <!-- index 146 -->
-    <ScalarVariable name="Mz_allocated" valueReference="145" description="Saturation feedback: the yaw moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous">
+    <ScalarVariable name="hardened_yaw_bound" valueReference="145" description="Hardened law: the heading is constrained too (governor, critic, penalty on yaw). Off: roll and pitch only, so the vehicle can turn." causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="hardened_gyro_cutoff" valueReference="146" description="Input stage: cut-off of the 2nd-order Butterworth gyro low-pass (PX4 IMU_GYRO_CUTOFF 40 Hz); 0 = off. Below half the sample rate. Allowed: [0, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Frequency" start="40.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="hardened_notch_frequency" valueReference="147" description="Input stage: centre of the gyro notch (PX4 IMU_GYRO_NF0_FRQ); 0 = off (PX4&apos;s default). Allowed: [0, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Frequency" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="hardened_notch_bandwidth" valueReference="148" description="Input stage: bandwidth of the gyro notch (PX4 IMU_GYRO_NF0_BW 20 Hz). Allowed: (0, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Frequency" start="20.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="hardened_attitude_blend" valueReference="149" description="Input stage: time constant of the complementary filter that blends the attitude estimate with the integrated filtered gyro; 0 = off. Allowed: [0, 10]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" start="0.02" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="Mx_allocated" valueReference="150" description="Saturation feedback: the roll moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous">
       <Real declaredType="Torque" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="My_allocated" valueReference="151" description="Saturation feedback: the pitch moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous">
+      <Real declaredType="Torque" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="Mz_allocated" valueReference="152" description="Saturation feedback: the yaw moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous">
+      <Real declaredType="Torque" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 154 -->
+    <ScalarVariable name="reference_limited_x" valueReference="153" description="true while the hardened law&apos;s governor changes the roll reference to keep the attitude inside the constraint set (roll and pitch; yaw only with hardened_yaw_bound = true)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 155 -->
+    <ScalarVariable name="reference_limited_y" valueReference="154" description="true while the hardened law&apos;s governor changes the pitch reference to keep the attitude inside the constraint set (roll and pitch; yaw only with hardened_yaw_bound = true)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 156 -->
+    <ScalarVariable name="reference_limited_z" valueReference="155" description="true while the hardened law&apos;s governor changes the yaw reference to keep the attitude inside the constraint set (roll and pitch; yaw only with hardened_yaw_bound = true)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -679,6 +719,9 @@
       <Unknown index="32" dependencies=""/>
       <Unknown index="33" dependencies=""/>
       <Unknown index="34" dependencies=""/>
+      <Unknown index="154" dependencies=""/>
+      <Unknown index="155" dependencies=""/>
+      <Unknown index="156" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="13" dependencies=""/>
@@ -703,6 +746,9 @@
       <Unknown index="32" dependencies=""/>
       <Unknown index="33" dependencies=""/>
       <Unknown index="34" dependencies=""/>
+      <Unknown index="154" dependencies=""/>
+      <Unknown index="155" dependencies=""/>
+      <Unknown index="156" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

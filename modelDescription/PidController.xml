@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PidController" guid="{650f5766-0ddf-f621-34d2-14353afbf340}" description="PX4-style cascaded attitude controller: attitude P to a body-rate setpoint with the reference rate fed forward, rate PID with the derivative on the filtered measurement, integrator anti-windup and output limited to the moment limits" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PidController" guid="{f779eddc-32aa-cf27-f33e-b8fa48664f58}" description="PX4-style cascaded attitude controller: attitude P to a body-rate setpoint with the reference rate fed forward, rate PID with the derivative on the filtered measurement, integrator anti-windup and output limited to the moment limits" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PidController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -257,7 +257,27 @@
       <Real declaredType="MomentOfInertia" start="0.0" min="-1000.0" max="1000.0"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="sample_time" valueReference="48" description="Controller sample time: a communication step is split into ceil(step/sample_time) updates. Allowed: (0, 1]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="actuator_time_constant" valueReference="48" description="The vehicle&apos;s motor time constant: K_p is held to tan 30°/(τ_m + the input stage&apos;s delay + h/2), the rate bandwidth ftc airframe check prints (K_att scaled with it, K_i by its square); 0 = no cap. Allowed: [0, 10]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="gyro_cutoff" valueReference="49" description="Input stage: cut-off of the 2nd-order Butterworth gyro low-pass (PX4 IMU_GYRO_CUTOFF 40 Hz); 0 = off. Below half the sample rate. Allowed: [0, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Frequency" start="40.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="notch_frequency" valueReference="50" description="Input stage: centre of the gyro notch (PX4 IMU_GYRO_NF0_FRQ); 0 = off (PX4&apos;s default). Allowed: [0, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Frequency" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="notch_bandwidth" valueReference="51" description="Input stage: bandwidth of the gyro notch (PX4 IMU_GYRO_NF0_BW 20 Hz). Allowed: (0, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Frequency" start="20.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="attitude_blend" valueReference="52" description="Input stage: time constant of the complementary filter that blends the attitude estimate with the integrated filtered gyro; 0 = off. Allowed: [0, 10]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" start="0.02" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="sample_time" valueReference="53" description="Controller sample time: a communication step is split into ceil(step/sample_time) updates. Allowed: (0, 1]." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" start="0.001" min="0.0" max="1.0"/>
     </ScalarVariable>
   </ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorPlant" guid="{a548fcbd-2de3-ed88-da06-76f04989ab89}" description="Quadrotor attitude dynamics with CoM-offset inertia uncertainty, eccentric moment, actuator faults, saturation and disturbances, Yang et al., Drones 2023, 7, 107, eqs. (1)-(9)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorPlant" guid="{8ca14e38-b088-a42e-9914-ae9eb0fc50a1}" description="Quadrotor attitude dynamics with CoM-offset inertia uncertainty, eccentric moment, actuator faults, saturation and disturbances, Yang et al., Drones 2023, 7, 107, eqs. (1)-(9)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="QuadrotorPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -100,27 +100,27 @@
       <Real declaredType="Force" start="42.560860999999996"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="roll" valueReference="4" description="Euler angle γ1 (roll), eq. (1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roll" valueReference="4" description="Measured Euler angle γ1 (roll), eq. (1): the attitude estimate the sensor model reports (noise, lag, delay, quantisation; the true angle with the sensors off). Named as the controllers&apos; input, so connect-by-name wires the measurement" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Angle"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="pitch" valueReference="5" description="Euler angle γ2 (pitch), eq. (1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pitch" valueReference="5" description="Measured Euler angle γ2 (pitch), eq. (1): the attitude estimate the sensor model reports (noise, lag, delay, quantisation; the true angle with the sensors off). Named as the controllers&apos; input, so connect-by-name wires the measurement" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Angle"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="yaw" valueReference="6" description="Euler angle γ3 (yaw), eq. (1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="yaw" valueReference="6" description="Measured Euler angle γ3 (yaw), eq. (1): the attitude estimate the sensor model reports (noise, lag, delay, quantisation; the true angle with the sensors off). Named as the controllers&apos; input, so connect-by-name wires the measurement" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Angle"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="p" valueReference="7" description="Body rate ω1 (p), eq. (3)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="p" valueReference="7" description="Measured body rate ω1 (p), eq. (3): the gyro the sensor model reports (noise, bias, delay, quantisation; the true rate with the sensors off)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="AngularVelocity"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="q" valueReference="8" description="Body rate ω2 (q), eq. (3)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q" valueReference="8" description="Measured body rate ω2 (q), eq. (3): the gyro the sensor model reports (noise, bias, delay, quantisation; the true rate with the sensors off)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="AngularVelocity"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="r" valueReference="9" description="Body rate ω3 (r), eq. (3)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="r" valueReference="9" description="Measured body rate ω3 (r), eq. (3): the gyro the sensor model reports (noise, bias, delay, quantisation; the true rate with the sensors off)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="AngularVelocity"/>
     </ScalarVariable>
     <!-- index 11 -->
@@ -484,16 +484,84 @@
       <Real declaredType="Time" start="0.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="Mx_allocated" valueReference="100" description="The roll moment the allocator realised from the command over the last step, before faults and motor lag: sat(τ1) of eq. (9); rotor-level, that of the clipped rotor commands. Connect to FtcController&apos;s input of the same name." causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Torque"/>
+    <ScalarVariable name="gyro_noise" valueReference="100" description="Sensors: gyro white noise per plant step, 1 σ; 0 = off. A MEMS gyro at 1 kHz: about 0.002-0.015 (PX4 EKF2_GYR_NOISE 0.015). Allowed: [0, 10]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity" start="0.0" min="0.0" max="10.0"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="My_allocated" valueReference="101" description="The pitch moment the allocator realised from the command over the last step, before faults and motor lag: sat(τ2) of eq. (9); rotor-level, that of the clipped rotor commands. Connect to FtcController&apos;s input of the same name." causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Torque"/>
+    <ScalarVariable name="gyro_bias_walk" valueReference="101" description="Sensors: gyro bias random walk in rad/s per √s; 0 = off (PX4 EKF2_GYR_B_NOISE 0.001). Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="Mz_allocated" valueReference="102" description="The yaw moment the allocator realised from the command over the last step, before faults and motor lag: sat(τ3) of eq. (9); rotor-level, that of the clipped rotor commands. Connect to FtcController&apos;s input of the same name." causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gyro_bias_x" valueReference="102" description="Sensors: gyro bias 1 at start. Allowed: [-1, 1]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity" start="0.0" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="gyro_bias_y" valueReference="103" description="Sensors: gyro bias 2 at start. Allowed: [-1, 1]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity" start="0.0" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="gyro_bias_z" valueReference="104" description="Sensors: gyro bias 3 at start. Allowed: [-1, 1]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity" start="0.0" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="attitude_noise" valueReference="105" description="Sensors: attitude-estimate white noise per plant step, 1 σ; 0 = off. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Angle" start="0.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="estimator_lag" valueReference="106" description="Sensors: first-order lag of the attitude estimate; 0 = none. Allowed: [0, 10]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="sensor_delay" valueReference="107" description="Sensors: plant steps of delay on the measured attitude and rates." causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0" min="0" max="32"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="gyro_quantum" valueReference="108" description="Sensors: gyro resolution (one LSB; ICM-20602 at ±2000 °/s: 1.06e-3); 0 = none. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity" start="0.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="attitude_quantum" valueReference="109" description="Sensors: attitude-estimate resolution; 0 = none. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Angle" start="0.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="sensor_seed" valueReference="110" description="Sensors: seed of the noise generator (a run is bit-reproducible)." causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0" min="0" max="2147483647"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="Mx_allocated" valueReference="111" description="The roll moment the allocator realised from the command over the last step, before faults and motor lag: sat(τ1) of eq. (9); rotor-level, that of the clipped rotor commands. Connect to FtcController&apos;s input of the same name." causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="My_allocated" valueReference="112" description="The pitch moment the allocator realised from the command over the last step, before faults and motor lag: sat(τ2) of eq. (9); rotor-level, that of the clipped rotor commands. Connect to FtcController&apos;s input of the same name." causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="Mz_allocated" valueReference="113" description="The yaw moment the allocator realised from the command over the last step, before faults and motor lag: sat(τ3) of eq. (9); rotor-level, that of the clipped rotor commands. Connect to FtcController&apos;s input of the same name." causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Torque"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="roll_true" valueReference="114" description="True Euler angle γ1 at the end of the step, eq. (1), before the sensors" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="pitch_true" valueReference="115" description="True Euler angle γ2 at the end of the step, eq. (1), before the sensors" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="yaw_true" valueReference="116" description="True Euler angle γ3 at the end of the step, eq. (1), before the sensors" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="p_true" valueReference="117" description="True body rate ω1 at the end of the step, eq. (3), before the sensors" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="q_true" valueReference="118" description="True body rate ω2 at the end of the step, eq. (3), before the sensors" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="r_true" valueReference="119" description="True body rate ω3 at the end of the step, eq. (3), before the sensors" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -536,17 +604,23 @@
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="5" dependencies="76"/>
-      <Unknown index="6" dependencies="77"/>
-      <Unknown index="7" dependencies="78"/>
-      <Unknown index="8" dependencies="79"/>
-      <Unknown index="9" dependencies="80"/>
-      <Unknown index="10" dependencies="81"/>
+      <Unknown index="5" dependencies="76 106 110 111"/>
+      <Unknown index="6" dependencies="77 106 110 111"/>
+      <Unknown index="7" dependencies="78 106 110 111"/>
+      <Unknown index="8" dependencies="79 101 103 104 105 109 111"/>
+      <Unknown index="9" dependencies="80 101 103 104 105 109 111"/>
+      <Unknown index="10" dependencies="81 101 103 104 105 109 111"/>
       <Unknown index="11" dependencies="49 58 61 83 84 85 86 87 88 89 91 92 93 94 95 96 97 98 99"/>
       <Unknown index="12" dependencies="49 59 61 83 84 85 86 87 88 89 91 92 93 94 95 96 97 98 99"/>
       <Unknown index="13" dependencies="49 60 61 83 84 85 86 87 88 89 91 92 93 94 95 96 97 98 99"/>
@@ -579,9 +653,15 @@
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies="49 83 84 85 86 87 88 89 91 92 93 94 95 96 97 98 99"/>
       <Unknown index="42" dependencies="76 77 78"/>
-      <Unknown index="101" dependencies="49 83 84 85 86 87 88 89 91 92 93 94 95 96 97 98 99"/>
-      <Unknown index="102" dependencies="49 83 84 85 86 87 88 89 91 92 93 94 95 96 97 98 99"/>
-      <Unknown index="103" dependencies="49 83 84 85 86 87 88 89 91 92 93 94 95 96 97 98 99"/>
+      <Unknown index="112" dependencies="49 83 84 85 86 87 88 89 91 92 93 94 95 96 97 98 99"/>
+      <Unknown index="113" dependencies="49 83 84 85 86 87 88 89 91 92 93 94 95 96 97 98 99"/>
+      <Unknown index="114" dependencies="49 83 84 85 86 87 88 89 91 92 93 94 95 96 97 98 99"/>
+      <Unknown index="115" dependencies="76"/>
+      <Unknown index="116" dependencies="77"/>
+      <Unknown index="117" dependencies="78"/>
+      <Unknown index="118" dependencies="79"/>
+      <Unknown index="119" dependencies="80"/>
+      <Unknown index="120" dependencies="81"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SmcNdoController" guid="{ed47d059-073e-32ee-a590-546aef5206ef}" description="Sliding-mode attitude controller with a nonlinear disturbance observer on the nominal inertia: the Case 2 baseline of Yang et al., Drones 2023, 7, 107" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SmcNdoController" guid="{ca7c5e1b-a742-3c71-d625-186817b4544c}" description="Sliding-mode attitude controller with a nonlinear disturbance observer on the nominal inertia: the Case 2 baseline of Yang et al., Drones 2023, 7, 107" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SmcNdoController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -21,6 +21,9 @@
       <BaseUnit s="1"/>
     </Unit>
     <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="Hz">
       <BaseUnit s="-1"/>
     </Unit>
   </UnitDefinitions>
@@ -45,6 +48,9 @@
     </SimpleType>
     <SimpleType name="Rate">
       <Real quantity="Frequency" unit="1/s"/>
+    </SimpleType>
+    <SimpleType name="Frequency">
+      <Real quantity="Frequency" unit="Hz"/>
     </SimpleType>
   </TypeDefinitions>
   <LogCategories>
@@ -219,7 +225,27 @@
       <Real declaredType="Time" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="sample_time" valueReference="40" description="Controller sample time: a communication step is split into ceil(step/sample_time) updates. Allowed: (0, 1]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="actuator_time_constant" valueReference="40" description="The vehicle&apos;s motor time constant: K and L are held to tan 30°/(τ_m + the input stage&apos;s delay + h/2); 0 = no cap (the paper&apos;s baseline). Allowed: [0, 10]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="gyro_cutoff" valueReference="41" description="Input stage: cut-off of the 2nd-order Butterworth gyro low-pass (PX4 IMU_GYRO_CUTOFF 40 Hz); 0 = off (the default: the paper&apos;s baseline has no filter). Allowed: [0, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Frequency" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="notch_frequency" valueReference="42" description="Input stage: centre of the gyro notch (PX4 IMU_GYRO_NF0_FRQ); 0 = off (PX4&apos;s default). Allowed: [0, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Frequency" start="0.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="notch_bandwidth" valueReference="43" description="Input stage: bandwidth of the gyro notch (PX4 IMU_GYRO_NF0_BW 20 Hz). Allowed: (0, 10000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Frequency" start="20.0" min="0.0" max="10000.0"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="attitude_blend" valueReference="44" description="Input stage: time constant of the complementary filter that blends the attitude estimate with the integrated filtered gyro; 0 = off. Allowed: [0, 10]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" start="0.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="sample_time" valueReference="45" description="Controller sample time: a communication step is split into ceil(step/sample_time) updates. Allowed: (0, 1]." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" start="0.001" min="0.0" max="1.0"/>
     </ScalarVariable>
   </ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="QuadrotorPlant" instantiationToken="{29a4a5d0-87dc-f4d3-ec03-1ccc80609c42}" description="Quadrotor attitude dynamics with CoM-offset inertia uncertainty, eccentric moment, actuator faults, saturation and disturbances, Yang et al., Drones 2023, 7, 107, eqs. (1)-(9)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="QuadrotorPlant" instantiationToken="{af9860f0-5b13-af93-7260-08b92a40a6ee}" description="Quadrotor attitude dynamics with CoM-offset inertia uncertainty, eccentric moment, actuator faults, saturation and disturbances, Yang et al., Drones 2023, 7, 107, eqs. (1)-(9)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="QuadrotorPlant" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -66,12 +66,12 @@
     <Float64 name="My" valueReference="1" description="Commanded body moment τ2 (held over the step), eq. (8)" causality="input" variability="continuous" declaredType="Torque" start="0.0"/>
     <Float64 name="Mz" valueReference="2" description="Commanded body moment τ3 (held over the step), eq. (8)" causality="input" variability="continuous" declaredType="Torque" start="0.0"/>
     <Float64 name="thrust" valueReference="3" description="Collective thrust T (held over the step), rotor-level mode only. Until set: hover m·g of the current mass (the start value is m·g for the default mass)." causality="input" variability="continuous" declaredType="Force" start="42.560860999999996"/>
-    <Float64 name="roll" valueReference="4" description="Euler angle γ1 (roll), eq. (1)" causality="output" variability="continuous" initial="calculated" declaredType="Angle"/>
-    <Float64 name="pitch" valueReference="5" description="Euler angle γ2 (pitch), eq. (1)" causality="output" variability="continuous" initial="calculated" declaredType="Angle"/>
-    <Float64 name="yaw" valueReference="6" description="Euler angle γ3 (yaw), eq. (1)" causality="output" variability="continuous" initial="calculated" declaredType="Angle"/>
-    <Float64 name="p" valueReference="7" description="Body rate ω1 (p), eq. (3)" causality="output" variability="continuous" initial="calculated" declaredType="AngularVelocity"/>
-    <Float64 name="q" valueReference="8" description="Body rate ω2 (q), eq. (3)" causality="output" variability="continuous" initial="calculated" declaredType="AngularVelocity"/>
-    <Float64 name="r" valueReference="9" description="Body rate ω3 (r), eq. (3)" causality="output" variability="continuous" initial="calculated" declaredType="AngularVelocity"/>
+    <Float64 name="roll" valueReference="4" description="Measured Euler angle γ1 (roll), eq. (1): the attitude estimate the sensor model reports (noise, lag, delay, quantisation; the true angle with the sensors off). Named as the controllers&apos; input, so connect-by-name wires the measurement" causality="output" variability="continuous" initial="calculated" declaredType="Angle"/>
+    <Float64 name="pitch" valueReference="5" description="Measured Euler angle γ2 (pitch), eq. (1): the attitude estimate the sensor model reports (noise, lag, delay, quantisation; the true angle with the sensors off). Named as the controllers&apos; input, so connect-by-name wires the measurement" causality="output" variability="continuous" initial="calculated" declaredType="Angle"/>
+    <Float64 name="yaw" valueReference="6" description="Measured Euler angle γ3 (yaw), eq. (1): the attitude estimate the sensor model reports (noise, lag, delay, quantisation; the true angle with the sensors off). Named as the controllers&apos; input, so connect-by-name wires the measurement" causality="output" variability="continuous" initial="calculated" declaredType="Angle"/>
+    <Float64 name="p" valueReference="7" description="Measured body rate ω1 (p), eq. (3): the gyro the sensor model reports (noise, bias, delay, quantisation; the true rate with the sensors off)" causality="output" variability="continuous" initial="calculated" declaredType="AngularVelocity"/>
+    <Float64 name="q" valueReference="8" description="Measured body rate ω2 (q), eq. (3): the gyro the sensor model reports (noise, bias, delay, quantisation; the true rate with the sensors off)" causality="output" variability="continuous" initial="calculated" declaredType="AngularVelocity"/>
+    <Float64 name="r" valueReference="9" description="Measured body rate ω3 (r), eq. (3): the gyro the sensor model reports (noise, bias, delay, quantisation; the true rate with the sensors off)" causality="output" variability="continuous" initial="calculated" declaredType="AngularVelocity"/>
     <Float64 name="Mx_applied" valueReference="10" description="Applied moment v1 = l1·sat(τ1) + ū1 during the last step, eq. (8)" causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
     <Float64 name="My_applied" valueReference="11" description="Applied moment v2 = l2·sat(τ2) + ū2 during the last step, eq. (8)" causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
     <Float64 name="Mz_applied" valueReference="12" description="Applied moment v3 = l3·sat(τ3) + ū3 during the last step, eq. (8)" causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
@@ -162,9 +162,26 @@
     <Float64 name="rotor_fault_time_4" valueReference="97" description="Rotor-level: onset of rotor 4&apos;s loss of effectiveness. Allowed: [0, 1000000000]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="0.0" min="0.0" max="1000000000.0"/>
     <Int32 name="stuck_rotor" valueReference="98" description="Rotor-level: rotor (1-4) that keeps its speed from stuck_rotor_time; 0 = none." causality="parameter" variability="fixed" initial="exact" start="0" min="0" max="4"/>
     <Float64 name="stuck_rotor_time" valueReference="99" description="Rotor-level: onset of the stuck rotor. Allowed: [0, 1000000000]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="0.0" min="0.0" max="1000000000.0"/>
-    <Float64 name="Mx_allocated" valueReference="100" description="The roll moment the allocator realised from the command over the last step, before faults and motor lag: sat(τ1) of eq. (9); rotor-level, that of the clipped rotor commands. Connect to FtcController&apos;s input of the same name." causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
-    <Float64 name="My_allocated" valueReference="101" description="The pitch moment the allocator realised from the command over the last step, before faults and motor lag: sat(τ2) of eq. (9); rotor-level, that of the clipped rotor commands. Connect to FtcController&apos;s input of the same name." causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
-    <Float64 name="Mz_allocated" valueReference="102" description="The yaw moment the allocator realised from the command over the last step, before faults and motor lag: sat(τ3) of eq. (9); rotor-level, that of the clipped rotor commands. Connect to FtcController&apos;s input of the same name." causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
+    <Float64 name="gyro_noise" valueReference="100" description="Sensors: gyro white noise per plant step, 1 σ; 0 = off. A MEMS gyro at 1 kHz: about 0.002-0.015 (PX4 EKF2_GYR_NOISE 0.015). Allowed: [0, 10]." causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" start="0.0" min="0.0" max="10.0"/>
+    <Float64 name="gyro_bias_walk" valueReference="101" description="Sensors: gyro bias random walk in rad/s per √s; 0 = off (PX4 EKF2_GYR_B_NOISE 0.001). Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact" start="0.0" min="0.0" max="1.0"/>
+    <Float64 name="gyro_bias_x" valueReference="102" description="Sensors: gyro bias 1 at start. Allowed: [-1, 1]." causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" start="0.0" min="-1.0" max="1.0"/>
+    <Float64 name="gyro_bias_y" valueReference="103" description="Sensors: gyro bias 2 at start. Allowed: [-1, 1]." causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" start="0.0" min="-1.0" max="1.0"/>
+    <Float64 name="gyro_bias_z" valueReference="104" description="Sensors: gyro bias 3 at start. Allowed: [-1, 1]." causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" start="0.0" min="-1.0" max="1.0"/>
+    <Float64 name="attitude_noise" valueReference="105" description="Sensors: attitude-estimate white noise per plant step, 1 σ; 0 = off. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact" declaredType="Angle" start="0.0" min="0.0" max="1.0"/>
+    <Float64 name="estimator_lag" valueReference="106" description="Sensors: first-order lag of the attitude estimate; 0 = none. Allowed: [0, 10]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="0.0" min="0.0" max="10.0"/>
+    <Int32 name="sensor_delay" valueReference="107" description="Sensors: plant steps of delay on the measured attitude and rates." causality="parameter" variability="fixed" initial="exact" start="0" min="0" max="32"/>
+    <Float64 name="gyro_quantum" valueReference="108" description="Sensors: gyro resolution (one LSB; ICM-20602 at ±2000 °/s: 1.06e-3); 0 = none. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" start="0.0" min="0.0" max="1.0"/>
+    <Float64 name="attitude_quantum" valueReference="109" description="Sensors: attitude-estimate resolution; 0 = none. Allowed: [0, 1]." causality="parameter" variability="fixed" initial="exact" declaredType="Angle" start="0.0" min="0.0" max="1.0"/>
+    <Int32 name="sensor_seed" valueReference="110" description="Sensors: seed of the noise generator (a run is bit-reproducible)." causality="parameter" variability="fixed" initial="exact" start="0" min="0" max="2147483647"/>
+    <Float64 name="Mx_allocated" valueReference="111" description="The roll moment the allocator realised from the command over the last step, before faults and motor lag: sat(τ1) of eq. (9); rotor-level, that of the clipped rotor commands. Connect to FtcController&apos;s input of the same name." causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
+    <Float64 name="My_allocated" valueReference="112" description="The pitch moment the allocator realised from the command over the last step, before faults and motor lag: sat(τ2) of eq. (9); rotor-level, that of the clipped rotor commands. Connect to FtcController&apos;s input of the same name." causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
+    <Float64 name="Mz_allocated" valueReference="113" description="The yaw moment the allocator realised from the command over the last step, before faults and motor lag: sat(τ3) of eq. (9); rotor-level, that of the clipped rotor commands. Connect to FtcController&apos;s input of the same name." causality="output" variability="continuous" initial="calculated" declaredType="Torque"/>
+    <Float64 name="roll_true" valueReference="114" description="True Euler angle γ1 at the end of the step, eq. (1), before the sensors" causality="output" variability="continuous" initial="calculated" declaredType="Angle"/>
+    <Float64 name="pitch_true" valueReference="115" description="True Euler angle γ2 at the end of the step, eq. (1), before the sensors" causality="output" variability="continuous" initial="calculated" declaredType="Angle"/>
+    <Float64 name="yaw_true" valueReference="116" description="True Euler angle γ3 at the end of the step, eq. (1), before the sensors" causality="output" variability="continuous" initial="calculated" declaredType="Angle"/>
+    <Float64 name="p_true" valueReference="117" description="True body rate ω1 at the end of the step, eq. (3), before the sensors" causality="output" variability="continuous" initial="calculated" declaredType="AngularVelocity"/>
+    <Float64 name="q_true" valueReference="118" description="True body rate ω2 at the end of the step, eq. (3), before the sensors" causality="output" variability="continuous" initial="calculated" declaredType="AngularVelocity"/>
+    <Float64 name="r_true" valueReference="119" description="True body rate ω3 at the end of the step, eq. (3), before the sensors" causality="output" variability="continuous" initial="calculated" declaredType="AngularVelocity"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="4" dependencies=""/>
@@ -205,15 +222,21 @@
     <Output valueReference="39" dependencies=""/>
     <Output valueReference="40" dependencies=""/>
     <Output valueReference="41" dependencies=""/>
-    <Output valueReference="100" dependencies=""/>
-    <Output valueReference="101" dependencies=""/>
-    <Output valueReference="102" dependencies=""/>
-    <InitialUnknown valueReference="4" dependencies="75"/>
-    <InitialUnknown valueReference="5" dependencies="76"/>
-    <InitialUnknown valueReference="6" dependencies="77"/>
-    <InitialUnknown valueReference="7" dependencies="78"/>
-    <InitialUnknown valueReference="8" dependencies="79"/>
-    <InitialUnknown valueReference="9" dependencies="80"/>
+    <Output valueReference="111" dependencies=""/>
+    <Output valueReference="112" dependencies=""/>
+    <Output valueReference="113" dependencies=""/>
+    <Output valueReference="114" dependencies=""/>
+    <Output valueReference="115" dependencies=""/>
+    <Output valueReference="116" dependencies=""/>
+    <Output valueReference="117" dependencies=""/>
+    <Output valueReference="118" dependencies=""/>
+    <Output valueReference="119" dependencies=""/>
+    <InitialUnknown valueReference="4" dependencies="75 105 109 110"/>
+    <InitialUnknown valueReference="5" dependencies="76 105 109 110"/>
+    <InitialUnknown valueReference="6" dependencies="77 105 109 110"/>
+    <InitialUnknown valueReference="7" dependencies="78 100 102 103 104 108 110"/>
+    <InitialUnknown valueReference="8" dependencies="79 100 102 103 104 108 110"/>
+    <InitialUnknown valueReference="9" dependencies="80 100 102 103 104 108 110"/>
     <InitialUnknown valueReference="10" dependencies="48 57 60 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
     <InitialUnknown valueReference="11" dependencies="48 58 60 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
     <InitialUnknown valueReference="12" dependencies="48 59 60 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
@@ -246,8 +269,14 @@
     <InitialUnknown valueReference="39" dependencies=""/>
     <InitialUnknown valueReference="40" dependencies="48 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
     <InitialUnknown valueReference="41" dependencies="75 76 77"/>
-    <InitialUnknown valueReference="100" dependencies="48 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
-    <InitialUnknown valueReference="101" dependencies="48 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
-    <InitialUnknown valueReference="102" dependencies="48 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
+    <InitialUnknown valueReference="111" dependencies="48 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
+    <InitialUnknown valueReference="112" dependencies="48 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
+    <InitialUnknown valueReference="113" dependencies="48 82 83 84 85 86 87 88 90 91 92 93 94 95 96 97 98"/>
+    <InitialUnknown valueReference="114" dependencies="75"/>
+    <InitialUnknown valueReference="115" dependencies="76"/>
+    <InitialUnknown valueReference="116" dependencies="77"/>
+    <InitialUnknown valueReference="117" dependencies="78"/>
+    <InitialUnknown valueReference="118" dependencies="79"/>
+    <InitialUnknown valueReference="119" dependencies="80"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="SmcNdoController" instantiationToken="{1f7bb148-c00c-5336-4745-651f5e2ea7b1}" description="Sliding-mode attitude controller with a nonlinear disturbance observer on the nominal inertia: the Case 2 baseline of Yang et al., Drones 2023, 7, 107" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="SmcNdoController" instantiationToken="{fed29f1a-bfea-20d2-0332-778c22725c0d}" description="Sliding-mode attitude controller with a nonlinear disturbance observer on the nominal inertia: the Case 2 baseline of Yang et al., Drones 2023, 7, 107" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="SmcNdoController" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <ScheduledExecution modelIdentifier="SmcNdoController" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false"/>
   <UnitDefinitions>
@@ -24,6 +24,9 @@
     <Unit name="1/s">
       <BaseUnit s="-1"/>
     </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <Float64Type name="Angle" quantity="Angle" unit="rad"/>
@@ -33,6 +36,7 @@
     <Float64Type name="MomentOfInertia" quantity="MomentOfInertia" unit="kg.m2"/>
     <Float64Type name="Time" quantity="Time" unit="s"/>
     <Float64Type name="Rate" quantity="Frequency" unit="1/s"/>
+    <Float64Type name="Frequency" quantity="Frequency" unit="Hz"/>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Instance life cycle: initialization, termination, reset, FMU state"/>
@@ -87,7 +91,12 @@
     <Float64 name="inertia_xz" valueReference="37" description="Nominal inertia J*, product of inertia 2 (J12, J13, J23). Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact" declaredType="MomentOfInertia" start="0.0" min="-1000.0" max="1000.0"/>
     <Float64 name="inertia_yz" valueReference="38" description="Nominal inertia J*, product of inertia 3 (J12, J13, J23). Allowed: [-1000, 1000]." causality="parameter" variability="fixed" initial="exact" declaredType="MomentOfInertia" start="0.0" min="-1000.0" max="1000.0"/>
     <Float64 name="filter_time_constant" valueReference="39" description="Time constant of the command filter that gives ω̇r (same filter as the FTC). Allowed: (0, 10]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="0.02" min="0.0" max="10.0"/>
-    <Float64 name="sample_time" valueReference="40" description="Controller sample time: a communication step is split into ceil(step/sample_time) updates. Allowed: (0, 1]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="0.001" min="0.0" max="1.0"/>
+    <Float64 name="actuator_time_constant" valueReference="40" description="The vehicle&apos;s motor time constant: K and L are held to tan 30°/(τ_m + the input stage&apos;s delay + h/2); 0 = no cap (the paper&apos;s baseline). Allowed: [0, 10]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="0.0" min="0.0" max="10.0"/>
+    <Float64 name="gyro_cutoff" valueReference="41" description="Input stage: cut-off of the 2nd-order Butterworth gyro low-pass (PX4 IMU_GYRO_CUTOFF 40 Hz); 0 = off (the default: the paper&apos;s baseline has no filter). Allowed: [0, 10000]." causality="parameter" variability="fixed" initial="exact" declaredType="Frequency" start="0.0" min="0.0" max="10000.0"/>
+    <Float64 name="notch_frequency" valueReference="42" description="Input stage: centre of the gyro notch (PX4 IMU_GYRO_NF0_FRQ); 0 = off (PX4&apos;s default). Allowed: [0, 10000]." causality="parameter" variability="fixed" initial="exact" declaredType="Frequency" start="0.0" min="0.0" max="10000.0"/>
+    <Float64 name="notch_bandwidth" valueReference="43" description="Input stage: bandwidth of the gyro notch (PX4 IMU_GYRO_NF0_BW 20 Hz). Allowed: (0, 10000]." causality="parameter" variability="fixed" initial="exact" declaredType="Frequency" start="20.0" min="0.0" max="10000.0"/>
+    <Float64 name="attitude_blend" valueReference="44" description="Input stage: time constant of the complementary filter that blends the attitude estimate with the integrated filtered gyro; 0 = off. Allowed: [0, 10]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="0.0" min="0.0" max="10.0"/>
+    <Float64 name="sample_time" valueReference="45" description="Controller sample time: a communication step is split into ceil(step/sample_time) updates. Allowed: (0, 1]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="0.001" min="0.0" max="1.0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="12" dependencies="1000001"/>

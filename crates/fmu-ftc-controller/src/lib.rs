@@ -48,6 +48,7 @@ impl ControllerFmu for FtcShell {
                 (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt()
             }),
             "rejected_updates" => c::rejected_updates::<Self>(),
+            "reference_limited" => c::boolean::<Self>(move |s| s.reference_limited[i]),
             _ => None,
         }
     }

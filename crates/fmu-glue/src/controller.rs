@@ -83,10 +83,17 @@ pub struct Controller<C: ControllerFmu> {
     /// Mx_allocated, My_allocated, Mz_allocated: the saturation feedback, if the interface
     /// has it ([`ftc_core::AttitudeLaw::set_allocated`]).
     pub allocated: [f64; 3],
+    /// Whether the importer ever set one of them: until then the law gets no feedback, and
+    /// one that needs it refuses the step naming these inputs.
+    pub allocated_set: bool,
     /// Boxed: the FTC's critic history is large.
     pub ctrl: Box<C::Law>,
     pub out: [f64; 3],
 }
+
+/// Outputs added after the parameters and the saturation feedback were published, listed
+/// after them so their value references stay.
+const LATE_OUTPUTS: [&str; 1] = ["reference_limited"];
 
 impl<C: ControllerFmu> Controller<C> {
     /// The update period in force.
@@ -169,6 +176,7 @@ where
             meas: [0.0; 6],
             reference: [0.0; 6],
             allocated: [0.0; 3],
+            allocated_set: false,
             ctrl,
             out: [0.0; 3],
         })
@@ -188,18 +196,23 @@ where
                 v.push(ports::input(p, i, (get, set)));
             }
         }
-        for p in C::INTERFACE.outputs() {
-            for i in 0..p.elements.len() {
-                let value = if p.name == "moment" {
-                    Some(Value::Real(Box::new(move |m: &Self| m.out[i])))
-                } else {
-                    C::diagnostic(p.name, i)
-                };
-                if let Some(value) = value {
-                    v.push(ports::output(p, i, value, &C::depends(p.name, i)));
+        let (late, early): (Vec<&Port>, Vec<&Port>) =
+            C::INTERFACE.outputs().partition(|p| LATE_OUTPUTS.contains(&p.name));
+        let outputs = |v: &mut Vec<Var<Self>>, list: &[&Port]| {
+            for p in list {
+                for i in 0..p.elements.len() {
+                    let value = if p.name == "moment" {
+                        Some(Value::Real(Box::new(move |m: &Self| m.out[i])))
+                    } else {
+                        C::diagnostic(p.name, i)
+                    };
+                    if let Some(value) = value {
+                        v.push(ports::output(p, i, value, &C::depends(p.name, i)));
+                    }
                 }
             }
-        }
+        };
+        outputs(&mut v, &early);
         let params = params_from(C::PARAMS, |m: &Self| &m.params, |m: &mut Self| &mut m.params);
         v.extend(interleave(params, C::INTERLEAVED));
         if let Some(st) = C::SHELL_SAMPLE_TIME {
@@ -217,10 +230,14 @@ where
             for (i, name) in p.elements.iter().enumerate() {
                 let Some(k) = ALLOCATED.iter().position(|n| n == name) else { continue };
                 let get = Box::new(move |m: &Self| m.allocated[k]);
-                let set = Box::new(move |m: &mut Self, x| m.allocated[k] = x);
+                let set = Box::new(move |m: &mut Self, x| {
+                    m.allocated[k] = x;
+                    m.allocated_set = true;
+                });
                 v.push(ports::input(p, i, (get, set)));
             }
         }
+        outputs(&mut v, &late);
         v
     }
 
@@ -244,7 +261,7 @@ where
             rate: [self.reference[3], self.reference[4], self.reference[5]],
         };
         // The allocated moment of the command sent at the last step, held over this one.
-        self.ctrl.set_allocated(Some(self.allocated))?;
+        self.ctrl.set_allocated(self.allocated_set.then_some(self.allocated))?;
         for _ in 0..n {
             self.out = self.ctrl.update(&meas, &r, dt)?.to_array();
         }
@@ -258,11 +275,14 @@ where
     fn save_state(&self, w: &mut StateWriter) {
         w.save(|w| self.ctrl.save_state(w));
         w.f64s(self.out.iter());
+        w.bool(self.allocated_set);
     }
 
     fn load_state(&mut self, r: &mut StateReader) -> Result<(), String> {
         LawState::load_state(&mut *self.ctrl, r)?;
-        r.f64s(self.out.iter_mut())
+        r.f64s(self.out.iter_mut())?;
+        self.allocated_set = r.bool()?;
+        Ok(())
     }
 
     fn documentation() -> String {

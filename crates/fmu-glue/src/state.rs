@@ -11,9 +11,9 @@
 /// Bumped whenever the payload layout changes; older or newer blobs are refused. The
 /// payload holds the core's states in `ftc_core::state` order, so a bump of its
 /// `LAYOUT_VERSION` bumps this too (checked at compile time below).
-pub const FORMAT_VERSION: u32 = 3;
+pub const FORMAT_VERSION: u32 = 4;
 const _: () = assert!(
-    ftc_core::state::LAYOUT_VERSION == 3,
+    ftc_core::state::LAYOUT_VERSION == 4,
     "the core's state layout changed: bump FORMAT_VERSION and this check"
 );
 const MAGIC: &[u8; 8] = b"QFTCFMU\0";
@@ -267,11 +267,12 @@ mod tests {
         bad[20] ^= 1;
         assert!(open("{abc}", &bad).unwrap_err().contains("checksum"));
         let mut v2 = blob.clone();
-        v2[8] = 4;
+        v2[8] = (FORMAT_VERSION + 1) as u8;
         let n = v2.len();
         let sum = fnv1a64(&v2[..n - 8], FNV_OFFSET);
         v2[n - 8..].copy_from_slice(&sum.to_le_bytes());
-        assert!(open("{abc}", &v2).unwrap_err().contains("version 4"));
+        let want = format!("version {}", FORMAT_VERSION + 1);
+        assert!(open("{abc}", &v2).unwrap_err().contains(&want));
         assert!(open("{abc}", &blob[..10]).is_err());
     }
 

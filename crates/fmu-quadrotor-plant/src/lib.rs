@@ -72,8 +72,10 @@ fn output(port: &str, i: usize) -> Value<M> {
         Value::Boolean(Box::new(move |m: &M| f(m.plant.output(), i)))
     };
     match port {
-        "attitude" => real(|o, i| o.attitude[i]),
-        "rates" => real(|o, i| o.rates[i]),
+        "attitude" => real(|o, i| o.measured_attitude[i]),
+        "rates" => real(|o, i| o.measured_rates[i]),
+        "attitude_true" => real(|o, i| o.attitude[i]),
+        "rates_true" => real(|o, i| o.rates[i]),
         "applied" => real(|o, i| o.applied[i]),
         "eccentric" => real(|o, i| o.eccentric[i]),
         "disturbance" => real(|o, i| o.disturbance[i]),
@@ -95,8 +97,14 @@ fn output(port: &str, i: usize) -> Value<M> {
 fn depends(port: &str, i: usize) -> Vec<String> {
     let names = |v: &[&str]| v.iter().map(|s| s.to_string()).collect::<Vec<_>>();
     match port {
-        "attitude" => vec![format!("initial_{}", ANG[i])],
-        "rates" => vec![format!("initial_{}", RATE[i])],
+        "attitude" | "attitude_true" => {
+            let own = format!("initial_{}", ANG[i]);
+            [own].into_iter().chain(sensor_deps(port == "attitude", &ATTITUDE_SENSORS)).collect()
+        }
+        "rates" | "rates_true" => {
+            let own = format!("initial_{}", RATE[i]);
+            [own].into_iter().chain(sensor_deps(port == "rates", &RATE_SENSORS)).collect()
+        }
         "applied" => [format!("stuck_moment_{}", AX[i]), "stuck_time".to_string()]
             .into_iter()
             .chain(names(&ROTOR_DEPS))
@@ -113,8 +121,17 @@ fn depends(port: &str, i: usize) -> Vec<String> {
     }
 }
 
+/// The sensor parameters a measured output's first value depends on (none for the truth).
+fn sensor_deps(measured: bool, names: &'static [&'static str]) -> Vec<String> {
+    let names = if measured { names } else { &[] };
+    names.iter().map(|s| s.to_string()).collect()
+}
+const ATTITUDE_SENSORS: [&str; 3] = ["attitude_noise", "attitude_quantum", "sensor_seed"];
+const RATE_SENSORS: [&str; 6] =
+    ["gyro_noise", "gyro_bias_x", "gyro_bias_y", "gyro_bias_z", "gyro_quantum", "sensor_seed"];
+
 /// Outputs added after the parameters were published, listed after them in the FMU.
-const LATE: [&str; 1] = ["allocated"];
+const LATE: [&str; 3] = ["allocated", "attitude_true", "rates_true"];
 
 /// Parameters the effective inertia depends on.
 const INERTIA_DEPS: [&str; 11] = [

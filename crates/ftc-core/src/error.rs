@@ -121,6 +121,10 @@ pub enum UpdateError {
     NonFiniteInput { field: &'static str, value: f64 },
     /// `dt` must be finite and > 0.
     InvalidStep { dt: f64 },
+    /// A filter of the input stage at or above half the sample rate of this step.
+    AboveNyquist { name: &'static str, frequency: f64, dt: f64 },
+    /// An input the parameters switch on was never given.
+    MissingInput { names: &'static str, reason: &'static str },
 }
 
 impl fmt::Display for UpdateError {
@@ -131,6 +135,16 @@ impl fmt::Display for UpdateError {
             }
             UpdateError::InvalidStep { dt } => {
                 write!(f, "step dt = {dt} is not allowed: allowed range (0, inf)")
+            }
+            UpdateError::AboveNyquist { name, frequency, dt } => write!(
+                f,
+                "input stage `{name}` = {frequency} Hz is not below half the sample rate \
+                 1/(2 dt) = {} Hz: allowed range [0, {}), update refused, state kept",
+                0.5 / dt,
+                0.5 / dt
+            ),
+            UpdateError::MissingInput { names, reason } => {
+                write!(f, "{reason}: connect the inputs {names}, or switch the feedback off")
             }
         }
     }

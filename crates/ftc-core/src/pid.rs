@@ -16,6 +16,7 @@
 //! rate-loop bandwidth (rad/s) and K_att the attitude-loop bandwidth on any airframe.
 
 use crate::error::{ParamError, UpdateResult};
+use crate::input_stage::{InputStage, InputStageParams, InputStageState};
 use crate::kinematics::euler_rate_matrix_inverse;
 use crate::math::exp;
 use crate::types::{
@@ -47,6 +48,22 @@ pub struct PidParams {
     pub inertia: [f64; 3],
     /// Off-diagonal entries of J*: [J₁₂, J₁₃, J₂₃] (kg·m²).
     pub inertia_products: [f64; 3],
+    /// The vehicle's motor time constant τ_m (s): K_p is held to the bandwidth the lag
+    /// allows ([`lag_rate_bandwidth`]); 0 = no cap.
+    pub actuator_time_constant: f64,
+    /// The flight stack's input stage the law reads its sensors through.
+    pub input_stage: InputStageParams,
+}
+
+/// tan 30°/τ (rad/s): the loop crossover at which a first-order lag τ (the motor time
+/// constant plus the delays in the loop) costs 30° of phase; infinite for τ = 0. The figure
+/// `ftc airframe check` prints as the rate bandwidth the motors allow.
+pub fn lag_rate_bandwidth(lag: f64) -> f64 {
+    if lag > 0.0 {
+        libm::tan(core::f64::consts::PI / 6.0) / lag
+    } else {
+        f64::INFINITY
+    }
 }
 
 /// Default rate-loop bandwidth (rad/s): a fifth of the 1 kHz sample rate's Nyquist
@@ -90,7 +107,30 @@ impl PidParams {
             moment_limit,
             inertia,
             inertia_products,
+            actuator_time_constant: 0.0,
+            input_stage: InputStageParams::flight_stack(),
         }
+    }
+
+    /// The gains the law runs with at step h: where K_pᵢ exceeds ω_m =
+    /// [`lag_rate_bandwidth`](τ_m + the stage's delay + h/2), K_pᵢ, K_attᵢ are scaled by
+    /// r = ω_m/K_pᵢ and K_iᵢ by r² (the loops keep their ratios and the PI zero its place
+    /// relative to the attitude bandwidth). Returns (K_att, K_p, K_i).
+    pub fn effective_gains(&self, h: f64) -> (Vec3, Vec3, Vec3) {
+        let (mut katt, mut kp, mut ki) =
+            (Vec3::from(self.attitude_gain), Vec3::from(self.rate_p), Vec3::from(self.rate_i));
+        if self.actuator_time_constant > 0.0 {
+            let cap = lag_rate_bandwidth(
+                self.actuator_time_constant + self.input_stage.delay() + 0.5 * h,
+            );
+            for i in 0..3 {
+                if kp[i] > cap {
+                    let r = cap / kp[i];
+                    (katt[i], kp[i], ki[i]) = (katt[i] * r, cap, ki[i] * r * r);
+                }
+            }
+        }
+        (katt, kp, ki)
     }
 
     pub fn nominal_inertia(&self) -> Mat3 {
@@ -132,6 +172,7 @@ pub struct PidState {
     pub started: bool,
     pub last_output: Vec3,
     pub status: PidStatus,
+    pub stage: InputStageState,
 }
 
 /// The PX4-style cascaded PID controller.
@@ -140,11 +181,20 @@ pub struct Pid {
     params: PidParams,
     j: Mat3,
     s: PidState,
+    stage: InputStage,
 }
 
-/// (P1): the body-rate setpoint.
-pub fn rate_setpoint(p: &PidParams, gamma: &Vec3, gamma_c: &Vec3, gamma_c_dot: &Vec3) -> Vec3 {
-    let euler_rate = gamma_c_dot + Vec3::from(p.attitude_gain).component_mul(&(gamma_c - gamma));
+/// (P1): the body-rate setpoint, K_att = `katt`; the yaw error is wrapped through ±π.
+pub fn rate_setpoint(
+    p: &PidParams,
+    katt: &Vec3,
+    gamma: &Vec3,
+    gamma_c: &Vec3,
+    gamma_c_dot: &Vec3,
+) -> Vec3 {
+    let mut err = gamma_c - gamma;
+    err[2] = crate::ftc::wrap_angle(err[2]);
+    let euler_rate = gamma_c_dot + katt.component_mul(&err);
     let w = euler_rate_matrix_inverse(gamma) * euler_rate;
     Vec3::from_fn(|i, _| w[i].clamp(-p.rate_limit[i], p.rate_limit[i]))
 }
@@ -158,6 +208,7 @@ pub fn filtered_acceleration(previous: &Vec3, raw: &Vec3, cutoff_hz: f64, dt: f6
 /// (P5): the next integrator from the rate error and the unlimited moment of (P4).
 pub fn next_integrator(
     p: &PidParams,
+    ki: &Vec3,
     j: &Mat3,
     integrator: &Vec3,
     rate_error: &Vec3,
@@ -173,7 +224,7 @@ pub fn next_integrator(
             rate_error[i]
         }
     });
-    let next = integrator + j * Vec3::from(p.rate_i).component_mul(&e) * dt;
+    let next = integrator + j * ki.component_mul(&e) * dt;
     Vec3::from_fn(|i, _| {
         let lim = p.integrator_limit * p.moment_limit[i];
         next[i].clamp(-lim, lim)
@@ -183,11 +234,17 @@ pub fn next_integrator(
 impl Pid {
     pub fn new(params: PidParams) -> Result<Self, ParamError> {
         params.validate()?;
-        Ok(Pid { params, j: params.nominal_inertia(), s: PidState::default() })
+        Ok(Pid {
+            params,
+            j: params.nominal_inertia(),
+            s: PidState::default(),
+            stage: InputStage::new(params.input_stage),
+        })
     }
 
     pub fn reset(&mut self) {
         self.s = PidState::default();
+        self.stage.reset();
     }
 
     pub fn params(&self) -> &PidParams {
@@ -199,6 +256,7 @@ impl Pid {
         params.validate()?;
         self.params = params;
         self.j = params.nominal_inertia();
+        self.stage.set_params(params.input_stage);
         Ok(())
     }
 
@@ -207,19 +265,22 @@ impl Pid {
     }
 
     pub fn state(&self) -> PidState {
-        self.s
+        PidState { stage: self.stage.state, ..self.s }
     }
 
     pub fn set_state(&mut self, s: &PidState) {
         self.s = *s;
+        self.stage.state = s.stage;
     }
 
     /// One update, same contract as `Ftc::update`: (P1)–(P5).
     pub fn update(&mut self, meas: &Measurement, reference: &Reference, dt: f64) -> UpdateResult {
         let UpdateInputs { gamma, omega, gamma_c, gamma_c_dot } =
             check_update_inputs(meas, reference, dt, &mut self.s.status.rejected_inputs)?;
+        let (gamma, omega) = self.stage.apply(&gamma, &omega, dt)?;
         let p = self.params;
-        let w_sp = rate_setpoint(&p, &gamma, &gamma_c, &gamma_c_dot);
+        let (katt, kp, ki) = p.effective_gains(dt);
+        let w_sp = rate_setpoint(&p, &katt, &gamma, &gamma_c, &gamma_c_dot);
         let e = w_sp - omega;
         // No previous sample on the first update: the derivative starts at zero.
         let accel = if self.s.started {
@@ -233,10 +294,10 @@ impl Pid {
             Vec3::zeros()
         };
         let unlimited = self.j
-            * (Vec3::from(p.rate_p).component_mul(&e) - Vec3::from(p.rate_d).component_mul(&accel))
+            * (kp.component_mul(&e) - Vec3::from(p.rate_d).component_mul(&accel))
             + self.s.integrator;
         let tau = Vec3::from_fn(|i, _| unlimited[i].clamp(-p.moment_limit[i], p.moment_limit[i]));
-        let next_i = next_integrator(&p, &self.j, &self.s.integrator, &e, &unlimited, dt);
+        let next_i = next_integrator(&p, &ki, &self.j, &self.s.integrator, &e, &unlimited, dt);
 
         let mut rejected = 0u32;
         if next_i.iter().chain(accel.iter()).all(|v| v.is_finite()) {
@@ -287,8 +348,10 @@ mod tests {
     fn p1_rate_setpoint_by_hand() {
         let p = PidParams { attitude_gain: [2.0, 3.0, 4.0], ..PidParams::default() };
         // Level: ℜ⁻¹ = I, so ω_sp = γ̇c + K_att (γc − γ) = [0.1+2·0.1, 0.2+3·(−0.1), 0+4·0.05].
+        let katt = Vec3::from(p.attitude_gain);
         let w = rate_setpoint(
             &p,
+            &katt,
             &Vec3::zeros(),
             &Vec3::new(0.1, -0.1, 0.05),
             &Vec3::new(0.1, 0.2, 0.0),
@@ -297,15 +360,21 @@ mod tests {
         close(w[1], -0.1);
         close(w[2], 0.2);
         // θ = 0.3: ℜ⁻¹ first row [1, 0, −sin θ]; Euler-rate setpoint [0, 0, 4·0.5 = 2].
-        let w =
-            rate_setpoint(&p, &Vec3::new(0.0, 0.3, 0.0), &Vec3::new(0.0, 0.3, 0.5), &Vec3::zeros());
+        let (g, gc) = (Vec3::new(0.0, 0.3, 0.0), Vec3::new(0.0, 0.3, 0.5));
+        let w = rate_setpoint(&p, &katt, &g, &gc, &Vec3::zeros());
         close(w[0], -2.0 * 0.3f64.sin());
         close(w[1], 0.0);
         close(w[2], 2.0 * 0.3f64.cos());
         // The limit: 100 rad attitude error gives ω̄.
-        let w = rate_setpoint(&p, &Vec3::zeros(), &Vec3::new(100.0, -100.0, 0.0), &Vec3::zeros());
+        let big = Vec3::new(100.0, -100.0, 0.0);
+        let w = rate_setpoint(&p, &katt, &Vec3::zeros(), &big, &Vec3::zeros());
         close(w[0], 220f64.to_radians());
         close(w[1], -220f64.to_radians());
+        // Yaw wraps: a heading of 3.1 commanded from −3.1 is 0.0832 rad the short way, not
+        // −6.2 the long way.
+        let (g, gc) = (Vec3::new(0.0, 0.0, -3.1), Vec3::new(0.0, 0.0, 3.1));
+        let w = rate_setpoint(&p, &katt, &g, &gc, &Vec3::zeros());
+        close(w[2], 4.0 * (6.2 - 2.0 * core::f64::consts::PI));
     }
 
     #[test]
@@ -333,6 +402,8 @@ mod tests {
             rate_d: [0.5; 3],
             inertia: [0.1, 0.2, 0.3],
             moment_limit: [1.0; 3],
+            // The law's own equations: no filter in front.
+            input_stage: InputStageParams::OFF,
             ..PidParams::default()
         };
         let mut c = Pid::new(p).unwrap();
@@ -390,6 +461,7 @@ mod tests {
         // (kept: it unwinds), axis 2 free.
         let n = next_integrator(
             &p,
+            &Vec3::from(p.rate_i),
             &j,
             &Vec3::zeros(),
             &Vec3::new(1.0, -1.0, 1.0),

@@ -17,7 +17,10 @@ use serde::Serialize;
 /// What one closed-loop sample read and did.
 #[derive(Debug, Clone, Copy)]
 pub struct Sample {
-    /// The plant's attitude and rates at t.
+    /// The plant's true attitude and rates at t.
+    pub truth: Measurement,
+    /// What its sensors reported at t, which the controller read ([`crate::sensor`]; the
+    /// truth bit for bit with the sensors off).
     pub measurement: Measurement,
     /// γc(t) and its derivative.
     pub reference: Reference,
@@ -47,7 +50,8 @@ pub fn sample(
 ) -> Result<Sample, SampleError> {
     plant.set_time(t);
     let out = *plant.output();
-    let measurement = Measurement { attitude: out.attitude.into(), rates: out.rates.into() };
+    let truth = Measurement { attitude: out.attitude.into(), rates: out.rates.into() };
+    let measurement = plant.measured();
     let reference = reference.at(t);
     // The saturation feedback is always wired, as a master connecting by name wires the FMUs;
     // the FTC reads it only with `hardened.saturation_feedback`.
@@ -55,11 +59,11 @@ pub fn sample(
     let command =
         controller.update(&measurement, &reference, h).map_err(SampleError::Controller)?;
     let after = *plant.step(h, &command.to_vec()).map_err(SampleError::Plant)?;
-    Ok(Sample { measurement, reference, command, after })
+    Ok(Sample { truth, measurement, reference, command, after })
 }
 
 /// Logged channels, in CSV column order.
-pub const CHANNELS: [&str; 38] = [
+pub const CHANNELS: [&str; 47] = [
     "time",
     "roll",
     "pitch",
@@ -98,6 +102,17 @@ pub const CHANNELS: [&str; 38] = [
     "sat_z",
     "kappa_hat_sum",
     "penalty_norm",
+    // What the sensors reported (roll..r above are the truth the metrics judge).
+    "roll_measured",
+    "pitch_measured",
+    "yaw_measured",
+    "p_measured",
+    "q_measured",
+    "r_measured",
+    // 1 where the hardened law's governor changed the reference at this sample.
+    "reference_limited_x",
+    "reference_limited_y",
+    "reference_limited_z",
 ];
 
 /// Index of a channel by name.
@@ -278,7 +293,7 @@ impl ClosedLoop {
     fn one_step(&mut self) -> Result<[f64; CHANNELS.len()], String> {
         let h = self.scenario.step;
         let t = self.k as f64 * h;
-        let Sample { measurement: meas, reference, command: tau, after } =
+        let Sample { truth: meas, measurement, reference, command: tau, after } =
             sample(&mut self.plant, &mut self.controller, &self.scenario.reference, t, h).map_err(
                 |e| match e {
                     SampleError::Controller(e) => format!("t = {t}: controller: {e}"),
@@ -302,6 +317,9 @@ impl ClosedLoop {
                 row[26] = s.constraint_measure;
                 row[36] = s.kappa_hat.iter().sum();
                 row[37] = Vec3::from(s.penalty).norm();
+                for i in 0..3 {
+                    row[44 + i] = f64::from(u8::from(s.reference_limited[i]));
+                }
             }
             Controller::SmcNdo(c) => {
                 let s = c.status();
@@ -325,6 +343,8 @@ impl ClosedLoop {
         for i in 0..3 {
             row[33 + i] = if after.saturated[i] { 1.0 } else { 0.0 };
         }
+        row[38..41].copy_from_slice(&measurement.attitude);
+        row[41..44].copy_from_slice(&measurement.rates);
         if self.log {
             for (col, v) in self.run.data.iter_mut().zip(row.iter()) {
                 col.push(*v);

@@ -8,6 +8,7 @@
 //! - Law: τ = J*(−f₀(ω) + ω̇_r − K s − k_sw tanh(s/φ) − δ̂) (boundary-layer switching term).
 
 use crate::error::{ParamError, Range, UpdateResult};
+use crate::input_stage::{InputStage, InputStageParams, InputStageState};
 use crate::kinematics::{euler_rate_matrix_inverse, skew};
 use crate::math::{exp, tanh};
 use crate::types::{
@@ -37,6 +38,11 @@ pub struct SmcNdoParams {
     pub inertia_products: [f64; 3],
     /// Time constant (s) of the command filter that gives ω̇_r (same filter as the FTC).
     pub filter_time_constant: f64,
+    /// The vehicle's motor time constant τ_m (s): K and L are held to the bandwidth the lag
+    /// allows ([`crate::pid::lag_rate_bandwidth`]); 0 = no cap (the paper's baseline).
+    pub actuator_time_constant: f64,
+    /// The flight stack's input stage; off by default (the paper's baseline has none).
+    pub input_stage: InputStageParams,
 }
 
 impl Default for SmcNdoParams {
@@ -50,6 +56,8 @@ impl Default for SmcNdoParams {
             inertia: [0.0820, 0.0845, 0.1377],
             inertia_products: [0.0; 3],
             filter_time_constant: 0.02,
+            actuator_time_constant: 0.0,
+            input_stage: InputStageParams::OFF,
         }
     }
 }
@@ -64,6 +72,20 @@ impl SmcNdoParams {
             observer_gain: 200.0,
             ..SmcNdoParams::default()
         }
+    }
+
+    /// K and L at step h: each at most [`crate::pid::lag_rate_bandwidth`](τ_m + the
+    /// stage's delay + h/2) where τ_m > 0. Returns (K, L).
+    pub fn effective_gains(&self, h: f64) -> (Vec3, f64) {
+        let (mut k, mut l) = (Vec3::from(self.reaching_gain), self.observer_gain);
+        if self.actuator_time_constant > 0.0 {
+            let cap = crate::pid::lag_rate_bandwidth(
+                self.actuator_time_constant + self.input_stage.delay() + 0.5 * h,
+            );
+            k = k.map(|x| x.min(cap));
+            l = l.min(cap);
+        }
+        (k, l)
     }
 
     pub fn nominal_inertia(&self) -> Mat3 {
@@ -99,6 +121,7 @@ pub struct SmcNdo {
     j: Mat3,
     j_inv: Mat3,
     s: SmcNdoState,
+    stage: InputStage,
 }
 
 /// Every state of [`SmcNdo`] (FMU get/set/serialize).
@@ -109,6 +132,7 @@ pub struct SmcNdoState {
     pub started: bool,
     pub last_output: Vec3,
     pub status: SmcNdoStatus,
+    pub stage: InputStageState,
 }
 
 impl SmcNdo {
@@ -123,11 +147,13 @@ impl SmcNdo {
                 reason: "J* must be invertible",
             });
         };
-        Ok(SmcNdo { params, j, j_inv, s: SmcNdoState::default() })
+        let stage = InputStage::new(params.input_stage);
+        Ok(SmcNdo { params, j, j_inv, s: SmcNdoState::default(), stage })
     }
 
     pub fn reset(&mut self) {
         self.s = SmcNdoState::default();
+        self.stage.reset();
     }
 
     pub fn params(&self) -> &SmcNdoParams {
@@ -140,6 +166,7 @@ impl SmcNdo {
         self.params = params;
         self.j = fresh.j;
         self.j_inv = fresh.j_inv;
+        self.stage.set_params(params.input_stage);
         Ok(())
     }
 
@@ -148,18 +175,21 @@ impl SmcNdo {
     }
 
     pub fn state(&self) -> SmcNdoState {
-        self.s
+        SmcNdoState { stage: self.stage.state, ..self.s }
     }
 
     pub fn set_state(&mut self, s: &SmcNdoState) {
         self.s = *s;
+        self.stage.state = s.stage;
     }
 
     /// One update, same contract as `Ftc::update`.
     pub fn update(&mut self, meas: &Measurement, reference: &Reference, dt: f64) -> UpdateResult {
         let UpdateInputs { gamma, omega, gamma_c, gamma_c_dot } =
             check_update_inputs(meas, reference, dt, &mut self.s.status.rejected_inputs)?;
+        let (gamma, omega) = self.stage.apply(&gamma, &omega, dt)?;
         let pr = self.params;
+        let (gain_k, l) = pr.effective_gains(dt);
         let z2 = gamma - gamma_c;
         let omega_r = euler_rate_matrix_inverse(&gamma)
             * (gamma_c_dot - Vec3::from(pr.surface_slope).component_mul(&z2));
@@ -173,13 +203,9 @@ impl SmcNdo {
             + (omega_r - self.s.filtered_omega_r) * (1.0 - exp(-dt / pr.filter_time_constant));
         let s = omega - omega_r;
         let f0 = -(self.j_inv * (skew(&omega) * (self.j * omega)));
-        let l = pr.observer_gain;
         let delta_hat = self.s.observer_state + omega * l;
         let switching = Vec3::from_fn(|i, _| pr.switching_gain[i] * tanh(s[i] / pr.boundary_layer));
-        let accel = -f0 + omega_r_dot
-            - Vec3::from(pr.reaching_gain).component_mul(&s)
-            - switching
-            - delta_hat;
+        let accel = -f0 + omega_r_dot - gain_k.component_mul(&s) - switching - delta_hat;
         let tau = self.j * accel;
         // Observer: ξ̇ = −L ξ − L(f₀ + J*⁻¹τ + L ω).
         let xi_dot = -self.s.observer_state * l - (f0 + self.j_inv * tau + omega * l) * l;

@@ -7,15 +7,18 @@
 //! a value bumps [`LAYOUT_VERSION`].
 
 use crate::ftc::{Ftc, FtcState};
+use crate::input_stage::InputStageState;
 use crate::pid::{Pid, PidState};
 use crate::plant::{Plant, PlantOutput};
+use crate::sensor::SensorState;
 use crate::smc_ndo::{SmcNdo, SmcNdoState};
 use crate::types::Vec3;
 
 /// Version of the value order of every `visit` below.
 /// 2: the plant's rotor speeds; the critic's delay length and step.
 /// 3: the plant's allocated moment; the FTC's saturation feedback.
-pub const LAYOUT_VERSION: u32 = 3;
+/// 4: the plant's sensors and measured signals; every law's input stage.
+pub const LAYOUT_VERSION: u32 = 4;
 
 /// Reads (save) or overwrites (restore) each value it is shown.
 pub trait Visitor {
@@ -96,7 +99,10 @@ impl Visit for FtcState {
         for a in [&mut m.r, &mut m.v, &mut m.a, &mut o.z, &mut o.applied, &mut self.lead] {
             v.f64s(a.iter_mut())?;
         }
-        v.bools(&mut self.allocator_short)
+        v.bools(&mut self.allocator_short)?;
+        v.bool(&mut self.allocated_given)?;
+        v.bools(&mut self.status.reference_limited)?;
+        self.stage.visit(v)
     }
 }
 
@@ -110,7 +116,8 @@ impl Visit for SmcNdoState {
         v.f64s(self.status.sliding_variable.iter_mut())?;
         v.f64s(self.status.z2.iter_mut())?;
         v.u32(&mut self.status.rejected_inputs)?;
-        v.u32(&mut self.status.rejected_updates)
+        v.u32(&mut self.status.rejected_updates)?;
+        self.stage.visit(v)
     }
 }
 
@@ -129,7 +136,8 @@ impl Visit for PidState {
         }
         v.bools(&mut st.saturated)?;
         v.u32(&mut st.rejected_inputs)?;
-        v.u32(&mut st.rejected_updates)
+        v.u32(&mut st.rejected_updates)?;
+        self.stage.visit(v)
     }
 }
 
@@ -142,6 +150,7 @@ pub struct PlantState {
     /// Rotor speeds ϖᵢ (rad/s) of the rotor-level actuators (zero in the per-axis model).
     pub rotor_speed: [f64; 4],
     pub last: PlantOutput,
+    pub sensor: SensorState,
 }
 
 impl Visit for PlantState {
@@ -167,7 +176,33 @@ impl Visit for PlantState {
         v.bools(&mut o.rotor_clipped)?;
         v.f64(&mut o.thrust)?;
         v.bools(&mut o.saturated)?;
-        v.bool(&mut o.kinematics_guard)
+        v.bool(&mut o.kinematics_guard)?;
+        v.f64s(o.measured_attitude.iter_mut())?;
+        v.f64s(o.measured_rates.iter_mut())?;
+        self.sensor.visit(v)
+    }
+}
+
+impl Visit for SensorState {
+    fn visit<V: Visitor>(&mut self, v: &mut V) -> Result<(), V::Error> {
+        v.u64(&mut self.rng)?;
+        v.f64s(self.bias.iter_mut())?;
+        v.f64s(self.lagged.iter_mut())?;
+        for row in self.line.iter_mut() {
+            v.f64s(row.iter_mut())?;
+        }
+        v.u32(&mut self.head)?;
+        v.u64(&mut self.samples)
+    }
+}
+
+impl Visit for InputStageState {
+    fn visit<V: Visitor>(&mut self, v: &mut V) -> Result<(), V::Error> {
+        for d in self.lowpass.iter_mut().chain(self.notch.iter_mut()) {
+            v.f64s(d.iter_mut())?;
+        }
+        v.f64s(self.attitude.iter_mut())?;
+        v.bool(&mut self.started)
     }
 }
 
@@ -203,6 +238,7 @@ impl Plant {
             rates: Vec3::from(m.rates),
             rotor_speed: self.rotor_speeds(),
             last: *self.output(),
+            sensor: *self.sensor().state(),
         }
     }
     /// Show every state value to `v` (save).
@@ -216,6 +252,7 @@ impl Plant {
         self.set_state(s.time, s.attitude, s.rates);
         self.set_rotor_speeds(s.rotor_speed);
         self.set_last_output(s.last);
+        self.set_sensor_state(&s.sensor);
         Ok(())
     }
 }

@@ -39,10 +39,7 @@ fn family_presets_built_from_the_files_equal_the_compiled_in_ones() {
         let limit = [auth[0], auth[1], auth[2]];
         // The hardened law as the family flies it: the airframe's motor time constant and the
         // allocation limit on.
-        let mut params = FtcParams {
-            actuator_time_constant: a.rotors().time_constant,
-            ..FtcParams::hardened(a.inertia(), limit)
-        };
+        let mut params = FtcParams::hardened(a.inertia(), limit, a.rotors().time_constant);
         params.hardened.allocation_limit = true;
         let hardened = ControllerParams::Ftc { params };
         let plant = PlantParams { disturbance: family_disturbance(a), ..a.plant_params() };

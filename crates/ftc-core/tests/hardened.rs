@@ -150,7 +150,7 @@ fn held_at_limit(p: FtcParams, n: usize) -> Ftc {
 /// Guards `anti_windup`: while every axis is at its limit, χ and ĥ stay where they started.
 #[test]
 fn chi_and_h_do_not_wind_up_at_the_limit_anti_windup() {
-    let p = FtcParams::hardened([0.082, 0.0845, 0.1377], [0.5; 3]);
+    let p = FtcParams::hardened([0.082, 0.0845, 0.1377], [0.5; 3], 0.0);
     let c = held_at_limit(p, 2000);
     let chi0 = ftc_core::nussbaum::inverse_on_first_lobe(1.0);
     assert!(c.status().nussbaum_state.iter().all(|x| *x == chi0));
@@ -168,7 +168,7 @@ fn chi_and_h_do_not_wind_up_at_the_limit_anti_windup() {
 /// N starts at 0.
 #[test]
 fn gain_stays_on_one_lobe_nussbaum_lobe_and_start() {
-    let mut p = FtcParams::hardened([0.082, 0.0845, 0.1377], [20.0; 3]);
+    let mut p = FtcParams::hardened([0.082, 0.0845, 0.1377], [20.0; 3], 0.0);
     p.hardened.chi_dead_zone = false;
     p.hardened.gain_return = false;
     p.hardened.anti_windup = false;
@@ -340,7 +340,7 @@ fn fly_direction(p: FtcParams, b: f64, seconds: f64) -> (f64, f64, f64) {
 /// can stop χ.
 #[test]
 fn reversed_control_direction_nussbaum_lobe() {
-    let mut p = FtcParams::hardened([0.082, 0.0845, 0.1377], [20.0; 3]);
+    let mut p = FtcParams::hardened([0.082, 0.0845, 0.1377], [20.0; 3], 0.0);
     // Only the lobe may stop χ: nothing holds it at the limit, in the dead zone or pulls it back.
     p.hardened.anti_windup = false;
     p.hardened.chi_dead_zone = false;
@@ -383,11 +383,13 @@ fn a_reference_inside_the_set_is_not_biased_reward_past_reference() {
 }
 
 /// Guards `motor_lead`: `family-small-nominal` (0.5 kg, 50 ms motors, a disturbance of 10 % of
-/// the authority at 3–4 rad/s) meets its no-fault RMS target of 0.01 rad after 2 s without
-/// pinning the command; without the lead the rate gain stays under the ceiling the motor lag
-/// leaves and the RMS error is several times the target.
+/// the authority at 3–4 rad/s) without pinning the command. The lead, bounded in
+/// high-frequency gain to `lead_max_gain` = 3 so that sensor noise is not amplified more,
+/// lets the rate gain rise above the ceiling the motor lag leaves: the RMS error is less
+/// than half of what it is without the lead. (Unbounded, τ_m/τ_d = 9.4, it met 0.01 rad
+/// without noise; docs/paper-map.md, "Input stage", gives the trade.)
 #[test]
-fn slow_motors_meet_the_rms_target_motor_lead() {
+fn slow_motors_lead_halves_the_rms_error_motor_lead() {
     let fly = |lead: bool| {
         let mut s = preset("family-small-nominal");
         ftc_params(&mut s).hardened.motor_lead = lead;
@@ -397,10 +399,12 @@ fn slow_motors_meet_the_rms_target_motor_lead() {
         (m.rms_error.iter().cloned().fold(0.0, f64::max), m.time_at_limit)
     };
     let (on, at) = fly(true);
-    eprintln!("small, 50 ms motors: RMS {on:.4} rad, at the limit {at:?}");
-    assert!(on < 0.01 && at.iter().all(|a| *a < 0.05), "with the lead: {on} rad, {at:?}");
     let (off, _) = fly(false);
-    assert!(off > 0.03, "without the lead: {off} rad");
+    eprintln!(
+        "small, 50 ms motors: RMS {on:.4} rad with the lead, {off:.4} without, at the limit {at:?}"
+    );
+    assert!(at.iter().all(|a| *a < 0.05), "with the lead: at the limit {at:?}");
+    assert!(on < 0.5 * off, "the lead should halve the error: {on} vs {off} rad");
 }
 
 /// `family-small-rotor30` as a user might set it up wrong: the rotors' top speed lowered to a

@@ -41,8 +41,14 @@ impl Ftc {
         let z1 = co.z1;
         let violation = Vec3::from_fn(|i, _| if z1[i] * z1[i] > pr.c_kappa[i] { 1.0 } else { 0.0 });
         let scaled = self.hardened().is_some_and(|h| h.critic_scaling);
+        // The hardened law leaves the heading free unless `yaw_bound`: no reward, no penalty,
+        // and the critic does not see it.
+        let free_yaw = self.hardened().is_some_and(|h| !h.yaw_bound);
         // Hardened: x_c = z₁ᵢ/√c_κᵢ = γᵢ/bᵢ, the state in units of the boundary.
-        let xc = if scaled { Vec3::from_fn(|i, _| z1[i] / sqrt(pr.c_kappa[i])) } else { z1 };
+        let mut xc = if scaled { Vec3::from_fn(|i, _| z1[i] / sqrt(pr.c_kappa[i])) } else { z1 };
+        if free_yaw {
+            xc[2] = 0.0;
+        }
         // κ of (18): 1 or 0 (hardened with `critic_scaling`: ramped from the margin, or,
         // for a reference inside the set, from halfway between it and the boundary where that
         // lies further out: holding a reference inside the set, with its tracking error, is
@@ -58,6 +64,10 @@ impl Ftc {
         } else {
             violation
         };
+        let mut reward = reward;
+        if free_yaw {
+            reward[2] = 0.0;
+        }
         let mut out = CriticStep {
             violation,
             gamma_hat: Vec3::zeros(),
@@ -119,15 +129,22 @@ impl Ftc {
             - Vec3::repeat(pr.eta_kappa * coupling);
         out.kappa = (self.kappa_hat + dk * dt).map(|k| if k < 0.0 { 0.0 } else { k });
         if scaled {
-            // ℓΓ sign(z₁ᵢ) k₁ᵢ bᵢ min(Γ̂ᵢ/Γ_full, 1): Γ̂ over the return of a permanent
+            // ℓΓ s(x_cᵢ) k₁ᵢ bᵢ min(Γ̂ᵢ/Γ_full, 1): Γ̂ over the return of a permanent
             // violation, c_full/(1 − λ), times the attitude loop's k₁ at the boundary bᵢ.
+            // s(x) = clamp(x/m, −1, 1), m the reward margin: sgn(x) wherever κ can be
+            // non-zero, and continuous through γ = 0 (a sign there would flip the penalty
+            // with the noise on a level vehicle).
             let full =
                 full_interval_cost(self.delay as f64 * dt, pr.discount) / (1.0 - pr.discount);
             let b = constraint_boundary(&pr);
+            let m = pr.hardened.reward_margin;
             out.penalty = Vec3::from_fn(|i, _| {
                 let g = (gamma_hat[i] / full).min(1.0);
-                pr.ell_gamma * signum(z1[i]) * pr.k1[i] * b[i] * g
+                pr.ell_gamma * penalty_direction(xc[i], m) * pr.k1[i] * b[i] * g
             });
+            if free_yaw {
+                out.penalty[2] = 0.0;
+            }
         } else {
             // Penalty of (28): ℓΓ Γ̂ (pᵀκ̂c).
             let scale = pr.ell_gamma * self.kappa_hat.sum();
@@ -203,6 +220,15 @@ fn ramp(s: f64, m: f64) -> f64 {
         0.0
     } else {
         (s - m) / (1.0 - m)
+    }
+}
+
+/// s(x) = clamp(x/m, −1, 1) of the hardened penalty; m ≤ 0 gives sgn(x).
+pub(super) fn penalty_direction(x: f64, m: f64) -> f64 {
+    if m > 0.0 {
+        (x / m).clamp(-1.0, 1.0)
+    } else {
+        signum(x)
     }
 }
 

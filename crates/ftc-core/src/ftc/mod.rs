@@ -31,6 +31,7 @@ pub use state::FtcState;
 pub use status::FtcStatus;
 
 use crate::error::{ParamError, UpdateError, UpdateResult};
+use crate::input_stage::InputStage;
 use crate::kinematics::euler_rate_matrices;
 use crate::math::pow;
 use crate::nussbaum::{clamp_chi, nussbaum};
@@ -91,6 +92,11 @@ pub struct Ftc {
     /// Per axis: the allocator's realised moment fell short of the last command
     /// ([`Ftc::set_allocated`]); read by anti-windup with `saturation_feedback`.
     allocator_short: [bool; 3],
+    /// Whether [`Ftc::set_allocated`] was last given a moment (`Some`).
+    allocated_given: bool,
+    /// The flight stack's input stage the hardened law reads its sensors through (unused by
+    /// the paper's).
+    stage: InputStage,
     status: FtcStatus,
 }
 
@@ -119,6 +125,8 @@ impl Ftc {
             observer: DisturbanceObserver::default(),
             lead: Vec3::zeros(),
             allocator_short: [false; 3],
+            allocated_given: false,
+            stage: InputStage::new(params.hardened.input_stage),
             critic: RbfEval::new(&params.critic_rbf),
             actor: RbfEval::new(&params.actor_rbf),
             delay: 1,
@@ -169,6 +177,8 @@ impl Ftc {
         self.observer = DisturbanceObserver::default();
         self.lead = Vec3::zeros();
         self.allocator_short = [false; 3];
+        self.allocated_given = false;
+        self.stage.reset();
         self.status = FtcStatus {
             nussbaum_state: self.chi.into(),
             bound_estimate: self.h_hat,
@@ -200,6 +210,7 @@ impl Ftc {
         self.params = params;
         self.rate_gain = Vec3::from(given.rate_gains());
         self.shaping_bandwidth = shaping_bandwidths(&params);
+        self.stage.set_params(params.hardened.input_stage);
         self.critic = RbfEval::new(&params.critic_rbf);
         self.actor = RbfEval::new(&params.actor_rbf);
         self.build_delay(delay);
@@ -231,10 +242,12 @@ impl Ftc {
     /// reports it to its rate controller for anti-windup). Axis i counts as cut while
     /// sgn(τᵢ)(τᵢ − aᵢ) > [`ALLOCATION_TOLERANCE`]·uᵢ; held until the next call. Read by
     /// anti-windup only with `hardened.saturation_feedback`; `None` = not connected. A
-    /// non-finite value is refused and the last feedback kept.
+    /// non-finite value is refused and the last feedback kept. With the feedback on, an
+    /// update before any `Some` is refused ([`UpdateError::MissingInput`]).
     pub fn set_allocated(&mut self, allocated: Option<[f64; 3]>) -> Result<(), UpdateError> {
         let Some(a) = allocated else {
             self.allocator_short = [false; 3];
+            self.allocated_given = false;
             return Ok(());
         };
         const NAMES: [&str; 3] = crate::registry::ports::ALLOCATED;
@@ -254,6 +267,7 @@ impl Ftc {
             };
             shortfall > ALLOCATION_TOLERANCE * lim[i]
         });
+        self.allocated_given = true;
         Ok(())
     }
 
@@ -268,6 +282,22 @@ impl Ftc {
     pub fn update(&mut self, meas: &Measurement, reference: &Reference, dt: f64) -> UpdateResult {
         let UpdateInputs { gamma, omega, gamma_c, gamma_c_dot } =
             check_update_inputs(meas, reference, dt, &mut self.status.rejected_inputs)?;
+        let (gamma, omega) = match self.hardened() {
+            Some(h) => {
+                if h.saturation_feedback && h.anti_windup && !self.allocated_given {
+                    // Unconnected inputs read 0: every axis would count as cut and the
+                    // adaptation would freeze without a word.
+                    self.status.rejected_inputs = self.status.rejected_inputs.saturating_add(1);
+                    return Err(UpdateError::MissingInput {
+                        names: crate::registry::ports::ALLOCATED_LIST,
+                        reason: "hardened_saturation_feedback = true but no allocated moment \
+                                 was given",
+                    });
+                }
+                self.stage.apply(&gamma, &omega, dt)?
+            }
+            None => (gamma, omega),
+        };
         let sh = self.shape_reference(&gamma, &gamma_c, &gamma_c_dot, dt);
         let co = self.coordinates(&gamma, &sh.gamma_c);
         let cr = self.critic_step(&co, dt);
@@ -407,6 +437,8 @@ impl Ftc {
             observer: self.observer,
             lead: self.lead,
             allocator_short: self.allocator_short,
+            allocated_given: self.allocated_given,
+            stage: self.stage.state,
             status: self.status,
         }
     }
@@ -440,6 +472,8 @@ impl Ftc {
         self.observer = s.observer;
         self.lead = s.lead;
         self.allocator_short = s.allocator_short;
+        self.allocated_given = s.allocated_given;
+        self.stage.state = s.stage;
         self.status = s.status;
     }
 

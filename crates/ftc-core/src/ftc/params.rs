@@ -2,6 +2,7 @@
 
 use super::CRITIC_DELAY_CAPACITY;
 use crate::error::{ParamError, Range};
+use crate::input_stage::InputStageParams;
 use crate::math::round;
 use crate::rbf::RbfLayer;
 use serde::{Deserialize, Serialize};
@@ -84,9 +85,12 @@ pub struct FtcParams {
     pub moment_limit: [f64; 3],
     /// Nominal principal inertia J₀ (kg·m²) from which the hardened gains scale.
     pub nominal_inertia: [f64; 3],
-    /// The vehicle's motor time constant τ_m (s), which bounds the hardened law's rate gain;
-    /// 0 = an ideal actuator.
+    /// The vehicle's motor time constant τ_m (s), which bounds the hardened law's rate gain.
+    /// The hardened law refuses 0 unless `ideal_actuators` says the motors have no lag.
     pub actuator_time_constant: f64,
+    /// The motors respond at once (τ_m = 0 on purpose): what a moment-level plant such as
+    /// the paper's has. Without it the hardened law refuses τ_m = 0 as a value left unset.
+    pub ideal_actuators: bool,
     /// The hardened law's repairs, each switchable (read only when `law = hardened`).
     pub hardened: HardenedRepairs,
 }
@@ -123,8 +127,9 @@ impl Default for FtcParams {
             ablation: FtcAblation::default(),
             law: Law::Paper,
             moment_limit: [MOMENT_LIMIT_MAX; 3],
-            nominal_inertia: [0.0820, 0.0845, 0.1377],
+            nominal_inertia: [0.0; 3],
             actuator_time_constant: 0.0,
+            ideal_actuators: false,
             hardened: HardenedRepairs::default(),
         }
     }
@@ -138,12 +143,15 @@ impl FtcParams {
     }
 
     /// The hardened law for a vehicle of nominal inertia `inertia` (kg·m²) and moment limit
-    /// `limit` (N·m); every gain is the law's own default in [`HardenedRepairs`].
-    pub fn hardened(inertia: [f64; 3], limit: [f64; 3]) -> Self {
+    /// `limit` (N·m) and motor time constant `actuator_time_constant` (s; 0 declares ideal
+    /// actuators); every gain is the law's own default in [`HardenedRepairs`].
+    pub fn hardened(inertia: [f64; 3], limit: [f64; 3], actuator_time_constant: f64) -> Self {
         FtcParams {
             law: Law::Hardened,
             moment_limit: limit,
             nominal_inertia: inertia,
+            actuator_time_constant,
+            ideal_actuators: actuator_time_constant == 0.0,
             ..FtcParams::default()
         }
     }
@@ -223,21 +231,71 @@ impl FtcParams {
     pub fn lead_active(&self) -> bool {
         self.law == Law::Hardened
             && self.hardened.motor_lead
-            && self.actuator_time_constant > self.lead_time_constant()
+            && self.actuator_time_constant > self.lead_filter_time_constant()
     }
 
-    /// The first-order lag left in the rate loop: τ_d where the lead cancels τ_m, else τ_m.
+    /// τ_d = max(1/(2π `lead_cutoff`), τ_m/G), G = `lead_max_gain`: the lead's
+    /// high-frequency gain τ_m/τ_d is at most G ([`HardenedRepairs::lead_max_gain`]).
+    pub fn lead_filter_time_constant(&self) -> f64 {
+        let g = self.hardened.lead_max_gain;
+        self.lead_time_constant().max(self.actuator_time_constant / g)
+    }
+
+    /// The hardened law's delay budget (s): the input stage's group delay (its filters and
+    /// the stated measurement delay, [`InputStageParams::delay`]) and half a sample for the
+    /// command's hold.
+    pub fn delay_budget(&self) -> f64 {
+        self.hardened.input_stage.delay() + 0.5 * self.sample_time
+    }
+
+    /// The first-order lag the rate loop is sized for: τ_d where the lead cancels τ_m, else
+    /// τ_m, plus the delay budget ([`FtcParams::delay_budget`]) under the hardened law.
     pub fn loop_lag(&self) -> f64 {
-        if self.lead_active() {
-            self.lead_time_constant()
+        let lag = if self.lead_active() {
+            self.lead_filter_time_constant()
         } else {
             self.actuator_time_constant
+        };
+        if self.law == Law::Hardened {
+            lag + self.delay_budget()
+        } else {
+            lag
         }
     }
 
     /// Number of controller samples in one interval T.
     pub fn delay_samples(&self) -> usize {
         round(self.interval / self.sample_time) as usize
+    }
+
+    /// The hardened law's refusals of a vehicle left unset: J₀ = 0 (the default), and
+    /// τ_m = 0 without `ideal_actuators`.
+    fn validate_vehicle(&self) -> Result<(), ParamError> {
+        let names = crate::registry::find(&crate::registry::FTC, "nominal_inertia")
+            .map_or(&[][..], |e| e.spec.elements);
+        for (name, v) in names.iter().zip(self.nominal_inertia) {
+            if v <= 0.0 {
+                return Err(ParamError {
+                    name,
+                    value: v,
+                    allowed: Range::left_open(0.0, 1e3),
+                    reason: "law = hardened scales its gains to the vehicle's inertia: set \
+                             nominal_inertia to the vehicle's principal inertia (kg·m²); 0 \
+                             means unset",
+                });
+            }
+        }
+        if self.actuator_time_constant == 0.0 && !self.ideal_actuators {
+            return Err(ParamError {
+                name: "actuator_time_constant",
+                value: 0.0,
+                allowed: Range::left_open(0.0, 10.0),
+                reason: "law = hardened sizes its rate loop to the motor lag: set \
+                         actuator_time_constant to the vehicle's motor time constant (s), or \
+                         ideal_actuators = true for actuators without lag",
+            });
+        }
+        Ok(())
     }
 
     /// Every entry of [`crate::registry::FTC`], then the checks that tie fields together.
@@ -269,6 +327,9 @@ impl FtcParams {
                     });
                 }
             }
+        }
+        if self.law == Law::Hardened {
+            self.validate_vehicle()?;
         }
         // The feedback acts only through anti-windup: connected without it, it would be ignored.
         let h = &self.hardened;
@@ -328,6 +389,9 @@ pub struct FtcAblation {
     /// Fixed gain (> 0): N(χ) of (41) replaced by this constant and χ held; 0 = off.
     pub fixed_gain: f64,
 }
+
+/// G of [`HardenedRepairs::lead_max_gain`] by default (`docs/paper-map.md`, "Input stage").
+pub const DEFAULT_LEAD_MAX_GAIN: f64 = 3.0;
 
 /// Largest and default `moment_limit` (N·m): far above any command of the paper presets
 /// (≤ 112 N·m), so their trajectories are unchanged.
@@ -437,6 +501,16 @@ pub struct HardenedRepairs {
     pub motor_lead: bool,
     /// Cut-off (Hz) of the lead's derivative filter, as a flight stack's D-term low-pass.
     pub lead_cutoff: f64,
+    /// G: the lead's high-frequency gain τ_m/τ_d is at most G, so τ_d ≥ τ_m/G. The lead
+    /// multiplies the measurement noise above 1/(2π τ_d) by τ_m/τ_d; `docs/paper-map.md`,
+    /// "Input stage", derives the default from the noise and filters in use.
+    pub lead_max_gain: f64,
+    /// The flight stack's input stage the law reads its sensors through
+    /// ([`crate::input_stage`]).
+    pub input_stage: InputStageParams,
+    /// With `reference_governor`: the heading is bounded too (the governor and the critic
+    /// act on yaw). Off by default: roll and pitch only, so the vehicle can turn.
+    pub yaw_bound: bool,
     /// Limit shaped like an X quadrotor's rotors: |τx|/ux + |τy|/uy ≤ 1 (roll and pitch
     /// scaled together), yaw gets what is left, |τz| ≤ uz(1 − |τx|/ux − |τy|/uy). Off by
     /// default: a moment-level plant (Case 2's box limits) is not shaped so; on for a rotor
@@ -485,6 +559,9 @@ impl Default for HardenedRepairs {
             allocation_limit: false,
             motor_lead: true,
             lead_cutoff: 30.0,
+            lead_max_gain: DEFAULT_LEAD_MAX_GAIN,
+            input_stage: InputStageParams::flight_stack(),
+            yaw_bound: false,
             saturation_feedback: false,
             disturbance_observer: true,
             observer_bandwidth: 100.0,

@@ -111,7 +111,7 @@ impl Ftc {
     /// Returns y and x after this sample.
     pub(super) fn motor_lead(&self, omega_a: &Vec3, dt: f64) -> (Vec3, Vec3) {
         let pr = &self.params;
-        let td = pr.lead_time_constant();
+        let td = pr.lead_filter_time_constant();
         let x = if self.samples == 0 { *omega_a } else { self.lead };
         let y = omega_a + (omega_a - x) * (pr.actuator_time_constant / td - 1.0);
         (y, x + (omega_a - x) * (1.0 - exp(-dt / td)))

@@ -15,6 +15,10 @@ pub const GOVERNOR_SHARE: f64 = 0.95;
 /// Fraction of the angular acceleration u/J₀ a step of one boundary b may ask for.
 pub const SHAPING_AUTHORITY: f64 = 0.5;
 
+/// Fraction of the yaw acceleration u_z/J₀z a free heading's shaper (Y1) may ask for: the
+/// rest is left to the feedback.
+pub const YAW_AUTHORITY_SHARE: f64 = 0.7;
+
 /// ω_r per axis (1/s): `reference_bandwidth`, at most 1/τ of the lag left in the rate loop
 /// ([`FtcParams::loop_lag`]) and at most the ω at which the feedforward of a step of bᵢ,
 /// J₀(r̈ + τ_m r⃛), peaks at `SHAPING_AUTHORITY` of uᵢ: the peaks of r̈ (0.2306 b ω²) and of
@@ -108,6 +112,31 @@ pub fn wrap_angle(x: f64) -> f64 {
     }
 }
 
+/// One step of the free heading's shaper (Y1): the square-root profile of a double
+/// integrator with acceleration limit a and gain k (ArduPilot's input shaping):
+/// e = wrap(ψc − r); v* = k e for |e| ≤ a/k², else sgn(e)√(2a(|e| − a/(2k²))); the rate
+/// moves to v* + ψ̇c by at most a·dt. Returns (r, ṙ) after `dt` and the acceleration r̈
+/// over it.
+pub fn yaw_profile_step(
+    r: f64,
+    v: f64,
+    target: f64,
+    target_rate: f64,
+    a: f64,
+    k: f64,
+    dt: f64,
+) -> (f64, f64, f64) {
+    let e = wrap_angle(target - r);
+    let linear = a / (k * k);
+    let v_star = if e.abs() <= linear {
+        k * e
+    } else {
+        e.signum() * crate::math::sqrt(2.0 * a * (e.abs() - 0.5 * linear))
+    };
+    let dv = (v_star + target_rate - v).clamp(-a * dt, a * dt);
+    (r + v * dt + 0.5 * dv * dt, v + dv, dv / dt)
+}
+
 impl super::Ftc {
     /// The reference the law tracks: under the hardened law with `reference_shaping` the
     /// model's r, ṙ (starting at the measured attitude, at rest) and the feedforward
@@ -126,25 +155,45 @@ impl super::Ftc {
             self.shaping = ReferenceModel { r: *gamma, ..ReferenceModel::default() };
         }
         let now = self.shaping;
+        let yaw_bound = self.params.hardened.yaw_bound;
         let governed =
             self.params.constraint_enabled && self.hardened().is_some_and(|h| h.reference_governor);
-        let (target, rate) = if governed {
+        let mut target = *gamma_c;
+        let mut rate = *gamma_c_dot;
+        let mut limited = [false; 3];
+        if governed {
             let b = super::constraint_boundary(&self.params);
-            let mut t = *gamma_c;
-            let mut r = *gamma_c_dot;
-            for i in 0..3 {
+            // The heading is free unless `yaw_bound`: the vehicle must be able to turn.
+            let axes = if yaw_bound { 3 } else { 2 };
+            for i in 0..axes {
                 let m = GOVERNOR_SHARE * b[i];
-                if t[i].abs() > m {
-                    t[i] = t[i].clamp(-m, m);
-                    r[i] = 0.0;
+                if target[i].abs() > m {
+                    target[i] = target[i].clamp(-m, m);
+                    rate[i] = 0.0;
+                    limited[i] = true;
                 }
             }
-            (t, r)
-        } else {
-            (*gamma_c, *gamma_c_dot)
-        };
+        }
+        self.status.reference_limited = limited;
         let jerk = self.shaping.advance(&target, &rate, &self.shaping_bandwidth, dt);
-        let accel = now.a + jerk * self.params.actuator_time_constant;
+        let mut accel = now.a + jerk * self.params.actuator_time_constant;
+        if !yaw_bound {
+            // A free heading may turn by π: a linear model sized for a step of b would ask
+            // for many times the authority, so yaw follows the profile (Y1) instead.
+            let a =
+                YAW_AUTHORITY_SHARE * self.params.moment_limit[2] / self.params.nominal_inertia[2];
+            let (r, v, acc) = yaw_profile_step(
+                now.r[2],
+                now.v[2],
+                target[2],
+                rate[2],
+                a,
+                self.shaping_bandwidth[2],
+                dt,
+            );
+            (self.shaping.r[2], self.shaping.v[2], self.shaping.a[2]) = (wrap_angle(r), v, acc);
+            accel[2] = acc;
+        }
         Shaped { gamma_c: now.r, gamma_c_dot: now.v, accel }
     }
 }

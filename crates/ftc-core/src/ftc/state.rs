@@ -32,5 +32,9 @@ pub struct FtcState {
     pub lead: Vec3,
     /// The saturation feedback's per-axis cut, [`super::Ftc::set_allocated`].
     pub allocator_short: [bool; 3],
+    /// Whether the saturation feedback was given a moment.
+    pub allocated_given: bool,
+    /// The hardened law's input stage.
+    pub stage: crate::input_stage::InputStageState,
     pub status: FtcStatus,
 }

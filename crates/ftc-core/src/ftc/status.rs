@@ -45,6 +45,9 @@ pub struct FtcStatus {
     pub omega_a: [f64; 3],
     /// Whether the θ = ±90° guard of (2) was active.
     pub kinematics_guard: bool,
+    /// Per axis: the hardened law's reference governor changed the reference this update
+    /// (the target held inside ±0.95 b).
+    pub reference_limited: [bool; 3],
     /// Whether a χ hit ±χ_max this update.
     pub chi_clamped: bool,
     /// Adaptive-state updates refused because a new value was not finite (cumulative).

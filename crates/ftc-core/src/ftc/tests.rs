@@ -3,6 +3,7 @@
 
 use super::*;
 use crate::inertia::{regressor, regressor_inf_norm};
+use crate::input_stage::InputStageParams;
 use crate::rbf::RbfLayer;
 
 fn meas(att: [f64; 3]) -> Measurement {
@@ -405,7 +406,12 @@ fn validate_names_parameter_and_range() {
 /// its default (10¹², no limit) is refused, naming the axis.
 #[test]
 fn hardened_law_refuses_an_unset_moment_limit() {
-    let unset = FtcParams { law: Law::Hardened, ..FtcParams::default() };
+    let unset = FtcParams {
+        law: Law::Hardened,
+        nominal_inertia: [0.1; 3],
+        ideal_actuators: true,
+        ..FtcParams::default()
+    };
     let e = Ftc::new(unset).unwrap_err();
     assert_eq!(e.name, "moment_limit[0]");
     assert!(e.to_string().contains("set moment_limit"), "{e}");
@@ -420,7 +426,7 @@ fn hardened_law_refuses_an_unset_moment_limit() {
 /// its own gains, and the paper's fields are read only by the paper's law.
 #[test]
 fn hardened_law_reads_its_own_gains() {
-    let p = FtcParams::hardened([0.082, 0.0845, 0.1377], [10.0; 3]);
+    let p = FtcParams::hardened([0.082, 0.0845, 0.1377], [10.0; 3], 0.0);
     let e = p.effective();
     let h = HardenedRepairs::default();
     assert_eq!((e.k1, e.kn, e.ell_gamma), (h.attitude_gain, h.adaptation_gain, h.penalty_gain));
@@ -479,7 +485,7 @@ fn state_restores_the_delay_line_of_the_step_it_was_taken_at() {
 }
 
 fn hardened_params() -> FtcParams {
-    let mut p = FtcParams::hardened([0.082, 0.0845, 0.1377], [10.0; 3]);
+    let mut p = FtcParams::hardened([0.082, 0.0845, 0.1377], [10.0; 3], 0.0);
     p.hardened.critic_width = 1e6;
     p
 }
@@ -508,16 +514,17 @@ fn hardened_critic_projection_keeps_gamma_hat_non_negative() {
 fn hardened_penalty_is_scaled_to_the_boundary() {
     // Features ≈ 1 (widths 1e6), Ŵc = 0.02 → Γ̂ = 0.14 per axis. Γ_full = T(λ−1)/ln λ/(1−λ)
     // = 0.1957615 (λ = 0.6); b = 0.25·√0.23 = 0.1198958; ℓΓ k₁ b Γ̂/Γ_full =
-    // 1·12·0.1198958·0.14/0.1957615 = 1.0289301, signed with z₁. Ŵc = 0.1 (Γ̂ > Γ_full):
-    // capped at ℓΓ k₁ b = 1.4387495.
-    for (w, want) in [(0.02, 1.0289301), (0.1, 1.4387495)] {
+    // 1·12·0.1198958·0.14/0.1957615 = 1.0289301, times the direction clamp(x_c/0.8, ±1) =
+    // 0.02/b/0.8 = 0.2085144 on roll and pitch: 0.2145468; yaw is free, so 0. Ŵc = 0.1
+    // (Γ̂ > Γ_full): capped at ℓΓ k₁ b = 1.4387495, times 0.2085144: 0.3000000.
+    for (w, want) in [(0.02, 0.2145468), (0.1, 0.3000000)] {
         let mut c = Ftc::new(hardened_params()).unwrap();
         let mut s = c.state();
         s.critic_weights = Weights::from_element(w);
         c.set_state(&s);
         c.update(&meas([0.02, -0.02, 0.01]), &Reference::default(), 0.001).unwrap();
         let pen = c.status().penalty;
-        for (v, sign) in pen.iter().zip([1.0, -1.0, 1.0]) {
+        for (v, sign) in pen.iter().zip([1.0, -1.0, 0.0]) {
             assert!((v - sign * want).abs() < 1e-6, "{pen:?}");
         }
     }
@@ -538,24 +545,33 @@ fn rate_gain_ceiling_hand_computed() {
     let k = params::rate_gain_ceiling(60.0, 0.05, 1.25);
     assert!((k - 0.5 / 0.75 / 0.0625).abs() < 1e-9, "{k}");
     assert_eq!(params::rate_gain_ceiling(60.0, 0.0, 1.0), f64::INFINITY);
-    // The hardened law with 50 ms motors and no lead: k_a = 10.667 on every axis, k₁ =
-    // 12·10.667/50.
+    // The hardened law with 50 ms motors, no lead and no input stage: the loop's lag is τ_m
+    // plus half the 1 ms sample, 50.5 ms, so k_a = 0.6667/(1.25·0.0505) = 10.5611 on every
+    // axis, k₁ = 12·10.5611/50 = 2.53465.
     let mut p = FtcParams { actuator_time_constant: 0.05, ..hardened_params() };
     p.hardened.motor_lead = false;
-    assert!(p.rate_gains().iter().all(|g| (g - 10.666_666_666_7).abs() < 1e-6));
-    assert!((p.effective().k1[0] - 12.0 * 10.666_666_666_7 / 50.0).abs() < 1e-6);
-    // Ceiling: G(30°)/(1.25·0.05·k_a) = 3.4641/(0.0625·10.6667) = 5.196.
+    p.hardened.input_stage = InputStageParams::OFF;
+    assert!(p.rate_gains().iter().all(|g| (g - 10.561_056_105_6).abs() < 1e-6));
+    assert!((p.effective().k1[0] - 2.534_653_465_3).abs() < 1e-6);
+    // Ceiling: G(30°)/(1.25·0.0505·k_a) = 3.4641/(0.063125·10.5611) = 5.196.
     assert!((p.gain_ceilings()[0] - 5.196_152_4).abs() < 1e-6, "{:?}", p.gain_ceilings());
-    // With the lead (30 Hz: τ_d = 1/(60π) = 5.3052 ms) the loop keeps τ_d: the ceiling
-    // 0.6667/(1.25·0.0053052) = 100.53 lies above 50, so k_a = 50 and k₁ = 12; N at most
-    // 3.4641/(1.25·0.0053052·50) = 10.45, so max_gain 10 holds.
+    // With the lead the loop keeps τ_d = max(1/(60π), τ_m/G) = 0.05/3 = 16.667 ms (the lead
+    // gain bound G = 3 binds): lag 17.167 ms, so k_a = 0.6667/(1.25·0.017167) = 31.068.
     p.hardened.motor_lead = true;
-    assert!((p.loop_lag() - 1.0 / (60.0 * core::f64::consts::PI)).abs() < 1e-15);
+    assert!((p.loop_lag() - (0.05 / 3.0 + 0.0005)).abs() < 1e-15);
+    assert!(p.rate_gains().iter().all(|g| (g - 31.067_961_165).abs() < 1e-6));
+    // Without the bound (G = 100) τ_d = 1/(60π) = 5.3052 ms: 0.6667/(1.25·0.0058052) = 91.87
+    // lies above 50, so k_a = 50; N at most 3.4641/(1.25·0.0058052·50) = 9.548.
+    p.hardened.lead_max_gain = 100.0;
     assert_eq!(p.rate_gains(), [50.0; 3]);
-    assert_eq!(p.gain_ceilings(), [10.0; 3]);
+    assert!((p.gain_ceilings()[0] - 9.548_1).abs() < 1e-3, "{:?}", p.gain_ceilings());
+    // The input stage's delay joins the budget: 40 Hz Butterworth, √2/(80π) = 5.6270 ms.
+    p.hardened.input_stage = InputStageParams::flight_stack();
+    let lag = 1.0 / (60.0 * core::f64::consts::PI) + 2f64.sqrt() / (80.0 * core::f64::consts::PI);
+    assert!((p.loop_lag() - (lag + 0.0005)).abs() < 1e-15);
     // Motors faster than the filter: no lead, τ_m stays the loop's lag.
     let q = FtcParams { actuator_time_constant: 0.004, ..p };
-    assert!(!q.lead_active() && q.loop_lag() == 0.004);
+    assert!(!q.lead_active() && q.loop_lag() == 0.004 + q.delay_budget());
 }
 
 /// y = ω_a + (τ_m/τ_d − 1)(ω_a − x): the first sample passes ω_a (x starts there); a step
@@ -565,6 +581,7 @@ fn rate_gain_ceiling_hand_computed() {
 fn motor_lead_hand_computed() {
     let mut p = FtcParams { actuator_time_constant: 0.05, ..hardened_params() };
     p.hardened.lead_cutoff = 1.0 / (2.0 * core::f64::consts::PI * 0.01);
+    p.hardened.lead_max_gain = 100.0;
     let mut c = Ftc::new(p).unwrap();
     let (y, x) = c.motor_lead(&Vec3::new(0.3, 0.0, 0.0), 0.001);
     assert_eq!((y, x), (Vec3::new(0.3, 0.0, 0.0), Vec3::new(0.3, 0.0, 0.0)));
@@ -573,6 +590,13 @@ fn motor_lead_hand_computed() {
     let (y, x) = c.motor_lead(&Vec3::new(1.0, 0.0, 0.0), 0.001);
     assert!((y[0] - 5.0).abs() < 1e-9, "{y}");
     assert!((x[0] - (1.0 - (-0.1f64).exp())).abs() < 1e-12, "{x}");
+    // The default bound G = 3 widens τ_d to τ_m/3: the same step gives 1 + (3 − 1) = 3.
+    p.hardened.lead_max_gain = params::DEFAULT_LEAD_MAX_GAIN;
+    let mut c = Ftc::new(p).unwrap();
+    c.samples = 1;
+    c.lead = Vec3::zeros();
+    let (y, _) = c.motor_lead(&Vec3::new(1.0, 0.0, 0.0), 0.001);
+    assert!((y[0] - 3.0).abs() < 1e-9, "{y}");
 }
 
 /// The reward's start: the margin 0.8 for a reference at 0.5 b ((1 + 0.5)/2 = 0.75 < 0.8),
@@ -608,8 +632,10 @@ fn wrap_angle_hand_computed() {
 fn disturbance_observer_one_step_hand_computed() {
     // z = 0, τ_a = 0, ω = (1, 0, 0), J₀ₓ = 0.1, L = 10, τ = (1, 0, 0), dt = 0.01, τ_m = 0:
     // d̂ = 0 + 10·0.1·1 = 1; ż = −L(τ_a − ω×J₀ω + d̂) = −10 → z = −0.1; τ_a = τ.
-    let p =
-        FtcParams { nominal_inertia: [0.1, 0.1, 0.1], ..FtcParams::hardened([0.1; 3], [10.0; 3]) };
+    let p = FtcParams {
+        nominal_inertia: [0.1, 0.1, 0.1],
+        ..FtcParams::hardened([0.1; 3], [10.0; 3], 0.0)
+    };
     let w = Vec3::new(1.0, 0.0, 0.0);
     let mut o = DisturbanceObserver::default();
     assert!((o.estimate(&p, 10.0, &w)[0] - 1.0).abs() < 1e-12);
@@ -624,9 +650,11 @@ fn disturbance_observer_one_step_hand_computed() {
     // L at most 0.5/h (h = 1 ms: 100 < 500; h = 10 ms: 50) and 1/τ of the loop's lag.
     let slow = FtcParams { sample_time: 0.01, ..p };
     assert_eq!((observer_bandwidth(&p), observer_bandwidth(&slow)), (100.0, 50.0));
+    // 50 ms motors, no lead, no stage: 1/(0.05 + 0.0005) = 19.802.
     let mut lag = FtcParams { actuator_time_constant: 0.05, ..p };
     lag.hardened.motor_lead = false;
-    assert_eq!(observer_bandwidth(&lag), 20.0);
+    lag.hardened.input_stage = InputStageParams::OFF;
+    assert!((observer_bandwidth(&lag) - 1.0 / 0.0505).abs() < 1e-9);
 }
 
 #[test]
@@ -637,14 +665,17 @@ fn shaping_bandwidth_and_step_peak_hand_computed() {
     assert!((peak - shaping::STEP_PEAK_ACCELERATION).abs() < 1e-12);
     // lee, limit 10 N·m: √(0.5·(10/0.082)/(0.230579·0.119896)) = 46.97 > 20: ω_r = 20; with
     // 80 ms motors 1/τ_m = 12.5; yaw with 0.034 N·m on 0.1377: √(0.5·0.2469/0.027645) = 2.113.
-    let p = FtcParams::hardened([0.082, 0.0845, 0.1377], [10.0, 10.0, 0.034]);
+    let p = FtcParams::hardened([0.082, 0.0845, 0.1377], [10.0, 10.0, 0.034], 0.0);
     let w = shaping_bandwidths(&p);
     assert_eq!(w[0], 20.0);
     assert!((w[2] - 2.113).abs() < 1e-3, "{w:?}");
+    // (80.5 ms with half the sample and no input stage: 12.422.)
     let mut q = FtcParams { actuator_time_constant: 0.08, ..p };
     q.hardened.motor_lead = false;
-    assert_eq!(shaping_bandwidths(&q)[0], 12.5);
-    // With the lead the loop keeps τ_d = 5.3 ms (1/τ_d = 188.5), but the feedforward's τ_m r⃛
+    q.hardened.input_stage = InputStageParams::OFF;
+    assert!((shaping_bandwidths(&q)[0] - 1.0 / 0.0805).abs() < 1e-9);
+    // With the lead the loop keeps τ_d = 0.08/3 = 26.7 ms (1/27.2 ms = 36.8), but the
+    // feedforward's τ_m r⃛
     // counts against the authority: 0.230579 ω² + 0.08 ω³ = 0.5·121.95/0.119896 = 508.57,
     // 71.52 + 437.05 at ω = 17.612, so ω_r = 17.612 < 20.
     q.hardened.motor_lead = true;
@@ -660,8 +691,10 @@ fn shaping_bandwidth_and_step_peak_hand_computed() {
 #[test]
 fn hardened_weight_projection_keeps_raw_critic_output_non_negative() {
     let run = |projection: bool| {
-        let mut p = FtcParams::hardened([0.082, 0.0845, 0.1377], [10.0; 3]);
+        let mut p = FtcParams::hardened([0.082, 0.0845, 0.1377], [10.0; 3], 0.0);
         p.hardened.critic_projection = projection;
+        // The law sees the attitude the test computes x_c from: no filter between.
+        p.hardened.input_stage = InputStageParams::OFF;
         let mut c = Ftc::new(p).unwrap();
         let b = constraint_boundary(&c.params);
         let mut worst = f64::MAX;
@@ -686,7 +719,7 @@ fn hardened_weight_projection_keeps_raw_critic_output_non_negative() {
 /// 1.1e-3 (cut), pitch by 0.9e-3 (not cut), yaw beyond the command (not cut).
 #[test]
 fn allocator_shortfall_beyond_the_tolerance_counts_as_cut() {
-    let mut c = Ftc::new(FtcParams::hardened([0.01; 3], [1.0; 3])).unwrap();
+    let mut c = Ftc::new(FtcParams::hardened([0.01; 3], [1.0; 3], 0.0)).unwrap();
     c.last_output = Vec3::new(0.5, -0.5, 0.2);
     c.set_allocated(Some([0.5 - 1.1e-3, -0.5 + 0.9e-3, 0.25])).unwrap();
     assert_eq!(c.allocator_short(), [true, false, false]);
@@ -704,7 +737,7 @@ fn allocator_shortfall_beyond_the_tolerance_counts_as_cut() {
 #[test]
 fn allocator_cut_holds_that_axis_adaptation_only_with_saturation_feedback() {
     let step = |feedback: bool| {
-        let mut p = FtcParams::hardened([0.001; 3], [1.0; 3]);
+        let mut p = FtcParams::hardened([0.001; 3], [1.0; 3], 0.0);
         p.hardened.saturation_feedback = feedback;
         let mut c = Ftc::new(p).unwrap();
         c.last_output = Vec3::new(0.5, 0.5, 0.5);
@@ -724,7 +757,7 @@ fn allocator_cut_holds_that_axis_adaptation_only_with_saturation_feedback() {
 /// Feedback connected with anti-windup off would be read by nothing: refused, naming both.
 #[test]
 fn saturation_feedback_without_anti_windup_is_refused() {
-    let mut p = FtcParams::hardened([0.01; 3], [1.0; 3]);
+    let mut p = FtcParams::hardened([0.01; 3], [1.0; 3], 0.0);
     p.hardened.saturation_feedback = true;
     assert!(Ftc::new(p).is_ok());
     p.hardened.anti_windup = false;

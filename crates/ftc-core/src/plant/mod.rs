@@ -7,6 +7,7 @@ use crate::error::{ParamError, Range};
 use crate::inertia::{eccentric_moment, inertia_shift, EccentricModel};
 use crate::kinematics::{euler_rate_matrix, skew};
 use crate::rotor::RotorParams;
+use crate::sensor::{Sensor, SensorParams};
 use crate::types::{Mat3, Measurement, Vec3};
 use core::fmt;
 use serde::{Deserialize, Serialize};
@@ -54,6 +55,8 @@ pub struct PlantParams {
     pub rotor_level: bool,
     /// Rotor-level actuators (`rotor.rs`), used when `rotor_level` is set.
     pub rotors: RotorParams,
+    /// What the sensors report of γ and ω ([`crate::sensor`]); all off by default.
+    pub sensors: SensorParams,
 }
 
 impl Default for PlantParams {
@@ -76,6 +79,7 @@ impl Default for PlantParams {
             substeps: 1,
             rotor_level: false,
             rotors: RotorParams::default(),
+            sensors: SensorParams::default(),
         }
     }
 }
@@ -98,6 +102,7 @@ impl PlantParams {
     pub fn validate(&self) -> Result<(), ParamError> {
         crate::registry::check_table(&crate::registry::PLANT, self)?;
         self.rotors.validate()?;
+        self.sensors.validate()?;
         crate::inertia::check_positive_definite(&self.nominal_inertia())
     }
 }
@@ -132,6 +137,11 @@ pub struct PlantOutput {
     pub rotor_clipped: [bool; 4],
     /// Rotor-level mode: collective thrust ΣTᵢ at the end of the step (N); zero otherwise.
     pub thrust: f64,
+    /// The attitude the sensors report at the end of the step ([`crate::sensor`]; = `attitude`
+    /// with the sensors off).
+    pub measured_attitude: Vec3,
+    /// The body rates the gyro reports at the end of the step (= `rates` with the sensors off).
+    pub measured_rates: Vec3,
 }
 
 /// Why a plant step was refused. The plant state and clock are untouched.
@@ -189,6 +199,7 @@ pub struct Plant {
     rotor_speed: [f64; 4],
     /// Collective thrust input (N); `None` = hover m g.
     thrust: Option<f64>,
+    sensor: Sensor,
 }
 
 fn bits3(v: &Vec3) -> [u64; 3] {
@@ -259,11 +270,14 @@ impl Plant {
                 rotor_thrust: [0.0; 4],
                 rotor_clipped: [false; 4],
                 thrust: 0.0,
+                measured_attitude: Vec3::zeros(),
+                measured_rates: Vec3::zeros(),
             },
             dist_cache: (NO_TIME, Vec3::zeros()),
             rate_cache: ([NO_TIME; 3], Mat3::zeros()),
             rotor_speed: [0.0; 4],
             thrust: None,
+            sensor: Sensor::new(params.sensors),
         };
         p.reset();
         Ok(p)
@@ -298,6 +312,24 @@ impl Plant {
         } else {
             self.rotor_speed = [0.0; 4];
         }
+        self.sensor.reset();
+        self.measure(0.0);
+    }
+
+    /// The sensors' sample of the state at the end of a step of `h` ([`Sensor::sample`]).
+    fn measure(&mut self, h: f64) {
+        let (a, r) = self.sensor.sample(&self.attitude, &self.rates, h);
+        self.last.measured_attitude = a;
+        self.last.measured_rates = r;
+    }
+
+    /// The sensor model's state (FMU state save).
+    pub fn sensor(&self) -> &Sensor {
+        &self.sensor
+    }
+    /// Overwrite the sensor model's state (FMU state restore).
+    pub fn set_sensor_state(&mut self, s: &crate::sensor::SensorState) {
+        self.sensor.set_state(s);
     }
 
     /// Replace the parameters mid-run (live fault injection). The state and clock are kept;
@@ -310,6 +342,7 @@ impl Plant {
         self.inertia_after = fresh.inertia_after;
         self.inertia_after_inv = fresh.inertia_after_inv;
         self.dist_cache.0 = NO_TIME;
+        self.sensor.set_params(params.sensors);
         Ok(())
     }
 
@@ -326,8 +359,16 @@ impl Plant {
     pub fn output(&self) -> &PlantOutput {
         &self.last
     }
+    /// The true attitude and rates.
     pub fn measurement(&self) -> Measurement {
         Measurement { attitude: self.attitude.into(), rates: self.rates.into() }
+    }
+    /// What the sensors report at the current time (the controller's input).
+    pub fn measured(&self) -> Measurement {
+        Measurement {
+            attitude: self.last.measured_attitude.into(),
+            rates: self.last.measured_rates.into(),
+        }
     }
     /// Overwrite the state (used by FMU state restore).
     pub fn set_state(&mut self, time: f64, attitude: Vec3, rates: Vec3) {
@@ -425,6 +466,7 @@ impl Plant {
         let (rm, guard) = euler_rate_matrix(&self.attitude);
         self.rate_cache = (bits3(&self.attitude), rm);
         self.last.kinematics_guard = guard;
+        self.measure(dt);
         Ok(&self.last)
     }
 

@@ -45,7 +45,7 @@ pub const FTC_INTERLEAVED: [(&str, &str); 2] =
 
 /// Every parameter of [`FtcParams`], in FMU order but for [`FTC_INTERLEAVED`] (later
 /// additions at the end, so value references stay).
-pub static FTC: [Param<FtcParams>; 69] = [
+pub static FTC: [Param<FtcParams>; 76] = [
     vector! { k1, 3, flat!("k1", "x", "y", "z"), "k₁", "(28)", "1/s", GAIN, paper("Section 6"),
     "k1 (diagonal entry {n}), attitude gain of the virtual control, eq. (28). Paper: 1.23. \
     Paper law only (hardened: hardened_attitude_gain).",
@@ -154,7 +154,8 @@ pub static FTC: [Param<FtcParams>; 69] = [
     gains (the hardened_* parameters; k1, ka, kn, ell_gamma, discount, critic_rate, the \
     critic widths and penalty are read by the paper law only): set only the vehicle's \
     moment_limit (required, the authority about hover), nominal_inertia and \
-    actuator_time_constant.",
+    actuator_time_constant. Under hardened, validate refuses nominal_inertia = 0 (unset) and \
+    actuator_time_constant = 0 unless ideal_actuators = true says the motors have no lag.",
     &LAW,
     |p| match p.law { Law::Paper => 0, Law::Hardened => 1 },
     |p, i| p.law = if i == 1 { Law::Hardened } else { Law::Paper } },
@@ -163,8 +164,9 @@ pub static FTC: [Param<FtcParams>; 69] = [
     ours("the controller's output limit; above u_max, so inactive in the paper presets"),
     "Limit on the commanded moment {n}: the output never exceeds it (both laws)." },
     vector! { nominal_inertia, 3, flat!("nominal_inertia", "x", "y", "z"), "J₀", "(3)", "kg.m2",
-    Range::left_open(0.0, 1e3), ours("used only by the hardened law's gain scaling"),
-    "Nominal inertia J₀ entry {n}, from which the hardened law scales its gains." },
+    Range::closed(0.0, 1e3), ours("used only by the hardened law's gain scaling"),
+    "Nominal inertia J₀ entry {n}, from which the hardened law scales its gains. 0 = unset \
+    (the default): law = hardened refuses it." },
     flag! { hardened.anti_windup, flat!("hardened_anti_windup"), "", "(41)", HARDENED,
     "Hardened repair: χ, Ŵa and ĥ held while the command is at its limit." },
     flag! { hardened.nussbaum_start, flat!("hardened_nussbaum_start"), "", "(15)", HARDENED,
@@ -227,7 +229,8 @@ pub static FTC: [Param<FtcParams>; 69] = [
        Range::closed(0.0, 10.0),
        ours("the vehicle's motor lag, read by the hardened law; the paper has none"),
        "The vehicle's motor time constant τ_m; the hardened law bounds its rate gain by the \
-    phase margin this lag leaves. 0 = an ideal actuator." },
+    phase margin this lag leaves. 0 = unset: law = hardened refuses it unless \
+    ideal_actuators = true." },
     flag! { hardened.actuator_bandwidth, flat!("hardened_actuator_bandwidth"), "", "(41)", HARDENED,
        "Hardened repair: k_a (and k1 with it) within the phase margin the motor lag leaves, \
     N(χ) capped where half of it is left, robust slope at most 0.25 k_a." },
@@ -283,4 +286,29 @@ pub static FTC: [Param<FtcParams>; 69] = [
        "(18)", HARDENED,
        "Hardened repair (with critic_scaling): for a reference inside the set the reward rises \
     from halfway between it and the boundary, so holding it is not penalised (no bias)." },
+    flag! { ideal_actuators, flat!("ideal_actuators"), "", "", ours("a moment-level plant"),
+       "The motors respond at once: actuator_time_constant = 0 on purpose (a moment-level \
+    plant such as the paper's). false: law = hardened refuses actuator_time_constant = 0 as \
+    a value left unset." },
+    scalar! { hardened.lead_max_gain, flat!("hardened_lead_max_gain"), "G", "(41)", "",
+    Range::closed(1.0, 100.0), HARDENED,
+    "Hardened law: the motor lead's largest high-frequency gain, τ_d ≥ τ_m/G (the lead \
+    multiplies measurement noise by τ_m/τ_d; docs/paper-map.md, Input stage)." },
+    flag! { hardened.yaw_bound, flat!("hardened_yaw_bound"), "", "(28)", HARDENED,
+       "Hardened law: the heading is constrained too (governor, critic, penalty on yaw). Off: \
+    roll and pitch only, so the vehicle can turn." },
+    scalar! { hardened.input_stage.gyro_cutoff, flat!("hardened_gyro_cutoff"), "f_c", "(F1)",
+    "Hz", Range::closed(0.0, 1e4), HARDENED,
+    "Input stage: cut-off of the 2nd-order Butterworth gyro low-pass (PX4 IMU_GYRO_CUTOFF \
+    40 Hz); 0 = off. Below half the sample rate." },
+    scalar! { hardened.input_stage.notch_frequency, flat!("hardened_notch_frequency"), "f_0",
+    "(F2)", "Hz", Range::closed(0.0, 1e4), HARDENED,
+    "Input stage: centre of the gyro notch (PX4 IMU_GYRO_NF0_FRQ); 0 = off (PX4's default)." },
+    scalar! { hardened.input_stage.notch_bandwidth, flat!("hardened_notch_bandwidth"), "Δf",
+    "(F2)", "Hz", Range::left_open(0.0, 1e4), HARDENED,
+    "Input stage: bandwidth of the gyro notch (PX4 IMU_GYRO_NF0_BW 20 Hz)." },
+    scalar! { hardened.input_stage.attitude_blend, flat!("hardened_attitude_blend"), "τ_c",
+    "(F3)", "s", Range::closed(0.0, 10.0), HARDENED,
+    "Input stage: time constant of the complementary filter that blends the attitude \
+    estimate with the integrated filtered gyro; 0 = off." },
 ];

@@ -9,7 +9,7 @@ use crate::pid::PidParams;
 const PX4: Origin = ours("PX4-style baseline, not in the paper");
 
 /// Every parameter of [`PidParams`], in FMU order.
-pub static PID: [Param<PidParams>; 10] = [
+pub static PID: [Param<PidParams>; 15] = [
     vector! { attitude_gain, 3, flat!("attitude_gain", "x", "y", "z"), "K_att", "(P1)", "1/s",
     Range::left_open(0.0, 1e4), PX4,
     "K_att{n}, attitude P gain (attitude-loop bandwidth).",
@@ -43,6 +43,25 @@ pub static PID: [Param<PidParams>; 10] = [
     vector! { inertia_products, 3, flat!("inertia", "xy", "xz", "yz"), "J*", "(P4)", "kg.m2",
     Range::closed(-1e3, 1e3), PX4,
     "Nominal inertia J*, product of inertia {n} (J12, J13, J23)." },
+    scalar! { actuator_time_constant, flat!("actuator_time_constant"), "τ_m", "(P4)", "s",
+    Range::closed(0.0, 10.0), PX4,
+    "The vehicle's motor time constant: K_p is held to tan 30°/(τ_m + the input stage's \
+    delay + h/2), the rate bandwidth ftc airframe check prints (K_att scaled with it, K_i by \
+    its square); 0 = no cap." },
+    scalar! { input_stage.gyro_cutoff, flat!("gyro_cutoff"), "f_c", "(F1)", "Hz",
+    Range::closed(0.0, 1e4), PX4,
+    "Input stage: cut-off of the 2nd-order Butterworth gyro low-pass (PX4 IMU_GYRO_CUTOFF \
+    40 Hz); 0 = off. Below half the sample rate." },
+    scalar! { input_stage.notch_frequency, flat!("notch_frequency"), "f_0", "(F2)", "Hz",
+    Range::closed(0.0, 1e4), PX4,
+    "Input stage: centre of the gyro notch (PX4 IMU_GYRO_NF0_FRQ); 0 = off (PX4's default)." },
+    scalar! { input_stage.notch_bandwidth, flat!("notch_bandwidth"), "Δf", "(F2)", "Hz",
+    Range::left_open(0.0, 1e4), PX4,
+    "Input stage: bandwidth of the gyro notch (PX4 IMU_GYRO_NF0_BW 20 Hz)." },
+    scalar! { input_stage.attitude_blend, flat!("attitude_blend"), "τ_c", "(F3)", "s",
+    Range::closed(0.0, 10.0), PX4,
+    "Input stage: time constant of the complementary filter that blends the attitude \
+    estimate with the integrated filtered gyro; 0 = off." },
 ];
 
 /// The PID's sample time: like the SMC+NDO law it has none of its own, so its shells hold it

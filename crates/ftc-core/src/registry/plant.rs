@@ -12,6 +12,10 @@ use crate::rotor::MAX_SPEED;
 const ROTORS: Origin =
     ours("rotor-level actuators (lee airframe); the paper's are per axis, eqs. (8)-(9)");
 
+/// The sensor model and its `sensors.*` parameters are ours (the paper's controller reads the
+/// true state).
+const SENSORS: Origin = ours("sensor model (docs/paper-map.md, Sensors); the paper has none");
+
 const TIME: Range = Range::closed(0.0, 1e9);
 
 /// Models of the eccentric moment Λ of (7).
@@ -30,7 +34,7 @@ pub static ECCENTRIC: Choices = Choices {
 };
 
 /// Every parameter of [`PlantParams`], in FMU order.
-pub static PLANT: [Param<PlantParams>; 30] = [
+pub static PLANT: [Param<PlantParams>; 39] = [
     vector! { inertia, 3, flat!("inertia", "xx", "yy", "zz"), "J*", "(3)", "kg.m2",
     Range::left_open(0.0, 1e3), ours("Lee et al. multirotor model (paper gives no J*)"),
     "Nominal inertia J*, diagonal entry {n} (eq. 3). Default: Lee et al. multirotor." },
@@ -154,4 +158,31 @@ pub static PLANT: [Param<PlantParams>; 30] = [
     "Rotor-level: rotor (1-4) that keeps its speed from stuck_rotor_time; 0 = none." },
     scalar! { rotors.stuck_time, flat!("stuck_rotor_time"), "", "", "s", TIME, ROTORS,
     "Rotor-level: onset of the stuck rotor." },
+    scalar! { sensors.gyro_noise, flat!("gyro_noise"), "σ_ω", "(S2)", "rad/s",
+    Range::closed(0.0, 10.0), SENSORS,
+    "Sensors: gyro white noise per plant step, 1 σ; 0 = off. A MEMS gyro at 1 kHz: about \
+    0.002-0.015 (PX4 EKF2_GYR_NOISE 0.015)." },
+    // rad·s^-3/2 has no FMI unit (base-unit exponents are integers): the unit is in the text.
+    scalar! { sensors.gyro_bias_walk, flat!("gyro_bias_walk"), "σ_b", "(S1)", "",
+    Range::closed(0.0, 1.0), SENSORS,
+    "Sensors: gyro bias random walk in rad/s per √s; 0 = off (PX4 EKF2_GYR_B_NOISE 0.001)." },
+    vector! { sensors.gyro_bias, 3, flat!("gyro_bias", "x", "y", "z"), "b(0)", "(S1)", "rad/s",
+    Range::closed(-1.0, 1.0), SENSORS,
+    "Sensors: gyro bias {n} at start." },
+    scalar! { sensors.attitude_noise, flat!("attitude_noise"), "σ_γ", "(S4)", "rad",
+    Range::closed(0.0, 1.0), SENSORS,
+    "Sensors: attitude-estimate white noise per plant step, 1 σ; 0 = off." },
+    scalar! { sensors.estimator_lag, flat!("estimator_lag"), "τ_e", "(S3)", "s",
+    Range::closed(0.0, 10.0), SENSORS,
+    "Sensors: first-order lag of the attitude estimate; 0 = none." },
+    count! { sensors.delay, flat!("sensor_delay"), "k", "(S5)", Range::closed(0.0, 32.0), SENSORS,
+    "Sensors: plant steps of delay on the measured attitude and rates." },
+    scalar! { sensors.gyro_quantum, flat!("gyro_quantum"), "", "(S2)", "rad/s",
+    Range::closed(0.0, 1.0), SENSORS,
+    "Sensors: gyro resolution (one LSB; ICM-20602 at ±2000 °/s: 1.06e-3); 0 = none." },
+    scalar! { sensors.attitude_quantum, flat!("attitude_quantum"), "", "(S4)", "rad",
+    Range::closed(0.0, 1.0), SENSORS,
+    "Sensors: attitude-estimate resolution; 0 = none." },
+    count! { sensors.seed, flat!("sensor_seed"), "", "", Range::closed(0.0, 4294967295.0),
+    SENSORS, "Sensors: seed of the noise generator (a run is bit-reproducible)." },
 ];

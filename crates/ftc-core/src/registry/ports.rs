@@ -91,6 +91,8 @@ pub const REFERENCE_RATE: [&str; 3] = ["roll_ref_rate", "pitch_ref_rate", "yaw_r
 pub const MOMENT: [&str; 3] = ["Mx", "My", "Mz"];
 /// The moment the allocator realised from the command (the saturation feedback).
 pub const ALLOCATED: [&str; 3] = ["Mx_allocated", "My_allocated", "Mz_allocated"];
+/// [`ALLOCATED`] as one list, for messages.
+pub const ALLOCATED_LIST: &str = "Mx_allocated, My_allocated, Mz_allocated";
 
 /// Every controller's twelve inputs in FMU order: γ, ω, γc, γ̇c (also the field names of
 /// the controllers' input check).
@@ -209,6 +211,11 @@ pub static FTC: Interface = Interface {
         "Saturation feedback: the {a} moment your allocator realised from this controller's \
         last command, before faults and motor lag; read only with \
         hardened_saturation_feedback = true" },
+        port! { "reference_limited", &["reference_limited_x", "reference_limited_y",
+        "reference_limited_z"], Role::Diagnostic, Boolean, "",
+        ours("the hardened law's reference governor (docs/paper-map.md, Heading)"),
+        "true while the hardened law's governor changes the {a} reference to keep the attitude \
+        inside the constraint set (roll and pitch; yaw only with hardened_yaw_bound = true)" },
     ],
 };
 
@@ -270,9 +277,12 @@ pub static PLANT: Interface = Interface {
         "Collective thrust T (held over the step), rotor-level mode only. Until set: hover \
              m·g of the current mass (the start value is m·g for the default mass)." },
         port! { "attitude", &ATTITUDE, Role::Output, Real, "rad", paper("Eq. (1)"),
-        "Euler angle γ{n} ({e}), eq. (1)" },
+        "Measured Euler angle γ{n} ({e}), eq. (1): the attitude estimate the sensor model \
+        reports (noise, lag, delay, quantisation; the true angle with the sensors off). \
+        Named as the controllers' input, so connect-by-name wires the measurement" },
         port! { "rates", &RATES, Role::Output, Real, "rad/s", paper("Eq. (3)"),
-        "Body rate ω{n} ({e}), eq. (3)" },
+        "Measured body rate ω{n} ({e}), eq. (3): the gyro the sensor model reports (noise, \
+        bias, delay, quantisation; the true rate with the sensors off)" },
         port! { "applied", &["Mx_applied", "My_applied", "Mz_applied"], Role::Diagnostic, Real,
         "N.m", paper("Eq. (8)"),
         "Applied moment v{n} = l{n}·sat(τ{n}) + ū{n} during the last step, eq. (8)" },
@@ -308,6 +318,12 @@ pub static PLANT: Interface = Interface {
         "The {a} moment the allocator realised from the command over the last step, before \
         faults and motor lag: sat(τ{n}) of eq. (9); rotor-level, that of the clipped rotor \
         commands. Connect to FtcController's input of the same name." },
+        port! { "attitude_true", &["roll_true", "pitch_true", "yaw_true"], Role::Diagnostic,
+        Real, "rad", paper("Eq. (1)"),
+        "True Euler angle γ{n} at the end of the step, eq. (1), before the sensors" },
+        port! { "rates_true", &["p_true", "q_true", "r_true"], Role::Diagnostic, Real, "rad/s",
+        paper("Eq. (3)"),
+        "True body rate ω{n} at the end of the step, eq. (3), before the sensors" },
     ],
 };
 

@@ -100,13 +100,11 @@ fn family_airframe(a: Airframe) -> Result<PlantParams, AirframeError> {
 /// a rotor-level plant the motor time constant and the allocation-shaped limit (the law the
 /// family presets fly; on the paper's plant, the `hardened-*` presets' law).
 pub fn hardened_for(plant: &PlantParams) -> FtcParams {
-    let mut p = FtcParams::hardened(plant.inertia, plant.moment_limit);
-    if plant.rotor_level {
-        // The rate loop's bandwidth is capped by the motor lag; the rotors' authority is
-        // shared between the axes, so the limit is the allocation's (roll/pitch first).
-        p.actuator_time_constant = plant.rotors.time_constant;
-        p.hardened.allocation_limit = true;
-    }
+    // The rate loop's bandwidth is capped by the motor lag (the moment-level plant has none);
+    // the rotors' authority is shared between the axes, so the limit is the allocation's.
+    let lag = if plant.rotor_level { plant.rotors.time_constant } else { 0.0 };
+    let mut p = FtcParams::hardened(plant.inertia, plant.moment_limit, lag);
+    p.hardened.allocation_limit = plant.rotor_level;
     p
 }
 
@@ -117,6 +115,7 @@ pub fn pid_for(plant: &PlantParams) -> PidParams {
         inertia: plant.inertia,
         inertia_products: plant.inertia_products,
         moment_limit: plant.moment_limit,
+        actuator_time_constant: if plant.rotor_level { plant.rotors.time_constant } else { 0.0 },
         ..PidParams::default()
     }
 }

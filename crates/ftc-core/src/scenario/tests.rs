@@ -87,7 +87,7 @@ fn ablation_switches_parse_from_json() {
 fn the_law_for_a_plant_is_the_presets_law() {
     let paper = PlantParams::default();
     assert_eq!(pid_for(&paper), PidParams::default());
-    assert_eq!(hardened_for(&paper), FtcParams::hardened(paper.inertia, paper.moment_limit));
+    assert_eq!(hardened_for(&paper), FtcParams::hardened(paper.inertia, paper.moment_limit, 0.0));
     let iris = Airframe::Iris.plant_params();
     let h = hardened_for(&iris);
     assert_eq!(h.actuator_time_constant, iris.rotors.time_constant);

@@ -74,8 +74,12 @@ fn ftc_restored_state_continues_bit_identically() {
     // 21 + 21 + 4·3 + 1 weights/vectors, 1024·(7 + 3) history, head, samples, delay, critic
     // step, 3 outputs, 13·3 + 5 status reals, 5 flags, 2 counters, the hardened law's
     // reference model (3·3), disturbance observer (2·3), motor lead (3) and the saturation
-    // feedback's 3 cuts.
-    assert_eq!(saved.0.len(), 21 + 21 + 12 + 1 + 10240 + 4 + 3 + 39 + 5 + 5 + 2 + 9 + 6 + 3 + 3);
+    // feedback's 3 cuts; whether an allocated moment was given, the 3 governor flags and the
+    // input stage (2·3 low-pass, 2·3 notch, 3 attitude, started).
+    assert_eq!(
+        saved.0.len(),
+        21 + 21 + 12 + 1 + 10240 + 4 + 3 + 39 + 5 + 5 + 2 + 9 + 6 + 3 + 3 + 1 + 3 + 16
+    );
     let mut b = Ftc::new(p).unwrap();
     b.load_state(&mut Load(&saved.0)).unwrap();
     assert_eq!(a.status(), b.status());
@@ -110,7 +114,8 @@ fn smc_ndo_restored_state_continues_bit_identically() {
     }
     let mut saved = Save(Vec::new());
     a.save_state(&mut saved).unwrap();
-    assert_eq!(saved.0.len(), 3 + 3 + 1 + 3 + 9 + 2);
+    // ... and the input stage's 16 values.
+    assert_eq!(saved.0.len(), 3 + 3 + 1 + 3 + 9 + 2 + 16);
     let mut b = SmcNdo::new(SmcNdoParams::default()).unwrap();
     b.load_state(&mut Load(&saved.0)).unwrap();
     for k in 100..400 {
@@ -128,8 +133,9 @@ fn pid_restored_state_continues_bit_identically() {
     }
     let mut saved = Save(Vec::new());
     a.save_state(&mut saved).unwrap();
-    // ι, α̂, ω_prev, started, last output, 4 status vectors, 3 flags, 2 counters.
-    assert_eq!(saved.0.len(), 3 + 3 + 3 + 1 + 3 + 12 + 3 + 2);
+    // ι, α̂, ω_prev, started, last output, 4 status vectors, 3 flags, 2 counters, the input
+    // stage's 16 values.
+    assert_eq!(saved.0.len(), 3 + 3 + 3 + 1 + 3 + 12 + 3 + 2 + 16);
     let mut b = Pid::new(PidParams::default()).unwrap();
     b.load_state(&mut Load(&saved.0)).unwrap();
     assert_eq!(a.state(), b.state());
@@ -150,8 +156,9 @@ fn plant_restored_state_continues_bit_identically() {
     let mut saved = Save(Vec::new());
     a.save_state(&mut saved).unwrap();
     // clock, γ and ω, rotor speeds, 6 report vectors, J, reported rotor speeds and thrusts,
-    // 3 + 1 saturation flags, 4 clipping flags, thrust.
-    assert_eq!(saved.0.len(), 1 + 6 + 4 + 18 + 9 + 4 + 4 + 4 + 4 + 1);
+    // 3 + 1 saturation flags, 4 clipping flags, thrust, measured γ and ω; the sensor's seed
+    // state, bias, lagged estimate, 33-sample delay line of 6, head and sample count.
+    assert_eq!(saved.0.len(), 1 + 6 + 4 + 18 + 9 + 4 + 4 + 4 + 4 + 1 + 6 + 1 + 3 + 3 + 198 + 2);
     let mut b = Plant::new(p).unwrap();
     b.load_state(&mut Load(&saved.0)).unwrap();
     assert_eq!(a.output(), b.output());

@@ -1,0 +1,144 @@
+//! Every law under real sensors, on every family airframe and motor time constant: gyro
+//! white noise 0.01 rad/s and attitude noise 0.002 rad (1 σ, at the 1 kHz loop), with the
+//! flight-stack input stage and without it. Each controller is built as a user would: its
+//! defaults plus the vehicle's moment limit, inertia and motor time constant
+//! (`hardened_for`, `pid_for`, and the same values for the SMC+NDO and the paper's law).
+//! Per run, on the `nominal` preset and with a 30 % loss of one rotor: bounded, the largest
+//! axis's RMS error after the transient, time at the limit and command variation
+//! Σ|Δτᵢ|/(limitᵢ·T) (`ftc_core::metrics`).
+//!
+//! `cargo run --release -p ftc-core --example sensor_grid [-- --markdown] [-- --mismatch]`
+//! (`--mismatch`: the controller told half and twice the motors' τ_m).
+
+use ftc_core::input_stage::InputStageParams;
+use ftc_core::scenario::{hardened_for, pid_for, resolve_preset, Scenario};
+use ftc_core::sensor::SensorParams;
+use ftc_core::sim::simulate;
+use ftc_core::{ControllerParams, FtcParams, SmcNdoParams};
+
+const TIME_CONSTANTS: [f64; 5] = [0.005, 0.02, 0.05, 0.072, 0.08];
+const LAWS: [&str; 4] = ["hardened", "pid", "smc_ndo", "paper"];
+
+/// The sensors of the targets: a MEMS gyro and an attitude estimator, 1 σ at 1 kHz.
+pub fn noisy() -> SensorParams {
+    SensorParams { gyro_noise: 0.01, attitude_noise: 0.002, seed: 7, ..SensorParams::default() }
+}
+
+/// The law `law` for the scenario's plant, told the motor time constant `told`.
+fn controller(s: &Scenario, law: &str, told: f64, stage: bool) -> ControllerParams {
+    let mut plant = s.plant;
+    plant.rotors.time_constant = told;
+    let mut st = if stage { InputStageParams::flight_stack() } else { InputStageParams::OFF };
+    if stage {
+        if let Some(v) = env("BLEND") {
+            st.attitude_blend = v;
+        }
+        if let Some(v) = env("CUTOFF") {
+            st.gyro_cutoff = v;
+        }
+    }
+    match law {
+        "hardened" => {
+            let mut params = hardened_for(&plant);
+            params.hardened.input_stage = st;
+            if let Some(v) = env("LEADG") {
+                params.hardened.lead_max_gain = v;
+            }
+            if let Some(v) = env("MAXN") {
+                params.hardened.max_gain = v;
+            }
+            ControllerParams::Ftc { params }
+        }
+        "pid" => ControllerParams::Pid { params: { pid_for(&plant) }.with_stage(st) },
+        "smc_ndo" => ControllerParams::SmcNdo {
+            params: SmcNdoParams {
+                inertia: plant.inertia,
+                inertia_products: plant.inertia_products,
+                actuator_time_constant: told,
+                input_stage: st,
+                ..SmcNdoParams::default()
+            },
+        },
+        _ => ControllerParams::Ftc {
+            params: FtcParams { moment_limit: plant.moment_limit, ..FtcParams::default() },
+        },
+    }
+}
+
+/// An override from the environment, for exploring the defaults.
+fn env(name: &str) -> Option<f64> {
+    std::env::var(name).ok().and_then(|v| v.parse().ok())
+}
+
+trait WithStage {
+    fn with_stage(self, st: InputStageParams) -> Self;
+}
+impl WithStage for ftc_core::PidParams {
+    fn with_stage(mut self, st: InputStageParams) -> Self {
+        self.input_stage = st;
+        self
+    }
+}
+
+/// (bounded, max RMS, max at-limit, max variation) of one run.
+fn fly(s: &Scenario) -> (bool, f64, f64, f64) {
+    let run = match simulate(s) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("{}: {e}", s.name);
+            std::process::exit(1);
+        }
+    };
+    let m = ftc_core::metrics::compute(&run, s);
+    let max = |v: [f64; 3]| v.iter().fold(0.0_f64, |a, b| a.max(*b));
+    let ok = m.bounded && run.stopped_early.is_none();
+    (ok, max(m.rms_error), max(m.time_at_limit), max(m.command_variation))
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let mismatch = args.iter().any(|a| a == "--mismatch");
+    let only: Option<&str> =
+        args.iter().position(|a| a == "--law").and_then(|i| args.get(i + 1)).map(|s| &s[..]);
+    let factors: &[f64] = if mismatch { &[0.5, 2.0] } else { &[1.0] };
+    println!(
+        "| law | airframe | τ_m (ms) | told | stage | nominal: RMS (rad), at limit, variation \
+         (1/s) | 30 % loss: bounded, RMS (rad), at limit, variation (1/s) |"
+    );
+    println!("|---|---|---|---|---|---|---|");
+    for law in LAWS.iter().filter(|l| only.is_none_or(|o| o == **l)) {
+        for a in ftc_core::Airframe::ALL {
+            let id = a.id();
+            let get = |n: &str| match resolve_preset(&format!("family-{id}-{n}")) {
+                Ok(mut v) => v.remove(0),
+                Err(e) => {
+                    eprintln!("{e}");
+                    std::process::exit(1);
+                }
+            };
+            let (nominal, loss) = (get("nominal"), get("rotor30"));
+            for tau in TIME_CONSTANTS {
+                for f in factors {
+                    for stage in [true, false] {
+                        let set = |mut s: Scenario| {
+                            s.plant.rotors.time_constant = tau;
+                            s.plant.sensors = noisy();
+                            s.controller = controller(&s, law, tau * f, stage);
+                            s
+                        };
+                        let (_, rms, at, var) = fly(&set(nominal.clone()));
+                        let (ok, frms, fat, fvar) = fly(&set(loss.clone()));
+                        println!(
+                            "| {law} | {id} | {:.0} | {f}× | {} | {rms:.4}, {:.1} %, {var:.2} | \
+                             {ok}, {frms:.4}, {:.1} %, {fvar:.2} |",
+                            tau * 1e3,
+                            if stage { "on" } else { "off" },
+                            100.0 * at,
+                            100.0 * fat,
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
