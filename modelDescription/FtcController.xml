@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{6241f951-c317-2daf-6c24-29a82c238d0c}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FtcController" guid="{6e31cb5b-636b-d560-15fa-215bf8547273}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FtcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -648,7 +648,7 @@
     </ScalarVariable>
     <!-- index 145 -->
     <ScalarVariable name="hardened_lead_max_gain" valueReference="144" description="Hardened law: the motor lead&apos;s largest high-frequency gain, τ_d ≥ τ_m/G (the lead multiplies measurement noise by τ_m/τ_d; docs/paper-map.md, Input stage). Allowed: [1, 100]." causality="parameter" variability="fixed" initial="exact">
-      <Real start="3.0" min="1.0" max="100.0"/>
+      <Real start="6.0" min="1.0" max="100.0"/>
     </ScalarVariable>
     <!-- index 146 -->
     <ScalarVariable name="hardened_yaw_bound" valueReference="145" description="Hardened law: the heading is constrained too (governor, critic, penalty on yaw). Off: roll and pitch only, so the vehicle can turn." causality="parameter" variability="fixed" initial="exact">
@@ -671,27 +671,35 @@
       <Real declaredType="Time" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="Mx_allocated" valueReference="150" description="Saturation feedback: the roll moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous">
-      <Real declaredType="Torque" start="0.0"/>
+    <ScalarVariable name="hardened_gyro_noise" valueReference="150" description="Hardened law: the gyro&apos;s white noise per sample (1 σ) the gains are sized for: each axis&apos;s rate gain and observer bandwidth are capped so that this noise, through the input stage and the lead, moves the command by at most hardened_noise_variation limits per second (docs/paper-map.md, Input stage). Default 0.01, a MEMS gyro at 1 kHz; 0 = no cap. Allowed: [0, 10]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity" start="0.01" min="0.0" max="10.0"/>
     </ScalarVariable>
     <!-- index 152 -->
-    <ScalarVariable name="My_allocated" valueReference="151" description="Saturation feedback: the pitch moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous">
-      <Real declaredType="Torque" start="0.0"/>
+    <ScalarVariable name="hardened_noise_variation" valueReference="151" description="Hardened law: the command variation Σ|Δτ|/(u·T) the gyro noise may cause per axis (limits per second). Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="2.5" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 153 -->
-    <ScalarVariable name="Mz_allocated" valueReference="152" description="Saturation feedback: the yaw moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous">
+    <ScalarVariable name="Mx_allocated" valueReference="152" description="Saturation feedback: the roll moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous">
       <Real declaredType="Torque" start="0.0"/>
     </ScalarVariable>
     <!-- index 154 -->
-    <ScalarVariable name="reference_limited_x" valueReference="153" description="true while the hardened law&apos;s governor changes the roll reference to keep the attitude inside the constraint set (roll and pitch; yaw only with hardened_yaw_bound = true)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="My_allocated" valueReference="153" description="Saturation feedback: the pitch moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous">
+      <Real declaredType="Torque" start="0.0"/>
     </ScalarVariable>
     <!-- index 155 -->
-    <ScalarVariable name="reference_limited_y" valueReference="154" description="true while the hardened law&apos;s governor changes the pitch reference to keep the attitude inside the constraint set (roll and pitch; yaw only with hardened_yaw_bound = true)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="Mz_allocated" valueReference="154" description="Saturation feedback: the yaw moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous">
+      <Real declaredType="Torque" start="0.0"/>
     </ScalarVariable>
     <!-- index 156 -->
-    <ScalarVariable name="reference_limited_z" valueReference="155" description="true while the hardened law&apos;s governor changes the yaw reference to keep the attitude inside the constraint set (roll and pitch; yaw only with hardened_yaw_bound = true)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="reference_limited_x" valueReference="155" description="true while the hardened law&apos;s governor changes the roll reference to keep the attitude inside the constraint set (roll and pitch; yaw only with hardened_yaw_bound = true)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 157 -->
+    <ScalarVariable name="reference_limited_y" valueReference="156" description="true while the hardened law&apos;s governor changes the pitch reference to keep the attitude inside the constraint set (roll and pitch; yaw only with hardened_yaw_bound = true)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 158 -->
+    <ScalarVariable name="reference_limited_z" valueReference="157" description="true while the hardened law&apos;s governor changes the yaw reference to keep the attitude inside the constraint set (roll and pitch; yaw only with hardened_yaw_bound = true)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
@@ -719,9 +727,9 @@
       <Unknown index="32" dependencies=""/>
       <Unknown index="33" dependencies=""/>
       <Unknown index="34" dependencies=""/>
-      <Unknown index="154" dependencies=""/>
-      <Unknown index="155" dependencies=""/>
       <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies=""/>
+      <Unknown index="158" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="13" dependencies=""/>
@@ -746,9 +754,9 @@
       <Unknown index="32" dependencies=""/>
       <Unknown index="33" dependencies=""/>
       <Unknown index="34" dependencies=""/>
-      <Unknown index="154" dependencies=""/>
-      <Unknown index="155" dependencies=""/>
       <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies=""/>
+      <Unknown index="158" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PidController" guid="{f779eddc-32aa-cf27-f33e-b8fa48664f58}" description="PX4-style cascaded attitude controller: attitude P to a body-rate setpoint with the reference rate fed forward, rate PID with the derivative on the filtered measurement, integrator anti-windup and output limited to the moment limits" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PidController" guid="{458c9c69-cf4f-9d07-ddbc-9eceafd2a7c8}" description="PX4-style cascaded attitude controller: attitude P to a body-rate setpoint with the reference rate fed forward, rate PID with the derivative on the filtered measurement, integrator anti-windup and output limited to the moment limits" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PidController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -277,7 +277,15 @@
       <Real declaredType="Time" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="sample_time" valueReference="53" description="Controller sample time: a communication step is split into ceil(step/sample_time) updates. Allowed: (0, 1]." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro_noise" valueReference="53" description="The gyro&apos;s white noise per sample (1 σ) the gains are sized for: where gyro noise through the input stage would move the command by more than noise_variation limits per second, K_att, K_p and K_d are scaled down together, K_i by the square (docs/paper-map.md, Input stage). Default 0.01, a MEMS gyro at 1 kHz; 0 = no cap. Allowed: [0, 10]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AngularVelocity" start="0.01" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="noise_variation" valueReference="54" description="The command variation Σ|Δτ|/(u·T) the gyro noise may cause per axis (limits per second). Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Rate" start="2.5" min="0.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="sample_time" valueReference="55" description="Controller sample time: a communication step is split into ceil(step/sample_time) updates. Allowed: (0, 1]." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" start="0.001" min="0.0" max="1.0"/>
     </ScalarVariable>
   </ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FtcController" instantiationToken="{b6534f96-53cd-b147-c675-0c3334f323e4}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FtcController" instantiationToken="{72936e42-6d04-7355-3049-c4e7a14626d2}" description="Adaptive fault-tolerant quadrotor attitude controller (critic-actor RBF networks, Nussbaum gains, adaptive bound), Yang et al., Drones 2023, 7, 107, eqs. (17)-(43)" author="quad-ftc contributors" version="0.1.0" copyright="quad-ftc contributors" license="MIT OR Apache-2.0" generationTool="quad-ftc fmu-glue 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FtcController" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <ScheduledExecution modelIdentifier="FtcController" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false"/>
   <UnitDefinitions>
@@ -199,18 +199,20 @@
     <Float64 name="hardened_lead_cutoff" valueReference="141" description="Hardened law: cut-off of the motor lead&apos;s derivative filter, τ_d = 1/(2π·cutoff). Allowed: (0, 10000]." causality="parameter" variability="fixed" initial="exact" declaredType="Frequency" start="30.0" min="0.0" max="10000.0"/>
     <Boolean name="hardened_reward_past_reference" valueReference="142" description="Hardened repair (with critic_scaling): for a reference inside the set the reward rises from halfway between it and the boundary, so holding it is not penalised (no bias)." causality="parameter" variability="fixed" initial="exact" start="true"/>
     <Boolean name="ideal_actuators" valueReference="143" description="The motors respond at once: actuator_time_constant = 0 on purpose (a moment-level plant such as the paper&apos;s). false: law = hardened refuses actuator_time_constant = 0 as a value left unset." causality="parameter" variability="fixed" initial="exact" start="false"/>
-    <Float64 name="hardened_lead_max_gain" valueReference="144" description="Hardened law: the motor lead&apos;s largest high-frequency gain, τ_d ≥ τ_m/G (the lead multiplies measurement noise by τ_m/τ_d; docs/paper-map.md, Input stage). Allowed: [1, 100]." causality="parameter" variability="fixed" initial="exact" start="3.0" min="1.0" max="100.0"/>
+    <Float64 name="hardened_lead_max_gain" valueReference="144" description="Hardened law: the motor lead&apos;s largest high-frequency gain, τ_d ≥ τ_m/G (the lead multiplies measurement noise by τ_m/τ_d; docs/paper-map.md, Input stage). Allowed: [1, 100]." causality="parameter" variability="fixed" initial="exact" start="6.0" min="1.0" max="100.0"/>
     <Boolean name="hardened_yaw_bound" valueReference="145" description="Hardened law: the heading is constrained too (governor, critic, penalty on yaw). Off: roll and pitch only, so the vehicle can turn." causality="parameter" variability="fixed" initial="exact" start="false"/>
     <Float64 name="hardened_gyro_cutoff" valueReference="146" description="Input stage: cut-off of the 2nd-order Butterworth gyro low-pass (PX4 IMU_GYRO_CUTOFF 40 Hz); 0 = off. Below half the sample rate. Allowed: [0, 10000]." causality="parameter" variability="fixed" initial="exact" declaredType="Frequency" start="40.0" min="0.0" max="10000.0"/>
     <Float64 name="hardened_notch_frequency" valueReference="147" description="Input stage: centre of the gyro notch (PX4 IMU_GYRO_NF0_FRQ); 0 = off (PX4&apos;s default). Allowed: [0, 10000]." causality="parameter" variability="fixed" initial="exact" declaredType="Frequency" start="0.0" min="0.0" max="10000.0"/>
     <Float64 name="hardened_notch_bandwidth" valueReference="148" description="Input stage: bandwidth of the gyro notch (PX4 IMU_GYRO_NF0_BW 20 Hz). Allowed: (0, 10000]." causality="parameter" variability="fixed" initial="exact" declaredType="Frequency" start="20.0" min="0.0" max="10000.0"/>
     <Float64 name="hardened_attitude_blend" valueReference="149" description="Input stage: time constant of the complementary filter that blends the attitude estimate with the integrated filtered gyro; 0 = off. Allowed: [0, 10]." causality="parameter" variability="fixed" initial="exact" declaredType="Time" start="0.02" min="0.0" max="10.0"/>
-    <Float64 name="Mx_allocated" valueReference="150" description="Saturation feedback: the roll moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous" declaredType="Torque" start="0.0"/>
-    <Float64 name="My_allocated" valueReference="151" description="Saturation feedback: the pitch moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous" declaredType="Torque" start="0.0"/>
-    <Float64 name="Mz_allocated" valueReference="152" description="Saturation feedback: the yaw moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous" declaredType="Torque" start="0.0"/>
-    <Boolean name="reference_limited_x" valueReference="153" description="true while the hardened law&apos;s governor changes the roll reference to keep the attitude inside the constraint set (roll and pitch; yaw only with hardened_yaw_bound = true)" causality="output" variability="discrete" initial="calculated"/>
-    <Boolean name="reference_limited_y" valueReference="154" description="true while the hardened law&apos;s governor changes the pitch reference to keep the attitude inside the constraint set (roll and pitch; yaw only with hardened_yaw_bound = true)" causality="output" variability="discrete" initial="calculated"/>
-    <Boolean name="reference_limited_z" valueReference="155" description="true while the hardened law&apos;s governor changes the yaw reference to keep the attitude inside the constraint set (roll and pitch; yaw only with hardened_yaw_bound = true)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="hardened_gyro_noise" valueReference="150" description="Hardened law: the gyro&apos;s white noise per sample (1 σ) the gains are sized for: each axis&apos;s rate gain and observer bandwidth are capped so that this noise, through the input stage and the lead, moves the command by at most hardened_noise_variation limits per second (docs/paper-map.md, Input stage). Default 0.01, a MEMS gyro at 1 kHz; 0 = no cap. Allowed: [0, 10]." causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" start="0.01" min="0.0" max="10.0"/>
+    <Float64 name="hardened_noise_variation" valueReference="151" description="Hardened law: the command variation Σ|Δτ|/(u·T) the gyro noise may cause per axis (limits per second). Allowed: (0, 1000000]." causality="parameter" variability="fixed" initial="exact" declaredType="Rate" start="2.5" min="0.0" max="1000000.0"/>
+    <Float64 name="Mx_allocated" valueReference="152" description="Saturation feedback: the roll moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous" declaredType="Torque" start="0.0"/>
+    <Float64 name="My_allocated" valueReference="153" description="Saturation feedback: the pitch moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous" declaredType="Torque" start="0.0"/>
+    <Float64 name="Mz_allocated" valueReference="154" description="Saturation feedback: the yaw moment your allocator realised from this controller&apos;s last command, before faults and motor lag; read only with hardened_saturation_feedback = true" causality="input" variability="continuous" declaredType="Torque" start="0.0"/>
+    <Boolean name="reference_limited_x" valueReference="155" description="true while the hardened law&apos;s governor changes the roll reference to keep the attitude inside the constraint set (roll and pitch; yaw only with hardened_yaw_bound = true)" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="reference_limited_y" valueReference="156" description="true while the hardened law&apos;s governor changes the pitch reference to keep the attitude inside the constraint set (roll and pitch; yaw only with hardened_yaw_bound = true)" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="reference_limited_z" valueReference="157" description="true while the hardened law&apos;s governor changes the yaw reference to keep the attitude inside the constraint set (roll and pitch; yaw only with hardened_yaw_bound = true)" causality="output" variability="discrete" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="12" dependencies="1000001"/>
@@ -235,9 +237,9 @@
     <Output valueReference="31" dependencies="1000001"/>
     <Output valueReference="32" dependencies="1000001"/>
     <Output valueReference="33" dependencies="1000001"/>
-    <Output valueReference="153" dependencies="1000001"/>
-    <Output valueReference="154" dependencies="1000001"/>
     <Output valueReference="155" dependencies="1000001"/>
+    <Output valueReference="156" dependencies="1000001"/>
+    <Output valueReference="157" dependencies="1000001"/>
     <InitialUnknown valueReference="12" dependencies=""/>
     <InitialUnknown valueReference="13" dependencies=""/>
     <InitialUnknown valueReference="14" dependencies=""/>
@@ -260,8 +262,8 @@
     <InitialUnknown valueReference="31" dependencies=""/>
     <InitialUnknown valueReference="32" dependencies=""/>
     <InitialUnknown valueReference="33" dependencies=""/>
-    <InitialUnknown valueReference="153" dependencies=""/>
-    <InitialUnknown valueReference="154" dependencies=""/>
     <InitialUnknown valueReference="155" dependencies=""/>
+    <InitialUnknown valueReference="156" dependencies=""/>
+    <InitialUnknown valueReference="157" dependencies=""/>
   </ModelStructure>
 </fmiModelDescription>

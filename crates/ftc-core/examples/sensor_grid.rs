@@ -44,6 +44,9 @@ fn controller(s: &Scenario, law: &str, told: f64, stage: bool) -> ControllerPara
             if let Some(v) = env("LEADG") {
                 params.hardened.lead_max_gain = v;
             }
+            if let Some(v) = env("NOISEV") {
+                params.hardened.noise_variation = v;
+            }
             if let Some(v) = env("MAXN") {
                 params.hardened.max_gain = v;
             }

@@ -77,6 +77,17 @@ impl InputStageParams {
         self.gyro_cutoff > 0.0 || self.notch_frequency > 0.0 || self.attitude_blend > 0.0
     }
 
+    /// (σ_y, σ_Δy) per unit σ of white gyro noise at step h: the noise the law sees on a
+    /// rate and on its sample-to-sample change, through (F1) ([`Biquad::noise_gains`]);
+    /// (1, √2) with the low-pass off. The notch is left out: its gain is at most 1.
+    pub fn rate_noise_gains(&self, h: f64) -> (f64, f64) {
+        if self.gyro_cutoff > 0.0 && self.gyro_cutoff * h < 0.5 {
+            Biquad::butterworth(self.gyro_cutoff, h).noise_gains()
+        } else {
+            (1.0, core::f64::consts::SQRT_2)
+        }
+    }
+
     /// The stage's low-frequency group delay on the rates (s): √2/(2π f_c) + Δf/(2π f₀²).
     pub fn delay(&self) -> f64 {
         let two_pi = 2.0 * core::f64::consts::PI;
@@ -119,6 +130,23 @@ impl Biquad {
         let b0 = 1.0 / a0;
         let b1 = 2.0 * beta / a0;
         Biquad { b: [b0, b1, b0], a: [b1, (1.0 - alpha) / a0] }
+    }
+
+    /// (σ_y, σ_Δy) for unit white noise in: r₀ = Σhₖ² and r₁ = Σhₖhₖ₊₁ of the impulse
+    /// response h, from the stationary state covariance P = APAᵀ + BBᵀ of the transposed
+    /// form (A = [[−a₁, 1], [−a₂, 0]], B = [b₁ − a₁b₀, b₂ − a₂b₀], y = s₁ + b₀x):
+    /// r₀ = P₁₁ + b₀², r₁ = (AP)₁₁ + B₁b₀, σ_y = √r₀, σ_Δy = √(2(r₀ − r₁)).
+    pub fn noise_gains(&self) -> (f64, f64) {
+        let (a1, a2) = (self.a[0], self.a[1]);
+        let b0 = self.b[0];
+        let (b1, b2) = (self.b[1] - a1 * b0, self.b[2] - a2 * b0);
+        // P₁₁ from the three equations of P = APAᵀ + BBᵀ (P₂₂ and P₁₂ eliminated).
+        let p = (b1 * b1 + b2 * b2 - 2.0 * a1 * b1 * b2 / (1.0 + a2))
+            / (1.0 - a1 * a1 - a2 * a2 + 2.0 * a1 * a1 * a2 / (1.0 + a2));
+        let q = (a1 * a2 * p + b1 * b2) / (1.0 + a2);
+        let r0 = p + b0 * b0;
+        let r1 = -a1 * p + q + b1 * b0;
+        (sqrt(r0), sqrt(2.0 * (r0 - r1)))
     }
 
     /// One sample through transposed direct form II: y = b₀x + s₁, s₁ ← b₁x − a₁y + s₂,
@@ -367,6 +395,20 @@ mod tests {
         let (_, w) = s.apply(&Vec3::zeros(), &Vec3::repeat(0.7), 0.001).unwrap();
         assert_eq!(w, Vec3::repeat(0.7));
         assert!(s.state.lowpass.iter().flatten().all(|v| v.is_finite()), "{:?}", s.state);
+        // The closed form equals the impulse response's sums (0.296875 and 0.0659751 at
+        // 40 Hz, 1 kHz; the sums below to 1e-12).
+        let f = Biquad::butterworth(40.0, 0.001);
+        let (mut d, mut x, mut prev, mut r0, mut dd) = ([0.0; 2], 1.0, 0.0, 0.0, 0.0);
+        for _ in 0..20_000 {
+            let y = f.apply(&mut d, x);
+            x = 0.0;
+            r0 += y * y;
+            dd += (y - prev) * (y - prev);
+            prev = y;
+        }
+        let (g, gd) = f.noise_gains();
+        assert!((g - r0.sqrt()).abs() < 1e-12 && (gd - dd.sqrt()).abs() < 1e-12, "{g} {gd}");
+        assert!((g - 0.296_875_4).abs() < 1e-6 && (gd - 0.065_975_1).abs() < 1e-6, "{g} {gd}");
         // Noise gain at 40 Hz, 1 kHz: about √(π f_c h/(2√2)·…) ≈ 0.2960 (sum of h_k²).
         let g = lowpass_noise_gain(40.0, 0.001);
         assert!((0.28..0.31).contains(&g), "{g}");

@@ -53,6 +53,11 @@ pub struct PidParams {
     pub actuator_time_constant: f64,
     /// The flight stack's input stage the law reads its sensors through.
     pub input_stage: InputStageParams,
+    /// σ_ω: the gyro's white noise per sample (rad/s, 1 σ) the gains are sized for
+    /// ([`PidParams::effective_gains`]); 0 = no cap.
+    pub gyro_noise: f64,
+    /// V: the command variation (limits per second, per axis) that noise may cause.
+    pub noise_variation: f64,
 }
 
 /// tan 30°/τ (rad/s): the loop crossover at which a first-order lag τ (the motor time
@@ -109,16 +114,23 @@ impl PidParams {
             inertia_products,
             actuator_time_constant: 0.0,
             input_stage: InputStageParams::flight_stack(),
+            gyro_noise: crate::ftc::DEFAULT_GYRO_NOISE,
+            noise_variation: crate::ftc::DEFAULT_NOISE_VARIATION,
         }
     }
 
     /// The gains the law runs with at step h: where K_pᵢ exceeds ω_m =
     /// [`lag_rate_bandwidth`](τ_m + the stage's delay + h/2), K_pᵢ, K_attᵢ are scaled by
     /// r = ω_m/K_pᵢ and K_iᵢ by r² (the loops keep their ratios and the PI zero its place
-    /// relative to the attitude bandwidth). Returns (K_att, K_p, K_i).
-    pub fn effective_gains(&self, h: f64) -> (Vec3, Vec3, Vec3) {
+    /// relative to the attitude bandwidth). Then the noise cap (N1) of the hardened law
+    /// ([`crate::FtcParams::noise_caps`]): gyro noise moves the command by J(K_p + K_d β/h)Δω
+    /// per sample (β of (P3): the D-term's share), held to V uᵢ h on the mean, so where
+    /// K_p + K_d β/h exceeds V uᵢ h/(√(2/π) Jᵢ d σ_ω) K_att, K_p and K_d are scaled by the
+    /// ratio s and K_i by s². Returns (K_att, K_p, K_i, K_d).
+    pub fn effective_gains(&self, h: f64) -> (Vec3, Vec3, Vec3, Vec3) {
         let (mut katt, mut kp, mut ki) =
             (Vec3::from(self.attitude_gain), Vec3::from(self.rate_p), Vec3::from(self.rate_i));
+        let mut kd = Vec3::from(self.rate_d);
         if self.actuator_time_constant > 0.0 {
             let cap = lag_rate_bandwidth(
                 self.actuator_time_constant + self.input_stage.delay() + 0.5 * h,
@@ -130,7 +142,22 @@ impl PidParams {
                 }
             }
         }
-        (katt, kp, ki)
+        if self.gyro_noise > 0.0 {
+            let (_, d) = self.input_stage.rate_noise_gains(h);
+            let beta = 1.0 - exp(-2.0 * core::f64::consts::PI * self.derivative_cutoff * h);
+            let per_unit = crate::math::sqrt(2.0 / core::f64::consts::PI) * d * self.gyro_noise;
+            for i in 0..3 {
+                let cap =
+                    self.noise_variation * self.moment_limit[i] * h / (self.inertia[i] * per_unit);
+                let load = kp[i] + kd[i] * beta / h;
+                if load > cap {
+                    let s = cap / load;
+                    (katt[i], kp[i], kd[i], ki[i]) =
+                        (katt[i] * s, kp[i] * s, kd[i] * s, ki[i] * s * s);
+                }
+            }
+        }
+        (katt, kp, ki, kd)
     }
 
     pub fn nominal_inertia(&self) -> Mat3 {
@@ -279,7 +306,7 @@ impl Pid {
             check_update_inputs(meas, reference, dt, &mut self.s.status.rejected_inputs)?;
         let (gamma, omega) = self.stage.apply(&gamma, &omega, dt)?;
         let p = self.params;
-        let (katt, kp, ki) = p.effective_gains(dt);
+        let (katt, kp, ki, kd) = p.effective_gains(dt);
         let w_sp = rate_setpoint(&p, &katt, &gamma, &gamma_c, &gamma_c_dot);
         let e = w_sp - omega;
         // No previous sample on the first update: the derivative starts at zero.
@@ -293,9 +320,8 @@ impl Pid {
         } else {
             Vec3::zeros()
         };
-        let unlimited = self.j
-            * (kp.component_mul(&e) - Vec3::from(p.rate_d).component_mul(&accel))
-            + self.s.integrator;
+        let unlimited =
+            self.j * (kp.component_mul(&e) - kd.component_mul(&accel)) + self.s.integrator;
         let tau = Vec3::from_fn(|i, _| unlimited[i].clamp(-p.moment_limit[i], p.moment_limit[i]));
         let next_i = next_integrator(&p, &ki, &self.j, &self.s.integrator, &e, &unlimited, dt);
 
@@ -342,6 +368,29 @@ mod tests {
         assert_eq!(p.attitude_gain, [10.0; 3]);
         assert_eq!(p.rate_i, [400.0; 3]);
         assert_eq!(p.integrator_limit, 0.6);
+    }
+
+    /// (N1) on lee's yaw: u = 0.034 N·m, J = 0.1377 kg·m², the 40 Hz low-pass at 1 kHz
+    /// (d = 0.0659751), σ_ω = 0.01, V = 2.5: the cap 2.5·0.034·0.001/(0.1377·√(2/π)·d·0.01)
+    /// = 1.17264 against K_p + K_d β/h = 40 + 0.1·171.796 = 57.1796, so s = 0.0205080:
+    /// K_p = 0.820321, K_att = 0.205080, K_i = 400 s² = 0.168232, K_d = 0.00205080. Roll with
+    /// 10 N·m on 0.082 keeps its defaults.
+    #[test]
+    fn noise_cap_by_hand() {
+        let p = PidParams {
+            inertia: [0.082, 0.0845, 0.1377],
+            moment_limit: [10.0, 10.0, 0.034],
+            ..PidParams::default()
+        };
+        let (katt, kp, ki, kd) = p.effective_gains(0.001);
+        let near = |a: f64, b: f64| assert!((a - b).abs() < 1e-6 * b, "{a} vs {b}");
+        near(kp[2], 0.820_320_88);
+        near(katt[2], 0.205_080_22);
+        near(ki[2], 0.168_231_59);
+        near(kd[2], 0.002_050_802);
+        assert_eq!((kp[0], katt[0], ki[0], kd[0]), (40.0, 10.0, 400.0, 0.1));
+        let off = PidParams { gyro_noise: 0.0, ..p };
+        assert_eq!(off.effective_gains(0.001).1[2], 40.0);
     }
 
     #[test]
@@ -402,8 +451,9 @@ mod tests {
             rate_d: [0.5; 3],
             inertia: [0.1, 0.2, 0.3],
             moment_limit: [1.0; 3],
-            // The law's own equations: no filter in front.
+            // The law's own equations: no filter in front, no noise cap.
             input_stage: InputStageParams::OFF,
+            gyro_noise: 0.0,
             ..PidParams::default()
         };
         let mut c = Pid::new(p).unwrap();

@@ -537,3 +537,44 @@ fn rotor_loss_with_feedback_connected_still_adapts_saturation_feedback() {
         assert!(with.max_error < 1.0, "{name}: not bounded");
     }
 }
+
+/// Guards `gyro_noise` (the noise cap N1) and the input stage: the iris and lee family
+/// airframes with 50 and 80 ms motors, gyro noise 0.01 rad/s and attitude noise 0.002 rad
+/// (1 σ at 1 kHz), the hardened law from its defaults plus the vehicle's values
+/// (`hardened_for`). Every axis's command varies by less than 5 limits per second and sits
+/// at its limit less than 5 % of the time. Sized for no noise (`gyro_noise` = 0), lee's yaw
+/// (0.034 N·m on 0.1377 kg·m²) varies by more than 20 limits per second.
+#[test]
+fn sensor_noise_keeps_the_command_smooth_gyro_noise() {
+    use ftc_core::scenario::hardened_for;
+    use ftc_core::sensor::SensorParams;
+    let fly = |airframe: &str, tau: f64, sized: bool| {
+        let mut s = preset(&format!("family-{airframe}-nominal"));
+        s.plant.rotors.time_constant = tau;
+        s.plant.sensors =
+            SensorParams { gyro_noise: 0.01, attitude_noise: 0.002, seed: 3, ..Default::default() };
+        let mut p = hardened_for(&s.plant);
+        if !sized {
+            p.hardened.gyro_noise = 0.0;
+        }
+        s.controller = ControllerParams::Ftc { params: p };
+        let run = simulate(&s).unwrap();
+        assert!(!rejected(&run));
+        ftc_core::metrics::compute(&run, &s)
+    };
+    for airframe in ["iris", "lee"] {
+        for tau in [0.05, 0.08] {
+            let m = fly(airframe, tau, true);
+            eprintln!(
+                "{airframe}, {tau} s: variation {:?} 1/s, at the limit {:?}, RMS {:?}",
+                m.command_variation, m.time_at_limit, m.rms_error
+            );
+            assert!(m.bounded);
+            assert!(m.command_variation.iter().all(|v| *v < 5.0), "{:?}", m.command_variation);
+            assert!(m.time_at_limit.iter().all(|a| *a < 0.05), "{:?}", m.time_at_limit);
+        }
+    }
+    let m = fly("lee", 0.05, false);
+    eprintln!("lee, 0.05 s, sized for no noise: variation {:?}", m.command_variation);
+    assert!(m.command_variation[2] > 20.0, "{:?}", m.command_variation);
+}

@@ -21,10 +21,10 @@ mod status;
 mod tests;
 
 pub use critic::{constraint_boundary, full_interval_cost};
-pub use observer::{observer_bandwidth, DisturbanceObserver};
+pub use observer::{observer_bandwidth, observer_bandwidths, DisturbanceObserver};
 pub use params::{
     FtcAblation, FtcParams, HardenedRepairs, Law, PenaltyMode, ALLOCATION_TOLERANCE,
-    MOMENT_LIMIT_MAX, NOMINAL_GAIN_MAX,
+    DEFAULT_GYRO_NOISE, DEFAULT_NOISE_VARIATION, MOMENT_LIMIT_MAX, NOMINAL_GAIN_MAX,
 };
 pub use shaping::{shaping_bandwidths, wrap_angle, ReferenceModel};
 pub use state::FtcState;
@@ -306,9 +306,9 @@ impl Ftc {
         let ad = self.adaptive_laws(&rl, &cr.gamma_hat, dt);
         let out = self.commit(&co, &cr, &vc, &rl, &ad);
         if self.hardened().is_some_and(|h| h.disturbance_observer) {
-            let l = observer_bandwidth(&self.params);
+            let l = observer_bandwidths(&self.params);
             let mut next = self.observer;
-            next.advance(&self.params, l, &omega, &out, dt);
+            next.advance(&self.params, &l, &omega, &out, dt);
             if next.z.iter().chain(next.applied.iter()).all(|v| v.is_finite()) {
                 self.observer = next;
             }

@@ -25,25 +25,31 @@ pub fn observer_bandwidth(p: &FtcParams) -> f64 {
     }
 }
 
+/// L per axis: [`observer_bandwidth`], at most the noise cap of (N1) ([`FtcParams::noise_caps`]).
+pub fn observer_bandwidths(p: &FtcParams) -> Vec3 {
+    let l = observer_bandwidth(p);
+    Vec3::from(p.noise_caps().map(|c| l.min(c)))
+}
+
 impl DisturbanceObserver {
     /// d̂ = z + L J₀ω, each within ±share·uᵢ.
-    pub fn estimate(&self, p: &FtcParams, l: f64, omega: &Vec3) -> Vec3 {
+    pub fn estimate(&self, p: &FtcParams, l: &Vec3, omega: &Vec3) -> Vec3 {
         let j0 = Vec3::from(p.nominal_inertia);
         let share = p.hardened.disturbance_share;
         Vec3::from_fn(|i, _| {
             let cap = share * p.moment_limit[i];
-            (self.z[i] + l * j0[i] * omega[i]).clamp(-cap, cap)
+            (self.z[i] + l[i] * j0[i] * omega[i]).clamp(-cap, cap)
         })
     }
 
     /// One step of `dt`: z by explicit Euler with the unclipped d̂, then τ_a toward the
     /// command `tau` through e^{−dt/τ_m}.
-    pub fn advance(&mut self, p: &FtcParams, l: f64, omega: &Vec3, tau: &Vec3, dt: f64) {
+    pub fn advance(&mut self, p: &FtcParams, l: &Vec3, omega: &Vec3, tau: &Vec3, dt: f64) {
         let j0 = Vec3::from(p.nominal_inertia);
         let jw = j0.component_mul(omega);
         let gyro = omega.cross(&jw);
-        let d = self.z + jw * l;
-        self.z -= (self.applied - gyro + d) * (l * dt);
+        let d = self.z + jw.component_mul(l);
+        self.z -= (self.applied - gyro + d).component_mul(l) * dt;
         let tm = p.actuator_time_constant;
         let g = if tm > 0.0 { 1.0 - exp(-dt / tm) } else { 1.0 };
         self.applied += (tau - self.applied) * g;

@@ -3,7 +3,7 @@
 use super::CRITIC_DELAY_CAPACITY;
 use crate::error::{ParamError, Range};
 use crate::input_stage::InputStageParams;
-use crate::math::round;
+use crate::math::{round, sqrt};
 use crate::rbf::RbfLayer;
 use serde::{Deserialize, Serialize};
 
@@ -199,9 +199,34 @@ impl FtcParams {
                 } else {
                     f64::INFINITY
                 };
-                h.rate_gain.map(|k| k.min(cap))
+                let noise = self.noise_caps();
+                core::array::from_fn(|i| h.rate_gain[i].min(cap).min(noise[i]))
             }
         }
+    }
+
+    /// (N1) The hardened law's noise cap per axis (1/s), on k_a and on the observer's L
+    /// alike: gyro noise σ_ω, through the input stage's low-pass (σ_Δ = d σ_ω on the
+    /// sample-to-sample change, [`InputStageParams::rate_noise_gains`]), reaches the command
+    /// as J₀ᵢ(G k_a + L)·Δω with G the lead's high-frequency gain (1 without the lead); its
+    /// mean |Δτ| = √(2/π) σ per sample is held to V uᵢ h, so
+    /// k_a, L ≤ V uᵢ h / (√(2/π) J₀ᵢ d σ_ω (G + 1)). Infinite with σ_ω = 0.
+    pub fn noise_caps(&self) -> [f64; 3] {
+        let h = &self.hardened;
+        if self.law != Law::Hardened || h.gyro_noise <= 0.0 {
+            return [f64::INFINITY; 3];
+        }
+        let dt = self.sample_time;
+        let (_, d) = h.input_stage.rate_noise_gains(dt);
+        let g = if self.lead_active() {
+            self.actuator_time_constant / self.lead_filter_time_constant()
+        } else {
+            1.0
+        };
+        let per_unit = sqrt(2.0 / core::f64::consts::PI) * d * h.gyro_noise * (g + 1.0);
+        core::array::from_fn(|i| {
+            h.noise_variation * self.moment_limit[i] * dt / (self.nominal_inertia[i] * per_unit)
+        })
     }
 
     /// The hardened law's ceiling on N(χᵢ) per axis: `max_gain`, and with
@@ -391,7 +416,13 @@ pub struct FtcAblation {
 }
 
 /// G of [`HardenedRepairs::lead_max_gain`] by default (`docs/paper-map.md`, "Input stage").
-pub const DEFAULT_LEAD_MAX_GAIN: f64 = 3.0;
+pub const DEFAULT_LEAD_MAX_GAIN: f64 = 6.0;
+/// σ_ω of [`HardenedRepairs::gyro_noise`] by default (rad/s): a MEMS gyro sampled at 1 kHz
+/// (PX4's EKF2_GYR_NOISE is 0.015).
+pub const DEFAULT_GYRO_NOISE: f64 = 0.01;
+/// V of [`HardenedRepairs::noise_variation`] by default (1/s): half the 5/s a smooth
+/// command stays under, the rest left to the reference, the disturbance and the faults.
+pub const DEFAULT_NOISE_VARIATION: f64 = 2.5;
 
 /// Largest and default `moment_limit` (N·m): far above any command of the paper presets
 /// (≤ 112 N·m), so their trajectories are unchanged.
@@ -508,6 +539,11 @@ pub struct HardenedRepairs {
     /// The flight stack's input stage the law reads its sensors through
     /// ([`crate::input_stage`]).
     pub input_stage: InputStageParams,
+    /// σ_ω: the gyro's white noise per sample (rad/s, 1 σ) the gains are sized for
+    /// ([`FtcParams::noise_caps`]); 0 = no cap.
+    pub gyro_noise: f64,
+    /// V: the command variation (limits per second, per axis) that noise may cause.
+    pub noise_variation: f64,
     /// With `reference_governor`: the heading is bounded too (the governor and the critic
     /// act on yaw). Off by default: roll and pitch only, so the vehicle can turn.
     pub yaw_bound: bool,
@@ -561,6 +597,8 @@ impl Default for HardenedRepairs {
             lead_cutoff: 30.0,
             lead_max_gain: DEFAULT_LEAD_MAX_GAIN,
             input_stage: InputStageParams::flight_stack(),
+            gyro_noise: DEFAULT_GYRO_NOISE,
+            noise_variation: DEFAULT_NOISE_VARIATION,
             yaw_bound: false,
             saturation_feedback: false,
             disturbance_observer: true,

@@ -95,7 +95,7 @@ impl Ftc {
         };
         let raw = match hr {
             Some(h) if h.disturbance_observer => {
-                raw - self.observer.estimate(pr, super::observer_bandwidth(pr), omega)
+                raw - self.observer.estimate(pr, &super::observer_bandwidths(pr), omega)
             }
             _ => raw,
         };

@@ -547,17 +547,19 @@ fn rate_gain_ceiling_hand_computed() {
     assert_eq!(params::rate_gain_ceiling(60.0, 0.0, 1.0), f64::INFINITY);
     // The hardened law with 50 ms motors, no lead and no input stage: the loop's lag is τ_m
     // plus half the 1 ms sample, 50.5 ms, so k_a = 0.6667/(1.25·0.0505) = 10.5611 on every
-    // axis, k₁ = 12·10.5611/50 = 2.53465.
+    // axis, k₁ = 12·10.5611/50 = 2.53465. (No noise cap: noise_caps_hand_computed.)
     let mut p = FtcParams { actuator_time_constant: 0.05, ..hardened_params() };
     p.hardened.motor_lead = false;
     p.hardened.input_stage = InputStageParams::OFF;
+    p.hardened.gyro_noise = 0.0;
     assert!(p.rate_gains().iter().all(|g| (g - 10.561_056_105_6).abs() < 1e-6));
     assert!((p.effective().k1[0] - 2.534_653_465_3).abs() < 1e-6);
     // Ceiling: G(30°)/(1.25·0.0505·k_a) = 3.4641/(0.063125·10.5611) = 5.196.
     assert!((p.gain_ceilings()[0] - 5.196_152_4).abs() < 1e-6, "{:?}", p.gain_ceilings());
-    // With the lead the loop keeps τ_d = max(1/(60π), τ_m/G) = 0.05/3 = 16.667 ms (the lead
+    // With the lead the loop keeps τ_d = max(1/(60π), τ_m/G) = 0.05/3 = 16.667 ms (a lead
     // gain bound G = 3 binds): lag 17.167 ms, so k_a = 0.6667/(1.25·0.017167) = 31.068.
     p.hardened.motor_lead = true;
+    p.hardened.lead_max_gain = 3.0;
     assert!((p.loop_lag() - (0.05 / 3.0 + 0.0005)).abs() < 1e-15);
     assert!(p.rate_gains().iter().all(|g| (g - 31.067_961_165).abs() < 1e-6));
     // Without the bound (G = 100) τ_d = 1/(60π) = 5.3052 ms: 0.6667/(1.25·0.0058052) = 91.87
@@ -572,6 +574,32 @@ fn rate_gain_ceiling_hand_computed() {
     // Motors faster than the filter: no lead, τ_m stays the loop's lag.
     let q = FtcParams { actuator_time_constant: 0.004, ..p };
     assert!(!q.lead_active() && q.loop_lag() == 0.004 + q.delay_budget());
+}
+
+/// (N1) on lee's yaw (u_z = 0.034 N·m, J₀z = 0.1377 kg·m²), ideal motors (no lead, G = 1),
+/// the 40 Hz low-pass at 1 kHz (d = 0.0659751), σ_ω = 0.01, V = 2.5:
+/// 2.5·0.034·0.001/(√(2/π)·0.1377·0.0659751·0.01·2) = 0.58632 1/s on k_a and L; roll with
+/// 10 N·m keeps its 50. The variation it allows is V by construction: the closed-loop figure
+/// is in sensor_noise_keeps_the_command_smooth (tests/hardened.rs).
+#[test]
+fn noise_caps_hand_computed() {
+    let p = FtcParams::hardened([0.082, 0.0845, 0.1377], [10.0, 10.0, 0.034], 0.0);
+    let c = p.noise_caps();
+    assert!((c[2] - 0.586_320_06).abs() < 1e-6, "{c:?}");
+    let ka = p.rate_gains();
+    assert!(ka[0] == 50.0 && (ka[2] - c[2]).abs() < 1e-12, "{ka:?}");
+    assert!((p.effective().k1[2] - 12.0 * c[2] / 50.0).abs() < 1e-12);
+    assert!((observer_bandwidths(&p)[2] - c[2]).abs() < 1e-12);
+    assert_eq!(observer_bandwidths(&p)[0], 100.0);
+    // The lead's gain G = τ_m/τ_d joins as G + 1: 50 ms motors, τ_d = max(1/(60π), 0.05/6)
+    // = 8.333 ms, G = 6: the cap falls by 2/7.
+    let q = FtcParams::hardened([0.082, 0.0845, 0.1377], [10.0, 10.0, 0.034], 0.05);
+    assert!((q.noise_caps()[2] - c[2] * 2.0 / 7.0).abs() < 1e-9, "{:?}", q.noise_caps());
+    // σ_ω = 0: no cap; the paper's law: none.
+    let mut off = p;
+    off.hardened.gyro_noise = 0.0;
+    assert_eq!(off.noise_caps(), [f64::INFINITY; 3]);
+    assert_eq!(FtcParams::default().noise_caps(), [f64::INFINITY; 3]);
 }
 
 /// y = ω_a + (τ_m/τ_d − 1)(ω_a − x): the first sample passes ω_a (x starts there); a step
@@ -590,8 +618,8 @@ fn motor_lead_hand_computed() {
     let (y, x) = c.motor_lead(&Vec3::new(1.0, 0.0, 0.0), 0.001);
     assert!((y[0] - 5.0).abs() < 1e-9, "{y}");
     assert!((x[0] - (1.0 - (-0.1f64).exp())).abs() < 1e-12, "{x}");
-    // The default bound G = 3 widens τ_d to τ_m/3: the same step gives 1 + (3 − 1) = 3.
-    p.hardened.lead_max_gain = params::DEFAULT_LEAD_MAX_GAIN;
+    // A bound G = 3 widens τ_d to τ_m/3: the same step gives 1 + (3 − 1) = 3.
+    p.hardened.lead_max_gain = 3.0;
     let mut c = Ftc::new(p).unwrap();
     c.samples = 1;
     c.lead = Vec3::zeros();
@@ -638,15 +666,16 @@ fn disturbance_observer_one_step_hand_computed() {
     };
     let w = Vec3::new(1.0, 0.0, 0.0);
     let mut o = DisturbanceObserver::default();
-    assert!((o.estimate(&p, 10.0, &w)[0] - 1.0).abs() < 1e-12);
-    o.advance(&p, 10.0, &w, &Vec3::new(1.0, 0.0, 0.0), 0.01);
+    let l = Vec3::repeat(10.0);
+    assert!((o.estimate(&p, &l, &w)[0] - 1.0).abs() < 1e-12);
+    o.advance(&p, &l, &w, &Vec3::new(1.0, 0.0, 0.0), 0.01);
     assert!((o.z[0] + 0.1).abs() < 1e-12 && o.applied[0] == 1.0, "{o:?}");
-    assert!((o.estimate(&p, 10.0, &w)[0] - 0.9).abs() < 1e-12);
+    assert!((o.estimate(&p, &l, &w)[0] - 0.9).abs() < 1e-12);
     // The share caps it: 1·10 N·m by default, 0.5·10 N·m at share 0.5.
-    assert_eq!(o.estimate(&p, 10.0, &Vec3::new(100.0, 0.0, 0.0))[0], 10.0);
+    assert_eq!(o.estimate(&p, &l, &Vec3::new(100.0, 0.0, 0.0))[0], 10.0);
     let mut half = p;
     half.hardened.disturbance_share = 0.5;
-    assert_eq!(o.estimate(&half, 10.0, &Vec3::new(100.0, 0.0, 0.0))[0], 5.0);
+    assert_eq!(o.estimate(&half, &l, &Vec3::new(100.0, 0.0, 0.0))[0], 5.0);
     // L at most 0.5/h (h = 1 ms: 100 < 500; h = 10 ms: 50) and 1/τ of the loop's lag.
     let slow = FtcParams { sample_time: 0.01, ..p };
     assert_eq!((observer_bandwidth(&p), observer_bandwidth(&slow)), (100.0, 50.0));

@@ -45,7 +45,7 @@ pub const FTC_INTERLEAVED: [(&str, &str); 2] =
 
 /// Every parameter of [`FtcParams`], in FMU order but for [`FTC_INTERLEAVED`] (later
 /// additions at the end, so value references stay).
-pub static FTC: [Param<FtcParams>; 76] = [
+pub static FTC: [Param<FtcParams>; 78] = [
     vector! { k1, 3, flat!("k1", "x", "y", "z"), "k₁", "(28)", "1/s", GAIN, paper("Section 6"),
     "k1 (diagonal entry {n}), attitude gain of the virtual control, eq. (28). Paper: 1.23. \
     Paper law only (hardened: hardened_attitude_gain).",
@@ -311,4 +311,14 @@ pub static FTC: [Param<FtcParams>; 76] = [
     "(F3)", "s", Range::closed(0.0, 10.0), HARDENED,
     "Input stage: time constant of the complementary filter that blends the attitude \
     estimate with the integrated filtered gyro; 0 = off." },
+    scalar! { hardened.gyro_noise, flat!("hardened_gyro_noise"), "σ_ω", "(N1)", "rad/s",
+    Range::closed(0.0, 10.0), HARDENED,
+    "Hardened law: the gyro's white noise per sample (1 σ) the gains are sized for: each \
+    axis's rate gain and observer bandwidth are capped so that this noise, through the input \
+    stage and the lead, moves the command by at most hardened_noise_variation limits per \
+    second (docs/paper-map.md, Input stage). Default 0.01, a MEMS gyro at 1 kHz; 0 = no cap." },
+    scalar! { hardened.noise_variation, flat!("hardened_noise_variation"), "V", "(N1)", "1/s",
+    Range::left_open(0.0, 1e6), HARDENED,
+    "Hardened law: the command variation Σ|Δτ|/(u·T) the gyro noise may cause per axis \
+    (limits per second)." },
 ];

@@ -9,7 +9,7 @@ use crate::pid::PidParams;
 const PX4: Origin = ours("PX4-style baseline, not in the paper");
 
 /// Every parameter of [`PidParams`], in FMU order.
-pub static PID: [Param<PidParams>; 15] = [
+pub static PID: [Param<PidParams>; 17] = [
     vector! { attitude_gain, 3, flat!("attitude_gain", "x", "y", "z"), "K_att", "(P1)", "1/s",
     Range::left_open(0.0, 1e4), PX4,
     "K_att{n}, attitude P gain (attitude-loop bandwidth).",
@@ -62,6 +62,15 @@ pub static PID: [Param<PidParams>; 15] = [
     Range::closed(0.0, 10.0), PX4,
     "Input stage: time constant of the complementary filter that blends the attitude \
     estimate with the integrated filtered gyro; 0 = off." },
+    scalar! { gyro_noise, flat!("gyro_noise"), "σ_ω", "(N1)", "rad/s",
+    Range::closed(0.0, 10.0), PX4,
+    "The gyro's white noise per sample (1 σ) the gains are sized for: where gyro noise \
+    through the input stage would move the command by more than noise_variation limits per \
+    second, K_att, K_p and K_d are scaled down together, K_i by the square (docs/paper-map.md, \
+    Input stage). Default 0.01, a MEMS gyro at 1 kHz; 0 = no cap." },
+    scalar! { noise_variation, flat!("noise_variation"), "V", "(N1)", "1/s",
+    Range::left_open(0.0, 1e6), PX4,
+    "The command variation Σ|Δτ|/(u·T) the gyro noise may cause per axis (limits per second)." },
 ];
 
 /// The PID's sample time: like the SMC+NDO law it has none of its own, so its shells hold it
