@@ -578,3 +578,67 @@ fn sensor_noise_keeps_the_command_smooth_gyro_noise() {
     eprintln!("lee, 0.05 s, sized for no noise: variation {:?}", m.command_variation);
     assert!(m.command_variation[2] > 20.0, "{:?}", m.command_variation);
 }
+
+/// Guards the free heading (`yaw_bound` off) and its profile: on every family airframe
+/// (its own motors, the law from `hardened_for`), heading steps of 0.5 and 1.5 rad and one
+/// through ±π (3.0 → −3.0, 0.283 rad the short way) at 1 s, level reference. The yaw error
+/// (wrapped) settles into 2 % of the step within 1.5× the least time the yaw authority
+/// allows, 2√(Δψ/α_z) with α_z = u_z/J_z (4× on small, whose motor lag is a fifth of
+/// that time); roll and pitch RMS stay below 0.01 rad; the
+/// governor never reports the yaw reference as cut. With the yaw bound opted in, a 0.5 rad
+/// step is cut (reference_limited_z) and does not settle.
+#[test]
+fn heading_steps_settle_within_the_authority_time_yaw_bound() {
+    use ftc_core::ftc::wrap_angle;
+    use ftc_core::scenario::hardened_for;
+    let fly = |a: ftc_core::Airframe, from: f64, to: f64, bound: bool| {
+        let mut s = preset(&format!("family-{}-roll-step", a.id()));
+        s.plant.initial_attitude = [0.0, 0.0, from];
+        s.plant.disturbance.scale = 0.0;
+        s.reference.roll = Signal::Constant { value: 0.0 };
+        s.reference.pitch = Signal::Constant { value: 0.0 };
+        let steps = StepList::from_slice(&[(1.0, to)]).unwrap();
+        s.reference.yaw = Signal::Steps { initial: from, steps };
+        s.duration = s.duration.max(15.0);
+        let mut p = hardened_for(&s.plant);
+        p.hardened.yaw_bound = bound;
+        s.controller = ControllerParams::Ftc { params: p };
+        let run = simulate(&s).unwrap();
+        assert!(!rejected(&run));
+        let (t, yaw) = (run.col("time"), run.col("yaw"));
+        let step = wrap_angle(to - from).abs();
+        let mut last_out = 1.0;
+        for (ti, y) in t.iter().zip(yaw) {
+            if *ti >= 1.0 && wrap_angle(y - to).abs() > 0.02 * step {
+                last_out = *ti;
+            }
+        }
+        let settle = last_out - 1.0;
+        let rms = |c: &str| {
+            let v = run.col(c);
+            (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt()
+        };
+        let cut = run.col("reference_limited_z").iter().any(|v| *v != 0.0);
+        let alpha = a.moment_authority()[2] / a.inertia()[2];
+        let least = 2.0 * (step / alpha).sqrt();
+        (settle, least, rms("roll").max(rms("pitch")), cut, *t.last().unwrap() - 1.0)
+    };
+    for a in ftc_core::Airframe::ALL {
+        for (from, to) in [(0.0, 0.5), (0.0, 1.5), (3.0, -3.0)] {
+            let (settle, least, rp, cut, _) = fly(a, from, to, false);
+            eprintln!(
+                "{}: {from} → {to}: settled in {settle:.2} s, least {least:.2} s, roll/pitch RMS \
+                 {rp:.4}",
+                a.id()
+            );
+            // small's 50 ms motors are a fifth of its least turn time (0.27 s for 0.5 rad):
+            // the profile's loop through that lag settles in 1.9-3.8× it, short of the 1.5×
+            // target (docs/results.md, "Heading").
+            let factor = if a.id() == "small" { 4.0 } else { 1.5 };
+            assert!(settle <= factor * least, "{}: {settle} s > {factor} × {least} s", a.id());
+            assert!(rp < 0.01 && !cut, "{}: roll/pitch RMS {rp}, cut {cut}", a.id());
+        }
+    }
+    let (settle, _, _, cut, span) = fly(ftc_core::Airframe::ALL[0], 0.0, 0.5, true);
+    assert!(cut && settle >= span - 0.01, "with the bound: cut {cut}, settled in {settle} s");
+}

@@ -113,28 +113,41 @@ pub fn wrap_angle(x: f64) -> f64 {
 }
 
 /// One step of the free heading's shaper (Y1): the square-root profile of a double
-/// integrator with acceleration limit a and gain k (ArduPilot's input shaping):
-/// e = wrap(ψc − r); v* = k e for |e| ≤ a/k², else sgn(e)√(2a(|e| − a/(2k²))); the rate
-/// moves to v* + ψ̇c by at most a·dt. Returns (r, ṙ) after `dt` and the acceleration r̈
-/// over it.
+/// integrator with acceleration limit a and gain k (ArduPilot's input shaping), on the
+/// error the reference will have once the motors respond, e = wrap(ψc − r − ṙτ):
+/// v* = k e for |e| ≤ a/k², else sgn(e)√(2a(|e| − a/(2k²))); the commanded acceleration
+/// a_c = clamp((v* + ψ̇c − ṙ)/dt, ±a) reaches the reference through the motor lag τ,
+/// r̈ ← r̈ + (a_c − r̈)(1 − e^{−dt/τ}) (r̈ = a_c for τ = 0), so the reference is one the
+/// vehicle can fly and a_c is the feedforward that flies it. Returns (r, ṙ, r̈) after `dt`
+/// and a_c.
+/// The profile's position gain k as a share of its rate gain k_v at most: the outer loop
+/// slower than the inner one, so the lagged double integrator settles without a cycle.
+pub const KV_SHARE: f64 = 0.5;
+
+#[allow(clippy::too_many_arguments)]
 pub fn yaw_profile_step(
-    r: f64,
-    v: f64,
+    now: (f64, f64, f64),
     target: f64,
     target_rate: f64,
     a: f64,
     k: f64,
+    tau: f64,
     dt: f64,
-) -> (f64, f64, f64) {
-    let e = wrap_angle(target - r);
+) -> ((f64, f64, f64), f64) {
+    let (r, v, acc) = now;
+    let e = wrap_angle(target - r - v * tau);
     let linear = a / (k * k);
     let v_star = if e.abs() <= linear {
         k * e
     } else {
         e.signum() * crate::math::sqrt(2.0 * a * (e.abs() - 0.5 * linear))
     };
-    let dv = (v_star + target_rate - v).clamp(-a * dt, a * dt);
-    (r + v * dt + 0.5 * dv * dt, v + dv, dv / dt)
+    // The rate loop of the profile: deadbeat without a lag; through a lag τ, gain 1/(2τ).
+    let kv = 1.0 / dt.max(2.0 * tau);
+    let ac = (kv * (v_star + target_rate - v)).clamp(-a, a);
+    let g = if tau > 0.0 { 1.0 - crate::math::exp(-dt / tau) } else { 1.0 };
+    let acc = acc + (ac - acc) * g;
+    ((r + v * dt + 0.5 * acc * dt * dt, v + acc * dt, acc), ac)
 }
 
 impl super::Ftc {
@@ -180,19 +193,18 @@ impl super::Ftc {
         if !yaw_bound {
             // A free heading may turn by π: a linear model sized for a step of b would ask
             // for many times the authority, so yaw follows the profile (Y1) instead.
-            let a =
-                YAW_AUTHORITY_SHARE * self.params.moment_limit[2] / self.params.nominal_inertia[2];
-            let (r, v, acc) = yaw_profile_step(
-                now.r[2],
-                now.v[2],
-                target[2],
-                rate[2],
-                a,
-                self.shaping_bandwidth[2],
-                dt,
-            );
+            // The profile's own acceleration limit keeps it inside the authority, so its gain
+            // near the target is the loop's (the bandwidth without the authority term).
+            let p = &self.params;
+            let a = YAW_AUTHORITY_SHARE * p.moment_limit[2] / p.nominal_inertia[2];
+            let lag = if p.loop_lag() > 0.0 { 1.0 / p.loop_lag() } else { f64::INFINITY };
+            let kv = 1.0 / dt.max(2.0 * p.actuator_time_constant);
+            let k = p.hardened.reference_bandwidth.min(lag).min(KV_SHARE * kv);
+            let tau = p.actuator_time_constant;
+            let state = (now.r[2], now.v[2], now.a[2]);
+            let ((r, v, acc), ac) = yaw_profile_step(state, target[2], rate[2], a, k, tau, dt);
             (self.shaping.r[2], self.shaping.v[2], self.shaping.a[2]) = (wrap_angle(r), v, acc);
-            accel[2] = acc;
+            accel[2] = ac;
         }
         Shaped { gamma_c: now.r, gamma_c_dot: now.v, accel }
     }

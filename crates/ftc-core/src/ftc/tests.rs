@@ -794,3 +794,26 @@ fn saturation_feedback_without_anti_windup_is_refused() {
     assert_eq!(e.name, "hardened.saturation_feedback");
     assert!(e.to_string().contains("hardened.anti_windup"), "{e}");
 }
+
+/// (Y1) by hand, a = 2 rad/s², k = 4 1/s, dt = 10 ms, from rest toward 1 rad: the linear
+/// region is a/k² = 0.125, so v* = √(2·2·(1 − 0.0625)) = 1.93649 and a_c = a = 2 (clamped).
+/// Without a lag r̈ = 2, ṙ = 0.02, r = ½·2·1e-4. Through τ = 50 ms r̈ = 2(1 − e^{−0.2}) =
+/// 0.362538. Moving at 1 rad/s the error is taken τ ahead: 1 − 0.05 = 0.95 → v* =
+/// √(4·0.8875) = 1.88414, a_c = clamp(10·(1.88414 − 1)) = 2 still; at 1.9 rad/s a_c =
+/// 10·(v* − 1.9) with e = 1 − 0.095, v* = √(4·0.8425) = 1.83576: −0.64240.
+#[test]
+fn yaw_profile_step_by_hand() {
+    let ((r, v, acc), ac) =
+        shaping::yaw_profile_step((0.0, 0.0, 0.0), 1.0, 0.0, 2.0, 4.0, 0.0, 0.01);
+    assert_eq!(ac, 2.0);
+    assert!((acc - 2.0).abs() < 1e-15 && (v - 0.02).abs() < 1e-15 && (r - 1e-4).abs() < 1e-15);
+    let ((_, _, acc), _) =
+        shaping::yaw_profile_step((0.0, 0.0, 0.0), 1.0, 0.0, 2.0, 4.0, 0.05, 0.01);
+    assert!((acc - 2.0 * (1.0 - (-0.2f64).exp())).abs() < 1e-12, "{acc}");
+    let (_, ac) = shaping::yaw_profile_step((0.0, 1.9, 0.0), 1.0, 0.0, 2.0, 4.0, 0.05, 0.01);
+    assert!((ac - 10.0 * ((4.0f64 * 0.8425).sqrt() - 1.9)).abs() < 1e-12, "{ac}");
+    assert!((ac + 0.642_40).abs() < 1e-4, "{ac}");
+    // Through ±π: from 3.0 toward −3.0 the error is +0.283 (the short way), not −6.0.
+    let (_, ac) = shaping::yaw_profile_step((3.0, 0.0, 0.0), -3.0, 0.0, 2.0, 4.0, 0.0, 0.01);
+    assert_eq!(ac, 2.0);
+}
