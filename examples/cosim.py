@@ -49,13 +49,17 @@ CONTROLLERS = ("FtcController", "SmcNdoController", "PidController")
 
 # Recorded name -> (FMU role, variable name, when): "pre" = before the step of t_k, "post" = after.
 RECORD = {
-    "roll": ("plant", "roll", "pre"), "pitch": ("plant", "pitch", "pre"), "yaw": ("plant", "yaw", "pre"),
-    "p": ("plant", "p", "pre"), "q": ("plant", "q", "pre"), "r": ("plant", "r", "pre"),
+    # The truth the native log holds in roll..r; the plant's roll..r outputs are what its
+    # sensors report (the truth with the sensors off), recorded as *_measured.
+    "roll": ("plant", "roll_true", "pre"), "pitch": ("plant", "pitch_true", "pre"), "yaw": ("plant", "yaw_true", "pre"),
+    "p": ("plant", "p_true", "pre"), "q": ("plant", "q_true", "pre"), "r": ("plant", "r_true", "pre"),
+    "roll_measured": ("plant", "roll", "pre"), "pitch_measured": ("plant", "pitch", "pre"), "yaw_measured": ("plant", "yaw", "pre"),
+    "p_measured": ("plant", "p", "pre"), "q_measured": ("plant", "q", "pre"), "r_measured": ("plant", "r", "pre"),
     "roll_ref": ("reference", "roll_ref", "pre"), "pitch_ref": ("reference", "pitch_ref", "pre"), "yaw_ref": ("reference", "yaw_ref", "pre"),
     "Mx_cmd": ("controller", "Mx", "post"), "My_cmd": ("controller", "My", "post"), "Mz_cmd": ("controller", "Mz", "post"),
     "Mx": ("plant", "Mx_applied", "post"), "My": ("plant", "My_applied", "post"), "Mz": ("plant", "Mz_applied", "post"),
 }
-FTC_DIAGNOSTICS = ["chi_x", "chi_y", "chi_z", "N_x", "N_y", "N_z", "h_hat", "gamma_hat_x", "gamma_hat_y", "gamma_hat_z", "constraint_measure"]
+FTC_DIAGNOSTICS = ["chi_x", "chi_y", "chi_z", "N_x", "N_y", "N_z", "h_hat", "gamma_hat_x", "gamma_hat_y", "gamma_hat_z", "constraint_measure", "reference_limited_x", "reference_limited_y", "reference_limited_z"]
 SMC_DIAGNOSTICS = ["dist_est_x", "dist_est_y", "dist_est_z", "sliding_x", "sliding_y", "sliding_z"]
 # The native log holds -integrator in dist_est_* (crates/ftc-core/src/sim.rs).
 PID_DIAGNOSTICS = ["rate_setpoint_x", "rate_setpoint_y", "rate_setpoint_z", "integrator_x", "integrator_y", "integrator_z"]
@@ -113,6 +117,10 @@ class Unit:
         self.unzipdir = extract(path, unzipdir=tempfile.mkdtemp(prefix=name + "-", dir=unzip_root))
         self.vars = {v.name: v for v in self.md.modelVariables}
         self.messages = []
+
+    def get_bool(self, name):
+        """A Boolean variable's value now (both FMI versions)."""
+        return bool(self.fmu.getBoolean([self.vars[name].valueReference])[0])
 
     def keep_inputs(self, names):
         """Write only these inputs; the others keep the FMU's own value (e.g. the plant's
@@ -362,18 +370,23 @@ class CoSim:
             self.units[role].do_step(t, h)
             self.units[role].read_outputs()
 
-    def run(self, stop=30.0, step=1e-3, start=0.0):
-        """Initialize (if needed) and run to `stop`; returns a dict of numpy arrays."""
+    def run(self, stop=30.0, step=1e-3, start=0.0, booleans=False):
+        """Initialize (if needed) and run to `stop`; returns a dict of numpy arrays. With
+        booleans=True the controller's Boolean diagnostics (reference_limited_*) are recorded too,
+        as 0/1 (a getBoolean per flag and step)."""
         if not self.initialized:
             self.initialize(start, stop)
         n = int(round((stop - start) / step))
         diag = {"FtcController": FTC_DIAGNOSTICS, "PidController": PID_DIAGNOSTICS}.get(self.controller_name, SMC_DIAGNOSTICS)
         rec = dict(RECORD)
+        ctrl = self.units["controller"]
+        flags = [d for d in diag if booleans and d not in ctrl.out_index and d in ctrl.vars]
         for d in diag:
-            rec[d] = ("controller", d, "post")
+            if d in ctrl.out_index:
+                rec[d] = ("controller", d, "post")
         pre = [(k, self.units[r], self.units[r].out_index[v]) for k, (r, v, w) in rec.items() if w == "pre"]
         post = [(k, self.units[r], self.units[r].out_index[v]) for k, (r, v, w) in rec.items() if w == "post"]
-        data = {k: np.empty(n) for k in rec}
+        data = {k: np.empty(n) for k in [*rec, *flags]}
         data["time"] = np.empty(n)
         for k in range(n):
             t = start + k * step
@@ -383,6 +396,8 @@ class CoSim:
             self.step(t, step)
             for name, u, j in post:
                 data[name][k] = u.out[j]
+            for name in flags:
+                data[name][k] = float(ctrl.get_bool(name))
         return data
 
 
