@@ -211,13 +211,18 @@ def run_scenario(scenario: dict) -> dict:
         sim.initialize(0.0, float(scenario["duration"]))
         pl, ct, rf = sim.units["plant"], sim.units["controller"], sim.units["reference"]
         # Before the step: the plant's state and the commanded attitude (registry ports).
-        pre = [(c, pl, pl.out_index[c]) for c in port_elements("QuadrotorPlant", "attitude", "rates")]
+        # The plant's roll..r are what its sensors report; the log's roll..r are the truth.
+        state = port_elements("QuadrotorPlant", "attitude", "rates")
+        pre = [(c, pl, pl.out_index[c + "_true"]) for c in state]
+        pre += [(c + "_measured", pl, pl.out_index[c]) for c in state]
         pre += [(c, rf, rf.out_index[c]) for c in port_elements("AttitudeReference", "reference")]
         post = [(f"M{a}_cmd", ct, ct.out_index[f"M{a}"]) for a in AX] + [(f"M{a}", pl, pl.out_index[f"M{a}_applied"]) for a in AX]
         diag = diagnostics(ctrl_name)
         post += [(c, ct, ct.out_index[c]) for c in diag]
         # The plant's own saturation flags: |τ| > u_max, or any rotor clipped (rotor level).
         sat_vr = [pl.vars[f"saturated_{a}"].valueReference for a in AX]
+        # The governor's flags (FtcController only; Boolean outputs).
+        lim_vr = [ct.vars[f"reference_limited_{a}"].valueReference for a in AX if f"reference_limited_{a}" in ct.vars]
         data = {c: np.zeros(n) for c in CHANNELS}
         for c in diag:
             data[c] = np.zeros(n)
@@ -238,6 +243,9 @@ def run_scenario(scenario: dict) -> dict:
                 data[c][k] = u.out[j]
             for a, b in zip(AX, pl.fmu.getBoolean(sat_vr)):
                 data[f"sat_{a}"][k] = 1.0 if b else 0.0
+            if lim_vr:
+                for a, b in zip(AX, ct.fmu.getBoolean(lim_vr)):
+                    data[f"reference_limited_{a}"][k] = 1.0 if b else 0.0
             if not np.all(np.isfinite(pl.out[[pl.out_index[x] for x in ("roll", "pitch", "yaw", "p", "q", "r")]])):
                 stopped = f"t = {t + h}: plant state is not finite"
                 for c in data:

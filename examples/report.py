@@ -31,6 +31,7 @@ import ftc_plots
 import paper_case1
 import paper_case2
 import report_hardened
+import report_sensors
 from claims import (ABLATIONS, CASE2_ABLATIONS, CONSTRAINT_SHARE, DEGRADED, DJ_ABLATIONS, SHOWS_EFFECT, claims, mean_rms,
                     per_axis)
 from registry_sources import source_text
@@ -713,6 +714,8 @@ def build_document(res, rel, backend_cases, args):
     L.append(img(figs, "sweep", rel, "Recovered region (green) of both controllers"))
 
     L.append(report_hardened.section(res["hardened"], rel))
+    L.append("## Real sensors\n")
+    L.append(report_sensors.BEGIN + res["sensors"] + report_sensors.END + "\n")
     L.append("## Parameters\n")
     L.append("Values read from the scenario files (`ftc show <preset>`); **ours** marks a value the paper does not give.\n")
     p1 = preset("paper-case1-dx-m4cm")
@@ -790,6 +793,8 @@ def generate(args, log):
     log(f"Hardened law: Case 1, Case 2, vehicle family ({backend}), one ablation per repair (native)")
     res["hardened"] = report_hardened.run(img_dir, args.duration, log, backend=backend)
     figs.update(res["hardened"]["figs"])
+    log("Real sensors: every law, noise x motor lag, heading, mechanisms (native examples)")
+    res["sensors"] = report_sensors.section()
     docs = Path(args.docs)
     rel = os.path.relpath(img_dir, docs.parent)
     return build_document(res, rel, backend, args), figs

@@ -84,3 +84,24 @@ def test_worker_killed_mid_campaign_leaves_every_id_once(tmp_path):
     spec_path = tmp_path / "spec.json"
     spec_path.write_text(spec_text)
     assert t.sort_by("id").equals(native(spec_path, tmp_path / "native"))
+
+
+SENSORS = ROOT / "examples" / "campaigns" / "sensors.json"
+
+
+def test_sensor_campaign_on_dask_equals_native(tmp_path):
+    """examples/campaigns/sensors.json (gyro noise, attitude noise and bias sampled, a sample
+    delay of 0 or 2, hardened law against the PID): the Dask cluster's dataset equals the
+    native one, bit for bit, and the sensors did act (the noise-free corner differs)."""
+    out = tmp_path / "dask"
+    r = subprocess.run([sys.executable, str(ROOT / "examples" / "campaign_dask.py"), str(SENSORS),
+                        "--out", str(out), "--workers", "2", "--shards", "3"],
+                       cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    dask_rows = pq.read_table(out).sort_by("id")
+    native_rows = native(SENSORS, tmp_path / "native")
+    assert dask_rows.num_rows == 96
+    assert dask_rows.equals(native_rows)
+    noise = dask_rows.column("gyro_noise").to_pylist()
+    variation = dask_rows.column("command_variation_x").to_pylist()
+    assert len(set(noise)) == 24 and len(set(variation)) > 40, "the sensor factors did not vary the runs"

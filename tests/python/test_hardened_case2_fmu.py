@@ -1,7 +1,9 @@
 """The paper's Case 2 through the FMUs as a user switches the law: FtcController.fmu with only
-`law = hardened` selected and the vehicle's moment limits set (the plant FMU's own
-`moment_limit_*`), flying QuadrotorPlant.fmu with the Case 2 CoM offset. Every other
-parameter keeps its FMU start value.
+`law = hardened` selected and what describes the vehicle set: its moment limits and inertia
+(the plant FMU's own `moment_limit_*`, `inertia_*`) and `ideal_actuators` (the moment-level
+plant has no motor lag; the law refuses an unset `actuator_time_constant` otherwise),
+flying QuadrotorPlant.fmu with the Case 2 CoM offset. Every other parameter keeps its FMU
+start value.
 
 Claim: 0 s outside the constraint set after the 2 s transient and a start-up peak below the
 boundary bᵢ = kbᵢ √c_κᵢ (eq. (18)). The same claim fails under the old design, where the
@@ -37,8 +39,9 @@ def law_value(name):
 def hardened_user_setup():
     """What a user sets: `law = hardened` and the vehicle's limits (the plant's u_max)."""
     plant = start_values("QuadrotorPlant")
-    ctrl = {"law": law_value("hardened")}
+    ctrl = {"law": law_value("hardened"), "ideal_actuators": True}
     ctrl.update({f"moment_limit_{a}": plant[f"moment_limit_{a}"] for a in AXES})
+    ctrl.update({f"nominal_inertia_{a}": plant[f"inertia_{a * 2}"] for a in AXES})
     return ctrl
 
 

@@ -7,8 +7,13 @@
 //! axis's RMS error after the transient, time at the limit and command variation
 //! Σ|Δτᵢ|/(limitᵢ·T) (`ftc_core::metrics`).
 //!
-//! `cargo run --release -p ftc-core --example sensor_grid [-- --markdown] [-- --mismatch]`
-//! (`--mismatch`: the controller told half and twice the motors' τ_m).
+//! `cargo run --release -p ftc-core --example sensor_grid [-- --mismatch] [-- --law L]`
+//! (`--mismatch`: the controller told half and twice the motors' τ_m; `--law`: one of
+//! hardened, pid, smc_ndo, paper). `-- --heading`: the hardened law's heading steps (0.5,
+//! 1.5 rad and 3.0 → −3.0 at 1 s, level, no disturbance, the airframes' own motors, with
+//! the sensors above): 2 % settling of the wrapped yaw error against the least time
+//! 2√(Δψ/α_z), α_z = u_z/J_z, roll/pitch RMS, and whether the governor cut the yaw
+//! reference.
 
 use ftc_core::input_stage::InputStageParams;
 use ftc_core::scenario::{hardened_for, pid_for, resolve_preset, Scenario};
@@ -98,8 +103,73 @@ fn fly(s: &Scenario) -> (bool, f64, f64, f64) {
     (ok, max(m.rms_error), max(m.time_at_limit), max(m.command_variation))
 }
 
+fn heading() {
+    use ftc_core::ftc::wrap_angle;
+    use ftc_core::reference::{Signal, StepList};
+    println!(
+        "| airframe | τ_m (ms) | step (rad) | least time (s) | settled in (s) | × least | \
+         roll/pitch RMS (rad) | yaw reference cut |"
+    );
+    println!("|---|---|---|---|---|---|---|---|");
+    for a in ftc_core::Airframe::ALL {
+        for (from, to) in [(0.0, 0.5), (0.0, 1.5), (3.0, -3.0)] {
+            let mut s = match resolve_preset(&format!("family-{}-roll-step", a.id())) {
+                Ok(mut v) => v.remove(0),
+                Err(e) => {
+                    eprintln!("{e}");
+                    std::process::exit(1);
+                }
+            };
+            s.plant.initial_attitude = [0.0, 0.0, from];
+            s.plant.disturbance.scale = 0.0;
+            s.plant.sensors = noisy();
+            s.reference.roll = Signal::Constant { value: 0.0 };
+            s.reference.pitch = Signal::Constant { value: 0.0 };
+            if let Some(steps) = StepList::from_slice(&[(1.0, to)]) {
+                s.reference.yaw = Signal::Steps { initial: from, steps };
+            }
+            s.duration = s.duration.max(15.0);
+            s.controller = ControllerParams::Ftc { params: hardened_for(&s.plant) };
+            let run = match simulate(&s) {
+                Ok(r) => r,
+                Err(e) => {
+                    eprintln!("{e}");
+                    std::process::exit(1);
+                }
+            };
+            let (t, yaw) = (run.col("time"), run.col("yaw"));
+            let step = wrap_angle(to - from).abs();
+            let mut last_out = 1.0;
+            for (ti, y) in t.iter().zip(yaw) {
+                if *ti >= 1.0 && wrap_angle(y - to).abs() > 0.02 * step {
+                    last_out = *ti;
+                }
+            }
+            let rms = |c: &str| {
+                let v = run.col(c);
+                (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt()
+            };
+            let cut = run.col("reference_limited_z").iter().any(|v| *v != 0.0);
+            let least = 2.0 * (step / (a.moment_authority()[2] / a.inertia()[2])).sqrt();
+            let settle = last_out - 1.0;
+            println!(
+                "| {} | {:.1} | {from} → {to} | {least:.3} | {settle:.3} | {:.2} | {:.5} | {} |",
+                a.id(),
+                s.plant.rotors.time_constant * 1e3,
+                settle / least,
+                rms("roll").max(rms("pitch")),
+                if cut { "yes" } else { "no" },
+            );
+        }
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
+    if args.iter().any(|a| a == "--heading") {
+        heading();
+        return;
+    }
     let mismatch = args.iter().any(|a| a == "--mismatch");
     let only: Option<&str> =
         args.iter().position(|a| a == "--law").and_then(|i| args.get(i + 1)).map(|s| &s[..]);
