@@ -51,6 +51,11 @@ export function chartSpecs(mode) {
     const h = [{ run: 'ftc', channel: 'h_hat', label: 'ĥ', stroke: '#000', width: 1.8 }];
     AXIS.forEach((a, i) => h.push({ run: 'ftc', channel: `gamma_hat_${a.sub}`, label: `Γ̂${a.sub}`, stroke: AXIS_COLOR[i], width: 1.2, scale: 'right' }));
     specs.push({ id: 'chart-adaptive', title: 'Adaptive bound ĥ (left, eq. 41) and critic output Γ̂ (right, eq. 22)', series: h, right: 'critic Γ̂' });
+    // The hardened law's governor: 1 while it changes that axis's reference (the log's
+    // reference_limited_* columns; always 0 under the paper's law).
+    const g = [];
+    AXIS.forEach((a, i) => g.push({ run: 'ftc', channel: `reference_limited_${a.sub}`, label: `cut ${a.sub}`, stroke: AXIS_COLOR[i], width: 1.4 }));
+    specs.push({ id: 'chart-governor', title: 'Reference cut by the hardened law\'s governor (1 = cut; yaw only with hardened.yaw_bound)', series: g });
   } else {
     const d = [];
     AXIS.forEach((a, i) => d.push({ run: 'smc', channel: `dist_est_${a.sub}`, label: `J*δ̂${a.sub}`, stroke: AXIS_COLOR[i], width: 1.4 }));

@@ -19,7 +19,8 @@ function inside(r, v) {
 test('the sliders are the registry entries with a tuning, inside their allowed ranges', () => {
   const tuned = ['ftc', 'plant'].flatMap((t) => REGISTRY[t].filter((e) => e.tuning));
   assert.deepEqual(GAINS.map((g) => g.key), tuned.map((e) => e.tuning.key));
-  assert.deepEqual(GAINS.map((g) => g.key), ['k1', 'ka', 'kN', 'lG', 'cK', 'kb', 'ds']);
+  assert.deepEqual(GAINS.map((g) => g.key), ['k1', 'ka', 'kN', 'lG', 'cK', 'kb', 'ds', 'gn', 'an']);
+  assert.equal(GAINS.find((g) => g.key === 'gn').field, 'sensors.gyro_noise');
   for (const e of tuned) {
     assert.ok(inside(e.range, e.tuning.min) && inside(e.range, e.tuning.max), `${e.name}: ${e.range.text}`);
   }

@@ -26,7 +26,8 @@ use ftc_core::rbf::RbfEval;
 use ftc_core::scenario::{resolve_preset, Scenario};
 use ftc_core::sim::{sample, simulate};
 use ftc_core::{
-    Controller, ControllerParams, Ftc, FtcParams, Measurement, Plant, Reference, SmcNdo, Vec3,
+    Controller, ControllerParams, Ftc, FtcParams, Measurement, Pid, PidParams, Plant, Reference,
+    SmcNdo, Vec3,
 };
 use std::hint::black_box;
 use std::path::PathBuf;
@@ -130,12 +131,17 @@ fn bench_controllers<M: CMeasurement>(c: &mut Criterion<M>, suffix: &str) {
     let mut g = c.benchmark_group(format!("controller{suffix}"));
     g.throughput(Throughput::Elements(1));
 
+    // The hardened law as a user sets it up on Case 1's vehicle (J*, 10 N·m, no motor lag),
+    // with the flight-stack input stage on (its default).
+    let plant = &ftc_s.plant;
+    let hardened = FtcParams::hardened(plant.inertia, plant.moment_limit, 0.0);
     for (label, params) in [
         ("ftc_update", FtcParams::default()),
         (
             "ftc_update_unconstrained",
             FtcParams { constraint_enabled: false, ..FtcParams::default() },
         ),
+        ("ftc_update_hardened_input_stage", hardened),
     ] {
         let mut ctl = Box::new(Ftc::new(params).unwrap_or_else(|e| unreachable!("{e}")));
         let mut k = 0usize;
@@ -164,6 +170,20 @@ fn bench_controllers<M: CMeasurement>(c: &mut Criterion<M>, suffix: &str) {
             let (m, r) = &smc_rec.inputs[k];
             k += 1;
             black_box(smc.update(black_box(m), black_box(r), h))
+        })
+    });
+    // The PID from its defaults (input stage on) on the same inputs as the FTC.
+    let mut pid = Pid::new(PidParams::default()).unwrap_or_else(|e| unreachable!("{e}"));
+    let mut k = 0usize;
+    g.bench_function("pid_update_input_stage", |b| {
+        b.iter(|| {
+            if k == ftc_rec.inputs.len() {
+                k = 0;
+                pid.reset();
+            }
+            let (m, r) = &ftc_rec.inputs[k];
+            k += 1;
+            black_box(pid.update(black_box(m), black_box(r), h))
         })
     });
     g.finish();
@@ -296,10 +316,16 @@ fn summary() {
     let closed = format!("closed_loop_30s/simulate_logged/{FTC_PRESET}");
     let bare = format!("closed_loop_30s/bare_loop/{FTC_PRESET}");
     // (criterion id, label, target in ns, or for the loops the real-time factor target)
-    let rows: [(&str, &str, Option<f64>); 11] = [
+    let rows: [(&str, &str, Option<f64>); 13] = [
         ("controller/ftc_update", "FTC update (paper gains, constraint on)", Some(1000.0)),
         ("controller/ftc_update_unconstrained", "FTC update (constraint off)", Some(1000.0)),
+        (
+            "controller/ftc_update_hardened_input_stage",
+            "FTC update (hardened law, input stage on)",
+            Some(1000.0),
+        ),
         ("controller/smc_ndo_update", "SMC+NDO update", Some(1000.0)),
+        ("controller/pid_update_input_stage", "PID update (input stage on)", Some(1000.0)),
         ("plant/rk4_step_1ms", "plant RK4 step, h = 1 ms", Some(500.0)),
         ("blocks/critic_features_Hc", "  block: critic features H_c (7 exp)", None),
         ("blocks/actor_features_phi_a", "  block: actor features phi_a (7 exp)", None),

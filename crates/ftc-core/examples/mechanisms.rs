@@ -10,8 +10,9 @@
 //!   the constraint set must hold.
 //!
 //! Per cell: bounded, the largest axis's RMS error after the transient (rad) and command
-//! variation (1/s); for 2.5 b the time outside the set after 2 s (s) in place of the RMS. A mechanism "acts" where its removal moves RMS or variation by more
-//! than 10 % or changes boundedness.
+//! variation (1/s); for 2.5 b the time outside the set after 2 s (s) in place of the RMS.
+//! A mechanism "acts" where its removal moves either figure by more than 10 % or changes
+//! boundedness.
 //! `cargo run --release -p ftc-core --example mechanisms`.
 
 use ftc_core::input_stage::InputStageParams;

@@ -266,9 +266,8 @@ impl FtcParams {
         self.lead_time_constant().max(self.actuator_time_constant / g)
     }
 
-    /// The hardened law's delay budget (s): the input stage's group delay (its filters and
-    /// the stated measurement delay, [`InputStageParams::delay`]) and half a sample for the
-    /// command's hold.
+    /// The hardened law's delay budget (s): the input stage's low-frequency group delay
+    /// ([`InputStageParams::delay`]) and half a sample for the command's hold.
     pub fn delay_budget(&self) -> f64 {
         self.hardened.input_stage.delay() + 0.5 * self.sample_time
     }

@@ -161,7 +161,8 @@ pub static PLANT: [Param<PlantParams>; 39] = [
     scalar! { sensors.gyro_noise, flat!("gyro_noise"), "σ_ω", "(S2)", "rad/s",
     Range::closed(0.0, 10.0), SENSORS,
     "Sensors: gyro white noise per plant step, 1 σ; 0 = off. A MEMS gyro at 1 kHz: about \
-    0.002-0.015 (PX4 EKF2_GYR_NOISE 0.015)." },
+    0.002-0.015 (PX4 EKF2_GYR_NOISE 0.015).",
+    Tuning { key: "gn", label: "gyro noise", min: 0.0, max: 0.05, step: 0.001 } },
     // rad·s^-3/2 has no FMI unit (base-unit exponents are integers): the unit is in the text.
     scalar! { sensors.gyro_bias_walk, flat!("gyro_bias_walk"), "σ_b", "(S1)", "",
     Range::closed(0.0, 1.0), SENSORS,
@@ -171,7 +172,8 @@ pub static PLANT: [Param<PlantParams>; 39] = [
     "Sensors: gyro bias {n} at start." },
     scalar! { sensors.attitude_noise, flat!("attitude_noise"), "σ_γ", "(S4)", "rad",
     Range::closed(0.0, 1.0), SENSORS,
-    "Sensors: attitude-estimate white noise per plant step, 1 σ; 0 = off." },
+    "Sensors: attitude-estimate white noise per plant step, 1 σ; 0 = off.",
+    Tuning { key: "an", label: "attitude noise", min: 0.0, max: 0.01, step: 0.0005 } },
     scalar! { sensors.estimator_lag, flat!("estimator_lag"), "τ_e", "(S3)", "s",
     Range::closed(0.0, 10.0), SENSORS,
     "Sensors: first-order lag of the attitude estimate; 0 = none." },
