@@ -190,7 +190,9 @@ impl SmcNdo {
         let (gamma, omega) = self.stage.apply(&gamma, &omega, dt)?;
         let pr = self.params;
         let (gain_k, l) = pr.effective_gains(dt);
-        let z2 = gamma - gamma_c;
+        let mut z2 = gamma - gamma_c;
+        // Yaw is an angle: the error is the short way round (unchanged inside ±π).
+        z2[2] = crate::ftc::wrap_angle(z2[2]);
         let omega_r = euler_rate_matrix_inverse(&gamma)
             * (gamma_c_dot - Vec3::from(pr.surface_slope).component_mul(&z2));
         if !self.s.started {
@@ -231,5 +233,27 @@ impl SmcNdo {
         self.s.status.z2 = z2.into();
         self.s.status.rejected_updates = self.s.status.rejected_updates.saturating_add(rejected);
         Ok(Moments::from_vec(&out))
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    /// A heading of 3.1 commanded from −3.1 is an error of 6.2 − 2π = −0.0832 rad the
+    /// short way, not −6.2 the long way; inside ±π the error is unchanged bit for bit.
+    #[test]
+    fn yaw_error_wraps_through_pi() {
+        let mut c = SmcNdo::new(SmcNdoParams::default()).unwrap();
+        let m = Measurement { attitude: [0.0, 0.0, -3.1], rates: [0.0; 3] };
+        let r = Reference { attitude: [0.0, 0.0, 3.1], rate: [0.0; 3] };
+        c.update(&m, &r, 0.001).unwrap();
+        let want = -3.1 - 3.1 + 2.0 * core::f64::consts::PI;
+        assert!((c.status().z2[2] - want).abs() < 1e-12, "{:?}", c.status().z2);
+        let mut c = SmcNdo::new(SmcNdoParams::default()).unwrap();
+        let r = Reference { attitude: [0.0, 0.0, 0.3], rate: [0.0; 3] };
+        c.update(&Measurement { attitude: [0.0; 3], rates: [0.0; 3] }, &r, 0.001).unwrap();
+        assert_eq!(c.status().z2[2], -0.3);
     }
 }

@@ -817,3 +817,16 @@ fn yaw_profile_step_by_hand() {
     let (_, ac) = shaping::yaw_profile_step((3.0, 0.0, 0.0), -3.0, 0.0, 2.0, 4.0, 0.0, 0.01);
     assert_eq!(ac, 2.0);
 }
+
+/// The hardened penalty's direction s(x_c) = clamp(x_c/m, ±1), m = `reward_margin` 0.8:
+/// continuous at γ = 0 (the signed sgn(z₁) jumped from −1 to 1 there), 0.5 at half the
+/// margin, full from the margin outward; a margin of 0 keeps the sign.
+#[test]
+fn penalty_direction_is_continuous_at_zero() {
+    use super::critic::penalty_direction;
+    assert_eq!(penalty_direction(1e-9, 0.8), 1e-9 / 0.8);
+    assert_eq!(penalty_direction(-1e-9, 0.8), -1e-9 / 0.8);
+    assert_eq!(penalty_direction(0.4, 0.8), 0.5);
+    assert_eq!((penalty_direction(0.8, 0.8), penalty_direction(-3.0, 0.8)), (1.0, -1.0));
+    assert_eq!(penalty_direction(1e-9, 0.0), 1.0);
+}

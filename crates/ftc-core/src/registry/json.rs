@@ -127,6 +127,7 @@ mod tests {
             .iter()
             .map(|t| v[t].as_array().unwrap().iter().filter(|e| !e["tuning"].is_null()).count())
             .sum();
-        assert_eq!(sliders, 7);
+        // k1, ka, kN, lG, cK, kb, the disturbance scale and the two sensor noises.
+        assert_eq!(sliders, 9);
     }
 }
