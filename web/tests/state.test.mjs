@@ -59,7 +59,7 @@ test('bad hash entries are reported and skipped, the rest applies', () => {
 
 const ftcParams = { k1: [1.23, 1.23, 1.23], ka: 1.23, kn: 0.8, ell_gamma: 0.15, c_kappa: [0.23, 0.23, 0.23], kb: [0.25, 0.25, 0.25] };
 const smcParams = { surface_slope: [1.23, 1.23, 1.23] };
-const plant = { com_offset: [-0.04, 0, 0], effectiveness: [0.8, 0.83, 0.8], disturbance: { scale: 1 } };
+const plant = { com_offset: [-0.04, 0, 0], effectiveness: [0.8, 0.83, 0.8], disturbance: { scale: 1 }, sensors: { gyro_noise: 0, attitude_noise: 0 } };
 const preset = { name: 'paper-case1-dx-m4cm', description: 'd', duration: 30, step: 0.001, plant, controller: { type: 'ftc', params: ftcParams } };
 const smcPreset = { ...preset, name: 'paper-case2-smc-ndo', controller: { type: 'smc_ndo', params: smcParams } };
 
@@ -69,6 +69,9 @@ test('gain overrides set the vector gains on all axes and leave the inputs untou
   assert.equal(ftc.ka, 4);
   assert.deepEqual(ftc.kb, [0.5, 0.5, 0.5]);
   assert.equal(p.disturbance.scale, 0);
+  const noisy = applyGains(ftcParams, plant, { gn: 0.01 }).plant;
+  assert.equal(noisy.sensors.gyro_noise, 0.01);
+  assert.equal(plant.sensors.gyro_noise, 0);
   assert.equal(ftcParams.k1[0], 1.23);
   assert.equal(plant.disturbance.scale, 1);
   assert.throws(() => applyGains(ftcParams, plant, { nope: 1 }), /unknown gain/);
