@@ -5,7 +5,7 @@
     .venv/bin/python benches/horizon.py [--repeats 7] [--horizons 1,2,5,10,20,30,60,120,300]
 
 Figures come from crates/ftc-core/examples/bench_loop.rs (`horizon` mode): the bare loop
-(plant + controller + reference) and sim::simulate (which also keeps a 38-channel log).
+(plant + controller + reference) and sim::simulate (which also keeps a 47-channel log).
 Each point is timed in wall clock and in the thread's CPU time (which leaves out waiting
 for a core on a shared machine); the linear fit uses CPU time.
 Memory is the peak live heap above what was live before the loop, from a counting global
@@ -80,7 +80,7 @@ def main():
 
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
     ax1.loglog(h, cb * 1e3, "o-", label="bare loop (plant + FTC + reference), CPU")
-    ax1.loglog(h, cs * 1e3, "s-", label="sim::simulate (+ 38-channel log), CPU")
+    ax1.loglog(h, cs * 1e3, "s-", label="sim::simulate (+ 47-channel log), CPU")
     ax1.loglog(h, tb * 1e3, "o", mfc="none", color="C0", alpha=0.6, label="bare loop, wall clock")
     ax1.loglog(h, kb * h * 1e3, "k:", lw=1, label=f"linear fit, {f['bare_ns_per_step']:.0f} ns/step")
     ax1.loglog(h, h * 1e3 / 1000.0, "r--", lw=1, label="1000x real time")

@@ -3,7 +3,7 @@
 1 kHz (preset paper-case1-dx-m4cm), on the same machine, in one run:
 
   (a)  the core natively (crates/ftc-core/examples/bench_loop.rs): sim::simulate with its
-       38-channel log, and the bare loop (plant + controller + reference, no log);
+       47-channel log, and the bare loop (plant + controller + reference, no log);
   (b)  our FMUs (FtcController + QuadrotorPlant + AttitudeReference) through fmpy, with the
        project's master examples/cosim.py, and with the minimal master below that (d) uses;
   (c)  the NumPy peer (benches/peers/numpy_ftc.py);
@@ -257,7 +257,7 @@ def main():
     base = r["a_native_simulate"]["median_s"]
     base_cpu = r["a_native_simulate"]["cpu_median_s"]
     rows = [
-        ("(a) core native, sim::simulate (38-channel log)", "a_native_simulate"),
+        ("(a) core native, sim::simulate (47-channel log)", "a_native_simulate"),
         ("(a) core native, bare loop (no log)", "a_native_bare"),
         ("(b) our 3 FMUs via fmpy, examples/cosim.py", "b_fmu_cosim"),
         ("(b) our 3 FMUs via fmpy, minimal master", "b_fmu_minimal"),

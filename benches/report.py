@@ -44,7 +44,9 @@ def core_block():
     rows = [
         ("controller/ftc_update", "FTC `update` (paper gains, constraint on)", 1000.0),
         ("controller/ftc_update_unconstrained", "FTC `update` (constraint off)", 1000.0),
+        ("controller/ftc_update_hardened_input_stage", "FTC `update` (hardened law, input stage on)", 1000.0),
         ("controller/smc_ndo_update", "SMC+NDO `update`", 1000.0),
+        ("controller/pid_update_input_stage", "PID `update` (input stage on)", 1000.0),
         ("plant/rk4_step_1ms", "plant RK4 step, h = 1 ms", 500.0),
         ("blocks/critic_features_Hc", "block: critic features H_c (7 exp)", None),
         ("blocks/actor_features_phi_a", "block: actor features φ_a (7 exp)", None),
@@ -68,8 +70,11 @@ def core_block():
     u, s = crit("controller/ftc_update"), crit("controller/smc_ndo_update")
     if u and s:
         out.append(f"| ratio FTC / SMC+NDO update, same run | {u / s:.2f} | | | | |")
+    hs = crit("controller/ftc_update_hardened_input_stage")
+    if u and hs:
+        out.append(f"| ratio hardened law with input stage / paper law update, same run | {hs / u:.2f} | | | | |")
     for bid, label in [("closed_loop_30s/bare_loop/paper-case1-dx-m4cm", "30 s closed loop at 1 kHz, bare (no log)"),
-                       ("closed_loop_30s/simulate_logged/paper-case1-dx-m4cm", "30 s closed loop at 1 kHz, `sim::simulate` (38-channel log)")]:
+                       ("closed_loop_30s/simulate_logged/paper-case1-dx-m4cm", "30 s closed loop at 1 kHz, `sim::simulate` (47-channel log)")]:
         v, c = crit(bid), cpu(bid)
         if v:
             rt = 30e9 / v
@@ -103,7 +108,7 @@ def peers_block():
         return "(run benches/peer_comparison.py)"
     r = d["runs"]
     rows = [
-        ("(a) core, native, `sim::simulate` (38-channel log)", "a_native_simulate"),
+        ("(a) core, native, `sim::simulate` (47-channel log)", "a_native_simulate"),
         ("(a) core, native, bare loop (no log)", "a_native_bare"),
         ("(b) our 3 FMUs via fmpy, `examples/cosim.py`", "b_fmu_cosim"),
         ("(b) our 3 FMUs via fmpy, minimal master", "b_fmu_minimal"),
