@@ -71,9 +71,9 @@
         <InitialValue variable="moment_limit_x"><Real value="1000000000000.0"/></InitialValue>
         <InitialValue variable="moment_limit_y"><Real value="1000000000000.0"/></InitialValue>
         <InitialValue variable="moment_limit_z"><Real value="1000000000000.0"/></InitialValue>
-        <InitialValue variable="nominal_inertia_x"><Real value="0.082"/></InitialValue>
-        <InitialValue variable="nominal_inertia_y"><Real value="0.0845"/></InitialValue>
-        <InitialValue variable="nominal_inertia_z"><Real value="0.1377"/></InitialValue>
+        <InitialValue variable="nominal_inertia_x"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="nominal_inertia_y"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="nominal_inertia_z"><Real value="0.0"/></InitialValue>
         <InitialValue variable="hardened_anti_windup"><Boolean value="true"/></InitialValue>
         <InitialValue variable="hardened_nussbaum_start"><Boolean value="true"/></InitialValue>
         <InitialValue variable="hardened_nussbaum_lobe"><Boolean value="true"/></InitialValue>
@@ -116,6 +116,15 @@
         <InitialValue variable="hardened_motor_lead"><Boolean value="true"/></InitialValue>
         <InitialValue variable="hardened_lead_cutoff"><Real value="30.0"/></InitialValue>
         <InitialValue variable="hardened_reward_past_reference"><Boolean value="true"/></InitialValue>
+        <InitialValue variable="ideal_actuators"><Boolean value="false"/></InitialValue>
+        <InitialValue variable="hardened_lead_max_gain"><Real value="6.0"/></InitialValue>
+        <InitialValue variable="hardened_yaw_bound"><Boolean value="false"/></InitialValue>
+        <InitialValue variable="hardened_gyro_cutoff"><Real value="40.0"/></InitialValue>
+        <InitialValue variable="hardened_notch_frequency"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="hardened_notch_bandwidth"><Real value="20.0"/></InitialValue>
+        <InitialValue variable="hardened_attitude_blend"><Real value="0.02"/></InitialValue>
+        <InitialValue variable="hardened_gyro_noise"><Real value="0.01"/></InitialValue>
+        <InitialValue variable="hardened_noise_variation"><Real value="2.5"/></InitialValue>
       </InitialValues>
     </Simulator>
     <Simulator name="QuadrotorPlant" source="../../target/fmu/QuadrotorPlant.fmu" stepSize="0.001">
@@ -178,6 +187,17 @@
         <InitialValue variable="rotor_fault_time_4"><Real value="0.0"/></InitialValue>
         <InitialValue variable="stuck_rotor"><Integer value="0"/></InitialValue>
         <InitialValue variable="stuck_rotor_time"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="gyro_noise"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="gyro_bias_walk"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="gyro_bias_x"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="gyro_bias_y"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="gyro_bias_z"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="attitude_noise"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="estimator_lag"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="sensor_delay"><Integer value="0"/></InitialValue>
+        <InitialValue variable="gyro_quantum"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="attitude_quantum"><Real value="0.0"/></InitialValue>
+        <InitialValue variable="sensor_seed"><Integer value="0"/></InitialValue>
       </InitialValues>
     </Simulator>
     <Simulator name="AttitudeReference" source="../../target/fmu/AttitudeReference.fmu" stepSize="0.001">
