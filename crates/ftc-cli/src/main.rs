@@ -308,9 +308,11 @@ fn print_figures(path: &str, f: &AirframeFigures) {
     println!("  angular accel. authority  {ax:.1}  {ay:.1}  {az:.1} rad/s2");
     if f.motor_bandwidth.is_finite() {
         println!("  motor bandwidth 1/tau_m   {:.1} rad/s", f.motor_bandwidth);
+        println!("  rate-loop bandwidth       {:.1} rad/s (30 deg of motor lag)", f.rate_bandwidth);
         println!(
-            "  rate-loop bandwidth       {:.1} rad/s (30 deg of motor lag; PID rate_p)",
-            f.rate_bandwidth
+            "  PID rate_p cap            {:.1} rad/s (30 deg of motor lag + input stage + h/2, \
+             h = 1 ms; actuator_time_constant)",
+            f.pid_rate_cap
         );
     } else {
         println!("  motor bandwidth           no motor lag (tau_m = 0): not limited by the motors");

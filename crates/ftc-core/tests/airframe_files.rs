@@ -78,6 +78,9 @@ fn figures_by_hand_for_lee() {
     // τ_m = 0.05 s: motor bandwidth 20 rad/s; 30° of lag at tan 30° · 20 = 11.547 rad/s.
     assert!((g.motor_bandwidth - 20.0).abs() < 1e-12);
     assert!((g.rate_bandwidth - 20.0 / 3f64.sqrt()).abs() < 1e-9, "{}", g.rate_bandwidth);
+    // The PID's cap adds the default input stage's √2/(2π·40 Hz) and half a 1 ms sample.
+    let lag = 0.05 + 2f64.sqrt() / (80.0 * std::f64::consts::PI) + 0.5e-3;
+    assert!((g.pid_rate_cap - (1.0 / 3f64.sqrt()) / lag).abs() < 1e-9, "{}", g.pid_rate_cap);
 }
 
 #[test]

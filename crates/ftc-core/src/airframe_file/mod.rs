@@ -212,6 +212,9 @@ pub struct AirframeFigures {
     pub motor_bandwidth: f64,
     /// tan 30°/τ_m (rad/s): the loop crossover at which the motor lag costs 30° of phase.
     pub rate_bandwidth: f64,
+    /// The PID's K_p cap with its default input stage at a 1 ms sample (rad/s):
+    /// [`crate::pid::lag_rate_bandwidth`](τ_m + the stage's delay + h/2); infinite without lag.
+    pub pid_rate_cap: f64,
 }
 
 impl AirframeSpec {
@@ -485,6 +488,12 @@ impl AirframeSpec {
             acceleration_authority: [0, 1, 2].map(|i| a[i] / inertia[i]),
             motor_bandwidth,
             rate_bandwidth: libm::tan(PI / 6.0) * motor_bandwidth,
+            pid_rate_cap: if r.time_constant > 0.0 {
+                let stage = crate::input_stage::InputStageParams::flight_stack().delay();
+                crate::pid::lag_rate_bandwidth(r.time_constant + stage + 0.5e-3)
+            } else {
+                f64::INFINITY
+            },
         })
     }
 }

@@ -61,8 +61,8 @@ impl AirframeSpec {
     /// An SSP 1.0 parameter-value file (`.ssv`): the airframe's plant parameters for
     /// `QuadrotorPlant` and the limits and nominal inertia of each controller FMU
     /// (`FtcController` moment_limit, nominal_inertia and actuator_time_constant,
-    /// `SmcNdoController` inertia,
-    /// `PidController` inertia and moment_limit), every variable named as in its
+    /// `SmcNdoController` inertia and actuator_time_constant, `PidController` inertia,
+    /// moment_limit and actuator_time_constant), every variable named as in its
     /// modelDescription.xml.
     pub fn ssv(&self) -> Result<String, AirframeError> {
         use crate::registry::{FTC, PID, PLANT, SMC_NDO};
@@ -80,16 +80,19 @@ impl AirframeSpec {
         let smc = crate::SmcNdoParams {
             inertia: plant.inertia,
             inertia_products: plant.inertia_products,
+            actuator_time_constant: plant.rotors.time_constant,
             ..crate::SmcNdoParams::default()
         };
-        ssv_entries(&mut v, "SmcNdoController", &SMC_NDO, &["inertia", "inertia_products"], &smc);
+        let fields = ["inertia", "inertia_products", "actuator_time_constant"];
+        ssv_entries(&mut v, "SmcNdoController", &SMC_NDO, &fields, &smc);
         let pid = crate::PidParams {
             inertia: plant.inertia,
             inertia_products: plant.inertia_products,
             moment_limit: plant.moment_limit,
+            actuator_time_constant: plant.rotors.time_constant,
             ..crate::PidParams::default()
         };
-        let fields = ["inertia", "inertia_products", "moment_limit"];
+        let fields = ["inertia", "inertia_products", "moment_limit", "actuator_time_constant"];
         ssv_entries(&mut v, "PidController", &PID, &fields, &pid);
         let mut s = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
         const NS: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
