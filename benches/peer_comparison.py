@@ -133,6 +133,9 @@ def minimal_master(controller_fmu, controller_dir, duration, h=1e-3):
     units = {"controller": Unit(controller_fmu, controller_dir), "plant": Unit("QuadrotorPlant", FMU_DIR),
              "reference": Unit("AttitudeReference", FMU_DIR)}
     try:
+        # An input no unit provides (the plant's collective `thrust`) keeps the FMU's value.
+        for u in units.values():
+            u.keep_inputs([n for n in u.inputs if any(o is not u and n in o.out_index for o in units.values())])
         links = {}
         for role, u in units.items():
             src = []
