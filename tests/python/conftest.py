@@ -1,6 +1,7 @@
 """Shared fixtures: the FMUs (built by `cargo xtask fmu`), the master in examples/cosim.py
 and the native simulator's CSVs (`ftc simulate`) to compare against."""
 
+import json
 import os
 import subprocess
 
@@ -45,3 +46,10 @@ def native(tmp_path_factory):
         if f.startswith("run.") and f.endswith(".csv"):
             runs[f[len("run."):-len(".csv")]] = load_csv(d / f)
     return runs
+
+
+@pytest.fixture(scope="session")
+def registry():
+    """The parameter registry as `ftc registry` exports it (tables of every FMU)."""
+    cmd = ["cargo", "run", "--release", "--quiet", "-p", "ftc-cli", "--", "registry"]
+    return json.loads(subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True, text=True).stdout)

@@ -37,11 +37,6 @@ def ftc(*args):
     return subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True, text=True).stdout
 
 
-@pytest.fixture(scope="module")
-def registry():
-    return json.loads(ftc("registry"))
-
-
 def law_value(name):
     md = read_model_description(fmu_path("FtcController"))
     law = next(t for t in md.typeDefinitions if t.name == "Law")

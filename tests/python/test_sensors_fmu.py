@@ -17,30 +17,18 @@ Claims:
 """
 
 import json
-import subprocess
 
 import numpy as np
 import pytest
 from fmpy.fmi1 import FMICallException
 
-from conftest import ROOT
 from cosim import CoSim, FmuError, FMU_DIR, Unit
 from test_hardened_fmu import start_values
-from test_hardened_motor_lag_fmu import bounded, law_value
+from test_hardened_motor_lag_fmu import bounded, ftc, law_value
 
 NOISE = {"gyro_noise": 0.01, "attitude_noise": 0.002, "sensor_seed": 11}
 VARIATION = 5.0  # limits per second, per axis
 PINNED = 0.05  # at the limit more than 5 % of the time is pinned
-
-
-def ftc(*args):
-    cmd = ["cargo", "run", "--release", "--quiet", "-p", "ftc-cli", "--", *args]
-    return subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True, text=True).stdout
-
-
-@pytest.fixture(scope="module")
-def registry():
-    return json.loads(ftc("registry"))
 
 
 def vehicle(sc, tau_m):

@@ -60,14 +60,8 @@ const SCENARIOS: [(&str, &str, Option<f64>, f64, f64); 5] = [
     ("2.5 b", "hardened-case2-constrained", None, 1.0, 1.0),
 ];
 
-fn fly(s: &Scenario) -> (bool, f64, f64) {
-    let run = match simulate(s) {
-        Ok(r) => r,
-        Err(e) => {
-            eprintln!("{}: {e}", s.name);
-            std::process::exit(1);
-        }
-    };
+fn fly(s: &Scenario) -> Result<(bool, f64, f64), Box<dyn std::error::Error>> {
+    let run = simulate(s)?;
     let m = ftc_core::metrics::compute(&run, s);
     let max = |v: [f64; 3]| v.iter().fold(0.0_f64, |a, b| a.max(*b));
     let first = if s.name.starts_with("hardened-case2") {
@@ -75,19 +69,13 @@ fn fly(s: &Scenario) -> (bool, f64, f64) {
     } else {
         max(m.rms_error)
     };
-    (m.bounded && run.stopped_early.is_none(), first, max(m.command_variation))
+    Ok((m.bounded && run.stopped_early.is_none(), first, max(m.command_variation)))
 }
 
-fn main() {
+fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut cells = vec![Vec::new(); MECHANISMS.len()];
     for (_, preset, tau, j_factor, tau_factor) in SCENARIOS {
-        let mut base = match resolve_preset(preset) {
-            Ok(mut v) => v.remove(0),
-            Err(e) => {
-                eprintln!("{e}");
-                std::process::exit(1);
-            }
-        };
+        let mut base = resolve_preset(preset)?.remove(0);
         if let Some(t) = tau {
             base.plant.rotors.time_constant = t;
         }
@@ -107,7 +95,7 @@ fn main() {
             switch_off(&mut p, k);
             let mut s = base.clone();
             s.controller = ControllerParams::Ftc { params: p };
-            cell.push(fly(&s));
+            cell.push(fly(&s)?);
         }
     }
     let names: Vec<&str> = SCENARIOS.iter().map(|s| s.0).collect();
@@ -142,4 +130,5 @@ fn main() {
         };
         println!("| {name} | {how} | {} | {acts} |", row.join(" | "));
     }
+    Ok(())
 }

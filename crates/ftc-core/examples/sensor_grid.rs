@@ -19,7 +19,7 @@ use ftc_core::input_stage::InputStageParams;
 use ftc_core::scenario::{hardened_for, pid_for, resolve_preset, Scenario};
 use ftc_core::sensor::SensorParams;
 use ftc_core::sim::simulate;
-use ftc_core::{ControllerParams, FtcParams, SmcNdoParams};
+use ftc_core::{ControllerParams, FtcParams, PidParams, SmcNdoParams};
 
 const TIME_CONSTANTS: [f64; 5] = [0.005, 0.02, 0.05, 0.072, 0.08];
 const LAWS: [&str; 4] = ["hardened", "pid", "smc_ndo", "paper"];
@@ -57,7 +57,7 @@ fn controller(s: &Scenario, law: &str, told: f64, stage: bool) -> ControllerPara
             }
             ControllerParams::Ftc { params }
         }
-        "pid" => ControllerParams::Pid { params: { pid_for(&plant) }.with_stage(st) },
+        "pid" => ControllerParams::Pid { params: PidParams { input_stage: st, ..pid_for(&plant) } },
         "smc_ndo" => ControllerParams::SmcNdo {
             params: SmcNdoParams {
                 inertia: plant.inertia,
@@ -78,32 +78,16 @@ fn env(name: &str) -> Option<f64> {
     std::env::var(name).ok().and_then(|v| v.parse().ok())
 }
 
-trait WithStage {
-    fn with_stage(self, st: InputStageParams) -> Self;
-}
-impl WithStage for ftc_core::PidParams {
-    fn with_stage(mut self, st: InputStageParams) -> Self {
-        self.input_stage = st;
-        self
-    }
-}
-
 /// (bounded, max RMS, max at-limit, max variation) of one run.
-fn fly(s: &Scenario) -> (bool, f64, f64, f64) {
-    let run = match simulate(s) {
-        Ok(r) => r,
-        Err(e) => {
-            eprintln!("{}: {e}", s.name);
-            std::process::exit(1);
-        }
-    };
+fn fly(s: &Scenario) -> Result<(bool, f64, f64, f64), Box<dyn std::error::Error>> {
+    let run = simulate(s)?;
     let m = ftc_core::metrics::compute(&run, s);
     let max = |v: [f64; 3]| v.iter().fold(0.0_f64, |a, b| a.max(*b));
     let ok = m.bounded && run.stopped_early.is_none();
-    (ok, max(m.rms_error), max(m.time_at_limit), max(m.command_variation))
+    Ok((ok, max(m.rms_error), max(m.time_at_limit), max(m.command_variation)))
 }
 
-fn heading() {
+fn heading() -> Result<(), Box<dyn std::error::Error>> {
     use ftc_core::ftc::wrap_angle;
     use ftc_core::reference::{Signal, StepList};
     println!(
@@ -113,13 +97,7 @@ fn heading() {
     println!("|---|---|---|---|---|---|---|---|");
     for a in ftc_core::Airframe::ALL {
         for (from, to) in [(0.0, 0.5), (0.0, 1.5), (3.0, -3.0)] {
-            let mut s = match resolve_preset(&format!("family-{}-roll-step", a.id())) {
-                Ok(mut v) => v.remove(0),
-                Err(e) => {
-                    eprintln!("{e}");
-                    std::process::exit(1);
-                }
-            };
+            let mut s = resolve_preset(&format!("family-{}-roll-step", a.id()))?.remove(0);
             s.plant.initial_attitude = [0.0, 0.0, from];
             s.plant.disturbance.scale = 0.0;
             s.plant.sensors = noisy();
@@ -130,13 +108,7 @@ fn heading() {
             }
             s.duration = s.duration.max(15.0);
             s.controller = ControllerParams::Ftc { params: hardened_for(&s.plant) };
-            let run = match simulate(&s) {
-                Ok(r) => r,
-                Err(e) => {
-                    eprintln!("{e}");
-                    std::process::exit(1);
-                }
-            };
+            let run = simulate(&s)?;
             let (t, yaw) = (run.col("time"), run.col("yaw"));
             let step = wrap_angle(to - from).abs();
             let mut last_out = 1.0;
@@ -162,13 +134,13 @@ fn heading() {
             );
         }
     }
+    Ok(())
 }
 
-fn main() {
+fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
     if args.iter().any(|a| a == "--heading") {
-        heading();
-        return;
+        return heading();
     }
     let mismatch = args.iter().any(|a| a == "--mismatch");
     let only: Option<&str> =
@@ -182,14 +154,9 @@ fn main() {
     for law in LAWS.iter().filter(|l| only.is_none_or(|o| o == **l)) {
         for a in ftc_core::Airframe::ALL {
             let id = a.id();
-            let get = |n: &str| match resolve_preset(&format!("family-{id}-{n}")) {
-                Ok(mut v) => v.remove(0),
-                Err(e) => {
-                    eprintln!("{e}");
-                    std::process::exit(1);
-                }
-            };
-            let (nominal, loss) = (get("nominal"), get("rotor30"));
+            let get =
+                |n: &str| resolve_preset(&format!("family-{id}-{n}")).map(|mut v| v.remove(0));
+            let (nominal, loss) = (get("nominal")?, get("rotor30")?);
             for tau in TIME_CONSTANTS {
                 for f in factors {
                     for stage in [true, false] {
@@ -199,8 +166,8 @@ fn main() {
                             s.controller = controller(&s, law, tau * f, stage);
                             s
                         };
-                        let (_, rms, at, var) = fly(&set(nominal.clone()));
-                        let (ok, frms, fat, fvar) = fly(&set(loss.clone()));
+                        let (_, rms, at, var) = fly(&set(nominal.clone()))?;
+                        let (ok, frms, fat, fvar) = fly(&set(loss.clone()))?;
                         println!(
                             "| {law} | {id} | {:.0} | {f}× | {} | {rms:.4}, {:.1} %, {var:.2} | \
                              {ok}, {frms:.4}, {:.1} %, {fvar:.2} |",
@@ -214,4 +181,5 @@ fn main() {
             }
         }
     }
+    Ok(())
 }
