@@ -209,6 +209,9 @@ pub struct Pid {
     j: Mat3,
     s: PidState,
     stage: InputStage,
+    /// (h, [`PidParams::effective_gains`] at h) for the last step length: a pure function of
+    /// h and the parameters, not state.
+    gains: (f64, (Vec3, Vec3, Vec3, Vec3)),
 }
 
 /// (P1): the body-rate setpoint, K_att = `katt`; the yaw error is wrapped through ±π.
@@ -266,6 +269,7 @@ impl Pid {
             j: params.nominal_inertia(),
             s: PidState::default(),
             stage: InputStage::new(params.input_stage),
+            gains: (f64::NAN, (Vec3::zeros(), Vec3::zeros(), Vec3::zeros(), Vec3::zeros())),
         })
     }
 
@@ -284,6 +288,7 @@ impl Pid {
         self.params = params;
         self.j = params.nominal_inertia();
         self.stage.set_params(params.input_stage);
+        self.gains.0 = f64::NAN;
         Ok(())
     }
 
@@ -306,7 +311,10 @@ impl Pid {
             check_update_inputs(meas, reference, dt, &mut self.s.status.rejected_inputs)?;
         let (gamma, omega) = self.stage.apply(&gamma, &omega, dt)?;
         let p = self.params;
-        let (katt, kp, ki, kd) = p.effective_gains(dt);
+        if self.gains.0 != dt {
+            self.gains = (dt, p.effective_gains(dt));
+        }
+        let (katt, kp, ki, kd) = self.gains.1;
         let w_sp = rate_setpoint(&p, &katt, &gamma, &gamma_c, &gamma_c_dot);
         let e = w_sp - omega;
         // No previous sample on the first update: the derivative starts at zero.

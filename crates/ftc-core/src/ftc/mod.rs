@@ -53,6 +53,9 @@ pub struct Ftc {
     params: FtcParams,
     /// k_a per axis, [`FtcParams::rate_gains`].
     rate_gain: Vec3,
+    /// L per axis of the disturbance observer, [`observer_bandwidths`] (a pure function of
+    /// the parameters, so computed when they are set rather than at every update).
+    observer_gain: Vec3,
     /// ω_r per axis of the reference model, [`shaping_bandwidths`].
     shaping_bandwidth: [f64; 3],
     critic: RbfEval,
@@ -120,6 +123,7 @@ impl Ftc {
             given,
             params,
             rate_gain: Vec3::from(given.rate_gains()),
+            observer_gain: observer_bandwidths(&params),
             shaping_bandwidth: shaping_bandwidths(&params),
             shaping: ReferenceModel::default(),
             observer: DisturbanceObserver::default(),
@@ -209,6 +213,7 @@ impl Ftc {
         self.given = given;
         self.params = params;
         self.rate_gain = Vec3::from(given.rate_gains());
+        self.observer_gain = observer_bandwidths(&params);
         self.shaping_bandwidth = shaping_bandwidths(&params);
         self.stage.set_params(params.hardened.input_stage);
         self.critic = RbfEval::new(&params.critic_rbf);
@@ -306,9 +311,8 @@ impl Ftc {
         let ad = self.adaptive_laws(&rl, &cr.gamma_hat, dt);
         let out = self.commit(&co, &cr, &vc, &rl, &ad);
         if self.hardened().is_some_and(|h| h.disturbance_observer) {
-            let l = observer_bandwidths(&self.params);
             let mut next = self.observer;
-            next.advance(&self.params, &l, &omega, &out, dt);
+            next.advance(&self.params, &self.observer_gain, &omega, &out, dt);
             if next.z.iter().chain(next.applied.iter()).all(|v| v.is_finite()) {
                 self.observer = next;
             }

@@ -95,7 +95,7 @@ impl Ftc {
         };
         let raw = match hr {
             Some(h) if h.disturbance_observer => {
-                raw - self.observer.estimate(pr, &super::observer_bandwidths(pr), omega)
+                raw - self.observer.estimate(pr, &self.observer_gain, omega)
             }
             _ => raw,
         };
